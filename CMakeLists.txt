@@ -1,0 +1,105 @@
+cmake_minimum_required(VERSION 3.25)
+project(voxlab VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: users regenerate timing tables with this build.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(VOXLAB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VOXLAB_BUILD_BENCH "Build the Google Benchmark binaries" ON)
+option(VOXLAB_WITH_VTK "Build side-by-side benchmarks against VTK (needs libvtk9-dev)" OFF)
+set(VOXLAB_SANITIZE "" CACHE STRING "Sanitizers for a checking build: address;undefined or thread")
+
+if(VOXLAB_SANITIZE)
+  string(REPLACE ";" "," _san "${VOXLAB_SANITIZE}")
+  add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${_san})
+endif()
+
+# --- dependencies (Debian 12 packages, installed by scripts/install-deps.sh) -----------------
+find_package(TBB CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# OIIO 2.4's exported target lists /usr/include/opencv4, which Debian does not ship without
+# libopencv-core-dev: drop it so consumers configure.
+foreach(_prop INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(_dirs OpenImageIO::OpenImageIO ${_prop})
+  if(_dirs)
+    list(FILTER _dirs EXCLUDE REGEX "opencv4")
+    set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${_prop} "${_dirs}")
+  endif()
+endforeach()
+# OpenVDB ships only a Find module on Debian; append so its FindTBB does not shadow TBB's config.
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
+
+find_program(GIT_EXECUTABLE git)
+
+set(VOXLAB_WARNINGS -Wall -Wextra -Wno-unused-parameter)
+
+# --- engine: the algorithm library ----------------------------------------------------------
+file(GLOB_RECURSE VOXLAB_ENGINE_SOURCES CONFIGURE_DEPENDS engine/*.cpp)
+list(FILTER VOXLAB_ENGINE_SOURCES EXCLUDE REGEX "engine/stages/")
+add_library(voxlab_engine STATIC ${VOXLAB_ENGINE_SOURCES})
+target_include_directories(voxlab_engine PUBLIC ${CMAKE_SOURCE_DIR}/engine)
+target_compile_options(voxlab_engine PRIVATE ${VOXLAB_WARNINGS})
+target_compile_definitions(voxlab_engine PUBLIC VOXLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(voxlab_engine PUBLIC
+  TBB::tbb yaml-cpp OpenMeshCore OpenMeshTools embree fmt::fmt ZLIB::ZLIB
+  OpenImageIO::OpenImageIO OpenVDB::openvdb)
+
+# --- stages: thin adapters registered statically; an OBJECT library so the linker keeps them --
+file(GLOB VOXLAB_STAGE_SOURCES CONFIGURE_DEPENDS engine/stages/*.cpp)
+add_library(voxlab_stages OBJECT ${VOXLAB_STAGE_SOURCES})
+target_compile_options(voxlab_stages PRIVATE ${VOXLAB_WARNINGS})
+target_link_libraries(voxlab_stages PUBLIC voxlab_engine)
+
+# --- driver ---------------------------------------------------------------------------------
+file(GLOB VOXLAB_DRIVER_SOURCES CONFIGURE_DEPENDS experiments/*.cpp)
+list(FILTER VOXLAB_DRIVER_SOURCES EXCLUDE REGEX "experiments/main.cpp")
+add_library(voxlab_driver STATIC ${VOXLAB_DRIVER_SOURCES})
+target_include_directories(voxlab_driver PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
+target_compile_options(voxlab_driver PRIVATE ${VOXLAB_WARNINGS})
+target_link_libraries(voxlab_driver PUBLIC voxlab_engine)
+
+add_executable(voxlab experiments/main.cpp $<TARGET_OBJECTS:voxlab_stages>)
+target_compile_options(voxlab PRIVATE ${VOXLAB_WARNINGS})
+target_link_libraries(voxlab PRIVATE voxlab_driver voxlab_engine)
+
+# --- tests ----------------------------------------------------------------------------------
+if(VOXLAB_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB_RECURSE VOXLAB_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(voxlab_tests ${VOXLAB_TEST_SOURCES} $<TARGET_OBJECTS:voxlab_stages>)
+  target_include_directories(voxlab_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_link_libraries(voxlab_tests PRIVATE voxlab_driver voxlab_engine GTest::gtest_main)
+  target_compile_definitions(voxlab_tests PRIVATE
+    VOXLAB_TEST_DIR="${CMAKE_SOURCE_DIR}/tests"
+    VOXLAB_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
+    VOXLAB_BIN="$<TARGET_FILE:voxlab>")
+  add_dependencies(voxlab_tests voxlab)
+  gtest_discover_tests(voxlab_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+endif()
+
+# --- benchmarks -----------------------------------------------------------------------------
+if(VOXLAB_BUILD_BENCH)
+  find_package(benchmark CONFIG REQUIRED)
+  file(GLOB VOXLAB_BENCH_SOURCES CONFIGURE_DEPENDS experiments/bench/*.cpp)
+  foreach(_src ${VOXLAB_BENCH_SOURCES})
+    get_filename_component(_name ${_src} NAME_WE)
+    add_executable(${_name} ${_src} $<TARGET_OBJECTS:voxlab_stages>)
+    target_link_libraries(${_name} PRIVATE voxlab_driver voxlab_engine benchmark::benchmark)
+  endforeach()
+endif()
