@@ -1,0 +1,169 @@
+// Named stages and their static registry (LLVM Registry.h style intrusive list). A stage is
+// the thin adapter between the driver and one algorithm: it declares its parameters, ports and
+// result columns, reads its params, calls the algorithm and reports counters and metrics.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/field.h"
+#include "core/params.h"
+#include "core/volume.h"
+
+namespace voxlab {
+
+class Mesh;
+class Image;
+
+enum class DataKind { Volume, Field, Mesh, Image };
+const char* dataKindName(DataKind k);
+
+/// @brief One piece of data flowing between stages. `id` identifies its provenance (the chain
+/// of stages and parameters that made it) so equal inputs can share cached build results.
+struct Item {
+  DataKind kind = DataKind::Volume;
+  std::string id;
+  std::shared_ptr<const AnyVolume> volume;
+  FieldPtr field;
+  std::shared_ptr<const Mesh> mesh;
+  std::shared_ptr<const Image> image;
+  /// Scalars describing the item, e.g. a mesh's "threshold" (the iso-value it was cut at).
+  std::map<std::string, double> attrs;
+};
+
+struct PortSpec {
+  std::string name;
+  DataKind kind;
+  bool optional = false;
+  std::string doc;
+};
+
+/// A result column a stage reports: "<label>.<name>" in the CSVs.
+struct ColumnSpec {
+  std::string name;  ///< timings end in _ms, sizes in _bytes
+  std::string doc;
+};
+
+struct StageInfo {
+  std::string name;  ///< family.method
+  std::string doc;   ///< one paragraph
+  std::string thesis;  ///< section it implements, e.g. "§2.2.3"
+  std::vector<ParamSpec> params;
+  std::vector<PortSpec> inputs;
+  std::vector<PortSpec> outputs;
+  std::vector<ColumnSpec> timings;
+  std::vector<ColumnSpec> counters;
+  std::vector<ColumnSpec> metrics;
+  /// True when the stage overrides Stage::build (an acceleration structure built once per
+  /// build point); the driver then reports "<label>.build_ms".
+  bool builds = false;
+
+  std::string family() const { return name.substr(0, name.find('.')); }
+  const ParamSpec* param(const std::string& n) const;
+  const PortSpec* input(const std::string& n) const;
+  const PortSpec* output(const std::string& n) const;
+};
+
+/// @brief What a stage sees while it runs: its params, inputs, and where results go.
+class StageContext {
+ public:
+  StageContext(const StageInfo& info, const Params& params) : info_(info), params_(params) {}
+
+  const Params& params() const { return params_; }
+  const StageInfo& info() const { return info_; }
+
+  bool hasInput(const std::string& port) const { return inputs_.count(port) > 0; }
+  const Item& input(const std::string& port) const;
+  const AnyVolume& volume(const std::string& port = "volume") const;
+  const Mesh& mesh(const std::string& port = "mesh") const;
+  const Image& image(const std::string& port = "image") const;
+  /// The analytic field behind an input volume, or null when it has none.
+  FieldPtr field(const std::string& port = "field") const;
+
+  void setInput(const std::string& port, Item item) { inputs_[port] = std::move(item); }
+  void output(const std::string& port, Item item);
+  void outputVolume(const std::string& port, AnyVolume v, FieldPtr field = nullptr);
+  void outputMesh(const std::string& port, Mesh m, std::map<std::string, double> attrs = {});
+  void outputImage(const std::string& port, Image img);
+  const std::map<std::string, Item>& outputs() const { return outputs_; }
+
+  /// Deterministic work counters (the test oracle) and accuracy metrics.
+  void counter(const std::string& name, double value);
+  void metric(const std::string& name, double value);
+  void timing(const std::string& name, double ms);
+  void warn(const std::string& message) { warnings_.push_back(message); }
+  const std::map<std::string, double>& counters() const { return counters_; }
+  const std::map<std::string, double>& metrics() const { return metrics_; }
+  const std::map<std::string, double>& timings() const { return timings_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  /// Result of the stage's build phase for these build parameters (see Stage::build).
+  const std::shared_ptr<const void>& built() const { return built_; }
+  void setBuilt(std::shared_ptr<const void> b) { built_ = std::move(b); }
+
+ private:
+  const StageInfo& info_;
+  const Params& params_;
+  std::map<std::string, Item> inputs_;
+  std::map<std::string, Item> outputs_;
+  std::map<std::string, double> counters_, metrics_, timings_;
+  std::vector<std::string> warnings_;
+  std::shared_ptr<const void> built_;
+};
+
+/// @brief A stage implementation. Stages with an acceleration structure override build():
+/// the driver calls it once per distinct set of build (non-query) parameters and inputs,
+/// and then run() for every query point with ctx.built() set.
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual std::shared_ptr<const void> build(StageContext& ctx) { return nullptr; }
+  virtual void run(StageContext& ctx) = 0;
+};
+
+struct StageEntry {
+  StageInfo (*info)();
+  std::unique_ptr<Stage> (*create)();
+  StageEntry* next = nullptr;
+};
+
+/// @brief The static registry of all linked stages.
+class Registry {
+ public:
+  static void add(StageEntry* e);
+  /// All stages sorted by name.
+  static std::vector<const StageInfo*> all();
+  static const StageInfo* find(const std::string& name);
+  static std::unique_ptr<Stage> create(const std::string& name);
+};
+
+template <class T>
+struct StageRegistration {
+  StageEntry entry{&T::info, [] { return std::unique_ptr<Stage>(new T()); }};
+  StageRegistration() { Registry::add(&entry); }
+};
+
+#define VOXLAB_CONCAT_(a, b) a##b
+#define VOXLAB_CONCAT(a, b) VOXLAB_CONCAT_(a, b)
+/// Registers stage class `Type` (which has `static StageInfo info()`).
+#define VOXLAB_REGISTER_STAGE(Type) \
+  static ::voxlab::StageRegistration<Type> VOXLAB_CONCAT(voxlab_stage_reg_, __LINE__)
+
+/// Wall-clock stopwatch in milliseconds.
+class Timer {
+ public:
+  Timer() : t0_(std::chrono::steady_clock::now()) {}
+  double ms() const {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0_).count();
+  }
+  void reset() { t0_ = std::chrono::steady_clock::now(); }
+
+ private:
+  std::chrono::steady_clock::time_point t0_;
+};
+
+}  // namespace voxlab

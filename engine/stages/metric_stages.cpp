@@ -1,0 +1,180 @@
+// metric.* stages: accuracy against ground truth (analytic fields, Embree) and mesh topology.
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "core/image.h"
+#include "core/mesh.h"
+#include "core/stage.h"
+#include "metrics/embree_render.h"
+#include "metrics/mesh_topology.h"
+
+namespace voxlab {
+namespace {
+
+class MeshTopologyStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.mesh_topology";
+    i.doc = "Combinatorial topology of a mesh: boundary, non-manifold and inconsistently oriented edges, connected "
+            "components, Euler characteristic; 'where methods fail' counters (§2.2.1 properties).";
+    i.thesis = "§2.2.1";
+    i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to check"}};
+    i.counters = {{"vertices", "referenced vertices V"},
+                  {"triangles", "triangles F"},
+                  {"edges", "undirected edges E"},
+                  {"boundary_edges", "edges with one triangle (holes)"},
+                  {"nonmanifold_edges", "edges with three or more triangles"},
+                  {"inconsistent_edges", "edges whose two triangles traverse them the same way (orientation flips)"},
+                  {"nonmanifold_vertices", "bow-tie vertices"},
+                  {"components", "connected components"},
+                  {"degenerate_triangles", "triangles with a repeated vertex"},
+                  {"duplicate_triangles", "triangles repeating another's vertex set"},
+                  {"euler", "Euler characteristic V - E + F (2 for a sphere, 0 for a torus)"},
+                  {"watertight", "1 if closed: no boundary and no non-manifold edges"},
+                  {"manifold", "1 if no non-manifold edges or vertices"},
+                  {"oriented", "1 if every interior edge is used in both directions"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    TopologyReport r = meshTopology(ctx.mesh());
+    ctx.counter("vertices", double(r.vertices));
+    ctx.counter("triangles", double(r.triangles));
+    ctx.counter("edges", double(r.edges));
+    ctx.counter("boundary_edges", double(r.boundary_edges));
+    ctx.counter("nonmanifold_edges", double(r.nonmanifold_edges));
+    ctx.counter("inconsistent_edges", double(r.inconsistent_edges));
+    ctx.counter("nonmanifold_vertices", double(r.nonmanifold_vertices));
+    ctx.counter("components", double(r.components));
+    ctx.counter("degenerate_triangles", double(r.degenerate_triangles));
+    ctx.counter("duplicate_triangles", double(r.duplicate_triangles));
+    ctx.counter("euler", double(r.euler));
+    ctx.counter("watertight", r.watertight ? 1 : 0);
+    ctx.counter("manifold", r.manifold ? 1 : 0);
+    ctx.counter("oriented", r.oriented ? 1 : 0);
+  }
+};
+VOXLAB_REGISTER_STAGE(MeshTopologyStage);
+
+class MeshVsAnalyticStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.mesh_vs_analytic";
+    i.doc = "Distance of every mesh vertex to the exact surface f = tau of the analytic source the mesh was extracted "
+            "from (exact for sphere, cube, torus; Newton projection otherwise). Voxel units divide by the smallest "
+            "spacing of the volume. Skipped with a note when the data has no analytic field (e.g. CT scans).";
+    i.params = {pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the mesh's extraction threshold")};
+    i.inputs = {{"mesh", DataKind::Mesh, false, "extracted surface"},
+                {"field", DataKind::Field, true, "analytic field (from a procedural source)"},
+                {"volume", DataKind::Volume, true, "the sampled volume, for the voxel size"}};
+    i.counters = {{"vertices_measured", "vertices whose distance was computed"}};
+    i.metrics = {{"max_voxels", "largest vertex distance, voxels"},     {"mean_voxels", "mean vertex distance, voxels"},
+                 {"rms_voxels", "root-mean-square vertex distance, voxels"}, {"max_world", "largest distance, world units"},
+                 {"mean_world", "mean distance, world units"},           {"rms_world", "RMS distance, world units"},
+                 {"exact", "1 if the distance is exact, 0 if by Newton projection"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    FieldPtr f = ctx.field("field");
+    if (!f) {
+      ctx.warn("no analytic field for this dataset: distance metrics left empty");
+      return;
+    }
+    const Mesh& m = ctx.mesh();
+    double tau;
+    if (ctx.params().has("threshold")) {
+      tau = ctx.params().getDouble("threshold");
+    } else {
+      auto it = ctx.input("mesh").attrs.find("threshold");
+      if (it == ctx.input("mesh").attrs.end())
+        throw InputError("the mesh carries no extraction threshold: set 'threshold'");
+      tau = it->second;
+    }
+    double voxel = 1.0;
+    if (ctx.hasInput("volume")) {
+      Vec3 s = std::visit([](const auto& v) { return v.spacing(); }, ctx.volume());
+      voxel = std::min({s.x, s.y, s.z});
+    }
+    const size_t n = m.numVertices();
+    std::vector<double> d(n);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) { d[i] = f->distanceToSurface(m.vertex(i), tau); });
+    double mx = 0, sum = 0, sq = 0;
+    for (double x : d) {  // sequential: the same sums whatever the thread count
+      mx = std::max(mx, x);
+      sum += x;
+      sq += x * x;
+    }
+    const double mean = n ? sum / double(n) : 0, rms = n ? std::sqrt(sq / double(n)) : 0;
+    ctx.counter("vertices_measured", double(n));
+    ctx.metric("max_world", mx);
+    ctx.metric("mean_world", mean);
+    ctx.metric("rms_world", rms);
+    ctx.metric("max_voxels", mx / voxel);
+    ctx.metric("mean_voxels", mean / voxel);
+    ctx.metric("rms_voxels", rms / voxel);
+    ctx.metric("exact", f->exactDistance() ? 1 : 0);
+  }
+};
+VOXLAB_REGISTER_STAGE(MeshVsAnalyticStage);
+
+class MeshRenderStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.mesh_render";
+    i.doc = "Reference render of a mesh by Embree ray casting (one ray per pixel, Phong headlight of §4.3.1, depth "
+            "channel): previews of extracted surfaces and the ground truth image for surface renderers.";
+    i.thesis = "§4.3.1";
+    i.params = {pVec3("view", {45, 0, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)"),
+                pInt("width", 300, 1, 16384, "pixels", "image width"),
+                pInt("height", 300, 1, 16384, "pixels", "image height"),
+                pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection"),
+                pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)"),
+                pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the bounding sphere"),
+                pVec3("colour", {0.9, 0.85, 0.75}, "", "surface colour")};
+    i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to render"},
+                {"volume", DataKind::Volume, true, "frames the view on this volume's box instead of the mesh's"}};
+    i.outputs = {{"image", DataKind::Image, false, "RGBA + depth"}};
+    i.timings = {{"build_bvh_ms", "Embree BVH build"}, {"render_ms", "ray casting and shading"}};
+    i.counters = {{"rays", "rays cast"}, {"hit_pixels", "pixels whose ray hit the mesh"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    const Mesh& m = ctx.mesh();
+    Vec3 lo, hi;
+    if (ctx.hasInput("volume")) {
+      std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
+    } else {
+      std::tie(lo, hi) = m.bounds();
+    }
+    Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
+                                    p.getString("projection") == "perspective" ? Projection::Perspective
+                                                                               : Projection::Orthographic,
+                                    p.getDouble("fov"), p.getDouble("zoom"));
+    RenderOptions ro;
+    ro.colour = p.getVec3("colour");
+    Timer t;
+    EmbreeScene scene(m);
+    ctx.timing("build_bvh_ms", t.ms());
+    t.reset();
+    uint64_t rays = 0;
+    Image img = renderScene(scene, cam, ro, &rays);
+    ctx.timing("render_ms", t.ms());
+    uint64_t hits = 0;
+    for (int y = 0; y < img.height(); ++y)
+      for (int x = 0; x < img.width(); ++x) hits += img.pixel(x, y)[3] > 0 ? 1 : 0;
+    ctx.counter("rays", double(rays));
+    ctx.counter("hit_pixels", double(hits));
+    ctx.outputImage("image", std::move(img));
+  }
+};
+VOXLAB_REGISTER_STAGE(MeshRenderStage);
+
+}  // namespace
+}  // namespace voxlab

@@ -1,0 +1,368 @@
+// source.* stages: volume readers (raw slice stacks, NRRD, NIfTI, VDB), the procedural fields
+// with their exact functions, and the thesis's 8-bit pre-processing g (§2.5.2).
+#include <cmath>
+
+#include "core/error.h"
+#include "core/stage.h"
+#include "io/nifti_reader.h"
+#include "io/nrrd_reader.h"
+#include "io/raw_reader.h"
+#include "io/vdb_io.h"
+#include "sources/procedural.h"
+#include "sources/quantise.h"
+
+namespace voxlab {
+namespace {
+
+const std::vector<ColumnSpec> kSourceCounters = {
+    {"voxels", "number of voxels"},
+    {"volume_bytes", "bytes of the dense volume in memory"},
+};
+const std::vector<ColumnSpec> kSourceMetrics = {
+    {"value_min", "smallest voxel value"},
+    {"value_max", "largest voxel value"},
+};
+
+std::vector<ParamSpec> nonFiniteParams() {
+  return {pEnum("non_finite", "error", {"error", "replace"},
+                "NaN/Inf voxels: an error naming the first one, or replaced by 'replacement'"),
+          pDouble("replacement", 0.0, -1e30, 1e30, "", "value substituted for NaN/Inf voxels when non_finite: replace")};
+}
+
+io::ReadOptions readOptions(const Params& p) {
+  io::ReadOptions o;
+  o.non_finite = p.getString("non_finite") == "replace" ? io::ReadOptions::NonFinite::replace
+                                                        : io::ReadOptions::NonFinite::error;
+  o.replacement = p.getDouble("replacement");
+  return o;
+}
+
+StageInfo sourceInfo(std::string name, std::string doc, std::string thesis, std::vector<ParamSpec> params) {
+  StageInfo i;
+  i.name = std::move(name);
+  i.doc = std::move(doc);
+  i.thesis = std::move(thesis);
+  i.params = std::move(params);
+  i.outputs = {{"volume", DataKind::Volume, false, "the loaded or generated volume"}};
+  i.counters = kSourceCounters;
+  i.metrics = kSourceMetrics;
+  return i;
+}
+
+void report(StageContext& ctx, AnyVolume v, FieldPtr field = nullptr) {
+  auto [lo, hi] = rangeOf(v);
+  auto d = dimsOf(v);
+  ctx.counter("voxels", double(d[0] * d[1] * d[2]));
+  ctx.counter("volume_bytes", double(d[0] * d[1] * d[2] * int64_t(voxelTypeBytes(typeOf(v)))));
+  ctx.metric("value_min", lo);
+  ctx.metric("value_max", hi);
+  ctx.outputVolume("volume", std::move(v), std::move(field));
+}
+
+Vec3 spacingOf(const Params& p) {
+  Vec3 s = p.getVec3("spacing");
+  if (!(s.x > 0 && s.y > 0 && s.z > 0)) throw InputError("spacing must be positive in every axis");
+  return s;
+}
+
+// --- readers ----------------------------------------------------------------------------------
+
+class RawSource : public Stage {
+ public:
+  static StageInfo info() {
+    auto params = std::vector<ParamSpec>{
+        pRequiredString("path", "raw file, or a printf slice pattern with one file per z slice (e.g. ../shared/data/volumes/cthead/CThead.%d)"),
+        pIntList("dims", {}, 1, 1e6, "voxels", "nx, ny, nz"),
+        pEnum("type", "uint8", {"uint8", "int16", "uint16", "float"}, "voxel type"),
+        pEnum("endian", "little", {"little", "big"}, "byte order of the file (the UNC CThead is big)"),
+        pInt("header_bytes", 0, 0, 1e12, "bytes", "bytes skipped at the start of each file"),
+        pInt("slice_first", 1, -1e9, 1e9, "", "number of the first slice file (pattern paths)"),
+        pInt("slice_step", 1, 1, 1e9, "", "step between slice file numbers (pattern paths)"),
+        pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing x, y, z"),
+        pVec3("origin", {0, 0, 0}, "world units", "world position of voxel (0, 0, 0)"),
+    };
+    params[1].required = true;
+    params[1].def = std::monostate{};
+    for (auto& p : nonFiniteParams()) params.push_back(p);
+    return sourceInfo("source.raw",
+                      "Raw volume: one file, or a stack of slice files named by a printf pattern (UNC CThead: "
+                      "113 big-endian uint16 256x256 files). Every file's size is checked against dims, type and "
+                      "header before reading.",
+                      "§2.6 data sets", params);
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    io::RawOptions o;
+    o.path = p.getString("path");
+    auto dims = p.getIntList("dims");
+    if (dims.size() != 3) throw InputError("source.raw: dims must list three sizes nx, ny, nz");
+    o.nx = dims[0];
+    o.ny = dims[1];
+    o.nz = dims[2];
+    o.type = parseVoxelType(p.getString("type"));
+    o.big_endian = p.getString("endian") == "big";
+    o.header_bytes = p.getInt("header_bytes");
+    o.slice_first = int(p.getInt("slice_first"));
+    o.slice_step = int(p.getInt("slice_step"));
+    o.spacing = spacingOf(p);
+    o.origin = p.getVec3("origin");
+    o.read = readOptions(p);
+    report(ctx, io::readRaw(o));
+  }
+};
+VOXLAB_REGISTER_STAGE(RawSource);
+
+class NrrdSource : public Stage {
+ public:
+  static StageInfo info() {
+    auto params = std::vector<ParamSpec>{
+        pRequiredString("path", ".nrrd (attached header) or .nhdr (detached; data file: NAME, pattern min max step, or LIST)")};
+    for (auto& p : nonFiniteParams()) params.push_back(p);
+    return sourceInfo("source.nrrd",
+                      "NRRD volume: attached or detached header, multi-file data, raw or gzip encoding; spacing from "
+                      "'space directions' or 'spacings', origin from 'space origin'.",
+                      "", params);
+  }
+  void run(StageContext& ctx) override {
+    report(ctx, io::readNrrd(ctx.params().getString("path"), readOptions(ctx.params())));
+  }
+};
+VOXLAB_REGISTER_STAGE(NrrdSource);
+
+class NiftiSource : public Stage {
+ public:
+  static StageInfo info() {
+    auto params = std::vector<ParamSpec>{pRequiredString("path", ".nii or .nii.gz file")};
+    for (auto& p : nonFiniteParams()) params.push_back(p);
+    return sourceInfo("source.nifti",
+                      "NIfTI-1 volume (.nii, .nii.gz), either byte order; spacing from pixdim, origin from the qform "
+                      "offset; scl_slope/scl_inter applied (converting to float).",
+                      "", params);
+  }
+  void run(StageContext& ctx) override {
+    report(ctx, io::readNifti(ctx.params().getString("path"), readOptions(ctx.params())));
+  }
+};
+VOXLAB_REGISTER_STAGE(NiftiSource);
+
+class VdbSource : public Stage {
+ public:
+  static StageInfo info() {
+    return sourceInfo("source.vdb",
+                      "OpenVDB FloatGrid read into a dense float volume over its active-voxel bounding box (spacing "
+                      "from the voxel size, origin at the box minimum).",
+                      "", {pRequiredString("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")});
+  }
+  void run(StageContext& ctx) override {
+    report(ctx, AnyVolume(io::readVdb(ctx.params().getString("path"), ctx.params().getString("grid"))));
+  }
+};
+VOXLAB_REGISTER_STAGE(VdbSource);
+
+// --- procedural ---------------------------------------------------------------------------
+
+std::vector<ParamSpec> gridParams(int64_t n) {
+  return {pIntList("dims", {n, n, n}, 2, 4096, "voxels", "grid size nx, ny, nz"),
+          pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing"),
+          pVec3("origin", {0, 0, 0}, "world units", "world position of voxel (0, 0, 0)")};
+}
+
+sources::ProceduralSpec gridSpec(const Params& p, const std::string& kind) {
+  sources::ProceduralSpec s;
+  s.kind = kind;
+  auto d = p.getIntList("dims");
+  if (d.size() != 3) throw InputError("dims must list three sizes nx, ny, nz");
+  s.nx = d[0];
+  s.ny = d[1];
+  s.nz = d[2];
+  s.spacing = spacingOf(p);
+  s.origin = p.getVec3("origin");
+  return s;
+}
+
+double opt(const Params& p, const std::string& n) { return p.has(n) ? p.getDouble(n) : sources::ProceduralSpec::kUnset; }
+
+template <class Derived>
+class ProceduralSource : public Stage {
+ public:
+  void run(StageContext& ctx) override {
+    sources::ProceduralSpec spec = Derived::spec(ctx.params());
+    FieldPtr f = sources::makeField(spec);
+    Volume<float> v = sources::sampleField(*f, spec);
+    report(ctx, AnyVolume(std::move(v)), f);
+  }
+  static StageInfo make(const char* name, const char* doc, const char* thesis, std::vector<ParamSpec> extra, int64_t n) {
+    auto params = gridParams(n);
+    for (auto& e : extra) params.push_back(e);
+    return sourceInfo(name, doc, thesis, params);
+  }
+};
+
+#define VOXLAB_CENTRE_PARAM pVec3("centre", {std::nan(""), std::nan(""), std::nan("")}, "world units", "centre; NaN = the grid centre")
+
+class SphereSource : public ProceduralSource<SphereSource> {
+ public:
+  static StageInfo info() {
+    return make("source.sphere",
+                "Sphere as a signed distance field f = R - |p - c| (inside positive, world units); the exact "
+                "surface distance is known for every threshold.",
+                "§2.6 (sphere data set)",
+                {VOXLAB_CENTRE_PARAM, pDoubleOpt("radius", 0, 1e9, "world units", "radius R; unset = 0.35 x the smallest extent")},
+                64);
+  }
+  static sources::ProceduralSpec spec(const Params& p) {
+    auto s = gridSpec(p, "sphere");
+    s.centre = p.getVec3("centre");
+    s.radius = opt(p, "radius");
+    return s;
+  }
+};
+VOXLAB_REGISTER_STAGE(SphereSource);
+
+class CubeSource : public ProceduralSource<CubeSource> {
+ public:
+  static StageInfo info() {
+    return make("source.cube",
+                "Axis-aligned cube as the negated exact box distance (inside positive); tau > 0 gives a smaller cube, "
+                "tau < 0 a rounded one; exact surface distance.",
+                "§2.6 (cube data set)",
+                {VOXLAB_CENTRE_PARAM, pDoubleOpt("half_size", 0, 1e9, "world units", "half edge; unset = 0.3 x the smallest extent")},
+                64);
+  }
+  static sources::ProceduralSpec spec(const Params& p) {
+    auto s = gridSpec(p, "cube");
+    s.centre = p.getVec3("centre");
+    s.half_size = opt(p, "half_size");
+    return s;
+  }
+};
+VOXLAB_REGISTER_STAGE(CubeSource);
+
+class TorusSource : public ProceduralSource<TorusSource> {
+ public:
+  static StageInfo info() {
+    return make("source.torus",
+                "Torus about the z axis, f = r - sqrt((sqrt(x^2+y^2) - R)^2 + z^2) (inside positive); genus 1, "
+                "Euler characteristic 0; exact surface distance.",
+                "",
+                {VOXLAB_CENTRE_PARAM,
+                 pDoubleOpt("major_radius", 0, 1e9, "world units", "core radius R; unset = 0.25 x the smallest extent"),
+                 pDoubleOpt("minor_radius", 0, 1e9, "world units", "tube radius r; unset = 0.1 x the smallest extent")},
+                64);
+  }
+  static sources::ProceduralSpec spec(const Params& p) {
+    auto s = gridSpec(p, "torus");
+    s.centre = p.getVec3("centre");
+    s.major_radius = opt(p, "major_radius");
+    s.minor_radius = opt(p, "minor_radius");
+    return s;
+  }
+};
+VOXLAB_REGISTER_STAGE(TorusSource);
+
+class HydrogenSource : public ProceduralSource<HydrogenSource> {
+ public:
+  static StageInfo info() {
+    return make("source.hydrogen",
+                "Hydrogen-atom orbital probability density |psi_nlm|^2 normalised to a peak of 1 (like the AVS "
+                "'hydrogen' data set of the thesis); surface distance by Newton projection.",
+                "§2.6, §3.6 (hydrogen data set)",
+                {VOXLAB_CENTRE_PARAM, pEnum("orbital", "3dz2", {"1s", "2pz", "3dz2"}, "orbital"),
+                 pDoubleOpt("bohr", 0, 1e9, "world units", "Bohr radius a0; unset = L/(2k), k = 3, 10, 20 for 1s, 2pz, 3dz2")},
+                64);
+  }
+  static sources::ProceduralSpec spec(const Params& p) {
+    auto s = gridSpec(p, "hydrogen");
+    s.centre = p.getVec3("centre");
+    s.orbital = p.getString("orbital");
+    s.bohr = opt(p, "bohr");
+    return s;
+  }
+};
+VOXLAB_REGISTER_STAGE(HydrogenSource);
+
+class MarschnerLobbSource : public ProceduralSource<MarschnerLobbSource> {
+ public:
+  static StageInfo info() {
+    return make("source.marschner_lobb",
+                "Marschner-Lobb reconstruction test signal over [-1, 1]^3 mapped onto the grid (standard 41^3), "
+                "values in [0, 1]; exact gradient.",
+                "",
+                {pDouble("fm", 6.0, 0, 1e3, "", "modulation frequency f_M"),
+                 pDouble("alpha", 0.25, 0, 1e3, "", "alpha")},
+                41);
+  }
+  static sources::ProceduralSpec spec(const Params& p) {
+    auto s = gridSpec(p, "marschner_lobb");
+    s.ml_fm = p.getDouble("fm");
+    s.ml_alpha = p.getDouble("alpha");
+    return s;
+  }
+};
+VOXLAB_REGISTER_STAGE(MarschnerLobbSource);
+
+class BlobsSource : public ProceduralSource<BlobsSource> {
+ public:
+  static StageInfo info() {
+    return make("source.blobs",
+                "Blinn blobs D(p) = sum b_i exp(-a_i |p - c_i|^2). Without centres: two blobs at C -/+ (0.15 L, 0, 0) "
+                "that merge into a peanut at tau = 0.5.",
+                "§5.2.1",
+                {pDoubleList("centres", {}, "world units", "x, y, z of each blob, flattened; empty = the default pair"),
+                 pDoubleList("strengths", {}, "", "b_i per blob (default 1)"),
+                 pDoubleList("decays", {}, "1/world units^2", "a_i per blob (default ln 2 / (0.2 L)^2)")},
+                64);
+  }
+  static sources::ProceduralSpec spec(const Params& p) {
+    auto s = gridSpec(p, "blobs");
+    auto c = p.getDoubleList("centres");
+    auto b = p.getDoubleList("strengths");
+    auto a = p.getDoubleList("decays");
+    if (c.size() % 3) throw InputError("source.blobs: centres must hold x, y, z triples");
+    size_t n = c.size() / 3;
+    if ((!b.empty() && b.size() != n) || (!a.empty() && a.size() != n))
+      throw InputError("source.blobs: strengths and decays need one value per centre");
+    if (n && a.empty()) {
+      auto d = sources::withDefaults(s);
+      a.assign(n, d.blobs.empty() ? 1.0 : d.blobs[0].decay);
+    }
+    for (size_t i = 0; i < n; ++i) {
+      sources::Blob bl;
+      bl.centre = {c[3 * i], c[3 * i + 1], c[3 * i + 2]};
+      bl.strength = b.empty() ? 1.0 : b[i];
+      bl.decay = a[i];
+      s.blobs.push_back(bl);
+    }
+    return s;
+  }
+};
+VOXLAB_REGISTER_STAGE(BlobsSource);
+
+// --- pre-processing ----------------------------------------------------------------------------
+
+class QuantiseSource : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i = sourceInfo(
+        "source.quantise",
+        "The thesis's pre-processing g: [r, s] -> {0..255}, linear with rounding and clamping, to make 8-bit data "
+        "from 12-bit or float volumes. The analytic field, if any, is mapped the same way.",
+        "§2.5.2",
+        {pDoubleOpt("r", -1e30, 1e30, "", "value mapped to 0; unset = the data minimum"),
+         pDoubleOpt("s", -1e30, 1e30, "", "value mapped to 255; unset = the data maximum")});
+    i.inputs = {{"volume", DataKind::Volume, false, "volume to quantise"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    double r = p.has("r") ? p.getDouble("r") : std::nan(""), s = p.has("s") ? p.getDouble("s") : std::nan("");
+    sources::QuantiseMap map;
+    Volume<uint8_t> q = sources::quantise(ctx.volume(), r, s, &map);
+    FieldPtr f = ctx.input("volume").field;
+    report(ctx, AnyVolume(std::move(q)), f ? sources::quantiseField(f, map) : nullptr);
+  }
+};
+VOXLAB_REGISTER_STAGE(QuantiseSource);
+
+}  // namespace
+}  // namespace voxlab

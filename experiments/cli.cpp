@@ -1,0 +1,225 @@
+#include "cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+#include "config.h"
+#include "core/error.h"
+#include "csv.h"
+#include "runner.h"
+#include "sweep.h"
+
+namespace voxlab::driver {
+
+namespace {
+const std::map<std::string, std::string> kFamilies = {
+    {"source", "data sources: readers and procedural fields"},
+    {"iso", "isosurface extraction (thesis ch. 2)"},
+    {"vr", "volume rendering (ch. 3)"},
+    {"dsr", "direct surface rendering (ch. 4)"},
+    {"shade", "voxel shading methods (ch. 4)"},
+    {"cut", "real-time cutting (ch. 4)"},
+    {"soft", "soft objects and particles (ch. 5)"},
+    {"vox", "mesh voxelisation (ch. 5)"},
+    {"contour", "surfaces from contours (ch. 6)"},
+    {"metric", "accuracy metrics and ground truth"},
+};
+
+std::string ports(const std::vector<PortSpec>& ps) {
+  std::string s;
+  for (const auto& p : ps) s += (s.empty() ? "" : ", ") + p.name + ":" + dataKindName(p.kind) + (p.optional ? "?" : "");
+  return s.empty() ? "-" : s;
+}
+}  // namespace
+
+std::string stagesListing() {
+  std::ostringstream os;
+  std::string family;
+  for (const auto* s : Registry::all()) {
+    if (s->family() != family) {
+      family = s->family();
+      auto it = kFamilies.find(family);
+      os << (os.tellp() > 0 ? "\n" : "") << family << " — " << (it == kFamilies.end() ? "" : it->second) << "\n";
+    }
+    // One line per stage: the first sentence of its doc, shortened for an 80-100 column terminal.
+    std::string doc = s->doc.substr(0, s->doc.find(". "));
+    if (doc.size() > 72) {
+      size_t cut = 71;
+      while (cut > 0 && (static_cast<unsigned char>(doc[cut]) & 0xC0) == 0x80) --cut;  // whole UTF-8 characters
+      doc = doc.substr(0, cut) + "…";
+    }
+    std::string io = ports(s->inputs) + " -> " + ports(s->outputs);
+    os << "  " << std::left << std::setw(25) << s->name << " " << std::setw(34) << io << " " << doc << "\n";
+  }
+  return os.str();
+}
+
+std::string describeStage(const std::string& name) {
+  const StageInfo* s = Registry::find(name);
+  if (!s) throw InputError("unknown stage '" + name + "' (voxlab stages lists them)");
+  std::ostringstream os;
+  os << s->name << (s->thesis.empty() ? "" : "  [thesis " + s->thesis + "]") << "\n\n" << s->doc << "\n\n";
+  os << "inputs:  " << ports(s->inputs) << "\n";
+  for (const auto& p : s->inputs)
+    if (!p.doc.empty()) os << "  " << p.name << ": " << p.doc << "\n";
+  os << "outputs: " << ports(s->outputs) << "\n";
+  for (const auto& p : s->outputs)
+    if (!p.doc.empty()) os << "  " << p.name << ": " << p.doc << "\n";
+  os << "\nparameters:\n";
+  if (s->params.empty()) os << "  (none)\n";
+  for (const auto& p : s->params) {
+    os << "  " << p.name << " (" << paramTypeName(p.type) << (p.query ? ", query" : "") << ")";
+    if (p.required) os << " required";
+    else if (!std::holds_alternative<std::monostate>(p.def)) os << " = " << formatValue(p.def);
+    else os << " optional";
+    std::string dom = formatDomain(p);
+    if (!dom.empty()) os << "  in " << dom;
+    if (!p.unit.empty()) os << "  [" << p.unit << "]";
+    os << "\n      " << p.doc << "\n";
+  }
+  auto cols = [&](const char* title, const std::vector<ColumnSpec>& cs) {
+    if (cs.empty()) return;
+    os << "\n" << title << ":\n";
+    for (const auto& c : cs) os << "  <label>." << c.name << "  " << c.doc << "\n";
+  };
+  os << "\ncolumns (runs.csv, besides <label>.time_ms" << (s->builds ? " and <label>.build_ms" : "") << "):\n";
+  if (s->timings.empty() && s->counters.empty() && s->metrics.empty()) os << "  (none)\n";
+  cols("timings", s->timings);
+  cols("counters", s->counters);
+  cols("metrics", s->metrics);
+  if (s->builds)
+    os << "\nbuild/query: parameters marked 'query' can change without rebuilding; the build runs once per\n"
+          "distinct set of the other parameters and inputs.\n";
+  return os.str();
+}
+
+int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"voxlab — batch experiments on volume-visualisation methods"};
+  app.require_subcommand(1);
+
+  std::vector<std::string> configs, sets, shards;
+  std::string outDir, shard, stageName;
+  int threads = 0;
+  bool quick = false, resume = false, noProgress = false;
+
+  auto* run = app.add_subcommand("run", "run experiment configs and write CSVs, images, charts and tables");
+  run->add_option("configs", configs, "YAML experiment configs")->required()->check(CLI::ExistingFile);
+  run->add_option("--set", sets, "override a config value: key.path=value (e.g. mc.threshold=500)");
+  run->add_flag("--quick", quick, "apply the config's quick: overrides (the CI-sized variant)");
+  run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run->add_option("--out", outDir, "output directory (default results/<experiment>)");
+  run->add_flag("--resume", resume, "skip sweep points already recorded as ok in runs.csv");
+  run->add_option("--shard", shard, "K/N: run only sweep points with index % N == K");
+  run->add_flag("--no-progress", noProgress, "no progress line on stderr");
+
+  auto* check = app.add_subcommand("check", "validate configs without running anything");
+  check->add_option("configs", configs, "YAML experiment configs")->required();
+  check->add_option("--set", sets, "override a config value: key.path=value");
+  check->add_flag("--quick", quick, "apply the config's quick: overrides");
+
+  auto* stages = app.add_subcommand("stages", "list the registered stages by family");
+  auto* describe = app.add_subcommand("describe", "print a stage's parameters, ports and columns");
+  describe->add_option("name", stageName, "stage name, e.g. iso.marching_cubes")->required();
+
+  auto* merge = app.add_subcommand("merge", "join the outputs of sharded runs into one run");
+  merge->add_option("shards", shards, "shard output directories")->required();
+  merge->add_option("--out", outDir, "merged output directory")->required();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e, out, err) == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*stages) {
+      out << stagesListing();
+      return 0;
+    }
+    if (*describe) {
+      out << describeStage(stageName);
+      return 0;
+    }
+    if (*merge) {
+      auto r = mergeRuns(shards, outDir);
+      out << "merged " << shards.size() << " shards: " << r.rows << " rows -> " << r.out_dir << "\n";
+      return r.failed ? 1 : 0;
+    }
+    int shardK = 0, shardN = 1;
+    if (!shard.empty()) {
+      if (std::sscanf(shard.c_str(), "%d/%d", &shardK, &shardN) != 2 || shardN < 1 || shardK < 0 || shardK >= shardN) {
+        err << "voxlab: error: --shard expects K/N with 0 <= K < N, got '" << shard << "'\n";
+        return 2;
+      }
+    }
+    // Validate every config before running any of them.
+    std::vector<Config> loaded;
+    bool bad = false;
+    for (const auto& path : configs) {
+      Diagnostics diags;
+      LoadOptions lo{quick, sets};
+      auto c = loadConfig(path, lo, diags);
+      diags.print(err);
+      if (!c) {
+        err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
+        bad = true;
+        continue;
+      }
+      loaded.push_back(std::move(*c));
+    }
+    if (bad) return 2;
+    if (*check) {
+      for (const auto& c : loaded)
+        out << c.path << ": ok (" << expandSweep(c).size() << " sweep points x " << c.repeats << " repeats, "
+            << c.steps.size() << " steps)\n";
+      return 0;
+    }
+    int status = 0;
+    for (const auto& c : loaded) {
+      RunOptions o;
+      o.out_dir = outDir.empty() ? "" : (loaded.size() > 1 ? outDir + "/" + c.experiment : outDir);
+      if (o.out_dir.empty() && shardN > 1)
+        o.out_dir = "results/" + c.experiment + "/shard-" + std::to_string(shardK) + "-of-" + std::to_string(shardN);
+      o.threads = threads;
+      o.resume = resume;
+      o.shard_k = shardK;
+      o.shard_n = shardN;
+      o.progress = !noProgress;
+      o.sets = sets;
+      o.quick = quick;
+      auto r = runExperiment(c, o);
+      out << c.experiment << ": " << r.points << " points, " << r.rows << " rows";
+      if (r.skipped) out << " (" << r.skipped << " already done)";
+      if (r.failed) out << ", " << r.failed << " FAILED";
+      out << " -> " << r.out_dir << "/ (runs.csv, summary.csv";
+      if (c.chart) out << ", chart.png";
+      for (const auto& t : c.tables) out << ", " << t.name << ".md";
+      if (c.write_images) out << ", images/";
+      if (c.write_meshes) out << ", meshes/";
+      out << ")\n";
+      if (r.failed) {
+        CsvTable runs = readCsv(r.out_dir + "/runs.csv");
+        for (size_t i = 0; i < runs.rows.size(); ++i)
+          if (runs.cell(i, "status") != "ok")
+            err << "  failed: " << runs.cell(i, "point") << " repeat " << runs.cell(i, "repeat") << " ("
+                << runs.cell(i, "dataset") << "): " << runs.cell(i, "message") << "\n";
+        status = 1;
+      }
+      if (r.interrupted) {
+        err << "voxlab: interrupted: completed rows are in " << r.out_dir << "/runs.csv; rerun with --resume\n";
+        return 130;
+      }
+    }
+    return status;
+  } catch (const std::exception& e) {
+    err << "voxlab: error: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace voxlab::driver

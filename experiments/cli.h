@@ -1,0 +1,17 @@
+// Command-line front end of the driver, callable from tests.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+namespace voxlab::driver {
+
+/// Exit codes: 0 every point ok; 1 some point failed or was interrupted; 2 config or usage error.
+int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err);
+
+/// `voxlab stages`: every registered stage by family, generated from the schemas.
+std::string stagesListing();
+/// `voxlab describe NAME`: the stage's doc, ports, parameter table and result columns.
+std::string describeStage(const std::string& name);
+
+}  // namespace voxlab::driver

@@ -1,0 +1,894 @@
+#include "config.h"
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "columns.h"
+
+namespace voxlab::driver {
+
+const DatasetConfig* Config::dataset(const std::string& name) const {
+  for (const auto& d : datasets)
+    if (d.name == name) return &d;
+  return nullptr;
+}
+const StepConfig* Config::step(const std::string& label) const {
+  for (const auto& s : steps)
+    if (s.label == label) return &s;
+  return nullptr;
+}
+
+namespace {
+
+const std::vector<std::string> kTopKeys = {"experiment", "title",  "description", "datasets", "steps",
+                                           "sweep",      "repeats", "warmups",    "outputs",  "tables",
+                                           "quick"};
+const std::vector<std::string> kStepKeys = {"stage", "label", "params", "inputs"};
+const std::vector<std::string> kDatasetKeys = {"stage", "params", "inputs"};
+const std::vector<std::string> kSweepKeys = {"grid", "zip"};
+const std::vector<std::string> kOutputKeys = {"meshes", "images", "chart"};
+const std::vector<std::string> kChartKeys = {"x", "y", "series", "title", "logx", "logy"};
+const std::vector<std::string> kTableKeys = {"name", "title", "notes", "unit", "published_unit",
+                                             "scale", "baseline", "rows"};
+const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale"};
+
+/// Everything the loader needs to locate a node in its source.
+class Loader {
+ public:
+  Loader(std::string path, Diagnostics& d) : path_(std::move(path)), diags_(d) {}
+
+  SourceLoc loc(const YAML::Node& n) const {
+    for (const auto& [node, where] : overrides_)
+      if (node.is(n)) return where;
+    if (!n.IsDefined() || n.Mark().is_null()) return {path_, 0, 0};
+    return {path_, n.Mark().line + 1, n.Mark().column + 1};
+  }
+  void error(const YAML::Node& n, const std::string& msg) { diags_.error(loc(n), msg); }
+  void warning(const YAML::Node& n, const std::string& msg) { diags_.warning(loc(n), msg); }
+  Diagnostics& diags() { return diags_; }
+  const std::string& path() const { return path_; }
+
+  void addOverride(const YAML::Node& n, SourceLoc where) {
+    overrides_.push_back({n, where});
+    if (n.IsSequence() || n.IsMap())
+      for (auto it = n.begin(); it != n.end(); ++it) addOverride(n.IsMap() ? it->second : *it, where);
+  }
+
+  /// Reports keys of map `n` that are not in `known`, with a hint.
+  void checkKeys(const YAML::Node& n, const std::vector<std::string>& known, const std::string& what) {
+    if (!n.IsMap()) return;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      std::string k = it->first.Scalar();
+      if (std::find(known.begin(), known.end(), k) == known.end())
+        error(it->first, "unknown key '" + k + "' in " + what + didYouMean(k, known));
+    }
+  }
+
+  std::optional<std::string> scalar(const YAML::Node& n, const std::string& what) {
+    if (!n.IsScalar()) {
+      error(n, what + ": expected a string");
+      return std::nullopt;
+    }
+    return n.Scalar();
+  }
+
+ private:
+  std::string path_;
+  Diagnostics& diags_;
+  std::vector<std::pair<YAML::Node, SourceLoc>> overrides_;
+};
+
+bool asDouble(const YAML::Node& n, double& out) {
+  if (!n.IsScalar()) return false;
+  try {
+    out = n.as<double>();
+    return true;
+  } catch (const YAML::Exception&) {
+    return false;
+  }
+}
+bool asInt(const YAML::Node& n, int64_t& out) {
+  if (!n.IsScalar()) return false;
+  try {
+    out = n.as<int64_t>();
+    return true;
+  } catch (const YAML::Exception&) {
+    double d;
+    if (asDouble(n, d) && std::floor(d) == d && std::fabs(d) < 9e15) {
+      out = int64_t(d);
+      return true;
+    }
+    return false;
+  }
+}
+
+std::string describeNode(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+/// Converts a YAML value to the spec's type with range/choice checks; reports and returns
+/// nullopt on error. `ctx` names the parameter in messages, e.g. "stage 'iso.octree': 'threshold'".
+std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML::Node& n, const std::string& ctx) {
+  auto range = [&](double v, const YAML::Node& at) {
+    if (v < s.min || v > s.max) {
+      L.error(at, ctx + " = " + at.Scalar() + " outside the allowed range " + formatDomain(s) +
+                      (s.unit.empty() ? "" : " " + s.unit));
+      return false;
+    }
+    return true;
+  };
+  auto typeErr = [&](const YAML::Node& at, const std::string& expected) {
+    L.error(at, ctx + ": expected " + expected + ", found " + describeNode(at));
+    return std::nullopt;
+  };
+  switch (s.type) {
+    case ParamType::Bool: {
+      if (n.IsScalar()) {
+        try {
+          return ParamValue(n.as<bool>());
+        } catch (const YAML::Exception&) {
+        }
+      }
+      return typeErr(n, "a bool (true/false)");
+    }
+    case ParamType::Int: {
+      int64_t v;
+      if (!asInt(n, v)) return typeErr(n, "an integer");
+      if (!range(double(v), n)) return std::nullopt;
+      return ParamValue(v);
+    }
+    case ParamType::Double: {
+      double v;
+      if (!asDouble(n, v)) return typeErr(n, "a number");
+      if (!range(v, n)) return std::nullopt;
+      return ParamValue(v);
+    }
+    case ParamType::String:
+      if (!n.IsScalar()) return typeErr(n, "a string");
+      return ParamValue(n.Scalar());
+    case ParamType::Enum: {
+      if (!n.IsScalar()) return typeErr(n, "one of " + formatDomain(s));
+      if (std::find(s.choices.begin(), s.choices.end(), n.Scalar()) == s.choices.end()) {
+        L.error(n, ctx + " = '" + n.Scalar() + "' is not one of " + formatDomain(s) + didYouMean(n.Scalar(), s.choices));
+        return std::nullopt;
+      }
+      return ParamValue(n.Scalar());
+    }
+    case ParamType::Vec3: {
+      std::vector<double> c;
+      if (n.IsSequence()) {
+        for (const auto& e : n) {
+          double d;
+          if (!asDouble(e, d)) return typeErr(e, "a number");
+          c.push_back(d);
+        }
+      } else if (n.IsScalar()) {  // "45,0,45"
+        std::stringstream ss(n.Scalar());
+        std::string part;
+        while (std::getline(ss, part, ',')) {
+          try {
+            size_t used = 0;
+            c.push_back(std::stod(part, &used));
+          } catch (...) {
+            return typeErr(n, "three numbers such as [45, 0, 45] or \"45,0,45\"");
+          }
+        }
+      }
+      if (c.size() != 3) return typeErr(n, "three numbers such as [45, 0, 45] or \"45,0,45\"");
+      return ParamValue(Vec3(c[0], c[1], c[2]));
+    }
+    case ParamType::IntList: {
+      std::vector<int64_t> out;
+      auto one = [&](const YAML::Node& e) {
+        int64_t v;
+        if (!asInt(e, v)) {
+          typeErr(e, "an integer");
+          return false;
+        }
+        if (!range(double(v), e)) return false;
+        out.push_back(v);
+        return true;
+      };
+      if (n.IsSequence()) {
+        for (const auto& e : n)
+          if (!one(e)) return std::nullopt;
+      } else if (!one(n)) {
+        return std::nullopt;
+      }
+      return ParamValue(out);
+    }
+    case ParamType::DoubleList: {
+      std::vector<double> out;
+      auto one = [&](const YAML::Node& e) {
+        double v;
+        if (!asDouble(e, v)) {
+          typeErr(e, "a number");
+          return false;
+        }
+        out.push_back(v);
+        return true;
+      };
+      if (n.IsSequence()) {
+        for (const auto& e : n)
+          if (!one(e)) return std::nullopt;
+      } else if (!one(n)) {
+        return std::nullopt;
+      }
+      return ParamValue(out);
+    }
+    case ParamType::StringList: {
+      std::vector<std::string> out;
+      if (n.IsSequence()) {
+        for (const auto& e : n) {
+          if (!e.IsScalar()) return typeErr(e, "a string");
+          out.push_back(e.Scalar());
+        }
+      } else if (n.IsScalar()) {
+        out.push_back(n.Scalar());
+      } else {
+        return typeErr(n, "a list of strings");
+      }
+      return ParamValue(out);
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> paramNames(const StageInfo& info) {
+  std::vector<std::string> v;
+  for (const auto& p : info.params) v.push_back(p.name);
+  return v;
+}
+
+std::vector<std::string> stageNames() {
+  std::vector<std::string> v;
+  for (const auto* i : Registry::all()) v.push_back(i->name);
+  return v;
+}
+
+/// Reads stage + params of a step or dataset node into `out`.
+bool readStep(Loader& L, const YAML::Node& n, StepConfig& out, bool is_dataset) {
+  out.loc = L.loc(n);
+  if (!n.IsMap()) {
+    L.error(n, std::string(is_dataset ? "dataset '" + out.label + "'" : "step") + ": expected a map with 'stage' and 'params'");
+    return false;
+  }
+  L.checkKeys(n, is_dataset ? kDatasetKeys : kStepKeys, is_dataset ? "dataset '" + out.label + "'" : "step");
+  const YAML::Node st = n["stage"];
+  if (!st) {
+    L.error(n, std::string(is_dataset ? "dataset '" + out.label + "'" : "step") + ": missing required key 'stage'");
+    return false;
+  }
+  auto name = L.scalar(st, "stage");
+  if (!name) return false;
+  out.stage = *name;
+  out.info = Registry::find(out.stage);
+  if (!out.info) {
+    L.error(st, "unknown stage '" + out.stage + "'" + didYouMean(out.stage, stageNames()) +
+                    " (voxlab stages lists them)");
+    return false;
+  }
+  if (!is_dataset) {
+    if (const YAML::Node lb = n["label"]) {
+      auto l = L.scalar(lb, "label");
+      if (l) out.label = *l;
+    } else {
+      out.label = out.stage.substr(out.stage.find('.') + 1);
+    }
+  }
+  bool ok = true;
+  const std::string ctx = "stage '" + out.stage + "'";
+  const YAML::Node ps = n["params"];
+  if (ps && !ps.IsMap() && !ps.IsNull()) {
+    L.error(ps, ctx + ": 'params' must be a map of parameter: value");
+    ok = false;
+  }
+  // Defaults first, then the config's values.
+  for (const auto& spec : out.info->params) out.params.set(spec.name, spec.def);
+  if (ps && ps.IsMap()) {
+    const auto names = paramNames(*out.info);
+    for (auto it = ps.begin(); it != ps.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      const ParamSpec* spec = out.info->param(k);
+      if (!spec) {
+        L.error(it->first, ctx + " has no parameter '" + k + "'" + didYouMean(k, names) +
+                               " (voxlab describe " + out.stage + " lists them)");
+        ok = false;
+        continue;
+      }
+      auto v = convertParam(L, *spec, it->second, ctx + ": '" + k + "'");
+      if (!v) {
+        ok = false;
+        continue;
+      }
+      out.params.set(k, *v);
+    }
+  }
+  for (const auto& spec : out.info->params) {
+    if (spec.required && !out.params.has(spec.name)) {
+      L.error(n, ctx + ": missing required parameter '" + spec.name + "' (" + spec.doc + ")");
+      ok = false;
+    }
+  }
+  if (const YAML::Node in = n["inputs"]) {
+    if (!in.IsMap()) {
+      L.error(in, ctx + ": 'inputs' must be a map of port: reference");
+      ok = false;
+    } else {
+      for (auto it = in.begin(); it != in.end(); ++it) {
+        InputRef r;
+        r.port = it->first.Scalar();
+        r.loc = L.loc(it->second);
+        if (!out.info->input(r.port)) {
+          std::vector<std::string> ports;
+          for (const auto& p : out.info->inputs) ports.push_back(p.name);
+          L.error(it->first, ctx + " has no input port '" + r.port + "'" + didYouMean(r.port, ports));
+          ok = false;
+          continue;
+        }
+        if (!it->second.IsScalar()) {
+          L.error(it->second, ctx + ": input '" + r.port + "' must name a dataset or an earlier step");
+          ok = false;
+          continue;
+        }
+        r.ref = it->second.Scalar();
+        out.inputs.push_back(r);
+      }
+    }
+  }
+  return ok;
+}
+
+std::vector<std::string> splitDots(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string p;
+  while (std::getline(ss, p, '.')) out.push_back(p);
+  return out;
+}
+std::string joinDots(const std::vector<std::string>& v, size_t from, size_t to) {
+  std::string s;
+  for (size_t i = from; i < to; ++i) s += (i > from ? "." : "") + v[i];
+  return s;
+}
+
+std::string defaultLabel(const YAML::Node& step) {
+  if (step["label"] && step["label"].IsScalar()) return step["label"].Scalar();
+  if (step["stage"] && step["stage"].IsScalar()) {
+    std::string s = step["stage"].Scalar();
+    return s.substr(s.find('.') + 1);
+  }
+  return "";
+}
+
+/// Pins a swept key to one value: the --set wins over the sweep.
+void pinSweep(YAML::Node root, const std::string& key, const YAML::Node& value) {
+  YAML::Node sweep = root["sweep"];
+  if (!sweep || !sweep.IsMap()) return;
+  for (const char* kind : {"grid", "zip"}) {
+    YAML::Node axes = sweep[kind];
+    if (axes && axes.IsMap() && axes[key]) {
+      YAML::Node one(YAML::NodeType::Sequence);
+      one.push_back(value);
+      axes[key] = one;
+    }
+  }
+}
+
+/// Applies one override `path = value` to the tree (see README "Overrides").
+bool applyOverride(Loader& L, YAML::Node root, const std::string& path, const YAML::Node& value) {
+  auto comps = splitDots(path);
+  if (comps.empty() || comps[0].empty()) return false;
+  // <dataset>.<param> and <step label>.<param> shorthands.
+  if (comps.size() >= 2 && comps[0] != "datasets" && comps[0] != "steps") {
+    YAML::Node ds = root["datasets"];
+    if (ds && ds.IsMap() && ds[comps[0]]) {
+      YAML::Node d = ds[comps[0]];
+      if (!d["params"] || !d["params"].IsMap()) d["params"] = YAML::Node(YAML::NodeType::Map);
+      d["params"][joinDots(comps, 1, comps.size())] = value;
+      pinSweep(root, path, value);
+      return true;
+    }
+    YAML::Node steps = root["steps"];
+    if (steps && steps.IsSequence()) {
+      for (size_t i = 0; i < steps.size(); ++i) {
+        YAML::Node s = steps[i];
+        if (s.IsMap() && defaultLabel(s) == comps[0]) {
+          if (!s["params"] || !s["params"].IsMap()) s["params"] = YAML::Node(YAML::NodeType::Map);
+          s["params"][joinDots(comps, 1, comps.size())] = value;
+          pinSweep(root, path, value);
+          return true;
+        }
+      }
+    }
+  }
+  // Generic path: descend through existing keys, longest dotted prefix first.
+  YAML::Node cur = root;
+  size_t i = 0;
+  while (i < comps.size()) {
+    bool descended = false;
+    if (cur.IsMap()) {
+      for (size_t j = comps.size(); j > i; --j) {
+        std::string k = joinDots(comps, i, j);
+        if (cur[k] && j < comps.size() && (cur[k].IsMap() || cur[k].IsSequence())) {
+          cur.reset(cur[k]);
+          i = j;
+          descended = true;
+          break;
+        }
+      }
+    } else if (cur.IsSequence()) {
+      // steps.<label>: address a list element by its label
+      for (size_t e = 0; e < cur.size(); ++e) {
+        if (defaultLabel(cur[e]) == comps[i]) {
+          YAML::Node el = cur[e];
+          cur.reset(el);
+          ++i;
+          descended = true;
+          break;
+        }
+      }
+      if (!descended) return false;
+    }
+    if (!descended) break;
+  }
+  if (i >= comps.size() || !cur.IsMap() && cur.IsDefined() && !cur.IsNull()) return false;
+  cur[joinDots(comps, i, comps.size())] = value;
+  return true;
+}
+
+}  // namespace
+
+std::optional<Config> loadConfigText(const std::string& text, const std::string& path, const LoadOptions& opts,
+                                     Diagnostics& diags) {
+  Loader L(path, diags);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    diags.error({path, e.mark.line + 1, e.mark.column + 1}, "malformed YAML: " + e.msg);
+    return std::nullopt;
+  }
+  if (!root.IsMap()) {
+    diags.error({path, 1, 1}, "expected a map of experiment settings at the top level");
+    return std::nullopt;
+  }
+
+  // quick: overrides first, so --set can still change a quick value.
+  if (opts.quick) {
+    const YAML::Node q = root["quick"];
+    if (!q) {
+      diags.warning({path, 1, 1}, "--quick given but the config has no 'quick:' section; running it in full");
+    } else if (!q.IsMap()) {
+      L.error(q, "'quick' must be a map of key.path: value overrides");
+    } else {
+      std::vector<std::pair<std::string, YAML::Node>> qs;
+      for (auto it = q.begin(); it != q.end(); ++it) qs.push_back({it->first.Scalar(), it->second});
+      for (const auto& [k, v] : qs)
+        if (!applyOverride(L, root, k, v)) L.error(v, "quick: cannot apply override '" + k + "'");
+    }
+  }
+  for (const auto& s : opts.sets) {
+    auto eq = s.find('=');
+    SourceLoc where{"--set " + s, 0, 0};
+    if (eq == std::string::npos || eq == 0) {
+      diags.error(where, "expected key.path=value");
+      continue;
+    }
+    YAML::Node v;
+    try {
+      v = YAML::Load(s.substr(eq + 1));
+    } catch (const YAML::ParserException& e) {
+      diags.error(where, "malformed YAML value: " + e.msg);
+      continue;
+    }
+    if (v.IsNull()) v = YAML::Node(std::string());
+    L.addOverride(v, where);
+    if (!applyOverride(L, root, s.substr(0, eq), v)) diags.error(where, "cannot apply override '" + s.substr(0, eq) + "'");
+  }
+
+  Config c;
+  c.path = path;
+  c.effective = root;
+  L.checkKeys(root, kTopKeys, "the experiment config");
+
+  if (const YAML::Node e = root["experiment"]) {
+    if (auto s = L.scalar(e, "experiment")) {
+      c.experiment = *s;
+      static const std::regex ok("[A-Za-z0-9_][A-Za-z0-9_./-]*");
+      if (!std::regex_match(c.experiment, ok) || c.experiment.find("..") != std::string::npos)
+        L.error(e, "experiment id '" + c.experiment + "' may use only letters, digits, '_', '-', '.' and '/'");
+    }
+  } else {
+    diags.error({path, 1, 1}, "missing required key 'experiment' (the id that names results/<experiment>/)");
+  }
+  if (const YAML::Node t = root["title"]) c.title = t.IsScalar() ? t.Scalar() : "";
+  if (const YAML::Node t = root["description"]) c.description = t.IsScalar() ? t.Scalar() : "";
+
+  // datasets
+  if (const YAML::Node ds = root["datasets"]) {
+    if (!ds.IsMap()) {
+      L.error(ds, "'datasets' must be a map of name: {stage, params}");
+    } else {
+      for (auto it = ds.begin(); it != ds.end(); ++it) {
+        DatasetConfig d;
+        d.name = it->first.Scalar();
+        d.step.label = d.name;
+        if (readStep(L, it->second, d.step, true)) {
+          bool volume_out = false;
+          for (const auto& p : d.step.info->outputs) volume_out |= p.kind == DataKind::Volume;
+          if (!volume_out) L.error(it->second["stage"], "dataset '" + d.name + "': stage '" + d.step.stage + "' does not produce a volume");
+        }
+        c.datasets.push_back(std::move(d));
+      }
+    }
+  }
+  if (c.datasets.empty() && !diags.hasErrors())
+    diags.error({path, 1, 1}, "missing required key 'datasets' (at least one source, e.g. source.sphere)");
+
+  // steps
+  std::set<std::string> labels;
+  for (const auto& d : c.datasets) labels.insert(d.name);
+  if (const YAML::Node st = root["steps"]) {
+    if (!st.IsSequence()) {
+      L.error(st, "'steps' must be a list of {stage, label, params, inputs}");
+    } else {
+      for (size_t i = 0; i < st.size(); ++i) {
+        StepConfig s;
+        const YAML::Node n = st[i];
+        if (!readStep(L, n, s, false)) {
+          if (!s.label.empty()) labels.insert(s.label);
+          c.steps.push_back(std::move(s));
+          continue;
+        }
+        if (labels.count(s.label) || s.label == "dataset" || s.label == "source")
+          L.error(n["label"] ? n["label"] : n, "step label '" + s.label + "' is already used; give this step a unique 'label'");
+        labels.insert(s.label);
+        c.steps.push_back(std::move(s));
+      }
+    }
+  }
+
+  // inputs: references must resolve to something earlier of the right kind
+  auto checkInputs = [&](StepConfig& s, size_t index, bool is_dataset) {
+    if (!s.info) return;
+    for (const auto& r : s.inputs) {
+      const PortSpec* port = s.info->input(r.port);
+      auto dot = r.ref.find('.');
+      std::string ref = r.ref.substr(0, dot);
+      std::vector<std::string> known = {"dataset"};
+      for (const auto& d : c.datasets) known.push_back(d.name);
+      if (!is_dataset)
+        for (size_t j = 0; j < index; ++j) known.push_back(c.steps[j].label);
+      if (std::find(known.begin(), known.end(), ref) == known.end() || (is_dataset && ref == s.label)) {
+        diags.error(r.loc, "stage '" + s.stage + "': input '" + r.port + "' refers to '" + r.ref +
+                               "', which is not a dataset or an earlier step" + didYouMean(ref, known));
+        continue;
+      }
+      if (ref == "dataset" || c.dataset(ref)) {
+        if (port->kind != DataKind::Volume && port->kind != DataKind::Field)
+          diags.error(r.loc, "stage '" + s.stage + "': input '" + r.port + "' expects a " + dataKindName(port->kind) +
+                                 ", but '" + r.ref + "' is a volume");
+        continue;
+      }
+      const StepConfig* src = c.step(ref);
+      if (!src || !src->info) continue;
+      bool match = false;
+      for (const auto& o : src->info->outputs)
+        if ((dot == std::string::npos || o.name == r.ref.substr(dot + 1)) &&
+            (o.kind == port->kind || (port->kind == DataKind::Field && o.kind == DataKind::Volume)))
+          match = true;
+      if (!match)
+        diags.error(r.loc, "stage '" + s.stage + "': input '" + r.port + "' expects a " + dataKindName(port->kind) +
+                               ", but step '" + r.ref + "' (" + src->stage + ") produces none");
+    }
+  };
+  for (auto& d : c.datasets) checkInputs(d.step, 0, true);
+  for (size_t i = 0; i < c.steps.size(); ++i) checkInputs(c.steps[i], i, false);
+
+  // sweep
+  auto readAxes = [&](const YAML::Node& n, std::vector<Axis>& out, const char* kind) {
+    if (!n) return;
+    if (!n.IsMap()) {
+      L.error(n, std::string("sweep.") + kind + " must be a map of key: [values]");
+      return;
+    }
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      Axis a;
+      a.key = it->first.Scalar();
+      a.loc = L.loc(it->first);
+      const YAML::Node vals = it->second;
+      if (!vals.IsSequence() || vals.size() == 0) {
+        L.error(vals, "sweep." + std::string(kind) + "." + a.key + ": expected a non-empty list of values");
+        continue;
+      }
+      if (a.key == "dataset") {
+        for (const auto& v : vals) {
+          if (!v.IsScalar() || !c.dataset(v.Scalar())) {
+            std::vector<std::string> names;
+            for (const auto& d : c.datasets) names.push_back(d.name);
+            L.error(v, "sweep: '" + (v.IsScalar() ? v.Scalar() : std::string("?")) + "' is not a dataset" +
+                           didYouMean(v.IsScalar() ? v.Scalar() : "", names));
+            continue;
+          }
+          a.values.push_back(v.Scalar());
+        }
+        out.push_back(std::move(a));
+        continue;
+      }
+      auto dot = a.key.find('.');
+      if (dot == std::string::npos) {
+        L.error(it->first, "sweep key '" + a.key + "' must be 'dataset', '<step label>.<param>' or '<dataset>.<param>'");
+        continue;
+      }
+      a.target = a.key.substr(0, dot);
+      a.param = a.key.substr(dot + 1);
+      const StageInfo* info = nullptr;
+      if (const auto* st = c.step(a.target)) {
+        info = st->info;
+      } else if (const auto* d = c.dataset(a.target)) {
+        info = d->step.info;
+        a.target_is_dataset = true;
+      } else {
+        std::vector<std::string> names(labels.begin(), labels.end());
+        L.error(it->first, "sweep key '" + a.key + "': no step or dataset labelled '" + a.target + "'" +
+                               didYouMean(a.target, names));
+        continue;
+      }
+      if (!info) continue;
+      const ParamSpec* spec = info->param(a.param);
+      if (!spec) {
+        L.error(it->first, "sweep key '" + a.key + "': stage '" + info->name + "' has no parameter '" + a.param + "'" +
+                               didYouMean(a.param, paramNames(*info)));
+        continue;
+      }
+      bool ok = true;
+      for (const auto& v : vals) {
+        auto pv = convertParam(L, *spec, v, "stage '" + info->name + "': '" + a.param + "'");
+        if (!pv) {
+          ok = false;
+          continue;
+        }
+        a.values.push_back(*pv);
+      }
+      if (ok) out.push_back(std::move(a));
+    }
+  };
+  if (const YAML::Node sw = root["sweep"]) {
+    if (!sw.IsMap()) {
+      L.error(sw, "'sweep' must be a map with 'grid' and/or 'zip'");
+    } else {
+      L.checkKeys(sw, kSweepKeys, "sweep");
+      readAxes(sw["grid"], c.grid, "grid");
+      readAxes(sw["zip"], c.zip, "zip");
+      size_t n = 0;
+      for (const auto& a : c.zip)
+        if (a.values.size() > 1) {
+          if (n && a.values.size() != n)
+            diags.error(a.loc, "sweep.zip." + a.key + " has " + std::to_string(a.values.size()) +
+                                   " values but the other zipped lists have " + std::to_string(n));
+          n = std::max(n, a.values.size());
+        }
+      std::set<std::string> seen;
+      for (const auto* axes : {&c.grid, &c.zip})
+        for (const auto& a : *axes)
+          if (!seen.insert(a.key).second) diags.error(a.loc, "sweep key '" + a.key + "' appears twice");
+    }
+  }
+
+  auto readCount = [&](const char* key, int& out, int min) {
+    if (const YAML::Node n = root[key]) {
+      int64_t v;
+      if (!asInt(n, v)) {
+        L.error(n, std::string("'") + key + "': expected an integer, found " + describeNode(n));
+      } else if (v < min || v > 1000000) {
+        L.error(n, std::string("'") + key + "' = " + n.Scalar() + " outside the allowed range [" + std::to_string(min) + ", 1000000]");
+      } else {
+        out = int(v);
+      }
+    }
+  };
+  readCount("repeats", c.repeats, 1);
+  readCount("warmups", c.warmups, 0);
+
+  std::vector<std::string> columns = runColumns(c);
+  auto checkColumn = [&](const YAML::Node& n, const std::string& what) -> std::string {
+    if (!n || !n.IsScalar()) {
+      L.error(n ? n : root, what + ": expected a column name");
+      return "";
+    }
+    std::string col = n.Scalar();
+    if (std::find(columns.begin(), columns.end(), col) == columns.end())
+      L.error(n, what + ": unknown column '" + col + "'" + didYouMean(col, columns));
+    return col;
+  };
+
+  if (const YAML::Node o = root["outputs"]) {
+    if (!o.IsMap()) {
+      L.error(o, "'outputs' must be a map");
+    } else {
+      L.checkKeys(o, kOutputKeys, "outputs");
+      auto readBool = [&](const char* key, bool& out) {
+        if (const YAML::Node n = o[key]) {
+          try {
+            out = n.as<bool>();
+          } catch (const YAML::Exception&) {
+            L.error(n, std::string("outputs.") + key + ": expected a bool (true/false), found " + describeNode(n));
+          }
+        }
+      };
+      readBool("meshes", c.write_meshes);
+      readBool("images", c.write_images);
+      if (const YAML::Node ch = o["chart"]) {
+        if (!ch.IsMap()) {
+          L.error(ch, "outputs.chart must be a map with x, y and series");
+        } else {
+          L.checkKeys(ch, kChartKeys, "outputs.chart");
+          ChartConfig cc;
+          cc.x = checkColumn(ch["x"], "outputs.chart.x");
+          cc.y = checkColumn(ch["y"], "outputs.chart.y");
+          cc.series = ch["series"] ? checkColumn(ch["series"], "outputs.chart.series") : "dataset";
+          cc.title = ch["title"] && ch["title"].IsScalar() ? ch["title"].Scalar() : c.title;
+          if (ch["logx"]) cc.logx = ch["logx"].as<bool>(true);
+          if (ch["logy"]) cc.logy = ch["logy"].as<bool>(false);
+          c.chart = cc;
+        }
+      }
+    }
+  }
+
+  if (const YAML::Node ts = root["tables"]) {
+    if (!ts.IsSequence()) {
+      L.error(ts, "'tables' must be a list");
+    } else {
+      for (const auto& t : ts) {
+        if (!t.IsMap()) {
+          L.error(t, "table: expected a map");
+          continue;
+        }
+        L.checkKeys(t, kTableKeys, "table");
+        TableConfig tc;
+        if (t["name"] && t["name"].IsScalar()) tc.name = t["name"].Scalar();
+        else L.error(t, "table: missing required key 'name' (the output file is <name>.md)");
+        auto str = [&](const char* k) { return t[k] && t[k].IsScalar() ? t[k].Scalar() : std::string(); };
+        tc.title = str("title");
+        tc.notes = str("notes");
+        tc.unit = str("unit");
+        tc.published_unit = str("published_unit");
+        tc.baseline = str("baseline");
+        if (t["scale"] && !asDouble(t["scale"], tc.scale)) L.error(t["scale"], "table.scale: expected a number");
+        if (!t["rows"] || !t["rows"].IsSequence()) {
+          L.error(t, "table '" + tc.name + "': missing 'rows' list");
+          continue;
+        }
+        for (const auto& r : t["rows"]) {
+          if (!r.IsMap()) {
+            L.error(r, "table row: expected a map");
+            continue;
+          }
+          L.checkKeys(r, kRowKeys, "table row");
+          TableRow row;
+          row.label = r["label"] && r["label"].IsScalar() ? r["label"].Scalar() : "";
+          if (row.label.empty()) L.error(r, "table row: missing 'label'");
+          row.column = checkColumn(r["column"], "table row '" + row.label + "'");
+          if (r["published"] && !r["published"].IsNull() && r["published"].Scalar() != "-" &&
+              !asDouble(r["published"], row.published))
+            L.error(r["published"], "table row '" + row.label + "': 'published' must be a number or '-'");
+          if (r["scale"] && !asDouble(r["scale"], row.scale)) L.error(r["scale"], "table row: 'scale' must be a number");
+          row.baseline = r["baseline"] && r["baseline"].IsScalar() ? r["baseline"].Scalar() : tc.baseline;
+          if (const YAML::Node w = r["where"]) {
+            if (!w.IsMap()) {
+              L.error(w, "table row '" + row.label + "': 'where' must be a map of column: value");
+            } else {
+              for (auto it = w.begin(); it != w.end(); ++it) {
+                checkColumn(it->first, "table row '" + row.label + "' where");
+                row.where[it->first.Scalar()] = it->second.IsScalar() ? it->second.Scalar() : "";
+              }
+            }
+          }
+          tc.rows.push_back(std::move(row));
+        }
+        for (const auto& row : tc.rows)
+          if (!row.baseline.empty() &&
+              std::none_of(tc.rows.begin(), tc.rows.end(), [&](const TableRow& x) { return x.label == row.baseline; }))
+            L.error(t, "table '" + tc.name + "': baseline '" + row.baseline + "' is not a row label");
+        c.tables.push_back(std::move(tc));
+      }
+    }
+  }
+
+  if (diags.hasErrors()) return std::nullopt;
+  return c;
+}
+
+std::optional<Config> loadConfig(const std::string& path, const LoadOptions& opts, Diagnostics& diags) {
+  std::ifstream in(path);
+  if (!in) {
+    diags.error({path, 0, 0}, "cannot open config file");
+    return std::nullopt;
+  }
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadConfigText(ss.str(), path, opts, diags);
+}
+
+YAML::Node paramValueNode(const ParamValue& v) {
+  YAML::Node n;
+  struct V {
+    YAML::Node& n;
+    void operator()(std::monostate) const { n = YAML::Node(YAML::NodeType::Null); }
+    void operator()(bool b) const { n = b; }
+    void operator()(int64_t i) const { n = i; }
+    void operator()(double d) const { n = formatValue(ParamValue(d)); }
+    void operator()(const std::string& s) const { n = s; }
+    void operator()(const Vec3& p) const {
+      n = YAML::Node(YAML::NodeType::Sequence);
+      for (int i = 0; i < 3; ++i) n.push_back(formatValue(ParamValue(p[i])));
+      n.SetStyle(YAML::EmitterStyle::Flow);
+    }
+    void operator()(const std::vector<int64_t>& l) const {
+      n = YAML::Node(YAML::NodeType::Sequence);
+      for (auto x : l) n.push_back(x);
+      n.SetStyle(YAML::EmitterStyle::Flow);
+    }
+    void operator()(const std::vector<double>& l) const {
+      n = YAML::Node(YAML::NodeType::Sequence);
+      for (auto x : l) n.push_back(formatValue(ParamValue(x)));
+      n.SetStyle(YAML::EmitterStyle::Flow);
+    }
+    void operator()(const std::vector<std::string>& l) const {
+      n = YAML::Node(YAML::NodeType::Sequence);
+      for (const auto& x : l) n.push_back(x);
+      n.SetStyle(YAML::EmitterStyle::Flow);
+    }
+  };
+  std::visit(V{n}, v);
+  return n;
+}
+
+YAML::Node resolvedNode(const Config& c) {
+  YAML::Node r;
+  r["experiment"] = c.experiment;
+  if (!c.title.empty()) r["title"] = c.title;
+  auto stepNode = [](const StepConfig& s, bool with_label) {
+    YAML::Node n;
+    n["stage"] = s.stage;
+    if (with_label) n["label"] = s.label;
+    YAML::Node p(YAML::NodeType::Map);
+    for (const auto& spec : s.info->params) p[spec.name] = paramValueNode(s.params.raw(spec.name));
+    n["params"] = p;
+    if (!s.inputs.empty())
+      for (const auto& in : s.inputs) n["inputs"][in.port] = in.ref;
+    return n;
+  };
+  for (const auto& d : c.datasets) r["datasets"][d.name] = stepNode(d.step, false);
+  for (const auto& s : c.steps) r["steps"].push_back(stepNode(s, true));
+  for (const auto* axes : {&c.grid, &c.zip}) {
+    for (const auto& a : *axes) {
+      YAML::Node vals(YAML::NodeType::Sequence);
+      for (const auto& v : a.values) vals.push_back(paramValueNode(v));
+      vals.SetStyle(YAML::EmitterStyle::Flow);
+      r["sweep"][axes == &c.grid ? "grid" : "zip"][a.key] = vals;
+    }
+  }
+  r["repeats"] = c.repeats;
+  r["warmups"] = c.warmups;
+  r["outputs"]["meshes"] = c.write_meshes;
+  r["outputs"]["images"] = c.write_images;
+  if (c.chart) {
+    r["outputs"]["chart"]["x"] = c.chart->x;
+    r["outputs"]["chart"]["y"] = c.chart->y;
+    r["outputs"]["chart"]["series"] = c.chart->series;
+    r["outputs"]["chart"]["logx"] = c.chart->logx;
+    r["outputs"]["chart"]["logy"] = c.chart->logy;
+  }
+  return r;
+}
+
+}  // namespace voxlab::driver

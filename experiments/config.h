@@ -1,0 +1,105 @@
+// Experiment configs: loading, overrides (--set, quick:), and whole-config validation against
+// the stage schemas, with every diagnostic located at file:line:col.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/stage.h"
+#include "diagnostics.h"
+
+namespace voxlab::driver {
+
+/// An input connection: port <- reference ("dataset", a dataset name, a step label, or
+/// "label.port").
+struct InputRef {
+  std::string port;
+  std::string ref;
+  SourceLoc loc;
+};
+
+struct StepConfig {
+  std::string label;   ///< unique; CSV columns are "<label>.<column>"
+  std::string stage;   ///< registry name
+  const StageInfo* info = nullptr;
+  Params params;       ///< defaults filled in
+  std::vector<InputRef> inputs;
+  SourceLoc loc;
+};
+
+struct DatasetConfig {
+  std::string name;
+  StepConfig step;  ///< the source stage (label = dataset name)
+};
+
+/// One sweep axis: the key (`dataset`, `<step>.<param>` or `<dataset>.<param>`) and its values.
+struct Axis {
+  std::string key;
+  std::vector<ParamValue> values;
+  SourceLoc loc;
+  // Resolved target: the step (or dataset) and parameter this axis sets; empty for "dataset".
+  std::string target;
+  std::string param;
+  bool target_is_dataset = false;
+};
+
+struct ChartConfig {
+  std::string x, y, series, title;
+  bool logx = true;
+  bool logy = false;
+};
+
+struct TableRow {
+  std::string label;
+  std::map<std::string, std::string> where;  ///< summary column -> value the row must have
+  std::string column;                        ///< runs-level column (timings use the median)
+  double published = std::nan("");
+  std::string baseline;                      ///< label of the row ratios are taken to
+  double scale = std::nan("");               ///< overrides the table's scale
+};
+
+struct TableConfig {
+  std::string name, title, notes, unit, published_unit;
+  double scale = 1.0;  ///< multiplies our value (e.g. 0.001 for ms -> s)
+  std::string baseline;
+  std::vector<TableRow> rows;
+};
+
+struct Config {
+  std::string path;
+  std::string experiment, title, description;
+  std::vector<DatasetConfig> datasets;
+  std::vector<StepConfig> steps;
+  std::vector<Axis> grid, zip;
+  int repeats = 1, warmups = 0;
+  bool write_meshes = false, write_images = true;
+  std::optional<ChartConfig> chart;
+  std::vector<TableConfig> tables;
+  YAML::Node effective;  ///< the config after overrides (quick:, --set), before defaults
+
+  const DatasetConfig* dataset(const std::string& name) const;
+  const StepConfig* step(const std::string& label) const;
+};
+
+struct LoadOptions {
+  bool quick = false;
+  std::vector<std::string> sets;  ///< "key.path=value"
+};
+
+/// @brief Loads and validates a config. On any error returns nullopt with every problem in
+/// `diags`; warnings may be present either way.
+std::optional<Config> loadConfig(const std::string& path, const LoadOptions& opts, Diagnostics& diags);
+/// Same, from text (tests, merge); `path` names it in diagnostics.
+std::optional<Config> loadConfigText(const std::string& text, const std::string& path, const LoadOptions& opts,
+                                     Diagnostics& diags);
+
+/// The config with every default filled in (for resolved.yaml).
+YAML::Node resolvedNode(const Config& c);
+YAML::Node paramValueNode(const ParamValue& v);
+
+}  // namespace voxlab::driver

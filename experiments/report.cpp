@@ -1,0 +1,244 @@
+#include "report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "columns.h"
+#include "core/params.h"
+
+namespace voxlab::driver {
+
+namespace {
+std::string num(double v) { return formatValue(ParamValue(v)); }
+bool parseNum(const std::string& s, double& out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  out = std::strtod(s.c_str(), &end);
+  return end && *end == '\0' && std::isfinite(out);
+}
+std::string ms3(double v) {
+  char b[48];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+std::string fixed(double v, int digits) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.*f", digits, v);
+  return b;
+}
+/// 4 significant figures, for tables people read.
+std::string sig(double v) {
+  if (!std::isfinite(v)) return "–";
+  char b[64];
+  double a = std::fabs(v);
+  if (a != 0 && (a >= 1e6 || a < 1e-3)) std::snprintf(b, sizeof b, "%.3e", v);
+  else std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+}  // namespace
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string summaryColumnFor(const std::string& col) {
+  return isTimingColumn(col) ? timingStatColumn(col, "median") : col;
+}
+
+CsvTable summarise(const Config& c, const CsvTable& runs) {
+  CsvTable out;
+  out.header = summaryColumns(c);
+  const auto axes = axisColumns(c);
+  std::map<std::string, std::vector<size_t>> byPoint;
+  std::vector<std::string> order;
+  for (size_t i = 0; i < runs.rows.size(); ++i) {
+    const std::string& p = runs.rows[i][0];
+    if (!byPoint.count(p)) order.push_back(p);
+    byPoint[p].push_back(i);
+  }
+  std::sort(order.begin(), order.end());
+  const size_t first = runKeyColumns().size() + axes.size();
+  for (const auto& p : order) {
+    const auto& idx = byPoint[p];
+    std::vector<size_t> ok;
+    for (size_t i : idx)
+      if (runs.cell(i, "status") == "ok") ok.push_back(i);
+    std::map<std::string, std::string> row;
+    row["point"] = p;
+    row["status"] = ok.size() == idx.size() ? "ok" : "failed";
+    row["repeats_ok"] = std::to_string(ok.size());
+    row["dataset"] = runs.cell(idx[0], "dataset");
+    for (const auto& a : axes) row[a] = runs.cell(idx[0], a);
+    std::string msg;
+    for (size_t i : idx)
+      if (!runs.cell(i, "message").empty()) {
+        msg = runs.cell(i, "message");
+        if (runs.cell(i, "status") != "ok") break;
+      }
+    row["message"] = msg;
+    for (size_t ci = first; ci < runs.header.size(); ++ci) {
+      const std::string& col = runs.header[ci];
+      if (isTimingColumn(col)) {
+        std::vector<double> v;
+        for (size_t i : ok) {
+          double d;
+          if (parseNum(runs.rows[i][ci], d)) v.push_back(d);
+        }
+        if (v.empty()) continue;
+        double med = median(v);
+        std::vector<double> dev;
+        for (double d : v) dev.push_back(std::fabs(d - med));
+        row[timingStatColumn(col, "median")] = ms3(med);
+        row[timingStatColumn(col, "min")] = ms3(*std::min_element(v.begin(), v.end()));
+        row[timingStatColumn(col, "max")] = ms3(*std::max_element(v.begin(), v.end()));
+        row[timingStatColumn(col, "mad")] = ms3(median(dev));
+      } else if (!ok.empty()) {
+        row[col] = runs.rows[ok[0]][ci];
+      }
+    }
+    std::vector<std::string> cells;
+    for (const auto& h : out.header) cells.push_back(row.count(h) ? row[h] : "");
+    out.rows.push_back(std::move(cells));
+  }
+  return out;
+}
+
+std::vector<size_t> paretoFront(const std::vector<ChartPoint>& pts) {
+  std::vector<size_t> idx(pts.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
+    return pts[a].x != pts[b].x ? pts[a].x < pts[b].x : pts[a].y < pts[b].y;
+  });
+  std::vector<size_t> front;
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t i : idx)
+    if (pts[i].y < best) {
+      best = pts[i].y;
+      front.push_back(i);
+    }
+  return front;
+}
+
+void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary, const std::string& dir) {
+  std::vector<ChartPoint> pts;
+  const std::string xc = summaryColumnFor(ch.x), yc = summaryColumnFor(ch.y), sc = summaryColumnFor(ch.series);
+  for (size_t i = 0; i < summary.rows.size(); ++i) {
+    ChartPoint p;
+    if (!parseNum(summary.cell(i, xc), p.x) || !parseNum(summary.cell(i, yc), p.y)) continue;
+    if ((ch.logx && p.x <= 0) || (ch.logy && p.y <= 0)) continue;
+    p.series = summary.cell(i, sc);
+    p.label = summary.cell(i, "point");
+    pts.push_back(p);
+  }
+  std::vector<std::string> series;
+  for (const auto& p : pts)
+    if (std::find(series.begin(), series.end(), p.series) == series.end()) series.push_back(p.series);
+  std::ostringstream dat;
+  dat << "# " << ch.x << " " << ch.y << " point\n";
+  for (const auto& s : series) {
+    dat << "# series " << s << "\n";
+    for (const auto& p : pts)
+      if (p.series == s) dat << num(p.x) << " " << num(p.y) << " " << p.label << "\n";
+    dat << "\n\n";
+  }
+  dat << "# pareto front\n";
+  for (size_t i : paretoFront(pts)) dat << num(pts[i].x) << " " << num(pts[i].y) << " " << pts[i].label << "\n";
+  writeFileAtomic(dir + "/chart.dat", dat.str());
+
+  auto quote = [](std::string s) {
+    std::string o;
+    for (char ch2 : s) {
+      if (ch2 == '"' || ch2 == '\\') o += '\\';
+      o += ch2;
+    }
+    return "\"" + o + "\"";
+  };
+  std::ostringstream gp;
+  std::string title = ch.title.empty() ? c.experiment : ch.title;
+  gp << "# speed vs accuracy: " << ch.x << " against " << ch.y << " per " << ch.series << "\n";
+  gp << "set title " << quote(title + " — speed vs accuracy") << " noenhanced\n";
+  gp << "set xlabel " << quote(xc + (ch.logx ? " (log)" : "")) << " noenhanced\n";
+  gp << "set ylabel " << quote(yc) << " noenhanced\n";
+  if (ch.logx) gp << "set logscale x\n";
+  if (ch.logy) gp << "set logscale y\n";
+  gp << "set grid\nset key outside right top noenhanced\n";
+  std::string plot = "plot ";
+  for (size_t i = 0; i < series.size(); ++i)
+    plot += quote("chart.dat") + " index " + std::to_string(i) + " using 1:2 with points pt 7 ps 1.2 title " +
+            quote(ch.series + "=" + series[i]) + ", ";
+  plot += quote("chart.dat") + " index " + std::to_string(series.size()) +
+          " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'";
+  if (pts.empty()) plot = "set label 1 'no points with both values' at graph 0.3,0.5\nplot [1:10][0:1] NaN notitle";
+  gp << "set terminal pngcairo size 1000,640 noenhanced\nset output 'chart.png'\n" << plot << "\n";
+  gp << "set terminal svg size 1000,640 noenhanced\nset output 'chart.svg'\n" << plot << "\n";
+  writeFileAtomic(dir + "/chart.gp", gp.str());
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
+    std::string cmd = "cd '" + dir + "' && gnuplot chart.gp 2>chart.log";
+    if (std::system(cmd.c_str()) != 0)
+      std::fprintf(stderr, "voxlab: warning: gnuplot failed (see %s/chart.log)\n", dir.c_str());
+    else
+      std::filesystem::remove(dir + "/chart.log");
+  } else {
+    std::fprintf(stderr, "voxlab: warning: gnuplot not found: wrote %s/chart.gp and chart.dat only\n", dir.c_str());
+  }
+}
+
+std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& summary) {
+  struct Val {
+    double ours = std::nan(""), published = std::nan("");
+  };
+  std::map<std::string, Val> vals;
+  std::vector<std::string> missing;
+  for (const auto& r : t.rows) {
+    Val v;
+    v.published = r.published;
+    const std::string col = summaryColumnFor(r.column);
+    for (size_t i = 0; i < summary.rows.size(); ++i) {
+      bool match = true;
+      for (const auto& [k, want] : r.where)
+        if (summary.cell(i, summaryColumnFor(k)) != want) match = false;
+      if (!match) continue;
+      double d;
+      if (summary.cell(i, "status") == "ok" && parseNum(summary.cell(i, col), d))
+        v.ours = d * (std::isnan(r.scale) ? t.scale : r.scale);
+      break;
+    }
+    if (std::isnan(v.ours)) missing.push_back(r.label);
+    vals[r.label] = v;
+  }
+  std::ostringstream md;
+  md << "# " << (t.title.empty() ? t.name : t.title) << "\n\n";
+  md << "Regenerated by `voxlab run " << c.path << "`; experiment `" << c.experiment << "`. ";
+  md << "Ratios are to each row's baseline row (ours to ours, published to published).\n\n";
+  std::string pu = t.published_unit.empty() ? t.unit : t.published_unit;
+  md << "| row | published" << (pu.empty() ? "" : " (" + pu + ")") << " | ours" << (t.unit.empty() ? "" : " (" + t.unit + ")")
+     << " | published ratio | our ratio |\n|---|---:|---:|---:|---:|\n";
+  for (const auto& r : t.rows) {
+    const Val& v = vals[r.label];
+    std::string pr = "–", orat = "–";
+    if (!r.baseline.empty()) {
+      const Val& b = vals[r.baseline];
+      if (std::isfinite(v.published) && std::isfinite(b.published) && b.published != 0) pr = fixed(v.published / b.published, 3);
+      if (std::isfinite(v.ours) && std::isfinite(b.ours) && b.ours != 0) orat = fixed(v.ours / b.ours, 3);
+    }
+    md << "| " << r.label << " | " << sig(v.published) << " | " << sig(v.ours) << " | " << pr << " | " << orat << " |\n";
+  }
+  if (!missing.empty()) {
+    md << "\nNo result (failed or not run) for:";
+    for (const auto& m : missing) md << " " << m << ";";
+    md << " see summary.csv.\n";
+  }
+  if (!t.notes.empty()) md << "\n" << t.notes << "\n";
+  return md.str();
+}
+
+}  // namespace voxlab::driver

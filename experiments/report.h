@@ -1,0 +1,35 @@
+// Reports made from runs.csv: the per-point summary (median/min/max/MAD of timings), the
+// speed-vs-accuracy chart with its Pareto front, and Markdown tables beside published values.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "config.h"
+#include "csv.h"
+
+namespace voxlab::driver {
+
+/// @brief One row per sweep point: timing statistics over the ok repetitions; counters and
+/// metrics of the first ok repetition (they are deterministic).
+CsvTable summarise(const Config& c, const CsvTable& runs);
+
+/// Summary column that holds a runs-level column's value (timings: their median).
+std::string summaryColumnFor(const std::string& run_column);
+
+struct ChartPoint {
+  double x, y;
+  std::string series, label;
+};
+/// Indices of the points on the Pareto front (minimise x and y), ordered by x.
+std::vector<size_t> paretoFront(const std::vector<ChartPoint>& pts);
+
+/// Writes chart.dat, chart.gp and (when gnuplot is installed) chart.png and chart.svg.
+void writeChart(const Config& c, const ChartConfig& chart, const CsvTable& summary, const std::string& dir);
+
+/// Markdown: published beside ours, with ratios to each row's baseline.
+std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& summary);
+
+double median(std::vector<double> v);
+
+}  // namespace voxlab::driver

@@ -1,0 +1,69 @@
+#include "sweep.h"
+
+#include <cstdio>
+
+#include "config.h"
+
+namespace voxlab::driver {
+
+std::string SweepPoint::id() const {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "p%04zu", index);
+  return buf;
+}
+
+const ParamValue* SweepPoint::value(const std::string& key) const {
+  for (const auto& [k, v] : values)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+std::vector<SweepPoint> expandSweep(const Config& c) {
+  // Each axis is a list of assignments; zip is one axis whose entries assign several keys.
+  using Assign = std::vector<std::pair<std::string, ParamValue>>;
+  std::vector<std::vector<Assign>> axes;
+  bool dataset_swept = false;
+  for (const auto& a : c.grid) dataset_swept |= a.key == "dataset";
+  for (const auto& a : c.zip) dataset_swept |= a.key == "dataset";
+  if (!dataset_swept) {
+    std::vector<Assign> ds;
+    for (const auto& d : c.datasets) ds.push_back({{"dataset", ParamValue(d.name)}});
+    axes.push_back(ds);
+  }
+  for (const auto& a : c.grid) {
+    std::vector<Assign> ax;
+    for (const auto& v : a.values) ax.push_back({{a.key, v}});
+    axes.push_back(ax);
+  }
+  if (!c.zip.empty()) {
+    size_t n = 1;
+    for (const auto& a : c.zip) n = std::max(n, a.values.size());
+    std::vector<Assign> ax(n);
+    for (size_t i = 0; i < n; ++i)
+      for (const auto& a : c.zip) ax[i].push_back({a.key, a.values.size() == 1 ? a.values[0] : a.values[i]});
+    axes.push_back(ax);
+  }
+  std::vector<SweepPoint> out;
+  std::vector<size_t> idx(axes.size(), 0);
+  for (;;) {
+    SweepPoint p;
+    p.index = out.size();
+    for (size_t a = 0; a < axes.size(); ++a)
+      for (const auto& [k, v] : axes[a][idx[a]]) {
+        if (k == "dataset") p.dataset = std::get<std::string>(v);
+        else p.values.push_back({k, v});
+      }
+    out.push_back(std::move(p));
+    // odometer: last axis fastest
+    size_t a = axes.size();
+    while (a > 0) {
+      --a;
+      if (++idx[a] < axes[a].size()) break;
+      idx[a] = 0;
+      if (a == 0) return out;
+    }
+    if (axes.empty()) return out;
+  }
+}
+
+}  // namespace voxlab::driver
