@@ -1,0 +1,5 @@
+experiment: bad
+datasets:
+  s:
+    stage: source.sphere
+    params: {dims: [64, 1, 64]}

@@ -1,0 +1,4 @@
+experiment: bad
+datasets:
+  s: {stage: source.sphere}
+repeat: 3

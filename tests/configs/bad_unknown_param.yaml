@@ -1,0 +1,6 @@
+experiment: bad
+datasets:
+  s: {stage: source.sphere}
+steps:
+  - stage: iso.marching_cubes
+    params: {threshhold: 0}

@@ -1,0 +1,5 @@
+experiment: bad
+datasets:
+  s: {stage: source.sphere}
+steps:
+  - stage: iso.marching_cube
