@@ -291,13 +291,17 @@ bool readStep(Loader& L, const YAML::Node& n, StepConfig& out, bool is_dataset) 
   }
   // Defaults first, then the config's values.
   for (const auto& spec : out.info->params) out.params.set(spec.name, spec.def);
+  std::set<std::string> mentioned;  // given (even if invalid) or suggested: no "missing" error too
   if (ps && ps.IsMap()) {
     const auto names = paramNames(*out.info);
     for (auto it = ps.begin(); it != ps.end(); ++it) {
       const std::string k = it->first.Scalar();
       const ParamSpec* spec = out.info->param(k);
+      mentioned.insert(k);
       if (!spec) {
-        L.error(it->first, ctx + " has no parameter '" + k + "'" + didYouMean(k, names) +
+        std::string hint = didYouMean(k, names);
+        if (!hint.empty()) mentioned.insert(hint.substr(hint.find('\'') + 1, hint.rfind('\'') - hint.find('\'') - 1));
+        L.error(it->first, ctx + " has no parameter '" + k + "'" + hint +
                                " (voxlab describe " + out.stage + " lists them)");
         ok = false;
         continue;
@@ -311,7 +315,7 @@ bool readStep(Loader& L, const YAML::Node& n, StepConfig& out, bool is_dataset) 
     }
   }
   for (const auto& spec : out.info->params) {
-    if (spec.required && !out.params.has(spec.name)) {
+    if (spec.required && !out.params.has(spec.name) && !mentioned.count(spec.name)) {
       L.error(n, ctx + ": missing required parameter '" + spec.name + "' (" + spec.doc + ")");
       ok = false;
     }
@@ -438,7 +442,7 @@ bool applyOverride(Loader& L, YAML::Node root, const std::string& path, const YA
     }
     if (!descended) break;
   }
-  if (i >= comps.size() || !cur.IsMap() && cur.IsDefined() && !cur.IsNull()) return false;
+  if (i >= comps.size() || (!cur.IsMap() && cur.IsDefined() && !cur.IsNull())) return false;
   cur[joinDots(comps, i, comps.size())] = value;
   return true;
 }
@@ -657,7 +661,8 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         }
         a.values.push_back(*pv);
       }
-      if (ok) out.push_back(std::move(a));
+      (void)ok;  // keep the axis even when a value is bad, so its column exists and errors don't cascade
+      out.push_back(std::move(a));
     }
   };
   if (const YAML::Node sw = root["sweep"]) {

@@ -14,6 +14,11 @@ std::string Diagnostic::str() const {
 }
 
 void Diagnostics::error(const SourceLoc& loc, std::string msg) {
+  // One value can be checked twice (a --set that pins a swept key): report it once.
+  for (const auto& d : diags_)
+    if (d.severity == Diagnostic::Severity::error && d.loc.file == loc.file && d.loc.line == loc.line &&
+        d.loc.column == loc.column && d.message == msg)
+      return;
   diags_.push_back({Diagnostic::Severity::error, loc, std::move(msg)});
 }
 void Diagnostics::warning(const SourceLoc& loc, std::string msg) {

@@ -317,10 +317,13 @@ void writeResolved(const Config& c, const std::string& dir, int threads, const R
   writeFileAtomic(dir + "/resolved.yaml", std::string(e.c_str()) + "\n");
 }
 
+/// First line of config.yaml: where the config came from (merge keeps naming it).
+const std::string kConfigHeader = "# voxlab: effective config (after quick: and --set) of ";
+
 void writeEffectiveConfig(const Config& c, const std::string& dir) {
   YAML::Emitter e;
   e << c.effective;
-  writeFileAtomic(dir + "/config.yaml", std::string(e.c_str()) + "\n");
+  writeFileAtomic(dir + "/config.yaml", kConfigHeader + c.path + "\n" + std::string(e.c_str()) + "\n");
 }
 
 bool rowLess(const std::vector<std::string>& a, const std::vector<std::string>& b) {
@@ -455,6 +458,7 @@ RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
   Diagnostics diags;
   auto cfg = loadConfigText(text, shard_dirs[0] + "/config.yaml", {}, diags);
   if (!cfg) throw InputError("merge: " + diags.str());
+  if (text.rfind(kConfigHeader, 0) == 0) cfg->path = text.substr(kConfigHeader.size(), text.find('\n') - kConfigHeader.size());
   const auto columns = runColumns(*cfg);
   std::vector<std::vector<std::string>> rows;
   std::set<std::pair<std::string, std::string>> seen;
