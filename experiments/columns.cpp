@@ -8,9 +8,8 @@ namespace voxlab::driver {
 
 std::vector<std::string> axisColumns(const Config& c) {
   std::vector<std::string> out;
-  for (const auto* axes : {&c.grid, &c.zip})
-    for (const auto& a : *axes)
-      if (a.key != "dataset") out.push_back(a.key);
+  for (const Axis* a : c.axes())
+    if (a->key != "dataset") out.push_back(a->key);
   return out;
 }
 

@@ -15,6 +15,14 @@ const DatasetConfig* Config::dataset(const std::string& name) const {
     if (d.name == name) return &d;
   return nullptr;
 }
+std::vector<const Axis*> Config::axes() const {
+  std::vector<const Axis*> out;
+  for (const auto& a : grid) out.push_back(&a);
+  for (const auto& g : zips)
+    for (const auto& a : g) out.push_back(&a);
+  return out;
+}
+
 const StepConfig* Config::step(const std::string& label) const {
   for (const auto& s : steps)
     if (s.label == label) return &s;
@@ -371,24 +379,75 @@ std::string defaultLabel(const YAML::Node& step) {
   return "";
 }
 
-/// Pins a swept key to one value: the --set wins over the sweep.
-void pinSweep(YAML::Node root, const std::string& key, const YAML::Node& value) {
+std::string dumpNode(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
+/// An override of a swept key wins over the sweep: a grid axis becomes that one value; in a zip
+/// group the tuples whose entry equals the value are kept (so `--set dataset=cthead` keeps
+/// CThead's own threshold), or, if none does, the list becomes that value for every tuple.
+/// `dataset` when not swept restricts the run to the given dataset(s). Returns true if the
+/// key was a sweep axis.
+bool pinSweep(YAML::Node root, const std::string& key, const YAML::Node& value) {
   YAML::Node sweep = root["sweep"];
-  if (!sweep || !sweep.IsMap()) return;
-  for (const char* kind : {"grid", "zip"}) {
-    YAML::Node axes = sweep[kind];
-    if (axes && axes.IsMap() && axes[key]) {
-      YAML::Node one(YAML::NodeType::Sequence);
-      one.push_back(value);
-      axes[key] = one;
+  bool found = false;
+  auto one = [&] {
+    if (value.IsSequence() && key == "dataset") return YAML::Clone(value);
+    YAML::Node l(YAML::NodeType::Sequence);
+    l.push_back(value);
+    return l;
+  };
+  if (sweep && sweep.IsMap()) {
+    YAML::Node grid = sweep["grid"];
+    if (grid && grid.IsMap() && grid[key]) {
+      grid[key] = one();
+      found = true;
+    }
+    std::vector<YAML::Node> groups;
+    YAML::Node zip = sweep["zip"];
+    if (zip && zip.IsSequence())
+      for (size_t i = 0; i < zip.size(); ++i) groups.push_back(zip[i]);
+    else if (zip && zip.IsMap())
+      groups.push_back(zip);
+    for (auto& g : groups) {
+      if (!g.IsMap() || !g[key] || !g[key].IsSequence()) continue;
+      found = true;
+      YAML::Node list = g[key];
+      const std::string want = dumpNode(value);
+      std::vector<size_t> keep;
+      for (size_t i = 0; i < list.size(); ++i)
+        if (dumpNode(list[i]) == want) keep.push_back(i);
+      if (keep.empty()) {
+        g[key] = one();
+        continue;
+      }
+      std::vector<std::pair<std::string, YAML::Node>> lists;
+      for (auto it = g.begin(); it != g.end(); ++it) lists.push_back({it->first.Scalar(), it->second});
+      for (auto& [k, l] : lists) {
+        if (!l.IsSequence() || l.size() <= 1) continue;
+        YAML::Node sub(YAML::NodeType::Sequence);
+        for (size_t i : keep)
+          if (i < l.size()) sub.push_back(l[i]);
+        g[k] = sub;
+      }
     }
   }
+  if (!found && key == "dataset") {
+    root["sweep"]["grid"]["dataset"] = one();
+    found = true;
+  }
+  return found;
 }
 
 /// Applies one override `path = value` to the tree (see README "Overrides").
 bool applyOverride(Loader& L, YAML::Node root, const std::string& path, const YAML::Node& value) {
   auto comps = splitDots(path);
   if (comps.empty() || comps[0].empty()) return false;
+  if (path == "dataset") return pinSweep(root, path, value);
   // <dataset>.<param> and <step label>.<param> shorthands.
   if (comps.size() >= 2 && comps[0] != "datasets" && comps[0] != "steps") {
     YAML::Node ds = root["datasets"];
@@ -633,11 +692,17 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
       }
       a.target = a.key.substr(0, dot);
       a.param = a.key.substr(dot + 1);
-      const StageInfo* info = nullptr;
-      if (const auto* st = c.step(a.target)) {
-        info = st->info;
+      // Stages whose schema must declare the parameter (all datasets for "dataset.<param>").
+      std::vector<const StageInfo*> infos;
+      if (a.target == "dataset") {
+        a.current_dataset = true;
+        a.target_is_dataset = true;
+        for (const auto& d : c.datasets)
+          if (d.step.info) infos.push_back(d.step.info);
+      } else if (const auto* st = c.step(a.target)) {
+        if (st->info) infos.push_back(st->info);
       } else if (const auto* d = c.dataset(a.target)) {
-        info = d->step.info;
+        if (d->step.info) infos.push_back(d->step.info);
         a.target_is_dataset = true;
       } else {
         std::vector<std::string> names(labels.begin(), labels.end());
@@ -645,13 +710,18 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
                                didYouMean(a.target, names));
         continue;
       }
-      if (!info) continue;
-      const ParamSpec* spec = info->param(a.param);
-      if (!spec) {
-        L.error(it->first, "sweep key '" + a.key + "': stage '" + info->name + "' has no parameter '" + a.param + "'" +
-                               didYouMean(a.param, paramNames(*info)));
-        continue;
+      if (infos.empty()) continue;
+      const ParamSpec* spec = nullptr;
+      for (const StageInfo* info : infos) {
+        spec = info->param(a.param);
+        if (!spec) {
+          L.error(it->first, "sweep key '" + a.key + "': stage '" + info->name + "' has no parameter '" + a.param + "'" +
+                                 didYouMean(a.param, paramNames(*info)));
+          break;
+        }
       }
+      if (!spec) continue;
+      const StageInfo* info = infos.front();
       bool ok = true;
       for (const auto& v : vals) {
         auto pv = convertParam(L, *spec, v, "stage '" + info->name + "': '" + a.param + "'");
@@ -671,19 +741,30 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
     } else {
       L.checkKeys(sw, kSweepKeys, "sweep");
       readAxes(sw["grid"], c.grid, "grid");
-      readAxes(sw["zip"], c.zip, "zip");
-      size_t n = 0;
-      for (const auto& a : c.zip)
-        if (a.values.size() > 1) {
-          if (n && a.values.size() != n)
-            diags.error(a.loc, "sweep.zip." + a.key + " has " + std::to_string(a.values.size()) +
-                                   " values but the other zipped lists have " + std::to_string(n));
-          n = std::max(n, a.values.size());
-        }
+      // zip: one group (a map) or several (a list of maps), each advancing as one axis
+      const YAML::Node zn = sw["zip"];
+      std::vector<YAML::Node> groups;
+      if (zn && zn.IsSequence()) {
+        for (size_t gi = 0; gi < zn.size(); ++gi) groups.push_back(zn[gi]);
+      } else if (zn) {
+        groups.push_back(zn);
+      }
+      for (const auto& g : groups) {
+        std::vector<Axis> group;
+        readAxes(g, group, "zip");
+        size_t n = 0;
+        for (const auto& a : group)
+          if (a.values.size() > 1) {
+            if (n && a.values.size() != n)
+              diags.error(a.loc, "sweep.zip." + a.key + " has " + std::to_string(a.values.size()) +
+                                     " values but the other zipped lists have " + std::to_string(n));
+            n = std::max(n, a.values.size());
+          }
+        c.zips.push_back(std::move(group));
+      }
       std::set<std::string> seen;
-      for (const auto* axes : {&c.grid, &c.zip})
-        for (const auto& a : *axes)
-          if (!seen.insert(a.key).second) diags.error(a.loc, "sweep key '" + a.key + "' appears twice");
+      for (const Axis* a : c.axes())
+        if (!seen.insert(a->key).second) diags.error(a->loc, "sweep key '" + a->key + "' appears twice");
     }
   }
 
@@ -874,13 +955,17 @@ YAML::Node resolvedNode(const Config& c) {
   };
   for (const auto& d : c.datasets) r["datasets"][d.name] = stepNode(d.step, false);
   for (const auto& s : c.steps) r["steps"].push_back(stepNode(s, true));
-  for (const auto* axes : {&c.grid, &c.zip}) {
-    for (const auto& a : *axes) {
-      YAML::Node vals(YAML::NodeType::Sequence);
-      for (const auto& v : a.values) vals.push_back(paramValueNode(v));
-      vals.SetStyle(YAML::EmitterStyle::Flow);
-      r["sweep"][axes == &c.grid ? "grid" : "zip"][a.key] = vals;
-    }
+  auto axisNode = [](const Axis& a) {
+    YAML::Node vals(YAML::NodeType::Sequence);
+    for (const auto& v : a.values) vals.push_back(paramValueNode(v));
+    vals.SetStyle(YAML::EmitterStyle::Flow);
+    return vals;
+  };
+  for (const auto& a : c.grid) r["sweep"]["grid"][a.key] = axisNode(a);
+  for (const auto& g : c.zips) {
+    YAML::Node gn(YAML::NodeType::Map);
+    for (const auto& a : g) gn[a.key] = axisNode(a);
+    r["sweep"]["zip"].push_back(gn);
   }
   r["repeats"] = c.repeats;
   r["warmups"] = c.warmups;

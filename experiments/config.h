@@ -37,7 +37,8 @@ struct DatasetConfig {
   StepConfig step;  ///< the source stage (label = dataset name)
 };
 
-/// One sweep axis: the key (`dataset`, `<step>.<param>` or `<dataset>.<param>`) and its values.
+/// One sweep axis: the key (`dataset`, `<step>.<param>`, `<dataset>.<param>`, or
+/// `dataset.<param>` for a parameter of whichever dataset the point uses) and its values.
 struct Axis {
   std::string key;
   std::vector<ParamValue> values;
@@ -46,6 +47,7 @@ struct Axis {
   std::string target;
   std::string param;
   bool target_is_dataset = false;
+  bool current_dataset = false;  ///< key "dataset.<param>"
 };
 
 struct ChartConfig {
@@ -75,7 +77,11 @@ struct Config {
   std::string experiment, title, description;
   std::vector<DatasetConfig> datasets;
   std::vector<StepConfig> steps;
-  std::vector<Axis> grid, zip;
+  std::vector<Axis> grid;               ///< cartesian product, first axis outermost
+  std::vector<std::vector<Axis>> zips;  ///< zip groups: each group's lists advance together as one axis
+
+  /// Every axis, grid first then each zip group, in config order.
+  std::vector<const Axis*> axes() const;
   int repeats = 1, warmups = 0;
   bool write_meshes = false, write_images = true;
   std::optional<ChartConfig> chart;

@@ -100,11 +100,13 @@ struct RunState {
 
 /// The step's params with this point's sweep values applied ("<label>.<param>" axes; step
 /// labels and dataset names are distinct, so a key names exactly one of them).
-Params paramsFor(const StepConfig& s, const SweepPoint& p) {
+/// `current`: s is the point's own dataset, which "dataset.<param>" axes address.
+Params paramsFor(const StepConfig& s, const SweepPoint& p, bool current = false) {
   Params out = s.params;
   for (const auto& [key, value] : p.values) {
     auto dot = key.find('.');
-    if (key.compare(0, dot, s.label) == 0 && dot == s.label.size()) out.set(key.substr(dot + 1), value);
+    const std::string target = key.substr(0, dot);
+    if (target == s.label || (current && target == "dataset")) out.set(key.substr(dot + 1), value);
   }
   return out;
 }
@@ -154,7 +156,7 @@ class PointRunner {
   const RunState::Loaded& loadDataset(const std::string& name, std::vector<std::string>& warnings) {
     const DatasetConfig* d = st_.cfg.dataset(name);
     if (!d) throw InputError("no dataset named '" + name + "'");
-    Params params = paramsFor(d->step, p_);
+    Params params = paramsFor(d->step, p_, name == p_.dataset);
     // Inputs of a dataset are other datasets (e.g. source.quantise of a CT scan).
     std::vector<std::pair<std::string, Item>> inputs;
     std::string key = name + "{" + params.key() + "}";

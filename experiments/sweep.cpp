@@ -23,8 +23,7 @@ std::vector<SweepPoint> expandSweep(const Config& c) {
   using Assign = std::vector<std::pair<std::string, ParamValue>>;
   std::vector<std::vector<Assign>> axes;
   bool dataset_swept = false;
-  for (const auto& a : c.grid) dataset_swept |= a.key == "dataset";
-  for (const auto& a : c.zip) dataset_swept |= a.key == "dataset";
+  for (const Axis* a : c.axes()) dataset_swept |= a->key == "dataset";
   if (!dataset_swept) {
     std::vector<Assign> ds;
     for (const auto& d : c.datasets) ds.push_back({{"dataset", ParamValue(d.name)}});
@@ -35,12 +34,12 @@ std::vector<SweepPoint> expandSweep(const Config& c) {
     for (const auto& v : a.values) ax.push_back({{a.key, v}});
     axes.push_back(ax);
   }
-  if (!c.zip.empty()) {
+  for (const auto& group : c.zips) {
     size_t n = 1;
-    for (const auto& a : c.zip) n = std::max(n, a.values.size());
+    for (const auto& a : group) n = std::max(n, a.values.size());
     std::vector<Assign> ax(n);
     for (size_t i = 0; i < n; ++i)
-      for (const auto& a : c.zip) ax[i].push_back({a.key, a.values.size() == 1 ? a.values[0] : a.values[i]});
+      for (const auto& a : group) ax[i].push_back({a.key, a.values.size() == 1 ? a.values[0] : a.values[i]});
     axes.push_back(ax);
   }
   std::vector<SweepPoint> out;

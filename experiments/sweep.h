@@ -1,5 +1,6 @@
-// Sweep expansion: grid axes form a cartesian product (first axis outermost), zipped lists
-// advance together as one innermost axis; the dataset axis defaults to every dataset, outermost.
+// Sweep expansion: grid axes form a cartesian product (first axis outermost); each zip group's
+// lists advance together as one axis, after the grid axes; the dataset axis defaults to every
+// dataset, outermost. A list of length 1 in a zip group is broadcast.
 #pragma once
 
 #include <string>

@@ -1,4 +1,5 @@
-# Quickstart: CThead's bone surface (tau = 400) and an analytic sphere, by marching cubes.
+# Quickstart: the CThead surface at tau = 400 (thesis Figure 2.13: the skin of the 12-bit scan)
+# and an analytic sphere, by marching cubes.
 # Writes meshes, an Embree preview of each, runs.csv / summary.csv and a speed-vs-accuracy chart.
 #   build/bin/voxlab run configs/examples/quickstart.yaml
 # CThead comes from ../shared/data; without it that point is recorded as failed and the sphere
@@ -29,7 +30,7 @@ steps:
     label: err
   - stage: metric.mesh_render
     label: preview
-    params: {view: [-90, 0, 0], width: 400, height: 400}
+    params: {view: [-90, 30, 180], width: 400, height: 400}
 
 sweep:
   zip:

@@ -3,6 +3,8 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include <filesystem>
+#include <fstream>
+#include <vector>
 
 #include "core/error.h"
 
@@ -90,7 +92,42 @@ Mesh readMesh(const std::string& path) {
   return out;
 }
 
+namespace {
+/// Binary little-endian PLY written directly from the arrays: lossless even for the
+/// non-manifold meshes OpenMesh's half-edge structure refuses (those are what the topology
+/// experiments study).
+void writePly(const Mesh& mesh, const std::string& path) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path + ": cannot write mesh");
+  const bool normals = mesh.normals.size() == mesh.positions.size() && !mesh.normals.empty();
+  const bool scalars = mesh.scalars.size() == mesh.numVertices() && !mesh.scalars.empty();
+  out << "ply\nformat binary_little_endian 1.0\ncomment voxlab\nelement vertex " << mesh.numVertices()
+      << "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (normals) out << "property float nx\nproperty float ny\nproperty float nz\n";
+  if (scalars) out << "property float scalar\n";
+  out << "element face " << mesh.numTriangles() << "\nproperty list uchar uint vertex_indices\nend_header\n";
+  std::vector<char> buf;
+  buf.reserve(mesh.numVertices() * 28 + mesh.numTriangles() * 13);
+  auto put = [&](const void* p, size_t n) { buf.insert(buf.end(), (const char*)p, (const char*)p + n); };
+  for (size_t i = 0; i < mesh.numVertices(); ++i) {
+    put(&mesh.positions[3 * i], 12);
+    if (normals) put(&mesh.normals[3 * i], 12);
+    if (scalars) put(&mesh.scalars[i], 4);
+  }
+  for (size_t t = 0; t < mesh.numTriangles(); ++t) {
+    const unsigned char three = 3;
+    put(&three, 1);
+    put(&mesh.triangles[3 * t], 12);
+  }
+  out.write(buf.data(), std::streamsize(buf.size()));
+  if (!out) throw InputError(path + ": write failed");
+}
+}  // namespace
+
 void writeMesh(const Mesh& mesh, const std::string& path) {
+  std::filesystem::path fp(path);
+  if (fp.has_parent_path()) std::filesystem::create_directories(fp.parent_path());
+  if (fp.extension() == ".ply") return writePly(mesh, path);
   TriMesh m = mesh.trimesh();
   OpenMesh::IO::Options opt;
   if (!mesh.normals.empty()) opt += OpenMesh::IO::Options::VertexNormal;

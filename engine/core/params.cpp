@@ -181,13 +181,15 @@ std::vector<std::string> Params::getStringList(const std::string& n) const {
   return need<std::vector<std::string>>(raw(n), n);
 }
 
+std::string Params::key() const {
+  std::string k;
+  for (const auto& [n, v] : values_) k += n + "=" + formatValue(v) + ";";
+  return k;
+}
+
 std::string Params::key(const std::vector<std::string>& names) const {
   std::string k;
-  if (names.empty()) {
-    for (const auto& [n, v] : values_) k += n + "=" + formatValue(v) + ";";
-  } else {
-    for (const auto& n : names) k += n + "=" + formatValue(raw(n)) + ";";
-  }
+  for (const auto& n : names) k += n + "=" + formatValue(raw(n)) + ";";
   return k;
 }
 

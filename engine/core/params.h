@@ -70,8 +70,10 @@ class Params {
   std::vector<double> getDoubleList(const std::string& name) const;
   std::vector<std::string> getStringList(const std::string& name) const;
   const std::map<std::string, ParamValue>& values() const { return values_; }
-  /// Canonical "k=v;k=v" of the listed names (all when empty), for cache keys.
-  std::string key(const std::vector<std::string>& names = {}) const;
+  /// Canonical "k=v;k=v" of every parameter, for cache keys.
+  std::string key() const;
+  /// The same over the listed names only (none: empty key).
+  std::string key(const std::vector<std::string>& names) const;
 
  private:
   std::map<std::string, ParamValue> values_;

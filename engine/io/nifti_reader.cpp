@@ -166,7 +166,12 @@ AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
   const double slope = h.get<float>(112), inter = h.get<float>(116);
   const int16_t qform_code = h.get<int16_t>(252);
   Vec3 origin{0, 0, 0};
+  const int16_t sform_code = h.get<int16_t>(254);
+  // Origin from the qform offset, else from the sform's translation column (srow_x/y/z[3]),
+  // as in templates such as MNI152 that carry only an sform. Rotations and axis flips of
+  // either transform are not applied: volumes here are axis-aligned with positive spacing.
   if (qform_code > 0) origin = Vec3(h.get<float>(268), h.get<float>(272), h.get<float>(276));
+  else if (sform_code > 0) origin = Vec3(h.get<float>(292), h.get<float>(308), h.get<float>(324));
 
   if (!std::isfinite(vox_offset_f) || vox_offset_f < float(kHeaderBytes))
     throw InputError(path + ": NIfTI vox_offset is " + std::to_string(vox_offset_f) + ", expected >= 348");

@@ -128,30 +128,35 @@ class MeshRenderStage : public Stage {
     StageInfo i;
     i.name = "metric.mesh_render";
     i.doc = "Reference render of a mesh by Embree ray casting (one ray per pixel, Phong headlight of §4.3.1, depth "
-            "channel): previews of extracted surfaces and the ground truth image for surface renderers.";
+            "channel): previews of extracted surfaces and the ground truth image for surface renderers. The BVH is "
+            "built once per mesh; view and image parameters are query parameters.";
     i.thesis = "§4.3.1";
-    i.params = {pVec3("view", {45, 0, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)"),
-                pInt("width", 300, 1, 16384, "pixels", "image width"),
-                pInt("height", 300, 1, 16384, "pixels", "image height"),
-                pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection"),
-                pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)"),
-                pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the bounding sphere"),
-                pVec3("colour", {0.9, 0.85, 0.75}, "", "surface colour")};
+    i.builds = true;
+    i.params = {query(pVec3("view", {45, 0, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)")),
+                query(pInt("width", 300, 1, 16384, "pixels", "image width")),
+                query(pInt("height", 300, 1, 16384, "pixels", "image height")),
+                query(pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection")),
+                query(pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)")),
+                query(pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the bounding sphere")),
+                query(pVec3("colour", {0.9, 0.85, 0.75}, "", "surface colour"))};
     i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to render"},
                 {"volume", DataKind::Volume, true, "frames the view on this volume's box instead of the mesh's"}};
     i.outputs = {{"image", DataKind::Image, false, "RGBA + depth"}};
-    i.timings = {{"build_bvh_ms", "Embree BVH build"}, {"render_ms", "ray casting and shading"}};
+    i.timings = {{"render_ms", "ray casting and shading"}};
     i.counters = {{"rays", "rays cast"}, {"hit_pixels", "pixels whose ray hit the mesh"}};
     return i;
   }
+  std::shared_ptr<const void> build(StageContext& ctx) override {
+    return std::make_shared<const EmbreeScene>(ctx.mesh());
+  }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
-    const Mesh& m = ctx.mesh();
+    const auto& scene = *static_cast<const EmbreeScene*>(ctx.built().get());
     Vec3 lo, hi;
     if (ctx.hasInput("volume")) {
       std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
     } else {
-      std::tie(lo, hi) = m.bounds();
+      std::tie(lo, hi) = scene.mesh().bounds();
     }
     Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
                                     p.getString("projection") == "perspective" ? Projection::Perspective
@@ -160,9 +165,6 @@ class MeshRenderStage : public Stage {
     RenderOptions ro;
     ro.colour = p.getVec3("colour");
     Timer t;
-    EmbreeScene scene(m);
-    ctx.timing("build_bvh_ms", t.ms());
-    t.reset();
     uint64_t rays = 0;
     Image img = renderScene(scene, cam, ro, &rays);
     ctx.timing("render_ms", t.ms());

@@ -127,3 +127,52 @@ sweep:
   EXPECT_FALSE(loadConfigText(text, "z.yaml", {}, d));
   EXPECT_EQ(d.str(), "z.yaml:10:5: error: sweep.zip.mc.normals has 2 values but the other zipped lists have 3\n");
 }
+
+TEST(Sweep, SeveralZipGroupsAndTheCurrentDatasetAxis) {
+  const char* text = R"(
+experiment: t
+datasets:
+  a: {stage: source.sphere}
+  b: {stage: source.torus}
+steps:
+  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}
+sweep:
+  zip:
+    - dataset: [a, b]
+      mc.threshold: [1, 2]
+    - dataset.dims: [[8, 8, 8], [16, 16, 16], [32, 32, 32]]
+      dataset.spacing: [[4, 4, 4], [2, 2, 2], [1, 1, 1]]
+)";
+  Diagnostics d;
+  auto c = loadConfigText(text, "z.yaml", {}, d);
+  ASSERT_TRUE(c) << d.str();
+  auto pts = expandSweep(*c);
+  ASSERT_EQ(pts.size(), 6u);
+  EXPECT_EQ(pts[4].dataset, "b");
+  EXPECT_EQ(formatValue(*pts[4].value("mc.threshold")), "2");
+  EXPECT_EQ(formatValue(*pts[4].value("dataset.dims")), "[16, 16, 16]");
+  LoadOptions o;
+  o.sets = {"dataset=b"};  // keeps b's own tuple (threshold 2)
+  Diagnostics d2;
+  auto c2 = loadConfigText(text, "z.yaml", o, d2);
+  ASSERT_TRUE(c2) << d2.str();
+  auto p2 = expandSweep(*c2);
+  ASSERT_EQ(p2.size(), 3u);
+  EXPECT_EQ(p2[0].dataset, "b");
+  EXPECT_EQ(formatValue(*p2[0].value("mc.threshold")), "2");
+}
+
+TEST(Sweep, CurrentDatasetAxisNeedsTheParameterOnEveryDataset) {
+  const char* text = R"(
+experiment: t
+datasets:
+  a: {stage: source.sphere}
+  m: {stage: source.marschner_lobb}
+sweep:
+  grid:
+    dataset.radius: [3, 4]
+)";
+  Diagnostics d;
+  EXPECT_FALSE(loadConfigText(text, "r.yaml", {}, d));
+  EXPECT_EQ(d.str(), "r.yaml:8:5: error: sweep key 'dataset.radius': stage 'source.marschner_lobb' has no parameter 'radius'\n");
+}

@@ -14,6 +14,7 @@
 #include "cli.h"
 #include "columns.h"
 #include "csv.h"
+#include "metrics/embree_render.h"
 #include "report.h"
 
 using namespace voxlab::driver;
@@ -241,4 +242,30 @@ TEST(Csv, RoundTripsQuotesCommasAndNewlines) {
   CsvTable u = parseCsv(formatCsv(t));
   EXPECT_EQ(u.header, t.header);
   EXPECT_EQ(u.rows, t.rows);
+}
+
+TEST(DriverRun, BuildIsCachedAcrossQueryPoints) {
+  // metric.mesh_render builds its BVH once per mesh; view is a query parameter.
+  const char* cfg = R"(
+experiment: tests/build_query
+datasets:
+  sphere: {stage: source.sphere, params: {dims: [16, 16, 16]}}
+steps:
+  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}
+  - {stage: metric.mesh_render, label: img, params: {width: 16, height: 16}}
+sweep:
+  grid:
+    mc.shell: [false, true]
+    img.view: [[0, 0, 0], [90, 0, 0], [0, 90, 0]]
+repeats: 2
+)";
+  auto d = tempDir("build_query");
+  std::ofstream(d / "c.yaml") << cfg;
+  const uint64_t before = voxlab::EmbreeScene::scenesBuilt();
+  ASSERT_EQ(runVoxlab({"run", (d / "c.yaml").string(), "--out", (d / "out").string(), "--no-progress"}), 0);
+  // 2 meshes (shell off / on) -> 2 builds, not 2 x 3 views x 2 repeats = 12.
+  EXPECT_EQ(voxlab::EmbreeScene::scenesBuilt() - before, 2u);
+  CsvTable runs = readCsv((d / "out/runs.csv").string());
+  ASSERT_EQ(runs.rows.size(), 12u);
+  for (size_t i = 0; i < runs.rows.size(); ++i) EXPECT_FALSE(runs.cell(i, "img.build_ms").empty());
 }

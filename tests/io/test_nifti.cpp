@@ -209,7 +209,7 @@ TEST(NiftiRealData, Mni152T1) {
   const auto& v = std::get<Volume<uint8_t>>(any);
   EXPECT_EQ(v.dims(), (Index3{197, 233, 189}));
   EXPECT_EQ(v.spacing(), Vec3(1, 1, 1));
-  EXPECT_EQ(v.origin(), Vec3(0, 0, 0));  // qform_code is 0 in this file
+  EXPECT_EQ(v.origin(), Vec3(-98, -134, -72));  // qform_code 0, sform_code 2: the sform translation
   EXPECT_EQ(v.range(), (std::pair<uint8_t, uint8_t>(0, 255)));
   EXPECT_EQ(v.at(98, 116, 94), 198);
   EXPECT_EQ(v.at(50, 100, 80), 221);

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine (as root): install the packages, build, run the quick
+# variants of the shipped configs, then the whole test suite (GoogleTest through ctest).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+bash scripts/build.sh
+# Every shipped config must validate; the examples also run in their quick variant.
+for c in configs/examples/*.yaml configs/thesis/*.yaml; do
+  [ -e "$c" ] || continue
+  build/bin/voxlab check --quick "$c"
+done
+build/bin/voxlab run --quick --no-progress configs/examples/procedural.yaml --out build/ci-results/procedural
+if [ -d ../shared/data ]; then
+  build/bin/voxlab run --quick --no-progress configs/examples/quickstart.yaml --out build/ci-results/quickstart
+else
+  echo "test.sh: ../shared/data not found: skipping the CThead quickstart run"
+fi
+ctest --test-dir build --output-on-failure -j "$(nproc)"
