@@ -112,7 +112,14 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
 
 }  // namespace
 
+namespace {
+std::atomic<uint64_t> g_scenes_built{0};
+}  // namespace
+
+uint64_t EmbreeScene::scenesBuilt() { return g_scenes_built.load(); }
+
 EmbreeScene::EmbreeScene(const Mesh& mesh) : impl_(std::make_unique<Impl>()) {
+  g_scenes_built.fetch_add(1);
   impl_->mesh = mesh;
   const Mesh& m = impl_->mesh;
   if (m.positions.size() % 3 != 0 || m.triangles.size() % 3 != 0)

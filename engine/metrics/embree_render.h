@@ -50,6 +50,8 @@ class EmbreeScene {
   /// mesh has one normal per vertex, else the geometric normal.
   Vec3 shadingNormal(const Hit& hit) const;
 
+  /// @brief BVHs built by this process so far (a deterministic count for tests of caching).
+  static uint64_t scenesBuilt();
   /// @brief Rays cast through intersect() so far.
   uint64_t raysCast() const;
 
