@@ -19,12 +19,17 @@ struct McOptions {
   bool shell = false;
   /// Vertex normals: from the grey-level gradient (default) or area-weighted from the mesh.
   enum class Normals { gradient, mesh } normals = Normals::gradient;
+  /// @brief Ambiguous faces (isosurface/mc_subcases.h): `none` uses the plain case table
+  /// (holes are possible, Figure 2.6); `facial` decides each ambiguous face by its facial average
+  /// (§2.2.4); `asymptotic` by the asymptotic decider (§2.3.2). Both close the surface.
+  enum class Ambiguity { none, facial, asymptotic } ambiguity = Ambiguity::none;
 };
 
 /// Counters of one marchingCubes() run.
 struct McStats {
   uint64_t cells_visited = 0;     ///< cells examined; (nx+1)(ny+1)(nz+1) with the shell
   uint64_t transverse_cells = 0;  ///< cells whose case is neither 0 nor 255
+  uint64_t ambiguous_cells = 0;   ///< transverse cells with an ambiguous face
   uint64_t triangles = 0;
   uint64_t vertices = 0;
 };

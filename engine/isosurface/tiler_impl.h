@@ -1,0 +1,317 @@
+// The cell tiler every isosurface traversal shares (thesis §2.2.3, §2.6): case lookup, ambiguous
+// faces, one vertex per transverse grid edge, triangles. Only the order in which cells reach it
+// differs: brute force slab by slab, or the cells set in a CellMask in z, y, x order. Internal
+// header: include it only from engine/isosurface/*.cpp.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "core/error.h"
+#include "core/mesh.h"
+#include "core/volume.h"
+#include "isosurface/cell_grid.h"
+#include "isosurface/marching_cubes.h"
+#include "isosurface/mc_subcases.h"
+#include "isosurface/mc_tables.h"
+
+namespace voxlab::isosurface::detail {
+
+inline constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
+
+/// Key of a vertex on an x or y grid edge of one plane: slot * 2 + axis.
+using PlaneVertex = std::pair<uint64_t, uint32_t>;
+
+template <class T>
+class CellTiler {
+ public:
+  CellTiler(const Volume<T>& vol, double tau, const McOptions& opt, Mesh& mesh)
+      : vol_(vol), tau_(tau), opt_(opt), grid_(CellGrid::of(vol, opt.shell)), mesh_(mesh),
+        table_(mcCaseTable()) {
+    if (std::isnan(tau)) throw InputError("isosurface: threshold is NaN");
+    const Vec3& s = vol.spacing();
+    // A world frame with an odd number of negative spacings is a reflection: keep the
+    // triangles counter-clockwise seen from outside in world space.
+    flip_ = (s.x < 0) != ((s.y < 0) != (s.z < 0));
+    for (int a = 0; a < 3; ++a) axis_sign_[a] = s[a] < 0 ? -1.0 : 1.0;
+    for (int c = 0; c < 256; ++c) {
+      used_edges_[size_t(c)] = mcTransverseEdges(uint8_t(c));
+      ambiguous_[size_t(c)] = opt.ambiguity == McOptions::Ambiguity::none ? 0 : mcAmbiguousFaces(uint8_t(c));
+    }
+    const size_t plane = size_t(grid_.gx * grid_.gy);
+    for (auto& c : xc_) c.assign(plane, 0);
+    for (auto& c : yc_) c.assign(plane, 0);
+    zc_.assign(plane, 0);
+  }
+
+  const CellGrid& grid() const { return grid_; }
+
+  /// Records the vertices created on x and y edges of grid planes `lo` and `hi` (for joining
+  /// meshes tiled slab range by slab range).
+  void recordPlanes(int64_t lo, int64_t hi, std::vector<PlaneVertex>* lo_out, std::vector<PlaneVertex>* hi_out) {
+    rec_lo_ = lo; rec_hi_ = hi; lo_out_ = lo_out; hi_out_ = hi_out;
+  }
+
+  /// @brief Brute-force traversal of every cell of slabs [k0, k1) in z, y, x order (§2.2.3).
+  /// With `trim`, cells in the parts of a row where all four sample rows around it are constant
+  /// and equal are skipped without being examined (the row trimming of flying edges).
+  void tileSlabs(int64_t k0, int64_t k1, McStats& st, bool trim) {
+    if (grid_.empty() || k0 >= k1) return;
+    const size_t plane = size_t(grid_.gx * grid_.gy);
+    std::vector<uint8_t> in_lo(plane), in_hi(plane);
+    std::vector<RowInfo> ri_lo(size_t(grid_.gy)), ri_hi(size_t(grid_.gy));
+    fillInside(k0, in_lo, trim ? &ri_lo : nullptr);
+    const int64_t gx = grid_.gx, cx = grid_.cx();
+    for (int64_t gk = k0; gk < k1; ++gk) {
+      fillInside(gk + 1, in_hi, trim ? &ri_hi : nullptr);
+      for (int64_t gj = 0; gj + 1 < grid_.gy; ++gj) {
+        int64_t i_begin = 0, i_end = cx;
+        if (trim) {
+          const RowInfo* r[4] = {&ri_lo[size_t(gj)], &ri_lo[size_t(gj + 1)], &ri_hi[size_t(gj)], &ri_hi[size_t(gj + 1)]};
+          bool first_eq = true, last_eq = true;
+          int64_t lo = cx, hi = 0;
+          for (const RowInfo* q : r) {
+            first_eq &= q->first == r[0]->first;
+            last_eq &= q->last == r[0]->last;
+            lo = std::min<int64_t>(lo, q->lo);
+            hi = std::max<int64_t>(hi, q->hi);
+          }
+          i_begin = first_eq ? lo : 0;
+          i_end = last_eq ? hi : cx;
+        }
+        const uint8_t* a = in_lo.data() + gj * gx;
+        const uint8_t* b = a + gx;
+        const uint8_t* c = in_hi.data() + gj * gx;
+        const uint8_t* d = c + gx;
+        for (int64_t gi = i_begin; gi < i_end; ++gi) {
+          const unsigned cs = unsigned(a[gi]) | unsigned(a[gi + 1]) << 1 | unsigned(b[gi]) << 2 |
+                              unsigned(b[gi + 1]) << 3 | unsigned(c[gi]) << 4 | unsigned(c[gi + 1]) << 5 |
+                              unsigned(d[gi]) << 6 | unsigned(d[gi + 1]) << 7;
+          ++st.cells_visited;
+          if (cs == 0 || cs == 255) continue;
+          tileCell(gi, gj, gk, uint8_t(cs), nullptr, st);
+        }
+      }
+      std::swap(in_lo, in_hi);
+      std::swap(ri_lo, ri_hi);
+    }
+  }
+
+  /// @brief Tiles the cells set in `mask` (a CellMask of this grid), in z, y, x order, so the
+  /// output is the brute-force output restricted to those cells.
+  void tileMask(const CellMask& mask, McStats& st) {
+    for (int64_t gk = 0; gk < mask.cz(); ++gk) {
+      if (mask.slabEmpty(gk)) continue;
+      for (int64_t gj = 0; gj < mask.cy(); ++gj) {
+        const uint64_t* row = mask.row(gj, gk);
+        for (int64_t w = 0; w < mask.wordsPerRow(); ++w) {
+          for (uint64_t bits = row[w]; bits; bits &= bits - 1) {
+            const int64_t gi = w * 64 + __builtin_ctzll(bits);
+            tileCellAt(gi, gj, gk, st);
+          }
+        }
+      }
+    }
+  }
+
+  /// Examines and tiles one cell (counted as visited).
+  void tileCellAt(int64_t gi, int64_t gj, int64_t gk, McStats& st) {
+    double v[8];
+    unsigned cs = 0;
+    for (int n = 0; n < 8; ++n) {
+      const auto& o = kMcVertexOffset[size_t(n)];
+      v[n] = value(gi + o[0], gj + o[1], gk + o[2]);
+      cs |= unsigned(v[n] >= tau_) << n;
+    }
+    ++st.cells_visited;
+    if (cs == 0 || cs == 255) return;
+    tileCell(gi, gj, gk, uint8_t(cs), v, st);
+  }
+
+  /// The case of cell (gi, gj, gk) (0 ... 255) without tiling it.
+  uint8_t caseOf(int64_t gi, int64_t gj, int64_t gk) const {
+    unsigned cs = 0;
+    for (int n = 0; n < 8; ++n) {
+      const auto& o = kMcVertexOffset[size_t(n)];
+      cs |= unsigned(value(gi + o[0], gj + o[1], gk + o[2]) >= tau_) << n;
+    }
+    return uint8_t(cs);
+  }
+
+  /// Sample at grid point g (voxel g - pad); -infinity on the virtual shell.
+  double value(int64_t gi, int64_t gj, int64_t gk) const {
+    const int64_t i = gi - grid_.pad, j = gj - grid_.pad, k = gk - grid_.pad;
+    if (!real(i, j, k)) return -std::numeric_limits<double>::infinity();
+    return double(vol_.at(i, j, k));
+  }
+
+  /// Sets counts in st; computes mesh normals if asked for.
+  void finish(McStats& st, bool mesh_normals = true) {
+    if (mesh_normals && opt_.normals == McOptions::Normals::mesh) mesh_.computeVertexNormals();
+    st.triangles = mesh_.numTriangles();
+    st.vertices = mesh_.numVertices();
+  }
+
+ private:
+  struct RowInfo {
+    int32_t lo = 0, hi = 0;  ///< cells [lo, hi) hold every x crossing of the row
+    uint8_t first = 0, last = 0;
+  };
+
+  bool real(int64_t i, int64_t j, int64_t k) const {
+    return i >= 0 && j >= 0 && k >= 0 && i < vol_.nx() && j < vol_.ny() && k < vol_.nz();
+  }
+
+  void fillInside(int64_t gk, std::vector<uint8_t>& flags, std::vector<RowInfo>* rows) const {
+    const int64_t k = gk - grid_.pad, pad = grid_.pad, gx = grid_.gx;
+    const bool kreal = k >= 0 && k < vol_.nz();
+    for (int64_t gj = 0; gj < grid_.gy; ++gj) {
+      const int64_t j = gj - pad;
+      uint8_t* f = flags.data() + gj * gx;
+      if (!kreal || j < 0 || j >= vol_.ny()) {
+        std::fill(f, f + gx, uint8_t(0));
+      } else {
+        const T* src = &vol_.at(0, j, k);
+        if (pad) f[0] = f[gx - 1] = 0;
+        for (int64_t i = 0; i < vol_.nx(); ++i) f[i + pad] = double(src[i]) >= tau_ ? 1 : 0;
+      }
+      if (rows) {
+        RowInfo& r = (*rows)[size_t(gj)];
+        r.first = f[0];
+        r.last = f[gx - 1];
+        int64_t lo = gx - 1, hi = 0;
+        for (int64_t i = 0; i + 1 < gx; ++i)
+          if (f[i] != f[i + 1]) { lo = i; break; }
+        for (int64_t i = gx - 2; i >= lo; --i)
+          if (f[i] != f[i + 1]) { hi = i + 1; break; }
+        r.lo = int32_t(lo);
+        r.hi = int32_t(hi);
+      }
+    }
+  }
+
+  void tileCell(int64_t gi, int64_t gj, int64_t gk, uint8_t cs, const double* vals, McStats& st) {
+    ++st.transverse_cells;
+    uint32_t v[12];
+    const uint16_t used = used_edges_[cs];
+    for (int e = 0; e < 12; ++e)
+      if ((used >> e) & 1) v[e] = edgeVertex(gi, gj, gk, e);
+    const int8_t* edges;
+    int ntri;
+    if (const uint8_t amb = ambiguous_[cs]) {
+      ++st.ambiguous_cells;
+      double local[8];
+      if (!vals) {
+        for (int n = 0; n < 8; ++n) {
+          const auto& o = kMcVertexOffset[size_t(n)];
+          local[n] = value(gi + o[0], gj + o[1], gk + o[2]);
+        }
+        vals = local;
+      }
+      const auto& faces = mcFaceVertices();
+      uint8_t connect = 0;
+      for (int f = 0; f < 6; ++f) {
+        if (!((amb >> f) & 1)) continue;
+        const auto& q = faces[size_t(f)];
+        const double a = vals[q[0]], b = vals[q[1]], c = vals[q[2]], d = vals[q[3]];
+        const double g = opt_.ambiguity == McOptions::Ambiguity::facial ? mcFacialAverage(a, b, c, d)
+                                                                        : mcAsymptoticDecider(a, b, c, d);
+        if (g >= tau_) connect |= uint8_t(1u << f);
+      }
+      const McSubcase& sc = mcSubcase(cs, connect);
+      edges = sc.edges;
+      ntri = sc.ntri;
+    } else {
+      const McCase& mc = table_[cs];
+      edges = mc.edges;
+      ntri = mc.ntri;
+    }
+    for (int t = 0; t < ntri; ++t) {
+      uint32_t a = v[edges[3 * t]], b = v[edges[3 * t + 1]], d = v[edges[3 * t + 2]];
+      if (flip_) std::swap(b, d);
+      mesh_.addTriangle(a, b, d);
+    }
+  }
+
+  /// Index of the vertex on edge e of cell (gi, gj, gk), creating it on first use. The caches
+  /// hold (stamp << 32 | index) with stamp = plane (x, y edges) or slab (z edges) + 1, so they
+  /// never need clearing and cells may arrive in any z, y, x-ordered subset.
+  uint32_t edgeVertex(int64_t gi, int64_t gj, int64_t gk, int e) {
+    const auto& o = kMcVertexOffset[size_t(kMcEdgeVertices[size_t(e)][0])];
+    const int64_t ai = gi + o[0], aj = gj + o[1], ak = gk + o[2];
+    const int axis = kMcEdgeAxis[size_t(e)];
+    const size_t slot = size_t(aj * grid_.gx + ai);
+    uint64_t* entry;
+    uint64_t stamp;
+    if (axis == 2) {
+      entry = &zc_[slot];
+      stamp = uint64_t(gk + 1);
+    } else {
+      entry = axis == 0 ? &xc_[size_t(ak & 1)][slot] : &yc_[size_t(ak & 1)][slot];
+      stamp = uint64_t(ak + 1);
+    }
+    if ((*entry >> 32) == stamp) return uint32_t(*entry);
+    const uint32_t idx = makeVertex(ai - grid_.pad, aj - grid_.pad, ak - grid_.pad, axis);
+    *entry = stamp << 32 | idx;
+    if (axis != 2) {
+      if (lo_out_ && ak == rec_lo_) lo_out_->push_back({uint64_t(slot) * 2 + uint64_t(axis), idx});
+      if (hi_out_ && ak == rec_hi_) hi_out_->push_back({uint64_t(slot) * 2 + uint64_t(axis), idx});
+    }
+    return idx;
+  }
+
+  /// Creates the vertex on the grid edge from voxel a = (i, j, k) to a + unit(axis).
+  uint32_t makeVertex(int64_t i, int64_t j, int64_t k, int axis) {
+    if (mesh_.numVertices() >= size_t(kNoVertex))
+      throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
+    int64_t b[3] = {i, j, k};
+    b[axis] += 1;
+    const bool a_real = real(i, j, k), b_real = real(b[0], b[1], b[2]);
+    double t;
+    Vec3 n;
+    Vec3 dir;  // outward direction along the edge in world space, unit
+    dir[axis] = axis_sign_[axis];
+    if (!a_real) {  // a is shell (-inf, outside), b is inside: the vertex sits on b
+      t = 1;
+      n = -dir;
+    } else if (!b_real) {  // b is shell
+      t = 0;
+      n = dir;
+    } else {
+      const double va = double(vol_.at(i, j, k)), vb = double(vol_.at(b[0], b[1], b[2]));
+      // Exactly one end is inside (>= tau), so va != vb and t lies in [0, 1).
+      t = std::clamp((tau_ - va) / (vb - va), 0.0, 1.0);
+      if (opt_.normals == McOptions::Normals::gradient) {
+        const Vec3 g = vol_.gradient(i, j, k) * (1 - t) + vol_.gradient(b[0], b[1], b[2]) * t;
+        n = normalize(-g);
+        if (n == Vec3{}) n = va >= tau_ ? dir : -dir;
+      }
+    }
+    Vec3 p{double(i), double(j), double(k)};
+    p[axis] += t;
+    mesh_.addVertex(vol_.indexToWorld(p));
+    if (opt_.normals == McOptions::Normals::gradient) mesh_.addNormal(n);
+    return uint32_t(mesh_.numVertices() - 1);
+  }
+
+  const Volume<T>& vol_;
+  const double tau_;
+  const McOptions opt_;
+  const CellGrid grid_;
+  Mesh& mesh_;
+  const std::array<McCase, 256>& table_;
+  bool flip_ = false;
+  double axis_sign_[3] = {1, 1, 1};
+  std::array<uint16_t, 256> used_edges_{};
+  std::array<uint8_t, 256> ambiguous_{};
+  std::vector<uint64_t> xc_[2], yc_[2], zc_;
+  int64_t rec_lo_ = -1, rec_hi_ = -1;
+  std::vector<PlaneVertex>*lo_out_ = nullptr, *hi_out_ = nullptr;
+};
+
+}  // namespace voxlab::isosurface::detail

@@ -1,0 +1,336 @@
+// The acceleration traversals of thesis §2.4-2.5 and iso.fast against brute-force marching cubes:
+// identical meshes (the shared tiler), the counter claims (index visits exactly the transverse
+// cells on 8-bit data, the octree fewer cells than brute force, BONO node counts as the thesis's
+// place[] loop), the ambiguity sub-cases, and iso.fast's thread-count independence.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+#include <tuple>
+#include <vector>
+
+#include "isosurface/cell_index.h"
+#include "isosurface/chain_of_cubes.h"
+#include "isosurface/fast.h"
+#include "isosurface/marching_cubes.h"
+#include "isosurface/mc_subcases.h"
+#include "isosurface/mc_tables.h"
+#include "isosurface/octree.h"
+#include "metrics/mesh_topology.h"
+
+using namespace voxlab;
+using namespace voxlab::isosurface;
+
+namespace {
+
+template <class T>
+Volume<T> noise(int64_t n, uint32_t seed, double lo, double hi) {
+  Volume<T> v(n, n + 1, n + 2);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  for (auto& x : v.values()) x = T(u(rng));
+  return v;
+}
+
+Volume<float> sphere(int64_t n, double r) {
+  Volume<float> v(n, n, n);
+  const double c = 0.5 * double(n - 1);
+  for (int64_t k = 0; k < n; ++k)
+    for (int64_t j = 0; j < n; ++j)
+      for (int64_t i = 0; i < n; ++i)
+        v.at(i, j, k) = float(r - std::sqrt((i - c) * (i - c) + (j - c) * (j - c) + (k - c) * (k - c)));
+  return v;
+}
+
+void expectSameMesh(const Mesh& a, const Mesh& b) {
+  EXPECT_EQ(a.positions, b.positions);
+  EXPECT_EQ(a.normals, b.normals);
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
+/// Triangles as sorted position triples, rotated to start at the smallest corner: the same
+/// surface whatever the vertex numbering.
+std::vector<std::array<float, 9>> canonicalTriangles(const Mesh& m) {
+  std::vector<std::array<float, 9>> out;
+  for (size_t t = 0; t < m.numTriangles(); ++t) {
+    std::array<std::array<float, 3>, 3> p;
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d) p[size_t(c)][size_t(d)] = m.positions[3 * m.triangles[3 * t + size_t(c)] + size_t(d)];
+    const size_t s = size_t(std::min_element(p.begin(), p.end()) - p.begin());
+    std::array<float, 9> q;
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d) q[size_t(3 * c + d)] = p[(s + size_t(c)) % 3][size_t(d)];
+    out.push_back(q);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Vec3 edgeMid(int e) {
+  const auto& ev = kMcEdgeVertices[size_t(e)];
+  Vec3 p;
+  for (int v : ev)
+    for (int d = 0; d < 3; ++d) p[d] += 0.5 * kMcVertexOffset[size_t(v)][size_t(d)];
+  return p;
+}
+
+Vec3 areaVector(const int8_t* edges, int ntri) {
+  Vec3 s;
+  for (int t = 0; t < ntri; ++t)
+    s += cross(edgeMid(edges[3 * t + 1]) - edgeMid(edges[3 * t]), edgeMid(edges[3 * t + 2]) - edgeMid(edges[3 * t]));
+  return s;
+}
+
+const McOptions::Ambiguity kModes[] = {McOptions::Ambiguity::none, McOptions::Ambiguity::facial,
+                                       McOptions::Ambiguity::asymptotic};
+
+}  // namespace
+
+TEST(McSubcases, AmbiguousFacesAreTheDiagonalOnes) {
+  // Case 5 (vertices 0 and 2 inside) has no diagonal face; case 9 (0 and 3) has face z=0.
+  EXPECT_EQ(mcAmbiguousFaces(0x05), 0);
+  EXPECT_EQ(mcAmbiguousFaces(0x09), 1 << 4);
+  EXPECT_EQ(mcAmbiguousFaces(105), 0x3f);  // the checkerboard: all six faces
+  for (int c = 0; c < 256; ++c) EXPECT_EQ(mcAmbiguousFaces(uint8_t(c)), mcAmbiguousFaces(uint8_t(255 - c))) << c;
+}
+
+TEST(McSubcases, TracedTilingsMatchTheTableWhereNothingIsAmbiguous) {
+  const auto& table = mcCaseTable();
+  for (int c = 1; c < 255; ++c) {
+    if (mcAmbiguousFaces(uint8_t(c))) continue;
+    SCOPED_TRACE(c);
+    const McSubcase sc = mcTraceSubcase(uint8_t(c), 0);
+    // Same edge points, same orientation (area vectors agree in direction; for cases whose
+    // loops close inside, e.g. two opposite corners, compare the per-loop sums via the total).
+    uint16_t used = 0;
+    for (int t = 0; t < 3 * sc.ntri; ++t) used |= uint16_t(1u << sc.edges[t]);
+    EXPECT_EQ(used, mcTransverseEdges(uint8_t(c)));
+    const Vec3 a = areaVector(sc.edges, sc.ntri), b = areaVector(table[size_t(c)].edges, table[size_t(c)].ntri);
+    if (length(b) > 1e-9) EXPECT_GT(dot(a, b), 0.0);
+  }
+}
+
+TEST(McSubcases, ComplementaryDecisionsGiveOppositeOrientation) {
+  // Case c with its inside corners connected on a face is the complement 255-c with them
+  // separated there; the two tilings are the same surface, reversed.
+  for (int c = 1; c < 255; ++c) {
+    const uint8_t amb = mcAmbiguousFaces(uint8_t(c));
+    if (!amb) continue;
+    for (int m = 0; m < 64; ++m) {
+      if (m & ~amb) continue;
+      const McSubcase a = mcTraceSubcase(uint8_t(c), uint8_t(m));
+      const McSubcase b = mcTraceSubcase(uint8_t(255 - c), uint8_t(amb & ~m));
+      ASSERT_EQ(a.ntri, b.ntri) << c << " " << m;
+      const Vec3 va = areaVector(a.edges, a.ntri), vb = areaVector(b.edges, b.ntri);
+      EXPECT_NEAR(va.x, -vb.x, 1e-9);
+      EXPECT_NEAR(va.y, -vb.y, 1e-9);
+      EXPECT_NEAR(va.z, -vb.z, 1e-9);
+    }
+  }
+}
+
+TEST(Ambiguity, FaceDecisionsCloseTheSurfaceOnNoise) {
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    const Volume<float> v = noise<float>(20, seed, 0, 1);
+    McOptions o;
+    o.shell = true;
+    McStats plain_st;
+    const auto plain = meshTopology(marchingCubes(v, 0.5, o, &plain_st));
+    for (auto mode : {McOptions::Ambiguity::facial, McOptions::Ambiguity::asymptotic}) {
+      o.ambiguity = mode;
+      McStats st;
+      const auto rep = meshTopology(marchingCubes(v, 0.5, o, &st));
+      EXPECT_EQ(rep.boundary_edges, 0u) << seed;
+      EXPECT_EQ(rep.inconsistent_edges, 0u) << seed;
+      EXPECT_GT(st.ambiguous_cells, 0u);
+      EXPECT_EQ(st.transverse_cells, plain_st.transverse_cells);
+      EXPECT_NE(st.triangles, plain_st.triangles);
+    }
+    o.ambiguity = McOptions::Ambiguity::none;
+    EXPECT_EQ(plain_st.ambiguous_cells, 0u);
+    // The library's plain table separates the inside corners of every ambiguous face (cases 61
+    // and 111 retiled, see mc_tables.h), so it is closed too, but with another topology.
+    EXPECT_EQ(plain.boundary_edges, 0u) << seed;
+  }
+}
+
+TEST(Octree, NodeCountIsTheThesisFormula) {
+  for (auto dims : {std::array<int64_t, 3>{256, 256, 113}, {2, 2, 2}, {3, 3, 3}, {33, 17, 5}, {64, 64, 64}, {65, 9, 130}}) {
+    for (bool shell : {false, true}) {
+      Volume<uint8_t> v(dims[0], dims[1], dims[2]);
+      const BonoOctree t = BonoOctree::build(AnyVolume(v), shell);
+      EXPECT_EQ(t.numNodes(), BonoOctree::thesisNodeCount(t.grid())) << dims[0] << "x" << dims[1] << "x" << dims[2];
+      EXPECT_GT(t.numLeaves(), 0u);
+    }
+  }
+  // The thesis's example: CThead with a shell is 258 x 258 x 115 points, ranges 256, 256, 113,
+  // k = 8, so depth 9 (root plus levels for k = 8 ... 1).
+  Volume<uint16_t> ct(256, 256, 113);
+  const BonoOctree t = BonoOctree::build(AnyVolume(ct), true);
+  EXPECT_EQ(t.depth(), 9);
+  EXPECT_LT(t.bytes(), ct.bytes());  // "the space required never exceeds the size of the data set"
+}
+
+template <class T>
+void expectTraversalsMatchBruteForce(const Volume<T>& v, double tau) {
+  const AnyVolume av(v);
+  for (bool shell : {false, true}) {
+    const BonoOctree tree = BonoOctree::build(av, shell);
+    const CellIndex index = CellIndex::build(av, shell, 256);
+    for (auto mode : kModes) {
+      SCOPED_TRACE(testing::Message() << "tau " << tau << " shell " << shell << " mode " << int(mode));
+      McOptions o;
+      o.shell = shell;
+      o.ambiguity = mode;
+      McStats mc, oc, ix, ch;
+      OctreeQueryStats oq;
+      IndexQueryStats iq;
+      const Mesh ref = marchingCubes(v, tau, o, &mc);
+      expectSameMesh(extractOctree(tree, av, tau, o, &oc, &oq), ref);
+      expectSameMesh(extractIndexed(index, av, tau, o, &ix, &iq), ref);
+      ChainOptions co;
+      co.seed_mode = ChainOptions::Seeds::scan;
+      expectSameMesh(extractChain(av, tau, o, co, &ch), ref);
+      EXPECT_EQ(oc.transverse_cells, mc.transverse_cells);
+      EXPECT_EQ(ix.transverse_cells, mc.transverse_cells);
+      EXPECT_EQ(ch.transverse_cells, mc.transverse_cells);
+      EXPECT_LE(oc.cells_visited, mc.cells_visited);
+      EXPECT_EQ(oq.candidate_cells, oc.cells_visited);
+      EXPECT_EQ(iq.candidate_cells, ix.cells_visited);
+      // Fully indexed integer data: the candidates are exactly the transverse cells.
+      if (index.full()) EXPECT_EQ(ix.cells_visited, mc.transverse_cells);
+      // Chain of cubes examines only transverse cells once tracking (scan seeds examine all).
+      EXPECT_EQ(ch.cells_visited, mc.transverse_cells);
+    }
+  }
+}
+
+TEST(Traversals, IdenticalMeshesOnNoiseAndSpheres) {
+  const Volume<uint8_t> n8 = noise<uint8_t>(14, 7, 0, 256);
+  for (double tau : {0.0, 1.0, 99.5, 128.0, 200.0, 255.0, 300.0}) expectTraversalsMatchBruteForce(n8, tau);
+  const Volume<float> nf = noise<float>(12, 8, -1, 1);
+  for (double tau : {-0.5, 0.0, 0.25}) expectTraversalsMatchBruteForce(nf, tau);
+  const Volume<uint16_t> n12 = noise<uint16_t>(12, 9, 0, 4096);
+  for (double tau : {400.0, 2047.5}) expectTraversalsMatchBruteForce(n12, tau);
+  expectTraversalsMatchBruteForce(sphere(24, 9.5), 0.0);
+}
+
+TEST(Index, FullIndexVisitsExactlyTheTransverseCellsOn8BitData) {
+  // 8-bit sphere-like data (smooth, so most cells are far from any threshold).
+  Volume<uint8_t> v(40, 40, 40);
+  for (int64_t k = 0; k < 40; ++k)
+    for (int64_t j = 0; j < 40; ++j)
+      for (int64_t i = 0; i < 40; ++i)
+        v.at(i, j, k) = uint8_t(std::clamp(255.0 - 12.0 * std::sqrt(double((i - 20) * (i - 20) + (j - 19) * (j - 19) + (k - 21) * (k - 21))), 0.0, 255.0));
+  const AnyVolume av(v);
+  const CellIndex idx = CellIndex::build(av, false, 256);
+  ASSERT_TRUE(idx.full());
+  for (double tau = 0; tau <= 256; tau += 7.25) {
+    McStats mc, ix;
+    marchingCubes(v, tau, {}, &mc);
+    extractIndexed(idx, av, tau, {}, &ix);
+    EXPECT_EQ(ix.cells_visited, mc.transverse_cells) << tau;
+  }
+  // With fewer buckets than grey levels the index is a superset.
+  const CellIndex coarse = CellIndex::build(av, false, 16);
+  EXPECT_FALSE(coarse.full());
+  McStats mc, ix;
+  marchingCubes(v, 130, {}, &mc);
+  extractIndexed(coarse, av, 130, {}, &ix);
+  EXPECT_GT(ix.cells_visited, mc.transverse_cells);
+  EXPECT_LT(ix.cells_visited, mc.cells_visited);
+}
+
+TEST(Octree, VisitsFewerCellsThanBruteForce) {
+  const Volume<float> v = sphere(48, 15);
+  const BonoOctree tree = BonoOctree::build(AnyVolume(v), true);
+  McOptions o;
+  o.shell = true;
+  McStats mc, oc;
+  OctreeQueryStats q;
+  marchingCubes(v, 0, o, &mc);
+  extractOctree(tree, AnyVolume(v), 0, o, &oc, &q);
+  EXPECT_LT(oc.cells_visited * 4, mc.cells_visited);
+  EXPECT_GE(oc.cells_visited, mc.transverse_cells);
+  EXPECT_LT(q.nodes_visited, tree.numNodes());
+}
+
+TEST(ChainOfCubes, TracksOneSurfaceAndReportsWhatItMissed) {
+  // Two separate spheres: a ray from the centre along +x finds only the one on the right.
+  Volume<float> v(48, 24, 24);
+  for (int64_t k = 0; k < 24; ++k)
+    for (int64_t j = 0; j < 24; ++j)
+      for (int64_t i = 0; i < 48; ++i) {
+        const double d1 = std::sqrt((i - 12.0) * (i - 12.0) + (j - 11.5) * (j - 11.5) + (k - 11.5) * (k - 11.5));
+        const double d2 = std::sqrt((i - 35.0) * (i - 35.0) + (j - 11.5) * (j - 11.5) + (k - 11.5) * (k - 11.5));
+        v.at(i, j, k) = float(7.3 - std::min(d1, d2));
+      }
+  const AnyVolume av(v);
+  ChainOptions co;  // ray
+  McStats st, mc;
+  ChainStats cs;
+  const Mesh m = extractChain(av, 0, {}, co, &st, &cs);
+  marchingCubes(v, 0, {}, &mc);
+  EXPECT_EQ(cs.seed_cells, 1u);
+  EXPECT_GT(st.transverse_cells, mc.transverse_cells / 3);
+  EXPECT_LT(st.transverse_cells, mc.transverse_cells);
+  EXPECT_EQ(meshTopology(m).components, 1u);
+  EXPECT_TRUE(meshTopology(m).watertight);
+  const CellMask reached = trackSurface(av, 0, false, co);
+  EXPECT_EQ(reached.count(), cs.tracked_cells);
+  const MissedReport rep = missedByTracking(av, 0, false, reached);
+  EXPECT_EQ(rep.missed_components, 1u);
+  EXPECT_EQ(rep.missed_cells + cs.tracked_cells, mc.transverse_cells);
+  // A given seed on the left sphere's surface finds the left one.
+  co.seed_mode = ChainOptions::Seeds::given;
+  co.seeds = {{19, 11, 11}};
+  ChainStats cl;
+  extractChain(av, 0, {}, co, nullptr, &cl);
+  EXPECT_EQ(cl.seed_cells, 1u);
+  EXPECT_EQ(cl.tracked_cells + cs.tracked_cells, mc.transverse_cells);
+}
+
+TEST(Fast, SameTrianglesAsMarchingCubesAndIndependentOfThreads) {
+  const Volume<float> nf = noise<float>(30, 11, 0, 1);
+  const Volume<float> sp = sphere(40, 13.2);
+  for (const Volume<float>* v : {&nf, &sp}) {
+    for (auto mode : kModes) {
+      for (bool shell : {false, true}) {
+        FastOptions fo;
+        fo.mc.shell = shell;
+        fo.mc.ambiguity = mode;
+        fo.chunk_slabs = 3;
+        const Mesh ref = marchingCubes(*v, 0.5 * (v == &nf) , fo.mc);
+        Mesh one, two;
+        FastStats s1, s2;
+        {
+          tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+          one = fastExtract(AnyVolume(*v), 0.5 * (v == &nf), fo, &s1);
+        }
+        {
+          tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+          two = fastExtract(AnyVolume(*v), 0.5 * (v == &nf), fo, &s2);
+        }
+        expectSameMesh(one, two);
+        EXPECT_EQ(one.numVertices(), ref.numVertices());
+        EXPECT_EQ(canonicalTriangles(one), canonicalTriangles(ref));
+        EXPECT_GT(s1.merged_vertices, 0u);
+        EXPECT_EQ(s1.mc.transverse_cells, s2.mc.transverse_cells);
+        // Trimming examines no more cells than brute force.
+        McStats mc;
+        marchingCubes(*v, 0.5 * (v == &nf), fo.mc, &mc);
+        EXPECT_LE(s1.mc.cells_visited, mc.cells_visited);
+        EXPECT_EQ(s1.mc.transverse_cells, mc.transverse_cells);
+      }
+    }
+  }
+  // On the sphere, trimming skips most of the empty space.
+  McStats mc;
+  FastStats fs;
+  marchingCubes(sp, 0, {}, &mc);
+  fastExtract(AnyVolume(sp), 0, {}, &fs);
+  EXPECT_LT(fs.mc.cells_visited * 2, mc.cells_visited);
+}
