@@ -1,0 +1,76 @@
+// Marching Cubes 33 lookup tables (internal to mc33.cpp and its tests): derived at start-up
+// from the topological rules documented in isosurface/mc33.h, not transcribed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace voxlab::isosurface::mc33detail {
+
+/// Vertex id 12 in a tiling: the cell's interior vertex.
+inline constexpr uint8_t kInterior = 12;
+/// Most triangles of any tiling (13.4: a 12-gon fanned around the interior vertex).
+inline constexpr int kMaxTriangles = 12;
+
+/// One tiling: `ntri` triangles, vertex ids 0..11 (cube edges) or 12 (interior vertex).
+struct Tiling {
+  uint8_t ntri = 0;
+  bool needs_interior = false;
+  uint8_t verts[3 * kMaxTriangles] = {};
+};
+
+/// An ambiguous face of a case: its inside diagonal (in0, in1) and outside diagonal.
+struct AmbiguousFace {
+  uint8_t face = 0;  ///< face id 0..5: x=0, x=1, y=0, y=1, z=0, z=1
+  uint8_t in0 = 0, in1 = 0, out0 = 0, out1 = 0;
+};
+
+/// @brief The interior (z-sweep) tests. Line l (0..3) is the vertical cube edge from vertex l
+/// (z = 0) to vertex l + 4 (z = 1). Bit b of a sweep mask:
+///  0: inside  cross-section diagonal lines {0, 3} joined at some 0 < z < 1
+///  1: inside  cross-section diagonal lines {1, 2} joined
+///  2: outside cross-section diagonal lines {0, 3} joined
+///  3: outside cross-section diagonal lines {1, 2} joined
+inline constexpr int kSweepLines[4][4] = {{0, 3, 1, 2}, {1, 2, 0, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}};
+inline constexpr bool kSweepInside[4] = {true, true, false, false};
+
+/// Per (case, ambiguous-face results): which interior tests matter, and the tiling per outcome.
+struct Entry {
+  uint8_t sweep_mask = 0;        ///< interior tests that could join two boundary regions
+  uint16_t tiling[16] = {};      ///< index into Tables::tilings by (outcome bits & sweep_mask)
+};
+
+struct CaseInfo {
+  uint8_t namb = 0;              ///< number of ambiguous faces
+  AmbiguousFace amb[6];
+  uint32_t entry_base = 0;       ///< first entry; entry index = base + face-result bits
+  bool simple = false;           ///< no ambiguous face and no interior test: plain MC tiling
+};
+
+/// Build statistics, checked by the tests.
+struct BuildReport {
+  uint32_t entries = 0, tilings = 0;
+  uint32_t tunnels = 0;           ///< (case, faces, outcome) combinations that build a tube
+  uint32_t interior_fans = 0;     ///< polygons of >= 8 vertices fanned around the interior vertex
+  uint32_t disk_fallbacks = 0;    ///< polygons < 8 that needed the interior vertex (no valid diagonals)
+  uint32_t tube_fallbacks = 0;    ///< interior joins that could not be realised as one tube
+};
+
+struct Tables {
+  std::array<CaseInfo, 256> cases;
+  std::vector<Entry> entries;
+  std::vector<Tiling> tilings;
+  BuildReport report;
+};
+
+/// The tables, built once (thread-safe static initialisation).
+const Tables& tables();
+
+/// @brief Interior test `bit` (see kSweepLines) on corner values f[i] = v[i] - threshold
+/// (all finite): is there a z in (0, 1) where the cross-section's two diagonal corners on
+/// the given lines have the given sign, the other two the opposite sign, and the diagonal is
+/// joined through the cross-section's saddle? (Maximum of the quadratic saddle numerator.)
+bool sweepJoin(const double f[8], int bit);
+
+}  // namespace voxlab::isosurface::mc33detail
