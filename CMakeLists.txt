@@ -110,3 +110,21 @@ if(VOXLAB_BUILD_BENCH)
     target_link_libraries(${_name} PRIVATE voxlab_driver voxlab_engine benchmark::benchmark)
   endforeach()
 endif()
+
+# --- VTK side-by-side benchmarks (opt-in: -DVOXLAB_WITH_VTK=ON, needs libvtk9-dev) -----------
+# Only bench_isosurface links VTK (vtkMarchingCubes and vtkFlyingEdges3D live in FiltersCore;
+# vtkImageData in CommonDataModel, vtkSMPTools in CommonCore, the pipeline in
+# CommonExecutionModel); it sees VOXLAB_HAVE_VTK. Nothing else changes with the option.
+if(VOXLAB_WITH_VTK)
+  if(NOT VOXLAB_BUILD_BENCH)
+    message(WARNING "VOXLAB_WITH_VTK=ON has no effect without VOXLAB_BUILD_BENCH=ON")
+  else()
+    find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel FiltersCore)
+    message(STATUS "voxlab: VTK ${VTK_VERSION} for bench_isosurface")
+    if(TARGET bench_isosurface)
+      target_link_libraries(bench_isosurface PRIVATE ${VTK_LIBRARIES})
+      target_compile_definitions(bench_isosurface PRIVATE VOXLAB_HAVE_VTK)
+      vtk_module_autoinit(TARGETS bench_isosurface MODULES ${VTK_LIBRARIES})
+    endif()
+  endif()
+endif()

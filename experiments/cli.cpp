@@ -197,7 +197,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (r.skipped) out << " (" << r.skipped << " already done)";
       if (r.failed) out << ", " << r.failed << " FAILED";
       out << " -> " << r.out_dir << "/ (runs.csv, summary.csv";
-      if (c.chart) out << ", chart.png";
+      for (const auto& ch : c.charts) out << ", " << ch.name << ".png";
       for (const auto& t : c.tables) out << ", " << t.name << ".md";
       if (c.write_images) out << ", images/";
       if (c.write_meshes) out << ", meshes/";

@@ -38,10 +38,10 @@ const std::vector<std::string> kStepKeys = {"stage", "label", "params", "inputs"
 const std::vector<std::string> kDatasetKeys = {"stage", "params", "inputs"};
 const std::vector<std::string> kSweepKeys = {"grid", "zip"};
 const std::vector<std::string> kOutputKeys = {"meshes", "images", "chart"};
-const std::vector<std::string> kChartKeys = {"x", "y", "series", "title", "logx", "logy"};
+const std::vector<std::string> kChartKeys = {"name", "x", "y", "series", "title", "logx", "logy", "lines", "where"};
 const std::vector<std::string> kTableKeys = {"name", "title", "notes", "unit", "published_unit",
-                                             "scale", "baseline", "rows"};
-const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale"};
+                                             "scale", "baseline", "rows", "columns"};
+const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale", "step"};
 
 /// Everything the loader needs to locate a node in its source.
 class Loader {
@@ -811,19 +811,46 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
       };
       readBool("meshes", c.write_meshes);
       readBool("images", c.write_images);
-      if (const YAML::Node ch = o["chart"]) {
-        if (!ch.IsMap()) {
-          L.error(ch, "outputs.chart must be a map with x, y and series");
-        } else {
+      if (const YAML::Node chs = o["chart"]) {
+        std::vector<YAML::Node> list;
+        if (chs.IsSequence())
+          for (const auto& ch : chs) list.push_back(ch);
+        else
+          list.push_back(chs);
+        for (size_t ci = 0; ci < list.size(); ++ci) {
+          const YAML::Node ch = list[ci];
+          if (!ch.IsMap()) {
+            L.error(ch, "outputs.chart must be a map with x, y and series (or a list of such maps)");
+            continue;
+          }
           L.checkKeys(ch, kChartKeys, "outputs.chart");
           ChartConfig cc;
+          if (ci > 0) cc.name = "chart_" + std::to_string(ci + 1);
+          if (ch["name"] && ch["name"].IsScalar()) cc.name = ch["name"].Scalar();
+          for (const auto& other : c.charts)
+            if (other.name == cc.name) L.error(ch["name"] ? ch["name"] : ch, "outputs.chart: two charts named '" + cc.name + "'");
           cc.x = checkColumn(ch["x"], "outputs.chart.x");
-          cc.y = checkColumn(ch["y"], "outputs.chart.y");
+          if (ch["y"] && ch["y"].IsSequence()) {
+            for (const auto& y : ch["y"]) cc.ys.push_back(checkColumn(y, "outputs.chart.y"));
+            if (cc.ys.empty()) L.error(ch["y"], "outputs.chart.y: empty list");
+            else cc.y = cc.ys[0];
+          } else {
+            cc.y = checkColumn(ch["y"], "outputs.chart.y");
+          }
           cc.series = ch["series"] ? checkColumn(ch["series"], "outputs.chart.series") : "dataset";
           cc.title = ch["title"] && ch["title"].IsScalar() ? ch["title"].Scalar() : c.title;
           if (ch["logx"]) cc.logx = ch["logx"].as<bool>(true);
           if (ch["logy"]) cc.logy = ch["logy"].as<bool>(false);
-          c.chart = cc;
+          if (ch["lines"]) cc.lines = ch["lines"].as<bool>(false);
+          if (const YAML::Node w = ch["where"]) {
+            if (!w.IsMap()) L.error(w, "outputs.chart.where: expected a map of column: value");
+            else
+              for (auto it = w.begin(); it != w.end(); ++it) {
+                checkColumn(it->first, "outputs.chart.where");
+                cc.where[it->first.Scalar()] = it->second.IsScalar() ? it->second.Scalar() : "";
+              }
+          }
+          c.charts.push_back(cc);
         }
       }
     }
@@ -853,6 +880,22 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
           L.error(t, "table '" + tc.name + "': missing 'rows' list");
           continue;
         }
+        if (const YAML::Node cols = t["columns"]) {
+          if (!cols.IsSequence()) {
+            L.error(cols, "table '" + tc.name + "': 'columns' must be a list of {header, column}");
+          } else {
+            for (const auto& col : cols) {
+              if (!col.IsMap() || !col["column"] || !col["column"].IsScalar()) {
+                L.error(col, "table column: expected {header: ..., column: ...}");
+                continue;
+              }
+              TableColumn tcol;
+              tcol.column = col["column"].Scalar();
+              tcol.header = col["header"] && col["header"].IsScalar() ? col["header"].Scalar() : tcol.column;
+              tc.columns.push_back(tcol);
+            }
+          }
+        }
         for (const auto& r : t["rows"]) {
           if (!r.IsMap()) {
             L.error(r, "table row: expected a map");
@@ -862,7 +905,18 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
           TableRow row;
           row.label = r["label"] && r["label"].IsScalar() ? r["label"].Scalar() : "";
           if (row.label.empty()) L.error(r, "table row: missing 'label'");
-          row.column = checkColumn(r["column"], "table row '" + row.label + "'");
+          if (r["step"] && r["step"].IsScalar()) row.step = r["step"].Scalar();
+          if (!tc.columns.empty()) {
+            // Matrix table: check every column of this row instead of one 'column'.
+            for (const auto& tcol : tc.columns) {
+              std::string name = tcol.column;
+              for (size_t pos; (pos = name.find('$')) != std::string::npos;) name.replace(pos, 1, row.step);
+              if (std::find(columns.begin(), columns.end(), name) == columns.end())
+                L.error(r, "table row '" + row.label + "': unknown column '" + name + "'" + didYouMean(name, columns));
+            }
+          } else {
+            row.column = checkColumn(r["column"], "table row '" + row.label + "'");
+          }
           if (r["published"] && !r["published"].IsNull() && r["published"].Scalar() != "-" &&
               !asDouble(r["published"], row.published))
             L.error(r["published"], "table row '" + row.label + "': 'published' must be a number or '-'");
@@ -971,12 +1025,21 @@ YAML::Node resolvedNode(const Config& c) {
   r["warmups"] = c.warmups;
   r["outputs"]["meshes"] = c.write_meshes;
   r["outputs"]["images"] = c.write_images;
-  if (c.chart) {
-    r["outputs"]["chart"]["x"] = c.chart->x;
-    r["outputs"]["chart"]["y"] = c.chart->y;
-    r["outputs"]["chart"]["series"] = c.chart->series;
-    r["outputs"]["chart"]["logx"] = c.chart->logx;
-    r["outputs"]["chart"]["logy"] = c.chart->logy;
+  for (const auto& ch : c.charts) {
+    YAML::Node n;
+    n["name"] = ch.name;
+    n["x"] = ch.x;
+    if (ch.ys.size() > 1) {
+      for (const auto& y : ch.ys) n["y"].push_back(y);
+    } else {
+      n["y"] = ch.y;
+      n["series"] = ch.series;
+    }
+    n["logx"] = ch.logx;
+    n["logy"] = ch.logy;
+    n["lines"] = ch.lines;
+    for (const auto& [k, v] : ch.where) n["where"][k] = v;
+    r["outputs"]["chart"].push_back(n);
   }
   return r;
 }

@@ -51,9 +51,15 @@ struct Axis {
 };
 
 struct ChartConfig {
+  std::string name = "chart";  ///< output files <name>.png / .svg / .dat / .gp
   std::string x, y, series, title;
+  /// With several y columns each column is one series (e.g. the extract time of each method
+  /// against the threshold) and `series` is ignored; y is then ys[0].
+  std::vector<std::string> ys;
   bool logx = true;
   bool logy = false;
+  bool lines = false;  ///< join each series' points in x order (no Pareto front)
+  std::map<std::string, std::string> where;  ///< only summary rows with these column values
 };
 
 struct TableRow {
@@ -63,6 +69,12 @@ struct TableRow {
   double published = std::nan("");
   std::string baseline;                      ///< label of the row ratios are taken to
   double scale = std::nan("");               ///< overrides the table's scale
+  std::string step;                          ///< matrix tables: replaces '$' in column templates
+};
+
+/// A column of a matrix table: header and a column name in which '$' stands for the row's step.
+struct TableColumn {
+  std::string header, column;
 };
 
 struct TableConfig {
@@ -70,6 +82,9 @@ struct TableConfig {
   double scale = 1.0;  ///< multiplies our value (e.g. 0.001 for ms -> s)
   std::string baseline;
   std::vector<TableRow> rows;
+  /// Non-empty: a matrix of our values (rows x these columns, no published values), e.g. the
+  /// topology of every method's mesh per data set.
+  std::vector<TableColumn> columns;
 };
 
 struct Config {
@@ -84,7 +99,7 @@ struct Config {
   std::vector<const Axis*> axes() const;
   int repeats = 1, warmups = 0;
   bool write_meshes = false, write_images = true;
-  std::optional<ChartConfig> chart;
+  std::vector<ChartConfig> charts;
   std::vector<TableConfig> tables;
   YAML::Node effective;  ///< the config after overrides (quick:, --set), before defaults
 

@@ -129,30 +129,50 @@ std::vector<size_t> paretoFront(const std::vector<ChartPoint>& pts) {
 }
 
 void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary, const std::string& dir) {
+  // Points: (x, y) per row and series; with several y columns each column is a series.
   std::vector<ChartPoint> pts;
-  const std::string xc = summaryColumnFor(ch.x), yc = summaryColumnFor(ch.y), sc = summaryColumnFor(ch.series);
+  const std::string xc = summaryColumnFor(ch.x), sc = summaryColumnFor(ch.series);
+  const bool multi = ch.ys.size() > 1;
+  std::vector<std::string> ycols;
+  if (multi)
+    for (const auto& y : ch.ys) ycols.push_back(summaryColumnFor(y));
+  else
+    ycols.push_back(summaryColumnFor(ch.y));
   for (size_t i = 0; i < summary.rows.size(); ++i) {
-    ChartPoint p;
-    if (!parseNum(summary.cell(i, xc), p.x) || !parseNum(summary.cell(i, yc), p.y)) continue;
-    if ((ch.logx && p.x <= 0) || (ch.logy && p.y <= 0)) continue;
-    p.series = summary.cell(i, sc);
-    p.label = summary.cell(i, "point");
-    pts.push_back(p);
+    bool keep = true;
+    for (const auto& [k, want] : ch.where)
+      if (summary.cell(i, summaryColumnFor(k)) != want) keep = false;
+    if (!keep) continue;
+    for (const auto& yc : ycols) {
+      ChartPoint p;
+      if (!parseNum(summary.cell(i, xc), p.x) || !parseNum(summary.cell(i, yc), p.y)) continue;
+      if ((ch.logx && p.x <= 0) || (ch.logy && p.y <= 0)) continue;
+      p.series = multi ? yc : summary.cell(i, sc);
+      p.label = summary.cell(i, "point");
+      pts.push_back(p);
+    }
   }
+  if (ch.lines)
+    std::stable_sort(pts.begin(), pts.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; });
   std::vector<std::string> series;
   for (const auto& p : pts)
     if (std::find(series.begin(), series.end(), p.series) == series.end()) series.push_back(p.series);
+  const std::string ylabel = multi ? "value" : ycols[0];
   std::ostringstream dat;
-  dat << "# " << ch.x << " " << ch.y << " point\n";
+  dat << "# " << ch.x << " " << (multi ? "y" : ch.y) << " point\n";
   for (const auto& s : series) {
     dat << "# series " << s << "\n";
     for (const auto& p : pts)
       if (p.series == s) dat << num(p.x) << " " << num(p.y) << " " << p.label << "\n";
     dat << "\n\n";
   }
-  dat << "# pareto front\n";
-  for (size_t i : paretoFront(pts)) dat << num(pts[i].x) << " " << num(pts[i].y) << " " << pts[i].label << "\n";
-  writeFileAtomic(dir + "/chart.dat", dat.str());
+  const bool pareto = !ch.lines && !multi;
+  if (pareto) {
+    dat << "# pareto front\n";
+    for (size_t i : paretoFront(pts)) dat << num(pts[i].x) << " " << num(pts[i].y) << " " << pts[i].label << "\n";
+  }
+  const std::string base = ch.name.empty() ? "chart" : ch.name;
+  writeFileAtomic(dir + "/" + base + ".dat", dat.str());
 
   auto quote = [](std::string s) {
     std::string o;
@@ -164,35 +184,94 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   };
   std::ostringstream gp;
   std::string title = ch.title.empty() ? c.experiment : ch.title;
-  gp << "# speed vs accuracy: " << ch.x << " against " << ch.y << " per " << ch.series << "\n";
-  gp << "set title " << quote(title + " — speed vs accuracy") << " noenhanced\n";
+  gp << "# " << (pareto ? "speed vs accuracy: " : "") << ch.x << " against " << (multi ? "several columns" : ch.y)
+     << (multi ? "" : " per " + ch.series) << "\n";
+  gp << "set title " << quote(pareto ? title + " — speed vs accuracy" : title) << " noenhanced\n";
   gp << "set xlabel " << quote(xc + (ch.logx ? " (log)" : "")) << " noenhanced\n";
-  gp << "set ylabel " << quote(yc) << " noenhanced\n";
+  gp << "set ylabel " << quote(ylabel + (ch.logy ? " (log)" : "")) << " noenhanced\n";
   if (ch.logx) gp << "set logscale x\n";
   if (ch.logy) gp << "set logscale y\n";
   gp << "set grid\nset key outside right top noenhanced\n";
+  const std::string file = quote(base + ".dat");
   std::string plot = "plot ";
-  for (size_t i = 0; i < series.size(); ++i)
-    plot += quote("chart.dat") + " index " + std::to_string(i) + " using 1:2 with points pt 7 ps 1.2 title " +
-            quote(ch.series + "=" + series[i]) + ", ";
-  plot += quote("chart.dat") + " index " + std::to_string(series.size()) +
-          " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'";
+  for (size_t i = 0; i < series.size(); ++i) {
+    plot += file + " index " + std::to_string(i) + " using 1:2 with " + (ch.lines ? "linespoints lw 2" : "points") +
+            " pt 7 ps 1.2 title " + quote(multi ? series[i] : ch.series + "=" + series[i]);
+    if (i + 1 < series.size() || pareto) plot += ", ";
+  }
+  if (pareto)
+    plot += file + " index " + std::to_string(series.size()) +
+            " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'";
   if (pts.empty()) plot = "set label 1 'no points with both values' at graph 0.3,0.5\nplot [1:10][0:1] NaN notitle";
-  gp << "set terminal pngcairo size 1000,640 noenhanced\nset output 'chart.png'\n" << plot << "\n";
-  gp << "set terminal svg size 1000,640 noenhanced\nset output 'chart.svg'\n" << plot << "\n";
-  writeFileAtomic(dir + "/chart.gp", gp.str());
+  gp << "set terminal pngcairo size 1000,640 noenhanced\nset output '" << base << ".png'\n" << plot << "\n";
+  gp << "set terminal svg size 1000,640 noenhanced\nset output '" << base << ".svg'\n" << plot << "\n";
+  writeFileAtomic(dir + "/" + base + ".gp", gp.str());
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    std::string cmd = "cd '" + dir + "' && gnuplot chart.gp 2>chart.log";
+    std::string cmd = "cd '" + dir + "' && gnuplot '" + base + ".gp' 2>'" + base + ".log'";
     if (std::system(cmd.c_str()) != 0)
-      std::fprintf(stderr, "voxlab: warning: gnuplot failed (see %s/chart.log)\n", dir.c_str());
+      std::fprintf(stderr, "voxlab: warning: gnuplot failed (see %s/%s.log)\n", dir.c_str(), base.c_str());
     else
-      std::filesystem::remove(dir + "/chart.log");
+      std::filesystem::remove(dir + "/" + base + ".log");
   } else {
-    std::fprintf(stderr, "voxlab: warning: gnuplot not found: wrote %s/chart.gp and chart.dat only\n", dir.c_str());
+    std::fprintf(stderr, "voxlab: warning: gnuplot not found: wrote %s/%s.gp and .dat only\n", dir.c_str(), base.c_str());
   }
 }
 
+namespace {
+
+/// Index of the summary row matching every `where` entry, or -1.
+long matchRow(const TableRow& r, const CsvTable& summary) {
+  for (size_t i = 0; i < summary.rows.size(); ++i) {
+    bool match = true;
+    for (const auto& [k, want] : r.where)
+      if (summary.cell(i, summaryColumnFor(k)) != want) match = false;
+    if (match) return long(i);
+  }
+  return -1;
+}
+
+std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& summary) {
+  std::ostringstream md;
+  md << "# " << (t.title.empty() ? t.name : t.title) << "\n\n";
+  md << "Regenerated by `voxlab run " << c.path << "`; experiment `" << c.experiment << "`.\n\n";
+  md << "| row |";
+  for (const auto& col : t.columns) md << " " << col.header << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < t.columns.size(); ++i) md << "---:|";
+  md << "\n";
+  std::vector<std::string> missing;
+  for (const auto& r : t.rows) {
+    const long i = matchRow(r, summary);
+    const bool ok = i >= 0 && summary.cell(size_t(i), "status") == "ok";
+    if (!ok) missing.push_back(r.label);
+    md << "| " << r.label << " |";
+    for (const auto& col : t.columns) {
+      std::string name = col.column;
+      for (size_t pos; (pos = name.find('$')) != std::string::npos;) name.replace(pos, 1, r.step);
+      double d;
+      const double scale = std::isnan(r.scale) ? t.scale : r.scale;
+      if (ok && parseNum(summary.cell(size_t(i), summaryColumnFor(name)), d)) {
+        const double v = d * scale;
+        if (v == std::floor(v) && std::fabs(v) < 1e15) md << " " << static_cast<long long>(v) << " |";
+        else md << " " << sig(v) << " |";
+      }
+      else md << " – |";
+    }
+    md << "\n";
+  }
+  if (!missing.empty()) {
+    md << "\nNo result (failed or not run) for:";
+    for (const auto& m : missing) md << " " << m << ";";
+    md << " see summary.csv.\n";
+  }
+  if (!t.notes.empty()) md << "\n" << t.notes << "\n";
+  return md.str();
+}
+
+}  // namespace
+
 std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& summary) {
+  if (!t.columns.empty()) return renderMatrix(c, t, summary);
   struct Val {
     double ours = std::nan(""), published = std::nan("");
   };

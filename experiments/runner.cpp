@@ -447,7 +447,7 @@ void writeReports(const Config& c, const std::string& dir) {
   CsvTable runs = readCsv(dir + "/runs.csv");
   CsvTable summary = summarise(c, runs);
   writeFileAtomic(dir + "/summary.csv", formatCsv(summary));
-  if (c.chart) writeChart(c, *c.chart, summary, dir);
+  for (const auto& ch : c.charts) writeChart(c, ch, summary, dir);
   for (const auto& t : c.tables) writeFileAtomic(dir + "/" + t.name + ".md", renderTable(c, t, summary));
 }
 

@@ -1,6 +1,17 @@
 #!/usr/bin/env bash
 # Installs the system packages voxlab needs on Debian 12 (idempotent; run as root).
+#   --with-vtk   also install libvtk9-dev, for the opt-in VTK comparison benchmarks
+#                (cmake -DVOXLAB_WITH_VTK=ON; see experiments/bench/bench_isosurface.cpp).
+#                The default install does not pull in VTK.
 set -euo pipefail
+WITH_VTK=0
+for arg in "$@"; do
+  case "$arg" in
+    --with-vtk) WITH_VTK=1 ;;
+    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    *) echo "install-deps: unknown option $arg (known: --with-vtk)" >&2; exit 2 ;;
+  esac
+done
 PKGS=(
   build-essential cmake ninja-build pkg-config git
   libembree-dev libopenvdb-dev libboost-iostreams-dev libblosc-dev
@@ -8,6 +19,7 @@ PKGS=(
   libopenimageio-dev openimageio-tools libtbb-dev libcli11-dev libfmt-dev
   zlib1g-dev gnuplot-nox
 )
+if [ "$WITH_VTK" -eq 1 ]; then PKGS+=(libvtk9-dev); fi
 missing=()
 for p in "${PKGS[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -191,6 +191,9 @@ void fanAroundInterior(const std::vector<int>& p, std::vector<Tri>& out) {
 /// @brief Tube between boundary cycles P and Q (m + n triangles): a closed strip whose rungs
 /// are allowed and distinct, of minimum total area. P is walked forward and Q backward, so
 /// both keep their boundary orientation.
+constexpr double kFaceRungPenalty = 100.0;
+uint32_t g_face_rung_tubes = 0;
+
 bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, std::vector<Tri>& out) {
   const Geometry& g = geo();
   const int m = int(P.size()), n = int(Q.size());
@@ -208,10 +211,13 @@ bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, std::
       if (ni > m || nj > n) continue;
       const int rp = pi(ni), rq = qj(nj);
       const bool closing = ni == m && nj == n;
-      if (!closing && (used[size_t(rp * n + rq)] || !g.allowed(P[size_t(rp)], Q[size_t(rq)]))) continue;
+      if (!closing && used[size_t(rp * n + rq)]) continue;
       Tri tri = move == 0 ? Tri{uint8_t(P[size_t(pi(i))]), uint8_t(P[size_t(pi(i + 1))]), uint8_t(Q[size_t(qj(j))])}
                           : Tri{uint8_t(Q[size_t(qj(j + 1))]), uint8_t(Q[size_t(qj(j))]), uint8_t(P[size_t(pi(i))])};
-      const double a = g.area(tri[0], tri[1], tri[2]);
+      // A rung between two points of one (ambiguous) cube face is only used where no strip
+      // exists without it (e.g. 7.4.2 around a corner): heavily penalised.
+      const double a = g.area(tri[0], tri[1], tri[2]) +
+                       (closing || g.allowed(P[size_t(rp)], Q[size_t(rq)]) ? 0.0 : kFaceRungPenalty);
       if (!closing) used[size_t(rp * n + rq)] = 1;
       cur.push_back(tri);
       dfs(ni, nj, cost + a);
@@ -221,12 +227,12 @@ bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, std::
   };
   for (s = 0; s < m; ++s)
     for (t = 0; t < n; ++t) {
-      if (!g.allowed(P[size_t(s)], Q[size_t(t)])) continue;
       std::fill(used.begin(), used.end(), 0);
       used[size_t(s * n + t)] = 1;
-      dfs(0, 0, 0.0);
+      dfs(0, 0, g.allowed(P[size_t(s)], Q[size_t(t)]) ? 0.0 : kFaceRungPenalty);
     }
   if (best_tris.empty()) return false;
+  if (best >= kFaceRungPenalty) ++g_face_rung_tubes;
   out.insert(out.end(), best_tris.begin(), best_tris.end());
   return true;
 }
@@ -250,6 +256,8 @@ Tiling mcTiling(unsigned c) {
     tris.push_back({uint8_t(mc.edges[3 * i]), uint8_t(mc.edges[3 * i + 1]), uint8_t(mc.edges[3 * i + 2])});
   return fromTris(tris);
 }
+
+std::string* g_describe = nullptr;
 
 Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned sweep, BuildReport& rep) {
   Topology t = faceTopology(c, ci, facebits);
@@ -282,6 +290,16 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
     const std::array<int, 3> j{int(s), std::min(a, b), std::max(a, b)};
     if (std::find(joins.begin(), joins.end(), j) == joins.end()) joins.push_back(j);
   }
+  if (g_describe) {
+    std::string& d = *g_describe;
+    d += "case " + std::to_string(c) + " faces " + std::to_string(facebits) + " sweep " + std::to_string(sweep) + "\n";
+    for (const Cycle& cy : cycles) {
+      d += "  cycle out " + std::to_string(cy.region[0]) + " in " + std::to_string(cy.region[1]) + ":";
+      for (int e : cy.e) d += " " + std::to_string(e);
+      d += "\n";
+    }
+    for (const auto& j : joins) d += "  join sign " + std::to_string(j[0]) + " " + std::to_string(j[1]) + "-" + std::to_string(j[2]) + "\n";
+  }
   int tube_p = -1, tube_q = -1;
   if (joins.size() == 1) {
     const int s = joins[0][0], ra = joins[0][1], rb = joins[0][2];
@@ -299,6 +317,7 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
     ++rep.tube_fallbacks;
   }
   std::vector<Tri> tris;
+  const uint32_t fb0 = rep.tube_fallbacks;
   if (tube_p >= 0) {
     if (triangulateTube(cycles[size_t(tube_p)].e, cycles[size_t(tube_q)].e, tris)) {
       ++rep.tunnels;
@@ -307,7 +326,12 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
       tube_p = tube_q = -1;
     }
   }
-  if (tube_p < 0 && ci.namb == 0) return mcTiling(c);  // no ambiguity: plain marching cubes
+  const bool failed = rep.tube_fallbacks != fb0 || (!joins.empty() && tube_p < 0);
+  if (tube_p < 0 && ci.namb == 0) {  // no ambiguity: plain marching cubes
+    Tiling tl = mcTiling(c);
+    tl.fallback = failed;
+    return tl;
+  }
   for (size_t k = 0; k < cycles.size(); ++k) {
     if (int(k) == tube_p || int(k) == tube_q) continue;
     const std::vector<int>& p = cycles[k].e;
@@ -319,7 +343,9 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
       ++rep.disk_fallbacks;
     }
   }
-  return fromTris(tris);
+  Tiling tl = fromTris(tris);
+  tl.fallback = failed;
+  return tl;
 }
 
 Tables build() {
@@ -328,6 +354,7 @@ Tables build() {
   auto intern = [&](const Tiling& tl) -> uint16_t {
     std::vector<uint8_t> key(tl.verts, tl.verts + 3 * tl.ntri);
     key.push_back(tl.ntri);
+    key.push_back(tl.fallback);
     auto it = pool.find(key);
     if (it != pool.end()) return it->second;
     const uint16_t id = uint16_t(T.tilings.size());
@@ -366,6 +393,7 @@ Tables build() {
     }
     ci.simple = ci.namb == 0 && T.entries[ci.entry_base].sweep_mask == 0;
   }
+  T.report.face_rung_tubes = g_face_rung_tubes;
   T.report.entries = uint32_t(T.entries.size());
   T.report.tilings = uint32_t(T.tilings.size());
   return T;
@@ -407,6 +435,57 @@ bool sweepJoin(const double f[8], int bit) {
   auto at = [&](int k) { return (1 - z) * f[k] + z * f[k + 4]; };
   const double h = at(l[0]) * at(l[1]) - at(l[2]) * at(l[3]);
   return s ? h >= 0 : h > 0;
+}
+
+namespace {
+thread_local unsigned t_last_sweep = 0;
+}
+
+unsigned lastSweepBits() { return t_last_sweep; }
+
+std::string describe(unsigned c, const double f[8]) {
+  const Tables& T = tables();
+  const CaseInfo& ci = T.cases[c];
+  unsigned bits = 0;
+  for (int k = 0; k < ci.namb; ++k) {
+    const AmbiguousFace& a = ci.amb[k];
+    if (f[a.in0] * f[a.in1] >= f[a.out0] * f[a.out1]) bits |= 1u << k;
+  }
+  const Entry& e = T.entries[ci.entry_base + bits];
+  unsigned sweep = 0;
+  for (int b = 0; b < 4; ++b)
+    if (((e.sweep_mask >> b) & 1) && sweepJoin(f, b)) sweep |= 1u << b;
+  std::string d = "mask " + std::to_string(e.sweep_mask) + " ";
+  BuildReport rep;
+  g_describe = &d;
+  buildTiling(c, ci, bits, sweep, rep);
+  g_describe = nullptr;
+  return d;
+}
+
+const Tiling& lookup(unsigned c, const double f[8], uint64_t& face_tests, uint64_t& interior_tests) {
+  const Tables& T = tables();
+  const CaseInfo& ci = T.cases[c];
+  unsigned bits = 0;
+  for (int k = 0; k < ci.namb; ++k) {
+    const AmbiguousFace& a = ci.amb[k];
+    if (f[a.in0] * f[a.in1] >= f[a.out0] * f[a.out1]) bits |= 1u << k;
+  }
+  face_tests += ci.namb;
+  const Entry& e = T.entries[ci.entry_base + bits];
+  unsigned sweep = 0;
+  if (e.sweep_mask) {
+    bool finite = true;
+    for (int i = 0; i < 8; ++i) finite = finite && std::isfinite(f[i]);
+    if (finite)
+      for (int b = 0; b < 4; ++b)
+        if ((e.sweep_mask >> b) & 1) {
+          ++interior_tests;
+          if (sweepJoin(f, b)) sweep |= 1u << b;
+        }
+  }
+  t_last_sweep = sweep;
+  return T.tilings[e.tiling[sweep]];
 }
 
 }  // namespace voxlab::isosurface::mc33detail

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace voxlab::isosurface::mc33detail {
@@ -17,6 +18,7 @@ inline constexpr int kMaxTriangles = 12;
 struct Tiling {
   uint8_t ntri = 0;
   bool needs_interior = false;
+  bool fallback = false;  ///< an interior join that could not be realised (disks instead)
   uint8_t verts[3 * kMaxTriangles] = {};
 };
 
@@ -55,6 +57,7 @@ struct BuildReport {
   uint32_t interior_fans = 0;     ///< polygons of >= 8 vertices fanned around the interior vertex
   uint32_t disk_fallbacks = 0;    ///< polygons < 8 that needed the interior vertex (no valid diagonals)
   uint32_t tube_fallbacks = 0;    ///< interior joins that could not be realised as one tube
+  uint32_t face_rung_tubes = 0;   ///< tubes that need a rung between two points of one cube face
 };
 
 struct Tables {
@@ -72,5 +75,13 @@ const Tables& tables();
 /// the given lines have the given sign, the other two the opposite sign, and the diagonal is
 /// joined through the cross-section's saddle? (Maximum of the quadratic saddle numerator.)
 bool sweepJoin(const double f[8], int bit);
+
+/// @brief The tiling of case c (1..254) for f[i] = v[i] - threshold: face tests, interior
+/// tests where they matter, table lookup. Increments the two test counters.
+const Tiling& lookup(unsigned c, const double f[8], uint64_t& face_tests, uint64_t& interior_tests);
+/// The interior-test outcome bits lookup() used last on this thread (for tests).
+unsigned lastSweepBits();
+/// Debug description of the topology lookup() derives for case c.
+std::string describe(unsigned c, const double f[8]);
 
 }  // namespace voxlab::isosurface::mc33detail

@@ -44,6 +44,56 @@ int edgeBetween(int a, int b) {
   throw std::logic_error("mc_subcases: corners are not adjacent");
 }
 
+/// Bit f set iff cube edge e lies on face f.
+uint8_t edgeFaces(int e) {
+  const auto& ev = kMcEdgeVertices[size_t(e)];
+  uint8_t m = 0;
+  for (int f = 0; f < 6; ++f) {
+    const int axis = f / 2, side = f % 2;
+    if (((ev[0] >> axis) & 1) == side && ((ev[1] >> axis) & 1) == side) m |= uint8_t(1u << f);
+  }
+  return m;
+}
+
+/// Triangulates a loop (polygon of edge points) so that no diagonal joins two points on one
+/// cube face: such a diagonal lies in the face and the neighbouring cell may use it too, which
+/// makes non-manifold edges and duplicate triangles. Dynamic programming over the sub-polygons;
+/// returns false (and leaves `tris` empty) if no such triangulation exists.
+bool triangulateLoop(const std::vector<int>& loop, std::vector<std::array<int, 3>>& tris) {
+  const int n = int(loop.size());
+  auto good = [&](int i, int j) {  // chord between loop positions i < j
+    if (j == i + 1 || (i == 0 && j == n - 1)) return true;  // a loop edge
+    return (edgeFaces(loop[size_t(i)]) & edgeFaces(loop[size_t(j)])) == 0;
+  };
+  // split[i][j] = apex k of the triangle on chord (i, j), -1 if none; ok[i][j] sub-polygon i..j.
+  std::vector<std::vector<int>> split(size_t(n), std::vector<int>(size_t(n), -1));
+  std::vector<std::vector<char>> ok(size_t(n), std::vector<char>(size_t(n), 0));
+  for (int i = 0; i + 1 < n; ++i) ok[size_t(i)][size_t(i + 1)] = 1;
+  for (int len = 2; len < n; ++len)
+    for (int i = 0; i + len < n; ++i) {
+      const int j = i + len;
+      if (!good(i, j)) continue;
+      for (int k = i + 1; k < j; ++k)
+        if (ok[size_t(i)][size_t(k)] && ok[size_t(k)][size_t(j)] && good(i, k) && good(k, j)) {
+          ok[size_t(i)][size_t(j)] = 1;
+          split[size_t(i)][size_t(j)] = k;
+          break;
+        }
+    }
+  if (!ok[0][size_t(n - 1)]) return false;
+  std::vector<std::pair<int, int>> todo{{0, n - 1}};
+  while (!todo.empty()) {
+    auto [i, j] = todo.back();
+    todo.pop_back();
+    if (j - i < 2) continue;
+    const int k = split[size_t(i)][size_t(j)];
+    tris.push_back({loop[size_t(i)], loop[size_t(k)], loop[size_t(j)]});
+    todo.push_back({i, k});
+    todo.push_back({k, j});
+  }
+  return true;
+}
+
 }  // namespace
 
 const std::array<std::array<int, 4>, 6>& mcFaceVertices() {
@@ -107,11 +157,23 @@ McSubcase mcTraceSubcase(uint8_t c, uint8_t connect) {
       loop.push_back(e);
     }
     // The loop runs with the inside on its left seen from outside the cube, i.e.
-    // counter-clockwise seen from the inside of the surface: fan it the other way round.
-    for (size_t i = 1; i + 1 < loop.size(); ++i) {
-      out.edges[3 * t] = int8_t(loop[0]);
-      out.edges[3 * t + 1] = int8_t(loop[i + 1]);
-      out.edges[3 * t + 2] = int8_t(loop[i]);
+    // counter-clockwise seen from the inside of the surface: emit triangles the other way round.
+    // Prefer a triangulation without in-face diagonals; else a fan (documented limitation).
+    std::vector<std::array<int, 3>> tris;
+    if (!triangulateLoop(loop, tris)) {
+      if (out.ncentres >= 2) throw std::logic_error("mc_subcases: more than two loops need a centre");
+      const int centre = 12 + out.ncentres;
+      uint16_t mask = 0;
+      for (size_t i = 0; i < loop.size(); ++i) {
+        tris.push_back({centre, loop[i], loop[(i + 1) % loop.size()]});
+        mask |= uint16_t(1u << loop[i]);
+      }
+      out.centre_loop[out.ncentres++] = mask;
+    }
+    for (const auto& tr : tris) {
+      out.edges[3 * t] = int8_t(tr[0]);
+      out.edges[3 * t + 1] = int8_t(tr[2]);
+      out.edges[3 * t + 2] = int8_t(tr[1]);
       ++t;
     }
   }

@@ -28,10 +28,15 @@ const std::array<std::array<int, 4>, 6>& mcFaceVertices();
 /// Bit f set iff face f is ambiguous in case c (its inside corners are diagonally opposite).
 uint8_t mcAmbiguousFaces(uint8_t c);
 
-/// Up to 10 triangles (12 edge points in loops of total length <= 12).
+/// @brief A sub-case tiling: up to 12 triangles over the edge points 0-11 and up to two loop
+/// centres 12, 13. A loop that cannot be triangulated without a diagonal inside a cube face
+/// (which the neighbouring cell could repeat, giving non-manifold edges) is fanned around an
+/// extra vertex at the mean of its points; `centre_loop[c]` holds the edges of that loop.
 struct McSubcase {
   uint8_t ntri = 0;
-  int8_t edges[30] = {};
+  uint8_t ncentres = 0;
+  uint16_t centre_loop[2] = {0, 0};
+  int8_t edges[36] = {};
 };
 
 /// @brief Tiling of case c with the given face decisions: bit f of `connect` set means the

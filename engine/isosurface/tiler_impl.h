@@ -197,7 +197,7 @@ class CellTiler {
 
   void tileCell(int64_t gi, int64_t gj, int64_t gk, uint8_t cs, const double* vals, McStats& st) {
     ++st.transverse_cells;
-    uint32_t v[12];
+    uint32_t v[14];
     const uint16_t used = used_edges_[cs];
     for (int e = 0; e < 12; ++e)
       if ((used >> e) & 1) v[e] = edgeVertex(gi, gj, gk, e);
@@ -226,6 +226,7 @@ class CellTiler {
       const McSubcase& sc = mcSubcase(cs, connect);
       edges = sc.edges;
       ntri = sc.ntri;
+      for (int c = 0; c < sc.ncentres; ++c) v[12 + c] = centreVertex(v, sc.centre_loop[c]);
     } else {
       const McCase& mc = table_[cs];
       edges = mc.edges;
@@ -263,6 +264,23 @@ class CellTiler {
       if (hi_out_ && ak == rec_hi_) hi_out_->push_back({uint64_t(slot) * 2 + uint64_t(axis), idx});
     }
     return idx;
+  }
+
+  /// A loop centre: the mean of the loop's edge points (and of their normals).
+  uint32_t centreVertex(const uint32_t* v, uint16_t loop) {
+    Vec3 p, n;
+    int cnt = 0;
+    for (int e = 0; e < 12; ++e) {
+      if (!((loop >> e) & 1)) continue;
+      p += mesh_.vertex(v[e]);
+      if (opt_.normals == McOptions::Normals::gradient) n += mesh_.normal(v[e]);
+      ++cnt;
+    }
+    if (mesh_.numVertices() >= size_t(kNoVertex))
+      throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
+    mesh_.addVertex(p / double(cnt));
+    if (opt_.normals == McOptions::Normals::gradient) mesh_.addNormal(normalize(n));
+    return uint32_t(mesh_.numVertices() - 1);
   }
 
   /// Creates the vertex on the grid edge from voxel a = (i, j, k) to a + unit(axis).

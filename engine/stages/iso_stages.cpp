@@ -67,7 +67,7 @@ std::vector<ColumnSpec> tilingCounters() {
           {"transverse_cells", "cells with case neither 0 nor 255"},
           {"ambiguous_cells", "transverse cells with an ambiguous face (0 unless ambiguity != none)"},
           {"triangles", "triangles produced"},
-          {"vertices", "vertices produced (one per transverse edge)"},
+          {"vertices", "vertices produced (one per transverse edge, plus loop centres of ambiguity sub-cases)"},
           {"mesh_bytes", "bytes of positions, normals and indices"}};
 }
 

@@ -8,6 +8,7 @@
 #include "io/nrrd_reader.h"
 #include "io/raw_reader.h"
 #include "io/vdb_io.h"
+#include "sources/noise.h"
 #include "sources/procedural.h"
 #include "sources/quantise.h"
 
@@ -337,6 +338,29 @@ class BlobsSource : public ProceduralSource<BlobsSource> {
   }
 };
 VOXLAB_REGISTER_STAGE(BlobsSource);
+
+class NoiseSource : public Stage {
+ public:
+  static StageInfo info() {
+    auto params = gridParams(32);
+    params.push_back(pInt("seed", 1, 0, 4294967295.0, "", "std::mt19937 seed"));
+    params.push_back(pInt("upsample", 1, 1, 1024, "voxels", "1 = white noise; u > 1 = noise on a grid u times coarser, "
+                                                          "trilinearly upsampled (features about u voxels wide)"));
+    return sourceInfo("source.noise",
+                      "Deterministic uniform noise in [0, 1) (float), white or trilinearly upsampled: saddle-heavy "
+                      "data for testing ambiguity handling and topology. No analytic surface.",
+                      "§2.2.4", params);
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    auto d = p.getIntList("dims");
+    if (d.size() != 3) throw InputError("dims must list three sizes nx, ny, nz");
+    Volume<float> v = sources::noiseVolume(d[0], d[1], d[2], uint32_t(p.getInt("seed")), int(p.getInt("upsample")),
+                                           spacingOf(p), p.getVec3("origin"));
+    report(ctx, AnyVolume(std::move(v)));
+  }
+};
+VOXLAB_REGISTER_STAGE(NoiseSource);
 
 // --- pre-processing ----------------------------------------------------------------------------
 

@@ -14,7 +14,7 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
       "iso.chain_of_cubes",  "iso.fast",           "iso.index",            "iso.marching_cubes",
       "iso.marching_tetrahedra", "iso.octree",     "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",
-      "source.nifti",        "source.nrrd",        "source.quantise",      "source.raw",
+      "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
       "source.sphere",       "source.torus",       "source.vdb",
   };
   EXPECT_EQ(names, expected);

@@ -106,6 +106,7 @@ TEST(McSubcases, TracedTilingsMatchTheTableWhereNothingIsAmbiguous) {
     // Same edge points, same orientation (area vectors agree in direction; for cases whose
     // loops close inside, e.g. two opposite corners, compare the per-loop sums via the total).
     uint16_t used = 0;
+    EXPECT_EQ(sc.ncentres, 0);
     for (int t = 0; t < 3 * sc.ntri; ++t) used |= uint16_t(1u << sc.edges[t]);
     EXPECT_EQ(used, mcTransverseEdges(uint8_t(c)));
     const Vec3 a = areaVector(sc.edges, sc.ntri), b = areaVector(table[size_t(c)].edges, table[size_t(c)].ntri);
@@ -124,6 +125,7 @@ TEST(McSubcases, ComplementaryDecisionsGiveOppositeOrientation) {
       const McSubcase a = mcTraceSubcase(uint8_t(c), uint8_t(m));
       const McSubcase b = mcTraceSubcase(uint8_t(255 - c), uint8_t(amb & ~m));
       ASSERT_EQ(a.ntri, b.ntri) << c << " " << m;
+      if (a.ncentres || b.ncentres) continue;  // centre fans: positions are not edge midpoints
       const Vec3 va = areaVector(a.edges, a.ntri), vb = areaVector(b.edges, b.ntri);
       EXPECT_NEAR(va.x, -vb.x, 1e-9);
       EXPECT_NEAR(va.y, -vb.y, 1e-9);
@@ -144,6 +146,8 @@ TEST(Ambiguity, FaceDecisionsCloseTheSurfaceOnNoise) {
       McStats st;
       const auto rep = meshTopology(marchingCubes(v, 0.5, o, &st));
       EXPECT_EQ(rep.boundary_edges, 0u) << seed;
+      EXPECT_EQ(rep.nonmanifold_edges, 0u) << seed;
+      EXPECT_EQ(rep.duplicate_triangles, 0u) << seed;
       EXPECT_EQ(rep.inconsistent_edges, 0u) << seed;
       EXPECT_GT(st.ambiguous_cells, 0u);
       EXPECT_EQ(st.transverse_cells, plain_st.transverse_cells);

@@ -1,0 +1,478 @@
+// Marching Cubes 33: derived tables, closed surfaces on analytic shapes and white noise,
+// every sign configuration, agreement with marching cubes where nothing is ambiguous,
+// topology invariance under exact trilinear upsampling, counters, timings (disabled test).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <map>
+#include <random>
+#include <set>
+
+#include "core/error.h"
+#include "isosurface/marching_cubes.h"
+#include "isosurface/mc33.h"
+#include "isosurface/mc33_tables.h"
+#include "isosurface/mc_tables.h"
+#include "metrics/mesh_topology.h"
+
+#if __has_include("io/raw_reader.h")
+#include "io/raw_reader.h"
+#endif
+
+using namespace voxlab;
+using namespace voxlab::isosurface;
+
+namespace {
+
+template <class T>
+Volume<T> makeVolume(int64_t nx, int64_t ny, int64_t nz, const std::function<double(const Vec3&)>& f,
+                     Vec3 spacing = {1, 1, 1}, Vec3 origin = {0, 0, 0}) {
+  Volume<T> v(nx, ny, nz, spacing, origin);
+  for (int64_t k = 0; k < nz; ++k)
+    for (int64_t j = 0; j < ny; ++j)
+      for (int64_t i = 0; i < nx; ++i) v.at(i, j, k) = T(f(v.indexToWorld(Vec3(double(i), double(j), double(k)))));
+  return v;
+}
+
+double signedVolume(const Mesh& m) {
+  double s = 0;
+  for (size_t t = 0; t < m.numTriangles(); ++t) {
+    const Vec3 a = m.vertex(m.triangles[3 * t]), b = m.vertex(m.triangles[3 * t + 1]), c = m.vertex(m.triangles[3 * t + 2]);
+    s += dot(a, cross(b, c));
+  }
+  return s / 6;
+}
+
+template <class T>
+uint64_t transverseEdges(const Volume<T>& v, double tau, bool shell) {
+  const int64_t p = shell ? 1 : 0;
+  auto in = [&](int64_t i, int64_t j, int64_t k) {
+    if (i < 0 || j < 0 || k < 0 || i >= v.nx() || j >= v.ny() || k >= v.nz()) return false;
+    return double(v.at(i, j, k)) >= tau;
+  };
+  uint64_t n = 0;
+  for (int64_t k = -p; k < v.nz() + p; ++k)
+    for (int64_t j = -p; j < v.ny() + p; ++j)
+      for (int64_t i = -p; i < v.nx() + p; ++i) {
+        if (i + 1 < v.nx() + p && in(i, j, k) != in(i + 1, j, k)) ++n;
+        if (j + 1 < v.ny() + p && in(i, j, k) != in(i, j + 1, k)) ++n;
+        if (k + 1 < v.nz() + p && in(i, j, k) != in(i, j, k + 1)) ++n;
+      }
+  return n;
+}
+
+/// Closed, manifold, consistently oriented; returns the report.
+TopologyReport expectClosed(const Mesh& m, const std::string& what) {
+  const TopologyReport r = meshTopology(m);
+  EXPECT_EQ(r.boundary_edges, 0u) << what;
+  EXPECT_EQ(r.nonmanifold_edges, 0u) << what;
+  EXPECT_EQ(r.inconsistent_edges, 0u) << what;
+  EXPECT_EQ(r.nonmanifold_vertices, 0u) << what;
+  EXPECT_EQ(r.degenerate_triangles, 0u) << what;
+  EXPECT_EQ(r.duplicate_triangles, 0u) << what;
+  EXPECT_EQ(r.vertices, m.numVertices()) << what << ": unreferenced vertices";
+  return r;
+}
+
+Mc33Options withShell() {
+  Mc33Options o;
+  o.shell = true;
+  return o;
+}
+
+Volume<float> noise(int n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> d(0.0f, 1.0f);
+  Volume<float> v(n, n, n);
+  for (auto& x : v.values()) x = d(rng);
+  return v;
+}
+
+/// Coarse integer noise trilinearly upsampled by `f` (exact in float: multiples of 1/f^3).
+Volume<float> upsample(const Volume<float>& c, int f) {
+  const int64_t n = (c.nx() - 1) * f + 1;
+  Volume<float> v(n, n, n);
+  for (int64_t k = 0; k < n; ++k)
+    for (int64_t j = 0; j < n; ++j)
+      for (int64_t i = 0; i < n; ++i) v.at(i, j, k) = float(c.sample(Vec3(double(i) / f, double(j) / f, double(k) / f)));
+  return v;
+}
+
+}  // namespace
+
+TEST(Mc33Tables, DerivedWithoutFallbacks) {
+  const auto& T = mc33detail::tables();
+  const auto& r = T.report;
+  std::printf("[ mc33     ] %u entries, %u distinct tilings, %u tube tilings (%u with a face rung), %u interior fans, "
+              "%u tube fallbacks\n", r.entries, r.tilings, r.tunnels, r.face_rung_tubes, r.interior_fans, r.tube_fallbacks);
+  EXPECT_EQ(r.disk_fallbacks, 0u) << "every polygon < 8 vertices triangulated without the interior vertex";
+  EXPECT_EQ(r.tube_fallbacks, 0u) << "every interior join realised as one tube";
+  EXPECT_GT(r.tunnels, 0u);
+  for (unsigned c = 0; c < 256; ++c) {
+    const auto& ci = T.cases[c];
+    // Without ambiguity the tiling is the marching-cubes one.
+    if (ci.simple) EXPECT_EQ(T.tilings[T.entries[ci.entry_base].tiling[0]].ntri, mcCaseTable()[c].ntri) << c;
+    // Complementary cases have the same ambiguous faces.
+    EXPECT_EQ(ci.namb, T.cases[255 - c].namb);
+  }
+}
+
+// Triangle counts per MC33 subcase, as in Vega's MC33_all_tables (marching_cubes_33_c.h):
+// the set of counts over all face/interior outcomes of each case class.
+TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
+  const auto& T = mc33detail::tables();
+  // Representatives (vertex sets inside) of the 15 MC classes, my numbering.
+  struct Rep { const char* name; unsigned c; std::set<int> counts; };
+  const std::vector<Rep> reps = {
+      {"1", 0x01, {1}},
+      {"2", 0x03, {2}},
+      {"3 (3.1 2, 3.2 4)", 0x09, {2, 4}},                               // 0, 3 diagonal on z=0
+      {"4 (4.1.1 2, 4.1.2 6)", 0x81, {2, 6}},                           // 0, 7
+      {"5", 0x07, {3}},                                                 // 0, 1, 2
+      {"6 (6.1.1 3, 6.1.2 7, 6.2 5)", 0x83, {3, 5, 7}},                // 0, 1, 7
+      {"7 (7.1 3, 7.2 5, 7.3 9, 7.4.1 5, 7.4.2 9)", 0x16, {3, 5, 9}},  // 1, 2, 4
+      {"8", 0x0F, {2}},
+      {"9", 0x17, {4}},                                                 // 0, 1, 2, 4
+      {"10 (10.1.1 4, 10.1.2 8, 10.2 8)", 0x99, {4, 8}},               // 0, 3, 4, 7
+      {"11", 0x4D, {4}},                                                // 0, 2, 3, 6
+      {"12 (12.1.1 4, 12.1.2 8, 12.2 8)", 0x1E, {4, 8}},               // 1, 2, 3, 4
+      {"13 (13.1 4, 13.2 6, 13.3 10, 13.4 12, 13.5.1 6, 13.5.2 10)", 0x69, {4, 6, 10, 12}},
+      {"14", 0x8E, {4}},                                                // 1, 2, 3, 7
+  };
+  for (const Rep& rep : reps) {
+    const auto& ci = T.cases[rep.c];
+    std::set<int> got;
+    for (unsigned fb = 0; fb < (1u << ci.namb); ++fb)
+      for (unsigned s = 0; s < 16; ++s) got.insert(T.tilings[T.entries[ci.entry_base + fb].tiling[s]].ntri);
+    EXPECT_EQ(got, rep.counts) << "case " << rep.name;
+    // Check the representative is of the intended class by its transverse-edge count.
+    EXPECT_GT(mcTransverseEdges(uint8_t(rep.c)), 0);
+  }
+}
+
+TEST(Mc33, AnalyticSphereAndTorusAreClosed) {
+  const Vec3 c(31.7, 32.2, 31.4);
+  const auto sphere = makeVolume<float>(64, 64, 64, [&](const Vec3& p) { return 20.0 - length(p - c); });
+  Mc33Stats st;
+  const Mesh ms = mc33(sphere, 0.0, withShell(), &st);
+  TopologyReport r = expectClosed(ms, "sphere");
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.euler, 2);
+  EXPECT_TRUE(r.watertight && r.manifold && r.oriented);
+  EXPECT_NEAR(signedVolume(ms), 4.0 / 3.0 * M_PI * 8000.0, 0.01 * 4.0 / 3.0 * M_PI * 8000.0);
+  EXPECT_EQ(st.cells_visited, 65u * 65u * 65u);
+  for (size_t i = 0; i < ms.numVertices(); ++i) ASSERT_GT(dot(ms.normal(i), ms.vertex(i) - c), 0);
+
+  const Vec3 tc(32.3, 31.6, 32.1);
+  const auto torus = makeVolume<float>(64, 64, 64, [&](const Vec3& p) {
+    const Vec3 d = p - tc;
+    const double q = std::sqrt(d.x * d.x + d.y * d.y) - 20.0;
+    return 8.0 - std::sqrt(q * q + d.z * d.z);
+  });
+  const Mesh mt = mc33(torus, 0.0, withShell());
+  r = expectClosed(mt, "torus");
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.euler, 0);
+  EXPECT_GT(signedVolume(mt), 0);
+}
+
+TEST(Mc33, EqualsMarchingCubesWithoutAmbiguousFaces) {
+  const Vec3 c(31.7, 32.2, 31.4);
+  const auto v = makeVolume<float>(64, 64, 64, [&](const Vec3& p) { return 20.0 - length(p - c); });
+  for (bool shell : {false, true}) {
+    Mc33Options o;
+    o.shell = shell;
+    McOptions mo;
+    mo.shell = shell;
+    Mc33Stats st;
+    McStats ms;
+    const Mesh a = mc33(v, 0.0, o, &st);
+    const Mesh b = marchingCubes(v, 0.0, mo, &ms);
+    EXPECT_EQ(st.ambiguous_face_tests, 0u);
+    EXPECT_EQ(st.interior_tests, 0u);
+    EXPECT_EQ(st.interior_vertices, 0u);
+    EXPECT_EQ(st.triangles, ms.triangles);
+    EXPECT_EQ(st.vertices, ms.vertices);
+    EXPECT_EQ(st.transverse_cells, ms.transverse_cells);
+    EXPECT_EQ(a.triangles, b.triangles);
+    EXPECT_EQ(a.positions, b.positions);
+    EXPECT_EQ(a.normals, b.normals);
+  }
+}
+
+TEST(Mc33, WhiteNoiseIsClosedManifoldAndOriented) {
+  int run = 0;
+  for (int n : {32, 48}) {
+    const auto v = noise(n, uint32_t(1000 + n));
+    for (double tau : {0.2, 0.35, 0.5, 0.65, 0.8}) {
+      Mc33Stats st;
+      const Mesh m = mc33(v, tau, withShell(), &st);
+      const std::string what = "noise " + std::to_string(n) + " tau " + std::to_string(tau);
+      const TopologyReport r = expectClosed(m, what);
+      EXPECT_EQ(r.euler % 2, 0) << what;
+      EXPECT_GT(signedVolume(m), 0) << what;
+      EXPECT_EQ(st.vertices, transverseEdges(v, tau, true) + st.interior_vertices) << what;
+      EXPECT_EQ(st.triangles, m.numTriangles());
+      EXPECT_GT(st.ambiguous_face_tests, 0u);
+      EXPECT_GT(st.interior_tests, 0u);
+      if (run++ == 0)
+        std::printf("[ mc33     ] noise 32^3 tau 0.2: %zu tris, %llu face tests, %llu interior tests, %llu interior vertices\n",
+                    m.numTriangles(), (unsigned long long)st.ambiguous_face_tests,
+                    (unsigned long long)st.interior_tests, (unsigned long long)st.interior_vertices);
+    }
+  }
+  // uint8 noise with thresholds that many samples hit exactly.
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> d(0, 7);
+  Volume<uint8_t> b(40, 40, 40);
+  for (auto& x : b.values()) x = uint8_t(d(rng) * 32);
+  for (double tau : {0.0, 32.0, 96.0, 128.0, 224.0}) {
+    const Mesh m = mc33(b, tau, withShell());
+    expectClosed(m, "uint8 noise tau " + std::to_string(tau));
+  }
+}
+
+TEST(Mc33, UpsampledNoiseKeepsTheTrilinearTopology) {
+  // Upsampling by trilinear interpolation (exact here) samples the same trilinear interpolant,
+  // so a topologically correct extractor gives the same Euler characteristic and components.
+  int mc_differs = 0, cases = 0;
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    std::mt19937 rng(seed);
+    std::uniform_int_distribution<int> d(0, 255);
+    Volume<float> coarse(12, 12, 12);
+    for (auto& x : coarse.values()) x = float(d(rng));
+    const Volume<float> fine = upsample(coarse, 4);
+    for (double tau : {64.3, 100.3, 127.3, 150.7, 190.1}) {
+      const Mesh mc = mc33(coarse, tau, withShell());
+      const Mesh mf = mc33(fine, tau, withShell());
+      const std::string what = "seed " + std::to_string(seed) + " tau " + std::to_string(tau);
+      const TopologyReport rc = expectClosed(mc, what + " coarse");
+      const TopologyReport rf = expectClosed(mf, what + " fine");
+      EXPECT_EQ(rc.euler, rf.euler) << what;
+      EXPECT_EQ(rc.components, rf.components) << what;
+      McOptions mo;
+      mo.shell = true;
+      const TopologyReport pc = meshTopology(marchingCubes(coarse, tau, mo));
+      const TopologyReport pf = meshTopology(marchingCubes(fine, tau, mo));
+      mc_differs += pc.euler != pf.euler || pc.components != pf.components;
+      ++cases;
+    }
+  }
+  std::printf("[ mc33     ] upsampled noise: plain marching cubes changes topology in %d of %d cases\n", mc_differs, cases);
+}
+
+TEST(Mc33, EverySignConfigurationClosesUp) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> mag(0.0, 1.0);
+  std::bernoulli_distribution on_tau(0.05);
+  const double tau = 0.5;
+  std::map<int, int> ntri_hist;
+  for (unsigned c = 0; c < 256; ++c) {
+    for (int trial = 0; trial < 150; ++trial) {
+      // Single cell with the shell: the shell cells close it.
+      Volume<float> v(2, 2, 2);
+      double vals[8];
+      for (int i = 0; i < 8; ++i) {
+        const bool in = (c >> i) & 1;
+        double x = in ? tau + mag(rng) : tau - 1e-3 - mag(rng);
+        if (in && on_tau(rng)) x = tau;
+        const auto& o = kMcVertexOffset[size_t(i)];
+        v.at(o[0], o[1], o[2]) = float(x);
+        vals[i] = double(v.at(o[0], o[1], o[2]));
+      }
+      Mc33CellTiling tl;
+      mc33TileCell(vals, tau, tl);
+      ++ntri_hist[tl.ntri];
+      const Mesh m = mc33(v, tau, withShell());
+      const TopologyReport r = meshTopology(m);
+      if (c != 0) {
+        ASSERT_TRUE(r.watertight && r.manifold && r.oriented) << "case " << c << " trial " << trial;
+        ASSERT_EQ(r.duplicate_triangles, 0u);
+      }
+    }
+  }
+  for (auto [n, k] : ntri_hist) std::printf("[ mc33     ] single cells with %2d triangles: %d\n", n, k);
+  // 2x2x2-cell blocks of random values with the shell.
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int trial = 0; trial < 3000; ++trial) {
+    Volume<float> v(3, 3, 3);
+    for (auto& x : v.values()) x = u(rng);
+    const Mesh m = mc33(v, 0.5, withShell());
+    if (m.empty()) continue;
+    const TopologyReport r = meshTopology(m);
+    ASSERT_TRUE(r.watertight && r.manifold && r.oriented) << "block trial " << trial;
+    ASSERT_EQ(r.euler % 2, 0);
+  }
+}
+
+TEST(Mc33, TileCellIsCounterClockwiseFromOutside) {
+  // Corner 0 inside: one triangle around vertex 0 whose normal points away from it.
+  const double v[8] = {1, 0, 0, 0, 0, 0, 0, 0};
+  Mc33CellTiling t;
+  mc33TileCell(v, 0.5, t);
+  ASSERT_EQ(t.ntri, 1);
+  const Vec3 p[3] = {{0.5, 0, 0}, {0, 0.5, 0}, {0, 0, 0.5}};
+  auto pos = [&](int e) { return e == 0 ? p[0] : e == 1 ? p[1] : p[2]; };
+  const Vec3 n = cross(pos(t.verts[1]) - pos(t.verts[0]), pos(t.verts[2]) - pos(t.verts[0]));
+  EXPECT_GT(n.x + n.y + n.z, 0);
+  // Case 4 (vertices 0 and 7 inside, strongly): 4.1.2 tunnel when the interior joins them.
+  const double tun[8] = {1, -0.1, -0.1, -0.1, -0.1, -0.1, -0.1, 1};
+  Mc33Stats st;
+  mc33TileCell(tun, 0.0, t, &st);
+  EXPECT_EQ(t.ntri, 6);
+  EXPECT_EQ(st.interior_tests, 1u);
+  const double sep[8] = {0.1, -1, -1, -1, -1, -1, -1, 0.1};
+  mc33TileCell(sep, 0.0, t, &st);
+  EXPECT_EQ(t.ntri, 2);
+  // Interior point: mean of the edge intersections.
+  const Vec3 ip = mc33InteriorPoint(v, 0.5, mcTransverseEdges(1));
+  EXPECT_NEAR(ip.x, 0.5 / 3, 1e-12);
+  EXPECT_NEAR(ip.y, 0.5 / 3, 1e-12);
+  EXPECT_NEAR(ip.z, 0.5 / 3, 1e-12);
+}
+
+TEST(Mc33, CountersAreDeterministic) {
+  const auto v = noise(32, 99);
+  Mc33Stats a, b;
+  const Mesh ma = mc33(v, 0.5, withShell(), &a);
+  const Mesh mb = mc33(v, 0.5, withShell(), &b);
+  EXPECT_EQ(a.ambiguous_face_tests, b.ambiguous_face_tests);
+  EXPECT_EQ(a.interior_tests, b.interior_tests);
+  EXPECT_EQ(a.interior_vertices, b.interior_vertices);
+  EXPECT_EQ(ma.triangles, mb.triangles);
+  EXPECT_GT(a.interior_tests, 0u);
+  EXPECT_GT(a.interior_vertices, 0u);
+  EXPECT_GT(a.ambiguous_face_tests, a.interior_tests);
+  // The per-cell function counts the same tests as the extractor.
+  Mc33Stats cells;
+  for (int k = 0; k + 1 < 32; ++k)
+    for (int j = 0; j + 1 < 32; ++j)
+      for (int i = 0; i + 1 < 32; ++i) {
+        double vals[8];
+        for (int c = 0; c < 8; ++c) vals[c] = v.at(i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
+        Mc33CellTiling t;
+        mc33TileCell(vals, 0.5, t, &cells);
+      }
+  Mc33Stats noshell;
+  mc33(v, 0.5, Mc33Options{}, &noshell);
+  EXPECT_EQ(cells.ambiguous_face_tests, noshell.ambiguous_face_tests);
+  EXPECT_EQ(cells.interior_tests, noshell.interior_tests);
+}
+
+TEST(Mc33, TypesSpacingAndErrors) {
+  auto f = [](const Vec3& p) { return 100.0 + 10.0 * (5.0 - length(p - Vec3(6.2, 5.7, 6.4))); };
+  const auto vf = makeVolume<float>(13, 12, 14, [&](const Vec3& p) { return std::round(f(p)); });
+  const auto v8 = makeVolume<uint8_t>(13, 12, 14, [&](const Vec3& p) { return std::round(f(p)); });
+  const auto v16 = makeVolume<int16_t>(13, 12, 14, [&](const Vec3& p) { return std::round(f(p)); });
+  const auto vu16 = makeVolume<uint16_t>(13, 12, 14, [&](const Vec3& p) { return std::round(f(p)); });
+  const Mesh ref = mc33(vf, 100.0);
+  for (const AnyVolume& any : {AnyVolume(v8), AnyVolume(v16), AnyVolume(vu16), AnyVolume(vf)}) {
+    const Mesh m = mc33(any, 100.0);
+    EXPECT_EQ(m.triangles, ref.triangles);
+    EXPECT_EQ(m.positions, ref.positions);
+  }
+  EXPECT_THROW(mc33(vf, std::nan("")), InputError);
+  // Mirrored frames stay counter-clockwise from outside, on noise too.
+  Volume<float> nv = noise(16, 5);
+  nv.setSpacing({-1.0, 2.0, 0.5});
+  const Mesh m = mc33(nv, 0.5, withShell());
+  expectClosed(m, "mirrored noise");
+  EXPECT_GT(signedVolume(m), 0);
+  Mc33Options mesh_normals = withShell();
+  mesh_normals.normals = Mc33Options::Normals::mesh;
+  const Mesh mm = mc33(nv, 0.5, mesh_normals);
+  EXPECT_EQ(mm.normals.size(), mm.positions.size());
+  // Degenerate grid: a single slice closes with the shell.
+  Volume<float> slice(5, 5, 1);
+  slice.at(2, 2, 0) = 1;
+  EXPECT_TRUE(mc33(slice, 0.5).empty());
+  expectClosed(mc33(slice, 0.5, withShell()), "slice");
+}
+
+// Timings (run with --gtest_also_run_disabled_tests --gtest_filter='Mc33Bench*').
+TEST(Mc33Bench, DISABLED_TimingVersusMarchingCubes) {
+  auto time = [](const auto& fn) {
+    double best = 1e30;
+    for (int r = 0; r < 3; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      fn();
+      best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return best;
+  };
+  auto report = [&](const char* name, const auto& vol, double tau) {
+    size_t t33 = 0, tmc = 0;
+    Mc33Stats st;
+    const double a = time([&] { t33 = mc33(vol, tau, Mc33Options{}, &st).numTriangles(); });
+    const double b = time([&] { tmc = marchingCubes(vol, tau, McOptions{}).numTriangles(); });
+    std::printf("[ mc33     ] %-22s tau %-7g mc33 %.3f s (%zu tris, %llu face tests, %llu interior tests)  "
+                "marchingCubes %.3f s (%zu tris)  ratio %.2f\n",
+                name, tau, a, t33, (unsigned long long)st.ambiguous_face_tests, (unsigned long long)st.interior_tests, b,
+                tmc, a / b);
+  };
+  const auto v = noise(256, 2024);
+  report("noise 256^3 float", v, 0.5);
+#if __has_include("io/raw_reader.h")
+  const std::string dir = std::string(VOXLAB_SOURCE_DIR) + "/../shared/data/volumes/cthead";
+  if (std::FILE* fp = std::fopen((dir + "/CThead.1").c_str(), "rb")) {
+    std::fclose(fp);
+    io::RawOptions o;
+    o.path = dir + "/CThead.%d";
+    o.nx = 256, o.ny = 256, o.nz = 113;
+    o.type = VoxelType::u16;
+    o.big_endian = true;
+    o.spacing = {1, 1, 2};
+    const AnyVolume any = io::readRaw(o);
+    const auto& ct = std::get<Volume<uint16_t>>(any);
+    report("CThead 256x256x113", ct, 600.0);
+    report("CThead 256x256x113", ct, 1200.0);
+  } else {
+    std::printf("[ mc33     ] CThead not found under %s\n", dir.c_str());
+  }
+#endif
+}
+
+TEST(Mc33, SingleCellTopologyMatchesUpsampledCell) {
+  // A cell of integer values against the same trilinear cell upsampled x4 (exact), both
+  // closed by the shell: the same Euler characteristic and components.
+  std::mt19937 rng(31337);
+  std::uniform_int_distribution<int> d(0, 255);
+  int mismatches = 0, trials = 0, fallbacks = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    Volume<float> cell(2, 2, 2);
+    double vals[8];
+    for (int i = 0; i < 8; ++i) {
+      const auto& o = kMcVertexOffset[size_t(i)];
+      cell.at(o[0], o[1], o[2]) = float(d(rng));
+      vals[i] = cell.at(o[0], o[1], o[2]);
+    }
+    const double tau = 127.5;
+    unsigned c = 0;
+    double f[8];
+    for (int i = 0; i < 8; ++i) { f[i] = vals[i] - tau; c |= unsigned(vals[i] >= tau) << i; }
+    if (c == 0 || c == 255) continue;
+    uint64_t a = 0, b = 0;
+    const auto& tl = mc33detail::lookup(c, f, a, b);
+    fallbacks += tl.fallback;
+    const TopologyReport rc = meshTopology(mc33(cell, tau, withShell()));
+    const TopologyReport rf = meshTopology(mc33(upsample(cell, 4), tau, withShell()));
+    ++trials;
+    if (rc.euler != rf.euler || rc.components != rf.components) {
+      if (++mismatches <= 10) {
+        std::printf("mismatch case 0x%02x sweep %u ntri %d fallback %d: euler %lld/%lld comps %llu/%llu vals", c,
+                    mc33detail::lastSweepBits(), tl.ntri, int(tl.fallback), (long long)rc.euler, (long long)rf.euler,
+                    (unsigned long long)rc.components, (unsigned long long)rf.components);
+        for (double x : vals) std::printf(" %g", x);
+        std::printf("\n%s", mc33detail::describe(c, f).c_str());
+      }
+    }
+  }
+  std::printf("[ mc33     ] single cells: %d mismatches, %d fallbacks in %d trials\n", mismatches, fallbacks, trials);
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(fallbacks, 0);
+}
