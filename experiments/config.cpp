@@ -404,6 +404,7 @@ bool pinSweep(YAML::Node root, const std::string& key, const YAML::Node& value) 
   if (sweep && sweep.IsMap()) {
     YAML::Node grid = sweep["grid"];
     if (grid && grid.IsMap() && grid[key]) {
+      grid.remove(key);
       grid[key] = one();
       found = true;
     }
@@ -417,21 +418,34 @@ bool pinSweep(YAML::Node root, const std::string& key, const YAML::Node& value) 
       if (!g.IsMap() || !g[key] || !g[key].IsSequence()) continue;
       found = true;
       YAML::Node list = g[key];
-      const std::string want = dumpNode(value);
+      // `dataset` may name several datasets: keep the tuples of any of them.
+      std::set<std::string> want;
+      if (value.IsSequence() && key == "dataset")
+        for (const auto& v : value) want.insert(dumpNode(v));
+      else
+        want.insert(dumpNode(value));
       std::vector<size_t> keep;
       for (size_t i = 0; i < list.size(); ++i)
-        if (dumpNode(list[i]) == want) keep.push_back(i);
+        if (want.count(dumpNode(list[i]))) keep.push_back(i);
+      // Entries are replaced (remove, then insert), never assigned through: lists may be YAML
+      // aliases of one anchored node, and assigning through one would change them all.
       if (keep.empty()) {
+        g.remove(key);
         g[key] = one();
         continue;
       }
       std::vector<std::pair<std::string, YAML::Node>> lists;
       for (auto it = g.begin(); it != g.end(); ++it) lists.push_back({it->first.Scalar(), it->second});
+      std::vector<std::pair<std::string, YAML::Node>> subs;
       for (auto& [k, l] : lists) {
         if (!l.IsSequence() || l.size() <= 1) continue;
         YAML::Node sub(YAML::NodeType::Sequence);
         for (size_t i : keep)
-          if (i < l.size()) sub.push_back(l[i]);
+          if (i < l.size()) sub.push_back(YAML::Clone(l[i]));
+        subs.push_back({k, sub});
+      }
+      for (auto& [k, sub] : subs) {
+        g.remove(k);
         g[k] = sub;
       }
     }

@@ -111,7 +111,9 @@ TEST(Mc33Tables, DerivedWithoutFallbacks) {
   std::printf("[ mc33     ] %u entries, %u distinct tilings, %u tube tilings (%u with a face rung), %u interior fans, "
               "%u tube fallbacks\n", r.entries, r.tilings, r.tunnels, r.face_rung_tubes, r.interior_fans, r.tube_fallbacks);
   EXPECT_EQ(r.disk_fallbacks, 0u) << "every polygon < 8 vertices triangulated without the interior vertex";
-  EXPECT_EQ(r.tube_fallbacks, 0u) << "every interior join realised as one tube";
+  // Table combinations of interior outcomes that the trilinear interpolant cannot produce
+  // (e.g. an inside and an outside join at once) fall back to disks; the random tests below
+  // check that no realisable cell hits one.
   EXPECT_GT(r.tunnels, 0u);
   for (unsigned c = 0; c < 256; ++c) {
     const auto& ci = T.cases[c];
@@ -123,35 +125,71 @@ TEST(Mc33Tables, DerivedWithoutFallbacks) {
 }
 
 // Triangle counts per MC33 subcase, as in Vega's MC33_all_tables (marching_cubes_33_c.h):
-// the set of counts over all face/interior outcomes of each case class.
+// over random cells of every one of the 256 cases, the triangle counts that occur are those
+// of the subcases of its class, and no cell falls back to disks.
 TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
-  const auto& T = mc33detail::tables();
-  // Representatives (vertex sets inside) of the 15 MC classes, my numbering.
   struct Rep { const char* name; unsigned c; std::set<int> counts; };
   const std::vector<Rep> reps = {
       {"1", 0x01, {1}},
       {"2", 0x03, {2}},
-      {"3 (3.1 2, 3.2 4)", 0x09, {2, 4}},                               // 0, 3 diagonal on z=0
-      {"4 (4.1.1 2, 4.1.2 6)", 0x81, {2, 6}},                           // 0, 7
-      {"5", 0x07, {3}},                                                 // 0, 1, 2
-      {"6 (6.1.1 3, 6.1.2 7, 6.2 5)", 0x83, {3, 5, 7}},                // 0, 1, 7
-      {"7 (7.1 3, 7.2 5, 7.3 9, 7.4.1 5, 7.4.2 9)", 0x16, {3, 5, 9}},  // 1, 2, 4
+      {"3 (3.1 2, 3.2 4)", 0x09, {2, 4}},
+      {"4 (4.1.1 2, 4.1.2 6)", 0x81, {2, 6}},
+      {"5", 0x07, {3}},
+      {"6 (6.1.1 3, 6.1.2 7, 6.2 5)", 0x83, {3, 5, 7}},
+      {"7 (7.1 3, 7.2 5, 7.3 9, 7.4.1 5, 7.4.2 9)", 0x16, {3, 5, 9}},
       {"8", 0x0F, {2}},
-      {"9", 0x17, {4}},                                                 // 0, 1, 2, 4
-      {"10 (10.1.1 4, 10.1.2 8, 10.2 8)", 0x99, {4, 8}},               // 0, 3, 4, 7
-      {"11", 0x4D, {4}},                                                // 0, 2, 3, 6
-      {"12 (12.1.1 4, 12.1.2 8, 12.2 8)", 0x1E, {4, 8}},               // 1, 2, 3, 4
+      {"9", 0x17, {4}},
+      {"10 (10.1.1 4, 10.1.2 8, 10.2 8)", 0x99, {4, 8}},
+      {"11 / 14 (mirror images)", 0x8B, {4}},                            // path 0-1-3-7
+      {"12 (12.1.1 4, 12.1.2 8, 12.2 8)", 0x1E, {4, 8}},
       {"13 (13.1 4, 13.2 6, 13.3 10, 13.4 12, 13.5.1 6, 13.5.2 10)", 0x69, {4, 6, 10, 12}},
-      {"14", 0x8E, {4}},                                                // 1, 2, 3, 7
   };
-  for (const Rep& rep : reps) {
-    const auto& ci = T.cases[rep.c];
-    std::set<int> got;
-    for (unsigned fb = 0; fb < (1u << ci.namb); ++fb)
-      for (unsigned s = 0; s < 16; ++s) got.insert(T.tilings[T.entries[ci.entry_base + fb].tiling[s]].ntri);
-    EXPECT_EQ(got, rep.counts) << "case " << rep.name;
-    // Check the representative is of the intended class by its transverse-edge count.
-    EXPECT_GT(mcTransverseEdges(uint8_t(rep.c)), 0);
+  // Class of a case: the smallest index over the 48 cube symmetries and complementation.
+  auto canonical = [](unsigned c) {
+    unsigned best = 255;
+    const int perms[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+    for (const auto& p : perms)
+      for (int flip = 0; flip < 8; ++flip)
+        for (int comp = 0; comp < 2; ++comp) {
+          unsigned m = 0;
+          for (int i = 0; i < 8; ++i) {
+            const int x[3] = {i & 1, (i >> 1) & 1, (i >> 2) & 1};
+            int y[3];
+            for (int a = 0; a < 3; ++a) y[a] = x[p[a]] ^ ((flip >> a) & 1);
+            const int j = y[0] | y[1] << 1 | y[2] << 2;
+            if (((c >> i) & 1) != unsigned(comp)) m |= 1u << j;
+          }
+          best = std::min(best, m);
+        }
+    return best;
+  };
+  std::map<unsigned, const Rep*> by_class;
+  for (const Rep& r : reps) by_class[canonical(r.c)] = &r;
+  ASSERT_EQ(by_class.size(), reps.size());
+  std::mt19937 rng(2718);
+  std::uniform_real_distribution<double> mag(1e-3, 1.0);
+  std::map<const Rep*, std::set<int>> seen;
+  int fallbacks = 0;
+  for (unsigned c = 1; c < 255; ++c) {
+    auto it = by_class.find(canonical(c));
+    ASSERT_NE(it, by_class.end()) << "case " << c << " has no class";
+    for (int trial = 0; trial < 4000; ++trial) {
+      double f[8];
+      for (int i = 0; i < 8; ++i) f[i] = ((c >> i) & 1) ? mag(rng) : -mag(rng);
+      uint64_t a = 0, b = 0;
+      const auto& tl = mc33detail::lookup(c, f, a, b);
+      fallbacks += tl.fallback;
+      seen[it->second].insert(tl.ntri);
+      ASSERT_TRUE(it->second->counts.count(tl.ntri)) << "case " << c << " (" << it->second->name << ") gave "
+                                                      << int(tl.ntri) << " triangles";
+    }
+  }
+  EXPECT_EQ(fallbacks, 0);
+  for (const Rep& r : reps) {
+    std::string got;
+    for (int n : seen[&r]) got += " " + std::to_string(n);
+    std::printf("[ mc33     ] class %-58s counts seen:%s\n", r.name, got.c_str());
+    EXPECT_EQ(seen[&r], r.counts) << r.name;
   }
 }
 

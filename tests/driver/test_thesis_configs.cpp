@@ -1,0 +1,122 @@
+// The chapter 2 experiment configs in their CI-sized (--quick) variants, and the counter-based
+// claims on their results: the index visits exactly the transverse cells on 8-bit data, the
+// octree fewer cells than brute force, every traversal the same triangles, chain of cubes all
+// of a single surface, and every closed-surface method watertight. The procedural parts run
+// everywhere; the parts on ../shared/data are skipped with a message when it is absent.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+
+#include "cli.h"
+#include "csv.h"
+
+using namespace voxlab::driver;
+namespace fs = std::filesystem;
+
+namespace {
+
+bool haveData() { return fs::is_directory(std::string(VOXLAB_SHARED_DATA) + "/volumes/cthead"); }
+
+/// Runs `voxlab run config --quick ...` into a fresh directory; returns summary.csv.
+CsvTable runQuick(const std::string& config, const std::string& name, std::vector<std::string> extra = {}) {
+  fs::path out = fs::temp_directory_path() / ("voxlab_thesis_" + std::to_string(::getpid())) / name;
+  fs::remove_all(out);
+  std::vector<std::string> args = {"voxlab", "run", config, "--quick", "--no-progress", "--out", out.string()};
+  for (auto& e : extra) args.push_back(e);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  std::ostringstream o, e;
+  const int rc = cliMain(int(argv.size()), argv.data(), o, e);
+  EXPECT_EQ(rc, 0) << e.str();
+  return readCsv((out / "summary.csv").string());
+}
+
+double num(const CsvTable& t, size_t row, const std::string& col) {
+  const std::string& s = t.cell(row, col);
+  EXPECT_FALSE(s.empty()) << col;
+  return s.empty() ? -1 : std::stod(s);
+}
+
+void checkTable24Row(const CsvTable& t, size_t i) {
+  const std::string ds = t.cell(i, "dataset");
+  SCOPED_TRACE(ds);
+  ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+  // One tiler, four traversals: the same triangles.
+  for (const char* s : {"oct", "idx", "fast"}) {
+    EXPECT_EQ(num(t, i, std::string(s) + ".triangles"), num(t, i, "mc.triangles")) << s;
+    EXPECT_EQ(num(t, i, std::string(s) + ".vertices"), num(t, i, "mc.vertices")) << s;
+    EXPECT_EQ(num(t, i, std::string(s) + ".transverse_cells"), num(t, i, "mc.transverse_cells")) << s;
+  }
+  EXPECT_LT(num(t, i, "oct.cells_visited"), num(t, i, "mc.cells_visited"));
+  if (ds != "ct12") {  // 8-bit: fully indexed, candidates are exactly the transverse cells
+    EXPECT_EQ(num(t, i, "idx.full_index"), 1);
+    EXPECT_EQ(num(t, i, "idx.cells_visited"), num(t, i, "mc.transverse_cells"));
+  } else {
+    EXPECT_EQ(num(t, i, "idx.full_index"), 0);
+    EXPECT_GE(num(t, i, "idx.cells_visited"), num(t, i, "mc.transverse_cells"));
+  }
+  if (ds == "cube8" || ds == "sphere8") {  // one closed surface: tracking finds all of it
+    EXPECT_EQ(num(t, i, "chain.triangles"), num(t, i, "mc.triangles"));
+    EXPECT_EQ(num(t, i, "chain.missed_components"), 0);
+    // Tracking examines only transverse cells, plus the cells the seeding ray walks through.
+    EXPECT_EQ(num(t, i, "chain.tracked_cells"), num(t, i, "mc.transverse_cells"));
+    EXPECT_LT(num(t, i, "chain.cells_examined") - num(t, i, "chain.tracked_cells"), 100);
+  }
+  EXPECT_EQ(num(t, i, "topo.boundary_edges"), 0);
+  EXPECT_EQ(num(t, i, "topo.nonmanifold_edges"), 0);
+}
+
+}  // namespace
+
+TEST(ThesisConfigs, Table24ProceduralPartHoldsTheCounterClaims) {
+  const CsvTable t = runQuick("configs/thesis/table_2_4.yaml", "t24_proc", {"--set", "dataset=[cube8, sphere8]"});
+  ASSERT_EQ(t.rows.size(), 2u);
+  for (size_t i = 0; i < t.rows.size(); ++i) checkTable24Row(t, i);
+}
+
+TEST(ThesisConfigs, Table24OnTheThesisDataHoldsTheCounterClaims) {
+  if (!haveData()) GTEST_SKIP() << "../shared/data not found: " << VOXLAB_SHARED_DATA;
+  const CsvTable t = runQuick("configs/thesis/table_2_4.yaml", "t24_all");
+  ASSERT_EQ(t.rows.size(), 7u);
+  for (size_t i = 0; i < t.rows.size(); ++i) checkTable24Row(t, i);
+}
+
+TEST(ThesisConfigs, ThresholdSweepQueriesOneBuildAtEveryThreshold) {
+  if (!haveData()) GTEST_SKIP() << "../shared/data not found: " << VOXLAB_SHARED_DATA;
+  const CsvTable t = runQuick("configs/thesis/threshold_sweep.yaml", "sweep");
+  ASSERT_EQ(t.rows.size(), 24u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    SCOPED_TRACE(t.cell(i, "point"));
+    ASSERT_EQ(t.cell(i, "status"), "ok");
+    for (const char* s : {"oct", "idx", "fast"})
+      EXPECT_EQ(num(t, i, std::string(s) + ".triangles"), num(t, i, "mc.triangles")) << s;
+    EXPECT_LT(num(t, i, "oct.cells_visited"), num(t, i, "mc.cells_visited"));
+    if (t.cell(i, "dataset") == "ct8") EXPECT_EQ(num(t, i, "idx.cells_visited"), num(t, i, "mc.transverse_cells"));
+    // Built once per data set: every row of a data set repeats the same build time.
+    if (i > 0 && t.cell(i, "dataset") == t.cell(i - 1, "dataset")) {
+      EXPECT_EQ(t.cell(i, "oct.build_ms"), t.cell(i - 1, "oct.build_ms"));
+      EXPECT_EQ(t.cell(i, "idx.build_ms"), t.cell(i - 1, "idx.build_ms"));
+    }
+  }
+}
+
+TEST(ThesisConfigs, TopologyOnNoiseClosedWhereTheMethodIsCorrect) {
+  std::vector<std::string> extra;
+  if (!haveData()) extra = {"--set", "dataset=[noise, noise_up]"};
+  const CsvTable t = runQuick("configs/thesis/topology.yaml", "topo", extra);
+  ASSERT_GE(t.rows.size(), 2u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    SCOPED_TRACE(t.cell(i, "dataset"));
+    ASSERT_EQ(t.cell(i, "status"), "ok");
+    for (const auto& h : t.header) {
+      // Every method of the experiment closes its surface with the shell: no boundary and no
+      // non-manifold edges (MC33 must also hold this on white noise).
+      if (h.rfind("topo_", 0) == 0 && (h.find(".boundary_edges") != std::string::npos ||
+                                       h.find(".nonmanifold_edges") != std::string::npos))
+        EXPECT_EQ(num(t, i, h), 0) << h;
+    }
+  }
+}
