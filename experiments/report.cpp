@@ -281,16 +281,10 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
     Val v;
     v.published = r.published;
     const std::string col = summaryColumnFor(r.column);
-    for (size_t i = 0; i < summary.rows.size(); ++i) {
-      bool match = true;
-      for (const auto& [k, want] : r.where)
-        if (summary.cell(i, summaryColumnFor(k)) != want) match = false;
-      if (!match) continue;
-      double d;
-      if (summary.cell(i, "status") == "ok" && parseNum(summary.cell(i, col), d))
-        v.ours = d * (std::isnan(r.scale) ? t.scale : r.scale);
-      break;
-    }
+    const long i = matchRow(r, summary);
+    double d;
+    if (i >= 0 && summary.cell(size_t(i), "status") == "ok" && parseNum(summary.cell(size_t(i), col), d))
+      v.ours = d * (std::isnan(r.scale) ? t.scale : r.scale);
     if (std::isnan(v.ours)) missing.push_back(r.label);
     vals[r.label] = v;
   }

@@ -123,27 +123,11 @@ void CellIndex::candidates(double tau, CellMask& mask, IndexQueryStats* stats) c
 
 Mesh extractIndexed(const CellIndex& index, const AnyVolume& vol, double tau, const McOptions& opt, McStats* stats,
                     IndexQueryStats* qstats) {
-  if (std::isnan(tau)) throw InputError("index: threshold is NaN");
-  Mesh mesh;
-  McStats st;
   IndexQueryStats qs;
-  std::visit(
-      [&](const auto& v) {
-        using T = typename std::decay_t<decltype(v)>::value_type;
-        if (v.empty()) return;
-        detail::CellTiler<T> tiler(v, tau, opt, mesh);
-        const CellGrid& g = tiler.grid();
-        if (g.gx != index.grid().gx || g.gy != index.grid().gy || g.gz != index.grid().gz || Volume<T>::type() != index.type())
-          throw InputError("index: built for another volume or shell setting");
-        CellMask mask(g);
-        index.candidates(tau, mask, &qs);
-        tiler.tileMask(mask, st);
-        tiler.finish(st);
-      },
-      vol);
-  if (stats) *stats = st;
+  Mesh m = detail::extractMasked(vol, tau, opt, stats, "index", &index.grid(), index.type(),
+                                 [&](const auto&, CellMask& mask) { index.candidates(tau, mask, &qs); });
   if (qstats) *qstats = qs;
-  return mesh;
+  return m;
 }
 
 }  // namespace voxlab::isosurface

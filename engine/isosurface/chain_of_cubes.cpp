@@ -26,35 +26,50 @@ std::array<uint8_t, 256> transverseFaces() {
   return t;
 }
 
+/// Follows the surface from cell (i, j, k) (already marked in `seen`): every face neighbour
+/// across a transverse face not yet in `seen` is marked and handed to `visit`, then followed.
+/// Returns the number of cells followed, the start included.
+template <class T, class Visit>
+uint64_t flood(const detail::CellTiler<T>& tiler, int64_t i, int64_t j, int64_t k, CellMask& seen,
+               std::vector<std::array<int64_t, 3>>& stack, uint64_t* stack_peak, Visit&& visit) {
+  static const std::array<uint8_t, 256> tfaces = transverseFaces();
+  const CellGrid& g = tiler.grid();
+  uint64_t n = 0;
+  stack.push_back({i, j, k});
+  while (!stack.empty()) {
+    if (stack_peak) *stack_peak = std::max<uint64_t>(*stack_peak, stack.size());
+    const auto [a, b, c] = stack.back();
+    stack.pop_back();
+    ++n;
+    const uint8_t faces = tfaces[tiler.caseOf(a, b, c)];
+    for (int f = 0; f < 6; ++f) {
+      if (!((faces >> f) & 1)) continue;
+      const int64_t ni = a + kFaceStep[f][0], nj = b + kFaceStep[f][1], nk = c + kFaceStep[f][2];
+      if (ni < 0 || nj < 0 || nk < 0 || ni >= g.cx() || nj >= g.cy() || nk >= g.cz()) continue;
+      if (seen.test(ni, nj, nk)) continue;
+      seen.set(ni, nj, nk);
+      visit(ni, nj, nk);
+      stack.push_back({ni, nj, nk});
+    }
+  }
+  return n;
+}
+
 /// Tracks with the tiler's sampling (so shell handling matches the tiler exactly).
 template <class T>
 void track(const detail::CellTiler<T>& tiler, const ChainOptions& opt, CellMask& mask, ChainStats& st) {
-  static const std::array<uint8_t, 256> tfaces = transverseFaces();
   const CellGrid& g = tiler.grid();
   const int64_t cx = g.cx(), cy = g.cy(), cz = g.cz();
   CellMask seen(g);  // cells whose case is known
   std::vector<std::array<int64_t, 3>> stack;
   auto follow = [&](int64_t i, int64_t j, int64_t k) {
-    // (i, j, k) is transverse and already marked.
-    stack.push_back({i, j, k});
-    while (!stack.empty()) {
-      st.stack_peak = std::max<uint64_t>(st.stack_peak, stack.size());
-      const auto [a, b, c] = stack.back();
-      stack.pop_back();
-      const uint8_t cs = tiler.caseOf(a, b, c);
-      const uint8_t faces = tfaces[cs];
-      for (int f = 0; f < 6; ++f) {
-        if (!((faces >> f) & 1)) continue;
-        const int64_t ni = a + kFaceStep[f][0], nj = b + kFaceStep[f][1], nk = c + kFaceStep[f][2];
-        if (ni < 0 || nj < 0 || nk < 0 || ni >= cx || nj >= cy || nk >= cz) continue;
-        if (seen.test(ni, nj, nk)) continue;
-        seen.set(ni, nj, nk);
-        ++st.cells_examined;  // its case is computed when popped; it shares a transverse face
-        mask.set(ni, nj, nk);
-        ++st.tracked_cells;
-        stack.push_back({ni, nj, nk});
-      }
-    }
+    // (i, j, k) is transverse and already marked; neighbours across a transverse face are
+    // transverse too (they share its samples), and their case is computed when followed.
+    flood(tiler, i, j, k, seen, stack, &st.stack_peak, [&](int64_t a, int64_t b, int64_t c) {
+      ++st.cells_examined;
+      mask.set(a, b, c);
+      ++st.tracked_cells;
+    });
   };
   auto trySeed = [&](int64_t i, int64_t j, int64_t k) -> bool {
     if (i < 0 || j < 0 || k < 0 || i >= cx || j >= cy || k >= cz) return false;
@@ -113,25 +128,14 @@ CellMask trackSurface(const AnyVolume& vol, double tau, bool shell, const ChainO
 
 Mesh extractChain(const AnyVolume& vol, double tau, const McOptions& mc, const ChainOptions& opt, McStats* stats,
                   ChainStats* cstats) {
-  if (std::isnan(tau)) throw InputError("chain of cubes: threshold is NaN");
-  Mesh mesh;
-  McStats st;
   ChainStats cs;
-  std::visit(
-      [&](const auto& v) {
-        using T = typename std::decay_t<decltype(v)>::value_type;
-        if (v.empty()) return;
-        detail::CellTiler<T> tiler(v, tau, mc, mesh);
-        CellMask mask(tiler.grid());
-        track(tiler, opt, mask, cs);
-        cs.mask_bytes = mask.bytes();
-        tiler.tileMask(mask, st);
-        tiler.finish(st);
-      },
-      vol);
-  if (stats) *stats = st;
+  Mesh m = detail::extractMasked(vol, tau, mc, stats, "chain of cubes", nullptr, VoxelType::f32,
+                                 [&](const auto& tiler, CellMask& mask) {
+                                   track(tiler, opt, mask, cs);
+                                   cs.mask_bytes = mask.bytes();
+                                 });
   if (cstats) *cstats = cs;
-  return mesh;
+  return m;
 }
 
 MissedReport missedByTracking(const AnyVolume& vol, double tau, bool shell, const CellMask& reached) {
@@ -155,32 +159,18 @@ MissedReport missedByTracking(const AnyVolume& vol, double tau, bool shell, cons
         rep.transverse_cells = st.tracked_cells;
         // A component is missed iff none of its cells was reached (components are closed under
         // face-transverse adjacency, so a component is reached entirely or not at all).
+        const bool comparable = reached.cx() == g.cx() && reached.cy() == g.cy() && reached.cz() == g.cz();
         CellMask comp_seen(g);
         std::vector<std::array<int64_t, 3>> stack;
-        static const std::array<uint8_t, 256> tf = transverseFaces();
         for (int64_t k = 0; k < g.cz(); ++k)
           for (int64_t j = 0; j < g.cy(); ++j)
             for (int64_t i = 0; i < g.cx(); ++i) {
               if (!every.test(i, j, k) || comp_seen.test(i, j, k)) continue;
-              uint64_t size = 0;
-              bool hit = false;
               comp_seen.set(i, j, k);
-              stack.push_back({i, j, k});
-              while (!stack.empty()) {
-                const auto [a, b, c] = stack.back();
-                stack.pop_back();
-                ++size;
-                hit |= reached.cx() == g.cx() && reached.test(a, b, c);
-                const uint8_t faces = tf[tiler.caseOf(a, b, c)];
-                for (int f = 0; f < 6; ++f) {
-                  if (!((faces >> f) & 1)) continue;
-                  const int64_t ni = a + kFaceStep[f][0], nj = b + kFaceStep[f][1], nk = c + kFaceStep[f][2];
-                  if (ni < 0 || nj < 0 || nk < 0 || ni >= g.cx() || nj >= g.cy() || nk >= g.cz()) continue;
-                  if (comp_seen.test(ni, nj, nk)) continue;
-                  comp_seen.set(ni, nj, nk);
-                  stack.push_back({ni, nj, nk});
-                }
-              }
+              bool hit = comparable && reached.test(i, j, k);
+              const uint64_t size = flood(tiler, i, j, k, comp_seen, stack, nullptr, [&](int64_t a, int64_t b, int64_t c) {
+                hit |= comparable && reached.test(a, b, c);
+              });
               if (!hit) {
                 ++rep.missed_components;
                 rep.missed_cells += size;

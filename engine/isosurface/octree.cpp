@@ -201,27 +201,11 @@ uint64_t BonoOctree::bytes() const {
 
 Mesh extractOctree(const BonoOctree& tree, const AnyVolume& vol, double tau, const McOptions& opt, McStats* stats,
                    OctreeQueryStats* qstats) {
-  if (std::isnan(tau)) throw InputError("octree: threshold is NaN");
-  Mesh mesh;
-  McStats st;
   OctreeQueryStats qs;
-  std::visit(
-      [&](const auto& v) {
-        using T = typename std::decay_t<decltype(v)>::value_type;
-        if (v.empty()) return;
-        detail::CellTiler<T> tiler(v, tau, opt, mesh);
-        const CellGrid& g = tiler.grid();
-        if (g.gx != tree.grid().gx || g.gy != tree.grid().gy || g.gz != tree.grid().gz || Volume<T>::type() != tree.type())
-          throw InputError("octree: built for another volume or shell setting");
-        CellMask mask(g);
-        tree.candidates(tau, mask, &qs);
-        tiler.tileMask(mask, st);
-        tiler.finish(st);
-      },
-      vol);
-  if (stats) *stats = st;
+  Mesh m = detail::extractMasked(vol, tau, opt, stats, "octree", &tree.grid(), tree.type(),
+                                 [&](const auto&, CellMask& mask) { tree.candidates(tau, mask, &qs); });
   if (qstats) *qstats = qs;
-  return mesh;
+  return m;
 }
 
 }  // namespace voxlab::isosurface

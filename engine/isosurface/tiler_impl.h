@@ -332,4 +332,31 @@ class CellTiler {
   std::vector<PlaneVertex>*lo_out_ = nullptr, *hi_out_ = nullptr;
 };
 
+/// @brief The extraction every candidate-set traversal shares: a tiler over `vol`, a CellMask
+/// filled by `fill(tiler, mask)`, tiled in z, y, x order. `expect` (if given) is the grid and
+/// voxel type the traversal's structure was built for. Throws InputError on NaN or mismatch.
+template <class Fill>
+Mesh extractMasked(const AnyVolume& vol, double tau, const McOptions& opt, McStats* stats, const char* what,
+                   const CellGrid* expect, VoxelType expect_type, Fill&& fill) {
+  if (std::isnan(tau)) throw InputError(std::string(what) + ": threshold is NaN");
+  Mesh mesh;
+  McStats st;
+  std::visit(
+      [&](const auto& v) {
+        using T = typename std::decay_t<decltype(v)>::value_type;
+        if (v.empty()) return;
+        CellTiler<T> tiler(v, tau, opt, mesh);
+        const CellGrid& g = tiler.grid();
+        if (expect && (g.gx != expect->gx || g.gy != expect->gy || g.gz != expect->gz || Volume<T>::type() != expect_type))
+          throw InputError(std::string(what) + ": built for another volume or shell setting");
+        CellMask mask(g);
+        fill(tiler, mask);
+        tiler.tileMask(mask, st);
+        tiler.finish(st);
+      },
+      vol);
+  if (stats) *stats = st;
+  return mesh;
+}
+
 }  // namespace voxlab::isosurface::detail

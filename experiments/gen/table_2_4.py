@@ -3,6 +3,9 @@
 ../shared/docs/thesis-tables.md) beside the columns voxlab measures. Rerun after editing the
 data below; the YAML is what `voxlab run` reads and is committed."""
 import os
+import sys
+
+from genlib import write_config
 
 MB = 1.0 / 1048576  # the thesis's MBytes taken as 2^20 bytes
 
@@ -109,8 +112,6 @@ sweep:
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    path = os.path.join(here, "..", "..", "configs", "thesis", "table_2_4.yaml")
     ds = "[" + ", ".join(RUN) + "]"
     th = "[" + ", ".join(str(THRESH[k]) for k in RUN) + "]"
     lines = [HEADER.rstrip("\n")]
@@ -144,12 +145,7 @@ quick:
   sphere_f.dims: [40, 40, 40]
   sphere_f.radius: 16
 """)
-    text = "\n".join(lines)
-    notes_path = os.path.join(here, "table_2_4_notes.md")
-    notes = open(notes_path).read().rstrip("\n") if os.path.exists(notes_path) else "(notes pending)"
-    text = text.replace("NOTES_PLACEHOLDER", notes.replace("\n", "\n      "))
-    open(path, "w").write(text)
-    print("wrote", os.path.relpath(path))
+    write_config("table_2_4", "\n".join(lines))
 
 
 if __name__ == "__main__":

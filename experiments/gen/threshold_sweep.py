@@ -3,6 +3,9 @@
 queried at many thresholds, against brute-force marching cubes and iso.fast (thesis §2.6:
 "for any more than one isosurface extraction it is beneficial to use the octree method")."""
 import os
+import sys
+
+from genlib import write_config
 
 T12 = [100, 200, 300, 400, 600, 800, 1000, 1200, 1500, 2000, 2500, 3000]
 T8 = [6, 12, 19, 25, 38, 50, 62, 75, 94, 125, 156, 188]  # the same levels after g with s = 4080 (/16)
@@ -34,8 +37,6 @@ sweep:
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    path = os.path.join(here, "..", "..", "configs", "thesis", "threshold_sweep.yaml")
     ds = ["ct12"] * len(T12) + ["ct8"] * len(T8)
     th = T12 + T8
     L = [HEADER.rstrip("\n")]
@@ -81,12 +82,7 @@ quick:
   repeats: 1
   warmups: 0
 """)
-    text = "\n".join(L)
-    notes_path = os.path.join(here, "threshold_sweep_notes.md")
-    notes = open(notes_path).read().rstrip("\n") if os.path.exists(notes_path) else "(notes pending)"
-    text = text.replace("NOTES_PLACEHOLDER", notes.replace("\n", "\n      "))
-    open(path, "w").write(text)
-    print("wrote", os.path.relpath(path))
+    write_config("threshold_sweep", "\n".join(L))
 
 
 if __name__ == "__main__":
