@@ -1,9 +1,11 @@
 #include "isosurface/fast.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "core/error.h"
@@ -30,11 +32,18 @@ Mesh run(const Volume<T>& vol, double tau, const FastOptions& opt, FastStats& fs
   const int64_t nchunks = (g.cz() + cs - 1) / cs;
   std::vector<Chunk> chunks(static_cast<size_t>(nchunks));
   McOptions mo = opt.mc;
+  // One tiler per thread, restarted for each chunk: its caches are reused without clearing.
+  // What a chunk produces depends only on the chunk, never on the thread that tiles it.
+  Mesh scratch;
+  tbb::enumerable_thread_specific<std::unique_ptr<detail::CellTiler<T>>> tilers;
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, nchunks, 1), [&](const tbb::blocked_range<int64_t>& r) {
     for (int64_t c = r.begin(); c != r.end(); ++c) {
       Chunk& ch = chunks[size_t(c)];
       const int64_t k0 = c * cs, k1 = std::min(g.cz(), k0 + cs);
-      detail::CellTiler<T> tiler(vol, tau, mo, ch.mesh);
+      auto& slot = tilers.local();
+      if (!slot) slot = std::make_unique<detail::CellTiler<T>>(vol, tau, mo, scratch);
+      detail::CellTiler<T>& tiler = *slot;
+      tiler.restart(ch.mesh);
       tiler.recordPlanes(k0, k1, c > 0 ? &ch.lo : nullptr, c + 1 < nchunks ? &ch.hi : nullptr);
       tiler.tileSlabs(k0, k1, ch.st, /*trim=*/true);
       tiler.finish(ch.st, /*mesh_normals=*/false);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -31,7 +32,7 @@ template <class T>
 class CellTiler {
  public:
   CellTiler(const Volume<T>& vol, double tau, const McOptions& opt, Mesh& mesh)
-      : vol_(vol), tau_(tau), opt_(opt), grid_(CellGrid::of(vol, opt.shell)), mesh_(mesh),
+      : vol_(vol), tau_(tau), opt_(opt), grid_(CellGrid::of(vol, opt.shell)), mesh_(&mesh),
         table_(mcCaseTable()) {
     if (std::isnan(tau)) throw InputError("isosurface: threshold is NaN");
     const Vec3& s = vol.spacing();
@@ -43,6 +44,12 @@ class CellTiler {
       used_edges_[size_t(c)] = mcTransverseEdges(uint8_t(c));
       ambiguous_[size_t(c)] = opt.ambiguity == McOptions::Ambiguity::none ? 0 : mcAmbiguousFaces(uint8_t(c));
     }
+    if constexpr (std::is_integral_v<T>) {
+      const double c = std::ceil(tau);
+      all_in_ = c <= double(std::numeric_limits<T>::lowest());
+      none_in_ = c > double(std::numeric_limits<T>::max());
+      if (!all_in_ && !none_in_) itau_ = T(c);
+    }
     const size_t plane = size_t(grid_.gx * grid_.gy);
     for (auto& c : xc_) c.assign(plane, 0);
     for (auto& c : yc_) c.assign(plane, 0);
@@ -50,6 +57,21 @@ class CellTiler {
   }
 
   const CellGrid& grid() const { return grid_; }
+
+  /// Starts a new, independent tiling into `mesh` reusing this tiler's caches (no clearing:
+  /// the stamps of the new run never equal those of earlier runs).
+  void restart(Mesh& mesh) {
+    mesh_ = &mesh;
+    gen_base_ += uint64_t(grid_.gz) + 2;
+    if (gen_base_ + uint64_t(grid_.gz) + 2 >= (uint64_t(1) << 32)) {
+      for (auto& c : xc_) std::fill(c.begin(), c.end(), 0);
+      for (auto& c : yc_) std::fill(c.begin(), c.end(), 0);
+      std::fill(zc_.begin(), zc_.end(), 0);
+      gen_base_ = 0;
+    }
+    rec_lo_ = rec_hi_ = -1;
+    lo_out_ = hi_out_ = nullptr;
+  }
 
   /// Records the vertices created on x and y edges of grid planes `lo` and `hi` (for joining
   /// meshes tiled slab range by slab range).
@@ -152,9 +174,9 @@ class CellTiler {
 
   /// Sets counts in st; computes mesh normals if asked for.
   void finish(McStats& st, bool mesh_normals = true) {
-    if (mesh_normals && opt_.normals == McOptions::Normals::mesh) mesh_.computeVertexNormals();
-    st.triangles = mesh_.numTriangles();
-    st.vertices = mesh_.numVertices();
+    if (mesh_normals && opt_.normals == McOptions::Normals::mesh) mesh_->computeVertexNormals();
+    st.triangles = mesh_->numTriangles();
+    st.vertices = mesh_->numVertices();
   }
 
  private:
@@ -178,7 +200,16 @@ class CellTiler {
       } else {
         const T* src = &vol_.at(0, j, k);
         if (pad) f[0] = f[gx - 1] = 0;
-        for (int64_t i = 0; i < vol_.nx(); ++i) f[i + pad] = double(src[i]) >= tau_ ? 1 : 0;
+        uint8_t* dst = f + pad;
+        const int64_t n = vol_.nx();
+        if constexpr (std::is_integral_v<T>) {
+          // v >= tau  <=>  v >= ceil(tau) for integers: an integer compare the compiler vectorises.
+          if (all_in_) std::fill(dst, dst + n, uint8_t(1));
+          else if (none_in_) std::fill(dst, dst + n, uint8_t(0));
+          else for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= itau_ ? 1 : 0;
+        } else {
+          for (int64_t i = 0; i < n; ++i) dst[i] = double(src[i]) >= tau_ ? 1 : 0;
+        }
       }
       if (rows) {
         RowInfo& r = (*rows)[size_t(gj)];
@@ -235,7 +266,7 @@ class CellTiler {
     for (int t = 0; t < ntri; ++t) {
       uint32_t a = v[edges[3 * t]], b = v[edges[3 * t + 1]], d = v[edges[3 * t + 2]];
       if (flip_) std::swap(b, d);
-      mesh_.addTriangle(a, b, d);
+      mesh_->addTriangle(a, b, d);
     }
   }
 
@@ -251,10 +282,10 @@ class CellTiler {
     uint64_t stamp;
     if (axis == 2) {
       entry = &zc_[slot];
-      stamp = uint64_t(gk + 1);
+      stamp = gen_base_ + uint64_t(gk + 1);
     } else {
       entry = axis == 0 ? &xc_[size_t(ak & 1)][slot] : &yc_[size_t(ak & 1)][slot];
-      stamp = uint64_t(ak + 1);
+      stamp = gen_base_ + uint64_t(ak + 1);
     }
     if ((*entry >> 32) == stamp) return uint32_t(*entry);
     const uint32_t idx = makeVertex(ai - grid_.pad, aj - grid_.pad, ak - grid_.pad, axis);
@@ -266,68 +297,102 @@ class CellTiler {
     return idx;
   }
 
+  /// vol.gradient() with a branch-free interior path (bit-identical: the same differences
+  /// divided by the same 2 h).
+  Vec3 gradient(int64_t i, int64_t j, int64_t k) const {
+    if (i > 0 && j > 0 && k > 0 && i + 1 < vol_.nx() && j + 1 < vol_.ny() && k + 1 < vol_.nz()) {
+      const T* p = &vol_.at(i, j, k);
+      const int64_t sy = vol_.nx(), sz = vol_.nx() * vol_.ny();
+      return {(double(p[1]) - double(p[-1])) / (2.0 * vol_.spacing().x),
+              (double(p[sy]) - double(p[-sy])) / (2.0 * vol_.spacing().y),
+              (double(p[sz]) - double(p[-sz])) / (2.0 * vol_.spacing().z)};
+    }
+    return vol_.gradient(i, j, k);
+  }
+
   /// A loop centre: the mean of the loop's edge points (and of their normals).
   uint32_t centreVertex(const uint32_t* v, uint16_t loop) {
     Vec3 p, n;
     int cnt = 0;
     for (int e = 0; e < 12; ++e) {
       if (!((loop >> e) & 1)) continue;
-      p += mesh_.vertex(v[e]);
-      if (opt_.normals == McOptions::Normals::gradient) n += mesh_.normal(v[e]);
+      p += mesh_->vertex(v[e]);
+      if (opt_.normals == McOptions::Normals::gradient) n += mesh_->normal(v[e]);
       ++cnt;
     }
-    if (mesh_.numVertices() >= size_t(kNoVertex))
+    if (mesh_->numVertices() >= size_t(kNoVertex))
       throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
-    mesh_.addVertex(p / double(cnt));
-    if (opt_.normals == McOptions::Normals::gradient) mesh_.addNormal(normalize(n));
-    return uint32_t(mesh_.numVertices() - 1);
+    mesh_->addVertex(p / double(cnt));
+    if (opt_.normals == McOptions::Normals::gradient) mesh_->addNormal(normalize(n));
+    return uint32_t(mesh_->numVertices() - 1);
   }
 
   /// Creates the vertex on the grid edge from voxel a = (i, j, k) to a + unit(axis).
   uint32_t makeVertex(int64_t i, int64_t j, int64_t k, int axis) {
-    if (mesh_.numVertices() >= size_t(kNoVertex))
-      throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
+    const size_t nv = mesh_->numVertices();
+    if (nv >= size_t(kNoVertex)) throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
     int64_t b[3] = {i, j, k};
     b[axis] += 1;
     const bool a_real = real(i, j, k), b_real = real(b[0], b[1], b[2]);
+    const bool gradient_normals = opt_.normals == McOptions::Normals::gradient;
     double t;
-    Vec3 n;
-    Vec3 dir;  // outward direction along the edge in world space, unit
-    dir[axis] = axis_sign_[axis];
+    double n[3] = {0, 0, 0};
+    // dir: outward direction along the edge in world space, unit (only component `axis`).
+    const double dir = axis_sign_[axis];
     if (!a_real) {  // a is shell (-inf, outside), b is inside: the vertex sits on b
       t = 1;
-      n = -dir;
+      n[axis] = -dir;
     } else if (!b_real) {  // b is shell
       t = 0;
-      n = dir;
+      n[axis] = dir;
     } else {
       const double va = double(vol_.at(i, j, k)), vb = double(vol_.at(b[0], b[1], b[2]));
       // Exactly one end is inside (>= tau), so va != vb and t lies in [0, 1).
       t = std::clamp((tau_ - va) / (vb - va), 0.0, 1.0);
-      if (opt_.normals == McOptions::Normals::gradient) {
-        const Vec3 g = vol_.gradient(i, j, k) * (1 - t) + vol_.gradient(b[0], b[1], b[2]) * t;
-        n = normalize(-g);
-        if (n == Vec3{}) n = va >= tau_ ? dir : -dir;
+      if (gradient_normals) {
+        const Vec3 ga = gradient(i, j, k), gb = gradient(b[0], b[1], b[2]);
+        const double g[3] = {ga.x * (1 - t) + gb.x * t, ga.y * (1 - t) + gb.y * t, ga.z * (1 - t) + gb.z * t};
+        const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        if (l > 0) {
+          n[0] = -g[0] / l;
+          n[1] = -g[1] / l;
+          n[2] = -g[2] / l;
+        } else {
+          n[axis] = va >= tau_ ? dir : -dir;
+        }
       }
     }
-    Vec3 p{double(i), double(j), double(k)};
+    double p[3] = {double(i), double(j), double(k)};
     p[axis] += t;
-    mesh_.addVertex(vol_.indexToWorld(p));
-    if (opt_.normals == McOptions::Normals::gradient) mesh_.addNormal(n);
-    return uint32_t(mesh_.numVertices() - 1);
+    const Vec3& o = vol_.origin();
+    const Vec3& s = vol_.spacing();
+    auto& pos = mesh_->positions;
+    pos.push_back(float(o.x + p[0] * s.x));
+    pos.push_back(float(o.y + p[1] * s.y));
+    pos.push_back(float(o.z + p[2] * s.z));
+    if (gradient_normals) {
+      auto& nor = mesh_->normals;
+      nor.push_back(float(n[0]));
+      nor.push_back(float(n[1]));
+      nor.push_back(float(n[2]));
+    }
+    return uint32_t(nv);
   }
 
   const Volume<T>& vol_;
   const double tau_;
   const McOptions opt_;
   const CellGrid grid_;
-  Mesh& mesh_;
+  Mesh* mesh_;
+  uint64_t gen_base_ = 0;  ///< added to every cache stamp (see restart())
   const std::array<McCase, 256>& table_;
   bool flip_ = false;
   double axis_sign_[3] = {1, 1, 1};
   std::array<uint16_t, 256> used_edges_{};
   std::array<uint8_t, 256> ambiguous_{};
   std::vector<uint64_t> xc_[2], yc_[2], zc_;
+  T itau_{};  ///< integer data: ceil(tau), when neither all_in_ nor none_in_
+  bool all_in_ = false, none_in_ = false;
   int64_t rec_lo_ = -1, rec_hi_ = -1;
   std::vector<PlaneVertex>*lo_out_ = nullptr, *hi_out_ = nullptr;
 };
