@@ -90,12 +90,16 @@ Mesh run(const Volume<T>& vol, double tau, const FastOptions& opt, FastStats& fs
       for (uint32_t t : ch.mesh.triangles) *dst++ = ch.remap[t];
     }
   });
+  uint64_t chunk_bytes = 0;
   for (const Chunk& ch : chunks) {
+    chunk_bytes += ch.mesh.bytes() + (ch.lo.size() + ch.hi.size()) * sizeof(detail::PlaneVertex) + ch.remap.size() * 4;
+    fs.mc.work_bytes = std::max(fs.mc.work_bytes, ch.st.work_bytes);
     fs.mc.cells_visited += ch.st.cells_visited;
     fs.mc.transverse_cells += ch.st.transverse_cells;
     fs.mc.ambiguous_cells += ch.st.ambiguous_cells;
   }
   fs.chunks = uint64_t(nchunks);
+  fs.chunk_bytes = chunk_bytes;
   if (opt.mc.normals == McOptions::Normals::mesh) out.computeVertexNormals();
   fs.mc.triangles = out.numTriangles();
   fs.mc.vertices = out.numVertices();

@@ -26,6 +26,7 @@ struct FastStats {
   McStats mc;               ///< cells_visited counts only the cells examined after trimming
   uint64_t chunks = 0;
   uint64_t merged_vertices = 0;  ///< duplicate vertices removed at chunk boundaries
+  uint64_t chunk_bytes = 0;      ///< chunk meshes and boundary lists held until the join
 };
 
 Mesh fastExtract(const AnyVolume& vol, double tau, const FastOptions& opt = {}, FastStats* stats = nullptr);

@@ -32,6 +32,7 @@ struct McStats {
   uint64_t ambiguous_cells = 0;   ///< transverse cells with an ambiguous face
   uint64_t triangles = 0;
   uint64_t vertices = 0;
+  uint64_t work_bytes = 0;        ///< the tiler's own working set: edge caches and slab flags
 };
 
 /// @brief Extracts the isosurface value = threshold as a triangle mesh.

@@ -177,6 +177,14 @@ class CellTiler {
     if (mesh_normals && opt_.normals == McOptions::Normals::mesh) mesh_->computeVertexNormals();
     st.triangles = mesh_->numTriangles();
     st.vertices = mesh_->numVertices();
+    st.work_bytes = workBytes();
+  }
+
+  /// Edge caches (two planes of x and y edges, one slab of z edges) and the two planes of
+  /// inside flags and row extents tileSlabs() uses.
+  uint64_t workBytes() const {
+    const uint64_t plane = uint64_t(grid_.gx * grid_.gy);
+    return 5 * plane * sizeof(uint64_t) + 2 * plane + 2 * uint64_t(grid_.gy) * sizeof(RowInfo);
   }
 
  private:

@@ -68,7 +68,9 @@ std::vector<ColumnSpec> tilingCounters() {
           {"ambiguous_cells", "transverse cells with an ambiguous face (0 unless ambiguity != none)"},
           {"triangles", "triangles produced"},
           {"vertices", "vertices produced (one per transverse edge, plus loop centres of ambiguity sub-cases)"},
-          {"mesh_bytes", "bytes of positions, normals and indices"}};
+          {"mesh_bytes", "bytes of positions, normals and indices"},
+          {"peak_extra_bytes", "working memory beyond input and output: the tiler's edge caches and slab flags, plus "
+                               "the stage's structure and bit volumes (iso.fast: per thread, plus the chunk meshes)"}};
 }
 
 void reportTiling(StageContext& ctx, const McStats& st, const Mesh& m) {
@@ -78,6 +80,7 @@ void reportTiling(StageContext& ctx, const McStats& st, const Mesh& m) {
   ctx.counter("triangles", double(st.triangles));
   ctx.counter("vertices", double(st.vertices));
   ctx.counter("mesh_bytes", double(m.bytes()));
+  ctx.counter("peak_extra_bytes", double(st.work_bytes));
 }
 
 /// Stages without a build phase have no query/build split: their parameters are plain.
@@ -140,7 +143,6 @@ class OctreeStage : public Stage {
     i.counters.push_back({"nodes_visited", "nodes whose min/max was tested"});
     i.counters.push_back({"leaves_selected", "leaves straddling the threshold"});
     i.counters.push_back({"candidate_cells", "cells of the selected leaves"});
-    i.counters.push_back({"peak_extra_bytes", "octree plus the candidate bit volume"});
     return i;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override {
@@ -164,7 +166,7 @@ class OctreeStage : public Stage {
     ctx.counter("nodes_visited", double(qs.nodes_visited));
     ctx.counter("leaves_selected", double(qs.leaves_selected));
     ctx.counter("candidate_cells", double(qs.candidate_cells));
-    ctx.counter("peak_extra_bytes", double(tree.bytes() + qs.mask_bytes));
+    ctx.counter("peak_extra_bytes", double(st.work_bytes + tree.bytes() + qs.mask_bytes));
     ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
   }
 };
@@ -189,7 +191,6 @@ class IndexStage : public Stage {
     i.counters.push_back({"structure_bytes", "space required: bucket offsets plus a 32-bit cell number per listed cell"});
     i.counters.push_back({"buckets_visited", "non-empty buckets read"});
     i.counters.push_back({"candidate_cells", "cells listed in them"});
-    i.counters.push_back({"peak_extra_bytes", "index plus the candidate bit volume"});
     return i;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override {
@@ -213,7 +214,7 @@ class IndexStage : public Stage {
     reportTiling(ctx, st, m);
     ctx.counter("buckets_visited", double(qs.buckets_visited));
     ctx.counter("candidate_cells", double(qs.candidate_cells));
-    ctx.counter("peak_extra_bytes", double(idx.bytes() + qs.mask_bytes));
+    ctx.counter("peak_extra_bytes", double(st.work_bytes + idx.bytes() + qs.mask_bytes));
     ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
   }
 };
@@ -239,7 +240,6 @@ class ChainOfCubesStage : public Stage {
     i.counters.push_back({"seed_cells", "seeds that started a track"});
     i.counters.push_back({"tracked_cells", "transverse cells reached"});
     i.counters.push_back({"stack_peak", "largest stack of cells still to follow"});
-    i.counters.push_back({"peak_extra_bytes", "bit volumes (seen, reached) plus the peak stack"});
     i.counters.push_back({"missed_cells", "transverse cells not reached (report_missed)"});
     i.counters.push_back({"missed_components", "face-connected components of transverse cells not reached"});
     return plainParams(i);
@@ -269,7 +269,7 @@ class ChainOfCubesStage : public Stage {
     ctx.counter("seed_cells", double(cs.seed_cells));
     ctx.counter("tracked_cells", double(cs.tracked_cells));
     ctx.counter("stack_peak", double(cs.stack_peak));
-    ctx.counter("peak_extra_bytes", double(2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t)));
+    ctx.counter("peak_extra_bytes", double(st.work_bytes + 2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t)));
     if (p.getBool("report_missed")) {
       const isosurface::CellMask reached = isosurface::trackSurface(ctx.volume(), tau, mo.shell, co);
       const auto rep = isosurface::missedByTracking(ctx.volume(), tau, mo.shell, reached);
@@ -357,6 +357,7 @@ class FastStage : public Stage {
     Mesh m = isosurface::fastExtract(ctx.volume(), tau, fo, &fs);
     ctx.timing("extract_ms", t.ms());
     reportTiling(ctx, fs.mc, m);
+    ctx.counter("peak_extra_bytes", double(fs.mc.work_bytes + fs.chunk_bytes));
     ctx.counter("chunks", double(fs.chunks));
     ctx.counter("merged_vertices", double(fs.merged_vertices));
     ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
