@@ -38,7 +38,7 @@ const std::vector<std::string> kStepKeys = {"stage", "label", "params", "inputs"
 const std::vector<std::string> kDatasetKeys = {"stage", "params", "inputs"};
 const std::vector<std::string> kSweepKeys = {"grid", "zip"};
 const std::vector<std::string> kOutputKeys = {"meshes", "images", "chart"};
-const std::vector<std::string> kChartKeys = {"name", "x", "y", "series", "title", "logx", "logy", "lines", "where"};
+const std::vector<std::string> kChartKeys = {"name", "x", "y", "series", "labels", "title", "logx", "logy", "lines", "where"};
 const std::vector<std::string> kTableKeys = {"name", "title", "notes", "unit", "published_unit",
                                              "scale", "baseline", "rows", "columns"};
 const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale", "step"};
@@ -843,13 +843,27 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
           if (ch["name"] && ch["name"].IsScalar()) cc.name = ch["name"].Scalar();
           for (const auto& other : c.charts)
             if (other.name == cc.name) L.error(ch["name"] ? ch["name"] : ch, "outputs.chart: two charts named '" + cc.name + "'");
-          cc.x = checkColumn(ch["x"], "outputs.chart.x");
+          if (ch["x"] && ch["x"].IsSequence()) {
+            for (const auto& x : ch["x"]) cc.xs.push_back(checkColumn(x, "outputs.chart.x"));
+            if (cc.xs.empty()) L.error(ch["x"], "outputs.chart.x: empty list");
+            else cc.x = cc.xs[0];
+          } else {
+            cc.x = checkColumn(ch["x"], "outputs.chart.x");
+          }
           if (ch["y"] && ch["y"].IsSequence()) {
             for (const auto& y : ch["y"]) cc.ys.push_back(checkColumn(y, "outputs.chart.y"));
             if (cc.ys.empty()) L.error(ch["y"], "outputs.chart.y: empty list");
             else cc.y = cc.ys[0];
           } else {
             cc.y = checkColumn(ch["y"], "outputs.chart.y");
+          }
+          if (!cc.xs.empty() && cc.xs.size() != cc.ys.size())
+            L.error(ch["x"], "outputs.chart: a list of x columns needs a list of y columns of the same length");
+          if (const YAML::Node lb = ch["labels"]) {
+            if (!lb.IsSequence() || lb.size() != std::max(cc.xs.size(), cc.ys.size()))
+              L.error(lb, "outputs.chart.labels: expected one label per y column");
+            else
+              for (const auto& l : lb) cc.labels.push_back(l.IsScalar() ? l.Scalar() : "");
           }
           cc.series = ch["series"] ? checkColumn(ch["series"], "outputs.chart.series") : "dataset";
           cc.title = ch["title"] && ch["title"].IsScalar() ? ch["title"].Scalar() : c.title;
@@ -1042,7 +1056,12 @@ YAML::Node resolvedNode(const Config& c) {
   for (const auto& ch : c.charts) {
     YAML::Node n;
     n["name"] = ch.name;
-    n["x"] = ch.x;
+    if (!ch.xs.empty()) {
+      for (const auto& x : ch.xs) n["x"].push_back(x);
+    } else {
+      n["x"] = ch.x;
+    }
+    for (const auto& l : ch.labels) n["labels"].push_back(l);
     if (ch.ys.size() > 1) {
       for (const auto& y : ch.ys) n["y"].push_back(y);
     } else {

@@ -56,6 +56,10 @@ struct ChartConfig {
   /// With several y columns each column is one series (e.g. the extract time of each method
   /// against the threshold) and `series` is ignored; y is then ys[0].
   std::vector<std::string> ys;
+  /// With as many x columns as y columns, series i plots (xs[i], ys[i]): e.g. each method's
+  /// time against its own error, so the Pareto front runs across methods.
+  std::vector<std::string> xs;
+  std::vector<std::string> labels;  ///< series names for paired columns (default: the y column)
   bool logx = true;
   bool logy = false;
   bool lines = false;  ///< join each series' points in x order (no Pareto front)

@@ -133,21 +133,29 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   std::vector<ChartPoint> pts;
   const std::string xc = summaryColumnFor(ch.x), sc = summaryColumnFor(ch.series);
   const bool multi = ch.ys.size() > 1;
-  std::vector<std::string> ycols;
+  const bool paired = !ch.xs.empty() && ch.xs.size() == ch.ys.size() && multi;
+  std::vector<std::string> ycols, xcols, names;
   if (multi)
-    for (const auto& y : ch.ys) ycols.push_back(summaryColumnFor(y));
-  else
+    for (size_t k = 0; k < ch.ys.size(); ++k) {
+      ycols.push_back(summaryColumnFor(ch.ys[k]));
+      xcols.push_back(paired ? summaryColumnFor(ch.xs[k]) : xc);
+      names.push_back(k < ch.labels.size() && !ch.labels[k].empty() ? ch.labels[k] : ycols.back());
+    }
+  else {
     ycols.push_back(summaryColumnFor(ch.y));
+    xcols.push_back(xc);
+    names.push_back("");
+  }
   for (size_t i = 0; i < summary.rows.size(); ++i) {
     bool keep = true;
     for (const auto& [k, want] : ch.where)
       if (summary.cell(i, summaryColumnFor(k)) != want) keep = false;
     if (!keep) continue;
-    for (const auto& yc : ycols) {
+    for (size_t k = 0; k < ycols.size(); ++k) {
       ChartPoint p;
-      if (!parseNum(summary.cell(i, xc), p.x) || !parseNum(summary.cell(i, yc), p.y)) continue;
+      if (!parseNum(summary.cell(i, xcols[k]), p.x) || !parseNum(summary.cell(i, ycols[k]), p.y)) continue;
       if ((ch.logx && p.x <= 0) || (ch.logy && p.y <= 0)) continue;
-      p.series = multi ? yc : summary.cell(i, sc);
+      p.series = multi ? names[k] : summary.cell(i, sc);
       p.label = summary.cell(i, "point");
       pts.push_back(p);
     }
@@ -157,7 +165,7 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   std::vector<std::string> series;
   for (const auto& p : pts)
     if (std::find(series.begin(), series.end(), p.series) == series.end()) series.push_back(p.series);
-  const std::string ylabel = multi ? "value" : ycols[0];
+  const std::string ylabel = multi ? (paired ? "error" : "value") : ycols[0];
   std::ostringstream dat;
   dat << "# " << ch.x << " " << (multi ? "y" : ch.y) << " point\n";
   for (const auto& s : series) {
@@ -166,7 +174,7 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
       if (p.series == s) dat << num(p.x) << " " << num(p.y) << " " << p.label << "\n";
     dat << "\n\n";
   }
-  const bool pareto = !ch.lines && !multi;
+  const bool pareto = !ch.lines && (!multi || paired);
   if (pareto) {
     dat << "# pareto front\n";
     for (size_t i : paretoFront(pts)) dat << num(pts[i].x) << " " << num(pts[i].y) << " " << pts[i].label << "\n";
@@ -187,7 +195,7 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   gp << "# " << (pareto ? "speed vs accuracy: " : "") << ch.x << " against " << (multi ? "several columns" : ch.y)
      << (multi ? "" : " per " + ch.series) << "\n";
   gp << "set title " << quote(pareto ? title + " — speed vs accuracy" : title) << " noenhanced\n";
-  gp << "set xlabel " << quote(xc + (ch.logx ? " (log)" : "")) << " noenhanced\n";
+  gp << "set xlabel " << quote((paired ? std::string(xc.size() > 3 && xc.substr(xc.size() - 3) == "_ms" ? "time, ms (per series)" : "x (per series)") : xc) + (ch.logx ? " (log)" : "")) << " noenhanced\n";
   gp << "set ylabel " << quote(ylabel + (ch.logy ? " (log)" : "")) << " noenhanced\n";
   if (ch.logx) gp << "set logscale x\n";
   if (ch.logy) gp << "set logscale y\n";

@@ -1,4 +1,6 @@
 #include "core/field.h"
+#include <algorithm>
+#include <limits>
 
 #include <cmath>
 
@@ -12,17 +14,34 @@ Vec3 AnalyticField::gradient(const Vec3& p) const {
 }
 
 double AnalyticField::distanceToSurface(const Vec3& p, double tau) const {
+  // Damped Newton projection onto f = tau: a step is accepted only if it reduces |f - tau|,
+  // else halved (backtracking), so it cannot run off along a flat gradient. If it does not
+  // converge, the first-order estimate |f - tau| / |grad f| at p is returned instead.
   Vec3 q = p;
-  for (int it = 0; it < 50; ++it) {
-    double r = value(q) - tau;
-    Vec3 g = gradient(q);
-    double g2 = dot(g, g);
+  double r = value(q) - tau;
+  const double r0 = std::fabs(r);
+  const double tol = 1e-10 * std::max(1.0, std::fabs(tau));
+  for (int it = 0; it < 100 && std::fabs(r) > tol; ++it) {
+    const Vec3 g = gradient(q);
+    const double g2 = dot(g, g);
     if (g2 < 1e-30) break;
     Vec3 step = g * (r / g2);
-    q -= step;
-    if (length(step) < 1e-10) break;
+    bool improved = false;
+    for (int h = 0; h < 40; ++h, step = step * 0.5) {
+      const double rn = value(q - step) - tau;
+      if (std::fabs(rn) < std::fabs(r)) {
+        q -= step;
+        r = rn;
+        improved = true;
+        break;
+      }
+    }
+    if (!improved || length(step) < 1e-12) break;
   }
-  return length(q - p);
+  if (std::fabs(r) <= std::max(tol, 1e-6 * r0)) return length(q - p);
+  const Vec3 g = gradient(p);
+  const double gl = length(g);
+  return gl > 0 ? r0 / gl : std::numeric_limits<double>::infinity();
 }
 
 namespace {
