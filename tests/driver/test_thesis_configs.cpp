@@ -120,3 +120,20 @@ TEST(ThesisConfigs, TopologyOnNoiseClosedWhereTheMethodIsCorrect) {
     }
   }
 }
+
+TEST(ThesisConfigs, AccuracyQuickMeasuresEveryMethodAgainstTheExactSurface) {
+  const CsvTable t = runQuick("configs/thesis/accuracy.yaml", "accuracy");
+  ASSERT_EQ(t.rows.size(), 4u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const std::string ds = t.cell(i, "dataset");
+    SCOPED_TRACE(ds);
+    ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+    for (const auto& h : t.header)
+      if (h.rfind("err_", 0) == 0 && h.find(".rms_voxels") != std::string::npos) {
+        EXPECT_GT(num(t, i, h), 0) << h;
+        EXPECT_LT(num(t, i, h), ds == "marschner_lobb" ? 0.5 : 0.15) << h;  // linear interpolation: a fraction of a voxel
+      }
+    // iso.fast tiles exactly what marching cubes does.
+    EXPECT_EQ(t.cell(i, "err_fast.rms_voxels"), t.cell(i, "err_mc.rms_voxels"));
+  }
+}
