@@ -24,8 +24,12 @@ steps:
   - {stage: metric.mesh_vs_analytic, label: err_mt5, inputs: {mesh: mt5}}
   - {stage: iso.marching_tetrahedra, label: mt6, params: {threshold: 0, shell: false, split: six}}
   - {stage: metric.mesh_vs_analytic, label: err_mt6, inputs: {mesh: mt6}}
+  - {stage: iso.mc33, label: mc33, params: {threshold: 0, shell: false}}
+  - {stage: metric.mesh_vs_analytic, label: err_mc33, inputs: {mesh: mc33}}
   - {stage: iso.fast, label: fast, params: {threshold: 0, shell: false}}
   - {stage: metric.mesh_vs_analytic, label: err_fast, inputs: {mesh: fast}}
+  - {stage: iso.fast, label: fast33, params: {threshold: 0, shell: false, ambiguity: mc33}}
+  - {stage: metric.mesh_vs_analytic, label: err_fast33, inputs: {mesh: fast33}}
 
 sweep:
   grid:
@@ -37,7 +41,9 @@ sweep:
     mca.threshold: *tau
     mt5.threshold: *tau
     mt6.threshold: *tau
+    mc33.threshold: *tau
     fast.threshold: *tau
+    fast33.threshold: *tau
 
 repeats: 3
 warmups: 1
@@ -46,7 +52,7 @@ outputs:
   meshes: false
   images: false
   chart:
-    - {name: chart, x: [mc.extract_ms, mcf.extract_ms, mca.extract_ms, mt5.extract_ms, mt6.extract_ms, fast.extract_ms], y: [err_mc.rms_voxels, err_mcf.rms_voxels, err_mca.rms_voxels, err_mt5.rms_voxels, err_mt6.rms_voxels, err_fast.rms_voxels], labels: ["marching cubes", "MC facial average", "MC asymptotic decider", "tetrahedra (5)", "tetrahedra (6)", "iso.fast"], logx: true, logy: true,
+    - {name: chart, x: [mc.extract_ms, mcf.extract_ms, mca.extract_ms, mt5.extract_ms, mt6.extract_ms, mc33.extract_ms, fast.extract_ms, fast33.extract_ms], y: [err_mc.rms_voxels, err_mcf.rms_voxels, err_mca.rms_voxels, err_mt5.rms_voxels, err_mt6.rms_voxels, err_mc33.rms_voxels, err_fast.rms_voxels, err_fast33.rms_voxels], labels: ["marching cubes", "MC facial average", "MC asymptotic decider", "tetrahedra (5)", "tetrahedra (6)", "MC33", "iso.fast", "iso.fast (MC33)"], logx: true, logy: true,
        title: "Extraction time against RMS vertex error (voxels), all fields and resolutions"}
 
 tables:
@@ -65,73 +71,97 @@ tables:
       - {label: "sphere 32^3 · MC asymptotic decider", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: mca}
       - {label: "sphere 32^3 · tetrahedra (5)", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: mt5}
       - {label: "sphere 32^3 · tetrahedra (6)", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: mt6}
+      - {label: "sphere 32^3 · MC33", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: mc33}
       - {label: "sphere 32^3 · iso.fast", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: fast}
+      - {label: "sphere 32^3 · iso.fast (MC33)", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: fast33}
       - {label: "sphere 64^3 · marching cubes", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: mc}
       - {label: "sphere 64^3 · MC facial average", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: mcf}
       - {label: "sphere 64^3 · MC asymptotic decider", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: mca}
       - {label: "sphere 64^3 · tetrahedra (5)", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: mt5}
       - {label: "sphere 64^3 · tetrahedra (6)", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: mt6}
+      - {label: "sphere 64^3 · MC33", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: mc33}
       - {label: "sphere 64^3 · iso.fast", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: fast}
+      - {label: "sphere 64^3 · iso.fast (MC33)", where: {dataset: sphere, dataset.dims: "[64, 64, 64]"}, step: fast33}
       - {label: "sphere 128^3 · marching cubes", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: mc}
       - {label: "sphere 128^3 · MC facial average", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: mcf}
       - {label: "sphere 128^3 · MC asymptotic decider", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: mca}
       - {label: "sphere 128^3 · tetrahedra (5)", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: mt5}
       - {label: "sphere 128^3 · tetrahedra (6)", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: mt6}
+      - {label: "sphere 128^3 · MC33", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: mc33}
       - {label: "sphere 128^3 · iso.fast", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: fast}
+      - {label: "sphere 128^3 · iso.fast (MC33)", where: {dataset: sphere, dataset.dims: "[128, 128, 128]"}, step: fast33}
       - {label: "torus 32^3 · marching cubes", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: mc}
       - {label: "torus 32^3 · MC facial average", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: mcf}
       - {label: "torus 32^3 · MC asymptotic decider", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: mca}
       - {label: "torus 32^3 · tetrahedra (5)", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: mt5}
       - {label: "torus 32^3 · tetrahedra (6)", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: mt6}
+      - {label: "torus 32^3 · MC33", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: mc33}
       - {label: "torus 32^3 · iso.fast", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: fast}
+      - {label: "torus 32^3 · iso.fast (MC33)", where: {dataset: torus, dataset.dims: "[32, 32, 32]"}, step: fast33}
       - {label: "torus 64^3 · marching cubes", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: mc}
       - {label: "torus 64^3 · MC facial average", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: mcf}
       - {label: "torus 64^3 · MC asymptotic decider", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: mca}
       - {label: "torus 64^3 · tetrahedra (5)", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: mt5}
       - {label: "torus 64^3 · tetrahedra (6)", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: mt6}
+      - {label: "torus 64^3 · MC33", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: mc33}
       - {label: "torus 64^3 · iso.fast", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: fast}
+      - {label: "torus 64^3 · iso.fast (MC33)", where: {dataset: torus, dataset.dims: "[64, 64, 64]"}, step: fast33}
       - {label: "torus 128^3 · marching cubes", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: mc}
       - {label: "torus 128^3 · MC facial average", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: mcf}
       - {label: "torus 128^3 · MC asymptotic decider", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: mca}
       - {label: "torus 128^3 · tetrahedra (5)", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: mt5}
       - {label: "torus 128^3 · tetrahedra (6)", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: mt6}
+      - {label: "torus 128^3 · MC33", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: mc33}
       - {label: "torus 128^3 · iso.fast", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: fast}
+      - {label: "torus 128^3 · iso.fast (MC33)", where: {dataset: torus, dataset.dims: "[128, 128, 128]"}, step: fast33}
       - {label: "hydrogen 32^3 · marching cubes", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: mc}
       - {label: "hydrogen 32^3 · MC facial average", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: mcf}
       - {label: "hydrogen 32^3 · MC asymptotic decider", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: mca}
       - {label: "hydrogen 32^3 · tetrahedra (5)", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: mt5}
       - {label: "hydrogen 32^3 · tetrahedra (6)", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: mt6}
+      - {label: "hydrogen 32^3 · MC33", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: mc33}
       - {label: "hydrogen 32^3 · iso.fast", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: fast}
+      - {label: "hydrogen 32^3 · iso.fast (MC33)", where: {dataset: hydrogen, dataset.dims: "[32, 32, 32]"}, step: fast33}
       - {label: "hydrogen 64^3 · marching cubes", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: mc}
       - {label: "hydrogen 64^3 · MC facial average", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: mcf}
       - {label: "hydrogen 64^3 · MC asymptotic decider", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: mca}
       - {label: "hydrogen 64^3 · tetrahedra (5)", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: mt5}
       - {label: "hydrogen 64^3 · tetrahedra (6)", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: mt6}
+      - {label: "hydrogen 64^3 · MC33", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: mc33}
       - {label: "hydrogen 64^3 · iso.fast", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: fast}
+      - {label: "hydrogen 64^3 · iso.fast (MC33)", where: {dataset: hydrogen, dataset.dims: "[64, 64, 64]"}, step: fast33}
       - {label: "hydrogen 128^3 · marching cubes", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: mc}
       - {label: "hydrogen 128^3 · MC facial average", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: mcf}
       - {label: "hydrogen 128^3 · MC asymptotic decider", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: mca}
       - {label: "hydrogen 128^3 · tetrahedra (5)", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: mt5}
       - {label: "hydrogen 128^3 · tetrahedra (6)", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: mt6}
+      - {label: "hydrogen 128^3 · MC33", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: mc33}
       - {label: "hydrogen 128^3 · iso.fast", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: fast}
+      - {label: "hydrogen 128^3 · iso.fast (MC33)", where: {dataset: hydrogen, dataset.dims: "[128, 128, 128]"}, step: fast33}
       - {label: "marschner_lobb 32^3 · marching cubes", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: mc}
       - {label: "marschner_lobb 32^3 · MC facial average", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: mcf}
       - {label: "marschner_lobb 32^3 · MC asymptotic decider", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: mca}
       - {label: "marschner_lobb 32^3 · tetrahedra (5)", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: mt5}
       - {label: "marschner_lobb 32^3 · tetrahedra (6)", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: mt6}
+      - {label: "marschner_lobb 32^3 · MC33", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: mc33}
       - {label: "marschner_lobb 32^3 · iso.fast", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: fast}
+      - {label: "marschner_lobb 32^3 · iso.fast (MC33)", where: {dataset: marschner_lobb, dataset.dims: "[32, 32, 32]"}, step: fast33}
       - {label: "marschner_lobb 64^3 · marching cubes", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: mc}
       - {label: "marschner_lobb 64^3 · MC facial average", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: mcf}
       - {label: "marschner_lobb 64^3 · MC asymptotic decider", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: mca}
       - {label: "marschner_lobb 64^3 · tetrahedra (5)", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: mt5}
       - {label: "marschner_lobb 64^3 · tetrahedra (6)", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: mt6}
+      - {label: "marschner_lobb 64^3 · MC33", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: mc33}
       - {label: "marschner_lobb 64^3 · iso.fast", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: fast}
+      - {label: "marschner_lobb 64^3 · iso.fast (MC33)", where: {dataset: marschner_lobb, dataset.dims: "[64, 64, 64]"}, step: fast33}
       - {label: "marschner_lobb 128^3 · marching cubes", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: mc}
       - {label: "marschner_lobb 128^3 · MC facial average", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: mcf}
       - {label: "marschner_lobb 128^3 · MC asymptotic decider", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: mca}
       - {label: "marschner_lobb 128^3 · tetrahedra (5)", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: mt5}
       - {label: "marschner_lobb 128^3 · tetrahedra (6)", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: mt6}
+      - {label: "marschner_lobb 128^3 · MC33", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: mc33}
       - {label: "marschner_lobb 128^3 · iso.fast", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: fast}
+      - {label: "marschner_lobb 128^3 · iso.fast (MC33)", where: {dataset: marschner_lobb, dataset.dims: "[128, 128, 128]"}, step: fast33}
 
 quick:
   repeats: 1

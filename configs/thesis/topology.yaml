@@ -14,6 +14,8 @@ datasets:
     params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
 
 steps:
+  - {stage: iso.marching_cubes, label: mcp, params: {threshold: 0, shell: true, table: thesis_printed}}
+  - {stage: metric.mesh_topology, label: topo_mcp, inputs: {mesh: mcp}}
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0, shell: true, ambiguity: none}}
   - {stage: metric.mesh_topology, label: topo_mc, inputs: {mesh: mc}}
   - {stage: iso.marching_cubes, label: mcf, params: {threshold: 0, shell: true, ambiguity: facial}}
@@ -24,18 +26,25 @@ steps:
   - {stage: metric.mesh_topology, label: topo_mt5, inputs: {mesh: mt5}}
   - {stage: iso.marching_tetrahedra, label: mt6, params: {threshold: 0, shell: true, split: six}}
   - {stage: metric.mesh_topology, label: topo_mt6, inputs: {mesh: mt6}}
+  - {stage: iso.mc33, label: mc33, params: {threshold: 0, shell: true}}
+  - {stage: metric.mesh_topology, label: topo_mc33, inputs: {mesh: mc33}}
   - {stage: iso.fast, label: fast, params: {threshold: 0, shell: true}}
   - {stage: metric.mesh_topology, label: topo_fast, inputs: {mesh: fast}}
+  - {stage: iso.fast, label: fast33, params: {threshold: 0, shell: true, ambiguity: mc33}}
+  - {stage: metric.mesh_topology, label: topo_fast33, inputs: {mesh: fast33}}
 
 sweep:
   zip:
     dataset: [noise, noise_up, ct12]
-    mc.threshold: &tau [0.5, 0.5, 400]
+    mcp.threshold: &tau [0.5, 0.5, 400]
+    mc.threshold: *tau
     mcf.threshold: *tau
     mca.threshold: *tau
     mt5.threshold: *tau
     mt6.threshold: *tau
+    mc33.threshold: *tau
     fast.threshold: *tau
+    fast33.threshold: *tau
 
 repeats: 1
 warmups: 0
@@ -60,24 +69,33 @@ tables:
     notes: |
       (notes pending)
     rows:
+      - {label: "white noise 48^3 · marching cubes, Table 2.3 as printed", where: {dataset: noise}, step: mcp}
       - {label: "white noise 48^3 · marching cubes, plain table", where: {dataset: noise}, step: mc}
       - {label: "white noise 48^3 · marching cubes, facial average", where: {dataset: noise}, step: mcf}
       - {label: "white noise 48^3 · marching cubes, asymptotic decider", where: {dataset: noise}, step: mca}
       - {label: "white noise 48^3 · marching tetrahedra, 5 (alternating)", where: {dataset: noise}, step: mt5}
       - {label: "white noise 48^3 · marching tetrahedra, 6", where: {dataset: noise}, step: mt6}
+      - {label: "white noise 48^3 · MC33 (beyond the thesis)", where: {dataset: noise}, step: mc33}
       - {label: "white noise 48^3 · iso.fast, plain table", where: {dataset: noise}, step: fast}
+      - {label: "white noise 48^3 · iso.fast, MC33 tiling", where: {dataset: noise}, step: fast33}
+      - {label: "noise 12^3 upsampled x4 (45^3) · marching cubes, Table 2.3 as printed", where: {dataset: noise_up}, step: mcp}
       - {label: "noise 12^3 upsampled x4 (45^3) · marching cubes, plain table", where: {dataset: noise_up}, step: mc}
       - {label: "noise 12^3 upsampled x4 (45^3) · marching cubes, facial average", where: {dataset: noise_up}, step: mcf}
       - {label: "noise 12^3 upsampled x4 (45^3) · marching cubes, asymptotic decider", where: {dataset: noise_up}, step: mca}
       - {label: "noise 12^3 upsampled x4 (45^3) · marching tetrahedra, 5 (alternating)", where: {dataset: noise_up}, step: mt5}
       - {label: "noise 12^3 upsampled x4 (45^3) · marching tetrahedra, 6", where: {dataset: noise_up}, step: mt6}
+      - {label: "noise 12^3 upsampled x4 (45^3) · MC33 (beyond the thesis)", where: {dataset: noise_up}, step: mc33}
       - {label: "noise 12^3 upsampled x4 (45^3) · iso.fast, plain table", where: {dataset: noise_up}, step: fast}
+      - {label: "noise 12^3 upsampled x4 (45^3) · iso.fast, MC33 tiling", where: {dataset: noise_up}, step: fast33}
+      - {label: "CThead 12 bit · marching cubes, Table 2.3 as printed", where: {dataset: ct12}, step: mcp}
       - {label: "CThead 12 bit · marching cubes, plain table", where: {dataset: ct12}, step: mc}
       - {label: "CThead 12 bit · marching cubes, facial average", where: {dataset: ct12}, step: mcf}
       - {label: "CThead 12 bit · marching cubes, asymptotic decider", where: {dataset: ct12}, step: mca}
       - {label: "CThead 12 bit · marching tetrahedra, 5 (alternating)", where: {dataset: ct12}, step: mt5}
       - {label: "CThead 12 bit · marching tetrahedra, 6", where: {dataset: ct12}, step: mt6}
+      - {label: "CThead 12 bit · MC33 (beyond the thesis)", where: {dataset: ct12}, step: mc33}
       - {label: "CThead 12 bit · iso.fast, plain table", where: {dataset: ct12}, step: fast}
+      - {label: "CThead 12 bit · iso.fast, MC33 tiling", where: {dataset: ct12}, step: fast33}
 
 quick:
   noise.dims: [24, 24, 24]

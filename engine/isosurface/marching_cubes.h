@@ -22,14 +22,21 @@ struct McOptions {
   /// @brief Ambiguous faces (isosurface/mc_subcases.h): `none` uses the plain case table
   /// (holes are possible, Figure 2.6); `facial` decides each ambiguous face by its facial average
   /// (§2.2.4); `asymptotic` by the asymptotic decider (§2.3.2). Both close the surface.
-  enum class Ambiguity { none, facial, asymptotic } ambiguity = Ambiguity::none;
+  /// `mc33`: every transverse cell tiled by MC33 (isosurface/mc33.h), topologically correct
+  /// with respect to the trilinear interpolant (beyond the thesis).
+  enum class Ambiguity { none, facial, asymptotic, mc33 } ambiguity = Ambiguity::none;
+  /// @brief Case table for cells not handled by `ambiguity`: the library's (Table 2.3 with
+  /// cases 61 and 111 re-tiled, consistent across every face) or the table derived from
+  /// Table 2.3 exactly as printed, whose inconsistent ambiguous faces leave holes (Fig. 2.6).
+  enum class Table { library, thesis_printed } table = Table::library;
 };
 
 /// Counters of one marchingCubes() run.
 struct McStats {
   uint64_t cells_visited = 0;     ///< cells examined; (nx+1)(ny+1)(nz+1) with the shell
   uint64_t transverse_cells = 0;  ///< cells whose case is neither 0 nor 255
-  uint64_t ambiguous_cells = 0;   ///< transverse cells with an ambiguous face
+  uint64_t ambiguous_cells = 0;   ///< transverse cells with an ambiguous face (mc33: that needed a face or interior test)
+  uint64_t interior_vertices = 0; ///< vertices inside cells (sub-case loop centres, MC33 interior vertices)
   uint64_t triangles = 0;
   uint64_t vertices = 0;
   uint64_t work_bytes = 0;        ///< the tiler's own working set: edge caches and slab flags

@@ -19,17 +19,73 @@ using namespace mc33detail;
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
 constexpr double kNegInf = -std::numeric_limits<double>::infinity();
 
-inline const Tiling& tileCase(const Tables&, unsigned c, const double f[8], uint64_t& face_tests,
-                              uint64_t& interior_tests) {
-  return lookup(c, f, face_tests, interior_tests);
-}
-
 /// Parameter of the edge vertex from value va (at t = 0) to vb (t = 1), exactly one inside.
 inline double edgeParam(double va, double vb, double tau) {
   if (!std::isfinite(va)) return 1;
   if (!std::isfinite(vb)) return 0;
   return std::clamp((tau - va) / (vb - va), 0.0, 1.0);
 }
+
+/// Cell-local position of the vertex on cube edge e.
+inline Vec3 edgePoint(const double v[8], double tau, int e) {
+  const int a = kMcEdgeVertices[size_t(e)][0], b = kMcEdgeVertices[size_t(e)][1];
+  const double t = edgeParam(v[a], v[b], tau);
+  const auto& oa = kMcVertexOffset[size_t(a)];
+  const auto& ob = kMcVertexOffset[size_t(b)];
+  return Vec3(oa[0] + t * (ob[0] - oa[0]), oa[1] + t * (ob[1] - oa[1]), oa[2] + t * (ob[2] - oa[2]));
+}
+
+/// Mean of the edge points of the edges in `mask` (the cell centre for an empty mask).
+inline Vec3 meanEdgePoint(const Vec3 pts[12], uint16_t mask) {
+  Vec3 sum;
+  int n = 0;
+  for (int e = 0; e < 12; ++e)
+    if ((mask >> e) & 1) { sum += pts[e]; ++n; }
+  return n ? sum / double(n) : Vec3(0.5, 0.5, 0.5);
+}
+
+}  // namespace
+
+namespace mc33detail {
+
+/// Ring vertex k = C + kRingSpread (A_k - C) (see mc33InteriorPoints()): close to the mean A_k
+/// of its neighbours on the cube edges (fewer folded triangles on noise than a tighter ring)
+/// but strictly inside the cell even where A_k lies on a cube face.
+constexpr double kRingSpread = 0.8;
+
+void interiorPoints(const double v[8], double tau, unsigned c, const uint8_t* verts, int ntri, int ninterior,
+                    Vec3* out) {
+  if (ninterior <= 0) return;
+  Vec3 pts[12];
+  if (ninterior == 1) {  // fan vertex: the mean of all the cell's edge points
+    const uint16_t used = mcTransverseEdges(uint8_t(c));
+    for (int e = 0; e < 12; ++e)
+      if ((used >> e) & 1) pts[e] = edgePoint(v, tau, e);
+    out[0] = meanEdgePoint(pts, used);
+    return;
+  }
+  // Ring: edge vertices adjacent to each interior vertex.
+  uint16_t adj[kMc33MaxInterior] = {};
+  for (int t = 0; t < ntri; ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int id = verts[3 * t + k];
+      if (id < kInterior || id >= kInterior + ninterior) continue;
+      for (int o = 1; o < 3; ++o) {
+        const int other = verts[3 * t + (k + o) % 3];
+        if (other < kInterior) adj[id - kInterior] |= uint16_t(1u << other);
+      }
+    }
+  uint16_t all = 0;
+  for (int k = 0; k < ninterior; ++k) all |= adj[k];
+  for (int e = 0; e < 12; ++e)
+    if ((all >> e) & 1) pts[e] = edgePoint(v, tau, e);
+  const Vec3 centre = meanEdgePoint(pts, all);
+  for (int k = 0; k < ninterior; ++k) out[k] = centre + (meanEdgePoint(pts, adj[k]) - centre) * kRingSpread;
+}
+
+}  // namespace mc33detail
+
+namespace {
 
 /// Walks the (optionally virtually padded) grid like marchingCubes()'s Marcher. Grid point g
 /// maps to voxel g - pad; shell points hold -infinity.
@@ -81,15 +137,16 @@ class Marcher33 {
             raw[4] = val_hi[r0 + i0]; raw[5] = val_hi[r0 + i1]; raw[6] = val_hi[r1 + i0]; raw[7] = val_hi[r1 + i1];
             double f[8];
             for (int i = 0; i < 8; ++i) f[i] = raw[i] - tau_;
-            tl = &tileCase(tabs, c, f, face_tests, interior_tests);
+            tl = &lookup(c, f, face_tests, interior_tests);
           }
-          uint32_t v[13];
+          uint32_t v[kInterior + kMc33MaxInterior];
           const uint16_t used = used_edges_[c];
           for (int e = 0; e < 12; ++e)
             if ((used >> e) & 1) v[e] = edgeVertex(gi, gj, gk, e);
-          if (tl->needs_interior) {
-            v[kInterior] = interiorVertex(gi, gj, gk, raw, used, v);
-            ++st.interior_vertices;
+          if (tl->ninterior) {  // never in a simple cell, so raw[] is set
+            interiorVertices(gi, gj, gk, raw, c, *tl, v);
+            st.interior_vertices += tl->ninterior;
+            st.ring_tubes += tl->ring;
           }
           for (int t = 0; t < tl->ntri; ++t) {
             uint32_t a = v[tl->verts[3 * t]], b = v[tl->verts[3 * t + 1]], d = v[tl->verts[3 * t + 2]];
@@ -185,24 +242,29 @@ class Marcher33 {
     return uint32_t(mesh_->numVertices() - 1);
   }
 
-  /// The cell's private interior vertex (never in a shell cell: its inside corners lie on one
-  /// face, so no polygon reaches 8 vertices).
-  uint32_t interiorVertex(int64_t gi, int64_t gj, int64_t gk, const double raw[8], uint16_t used, const uint32_t* v) {
-    checkCapacity();
-    const Vec3 local = mc33InteriorPoint(raw, tau_, used);
-    const Vec3 p(double(gi - pad_) + local.x, double(gj - pad_) + local.y, double(gk - pad_) + local.z);
-    mesh_->addVertex(vol_.indexToWorld(p));
-    if (opt_.normals == Mc33Options::Normals::gradient) {
-      Vec3 n = normalize(-vol_.gradientAt(p));
-      if (n == Vec3{}) {  // flat gradient: the mean of the cell's edge-vertex normals
-        Vec3 s;
-        for (int e = 0; e < 12; ++e)
-          if ((used >> e) & 1) s += mesh_->normal(v[e]);
-        n = normalize(s);
+  /// The cell's private interior vertices v[12 ..] (never in a shell cell: its inside corners
+  /// lie on one face, so no polygon reaches 8 vertices and no interior test runs).
+  void interiorVertices(int64_t gi, int64_t gj, int64_t gk, const double raw[8], unsigned c, const Tiling& tl,
+                        uint32_t* v) {
+    Vec3 local[kMc33MaxInterior];
+    interiorPoints(raw, tau_, c, tl.verts, tl.ntri, tl.ninterior, local);
+    const uint16_t used = used_edges_[c];
+    for (int k = 0; k < tl.ninterior; ++k) {
+      checkCapacity();
+      const Vec3 p(double(gi - pad_) + local[k].x, double(gj - pad_) + local[k].y, double(gk - pad_) + local[k].z);
+      mesh_->addVertex(vol_.indexToWorld(p));
+      if (opt_.normals == Mc33Options::Normals::gradient) {
+        Vec3 n = normalize(-vol_.gradientAt(p));
+        if (n == Vec3{}) {  // flat gradient: the mean of the cell's edge-vertex normals
+          Vec3 s;
+          for (int e = 0; e < 12; ++e)
+            if ((used >> e) & 1) s += mesh_->normal(v[e]);
+          n = normalize(s);
+        }
+        mesh_->addNormal(n);
       }
-      mesh_->addNormal(n);
+      v[kInterior + k] = uint32_t(mesh_->numVertices() - 1);
     }
-    return uint32_t(mesh_->numVertices() - 1);
   }
 
   const Volume<T>& vol_;
@@ -227,33 +289,26 @@ void mc33TileCell(const double v[8], double threshold, Mc33CellTiling& out, Mc33
     if (v[i] >= threshold) c |= 1u << i;
   }
   out.ntri = 0;
-  out.needs_interior = false;
+  out.ninterior = 0;
   if (c == 0 || c == 255) return;
   uint64_t face_tests = 0, interior_tests = 0;
   const Tiling& tl = T.cases[c].simple ? T.tilings[T.entries[T.cases[c].entry_base].tiling[0]]
-                                        : tileCase(T, c, f, face_tests, interior_tests);
+                                        : lookup(c, f, face_tests, interior_tests);
   out.ntri = tl.ntri;
-  out.needs_interior = tl.needs_interior;
+  out.ninterior = tl.ninterior;
   std::copy(tl.verts, tl.verts + 3 * tl.ntri, out.verts);
   if (stats) {
     stats->ambiguous_face_tests += face_tests;
     stats->interior_tests += interior_tests;
+    stats->ring_tubes += tl.ring;
   }
 }
 
-Vec3 mc33InteriorPoint(const double v[8], double threshold, uint16_t transverse_edges) {
-  Vec3 sum;
-  int n = 0;
-  for (int e = 0; e < 12; ++e) {
-    if (!((transverse_edges >> e) & 1)) continue;
-    const int a = kMcEdgeVertices[size_t(e)][0], b = kMcEdgeVertices[size_t(e)][1];
-    const double t = edgeParam(v[a], v[b], threshold);
-    const auto& oa = kMcVertexOffset[size_t(a)];
-    const auto& ob = kMcVertexOffset[size_t(b)];
-    sum += Vec3(oa[0] + t * (ob[0] - oa[0]), oa[1] + t * (ob[1] - oa[1]), oa[2] + t * (ob[2] - oa[2]));
-    ++n;
-  }
-  return n ? sum / double(n) : Vec3(0.5, 0.5, 0.5);
+void mc33InteriorPoints(const double v[8], double threshold, const Mc33CellTiling& tiling, Vec3* out) {
+  unsigned c = 0;
+  for (int i = 0; i < 8; ++i)
+    if (v[i] >= threshold) c |= 1u << i;
+  interiorPoints(v, threshold, c, tiling.verts, tiling.ntri, tiling.ninterior, out);
 }
 
 template <class T>

@@ -8,11 +8,15 @@
 //   2. boundary regions: corners joined along cube edges and across joined face diagonals;
 //   3. interior joins (z-sweep cross-section tests) that merge two boundary regions of the
 //      same sign turn the two boundary cycles next to the region lying between them into one
-//      tube (MC33 4.1.2, 6.1.2, 7.4.2, 10.1.2, 12.1.2, 13.5.2);
+//      tube (MC33 4.1.2, 6.1.2, 7.4.2, 10.1.2, 12.1.2, 13.5.2): a minimum-area closed strip
+//      between the two cycles, or, where every strip needs a rung between two points of one
+//      cube face (7.4.2, 10.1.2, 12.1.2, 13.5.2), two strips through a ring of three interior
+//      vertices (ids 12..14);
 //   4. every other cycle is a disk: a single triangle, a minimum-area triangulation for 4..7
-//      vertices, a fan around the interior vertex for >= 8 vertices (7.3, 10.2, 12.2, 13.3,
-//      13.4). Diagonals and tube rungs never join two points on a common cube face, so the
-//      only mesh edges shared between cells are the face segments (no non-manifold edges).
+//      vertices, a fan around the interior vertex (id 12) for >= 8 vertices (7.3, 10.2,
+//      12.2, 13.3, 13.4). Diagonals and rungs never join two points on a common cube face,
+//      so the only mesh edges shared between cells are the face segments (no non-manifold
+//      edges).
 // Cases without ambiguous faces and without a possible interior join use the plain
 // marching-cubes tiling (mcCaseTable()), so MC33 and marchingCubes agree exactly there.
 #include "isosurface/mc33_tables.h"
@@ -189,14 +193,16 @@ void fanAroundInterior(const std::vector<int>& p, std::vector<Tri>& out) {
 }
 
 /// @brief Tube between boundary cycles P and Q (m + n triangles): a closed strip whose rungs
-/// are allowed and distinct, of minimum total area. P is walked forward and Q backward, so
-/// both keep their boundary orientation.
-constexpr double kFaceRungPenalty = 100.0;
-uint32_t g_face_rung_tubes = 0;
-
-bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, std::vector<Tri>& out) {
+/// are distinct and never join two points of one cube face, of minimum total area (positions
+/// `pos` by vertex id). P is walked forward and Q backward, so both keep their orientation
+/// (the triangles traverse every cycle edge in the cycle's direction). False if no strip.
+bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, const Vec3* pos, std::vector<Tri>& out) {
   const Geometry& g = geo();
   const int m = int(P.size()), n = int(Q.size());
+  auto rungOk = [&](int a, int b) { return a >= kInterior || b >= kInterior || g.allowed(a, b); };
+  auto area = [&](const Tri& t) {
+    return 0.5 * length(cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]));
+  };
   double best = std::numeric_limits<double>::infinity();
   std::vector<Tri> cur, best_tris;
   std::vector<char> used(size_t(m * n), 0);
@@ -211,41 +217,85 @@ bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, std::
       if (ni > m || nj > n) continue;
       const int rp = pi(ni), rq = qj(nj);
       const bool closing = ni == m && nj == n;
-      if (!closing && used[size_t(rp * n + rq)]) continue;
+      if (!closing && (used[size_t(rp * n + rq)] || !rungOk(P[size_t(rp)], Q[size_t(rq)]))) continue;
       Tri tri = move == 0 ? Tri{uint8_t(P[size_t(pi(i))]), uint8_t(P[size_t(pi(i + 1))]), uint8_t(Q[size_t(qj(j))])}
                           : Tri{uint8_t(Q[size_t(qj(j + 1))]), uint8_t(Q[size_t(qj(j))]), uint8_t(P[size_t(pi(i))])};
-      // A rung between two points of one (ambiguous) cube face is only used where no strip
-      // exists without it (e.g. 7.4.2 around a corner): heavily penalised.
-      const double a = g.area(tri[0], tri[1], tri[2]) +
-                       (closing || g.allowed(P[size_t(rp)], Q[size_t(rq)]) ? 0.0 : kFaceRungPenalty);
       if (!closing) used[size_t(rp * n + rq)] = 1;
       cur.push_back(tri);
-      dfs(ni, nj, cost + a);
+      dfs(ni, nj, cost + area(tri));
       cur.pop_back();
       if (!closing) used[size_t(rp * n + rq)] = 0;
     }
   };
   for (s = 0; s < m; ++s)
     for (t = 0; t < n; ++t) {
+      if (!rungOk(P[size_t(s)], Q[size_t(t)])) continue;
       std::fill(used.begin(), used.end(), 0);
       used[size_t(s * n + t)] = 1;
-      dfs(0, 0, g.allowed(P[size_t(s)], Q[size_t(t)]) ? 0.0 : kFaceRungPenalty);
+      dfs(0, 0, 0.0);
     }
   if (best_tris.empty()) return false;
-  if (best >= kFaceRungPenalty) ++g_face_rung_tubes;
   out.insert(out.end(), best_tris.begin(), best_tris.end());
   return true;
 }
 
+/// @brief Tube between P and Q through a ring of three interior vertices (ids 12, 13, 14):
+/// strip P-ring plus strip ring-Q, (m + 3) + (3 + n) triangles. Every rung has an interior
+/// endpoint, so no cell edge except the face segments can be shared with a neighbour. For the
+/// choice of rungs the ring is a small triangle around the axis between the two cycles'
+/// centroids, winding like P; mc33InteriorPoints() places it from the resulting adjacency.
+bool triangulateRingTube(const std::vector<int>& P, const std::vector<int>& Q, std::vector<Tri>& out) {
+  const Geometry& g = geo();
+  Vec3 pos[kInterior + 3];
+  for (int e = 0; e < 12; ++e) pos[e] = g.mid[size_t(e)];
+  auto centroid = [&](const std::vector<int>& C) {
+    Vec3 s;
+    for (int e : C) s += pos[e];
+    return s / double(C.size());
+  };
+  const Vec3 cp = centroid(P), cq = centroid(Q), mid = (cp + cq) * 0.5;
+  Vec3 np;  // area vector of P: P winds counter-clockwise around it
+  for (size_t i = 0; i < P.size(); ++i) np += cross(pos[P[i]] - cp, pos[P[(i + 1) % P.size()]] - cp);
+  Vec3 axis = cq - cp;
+  if (length(axis) < 1e-9) axis = np;
+  axis = normalize(axis);
+  const bool ccw = dot(np, axis) >= 0;
+  const Vec3 helper = std::fabs(axis.x) < 0.6 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
+  const Vec3 u = normalize(cross(axis, helper)), w = cross(axis, u);
+  double r = 0;
+  for (const auto* C : {&P, &Q})
+    for (int e : *C) {
+      const Vec3 d = pos[e] - mid;
+      r += length(d - axis * dot(d, axis));
+    }
+  r *= 0.5 / double(P.size() + Q.size());
+  std::vector<int> ring;
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2.0943951023931957 * k;  // 2 pi k / 3
+    pos[kInterior + k] = mid + (u * std::cos(a) + w * std::sin(a)) * r;
+    ring.push_back(kInterior + (ccw ? k : 2 - k));  // winds like P around the axis
+  }
+  const std::vector<int> ring_rev(ring.rbegin(), ring.rend());
+  // The ring's edges must be traversed in opposite directions by the two strips.
+  std::vector<Tri> tris;
+  if (!triangulateTube(P, ring_rev, pos, tris) || !triangulateTube(ring, Q, pos, tris)) return false;
+  out.insert(out.end(), tris.begin(), tris.end());
+  return true;
+}
+
 Tiling fromTris(const std::vector<Tri>& tris) {
-  if (tris.size() > size_t(kMaxTriangles)) throw std::logic_error("mc33: tiling exceeds 12 triangles");
+  if (tris.size() > size_t(kMaxTriangles))
+    throw std::logic_error("mc33: tiling exceeds kMc33MaxTriangles = " + std::to_string(kMaxTriangles) + " triangles");
   Tiling tl;
   tl.ntri = uint8_t(tris.size());
   for (size_t i = 0; i < tris.size(); ++i)
     for (int k = 0; k < 3; ++k) {
-      tl.verts[3 * i + size_t(k)] = tris[i][size_t(k)];
-      if (tris[i][size_t(k)] == kInterior) tl.needs_interior = true;
+      const uint8_t id = tris[i][size_t(k)];
+      tl.verts[3 * i + size_t(k)] = id;
+      if (id >= kInterior) tl.ninterior = std::max(tl.ninterior, uint8_t(id - kInterior + 1));
     }
+  if (tl.ninterior > kMc33MaxInterior) throw std::logic_error("mc33: too many interior vertices");
+  tl.ring = tl.ninterior == 3;
   return tl;
 }
 
@@ -256,8 +306,6 @@ Tiling mcTiling(unsigned c) {
     tris.push_back({uint8_t(mc.edges[3 * i]), uint8_t(mc.edges[3 * i + 1]), uint8_t(mc.edges[3 * i + 2])});
   return fromTris(tris);
 }
-
-std::string* g_describe = nullptr;
 
 Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned sweep, BuildReport& rep) {
   Topology t = faceTopology(c, ci, facebits);
@@ -290,16 +338,6 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
     const std::array<int, 3> j{int(s), std::min(a, b), std::max(a, b)};
     if (std::find(joins.begin(), joins.end(), j) == joins.end()) joins.push_back(j);
   }
-  if (g_describe) {
-    std::string& d = *g_describe;
-    d += "case " + std::to_string(c) + " faces " + std::to_string(facebits) + " sweep " + std::to_string(sweep) + "\n";
-    for (const Cycle& cy : cycles) {
-      d += "  cycle out " + std::to_string(cy.region[0]) + " in " + std::to_string(cy.region[1]) + ":";
-      for (int e : cy.e) d += " " + std::to_string(e);
-      d += "\n";
-    }
-    for (const auto& j : joins) d += "  join sign " + std::to_string(j[0]) + " " + std::to_string(j[1]) + "-" + std::to_string(j[2]) + "\n";
-  }
   int tube_p = -1, tube_q = -1;
   if (joins.size() == 1) {
     const int s = joins[0][0], ra = joins[0][1], rb = joins[0][2];
@@ -319,8 +357,13 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
   std::vector<Tri> tris;
   const uint32_t fb0 = rep.tube_fallbacks;
   if (tube_p >= 0) {
-    if (triangulateTube(cycles[size_t(tube_p)].e, cycles[size_t(tube_q)].e, tris)) {
+    const std::vector<int>& P = cycles[size_t(tube_p)].e;
+    const std::vector<int>& Q = cycles[size_t(tube_q)].e;
+    if (triangulateTube(P, Q, geo().mid.data(), tris)) {
       ++rep.tunnels;
+    } else if (triangulateRingTube(P, Q, tris)) {
+      ++rep.tunnels;
+      ++rep.ring_tubes;
     } else {
       ++rep.tube_fallbacks;
       tube_p = tube_q = -1;
@@ -393,7 +436,6 @@ Tables build() {
     }
     ci.simple = ci.namb == 0 && T.entries[ci.entry_base].sweep_mask == 0;
   }
-  T.report.face_rung_tubes = g_face_rung_tubes;
   T.report.entries = uint32_t(T.entries.size());
   T.report.tilings = uint32_t(T.tilings.size());
   return T;
@@ -437,32 +479,6 @@ bool sweepJoin(const double f[8], int bit) {
   return s ? h >= 0 : h > 0;
 }
 
-namespace {
-thread_local unsigned t_last_sweep = 0;
-}
-
-unsigned lastSweepBits() { return t_last_sweep; }
-
-std::string describe(unsigned c, const double f[8]) {
-  const Tables& T = tables();
-  const CaseInfo& ci = T.cases[c];
-  unsigned bits = 0;
-  for (int k = 0; k < ci.namb; ++k) {
-    const AmbiguousFace& a = ci.amb[k];
-    if (f[a.in0] * f[a.in1] >= f[a.out0] * f[a.out1]) bits |= 1u << k;
-  }
-  const Entry& e = T.entries[ci.entry_base + bits];
-  unsigned sweep = 0;
-  for (int b = 0; b < 4; ++b)
-    if (((e.sweep_mask >> b) & 1) && sweepJoin(f, b)) sweep |= 1u << b;
-  std::string d = "mask " + std::to_string(e.sweep_mask) + " ";
-  BuildReport rep;
-  g_describe = &d;
-  buildTiling(c, ci, bits, sweep, rep);
-  g_describe = nullptr;
-  return d;
-}
-
 const Tiling& lookup(unsigned c, const double f[8], uint64_t& face_tests, uint64_t& interior_tests) {
   const Tables& T = tables();
   const CaseInfo& ci = T.cases[c];
@@ -484,7 +500,6 @@ const Tiling& lookup(unsigned c, const double f[8], uint64_t& face_tests, uint64
           if (sweepJoin(f, b)) sweep |= 1u << b;
         }
   }
-  t_last_sweep = sweep;
   return T.tilings[e.tiling[sweep]];
 }
 

@@ -4,20 +4,23 @@
 
 #include <array>
 #include <cstdint>
-#include <string>
 #include <vector>
+
+#include "isosurface/mc33.h"
 
 namespace voxlab::isosurface::mc33detail {
 
-/// Vertex id 12 in a tiling: the cell's interior vertex.
+/// Vertex id of the first interior vertex in a tiling (ids 0..11 are the cube-edge vertices).
 inline constexpr uint8_t kInterior = 12;
-/// Most triangles of any tiling (13.4: a 12-gon fanned around the interior vertex).
-inline constexpr int kMaxTriangles = 12;
+inline constexpr int kMaxTriangles = kMc33MaxTriangles;
 
-/// One tiling: `ntri` triangles, vertex ids 0..11 (cube edges) or 12 (interior vertex).
+/// One tiling: `ntri` triangles, vertex ids 0..11 (cube edges) or 12..12+ninterior-1
+/// (interior vertices): ninterior = 1 for a polygon fanned around one interior vertex, 3 for a
+/// tube through a ring of three interior vertices (`ring`).
 struct Tiling {
   uint8_t ntri = 0;
-  bool needs_interior = false;
+  uint8_t ninterior = 0;
+  bool ring = false;
   bool fallback = false;  ///< an interior join that could not be realised (disks instead)
   uint8_t verts[3 * kMaxTriangles] = {};
 };
@@ -57,7 +60,7 @@ struct BuildReport {
   uint32_t interior_fans = 0;     ///< polygons of >= 8 vertices fanned around the interior vertex
   uint32_t disk_fallbacks = 0;    ///< polygons < 8 that needed the interior vertex (no valid diagonals)
   uint32_t tube_fallbacks = 0;    ///< interior joins that could not be realised as one tube
-  uint32_t face_rung_tubes = 0;   ///< tubes that need a rung between two points of one cube face
+  uint32_t ring_tubes = 0;        ///< tubes with no strip avoiding in-face rungs, built through a ring
 };
 
 struct Tables {
@@ -79,9 +82,10 @@ bool sweepJoin(const double f[8], int bit);
 /// @brief The tiling of case c (1..254) for f[i] = v[i] - threshold: face tests, interior
 /// tests where they matter, table lookup. Increments the two test counters.
 const Tiling& lookup(unsigned c, const double f[8], uint64_t& face_tests, uint64_t& interior_tests);
-/// The interior-test outcome bits lookup() used last on this thread (for tests).
-unsigned lastSweepBits();
-/// Debug description of the topology lookup() derives for case c.
-std::string describe(unsigned c, const double f[8]);
+
+/// @brief Cell-local positions of a tiling's interior vertices (see mc33InteriorPoints()).
+/// @param v corner values, @param tau threshold, @param c the cell's case (inside bits)
+void interiorPoints(const double v[8], double tau, unsigned c, const uint8_t* verts, int ntri, int ninterior,
+                    Vec3* out);
 
 }  // namespace voxlab::isosurface::mc33detail

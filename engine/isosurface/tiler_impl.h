@@ -18,6 +18,7 @@
 #include "core/volume.h"
 #include "isosurface/cell_grid.h"
 #include "isosurface/marching_cubes.h"
+#include "isosurface/mc33.h"
 #include "isosurface/mc_subcases.h"
 #include "isosurface/mc_tables.h"
 
@@ -33,7 +34,7 @@ class CellTiler {
  public:
   CellTiler(const Volume<T>& vol, double tau, const McOptions& opt, Mesh& mesh)
       : vol_(vol), tau_(tau), opt_(opt), grid_(CellGrid::of(vol, opt.shell)), mesh_(&mesh),
-        table_(mcCaseTable()) {
+        table_(opt.table == McOptions::Table::thesis_printed ? printedTable() : mcCaseTable()) {
     if (std::isnan(tau)) throw InputError("isosurface: threshold is NaN");
     const Vec3& s = vol.spacing();
     // A world frame with an odd number of negative spacings is a reflection: keep the
@@ -43,12 +44,20 @@ class CellTiler {
     for (int c = 0; c < 256; ++c) {
       used_edges_[size_t(c)] = mcTransverseEdges(uint8_t(c));
       ambiguous_[size_t(c)] = opt.ambiguity == McOptions::Ambiguity::none ? 0 : mcAmbiguousFaces(uint8_t(c));
+    mc33_ = opt.ambiguity == McOptions::Ambiguity::mc33;
     }
     if constexpr (std::is_integral_v<T>) {
       const double c = std::ceil(tau);
       all_in_ = c <= double(std::numeric_limits<T>::lowest());
       none_in_ = c > double(std::numeric_limits<T>::max());
       if (!all_in_ && !none_in_) itau_ = T(c);
+    } else {
+      none_in_ = tau > double(std::numeric_limits<float>::max());
+      if (!none_in_) {
+        float f = tau < -double(std::numeric_limits<float>::max()) ? -std::numeric_limits<float>::infinity() : float(tau);
+        if (double(f) < tau) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+        ftau_ = f;
+      }
     }
     const size_t plane = size_t(grid_.gx * grid_.gy);
     for (auto& c : xc_) c.assign(plane, 0);
@@ -71,6 +80,12 @@ class CellTiler {
     }
     rec_lo_ = rec_hi_ = -1;
     lo_out_ = hi_out_ = nullptr;
+  }
+
+  /// The table derived from Table 2.3 exactly as printed (see mc_tables.h).
+  static const std::array<McCase, 256>& printedTable() {
+    static const std::array<McCase, 256> t = deriveMcTable(mcThesisBaseCases()).cases;
+    return t;
   }
 
   /// Records the vertices created on x and y edges of grid planes `lo` and `hi` (for joining
@@ -155,6 +170,12 @@ class CellTiler {
     tileCell(gi, gj, gk, uint8_t(cs), v, st);
   }
 
+  uint8_t caseOf8(const double* vals) const {
+    unsigned cs = 0;
+    for (int n = 0; n < 8; ++n) cs |= unsigned(vals[n] >= tau_) << n;
+    return uint8_t(cs);
+  }
+
   /// The case of cell (gi, gj, gk) (0 ... 255) without tiling it.
   uint8_t caseOf(int64_t gi, int64_t gj, int64_t gk) const {
     unsigned cs = 0;
@@ -216,7 +237,11 @@ class CellTiler {
           else if (none_in_) std::fill(dst, dst + n, uint8_t(0));
           else for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= itau_ ? 1 : 0;
         } else {
-          for (int64_t i = 0; i < n; ++i) dst[i] = double(src[i]) >= tau_ ? 1 : 0;
+          // float data: v >= tau (in double) <=> v >= ftau_, the smallest float >= tau; a float
+          // compare against a local the compiler vectorises.
+          const float ft = ftau_;
+          if (none_in_) std::fill(dst, dst + n, uint8_t(0));
+          else for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= ft ? 1 : 0;
         }
       }
       if (rows) {
@@ -236,10 +261,14 @@ class CellTiler {
 
   void tileCell(int64_t gi, int64_t gj, int64_t gk, uint8_t cs, const double* vals, McStats& st) {
     ++st.transverse_cells;
-    uint32_t v[14];
+    uint32_t v[12 + kMc33MaxInterior];
     const uint16_t used = used_edges_[cs];
     for (int e = 0; e < 12; ++e)
       if ((used >> e) & 1) v[e] = edgeVertex(gi, gj, gk, e);
+    if (mc33_) {
+      tileMc33(gi, gj, gk, vals, v, st);
+      return;
+    }
     const int8_t* edges;
     int ntri;
     if (const uint8_t amb = ambiguous_[cs]) {
@@ -266,6 +295,7 @@ class CellTiler {
       edges = sc.edges;
       ntri = sc.ntri;
       for (int c = 0; c < sc.ncentres; ++c) v[12 + c] = centreVertex(v, sc.centre_loop[c]);
+      st.interior_vertices += sc.ncentres;
     } else {
       const McCase& mc = table_[cs];
       edges = mc.edges;
@@ -316,6 +346,54 @@ class CellTiler {
               (double(p[sz]) - double(p[-sz])) / (2.0 * vol_.spacing().z)};
     }
     return vol_.gradient(i, j, k);
+  }
+
+  /// MC33 tiling of a transverse cell whose edge vertices are in v[0..11].
+  void tileMc33(int64_t gi, int64_t gj, int64_t gk, const double* vals, uint32_t* v, McStats& st) {
+    double local[8];
+    if (!vals) {
+      for (int n = 0; n < 8; ++n) {
+        const auto& o = kMcVertexOffset[size_t(n)];
+        local[n] = value(gi + o[0], gj + o[1], gk + o[2]);
+      }
+      vals = local;
+    }
+    Mc33CellTiling tl;
+    Mc33Stats ms;
+    mc33TileCell(vals, tau_, tl, &ms);
+    if (ms.ambiguous_face_tests || ms.interior_tests) ++st.ambiguous_cells;
+    if (tl.ninterior) {
+      Vec3 pts[kMc33MaxInterior];
+      mc33InteriorPoints(vals, tau_, tl, pts);
+      for (int c = 0; c < tl.ninterior; ++c) v[12 + c] = interiorVertex(gi, gj, gk, pts[c], v, used_edges_[caseOf8(vals)]);
+      st.interior_vertices += tl.ninterior;
+    }
+    for (int t = 0; t < tl.ntri; ++t) {
+      uint32_t a = v[tl.verts[3 * t]], b = v[tl.verts[3 * t + 1]], d = v[tl.verts[3 * t + 2]];
+      if (flip_) std::swap(b, d);
+      mesh_->addTriangle(a, b, d);
+    }
+  }
+
+  /// A vertex inside cell (gi, gj, gk) at cell-local position `local` with the gradient normal
+  /// there (as mc33() places it; never in a shell cell), or, where the gradient vanishes, the
+  /// mean of the cell's edge-vertex normals.
+  uint32_t interiorVertex(int64_t gi, int64_t gj, int64_t gk, const Vec3& local, const uint32_t* v, uint16_t used) {
+    if (mesh_->numVertices() >= size_t(kNoVertex))
+      throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
+    const Vec3 ijk{double(gi - grid_.pad) + local.x, double(gj - grid_.pad) + local.y, double(gk - grid_.pad) + local.z};
+    mesh_->addVertex(vol_.indexToWorld(ijk));
+    if (opt_.normals == McOptions::Normals::gradient) {
+      Vec3 n = normalize(-vol_.gradientAt(ijk));
+      if (n == Vec3{}) {
+        Vec3 s;
+        for (int e = 0; e < 12; ++e)
+          if ((used >> e) & 1) s += mesh_->normal(v[e]);
+        n = normalize(s);
+      }
+      mesh_->addNormal(n);
+    }
+    return uint32_t(mesh_->numVertices() - 1);
   }
 
   /// A loop centre: the mean of the loop's edge points (and of their normals).
@@ -398,8 +476,10 @@ class CellTiler {
   double axis_sign_[3] = {1, 1, 1};
   std::array<uint16_t, 256> used_edges_{};
   std::array<uint8_t, 256> ambiguous_{};
+  bool mc33_ = false;
   std::vector<uint64_t> xc_[2], yc_[2], zc_;
   T itau_{};  ///< integer data: ceil(tau), when neither all_in_ nor none_in_
+  float ftau_ = 0;  ///< float data: the smallest float >= tau
   bool all_in_ = false, none_in_ = false;
   int64_t rec_lo_ = -1, rec_hi_ = -1;
   std::vector<PlaneVertex>*lo_out_ = nullptr, *hi_out_ = nullptr;

@@ -12,6 +12,7 @@
 #include "isosurface/fast.h"
 #include "isosurface/marching_cubes.h"
 #include "isosurface/marching_tetrahedra.h"
+#include "isosurface/mc33.h"
 #include "isosurface/octree.h"
 
 namespace voxlab {
@@ -43,13 +44,22 @@ ParamSpec normalsParam() {
                      "vertex normals from the grey-level gradient (eq. 2.4, interpolated) or area-weighted from the mesh"));
 }
 ParamSpec ambiguityParam() {
-  return query(pEnum("ambiguity", "none", {"none", "facial", "asymptotic"},
-                     "ambiguous faces: plain case table (holes possible, Fig. 2.6), facial average sub-cases (§2.2.4) "
-                     "or the Nielson-Hamann asymptotic decider (§2.3.2)"));
+  return query(pEnum("ambiguity", "none", {"none", "facial", "asymptotic", "mc33"},
+                     "ambiguous cells: plain case table (every ambiguous face separated), facial average sub-cases "
+                     "(§2.2.4), the Nielson-Hamann asymptotic decider (§2.3.2), or MC33 (face and interior tests, "
+                     "topologically correct for the trilinear interpolant; beyond the thesis)"));
 }
 
 /// Threshold, shell, normals, ambiguity: the parameters every traversal shares.
-std::vector<ParamSpec> tilingParams() { return {thresholdParam(), shellParam(), normalsParam(), ambiguityParam()}; }
+ParamSpec tableParam() {
+  return query(pEnum("table", "library", {"library", "thesis_printed"},
+                     "case table: the library's (Table 2.3 with cases 61 and 111 re-tiled so every face is consistent) "
+                     "or the one derived from Table 2.3 as printed (inconsistent ambiguous faces: holes, Fig. 2.6)"));
+}
+
+std::vector<ParamSpec> tilingParams() {
+  return {thresholdParam(), shellParam(), normalsParam(), ambiguityParam(), tableParam()};
+}
 
 McOptions mcOptions(const Params& p) {
   McOptions o;
@@ -58,14 +68,17 @@ McOptions mcOptions(const Params& p) {
   const std::string a = p.getString("ambiguity");
   o.ambiguity = a == "facial" ? McOptions::Ambiguity::facial
                 : a == "asymptotic" ? McOptions::Ambiguity::asymptotic
+                : a == "mc33"       ? McOptions::Ambiguity::mc33
                                     : McOptions::Ambiguity::none;
+  o.table = p.getString("table") == "thesis_printed" ? McOptions::Table::thesis_printed : McOptions::Table::library;
   return o;
 }
 
 std::vector<ColumnSpec> tilingCounters() {
   return {{"cells_visited", "cells examined by the tiler (case computed)"},
           {"transverse_cells", "cells with case neither 0 nor 255"},
-          {"ambiguous_cells", "transverse cells with an ambiguous face (0 unless ambiguity != none)"},
+          {"ambiguous_cells", "transverse cells with an ambiguous face (0 unless ambiguity != none; mc33: cells that needed a face or interior test)"},
+          {"interior_vertices", "vertices inside cells (sub-case loop centres, MC33 interior vertices)"},
           {"triangles", "triangles produced"},
           {"vertices", "vertices produced (one per transverse edge, plus loop centres of ambiguity sub-cases)"},
           {"mesh_bytes", "bytes of positions, normals and indices"},
@@ -77,6 +90,7 @@ void reportTiling(StageContext& ctx, const McStats& st, const Mesh& m) {
   ctx.counter("cells_visited", double(st.cells_visited));
   ctx.counter("transverse_cells", double(st.transverse_cells));
   ctx.counter("ambiguous_cells", double(st.ambiguous_cells));
+  ctx.counter("interior_vertices", double(st.interior_vertices));
   ctx.counter("triangles", double(st.triangles));
   ctx.counter("vertices", double(st.vertices));
   ctx.counter("mesh_bytes", double(m.bytes()));
@@ -330,6 +344,59 @@ class MarchingTetrahedraStage : public Stage {
 };
 VOXLAB_REGISTER_STAGE(MarchingTetrahedraStage);
 
+class Mc33Stage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "iso.mc33";
+    i.thesis = "beyond the thesis (§2.3.2 context)";
+    i.doc = "Marching Cubes 33 (Chernyaev; Lewiner et al.) with the corrected interior test of Vega, Abache & Coll "
+            "(JCGT 2019): topologically correct with respect to the trilinear interpolant. Face tests by the "
+            "asymptotic decider, interior tests by a cross-section sweep; tunnels between cycles that would need an "
+            "in-face rung go through a ring of three interior vertices, so the mesh stays manifold. A standalone "
+            "extractor (its own slab caches); iso.fast and the traversals offer the same tiling as ambiguity: mc33.";
+    i.params = {thresholdParam(), shellParam(), normalsParam()};
+    for (auto& p : i.params) p.query = false;
+    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
+    i.outputs = {{"mesh", DataKind::Mesh, false, "isosurface in world coordinates with unit vertex normals"}};
+    i.timings = {{"extract_ms", "surface production time"}};
+    i.counters = {{"cells_visited", "cells examined"},
+                  {"transverse_cells", "cells with case neither 0 nor 255"},
+                  {"triangles", "triangles produced"},
+                  {"vertices", "vertices produced, interior ones included"},
+                  {"interior_vertices", "cell interior vertices (1 per fan, 3 per ring tube)"},
+                  {"ring_tubes", "cells tiled with an interior ring"},
+                  {"ambiguous_face_tests", "face tests evaluated"},
+                  {"interior_tests", "interior tests evaluated"},
+                  {"mesh_bytes", "bytes of positions, normals and indices"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    const double tau = p.getDouble("threshold");
+    warnRange(ctx, tau);
+    isosurface::Mc33Options o;
+    o.shell = p.getBool("shell");
+    o.normals = p.getString("normals") == "mesh" ? isosurface::Mc33Options::Normals::mesh
+                                                  : isosurface::Mc33Options::Normals::gradient;
+    isosurface::Mc33Stats st;
+    Timer t;
+    Mesh m = isosurface::mc33(ctx.volume(), tau, o, &st);
+    ctx.timing("extract_ms", t.ms());
+    ctx.counter("cells_visited", double(st.cells_visited));
+    ctx.counter("transverse_cells", double(st.transverse_cells));
+    ctx.counter("triangles", double(st.triangles));
+    ctx.counter("vertices", double(st.vertices));
+    ctx.counter("interior_vertices", double(st.interior_vertices));
+    ctx.counter("ring_tubes", double(st.ring_tubes));
+    ctx.counter("ambiguous_face_tests", double(st.ambiguous_face_tests));
+    ctx.counter("interior_tests", double(st.interior_tests));
+    ctx.counter("mesh_bytes", double(m.bytes()));
+    ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+  }
+};
+VOXLAB_REGISTER_STAGE(Mc33Stage);
+
 class FastStage : public Stage {
  public:
   static StageInfo info() {
@@ -339,7 +406,7 @@ class FastStage : public Stage {
         "with flying-edges-style row trimming, chunk meshes joined in order with boundary vertices merged. "
         "Byte-identical output for any thread count; the same triangles as iso.marching_cubes with the same "
         "ambiguity option (vertex order is chunk-major).");
-    i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs", "z-slabs per parallel work unit (fixed, so the "
+    i.params.push_back(pInt("chunk_slabs", 4, 1, 1 << 20, "slabs", "z-slabs per parallel work unit (fixed, so the "
                                                                       "output does not depend on the thread count)"));
     i.counters.push_back({"chunks", "parallel work units"});
     i.counters.push_back({"merged_vertices", "duplicate vertices removed at chunk boundaries"});

@@ -233,12 +233,29 @@ bool usable(benchmark::State& state, const Dataset& d) {
   return false;
 }
 
+/// Runs f(); an exception (e.g. from an extractor still in development) skips the benchmark
+/// with its message instead of terminating the whole binary. Inside the timing loop, break
+/// when it returns false.
+template <class F>
+bool attempt(benchmark::State& state, F&& f) {
+  try {
+    f();
+    return true;
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return false;
+  }
+}
+
 void runMc(benchmark::State& state, Dataset& d) {
   if (!usable(state, d)) return;
   isosurface::McStats st;
   for (auto _ : state) {
-    Mesh m = isosurface::marchingCubes(d.vol, d.tau, {}, &st);
-    benchmark::DoNotOptimize(m.triangles.data());
+    if (!attempt(state, [&] {
+        Mesh m = isosurface::marchingCubes(d.vol, d.tau, {}, &st);
+        benchmark::DoNotOptimize(m.triangles.data());
+    }))
+      break;
   }
   state.counters["triangles"] = double(st.triangles);
   state.counters["vertices"] = double(st.vertices);
@@ -250,8 +267,11 @@ void runFast(benchmark::State& state, Dataset& d, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   isosurface::FastStats st;
   for (auto _ : state) {
-    Mesh m = isosurface::fastExtract(d.vol, d.tau, {}, &st);
-    benchmark::DoNotOptimize(m.triangles.data());
+    if (!attempt(state, [&] {
+        Mesh m = isosurface::fastExtract(d.vol, d.tau, {}, &st);
+        benchmark::DoNotOptimize(m.triangles.data());
+    }))
+      break;
   }
   state.counters["triangles"] = double(st.mc.triangles);
   state.counters["vertices"] = double(st.mc.vertices);
@@ -275,10 +295,13 @@ void runOctreeBuild(benchmark::State& state, Dataset& d, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   uint64_t nodes = 0, bytes = 0;
   for (auto _ : state) {
-    isosurface::BonoOctree t = isosurface::BonoOctree::build(d.vol, false);
-    nodes = t.numNodes();
-    bytes = t.bytes();
-    benchmark::DoNotOptimize(nodes);
+    if (!attempt(state, [&] {
+        isosurface::BonoOctree t = isosurface::BonoOctree::build(d.vol, false);
+        nodes = t.numNodes();
+        bytes = t.bytes();
+        benchmark::DoNotOptimize(nodes);
+    }))
+      break;
   }
   state.counters["nodes"] = double(nodes);
   state.counters["bytes"] = double(bytes);
@@ -287,12 +310,17 @@ void runOctreeBuild(benchmark::State& state, Dataset& d, int threads) {
 
 void runOctreeQuery(benchmark::State& state, Dataset& d) {
   if (!usable(state, d)) return;
-  const isosurface::BonoOctree& tree = octreeOf(d);  // not timed
+  const isosurface::BonoOctree* built = nullptr;
+  if (!attempt(state, [&] { built = &octreeOf(d); })) return;  // not timed
+  const isosurface::BonoOctree& tree = *built;
   isosurface::McStats st;
   isosurface::OctreeQueryStats qs;
   for (auto _ : state) {
-    Mesh m = isosurface::extractOctree(tree, d.vol, d.tau, {}, &st, &qs);
-    benchmark::DoNotOptimize(m.triangles.data());
+    if (!attempt(state, [&] {
+        Mesh m = isosurface::extractOctree(tree, d.vol, d.tau, {}, &st, &qs);
+        benchmark::DoNotOptimize(m.triangles.data());
+    }))
+      break;
   }
   state.counters["triangles"] = double(st.triangles);
   state.counters["vertices"] = double(st.vertices);
@@ -306,10 +334,13 @@ void runIndexBuild(benchmark::State& state, Dataset& d, int threads) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   uint64_t listed = 0, bytes = 0;
   for (auto _ : state) {
-    isosurface::CellIndex ix = isosurface::CellIndex::build(d.vol, false, 256);
-    listed = ix.numListed();
-    bytes = ix.bytes();
-    benchmark::DoNotOptimize(listed);
+    if (!attempt(state, [&] {
+        isosurface::CellIndex ix = isosurface::CellIndex::build(d.vol, false, 256);
+        listed = ix.numListed();
+        bytes = ix.bytes();
+        benchmark::DoNotOptimize(listed);
+    }))
+      break;
   }
   state.counters["listed_cells"] = double(listed);
   state.counters["bytes"] = double(bytes);
@@ -318,12 +349,17 @@ void runIndexBuild(benchmark::State& state, Dataset& d, int threads) {
 
 void runIndexQuery(benchmark::State& state, Dataset& d) {
   if (!usable(state, d)) return;
-  const isosurface::CellIndex& ix = indexOf(d);  // not timed
+  const isosurface::CellIndex* built = nullptr;
+  if (!attempt(state, [&] { built = &indexOf(d); })) return;  // not timed
+  const isosurface::CellIndex& ix = *built;
   isosurface::McStats st;
   isosurface::IndexQueryStats qs;
   for (auto _ : state) {
-    Mesh m = isosurface::extractIndexed(ix, d.vol, d.tau, {}, &st, &qs);
-    benchmark::DoNotOptimize(m.triangles.data());
+    if (!attempt(state, [&] {
+        Mesh m = isosurface::extractIndexed(ix, d.vol, d.tau, {}, &st, &qs);
+        benchmark::DoNotOptimize(m.triangles.data());
+    }))
+      break;
   }
   state.counters["triangles"] = double(st.triangles);
   state.counters["vertices"] = double(st.vertices);
@@ -337,8 +373,11 @@ void runMc33(benchmark::State& state, Dataset& d) {
   if (!usable(state, d)) return;
   isosurface::Mc33Stats st;
   for (auto _ : state) {
-    Mesh m = isosurface::mc33(d.vol, d.tau, {}, &st);
-    benchmark::DoNotOptimize(m.triangles.data());
+    if (!attempt(state, [&] {
+        Mesh m = isosurface::mc33(d.vol, d.tau, {}, &st);
+        benchmark::DoNotOptimize(m.triangles.data());
+    }))
+      break;
   }
   state.counters["triangles"] = double(st.triangles);
   state.counters["vertices"] = double(st.vertices);
@@ -353,9 +392,12 @@ void runMt(benchmark::State& state, Dataset& d, int split) {
   opt.split = split == 6 ? isosurface::MtOptions::Split::six : isosurface::MtOptions::Split::five;
   isosurface::MtStats st;
   for (auto _ : state) {
-    Mesh m = d.u16() ? isosurface::marchingTetrahedra(*d.u16(), d.tau, opt, &st)
-                     : isosurface::marchingTetrahedra(*d.f32(), d.tau, opt, &st);
-    benchmark::DoNotOptimize(m.triangles.data());
+    if (!attempt(state, [&] {
+        Mesh m = d.u16() ? isosurface::marchingTetrahedra(*d.u16(), d.tau, opt, &st)
+                         : isosurface::marchingTetrahedra(*d.f32(), d.tau, opt, &st);
+        benchmark::DoNotOptimize(m.triangles.data());
+    }))
+      break;
   }
   state.counters["triangles"] = double(st.triangles);
   state.counters["vertices"] = double(st.vertices);
@@ -370,11 +412,14 @@ void runVdb(benchmark::State& state, Dataset& d, int threads) {
   std::vector<openvdb::Vec3I> triangles;
   std::vector<openvdb::Vec4I> quads;
   for (auto _ : state) {
-    points.clear();
-    triangles.clear();
-    quads.clear();
-    openvdb::tools::volumeToMesh(*grid, points, triangles, quads, d.tau, 0.0);
-    benchmark::DoNotOptimize(points.data());
+    if (!attempt(state, [&] {
+        points.clear();
+        triangles.clear();
+        quads.clear();
+        openvdb::tools::volumeToMesh(*grid, points, triangles, quads, d.tau, 0.0);
+        benchmark::DoNotOptimize(points.data());
+    }))
+      break;
   }
   state.counters["points"] = double(points.size());
   state.counters["quads"] = double(quads.size());
@@ -429,9 +474,12 @@ void runVtk(benchmark::State& state, Dataset& d, int threads) {
   f->ComputeGradientsOff();
   f->ComputeScalarsOff();
   for (auto _ : state) {
-    f->Modified();  // force re-execution
-    f->Update();
-    benchmark::DoNotOptimize(f->GetOutput());
+    if (!attempt(state, [&] {
+        f->Modified();  // force re-execution
+        f->Update();
+        benchmark::DoNotOptimize(f->GetOutput());
+    }))
+      break;
   }
   vtkPolyData* out = f->GetOutput();
   state.counters["triangles"] = double(out->GetNumberOfPolys());
@@ -439,7 +487,7 @@ void runVtk(benchmark::State& state, Dataset& d, int threads) {
   state.counters["normals"] = out->GetPointData()->GetNormals() ? 1.0 : 0.0;
   state.counters["smp_threads"] = double(vtkSMPTools::GetEstimatedNumberOfThreads());
   finish(state, d, std::string(" smp=") + vtkSMPTools::GetBackend());
-  vtkSMPTools::Initialize(0);  // back to the default for the next benchmark
+  // (vtkSMPTools::Initialize(0) would not reset the TBB arena: every VTK benchmark sets its own.)
 }
 #endif
 

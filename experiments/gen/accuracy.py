@@ -15,6 +15,7 @@ METHODS = [  # label, stage, params, name
     ("mt6", "iso.marching_tetrahedra", ", split: six", "tetrahedra (6)"),
     ("mc33", "iso.mc33", "", "MC33"),
     ("fast", "iso.fast", "", "iso.fast"),
+    ("fast33", "iso.fast", ", ambiguity: mc33", "iso.fast (MC33)"),
 ]
 SIZES = [32, 64, 128]
 

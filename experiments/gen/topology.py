@@ -9,6 +9,7 @@ import sys
 from genlib import write_config
 
 METHODS = [  # label, stage, extra params, name in the table
+    ("mcp", "iso.marching_cubes", "table: thesis_printed", "marching cubes, Table 2.3 as printed"),
     ("mc", "iso.marching_cubes", "ambiguity: none", "marching cubes, plain table"),
     ("mcf", "iso.marching_cubes", "ambiguity: facial", "marching cubes, facial average"),
     ("mca", "iso.marching_cubes", "ambiguity: asymptotic", "marching cubes, asymptotic decider"),
@@ -16,6 +17,7 @@ METHODS = [  # label, stage, extra params, name in the table
     ("mt6", "iso.marching_tetrahedra", "split: six", "marching tetrahedra, 6"),
     ("mc33", "iso.mc33", "", "MC33 (beyond the thesis)"),
     ("fast", "iso.fast", "", "iso.fast, plain table"),
+    ("fast33", "iso.fast", "ambiguity: mc33", "iso.fast, MC33 tiling"),
 ]
 DATA = [("noise", 0.5, "white noise 48^3"), ("noise_up", 0.5, "noise 12^3 upsampled x4 (45^3)"),
         ("ct12", 400, "CThead 12 bit")]

@@ -112,12 +112,17 @@ TEST(ThesisConfigs, TopologyOnNoiseClosedWhereTheMethodIsCorrect) {
     SCOPED_TRACE(t.cell(i, "dataset"));
     ASSERT_EQ(t.cell(i, "status"), "ok");
     for (const auto& h : t.header) {
-      // Every method of the experiment closes its surface with the shell: no boundary and no
-      // non-manifold edges (MC33 must also hold this on white noise).
-      if (h.rfind("topo_", 0) == 0 && (h.find(".boundary_edges") != std::string::npos ||
-                                       h.find(".nonmanifold_edges") != std::string::npos))
+      // Every method but Table 2.3 as printed closes its surface with the shell: no boundary
+      // and no non-manifold edges (MC33 included, on white noise).
+      if (h.rfind("topo_", 0) != 0 || h.rfind("topo_mcp.", 0) == 0) continue;
+      if (h.find(".boundary_edges") != std::string::npos || h.find(".nonmanifold_edges") != std::string::npos)
         EXPECT_EQ(num(t, i, h), 0) << h;
     }
+    // The printed table's inconsistent ambiguous faces leave holes (Figure 2.6) on noise.
+    if (t.cell(i, "dataset") == "noise") EXPECT_GT(num(t, i, "topo_mcp.boundary_edges"), 0);
+    // MC33 and iso.fast with the MC33 tiling: the same surface.
+    EXPECT_EQ(t.cell(i, "topo_mc33.triangles"), t.cell(i, "topo_fast33.triangles"));
+    EXPECT_EQ(t.cell(i, "topo_mc33.euler"), t.cell(i, "topo_fast33.euler"));
   }
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <string>
 
 #include "core/error.h"
 #include "isosurface/marching_cubes.h"
@@ -108,13 +110,46 @@ Volume<float> upsample(const Volume<float>& c, int f) {
 TEST(Mc33Tables, DerivedWithoutFallbacks) {
   const auto& T = mc33detail::tables();
   const auto& r = T.report;
-  std::printf("[ mc33     ] %u entries, %u distinct tilings, %u tube tilings (%u with a face rung), %u interior fans, "
-              "%u tube fallbacks\n", r.entries, r.tilings, r.tunnels, r.face_rung_tubes, r.interior_fans, r.tube_fallbacks);
+  std::printf("[ mc33     ] %u entries, %u distinct tilings, %u tube tilings (%u through an interior ring), "
+              "%u interior fans, %u tube fallbacks\n", r.entries, r.tilings, r.tunnels, r.ring_tubes, r.interior_fans,
+              r.tube_fallbacks);
   EXPECT_EQ(r.disk_fallbacks, 0u) << "every polygon < 8 vertices triangulated without the interior vertex";
   // Table combinations of interior outcomes that the trilinear interpolant cannot produce
   // (e.g. an inside and an outside join at once) fall back to disks; the random tests below
   // check that no realisable cell hits one.
   EXPECT_GT(r.tunnels, 0u);
+  EXPECT_GT(r.ring_tubes, 0u);
+  // Every edge inside a tiling (not one of its boundary face segments) joins points on two
+  // cube edges without a common cube face, or has an interior endpoint: a neighbouring cell
+  // can never produce the same edge, so meshes have no non-manifold edges.
+  auto faces = [](int e) {
+    const auto& a = kMcVertexOffset[size_t(kMcEdgeVertices[size_t(e)][0])];
+    const auto& b = kMcVertexOffset[size_t(kMcEdgeVertices[size_t(e)][1])];
+    unsigned m = 0;
+    for (int ax = 0; ax < 3; ++ax)
+      if (a[size_t(ax)] == b[size_t(ax)]) m |= 1u << (2 * ax + a[size_t(ax)]);
+    return m;
+  };
+  int max_ntri = 0;
+  for (const auto& tl : T.tilings) {
+    max_ntri = std::max(max_ntri, int(tl.ntri));
+    ASSERT_LE(int(tl.ntri), kMc33MaxTriangles);
+    ASSERT_LE(int(tl.ninterior), kMc33MaxInterior);
+    EXPECT_TRUE(tl.ninterior == 0 || tl.ninterior == 1 || tl.ninterior == 3);
+    EXPECT_EQ(tl.ring, tl.ninterior == 3);
+    std::map<std::pair<int, int>, int> uses;
+    for (int t = 0; t < tl.ntri; ++t)
+      for (int k = 0; k < 3; ++k) {
+        const int a = tl.verts[3 * t + k], b = tl.verts[3 * t + (k + 1) % 3];
+        ASSERT_LT(a, 12 + tl.ninterior);
+        ++uses[{std::min(a, b), std::max(a, b)}];
+      }
+    for (const auto& [e, n] : uses) {
+      EXPECT_LE(n, 2);
+      if (e.second < 12 && (faces(e.first) & faces(e.second))) EXPECT_EQ(n, 1) << "in-face edge " << e.first << "-" << e.second;
+    }
+  }
+  std::printf("[ mc33     ] largest tiling: %d triangles\n", max_ntri);
   for (unsigned c = 0; c < 256; ++c) {
     const auto& ci = T.cases[c];
     // Without ambiguity the tiling is the marching-cubes one.
@@ -126,23 +161,25 @@ TEST(Mc33Tables, DerivedWithoutFallbacks) {
 
 // Triangle counts per MC33 subcase, as in Vega's MC33_all_tables (marching_cubes_33_c.h):
 // over random cells of every one of the 256 cases, the triangle counts that occur are those
-// of the subcases of its class, and no cell falls back to disks.
+// of the subcases of its class, and no cell falls back to disks. Counts are split by the
+// interior vertices used: none, one fan vertex (7.3, 10.2, 12.2, 13.3, 13.4), or an interior
+// ring (7.4.2, 10.1.2, 12.1.2, 13.5.2: Vega's count + 6, as no strip avoids in-face rungs).
 TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
-  struct Rep { const char* name; unsigned c; std::set<int> counts; };
+  struct Rep { const char* name; unsigned c; std::set<int> plain, fan, ring; };
   const std::vector<Rep> reps = {
-      {"1", 0x01, {1}},
-      {"2", 0x03, {2}},
-      {"3 (3.1 2, 3.2 4)", 0x09, {2, 4}},
-      {"4 (4.1.1 2, 4.1.2 6)", 0x81, {2, 6}},
-      {"5", 0x07, {3}},
-      {"6 (6.1.1 3, 6.1.2 7, 6.2 5)", 0x83, {3, 5, 7}},
-      {"7 (7.1 3, 7.2 5, 7.3 9, 7.4.1 5, 7.4.2 9)", 0x16, {3, 5, 9}},
-      {"8", 0x0F, {2}},
-      {"9", 0x17, {4}},
-      {"10 (10.1.1 4, 10.1.2 8, 10.2 8)", 0x99, {4, 8}},
-      {"11 / 14 (mirror images)", 0x8B, {4}},                            // path 0-1-3-7
-      {"12 (12.1.1 4, 12.1.2 8, 12.2 8)", 0x1E, {4, 8}},
-      {"13 (13.1 4, 13.2 6, 13.3 10, 13.4 12, 13.5.1 6, 13.5.2 10)", 0x69, {4, 6, 10, 12}},
+      {"1", 0x01, {1}, {}, {}},
+      {"2", 0x03, {2}, {}, {}},
+      {"3 (3.1 2, 3.2 4)", 0x09, {2, 4}, {}, {}},
+      {"4 (4.1.1 2, 4.1.2 6)", 0x81, {2, 6}, {}, {}},
+      {"5", 0x07, {3}, {}, {}},
+      {"6 (6.1.1 3, 6.1.2 7, 6.2 5)", 0x83, {3, 5, 7}, {}, {}},
+      {"7 (7.1 3, 7.2 5, 7.3 9, 7.4.1 5, 7.4.2 9+6)", 0x16, {3, 5}, {9}, {15}},
+      {"8", 0x0F, {2}, {}, {}},
+      {"9", 0x17, {4}, {}, {}},
+      {"10 (10.1.1 4, 10.1.2 8+6, 10.2 8)", 0x99, {4}, {8}, {14}},
+      {"11 / 14 (mirror images)", 0x8B, {4}, {}, {}},                            // path 0-1-3-7
+      {"12 (12.1.1 4, 12.1.2 8+6, 12.2 8)", 0x1E, {4}, {8}, {14}},
+      {"13 (13.1 4, 13.2 6, 13.3 10, 13.4 12, 13.5.1 6, 13.5.2 10+6)", 0x69, {4, 6}, {10, 12}, {16}},
   };
   // Class of a case: the smallest index over the 48 cube symmetries and complementation.
   auto canonical = [](unsigned c) {
@@ -168,7 +205,7 @@ TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
   ASSERT_EQ(by_class.size(), reps.size());
   std::mt19937 rng(2718);
   std::uniform_real_distribution<double> mag(1e-3, 1.0);
-  std::map<const Rep*, std::set<int>> seen;
+  std::map<const Rep*, std::array<std::set<int>, 4>> seen;  // by ninterior
   int fallbacks = 0;
   for (unsigned c = 1; c < 255; ++c) {
     auto it = by_class.find(canonical(c));
@@ -179,17 +216,24 @@ TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
       uint64_t a = 0, b = 0;
       const auto& tl = mc33detail::lookup(c, f, a, b);
       fallbacks += tl.fallback;
-      seen[it->second].insert(tl.ntri);
-      ASSERT_TRUE(it->second->counts.count(tl.ntri)) << "case " << c << " (" << it->second->name << ") gave "
-                                                      << int(tl.ntri) << " triangles";
+      ASSERT_LE(int(tl.ninterior), 3);
+      seen[it->second][tl.ninterior].insert(tl.ntri);
     }
   }
   EXPECT_EQ(fallbacks, 0);
   for (const Rep& r : reps) {
-    std::string got;
-    for (int n : seen[&r]) got += " " + std::to_string(n);
-    std::printf("[ mc33     ] class %-58s counts seen:%s\n", r.name, got.c_str());
-    EXPECT_EQ(seen[&r], r.counts) << r.name;
+    const auto& s = seen[&r];
+    auto str = [](const std::set<int>& x) {
+      std::string o;
+      for (int n : x) o += " " + std::to_string(n);
+      return o.empty() ? std::string(" -") : o;
+    };
+    std::printf("[ mc33     ] class %-56s counts seen:%s | fan%s | ring%s\n", r.name, str(s[0]).c_str(), str(s[1]).c_str(),
+                str(s[3]).c_str());
+    EXPECT_EQ(s[0], r.plain) << r.name;
+    EXPECT_EQ(s[1], r.fan) << r.name;
+    EXPECT_TRUE(s[2].empty()) << r.name;
+    EXPECT_EQ(s[3], r.ring) << r.name;
   }
 }
 
@@ -367,11 +411,67 @@ TEST(Mc33, TileCellIsCounterClockwiseFromOutside) {
   const double sep[8] = {0.1, -1, -1, -1, -1, -1, -1, 0.1};
   mc33TileCell(sep, 0.0, t, &st);
   EXPECT_EQ(t.ntri, 2);
-  // Interior point: mean of the edge intersections.
-  const Vec3 ip = mc33InteriorPoint(v, 0.5, mcTransverseEdges(1));
-  EXPECT_NEAR(ip.x, 0.5 / 3, 1e-12);
-  EXPECT_NEAR(ip.y, 0.5 / 3, 1e-12);
-  EXPECT_NEAR(ip.z, 0.5 / 3, 1e-12);
+  EXPECT_EQ(t.ninterior, 0);
+}
+
+TEST(Mc33, InteriorPointsAreThoseOfTheExtractor) {
+  // Random cells until both a fan (one interior vertex) and a ring (three) have been seen: the
+  // points lie inside the cell, the fan vertex is the mean of the edge points, and mc33() on
+  // the single cell puts its interior vertices there.
+  std::mt19937 rng(8086);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  int fans = 0, rings = 0;
+  for (int trial = 0; trial < 200000 && (fans < 20 || rings < 20); ++trial) {
+    Volume<float> cell(2, 2, 2);
+    double v[8];
+    for (int i = 0; i < 8; ++i) {
+      const auto& o = kMcVertexOffset[size_t(i)];
+      cell.at(o[0], o[1], o[2]) = u(rng);
+      v[i] = cell.at(o[0], o[1], o[2]);
+    }
+    Mc33CellTiling t;
+    Mc33Stats st;
+    mc33TileCell(v, 0.5, t, &st);
+    if (t.ninterior == 0) continue;
+    ASSERT_TRUE(t.ninterior == 1 || t.ninterior == 3);
+    EXPECT_EQ(st.ring_tubes, t.ninterior == 3 ? 1u : 0u);
+    (t.ninterior == 1 ? fans : rings) += 1;
+    Vec3 p[kMc33MaxInterior];
+    mc33InteriorPoints(v, 0.5, t, p);
+    unsigned c = 0;
+    for (int i = 0; i < 8; ++i) c |= unsigned(v[i] >= 0.5) << i;
+    Vec3 mean;
+    int n = 0;
+    for (int e = 0; e < 12; ++e) {
+      if (!((mcTransverseEdges(uint8_t(c)) >> e) & 1)) continue;
+      const int a = kMcEdgeVertices[size_t(e)][0], b = kMcEdgeVertices[size_t(e)][1];
+      const double s = (0.5 - v[a]) / (v[b] - v[a]);
+      const auto& oa = kMcVertexOffset[size_t(a)];
+      const auto& ob = kMcVertexOffset[size_t(b)];
+      mean += Vec3(oa[0] + s * (ob[0] - oa[0]), oa[1] + s * (ob[1] - oa[1]), oa[2] + s * (ob[2] - oa[2]));
+      ++n;
+    }
+    mean = mean / double(n);
+    if (t.ninterior == 1) {
+      EXPECT_NEAR(length(p[0] - mean), 0, 1e-12);
+    } else {
+      for (int k = 0; k < 3; ++k) EXPECT_LT(length(p[k] - mean), 0.5);  // around the cell's interior point
+      EXPECT_GT(length(p[0] - p[1]) * length(p[1] - p[2]) * length(p[2] - p[0]), 0);
+    }
+    Mc33Stats ms;
+    const Mesh m = mc33(cell, 0.5, Mc33Options{}, &ms);
+    ASSERT_EQ(ms.interior_vertices, t.ninterior);
+    ASSERT_EQ(ms.ring_tubes, t.ninterior == 3 ? 1u : 0u);
+    ASSERT_EQ(m.numTriangles(), t.ntri);
+    for (int k = 0; k < t.ninterior; ++k) {
+      EXPECT_TRUE(p[k].x > 0 && p[k].x < 1 && p[k].y > 0 && p[k].y < 1 && p[k].z > 0 && p[k].z < 1);
+      bool found = false;
+      for (size_t i = 0; i < m.numVertices(); ++i) found = found || length(m.vertex(i) - p[k]) < 1e-6;  // float positions
+      EXPECT_TRUE(found) << "interior vertex " << k;
+    }
+  }
+  EXPECT_GE(fans, 20);
+  EXPECT_GE(rings, 20);
 }
 
 TEST(Mc33, CountersAreDeterministic) {
@@ -400,6 +500,7 @@ TEST(Mc33, CountersAreDeterministic) {
   mc33(v, 0.5, Mc33Options{}, &noshell);
   EXPECT_EQ(cells.ambiguous_face_tests, noshell.ambiguous_face_tests);
   EXPECT_EQ(cells.interior_tests, noshell.interior_tests);
+  EXPECT_EQ(cells.ring_tubes, noshell.ring_tubes);
 }
 
 TEST(Mc33, TypesSpacingAndErrors) {
@@ -502,15 +603,53 @@ TEST(Mc33, SingleCellTopologyMatchesUpsampledCell) {
     ++trials;
     if (rc.euler != rf.euler || rc.components != rf.components) {
       if (++mismatches <= 10) {
-        std::printf("mismatch case 0x%02x sweep %u ntri %d fallback %d: euler %lld/%lld comps %llu/%llu vals", c,
-                    mc33detail::lastSweepBits(), tl.ntri, int(tl.fallback), (long long)rc.euler, (long long)rf.euler,
-                    (unsigned long long)rc.components, (unsigned long long)rf.components);
+        std::printf("mismatch case 0x%02x ntri %d fallback %d: euler %lld/%lld comps %llu/%llu vals", c, tl.ntri,
+                    int(tl.fallback), (long long)rc.euler, (long long)rf.euler, (unsigned long long)rc.components,
+                    (unsigned long long)rf.components);
         for (double x : vals) std::printf(" %g", x);
-        std::printf("\n%s", mc33detail::describe(c, f).c_str());
+        std::printf("\n");
       }
     }
   }
   std::printf("[ mc33     ] single cells: %d mismatches, %d fallbacks in %d trials\n", mismatches, fallbacks, trials);
   EXPECT_EQ(mismatches, 0);
   EXPECT_EQ(fallbacks, 0);
+}
+
+// Larger white noise: tubes whose strip would need rungs inside a cube face (7.4.2, 10.1.2,
+// 12.1.2, 13.5.2) are common enough that, before interior rings, two neighbouring cells chose
+// the same in-face rung (an edge of 4 triangles) a few times per extraction.
+TEST(Mc33, LargeWhiteNoiseIsManifold) {
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    const auto v = noise(64, seed);
+    for (double tau : {0.3, 0.5, 0.7}) {
+      Mc33Stats st;
+      const Mesh m = mc33(v, tau, withShell(), &st);
+      const std::string what = "noise 64 seed " + std::to_string(seed) + " tau " + std::to_string(tau);
+      const TopologyReport r = meshTopology(m);
+      EXPECT_EQ(r.boundary_edges, 0u) << what;
+      EXPECT_EQ(r.nonmanifold_edges, 0u) << what;
+      EXPECT_EQ(r.nonmanifold_vertices, 0u) << what;
+      EXPECT_EQ(r.inconsistent_edges, 0u) << what;
+      EXPECT_EQ(r.degenerate_triangles, 0u) << what;
+      EXPECT_TRUE(r.watertight && r.manifold && r.oriented) << what;
+      EXPECT_GT(st.ring_tubes, 0u) << what << ": the interior-ring path is covered";
+      EXPECT_EQ(st.vertices, m.numVertices()) << what;
+    }
+  }
+}
+
+// Stress (run with --gtest_also_run_disabled_tests): 128^3 noise, many thresholds (~5 s each,
+// mostly meshTopology()).
+TEST(Mc33Bench, DISABLED_LargeNoiseIsClosed) {
+  for (uint32_t seed : {1u, 2u, 3u}) {
+    const auto v = noise(128, seed);
+    for (double tau : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+      Mc33Stats st;
+      const Mesh m = mc33(v, tau, withShell(), &st);
+      const TopologyReport r = expectClosed(m, "noise 128 seed " + std::to_string(seed) + " tau " + std::to_string(tau));
+      std::printf("[ mc33     ] noise 128^3 seed %u tau %.2f: %zu tris, %llu ring tubes, %llu non-manifold edges\n", seed,
+                  tau, m.numTriangles(), (unsigned long long)st.ring_tubes, (unsigned long long)r.nonmanifold_edges);
+    }
+  }
 }

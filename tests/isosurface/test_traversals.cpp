@@ -16,6 +16,7 @@
 #include "isosurface/chain_of_cubes.h"
 #include "isosurface/fast.h"
 #include "isosurface/marching_cubes.h"
+#include "isosurface/mc33.h"
 #include "isosurface/mc_subcases.h"
 #include "isosurface/mc_tables.h"
 #include "isosurface/octree.h"
@@ -85,7 +86,7 @@ Vec3 areaVector(const int8_t* edges, int ntri) {
 }
 
 const McOptions::Ambiguity kModes[] = {McOptions::Ambiguity::none, McOptions::Ambiguity::facial,
-                                       McOptions::Ambiguity::asymptotic};
+                                       McOptions::Ambiguity::asymptotic, McOptions::Ambiguity::mc33};
 
 }  // namespace
 
@@ -337,4 +338,33 @@ TEST(Fast, SameTrianglesAsMarchingCubesAndIndependentOfThreads) {
   marchingCubes(sp, 0, {}, &mc);
   fastExtract(AnyVolume(sp), 0, {}, &fs);
   EXPECT_LT(fs.mc.cells_visited * 2, mc.cells_visited);
+}
+
+TEST(Mc33Mode, TheSharedTilerReproducesTheStandaloneMc33) {
+  // The tiler's ambiguity: mc33 and isosurface::mc33() are two implementations around one
+  // per-cell tiling (mc33TileCell): the same surface, vertex for vertex.
+  for (uint32_t seed : {4u, 5u}) {
+    const Volume<float> v = noise<float>(24, seed, 0, 1);
+    for (bool shell : {false, true}) {
+      McOptions o;
+      o.shell = shell;
+      o.ambiguity = McOptions::Ambiguity::mc33;
+      Mc33Options mo;
+      mo.shell = shell;
+      McStats st;
+      Mc33Stats ms;
+      const Mesh a = marchingCubes(v, 0.5, o, &st);
+      const Mesh b = mc33(v, 0.5, mo, &ms);
+      EXPECT_EQ(canonicalTriangles(a), canonicalTriangles(b));
+      EXPECT_EQ(a.numVertices(), b.numVertices());
+      EXPECT_EQ(st.interior_vertices, ms.interior_vertices);
+      EXPECT_GT(st.interior_vertices, 0u);
+      if (shell) {
+        const auto rep = meshTopology(a);
+        EXPECT_TRUE(rep.watertight);
+        EXPECT_TRUE(rep.manifold);
+        EXPECT_TRUE(rep.oriented);
+      }
+    }
+  }
 }

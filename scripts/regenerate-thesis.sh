@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Regenerates the committed thesis results (results/thesis/<experiment>/): every config in
+# configs/thesis/, full size, on this machine. Needs ../shared/data. Run on an otherwise idle
+# machine: the timing columns are what these runs are for.
+#   bash scripts/regenerate-thesis.sh                 # all
+#   bash scripts/regenerate-thesis.sh table_2_4       # one (config name without .yaml)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+[ -x build/bin/voxlab ] || bash scripts/build.sh
+names=("$@")
+if [ ${#names[@]} -eq 0 ]; then
+  for c in configs/thesis/*.yaml; do names+=("$(basename "$c" .yaml)"); done
+fi
+for n in "${names[@]}"; do
+  echo "== $n"
+  rm -rf "results/thesis/$n"
+  build/bin/voxlab run "configs/thesis/$n.yaml" --no-progress
+done
