@@ -19,7 +19,7 @@ namespace voxlab::isosurface {
 struct FastOptions {
   McOptions mc;
   /// Slabs per chunk (work unit); fixed so results do not depend on the thread count.
-  int chunk_slabs = 4;
+  int chunk_slabs = 8;
 };
 
 struct FastStats {

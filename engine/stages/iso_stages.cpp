@@ -406,7 +406,7 @@ class FastStage : public Stage {
         "with flying-edges-style row trimming, chunk meshes joined in order with boundary vertices merged. "
         "Byte-identical output for any thread count; the same triangles as iso.marching_cubes with the same "
         "ambiguity option (vertex order is chunk-major).");
-    i.params.push_back(pInt("chunk_slabs", 4, 1, 1 << 20, "slabs", "z-slabs per parallel work unit (fixed, so the "
+    i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs", "z-slabs per parallel work unit (fixed, so the "
                                                                       "output does not depend on the thread count)"));
     i.counters.push_back({"chunks", "parallel work units"});
     i.counters.push_back({"merged_vertices", "duplicate vertices removed at chunk boundaries"});
