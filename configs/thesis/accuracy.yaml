@@ -64,7 +64,15 @@ tables:
       - {header: "triangles", column: $.triangles}
       - {header: "extract ms", column: $.extract_ms}
     notes: |
-      (notes pending)
+      Vertex distance to the exact surface of each analytic field, in voxels (distance fields: exact;
+      hydrogen, Marschner-Lobb: damped Newton projection). Linear interpolation along edges puts
+      marching-cubes vertices within a few thousandths to hundredths of a voxel of smooth surfaces.
+      The ambiguity options and MC33 move no edge vertex: on smooth fields they equal marching cubes,
+      and on Marschner-Lobb (the standard reconstruction test signal, detail near the Nyquist limit, the
+      hard case for every tiler) their interior vertices (loop centres, MC33 rings) raise the RMS error
+      by about 15 %. Marching tetrahedra's face- and body-diagonal vertices are less accurate (1.5-2x
+      the RMS error) and it makes 2.4-3x the triangles. iso.fast is the fastest at equal accuracy. No shell here: its
+      caps lie on the border, off the surface.
     rows:
       - {label: "sphere 32^3 · marching cubes", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: mc}
       - {label: "sphere 32^3 · MC facial average", where: {dataset: sphere, dataset.dims: "[32, 32, 32]"}, step: mcf}

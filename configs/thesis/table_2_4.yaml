@@ -56,7 +56,40 @@ tables:
     title: "Thesis Table 2.4 regenerated: isosurface traversal methods (seconds, MB)"
     unit: "s or MB"
     notes: |
-      (notes pending)
+      Which of the thesis's conclusions (§2.6-2.7) hold on today's machine (2 vCPUs; timings on this VM
+      vary by up to 2x between runs, so read ratios, not absolute times; `voxlab run
+      configs/thesis/table_2_4.yaml` regenerates the table):
+      
+      - "Marching cubes takes longer than all the other methods": holds, but the margin has shrunk on the
+        large data sets. The thesis's DEC Alpha took 25-38 s per CThead/MRbrain surface; the same
+        brute-force traversal now takes about 0.05-0.07 s (some 400-500x faster), and the cell loop is
+        no longer the main cost: the shared tiling of the transverse cells (vertices, gradient normals,
+        triangles) is. On CThead the octree saves little per surface (between about 10 % and nothing in
+        our runs; the thesis measured 53 %); on the sparse data sets (hydrogen, cube, sphere) it still
+        saves 25-80 %.
+      - "The octree's pre-processing plus one surface costs about one marching cubes": no longer true.
+        Building the BONO costs one to two marching cubes by itself, so the octree pays only
+        after several thresholds on CThead, and after 2-3 on the sparse data ("for any more than one
+        isosurface extraction it is beneficial to use the octree" holds only for sparse surfaces; see
+        results/thesis/threshold_sweep/).
+      - "The space required by the octree never exceeds the size of the data set": holds (CThead 12 bit:
+        5.7 MB for 14.8 MB of data; the node counts equal the thesis's place[] formula, tested).
+      - "The index's pre-processing takes about double the octree's": holds (about 2-3x).
+      - "The index is comparable in size to the octree": does not hold here. voxlab stores one 32-bit
+        cell number per non-constant cell (CThead 8 bit: 22 MB against 3.7 MB for the octree; the thesis
+        reports 1.6 MB, a figure we cannot reproduce from its description - CT noise makes almost every
+        cell non-constant).
+      - "The index extracts faster than the octree, visiting exactly the transverse cells on 8-bit
+        data": holds; full indexing gives candidates == transverse cells exactly (asserted in CI), and
+        its extraction is the fastest of the thesis's methods on every data set.
+      - "Chain of cubes is faster than marching cubes but slower than the octree and the index" (cube,
+        sphere): holds.
+      - Beyond the thesis, iso.fast (2 threads, row trimming, no pre-processing) is level with or faster
+        than the index query on the large data sets; on the tiny, sparse hydrogen volume the index and
+        octree queries win.
+      - Stand-ins: MRbrain is not available (MNI152 T1, 8-bit, tau = 90, stands in for the 8-bit rows;
+        no 12-bit MR row can be run), neghip (tau = 132) stands in for the lobster. The thesis's cube and
+        sphere sizes are not stated; ours are 100^3 8-bit distance fields.
     rows:
       - {label: "CT head 12 bit · marching cubes · surface production s", where: {dataset: ct12}, column: mc.extract_ms, published: 28.6, scale: 0.001}
       - {label: "CT head 12 bit · octree · pre-processing s", where: {dataset: ct12}, column: oct.build_ms, published: 12.22, scale: 0.001, baseline: "CT head 12 bit · marching cubes · surface production s"}

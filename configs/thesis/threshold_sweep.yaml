@@ -52,7 +52,16 @@ tables:
       - {header: "octree build ms", column: oct.build_ms}
       - {header: "index build ms", column: idx.build_ms}
     notes: |
-      (notes pending)
+      The octree (BONO) and the index are built once per data set (the build columns repeat the one
+      build's time) and then queried at every threshold; marching cubes and iso.fast extract from
+      scratch each time. On this machine a query is roughly as expensive as brute force where the
+      surface is large (tau <= 600 on 12-bit CThead: the tiling of 0.3-0.9 M transverse cells
+      dominates), and 2-10x cheaper where it is small (tau >= 2500: the skull's dense bone). The index
+      is the faster query everywhere; on 8-bit data its candidates are exactly the transverse cells
+      (asserted in CI), while the octree hands the tiler about 1.7-1.9x the transverse cells. iso.fast
+      (2 threads) beats both queries except on the smallest surfaces, so on today's hardware an
+      acceleration structure pays for interactive threshold exploration of sparse surfaces, not for
+      CThead's skin. Timings on this VM vary by up to 2x between runs; the candidate counts do not.
     rows:
       - {label: "CThead 12 bit tau = 100", where: {dataset: ct12, mc.threshold: "100"}}
       - {label: "CThead 12 bit tau = 200", where: {dataset: ct12, mc.threshold: "200"}}

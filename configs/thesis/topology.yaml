@@ -67,7 +67,16 @@ tables:
       - {header: "degenerate", column: topo_$.degenerate_triangles}
       - {header: "duplicates", column: topo_$.duplicate_triangles}
     notes: |
-      (notes pending)
+      With the virtual shell every correct surface is closed, so boundary edges are holes. The table
+      derived from Table 2.3 exactly as printed leaves holes wherever an ambiguous face is split
+      differently by its two cells (cases 61 and 111 join where the others separate; Figure 2.6):
+      thousands of boundary edges on noise and 5,596 on CThead at tau = 400. The library's table (61 and
+      111 re-tiled to separate) is closed everywhere but separates every ambiguous face, so it has the
+      most components. Facial average and asymptotic decider give closed manifold surfaces with other
+      component counts and Euler characteristics; MC33 (beyond the thesis) is topologically correct for
+      the trilinear interpolant (its counts agree with finer upsampling in tests) and is the reference
+      for the noise rows. Marching tetrahedra is always closed but has a different (diagonal-dependent)
+      topology and 2-3x the triangles. iso.fast reproduces marching cubes and MC33 exactly.
     rows:
       - {label: "white noise 48^3 · marching cubes, Table 2.3 as printed", where: {dataset: noise}, step: mcp}
       - {label: "white noise 48^3 · marching cubes, plain table", where: {dataset: noise}, step: mc}
