@@ -238,6 +238,16 @@ long matchRow(const TableRow& r, const CsvTable& summary) {
   return -1;
 }
 
+/// The rows without a result, then the table's notes.
+void writeFooter(std::ostringstream& md, const TableConfig& t, const std::vector<std::string>& missing) {
+  if (!missing.empty()) {
+    md << "\nNo result (failed or not run) for:";
+    for (const auto& m : missing) md << " " << m << ";";
+    md << " see summary.csv.\n";
+  }
+  if (!t.notes.empty()) md << "\n" << t.notes << "\n";
+}
+
 std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& summary) {
   std::ostringstream md;
   md << "# " << (t.title.empty() ? t.name : t.title) << "\n\n";
@@ -267,12 +277,7 @@ std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& 
     }
     md << "\n";
   }
-  if (!missing.empty()) {
-    md << "\nNo result (failed or not run) for:";
-    for (const auto& m : missing) md << " " << m << ";";
-    md << " see summary.csv.\n";
-  }
-  if (!t.notes.empty()) md << "\n" << t.notes << "\n";
+  writeFooter(md, t, missing);
   return md.str();
 }
 
@@ -313,12 +318,7 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
     }
     md << "| " << r.label << " | " << sig(v.published) << " | " << sig(v.ours) << " | " << pr << " | " << orat << " |\n";
   }
-  if (!missing.empty()) {
-    md << "\nNo result (failed or not run) for:";
-    for (const auto& m : missing) md << " " << m << ";";
-    md << " see summary.csv.\n";
-  }
-  if (!t.notes.empty()) md << "\n" << t.notes << "\n";
+  writeFooter(md, t, missing);
   return md.str();
 }
 

@@ -274,13 +274,7 @@ class CellTiler {
     if (const uint8_t amb = ambiguous_[cs]) {
       ++st.ambiguous_cells;
       double local[8];
-      if (!vals) {
-        for (int n = 0; n < 8; ++n) {
-          const auto& o = kMcVertexOffset[size_t(n)];
-          local[n] = value(gi + o[0], gj + o[1], gk + o[2]);
-        }
-        vals = local;
-      }
+      vals = cornerValues(gi, gj, gk, vals, local);
       const auto& faces = mcFaceVertices();
       uint8_t connect = 0;
       for (int f = 0; f < 6; ++f) {
@@ -348,16 +342,20 @@ class CellTiler {
     return vol_.gradient(i, j, k);
   }
 
+  /// `vals` if the caller has the cell's eight corner values, else they are read into `local`.
+  const double* cornerValues(int64_t gi, int64_t gj, int64_t gk, const double* vals, double* local) const {
+    if (vals) return vals;
+    for (int n = 0; n < 8; ++n) {
+      const auto& o = kMcVertexOffset[size_t(n)];
+      local[n] = value(gi + o[0], gj + o[1], gk + o[2]);
+    }
+    return local;
+  }
+
   /// MC33 tiling of a transverse cell whose edge vertices are in v[0..11].
   void tileMc33(int64_t gi, int64_t gj, int64_t gk, const double* vals, uint32_t* v, McStats& st) {
     double local[8];
-    if (!vals) {
-      for (int n = 0; n < 8; ++n) {
-        const auto& o = kMcVertexOffset[size_t(n)];
-        local[n] = value(gi + o[0], gj + o[1], gk + o[2]);
-      }
-      vals = local;
-    }
+    vals = cornerValues(gi, gj, gk, vals, local);
     Mc33CellTiling tl;
     Mc33Stats ms;
     mc33TileCell(vals, tau_, tl, &ms);

@@ -103,6 +103,22 @@ StageInfo plainParams(StageInfo i) {
   return i;
 }
 
+/// The run every tiling stage shares: threshold (with the range warning), timed extraction by
+/// `extract(tau, options, stats)`, the shared counters, then `extra(stats)` for the stage's own
+/// counters, and the mesh output.
+template <class Extract, class Extra>
+void runTiling(StageContext& ctx, Extract&& extract, Extra&& extra) {
+  const double tau = ctx.params().getDouble("threshold");
+  warnRange(ctx, tau);
+  McStats st;
+  Timer t;
+  Mesh m = extract(tau, mcOptions(ctx.params()), st);
+  ctx.timing("extract_ms", t.ms());
+  reportTiling(ctx, st, m);
+  extra(st);
+  ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+}
+
 StageInfo tilingInfo(const char* name, const char* thesis, std::string doc) {
   StageInfo i;
   i.name = name;
@@ -128,14 +144,9 @@ class MarchingCubesStage : public Stage {
         "faces by the plain table, facial average or asymptotic decider."));
   }
   void run(StageContext& ctx) override {
-    const double tau = ctx.params().getDouble("threshold");
-    warnRange(ctx, tau);
-    McStats st;
-    Timer t;
-    Mesh m = isosurface::marchingCubes(ctx.volume(), tau, mcOptions(ctx.params()), &st);
-    ctx.timing("extract_ms", t.ms());
-    reportTiling(ctx, st, m);
-    ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+    runTiling(
+        ctx, [&](double tau, const McOptions& o, McStats& st) { return isosurface::marchingCubes(ctx.volume(), tau, o, &st); },
+        [](const McStats&) {});
   }
 };
 VOXLAB_REGISTER_STAGE(MarchingCubesStage);
@@ -169,19 +180,16 @@ class OctreeStage : public Stage {
   }
   void run(StageContext& ctx) override {
     const auto& tree = *static_cast<const isosurface::BonoOctree*>(ctx.built().get());
-    const double tau = ctx.params().getDouble("threshold");
-    warnRange(ctx, tau);
-    McStats st;
     isosurface::OctreeQueryStats qs;
-    Timer t;
-    Mesh m = isosurface::extractOctree(tree, ctx.volume(), tau, mcOptions(ctx.params()), &st, &qs);
-    ctx.timing("extract_ms", t.ms());
-    reportTiling(ctx, st, m);
-    ctx.counter("nodes_visited", double(qs.nodes_visited));
-    ctx.counter("leaves_selected", double(qs.leaves_selected));
-    ctx.counter("candidate_cells", double(qs.candidate_cells));
-    ctx.counter("peak_extra_bytes", double(st.work_bytes + tree.bytes() + qs.mask_bytes));
-    ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+    runTiling(
+        ctx,
+        [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractOctree(tree, ctx.volume(), tau, o, &st, &qs); },
+        [&](const McStats& st) {
+          ctx.counter("nodes_visited", double(qs.nodes_visited));
+          ctx.counter("leaves_selected", double(qs.leaves_selected));
+          ctx.counter("candidate_cells", double(qs.candidate_cells));
+          ctx.counter("peak_extra_bytes", double(st.work_bytes + tree.bytes() + qs.mask_bytes));
+        });
   }
 };
 VOXLAB_REGISTER_STAGE(OctreeStage);
@@ -218,18 +226,15 @@ class IndexStage : public Stage {
   }
   void run(StageContext& ctx) override {
     const auto& idx = *static_cast<const isosurface::CellIndex*>(ctx.built().get());
-    const double tau = ctx.params().getDouble("threshold");
-    warnRange(ctx, tau);
-    McStats st;
     isosurface::IndexQueryStats qs;
-    Timer t;
-    Mesh m = isosurface::extractIndexed(idx, ctx.volume(), tau, mcOptions(ctx.params()), &st, &qs);
-    ctx.timing("extract_ms", t.ms());
-    reportTiling(ctx, st, m);
-    ctx.counter("buckets_visited", double(qs.buckets_visited));
-    ctx.counter("candidate_cells", double(qs.candidate_cells));
-    ctx.counter("peak_extra_bytes", double(st.work_bytes + idx.bytes() + qs.mask_bytes));
-    ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+    runTiling(
+        ctx,
+        [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractIndexed(idx, ctx.volume(), tau, o, &st, &qs); },
+        [&](const McStats& st) {
+          ctx.counter("buckets_visited", double(qs.buckets_visited));
+          ctx.counter("candidate_cells", double(qs.candidate_cells));
+          ctx.counter("peak_extra_bytes", double(st.work_bytes + idx.bytes() + qs.mask_bytes));
+        });
   }
 };
 VOXLAB_REGISTER_STAGE(IndexStage);
@@ -260,8 +265,6 @@ class ChainOfCubesStage : public Stage {
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
-    const double tau = p.getDouble("threshold");
-    warnRange(ctx, tau);
     isosurface::ChainOptions co;
     const std::string mode = p.getString("seeds");
     co.seed_mode = mode == "given" ? isosurface::ChainOptions::Seeds::given
@@ -272,28 +275,27 @@ class ChainOfCubesStage : public Stage {
       if (s.size() != 3) throw InputError("iso.chain_of_cubes: seeds: given needs seed: [i, j, k]");
       co.seeds.push_back({s[0], s[1], s[2]});
     }
-    const McOptions mo = mcOptions(p);
-    McStats st;
     isosurface::ChainStats cs;
-    Timer t;
-    Mesh m = isosurface::extractChain(ctx.volume(), tau, mo, co, &st, &cs);
-    ctx.timing("extract_ms", t.ms());
-    reportTiling(ctx, st, m);
-    ctx.counter("cells_examined", double(cs.cells_examined));
-    ctx.counter("seed_cells", double(cs.seed_cells));
-    ctx.counter("tracked_cells", double(cs.tracked_cells));
-    ctx.counter("stack_peak", double(cs.stack_peak));
-    ctx.counter("peak_extra_bytes", double(st.work_bytes + 2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t)));
-    if (p.getBool("report_missed")) {
-      const isosurface::CellMask reached = isosurface::trackSurface(ctx.volume(), tau, mo.shell, co);
-      const auto rep = isosurface::missedByTracking(ctx.volume(), tau, mo.shell, reached);
-      ctx.counter("missed_cells", double(rep.missed_cells));
-      ctx.counter("missed_components", double(rep.missed_components));
-      if (rep.missed_components > 0)
-        ctx.warn(std::to_string(rep.missed_components) + " surface component(s) (" + std::to_string(rep.missed_cells) +
-                 " transverse cells) were not reached from the seeds");
-    }
-    ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+    runTiling(
+        ctx,
+        [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractChain(ctx.volume(), tau, o, co, &st, &cs); },
+        [&](const McStats& st) {
+          ctx.counter("cells_examined", double(cs.cells_examined));
+          ctx.counter("seed_cells", double(cs.seed_cells));
+          ctx.counter("tracked_cells", double(cs.tracked_cells));
+          ctx.counter("stack_peak", double(cs.stack_peak));
+          ctx.counter("peak_extra_bytes", double(st.work_bytes + 2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t)));
+          if (!p.getBool("report_missed")) return;
+          const double tau = p.getDouble("threshold");
+          const bool shell = p.getBool("shell");
+          const isosurface::CellMask reached = isosurface::trackSurface(ctx.volume(), tau, shell, co);
+          const auto rep = isosurface::missedByTracking(ctx.volume(), tau, shell, reached);
+          ctx.counter("missed_cells", double(rep.missed_cells));
+          ctx.counter("missed_components", double(rep.missed_components));
+          if (rep.missed_components > 0)
+            ctx.warn(std::to_string(rep.missed_components) + " surface component(s) (" + std::to_string(rep.missed_cells) +
+                     " transverse cells) were not reached from the seeds");
+        });
   }
 };
 VOXLAB_REGISTER_STAGE(ChainOfCubesStage);
@@ -414,20 +416,22 @@ class FastStage : public Stage {
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
-    const double tau = p.getDouble("threshold");
-    warnRange(ctx, tau);
-    isosurface::FastOptions fo;
-    fo.mc = mcOptions(p);
-    fo.chunk_slabs = int(p.getInt("chunk_slabs"));
     isosurface::FastStats fs;
-    Timer t;
-    Mesh m = isosurface::fastExtract(ctx.volume(), tau, fo, &fs);
-    ctx.timing("extract_ms", t.ms());
-    reportTiling(ctx, fs.mc, m);
-    ctx.counter("peak_extra_bytes", double(fs.mc.work_bytes + fs.chunk_bytes));
-    ctx.counter("chunks", double(fs.chunks));
-    ctx.counter("merged_vertices", double(fs.merged_vertices));
-    ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+    runTiling(
+        ctx,
+        [&](double tau, const McOptions& o, McStats& st) {
+          isosurface::FastOptions fo;
+          fo.mc = o;
+          fo.chunk_slabs = int(p.getInt("chunk_slabs"));
+          Mesh m = isosurface::fastExtract(ctx.volume(), tau, fo, &fs);
+          st = fs.mc;
+          return m;
+        },
+        [&](const McStats& st) {
+          ctx.counter("peak_extra_bytes", double(st.work_bytes + fs.chunk_bytes));
+          ctx.counter("chunks", double(fs.chunks));
+          ctx.counter("merged_vertices", double(fs.merged_vertices));
+        });
   }
 };
 VOXLAB_REGISTER_STAGE(FastStage);

@@ -11,11 +11,14 @@
 #include "core/error.h"
 #include "isosurface/marching_cubes.h"
 #include "isosurface/marching_tetrahedra.h"
+#include "iso_test_util.h"
 #include "metrics/mesh_topology.h"
 #include "sources/procedural.h"
 
 using namespace voxlab;
 using namespace voxlab::isosurface;
+using voxlab::isotest::makeVolume;
+using voxlab::isotest::signedVolume;
 
 namespace {
 
@@ -29,16 +32,6 @@ MtOptions mtOptions(Split split, bool shell = false) {
 }
 
 const char* splitName(Split s) { return s == Split::five ? "five" : "six"; }
-
-/// Signed enclosed volume; positive for a closed mesh oriented counter-clockwise from outside.
-double signedVolume(const Mesh& m) {
-  double s = 0;
-  for (size_t t = 0; t < m.numTriangles(); ++t) {
-    const Vec3 a = m.vertex(m.triangles[3 * t]), b = m.vertex(m.triangles[3 * t + 1]), c = m.vertex(m.triangles[3 * t + 2]);
-    s += dot(a, cross(b, c));
-  }
-  return s / 6;
-}
 
 /// Number of transverse segments of the tetrahedral subdivision, counted independently of the
 /// extractor: grid edges, one diagonal per face (five-split: the one joining the two face
