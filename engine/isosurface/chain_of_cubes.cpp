@@ -103,12 +103,9 @@ void track(const detail::CellTiler<T>& tiler, const ChainOptions& opt, CellMask&
   }
 }
 
-}  // namespace
-
-CellMask trackSurface(const AnyVolume& vol, double tau, bool shell, const ChainOptions& opt, ChainStats* stats) {
-  if (std::isnan(tau)) throw InputError("chain of cubes: threshold is NaN");
-  ChainStats st;
-  CellMask mask;
+/// Calls f(tiler) with a sampling-only tiler (no mesh output) over `vol` and the shell setting.
+template <class F>
+void withTiler(const AnyVolume& vol, double tau, bool shell, F&& f) {
   std::visit(
       [&](const auto& v) {
         using T = typename std::decay_t<decltype(v)>::value_type;
@@ -116,11 +113,22 @@ CellMask trackSurface(const AnyVolume& vol, double tau, bool shell, const ChainO
         Mesh unused;
         McOptions mo;
         mo.shell = shell;
-        detail::CellTiler<T> tiler(v, tau, mo, unused);
-        mask = CellMask(tiler.grid());
-        track(tiler, opt, mask, st);
+        const detail::CellTiler<T> tiler(v, tau, mo, unused);
+        f(tiler);
       },
       vol);
+}
+
+}  // namespace
+
+CellMask trackSurface(const AnyVolume& vol, double tau, bool shell, const ChainOptions& opt, ChainStats* stats) {
+  if (std::isnan(tau)) throw InputError("chain of cubes: threshold is NaN");
+  ChainStats st;
+  CellMask mask;
+  withTiler(vol, tau, shell, [&](const auto& tiler) {
+    mask = CellMask(tiler.grid());
+    track(tiler, opt, mask, st);
+  });
   st.mask_bytes = mask.bytes();
   if (stats) *stats = st;
   return mask;
@@ -144,14 +152,7 @@ MissedReport missedByTracking(const AnyVolume& vol, double tau, bool shell, cons
   all.seed_mode = ChainOptions::Seeds::scan;
   // Components of the transverse cells not reached: track from every unreached transverse
   // cell over a volume where reached cells count as already seen.
-  std::visit(
-      [&](const auto& v) {
-        using T = typename std::decay_t<decltype(v)>::value_type;
-        if (v.empty()) return;
-        Mesh unused;
-        McOptions mo;
-        mo.shell = shell;
-        detail::CellTiler<T> tiler(v, tau, mo, unused);
+  withTiler(vol, tau, shell, [&](const auto& tiler) {
         const CellGrid& g = tiler.grid();
         CellMask every(g);
         ChainStats st;
@@ -176,8 +177,7 @@ MissedReport missedByTracking(const AnyVolume& vol, double tau, bool shell, cons
                 rep.missed_cells += size;
               }
             }
-      },
-      vol);
+  });
   return rep;
 }
 
