@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -140,5 +141,30 @@ TEST(ThesisConfigs, AccuracyQuickMeasuresEveryMethodAgainstTheExactSurface) {
       }
     // iso.fast tiles exactly what marching cubes does.
     EXPECT_EQ(t.cell(i, "err_fast.rms_voxels"), t.cell(i, "err_mc.rms_voxels"));
+  }
+}
+
+TEST(ThesisConfigs, Table33QuickHoldsTheRayCastingClaims) {
+  if (!haveData()) GTEST_SKIP() << "../shared/data not found: " << VOXLAB_SHARED_DATA;
+  const CsvTable t = runQuick("configs/thesis/table_3_3.yaml", "t33");
+  ASSERT_EQ(t.rows.size(), 18u);
+  std::map<std::string, size_t> row;  // "view|epsilon|sampling" -> row
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+    row[t.cell(i, "vr.view") + "|" + t.cell(i, "vr.epsilon") + "|" + t.cell(i, "vr.sampling")] = i;
+    EXPECT_EQ(num(t, i, "vr.rays"), 64 * 64);
+    EXPECT_LT(num(t, i, "vr.rmse"), 0.05);
+  }
+  for (const char* v : {"[45, 45, 45]", "[0, 90, 0]", "[45, 0, 45]"}) {
+    SCOPED_TRACE(v);
+    for (const char* s : {"trilinear", "jumps", "bilinear"}) {
+      // Early termination never increases the samples.
+      EXPECT_LE(num(t, row[std::string(v) + "|0.1|" + s], "vr.samples"), num(t, row[std::string(v) + "|0|" + s], "vr.samples"));
+    }
+    // Bilinear sampling computes about half the normals of the jump sampling with the same step.
+    const double ratio = num(t, row[std::string(v) + "|0|bilinear"], "vr.normals_computed") /
+                         num(t, row[std::string(v) + "|0|jumps"], "vr.normals_computed");
+    EXPECT_GT(ratio, 0.4);
+    EXPECT_LT(ratio, 0.6);
   }
 }

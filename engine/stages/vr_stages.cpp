@@ -1,0 +1,165 @@
+// vr.* stages: the chapter 3 ray caster (engine/volren), one stage per viewing model. Every stage
+// reports its time and work counters and, unless `reference: false`, its image error against the
+// reference render of the same model (trilinear, step <= 0.1 voxel, no termination).
+#include <cmath>
+#include <memory>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "core/stage.h"
+#include "metrics/image_error.h"
+#include "volren/raycast.h"
+#include "volren/transfer.h"
+
+namespace voxlab {
+namespace {
+
+using volren::Model;
+
+/// Which model a stage renders; `variant` picks between the stage's two forms (order or rule).
+struct ModelChoice {
+  const char* name;
+  const char* thesis;
+  const char* doc;
+  Model model;
+  const char* variant_param = nullptr;  ///< e.g. "order"
+  std::vector<std::string> variants;    ///< first = default
+  std::vector<Model> variant_models;
+};
+
+std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
+  std::vector<ParamSpec> p = {
+      pVec3("view", {45, 45, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)"),
+      pInt("width", 400, 1, 8192, "pixels", "image width"),
+      pInt("height", 400, 1, 8192, "pixels", "image height"),
+      pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection"),
+      pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)"),
+      pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the volume's bounding sphere"),
+      pEnum("sampling", "trilinear", {"trilinear", "jumps", "bilinear"},
+            "§3.4: trilinear at `step`; jumps of one cell along the ray's fastest axis; bilinear on the cell faces"),
+      pDouble("step", 1, 0.01, 100, "voxels", "sample spacing for sampling: trilinear"),
+      pBool("opacity_correction", false, "§3.4.4: alpha' = 1 - (1 - alpha)^(d / 1 voxel)"),
+      pDouble("epsilon", 0, 0, 1, "", "§3.5.3 adaptive termination: stop when the remaining transparency < epsilon (0 = off)"),
+      pEnum("transfer", "hydrogen", {"hydrogen", "cthead", "ranges"},
+            "transfer function: the thesis's hydrogen (§3.2.4, 8-bit values) or CThead (skin, bone) one, or `ranges`"),
+      pDoubleList("ranges", {}, "", "for transfer: ranges, flattened 6-tuples lo, hi, r, g, b, alpha (later ranges win)"),
+      pDouble("tf_scale", 1, 1e-12, 1e12, "", "hydrogen transfer function: multiplies its 8-bit breakpoints (1/255 for 0..1 data)"),
+      pBool("depth_cue", false, "multiply shading by 1 - z/Z (eq. 4.5)"),
+      pBool("reference", true, "also render the reference (trilinear, no termination; untimed) and report image error"),
+      pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
+  };
+  if (mc.variant_param) p.push_back(pEnum(mc.variant_param, mc.variants.front(), mc.variants, "model variant"));
+  return p;
+}
+
+StageInfo vrInfo(const ModelChoice& mc) {
+  StageInfo i;
+  i.name = mc.name;
+  i.thesis = mc.thesis;
+  i.doc = mc.doc;
+  i.params = vrParams(mc);
+  i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
+  i.outputs = {{"image", DataKind::Image, false, "RGBA (+ depth for MIP)"}};
+  i.timings = {{"render_ms", "ray casting (classification included)"}};
+  i.counters = {{"rays", "rays cast (one per pixel)"},
+                {"rays_hit", "rays that met the volume"},
+                {"samples", "samples taken"},
+                {"terminated_rays", "rays stopped by adaptive termination"},
+                {"normals_computed", "voxel normals computed (central differences)"},
+                {"trilinear_interps", "trilinear interpolations"},
+                {"bilinear_interps", "bilinear interpolations"},
+                {"voxel_lookups", "voxel reads"}};
+  i.metrics = {{"rmse", "RMS error against the reference render (RGB, 0..1)"},
+               {"psnr_db", "PSNR against the reference render"},
+               {"max_error", "largest channel difference against the reference"}};
+  return i;
+}
+
+volren::TransferFunction transferOf(const Params& p) {
+  const std::string t = p.getString("transfer");
+  if (t == "hydrogen") return volren::hydrogenTF(p.getDouble("tf_scale"));
+  if (t == "cthead") return volren::ctheadTF();
+  const auto r = p.getDoubleList("ranges");
+  if (r.empty() || r.size() % 6) throw InputError("transfer: ranges needs 6-tuples lo, hi, r, g, b, alpha");
+  volren::TransferFunction tf;
+  for (size_t k = 0; k < r.size(); k += 6)
+    tf.addStep(r[k], r[k + 1], {float(r[k + 2]), float(r[k + 3]), float(r[k + 4]), float(r[k + 5])});
+  return tf;
+}
+
+template <class Derived>
+class VrStage : public Stage {
+ public:
+  static StageInfo info() { return vrInfo(Derived::choice()); }
+  void run(StageContext& ctx) override {
+    const ModelChoice mc = Derived::choice();
+    const Params& p = ctx.params();
+    volren::RenderOptions o;
+    o.model = mc.model;
+    if (mc.variant_param) {
+      const std::string v = p.getString(mc.variant_param);
+      for (size_t k = 0; k < mc.variants.size(); ++k)
+        if (mc.variants[k] == v) o.model = mc.variant_models[k];
+    }
+    o.sampling = volren::parseSampling(p.getString("sampling"));
+    o.step = p.getDouble("step");
+    o.opacity_correction = p.getBool("opacity_correction");
+    o.epsilon = p.getDouble("epsilon");
+    o.depth_cue = p.getBool("depth_cue");
+    const volren::TransferFunction tf = transferOf(p);
+    Vec3 lo, hi;
+    std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
+    const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
+                                          p.getString("projection") == "perspective" ? Projection::Perspective
+                                                                                     : Projection::Orthographic,
+                                          p.getDouble("fov"), p.getDouble("zoom"));
+    volren::RenderStats st;
+    Timer t;
+    Image img = volren::render(ctx.volume(), tf, cam, o, &st);
+    ctx.timing("render_ms", t.ms());
+    ctx.counter("rays", double(st.rays));
+    ctx.counter("rays_hit", double(st.rays_hit));
+    ctx.counter("samples", double(st.samples));
+    ctx.counter("terminated_rays", double(st.terminated_rays));
+    ctx.counter("normals_computed", double(st.normals_computed));
+    ctx.counter("trilinear_interps", double(st.trilinear_interps));
+    ctx.counter("bilinear_interps", double(st.bilinear_interps));
+    ctx.counter("voxel_lookups", double(st.voxel_lookups));
+    if (p.getBool("reference")) {
+      const Image ref = volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
+      const ImageError e = compareImages(img, ref);
+      ctx.metric("rmse", e.rmse);
+      ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
+      ctx.metric("max_error", e.max_abs);
+    }
+    ctx.outputImage("image", std::move(img));
+  }
+};
+
+#define VOXLAB_VR_STAGE(Class, ...)                          \
+  class Class : public VrStage<Class> {                      \
+   public:                                                   \
+    static ModelChoice choice() { return ModelChoice{__VA_ARGS__}; } \
+  };                                                         \
+  VOXLAB_REGISTER_STAGE(Class)
+
+VOXLAB_VR_STAGE(LevoyStage, "vr.levoy", "§3.2.3, §3.5.3",
+                "Levoy's model: classified, Phong-shaded samples composited back to front (§3.2.3) or front to back "
+                "with adaptive termination (§3.5.3).",
+                Model::levoy_f2b, "order", {"front_to_back", "back_to_front"}, {Model::levoy_f2b, Model::levoy_b2f});
+VOXLAB_VR_STAGE(UnshadedStage, "vr.unshaded", "§3.3.3", "Levoy compositing without shading: no normals are computed.",
+                Model::unshaded);
+VOXLAB_VR_STAGE(DepthCueStage, "vr.depth_cue", "§3.3.3", "Compositing with shading replaced by depth cueing 1 - z/Z.",
+                Model::depth_cue);
+VOXLAB_VR_STAGE(MipStage, "vr.mip", "§3.3.1", "Maximum intensity projection; the depth channel holds the maximum's depth.",
+                Model::mip);
+VOXLAB_VR_STAGE(DepthMipStage, "vr.depth_mip", "§3.3.1", "MIP weighted by the depth of the maximum (1 - z/Z).",
+                Model::depth_mip);
+VOXLAB_VR_STAGE(XrayStage, "vr.xray", "§3.3.2", "X-ray: the line integral of the values, by the trapezium rule or Simpson's.",
+                Model::xray_trapezium, "rule", {"trapezium", "simpson"}, {Model::xray_trapezium, Model::xray_simpson});
+VOXLAB_VR_STAGE(SabellaStage, "vr.sabella", "§3.3.4",
+                "Sabella's model: peak value, its distance, attenuated intensity (and centroid) mapped to HSV.",
+                Model::sabella);
+
+}  // namespace
+}  // namespace voxlab
