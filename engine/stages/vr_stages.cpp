@@ -1,8 +1,12 @@
 // vr.* stages: the chapter 3 ray caster (engine/volren), one stage per viewing model. Every stage
 // reports its time and work counters and, unless `reference: false`, its image error against the
 // reference render of the same model (trilinear, step <= 0.1 voxel, no termination).
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <utility>
 
 #include "core/camera.h"
 #include "core/error.h"
@@ -87,6 +91,36 @@ volren::TransferFunction transferOf(const Params& p) {
   return tf;
 }
 
+/// Reference renders depend on the volume, view, image, transfer function and model, not on the
+/// sampling method, step or termination being measured: the last few are kept so a sweep over
+/// those renders each reference once. Keyed by the volume's address (datasets stay loaded for
+/// the whole run) and the parameters that matter; deterministic (a hit returns the same image).
+class ReferenceCache {
+ public:
+  template <class Make>
+  Image get(const std::string& key, Make&& make) {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      for (const auto& [k, img] : entries_)
+        if (k == key) return img;
+    }
+    Image img = make();
+    std::lock_guard<std::mutex> lock(mu_);
+    entries_.emplace_back(key, img);
+    if (entries_.size() > 8) entries_.pop_front();
+    return img;
+  }
+
+ private:
+  std::mutex mu_;
+  std::deque<std::pair<std::string, Image>> entries_;
+};
+
+ReferenceCache& referenceCache() {
+  static ReferenceCache c;
+  return c;
+}
+
 template <class Derived>
 class VrStage : public Stage {
  public:
@@ -126,7 +160,13 @@ class VrStage : public Stage {
     ctx.counter("bilinear_interps", double(st.bilinear_interps));
     ctx.counter("voxel_lookups", double(st.voxel_lookups));
     if (p.getBool("reference")) {
-      const Image ref = volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
+      std::string key = std::to_string(reinterpret_cast<uintptr_t>(&ctx.volume())) + "|" + std::to_string(int(o.model)) + "|" +
+                        std::to_string(std::min(o.step, p.getDouble("reference_step"))) + "|" +
+                        p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
+                               "depth_cue", "opacity_correction", "reference_step"});
+      const Image ref = referenceCache().get(key, [&] {
+        return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
+      });
       const ImageError e = compareImages(img, ref);
       ctx.metric("rmse", e.rmse);
       ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);

@@ -168,3 +168,21 @@ TEST(ThesisConfigs, Table33QuickHoldsTheRayCastingClaims) {
     EXPECT_LT(ratio, 0.6);
   }
 }
+
+TEST(ThesisConfigs, Table357QuickHoldsTheViewingModelClaims) {
+  if (!haveData()) GTEST_SKIP() << "../shared/data not found: " << VOXLAB_SHARED_DATA;
+  const CsvTable t = runQuick("configs/thesis/table_3_5_7.yaml", "t357");
+  ASSERT_EQ(t.rows.size(), 3u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    SCOPED_TRACE(t.cell(i, "dataset"));
+    ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+    EXPECT_LE(num(t, i, "std_t.samples"), num(t, i, "std.samples"));
+    EXPECT_LE(num(t, i, "bil_t.samples"), num(t, i, "bil.samples"));
+    EXPECT_LE(num(t, i, "jump_t.samples"), num(t, i, "jump.samples"));
+    EXPECT_EQ(num(t, i, "noshade_t.normals_computed"), 0);
+    for (const char* m : {"xray", "mip", "dmip", "sab"}) EXPECT_EQ(num(t, i, std::string(m) + ".normals_computed"), 0) << m;
+    const double ratio = num(t, i, "bil.normals_computed") / num(t, i, "jump.normals_computed");
+    EXPECT_GT(ratio, 0.4);
+    EXPECT_LT(ratio, 0.6);
+  }
+}
