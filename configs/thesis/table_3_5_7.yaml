@@ -82,7 +82,15 @@ tables:
     unit: s
     scale: 0.001
     notes: |
-      (notes pending)
+      Every method of the thesis's Tables 3.5-3.7 except "Template" (vr.template is not a stage yet) at
+      400 x 400, view 45,45,45. The thesis's ordering mostly holds: the projections (X-ray, MIP,
+      Depthmax) and Sabella cost a fraction of the shaded standard render, bilinear beats jumps, and
+      adaptive termination saves most on CThead's opaque bone. It does not hold for "No shading" on
+      hydrogen (thesis 0.15 of standard, ours about 1.0): the thesis's shading cost dominated its
+      times, ours is cheap next to sampling and classification. ironprot stands in for the SOD map
+      with our own transfer function, so its row compares shapes of cost, not images. Timings on this
+      shared 2-vCPU VM vary by up to 2x between runs; the samples, normals and errors (second table)
+      do not.
     rows:
       - {label: "CThead (Table 3.5) · Standard · no", where: {dataset: ct12}, column: std.render_ms, published: 731.37}
       - {label: "CThead (Table 3.5) · Standard · yes (eps = 0.1)", where: {dataset: ct12}, column: std_t.render_ms, published: 190.01, baseline: "CThead (Table 3.5) · Standard · no"}

@@ -1,5 +1,5 @@
 # speed vs accuracy: vr.render_ms against vr.rmse per vr.sampling
-set title "Hydrogen 400 x 400: render time against RMS error to the reference — speed vs accuracy" noenhanced
+set title "hydrogen 400 x 400: render time against RMS error to the reference — speed vs accuracy" noenhanced
 set xlabel "vr.render_median_ms (log)" noenhanced
 set ylabel "vr.rmse" noenhanced
 set logscale x

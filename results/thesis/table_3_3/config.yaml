@@ -17,10 +17,10 @@ warmups: 1
 outputs:
   meshes: false
   images: true
-  chart: {x: vr.render_ms, y: vr.rmse, series: vr.sampling, logx: true, logy: false, title: "Hydrogen 400 x 400: render time against RMS error to the reference"}
+  chart: {x: vr.render_ms, y: vr.rmse, series: vr.sampling, logx: true, logy: false, title: "hydrogen 400 x 400: render time against RMS error to the reference"}
 tables:
   - name: table_3_3
-    title: "Thesis Table 3.3 regenerated: hydrogen, Levoy model, 400 x 400 (seconds; ratios to standard without termination)"
+    title: "Thesis Table 3.3: hydrogen, sampling methods and adaptive termination (seconds; ratios to standard without termination)"
     unit: s
     scale: 0.001
     notes: "Which conclusions of §3.4-3.5 hold on today's machine (2 vCPUs, TBB over 16 x 16 tiles; the VM's\ntimings vary by up to 2x between runs, so read ratios):\n- \"Bilinear sampling is much faster than standard\": holds. The thesis's \"gain\" (jump - bilinear) /\n  standard is about 25-41 % here against its 27-41 %: with cheap division and square roots the\n  saving of half the normal and interpolation work still shows, because the normals (central\n  differences at 4 voxels instead of 8, see the second table) dominate a shaded sample's cost.\n- \"Jumps save samples except along an axis\": holds (0,90,0: jump = standard, same samples).\n- At 0,90,0 bilinear gives the same image as jumps with exactly half the normals (every sample\n  already lies on a face).\n- \"Adaptive termination (epsilon = 0.1) saves 35-45 %\": does not hold here: with the thesis's\n  hydrogen transfer function (mostly alpha = 0.15) only about 2 % of the samples are saved, so the\n  times are within run-to-run noise. The termination rule is §3.5.3's (stop when the remaining\n  transparency < epsilon); how the thesis's own run saved more is not explained in the text.\n- Image error (second table, RMS against a trilinear step-0.1 reference): standard sampling\n  0.0013-0.004, jumps and bilinear about 0.009-0.011: the longer step, not the bilinear\n  interpolation, costs the accuracy.\n"
@@ -44,7 +44,7 @@ tables:
       - {label: "45,0,45 · jump · adaptive termination", where: {dataset: hydrogen8, vr.view: "[45, 0, 45]", vr.epsilon: 0.1, vr.sampling: jumps}, column: vr.render_ms, published: 61.93, baseline: "45,0,45 · standard · no termination"}
       - {label: "45,0,45 · bilinear · adaptive termination", where: {dataset: hydrogen8, vr.view: "[45, 0, 45]", vr.epsilon: 0.1, vr.sampling: bilinear}, column: vr.render_ms, published: 35.77, baseline: "45,0,45 · standard · no termination"}
   - name: table_3_3_error
-    title: "Table 3.3 rows: work and image error against the reference render"
+    title: "Thesis Table 3.3 rows: work and image error against the reference render"
     columns:
       - {header: samples, column: vr.samples}
       - {header: normals, column: vr.normals_computed}

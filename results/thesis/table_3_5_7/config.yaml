@@ -1,0 +1,172 @@
+# voxlab: effective config (after quick: and --set) of configs/thesis/table_3_5_7.yaml
+experiment: thesis/table_3_5_7
+title: "Thesis Tables 3.5-3.7: viewing models and accelerations"
+datasets:
+  ct12:
+    stage: source.raw
+    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+  hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
+  hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
+  ironprot: {stage: source.nrrd, params: {path: ../shared/data/volumes/ironprot.nrrd}}
+steps:
+  - {stage: vr.levoy, label: std, params: {width: 400, height: 400}}
+  - {stage: vr.levoy, label: std_t, params: {width: 400, height: 400, epsilon: 0.1}}
+  - {stage: vr.unshaded, label: noshade_t, params: {width: 400, height: 400, epsilon: 0.1}}
+  - {stage: vr.levoy, label: bil_t, params: {width: 400, height: 400, sampling: bilinear, epsilon: 0.1}}
+  - {stage: vr.levoy, label: jump_t, params: {width: 400, height: 400, sampling: jumps, epsilon: 0.1}}
+  - {stage: vr.levoy, label: bil, params: {width: 400, height: 400, sampling: bilinear}}
+  - {stage: vr.levoy, label: jump, params: {width: 400, height: 400, sampling: jumps}}
+  - {stage: vr.xray, label: xray, params: {width: 400, height: 400}}
+  - {stage: vr.mip, label: mip, params: {width: 400, height: 400}}
+  - {stage: vr.depth_mip, label: dmip, params: {width: 400, height: 400}}
+  - {stage: vr.sabella, label: sab, params: {width: 400, height: 400}}
+sweep:
+  zip:
+    dataset: [ct12, hydrogen8, ironprot]
+    std.transfer: [cthead, hydrogen, ranges]
+    std.reference_step: [0.5, 0.1, 0.1]
+    std.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    std_t.transfer: [cthead, hydrogen, ranges]
+    std_t.reference_step: [0.5, 0.1, 0.1]
+    std_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    noshade_t.transfer: [cthead, hydrogen, ranges]
+    noshade_t.reference_step: [0.5, 0.1, 0.1]
+    noshade_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    bil_t.transfer: [cthead, hydrogen, ranges]
+    bil_t.reference_step: [0.5, 0.1, 0.1]
+    bil_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    jump_t.transfer: [cthead, hydrogen, ranges]
+    jump_t.reference_step: [0.5, 0.1, 0.1]
+    jump_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    bil.transfer: [cthead, hydrogen, ranges]
+    bil.reference_step: [0.5, 0.1, 0.1]
+    bil.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    jump.transfer: [cthead, hydrogen, ranges]
+    jump.reference_step: [0.5, 0.1, 0.1]
+    jump.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    xray.transfer: [cthead, hydrogen, ranges]
+    xray.reference_step: [0.5, 0.1, 0.1]
+    xray.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    mip.transfer: [cthead, hydrogen, ranges]
+    mip.reference_step: [0.5, 0.1, 0.1]
+    mip.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    dmip.transfer: [cthead, hydrogen, ranges]
+    dmip.reference_step: [0.5, 0.1, 0.1]
+    dmip.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    sab.transfer: [cthead, hydrogen, ranges]
+    sab.reference_step: [0.5, 0.1, 0.1]
+    sab.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+repeats: 2
+warmups: 1
+outputs:
+  meshes: false
+  images: true
+  chart:
+    - {name: chart, x: [std.render_ms, std_t.render_ms, noshade_t.render_ms, bil_t.render_ms, jump_t.render_ms, bil.render_ms, jump.render_ms], y: [std.rmse, std_t.rmse, noshade_t.rmse, bil_t.rmse, jump_t.rmse, bil.rmse, jump.rmse], labels: [Standard no, Standard yes (eps = 0.1), No shading yes (eps = 0.1), Bilinear yes (eps = 0.1), Jumps yes (eps = 0.1), Bilinear no, Jumps no], logx: true, title: "Levoy-model variants: render time against RMS error to the reference (all three data sets)"}
+tables:
+  - name: table_3_5_7
+    title: Thesis Tables 3.5-3.7 regenerated (seconds; ratios to Standard without termination)
+    unit: s
+    scale: 0.001
+    notes: "(notes pending)\n"
+    rows:
+      - {label: CThead (Table 3.5) · Standard · no, where: {dataset: ct12}, column: std.render_ms, published: 731.37}
+      - {label: CThead (Table 3.5) · Standard · yes (eps = 0.1), where: {dataset: ct12}, column: std_t.render_ms, published: 190.01, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · No shading · yes (eps = 0.1), where: {dataset: ct12}, column: noshade_t.render_ms, published: 81.09, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Bilinear · yes (eps = 0.1), where: {dataset: ct12}, column: bil_t.render_ms, published: 98.25, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Jumps · yes (eps = 0.1), where: {dataset: ct12}, column: jump_t.render_ms, published: 140.93, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Bilinear · no, where: {dataset: ct12}, column: bil.render_ms, published: 292.64, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Jumps · no, where: {dataset: ct12}, column: jump.render_ms, published: 503.63, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · X-ray · n/a, where: {dataset: ct12}, column: xray.render_ms, published: 97.66, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Maximum · n/a, where: {dataset: ct12}, column: mip.render_ms, published: 99.71, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Depthmax · n/a, where: {dataset: ct12}, column: dmip.render_ms, published: 106.23, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Sabella · n/a, where: {dataset: ct12}, column: sab.render_ms, published: 133.61, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Standard · no, where: {dataset: hydrogen8}, column: std.render_ms, published: 202.32}
+      - {label: Hydrogen (Table 3.6) · Standard · yes (eps = 0.1), where: {dataset: hydrogen8}, column: std_t.render_ms, published: 130.94, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · No shading · yes (eps = 0.1), where: {dataset: hydrogen8}, column: noshade_t.render_ms, published: 30.67, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Bilinear · yes (eps = 0.1), where: {dataset: hydrogen8}, column: bil_t.render_ms, published: 55.0, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Jumps · yes (eps = 0.1), where: {dataset: hydrogen8}, column: jump_t.render_ms, published: 104.45, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Bilinear · no, where: {dataset: hydrogen8}, column: bil.render_ms, published: 69.88, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Jumps · no, where: {dataset: hydrogen8}, column: jump.render_ms, published: 131.88, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · X-ray · n/a, where: {dataset: hydrogen8}, column: xray.render_ms, published: 26.76, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Maximum · n/a, where: {dataset: hydrogen8}, column: mip.render_ms, published: 25.98, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Depthmax · n/a, where: {dataset: hydrogen8}, column: dmip.render_ms, published: 29.87, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Sabella · n/a, where: {dataset: hydrogen8}, column: sab.render_ms, published: 36.62, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Standard · no, where: {dataset: ironprot}, column: std.render_ms, published: 108.8}
+      - {label: ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1), where: {dataset: ironprot}, column: std_t.render_ms, published: 99.95, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1), where: {dataset: ironprot}, column: noshade_t.render_ms, published: 56.01, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Bilinear · yes (eps = 0.1), where: {dataset: ironprot}, column: bil_t.render_ms, published: 51.68, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Jumps · yes (eps = 0.1), where: {dataset: ironprot}, column: jump_t.render_ms, published: 73.55, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Bilinear · no, where: {dataset: ironprot}, column: bil.render_ms, published: 49.81, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Jumps · no, where: {dataset: ironprot}, column: jump.render_ms, published: 72.98, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · X-ray · n/a, where: {dataset: ironprot}, column: xray.render_ms, published: 43.79, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Maximum · n/a, where: {dataset: ironprot}, column: mip.render_ms, published: 42.44, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Depthmax · n/a, where: {dataset: ironprot}, column: dmip.render_ms, published: 47.83, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Sabella · n/a, where: {dataset: ironprot}, column: sab.render_ms, published: 59.66, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+  - name: table_3_5_7_error
+    title: "Tables 3.5-3.7 rows: samples, normals and image error against each model's reference"
+    columns:
+      - {header: ms, column: $.render_ms}
+      - {header: samples, column: $.samples}
+      - {header: normals, column: $.normals_computed}
+      - {header: terminated rays, column: $.terminated_rays}
+      - {header: RMSE, column: $.rmse}
+    rows:
+      - {label: CThead (Table 3.5) · Standard · no, where: {dataset: ct12}, step: std}
+      - {label: CThead (Table 3.5) · Standard · yes (eps = 0.1), where: {dataset: ct12}, step: std_t}
+      - {label: CThead (Table 3.5) · No shading · yes (eps = 0.1), where: {dataset: ct12}, step: noshade_t}
+      - {label: CThead (Table 3.5) · Bilinear · yes (eps = 0.1), where: {dataset: ct12}, step: bil_t}
+      - {label: CThead (Table 3.5) · Jumps · yes (eps = 0.1), where: {dataset: ct12}, step: jump_t}
+      - {label: CThead (Table 3.5) · Bilinear · no, where: {dataset: ct12}, step: bil}
+      - {label: CThead (Table 3.5) · Jumps · no, where: {dataset: ct12}, step: jump}
+      - {label: CThead (Table 3.5) · X-ray · n/a, where: {dataset: ct12}, step: xray}
+      - {label: CThead (Table 3.5) · Maximum · n/a, where: {dataset: ct12}, step: mip}
+      - {label: CThead (Table 3.5) · Depthmax · n/a, where: {dataset: ct12}, step: dmip}
+      - {label: CThead (Table 3.5) · Sabella · n/a, where: {dataset: ct12}, step: sab}
+      - {label: Hydrogen (Table 3.6) · Standard · no, where: {dataset: hydrogen8}, step: std}
+      - {label: Hydrogen (Table 3.6) · Standard · yes (eps = 0.1), where: {dataset: hydrogen8}, step: std_t}
+      - {label: Hydrogen (Table 3.6) · No shading · yes (eps = 0.1), where: {dataset: hydrogen8}, step: noshade_t}
+      - {label: Hydrogen (Table 3.6) · Bilinear · yes (eps = 0.1), where: {dataset: hydrogen8}, step: bil_t}
+      - {label: Hydrogen (Table 3.6) · Jumps · yes (eps = 0.1), where: {dataset: hydrogen8}, step: jump_t}
+      - {label: Hydrogen (Table 3.6) · Bilinear · no, where: {dataset: hydrogen8}, step: bil}
+      - {label: Hydrogen (Table 3.6) · Jumps · no, where: {dataset: hydrogen8}, step: jump}
+      - {label: Hydrogen (Table 3.6) · X-ray · n/a, where: {dataset: hydrogen8}, step: xray}
+      - {label: Hydrogen (Table 3.6) · Maximum · n/a, where: {dataset: hydrogen8}, step: mip}
+      - {label: Hydrogen (Table 3.6) · Depthmax · n/a, where: {dataset: hydrogen8}, step: dmip}
+      - {label: Hydrogen (Table 3.6) · Sabella · n/a, where: {dataset: hydrogen8}, step: sab}
+      - {label: ironprot for SOD (Table 3.7) · Standard · no, where: {dataset: ironprot}, step: std}
+      - {label: ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1), where: {dataset: ironprot}, step: std_t}
+      - {label: ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1), where: {dataset: ironprot}, step: noshade_t}
+      - {label: ironprot for SOD (Table 3.7) · Bilinear · yes (eps = 0.1), where: {dataset: ironprot}, step: bil_t}
+      - {label: ironprot for SOD (Table 3.7) · Jumps · yes (eps = 0.1), where: {dataset: ironprot}, step: jump_t}
+      - {label: ironprot for SOD (Table 3.7) · Bilinear · no, where: {dataset: ironprot}, step: bil}
+      - {label: ironprot for SOD (Table 3.7) · Jumps · no, where: {dataset: ironprot}, step: jump}
+      - {label: ironprot for SOD (Table 3.7) · X-ray · n/a, where: {dataset: ironprot}, step: xray}
+      - {label: ironprot for SOD (Table 3.7) · Maximum · n/a, where: {dataset: ironprot}, step: mip}
+      - {label: ironprot for SOD (Table 3.7) · Depthmax · n/a, where: {dataset: ironprot}, step: dmip}
+      - {label: ironprot for SOD (Table 3.7) · Sabella · n/a, where: {dataset: ironprot}, step: sab}
+quick:
+  repeats: 1
+  warmups: 0
+  std.width: 48
+  std.height: 48
+  std_t.width: 48
+  std_t.height: 48
+  noshade_t.width: 48
+  noshade_t.height: 48
+  bil_t.width: 48
+  bil_t.height: 48
+  jump_t.width: 48
+  jump_t.height: 48
+  bil.width: 48
+  bil.height: 48
+  jump.width: 48
+  jump.height: 48
+  xray.width: 48
+  xray.height: 48
+  mip.width: 48
+  mip.height: 48
+  dmip.width: 48
+  dmip.height: 48
+  sab.width: 48
+  sab.height: 48
