@@ -12,7 +12,9 @@
 #include "core/error.h"
 #include "core/stage.h"
 #include "metrics/image_error.h"
+#include "volren/adaptive.h"
 #include "volren/raycast.h"
+#include "volren/template_view.h"
 #include "volren/transfer.h"
 
 namespace voxlab {
@@ -29,6 +31,7 @@ struct ModelChoice {
   const char* variant_param = nullptr;  ///< e.g. "order"
   std::vector<std::string> variants;    ///< first = default
   std::vector<Model> variant_models;
+  enum Renderer { plain, adaptive, templ } renderer = plain;
 };
 
 std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
@@ -53,6 +56,11 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
   if (mc.variant_param) p.push_back(pEnum(mc.variant_param, mc.variants.front(), mc.variants, "model variant"));
+  if (mc.renderer == ModelChoice::adaptive) {
+    p.push_back(pInt("initial_size", 16, 1, 4096, "pixels", "§3.5.1: side of the initial squares whose corners are traced"));
+    p.push_back(pDouble("tolerance", 0.0275, 0, 1, "", "§3.5.1: subdivide a square when its corners differ by more than this "
+                                                        "(largest RGBA channel range); 0 = trace every pixel"));
+  }
   return p;
 }
 
@@ -73,6 +81,14 @@ StageInfo vrInfo(const ModelChoice& mc) {
                 {"trilinear_interps", "trilinear interpolations"},
                 {"bilinear_interps", "bilinear interpolations"},
                 {"voxel_lookups", "voxel reads"}};
+  if (mc.renderer == ModelChoice::adaptive) {
+    i.counters.push_back({"pixels_interpolated", "pixels filled by bilinear interpolation instead of a ray"});
+    i.counters.push_back({"squares_subdivided", "squares split because their corners differed"});
+  }
+  if (mc.renderer == ModelChoice::templ) {
+    i.counters.push_back({"template_length", "steps of the 26-connected ray template"});
+    i.counters.push_back({"base_plane_pixels", "rays cast from the base plane"});
+  }
   i.metrics = {{"rmse", "RMS error against the reference render (RGB, 0..1)"},
                {"psnr_db", "PSNR against the reference render"},
                {"max_error", "largest channel difference against the reference"}};
@@ -149,7 +165,29 @@ class VrStage : public Stage {
                                           p.getDouble("fov"), p.getDouble("zoom"));
     volren::RenderStats st;
     Timer t;
-    Image img = volren::render(ctx.volume(), tf, cam, o, &st);
+    Image img;
+    if (mc.renderer == ModelChoice::adaptive) {
+      volren::AdaptiveOptions ao;
+      ao.initial_size = int(p.getInt("initial_size"));
+      ao.epsilon = p.getDouble("tolerance");
+      volren::AdaptiveStats as;
+      img = volren::renderAdaptive(ctx.volume(), tf, cam, o, ao, &as);
+      st = as.render;
+      ctx.counter("pixels_interpolated", double(as.pixels_interpolated));
+      ctx.counter("squares_subdivided", double(as.squares_subdivided));
+    } else if (mc.renderer == ModelChoice::templ) {
+      volren::TemplateStats ts;
+      img = volren::renderTemplate(ctx.volume(), tf, cam, o, &ts);
+      st.rays = ts.rays;
+      st.rays_hit = ts.rays_hit;
+      st.samples = ts.samples;
+      st.normals_computed = ts.normals_computed;
+      st.terminated_rays = ts.terminated_rays;
+      ctx.counter("template_length", double(ts.template_length));
+      ctx.counter("base_plane_pixels", double(ts.base_plane_pixels));
+    } else {
+      img = volren::render(ctx.volume(), tf, cam, o, &st);
+    }
     ctx.timing("render_ms", t.ms());
     ctx.counter("rays", double(st.rays));
     ctx.counter("rays_hit", double(st.rays_hit));
@@ -176,6 +214,17 @@ class VrStage : public Stage {
   }
 };
 
+#define VOXLAB_VR_STAGE_R(Class, renderer_, ...)                                   \
+  class Class : public VrStage<Class> {                                             \
+   public:                                                                          \
+    static ModelChoice choice() {                                                   \
+      ModelChoice c{__VA_ARGS__};                                                   \
+      c.renderer = renderer_;                                                       \
+      return c;                                                                     \
+    }                                                                               \
+  };                                                                                \
+  VOXLAB_REGISTER_STAGE(Class)
+
 #define VOXLAB_VR_STAGE(Class, ...)                          \
   class Class : public VrStage<Class> {                      \
    public:                                                   \
@@ -200,6 +249,19 @@ VOXLAB_VR_STAGE(XrayStage, "vr.xray", "§3.3.2", "X-ray: the line integral of th
 VOXLAB_VR_STAGE(SabellaStage, "vr.sabella", "§3.3.4",
                 "Sabella's model: peak value, its distance, attenuated intensity (and centroid) mapped to HSV.",
                 Model::sabella);
+
+VOXLAB_VR_STAGE_R(AdaptiveStage, ModelChoice::adaptive, "vr.adaptive", "§3.5.1",
+                  "Image-space adaptive rendering: rays at the corners of initial squares, squares subdivided where "
+                  "their corners differ by more than the tolerance, the rest bilinearly interpolated; counts the rays "
+                  "actually traced.",
+                  Model::levoy_f2b, "model", {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip", "sabella"},
+                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip, Model::sabella});
+VOXLAB_VR_STAGE_R(TemplateStage, ModelChoice::templ, "vr.template", "§3.5.2",
+                  "Template-based viewing (orthographic): one 26-connected ray template cast from every pixel of the "
+                  "base plane (the volume face most perpendicular to the view), voxel samples, then a 2D affine warp "
+                  "to the image.",
+                  Model::levoy_f2b, "model", {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip"},
+                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip});
 
 }  // namespace
 }  // namespace voxlab

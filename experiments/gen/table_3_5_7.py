@@ -9,6 +9,7 @@ METHODS = [
     ("std", "vr.levoy", "", "Standard", "no"),
     ("std_t", "vr.levoy", "epsilon: 0.1", "Standard", "yes (eps = 0.1)"),
     ("noshade_t", "vr.unshaded", "epsilon: 0.1", "No shading", "yes (eps = 0.1)"),
+    ("templ_t", "vr.template", "epsilon: 0.1", "Template", "yes (eps = 0.1)"),
     ("bil_t", "vr.levoy", "sampling: bilinear, epsilon: 0.1", "Bilinear", "yes (eps = 0.1)"),
     ("jump_t", "vr.levoy", "sampling: jumps, epsilon: 0.1", "Jumps", "yes (eps = 0.1)"),
     ("bil", "vr.levoy", "sampling: bilinear", "Bilinear", "no"),
@@ -17,11 +18,12 @@ METHODS = [
     ("mip", "vr.mip", "", "Maximum", "n/a"),
     ("dmip", "vr.depth_mip", "", "Depthmax", "n/a"),
     ("sab", "vr.sabella", "", "Sabella", "n/a"),
+    ("adapt", "vr.adaptive", "initial_size: 16, tolerance: 0.0275", "Adaptive (§3.5.1, size 16, tol 0.0275)", "no"),
 ]
-# published seconds per dataset, in METHODS order (Template row omitted: vr.template not yet a stage)
-PUB = {"ct12": [731.37, 190.01, 81.09, 98.25, 140.93, 292.64, 503.63, 97.66, 99.71, 106.23, 133.61],
-       "hydrogen8": [202.32, 130.94, 30.67, 55.00, 104.45, 69.88, 131.88, 26.76, 25.98, 29.87, 36.62],
-       "ironprot": [108.80, 99.95, 56.01, 51.68, 73.55, 49.81, 72.98, 43.79, 42.44, 47.83, 59.66]}
+# published seconds per dataset, in METHODS order (adaptive: §3.5.1 gives hydrogen only, 53.0 s)
+PUB = {"ct12": [731.37, 190.01, 81.09, 10.10, 98.25, 140.93, 292.64, 503.63, 97.66, 99.71, 106.23, 133.61, None],
+       "hydrogen8": [202.32, 130.94, 30.67, 1.95, 55.00, 104.45, 69.88, 131.88, 26.76, 25.98, 29.87, 36.62, 53.0],
+       "ironprot": [108.80, 99.95, 56.01, 3.37, 51.68, 73.55, 49.81, 72.98, 43.79, 42.44, 47.83, 59.66, None]}
 NAMES = {"ct12": "CThead (Table 3.5)", "hydrogen8": "Hydrogen (Table 3.6)", "ironprot": "ironprot for SOD (Table 3.7)"}
 # ironprot (8-bit density): a faint white shell and an opaque orange core; our choice, the thesis's
 # SOD transfer function is not given.
@@ -81,10 +83,17 @@ tables:
         base = f"{NAMES[ds]} · Standard · no"
         for k, (lab, _, _, name, term) in enumerate(METHODS):
             lbl = f"{NAMES[ds]} · {name} · {term}"
-            row = f'      - {{label: "{lbl}", where: {{dataset: {ds}}}, column: {lab}.render_ms, published: {PUB[ds][k]}'
+            pub = PUB[ds][k] if PUB[ds][k] is not None else "-"
+            row = f'      - {{label: "{lbl}", where: {{dataset: {ds}}}, column: {lab}.render_ms, published: {pub}'
             if lbl != base:
                 row += f', baseline: "{base}"'
             L.append(row + "}")
+    L.append("""  - name: section_3_5_1
+    title: "Section 3.5.1 adaptive rendering: rays traced of 160,000 (400 x 400, initial square 16, tolerance 0.0275)"
+    rows:""")
+    for ds in ["ct12", "hydrogen8", "ironprot"]:
+        pub = "34335" if ds == "hydrogen8" else "-"
+        L.append(f'      - {{label: "{NAMES[ds]}", where: {{dataset: {ds}}}, column: adapt.rays, published: {pub}}}')
     L.append("""  - name: table_3_5_7_error
     title: "Tables 3.5-3.7 rows: samples, normals and image error against each model's reference"
     columns:

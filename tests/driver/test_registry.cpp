@@ -15,9 +15,9 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
       "iso.marching_tetrahedra", "iso.mc33",  "iso.octree",     "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",
       "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
-      "source.sphere",       "source.torus",       "source.vdb",         "vr.depth_cue",
+      "source.sphere",       "source.torus",       "source.vdb",         "vr.adaptive",        "vr.depth_cue",
       "vr.depth_mip",        "vr.levoy",           "vr.mip",             "vr.sabella",
-      "vr.unshaded",         "vr.xray",
+      "vr.template",         "vr.unshaded",        "vr.xray",
   };
   EXPECT_EQ(names, expected);
 }

@@ -184,5 +184,8 @@ TEST(ThesisConfigs, Table357QuickHoldsTheViewingModelClaims) {
     const double ratio = num(t, i, "bil.normals_computed") / num(t, i, "jump.normals_computed");
     EXPECT_GT(ratio, 0.4);
     EXPECT_LT(ratio, 0.6);
+    // Adaptive rendering traces fewer rays than there are pixels (48 x 48 in the quick run).
+    EXPECT_LT(num(t, i, "adapt.rays"), 48 * 48);
+    EXPECT_EQ(num(t, i, "adapt.rays") + num(t, i, "adapt.pixels_interpolated"), 48 * 48);
   }
 }

@@ -1,0 +1,276 @@
+// Template-based volume viewing (thesis §3.5.2). See template_view.h.
+#include "volren/template_view.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+
+namespace voxlab::volren {
+
+RayTemplate buildRayTemplate(const Vec3& dir_index, const Index3& dims) {
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(dir_index[a])) throw InputError("volren: template direction must be finite");
+  if (dir_index == Vec3{0, 0, 0}) throw InputError("volren: template direction must be non-zero");
+  if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1) throw InputError("volren: template needs a non-empty grid");
+  RayTemplate t;
+  int A = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(dir_index[a]) > std::fabs(dir_index[A])) A = a;
+  t.axis = A;
+  t.axis_u = A == 0 ? 1 : 0;
+  t.axis_v = A == 2 ? 1 : 2;
+  t.sign = dir_index[A] > 0 ? 1 : -1;
+  t.a0 = t.sign > 0 ? 0 : dims[size_t(A)] - 1;
+  const double dA = std::fabs(dir_index[A]);
+  t.slope_u = dir_index[t.axis_u] / dA;
+  t.slope_v = dir_index[t.axis_v] / dA;
+  t.step_length = length(dir_index) / dA;
+  const int64_t n = dims[size_t(A)];
+  t.du.resize(size_t(n));
+  t.dv.resize(size_t(n));
+  for (int64_t k = 0; k < n; ++k) {  // DDA: nearest voxel to the continuous line at each step
+    t.du[size_t(k)] = int64_t(std::floor(double(k) * t.slope_u + 0.5));
+    t.dv[size_t(k)] = int64_t(std::floor(double(k) * t.slope_v + 0.5));
+  }
+  return t;
+}
+
+namespace {
+
+inline double phongShade(const Lighting& l, const Vec3& N, const Vec3& Ldir) {  // as raycast.cpp
+  if (N == Vec3{0, 0, 0}) return std::clamp(l.Ia * l.ka + l.Ip * l.kd, 0.0, 1.0);
+  const double ct = std::fabs(dot(N, Ldir));
+  const double ca = std::max(0.0, 2 * ct * ct - 1);
+  return std::clamp(l.Ia * l.ka + l.Ip * (l.kd * ct + l.ks * std::pow(ca, l.n)), 0.0, 1.0);
+}
+
+}  // namespace
+
+Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt,
+                     TemplateStats* stats, Image* base_plane) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (cam.projection() != Projection::Orthographic)
+    throw InputError("volren: template-based viewing needs an orthographic camera");
+  const Model m = opt.model;
+  const bool levoy = m == Model::levoy_f2b || m == Model::unshaded || m == Model::depth_cue;
+  const bool mipm = m == Model::mip || m == Model::depth_mip;
+  if (!levoy && !mipm)
+    throw InputError(std::string("volren: template-based viewing does not support model ") + modelName(m));
+  if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
+  const Index3 dims = dimsOf(vol);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InputError("volren: every volume dimension must be >= 2");
+
+  const Volume<float> fv = toFloat(vol);
+  std::vector<RGBA> classified;
+  if (levoy) classified = classifyVoxels(vol, tf);
+  const float* val = fv.data();
+  const RGBA* rgba = classified.data();
+  const Vec3 sp = fv.spacing();
+  const int64_t n[3] = {dims[0], dims[1], dims[2]};
+  const int64_t stride[3] = {1, dims[0], dims[0] * dims[1]};
+  double inv2h[3][2];
+  for (int a = 0; a < 3; ++a) { inv2h[a][0] = 1.0 / (2.0 * sp[a]); inv2h[a][1] = 1.0 / sp[a]; }
+  double lo, hi;
+  if (opt.value_lo < opt.value_hi) { lo = opt.value_lo; hi = opt.value_hi; }
+  else {
+    auto r = rangeOf(vol);
+    lo = r.first;
+    hi = r.second > r.first ? r.second : r.first + 1;
+  }
+  const Vec3 fwd = cam.forward(), eye = cam.eye();
+  double Z = 0;
+  {
+    const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
+      Z = std::max(Z, dot(p - eye, fwd));
+    }
+    if (!(Z > 0)) Z = 1;
+  }
+
+  // 1. The template, once for the view.
+  const Vec3 D = cdiv(fwd, sp);
+  const RayTemplate T = buildRayTemplate(D, dims);
+  const int A = T.axis, U = T.axis_u, V = T.axis_v;
+  const int64_t K = T.length();
+  std::vector<int64_t> off(static_cast<size_t>(K));  // linear offsets of the template voxels from the ray's base voxel
+  for (int64_t k = 0; k < K; ++k)
+    off[size_t(k)] = T.du[size_t(k)] * stride[U] + T.dv[size_t(k)] * stride[V] + (T.a0 + T.sign * k) * stride[A];
+  const auto [du_min, du_max] = std::minmax_element(T.du.begin(), T.du.end());
+  const auto [dv_min, dv_max] = std::minmax_element(T.dv.begin(), T.dv.end());
+  const int64_t iu0 = -*du_max, iu1 = n[U] - 1 - *du_min;  // extended base plane, inclusive
+  const int64_t iv0 = -*dv_max, iv1 = n[V] - 1 - *dv_min;
+  const int BW = int(iu1 - iu0 + 1), BH = int(iv1 - iv0 + 1);
+
+  // Depth of template step k from the ray-origin plane, for a ray through base voxel (i, j):
+  // z = dot(world(voxel) - eye, fwd), affine in (i, j, k).
+  auto worldDepth = [&](double i, double j, double a) {
+    Vec3 ijk;
+    ijk[U] = i; ijk[V] = j; ijk[A] = a;
+    return dot(fv.indexToWorld(ijk) - eye, fwd);
+  };
+  const double z00 = worldDepth(0, 0, double(T.a0));
+  const double dz_i = worldDepth(1, 0, double(T.a0)) - z00, dz_j = worldDepth(0, 1, double(T.a0)) - z00;
+  std::vector<double> dz_k(static_cast<size_t>(K));
+  for (int64_t k = 0; k < K; ++k)
+    dz_k[size_t(k)] = worldDepth(double(T.du[size_t(k)]), double(T.dv[size_t(k)]), double(T.a0 + T.sign * k)) - z00;
+
+  const bool shaded = m == Model::levoy_f2b;
+  const bool cue = m == Model::depth_cue || (shaded && opt.depth_cue);
+  const double expo = opt.opacity_correction ? T.step_length / opt.opacity_reference : 1.0;
+  const Vec3 Ldir = -fwd;
+  const RGBA bg = opt.background;
+  const double inv_win = 1.0 / (hi - lo);
+
+  auto voxelNormal = [&](int64_t idx, const int64_t ijk[3]) {
+    Vec3 g;
+    for (int a = 0; a < 3; ++a) {
+      const bool has_lo = ijk[a] > 0, has_hi = ijk[a] < n[a] - 1;
+      const int64_t l = has_lo ? idx - stride[a] : idx, h = has_hi ? idx + stride[a] : idx;
+      g[a] = (double(val[h]) - double(val[l])) * inv2h[a][(has_lo && has_hi) ? 0 : 1];
+    }
+    return normalize(g);
+  };
+
+  // 2./3. Cast the template from every base-plane pixel and composite.
+  Image base(BW, BH, mipm);
+  std::vector<TemplateStats> row_stats(static_cast<size_t>(BH));
+  tbb::parallel_for(tbb::blocked_range<int>(0, BH), [&](const tbb::blocked_range<int>& r) {
+    for (int bj = r.begin(); bj != r.end(); ++bj) {
+      TemplateStats& st = row_stats[size_t(bj)];
+      const int64_t j = iv0 + bj;
+      for (int bi = 0; bi < BW; ++bi) {
+        const int64_t i = iu0 + bi;
+        ++st.rays;
+        float* out = base.pixel(bi, bj);
+        out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+        if (mipm) out[4] = std::numeric_limits<float>::infinity();
+        const int64_t base_idx = i * stride[U] + j * stride[V];
+        const double zij = z00 + double(i) * dz_i + double(j) * dz_j;
+        double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
+        bool any = false;
+        for (int64_t k = 0; k < K; ++k) {
+          const int64_t u = i + T.du[size_t(k)], v = j + T.dv[size_t(k)];
+          if (u < 0 || u >= n[U] || v < 0 || v >= n[V]) continue;
+          any = true;
+          ++st.samples;
+          const int64_t idx = base_idx + off[size_t(k)];
+          if (mipm) {
+            const double f = val[idx];
+            if (f > best) { best = f; zbest = zij + dz_k[size_t(k)]; }
+            continue;
+          }
+          const RGBA& q = rgba[idx];
+          double a = std::clamp(double(q.a), 0.0, 1.0);
+          if (opt.opacity_correction && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
+          if (a <= 0) continue;
+          double sh = 1.0;
+          if (shaded) {
+            int64_t ijk[3];
+            ijk[U] = u; ijk[V] = v; ijk[A] = T.a0 + T.sign * k;
+            ++st.normals_computed;
+            sh = phongShade(opt.light, voxelNormal(idx, ijk), Ldir);
+          }
+          if (cue) sh *= std::max(0.0, 1.0 - (zij + dz_k[size_t(k)]) / Z);
+          const double w = o * a * sh;
+          C[0] += w * q.r; C[1] += w * q.g; C[2] += w * q.b;
+          o *= 1 - a;
+          if (opt.epsilon > 0 && o < opt.epsilon) {
+            if (k + 1 < K) ++st.terminated_rays;
+            break;
+          }
+        }
+        if (!any) continue;
+        ++st.rays_hit;
+        if (mipm) {
+          double g = std::clamp((best - lo) * inv_win, 0.0, 1.0);
+          if (m == Model::depth_mip) g *= std::max(0.0, 1.0 - zbest / Z);
+          out[0] = out[1] = out[2] = float(g);
+          out[3] = 1;
+          out[4] = float(zbest);
+        } else {
+          out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
+          out[3] = float(1 - o + o * bg.a);
+        }
+      }
+    }
+  });
+
+  // 4. Warp: output pixel -> base-plane coordinates (affine), bilinear resampling.
+  const auto t_warp = std::chrono::steady_clock::now();
+  const int W = cam.width(), H = cam.height();
+  Image img(W, H, mipm);
+  auto toBase = [&](double px, double py, double& bu, double& bv) {
+    const Ray ray = cam.ray(px, py);
+    const Vec3 P0 = fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, sp);
+    const double t = (double(T.a0) - P0[A]) / Dd[A];
+    bu = P0[U] + t * Dd[U] - double(iu0);
+    bv = P0[V] + t * Dd[V] - double(iv0);
+  };
+  double u00, v00, u10, v10, u01, v01;
+  toBase(0, 0, u00, v00);
+  toBase(1, 0, u10, v10);
+  toBase(0, 1, u01, v01);
+  const double dudx = u10 - u00, dvdx = v10 - v00, dudy = u01 - u00, dvdy = v01 - v00;
+  const float bgc[5] = {bg.r, bg.g, bg.b, bg.a, std::numeric_limits<float>::infinity()};
+  const int nch = mipm ? 5 : 4;
+  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& r) {
+    for (int py = r.begin(); py != r.end(); ++py)
+      for (int px = 0; px < W; ++px) {
+        const double bu = u00 + px * dudx + py * dudy, bv = v00 + px * dvdx + py * dvdy;
+        float* out = img.pixel(px, py);
+        const double fu = std::floor(bu), fvv = std::floor(bv);
+        const int i0 = int(fu), j0 = int(fvv);
+        const double tu = bu - fu, tv = bv - fvv;
+        if (!(bu > -1 && bu < BW && bv > -1 && bv < BH)) {
+          for (int ch = 0; ch < nch; ++ch) out[ch] = bgc[ch];
+          continue;
+        }
+        const float* q[4];
+        int idx = 0;
+        for (int dj = 0; dj < 2; ++dj)
+          for (int di = 0; di < 2; ++di) {
+            const int ii = i0 + di, jj = j0 + dj;
+            q[idx++] = (ii >= 0 && ii < BW && jj >= 0 && jj < BH) ? base.pixel(ii, jj) : bgc;
+          }
+        for (int ch = 0; ch < nch; ++ch) {
+          if (ch == 4) {
+            const bool fin = std::isfinite(q[0][4]) && std::isfinite(q[1][4]) && std::isfinite(q[2][4]) &&
+                             std::isfinite(q[3][4]);
+            if (!fin) { out[4] = bgc[4]; continue; }
+          }
+          const double top = q[0][ch] + (double(q[1][ch]) - q[0][ch]) * tu;
+          const double bot = q[2][ch] + (double(q[3][ch]) - q[2][ch]) * tu;
+          out[ch] = float(top + (bot - top) * tv);
+        }
+      }
+  });
+
+  if (stats) {
+    TemplateStats s;
+    for (const TemplateStats& r : row_stats) {
+      s.rays += r.rays; s.rays_hit += r.rays_hit; s.samples += r.samples;
+      s.normals_computed += r.normals_computed; s.terminated_rays += r.terminated_rays;
+    }
+    s.template_length = uint64_t(K);
+    s.base_plane_pixels = uint64_t(BW) * uint64_t(BH);
+    s.base_w = BW;
+    s.base_h = BH;
+    s.axis = A;
+    const auto t_end = std::chrono::steady_clock::now();
+    s.warp_seconds = std::chrono::duration<double>(t_end - t_warp).count();
+    s.seconds = std::chrono::duration<double>(t_end - t_start).count();
+    *stats = s;
+  }
+  if (base_plane) *base_plane = std::move(base);
+  return img;
+}
+
+}  // namespace voxlab::volren
