@@ -24,7 +24,7 @@ tables:
     title: "Thesis Table 3.4: CThead, sampling methods and adaptive termination (seconds; ratios to standard without termination)"
     unit: s
     scale: 0.001
-    notes: "(notes pending)\n"
+    notes: "On CThead (the thesis's CT transfer function: skin alpha 0.12, bone alpha 0.8, mapped to our\n0..3272 data range) adaptive termination pays as in the thesis, though less (about half the time\nagainst the thesis's quarter): the opaque bone stops most rays. Bilinear sampling halves the\nnormal work exactly at 0,90,0 and about halves it elsewhere (second table); whether that still\nbuys the thesis's 30-40 % depends on the run - on this shared 2-vCPU VM the timings of one run\nvary by up to 2x (the CThead classification of 7.4 M voxels is part of every render's time), so\ncompare with table_3_3 and results/thesis/table_3_5_7 before concluding. The reference render\nhere uses step 0.5 (CThead at step 0.1 would take minutes per view).\n"
     rows:
       - {label: "45,45,45 · standard · no termination", where: {dataset: ct12, vr.view: "[45, 45, 45]", vr.epsilon: 0, vr.sampling: trilinear}, column: vr.render_ms, published: 365.85}
       - {label: "45,45,45 · jump · no termination", where: {dataset: ct12, vr.view: "[45, 45, 45]", vr.epsilon: 0, vr.sampling: jumps}, column: vr.render_ms, published: 276.57, baseline: "45,45,45 · standard · no termination"}

@@ -56,7 +56,7 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: 7d43f9a87264-dirty
+  git_revision: a8a3c8756ea2-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2

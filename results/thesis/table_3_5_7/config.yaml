@@ -12,6 +12,7 @@ steps:
   - {stage: vr.levoy, label: std, params: {width: 400, height: 400}}
   - {stage: vr.levoy, label: std_t, params: {width: 400, height: 400, epsilon: 0.1}}
   - {stage: vr.unshaded, label: noshade_t, params: {width: 400, height: 400, epsilon: 0.1}}
+  - {stage: vr.template, label: templ_t, params: {width: 400, height: 400, epsilon: 0.1}}
   - {stage: vr.levoy, label: bil_t, params: {width: 400, height: 400, sampling: bilinear, epsilon: 0.1}}
   - {stage: vr.levoy, label: jump_t, params: {width: 400, height: 400, sampling: jumps, epsilon: 0.1}}
   - {stage: vr.levoy, label: bil, params: {width: 400, height: 400, sampling: bilinear}}
@@ -20,6 +21,7 @@ steps:
   - {stage: vr.mip, label: mip, params: {width: 400, height: 400}}
   - {stage: vr.depth_mip, label: dmip, params: {width: 400, height: 400}}
   - {stage: vr.sabella, label: sab, params: {width: 400, height: 400}}
+  - {stage: vr.adaptive, label: adapt, params: {width: 400, height: 400, initial_size: 16, tolerance: 0.0275}}
 sweep:
   zip:
     dataset: [ct12, hydrogen8, ironprot]
@@ -32,6 +34,9 @@ sweep:
     noshade_t.transfer: [cthead, hydrogen, ranges]
     noshade_t.reference_step: [0.5, 0.1, 0.1]
     noshade_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    templ_t.transfer: [cthead, hydrogen, ranges]
+    templ_t.reference_step: [0.5, 0.1, 0.1]
+    templ_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
     bil_t.transfer: [cthead, hydrogen, ranges]
     bil_t.reference_step: [0.5, 0.1, 0.1]
     bil_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
@@ -56,23 +61,27 @@ sweep:
     sab.transfer: [cthead, hydrogen, ranges]
     sab.reference_step: [0.5, 0.1, 0.1]
     sab.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    adapt.transfer: [cthead, hydrogen, ranges]
+    adapt.reference_step: [0.5, 0.1, 0.1]
+    adapt.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
 repeats: 2
 warmups: 1
 outputs:
   meshes: false
   images: true
   chart:
-    - {name: chart, x: [std.render_ms, std_t.render_ms, noshade_t.render_ms, bil_t.render_ms, jump_t.render_ms, bil.render_ms, jump.render_ms], y: [std.rmse, std_t.rmse, noshade_t.rmse, bil_t.rmse, jump_t.rmse, bil.rmse, jump.rmse], labels: [Standard no, Standard yes (eps = 0.1), No shading yes (eps = 0.1), Bilinear yes (eps = 0.1), Jumps yes (eps = 0.1), Bilinear no, Jumps no], logx: true, title: "Levoy-model variants: render time against RMS error to the reference (all three data sets)"}
+    - {name: chart, x: [std.render_ms, std_t.render_ms, noshade_t.render_ms, templ_t.render_ms, bil_t.render_ms, jump_t.render_ms, bil.render_ms], y: [std.rmse, std_t.rmse, noshade_t.rmse, templ_t.rmse, bil_t.rmse, jump_t.rmse, bil.rmse], labels: [Standard no, Standard yes (eps = 0.1), No shading yes (eps = 0.1), Template yes (eps = 0.1), Bilinear yes (eps = 0.1), Jumps yes (eps = 0.1), Bilinear no], logx: true, title: "Levoy-model variants: render time against RMS error to the reference (all three data sets)"}
 tables:
   - name: table_3_5_7
     title: Thesis Tables 3.5-3.7 regenerated (seconds; ratios to Standard without termination)
     unit: s
     scale: 0.001
-    notes: "(notes pending)\n"
+    notes: "Every method of the thesis's Tables 3.5-3.7 at 400 x 400, view 45,45,45, plus §3.5.1's adaptive\nrendering (rays traced in the second table; the thesis's 34,335 of 160,000 on hydrogen depends on\nits unstated framing - our default framing fits the whole bounding sphere, so far fewer pixels\nare covered; at zoom 2 the count is close, see tests/volren/test_adaptive_template.cpp).\nTemplate-based viewing (vr.template) samples voxels along one 26-connected template from the base\nplane and warps; it is the fastest Levoy-model variant on the small volumes as in the thesis, at\nan image error several times that of the standard render. The thesis's ordering mostly holds: the projections (X-ray, MIP,\nDepthmax) and Sabella cost a fraction of the shaded standard render, bilinear beats jumps, and\nadaptive termination saves most on CThead's opaque bone. It does not hold for \"No shading\" on\nhydrogen (thesis 0.15 of standard, ours about 1.0): the thesis's shading cost dominated its\ntimes, ours is cheap next to sampling and classification. ironprot stands in for the SOD map\nwith our own transfer function, so its row compares shapes of cost, not images. Timings on this\nshared 2-vCPU VM vary by up to 2x between runs; the samples, normals and errors (second table)\ndo not.\n"
     rows:
       - {label: CThead (Table 3.5) · Standard · no, where: {dataset: ct12}, column: std.render_ms, published: 731.37}
       - {label: CThead (Table 3.5) · Standard · yes (eps = 0.1), where: {dataset: ct12}, column: std_t.render_ms, published: 190.01, baseline: CThead (Table 3.5) · Standard · no}
       - {label: CThead (Table 3.5) · No shading · yes (eps = 0.1), where: {dataset: ct12}, column: noshade_t.render_ms, published: 81.09, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Template · yes (eps = 0.1), where: {dataset: ct12}, column: templ_t.render_ms, published: 10.1, baseline: CThead (Table 3.5) · Standard · no}
       - {label: CThead (Table 3.5) · Bilinear · yes (eps = 0.1), where: {dataset: ct12}, column: bil_t.render_ms, published: 98.25, baseline: CThead (Table 3.5) · Standard · no}
       - {label: CThead (Table 3.5) · Jumps · yes (eps = 0.1), where: {dataset: ct12}, column: jump_t.render_ms, published: 140.93, baseline: CThead (Table 3.5) · Standard · no}
       - {label: CThead (Table 3.5) · Bilinear · no, where: {dataset: ct12}, column: bil.render_ms, published: 292.64, baseline: CThead (Table 3.5) · Standard · no}
@@ -81,9 +90,11 @@ tables:
       - {label: CThead (Table 3.5) · Maximum · n/a, where: {dataset: ct12}, column: mip.render_ms, published: 99.71, baseline: CThead (Table 3.5) · Standard · no}
       - {label: CThead (Table 3.5) · Depthmax · n/a, where: {dataset: ct12}, column: dmip.render_ms, published: 106.23, baseline: CThead (Table 3.5) · Standard · no}
       - {label: CThead (Table 3.5) · Sabella · n/a, where: {dataset: ct12}, column: sab.render_ms, published: 133.61, baseline: CThead (Table 3.5) · Standard · no}
+      - {label: "CThead (Table 3.5) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ct12}, column: adapt.render_ms, published: "-", baseline: CThead (Table 3.5) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Standard · no, where: {dataset: hydrogen8}, column: std.render_ms, published: 202.32}
       - {label: Hydrogen (Table 3.6) · Standard · yes (eps = 0.1), where: {dataset: hydrogen8}, column: std_t.render_ms, published: 130.94, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · No shading · yes (eps = 0.1), where: {dataset: hydrogen8}, column: noshade_t.render_ms, published: 30.67, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Template · yes (eps = 0.1), where: {dataset: hydrogen8}, column: templ_t.render_ms, published: 1.95, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Bilinear · yes (eps = 0.1), where: {dataset: hydrogen8}, column: bil_t.render_ms, published: 55.0, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Jumps · yes (eps = 0.1), where: {dataset: hydrogen8}, column: jump_t.render_ms, published: 104.45, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Bilinear · no, where: {dataset: hydrogen8}, column: bil.render_ms, published: 69.88, baseline: Hydrogen (Table 3.6) · Standard · no}
@@ -92,9 +103,11 @@ tables:
       - {label: Hydrogen (Table 3.6) · Maximum · n/a, where: {dataset: hydrogen8}, column: mip.render_ms, published: 25.98, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Depthmax · n/a, where: {dataset: hydrogen8}, column: dmip.render_ms, published: 29.87, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Sabella · n/a, where: {dataset: hydrogen8}, column: sab.render_ms, published: 36.62, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: "Hydrogen (Table 3.6) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: hydrogen8}, column: adapt.render_ms, published: 53.0, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Standard · no, where: {dataset: ironprot}, column: std.render_ms, published: 108.8}
       - {label: ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1), where: {dataset: ironprot}, column: std_t.render_ms, published: 99.95, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1), where: {dataset: ironprot}, column: noshade_t.render_ms, published: 56.01, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Template · yes (eps = 0.1), where: {dataset: ironprot}, column: templ_t.render_ms, published: 3.37, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Bilinear · yes (eps = 0.1), where: {dataset: ironprot}, column: bil_t.render_ms, published: 51.68, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Jumps · yes (eps = 0.1), where: {dataset: ironprot}, column: jump_t.render_ms, published: 73.55, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Bilinear · no, where: {dataset: ironprot}, column: bil.render_ms, published: 49.81, baseline: ironprot for SOD (Table 3.7) · Standard · no}
@@ -103,6 +116,13 @@ tables:
       - {label: ironprot for SOD (Table 3.7) · Maximum · n/a, where: {dataset: ironprot}, column: mip.render_ms, published: 42.44, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Depthmax · n/a, where: {dataset: ironprot}, column: dmip.render_ms, published: 47.83, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Sabella · n/a, where: {dataset: ironprot}, column: sab.render_ms, published: 59.66, baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: "ironprot for SOD (Table 3.7) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ironprot}, column: adapt.render_ms, published: "-", baseline: ironprot for SOD (Table 3.7) · Standard · no}
+  - name: section_3_5_1
+    title: "Section 3.5.1 adaptive rendering: rays traced of 160,000 (400 x 400, initial square 16, tolerance 0.0275)"
+    rows:
+      - {label: CThead (Table 3.5), where: {dataset: ct12}, column: adapt.rays, published: "-"}
+      - {label: Hydrogen (Table 3.6), where: {dataset: hydrogen8}, column: adapt.rays, published: 34335}
+      - {label: ironprot for SOD (Table 3.7), where: {dataset: ironprot}, column: adapt.rays, published: "-"}
   - name: table_3_5_7_error
     title: "Tables 3.5-3.7 rows: samples, normals and image error against each model's reference"
     columns:
@@ -115,6 +135,7 @@ tables:
       - {label: CThead (Table 3.5) · Standard · no, where: {dataset: ct12}, step: std}
       - {label: CThead (Table 3.5) · Standard · yes (eps = 0.1), where: {dataset: ct12}, step: std_t}
       - {label: CThead (Table 3.5) · No shading · yes (eps = 0.1), where: {dataset: ct12}, step: noshade_t}
+      - {label: CThead (Table 3.5) · Template · yes (eps = 0.1), where: {dataset: ct12}, step: templ_t}
       - {label: CThead (Table 3.5) · Bilinear · yes (eps = 0.1), where: {dataset: ct12}, step: bil_t}
       - {label: CThead (Table 3.5) · Jumps · yes (eps = 0.1), where: {dataset: ct12}, step: jump_t}
       - {label: CThead (Table 3.5) · Bilinear · no, where: {dataset: ct12}, step: bil}
@@ -123,9 +144,11 @@ tables:
       - {label: CThead (Table 3.5) · Maximum · n/a, where: {dataset: ct12}, step: mip}
       - {label: CThead (Table 3.5) · Depthmax · n/a, where: {dataset: ct12}, step: dmip}
       - {label: CThead (Table 3.5) · Sabella · n/a, where: {dataset: ct12}, step: sab}
+      - {label: "CThead (Table 3.5) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ct12}, step: adapt}
       - {label: Hydrogen (Table 3.6) · Standard · no, where: {dataset: hydrogen8}, step: std}
       - {label: Hydrogen (Table 3.6) · Standard · yes (eps = 0.1), where: {dataset: hydrogen8}, step: std_t}
       - {label: Hydrogen (Table 3.6) · No shading · yes (eps = 0.1), where: {dataset: hydrogen8}, step: noshade_t}
+      - {label: Hydrogen (Table 3.6) · Template · yes (eps = 0.1), where: {dataset: hydrogen8}, step: templ_t}
       - {label: Hydrogen (Table 3.6) · Bilinear · yes (eps = 0.1), where: {dataset: hydrogen8}, step: bil_t}
       - {label: Hydrogen (Table 3.6) · Jumps · yes (eps = 0.1), where: {dataset: hydrogen8}, step: jump_t}
       - {label: Hydrogen (Table 3.6) · Bilinear · no, where: {dataset: hydrogen8}, step: bil}
@@ -134,9 +157,11 @@ tables:
       - {label: Hydrogen (Table 3.6) · Maximum · n/a, where: {dataset: hydrogen8}, step: mip}
       - {label: Hydrogen (Table 3.6) · Depthmax · n/a, where: {dataset: hydrogen8}, step: dmip}
       - {label: Hydrogen (Table 3.6) · Sabella · n/a, where: {dataset: hydrogen8}, step: sab}
+      - {label: "Hydrogen (Table 3.6) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: hydrogen8}, step: adapt}
       - {label: ironprot for SOD (Table 3.7) · Standard · no, where: {dataset: ironprot}, step: std}
       - {label: ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1), where: {dataset: ironprot}, step: std_t}
       - {label: ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1), where: {dataset: ironprot}, step: noshade_t}
+      - {label: ironprot for SOD (Table 3.7) · Template · yes (eps = 0.1), where: {dataset: ironprot}, step: templ_t}
       - {label: ironprot for SOD (Table 3.7) · Bilinear · yes (eps = 0.1), where: {dataset: ironprot}, step: bil_t}
       - {label: ironprot for SOD (Table 3.7) · Jumps · yes (eps = 0.1), where: {dataset: ironprot}, step: jump_t}
       - {label: ironprot for SOD (Table 3.7) · Bilinear · no, where: {dataset: ironprot}, step: bil}
@@ -145,6 +170,7 @@ tables:
       - {label: ironprot for SOD (Table 3.7) · Maximum · n/a, where: {dataset: ironprot}, step: mip}
       - {label: ironprot for SOD (Table 3.7) · Depthmax · n/a, where: {dataset: ironprot}, step: dmip}
       - {label: ironprot for SOD (Table 3.7) · Sabella · n/a, where: {dataset: ironprot}, step: sab}
+      - {label: "ironprot for SOD (Table 3.7) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ironprot}, step: adapt}
 quick:
   repeats: 1
   warmups: 0
@@ -154,6 +180,8 @@ quick:
   std_t.height: 48
   noshade_t.width: 48
   noshade_t.height: 48
+  templ_t.width: 48
+  templ_t.height: 48
   bil_t.width: 48
   bil_t.height: 48
   jump_t.width: 48
@@ -170,3 +198,5 @@ quick:
   dmip.height: 48
   sab.width: 48
   sab.height: 48
+  adapt.width: 48
+  adapt.height: 48

@@ -94,6 +94,26 @@ steps:
       depth_cue: false
       reference: true
       reference_step: 0.1
+  - stage: vr.template
+    label: templ_t
+    params:
+      view: [45, 45, 45]
+      width: 400
+      height: 400
+      projection: orthographic
+      fov: 30
+      zoom: 1
+      sampling: trilinear
+      step: 1
+      opacity_correction: false
+      epsilon: 0.1
+      transfer: hydrogen
+      ranges: []
+      tf_scale: 1
+      depth_cue: false
+      reference: true
+      reference_step: 0.1
+      model: levoy_f2b
   - stage: vr.levoy
     label: bil_t
     params:
@@ -251,6 +271,28 @@ steps:
       depth_cue: false
       reference: true
       reference_step: 0.1
+  - stage: vr.adaptive
+    label: adapt
+    params:
+      view: [45, 45, 45]
+      width: 400
+      height: 400
+      projection: orthographic
+      fov: 30
+      zoom: 1
+      sampling: trilinear
+      step: 1
+      opacity_correction: false
+      epsilon: 0
+      transfer: hydrogen
+      ranges: []
+      tf_scale: 1
+      depth_cue: false
+      reference: true
+      reference_step: 0.1
+      model: levoy_f2b
+      initial_size: 16
+      tolerance: 0.0275
 sweep:
   zip:
     - dataset: [ct12, hydrogen8, ironprot]
@@ -263,6 +305,9 @@ sweep:
       noshade_t.transfer: [cthead, hydrogen, ranges]
       noshade_t.reference_step: [0.5, 0.1, 0.1]
       noshade_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+      templ_t.transfer: [cthead, hydrogen, ranges]
+      templ_t.reference_step: [0.5, 0.1, 0.1]
+      templ_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
       bil_t.transfer: [cthead, hydrogen, ranges]
       bil_t.reference_step: [0.5, 0.1, 0.1]
       bil_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
@@ -287,6 +332,9 @@ sweep:
       sab.transfer: [cthead, hydrogen, ranges]
       sab.reference_step: [0.5, 0.1, 0.1]
       sab.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+      adapt.transfer: [cthead, hydrogen, ranges]
+      adapt.reference_step: [0.5, 0.1, 0.1]
+      adapt.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
 repeats: 2
 warmups: 1
 outputs:
@@ -298,34 +346,34 @@ outputs:
         - std.render_ms
         - std_t.render_ms
         - noshade_t.render_ms
+        - templ_t.render_ms
         - bil_t.render_ms
         - jump_t.render_ms
         - bil.render_ms
-        - jump.render_ms
       labels:
         - Standard no
         - Standard yes (eps = 0.1)
         - No shading yes (eps = 0.1)
+        - Template yes (eps = 0.1)
         - Bilinear yes (eps = 0.1)
         - Jumps yes (eps = 0.1)
         - Bilinear no
-        - Jumps no
       y:
         - std.rmse
         - std_t.rmse
         - noshade_t.rmse
+        - templ_t.rmse
         - bil_t.rmse
         - jump_t.rmse
         - bil.rmse
-        - jump.rmse
       logx: true
       logy: false
       lines: false
 run:
-  git_revision: 7d43f9a87264-dirty
+  git_revision: a8a3c8756ea2-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/table_3_5_7.yaml
-  config_key: fa94a9693de0d937
+  config_key: 1f571eb2a3166306
   quick: false
