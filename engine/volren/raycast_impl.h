@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -219,6 +220,220 @@ Seg clipRay(const Ctx& c, const RenderOptions& opt, const Ray& ray, const Vec3& 
   s.K = span < -1e-12 * s.dt ? 0 : int64_t(std::floor(std::max(span, 0.0) / s.dt + 1e-9)) + 1;
   return s;
 }
+
+/// Per-ray evaluation with render()'s set-up (the code of render() before its tile loop).
+struct Caster {
+  const Camera& cam;
+  const RenderOptions& opt;
+  Ctx c;
+  Volume<float> fv;
+  std::vector<RGBA> classified;
+  uint64_t classified_n = 0;
+  Vec3 sp;
+  Model m;
+  bool levoy = false, with_depth = false, xray = false;
+  RGBA bg;
+  double corr = 0;
+
+  /// @param raw_xray true if the caller collects the raw X-ray integrals (trace's xray_raw) and
+  ///        normalises them over the image itself, as render() does; else xray_scale must be > 0.
+  Caster(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam_, const RenderOptions& opt_,
+         bool raw_xray = false)
+      : cam(cam_), opt(opt_) {
+    if (!(opt.step > 0) || !std::isfinite(opt.step)) throw InputError("volren: step must be > 0");
+    if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
+    if (opt.tile < 1) throw InputError("volren: tile must be >= 1");
+    const Index3 dims = dimsOf(vol);
+    if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InputError("volren: every volume dimension must be >= 2");
+    m = opt.model;
+    xray = m == Model::xray_trapezium || m == Model::xray_simpson;
+    if (xray && !raw_xray && !(opt.xray_scale > 0))
+      throw InputError("volren: adaptive rendering of X-ray models needs xray_scale > 0 (no image-wide normalisation)");
+    levoy = m == Model::levoy_f2b || m == Model::levoy_b2f || m == Model::unshaded || m == Model::depth_cue;
+    c.opt = &opt;
+    c.shaded = m == Model::levoy_f2b || m == Model::levoy_b2f;
+    c.uses_rgba = levoy;
+    fv = toFloat(vol);
+    if (levoy) {
+      classified = classifyVoxels(vol, tf);
+      classified_n = classified.size();
+      c.rgba = classified.data();
+    }
+    c.val = fv.data();
+    sp = fv.spacing();
+    for (int a = 0; a < 3; ++a) {
+      c.n[a] = dims[size_t(a)];
+      c.inv2h[a][0] = 1.0 / (2.0 * sp[a]);
+      c.inv2h[a][1] = 1.0 / sp[a];
+    }
+    c.stride[0] = 1;
+    c.stride[1] = size_t(dims[0]);
+    c.stride[2] = size_t(dims[0] * dims[1]);
+    if (opt.value_lo < opt.value_hi) { c.lo = opt.value_lo; c.hi = opt.value_hi; }
+    else {
+      auto r = rangeOf(vol);
+      c.lo = r.first;
+      c.hi = r.second > r.first ? r.second : r.first + 1;
+    }
+    {
+      const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
+      double Z = 0;
+      for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
+        const double z = cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward())
+                                                                        : length(p - cam.eye());
+        Z = std::max(Z, z);
+      }
+      c.Z = Z > 0 ? Z : 1;
+    }
+    with_depth = m == Model::mip || m == Model::depth_mip;
+    bg = opt.background;
+    corr = opt.opacity_correction ? 1.0 / opt.opacity_reference : 0.0;
+  }
+
+  /// Traces pixel (px, py) into out (RGBA, + depth for MIP). X-ray: with xray_raw the integral
+  /// is stored there (and out left as background) for the caller's image-wide scale; returns
+  /// true iff the ray met the volume.
+  bool trace(int px, int py, float* out, RenderStats& st, double* xray_raw = nullptr) const {
+    ++st.rays;
+    const Ray ray = cam.ray(px, py);
+    Tracer tr{c, st, fv.worldToIndex(ray.origin), cdiv(ray.dir, sp), Seg{}};
+    tr.s = clipRay(c, opt, ray, tr.P0, tr.D);
+    const Seg& s = tr.s;
+    out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+    if (with_depth) out[4] = std::numeric_limits<float>::infinity();
+    if (!s.hit) return false;
+    ++st.rays_hit;
+    const double expo = opt.opacity_correction ? s.d_vox * corr : 1.0;
+    auto alphaOf = [&](double a) {
+      a = std::clamp(a, 0.0, 1.0);
+      if (opt.opacity_correction && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
+      return a;
+    };
+    const Vec3 Ldir = -ray.dir;  // headlight (L = V); normals are world-space (spacing-aware)
+    auto shadeOf = [&](const Loc& L, double t) {
+      double sh = 1.0;
+      if (c.shaded) {
+        Vec3 N = tr.normal(L);
+        sh = phong(opt.light, N, Ldir);
+      }
+      if (m == Model::depth_cue || (c.shaded && opt.depth_cue)) sh *= std::max(0.0, 1.0 - t / c.Z);
+      return sh;
+    };
+    if (levoy) {
+      if (m == Model::levoy_b2f) {
+        double C[3] = {bg.r, bg.g, bg.b}, A = bg.a;
+        for (int64_t n = s.K - 1; n >= 0; --n) {
+          const Loc L = tr.at(n);
+          ++st.samples;
+          const V4 q = tr.rgba(L);
+          const double a = alphaOf(q.w);
+          if (a <= 0) continue;
+          const double sh = shadeOf(L, s.t0 + double(n) * s.dt);
+          C[0] = (1 - a) * C[0] + a * sh * q.x;
+          C[1] = (1 - a) * C[1] + a * sh * q.y;
+          C[2] = (1 - a) * C[2] + a * sh * q.z;
+          A = (1 - a) * A + a;
+        }
+        out[0] = float(C[0]); out[1] = float(C[1]); out[2] = float(C[2]); out[3] = float(A);
+      } else {
+        double C[3] = {0, 0, 0}, o = 1;
+        for (int64_t n = 0; n < s.K; ++n) {
+          const Loc L = tr.at(n);
+          ++st.samples;
+          const V4 q = tr.rgba(L);
+          const double a = alphaOf(q.w);
+          if (a <= 0) continue;
+          const double sh = shadeOf(L, s.t0 + double(n) * s.dt);
+          const double w = o * a * sh;
+          C[0] += w * q.x; C[1] += w * q.y; C[2] += w * q.z;
+          o *= 1 - a;
+          if (opt.epsilon > 0 && o < opt.epsilon) {
+            if (n + 1 < s.K) ++st.terminated_rays;
+            break;
+          }
+        }
+        out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
+        out[3] = float(1 - o + o * bg.a);
+      }
+      return true;
+    }
+    const double inv_win = 1.0 / (c.hi - c.lo);
+    if (m == Model::mip || m == Model::depth_mip) {
+      if (s.K == 0) return true;
+      double best = -kInf, tbest = 0;
+      for (int64_t n = 0; n < s.K; ++n) {
+        ++st.samples;
+        const double v = tr.value(tr.at(n));
+        if (v > best) { best = v; tbest = s.t0 + double(n) * s.dt; }
+      }
+      double g = std::clamp((best - c.lo) * inv_win, 0.0, 1.0);
+      if (m == Model::depth_mip) g *= std::max(0.0, 1.0 - tbest / c.Z);
+      out[0] = out[1] = out[2] = float(g);
+      out[3] = 1;
+      out[4] = float(tbest);
+      return true;
+    }
+    if (xray) {
+      auto triValue = [&](double t) { ++st.samples; return tr.value(locateTri(c, tr.P0 + tr.D * t)); };
+      double I = 0;
+      const double tiny = 1e-9 * s.dt;
+      if (s.K == 0) {
+        I = 0.5 * (s.tfar - s.tnear) * (triValue(s.tnear) + triValue(s.tfar));
+      } else {
+        std::vector<double> y(size_t(s.K));
+        for (int64_t n = 0; n < s.K; ++n) { ++st.samples; y[size_t(n)] = tr.value(tr.at(n)); }
+        const double d = s.dt;
+        const int64_t mI = s.K - 1;
+        if (m == Model::xray_trapezium || mI == 1) {
+          for (int64_t n = 0; n < mI; ++n) I += 0.5 * d * (y[size_t(n)] + y[size_t(n + 1)]);
+        } else if (mI >= 2) {
+          const int64_t simp = (mI % 2 == 0) ? mI : mI - 3;
+          for (int64_t n = 0; n + 2 <= simp; n += 2)
+            I += d / 3.0 * (y[size_t(n)] + 4 * y[size_t(n + 1)] + y[size_t(n + 2)]);
+          if (simp != mI) {
+            const size_t b = size_t(simp);
+            I += 3.0 * d / 8.0 * (y[b] + 3 * y[b + 1] + 3 * y[b + 2] + y[b + 3]);
+          }
+        }
+        if (s.t0 - s.tnear > tiny) I += 0.5 * (s.t0 - s.tnear) * (triValue(s.tnear) + y.front());
+        const double tl = s.t0 + double(mI) * d;
+        if (s.tfar - tl > tiny) I += 0.5 * (s.tfar - tl) * (y.back() + triValue(s.tfar));
+      }
+      if (xray_raw) {
+        *xray_raw = I;
+        return true;
+      }
+      // render()'s post-pass with the fixed scale (checked > 0 in Caster's constructor).
+      double g = opt.xray_scale * I;
+      if (opt.xray_invert) g = 1.0 - g;
+      out[0] = out[1] = out[2] = float(g);
+      out[3] = 1;
+      return true;
+    }
+    // Sabella (§3.3.4)
+    double B = 0, o = 1, peak = -1, tpeak = 0, wsum = 0, tw = 0;
+    const double gam = opt.sabella_gamma, tau = opt.sabella_tau, d = s.d_vox;
+    for (int64_t n = 0; n < s.K; ++n) {
+      ++st.samples;
+      const double t = s.t0 + double(n) * s.dt;
+      const double p = std::clamp((tr.value(tr.at(n)) - c.lo) * inv_win, 0.0, 1.0);
+      const double q = gam == 1.0 ? p : std::pow(p, gam);
+      B += q * d * o;
+      o *= std::exp(-tau * q * d);
+      if (p > peak) { peak = p; tpeak = t; }
+      wsum += q;
+      tw += q * t;
+    }
+    if (s.K == 0) return true;
+    const double zsat = opt.sabella_centroid ? (wsum > 0 ? tw / wsum : 0) : tpeak;
+    const double sat = std::clamp(1.0 - zsat / c.Z, 0.0, 1.0);
+    const double val = std::clamp(tau * B, 0.0, 1.0);
+    hsvToRgb((1.0 - std::max(peak, 0.0)) * 240.0, sat, val, out);
+    out[3] = 1;
+    return true;
+  }
+};
 
 }  // namespace
 }  // namespace voxlab::volren
