@@ -10,10 +10,43 @@
 #include "core/mesh.h"
 #include "core/stage.h"
 #include "metrics/embree_render.h"
+#include "metrics/image_error.h"
 #include "metrics/mesh_topology.h"
 
 namespace voxlab {
 namespace {
+
+class ImageStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.image";
+    i.doc = "Image error of `image` against `reference` (same size): RMS, PSNR and largest channel difference over RGB "
+            "(optionally alpha). E.g. a fast render against a reference render, or two renderers side by side.";
+    i.thesis = "§3.4";
+    i.params = {pBool("alpha", false, "include the alpha channel")};
+    i.inputs = {{"image", DataKind::Image, false, "image to measure"},
+                {"reference", DataKind::Image, false, "ground truth image"}};
+    i.metrics = {{"rmse", "RMS channel difference (0..1)"},
+                 {"psnr_db", "peak signal-to-noise ratio, dB (999 when identical)"},
+                 {"max_error", "largest absolute channel difference"}};
+    i.counters = {{"pixels", "pixels compared"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Image& a = ctx.image("image");
+    const Image& b = ctx.image("reference");
+    if (a.width() != b.width() || a.height() != b.height())
+      throw InputError("metric.image: image is " + std::to_string(a.width()) + "x" + std::to_string(a.height()) +
+                       " but reference is " + std::to_string(b.width()) + "x" + std::to_string(b.height()));
+    const ImageError e = compareImages(a, b, ctx.params().getBool("alpha"));
+    ctx.metric("rmse", e.rmse);
+    ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
+    ctx.metric("max_error", e.max_abs);
+    ctx.counter("pixels", double(e.pixels));
+  }
+};
+VOXLAB_REGISTER_STAGE(ImageStage);
 
 class MeshTopologyStage : public Stage {
  public:

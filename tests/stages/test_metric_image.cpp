@@ -1,0 +1,73 @@
+// metric.image through a config: a render against itself is exact, against another sampling it
+// is not; mismatched sizes are a clear per-point failure.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "cli.h"
+#include "csv.h"
+
+using namespace voxlab::driver;
+namespace fs = std::filesystem;
+
+namespace {
+
+CsvTable runConfig(const std::string& yaml, const std::string& name, int* rc_out = nullptr) {
+  const fs::path dir = fs::temp_directory_path() / ("voxlab_metric_image_" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const fs::path cfg = dir / "c.yaml";
+  std::ofstream(cfg) << yaml;
+  std::vector<std::string> args = {"voxlab", "run", cfg.string(), "--no-progress", "--out", (dir / "out").string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  std::ostringstream o, e;
+  const int rc = cliMain(int(argv.size()), argv.data(), o, e);
+  if (rc_out) *rc_out = rc;
+  return readCsv((dir / "out" / "summary.csv").string());
+}
+
+const char* kConfig = R"(experiment: test/metric_image
+datasets:
+  sphere: {stage: source.sphere, params: {dims: [24, 24, 24]}}
+steps:
+  - {stage: vr.mip, label: a, params: {width: 32, height: 32, reference: false}}
+  - {stage: vr.mip, label: b, params: {width: 32, height: 32, reference: false, sampling: bilinear}}
+  - {stage: vr.mip, label: c, params: {width: WIDTH, height: 32, reference: false}}
+  - {stage: metric.image, label: same, inputs: {image: a, reference: a}}
+  - {stage: metric.image, label: diff, inputs: {image: b, reference: a}}
+  - {stage: metric.image, label: size, inputs: {image: c, reference: a}}
+repeats: 1
+warmups: 0
+)";
+
+std::string config(int width) {
+  std::string s = kConfig;
+  s.replace(s.find("WIDTH"), 5, std::to_string(width));
+  return s;
+}
+
+}  // namespace
+
+TEST(MetricImage, ExactAgainstItselfAndNotAgainstAnotherSampling) {
+  const CsvTable t = runConfig(config(32), "ok");
+  ASSERT_EQ(t.rows.size(), 1u);
+  ASSERT_EQ(t.cell(0, "status"), "ok") << t.cell(0, "message");
+  EXPECT_EQ(t.cell(0, "same.rmse"), "0");
+  EXPECT_EQ(t.cell(0, "same.pixels"), "1024");
+  EXPECT_GT(std::stod(t.cell(0, "diff.rmse")), 0.0);
+  EXPECT_LT(std::stod(t.cell(0, "diff.rmse")), 0.1);
+}
+
+TEST(MetricImage, DifferentSizesFailThePointWithAClearMessage) {
+  int rc = 0;
+  const CsvTable t = runConfig(config(31), "size", &rc);
+  EXPECT_NE(rc, 0);
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.cell(0, "status"), "failed");
+  EXPECT_NE(t.cell(0, "message").find("metric.image: image is 31x32 but reference is 32x32"), std::string::npos)
+      << t.cell(0, "message");
+}
