@@ -44,7 +44,7 @@ class CellTiler {
     for (int c = 0; c < 256; ++c) {
       used_edges_[size_t(c)] = mcTransverseEdges(uint8_t(c));
       ambiguous_[size_t(c)] = opt.ambiguity == McOptions::Ambiguity::none ? 0 : mcAmbiguousFaces(uint8_t(c));
-    mc33_ = opt.ambiguity == McOptions::Ambiguity::mc33;
+    use_mc33_ = opt.ambiguity == McOptions::Ambiguity::mc33;
     }
     if constexpr (std::is_integral_v<T>) {
       const double c = std::ceil(tau);
@@ -66,6 +66,9 @@ class CellTiler {
   }
 
   const CellGrid& grid() const { return grid_; }
+
+  /// The MC33 counters accumulated by ambiguity: mc33 (face tests, interior tests, ring tubes).
+  const Mc33Stats& mc33Counters() const { return mc33_; }
 
   /// Starts a new, independent tiling into `mesh` reusing this tiler's caches (no clearing:
   /// the stamps of the new run never equal those of earlier runs).
@@ -265,7 +268,7 @@ class CellTiler {
     const uint16_t used = used_edges_[cs];
     for (int e = 0; e < 12; ++e)
       if ((used >> e) & 1) v[e] = edgeVertex(gi, gj, gk, e);
-    if (mc33_) {
+    if (use_mc33_) {
       tileMc33(gi, gj, gk, vals, v, st);
       return;
     }
@@ -357,9 +360,9 @@ class CellTiler {
     double local[8];
     vals = cornerValues(gi, gj, gk, vals, local);
     Mc33CellTiling tl;
-    Mc33Stats ms;
-    mc33TileCell(vals, tau_, tl, &ms);
-    if (ms.ambiguous_face_tests || ms.interior_tests) ++st.ambiguous_cells;
+    const uint64_t tests = mc33_.ambiguous_face_tests + mc33_.interior_tests;
+    mc33TileCell(vals, tau_, tl, &mc33_);
+    if (mc33_.ambiguous_face_tests + mc33_.interior_tests != tests) ++st.ambiguous_cells;
     if (tl.ninterior) {
       Vec3 pts[kMc33MaxInterior];
       mc33InteriorPoints(vals, tau_, tl, pts);
@@ -474,7 +477,8 @@ class CellTiler {
   double axis_sign_[3] = {1, 1, 1};
   std::array<uint16_t, 256> used_edges_{};
   std::array<uint8_t, 256> ambiguous_{};
-  bool mc33_ = false;
+  bool use_mc33_ = false;
+  Mc33Stats mc33_;  ///< face tests, interior tests, ring tubes of the mc33 tiling so far
   std::vector<uint64_t> xc_[2], yc_[2], zc_;
   T itau_{};  ///< integer data: ceil(tau), when neither all_in_ nor none_in_
   float ftau_ = 0;  ///< float data: the smallest float >= tau
