@@ -68,6 +68,8 @@
 //                 count after splitting the quads.
 #include <benchmark/benchmark.h>
 
+#include "bench_data.h"
+
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/VolumeToMesh.h>
@@ -119,11 +121,6 @@ using namespace voxlab;
 constexpr double kCtheadTau = 400.0;
 constexpr double kFieldTau = 0.05;
 
-std::string sharedData() {
-  const char* env = std::getenv("VOXLAB_SHARED_DATA");
-  return env && *env ? std::string(env) : std::string("../shared/data");
-}
-
 /// One data set at a time (the 512^3 field is large): the benchmarks are registered grouped
 /// by data set, so each is loaded once; derived structures are built on first use.
 struct Dataset {
@@ -166,15 +163,7 @@ Dataset& ctheadData() {
   d.key = "cthead";
   d.tau = kCtheadTau;
   try {
-    io::RawOptions o;
-    o.path = sharedData() + "/volumes/cthead/CThead.%d";
-    o.nx = 256;
-    o.ny = 256;
-    o.nz = 113;
-    o.type = VoxelType::u16;
-    o.big_endian = true;
-    o.spacing = {1, 1, 2};
-    d.vol = std::get<Volume<uint16_t>>(io::readRaw(o));
+    d.vol = bench::readCthead();
   } catch (const std::exception& e) {
     d.error = std::string("CThead not available (set VOXLAB_SHARED_DATA): ") + e.what();
   }

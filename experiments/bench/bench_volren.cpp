@@ -60,6 +60,8 @@
 //                for it). Set VOXLAB_BENCH_NO_RMSE=1 to skip.
 #include <benchmark/benchmark.h>
 
+#include "bench_data.h"
+
 #include <tbb/global_control.h>
 
 #include <cstdint>
@@ -90,11 +92,6 @@ using volren::RenderStats;
 using volren::Sampling;
 
 constexpr int kSize = 512;
-
-std::string sharedData() {
-  const char* env = std::getenv("VOXLAB_SHARED_DATA");
-  return env && *env ? std::string(env) : std::string("../shared/data");
-}
 
 std::string compareDir() {
   const char* env = std::getenv("VOXLAB_COMPARE_DIR");
@@ -149,15 +146,7 @@ Dataset& ctheadData() {
   d.key = "cthead";
   d.tf = volren::ctheadTF();
   try {
-    io::RawOptions o;
-    o.path = sharedData() + "/volumes/cthead/CThead.%d";
-    o.nx = 256;
-    o.ny = 256;
-    o.nz = 113;
-    o.type = VoxelType::u16;
-    o.big_endian = true;
-    o.spacing = {1, 1, 2};
-    d.vol = std::get<Volume<uint16_t>>(io::readRaw(o));
+    d.vol = bench::readCthead();
   } catch (const std::exception& e) {
     d.error = std::string("CThead not available (set VOXLAB_SHARED_DATA): ") + e.what();
   }

@@ -18,27 +18,9 @@ using namespace voxlab;
 using namespace voxlab::isosurface;
 using voxlab::isotest::makeVolume;
 using voxlab::isotest::signedVolume;
+using voxlab::isotest::transverseEdges;
 
 namespace {
-
-/// Number of grid edges with one end >= tau and the other < tau (shell points count as outside).
-template <class T>
-uint64_t transverseEdges(const Volume<T>& v, double tau, bool shell) {
-  const int64_t p = shell ? 1 : 0;
-  auto in = [&](int64_t i, int64_t j, int64_t k) {
-    if (i < 0 || j < 0 || k < 0 || i >= v.nx() || j >= v.ny() || k >= v.nz()) return false;
-    return double(v.at(i, j, k)) >= tau;
-  };
-  uint64_t n = 0;
-  for (int64_t k = -p; k < v.nz() + p; ++k)
-    for (int64_t j = -p; j < v.ny() + p; ++j)
-      for (int64_t i = -p; i < v.nx() + p; ++i) {
-        if (i + 1 < v.nx() + p && in(i, j, k) != in(i + 1, j, k)) ++n;
-        if (j + 1 < v.ny() + p && in(i, j, k) != in(i, j + 1, k)) ++n;
-        if (k + 1 < v.nz() + p && in(i, j, k) != in(i, j, k + 1)) ++n;
-      }
-  return n;
-}
 
 void expectClosedOriented(const Mesh& m, const char* what) {
   const TopologyReport r = meshTopology(m);
