@@ -71,3 +71,25 @@ TEST(MetricImage, DifferentSizesFailThePointWithAClearMessage) {
   EXPECT_NE(t.cell(0, "message").find("metric.image: image is 31x32 but reference is 32x32"), std::string::npos)
       << t.cell(0, "message");
 }
+
+TEST(MetricImage, VolumeRenderingExampleMeasuresEveryModelAgainstItsReference) {
+  // configs/examples/volume_rendering.yaml (embedded data): depth cueing and MIP against their
+  // reference renders, and bilinear against trilinear sampling through metric.image.
+  std::ifstream in("configs/examples/volume_rendering.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string yaml = ss.str();
+  const CsvTable t = runConfig(yaml + "\n", "example");
+  ASSERT_EQ(t.rows.size(), 2u);  // full size: the quick variant is for CI scripts
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    SCOPED_TRACE(t.cell(i, "levoy.view"));
+    ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+    EXPECT_LT(std::stod(t.cell(i, "cue.rmse")), 0.02);
+    EXPECT_LT(std::stod(t.cell(i, "mip.rmse")), 0.02);
+    EXPECT_EQ(t.cell(i, "cue.normals_computed"), "0");  // depth cueing replaces shading
+  }
+  // Along an axis every trilinear step-1 sample already lies on a cell face: bilinear is exact.
+  EXPECT_EQ(t.cell(1, "levoy.view"), "[0, 90, 0]");
+  EXPECT_EQ(t.cell(1, "bil_vs_tri.rmse"), "0");
+  EXPECT_GT(std::stod(t.cell(0, "bil_vs_tri.rmse")), 0.0);
+}

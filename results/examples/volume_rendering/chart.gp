@@ -1,0 +1,13 @@
+# speed vs accuracy: levoy.render_ms against several columns
+set title "Render time against RMS error to each model's reference — speed vs accuracy" noenhanced
+set xlabel "time, ms (per series) (log)" noenhanced
+set ylabel "error" noenhanced
+set logscale x
+set grid
+set key outside right top noenhanced
+set terminal pngcairo size 1000,640 noenhanced
+set output 'chart.png'
+plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "Levoy trilinear", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "Levoy bilinear", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "depth cue", "chart.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "MIP", "chart.dat" index 4 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
+set terminal svg size 1000,640 noenhanced
+set output 'chart.svg'
+plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "Levoy trilinear", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "Levoy bilinear", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "depth cue", "chart.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "MIP", "chart.dat" index 4 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
