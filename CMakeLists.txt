@@ -57,7 +57,6 @@ endif()
 add_library(voxlab_engine STATIC ${VOXLAB_ENGINE_SOURCES})
 target_include_directories(voxlab_engine PUBLIC ${CMAKE_SOURCE_DIR}/engine)
 target_compile_options(voxlab_engine PRIVATE ${VOXLAB_WARNINGS})
-target_compile_definitions(voxlab_engine PUBLIC VOXLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(voxlab_engine PUBLIC
   TBB::tbb yaml-cpp OpenMeshCore OpenMeshTools embree fmt::fmt ZLIB::ZLIB
   OpenImageIO::OpenImageIO OpenVDB::openvdb)
@@ -75,6 +74,8 @@ add_library(voxlab_driver STATIC ${VOXLAB_DRIVER_SOURCES})
 target_include_directories(voxlab_driver PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
 target_compile_options(voxlab_driver PRIVATE ${VOXLAB_WARNINGS})
 target_link_libraries(voxlab_driver PUBLIC voxlab_engine)
+# Only the driver and tests know the source path (engine objects stay path-independent).
+target_compile_definitions(voxlab_driver PRIVATE VOXLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(voxlab experiments/main.cpp $<TARGET_OBJECTS:voxlab_stages>)
 target_compile_options(voxlab PRIVATE ${VOXLAB_WARNINGS})
@@ -93,6 +94,7 @@ if(VOXLAB_BUILD_TESTS)
   target_include_directories(voxlab_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
   target_link_libraries(voxlab_tests PRIVATE voxlab_driver voxlab_engine GTest::gtest_main)
   target_compile_definitions(voxlab_tests PRIVATE
+    VOXLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     VOXLAB_TEST_DIR="${CMAKE_SOURCE_DIR}/tests"
     VOXLAB_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
     VOXLAB_BIN="$<TARGET_FILE:voxlab>")

@@ -598,9 +598,12 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         d.name = it->first.Scalar();
         d.step.label = d.name;
         if (readStep(L, it->second, d.step, true)) {
-          bool volume_out = false;
-          for (const auto& p : d.step.info->outputs) volume_out |= p.kind == DataKind::Volume;
-          if (!volume_out) L.error(it->second["stage"], "dataset '" + d.name + "': stage '" + d.step.stage + "' does not produce a volume");
+          bool data_out = false;
+          for (const auto& p : d.step.info->outputs)
+            data_out |= p.kind == DataKind::Volume || p.kind == DataKind::Mesh || p.kind == DataKind::Contours;
+          if (!data_out)
+            L.error(it->second["stage"], "dataset '" + d.name + "': stage '" + d.step.stage +
+                                             "' does not produce a volume, a mesh or contours");
         }
         c.datasets.push_back(std::move(d));
       }
@@ -649,9 +652,21 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         continue;
       }
       if (ref == "dataset" || c.dataset(ref)) {
-        if (port->kind != DataKind::Volume && port->kind != DataKind::Field)
-          diags.error(r.loc, "stage '" + s.stage + "': input '" + r.port + "' expects a " + dataKindName(port->kind) +
-                                 ", but '" + r.ref + "' is a volume");
+        // A dataset's kind is that of its stage's first volume/mesh/contours output ("dataset"
+        // itself may be any of the datasets, so it is checked when the point runs).
+        const DatasetConfig* dc = ref == "dataset" ? nullptr : c.dataset(ref);
+        if (dc && dc->step.info) {
+          DataKind k = DataKind::Volume;
+          for (const auto& o : dc->step.info->outputs)
+            if (o.kind == DataKind::Volume || o.kind == DataKind::Mesh || o.kind == DataKind::Contours) {
+              k = o.kind;
+              break;
+            }
+          bool ok = k == port->kind || (k == DataKind::Volume && port->kind == DataKind::Field);
+          if (!ok)
+            diags.error(r.loc, "stage '" + s.stage + "': input '" + r.port + "' expects a " + dataKindName(port->kind) +
+                                   ", but '" + r.ref + "' is a " + dataKindName(k));
+        }
         continue;
       }
       const StepConfig* src = c.step(ref);

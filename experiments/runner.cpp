@@ -173,13 +173,17 @@ class PointRunner {
     st_.stage("dataset:" + name, d->step.stage).run(ctx);
     double ms = t.ms();
     RunState::Loaded loaded;
-    for (const auto& [port, item] : ctx.outputs()) {
-      if (item.kind == DataKind::Volume) {
-        loaded.item = item;
+    for (const auto& spec : d->step.info->outputs) {  // the first volume, mesh or contours output
+      auto o = ctx.outputs().find(spec.name);
+      if (o == ctx.outputs().end()) continue;
+      DataKind k = o->second.kind;
+      if (k == DataKind::Volume || k == DataKind::Mesh || k == DataKind::Contours) {
+        loaded.item = o->second;
         break;
       }
     }
-    if (!loaded.item.volume) throw InputError("dataset '" + name + "' produced no volume");
+    if (!loaded.item.volume && !loaded.item.mesh && !loaded.item.contours)
+      throw InputError("dataset '" + name + "' produced no volume, mesh or contours");
     loaded.item.id = hex(fnv1a(key));
     loaded.columns["source.time_ms"] = fmtMs(ms);
     addStageColumns(loaded.columns, "source", ctx);

@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/mesh.h"
+#include "contour/contour.h"
 
 namespace voxlab {
 
@@ -15,6 +16,7 @@ const char* dataKindName(DataKind k) {
     case DataKind::Field: return "field";
     case DataKind::Mesh: return "mesh";
     case DataKind::Image: return "image";
+    case DataKind::Contours: return "contours";
   }
   return "?";
 }
@@ -55,6 +57,11 @@ const Image& StageContext::image(const std::string& port) const {
   if (!it.image) throw InputError("stage '" + info_.name + "': input '" + port + "' holds no image");
   return *it.image;
 }
+const ContourStack& StageContext::contours(const std::string& port) const {
+  const Item& it = input(port);
+  if (!it.contours) throw InputError("stage '" + info_.name + "': input '" + port + "' holds no contours");
+  return *it.contours;
+}
 FieldPtr StageContext::field(const std::string& port) const {
   auto it = inputs_.find(port);
   return it == inputs_.end() ? nullptr : it->second.field;
@@ -75,6 +82,13 @@ void StageContext::outputMesh(const std::string& port, Mesh m, std::map<std::str
   Item it;
   it.kind = DataKind::Mesh;
   it.mesh = std::make_shared<const Mesh>(std::move(m));
+  it.attrs = std::move(attrs);
+  output(port, std::move(it));
+}
+void StageContext::outputContours(const std::string& port, ContourStack c, std::map<std::string, double> attrs) {
+  Item it;
+  it.kind = DataKind::Contours;
+  it.contours = std::make_shared<const ContourStack>(std::move(c));
   it.attrs = std::move(attrs);
   output(port, std::move(it));
 }

@@ -18,8 +18,9 @@ namespace voxlab {
 
 class Mesh;
 class Image;
+struct ContourStack;
 
-enum class DataKind { Volume, Field, Mesh, Image };
+enum class DataKind { Volume, Field, Mesh, Image, Contours };
 const char* dataKindName(DataKind k);
 
 /// @brief One piece of data flowing between stages. `id` identifies its provenance (the chain
@@ -31,6 +32,7 @@ struct Item {
   FieldPtr field;
   std::shared_ptr<const Mesh> mesh;
   std::shared_ptr<const Image> image;
+  std::shared_ptr<const ContourStack> contours;  ///< planar contour slices (contour/contour.h)
   /// Scalars describing the item, e.g. a mesh's "threshold" (the iso-value it was cut at).
   std::map<std::string, double> attrs;
 };
@@ -81,6 +83,7 @@ class StageContext {
   const AnyVolume& volume(const std::string& port = "volume") const;
   const Mesh& mesh(const std::string& port = "mesh") const;
   const Image& image(const std::string& port = "image") const;
+  const ContourStack& contours(const std::string& port = "contours") const;
   /// The analytic field behind an input volume, or null when it has none.
   FieldPtr field(const std::string& port = "field") const;
 
@@ -89,6 +92,7 @@ class StageContext {
   void outputVolume(const std::string& port, AnyVolume v, FieldPtr field = nullptr);
   void outputMesh(const std::string& port, Mesh m, std::map<std::string, double> attrs = {});
   void outputImage(const std::string& port, Image img);
+  void outputContours(const std::string& port, ContourStack c, std::map<std::string, double> attrs = {});
   const std::map<std::string, Item>& outputs() const { return outputs_; }
 
   /// Deterministic work counters (the test oracle) and accuracy metrics.

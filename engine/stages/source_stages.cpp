@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "core/mesh.h"
 #include "core/stage.h"
 #include "io/nifti_reader.h"
 #include "io/nrrd_reader.h"
@@ -387,6 +388,40 @@ class QuantiseSource : public Stage {
   }
 };
 VOXLAB_REGISTER_STAGE(QuantiseSource);
+
+// --- meshes -----------------------------------------------------------------------------------
+
+class MeshSource : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "source.mesh";
+    i.doc = "Triangle mesh from a file (PLY, OBJ, OFF, STL through OpenMesh; polygons triangulated), optionally "
+            "scaled about the origin and then translated: the input of the voxeliser, the contour slicer and "
+            "the mesh metrics (ground truth for reconstructions).";
+    i.thesis = "§5.4, §6.13";
+    i.params = {pRequiredString("path", "mesh file, e.g. ../shared/data/meshes/femur.off"),
+                pDouble("scale", 1.0, 1e-12, 1e12, "", "uniform scale applied to every vertex (about the origin)"),
+                pVec3("translate", {0, 0, 0}, "world units", "offset added after scaling")};
+    i.outputs = {{"mesh", DataKind::Mesh, false, "the mesh in world coordinates"}};
+    i.counters = {{"vertices", "mesh vertices"}, {"triangles", "mesh triangles"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    Mesh m = readMesh(p.getString("path"));
+    double sc = p.getDouble("scale");
+    Vec3 t = p.getVec3("translate");
+    if (sc != 1.0 || t != Vec3{0, 0, 0}) {
+      for (size_t v = 0; v < m.numVertices(); ++v)
+        for (int a = 0; a < 3; ++a) m.positions[3 * v + a] = float(m.positions[3 * v + a] * sc + t[a]);
+    }
+    ctx.counter("vertices", double(m.numVertices()));
+    ctx.counter("triangles", double(m.numTriangles()));
+    ctx.outputMesh("mesh", std::move(m));
+  }
+};
+VOXLAB_REGISTER_STAGE(MeshSource);
 
 }  // namespace
 }  // namespace voxlab

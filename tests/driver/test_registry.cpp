@@ -14,7 +14,7 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
       "iso.chain_of_cubes",  "iso.fast",           "iso.index",            "iso.marching_cubes",
       "iso.marching_tetrahedra", "iso.mc33",  "iso.octree",     "metric.image",       "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",
-      "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
+      "source.mesh",         "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
       "source.sphere",       "source.torus",       "source.vdb",         "vr.adaptive",        "vr.depth_cue",
       "vr.depth_mip",        "vr.levoy",           "vr.mip",             "vr.sabella",
       "vr.template",         "vr.unshaded",        "vr.xray",
