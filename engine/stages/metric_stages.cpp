@@ -68,6 +68,7 @@ class MeshTopologyStage : public Stage {
                   {"degenerate_triangles", "triangles with a repeated vertex"},
                   {"duplicate_triangles", "triangles repeating another's vertex set"},
                   {"euler", "Euler characteristic V - E + F (2 for a sphere, 0 for a torus)"},
+                  {"genus", "total genus components - euler / 2 of a watertight mesh (sum over its surfaces); -1 if not watertight"},
                   {"watertight", "1 if closed: no boundary and no non-manifold edges"},
                   {"manifold", "1 if no non-manifold edges or vertices"},
                   {"oriented", "1 if every interior edge is used in both directions"}};
@@ -86,6 +87,7 @@ class MeshTopologyStage : public Stage {
     ctx.counter("degenerate_triangles", double(r.degenerate_triangles));
     ctx.counter("duplicate_triangles", double(r.duplicate_triangles));
     ctx.counter("euler", double(r.euler));
+    ctx.counter("genus", r.watertight ? double(r.components) - double(r.euler) / 2 : -1.0);
     ctx.counter("watertight", r.watertight ? 1 : 0);
     ctx.counter("manifold", r.manifold ? 1 : 0);
     ctx.counter("oriented", r.oriented ? 1 : 0);

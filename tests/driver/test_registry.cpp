@@ -11,10 +11,11 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
   std::vector<std::string> names;
   for (const auto* s : Registry::all()) names.push_back(s->name);
   const std::vector<std::string> expected = {
+      "contour.field",       "contour.slice_mesh", "contour.synthetic",
       "iso.chain_of_cubes",  "iso.fast",           "iso.index",            "iso.marching_cubes",
-      "iso.marching_tetrahedra", "iso.mc33",  "iso.octree",     "metric.image",       "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
+      "iso.marching_tetrahedra", "iso.mc33",  "iso.octree",     "metric.contour_fidelity", "metric.image",       "metric.mesh_distance",       "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",
-      "source.mesh",         "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
+      "source.mesh",         "source.nifti",        "source.noise",        "source.nrrd",        "source.phantom",     "source.quantise",      "source.raw",
       "source.sphere",       "source.torus",       "source.vdb",         "vr.adaptive",        "vr.depth_cue",
       "vr.depth_mip",        "vr.levoy",           "vr.mip",             "vr.sabella",
       "vr.template",         "vr.unshaded",        "vr.xray",

@@ -1,0 +1,522 @@
+#include "contour/field.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+#include "contour/field_vdb.h"
+#include "core/error.h"
+
+namespace voxlab::contour {
+namespace {
+
+double segDist2(double px, double py, const Segment& s) {
+  double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
+  double wx = px - s.a.x, wy = py - s.a.y;
+  double l2 = ex * ex + ey * ey;
+  double t = l2 > 0 ? (wx * ex + wy * ey) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  double dx = wx - t * ex, dy = wy - t * ey;
+  return dx * dx + dy * dy;
+}
+
+// --- zero-width channels ------------------------------------------------------------------------
+
+struct LineKey {
+  double ux, uy;  // canonical unit direction (ux > 0, or ux == 0 and uy > 0)
+  double rho;     // signed offset of the supporting line
+  size_t seg;
+};
+
+}  // namespace
+
+std::vector<Segment> sliceSegments(const ContourSlice& slice, bool cancel_channels, uint64_t* cancelled) {
+  std::vector<Segment> segs;
+  for (const auto& c : slice.contours) {
+    const size_t n = c.points.size();
+    for (size_t i = 0; i < n; ++i) {
+      Vec2d a = c.points[i], b = c.points[(i + 1) % n];
+      if (a.x == b.x && a.y == b.y) continue;
+      segs.push_back({a, b});
+    }
+  }
+  if (cancelled) *cancelled = 0;
+  if (!cancel_channels || segs.size() < 2) return segs;
+
+  double scale = 0;
+  for (const auto& s : segs) scale = std::max({scale, std::fabs(s.a.x), std::fabs(s.a.y), std::fabs(s.b.x), std::fabs(s.b.y)});
+  const double tol = 1e-9 * std::max(scale, 1.0);
+  std::vector<LineKey> keys(segs.size());
+  for (size_t i = 0; i < segs.size(); ++i) {
+    double dx = segs[i].b.x - segs[i].a.x, dy = segs[i].b.y - segs[i].a.y, l = std::hypot(dx, dy);
+    double ux = dx / l, uy = dy / l;
+    if (ux < 0 || (ux == 0 && uy < 0)) ux = -ux, uy = -uy;
+    keys[i] = {ux, uy, ux * segs[i].a.y - uy * segs[i].a.x, i};
+  }
+  // Group by direction, then by offset (both within a tolerance); lines of one group are the same.
+  std::sort(keys.begin(), keys.end(), [](const LineKey& p, const LineKey& q) {
+    if (p.uy != q.uy) return p.uy < q.uy;
+    return p.rho < q.rho;
+  });
+  std::vector<char> keep(segs.size(), 1);
+  std::vector<Segment> extra;
+  size_t g0 = 0;
+  while (g0 < keys.size()) {
+    size_t g1 = g0 + 1;
+    while (g1 < keys.size() && std::fabs(keys[g1].uy - keys[g0].uy) <= 1e-12 && std::fabs(keys[g1].ux - keys[g0].ux) <= 1e-12) ++g1;
+    // within [g0, g1): same direction; split by offset
+    std::vector<LineKey> dir(keys.begin() + g0, keys.begin() + g1);
+    std::sort(dir.begin(), dir.end(), [](const LineKey& p, const LineKey& q) { return p.rho < q.rho; });
+    size_t h0 = 0;
+    while (h0 < dir.size()) {
+      size_t h1 = h0 + 1;
+      while (h1 < dir.size() && dir[h1].rho - dir[h1 - 1].rho <= tol) ++h1;
+      if (h1 - h0 >= 2) {
+        // Coverage parity along the line: keep the stretches covered an odd number of times.
+        const double ux = dir[h0].ux, uy = dir[h0].uy;
+        struct Ev {
+          double t;
+          int d;
+          Vec2d p;
+        };
+        std::vector<Ev> ev;
+        for (size_t q = h0; q < h1; ++q) {
+          const Segment& s = segs[dir[q].seg];
+          double ta = s.a.x * ux + s.a.y * uy, tb = s.b.x * ux + s.b.y * uy;
+          Vec2d pa = s.a, pb = s.b;
+          if (ta > tb) std::swap(ta, tb), std::swap(pa, pb);
+          ev.push_back({ta, +1, pa});
+          ev.push_back({tb, -1, pb});
+        }
+        std::sort(ev.begin(), ev.end(), [](const Ev& p, const Ev& q) { return p.t < q.t; });
+        // Merge event positions within tol, then walk the elementary intervals.
+        std::vector<std::pair<Vec2d, int>> pts;  // position, coverage after it
+        int cover = 0;
+        for (size_t e = 0; e < ev.size();) {
+          size_t f = e;
+          Vec2d p = ev[e].p;
+          while (f < ev.size() && ev[f].t - ev[e].t <= tol) cover += ev[f].d, ++f;
+          pts.push_back({p, cover});
+          e = f;
+        }
+        bool changed = false;  // some stretch covered twice or more: a channel
+        for (size_t k = 0; k + 1 < pts.size(); ++k)
+          if (pts[k].second > 1) changed = true;
+        if (changed) {
+          for (size_t q = h0; q < h1; ++q) keep[dir[q].seg] = 0;
+          if (cancelled) *cancelled += h1 - h0;
+          // emit maximal runs of odd coverage
+          size_t k = 0;
+          while (k + 1 < pts.size()) {
+            if (pts[k].second % 2 == 1) {
+              size_t m = k;
+              while (m + 1 < pts.size() && pts[m].second % 2 == 1) ++m;
+              extra.push_back({pts[k].first, pts[m].first});
+              k = m;
+            } else {
+              ++k;
+            }
+          }
+        }
+      }
+      h0 = h1;
+    }
+    g0 = g1;
+  }
+  std::vector<Segment> out;
+  out.reserve(segs.size());
+  for (size_t i = 0; i < segs.size(); ++i)
+    if (keep[i]) out.push_back(segs[i]);
+  for (auto& e : extra) out.push_back(e);
+  return out;
+}
+
+namespace {
+
+/// Sectors (§6.10): a uniform S x S grid over the slice holding the segments overlapping it.
+struct Sectors {
+  int S = 0;
+  double x0 = 0, y0 = 0, w = 1, h = 1;
+  std::vector<std::vector<uint32_t>> cells;
+
+  void build(const std::vector<Segment>& segs, int s, double gx0, double gy0, double gx1, double gy1) {
+    S = s;
+    x0 = gx0, y0 = gy0;
+    w = (gx1 - gx0) / S, h = (gy1 - gy0) / S;
+    cells.assign(size_t(S) * S, {});
+    for (uint32_t i = 0; i < segs.size(); ++i) {
+      const Segment& g = segs[i];
+      int i0 = cx(std::min(g.a.x, g.b.x)), i1 = cx(std::max(g.a.x, g.b.x));
+      int j0 = cy(std::min(g.a.y, g.b.y)), j1 = cy(std::max(g.a.y, g.b.y));
+      for (int j = j0; j <= j1; ++j)
+        for (int k = i0; k <= i1; ++k) cells[size_t(j) * S + k].push_back(i);
+    }
+  }
+  int cx(double x) const { return std::clamp(int(std::floor((x - x0) / w)), 0, S - 1); }
+  int cy(double y) const { return std::clamp(int(std::floor((y - y0) / h)), 0, S - 1); }
+};
+
+struct SliceWork {
+  std::vector<Segment> segs;
+  Sectors sectors;
+  uint64_t cancelled = 0;
+};
+
+/// Even-odd state of every grid point of one slice: 1 inside, -1 outside, 0 on a contour.
+void fillStates(const std::vector<Segment>& segs, int nx, int ny, double x0, double y0, double hx, double hy,
+                int8_t* state) {
+  std::vector<std::vector<double>> rows(ny);
+  for (const auto& s : segs) {
+    double ylo = std::min(s.a.y, s.b.y), yhi = std::max(s.a.y, s.b.y);
+    int j0 = std::max(0, int(std::floor((ylo - y0) / hy)) - 1), j1 = std::min(ny - 1, int(std::ceil((yhi - y0) / hy)) + 1);
+    for (int j = j0; j <= j1; ++j) {
+      double y = y0 + j * hy;
+      if ((s.a.y <= y) == (s.b.y <= y)) continue;  // half-open rule: each crossing counted once
+      rows[j].push_back(s.a.x + (y - s.a.y) * (s.b.x - s.a.x) / (s.b.y - s.a.y));
+    }
+  }
+  const double eps = 1e-12 * std::max({1.0, std::fabs(x0), std::fabs(y0)});
+  for (int j = 0; j < ny; ++j) {
+    auto& r = rows[j];
+    std::sort(r.begin(), r.end());
+    size_t c = 0;
+    for (int i = 0; i < nx; ++i) {
+      double x = x0 + i * hx;
+      while (c < r.size() && r[c] < x - eps) ++c;
+      bool on = c < r.size() && std::fabs(r[c] - x) <= eps;
+      state[size_t(j) * nx + i] = on ? 0 : ((c % 2) ? 1 : -1);
+    }
+  }
+  // Points on horizontal segments lying exactly on a grid row are on the contour too.
+  for (const auto& s : segs) {
+    if (s.a.y != s.b.y) continue;
+    double fj = (s.a.y - y0) / hy;
+    int j = int(std::llround(fj));
+    if (j < 0 || j >= ny || std::fabs(y0 + j * hy - s.a.y) > eps) continue;
+    double xl = std::min(s.a.x, s.b.x), xr = std::max(s.a.x, s.b.x);
+    for (int i = std::max(0, int(std::ceil((xl - x0) / hx - 1e-9))); i < nx; ++i) {
+      double x = x0 + i * hx;
+      if (x > xr + eps) break;
+      if (x >= xl - eps) state[size_t(j) * nx + i] = 0;
+    }
+  }
+}
+
+/// Distance from (px, py) to the nearest segment; counts the evaluations.
+double nearest(double px, double py, const SliceWork& w, std::vector<uint32_t>& stamp, uint32_t tag, uint64_t& evals) {
+  const auto& segs = w.segs;
+  double best2 = std::numeric_limits<double>::infinity();
+  if (w.sectors.S == 0) {
+    for (const auto& s : segs) best2 = std::min(best2, segDist2(px, py, s));
+    evals += segs.size();
+    return std::sqrt(best2);
+  }
+  const Sectors& sc = w.sectors;
+  const int S = sc.S, qi = sc.cx(px), qj = sc.cy(py);
+  for (int r = 0;; ++r) {
+    bool any = false;
+    for (int j = qj - r; j <= qj + r; ++j) {
+      if (j < 0 || j >= S) continue;
+      bool edge_row = j == qj - r || j == qj + r;
+      for (int i = qi - r; i <= qi + r; i += (edge_row || r == 0) ? 1 : 2 * r) {
+        if (i < 0 || i >= S) continue;
+        any = true;
+        for (uint32_t id : sc.cells[size_t(j) * S + i]) {
+          if (stamp[id] == tag) continue;
+          stamp[id] = tag;
+          ++evals;
+          best2 = std::min(best2, segDist2(px, py, segs[id]));
+        }
+      }
+    }
+    // Every segment in an unvisited sector is at least this far away.
+    double bx0 = sc.x0 + (qi - r) * sc.w, bx1 = sc.x0 + (qi + r + 1) * sc.w;
+    double by0 = sc.y0 + (qj - r) * sc.h, by1 = sc.y0 + (qj + r + 1) * sc.h;
+    double inf = std::numeric_limits<double>::infinity();
+    double bound = std::min({qi - r > 0 ? px - bx0 : inf, qi + r < S - 1 ? bx1 - px : inf,
+                             qj - r > 0 ? py - by0 : inf, qj + r < S - 1 ? by1 - py : inf});
+    if (!any && r > 2 * S) break;
+    if (bound == inf) break;
+    if (bound >= 0 && best2 <= bound * bound) break;
+  }
+  return std::sqrt(best2);
+}
+
+double pchip(double f0, double f1, double f2, double f3, double h0, double h1, double h2, double t, bool has0, bool has3) {
+  // Monotone cubic Hermite on [z1, z2] (Fritsch–Carlson slopes; one-sided at the ends).
+  double d1 = (f2 - f1) / h1;
+  auto slope = [](double da, double db, double ha, double hb) {
+    if (da * db <= 0) return 0.0;
+    double w1 = 2 * hb + ha, w2 = hb + 2 * ha;
+    return (w1 + w2) / (w1 / da + w2 / db);
+  };
+  double m1 = has0 ? slope((f1 - f0) / h0, d1, h0, h1) : d1;
+  double m2 = has3 ? slope(d1, (f3 - f2) / h2, h1, h2) : d1;
+  double t2 = t * t, t3 = t2 * t;
+  return (2 * t3 - 3 * t2 + 1) * f1 + (t3 - 2 * t2 + t) * h1 * m1 + (-2 * t3 + 3 * t2) * f2 + (t3 - t2) * h1 * m2;
+}
+
+}  // namespace
+
+Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, FieldStats* stats_out) {
+  ContourStack stack = input;
+  stack.normalise();
+  if (stack.slices.empty() || stack.numContours() == 0) throw InputError("contour.field: the contour stack is empty");
+  for (size_t s = 1; s < stack.slices.size(); ++s)
+    if (stack.slices[s].z - stack.slices[s - 1].z < 1e-9)
+      throw InputError("contour.field: slices " + std::to_string(s - 1) + " and " + std::to_string(s) + " are closer than 1e-9");
+  if ((opt.nx > 0) == (opt.cell_size > 0))
+    throw InputError("contour.field: give exactly one of 'grid' (nx, ny) and 'cell_size'");
+  if (opt.cell_size <= 0 && (opt.nx < 2 || opt.ny < 2)) throw InputError("contour.field: grid needs at least 2 x 2 points");
+  if (opt.z_subdivisions < 1) throw InputError("contour.field: z_subdivisions must be at least 1");
+
+  FieldStats st;
+  // --- the grid --------------------------------------------------------------------------------
+  double bx0 = std::numeric_limits<double>::infinity(), by0 = bx0, bx1 = -bx0, by1 = -bx0;
+  for (const auto& s : stack.slices)
+    for (const auto& c : s.contours)
+      for (const auto& p : c.points) bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
+  double x0, y0, x1, y1;
+  int nx, ny;
+  double hx, hy;
+  if (opt.cell_size > 0) {
+    double h = opt.cell_size;
+    if (opt.has_extent) {
+      x0 = opt.x0, y0 = opt.y0, x1 = opt.x1, y1 = opt.y1;
+    } else {
+      x0 = (std::floor(bx0 / h) - opt.margin_cells) * h, y0 = (std::floor(by0 / h) - opt.margin_cells) * h;
+      x1 = (std::ceil(bx1 / h) + opt.margin_cells) * h, y1 = (std::ceil(by1 / h) + opt.margin_cells) * h;
+    }
+    nx = int(std::floor((x1 - x0) / h + 1e-9)) + 1, ny = int(std::floor((y1 - y0) / h + 1e-9)) + 1;
+    hx = hy = h;
+  } else {
+    nx = opt.nx, ny = opt.ny;
+    if (opt.has_extent) {
+      x0 = opt.x0, y0 = opt.y0, x1 = opt.x1, y1 = opt.y1;
+      hx = (x1 - x0) / (nx - 1), hy = (y1 - y0) / (ny - 1);
+    } else {
+      double m = opt.margin_cells;
+      if (nx - 1 - 2 * m <= 0 || ny - 1 - 2 * m <= 0) throw InputError("contour.field: grid too small for its margin");
+      hx = std::max(bx1 - bx0, 1e-9) / (nx - 1 - 2 * m), hy = std::max(by1 - by0, 1e-9) / (ny - 1 - 2 * m);
+      x0 = bx0 - m * hx, y0 = by0 - m * hy;
+      x1 = x0 + (nx - 1) * hx, y1 = y0 + (ny - 1) * hy;
+    }
+  }
+  if (!(hx > 0 && hy > 0) || nx < 2 || ny < 2) throw InputError("contour.field: empty grid extent");
+  if (double(nx) * ny > 4e8) throw InputError("contour.field: grid of " + std::to_string(nx) + " x " + std::to_string(ny) + " points is too large");
+  st.nx = nx, st.ny = ny, st.hx = hx, st.hy = hy;
+
+  // --- planes: optional cap planes a slice gap beyond each end ---------------------------------
+  const size_t ns = stack.slices.size();
+  const bool caps = opt.caps != FieldOptions::Caps::none;
+  std::vector<double> Z;
+  std::vector<int> sliceOf;  // plane -> slice index, -1 for a cap plane
+  double gapLo = ns > 1 ? stack.slices[1].z - stack.slices[0].z : 4 * std::max(hx, hy);
+  double gapHi = ns > 1 ? stack.slices[ns - 1].z - stack.slices[ns - 2].z : gapLo;
+  if (caps) Z.push_back(stack.slices[0].z - gapLo), sliceOf.push_back(-1);
+  for (size_t s = 0; s < ns; ++s) Z.push_back(stack.slices[s].z), sliceOf.push_back(int(s));
+  if (caps) Z.push_back(stack.slices[ns - 1].z + gapHi), sliceOf.push_back(-1);
+  const size_t P = Z.size();
+  const size_t plane = size_t(nx) * ny;
+  st.slices = ns;
+  st.grid_points = plane * P;
+
+  // --- per slice: segments (channels cancelled), sectors, states -------------------------------
+  std::vector<SliceWork> work(ns);
+  std::vector<int8_t> state(plane * P, -1);
+  tbb::parallel_for(size_t(0), ns, [&](size_t s) {
+    auto& w = work[s];
+    w.segs = sliceSegments(stack.slices[s], opt.cancel_channels, &w.cancelled);
+    if (opt.sectors > 0) w.sectors.build(w.segs, opt.sectors, x0, y0, x1 + 1e-9 * hx, y1 + 1e-9 * hy);
+    size_t p = s + (caps ? 1 : 0);
+    fillStates(w.segs, nx, ny, x0, y0, hx, hy, state.data() + p * plane);
+  });
+  for (const auto& w : work) st.segments += w.segs.size(), st.segments_cancelled += w.cancelled;
+
+  // --- narrow band (eq. 6.4) -------------------------------------------------------------------
+  std::vector<char> need(plane * P, 0);
+  auto idx = [&](int64_t i, int64_t j, int64_t p) { return (size_t(p) * ny + size_t(j)) * nx + size_t(i); };
+  if (opt.function == FieldOptions::Function::distance) {
+    if (opt.narrow_band) {
+      // 27-neighbour sums with clamped (replicated) borders, separable: x, then y, then z.
+      std::vector<int16_t> sx(plane * P), sy(plane * P), s27(plane * P);
+      tbb::parallel_for(size_t(0), P, [&](size_t p) {
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+            sx[idx(i, j, p)] = int16_t(state[idx(std::max(i - 1, 0), j, p)] + state[idx(i, j, p)] + state[idx(std::min(i + 1, nx - 1), j, p)]);
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i)
+            sy[idx(i, j, p)] = int16_t(sx[idx(i, std::max(j - 1, 0), p)] + sx[idx(i, j, p)] + sx[idx(i, std::min(j + 1, ny - 1), p)]);
+      });
+      tbb::parallel_for(size_t(0), P, [&](size_t p) {
+        size_t pl = p > 0 ? p - 1 : 0, ph = std::min(p + 1, P - 1);
+        for (size_t q = 0; q < plane; ++q) s27[p * plane + q] = int16_t(sy[pl * plane + q] + sy[p * plane + q] + sy[ph * plane + q]);
+      });
+      tbb::parallel_for(size_t(0), P, [&](size_t p) {
+        if (sliceOf[p] < 0) return;
+        auto uni = [&](int64_t i, int64_t j, int64_t q) {
+          i = std::clamp<int64_t>(i, 0, nx - 1), j = std::clamp<int64_t>(j, 0, ny - 1), q = std::clamp<int64_t>(q, 0, int64_t(P) - 1);
+          return std::abs(s27[idx(i, j, q)]) == 27;
+        };
+        for (int j = 0; j < ny; ++j)
+          for (int i = 0; i < nx; ++i) {
+            size_t v = idx(i, j, p);
+            if (state[v] == 0) continue;
+            bool skip = uni(i, j, p) && uni(i - 1, j, p) && uni(i + 1, j, p) && uni(i, j - 1, p) && uni(i, j + 1, p) &&
+                        uni(i, j, int64_t(p) - 1) && uni(i, j, int64_t(p) + 1);
+            need[v] = !skip;
+          }
+      });
+    } else {
+      for (size_t p = 0; p < P; ++p)
+        if (sliceOf[p] >= 0)
+          for (size_t q = 0; q < plane; ++q) need[p * plane + q] = state[p * plane + q] != 0;
+    }
+  }
+
+  // --- values of the slice planes --------------------------------------------------------------
+  std::vector<float> val(plane * P, 0.f);
+  std::vector<uint64_t> evals(P, 0), dvox(P, 0), onc(P, 0);
+  tbb::parallel_for(size_t(0), P, [&](size_t p) {
+    int s = sliceOf[p];
+    if (s < 0) return;
+    const SliceWork& w = work[size_t(s)];
+    std::vector<uint32_t> stamp(w.segs.size(), 0);
+    uint32_t tag = 0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        size_t v = idx(i, j, p);
+        int8_t sg = state[v];
+        if (sg == 0) {
+          ++onc[p];
+          val[v] = 0.f;
+          continue;
+        }
+        if (opt.function == FieldOptions::Function::decision) {
+          val[v] = float(sg);
+          continue;
+        }
+        if (!need[v] || w.segs.empty()) {
+          need[v] = 0;
+          continue;
+        }
+        ++dvox[p];
+        if (++tag == 0) std::fill(stamp.begin(), stamp.end(), 0), tag = 1;
+        double d = nearest(x0 + i * hx, y0 + j * hy, w, stamp, tag, evals[p]);
+        val[v] = float(sg * d);
+      }
+  });
+  for (size_t p = 0; p < P; ++p) st.distance_computations += evals[p], st.distance_voxels += dvox[p], st.on_contour += onc[p];
+
+  // Outside the band: the sign times a value at least as large as every distance in the band.
+  double B = opt.function == FieldOptions::Function::decision ? 1.0 : 3 * std::max(hx, hy);
+  if (opt.function == FieldOptions::Function::distance) {
+    for (size_t v = 0; v < val.size(); ++v)
+      if (need[v]) B = std::max(B, double(std::fabs(val[v])));
+    for (size_t p = 0; p < P; ++p)
+      if (sliceOf[p] >= 0)
+        for (size_t q = 0; q < plane; ++q) {
+          size_t v = p * plane + q;
+          if (state[v] != 0 && !need[v]) val[v] = float(state[v] * B);
+        }
+  }
+  st.band_value = B;
+
+  // --- caps ------------------------------------------------------------------------------------
+  if (caps) {
+    for (size_t p : {size_t(0), P - 1}) {
+      size_t from = p == 0 ? 1 : P - 2;
+      double dmax = 0;
+      for (size_t q = 0; q < plane; ++q) dmax = std::max(dmax, double(val[from * plane + q]));
+      for (size_t q = 0; q < plane; ++q) {
+        double f = val[from * plane + q];
+        double c;
+        if (opt.caps == FieldOptions::Caps::half)
+          c = dmax > 0 ? f - 2 * dmax : -B;
+        else
+          c = -(std::fabs(f) + 1000 * std::max(dmax, std::max(hx, hy)));
+        val[p * plane + q] = float(c);
+        need[p * plane + q] = need[from * plane + q];
+      }
+    }
+  }
+
+  // --- z planes of the output volume -----------------------------------------------------------
+  const double Z0 = Z.front(), Z1 = Z.back();
+  bool even = true;
+  double gap0 = P > 1 ? Z[1] - Z[0] : 1.0;
+  for (size_t p = 1; p < P; ++p)
+    if (std::fabs((Z[p] - Z[p - 1]) - gap0) > 1e-6 * std::max(1.0, std::fabs(gap0))) even = false;
+  size_t NZ;
+  double dz;
+  if (P == 1) {
+    NZ = 1, dz = gapLo;
+  } else if (even) {
+    NZ = (P - 1) * size_t(opt.z_subdivisions) + 1, dz = (Z1 - Z0) / double(NZ - 1);
+  } else {
+    double mg = std::numeric_limits<double>::infinity();
+    for (size_t p = 1; p < P; ++p) mg = std::min(mg, Z[p] - Z[p - 1]);
+    double want = mg / opt.z_subdivisions;
+    NZ = size_t(std::llround((Z1 - Z0) / want)) + 1, dz = (Z1 - Z0) / double(NZ - 1);
+  }
+  st.planes = NZ;
+  st.dz = dz;
+  Volume<float> vol(nx, ny, int64_t(NZ), {hx, hy, dz}, {x0, y0, Z0});
+  std::vector<char> active(plane * NZ, 0);
+  const size_t sub = size_t(opt.z_subdivisions);
+  tbb::parallel_for(size_t(0), NZ, [&](size_t k) {
+    float* out = vol.data() + k * plane;
+    char* act = active.data() + k * plane;
+    // The stack interval [Z[s], Z[s+1]] holding plane k, and the position t in it.
+    size_t s = 0;
+    double t = 0;
+    bool exact = P == 1;
+    if (P > 1 && even) {
+      s = std::min(k / sub, P - 1);
+      t = double(k - s * sub) / double(sub);
+      exact = k % sub == 0;
+    } else if (P > 1) {
+      double z = Z0 + double(k) * dz;
+      s = size_t(std::upper_bound(Z.begin(), Z.end(), z) - Z.begin());
+      s = std::min(s == 0 ? 0 : s - 1, P - 2);
+      t = (z - Z[s]) / (Z[s + 1] - Z[s]);
+      if (std::fabs(t) <= 1e-9) exact = true, t = 0;
+      if (std::fabs(t - 1) <= 1e-9) exact = true, s += 1, t = 0;
+    }
+    if (exact) {
+      std::copy(val.begin() + s * plane, val.begin() + (s + 1) * plane, out);
+      for (size_t q = 0; q < plane; ++q) act[q] = need[s * plane + q];
+      return;
+    }
+    bool capInterval = caps && (s == 0 || s + 2 == P);
+    bool cubic = opt.between == FieldOptions::Between::cubic && !capInterval;
+    for (size_t q = 0; q < plane; ++q) {
+      double f1 = val[s * plane + q], f2 = val[(s + 1) * plane + q];
+      double f;
+      if (cubic) {
+        bool has0 = s > 0 && !(caps && s == 1), has3 = s + 2 < P && !(caps && s + 3 == P);
+        double f0 = has0 ? val[(s - 1) * plane + q] : f1, f3 = has3 ? val[(s + 2) * plane + q] : f2;
+        double h0 = has0 ? Z[s] - Z[s - 1] : 1, h2 = has3 ? Z[s + 2] - Z[s + 1] : 1;
+        f = pchip(f0, f1, f2, f3, h0, Z[s + 1] - Z[s], h2, t, has0, has3);
+      } else {
+        f = (1 - t) * f1 + t * f2;
+      }
+      out[q] = float(f);
+      act[q] = need[s * plane + q] || need[(s + 1) * plane + q];
+    }
+  });
+  st.dense_bytes = vol.bytes();
+
+  if (opt.vdb) {
+    VdbFieldInfo info = storeThroughVdb(vol, active, float(B), opt.vdb_path);
+    st.vdb_active_voxels = info.active_voxels;
+    st.vdb_bytes = info.bytes;
+  }
+  if (stats_out) *stats_out = st;
+  return vol;
+}
+
+}  // namespace voxlab::contour

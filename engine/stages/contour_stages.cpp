@@ -1,0 +1,323 @@
+// contour.* stages (thesis chapter 6): contour stacks from meshes and the Table 6.1 cases, the
+// field volume (§6.9–6.10) that the iso.* tilers turn into the surface, and the accuracy metrics
+// of a reconstruction against its ground-truth mesh.
+#include <algorithm>
+#include <cmath>
+
+#include "contour/field.h"
+#include "contour/phantoms.h"
+#include "contour/slice_mesh.h"
+#include "core/error.h"
+#include "core/stage.h"
+#include "metrics/embree_render.h"
+#include "metrics/mesh_distance.h"
+
+namespace voxlab {
+namespace {
+
+const std::vector<ColumnSpec> kStackCounters = {
+    {"slices", "contour slices"}, {"contours", "contours over all slices"}, {"points", "contour points over all slices"}};
+
+void reportStack(StageContext& ctx, ContourStack st, std::map<std::string, double> attrs = {}) {
+  ctx.counter("slices", double(st.slices.size()));
+  ctx.counter("contours", double(st.numContours()));
+  ctx.counter("points", double(st.numPoints()));
+  ctx.outputContours("contours", std::move(st), std::move(attrs));
+}
+
+class SliceMeshStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "contour.slice_mesh";
+    i.doc = "Contours made by cutting a closed mesh with the planes z = first + k * spacing (default: planes centred on "
+            "the mesh's z range, leaving equal gaps at both ends), so the mesh is the ground truth of the "
+            "reconstruction. An open cut (a mesh with holes) or a non-manifold one is an error naming the plane.";
+    i.thesis = "§6.9 input, §6.13";
+    i.params = {pDouble("spacing", 2.5, 1e-9, 1e9, "world units", "distance between the cutting planes"),
+                pDoubleOpt("first", -1e12, 1e12, "world units", "z of one plane; unset = centred on the mesh's z range")};
+    i.inputs = {{"mesh", DataKind::Mesh, false, "closed mesh to cut"}};
+    i.outputs = {{"contours", DataKind::Contours, false, "one slice per plane that cuts the mesh"}};
+    i.counters = kStackCounters;
+    i.counters.push_back({"dropped_loops", "cut loops of fewer than 3 distinct points (tangent touches), dropped"});
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    size_t dropped = 0;
+    ContourStack st = contour::sliceMesh(ctx.mesh(), p.getDouble("spacing"), p.has("first"),
+                                         p.has("first") ? p.getDouble("first") : 0.0, &dropped);
+    ctx.counter("dropped_loops", double(dropped));
+    reportStack(ctx, std::move(st), {{"spacing", p.getDouble("spacing")}});
+  }
+};
+VOXLAB_REGISTER_STAGE(SliceMeshStage);
+
+class SyntheticStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "contour.synthetic";
+    i.doc = "The synthetic contour stacks of Table 6.1 (Figures 6.10-6.15), drawn in a resolution x resolution square "
+            "(200, or 240 / 260 where the table says so) with slices 40 units apart: 1to2 (simple interface), "
+            "1to2_complex (a zig-zag interface), 1to4, 3to5, 1_2_3 (a hole appears), s_to_o, c_hulls (thin slab, "
+            "square, triangle, circle), spiral (two turns to a circle), offset (no overlap: two objects), overlap "
+            "(one object), interior (a contour inside another on the middle slices: a cavity).";
+    i.thesis = "§6.11, Table 6.1";
+    std::vector<std::string> names = contour::syntheticCaseNames();
+    i.params = {pEnum("case", "1to2", names, "the Table 6.1 case")};
+    i.outputs = {{"contours", DataKind::Contours, false, "the case's contour stack"}};
+    i.counters = kStackCounters;
+    i.counters.push_back({"resolution", "side of the square the contours are drawn in (the table's contour resolution)"});
+    i.counters.push_back({"grid", "the grid size NX = NY the thesis used for the case"});
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    contour::SyntheticCase c = contour::syntheticCase(ctx.params().getString("case"));
+    ctx.counter("resolution", c.resolution);
+    ctx.counter("grid", c.grid);
+    reportStack(ctx, std::move(c.stack), {{"resolution", c.resolution}, {"grid", double(c.grid)}});
+  }
+};
+VOXLAB_REGISTER_STAGE(SyntheticStage);
+
+class PhantomStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "source.phantom";
+    i.doc = "Ground-truth solids for the contour reconstruction as meshes: sphere (r 20), torus_z (R 20, r 8, axis z: "
+            "holes in the slices), torus_x (axis x: slices branch 2 <-> 1), two_spheres (r 14 at x = +-12, merging), "
+            "ellipsoid (24 x 16 x 10, tilted 30 deg about x and 20 deg about y). The mesh is marching cubes of the "
+            "analytic field at `resolution` (vertex error about 1e-3 at 0.25); exact_volume is the solid's analytic volume.";
+    i.thesis = "§6.13 (accuracy)";
+    i.params = {pEnum("shape", "sphere", contour::phantomNames(), "the phantom"),
+                pDouble("resolution", 0.25, 1e-3, 100, "world units", "grid spacing of the ground-truth mesh")};
+    i.outputs = {{"mesh", DataKind::Mesh, false, "the phantom's surface"}};
+    i.counters = {{"vertices", "mesh vertices"}, {"triangles", "mesh triangles"}, {"genus", "the solid's genus"}};
+    i.metrics = {{"exact_volume", "analytic volume of the solid"}, {"mesh_volume", "volume enclosed by the mesh"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    contour::Phantom ph = contour::phantom(ctx.params().getString("shape"));
+    Mesh m = contour::phantomMesh(ph, ctx.params().getDouble("resolution"));
+    ctx.counter("vertices", double(m.numVertices()));
+    ctx.counter("triangles", double(m.numTriangles()));
+    ctx.counter("genus", ph.genus);
+    ctx.metric("exact_volume", ph.exact_volume);
+    ctx.metric("mesh_volume", meshVolume(m));
+    ctx.outputMesh("mesh", std::move(m), {{"exact_volume", ph.exact_volume}});
+  }
+};
+VOXLAB_REGISTER_STAGE(PhantomStage);
+
+class FieldStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "contour.field";
+    i.doc = "Volume construction from contour slices: an NX x NY grid on every slice, each point valued by the decision "
+            "function (eq. 6.2) or the signed distance to the slice's contours (eq. 6.3), inside positive by the "
+            "even-odd rule (nested contours give holes and interior objects); optional narrow band (eq. 6.4) and "
+            "sector acceleration (§6.10); slice planes are volume planes (optionally subdivided, linear or monotone "
+            "cubic between slices); end caps; zero-width keyhole channels cancelled; stored as a sparse OpenVDB grid "
+            "(active = the band). Extract the surface with any iso.* stage at threshold 0.";
+    i.thesis = "§6.9-6.10";
+    i.params = {
+        pEnum("function", "distance", {"distance", "decision"}, "field function: signed distance (eq. 6.3) or decision -1/0/1 (eq. 6.2)"),
+        pBool("narrow_band", true, "distances only for the voxels the tiler needs (eq. 6.4); the rest get only a sign"),
+        pInt("sectors", 16, 0, 4096, "", "S x S sectors per slice for the distance search (§6.10); 0 = every segment"),
+        pIntList("grid", {}, 2, 1e5, "points", "NX, NY over the extent (the thesis's grid size); or give cell_size"),
+        pDoubleOpt("cell_size", 1e-9, 1e9, "world units", "grid spacing instead of a grid size"),
+        pDoubleList("extent", {}, "world units", "x0, y0, x1, y1 of the grid; empty = the contours' bounding box plus the margin"),
+        pDouble("margin_cells", 2, 0, 1e6, "cells", "margin around the contours' bounding box when extent is empty"),
+        pEnum("between", "linear", {"linear", "cubic"}, "values of planes between slices (z_subdivisions > 1): linear or monotone cubic"),
+        pInt("z_subdivisions", 1, 1, 1000, "", "volume planes per slice gap (1 = the slice planes only, as the thesis)"),
+        pEnum("caps", "half", {"none", "flat", "half"}, "end caps: open, flat in the last contour's plane, or a dome reaching half a slice gap beyond"),
+        pBool("cancel_channels", true, "remove zero-width keyhole channels (segments covered twice)"),
+        pBool("vdb", true, "store the field as a sparse OpenVDB grid and extract the dense volume from it"),
+        pString("vdb_path", "", "also save the grid to this .vdb file (empty: do not save)"),
+    };
+    i.inputs = {{"contours", DataKind::Contours, false, "the contour stack"}};
+    i.outputs = {{"volume", DataKind::Volume, false, "float field volume, inside positive; surface at 0"}};
+    i.timings = {{"volume_ms", "volume construction (the thesis's 'volume construction' column)"}};
+    i.counters = {{"slices", "input slices"},
+                  {"planes", "z planes of the volume (caps and subdivisions included)"},
+                  {"nx", "grid points along x"},
+                  {"ny", "grid points along y"},
+                  {"grid_points", "grid points on the slice and cap planes"},
+                  {"segments", "contour segments after channel cancellation"},
+                  {"segments_cancelled", "segments in collinear groups rewritten by channel cancellation"},
+                  {"distance_voxels", "grid points whose distance was computed"},
+                  {"distance_computations", "point-segment distance evaluations"},
+                  {"percent_computed", "distance_voxels as a percentage of grid_points"},
+                  {"on_contour", "grid points exactly on a contour"},
+                  {"vdb_active_voxels", "active voxels of the sparse grid"},
+                  {"vdb_bytes", "memory of the sparse grid"},
+                  {"dense_bytes", "memory of the dense volume"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    contour::FieldOptions o;
+    o.function = p.getString("function") == "decision" ? contour::FieldOptions::Function::decision
+                                                       : contour::FieldOptions::Function::distance;
+    o.narrow_band = p.getBool("narrow_band");
+    o.sectors = int(p.getInt("sectors"));
+    auto grid = p.getIntList("grid");
+    if (!grid.empty()) {
+      if (grid.size() != 2) throw InputError("contour.field: grid must list two sizes NX, NY");
+      o.nx = int(grid[0]), o.ny = int(grid[1]);
+    }
+    if (p.has("cell_size")) o.cell_size = p.getDouble("cell_size");
+    auto ext = p.getDoubleList("extent");
+    if (!ext.empty()) {
+      if (ext.size() != 4 || !(ext[2] > ext[0] && ext[3] > ext[1]))
+        throw InputError("contour.field: extent must be x0, y0, x1, y1 with x1 > x0 and y1 > y0");
+      o.has_extent = true, o.x0 = ext[0], o.y0 = ext[1], o.x1 = ext[2], o.y1 = ext[3];
+    }
+    o.margin_cells = p.getDouble("margin_cells");
+    o.between = p.getString("between") == "cubic" ? contour::FieldOptions::Between::cubic : contour::FieldOptions::Between::linear;
+    o.z_subdivisions = int(p.getInt("z_subdivisions"));
+    const std::string caps = p.getString("caps");
+    o.caps = caps == "none" ? contour::FieldOptions::Caps::none
+                            : (caps == "flat" ? contour::FieldOptions::Caps::flat : contour::FieldOptions::Caps::half);
+    o.cancel_channels = p.getBool("cancel_channels");
+    o.vdb = p.getBool("vdb");
+    o.vdb_path = p.getString("vdb_path");
+    contour::FieldStats st;
+    Timer t;
+    Volume<float> v = contour::buildField(ctx.contours(), o, &st);
+    ctx.timing("volume_ms", t.ms());
+    ctx.counter("slices", double(st.slices));
+    ctx.counter("planes", double(st.planes));
+    ctx.counter("nx", st.nx);
+    ctx.counter("ny", st.ny);
+    ctx.counter("grid_points", double(st.grid_points));
+    ctx.counter("segments", double(st.segments));
+    ctx.counter("segments_cancelled", double(st.segments_cancelled));
+    ctx.counter("distance_voxels", double(st.distance_voxels));
+    ctx.counter("distance_computations", double(st.distance_computations));
+    ctx.counter("percent_computed", 100.0 * double(st.distance_voxels) / double(std::max<uint64_t>(st.grid_points, 1)));
+    ctx.counter("on_contour", double(st.on_contour));
+    ctx.counter("vdb_active_voxels", double(st.vdb_active_voxels));
+    ctx.counter("vdb_bytes", double(st.vdb_bytes));
+    ctx.counter("dense_bytes", double(st.dense_bytes));
+    ctx.outputVolume("volume", AnyVolume(std::move(v)));
+  }
+};
+VOXLAB_REGISTER_STAGE(FieldStage);
+
+// --- metrics --------------------------------------------------------------------------------------
+
+class MeshDistanceStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.mesh_distance";
+    i.doc = "A mesh against a reference mesh: symmetric surface distances by exact Embree point queries from vertices "
+            "and area-weighted samples of each mesh to the other (mean, 95th percentile, Hausdorff max), volumes by "
+            "the divergence theorem, and the Dice overlap of the two solids voxelised by ray parity on one grid.";
+    i.thesis = "§6.13 (accuracy, beyond the thesis)";
+    i.params = {pDouble("dice_voxel", 0, 0, 1e9, "world units", "voxel size for Dice; 0 = the larger extent / 256"),
+                pDoubleOpt("slice_spacing", 1e-12, 1e12, "world units", "slice spacing; reports max_over_spacing when set")};
+    i.inputs = {{"mesh", DataKind::Mesh, false, "the mesh to measure (e.g. a reconstruction)"},
+                {"reference", DataKind::Mesh, false, "the ground-truth mesh"}};
+    i.counters = {{"samples", "point queries, both directions"}};
+    i.metrics = {{"mean", "mean symmetric surface distance (world units)"},
+                 {"hd95", "95th percentile Hausdorff distance"},
+                 {"max", "Hausdorff distance"},
+                 {"mean_to_reference", "mean distance from the mesh to the reference"},
+                 {"mean_from_reference", "mean distance from the reference to the mesh"},
+                 {"max_over_spacing", "max / slice_spacing"},
+                 {"dice", "Dice coefficient of the solids"},
+                 {"volume", "volume enclosed by the mesh"},
+                 {"reference_volume", "volume enclosed by the reference"},
+                 {"volume_error_pct", "(volume - reference_volume) / reference_volume x 100"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Mesh& m = ctx.mesh("mesh");
+    const Mesh& r = ctx.mesh("reference");
+    if (m.empty()) throw InputError("metric.mesh_distance: the mesh is empty");
+    if (r.empty()) throw InputError("metric.mesh_distance: the reference mesh is empty");
+    EmbreeScene sm(m), sr(r);
+    SurfaceDistance d = surfaceDistance(m, sm, r, sr);
+    Overlap o = solidOverlap(m, r, ctx.params().getDouble("dice_voxel"));
+    double v = meshVolume(m), vr = meshVolume(r);
+    ctx.counter("samples", double(d.samples));
+    ctx.metric("mean", d.mean);
+    ctx.metric("hd95", d.hd95);
+    ctx.metric("max", d.max);
+    ctx.metric("mean_to_reference", d.mean_ab);
+    ctx.metric("mean_from_reference", d.mean_ba);
+    if (ctx.params().has("slice_spacing")) ctx.metric("max_over_spacing", d.max / ctx.params().getDouble("slice_spacing"));
+    ctx.metric("dice", o.dice);
+    ctx.metric("volume", v);
+    ctx.metric("reference_volume", vr);
+    ctx.metric("volume_error_pct", vr != 0 ? 100.0 * (v - vr) / vr : 0.0);
+  }
+};
+VOXLAB_REGISTER_STAGE(MeshDistanceStage);
+
+double pointSegDist(const Vec2d& p, const Vec2d& a, const Vec2d& b) {
+  double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
+  double t = l2 > 0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey);
+}
+
+class ContourFidelityStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.contour_fidelity";
+    i.doc = "Contour fidelity (§6.7: 'the surface produced, when intersected by planes corresponding to the original "
+            "contour slices, produces the original contours'): the mesh is cut at every input slice plane and the cut "
+            "is compared with the input contours in the plane, both directions (vertices and edge midpoints).";
+    i.thesis = "§6.7";
+    i.inputs = {{"mesh", DataKind::Mesh, false, "the reconstructed surface"},
+                {"contours", DataKind::Contours, false, "the input contour stack"}};
+    i.counters = {{"slices_compared", "slices where the cut and the contours were compared"},
+                  {"slices_without_cut", "slices the mesh does not cut (e.g. open ends)"}};
+    i.metrics = {{"max", "largest distance between the cut and the input contours (world units)"},
+                 {"mean", "mean distance over both directions"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Mesh& m = ctx.mesh();
+    const ContourStack& st = ctx.contours();
+    double mx = 0, sum = 0;
+    uint64_t n = 0, compared = 0, without = 0;
+    for (const auto& s : st.slices) {
+      auto cut = contour::slicePlane(m, s.z);
+      std::vector<contour::Segment> in = contour::sliceSegments(s, true);
+      std::vector<contour::Segment> out;
+      for (const auto& pl : cut)
+        for (size_t k = 0; k + 1 < pl.points.size() + (pl.closed ? 1 : 0); ++k)
+          out.push_back({pl.points[k], pl.points[(k + 1) % pl.points.size()]});
+      if (out.empty() || in.empty()) {
+        ++without;
+        continue;
+      }
+      ++compared;
+      auto measure = [&](const std::vector<contour::Segment>& from, const std::vector<contour::Segment>& to) {
+        for (const auto& f : from)
+          for (const Vec2d& p : {f.a, Vec2d{0.5 * (f.a.x + f.b.x), 0.5 * (f.a.y + f.b.y)}}) {
+            double best = std::numeric_limits<double>::infinity();
+            for (const auto& g : to) best = std::min(best, pointSegDist(p, g.a, g.b));
+            mx = std::max(mx, best), sum += best, ++n;
+          }
+      };
+      measure(out, in);
+      measure(in, out);
+    }
+    ctx.counter("slices_compared", double(compared));
+    ctx.counter("slices_without_cut", double(without));
+    ctx.metric("max", mx);
+    ctx.metric("mean", n ? sum / double(n) : 0.0);
+  }
+};
+VOXLAB_REGISTER_STAGE(ContourFidelityStage);
+
+}  // namespace
+}  // namespace voxlab
