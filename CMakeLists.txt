@@ -44,6 +44,26 @@ endforeach()
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 
+# DCMTK (libdcmtk-dev) for DICOM RT Structure Sets (engine/contour/rtstruct.cpp only). Debian's
+# DCMTKConfig.cmake works on Debian 12; fall back to find_path/find_library if it is missing or
+# does not define the imported target.
+find_package(DCMTK CONFIG QUIET)
+if(TARGET DCMTK::dcmdata)
+  set(VOXLAB_DCMTK_LIBS DCMTK::dcmdata DCMTK::oflog DCMTK::ofstd)
+else()
+  find_path(DCMTK_DCMDATA_INCLUDE dcmtk/dcmdata/dctk.h)
+  find_library(DCMTK_DCMDATA_LIB dcmdata)
+  find_library(DCMTK_OFLOG_LIB oflog)
+  find_library(DCMTK_OFSTD_LIB ofstd)
+  if(NOT DCMTK_DCMDATA_INCLUDE OR NOT DCMTK_DCMDATA_LIB OR NOT DCMTK_OFLOG_LIB OR NOT DCMTK_OFSTD_LIB)
+    message(FATAL_ERROR "DCMTK not found: install libdcmtk-dev (scripts/install-deps.sh)")
+  endif()
+  add_library(voxlab_dcmtk INTERFACE)
+  target_include_directories(voxlab_dcmtk INTERFACE ${DCMTK_DCMDATA_INCLUDE})
+  target_link_libraries(voxlab_dcmtk INTERFACE ${DCMTK_DCMDATA_LIB} ${DCMTK_OFLOG_LIB} ${DCMTK_OFSTD_LIB})
+  set(VOXLAB_DCMTK_LIBS voxlab_dcmtk)
+endif()
+
 find_program(GIT_EXECUTABLE git)
 
 set(VOXLAB_WARNINGS -Wall -Wextra -Wno-unused-parameter)
@@ -60,6 +80,8 @@ target_compile_options(voxlab_engine PRIVATE ${VOXLAB_WARNINGS})
 target_link_libraries(voxlab_engine PUBLIC
   TBB::tbb yaml-cpp OpenMeshCore OpenMeshTools embree fmt::fmt ZLIB::ZLIB
   OpenImageIO::OpenImageIO OpenVDB::openvdb)
+# PRIVATE: only rtstruct.cpp includes DCMTK headers; the libraries still link into every binary.
+target_link_libraries(voxlab_engine PRIVATE ${VOXLAB_DCMTK_LIBS})
 
 # --- stages: thin adapters registered statically; an OBJECT library so the linker keeps them --
 file(GLOB VOXLAB_STAGE_SOURCES CONFIGURE_DEPENDS engine/stages/*.cpp)

@@ -17,7 +17,7 @@ PKGS=(
   libembree-dev libopenvdb-dev libboost-iostreams-dev libblosc-dev
   libopenmesh-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopenimageio-dev openimageio-tools libtbb-dev libcli11-dev libfmt-dev
-  zlib1g-dev gnuplot-nox
+  zlib1g-dev gnuplot-nox libdcmtk-dev
 )
 if [ "$WITH_VTK" -eq 1 ]; then PKGS+=(libvtk9-dev); fi
 missing=()

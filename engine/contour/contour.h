@@ -17,6 +17,7 @@ struct Vec2d {
 struct Contour {
   std::vector<Vec2d> points;
   std::string name;  ///< where it came from (file:line, ROI item), for error messages
+  bool closed = true;  ///< false for an open polyline (kept on input; validateContours rejects it)
 };
 
 /// @brief All contours of one slice z = const (outer boundaries, holes and islands alike:

@@ -11,6 +11,7 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
   std::vector<std::string> names;
   for (const auto* s : Registry::all()) names.push_back(s->name);
   const std::vector<std::string> expected = {
+      "contour.file",        "contour.rtstruct",
       "iso.chain_of_cubes",  "iso.fast",           "iso.index",            "iso.marching_cubes",
       "iso.marching_tetrahedra", "iso.mc33",  "iso.octree",     "metric.image",       "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",

@@ -1,0 +1,80 @@
+// contour.file and contour.rtstruct: contour-stack sources (the input of chapter 6's
+// reconstruction), each checked against the thesis's input requirement (§6.9) by default.
+#include "contour/contour.h"
+#include "contour/contour_io.h"
+#include "contour/rtstruct.h"
+#include "core/error.h"
+#include "core/stage.h"
+
+namespace voxlab {
+namespace {
+
+const std::vector<ColumnSpec> kContourCounters = {
+    {"slices", "slices (distinct z) in the stack"},
+    {"contours", "contours over all slices"},
+    {"points", "contour points over all slices (a repeated closing point not counted)"},
+};
+
+ParamSpec validateParam() {
+  return pBool("validate", true,
+               "check the thesis's input requirement (§6.9): closed contours, at least 3 distinct points, non-zero "
+               "area, no self-crossing and no two contours of a slice crossing (touching and keyholes are accepted)");
+}
+
+void reportStack(StageContext& ctx, ContourStack stack) {
+  if (ctx.params().getBool("validate")) validateContours(stack);
+  ctx.counter("slices", double(stack.slices.size()));
+  ctx.counter("contours", double(stack.numContours()));
+  ctx.counter("points", double(stack.numPoints()));
+  ctx.outputContours("contours", std::move(stack));
+}
+
+class ContourFileSource : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "contour.file";
+    i.doc = "Contour stack from a plain text file (format 'voxlab-contours 1': slices 'slice <z>', contours "
+            "'contour [open] [<label>]' ... 'end', one 'x y' point per line; see the README). Any slice order, "
+            "orientation and start point; a repeated closing point is dropped; equal z merge. Syntax errors are "
+            "located file:line:col.";
+    i.thesis = "§6.7, §6.9";
+    i.params = {pRequiredString("path", "contour file, e.g. ../shared/data/contours/sphere.contours"), validateParam()};
+    i.outputs = {{"contours", DataKind::Contours, false, "the slices sorted by z"}};
+    i.counters = kContourCounters;
+    return i;
+  }
+  void run(StageContext& ctx) override { reportStack(ctx, readContourFile(ctx.params().getString("path"))); }
+};
+VOXLAB_REGISTER_STAGE(ContourFileSource);
+
+class RtStructSource : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "contour.rtstruct";
+    i.doc = "Contour stack from a DICOM RT Structure Set (DCMTK; with or without a file meta header): the "
+            "CLOSED_PLANAR contours of one ROI, x and y in mm, each contour's slice z from its (planar) points; a "
+            "repeated closing point is dropped. POINT and OPEN_PLANAR items are skipped with a warning.";
+    i.thesis = "§6.7, §6.9";
+    i.params = {pRequiredString("path", "RT Structure Set file, e.g. ../shared/data/contours/rtstruct_small.dcm"),
+                pString("roi", "", "ROI number or name; empty = the first ROI with CLOSED_PLANAR contours"),
+                validateParam()};
+    i.outputs = {{"contours", DataKind::Contours, false, "the ROI's slices sorted by z (mm)"}};
+    i.counters = kContourCounters;
+    i.counters.push_back({"skipped_items", "contour items of the chosen ROI that are not CLOSED_PLANAR (skipped)"});
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    std::vector<std::string> notes;
+    size_t skipped = 0;
+    ContourStack s = readRtStruct(ctx.params().getString("path"), ctx.params().getString("roi"), &notes, &skipped);
+    for (const auto& n : notes) ctx.warn(n);
+    ctx.counter("skipped_items", double(skipped));
+    reportStack(ctx, std::move(s));
+  }
+};
+VOXLAB_REGISTER_STAGE(RtStructSource);
+
+}  // namespace
+}  // namespace voxlab
