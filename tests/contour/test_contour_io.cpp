@@ -319,6 +319,35 @@ TEST(ContourRtStruct, ReadsTheSmallStructureSet) {
   EXPECT_EQ(formatContours(byNumber), formatContours(s));
 }
 
+TEST(ContourRtStruct, ReadsTheSameWithAFileMetaHeader) {
+  REQUIRE_RTSTRUCT(path);
+  // Preamble, "DICM" and a minimal explicit-VR meta group naming implicit VR little endian (the
+  // bare file's encoding), then the original dataset.
+  auto element = [](uint16_t elem, const char* vr, const std::string& value) {
+    std::string v = value;
+    if (v.size() % 2) v.push_back('\0');
+    std::string e;
+    iotest::putValue<uint16_t>(e, 0x0002, false);
+    iotest::putValue<uint16_t>(e, elem, false);
+    e += vr;
+    if (std::string(vr) == "OB") {
+      iotest::putValue<uint16_t>(e, 0, false);
+      iotest::putValue<uint32_t>(e, uint32_t(v.size()), false);
+    } else {
+      iotest::putValue<uint16_t>(e, uint16_t(v.size()), false);
+    }
+    return e + v;
+  };
+  std::string meta = element(0x0001, "OB", std::string("\0\1", 2)) + element(0x0002, "UI", "1.2.840.10008.5.1.4.1.1.481.3") +
+                     element(0x0003, "UI", "1.2.3.4") + element(0x0010, "UI", "1.2.840.10008.1.2");
+  std::string len;
+  iotest::putValue<uint32_t>(len, uint32_t(meta.size()), false);
+  const std::string bytes = std::string(128, '\0') + "DICM" + element(0x0000, "UL", len) + meta + iotest::readAll(path);
+  TempDir tmp;
+  iotest::writeBytes(tmp.file("with_meta.dcm"), bytes);
+  EXPECT_EQ(formatContours(readRtStruct(tmp.file("with_meta.dcm"), "", nullptr)), formatContours(readRtStruct(path, "", nullptr)));
+}
+
 TEST(ContourRtStruct, PointRoiIsSkippedWithANote) {
   REQUIRE_RTSTRUCT(path);
   std::vector<std::string> notes;
