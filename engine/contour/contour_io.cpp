@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -44,8 +45,11 @@ std::string_view trim(std::string_view s) {
 }
 
 bool parseNumber(std::string_view s, double& v) {
-  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
+  // An optional sign, then a digit or '.': no "inf"/"nan" words, no "+-1".
+  const bool plus = !s.empty() && s[0] == '+';
+  if (plus) s.remove_prefix(1);
+  const size_t d = !plus && !s.empty() && s[0] == '-' ? 1 : 0;
+  if (d >= s.size() || !(std::isdigit(static_cast<unsigned char>(s[d])) || s[d] == '.')) return false;
   auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
   return ec == std::errc() && p == s.data() + s.size() && std::isfinite(v);
 }

@@ -43,11 +43,15 @@ import argparse
 import csv
 import math
 import os
+import re
 import statistics
 import sys
 import time
 
 import vtk
+
+# The C++ reader's numbers (std::from_chars, general format, optional sign).
+NUMBER = re.compile(r"[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?")
 
 
 class ContourError(Exception):
@@ -78,11 +82,8 @@ def parse_contours(path):
         return out
 
     def number(tok, line, col, what):
-        try:
-            v = float(tok)
-        except ValueError:
-            v = math.nan
-        if not math.isfinite(v) or tok.lower() in ("inf", "nan"):
+        v = float(tok) if NUMBER.fullmatch(tok) else math.nan
+        if not math.isfinite(v):
             fail(line, col, f"expected a number ({what}), found '{tok}'")
         return v
 

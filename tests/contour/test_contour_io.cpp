@@ -149,6 +149,9 @@ TEST(ContourFile, EveryErrorIsLocated) {
   EXPECT_INPUT_ERROR(parseContours(h + "slice\n", "e"), "e:2:6: expected the slice's z after 'slice'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 1O\n", "e"), "e:2:7: expected a number (the slice's z), found '1O'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice nan\n", "e"), "e:2:7: expected a number (the slice's z), found 'nan'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice +-1\n", "e"), "e:2:7: expected a number (the slice's z), found '+-1'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice -inf\n", "e"), "e:2:7: expected a number (the slice's z), found '-inf'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice 1e\n", "e"), "e:2:7: expected a number (the slice's z), found '1e'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 1 2\n", "e"), "e:2:9: expected end of line after the slice's z, found '2'");
   EXPECT_INPUT_ERROR(parseContours(h + "contour\n", "e"), "e:2:1: expected 'slice <z>' before the first 'contour'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 0\n1 2\n", "e"),
