@@ -226,6 +226,45 @@ const Vec2d& nextDistinct(const Contour& c, size_t i) {
   return p[i];
 }
 
+const Vec2d& prevDistinct(const Contour& c, size_t i) {
+  const auto& p = c.points;
+  const size_t n = p.size();
+  for (size_t k = 1; k < n; ++k) {
+    const Vec2d& q = p[(i + n - k) % n];
+    if (q.x != p[i].x || q.y != p[i].y) return q;
+  }
+  return p[i];
+}
+
+/// A visit of a contour to a point: the first of a run of equal consecutive points.
+struct Visit {
+  double x, y;
+  int contour, index;
+};
+
+/// True when two visits to the same point cross there: their four rays (to the previous and
+/// next distinct points) are all different and alternate around the point. Coinciding rays
+/// (a keyhole's channel, a shared edge) count as touching.
+bool crossAtVertex(const ContourSlice& s, const Visit& a, const Visit& b) {
+  const Contour& ca = s.contours[size_t(a.contour)];
+  const Contour& cb = s.contours[size_t(b.contour)];
+  const Vec2d p{a.x, a.y};
+  const Vec2d r[4] = {prevDistinct(ca, size_t(a.index)), nextDistinct(ca, size_t(a.index)), prevDistinct(cb, size_t(b.index)),
+                      nextDistinct(cb, size_t(b.index))};
+  double ang[4];
+  for (int i = 0; i < 4; ++i) ang[i] = std::atan2(r[i].y - p.y, r[i].x - p.x);
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      if (std::abs(ang[i] - ang[j]) < 1e-9 || std::abs(std::abs(ang[i] - ang[j]) - 2 * M_PI) < 1e-9) return false;
+  // b's rays separate a's two rays iff exactly one of b's rays lies in the angular interval
+  // going counter-clockwise from a's first ray to its second.
+  auto inside = [&](double t) {
+    const double lo = ang[0], span = std::fmod(ang[1] - lo + 4 * M_PI, 2 * M_PI);
+    return std::fmod(t - lo + 4 * M_PI, 2 * M_PI) < span;
+  };
+  return inside(ang[2]) != inside(ang[3]);
+}
+
 }  // namespace
 
 ContourStack parseContours(const std::string& text, const std::string& path) { return Parser(path).parse(text); }
@@ -291,6 +330,7 @@ void writeContourFile(const ContourStack& stack, const std::string& path) {
 void validateContours(const ContourStack& stack) {
   std::vector<Edge> edges;
   std::vector<size_t> active;
+  std::vector<Visit> visits;
   for (size_t si = 0; si < stack.slices.size(); ++si) {
     const ContourSlice& s = stack.slices[si];
     const std::string where = fmt::format("slice {} (z = {})", si, s.z);
@@ -369,6 +409,38 @@ void validateContours(const ContourStack& stack) {
       }
       active.resize(keep);
       active.push_back(ei);
+    }
+    // Crossings through a point that two visits share exactly (not seen by the edge tests,
+    // whose orientations are 0 there): group the visits by coordinates.
+    visits.clear();
+    for (size_t ci = 0; ci < s.contours.size(); ++ci) {
+      const auto& p = s.contours[ci].points;
+      for (size_t i = 0; i < p.size(); ++i) {
+        const Vec2d& q = p[(i + p.size() - 1) % p.size()];
+        if (q.x == p[i].x && q.y == p[i].y) continue;
+        visits.push_back({p[i].x + 0.0, p[i].y + 0.0, int(ci), int(i)});  // + 0.0: -0 == +0
+      }
+    }
+    std::sort(visits.begin(), visits.end(), [](const Visit& a, const Visit& b) {
+      return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.contour != b.contour ? a.contour < b.contour : a.index < b.index;
+    });
+    for (size_t i = 0; i < visits.size();) {
+      size_t j = i + 1;
+      while (j < visits.size() && visits[j].x == visits[i].x && visits[j].y == visits[i].y) ++j;
+      for (size_t a = i; a < j; ++a)
+        for (size_t b = a + 1; b < j; ++b) {
+          const Visit& va = visits[a];
+          const Visit& vb = visits[b];
+          if (!crossAtVertex(s, va, vb)) continue;
+          const Contour& ca = s.contours[size_t(va.contour)];
+          if (va.contour == vb.contour)
+            fail(fmt::format("{} crosses itself: its points {} and {} coincide at ({}, {}) and cross there",
+                             contourRef(ca, va.contour), va.index, vb.index, va.x, va.y));
+          fail(fmt::format("{} and {} cross at ({}, {}) (at a shared point; contours of one slice may nest or touch but not "
+                           "cross)",
+                           contourRef(ca, va.contour), contourRef(s.contours[size_t(vb.contour)], vb.contour), va.x, va.y));
+        }
+      i = j;
     }
     if (zeroArea >= 0)
       fail(contourRef(s.contours[size_t(zeroArea)], zeroArea) + " has zero area (its points are collinear)");

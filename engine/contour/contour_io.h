@@ -32,10 +32,13 @@ std::string formatContours(const ContourStack& stack);
 
 /// @brief The thesis's input requirement (§6.9). Throws InputError naming the slice (index and
 /// z) and the contour (index and name) for: an open contour; fewer than 3 distinct points; zero
-/// area; a contour crossing itself (a proper transversal crossing of two of its edges); two
-/// contours of one slice that cross. Touching (a shared point, a vertex on an edge) and
-/// keyholes (two collinear edges overlapping in opposite directions) are accepted. Per slice a
-/// sort-and-sweep over the edges' x intervals: O(n log n + overlapping pairs).
+/// area; a contour crossing itself or two contours of one slice crossing each other. A crossing
+/// is transversal: two edges crossing at interior points, a vertex inside another edge with its
+/// neighbours on opposite sides, or two passes through one exact point whose four directions
+/// alternate. Touching (a shared point or edge, a vertex on an edge) and keyholes (two collinear
+/// edges overlapping in opposite directions) are accepted; so is a crossing that runs along a
+/// collinear overlap before leaving on the other side (not detected). Per slice a sort-and-sweep
+/// over the edges' x intervals plus a sort of the vertices: O(n log n + overlapping pairs).
 void validateContours(const ContourStack& stack);
 
 }  // namespace voxlab

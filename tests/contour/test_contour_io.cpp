@@ -187,6 +187,21 @@ TEST(ContourValidate, FigureEightIsRejectedNamingSliceAndContour) {
             "reconstruction needs closed, non-self-intersecting contours, §6.9)");
 }
 
+TEST(ContourValidate, CrossingsThroughASharedPointAreRejected) {
+  // A figure eight whose crossing is a point it passes through twice.
+  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 1}, {2, 2}, {2, 0}, {1, 1}, {0, 2}}, "eight")})),
+            "slice 0 (z = 2.5): contour 0 'eight' crosses itself: its points 1 and 4 coincide at (1, 1) and cross there (the "
+            "reconstruction needs closed, non-self-intersecting contours, §6.9)");
+  // A square and a contour through two of its corners (inside along the diagonal): they cross
+  // only at shared vertices.
+  const Contour square = poly({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, "square");
+  EXPECT_EQ(validationError(oneSlice({square, poly({{3, -1}, {2, 0}, {1, 1}, {0, 2}, {-1, 3}, {-1, -1}}, "diagonal")})),
+            "slice 0 (z = 2.5): contour 0 'square' and contour 1 'diagonal' cross at (0, 2) (at a shared point; contours of "
+            "one slice may nest or touch but not cross) (the reconstruction needs closed, non-self-intersecting contours, §6.9)");
+  // Touching a corner from outside is fine.
+  EXPECT_EQ(validationError(oneSlice({square, poly({{3, -1}, {2, 0}, {3, 1}}, "wedge")})), "");
+}
+
 TEST(ContourValidate, CrossingContoursAreRejected) {
   ContourStack s = oneSlice({circle(0, 0, 5, 32, "a"), circle(6, 0, 5, 32, "b")}, -1);
   const std::string e = validationError(s);
