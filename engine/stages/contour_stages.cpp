@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "contour/contour_io.h"
 #include "contour/field.h"
 #include "contour/phantoms.h"
 #include "contour/slice_mesh.h"
@@ -35,7 +36,8 @@ class SliceMeshStage : public Stage {
             "reconstruction. An open cut (a mesh with holes) or a non-manifold one is an error naming the plane.";
     i.thesis = "§6.9 input, §6.13";
     i.params = {pDouble("spacing", 2.5, 1e-9, 1e9, "world units", "distance between the cutting planes"),
-                pDoubleOpt("first", -1e12, 1e12, "world units", "z of one plane; unset = centred on the mesh's z range")};
+                pDoubleOpt("first", -1e12, 1e12, "world units", "z of one plane; unset = centred on the mesh's z range"),
+                pString("save_path", "", "also write the stack to this .contours file (atomic; empty: do not write)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "closed mesh to cut"}};
     i.outputs = {{"contours", DataKind::Contours, false, "one slice per plane that cuts the mesh"}};
     i.counters = kStackCounters;
@@ -48,6 +50,7 @@ class SliceMeshStage : public Stage {
     ContourStack st = contour::sliceMesh(ctx.mesh(), p.getDouble("spacing"), p.has("first"),
                                          p.has("first") ? p.getDouble("first") : 0.0, &dropped);
     ctx.counter("dropped_loops", double(dropped));
+    if (!p.getString("save_path").empty()) writeContourFile(st, p.getString("save_path"));
     reportStack(ctx, std::move(st), {{"spacing", p.getDouble("spacing")}});
   }
 };

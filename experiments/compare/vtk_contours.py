@@ -166,6 +166,12 @@ def slice_numbers(zs):
     return zs[0], dz, ks
 
 
+# The filter's scan conversion loses contours whose vertices lie exactly on its grid rows (points
+# cut from a mesh on a grid often do: it then returns no triangles at all). Every point is moved by
+# this fraction of a grid step in x and y before the filter and moved back afterwards.
+JITTER = 1.0 / 1024
+
+
 def build_polydata(slices, spacing):
     """Closed polygons in filter coordinates (x / S, y / S, slice number), lowest z first."""
     zmin, dz, ks = slice_numbers([z for z, _ in slices])
@@ -176,7 +182,7 @@ def build_polydata(slices, spacing):
                 raise ContourError(f"contour '{label}' at z = {z} is open (the filter needs closed contours)")
             polys.InsertNextCell(len(p))
             for x, y in p:
-                polys.InsertCellPoint(pts.InsertNextPoint(x / spacing, y / spacing, float(k)))
+                polys.InsertCellPoint(pts.InsertNextPoint(x / spacing + JITTER, y / spacing + JITTER, float(k)))
     # The filter's grid spans int(xmax - xmin + 2) columns from xmin - 0.5: with non-integer
     # bounds the last column can fall inside the outermost contour and cut the surface open.
     # Two vertex cells (not read as contours, but counted in the bounds) pad the bounds to
@@ -222,7 +228,7 @@ def reconstruct(pd, zmin, dz, nslices, spacing):
     p = out.GetPoints()
     for i in range(p.GetNumberOfPoints()):
         x, y, z = p.GetPoint(i)
-        p.SetPoint(i, x * spacing, y * spacing, zmin + z * dz)
+        p.SetPoint(i, (x - JITTER) * spacing, (y - JITTER) * spacing, zmin + z * dz)
     # Orient outward: positive signed volume.
     tri = vtk.vtkTriangleFilter()
     tri.SetInputData(out)
