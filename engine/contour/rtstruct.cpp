@@ -162,7 +162,9 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
       stack.slices.push_back(std::move(s));
     }
   }
-  if (stack.slices.empty()) throw InputError(path + ": " + label(*chosen) + " has no CLOSED_PLANAR contours");
+  if (stack.slices.empty())
+    throw InputError(fmt::format("{}: {} has no CLOSED_PLANAR contours ({} of its {} contour items skipped: {} POINT, {} OPEN_PLANAR)",
+                                 path, label(*chosen), skipped, n, countType(cs, "POINT"), countType(cs, "OPEN_PLANAR")));
   stack.normalise();
   if (skipped_items) *skipped_items = skipped;
   return stack;
