@@ -62,7 +62,32 @@ tables:
       - {header: "volume ms", column: field_$.volume_ms}
       - {header: "triangles", column: $.triangles}
     notes: |
-      (notes pending)
+      Every phantom is cut every 2.5 units (planes centred on its height) and rebuilt on a 1-unit grid; the
+      ground truth is the solid it was cut from (analytic phantoms as marching cubes of the exact field at
+      0.25 units, vertex error ~1e-3; the shared meshes as given, scaled to about 40 units). Distances in
+      world units, both directions, by exact Embree point queries; Dice on a 0.25-unit voxel grid.
+      `voxlab run configs/thesis/contour_phantoms.yaml` regenerates the table.
+      
+      - The thesis's method (signed distance, linear between slices, dome caps) meets the issue's goals on
+        the sphere: mean 0.063, HD95 0.18, max 0.33 (0.13 x spacing), Dice 0.995, volume error -0.93 %
+        (CI asserts all five). Every analytic phantom is watertight with the right genus, including the
+        torus whose slices have holes (z axis) and the one whose slices branch 2 <-> 1 (x axis).
+      - Contour fidelity holds (§6.7): the surface cut at an input plane lies within 0.02-0.05 units of
+        the input contour on the smooth phantoms; the decision function (eq. 6.2) is off by up to half a
+        cell (0.5), and its surfaces are blocky: mean errors 2-4x those of the distance field. On torus_z
+        (six slices only, the error dominated by the caps) the decision function's mean is slightly lower
+        (0.26 vs 0.28): its flat half-gap cap happens to lie nearer the tube's top than the dome.
+      - Linear interpolation between slices cuts corners: every reconstruction is smaller than the solid
+        (volume error -0.9 % on the sphere, -7 % on torus_z, up to -15 % on the coarse 3-torus). Monotone
+        cubic interpolation with 4 planes per gap (beyond the thesis) halves the mean error on the smooth
+        phantoms and the volume error on most, at about the same field time.
+      - Where it fails: a thin feature between two planes is lost or shortened. The caps of the two
+        merging spheres and the ellipsoid reach 1.0-1.2 units (0.4-0.5 x spacing) from the solid; the
+        femur (x 40) loses its two small tunnels (genus 2 -> 0: they are narrower than the slice spacing);
+        the cow's legs and horns lie along the planes, so its error reaches 4.4 and the contour fidelity
+        11.8 (contours smaller than a grid cell vanish); the 3-torus keeps its genus 3.
+      - Against VTK's vtkVoxelContoursToSurfaceFilter on the same stacks and grid
+        (results/compare/contour_vtk/contour_vtk.md): our mean distance is lower on every phantom.
     rows:
       - {label: "sphere r 20 (genus 0) · thesis (distance, linear)", where: {dataset: sphere}, step: lin}
       - {label: "sphere r 20 (genus 0) · decision function (eq. 6.2)", where: {dataset: sphere}, step: dec}

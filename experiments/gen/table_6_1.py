@@ -40,6 +40,8 @@ steps:
   - {stage: contour.field, label: naive, params: {grid: [50, 50], extent: [0, 0, 200, 200], narrow_band: false, sectors: 0, vdb: false}}
   - {stage: contour.field, label: field, params: {grid: [50, 50], extent: [0, 0, 200, 200]}}
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}, inputs: {volume: field}}
+  - {stage: contour.field, label: field_open, params: {grid: [50, 50], extent: [0, 0, 200, 200], caps: none, vdb: false}}
+  - {stage: iso.marching_cubes, label: mc_open, params: {threshold: 0}, inputs: {volume: field_open}}
   - {stage: metric.mesh_topology, label: topo, inputs: {mesh: mc}}
   - {stage: metric.contour_fidelity, label: fid, inputs: {mesh: mc, contours: dataset}}
   - {stage: metric.mesh_render, label: img, inputs: {mesh: mc}, params: {view: [-70, 0, 30], width: 300, height: 300, zoom: 1.2}}
@@ -51,6 +53,8 @@ sweep:
     L.append("    naive.extent: &extent [" + ", ".join(f"[0, 0, {c[3]}, {c[3]}]" for c in CASES) + "]")
     L.append("    field.grid: *grid")
     L.append("    field.extent: *extent")
+    L.append("    field_open.grid: *grid")
+    L.append("    field_open.extent: *extent")
     L.append("""
 repeats: 5
 warmups: 1
@@ -71,7 +75,8 @@ tables:
     rows:""")
     for name, label, fig, res, grid, ns, tri, vol, surf in CASES:
         pre = f"{fig} {label} ({res}x{res}, {ns} slices, grid {grid}x{grid})"
-        L.append(f"      - {{label: \"{pre} · triangles\", where: {{dataset: {name}}}, column: mc.triangles, published: {tri}}}")
+        L.append(f"      - {{label: \"{pre} · triangles, open ends\", where: {{dataset: {name}}}, column: mc_open.triangles, published: {tri}}}")
+        L.append(f"      - {{label: \"{pre} · triangles, closed by caps\", where: {{dataset: {name}}}, column: mc.triangles}}")
         L.append(f"      - {{label: \"{pre} · volume construction s\", where: {{dataset: {name}}}, column: field.volume_ms, published: {vol}, scale: 0.001}}")
         L.append(f"      - {{label: \"{pre} · surface construction s\", where: {{dataset: {name}}}, column: mc.extract_ms, published: {surf}, scale: 0.001}}")
     L.append("""  - name: table_6_1_counters
