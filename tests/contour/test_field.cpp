@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include <tbb/task_arena.h>
@@ -13,6 +14,7 @@
 #include "contour/phantoms.h"
 #include "contour/slice_mesh.h"
 #include "core/error.h"
+#include "io/vdb_io.h"
 #include "isosurface/marching_cubes.h"
 #include "metrics/embree_render.h"
 #include "metrics/mesh_distance.h"
@@ -269,4 +271,30 @@ TEST(ContourPhantoms, SphereReconstructionMeetsTheAccuracyGoals) {
   EXPECT_GE(ov.dice, 0.99);
   EXPECT_LE(std::fabs(meshVolume(rec) / meshVolume(truth) - 1), 0.01);
   EXPECT_NEAR(meshVolume(truth), ph.exact_volume, 0.002 * ph.exact_volume);
+}
+
+TEST(ContourField, SparseGridHoldsTheBandAndSavesToVdb) {
+  SyntheticCase c = syntheticCase("1to4");
+  FieldOptions o = gridOpts(c);
+  const std::string path = (std::filesystem::temp_directory_path() / "voxlab_contour_field.vdb").string();
+  o.vdb_path = path;
+  FieldStats st;
+  Volume<float> v = buildField(c.stack, o, &st);
+  EXPECT_GT(st.vdb_active_voxels, 0u);
+  EXPECT_LT(st.vdb_active_voxels, st.grid_points / 2);  // sparse: only the band is active
+  Volume<float> back = io::readVdb(path);  // covers the active voxels' bounding box
+  Vec3 o0 = back.origin();
+  for (int64_t k = 0; k < back.nz(); ++k)
+    for (int64_t j = 0; j < back.ny(); ++j)
+      for (int64_t i = 0; i < back.nx(); ++i) {
+        Vec3 ijk = v.worldToIndex(back.indexToWorld(Vec3(double(i), double(j), double(k))));
+        ASSERT_NEAR(ijk.x, std::round(ijk.x), 1e-6);
+        float a = v.at(int64_t(std::llround(ijk.x)), int64_t(std::llround(ijk.y)), int64_t(std::llround(ijk.z)));
+        ASSERT_EQ(a, back.at(i, j, k)) << "at " << o0;
+      }
+  std::filesystem::remove(path);
+  // Without the grid the dense field is the same wherever the tiler looks.
+  FieldOptions d = gridOpts(c);
+  d.vdb = false;
+  expectSameMesh(isosurface::marchingCubes(v, 0.0), isosurface::marchingCubes(buildField(c.stack, d), 0.0));
 }
