@@ -13,6 +13,7 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
   const std::vector<std::string> expected = {
       "iso.chain_of_cubes",  "iso.fast",           "iso.index",            "iso.marching_cubes",
       "iso.marching_tetrahedra", "iso.mc33",  "iso.octree",     "metric.image",       "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
+      "soft.droplets",       "soft.field",         "soft.particles",
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",
       "source.mesh",         "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
       "source.sphere",       "source.torus",       "source.vdb",         "vr.adaptive",        "vr.depth_cue",

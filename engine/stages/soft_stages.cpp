@@ -1,0 +1,332 @@
+// soft.* stages (thesis §5.2–5.3): soft-object fields from a list of primitives, the merging
+// droplets and the particle-system explosion. Each outputs a float volume with its analytic
+// field (so metric.mesh_vs_analytic measures extracted surfaces against the exact field).
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "core/error.h"
+#include "core/stage.h"
+#include "soft/scenes.h"
+#include "soft/soft_field.h"
+
+namespace voxlab {
+namespace {
+
+using soft::Primitive;
+using soft::PrimitiveKind;
+
+std::vector<ParamSpec> coefficientParams() {
+  return {pDouble("coef_a", -4.0 / 9.0, -1e6, 1e6, "", "Wyvill's a (r^6/R^6 term); the thesis's -0.444..."),
+          pDouble("coef_b", 17.0 / 9.0, -1e6, 1e6, "", "Wyvill's b (r^4/R^4 term); the thesis's 1.888..."),
+          pDouble("coef_c", -22.0 / 9.0, -1e6, 1e6, "",
+                  "Wyvill's c (r^2/R^2 term); the thesis prints 2.444... without the sign C(R) = 0 needs"),
+          pBool("verify", true, "also evaluate every primitive at every voxel (all pairs) and report the largest "
+                                "difference from the finite-radius sampling (direct_max_abs_diff) and its time")};
+}
+
+soft::SoftCoefficients coefficientsOf(const Params& p) {
+  return {p.getDouble("coef_a"), p.getDouble("coef_b"), p.getDouble("coef_c")};
+}
+
+const std::vector<ColumnSpec> kFieldCounters = {
+    {"voxels", "number of voxels"},
+    {"volume_bytes", "bytes of the dense volume in memory"},
+    {"primitives", "primitives in the field"},
+    {"primitive_evaluations", "(voxel, primitive) contributions computed (soft objects only within R)"},
+    {"all_pairs_evaluations", "voxels x primitives: the cost without the finite radius"},
+    {"evaluations_saved", "all_pairs_evaluations - primitive_evaluations"},
+    {"box_voxels", "voxels of the soft objects' bounding boxes (distance tests)"},
+};
+const std::vector<ColumnSpec> kFieldMetrics = {
+    {"value_min", "smallest voxel value"},
+    {"value_max", "largest voxel value"},
+    {"saved_fraction", "evaluations_saved / all_pairs_evaluations"},
+    {"direct_max_abs_diff", "largest |sampled - direct evaluation| over the voxels (verify: true; 0 expected)"},
+};
+
+StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::vector<ParamSpec> params) {
+  StageInfo i;
+  i.name = std::move(name);
+  i.doc = std::move(doc);
+  i.thesis = std::move(thesis);
+  i.params = std::move(params);
+  for (auto& c : coefficientParams()) i.params.push_back(c);
+  i.outputs = {{"volume", DataKind::Volume, false, "the sampled field (float), with its analytic field"}};
+  i.timings = {{"field_ms", "finite-radius sampling of the field"},
+               {"direct_ms", "all-pairs direct evaluation (verify: true)"}};
+  i.counters = kFieldCounters;
+  i.metrics = kFieldMetrics;
+  return i;
+}
+
+/// Samples the field, reports the shared columns and outputs the volume with its field.
+void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f, int64_t nx, int64_t ny, int64_t nz,
+                     Vec3 spacing, Vec3 origin) {
+  soft::SampleStats st;
+  Timer t;
+  Volume<float> vol = soft::sampleSoftField(*f, nx, ny, nz, spacing, origin, &st);
+  ctx.timing("field_ms", t.ms());
+  if (ctx.params().getBool("verify")) {
+    Timer td;
+    Volume<float> ref = soft::sampleDirect(*f, nx, ny, nz, spacing, origin);
+    ctx.timing("direct_ms", td.ms());
+    double mx = 0;
+    for (size_t i = 0; i < ref.values().size(); ++i)
+      mx = std::max(mx, std::fabs(double(ref.values()[i]) - double(vol.values()[i])));
+    ctx.metric("direct_max_abs_diff", mx);
+  }
+  ctx.counter("voxels", double(st.voxels));
+  ctx.counter("volume_bytes", double(st.voxels * sizeof(float)));
+  ctx.counter("primitives", double(f->primitives().size()));
+  ctx.counter("primitive_evaluations", double(st.primitive_evaluations));
+  ctx.counter("all_pairs_evaluations", double(st.all_pairs));
+  ctx.counter("evaluations_saved", double(st.all_pairs - st.primitive_evaluations));
+  ctx.counter("box_voxels", double(st.box_voxels));
+  ctx.metric("saved_fraction", st.all_pairs ? double(st.all_pairs - st.primitive_evaluations) / double(st.all_pairs) : 0);
+  auto [lo, hi] = std::minmax_element(vol.values().begin(), vol.values().end());
+  ctx.metric("value_min", *lo);
+  ctx.metric("value_max", *hi);
+  ctx.outputVolume("volume", AnyVolume(std::move(vol)), std::move(f));
+}
+
+std::array<int64_t, 3> dimsOf3(const Params& p) {
+  auto d = p.getIntList("dims");
+  if (d.size() != 3) throw InputError("dims: expected three sizes nx, ny, nz");
+  return {d[0], d[1], d[2]};
+}
+
+Vec3 positiveSpacing(const Params& p) {
+  Vec3 s = p.getVec3("spacing");
+  if (!(s.x > 0 && s.y > 0 && s.z > 0)) throw InputError("spacing: must be positive in every axis");
+  return s;
+}
+
+// --- soft.field ---------------------------------------------------------------------------
+
+/// A per-primitive list: empty = the default for all, one value = the same for all, or n.
+std::vector<double> perPrimitive(const Params& p, const std::string& name, size_t n, double def) {
+  auto v = p.getDoubleList(name);
+  if (v.empty()) return std::vector<double>(n, def);
+  if (v.size() == 1) return std::vector<double>(n, v[0]);
+  if (v.size() != n)
+    throw InputError(name + ": expected 1 or " + std::to_string(n) + " values (one per centre), got " +
+                     std::to_string(v.size()));
+  return v;
+}
+
+class SoftFieldStage : public Stage {
+ public:
+  static StageInfo info() {
+    return fieldInfo(
+        "soft.field",
+        "Field of a list of primitives sampled at the voxel centres: Blinn's blobs b exp(-a r) (eq. 5.1; "
+        "blob_exponent: squared gives Blinn's Gaussian b exp(-a r^2)), Wyvill et al.'s soft objects b C(r) with "
+        "radius of influence R, and superquadrics b exp(-a r_sq) with Barr's inside-outside function of exponents "
+        "e1, e2. Soft objects are evaluated only at the voxels within R (the finite-radius saving, counted against "
+        "all pairs); blobs and superquadrics everywhere. Lists hold one value per primitive, one value for all, or "
+        "nothing for the default.",
+        "§5.2.1",
+        {pIntList("dims", {64, 64, 64}, 1, 1e5, "voxels", "nx, ny, nz"),
+         pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing"),
+         pVec3("origin", {0, 0, 0}, "world units", "world position of voxel (0, 0, 0)"),
+         pDoubleList("centres", {20, 32, 32, 44, 32, 32}, "world units", "x, y, z of each primitive, flattened"),
+         pStringList("kinds", {"soft"}, "per primitive: blob, soft or superquadric"),
+         pDoubleList("strengths", {}, "", "b per primitive (default 1)"),
+         pDoubleList("decays", {}, "1/world units", "a per blob / superquadric (default 0.1)"),
+         pDoubleList("radii", {}, "world units", "R per soft object (default 20)"),
+         pDoubleList("exponents", {}, "", "e1, e2 per superquadric, flattened (default 1, 1); or one pair for all"),
+         pEnum("blob_exponent", "distance", {"distance", "squared"},
+               "Blinn blobs: exp(-a r) as eq. 5.1 prints it, or Blinn's Gaussian exp(-a r^2)")});
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    auto c = p.getDoubleList("centres");
+    if (c.empty() || c.size() % 3) throw InputError("centres: expected x, y, z triples (at least one)");
+    const size_t n = c.size() / 3;
+    auto kinds = p.getStringList("kinds");
+    if (kinds.size() != 1 && kinds.size() != n)
+      throw InputError("kinds: expected 1 or " + std::to_string(n) + " kinds (one per centre), got " +
+                       std::to_string(kinds.size()));
+    auto b = perPrimitive(p, "strengths", n, 1.0);
+    auto a = perPrimitive(p, "decays", n, 0.1);
+    auto R = perPrimitive(p, "radii", n, 20.0);
+    auto e = p.getDoubleList("exponents");
+    if (!e.empty() && e.size() != 2 && e.size() != 2 * n)
+      throw InputError("exponents: expected an e1, e2 pair for all or one per centre (" + std::to_string(2 * n) +
+                       " values), got " + std::to_string(e.size()));
+    std::vector<Primitive> prims(n);
+    for (size_t i = 0; i < n; ++i) {
+      Primitive& q = prims[i];
+      q.kind = soft::parsePrimitiveKind(kinds.size() == 1 ? kinds[0] : kinds[i]);
+      q.centre = {c[3 * i], c[3 * i + 1], c[3 * i + 2]};
+      q.strength = b[i];
+      q.decay = a[i];
+      q.radius = R[i];
+      if (e.size() == 2) { q.e1 = e[0]; q.e2 = e[1]; }
+      if (e.size() == 2 * n) { q.e1 = e[2 * i]; q.e2 = e[2 * i + 1]; }
+    }
+    auto f = std::make_shared<const soft::SoftField>(
+        std::move(prims), coefficientsOf(p),
+        p.getString("blob_exponent") == "squared" ? soft::BlobDistance::Squared : soft::BlobDistance::Distance);
+    auto d = dimsOf3(p);
+    sampleAndReport(ctx, f, d[0], d[1], d[2], positiveSpacing(p), p.getVec3("origin"));
+  }
+};
+VOXLAB_REGISTER_STAGE(SoftFieldStage);
+
+// --- soft.droplets ------------------------------------------------------------------------
+
+class DropletsStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i = fieldInfo(
+        "soft.droplets",
+        "The two merging water droplets of §5.3.2: two Wyvill soft objects (R = 30) in a 40^3 field, their "
+        "surfaces at tau = 0.5 first 10 voxels apart, centres closing linearly to coincide at the last of 100 "
+        "frames; 'frame' selects the frame. The world spacing (default 2.5) is ours: at unit spacing two "
+        "droplets of radius R/2 = 15 voxels do not fit 10 voxels apart in 40 voxels.",
+        "§5.3.2",
+        {pInt("size", 40, 2, 4096, "voxels", "voxels per axis of the cubic field"),
+         pDouble("spacing", 2.5, 1e-6, 1e6, "world units", "world units per voxel"),
+         pDouble("radius", 30, 1e-6, 1e6, "world units", "radius of influence R of both droplets"),
+         pDouble("tau", 0.5, 1e-9, 1 - 1e-9, "", "iso-value the droplets are placed for (their isolated radius)"),
+         pDouble("gap", 10, 0, 1e6, "voxels", "gap between the isolated droplets' surfaces at frame 0"),
+         pInt("frames", 100, 2, 1e6, "", "frames of the animation"),
+         pInt("frame", 0, 0, 1e6, "", "the frame to sample, 0 ... frames - 1")});
+    i.metrics.push_back({"separation_world", "distance between the droplet centres"});
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    soft::DropletSpec s;
+    s.n = p.getInt("size");
+    s.spacing = p.getDouble("spacing");
+    s.radius = p.getDouble("radius");
+    s.tau = p.getDouble("tau");
+    s.gap_voxels = p.getDouble("gap");
+    s.frames = int(p.getInt("frames"));
+    s.coef = coefficientsOf(p);
+    const int frame = int(p.getInt("frame"));
+    auto f = std::make_shared<const soft::SoftField>(soft::dropletPrimitives(s, frame), s.coef);
+    ctx.metric("separation_world", soft::dropletSeparation(s, frame));
+    sampleAndReport(ctx, f, s.n, s.n, s.n, {s.spacing, s.spacing, s.spacing}, {0, 0, 0});
+  }
+};
+VOXLAB_REGISTER_STAGE(DropletsStage);
+
+// --- soft.particles -----------------------------------------------------------------------
+
+class ParticlesStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i = fieldInfo(
+        "soft.particles",
+        "The explosion of §5.3.3: the particle system with the thesis's input file (50^3, border 5, 15 "
+        "particles launched from the centre of the base at 30 +/- 10 and 60 +/- 10 degrees, equally spaced in "
+        "azimuth, gravity -9.81, 8 s in 0.05 s steps, velocity retained on a bounce 1.0), exact parabolic "
+        "motion with exact wall impacts, seeded; a blob centred on every particle at 'frame' (t = frame * dt). "
+        "Blob: a Wyvill soft object of radius R (default 10: surface radius 5 = the border at tau = 0.5) or "
+        "a Blinn blob.",
+        "§5.3.3",
+        {pIntList("dims", {50, 50, 50}, 2, 1e5, "voxels", "size of the volume data set"),
+         pDouble("border", 5, 0, 1e6, "voxels", "size of the border: the walls the particles bounce off"),
+         pInt("particles", 15, 1, 1e6, "", "number of particles"),
+         pVec3("position", {0, 0, 5}, "voxels", "initial position: x, y from the centre, z absolute (= border)"),
+         pVec3("position_variation", {0, 0, 0}, "voxels", "initial position variation per axis (+/-, uniform)"),
+         pDouble("velocity", 30, 0, 1e6, "voxels/s", "initial speed"),
+         pDouble("velocity_variation", 10, 0, 1e6, "voxels/s", "initial speed variation (+/-, uniform)"),
+         pDouble("gravity", -9.81, -1e6, 1e6, "voxels/s^2", "acceleration along z"),
+         pDouble("angle", 60, -90, 90, "deg", "launch angle above the horizontal"),
+         pDouble("angle_variation", 10, 0, 90, "deg", "launch angle variation (+/-, uniform)"),
+         pDouble("duration", 8, 0, 1e6, "s", "simulation time"),
+         pDouble("dt", 0.05, 1e-6, 1e6, "s", "time step = frame interval"),
+         pDouble("retention", 1.0, 0, 1, "", "fraction retained after hitting a wall"),
+         pEnum("retention_of", "velocity", {"velocity", "energy"},
+               "what the retention scales: speed (the input file) or kinetic energy (the text); equal at 1.0"),
+         pInt("seed", 1, 0, 4294967295.0, "", "std::mt19937_64 seed of speeds, angles and positions"),
+         pInt("frame", 0, 0, 1e7, "", "frame whose particles carry the blobs, 0 ... duration/dt"),
+         pEnum("primitive", "soft", {"soft", "blob"}, "blob at each particle: Wyvill soft object or Blinn blob"),
+         pDouble("radius", 10, 1e-6, 1e6, "voxels", "R of the soft objects"),
+         pDouble("strength", 1, -1e6, 1e6, "", "b of every blob"),
+         pDouble("decay", 0.1386, 1e-9, 1e6, "1/voxels", "a of the Blinn blobs (default ln 2 / 5: 1/2 at r = 5)"),
+         pEnum("blob_exponent", "distance", {"distance", "squared"}, "Blinn blobs: exp(-a r) or exp(-a r^2)")});
+    i.timings.insert(i.timings.begin(), ColumnSpec{"simulate_ms", "particle simulation up to the frame"});
+    i.counters.push_back({"particles", "particles simulated"});
+    i.counters.push_back({"steps", "time steps of the whole simulation (duration / dt)"});
+    i.counters.push_back({"bounces", "wall impacts from the launch up to this frame"});
+    i.counters.push_back({"bounces_total", "wall impacts over the whole simulation"});
+    i.counters.push_back({"particles_outside", "particles outside the border box at any frame up to this one (0)"});
+    i.metrics.push_back({"time_s", "simulated time of the frame"});
+    i.metrics.push_back({"energy_drift_max", "largest |E - E0| / |E0| of a particle up to this frame (E = v^2/2 - g z)"});
+    i.metrics.push_back({"min_wall_clearance", "smallest distance of a particle to a wall at this frame, voxels"});
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    soft::ParticleSpec s;
+    auto d = dimsOf3(p);
+    s.nx = d[0]; s.ny = d[1]; s.nz = d[2];
+    s.border = p.getDouble("border");
+    s.particles = int(p.getInt("particles"));
+    s.position = p.getVec3("position");
+    s.position_variation = p.getVec3("position_variation");
+    s.velocity = p.getDouble("velocity");
+    s.velocity_variation = p.getDouble("velocity_variation");
+    s.gravity = p.getDouble("gravity");
+    s.angle = p.getDouble("angle");
+    s.angle_variation = p.getDouble("angle_variation");
+    s.duration = p.getDouble("duration");
+    s.dt = p.getDouble("dt");
+    s.retention = p.getDouble("retention");
+    s.retention_is_energy = p.getString("retention_of") == "energy";
+    s.seed = uint64_t(p.getInt("seed"));
+    const int frame = int(p.getInt("frame"));
+    Timer t;
+    soft::ParticleRun run = soft::simulateParticles(s);
+    ctx.timing("simulate_ms", t.ms());
+    if (frame > run.frames)
+      throw InputError("frame: " + std::to_string(frame) + " outside [0, " + std::to_string(run.frames) + "]");
+    double drift = 0;
+    uint64_t outside = 0;
+    for (int f = 0; f <= frame; ++f)
+      for (size_t i = 0; i < run.states[size_t(f)].size(); ++i) {
+        const auto& q = run.states[size_t(f)][i];
+        const double e0 = soft::particleEnergy(run.states[0][i], s.gravity);
+        drift = std::max(drift, std::fabs(soft::particleEnergy(q, s.gravity) - e0) / std::max(std::fabs(e0), 1e-300));
+        bool in = true;
+        for (int a = 0; a < 3; ++a) in &= q.p[a] >= run.lo[a] && q.p[a] <= run.hi[a];
+        outside += in ? 0 : 1;
+      }
+    double clearance = 1e300;
+    std::vector<Primitive> prims;
+    const bool blob = p.getString("primitive") == "blob";
+    for (const auto& q : run.states[size_t(frame)]) {
+      for (int a = 0; a < 3; ++a) clearance = std::min({clearance, q.p[a] - run.lo[a], run.hi[a] - q.p[a]});
+      Primitive pr;
+      pr.kind = blob ? PrimitiveKind::Blob : PrimitiveKind::Soft;
+      pr.centre = q.p;  // voxel coordinates = world (unit spacing, origin 0)
+      pr.strength = p.getDouble("strength");
+      pr.decay = p.getDouble("decay");
+      pr.radius = p.getDouble("radius");
+      prims.push_back(pr);
+    }
+    ctx.counter("particles", double(s.particles));
+    ctx.counter("steps", double(run.frames));
+    ctx.counter("bounces", double(run.bounces[size_t(frame)]));
+    ctx.counter("bounces_total", double(run.bounces.back()));
+    ctx.counter("particles_outside", double(outside));
+    ctx.metric("time_s", double(frame) * s.dt);
+    ctx.metric("energy_drift_max", drift);
+    ctx.metric("min_wall_clearance", clearance);
+    auto f = std::make_shared<const soft::SoftField>(
+        std::move(prims), coefficientsOf(p),
+        p.getString("blob_exponent") == "squared" ? soft::BlobDistance::Squared : soft::BlobDistance::Distance);
+    sampleAndReport(ctx, f, s.nx, s.ny, s.nz, {1, 1, 1}, {0, 0, 0});
+  }
+};
+VOXLAB_REGISTER_STAGE(ParticlesStage);
+
+}  // namespace
+}  // namespace voxlab
