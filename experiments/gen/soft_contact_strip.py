@@ -1,0 +1,46 @@
+#!/usr/bin/env python3
+"""Contact strip of a soft-object image sequence: python3 experiments/gen/soft_contact_strip.py NAME
+tiles every STEP-th frame of results/thesis/NAME/images/ (sorted by sweep point, i.e. by frame)
+into results/thesis/NAME/contact_strip.png with oiiotool (openimageio-tools), COLS frames a row,
+over a white background. Frames, step and columns per sequence are below."""
+import glob
+import os
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.join(HERE, "..", "..")
+# name: (step, columns) -> the strip shows frames 0, step, 2 step, ... (and the last frame)
+LAYOUT = {
+    "soft_droplets": (11, 10),    # frames 0, 11, ..., 99: 10 frames
+    "soft_particles": (8, 10),    # frames 0, 8, ..., 152 and 159: 21 -> 20 + last
+    "soft_blob_params": (1, 3),   # Figure 5.2: R down, tau across
+}
+
+
+def main():
+    name = sys.argv[1] if len(sys.argv) > 1 else "soft_droplets"
+    step, cols = LAYOUT[name]
+    out_dir = os.path.join(ROOT, "results", "thesis", name)
+    frames = sorted(glob.glob(os.path.join(out_dir, "images", "p*_render.png")))
+    if not frames:
+        sys.exit(f"no images in {out_dir}/images: run build/bin/voxlab run configs/thesis/{name}.yaml first")
+    pick = frames[::step]
+    if frames[-1] not in pick:
+        pick.append(frames[-1])
+    cols = min(cols, len(pick))
+    rows = (len(pick) + cols - 1) // cols
+    out = os.path.join(out_dir, "contact_strip.png")
+    # Each frame over white (the renders are RGBA with a transparent background), then a mosaic.
+    args = ["oiiotool"]
+    for f in pick:
+        args += [f, "--ch", "R,G,B,A", "--pattern", "constant:color=1,1,1,1", "{TOP.width}x{TOP.height}", "4",
+                 "--over", "--ch", "R,G,B"]
+    args += ["--mosaic:pad=2", f"{cols}x{rows}", "-o", out]
+    subprocess.run(args, check=True)
+    print("wrote", os.path.relpath(out, ROOT), f"({len(pick)} frames:",
+          ", ".join(os.path.basename(p).split("_")[0] for p in pick) + ")")
+
+
+if __name__ == "__main__":
+    main()
