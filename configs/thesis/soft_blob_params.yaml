@@ -38,7 +38,12 @@ tables:
       - {header: "saved", column: source.saved_fraction}
       - {header: "RMS error (voxels)", column: err.rms_voxels}
     notes: |
-      (notes pending)
+      Figure 5.2 varies R vertically and tau horizontally on the droplets. Here the droplets of
+      soft_droplets at frame 30 (centres 38.3 units apart for R = 30; the placement follows R and tau = 0.5, so
+      a row shows one field cut at three levels). Lower tau and larger R both join the droplets: at R = 24 only
+      tau = 0.3 joins them, at R = 36 all three levels do. The evaluations grow with R^3 (7,416, 14,488, 24,192
+      of 128,000: the finite-radius saving falls from 94 % to 81 %). contact_strip.png is the 3 x 3 figure
+      (rows R = 24, 30, 36; columns tau = 0.3, 0.5, 0.7).
     rows:
       - {label: "R = 24, tau = 0.3", where: {dataset.radius: "24", mc.threshold: "0.3"}, step: mc}
       - {label: "R = 24, tau = 0.5", where: {dataset.radius: "24", mc.threshold: "0.5"}, step: mc}

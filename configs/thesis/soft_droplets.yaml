@@ -44,7 +44,43 @@ tables:
       - {header: "extract ms", column: mc.extract_ms}
       - {header: "render ms", column: render.render_ms}
     notes: |
-      (notes pending)
+      What is the thesis's and what is ours (§5.2.1, §5.3.2):
+      - Field: two Wyvill et al. soft objects, C(r) = a r^6/R^6 + b r^4/R^4 + c r^2/R^2 + 1 inside R, 0 beyond,
+        with a = -4/9, b = 17/9, c = -22/9. The thesis prints a = -0.444*, b = 1.888*, c = 2.444*: the stars mark
+        repeating decimals, and c has lost its minus sign (with +22/9, C(R) = 44/9, not the zero the text says C
+        drops to). The coefficients are parameters (coef_a, coef_b, coef_c) of every soft.* stage.
+      - R = 30, tau = 0.5, a 40^3 field, 100 frames, the surfaces 10 voxels apart at the start, the centres closing
+        linearly until they coincide at the last frame ("finally a sphere"). C(R/2) = 1/2, so an isolated droplet
+        has radius R/2 = 15. At unit voxel spacing that cannot fit (two droplets of 15 voxels, 10 voxels apart, need
+        70 voxels); the thesis does not say which units R is in. We keep R = 30 and tau = 0.5 and give the 40-voxel
+        grid a spacing of 2.5 world units (a 97.5-unit box): droplets of radius 15 units (6 voxels), centres 55
+        apart at frame 0. The spacing is a parameter of soft.droplets.
+      - Rendering: the thesis direct-surface-rendered the field (chapter 4). Here every frame is extracted with
+        iso.marching_cubes and rendered by metric.mesh_render (Embree, Phong headlight, 200 x 200 as in the
+        thesis); a DSR step can be added to the same sweep when chapter 4's stages exist.
+      - Finite radius: a soft object is evaluated only at the voxels within R of its centre. Here that is
+        13,800-14,520 of the 128,000 (voxel, primitive) pairs, 88.7-89.2 % saved (source.evaluations_saved; CI
+        asserts the count equals the voxels within each radius, and that the sampled volume equals the all-pairs
+        direct evaluation bit for bit, source.direct_max_abs_diff = 0).
+      
+      Measured (2 vCPUs shared, medians of 3 repetitions):
+      - Topology: two components up to frame 27, one from frame 28 on. Analytically the surfaces touch when the
+        midpoint value 2 C(D/2) reaches 0.5, i.e. C = 1/4 at D/2 = 0.665 R, D = 39.90 units: between frame 27
+        (D = 40.00) and frame 28 (D = 39.44). The sampled surfaces merge at the same frame. Every frame is closed
+        (no boundary edges).
+      - Accuracy against the exact field (metric.mesh_vs_analytic, Newton projection): RMS vertex distance
+        0.007-0.016 voxels, largest 0.088 voxels at frame 27, just before the neck forms (the saddle is where
+        trilinear samples fit the field worst).
+      - Time per frame: a few milliseconds to a few tens (table below; summary.csv per stage: field about
+        0.1-0.2 ms, 1.5-3x faster than the all-pairs direct evaluation (two primitives whose boxes each cover 27 %
+        of the grid), marching cubes about 0.3 ms, the Embree
+        render most of the rest), against "just over 2 seconds" per 200 x 200 frame on a DEC 3000/400 with field
+        creation and DSR. Medians of 3 on 2 vCPUs shared with other jobs: times vary by 2x or more between runs,
+        and the first frame pays for thread start-up. Not the same renderer; the ratio says little more than
+        that the method is interactive today.
+      - Committed: every third frame (0, 3, ..., 99) under images/ and contact_strip.png (frames 0, 9, ..., 99,
+        left to right, top to bottom); a run of the config renders all 100
+        (python3 experiments/gen/soft_contact_strip.py soft_droplets --prune makes the strip and the subset).
     rows:
       - {label: "frame 0", where: {dataset.frame: "0"}, step: mc}
       - {label: "frame 20", where: {dataset.frame: "20"}, step: mc}

@@ -51,7 +51,46 @@ tables:
       - {header: "field ms", column: source.field_ms}
       - {header: "render ms", column: render.render_ms}
     notes: |
-      (notes pending)
+      What is the thesis's and what is ours (§5.3.3):
+      - The input file, field by field: 50^3 volume, border 5, 15 particles, initial position 0 0 5 (x, y from
+        the centre of the data set, z = border) with no variation, speed 30 +/- 10, gravity -9.81, launch angle
+        60 +/- 10 degrees, 8 s in steps of 0.05 s (160 frames), fraction of velocity retained on a bounce 1.0.
+        Units: voxels and seconds (the thesis says metres; a voxel is a metre). Frame f is time f x 0.05 s,
+        f = 0 ... 159 (frame 0: all blobs at the centre of the base, Figure 5.3(a)).
+      - Random draws: uniform speed and angle in their intervals from std::mt19937_64 (seed 1), 53 bits per draw
+        (portable, unlike the standard distributions). "Neighbouring particles equally angularly spaced":
+        particle i leaves at azimuth 2 pi i / 15.
+      - Motion: the equations of motion the thesis gives (s = ut + at^2/2, v = u + at) are exact for constant
+        gravity, so each step follows the exact parabola; a wall is hit at the exact time of impact inside the
+        step, the component normal to the wall is reversed (the new launch angle from the horizontal and
+        vertical components and the wall), the velocity is scaled by the retention and the step continues. The
+        walls are the border box [5, 44]^3 (voxel coordinates; the volume is 0 ... 49).
+      - Retention: the input file calls it the fraction of velocity retained, the text the fraction of energy;
+        retention_of: velocity (default) or energy. With the thesis's 1.0 both are the elastic bounce.
+      - Blob per particle: the thesis does not give its blob parameters. We centre a Wyvill soft object on each
+        particle with R = 10, so an isolated blob has radius R/2 = 5 at tau = 0.5, the size of the border (the
+        reason for a border, we assume). primitive: blob gives Blinn's exponential blob instead.
+      - Rendering: marching cubes + Embree (metric.mesh_render) at 200 x 200, where the thesis used direct surface
+        rendering (chapter 4). Surfaces near the walls are cut by the volume's faces (open there).
+      
+      Measured (seed 1; 2 vCPUs shared, medians of 3 repetitions):
+      - 88 wall impacts in 8 s; no particle ever leaves the border box (source.particles_outside = 0); the
+        mechanical energy |v|^2/2 - g z of every particle is conserved to 1.1e-15 relative over all 160 frames
+        and 88 bounces (retention 1.0).
+      - Finite radius: 54,780-62,879 primitive evaluations per frame against 1,875,000 all pairs (15 x 125,000):
+        96.6-97.1 % saved; the field (typically 0.3-0.6 ms) is about 10x faster than the all-pairs direct
+        evaluation (identical values, source.direct_max_abs_diff = 0). Times: medians of 3 on 2 vCPUs shared
+        with other jobs, varying by 2x or more between runs.
+      - Components: 1 while the blobs rise together (frames 0-20), then up to 9 as they spread and bounce,
+        "sometimes coalescing with each other as they pass close".
+      - Accuracy against the exact field: RMS vertex distance 0.010-0.045 voxels; the largest single vertex
+        0.43 voxels (frame 60) at a neck between two passing blobs, where trilinear samples fit worst.
+      - Time: the whole 160-frame simulation about 0.1 ms (the thesis: "a few seconds"); a frame (simulation,
+        field, marching cubes, topology, error, 200 x 200 Embree render) a few tens of milliseconds (table
+        below), against "about 4 seconds" per frame with DSR and about 2 minutes with POV-Ray.
+      - Committed: every fourth frame (0, 4, ..., 156) and frame 159 under images/, and contact_strip.png (frames
+        0, 8, ..., 152, 159); a run of the config renders all 160
+        (python3 experiments/gen/soft_contact_strip.py soft_particles --prune).
     rows:
       - {label: "frame 0", where: {dataset.frame: "0"}, step: mc}
       - {label: "frame 5", where: {dataset.frame: "5"}, step: mc}

@@ -2,7 +2,8 @@
 """Contact strip of a soft-object image sequence: python3 experiments/gen/soft_contact_strip.py NAME
 tiles every STEP-th frame of results/thesis/NAME/images/ (sorted by sweep point, i.e. by frame)
 into results/thesis/NAME/contact_strip.png with oiiotool (openimageio-tools), COLS frames a row,
-over a white background. Frames, step and columns per sequence are below."""
+over a white background. With --prune it then deletes every frame but each KEEP-th and the last
+(the subset committed under results/; a run of the config renders them all). Layouts below."""
 import glob
 import os
 import subprocess
@@ -11,16 +12,17 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
 # name: (step, columns) -> the strip shows frames 0, step, 2 step, ... (and the last frame)
+# name: (step, columns, keep)
 LAYOUT = {
-    "soft_droplets": (11, 10),    # frames 0, 11, ..., 99: 10 frames
-    "soft_particles": (8, 10),    # frames 0, 8, ..., 152 and 159: 21 -> 20 + last
-    "soft_blob_params": (1, 3),   # Figure 5.2: R down, tau across
+    "soft_droplets": (9, 6, 3),     # strip: frames 0, 9, ..., 99 (12); committed: 0, 3, ..., 99 (34)
+    "soft_particles": (8, 7, 4),    # strip: frames 0, 8, ..., 152, 159 (21); committed: 0, 4, ..., 156, 159 (41)
+    "soft_blob_params": (1, 3, 1),  # Figure 5.2: R down, tau across; all 9 committed
 }
 
 
 def main():
     name = sys.argv[1] if len(sys.argv) > 1 else "soft_droplets"
-    step, cols = LAYOUT[name]
+    step, cols, keep = LAYOUT[name]
     out_dir = os.path.join(ROOT, "results", "thesis", name)
     frames = sorted(glob.glob(os.path.join(out_dir, "images", "p*_render.png")))
     if not frames:
@@ -40,6 +42,14 @@ def main():
     subprocess.run(args, check=True)
     print("wrote", os.path.relpath(out, ROOT), f"({len(pick)} frames:",
           ", ".join(os.path.basename(p).split("_")[0] for p in pick) + ")")
+    if "--prune" in sys.argv:
+        kept = frames[::keep]
+        if frames[-1] not in kept:
+            kept.append(frames[-1])
+        for f in frames:
+            if f not in kept:
+                os.remove(f)
+        print(f"kept {len(kept)} of {len(frames)} frames (every {keep}th and the last)")
 
 
 if __name__ == "__main__":

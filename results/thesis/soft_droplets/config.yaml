@@ -1,0 +1,54 @@
+# voxlab: effective config (after quick: and --set) of configs/thesis/soft_droplets.yaml
+experiment: thesis/soft_droplets
+title: "Thesis §5.3.2: two merging droplets (soft objects), 100 frames"
+datasets:
+  droplets: {stage: soft.droplets, params: {size: 40, radius: 30, tau: 0.5, gap: 10, frames: 100}}
+steps:
+  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0.5}}
+  - {stage: metric.mesh_topology, label: topo}
+  - {stage: metric.mesh_vs_analytic, label: err}
+  - {stage: metric.mesh_render, label: render, inputs: {mesh: mc, volume: dataset}, params: {view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8, colour: [0.55, 0.7, 0.95]}}
+sweep:
+  grid:
+    dataset.frame: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99]
+repeats: 3
+warmups: 1
+outputs:
+  meshes: false
+  images: true
+tables:
+  - name: soft_droplets
+    title: "§5.3.2 droplets: selected frames (all 100 in summary.csv)"
+    columns:
+      - {header: centre distance, column: source.separation_world}
+      - {header: components, column: topo.components}
+      - {header: triangles, column: mc.triangles}
+      - {header: primitive evaluations, column: source.primitive_evaluations}
+      - {header: all pairs, column: source.all_pairs_evaluations}
+      - {header: saved, column: source.saved_fraction}
+      - {header: RMS error (voxels), column: err.rms_voxels}
+      - {header: field ms, column: source.field_ms}
+      - {header: extract ms, column: mc.extract_ms}
+      - {header: render ms, column: render.render_ms}
+    notes: "What is the thesis's and what is ours (§5.2.1, §5.3.2):\n- Field: two Wyvill et al. soft objects, C(r) = a r^6/R^6 + b r^4/R^4 + c r^2/R^2 + 1 inside R, 0 beyond,\n  with a = -4/9, b = 17/9, c = -22/9. The thesis prints a = -0.444*, b = 1.888*, c = 2.444*: the stars mark\n  repeating decimals, and c has lost its minus sign (with +22/9, C(R) = 44/9, not the zero the text says C\n  drops to). The coefficients are parameters (coef_a, coef_b, coef_c) of every soft.* stage.\n- R = 30, tau = 0.5, a 40^3 field, 100 frames, the surfaces 10 voxels apart at the start, the centres closing\n  linearly until they coincide at the last frame (\"finally a sphere\"). C(R/2) = 1/2, so an isolated droplet\n  has radius R/2 = 15. At unit voxel spacing that cannot fit (two droplets of 15 voxels, 10 voxels apart, need\n  70 voxels); the thesis does not say which units R is in. We keep R = 30 and tau = 0.5 and give the 40-voxel\n  grid a spacing of 2.5 world units (a 97.5-unit box): droplets of radius 15 units (6 voxels), centres 55\n  apart at frame 0. The spacing is a parameter of soft.droplets.\n- Rendering: the thesis direct-surface-rendered the field (chapter 4). Here every frame is extracted with\n  iso.marching_cubes and rendered by metric.mesh_render (Embree, Phong headlight, 200 x 200 as in the\n  thesis); a DSR step can be added to the same sweep when chapter 4's stages exist.\n- Finite radius: a soft object is evaluated only at the voxels within R of its centre. Here that is\n  13,800-14,520 of the 128,000 (voxel, primitive) pairs, 88.7-89.2 % saved (source.evaluations_saved; CI\n  asserts the count equals the voxels within each radius, and that the sampled volume equals the all-pairs\n  direct evaluation bit for bit, source.direct_max_abs_diff = 0).\n\nMeasured (2 vCPUs shared, medians of 3 repetitions):\n- Topology: two components up to frame 27, one from frame 28 on. Analytically the surfaces touch when the\n  midpoint value 2 C(D/2) reaches 0.5, i.e. C = 1/4 at D/2 = 0.665 R, D = 39.90 units: between frame 27\n  (D = 40.00) and frame 28 (D = 39.44). The sampled surfaces merge at the same frame. Every frame is closed\n  (no boundary edges).\n- Accuracy against the exact field (metric.mesh_vs_analytic, Newton projection): RMS vertex distance\n  0.007-0.016 voxels, largest 0.088 voxels at frame 27, just before the neck forms (the saddle is where\n  trilinear samples fit the field worst).\n- Time per frame: a few milliseconds to a few tens (table below; summary.csv per stage: field about\n  0.1-0.2 ms, 1.5-3x faster than the all-pairs direct evaluation (two primitives whose boxes each cover 27 %\n  of the grid), marching cubes about 0.3 ms, the Embree\n  render most of the rest), against \"just over 2 seconds\" per 200 x 200 frame on a DEC 3000/400 with field\n  creation and DSR. Medians of 3 on 2 vCPUs shared with other jobs: times vary by 2x or more between runs,\n  and the first frame pays for thread start-up. Not the same renderer; the ratio says little more than\n  that the method is interactive today.\n- Committed: every third frame (0, 3, ..., 99) under images/ and contact_strip.png (frames 0, 9, ..., 99,\n  left to right, top to bottom); a run of the config renders all 100\n  (python3 experiments/gen/soft_contact_strip.py soft_droplets --prune makes the strip and the subset).\n"
+    rows:
+      - {label: frame 0, where: {dataset.frame: 0}, step: mc}
+      - {label: frame 20, where: {dataset.frame: 20}, step: mc}
+      - {label: frame 30, where: {dataset.frame: 30}, step: mc}
+      - {label: frame 35, where: {dataset.frame: 35}, step: mc}
+      - {label: frame 40, where: {dataset.frame: 40}, step: mc}
+      - {label: frame 50, where: {dataset.frame: 50}, step: mc}
+      - {label: frame 75, where: {dataset.frame: 75}, step: mc}
+      - {label: frame 99, where: {dataset.frame: 99}, step: mc}
+  - name: soft_droplets_time
+    title: "§5.3.2: time per frame (field + surface + 200 x 200 image), seconds"
+    unit: s
+    scale: 0.001
+    rows:
+      - {label: "frame 50: field, marching cubes, topology, error, Embree render (ours) / field + DSR on a DEC 3000/400 (published)", where: {dataset.frame: 50}, column: total_ms, published: 2.0}
+quick:
+  repeats: 1
+  warmups: 0
+  sweep.grid.dataset.frame: [0, 50, 99]
+  render.width: 64
+  render.height: 64
