@@ -9,7 +9,7 @@ experiment: thesis/soft_droplets
 title: "Thesis §5.3.2: two merging droplets (soft objects), 100 frames"
 
 datasets:
-  droplets: {stage: soft.droplets, params: {size: 40, radius: 30, tau: 0.5, gap: 10, frames: 100}}
+  droplets: {stage: soft.droplets, params: {size: 40, radius: 30, tau: 0.5, gap: 10, frames: 100, time_repeats: 5}}
 
 steps:
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0.5}}
@@ -72,7 +72,7 @@ tables:
         0.007-0.016 voxels, largest 0.088 voxels at frame 27, just before the neck forms (the saddle is where
         trilinear samples fit the field worst).
       - Time per frame: a few milliseconds to a few tens (table below; summary.csv per stage: field about
-        0.1-0.2 ms, 1.5-3x faster than the all-pairs direct evaluation (two primitives whose boxes each cover 27 %
+        0.1-0.2 ms, about 3x faster than the all-pairs direct evaluation (two primitives whose boxes each cover 27 %
         of the grid), marching cubes about 0.3 ms, the Embree
         render most of the rest), against "just over 2 seconds" per 200 x 200 frame on a DEC 3000/400 with field
         creation and DSR. Medians of 3 on 2 vCPUs shared with other jobs: times vary by 2x or more between runs,
@@ -102,5 +102,6 @@ quick:
   repeats: 1
   warmups: 0
   sweep.grid.dataset.frame: [0, 50, 99]
+  droplets.time_repeats: 1
   render.width: 64
   render.height: 64

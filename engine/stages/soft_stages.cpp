@@ -23,7 +23,10 @@ std::vector<ParamSpec> coefficientParams() {
           pDouble("coef_c", -22.0 / 9.0, -1e6, 1e6, "",
                   "Wyvill's c (r^2/R^2 term); the thesis prints 2.444... without the sign C(R) = 0 needs"),
           pBool("verify", true, "also evaluate every primitive at every voxel (all pairs) and report the largest "
-                                "difference from the finite-radius sampling (direct_max_abs_diff) and its time")};
+                                "difference from the finite-radius sampling (direct_max_abs_diff) and its time"),
+          pInt("time_repeats", 1, 1, 1000, "",
+               "sample (and verify) this many times and report the fastest: the driver loads a dataset once per "
+               "distinct parameters, so its timings are otherwise single measurements")};
 }
 
 soft::SoftCoefficients coefficientsOf(const Params& p) {
@@ -54,8 +57,8 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
   i.params = std::move(params);
   for (auto& c : coefficientParams()) i.params.push_back(c);
   i.outputs = {{"volume", DataKind::Volume, false, "the sampled field (float), with its analytic field"}};
-  i.timings = {{"field_ms", "finite-radius sampling of the field"},
-               {"direct_ms", "all-pairs direct evaluation (verify: true)"}};
+  i.timings = {{"field_ms", "finite-radius sampling of the field (fastest of time_repeats)"},
+               {"direct_ms", "all-pairs direct evaluation (verify: true; fastest of time_repeats)"}};
   i.counters = kFieldCounters;
   i.metrics = kFieldMetrics;
   return i;
@@ -65,13 +68,24 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
 void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f, int64_t nx, int64_t ny, int64_t nz,
                      Vec3 spacing, Vec3 origin) {
   soft::SampleStats st;
-  Timer t;
-  Volume<float> vol = soft::sampleSoftField(*f, nx, ny, nz, spacing, origin, &st);
-  ctx.timing("field_ms", t.ms());
+  const int64_t reps = ctx.params().getInt("time_repeats");
+  Volume<float> vol;
+  double best = 1e300;
+  for (int64_t r = 0; r < reps; ++r) {
+    Timer t;
+    vol = soft::sampleSoftField(*f, nx, ny, nz, spacing, origin, &st);
+    best = std::min(best, t.ms());
+  }
+  ctx.timing("field_ms", best);
   if (ctx.params().getBool("verify")) {
-    Timer td;
-    Volume<float> ref = soft::sampleDirect(*f, nx, ny, nz, spacing, origin);
-    ctx.timing("direct_ms", td.ms());
+    Volume<float> ref;
+    double best_d = 1e300;
+    for (int64_t r = 0; r < reps; ++r) {
+      Timer td;
+      ref = soft::sampleDirect(*f, nx, ny, nz, spacing, origin);
+      best_d = std::min(best_d, td.ms());
+    }
+    ctx.timing("direct_ms", best_d);
     double mx = 0;
     for (size_t i = 0; i < ref.values().size(); ++i)
       mx = std::max(mx, std::fabs(double(ref.values()[i]) - double(vol.values()[i])));

@@ -27,7 +27,7 @@ experiment: thesis/soft_droplets
 title: "Thesis §5.3.2: two merging droplets (soft objects), {FRAMES} frames"
 
 datasets:
-  droplets: {{stage: soft.droplets, params: {{size: 40, radius: 30, tau: 0.5, gap: 10, frames: {FRAMES}}}}}
+  droplets: {{stage: soft.droplets, params: {{size: 40, radius: 30, tau: 0.5, gap: 10, frames: {FRAMES}, time_repeats: 5}}}}
 
 steps:
   - {{stage: iso.marching_cubes, label: mc, params: {{threshold: 0.5}}}}
@@ -77,6 +77,7 @@ quick:
   repeats: 1
   warmups: 0
   sweep.grid.dataset.frame: [{", ".join(str(f) for f in QUICK_FRAMES)}]
+  droplets.time_repeats: 1
   render.width: 64
   render.height: 64
 """

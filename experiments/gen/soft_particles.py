@@ -30,7 +30,7 @@ datasets:
     stage: soft.particles
     params: {{dims: [50, 50, 50], border: 5, particles: 15, position: [0, 0, 5], position_variation: [0, 0, 0],
              velocity: 30, velocity_variation: 10, gravity: -9.81, angle: 60, angle_variation: 10,
-             duration: 8, dt: 0.05, retention: 1.0, seed: 1, primitive: soft, radius: 10}}
+             duration: 8, dt: 0.05, retention: 1.0, seed: 1, primitive: soft, radius: 10, time_repeats: 3}}
 
 steps:
   - {{stage: iso.marching_cubes, label: mc, params: {{threshold: 0.5}}}}
@@ -85,6 +85,7 @@ quick:
   repeats: 1
   warmups: 0
   sweep.grid.dataset.frame: [{", ".join(str(f) for f in QUICK_FRAMES)}]
+  explosion.time_repeats: 1
   render.width: 64
   render.height: 64
 """

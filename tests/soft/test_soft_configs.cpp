@@ -5,6 +5,7 @@
 // and the results do not depend on the thread count.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -131,4 +132,27 @@ TEST(SoftConfigs, BlobParametersFigure52) {
   // Evaluations grow with R^3 (the finite radius saving shrinks).
   EXPECT_LT(num(t, 0, "source.primitive_evaluations"), num(t, 3, "source.primitive_evaluations"));
   EXPECT_LT(num(t, 3, "source.primitive_evaluations"), num(t, 6, "source.primitive_evaluations"));
+}
+
+TEST(SoftConfigs, FieldKindsOnlySoftObjectsSaveEvaluations) {
+  const CsvTable t = runQuick("configs/thesis/soft_field.yaml", "field");
+  ASSERT_EQ(t.rows.size(), 6u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const std::string ds = t.cell(i, "dataset");
+    SCOPED_TRACE(ds);
+    ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+    EXPECT_EQ(num(t, i, "source.direct_max_abs_diff"), 0);
+    const double n = num(t, i, "source.primitives"), all = num(t, i, "source.all_pairs_evaluations");
+    EXPECT_EQ(all, n * 64 * 64 * 64);
+    if (ds.rfind("soft_", 0) == 0) {
+      // Every centre lies at least R = 12 inside the grid: each soft object is evaluated at the
+      // voxels of its ball, 4/3 pi 12^3 = 7238 up to the lattice.
+      EXPECT_NEAR(num(t, i, "source.primitive_evaluations") / n, 4.0 / 3 * M_PI * 12 * 12 * 12, 40);
+      EXPECT_GT(num(t, i, "source.saved_fraction"), 0.97);
+    } else {
+      EXPECT_EQ(num(t, i, "source.primitive_evaluations"), all);
+      EXPECT_EQ(num(t, i, "source.evaluations_saved"), 0);
+    }
+    EXPECT_LT(num(t, i, "err.rms_voxels"), 0.05);
+  }
 }

@@ -15,6 +15,7 @@ datasets:
       coef_b: 1.8888888888888888
       coef_c: -2.4444444444444446
       verify: true
+      time_repeats: 1
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -55,10 +56,10 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 0e2328972262-dirty
+  git_revision: 31ce2fd70f97-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/soft_blob_params.yaml
-  config_key: 03f026f5c99f30bc
+  config_key: 7e0e7049824c476f
   quick: false

@@ -15,6 +15,7 @@ datasets:
       coef_b: 1.8888888888888888
       coef_c: -2.4444444444444446
       verify: true
+      time_repeats: 5
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -54,10 +55,10 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 0e2328972262-dirty
+  git_revision: 31ce2fd70f97-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/soft_droplets.yaml
-  config_key: 18bd81dbf4906121
+  config_key: 297d28de0ac62f18
   quick: false

@@ -4,7 +4,7 @@ title: "Thesis §5.3.3: explosion of blobs driven by a particle system, 160 fram
 datasets:
   explosion:
     stage: soft.particles
-    params: {dims: [50, 50, 50], border: 5, particles: 15, position: [0, 0, 5], position_variation: [0, 0, 0], velocity: 30, velocity_variation: 10, gravity: -9.81, angle: 60, angle_variation: 10, duration: 8, dt: 0.05, retention: 1.0, seed: 1, primitive: soft, radius: 10}
+    params: {dims: [50, 50, 50], border: 5, particles: 15, position: [0, 0, 5], position_variation: [0, 0, 0], velocity: 30, velocity_variation: 10, gravity: -9.81, angle: 60, angle_variation: 10, duration: 8, dt: 0.05, retention: 1.0, seed: 1, primitive: soft, radius: 10, time_repeats: 3}
 steps:
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0.5}}
   - {stage: metric.mesh_topology, label: topo}
@@ -57,5 +57,6 @@ quick:
   repeats: 1
   warmups: 0
   sweep.grid.dataset.frame: [0, 80, 159]
+  explosion.time_repeats: 1
   render.width: 64
   render.height: 64
