@@ -51,9 +51,8 @@ tables:
         2.8 % of all pairs whatever the count (97.2 % saved); blobs and superquadrics at all 262,144 voxels each.
       - Time (fastest of 3 samplings; 2 vCPUs shared with other jobs): the finite-radius field is 3-5x (8
         primitives) and 10-20x (32 and 128) faster than the all-pairs direct evaluation of the same field, and
-        identical to it (max diff 0). Blobs and superquadrics gain nothing (their sampler, primitive by
-        primitive, is slightly slower than the direct voxel-by-voxel loop); superquadrics cost most, four pow()
-        calls per pair.
+        identical to it (max diff 0). Blobs and superquadrics gain nothing (the sampler visits them at every
+        voxel, no faster than the direct loop); superquadrics cost most, four pow() calls per pair.
       - The surfaces at tau = 0.5 are within 0.01-0.03 voxels RMS of the exact field (metric.mesh_vs_analytic,
         Newton projection onto the analytic SoftField the stage attaches to its volume).
     rows:

@@ -145,7 +145,7 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 31ce2fd70f97-dirty
+  git_revision: 425198750b8d-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
