@@ -156,8 +156,8 @@ Volume<float> sampleSoftField(const SoftField& f, int64_t nx, int64_t ny, int64_
       const double R = prims[q].radius;
       double lo = std::ceil((prims[q].centre[a] - R - origin[a]) / spacing[a]) - 1;
       double hi = std::floor((prims[q].centre[a] + R - origin[a]) / spacing[a]) + 1;
-      lo = std::max(lo, 0.0);
-      hi = std::min(hi, double(n[a] - 1));
+      lo = std::min(std::max(lo, 0.0), double(n[a]));  // clamped before the integer conversion
+      hi = std::max(std::min(hi, double(n[a] - 1)), -1.0);
       boxes[q].lo[a] = int64_t(lo);
       boxes[q].hi[a] = hi < lo ? int64_t(lo) - 1 : int64_t(hi);
     }

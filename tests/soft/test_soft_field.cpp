@@ -100,7 +100,8 @@ TEST(SoftSample, EqualsDirectEvaluationBitForBit) {
 TEST(SoftSample, FiniteRadiusEvaluatesExactlyTheVoxelsWithinEachRadius) {
   std::vector<Primitive> prims = {softAt({10.2, 12.5, 8.1}, 7.5), softAt({20.7, 14.0, 16.3}, 11.0),
                                   softAt({-3, 5, 5}, 6), softAt({100, 100, 100}, 5) /* no voxel */,
-                                  softAt({15, 15, 15}, 4.0) /* radius hits voxel centres exactly */};
+                                  softAt({15, 15, 15}, 4.0) /* radius hits voxel centres exactly */,
+                                  softAt({1e200, 3, -1e200}, 5) /* far away: clamped box */};
   SoftField f(prims);
   const int64_t nx = 32, ny = 30, nz = 28;
   SampleStats st;
