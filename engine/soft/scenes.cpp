@@ -22,6 +22,7 @@ void check(bool ok, const std::string& msg) {
 double uniformPm1(std::mt19937_64& g) { return double(g() >> 11) * 0x1.0p-53 * 2.0 - 1.0; }
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
 
 /// Smallest t >= 0 with x0 + v t + a t^2 / 2 = w where the particle is moving towards the wall
 /// (sign(v + a t) == dir, dir = +1 for the upper wall, -1 for the lower), or +inf.
@@ -101,7 +102,7 @@ ParticleRun simulateParticles(const ParticleSpec& s) {
   run.hi = {double(s.nx - 1) - s.border, double(s.ny - 1) - s.border, double(s.nz - 1) - s.border};
   run.frames = int(std::llround(s.duration / s.dt));
   const Vec3 centre{0.5 * double(s.nx - 1), 0.5 * double(s.ny - 1), 0.0};
-  const double deg = M_PI / 180.0;
+  const double deg = kPi / 180.0;
 
   std::mt19937_64 rng(s.seed);
   std::vector<ParticleState> st(size_t(s.particles));
@@ -112,7 +113,7 @@ ParticleRun simulateParticles(const ParticleSpec& s) {
     p.z += s.position_variation.z * uniformPm1(rng);
     const double speed = s.velocity + s.velocity_variation * uniformPm1(rng);
     const double theta = (s.angle + s.angle_variation * uniformPm1(rng)) * deg;
-    const double phi = 2.0 * M_PI * double(i) / double(s.particles);
+    const double phi = 2.0 * kPi * double(i) / double(s.particles);
     for (int a = 0; a < 3; ++a)
       if (p[a] < run.lo[a] || p[a] > run.hi[a]) {
         std::ostringstream os;

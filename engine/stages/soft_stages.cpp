@@ -2,6 +2,7 @@
 // droplets and the particle-system explosion. Each outputs a float volume with its analytic
 // field (so metric.mesh_vs_analytic measures extracted surfaces against the exact field).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <string>
