@@ -83,7 +83,9 @@ tables:
         phantoms and the volume error on most, at about the same field time.
       - Where it fails: a thin feature between two planes is lost or shortened. The caps of the two
         merging spheres and the ellipsoid reach 1.0-1.2 units (0.4-0.5 x spacing) from the solid; the
-        femur (x 40) loses its two small tunnels (genus 2 -> 0: they are narrower than the slice spacing);
+        femur (x 40) loses its two small tunnels (genus 2 -> 0: they are narrower than the slice spacing;
+        cut every 0.5 units on a 0.25 grid it keeps genus 2, and scaled x 160 or x 200 at 2.5 units it
+        comes out genus 3 or 1: its topology is not stable at this sampling);
         the cow's legs and horns lie along the planes, so its error reaches 4.4 and the contour fidelity
         11.8 (contours smaller than a grid cell vanish); the 3-torus keeps its genus 3.
       - Against VTK's vtkVoxelContoursToSurfaceFilter on the same stacks and grid
