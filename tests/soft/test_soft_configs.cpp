@@ -13,32 +13,15 @@
 
 #include "cli.h"
 #include "csv.h"
+#include "driver/config_test_util.h"
 #include "soft/scenes.h"
 
 using namespace voxlab;
 using namespace voxlab::driver;
+using namespace voxlab::testutil;
 namespace fs = std::filesystem;
 
 namespace {
-
-CsvTable runQuick(const std::string& config, const std::string& name, std::vector<std::string> extra = {}) {
-  fs::path out = fs::temp_directory_path() / ("voxlab_soft_" + std::to_string(::getpid())) / name;
-  fs::remove_all(out);
-  std::vector<std::string> args = {"voxlab", "run", config, "--quick", "--no-progress", "--out", out.string()};
-  for (auto& e : extra) args.push_back(e);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  std::ostringstream o, e;
-  const int rc = cliMain(int(argv.size()), argv.data(), o, e);
-  EXPECT_EQ(rc, 0) << e.str();
-  return readCsv((out / "summary.csv").string());
-}
-
-double num(const CsvTable& t, size_t row, const std::string& col) {
-  const std::string& s = t.cell(row, col);
-  EXPECT_FALSE(s.empty()) << col;
-  return s.empty() ? -1 : std::stod(s);
-}
 
 /// Voxels of the droplet grid strictly within R of each primitive, summed (brute force).
 double voxelsWithinRadius(const soft::DropletSpec& s, int frame) {

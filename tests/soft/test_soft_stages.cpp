@@ -10,6 +10,7 @@
 
 #include "cli.h"
 #include "csv.h"
+#include "driver/config_test_util.h"
 
 using namespace voxlab::driver;
 namespace fs = std::filesystem;
@@ -17,18 +18,7 @@ namespace fs = std::filesystem;
 namespace {
 
 CsvTable runConfig(const std::string& yaml, const std::string& name, int* rc_out = nullptr) {
-  const fs::path dir = fs::temp_directory_path() / ("voxlab_soft_stages_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path cfg = dir / "c.yaml";
-  std::ofstream(cfg) << yaml;
-  std::vector<std::string> args = {"voxlab", "run", cfg.string(), "--no-progress", "--out", (dir / "out").string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  std::ostringstream o, e;
-  const int rc = cliMain(int(argv.size()), argv.data(), o, e);
-  if (rc_out) *rc_out = rc;
-  return readCsv((dir / "out" / "runs.csv").string());
+  return voxlab::testutil::runYaml(yaml, "soft_stages", name, "runs.csv", rc_out);
 }
 
 std::string config(const std::string& dataset_params, const std::string& stage = "soft.field") {

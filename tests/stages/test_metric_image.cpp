@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "csv.h"
+#include "driver/config_test_util.h"
 
 using namespace voxlab::driver;
 namespace fs = std::filesystem;
@@ -16,18 +17,7 @@ namespace fs = std::filesystem;
 namespace {
 
 CsvTable runConfig(const std::string& yaml, const std::string& name, int* rc_out = nullptr) {
-  const fs::path dir = fs::temp_directory_path() / ("voxlab_metric_image_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path cfg = dir / "c.yaml";
-  std::ofstream(cfg) << yaml;
-  std::vector<std::string> args = {"voxlab", "run", cfg.string(), "--no-progress", "--out", (dir / "out").string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  std::ostringstream o, e;
-  const int rc = cliMain(int(argv.size()), argv.data(), o, e);
-  if (rc_out) *rc_out = rc;
-  return readCsv((dir / "out" / "summary.csv").string());
+  return voxlab::testutil::runYaml(yaml, "metric_image", name, "summary.csv", rc_out);
 }
 
 const char* kConfig = R"(experiment: test/metric_image
