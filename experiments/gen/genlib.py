@@ -14,3 +14,26 @@ def write_config(name, text):
     with open(path, "w") as f:
         f.write(text)
     print("wrote", os.path.relpath(path))
+
+
+def surface_steps(render_params):
+    """The steps shared by the soft-object configs: marching cubes at 0.5, topology, vertex error
+    against the exact field, and an Embree render framed on the volume (render_params: the YAML
+    flow map's inside, e.g. "view: [-60, 0, 0], width: 200")."""
+    return ("  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0.5}}\n"
+            "  - {stage: metric.mesh_topology, label: topo}\n"
+            "  - {stage: metric.mesh_vs_analytic, label: err}\n"
+            "  - {stage: metric.mesh_render, label: render, inputs: {mesh: mc, volume: dataset}, params: {" + render_params + "}}")
+
+
+RUN_WITH_IMAGES = """repeats: 3
+warmups: 1
+
+outputs:
+  meshes: false
+  images: true"""
+
+# Table columns of the soft-object work counters (finite-radius evaluations against all pairs).
+EVALUATION_COLUMNS = """      - {header: "primitive evaluations", column: source.primitive_evaluations}
+      - {header: "all pairs", column: source.all_pairs_evaluations}
+      - {header: "saved", column: source.saved_fraction}"""

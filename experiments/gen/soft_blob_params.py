@@ -3,7 +3,9 @@
 parameters": the droplets of §5.3.2 at one frame of their approach, the radius of influence R
 varied vertically and the iso-value tau horizontally (the droplets stay placed for R and
 tau = 0.5, so only the surface level changes across a row)."""
-from genlib import write_config
+from genlib import write_config, surface_steps, RUN_WITH_IMAGES, EVALUATION_COLUMNS
+
+RENDER_PARAMS = 'view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8,\n                                                    colour: [0.55, 0.7, 0.95]'  # the Embree preview
 
 RADII = [24, 30, 36]
 TAUS = [0.3, 0.5, 0.7]
@@ -25,23 +27,14 @@ datasets:
   droplets: {{stage: soft.droplets, params: {{size: 40, radius: 30, tau: 0.5, gap: 10, frames: 100, frame: {FRAME}}}}}
 
 steps:
-  - {{stage: iso.marching_cubes, label: mc, params: {{threshold: 0.5}}}}
-  - {{stage: metric.mesh_topology, label: topo}}
-  - {{stage: metric.mesh_vs_analytic, label: err}}
-  - {{stage: metric.mesh_render, label: render, inputs: {{mesh: mc, volume: dataset}}, params: {{view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8,
-                                                    colour: [0.55, 0.7, 0.95]}}}}
+{surface_steps(RENDER_PARAMS)}
 
 sweep:
   grid:
     dataset.radius: [{", ".join(str(r) for r in RADII)}]
     mc.threshold: [{", ".join(str(t) for t in TAUS)}]
 
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+{RUN_WITH_IMAGES}
 
 tables:
   - name: soft_blob_params

@@ -5,7 +5,9 @@ droplets (thesis §5.3.2, Figure 5.1): two Wyvill soft objects (R = 30) in a 40^
 Every frame is extracted (marching cubes), checked (topology: two components, then one), measured
 against the exact field, and rendered at 200 x 200 by Embree (the thesis direct-surface-rendered
 it; see the notes)."""
-from genlib import write_config
+from genlib import write_config, surface_steps, RUN_WITH_IMAGES, EVALUATION_COLUMNS
+
+RENDER_PARAMS = 'view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8,\n                                                    colour: [0.55, 0.7, 0.95]'  # the Embree preview
 
 FRAMES = 100
 TABLE_FRAMES = [0, 20, 30, 35, 40, 50, 75, 99]
@@ -30,22 +32,13 @@ datasets:
   droplets: {{stage: soft.droplets, params: {{size: 40, radius: 30, tau: 0.5, gap: 10, frames: {FRAMES}, time_repeats: 5}}}}
 
 steps:
-  - {{stage: iso.marching_cubes, label: mc, params: {{threshold: 0.5}}}}
-  - {{stage: metric.mesh_topology, label: topo}}
-  - {{stage: metric.mesh_vs_analytic, label: err}}
-  - {{stage: metric.mesh_render, label: render, inputs: {{mesh: mc, volume: dataset}}, params: {{view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8,
-                                                    colour: [0.55, 0.7, 0.95]}}}}
+{surface_steps(RENDER_PARAMS)}
 
 sweep:
   grid:
     dataset.frame: [{frames}]
 
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+{RUN_WITH_IMAGES}
 
 tables:
   - name: soft_droplets
@@ -54,9 +47,7 @@ tables:
       - {{header: "centre distance", column: source.separation_world}}
       - {{header: "components", column: topo.components}}
       - {{header: "triangles", column: mc.triangles}}
-      - {{header: "primitive evaluations", column: source.primitive_evaluations}}
-      - {{header: "all pairs", column: source.all_pairs_evaluations}}
-      - {{header: "saved", column: source.saved_fraction}}
+{EVALUATION_COLUMNS}
       - {{header: "RMS error (voxels)", column: err.rms_voxels}}
       - {{header: "field ms", column: source.field_ms}}
       - {{header: "extract ms", column: mc.extract_ms}}

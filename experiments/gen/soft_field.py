@@ -7,7 +7,9 @@ sampled finite-radius (source.field_ms) and by direct all-pairs evaluation (sour
 verify: true), extracted at tau = 0.5 and measured against the exact field."""
 import random
 
-from genlib import write_config
+from genlib import write_config, surface_steps, RUN_WITH_IMAGES, EVALUATION_COLUMNS
+
+RENDER_PARAMS = 'view: [-60, 0, 30], width: 160, height: 160, zoom: 1.4'  # the Embree preview
 
 N = 64
 COUNTS = [8, 32, 128]
@@ -55,17 +57,9 @@ datasets:
 {datasets}
 
 steps:
-  - {{stage: iso.marching_cubes, label: mc, params: {{threshold: 0.5}}}}
-  - {{stage: metric.mesh_topology, label: topo}}
-  - {{stage: metric.mesh_vs_analytic, label: err}}
-  - {{stage: metric.mesh_render, label: render, inputs: {{mesh: mc, volume: dataset}}, params: {{view: [-60, 0, 30], width: 160, height: 160, zoom: 1.4}}}}
+{surface_steps(RENDER_PARAMS)}
 
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+{RUN_WITH_IMAGES}
 
 tables:
   - name: soft_field

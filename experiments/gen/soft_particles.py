@@ -4,7 +4,9 @@ particle system with the thesis's input file (50^3, border 5, 15 particles, 30 +
 gravity -9.81, launch angle 60 +/- 10 degrees, 8 s at 0.05 s, velocity retained 1.0), seeded, and
 a blob (Wyvill soft object, R = 10) centred on every particle; each of the 160 frames extracted,
 checked, measured against the exact field and rendered at 200 x 200."""
-from genlib import write_config
+from genlib import write_config, surface_steps, RUN_WITH_IMAGES, EVALUATION_COLUMNS
+
+RENDER_PARAMS = 'view: VIEW, width: 200, height: 200, zoom: ZOOM,\n                                                    colour: [0.95, 0.6, 0.3]'  # the Embree preview
 
 FRAMES = 160
 TABLE_FRAMES = [0, 5, 10, 20, 40, 60, 80, 120, 159]
@@ -33,22 +35,13 @@ datasets:
              duration: 8, dt: 0.05, retention: 1.0, seed: 1, primitive: soft, radius: 10, time_repeats: 3}}
 
 steps:
-  - {{stage: iso.marching_cubes, label: mc, params: {{threshold: 0.5}}}}
-  - {{stage: metric.mesh_topology, label: topo}}
-  - {{stage: metric.mesh_vs_analytic, label: err}}
-  - {{stage: metric.mesh_render, label: render, inputs: {{mesh: mc, volume: dataset}}, params: {{view: VIEW, width: 200, height: 200, zoom: ZOOM,
-                                                    colour: [0.95, 0.6, 0.3]}}}}
+{surface_steps(RENDER_PARAMS)}
 
 sweep:
   grid:
     dataset.frame: [{frames}]
 
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+{RUN_WITH_IMAGES}
 
 tables:
   - name: soft_particles
@@ -60,9 +53,7 @@ tables:
       - {{header: "energy drift", column: source.energy_drift_max}}
       - {{header: "components", column: topo.components}}
       - {{header: "triangles", column: mc.triangles}}
-      - {{header: "primitive evaluations", column: source.primitive_evaluations}}
-      - {{header: "all pairs", column: source.all_pairs_evaluations}}
-      - {{header: "saved", column: source.saved_fraction}}
+{EVALUATION_COLUMNS}
       - {{header: "RMS error (voxels)", column: err.rms_voxels}}
       - {{header: "simulate ms", column: source.simulate_ms}}
       - {{header: "field ms", column: source.field_ms}}
