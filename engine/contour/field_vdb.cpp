@@ -1,24 +1,19 @@
 #include "contour/field_vdb.h"
 
-#include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/Prune.h>
 
-#include <mutex>
 
 #include "core/error.h"
+#include "io/vdb_grid.h"
 
 namespace voxlab::contour {
 
 VdbFieldInfo storeThroughVdb(Volume<float>& vol, const std::vector<char>& active, float band, const std::string& path) {
-  static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
+  io::initVdb();
   auto grid = openvdb::FloatGrid::create(-band);  // background: outside
   grid->setName("contour_field");
-  const Vec3& s = vol.spacing();
-  const Vec3& o = vol.origin();
-  const openvdb::math::Mat4d m(s.x, 0.0, 0.0, 0.0, 0.0, s.y, 0.0, 0.0, 0.0, 0.0, s.z, 0.0, o.x, o.y, o.z, 1.0);
-  grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  grid->setTransform(io::volumeTransform(vol.spacing(), vol.origin()));
   {
     auto acc = grid->getAccessor();
     const int64_t nx = vol.nx(), ny = vol.ny(), nz = vol.nz();
@@ -41,15 +36,7 @@ VdbFieldInfo storeThroughVdb(Volume<float>& vol, const std::vector<char>& active
   const openvdb::CoordBBox bbox(openvdb::Coord(0, 0, 0), openvdb::Coord(int(vol.nx() - 1), int(vol.ny() - 1), int(vol.nz() - 1)));
   openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(bbox, vol.data());
   openvdb::tools::copyToDense(*grid, dense);
-  if (!path.empty()) {
-    try {
-      openvdb::io::File file(path);
-      file.write({grid});
-      file.close();
-    } catch (const openvdb::Exception& e) {
-      throw InputError(path + ": cannot write OpenVDB file (" + e.what() + ")");
-    }
-  }
+  if (!path.empty()) io::writeVdbGrids({grid}, path);
   return info;
 }
 

@@ -1,6 +1,7 @@
 // OpenVDB FloatGrid export (sparse, tolerance-based activation) and import (dense over the
 // active-voxel bounding box). The only translation unit that includes OpenVDB.
 #include "io/vdb_io.h"
+#include "io/vdb_grid.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
@@ -15,12 +16,31 @@
 
 namespace voxlab::io {
 
-namespace {
-
 void initVdb() {
   static std::once_flag once;
   std::call_once(once, [] { openvdb::initialize(); });
 }
+
+openvdb::math::Transform::Ptr volumeTransform(const Vec3& s, const Vec3& o) {
+  // OpenVDB uses row vectors: world = index * M, translation in the last row.
+  const openvdb::math::Mat4d m(s.x, 0.0, 0.0, 0.0,
+                               0.0, s.y, 0.0, 0.0,
+                               0.0, 0.0, s.z, 0.0,
+                               o.x, o.y, o.z, 1.0);
+  return openvdb::math::Transform::createLinearTransform(m);
+}
+
+void writeVdbGrids(const openvdb::GridPtrVec& grids, const std::string& path) {
+  try {
+    openvdb::io::File file(path);
+    file.write(grids);
+    file.close();
+  } catch (const openvdb::Exception& e) {
+    throw InputError(path + ": cannot write OpenVDB file (" + e.what() + ")");
+  }
+}
+
+namespace {
 
 void requireFile(const std::string& path) {
   std::error_code ec;
@@ -89,14 +109,7 @@ int64_t writeVdb(const Volume<float>& vol, const std::string& path, const std::s
   auto grid = openvdb::FloatGrid::create(background);
   grid->setName(grid_name);
   grid->setGridClass(level_set ? openvdb::GRID_LEVEL_SET : openvdb::GRID_FOG_VOLUME);
-  const Vec3& s = vol.spacing();
-  const Vec3& o = vol.origin();
-  // OpenVDB uses row vectors: world = index * M, translation in the last row.
-  const openvdb::math::Mat4d m(s.x, 0.0, 0.0, 0.0,
-                               0.0, s.y, 0.0, 0.0,
-                               0.0, 0.0, s.z, 0.0,
-                               o.x, o.y, o.z, 1.0);
-  grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  grid->setTransform(volumeTransform(vol.spacing(), vol.origin()));
 
   const openvdb::CoordBBox bbox(openvdb::Coord(0, 0, 0),
                                 openvdb::Coord(int(vol.nx() - 1), int(vol.ny() - 1), int(vol.nz() - 1)));
@@ -105,13 +118,7 @@ int64_t writeVdb(const Volume<float>& vol, const std::string& path, const std::s
   openvdb::tools::copyFromDense(dense, *grid, tolerance);
   const int64_t active = int64_t(grid->activeVoxelCount());
 
-  try {
-    openvdb::io::File file(path);
-    file.write({grid});
-    file.close();
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot write OpenVDB file (" + e.what() + ")");
-  }
+  writeVdbGrids({grid}, path);
   return active;
 }
 
