@@ -12,6 +12,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 
@@ -145,7 +146,7 @@ void EmbreeScene::build() {
   const Mesh& m = impl_->mesh;
   const size_t nv = m.numVertices(), nt = m.numTriangles();
   RTCDevice dev = embreeDevice();
-  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
   if (nt > 0) {
     RTCGeometry geom = rtcNewGeometry(dev, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -234,6 +235,73 @@ double EmbreeScene::closestDistance(Vec3 p) const {
   PointQueryData data{&impl_->mesh, p, length(p - Vec3(query.x, query.y, query.z)), kInf};
   rtcPointQuery(impl_->scene, &query, &ctx, pointQueryCallback, &data);
   return data.best;
+}
+
+double EmbreeScene::closestDistance(Vec3 p, double radius) const {
+  if (impl_->mesh.empty()) return kInf;
+  RTCPointQuery query;
+  query.x = float(p.x);
+  query.y = float(p.y);
+  query.z = float(p.z);
+  query.time = 0;
+  const double slack = length(p - Vec3(query.x, query.y, query.z));
+  query.radius = std::isfinite(radius) ? floatUp(radius + slack) : std::numeric_limits<float>::infinity();
+  RTCPointQueryContext ctx;
+  rtcInitPointQueryContext(&ctx);
+  PointQueryData data{&impl_->mesh, p, slack, kInf};
+  rtcPointQuery(impl_->scene, &query, &ctx, pointQueryCallback, &data);
+  return data.best <= radius ? data.best : kInf;
+}
+
+namespace {
+struct CrossingContext {
+  RTCIntersectContext ctx;  // first member: Embree passes &ctx back to the filter
+  const Mesh* mesh;
+  Vec3 dir;
+  std::vector<uint32_t> prims;
+  int sum = 0;
+};
+
+void crossingFilter(const RTCFilterFunctionNArguments* args) {
+  auto* c = reinterpret_cast<CrossingContext*>(args->context);
+  const uint32_t prim = RTCHitN_primID(args->hit, args->N, 0);
+  args->valid[0] = 0;  // reject: keep traversing for every hit
+  if (std::find(c->prims.begin(), c->prims.end(), prim) != c->prims.end()) return;  // spatial-split duplicates
+  c->prims.push_back(prim);
+  const uint32_t* t = &c->mesh->triangles[3 * size_t(prim)];
+  const Vec3 a = c->mesh->vertex(t[0]), b = c->mesh->vertex(t[1]), d = c->mesh->vertex(t[2]);
+  const double s = dot(cross(b - a, d - a), c->dir);
+  if (s < 0) c->sum += 1;
+  else if (s > 0) c->sum -= 1;
+}
+}  // namespace
+
+int EmbreeScene::signedCrossings(const Ray& ray) const {
+  impl_->rays.fetch_add(1, std::memory_order_relaxed);
+  if (impl_->mesh.empty()) return 0;
+  CrossingContext c;
+  rtcInitIntersectContext(&c.ctx);
+  c.ctx.filter = crossingFilter;
+  c.mesh = &impl_->mesh;
+  c.dir = ray.dir;
+  RTCRayHit rh;
+  rh.ray.org_x = float(ray.origin.x);
+  rh.ray.org_y = float(ray.origin.y);
+  rh.ray.org_z = float(ray.origin.z);
+  rh.ray.tnear = std::max(0.0f, floatDown(ray.tmin));
+  rh.ray.dir_x = float(ray.dir.x);
+  rh.ray.dir_y = float(ray.dir.y);
+  rh.ray.dir_z = float(ray.dir.z);
+  rh.ray.time = 0;
+  rh.ray.tfar = floatUp(ray.tmax);
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &c.ctx, &rh);
+  return c.sum;
 }
 
 Vec3 EmbreeScene::shadingNormal(const Hit& hit) const {

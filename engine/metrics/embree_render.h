@@ -45,6 +45,15 @@ class EmbreeScene {
   /// @brief Unsigned distance from p to the nearest point of the mesh (+inf for an empty
   /// mesh), via rtcPointQuery with an exact point–triangle closest-point callback in double.
   double closestDistance(Vec3 p) const;
+  /// @brief As closestDistance(p), searching only within `radius` (+inf when nothing is nearer):
+  /// a known upper bound makes the query cheap.
+  double closestDistance(Vec3 p, double radius) const;
+
+  /// @brief Signed crossing count of a ray: over the triangles it hits with t in (tmin, tmax),
+  /// each counted once, +1 where it enters (dot(ccw normal, dir) < 0) and −1 where it leaves.
+  /// For a closed mesh (as a chain) and a ray to infinity this is minus the winding number at
+  /// the origin. Degenerate rays (through an edge or vertex) may double count: take a majority.
+  int signedCrossings(const Ray& ray) const;
 
   /// @brief Shading normal at a hit: the interpolated vertex normals (normalised) when the
   /// mesh has one normal per vertex, else the geometric normal.

@@ -1,0 +1,363 @@
+// vox.* stages (mesh voxelisation, thesis §5.4–5.6), source.polyhedron (the Table 5.1 solids)
+// and metric.sdf_vs_mesh (distance and sign accuracy against Embree ground truth).
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+
+#include "core/error.h"
+#include "core/mesh.h"
+#include "core/stage.h"
+#include "metrics/embree_render.h"
+#include "voxelise/polyhedra.h"
+#include "voxelise/vdb_levelset.h"
+#include "voxelise/voxelise.h"
+#include "voxelise/winding.h"
+
+namespace voxlab {
+namespace {
+
+using namespace voxelise;
+
+class PolyhedronSource : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "source.polyhedron";
+    i.doc = "A convex polyhedron from its exact vertex set (faces = convex hull facets, each polygon fanned from its "
+            "first vertex): octahedron (8 triangles), dodecahedron (36), truncated_icosahedron = the soccer ball "
+            "(116), plus tetrahedron, cube, icosahedron. The meshes of thesis Table 5.1.";
+    i.thesis = "§5.6";
+    i.params = {pEnum("shape", "octahedron", polyhedronNames(), "which polyhedron"),
+                pDouble("radius", 1.0, 1e-9, 1e9, "world units", "circumradius"),
+                pVec3("centre", {0, 0, 0}, "world units", "centre")};
+    i.outputs = {{"mesh", DataKind::Mesh, false, "the polyhedron, outward counter-clockwise triangles"}};
+    i.counters = {{"vertices", "mesh vertices"}, {"triangles", "mesh triangles"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    Mesh m = polyhedron(p.getString("shape"), p.getDouble("radius"), p.getVec3("centre"));
+    ctx.counter("vertices", double(m.numVertices()));
+    ctx.counter("triangles", double(m.numTriangles()));
+    ctx.outputMesh("mesh", std::move(m));
+  }
+};
+VOXLAB_REGISTER_STAGE(PolyhedronSource);
+
+class DistanceStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "vox.distance";
+    i.doc =
+        "Signed distance volume of a triangle mesh (eq. 5.3: inside positive, or inside negative). State field by "
+        "scan conversion along x rows (sign: parity of crossings, the thesis's closed meshes; or the generalised "
+        "winding number |w| >= 1/2, exact and robust to holes and non-manifold edges, either global orientation: rows "
+        "count signed crossings of the mesh closed by cone caps over its chain boundary, minus the caps' exact solid "
+        "angles where a bound says they matter). band: "
+        "narrow = eq. 5.4 (distances only for voxels whose 27-sum or a 6-neighbour's 27-sum is not +-27), all = every "
+        "voxel (with triangles: all and cull: false the naive baseline of Table 5.2), dense = narrow plus exact "
+        "distances of every other voxel (Embree point queries). Distance by the 3D method (§5.5.3), the 2D method "
+        "(§5.5.4) or an exact closest-point routine; cull skips triangles whose plane is farther than cull_voxels "
+        "(§5.5.5; a voxel with nothing inside that radius is searched again without culling, so the result is "
+        "exact). triangles: all = every triangle per voxel (the thesis), binned = 4^3-voxel bricks listing the "
+        "triangles within the cull radius. Voxels outside the band hold +-far_voxels. Optional `like` volume: "
+        "voxelise into its grid (dims, spacing, origin) instead of the cubic grid around the mesh. Optional vdb: "
+        "write the band as an OpenVDB level set (inside negative, background far_voxels).";
+    i.thesis = "§5.4-5.6";
+    i.params = {
+        pInt("resolution", 60, 4, 4096, "voxels", "cubic grid n^3 around the mesh's bounding box (without `like`)"),
+        pDouble("padding", 3, 0, 1e6, "voxels", "free voxels between the bounding box and the grid border (longest axis)"),
+        pEnum("sign", "winding", {"parity", "winding"}, "inside/outside rule of the state field"),
+        pEnum("band", "narrow", {"narrow", "all", "dense"}, "which voxels get a distance"),
+        pEnum("distance", "2d", {"3d", "2d", "exact"}, "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
+        pBool("cull", true, "reject triangles whose plane is farther than cull_voxels (§5.5.5)"),
+        pDouble("cull_voxels", 2 * std::sqrt(3.0), 0.5, 1e6, "voxels", "cull radius (2√3: the farthest band voxel)"),
+        pEnum("triangles", "all", {"all", "binned"}, "candidate triangles per voxel: all (thesis) or brick bins"),
+        pEnum("inside", "positive", {"positive", "negative"}, "sign of the inside (eq. 5.3: positive)"),
+        pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
+        pString("vdb", "", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
+    i.inputs = {{"mesh", DataKind::Mesh, false, "triangle mesh (world coordinates)"},
+                {"like", DataKind::Volume, true, "voxelise into this volume's grid (dims, spacing, origin)"}};
+    i.outputs = {{"band", DataKind::Volume, false, "uint8: 1 where the distance was computed (or the voxel is on the surface)"},
+                 {"state", DataKind::Volume, false, "uint8 state field: 0 outside, 1 on, 2 inside"},
+                 {"volume", DataKind::Volume, false, "float signed distance (world units)"}};
+    i.timings = {{"state_ms", "scan conversion of the state field"},
+                 {"band_ms", "eq. 5.4 band selection"},
+                 {"distance_ms", "distances of the band voxels"},
+                 {"far_ms", "dense mode: exact distances outside the band"},
+                 {"vdb_ms", "writing the .vdb"}};
+    i.counters = {{"triangles", "mesh triangles (Table 5.1 column 2)"},
+                  {"degenerate_triangles", "zero-area triangles (distance to their edges)"},
+                  {"voxels", "grid voxels"},
+                  {"distance_computations", "(voxel, triangle) pairs entering the distance function, plane tests of culled pairs included (Table 5.1 column 3)"},
+                  {"closest_part_computations", "pairs that passed the plane culling: closest part and distance computed"},
+                  {"band_voxels", "voxels whose distance was computed"},
+                  {"band_percent", "band_voxels / voxels x 100 (Table 5.1 column 4)"},
+                  {"on_voxels", "voxels on the surface (state 0)"},
+                  {"inside_voxels", "voxels inside"},
+                  {"fallback_voxels", "band voxels with no triangle within the cull radius (searched without culling)"},
+                  {"far_queries", "dense mode: exact point queries outside the band"},
+                  {"crossings", "row-triangle crossings of the scan conversion (caps included)"},
+                  {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity"},
+                  {"cap_triangles", "winding sign: cone triangles closing the boundary"},
+                  {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly"},
+                  {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    const Mesh& mesh = ctx.mesh();
+    if (mesh.empty()) throw InputError("vox.distance: the mesh has no triangles (empty mesh): nothing to voxelise");
+    VoxeliseOptions o;
+    if (ctx.hasInput("like")) {
+      std::visit([&](const auto& v) {
+        o.dims = v.dims();
+        o.spacing = v.spacing();
+        o.origin = v.origin();
+      }, ctx.volume("like"));
+    } else {
+      cubicGridForMesh(mesh, p.getInt("resolution"), p.getDouble("padding"), o);
+    }
+    o.sign = p.getString("sign") == "parity" ? SignRule::Parity : SignRule::Winding;
+    const std::string band = p.getString("band");
+    o.band = band == "all" ? BandMode::All : band == "dense" ? BandMode::Dense : BandMode::Narrow;
+    const std::string d = p.getString("distance");
+    o.method = d == "3d" ? DistanceMethod::ThreeD : d == "2d" ? DistanceMethod::TwoD : DistanceMethod::Exact;
+    o.cull = p.getBool("cull");
+    o.cull_voxels = p.getDouble("cull_voxels");
+    o.candidates = p.getString("triangles") == "binned" ? Candidates::Binned : Candidates::All;
+    o.inside_positive = p.getString("inside") == "positive";
+    o.far_voxels = p.getDouble("far_voxels");
+    VoxeliseResult r = voxeliseMesh(mesh, o);
+    const VoxeliseStats& s = r.stats;
+    ctx.timing("state_ms", s.state_ms);
+    ctx.timing("band_ms", s.band_ms);
+    ctx.timing("distance_ms", s.distance_ms);
+    ctx.timing("far_ms", s.far_ms);
+    ctx.counter("triangles", double(s.triangles));
+    ctx.counter("degenerate_triangles", double(s.degenerate_triangles));
+    ctx.counter("voxels", double(s.voxels));
+    ctx.counter("distance_computations", double(s.distance_computations));
+    ctx.counter("closest_part_computations", double(s.closest_part_computations));
+    ctx.counter("band_voxels", double(s.band_voxels));
+    ctx.counter("band_percent", 100.0 * double(s.band_voxels) / double(s.voxels));
+    ctx.counter("on_voxels", double(s.on_voxels));
+    ctx.counter("inside_voxels", double(s.inside_voxels));
+    ctx.counter("fallback_voxels", double(s.fallback_voxels));
+    ctx.counter("far_queries", double(s.far_queries));
+    ctx.counter("crossings", double(s.crossings));
+    ctx.counter("boundary_edges", double(s.boundary_edges));
+    ctx.counter("cap_triangles", double(s.cap_triangles));
+    ctx.counter("exact_winding_voxels", double(s.exact_winding_voxels));
+    int64_t active = 0;
+    double vdb_ms = 0;
+    const std::string vdb = p.getString("vdb");
+    if (!vdb.empty()) {
+      Timer t;
+      const std::filesystem::path dir = std::filesystem::path(vdb).parent_path();
+      if (!dir.empty()) std::filesystem::create_directories(dir);
+      const double hmin = std::min({o.spacing.x, o.spacing.y, o.spacing.z});
+      active = writeLevelSetVdb(r.sdf, r.band, o.inside_positive, float(o.far_voxels * hmin), vdb);
+      vdb_ms = t.ms();
+    }
+    ctx.timing("vdb_ms", vdb_ms);
+    ctx.counter("vdb_active_voxels", double(active));
+    ctx.outputVolume("band", std::move(r.band));
+    ctx.outputVolume("state", std::move(r.state));
+    ctx.outputVolume("volume", std::move(r.sdf));
+  }
+};
+VOXLAB_REGISTER_STAGE(DistanceStage);
+
+class CompositeStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "vox.composite";
+    i.doc = "Places a voxelised mesh into a scanned volume (Figure 5.7(b)): the union of the scan's object "
+            "(value >= threshold) and the mesh's solid (signed distance inside positive) as one field "
+            "max(scale * (value - threshold), sdf), whose zero isosurface shows both; extract it with iso.* at 0 or "
+            "render it with vr.*. `sdf` must be on the volume's grid (vox.distance with like: the volume).";
+    i.thesis = "§5.6 (Figure 5.7(b))";
+    i.params = {pDouble("threshold", 400, -1e30, 1e30, "", "the scan's iso-value"),
+                pDouble("scale", 0.01, 1e-12, 1e12, "world units per value unit", "slope given to the scan's values")};
+    i.inputs = {{"volume", DataKind::Volume, false, "the scanned volume (e.g. CThead)"},
+                {"sdf", DataKind::Volume, false, "signed distance on the same grid, inside positive (vox.distance)"}};
+    i.outputs = {{"volume", DataKind::Volume, false, "float union field, zero at either surface"}};
+    i.counters = {{"mesh_voxels", "voxels where the mesh's distance is the larger term"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Volume<float> ct = toFloat(ctx.volume("volume"));
+    const auto* sdfp = std::get_if<Volume<float>>(&ctx.volume("sdf"));
+    if (!sdfp) throw InputError("vox.composite: sdf must be a float volume (the output of vox.distance)");
+    const Volume<float>& sdf = *sdfp;
+    if (sdf.dims() != ct.dims())
+      throw InputError("vox.composite: sdf grid differs from the volume's (voxelise with like: <the volume>)");
+    const double tau = ctx.params().getDouble("threshold"), sc = ctx.params().getDouble("scale");
+    Volume<float> out(ct.nx(), ct.ny(), ct.nz(), ct.spacing(), ct.origin());
+    size_t mesh_voxels = 0;
+    for (size_t v = 0; v < out.size(); ++v) {
+      const float a = float(sc * (double(ct.data()[v]) - tau)), b = sdf.data()[v];
+      out.data()[v] = std::max(a, b);
+      mesh_voxels += b > a;
+    }
+    ctx.counter("mesh_voxels", double(mesh_voxels));
+    ctx.outputVolume("volume", std::move(out));
+  }
+};
+VOXLAB_REGISTER_STAGE(CompositeStage);
+
+/// Majority of three values (the median when all differ).
+int majority(int a, int b, int c) {
+  if (a == b || a == c) return a;
+  if (b == c) return b;
+  return std::max(std::min(a, b), std::min(std::max(a, b), c));
+}
+
+class SdfVsMeshStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.sdf_vs_mesh";
+    i.doc =
+        "Accuracy of a signed distance volume against its mesh. Distance: at every band voxel (the `band` input; "
+        "without it every voxel) the exact distance to the mesh by Embree's rtcPointQuery (EmbreeScene::"
+        "closestDistance, double); max and mean absolute error in voxels (of the smallest spacing). Sign: at every "
+        "sample_stride-th voxel along each axis plus every band voxel, against the truth: winding = the "
+        "generalised winding number |w| >= 1/2, computed as the signed crossing count of three Embree rays (majority) on "
+        "the mesh closed by cone caps over its chain boundary minus the caps' exact solid angle (exact for any "
+        "mesh); rays = the majority of three Embree ray parities on the mesh itself (closed meshes). Voxels on the "
+        "surface (truth distance < 1e-6 voxels) are not sign-checked.";
+    i.thesis = "§5.4-5.6";
+    i.params = {pEnum("inside", "positive", {"positive", "negative"}, "sign convention of the volume"),
+                pEnum("sign_truth", "winding", {"winding", "rays"}, "inside/outside ground truth"),
+                pInt("sample_stride", 1, 1, 1024, "voxels", "sign-check every n-th voxel along each axis (band voxels always)")};
+    i.inputs = {{"volume", DataKind::Volume, false, "float signed distance (world units)"},
+                {"mesh", DataKind::Mesh, false, "the mesh it was made from"},
+                {"band", DataKind::Volume, true, "uint8 band mask (vox.distance's band output)"}};
+    i.metrics = {{"max_abs_error_voxels", "largest |distance − exact| over the checked voxels (voxels)"},
+                 {"mean_abs_error_voxels", "mean |distance − exact| (voxels)"},
+                 {"sign_errors", "sign-checked voxels whose sign differs from the truth"},
+                 {"sign_error_fraction", "sign_errors / sign-checked voxels"},
+                 {"band_sign_errors", "sign errors among the band voxels"}};
+    i.counters = {{"distance_voxels", "voxels whose distance was checked"},
+                  {"sign_voxels", "voxels whose sign was checked"}};
+    i.timings = {{"truth_ms", "ground truth (Embree scenes and queries)"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    Timer timer;
+    const auto* sp = std::get_if<Volume<float>>(&ctx.volume("volume"));
+    if (!sp) throw InputError("metric.sdf_vs_mesh: volume must be float (a signed distance volume)");
+    const Volume<float>& sdf = *sp;
+    const Mesh& mesh = ctx.mesh();
+    if (mesh.empty()) throw InputError("metric.sdf_vs_mesh: the mesh has no triangles (empty mesh)");
+    const Volume<uint8_t>* band = nullptr;
+    if (ctx.hasInput("band")) {
+      band = std::get_if<Volume<uint8_t>>(&ctx.volume("band"));
+      if (!band || band->dims() != sdf.dims())
+        throw InputError("metric.sdf_vs_mesh: band must be a uint8 volume of the volume's size (vox.distance's band)");
+    }
+    const Params& p = ctx.params();
+    const double sgn = p.getString("inside") == "positive" ? 1.0 : -1.0;
+    const bool winding = p.getString("sign_truth") == "winding";
+    const int64_t stride = p.getInt("sample_stride");
+    const Vec3 sp3 = sdf.spacing();
+    const double h = std::min({sp3.x, sp3.y, sp3.z});
+    EmbreeScene scene(mesh);
+    BoundaryCaps caps;
+    std::unique_ptr<EmbreeScene> closed;
+    if (winding) {
+      caps = makeBoundaryCaps(mesh);
+      closed = std::make_unique<EmbreeScene>(closeWithCaps(mesh, caps));
+    }
+    const EmbreeScene& rayScene = winding ? *closed : scene;
+    const Vec3 dirs[3] = {normalize({1, 0.3719, 0.1414}), normalize({-0.2718, 1, 0.5772}),
+                          normalize({0.1732, -0.4142, 1})};
+    const int64_t nx = sdf.nx(), ny = sdf.ny(), nz = sdf.nz();
+    struct Acc {
+      double max_err = 0, sum_err = 0;
+      uint64_t nd = 0, ns = 0, se = 0, bse = 0;
+    };
+    tbb::combinable<Acc> acc;
+    std::vector<double> row_max(size_t(ny * nz), 0.0);  // per row, for a deterministic max
+    std::vector<double> row_sum(size_t(ny * nz), 0.0);  // per row sums added in row order
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, ny * nz), [&](const tbb::blocked_range<int64_t>& r) {
+      Acc& a = acc.local();
+      for (int64_t row = r.begin(); row != r.end(); ++row) {
+        const int64_t j = row % ny, k = row / ny;
+        double rmax = 0, rsum = 0;
+        for (int64_t i = 0; i < nx; ++i) {
+          const bool in_band = band ? band->at(i, j, k) != 0 : true;
+          const bool sampled = (i % stride == 0 && j % stride == 0 && k % stride == 0);
+          if (!in_band && !sampled) continue;
+          const Vec3 pw = sdf.indexToWorld(Vec3(double(i), double(j), double(k)));
+          const double v = sdf.at(i, j, k);
+          const double truth = scene.closestDistance(pw);
+          if (in_band) {
+            const double e = std::fabs(std::fabs(v) - truth) / h;
+            rmax = std::max(rmax, e);
+            rsum += e;
+            ++a.nd;
+          }
+          if (truth < 1e-6 * h) continue;  // on the surface: no sign
+          bool inside;
+          int votes[3];
+          for (int d = 0; d < 3; ++d) {
+            Ray ray;
+            ray.origin = pw;
+            ray.dir = dirs[d];
+            ray.tmin = 0;
+            ray.tmax = std::numeric_limits<double>::infinity();
+            votes[d] = -rayScene.signedCrossings(ray);  // winding number of the closed chain
+          }
+          if (winding) {
+            const int k3 = majority(votes[0], votes[1], votes[2]);
+            inside = std::fabs(double(k3) - caps.winding(pw)) >= 0.5;
+          } else {
+            const int par = (std::abs(votes[0]) & 1) + (std::abs(votes[1]) & 1) + (std::abs(votes[2]) & 1);
+            inside = par >= 2;
+          }
+          const bool vin = sgn * v > 0;
+          ++a.ns;
+          if (vin != inside) {
+            ++a.se;
+            if (in_band) ++a.bse;
+          }
+        }
+        row_max[size_t(row)] = rmax;
+        row_sum[size_t(row)] = rsum;
+      }
+    });
+    Acc tot;
+    acc.combine_each([&](const Acc& a) {
+      tot.nd += a.nd;
+      tot.ns += a.ns;
+      tot.se += a.se;
+      tot.bse += a.bse;
+    });
+    for (size_t q = 0; q < row_max.size(); ++q) {
+      tot.max_err = std::max(tot.max_err, row_max[q]);
+      tot.sum_err += row_sum[q];
+    }
+    ctx.metric("max_abs_error_voxels", tot.max_err);
+    ctx.metric("mean_abs_error_voxels", tot.nd ? tot.sum_err / double(tot.nd) : 0.0);
+    ctx.metric("sign_errors", double(tot.se));
+    ctx.metric("sign_error_fraction", tot.ns ? double(tot.se) / double(tot.ns) : 0.0);
+    ctx.metric("band_sign_errors", double(tot.bse));
+    ctx.counter("distance_voxels", double(tot.nd));
+    ctx.counter("sign_voxels", double(tot.ns));
+    ctx.timing("truth_ms", timer.ms());
+  }
+};
+VOXLAB_REGISTER_STAGE(SdfVsMeshStage);
+
+}  // namespace
+}  // namespace voxlab

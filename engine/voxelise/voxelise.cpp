@@ -1,0 +1,474 @@
+// Mesh voxelisation (thesis §5.4–5.6): scan-converted state field, eq. 5.4 narrow band,
+// point–triangle distances with plane culling, naive and dense modes. See voxelise.h.
+#include "voxelise/voxelise.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "core/error.h"
+#include "core/stage.h"  // Timer
+#include "metrics/embree_render.h"
+#include "voxelise/winding.h"
+
+namespace voxlab::voxelise {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct P2 {
+  double y, z;
+};
+inline double orient(P2 a, P2 b, P2 p) { return (b.y - a.y) * (p.z - a.z) - (b.z - a.z) * (p.y - a.y); }
+inline bool lexLess(P2 a, P2 b) { return a.y < b.y || (a.y == b.y && a.z < b.z); }
+/// Edge function evaluated in a canonical vertex order, so that it is exactly antisymmetric
+/// (E(a, b, p) == −E(b, a, p) bit for bit): a shared edge is judged identically by both triangles.
+inline double edgeFn(P2 a, P2 b, P2 p) { return lexLess(a, b) ? orient(a, b, p) : -orient(b, a, p); }
+/// Tie rule for a point exactly on an edge: the triangle whose oriented edge u -> v points up
+/// (or left when horizontal) owns it, so of two triangles across an edge exactly one counts it.
+inline bool owns(P2 u, P2 v) {
+  const double dz = v.z - u.z, dy = v.y - u.y;
+  return dz > 0 || (dz == 0 && dy < 0);
+}
+
+/// A triangle projected on the yz plane for the row scan conversion.
+struct ScanTri {
+  P2 v[3];
+  bool own[3];      // owns its edge i -> i+1 when the point is exactly on it
+  double sigma[3];  // +-1: interior side of edge i
+  Vec3 a, n;        // plane (ccw normal)
+  int step;         // winding change when the row passes it going +x
+  bool cap;
+  int64_t j0, j1, k0, k1;
+};
+
+struct Crossing {
+  double x;
+  uint32_t tri;
+  int step;
+  bool cap;
+  bool operator<(const Crossing& o) const { return x < o.x || (x == o.x && tri < o.tri); }
+};
+
+bool makeScanTri(const Vec3& a, const Vec3& b, const Vec3& c, bool cap, const VoxeliseOptions& o, ScanTri& t) {
+  const Vec3 p[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) t.v[i] = {p[i].y, p[i].z};
+  for (int i = 0; i < 3; ++i) {
+    const double e = edgeFn(t.v[i], t.v[(i + 1) % 3], t.v[(i + 2) % 3]);
+    if (e == 0) return false;  // edge-on in projection: no row crosses it transversally
+    t.sigma[i] = e > 0 ? 1.0 : -1.0;
+  }
+  if (t.sigma[0] != t.sigma[1] || t.sigma[1] != t.sigma[2]) return false;  // numerically degenerate
+  for (int i = 0; i < 3; ++i) {
+    P2 u = t.v[i], w = t.v[(i + 1) % 3];
+    if (t.sigma[i] < 0) std::swap(u, w);
+    t.own[i] = owns(u, w);
+  }
+  t.a = a;
+  t.n = cross(b - a, c - a);
+  if (t.n.x == 0) return false;
+  // Moving +x through a face whose ccw (outward) normal has n.x < 0 enters the solid.
+  t.step = t.n.x < 0 ? 1 : -1;
+  t.cap = cap;
+  const double ymin = std::min({a.y, b.y, c.y}), ymax = std::max({a.y, b.y, c.y});
+  const double zmin = std::min({a.z, b.z, c.z}), zmax = std::max({a.z, b.z, c.z});
+  t.j0 = std::max<int64_t>(0, int64_t(std::ceil((ymin - o.origin.y) / o.spacing.y)) - 1);
+  t.j1 = std::min<int64_t>(o.dims[1] - 1, int64_t(std::floor((ymax - o.origin.y) / o.spacing.y)) + 1);
+  t.k0 = std::max<int64_t>(0, int64_t(std::ceil((zmin - o.origin.z) / o.spacing.z)) - 1);
+  t.k1 = std::min<int64_t>(o.dims[2] - 1, int64_t(std::floor((zmax - o.origin.z) / o.spacing.z)) + 1);
+  return t.j0 <= t.j1 && t.k0 <= t.k1;
+}
+
+inline bool covers(const ScanTri& t, P2 p) {
+  for (int i = 0; i < 3; ++i) {
+    const double e = t.sigma[i] * edgeFn(t.v[i], t.v[(i + 1) % 3], p);
+    if (e < 0 || (e == 0 && !t.own[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void cubicGridForMesh(const Mesh& mesh, int64_t n, double padding, VoxeliseOptions& opt) {
+  if (mesh.empty()) throw InputError("voxelise: the mesh has no triangles");
+  if (n < 4) throw InputError("voxelise: resolution must be at least 4");
+  const auto [lo, hi] = mesh.bounds();
+  const Vec3 ext = hi - lo;
+  const double longest = std::max({ext.x, ext.y, ext.z});
+  const double span = double(n - 1) - 2 * padding;
+  if (!(span > 0)) throw InputError("voxelise: padding leaves no voxels for the mesh");
+  const double h = longest > 0 ? longest / span : 1.0;
+  const Vec3 centre = (lo + hi) * 0.5;
+  opt.dims = {n, n, n};
+  opt.spacing = {h, h, h};
+  opt.origin = centre - Vec3(h, h, h) * (double(n - 1) / 2);
+}
+
+VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
+  if (mesh.empty()) throw InputError("voxelise: the mesh has no triangles (empty mesh)");
+  const int64_t nx = o.dims[0], ny = o.dims[1], nz = o.dims[2];
+  if (nx < 1 || ny < 1 || nz < 1) throw InputError("voxelise: grid dimensions must be positive");
+  if (!(o.spacing.x > 0 && o.spacing.y > 0 && o.spacing.z > 0)) throw InputError("voxelise: spacing must be positive");
+  for (float v : mesh.positions)
+    if (!std::isfinite(v)) throw InputError("voxelise: the mesh has non-finite vertex coordinates");
+  const size_t nvox = size_t(nx * ny * nz);
+  VoxeliseResult res;
+  VoxeliseStats& st = res.stats;
+  st.triangles = mesh.numTriangles();
+  st.voxels = nvox;
+  auto lin = [&](int64_t i, int64_t j, int64_t k) { return size_t((k * ny + j) * nx + i); };
+  auto pos = [&](int64_t i, int64_t j, int64_t k) {
+    return Vec3(o.origin.x + double(i) * o.spacing.x, o.origin.y + double(j) * o.spacing.y,
+                o.origin.z + double(k) * o.spacing.z);
+  };
+
+  // ---- 1. State field by scan conversion along x rows (eq. 5.2) ----
+  Timer timer;
+  BoundaryCaps caps;
+  if (o.sign == SignRule::Winding) {
+    caps = makeBoundaryCaps(mesh);
+    st.boundary_edges = caps.boundary_edges;
+    st.cap_triangles = caps.cap_triangles;
+  }
+  std::vector<ScanTri> scan;
+  scan.reserve(mesh.numTriangles() + caps.cap_triangles);
+  {
+    ScanTri t;
+    for (size_t f = 0; f < mesh.numTriangles(); ++f)
+      if (makeScanTri(mesh.vertex(mesh.triangles[3 * f]), mesh.vertex(mesh.triangles[3 * f + 1]),
+                      mesh.vertex(mesh.triangles[3 * f + 2]), false, o, t))
+        scan.push_back(t);
+    for (const auto& c : caps.components)
+      for (const auto& tri : c.triangles)
+        if (makeScanTri(tri[0], tri[1], tri[2], true, o, t)) scan.push_back(t);
+  }
+  // Triangles per z row (CSR), in triangle order: deterministic.
+  std::vector<uint32_t> kstart(size_t(nz) + 1, 0);
+  for (const auto& t : scan)
+    for (int64_t k = t.k0; k <= t.k1; ++k) ++kstart[size_t(k) + 1];
+  for (int64_t k = 0; k < nz; ++k) kstart[size_t(k) + 1] += kstart[size_t(k)];
+  std::vector<uint32_t> klist(kstart.back());
+  {
+    std::vector<uint32_t> fill(kstart.begin(), kstart.end() - 1);
+    for (uint32_t ti = 0; ti < scan.size(); ++ti)
+      for (int64_t k = scan[ti].k0; k <= scan[ti].k1; ++k) klist[fill[size_t(k)]++] = ti;
+  }
+  std::vector<int8_t> S(nvox, -1);
+  tbb::combinable<uint64_t> c_cross, c_exactw;
+  tbb::enumerable_thread_specific<std::vector<std::vector<Crossing>>> rows_tls;
+  const double eps_on = 1e-9 * o.spacing.x;
+  tbb::parallel_for(tbb::blocked_range<int64_t>(0, nz, 1), [&](const tbb::blocked_range<int64_t>& kr) {
+    auto& rows = rows_tls.local();
+    rows.resize(size_t(ny));
+    for (int64_t k = kr.begin(); k != kr.end(); ++k) {
+      for (auto& r : rows) r.clear();
+      const double zk = o.origin.z + double(k) * o.spacing.z;
+      for (uint32_t q = kstart[size_t(k)]; q < kstart[size_t(k) + 1]; ++q) {
+        const ScanTri& t = scan[klist[q]];
+        for (int64_t j = t.j0; j <= t.j1; ++j) {
+          const P2 p{o.origin.y + double(j) * o.spacing.y, zk};
+          if (!covers(t, p)) continue;
+          const double x = t.a.x - (t.n.y * (p.y - t.a.y) + t.n.z * (p.z - t.a.z)) / t.n.x;
+          rows[size_t(j)].push_back({x, klist[q], t.step, t.cap});
+        }
+      }
+      uint64_t ncross = 0, nexact = 0;
+      for (int64_t j = 0; j < ny; ++j) {
+        auto& cr = rows[size_t(j)];
+        ncross += cr.size();
+        std::sort(cr.begin(), cr.end());
+        // Caps near this row: their bound on |w_C| is summed per voxel; the others add at
+        // most capBoundTerm(r, (8r)^2) each (a constant tail).
+        struct NearCap { double ax, dyz2, r; int m; };
+        std::vector<NearCap> near;
+        double tail = 0;
+        if (o.sign == SignRule::Winding)
+          for (const auto& cc : caps.components) {
+            const double dy = o.origin.y + double(j) * o.spacing.y - cc.apex.y, dz = zk - cc.apex.z;
+            const double dyz2 = dy * dy + dz * dz;
+            if (dyz2 < 64 * cc.radius * cc.radius) near.push_back({cc.apex.x, dyz2, cc.radius, cc.multiplicity});
+            else tail += cc.multiplicity * capBoundTerm(cc.radius, dyz2);
+          }
+        size_t c = 0;
+        int parity = 0, wind = 0;
+        int8_t* srow = &S[lin(0, j, k)];
+        for (int64_t i = 0; i < nx; ++i) {
+          const double xi = o.origin.x + double(i) * o.spacing.x;
+          while (c < cr.size() && cr[c].x < xi - eps_on) {
+            if (!cr[c].cap) parity ^= 1;
+            wind += cr[c].step;
+            ++c;
+          }
+          bool on = false;
+          for (size_t d = c; d < cr.size() && cr[d].x <= xi + eps_on; ++d)
+            if (!cr[d].cap) on = true;
+          if (on) { srow[i] = 0; continue; }
+          bool inside;
+          if (o.sign == SignRule::Parity) {
+            inside = parity != 0;
+          } else {
+            double bnd = tail;
+            for (const auto& nc : near) {
+              const double dx = xi - nc.ax;
+              bnd += nc.m * capBoundTerm(nc.r, dx * dx + nc.dyz2);
+            }
+            // |w_M| = |w_M' - w_C| >= 1/2 (either orientation of the mesh counts as inside).
+            if (bnd >= 0.25) {
+              inside = std::fabs(double(wind) - caps.winding(pos(i, j, k))) >= 0.5;
+              ++nexact;
+            } else {
+              inside = wind != 0;
+            }
+          }
+          srow[i] = inside ? 1 : -1;
+        }
+      }
+      c_cross.local() += ncross;
+      c_exactw.local() += nexact;
+    }
+  });
+  st.crossings = c_cross.combine(std::plus<uint64_t>());
+  st.exact_winding_voxels = c_exactw.combine(std::plus<uint64_t>());
+  st.state_ms = timer.ms();
+
+  // ---- 2. The voxels that need a distance (eq. 5.4) ----
+  timer.reset();
+  std::vector<uint8_t> need(nvox, 0);
+  if (o.band == BandMode::All) {
+    std::fill(need.begin(), need.end(), 1);
+  } else {
+    // 27-neighbour sums by three separable passes; voxels outside the grid count as exterior (-1).
+    std::vector<int8_t> A(nvox), B(nvox);
+    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
+      for (int64_t j = 0; j < ny; ++j)
+        for (int64_t i = 0; i < nx; ++i) {
+          int s = S[lin(i, j, k)];
+          s += i > 0 ? S[lin(i - 1, j, k)] : -1;
+          s += i + 1 < nx ? S[lin(i + 1, j, k)] : -1;
+          A[lin(i, j, k)] = int8_t(s);
+        }
+      for (int64_t j = 0; j < ny; ++j)
+        for (int64_t i = 0; i < nx; ++i) {
+          int s = A[lin(i, j, k)];
+          s += j > 0 ? A[lin(i, j - 1, k)] : -3;
+          s += j + 1 < ny ? A[lin(i, j + 1, k)] : -3;
+          B[lin(i, j, k)] = int8_t(s);
+        }
+    });
+    std::vector<uint8_t> full(nvox);
+    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
+      for (int64_t j = 0; j < ny; ++j)
+        for (int64_t i = 0; i < nx; ++i) {
+          int s = B[lin(i, j, k)];
+          s += k > 0 ? B[lin(i, j, k - 1)] : -9;
+          s += k + 1 < nz ? B[lin(i, j, k + 1)] : -9;
+          full[lin(i, j, k)] = (s == 27 || s == -27);
+        }
+    });
+    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
+      for (int64_t j = 0; j < ny; ++j)
+        for (int64_t i = 0; i < nx; ++i) {
+          const size_t v = lin(i, j, k);
+          if (S[v] == 0) continue;  // on the surface: distance 0, no computation
+          bool all = full[v];
+          if (all && i > 0) all = full[v - 1];
+          if (all && i + 1 < nx) all = full[v + 1];
+          if (all && j > 0) all = full[v - size_t(nx)];
+          if (all && j + 1 < ny) all = full[v + size_t(nx)];
+          if (all && k > 0) all = full[v - size_t(nx * ny)];
+          if (all && k + 1 < nz) all = full[v + size_t(nx * ny)];
+          need[v] = !all;
+        }
+    });
+  }
+  std::vector<uint32_t> band;
+  {
+    std::vector<std::vector<uint32_t>> per_k(static_cast<size_t>(nz));
+    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
+      auto& out = per_k[size_t(k)];
+      for (size_t v = lin(0, 0, k), e = lin(0, 0, k + 1); v < e; ++v)
+        if (need[v]) out.push_back(uint32_t(v));
+    });
+    for (auto& p : per_k) band.insert(band.end(), p.begin(), p.end());
+  }
+  st.band_voxels = band.size();
+  st.band_ms = timer.ms();
+
+  // ---- 3. Distances of the band voxels ----
+  timer.reset();
+  std::vector<PreparedTriangle> tris(mesh.numTriangles());
+  tbb::parallel_for(size_t(0), tris.size(), [&](size_t f) {
+    tris[f] = PreparedTriangle::make(mesh.vertex(mesh.triangles[3 * f]), mesh.vertex(mesh.triangles[3 * f + 1]),
+                                     mesh.vertex(mesh.triangles[3 * f + 2]));
+  });
+  for (const auto& t : tris) st.degenerate_triangles += t.degenerate;
+  const double hmax = std::max({o.spacing.x, o.spacing.y, o.spacing.z});
+  const double hmin = std::min({o.spacing.x, o.spacing.y, o.spacing.z});
+  const double R = o.cull_voxels * hmax;
+  // Bricks of 4^3 voxels listing the triangles whose box grown by R meets them.
+  constexpr int64_t kB = 4;
+  const int64_t bx = (nx + kB - 1) / kB, by = (ny + kB - 1) / kB, bz = (nz + kB - 1) / kB;
+  std::vector<uint32_t> bstart, blist;
+  if (o.candidates == Candidates::Binned) {
+    std::vector<std::array<int64_t, 6>> rng(tris.size());
+    auto brick = [&](double w, double org, double h, int64_t nb) {
+      return std::clamp<int64_t>(int64_t(std::floor((w - org) / h)) / kB, 0, nb - 1);
+    };
+    std::vector<uint8_t> valid(tris.size(), 1);
+    for (size_t f = 0; f < tris.size(); ++f) {
+      const auto& t = tris[f];
+      const Vec3 lo = vmin(vmin(t.p1, t.p2), t.p3) - Vec3(R, R, R), hi = vmax(vmax(t.p1, t.p2), t.p3) + Vec3(R, R, R);
+      const Vec3 gmax = pos(nx - 1, ny - 1, nz - 1);
+      if (hi.x < o.origin.x || hi.y < o.origin.y || hi.z < o.origin.z || lo.x > gmax.x || lo.y > gmax.y ||
+          lo.z > gmax.z) {
+        valid[f] = 0;
+        continue;
+      }
+      // Voxel i lies in brick i / kB; the box covers voxels ceil((lo-org)/h) .. floor((hi-org)/h).
+      rng[f] = {brick(lo.x, o.origin.x, o.spacing.x, bx), brick(hi.x, o.origin.x, o.spacing.x, bx),
+                brick(lo.y, o.origin.y, o.spacing.y, by), brick(hi.y, o.origin.y, o.spacing.y, by),
+                brick(lo.z, o.origin.z, o.spacing.z, bz), brick(hi.z, o.origin.z, o.spacing.z, bz)};
+    }
+    bstart.assign(size_t(bx * by * bz) + 1, 0);
+    for (size_t f = 0; f < tris.size(); ++f)
+      if (valid[f])
+        for (int64_t c = rng[f][4]; c <= rng[f][5]; ++c)
+          for (int64_t b = rng[f][2]; b <= rng[f][3]; ++b)
+            for (int64_t a = rng[f][0]; a <= rng[f][1]; ++a) ++bstart[size_t((c * by + b) * bx + a) + 1];
+    for (size_t q = 1; q < bstart.size(); ++q) bstart[q] += bstart[q - 1];
+    blist.resize(bstart.back());
+    std::vector<uint32_t> fill(bstart.begin(), bstart.end() - 1);
+    for (size_t f = 0; f < tris.size(); ++f)
+      if (valid[f])
+        for (int64_t c = rng[f][4]; c <= rng[f][5]; ++c)
+          for (int64_t b = rng[f][2]; b <= rng[f][3]; ++b)
+            for (int64_t a = rng[f][0]; a <= rng[f][1]; ++a) blist[fill[size_t((c * by + b) * bx + a)]++] = uint32_t(f);
+  }
+  std::vector<float> dist(band.size());
+  tbb::combinable<uint64_t> c_dc, c_cp, c_fb;
+  const DistanceMethod method = o.method;
+  const bool cull = o.cull;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, band.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+    uint64_t dc = 0, cp = 0, fb = 0;
+    for (size_t q = r.begin(); q != r.end(); ++q) {
+      const size_t v = band[q];
+      const int64_t i = int64_t(v % size_t(nx)), j = int64_t((v / size_t(nx)) % size_t(ny)),
+                    k = int64_t(v / size_t(nx * ny));
+      const Vec3 p = pos(i, j, k);
+      double best = kInf;
+      auto consider = [&](const PreparedTriangle& T, bool use_cull) {
+        ++dc;
+        if (T.degenerate) {
+          ++cp;
+          best = std::min(best, T.degenerateDistance(p));
+          return;
+        }
+        if (method == DistanceMethod::TwoD) {
+          const Vec3 d = p - T.p1;
+          const double x = dot(T.ex, d);  // the rotated x: distance to the plane (§5.5.5)
+          if (use_cull && std::fabs(x) > R) return;
+          ++cp;
+          best = std::min(best, distance2DFromLocal(T, x, dot(T.ey, d), dot(T.ez, d)));
+        } else {
+          if (use_cull && std::fabs(T.planeDistance(p)) > R) return;
+          ++cp;
+          best = std::min(best, method == DistanceMethod::ThreeD ? distance3D(T, p) : distanceExact(T, p));
+        }
+      };
+      if (o.candidates == Candidates::Binned) {
+        const size_t b = size_t(((k / kB) * by + (j / kB)) * bx + (i / kB));
+        for (uint32_t q2 = bstart[b]; q2 < bstart[b + 1]; ++q2) consider(tris[blist[q2]], cull);
+      } else {
+        for (const auto& T : tris) consider(T, cull);
+      }
+      // Nothing within the cull radius (a voxel far from the surface, e.g. where the winding
+      // number changes across a hole): search every triangle without culling. Exact either way.
+      if (best > R && (cull || o.candidates == Candidates::Binned)) {
+        ++fb;
+        best = kInf;
+        for (const auto& T : tris) consider(T, false);
+      }
+      dist[q] = float(best);
+    }
+    c_dc.local() += dc;
+    c_cp.local() += cp;
+    c_fb.local() += fb;
+  });
+  st.distance_computations = c_dc.combine(std::plus<uint64_t>());
+  st.closest_part_computations = c_cp.combine(std::plus<uint64_t>());
+  st.fallback_voxels = c_fb.combine(std::plus<uint64_t>());
+  st.distance_ms = timer.ms();
+
+  // ---- 4. Assemble the signed volume ----
+  res.sdf = Volume<float>(nx, ny, nz, o.spacing, o.origin);
+  res.band = Volume<uint8_t>(nx, ny, nz, o.spacing, o.origin);
+  res.state = Volume<uint8_t>(nx, ny, nz, o.spacing, o.origin);
+  const float far = float(o.far_voxels * hmin);
+  const float sgn_in = o.inside_positive ? 1.f : -1.f;
+  float* out = res.sdf.data();
+  uint8_t* bandv = res.band.data();
+  uint8_t* statev = res.state.data();
+  tbb::combinable<uint64_t> c_in, c_on;
+  tbb::parallel_for(size_t(0), nvox, [&](size_t v) {
+    const int s = S[v];
+    statev[v] = uint8_t(s + 1);
+    if (s == 0) {
+      out[v] = 0.f;
+      bandv[v] = 1;
+      c_on.local() += 1;
+    } else {
+      out[v] = (s > 0 ? sgn_in : -sgn_in) * far;
+      if (s > 0) c_in.local() += 1;
+    }
+  });
+  st.inside_voxels = c_in.combine(std::plus<uint64_t>());
+  st.on_voxels = c_on.combine(std::plus<uint64_t>());
+  tbb::parallel_for(size_t(0), band.size(), [&](size_t q) {
+    const size_t v = band[q];
+    const int s = S[v];
+    bandv[v] = 1;
+    out[v] = s == 0 ? 0.f : (s > 0 ? sgn_in : -sgn_in) * dist[q];
+  });
+
+  // ---- 5. Dense: the exact distance of every other voxel (Embree point queries) ----
+  if (o.band == BandMode::Dense) {
+    timer.reset();
+    EmbreeScene scene(mesh);
+    tbb::combinable<uint64_t> c_far;
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, ny * nz), [&](const tbb::blocked_range<int64_t>& r) {
+      uint64_t nq = 0;
+      for (int64_t row = r.begin(); row != r.end(); ++row) {
+        const int64_t j = row % ny, k = row / ny;
+        double prev = kInf;  // distance of the previous voxel in the row: |d(v) - d(u)| <= |v - u|
+        for (int64_t i = 0; i < nx; ++i) {
+          const size_t v = lin(i, j, k);
+          if (bandv[v]) {
+            prev = std::fabs(out[v]);
+            continue;
+          }
+          const Vec3 p = pos(i, j, k);
+          const double bound = prev + o.spacing.x * (1 + 1e-9);
+          double d = scene.closestDistance(p, bound);
+          if (!std::isfinite(d)) d = scene.closestDistance(p);
+          ++nq;
+          prev = d;
+          out[v] = (S[v] > 0 ? sgn_in : -sgn_in) * float(d);
+        }
+      }
+      c_far.local() += nq;
+    });
+    st.far_queries = c_far.combine(std::plus<uint64_t>());
+    st.far_ms = timer.ms();
+  }
+  return res;
+}
+
+}  // namespace voxlab::voxelise

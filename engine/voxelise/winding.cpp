@@ -1,0 +1,167 @@
+// Generalised winding numbers, chain boundaries and cone caps (see winding.h).
+#include "voxelise/winding.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+
+namespace voxlab::voxelise {
+
+double triangleSolidAngle(const Vec3& p, const Vec3& a_, const Vec3& b_, const Vec3& c_) {
+  const Vec3 a = a_ - p, b = b_ - p, c = c_ - p;
+  const double la = length(a), lb = length(b), lc = length(c);
+  const double num = dot(a, cross(b, c));
+  const double den = la * lb * lc + dot(a, b) * lc + dot(a, c) * lb + dot(b, c) * la;
+  return 2.0 * std::atan2(num, den);
+}
+
+double windingNumberBrute(const Mesh& m, const Vec3& p) {
+  double s = 0;
+  for (size_t t = 0; t < m.numTriangles(); ++t)
+    s += triangleSolidAngle(p, m.vertex(m.triangles[3 * t]), m.vertex(m.triangles[3 * t + 1]),
+                            m.vertex(m.triangles[3 * t + 2]));
+  return s / (4.0 * M_PI);
+}
+
+namespace {
+
+/// Welds vertices with bit-identical positions: canonical index per vertex (the first one).
+std::vector<uint32_t> weld(const Mesh& m) {
+  struct Key {
+    float x, y, z;
+    bool operator<(const Key& o) const {
+      if (x != o.x) return x < o.x;
+      if (y != o.y) return y < o.y;
+      return z < o.z;
+    }
+  };
+  std::map<Key, uint32_t> first;
+  std::vector<uint32_t> canon(m.numVertices());
+  for (size_t v = 0; v < m.numVertices(); ++v) {
+    Key k{m.positions[3 * v] + 0.0f, m.positions[3 * v + 1] + 0.0f, m.positions[3 * v + 2] + 0.0f};  // -0 == +0
+    auto it = first.emplace(k, uint32_t(v)).first;
+    canon[v] = it->second;
+  }
+  return canon;
+}
+
+struct UnionFind {
+  std::vector<uint32_t> parent;
+  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  uint32_t find(uint32_t x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  }
+  void unite(uint32_t a, uint32_t b) {
+    a = find(a), b = find(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  }
+};
+
+}  // namespace
+
+BoundaryCaps makeBoundaryCaps(const Mesh& m) {
+  BoundaryCaps caps;
+  const std::vector<uint32_t> canon = weld(m);
+  // Net use of each undirected edge (lo, hi): +1 per use lo -> hi, -1 per use hi -> lo.
+  std::unordered_map<uint64_t, int> net;
+  net.reserve(m.numTriangles() * 3);
+  for (size_t t = 0; t < m.numTriangles(); ++t)
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t a = canon[m.triangles[3 * t + e]], b = canon[m.triangles[3 * t + (e + 1) % 3]];
+      if (a == b) continue;
+      const uint32_t lo = std::min(a, b), hi = std::max(a, b);
+      net[(uint64_t(lo) << 32) | hi] += a < b ? 1 : -1;
+    }
+  std::vector<std::pair<uint64_t, int>> edges;
+  for (const auto& [k, n] : net)
+    if (n != 0) edges.push_back({k, n});
+  std::sort(edges.begin(), edges.end());  // deterministic order
+  if (edges.empty()) return caps;
+  UnionFind uf(m.numVertices());
+  for (const auto& [k, n] : edges) uf.unite(uint32_t(k >> 32), uint32_t(k & 0xffffffffu));
+  std::map<uint32_t, size_t> comp_of_root;
+  std::vector<std::vector<size_t>> comp_edges;
+  for (size_t e = 0; e < edges.size(); ++e) {
+    const uint32_t r = uf.find(uint32_t(edges[e].first >> 32));
+    auto it = comp_of_root.find(r);
+    if (it == comp_of_root.end()) {
+      it = comp_of_root.emplace(r, comp_edges.size()).first;
+      comp_edges.emplace_back();
+    }
+    comp_edges[it->second].push_back(e);
+  }
+  for (const auto& ce : comp_edges) {
+    CapComponent c;
+    std::vector<uint32_t> verts;
+    for (size_t e : ce) {
+      verts.push_back(uint32_t(edges[e].first >> 32));
+      verts.push_back(uint32_t(edges[e].first & 0xffffffffu));
+    }
+    std::sort(verts.begin(), verts.end());
+    verts.erase(std::unique(verts.begin(), verts.end()), verts.end());
+    Vec3 sum;
+    for (uint32_t v : verts) sum += m.vertex(v);
+    c.apex = sum / double(verts.size());
+    c.apex = Vec3(float(c.apex.x), float(c.apex.y), float(c.apex.z));  // as stored in capMesh()
+    for (uint32_t v : verts) c.radius = std::max(c.radius, length(m.vertex(v) - c.apex));
+    for (size_t e : ce) {
+      const uint32_t lo = uint32_t(edges[e].first >> 32), hi = uint32_t(edges[e].first & 0xffffffffu);
+      const int n = edges[e].second;
+      // Boundary edge a -> b (net n uses); the cap closes it with (apex, b, a).
+      const Vec3 a = m.vertex(n > 0 ? lo : hi), b = m.vertex(n > 0 ? hi : lo);
+      for (int k = 0; k < std::abs(n); ++k) c.triangles.push_back({c.apex, b, a});
+      c.edges += size_t(std::abs(n));
+      c.multiplicity = std::max(c.multiplicity, std::abs(n));
+    }
+    caps.boundary_edges += c.edges;
+    caps.cap_triangles += c.triangles.size();
+    caps.components.push_back(std::move(c));
+  }
+  return caps;
+}
+
+double BoundaryCaps::winding(const Vec3& p) const {
+  double s = 0;
+  for (const auto& c : components)
+    for (const auto& t : c.triangles) s += triangleSolidAngle(p, t[0], t[1], t[2]);
+  return s / (4.0 * M_PI);
+}
+
+double BoundaryCaps::bound(const Vec3& p) const {
+  double b = 0;
+  for (const auto& c : components) {
+    const Vec3 d = p - c.apex;
+    b += c.multiplicity * capBoundTerm(c.radius, dot(d, d));
+  }
+  return b;
+}
+
+Mesh BoundaryCaps::capMesh() const {
+  Mesh out;
+  for (const auto& c : components)
+    for (const auto& t : c.triangles) {
+      const uint32_t v = uint32_t(out.numVertices());
+      out.addVertex(t[0]);
+      out.addVertex(t[1]);
+      out.addVertex(t[2]);
+      out.addTriangle(v, v + 1, v + 2);
+    }
+  return out;
+}
+
+Mesh closeWithCaps(const Mesh& mesh, const BoundaryCaps& caps) {
+  Mesh out;
+  out.positions = mesh.positions;
+  out.triangles = mesh.triangles;
+  const Mesh cm = caps.capMesh();
+  const uint32_t base = uint32_t(out.numVertices());
+  out.positions.insert(out.positions.end(), cm.positions.begin(), cm.positions.end());
+  for (uint32_t i : cm.triangles) out.triangles.push_back(base + i);
+  return out;
+}
+
+}  // namespace voxlab::voxelise
