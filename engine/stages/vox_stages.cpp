@@ -238,7 +238,7 @@ class SdfVsMeshStage : public Stage {
     i.thesis = "§5.4-5.6";
     i.params = {pEnum("inside", "positive", {"positive", "negative"}, "sign convention of the volume"),
                 pEnum("sign_truth", "winding", {"winding", "rays"}, "inside/outside ground truth"),
-                pInt("sample_stride", 1, 1, 1024, "voxels", "sign-check every n-th voxel along each axis (band voxels always)")};
+                pInt("sample_stride", 1, 0, 1024, "voxels", "sign-check every n-th voxel along each axis and every band voxel (0: no sign check)")};
     i.inputs = {{"volume", DataKind::Volume, false, "float signed distance (world units)"},
                 {"mesh", DataKind::Mesh, false, "the mesh it was made from"},
                 {"band", DataKind::Volume, true, "uint8 band mask (vox.distance's band output)"}};
@@ -296,7 +296,7 @@ class SdfVsMeshStage : public Stage {
         double rmax = 0, rsum = 0;
         for (int64_t i = 0; i < nx; ++i) {
           const bool in_band = band ? band->at(i, j, k) != 0 : true;
-          const bool sampled = (i % stride == 0 && j % stride == 0 && k % stride == 0);
+          const bool sampled = stride > 0 && (i % stride == 0 && j % stride == 0 && k % stride == 0);
           if (!in_band && !sampled) continue;
           const Vec3 pw = sdf.indexToWorld(Vec3(double(i), double(j), double(k)));
           const double v = sdf.at(i, j, k);
@@ -307,7 +307,7 @@ class SdfVsMeshStage : public Stage {
             rsum += e;
             ++a.nd;
           }
-          if (truth < 1e-6 * h) continue;  // on the surface: no sign
+          if (stride == 0 || truth < 1e-6 * h) continue;  // no sign check, or on the surface
           bool inside;
           int votes[3];
           for (int d = 0; d < 3; ++d) {

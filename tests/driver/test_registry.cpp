@@ -13,9 +13,11 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
   const std::vector<std::string> expected = {
       "iso.chain_of_cubes",  "iso.fast",           "iso.index",            "iso.marching_cubes",
       "iso.marching_tetrahedra", "iso.mc33",  "iso.octree",     "metric.image",       "metric.mesh_render", "metric.mesh_topology", "metric.mesh_vs_analytic",
+      "metric.sdf_vs_mesh",
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",
-      "source.mesh",         "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
-      "source.sphere",       "source.torus",       "source.vdb",         "vr.adaptive",        "vr.depth_cue",
+      "source.mesh",         "source.nifti",        "source.noise",        "source.nrrd",        "source.polyhedron",   "source.quantise",      "source.raw",
+      "source.sphere",       "source.torus",       "source.vdb",         "vox.composite",      "vox.distance",
+      "vr.adaptive",        "vr.depth_cue",
       "vr.depth_mip",        "vr.levoy",           "vr.mip",             "vr.sabella",
       "vr.template",         "vr.unshaded",        "vr.xray",
   };
