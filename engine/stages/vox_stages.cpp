@@ -101,7 +101,7 @@ class DistanceStage : public Stage {
                   {"band_percent", "band_voxels / voxels x 100 (Table 5.1 column 4)"},
                   {"on_voxels", "voxels on the surface (state 0)"},
                   {"inside_voxels", "voxels inside"},
-                  {"fallback_voxels", "band voxels with no triangle within the cull radius (searched without culling)"},
+                  {"fallback_voxels", "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)"},
                   {"far_queries", "dense mode: exact point queries outside the band"},
                   {"crossings", "row-triangle crossings of the scan conversion (caps included)"},
                   {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity"},

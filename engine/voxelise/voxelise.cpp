@@ -222,7 +222,11 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
             }
             // |w_M| = |w_M' - w_C| >= 1/2 (either orientation of the mesh counts as inside).
             if (bnd >= 0.25) {
-              inside = std::fabs(double(wind) - caps.winding(pos(i, j, k))) >= 0.5;
+              // Exact over the components that matter here; the others only if the decision is close.
+              const Vec3 p = pos(i, j, k);
+              double rest = 0;
+              const double a = std::fabs(double(wind) - caps.windingPartial(p, 0.02, rest));
+              inside = std::fabs(a - 0.5) > 2 * rest ? a >= 0.5 : std::fabs(double(wind) - caps.winding(p)) >= 0.5;
               ++nexact;
             } else {
               inside = wind != 0;
@@ -354,6 +358,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   }
   std::vector<float> dist(band.size());
   tbb::combinable<uint64_t> c_dc, c_cp, c_fb;
+  tbb::combinable<std::vector<uint32_t>> deferred;
   const DistanceMethod method = o.method;
   const bool cull = o.cull;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, band.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
@@ -393,8 +398,12 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
       // number changes across a hole): search every triangle without culling. Exact either way.
       if (best > R && (cull || o.candidates == Candidates::Binned)) {
         ++fb;
-        best = kInf;
-        for (const auto& T : tris) consider(T, false);
+        if (o.candidates == Candidates::Binned) {
+          deferred.local().push_back(uint32_t(q));  // exact BVH query below
+        } else {
+          best = kInf;
+          for (const auto& T : tris) consider(T, false);
+        }
       }
       dist[q] = float(best);
     }
@@ -405,6 +414,22 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   st.distance_computations = c_dc.combine(std::plus<uint64_t>());
   st.closest_part_computations = c_cp.combine(std::plus<uint64_t>());
   st.fallback_voxels = c_fb.combine(std::plus<uint64_t>());
+  {
+    // Binned candidates: voxels with nothing within the cull radius are found by an exact BVH
+    // point query (Embree, double-precision closest point) instead of a scan of every triangle.
+    std::vector<uint32_t> fb;
+    deferred.combine_each([&](const std::vector<uint32_t>& v) { fb.insert(fb.end(), v.begin(), v.end()); });
+    if (!fb.empty()) {
+      std::sort(fb.begin(), fb.end());
+      EmbreeScene scene(mesh);
+      tbb::parallel_for(size_t(0), fb.size(), [&](size_t n) {
+        const size_t q = fb[n], v = band[q];
+        const int64_t i = int64_t(v % size_t(nx)), j = int64_t((v / size_t(nx)) % size_t(ny)),
+                      k = int64_t(v / size_t(nx * ny));
+        dist[q] = float(scene.closestDistance(pos(i, j, k)));
+      });
+    }
+  }
   st.distance_ms = timer.ms();
 
   // ---- 4. Assemble the signed volume ----

@@ -53,7 +53,7 @@ struct VoxeliseStats {
   uint64_t inside_voxels = 0;
   uint64_t distance_computations = 0;     ///< (voxel, triangle) pairs entering the distance function (Table 5.1)
   uint64_t closest_part_computations = 0; ///< pairs not culled by the plane test: closest part + distance computed
-  uint64_t fallback_voxels = 0;           ///< band voxels with no triangle within the cull radius: searched uncull'd
+  uint64_t fallback_voxels = 0;           ///< band voxels with no triangle within the cull radius: searched again without culling (all triangles; binned: an exact BVH query)
   uint64_t far_queries = 0;               ///< dense mode: exact queries outside the band
   uint64_t crossings = 0;                 ///< row–triangle crossings of the scan conversion (caps included)
   uint64_t boundary_edges = 0;            ///< chain boundary of the mesh (holes), winding sign only

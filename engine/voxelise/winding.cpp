@@ -131,6 +131,21 @@ double BoundaryCaps::winding(const Vec3& p) const {
   return s / (4.0 * M_PI);
 }
 
+double BoundaryCaps::windingPartial(const Vec3& p, double eps, double& rest) const {
+  double s = 0;
+  rest = 0;
+  for (const auto& c : components) {
+    const Vec3 d = p - c.apex;
+    const double b = c.multiplicity * capBoundTerm(c.radius, dot(d, d));
+    if (b < eps) {
+      rest += b;
+      continue;
+    }
+    for (const auto& t : c.triangles) s += triangleSolidAngle(p, t[0], t[1], t[2]);
+  }
+  return s / (4.0 * M_PI);
+}
+
 double BoundaryCaps::bound(const Vec3& p) const {
   double b = 0;
   for (const auto& c : components) {

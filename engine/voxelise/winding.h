@@ -44,6 +44,9 @@ struct BoundaryCaps {
   Mesh capMesh() const;
   /// Exact w_C(p): solid angles of every cap triangle / 4π, in a fixed order.
   double winding(const Vec3& p) const;
+  /// w_C(p) summed exactly over the components whose bound term is at least `eps`; the others'
+  /// bound is returned in `rest` (so |w_C(p) − result| <= rest where the bounds hold).
+  double windingPartial(const Vec3& p, double eps, double& rest) const;
   /// @brief Upper bound of |w_C(p)| where it is below 1/2: Σ over components of multiplicity ×
   /// (1 − sqrt(1 − r²/d²)) / 2, the solid angle fraction of the component's bounding ball (radius
   /// r, distance d from its apex); a component whose ball holds p adds 1/2 ("unknown"). It holds
