@@ -33,7 +33,7 @@ sweep:
     err_vex.sample_stride: &stride [1, 2, 3, 4]
     err_vpar.sample_stride: *stride
 
-repeats: 3
+repeats: 2
 warmups: 0
 
 outputs:

@@ -42,11 +42,16 @@ struct PreparedTriangle {
   // P3 = (c_y, c_z) in the (y, z) plane.
   Vec3 ex, ey, ez;
   double L = 0, cy = 0, cz = 0;
+  // Bounding sphere (for the lower bound |p - centre| - radius of the binned search)
+  Vec3 centre;
+  double radius = 0;
 
   static PreparedTriangle make(const Vec3& a, const Vec3& b, const Vec3& c) {
     PreparedTriangle t;
     t.p1 = a; t.p2 = b; t.p3 = c;
     t.Np = cross(b - a, c - a);
+    t.centre = (a + b + c) / 3.0;
+    t.radius = std::max({length(a - t.centre), length(b - t.centre), length(c - t.centre)}) * (1 + 1e-12);
     const double nl = length(t.Np);
     const double scale = std::max({length(b - a), length(c - a), length(c - b)});
     t.degenerate = !(nl > 1e-14 * scale * scale) || scale == 0;

@@ -369,8 +369,14 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
                     k = int64_t(v / size_t(nx * ny));
       const Vec3 p = pos(i, j, k);
       double best = kInf;
+      const bool lower_bound = o.candidates == Candidates::Binned;
       auto consider = [&](const PreparedTriangle& T, bool use_cull) {
         ++dc;
+        if (lower_bound) {  // binned search: skip triangles whose bounding sphere is no nearer than the best
+          const Vec3 dcv = p - T.centre;
+          const double lim = best + T.radius;
+          if (dot(dcv, dcv) >= lim * lim) return;
+        }
         if (T.degenerate) {
           ++cp;
           best = std::min(best, T.degenerateDistance(p));

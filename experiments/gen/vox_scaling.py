@@ -48,7 +48,7 @@ sweep:
   zip:
 {chr(10).join(zip_lines)}
 
-repeats: 3
+repeats: 2
 warmups: 0
 
 outputs:

@@ -1,0 +1,211 @@
+// Mesh voxelisation benchmark: voxlab's vox.distance (narrow band and dense) against OpenVDB's
+// tools::meshToLevelSet at the same band and Embree point-query brute force, on the same grid.
+//
+// Build and run (from the repository root, so ../shared/data resolves; or set VOXLAB_SHARED_DATA):
+//
+//   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVOXLAB_BUILD_BENCH=ON
+//   ninja -C build bench_voxelise
+//   build/bin/bench_voxelise --benchmark_counters_tabular=true
+//
+// --benchmark_filter=n:256 or =bunny4 runs a subset. Results and the exact command used for
+// them: experiments/bench/RESULTS_voxelise.md.
+//
+// Meshes (skipped with an error message when absent)
+//   femur     femur.off, 7,798 triangles, closed.
+//   bunny     bunny.ply, 69,451 triangles, holes at the base (a real scan).
+//   bunny4    bunny.ply with every triangle split 1-to-4 at its edge midpoints: 277,804 triangles
+//             (there is no 200k-triangle scan in the data; same surface, 4x the triangles).
+// Grid: n^3 voxels around the mesh's bounding box, isotropic, 3 voxels padding on the longest axis
+// (voxelise::cubicGridForMesh), n = 128 and 256.
+//
+// Methods (threads:N sets tbb::global_control)
+//   voxNarrow    vox.distance: winding-number sign (caps over the holes), eq. 5.4 band, exact
+//                closest point, plane culling at 2.5 voxels, 4^3 brick bins. Output: dense
+//                Volume<float> (±3 voxels outside the band) + band mask.
+//   voxNarrow2D  the same with the thesis's 2D distance.
+//   voxDense     as voxNarrow, then every other voxel's exact distance (Embree point queries
+//                bounded by the row neighbour's distance + 1 voxel).
+//   vdbLevelSet  openvdb::tools::meshToLevelSet<FloatGrid>(transform, points, triangles,
+//                halfWidth = 3): the same voxel centres (transform = scale h, translate origin);
+//                a sparse narrow band of half width 3 voxels (ours: all voxels within about
+//                2.45 voxels, eq. 5.4). Signs by OpenVDB's flood fill (wrong through holes).
+//   embreeBrute  EmbreeScene::closestDistance (rtcPointQuery, unbounded) for every voxel:
+//                unsigned distances only.
+// Counters: voxels (n^3), band (voxels with a computed distance: ours band voxels, VDB active
+// voxels), triangles; items_per_second = voxels per second.
+#include <benchmark/benchmark.h>
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/MeshToVolume.h>
+#include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "bench_data.h"
+#include "core/error.h"
+#include "core/mesh.h"
+#include "metrics/embree_render.h"
+#include "voxelise/voxelise.h"
+
+namespace {
+
+using namespace voxlab;
+
+/// Splits every triangle into four at its edge midpoints (midpoints shared between neighbours).
+Mesh subdivide(const Mesh& m) {
+  Mesh out;
+  out.positions = m.positions;
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
+  auto midpoint = [&](uint32_t a, uint32_t b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    auto it = mid.find(key);
+    if (it != mid.end()) return it->second;
+    const uint32_t v = uint32_t(out.numVertices());
+    out.addVertex((m.vertex(a) + m.vertex(b)) * 0.5);
+    mid.emplace(key, v);
+    return v;
+  };
+  for (size_t t = 0; t < m.numTriangles(); ++t) {
+    const uint32_t a = m.triangles[3 * t], b = m.triangles[3 * t + 1], c = m.triangles[3 * t + 2];
+    const uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    out.addTriangle(a, ab, ca);
+    out.addTriangle(ab, b, bc);
+    out.addTriangle(ca, bc, c);
+    out.addTriangle(ab, bc, ca);
+  }
+  return out;
+}
+
+const Mesh* meshFor(const std::string& key, std::string& error) {
+  static std::map<std::string, std::unique_ptr<Mesh>> cache;
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second.get();
+  try {
+    const std::string dir = bench::sharedData() + "/meshes/";
+    Mesh m;
+    if (key == "femur") m = readMesh(dir + "femur.off");
+    else if (key == "bunny") m = readMesh(dir + "bunny.ply");
+    else m = subdivide(readMesh(dir + "bunny.ply"));
+    m.normals.clear();
+    return cache.emplace(key, std::make_unique<Mesh>(std::move(m))).first->second.get();
+  } catch (const std::exception& e) {
+    error = e.what();
+    return nullptr;
+  }
+}
+
+voxelise::VoxeliseOptions options(const Mesh& m, int64_t n) {
+  voxelise::VoxeliseOptions o;
+  voxelise::cubicGridForMesh(m, n, 3, o);
+  o.sign = voxelise::SignRule::Winding;
+  o.method = voxelise::DistanceMethod::Exact;
+  o.cull = true;
+  o.cull_voxels = 2.5;
+  o.candidates = voxelise::Candidates::Binned;
+  return o;
+}
+
+void setCounters(benchmark::State& state, const Mesh& m, int64_t n, double band) {
+  state.counters["voxels"] = double(n * n * n);
+  state.counters["band"] = band;
+  state.counters["triangles"] = double(m.numTriangles());
+  state.SetItemsProcessed(int64_t(state.iterations()) * n * n * n);
+}
+
+void BM_vox(benchmark::State& state, std::string key, voxelise::BandMode band, voxelise::DistanceMethod method) {
+  std::string err;
+  const Mesh* m = meshFor(key, err);
+  if (!m) return state.SkipWithError(err.c_str());
+  const int64_t n = state.range(0);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(1)));
+  voxelise::VoxeliseOptions o = options(*m, n);
+  o.band = band;
+  o.method = method;
+  double nb = 0;
+  for (auto _ : state) {
+    voxelise::VoxeliseResult r = voxelise::voxeliseMesh(*m, o);
+    nb = double(r.stats.band_voxels);
+    state.counters["state_ms"] = r.stats.state_ms;
+    state.counters["distance_ms"] = r.stats.distance_ms + r.stats.far_ms;
+    benchmark::DoNotOptimize(r.sdf.data());
+  }
+  setCounters(state, *m, n, nb);
+}
+
+void BM_vdbLevelSet(benchmark::State& state, std::string key) {
+  std::string err;
+  const Mesh* m = meshFor(key, err);
+  if (!m) return state.SkipWithError(err.c_str());
+  const int64_t n = state.range(0);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(1)));
+  openvdb::initialize();
+  const voxelise::VoxeliseOptions o = options(*m, n);
+  const double h = o.spacing.x;
+  const openvdb::math::Mat4d mat(h, 0.0, 0.0, 0.0, 0.0, h, 0.0, 0.0, 0.0, 0.0, h, 0.0, o.origin.x, o.origin.y, o.origin.z, 1.0);
+  auto xform = openvdb::math::Transform::createLinearTransform(mat);
+  std::vector<openvdb::Vec3s> pts(m->numVertices());
+  for (size_t v = 0; v < pts.size(); ++v) pts[v] = {m->positions[3 * v], m->positions[3 * v + 1], m->positions[3 * v + 2]};
+  std::vector<openvdb::Vec3I> tris(m->numTriangles());
+  for (size_t t = 0; t < tris.size(); ++t) tris[t] = {m->triangles[3 * t], m->triangles[3 * t + 1], m->triangles[3 * t + 2]};
+  double active = 0;
+  for (auto _ : state) {
+    auto grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, pts, tris, 3.0f);
+    active = double(grid->activeVoxelCount());
+    benchmark::DoNotOptimize(grid.get());
+  }
+  setCounters(state, *m, n, active);
+}
+
+void BM_embreeBrute(benchmark::State& state, std::string key) {
+  std::string err;
+  const Mesh* m = meshFor(key, err);
+  if (!m) return state.SkipWithError(err.c_str());
+  const int64_t n = state.range(0);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(1)));
+  const voxelise::VoxeliseOptions o = options(*m, n);
+  std::vector<float> out(size_t(n * n * n));
+  for (auto _ : state) {
+    EmbreeScene scene(*m);
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, n * n), [&](const tbb::blocked_range<int64_t>& r) {
+      for (int64_t row = r.begin(); row != r.end(); ++row)
+        for (int64_t i = 0; i < n; ++i) {
+          const Vec3 p(o.origin.x + double(i) * o.spacing.x, o.origin.y + double(row % n) * o.spacing.y,
+                       o.origin.z + double(row / n) * o.spacing.z);
+          out[size_t(row * n + i)] = float(scene.closestDistance(p));
+        }
+    });
+    benchmark::DoNotOptimize(out.data());
+  }
+  setCounters(state, *m, n, double(n * n * n));
+}
+
+void registerAll() {
+  using voxelise::BandMode;
+  using voxelise::DistanceMethod;
+  for (const char* key : {"femur", "bunny", "bunny4"}) {
+    const std::string k = key;
+    auto args = [](benchmark::internal::Benchmark* b) {
+      b->ArgNames({"n", "threads"})->Args({128, 1})->Args({128, 2})->Args({256, 1})->Args({256, 2});
+      b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    };
+    args(benchmark::RegisterBenchmark((k + "/voxNarrow").c_str(), BM_vox, k, BandMode::Narrow, DistanceMethod::Exact));
+    args(benchmark::RegisterBenchmark((k + "/voxNarrow2D").c_str(), BM_vox, k, BandMode::Narrow, DistanceMethod::TwoD));
+    args(benchmark::RegisterBenchmark((k + "/vdbLevelSet").c_str(), BM_vdbLevelSet, k));
+    args(benchmark::RegisterBenchmark((k + "/voxDense").c_str(), BM_vox, k, BandMode::Dense, DistanceMethod::Exact));
+    auto* b = benchmark::RegisterBenchmark((k + "/embreeBrute").c_str(), BM_embreeBrute, k);
+    b->ArgNames({"n", "threads"})->Args({128, 2})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  registerAll();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
