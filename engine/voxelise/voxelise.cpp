@@ -249,48 +249,64 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   if (o.band == BandMode::All) {
     std::fill(need.begin(), need.end(), 1);
   } else {
-    // 27-neighbour sums by three separable passes; voxels outside the grid count as exterior (-1).
+    // 27-neighbour sums by three separable passes over whole rows (vectorisable); voxels outside
+    // the grid count as exterior (-1), i.e. rows of -3 (after x) and -9 (after x and y).
     std::vector<int8_t> A(nvox), B(nvox);
-    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
-      for (int64_t j = 0; j < ny; ++j)
-        for (int64_t i = 0; i < nx; ++i) {
-          int s = S[lin(i, j, k)];
-          s += i > 0 ? S[lin(i - 1, j, k)] : -1;
-          s += i + 1 < nx ? S[lin(i + 1, j, k)] : -1;
-          A[lin(i, j, k)] = int8_t(s);
-        }
-      for (int64_t j = 0; j < ny; ++j)
-        for (int64_t i = 0; i < nx; ++i) {
-          int s = A[lin(i, j, k)];
-          s += j > 0 ? A[lin(i, j - 1, k)] : -3;
-          s += j + 1 < ny ? A[lin(i, j + 1, k)] : -3;
-          B[lin(i, j, k)] = int8_t(s);
-        }
-    });
     std::vector<uint8_t> full(nvox);
+    const std::vector<int8_t> m3(size_t(nx), -3), m9(size_t(nx), -9);
+    const std::vector<uint8_t> ones(size_t(nx), 1);
+    const size_t NX = size_t(nx), NXY = size_t(nx * ny);
     tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
-      for (int64_t j = 0; j < ny; ++j)
-        for (int64_t i = 0; i < nx; ++i) {
-          int s = B[lin(i, j, k)];
-          s += k > 0 ? B[lin(i, j, k - 1)] : -9;
-          s += k + 1 < nz ? B[lin(i, j, k + 1)] : -9;
-          full[lin(i, j, k)] = (s == 27 || s == -27);
-        }
+      for (int64_t j = 0; j < ny; ++j) {
+        const int8_t* s = &S[lin(0, j, k)];
+        int8_t* a = &A[lin(0, j, k)];
+        if (nx == 1) { a[0] = int8_t(s[0] - 2); continue; }
+        a[0] = int8_t(s[0] + s[1] - 1);
+        for (size_t i = 1; i + 1 < NX; ++i) a[i] = int8_t(s[i - 1] + s[i] + s[i + 1]);
+        a[NX - 1] = int8_t(s[NX - 2] + s[NX - 1] - 1);
+      }
+      for (int64_t j = 0; j < ny; ++j) {
+        const int8_t* r0 = j > 0 ? &A[lin(0, j - 1, k)] : m3.data();
+        const int8_t* r1 = &A[lin(0, j, k)];
+        const int8_t* r2 = j + 1 < ny ? &A[lin(0, j + 1, k)] : m3.data();
+        int8_t* b = &B[lin(0, j, k)];
+        for (size_t i = 0; i < NX; ++i) b[i] = int8_t(r0[i] + r1[i] + r2[i]);
+      }
     });
     tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
-      for (int64_t j = 0; j < ny; ++j)
-        for (int64_t i = 0; i < nx; ++i) {
-          const size_t v = lin(i, j, k);
-          if (S[v] == 0) continue;  // on the surface: distance 0, no computation
-          bool all = full[v];
-          if (all && i > 0) all = full[v - 1];
-          if (all && i + 1 < nx) all = full[v + 1];
-          if (all && j > 0) all = full[v - size_t(nx)];
-          if (all && j + 1 < ny) all = full[v + size_t(nx)];
-          if (all && k > 0) all = full[v - size_t(nx * ny)];
-          if (all && k + 1 < nz) all = full[v + size_t(nx * ny)];
-          need[v] = !all;
+      const int8_t* p0 = k > 0 ? &B[lin(0, 0, k - 1)] : nullptr;
+      const int8_t* p2 = k + 1 < nz ? &B[lin(0, 0, k + 1)] : nullptr;
+      const int8_t* p1 = &B[lin(0, 0, k)];
+      uint8_t* f = &full[lin(0, 0, k)];
+      for (size_t r = 0; r < size_t(ny); ++r) {
+        const int8_t* b0 = p0 ? p0 + r * NX : m9.data();
+        const int8_t* b2 = p2 ? p2 + r * NX : m9.data();
+        const int8_t* b1 = p1 + r * NX;
+        uint8_t* fr = f + r * NX;
+        for (size_t i = 0; i < NX; ++i) {
+          const int t = b0[i] + b1[i] + b2[i];
+          fr[i] = uint8_t((t == 27) | (t == -27));
         }
+      }
+    });
+    // A voxel needs its distance unless it is on the surface or it and its 6-neighbours are all
+    // full (neighbours outside the grid count as full).
+    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
+      for (int64_t j = 0; j < ny; ++j) {
+        const size_t v0 = lin(0, j, k);
+        const uint8_t* f = &full[v0];
+        const uint8_t* fym = j > 0 ? f - NX : ones.data();
+        const uint8_t* fyp = j + 1 < ny ? f + NX : ones.data();
+        const uint8_t* fzm = k > 0 ? f - NXY : ones.data();
+        const uint8_t* fzp = k + 1 < nz ? f + NXY : ones.data();
+        const int8_t* s = &S[v0];
+        uint8_t* nd = &need[v0];
+        for (size_t i = 0; i < NX; ++i) {
+          const uint8_t fxm = i > 0 ? f[i - 1] : 1, fxp = i + 1 < NX ? f[i + 1] : 1;
+          const uint8_t all = f[i] & fxm & fxp & fym[i] & fyp[i] & fzm[i] & fzp[i];
+          nd[i] = uint8_t((s[i] != 0) & !all);
+        }
+      }
     });
   }
   std::vector<uint32_t> band;

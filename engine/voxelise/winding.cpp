@@ -124,10 +124,46 @@ BoundaryCaps makeBoundaryCaps(const Mesh& m) {
   return caps;
 }
 
+namespace {
+
+/// Σ of the solid angles of a component's cone triangles (apex, b, a) seen from p. The half
+/// angles atan2(num, den) of consecutive triangles are summed as the argument of a product of
+/// complex numbers (den + i num) while that stays exact (both factors in the right half plane,
+/// so the argument stays within (−π, π)); one atan2 per run instead of one per triangle.
+double coneSolidAngles(const Vec3& p, const CapComponent& c) {
+  const Vec3 A = c.apex - p;
+  const double la = length(A);
+  double acc = 0, zr = 1, zi = 0;
+  for (const auto& t : c.triangles) {
+    const Vec3 B = t[1] - p, C = t[2] - p;
+    const double lb = length(B), lc = length(C);
+    const double num = dot(A, cross(B, C));
+    const double den = la * lb * lc + dot(A, B) * lc + dot(A, C) * lb + dot(B, C) * la;
+    if (zr > 0 && den > 0) {
+      const double r = zr * den - zi * num, i = zr * num + zi * den;
+      zr = r;
+      zi = i;
+      const double m = std::max(std::fabs(zr), std::fabs(zi));
+      if (m > 1e150 || m < 1e-150) {  // rescale (argument unchanged)
+        zr /= m;
+        zi /= m;
+      }
+    } else {
+      acc += std::atan2(zi, zr);
+      zr = den;
+      zi = num;
+      if (zr == 0 && zi == 0) zr = 1;  // p on the triangle: contributes 0 (as atan2(0, 0))
+    }
+  }
+  acc += std::atan2(zi, zr);
+  return 2.0 * acc;
+}
+
+}  // namespace
+
 double BoundaryCaps::winding(const Vec3& p) const {
   double s = 0;
-  for (const auto& c : components)
-    for (const auto& t : c.triangles) s += triangleSolidAngle(p, t[0], t[1], t[2]);
+  for (const auto& c : components) s += coneSolidAngles(p, c);
   return s / (4.0 * M_PI);
 }
 
@@ -141,7 +177,7 @@ double BoundaryCaps::windingPartial(const Vec3& p, double eps, double& rest) con
       rest += b;
       continue;
     }
-    for (const auto& t : c.triangles) s += triangleSolidAngle(p, t[0], t[1], t[2]);
+    s += coneSolidAngles(p, c);
   }
   return s / (4.0 * M_PI);
 }
