@@ -40,7 +40,26 @@ tables:
     title: "Thesis Table 5.1 regenerated: voxelisation at 60^3 (DEC 3000/400 seconds beside ours)"
     unit: "count, % or s"
     notes: |
-      (notes pending)
+      All three accelerations of §5.5 on every row (eq. 5.4 band, 2D distance, plane culling at 2√3
+      voxels), every triangle tested for every band voxel as in the thesis, signs by generalised winding
+      number. "distance computations" counts the (voxel, triangle) pairs that enter the distance function
+      including those the plane test then rejects, which is how the thesis's column reads: its values
+      are band voxels × triangles to within a few per cent (King: 17,740,398 / 3,080 = 5,760 voxels =
+      2.67 %, exactly its fourth column), and ours are exactly that product (tested). The pairs that
+      survive the culling ("closest-part computations", second table) are 5-10x fewer.
+      The % of voxels calculated depends on how large the mesh is in the 60^3 grid, which the thesis
+      does not state: we fit each mesh's bounding box into the grid with 3 voxels of padding. The
+      polyhedra then land near the thesis's values (dodecahedron 17.3 % against 14.65 %, soccerball
+      18.0 % against 15.24 %; the octahedron, 10.2 % against 5.12 %, was evidently smaller in the
+      thesis's grid). The chess pieces are not available; bunny_lowres and cow (similar triangle
+      counts) fill the grid where the thesis's pieces were thin (the queen "occupies an area of 15 voxels
+      squared at the base"), hence 13 % and 5.7 % against 2.7-2.9 % and proportionally more distance
+      computations. Our teapot (992 triangles, open at the spout and lid) is not the thesis's 252-triangle one.
+      Seconds: the thesis ran on a DEC 3000/400 (1993); ours are 2 shared vCPUs (TBB, two threads) -
+      70-440x faster, a hardware ratio more than an algorithmic one. Accuracy (second table): band
+      distances within 1.1e-7 voxel of Embree's exact double-precision closest point (the float storage
+      of the volume), and not one sign error at any of the 216,000 voxels against the winding-number
+      truth (Embree rays on the mesh closed by caps, minus the caps' exact solid angle).
     rows:
       - {label: "Octahedron · triangles", where: {dataset: octahedron}, column: vox.triangles, published: 8, scale: 1}
       - {label: "Octahedron · distance computations", where: {dataset: octahedron}, column: vox.distance_computations, published: 99576, scale: 1}

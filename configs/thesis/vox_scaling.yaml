@@ -51,7 +51,21 @@ tables:
   - name: vox_scaling
     title: "Voxelisation 64^3-256^3 per distance method (ms, counts, voxels)"
     notes: |
-      (notes pending)
+      Every method is exact: the band distances of the thesis's 3D and 2D methods and of the exact
+      routine agree with Embree's double-precision closest point to better than 1e-6 voxel at every
+      resolution (the float volume; bunny.ply's coordinates are ~0.1 world units, so its float rounding
+      shows more), and they do identical work (the same band, the same candidates and culling), so
+      the chart is a speed comparison at equal accuracy: the 2D method is the fastest of the three
+      distance routines (about 2x the 3D method's distance time at 256^3; the exact routine is close
+      behind, run to run). The band shrinks relative to the grid (bunny: 13.4 % of the voxels at
+      64^3, 4.1 % at 256^3), so the work per voxel falls with resolution. Signs: the generalised
+      winding number has no sign error at any checked voxel (every n-th voxel per axis, n = 1..4, plus
+      every band voxel) on bunny.ply, whose base has five holes (223 boundary edges); parity, the
+      thesis's rule for closed meshes, gets 0.3 % to 4.9 % of the checked voxels wrong there (rows
+      through the holes), and both agree exactly on the closed femur. The winding sign costs extra time
+      only near the holes (bunny 256^3: ~0.5 M voxels near the caps are evaluated exactly, more than
+      half of the total time); on closed meshes it costs what parity costs. Timings are medians of 2
+      runs on 2 shared vCPUs under load from other jobs.
     columns:
       - {header: "ms", column: $.time_ms}
       - {header: "distance ms", column: $.distance_ms}

@@ -1,0 +1,173 @@
+experiment: thesis/vox_scaling
+title: "Voxelisation from 64^3 to 256^3: time, work and error per distance method"
+datasets:
+  bunny:
+    stage: source.mesh
+    params:
+      path: ../shared/data/meshes/bunny.ply
+      scale: 1
+      translate: [0, 0, 0]
+  femur:
+    stage: source.mesh
+    params:
+      path: ../shared/data/meshes/femur.off
+      scale: 1
+      translate: [0, 0, 0]
+steps:
+  - stage: vox.distance
+    label: v3d
+    params:
+      resolution: 64
+      padding: 3
+      sign: winding
+      band: narrow
+      distance: 3d
+      cull: true
+      cull_voxels: 2.5
+      triangles: binned
+      inside: positive
+      far_voxels: 3
+      vdb: ""
+    inputs:
+      mesh: dataset
+  - stage: metric.sdf_vs_mesh
+    label: err_v3d
+    params:
+      inside: positive
+      sign_truth: winding
+      sample_stride: 0
+    inputs:
+      volume: v3d.volume
+      band: v3d.band
+      mesh: dataset
+  - stage: vox.distance
+    label: v2d
+    params:
+      resolution: 64
+      padding: 3
+      sign: winding
+      band: narrow
+      distance: 2d
+      cull: true
+      cull_voxels: 2.5
+      triangles: binned
+      inside: positive
+      far_voxels: 3
+      vdb: ""
+    inputs:
+      mesh: dataset
+  - stage: metric.sdf_vs_mesh
+    label: err_v2d
+    params:
+      inside: positive
+      sign_truth: winding
+      sample_stride: 0
+    inputs:
+      volume: v2d.volume
+      band: v2d.band
+      mesh: dataset
+  - stage: vox.distance
+    label: vex
+    params:
+      resolution: 64
+      padding: 3
+      sign: winding
+      band: narrow
+      distance: exact
+      cull: true
+      cull_voxels: 2.5
+      triangles: binned
+      inside: positive
+      far_voxels: 3
+      vdb: ""
+    inputs:
+      mesh: dataset
+  - stage: metric.sdf_vs_mesh
+    label: err_vex
+    params:
+      inside: positive
+      sign_truth: winding
+      sample_stride: 1
+    inputs:
+      volume: vex.volume
+      band: vex.band
+      mesh: dataset
+  - stage: vox.distance
+    label: vpar
+    params:
+      resolution: 64
+      padding: 3
+      sign: parity
+      band: narrow
+      distance: exact
+      cull: true
+      cull_voxels: 2.5
+      triangles: binned
+      inside: positive
+      far_voxels: 3
+      vdb: ""
+    inputs:
+      mesh: dataset
+  - stage: metric.sdf_vs_mesh
+    label: err_vpar
+    params:
+      inside: positive
+      sign_truth: winding
+      sample_stride: 1
+    inputs:
+      volume: vpar.volume
+      band: vpar.band
+      mesh: dataset
+sweep:
+  grid:
+    dataset: [bunny, femur]
+  zip:
+    - v3d.resolution: [64, 128, 192, 256]
+      v2d.resolution: [64, 128, 192, 256]
+      vex.resolution: [64, 128, 192, 256]
+      vpar.resolution: [64, 128, 192, 256]
+      err_vex.sample_stride: [1, 2, 3, 4]
+      err_vpar.sample_stride: [1, 2, 3, 4]
+repeats: 2
+warmups: 0
+outputs:
+  meshes: false
+  images: false
+  chart:
+    - name: chart
+      x:
+        - v3d.time_ms
+        - v2d.time_ms
+        - vex.time_ms
+      labels:
+        - thesis 3D
+        - thesis 2D
+        - exact
+      y:
+        - err_v3d.max_abs_error_voxels
+        - err_v2d.max_abs_error_voxels
+        - err_vex.max_abs_error_voxels
+      logx: true
+      logy: true
+      lines: false
+    - name: chart_sign
+      x:
+        - vex.time_ms
+        - vpar.time_ms
+      labels:
+        - winding number
+        - parity
+      y:
+        - err_vex.sign_error_fraction
+        - err_vpar.sign_error_fraction
+      logx: true
+      logy: false
+      lines: false
+run:
+  git_revision: 08b36fc1db6d-dirty
+  compiler: gcc 12.2.0
+  cpu: Intel(R) Xeon(R) Processor
+  threads: 2
+  config_file: configs/thesis/vox_scaling.yaml
+  config_key: d2c33008b37665ef
+  quick: false
