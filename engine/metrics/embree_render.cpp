@@ -95,6 +95,7 @@ struct PointQueryData {
   Vec3 p;       // exact query point
   double slack; // |p - float(p)|, added to the float culling radius
   double best;
+  uint32_t prim = 0xffffffffu;  // nearest triangle so far
 };
 
 bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
@@ -105,6 +106,7 @@ bool pointQueryCallback(RTCPointQueryFunctionArguments* args) {
   const double d = length(q->p - closestPointOnTriangle(q->p, a, b, c));
   if (d < q->best) {
     q->best = d;
+    q->prim = prim;
     args->query->radius = floatUp(d + q->slack);
     return true;
   }
@@ -238,6 +240,11 @@ double EmbreeScene::closestDistance(Vec3 p) const {
 }
 
 double EmbreeScene::closestDistance(Vec3 p, double radius) const {
+  uint32_t prim = 0;
+  return closestDistance(p, radius, prim);
+}
+
+double EmbreeScene::closestDistance(Vec3 p, double radius, uint32_t& prim) const {
   if (impl_->mesh.empty()) return kInf;
   RTCPointQuery query;
   query.x = float(p.x);
@@ -250,7 +257,9 @@ double EmbreeScene::closestDistance(Vec3 p, double radius) const {
   rtcInitPointQueryContext(&ctx);
   PointQueryData data{&impl_->mesh, p, slack, kInf};
   rtcPointQuery(impl_->scene, &query, &ctx, pointQueryCallback, &data);
-  return data.best <= radius ? data.best : kInf;
+  if (!(data.best <= radius)) return kInf;
+  prim = data.prim;
+  return data.best;
 }
 
 namespace {

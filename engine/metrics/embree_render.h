@@ -48,6 +48,9 @@ class EmbreeScene {
   /// @brief As closestDistance(p), searching only within `radius` (+inf when nothing is nearer):
   /// a known upper bound makes the query cheap.
   double closestDistance(Vec3 p, double radius) const;
+  /// @brief As closestDistance(p, radius), also giving the index of the nearest triangle in
+  /// `prim` (unchanged when nothing is within the radius).
+  double closestDistance(Vec3 p, double radius, uint32_t& prim) const;
 
   /// @brief Signed crossing count of a ray: over the triangles it hits with t in (tmin, tmax),
   /// each counted once, +1 where it enters (dot(ccw normal, dir) < 0) and −1 where it leaves.

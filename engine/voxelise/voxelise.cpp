@@ -494,17 +494,23 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
       uint64_t nq = 0;
       for (int64_t row = r.begin(); row != r.end(); ++row) {
         const int64_t j = row % ny, k = row / ny;
-        double prev = kInf;  // distance of the previous voxel in the row: |d(v) - d(u)| <= |v - u|
+        // Seed each query with the previous voxel's nearest triangle: its exact distance is an
+        // upper bound that is usually tight, so the BVH query visits almost nothing else. Without
+        // one (after a band voxel) the bound is the previous distance + one voxel (Lipschitz).
+        double prev = kInf;
+        uint32_t prim = 0xffffffffu;
         for (int64_t i = 0; i < nx; ++i) {
           const size_t v = lin(i, j, k);
           if (bandv[v]) {
             prev = std::fabs(out[v]);
+            prim = 0xffffffffu;
             continue;
           }
           const Vec3 p = pos(i, j, k);
-          const double bound = prev + o.spacing.x * (1 + 1e-9);
-          double d = scene.closestDistance(p, bound);
-          if (!std::isfinite(d)) d = scene.closestDistance(p);
+          double bound = prev + o.spacing.x * (1 + 1e-9);
+          if (prim != 0xffffffffu) bound = std::min(bound, distanceExact(tris[prim], p) * (1 + 1e-12) + 1e-300);
+          double d = scene.closestDistance(p, bound, prim);
+          if (!std::isfinite(d)) d = scene.closestDistance(p, kInf, prim);
           ++nq;
           prev = d;
           out[v] = (S[v] > 0 ? sgn_in : -sgn_in) * float(d);

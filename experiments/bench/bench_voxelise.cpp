@@ -194,9 +194,10 @@ void registerAll() {
     args(benchmark::RegisterBenchmark((k + "/voxNarrow").c_str(), BM_vox, k, BandMode::Narrow, DistanceMethod::Exact));
     args(benchmark::RegisterBenchmark((k + "/voxNarrow2D").c_str(), BM_vox, k, BandMode::Narrow, DistanceMethod::TwoD));
     args(benchmark::RegisterBenchmark((k + "/vdbLevelSet").c_str(), BM_vdbLevelSet, k));
-    args(benchmark::RegisterBenchmark((k + "/voxDense").c_str(), BM_vox, k, BandMode::Dense, DistanceMethod::Exact));
-    auto* b = benchmark::RegisterBenchmark((k + "/embreeBrute").c_str(), BM_embreeBrute, k);
-    b->ArgNames({"n", "threads"})->Args({128, 2})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark((k + "/voxDense").c_str(), BM_vox, k, BandMode::Dense, DistanceMethod::Exact)
+        ->ArgNames({"n", "threads"})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark((k + "/embreeBrute").c_str(), BM_embreeBrute, k)
+        ->ArgNames({"n", "threads"})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   }
 }
 
