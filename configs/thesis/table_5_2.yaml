@@ -42,18 +42,19 @@ tables:
     title: "Thesis Table 5.2 regenerated (seconds; ratios to the naive method)"
     unit: s
     notes: |
-      bunny_lowres (3,674 triangles, closed) stands in for the King (3,080). The thesis's ratios are
-      reproduced in order and roughly in size: the voxel reduction with the 2D distance takes about 4 % of
-      the naive time (thesis 4.8 %), all three methods about 1.5 % (thesis 3.1 %). Plane culling saves 55-65 %
-      (thesis: "about 50 %"; 144 -> 94 s is 35 %). The 2D method is the faster of the thesis's two, as
-      §5.5.2 says: without culling 3.5-4x faster than the 3D method, with culling about 1.7x; the
-      exact closest-point routine (Ericson) is as fast as the 2D method or faster (run to run). Every variant is exact: the band
-      distances agree with Embree to 8e-8 voxel, and the naive volume, measured at every voxel, to
-      1.3e-6 voxel (float rounding of distances up to ~40 voxels) with no sign error. The bins of the
-      last row (beyond the thesis: triangles listed per 4^3-voxel brick within the cull radius, and a
-      bounding-sphere lower bound that skips triangles no nearer than the best so far) cut the
-      closest-part computations to 0.05 % of the naive pairs (15-20x faster than all three). Timings are single runs on 2
-      shared vCPUs (load from other jobs), so ratios matter more than seconds; the counters are exact.
+      bunny_lowres (3,674 triangles, closed) stands in for the King (3,080). The thesis's ordering is
+      reproduced: the voxel reduction with the 2D distance takes 1.9-4.3 % of the naive time over our
+      three runs (thesis 4.8 %), all three methods 0.7-1.6 % (thesis 3.1 %); plane culling saves 55-65 %
+      (thesis: "about 50 %"; its 144 -> 94 s is 35 %). The 2D method is the faster of the thesis's two, as
+      §5.5.2 says: 3.4-7.4x faster than the 3D method without culling, 1.7-3.9x with it; the exact
+      closest-point routine (Ericson) runs between 0.8x and 1.8x the 2D method's time. These timings are
+      single runs on 2 vCPUs shared with other jobs (they moved by 2x between our runs); the counters are
+      exact and repeatable. Every variant is exact: the band distances agree with Embree to 8e-8 voxel,
+      and the naive volume, measured at every voxel, to 1.3e-6 voxel (float rounding of distances up to
+      ~40 voxels) with no sign error. The bins of the last row (beyond the thesis: triangles listed per
+      4^3-voxel brick within the cull radius, and a bounding-sphere lower bound that skips triangles no
+      nearer than the best so far) cut the closest-part computations to 0.05 % of the naive pairs and
+      the time 8-20x below all three.
     rows:
       - {label: "naive method (every voxel x every triangle, 3D distance)", where: {dataset: king}, column: naive.time_ms, scale: 0.001, published: 3000.0}
       - {label: "with voxel reduction (5.5.1) and the 2D distance (5.5.2)", where: {dataset: king}, column: two.time_ms, scale: 0.001, published: 144.294, baseline: "naive method (every voxel x every triangle, 3D distance)"}

@@ -35,7 +35,7 @@ steps:
       triangles: all
       inside: positive
       far_voxels: 3
-      vdb: ""
+      vdb: results/thesis/fig_5_7b/bunny_in_cthead.vdb
     inputs:
       mesh: pawn
       like: ct
@@ -89,10 +89,10 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 08b36fc1db6d-dirty
+  git_revision: 241a2b879321-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/fig_5_7b.yaml
-  config_key: 25d679471ce2f046
+  config_key: fa63235600c3941d
   quick: false
