@@ -464,17 +464,19 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   uint8_t* bandv = res.band.data();
   uint8_t* statev = res.state.data();
   tbb::combinable<uint64_t> c_in, c_on;
-  tbb::parallel_for(size_t(0), nvox, [&](size_t v) {
-    const int s = S[v];
-    statev[v] = uint8_t(s + 1);
-    if (s == 0) {
-      out[v] = 0.f;
-      bandv[v] = 1;
-      c_on.local() += 1;
-    } else {
-      out[v] = (s > 0 ? sgn_in : -sgn_in) * far;
-      if (s > 0) c_in.local() += 1;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nvox, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
+    uint64_t n_in = 0, n_on = 0;
+    const float vin = sgn_in * far, vout = -sgn_in * far;
+    for (size_t v = r.begin(); v != r.end(); ++v) {
+      const int s = S[v];
+      statev[v] = uint8_t(s + 1);
+      bandv[v] = uint8_t(s == 0);
+      out[v] = s > 0 ? vin : (s < 0 ? vout : 0.f);
+      n_in += s > 0;
+      n_on += s == 0;
     }
+    c_in.local() += n_in;
+    c_on.local() += n_on;
   });
   st.inside_voxels = c_in.combine(std::plus<uint64_t>());
   st.on_voxels = c_on.combine(std::plus<uint64_t>());
