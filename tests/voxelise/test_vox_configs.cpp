@@ -59,6 +59,23 @@ TEST(VoxConfigs, Table51QuickDistancesEqualEmbreeAndSignsAreExact) {
     if (ds == "octahedron") EXPECT_EQ(num(t, i, "vox.triangles"), 8);
     if (ds == "dodecahedron") EXPECT_EQ(num(t, i, "vox.triangles"), 36);
     if (ds == "soccerball") EXPECT_EQ(num(t, i, "vox.triangles"), 116);
+    // The deterministic columns at 30^3 (a regression oracle: any change to the scan
+    // conversion, the band or the culling shows here).
+    if (ds == "octahedron") {
+      EXPECT_EQ(num(t, i, "vox.distance_computations"), 32832);
+      EXPECT_EQ(num(t, i, "vox.closest_part_computations"), 10506);
+      EXPECT_EQ(num(t, i, "vox.inside_voxels"), 1760);
+    }
+    if (ds == "dodecahedron") {
+      EXPECT_EQ(num(t, i, "vox.distance_computations"), 251424);
+      EXPECT_EQ(num(t, i, "vox.closest_part_computations"), 51984);
+      EXPECT_EQ(num(t, i, "vox.inside_voxels"), 5144);
+    }
+    if (ds == "soccerball") {
+      EXPECT_EQ(num(t, i, "vox.distance_computations"), 868608);
+      EXPECT_EQ(num(t, i, "vox.closest_part_computations"), 152136);
+      EXPECT_EQ(num(t, i, "vox.inside_voxels"), 6024);
+    }
     // Table 5.1's count: every band voxel against every triangle.
     EXPECT_EQ(num(t, i, "vox.distance_computations"), num(t, i, "vox.band_voxels") * num(t, i, "vox.triangles"));
   }
