@@ -13,6 +13,7 @@
 #include "core/stage.h"
 #include "metrics/image_error.h"
 #include "volren/adaptive.h"
+#include "volren/fast.h"
 #include "volren/raycast.h"
 #include "volren/template_view.h"
 #include "volren/transfer.h"
@@ -262,6 +263,110 @@ VOXLAB_VR_STAGE_R(TemplateStage, ModelChoice::templ, "vr.template", "§3.5.2",
                   "to the image.",
                   Model::levoy_f2b, "model", {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip"},
                   {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip});
+
+
+/// vr.fast: the levoy_f2b / trilinear image of vr.levoy from a prepared volume (engine/volren/fast.h).
+class FastStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "vr.fast";
+    i.thesis = "§3.2.3, §3.5.3 (beyond)";
+    i.doc = "Fast modern renderer of vr.levoy's front-to-back shaded image (trilinear at `step`): classification, "
+            "float voxel normals and a min-max block map built once per volume and transfer function (build_ms) and "
+            "kept across frames; empty blocks skipped without changing the image; early termination; tiles in "
+            "parallel. Same sample positions as vr.levoy; differs from it by float rounding only.";
+    ModelChoice mc{};
+    mc.name = "vr.fast";
+    mc.model = Model::levoy_f2b;
+    for (ParamSpec p : vrParams(mc)) {
+      if (p.name == "sampling") continue;
+      const bool build = p.name == "transfer" || p.name == "ranges" || p.name == "tf_scale";
+      i.params.push_back(build ? p : query(p));
+    }
+    i.params.push_back(pInt("block", 8, 1, 256, "cells", "edge of the empty-space skipping blocks"));
+    i.params.push_back(query(pBool("skip_empty", true, "skip empty blocks (never changes the image)")));
+    i.params.push_back(query(pBool("compare_levoy", false,
+                                   "also render vr.levoy front to back with the same settings (untimed) and report the "
+                                   "largest channel difference")));
+    i.builds = true;
+    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
+    i.outputs = {{"image", DataKind::Image, false, "RGBA"}};
+    i.timings = {{"render_ms", "ray casting of one frame (build excluded)"}};
+    i.counters = {{"rays", "rays cast (one per pixel)"},
+                  {"rays_hit", "rays that met the volume"},
+                  {"samples", "samples evaluated"},
+                  {"samples_skipped", "samples in empty blocks, skipped unevaluated"},
+                  {"block_skips", "jumps over empty blocks"},
+                  {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)"},
+                  {"terminated_rays", "rays stopped by adaptive termination"},
+                  {"blocks", "blocks of the empty-space map (build)"},
+                  {"empty_blocks", "empty blocks (build)"},
+                  {"structure_bytes", "prepared voxel records and block map (build)"}};
+    i.metrics = {{"rmse", "RMS error against vr.levoy's reference render (RGB, 0..1)"},
+                 {"psnr_db", "PSNR against the reference render"},
+                 {"max_error", "largest channel difference against the reference"},
+                 {"levoy_max_diff", "with compare_levoy: largest channel difference to vr.levoy front to back"}};
+    return i;
+  }
+  std::shared_ptr<const void> build(StageContext& ctx) override {
+    auto fv = std::make_shared<const volren::FastVolume>(
+        volren::FastVolume::build(ctx.volume(), transferOf(ctx.params()), int(ctx.params().getInt("block"))));
+    ctx.counter("blocks", double(fv->numBlocks()));
+    ctx.counter("empty_blocks", double(fv->numEmptyBlocks()));
+    ctx.counter("structure_bytes", double(fv->bytes()));
+    return fv;
+  }
+  void run(StageContext& ctx) override {
+    const auto& fv = *static_cast<const volren::FastVolume*>(ctx.built().get());
+    const Params& p = ctx.params();
+    volren::FastOptions o;
+    o.step = p.getDouble("step");
+    o.opacity_correction = p.getBool("opacity_correction");
+    o.epsilon = p.getDouble("epsilon");
+    o.depth_cue = p.getBool("depth_cue");
+    o.skip_empty = p.getBool("skip_empty");
+    Vec3 lo, hi;
+    std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
+    const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
+                                          p.getString("projection") == "perspective" ? Projection::Perspective
+                                                                                     : Projection::Orthographic,
+                                          p.getDouble("fov"), p.getDouble("zoom"));
+    volren::FastStats st;
+    Timer t;
+    Image img = volren::renderFast(fv, cam, o, &st);
+    ctx.timing("render_ms", t.ms());
+    ctx.counter("rays", double(st.rays));
+    ctx.counter("rays_hit", double(st.rays_hit));
+    ctx.counter("samples", double(st.samples));
+    ctx.counter("samples_skipped", double(st.samples_skipped));
+    ctx.counter("block_skips", double(st.block_skips));
+    ctx.counter("shaded_samples", double(st.shaded_samples));
+    ctx.counter("terminated_rays", double(st.terminated_rays));
+    const volren::RenderOptions ro = volren::fastAsRenderOptions(o);
+    const volren::TransferFunction tf = transferOf(p);
+    if (p.getBool("reference")) {
+      // the key of vr.levoy front to back: both stages share one reference render
+      std::string key = std::to_string(reinterpret_cast<uintptr_t>(&ctx.volume())) + "|" + std::to_string(int(ro.model)) +
+                        "|" + std::to_string(std::min(ro.step, p.getDouble("reference_step"))) + "|" +
+                        p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
+                               "depth_cue", "opacity_correction", "reference_step"});
+      const Image ref = referenceCache().get(key, [&] {
+        return volren::referenceRender(ctx.volume(), tf, cam, ro, nullptr, p.getDouble("reference_step"));
+      });
+      const ImageError e = compareImages(img, ref);
+      ctx.metric("rmse", e.rmse);
+      ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
+      ctx.metric("max_error", e.max_abs);
+    }
+    if (p.getBool("compare_levoy")) {
+      const Image lv = volren::render(ctx.volume(), tf, cam, ro);
+      ctx.metric("levoy_max_diff", compareImages(img, lv, true).max_abs);
+    }
+    ctx.outputImage("image", std::move(img));
+  }
+};
+VOXLAB_REGISTER_STAGE(FastStage);
 
 }  // namespace
 }  // namespace voxlab

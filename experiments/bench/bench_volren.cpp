@@ -80,6 +80,7 @@
 #include "metrics/image_error.h"
 #include "sources/procedural.h"
 #include "sources/quantise.h"
+#include "volren/fast.h"
 #include "volren/raycast.h"
 #include "volren/transfer.h"
 
@@ -116,6 +117,7 @@ struct Dataset {
   AnyVolume vol;
   volren::TransferFunction tf;
   std::map<std::string, Image> refs;  ///< referenceRender per view and model name
+  std::unique_ptr<volren::FastVolume> fast;  ///< vr.fast's prepared volume (built once, untimed)
 
   Camera camera(const View& v) const {
     return std::visit(
@@ -307,6 +309,85 @@ void runSetup(benchmark::State& state, int threads) {
   state.SetLabel("toFloat + classifyVoxels");
 }
 
+const volren::FastVolume& fastOf(Dataset& d) {
+  if (!d.fast) {
+    const char* env = std::getenv("VOXLAB_FAST_BLOCK");  // block edge (cells) of the empty-space map
+    const int block = env && *env ? std::atoi(env) : 8;
+    d.fast = std::make_unique<volren::FastVolume>(volren::FastVolume::build(d.vol, d.tf, block));
+  }
+  return *d.fast;
+}
+
+volren::FastOptions fastOptions(double eps, bool skip = true) {
+  volren::FastOptions o;
+  o.step = 1.0;
+  o.epsilon = eps;
+  o.skip_empty = skip;
+  return o;
+}
+
+/// Times renderFast (the prepared volume is built before timing: it is kept across frames).
+void runFast(benchmark::State& state, Dataset& d, const View& view, const volren::FastOptions& fo, int threads,
+             const std::string& write_as = "") {
+  if (!usable(state, d)) return;
+  const Image* ref = nullptr;
+  try {
+    if (rmseEnabled()) ref = &referenceOf(d, view, volren::fastAsRenderOptions(fo));
+    fastOf(d);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  const volren::FastVolume& fv = fastOf(d);
+  const Camera cam = d.camera(view);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  volren::FastStats st;
+  Image img;
+  for (auto _ : state) {
+    img = volren::renderFast(fv, cam, fo, &st);
+    benchmark::DoNotOptimize(img.pixel(0, 0));
+  }
+  const double it = double(state.iterations());
+  state.counters["rays/s"] = benchmark::Counter(double(st.rays) * it, benchmark::Counter::kIsRate);
+  state.counters["samples/s"] = benchmark::Counter(double(st.samples) * it, benchmark::Counter::kIsRate);
+  state.counters["samples"] = double(st.samples);
+  state.counters["skipped"] = double(st.samples_skipped);
+  state.counters["terminated"] = double(st.terminated_rays);
+  state.counters["shaded"] = double(st.shaded_samples);
+  state.counters["block_skips"] = double(st.block_skips);
+  state.SetLabel(d.key + " " + view.name + " vr.fast");
+  if (ref) addError(state, img, *ref);
+  {  // largest difference to render() levoy_f2b with the same options (untimed, once)
+    const Image lv = volren::render(d.vol, d.tf, cam, volren::fastAsRenderOptions(fo));
+    state.counters["levoy_maxdiff"] = compareImages(img, lv, true).max_abs;
+  }
+  if (!write_as.empty()) {
+    try {
+      img.write(compareDir() + "/" + write_as);
+    } catch (const std::exception& e) {
+      state.SkipWithError(e.what());
+    }
+  }
+}
+
+void runFastBuild(benchmark::State& state, int threads) {
+  Dataset& d = ctheadData();
+  if (!usable(state, d)) return;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  uint64_t bytes = 0, empty = 0, blocks = 0;
+  for (auto _ : state) {
+    volren::FastVolume fv = volren::FastVolume::build(d.vol, d.tf);
+    bytes = fv.bytes();
+    empty = fv.numEmptyBlocks();
+    blocks = fv.numBlocks();
+    benchmark::DoNotOptimize(fv.voxels());
+  }
+  state.counters["bytes"] = double(bytes);
+  state.counters["empty_blocks"] = double(empty);
+  state.counters["blocks"] = double(blocks);
+  state.SetLabel("FastVolume::build (once per volume and transfer function)");
+}
+
 void configure(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->UseRealTime()->ArgNames({"threads"})->Arg(1)->Arg(2);
 }
@@ -333,7 +414,28 @@ int main(int argc, char** argv) {
     configure(b);
   }
   configure(benchmark::RegisterBenchmark("Compare/voxlab/setup", [](benchmark::State& s) { runSetup(s, int(s.range(0))); }));
+  // vr.fast: the same image model (levoy_f2b trilinear step 1), prepared volume kept across frames
+  for (double eps : {0.0, 0.01, 0.1}) {
+    auto* b = benchmark::RegisterBenchmark(("Compare/voxlab/fast/eps:" + epsName(eps)).c_str(), [eps](benchmark::State& s) {
+      runFast(s, ctheadData(), kCompareView, fastOptions(eps), int(s.range(0)), "voxlab_fast_eps" + epsName(eps) + ".png");
+    });
+    configure(b);
+  }
+  configure(benchmark::RegisterBenchmark("Compare/voxlab/fast_noskip/eps:0.01", [](benchmark::State& s) {
+    runFast(s, ctheadData(), kCompareView, fastOptions(0.01, false), int(s.range(0)));
+  }));
+  configure(benchmark::RegisterBenchmark("Compare/voxlab/fast_build", [](benchmark::State& s) { runFastBuild(s, int(s.range(0))); }));
+  for (double eps : {0.0, 0.1}) {
+    configure(benchmark::RegisterBenchmark(("CThead/fast/eps:" + epsName(eps)).c_str(), [eps](benchmark::State& s) {
+      runFast(s, ctheadData(), kCtheadView, fastOptions(eps), int(s.range(0)));
+    }));
+  }
   registerSet("field", kFieldView, []() -> Dataset& { return fieldData(); });
+  for (double eps : {0.0, 0.1}) {
+    configure(benchmark::RegisterBenchmark(("field/fast/eps:" + epsName(eps)).c_str(), [eps](benchmark::State& s) {
+      runFast(s, fieldData(), kFieldView, fastOptions(eps), int(s.range(0)));
+    }));
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,0 +1,358 @@
+// The fast levoy_f2b renderer (prepared volume, float interpolation, empty-space skipping). See
+// fast.h. Ray set-up and clipping are raycast_impl.h's, so sample positions equal render()'s.
+#include "volren/fast.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "core/error.h"
+#include "volren/raycast_impl.h"
+
+namespace voxlab::volren {
+
+Vec3 FastVolume::worldMax() const {
+  return origin_ + cmul(Vec3(double(dims_[0] - 1), double(dims_[1] - 1), double(dims_[2] - 1)), spacing_);
+}
+
+FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, int block) {
+  if (block < 1) throw InputError("volren: fast renderer block must be >= 1");
+  const Index3 dims = dimsOf(vol);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InputError("volren: every volume dimension must be >= 2");
+  FastVolume f;
+  f.dims_ = dims;
+  f.block_ = block;
+  const Volume<float> fv = toFloat(vol);
+  f.spacing_ = fv.spacing();
+  f.origin_ = fv.worldMin();
+  const std::vector<RGBA> cls = classifyVoxels(vol, tf);
+  Ctx c;
+  c.val = fv.data();
+  for (int a = 0; a < 3; ++a) {
+    c.n[a] = dims[size_t(a)];
+    c.inv2h[a][0] = 1.0 / (2.0 * f.spacing_[a]);
+    c.inv2h[a][1] = 1.0 / f.spacing_[a];
+  }
+  c.stride[0] = 1;
+  c.stride[1] = size_t(dims[0]);
+  c.stride[2] = size_t(dims[0] * dims[1]);
+  f.vox_.resize(cls.size());
+  const size_t plane = c.stride[2];
+  tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2]), [&](const tbb::blocked_range<int64_t>& zr) {
+    for (int64_t k = zr.begin(); k != zr.end(); ++k)
+      for (size_t idx = size_t(k) * plane; idx < size_t(k + 1) * plane; ++idx) {
+        const RGBA& q = cls[idx];
+        Voxel& v = f.vox_[idx];
+        v.r = q.r; v.g = q.g; v.b = q.b; v.a = q.a;
+        // every voxel's normal: a transparent corner still enters a sample's interpolation
+        const Vec3 N = voxelNormal(c, idx);
+        v.nx = float(N.x); v.ny = float(N.y); v.nz = float(N.z);
+        v.pad = 0;
+      }
+  });
+  for (int a = 0; a < 3; ++a) f.nb_[size_t(a)] = (dims[size_t(a)] - 1 + block - 1) / block;
+  f.empty_.assign(size_t(f.nb_[0] * f.nb_[1] * f.nb_[2]), 0);
+  tbb::parallel_for(tbb::blocked_range<int64_t>(0, f.nb_[2]), [&](const tbb::blocked_range<int64_t>& br) {
+    for (int64_t bz = br.begin(); bz != br.end(); ++bz)
+      for (int64_t by = 0; by < f.nb_[1]; ++by)
+        for (int64_t bx = 0; bx < f.nb_[0]; ++bx) {
+          const int64_t b[3] = {bx, by, bz};
+          int64_t lo[3], hi[3];  // voxels touching cells [b*B, min((b+1)*B, n-1))
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = b[a] * block;
+            hi[a] = std::min<int64_t>((b[a] + 1) * block, dims[size_t(a)] - 1);
+          }
+          bool empty = true;
+          for (int64_t k = lo[2]; k <= hi[2] && empty; ++k)
+            for (int64_t j = lo[1]; j <= hi[1] && empty; ++j) {
+              const size_t row = size_t(k) * plane + size_t(j) * c.stride[1];
+              for (int64_t i = lo[0]; i <= hi[0]; ++i)
+                if (cls[row + size_t(i)].a > 0) { empty = false; break; }
+            }
+          f.empty_[size_t((bz * f.nb_[1] + by) * f.nb_[0] + bx)] = empty ? 1 : 0;
+        }
+  });
+  for (uint8_t e : f.empty_) f.empty_count_ += e;
+  // Occupancy bit per cell (linear index of its base voxel): 1 iff a corner has alpha > 0.
+  {
+    std::vector<uint8_t> occ(cls.size(), 0);
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2] - 1), [&](const tbb::blocked_range<int64_t>& zr) {
+      for (int64_t k = zr.begin(); k != zr.end(); ++k)
+        for (int64_t j = 0; j + 1 < dims[1]; ++j)
+          for (int64_t i = 0; i + 1 < dims[0]; ++i) {
+            const size_t b = size_t(k) * plane + size_t(j) * c.stride[1] + size_t(i);
+            const size_t sy = c.stride[1];
+            occ[b] = (cls[b].a > 0 || cls[b + 1].a > 0 || cls[b + sy].a > 0 || cls[b + sy + 1].a > 0 ||
+                      cls[b + plane].a > 0 || cls[b + plane + 1].a > 0 || cls[b + plane + sy].a > 0 ||
+                      cls[b + plane + sy + 1].a > 0)
+                         ? 1
+                         : 0;
+          }
+    });
+    f.occ_.assign((occ.size() + 63) / 64, 0);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, f.occ_.size()), [&](const tbb::blocked_range<size_t>& wr) {
+      for (size_t w = wr.begin(); w != wr.end(); ++w) {
+        uint64_t bits = 0;
+        for (size_t q = 0; q < 64 && w * 64 + q < occ.size(); ++q) bits |= uint64_t(occ[w * 64 + q]) << q;
+        f.occ_[w] = bits;
+      }
+    });
+  }
+  // Chebyshev distance (in blocks) to the nearest non-empty block: 0 for a non-empty block, d
+  // when every block within d - 1 of it is empty; outside the grid counts as empty. Two chamfer
+  // sweeps over the 26-neighbourhood (exact for the Chebyshev metric), capped at 255.
+  const int64_t NX = f.nb_[0], NY = f.nb_[1], NZ = f.nb_[2];
+  f.dist_.assign(f.empty_.size(), 0);
+  for (size_t k = 0; k < f.empty_.size(); ++k) f.dist_[k] = f.empty_[k] ? 255 : 0;
+  auto at = [&](int64_t x, int64_t y, int64_t z) -> int {
+    if (x < 0 || y < 0 || z < 0 || x >= NX || y >= NY || z >= NZ) return 255;
+    return f.dist_[size_t((z * NY + y) * NX + x)];
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    const int64_t sg = pass == 0 ? 1 : -1;  // pass 0: z, y, x ascending; pass 1: descending
+    for (int64_t zz = 0; zz < NZ; ++zz)
+      for (int64_t yy = 0; yy < NY; ++yy)
+        for (int64_t xx = 0; xx < NX; ++xx) {
+          const int64_t x = pass == 0 ? xx : NX - 1 - xx, y = pass == 0 ? yy : NY - 1 - yy, z = pass == 0 ? zz : NZ - 1 - zz;
+          uint8_t& d = f.dist_[size_t((z * NY + y) * NX + x)];
+          if (d == 0) continue;
+          int best = d;
+          // the 13 neighbours visited before (x, y, z) in this sweep: offsets o < 0 in (z, y, x)
+          // lexicographic order, times the sweep's sign
+          for (int64_t oz = -1; oz <= 0; ++oz)
+            for (int64_t oy = -1; oy <= 1; ++oy)
+              for (int64_t ox = -1; ox <= 1; ++ox) {
+                if (oz == 0 && (oy > 0 || (oy == 0 && ox >= 0))) continue;
+                best = std::min(best, at(x + sg * ox, y + sg * oy, z + sg * oz) + 1);
+              }
+          d = uint8_t(std::min(best, 255));
+        }
+  }
+  return f;
+}
+
+FastStats& FastStats::operator+=(const FastStats& o) {
+  rays += o.rays; rays_hit += o.rays_hit; samples += o.samples; samples_skipped += o.samples_skipped;
+  block_skips += o.block_skips; shaded_samples += o.shaded_samples; terminated_rays += o.terminated_rays;
+  return *this;
+}
+
+RenderOptions fastAsRenderOptions(const FastOptions& o) {
+  RenderOptions r;
+  r.model = Model::levoy_f2b;
+  r.sampling = Sampling::trilinear;
+  r.step = o.step;
+  r.epsilon = o.epsilon;
+  r.opacity_correction = o.opacity_correction;
+  r.opacity_reference = o.opacity_reference;
+  r.depth_cue = o.depth_cue;
+  r.light = o.light;
+  r.background = o.background;
+  r.tile = o.tile;
+  return r;
+}
+
+namespace {
+
+/// x^n for the specular term: repeated squaring for integer exponents 0..64, else pow.
+inline double specPow(double x, double n, int n_int) {
+  if (n_int < 0) return std::pow(x, n);
+  double r = 1, b = x;
+  for (int e = n_int; e > 0; e >>= 1) {
+    if (e & 1) r *= b;
+    b *= b;
+  }
+  return r;
+}
+
+}  // namespace
+
+Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt, FastStats* stats) {
+  const auto t_start = std::chrono::steady_clock::now();
+  if (!(opt.step > 0) || !std::isfinite(opt.step)) throw InputError("volren: step must be > 0");
+  if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
+  if (opt.tile < 1) throw InputError("volren: tile must be >= 1");
+  if (fv.numVoxels() == 0) throw InputError("volren: fast renderer needs a built volume");
+  const RenderOptions ropt = fastAsRenderOptions(opt);
+  const Index3 dims = fv.dims();
+  Ctx c;  // only n[] is used by clipRay
+  for (int a = 0; a < 3; ++a) c.n[a] = dims[size_t(a)];
+  const size_t sy = size_t(dims[0]), sz = size_t(dims[0] * dims[1]);
+  const Vec3 sp = fv.spacing();
+  double Z = 0;  // as Caster: the largest depth of the box corners
+  {
+    const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
+    for (int corner = 0; corner < 8; ++corner) {
+      const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
+      const double z = cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward())
+                                                                      : length(p - cam.eye());
+      Z = std::max(Z, z);
+    }
+    Z = Z > 0 ? Z : 1;
+  }
+  const int B = fv.block();
+  std::vector<int32_t> cell_block[3];
+  for (int a = 0; a < 3; ++a) {
+    cell_block[a].resize(size_t(dims[size_t(a)]));
+    for (int64_t i = 0; i < dims[size_t(a)]; ++i) cell_block[a][size_t(i)] = int32_t(i / B);
+  }
+  const Lighting& L = opt.light;
+  const double amb = L.Ia * L.ka;
+  const double flat = std::clamp(L.Ia * L.ka + L.Ip * L.kd, 0.0, 1.0);
+  const int n_int = (L.n >= 0 && L.n <= 64 && L.n == std::floor(L.n)) ? int(L.n) : -1;
+  const double corr = opt.opacity_correction ? 1.0 / opt.opacity_reference : 0.0;
+  const FastVolume::Voxel* V = fv.voxels();
+  const RGBA bg = opt.background;
+  const bool cue = opt.depth_cue;
+  const double eps = opt.epsilon;
+
+  const int W = cam.width(), H = cam.height();
+  Image img(W, H, false);
+  const int T = opt.tile;
+  const int tx = (W + T - 1) / T, ty = (H + T - 1) / T;
+  std::vector<FastStats> tile_stats(size_t(tx) * size_t(ty));
+
+  const int32_t* cb[3] = {cell_block[0].data(), cell_block[1].data(), cell_block[2].data()};
+  const uint8_t* dist = fv.distances();
+  const uint64_t* occ = fv.occupancy();
+  const int64_t nbx = fv.blocks()[0], nbxy = fv.blocks()[0] * fv.blocks()[1];
+  const double nmax[3] = {double(dims[0] - 1), double(dims[1] - 1), double(dims[2] - 1)};
+  const int64_t cmax[3] = {dims[0] - 2, dims[1] - 2, dims[2] - 2};
+  const bool skip = opt.skip_empty, ocorr = opt.opacity_correction;
+  const double Ip = L.Ip, kd = L.kd, ks = L.ks, Ln = L.n;
+
+  auto trace = [&](int px, int py, float* out, FastStats& st) {
+    ++st.rays;
+    const Ray ray = cam.ray(px, py);
+    const Vec3 P0 = fv.worldToIndex(ray.origin), D = cdiv(ray.dir, sp);
+    const Seg s = clipRay(c, ropt, ray, P0, D);
+    out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+    if (!s.hit) return;
+    ++st.rays_hit;
+    const double expo = ocorr ? s.d_vox * corr : 1.0;
+    const Vec3 Ld = -ray.dir;
+    const float lx = float(Ld.x), ly = float(Ld.y), lz = float(Ld.z);
+    const double p0[3] = {P0.x, P0.y, P0.z}, dd[3] = {D.x, D.y, D.z};
+    double invd[3];
+    for (int a = 0; a < 3; ++a) invd[a] = dd[a] != 0 ? 1.0 / dd[a] : 0.0;
+    const double t0 = s.t0, dt = s.dt, inv_dt = 1.0 / dt;
+    const int64_t K = s.K;
+    uint64_t n_eval = 0, n_skip = 0, n_jumps = 0, n_shaded = 0;
+    double C0 = 0, C1 = 0, C2 = 0, o = 1;
+    for (int64_t n = 0; n < K;) {
+      const double t = t0 + double(n) * dt;
+      int64_t ii[3];
+      float rr[3];
+      for (int a = 0; a < 3; ++a) {  // locateTri of P0 + D t
+        const double f = std::clamp(p0[a] + dd[a] * t, 0.0, nmax[a]);
+        const int64_t i = std::min<int64_t>(int64_t(f), cmax[a]);
+        ii[a] = i;
+        rr[a] = float(f - double(i));
+      }
+      if (skip) {
+        const int64_t b[3] = {cb[0][ii[0]], cb[1][ii[1]], cb[2][ii[2]]};
+        const int d = dist[size_t(b[2] * nbxy + b[1] * nbx + b[0])];
+        if (d > 0) {
+          // every cell of blocks b - (d-1) .. b + (d-1) has transparent corners: leave that cube
+          double texit = kInf;
+          for (int a = 0; a < 3; ++a) {
+            if (dd[a] == 0) continue;
+            const double bound = dd[a] > 0 ? double(std::min<int64_t>((b[a] + d) * B, int64_t(nmax[a])))
+                                           : double(std::max<int64_t>((b[a] - d + 1) * B, 0));
+            texit = std::min(texit, (bound - p0[a]) * invd[a]);
+          }
+          // the first sample at the exit, less a margin far above rounding: samples within
+          // 1e-6 intervals before the exit face are evaluated normally (never wrongly skipped)
+          int64_t next = K;
+          if (texit < kInf) {
+            const double m = std::max((texit - t0) * inv_dt - 1e-6, 0.0);
+            if (m < double(K)) {
+              next = int64_t(m);  // ceil without SSE4.1's roundsd: m >= 0
+              if (double(next) < m) ++next;
+            }
+          }
+          next = std::max(next, n + 1);
+          n_skip += uint64_t(next - n);
+          ++n_jumps;
+          n = next;
+          continue;
+        }
+      }
+      ++n_eval;
+      const size_t base = size_t(ii[0]) + size_t(ii[1]) * sy + size_t(ii[2]) * sz;
+      if (!((occ[base >> 6] >> (base & 63)) & 1)) {  // all 8 corners transparent: alpha exactly 0
+        ++n;
+        continue;
+      }
+      const FastVolume::Voxel* q0 = V + base;
+      const FastVolume::Voxel* q2 = q0 + sy;
+      const FastVolume::Voxel* q4 = q0 + sz;
+      const FastVolume::Voxel* q6 = q4 + sy;
+      const float rx = rr[0], ry = rr[1], rz = rr[2];
+      float res[8];
+      {
+        const float* v0 = &q0[0].r; const float* v1 = &q0[1].r;
+        const float* v2 = &q2[0].r; const float* v3 = &q2[1].r;
+        const float* v4 = &q4[0].r; const float* v5 = &q4[1].r;
+        const float* v6 = &q6[0].r; const float* v7 = &q6[1].r;
+        for (int k = 0; k < 8; ++k) {  // interp()'s order: t0..t5, 7 lerps
+          const float a0 = (v1[k] - v0[k]) * rx + v0[k];
+          const float a1 = (v3[k] - v2[k]) * rx + v2[k];
+          const float a2 = (a1 - a0) * ry + a0;
+          const float a3 = (v5[k] - v4[k]) * rx + v4[k];
+          const float a4 = (v7[k] - v6[k]) * rx + v6[k];
+          const float a5 = (a4 - a3) * ry + a3;
+          res[k] = (a5 - a2) * rz + a2;
+        }
+      }
+      double a = std::clamp(double(res[3]), 0.0, 1.0);
+      if (ocorr && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
+      if (a <= 0) { ++n; continue; }
+      ++n_shaded;
+      double sh;
+      const float nn = res[4] * res[4] + res[5] * res[5] + res[6] * res[6];
+      if (nn > 0) {
+        const float ct = std::fabs(res[4] * lx + res[5] * ly + res[6] * lz) / std::sqrt(nn);
+        const double ca = std::max(0.0, 2.0 * double(ct) * double(ct) - 1.0);
+        sh = std::clamp(amb + Ip * (kd * double(ct) + ks * specPow(ca, Ln, n_int)), 0.0, 1.0);
+      } else {
+        sh = flat;
+      }
+      if (cue) sh *= std::max(0.0, 1.0 - t / Z);
+      const double w = o * a * sh;
+      C0 += w * double(res[0]); C1 += w * double(res[1]); C2 += w * double(res[2]);
+      o *= 1 - a;
+      if (eps > 0 && o < eps) {
+        if (n + 1 < K) ++st.terminated_rays;
+        break;
+      }
+      ++n;
+    }
+    st.samples += n_eval; st.samples_skipped += n_skip; st.block_skips += n_jumps; st.shaded_samples += n_shaded;
+    out[0] = float(C0 + o * bg.r); out[1] = float(C1 + o * bg.g); out[2] = float(C2 + o * bg.b);
+    out[3] = float(1 - o + o * bg.a);
+  };
+
+  tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty), [&](const tbb::blocked_range<int>& r) {
+    for (int ti = r.begin(); ti != r.end(); ++ti) {
+      FastStats& st = tile_stats[size_t(ti)];
+      const int x0 = (ti % tx) * T, y0 = (ti / tx) * T;
+      for (int y = y0; y < std::min(H, y0 + T); ++y)
+        for (int x = x0; x < std::min(W, x0 + T); ++x) trace(x, y, img.pixel(x, y), st);
+    }
+  });
+  if (stats) {
+    FastStats total;
+    for (const FastStats& st : tile_stats) total += st;
+    total.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    *stats = total;
+  }
+  return img;
+}
+
+}  // namespace voxlab::volren

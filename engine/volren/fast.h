@@ -1,0 +1,121 @@
+// A fast modern CPU renderer for Levoy's shaded front-to-back model (beyond the thesis): the
+// image model of render() with Model::levoy_f2b and Sampling::trilinear (raycast.h), with the
+// work that does not depend on the view moved into a build step that is kept across frames.
+//
+// FastVolume::build (once per volume and transfer function):
+//  - pre-classification as classifyVoxels (the same straight, unassociated RGBA per voxel),
+//  - the voxel normals of raycast.h (normalised central differences, eq. 3.10/3.11, one-sided
+//    on the border; computed in double, stored as float),
+//  - interleaved per voxel as 8 floats (r, g, b, alpha, nx, ny, nz, 0): the 8 corners of a cell
+//    are 4 pairs of adjacent 32-byte records instead of 8 scattered rgba and 48 value reads,
+//  - a min-max block map for empty-space skipping: the cells are grouped into blocks of
+//    `block`^3 cells; a block is empty when every voxel touching its cells has alpha 0; each
+//    block stores its Chebyshev distance (in blocks) to the nearest non-empty block, so a ray
+//    leaves a whole cube of empty blocks in one jump (proximity clouds, Cohen & Sheffer 1994),
+//  - an occupancy bit per cell (1 iff a corner has alpha > 0; 0.9 MB for CThead, cache-resident):
+//    samples in transparent cells of non-empty blocks are rejected without reading voxels.
+//
+// renderFast (per frame): the rays, clipping and sample positions of render() (the same code),
+// so every sample lies exactly where vr.levoy puts it. A sample whose cell lies in an empty
+// block has interpolated alpha exactly 0 and contributes nothing in render(); it is skipped
+// without being evaluated: the ray jumps to the last sample before it leaves the block (that
+// sample is evaluated normally, so rounding at the block's faces cannot skip a non-empty sample).
+// Empty-space skipping therefore never changes the image (tested byte for byte against
+// skip_empty = false). Remaining differences to render(): rgba and normals are interpolated in
+// float (render() uses double), the specular power uses repeated squaring for integer
+// exponents; compositing, termination and shading are as render(). The image differs from
+// vr.levoy's front-to-back image by float rounding only (max channel difference < 1e-3 tested).
+// Adaptive termination (§3.5.3) and opacity correction (§3.4.4) as render(). Parallel over
+// tiles of pixels (TBB), each pixel independent: the image and counters are byte-identical for
+// any thread count.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/image.h"
+#include "core/volume.h"
+#include "volren/raycast.h"
+#include "volren/transfer.h"
+
+namespace voxlab::volren {
+
+/// @brief View-independent data of the fast renderer (classification, normals, block map).
+class FastVolume {
+ public:
+  /// @param block edge of the empty-space blocks in cells (>= 1)
+  /// @throws InputError for a dimension < 2 or block < 1
+  static FastVolume build(const AnyVolume& vol, const TransferFunction& tf, int block = 8);
+
+  struct Voxel {
+    float r, g, b, a, nx, ny, nz, pad;
+  };
+  const Index3& dims() const { return dims_; }
+  const Vec3& spacing() const { return spacing_; }
+  Vec3 worldMin() const { return origin_; }
+  Vec3 worldMax() const;
+  Vec3 worldToIndex(const Vec3& p) const { return cdiv(p - origin_, spacing_); }
+  const Voxel* voxels() const { return vox_.data(); }
+  int block() const { return block_; }
+  const Index3& blocks() const { return nb_; }
+  /// 1 iff block (bx, by, bz) is empty (every voxel of its cells transparent).
+  bool blockEmpty(int64_t bx, int64_t by, int64_t bz) const {
+    return empty_[size_t((bz * nb_[1] + by) * nb_[0] + bx)] != 0;
+  }
+  /// Chebyshev distance in blocks to the nearest non-empty block (0: non-empty; d: every block
+  /// within d - 1 of this one is empty; capped at 255).
+  int blockDistance(int64_t bx, int64_t by, int64_t bz) const {
+    return dist_[size_t((bz * nb_[1] + by) * nb_[0] + bx)];
+  }
+  const uint8_t* distances() const { return dist_.data(); }
+  /// Bit per cell (at its base voxel's linear index): 1 iff one of its 8 corners has alpha > 0.
+  const uint64_t* occupancy() const { return occ_.data(); }
+  uint64_t numBlocks() const { return uint64_t(empty_.size()); }
+  uint64_t numEmptyBlocks() const { return empty_count_; }
+  uint64_t numVoxels() const { return uint64_t(vox_.size()); }
+  /// Memory of the prepared data (voxel records + block map).
+  uint64_t bytes() const { return uint64_t(vox_.size() * sizeof(Voxel) + empty_.size() + dist_.size() + occ_.size() * 8); }
+
+ private:
+  Index3 dims_{0, 0, 0};
+  Vec3 spacing_{1, 1, 1}, origin_{0, 0, 0};
+  std::vector<Voxel> vox_;
+  int block_ = 8;
+  Index3 nb_{0, 0, 0};
+  std::vector<uint8_t> empty_, dist_;
+  std::vector<uint64_t> occ_;
+  uint64_t empty_count_ = 0;
+};
+
+struct FastOptions {
+  double step = 1.0;                ///< sample interval in voxels (index-space length), > 0
+  double epsilon = 0.0;             ///< adaptive termination when the remaining transparency < epsilon
+  bool opacity_correction = false;  ///< §3.4.4, as RenderOptions
+  double opacity_reference = 1.0;
+  bool depth_cue = false;           ///< multiply shading by 1 - z/Z (as RenderOptions::depth_cue)
+  Lighting light;
+  RGBA background{0, 0, 0, 1};
+  bool skip_empty = true;           ///< empty-space skipping through the block map
+  int tile = 16;                    ///< tile edge in pixels (any value gives the same image)
+};
+
+struct FastStats {
+  uint64_t rays = 0, rays_hit = 0;
+  uint64_t samples = 0;          ///< samples evaluated (8 voxel records read)
+  uint64_t samples_skipped = 0;  ///< samples in empty blocks, not evaluated
+  uint64_t block_skips = 0;      ///< jumps over (part of) an empty block
+  uint64_t shaded_samples = 0;   ///< samples with alpha > 0 (normal interpolated and shaded)
+  uint64_t terminated_rays = 0;  ///< stopped by adaptive termination
+  double seconds = 0;            ///< wall time (not deterministic)
+  FastStats& operator+=(const FastStats& o);
+};
+
+/// @brief The levoy_f2b / trilinear image of render() from the prepared volume.
+/// @throws InputError for bad options (step <= 0, tile < 1, opacity_reference <= 0)
+Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt, FastStats* stats = nullptr);
+
+/// @brief The RenderOptions of render() that renderFast reproduces (levoy_f2b, trilinear).
+RenderOptions fastAsRenderOptions(const FastOptions& opt);
+
+}  // namespace voxlab::volren
