@@ -35,6 +35,13 @@ struct ModelChoice {
   enum Renderer { plain, adaptive, templ } renderer = plain;
 };
 
+/// Stages whose models classify (Levoy compositing) and so offer `classification: pre | post`.
+bool classifies(const ModelChoice& mc) {
+  const bool levoy = mc.model == Model::levoy_f2b || mc.model == Model::levoy_b2f || mc.model == Model::unshaded ||
+                     mc.model == Model::depth_cue;
+  return levoy && mc.renderer != ModelChoice::templ && std::string(mc.name) != "vr.fast";
+}
+
 std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
   std::vector<ParamSpec> p = {
       pVec3("view", {45, 45, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)"),
@@ -57,6 +64,10 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
   if (mc.variant_param) p.push_back(pEnum(mc.variant_param, mc.variants.front(), mc.variants, "model variant"));
+  if (classifies(mc))
+    p.push_back(pEnum("classification", "pre", {"pre", "post"},
+                      "pre: interpolate the classified voxels (§3.2.2, eq. 3.2); post: classify the interpolated value "
+                      "(Levoy models)"));
   if (mc.renderer == ModelChoice::adaptive) {
     p.push_back(pInt("initial_size", 16, 1, 4096, "pixels", "§3.5.1: side of the initial squares whose corners are traced"));
     p.push_back(pDouble("tolerance", 0.0275, 0, 1, "", "§3.5.1: subdivide a square when its corners differ by more than this "
@@ -82,6 +93,7 @@ StageInfo vrInfo(const ModelChoice& mc) {
                 {"trilinear_interps", "trilinear interpolations"},
                 {"bilinear_interps", "bilinear interpolations"},
                 {"voxel_lookups", "voxel reads"}};
+  if (classifies(mc)) i.counters.push_back({"classified_samples", "samples classified after interpolation (post)"});
   if (mc.renderer == ModelChoice::adaptive) {
     i.counters.push_back({"pixels_interpolated", "pixels filled by bilinear interpolation instead of a ray"});
     i.counters.push_back({"squares_subdivided", "squares split because their corners differed"});
@@ -157,6 +169,7 @@ class VrStage : public Stage {
     o.opacity_correction = p.getBool("opacity_correction");
     o.epsilon = p.getDouble("epsilon");
     o.depth_cue = p.getBool("depth_cue");
+    if (classifies(mc)) o.post_classification = p.getString("classification") == "post";
     const volren::TransferFunction tf = transferOf(p);
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
@@ -198,8 +211,10 @@ class VrStage : public Stage {
     ctx.counter("trilinear_interps", double(st.trilinear_interps));
     ctx.counter("bilinear_interps", double(st.bilinear_interps));
     ctx.counter("voxel_lookups", double(st.voxel_lookups));
+    if (classifies(mc)) ctx.counter("classified_samples", double(st.classified_samples));
     if (p.getBool("reference")) {
-      std::string key = std::to_string(reinterpret_cast<uintptr_t>(&ctx.volume())) + "|" + std::to_string(int(o.model)) + "|" +
+      std::string key = std::to_string(reinterpret_cast<uintptr_t>(&ctx.volume())) + "|" + std::to_string(int(o.model)) +
+                        (o.post_classification ? "|post" : "") + "|" +
                         std::to_string(std::min(o.step, p.getDouble("reference_step"))) + "|" +
                         p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
                                "depth_cue", "opacity_correction", "reference_step"});
@@ -255,12 +270,14 @@ VOXLAB_VR_STAGE_R(AdaptiveStage, ModelChoice::adaptive, "vr.adaptive", "§3.5.1"
                   "Image-space adaptive rendering: rays at the corners of initial squares, squares subdivided where "
                   "their corners differ by more than the tolerance, the rest bilinearly interpolated; counts the rays "
                   "actually traced.",
-                  Model::levoy_f2b, "model", {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip", "sabella"},
-                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip, Model::sabella});
+                  Model::levoy_f2b, "model",
+                  {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip", "sabella", "xray_trapezium", "xray_simpson"},
+                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip, Model::sabella,
+                   Model::xray_trapezium, Model::xray_simpson});
 VOXLAB_VR_STAGE_R(TemplateStage, ModelChoice::templ, "vr.template", "§3.5.2",
-                  "Template-based viewing (orthographic): one 26-connected ray template cast from every pixel of the "
+                  "Template-based viewing: orthographic - one 26-connected ray template cast from every pixel of the "
                   "base plane (the volume face most perpendicular to the view), voxel samples, then a 2D affine warp "
-                  "to the image.",
+                  "to the image; perspective - a 26-connected voxel path per pixel ray (no shared template, no warp).",
                   Model::levoy_f2b, "model", {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip"},
                   {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip});
 

@@ -35,8 +35,16 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
   const auto t_start = std::chrono::steady_clock::now();
   if (aopt.initial_size < 1) throw InputError("volren: adaptive initial_size must be >= 1");
   if (std::isnan(aopt.epsilon)) throw InputError("volren: adaptive epsilon must not be NaN");
-  const Caster caster(vol, tf, cam, opt);
+  // X-ray without a fixed xray_scale: trace raw integrals; the tolerance test uses the scale of
+  // the initial lattice (1 / its largest integral), the final image the largest traced integral.
+  const bool xray_model = opt.model == Model::xray_trapezium || opt.model == Model::xray_simpson;
+  const bool xauto = xray_model && !(opt.xray_scale > 0);
+  const Caster caster(vol, tf, cam, opt, /*raw_xray=*/xauto);
   const int W = cam.width(), H = cam.height();
+  std::vector<double> xraw(xauto ? size_t(W) * size_t(H) : 0, 0.0);
+  std::vector<uint8_t> xhit(xauto ? size_t(W) * size_t(H) : 0, 0);
+  double xscale0 = 0;
+  bool have_xscale = false;
   const bool with_depth = caster.with_depth;
   Image img(W, H, with_depth);
   const size_t npix = size_t(W) * size_t(H);
@@ -77,10 +85,29 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
     tbb::parallel_for(tbb::blocked_range<size_t>(0, todo.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
       for (size_t k = r.begin(); k != r.end(); ++k) {
         const int x = todo[k] % W, y = todo[k] / W;
-        caster.trace(x, y, img.pixel(x, y), ray_stats[k]);
+        if (xauto) {
+          const size_t p = size_t(todo[k]);
+          xhit[p] = caster.trace(x, y, img.pixel(x, y), ray_stats[k], &xraw[p]) ? 1 : 0;
+        } else {
+          caster.trace(x, y, img.pixel(x, y), ray_stats[k]);
+        }
       }
     });
     for (const RenderStats& st : ray_stats) total += st;
+    if (xauto) {
+      if (!have_xscale) {  // the initial lattice fixes the scale of the tolerance test
+        double mx = 0;
+        for (int p : todo) if (xhit[size_t(p)]) mx = std::max(mx, xraw[size_t(p)]);
+        xscale0 = mx > 0 ? 1.0 / mx : 1.0;
+        have_xscale = true;
+      }
+      for (int p : todo)
+        if (xhit[size_t(p)]) {
+          float* out = img.pixel(p % W, p / W);
+          out[0] = out[1] = out[2] = float(xscale0 * xraw[size_t(p)]);
+          out[3] = 1;
+        }
+    }
   };
 
   auto cornerDiff = [&](const Square& s) {
@@ -131,6 +158,21 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
       for (int n = 0; n < nkids[k]; ++n) next.push_back(kids[k][size_t(n)]);
     }
     level.swap(next);
+  }
+
+  if (xauto) {  // final grey of the traced rays: normalised by the largest traced integral (as render())
+    double mx = 0;
+    for (size_t p = 0; p < npix; ++p)
+      if (traced[p] && xhit[p]) mx = std::max(mx, xraw[p]);
+    const double scale = mx > 0 ? 1.0 / mx : 1.0;
+    for (size_t p = 0; p < npix; ++p)
+      if (traced[p] && xhit[p]) {
+        double g = scale * xraw[p];
+        if (opt.xray_invert) g = 1.0 - g;
+        float* out = img.pixel(int(p % size_t(W)), int(p / size_t(W)));
+        out[0] = out[1] = out[2] = float(g);
+        out[3] = 1;
+      }
   }
 
   // Interpolate the non-traced pixels each leaf owns: [x0, x1) x [y0, y1), closed on the

@@ -32,8 +32,12 @@
 // samplers, pre-classification through classifyVoxels / TransferLut, the same compositing of
 // levoy_f2b, levoy_b2f, unshaded, depth_cue, mip, depth_mip, sabella and the X-ray rules) with
 // the same floating-point operation order, because raycast.h exposes only whole-image
-// render(). X-ray models need a fixed xray_scale > 0 here (render()'s default normalises by the
-// image's largest integral, which an adaptive render does not know in advance). The depth
+// render(). X-ray models: with a fixed xray_scale > 0 as render(); without one (render()'s
+// default normalises by the image's largest integral, which an adaptive render does not know in
+// advance) the raw integrals are traced, the tolerance test compares greys scaled by 1 / the
+// largest integral of the initial lattice's corners, and at the end every traced pixel is
+// normalised by the largest traced integral (and inverted with xray_invert) before the
+// interpolation pass; with epsilon <= 0 this equals render() byte for byte. The depth
 // channel (mip/depth_mip) is interpolated bilinearly when the four corner depths are finite,
 // else set to +inf; it does not enter the tolerance test.
 #pragma once
@@ -68,7 +72,7 @@ struct AdaptiveStats {
 
 /// @brief Adaptive rendering (§3.5.1) of `vol` with the ray caster's model `opt`.
 /// Optionally returns the mask of traced pixels (1 traced, 0 interpolated; W*H, row-major).
-/// @throws InputError for bad options (initial_size < 1, xray without xray_scale > 0, and
+/// @throws InputError for bad options (initial_size < 1, and
 /// everything render() rejects)
 Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt,
                      const AdaptiveOptions& aopt = {}, AdaptiveStats* stats = nullptr,

@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
+#include <string>
+#include <unordered_map>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -43,16 +46,37 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
   c.stride[2] = size_t(dims[0] * dims[1]);
   f.vox_.resize(cls.size());
   const size_t plane = c.stride[2];
+  {  // palette of the distinct colours (runs of equal colours are common: one lookup per change)
+    std::unordered_map<std::string, uint16_t> index;
+    std::string key(sizeof(RGBA), '\0'), last;
+    uint16_t last_id = 0;
+    for (size_t idx = 0; idx < cls.size(); ++idx) {
+      std::memcpy(&key[0], &cls[idx], sizeof(RGBA));
+      if (idx == 0 || key != last) {
+        auto it = index.find(key);
+        if (it == index.end()) {
+          if (index.size() >= 65536)
+            throw InputError("vr.fast: more than 65536 distinct classified colours (e.g. gradient opacity scaling or "
+                             "ramps on float data); use vr.levoy");
+          it = index.emplace(key, uint16_t(index.size())).first;
+          const RGBA& q = cls[idx];
+          f.palette_.insert(f.palette_.end(), {q.r, q.g, q.b, q.a});
+        }
+        last = key;
+        last_id = it->second;
+      }
+      f.vox_[idx].colour = last_id;
+    }
+  }
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2]), [&](const tbb::blocked_range<int64_t>& zr) {
     for (int64_t k = zr.begin(); k != zr.end(); ++k)
       for (size_t idx = size_t(k) * plane; idx < size_t(k + 1) * plane; ++idx) {
-        const RGBA& q = cls[idx];
-        Voxel& v = f.vox_[idx];
-        v.r = q.r; v.g = q.g; v.b = q.b; v.a = q.a;
         // every voxel's normal: a transparent corner still enters a sample's interpolation
         const Vec3 N = voxelNormal(c, idx);
-        v.nx = float(N.x); v.ny = float(N.y); v.nz = float(N.z);
-        v.pad = 0;
+        Voxel& v = f.vox_[idx];
+        v.n[0] = int16_t(std::lround(N.x * 32767.0));
+        v.n[1] = int16_t(std::lround(N.y * 32767.0));
+        v.n[2] = int16_t(std::lround(N.z * 32767.0));
       }
   });
   for (int a = 0; a < 3; ++a) f.nb_[size_t(a)] = (dims[size_t(a)] - 1 + block - 1) / block;
@@ -207,6 +231,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
   const int n_int = (L.n >= 0 && L.n <= 64 && L.n == std::floor(L.n)) ? int(L.n) : -1;
   const double corr = opt.opacity_correction ? 1.0 / opt.opacity_reference : 0.0;
   const FastVolume::Voxel* V = fv.voxels();
+  const float* pal = fv.palette();
   const RGBA bg = opt.background;
   const bool cue = opt.depth_cue;
   const double eps = opt.epsilon;
@@ -293,23 +318,30 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
       const FastVolume::Voxel* q2 = q0 + sy;
       const FastVolume::Voxel* q4 = q0 + sz;
       const FastVolume::Voxel* q6 = q4 + sy;
-      const float rx = rr[0], ry = rr[1], rz = rr[2];
-      float res[8];
-      {
-        const float* v0 = &q0[0].r; const float* v1 = &q0[1].r;
-        const float* v2 = &q2[0].r; const float* v3 = &q2[1].r;
-        const float* v4 = &q4[0].r; const float* v5 = &q4[1].r;
-        const float* v6 = &q6[0].r; const float* v7 = &q6[1].r;
-        for (int k = 0; k < 8; ++k) {  // interp()'s order: t0..t5, 7 lerps
-          const float a0 = (v1[k] - v0[k]) * rx + v0[k];
-          const float a1 = (v3[k] - v2[k]) * rx + v2[k];
-          const float a2 = (a1 - a0) * ry + a0;
-          const float a3 = (v5[k] - v4[k]) * rx + v4[k];
-          const float a4 = (v7[k] - v6[k]) * rx + v6[k];
-          const float a5 = (a4 - a3) * ry + a3;
-          res[k] = (a5 - a2) * rz + a2;
-        }
+      const FastVolume::Voxel* cq[8] = {q0, q0 + 1, q2, q2 + 1, q4, q4 + 1, q6, q6 + 1};
+      alignas(16) float col[8][4], nrm[8][4];  // corner k: r, g, b, a / nx, ny, nz, 0
+      for (int k = 0; k < 8; ++k) {
+        std::memcpy(col[k], pal + 4 * size_t(cq[k]->colour), 4 * sizeof(float));
+        nrm[k][0] = float(cq[k]->n[0]) * FastVolume::kNormalScale;
+        nrm[k][1] = float(cq[k]->n[1]) * FastVolume::kNormalScale;
+        nrm[k][2] = float(cq[k]->n[2]) * FastVolume::kNormalScale;
+        nrm[k][3] = 0;
       }
+      const float rx = rr[0], ry = rr[1], rz = rr[2];
+      alignas(16) float res[8];
+      auto lerp8 = [&](float (*v)[4], float* out) {  // interp()'s order: t0..t5, 7 lerps
+        for (int k = 0; k < 4; ++k) {
+          const float a0 = (v[1][k] - v[0][k]) * rx + v[0][k];
+          const float a1 = (v[3][k] - v[2][k]) * rx + v[2][k];
+          const float a2 = (a1 - a0) * ry + a0;
+          const float a3 = (v[5][k] - v[4][k]) * rx + v[4][k];
+          const float a4 = (v[7][k] - v[6][k]) * rx + v[6][k];
+          const float a5 = (a4 - a3) * ry + a3;
+          out[k] = (a5 - a2) * rz + a2;
+        }
+      };
+      lerp8(col, res);
+      lerp8(nrm, res + 4);
       double a = std::clamp(double(res[3]), 0.0, 1.0);
       if (ocorr && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
       if (a <= 0) { ++n; continue; }

@@ -5,9 +5,12 @@
 // FastVolume::build (once per volume and transfer function):
 //  - pre-classification as classifyVoxels (the same straight, unassociated RGBA per voxel),
 //  - the voxel normals of raycast.h (normalised central differences, eq. 3.10/3.11, one-sided
-//    on the border; computed in double, stored as float),
-//  - interleaved per voxel as 8 floats (r, g, b, alpha, nx, ny, nz, 0): the 8 corners of a cell
-//    are 4 pairs of adjacent 32-byte records instead of 8 scattered rgba and 48 value reads,
+//    on the border; computed in double, stored as 16-bit fixed point, error <= 1.5e-5 per
+//    component),
+//  - 8 bytes per voxel: the normal and an index into a palette of the distinct classified
+//    colours (exact floats; the thesis's step transfer functions give a handful, 8-bit data at
+//    most 256; more than 65,536 distinct colours is an InputError — use vr.levoy), so a cell's 8
+//    corners are 4 pairs of adjacent records in 4 cache lines instead of 8 rgba and 48 value reads,
 //  - a min-max block map for empty-space skipping: the cells are grouped into blocks of
 //    `block`^3 cells; a block is empty when every voxel touching its cells has alpha 0; each
 //    block stores its Chebyshev distance (in blocks) to the nearest non-empty block, so a ray
@@ -22,9 +25,10 @@
 // sample is evaluated normally, so rounding at the block's faces cannot skip a non-empty sample).
 // Empty-space skipping therefore never changes the image (tested byte for byte against
 // skip_empty = false). Remaining differences to render(): rgba and normals are interpolated in
-// float (render() uses double), the specular power uses repeated squaring for integer
-// exponents; compositing, termination and shading are as render(). The image differs from
-// vr.levoy's front-to-back image by float rounding only (max channel difference < 1e-3 tested).
+// float (render() uses double) and the normals are stored in 16 bits, the specular power uses
+// repeated squaring for integer exponents; compositing, termination and shading are as
+// render(). The image differs from vr.levoy's front-to-back image by rounding only (largest
+// channel difference < 1e-3 tested; about 1e-4 on CThead).
 // Adaptive termination (§3.5.3) and opacity correction (§3.4.4) as render(). Parallel over
 // tiles of pixels (TBB), each pixel independent: the image and counters are byte-identical for
 // any thread count.
@@ -48,9 +52,15 @@ class FastVolume {
   /// @throws InputError for a dimension < 2 or block < 1
   static FastVolume build(const AnyVolume& vol, const TransferFunction& tf, int block = 8);
 
+  /// 8 bytes per voxel: index into palette() and the unit normal in 1/32767 units.
   struct Voxel {
-    float r, g, b, a, nx, ny, nz, pad;
+    uint16_t colour;
+    int16_t n[3];
   };
+  static constexpr float kNormalScale = 1.0f / 32767.0f;
+  /// The distinct classified colours (straight RGBA, exact values of classifyVoxels), as 4 floats.
+  const float* palette() const { return palette_.data(); }
+  size_t paletteSize() const { return palette_.size() / 4; }
   const Index3& dims() const { return dims_; }
   const Vec3& spacing() const { return spacing_; }
   Vec3 worldMin() const { return origin_; }
@@ -75,12 +85,13 @@ class FastVolume {
   uint64_t numEmptyBlocks() const { return empty_count_; }
   uint64_t numVoxels() const { return uint64_t(vox_.size()); }
   /// Memory of the prepared data (voxel records + block map).
-  uint64_t bytes() const { return uint64_t(vox_.size() * sizeof(Voxel) + empty_.size() + dist_.size() + occ_.size() * 8); }
+  uint64_t bytes() const { return uint64_t(vox_.size() * sizeof(Voxel) + palette_.size() * 4 + empty_.size() + dist_.size() + occ_.size() * 8); }
 
  private:
   Index3 dims_{0, 0, 0};
   Vec3 spacing_{1, 1, 1}, origin_{0, 0, 0};
   std::vector<Voxel> vox_;
+  std::vector<float> palette_;
   int block_ = 8;
   Index3 nb_{0, 0, 0};
   std::vector<uint8_t> empty_, dist_;

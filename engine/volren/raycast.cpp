@@ -59,6 +59,7 @@ RenderStats& RenderStats::operator+=(const RenderStats& o) {
   value_trilinear += o.value_trilinear; value_bilinear += o.value_bilinear;
   trilinear_interps += o.trilinear_interps; bilinear_interps += o.bilinear_interps;
   voxel_lookups += o.voxel_lookups; classified_voxels += o.classified_voxels;
+  classified_samples += o.classified_samples;
   return *this;
 }
 bool RenderStats::sameCounts(const RenderStats& o) const {
@@ -68,7 +69,7 @@ bool RenderStats::sameCounts(const RenderStats& o) const {
          rgba_bilinear == o.rgba_bilinear && value_trilinear == o.value_trilinear &&
          value_bilinear == o.value_bilinear && trilinear_interps == o.trilinear_interps &&
          bilinear_interps == o.bilinear_interps && voxel_lookups == o.voxel_lookups &&
-         classified_voxels == o.classified_voxels;
+         classified_voxels == o.classified_voxels && classified_samples == o.classified_samples;
 }
 
 OpCounts thesisOperations(const RenderStats& s) {

@@ -36,6 +36,12 @@
 //    value = tau B (in [0, 1]), saturation = 1 - (distance of the peak, or the centroid of
 //    p^gamma along the ray) / Z.
 //
+// Post-classification (RenderOptions::post_classification, Levoy models): the value f(x) is
+// interpolated (eq. 3.1, counted as a value interpolation) and then classified by exact
+// evaluation of the transfer function, instead of interpolating the classified voxels (eq. 3.2).
+// Sharper material boundaries for step transfer functions; the reference render uses the same
+// classification, so each order converges to its own reference.
+//
 // Sampling (§3.4): trilinear at `step` voxels (index-space length); jumps — step such that the
 // ray advances one cell along its fastest axis (interval 1 .. sqrt 3, §3.4.2), trilinear;
 // bilinear — the same interval, starting on the first cell face perpendicular to the fastest
@@ -78,6 +84,10 @@ struct RenderOptions {
   Model model = Model::levoy_f2b;
   Sampling sampling = Sampling::trilinear;
   double step = 1.0;                 ///< trilinear interval in voxels (index-space length), > 0
+  /// Post-classification (beyond §3.2.2, Levoy models only): classify the interpolated value,
+  /// g(rgba, x) = TF(f(x)) by exact evaluation, instead of interpolating pre-classified voxels.
+  /// Not with gradient opacity scaling (InputError).
+  bool post_classification = false;
   bool opacity_correction = false;   ///< §3.4.4
   double opacity_reference = 1.0;    ///< d_ref in voxels for the correction
   double epsilon = 0.0;              ///< adaptive termination (§3.5.3) when o < epsilon; 0 = off
@@ -108,6 +118,7 @@ struct RenderStats {
   uint64_t bilinear_interps = 0;  ///< scalar bilinear interpolations (3 lerps each)
   uint64_t voxel_lookups = 0;     ///< voxel reads by interpolation and central differences
   uint64_t classified_voxels = 0; ///< voxels passed through the transfer function / LUT
+  uint64_t classified_samples = 0;///< samples classified after interpolation (post-classification)
   double seconds = 0;             ///< wall time (not deterministic; excluded from equality)
   RenderStats& operator+=(const RenderStats& o);
   bool sameCounts(const RenderStats& o) const;

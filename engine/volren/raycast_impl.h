@@ -225,6 +225,7 @@ Seg clipRay(const Ctx& c, const RenderOptions& opt, const Ray& ray, const Vec3& 
 struct Caster {
   const Camera& cam;
   const RenderOptions& opt;
+  const TransferFunction& tf;
   Ctx c;
   Volume<float> fv;
   std::vector<RGBA> classified;
@@ -237,9 +238,9 @@ struct Caster {
 
   /// @param raw_xray true if the caller collects the raw X-ray integrals (trace's xray_raw) and
   ///        normalises them over the image itself, as render() does; else xray_scale must be > 0.
-  Caster(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam_, const RenderOptions& opt_,
+  Caster(const AnyVolume& vol, const TransferFunction& tf_, const Camera& cam_, const RenderOptions& opt_,
          bool raw_xray = false)
-      : cam(cam_), opt(opt_) {
+      : cam(cam_), opt(opt_), tf(tf_) {
     if (!(opt.step > 0) || !std::isfinite(opt.step)) throw InputError("volren: step must be > 0");
     if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
     if (opt.tile < 1) throw InputError("volren: tile must be >= 1");
@@ -253,8 +254,10 @@ struct Caster {
     c.opt = &opt;
     c.shaded = m == Model::levoy_f2b || m == Model::levoy_b2f;
     c.uses_rgba = levoy;
+    if (levoy && opt.post_classification && tf.gradientScaling())
+      throw InputError("volren: post-classification does not support gradient opacity scaling");
     fv = toFloat(vol);
-    if (levoy) {
+    if (levoy && !opt.post_classification) {
       classified = classifyVoxels(vol, tf);
       classified_n = classified.size();
       c.rgba = classified.data();
@@ -320,13 +323,20 @@ struct Caster {
       if (m == Model::depth_cue || (c.shaded && opt.depth_cue)) sh *= std::max(0.0, 1.0 - t / c.Z);
       return sh;
     };
+    const bool post = opt.post_classification;
+    auto rgbaAt = [&](const Loc& L) {
+      if (!post) return tr.rgba(L);
+      ++st.classified_samples;
+      const RGBA e = tf.evaluate(tr.value(L));
+      return V4{e.r, e.g, e.b, e.a};
+    };
     if (levoy) {
       if (m == Model::levoy_b2f) {
         double C[3] = {bg.r, bg.g, bg.b}, A = bg.a;
         for (int64_t n = s.K - 1; n >= 0; --n) {
           const Loc L = tr.at(n);
           ++st.samples;
-          const V4 q = tr.rgba(L);
+          const V4 q = rgbaAt(L);
           const double a = alphaOf(q.w);
           if (a <= 0) continue;
           const double sh = shadeOf(L, s.t0 + double(n) * s.dt);
@@ -341,7 +351,7 @@ struct Caster {
         for (int64_t n = 0; n < s.K; ++n) {
           const Loc L = tr.at(n);
           ++st.samples;
-          const V4 q = tr.rgba(L);
+          const V4 q = rgbaAt(L);
           const double a = alphaOf(q.w);
           if (a <= 0) continue;
           const double sh = shadeOf(L, s.t0 + double(n) * s.dt);

@@ -56,8 +56,6 @@ inline double phongShade(const Lighting& l, const Vec3& N, const Vec3& Ldir) {  
 Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt,
                      TemplateStats* stats, Image* base_plane) {
   const auto t_start = std::chrono::steady_clock::now();
-  if (cam.projection() != Projection::Orthographic)
-    throw InputError("volren: template-based viewing needs an orthographic camera");
   const Model m = opt.model;
   const bool levoy = m == Model::levoy_f2b || m == Model::unshaded || m == Model::depth_cue;
   const bool mipm = m == Model::mip || m == Model::depth_mip;
@@ -95,6 +93,133 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
     if (!(Z > 0)) Z = 1;
   }
 
+  const bool shaded = m == Model::levoy_f2b;
+  const bool cue = m == Model::depth_cue || (shaded && opt.depth_cue);
+  const Vec3 Ldir0 = -fwd;
+  const RGBA bg = opt.background;
+  const double inv_win = 1.0 / (hi - lo);
+  auto voxelNormal = [&](int64_t idx, const int64_t ijk[3]) {
+    Vec3 g;
+    for (int a = 0; a < 3; ++a) {
+      const bool has_lo = ijk[a] > 0, has_hi = ijk[a] < n[a] - 1;
+      const int64_t l = has_lo ? idx - stride[a] : idx, h = has_hi ? idx + stride[a] : idx;
+      g[a] = (double(val[h]) - double(val[l])) * inv2h[a][(has_lo && has_hi) ? 0 : 1];
+    }
+    return normalize(g);
+  };
+
+  if (cam.projection() == Projection::Perspective) {
+    // Perspective (beyond the thesis's parallel templates): the rays diverge, so no template is
+    // shared; every pixel's ray gets its own 26-connected voxel path by the same DDA (one voxel
+    // per step along the ray's own principal axis, the nearest voxel across it), sampled and
+    // composited as the parallel case. No base plane and no warp.
+    double Zp = 0;
+    {
+      const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
+      for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
+        Zp = std::max(Zp, length(p - eye));
+      }
+      if (!(Zp > 0)) Zp = 1;
+    }
+    const int W = cam.width(), H = cam.height();
+    Image img(W, H, mipm);
+    std::vector<TemplateStats> row_stats(static_cast<size_t>(H));
+    tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& r) {
+      for (int py = r.begin(); py != r.end(); ++py) {
+        TemplateStats& st = row_stats[size_t(py)];
+        for (int px = 0; px < W; ++px) {
+          ++st.rays;
+          float* out = img.pixel(px, py);
+          out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+          if (mipm) out[4] = std::numeric_limits<float>::infinity();
+          const Ray ray = cam.ray(px, py);
+          const Vec3 P0 = fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, sp);
+          double tn = ray.tmin, tf = ray.tmax;
+          bool miss = false;
+          for (int a = 0; a < 3 && !miss; ++a) {
+            const double hiA = double(n[a] - 1);
+            if (Dd[a] == 0) { miss = P0[a] < 0 || P0[a] > hiA; continue; }
+            double t1 = (0 - P0[a]) / Dd[a], t2 = (hiA - P0[a]) / Dd[a];
+            if (t1 > t2) std::swap(t1, t2);
+            tn = std::max(tn, t1);
+            tf = std::min(tf, t2);
+          }
+          if (miss || !(tn <= tf)) continue;
+          int A = 0;
+          for (int a = 1; a < 3; ++a)
+            if (std::fabs(Dd[a]) > std::fabs(Dd[A])) A = a;
+          const int sgn = Dd[A] > 0 ? 1 : -1;
+          const double pa = P0[A] + tn * Dd[A];
+          const int64_t a_first = sgn > 0 ? int64_t(std::ceil(pa - 1e-9)) : int64_t(std::floor(pa + 1e-9));
+          const double expo = opt.opacity_correction ? length(Dd) / std::fabs(Dd[A]) / opt.opacity_reference : 1.0;
+          const Vec3 Ldir = -ray.dir;
+          double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
+          bool any = false;
+          for (int64_t a_idx = a_first;; a_idx += sgn) {
+            if (a_idx < 0 || a_idx >= n[A]) break;
+            const double t = (double(a_idx) - P0[A]) / Dd[A];
+            if (t > tf + 1e-9) break;
+            int64_t ijk[3];
+            for (int a = 0; a < 3; ++a)
+              ijk[a] = a == A ? a_idx : std::clamp<int64_t>(int64_t(std::floor(P0[a] + t * Dd[a] + 0.5)), 0, n[a] - 1);
+            any = true;
+            ++st.samples;
+            const int64_t idx = ijk[0] * stride[0] + ijk[1] * stride[1] + ijk[2] * stride[2];
+            if (mipm) {
+              const double f = val[idx];
+              if (f > best) { best = f; zbest = t; }
+              continue;
+            }
+            const RGBA& q = rgba[idx];
+            double al = std::clamp(double(q.a), 0.0, 1.0);
+            if (opt.opacity_correction && al > 0 && al < 1) al = 1.0 - std::pow(1.0 - al, expo);
+            if (al <= 0) continue;
+            double sh = 1.0;
+            if (shaded) {
+              ++st.normals_computed;
+              sh = phongShade(opt.light, voxelNormal(idx, ijk), Ldir);
+            }
+            if (cue) sh *= std::max(0.0, 1.0 - t / Zp);
+            const double w = o * al * sh;
+            C[0] += w * q.r; C[1] += w * q.g; C[2] += w * q.b;
+            o *= 1 - al;
+            if (opt.epsilon > 0 && o < opt.epsilon) {
+              const int64_t nxt = a_idx + sgn;
+              if (nxt >= 0 && nxt < n[A] && (double(nxt) - P0[A]) / Dd[A] <= tf + 1e-9) ++st.terminated_rays;
+              break;
+            }
+          }
+          if (!any) continue;
+          ++st.rays_hit;
+          if (mipm) {
+            double g = std::clamp((best - lo) * inv_win, 0.0, 1.0);
+            if (m == Model::depth_mip) g *= std::max(0.0, 1.0 - zbest / Zp);
+            out[0] = out[1] = out[2] = float(g);
+            out[3] = 1;
+            out[4] = float(zbest);
+          } else {
+            out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
+            out[3] = float(1 - o + o * bg.a);
+          }
+        }
+      }
+    });
+    if (stats) {
+      TemplateStats s;
+      for (const TemplateStats& r : row_stats) {
+        s.rays += r.rays; s.rays_hit += r.rays_hit; s.samples += r.samples;
+        s.normals_computed += r.normals_computed; s.terminated_rays += r.terminated_rays;
+      }
+      s.template_length = 0;  // no shared template
+      s.base_plane_pixels = 0;
+      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      *stats = s;
+    }
+    if (base_plane) *base_plane = Image();
+    return img;
+  }
+
   // 1. The template, once for the view.
   const Vec3 D = cdiv(fwd, sp);
   const RayTemplate T = buildRayTemplate(D, dims);
@@ -122,22 +247,8 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
   for (int64_t k = 0; k < K; ++k)
     dz_k[size_t(k)] = worldDepth(double(T.du[size_t(k)]), double(T.dv[size_t(k)]), double(T.a0 + T.sign * k)) - z00;
 
-  const bool shaded = m == Model::levoy_f2b;
-  const bool cue = m == Model::depth_cue || (shaded && opt.depth_cue);
   const double expo = opt.opacity_correction ? T.step_length / opt.opacity_reference : 1.0;
-  const Vec3 Ldir = -fwd;
-  const RGBA bg = opt.background;
-  const double inv_win = 1.0 / (hi - lo);
-
-  auto voxelNormal = [&](int64_t idx, const int64_t ijk[3]) {
-    Vec3 g;
-    for (int a = 0; a < 3; ++a) {
-      const bool has_lo = ijk[a] > 0, has_hi = ijk[a] < n[a] - 1;
-      const int64_t l = has_lo ? idx - stride[a] : idx, h = has_hi ? idx + stride[a] : idx;
-      g[a] = (double(val[h]) - double(val[l])) * inv2h[a][(has_lo && has_hi) ? 0 : 1];
-    }
-    return normalize(g);
-  };
+  const Vec3 Ldir = Ldir0;
 
   // 2./3. Cast the template from every base-plane pixel and composite.
   Image base(BW, BH, mipm);

@@ -26,6 +26,12 @@
 //    ray with the base plane), bilinearly between base-plane pixel centres; outside the base
 //    plane the background is used. Depth (mip) is interpolated when the 4 depths are finite.
 // The cost is independent of the output size (thesis: "the time is not scalable").
+// Perspective cameras (beyond the thesis; its templates are for parallel rays): the rays
+// diverge, so nothing is shared — each pixel's ray gets its own 26-connected voxel path by the
+// same DDA (one voxel per step along that ray's principal axis from its entry into the box,
+// the nearest voxel across it), sampled and composited as above (depth = distance from the eye,
+// Z the largest eye–corner distance); no base plane, no warp; template_length and
+// base_plane_pixels are 0.
 // Parallel over base-plane rows (TBB); images and counters are identical for any thread count.
 #pragma once
 
@@ -71,10 +77,11 @@ struct TemplateStats {
   double warp_seconds = 0;        ///< the 2D warp alone
 };
 
-/// @brief Template-based rendering (§3.5.2); orthographic cameras only; models levoy_f2b,
+/// @brief Template-based rendering (§3.5.2); orthographic (template + warp) or perspective
+/// (per-ray discrete paths, see above); models levoy_f2b,
 /// unshaded, depth_cue, mip, depth_mip. opt.sampling / opt.step are ignored (one sample per
 /// template voxel). Optionally returns the base-plane image (base_w x base_h, row v, column u).
-/// @throws InputError for a perspective camera, an unsupported model, or bad volumes/options
+/// @throws InputError for an unsupported model, or bad volumes/options
 Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt,
                      TemplateStats* stats = nullptr, Image* base_plane = nullptr);
 

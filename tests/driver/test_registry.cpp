@@ -16,7 +16,7 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
       "source.blobs",        "source.cube",        "source.hydrogen",      "source.marschner_lobb",
       "source.mesh",         "source.nifti",        "source.noise",        "source.nrrd",        "source.quantise",      "source.raw",
       "source.sphere",       "source.torus",       "source.vdb",         "vr.adaptive",        "vr.depth_cue",
-      "vr.depth_mip",        "vr.levoy",           "vr.mip",             "vr.sabella",
+      "vr.depth_mip",        "vr.fast",            "vr.levoy",           "vr.mip",             "vr.sabella",
       "vr.template",         "vr.unshaded",        "vr.xray",
   };
   EXPECT_EQ(names, expected);

@@ -107,10 +107,8 @@ TEST(VolRenAdaptive, EpsilonZeroEqualsRender) {
     EXPECT_EQ(as.pixels_interpolated, 0u);
     for (uint8_t t : mask) ASSERT_EQ(t, 1);
   }
-  // X-ray with render()'s image-wide normalisation cannot be done adaptively.
-  RenderOptions o;
-  o.model = Model::xray_simpson;
-  EXPECT_THROW(renderAdaptive(v, hydrogenTF(), cam, o), InputError);
+  // X-ray with render()'s image-wide normalisation (no fixed scale) is supported now: see
+  // VolRenAdaptive.XrayWithoutFixedScale in test_fast_post.cpp.
   EXPECT_THROW(renderAdaptive(v, hydrogenTF(), cam, RenderOptions{}, {0, 0.1}), InputError);
 }
 
@@ -341,5 +339,6 @@ TEST(VolRenTemplate, DeterministicAndRejectsUnsupported) {
         return Camera::fromAngles({0, 0, 0}, vol.worldMin(), vol.worldMax(), 32, 32, Projection::Perspective);
       },
       v);
-  EXPECT_THROW(renderTemplate(v, hydrogenTF(), persp, o), InputError);
+  // perspective is supported now (per-ray discrete paths): see test_fast_post.cpp
+  EXPECT_NO_THROW(renderTemplate(v, hydrogenTF(), persp, o));
 }

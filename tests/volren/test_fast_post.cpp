@@ -1,0 +1,256 @@
+// vr.fast (engine/volren/fast.h) against vr.levoy front to back, empty-space skipping,
+// post-classification, X-ray in adaptive rendering without a fixed scale, perspective templates.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "io/volume_io.h"
+#include "metrics/image_error.h"
+#include "sources/quantise.h"
+#include "volren/adaptive.h"
+#include "volren/fast.h"
+#include "volren/raycast.h"
+#include "volren/template_view.h"
+#include "volren/transfer.h"
+
+using namespace voxlab;
+using namespace voxlab::volren;
+
+namespace {
+
+const char* kHydrogen = "/work/shared/data/volumes/hydrogen.nrrd";
+
+/// A 64^3 8-bit stand-in with empty space, thin shells and a bright core: values span the
+/// hydrogen TF's ranges (transparent < 50, white, red, blue > 200).
+Volume<uint8_t> blob() {
+  const int n = 64;
+  Volume<uint8_t> v(n, n, n, {1, 1, 1.5});
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double x = (i - 30.2) / 9, y = (j - 33.1) / 11, z = (k - 31.7) / 8;
+        const double r2 = x * x + y * y + z * z;
+        const double lobe = std::exp(-((x - 1.2) * (x - 1.2) + y * y + z * z) * 2.0);
+        v.at(i, j, k) = uint8_t(std::lround(std::min(1.0, 0.9 * std::exp(-r2 * 0.6) + 0.5 * lobe) * 255));
+      }
+  return v;
+}
+
+const AnyVolume& data() {
+  static AnyVolume v = std::filesystem::exists(kHydrogen)
+                           ? AnyVolume(sources::quantise(io::readVolume(kHydrogen), 0.0, 1.0))
+                           : AnyVolume(blob());
+  return v;
+}
+const AnyVolume& blobData() {
+  static AnyVolume v = AnyVolume(blob());
+  return v;
+}
+
+Camera viewOf(const AnyVolume& v, Vec3 angles, int w, int h, Projection p = Projection::Orthographic, double zoom = 1) {
+  return std::visit(
+      [&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h, p, 30, zoom); }, v);
+}
+
+bool sameBytes(const Image& a, const Image& b) {
+  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels()) return false;
+  for (int y = 0; y < a.height(); ++y)
+    if (std::memcmp(a.pixel(0, y), b.pixel(0, y), sizeof(float) * size_t(a.channels() * a.width())) != 0) return false;
+  return true;
+}
+
+double maxDiff(const Image& a, const Image& b) { return compareImages(a, b, true).max_abs; }
+
+}  // namespace
+
+// Stated tolerance: vr.fast differs from render() levoy_f2b by float interpolation and 16-bit
+// normals only: largest channel difference < 1e-3 (about 1e-5..1e-4 in practice).
+TEST(VrFast, EqualsLevoyFrontToBackWithinTolerance) {
+  for (const AnyVolume* v : {&data(), &blobData()}) {
+    const FastVolume fv = FastVolume::build(*v, hydrogenTF());
+    for (Vec3 view : {Vec3{45, 45, 45}, Vec3{0, 90, 0}, Vec3{30, 20, 10}}) {
+      for (double eps : {0.0, 0.1}) {
+        const Camera cam = viewOf(*v, view, 96, 80);
+        FastOptions fo;
+        fo.epsilon = eps;
+        fo.step = 0.7;
+        FastStats fs;
+        const Image f = renderFast(fv, cam, fo, &fs);
+        RenderStats rs;
+        const Image l = render(*v, hydrogenTF(), cam, fastAsRenderOptions(fo), &rs);
+        EXPECT_LT(maxDiff(f, l), 1e-3) << view << " eps " << eps;
+        EXPECT_EQ(fs.rays, rs.rays);
+        EXPECT_EQ(fs.rays_hit, rs.rays_hit);
+        if (eps == 0) EXPECT_EQ(fs.samples + fs.samples_skipped, rs.samples);  // same sample positions
+        EXPECT_LE(fs.samples, rs.samples);
+      }
+    }
+  }
+}
+
+TEST(VrFast, EmptySpaceSkippingNeverChangesTheImageAndSavesSamples) {
+  const AnyVolume& v = blobData();
+  for (int block : {1, 4, 8, 16}) {
+    const FastVolume fv = FastVolume::build(v, hydrogenTF(), block);
+    EXPECT_GT(fv.numEmptyBlocks(), 0u) << block;
+    for (Vec3 view : {Vec3{45, 45, 45}, Vec3{0, 0, 0}, Vec3{10, 70, 30}}) {
+      for (bool ocorr : {false, true}) {
+        const Camera cam = viewOf(v, view, 90, 70, Projection::Orthographic, 1.3);
+        FastOptions on, off;
+        on.opacity_correction = off.opacity_correction = ocorr;
+        on.step = off.step = 0.5;
+        off.skip_empty = false;
+        FastStats son, soff;
+        const Image a = renderFast(fv, cam, on, &son);
+        const Image b = renderFast(fv, cam, off, &soff);
+        EXPECT_TRUE(sameBytes(a, b)) << "block " << block << " view " << view;
+        EXPECT_LT(son.samples, soff.samples) << block;
+        EXPECT_EQ(son.samples + son.samples_skipped, soff.samples);
+        EXPECT_EQ(son.shaded_samples, soff.shaded_samples);
+        EXPECT_EQ(soff.samples_skipped, 0u);
+      }
+    }
+  }
+  // perspective too
+  const FastVolume fv = FastVolume::build(v, hydrogenTF(), 8);
+  const Camera cam = viewOf(v, {20, 30, 0}, 80, 80, Projection::Perspective);
+  FastOptions on, off;
+  off.skip_empty = false;
+  FastStats son, soff;
+  EXPECT_TRUE(sameBytes(renderFast(fv, cam, on, &son), renderFast(fv, cam, off, &soff)));
+  EXPECT_LT(son.samples, soff.samples);
+}
+
+TEST(VrFast, ThreadIndependentAndRejectsBadInput) {
+  const AnyVolume& v = data();
+  const FastVolume fv = FastVolume::build(v, hydrogenTF());
+  const Camera cam = viewOf(v, {30, 20, 10}, 100, 90);
+  FastOptions fo;
+  fo.epsilon = 0.05;
+  Image a, b;
+  FastStats sa, sb;
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+    a = renderFast(fv, cam, fo, &sa);
+  }
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    fo.tile = 7;  // any tile size gives the same image
+    b = renderFast(fv, cam, fo, &sb);
+  }
+  EXPECT_TRUE(sameBytes(a, b));
+  EXPECT_EQ(sa.samples, sb.samples);
+  EXPECT_EQ(sa.samples_skipped, sb.samples_skipped);
+  EXPECT_EQ(sa.terminated_rays, sb.terminated_rays);
+  EXPECT_GT(sa.terminated_rays, 0u);
+  fo.step = 0;
+  EXPECT_THROW(renderFast(fv, cam, fo), InputError);
+  EXPECT_THROW(FastVolume::build(v, hydrogenTF(), 0), InputError);
+  EXPECT_THROW(renderFast(FastVolume{}, cam, FastOptions{}), InputError);
+}
+
+// Post-classification: a different image from pre-classification (sharper boundaries), and each
+// converges to its own reference as the step shrinks.
+TEST(VrPostClassification, DiffersFromPreAndBothConverge) {
+  const AnyVolume& v = blobData();
+  const Camera cam = viewOf(v, {30, 40, 0}, 80, 80);
+  for (Model m : {Model::levoy_f2b, Model::unshaded, Model::depth_cue}) {
+    double err[2][2];
+    Image at1[2];
+    for (int post = 0; post < 2; ++post) {
+      RenderOptions o;
+      o.model = m;
+      o.post_classification = post == 1;
+      o.opacity_correction = true;
+      const Image ref = referenceRender(v, hydrogenTF(), cam, o, nullptr, 0.1);
+      int si = 0;
+      for (double step : {1.0, 0.25}) {
+        o.step = step;
+        RenderStats st;
+        const Image img = render(v, hydrogenTF(), cam, o, &st);
+        if (step == 1.0) at1[post] = img;
+        err[post][si++] = compareImages(img, ref).rmse;
+        if (post) {
+          EXPECT_EQ(st.classified_voxels, 0u);
+          EXPECT_EQ(st.classified_samples, st.samples);
+          EXPECT_EQ(st.rgba_trilinear, 0u);
+        } else {
+          EXPECT_EQ(st.classified_samples, 0u);
+        }
+      }
+      EXPECT_LT(err[post][1], err[post][0]) << modelName(m) << " post " << post;
+      EXPECT_LT(err[post][1], 0.02) << modelName(m) << " post " << post;
+    }
+    EXPECT_GT(maxDiff(at1[0], at1[1]), 0.01) << modelName(m);
+  }
+  RenderOptions o;
+  o.post_classification = true;
+  TransferFunction g = hydrogenTF();
+  g.setGradientScaling(0, 10);
+  EXPECT_THROW(render(v, g, cam, o), InputError);
+}
+
+TEST(VrPostClassification, AdaptiveTracesPostClassifiedRays) {
+  const AnyVolume& v = blobData();
+  const Camera cam = viewOf(v, {30, 40, 0}, 64, 64);
+  RenderOptions o;
+  o.post_classification = true;
+  AdaptiveOptions ao;
+  ao.epsilon = 0;  // every pixel traced: equals render()
+  EXPECT_TRUE(sameBytes(renderAdaptive(v, hydrogenTF(), cam, o, ao), render(v, hydrogenTF(), cam, o)));
+}
+
+TEST(VolRenAdaptive, XrayWithoutFixedScale) {
+  const AnyVolume& v = data();
+  const Camera cam = viewOf(v, {30, 20, 10}, 96, 96);
+  for (Model m : {Model::xray_trapezium, Model::xray_simpson}) {
+    RenderOptions o;
+    o.model = m;
+    AdaptiveOptions all;
+    all.epsilon = 0;
+    const Image full = render(v, hydrogenTF(), cam, o);
+    EXPECT_TRUE(sameBytes(renderAdaptive(v, hydrogenTF(), cam, o, all), full)) << modelName(m);
+    AdaptiveOptions ao;
+    ao.initial_size = 8;
+    ao.epsilon = 0.02;
+    AdaptiveStats as;
+    const Image img = renderAdaptive(v, hydrogenTF(), cam, o, ao, &as);
+    EXPECT_LT(as.rays_traced, as.pixels);
+    EXPECT_LT(compareImages(img, full).rmse, 0.02) << modelName(m);
+    o.xray_invert = true;
+    EXPECT_TRUE(sameBytes(renderAdaptive(v, hydrogenTF(), cam, o, all), render(v, hydrogenTF(), cam, o)));
+  }
+}
+
+TEST(VolRenTemplate, PerspectiveCloseToRayCaster) {
+  const AnyVolume& v = data();
+  const Camera cam = viewOf(v, {30, 20, 0}, 96, 96, Projection::Perspective);
+  for (Model m : {Model::levoy_f2b, Model::unshaded, Model::mip}) {
+    RenderOptions o;
+    o.model = m;
+    TemplateStats ts, ts2;
+    Image a, b;
+    {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+      a = renderTemplate(v, hydrogenTF(), cam, o, &ts);
+    }
+    {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+      b = renderTemplate(v, hydrogenTF(), cam, o, &ts2);
+    }
+    EXPECT_TRUE(sameBytes(a, b));
+    EXPECT_EQ(ts.samples, ts2.samples);
+    EXPECT_EQ(ts.rays, 96u * 96u);
+    EXPECT_EQ(ts.template_length, 0u);
+    EXPECT_GT(ts.rays_hit, 0u);
+    RenderOptions ro = o;
+    ro.sampling = Sampling::jumps;  // one sample per cell crossing, as the voxel path
+    const Image r = render(v, hydrogenTF(), cam, ro);
+    EXPECT_LT(compareImages(a, r).rmse, 0.08) << modelName(m);  // nearest-voxel vs trilinear samples
+  }
+}
