@@ -9,7 +9,10 @@
 #include <set>
 #include <sstream>
 
+#include <OpenImageIO/imagebufalgo.h>
+
 #include "columns.h"
+#include "core/image_oiio.h"
 #include "core/params.h"
 
 namespace voxlab::driver {
@@ -320,6 +323,125 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
   }
   writeFooter(md, t, missing);
   return md.str();
+}
+
+namespace {
+
+/// The label split into lines of at most `width` characters, at " · " or spaces.
+std::vector<std::string> wrapLabel(const std::string& label, size_t width) {
+  std::vector<std::string> words;
+  std::string cur;
+  for (size_t i = 0; i < label.size(); ++i) {
+    if (label[i] == ' ') {
+      if (!cur.empty()) words.push_back(cur);
+      cur.clear();
+    } else {
+      cur += label[i];
+    }
+  }
+  if (!cur.empty()) words.push_back(cur);
+  std::vector<std::string> lines;
+  std::string line;
+  auto chars = [](const std::string& w) {  // UTF-8 code points
+    size_t n = 0;
+    for (unsigned char ch : w) n += (ch & 0xC0) != 0x80;
+    return n;
+  };
+  for (const auto& w : words) {
+    if (!line.empty() && chars(line) + 1 + chars(w) > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + w;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
+/// The image a table row shows: images/<point>_<dataset>_<step>.png, the step being the label
+/// before the first '.' of the row's column (or, for steps with several outputs, the first
+/// images/<point>_<dataset>_<step>_<port>.png); empty when there is none.
+std::string rowImage(const std::string& dir, const std::string& point, const std::string& dataset,
+                     const std::string& step) {
+  namespace fs = std::filesystem;
+  const std::string base = point + "_" + dataset + "_" + step;
+  const fs::path exact = fs::path(dir) / "images" / (base + ".png");
+  if (fs::exists(exact)) return exact.string();
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "images", ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind(base + "_", 0) == 0 && e.path().extension() == ".png") found.push_back(e.path().string());
+  }
+  std::sort(found.begin(), found.end());
+  return found.empty() ? "" : found.front();
+}
+
+}  // namespace
+
+bool writeContactSheet(const Config& c, const TableConfig& t, const CsvTable& summary, const std::string& dir,
+                       int thumb) {
+  struct Tile {
+    std::string label;
+    Image img;
+  };
+  std::vector<Tile> tiles;
+  for (const auto& r : t.rows) {
+    const long i = matchRow(r, summary);
+    if (i < 0 || r.column.empty()) continue;
+    const std::string path = rowImage(dir, summary.cell(size_t(i), "point"), summary.cell(size_t(i), "dataset"),
+                                      r.column.substr(0, r.column.find('.')));
+    if (path.empty()) continue;
+    std::string label = r.label;  // OIIO's text renderer here draws ASCII only: "·" -> "|"
+    for (size_t pos; (pos = label.find("\xC2\xB7")) != std::string::npos;) label.replace(pos, 2, "|");
+    tiles.push_back({label, Image::read(path)});
+  }
+  if (tiles.empty()) return false;
+  const int n = int(tiles.size());
+  const int cols = std::min(n, n <= 4 ? n : (n <= 9 ? 3 : (n <= 16 ? 4 : 6)));
+  const int rows = (n + cols - 1) / cols;
+  const int fs = 13, line_h = 16, pad = 6;
+  const size_t wrap = size_t(std::max(12, thumb / 7));
+  int label_lines = 1;
+  for (const auto& tl : tiles) label_lines = std::max<int>(label_lines, int(wrapLabel(tl.label, wrap).size()));
+  const int title_h = 2 * line_h + pad;
+  const int cell_w = thumb + 2 * pad, cell_h = thumb + label_lines * line_h + 2 * pad;
+  const int W = cols * cell_w, H = title_h + rows * cell_h;
+  OIIO::ImageBuf sheet(OIIO::ImageSpec(W, H, 4, OIIO::TypeDesc::FLOAT));
+  const float bg[4] = {0.12f, 0.12f, 0.12f, 1.0f};
+  OIIO::ImageBufAlgo::fill(sheet, bg);
+  const std::string font = std::filesystem::exists("/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
+                               ? "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
+                               : "";
+  const float white[4] = {1, 1, 1, 1}, grey[4] = {0.8f, 0.8f, 0.8f, 1};
+  bool text_ok = OIIO::ImageBufAlgo::render_text(sheet, pad, line_h, t.title.empty() ? t.name : t.title, fs, font, white);
+  OIIO::ImageBufAlgo::render_text(sheet, pad, 2 * line_h, "voxlab run " + c.path + " (" + c.experiment + ")", fs - 2,
+                                  font, grey);
+  for (int k = 0; k < n; ++k) {
+    const int cx = (k % cols) * cell_w + pad, cy = title_h + (k / cols) * cell_h + pad;
+    const OIIO::ImageBuf& src = imageBuf(tiles[size_t(k)].img);
+    const OIIO::ImageSpec& sp = src.spec();
+    const double s = double(thumb) / double(std::max(sp.width, sp.height));
+    const int tw = std::max(1, int(std::lround(sp.width * s))), th = std::max(1, int(std::lround(sp.height * s)));
+    OIIO::ImageBuf rgba = OIIO::ImageBufAlgo::channels(src, 4, {0, 1, 2, 3});
+    OIIO::ImageBuf small = OIIO::ImageBufAlgo::resize(rgba, "", 0, OIIO::ROI(0, tw, 0, th, 0, 1, 0, 4), 1);
+    // straight alpha composited over the sheet's background
+    for (int y = 0; y < th; ++y)
+      for (int x = 0; x < tw; ++x) {
+        float px[4];
+        small.getpixel(x, y, px, 4);
+        const float a = std::clamp(px[3], 0.0f, 1.0f);
+        for (int ch = 0; ch < 3; ++ch) px[ch] = std::clamp(px[ch], 0.0f, 1.0f) * a + bg[ch] * (1 - a);
+        px[3] = 1;
+        sheet.setpixel(cx + (thumb - tw) / 2 + x, cy + (thumb - th) / 2 + y, px, 4);
+      }
+    const auto lines = wrapLabel(tiles[size_t(k)].label, wrap);
+    for (size_t l = 0; l < lines.size(); ++l)
+      text_ok &= OIIO::ImageBufAlgo::render_text(sheet, cx, cy + thumb + int(l + 1) * line_h - 3, lines[l], fs, font, white);
+  }
+  (void)text_ok;  // without a usable font the sheet is written without labels
+  imageFromBuf(sheet, t.name + " contact sheet").write(dir + "/" + t.name + "_sheet.png");
+  return true;
 }
 
 }  // namespace voxlab::driver

@@ -32,4 +32,12 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
 
 double median(std::vector<double> v);
 
+/// @brief Contact sheet of a table: `<dir>/<table>_sheet.png` tiling the image of every row
+/// (images/<point>_<dataset>_<step>.png of the summary row it matches, the step being its
+/// column's label) as thumbnails of `thumb` pixels with the row labels (DejaVu Sans through
+/// OIIO; unlabelled when no font is found), in row order. Rows without an image are left out.
+/// @return false (and writes nothing) when no row has an image
+bool writeContactSheet(const Config& c, const TableConfig& t, const CsvTable& summary, const std::string& dir,
+                       int thumb = 200);
+
 }  // namespace voxlab::driver

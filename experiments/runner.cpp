@@ -453,6 +453,8 @@ void writeReports(const Config& c, const std::string& dir) {
   writeFileAtomic(dir + "/summary.csv", formatCsv(summary));
   for (const auto& ch : c.charts) writeChart(c, ch, summary, dir);
   for (const auto& t : c.tables) writeFileAtomic(dir + "/" + t.name + ".md", renderTable(c, t, summary));
+  if (c.write_images)
+    for (const auto& t : c.tables) writeContactSheet(c, t, summary, dir);
 }
 
 RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {

@@ -30,6 +30,10 @@ steps:
   - {stage: vr.depth_mip, label: dmip, params: {width: 400, height: 400}}
   - {stage: vr.sabella, label: sab, params: {width: 400, height: 400}}
   - {stage: vr.adaptive, label: adapt, params: {width: 400, height: 400, initial_size: 16, tolerance: 0.0275}}
+  - {stage: vr.fast, label: fast_t, params: {width: 400, height: 400, epsilon: 0.1, compare_levoy: true}}
+  - {stage: vr.levoy, label: post_t, params: {width: 400, height: 400, epsilon: 0.1, classification: post}}
+  - {stage: vr.template, label: templ_p, params: {width: 400, height: 400, epsilon: 0.1, projection: perspective}}
+  - {stage: vr.adaptive, label: adapt_x, params: {width: 400, height: 400, model: xray_trapezium, initial_size: 16, tolerance: 0.0275}}
 
 sweep:
   zip:
@@ -73,6 +77,18 @@ sweep:
     adapt.transfer: [cthead, hydrogen, ranges]
     adapt.reference_step: [0.5, 0.1, 0.1]
     adapt.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    fast_t.transfer: [cthead, hydrogen, ranges]
+    fast_t.reference_step: [0.5, 0.1, 0.1]
+    fast_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    post_t.transfer: [cthead, hydrogen, ranges]
+    post_t.reference_step: [0.5, 0.1, 0.1]
+    post_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    templ_p.transfer: [cthead, hydrogen, ranges]
+    templ_p.reference_step: [0.5, 0.1, 0.1]
+    templ_p.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    adapt_x.transfer: [cthead, hydrogen, ranges]
+    adapt_x.reference_step: [0.5, 0.1, 0.1]
+    adapt_x.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
 
 repeats: 2
 warmups: 1
@@ -118,6 +134,10 @@ tables:
       - {label: "CThead (Table 3.5) · Depthmax · n/a", where: {dataset: ct12}, column: dmip.render_ms, published: 106.23, baseline: "CThead (Table 3.5) · Standard · no"}
       - {label: "CThead (Table 3.5) · Sabella · n/a", where: {dataset: ct12}, column: sab.render_ms, published: 133.61, baseline: "CThead (Table 3.5) · Standard · no"}
       - {label: "CThead (Table 3.5) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ct12}, column: adapt.render_ms, published: -, baseline: "CThead (Table 3.5) · Standard · no"}
+      - {label: "CThead (Table 3.5) · vr.fast (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, column: fast_t.render_ms, published: -, baseline: "CThead (Table 3.5) · Standard · no"}
+      - {label: "CThead (Table 3.5) · Post-classified (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, column: post_t.render_ms, published: -, baseline: "CThead (Table 3.5) · Standard · no"}
+      - {label: "CThead (Table 3.5) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, column: templ_p.render_ms, published: -, baseline: "CThead (Table 3.5) · Standard · no"}
+      - {label: "CThead (Table 3.5) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ct12}, column: adapt_x.render_ms, published: -, baseline: "CThead (Table 3.5) · Standard · no"}
       - {label: "Hydrogen (Table 3.6) · Standard · no", where: {dataset: hydrogen8}, column: std.render_ms, published: 202.32}
       - {label: "Hydrogen (Table 3.6) · Standard · yes (eps = 0.1)", where: {dataset: hydrogen8}, column: std_t.render_ms, published: 130.94, baseline: "Hydrogen (Table 3.6) · Standard · no"}
       - {label: "Hydrogen (Table 3.6) · No shading · yes (eps = 0.1)", where: {dataset: hydrogen8}, column: noshade_t.render_ms, published: 30.67, baseline: "Hydrogen (Table 3.6) · Standard · no"}
@@ -131,6 +151,10 @@ tables:
       - {label: "Hydrogen (Table 3.6) · Depthmax · n/a", where: {dataset: hydrogen8}, column: dmip.render_ms, published: 29.87, baseline: "Hydrogen (Table 3.6) · Standard · no"}
       - {label: "Hydrogen (Table 3.6) · Sabella · n/a", where: {dataset: hydrogen8}, column: sab.render_ms, published: 36.62, baseline: "Hydrogen (Table 3.6) · Standard · no"}
       - {label: "Hydrogen (Table 3.6) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: hydrogen8}, column: adapt.render_ms, published: 53.0, baseline: "Hydrogen (Table 3.6) · Standard · no"}
+      - {label: "Hydrogen (Table 3.6) · vr.fast (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, column: fast_t.render_ms, published: -, baseline: "Hydrogen (Table 3.6) · Standard · no"}
+      - {label: "Hydrogen (Table 3.6) · Post-classified (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, column: post_t.render_ms, published: -, baseline: "Hydrogen (Table 3.6) · Standard · no"}
+      - {label: "Hydrogen (Table 3.6) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, column: templ_p.render_ms, published: -, baseline: "Hydrogen (Table 3.6) · Standard · no"}
+      - {label: "Hydrogen (Table 3.6) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: hydrogen8}, column: adapt_x.render_ms, published: -, baseline: "Hydrogen (Table 3.6) · Standard · no"}
       - {label: "ironprot for SOD (Table 3.7) · Standard · no", where: {dataset: ironprot}, column: std.render_ms, published: 108.8}
       - {label: "ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1)", where: {dataset: ironprot}, column: std_t.render_ms, published: 99.95, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
       - {label: "ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1)", where: {dataset: ironprot}, column: noshade_t.render_ms, published: 56.01, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
@@ -144,6 +168,10 @@ tables:
       - {label: "ironprot for SOD (Table 3.7) · Depthmax · n/a", where: {dataset: ironprot}, column: dmip.render_ms, published: 47.83, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
       - {label: "ironprot for SOD (Table 3.7) · Sabella · n/a", where: {dataset: ironprot}, column: sab.render_ms, published: 59.66, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
       - {label: "ironprot for SOD (Table 3.7) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ironprot}, column: adapt.render_ms, published: -, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
+      - {label: "ironprot for SOD (Table 3.7) · vr.fast (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, column: fast_t.render_ms, published: -, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
+      - {label: "ironprot for SOD (Table 3.7) · Post-classified (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, column: post_t.render_ms, published: -, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
+      - {label: "ironprot for SOD (Table 3.7) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, column: templ_p.render_ms, published: -, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
+      - {label: "ironprot for SOD (Table 3.7) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ironprot}, column: adapt_x.render_ms, published: -, baseline: "ironprot for SOD (Table 3.7) · Standard · no"}
   - name: section_3_5_1
     title: "Section 3.5.1 adaptive rendering: rays traced of 160,000 (400 x 400, initial square 16, tolerance 0.0275)"
     rows:
@@ -172,6 +200,10 @@ tables:
       - {label: "CThead (Table 3.5) · Depthmax · n/a", where: {dataset: ct12}, step: dmip}
       - {label: "CThead (Table 3.5) · Sabella · n/a", where: {dataset: ct12}, step: sab}
       - {label: "CThead (Table 3.5) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ct12}, step: adapt}
+      - {label: "CThead (Table 3.5) · vr.fast (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, step: fast_t}
+      - {label: "CThead (Table 3.5) · Post-classified (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, step: post_t}
+      - {label: "CThead (Table 3.5) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, step: templ_p}
+      - {label: "CThead (Table 3.5) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ct12}, step: adapt_x}
       - {label: "Hydrogen (Table 3.6) · Standard · no", where: {dataset: hydrogen8}, step: std}
       - {label: "Hydrogen (Table 3.6) · Standard · yes (eps = 0.1)", where: {dataset: hydrogen8}, step: std_t}
       - {label: "Hydrogen (Table 3.6) · No shading · yes (eps = 0.1)", where: {dataset: hydrogen8}, step: noshade_t}
@@ -185,6 +217,10 @@ tables:
       - {label: "Hydrogen (Table 3.6) · Depthmax · n/a", where: {dataset: hydrogen8}, step: dmip}
       - {label: "Hydrogen (Table 3.6) · Sabella · n/a", where: {dataset: hydrogen8}, step: sab}
       - {label: "Hydrogen (Table 3.6) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: hydrogen8}, step: adapt}
+      - {label: "Hydrogen (Table 3.6) · vr.fast (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, step: fast_t}
+      - {label: "Hydrogen (Table 3.6) · Post-classified (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, step: post_t}
+      - {label: "Hydrogen (Table 3.6) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, step: templ_p}
+      - {label: "Hydrogen (Table 3.6) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: hydrogen8}, step: adapt_x}
       - {label: "ironprot for SOD (Table 3.7) · Standard · no", where: {dataset: ironprot}, step: std}
       - {label: "ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1)", where: {dataset: ironprot}, step: std_t}
       - {label: "ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1)", where: {dataset: ironprot}, step: noshade_t}
@@ -198,6 +234,10 @@ tables:
       - {label: "ironprot for SOD (Table 3.7) · Depthmax · n/a", where: {dataset: ironprot}, step: dmip}
       - {label: "ironprot for SOD (Table 3.7) · Sabella · n/a", where: {dataset: ironprot}, step: sab}
       - {label: "ironprot for SOD (Table 3.7) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ironprot}, step: adapt}
+      - {label: "ironprot for SOD (Table 3.7) · vr.fast (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, step: fast_t}
+      - {label: "ironprot for SOD (Table 3.7) · Post-classified (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, step: post_t}
+      - {label: "ironprot for SOD (Table 3.7) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, step: templ_p}
+      - {label: "ironprot for SOD (Table 3.7) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ironprot}, step: adapt_x}
 
 quick:
   repeats: 1
@@ -228,3 +268,11 @@ quick:
   sab.height: 48
   adapt.width: 48
   adapt.height: 48
+  fast_t.width: 48
+  fast_t.height: 48
+  post_t.width: 48
+  post_t.height: 48
+  templ_p.width: 48
+  templ_p.height: 48
+  adapt_x.width: 48
+  adapt_x.height: 48

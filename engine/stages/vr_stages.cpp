@@ -317,6 +317,8 @@ class FastStage : public Stage {
                   {"block_skips", "jumps over empty blocks"},
                   {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)"},
                   {"terminated_rays", "rays stopped by adaptive termination"},
+                  {"normals_computed", "voxel normals computed in this frame: 0 (all precomputed in the build)"},
+                  {"normals_precomputed", "voxel normals computed once in the build"},
                   {"blocks", "blocks of the empty-space map (build)"},
                   {"empty_blocks", "empty blocks (build)"},
                   {"structure_bytes", "prepared voxel records and block map (build)"}};
@@ -329,6 +331,7 @@ class FastStage : public Stage {
   std::shared_ptr<const void> build(StageContext& ctx) override {
     auto fv = std::make_shared<const volren::FastVolume>(
         volren::FastVolume::build(ctx.volume(), transferOf(ctx.params()), int(ctx.params().getInt("block"))));
+    ctx.counter("normals_precomputed", double(fv->numVoxels()));
     ctx.counter("blocks", double(fv->numBlocks()));
     ctx.counter("empty_blocks", double(fv->numEmptyBlocks()));
     ctx.counter("structure_bytes", double(fv->bytes()));
@@ -360,6 +363,7 @@ class FastStage : public Stage {
     ctx.counter("block_skips", double(st.block_skips));
     ctx.counter("shaded_samples", double(st.shaded_samples));
     ctx.counter("terminated_rays", double(st.terminated_rays));
+    ctx.counter("normals_computed", 0);
     const volren::RenderOptions ro = volren::fastAsRenderOptions(o);
     const volren::TransferFunction tf = transferOf(p);
     if (p.getBool("reference")) {

@@ -19,11 +19,23 @@ METHODS = [
     ("dmip", "vr.depth_mip", "", "Depthmax", "n/a"),
     ("sab", "vr.sabella", "", "Sabella", "n/a"),
     ("adapt", "vr.adaptive", "initial_size: 16, tolerance: 0.0275", "Adaptive (§3.5.1, size 16, tol 0.0275)", "no"),
+    # beyond the thesis (no published times): the fast modern renderer of the Standard image
+    # (build_ms reported apart: classification, normals and block map, kept across frames), the
+    # post-classified Standard model, template viewing in perspective, adaptive X-ray without a scale
+    ("fast_t", "vr.fast", "epsilon: 0.1, compare_levoy: true", "vr.fast (beyond the thesis)", "yes (eps = 0.1)"),
+    ("post_t", "vr.levoy", "epsilon: 0.1, classification: post", "Post-classified (beyond the thesis)", "yes (eps = 0.1)"),
+    ("templ_p", "vr.template", "epsilon: 0.1, projection: perspective", "Template, perspective (beyond the thesis)",
+     "yes (eps = 0.1)"),
+    ("adapt_x", "vr.adaptive", "model: xray_trapezium, initial_size: 16, tolerance: 0.0275",
+     "Adaptive X-ray, no fixed scale (beyond the thesis)", "n/a"),
 ]
+N_BEYOND = 4
 # published seconds per dataset, in METHODS order (adaptive: §3.5.1 gives hydrogen only, 53.0 s)
 PUB = {"ct12": [731.37, 190.01, 81.09, 10.10, 98.25, 140.93, 292.64, 503.63, 97.66, 99.71, 106.23, 133.61, None],
        "hydrogen8": [202.32, 130.94, 30.67, 1.95, 55.00, 104.45, 69.88, 131.88, 26.76, 25.98, 29.87, 36.62, 53.0],
        "ironprot": [108.80, 99.95, 56.01, 3.37, 51.68, 73.55, 49.81, 72.98, 43.79, 42.44, 47.83, 59.66, None]}
+for _ds in PUB:
+    PUB[_ds] += [None] * N_BEYOND
 NAMES = {"ct12": "CThead (Table 3.5)", "hydrogen8": "Hydrogen (Table 3.6)", "ironprot": "ironprot for SOD (Table 3.7)"}
 # ironprot (8-bit density): a faint white shell and an opaque orange core; our choice, the thesis's
 # SOD transfer function is not given.

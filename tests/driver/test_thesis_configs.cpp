@@ -187,5 +187,26 @@ TEST(ThesisConfigs, Table357QuickHoldsTheViewingModelClaims) {
     // Adaptive rendering traces fewer rays than there are pixels (48 x 48 in the quick run).
     EXPECT_LT(num(t, i, "adapt.rays"), 48 * 48);
     EXPECT_EQ(num(t, i, "adapt.rays") + num(t, i, "adapt.pixels_interpolated"), 48 * 48);
+    // vr.fast: vr.levoy's front-to-back image within the stated tolerance, fewer samples
+    // evaluated than the standard render with the same termination (empty space skipped).
+    EXPECT_LT(num(t, i, "fast_t.levoy_max_diff"), 1e-3);
+    EXPECT_LT(num(t, i, "fast_t.samples"), num(t, i, "std_t.samples"));
+    EXPECT_GT(num(t, i, "fast_t.samples_skipped"), 0);
+    EXPECT_EQ(num(t, i, "fast_t.rays_hit"), num(t, i, "std_t.rays_hit"));
+    EXPECT_LT(num(t, i, "fast_t.rmse"), 0.05);
+    // post-classification classifies every sample after interpolation; error against its own reference
+    EXPECT_EQ(num(t, i, "post_t.classified_samples"), num(t, i, "post_t.samples"));
+    EXPECT_LT(num(t, i, "post_t.rmse"), 0.05);
+    // perspective template: one ray per pixel, no shared template
+    EXPECT_EQ(num(t, i, "templ_p.rays"), 48 * 48);
+    EXPECT_EQ(num(t, i, "templ_p.template_length"), 0);
+    // adaptive X-ray without a fixed scale traces fewer rays than pixels
+    EXPECT_LT(num(t, i, "adapt_x.rays"), 48 * 48);
+    EXPECT_LT(num(t, i, "adapt_x.rmse"), 0.05);
   }
+  // a contact sheet per table with a row column, tiling the rows' images
+  const fs::path out = fs::temp_directory_path() / ("voxlab_thesis_" + std::to_string(::getpid())) / "t357";
+  EXPECT_TRUE(fs::exists(out / "table_3_5_7_sheet.png"));
+  EXPECT_TRUE(fs::exists(out / "section_3_5_1_sheet.png"));
+  EXPECT_FALSE(fs::exists(out / "table_3_5_7_error_sheet.png"));  // matrix tables have no row images
 }
