@@ -319,12 +319,14 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
       const FastVolume::Voxel* q4 = q0 + sz;
       const FastVolume::Voxel* q6 = q4 + sy;
       const FastVolume::Voxel* cq[8] = {q0, q0 + 1, q2, q2 + 1, q4, q4 + 1, q6, q6 + 1};
-      alignas(16) float col[8][4], nrm[8][4];  // corner k: r, g, b, a / nx, ny, nz, 0
+      // corner k: r, g, b, a (palette) and the normal in its stored 16-bit units: only its
+      // direction matters (ct below divides by its length), so it is not rescaled.
+      alignas(16) float col[8][4], nrm[8][4];
       for (int k = 0; k < 8; ++k) {
         std::memcpy(col[k], pal + 4 * size_t(cq[k]->colour), 4 * sizeof(float));
-        nrm[k][0] = float(cq[k]->n[0]) * FastVolume::kNormalScale;
-        nrm[k][1] = float(cq[k]->n[1]) * FastVolume::kNormalScale;
-        nrm[k][2] = float(cq[k]->n[2]) * FastVolume::kNormalScale;
+        nrm[k][0] = float(cq[k]->n[0]);
+        nrm[k][1] = float(cq[k]->n[1]);
+        nrm[k][2] = float(cq[k]->n[2]);
         nrm[k][3] = 0;
       }
       const float rx = rr[0], ry = rr[1], rz = rr[2];

@@ -24,8 +24,13 @@ What it does
     One warm-up render (gradients, tables, space-leaping volume are built there), then
     --renders timed renders per thread count (mapper.SetNumberOfThreads).
   * voxlab: runs build-vrb/bin/bench_volren --benchmark_filter=Compare (levoy_f2b trilinear
-    step 1, Phong, epsilon 0 / 0.01 / 0.1; identical camera, TF, image size), reads its times
-    from the JSON output and its images from results/compare/.
+    step 1, Phong, epsilon 0 / 0.01 / 0.1; identical camera, TF, image size), both the thesis
+    renderer (vr.levoy, `f2b`) and the fast modern one (vr.fast, `fast`: classification,
+    normals and empty-space map built once and kept across frames, as VTK keeps its tables),
+    reads its times from the JSON output and its images from results/compare/.
+  * Times: wall-clock per render (medians), and the CPU time of the same renders (VTK: process
+    CPU time over the timed renders / renders; voxlab: Google Benchmark's cpu_time), because
+    the machine is shared and wall times under load are inflated.
   * Errors: RMSE / max abs over RGB in [0, 1] (8-bit PNGs) of every image against voxlab's
     referenceRender (trilinear step 0.1, no termination, opacity correction), and of the VTK
     image against a VTK render at SampleDistance 0.1 (VTK's own convergence error).
@@ -188,7 +193,7 @@ def err(a, ref):
 
 
 def run_voxlab(bench, threads, min_time, outdir):
-    filt = "Compare/voxlab/(f2b|setup).*/threads:(%s)/" % "|".join(str(t) for t in threads)
+    filt = "Compare/voxlab/(f2b|setup|fast|fast_noskip|fast_build).*/threads:(%s)/" % "|".join(str(t) for t in threads)
     env = dict(os.environ, VOXLAB_COMPARE_DIR=outdir)
     out_json = os.path.join(outdir, "bench_volren_compare.json")
     cmd = [bench, "--benchmark_filter=" + filt, "--benchmark_out_format=json", "--benchmark_out=" + out_json,
@@ -232,11 +237,14 @@ def main():
         scene.render()
         first = time.perf_counter() - t0
         times = []
+        c0 = time.process_time()
         for _ in range(args.renders):
             t0 = time.perf_counter()
             scene.render()
             times.append(time.perf_counter() - t0)
-        vtk_rows[n] = {"first_render_s": first, "mean_s": float(np.mean(times)),
+        cpu = (time.process_time() - c0) / args.renders
+        vtk_rows[n] = {"first_render_s": first, "mean_s": float(np.mean(times)), "cpu_s": cpu,
+                       "load_avg": os.getloadavg()[0],
                        "median_s": float(np.median(times)), "min_s": float(np.min(times)),
                        "mapper_time_to_draw_s": scene.mapper.GetTimeToDraw(), "renders": args.renders}
         print("VTK threads:%d first %.3f s, median %.3f s, min %.3f s (TimeToDraw %.3f s)" %
@@ -274,9 +282,14 @@ def main():
         path = os.path.join(args.out, "voxlab_f2b_eps%s.png" % eps)
         if os.path.exists(path):
             summary["errors_vs_voxlab_reference"]["voxlab_eps" + eps] = err(read_png_rgb(path), ref)
+        path = os.path.join(args.out, "voxlab_fast_eps%s.png" % eps)
+        if os.path.exists(path):
+            summary["errors_vs_voxlab_reference"]["voxlab_fast_eps" + eps] = err(read_png_rgb(path), ref)
     for name, b in vox_rows.items():
-        summary["voxlab"][name] = {"real_time_ms": b["real_time"], "iterations": b["iterations"],
+        summary["voxlab"][name] = {"real_time_ms": b["real_time"], "cpu_time_ms": b["cpu_time"],
+                                   "iterations": b["iterations"],
                                    "rmse_float": b.get("rmse"), "samples": b.get("samples"),
+                                   "skipped": b.get("skipped"), "levoy_maxdiff": b.get("levoy_maxdiff"),
                                    "terminated": b.get("terminated")}
     # diff images (x4) for inspection
     for name, a in (("vtk", vtk_img),):
@@ -284,25 +297,35 @@ def main():
         write_png(os.path.join(args.out, "diff_x4_%s_vs_reference.png" % name), d)
 
     # --- ratios ---------------------------------------------------------------------------
-    lines = ["| renderer | threads | time per 512x512 render (ms) | VTK / voxlab | RMSE vs voxlab reference |",
-             "|---|---|---|---|---|"]
+    lines = ["| renderer | threads | wall ms / render | VTK / voxlab (wall) | CPU ms / render | VTK / voxlab (CPU) "
+             "| RMSE vs voxlab reference |",
+             "|---|---|---|---|---|---|---|"]
     errs = summary["errors_vs_voxlab_reference"]
     summary["ratios"] = {}
+    summary["cpu_ratios"] = {}
     for n in args.threads:
         vt = vtk_rows[n]["median_s"] * 1e3
-        lines.append("| VTK fixed-point (median of %d) | %d | %.1f | 1.00 | %.4f |" %
-                     (args.renders, n, vt, errs["vtk_f2b"]["rmse"]))
-        for eps in ("0", "0.01", "0.1"):
-            key = "Compare/voxlab/f2b/trilinear/eps:%s/threads:%d" % (eps, n)
-            if key in summary["voxlab"]:
+        vc = vtk_rows[n]["cpu_s"] * 1e3
+        lines.append("| VTK fixed-point (median of %d; load %.1f) | %d | %.1f | 1.00 | %.1f | 1.00 | %.4f |" %
+                     (args.renders, vtk_rows[n]["load_avg"], n, vt, vc, errs["vtk_f2b"]["rmse"]))
+        for kind, label in (("f2b/trilinear", "voxlab vr.levoy f2b"), ("fast", "voxlab vr.fast")):
+            for eps in ("0", "0.01", "0.1"):
+                key = "Compare/voxlab/%s/eps:%s/threads:%d" % (kind, eps, n)
+                if key not in summary["voxlab"]:
+                    continue
                 t = summary["voxlab"][key]["real_time_ms"]
+                c = summary["voxlab"][key]["cpu_time_ms"]
                 summary["ratios"][key] = vt / t
-                e = errs.get("voxlab_eps" + eps, {}).get("rmse", float("nan"))
-                lines.append("| voxlab f2b eps %s | %d | %.1f | %.2f | %.4f |" % (eps, n, t, vt / t, e))
-        key = "Compare/voxlab/setup/threads:%d" % n
-        if key in summary["voxlab"]:
-            lines.append("| (voxlab per-frame toFloat+classify, included above) | %d | %.1f | | |" %
-                         (n, summary["voxlab"][key]["real_time_ms"]))
+                summary["cpu_ratios"][key] = vc / c
+                ek = ("voxlab_eps" if kind != "fast" else "voxlab_fast_eps") + eps
+                e = errs.get(ek, {}).get("rmse", float("nan"))
+                lines.append("| %s eps %s | %d | %.1f | %.2f | %.1f | %.2f | %.4f |" % (label, eps, n, t, vt / t, c, vc / c, e))
+        for key, label in (("Compare/voxlab/fast_noskip/eps:0.01/threads:%d" % n, "(vr.fast eps 0.01 without empty-space skipping)"),
+                           ("Compare/voxlab/setup/threads:%d" % n, "(vr.levoy per-frame toFloat+classify, included above)"),
+                           ("Compare/voxlab/fast_build/threads:%d" % n, "(vr.fast build, once per volume + TF; not per frame)")):
+            if key in summary["voxlab"]:
+                lines.append("| %s | %d | %.1f | | %.1f | | |" % (label, n, summary["voxlab"][key]["real_time_ms"],
+                                                            summary["voxlab"][key]["cpu_time_ms"]))
     md = "\n".join(lines)
     summary["table_md"] = md
     with open(os.path.join(args.out, "summary.json"), "w") as f:
