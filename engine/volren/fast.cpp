@@ -14,6 +14,10 @@
 #include <limits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/error.h"
 #include "volren/raycast_impl.h"
 
@@ -318,32 +322,59 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
       const FastVolume::Voxel* q2 = q0 + sy;
       const FastVolume::Voxel* q4 = q0 + sz;
       const FastVolume::Voxel* q6 = q4 + sy;
-      const FastVolume::Voxel* cq[8] = {q0, q0 + 1, q2, q2 + 1, q4, q4 + 1, q6, q6 + 1};
       // corner k: r, g, b, a (palette) and the normal in its stored 16-bit units: only its
       // direction matters (ct below divides by its length), so it is not rescaled.
-      alignas(16) float col[8][4], nrm[8][4];
-      for (int k = 0; k < 8; ++k) {
-        std::memcpy(col[k], pal + 4 * size_t(cq[k]->colour), 4 * sizeof(float));
-        nrm[k][0] = float(cq[k]->n[0]);
-        nrm[k][1] = float(cq[k]->n[1]);
-        nrm[k][2] = float(cq[k]->n[2]);
-        nrm[k][3] = 0;
-      }
       const float rx = rr[0], ry = rr[1], rz = rr[2];
       alignas(16) float res[8];
-      auto lerp8 = [&](float (*v)[4], float* out) {  // interp()'s order: t0..t5, 7 lerps
-        for (int k = 0; k < 4; ++k) {
-          const float a0 = (v[1][k] - v[0][k]) * rx + v[0][k];
-          const float a1 = (v[3][k] - v[2][k]) * rx + v[2][k];
-          const float a2 = (a1 - a0) * ry + a0;
-          const float a3 = (v[5][k] - v[4][k]) * rx + v[4][k];
-          const float a4 = (v[7][k] - v[6][k]) * rx + v[6][k];
-          const float a5 = (a4 - a3) * ry + a3;
-          out[k] = (a5 - a2) * rz + a2;
+#if defined(__SSE2__)
+      {  // 4-wide lerps straight from the records (no stack round trip: avoids failed store forwarding)
+        const __m128 vrx = _mm_set1_ps(rx), vry = _mm_set1_ps(ry), vrz = _mm_set1_ps(rz);
+        auto lerp = [](__m128 lo, __m128 hi, __m128 t) { return _mm_add_ps(_mm_mul_ps(_mm_sub_ps(hi, lo), t), lo); };
+        auto colOf = [pal](const FastVolume::Voxel* q) { return _mm_loadu_ps(pal + 4 * size_t(q->colour)); };
+        const __m128 nmask = _mm_castsi128_ps(_mm_set_epi32(-1, -1, -1, 0));
+        auto nrmOf = [nmask](const FastVolume::Voxel* q) {  // lanes: 0, nx, ny, nz
+          const __m128i x = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(q));
+          return _mm_and_ps(_mm_cvtepi32_ps(_mm_srai_epi32(_mm_unpacklo_epi16(x, x), 16)), nmask);
+        };
+        auto tri = [&](auto get) {  // interp()'s order: t0..t5, 7 lerps
+          const __m128 t0 = lerp(get(q0), get(q0 + 1), vrx);
+          const __m128 t1 = lerp(get(q2), get(q2 + 1), vrx);
+          const __m128 t2 = lerp(t0, t1, vry);
+          const __m128 t3 = lerp(get(q4), get(q4 + 1), vrx);
+          const __m128 t4 = lerp(get(q6), get(q6 + 1), vrx);
+          const __m128 t5 = lerp(t3, t4, vry);
+          return lerp(t2, t5, vrz);
+        };
+        _mm_store_ps(res, tri(colOf));
+        _mm_store_ps(res + 4, tri(nrmOf));
+        res[4] = res[5]; res[5] = res[6]; res[6] = res[7];
+      }
+#else
+      {
+        const FastVolume::Voxel* cq[8] = {q0, q0 + 1, q2, q2 + 1, q4, q4 + 1, q6, q6 + 1};
+        float col[8][4], nrm[8][4];
+        for (int k = 0; k < 8; ++k) {
+          std::memcpy(col[k], pal + 4 * size_t(cq[k]->colour), 4 * sizeof(float));
+          nrm[k][0] = float(cq[k]->n[0]);
+          nrm[k][1] = float(cq[k]->n[1]);
+          nrm[k][2] = float(cq[k]->n[2]);
+          nrm[k][3] = 0;
         }
-      };
-      lerp8(col, res);
-      lerp8(nrm, res + 4);
+        auto lerp8 = [&](float (*v)[4], float* out) {  // interp()'s order: t0..t5, 7 lerps
+          for (int k = 0; k < 4; ++k) {
+            const float a0 = (v[1][k] - v[0][k]) * rx + v[0][k];
+            const float a1 = (v[3][k] - v[2][k]) * rx + v[2][k];
+            const float a2 = (a1 - a0) * ry + a0;
+            const float a3 = (v[5][k] - v[4][k]) * rx + v[4][k];
+            const float a4 = (v[7][k] - v[6][k]) * rx + v[6][k];
+            const float a5 = (a4 - a3) * ry + a3;
+            out[k] = (a5 - a2) * rz + a2;
+          }
+        };
+        lerp8(col, res);
+        lerp8(nrm, res + 4);
+      }
+#endif
       double a = std::clamp(double(res[3]), 0.0, 1.0);
       if (ocorr && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
       if (a <= 0) { ++n; continue; }
