@@ -52,6 +52,9 @@ tables:
       - Image error (second table, RMS against a trilinear step-0.1 reference): standard sampling
         0.0013-0.004, jumps and bilinear about 0.009-0.011: the longer step, not the bilinear
         interpolation, costs the accuracy.
+      - The images of every row are tiled in table_3_3_sheet.png. This run (Dec 2026) was made while
+        four other jobs were compiling on the two vCPUs (load average 3-5): absolute times are about
+        2x an idle run's (0.23 s against 0.11 s for the standard render), the ratios much less affected.
     rows:
       - {label: "45,45,45 · standard · no termination", where: {dataset: hydrogen8, vr.view: "[45, 45, 45]", vr.epsilon: "0", vr.sampling: trilinear}, column: vr.render_ms, published: 113.16}
       - {label: "45,45,45 · jump · no termination", where: {dataset: hydrogen8, vr.view: "[45, 45, 45]", vr.epsilon: "0", vr.sampling: jumps}, column: vr.render_ms, published: 69.18, baseline: "45,45,45 · standard · no termination"}

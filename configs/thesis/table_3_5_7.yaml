@@ -120,6 +120,34 @@ tables:
       with our own transfer function, so its row compares shapes of cost, not images. Timings on this
       shared 2-vCPU VM vary by up to 2x between runs; the samples, normals and errors (second table)
       do not.
+      
+      Rows marked "beyond the thesis" have no published time. All images are tiled in
+      table_3_5_7_sheet.png (and the adaptive rows in section_3_5_1_sheet.png). This run was made with
+      other jobs compiling on the two vCPUs (load average 3-5): absolute times are inflated, about
+      1.5-2x.
+      - vr.fast renders the image of "Standard · yes (eps = 0.1)" (largest channel difference to it
+        below 4e-5, the same RMSE to four digits, the same terminated rays) from a prepared volume:
+        classification, 16-bit voxel normals, an empty-space block map and cell occupancy bits are
+        built once per volume and transfer function (fast_t.build_ms: about 0.4 s on CThead, 15 ms on
+        the 64^3 volumes; not in the table's time) and kept across frames, empty space is skipped
+        without changing the image, and interpolation is 4-wide float. Per frame it was 11x faster than
+        the standard render with termination on CThead (55 ms against 618 ms, evaluating 1.25 M of the
+        6.6 M samples), 5x on hydrogen and 2.4x on ironprot.
+      - Post-classification (vr.levoy classification: post - classify the interpolated value rather than
+        interpolate classified voxels) converges to its own reference like pre-classification: RMSE
+        0.017 against 0.017 on CThead, 0.005 against 0.002 on hydrogen (its step-function transfer
+        function gives sharp shells that step 1 samples less well), 0.009 against 0.007 on ironprot. It
+        is faster on CThead (no per-frame classification of 7.4 M voxels, one value interpolation
+        instead of four colour channels per sample).
+      - Template viewing in perspective has no shared template (the rays diverge): each pixel's ray
+        follows its own 26-connected voxel path. It keeps the template's nearest-voxel sampling (RMSE
+        0.037 on CThead against 0.017 for the standard render) and loses part of its speed: 2.2x the
+        parallel template's time on hydrogen (30 ms against 13 ms; still 2.9x faster than jumps with
+        termination), about the same on CThead, where the per-frame classification of 7.4 M voxels
+        dominates both. The cost no longer depends on the base plane but on the image size.
+      - Adaptive X-ray without a fixed scale (the tolerance test uses the scale of the initial lattice,
+        the image the largest traced integral) traces 7-16 % of the 160,000 rays at 400 x 400, at an
+        RMSE of at most 0.0023 against the full X-ray reference.
     rows:
       - {label: "CThead (Table 3.5) · Standard · no", where: {dataset: ct12}, column: std.render_ms, published: 731.37}
       - {label: "CThead (Table 3.5) · Standard · yes (eps = 0.1)", where: {dataset: ct12}, column: std_t.render_ms, published: 190.01, baseline: "CThead (Table 3.5) · Standard · no"}
