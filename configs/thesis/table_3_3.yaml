@@ -54,7 +54,7 @@ tables:
         interpolation, costs the accuracy.
       - The images of every row are tiled in table_3_3_sheet.png. This run (Dec 2026) was made while
         four other jobs were compiling on the two vCPUs (load average 3-5): absolute times are about
-        2x an idle run's (0.23 s against 0.11 s for the standard render), the ratios much less affected.
+        1.5-2x an idle run's (0.11 s for the standard render at 45,45,45), the ratios less affected.
     rows:
       - {label: "45,45,45 · standard · no termination", where: {dataset: hydrogen8, vr.view: "[45, 45, 45]", vr.epsilon: "0", vr.sampling: trilinear}, column: vr.render_ms, published: 113.16}
       - {label: "45,45,45 · jump · no termination", where: {dataset: hydrogen8, vr.view: "[45, 45, 45]", vr.epsilon: "0", vr.sampling: jumps}, column: vr.render_ms, published: 69.18, baseline: "45,45,45 · standard · no termination"}

@@ -128,11 +128,11 @@ tables:
       - vr.fast renders the image of "Standard · yes (eps = 0.1)" (largest channel difference to it
         below 4e-5, the same RMSE to four digits, the same terminated rays) from a prepared volume:
         classification, 16-bit voxel normals, an empty-space block map and cell occupancy bits are
-        built once per volume and transfer function (fast_t.build_ms: about 0.4 s on CThead, 15 ms on
+        built once per volume and transfer function (fast_t.build_ms: 0.4-0.8 s on CThead, 10-40 ms on
         the 64^3 volumes; not in the table's time) and kept across frames, empty space is skipped
-        without changing the image, and interpolation is 4-wide float. Per frame it was 11x faster than
-        the standard render with termination on CThead (55 ms against 618 ms, evaluating 1.25 M of the
-        6.6 M samples), 5x on hydrogen and 2.4x on ironprot.
+        without changing the image, and interpolation is 4-wide float. Per frame it was 8-12x faster
+        than the standard render with termination on CThead (evaluating 1.25 M of its 6.6 M samples)
+        and 2.4-6.3x on hydrogen and ironprot (over four runs at different loads).
       - Post-classification (vr.levoy classification: post - classify the interpolated value rather than
         interpolate classified voxels) converges to its own reference like pre-classification: RMSE
         0.017 against 0.017 on CThead, 0.005 against 0.002 on hydrogen (its step-function transfer
@@ -141,8 +141,8 @@ tables:
         instead of four colour channels per sample).
       - Template viewing in perspective has no shared template (the rays diverge): each pixel's ray
         follows its own 26-connected voxel path. It keeps the template's nearest-voxel sampling (RMSE
-        0.037 on CThead against 0.017 for the standard render) and loses part of its speed: 2.2x the
-        parallel template's time on hydrogen (30 ms against 13 ms; still 2.9x faster than jumps with
+        0.037 on CThead against 0.017 for the standard render) and loses part of its speed: 2-3x the
+        parallel template's time on hydrogen and ironprot (still 2-3.6x faster than jumps with
         termination), about the same on CThead, where the per-frame classification of 7.4 M voxels
         dominates both. The cost no longer depends on the base plane but on the image size.
       - Adaptive X-ray without a fixed scale (the tolerance test uses the scale of the initial lattice,

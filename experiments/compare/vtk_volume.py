@@ -7,7 +7,7 @@ Setup (once):
     cmake -S . -B build-vrb -G Ninja -DCMAKE_BUILD_TYPE=Release -DVOXLAB_BUILD_TESTS=OFF
     ninja -C build-vrb bench_volren
 Run (from the repository root):
-    /tmp/vtkvenv/bin/python experiments/compare/vtk_volume.py [--renders 10] [--threads 1 2]
+    /tmp/vtkvenv/bin/python experiments/compare/vtk_volume.py [--renders 10] [--threads 1 2] [--rounds 3]
 
 What it does
   * VTK: reads the 113 CThead slices (256x256 big-endian uint16, spacing 1,1,2) into a
@@ -192,10 +192,11 @@ def err(a, ref):
     return {"rmse": float(np.sqrt(np.mean(d * d))), "max_abs": float(np.abs(d).max())}
 
 
-def run_voxlab(bench, threads, min_time, outdir):
-    filt = "Compare/voxlab/(f2b|setup|fast|fast_noskip|fast_build).*/threads:(%s)/" % "|".join(str(t) for t in threads)
+def run_voxlab(bench, threads, min_time, outdir, fast_only=False, json_name="bench_volren_compare.json"):
+    kinds = "fast" if fast_only else "f2b|setup|fast|fast_noskip|fast_build"
+    filt = "Compare/voxlab/(%s)/.*threads:(%s)/" % (kinds, "|".join(str(t) for t in threads))
     env = dict(os.environ, VOXLAB_COMPARE_DIR=outdir)
-    out_json = os.path.join(outdir, "bench_volren_compare.json")
+    out_json = os.path.join(outdir, json_name)
     cmd = [bench, "--benchmark_filter=" + filt, "--benchmark_out_format=json", "--benchmark_out=" + out_json,
            "--benchmark_min_time=%g" % min_time, "--benchmark_counters_tabular=true"]
     print("+", " ".join(cmd), flush=True)
@@ -221,6 +222,9 @@ def main():
     ap.add_argument("--bench", default=os.path.join(ROOT, "build-vrb", "bin", "bench_volren"))
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "compare"))
     ap.add_argument("--skip-voxlab", action="store_true", help="reuse images, time VTK only")
+    ap.add_argument("--rounds", type=int, default=1,
+                    help="alternate VTK and voxlab this many times (rounds after the first time VTK and vr.fast only); "
+                         "times are medians over the rounds, ratios the median of the per-round ratios")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
@@ -228,28 +232,64 @@ def main():
     img = make_image_data(vol)
     print("CThead", vol.shape, "range", int(vol.min()), int(vol.max()), flush=True)
 
-    # --- VTK timings ------------------------------------------------------------------------
+    # --- VTK and voxlab timings, alternating for --rounds rounds ------------------------------
     scene = VtkScene(img, 1.0)
-    vtk_rows = {}
-    for n in args.threads:
-        scene.set_threads(n)
-        t0 = time.perf_counter()
-        scene.render()
-        first = time.perf_counter() - t0
-        times = []
-        c0 = time.process_time()
-        for _ in range(args.renders):
+    rounds_vtk, rounds_vox = [], []
+    vox_rows, context = ({}, {})
+    for rnd in range(args.rounds):
+        vtk_rows = {}
+        for n in args.threads:
+            scene.set_threads(n)
             t0 = time.perf_counter()
             scene.render()
-            times.append(time.perf_counter() - t0)
-        cpu = (time.process_time() - c0) / args.renders
-        vtk_rows[n] = {"first_render_s": first, "mean_s": float(np.mean(times)), "cpu_s": cpu,
-                       "load_avg": os.getloadavg()[0],
-                       "median_s": float(np.median(times)), "min_s": float(np.min(times)),
-                       "mapper_time_to_draw_s": scene.mapper.GetTimeToDraw(), "renders": args.renders}
-        print("VTK threads:%d first %.3f s, median %.3f s, min %.3f s (TimeToDraw %.3f s)" %
-              (n, first, vtk_rows[n]["median_s"], vtk_rows[n]["min_s"], vtk_rows[n]["mapper_time_to_draw_s"]),
-              flush=True)
+            first = time.perf_counter() - t0
+            times = []
+            c0 = time.process_time()
+            for _ in range(args.renders):
+                t0 = time.perf_counter()
+                scene.render()
+                times.append(time.perf_counter() - t0)
+            cpu = (time.process_time() - c0) / args.renders
+            vtk_rows[n] = {"first_render_s": first, "mean_s": float(np.mean(times)), "cpu_s": cpu,
+                           "load_avg": os.getloadavg()[0],
+                           "median_s": float(np.median(times)), "min_s": float(np.min(times)),
+                           "mapper_time_to_draw_s": scene.mapper.GetTimeToDraw(), "renders": args.renders}
+            print("round %d VTK threads:%d first %.3f s, median %.3f s, min %.3f s, cpu %.3f s (load %.1f)" %
+                  (rnd, n, first, vtk_rows[n]["median_s"], vtk_rows[n]["min_s"], cpu, vtk_rows[n]["load_avg"]),
+                  flush=True)
+        rounds_vtk.append(vtk_rows)
+        if not args.skip_voxlab:
+            rows, ctx = run_voxlab(args.bench, args.threads, args.min_time, args.out, fast_only=rnd > 0,
+                                   json_name="bench_volren_compare.json" if rnd == 0 else
+                                   "bench_volren_compare_round%d.json" % rnd)
+            if rnd == 0:
+                vox_rows, context = rows, ctx
+            rounds_vox.append(rows)
+    # medians over the rounds
+    vtk_rows = {}
+    for n in args.threads:
+        per = [r[n] for r in rounds_vtk]
+        vtk_rows[n] = dict(per[0])
+        for k in ("median_s", "cpu_s", "load_avg", "min_s", "mean_s"):
+            vtk_rows[n][k] = float(np.median([p[k] for p in per]))
+        vtk_rows[n]["rounds"] = [{"median_s": p["median_s"], "cpu_s": p["cpu_s"], "load_avg": p["load_avg"]} for p in per]
+    for name in list(vox_rows):
+        per = [r[name] for r in rounds_vox if name in r]
+        if len(per) > 1:
+            vox_rows[name] = dict(vox_rows[name])
+            vox_rows[name]["real_time"] = float(np.median([p["real_time"] for p in per]))
+            vox_rows[name]["cpu_time"] = float(np.median([p["cpu_time"] for p in per]))
+            vox_rows[name]["rounds_real_time"] = [p["real_time"] for p in per]
+    # paired per-round ratios (VTK wall / voxlab wall in the same round)
+    paired = {}
+    for name in vox_rows:
+        rs = []
+        for rv, rx in zip(rounds_vtk, rounds_vox):
+            n = int(name.rsplit("threads:", 1)[1])
+            if name in rx and n in rv:
+                rs.append(rv[n]["median_s"] * 1e3 / rx[name]["real_time"])
+        if len(rs) > 1:
+            paired[name] = {"median": float(np.median(rs)), "min": float(np.min(rs)), "max": float(np.max(rs)), "rounds": rs}
     vtk_img = scene.grab()
     write_png(os.path.join(args.out, "vtk_f2b.png"), vtk_img)
 
@@ -258,15 +298,11 @@ def main():
     vtk_ref = ref_scene.grab()
     write_png(os.path.join(args.out, "vtk_ref_sd0.1.png"), vtk_ref)
 
-    # --- voxlab -----------------------------------------------------------------------------
-    vox_rows, context = ({}, {})
-    if not args.skip_voxlab:
-        vox_rows, context = run_voxlab(args.bench, args.threads, args.min_time, args.out)
-
     ref = read_png_rgb(os.path.join(args.out, "reference.png"))
     summary = {"size": SIZE, "zoom": ZOOM, "vtk_version": vtk.vtkVersion.GetVTKVersion(),
                "render_window": scene.win.GetClassName(), "vtk": vtk_rows, "voxlab": {},
-               "errors_vs_voxlab_reference": {}, "bench_context": context}
+               "errors_vs_voxlab_reference": {}, "bench_context": context, "rounds": args.rounds,
+               "paired_ratios": paired}
     summary["errors_vs_voxlab_reference"]["vtk_f2b"] = err(vtk_img, ref)
     summary["errors_vs_voxlab_reference"]["vtk_ref_sd0.1"] = err(vtk_ref, ref)
     summary["vtk_error_vs_vtk_sd0.1"] = err(vtk_img, vtk_ref)
@@ -287,6 +323,7 @@ def main():
             summary["errors_vs_voxlab_reference"]["voxlab_fast_eps" + eps] = err(read_png_rgb(path), ref)
     for name, b in vox_rows.items():
         summary["voxlab"][name] = {"real_time_ms": b["real_time"], "cpu_time_ms": b["cpu_time"],
+                                   "rounds_real_time_ms": b.get("rounds_real_time"),
                                    "iterations": b["iterations"],
                                    "rmse_float": b.get("rmse"), "samples": b.get("samples"),
                                    "skipped": b.get("skipped"), "levoy_maxdiff": b.get("levoy_maxdiff"),
@@ -297,16 +334,16 @@ def main():
         write_png(os.path.join(args.out, "diff_x4_%s_vs_reference.png" % name), d)
 
     # --- ratios ---------------------------------------------------------------------------
-    lines = ["| renderer | threads | wall ms / render | VTK / voxlab (wall) | CPU ms / render | VTK / voxlab (CPU) "
-             "| RMSE vs voxlab reference |",
-             "|---|---|---|---|---|---|---|"]
+    lines = ["| renderer | threads | wall ms / render | VTK / voxlab (wall) | paired VTK / voxlab per round (median, min-max) "
+             "| CPU ms / render | VTK / voxlab (CPU) | RMSE vs voxlab reference |",
+             "|---|---|---|---|---|---|---|---|"]
     errs = summary["errors_vs_voxlab_reference"]
     summary["ratios"] = {}
     summary["cpu_ratios"] = {}
     for n in args.threads:
         vt = vtk_rows[n]["median_s"] * 1e3
         vc = vtk_rows[n]["cpu_s"] * 1e3
-        lines.append("| VTK fixed-point (median of %d; load %.1f) | %d | %.1f | 1.00 | %.1f | 1.00 | %.4f |" %
+        lines.append("| VTK fixed-point (median of %d; load %.1f) | %d | %.1f | 1.00 | | %.1f | 1.00 | %.4f |" %
                      (args.renders, vtk_rows[n]["load_avg"], n, vt, vc, errs["vtk_f2b"]["rmse"]))
         for kind, label in (("f2b/trilinear", "voxlab vr.levoy f2b"), ("fast", "voxlab vr.fast")):
             for eps in ("0", "0.01", "0.1"):
@@ -319,13 +356,19 @@ def main():
                 summary["cpu_ratios"][key] = vc / c
                 ek = ("voxlab_eps" if kind != "fast" else "voxlab_fast_eps") + eps
                 e = errs.get(ek, {}).get("rmse", float("nan"))
-                lines.append("| %s eps %s | %d | %.1f | %.2f | %.1f | %.2f | %.4f |" % (label, eps, n, t, vt / t, c, vc / c, e))
+                pr = paired.get(key)
+                prs = "%.2f (%.2f-%.2f)" % (pr["median"], pr["min"], pr["max"]) if pr else ""
+                if n == 1:
+                    cs, crs = "%.1f" % c, "%.2f" % (vc / c)
+                else:  # Google Benchmark's CPU time is the main thread's only
+                    cs, crs = "n/a", "n/a"
+                lines.append("| %s eps %s | %d | %.1f | %.2f | %s | %s | %s | %.4f |" % (label, eps, n, t, vt / t, prs, cs, crs, e))
         for key, label in (("Compare/voxlab/fast_noskip/eps:0.01/threads:%d" % n, "(vr.fast eps 0.01 without empty-space skipping)"),
                            ("Compare/voxlab/setup/threads:%d" % n, "(vr.levoy per-frame toFloat+classify, included above)"),
                            ("Compare/voxlab/fast_build/threads:%d" % n, "(vr.fast build, once per volume + TF; not per frame)")):
             if key in summary["voxlab"]:
-                lines.append("| %s | %d | %.1f | | %.1f | | |" % (label, n, summary["voxlab"][key]["real_time_ms"],
-                                                            summary["voxlab"][key]["cpu_time_ms"]))
+                cs = "%.1f" % summary["voxlab"][key]["cpu_time_ms"] if n == 1 else "n/a"
+                lines.append("| %s | %d | %.1f | | | %s | | |" % (label, n, summary["voxlab"][key]["real_time_ms"], cs))
     md = "\n".join(lines)
     summary["table_md"] = md
     with open(os.path.join(args.out, "summary.json"), "w") as f:

@@ -35,6 +35,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
 sweep:
   grid:
     dataset: [hydrogen8]
@@ -55,10 +56,10 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: a8a3c8756ea2-dirty
+  git_revision: c45fcc033893-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/table_3_3.yaml
-  config_key: 1293a1baf6fcc62d
+  config_key: 1a2afbd1e969aba8
   quick: false

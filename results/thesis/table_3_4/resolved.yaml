@@ -36,6 +36,7 @@ steps:
       reference: true
       reference_step: 0.5
       order: front_to_back
+      classification: pre
 sweep:
   grid:
     dataset: [ct12]
@@ -56,10 +57,10 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: a8a3c8756ea2-dirty
+  git_revision: c45fcc033893-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/table_3_4.yaml
-  config_key: 945945e66760dc83
+  config_key: 640def02df3b1414
   quick: false

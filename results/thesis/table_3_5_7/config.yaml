@@ -22,6 +22,10 @@ steps:
   - {stage: vr.depth_mip, label: dmip, params: {width: 400, height: 400}}
   - {stage: vr.sabella, label: sab, params: {width: 400, height: 400}}
   - {stage: vr.adaptive, label: adapt, params: {width: 400, height: 400, initial_size: 16, tolerance: 0.0275}}
+  - {stage: vr.fast, label: fast_t, params: {width: 400, height: 400, epsilon: 0.1, compare_levoy: true}}
+  - {stage: vr.levoy, label: post_t, params: {width: 400, height: 400, epsilon: 0.1, classification: post}}
+  - {stage: vr.template, label: templ_p, params: {width: 400, height: 400, epsilon: 0.1, projection: perspective}}
+  - {stage: vr.adaptive, label: adapt_x, params: {width: 400, height: 400, model: xray_trapezium, initial_size: 16, tolerance: 0.0275}}
 sweep:
   zip:
     dataset: [ct12, hydrogen8, ironprot]
@@ -64,6 +68,18 @@ sweep:
     adapt.transfer: [cthead, hydrogen, ranges]
     adapt.reference_step: [0.5, 0.1, 0.1]
     adapt.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    fast_t.transfer: [cthead, hydrogen, ranges]
+    fast_t.reference_step: [0.5, 0.1, 0.1]
+    fast_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    post_t.transfer: [cthead, hydrogen, ranges]
+    post_t.reference_step: [0.5, 0.1, 0.1]
+    post_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    templ_p.transfer: [cthead, hydrogen, ranges]
+    templ_p.reference_step: [0.5, 0.1, 0.1]
+    templ_p.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+    adapt_x.transfer: [cthead, hydrogen, ranges]
+    adapt_x.reference_step: [0.5, 0.1, 0.1]
+    adapt_x.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
 repeats: 2
 warmups: 1
 outputs:
@@ -76,7 +92,7 @@ tables:
     title: Thesis Tables 3.5-3.7 regenerated (seconds; ratios to Standard without termination)
     unit: s
     scale: 0.001
-    notes: "Every method of the thesis's Tables 3.5-3.7 at 400 x 400, view 45,45,45, plus §3.5.1's adaptive\nrendering (rays traced in the second table; the thesis's 34,335 of 160,000 on hydrogen depends on\nits unstated framing - our default framing fits the whole bounding sphere, so far fewer pixels\nare covered; at zoom 2 the count is close, see tests/volren/test_adaptive_template.cpp).\nTemplate-based viewing (vr.template) samples voxels along one 26-connected template from the base\nplane and warps; it is the fastest Levoy-model variant on the small volumes as in the thesis, at\nan image error several times that of the standard render. The thesis's ordering mostly holds: the projections (X-ray, MIP,\nDepthmax) and Sabella cost a fraction of the shaded standard render, bilinear beats jumps, and\nadaptive termination saves most on CThead's opaque bone. It does not hold for \"No shading\" on\nhydrogen (thesis 0.15 of standard, ours about 1.0): the thesis's shading cost dominated its\ntimes, ours is cheap next to sampling and classification. ironprot stands in for the SOD map\nwith our own transfer function, so its row compares shapes of cost, not images. Timings on this\nshared 2-vCPU VM vary by up to 2x between runs; the samples, normals and errors (second table)\ndo not.\n"
+    notes: "Every method of the thesis's Tables 3.5-3.7 at 400 x 400, view 45,45,45, plus §3.5.1's adaptive\nrendering (rays traced in the second table; the thesis's 34,335 of 160,000 on hydrogen depends on\nits unstated framing - our default framing fits the whole bounding sphere, so far fewer pixels\nare covered; at zoom 2 the count is close, see tests/volren/test_adaptive_template.cpp).\nTemplate-based viewing (vr.template) samples voxels along one 26-connected template from the base\nplane and warps; it is the fastest Levoy-model variant on the small volumes as in the thesis, at\nan image error several times that of the standard render. The thesis's ordering mostly holds: the projections (X-ray, MIP,\nDepthmax) and Sabella cost a fraction of the shaded standard render, bilinear beats jumps, and\nadaptive termination saves most on CThead's opaque bone. It does not hold for \"No shading\" on\nhydrogen (thesis 0.15 of standard, ours about 1.0): the thesis's shading cost dominated its\ntimes, ours is cheap next to sampling and classification. ironprot stands in for the SOD map\nwith our own transfer function, so its row compares shapes of cost, not images. Timings on this\nshared 2-vCPU VM vary by up to 2x between runs; the samples, normals and errors (second table)\ndo not.\n\nRows marked \"beyond the thesis\" have no published time. All images are tiled in\ntable_3_5_7_sheet.png (and the adaptive rows in section_3_5_1_sheet.png). This run was made with\nother jobs compiling on the two vCPUs (load average 3-5): absolute times are inflated, about\n1.5-2x.\n- vr.fast renders the image of \"Standard · yes (eps = 0.1)\" (largest channel difference to it\n  below 4e-5, the same RMSE to four digits, the same terminated rays) from a prepared volume:\n  classification, 16-bit voxel normals, an empty-space block map and cell occupancy bits are\n  built once per volume and transfer function (fast_t.build_ms: 0.4-0.8 s on CThead, 10-40 ms on\n  the 64^3 volumes; not in the table's time) and kept across frames, empty space is skipped\n  without changing the image, and interpolation is 4-wide float. Per frame it was 8-12x faster\n  than the standard render with termination on CThead (evaluating 1.25 M of its 6.6 M samples)\n  and 2.4-6.3x on hydrogen and ironprot (over four runs at different loads).\n- Post-classification (vr.levoy classification: post - classify the interpolated value rather than\n  interpolate classified voxels) converges to its own reference like pre-classification: RMSE\n  0.017 against 0.017 on CThead, 0.005 against 0.002 on hydrogen (its step-function transfer\n  function gives sharp shells that step 1 samples less well), 0.009 against 0.007 on ironprot. It\n  is faster on CThead (no per-frame classification of 7.4 M voxels, one value interpolation\n  instead of four colour channels per sample).\n- Template viewing in perspective has no shared template (the rays diverge): each pixel's ray\n  follows its own 26-connected voxel path. It keeps the template's nearest-voxel sampling (RMSE\n  0.037 on CThead against 0.017 for the standard render) and loses part of its speed: 2-3x the\n  parallel template's time on hydrogen and ironprot (still 2-3.6x faster than jumps with\n  termination), about the same on CThead, where the per-frame classification of 7.4 M voxels\n  dominates both. The cost no longer depends on the base plane but on the image size.\n- Adaptive X-ray without a fixed scale (the tolerance test uses the scale of the initial lattice,\n  the image the largest traced integral) traces 7-16 % of the 160,000 rays at 400 x 400, at an\n  RMSE of at most 0.0023 against the full X-ray reference.\n"
     rows:
       - {label: CThead (Table 3.5) · Standard · no, where: {dataset: ct12}, column: std.render_ms, published: 731.37}
       - {label: CThead (Table 3.5) · Standard · yes (eps = 0.1), where: {dataset: ct12}, column: std_t.render_ms, published: 190.01, baseline: CThead (Table 3.5) · Standard · no}
@@ -91,6 +107,10 @@ tables:
       - {label: CThead (Table 3.5) · Depthmax · n/a, where: {dataset: ct12}, column: dmip.render_ms, published: 106.23, baseline: CThead (Table 3.5) · Standard · no}
       - {label: CThead (Table 3.5) · Sabella · n/a, where: {dataset: ct12}, column: sab.render_ms, published: 133.61, baseline: CThead (Table 3.5) · Standard · no}
       - {label: "CThead (Table 3.5) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ct12}, column: adapt.render_ms, published: "-", baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · vr.fast (beyond the thesis) · yes (eps = 0.1), where: {dataset: ct12}, column: fast_t.render_ms, published: "-", baseline: CThead (Table 3.5) · Standard · no}
+      - {label: CThead (Table 3.5) · Post-classified (beyond the thesis) · yes (eps = 0.1), where: {dataset: ct12}, column: post_t.render_ms, published: "-", baseline: CThead (Table 3.5) · Standard · no}
+      - {label: "CThead (Table 3.5) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, column: templ_p.render_ms, published: "-", baseline: CThead (Table 3.5) · Standard · no}
+      - {label: "CThead (Table 3.5) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ct12}, column: adapt_x.render_ms, published: "-", baseline: CThead (Table 3.5) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Standard · no, where: {dataset: hydrogen8}, column: std.render_ms, published: 202.32}
       - {label: Hydrogen (Table 3.6) · Standard · yes (eps = 0.1), where: {dataset: hydrogen8}, column: std_t.render_ms, published: 130.94, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · No shading · yes (eps = 0.1), where: {dataset: hydrogen8}, column: noshade_t.render_ms, published: 30.67, baseline: Hydrogen (Table 3.6) · Standard · no}
@@ -104,6 +124,10 @@ tables:
       - {label: Hydrogen (Table 3.6) · Depthmax · n/a, where: {dataset: hydrogen8}, column: dmip.render_ms, published: 29.87, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: Hydrogen (Table 3.6) · Sabella · n/a, where: {dataset: hydrogen8}, column: sab.render_ms, published: 36.62, baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: "Hydrogen (Table 3.6) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: hydrogen8}, column: adapt.render_ms, published: 53.0, baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · vr.fast (beyond the thesis) · yes (eps = 0.1), where: {dataset: hydrogen8}, column: fast_t.render_ms, published: "-", baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: Hydrogen (Table 3.6) · Post-classified (beyond the thesis) · yes (eps = 0.1), where: {dataset: hydrogen8}, column: post_t.render_ms, published: "-", baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: "Hydrogen (Table 3.6) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, column: templ_p.render_ms, published: "-", baseline: Hydrogen (Table 3.6) · Standard · no}
+      - {label: "Hydrogen (Table 3.6) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: hydrogen8}, column: adapt_x.render_ms, published: "-", baseline: Hydrogen (Table 3.6) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Standard · no, where: {dataset: ironprot}, column: std.render_ms, published: 108.8}
       - {label: ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1), where: {dataset: ironprot}, column: std_t.render_ms, published: 99.95, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1), where: {dataset: ironprot}, column: noshade_t.render_ms, published: 56.01, baseline: ironprot for SOD (Table 3.7) · Standard · no}
@@ -117,6 +141,10 @@ tables:
       - {label: ironprot for SOD (Table 3.7) · Depthmax · n/a, where: {dataset: ironprot}, column: dmip.render_ms, published: 47.83, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: ironprot for SOD (Table 3.7) · Sabella · n/a, where: {dataset: ironprot}, column: sab.render_ms, published: 59.66, baseline: ironprot for SOD (Table 3.7) · Standard · no}
       - {label: "ironprot for SOD (Table 3.7) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ironprot}, column: adapt.render_ms, published: "-", baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · vr.fast (beyond the thesis) · yes (eps = 0.1), where: {dataset: ironprot}, column: fast_t.render_ms, published: "-", baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: ironprot for SOD (Table 3.7) · Post-classified (beyond the thesis) · yes (eps = 0.1), where: {dataset: ironprot}, column: post_t.render_ms, published: "-", baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: "ironprot for SOD (Table 3.7) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, column: templ_p.render_ms, published: "-", baseline: ironprot for SOD (Table 3.7) · Standard · no}
+      - {label: "ironprot for SOD (Table 3.7) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ironprot}, column: adapt_x.render_ms, published: "-", baseline: ironprot for SOD (Table 3.7) · Standard · no}
   - name: section_3_5_1
     title: "Section 3.5.1 adaptive rendering: rays traced of 160,000 (400 x 400, initial square 16, tolerance 0.0275)"
     rows:
@@ -145,6 +173,10 @@ tables:
       - {label: CThead (Table 3.5) · Depthmax · n/a, where: {dataset: ct12}, step: dmip}
       - {label: CThead (Table 3.5) · Sabella · n/a, where: {dataset: ct12}, step: sab}
       - {label: "CThead (Table 3.5) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ct12}, step: adapt}
+      - {label: CThead (Table 3.5) · vr.fast (beyond the thesis) · yes (eps = 0.1), where: {dataset: ct12}, step: fast_t}
+      - {label: CThead (Table 3.5) · Post-classified (beyond the thesis) · yes (eps = 0.1), where: {dataset: ct12}, step: post_t}
+      - {label: "CThead (Table 3.5) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ct12}, step: templ_p}
+      - {label: "CThead (Table 3.5) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ct12}, step: adapt_x}
       - {label: Hydrogen (Table 3.6) · Standard · no, where: {dataset: hydrogen8}, step: std}
       - {label: Hydrogen (Table 3.6) · Standard · yes (eps = 0.1), where: {dataset: hydrogen8}, step: std_t}
       - {label: Hydrogen (Table 3.6) · No shading · yes (eps = 0.1), where: {dataset: hydrogen8}, step: noshade_t}
@@ -158,6 +190,10 @@ tables:
       - {label: Hydrogen (Table 3.6) · Depthmax · n/a, where: {dataset: hydrogen8}, step: dmip}
       - {label: Hydrogen (Table 3.6) · Sabella · n/a, where: {dataset: hydrogen8}, step: sab}
       - {label: "Hydrogen (Table 3.6) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: hydrogen8}, step: adapt}
+      - {label: Hydrogen (Table 3.6) · vr.fast (beyond the thesis) · yes (eps = 0.1), where: {dataset: hydrogen8}, step: fast_t}
+      - {label: Hydrogen (Table 3.6) · Post-classified (beyond the thesis) · yes (eps = 0.1), where: {dataset: hydrogen8}, step: post_t}
+      - {label: "Hydrogen (Table 3.6) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: hydrogen8}, step: templ_p}
+      - {label: "Hydrogen (Table 3.6) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: hydrogen8}, step: adapt_x}
       - {label: ironprot for SOD (Table 3.7) · Standard · no, where: {dataset: ironprot}, step: std}
       - {label: ironprot for SOD (Table 3.7) · Standard · yes (eps = 0.1), where: {dataset: ironprot}, step: std_t}
       - {label: ironprot for SOD (Table 3.7) · No shading · yes (eps = 0.1), where: {dataset: ironprot}, step: noshade_t}
@@ -171,6 +207,10 @@ tables:
       - {label: ironprot for SOD (Table 3.7) · Depthmax · n/a, where: {dataset: ironprot}, step: dmip}
       - {label: ironprot for SOD (Table 3.7) · Sabella · n/a, where: {dataset: ironprot}, step: sab}
       - {label: "ironprot for SOD (Table 3.7) · Adaptive (§3.5.1, size 16, tol 0.0275) · no", where: {dataset: ironprot}, step: adapt}
+      - {label: ironprot for SOD (Table 3.7) · vr.fast (beyond the thesis) · yes (eps = 0.1), where: {dataset: ironprot}, step: fast_t}
+      - {label: ironprot for SOD (Table 3.7) · Post-classified (beyond the thesis) · yes (eps = 0.1), where: {dataset: ironprot}, step: post_t}
+      - {label: "ironprot for SOD (Table 3.7) · Template, perspective (beyond the thesis) · yes (eps = 0.1)", where: {dataset: ironprot}, step: templ_p}
+      - {label: "ironprot for SOD (Table 3.7) · Adaptive X-ray, no fixed scale (beyond the thesis) · n/a", where: {dataset: ironprot}, step: adapt_x}
 quick:
   repeats: 1
   warmups: 0
@@ -200,3 +240,11 @@ quick:
   sab.height: 48
   adapt.width: 48
   adapt.height: 48
+  fast_t.width: 48
+  fast_t.height: 48
+  post_t.width: 48
+  post_t.height: 48
+  templ_p.width: 48
+  templ_p.height: 48
+  adapt_x.width: 48
+  adapt_x.height: 48

@@ -55,6 +55,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.levoy
     label: std_t
     params:
@@ -75,6 +76,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.unshaded
     label: noshade_t
     params:
@@ -94,6 +96,7 @@ steps:
       depth_cue: false
       reference: true
       reference_step: 0.1
+      classification: pre
   - stage: vr.template
     label: templ_t
     params:
@@ -134,6 +137,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.levoy
     label: jump_t
     params:
@@ -154,6 +158,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.levoy
     label: bil
     params:
@@ -174,6 +179,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.levoy
     label: jump
     params:
@@ -194,6 +200,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.xray
     label: xray
     params:
@@ -291,6 +298,92 @@ steps:
       reference: true
       reference_step: 0.1
       model: levoy_f2b
+      classification: pre
+      initial_size: 16
+      tolerance: 0.0275
+  - stage: vr.fast
+    label: fast_t
+    params:
+      view: [45, 45, 45]
+      width: 400
+      height: 400
+      projection: orthographic
+      fov: 30
+      zoom: 1
+      step: 1
+      opacity_correction: false
+      epsilon: 0.1
+      transfer: hydrogen
+      ranges: []
+      tf_scale: 1
+      depth_cue: false
+      reference: true
+      reference_step: 0.1
+      block: 8
+      skip_empty: true
+      compare_levoy: true
+  - stage: vr.levoy
+    label: post_t
+    params:
+      view: [45, 45, 45]
+      width: 400
+      height: 400
+      projection: orthographic
+      fov: 30
+      zoom: 1
+      sampling: trilinear
+      step: 1
+      opacity_correction: false
+      epsilon: 0.1
+      transfer: hydrogen
+      ranges: []
+      tf_scale: 1
+      depth_cue: false
+      reference: true
+      reference_step: 0.1
+      order: front_to_back
+      classification: post
+  - stage: vr.template
+    label: templ_p
+    params:
+      view: [45, 45, 45]
+      width: 400
+      height: 400
+      projection: perspective
+      fov: 30
+      zoom: 1
+      sampling: trilinear
+      step: 1
+      opacity_correction: false
+      epsilon: 0.1
+      transfer: hydrogen
+      ranges: []
+      tf_scale: 1
+      depth_cue: false
+      reference: true
+      reference_step: 0.1
+      model: levoy_f2b
+  - stage: vr.adaptive
+    label: adapt_x
+    params:
+      view: [45, 45, 45]
+      width: 400
+      height: 400
+      projection: orthographic
+      fov: 30
+      zoom: 1
+      sampling: trilinear
+      step: 1
+      opacity_correction: false
+      epsilon: 0
+      transfer: hydrogen
+      ranges: []
+      tf_scale: 1
+      depth_cue: false
+      reference: true
+      reference_step: 0.1
+      model: xray_trapezium
+      classification: pre
       initial_size: 16
       tolerance: 0.0275
 sweep:
@@ -335,6 +428,18 @@ sweep:
       adapt.transfer: [cthead, hydrogen, ranges]
       adapt.reference_step: [0.5, 0.1, 0.1]
       adapt.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+      fast_t.transfer: [cthead, hydrogen, ranges]
+      fast_t.reference_step: [0.5, 0.1, 0.1]
+      fast_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+      post_t.transfer: [cthead, hydrogen, ranges]
+      post_t.reference_step: [0.5, 0.1, 0.1]
+      post_t.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+      templ_p.transfer: [cthead, hydrogen, ranges]
+      templ_p.reference_step: [0.5, 0.1, 0.1]
+      templ_p.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
+      adapt_x.transfer: [cthead, hydrogen, ranges]
+      adapt_x.reference_step: [0.5, 0.1, 0.1]
+      adapt_x.ranges: [[], [], [60, 120, 1, 1, 1, 0.1, 120, 256, 1, 0.5, 0.2, 0.6]]
 repeats: 2
 warmups: 1
 outputs:
@@ -370,10 +475,10 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: a8a3c8756ea2-dirty
+  git_revision: c45fcc033893-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/table_3_5_7.yaml
-  config_key: 1f571eb2a3166306
+  config_key: 8a790fa25bada3d4
   quick: false
