@@ -289,10 +289,12 @@ class FastStage : public Stage {
     StageInfo i;
     i.name = "vr.fast";
     i.thesis = "§3.2.3, §3.5.3 (beyond)";
-    i.doc = "Fast modern renderer of vr.levoy's front-to-back shaded image (trilinear at `step`): classification, "
-            "float voxel normals and a min-max block map built once per volume and transfer function (build_ms) and "
-            "kept across frames; empty blocks skipped without changing the image; early termination; tiles in "
-            "parallel. Same sample positions as vr.levoy; differs from it by float rounding only.";
+    i.doc = "Fast modern renderer of vr.levoy's front-to-back shaded image (trilinear at `step`): classification "
+            "(a palette of the distinct colours), 16-bit voxel normals, an empty-space block map with Chebyshev "
+            "distances and cell occupancy bits, built once per volume and transfer function (build_ms) and kept "
+            "across frames; empty space skipped without changing the image; early termination; SSE2 interpolation; "
+            "tiles in parallel. Same sample positions as vr.levoy; differs from it by rounding only (float "
+            "interpolation, 16-bit normals; < 1e-3 tested).";
     ModelChoice mc{};
     mc.name = "vr.fast";
     mc.model = Model::levoy_f2b;
