@@ -106,6 +106,21 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
         }
   });
   for (uint8_t e : f.empty_) f.empty_count_ += e;
+  {  // box of the non-empty blocks (voxel coordinates)
+    int64_t lo[3] = {f.nb_[0], f.nb_[1], f.nb_[2]}, hi[3] = {-1, -1, -1};
+    for (int64_t bz = 0; bz < f.nb_[2]; ++bz)
+      for (int64_t by = 0; by < f.nb_[1]; ++by)
+        for (int64_t bx = 0; bx < f.nb_[0]; ++bx)
+          if (!f.empty_[size_t((bz * f.nb_[1] + by) * f.nb_[0] + bx)]) {
+            const int64_t b[3] = {bx, by, bz};
+            for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], b[a]); hi[a] = std::max(hi[a], b[a]); }
+          }
+    if (hi[0] >= 0)
+      for (int a = 0; a < 3; ++a) {
+        f.occ_lo_[a] = double(lo[a] * block);
+        f.occ_hi_[a] = double(std::min<int64_t>((hi[a] + 1) * block, dims[size_t(a)] - 1));
+      }
+  }
   // Occupancy bit per cell (linear index of its base voxel): 1 iff a corner has alpha > 0.
   {
     std::vector<uint8_t> occ(cls.size(), 0);
@@ -205,6 +220,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
   if (!(opt.step > 0) || !std::isfinite(opt.step)) throw InputError("volren: step must be > 0");
   if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
   if (opt.tile < 1) throw InputError("volren: tile must be >= 1");
+  if (opt.min_jump < 1) throw InputError("volren: min_jump must be >= 1");
   if (fv.numVoxels() == 0) throw InputError("volren: fast renderer needs a built volume");
   const RenderOptions ropt = fastAsRenderOptions(opt);
   const Index3 dims = fv.dims();
@@ -253,6 +269,9 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
   const double nmax[3] = {double(dims[0] - 1), double(dims[1] - 1), double(dims[2] - 1)};
   const int64_t cmax[3] = {dims[0] - 2, dims[1] - 2, dims[2] - 2};
   const bool skip = opt.skip_empty, ocorr = opt.opacity_correction;
+  const int min_jump = opt.min_jump;
+  const double olo[3] = {fv.occupiedLo().x, fv.occupiedLo().y, fv.occupiedLo().z};
+  const double ohi[3] = {fv.occupiedHi().x, fv.occupiedHi().y, fv.occupiedHi().z};
   const double Ip = L.Ip, kd = L.kd, ks = L.ks, Ln = L.n;
 
   auto trace = [&](int px, int py, float* out, FastStats& st) {
@@ -273,7 +292,34 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
     const int64_t K = s.K;
     uint64_t n_eval = 0, n_skip = 0, n_jumps = 0, n_shaded = 0;
     double C0 = 0, C1 = 0, C2 = 0, o = 1;
-    for (int64_t n = 0; n < K;) {
+    int64_t n_begin = 0, n_end = K;
+    if (skip) {  // only the samples inside the box of the non-empty blocks (with margins)
+      double ta = -kInf, tb = kInf;
+      bool miss = !(olo[0] <= ohi[0]);
+      for (int a = 0; a < 3 && !miss; ++a) {
+        if (dd[a] == 0) {
+          miss = p0[a] < olo[a] || p0[a] > ohi[a];
+          continue;
+        }
+        double t1 = (olo[a] - p0[a]) * invd[a], t2 = (ohi[a] - p0[a]) * invd[a];
+        if (t1 > t2) std::swap(t1, t2);
+        ta = std::max(ta, t1);
+        tb = std::min(tb, t2);
+      }
+      if (miss || !(ta <= tb)) {
+        n_end = 0;
+      } else {
+        const double mb = (ta - t0) * inv_dt - 1e-6, me = (tb - t0) * inv_dt + 1e-6;
+        if (mb > 0) {
+          n_begin = mb < double(K) ? int64_t(mb) : K;
+          if (n_begin < K && double(n_begin) < mb) ++n_begin;  // ceil
+        }
+        if (me < double(K) - 1) n_end = me < 0 ? 0 : int64_t(me) + 1;  // floor + 1
+        if (n_end < n_begin) n_end = n_begin;
+      }
+      n_skip += uint64_t(n_begin) + uint64_t(K - n_end);
+    }
+    for (int64_t n = n_begin; n < n_end;) {
       const double t = t0 + double(n) * dt;
       int64_t ii[3];
       float rr[3];
@@ -286,7 +332,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
       if (skip) {
         const int64_t b[3] = {cb[0][ii[0]], cb[1][ii[1]], cb[2][ii[2]]};
         const int d = dist[size_t(b[2] * nbxy + b[1] * nbx + b[0])];
-        if (d > 0) {
+        if (d >= min_jump) {
           // every cell of blocks b - (d-1) .. b + (d-1) has transparent corners: leave that cube
           double texit = kInf;
           for (int a = 0; a < 3; ++a) {
@@ -297,10 +343,10 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
           }
           // the first sample at the exit, less a margin far above rounding: samples within
           // 1e-6 intervals before the exit face are evaluated normally (never wrongly skipped)
-          int64_t next = K;
+          int64_t next = n_end;
           if (texit < kInf) {
             const double m = std::max((texit - t0) * inv_dt - 1e-6, 0.0);
-            if (m < double(K)) {
+            if (m < double(n_end)) {
               next = int64_t(m);  // ceil without SSE4.1's roundsd: m >= 0
               if (double(next) < m) ++next;
             }

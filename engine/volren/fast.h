@@ -19,7 +19,8 @@
 //    samples in transparent cells of non-empty blocks are rejected without reading voxels.
 //
 // renderFast (per frame): the rays, clipping and sample positions of render() (the same code),
-// so every sample lies exactly where vr.levoy puts it. A sample whose cell lies in an empty
+// so every sample lies exactly where vr.levoy puts it. With skipping, a ray's samples are first
+// restricted to the box of the non-empty blocks (less a 1e-6-interval margin at both ends). A sample whose cell lies in an empty
 // block has interpolated alpha exactly 0 and contributes nothing in render(); it is skipped
 // without being evaluated: the ray jumps to the last sample before it leaves the block (that
 // sample is evaluated normally, so rounding at the block's faces cannot skip a non-empty sample).
@@ -79,6 +80,10 @@ class FastVolume {
     return dist_[size_t((bz * nb_[1] + by) * nb_[0] + bx)];
   }
   const uint8_t* distances() const { return dist_.data(); }
+  /// Box of the non-empty blocks in index space (voxel coordinates, closed): every cell outside
+  /// it has transparent corners. lo > hi when the volume is entirely transparent.
+  const Vec3& occupiedLo() const { return occ_lo_; }
+  const Vec3& occupiedHi() const { return occ_hi_; }
   /// Bit per cell (at its base voxel's linear index): 1 iff one of its 8 corners has alpha > 0.
   const uint64_t* occupancy() const { return occ_.data(); }
   uint64_t numBlocks() const { return uint64_t(empty_.size()); }
@@ -96,6 +101,7 @@ class FastVolume {
   Index3 nb_{0, 0, 0};
   std::vector<uint8_t> empty_, dist_;
   std::vector<uint64_t> occ_;
+  Vec3 occ_lo_{1, 1, 1}, occ_hi_{0, 0, 0};
   uint64_t empty_count_ = 0;
 };
 
@@ -108,6 +114,10 @@ struct FastOptions {
   Lighting light;
   RGBA background{0, 0, 0, 1};
   bool skip_empty = true;           ///< empty-space skipping through the block map
+  /// Jump only out of empty cubes of at least this Chebyshev distance (blocks); samples in
+  /// blocks nearer to a non-empty one are rejected one by one through the occupancy bits,
+  /// which is cheaper than a jump of one block. >= 1; never changes the image.
+  int min_jump = 2;
   int tile = 16;                    ///< tile edge in pixels (any value gives the same image)
 };
 

@@ -323,6 +323,8 @@ volren::FastOptions fastOptions(double eps, bool skip = true) {
   o.step = 1.0;
   o.epsilon = eps;
   o.skip_empty = skip;
+  const char* env = std::getenv("VOXLAB_FAST_MIN_JUMP");  // tuning: FastOptions::min_jump
+  if (env && *env) o.min_jump = std::atoi(env);
   return o;
 }
 
