@@ -131,7 +131,7 @@ tables:
         built once per volume and transfer function (fast_t.build_ms: 0.4-0.8 s on CThead, 10-40 ms on
         the 64^3 volumes; not in the table's time) and kept across frames, empty space is skipped
         without changing the image, and interpolation is 4-wide float. Per frame it was 8-12x faster
-        than the standard render with termination on CThead (evaluating 1.25 M of its 6.6 M samples)
+        than the standard render with termination on CThead (evaluating 2.4 M of its 6.6 M samples)
         and 2.4-6.3x on hydrogen and ironprot (over four runs at different loads).
       - Post-classification (vr.levoy classification: post - classify the interpolated value rather than
         interpolate classified voxels) converges to its own reference like pre-classification: RMSE
@@ -141,9 +141,9 @@ tables:
         instead of four colour channels per sample).
       - Template viewing in perspective has no shared template (the rays diverge): each pixel's ray
         follows its own 26-connected voxel path. It keeps the template's nearest-voxel sampling (RMSE
-        0.037 on CThead against 0.017 for the standard render) and loses part of its speed: 2-3x the
+        0.037 on CThead against 0.017 for the standard render) and loses part of its speed: 2-3.4x the
         parallel template's time on hydrogen and ironprot (still 2-3.6x faster than jumps with
-        termination), about the same on CThead, where the per-frame classification of 7.4 M voxels
+        termination), not on CThead (0.55-1x the parallel template's time), where the per-frame classification of 7.4 M voxels
         dominates both. The cost no longer depends on the base plane but on the image size.
       - Adaptive X-ray without a fixed scale (the tolerance test uses the scale of the initial lattice,
         the image the largest traced integral) traces 7-16 % of the 160,000 rays at 400 x 400, at an

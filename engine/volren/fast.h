@@ -19,11 +19,14 @@
 //    samples in transparent cells of non-empty blocks are rejected without reading voxels.
 //
 // renderFast (per frame): the rays, clipping and sample positions of render() (the same code),
-// so every sample lies exactly where vr.levoy puts it. With skipping, a ray's samples are first
-// restricted to the box of the non-empty blocks (less a 1e-6-interval margin at both ends). A sample whose cell lies in an empty
-// block has interpolated alpha exactly 0 and contributes nothing in render(); it is skipped
-// without being evaluated: the ray jumps to the last sample before it leaves the block (that
-// sample is evaluated normally, so rounding at the block's faces cannot skip a non-empty sample).
+// so every sample lies exactly where vr.levoy puts it. A sample whose cell has 8 transparent
+// corners has interpolated alpha exactly 0 and contributes nothing in render(); such samples are
+// not evaluated: (1) a ray's samples are restricted to the box of the non-empty blocks; (2) in an
+// empty block whose Chebyshev distance d >= min_jump, the ray jumps out of the cube of empty
+// blocks b - (d-1) .. b + (d-1) to the first sample at its exit face; (3) other samples are
+// rejected by the cell's occupancy bit before any voxel is read. Box ends and jump targets keep
+// a margin of 1e-6 of an interval (samples that close to a face are evaluated normally), so
+// rounding can never skip a non-empty sample.
 // Empty-space skipping therefore never changes the image (tested byte for byte against
 // skip_empty = false). Remaining differences to render(): rgba and normals are interpolated in
 // float (render() uses double) and the normals are stored in 16 bits, the specular power uses

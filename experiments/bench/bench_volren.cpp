@@ -44,6 +44,13 @@
 //                         results/compare) as voxlab_f2b_eps<E>.png, and once the reference
 //                         (referenceRender: trilinear step 0.1, no termination, opacity
 //                         correction) as reference.png.
+//   Compare/voxlab/fast/eps:E/threads:N  vr.fast (engine/volren/fast.h), the same image model from
+//                         its prepared volume (built once before timing; writes voxlab_fast_eps<E>.png);
+//                         fast_noskip/eps:0.01 without empty-space skipping; fast_build the build alone.
+//                         CThead/fast/… and field/fast/… likewise at the oblique views.
+//                         Tuning: VOXLAB_FAST_BLOCK (block edge, default 8) and VOXLAB_FAST_MIN_JUMP
+//                         (FastOptions::min_jump, default 2); counters skipped, block_skips, shaded,
+//                         levoy_maxdiff (largest channel difference to render() levoy_f2b, untimed).
 //   Compare/voxlab/setup/threads:N  the per-render preprocessing inside render() alone
 //                         (toFloat + classifyVoxels of all 7.4 M voxels): voxlab re-does it every
 //                         frame, VTK caches its tables and gradients after the first render.

@@ -475,7 +475,7 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: c45fcc033893-dirty
+  git_revision: 3e540ad55a92-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
