@@ -101,18 +101,24 @@ TEST(VrFast, EmptySpaceSkippingNeverChangesTheImageAndSavesSamples) {
     for (Vec3 view : {Vec3{45, 45, 45}, Vec3{0, 0, 0}, Vec3{10, 70, 30}}) {
       for (bool ocorr : {false, true}) {
         const Camera cam = viewOf(v, view, 90, 70, Projection::Orthographic, 1.3);
-        FastOptions on, off;
-        on.opacity_correction = off.opacity_correction = ocorr;
-        on.step = off.step = 0.5;
+        FastOptions off;
+        off.opacity_correction = ocorr;
+        off.step = 0.5;
         off.skip_empty = false;
-        FastStats son, soff;
-        const Image a = renderFast(fv, cam, on, &son);
+        FastStats soff;
         const Image b = renderFast(fv, cam, off, &soff);
-        EXPECT_TRUE(sameBytes(a, b)) << "block " << block << " view " << view;
-        EXPECT_LT(son.samples, soff.samples) << block;
-        EXPECT_EQ(son.samples + son.samples_skipped, soff.samples);
-        EXPECT_EQ(son.shaded_samples, soff.shaded_samples);
         EXPECT_EQ(soff.samples_skipped, 0u);
+        for (int min_jump : {1, 2, 4}) {
+          FastOptions on = off;
+          on.skip_empty = true;
+          on.min_jump = min_jump;
+          FastStats son;
+          const Image a = renderFast(fv, cam, on, &son);
+          EXPECT_TRUE(sameBytes(a, b)) << "block " << block << " view " << view << " min_jump " << min_jump;
+          EXPECT_LT(son.samples, soff.samples) << block;
+          EXPECT_EQ(son.samples + son.samples_skipped, soff.samples);
+          EXPECT_EQ(son.shaded_samples, soff.shaded_samples);
+        }
       }
     }
   }
@@ -149,6 +155,9 @@ TEST(VrFast, ThreadIndependentAndRejectsBadInput) {
   EXPECT_EQ(sa.terminated_rays, sb.terminated_rays);
   EXPECT_GT(sa.terminated_rays, 0u);
   fo.step = 0;
+  EXPECT_THROW(renderFast(fv, cam, fo), InputError);
+  fo.step = 1;
+  fo.min_jump = 0;
   EXPECT_THROW(renderFast(fv, cam, fo), InputError);
   EXPECT_THROW(FastVolume::build(v, hydrogenTF(), 0), InputError);
   EXPECT_THROW(renderFast(FastVolume{}, cam, FastOptions{}), InputError);
