@@ -54,6 +54,7 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
       "vr.adaptive",
       "vr.depth_cue",
       "vr.depth_mip",
+      "vr.fast",
       "vr.levoy",
       "vr.mip",
       "vr.sabella",
