@@ -30,8 +30,8 @@ struct ModelChoice {
   const char* doc;
   Model model;
   const char* variant_param = nullptr;  ///< e.g. "order"
-  std::vector<std::string> variants;    ///< first = default
-  std::vector<Model> variant_models;
+  std::vector<std::string> variants = {};  ///< first = default
+  std::vector<Model> variant_models = {};
   enum Renderer { plain, adaptive, templ } renderer = plain;
 };
 
