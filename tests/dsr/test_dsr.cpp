@@ -1,0 +1,303 @@
+// Direct surface rendering, voxel shading methods and real-time cutting (engine/dsr): geometry
+// against exact answers, determinism across thread counts, the exact rule on thin features, and
+// cut extraction equal to a full re-render.
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "core/error.h"
+#include "dsr/dsr.h"
+
+using namespace voxlab;
+using namespace voxlab::dsr;
+
+namespace {
+
+/// Signed distance sphere R - |p - c| sampled on an n^3 grid (inside positive).
+Volume<float> sphereVolume(int n, double R, Vec3 spacing = {1, 1, 1}) {
+  Volume<float> v(n, n, n, spacing);
+  const Vec3 c = (v.worldMin() + v.worldMax()) * 0.5;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) v.at(i, j, k) = float(R - length(v.indexToWorld(Vec3(i, j, k)) - c));
+  return v;
+}
+
+bool sameImage(const Image& a, const Image& b) {
+  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels()) return false;
+  return std::memcmp(a.pixel(0, 0), b.pixel(0, 0), sizeof(float) * size_t(a.channels()) * size_t(a.width()) * size_t(a.height())) == 0;
+}
+
+}  // namespace
+
+TEST(DsrRender, SphereCentreDepthAndNormalAreExact) {
+  const Volume<float> v = sphereVolume(48, 15);
+  const Camera cam = Camera::fromAngles({0, 0, 0}, v.worldMin(), v.worldMax(), 64, 64);
+  DsrOptions o;
+  o.threshold = 0;
+  DsrStats st;
+  const RenderResult r = render(v, cam, o, &st);
+  // The centre pixel's ray passes (almost) through the centre: hit at distance |eye - c| - R.
+  const Vec3 c = (v.worldMin() + v.worldMax()) * 0.5;
+  const Ray ray = cam.ray(32, 32);
+  const double tc = dot(c - ray.origin, ray.dir);
+  const double closest = length(ray.origin + ray.dir * tc - c);
+  const double expect = tc - std::sqrt(15.0 * 15.0 - closest * closest);
+  EXPECT_NEAR(r.geometry.depth(32, 32), expect, 0.02);
+  const float* g = r.geometry.pixel(32, 32);
+  EXPECT_GT(g[2], 0.99);  // the outward normal faces the viewer (+z)
+  EXPECT_EQ(st.rays, 64u * 64u);
+  EXPECT_EQ(st.hit_pixels, st.normals);
+  EXPECT_EQ(st.intersections, st.hit_pixels);  // first hit only, no cut
+  EXPECT_LT(st.transverse_tested, st.cells_visited);
+  // The projected disc: hit pixels about pi R^2 / pixel^2.
+  const double area = M_PI * 15 * 15 / (cam.pixelSize() * cam.pixelSize());
+  EXPECT_NEAR(double(st.hit_pixels), area, 0.03 * area);
+}
+
+TEST(DsrRender, DeterministicForAnyThreadCount) {
+  const Volume<float> v = sphereVolume(40, 12, {1, 1, 1.5});
+  const Camera cam = Camera::fromAngles({30, 40, 10}, v.worldMin(), v.worldMax(), 70, 50, Projection::Perspective);
+  for (auto mode : {Intersection::linear, Intersection::exact}) {
+    DsrOptions o;
+    o.threshold = 0.25;
+    o.intersection = mode;
+    RenderResult a, b;
+    DsrStats sa, sb;
+    {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+      a = render(v, cam, o, &sa);
+    }
+    {
+      tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+      b = render(v, cam, o, &sb);
+    }
+    EXPECT_TRUE(sameImage(a.image, b.image));
+    EXPECT_TRUE(sameImage(a.geometry, b.geometry));
+    EXPECT_EQ(sa.cells_visited, sb.cells_visited);
+    EXPECT_EQ(sa.transverse_tested, sb.transverse_tested);
+    EXPECT_EQ(sa.intersections, sb.intersections);
+  }
+}
+
+TEST(DsrRender, ExactRuleFindsAThinFeatureTheLinearRuleMisses) {
+  // One cell whose corners are 1 except 0 at (0,0,0) and (1,1,1): along the diagonal
+  // x = y = z = s the trilinear interpolant is 1 - (1 - s)^3 - s^3 = 3 s (1 - s), so a ray along it
+  // enters and leaves at f = 0 < tau and the linear rule sees no transverse span.
+  Volume<float> w(2, 2, 2);
+  for (int q = 0; q < 8; ++q) w.at(q & 1, (q >> 1) & 1, (q >> 2) & 1) = (q == 0 || q == 7) ? 0.f : 1.f;
+  Camera cam = Camera::lookAt({-1, -1, -1}, {1, 1, 1}, {0, 0, 1}, 1, 1, Projection::Perspective, 1);
+  DsrOptions o;
+  o.threshold = 0.5;
+  DsrStats sl, sx;
+  const RenderResult lin = render(w, cam, o, &sl);
+  o.intersection = Intersection::exact;
+  const RenderResult ex = render(w, cam, o, &sx);
+  EXPECT_EQ(sl.hit_pixels, 0u);  // both ends 0 < tau: the span is not transverse
+  EXPECT_EQ(sx.hit_pixels, 1u);
+  // 3 s (1 - s) = 0.5 -> s = (1 - sqrt(1/3)) / 2; the ray starts sqrt(3) before the corner.
+  const double s = (1 - std::sqrt(1.0 / 3)) / 2;
+  EXPECT_NEAR(ex.geometry.depth(0, 0), std::sqrt(3.0) * (1 + s), 1e-5);
+}
+
+TEST(DsrRender, LinearAndExactAgreeOnPlanarData) {
+  // f = x: the trilinear interpolant is linear along every ray, so both rules give the same point.
+  Volume<float> v(16, 16, 16);
+  for (int k = 0; k < 16; ++k)
+    for (int j = 0; j < 16; ++j)
+      for (int i = 0; i < 16; ++i) v.at(i, j, k) = float(i);
+  const Camera cam = Camera::fromAngles({20, 60, 0}, v.worldMin(), v.worldMax(), 32, 32);
+  DsrOptions o;
+  o.threshold = 7.3;
+  const RenderResult a = render(v, cam, o);
+  o.intersection = Intersection::exact;
+  const RenderResult b = render(v, cam, o);
+  int hits = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x) {
+      ASSERT_EQ(a.geometry.pixel(x, y)[3], b.geometry.pixel(x, y)[3]);
+      if (a.geometry.pixel(x, y)[3] == 0) continue;
+      ++hits;
+      EXPECT_NEAR(a.geometry.depth(x, y), b.geometry.depth(x, y), 1e-4);
+      const Ray r = cam.ray(x, y);
+      EXPECT_NEAR((r.origin + r.dir * double(a.geometry.depth(x, y))).x, 7.3, 1e-4);
+    }
+  EXPECT_GT(hits, 100);
+}
+
+TEST(DsrRender, RejectsTooSmallVolumes) {
+  Volume<float> v(1, 4, 4);
+  const Camera cam = Camera::fromAngles({0, 0, 0}, v.worldMin(), v.worldMax() + Vec3{1, 0, 0}, 4, 4);
+  EXPECT_THROW(render(v, cam, DsrOptions{}), InputError);
+}
+
+TEST(DsrTransverseBits, CountsTransverseCells) {
+  Volume<float> v(3, 2, 2);  // values = i: cells [0,1] and [1,2] along x
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 3; ++i) v.at(i, j, k) = float(i);
+  EXPECT_EQ(TransverseBits(v, {0.5}).count(), 1u);
+  EXPECT_EQ(TransverseBits(v, {1.0}).count(), 1u);  // a voxel equal to tau is outside (eq. 4.13)
+  EXPECT_EQ(TransverseBits(v, {0.5, 1.5}).count(), 2u);
+  EXPECT_EQ(TransverseBits(v, {2.0}).count(), 0u);
+}
+
+TEST(ShadeVoxels, ConstantNormalsAreAxisAlignedAndDepthHasNone) {
+  const Volume<float> v = sphereVolume(40, 12);
+  const Camera cam = Camera::fromAngles({30, 30, 0}, v.worldMin(), v.worldMax(), 48, 48);
+  VoxelOptions o;
+  o.threshold = 0;
+  o.normal = VoxelNormal::constant;
+  VoxelStats st;
+  const RenderResult r = renderVoxels(v, cam, o, &st);
+  ASSERT_GT(st.hit_pixels, 100u);
+  EXPECT_EQ(st.normals, st.hit_pixels);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) {
+      const float* g = r.geometry.pixel(x, y);
+      if (g[3] == 0) continue;
+      const int nonzero = (g[0] != 0) + (g[1] != 0) + (g[2] != 0);
+      EXPECT_EQ(nonzero, 1);
+      const Vec3 N{g[0], g[1], g[2]};
+      EXPECT_GT(dot(N, -cam.ray(x, y).dir), 0);  // the entered face faces the viewer
+    }
+  o.normal = VoxelNormal::depth;
+  const RenderResult d = renderVoxels(v, cam, o, &st);
+  EXPECT_EQ(st.normals, 0u);
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) EXPECT_EQ(d.geometry.pixel(x, y)[0], 0.0f);
+}
+
+TEST(ShadeVoxels, GreyGradientsPointOutwardAndFirstVoxelIsAboveThreshold) {
+  const Volume<float> v = sphereVolume(40, 12);
+  const Camera cam = Camera::fromAngles({0, 0, 0}, v.worldMin(), v.worldMax(), 40, 40);
+  const Vec3 c = (v.worldMin() + v.worldMax()) * 0.5;
+  for (auto m : {VoxelNormal::grey6, VoxelNormal::grey26, VoxelNormal::adaptive, VoxelNormal::zgradient}) {
+    VoxelOptions o;
+    o.threshold = 0;
+    o.normal = m;
+    const RenderResult r = renderVoxels(v, cam, o);
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) {
+        const float* g = r.geometry.pixel(x, y);
+        if (g[3] == 0) continue;
+        const Ray ray = cam.ray(x, y);
+        const Vec3 p = ray.origin + ray.dir * double(g[4]);
+        const Vec3 N{g[0], g[1], g[2]};
+        if (length(N) == 0) continue;
+        EXPECT_GT(dot(N, normalize(p - c)), 0.5) << int(m);
+        EXPECT_LT(std::fabs(length(p - c) - 12), 1.5) << int(m);  // within a voxel of the sphere
+      }
+  }
+}
+
+TEST(ShadeVoxels, SampleCastMatchesVoxelCastWithinAStep) {
+  const Volume<float> v = sphereVolume(40, 12);
+  const Camera cam = Camera::fromAngles({10, 20, 0}, v.worldMin(), v.worldMax(), 32, 32);
+  VoxelOptions o;
+  o.threshold = 0;
+  o.normal = VoxelNormal::depth;
+  const RenderResult a = renderVoxels(v, cam, o);
+  o.cast = VoxelCast::sample;
+  o.step = 0.25;
+  const RenderResult b = renderVoxels(v, cam, o);
+  int both = 0, far = 0;
+  for (int y = 0; y < 32; ++y)
+    for (int x = 0; x < 32; ++x)
+      if (a.geometry.pixel(x, y)[3] > 0 && b.geometry.pixel(x, y)[3] > 0) {
+        ++both;
+        // Nearest-voxel samples find the same voxel boundary within about a voxel, except at
+        // grazing incidence on the silhouette.
+        if (std::fabs(a.geometry.depth(x, y) - b.geometry.depth(x, y)) > 1.0) ++far;
+      }
+  EXPECT_GT(both, 100);
+  EXPECT_LT(far, both / 20);
+}
+
+TEST(CutPlanes, DepthRangeFollowsEquation415Rules) {
+  Ray r{{0, 0, 0}, {0, 0, 1}, 0, 100};
+  // plane z = 5 keeping z >= 5 (n = +z, d = -5): faces the ray's direction -> near = 5
+  DepthRange a = depthRange({{{0, 0, 1}, -5}}, r, 100);
+  EXPECT_DOUBLE_EQ(a.near, 5);
+  EXPECT_DOUBLE_EQ(a.far, 100);
+  // plane z = 8 keeping z <= 8: faces against the ray -> far = 8
+  DepthRange b = depthRange({{{0, 0, 1}, -5}, {{0, 0, -1}, 8}}, r, 100);
+  EXPECT_DOUBLE_EQ(b.near, 5);
+  EXPECT_DOUBLE_EQ(b.far, 8);
+  // a plane parallel to the ray with the ray in its negative half-space: nothing visible
+  DepthRange c = depthRange({{{1, 0, 0}, -1}}, r, 100);
+  EXPECT_DOUBLE_EQ(c.near, 100);
+  EXPECT_DOUBLE_EQ(c.far, 0);
+  // ... and in its positive half-space: no effect
+  DepthRange d = depthRange({{{1, 0, 0}, 1}}, r, 100);
+  EXPECT_DOUBLE_EQ(d.near, 0);
+  EXPECT_DOUBLE_EQ(d.far, 100);
+}
+
+TEST(CutPlanes, ExtractionEqualsAFullReRenderPixelForPixel) {
+  // Two nested spheres (a shell): the cut reveals the inner one (Figure 4.13).
+  Volume<float> v(48, 48, 48);
+  const Vec3 c = (v.worldMin() + v.worldMax()) * 0.5;
+  for (int k = 0; k < 48; ++k)
+    for (int j = 0; j < 48; ++j)
+      for (int i = 0; i < 48; ++i) {
+        const double r = length(v.indexToWorld(Vec3(i, j, k)) - c);
+        v.at(i, j, k) = float(std::max(8 - r, std::min(20 - r, r - 16)));
+      }
+  for (auto proj : {Projection::Orthographic, Projection::Perspective})
+    for (auto mode : {Intersection::linear, Intersection::exact}) {
+      const Camera cam = Camera::fromAngles({25, 35, 5}, v.worldMin(), v.worldMax(), 80, 64, proj);
+      BufferOptions bo;
+      bo.thresholds = {0};
+      bo.intersection = mode;
+      DsrStats bs;
+      const IntersectionBuffer buf = castBuffer(v, cam, bo, &bs);
+      EXPECT_EQ(buf.bytes(), buf.offsets.size() * 4 + buf.entries.size() * 16);
+      EXPECT_EQ(buf.entries.size(), bs.intersections);
+      const double maxd = maxDepth(cam, v.worldMin(), v.worldMax());
+      const std::vector<std::vector<Plane>> sets = {
+          {},
+          {{normalize(Vec3{0.3, -0.2, 1}), -dot(normalize(Vec3{0.3, -0.2, 1}), c)}},
+          {{{0, 0, 1}, -c.z + 3}, {{0, 0, -1}, c.z + 6}},                       // a band
+          {{{1, 0, 0}, -c.x}, {{0, 1, 0}, -c.y + 2}, {{-1, -1, 1}, 30}}};
+      int revealed = 0;
+      for (const auto& planes : sets) {
+        DsrOptions o;
+        o.threshold = 0;
+        o.intersection = mode;
+        o.planes = planes;
+        const RenderResult full = render(v, cam, o);
+        const auto nf = depthBuffers(cam, planes, maxd);
+        ExtractStats es;
+        const Image cut = extractImage(buf, cam, planes, {Vec3{1, 1, 1}}, &es, &nf);
+        EXPECT_TRUE(sameImage(cut, full.image)) << planes.size() << " planes";
+        if (!planes.empty()) EXPECT_GT(es.comparisons, 0u);
+        // the inner sphere shows through somewhere when cut
+        for (int y = 0; y < 64; ++y)
+          for (int x = 0; x < 80; ++x)
+            if (cut.pixel(x, y)[3] > 0 && length(cam.ray(x, y).origin + cam.ray(x, y).dir * double(cut.depth(x, y)) - c) < 10)
+              ++revealed;
+      }
+      EXPECT_GT(revealed, 0);
+    }
+}
+
+TEST(CutBuffer, SeveralThresholdsAreStoredInDepthOrder) {
+  const Volume<float> v = sphereVolume(32, 10);
+  const Camera cam = Camera::fromAngles({0, 0, 0}, v.worldMin(), v.worldMax(), 24, 24);
+  BufferOptions bo;
+  bo.thresholds = {0, 4};
+  const IntersectionBuffer b = castBuffer(v, cam, bo);
+  size_t both = 0;
+  for (size_t p = 0; p + 1 < b.offsets.size(); ++p) {
+    for (uint32_t k = b.offsets[p] + 1; k < b.offsets[p + 1]; ++k) EXPECT_LE(b.entries[k - 1].depth, b.entries[k].depth);
+    if (b.offsets[p + 1] - b.offsets[p] == 4) {
+      ++both;  // sphere R = 10 (in, out) and R = 6 (in, out): surfaces 0, 1, 1, 0
+      EXPECT_EQ(b.entries[b.offsets[p]].surface, 0);
+      EXPECT_EQ(b.entries[b.offsets[p] + 1].surface, 1);
+    }
+  }
+  EXPECT_GT(both, 20u);
+}
