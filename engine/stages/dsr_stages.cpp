@@ -433,7 +433,7 @@ class CutPlanesStage : public Stage {
     i.counters = bufferCounterSpecs();
     i.counters.push_back({"comparisons", "depth comparisons against Dnear / Dfar"});
     i.counters.push_back({"drawn_pixels", "pixels with a valid intersection"});
-    i.counters.push_back({"planes", "cutting planes"});
+    i.counters.push_back({"plane_count", "cutting planes in the set"});
     return i;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override {
@@ -463,7 +463,7 @@ class CutPlanesStage : public Stage {
     bufferCounters(ctx, b.buf, b.st);
     ctx.counter("comparisons", double(es.comparisons));
     ctx.counter("drawn_pixels", double(es.drawn_pixels));
-    ctx.counter("planes", double(planes.size()));
+    ctx.counter("plane_count", double(planes.size()));
     ctx.outputImage("image", std::move(img));
   }
 };
@@ -515,11 +515,14 @@ class SurfaceImageStage : public Stage {
             "change of f - tau; normal -grad f), or, with truth: mesh, Embree hits on a mesh (angle against the "
             "geometric normal, unsigned). Only the volume's box of voxel centres counts. Holes: pixels the truth hits "
             "and the method misses; false hits: the reverse. Depth in voxels (the smallest spacing).";
-    i.params = {pEnum("truth", "field", {"field", "mesh"}, "ground truth: the analytic field, or Embree on `mesh`"),
+    i.params = {pEnum("truth", "field", {"field", "trilinear", "mesh"},
+                      "ground truth: the analytic field; the trilinear interpolant of the volume (isolates the "
+                      "intersection rule from the reconstruction error); or Embree on `mesh`"),
                 pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the render's"),
                 pDouble("step", 0.05, 0.001, 1, "voxels", "marching step of the analytic root search")};
     i.inputs = {{"geometry", DataKind::Image, false, "the render's geometry output"},
                 {"field", DataKind::Field, true, "analytic field (procedural sources)"},
+                {"volume", DataKind::Volume, true, "the rendered volume, for truth: trilinear"},
                 {"mesh", DataKind::Mesh, true, "mesh for truth: mesh"}};
     i.timings = {{"truth_ms", "ground truth (cached across methods for the same view)"}};
     i.counters = {{"pixels", "pixels"},
@@ -559,10 +562,11 @@ class SurfaceImageStage : public Stage {
     const double tau = p.has("threshold") ? p.getDouble("threshold") : attr("threshold");
     const double voxel = attr("voxel");
     const bool has_normals = attr("has_normals") != 0;
-    const bool use_mesh = p.getString("truth") == "mesh";
+    const std::string truth_kind = p.getString("truth");
+    const bool use_mesh = truth_kind == "mesh";
     char keybuf[512];
-    std::snprintf(keybuf, sizeof keybuf, "%d|%d|%d|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
-                  int(use_mesh), w, h, attr("view_x"), attr("view_y"), attr("view_z"), attr("fov"), attr("zoom"), lo.x,
+    std::snprintf(keybuf, sizeof keybuf, "%s|%d|%d|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
+                  truth_kind.c_str(), w, h, attr("view_x"), attr("view_y"), attr("view_z"), attr("fov"), attr("zoom"), lo.x,
                   lo.y, lo.z, hi.x, hi.y, hi.z, tau, p.getDouble("step"), attr("perspective"));
     std::string key = keybuf;
     std::shared_ptr<const Truth> truth;
@@ -572,6 +576,27 @@ class SurfaceImageStage : public Stage {
       const Item& mi = ctx.input("mesh");
       key += "|" + mi.id;
       truth = truthCache().get(key, [&] { return meshTruth(*mi.mesh, cam, lo, hi); });
+    } else if (truth_kind == "trilinear") {
+      if (!ctx.hasInput("volume")) throw InputError("metric.surface_image: truth: trilinear needs a volume input");
+      const Item& vi = ctx.input("volume");
+      key += "|" + vi.id + "|" + std::to_string(reinterpret_cast<uintptr_t>(vi.volume.get()));
+      truth = truthCache().get(key, [&] {
+        const Volume<float> vol = toFloat(*vi.volume);
+        auto value = [&](const Vec3& q) { return vol.sampleWorld(q); };
+        auto grad = [&](const Vec3& q) {
+          const Vec3 ijk = vol.worldToIndex(q);
+          const double e = 1e-5;
+          Vec3 g;
+          for (int a = 0; a < 3; ++a) {
+            Vec3 lo2 = ijk, hi2 = ijk;
+            lo2[a] -= e;
+            hi2[a] += e;
+            g[a] = (vol.sample(hi2) - vol.sample(lo2)) / (2 * e * vol.spacing()[a]);
+          }
+          return g;
+        };
+        return marchTruth(value, grad, tau, cam, lo, hi, p.getDouble("step") * voxel);
+      });
     } else {
       FieldPtr f = ctx.field("field");
       if (!f) {
@@ -579,7 +604,10 @@ class SurfaceImageStage : public Stage {
         return;
       }
       key += "|" + std::to_string(reinterpret_cast<uintptr_t>(f.get()));
-      truth = truthCache().get(key, [&] { return fieldTruth(*f, tau, cam, lo, hi, p.getDouble("step") * voxel); });
+      truth = truthCache().get(key, [&] {
+        return marchTruth([&](const Vec3& q) { return f->value(q); }, [&](const Vec3& q) { return f->gradient(q); }, tau,
+                          cam, lo, hi, p.getDouble("step") * voxel);
+      });
     }
     ctx.timing("truth_ms", t.ms());
     uint64_t th = 0, mh = 0, cmp = 0, holes = 0, fh = 0, nc = 0;
@@ -645,7 +673,8 @@ class SurfaceImageStage : public Stage {
     }
     return t0 <= t1;
   }
-  static Truth fieldTruth(const AnalyticField& f, double tau, const Camera& cam, Vec3 lo, Vec3 hi, double step) {
+  template <class Value, class Grad>
+  static Truth marchTruth(Value&& value, Grad&& grad, double tau, const Camera& cam, Vec3 lo, Vec3 hi, double step) {
     const int w = cam.width(), h = cam.height();
     Truth tr;
     tr.hit.assign(size_t(w) * size_t(h), 0);
@@ -658,20 +687,20 @@ class SurfaceImageStage : public Stage {
         double t0, t1;
         if (!clip(r, lo, hi, t0, t1)) continue;
         double ta = t0;
-        bool ina = f.value(r.origin + r.dir * ta) > tau;
+        bool ina = value(r.origin + r.dir * ta) > tau;
         for (;;) {
           const double tb = std::min(ta + step, t1);
-          const bool inb = f.value(r.origin + r.dir * tb) > tau;
+          const bool inb = value(r.origin + r.dir * tb) > tau;
           if (inb != ina) {
             double a = ta, b = tb;
             for (int it = 0; it < 60; ++it) {
               const double m = 0.5 * (a + b);
-              if ((f.value(r.origin + r.dir * m) > tau) == ina) a = m; else b = m;
+              if ((value(r.origin + r.dir * m) > tau) == ina) a = m; else b = m;
             }
             const double tt = 0.5 * (a + b);
             tr.hit[q] = 1;
             tr.t[q] = tt;
-            tr.n[q] = -normalize(f.gradient(r.origin + r.dir * tt));
+            tr.n[q] = -normalize(grad(r.origin + r.dir * tt));
             break;
           }
           if (tb >= t1) break;
