@@ -8,21 +8,21 @@ pixel-identical (metric.image `same`)."""
 from genlib import write_config
 
 SIZE = 300
-# name, dataset lines, threshold, view, [(plane set label, flat planes)], published
+# name, title, threshold, (view, zoom), [(plane set label, flat planes)], published
 DATA = [
-    ("ct12", "CThead", 400, [-90, 0, 180], [
+    ("ct12", "CThead", 400, ([-90, 0, 180], 1.3), [
         ("4.15(a)", [0, -1, 0, 0.05]),
         ("top right", [0, -1, -1, 0.1]),
         ("bottom left", [0, -1, 0, 0.05, 1, 0, 0, 0.0]),
         ("bottom right", [0, -1, 0, -0.1, 0, 0, 1, 0.2]),
     ], dict(cast_image=21.35, cast_buffer=43.50, extract=[0.057, 0.087, 0.093, 0.093], buffer_mb=2.13, mc=29.28, mesh_mb=12.37)),
-    ("mri8", "MRbrain (MNI152 T1)", 90, [90, 0, 180], [
+    ("mri8", "MRbrain (MNI152 T1)", 90, ([90, 0, 180], 1.5), [
         ("4.15(b)", [0, 1, 0, 0.1]),
         ("top right", [0, 1, 0, 0.0]),
         ("bottom left", [0, 1, 0, -0.1]),
         ("bottom right", [0, 1, 1, 0.1]),
     ], dict(cast_image=18.98, cast_buffer=49.86, extract=[0.06, 0.12, 0.15, 0.13], buffer_mb=3.96, mc=39.20, mesh_mb=24.68)),
-    ("hydrogen8", "Hydrogen", 128, [30, 20, 0], [
+    ("hydrogen8", "Hydrogen", 64, ([30, 20, 0], 1.6), [
         ("4.15(c)", [0, 0, 1, 0.1, 0, 0, -1, 0.1]),
         ("top right", [1, 0, 0, 0.1, -1, 0, 0, 0.1]),
         ("bottom left", [0, 1, 1, 0.1, 0, -1, -1, 0.1]),
@@ -75,7 +75,8 @@ sweep:
         axis(f"{lab}.threshold", [str(p[1]) for p in points])
     axis("cut.thresholds", [f"[{p[1]}]" for p in points])
     for lab in ("dsr", "cut", "dsrcut"):
-        axis(f"{lab}.view", [fl(p[2]) for p in points])
+        axis(f"{lab}.view", [fl(p[2][0]) for p in points])
+        axis(f"{lab}.zoom", ["%g" % p[2][1] for p in points])
     axis("cut.planes", [fl(p[4]) for p in points])
     axis("dsrcut.planes", [fl(p[4]) for p in points])
     L.append("""
