@@ -312,8 +312,14 @@ float shadeIntensity(const Shading& s, const Vec3& N, const Vec3& V, double z0, 
   return float(I);
 }
 
+namespace {
+struct DRange {
+  double near, far;
+};
+}  // namespace
+
 DepthRange depthRange(const std::vector<Plane>& planes, const Ray& ray, double max_depth) {
-  DepthRange r{0, max_depth};
+  DRange r{0, max_depth};
   for (const Plane& pl : planes) {
     const double rn = dot(ray.dir, pl.n);
     const double c0 = pl.eval(ray.origin);
@@ -325,15 +331,43 @@ DepthRange depthRange(const std::vector<Plane>& planes, const Ray& ray, double m
     if (rn > 0) r.near = std::max(r.near, t);
     else r.far = std::min(r.far, t);
   }
-  return r;
+  return {float(r.near), float(r.far)};
 }
 
 std::vector<DepthRange> depthBuffers(const Camera& cam, const std::vector<Plane>& planes, double max_depth) {
   const int w = cam.width(), h = cam.height();
-  std::vector<DepthRange> out(size_t(w) * size_t(h), DepthRange{0, max_depth});
+  std::vector<DepthRange> out(size_t(w) * size_t(h), DepthRange{0, float(max_depth)});
   if (planes.empty()) return out;
+  if (cam.projection() != Projection::Orthographic) {
+    tbb::parallel_for(0, h, [&](int y) {
+      for (int x = 0; x < w; ++x) out[size_t(y) * size_t(w) + size_t(x)] = depthRange(planes, cam.ray(x, y), max_depth);
+    });
+    return out;
+  }
+  // Orthographic: one direction; the origin of pixel (x, y) is o00 + x·ox + y·oy, so every plane's
+  // C(origin) is affine in (x, y) and each plane's depth is a multiply-add per pixel.
+  const Ray r00 = cam.ray(0, 0);
+  const Vec3 ox = cam.ray(1, 0).origin - r00.origin, oy = cam.ray(0, 1).origin - r00.origin;
+  struct P {
+    double c0, cx, cy, rn;
+  };
+  std::vector<P> ps;
+  for (const Plane& pl : planes) ps.push_back({pl.eval(r00.origin), dot(pl.n, ox), dot(pl.n, oy), dot(pl.n, r00.dir)});
   tbb::parallel_for(0, h, [&](int y) {
-    for (int x = 0; x < w; ++x) out[size_t(y) * size_t(w) + size_t(x)] = depthRange(planes, cam.ray(x, y), max_depth);
+    for (int x = 0; x < w; ++x) {
+      DRange r{0, max_depth};
+      for (const P& p : ps) {
+        const double c = p.c0 + double(x) * p.cx + double(y) * p.cy;
+        if (p.rn == 0) {
+          if (c < 0) { r.near = max_depth; r.far = 0; }
+          continue;
+        }
+        const double t = -c / p.rn;
+        if (p.rn > 0) r.near = std::max(r.near, t);
+        else r.far = std::min(r.far, t);
+      }
+      out[size_t(y) * size_t(w) + size_t(x)] = {float(r.near), float(r.far)};
+    }
   });
   return out;
 }
@@ -430,13 +464,13 @@ RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const 
         const IRay ir = toIndex(vol, ray, 0, 0);
         if (!(ir.t0 <= ir.t1)) continue;
         ++ts.rays_in_box;
-        const DepthRange range = ranges.empty() ? DepthRange{0, zmax} : ranges[pix];
+        const DepthRange range = ranges.empty() ? DepthRange{0, float(zmax)} : ranges[pix];
         const bool cut = !ranges.empty();
         tracer.trace(ir, ts, [&](const Crossing& c) {
           const float depth = float(c.t);
           if (cut) {
-            if (double(depth) > range.far) return true;
-            if (!range.keeps(double(depth))) return false;
+            if (depth > range.far) return true;
+            if (!range.keeps(depth)) return false;
           }
           const Vec3 N = tracer.normal(c);
           ++ts.normals;
@@ -529,48 +563,70 @@ IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const
   return buf;
 }
 
-Image extractImage(const IntersectionBuffer& buf, const Camera& cam, const std::vector<Plane>& planes,
-                   const std::vector<Vec3>& colours, ExtractStats* stats, const std::vector<DepthRange>* near_far) {
-  const int w = buf.width, h = buf.height;
-  if (cam.width() != w || cam.height() != h) throw InputError("extractImage: camera and buffer sizes differ");
-  std::vector<DepthRange> own;
-  if (!near_far && !planes.empty()) {
-    // MAX_DEPTH must match the one render() uses; the caller passes the ranges when it knows the box.
-    throw InputError("extractImage: pass the depth buffers (depthBuffers) for a non-empty plane set");
-  }
-  const bool cut = near_far && !planes.empty();
-  Image img(w, h, true);
-  float* out = img.pixel(0, 0);
+namespace {
+/// The comparisons of §4.5.3: the first entry with Dnear <= depth <= Dfar, or null.
+template <class Draw, class Miss>
+void extractLoop(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, ExtractStats* stats, Draw&& draw,
+                 Miss&& miss) {
   const uint32_t* off = buf.offsets.data();
   const BufferEntry* ent = buf.entries.data();
+  const size_t npix = size_t(buf.width) * size_t(buf.height);
   ExtractStats es;
-  const size_t npix = size_t(w) * size_t(h);
-  for (size_t p = 0; p < npix; ++p) {
-    float* px = out + 5 * p;
-    writeMiss(px);
-    const uint32_t b = off[p], e = off[p + 1];
-    if (!cut) {
-      if (b != e) {
-        const BufferEntry& x = ent[b];
-        writeHit(px, x.intensity, x.surface < colours.size() ? colours[x.surface] : Vec3{1, 1, 1}, x.depth);
-        ++es.drawn_pixels;
-      }
-      continue;
+  if (!near_far) {
+    for (size_t p = 0; p < npix; ++p) {
+      if (off[p] != off[p + 1]) { draw(p, ent[off[p]]); ++es.drawn_pixels; }
+      else miss(p);
     }
-    const DepthRange r = (*near_far)[p];
-    for (uint32_t k = b; k < e; ++k) {
-      const double d = double(ent[k].depth);
-      ++es.comparisons;
-      if (d > r.far) break;
-      ++es.comparisons;
-      if (d < r.near) continue;
-      const BufferEntry& x = ent[k];
-      writeHit(px, x.intensity, x.surface < colours.size() ? colours[x.surface] : Vec3{1, 1, 1}, x.depth);
-      ++es.drawn_pixels;
-      break;
+  } else {
+    const DepthRange* nf = near_far->data();
+    for (size_t p = 0; p < npix; ++p) {
+      const float n = nf[p].near, f = nf[p].far;
+      const BufferEntry* e = ent + off[p];
+      const BufferEntry* end = ent + off[p + 1];
+      for (; e != end; ++e) {
+        ++es.comparisons;
+        if (e->depth > f) { e = end; break; }
+        ++es.comparisons;
+        if (e->depth >= n) break;
+      }
+      if (e != end) { draw(p, *e); ++es.drawn_pixels; }
+      else miss(p);
     }
   }
   if (stats) *stats = es;
+}
+}  // namespace
+
+void extractInto(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, const std::vector<Vec3>& colours,
+                 Image& out, ExtractStats* stats) {
+  if (out.width() != buf.width || out.height() != buf.height || !out.hasDepth())
+    throw InputError("extractInto: the image must match the buffer's size and have depth");
+  if (near_far && near_far->size() != size_t(buf.width) * size_t(buf.height))
+    throw InputError("extractInto: depth buffers of the wrong size");
+  float* o = out.pixel(0, 0);
+  const Vec3 white{1, 1, 1};
+  extractLoop(buf, near_far, stats,
+              [&](size_t p, const BufferEntry& x) {
+                writeHit(o + 5 * p, x.intensity, x.surface < colours.size() ? colours[x.surface] : white, x.depth);
+              },
+              [&](size_t p) { writeMiss(o + 5 * p); });
+}
+
+void extractIntensity(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, float* out,
+                      ExtractStats* stats) {
+  if (near_far && near_far->size() != size_t(buf.width) * size_t(buf.height))
+    throw InputError("extractIntensity: depth buffers of the wrong size");
+  extractLoop(buf, near_far, stats, [&](size_t p, const BufferEntry& x) { out[p] = x.intensity; },
+              [&](size_t p) { out[p] = 0.0f; });
+}
+
+Image extractImage(const IntersectionBuffer& buf, const Camera& cam, const std::vector<Plane>& planes,
+                   const std::vector<Vec3>& colours, ExtractStats* stats, const std::vector<DepthRange>* near_far) {
+  if (cam.width() != buf.width || cam.height() != buf.height) throw InputError("extractImage: camera and buffer sizes differ");
+  if (!near_far && !planes.empty())
+    throw InputError("extractImage: pass the depth buffers (depthBuffers) for a non-empty plane set");
+  Image img(buf.width, buf.height, true);
+  extractInto(buf, planes.empty() ? nullptr : near_far, colours, img, stats);
   return img;
 }
 

@@ -73,8 +73,8 @@ struct Plane {
 /// intersection depth, one facing against it lowers Dfar. A surface point at depth t is kept when
 /// Dnear ≤ t ≤ Dfar.
 struct DepthRange {
-  double near = 0, far = 0;
-  bool keeps(double t) const { return t >= near && t <= far; }
+  float near = 0, far = 0;  ///< float, like the stored depths they are compared with
+  bool keeps(float t) const { return t >= near && t <= far; }
 };
 DepthRange depthRange(const std::vector<Plane>& planes, const Ray& ray, double max_depth);
 
@@ -179,8 +179,18 @@ struct ExtractStats {
 Image extractImage(const IntersectionBuffer& buf, const Camera& cam, const std::vector<Plane>& planes,
                    const std::vector<Vec3>& colours, ExtractStats* stats = nullptr,
                    const std::vector<DepthRange>* near_far = nullptr);
-/// @brief Dnear / Dfar of every pixel (the scan-converted planes).
+/// @brief Dnear / Dfar of every pixel (the scan-converted planes). Orthographic cameras use the
+/// plane equations incrementally across the image (the ray origins are an affine function of the
+/// pixel); render() with planes uses the same buffers, so both see identical ranges.
 std::vector<DepthRange> depthBuffers(const Camera& cam, const std::vector<Plane>& planes, double max_depth);
+/// @brief extractImage into an existing image of the buffer's size with depth (reused frame).
+/// near_far: null = no cut (the first intersection).
+void extractInto(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, const std::vector<Vec3>& colours,
+                 Image& out, ExtractStats* stats = nullptr);
+/// @brief The same comparisons writing only the stored intensity (0 for no surface) of every
+/// pixel to out[width·height]: the display frame of the thesis' intersection buffer.
+void extractIntensity(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, float* out,
+                      ExtractStats* stats = nullptr);
 /// @brief The MAX_DEPTH used by render/extract for a camera and volume box: the largest depth
 /// of the box's corners (along forward() for orthographic, distance from the eye for perspective).
 double maxDepth(const Camera& cam, const Vec3& lo, const Vec3& hi);
