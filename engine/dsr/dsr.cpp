@@ -104,10 +104,15 @@ int cubicCrossings(const double y[4], double roots[3]) {
   return nr;
 }
 
-/// Traverses the cells of the volume along `r` (Amanatides & Woo). For every cell calls
-/// cell(c, t_in, t_out, entry_axis, exit_axis) -> bool stop; counts cells.
+/// Traverses the cells of the volume along `r` (Amanatides & Woo) with the transverse bit volume
+/// (`words`, `cy` rows per slab, `wpr` words per row). A non-transverse cell costs the bit test and
+/// the step (all state in registers: per axis the next boundary t, the step and the bit address
+/// kept incrementally); for transverse cells calls
+/// cell(c, t_in, t_out, entry_axis, exit_axis, step, contiguous) -> bool stop, `contiguous` telling
+/// whether the previous cell was transverse too (its exit value is this cell's entry value).
 template <class F>
-void traverseCells(const IRay& r, const int64_t n[3], uint64_t& cells, F&& cell) {
+void traverseCells(const IRay& r, const int64_t n[3], const uint64_t* words, int64_t cy, int64_t wpr, uint64_t& cells_out,
+                   F&& cell) {
   if (!(r.t0 <= r.t1)) return;
   int64_t c[3];
   int step[3];
@@ -119,22 +124,52 @@ void traverseCells(const IRay& r, const int64_t n[3], uint64_t& cells, F&& cell)
     else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(c[a]) - r.o[a]) / r.d[a]; tdelta[a] = -1 / r.d[a]; }
     else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
   }
+  int64_t i = c[0], j = c[1], k = c[2];
+  const int64_t si = step[0], sj = step[1], sk = step[2];
+  const int64_t li = n[0] - 2, lj = n[1] - 2, lk = n[2] - 2;
+  double tx = tmax[0], ty = tmax[1], tz = tmax[2];
+  const double dx = tdelta[0], dy = tdelta[1], dz = tdelta[2];
+  int64_t row = (k * cy + j) * wpr;              // word index of the cell row (j, k)
+  const int64_t drow_j = sj * wpr, drow_k = sk * cy * wpr;
+  const double t1 = r.t1;
   double t_in = r.t0;
   int entry = r.entry_axis;
+  bool contiguous = false;
+  uint64_t cells = 0;
   for (;;) {
-    int ax = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
-    double t_out = tmax[ax];
-    int exit_axis = ax;
-    if (t_out >= r.t1) { t_out = r.t1; exit_axis = -1; }
+    const int ax = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+    const double tnext = ax == 0 ? tx : (ax == 1 ? ty : tz);
     ++cells;
-    if (cell(c, t_in, t_out, entry, exit_axis, step)) return;
-    if (exit_axis < 0) return;
-    c[ax] += step[ax];
-    if (c[ax] < 0 || c[ax] > n[ax] - 2) return;
-    t_in = tmax[ax];
-    tmax[ax] += tdelta[ax];
+    if ((words[size_t(row + (i >> 6))] >> (i & 63)) & 1u) {
+      double t_out = tnext;
+      int exit_axis = ax;
+      if (t_out >= t1) { t_out = t1; exit_axis = -1; }
+      const int64_t cc[3] = {i, j, k};
+      if (cell(cc, t_in, t_out, entry, exit_axis, step, contiguous) || exit_axis < 0) break;
+      contiguous = true;
+    } else {
+      if (tnext >= t1) break;
+      contiguous = false;
+    }
+    t_in = tnext;
     entry = ax;
+    if (ax == 0) {
+      i += si;
+      if (i < 0 || i > li) break;
+      tx += dx;
+    } else if (ax == 1) {
+      j += sj;
+      if (j < 0 || j > lj) break;
+      row += drow_j;
+      ty += dy;
+    } else {
+      k += sk;
+      if (k < 0 || k > lk) break;
+      row += drow_k;
+      tz += dz;
+    }
   }
+  cells_out += cells;
 }
 
 /// One surface crossing found in a cell.
@@ -157,15 +192,12 @@ class CellTracer {
   /// Calls hit(const Crossing&) -> bool stop for every crossing along the ray, front to back.
   template <class H>
   void trace(const IRay& r, DsrStats& st, H&& hit) {
-    bool fin_valid = false;
     double fin = 0;
-    traverseCells(r, n_, st.cells_visited, [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis,
-                                               const int step[3]) {
-      if (!bits_.test(c[0], c[1], c[2])) {
-        fin_valid = false;
-        return false;
-      }
-      ++st.transverse_tested;
+    const uint64_t* words = bits_.words();
+    const int64_t cy = bits_.rowsPerSlab(), wpr = bits_.wordsPerRow();
+    uint64_t tested = 0;
+    traverseCells(r, n_, words, cy, wpr, st.cells_visited, [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis, const int step[3], bool fin_valid) {
+      ++tested;
       double cv[8];
       const size_t base = size_t(c[0]) + size_t(c[1]) * sy_ + size_t(c[2]) * sz_;
       for (int q = 0; q < 8; ++q)
@@ -181,7 +213,6 @@ class CellTracer {
       const double fb = trilin(cv, ub[0], ub[1], ub[2]);
       ++st.face_values;
       fin = fb;
-      fin_valid = true;
       // Crossings of every threshold in this cell, sorted by t.
       Crossing found[8];
       int nf = 0;
@@ -228,6 +259,7 @@ class CellTracer {
       }
       return false;
     });
+    st.transverse_tested += tested;
   }
 
   /// Outward unit normal at a crossing of the last cell: −(trilinear blend of the eight

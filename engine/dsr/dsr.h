@@ -118,6 +118,9 @@ class TransverseBits {
     return (words_[size_t((k * cy_ + j) * wpr_ + (i >> 6))] >> (i & 63)) & 1u;
   }
   uint64_t count() const { return count_; }
+  const uint64_t* words() const { return words_.data(); }
+  int64_t rowsPerSlab() const { return cy_; }      ///< cell rows per z slab (ny − 1)
+  int64_t wordsPerRow() const { return wpr_; }
   size_t bytes() const { return words_.size() * sizeof(uint64_t); }
 
  private:
