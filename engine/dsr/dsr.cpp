@@ -91,13 +91,27 @@ int cubicCrossings(const double y[4], double roots[3]) {
   for (int k = 0; k + 1 < nb; ++k) {
     const double gb = (k + 2 == nb) ? y[3] : g(bp[k + 1]);
     if ((ga > 0) != (gb > 0)) {
-      double lo = bp[k], hi = bp[k + 1];
+      // Illinois (modified regula falsi) on the bracket: superlinear, never leaves it.
+      double lo = bp[k], hi = bp[k + 1], flo = ga, fhi = gb;
       const bool lo_in = ga > 0;
-      for (int it = 0; it < 40; ++it) {
-        const double m = 0.5 * (lo + hi);
-        if ((g(m) > 0) == lo_in) lo = m; else hi = m;
+      int side = 0;
+      double m = lo;
+      for (int it = 0; it < 60 && hi - lo > 1e-12; ++it) {
+        m = (flo - fhi) != 0 ? (lo * fhi - hi * flo) / (fhi - flo) : 0.5 * (lo + hi);
+        if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
+        const double fm = g(m);
+        if (fm == 0) { lo = hi = m; break; }
+        if ((fm > 0) == lo_in) {
+          lo = m; flo = fm;
+          if (side == -1) fhi *= 0.5;
+          side = -1;
+        } else {
+          hi = m; fhi = fm;
+          if (side == 1) flo *= 0.5;
+          side = 1;
+        }
       }
-      roots[nr++] = 0.5 * (lo + hi);
+      roots[nr++] = hi - lo <= 1e-12 ? 0.5 * (lo + hi) : m;
     }
     ga = gb;
   }
@@ -111,22 +125,22 @@ int cubicCrossings(const double y[4], double roots[3]) {
 /// cell(c, t_in, t_out, entry_axis, exit_axis, step, contiguous) -> bool stop, `contiguous` telling
 /// whether the previous cell was transverse too (its exit value is this cell's entry value).
 template <class F>
-void traverseCells(const IRay& r, const int64_t n[3], const uint64_t* words, int64_t cy, int64_t wpr, uint64_t& cells_out,
-                   F&& cell) {
-  if (!(r.t0 <= r.t1)) return;
+bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], const uint64_t* words, int64_t cy, int64_t wpr,
+                   uint64_t& cells_out, F&& cell) {
+  if (!(r.t0 <= r.t1)) return false;
   int64_t c[3];
   int step[3];
   double tmax[3], tdelta[3];
   for (int a = 0; a < 3; ++a) {
     const double p = r.o[a] + r.d[a] * r.t0;
-    c[a] = std::clamp<int64_t>(int64_t(std::floor(p)), 0, n[a] - 2);
+    c[a] = std::clamp<int64_t>(int64_t(std::floor(p)), lo[a], hi[a]);
     if (r.d[a] > 0) { step[a] = 1; tmax[a] = (double(c[a] + 1) - r.o[a]) / r.d[a]; tdelta[a] = 1 / r.d[a]; }
     else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(c[a]) - r.o[a]) / r.d[a]; tdelta[a] = -1 / r.d[a]; }
     else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
   }
   int64_t i = c[0], j = c[1], k = c[2];
   const int64_t si = step[0], sj = step[1], sk = step[2];
-  const int64_t li = n[0] - 2, lj = n[1] - 2, lk = n[2] - 2;
+  const int64_t l0i = lo[0], l0j = lo[1], l0k = lo[2], li = hi[0], lj = hi[1], lk = hi[2];
   double tx = tmax[0], ty = tmax[1], tz = tmax[2];
   const double dx = tdelta[0], dy = tdelta[1], dz = tdelta[2];
   int64_t row = (k * cy + j) * wpr;              // word index of the cell row (j, k)
@@ -134,7 +148,7 @@ void traverseCells(const IRay& r, const int64_t n[3], const uint64_t* words, int
   const double t1 = r.t1;
   double t_in = r.t0;
   int entry = r.entry_axis;
-  bool contiguous = false;
+  bool contiguous = false, stopped = false;
   uint64_t cells = 0;
   for (;;) {
     const int ax = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
@@ -145,7 +159,8 @@ void traverseCells(const IRay& r, const int64_t n[3], const uint64_t* words, int
       int exit_axis = ax;
       if (t_out >= t1) { t_out = t1; exit_axis = -1; }
       const int64_t cc[3] = {i, j, k};
-      if (cell(cc, t_in, t_out, entry, exit_axis, step, contiguous) || exit_axis < 0) break;
+      if (cell(cc, t_in, t_out, entry, exit_axis, step, contiguous)) { stopped = true; break; }
+      if (exit_axis < 0) break;
       contiguous = true;
     } else {
       if (tnext >= t1) break;
@@ -155,21 +170,66 @@ void traverseCells(const IRay& r, const int64_t n[3], const uint64_t* words, int
     entry = ax;
     if (ax == 0) {
       i += si;
-      if (i < 0 || i > li) break;
+      if (i < l0i || i > li) break;
       tx += dx;
     } else if (ax == 1) {
       j += sj;
-      if (j < 0 || j > lj) break;
+      if (j < l0j || j > lj) break;
       row += drow_j;
       ty += dy;
     } else {
       k += sk;
-      if (k < 0 || k > lk) break;
+      if (k < l0k || k > lk) break;
       row += drow_k;
       tz += dz;
     }
   }
   cells_out += cells;
+  return stopped;
+}
+
+/// The octree option, as a two-level hierarchy: Amanatides–Woo over blocks of B³ cells (a
+/// block bit: any transverse cell inside), and in every non-empty block the cell traversal
+/// restarted at the block's entry point and confined to the block.
+template <class F>
+void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bits, uint64_t& blocks_out,
+                    uint64_t& cells_out, F&& cell) {
+  if (!(r.t0 <= r.t1)) return;
+  const int64_t B = TransverseBits::kBlock;
+  const int64_t nb[3] = {bits.blocksX(), bits.blocksY(), bits.blocksZ()};
+  int64_t b[3];
+  int step[3];
+  double tmax[3], tdelta[3];
+  for (int a = 0; a < 3; ++a) {
+    const double p = r.o[a] + r.d[a] * r.t0;
+    b[a] = std::clamp<int64_t>(int64_t(std::floor(p / double(B))), 0, nb[a] - 1);
+    if (r.d[a] > 0) { step[a] = 1; tmax[a] = (double((b[a] + 1) * B) - r.o[a]) / r.d[a]; tdelta[a] = double(B) / r.d[a]; }
+    else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(b[a] * B) - r.o[a]) / r.d[a]; tdelta[a] = -double(B) / r.d[a]; }
+    else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
+  }
+  double t_in = r.t0;
+  int entry = r.entry_axis;
+  uint64_t blocks = 0;
+  for (;;) {
+    const int ax = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
+    ++blocks;
+    if (bits.block(b[0], b[1], b[2])) {
+      IRay sub = r;
+      sub.t0 = t_in;
+      sub.t1 = std::min(tmax[ax], r.t1);
+      sub.entry_axis = entry;
+      int64_t lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) { lo[a] = b[a] * B; hi[a] = std::min(b[a] * B + B - 1, n[a] - 2); }
+      if (traverseCells(sub, lo, hi, bits.words(), bits.rowsPerSlab(), bits.wordsPerRow(), cells_out, cell)) break;
+    }
+    if (tmax[ax] >= r.t1) break;
+    b[ax] += step[ax];
+    if (b[ax] < 0 || b[ax] >= nb[ax]) break;
+    t_in = tmax[ax];
+    tmax[ax] += tdelta[ax];
+    entry = ax;
+  }
+  blocks_out += blocks;
 }
 
 /// One surface crossing found in a cell.
@@ -182,8 +242,9 @@ struct Crossing {
 /// Finds the crossings of one ray with the iso-surfaces of `taus` (§4.4.2 linear rule or exact).
 class CellTracer {
  public:
-  CellTracer(const Volume<float>& vol, const TransverseBits& bits, const std::vector<double>& taus, Intersection mode)
-      : vol_(vol), v_(vol.data()), bits_(bits), taus_(taus), mode_(mode) {
+  CellTracer(const Volume<float>& vol, const TransverseBits& bits, const std::vector<double>& taus, Intersection mode,
+             Traversal traversal = Traversal::plain)
+      : vol_(vol), v_(vol.data()), bits_(bits), taus_(taus), mode_(mode), traversal_(traversal) {
     n_[0] = vol.nx(); n_[1] = vol.ny(); n_[2] = vol.nz();
     sy_ = size_t(vol.nx());
     sz_ = size_t(vol.nx() * vol.ny());
@@ -196,7 +257,7 @@ class CellTracer {
     const uint64_t* words = bits_.words();
     const int64_t cy = bits_.rowsPerSlab(), wpr = bits_.wordsPerRow();
     uint64_t tested = 0;
-    traverseCells(r, n_, words, cy, wpr, st.cells_visited, [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis, const int step[3], bool fin_valid) {
+    auto body = [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis, const int step[3], bool fin_valid) {
       ++tested;
       double cv[8];
       const size_t base = size_t(c[0]) + size_t(c[1]) * sy_ + size_t(c[2]) * sz_;
@@ -258,7 +319,13 @@ class CellTracer {
         if (hit(found[k])) return true;
       }
       return false;
-    });
+    };
+    if (traversal_ == Traversal::blocks) {
+      traverseBlocks(r, n_, bits_, st.blocks_visited, st.cells_visited, body);
+    } else {
+      const int64_t lo[3] = {0, 0, 0}, hi[3] = {n_[0] - 2, n_[1] - 2, n_[2] - 2};
+      traverseCells(r, lo, hi, words, cy, wpr, st.cells_visited, body);
+    }
     st.transverse_tested += tested;
   }
 
@@ -281,6 +348,7 @@ class CellTracer {
   const TransverseBits& bits_;
   const std::vector<double>& taus_;
   Intersection mode_;
+  Traversal traversal_;
   int64_t n_[3];
   size_t sy_, sz_;
   int64_t cell_[3] = {0, 0, 0};
@@ -427,7 +495,7 @@ DepthCue depthCue(const Camera& cam, const Vec3& lo, const Vec3& hi) {
 DsrStats& DsrStats::operator+=(const DsrStats& o) {
   rays += o.rays; rays_in_box += o.rays_in_box; cells_visited += o.cells_visited;
   transverse_tested += o.transverse_tested; face_values += o.face_values; intersections += o.intersections;
-  normals += o.normals; hit_pixels += o.hit_pixels;
+  normals += o.normals; hit_pixels += o.hit_pixels; blocks_visited += o.blocks_visited;
   return *this;
 }
 
@@ -462,6 +530,19 @@ TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>
     counts[size_t(k)] = cnt;
   });
   for (uint64_t c : counts) count_ += c;
+  bx_ = (cx_ + kBlock - 1) / kBlock;
+  by_ = (cy_ + kBlock - 1) / kBlock;
+  bz_ = (cz_ + kBlock - 1) / kBlock;
+  blocks_.assign(size_t(bx_ * by_ * bz_), 0);
+  for (int64_t k = 0; k < cz_; ++k)
+    for (int64_t j = 0; j < cy_; ++j) {
+      const uint64_t* row = &words_[size_t((k * cy_ + j) * wpr_)];
+      for (int64_t w = 0; w < wpr_; ++w)
+        for (uint64_t bitsw = row[w]; bitsw; bitsw &= bitsw - 1) {
+          const int64_t i = w * 64 + __builtin_ctzll(bitsw);
+          blocks_[size_t(((k / kBlock) * by_ + j / kBlock) * bx_ + i / kBlock)] = 1;
+        }
+    }
 }
 
 RenderResult render(const Volume<float>& vol, const Camera& cam, const DsrOptions& opt, DsrStats* stats) {
@@ -483,7 +564,7 @@ RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const 
   float* img = res.image.pixel(0, 0);
   float* geo = res.geometry.pixel(0, 0);
   DsrStats st = forTiles<DsrStats>(w, h, opt.tile, [&](int x0, int y0, int x1, int y1, DsrStats& ts) {
-    CellTracer tracer(vol, bits, taus, opt.intersection);
+    CellTracer tracer(vol, bits, taus, opt.intersection, opt.traversal);
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x) {
         const size_t pix = size_t(y) * size_t(w) + size_t(x);

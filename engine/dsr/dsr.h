@@ -79,10 +79,15 @@ struct DepthRange {
 DepthRange depthRange(const std::vector<Plane>& planes, const Ray& ray, double max_depth);
 
 enum class Intersection { linear, exact };
+/// plain: Amanatides–Woo over every cell (the thesis' choice); blocks: the octree option as a
+/// two-level hierarchy (empty 8³ blocks jumped in one step, the cell traversal restarted in each
+/// non-empty block) — the thesis found octree traversal slower; measured in bench_dsr.
+enum class Traversal { plain, blocks };
 
 struct DsrOptions {
   double threshold = 0;
   Intersection intersection = Intersection::linear;
+  Traversal traversal = Traversal::plain;
   Shading shading;
   std::vector<Plane> planes;   ///< cut planes applied while tracing (a full re-render with a cut)
   int tile = 16;
@@ -98,6 +103,7 @@ struct DsrStats {
   uint64_t intersections = 0;      ///< surface points found (kept or cut away)
   uint64_t normals = 0;            ///< surface normals computed (8 gradients each)
   uint64_t hit_pixels = 0;         ///< pixels showing a surface
+  uint64_t blocks_visited = 0;     ///< blocks traversed (Traversal::blocks)
   uint64_t transverse_cells = 0;   ///< set bits in the bit volume
   uint64_t bit_volume_bytes = 0;
   DsrStats& operator+=(const DsrStats& o);
@@ -119,14 +125,22 @@ class TransverseBits {
   }
   uint64_t count() const { return count_; }
   const uint64_t* words() const { return words_.data(); }
+  static constexpr int64_t kBlock = 8;  ///< cells per block edge of the coarse level
+  bool block(int64_t bi, int64_t bj, int64_t bk) const { return blocks_[size_t((bk * by_ + bj) * bx_ + bi)] != 0; }
+  int64_t blocksX() const { return bx_; }
+  int64_t blocksY() const { return by_; }
+  int64_t blocksZ() const { return bz_; }
   int64_t rowsPerSlab() const { return cy_; }      ///< cell rows per z slab (ny − 1)
   int64_t wordsPerRow() const { return wpr_; }
-  size_t bytes() const { return words_.size() * sizeof(uint64_t); }
+  size_t bytes() const { return words_.size() * sizeof(uint64_t); }  ///< the fine bit volume
+  size_t blockBytes() const { return blocks_.size(); }
 
  private:
   int64_t cx_ = 0, cy_ = 0, cz_ = 0, wpr_ = 0;
   std::vector<uint64_t> words_;
   uint64_t count_ = 0;
+  int64_t bx_ = 0, by_ = 0, bz_ = 0;
+  std::vector<uint8_t> blocks_;  ///< coarse level: a byte per block of kBlock³ cells, 1 = any transverse
 };
 
 /// @brief Direct surface rendering of `vol` (float copy of the data; dimensions >= 2) at

@@ -167,6 +167,9 @@ class DsrRenderStage : public Stage {
     i.params.push_back(thresholdParam());
     i.params.push_back(query(pEnum("intersection", "linear", {"linear", "exact"},
                                    "surface point: eq. 4.14 on the bilinear entry/exit values, or the exact cubic root")));
+    i.params.push_back(query(pEnum("traversal", "plain", {"plain", "blocks"},
+                                   "cell traversal: every cell (the thesis), or the octree option as a two-level hierarchy "
+                                   "(empty 8^3 blocks skipped in one step)")));
     for (auto& p : shadingParams()) i.params.push_back(p);
     i.params.push_back(planesParam());
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
@@ -183,7 +186,8 @@ class DsrRenderStage : public Stage {
                   {"normals", "surface normals computed (8 interpolated gradients each)"},
                   {"hit_pixels", "pixels showing the surface"},
                   {"transverse_cells", "cells set in the bit volume"},
-                  {"bit_volume_bytes", "size of the bit volume"}};
+                  {"bit_volume_bytes", "size of the bit volume"},
+                  {"blocks_visited", "8^3 blocks traversed (traversal: blocks)"}};
     return i;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
@@ -194,6 +198,7 @@ class DsrRenderStage : public Stage {
     dsr::DsrOptions o;
     o.threshold = p.getDouble("threshold");
     o.intersection = p.getString("intersection") == "exact" ? dsr::Intersection::exact : dsr::Intersection::linear;
+    o.traversal = p.getString("traversal") == "blocks" ? dsr::Traversal::blocks : dsr::Traversal::plain;
     o.shading = shadingOf(p);
     o.planes = planesOf(p.getDoubleList("planes"), v.lo, v.hi, "dsr.render");
     auto [bits, bits_ms] = fv.bitsFor(o.threshold);
@@ -212,6 +217,7 @@ class DsrRenderStage : public Stage {
     ctx.counter("hit_pixels", double(st.hit_pixels));
     ctx.counter("transverse_cells", double(st.transverse_cells));
     ctx.counter("bit_volume_bytes", double(st.bit_volume_bytes));
+    ctx.counter("blocks_visited", double(st.blocks_visited));
     outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(fv.vol), true));
   }
 };

@@ -16,8 +16,9 @@
 //          `intensity` only the stored intensity (4 B/px); both reuse their frame.
 //   DepthBuffers        scan-converting the plane set into Dnear / Dfar (eq. 4.15), one thread.
 //   CastBuffer/threads:N   every ray to its exit, all intersections stored.
-//   Dsr/{linear,exact}/threads:N  one frame of dsr.render (bit volume prebuilt: it does not
-//          depend on the view); DsrBits/threads:N the bit volume alone.
+//   Dsr/{linear,exact,blocks}/threads:N  one frame of dsr.render (bit volume prebuilt: it does not
+//          depend on the view; blocks = linear rule with the two-level "octree" traversal);
+//          DsrBits/threads:N the bit volume alone (both levels).
 //   Embree/threads:N    one frame of Embree ray casting of the marching-cubes mesh at the same
 //          threshold (BVH prebuilt), Phong headlight; MarchingCubes/threads:N the extraction and
 //          EmbreeBuild/threads:N the BVH build: extraction + BVH + one frame is Embree's first frame.
@@ -128,19 +129,22 @@ void BM_CastBuffer(benchmark::State& st) {
 }
 BENCHMARK(BM_CastBuffer)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_Dsr(benchmark::State& st, dsr::Intersection mode) {
+void BM_Dsr(benchmark::State& st, dsr::Intersection mode, dsr::Traversal trav = dsr::Traversal::plain) {
   if (!ready(st)) return;
   Scene& s = scene();
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(st.range(0)));
   dsr::DsrOptions o;
   o.threshold = kTau;
   o.intersection = mode;
+  o.traversal = trav;
   dsr::DsrStats ds;
   for (auto _ : st) benchmark::DoNotOptimize(dsr::render(s.vol, *s.bits, s.cam, o, &ds));
   st.counters["cells"] = double(ds.cells_visited);
   st.counters["hits"] = double(ds.hit_pixels);
+  st.counters["blocks"] = double(ds.blocks_visited);
 }
 BENCHMARK_CAPTURE(BM_Dsr, linear, dsr::Intersection::linear)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Dsr, blocks, dsr::Intersection::linear, dsr::Traversal::blocks)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Dsr, exact, dsr::Intersection::exact)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DsrBits(benchmark::State& st) {

@@ -301,3 +301,24 @@ TEST(CutBuffer, SeveralThresholdsAreStoredInDepthOrder) {
   }
   EXPECT_GT(both, 20u);
 }
+
+TEST(DsrRender, BlockTraversalFindsTheSameSurfaceWithFewerCells) {
+  const Volume<float> v = sphereVolume(64, 14, {1, 1, 1.5});
+  for (Vec3 view : {Vec3{0, 0, 0}, Vec3{30, 40, 10}}) {
+    const Camera cam = Camera::fromAngles(view, v.worldMin(), v.worldMax(), 64, 64);
+    DsrOptions o;
+    o.threshold = 0;
+    DsrStats sp, sb;
+    const RenderResult a = render(v, cam, o, &sp);
+    o.traversal = Traversal::blocks;
+    const RenderResult b = render(v, cam, o, &sb);
+    EXPECT_EQ(sp.hit_pixels, sb.hit_pixels);
+    EXPECT_LT(sb.cells_visited, sp.cells_visited / 2);
+    EXPECT_GT(sb.blocks_visited, 0u);
+    for (int y = 0; y < 64; ++y)
+      for (int x = 0; x < 64; ++x) {
+        ASSERT_EQ(a.image.pixel(x, y)[3], b.image.pixel(x, y)[3]);
+        if (a.image.pixel(x, y)[3] > 0) EXPECT_NEAR(a.image.depth(x, y), b.image.depth(x, y), 1e-4);
+      }
+  }
+}
