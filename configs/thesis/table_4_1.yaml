@@ -56,7 +56,26 @@ tables:
     unit: s
     scale: 0.001
     notes: |
-      (pending)
+      Times: the thesis used a DEC Alpha 3000/400 (1993); ours are medians of 3 runs on two shared
+      cores of a 2020s Xeon, so only ratios within a column mean anything. Our cast image is one
+      dsr.render (linear rule, the transverse-cell bit volume built once per threshold and reported
+      separately as dsr.bits_ms); cast buffer traces every ray to its exit. Extract image is measured
+      inside the stage including the allocation of a fresh RGBA + Z float image (20 bytes a pixel);
+      the depth buffers (eq. 4.15) are reported separately (cut.depth_buffers_ms). See
+      experiments/bench/RESULTS_dsr.md for extraction into a reused frame at 512 x 512.
+      
+      Buffer size: ours stores 16 bytes per intersection (depth, intensity, a 3 x 16-bit normal so
+      lights can move, and the surface index) plus a 4-byte offset per pixel; the "thesis layout" row
+      is the same intersections counted as in Figure 4.14 (k per pixel, depth and intensity per
+      intersection, 4 bytes each). On CThead at tau = 400 that gives 2.20 MB against the published
+      2.13 MB, so our ray set and threshold see about the same surface. MNI152 (a skull-stripped,
+      averaged brain template) is a simpler surface than the UNC MRbrain scan, hence a smaller buffer
+      and mesh. Mesh bytes are our in-memory mesh (float positions and normals, 32-bit indices).
+      
+      Plane sets (the thesis does not give them): CThead and MNI152 cut away the face side of a
+      coronal plane at several depths (and an oblique plane; for CThead also a second plane); hydrogen
+      keeps bands between pairs of parallel planes (Figure 4.15(c)). Every point re-renders with the
+      same planes (dsrcut) and the extraction is pixel-identical (re-render max diff 0, asserted in CI).
     rows:
       - {label: "CThead · cast image", where: {dataset: ct12, cut.planes: "[0, -1, 0, 0.05]"}, column: dsr.render_ms, published: 21.35}
       - {label: "CThead · cast buffer", where: {dataset: ct12, cut.planes: "[0, -1, 0, 0.05]"}, column: cut.cast_buffer_ms, published: 43.5}

@@ -74,7 +74,7 @@ warmups: 1
 
 outputs:
   meshes: false
-  images: true
+  images: false    # the images of these methods: configs/thesis/shading_4_7.yaml
   chart:
     - {{name: chart, x: [{xd}], y: [{yd}], labels: [{named}], logx: true, logy: true,
        title: "Render time (ms) against mean depth error (voxels), every field and view"}}

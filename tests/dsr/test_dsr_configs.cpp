@@ -84,3 +84,21 @@ TEST(CutConfigs, Table41ExtractionEqualsReRenderAndBufferIsAsReported) {
     EXPECT_GT(num(t, i, "mc.mesh_bytes"), 0);
   }
 }
+
+TEST(ShadeConfigs, Figures47To412RenderEveryMethodAndDsrIsBestOnTheSphere) {
+  if (!std::filesystem::is_directory(std::string(VOXLAB_SHARED_DATA) + "/volumes/cthead"))
+    GTEST_SKIP() << "../shared/data/volumes not found: skipping Figures 4.7-4.12 (CThead, hydrogen)";
+  const auto t = runQuick("configs/thesis/shading_4_7.yaml", "shading_4_7");
+  ASSERT_EQ(t.rows.size(), 3u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const std::string ds = t.cell(i, "dataset");
+    SCOPED_TRACE(ds);
+    ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+    for (const char* m : {"depth", "grad", "g6", "g26", "dsr"}) EXPECT_GT(num(t, i, std::string(m) + ".hit_pixels"), 0) << m;
+    if (ds != "sphere") continue;
+    for (const char* m : {"grad", "g6", "g26"}) {
+      EXPECT_LT(num(t, i, "err_dsr.normal_mean_deg"), num(t, i, std::string("err_") + m + ".normal_mean_deg")) << m;
+      EXPECT_LT(num(t, i, "err_dsr.depth_mean_voxels"), num(t, i, std::string("err_") + m + ".depth_mean_voxels")) << m;
+    }
+  }
+}

@@ -1,0 +1,14 @@
+# speed vs accuracy: dsr.render_ms against several columns
+set title "Render time (ms) against mean normal error (degrees), every field and view — speed vs accuracy" noenhanced
+set xlabel "time, ms (per series) (log)" noenhanced
+set ylabel "error (log)" noenhanced
+set logscale x
+set logscale y
+set grid
+set key outside right top noenhanced
+set terminal pngcairo size 1000,640 noenhanced
+set output 'chart_normals.png'
+plot "chart_normals.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "DSR linear (eq. 4.14)", "chart_normals.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "DSR exact (cubic root)", "chart_normals.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "Z-gradient central (§4.3.3)", "chart_normals.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "Z-gradient forward", "chart_normals.dat" index 4 using 1:2 with points pt 7 ps 1.2 title "Z-gradient backward", "chart_normals.dat" index 5 using 1:2 with points pt 7 ps 1.2 title "constant / face (§4.3.4)", "chart_normals.dat" index 6 using 1:2 with points pt 7 ps 1.2 title "grey-level 6 (eq. 4.11)", "chart_normals.dat" index 7 using 1:2 with points pt 7 ps 1.2 title "grey-level 26 (eq. 4.12)", "chart_normals.dat" index 8 using 1:2 with points pt 7 ps 1.2 title "adaptive grey-level (§4.3.6)", "chart_normals.dat" index 9 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
+set terminal svg size 1000,640 noenhanced
+set output 'chart_normals.svg'
+plot "chart_normals.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "DSR linear (eq. 4.14)", "chart_normals.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "DSR exact (cubic root)", "chart_normals.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "Z-gradient central (§4.3.3)", "chart_normals.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "Z-gradient forward", "chart_normals.dat" index 4 using 1:2 with points pt 7 ps 1.2 title "Z-gradient backward", "chart_normals.dat" index 5 using 1:2 with points pt 7 ps 1.2 title "constant / face (§4.3.4)", "chart_normals.dat" index 6 using 1:2 with points pt 7 ps 1.2 title "grey-level 6 (eq. 4.11)", "chart_normals.dat" index 7 using 1:2 with points pt 7 ps 1.2 title "grey-level 26 (eq. 4.12)", "chart_normals.dat" index 8 using 1:2 with points pt 7 ps 1.2 title "adaptive grey-level (§4.3.6)", "chart_normals.dat" index 9 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
