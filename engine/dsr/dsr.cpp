@@ -492,10 +492,25 @@ DepthCue depthCue(const Camera& cam, const Vec3& lo, const Vec3& hi) {
   return {mn, mx - mn};
 }
 
+Vec3 colourMap(ColourMap m, double t) {
+  t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0);
+  if (m == ColourMap::grey) return {t, t, t};
+  const double h = (1 - t) * 240.0 / 60.0;  // hue sector, blue (240°) to red (0°)
+  const int i = std::min(int(h), 3);
+  const double f = h - i;
+  switch (i) {
+    case 0: return {1, f, 0};       // red -> yellow
+    case 1: return {1 - f, 1, 0};   // yellow -> green
+    case 2: return {0, 1, f};       // green -> cyan
+    default: return {0, 1 - f, 1};  // cyan -> blue
+  }
+}
+
 DsrStats& DsrStats::operator+=(const DsrStats& o) {
   rays += o.rays; rays_in_box += o.rays_in_box; cells_visited += o.cells_visited;
   transverse_tested += o.transverse_tested; face_values += o.face_values; intersections += o.intersections;
   normals += o.normals; hit_pixels += o.hit_pixels; blocks_visited += o.blocks_visited;
+  reflected_rays += o.reflected_rays; texture_samples += o.texture_samples;
   return *this;
 }
 
@@ -563,6 +578,63 @@ RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const 
   if (!opt.planes.empty()) ranges = depthBuffers(cam, opt.planes, zmax);
   float* img = res.image.pixel(0, 0);
   float* geo = res.geometry.pixel(0, 0);
+  const double tex_span = opt.texture_hi - opt.texture_lo;
+  auto surfaceColour = [&](const Vec3& p_world, DsrStats& ts) {
+    if (!opt.texture) return opt.shading.colour;
+    ++ts.texture_samples;
+    const double t = tex_span != 0 ? (opt.texture->sampleWorld(p_world) - opt.texture_lo) / tex_span : 0.0;
+    return cmul(colourMap(opt.colour_map, t), opt.shading.colour);
+  };
+  const Vec3 blo = vol.worldMin(), bhi = vol.worldMax();
+  // A ray that leaves the box through a mirrored face is reflected back into it (§4.4.3).
+  auto reflect = [&](const Ray& primary, const IRay& ir0, CellTracer& tracer, DsrStats& ts, float* px) {
+    Ray r = primary;
+    IRay ir = ir0;
+    Vec3 acc{0, 0, 0}, weight{1, 1, 1};
+    bool any = false;
+    for (int b = 0; b < opt.mirror_bounces; ++b) {
+      // exit face: the slab that ends the clipped segment
+      int axis = -1;
+      double best = kInf;
+      for (int a = 0; a < 3; ++a) {
+        if (r.dir[a] == 0) continue;
+        const double te = ((r.dir[a] > 0 ? bhi[a] : blo[a]) - r.origin[a]) / r.dir[a];
+        if (te < best) { best = te; axis = a; }
+      }
+      if (axis < 0) break;
+      const int side = r.dir[axis] > 0 ? 1 : -1;
+      const Mirror* m = nullptr;
+      for (const Mirror& mm : opt.mirrors)
+        if (mm.axis == axis && mm.side == side) m = &mm;
+      if (!m) break;
+      any = true;
+      const double te = ir.t1;
+      Vec3 p = r.origin + r.dir * te;
+      p[axis] = side > 0 ? bhi[axis] : blo[axis];
+      const double base = std::clamp(opt.shading.light.Ia * opt.shading.light.ka, 0.0, 1.0);
+      acc += cmul(weight, m->colour) * ((1 - m->reflectivity) * base);
+      weight = cmul(weight, m->colour) * m->reflectivity;
+      Vec3 d = r.dir;
+      d[axis] = -d[axis];
+      r = Ray{p, d, 0, kInf};
+      ir = toIndex(vol, r, 0, 0);
+      ++ts.reflected_rays;
+      if (!(ir.t0 <= ir.t1)) break;
+      bool hit = false;
+      tracer.trace(ir, ts, [&](const Crossing& c) {
+        const Vec3 N = tracer.normal(c);
+        ++ts.normals;
+        // depth-cued by the distance behind the mirror (a mirror shows what lies before it)
+        const float I = shadeIntensity(opt.shading, N, -r.dir, c.t, cue.span);
+        acc += cmul(weight, surfaceColour(r.origin + r.dir * c.t, ts)) * double(I);
+        hit = true;
+        return true;
+      });
+      if (hit) break;
+    }
+    if (!any) return;
+    px[0] = float(acc.x); px[1] = float(acc.y); px[2] = float(acc.z); px[3] = 1.0f;
+  };
   DsrStats st = forTiles<DsrStats>(w, h, opt.tile, [&](int x0, int y0, int x1, int y1, DsrStats& ts) {
     CellTracer tracer(vol, bits, taus, opt.intersection, opt.traversal);
     for (int y = y0; y < y1; ++y)
@@ -579,6 +651,7 @@ RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const 
         ++ts.rays_in_box;
         const DepthRange range = ranges.empty() ? DepthRange{0, float(zmax)} : ranges[pix];
         const bool cut = !ranges.empty();
+        bool hit = false;
         tracer.trace(ir, ts, [&](const Crossing& c) {
           const float depth = float(c.t);
           if (cut) {
@@ -588,11 +661,13 @@ RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const 
           const Vec3 N = tracer.normal(c);
           ++ts.normals;
           const float I = shadeIntensity(opt.shading, N, -ray.dir, double(depth) - cue.front, cue.span);
-          writeHit(px, I, opt.shading.colour, depth);
+          writeHit(px, I, surfaceColour(ray.origin + ray.dir * c.t, ts), depth);
           writeGeometry(gx, N, depth);
           ++ts.hit_pixels;
+          hit = true;
           return true;
         });
+        if (!hit && !opt.mirrors.empty()) reflect(ray, ir, tracer, ts, px);
       }
   });
   st.transverse_cells = bits.count();

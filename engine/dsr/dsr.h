@@ -84,12 +84,34 @@ enum class Intersection { linear, exact };
 /// non-empty block) — the thesis found octree traversal slower; measured in bench_dsr.
 enum class Traversal { plain, blocks };
 
+/// @brief A partial mirror on one face of the volume's box (§4.4.3, the images of page 91): a
+/// ray leaving the box through it is reflected back into the volume. The pixel becomes
+/// colour × ((1 − reflectivity)·Ia·ka + reflectivity × what the reflected ray sees, depth-cued by
+/// its distance from the mirror); mirrors only show where the primary ray misses the surface.
+struct Mirror {
+  int axis = 2;   ///< 0, 1, 2 = x, y, z
+  int side = -1;  ///< −1: the face at the low end of the axis, +1: the high end
+  Vec3 colour{1, 1, 1};
+  double reflectivity = 0.7;
+};
+
+enum class ColourMap { grey, rainbow };
+/// @brief Colour of t in [0, 1] (clamped): grey, or rainbow (HSV hue 240° → 0°, blue to red).
+Vec3 colourMap(ColourMap m, double t);
+
 struct DsrOptions {
   double threshold = 0;
   Intersection intersection = Intersection::linear;
   Traversal traversal = Traversal::plain;
   Shading shading;
   std::vector<Plane> planes;   ///< cut planes applied while tracing (a full re-render with a cut)
+  std::vector<Mirror> mirrors; ///< partial mirrors on the box faces
+  int mirror_bounces = 2;      ///< reflections followed per pixel
+  /// Texture mapping (§4.4.3): a second volume sampled (trilinearly, world coordinates) at the
+  /// surface point, mapped through colour_map over [texture_lo, texture_hi], replaces the colour.
+  const Volume<float>* texture = nullptr;
+  double texture_lo = 0, texture_hi = 1;
+  ColourMap colour_map = ColourMap::rainbow;
   int tile = 16;
 };
 
@@ -104,6 +126,8 @@ struct DsrStats {
   uint64_t normals = 0;            ///< surface normals computed (8 gradients each)
   uint64_t hit_pixels = 0;         ///< pixels showing a surface
   uint64_t blocks_visited = 0;     ///< blocks traversed (Traversal::blocks)
+  uint64_t reflected_rays = 0;     ///< rays reflected by mirrors
+  uint64_t texture_samples = 0;    ///< texture values sampled
   uint64_t transverse_cells = 0;   ///< set bits in the bit volume
   uint64_t bit_volume_bytes = 0;
   DsrStats& operator+=(const DsrStats& o);

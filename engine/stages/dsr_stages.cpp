@@ -172,7 +172,15 @@ class DsrRenderStage : public Stage {
                                    "(empty 8^3 blocks skipped in one step)")));
     for (auto& p : shadingParams()) i.params.push_back(p);
     i.params.push_back(planesParam());
-    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
+    i.params.push_back(query(pStringList("mirrors", {}, "partial mirrors on box faces (§4.4.3): any of -x +x -y +y -z +z")));
+    i.params.push_back(query(pDoubleList("mirror_colours", {}, "", "mirror colours, 3 per mirror (default white)")));
+    i.params.push_back(query(pDouble("reflectivity", 0.7, 0, 1, "", "mirror reflectivity")));
+    i.params.push_back(query(pInt("mirror_bounces", 2, 1, 16, "", "reflections followed per pixel")));
+    i.params.push_back(query(pBool("texture", false, "map the `texture` input's values onto the surface through colour_map (§4.4.3)")));
+    i.params.push_back(query(pDoubleList("texture_range", {}, "data units", "texture values mapped to 0 and 1 (empty: the texture's range)")));
+    i.params.push_back(query(pEnum("colour_map", "rainbow", {"rainbow", "grey"}, "texture colour map (rainbow: blue to red)")));
+    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"},
+                {"texture", DataKind::Volume, true, "second volume for texture: true (same world frame); connect it explicitly"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB), hit (A), depth (Z), with the view as attributes"},
                  {"image", DataKind::Image, false, "shaded RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading (bit volume excluded)"},
@@ -187,7 +195,9 @@ class DsrRenderStage : public Stage {
                   {"hit_pixels", "pixels showing the surface"},
                   {"transverse_cells", "cells set in the bit volume"},
                   {"bit_volume_bytes", "size of the bit volume"},
-                  {"blocks_visited", "8^3 blocks traversed (traversal: blocks)"}};
+                  {"blocks_visited", "8^3 blocks traversed (traversal: blocks)"},
+                  {"reflected_rays", "rays reflected by mirrors"},
+                  {"texture_samples", "texture values sampled"}};
     return i;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
@@ -201,6 +211,33 @@ class DsrRenderStage : public Stage {
     o.traversal = p.getString("traversal") == "blocks" ? dsr::Traversal::blocks : dsr::Traversal::plain;
     o.shading = shadingOf(p);
     o.planes = planesOf(p.getDoubleList("planes"), v.lo, v.hi, "dsr.render");
+    const auto faces = p.getStringList("mirrors");
+    const auto mcol = p.getDoubleList("mirror_colours");
+    if (mcol.size() % 3 || mcol.size() / 3 > faces.size())
+      throw InputError("dsr.render: mirror_colours needs 3 numbers per mirror (" + std::to_string(faces.size()) + " mirrors)");
+    for (size_t k = 0; k < faces.size(); ++k) {
+      const std::string& f = faces[k];
+      if (f.size() != 2 || (f[0] != '-' && f[0] != '+') || f[1] < 'x' || f[1] > 'z')
+        throw InputError("dsr.render: mirror '" + f + "' is not one of -x +x -y +y -z +z");
+      dsr::Mirror m;
+      m.axis = f[1] - 'x';
+      m.side = f[0] == '+' ? 1 : -1;
+      if (3 * k + 2 < mcol.size()) m.colour = {mcol[3 * k], mcol[3 * k + 1], mcol[3 * k + 2]};
+      m.reflectivity = p.getDouble("reflectivity");
+      o.mirrors.push_back(m);
+    }
+    o.mirror_bounces = int(p.getInt("mirror_bounces"));
+    Volume<float> tex;
+    if (p.getBool("texture")) {
+      if (!ctx.hasInput("texture")) throw InputError("dsr.render: texture: true needs a texture input volume");
+      tex = toFloat(ctx.volume("texture"));
+      const auto range = p.getDoubleList("texture_range");
+      if (!range.empty() && range.size() != 2) throw InputError("dsr.render: texture_range needs two numbers (lo, hi)");
+      if (range.size() == 2) { o.texture_lo = range[0]; o.texture_hi = range[1]; }
+      else { auto mm = tex.range(); o.texture_lo = mm.first; o.texture_hi = mm.second; }
+      o.texture = &tex;
+      o.colour_map = p.getString("colour_map") == "grey" ? dsr::ColourMap::grey : dsr::ColourMap::rainbow;
+    }
     auto [bits, bits_ms] = fv.bitsFor(o.threshold);
     dsr::DsrStats st;
     Timer t;
@@ -218,6 +255,8 @@ class DsrRenderStage : public Stage {
     ctx.counter("transverse_cells", double(st.transverse_cells));
     ctx.counter("bit_volume_bytes", double(st.bit_volume_bytes));
     ctx.counter("blocks_visited", double(st.blocks_visited));
+    ctx.counter("reflected_rays", double(st.reflected_rays));
+    ctx.counter("texture_samples", double(st.texture_samples));
     outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(fv.vol), true));
   }
 };

@@ -322,3 +322,57 @@ TEST(DsrRender, BlockTraversalFindsTheSameSurfaceWithFewerCells) {
       }
   }
 }
+
+TEST(DsrRender, MirrorsReflectTheSurfaceBackIntoView) {
+  // A small sphere near the -z face... the viewer looks along -z; a mirror on the far face (-z)
+  // and one on +x. Pixels that miss the sphere but see its reflection light up; no mirror: black.
+  const Volume<float> v = sphereVolume(40, 8);
+  const Camera cam = Camera::fromAngles({20, 30, 0}, v.worldMin(), v.worldMax(), 48, 48);
+  DsrOptions o;
+  o.threshold = 0;
+  DsrStats s0, s1;
+  const RenderResult plain = render(v, cam, o, &s0);
+  o.mirrors = {Mirror{2, -1, {0.5, 0.7, 1}, 0.8}, Mirror{0, 1, {1, 1, 1}, 0.8}};
+  const RenderResult mir = render(v, cam, o, &s1);
+  EXPECT_GT(s1.reflected_rays, 0u);
+  EXPECT_EQ(s0.hit_pixels, s1.hit_pixels);  // the surface itself is unchanged
+  int brighter = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) {
+      if (plain.image.pixel(x, y)[3] > 0) {
+        EXPECT_EQ(plain.image.pixel(x, y)[0], mir.image.pixel(x, y)[0]);
+        continue;
+      }
+      if (mir.image.pixel(x, y)[2] > 0.1f) ++brighter;  // reflected surface (blue-tinted mirror)
+      EXPECT_EQ(mir.geometry.pixel(x, y)[3], 0.0f);     // mirrors are no surface hits
+    }
+  EXPECT_GT(brighter, 20);
+}
+
+TEST(DsrRender, TextureColoursTheSurfaceByASecondVolume) {
+  const Volume<float> v = sphereVolume(32, 10);
+  Volume<float> tex(32, 32, 32);
+  for (int k = 0; k < 32; ++k)
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) tex.at(i, j, k) = float(i);
+  const Camera cam = Camera::fromAngles({0, 0, 0}, v.worldMin(), v.worldMax(), 32, 32);
+  DsrOptions o;
+  o.threshold = 0;
+  o.texture = &tex;
+  o.texture_lo = 0;
+  o.texture_hi = 31;
+  DsrStats st;
+  const RenderResult r = render(v, cam, o, &st);
+  EXPECT_EQ(st.texture_samples, st.hit_pixels);
+  // left (low x) blue, right (high x) red
+  const float* l = r.image.pixel(12, 16);
+  const float* rr = r.image.pixel(20, 16);
+  ASSERT_GT(l[3], 0);
+  ASSERT_GT(rr[3], 0);
+  EXPECT_GT(l[2], l[0]);
+  EXPECT_GT(rr[0], rr[2]);
+  const Vec3 mid = colourMap(ColourMap::rainbow, 0.5);
+  EXPECT_NEAR(mid.y, 1.0, 1e-12);
+  EXPECT_EQ(colourMap(ColourMap::rainbow, 0), (Vec3{0, 0, 1}));
+  EXPECT_EQ(colourMap(ColourMap::rainbow, 1), (Vec3{1, 0, 0}));
+}

@@ -102,3 +102,19 @@ TEST(ShadeConfigs, Figures47To412RenderEveryMethodAndDsrIsBestOnTheSphere) {
     }
   }
 }
+
+TEST(DsrConfigs, GalleryMirrorsAndTextureAndAnimationFrames) {
+  if (!std::filesystem::is_directory(std::string(VOXLAB_SHARED_DATA) + "/volumes"))
+    GTEST_SKIP() << "../shared/data/volumes not found: skipping the gallery (hydrogen)";
+  const auto g = runQuick("configs/thesis/dsr_gallery.yaml", "dsr_gallery");
+  ASSERT_EQ(g.rows.size(), 2u);
+  for (size_t i = 0; i < g.rows.size(); ++i) {
+    ASSERT_EQ(g.cell(i, "status"), "ok") << g.cell(i, "message");
+    EXPECT_GT(num(g, i, "mirrors.reflected_rays"), 0);
+    EXPECT_EQ(num(g, i, "texture.texture_samples"), num(g, i, "texture.hit_pixels"));
+  }
+  const auto a = runQuick("configs/thesis/dsr_animation.yaml", "dsr_animation");
+  ASSERT_EQ(a.rows.size(), 21u);
+  for (size_t i = 0; i < a.rows.size(); ++i) EXPECT_EQ(a.cell(i, "status"), "ok");
+  EXPECT_GT(num(a, 12, "dsr.hit_pixels"), num(a, 20, "dsr.hit_pixels"));  // frame 12 (tau 10) covers more than frame 20 (tau 250)
+}
