@@ -847,26 +847,53 @@ VoxelHit firstVoxel(const Volume<float>& vol, const IRay& r, double tau, uint64_
     else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(c[a]) - 0.5 - r.o[a]) / r.d[a]; tdelta[a] = -1 / r.d[a]; }
     else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
   }
+  // register-resident stepping, as traverseCells
+  int64_t i = c[0], j = c[1], k = c[2];
+  const int64_t si = step[0], sj = step[1], sk = step[2];
+  double tx = tmax[0], ty = tmax[1], tz = tmax[2];
+  const double dx = tdelta[0], dy = tdelta[1], dz = tdelta[2];
+  const int64_t djs = int64_t(sy) * sj, dks = int64_t(sz) * sk;
+  int64_t q = i + j * int64_t(sy) + k * int64_t(sz);
+  const float ftau = float(tau);
+  const bool exact_tau = double(ftau) == tau;
   double t_in = r.t0;
   int entry = r.entry_axis;
+  uint64_t count = 0;
   for (;;) {
-    ++visited;
-    if (double(d[size_t(c[0]) + size_t(c[1]) * sy + size_t(c[2]) * sz]) > tau) {
+    ++count;
+    const float v = d[size_t(q)];
+    if (exact_tau ? v > ftau : double(v) > tau) {
       hit.hit = true;
       hit.t = t_in;
-      for (int a = 0; a < 3; ++a) hit.v[a] = c[a];
+      hit.v[0] = i; hit.v[1] = j; hit.v[2] = k;
       hit.face = entry;
       hit.face_dir = entry >= 0 ? step[entry] : 0;
-      return hit;
+      break;
     }
-    const int ax = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
-    if (tmax[ax] >= r.t1) return hit;
-    c[ax] += step[ax];
-    if (c[ax] < 0 || c[ax] >= n[ax]) return hit;
-    t_in = tmax[ax];
-    tmax[ax] += tdelta[ax];
+    const int ax = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+    const double tnext = ax == 0 ? tx : (ax == 1 ? ty : tz);
+    if (tnext >= r.t1) break;
+    t_in = tnext;
     entry = ax;
+    if (ax == 0) {
+      i += si;
+      if (i < 0 || i >= n[0]) break;
+      q += si;
+      tx += dx;
+    } else if (ax == 1) {
+      j += sj;
+      if (j < 0 || j >= n[1]) break;
+      q += djs;
+      ty += dy;
+    } else {
+      k += sk;
+      if (k < 0 || k >= n[2]) break;
+      q += dks;
+      tz += dz;
+    }
   }
+  visited += count;
+  return hit;
 }
 
 /// Tuy & Tuy: samples every `step` voxels (index-space length), nearest voxel.
