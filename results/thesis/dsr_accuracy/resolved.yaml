@@ -56,6 +56,13 @@ steps:
       shininess: 20
       colour: [1, 1, 1]
       planes: []
+      mirrors: []
+      mirror_colours: []
+      reflectivity: 0.7
+      mirror_bounces: 2
+      texture: false
+      texture_range: []
+      colour_map: rainbow
   - stage: metric.surface_image
     label: err_dsr
     params:
@@ -84,6 +91,13 @@ steps:
       shininess: 20
       colour: [1, 1, 1]
       planes: []
+      mirrors: []
+      mirror_colours: []
+      reflectivity: 0.7
+      mirror_bounces: 2
+      texture: false
+      texture_range: []
+      colour_map: rainbow
   - stage: metric.surface_image
     label: err_dsrx
     params:
@@ -466,10 +480,10 @@ outputs:
       logy: true
       lines: false
 run:
-  git_revision: 8303c1f8ac6d-dirty
+  git_revision: cc75c10a96d7-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/dsr_accuracy.yaml
-  config_key: 5e6da5e68cabf43b
+  config_key: befb600d5492589f
   quick: false

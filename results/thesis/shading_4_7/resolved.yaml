@@ -166,6 +166,13 @@ steps:
       shininess: 20
       colour: [1, 1, 1]
       planes: []
+      mirrors: []
+      mirror_colours: []
+      reflectivity: 0.7
+      mirror_bounces: 2
+      texture: false
+      texture_range: []
+      colour_map: rainbow
   - stage: metric.surface_image
     label: err_dsr
     params:
@@ -198,10 +205,10 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 8303c1f8ac6d-dirty
+  git_revision: cc75c10a96d7-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/shading_4_7.yaml
-  config_key: 4a29b0d5bd80bcf1
+  config_key: 43b9f8d7652bd7bc
   quick: false
