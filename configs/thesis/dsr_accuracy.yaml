@@ -95,8 +95,9 @@ tables:
       the reconstruction error of the trilinear interpolant, so their means agree to 1 % (the linear
       rule's chord error sometimes cancels part of it). The table `dsr_rule` isolates the rule: against
       the exact roots of the trilinear interpolant itself (truth: trilinear, marching step 0.02 voxel),
-      the exact rule is at float precision (2e-6 voxel) while eq. 4.14 errs by up to 0.08-0.2 voxel on
-      oblique rays (zero on axis-aligned rays, where the interpolant is linear along the ray), and on
+      the exact rule is at float precision (2e-6 voxel; on Marschner-Lobb one pixel where the 0.02-voxel
+      march of the reference misses a thin crossing the exact rule finds raises the mean to 0.002 and
+      the max to 9 voxels) while eq. 4.14 errs by up to 0.08-0.2 voxel on oblique rays (zero on axis-aligned rays, where the interpolant is linear along the ray), and on
       Marschner-Lobb the linear rule misses crossings (holes) whose entry and exit values are on the
       same side of tau; the exact rule finds them. CI asserts (quick variant, 64 x 64): DSR's mean depth
       error on the sphere < 0.05 voxel and max < 0.25 voxel, mean normal error < 0.1 degree, below every

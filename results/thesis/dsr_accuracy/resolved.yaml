@@ -480,7 +480,7 @@ outputs:
       logy: true
       lines: false
 run:
-  git_revision: cc75c10a96d7-dirty
+  git_revision: 298c4cdc5625-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2

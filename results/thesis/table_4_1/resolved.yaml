@@ -55,6 +55,13 @@ steps:
       shininess: 20
       colour: [1, 1, 1]
       planes: []
+      mirrors: []
+      mirror_colours: []
+      reflectivity: 0.7
+      mirror_bounces: 2
+      texture: false
+      texture_range: []
+      colour_map: rainbow
   - stage: cut.planes
     label: cut
     params:
@@ -95,6 +102,13 @@ steps:
       shininess: 20
       colour: [1, 1, 1]
       planes: []
+      mirrors: []
+      mirror_colours: []
+      reflectivity: 0.7
+      mirror_bounces: 2
+      texture: false
+      texture_range: []
+      colour_map: rainbow
   - stage: metric.image
     label: same
     params:
@@ -131,10 +145,10 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 8303c1f8ac6d-dirty
+  git_revision: 298c4cdc5625-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/table_4_1.yaml
-  config_key: ae8b18c3588cc4cc
+  config_key: ddeedd8e4c6dde0e
   quick: false
