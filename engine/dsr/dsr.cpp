@@ -412,6 +412,26 @@ float shadeIntensity(const Shading& s, const Vec3& N, const Vec3& V, double z0, 
   return float(I);
 }
 
+float shadeIntensityLight(const Shading& s, const Vec3& N0, const Vec3& V, const Vec3& L, double z0, double zmax) {
+  const volren::Lighting& l = s.light;
+  double I;
+  if (N0 == Vec3{0, 0, 0}) {
+    I = l.Ia * l.ka + l.Ip * l.kd;
+  } else {
+    const Vec3 N = dot(N0, V) < 0 ? -N0 : N0;
+    const double ct = std::max(0.0, dot(N, L));
+    const Vec3 R = N * (2 * dot(N, L)) - L;
+    const double ca = ct > 0 ? std::max(0.0, dot(R, V)) : 0.0;
+    I = l.Ia * l.ka + l.Ip * (l.kd * ct + l.ks * std::pow(ca, l.n));
+  }
+  I = std::clamp(I, 0.0, 1.0);
+  if (s.depth_cue && zmax > 0) {
+    const double s0 = std::clamp((zmax - z0) / zmax, 0.0, 1.0);
+    I = s0 * I + (1 - s0) * s.Idc;
+  }
+  return float(I);
+}
+
 namespace {
 struct DRange {
   double near, far;
@@ -723,6 +743,9 @@ IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const
   buf.width = w;
   buf.height = h;
   buf.thresholds = opt.thresholds;
+  buf.shading = opt.shading;
+  buf.cue_front = cue.front;
+  buf.cue_span = cue.span;
   buf.offsets.assign(size_t(w) * size_t(h) + 1, 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -796,6 +819,30 @@ void extractInto(const IntersectionBuffer& buf, const std::vector<DepthRange>* n
   extractLoop(buf, near_far, stats,
               [&](size_t p, const BufferEntry& x) {
                 writeHit(o + 5 * p, x.intensity, x.surface < colours.size() ? colours[x.surface] : white, x.depth);
+              },
+              [&](size_t p) { writeMiss(o + 5 * p); });
+}
+
+void extractRelit(const IntersectionBuffer& buf, const Camera& cam, const std::vector<DepthRange>* near_far,
+                  const std::vector<Vec3>& colours, const Vec3& light, Image& out, ExtractStats* stats) {
+  if (out.width() != buf.width || out.height() != buf.height || !out.hasDepth() || cam.width() != buf.width ||
+      cam.height() != buf.height)
+    throw InputError("extractRelit: the image and camera must match the buffer's size (image with depth)");
+  if (near_far && near_far->size() != size_t(buf.width) * size_t(buf.height))
+    throw InputError("extractRelit: depth buffers of the wrong size");
+  const Vec3 L = normalize(light);
+  if (L == Vec3{0, 0, 0}) throw InputError("extractRelit: the light direction is zero");
+  float* o = out.pixel(0, 0);
+  const Vec3 white{1, 1, 1};
+  const bool ortho = cam.projection() == Projection::Orthographic;
+  const Vec3 Vortho = -cam.forward();
+  const int w = buf.width;
+  extractLoop(buf, near_far, stats,
+              [&](size_t p, const BufferEntry& x) {
+                const Vec3 V = ortho ? Vortho : -cam.ray(double(p % size_t(w)), double(p / size_t(w))).dir;
+                const Vec3 N = normalize(Vec3{double(x.n[0]), double(x.n[1]), double(x.n[2])});
+                const float I = shadeIntensityLight(buf.shading, N, V, L, double(x.depth) - buf.cue_front, buf.cue_span);
+                writeHit(o + 5 * p, I, x.surface < colours.size() ? colours[x.surface] : white, x.depth);
               },
               [&](size_t p) { writeMiss(o + 5 * p); });
 }

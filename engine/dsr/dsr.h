@@ -58,6 +58,9 @@ struct Shading {
 
 /// @brief Eq. 4.6 then eq. 4.5 (see Shading). @param no_normal depth-only shading (cos θ = cosⁿα = 1)
 float shadeIntensity(const Shading& s, const Vec3& N, const Vec3& V, double z0, double zmax, bool no_normal = false);
+/// @brief The same with a parallel light from unit direction L (towards the light): the normal is
+/// turned to face the viewer V (two-sided), cos θ = max(0, N·L), R = 2(N·L)N − L, cos α = max(0, R·V).
+float shadeIntensityLight(const Shading& s, const Vec3& N, const Vec3& V, const Vec3& L, double z0, double zmax);
 
 /// @brief A cutting plane (§4.5.3): C(p) = n·p + d in world coordinates; points with C(p) < 0
 /// are cut away (the visible region is the intersection of the planes' non-negative half-spaces).
@@ -191,6 +194,8 @@ static_assert(sizeof(BufferEntry) == 16, "BufferEntry is 16 bytes");
 struct IntersectionBuffer {
   int width = 0, height = 0;
   std::vector<double> thresholds;
+  Shading shading;      ///< the shading the intensities were computed with (for relighting)
+  double cue_front = 0, cue_span = 1;  ///< its depth cue range (depthCue)
   std::vector<uint32_t> offsets;  ///< width·height + 1
   std::vector<BufferEntry> entries;
   size_t bytes() const { return offsets.size() * sizeof(uint32_t) + entries.size() * sizeof(BufferEntry); }
@@ -220,6 +225,12 @@ struct ExtractStats {
 Image extractImage(const IntersectionBuffer& buf, const Camera& cam, const std::vector<Plane>& planes,
                    const std::vector<Vec3>& colours, ExtractStats* stats = nullptr,
                    const std::vector<DepthRange>* near_far = nullptr);
+/// @brief Moving lights (§4.5.3: "surface normals ... could allow the user to move lights over the
+/// object"): as extractInto, but the drawn intersection is re-shaded from its stored normal with a
+/// parallel light from unit direction `light` (world, towards the light) by shadeIntensityLight,
+/// with the buffer's shading and depth cue; no ray is re-cast. cam: the buffer's camera.
+void extractRelit(const IntersectionBuffer& buf, const Camera& cam, const std::vector<DepthRange>* near_far,
+                  const std::vector<Vec3>& colours, const Vec3& light, Image& out, ExtractStats* stats = nullptr);
 /// @brief Dnear / Dfar of every pixel (the scan-converted planes). Orthographic cameras use the
 /// plane equations incrementally across the image (the ray origins are an affine function of the
 /// pixel); render() with planes uses the same buffers, so both see identical ranges.

@@ -470,11 +470,14 @@ class CutPlanesStage : public Stage {
     i.params = bufferParams(false);
     i.params.push_back(planesParam());
     i.params.push_back(query(pDoubleList("colours", {}, "", "surface colours, 3 per threshold (default: colour, then a palette)")));
+    i.params.push_back(query(pVec3("light", {0, 0, 0}, "",
+                                   "moving light: direction towards a parallel light (world); the drawn intersections are "
+                                   "re-shaded from their stored normals. (0, 0, 0) = the stored headlight intensities")));
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
     i.outputs = {{"image", DataKind::Image, false, "cut RGBA + depth"}};
     i.timings = {{"cast_buffer_ms", "building the buffer (once per build; repeated on every row that used it)"},
                  {"depth_buffers_ms", "scan-converting the planes into Dnear / Dfar (eq. 4.15)"},
-                 {"extract_ms", "extracting the image from the buffer by comparisons"}};
+                 {"extract_ms", "extracting the image from the buffer by comparisons (and re-shading with a moved light)"}};
     i.counters = bufferCounterSpecs();
     i.counters.push_back({"comparisons", "depth comparisons against Dnear / Dfar"});
     i.counters.push_back({"drawn_pixels", "pixels with a valid intersection"});
@@ -502,7 +505,14 @@ class CutPlanesStage : public Stage {
     ctx.timing("depth_buffers_ms", t.ms());
     dsr::ExtractStats es;
     t.reset();
-    Image img = dsr::extractImage(b.buf, b.view.cam, planes, colours, &es, &nf);
+    Image img;
+    const Vec3 light = p.getVec3("light");
+    if (light == Vec3{0, 0, 0}) {
+      img = dsr::extractImage(b.buf, b.view.cam, planes, colours, &es, &nf);
+    } else {
+      img = Image(b.buf.width, b.buf.height, true);
+      dsr::extractRelit(b.buf, b.view.cam, planes.empty() ? nullptr : &nf, colours, light, img, &es);
+    }
     ctx.timing("extract_ms", t.ms());
     ctx.timing("cast_buffer_ms", b.cast_ms);
     bufferCounters(ctx, b.buf, b.st);

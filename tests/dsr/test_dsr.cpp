@@ -376,3 +376,25 @@ TEST(DsrRender, TextureColoursTheSurfaceByASecondVolume) {
   EXPECT_EQ(colourMap(ColourMap::rainbow, 0), (Vec3{0, 0, 1}));
   EXPECT_EQ(colourMap(ColourMap::rainbow, 1), (Vec3{1, 0, 0}));
 }
+
+TEST(CutBuffer, MovingTheLightReshadesFromStoredNormals) {
+  const Volume<float> v = sphereVolume(40, 12);
+  const Camera cam = Camera::fromAngles({10, 20, 0}, v.worldMin(), v.worldMax(), 48, 48);
+  BufferOptions bo;
+  bo.thresholds = {0};
+  const IntersectionBuffer b = castBuffer(v, cam, bo);
+  const Image stored = extractImage(b, cam, {}, {Vec3{1, 1, 1}});
+  Image head(48, 48, true), side(48, 48, true);
+  extractRelit(b, cam, nullptr, {Vec3{1, 1, 1}}, -cam.forward(), head);  // the headlight again
+  extractRelit(b, cam, nullptr, {Vec3{1, 1, 1}}, cam.right(), side);     // a light from the right
+  double right = 0, left = 0;
+  for (int y = 0; y < 48; ++y)
+    for (int x = 0; x < 48; ++x) {
+      ASSERT_EQ(stored.pixel(x, y)[3], head.pixel(x, y)[3]);
+      if (stored.pixel(x, y)[3] == 0) continue;
+      EXPECT_NEAR(stored.pixel(x, y)[0], head.pixel(x, y)[0], 2e-3);  // normals stored as 16-bit
+      EXPECT_EQ(stored.depth(x, y), side.depth(x, y));
+      (x >= 24 ? right : left) += side.pixel(x, y)[0];
+    }
+  EXPECT_GT(right, 2 * left);  // the right half of the sphere faces the light
+}
