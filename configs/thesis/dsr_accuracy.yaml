@@ -14,6 +14,7 @@ datasets:
   torus: {stage: source.torus, params: {dims: [64, 64, 64]}}
   thin_torus: {stage: source.torus, params: {dims: [64, 64, 64], major_radius: 20, minor_radius: 1.2}}
   marschner_lobb: {stage: source.marschner_lobb, params: {dims: [64, 64, 64]}}
+  sphere8: {stage: source.quantise, inputs: {volume: sphere}, params: {r: -40, s: 40}}
 
 steps:
   - {stage: dsr.render, label: dsr, params: {threshold: 0, width: 256, height: 256}}
@@ -45,7 +46,7 @@ steps:
 
 sweep:
   zip:
-    - {dataset: [sphere, torus, thin_torus, marschner_lobb], dsr.threshold: [0, 0, 0, 0.5], dsrx.threshold: [0, 0, 0, 0.5], depth.threshold: [0, 0, 0, 0.5], zgc.threshold: [0, 0, 0, 0.5], zgf.threshold: [0, 0, 0, 0.5], zgb.threshold: [0, 0, 0, 0.5], const.threshold: [0, 0, 0, 0.5], g6.threshold: [0, 0, 0, 0.5], g26.threshold: [0, 0, 0, 0.5], adapt.threshold: [0, 0, 0, 0.5], mc.threshold: [0, 0, 0, 0.5]}
+    - {dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8], dsr.threshold: [0, 0, 0, 0.5, 128], dsrx.threshold: [0, 0, 0, 0.5, 128], depth.threshold: [0, 0, 0, 0.5, 128], zgc.threshold: [0, 0, 0, 0.5, 128], zgf.threshold: [0, 0, 0, 0.5, 128], zgb.threshold: [0, 0, 0, 0.5, 128], const.threshold: [0, 0, 0, 0.5, 128], g6.threshold: [0, 0, 0, 0.5, 128], g26.threshold: [0, 0, 0, 0.5, 128], adapt.threshold: [0, 0, 0, 0.5, 128], mc.threshold: [0, 0, 0, 0.5, 128]}
     - {dsr.view: [[30, 20, 0], [0, 0, 0]], dsrx.view: [[30, 20, 0], [0, 0, 0]], depth.view: [[30, 20, 0], [0, 0, 0]], zgc.view: [[30, 20, 0], [0, 0, 0]], zgf.view: [[30, 20, 0], [0, 0, 0]], zgb.view: [[30, 20, 0], [0, 0, 0]], const.view: [[30, 20, 0], [0, 0, 0]], g6.view: [[30, 20, 0], [0, 0, 0]], g26.view: [[30, 20, 0], [0, 0, 0]], adapt.view: [[30, 20, 0], [0, 0, 0]]}
 
 repeats: 3
@@ -103,6 +104,14 @@ tables:
       error on the sphere < 0.05 voxel and max < 0.25 voxel, mean normal error < 0.1 degree, below every
       voxel method; the exact rule never less accurate than the linear one against the interpolant
       (mean, max, holes) and never more holes against the analytic surface.
+      
+      Thresholds at data values (sphere8: the sphere quantised to 8 bits, tau = 128 a data value, voxels
+      equal to tau outside by eq. 4.13): at 256 x 256 the linear rule leaves 4 holes at grazing spans
+      whose ends both tie or stay below tau, the exact rule none; both show 16 false hits where the
+      quantised surface lies outside the true sphere. Quantisation raises DSR's depth error to 0.08
+      voxel and its normal error to about 2 degrees, where the 26-neighbour gradient (a smoothing
+      filter) is as good or slightly better on normals than the interpolated 6-neighbour gradients DSR
+      uses (as the thesis remarks for 4.12(a): smoother, at the cost of thin detail).
       
       Against Embree on the marching-cubes mesh (dsr_vs_embree): DSR hits lie within 0.003 voxel
       (mean) of the mesh on the sphere; the normal difference (about 1 degree) is the mesh's facets,
@@ -188,6 +197,26 @@ tables:
       - {label: "marschner_lobb 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: marschner_lobb, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "marschner_lobb 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: marschner_lobb, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "marschner_lobb 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: marschner_lobb, adapt.view: "[0, 0, 0]"}, step: adapt}
+      - {label: "sphere8 30,20,0 · DSR linear (eq. 4.14)", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsr}
+      - {label: "sphere8 30,20,0 · DSR exact (cubic root)", where: {dataset: sphere8, dsrx.view: "[30, 20, 0]"}, step: dsrx}
+      - {label: "sphere8 30,20,0 · depth only (§4.3.2)", where: {dataset: sphere8, depth.view: "[30, 20, 0]"}, step: depth}
+      - {label: "sphere8 30,20,0 · Z-gradient central (§4.3.3)", where: {dataset: sphere8, zgc.view: "[30, 20, 0]"}, step: zgc}
+      - {label: "sphere8 30,20,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[30, 20, 0]"}, step: zgf}
+      - {label: "sphere8 30,20,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[30, 20, 0]"}, step: zgb}
+      - {label: "sphere8 30,20,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "sphere8 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[30, 20, 0]"}, step: g6}
+      - {label: "sphere8 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[30, 20, 0]"}, step: g26}
+      - {label: "sphere8 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[30, 20, 0]"}, step: adapt}
+      - {label: "sphere8 0,0,0 · DSR linear (eq. 4.14)", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsr}
+      - {label: "sphere8 0,0,0 · DSR exact (cubic root)", where: {dataset: sphere8, dsrx.view: "[0, 0, 0]"}, step: dsrx}
+      - {label: "sphere8 0,0,0 · depth only (§4.3.2)", where: {dataset: sphere8, depth.view: "[0, 0, 0]"}, step: depth}
+      - {label: "sphere8 0,0,0 · Z-gradient central (§4.3.3)", where: {dataset: sphere8, zgc.view: "[0, 0, 0]"}, step: zgc}
+      - {label: "sphere8 0,0,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[0, 0, 0]"}, step: zgf}
+      - {label: "sphere8 0,0,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[0, 0, 0]"}, step: zgb}
+      - {label: "sphere8 0,0,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "sphere8 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[0, 0, 0]"}, step: g6}
+      - {label: "sphere8 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[0, 0, 0]"}, step: g26}
+      - {label: "sphere8 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[0, 0, 0]"}, step: adapt}
   - name: dsr_vs_embree
     title: "DSR and grey-level 6 against Embree hits on the marching-cubes mesh of the same volume"
     columns:
@@ -222,6 +251,12 @@ tables:
       - {label: "marschner_lobb 0,0,0 · DSR linear", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsr}
       - {label: "marschner_lobb 0,0,0 · DSR exact", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsrx}
       - {label: "marschner_lobb 0,0,0 · grey-level 6", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: g6}
+      - {label: "sphere8 30,20,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsr}
+      - {label: "sphere8 30,20,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsrx}
+      - {label: "sphere8 30,20,0 · grey-level 6", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: g6}
+      - {label: "sphere8 0,0,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsr}
+      - {label: "sphere8 0,0,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsrx}
+      - {label: "sphere8 0,0,0 · grey-level 6", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: g6}
   - name: dsr_rule
     title: "The intersection rule alone: DSR linear (eq. 4.14) and exact against the exact roots of the trilinear interpolant"
     columns:
@@ -250,6 +285,10 @@ tables:
       - {label: "marschner_lobb 30,20,0 · DSR exact", where: {dataset: marschner_lobb, dsr.view: "[30, 20, 0]"}, step: dsrx}
       - {label: "marschner_lobb 0,0,0 · DSR linear", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsr}
       - {label: "marschner_lobb 0,0,0 · DSR exact", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsrx}
+      - {label: "sphere8 30,20,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsr}
+      - {label: "sphere8 30,20,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsrx}
+      - {label: "sphere8 0,0,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsr}
+      - {label: "sphere8 0,0,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsrx}
 
 quick:
   repeats: 1

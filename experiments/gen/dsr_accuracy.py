@@ -24,6 +24,9 @@ DATASETS = [
     ("torus", "{stage: source.torus, params: {dims: [64, 64, 64]}}", 0),
     ("thin_torus", "{stage: source.torus, params: {dims: [64, 64, 64], major_radius: 20, minor_radius: 1.2}}", 0),
     ("marschner_lobb", "{stage: source.marschner_lobb, params: {dims: [64, 64, 64]}}", 0.5),
+    # 8-bit sphere (distance over [-40, 40] quantised) at tau = 128, a data value: voxels equal to
+    # tau are outside (eq. 4.13), so surfaces through them are where ties can leave holes
+    ("sphere8", "{stage: source.quantise, inputs: {volume: sphere}, params: {r: -40, s: 40}}", 128),
 ]
 VIEWS = [[30, 20, 0], [0, 0, 0]]
 SIZE = 256

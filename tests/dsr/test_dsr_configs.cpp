@@ -18,7 +18,7 @@ const char* kNormalMethods[] = {"zgc", "zgf", "zgb", "const", "g6", "g26", "adap
 
 TEST(DsrConfigs, AccuracyDsrBeatsEveryVoxelMethodAndExactIsNeverWorse) {
   const auto t = runQuick("configs/thesis/dsr_accuracy.yaml", "dsr_accuracy");
-  ASSERT_EQ(t.rows.size(), 8u);  // 4 fields x 2 views
+  ASSERT_EQ(t.rows.size(), 10u);  // 5 fields x 2 views
   int spheres = 0;
   for (size_t i = 0; i < t.rows.size(); ++i) {
     const std::string ds = t.cell(i, "dataset");

@@ -6,6 +6,7 @@ datasets:
   torus: {stage: source.torus, params: {dims: [64, 64, 64]}}
   thin_torus: {stage: source.torus, params: {dims: [64, 64, 64], major_radius: 20, minor_radius: 1.2}}
   marschner_lobb: {stage: source.marschner_lobb, params: {dims: [64, 64, 64]}}
+  sphere8: {stage: source.quantise, inputs: {volume: sphere}, params: {r: -40, s: 40}}
 steps:
   - {stage: dsr.render, label: dsr, params: {threshold: 0, width: 256, height: 256}}
   - {stage: metric.surface_image, label: err_dsr, inputs: {geometry: dsr.geometry}}
@@ -35,7 +36,7 @@ steps:
   - {stage: metric.surface_image, label: mesh_g6, inputs: {geometry: g6.geometry, mesh: mc}, params: {truth: mesh}}
 sweep:
   zip:
-    - {dataset: [sphere, torus, thin_torus, marschner_lobb], dsr.threshold: [0, 0, 0, 0.5], dsrx.threshold: [0, 0, 0, 0.5], depth.threshold: [0, 0, 0, 0.5], zgc.threshold: [0, 0, 0, 0.5], zgf.threshold: [0, 0, 0, 0.5], zgb.threshold: [0, 0, 0, 0.5], const.threshold: [0, 0, 0, 0.5], g6.threshold: [0, 0, 0, 0.5], g26.threshold: [0, 0, 0, 0.5], adapt.threshold: [0, 0, 0, 0.5], mc.threshold: [0, 0, 0, 0.5]}
+    - {dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8], dsr.threshold: [0, 0, 0, 0.5, 128], dsrx.threshold: [0, 0, 0, 0.5, 128], depth.threshold: [0, 0, 0, 0.5, 128], zgc.threshold: [0, 0, 0, 0.5, 128], zgf.threshold: [0, 0, 0, 0.5, 128], zgb.threshold: [0, 0, 0, 0.5, 128], const.threshold: [0, 0, 0, 0.5, 128], g6.threshold: [0, 0, 0, 0.5, 128], g26.threshold: [0, 0, 0, 0.5, 128], adapt.threshold: [0, 0, 0, 0.5, 128], mc.threshold: [0, 0, 0, 0.5, 128]}
     - {dsr.view: [[30, 20, 0], [0, 0, 0]], dsrx.view: [[30, 20, 0], [0, 0, 0]], depth.view: [[30, 20, 0], [0, 0, 0]], zgc.view: [[30, 20, 0], [0, 0, 0]], zgf.view: [[30, 20, 0], [0, 0, 0]], zgb.view: [[30, 20, 0], [0, 0, 0]], const.view: [[30, 20, 0], [0, 0, 0]], g6.view: [[30, 20, 0], [0, 0, 0]], g26.view: [[30, 20, 0], [0, 0, 0]], adapt.view: [[30, 20, 0], [0, 0, 0]]}
 repeats: 3
 warmups: 1
@@ -59,7 +60,7 @@ tables:
       - {header: false hits, column: err_$.false_hits}
       - {header: truth pixels, column: err_$.truth_hits}
       - {header: render ms, column: $.render_ms}
-    notes: "Ground truth per pixel: the pixel's ray is clipped to the box of voxel centres and the analytic\nfield is marched in steps of 0.05 voxel to the first sign change of f - tau, then bisected (60\nsteps); the true normal is -grad f there. Depth error = |method depth - true depth| along the ray,\nin voxels; normal error = angle to the true normal (a method's zero normal counts 90 degrees;\ndepth-only shading has no normal). Holes: the true surface covers the pixel and the method\nmisses it; false hits: the reverse. All methods see the same rays. The voxel methods find the\nfirst voxel above tau (cuberille voxels, Hohne et al.) and take the depth of the face entered, so\ntheir depth error is the half-voxel staircase (mean 0.3-0.45 voxel on the smooth fields, up to\nseveral voxels at grazing silhouettes) whatever normal they use; DSR places the surface on the\ntrilinear interpolant: mean 0.015 voxel on the sphere (30x less), normals within 0.04 degree\n(mean) against 1.5 degrees for the best voxel method (grey-level gradients) and 25-41 degrees\nfor Z-buffer gradients and face normals, with no holes and no false hits. This is the thesis'\nclaim of §4.4.3 (\"a perfect image\" of the sphere) in numbers. Grey-level 6, 26 and adaptive\ngradients are within a few percent of each other on smooth fields; on the thin torus (tube radius\n1.2 voxels) and Marschner-Lobb (detail near the Nyquist limit) every method degrades, DSR least.\n\nLinear (eq. 4.14) against exact (cubic root): against the analytic surface both are dominated by\nthe reconstruction error of the trilinear interpolant, so their means agree to 1 % (the linear\nrule's chord error sometimes cancels part of it). The table `dsr_rule` isolates the rule: against\nthe exact roots of the trilinear interpolant itself (truth: trilinear, marching step 0.02 voxel),\nthe exact rule is at float precision (2e-6 voxel; on Marschner-Lobb one pixel where the 0.02-voxel\nmarch of the reference misses a thin crossing the exact rule finds raises the mean to 0.002 and\nthe max to 9 voxels) while eq. 4.14 errs by up to 0.08-0.2 voxel on oblique rays (zero on axis-aligned rays, where the interpolant is linear along the ray), and on\nMarschner-Lobb the linear rule misses crossings (holes) whose entry and exit values are on the\nsame side of tau; the exact rule finds them. CI asserts (quick variant, 64 x 64): DSR's mean depth\nerror on the sphere < 0.05 voxel and max < 0.25 voxel, mean normal error < 0.1 degree, below every\nvoxel method; the exact rule never less accurate than the linear one against the interpolant\n(mean, max, holes) and never more holes against the analytic surface.\n\nAgainst Embree on the marching-cubes mesh (dsr_vs_embree): DSR hits lie within 0.003 voxel\n(mean) of the mesh on the sphere; the normal difference (about 1 degree) is the mesh's facets,\nnot DSR. The render times are for 256 x 256 on two shared cores and are noisy.\n"
+    notes: "Ground truth per pixel: the pixel's ray is clipped to the box of voxel centres and the analytic\nfield is marched in steps of 0.05 voxel to the first sign change of f - tau, then bisected (60\nsteps); the true normal is -grad f there. Depth error = |method depth - true depth| along the ray,\nin voxels; normal error = angle to the true normal (a method's zero normal counts 90 degrees;\ndepth-only shading has no normal). Holes: the true surface covers the pixel and the method\nmisses it; false hits: the reverse. All methods see the same rays. The voxel methods find the\nfirst voxel above tau (cuberille voxels, Hohne et al.) and take the depth of the face entered, so\ntheir depth error is the half-voxel staircase (mean 0.3-0.45 voxel on the smooth fields, up to\nseveral voxels at grazing silhouettes) whatever normal they use; DSR places the surface on the\ntrilinear interpolant: mean 0.015 voxel on the sphere (30x less), normals within 0.04 degree\n(mean) against 1.5 degrees for the best voxel method (grey-level gradients) and 25-41 degrees\nfor Z-buffer gradients and face normals, with no holes and no false hits. This is the thesis'\nclaim of §4.4.3 (\"a perfect image\" of the sphere) in numbers. Grey-level 6, 26 and adaptive\ngradients are within a few percent of each other on smooth fields; on the thin torus (tube radius\n1.2 voxels) and Marschner-Lobb (detail near the Nyquist limit) every method degrades, DSR least.\n\nLinear (eq. 4.14) against exact (cubic root): against the analytic surface both are dominated by\nthe reconstruction error of the trilinear interpolant, so their means agree to 1 % (the linear\nrule's chord error sometimes cancels part of it). The table `dsr_rule` isolates the rule: against\nthe exact roots of the trilinear interpolant itself (truth: trilinear, marching step 0.02 voxel),\nthe exact rule is at float precision (2e-6 voxel; on Marschner-Lobb one pixel where the 0.02-voxel\nmarch of the reference misses a thin crossing the exact rule finds raises the mean to 0.002 and\nthe max to 9 voxels) while eq. 4.14 errs by up to 0.08-0.2 voxel on oblique rays (zero on axis-aligned rays, where the interpolant is linear along the ray), and on\nMarschner-Lobb the linear rule misses crossings (holes) whose entry and exit values are on the\nsame side of tau; the exact rule finds them. CI asserts (quick variant, 64 x 64): DSR's mean depth\nerror on the sphere < 0.05 voxel and max < 0.25 voxel, mean normal error < 0.1 degree, below every\nvoxel method; the exact rule never less accurate than the linear one against the interpolant\n(mean, max, holes) and never more holes against the analytic surface.\n\nThresholds at data values (sphere8: the sphere quantised to 8 bits, tau = 128 a data value, voxels\nequal to tau outside by eq. 4.13): at 256 x 256 the linear rule leaves 4 holes at grazing spans\nwhose ends both tie or stay below tau, the exact rule none; both show 16 false hits where the\nquantised surface lies outside the true sphere. Quantisation raises DSR's depth error to 0.08\nvoxel and its normal error to about 2 degrees, where the 26-neighbour gradient (a smoothing\nfilter) is as good or slightly better on normals than the interpolated 6-neighbour gradients DSR\nuses (as the thesis remarks for 4.12(a): smoother, at the cost of thin detail).\n\nAgainst Embree on the marching-cubes mesh (dsr_vs_embree): DSR hits lie within 0.003 voxel\n(mean) of the mesh on the sphere; the normal difference (about 1 degree) is the mesh's facets,\nnot DSR. The render times are for 256 x 256 on two shared cores and are noisy.\n"
     rows:
       - {label: "sphere 30,20,0 · DSR linear (eq. 4.14)", where: {dataset: sphere, dsr.view: "[30, 20, 0]"}, step: dsr}
       - {label: "sphere 30,20,0 · DSR exact (cubic root)", where: {dataset: sphere, dsrx.view: "[30, 20, 0]"}, step: dsrx}
@@ -141,6 +142,26 @@ tables:
       - {label: "marschner_lobb 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: marschner_lobb, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "marschner_lobb 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: marschner_lobb, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "marschner_lobb 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: marschner_lobb, adapt.view: "[0, 0, 0]"}, step: adapt}
+      - {label: "sphere8 30,20,0 · DSR linear (eq. 4.14)", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsr}
+      - {label: "sphere8 30,20,0 · DSR exact (cubic root)", where: {dataset: sphere8, dsrx.view: "[30, 20, 0]"}, step: dsrx}
+      - {label: "sphere8 30,20,0 · depth only (§4.3.2)", where: {dataset: sphere8, depth.view: "[30, 20, 0]"}, step: depth}
+      - {label: "sphere8 30,20,0 · Z-gradient central (§4.3.3)", where: {dataset: sphere8, zgc.view: "[30, 20, 0]"}, step: zgc}
+      - {label: "sphere8 30,20,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[30, 20, 0]"}, step: zgf}
+      - {label: "sphere8 30,20,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[30, 20, 0]"}, step: zgb}
+      - {label: "sphere8 30,20,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "sphere8 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[30, 20, 0]"}, step: g6}
+      - {label: "sphere8 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[30, 20, 0]"}, step: g26}
+      - {label: "sphere8 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[30, 20, 0]"}, step: adapt}
+      - {label: "sphere8 0,0,0 · DSR linear (eq. 4.14)", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsr}
+      - {label: "sphere8 0,0,0 · DSR exact (cubic root)", where: {dataset: sphere8, dsrx.view: "[0, 0, 0]"}, step: dsrx}
+      - {label: "sphere8 0,0,0 · depth only (§4.3.2)", where: {dataset: sphere8, depth.view: "[0, 0, 0]"}, step: depth}
+      - {label: "sphere8 0,0,0 · Z-gradient central (§4.3.3)", where: {dataset: sphere8, zgc.view: "[0, 0, 0]"}, step: zgc}
+      - {label: "sphere8 0,0,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[0, 0, 0]"}, step: zgf}
+      - {label: "sphere8 0,0,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[0, 0, 0]"}, step: zgb}
+      - {label: "sphere8 0,0,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "sphere8 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[0, 0, 0]"}, step: g6}
+      - {label: "sphere8 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[0, 0, 0]"}, step: g26}
+      - {label: "sphere8 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[0, 0, 0]"}, step: adapt}
   - name: dsr_vs_embree
     title: DSR and grey-level 6 against Embree hits on the marching-cubes mesh of the same volume
     columns:
@@ -175,6 +196,12 @@ tables:
       - {label: "marschner_lobb 0,0,0 · DSR linear", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsr}
       - {label: "marschner_lobb 0,0,0 · DSR exact", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsrx}
       - {label: "marschner_lobb 0,0,0 · grey-level 6", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: g6}
+      - {label: "sphere8 30,20,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsr}
+      - {label: "sphere8 30,20,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsrx}
+      - {label: "sphere8 30,20,0 · grey-level 6", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: g6}
+      - {label: "sphere8 0,0,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsr}
+      - {label: "sphere8 0,0,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsrx}
+      - {label: "sphere8 0,0,0 · grey-level 6", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: g6}
   - name: dsr_rule
     title: "The intersection rule alone: DSR linear (eq. 4.14) and exact against the exact roots of the trilinear interpolant"
     columns:
@@ -203,6 +230,10 @@ tables:
       - {label: "marschner_lobb 30,20,0 · DSR exact", where: {dataset: marschner_lobb, dsr.view: "[30, 20, 0]"}, step: dsrx}
       - {label: "marschner_lobb 0,0,0 · DSR linear", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsr}
       - {label: "marschner_lobb 0,0,0 · DSR exact", where: {dataset: marschner_lobb, dsr.view: "[0, 0, 0]"}, step: dsrx}
+      - {label: "sphere8 30,20,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsr}
+      - {label: "sphere8 30,20,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[30, 20, 0]"}, step: dsrx}
+      - {label: "sphere8 0,0,0 · DSR linear", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsr}
+      - {label: "sphere8 0,0,0 · DSR exact", where: {dataset: sphere8, dsr.view: "[0, 0, 0]"}, step: dsrx}
 quick:
   repeats: 1
   warmups: 0

@@ -35,6 +35,13 @@ datasets:
       origin: [0, 0, 0]
       fm: 6
       alpha: 0.25
+  sphere8:
+    stage: source.quantise
+    params:
+      r: -40
+      s: 40
+    inputs:
+      volume: sphere
 steps:
   - stage: dsr.render
     label: dsr
@@ -380,18 +387,18 @@ steps:
       mesh: mc
 sweep:
   zip:
-    - dataset: [sphere, torus, thin_torus, marschner_lobb]
-      dsr.threshold: [0, 0, 0, 0.5]
-      dsrx.threshold: [0, 0, 0, 0.5]
-      depth.threshold: [0, 0, 0, 0.5]
-      zgc.threshold: [0, 0, 0, 0.5]
-      zgf.threshold: [0, 0, 0, 0.5]
-      zgb.threshold: [0, 0, 0, 0.5]
-      const.threshold: [0, 0, 0, 0.5]
-      g6.threshold: [0, 0, 0, 0.5]
-      g26.threshold: [0, 0, 0, 0.5]
-      adapt.threshold: [0, 0, 0, 0.5]
-      mc.threshold: [0, 0, 0, 0.5]
+    - dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8]
+      dsr.threshold: [0, 0, 0, 0.5, 128]
+      dsrx.threshold: [0, 0, 0, 0.5, 128]
+      depth.threshold: [0, 0, 0, 0.5, 128]
+      zgc.threshold: [0, 0, 0, 0.5, 128]
+      zgf.threshold: [0, 0, 0, 0.5, 128]
+      zgb.threshold: [0, 0, 0, 0.5, 128]
+      const.threshold: [0, 0, 0, 0.5, 128]
+      g6.threshold: [0, 0, 0, 0.5, 128]
+      g26.threshold: [0, 0, 0, 0.5, 128]
+      adapt.threshold: [0, 0, 0, 0.5, 128]
+      mc.threshold: [0, 0, 0, 0.5, 128]
     - dsr.view: [[30, 20, 0], [0, 0, 0]]
       dsrx.view: [[30, 20, 0], [0, 0, 0]]
       depth.view: [[30, 20, 0], [0, 0, 0]]
@@ -480,10 +487,10 @@ outputs:
       logy: true
       lines: false
 run:
-  git_revision: 298c4cdc5625-dirty
+  git_revision: 5fb27f9e7983-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/dsr_accuracy.yaml
-  config_key: befb600d5492589f
+  config_key: e3f2c6444babd80f
   quick: false
