@@ -160,8 +160,10 @@ class DsrRenderStage : public Stage {
             "(intersection: linear), or the exact first root of the trilinear interpolant (a cubic) along the ray in "
             "each transverse cell (intersection: exact, beyond the thesis); normals trilinearly interpolated from the "
             "eight central-difference gradients; Phong headlight and depth cueing (eqs. 4.5-4.6). Optional cutting "
-            "planes make it the full re-render that cut.planes must equal. The float copy of the volume is built once; "
-            "the bit volume once per threshold (kept for the last four).";
+            "planes make it the full re-render that cut.planes must equal; partial mirrors on the box faces and "
+            "texture mapping of a second volume (§4.4.3); traversal: blocks is the octree option as a two-level "
+            "hierarchy. The float copy of the volume is built once; the bit volume once per threshold (kept for the "
+            "last four).";
     i.builds = true;
     i.params = viewParams();
     i.params.push_back(thresholdParam());

@@ -398,3 +398,23 @@ TEST(CutBuffer, MovingTheLightReshadesFromStoredNormals) {
     }
   EXPECT_GT(right, 2 * left);  // the right half of the sphere faces the light
 }
+
+TEST(CutBuffer, DeterministicForAnyThreadCount) {
+  const Volume<float> v = sphereVolume(36, 11, {1, 1.25, 1});
+  const Camera cam = Camera::fromAngles({35, 15, 5}, v.worldMin(), v.worldMax(), 50, 37);
+  BufferOptions bo;
+  bo.thresholds = {0, 3};
+  bo.intersection = Intersection::exact;
+  IntersectionBuffer a, b;
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 1);
+    a = castBuffer(v, cam, bo);
+  }
+  {
+    tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
+    b = castBuffer(v, cam, bo);
+  }
+  ASSERT_EQ(a.offsets, b.offsets);
+  ASSERT_EQ(a.entries.size(), b.entries.size());
+  EXPECT_EQ(std::memcmp(a.entries.data(), b.entries.data(), a.entries.size() * sizeof(BufferEntry)), 0);
+}
