@@ -31,6 +31,8 @@ steps:
   - {stage: metric.surface_image, label: err_zgb, inputs: {geometry: zgb.geometry}}
   - {stage: shade.constant, label: const, params: {threshold: 0, width: 256, height: 256}}
   - {stage: metric.surface_image, label: err_const, inputs: {geometry: const.geometry}}
+  - {stage: shade.contextual, label: ctx, params: {threshold: 0, width: 256, height: 256}}
+  - {stage: metric.surface_image, label: err_ctx, inputs: {geometry: ctx.geometry}}
   - {stage: shade.grey6, label: g6, params: {threshold: 0, width: 256, height: 256}}
   - {stage: metric.surface_image, label: err_g6, inputs: {geometry: g6.geometry}}
   - {stage: shade.grey26, label: g26, params: {threshold: 0, width: 256, height: 256}}
@@ -46,8 +48,8 @@ steps:
 
 sweep:
   zip:
-    - {dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8], dsr.threshold: [0, 0, 0, 0.5, 128], dsrx.threshold: [0, 0, 0, 0.5, 128], depth.threshold: [0, 0, 0, 0.5, 128], zgc.threshold: [0, 0, 0, 0.5, 128], zgf.threshold: [0, 0, 0, 0.5, 128], zgb.threshold: [0, 0, 0, 0.5, 128], const.threshold: [0, 0, 0, 0.5, 128], g6.threshold: [0, 0, 0, 0.5, 128], g26.threshold: [0, 0, 0, 0.5, 128], adapt.threshold: [0, 0, 0, 0.5, 128], mc.threshold: [0, 0, 0, 0.5, 128]}
-    - {dsr.view: [[30, 20, 0], [0, 0, 0]], dsrx.view: [[30, 20, 0], [0, 0, 0]], depth.view: [[30, 20, 0], [0, 0, 0]], zgc.view: [[30, 20, 0], [0, 0, 0]], zgf.view: [[30, 20, 0], [0, 0, 0]], zgb.view: [[30, 20, 0], [0, 0, 0]], const.view: [[30, 20, 0], [0, 0, 0]], g6.view: [[30, 20, 0], [0, 0, 0]], g26.view: [[30, 20, 0], [0, 0, 0]], adapt.view: [[30, 20, 0], [0, 0, 0]]}
+    - {dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8], dsr.threshold: [0, 0, 0, 0.5, 128], dsrx.threshold: [0, 0, 0, 0.5, 128], depth.threshold: [0, 0, 0, 0.5, 128], zgc.threshold: [0, 0, 0, 0.5, 128], zgf.threshold: [0, 0, 0, 0.5, 128], zgb.threshold: [0, 0, 0, 0.5, 128], const.threshold: [0, 0, 0, 0.5, 128], ctx.threshold: [0, 0, 0, 0.5, 128], g6.threshold: [0, 0, 0, 0.5, 128], g26.threshold: [0, 0, 0, 0.5, 128], adapt.threshold: [0, 0, 0, 0.5, 128], mc.threshold: [0, 0, 0, 0.5, 128]}
+    - {dsr.view: [[30, 20, 0], [0, 0, 0]], dsrx.view: [[30, 20, 0], [0, 0, 0]], depth.view: [[30, 20, 0], [0, 0, 0]], zgc.view: [[30, 20, 0], [0, 0, 0]], zgf.view: [[30, 20, 0], [0, 0, 0]], zgb.view: [[30, 20, 0], [0, 0, 0]], const.view: [[30, 20, 0], [0, 0, 0]], ctx.view: [[30, 20, 0], [0, 0, 0]], g6.view: [[30, 20, 0], [0, 0, 0]], g26.view: [[30, 20, 0], [0, 0, 0]], adapt.view: [[30, 20, 0], [0, 0, 0]]}
 
 repeats: 3
 warmups: 1
@@ -56,9 +58,9 @@ outputs:
   meshes: false
   images: false    # the images of these methods: configs/thesis/shading_4_7.yaml
   chart:
-    - {name: chart, x: [dsr.render_ms, dsrx.render_ms, depth.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.depth_mean_voxels, err_dsrx.depth_mean_voxels, err_depth.depth_mean_voxels, err_zgc.depth_mean_voxels, err_zgf.depth_mean_voxels, err_zgb.depth_mean_voxels, err_const.depth_mean_voxels, err_g6.depth_mean_voxels, err_g26.depth_mean_voxels, err_adapt.depth_mean_voxels], labels: ["DSR linear (eq. 4.14)", "DSR exact (cubic root)", "depth only (§4.3.2)", "Z-gradient central (§4.3.3)", "Z-gradient forward", "Z-gradient backward", "constant / face (§4.3.4)", "grey-level 6 (eq. 4.11)", "grey-level 26 (eq. 4.12)", "adaptive grey-level (§4.3.6)"], logx: true, logy: true,
+    - {name: chart, x: [dsr.render_ms, dsrx.render_ms, depth.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, ctx.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.depth_mean_voxels, err_dsrx.depth_mean_voxels, err_depth.depth_mean_voxels, err_zgc.depth_mean_voxels, err_zgf.depth_mean_voxels, err_zgb.depth_mean_voxels, err_const.depth_mean_voxels, err_ctx.depth_mean_voxels, err_g6.depth_mean_voxels, err_g26.depth_mean_voxels, err_adapt.depth_mean_voxels], labels: ["DSR linear (eq. 4.14)", "DSR exact (cubic root)", "depth only (§4.3.2)", "Z-gradient central (§4.3.3)", "Z-gradient forward", "Z-gradient backward", "constant / face (§4.3.4)", "contextual (§4.3.5)", "grey-level 6 (eq. 4.11)", "grey-level 26 (eq. 4.12)", "adaptive grey-level (§4.3.6)"], logx: true, logy: true,
        title: "Render time (ms) against mean depth error (voxels), every field and view"}
-    - {name: chart_normals, x: [dsr.render_ms, dsrx.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.normal_mean_deg, err_dsrx.normal_mean_deg, err_zgc.normal_mean_deg, err_zgf.normal_mean_deg, err_zgb.normal_mean_deg, err_const.normal_mean_deg, err_g6.normal_mean_deg, err_g26.normal_mean_deg, err_adapt.normal_mean_deg], labels: ["DSR linear (eq. 4.14)", "DSR exact (cubic root)", "Z-gradient central (§4.3.3)", "Z-gradient forward", "Z-gradient backward", "constant / face (§4.3.4)", "grey-level 6 (eq. 4.11)", "grey-level 26 (eq. 4.12)", "adaptive grey-level (§4.3.6)"], logx: true, logy: true,
+    - {name: chart_normals, x: [dsr.render_ms, dsrx.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, ctx.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.normal_mean_deg, err_dsrx.normal_mean_deg, err_zgc.normal_mean_deg, err_zgf.normal_mean_deg, err_zgb.normal_mean_deg, err_const.normal_mean_deg, err_ctx.normal_mean_deg, err_g6.normal_mean_deg, err_g26.normal_mean_deg, err_adapt.normal_mean_deg], labels: ["DSR linear (eq. 4.14)", "DSR exact (cubic root)", "Z-gradient central (§4.3.3)", "Z-gradient forward", "Z-gradient backward", "constant / face (§4.3.4)", "contextual (§4.3.5)", "grey-level 6 (eq. 4.11)", "grey-level 26 (eq. 4.12)", "adaptive grey-level (§4.3.6)"], logx: true, logy: true,
        title: "Render time (ms) against mean normal error (degrees), every field and view"}
 
 tables:
@@ -87,7 +89,8 @@ tables:
       several voxels at grazing silhouettes) whatever normal they use; DSR places the surface on the
       trilinear interpolant: mean 0.015 voxel on the sphere (30x less), normals within 0.04 degree
       (mean) against 1.5 degrees for the best voxel method (grey-level gradients) and 25-41 degrees
-      for Z-buffer gradients and face normals, with no holes and no false hits. This is the thesis'
+      for Z-buffer gradients and face normals (13 degrees for the contextual normals of §4.3.5, 25
+      orientations), with no holes and no false hits. This is the thesis'
       claim of §4.4.3 ("a perfect image" of the sphere) in numbers. Grey-level 6, 26 and adaptive
       gradients are within a few percent of each other on smooth fields; on the thin torus (tube radius
       1.2 voxels) and Marschner-Lobb (detail near the Nyquist limit) every method degrades, DSR least.
@@ -124,6 +127,7 @@ tables:
       - {label: "sphere 30,20,0 · Z-gradient forward", where: {dataset: sphere, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "sphere 30,20,0 · Z-gradient backward", where: {dataset: sphere, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "sphere 30,20,0 · constant / face (§4.3.4)", where: {dataset: sphere, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "sphere 30,20,0 · contextual (§4.3.5)", where: {dataset: sphere, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "sphere 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "sphere 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "sphere 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -134,6 +138,7 @@ tables:
       - {label: "sphere 0,0,0 · Z-gradient forward", where: {dataset: sphere, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "sphere 0,0,0 · Z-gradient backward", where: {dataset: sphere, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "sphere 0,0,0 · constant / face (§4.3.4)", where: {dataset: sphere, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "sphere 0,0,0 · contextual (§4.3.5)", where: {dataset: sphere, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "sphere 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "sphere 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "sphere 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -144,6 +149,7 @@ tables:
       - {label: "torus 30,20,0 · Z-gradient forward", where: {dataset: torus, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "torus 30,20,0 · Z-gradient backward", where: {dataset: torus, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "torus 30,20,0 · constant / face (§4.3.4)", where: {dataset: torus, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "torus 30,20,0 · contextual (§4.3.5)", where: {dataset: torus, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "torus 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: torus, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "torus 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: torus, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "torus 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: torus, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -154,6 +160,7 @@ tables:
       - {label: "torus 0,0,0 · Z-gradient forward", where: {dataset: torus, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "torus 0,0,0 · Z-gradient backward", where: {dataset: torus, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "torus 0,0,0 · constant / face (§4.3.4)", where: {dataset: torus, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "torus 0,0,0 · contextual (§4.3.5)", where: {dataset: torus, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "torus 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: torus, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "torus 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: torus, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "torus 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: torus, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -164,6 +171,7 @@ tables:
       - {label: "thin_torus 30,20,0 · Z-gradient forward", where: {dataset: thin_torus, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "thin_torus 30,20,0 · Z-gradient backward", where: {dataset: thin_torus, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "thin_torus 30,20,0 · constant / face (§4.3.4)", where: {dataset: thin_torus, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "thin_torus 30,20,0 · contextual (§4.3.5)", where: {dataset: thin_torus, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "thin_torus 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: thin_torus, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "thin_torus 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: thin_torus, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "thin_torus 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: thin_torus, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -174,6 +182,7 @@ tables:
       - {label: "thin_torus 0,0,0 · Z-gradient forward", where: {dataset: thin_torus, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "thin_torus 0,0,0 · Z-gradient backward", where: {dataset: thin_torus, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "thin_torus 0,0,0 · constant / face (§4.3.4)", where: {dataset: thin_torus, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "thin_torus 0,0,0 · contextual (§4.3.5)", where: {dataset: thin_torus, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "thin_torus 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: thin_torus, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "thin_torus 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: thin_torus, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "thin_torus 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: thin_torus, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -184,6 +193,7 @@ tables:
       - {label: "marschner_lobb 30,20,0 · Z-gradient forward", where: {dataset: marschner_lobb, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "marschner_lobb 30,20,0 · Z-gradient backward", where: {dataset: marschner_lobb, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "marschner_lobb 30,20,0 · constant / face (§4.3.4)", where: {dataset: marschner_lobb, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "marschner_lobb 30,20,0 · contextual (§4.3.5)", where: {dataset: marschner_lobb, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "marschner_lobb 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: marschner_lobb, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "marschner_lobb 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: marschner_lobb, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "marschner_lobb 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: marschner_lobb, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -194,6 +204,7 @@ tables:
       - {label: "marschner_lobb 0,0,0 · Z-gradient forward", where: {dataset: marschner_lobb, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "marschner_lobb 0,0,0 · Z-gradient backward", where: {dataset: marschner_lobb, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "marschner_lobb 0,0,0 · constant / face (§4.3.4)", where: {dataset: marschner_lobb, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "marschner_lobb 0,0,0 · contextual (§4.3.5)", where: {dataset: marschner_lobb, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "marschner_lobb 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: marschner_lobb, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "marschner_lobb 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: marschner_lobb, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "marschner_lobb 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: marschner_lobb, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -204,6 +215,7 @@ tables:
       - {label: "sphere8 30,20,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "sphere8 30,20,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "sphere8 30,20,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "sphere8 30,20,0 · contextual (§4.3.5)", where: {dataset: sphere8, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "sphere8 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "sphere8 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "sphere8 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -214,6 +226,7 @@ tables:
       - {label: "sphere8 0,0,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "sphere8 0,0,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "sphere8 0,0,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "sphere8 0,0,0 · contextual (§4.3.5)", where: {dataset: sphere8, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "sphere8 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "sphere8 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "sphere8 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -307,6 +320,8 @@ quick:
   zgb.height: 64
   const.width: 64
   const.height: 64
+  ctx.width: 64
+  ctx.height: 64
   g6.width: 64
   g6.height: 64
   g26.width: 64

@@ -1060,6 +1060,34 @@ RenderResult renderVoxels(const Volume<float>& vol, const Camera& cam, const Vox
           if (hv.face >= 0) N[hv.face] = -double(hv.face_dir);
           else N = V;
           break;
+        case VoxelNormal::contextual: {
+          if (hv.face < 0) { N = V; break; }
+          const int a = hv.face;
+          const int64_t nf = -hv.face_dir;  // the face's outward normal along axis a
+          auto inside = [&](int64_t i, int64_t j, int64_t k) {
+            if (i < 0 || j < 0 || k < 0 || i >= vol.nx() || j >= vol.ny() || k >= vol.nz()) return false;
+            return double(vol.at(i, j, k)) > opt.threshold;
+          };
+          N[a] = double(nf);
+          for (int u = 0; u < 3; ++u) {
+            if (u == a) continue;
+            int g = 0;
+            for (int sgn = -1; sgn <= 1; sgn += 2) {
+              int64_t w[3] = {hv.v[0], hv.v[1], hv.v[2]};
+              w[u] += sgn;
+              int64_t f[3] = {w[0], w[1], w[2]};
+              f[a] += nf;
+              int state;
+              if (!inside(w[0], w[1], w[2])) state = 1;       // falls away across this edge
+              else if (inside(f[0], f[1], f[2])) state = -1;  // rises: the neighbour in front is inside
+              else state = 0;                                 // coplanar neighbouring face
+              g += sgn * state;
+            }
+            N[u] = 0.5 * double(g);
+          }
+          N = normalize(N);
+          break;
+        }
         case VoxelNormal::zgradient: {
           Vec3 p0, pl, pr, pu, pd;
           point(x, y, p0);

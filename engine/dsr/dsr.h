@@ -256,7 +256,12 @@ DepthCue depthCue(const Camera& cam, const Vec3& lo, const Vec3& hi);
 
 // --- voxel shading methods (§4.2–4.3) -----------------------------------------------------------
 
-enum class VoxelNormal { depth, zgradient, constant, grey6, grey26, adaptive };
+/// contextual (§4.3.5, normal-based contextual shading): the entered face's normal tilted by the
+/// configuration across each of its four edges — per tangent axis u, state(+u) − state(−u) with
+/// state +1 where the surface falls away (the neighbour in the layer is outside), 0 where the
+/// neighbouring face is coplanar, −1 where it rises (the neighbour in front is inside): 5 × 5 =
+/// 25 orientations, N ∝ n + ½ Σ g_u e_u (a 1:1 voxel staircase gives 45°).
+enum class VoxelNormal { depth, zgradient, constant, grey6, grey26, adaptive, contextual };
 enum class ZDiff { central, forward, backward };
 enum class VoxelCast { voxel, sample };
 

@@ -349,6 +349,10 @@ VOXLAB_SHADE_STAGE(ShadeZGradientStage, "shade.zgradient", "§4.3.3",
 VOXLAB_SHADE_STAGE(ShadeConstantStage, "shade.constant", "§4.3.4",
                    "constant shading: the normal of the voxel face the ray entered (6 orientations).",
                    dsr::VoxelNormal::constant);
+VOXLAB_SHADE_STAGE(ShadeContextualStage, "shade.contextual", "§4.3.5",
+                   "normal-based contextual shading: the entered face's normal tilted by the orientation of the four "
+                   "neighbouring faces across its edges (25 orientations).",
+                   dsr::VoxelNormal::contextual);
 VOXLAB_SHADE_STAGE(ShadeGrey6Stage, "shade.grey6", "§4.3.6",
                    "grey-level gradient shading from the 6 neighbours of the hit voxel (eq. 4.11).",
                    dsr::VoxelNormal::grey6);

@@ -14,6 +14,7 @@ METHODS = [
     ("zgf", "shade.zgradient", "difference: forward, ", "Z-gradient forward"),
     ("zgb", "shade.zgradient", "difference: backward, ", "Z-gradient backward"),
     ("const", "shade.constant", "", "constant / face (§4.3.4)"),
+    ("ctx", "shade.contextual", "", "contextual (§4.3.5)"),
     ("g6", "shade.grey6", "", "grey-level 6 (eq. 4.11)"),
     ("g26", "shade.grey26", "", "grey-level 26 (eq. 4.12)"),
     ("adapt", "shade.adaptive", "", "adaptive grey-level (§4.3.6)"),

@@ -36,6 +36,7 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
       "metric.surface_image",
       "shade.adaptive",
       "shade.constant",
+      "shade.contextual",
       "shade.depth",
       "shade.grey26",
       "shade.grey6",

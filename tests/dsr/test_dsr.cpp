@@ -5,7 +5,10 @@
 #include <tbb/global_control.h>
 
 #include <cmath>
+#include <algorithm>
+#include <array>
 #include <cstring>
+#include <vector>
 
 #include "core/error.h"
 #include "dsr/dsr.h"
@@ -417,4 +420,36 @@ TEST(CutBuffer, DeterministicForAnyThreadCount) {
   ASSERT_EQ(a.offsets, b.offsets);
   ASSERT_EQ(a.entries.size(), b.entries.size());
   EXPECT_EQ(std::memcmp(a.entries.data(), b.entries.data(), a.entries.size() * sizeof(BufferEntry)), 0);
+}
+
+TEST(ShadeVoxels, ContextualNormalsTakeAtMost25OrientationsPerFaceAndBeatFaceNormals) {
+  const Volume<float> v = sphereVolume(40, 13);
+  const Camera cam = Camera::fromAngles({20, 30, 0}, v.worldMin(), v.worldMax(), 64, 64);
+  const Vec3 c = (v.worldMin() + v.worldMax()) * 0.5;
+  VoxelOptions o;
+  o.threshold = 0;
+  double err_face = 0, err_ctx = 0;
+  int n = 0;
+  o.normal = VoxelNormal::constant;
+  const RenderResult face = renderVoxels(v, cam, o);
+  o.normal = VoxelNormal::contextual;
+  const RenderResult ctx = renderVoxels(v, cam, o);
+  std::vector<std::array<float, 3>> seen;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const float* g = ctx.geometry.pixel(x, y);
+      if (g[3] == 0) continue;
+      const Ray r = cam.ray(x, y);
+      const Vec3 truth = normalize(r.origin + r.dir * double(g[4]) - c);
+      const Vec3 nc{g[0], g[1], g[2]};
+      const float* f = face.geometry.pixel(x, y);
+      err_ctx += std::acos(std::clamp(dot(nc, truth), -1.0, 1.0));
+      err_face += std::acos(std::clamp(dot(Vec3{f[0], f[1], f[2]}, truth), -1.0, 1.0));
+      ++n;
+      std::array<float, 3> key{g[0], g[1], g[2]};
+      if (std::find(seen.begin(), seen.end(), key) == seen.end()) seen.push_back(key);
+    }
+  ASSERT_GT(n, 100);
+  EXPECT_LT(err_ctx, 0.6 * err_face);  // the context halves the face normals' error or better
+  EXPECT_LE(seen.size(), 6u * 25u);     // 25 orientations per face direction
 }

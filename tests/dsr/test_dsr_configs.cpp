@@ -12,8 +12,8 @@
 using namespace voxlab::testutil;
 
 namespace {
-const char* kVoxelMethods[] = {"depth", "zgc", "zgf", "zgb", "const", "g6", "g26", "adapt"};
-const char* kNormalMethods[] = {"zgc", "zgf", "zgb", "const", "g6", "g26", "adapt"};
+const char* kVoxelMethods[] = {"depth", "zgc", "zgf", "zgb", "const", "ctx", "g6", "g26", "adapt"};
+const char* kNormalMethods[] = {"zgc", "zgf", "zgb", "const", "ctx", "g6", "g26", "adapt"};
 }  // namespace
 
 TEST(DsrConfigs, AccuracyDsrBeatsEveryVoxelMethodAndExactIsNeverWorse) {

@@ -22,6 +22,8 @@ steps:
   - {stage: metric.surface_image, label: err_zgb, inputs: {geometry: zgb.geometry}}
   - {stage: shade.constant, label: const, params: {threshold: 0, width: 256, height: 256}}
   - {stage: metric.surface_image, label: err_const, inputs: {geometry: const.geometry}}
+  - {stage: shade.contextual, label: ctx, params: {threshold: 0, width: 256, height: 256}}
+  - {stage: metric.surface_image, label: err_ctx, inputs: {geometry: ctx.geometry}}
   - {stage: shade.grey6, label: g6, params: {threshold: 0, width: 256, height: 256}}
   - {stage: metric.surface_image, label: err_g6, inputs: {geometry: g6.geometry}}
   - {stage: shade.grey26, label: g26, params: {threshold: 0, width: 256, height: 256}}
@@ -36,16 +38,16 @@ steps:
   - {stage: metric.surface_image, label: mesh_g6, inputs: {geometry: g6.geometry, mesh: mc}, params: {truth: mesh}}
 sweep:
   zip:
-    - {dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8], dsr.threshold: [0, 0, 0, 0.5, 128], dsrx.threshold: [0, 0, 0, 0.5, 128], depth.threshold: [0, 0, 0, 0.5, 128], zgc.threshold: [0, 0, 0, 0.5, 128], zgf.threshold: [0, 0, 0, 0.5, 128], zgb.threshold: [0, 0, 0, 0.5, 128], const.threshold: [0, 0, 0, 0.5, 128], g6.threshold: [0, 0, 0, 0.5, 128], g26.threshold: [0, 0, 0, 0.5, 128], adapt.threshold: [0, 0, 0, 0.5, 128], mc.threshold: [0, 0, 0, 0.5, 128]}
-    - {dsr.view: [[30, 20, 0], [0, 0, 0]], dsrx.view: [[30, 20, 0], [0, 0, 0]], depth.view: [[30, 20, 0], [0, 0, 0]], zgc.view: [[30, 20, 0], [0, 0, 0]], zgf.view: [[30, 20, 0], [0, 0, 0]], zgb.view: [[30, 20, 0], [0, 0, 0]], const.view: [[30, 20, 0], [0, 0, 0]], g6.view: [[30, 20, 0], [0, 0, 0]], g26.view: [[30, 20, 0], [0, 0, 0]], adapt.view: [[30, 20, 0], [0, 0, 0]]}
+    - {dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8], dsr.threshold: [0, 0, 0, 0.5, 128], dsrx.threshold: [0, 0, 0, 0.5, 128], depth.threshold: [0, 0, 0, 0.5, 128], zgc.threshold: [0, 0, 0, 0.5, 128], zgf.threshold: [0, 0, 0, 0.5, 128], zgb.threshold: [0, 0, 0, 0.5, 128], const.threshold: [0, 0, 0, 0.5, 128], ctx.threshold: [0, 0, 0, 0.5, 128], g6.threshold: [0, 0, 0, 0.5, 128], g26.threshold: [0, 0, 0, 0.5, 128], adapt.threshold: [0, 0, 0, 0.5, 128], mc.threshold: [0, 0, 0, 0.5, 128]}
+    - {dsr.view: [[30, 20, 0], [0, 0, 0]], dsrx.view: [[30, 20, 0], [0, 0, 0]], depth.view: [[30, 20, 0], [0, 0, 0]], zgc.view: [[30, 20, 0], [0, 0, 0]], zgf.view: [[30, 20, 0], [0, 0, 0]], zgb.view: [[30, 20, 0], [0, 0, 0]], const.view: [[30, 20, 0], [0, 0, 0]], ctx.view: [[30, 20, 0], [0, 0, 0]], g6.view: [[30, 20, 0], [0, 0, 0]], g26.view: [[30, 20, 0], [0, 0, 0]], adapt.view: [[30, 20, 0], [0, 0, 0]]}
 repeats: 3
 warmups: 1
 outputs:
   meshes: false
   images: false
   chart:
-    - {name: chart, x: [dsr.render_ms, dsrx.render_ms, depth.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.depth_mean_voxels, err_dsrx.depth_mean_voxels, err_depth.depth_mean_voxels, err_zgc.depth_mean_voxels, err_zgf.depth_mean_voxels, err_zgb.depth_mean_voxels, err_const.depth_mean_voxels, err_g6.depth_mean_voxels, err_g26.depth_mean_voxels, err_adapt.depth_mean_voxels], labels: [DSR linear (eq. 4.14), DSR exact (cubic root), depth only (§4.3.2), Z-gradient central (§4.3.3), Z-gradient forward, Z-gradient backward, constant / face (§4.3.4), grey-level 6 (eq. 4.11), grey-level 26 (eq. 4.12), adaptive grey-level (§4.3.6)], logx: true, logy: true, title: "Render time (ms) against mean depth error (voxels), every field and view"}
-    - {name: chart_normals, x: [dsr.render_ms, dsrx.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.normal_mean_deg, err_dsrx.normal_mean_deg, err_zgc.normal_mean_deg, err_zgf.normal_mean_deg, err_zgb.normal_mean_deg, err_const.normal_mean_deg, err_g6.normal_mean_deg, err_g26.normal_mean_deg, err_adapt.normal_mean_deg], labels: [DSR linear (eq. 4.14), DSR exact (cubic root), Z-gradient central (§4.3.3), Z-gradient forward, Z-gradient backward, constant / face (§4.3.4), grey-level 6 (eq. 4.11), grey-level 26 (eq. 4.12), adaptive grey-level (§4.3.6)], logx: true, logy: true, title: "Render time (ms) against mean normal error (degrees), every field and view"}
+    - {name: chart, x: [dsr.render_ms, dsrx.render_ms, depth.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, ctx.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.depth_mean_voxels, err_dsrx.depth_mean_voxels, err_depth.depth_mean_voxels, err_zgc.depth_mean_voxels, err_zgf.depth_mean_voxels, err_zgb.depth_mean_voxels, err_const.depth_mean_voxels, err_ctx.depth_mean_voxels, err_g6.depth_mean_voxels, err_g26.depth_mean_voxels, err_adapt.depth_mean_voxels], labels: [DSR linear (eq. 4.14), DSR exact (cubic root), depth only (§4.3.2), Z-gradient central (§4.3.3), Z-gradient forward, Z-gradient backward, constant / face (§4.3.4), contextual (§4.3.5), grey-level 6 (eq. 4.11), grey-level 26 (eq. 4.12), adaptive grey-level (§4.3.6)], logx: true, logy: true, title: "Render time (ms) against mean depth error (voxels), every field and view"}
+    - {name: chart_normals, x: [dsr.render_ms, dsrx.render_ms, zgc.render_ms, zgf.render_ms, zgb.render_ms, const.render_ms, ctx.render_ms, g6.render_ms, g26.render_ms, adapt.render_ms], y: [err_dsr.normal_mean_deg, err_dsrx.normal_mean_deg, err_zgc.normal_mean_deg, err_zgf.normal_mean_deg, err_zgb.normal_mean_deg, err_const.normal_mean_deg, err_ctx.normal_mean_deg, err_g6.normal_mean_deg, err_g26.normal_mean_deg, err_adapt.normal_mean_deg], labels: [DSR linear (eq. 4.14), DSR exact (cubic root), Z-gradient central (§4.3.3), Z-gradient forward, Z-gradient backward, constant / face (§4.3.4), contextual (§4.3.5), grey-level 6 (eq. 4.11), grey-level 26 (eq. 4.12), adaptive grey-level (§4.3.6)], logx: true, logy: true, title: "Render time (ms) against mean normal error (degrees), every field and view"}
 tables:
   - name: dsr_accuracy
     title: Depth error (voxels), normal error (degrees), holes and render time (ms) against the analytic surface
@@ -60,7 +62,7 @@ tables:
       - {header: false hits, column: err_$.false_hits}
       - {header: truth pixels, column: err_$.truth_hits}
       - {header: render ms, column: $.render_ms}
-    notes: "Ground truth per pixel: the pixel's ray is clipped to the box of voxel centres and the analytic\nfield is marched in steps of 0.05 voxel to the first sign change of f - tau, then bisected (60\nsteps); the true normal is -grad f there. Depth error = |method depth - true depth| along the ray,\nin voxels; normal error = angle to the true normal (a method's zero normal counts 90 degrees;\ndepth-only shading has no normal). Holes: the true surface covers the pixel and the method\nmisses it; false hits: the reverse. All methods see the same rays. The voxel methods find the\nfirst voxel above tau (cuberille voxels, Hohne et al.) and take the depth of the face entered, so\ntheir depth error is the half-voxel staircase (mean 0.3-0.45 voxel on the smooth fields, up to\nseveral voxels at grazing silhouettes) whatever normal they use; DSR places the surface on the\ntrilinear interpolant: mean 0.015 voxel on the sphere (30x less), normals within 0.04 degree\n(mean) against 1.5 degrees for the best voxel method (grey-level gradients) and 25-41 degrees\nfor Z-buffer gradients and face normals, with no holes and no false hits. This is the thesis'\nclaim of §4.4.3 (\"a perfect image\" of the sphere) in numbers. Grey-level 6, 26 and adaptive\ngradients are within a few percent of each other on smooth fields; on the thin torus (tube radius\n1.2 voxels) and Marschner-Lobb (detail near the Nyquist limit) every method degrades, DSR least.\n\nLinear (eq. 4.14) against exact (cubic root): against the analytic surface both are dominated by\nthe reconstruction error of the trilinear interpolant, so their means agree to 1 % (the linear\nrule's chord error sometimes cancels part of it). The table `dsr_rule` isolates the rule: against\nthe exact roots of the trilinear interpolant itself (truth: trilinear, marching step 0.02 voxel),\nthe exact rule is at float precision (2e-6 voxel; on Marschner-Lobb one pixel where the 0.02-voxel\nmarch of the reference misses a thin crossing the exact rule finds raises the mean to 0.002 and\nthe max to 9 voxels) while eq. 4.14 errs by up to 0.08-0.2 voxel on oblique rays (zero on axis-aligned rays, where the interpolant is linear along the ray), and on\nMarschner-Lobb the linear rule misses crossings (holes) whose entry and exit values are on the\nsame side of tau; the exact rule finds them. CI asserts (quick variant, 64 x 64): DSR's mean depth\nerror on the sphere < 0.05 voxel and max < 0.25 voxel, mean normal error < 0.1 degree, below every\nvoxel method; the exact rule never less accurate than the linear one against the interpolant\n(mean, max, holes) and never more holes against the analytic surface.\n\nThresholds at data values (sphere8: the sphere quantised to 8 bits, tau = 128 a data value, voxels\nequal to tau outside by eq. 4.13): at 256 x 256 the linear rule leaves 4 holes at grazing spans\nwhose ends both tie or stay below tau, the exact rule none; both show 16 false hits where the\nquantised surface lies outside the true sphere. Quantisation raises DSR's depth error to 0.08\nvoxel and its normal error to about 2 degrees, where the 26-neighbour gradient (a smoothing\nfilter) is as good or slightly better on normals than the interpolated 6-neighbour gradients DSR\nuses (as the thesis remarks for 4.12(a): smoother, at the cost of thin detail).\n\nAgainst Embree on the marching-cubes mesh (dsr_vs_embree): DSR hits lie within 0.003 voxel\n(mean) of the mesh on the sphere; the normal difference (about 1 degree) is the mesh's facets,\nnot DSR. The render times are for 256 x 256 on two shared cores and are noisy.\n"
+    notes: "Ground truth per pixel: the pixel's ray is clipped to the box of voxel centres and the analytic\nfield is marched in steps of 0.05 voxel to the first sign change of f - tau, then bisected (60\nsteps); the true normal is -grad f there. Depth error = |method depth - true depth| along the ray,\nin voxels; normal error = angle to the true normal (a method's zero normal counts 90 degrees;\ndepth-only shading has no normal). Holes: the true surface covers the pixel and the method\nmisses it; false hits: the reverse. All methods see the same rays. The voxel methods find the\nfirst voxel above tau (cuberille voxels, Hohne et al.) and take the depth of the face entered, so\ntheir depth error is the half-voxel staircase (mean 0.3-0.45 voxel on the smooth fields, up to\nseveral voxels at grazing silhouettes) whatever normal they use; DSR places the surface on the\ntrilinear interpolant: mean 0.015 voxel on the sphere (30x less), normals within 0.04 degree\n(mean) against 1.5 degrees for the best voxel method (grey-level gradients) and 25-41 degrees\nfor Z-buffer gradients and face normals (13 degrees for the contextual normals of §4.3.5, 25\norientations), with no holes and no false hits. This is the thesis'\nclaim of §4.4.3 (\"a perfect image\" of the sphere) in numbers. Grey-level 6, 26 and adaptive\ngradients are within a few percent of each other on smooth fields; on the thin torus (tube radius\n1.2 voxels) and Marschner-Lobb (detail near the Nyquist limit) every method degrades, DSR least.\n\nLinear (eq. 4.14) against exact (cubic root): against the analytic surface both are dominated by\nthe reconstruction error of the trilinear interpolant, so their means agree to 1 % (the linear\nrule's chord error sometimes cancels part of it). The table `dsr_rule` isolates the rule: against\nthe exact roots of the trilinear interpolant itself (truth: trilinear, marching step 0.02 voxel),\nthe exact rule is at float precision (2e-6 voxel; on Marschner-Lobb one pixel where the 0.02-voxel\nmarch of the reference misses a thin crossing the exact rule finds raises the mean to 0.002 and\nthe max to 9 voxels) while eq. 4.14 errs by up to 0.08-0.2 voxel on oblique rays (zero on axis-aligned rays, where the interpolant is linear along the ray), and on\nMarschner-Lobb the linear rule misses crossings (holes) whose entry and exit values are on the\nsame side of tau; the exact rule finds them. CI asserts (quick variant, 64 x 64): DSR's mean depth\nerror on the sphere < 0.05 voxel and max < 0.25 voxel, mean normal error < 0.1 degree, below every\nvoxel method; the exact rule never less accurate than the linear one against the interpolant\n(mean, max, holes) and never more holes against the analytic surface.\n\nThresholds at data values (sphere8: the sphere quantised to 8 bits, tau = 128 a data value, voxels\nequal to tau outside by eq. 4.13): at 256 x 256 the linear rule leaves 4 holes at grazing spans\nwhose ends both tie or stay below tau, the exact rule none; both show 16 false hits where the\nquantised surface lies outside the true sphere. Quantisation raises DSR's depth error to 0.08\nvoxel and its normal error to about 2 degrees, where the 26-neighbour gradient (a smoothing\nfilter) is as good or slightly better on normals than the interpolated 6-neighbour gradients DSR\nuses (as the thesis remarks for 4.12(a): smoother, at the cost of thin detail).\n\nAgainst Embree on the marching-cubes mesh (dsr_vs_embree): DSR hits lie within 0.003 voxel\n(mean) of the mesh on the sphere; the normal difference (about 1 degree) is the mesh's facets,\nnot DSR. The render times are for 256 x 256 on two shared cores and are noisy.\n"
     rows:
       - {label: "sphere 30,20,0 · DSR linear (eq. 4.14)", where: {dataset: sphere, dsr.view: "[30, 20, 0]"}, step: dsr}
       - {label: "sphere 30,20,0 · DSR exact (cubic root)", where: {dataset: sphere, dsrx.view: "[30, 20, 0]"}, step: dsrx}
@@ -69,6 +71,7 @@ tables:
       - {label: "sphere 30,20,0 · Z-gradient forward", where: {dataset: sphere, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "sphere 30,20,0 · Z-gradient backward", where: {dataset: sphere, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "sphere 30,20,0 · constant / face (§4.3.4)", where: {dataset: sphere, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "sphere 30,20,0 · contextual (§4.3.5)", where: {dataset: sphere, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "sphere 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "sphere 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "sphere 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -79,6 +82,7 @@ tables:
       - {label: "sphere 0,0,0 · Z-gradient forward", where: {dataset: sphere, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "sphere 0,0,0 · Z-gradient backward", where: {dataset: sphere, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "sphere 0,0,0 · constant / face (§4.3.4)", where: {dataset: sphere, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "sphere 0,0,0 · contextual (§4.3.5)", where: {dataset: sphere, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "sphere 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "sphere 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "sphere 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -89,6 +93,7 @@ tables:
       - {label: "torus 30,20,0 · Z-gradient forward", where: {dataset: torus, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "torus 30,20,0 · Z-gradient backward", where: {dataset: torus, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "torus 30,20,0 · constant / face (§4.3.4)", where: {dataset: torus, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "torus 30,20,0 · contextual (§4.3.5)", where: {dataset: torus, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "torus 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: torus, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "torus 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: torus, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "torus 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: torus, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -99,6 +104,7 @@ tables:
       - {label: "torus 0,0,0 · Z-gradient forward", where: {dataset: torus, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "torus 0,0,0 · Z-gradient backward", where: {dataset: torus, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "torus 0,0,0 · constant / face (§4.3.4)", where: {dataset: torus, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "torus 0,0,0 · contextual (§4.3.5)", where: {dataset: torus, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "torus 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: torus, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "torus 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: torus, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "torus 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: torus, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -109,6 +115,7 @@ tables:
       - {label: "thin_torus 30,20,0 · Z-gradient forward", where: {dataset: thin_torus, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "thin_torus 30,20,0 · Z-gradient backward", where: {dataset: thin_torus, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "thin_torus 30,20,0 · constant / face (§4.3.4)", where: {dataset: thin_torus, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "thin_torus 30,20,0 · contextual (§4.3.5)", where: {dataset: thin_torus, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "thin_torus 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: thin_torus, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "thin_torus 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: thin_torus, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "thin_torus 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: thin_torus, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -119,6 +126,7 @@ tables:
       - {label: "thin_torus 0,0,0 · Z-gradient forward", where: {dataset: thin_torus, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "thin_torus 0,0,0 · Z-gradient backward", where: {dataset: thin_torus, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "thin_torus 0,0,0 · constant / face (§4.3.4)", where: {dataset: thin_torus, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "thin_torus 0,0,0 · contextual (§4.3.5)", where: {dataset: thin_torus, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "thin_torus 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: thin_torus, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "thin_torus 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: thin_torus, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "thin_torus 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: thin_torus, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -129,6 +137,7 @@ tables:
       - {label: "marschner_lobb 30,20,0 · Z-gradient forward", where: {dataset: marschner_lobb, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "marschner_lobb 30,20,0 · Z-gradient backward", where: {dataset: marschner_lobb, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "marschner_lobb 30,20,0 · constant / face (§4.3.4)", where: {dataset: marschner_lobb, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "marschner_lobb 30,20,0 · contextual (§4.3.5)", where: {dataset: marschner_lobb, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "marschner_lobb 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: marschner_lobb, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "marschner_lobb 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: marschner_lobb, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "marschner_lobb 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: marschner_lobb, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -139,6 +148,7 @@ tables:
       - {label: "marschner_lobb 0,0,0 · Z-gradient forward", where: {dataset: marschner_lobb, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "marschner_lobb 0,0,0 · Z-gradient backward", where: {dataset: marschner_lobb, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "marschner_lobb 0,0,0 · constant / face (§4.3.4)", where: {dataset: marschner_lobb, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "marschner_lobb 0,0,0 · contextual (§4.3.5)", where: {dataset: marschner_lobb, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "marschner_lobb 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: marschner_lobb, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "marschner_lobb 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: marschner_lobb, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "marschner_lobb 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: marschner_lobb, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -149,6 +159,7 @@ tables:
       - {label: "sphere8 30,20,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[30, 20, 0]"}, step: zgf}
       - {label: "sphere8 30,20,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[30, 20, 0]"}, step: zgb}
       - {label: "sphere8 30,20,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[30, 20, 0]"}, step: const}
+      - {label: "sphere8 30,20,0 · contextual (§4.3.5)", where: {dataset: sphere8, ctx.view: "[30, 20, 0]"}, step: ctx}
       - {label: "sphere8 30,20,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[30, 20, 0]"}, step: g6}
       - {label: "sphere8 30,20,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[30, 20, 0]"}, step: g26}
       - {label: "sphere8 30,20,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[30, 20, 0]"}, step: adapt}
@@ -159,6 +170,7 @@ tables:
       - {label: "sphere8 0,0,0 · Z-gradient forward", where: {dataset: sphere8, zgf.view: "[0, 0, 0]"}, step: zgf}
       - {label: "sphere8 0,0,0 · Z-gradient backward", where: {dataset: sphere8, zgb.view: "[0, 0, 0]"}, step: zgb}
       - {label: "sphere8 0,0,0 · constant / face (§4.3.4)", where: {dataset: sphere8, const.view: "[0, 0, 0]"}, step: const}
+      - {label: "sphere8 0,0,0 · contextual (§4.3.5)", where: {dataset: sphere8, ctx.view: "[0, 0, 0]"}, step: ctx}
       - {label: "sphere8 0,0,0 · grey-level 6 (eq. 4.11)", where: {dataset: sphere8, g6.view: "[0, 0, 0]"}, step: g6}
       - {label: "sphere8 0,0,0 · grey-level 26 (eq. 4.12)", where: {dataset: sphere8, g26.view: "[0, 0, 0]"}, step: g26}
       - {label: "sphere8 0,0,0 · adaptive grey-level (§4.3.6)", where: {dataset: sphere8, adapt.view: "[0, 0, 0]"}, step: adapt}
@@ -251,6 +263,8 @@ quick:
   zgb.height: 64
   const.width: 64
   const.height: 64
+  ctx.width: 64
+  ctx.height: 64
   g6.width: 64
   g6.height: 64
   g26.width: 64

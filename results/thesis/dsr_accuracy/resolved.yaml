@@ -251,6 +251,33 @@ steps:
       step: 0.05
     inputs:
       geometry: const.geometry
+  - stage: shade.contextual
+    label: ctx
+    params:
+      view: [90, 0, 0]
+      width: 256
+      height: 256
+      projection: orthographic
+      fov: 30
+      zoom: 1
+      threshold: 0
+      cast: voxel
+      step: 0.5
+      depth_cue: true
+      idc: 0
+      ka: 0.2
+      kd: 0.7
+      ks: 0.3
+      shininess: 20
+      colour: [1, 1, 1]
+  - stage: metric.surface_image
+    label: err_ctx
+    params:
+      truth: field
+      threshold: ~
+      step: 0.05
+    inputs:
+      geometry: ctx.geometry
   - stage: shade.grey6
     label: g6
     params:
@@ -395,6 +422,7 @@ sweep:
       zgf.threshold: [0, 0, 0, 0.5, 128]
       zgb.threshold: [0, 0, 0, 0.5, 128]
       const.threshold: [0, 0, 0, 0.5, 128]
+      ctx.threshold: [0, 0, 0, 0.5, 128]
       g6.threshold: [0, 0, 0, 0.5, 128]
       g26.threshold: [0, 0, 0, 0.5, 128]
       adapt.threshold: [0, 0, 0, 0.5, 128]
@@ -406,6 +434,7 @@ sweep:
       zgf.view: [[30, 20, 0], [0, 0, 0]]
       zgb.view: [[30, 20, 0], [0, 0, 0]]
       const.view: [[30, 20, 0], [0, 0, 0]]
+      ctx.view: [[30, 20, 0], [0, 0, 0]]
       g6.view: [[30, 20, 0], [0, 0, 0]]
       g26.view: [[30, 20, 0], [0, 0, 0]]
       adapt.view: [[30, 20, 0], [0, 0, 0]]
@@ -424,6 +453,7 @@ outputs:
         - zgf.render_ms
         - zgb.render_ms
         - const.render_ms
+        - ctx.render_ms
         - g6.render_ms
         - g26.render_ms
         - adapt.render_ms
@@ -435,6 +465,7 @@ outputs:
         - Z-gradient forward
         - Z-gradient backward
         - constant / face (§4.3.4)
+        - contextual (§4.3.5)
         - grey-level 6 (eq. 4.11)
         - grey-level 26 (eq. 4.12)
         - adaptive grey-level (§4.3.6)
@@ -446,6 +477,7 @@ outputs:
         - err_zgf.depth_mean_voxels
         - err_zgb.depth_mean_voxels
         - err_const.depth_mean_voxels
+        - err_ctx.depth_mean_voxels
         - err_g6.depth_mean_voxels
         - err_g26.depth_mean_voxels
         - err_adapt.depth_mean_voxels
@@ -460,6 +492,7 @@ outputs:
         - zgf.render_ms
         - zgb.render_ms
         - const.render_ms
+        - ctx.render_ms
         - g6.render_ms
         - g26.render_ms
         - adapt.render_ms
@@ -470,6 +503,7 @@ outputs:
         - Z-gradient forward
         - Z-gradient backward
         - constant / face (§4.3.4)
+        - contextual (§4.3.5)
         - grey-level 6 (eq. 4.11)
         - grey-level 26 (eq. 4.12)
         - adaptive grey-level (§4.3.6)
@@ -480,6 +514,7 @@ outputs:
         - err_zgf.normal_mean_deg
         - err_zgb.normal_mean_deg
         - err_const.normal_mean_deg
+        - err_ctx.normal_mean_deg
         - err_g6.normal_mean_deg
         - err_g26.normal_mean_deg
         - err_adapt.normal_mean_deg
@@ -487,10 +522,10 @@ outputs:
       logy: true
       lines: false
 run:
-  git_revision: 5fb27f9e7983-dirty
+  git_revision: 8ab82ee0b36b-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/dsr_accuracy.yaml
-  config_key: e3f2c6444babd80f
+  config_key: 09b486d7cdd74c55
   quick: false
