@@ -1,32 +1,20 @@
 // dsr.*, cut.*, metric.surface_image through small configs: bad parameters fail their point with a
 // clear message; the view is a query parameter (the float copy is built once).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <string>
 
-#include "cli.h"
-#include "csv.h"
+#include "driver/config_test_util.h"
 
-using namespace voxlab::driver;
-namespace fs = std::filesystem;
+using namespace voxlab::testutil;
+using voxlab::driver::CsvTable;
 
 namespace {
 
-CsvTable runYaml(const std::string& yaml, const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("voxlab_dsr_stages_" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const fs::path cfg = dir / "c.yaml";
-  std::ofstream(cfg) << yaml;
-  std::vector<std::string> args = {"voxlab", "run", cfg.string(), "--no-progress", "--out", (dir / "out").string()};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  std::ostringstream o, e;
-  cliMain(int(argv.size()), argv.data(), o, e);
-  return readCsv((dir / "out" / "summary.csv").string());
+/// Runs a config whose points may fail (the exit status is not checked).
+CsvTable runPoints(const std::string& yaml, const std::string& name) {
+  int rc = 0;
+  return voxlab::testutil::runYaml(yaml, "dsr_stages", name, "summary.csv", &rc);
 }
 
 std::string config(const std::string& step) {
@@ -48,7 +36,7 @@ TEST(DsrStages, BadParametersFailWithAClearMessage) {
   int k = 0;
   for (const auto& [step, msg] : cases) {
     SCOPED_TRACE(step);
-    const CsvTable t = runYaml(config(step), "bad" + std::to_string(k++));
+    const CsvTable t = runPoints(config(step), "bad" + std::to_string(k++));
     ASSERT_EQ(t.rows.size(), 1u);
     EXPECT_EQ(t.cell(0, "status"), "failed");
     EXPECT_NE(t.cell(0, "message").find(msg), std::string::npos) << t.cell(0, "message");
@@ -60,7 +48,7 @@ TEST(DsrStages, ViewSweepBuildsOnceAndMetricNeedsTheGeometryOutput) {
       "experiment: test/dsr_sweep\ndatasets:\n  sphere: {stage: source.sphere, params: {dims: [20, 20, 20]}}\n"
       "steps:\n  - {stage: dsr.render, label: d, params: {threshold: 0, width: 16, height: 16}}\n";
   const std::string sweep = "sweep:\n  grid:\n    d.view: [[0, 0, 0], [90, 0, 0], [30, 40, 0]]\nrepeats: 1\n";
-  const CsvTable t = runYaml(head + "  - {stage: metric.surface_image, label: e, inputs: {geometry: d.geometry}}\n" + sweep, "sweep");
+  const CsvTable t = runPoints(head + "  - {stage: metric.surface_image, label: e, inputs: {geometry: d.geometry}}\n" + sweep, "sweep");
   ASSERT_EQ(t.rows.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
@@ -69,7 +57,7 @@ TEST(DsrStages, ViewSweepBuildsOnceAndMetricNeedsTheGeometryOutput) {
     EXPECT_NE(t.cell(i, "e.depth_mean_voxels"), "");
   }
   // the metric on the shaded image (no view attributes) fails the point with a clear message
-  const CsvTable b = runYaml(head + "  - {stage: metric.surface_image, label: bad, inputs: {geometry: d.image}}\n" + sweep, "bad_geometry");
+  const CsvTable b = runPoints(head + "  - {stage: metric.surface_image, label: bad, inputs: {geometry: d.image}}\n" + sweep, "bad_geometry");
   ASSERT_EQ(b.rows.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(b.cell(i, "status"), "failed");
