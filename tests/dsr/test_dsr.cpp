@@ -453,3 +453,25 @@ TEST(ShadeVoxels, ContextualNormalsTakeAtMost25OrientationsPerFaceAndBeatFaceNor
   EXPECT_LT(err_ctx, 0.6 * err_face);  // the context halves the face normals' error or better
   EXPECT_LE(seen.size(), 6u * 25u);     // 25 orientations per face direction
 }
+
+TEST(DsrRender, PerspectiveDepthIsTheDistanceAlongTheRay) {
+  const Volume<float> v = sphereVolume(48, 15);
+  const Camera cam = Camera::fromAngles({10, 20, 0}, v.worldMin(), v.worldMax(), 41, 41, Projection::Perspective, 40);
+  DsrOptions o;
+  o.threshold = 0;
+  o.intersection = Intersection::exact;
+  const RenderResult r = render(v, cam, o);
+  const Vec3 c = (v.worldMin() + v.worldMax()) * 0.5;
+  int checked = 0;
+  for (int y = 0; y < 41; y += 2)
+    for (int x = 0; x < 41; x += 2) {
+      const Ray ray = cam.ray(x, y);
+      const double tc = dot(c - ray.origin, ray.dir);
+      const double d2 = dot(ray.origin + ray.dir * tc - c, ray.origin + ray.dir * tc - c);
+      if (d2 > 14.0 * 14.0) continue;  // well inside the silhouette
+      ASSERT_GT(r.geometry.pixel(x, y)[3], 0) << x << "," << y;
+      EXPECT_NEAR(r.geometry.depth(x, y), tc - std::sqrt(15.0 * 15.0 - d2), 0.05) << x << "," << y;
+      ++checked;
+    }
+  EXPECT_GT(checked, 20);
+}
