@@ -397,12 +397,8 @@ float shadeIntensity(const Shading& s, const Vec3& N, const Vec3& V, double z0, 
   double I;
   if (no_normal) {
     I = l.Ia * l.ka + l.Ip * (l.kd + l.ks);  // §4.3.2: cos θ = cosⁿα = 1
-  } else if (N == Vec3{0, 0, 0}) {
-    I = l.Ia * l.ka + l.Ip * l.kd;
   } else {
-    const double ct = std::fabs(dot(N, V));
-    const double ca = std::max(0.0, 2 * ct * ct - 1);
-    I = l.Ia * l.ka + l.Ip * (l.kd * ct + l.ks * std::pow(ca, l.n));
+    I = volren::phongHeadlight(l, N, V);
   }
   I = std::clamp(I, 0.0, 1.0);
   if (s.depth_cue && zmax > 0) {

@@ -1,6 +1,8 @@
 // Embree-backed ray casting, exact closest-point distances and Phong rendering of meshes.
 #include "metrics/embree_render.h"
 
+#include "core/triangle.h"
+
 #include <embree3/rtcore.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -48,27 +50,6 @@ void checkDevice(const char* what) {
   }
 }
 
-/// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection §5.1.5).
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vec3 bp = p - b;
-  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
-  const Vec3 cp = p - c;
-  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
 float floatDown(double x) {
   float f = float(x);
   return double(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
@@ -76,6 +57,27 @@ float floatDown(double x) {
 float floatUp(double x) {
   float f = float(x);
   return double(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+/// An Embree ray for [tmin, tmax] (float bounds rounded outwards) with no hit yet.
+RTCRayHit rayHit(const Ray& ray) {
+  RTCRayHit rh;
+  rh.ray.org_x = float(ray.origin.x);
+  rh.ray.org_y = float(ray.origin.y);
+  rh.ray.org_z = float(ray.origin.z);
+  rh.ray.tnear = std::max(0.0f, floatDown(ray.tmin));
+  rh.ray.dir_x = float(ray.dir.x);
+  rh.ray.dir_y = float(ray.dir.y);
+  rh.ray.dir_z = float(ray.dir.z);
+  rh.ray.time = 0;
+  rh.ray.tfar = floatUp(ray.tmax);
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
 }
 
 }  // namespace
@@ -187,22 +189,7 @@ EmbreeScene::Hit EmbreeScene::intersect(const Ray& ray) const {
 
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
-  RTCRayHit rh;
-  rh.ray.org_x = float(ray.origin.x);
-  rh.ray.org_y = float(ray.origin.y);
-  rh.ray.org_z = float(ray.origin.z);
-  rh.ray.tnear = std::max(0.0f, floatDown(ray.tmin));
-  rh.ray.dir_x = float(ray.dir.x);
-  rh.ray.dir_y = float(ray.dir.y);
-  rh.ray.dir_z = float(ray.dir.z);
-  rh.ray.time = 0;
-  rh.ray.tfar = floatUp(ray.tmax);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = rayHit(ray);
   rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return h;
 
@@ -293,22 +280,7 @@ int EmbreeScene::signedCrossings(const Ray& ray) const {
   c.ctx.filter = crossingFilter;
   c.mesh = &impl_->mesh;
   c.dir = ray.dir;
-  RTCRayHit rh;
-  rh.ray.org_x = float(ray.origin.x);
-  rh.ray.org_y = float(ray.origin.y);
-  rh.ray.org_z = float(ray.origin.z);
-  rh.ray.tnear = std::max(0.0f, floatDown(ray.tmin));
-  rh.ray.dir_x = float(ray.dir.x);
-  rh.ray.dir_y = float(ray.dir.y);
-  rh.ray.dir_z = float(ray.dir.z);
-  rh.ray.time = 0;
-  rh.ray.tfar = floatUp(ray.tmax);
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = rayHit(ray);
   rtcIntersect1(impl_->scene, &c.ctx, &rh);
   return c.sum;
 }

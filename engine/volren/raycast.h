@@ -55,6 +55,9 @@
 // byte-identical for any thread count.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 #include <cstdint>
 
 #include "core/camera.h"
@@ -79,6 +82,16 @@ struct Lighting {
   double Ip = 1.0, kd = 0.7;   ///< light intensity and diffuse coefficient
   double ks = 0.3, n = 20.0;   ///< specular coefficient and exponent
 };
+
+/// @brief Eq. 4.6 with the light at the eye (the thesis's headlight), two-sided: cos θ = |N·L|,
+/// cos α = 2 cos²θ − 1; a zero normal (no gradient) gets ambient + diffuse. Clamped to [0, 1].
+/// The one Phong formula of the volume renderers and of direct surface rendering.
+inline double phongHeadlight(const Lighting& l, const Vec3& N, const Vec3& L) {
+  if (N == Vec3{0, 0, 0}) return std::clamp(l.Ia * l.ka + l.Ip * l.kd, 0.0, 1.0);
+  const double ct = std::fabs(dot(N, L));
+  const double ca = std::max(0.0, 2 * ct * ct - 1);
+  return std::clamp(l.Ia * l.ka + l.Ip * (l.kd * ct + l.ks * std::pow(ca, l.n)), 0.0, 1.0);
+}
 
 struct RenderOptions {
   Model model = Model::levoy_f2b;

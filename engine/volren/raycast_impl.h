@@ -157,12 +157,7 @@ struct Tracer {
   }
 };
 
-inline double phong(const Lighting& l, const Vec3& N, const Vec3& Ldir) {
-  if (N == Vec3{0, 0, 0}) return std::clamp(l.Ia * l.ka + l.Ip * l.kd, 0.0, 1.0);
-  const double ct = std::fabs(dot(N, Ldir));
-  const double ca = std::max(0.0, 2 * ct * ct - 1);
-  return std::clamp(l.Ia * l.ka + l.Ip * (l.kd * ct + l.ks * std::pow(ca, l.n)), 0.0, 1.0);
-}
+inline double phong(const Lighting& l, const Vec3& N, const Vec3& Ldir) { return phongHeadlight(l, N, Ldir); }
 
 void hsvToRgb(double h_deg, double s, double v, float out[3]) {
   h_deg = std::fmod(std::max(h_deg, 0.0), 360.0);

@@ -44,13 +44,21 @@ RayTemplate buildRayTemplate(const Vec3& dir_index, const Index3& dims) {
 
 namespace {
 
-inline double phongShade(const Lighting& l, const Vec3& N, const Vec3& Ldir) {  // as raycast.cpp
-  if (N == Vec3{0, 0, 0}) return std::clamp(l.Ia * l.ka + l.Ip * l.kd, 0.0, 1.0);
-  const double ct = std::fabs(dot(N, Ldir));
-  const double ca = std::max(0.0, 2 * ct * ct - 1);
-  return std::clamp(l.Ia * l.ka + l.Ip * (l.kd * ct + l.ks * std::pow(ca, l.n)), 0.0, 1.0);
+/// Writes a traced pixel: the windowed (depth-weighted) maximum for the MIP models, else the
+/// composited colour over the background. z_far normalises the depth weight.
+void storePixel(float* out, bool mipm, Model m, double best, double lo, double inv_win, double zbest, double z_far,
+                const double C[3], double o, const RGBA& bg) {
+  if (mipm) {
+    double g = std::clamp((best - lo) * inv_win, 0.0, 1.0);
+    if (m == Model::depth_mip) g *= std::max(0.0, 1.0 - zbest / z_far);
+    out[0] = out[1] = out[2] = float(g);
+    out[3] = 1;
+    out[4] = float(zbest);
+  } else {
+    out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
+    out[3] = float(1 - o + o * bg.a);
+  }
 }
-
 }  // namespace
 
 Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt,
@@ -178,7 +186,7 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
             double sh = 1.0;
             if (shaded) {
               ++st.normals_computed;
-              sh = phongShade(opt.light, voxelNormal(idx, ijk), Ldir);
+              sh = phongHeadlight(opt.light, voxelNormal(idx, ijk), Ldir);
             }
             if (cue) sh *= std::max(0.0, 1.0 - t / Zp);
             const double w = o * al * sh;
@@ -192,16 +200,7 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
           }
           if (!any) continue;
           ++st.rays_hit;
-          if (mipm) {
-            double g = std::clamp((best - lo) * inv_win, 0.0, 1.0);
-            if (m == Model::depth_mip) g *= std::max(0.0, 1.0 - zbest / Zp);
-            out[0] = out[1] = out[2] = float(g);
-            out[3] = 1;
-            out[4] = float(zbest);
-          } else {
-            out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
-            out[3] = float(1 - o + o * bg.a);
-          }
+          storePixel(out, mipm, m, best, lo, inv_win, zbest, Zp, C, o, bg);
         }
       }
     });
@@ -287,7 +286,7 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
             int64_t ijk[3];
             ijk[U] = u; ijk[V] = v; ijk[A] = T.a0 + T.sign * k;
             ++st.normals_computed;
-            sh = phongShade(opt.light, voxelNormal(idx, ijk), Ldir);
+            sh = phongHeadlight(opt.light, voxelNormal(idx, ijk), Ldir);
           }
           if (cue) sh *= std::max(0.0, 1.0 - (zij + dz_k[size_t(k)]) / Z);
           const double w = o * a * sh;
@@ -300,16 +299,7 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
         }
         if (!any) continue;
         ++st.rays_hit;
-        if (mipm) {
-          double g = std::clamp((best - lo) * inv_win, 0.0, 1.0);
-          if (m == Model::depth_mip) g *= std::max(0.0, 1.0 - zbest / Z);
-          out[0] = out[1] = out[2] = float(g);
-          out[3] = 1;
-          out[4] = float(zbest);
-        } else {
-          out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
-          out[3] = float(1 - o + o * bg.a);
-        }
+        storePixel(out, mipm, m, best, lo, inv_win, zbest, Z, C, o, bg);
       }
     }
   });
