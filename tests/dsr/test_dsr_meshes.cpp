@@ -16,7 +16,7 @@ TEST(DsrMeshes, DsrOnVoxelisedMeshesBeatsTheVoxelMethodAgainstEmbree) {
   for (size_t i = 0; i < t.rows.size(); ++i) {
     SCOPED_TRACE(t.cell(i, "dataset"));
     ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
-    EXPECT_GT(num(t, i, "err_dsr.compared"), 1000);
+    EXPECT_GT(num(t, i, "err_dsr.compared"), 200);  // 96 x 96 pixels in the quick variant
     EXPECT_LT(num(t, i, "err_dsr.depth_mean_voxels"), num(t, i, "err_g26.depth_mean_voxels"));
     EXPECT_LT(num(t, i, "err_dsrx.depth_mean_voxels"), num(t, i, "err_g26.depth_mean_voxels"));
     EXPECT_LE(num(t, i, "err_dsr.false_hits"), num(t, i, "err_g26.false_hits"));
