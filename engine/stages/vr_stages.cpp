@@ -150,6 +150,25 @@ ReferenceCache& referenceCache() {
   return c;
 }
 
+/// The reference error columns (rmse, psnr_db, max_error) of an image against the reference
+/// render of the same model and view (trilinear, step <= reference_step, no termination), cached
+/// across the sampling / termination variants and shared by vr.levoy f2b and vr.fast.
+void reportReferenceError(StageContext& ctx, const Params& p, const Image& img, const volren::TransferFunction& tf,
+                          const Camera& cam, const volren::RenderOptions& o) {
+  std::string key = std::to_string(reinterpret_cast<uintptr_t>(&ctx.volume())) + "|" + std::to_string(int(o.model)) +
+                    (o.post_classification ? "|post" : "") + "|" +
+                    std::to_string(std::min(o.step, p.getDouble("reference_step"))) + "|" +
+                    p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
+                           "depth_cue", "opacity_correction", "reference_step"});
+  const Image ref = referenceCache().get(key, [&] {
+    return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
+  });
+  const ImageError e = compareImages(img, ref);
+  ctx.metric("rmse", e.rmse);
+  ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
+  ctx.metric("max_error", e.max_abs);
+}
+
 template <class Derived>
 class VrStage : public Stage {
  public:
@@ -212,20 +231,7 @@ class VrStage : public Stage {
     ctx.counter("bilinear_interps", double(st.bilinear_interps));
     ctx.counter("voxel_lookups", double(st.voxel_lookups));
     if (classifies(mc)) ctx.counter("classified_samples", double(st.classified_samples));
-    if (p.getBool("reference")) {
-      std::string key = std::to_string(reinterpret_cast<uintptr_t>(&ctx.volume())) + "|" + std::to_string(int(o.model)) +
-                        (o.post_classification ? "|post" : "") + "|" +
-                        std::to_string(std::min(o.step, p.getDouble("reference_step"))) + "|" +
-                        p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
-                               "depth_cue", "opacity_correction", "reference_step"});
-      const Image ref = referenceCache().get(key, [&] {
-        return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
-      });
-      const ImageError e = compareImages(img, ref);
-      ctx.metric("rmse", e.rmse);
-      ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
-      ctx.metric("max_error", e.max_abs);
-    }
+    if (p.getBool("reference")) reportReferenceError(ctx, p, img, tf, cam, o);
     ctx.outputImage("image", std::move(img));
   }
 };
@@ -368,20 +374,7 @@ class FastStage : public Stage {
     ctx.counter("normals_computed", 0);
     const volren::RenderOptions ro = volren::fastAsRenderOptions(o);
     const volren::TransferFunction tf = transferOf(p);
-    if (p.getBool("reference")) {
-      // the key of vr.levoy front to back: both stages share one reference render
-      std::string key = std::to_string(reinterpret_cast<uintptr_t>(&ctx.volume())) + "|" + std::to_string(int(ro.model)) +
-                        "|" + std::to_string(std::min(ro.step, p.getDouble("reference_step"))) + "|" +
-                        p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
-                               "depth_cue", "opacity_correction", "reference_step"});
-      const Image ref = referenceCache().get(key, [&] {
-        return volren::referenceRender(ctx.volume(), tf, cam, ro, nullptr, p.getDouble("reference_step"));
-      });
-      const ImageError e = compareImages(img, ref);
-      ctx.metric("rmse", e.rmse);
-      ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
-      ctx.metric("max_error", e.max_abs);
-    }
+    if (p.getBool("reference")) reportReferenceError(ctx, p, img, tf, cam, ro);  // shares vr.levoy f2b's reference
     if (p.getBool("compare_levoy")) {
       const Image lv = volren::render(ctx.volume(), tf, cam, ro);
       ctx.metric("levoy_max_diff", compareImages(img, lv, true).max_abs);
