@@ -69,7 +69,7 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: e062eed769ca
+  git_revision: 51090433add3-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2

@@ -38,6 +38,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.levoy
     label: levoy_bil
     params:
@@ -58,6 +59,7 @@ steps:
       reference: true
       reference_step: 0.1
       order: front_to_back
+      classification: pre
   - stage: vr.depth_cue
     label: cue
     params:
@@ -77,6 +79,7 @@ steps:
       depth_cue: false
       reference: true
       reference_step: 0.1
+      classification: pre
   - stage: vr.mip
     label: mip
     params:
@@ -137,10 +140,10 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: 73336cced69c-dirty
+  git_revision: 51090433add3-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/examples/volume_rendering.yaml
-  config_key: c9fdb8f9e84d67b3
+  config_key: d29f50895d7271da
   quick: false
