@@ -17,6 +17,7 @@ steps:
   - {stage: metric.mesh_vs_analytic, label: err}
   - {stage: metric.mesh_render, label: render, inputs: {mesh: mc, volume: dataset}, params: {view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8,
                                                     colour: [0.55, 0.7, 0.95]}}
+  - {stage: dsr.render, label: dsr, params: {threshold: 0.5, view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8, colour: [0.55, 0.7, 0.95]}, inputs: {volume: dataset}}
 
 sweep:
   grid:
@@ -55,9 +56,10 @@ tables:
         70 voxels); the thesis does not say which units R is in. We keep R = 30 and tau = 0.5 and give the 40-voxel
         grid a spacing of 2.5 world units (a 97.5-unit box): droplets of radius 15 units (6 voxels), centres 55
         apart at frame 0. The spacing is a parameter of soft.droplets.
-      - Rendering: the thesis direct-surface-rendered the field (chapter 4). Here every frame is extracted with
-        iso.marching_cubes and rendered by metric.mesh_render (Embree, Phong headlight, 200 x 200 as in the
-        thesis); a DSR step can be added to the same sweep when chapter 4's stages exist.
+      - Rendering: every frame is rendered twice at 200 x 200: as the thesis did, by direct surface rendering of
+        the field (dsr.render, chapter 4; `contact_strip_dsr.png`), and as an extracted surface (iso.marching_cubes
+        + metric.mesh_render, Embree; `contact_strip.png`), which also gives the topology and the vertex error.
+        DSR of frame 50 takes about 20 ms against the thesis's "just over 2 seconds" for field + DSR.
       - Finite radius: a soft object is evaluated only at the voxels within R of its centre. Here that is
         13,800-14,520 of the 128,000 (voxel, primitive) pairs, 88.7-89.2 % saved (source.evaluations_saved; CI
         asserts the count equals the voxels within each radius, and that the sampled volume equals the all-pairs
@@ -97,6 +99,8 @@ tables:
     rows:
       - {label: "frame 50: field, marching cubes, topology, error, Embree render (ours) / field + DSR on a DEC 3000/400 (published)",
          where: {dataset.frame: "50"}, column: total_ms, published: 2.0}
+      - {label: "frame 50: direct surface rendering of the field, 200 x 200 (ours: dsr.render alone; the field takes ~0.1-0.5 ms more) / field + DSR on a DEC 3000/400 (published)",
+         where: {dataset.frame: "50"}, column: dsr.render_ms, published: 2.0}
 
 quick:
   repeats: 1
@@ -105,3 +109,5 @@ quick:
   droplets.time_repeats: 1
   render.width: 64
   render.height: 64
+  dsr.width: 64
+  dsr.height: 64

@@ -21,6 +21,7 @@ steps:
   - {stage: metric.mesh_vs_analytic, label: err}
   - {stage: metric.mesh_render, label: render, inputs: {mesh: mc, volume: dataset}, params: {view: [-75, 0, 25], width: 200, height: 200, zoom: 1.3,
                                                     colour: [0.95, 0.6, 0.3]}}
+  - {stage: dsr.render, label: dsr, params: {threshold: 0.5, view: [-75, 0, 25], width: 200, height: 200, zoom: 1.3, colour: [0.95, 0.6, 0.3]}, inputs: {volume: dataset}}
 
 sweep:
   grid:
@@ -70,8 +71,9 @@ tables:
       - Blob per particle: the thesis does not give its blob parameters. We centre a Wyvill soft object on each
         particle with R = 10, so an isolated blob has radius R/2 = 5 at tau = 0.5, the size of the border (the
         reason for a border, we assume). primitive: blob gives Blinn's exponential blob instead.
-      - Rendering: marching cubes + Embree (metric.mesh_render) at 200 x 200, where the thesis used direct surface
-        rendering (chapter 4). Surfaces near the walls are cut by the volume's faces (open there).
+      - Rendering: direct surface rendering of the field (dsr.render, chapter 4, as the thesis; `contact_strip_dsr.png`,
+        about 15 ms a frame against its "about 4 seconds") and marching cubes + Embree (metric.mesh_render; 
+        `contact_strip.png`), both 200 x 200. Extracted surfaces near the walls are cut by the volume's faces (open there).
       
       Measured (seed 1; 2 vCPUs shared, medians of 3 repetitions):
       - 88 wall impacts in 8 s; no particle ever leaves the border box (source.particles_outside = 0); the
@@ -108,6 +110,8 @@ tables:
     rows:
       - {label: "frame 80: simulation, field, marching cubes, topology, error, Embree render (ours) / field + DSR (published)",
          where: {dataset.frame: "80"}, column: total_ms, published: 4.0}
+      - {label: "frame 80: direct surface rendering of the field, 200 x 200 (ours: dsr.render alone; the field takes ~0.1-0.5 ms more) / field + DSR on a DEC 3000/400 (published)",
+         where: {dataset.frame: "80"}, column: dsr.render_ms, published: 4.0}
       - {label: "frame 80: the particle simulation of all 160 frames (ours) / of the 160 frames, 'a few seconds' (published)",
          where: {dataset.frame: "80"}, column: source.simulate_ms}
 
@@ -118,3 +122,5 @@ quick:
   explosion.time_repeats: 1
   render.width: 64
   render.height: 64
+  dsr.width: 64
+  dsr.height: 64

@@ -20,19 +20,17 @@ LAYOUT = {
 }
 
 
-def main():
-    name = sys.argv[1] if len(sys.argv) > 1 else "soft_droplets"
-    step, cols, keep = LAYOUT[name]
-    out_dir = os.path.join(ROOT, "results", "thesis", name)
-    frames = sorted(glob.glob(os.path.join(out_dir, "images", "p*_render.png")))
+def strip(out_dir, kind, out_name, step, cols, keep, prune):
+    """One strip of the images of one kind (e.g. p0042_droplets_render.png: kind "render")."""
+    frames = sorted(glob.glob(os.path.join(out_dir, "images", f"p*_{kind}.png")))
     if not frames:
-        sys.exit(f"no images in {out_dir}/images: run build/bin/voxlab run configs/thesis/{name}.yaml first")
+        return False
     pick = frames[::step]
     if frames[-1] not in pick:
         pick.append(frames[-1])
     cols = min(cols, len(pick))
     rows = (len(pick) + cols - 1) // cols
-    out = os.path.join(out_dir, "contact_strip.png")
+    out = os.path.join(out_dir, out_name)
     # Each frame over white (the renders are RGBA with a transparent background), then a mosaic.
     args = ["oiiotool"]
     for f in pick:
@@ -42,14 +40,29 @@ def main():
     subprocess.run(args, check=True)
     print("wrote", os.path.relpath(out, ROOT), f"({len(pick)} frames:",
           ", ".join(os.path.basename(p).split("_")[0] for p in pick) + ")")
-    if "--prune" in sys.argv:
+    if prune:
         kept = frames[::keep]
         if frames[-1] not in kept:
             kept.append(frames[-1])
         for f in frames:
             if f not in kept:
                 os.remove(f)
-        print(f"kept {len(kept)} of {len(frames)} frames (every {keep}th and the last)")
+        print(f"kept {len(kept)} of {len(frames)} {kind} frames (every {keep}th and the last)")
+    return True
+
+
+def main():
+    name = sys.argv[1] if len(sys.argv) > 1 else "soft_droplets"
+    step, cols, keep = LAYOUT[name]
+    out_dir = os.path.join(ROOT, "results", "thesis", name)
+    prune = "--prune" in sys.argv
+    # Embree renders of the extracted surface, and direct surface renderings of the field (chapter 4)
+    if not strip(out_dir, "render", "contact_strip.png", step, cols, keep, prune):
+        sys.exit(f"no images in {out_dir}/images: run build/bin/voxlab run configs/thesis/{name}.yaml first")
+    strip(out_dir, "dsr_image", "contact_strip_dsr.png", step, cols, keep, prune)
+    if prune:  # DSR's geometry channel (normals, hits, depth) is for metrics, not for viewing
+        for f in glob.glob(os.path.join(out_dir, "images", "p*_dsr_geometry.png")):
+            os.remove(f)
 
 
 if __name__ == "__main__":

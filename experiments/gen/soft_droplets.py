@@ -8,6 +8,7 @@ it; see the notes)."""
 from genlib import write_config, surface_steps, RUN_WITH_IMAGES, EVALUATION_COLUMNS
 
 RENDER_PARAMS = 'view: [-60, 0, 0], width: 200, height: 200, zoom: 1.8,\n                                                    colour: [0.55, 0.7, 0.95]'  # the Embree preview
+DSR_VIEW = RENDER_PARAMS.replace('\n                                                    ', ' ')  # the same view for direct surface rendering
 
 FRAMES = 100
 TABLE_FRAMES = [0, 20, 30, 35, 40, 50, 75, 99]
@@ -33,6 +34,7 @@ datasets:
 
 steps:
 {surface_steps(RENDER_PARAMS)}
+  - {{stage: dsr.render, label: dsr, params: {{threshold: 0.5, {DSR_VIEW}}}, inputs: {{volume: dataset}}}}
 
 sweep:
   grid:
@@ -63,6 +65,8 @@ tables:
     rows:
       - {{label: "frame 50: field, marching cubes, topology, error, Embree render (ours) / field + DSR on a DEC 3000/400 (published)",
          where: {{dataset.frame: "50"}}, column: total_ms, published: 2.0}}
+      - {{label: "frame 50: direct surface rendering of the field, 200 x 200 (ours: dsr.render alone; the field takes ~0.1-0.5 ms more) / field + DSR on a DEC 3000/400 (published)",
+         where: {{dataset.frame: "50"}}, column: dsr.render_ms, published: 2.0}}
 
 quick:
   repeats: 1
@@ -71,6 +75,8 @@ quick:
   droplets.time_repeats: 1
   render.width: 64
   render.height: 64
+  dsr.width: 64
+  dsr.height: 64
 """
     write_config("soft_droplets", text)
 

@@ -7,6 +7,7 @@ checked, measured against the exact field and rendered at 200 x 200."""
 from genlib import write_config, surface_steps, RUN_WITH_IMAGES, EVALUATION_COLUMNS
 
 RENDER_PARAMS = 'view: VIEW, width: 200, height: 200, zoom: ZOOM,\n                                                    colour: [0.95, 0.6, 0.3]'  # the Embree preview
+DSR_VIEW = RENDER_PARAMS.replace('\n                                                    ', ' ')  # the same view for direct surface rendering
 
 FRAMES = 160
 TABLE_FRAMES = [0, 5, 10, 20, 40, 60, 80, 120, 159]
@@ -36,6 +37,7 @@ datasets:
 
 steps:
 {surface_steps(RENDER_PARAMS)}
+  - {{stage: dsr.render, label: dsr, params: {{threshold: 0.5, {DSR_VIEW}}}, inputs: {{volume: dataset}}}}
 
 sweep:
   grid:
@@ -69,6 +71,8 @@ tables:
     rows:
       - {{label: "frame 80: simulation, field, marching cubes, topology, error, Embree render (ours) / field + DSR (published)",
          where: {{dataset.frame: "80"}}, column: total_ms, published: 4.0}}
+      - {{label: "frame 80: direct surface rendering of the field, 200 x 200 (ours: dsr.render alone; the field takes ~0.1-0.5 ms more) / field + DSR on a DEC 3000/400 (published)",
+         where: {{dataset.frame: "80"}}, column: dsr.render_ms, published: 4.0}}
       - {{label: "frame 80: the particle simulation of all 160 frames (ours) / of the 160 frames, 'a few seconds' (published)",
          where: {{dataset.frame: "80"}}, column: source.simulate_ms}}
 
@@ -79,6 +83,8 @@ quick:
   explosion.time_repeats: 1
   render.width: 64
   render.height: 64
+  dsr.width: 64
+  dsr.height: 64
 """
     import sys
     view = sys.argv[1] if len(sys.argv) > 1 else "[-75, 0, 25]"

@@ -46,6 +46,35 @@ steps:
     inputs:
       mesh: mc
       volume: dataset
+  - stage: dsr.render
+    label: dsr
+    params:
+      view: [-60, 0, 0]
+      width: 200
+      height: 200
+      projection: orthographic
+      fov: 30
+      zoom: 1.8
+      threshold: 0.5
+      intersection: linear
+      traversal: plain
+      depth_cue: true
+      idc: 0
+      ka: 0.2
+      kd: 0.7
+      ks: 0.3
+      shininess: 20
+      colour: [0.55, 0.7, 0.95]
+      planes: []
+      mirrors: []
+      mirror_colours: []
+      reflectivity: 0.7
+      mirror_bounces: 2
+      texture: false
+      texture_range: []
+      colour_map: rainbow
+    inputs:
+      volume: dataset
 sweep:
   grid:
     dataset.frame: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99]
@@ -55,10 +84,10 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 31ce2fd70f97-dirty
+  git_revision: f702fff50da9-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/soft_droplets.yaml
-  config_key: 297d28de0ac62f18
+  config_key: e4af9badc34e47a3
   quick: false

@@ -60,6 +60,35 @@ steps:
     inputs:
       mesh: mc
       volume: dataset
+  - stage: dsr.render
+    label: dsr
+    params:
+      view: [-75, 0, 25]
+      width: 200
+      height: 200
+      projection: orthographic
+      fov: 30
+      zoom: 1.3
+      threshold: 0.5
+      intersection: linear
+      traversal: plain
+      depth_cue: true
+      idc: 0
+      ka: 0.2
+      kd: 0.7
+      ks: 0.3
+      shininess: 20
+      colour: [0.95, 0.6, 0.3]
+      planes: []
+      mirrors: []
+      mirror_colours: []
+      reflectivity: 0.7
+      mirror_bounces: 2
+      texture: false
+      texture_range: []
+      colour_map: rainbow
+    inputs:
+      volume: dataset
 sweep:
   grid:
     dataset.frame: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 44, 45, 46, 47, 48, 49, 50, 51, 52, 53, 54, 55, 56, 57, 58, 59, 60, 61, 62, 63, 64, 65, 66, 67, 68, 69, 70, 71, 72, 73, 74, 75, 76, 77, 78, 79, 80, 81, 82, 83, 84, 85, 86, 87, 88, 89, 90, 91, 92, 93, 94, 95, 96, 97, 98, 99, 100, 101, 102, 103, 104, 105, 106, 107, 108, 109, 110, 111, 112, 113, 114, 115, 116, 117, 118, 119, 120, 121, 122, 123, 124, 125, 126, 127, 128, 129, 130, 131, 132, 133, 134, 135, 136, 137, 138, 139, 140, 141, 142, 143, 144, 145, 146, 147, 148, 149, 150, 151, 152, 153, 154, 155, 156, 157, 158, 159]
@@ -69,10 +98,10 @@ outputs:
   meshes: false
   images: true
 run:
-  git_revision: 31ce2fd70f97-dirty
+  git_revision: f702fff50da9-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/soft_particles.yaml
-  config_key: 69221098c43ce318
+  config_key: 441b9af6d13f4a87
   quick: false
