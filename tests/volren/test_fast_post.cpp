@@ -17,8 +17,11 @@
 #include "volren/raycast.h"
 #include "volren/template_view.h"
 #include "volren/transfer.h"
+#include "volren/volren_test_util.h"
 
 using namespace voxlab;
+using voxlab::testutil::maxDiff;
+using voxlab::testutil::sameBytes;
 using namespace voxlab::volren;
 
 namespace {
@@ -56,15 +59,6 @@ Camera viewOf(const AnyVolume& v, Vec3 angles, int w, int h, Projection p = Proj
   return std::visit(
       [&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h, p, 30, zoom); }, v);
 }
-
-bool sameBytes(const Image& a, const Image& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels()) return false;
-  for (int y = 0; y < a.height(); ++y)
-    if (std::memcmp(a.pixel(0, y), b.pixel(0, y), sizeof(float) * size_t(a.channels() * a.width())) != 0) return false;
-  return true;
-}
-
-double maxDiff(const Image& a, const Image& b) { return compareImages(a, b, true).max_abs; }
 
 }  // namespace
 
