@@ -119,17 +119,24 @@ void runTiling(StageContext& ctx, Extract&& extract, Extra&& extra) {
   ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
 }
 
-StageInfo tilingInfo(const char* name, const char* thesis, std::string doc) {
+/// The schema every isosurface stage shares: a volume in, a mesh out, extract_ms.
+StageInfo isoInfo(const char* name, const char* thesis, std::string doc, std::vector<ParamSpec> params,
+                  std::vector<ColumnSpec> counters, const char* extract_doc) {
   StageInfo i;
   i.name = name;
   i.thesis = thesis;
   i.doc = std::move(doc);
-  i.params = tilingParams();
+  i.params = std::move(params);
   i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
   i.outputs = {{"mesh", DataKind::Mesh, false, "isosurface in world coordinates with unit vertex normals"}};
-  i.timings = {{"extract_ms", "surface production time (traversal, vertices, normals, triangles)"}};
-  i.counters = tilingCounters();
+  i.timings = {{"extract_ms", extract_doc}};
+  i.counters = std::move(counters);
   return i;
+}
+
+StageInfo tilingInfo(const char* name, const char* thesis, std::string doc) {
+  return isoInfo(name, thesis, std::move(doc), tilingParams(), tilingCounters(),
+                 "surface production time (traversal, vertices, normals, triangles)");
 }
 
 class MarchingCubesStage : public Stage {
@@ -303,25 +310,20 @@ VOXLAB_REGISTER_STAGE(ChainOfCubesStage);
 class MarchingTetrahedraStage : public Stage {
  public:
   static StageInfo info() {
-    StageInfo i;
-    i.name = "iso.marching_tetrahedra";
-    i.thesis = "§2.3.2";
-    i.doc = "Marching tetrahedra (Payne & Toga): every cell split into five tetrahedra with alternating orientation "
-            "(the mirror-image patterns of Fig. 2.1) or six around the main diagonal; each tetrahedron tiled with "
-            "0, 1 or 2 triangles (Fig. 2.8). No ambiguous cases; many more triangles than marching cubes.";
-    i.params = {thresholdParam(), shellParam(), normalsParam(),
-                pEnum("split", "five", {"five", "six"}, "cell subdivision: five (alternating) or six tetrahedra")};
-    for (auto& p : i.params) p.query = false;
-    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
-    i.outputs = {{"mesh", DataKind::Mesh, false, "isosurface in world coordinates with unit vertex normals"}};
-    i.timings = {{"extract_ms", "surface production time"}};
-    i.counters = {{"cells_visited", "cells examined"},
-                  {"tetrahedra_visited", "tetrahedra examined"},
-                  {"transverse_tetrahedra", "tetrahedra with samples on both sides of tau"},
-                  {"triangles", "triangles produced"},
-                  {"vertices", "vertices produced (one per transverse segment)"},
-                  {"mesh_bytes", "bytes of positions, normals and indices"}};
-    return i;
+    return plainParams(isoInfo(
+        "iso.marching_tetrahedra", "§2.3.2",
+        "Marching tetrahedra (Payne & Toga): every cell split into five tetrahedra with alternating orientation "
+        "(the mirror-image patterns of Fig. 2.1) or six around the main diagonal; each tetrahedron tiled with "
+        "0, 1 or 2 triangles (Fig. 2.8). No ambiguous cases; many more triangles than marching cubes.",
+        {thresholdParam(), shellParam(), normalsParam(),
+         pEnum("split", "five", {"five", "six"}, "cell subdivision: five (alternating) or six tetrahedra")},
+        {{"cells_visited", "cells examined"},
+         {"tetrahedra_visited", "tetrahedra examined"},
+         {"transverse_tetrahedra", "tetrahedra with samples on both sides of tau"},
+         {"triangles", "triangles produced"},
+         {"vertices", "vertices produced (one per transverse segment)"},
+         {"mesh_bytes", "bytes of positions, normals and indices"}},
+        "surface production time"));
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -349,29 +351,24 @@ VOXLAB_REGISTER_STAGE(MarchingTetrahedraStage);
 class Mc33Stage : public Stage {
  public:
   static StageInfo info() {
-    StageInfo i;
-    i.name = "iso.mc33";
-    i.thesis = "beyond the thesis (§2.3.2 context)";
-    i.doc = "Marching Cubes 33 (Chernyaev; Lewiner et al.) with the corrected interior test of Vega, Abache & Coll "
-            "(JCGT 2019): topologically correct with respect to the trilinear interpolant. Face tests by the "
-            "asymptotic decider, interior tests by a cross-section sweep; tunnels between cycles that would need an "
-            "in-face rung go through a ring of three interior vertices, so the mesh stays manifold. A standalone "
-            "extractor (its own slab caches); iso.fast and the traversals offer the same tiling as ambiguity: mc33.";
-    i.params = {thresholdParam(), shellParam(), normalsParam()};
-    for (auto& p : i.params) p.query = false;
-    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
-    i.outputs = {{"mesh", DataKind::Mesh, false, "isosurface in world coordinates with unit vertex normals"}};
-    i.timings = {{"extract_ms", "surface production time"}};
-    i.counters = {{"cells_visited", "cells examined"},
-                  {"transverse_cells", "cells with case neither 0 nor 255"},
-                  {"triangles", "triangles produced"},
-                  {"vertices", "vertices produced, interior ones included"},
-                  {"interior_vertices", "cell interior vertices (1 per fan, 3 per ring tube)"},
-                  {"ring_tubes", "cells tiled with an interior ring"},
-                  {"ambiguous_face_tests", "face tests evaluated"},
-                  {"interior_tests", "interior tests evaluated"},
-                  {"mesh_bytes", "bytes of positions, normals and indices"}};
-    return i;
+    return plainParams(isoInfo(
+        "iso.mc33", "beyond the thesis (§2.3.2 context)",
+        "Marching Cubes 33 (Chernyaev; Lewiner et al.) with the corrected interior test of Vega, Abache & Coll "
+        "(JCGT 2019): topologically correct with respect to the trilinear interpolant. Face tests by the "
+        "asymptotic decider, interior tests by a cross-section sweep; tunnels between cycles that would need an "
+        "in-face rung go through a ring of three interior vertices, so the mesh stays manifold. Brute-force "
+        "traversal on the shared tiler; iso.fast and the traversals offer the same tiling as ambiguity: mc33.",
+        {thresholdParam(), shellParam(), normalsParam()},
+        {{"cells_visited", "cells examined"},
+         {"transverse_cells", "cells with case neither 0 nor 255"},
+         {"triangles", "triangles produced"},
+         {"vertices", "vertices produced, interior ones included"},
+         {"interior_vertices", "cell interior vertices (1 per fan, 3 per ring tube)"},
+         {"ring_tubes", "cells tiled with an interior ring"},
+         {"ambiguous_face_tests", "face tests evaluated"},
+         {"interior_tests", "interior tests evaluated"},
+         {"mesh_bytes", "bytes of positions, normals and indices"}},
+        "surface production time"));
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
