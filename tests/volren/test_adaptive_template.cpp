@@ -27,7 +27,7 @@ using namespace voxlab::volren;
 
 namespace {
 
-const char* kHydrogen = "/work/shared/data/volumes/hydrogen.nrrd";
+const std::string kHydrogen = voxlab::testutil::hydrogenPath();
 
 /// A procedural stand-in when hydrogen.nrrd is missing: an 8-bit 64^3 "orbital" (two lobes and
 /// a torus), values spanning the hydrogen TF's ranges.

@@ -26,7 +26,7 @@ using namespace voxlab::volren;
 
 namespace {
 
-const char* kHydrogen = "/work/shared/data/volumes/hydrogen.nrrd";
+const std::string kHydrogen = voxlab::testutil::hydrogenPath();
 
 /// A 64^3 8-bit stand-in with empty space, thin shells and a bright core: values span the
 /// hydrogen TF's ranges (transparent < 50, white, red, blue > 200).

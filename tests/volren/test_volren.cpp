@@ -25,7 +25,7 @@ using namespace voxlab::volren;
 
 namespace {
 
-const char* kHydrogen = "/work/shared/data/volumes/hydrogen.nrrd";
+const std::string kHydrogen = voxlab::testutil::hydrogenPath();
 
 const AnyVolume& hydrogen() {
   // The thesis' AVS Hydrogen is 8-bit: our float density 0..1 quantised to 0..255 (§2.5.2).

@@ -2,11 +2,15 @@
 #pragma once
 
 #include <cstring>
+#include <string>
 
 #include "core/image.h"
 #include "metrics/image_error.h"
 
 namespace voxlab::testutil {
+
+/// The thesis's hydrogen field in ../shared/data (tests skip or fall back when it is absent).
+inline std::string hydrogenPath() { return std::string(VOXLAB_SHARED_DATA) + "/volumes/hydrogen.nrrd"; }
 
 /// Same size, channels and float bytes.
 inline bool sameBytes(const Image& a, const Image& b) {
