@@ -9,6 +9,7 @@
 #include "contour/phantoms.h"
 #include "contour/slice_mesh.h"
 #include "core/error.h"
+#include "core/keyed_cache.h"
 #include "core/stage.h"
 #include "metrics/embree_render.h"
 #include "metrics/mesh_distance.h"
@@ -244,8 +245,11 @@ class MeshDistanceStage : public Stage {
     const Mesh& r = ctx.mesh("reference");
     if (m.empty()) throw InputError("metric.mesh_distance: the mesh is empty");
     if (r.empty()) throw InputError("metric.mesh_distance: the reference mesh is empty");
-    EmbreeScene sm(m), sr(r);
-    SurfaceDistance d = surfaceDistance(m, sm, r, sr);
+    // The reference's BVH is shared by every metric step measuring a mesh against it.
+    static KeyedCache<EmbreeScene> references(4);
+    const auto sr = references.get(ctx.input("reference").id, [&] { return std::make_shared<const EmbreeScene>(r); });
+    EmbreeScene sm(m);
+    SurfaceDistance d = surfaceDistance(m, sm, r, *sr);
     Overlap o = solidOverlap(m, r, ctx.params().getDouble("dice_voxel"));
     double v = meshVolume(m), vr = meshVolume(r);
     ctx.counter("samples", double(d.samples));

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/mesh.h"
+#include "core/keyed_cache.h"
 #include "core/stage.h"
 #include "dsr/dsr.h"
 #include "metrics/embree_render.h"
@@ -539,28 +540,8 @@ struct Truth {
 };
 
 /// Ground truth per pixel, cached for the last few (source, view, threshold) keys.
-class TruthCache {
- public:
-  template <class Make>
-  std::shared_ptr<const Truth> get(const std::string& key, Make&& make) {
-    {
-      std::lock_guard<std::mutex> l(mu_);
-      for (const auto& [k, v] : entries_)
-        if (k == key) return v;
-    }
-    auto v = std::make_shared<const Truth>(make());
-    std::lock_guard<std::mutex> l(mu_);
-    entries_.emplace_back(key, v);
-    if (entries_.size() > 8) entries_.pop_front();
-    return v;
-  }
-
- private:
-  std::mutex mu_;
-  std::deque<std::pair<std::string, std::shared_ptr<const Truth>>> entries_;
-};
-TruthCache& truthCache() {
-  static TruthCache c;
+KeyedCache<Truth>& truthCache() {
+  static KeyedCache<Truth> c;
   return c;
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/camera.h"
 #include "core/error.h"
+#include "core/keyed_cache.h"
 #include "core/stage.h"
 #include "metrics/image_error.h"
 #include "volren/adaptive.h"
@@ -124,29 +125,8 @@ volren::TransferFunction transferOf(const Params& p) {
 /// sampling method, step or termination being measured: the last few are kept so a sweep over
 /// those renders each reference once. Keyed by the volume's address (datasets stay loaded for
 /// the whole run) and the parameters that matter; deterministic (a hit returns the same image).
-class ReferenceCache {
- public:
-  template <class Make>
-  Image get(const std::string& key, Make&& make) {
-    {
-      std::lock_guard<std::mutex> lock(mu_);
-      for (const auto& [k, img] : entries_)
-        if (k == key) return img;
-    }
-    Image img = make();
-    std::lock_guard<std::mutex> lock(mu_);
-    entries_.emplace_back(key, img);
-    if (entries_.size() > 8) entries_.pop_front();
-    return img;
-  }
-
- private:
-  std::mutex mu_;
-  std::deque<std::pair<std::string, Image>> entries_;
-};
-
-ReferenceCache& referenceCache() {
-  static ReferenceCache c;
+KeyedCache<Image>& referenceCache() {
+  static KeyedCache<Image> c;
   return c;
 }
 
@@ -160,10 +140,10 @@ void reportReferenceError(StageContext& ctx, const Params& p, const Image& img, 
                     std::to_string(std::min(o.step, p.getDouble("reference_step"))) + "|" +
                     p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
                            "depth_cue", "opacity_correction", "reference_step"});
-  const Image ref = referenceCache().get(key, [&] {
+  const auto ref = referenceCache().get(key, [&] {
     return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
   });
-  const ImageError e = compareImages(img, ref);
+  const ImageError e = compareImages(img, *ref);
   ctx.metric("rmse", e.rmse);
   ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
   ctx.metric("max_error", e.max_abs);
