@@ -13,16 +13,6 @@
 namespace voxlab::contour {
 namespace {
 
-double segDist2(double px, double py, const Segment& s) {
-  double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
-  double wx = px - s.a.x, wy = py - s.a.y;
-  double l2 = ex * ex + ey * ey;
-  double t = l2 > 0 ? (wx * ex + wy * ey) / l2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  double dx = wx - t * ex, dy = wy - t * ey;
-  return dx * dx + dy * dy;
-}
-
 // --- zero-width channels ------------------------------------------------------------------------
 
 struct LineKey {
@@ -32,6 +22,16 @@ struct LineKey {
 };
 
 }  // namespace
+
+double segmentDistance2(double px, double py, const Segment& s) {
+  double ex = s.b.x - s.a.x, ey = s.b.y - s.a.y;
+  double wx = px - s.a.x, wy = py - s.a.y;
+  double l2 = ex * ex + ey * ey;
+  double t = l2 > 0 ? (wx * ex + wy * ey) / l2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  double dx = wx - t * ex, dy = wy - t * ey;
+  return dx * dx + dy * dy;
+}
 
 std::vector<Segment> sliceSegments(const ContourSlice& slice, bool cancel_channels, uint64_t* cancelled) {
   std::vector<Segment> segs;
@@ -210,7 +210,7 @@ double nearest(double px, double py, const SliceWork& w, std::vector<uint32_t>& 
   const auto& segs = w.segs;
   double best2 = std::numeric_limits<double>::infinity();
   if (w.sectors.S == 0) {
-    for (const auto& s : segs) best2 = std::min(best2, segDist2(px, py, s));
+    for (const auto& s : segs) best2 = std::min(best2, segmentDistance2(px, py, s));
     evals += segs.size();
     return std::sqrt(best2);
   }
@@ -228,7 +228,7 @@ double nearest(double px, double py, const SliceWork& w, std::vector<uint32_t>& 
           if (stamp[id] == tag) continue;
           stamp[id] = tag;
           ++evals;
-          best2 = std::min(best2, segDist2(px, py, segs[id]));
+          best2 = std::min(best2, segmentDistance2(px, py, segs[id]));
         }
       }
     }

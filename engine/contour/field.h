@@ -75,6 +75,8 @@ Volume<float> buildField(const ContourStack& stack, const FieldOptions& opt, Fie
 struct Segment {
   Vec2d a, b;
 };
+/// Squared distance from (px, py) to the segment (the field's point-segment evaluation).
+double segmentDistance2(double px, double py, const Segment& s);
 std::vector<Segment> sliceSegments(const ContourSlice& slice, bool cancel_channels, uint64_t* cancelled = nullptr);
 
 }  // namespace voxlab::contour

@@ -267,11 +267,6 @@ class MeshDistanceStage : public Stage {
 };
 VOXLAB_REGISTER_STAGE(MeshDistanceStage);
 
-double pointSegDist(const Vec2d& p, const Vec2d& a, const Vec2d& b) {
-  double ex = b.x - a.x, ey = b.y - a.y, l2 = ex * ex + ey * ey;
-  double t = l2 > 0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / l2, 0.0, 1.0) : 0.0;
-  return std::hypot(p.x - a.x - t * ex, p.y - a.y - t * ey);
-}
 
 class ContourFidelityStage : public Stage {
  public:
@@ -311,7 +306,8 @@ class ContourFidelityStage : public Stage {
         for (const auto& f : from)
           for (const Vec2d& p : {f.a, Vec2d{0.5 * (f.a.x + f.b.x), 0.5 * (f.a.y + f.b.y)}}) {
             double best = std::numeric_limits<double>::infinity();
-            for (const auto& g : to) best = std::min(best, pointSegDist(p, g.a, g.b));
+            for (const auto& g : to) best = std::min(best, contour::segmentDistance2(p.x, p.y, g));
+            best = std::sqrt(best);
             mx = std::max(mx, best), sum += best, ++n;
           }
       };

@@ -253,7 +253,7 @@ outputs:
       logy: true
       lines: false
 run:
-  git_revision: 1cbaf6800d2f-dirty
+  git_revision: 03da2e766637-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
