@@ -22,3 +22,16 @@ TEST(DsrMeshes, DsrOnVoxelisedMeshesBeatsTheVoxelMethodAgainstEmbree) {
     EXPECT_LE(num(t, i, "err_dsr.false_hits"), num(t, i, "err_g26.false_hits"));
   }
 }
+
+// configs/examples/cutting.yaml (embedded data): one intersection buffer of two thresholds, and
+// every cut image extracted from a buffer equals the full re-render with the same planes.
+TEST(DsrExamples, CuttingExampleExtractsExactlyTheReRender) {
+  const auto t = runQuick("configs/examples/cutting.yaml", "cutting");
+  ASSERT_EQ(t.rows.size(), 3u);
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
+    EXPECT_EQ(num(t, i, "same.max_error"), 0);
+    EXPECT_GT(num(t, i, "buffer.entries"), num(t, i, "buffer.hit_pixels"));  // two nested surfaces
+    EXPECT_EQ(num(t, i, "buffer.buffer_bytes"), 4 * (256 * 256 + 1) + 16 * num(t, i, "buffer.entries"));
+  }
+}
