@@ -2,9 +2,12 @@
 // origin following, tolerance, error messages. (No OpenVDB include here: see vdb_io.h.)
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <cmath>
 
 #include "io/io_test_util.h"
+#include "driver/config_test_util.h"
 #include "io/vdb_io.h"
 
 using namespace voxlab;
@@ -103,4 +106,17 @@ TEST(VdbErrors, Messages) {
   EXPECT_INPUT_ERROR(writeVdb(v, f), f + ": voxel (0, 0, 1) is NaN; OpenVDB cannot store it (replace non-finite values first)");
   writeBytes(tmp.file("junk.vdb"), std::string(64, 'j'));
   EXPECT_THROW(readVdb(tmp.file("junk.vdb")), InputError);
+}
+
+// configs/examples/vdb_level_set.yaml: the committed narrow-band level set of fig_5_7b read back
+// through source.vdb tiles into a closed surface.
+TEST(VdbExample, CommittedLevelSetReadsBackClosed) {
+  if (!std::filesystem::exists("results/thesis/fig_5_7b/bunny_in_cthead.vdb"))
+    GTEST_SKIP() << "results/thesis/fig_5_7b/bunny_in_cthead.vdb not found";
+  const auto t = voxlab::testutil::runQuick("configs/examples/vdb_level_set.yaml", "vdb_level_set");
+  ASSERT_EQ(t.rows.size(), 1u);
+  ASSERT_EQ(t.cell(0, "status"), "ok") << t.cell(0, "message");
+  EXPECT_EQ(voxlab::testutil::num(t, 0, "topo.watertight"), 1);
+  EXPECT_EQ(voxlab::testutil::num(t, 0, "topo.components"), 1);
+  EXPECT_GT(voxlab::testutil::num(t, 0, "mc.triangles"), 10000);
 }

@@ -1,0 +1,17 @@
+# Reading a sparse OpenVDB level set back (source.vdb): the bunny that configs/thesis/fig_5_7b.yaml
+# voxelised into CThead's grid (vox.distance, narrow band active, inside negative), extracted at 0
+# and checked closed. The dense volume covers the grid's active voxels only.
+#   build/bin/voxlab run configs/examples/vdb_level_set.yaml      # results/examples/vdb_level_set/
+experiment: examples/vdb_level_set
+title: "An OpenVDB narrow-band level set read back and tiled"
+
+datasets:
+  bunny: {stage: source.vdb, params: {path: results/thesis/fig_5_7b/bunny_in_cthead.vdb}}
+
+steps:
+  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}
+  - {stage: metric.mesh_topology, label: topo}
+  - {stage: metric.mesh_render, label: img, inputs: {mesh: mc}, params: {view: [90, 0, 0], width: 256, height: 256}}
+
+outputs: {meshes: false, images: true}
+quick: {repeats: 1}
