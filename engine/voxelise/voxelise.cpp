@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -161,9 +162,22 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     for (uint32_t ti = 0; ti < scan.size(); ++ti)
       for (int64_t k = scan[ti].k0; k <= scan[ti].k1; ++k) klist[fill[size_t(k)]++] = ti;
   }
+  // Rim edges of each cap component (with multiplicity) for the gradient bound of the walk below.
+  struct RimEdge { Vec3 a, b; double len; };
+  std::vector<std::vector<RimEdge>> rims(caps.components.size());
+  std::vector<double> rim_length(caps.components.size(), 0);
+  for (size_t c = 0; c < caps.components.size(); ++c)
+    for (const auto& tri : caps.components[c].triangles) {
+      const double len = length(tri[2] - tri[1]);
+      rims[c].push_back({tri[1], tri[2], len});
+      rim_length[c] += len;
+    }
   std::vector<int8_t> S(nvox, -1);
   tbb::combinable<uint64_t> c_cross, c_exactw;
   tbb::enumerable_thread_specific<std::vector<std::vector<Crossing>>> rows_tls;
+  tbb::enumerable_thread_specific<std::vector<double>> chunk_tls;
+  constexpr int64_t kChunk = 8;  // voxels per x chunk of the gradient bound
+  const int64_t nchunks = (nx + kChunk - 1) / kChunk;
   const double eps_on = 1e-9 * o.spacing.x;
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, nz, 1), [&](const tbb::blocked_range<int64_t>& kr) {
     auto& rows = rows_tls.local();
@@ -198,19 +212,97 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
             else tail += cc.multiplicity * capBoundTerm(cc.radius, dyz2);
           }
         size_t c = 0;
-        int parity = 0, wind = 0;
+        int parity = 0, wind = 0, wind_mesh = 0;
         int8_t* srow = &S[lin(0, j, k)];
+        // The walk near the caps. Off the mesh, w_M − (crossings of M so far) is smooth except at
+        // the rim ∂M, and by Biot–Savart |∇w_M(p)| <= Σ_e len_e / (4π dist(p, e)²) over the rim
+        // edges. So after one exact evaluation w0 at voxel i0, w_M(i) lies within `slack` (the
+        // summed bound over the steps since i0) of est = w0 + (mesh crossings since i0), and the
+        // decision |w_M| >= 1/2 needs no new evaluation while that interval excludes ±1/2. The
+        // bound per step comes from chunks of kChunk voxels: Σ_e len_e / (dist(chunk centre, e) −
+        // half chunk)², far components by their ball.
+        bool walking = false;
+        double est = 0, slack = 0;
+        int wind_mesh0 = 0;
+        std::vector<double>& chunkG = chunk_tls.local();
+        const bool any_near = o.sign == SignRule::Winding && !near.empty();
+        if (any_near) chunkG.assign(size_t(nchunks), -1.0);
+        const double yj = o.origin.y + double(j) * o.spacing.y;
+        auto chunkBound = [&](int64_t ch) {
+          double& g = chunkG[size_t(ch)];
+          if (g >= 0) return g;
+          const int64_t i0 = ch * kChunk, i1 = std::min(nx - 1, i0 + kChunk - 1);
+          const double half = 0.5 * double(i1 - i0) * o.spacing.x;
+          const Vec3 mid(o.origin.x + 0.5 * double(i0 + i1) * o.spacing.x, yj, zk);
+          double sum = 0;
+          for (size_t cc = 0; cc < caps.components.size() && std::isfinite(sum); ++cc) {
+            const auto& comp = caps.components[cc];
+            const double dball = length(mid - comp.apex) - comp.radius - half;
+            if (dball > 4 * comp.radius) {  // far: the whole rim lies in the ball
+              sum += rim_length[cc] / (dball * dball);
+              continue;
+            }
+            for (const auto& e : rims[cc]) {
+              const double d = segmentDistance(mid, e.a, e.b) - half;
+              if (!(d > 0)) { sum = kInf; break; }
+              sum += e.len / (d * d);
+            }
+          }
+          g = sum / (4 * M_PI);
+          return g;
+        };
+        if (o.sign == SignRule::Parity || (near.empty() && tail < 0.25)) {
+          // No cap nearby: the state is constant between crossings, so the row is filled span by
+          // span (same predicates as the voxel loop below, evaluated at the span ends only).
+          const double x0 = o.origin.x, hx = o.spacing.x;
+          auto xAt = [&](int64_t i) { return x0 + double(i) * hx; };
+          int64_t i = 0;
+          while (i < nx) {
+            const double xi = xAt(i);
+            while (c < cr.size() && cr[c].x < xi - eps_on) {
+              if (!cr[c].cap) parity ^= 1;
+              wind += cr[c].step;
+              ++c;
+            }
+            bool on = false;
+            for (size_t d = c; d < cr.size() && cr[d].x <= xi + eps_on; ++d)
+              if (!cr[d].cap) on = true;
+            if (on) {
+              srow[i++] = 0;
+              continue;
+            }
+            // Voxels i .. iend-1 lie before the next crossing's window: same state.
+            int64_t iend = nx;
+            if (c < cr.size()) {
+              const double thr = cr[c].x - eps_on;
+              iend = std::clamp<int64_t>(int64_t(std::ceil((thr - x0) / hx)), i + 1, nx);
+              while (iend > i + 1 && !(xAt(iend - 1) < thr)) --iend;
+              while (iend < nx && xAt(iend) < thr) ++iend;
+            }
+            const bool inside = o.sign == SignRule::Parity ? parity != 0 : wind != 0;
+            std::memset(srow + i, inside ? 1 : -1, size_t(iend - i));
+            i = iend;
+          }
+          continue;
+        }
         for (int64_t i = 0; i < nx; ++i) {
           const double xi = o.origin.x + double(i) * o.spacing.x;
           while (c < cr.size() && cr[c].x < xi - eps_on) {
-            if (!cr[c].cap) parity ^= 1;
+            if (!cr[c].cap) {
+              parity ^= 1;
+              wind_mesh += cr[c].step;
+            }
             wind += cr[c].step;
             ++c;
           }
           bool on = false;
           for (size_t d = c; d < cr.size() && cr[d].x <= xi + eps_on; ++d)
             if (!cr[d].cap) on = true;
-          if (on) { srow[i] = 0; continue; }
+          if (on) {
+            srow[i] = 0;
+            walking = false;
+            continue;
+          }
           bool inside;
           if (o.sign == SignRule::Parity) {
             inside = parity != 0;
@@ -222,14 +314,36 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
             }
             // |w_M| = |w_M' - w_C| >= 1/2 (either orientation of the mesh counts as inside).
             if (bnd >= 0.25) {
-              // Exact over the components that matter here; the others only if the decision is close.
-              const Vec3 p = pos(i, j, k);
-              double rest = 0;
-              const double a = std::fabs(double(wind) - caps.windingPartial(p, 0.02, rest));
-              inside = std::fabs(a - 0.5) > 2 * rest ? a >= 0.5 : std::fabs(double(wind) - caps.winding(p)) >= 0.5;
-              ++nexact;
+              bool decided = false;
+              if (walking && o.winding_walk) {
+                const double g = std::max(chunkBound((i - 1) / kChunk), chunkBound(i / kChunk));
+                slack += g * o.spacing.x;
+                const double w = std::fabs(est + double(wind_mesh - wind_mesh0));
+                if (w - slack > 0.5 + 1e-9) { inside = true; decided = true; }
+                else if (w + slack < 0.5 - 1e-9) { inside = false; decided = true; }
+              }
+              if (!decided) {
+                // Exact over the components that matter here; the others only if the decision is close.
+                const Vec3 p = pos(i, j, k);
+                double rest = 0;
+                const double ws = double(wind) - caps.windingPartial(p, 0.02, rest);
+                const double a = std::fabs(ws);
+                if (std::fabs(a - 0.5) > 2 * rest) {
+                  inside = a >= 0.5;
+                  est = ws;
+                  slack = 2 * rest + 1e-9;
+                } else {
+                  est = double(wind) - caps.winding(p);
+                  inside = std::fabs(est) >= 0.5;
+                  slack = 1e-9;
+                }
+                walking = true;
+                wind_mesh0 = wind_mesh;
+                ++nexact;
+              }
             } else {
               inside = wind != 0;
+              walking = false;
             }
           }
           srow[i] = inside ? 1 : -1;
@@ -244,80 +358,112 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   st.state_ms = timer.ms();
 
   // ---- 2. The voxels that need a distance (eq. 5.4) ----
+  // A voxel is "full" when its 27 neighbours (itself included; voxels outside the grid count as
+  // exterior, -1) all have the same non-zero state; it needs its distance unless it is on the
+  // surface or it and its 6 neighbours are all full (neighbours outside the grid count as full).
+  // The 27-neighbour sums are separable (x, then y, then z); they are streamed slab by slab over
+  // chunks of z with halos, so nothing but the state field is ever held as a whole volume.
   timer.reset();
-  std::vector<uint8_t> need(nvox, 0);
-  if (o.band == BandMode::All) {
-    std::fill(need.begin(), need.end(), 1);
-  } else {
-    // 27-neighbour sums by three separable passes over whole rows (vectorisable); voxels outside
-    // the grid count as exterior (-1), i.e. rows of -3 (after x) and -9 (after x and y).
-    std::vector<int8_t> A(nvox), B(nvox);
-    std::vector<uint8_t> full(nvox);
-    const std::vector<int8_t> m3(size_t(nx), -3), m9(size_t(nx), -9);
-    const std::vector<uint8_t> ones(size_t(nx), 1);
-    const size_t NX = size_t(nx), NXY = size_t(nx * ny);
-    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
-      for (int64_t j = 0; j < ny; ++j) {
-        const int8_t* s = &S[lin(0, j, k)];
-        int8_t* a = &A[lin(0, j, k)];
-        if (nx == 1) { a[0] = int8_t(s[0] - 2); continue; }
-        a[0] = int8_t(s[0] + s[1] - 1);
-        for (size_t i = 1; i + 1 < NX; ++i) a[i] = int8_t(s[i - 1] + s[i] + s[i + 1]);
-        a[NX - 1] = int8_t(s[NX - 2] + s[NX - 1] - 1);
-      }
-      for (int64_t j = 0; j < ny; ++j) {
-        const int8_t* r0 = j > 0 ? &A[lin(0, j - 1, k)] : m3.data();
-        const int8_t* r1 = &A[lin(0, j, k)];
-        const int8_t* r2 = j + 1 < ny ? &A[lin(0, j + 1, k)] : m3.data();
-        int8_t* b = &B[lin(0, j, k)];
-        for (size_t i = 0; i < NX; ++i) b[i] = int8_t(r0[i] + r1[i] + r2[i]);
-      }
-    });
-    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
-      const int8_t* p0 = k > 0 ? &B[lin(0, 0, k - 1)] : nullptr;
-      const int8_t* p2 = k + 1 < nz ? &B[lin(0, 0, k + 1)] : nullptr;
-      const int8_t* p1 = &B[lin(0, 0, k)];
-      uint8_t* f = &full[lin(0, 0, k)];
-      for (size_t r = 0; r < size_t(ny); ++r) {
-        const int8_t* b0 = p0 ? p0 + r * NX : m9.data();
-        const int8_t* b2 = p2 ? p2 + r * NX : m9.data();
-        const int8_t* b1 = p1 + r * NX;
-        uint8_t* fr = f + r * NX;
-        for (size_t i = 0; i < NX; ++i) {
-          const int t = b0[i] + b1[i] + b2[i];
-          fr[i] = uint8_t((t == 27) | (t == -27));
-        }
-      }
-    });
-    // A voxel needs its distance unless it is on the surface or it and its 6-neighbours are all
-    // full (neighbours outside the grid count as full).
-    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
-      for (int64_t j = 0; j < ny; ++j) {
-        const size_t v0 = lin(0, j, k);
-        const uint8_t* f = &full[v0];
-        const uint8_t* fym = j > 0 ? f - NX : ones.data();
-        const uint8_t* fyp = j + 1 < ny ? f + NX : ones.data();
-        const uint8_t* fzm = k > 0 ? f - NXY : ones.data();
-        const uint8_t* fzp = k + 1 < nz ? f + NXY : ones.data();
-        const int8_t* s = &S[v0];
-        uint8_t* nd = &need[v0];
-        for (size_t i = 0; i < NX; ++i) {
-          const uint8_t fxm = i > 0 ? f[i - 1] : 1, fxp = i + 1 < NX ? f[i + 1] : 1;
-          const uint8_t all = f[i] & fxm & fxp & fym[i] & fyp[i] & fzm[i] & fzp[i];
-          nd[i] = uint8_t((s[i] != 0) & !all);
-        }
-      }
-    });
-  }
   std::vector<uint32_t> band;
-  {
-    std::vector<std::vector<uint32_t>> per_k(static_cast<size_t>(nz));
-    tbb::parallel_for(int64_t(0), nz, [&](int64_t k) {
-      auto& out = per_k[size_t(k)];
-      for (size_t v = lin(0, 0, k), e = lin(0, 0, k + 1); v < e; ++v)
-        if (need[v]) out.push_back(uint32_t(v));
+  if (o.band == BandMode::All) {
+    band.resize(nvox);
+    for (size_t v = 0; v < nvox; ++v) band[v] = uint32_t(v);
+  } else {
+    const size_t NX0 = size_t(nx), SL0 = size_t(nx * ny);
+    const std::vector<int8_t> m3(NX0, -3);
+    const std::vector<uint8_t> ones(SL0, 1);
+    const std::vector<int8_t> m9(SL0, -9);
+    constexpr int64_t kZ = 8;  // slabs per task
+    const int64_t ntask = (nz + kZ - 1) / kZ;
+    std::vector<std::vector<uint32_t>> per_task(static_cast<size_t>(ntask));
+    struct Slabs { std::vector<int8_t> A, B; std::vector<uint8_t> F, N; };
+    tbb::enumerable_thread_specific<Slabs> slabs_tls;
+    tbb::parallel_for(int64_t(0), ntask, [&](int64_t task) {
+      // Local copies: byte stores may alias anything the lambda reaches by reference.
+      const size_t NX = NX0, SL = SL0;
+      const int64_t k0 = task * kZ, k1 = std::min(nz, k0 + kZ);
+      const int64_t kb0 = std::max<int64_t>(0, k0 - 2), kb1 = std::min(nz, k1 + 2);  // B slabs
+      const int64_t kf0 = std::max<int64_t>(0, k0 - 1), kf1 = std::min(nz, k1 + 1);  // full slabs
+      Slabs& sl = slabs_tls.local();
+      sl.A.resize(SL);
+      sl.B.resize(SL * size_t(kb1 - kb0));
+      sl.F.resize(SL * size_t(kf1 - kf0));
+      sl.N.resize(NX);
+      for (int64_t k = kb0; k < kb1; ++k) {
+        int8_t* const a = sl.A.data();
+        for (int64_t j = 0; j < ny; ++j) {  // x sums, exterior beyond the ends
+          const int8_t* __restrict s = &S[lin(0, j, k)];
+          int8_t* __restrict ar = a + size_t(j) * NX;
+          if (NX == 1) { ar[0] = int8_t(s[0] - 2); continue; }
+          ar[0] = int8_t(s[0] + s[1] - 1);
+          for (size_t i = 1; i + 1 < NX; ++i) ar[i] = int8_t(s[i - 1] + s[i] + s[i + 1]);
+          ar[NX - 1] = int8_t(s[NX - 2] + s[NX - 1] - 1);
+        }
+        int8_t* bs = sl.B.data() + SL * size_t(k - kb0);
+        for (int64_t j = 0; j < ny; ++j) {  // y sums
+          const int8_t* __restrict r0 = j > 0 ? a + size_t(j - 1) * NX : m3.data();
+          const int8_t* __restrict r1 = a + size_t(j) * NX;
+          const int8_t* __restrict r2 = j + 1 < ny ? a + size_t(j + 1) * NX : m3.data();
+          int8_t* __restrict br = bs + size_t(j) * NX;
+          for (size_t i = 0; i < NX; ++i) br[i] = int8_t(r0[i] + r1[i] + r2[i]);
+        }
+      }
+      for (int64_t k = kf0; k < kf1; ++k) {  // z sums -> full
+        const int8_t* __restrict b1 = sl.B.data() + SL * size_t(k - kb0);
+        const int8_t* __restrict b0 = k > 0 ? b1 - SL : m9.data();
+        const int8_t* __restrict b2 = k + 1 < nz ? b1 + SL : m9.data();
+        uint8_t* __restrict f = sl.F.data() + SL * size_t(k - kf0);
+        for (size_t v = 0; v < SL; ++v) {
+          const int8_t t = int8_t(b0[v] + b1[v] + b2[v]);
+          f[v] = uint8_t((t == 27) | (t == -27));
+        }
+      }
+      auto& out = per_task[size_t(task)];
+      for (int64_t k = k0; k < k1; ++k) {
+        const uint8_t* f = sl.F.data() + SL * size_t(k - kf0);
+        const uint8_t* fzm = k > 0 ? f - SL : ones.data();
+        const uint8_t* fzp = k + 1 < nz ? f + SL : ones.data();
+        for (int64_t j = 0; j < ny; ++j) {
+          const size_t r = size_t(j) * NX;
+          const uint8_t* __restrict fr = f + r;
+          const uint8_t* __restrict fym = j > 0 ? fr - NX : ones.data();
+          const uint8_t* __restrict fyp = j + 1 < ny ? fr + NX : ones.data();
+          const int8_t* __restrict s = &S[lin(0, j, k)];
+          const uint32_t v0 = uint32_t(lin(0, j, k));
+          // need = on-surface-free and not (full here and at the 6 neighbours); branch-free over
+          // the row so it vectorises, then the row is skipped when nothing is needed.
+          uint8_t* __restrict nd = sl.N.data();
+          const uint8_t* __restrict fz0 = fzm + r;
+          const uint8_t* __restrict fz1 = fzp + r;
+          auto needAt = [&](size_t i, uint8_t fxm, uint8_t fxp) {
+            const uint8_t all = fr[i] & fxm & fxp & fym[i] & fyp[i] & fz0[i] & fz1[i];
+            return uint8_t((s[i] != 0) & (all ^ 1));
+          };
+          uint8_t anyn = 0;
+          if (NX == 1) {
+            nd[0] = needAt(0, 1, 1);
+            anyn = nd[0];
+          } else {
+            nd[0] = needAt(0, 1, fr[1]);
+            nd[NX - 1] = needAt(NX - 1, fr[NX - 2], 1);
+            anyn = nd[0] | nd[NX - 1];
+            for (size_t i = 1; i + 1 < NX; ++i) {
+              const uint8_t all = fr[i] & fr[i - 1] & fr[i + 1] & fym[i] & fyp[i] & fz0[i] & fz1[i];
+              const uint8_t n = uint8_t((s[i] != 0) & (all ^ 1));
+              nd[i] = n;
+              anyn |= n;
+            }
+          }
+          if (!anyn) continue;
+          for (size_t i = 0; i < NX; ++i)
+            if (nd[i]) out.push_back(v0 + uint32_t(i));
+        }
+      }
     });
-    for (auto& p : per_k) band.insert(band.end(), p.begin(), p.end());
+    size_t total = 0;
+    for (auto& p : per_task) total += p.size();
+    band.reserve(total);
+    for (auto& p : per_task) band.insert(band.end(), p.begin(), p.end());
   }
   st.band_voxels = band.size();
   st.band_ms = timer.ms();
@@ -377,15 +523,49 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   tbb::combinable<std::vector<uint32_t>> deferred;
   const DistanceMethod method = o.method;
   const bool cull = o.cull;
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, band.size(), 256), [&](const tbb::blocked_range<size_t>& r) {
+  // Binned: the bounding spheres in brick-list order, so the lower-bound test streams through
+  // 32 bytes per candidate instead of gathering whole prepared triangles.
+  struct Sphere { double x, y, z, r; };
+  std::vector<Sphere> bsph(blist.size());
+  tbb::parallel_for(size_t(0), blist.size(), [&](size_t q) {
+    const PreparedTriangle& T = tris[blist[q]];
+    bsph[q] = {T.centre.x, T.centre.y, T.centre.z, T.radius};
+  });
+  // Fixed blocks of band voxels (not the scheduler's chunks): the seed below carries from voxel to
+  // voxel within a block, so the counters are the same for any thread count.
+  constexpr size_t kBlock = 256;
+  const size_t nblocks = (band.size() + kBlock - 1) / kBlock;
+  tbb::parallel_for(size_t(0), nblocks, [&](size_t blk) {
     uint64_t dc = 0, cp = 0, fb = 0;
-    for (size_t q = r.begin(); q != r.end(); ++q) {
+    uint32_t seed = 0xffffffffu;  // binned: the nearest triangle of the previous voxel, tried first
+    for (size_t q = blk * kBlock, qe = std::min(band.size(), q + kBlock); q != qe; ++q) {
       const size_t v = band[q];
       const int64_t i = int64_t(v % size_t(nx)), j = int64_t((v / size_t(nx)) % size_t(ny)),
                     k = int64_t(v / size_t(nx * ny));
       const Vec3 p = pos(i, j, k);
       double best = kInf;
+      uint32_t best_tri = 0xffffffffu;
       const bool lower_bound = o.candidates == Candidates::Binned;
+      // The exact part of one (voxel, triangle) pair; the lower-bound test is done by the caller.
+      auto evaluate = [&](const PreparedTriangle& T, uint32_t f, bool use_cull) {
+        double d;
+        if (T.degenerate) {
+          d = T.degenerateDistance(p);
+        } else if (method == DistanceMethod::TwoD) {
+          const Vec3 dl = p - T.p1;
+          const double x = dot(T.ex, dl);  // the rotated x: distance to the plane (§5.5.5)
+          if (use_cull && std::fabs(x) > R) return;
+          d = distance2DFromLocal(T, x, dot(T.ey, dl), dot(T.ez, dl));
+        } else {
+          if (use_cull && std::fabs(T.planeDistance(p)) > R) return;
+          d = method == DistanceMethod::ThreeD ? distance3D(T, p) : distanceExact(T, p);
+        }
+        ++cp;
+        if (d < best) {
+          best = d;
+          best_tri = f;
+        }
+      };
       auto consider = [&](const PreparedTriangle& T, bool use_cull) {
         ++dc;
         if (lower_bound) {  // binned search: skip triangles whose bounding sphere is no nearer than the best
@@ -393,26 +573,23 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
           const double lim = best + T.radius;
           if (dot(dcv, dcv) >= lim * lim) return;
         }
-        if (T.degenerate) {
-          ++cp;
-          best = std::min(best, T.degenerateDistance(p));
-          return;
-        }
-        if (method == DistanceMethod::TwoD) {
-          const Vec3 d = p - T.p1;
-          const double x = dot(T.ex, d);  // the rotated x: distance to the plane (§5.5.5)
-          if (use_cull && std::fabs(x) > R) return;
-          ++cp;
-          best = std::min(best, distance2DFromLocal(T, x, dot(T.ey, d), dot(T.ez, d)));
-        } else {
-          if (use_cull && std::fabs(T.planeDistance(p)) > R) return;
-          ++cp;
-          best = std::min(best, method == DistanceMethod::ThreeD ? distance3D(T, p) : distanceExact(T, p));
-        }
+        evaluate(T, 0xffffffffu, use_cull);
       };
       if (o.candidates == Candidates::Binned) {
+        if (seed != 0xffffffffu) {
+          ++dc;
+          evaluate(tris[seed], seed, cull);
+        }
         const size_t b = size_t(((k / kB) * by + (j / kB)) * bx + (i / kB));
-        for (uint32_t q2 = bstart[b]; q2 < bstart[b + 1]; ++q2) consider(tris[blist[q2]], cull);
+        for (uint32_t q2 = bstart[b]; q2 < bstart[b + 1]; ++q2) {
+          ++dc;
+          const Sphere& sp = bsph[q2];
+          const double dx = p.x - sp.x, dy = p.y - sp.y, dz = p.z - sp.z, lim = best + sp.r;
+          if (dx * dx + dy * dy + dz * dz >= lim * lim) continue;
+          const uint32_t f = blist[q2];
+          if (f != seed) evaluate(tris[f], f, cull);
+        }
+        seed = best_tri;
       } else {
         for (const auto& T : tris) consider(T, cull);
       }
@@ -467,11 +644,17 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nvox, 1 << 14), [&](const tbb::blocked_range<size_t>& r) {
     uint64_t n_in = 0, n_on = 0;
     const float vin = sgn_in * far, vout = -sgn_in * far;
-    for (size_t v = r.begin(); v != r.end(); ++v) {
-      const int s = S[v];
-      statev[v] = uint8_t(s + 1);
-      bandv[v] = uint8_t(s == 0);
-      out[v] = s > 0 ? vin : (s < 0 ? vout : 0.f);
+    // Local restrict pointers: byte stores may otherwise alias the captured pointers.
+    const int8_t* __restrict sv = S.data();
+    uint8_t* __restrict stv = statev;
+    uint8_t* __restrict bv = bandv;
+    float* __restrict ov = out;
+    const size_t e = r.end();
+    for (size_t v = r.begin(); v != e; ++v) {
+      const int s = sv[v];
+      stv[v] = uint8_t(s + 1);
+      bv[v] = uint8_t(s == 0);
+      ov[v] = s > 0 ? vin : (s < 0 ? vout : 0.f);
       n_in += s > 0;
       n_on += s == 0;
     }

@@ -42,6 +42,10 @@ struct VoxeliseOptions {
   Candidates candidates = Candidates::All;
   bool inside_positive = true;       ///< eq. 5.3; false: inside negative (the OpenVDB convention)
   double far_voxels = 3;             ///< |value| of voxels outside the band (× smallest spacing)
+  /// Winding sign: between exact evaluations near a cap, decide by the Biot–Savart bound on how
+  /// fast the winding number can change along the row (same signs, far fewer evaluations);
+  /// false evaluates every voxel near a cap exactly (the reference the walk is tested against).
+  bool winding_walk = true;
 };
 
 struct VoxeliseStats {

@@ -34,6 +34,8 @@
 // Counters: voxels (n^3), band (voxels with a computed distance: ours band voxels, VDB active
 // voxels), triangles; items_per_second = voxels per second.
 #include <benchmark/benchmark.h>
+
+#include <chrono>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <tbb/blocked_range.h>
@@ -126,10 +128,17 @@ void BM_vox(benchmark::State& state, std::string key, voxelise::BandMode band, v
   o.method = method;
   double nb = 0;
   for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
     voxelise::VoxeliseResult r = voxelise::voxeliseMesh(*m, o);
+    const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     nb = double(r.stats.band_voxels);
     state.counters["state_ms"] = r.stats.state_ms;
+    state.counters["band_ms"] = r.stats.band_ms;
+    state.counters["dist_per_voxel"] = double(r.stats.distance_computations) / double(std::max<uint64_t>(1, r.stats.band_voxels));
+    state.counters["closest_per_voxel"] = double(r.stats.closest_part_computations) / double(std::max<uint64_t>(1, r.stats.band_voxels));
     state.counters["distance_ms"] = r.stats.distance_ms + r.stats.far_ms;
+    // Preparation and output assembly (everything the three phases do not cover).
+    state.counters["other_ms"] = total - r.stats.state_ms - r.stats.band_ms - r.stats.distance_ms - r.stats.far_ms;
     benchmark::DoNotOptimize(r.sdf.data());
   }
   setCounters(state, *m, n, nb);

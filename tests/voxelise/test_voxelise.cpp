@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <random>
 #include <unistd.h>
 
@@ -343,4 +344,80 @@ TEST(VoxVoxelise, DenseModeIsExactEverywhere) {
         EXPECT_NEAR(std::fabs(r.sdf.at(i, j, k)),
                     scene.closestDistance(r.sdf.indexToWorld(Vec3(double(i), double(j), double(k)))),
                     1e-5 * o.spacing.x);
+}
+
+namespace {
+/// The state field with and without the Biot–Savart walk: identical bytes, fewer evaluations.
+void expectWalkChangesNothing(const Mesh& m, int64_t n) {
+  VoxeliseOptions o = gridFor(m, n);
+  o.method = DistanceMethod::Exact;
+  o.candidates = Candidates::Binned;
+  const VoxeliseResult walk = voxeliseMesh(m, o);
+  o.winding_walk = false;
+  const VoxeliseResult every = voxeliseMesh(m, o);
+  ASSERT_GT(every.stats.exact_winding_voxels, 0u);
+  EXPECT_LT(walk.stats.exact_winding_voxels, every.stats.exact_winding_voxels);
+  ASSERT_EQ(walk.state.size(), every.state.size());
+  EXPECT_EQ(std::memcmp(walk.state.data(), every.state.data(), walk.state.size()), 0);
+  EXPECT_EQ(std::memcmp(walk.sdf.data(), every.sdf.data(), walk.sdf.size() * sizeof(float)), 0);
+  std::cout << "[ walk     ] exact winding evaluations " << walk.stats.exact_winding_voxels << " of "
+            << every.stats.exact_winding_voxels << "\n";
+}
+}  // namespace
+
+TEST(VoxWinding, RowWalkGivesTheSameSignsWithFewerEvaluations) {
+  // A sphere-like mesh with a large hole and a small one.
+  Mesh m = polyhedron("truncated_icosahedron", 1.0, {0.011, -0.007, 0.019});
+  m.triangles.erase(m.triangles.begin() + 3 * 50, m.triangles.begin() + 3 * 58);
+  m.triangles.erase(m.triangles.begin() + 3 * 10, m.triangles.begin() + 3 * 11);
+  expectWalkChangesNothing(m, 48);
+  const std::string bunny = std::string(VOXLAB_SHARED_DATA) + "/meshes/bunny.ply";
+  if (!std::filesystem::is_regular_file(bunny)) GTEST_SKIP() << "bunny.ply not found: " << bunny;
+  expectWalkChangesNothing(readMesh(bunny), std::getenv("WALKN") ? std::atoi(std::getenv("WALKN")) : 96);
+}
+
+TEST(VoxVoxelise, BandIsExactlyEquation54IncludingGridBorders) {
+  // eq. 5.4 by brute force on the state field: full = the 27 neighbours share one non-zero state
+  // (outside the grid: exterior); a voxel needs its distance unless it is on the surface or it
+  // and its 6 neighbours are full (outside the grid: full). Once with the grid around the mesh,
+  // once with a grid that cuts through it (interior rows reach the grid's faces).
+  const Mesh m = polyhedron("dodecahedron", 1.0, {0.013, 0.004, -0.009});
+  for (int cut = 0; cut < 2; ++cut) {
+    SCOPED_TRACE(cut ? "grid cuts the mesh" : "grid around the mesh");
+    VoxeliseOptions o = gridFor(m, 23);
+    o.method = DistanceMethod::Exact;
+    o.candidates = Candidates::Binned;
+    if (cut) {
+      o.dims = {17, 19, 15};
+      o.origin = o.origin + o.spacing * 5.0;
+    }
+    const VoxeliseResult r = voxeliseMesh(m, o);
+    const int64_t nx = o.dims[0], ny = o.dims[1], nz = o.dims[2];
+    auto st = [&](int64_t i, int64_t j, int64_t k) {
+      return i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz ? -1 : int(r.state.at(i, j, k)) - 1;
+    };
+    auto full = [&](int64_t i, int64_t j, int64_t k) {
+      if (i < 0 || j < 0 || k < 0 || i >= nx || j >= ny || k >= nz) return true;
+      const int s = st(i, j, k);
+      if (s == 0) return false;
+      for (int dk = -1; dk <= 1; ++dk)
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di)
+            if (st(i + di, j + dj, k + dk) != s) return false;
+      return true;
+    };
+    size_t interior_at_border = 0, mismatches = 0;
+    for (int64_t k = 0; k < nz; ++k)
+      for (int64_t j = 0; j < ny; ++j)
+        for (int64_t i = 0; i < nx; ++i) {
+          const int s = st(i, j, k);
+          const bool all = full(i, j, k) && full(i - 1, j, k) && full(i + 1, j, k) && full(i, j - 1, k) &&
+                           full(i, j + 1, k) && full(i, j, k - 1) && full(i, j, k + 1);
+          const bool in_band = s == 0 || !all;
+          mismatches += in_band != (r.band.at(i, j, k) != 0);
+          interior_at_border += s == 1 && (i == 0 || i == nx - 1);
+        }
+    EXPECT_EQ(mismatches, 0u);
+    if (cut) EXPECT_GT(interior_at_border, 0u);
+  }
 }
