@@ -555,9 +555,12 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
           const Vec3 dl = p - T.p1;
           const double x = dot(T.ex, dl);  // the rotated x: distance to the plane (§5.5.5)
           if (use_cull && std::fabs(x) > R) return;
+          if (lower_bound && std::fabs(x) >= best) return;  // binned: the plane is no nearer than the best
           d = distance2DFromLocal(T, x, dot(T.ey, dl), dot(T.ez, dl));
         } else {
-          if (use_cull && std::fabs(T.planeDistance(p)) > R) return;
+          const double pd = std::fabs(T.planeDistance(p));
+          if (use_cull && pd > R) return;
+          if (lower_bound && pd >= best) return;  // binned: the plane is no nearer than the best
           d = method == DistanceMethod::ThreeD ? distance3D(T, p) : distanceExact(T, p);
         }
         ++cp;

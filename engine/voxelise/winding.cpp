@@ -8,6 +8,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include <tbb/parallel_sort.h>
+
 namespace voxlab::voxelise {
 
 double triangleSolidAngle(const Vec3& p, const Vec3& a_, const Vec3& b_, const Vec3& c_) {
@@ -29,21 +31,26 @@ double windingNumberBrute(const Mesh& m, const Vec3& p) {
 namespace {
 
 /// Welds vertices with bit-identical positions: canonical index per vertex (the first one).
+/// By a sort of the vertex indices on (position, index): equal positions form runs whose first
+/// element is the lowest index.
 std::vector<uint32_t> weld(const Mesh& m) {
-  struct Key {
-    float x, y, z;
-    bool operator<(const Key& o) const {
-      if (x != o.x) return x < o.x;
-      if (y != o.y) return y < o.y;
-      return z < o.z;
+  const size_t n = m.numVertices();
+  std::vector<uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  auto key = [&](uint32_t v, int c) { return m.positions[3 * size_t(v) + size_t(c)] + 0.0f; };  // -0 == +0
+  tbb::parallel_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    for (int c = 0; c < 3; ++c) {
+      const float ka = key(a, c), kb = key(b, c);
+      if (ka != kb) return ka < kb;
     }
-  };
-  std::map<Key, uint32_t> first;
-  std::vector<uint32_t> canon(m.numVertices());
-  for (size_t v = 0; v < m.numVertices(); ++v) {
-    Key k{m.positions[3 * v] + 0.0f, m.positions[3 * v + 1] + 0.0f, m.positions[3 * v + 2] + 0.0f};  // -0 == +0
-    auto it = first.emplace(k, uint32_t(v)).first;
-    canon[v] = it->second;
+    return a < b;
+  });
+  std::vector<uint32_t> canon(n);
+  for (size_t q = 0; q < n; ++q) {
+    const uint32_t v = order[q];
+    const bool same = q > 0 && key(v, 0) == key(order[q - 1], 0) && key(v, 1) == key(order[q - 1], 1) &&
+                      key(v, 2) == key(order[q - 1], 2);
+    canon[v] = same ? canon[order[q - 1]] : v;
   }
   return canon;
 }
@@ -66,20 +73,26 @@ struct UnionFind {
 BoundaryCaps makeBoundaryCaps(const Mesh& m) {
   BoundaryCaps caps;
   const std::vector<uint32_t> canon = weld(m);
-  // Net use of each undirected edge (lo, hi): +1 per use lo -> hi, -1 per use hi -> lo.
-  std::unordered_map<uint64_t, int> net;
-  net.reserve(m.numTriangles() * 3);
+  // Net use of each undirected edge (lo, hi): +1 per use lo -> hi, -1 per use hi -> lo; by a
+  // sort of the edge uses on their key (ascending keys: a deterministic order).
+  std::vector<std::pair<uint64_t, int>> uses;
+  uses.reserve(m.numTriangles() * 3);
   for (size_t t = 0; t < m.numTriangles(); ++t)
     for (int e = 0; e < 3; ++e) {
       const uint32_t a = canon[m.triangles[3 * t + e]], b = canon[m.triangles[3 * t + (e + 1) % 3]];
       if (a == b) continue;
       const uint32_t lo = std::min(a, b), hi = std::max(a, b);
-      net[(uint64_t(lo) << 32) | hi] += a < b ? 1 : -1;
+      uses.push_back({(uint64_t(lo) << 32) | hi, a < b ? 1 : -1});
     }
+  tbb::parallel_sort(uses.begin(), uses.end());
   std::vector<std::pair<uint64_t, int>> edges;
-  for (const auto& [k, n] : net)
-    if (n != 0) edges.push_back({k, n});
-  std::sort(edges.begin(), edges.end());  // deterministic order
+  for (size_t q = 0; q < uses.size();) {
+    size_t r = q;
+    int n = 0;
+    for (; r < uses.size() && uses[r].first == uses[q].first; ++r) n += uses[r].second;
+    if (n != 0) edges.push_back({uses[q].first, n});
+    q = r;
+  }
   if (edges.empty()) return caps;
   UnionFind uf(m.numVertices());
   for (const auto& [k, n] : edges) uf.unite(uint32_t(k >> 32), uint32_t(k & 0xffffffffu));
