@@ -52,9 +52,9 @@ tables:
       exact and repeatable. Every variant is exact: the band distances agree with Embree to 8e-8 voxel,
       and the naive volume, measured at every voxel, to 1.3e-6 voxel (float rounding of distances up to
       ~40 voxels) with no sign error. The bins of the last row (beyond the thesis: triangles listed per
-      4^3-voxel brick within the cull radius, and a bounding-sphere lower bound that skips triangles no
-      nearer than the best so far) cut the closest-part computations to 0.05 % of the naive pairs and
-      the time 8-20x below all three.
+      4^3-voxel brick within the cull radius, the previous voxel's nearest triangle tried first, and
+      bounding-sphere and plane-distance lower bounds that skip triangles no nearer than the best so far) cut the closest-part computations to 0.025 % of the naive pairs (195,105; 434k before the
+      seed and the plane bound) and the time well over an order of magnitude below all three.
     rows:
       - {label: "naive method (every voxel x every triangle, 3D distance)", where: {dataset: king}, column: naive.time_ms, scale: 0.001, published: 3000.0}
       - {label: "with voxel reduction (5.5.1) and the 2D distance (5.5.2)", where: {dataset: king}, column: two.time_ms, scale: 0.001, published: 144.294, baseline: "naive method (every voxel x every triangle, 3D distance)"}

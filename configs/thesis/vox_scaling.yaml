@@ -54,8 +54,10 @@ tables:
       Every method is exact: the band distances of the thesis's 3D and 2D methods and of the exact
       routine agree with Embree's double-precision closest point to better than 1e-6 voxel at every
       resolution (the float volume; bunny.ply's coordinates are ~0.1 world units, so its float rounding
-      shows more), and they do identical work (the same band, the same candidates and culling), so
-      the chart is a speed comparison at equal accuracy: the 2D method is the fastest of the three
+      shows more), and they do the same work (the same band, the same candidates and culling; the
+      closest-part counts differ by well under 1 % because the nearest triangle carried from voxel to
+      voxel as the first candidate can differ where two triangles are equally near), so the chart is a
+      speed comparison at equal accuracy: the 2D method is the fastest of the three
       distance routines (about 2x the 3D method's distance time at 256^3; the exact routine is close
       behind, run to run). The band shrinks relative to the grid (bunny: 13.4 % of the voxels at
       64^3, 4.1 % at 256^3), so the work per voxel falls with resolution. Signs: the generalised
@@ -63,8 +65,11 @@ tables:
       every band voxel) on bunny.ply, whose base has five holes (223 boundary edges); parity, the
       thesis's rule for closed meshes, gets 0.3 % to 4.9 % of the checked voxels wrong there (rows
       through the holes), and both agree exactly on the closed femur. The winding sign costs extra time
-      only near the holes (bunny 256^3: ~0.5 M voxels near the caps are evaluated exactly, more than
-      half of the total time); on closed meshes it costs what parity costs. Timings are medians of 2
+      only near the holes: of the 519,466 voxels near the caps at 256^3 (where the cheap bound on the
+      cap's winding number reaches 1/4), 108,856 are evaluated exactly; between evaluations a walk along
+      each row bounds how fast the winding number can change (Biot-Savart over the hole rims) and
+      decides the rest with the same result (tested against evaluating all of them). On closed meshes
+      the winding sign costs what parity costs. Timings are medians of 2
       runs on 2 shared vCPUs under load from other jobs.
     columns:
       - {header: "ms", column: $.time_ms}
