@@ -162,20 +162,53 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     for (uint32_t ti = 0; ti < scan.size(); ++ti)
       for (int64_t k = scan[ti].k0; k <= scan[ti].k1; ++k) klist[fill[size_t(k)]++] = ti;
   }
-  // Rim edges of each cap component (with multiplicity) for the gradient bound of the walk below.
+  // Rim edges of each cap component (with multiplicity) for the gradient bound of the walk below,
+  // sorted along a Morton curve of their midpoints and grouped by 8 under a bounding ball, so a
+  // far group is bounded at once and only near groups edge by edge.
   struct RimEdge { Vec3 a, b; double len; };
+  struct RimGroup { Vec3 c; double r = 0, len = 0; uint32_t e0 = 0, e1 = 0; };
   std::vector<std::vector<RimEdge>> rims(caps.components.size());
+  std::vector<std::vector<RimGroup>> rim_groups(caps.components.size());
   std::vector<double> rim_length(caps.components.size(), 0);
-  for (size_t c = 0; c < caps.components.size(); ++c)
-    for (const auto& tri : caps.components[c].triangles) {
+  for (size_t c = 0; c < caps.components.size(); ++c) {
+    const auto& comp = caps.components[c];
+    std::vector<std::pair<uint64_t, RimEdge>> keyed;
+    for (const auto& tri : comp.triangles) {
       const double len = length(tri[2] - tri[1]);
-      rims[c].push_back({tri[1], tri[2], len});
+      const Vec3 m = (tri[1] + tri[2]) * 0.5 - comp.apex;
+      const double sc = comp.radius > 0 ? 1023.0 / (2 * comp.radius) : 0.0;
+      auto q = [&](double w) { return uint64_t(std::clamp((w + comp.radius) * sc, 0.0, 1023.0)); };
+      const uint64_t qx = q(m.x), qy = q(m.y), qz = q(m.z);
+      uint64_t key = 0;
+      for (int bit = 0; bit < 10; ++bit)
+        key |= (((qx >> bit) & 1) << (3 * bit)) | (((qy >> bit) & 1) << (3 * bit + 1)) | (((qz >> bit) & 1) << (3 * bit + 2));
+      keyed.push_back({key, {tri[1], tri[2], len}});
       rim_length[c] += len;
     }
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& kv : keyed) rims[c].push_back(kv.second);
+    for (uint32_t e0 = 0; e0 < rims[c].size(); e0 += 8) {
+      RimGroup g;
+      g.e0 = e0;
+      g.e1 = std::min<uint32_t>(uint32_t(rims[c].size()), e0 + 8);
+      Vec3 lo = rims[c][e0].a, hi = lo;
+      for (uint32_t e = g.e0; e < g.e1; ++e) {
+        lo = vmin(lo, vmin(rims[c][e].a, rims[c][e].b));
+        hi = vmax(hi, vmax(rims[c][e].a, rims[c][e].b));
+        g.len += rims[c][e].len;
+      }
+      g.c = (lo + hi) * 0.5;
+      for (uint32_t e = g.e0; e < g.e1; ++e)
+        g.r = std::max({g.r, length(rims[c][e].a - g.c), length(rims[c][e].b - g.c)});
+      g.r *= 1 + 1e-12;
+      rim_groups[c].push_back(g);
+    }
+  }
   std::vector<int8_t> S(nvox, -1);
   tbb::combinable<uint64_t> c_cross, c_exactw;
   tbb::enumerable_thread_specific<std::vector<std::vector<Crossing>>> rows_tls;
   tbb::enumerable_thread_specific<std::vector<double>> chunk_tls;
+  tbb::enumerable_thread_specific<std::vector<std::pair<int64_t, int64_t>>> ranges_tls;
   constexpr int64_t kChunk = 8;  // voxels per x chunk of the gradient bound
   const int64_t nchunks = (nx + kChunk - 1) / kChunk;
   const double eps_on = 1e-9 * o.spacing.x;
@@ -226,12 +259,11 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
         int wind_mesh0 = 0;
         std::vector<double>& chunkG = chunk_tls.local();
         const bool any_near = o.sign == SignRule::Winding && !near.empty();
-        if (any_near) chunkG.assign(size_t(nchunks), -1.0);
+        if (any_near) chunkG.assign(size_t(nchunks + (nx + 1) / 2), -1.0);
         const double yj = o.origin.y + double(j) * o.spacing.y;
-        auto chunkBound = [&](int64_t ch) {
-          double& g = chunkG[size_t(ch)];
+        // Bound on |∇w_M| over voxels i0..i1 of this row (cached per span).
+        auto spanBound = [&](double& g, int64_t i0, int64_t i1) {
           if (g >= 0) return g;
-          const int64_t i0 = ch * kChunk, i1 = std::min(nx - 1, i0 + kChunk - 1);
           const double half = 0.5 * double(i1 - i0) * o.spacing.x;
           const Vec3 mid(o.origin.x + 0.5 * double(i0 + i1) * o.spacing.x, yj, zk);
           double sum = 0;
@@ -242,51 +274,74 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
               sum += rim_length[cc] / (dball * dball);
               continue;
             }
-            for (const auto& e : rims[cc]) {
-              const double d = segmentDistance(mid, e.a, e.b) - half;
-              if (!(d > 0)) { sum = kInf; break; }
-              sum += e.len / (d * d);
+            for (const RimGroup& grp : rim_groups[cc]) {
+              const double dg = length(mid - grp.c) - grp.r - half;
+              if (dg > 2 * grp.r) {
+                sum += grp.len / (dg * dg);
+                continue;
+              }
+              for (uint32_t e = grp.e0; e < grp.e1; ++e) {
+                const RimEdge& re = rims[cc][e];
+                const double d = segmentDistance(mid, re.a, re.b) - half;
+                if (!(d > 0)) { sum = kInf; break; }
+                sum += re.len / (d * d);
+              }
+              if (!std::isfinite(sum)) break;
             }
           }
           g = sum / (4 * M_PI);
           return g;
         };
-        if (o.sign == SignRule::Parity || (near.empty() && tail < 0.25)) {
-          // No cap nearby: the state is constant between crossings, so the row is filled span by
-          // span (same predicates as the voxel loop below, evaluated at the span ends only).
-          const double x0 = o.origin.x, hx = o.spacing.x;
-          auto xAt = [&](int64_t i) { return x0 + double(i) * hx; };
-          int64_t i = 0;
-          while (i < nx) {
-            const double xi = xAt(i);
-            while (c < cr.size() && cr[c].x < xi - eps_on) {
-              if (!cr[c].cap) parity ^= 1;
-              wind += cr[c].step;
-              ++c;
-            }
-            bool on = false;
-            for (size_t d = c; d < cr.size() && cr[d].x <= xi + eps_on; ++d)
-              if (!cr[d].cap) on = true;
-            if (on) {
-              srow[i++] = 0;
-              continue;
-            }
-            // Voxels i .. iend-1 lie before the next crossing's window: same state.
-            int64_t iend = nx;
-            if (c < cr.size()) {
-              const double thr = cr[c].x - eps_on;
-              iend = std::clamp<int64_t>(int64_t(std::ceil((thr - x0) / hx)), i + 1, nx);
-              while (iend > i + 1 && !(xAt(iend - 1) < thr)) --iend;
-              while (iend < nx && xAt(iend) < thr) ++iend;
-            }
-            const bool inside = o.sign == SignRule::Parity ? parity != 0 : wind != 0;
-            std::memset(srow + i, inside ? 1 : -1, size_t(iend - i));
-            i = iend;
+        // The bound for the step from voxel s - 1 to s: the chunks of kChunk voxels holding both,
+        // refined to pairs of voxels where that is large (near a rim).
+        auto stepBound = [&](int64_t s) {
+          auto chunk = [&](int64_t ch) {
+            return spanBound(chunkG[size_t(ch)], ch * kChunk, std::min(nx - 1, ch * kChunk + kChunk - 1));
+          };
+          const double coarse = std::max(chunk((s - 1) / kChunk), chunk(s / kChunk));
+          if (coarse * o.spacing.x < 0.01) return coarse;
+          auto pair = [&](int64_t q) {
+            return spanBound(chunkG[size_t(nchunks + q)], 2 * q, std::min(nx - 1, 2 * q + 1));
+          };
+          return std::min(coarse, std::max(pair((s - 1) / 2), pair(s / 2)));
+        };
+        // Where along the row a cap can matter (its bound term may reach its share of 1/4 − tail):
+        // voxel ranges, widened by a voxel. Elsewhere |w_C| < 1/4, the sign is wind != 0 and the
+        // state is constant between crossings, so the row is filled span by span there (the
+        // same predicates as the voxel loop, evaluated at the span ends only).
+        const double x0 = o.origin.x, hx = o.spacing.x;
+        auto xAt = [&](int64_t i) { return x0 + double(i) * hx; };
+        std::vector<std::pair<int64_t, int64_t>>& ranges = ranges_tls.local();
+        ranges.clear();
+        if (o.sign == SignRule::Winding && tail >= 0.25) {
+          ranges.push_back({0, nx - 1});
+        } else if (o.sign == SignRule::Winding && !near.empty()) {
+          const double share = (0.25 - tail) / double(near.size());
+          for (const auto& nc : near) {
+            const double e = share / nc.m;
+            const double D2 = e >= 0.5 ? nc.r * nc.r : nc.r * nc.r / (1 - (1 - 2 * e) * (1 - 2 * e));
+            if (D2 <= nc.dyz2) continue;
+            const double w = std::sqrt(D2 - nc.dyz2);
+            const int64_t lo = std::max<int64_t>(0, int64_t(std::floor((nc.ax - w - x0) / hx)) - 1);
+            const int64_t hi = std::min<int64_t>(nx - 1, int64_t(std::ceil((nc.ax + w - x0) / hx)) + 1);
+            if (lo <= hi) ranges.push_back({lo, hi});
           }
-          continue;
+          std::sort(ranges.begin(), ranges.end());
+          size_t m = 0;
+          for (size_t q = 0; q < ranges.size(); ++q) {
+            if (m > 0 && ranges[q].first <= ranges[m - 1].second + 1)
+              ranges[m - 1].second = std::max(ranges[m - 1].second, ranges[q].second);
+            else
+              ranges[m++] = ranges[q];
+          }
+          ranges.resize(m);
         }
-        for (int64_t i = 0; i < nx; ++i) {
-          const double xi = o.origin.x + double(i) * o.spacing.x;
+        size_t ri = 0;
+        int64_t i = 0;
+        while (i < nx) {
+          while (ri < ranges.size() && ranges[ri].second < i) ++ri;
+          const bool in_range = ri < ranges.size() && ranges[ri].first <= i;
+          const double xi = xAt(i);
           while (c < cr.size() && cr[c].x < xi - eps_on) {
             if (!cr[c].cap) {
               parity ^= 1;
@@ -299,54 +354,65 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
           for (size_t d = c; d < cr.size() && cr[d].x <= xi + eps_on; ++d)
             if (!cr[d].cap) on = true;
           if (on) {
-            srow[i] = 0;
+            srow[i++] = 0;
             walking = false;
             continue;
           }
-          bool inside;
-          if (o.sign == SignRule::Parity) {
-            inside = parity != 0;
-          } else {
-            double bnd = tail;
-            for (const auto& nc : near) {
-              const double dx = xi - nc.ax;
-              bnd += nc.m * capBoundTerm(nc.r, dx * dx + nc.dyz2);
+          if (!in_range) {
+            // Voxels i .. iend-1 lie before the next crossing's window and the next range: same state.
+            int64_t iend = ri < ranges.size() ? ranges[ri].first : nx;
+            if (c < cr.size()) {
+              const double thr = cr[c].x - eps_on;
+              int64_t ic = std::clamp<int64_t>(int64_t(std::ceil((thr - x0) / hx)), i + 1, nx);
+              while (ic > i + 1 && !(xAt(ic - 1) < thr)) --ic;
+              while (ic < nx && xAt(ic) < thr) ++ic;
+              iend = std::min(iend, ic);
             }
-            // |w_M| = |w_M' - w_C| >= 1/2 (either orientation of the mesh counts as inside).
-            if (bnd >= 0.25) {
-              bool decided = false;
-              if (walking && o.winding_walk) {
-                const double g = std::max(chunkBound((i - 1) / kChunk), chunkBound(i / kChunk));
-                slack += g * o.spacing.x;
-                const double w = std::fabs(est + double(wind_mesh - wind_mesh0));
-                if (w - slack > 0.5 + 1e-9) { inside = true; decided = true; }
-                else if (w + slack < 0.5 - 1e-9) { inside = false; decided = true; }
-              }
-              if (!decided) {
-                // Exact over the components that matter here; the others only if the decision is close.
-                const Vec3 p = pos(i, j, k);
-                double rest = 0;
-                const double ws = double(wind) - caps.windingPartial(p, 0.02, rest);
-                const double a = std::fabs(ws);
-                if (std::fabs(a - 0.5) > 2 * rest) {
-                  inside = a >= 0.5;
-                  est = ws;
-                  slack = 2 * rest + 1e-9;
-                } else {
-                  est = double(wind) - caps.winding(p);
-                  inside = std::fabs(est) >= 0.5;
-                  slack = 1e-9;
-                }
-                walking = true;
-                wind_mesh0 = wind_mesh;
-                ++nexact;
-              }
-            } else {
-              inside = wind != 0;
-              walking = false;
-            }
+            const bool inside = o.sign == SignRule::Parity ? parity != 0 : wind != 0;
+            std::memset(srow + i, inside ? 1 : -1, size_t(iend - i));
+            walking = false;
+            i = iend;
+            continue;
           }
-          srow[i] = inside ? 1 : -1;
+          bool inside;
+          double bnd = tail;
+          for (const auto& nc : near) {
+            const double dx = xi - nc.ax;
+            bnd += nc.m * capBoundTerm(nc.r, dx * dx + nc.dyz2);
+          }
+          // |w_M| = |w_M' - w_C| >= 1/2 (either orientation of the mesh counts as inside).
+          if (bnd >= 0.25) {
+            bool decided = false;
+            if (walking && o.winding_walk) {
+              slack += stepBound(i) * o.spacing.x;
+              const double w = std::fabs(est + double(wind_mesh - wind_mesh0));
+              if (w - slack > 0.5 + 1e-9) { inside = true; decided = true; }
+              else if (w + slack < 0.5 - 1e-9) { inside = false; decided = true; }
+            }
+            if (!decided) {
+              // Exact over the components that matter here; the others only if the decision is close.
+              const Vec3 p = pos(i, j, k);
+              double rest = 0;
+              const double ws = double(wind) - caps.windingPartial(p, 0.02, rest);
+              const double a = std::fabs(ws);
+              if (std::fabs(a - 0.5) > 2 * rest) {
+                inside = a >= 0.5;
+                est = ws;
+                slack = 2 * rest + 1e-9;
+              } else {
+                est = double(wind) - caps.winding(p);
+                inside = std::fabs(est) >= 0.5;
+                slack = 1e-9;
+              }
+              walking = true;
+              wind_mesh0 = wind_mesh;
+              ++nexact;
+            }
+          } else {
+            inside = wind != 0;
+            walking = false;
+          }
+          srow[i++] = inside ? 1 : -1;
         }
       }
       c_cross.local() += ncross;

@@ -121,12 +121,21 @@ BoundaryCaps makeBoundaryCaps(const Mesh& m) {
     c.apex = sum / double(verts.size());
     c.apex = Vec3(float(c.apex.x), float(c.apex.y), float(c.apex.z));  // as stored in capMesh()
     for (uint32_t v : verts) c.radius = std::max(c.radius, length(m.vertex(v) - c.apex));
+    auto compact = [&](uint32_t v) {  // index of a (canonical) rim vertex among verts
+      const uint32_t q = uint32_t(std::lower_bound(verts.begin(), verts.end(), v) - verts.begin());
+      return q;
+    };
+    for (uint32_t v : verts) c.rim_vertices.push_back(m.vertex(v));
     for (size_t e : ce) {
       const uint32_t lo = uint32_t(edges[e].first >> 32), hi = uint32_t(edges[e].first & 0xffffffffu);
       const int n = edges[e].second;
       // Boundary edge a -> b (net n uses); the cap closes it with (apex, b, a).
-      const Vec3 a = m.vertex(n > 0 ? lo : hi), b = m.vertex(n > 0 ? hi : lo);
-      for (int k = 0; k < std::abs(n); ++k) c.triangles.push_back({c.apex, b, a});
+      const uint32_t ia = n > 0 ? lo : hi, ib = n > 0 ? hi : lo;
+      const Vec3 a = m.vertex(ia), b = m.vertex(ib);
+      for (int k = 0; k < std::abs(n); ++k) {
+        c.triangles.push_back({c.apex, b, a});
+        c.triangle_vertices.push_back({compact(ib), compact(ia)});
+      }
       c.edges += size_t(std::abs(n));
       c.multiplicity = std::max(c.multiplicity, std::abs(n));
     }
@@ -147,9 +156,34 @@ double coneSolidAngles(const Vec3& p, const CapComponent& c) {
   const Vec3 A = c.apex - p;
   const double la = length(A);
   double acc = 0, zr = 1, zi = 0;
-  for (const auto& t : c.triangles) {
-    const Vec3 B = t[1] - p, C = t[2] - p;
-    const double lb = length(B), lc = length(C);
+  // Each rim vertex relative to p and its length, once (the same values as per triangle).
+  thread_local std::vector<Vec3> rel;
+  thread_local std::vector<double> len;
+  const bool cached = c.triangle_vertices.size() == c.triangles.size() && !c.rim_vertices.empty();
+  if (cached) {
+    rel.resize(c.rim_vertices.size());
+    len.resize(c.rim_vertices.size());
+    for (size_t v = 0; v < c.rim_vertices.size(); ++v) {
+      rel[v] = c.rim_vertices[v] - p;
+      len[v] = length(rel[v]);
+    }
+  }
+  for (size_t q = 0; q < c.triangles.size(); ++q) {
+    const auto& t = c.triangles[q];
+    Vec3 B, C;
+    double lb, lc;
+    if (cached) {
+      const auto& iv = c.triangle_vertices[q];
+      B = rel[iv[0]];
+      C = rel[iv[1]];
+      lb = len[iv[0]];
+      lc = len[iv[1]];
+    } else {
+      B = t[1] - p;
+      C = t[2] - p;
+      lb = length(B);
+      lc = length(C);
+    }
     const double num = dot(A, cross(B, C));
     const double den = la * lb * lc + dot(A, B) * lc + dot(A, C) * lb + dot(B, C) * la;
     if (zr > 0 && den > 0) {

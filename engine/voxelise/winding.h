@@ -32,6 +32,10 @@ struct CapComponent {
   Vec3 apex;                          ///< the cone apex: mean of the component's vertices (float-rounded)
   double radius = 0;                  ///< largest |vertex − apex|
   std::vector<std::array<Vec3, 3>> triangles;  ///< cone triangles (apex, b, a) for each edge a→b of ∂M
+  /// The distinct rim vertices, and per cone triangle the indices of its b and a among them (so an
+  /// evaluation measures each rim vertex once; empty: measured per triangle).
+  std::vector<Vec3> rim_vertices;
+  std::vector<std::array<uint32_t, 2>> triangle_vertices;
   size_t edges = 0;                   ///< boundary edges (with multiplicity) of this component
   int multiplicity = 1;               ///< largest |net use| of its edges (the cap is that many sheets)
 };
