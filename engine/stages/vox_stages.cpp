@@ -102,7 +102,10 @@ class DistanceStage : public Stage {
                   {"on_voxels", "voxels on the surface (state 0)"},
                   {"inside_voxels", "voxels inside"},
                   {"fallback_voxels", "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)"},
-                  {"far_queries", "dense mode: exact point queries outside the band"},
+                  {"far_queries", "dense mode: voxels outside the band whose exact distance was computed"},
+                  {"far_nodes", "dense mode: BVH node visits of the far-field packet queries (4^3-voxel bricks)"},
+                  {"far_pair_tests", "dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)"},
+                  {"far_distances", "dense mode: exact (double) point-triangle distances of far voxels"},
                   {"crossings", "row-triangle crossings of the scan conversion (caps included)"},
                   {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity"},
                   {"cap_triangles", "winding sign: cone triangles closing the boundary"},
@@ -151,6 +154,9 @@ class DistanceStage : public Stage {
     ctx.counter("inside_voxels", double(s.inside_voxels));
     ctx.counter("fallback_voxels", double(s.fallback_voxels));
     ctx.counter("far_queries", double(s.far_queries));
+    ctx.counter("far_nodes", double(s.far_nodes));
+    ctx.counter("far_pair_tests", double(s.far_pair_tests));
+    ctx.counter("far_distances", double(s.far_distances));
     ctx.counter("crossings", double(s.crossings));
     ctx.counter("boundary_edges", double(s.boundary_edges));
     ctx.counter("cap_triangles", double(s.cap_triangles));

@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/stage.h"  // Timer
 #include "metrics/embree_render.h"
+#include "voxelise/closest_packet.h"
 #include "voxelise/winding.h"
 
 namespace voxlab::voxelise {
@@ -487,40 +488,59 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     out[v] = s == 0 ? 0.f : (s > 0 ? sgn_in : -sgn_in) * dist[q];
   });
 
-  // ---- 5. Dense: the exact distance of every other voxel (Embree point queries) ----
+  // ---- 5. Dense: the exact distance of every other voxel (packet BVH queries) ----
+  // Bricks of 4^3 voxels: the far voxels of a brick traverse our own BVH together
+  // (closest_packet.h), seeded with the previous brick's nearest triangles. Each voxel gets the
+  // exact minimum of one point–triangle function over all triangles, whatever the seeds or the
+  // brick's other voxels, so the result does not depend on the thread count. Bricks of one
+  // brick row are visited in order by one task: the counters do not depend on it either.
   if (o.band == BandMode::Dense) {
     timer.reset();
-    EmbreeScene scene(mesh);
-    tbb::combinable<uint64_t> c_far;
-    tbb::parallel_for(tbb::blocked_range<int64_t>(0, ny * nz), [&](const tbb::blocked_range<int64_t>& r) {
-      uint64_t nq = 0;
+    const ClosestPacketBVH bvh(mesh, 8);
+    struct FarCounts { uint64_t voxels = 0, nodes = 0, tests = 0, exact = 0; };
+    tbb::combinable<FarCounts> c_far;
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, by * bz), [&](const tbb::blocked_range<int64_t>& r) {
+      FarCounts fc;
+      ClosestPacketBVH::Counters pc;
+      alignas(64) double X[64], Y[64], Z[64], D[64];
+      uint32_t T[64], seeds[8];
+      size_t V[64];
       for (int64_t row = r.begin(); row != r.end(); ++row) {
-        const int64_t j = row % ny, k = row / ny;
-        // Seed each query with the previous voxel's nearest triangle: its exact distance is an
-        // upper bound that is usually tight, so the BVH query visits almost nothing else. Without
-        // one (after a band voxel) the bound is the previous distance + one voxel (Lipschitz).
-        double prev = kInf;
-        uint32_t prim = 0xffffffffu;
-        for (int64_t i = 0; i < nx; ++i) {
-          const size_t v = lin(i, j, k);
-          if (bandv[v]) {
-            prev = std::fabs(out[v]);
-            prim = 0xffffffffu;
-            continue;
+        const int64_t jb = row % by, kb = row / by;
+        int ns = 0;
+        for (int64_t ib = 0; ib < bx; ++ib) {
+          int n = 0;
+          for (int64_t k = kb * kB; k < std::min(nz, (kb + 1) * kB); ++k)
+            for (int64_t j = jb * kB; j < std::min(ny, (jb + 1) * kB); ++j)
+              for (int64_t i = ib * kB; i < std::min(nx, (ib + 1) * kB); ++i) {
+                const size_t v = lin(i, j, k);
+                if (bandv[v]) continue;
+                const Vec3 p = pos(i, j, k);
+                X[n] = p.x; Y[n] = p.y; Z[n] = p.z; V[n] = v;
+                ++n;
+              }
+          if (n == 0) continue;
+          bvh.query(n, X, Y, Z, nullptr, seeds, ns, D, T, pc);
+          ns = 0;
+          for (int l = 0; l < n; ++l) {
+            out[V[l]] = (S[V[l]] > 0 ? sgn_in : -sgn_in) * float(D[l]);
+            if (ns < 8 && std::find(seeds, seeds + ns, T[l]) == seeds + ns) seeds[ns++] = T[l];
           }
-          const Vec3 p = pos(i, j, k);
-          double bound = prev + o.spacing.x * (1 + 1e-9);
-          if (prim != 0xffffffffu) bound = std::min(bound, distanceExact(tris[prim], p) * (1 + 1e-12) + 1e-300);
-          double d = scene.closestDistance(p, bound, prim);
-          if (!std::isfinite(d)) d = scene.closestDistance(p, kInf, prim);
-          ++nq;
-          prev = d;
-          out[v] = (S[v] > 0 ? sgn_in : -sgn_in) * float(d);
+          fc.voxels += uint64_t(n);
         }
       }
-      c_far.local() += nq;
+      FarCounts& all = c_far.local();
+      all.voxels += fc.voxels;
+      all.nodes += pc.nodes;
+      all.tests += pc.tests;
+      all.exact += pc.exact;
     });
-    st.far_queries = c_far.combine(std::plus<uint64_t>());
+    c_far.combine_each([&](const FarCounts& fc) {
+      st.far_queries += fc.voxels;
+      st.far_nodes += fc.nodes;
+      st.far_pair_tests += fc.tests;
+      st.far_distances += fc.exact;
+    });
     st.far_ms = timer.ms();
   }
   return res;

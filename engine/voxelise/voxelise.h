@@ -22,7 +22,7 @@ enum class SignRule {
 enum class BandMode {
   Narrow,  ///< eq. 5.4: distances only where the renderer needs them, the sign elsewhere
   All,     ///< every voxel (the naive baseline of Table 5.2 when combined with triangles = all)
-  Dense,   ///< narrow band as Narrow, then the exact distance of every other voxel (Embree point queries)
+  Dense,   ///< narrow band as Narrow, then the exact distance of every other voxel (packet BVH queries, closest_packet.h)
 };
 
 enum class Candidates {
@@ -54,7 +54,10 @@ struct VoxeliseStats {
   uint64_t distance_computations = 0;     ///< (voxel, triangle) pairs entering the distance function (Table 5.1)
   uint64_t closest_part_computations = 0; ///< pairs not culled by the plane test: closest part + distance computed
   uint64_t fallback_voxels = 0;           ///< band voxels with no triangle within the cull radius: searched again without culling (all triangles; binned: an exact BVH query)
-  uint64_t far_queries = 0;               ///< dense mode: exact queries outside the band
+  uint64_t far_queries = 0;               ///< dense mode: voxels outside the band whose exact distance was computed
+  uint64_t far_nodes = 0;                 ///< dense mode: BVH node visits of the far-field packet queries (one per node and brick)
+  uint64_t far_pair_tests = 0;            ///< dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)
+  uint64_t far_distances = 0;             ///< dense mode: of those, exact (double) point–triangle distances evaluated
   uint64_t crossings = 0;                 ///< row–triangle crossings of the scan conversion (caps included)
   uint64_t boundary_edges = 0;            ///< chain boundary of the mesh (holes), winding sign only
   uint64_t cap_triangles = 0;

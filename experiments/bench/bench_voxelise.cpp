@@ -37,6 +37,7 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
@@ -47,7 +48,9 @@
 #include "bench_data.h"
 #include "core/error.h"
 #include "core/mesh.h"
+#include "core/stage.h"  // Timer
 #include "metrics/embree_render.h"
+#include "voxelise/closest_packet.h"
 #include "voxelise/voxelise.h"
 
 namespace {
@@ -130,6 +133,13 @@ void BM_vox(benchmark::State& state, std::string key, voxelise::BandMode band, v
     nb = double(r.stats.band_voxels);
     state.counters["state_ms"] = r.stats.state_ms;
     state.counters["distance_ms"] = r.stats.distance_ms + r.stats.far_ms;
+    if (band == voxelise::BandMode::Dense) {
+      const double nf = std::max<double>(1, double(r.stats.far_queries));
+      state.counters["far_ms"] = r.stats.far_ms;
+      state.counters["nodes_per_far"] = double(r.stats.far_nodes) / nf;
+      state.counters["tests_per_far"] = double(r.stats.far_pair_tests) / nf;
+      state.counters["dists_per_far"] = double(r.stats.far_distances) / nf;
+    }
     benchmark::DoNotOptimize(r.sdf.data());
   }
   setCounters(state, *m, n, nb);
@@ -182,6 +192,71 @@ void BM_embreeBrute(benchmark::State& state, std::string key) {
   setCounters(state, *m, n, double(n * n * n));
 }
 
+/// The dense far field's packet query alone: unsigned distances of the voxels of every
+/// `stride`-th 4^3-brick row (all voxels, band included), 4^3 bricks seeded with the previous
+/// brick's nearest triangles as in voxeliseMesh; our BVH with `leaf` triangles per leaf.
+void BM_packetBrute(benchmark::State& state, std::string key) {
+  std::string err;
+  const Mesh* m = meshFor(key, err);
+  if (!m) return state.SkipWithError(err.c_str());
+  const int64_t n = state.range(0), stride = state.range(2), leaf = state.range(3);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(1)));
+  const voxelise::VoxeliseOptions o = options(*m, n);
+  const int64_t nb = (n + 3) / 4;
+  std::vector<float> out(size_t(n * n * n));
+  uint64_t nodes = 0, tests = 0, pairs = 0, exact = 0, voxels = 0;
+  double build_ms = 0;
+  for (auto _ : state) {
+    Timer t;
+    const voxelise::ClosestPacketBVH bvh(*m, int(leaf));
+    build_ms = t.ms();
+    tbb::combinable<voxelise::ClosestPacketBVH::Counters> cnt;
+    tbb::combinable<uint64_t> nvox;
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, (nb * nb + stride - 1) / stride), [&](const tbb::blocked_range<int64_t>& r) {
+      double X[64], Y[64], Z[64], D[64];
+      uint32_t T[64], seeds[8];
+      size_t V[64];
+      auto& c = cnt.local();
+      for (int64_t q = r.begin(); q != r.end(); ++q) {
+        const int64_t row = q * stride, jb = row % nb, kb = row / nb;
+        int ns = 0;
+        for (int64_t ib = 0; ib < nb; ++ib) {
+          int np = 0;
+          for (int64_t k = kb * 4; k < std::min(n, kb * 4 + 4); ++k)
+            for (int64_t j = jb * 4; j < std::min(n, jb * 4 + 4); ++j)
+              for (int64_t i = ib * 4; i < std::min(n, ib * 4 + 4); ++i) {
+                X[np] = o.origin.x + double(i) * o.spacing.x;
+                Y[np] = o.origin.y + double(j) * o.spacing.y;
+                Z[np] = o.origin.z + double(k) * o.spacing.z;
+                V[np++] = size_t((k * n + j) * n + i);
+              }
+          bvh.query(np, X, Y, Z, nullptr, seeds, ns, D, T, c);
+          ns = 0;
+          for (int l = 0; l < np; ++l) {
+            out[V[l]] = float(D[l]);
+            if (ns < 8 && std::find(seeds, seeds + ns, T[l]) == seeds + ns) seeds[ns++] = T[l];
+          }
+          nvox.local() += uint64_t(np);
+        }
+      }
+    });
+    voxels = nvox.combine(std::plus<uint64_t>());
+    nodes = tests = pairs = exact = 0;
+    cnt.combine_each([&](const voxelise::ClosestPacketBVH::Counters& c) {
+      nodes += c.nodes; tests += c.tests; pairs += c.pairs; exact += c.exact;
+    });
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["voxels"] = double(voxels);
+  state.counters["triangles"] = double(m->numTriangles());
+  state.counters["build_ms"] = build_ms;
+  state.counters["nodes_per_voxel"] = double(nodes) / double(voxels);
+  state.counters["tests_per_voxel"] = double(tests) / double(voxels);
+  state.counters["estimates_per_voxel"] = double(pairs) / double(voxels);
+  state.counters["exact_per_voxel"] = double(exact) / double(voxels);
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(voxels));
+}
+
 void registerAll() {
   using voxelise::BandMode;
   using voxelise::DistanceMethod;
@@ -198,6 +273,10 @@ void registerAll() {
         ->ArgNames({"n", "threads"})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     benchmark::RegisterBenchmark((k + "/embreeBrute").c_str(), BM_embreeBrute, k)
         ->ArgNames({"n", "threads"})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark((k + "/packetBrute").c_str(), BM_packetBrute, k)
+        ->ArgNames({"n", "threads", "stride", "leaf"})->Args({256, 1, 16, 1})->Args({256, 1, 16, 2})
+        ->Args({256, 1, 16, 4})->Args({256, 1, 16, 8})->Args({256, 1, 16, 16})->Args({256, 2, 1, 8})
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   }
 }
 

@@ -1,0 +1,324 @@
+// The packet traversal and point–triangle kernel of closest_packet.h, included by
+// closest_packet.cpp (generic x86-64 / any CPU) and closest_packet_avx2.cpp (-mavx2), each with
+// VOXLAB_PK_NS naming its namespace and VOXLAB_PK_ENTRY its entry point. Plain SoA loops over the
+// lanes of a packet that the compiler vectorises; both builds are compiled with
+// -ffp-contract=off so every lane of either build evaluates the same IEEE operations: the
+// distance of a (point, triangle) pair does not depend on the lane, packet or build.
+// Uses only builtins (no std:: inline functions: see closest_packet_kernel.h).
+#ifndef VOXLAB_PK_NS
+#error "define VOXLAB_PK_NS and VOXLAB_PK_ENTRY before including closest_packet_kernel.inc"
+#endif
+
+#include <immintrin.h>
+
+namespace voxlab::voxelise::packet_kernel {
+namespace VOXLAB_PK_NS {
+namespace {
+
+constexpr int L = 64;  // lanes per packet
+constexpr int G = 8;   // lanes per group (one 8-float / two 4-double vectors); 8 groups
+constexpr double kInfD = __builtin_huge_val();
+constexpr float kInfF = __builtin_huge_valf();
+constexpr uint32_t kNoTri = 0xffffffffu;
+constexpr int kStack = 256;
+
+typedef double v4d __attribute__((vector_size(32)));
+typedef long long v4l __attribute__((vector_size(32)));
+typedef float v8f __attribute__((vector_size(32)));
+typedef int v8i __attribute__((vector_size(32)));
+
+struct alignas(64) Packet {
+  double x[L], y[L], z[L];
+  double best2[L];
+  float fx[L], fy[L], fz[L];
+  float ub2[L];  // conservative float bound (sqrt(best2) + margin)^2 for the box test
+  float ub[L];   // sqrt of it
+  uint32_t tri[L];
+  double margin;
+  int ngroups;
+  uint64_t nodes, tests, pairs, exact;
+};
+
+inline v4d ld4(const double* p) { v4d v; __builtin_memcpy(&v, p, sizeof v); return v; }
+inline v8f ld8(const float* p) { v8f v; __builtin_memcpy(&v, p, sizeof v); return v; }
+inline v4d bc4(double s) { return v4d{s, s, s, s}; }
+inline v8f bc8(float s) { return v8f{s, s, s, s, s, s, s, s}; }
+
+/// Bit l set where lane l of the mask is true (all ones).
+inline unsigned bits4(v4l m) {
+#if defined(__AVX__)
+  return unsigned(_mm256_movemask_pd(__m256d(m)));
+#else
+  unsigned b = 0;
+  for (int l = 0; l < 4; ++l) b |= unsigned(m[l] & 1) << l;
+  return b;
+#endif
+}
+inline unsigned bits8(v8i m) {
+#if defined(__AVX__)
+  return unsigned(_mm256_movemask_ps(__m256(m)));
+#elif defined(__SSE2__)
+  __m128i lo, hi;
+  __builtin_memcpy(&lo, &m, 16);
+  __builtin_memcpy(&hi, reinterpret_cast<const char*>(&m) + 16, 16);
+  return unsigned(_mm_movemask_ps(_mm_castsi128_ps(lo))) | (unsigned(_mm_movemask_ps(_mm_castsi128_ps(hi))) << 4);
+#else
+  unsigned b = 0;
+  for (int l = 0; l < 8; ++l) b |= unsigned(m[l] & 1) << l;
+  return b;
+#endif
+}
+
+inline void setBound(Packet& P, int l, double margin) {
+  if (!(P.best2[l] < kInfD)) {
+    P.ub[l] = P.ub2[l] = kInfF;
+    return;
+  }
+  const double u = (__builtin_sqrt(P.best2[l]) + margin) * (1 + 1e-6);
+  P.ub[l] = float(u);
+  P.ub2[l] = float(u * u);
+}
+
+inline v4d clamp01(v4d s) {
+  const v4d z = bc4(0.0), o = bc4(1.0);
+  s = s < z ? z : s;
+  return s > o ? o : s;
+}
+
+inline v8f clamp01f(v8f s) {
+  const v8f z = bc8(0.f), o = bc8(1.f);
+  s = s < z ? z : s;
+  return s > o ? o : s;
+}
+
+/// pairs4 in float for 8 lanes: the screening estimate.
+inline v8f pairs8f(const TriF& t, v8f px, v8f py, v8f pz) {
+  const v8f apx = px - t.a[0], apy = py - t.a[1], apz = pz - t.a[2];
+  const v8f bpx = px - t.b[0], bpy = py - t.b[1], bpz = pz - t.b[2];
+  const v8f cpx = px - t.c[0], cpy = py - t.c[1], cpz = pz - t.c[2];
+  v8f s = clamp01f((apx * t.ab[0] + apy * t.ab[1] + apz * t.ab[2]) * t.inv_ab);
+  v8f qx = apx - s * t.ab[0], qy = apy - s * t.ab[1], qz = apz - s * t.ab[2];
+  const v8f e1 = qx * qx + qy * qy + qz * qz;
+  s = clamp01f((bpx * t.bc[0] + bpy * t.bc[1] + bpz * t.bc[2]) * t.inv_bc);
+  qx = bpx - s * t.bc[0]; qy = bpy - s * t.bc[1]; qz = bpz - s * t.bc[2];
+  const v8f e2 = qx * qx + qy * qy + qz * qz;
+  s = clamp01f((cpx * t.ca[0] + cpy * t.ca[1] + cpz * t.ca[2]) * t.inv_ca);
+  qx = cpx - s * t.ca[0]; qy = cpy - s * t.ca[1]; qz = cpz - s * t.ca[2];
+  const v8f e3 = qx * qx + qy * qy + qz * qz;
+  v8f m = e1 < e2 ? e1 : e2;
+  m = m < e3 ? m : e3;
+  if (t.face == 0.f) return m;
+  const v8f s1 = apx * t.nab[0] + apy * t.nab[1] + apz * t.nab[2];
+  const v8f s2 = bpx * t.nbc[0] + bpy * t.nbc[1] + bpz * t.nbc[2];
+  const v8f s3 = cpx * t.nca[0] + cpy * t.nca[1] + cpz * t.nca[2];
+  const v8f h = apx * t.nu[0] + apy * t.nu[1] + apz * t.nu[2];
+  const v8f f = h * h;
+  const v8f zero = bc8(0.f);
+  const v8i inside = (s1 >= zero) & (s2 >= zero) & (s3 >= zero);
+  const v8f mf = f < m ? f : m;
+  return inside ? mf : m;
+}
+
+/// Squared distance of 4 lane points to one triangle: min of the plane distance (projection
+/// inside) and the three edge distances. Branchless, one operation sequence for every lane.
+inline v4d pairs4(const Tri& t, v4d px, v4d py, v4d pz) {
+  const v4d apx = px - t.a[0], apy = py - t.a[1], apz = pz - t.a[2];
+  const v4d bpx = px - t.b[0], bpy = py - t.b[1], bpz = pz - t.b[2];
+  const v4d cpx = px - t.c[0], cpy = py - t.c[1], cpz = pz - t.c[2];
+  v4d s = clamp01((apx * t.ab[0] + apy * t.ab[1] + apz * t.ab[2]) * t.inv_ab);
+  v4d qx = apx - s * t.ab[0], qy = apy - s * t.ab[1], qz = apz - s * t.ab[2];
+  const v4d e1 = qx * qx + qy * qy + qz * qz;
+  s = clamp01((bpx * t.bc[0] + bpy * t.bc[1] + bpz * t.bc[2]) * t.inv_bc);
+  qx = bpx - s * t.bc[0]; qy = bpy - s * t.bc[1]; qz = bpz - s * t.bc[2];
+  const v4d e2 = qx * qx + qy * qy + qz * qz;
+  s = clamp01((cpx * t.ca[0] + cpy * t.ca[1] + cpz * t.ca[2]) * t.inv_ca);
+  qx = cpx - s * t.ca[0]; qy = cpy - s * t.ca[1]; qz = cpz - s * t.ca[2];
+  const v4d e3 = qx * qx + qy * qy + qz * qz;
+  v4d m = e1 < e2 ? e1 : e2;
+  m = m < e3 ? m : e3;
+  if (t.face == 0.0) return m;
+  const v4d s1 = apx * t.nab[0] + apy * t.nab[1] + apz * t.nab[2];
+  const v4d s2 = bpx * t.nbc[0] + bpy * t.nbc[1] + bpz * t.nbc[2];
+  const v4d s3 = cpx * t.nca[0] + cpy * t.nca[1] + cpz * t.nca[2];
+  const v4d h = apx * t.nu[0] + apy * t.nu[1] + apz * t.nu[2];
+  const v4d f = h * h;
+  const v4d zero = bc4(0.0);
+  const v4l inside = (s1 >= zero) & (s2 >= zero) & (s3 >= zero);
+  const v4d mf = f < m ? f : m;
+  return inside ? mf : m;
+}
+
+/// Tests one triangle against the active lanes (bit per lane) and keeps the minimum: a float
+/// screening distance for 8 lanes at a time, the exact double distance for the lanes it cannot
+/// rule out (float estimate below the bound, which carries the margin).
+inline void testTriangle(const Tri& t, const TriF& tf, Packet& P, uint64_t act) {
+  for (int g = 0; g < P.ngroups; ++g) {
+    unsigned w = unsigned(act >> (g * G)) & 0xffu;
+    if (!w) continue;
+    const int og = g * G;
+    const v8f px = ld8(P.fx + og), py = ld8(P.fy + og), pz = ld8(P.fz + og);
+    P.tests += uint64_t(__builtin_popcount(w));
+    {  // distance to the triangle's disc (in its plane, around its centroid): a lower bound that
+       // stays tight far from the triangle, unlike a sphere's
+      const v8f dx = px - tf.sc[0], dy = py - tf.sc[1], dz = pz - tf.sc[2];
+      const v8f h = dx * tf.nu[0] + dy * tf.nu[1] + dz * tf.nu[2];
+      const v8f qx = dx - h * tf.nu[0], qy = dy - h * tf.nu[1], qz = dz - h * tf.nu[2];
+      v8f t = qx * qx + qy * qy + qz * qz;
+#if defined(__AVX__)
+      t = __builtin_ia32_sqrtps256(t);
+#else
+      for (int l = 0; l < G; ++l) t[l] = __builtin_sqrtf(t[l]);
+#endif
+      t = t - tf.sr;
+      t = t > bc8(0.f) ? t : bc8(0.f);
+      w &= bits8(~(h * h + t * t >= ld8(P.ub2 + og)));
+      if (!w) continue;
+    }
+    P.pairs += uint64_t(__builtin_popcount(w));
+    // not ruled out: estimate < bound, or NaN (never happens for finite data; conservative)
+    w &= bits8(~(pairs8f(tf, px, py, pz) >= ld8(P.ub2 + og)));
+    if (!w) continue;
+    for (int h = 0; h < 2; ++h) {
+      const unsigned wh = (w >> (4 * h)) & 0xfu;
+      if (!wh) continue;
+      const int o = og + 4 * h;
+      P.exact += uint64_t(__builtin_popcount(wh));
+      const v4d d = pairs4(t, ld4(P.x + o), ld4(P.y + o), ld4(P.z + o));
+      unsigned u = bits4(d < ld4(P.best2 + o)) & wh;
+      while (u) {
+        const int l = o + __builtin_ctz(u);
+        u &= u - 1;
+        P.best2[l] = d[l - o];
+        P.tri[l] = t.id;
+        setBound(P, l, P.margin);
+      }
+    }
+  }
+}
+
+/// Box test of one node for the lanes active in `in`: the lanes whose box distance is below
+/// their bound.
+inline uint64_t testBox(const Node& nd, const Packet& P, uint64_t in) {
+  const v8f lx = bc8(nd.lo[0]), ly = bc8(nd.lo[1]), lz = bc8(nd.lo[2]);
+  const v8f hx = bc8(nd.hi[0]), hy = bc8(nd.hi[1]), hz = bc8(nd.hi[2]);
+  const v8f zero = bc8(0.f);
+  uint64_t out = 0;
+  for (int g = 0; g < P.ngroups; ++g) {
+    const unsigned w = unsigned(in >> (g * G)) & 0xffu;
+    if (!w) continue;
+    const int o = g * G;
+    const v8f px = ld8(P.fx + o), py = ld8(P.fy + o), pz = ld8(P.fz + o);
+    v8f dx = lx - px, ex = px - hx;
+    v8f dy = ly - py, ey = py - hy;
+    v8f dz = lz - pz, ez = pz - hz;
+    dx = dx > ex ? dx : ex;
+    dy = dy > ey ? dy : ey;
+    dz = dz > ez ? dz : ez;
+    dx = dx > zero ? dx : zero;
+    dy = dy > zero ? dy : zero;
+    dz = dz > zero ? dz : zero;
+    const v8f d = dx * dx + dy * dy + dz * dz;
+    out |= uint64_t(bits8(d < ld8(P.ub2 + o)) & w) << o;
+  }
+  return out;
+}
+
+inline float boxDist2(const Node& nd, float x, float y, float z) {
+  float dx = nd.lo[0] - x, ex = x - nd.hi[0];
+  float dy = nd.lo[1] - y, ey = y - nd.hi[1];
+  float dz = nd.lo[2] - z, ez = z - nd.hi[2];
+  dx = dx > ex ? dx : ex;
+  dy = dy > ey ? dy : ey;
+  dz = dz > ez ? dz : ez;
+  dx = dx > 0.f ? dx : 0.f;
+  dy = dy > 0.f ? dy : 0.f;
+  dz = dz > 0.f ? dz : 0.f;
+  return dx * dx + dy * dy + dz * dz;
+}
+
+struct Entry {
+  uint64_t act;
+  uint32_t node;
+};
+
+void traverse(const QueryArgs& A, Packet& P, uint64_t act0) {
+  if (!act0) return;
+  // Packet centre (of the active lanes) for the near-first order of the children.
+  double sx = 0, sy = 0, sz = 0;
+  int na = 0;
+  for (int l = 0; l < A.n; ++l)
+    if ((act0 >> l) & 1) { sx += P.x[l]; sy += P.y[l]; sz += P.z[l]; ++na; }
+  const float cx = float(sx / na), cy = float(sy / na), cz = float(sz / na);
+  Entry stack[kStack];
+  stack[0] = {act0, 0};
+  int sp = 1;
+  while (sp > 0) {
+    --sp;
+    const uint32_t ni = stack[sp].node;
+    const Node& nd = A.nodes[ni];
+    ++P.nodes;
+    const uint64_t cur = testBox(nd, P, stack[sp].act);
+    if (!cur) continue;
+    if (nd.count) {
+      for (uint32_t k = nd.first_or_second; k < nd.first_or_second + nd.count; ++k) testTriangle(A.tris[k], A.trisf[k], P, cur);
+      continue;
+    }
+    uint32_t c0 = ni + 1, c1 = nd.first_or_second;
+    const float d0 = boxDist2(A.nodes[c0], cx, cy, cz), d1 = boxDist2(A.nodes[c1], cx, cy, cz);
+    if (d1 < d0) { const uint32_t t = c0; c0 = c1; c1 = t; }
+    // far child below the near one: the near one is popped first
+    stack[sp] = {cur, c1};
+    stack[sp + 1] = {cur, c0};
+    sp += 2;
+    if (sp > kStack - 2) __builtin_trap();  // the build caps the depth well below this
+  }
+}
+
+void run(QueryArgs& A) {
+  Packet P;
+  const int n = A.n < L ? A.n : L;
+  P.ngroups = (n + G - 1) / G;
+  P.margin = A.margin;
+  P.nodes = 0;
+  P.tests = 0;
+  P.pairs = 0;
+  P.exact = 0;
+  uint64_t act = n == L ? ~0ull : ((1ull << n) - 1);
+  for (int l = 0; l < L; ++l) {
+    const bool on = l < n;
+    P.x[l] = on ? A.x[l] : 0.0;
+    P.y[l] = on ? A.y[l] : 0.0;
+    P.z[l] = on ? A.z[l] : 0.0;
+    P.fx[l] = float(P.x[l]);
+    P.fy[l] = float(P.y[l]);
+    P.fz[l] = float(P.z[l]);
+    P.best2[l] = on && A.bound2 ? A.bound2[l] : kInfD;
+    setBound(P, l, P.margin);
+    P.tri[l] = kNoTri;
+  }
+  for (int s = 0; s < A.nseeds; ++s) testTriangle(A.tris[A.slot[A.seeds[s]]], A.trisf[A.slot[A.seeds[s]]], P, act);
+  traverse(A, P, act);
+  // A bound below the true distance finds nothing: search those lanes again without it.
+  uint64_t again = 0;
+  for (int l = 0; l < n; ++l)
+    if (P.tri[l] == kNoTri) {
+      again |= 1ull << l;
+      P.best2[l] = kInfD;
+      setBound(P, l, P.margin);
+    }
+  traverse(A, P, again);
+  for (int l = 0; l < n; ++l) {
+    A.d2[l] = P.best2[l];
+    A.tri[l] = P.tri[l];
+  }
+  A.nodes_visited += P.nodes;
+  A.tests += P.tests;
+  A.pairs += P.pairs;
+  A.exact += P.exact;
+}
+
+}  // namespace
+}  // namespace VOXLAB_PK_NS
+
+void VOXLAB_PK_ENTRY(QueryArgs& A) { VOXLAB_PK_NS::run(A); }
+}  // namespace voxlab::voxelise::packet_kernel
