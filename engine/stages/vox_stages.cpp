@@ -62,7 +62,7 @@ class DistanceStage : public Stage {
         "angles where a bound says they matter). band: "
         "narrow = eq. 5.4 (distances only for voxels whose 27-sum or a 6-neighbour's 27-sum is not +-27), all = every "
         "voxel (with triangles: all and cull: false the naive baseline of Table 5.2), dense = narrow plus exact "
-        "distances of every other voxel (Embree point queries). Distance by the 3D method (§5.5.3), the 2D method "
+        "distances of every other voxel (4^3-voxel bricks traverse our own BVH together, voxelise/closest_packet.h). Distance by the 3D method (§5.5.3), the 2D method "
         "(§5.5.4) or an exact closest-point routine; cull skips triangles whose plane is farther than cull_voxels "
         "(§5.5.5; a voxel with nothing inside that radius is searched again without culling, so the result is "
         "exact). triangles: all = every triangle per voxel (the thesis), binned = 4^3-voxel bricks listing the "

@@ -3,6 +3,7 @@
 #include "voxelise/closest_packet.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -61,8 +62,58 @@ struct BuildItem {
 struct Builder {
   std::vector<BuildItem>& items;
   std::vector<packet_kernel::Node>& nodes;
+  std::vector<packet_kernel::Cylinder>& cyls;
+  const std::vector<std::array<double, 9>>& verts;  ///< per mesh triangle, relative to the centre
   int leaf;
+  double slack;  ///< absolute inflation of the cylinders (rounding)
   int max_depth = 0;
+  size_t cylinders = 0;
+
+  /// A cylinder around the triangles of [b, e) when they are flat enough for it to help.
+  void cylinder(size_t b, size_t e, uint32_t me) {
+    double n[3] = {0, 0, 0}, c[3] = {0, 0, 0};
+    for (size_t i = b; i < e; ++i) {
+      const auto& v = verts[items[i].id];
+      const Vec3 p0(v[0], v[1], v[2]), p1(v[3], v[4], v[5]), p2(v[6], v[7], v[8]);
+      const Vec3 cr = cross(p1 - p0, p2 - p0);
+      n[0] += cr.x; n[1] += cr.y; n[2] += cr.z;
+      for (int a = 0; a < 3; ++a) c[a] += (v[a] + v[3 + a] + v[6 + a]) / 3;
+    }
+    const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if (!(nl > 0)) return;
+    const Vec3 nu(n[0] / nl, n[1] / nl, n[2] / nl);
+    const Vec3 cc(c[0] / double(e - b), c[1] / double(e - b), c[2] / double(e - b));
+    double t = 0, r = 0;
+    for (size_t i = b; i < e; ++i) {
+      const auto& v = verts[items[i].id];
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 d = Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]) - cc;
+        const double h = dot(d, nu);
+        t = std::max(t, std::fabs(h));
+        r = std::max(r, length(d - nu * h));
+      }
+    }
+    if (!(t < 0.5 * r)) return;  // not flat: the box is as good
+    packet_kernel::Cylinder& cy = cyls[me];
+    // float centre and normal: the cylinder about the rounded axis must still hold the triangles
+    for (int a = 0; a < 3; ++a) { cy.c[a] = float(a == 0 ? cc.x : a == 1 ? cc.y : cc.z); }
+    cy.n[0] = float(nu.x); cy.n[1] = float(nu.y); cy.n[2] = float(nu.z);
+    const Vec3 fc(cy.c[0], cy.c[1], cy.c[2]), fn(cy.n[0], cy.n[1], cy.n[2]);
+    double ft = 0, fr = 0;
+    for (size_t i = b; i < e; ++i) {
+      const auto& v = verts[items[i].id];
+      for (int k = 0; k < 3; ++k) {
+        const Vec3 d = Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]) - fc;
+        const double h = dot(d, fn);
+        ft = std::max(ft, std::fabs(h));
+        fr = std::max(fr, length(d - fn * h));
+      }
+    }
+    cy.t = floatUp(ft * (1 + 1e-6) + slack);
+    cy.r = floatUp(fr * (1 + 1e-6) + slack);
+    nodes[me].count |= packet_kernel::kHasCylinder;
+    ++cylinders;
+  }
 
   uint32_t build(size_t b, size_t e, int depth) {
     max_depth = std::max(max_depth, depth);
@@ -74,10 +125,12 @@ struct Builder {
       for (int a = 0; a < 3; ++a) { nd.lo[a] = floatDown(box.lo[a]); nd.hi[a] = floatUp(box.hi[a]); }
     };
     const size_t n = e - b;
+    cyls.push_back({});
     if (n <= size_t(leaf)) {
       setBox(nodes[me]);
       nodes[me].first_or_second = uint32_t(b);
       nodes[me].count = uint32_t(n);
+      cylinder(b, e, me);
       return me;
     }
     size_t mid = b;
@@ -148,6 +201,7 @@ struct Builder {
     setBox(nodes[me]);
     nodes[me].first_or_second = second;
     nodes[me].count = 0;
+    if (n <= 8 * size_t(leaf)) cylinder(b, e, me);
     return me;
   }
 };
@@ -176,21 +230,26 @@ ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
   centre_[2] = c.z;
   radius_ = length(hi - lo) * 0.5;
   std::vector<BuildItem> items(ntri_);
+  std::vector<std::array<double, 9>> verts(ntri_);
   auto rel = [&](uint32_t v, double* out) {
     for (int a = 0; a < 3; ++a) out[a] = double(mesh.positions[3 * size_t(v) + size_t(a)]) - centre_[a];
   };
   for (size_t t = 0; t < ntri_; ++t) {
     double p[3][3];
     for (int k = 0; k < 3; ++k) rel(mesh.triangles[3 * t + size_t(k)], p[k]);
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) verts[t][size_t(3 * k + a)] = p[k][a];
     BuildItem& it = items[t];
     for (int k = 0; k < 3; ++k) it.box.grow(p[k]);
     for (int a = 0; a < 3; ++a) it.c[a] = (p[0][a] + p[1][a] + p[2][a]) / 3;
     it.id = uint32_t(t);
   }
   nodes_.reserve(2 * ntri_ / size_t(leaf_size) + 16);
-  Builder bld{items, nodes_, leaf_size};
+  cyls_.reserve(nodes_.capacity());
+  Builder bld{items, nodes_, cyls_, verts, leaf_size, 1e-6 * radius_};
   bld.build(0, ntri_, 1);
   depth_ = bld.max_depth;
+  cylinders_ = bld.cylinders;
   tris_.resize(ntri_);
   trisf_.resize(ntri_);
   slot_.resize(ntri_);
@@ -259,6 +318,7 @@ void ClosestPacketBVH::query(int n, const double* x, const double* y, const doub
   }
   packet_kernel::QueryArgs a{};
   a.nodes = nodes_.data();
+  a.cyls = cyls_.data();
   a.tris = tris_.data();
   a.trisf = trisf_.data();
   a.slot = slot_.data();

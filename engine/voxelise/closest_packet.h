@@ -67,6 +67,8 @@ class ClosestPacketBVH {
   size_t numTriangles() const { return ntri_; }
   /// "avx2" or "generic": the kernel build Kernel::Auto uses on this CPU.
   static const char* kernelName();
+  /// Nodes with a cylinder bound (flat-ish subtrees of at most 8 leaves).
+  size_t numCylinders() const { return cylinders_; }
   /// Depth of the tree (root = 1).
   int depth() const { return depth_; }
 
@@ -76,6 +78,7 @@ class ClosestPacketBVH {
 
  private:
   std::vector<Node> nodes_;
+  std::vector<packet_kernel::Cylinder> cyls_;  ///< per node (kHasCylinder)
   std::vector<Tri> tris_;
   std::vector<TriF> trisf_;
   std::vector<uint32_t> slot_;  ///< mesh triangle -> position in tris_
@@ -83,6 +86,7 @@ class ClosestPacketBVH {
   double radius_ = 0;  ///< half diagonal of the mesh box (scale of the rounding margins)
   size_t ntri_ = 0;
   int depth_ = 0;
+  size_t cylinders_ = 0;
 };
 
 

@@ -13,7 +13,15 @@ namespace voxlab::voxelise::packet_kernel {
 struct Node {
   float lo[3], hi[3];
   uint32_t first_or_second;
-  uint32_t count;
+  uint32_t count;  ///< triangles of a leaf (0: inner node), | kHasCylinder
+};
+constexpr uint32_t kHasCylinder = 0x80000000u;
+constexpr uint32_t kCountMask = 0x7fffffffu;
+
+/// A cylinder around a flat-ish subtree (|n·(x − c)| <= t, in-plane |x − c| <= r): its distance
+/// is a lower bound that, unlike the box's, stays tight for points far above the patch.
+struct Cylinder {
+  float c[3], n[3], t, r;
 };
 
 /// Precomputed triangle (relative to the BVH centre), stored in leaf order.
@@ -43,6 +51,7 @@ struct TriF {
 
 struct QueryArgs {
   const Node* nodes;
+  const Cylinder* cyls;  ///< per node (used where the node has kHasCylinder)
   const Tri* tris;
   const TriF* trisf;
   const uint32_t* slot;  ///< mesh triangle -> index in tris

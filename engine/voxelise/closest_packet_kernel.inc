@@ -223,6 +223,32 @@ inline uint64_t testBox(const Node& nd, const Packet& P, uint64_t in) {
   return out;
 }
 
+/// Cylinder test of a flat-ish node for the lanes active in `in`.
+inline uint64_t testCylinder(const Cylinder& cy, const Packet& P, uint64_t in) {
+  uint64_t out = 0;
+  const v8f zero = bc8(0.f);
+  for (int g = 0; g < P.ngroups; ++g) {
+    const unsigned w = unsigned(in >> (g * G)) & 0xffu;
+    if (!w) continue;
+    const int o = g * G;
+    const v8f dx = ld8(P.fx + o) - cy.c[0], dy = ld8(P.fy + o) - cy.c[1], dz = ld8(P.fz + o) - cy.c[2];
+    const v8f h = dx * cy.n[0] + dy * cy.n[1] + dz * cy.n[2];
+    const v8f qx = dx - h * cy.n[0], qy = dy - h * cy.n[1], qz = dz - h * cy.n[2];
+    v8f rho = qx * qx + qy * qy + qz * qz;
+#if defined(__AVX__)
+    rho = __builtin_ia32_sqrtps256(rho);
+#else
+    for (int l = 0; l < G; ++l) rho[l] = __builtin_sqrtf(rho[l]);
+#endif
+    v8f a = (h < zero ? -h : h) - cy.t;
+    a = a > zero ? a : zero;
+    v8f b = rho - cy.r;
+    b = b > zero ? b : zero;
+    out |= uint64_t(bits8(~(a * a + b * b >= ld8(P.ub2 + o))) & w) << o;
+  }
+  return out;
+}
+
 inline float boxDist2(const Node& nd, float x, float y, float z) {
   float dx = nd.lo[0] - x, ex = x - nd.hi[0];
   float dy = nd.lo[1] - y, ey = y - nd.hi[1];
@@ -257,10 +283,12 @@ void traverse(const QueryArgs& A, Packet& P, uint64_t act0) {
     const uint32_t ni = stack[sp].node;
     const Node& nd = A.nodes[ni];
     ++P.nodes;
-    const uint64_t cur = testBox(nd, P, stack[sp].act);
+    uint64_t cur = testBox(nd, P, stack[sp].act);
+    if (cur && (nd.count & kHasCylinder)) cur = testCylinder(A.cyls[ni], P, cur);
     if (!cur) continue;
-    if (nd.count) {
-      for (uint32_t k = nd.first_or_second; k < nd.first_or_second + nd.count; ++k) testTriangle(A.tris[k], A.trisf[k], P, cur);
+    const uint32_t cnt = nd.count & kCountMask;
+    if (cnt) {
+      for (uint32_t k = nd.first_or_second; k < nd.first_or_second + cnt; ++k) testTriangle(A.tris[k], A.trisf[k], P, cur);
       continue;
     }
     uint32_t c0 = ni + 1, c1 = nd.first_or_second;

@@ -23,8 +23,15 @@
 //                closest point, plane culling at 2.5 voxels, 4^3 brick bins. Output: dense
 //                Volume<float> (±3 voxels outside the band) + band mask.
 //   voxNarrow2D  the same with the thesis's 2D distance.
-//   voxDense     as voxNarrow, then every other voxel's exact distance (Embree point queries
-//                bounded by the row neighbour's distance + 1 voxel).
+//   voxDense     as voxNarrow, then every other voxel's exact distance (packet queries on our own
+//                BVH, voxelise/closest_packet.h: 4^3-voxel bricks, seeded with the previous brick's
+//                nearest triangles). Counters far_ms, nodes_per_far (BVH node visits per far voxel:
+//                one per node and brick, divided by the voxels), tests_per_far (voxel–triangle pairs
+//                met in leaves), dists_per_far (exact double distances).
+//   packetBrute  the packet query alone for every voxel of every stride-th brick row, leaf size as
+//                given (stride 16: a quick 1 M-voxel sample; stride 1: the whole grid).
+//   denseCheck   not a timing: the dense volume against Embree's exact closest point at every voxel
+//                (max_err_voxels, voxels_off_1e-5).
 //   vdbLevelSet  openvdb::tools::meshToLevelSet<FloatGrid>(transform, points, triangles,
 //                halfWidth = 3): the same voxel centres (transform = scale h, translate origin);
 //                a sparse narrow band of half width 3 voxels (ours: all voxels within about
@@ -41,6 +48,8 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -257,6 +266,50 @@ void BM_packetBrute(benchmark::State& state, std::string key) {
   state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(voxels));
 }
 
+/// Not a timing: the dense volume checked at every voxel against Embree's exact closest point
+/// (rtcPointQuery with a double closest-point callback), bounded by our value + 1e-6 voxel so that
+/// it is cheap: Embree finds any triangle nearer than ours; nothing found within the bound means
+/// ours is below the truth. Counters: max |ours − Embree| (voxels) and voxels off by > 1e-5 voxel.
+void BM_denseCheck(benchmark::State& state, std::string key) {
+  std::string err;
+  const Mesh* m = meshFor(key, err);
+  if (!m) return state.SkipWithError(err.c_str());
+  const int64_t n = state.range(0);
+  voxelise::VoxeliseOptions o = options(*m, n);
+  o.band = voxelise::BandMode::Dense;
+  double max_err = 0;
+  uint64_t bad = 0;
+  for (auto _ : state) {
+    const voxelise::VoxeliseResult r = voxelise::voxeliseMesh(*m, o);
+    const EmbreeScene scene(*m);
+    const double h = o.spacing.x;
+    tbb::combinable<double> mx;
+    tbb::combinable<uint64_t> nb;
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, n * n), [&](const tbb::blocked_range<int64_t>& rr) {
+      double& e = mx.local();
+      uint64_t& b = nb.local();
+      for (int64_t row = rr.begin(); row != rr.end(); ++row)
+        for (int64_t i = 0; i < n; ++i) {
+          const Vec3 p(o.origin.x + double(i) * o.spacing.x, o.origin.y + double(row % n) * o.spacing.y,
+                       o.origin.z + double(row / n) * o.spacing.z);
+          const double ours = std::fabs(double(r.sdf.data()[size_t(row * n + i)]));
+          uint32_t prim = 0;
+          double truth = scene.closestDistance(p, ours + 1e-6 * h, prim);
+          if (!std::isfinite(truth)) truth = scene.closestDistance(p);
+          const double d = std::fabs(ours - truth) / h;
+          e = std::max(e, d);
+          b += d > 1e-5;
+        }
+    });
+    max_err = 0;
+    mx.combine_each([&](double v) { max_err = std::max(max_err, v); });
+    bad = nb.combine(std::plus<uint64_t>());
+  }
+  state.counters["max_err_voxels"] = max_err;
+  state.counters["voxels_off_1e-5"] = double(bad);
+  state.counters["voxels"] = double(n * n * n);
+}
+
 void registerAll() {
   using voxelise::BandMode;
   using voxelise::DistanceMethod;
@@ -273,6 +326,8 @@ void registerAll() {
         ->ArgNames({"n", "threads"})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     benchmark::RegisterBenchmark((k + "/embreeBrute").c_str(), BM_embreeBrute, k)
         ->ArgNames({"n", "threads"})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark((k + "/denseCheck").c_str(), BM_denseCheck, k)
+        ->ArgNames({"n"})->Args({256})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     benchmark::RegisterBenchmark((k + "/packetBrute").c_str(), BM_packetBrute, k)
         ->ArgNames({"n", "threads", "stride", "leaf"})->Args({256, 1, 16, 1})->Args({256, 1, 16, 2})
         ->Args({256, 1, 16, 4})->Args({256, 1, 16, 8})->Args({256, 1, 16, 16})->Args({256, 2, 1, 8})
@@ -283,6 +338,21 @@ void registerAll() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --write_mesh=KEY:PATH writes a bench mesh (e.g. bunny4, which exists only here) to a file
+  // for the voxlab configs (the sign check of RESULTS_voxelise.md) and exits.
+  if (argc == 2 && std::string(argv[1]).rfind("--write_mesh=", 0) == 0) {
+    const std::string arg = std::string(argv[1]).substr(13);
+    const size_t colon = arg.find(':');
+    std::string err;
+    const Mesh* m = colon == std::string::npos ? nullptr : meshFor(arg.substr(0, colon), err);
+    if (!m) {
+      std::fprintf(stderr, "--write_mesh=KEY:PATH: %s\n", err.empty() ? "bad argument" : err.c_str());
+      return 1;
+    }
+    writeMesh(*m, arg.substr(colon + 1));
+    std::printf("%zu triangles -> %s\n", m->numTriangles(), arg.substr(colon + 1).c_str());
+    return 0;
+  }
   registerAll();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -68,6 +68,7 @@ TEST(VoxClosestPacket, EqualsEmbreeOnClosedHoledAndDegenerateMeshes) {
   std::mt19937_64 g(11);
   for (const auto& [name, m] : testMeshes()) {
     const ClosestPacketBVH bvh(m, 4);
+    EXPECT_GT(bvh.numCylinders(), 0u) << name;  // flat leaves: the cylinder bound is exercised
     const EmbreeScene scene(m);
     const auto [lo, hi] = m.bounds();
     const Vec3 ext = hi - lo;
