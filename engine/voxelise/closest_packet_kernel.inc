@@ -148,6 +148,25 @@ inline v4d pairs4(const Tri& t, v4d px, v4d py, v4d pz) {
   return inside ? mf : m;
 }
 
+/// Exact double distances of one triangle for the lanes in `act`; keeps the minimum.
+inline void testTriangleExact(const Tri& t, Packet& P, uint64_t act) {
+  for (int q = 0; q < 2 * P.ngroups; ++q) {
+    const unsigned wh = unsigned(act >> (4 * q)) & 0xfu;
+    if (!wh) continue;
+    const int o = 4 * q;
+    P.exact += uint64_t(__builtin_popcount(wh));
+    const v4d d = pairs4(t, ld4(P.x + o), ld4(P.y + o), ld4(P.z + o));
+    unsigned u = bits4(d < ld4(P.best2 + o)) & wh;
+    while (u) {
+      const int l = o + __builtin_ctz(u);
+      u &= u - 1;
+      P.best2[l] = d[l - o];
+      P.tri[l] = t.id;
+      setBound(P, l, P.margin);
+    }
+  }
+}
+
 /// Tests one triangle against the active lanes (bit per lane) and keeps the minimum: a float
 /// screening distance for 8 lanes at a time, the exact double distance for the lanes it cannot
 /// rule out (float estimate below the bound, which carries the margin).
@@ -324,7 +343,30 @@ void run(QueryArgs& A) {
     setBound(P, l, P.margin);
     P.tri[l] = kNoTri;
   }
-  for (int s = 0; s < A.nseeds; ++s) testTriangle(A.tris[A.slot[A.seeds[s]]], A.trisf[A.slot[A.seeds[s]]], P, act);
+  // Seeds: float estimates of every seed for every lane, then the exact distance of each lane's
+  // nearest seed only (the bound the traversal starts from; the others are met again in leaves).
+  if (A.nseeds > 0) {
+    alignas(32) float est[L];
+    alignas(32) uint8_t arg[L];
+    for (int l = 0; l < L; ++l) { est[l] = kInfF; arg[l] = 0; }
+    const int ns = A.nseeds < 255 ? A.nseeds : 255;
+    for (int si = 0; si < ns; ++si) {
+      const TriF& tf = A.trisf[A.slot[A.seeds[si]]];
+      for (int g = 0; g < P.ngroups; ++g) {
+        const int o = g * G;
+        const v8f e = pairs8f(tf, ld8(P.fx + o), ld8(P.fy + o), ld8(P.fz + o));
+        for (int l = 0; l < G; ++l)
+          if (e[l] < est[o + l]) { est[o + l] = e[l]; arg[o + l] = uint8_t(si); }
+      }
+    }
+    P.tests += uint64_t(ns) * uint64_t(n);
+    P.pairs += uint64_t(ns) * uint64_t(n);
+    for (int si = 0; si < ns; ++si) {
+      uint64_t m = 0;
+      for (int l = 0; l < n; ++l) m |= uint64_t(arg[l] == si) << l;
+      if (m) testTriangleExact(A.tris[A.slot[A.seeds[si]]], P, m);
+    }
+  }
   traverse(A, P, act);
   // A bound below the true distance finds nothing: search those lanes again without it.
   uint64_t again = 0;
