@@ -79,7 +79,7 @@ target_include_directories(voxlab_engine PUBLIC ${CMAKE_SOURCE_DIR}/engine)
 target_compile_options(voxlab_engine PRIVATE ${VOXLAB_WARNINGS})
 # The packet closest-distance kernel: no floating-point contraction, so that its generic and AVX2
 # builds (and every SIMD lane) compute bit-identical point–triangle distances.
-set_source_files_properties(engine/voxelise/closest_packet.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(engine/voxelise/closest_packet.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(engine/voxelise/closest_packet_avx2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
 else()

@@ -219,6 +219,10 @@ bool haveAvx2() {
 
 const char* ClosestPacketBVH::kernelName() { return haveAvx2() ? "avx2" : "generic"; }
 
+bool ClosestPacketBVH::kernelAvailable(Kernel k) {
+  return k == Kernel::Avx2 ? haveAvx2() : true;
+}
+
 ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
   if (mesh.empty()) throw InputError("ClosestPacketBVH: the mesh has no triangles");
   leaf_size = std::clamp(leaf_size, 1, 16);
@@ -334,9 +338,9 @@ void ClosestPacketBVH::query(int n, const double* x, const double* y, const doub
   a.margin = 1e-5 * (radius_ + 2 * far);
   a.d2 = d2;
   a.tri = tri;
-  const bool avx2 = kernel == Kernel::Avx2 || (kernel == Kernel::Auto && haveAvx2());
-  if (avx2 && !haveAvx2()) throw InputError("ClosestPacketBVH::query: this CPU has no AVX2");
-  if (avx2) packet_kernel::queryAvx2(a);
+  if (kernel == Kernel::Auto) kernel = haveAvx2() ? Kernel::Avx2 : Kernel::Generic;
+  if (!kernelAvailable(kernel)) throw InputError("ClosestPacketBVH::query: this CPU has no AVX2");
+  if (kernel == Kernel::Avx2) packet_kernel::queryAvx2(a);
   else packet_kernel::queryGeneric(a);
   for (int l = 0; l < n; ++l) dist[l] = std::sqrt(d2[l]);
   c.nodes += a.nodes_visited;

@@ -49,8 +49,9 @@ class ClosestPacketBVH {
   /// @param seeds triangles evaluated first for every point (e.g. the previous packet's nearest)
   /// @param dist receives the distances; @param tri receives the nearest triangle of each
   ///   point (the lowest index among exact ties is not guaranteed; the distance is)
-  /// @param kernel Auto: the AVX2 build when the CPU has AVX2, else the generic one (the two
-  ///   give identical results; tests compare them)
+  /// @param kernel Auto: the AVX2 build when the CPU has AVX2, else the generic one (SSE2); both
+  ///   give identical results (distances, triangles and counters; tests compare them). A 16-lane
+  ///   AVX-512 build of the same kernel was tried and was ~12 % slower on bunny4 (not kept).
   enum class Kernel { Auto, Generic, Avx2 };
   void query(int n, const double* x, const double* y, const double* z, const double* bound,
              const uint32_t* seeds, int nseeds, double* dist, uint32_t* tri, Counters& c,
@@ -67,6 +68,7 @@ class ClosestPacketBVH {
   size_t numTriangles() const { return ntri_; }
   /// "avx2" or "generic": the kernel build Kernel::Auto uses on this CPU.
   static const char* kernelName();
+  static bool kernelAvailable(Kernel k);
   /// Nodes with a cylinder bound (flat-ish subtrees of at most 8 leaves).
   size_t numCylinders() const { return cylinders_; }
   /// Depth of the tree (root = 1).

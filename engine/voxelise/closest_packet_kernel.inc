@@ -15,8 +15,14 @@ namespace voxlab::voxelise::packet_kernel {
 namespace VOXLAB_PK_NS {
 namespace {
 
+#define VOXLAB_PK_INLINE inline __attribute__((always_inline))
+
 constexpr int L = 64;  // lanes per packet
-constexpr int G = 8;   // lanes per group (one 8-float / two 4-double vectors); 8 groups
+#ifndef VOXLAB_PK_G
+#define VOXLAB_PK_G 8
+#endif
+constexpr int G = VOXLAB_PK_G;  // lanes per group: one float vector (8: AVX2, 16: AVX-512)
+constexpr unsigned kGMask = (1u << G) - 1u;
 constexpr double kInfD = __builtin_huge_val();
 constexpr float kInfF = __builtin_huge_valf();
 constexpr uint32_t kNoTri = 0xffffffffu;
@@ -24,8 +30,8 @@ constexpr int kStack = 256;
 
 typedef double v4d __attribute__((vector_size(32)));
 typedef long long v4l __attribute__((vector_size(32)));
-typedef float v8f __attribute__((vector_size(32)));
-typedef int v8i __attribute__((vector_size(32)));
+typedef float VF __attribute__((vector_size(4 * G)));
+typedef int VI __attribute__((vector_size(4 * G)));
 
 struct alignas(64) Packet {
   double x[L], y[L], z[L];
@@ -39,13 +45,36 @@ struct alignas(64) Packet {
   uint64_t nodes, tests, pairs, exact;
 };
 
-inline v4d ld4(const double* p) { v4d v; __builtin_memcpy(&v, p, sizeof v); return v; }
-inline v8f ld8(const float* p) { v8f v; __builtin_memcpy(&v, p, sizeof v); return v; }
-inline v4d bc4(double s) { return v4d{s, s, s, s}; }
-inline v8f bc8(float s) { return v8f{s, s, s, s, s, s, s, s}; }
+VOXLAB_PK_INLINE v4d ld4(const double* p) { v4d v; __builtin_memcpy(&v, p, sizeof v); return v; }
+VOXLAB_PK_INLINE VF ldF(const float* p) { VF v; __builtin_memcpy(&v, p, sizeof v); return v; }
+VOXLAB_PK_INLINE v4d bc4(double s) { return v4d{s, s, s, s}; }
+VOXLAB_PK_INLINE VF bcF(float s) {
+  VF v;
+  for (int l = 0; l < G; ++l) v[l] = s;
+  return v;
+}
+VOXLAB_PK_INLINE VF sqrtF(VF v) {
+#if VOXLAB_PK_G == 16 && defined(__AVX512F__)
+  return VF(_mm512_sqrt_ps(__m512(v)));
+#elif VOXLAB_PK_G == 8 && defined(__AVX__)
+  return VF(_mm256_sqrt_ps(__m256(v)));
+#elif VOXLAB_PK_G == 8 && defined(__SSE2__)
+  __m128 lo, hi;
+  __builtin_memcpy(&lo, &v, 16);
+  __builtin_memcpy(&hi, reinterpret_cast<const char*>(&v) + 16, 16);
+  lo = _mm_sqrt_ps(lo);
+  hi = _mm_sqrt_ps(hi);
+  __builtin_memcpy(&v, &lo, 16);
+  __builtin_memcpy(reinterpret_cast<char*>(&v) + 16, &hi, 16);
+  return v;
+#else
+  for (int l = 0; l < G; ++l) v[l] = __builtin_sqrtf(v[l]);
+  return v;
+#endif
+}
 
 /// Bit l set where lane l of the mask is true (all ones).
-inline unsigned bits4(v4l m) {
+VOXLAB_PK_INLINE unsigned bits4(v4l m) {
 #if defined(__AVX__)
   return unsigned(_mm256_movemask_pd(__m256d(m)));
 #else
@@ -54,22 +83,24 @@ inline unsigned bits4(v4l m) {
   return b;
 #endif
 }
-inline unsigned bits8(v8i m) {
-#if defined(__AVX__)
+VOXLAB_PK_INLINE unsigned bitsF(VI m) {
+#if VOXLAB_PK_G == 16 && defined(__AVX512DQ__)
+  return unsigned(_mm512_movepi32_mask(__m512i(m)));
+#elif VOXLAB_PK_G == 8 && defined(__AVX__)
   return unsigned(_mm256_movemask_ps(__m256(m)));
-#elif defined(__SSE2__)
+#elif VOXLAB_PK_G == 8 && defined(__SSE2__)
   __m128i lo, hi;
   __builtin_memcpy(&lo, &m, 16);
   __builtin_memcpy(&hi, reinterpret_cast<const char*>(&m) + 16, 16);
   return unsigned(_mm_movemask_ps(_mm_castsi128_ps(lo))) | (unsigned(_mm_movemask_ps(_mm_castsi128_ps(hi))) << 4);
 #else
   unsigned b = 0;
-  for (int l = 0; l < 8; ++l) b |= unsigned(m[l] & 1) << l;
+  for (int l = 0; l < G; ++l) b |= unsigned(m[l] & 1) << l;
   return b;
 #endif
 }
 
-inline void setBound(Packet& P, int l, double margin) {
+VOXLAB_PK_INLINE void setBound(Packet& P, int l, double margin) {
   if (!(P.best2[l] < kInfD)) {
     P.ub[l] = P.ub2[l] = kInfF;
     return;
@@ -79,49 +110,49 @@ inline void setBound(Packet& P, int l, double margin) {
   P.ub2[l] = float(u * u);
 }
 
-inline v4d clamp01(v4d s) {
+VOXLAB_PK_INLINE v4d clamp01(v4d s) {
   const v4d z = bc4(0.0), o = bc4(1.0);
   s = s < z ? z : s;
   return s > o ? o : s;
 }
 
-inline v8f clamp01f(v8f s) {
-  const v8f z = bc8(0.f), o = bc8(1.f);
+VOXLAB_PK_INLINE VF clamp01f(VF s) {
+  const VF z = bcF(0.f), o = bcF(1.f);
   s = s < z ? z : s;
   return s > o ? o : s;
 }
 
 /// pairs4 in float for 8 lanes: the screening estimate.
-inline v8f pairs8f(const TriF& t, v8f px, v8f py, v8f pz) {
-  const v8f apx = px - t.a[0], apy = py - t.a[1], apz = pz - t.a[2];
-  const v8f bpx = px - t.b[0], bpy = py - t.b[1], bpz = pz - t.b[2];
-  const v8f cpx = px - t.c[0], cpy = py - t.c[1], cpz = pz - t.c[2];
-  v8f s = clamp01f((apx * t.ab[0] + apy * t.ab[1] + apz * t.ab[2]) * t.inv_ab);
-  v8f qx = apx - s * t.ab[0], qy = apy - s * t.ab[1], qz = apz - s * t.ab[2];
-  const v8f e1 = qx * qx + qy * qy + qz * qz;
+VOXLAB_PK_INLINE VF pairsF(const TriF& t, VF px, VF py, VF pz) {
+  const VF apx = px - t.a[0], apy = py - t.a[1], apz = pz - t.a[2];
+  const VF bpx = px - t.b[0], bpy = py - t.b[1], bpz = pz - t.b[2];
+  const VF cpx = px - t.c[0], cpy = py - t.c[1], cpz = pz - t.c[2];
+  VF s = clamp01f((apx * t.ab[0] + apy * t.ab[1] + apz * t.ab[2]) * t.inv_ab);
+  VF qx = apx - s * t.ab[0], qy = apy - s * t.ab[1], qz = apz - s * t.ab[2];
+  const VF e1 = qx * qx + qy * qy + qz * qz;
   s = clamp01f((bpx * t.bc[0] + bpy * t.bc[1] + bpz * t.bc[2]) * t.inv_bc);
   qx = bpx - s * t.bc[0]; qy = bpy - s * t.bc[1]; qz = bpz - s * t.bc[2];
-  const v8f e2 = qx * qx + qy * qy + qz * qz;
+  const VF e2 = qx * qx + qy * qy + qz * qz;
   s = clamp01f((cpx * t.ca[0] + cpy * t.ca[1] + cpz * t.ca[2]) * t.inv_ca);
   qx = cpx - s * t.ca[0]; qy = cpy - s * t.ca[1]; qz = cpz - s * t.ca[2];
-  const v8f e3 = qx * qx + qy * qy + qz * qz;
-  v8f m = e1 < e2 ? e1 : e2;
+  const VF e3 = qx * qx + qy * qy + qz * qz;
+  VF m = e1 < e2 ? e1 : e2;
   m = m < e3 ? m : e3;
   if (t.face == 0.f) return m;
-  const v8f s1 = apx * t.nab[0] + apy * t.nab[1] + apz * t.nab[2];
-  const v8f s2 = bpx * t.nbc[0] + bpy * t.nbc[1] + bpz * t.nbc[2];
-  const v8f s3 = cpx * t.nca[0] + cpy * t.nca[1] + cpz * t.nca[2];
-  const v8f h = apx * t.nu[0] + apy * t.nu[1] + apz * t.nu[2];
-  const v8f f = h * h;
-  const v8f zero = bc8(0.f);
-  const v8i inside = (s1 >= zero) & (s2 >= zero) & (s3 >= zero);
-  const v8f mf = f < m ? f : m;
+  const VF s1 = apx * t.nab[0] + apy * t.nab[1] + apz * t.nab[2];
+  const VF s2 = bpx * t.nbc[0] + bpy * t.nbc[1] + bpz * t.nbc[2];
+  const VF s3 = cpx * t.nca[0] + cpy * t.nca[1] + cpz * t.nca[2];
+  const VF h = apx * t.nu[0] + apy * t.nu[1] + apz * t.nu[2];
+  const VF f = h * h;
+  const VF zero = bcF(0.f);
+  const VI inside = (s1 >= zero) & (s2 >= zero) & (s3 >= zero);
+  const VF mf = f < m ? f : m;
   return inside ? mf : m;
 }
 
 /// Squared distance of 4 lane points to one triangle: min of the plane distance (projection
 /// inside) and the three edge distances. Branchless, one operation sequence for every lane.
-inline v4d pairs4(const Tri& t, v4d px, v4d py, v4d pz) {
+VOXLAB_PK_INLINE v4d pairs4(const Tri& t, v4d px, v4d py, v4d pz) {
   const v4d apx = px - t.a[0], apy = py - t.a[1], apz = pz - t.a[2];
   const v4d bpx = px - t.b[0], bpy = py - t.b[1], bpz = pz - t.b[2];
   const v4d cpx = px - t.c[0], cpy = py - t.c[1], cpz = pz - t.c[2];
@@ -149,7 +180,7 @@ inline v4d pairs4(const Tri& t, v4d px, v4d py, v4d pz) {
 }
 
 /// Exact double distances of one triangle for the lanes in `act`; keeps the minimum.
-inline void testTriangleExact(const Tri& t, Packet& P, uint64_t act) {
+VOXLAB_PK_INLINE void testTriangleExact(const Tri& t, Packet& P, uint64_t act) {
   for (int q = 0; q < 2 * P.ngroups; ++q) {
     const unsigned wh = unsigned(act >> (4 * q)) & 0xfu;
     if (!wh) continue;
@@ -170,34 +201,30 @@ inline void testTriangleExact(const Tri& t, Packet& P, uint64_t act) {
 /// Tests one triangle against the active lanes (bit per lane) and keeps the minimum: a float
 /// screening distance for 8 lanes at a time, the exact double distance for the lanes it cannot
 /// rule out (float estimate below the bound, which carries the margin).
-inline void testTriangle(const Tri& t, const TriF& tf, Packet& P, uint64_t act) {
+VOXLAB_PK_INLINE void testTriangle(const Tri& t, const TriF& tf, Packet& P, uint64_t act) {
   for (int g = 0; g < P.ngroups; ++g) {
-    unsigned w = unsigned(act >> (g * G)) & 0xffu;
+    unsigned w = unsigned(act >> (g * G)) & kGMask;
     if (!w) continue;
     const int og = g * G;
-    const v8f px = ld8(P.fx + og), py = ld8(P.fy + og), pz = ld8(P.fz + og);
+    const VF px = ldF(P.fx + og), py = ldF(P.fy + og), pz = ldF(P.fz + og);
     P.tests += uint64_t(__builtin_popcount(w));
     {  // distance to the triangle's disc (in its plane, around its centroid): a lower bound that
        // stays tight far from the triangle, unlike a sphere's
-      const v8f dx = px - tf.sc[0], dy = py - tf.sc[1], dz = pz - tf.sc[2];
-      const v8f h = dx * tf.nu[0] + dy * tf.nu[1] + dz * tf.nu[2];
-      const v8f qx = dx - h * tf.nu[0], qy = dy - h * tf.nu[1], qz = dz - h * tf.nu[2];
-      v8f t = qx * qx + qy * qy + qz * qz;
-#if defined(__AVX__)
-      t = __builtin_ia32_sqrtps256(t);
-#else
-      for (int l = 0; l < G; ++l) t[l] = __builtin_sqrtf(t[l]);
-#endif
+      const VF dx = px - tf.sc[0], dy = py - tf.sc[1], dz = pz - tf.sc[2];
+      const VF h = dx * tf.nu[0] + dy * tf.nu[1] + dz * tf.nu[2];
+      const VF qx = dx - h * tf.nu[0], qy = dy - h * tf.nu[1], qz = dz - h * tf.nu[2];
+      VF t = qx * qx + qy * qy + qz * qz;
+      t = sqrtF(t);
       t = t - tf.sr;
-      t = t > bc8(0.f) ? t : bc8(0.f);
-      w &= bits8(~(h * h + t * t >= ld8(P.ub2 + og)));
+      t = t > bcF(0.f) ? t : bcF(0.f);
+      w &= bitsF(~(h * h + t * t >= ldF(P.ub2 + og)));
       if (!w) continue;
     }
     P.pairs += uint64_t(__builtin_popcount(w));
     // not ruled out: estimate < bound, or NaN (never happens for finite data; conservative)
-    w &= bits8(~(pairs8f(tf, px, py, pz) >= ld8(P.ub2 + og)));
+    w &= bitsF(~(pairsF(tf, px, py, pz) >= ldF(P.ub2 + og)));
     if (!w) continue;
-    for (int h = 0; h < 2; ++h) {
+    for (int h = 0; h < G / 4; ++h) {
       const unsigned wh = (w >> (4 * h)) & 0xfu;
       if (!wh) continue;
       const int o = og + 4 * h;
@@ -217,58 +244,54 @@ inline void testTriangle(const Tri& t, const TriF& tf, Packet& P, uint64_t act) 
 
 /// Box test of one node for the lanes active in `in`: the lanes whose box distance is below
 /// their bound.
-inline uint64_t testBox(const Node& nd, const Packet& P, uint64_t in) {
-  const v8f lx = bc8(nd.lo[0]), ly = bc8(nd.lo[1]), lz = bc8(nd.lo[2]);
-  const v8f hx = bc8(nd.hi[0]), hy = bc8(nd.hi[1]), hz = bc8(nd.hi[2]);
-  const v8f zero = bc8(0.f);
+VOXLAB_PK_INLINE uint64_t testBox(const Node& nd, const Packet& P, uint64_t in) {
+  const VF lx = bcF(nd.lo[0]), ly = bcF(nd.lo[1]), lz = bcF(nd.lo[2]);
+  const VF hx = bcF(nd.hi[0]), hy = bcF(nd.hi[1]), hz = bcF(nd.hi[2]);
+  const VF zero = bcF(0.f);
   uint64_t out = 0;
   for (int g = 0; g < P.ngroups; ++g) {
-    const unsigned w = unsigned(in >> (g * G)) & 0xffu;
+    const unsigned w = unsigned(in >> (g * G)) & kGMask;
     if (!w) continue;
     const int o = g * G;
-    const v8f px = ld8(P.fx + o), py = ld8(P.fy + o), pz = ld8(P.fz + o);
-    v8f dx = lx - px, ex = px - hx;
-    v8f dy = ly - py, ey = py - hy;
-    v8f dz = lz - pz, ez = pz - hz;
+    const VF px = ldF(P.fx + o), py = ldF(P.fy + o), pz = ldF(P.fz + o);
+    VF dx = lx - px, ex = px - hx;
+    VF dy = ly - py, ey = py - hy;
+    VF dz = lz - pz, ez = pz - hz;
     dx = dx > ex ? dx : ex;
     dy = dy > ey ? dy : ey;
     dz = dz > ez ? dz : ez;
     dx = dx > zero ? dx : zero;
     dy = dy > zero ? dy : zero;
     dz = dz > zero ? dz : zero;
-    const v8f d = dx * dx + dy * dy + dz * dz;
-    out |= uint64_t(bits8(d < ld8(P.ub2 + o)) & w) << o;
+    const VF d = dx * dx + dy * dy + dz * dz;
+    out |= uint64_t(bitsF(d < ldF(P.ub2 + o)) & w) << o;
   }
   return out;
 }
 
 /// Cylinder test of a flat-ish node for the lanes active in `in`.
-inline uint64_t testCylinder(const Cylinder& cy, const Packet& P, uint64_t in) {
+VOXLAB_PK_INLINE uint64_t testCylinder(const Cylinder& cy, const Packet& P, uint64_t in) {
   uint64_t out = 0;
-  const v8f zero = bc8(0.f);
+  const VF zero = bcF(0.f);
   for (int g = 0; g < P.ngroups; ++g) {
-    const unsigned w = unsigned(in >> (g * G)) & 0xffu;
+    const unsigned w = unsigned(in >> (g * G)) & kGMask;
     if (!w) continue;
     const int o = g * G;
-    const v8f dx = ld8(P.fx + o) - cy.c[0], dy = ld8(P.fy + o) - cy.c[1], dz = ld8(P.fz + o) - cy.c[2];
-    const v8f h = dx * cy.n[0] + dy * cy.n[1] + dz * cy.n[2];
-    const v8f qx = dx - h * cy.n[0], qy = dy - h * cy.n[1], qz = dz - h * cy.n[2];
-    v8f rho = qx * qx + qy * qy + qz * qz;
-#if defined(__AVX__)
-    rho = __builtin_ia32_sqrtps256(rho);
-#else
-    for (int l = 0; l < G; ++l) rho[l] = __builtin_sqrtf(rho[l]);
-#endif
-    v8f a = (h < zero ? -h : h) - cy.t;
+    const VF dx = ldF(P.fx + o) - cy.c[0], dy = ldF(P.fy + o) - cy.c[1], dz = ldF(P.fz + o) - cy.c[2];
+    const VF h = dx * cy.n[0] + dy * cy.n[1] + dz * cy.n[2];
+    const VF qx = dx - h * cy.n[0], qy = dy - h * cy.n[1], qz = dz - h * cy.n[2];
+    VF rho = qx * qx + qy * qy + qz * qz;
+    rho = sqrtF(rho);
+    VF a = (h < zero ? -h : h) - cy.t;
     a = a > zero ? a : zero;
-    v8f b = rho - cy.r;
+    VF b = rho - cy.r;
     b = b > zero ? b : zero;
-    out |= uint64_t(bits8(~(a * a + b * b >= ld8(P.ub2 + o))) & w) << o;
+    out |= uint64_t(bitsF(~(a * a + b * b >= ldF(P.ub2 + o))) & w) << o;
   }
   return out;
 }
 
-inline float boxDist2(const Node& nd, float x, float y, float z) {
+VOXLAB_PK_INLINE float boxDist2(const Node& nd, float x, float y, float z) {
   float dx = nd.lo[0] - x, ex = x - nd.hi[0];
   float dy = nd.lo[1] - y, ey = y - nd.hi[1];
   float dz = nd.lo[2] - z, ez = z - nd.hi[2];
@@ -354,7 +377,7 @@ void run(QueryArgs& A) {
       const TriF& tf = A.trisf[A.slot[A.seeds[si]]];
       for (int g = 0; g < P.ngroups; ++g) {
         const int o = g * G;
-        const v8f e = pairs8f(tf, ld8(P.fx + o), ld8(P.fy + o), ld8(P.fz + o));
+        const VF e = pairsF(tf, ldF(P.fx + o), ldF(P.fy + o), ldF(P.fz + o));
         for (int l = 0; l < G; ++l)
           if (e[l] < est[o + l]) { est[o + l] = e[l]; arg[o + l] = uint8_t(si); }
       }
@@ -387,6 +410,7 @@ void run(QueryArgs& A) {
   A.exact += P.exact;
 }
 
+#undef VOXLAB_PK_INLINE
 }  // namespace
 }  // namespace VOXLAB_PK_NS
 

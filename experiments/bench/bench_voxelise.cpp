@@ -29,7 +29,8 @@
 //                one per node and brick, divided by the voxels), tests_per_far (voxel–triangle pairs
 //                met in leaves), dists_per_far (exact double distances).
 //   packetBrute  the packet query alone for every voxel of every stride-th brick row, leaf size as
-//                given (stride 16: a quick 1 M-voxel sample; stride 1: the whole grid).
+//                given (stride 16: a quick 1 M-voxel sample; stride 1: the whole grid); kernel 0 =
+//                auto, 1 = generic (SSE2), 2 = AVX2.
 //   denseCheck   not a timing: the dense volume against Embree's exact closest point at every voxel
 //                (max_err_voxels, voxels_off_1e-5).
 //   vdbLevelSet  openvdb::tools::meshToLevelSet<FloatGrid>(transform, points, triangles,
@@ -209,6 +210,8 @@ void BM_packetBrute(benchmark::State& state, std::string key) {
   const Mesh* m = meshFor(key, err);
   if (!m) return state.SkipWithError(err.c_str());
   const int64_t n = state.range(0), stride = state.range(2), leaf = state.range(3);
+  const auto kernel = voxelise::ClosestPacketBVH::Kernel(state.range(4));
+  if (!voxelise::ClosestPacketBVH::kernelAvailable(kernel)) return state.SkipWithError("kernel not available on this CPU");
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(1)));
   const voxelise::VoxeliseOptions o = options(*m, n);
   const int64_t nb = (n + 3) / 4;
@@ -239,7 +242,7 @@ void BM_packetBrute(benchmark::State& state, std::string key) {
                 Z[np] = o.origin.z + double(k) * o.spacing.z;
                 V[np++] = size_t((k * n + j) * n + i);
               }
-          bvh.query(np, X, Y, Z, nullptr, seeds, ns, D, T, c);
+          bvh.query(np, X, Y, Z, nullptr, seeds, ns, D, T, c, kernel);
           ns = 0;
           for (int l = 0; l < np; ++l) {
             out[V[l]] = float(D[l]);
@@ -329,8 +332,9 @@ void registerAll() {
     benchmark::RegisterBenchmark((k + "/denseCheck").c_str(), BM_denseCheck, k)
         ->ArgNames({"n"})->Args({256})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     benchmark::RegisterBenchmark((k + "/packetBrute").c_str(), BM_packetBrute, k)
-        ->ArgNames({"n", "threads", "stride", "leaf"})->Args({256, 1, 16, 1})->Args({256, 1, 16, 2})
-        ->Args({256, 1, 16, 4})->Args({256, 1, 16, 8})->Args({256, 1, 16, 16})->Args({256, 2, 1, 8})
+        ->ArgNames({"n", "threads", "stride", "leaf", "kernel"})->Args({256, 1, 16, 1, 0})->Args({256, 1, 16, 2, 0})
+        ->Args({256, 1, 16, 4, 0})->Args({256, 1, 16, 8, 0})->Args({256, 1, 16, 16, 0})
+        ->Args({256, 1, 16, 8, 1})->Args({256, 1, 16, 8, 2})->Args({256, 2, 1, 8, 0})
         ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   }
 }
