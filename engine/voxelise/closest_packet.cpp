@@ -256,6 +256,7 @@ ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
   cylinders_ = bld.cylinders;
   tris_.resize(ntri_);
   trisf_.resize(ntri_);
+  discs_.resize(ntri_);
   slot_.resize(ntri_);
   for (size_t k = 0; k < ntri_; ++k) {
     const uint32_t t = items[k].id;
@@ -295,11 +296,14 @@ ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
     F.inv_ab = finiteF(T.inv_ab); F.inv_bc = finiteF(T.inv_bc); F.inv_ca = finiteF(T.inv_ca);
     F.face = float(T.face);
     {
+      Disc& D = discs_[k];
       const Vec3 sc = (a + b + cc) / 3.0;
       const double r = std::max({length(a - sc), length(b - sc), length(cc - sc)});
-      F.sc[0] = float(sc.x); F.sc[1] = float(sc.y); F.sc[2] = float(sc.z);
-      const double off = length(sc - Vec3(F.sc[0], F.sc[1], F.sc[2]));
-      F.sr = floatUp((r + off) * (1 + 1e-6) + 1e-7 * radius_);
+      D.sc[0] = float(sc.x); D.sc[1] = float(sc.y); D.sc[2] = float(sc.z);
+      const double off = length(sc - Vec3(D.sc[0], D.sc[1], D.sc[2]));
+      D.sr = floatUp((r + off) * (1 + 1e-6) + 1e-7 * radius_);
+      for (int q = 0; q < 3; ++q) D.nu[q] = F.nu[q];
+      D.pad = 0;
     }
     T.id = t;
     T.pad = 0;
@@ -311,6 +315,8 @@ void ClosestPacketBVH::query(int n, const double* x, const double* y, const doub
                              Kernel kernel) const {
   if (n <= 0) return;
   if (n > kMaxLanes) throw InputError("ClosestPacketBVH::query: at most 64 points per packet");
+  for (int s = 0; seeds && s < nseeds; ++s)
+    if (seeds[s] >= ntri_) throw InputError("ClosestPacketBVH::query: seed triangle index out of range");
   alignas(64) double rx[kMaxLanes], ry[kMaxLanes], rz[kMaxLanes], b2[kMaxLanes], d2[kMaxLanes];
   double far = 0;
   for (int l = 0; l < n; ++l) {
@@ -325,6 +331,7 @@ void ClosestPacketBVH::query(int n, const double* x, const double* y, const doub
   a.cyls = cyls_.data();
   a.tris = tris_.data();
   a.trisf = trisf_.data();
+  a.discs = discs_.data();
   a.slot = slot_.data();
   a.n = n;
   a.x = rx;

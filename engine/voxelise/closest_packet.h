@@ -46,7 +46,8 @@ class ClosestPacketBVH {
   /// @param x,y,z the points (world)
   /// @param bound per point an upper bound on its distance, or null (none). A bound only prunes:
   ///   a bound below the true distance is detected and the point searched again without it.
-  /// @param seeds triangles evaluated first for every point (e.g. the previous packet's nearest)
+  /// @param seeds triangles (mesh indices) evaluated first for every point, e.g. the previous
+  ///   packet's nearest; they only speed the search up. @throws InputError for n > 64 or a bad seed
   /// @param dist receives the distances; @param tri receives the nearest triangle of each
   ///   point (the lowest index among exact ties is not guaranteed; the distance is)
   /// @param kernel Auto: the AVX2 build when the CPU has AVX2, else the generic one (SSE2); both
@@ -77,12 +78,14 @@ class ClosestPacketBVH {
   using Node = packet_kernel::Node;
   using Tri = packet_kernel::Tri;
   using TriF = packet_kernel::TriF;
+  using Disc = packet_kernel::Disc;
 
  private:
   std::vector<Node> nodes_;
   std::vector<packet_kernel::Cylinder> cyls_;  ///< per node (kHasCylinder)
   std::vector<Tri> tris_;
   std::vector<TriF> trisf_;
+  std::vector<packet_kernel::Disc> discs_;
   std::vector<uint32_t> slot_;  ///< mesh triangle -> position in tris_
   double centre_[3] = {0, 0, 0};
   double radius_ = 0;  ///< half diagonal of the mesh box (scale of the rounding margins)

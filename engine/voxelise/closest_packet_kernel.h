@@ -45,8 +45,15 @@ struct TriF {
   float nu[3];
   float nab[3], nbc[3], nca[3];
   float face;
-  float sc[3], sr;  ///< bounding sphere (radius rounded up generously)
   float pad[3];
+};
+
+/// The disc around a triangle (centroid, unit normal, radius rounded up generously): the first,
+/// cheapest test of a (point, triangle) pair, stored apart so that it is all a leaf visit reads
+/// for the triangles it rules out.
+struct Disc {
+  float sc[3], sr;
+  float nu[3], pad;
 };
 
 struct QueryArgs {
@@ -54,6 +61,7 @@ struct QueryArgs {
   const Cylinder* cyls;  ///< per node (used where the node has kHasCylinder)
   const Tri* tris;
   const TriF* trisf;
+  const Disc* discs;
   const uint32_t* slot;  ///< mesh triangle -> index in tris
   int n;                 ///< points, <= 64
   const double* x;       ///< relative to the BVH centre

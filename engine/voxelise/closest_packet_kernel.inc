@@ -201,7 +201,7 @@ VOXLAB_PK_INLINE void testTriangleExact(const Tri& t, Packet& P, uint64_t act) {
 /// Tests one triangle against the active lanes (bit per lane) and keeps the minimum: a float
 /// screening distance for 8 lanes at a time, the exact double distance for the lanes it cannot
 /// rule out (float estimate below the bound, which carries the margin).
-VOXLAB_PK_INLINE void testTriangle(const Tri& t, const TriF& tf, Packet& P, uint64_t act) {
+VOXLAB_PK_INLINE void testTriangle(const Tri& t, const TriF& tf, const Disc& dc, Packet& P, uint64_t act) {
   for (int g = 0; g < P.ngroups; ++g) {
     unsigned w = unsigned(act >> (g * G)) & kGMask;
     if (!w) continue;
@@ -210,12 +210,12 @@ VOXLAB_PK_INLINE void testTriangle(const Tri& t, const TriF& tf, Packet& P, uint
     P.tests += uint64_t(__builtin_popcount(w));
     {  // distance to the triangle's disc (in its plane, around its centroid): a lower bound that
        // stays tight far from the triangle, unlike a sphere's
-      const VF dx = px - tf.sc[0], dy = py - tf.sc[1], dz = pz - tf.sc[2];
-      const VF h = dx * tf.nu[0] + dy * tf.nu[1] + dz * tf.nu[2];
-      const VF qx = dx - h * tf.nu[0], qy = dy - h * tf.nu[1], qz = dz - h * tf.nu[2];
+      const VF dx = px - dc.sc[0], dy = py - dc.sc[1], dz = pz - dc.sc[2];
+      const VF h = dx * dc.nu[0] + dy * dc.nu[1] + dz * dc.nu[2];
+      const VF qx = dx - h * dc.nu[0], qy = dy - h * dc.nu[1], qz = dz - h * dc.nu[2];
       VF t = qx * qx + qy * qy + qz * qz;
       t = sqrtF(t);
-      t = t - tf.sr;
+      t = t - dc.sr;
       t = t > bcF(0.f) ? t : bcF(0.f);
       w &= bitsF(~(h * h + t * t >= ldF(P.ub2 + og)));
       if (!w) continue;
@@ -330,7 +330,7 @@ void traverse(const QueryArgs& A, Packet& P, uint64_t act0) {
     if (!cur) continue;
     const uint32_t cnt = nd.count & kCountMask;
     if (cnt) {
-      for (uint32_t k = nd.first_or_second; k < nd.first_or_second + cnt; ++k) testTriangle(A.tris[k], A.trisf[k], P, cur);
+      for (uint32_t k = nd.first_or_second; k < nd.first_or_second + cnt; ++k) testTriangle(A.tris[k], A.trisf[k], A.discs[k], P, cur);
       continue;
     }
     uint32_t c0 = ni + 1, c1 = nd.first_or_second;

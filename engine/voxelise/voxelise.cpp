@@ -497,22 +497,24 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   if (o.band == BandMode::Dense) {
     timer.reset();
     const ClosestPacketBVH bvh(mesh, 8);
+    constexpr int64_t kFB = 4;  // far-field bricks: 4^3 = 64 voxels, the packet width
+    const int64_t fbx = (nx + kFB - 1) / kFB, fby = (ny + kFB - 1) / kFB, fbz = (nz + kFB - 1) / kFB;
     struct FarCounts { uint64_t voxels = 0, nodes = 0, tests = 0, exact = 0; };
     tbb::combinable<FarCounts> c_far;
-    tbb::parallel_for(tbb::blocked_range<int64_t>(0, by * bz), [&](const tbb::blocked_range<int64_t>& r) {
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, fby * fbz), [&](const tbb::blocked_range<int64_t>& r) {
       FarCounts fc;
       ClosestPacketBVH::Counters pc;
       alignas(64) double X[64], Y[64], Z[64], D[64];
       uint32_t T[64], seeds[8];
       size_t V[64];
       for (int64_t row = r.begin(); row != r.end(); ++row) {
-        const int64_t jb = row % by, kb = row / by;
+        const int64_t jb = row % fby, kb = row / fby;
         int ns = 0;
-        for (int64_t ib = 0; ib < bx; ++ib) {
+        for (int64_t ib = 0; ib < fbx; ++ib) {
           int n = 0;
-          for (int64_t k = kb * kB; k < std::min(nz, (kb + 1) * kB); ++k)
-            for (int64_t j = jb * kB; j < std::min(ny, (jb + 1) * kB); ++j)
-              for (int64_t i = ib * kB; i < std::min(nx, (ib + 1) * kB); ++i) {
+          for (int64_t k = kb * kFB; k < std::min(nz, (kb + 1) * kFB); ++k)
+            for (int64_t j = jb * kFB; j < std::min(ny, (jb + 1) * kFB); ++j)
+              for (int64_t i = ib * kFB; i < std::min(nx, (ib + 1) * kFB); ++i) {
                 const size_t v = lin(i, j, k);
                 if (bandv[v]) continue;
                 const Vec3 p = pos(i, j, k);

@@ -8,9 +8,14 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
+#include <unistd.h>
 
+#include "cli.h"
 #include "core/error.h"
+#include "csv.h"
 #include "core/mesh.h"
 #include "metrics/embree_render.h"
 #include "voxelise/closest_packet.h"
@@ -157,6 +162,14 @@ TEST(VoxClosestPacket, LeafSizesAndTreeShape) {
   }
   const Mesh empty;
   EXPECT_THROW({ const ClosestPacketBVH b(empty); }, InputError);
+  const ClosestPacketBVH bvh(m);
+  const double x = 0, y = 0, z = 3;
+  double d = 0;
+  uint32_t t = 0;
+  ClosestPacketBVH::Counters c;
+  const uint32_t bad = uint32_t(m.numTriangles());
+  EXPECT_THROW(bvh.query(1, &x, &y, &z, nullptr, &bad, 1, &d, &t, c), InputError);
+  EXPECT_THROW(bvh.query(65, &x, &y, &z, nullptr, nullptr, 0, &d, &t, c), InputError);
 }
 
 TEST(VoxVoxelise, DenseFarFieldExactOnABrokenMeshAndThreadIndependent) {
@@ -195,4 +208,39 @@ TEST(VoxVoxelise, DenseFarFieldExactOnABrokenMeshAndThreadIndependent) {
         EXPECT_NEAR(std::fabs(r1.sdf.at(i, j, k)),
                     scene.closestDistance(r1.sdf.indexToWorld(Vec3(double(i), double(j), double(k)))),
                     1e-5 * o.spacing.x);
+}
+
+TEST(VoxVoxelise, DenseStageReportsFarCountersExactDistancesAndSigns) {
+  // vox.distance band: dense through the driver, as a config would: the far-field counters in
+  // summary.csv, the signs of every voxel and the band distances checked by metric.sdf_vs_mesh.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("voxlab_dense_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string cfg = (dir / "dense.yaml").string();
+  std::ofstream(cfg) << R"(experiment: test/dense
+datasets:
+  soccerball: {stage: source.polyhedron, params: {shape: truncated_icosahedron}}
+steps:
+  - {stage: vox.distance, label: vox, inputs: {mesh: dataset}, params: {resolution: 28, band: dense, distance: exact, triangles: binned}}
+  - {stage: metric.sdf_vs_mesh, label: err, inputs: {volume: vox.volume, band: vox.band, mesh: dataset}, params: {sample_stride: 1}}
+repeats: 1
+outputs: {meshes: false, images: false}
+)";
+  std::vector<std::string> args = {"voxlab", "run", cfg, "--no-progress", "--out", (dir / "out").string()};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  std::ostringstream o, e;
+  ASSERT_EQ(voxlab::driver::cliMain(int(argv.size()), argv.data(), o, e), 0) << e.str();
+  const voxlab::driver::CsvTable t = voxlab::driver::readCsv((dir / "out" / "summary.csv").string());
+  ASSERT_EQ(t.rows.size(), 1u);
+  ASSERT_EQ(t.cell(0, "status"), "ok") << t.cell(0, "message");
+  auto num = [&](const std::string& c) { return std::stod(t.cell(0, c)); };
+  EXPECT_EQ(num("vox.far_queries") + num("vox.band_voxels") + num("vox.on_voxels"), 28.0 * 28 * 28);
+  EXPECT_GT(num("vox.far_nodes"), num("vox.far_queries") / 64);
+  EXPECT_GE(num("vox.far_pair_tests"), num("vox.far_distances"));
+  EXPECT_GE(num("vox.far_distances"), num("vox.far_queries"));
+  EXPECT_EQ(num("err.sign_errors"), 0);
+  EXPECT_EQ(num("err.sign_voxels"), 28.0 * 28 * 28 - num("vox.on_voxels"));
+  EXPECT_LT(num("err.max_abs_error_voxels"), 1e-5);
+  std::filesystem::remove_all(dir);
 }
