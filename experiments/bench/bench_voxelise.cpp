@@ -23,8 +23,16 @@
 //                closest point, plane culling at 2.5 voxels, 4^3 brick bins. Output: dense
 //                Volume<float> (±3 voxels outside the band) + band mask.
 //   voxNarrow2D  the same with the thesis's 2D distance.
-//   voxDense     as voxNarrow, then every other voxel's exact distance (Embree point queries
-//                bounded by the row neighbour's distance + 1 voxel).
+//   voxDense     as voxNarrow, then every other voxel's exact distance (packet queries on our own
+//                BVH, voxelise/closest_packet.h: 4^3-voxel bricks, seeded with the previous brick's
+//                nearest triangles). Counters far_ms, nodes_per_far (BVH node visits per far voxel:
+//                one per node and brick, divided by the voxels), tests_per_far (voxel–triangle pairs
+//                met in leaves), dists_per_far (exact double distances).
+//   packetBrute  the packet query alone for every voxel of every stride-th brick row, leaf size as
+//                given (stride 16: a quick 1 M-voxel sample; stride 1: the whole grid); kernel 0 =
+//                auto, 1 = generic (SSE2), 2 = AVX2.
+//   denseCheck   not a timing: the dense volume against Embree's exact closest point at every voxel
+//                (max_err_voxels, voxels_off_1e-5).
 //   vdbLevelSet  openvdb::tools::meshToLevelSet<FloatGrid>(transform, points, triangles,
 //                halfWidth = 3): the same voxel centres (transform = scale h, translate origin);
 //                a sparse narrow band of half width 3 voxels (ours: all voxels within about
@@ -39,9 +47,12 @@
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
 #include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <string>
@@ -49,7 +60,9 @@
 #include "bench_data.h"
 #include "core/error.h"
 #include "core/mesh.h"
+#include "core/stage.h"  // Timer
 #include "metrics/embree_render.h"
+#include "voxelise/closest_packet.h"
 #include "voxelise/voxelise.h"
 
 namespace {
@@ -139,6 +152,13 @@ void BM_vox(benchmark::State& state, std::string key, voxelise::BandMode band, v
     state.counters["distance_ms"] = r.stats.distance_ms + r.stats.far_ms;
     // Preparation and output assembly (everything the three phases do not cover).
     state.counters["other_ms"] = total - r.stats.state_ms - r.stats.band_ms - r.stats.distance_ms - r.stats.far_ms;
+    if (band == voxelise::BandMode::Dense) {
+      const double nf = std::max<double>(1, double(r.stats.far_queries));
+      state.counters["far_ms"] = r.stats.far_ms;
+      state.counters["nodes_per_far"] = double(r.stats.far_nodes) / nf;
+      state.counters["tests_per_far"] = double(r.stats.far_pair_tests) / nf;
+      state.counters["dists_per_far"] = double(r.stats.far_distances) / nf;
+    }
     benchmark::DoNotOptimize(r.sdf.data());
   }
   setCounters(state, *m, n, nb);
@@ -191,6 +211,117 @@ void BM_embreeBrute(benchmark::State& state, std::string key) {
   setCounters(state, *m, n, double(n * n * n));
 }
 
+/// The dense far field's packet query alone: unsigned distances of the voxels of every
+/// `stride`-th 4^3-brick row (all voxels, band included), 4^3 bricks seeded with the previous
+/// brick's nearest triangles as in voxeliseMesh; our BVH with `leaf` triangles per leaf.
+void BM_packetBrute(benchmark::State& state, std::string key) {
+  std::string err;
+  const Mesh* m = meshFor(key, err);
+  if (!m) return state.SkipWithError(err.c_str());
+  const int64_t n = state.range(0), stride = state.range(2), leaf = state.range(3);
+  const auto kernel = voxelise::ClosestPacketBVH::Kernel(state.range(4));
+  if (!voxelise::ClosestPacketBVH::kernelAvailable(kernel)) return state.SkipWithError("kernel not available on this CPU");
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(1)));
+  const voxelise::VoxeliseOptions o = options(*m, n);
+  const int64_t nb = (n + 3) / 4;
+  std::vector<float> out(size_t(n * n * n));
+  uint64_t nodes = 0, tests = 0, pairs = 0, exact = 0, voxels = 0;
+  double build_ms = 0;
+  for (auto _ : state) {
+    Timer t;
+    const voxelise::ClosestPacketBVH bvh(*m, int(leaf));
+    build_ms = t.ms();
+    tbb::combinable<voxelise::ClosestPacketBVH::Counters> cnt;
+    tbb::combinable<uint64_t> nvox;
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, (nb * nb + stride - 1) / stride), [&](const tbb::blocked_range<int64_t>& r) {
+      double X[64], Y[64], Z[64], D[64];
+      uint32_t T[64], seeds[8];
+      size_t V[64];
+      auto& c = cnt.local();
+      for (int64_t q = r.begin(); q != r.end(); ++q) {
+        const int64_t row = q * stride, jb = row % nb, kb = row / nb;
+        int ns = 0;
+        for (int64_t ib = 0; ib < nb; ++ib) {
+          int np = 0;
+          for (int64_t k = kb * 4; k < std::min(n, kb * 4 + 4); ++k)
+            for (int64_t j = jb * 4; j < std::min(n, jb * 4 + 4); ++j)
+              for (int64_t i = ib * 4; i < std::min(n, ib * 4 + 4); ++i) {
+                X[np] = o.origin.x + double(i) * o.spacing.x;
+                Y[np] = o.origin.y + double(j) * o.spacing.y;
+                Z[np] = o.origin.z + double(k) * o.spacing.z;
+                V[np++] = size_t((k * n + j) * n + i);
+              }
+          bvh.query(np, X, Y, Z, nullptr, seeds, ns, D, T, c, kernel);
+          ns = 0;
+          for (int l = 0; l < np; ++l) {
+            out[V[l]] = float(D[l]);
+            if (ns < 8 && std::find(seeds, seeds + ns, T[l]) == seeds + ns) seeds[ns++] = T[l];
+          }
+          nvox.local() += uint64_t(np);
+        }
+      }
+    });
+    voxels = nvox.combine(std::plus<uint64_t>());
+    nodes = tests = pairs = exact = 0;
+    cnt.combine_each([&](const voxelise::ClosestPacketBVH::Counters& c) {
+      nodes += c.nodes; tests += c.tests; pairs += c.pairs; exact += c.exact;
+    });
+    benchmark::DoNotOptimize(out.data());
+  }
+  state.counters["voxels"] = double(voxels);
+  state.counters["triangles"] = double(m->numTriangles());
+  state.counters["build_ms"] = build_ms;
+  state.counters["nodes_per_voxel"] = double(nodes) / double(voxels);
+  state.counters["tests_per_voxel"] = double(tests) / double(voxels);
+  state.counters["estimates_per_voxel"] = double(pairs) / double(voxels);
+  state.counters["exact_per_voxel"] = double(exact) / double(voxels);
+  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(voxels));
+}
+
+/// Not a timing: the dense volume checked at every voxel against Embree's exact closest point
+/// (rtcPointQuery with a double closest-point callback), bounded by our value + 1e-6 voxel so that
+/// it is cheap: Embree finds any triangle nearer than ours; nothing found within the bound means
+/// ours is below the truth. Counters: max |ours − Embree| (voxels) and voxels off by > 1e-5 voxel.
+void BM_denseCheck(benchmark::State& state, std::string key) {
+  std::string err;
+  const Mesh* m = meshFor(key, err);
+  if (!m) return state.SkipWithError(err.c_str());
+  const int64_t n = state.range(0);
+  voxelise::VoxeliseOptions o = options(*m, n);
+  o.band = voxelise::BandMode::Dense;
+  double max_err = 0;
+  uint64_t bad = 0;
+  for (auto _ : state) {
+    const voxelise::VoxeliseResult r = voxelise::voxeliseMesh(*m, o);
+    const EmbreeScene scene(*m);
+    const double h = o.spacing.x;
+    tbb::combinable<double> mx;
+    tbb::combinable<uint64_t> nb;
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, n * n), [&](const tbb::blocked_range<int64_t>& rr) {
+      double& e = mx.local();
+      uint64_t& b = nb.local();
+      for (int64_t row = rr.begin(); row != rr.end(); ++row)
+        for (int64_t i = 0; i < n; ++i) {
+          const Vec3 p(o.origin.x + double(i) * o.spacing.x, o.origin.y + double(row % n) * o.spacing.y,
+                       o.origin.z + double(row / n) * o.spacing.z);
+          const double ours = std::fabs(double(r.sdf.data()[size_t(row * n + i)]));
+          uint32_t prim = 0;
+          double truth = scene.closestDistance(p, ours + 1e-6 * h, prim);
+          if (!std::isfinite(truth)) truth = scene.closestDistance(p);
+          const double d = std::fabs(ours - truth) / h;
+          e = std::max(e, d);
+          b += d > 1e-5;
+        }
+    });
+    max_err = 0;
+    mx.combine_each([&](double v) { max_err = std::max(max_err, v); });
+    bad = nb.combine(std::plus<uint64_t>());
+  }
+  state.counters["max_err_voxels"] = max_err;
+  state.counters["voxels_off_1e-5"] = double(bad);
+  state.counters["voxels"] = double(n * n * n);
+}
+
 void registerAll() {
   using voxelise::BandMode;
   using voxelise::DistanceMethod;
@@ -207,12 +338,34 @@ void registerAll() {
         ->ArgNames({"n", "threads"})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     benchmark::RegisterBenchmark((k + "/embreeBrute").c_str(), BM_embreeBrute, k)
         ->ArgNames({"n", "threads"})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark((k + "/denseCheck").c_str(), BM_denseCheck, k)
+        ->ArgNames({"n"})->Args({256})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    benchmark::RegisterBenchmark((k + "/packetBrute").c_str(), BM_packetBrute, k)
+        ->ArgNames({"n", "threads", "stride", "leaf", "kernel"})->Args({256, 1, 16, 1, 0})->Args({256, 1, 16, 2, 0})
+        ->Args({256, 1, 16, 4, 0})->Args({256, 1, 16, 8, 0})->Args({256, 1, 16, 16, 0})
+        ->Args({256, 1, 16, 8, 1})->Args({256, 1, 16, 8, 2})->Args({256, 2, 1, 8, 0})
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // --write_mesh=KEY:PATH writes a bench mesh (e.g. bunny4, which exists only here) to a file
+  // for the voxlab configs (the sign check of RESULTS_voxelise.md) and exits.
+  if (argc == 2 && std::string(argv[1]).rfind("--write_mesh=", 0) == 0) {
+    const std::string arg = std::string(argv[1]).substr(13);
+    const size_t colon = arg.find(':');
+    std::string err;
+    const Mesh* m = colon == std::string::npos ? nullptr : meshFor(arg.substr(0, colon), err);
+    if (!m) {
+      std::fprintf(stderr, "--write_mesh=KEY:PATH: %s\n", err.empty() ? "bad argument" : err.c_str());
+      return 1;
+    }
+    writeMesh(*m, arg.substr(colon + 1));
+    std::printf("%zu triangles -> %s\n", m->numTriangles(), arg.substr(colon + 1).c_str());
+    return 0;
+  }
   registerAll();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();
