@@ -122,6 +122,14 @@ struct FastOptions {
   /// which is cheaper than a jump of one block. >= 1; never changes the image.
   int min_jump = 2;
   int tile = 16;                    ///< tile edge in pixels (any value gives the same image)
+  /// Trace packets of up to 8 neighbouring rays (4x2 pixels) in AVX2 lanes when the CPU has
+  /// AVX2 (x86-64): the same samples, jumps, counters and bit-identical image as one ray at a
+  /// time (false), only faster.
+  bool packets = true;
+  /// With packets: interpolate and shade the lanes' samples together in AVX2 (same operations
+  /// as one at a time: bit-identical); used with an integer specular exponent 0..64 and without
+  /// opacity correction (otherwise each lane's sample is shaded on its own).
+  bool simd_shading = true;
 };
 
 struct FastStats {

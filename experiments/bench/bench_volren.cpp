@@ -332,6 +332,10 @@ volren::FastOptions fastOptions(double eps, bool skip = true) {
   o.skip_empty = skip;
   const char* env = std::getenv("VOXLAB_FAST_MIN_JUMP");  // tuning: FastOptions::min_jump
   if (env && *env) o.min_jump = std::atoi(env);
+  const char* pk = std::getenv("VOXLAB_FAST_PACKETS");  // tuning: FastOptions::packets (0: one ray at a time)
+  if (pk && *pk) o.packets = std::atoi(pk) != 0;
+  const char* ss = std::getenv("VOXLAB_FAST_SIMD_SHADING");  // tuning: FastOptions::simd_shading
+  if (ss && *ss) o.simd_shading = std::atoi(ss) != 0;
   return o;
 }
 

@@ -157,6 +157,59 @@ TEST(VrFast, ThreadIndependentAndRejectsBadInput) {
   EXPECT_THROW(renderFast(FastVolume{}, cam, FastOptions{}), InputError);
 }
 
+// Packets of 8 rays in AVX2 lanes (FastOptions::packets) and their lane shading
+// (simd_shading): the same samples, jumps and operations as one ray at a time, so the image is
+// bit-identical and every counter equal, for any view, step, termination, opacity correction,
+// depth cue, tile, min_jump, skipping, specular exponent and palette size (> 8 colours: the
+// lanes gather from the palette instead of permuting a register). On a CPU without AVX2 both
+// paths are the one-ray path and the test is trivially true.
+TEST(VrFast, PacketsBitIdenticalToOneRayAtATime) {
+  TransferFunction ramp_;  // 8-bit data through a ramp: more than 8 distinct colours
+  ramp_.addRamp(60, 250, {1, 0.2f, 0.1f, 0.02f}, {0.3f, 0.6f, 1, 0.6f});
+  const AnyVolume& v = blobData();
+  int checked = 0;
+  const TransferFunction hyd = hydrogenTF(), &ramp = ramp_;
+  for (const TransferFunction* tf : {&hyd, &ramp}) {
+    const FastVolume fv = FastVolume::build(v, *tf, 4);
+    if (tf == &ramp) EXPECT_GT(fv.paletteSize(), 8u);
+    for (Projection pr : {Projection::Orthographic, Projection::Perspective}) {
+      for (Vec3 view : {Vec3{45, 45, 45}, Vec3{90, 0, 0}, Vec3{10, 70, 30}}) {
+        const Camera cam = viewOf(v, view, 83, 61, pr, 1.2);
+        for (int variant = 0; variant < 6; ++variant) {
+          FastOptions one;
+          one.packets = false;
+          one.step = variant % 2 ? 0.6 : 1.0;
+          one.epsilon = variant >= 2 ? 0.05 : 0.0;
+          one.opacity_correction = variant == 3;
+          one.depth_cue = variant == 4;
+          if (variant == 5) one.light.n = 7.5;  // non-integer exponent: lanes shaded one by one
+          one.min_jump = 1 + variant % 3;
+          one.skip_empty = variant != 1;
+          one.tile = variant == 2 ? 7 : 16;
+          FastStats s1;
+          const Image a = renderFast(fv, cam, one, &s1);
+          for (bool simd : {true, false}) {
+            FastOptions pk = one;
+            pk.packets = true;
+            pk.simd_shading = simd;
+            FastStats s2;
+            const Image b = renderFast(fv, cam, pk, &s2);
+            EXPECT_TRUE(sameBytes(a, b)) << view << " variant " << variant << " simd " << simd;
+            EXPECT_EQ(s1.samples, s2.samples);
+            EXPECT_EQ(s1.samples_skipped, s2.samples_skipped);
+            EXPECT_EQ(s1.block_skips, s2.block_skips);
+            EXPECT_EQ(s1.shaded_samples, s2.shaded_samples);
+            EXPECT_EQ(s1.terminated_rays, s2.terminated_rays);
+            EXPECT_EQ(s1.rays_hit, s2.rays_hit);
+            ++checked;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(checked, 2 * 2 * 3 * 6 * 2);
+}
+
 // Post-classification: a different image from pre-classification (sharper boundaries), and each
 // converges to its own reference as the step shrinks.
 TEST(VrPostClassification, DiffersFromPreAndBothConverge) {
