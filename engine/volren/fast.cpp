@@ -246,6 +246,7 @@ struct PacketConst {
   bool skip;
   const uint8_t* dist;   // padded by 4 bytes (32-bit gathers of single bytes)
   const uint32_t* occ32;  // the occupancy words as 32-bit halves (little-endian)
+  float invB = 1;         // 1 / B: block of cell i = int((i + 0.5f) * invB), exact for i + B < 2^22
   // Shading in the lanes (simd): shade()'s arithmetic for 8 rays at once; else shade() per lane.
   bool simd = false;
   const int* vox32 = nullptr;  // the voxel records as pairs of 32-bit words
@@ -273,6 +274,14 @@ __attribute__((target("avx2"))) inline __m256 lerp8(__m256 lo, __m256 hi, __m256
 /// Lanes 4h .. 4h+3 of v in double.
 __attribute__((target("avx2"))) inline __m256d halfPd(__m256 v, int h) {
   return _mm256_cvtps_pd(h == 0 ? _mm256_castps256_ps128(v) : _mm256_extractf128_ps(v, 1));
+}
+
+/// The smallest of 8 int32 lanes.
+__attribute__((target("avx2"))) inline int32_t hmin(__m256i v) {
+  __m128i mn = _mm_min_epi32(_mm256_castsi256_si128(v), _mm256_extracti128_si256(v, 1));
+  mn = _mm_min_epi32(mn, _mm_shuffle_epi32(mn, 0x4E));
+  mn = _mm_min_epi32(mn, _mm_shuffle_epi32(mn, 0xB1));
+  return int32_t(_mm_cvtsi128_si32(mn));
 }
 
 template <class Shade>
@@ -363,13 +372,14 @@ __attribute__((target("avx2"))) void marchPacket(const PacketConst& pc, FastRay*
   const __m256d vkd = _mm256_set1_pd(pc.kd), vks = _mm256_set1_pd(pc.ks), veps = _mm256_set1_pd(pc.eps);
   const __m256d vZ = _mm256_set1_pd(pc.Z);
   __m256i vshaded = _mm256_setzero_si256();
-  for (;;) {
-    const __m256i vnext = _mm256_load_si256(reinterpret_cast<const __m256i*>(next));
-    __m128i mn = _mm_min_epi32(_mm256_castsi256_si128(vnext), _mm256_extracti128_si256(vnext, 1));
-    mn = _mm_min_epi32(mn, _mm_shuffle_epi32(mn, 0x4E));
-    mn = _mm_min_epi32(mn, _mm_shuffle_epi32(mn, 0xB1));
-    const int32_t n = _mm_cvtsi128_si32(mn);
-    if (n == kDone) break;
+  const __m256i bitv = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+  const __m256 halff = _mm256_set1_ps(0.5f), vinvB = _mm256_set1_ps(pc.invB);
+  __m256i vnext = _mm256_load_si256(reinterpret_cast<const __m256i*>(next));
+  int32_t n = hmin(vnext);
+  // The packet visits sample n (the smallest next sample of its lanes); the lanes whose next
+  // sample is n take it. n + 1 follows unless no lane continues there (then the minimum):
+  // a branch, not a data dependence on the gathers, so the steps overlap.
+  while (n != kDone) {
     const __m256i vn = _mm256_set1_epi32(n);
     const __m256i at = _mm256_cmpeq_epi32(vnext, vn);
     const __m256d dn = _mm256_set1_pd(double(n));
@@ -396,7 +406,8 @@ __attribute__((target("avx2"))) void marchPacket(const PacketConst& pc, FastRay*
     __m256i jm = _mm256_setzero_si256();
     __m256i bi[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()}, d = _mm256_setzero_si256();
     if (pc.skip) {
-      for (int a = 0; a < 3; ++a) bi[a] = _mm256_i32gather_epi32(pc.cb[a], ii[a], 4);
+      for (int a = 0; a < 3; ++a)  // the block of each cell: i / B (exact, see invB)
+        bi[a] = _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(ii[a]), halff), vinvB));
       const __m256i bl = _mm256_add_epi32(bi[0], _mm256_add_epi32(_mm256_mullo_epi32(bi[1], vnbx), _mm256_mullo_epi32(bi[2], vnbxy)));
       d = _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int*>(pc.dist), bl, 1), mff);
       jm = _mm256_and_si256(at, _mm256_cmpgt_epi32(d, vmj));
@@ -437,8 +448,8 @@ __attribute__((target("avx2"))) void marchPacket(const PacketConst& pc, FastRay*
     veval = _mm256_sub_epi32(veval, evalm);
     // lanes past their last sample are done (kDone >= every end)
     nw = _mm256_blendv_epi8(vdone, nw, _mm256_cmpgt_epi32(vendi, nw));
-    _mm256_store_si256(reinterpret_cast<__m256i*>(next), nw);
     int bits = _mm256_movemask_ps(_mm256_castsi256_ps(need));
+    int tbits = 0;  // lanes terminated at n
     if (bits && pc.simd) {
       // shade()'s interpolation, shading and compositing, lane by lane the same operations
       const __m256 rx = _mm256_set_m128(rh[0][1], rh[0][0]), ry = _mm256_set_m128(rh[1][1], rh[1][0]),
@@ -471,7 +482,6 @@ __attribute__((target("avx2"))) void marchPacket(const PacketConst& pc, FastRay*
                                         _mm256_mul_ps(res[6], vl[2]));
       const __m256 ct = _mm256_div_ps(_mm256_and_ps(dotl, absmask), _mm256_sqrt_ps(nn));
       const __m256 nnpos = _mm256_cmp_ps(nn, zf, _CMP_GT_OQ);
-      int tbits = 0;
       for (int h = 0; h < 2; ++h) {
         const __m256d a = _mm256_max_pd(zd, _mm256_min_pd(oned, halfPd(res[3], h)));
         const __m256d ctd = halfPd(ct, h);
@@ -499,12 +509,8 @@ __attribute__((target("avx2"))) void marchPacket(const PacketConst& pc, FastRay*
             h == 0 ? -((vb >> 3) & 1) : 0, h == 0 ? -((vb >> 2) & 1) : 0, h == 0 ? -((vb >> 1) & 1) : 0, h == 0 ? -(vb & 1) : 0));
         if (pc.eps > 0) tbits |= _mm256_movemask_pd(_mm256_and_pd(valid, _mm256_cmp_pd(vo[h], veps, _CMP_LT_OQ))) << (4 * h);
       }
-      while (tbits) {
-        const int l = __builtin_ctz(unsigned(tbits));
-        tbits &= tbits - 1;
-        next[l] = kDone;
-        if (int64_t(n) + 1 < a_K[l]) ++terminated;
-      }
+      for (int tb = tbits; tb; tb &= tb - 1)
+        if (int64_t(n) + 1 < a_K[__builtin_ctz(unsigned(tb))]) ++terminated;
     } else if (bits) {
       for (int a = 0; a < 3; ++a) {
         _mm256_store_si256(reinterpret_cast<__m256i*>(s_ii[a]), ii[a]);
@@ -515,9 +521,16 @@ __attribute__((target("avx2"))) void marchPacket(const PacketConst& pc, FastRay*
         bits &= bits - 1;
         const int64_t iil[3] = {s_ii[0][l], s_ii[1][l], s_ii[2][l]};
         const float rrl[3] = {s_rr[0][l], s_rr[1][l], s_rr[2][l]};
-        if (shade(R[l], int64_t(n), iil, rrl)) next[l] = kDone;
+        if (shade(R[l], int64_t(n), iil, rrl)) tbits |= 1 << l;
       } while (bits);
     }
+    if (tbits)
+      nw = _mm256_blendv_epi8(nw, vdone, _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(tbits), bitv), bitv));
+    vnext = nw;
+    if (_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(nw, n1))))
+      ++n;
+    else
+      n = hmin(nw);
   }
   alignas(32) int32_t ce[8], cj[8], cs[8], csh[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(csh), vshaded);
@@ -807,7 +820,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
   };
 
 #if VOXLAB_FAST_PACKETS
-  const bool packets = opt.packets && cpuHasAvx2() && fv.numVoxels() < (uint64_t(1) << 31) &&
+  const bool packets = opt.packets && cpuHasAvx2() && fv.numVoxels() < (uint64_t(1) << 31) && B < (1 << 20) &&
                        dims[0] < (int64_t(1) << 20) && dims[1] < (int64_t(1) << 20) && dims[2] < (int64_t(1) << 20);
   PacketConst pc;
   if (packets) {
@@ -819,6 +832,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
     pc.sy = int32_t(sy); pc.sz = int32_t(sz);
     pc.nbx = int32_t(nbx); pc.nbxy = int32_t(nbxy);
     pc.B = B; pc.min_jump = min_jump; pc.skip = skip;
+    pc.invB = 1.0f / float(B);
     pc.dist = dist;
     pc.occ32 = reinterpret_cast<const uint32_t*>(occ);
     // lane shading for the common case: integer specular exponent, no opacity correction
