@@ -278,8 +278,9 @@ class FastStage : public Stage {
     i.doc = "Fast modern renderer of vr.levoy's front-to-back shaded image (trilinear at `step`): classification "
             "(a palette of the distinct colours), 16-bit voxel normals, an empty-space block map with Chebyshev "
             "distances and cell occupancy bits, built once per volume and transfer function (build_ms) and kept "
-            "across frames; empty space skipped without changing the image; early termination; SSE2 interpolation; "
-            "tiles in parallel. Same sample positions as vr.levoy; differs from it by rounding only (float "
+            "across frames; empty space skipped without changing the image; early termination; packets of 8 rays "
+            "(4x2 pixels) in AVX2 lanes with lane interpolation and shading (chosen at run time; SSE2 one ray at a "
+            "time without AVX2 or with packets = false, bit-identical); tiles in parallel. Same sample positions as vr.levoy; differs from it by rounding only (float "
             "interpolation, 16-bit normals; < 1e-3 tested).";
     ModelChoice mc{};
     mc.name = "vr.fast";
@@ -291,6 +292,12 @@ class FastStage : public Stage {
     }
     i.params.push_back(pInt("block", 8, 1, 256, "cells", "edge of the empty-space skipping blocks"));
     i.params.push_back(query(pBool("skip_empty", true, "skip empty blocks (never changes the image)")));
+    i.params.push_back(query(pBool("packets", true,
+                                   "trace packets of 8 neighbouring rays in AVX2 lanes when the CPU has AVX2 "
+                                   "(bit-identical image and counters to one ray at a time)")));
+    i.params.push_back(query(pBool("simd_shading", true,
+                                   "with packets: interpolate and shade the 8 lanes together (bit-identical; "
+                                   "integer specular exponent, no opacity correction)")));
     i.params.push_back(query(pBool("compare_levoy", false,
                                    "also render vr.levoy front to back with the same settings (untimed) and report the "
                                    "largest channel difference")));
@@ -334,6 +341,8 @@ class FastStage : public Stage {
     o.epsilon = p.getDouble("epsilon");
     o.depth_cue = p.getBool("depth_cue");
     o.skip_empty = p.getBool("skip_empty");
+    o.packets = p.getBool("packets");
+    o.simd_shading = p.getBool("simd_shading");
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
     const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),

@@ -36,6 +36,23 @@
 // Adaptive termination (§3.5.3) and opacity correction (§3.4.4) as render(). Parallel over
 // tiles of pixels (TBB), each pixel independent: the image and counters are byte-identical for
 // any thread count.
+//
+// Packets (FastOptions::packets, default on; x86-64 CPUs with AVX2, detected at run time — the
+// build needs no -march flag, the packet code is compiled for AVX2 through a target attribute):
+// the rays of 4x2 neighbouring pixels of a tile are traced together, one ray per AVX2 lane.
+// Each lane visits exactly the samples of the one-ray loop, with the same double operations in
+// the same order (no FMA), takes the same jumps and counts the same; the packet steps to the
+// smallest next sample of its lanes (lanes whose next sample lies further wait), so the latency
+// of the position -> block distance -> occupancy chain and its branches is paid once for 8
+// rays. Block indices are computed by an exact float division (no table lookups); the block
+// distances and occupancy bits are read by gathers. With simd_shading (default on; integer
+// specular exponent 0..64, no opacity correction) the occupied samples of the lanes are
+// interpolated (16 gathers of the voxel records; the palette through a register permute when it
+// has <= 8 colours, else gathers), shaded and composited in the lanes, again with the one-ray
+// operations in the same order. The image and every counter are therefore bit-identical to
+// packets = false (tested for both projections, steps, termination, opacity correction, depth
+// cue, tiles, min_jump, skipping, exponents and palettes of > 8 colours). Without AVX2 the
+// one-ray path runs.
 #pragma once
 
 #include <cstdint>
