@@ -240,7 +240,6 @@ constexpr int kPacket = 8;
 struct PacketConst {
   double nmax[3];
   int32_t cmax[3];
-  const int32_t* cb[3];
   int32_t sy, sz, nbx, nbxy;
   int B, min_jump;
   bool skip;
@@ -827,7 +826,6 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
     for (int a = 0; a < 3; ++a) {
       pc.nmax[a] = nmax[a];
       pc.cmax[a] = int32_t(cmax[a]);
-      pc.cb[a] = cb[a];
     }
     pc.sy = int32_t(sy); pc.sz = int32_t(sz);
     pc.nbx = int32_t(nbx); pc.nbxy = int32_t(nbxy);
