@@ -6,12 +6,14 @@
 #include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "core/error.h"
@@ -205,7 +207,10 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
       rim_groups[c].push_back(g);
     }
   }
-  std::vector<int8_t> S(nvox, -1);
+  // The state field: every voxel is written by the row scan below (no serial initialisation; the
+  // pages are first touched by the threads that fill them).
+  std::unique_ptr<int8_t[]> S_buf(new int8_t[nvox]);
+  int8_t* const S = S_buf.get();
   tbb::combinable<uint64_t> c_cross, c_exactw;
   tbb::enumerable_thread_specific<std::vector<std::vector<Crossing>>> rows_tls;
   tbb::enumerable_thread_specific<std::vector<double>> chunk_tls;
@@ -702,9 +707,10 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   st.distance_ms = timer.ms();
 
   // ---- 4. Assemble the signed volume ----
-  res.sdf = Volume<float>(nx, ny, nz, o.spacing, o.origin);
-  res.band = Volume<uint8_t>(nx, ny, nz, o.spacing, o.origin);
-  res.state = Volume<uint8_t>(nx, ny, nz, o.spacing, o.origin);
+  // The three outputs are allocated (and zero-filled by std::vector) concurrently.
+  tbb::parallel_invoke([&] { res.sdf = Volume<float>(nx, ny, nz, o.spacing, o.origin); },
+                       [&] { res.band = Volume<uint8_t>(nx, ny, nz, o.spacing, o.origin); },
+                       [&] { res.state = Volume<uint8_t>(nx, ny, nz, o.spacing, o.origin); });
   const float far = float(o.far_voxels * hmin);
   const float sgn_in = o.inside_positive ? 1.f : -1.f;
   float* out = res.sdf.data();
@@ -715,7 +721,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     uint64_t n_in = 0, n_on = 0;
     const float vin = sgn_in * far, vout = -sgn_in * far;
     // Local restrict pointers: byte stores may otherwise alias the captured pointers.
-    const int8_t* __restrict sv = S.data();
+    const int8_t* __restrict sv = S;
     uint8_t* __restrict stv = statev;
     uint8_t* __restrict bv = bandv;
     float* __restrict ov = out;
