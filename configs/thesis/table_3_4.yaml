@@ -45,9 +45,8 @@ tables:
       vary by up to 2x (the CThead classification of 7.4 M voxels is part of every render's time), so
       compare with table_3_3 and results/thesis/table_3_5_7 before concluding. The reference render
       here uses step 0.5 (CThead at step 0.1 would take minutes per view).
-      The images of every row are tiled in table_3_4_sheet.png. This run (Dec 2026) was made with
-      four other jobs compiling on the two vCPUs (load average 3-5), so its absolute times are about
-      1.5-2x those of an idle run; the ratios, counters and errors are what to read. For the same
+      The images of every row are tiled in table_3_4_sheet.png. This run (15 Dec 2026) was made on
+      an otherwise idle machine; the ratios, counters and errors are what to read. For the same
       image at a fraction of the cost see vr.fast in results/thesis/table_3_5_7 and
       experiments/bench/RESULTS_volren.md.
     rows:

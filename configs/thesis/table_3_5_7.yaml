@@ -122,17 +122,18 @@ tables:
       do not.
       
       Rows marked "beyond the thesis" have no published time. All images are tiled in
-      table_3_5_7_sheet.png (and the adaptive rows in section_3_5_1_sheet.png). This run was made with
-      other jobs compiling on the two vCPUs (load average 3-5): absolute times are inflated, about
-      1.5-2x.
+      table_3_5_7_sheet.png (and the adaptive rows in section_3_5_1_sheet.png). This run (15 Dec 2026)
+      was made on an otherwise idle machine.
       - vr.fast renders the image of "Standard · yes (eps = 0.1)" (largest channel difference to it
         below 4e-5, the same RMSE to four digits, the same terminated rays) from a prepared volume:
         classification, 16-bit voxel normals, an empty-space block map and cell occupancy bits are
         built once per volume and transfer function (fast_t.build_ms: 0.4-0.8 s on CThead, 10-40 ms on
         the 64^3 volumes; not in the table's time) and kept across frames, empty space is skipped
-        without changing the image, and interpolation is 4-wide float. Per frame it was 8-12x faster
-        than the standard render with termination on CThead (evaluating 2.4 M of its 6.6 M samples)
-        and 2.4-6.3x on hydrogen and ironprot (over four runs at different loads).
+        without changing the image, and interpolation is 4-wide float. Per frame, tracing packets of 8
+        rays in AVX2 lanes (bit-identical to one ray at a time), it is 13.6-14.7x faster than the
+        standard render with termination on CThead (17.9-19.7 against 262-267 ms, evaluating 2.4 M of
+        its 6.6 M samples), 9.4-10.0x on hydrogen and 6.6-7.6x on ironprot over the two idle runs of 15
+        Dec (one ray at a time, in four earlier runs at different loads: 8-12x and 2.4-6.3x).
       - Post-classification (vr.levoy classification: post - classify the interpolated value rather than
         interpolate classified voxels) converges to its own reference like pre-classification: RMSE
         0.017 against 0.017 on CThead, 0.005 against 0.002 on hydrogen (its step-function transfer

@@ -56,10 +56,11 @@ tables:
       resolution (the float volume; bunny.ply's coordinates are ~0.1 world units, so its float rounding
       shows more), and they do the same work (the same band, the same candidates and culling; the
       closest-part counts differ by well under 1 % because the nearest triangle carried from voxel to
-      voxel as the first candidate can differ where two triangles are equally near), so the chart is a
-      speed comparison at equal accuracy: the 2D method is the fastest of the three
-      distance routines (about 2x the 3D method's distance time at 256^3; the exact routine is close
-      behind, run to run). The band shrinks relative to the grid (bunny: 13.4 % of the voxels at
+      voxel as the first candidate can differ where two triangles are equally near, and the 2D method's
+      distance computations by a few in 10^6 because its rotated x rounds differently at the cull
+      radius), so the chart is a speed comparison at equal accuracy: the 2D method is the faster of the
+      thesis's two (1.3-1.6x less distance time than the 3D method at 256^3) and the exact routine is
+      level with it (faster on bunny, slower on femur, run to run). The band shrinks relative to the grid (bunny: 13.4 % of the voxels at
       64^3, 4.1 % at 256^3), so the work per voxel falls with resolution. Signs: the generalised
       winding number has no sign error at any checked voxel (every n-th voxel per axis, n = 1..4, plus
       every band voxel) on bunny.ply, whose base has five holes (223 boundary edges); parity, the

@@ -174,7 +174,7 @@ outputs:
       logy: true
       lines: false
 run:
-  git_revision: a6248c0c8427
+  git_revision: 4e851e61198f-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2

@@ -57,7 +57,7 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: c45fcc033893-dirty
+  git_revision: 4e851e61198f-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2

@@ -321,6 +321,8 @@ steps:
       reference_step: 0.1
       block: 8
       skip_empty: true
+      packets: true
+      simd_shading: true
       compare_levoy: true
   - stage: vr.levoy
     label: post_t
@@ -475,10 +477,10 @@ outputs:
       logy: false
       lines: false
 run:
-  git_revision: 3e540ad55a92-dirty
+  git_revision: 4e851e61198f-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
   config_file: configs/thesis/table_3_5_7.yaml
-  config_key: 8a790fa25bada3d4
+  config_key: d8863378815febed
   quick: false

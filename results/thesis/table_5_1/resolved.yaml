@@ -78,7 +78,7 @@ outputs:
       logy: true
       lines: false
 run:
-  git_revision: 08b36fc1db6d-dirty
+  git_revision: 4e851e61198f-dirty
   compiler: gcc 12.2.0
   cpu: Intel(R) Xeon(R) Processor
   threads: 2
