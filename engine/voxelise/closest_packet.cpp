@@ -83,32 +83,29 @@ struct Builder {
     if (!(nl > 0)) return;
     const Vec3 nu(n[0] / nl, n[1] / nl, n[2] / nl);
     const Vec3 cc(c[0] / double(e - b), c[1] / double(e - b), c[2] / double(e - b));
-    double t = 0, r = 0;
-    for (size_t i = b; i < e; ++i) {
-      const auto& v = verts[items[i].id];
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 d = Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]) - cc;
-        const double h = dot(d, nu);
-        t = std::max(t, std::fabs(h));
-        r = std::max(r, length(d - nu * h));
+    // Half height t and radius r of the cylinder about (centre, axis) holding every vertex.
+    auto extent = [&](const Vec3& centre, const Vec3& axis, double& t, double& r) {
+      t = r = 0;
+      for (size_t i = b; i < e; ++i) {
+        const auto& v = verts[items[i].id];
+        for (int k = 0; k < 3; ++k) {
+          const Vec3 d = Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]) - centre;
+          const double h = dot(d, axis);
+          t = std::max(t, std::fabs(h));
+          r = std::max(r, length(d - axis * h));
+        }
       }
-    }
+    };
+    double t, r;
+    extent(cc, nu, t, r);
     if (!(t < 0.5 * r)) return;  // not flat: the box is as good
     packet_kernel::Cylinder& cy = cyls[me];
     // float centre and normal: the cylinder about the rounded axis must still hold the triangles
     for (int a = 0; a < 3; ++a) { cy.c[a] = float(a == 0 ? cc.x : a == 1 ? cc.y : cc.z); }
     cy.n[0] = float(nu.x); cy.n[1] = float(nu.y); cy.n[2] = float(nu.z);
     const Vec3 fc(cy.c[0], cy.c[1], cy.c[2]), fn(cy.n[0], cy.n[1], cy.n[2]);
-    double ft = 0, fr = 0;
-    for (size_t i = b; i < e; ++i) {
-      const auto& v = verts[items[i].id];
-      for (int k = 0; k < 3; ++k) {
-        const Vec3 d = Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]) - fc;
-        const double h = dot(d, fn);
-        ft = std::max(ft, std::fabs(h));
-        fr = std::max(fr, length(d - fn * h));
-      }
-    }
+    double ft, fr;
+    extent(fc, fn, ft, fr);
     cy.t = floatUp(ft * (1 + 1e-6) + slack);
     cy.r = floatUp(fr * (1 + 1e-6) + slack);
     nodes[me].count |= packet_kernel::kHasCylinder;

@@ -21,6 +21,7 @@
 #include "voxelise/closest_packet.h"
 #include "voxelise/polyhedra.h"
 #include "voxelise/voxelise.h"
+#include "voxelise/vox_test_util.h"
 
 using namespace voxlab;
 using namespace voxlab::voxelise;
@@ -180,15 +181,8 @@ TEST(VoxVoxelise, DenseFarFieldExactOnABrokenMeshAndThreadIndependent) {
   o.band = BandMode::Dense;
   o.method = DistanceMethod::Exact;
   o.candidates = Candidates::Binned;
-  VoxeliseResult r1, r2;
-  {
-    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
-    r1 = voxeliseMesh(m, o);
-  }
-  {
-    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
-    r2 = voxeliseMesh(m, o);
-  }
+  const VoxeliseResult r1 = testutil::voxeliseWithThreads(m, o, 1);
+  const VoxeliseResult r2 = testutil::voxeliseWithThreads(m, o, 2);
   EXPECT_EQ(std::memcmp(r1.sdf.data(), r2.sdf.data(), r1.sdf.bytes()), 0);
   EXPECT_EQ(r1.stats.far_queries, r2.stats.far_queries);
   EXPECT_EQ(r1.stats.far_nodes, r2.stats.far_nodes);

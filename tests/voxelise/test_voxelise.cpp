@@ -19,6 +19,7 @@
 #include "voxelise/triangle_distance.h"
 #include "voxelise/vdb_levelset.h"
 #include "voxelise/voxelise.h"
+#include "voxelise/vox_test_util.h"
 #include "voxelise/winding.h"
 
 using namespace voxlab;
@@ -210,15 +211,8 @@ TEST(VoxVoxelise, DeterministicForAnyThreadCount) {
   const Mesh m = polyhedron("truncated_icosahedron");
   VoxeliseOptions o = gridFor(m, 40);
   o.candidates = Candidates::Binned;
-  VoxeliseResult r1, r2;
-  {
-    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
-    r1 = voxeliseMesh(m, o);
-  }
-  {
-    tbb::global_control c(tbb::global_control::max_allowed_parallelism, 4);
-    r2 = voxeliseMesh(m, o);
-  }
+  const VoxeliseResult r1 = testutil::voxeliseWithThreads(m, o, 1);
+  const VoxeliseResult r2 = testutil::voxeliseWithThreads(m, o, 4);
   EXPECT_EQ(std::memcmp(r1.sdf.data(), r2.sdf.data(), r1.sdf.bytes()), 0);
   EXPECT_EQ(r1.stats.distance_computations, r2.stats.distance_computations);
   EXPECT_EQ(r1.stats.closest_part_computations, r2.stats.closest_part_computations);
