@@ -212,18 +212,8 @@ EmbreeScene::Hit EmbreeScene::intersect(const Ray& ray) const {
 }
 
 double EmbreeScene::closestDistance(Vec3 p) const {
-  if (impl_->mesh.empty()) return kInf;
-  RTCPointQuery query;
-  query.x = float(p.x);
-  query.y = float(p.y);
-  query.z = float(p.z);
-  query.time = 0;
-  query.radius = std::numeric_limits<float>::infinity();
-  RTCPointQueryContext ctx;
-  rtcInitPointQueryContext(&ctx);
-  PointQueryData data{&impl_->mesh, p, length(p - Vec3(query.x, query.y, query.z)), kInf};
-  rtcPointQuery(impl_->scene, &query, &ctx, pointQueryCallback, &data);
-  return data.best;
+  uint32_t prim = 0;
+  return closestDistance(p, kInf, prim);
 }
 
 double EmbreeScene::closestDistance(Vec3 p, double radius) const {

@@ -269,6 +269,15 @@ void runVariant(benchmark::State& state, Dataset& d, const View& view, const Ren
   if (!img.empty() && ref) addError(state, img, *ref);
 }
 
+/// Writes an output image of the comparison; a failure marks the benchmark as skipped.
+void writeOrSkip(benchmark::State& state, const Image& img, const std::string& path) {
+  try {
+    img.write(path);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+  }
+}
+
 std::string epsName(double eps) {
   if (eps == 0) return "0";
   if (eps == 0.01) return "0.01";
@@ -295,11 +304,7 @@ void runCompare(benchmark::State& state, double eps, int threads) {
   Image img = timeRender(state, d, kCompareView, opt, threads);
   if (img.empty()) return;
   addError(state, img, *ref);
-  try {
-    img.write(compareDir() + "/voxlab_f2b_eps" + epsName(eps) + ".png");
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-  }
+  writeOrSkip(state, img, compareDir() + "/voxlab_f2b_eps" + epsName(eps) + ".png");
 }
 
 void runSetup(benchmark::State& state, int threads) {
@@ -374,13 +379,7 @@ void runFast(benchmark::State& state, Dataset& d, const View& view, const volren
     const Image lv = volren::render(d.vol, d.tf, cam, volren::fastAsRenderOptions(fo));
     state.counters["levoy_maxdiff"] = compareImages(img, lv, true).max_abs;
   }
-  if (!write_as.empty()) {
-    try {
-      img.write(compareDir() + "/" + write_as);
-    } catch (const std::exception& e) {
-      state.SkipWithError(e.what());
-    }
-  }
+  if (!write_as.empty()) writeOrSkip(state, img, compareDir() + "/" + write_as);
 }
 
 void runFastBuild(benchmark::State& state, int threads) {

@@ -5,7 +5,7 @@ analytic fields. Every method's vertices are measured against the field's exact 
 resolution; the chart marks the Pareto front across methods."""
 import sys
 
-from genlib import write_config
+from genlib import write_config, run_block
 
 METHODS = [  # label, stage, params, name
     ("mc", "iso.marching_cubes", "", "marching cubes"),
@@ -54,12 +54,7 @@ sweep:
     ys = "[" + ", ".join(f"err_{m[0]}.rms_voxels" for m in methods) + "]"
     labels = "[" + ", ".join(f'"{m[3]}"' for m in methods) + "]"
     L.append(f"""
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: false
+""" + run_block(3, 1, False) + f"""
   chart:
     - {{name: chart, x: {xs}, y: {ys}, labels: {labels}, logx: true, logy: true,
        title: "Extraction time against RMS vertex error (voxels), all fields and resolutions"}}

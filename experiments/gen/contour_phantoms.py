@@ -6,7 +6,7 @@ on a 1-unit grid and compared with the solid it was cut from: symmetric surface 
 HD95, max), Dice, volume error, topology and contour fidelity. Methods: the thesis's (signed
 distance, linear between slices), its decision function (eq. 6.2), and monotone cubic between
 slices with 4 planes per gap (beyond the thesis)."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 PHANTOMS = [  # dataset, stage params, label, genus
     ("sphere", "{stage: source.phantom, params: {shape: sphere}}", "sphere r 20", 0),
@@ -52,12 +52,7 @@ steps:
     ys = "[" + ", ".join(f"err_{m[0]}.mean" for m in METHODS) + "]"
     labels = "[" + ", ".join(f'"{m[2]}"' for m in METHODS) + "]"
     L.append(f"""
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(3, 1, True) + f"""
   chart:
     - {{name: chart, x: {xs}, y: {ys}, labels: {labels}, logx: true, logy: true,
        title: "Volume construction time against mean surface distance, every phantom"}}

@@ -3,7 +3,7 @@
 (linear eq. 4.14 and exact cubic root) and of every voxel shading method of §4.3 against the
 exact ray-surface hits of analytic fields (and against Embree hits on the marching-cubes mesh),
 with a speed-vs-error chart. The CI test (tests/dsr/test_dsr_configs.cpp) runs its --quick variant."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 # label, stage, extra params, table name
 METHODS = [
@@ -73,12 +73,7 @@ datasets:"""]
     yd = ", ".join(f"err_{lab}.depth_mean_voxels" for lab in labels)
     named = ", ".join(f'"{m[3]}"' for m in METHODS)
     L.append(f"""
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: false    # the images of these methods: configs/thesis/shading_4_7.yaml
+""" + run_block(3, 1, False) + f"""    # the images of these methods: configs/thesis/shading_4_7.yaml
   chart:
     - {{name: chart, x: [{xd}], y: [{yd}], labels: [{named}], logx: true, logy: true,
        title: "Render time (ms) against mean depth error (voxels), every field and view"}}

@@ -3,7 +3,7 @@
 partial mirrors at the faces of the data set, texture mapping of a second function, §4.4.3) and
 configs/thesis/dsr_animation.yaml (the thesis' accompanying video as image sequences: a rotating
 hydrogen data set, then its threshold swept, every frame a sweep point)."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 GALLERY = """# Direct surface rendering extras of thesis §4.4.3 / page 91: partial mirrors on three faces of the
 # data set (blue, white, green; reflectivity 0.7; reflected rays re-enter the volume) and texture
@@ -38,12 +38,7 @@ sweep:
     mirrors.threshold: [0, 64]
     texture.threshold: [0, 64]
 
-repeats: 1
-warmups: 0
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(1, 0, True) + """
 
 quick:
   mirrors.width: 64
@@ -83,12 +78,7 @@ sweep:
     dsr.view: [{", ".join("[%d, %d, %d]" % tuple(v) for v in views)}]
     dsr.threshold: [{", ".join(str(t) for t in taus)}]
 
-repeats: 1
-warmups: 0
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(1, 0, True) + f"""
 
 quick:
   dsr.width: 32

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes configs/thesis/fig_5_7b.yaml: Figure 5.7(b), a voxelised mesh placed into the CThead
 volume and shown in one image. The pawn is not available: bunny_lowres stands in."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 TEXT = """# Figure 5.7(b) regenerated: a voxelised mesh combined with CT data in one visualisation.
 # bunny_lowres (the pawn is not available) is scaled to about 80 mm and placed beside the head in the
@@ -16,8 +16,7 @@ title: "Figure 5.7(b): voxelised mesh and CThead in one image"
 
 datasets:
   ct:
-    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+CTHEAD_12BIT_DATASET
   pawn: {stage: source.mesh, params: {path: ../shared/data/meshes/bunny_lowres.obj, scale: 8, translate: [212, 175, 60]}}
 
 steps:
@@ -31,12 +30,7 @@ sweep:
   grid:
     dataset: [ct]
 
-repeats: 1
-warmups: 0
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(1, 0, True) + """
 
 quick:
   render.width: 128

@@ -3,7 +3,7 @@
 4.7-4.12 - depth only, gradient (Z-buffer), grey-level (6 neighbours), 26 neighbours and direct
 surface rendering on CThead, hydrogen and an artificial sphere - as images, with the render time
 and work of each method, and on the sphere the accuracy of each against the analytic surface."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 METHODS = [  # label, stage, extra params, figure panel
     ("depth", "shade.depth", "", "(a) depth only"),
@@ -32,8 +32,7 @@ title: "Thesis Figures 4.7-4.12: voxel shading methods against direct surface re
 
 datasets:
   ct12:
-    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+CTHEAD_12BIT_DATASET
   hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
   hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
   sphere: {stage: source.sphere, params: {dims: [64, 64, 64]}}
@@ -49,12 +48,7 @@ steps:"""]
         L.append(f"    {lab}.view: [" + ", ".join("[%d, %d, %d]" % tuple(d[2]) for d in DATA) + "]")
         L.append(f"    {lab}.zoom: [" + ", ".join("%g" % d[3] for d in DATA) + "]")
     L.append("""
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(3, 1, True) + """
 
 tables:
   - name: shading_4_7

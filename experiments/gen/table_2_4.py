@@ -5,7 +5,7 @@ data below; the YAML is what `voxlab run` reads and is committed."""
 import os
 import sys
 
-from genlib import write_config
+from genlib import write_config, run_block
 
 MB = 1.0 / 1048576  # the thesis's MBytes taken as 2^20 bytes
 
@@ -86,8 +86,7 @@ title: "Thesis Table 2.4: isosurface traversal methods"
 
 datasets:
   ct12:
-    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+CTHEAD_12BIT_DATASET
   ct8: {stage: source.quantise, inputs: {volume: ct12}, params: {r: 0, s: 4080}}
   mri8: {stage: source.nifti, params: {path: ../shared/data/volumes/mni152_t1.nii.gz}}
   hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
@@ -120,12 +119,7 @@ def main():
     for s in ["oct", "idx", "chain", "fast"]:
         lines.append(f"    {s}.threshold: *tau")
     lines.append("""
-repeats: 5
-warmups: 1
-
-outputs:
-  meshes: false
-  images: false
+""" + run_block(5, 1, False) + """
   chart: {x: fast.extract_ms, y: topo.boundary_edges, series: dataset}
 
 tables:

@@ -2,7 +2,7 @@
 """Writes configs/thesis/table_3_3.yaml: thesis Table 3.3 (hydrogen, Levoy's model at 400 x 400):
 standard / jump / bilinear sampling, without and with adaptive termination, at three views.
 build() is shared with table_3_4.py (CThead)."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 VIEWS = {"45,45,45": [45, 45, 45], "0,90,0": [0, 90, 0], "45,0,45": [45, 0, 45]}
 # published seconds: view -> (std, jump, bilinear) without and with termination
@@ -36,12 +36,7 @@ sweep:
     vr.epsilon: [0, 0.1]
     vr.sampling: [trilinear, jumps, bilinear]
 
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(3, 1, True) + f"""
   chart: {{x: vr.render_ms, y: vr.rmse, series: vr.sampling, logx: true, logy: false,
           title: "{what} 400 x 400: render time against RMS error to the reference"}}
 

@@ -14,8 +14,7 @@ def main():
         experiment="thesis/table_3_4", name="table_3_4", dataset="ct12", published=PUB,
         title="Thesis Table 3.4: CThead, sampling methods and adaptive termination",
         datasets="""  ct12:
-    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}""",
+CTHEAD_12BIT_DATASET""",
         step_params="width: 400, height: 400, transfer: cthead, reference_step: 0.5",
         what="CThead", generator="experiments/gen/table_3_4.py",
         reference="trilinear, step 0.5, no termination")

@@ -2,7 +2,7 @@
 """Writes configs/thesis/table_3_5_7.yaml: thesis Tables 3.5-3.7, every viewing model and
 acceleration at 400 x 400 on CThead (3.5), hydrogen (3.6) and a density map (3.7: the thesis's
 superoxide dismutase map is not available; ironprot stands in)."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 # label, stage, params, thesis row name, adaptive termination
 METHODS = [
@@ -55,8 +55,7 @@ title: "Thesis Tables 3.5-3.7: viewing models and accelerations"
 
 datasets:
   ct12:
-    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+CTHEAD_12BIT_DATASET
   hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
   hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
   ironprot: {stage: source.nrrd, params: {path: ../shared/data/volumes/ironprot.nrrd}}
@@ -71,12 +70,7 @@ steps:"""]
         L.append(f"    {lab}.reference_step: [0.5, 0.1, 0.1]")
         L.append(f"    {lab}.ranges: [[], [], {IRONPROT_RANGES}]")
     L.append("""
-repeats: 2
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(2, 1, True) + """
   chart:
     - {name: chart, x: [""" + ", ".join(f"{m[0]}.render_ms" for m in METHODS[:7]) + "], y: [" +
              ", ".join(f"{m[0]}.rmse" for m in METHODS[:7]) + "], labels: [" +

@@ -5,7 +5,7 @@ image (dsr.render), to cast the intersection buffer, to extract the image for ea
 plane sets of Figure 4.15, the buffer size, and marching cubes time and mesh size at the same
 threshold. Every point also re-renders with the same planes and checks the extraction is
 pixel-identical (metric.image `same`)."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 SIZE = 300
 # name, title, threshold, (view, zoom), [(plane set label, flat planes)], published
@@ -53,8 +53,7 @@ title: "Thesis Table 4.1: direct surface rendering and real-time cutting"
 
 datasets:
   ct12:
-    stage: source.raw
-    params: {{path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}}
+CTHEAD_12BIT_DATASET
   mri8: {{stage: source.nifti, params: {{path: ../shared/data/volumes/mni152_t1.nii.gz}}}}
   hydrogen_f: {{stage: source.nrrd, params: {{path: ../shared/data/volumes/hydrogen.nrrd}}}}
   hydrogen8: {{stage: source.quantise, inputs: {{volume: hydrogen_f}}, params: {{r: 0, s: 1}}}}
@@ -80,12 +79,7 @@ sweep:
     axis("cut.planes", [fl(p[4]) for p in points])
     axis("dsrcut.planes", [fl(p[4]) for p in points])
     L.append("""
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(3, 1, True) + """
 
 tables:
   - name: table_4_1

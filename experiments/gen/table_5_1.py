@@ -4,7 +4,7 @@ published values from ../shared/docs/thesis-tables.md beside ours. The thesis ra
 accelerations of §5.5 (narrow band, 2D distance, plane culling); so does every row here, with
 the winding-number sign (the teapot is open). The chess pieces are not available: bunny_lowres
 (3,674 triangles) and cow (5,804) are meshes of similar size from ../shared/data/meshes."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 # key, label, dataset definition, published (triangles, distance computations, % voxels, seconds)
 MESHES = [
@@ -49,12 +49,7 @@ sweep:
   grid:
     dataset: [{", ".join(k for k, _, _, _ in MESHES)}]
 
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: false
+""" + run_block(3, 1, False) + f"""
   chart: {{x: vox.time_ms, y: err.max_abs_error_voxels, series: dataset, logx: true, logy: true,
           title: "Voxelisation at 60^3: time against the largest band distance error (voxels)"}}
 

@@ -2,7 +2,7 @@
 """Writes configs/thesis/table_5_2.yaml: thesis Table 5.2 (the accelerations of §5.5 on one mesh)
 beside ours, plus the modern variants. The King is not available; bunny_lowres (3,674 triangles,
 closed) stands in (the King had 3,080)."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 STEPS = [
     # label, params, published seconds, description
@@ -49,12 +49,7 @@ datasets:
 steps:
 {chr(10).join(steps)}
 
-repeats: 1
-warmups: 0
-
-outputs:
-  meshes: false
-  images: false
+""" + run_block(1, 0, False) + f"""
   chart: {{name: chart, x: [naive.time_ms, two.time_ms, all3.time_ms, two3d.time_ms, all3d.time_ms, exact.time_ms, binned.time_ms],
           y: [err_naive.max_abs_error_voxels, err_two.max_abs_error_voxels, err_all3.max_abs_error_voxels, err_two3d.max_abs_error_voxels, err_all3d.max_abs_error_voxels, err_exact.max_abs_error_voxels, err_binned.max_abs_error_voxels],
           labels: ["naive", "5.5.1 + 2D", "all three (2D)", "5.5.1 + 3D", "all three (3D)", "all three (exact)", "exact + bins"], logx: true, logy: true,

@@ -4,7 +4,7 @@
 marching cubes at 0), with the published triangle counts and times beside ours, the topology of
 every surface (CI asserts it), contour fidelity, the naive field's distance count, and an image
 of each surface."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 # name, label, figure, resolution, grid, slices, published triangles, volume s, surface s
 CASES = [
@@ -56,12 +56,7 @@ sweep:
     L.append("    field_open.grid: *grid")
     L.append("    field_open.extent: *extent")
     L.append("""
-repeats: 5
-warmups: 1
-
-outputs:
-  meshes: false
-  images: true
+""" + run_block(5, 1, True) + """
   chart:
     - {name: chart, x: field.volume_ms, y: fid.max, series: dataset, logx: true, logy: false,
        title: "Volume construction time against contour fidelity (max distance of the cut to the input contour)"}

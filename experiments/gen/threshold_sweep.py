@@ -5,7 +5,7 @@ queried at many thresholds, against brute-force marching cubes and iso.fast (the
 import os
 import sys
 
-from genlib import write_config
+from genlib import write_config, run_block
 
 T12 = [100, 200, 300, 400, 600, 800, 1000, 1200, 1500, 2000, 2500, 3000]
 T8 = [6, 12, 19, 25, 38, 50, 62, 75, 94, 125, 156, 188]  # the same levels after g with s = 4080 (/16)
@@ -21,8 +21,7 @@ title: "Threshold sweep: build once, query many"
 
 datasets:
   ct12:
-    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+CTHEAD_12BIT_DATASET
   ct8: {stage: source.quantise, inputs: {volume: ct12}, params: {r: 0, s: 4080}}
 
 steps:
@@ -46,12 +45,7 @@ def main():
         L.append(f"    {s}.threshold: *tau")
     ys = "[" + ", ".join(f"{s}.extract_ms" for s in STEPS) + "]"
     L.append(f"""
-repeats: 3
-warmups: 1
-
-outputs:
-  meshes: false
-  images: false
+""" + run_block(3, 1, False) + f"""
   chart:
     - {{name: time_per_threshold_12bit, x: mc.threshold, y: {ys}, lines: true, logx: false, logy: true,
        where: {{dataset: ct12}}, title: "CThead 12 bit: extraction time per threshold (build once, query many)"}}

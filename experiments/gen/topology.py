@@ -6,7 +6,7 @@ a failure of the method."""
 import os
 import sys
 
-from genlib import write_config
+from genlib import write_config, run_block
 
 METHODS = [  # label, stage, extra params, name in the table
     ("mcp", "iso.marching_cubes", "table: thesis_printed", "marching cubes, Table 2.3 as printed"),
@@ -42,8 +42,7 @@ datasets:
   noise: {stage: source.noise, params: {dims: [48, 48, 48], seed: 1}}
   noise_up: {stage: source.noise, params: {dims: [45, 45, 45], seed: 2, upsample: 4}}
   ct12:
-    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+CTHEAD_12BIT_DATASET
 
 steps:"""]
     for lab, stage, extra, _ in methods:
@@ -56,12 +55,7 @@ steps:"""]
     for lab, *_ in methods[1:]:
         L.append(f"    {lab}.threshold: *tau")
     L.append("""
-repeats: 1
-warmups: 0
-
-outputs:
-  meshes: false
-  images: false
+""" + run_block(1, 0, False) + """
 
 tables:
   - name: topology

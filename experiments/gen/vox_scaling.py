@@ -2,7 +2,7 @@
 """Writes configs/thesis/vox_scaling.yaml: voxelisation from 64^3 to 256^3 on bunny.ply (69,451
 triangles, open) and femur.off (7,798, closed): time, distance computations and error per
 point-triangle method, and the sign errors of parity against the winding number."""
-from genlib import write_config
+from genlib import write_config, run_block
 
 RES = [64, 128, 192, 256]
 STRIDE = [1, 2, 3, 4]  # sign checks: every n-th voxel per axis plus every band voxel
@@ -48,12 +48,7 @@ sweep:
   zip:
 {chr(10).join(zip_lines)}
 
-repeats: 2
-warmups: 0
-
-outputs:
-  meshes: false
-  images: false
+""" + run_block(2, 0, False) + f"""
   chart:
     - {{name: chart, x: [v3d.time_ms, v2d.time_ms, vex.time_ms], y: [err_v3d.max_abs_error_voxels, err_v2d.max_abs_error_voxels, err_vex.max_abs_error_voxels],
        labels: ["thesis 3D", "thesis 2D", "exact"], logx: true, logy: true,

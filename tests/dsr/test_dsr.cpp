@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "dsr/dsr.h"
+#include "volren/volren_test_util.h"
 
 using namespace voxlab;
 using namespace voxlab::dsr;
@@ -28,9 +29,15 @@ Volume<float> sphereVolume(int n, double R, Vec3 spacing = {1, 1, 1}) {
   return v;
 }
 
-bool sameImage(const Image& a, const Image& b) {
-  if (a.width() != b.width() || a.height() != b.height() || a.channels() != b.channels()) return false;
-  return std::memcmp(a.pixel(0, 0), b.pixel(0, 0), sizeof(float) * size_t(a.channels()) * size_t(a.width()) * size_t(a.height())) == 0;
+using testutil::sameBytes;
+
+/// f(i, j, k) = i: a linear ramp along x.
+Volume<float> rampX(int nx, int ny, int nz) {
+  Volume<float> v(nx, ny, nz);
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) v.at(i, j, k) = float(i);
+  return v;
 }
 
 }  // namespace
@@ -77,8 +84,8 @@ TEST(DsrRender, DeterministicForAnyThreadCount) {
       tbb::global_control gc(tbb::global_control::max_allowed_parallelism, 2);
       b = render(v, cam, o, &sb);
     }
-    EXPECT_TRUE(sameImage(a.image, b.image));
-    EXPECT_TRUE(sameImage(a.geometry, b.geometry));
+    EXPECT_TRUE(sameBytes(a.image, b.image));
+    EXPECT_TRUE(sameBytes(a.geometry, b.geometry));
     EXPECT_EQ(sa.cells_visited, sb.cells_visited);
     EXPECT_EQ(sa.transverse_tested, sb.transverse_tested);
     EXPECT_EQ(sa.intersections, sb.intersections);
@@ -107,10 +114,7 @@ TEST(DsrRender, ExactRuleFindsAThinFeatureTheLinearRuleMisses) {
 
 TEST(DsrRender, LinearAndExactAgreeOnPlanarData) {
   // f = x: the trilinear interpolant is linear along every ray, so both rules give the same point.
-  Volume<float> v(16, 16, 16);
-  for (int k = 0; k < 16; ++k)
-    for (int j = 0; j < 16; ++j)
-      for (int i = 0; i < 16; ++i) v.at(i, j, k) = float(i);
+  const Volume<float> v = rampX(16, 16, 16);
   const Camera cam = Camera::fromAngles({20, 60, 0}, v.worldMin(), v.worldMax(), 32, 32);
   DsrOptions o;
   o.threshold = 7.3;
@@ -137,10 +141,7 @@ TEST(DsrRender, RejectsTooSmallVolumes) {
 }
 
 TEST(DsrTransverseBits, CountsTransverseCells) {
-  Volume<float> v(3, 2, 2);  // values = i: cells [0,1] and [1,2] along x
-  for (int k = 0; k < 2; ++k)
-    for (int j = 0; j < 2; ++j)
-      for (int i = 0; i < 3; ++i) v.at(i, j, k) = float(i);
+  const Volume<float> v = rampX(3, 2, 2);  // cells [0,1] and [1,2] along x
   EXPECT_EQ(TransverseBits(v, {0.5}).count(), 1u);
   EXPECT_EQ(TransverseBits(v, {1.0}).count(), 1u);  // a voxel equal to tau is outside (eq. 4.13)
   EXPECT_EQ(TransverseBits(v, {0.5, 1.5}).count(), 2u);
@@ -275,7 +276,7 @@ TEST(CutPlanes, ExtractionEqualsAFullReRenderPixelForPixel) {
         const auto nf = depthBuffers(cam, planes, maxd);
         ExtractStats es;
         const Image cut = extractImage(buf, cam, planes, {Vec3{1, 1, 1}}, &es, &nf);
-        EXPECT_TRUE(sameImage(cut, full.image)) << planes.size() << " planes";
+        EXPECT_TRUE(sameBytes(cut, full.image)) << planes.size() << " planes";
         if (!planes.empty()) EXPECT_GT(es.comparisons, 0u);
         // the inner sphere shows through somewhere when cut
         for (int y = 0; y < 64; ++y)
@@ -354,10 +355,7 @@ TEST(DsrRender, MirrorsReflectTheSurfaceBackIntoView) {
 
 TEST(DsrRender, TextureColoursTheSurfaceByASecondVolume) {
   const Volume<float> v = sphereVolume(32, 10);
-  Volume<float> tex(32, 32, 32);
-  for (int k = 0; k < 32; ++k)
-    for (int j = 0; j < 32; ++j)
-      for (int i = 0; i < 32; ++i) tex.at(i, j, k) = float(i);
+  const Volume<float> tex = rampX(32, 32, 32);
   const Camera cam = Camera::fromAngles({0, 0, 0}, v.worldMin(), v.worldMax(), 32, 32);
   DsrOptions o;
   o.threshold = 0;

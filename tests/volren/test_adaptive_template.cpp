@@ -23,6 +23,7 @@
 using namespace voxlab;
 using voxlab::testutil::maxDiff;
 using voxlab::testutil::sameBytes;
+using voxlab::testutil::viewOf;
 using namespace voxlab::volren;
 
 namespace {
@@ -50,15 +51,11 @@ bool haveHydrogen() { return std::filesystem::exists(kHydrogen); }
 
 /// Hydrogen quantised to 8 bits over [0, 1] (§2.5.2), as the brief asks; else the stand-in.
 const AnyVolume& data() {
-  static AnyVolume v = haveHydrogen() ? AnyVolume(sources::quantise(io::readVolume(kHydrogen), 0.0, 1.0))
-                                      : AnyVolume(proceduralOrbital());
+  static AnyVolume v = testutil::hydrogen8BitOr(proceduralOrbital);
   return v;
 }
 const char* dataName() { return haveHydrogen() ? "hydrogen (8-bit over [0,1])" : "procedural orbital stand-in"; }
 
-Camera viewOf(const AnyVolume& v, Vec3 angles, int w, int h) {
-  return std::visit([&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h); }, v);
-}
 
 bool sameAdaptiveCounts(const AdaptiveStats& a, const AdaptiveStats& b) {
   return a.rays_traced == b.rays_traced && a.pixels == b.pixels && a.squares == b.squares &&

@@ -22,6 +22,7 @@
 using namespace voxlab;
 using voxlab::testutil::maxDiff;
 using voxlab::testutil::sameBytes;
+using voxlab::testutil::viewOf;
 using namespace voxlab::volren;
 
 namespace {
@@ -45,9 +46,7 @@ Volume<uint8_t> blob() {
 }
 
 const AnyVolume& data() {
-  static AnyVolume v = std::filesystem::exists(kHydrogen)
-                           ? AnyVolume(sources::quantise(io::readVolume(kHydrogen), 0.0, 1.0))
-                           : AnyVolume(blob());
+  static AnyVolume v = testutil::hydrogen8BitOr(blob);
   return v;
 }
 const AnyVolume& blobData() {
@@ -55,10 +54,6 @@ const AnyVolume& blobData() {
   return v;
 }
 
-Camera viewOf(const AnyVolume& v, Vec3 angles, int w, int h, Projection p = Projection::Orthographic, double zoom = 1) {
-  return std::visit(
-      [&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h, p, 30, zoom); }, v);
-}
 
 }  // namespace
 

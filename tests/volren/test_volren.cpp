@@ -21,6 +21,7 @@
 using namespace voxlab;
 using voxlab::testutil::maxDiff;
 using voxlab::testutil::sameBytes;
+using voxlab::testutil::viewOf;
 using namespace voxlab::volren;
 
 namespace {
@@ -35,9 +36,6 @@ const AnyVolume& hydrogen() {
 #define NEED_HYDROGEN() \
   if (!std::filesystem::exists(kHydrogen)) GTEST_SKIP() << "missing " << kHydrogen
 
-Camera viewOf(const AnyVolume& v, Vec3 angles, int w, int h) {
-  return std::visit([&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h); }, v);
-}
 
 }  // namespace
 

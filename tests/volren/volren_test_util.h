@@ -2,10 +2,16 @@
 #pragma once
 
 #include <cstring>
+#include <filesystem>
 #include <string>
+#include <variant>
 
+#include "core/camera.h"
 #include "core/image.h"
+#include "core/volume.h"
+#include "io/volume_io.h"
 #include "metrics/image_error.h"
+#include "sources/quantise.h"
 
 namespace voxlab::testutil {
 
@@ -18,6 +24,21 @@ inline bool sameBytes(const Image& a, const Image& b) {
   for (int y = 0; y < a.height(); ++y)
     if (std::memcmp(a.pixel(0, y), b.pixel(0, y), sizeof(float) * size_t(a.channels() * a.width())) != 0) return false;
   return true;
+}
+
+/// A camera at the thesis's angles framing the volume's world box.
+inline Camera viewOf(const AnyVolume& v, Vec3 angles, int w, int h, Projection p = Projection::Orthographic,
+                     double zoom = 1) {
+  return std::visit(
+      [&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h, p, 30, zoom); }, v);
+}
+
+/// Hydrogen quantised to 8 bits over [0, 1] (§2.5.2) when the shared data is there, else `standIn()`.
+template <class F>
+AnyVolume hydrogen8BitOr(F standIn) {
+  const std::string path = hydrogenPath();
+  return std::filesystem::exists(path) ? AnyVolume(sources::quantise(io::readVolume(path), 0.0, 1.0))
+                                       : AnyVolume(standIn());
 }
 
 /// Largest channel difference (all channels).
