@@ -2,15 +2,18 @@
 
 #include <CLI/CLI.hpp>
 
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
 
+#include "compare.h"
 #include "config.h"
 #include "core/error.h"
 #include "csv.h"
+#include "html_report.h"
 #include "runner.h"
 #include "sweep.h"
 
@@ -34,6 +37,27 @@ std::string ports(const std::vector<PortSpec>& ps) {
   std::string s;
   for (const auto& p : ps) s += (s.empty() ? "" : ", ") + p.name + ":" + dataKindName(p.kind) + (p.optional ? "?" : "");
   return s.empty() ? "-" : s;
+}
+
+/// `voxlab compare`: Markdown on stdout, optional files; 0 no drift, 1 drift, 2 bad input.
+int compareCommand(const std::vector<std::string>& dirs, const std::vector<std::string>& tols, const std::string& md_path,
+                   const std::string& csv_path, std::ostream& out, std::ostream& err) {
+  CompareOptions o;
+  for (const auto& t : tols) {
+    const size_t eq = t.find('=');
+    char* end = nullptr;
+    const double v = eq == std::string::npos ? -1 : std::strtod(t.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || !end || *end != '\0' || !(v >= 0)) {
+      err << "voxlab: error: --tolerance expects COLUMN=REL with REL >= 0, got '" << t << "'\n";
+      return 2;
+    }
+    o.tolerances[t.substr(0, eq)] = v;
+  }
+  CompareResult r = compareRuns(dirs[0], dirs[1], o);
+  out << r.markdown;
+  if (!md_path.empty()) writeFileAtomic(md_path, r.markdown);
+  if (!csv_path.empty()) writeFileAtomic(csv_path, formatCsv(r.csv));
+  return r.drifts ? 1 : 0;
 }
 }  // namespace
 
@@ -130,6 +154,18 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   merge->add_option("shards", shards, "shard output directories")->required();
   merge->add_option("--out", outDir, "merged output directory")->required();
 
+  std::vector<std::string> compareDirs, compareTols;
+  std::string compareMd, compareCsv;
+  auto* compare = app.add_subcommand("compare", "compare two run directories: exit 1 when a counter or metric drifted");
+  compare->add_option("runs", compareDirs, "RUN_A RUN_B (run directories)")->required()->expected(2);
+  compare->add_option("--md", compareMd, "also write the Markdown report to this file");
+  compare->add_option("--csv", compareCsv, "write every comparison (drift, timing ratios) as CSV to this file");
+  compare->add_option("--tolerance", compareTols, "COLUMN=REL: relative tolerance for a column (overrides its schema)");
+
+  std::vector<std::string> reportDirs;
+  auto* report = app.add_subcommand("report", "write index.html (tables, charts, images) into run directories");
+  report->add_option("runs", reportDirs, "run directories")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -145,6 +181,11 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       out << describeStage(stageName);
       return 0;
     }
+    if (*report) {
+      for (const auto& d : reportDirs) out << writeHtmlReport(d) << "\n";
+      return 0;
+    }
+    if (*compare) return compareCommand(compareDirs, compareTols, compareMd, compareCsv, out, err);
     if (*merge) {
       auto r = mergeRuns(shards, outDir);
       out << "merged " << shards.size() << " shards: " << r.rows << " rows -> " << r.out_dir << "\n";

@@ -61,4 +61,83 @@ std::vector<std::string> summaryColumns(const Config& c) {
   return out;
 }
 
+std::string runColumnOf(const std::string& col, std::string* stat) {
+  if (stat) stat->clear();
+  if (!isTimingColumn(col)) return col;
+  const std::string stem = col.substr(0, col.size() - 3);
+  for (const char* s : {"median", "min", "max", "mad"}) {
+    const std::string suffix = std::string("_") + s;
+    if (stem.size() > suffix.size() && stem.compare(stem.size() - suffix.size(), suffix.size(), suffix) == 0) {
+      if (stat) *stat = s;
+      return stem.substr(0, stem.size() - suffix.size()) + "_ms";
+    }
+  }
+  return col;
+}
+
+namespace {
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// The schema entry of a runs-level column, or null (implicit columns like time_ms).
+const ColumnSpec* columnSpec(const Config& c, const std::string& col) {
+  const size_t dot = col.find('.');
+  if (dot == std::string::npos) return nullptr;
+  const std::string label = col.substr(0, dot), name = col.substr(dot + 1);
+  std::vector<const StageInfo*> infos;
+  if (label == "source") {
+    for (const auto& d : c.datasets) infos.push_back(d.step.info);
+  } else if (const StepConfig* s = c.step(label)) {
+    infos.push_back(s->info);
+  }
+  for (const StageInfo* info : infos) {
+    if (!info) continue;
+    for (const auto* cols : {&info->timings, &info->counters, &info->metrics})
+      for (const auto& spec : *cols)
+        if (spec.name == name) return &spec;
+  }
+  return nullptr;
+}
+}  // namespace
+
+std::string columnUnit(const std::string& col) {
+  const std::string c = runColumnOf(col);
+  if (endsWith(c, "_ms")) return "ms";
+  if (endsWith(c, "_bytes")) return "bytes";
+  if (endsWith(c, "_percent")) return "%";
+  if (endsWith(c, "_s")) return "s";
+  if (endsWith(c, "_world")) return "world units";
+  if (endsWith(c, "_voxels")) return "voxels";
+  return "";
+}
+
+std::string columnDoc(const Config& c, const std::string& col) {
+  const ColumnSpec* s = columnSpec(c, runColumnOf(col));
+  return s ? s->doc : "";
+}
+
+std::string columnLabel(const Config& c, const std::string& col) {
+  const std::string run = runColumnOf(col);
+  const size_t dot = run.find('.');
+  const std::string name = dot == std::string::npos ? run : run.substr(dot + 1);
+  std::string text;
+  if (name == "time_ms") text = dot == std::string::npos ? "total time" : "stage time";
+  else if (name == "build_ms") text = "build time";
+  else if (const ColumnSpec* s = columnSpec(c, run)) text = s->doc;
+  if (text.empty()) text = name;
+  // The first clause: docs go on with parentheses, semicolons and explanations.
+  for (const char* stop : {" (", "; ", ", ", ": ", " — "}) {
+    const size_t p = text.find(stop);
+    if (p != std::string::npos && p > 0) text = text.substr(0, p);
+  }
+  if (text.size() > 44) {
+    size_t cut = text.rfind(' ', 43);
+    text = text.substr(0, cut == std::string::npos ? 43 : cut) + "…";
+  }
+  const std::string unit = columnUnit(run);
+  if (!unit.empty() && text.find(unit) == std::string::npos) text += " (" + unit + ")";
+  return (dot == std::string::npos || run.substr(0, dot) == "source" ? "" : run.substr(0, dot) + ": ") + text;
+}
+
 }  // namespace voxlab::driver

@@ -25,4 +25,16 @@ std::string timingStatColumn(const std::string& col, const std::string& stat);
 /// summary.csv columns.
 std::vector<std::string> summaryColumns(const Config& c);
 
+/// The runs-level column of a summary column ("mc.extract_median_ms" -> "mc.extract_ms"),
+/// and the statistic it holds in @p stat ("median"; empty for non-timing columns).
+std::string runColumnOf(const std::string& summary_column, std::string* stat = nullptr);
+/// Unit of a column from the naming convention: ms, bytes, %, s, world units, voxels; "" if none.
+std::string columnUnit(const std::string& col);
+/// A reader's label of a (runs- or summary-level) column: the first clause of the stage
+/// schema's doc and the unit, e.g. "mc.extract_ms" -> "mc: extraction time (ms)". Falls back to
+/// the column name when the schema has no doc for it.
+std::string columnLabel(const Config& c, const std::string& col);
+/// The schema's full doc of a column ("" when unknown), for tooltips.
+std::string columnDoc(const Config& c, const std::string& col);
+
 }  // namespace voxlab::driver

@@ -35,16 +35,18 @@ std::string fixed(double v, int digits) {
   std::snprintf(b, sizeof b, "%.*f", digits, v);
   return b;
 }
-/// 4 significant figures, for tables people read.
-std::string sig(double v) {
+std::string sig(double v) { return readableNumber(v); }
+}  // namespace
+
+std::string readableNumber(double v) {
   if (!std::isfinite(v)) return "–";
   char b[64];
-  double a = std::fabs(v);
-  if (a != 0 && (a >= 1e6 || a < 1e-3)) std::snprintf(b, sizeof b, "%.3e", v);
+  const double a = std::fabs(v);
+  if (a >= 1e15 || (a != 0 && a < 1e-4)) std::snprintf(b, sizeof b, "%.3e", v);
+  else if (a >= 1e4 || v == std::floor(v)) std::snprintf(b, sizeof b, "%.0f", v);
   else std::snprintf(b, sizeof b, "%.4g", v);
   return b;
 }
-}  // namespace
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::nan("");
@@ -273,8 +275,7 @@ std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& 
       const double scale = std::isnan(r.scale) ? t.scale : r.scale;
       if (ok && parseNum(summary.cell(size_t(i), summaryColumnFor(name)), d)) {
         const double v = d * scale;
-        if (v == std::floor(v) && std::fabs(v) < 1e15) md << " " << static_cast<long long>(v) << " |";
-        else md << " " << sig(v) << " |";
+        md << " " << sig(v) << " |";
       }
       else md << " – |";
     }

@@ -32,6 +32,10 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
 
 double median(std::vector<double> v);
 
+/// @brief The one number format of tables and reports: integers (and anything from 10^4 up)
+/// as integers, others to 4 significant figures, exponent form only below 10^-4 or from 10^15.
+std::string readableNumber(double v);
+
 /// @brief Contact sheet of a table: `<dir>/<table>_sheet.png` tiling the image of every row
 /// (images/<point>_<dataset>_<step>.png of the summary row it matches, the step being its
 /// column's label) as thumbnails of `thumb` pixels with the row labels (DejaVu Sans through

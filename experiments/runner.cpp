@@ -21,6 +21,7 @@
 #include "core/image.h"
 #include "core/mesh.h"
 #include "csv.h"
+#include "html_report.h"
 #include "report.h"
 #include "sweep.h"
 
@@ -455,6 +456,11 @@ void writeReports(const Config& c, const std::string& dir) {
   for (const auto& t : c.tables) writeFileAtomic(dir + "/" + t.name + ".md", renderTable(c, t, summary));
   if (c.write_images)
     for (const auto& t : c.tables) writeContactSheet(c, t, summary, dir);
+  try {
+    writeHtmlReport(c, dir);
+  } catch (const std::exception& e) {  // the CSVs are written; the page is a convenience
+    std::fprintf(stderr, "voxlab: warning: index.html not written: %s\n", e.what());
+  }
 }
 
 RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {

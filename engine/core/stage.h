@@ -48,6 +48,9 @@ struct PortSpec {
 struct ColumnSpec {
   std::string name;  ///< timings end in _ms, sizes in _bytes
   std::string doc;
+  /// Relative tolerance `voxlab compare` allows between two runs (0: must be equal). Only for
+  /// values that legitimately differ in the last digits across CPUs or libraries.
+  double tolerance = 0;
 };
 
 struct StageInfo {
