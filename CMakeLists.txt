@@ -106,6 +106,14 @@ target_compile_options(voxlab_driver PRIVATE ${VOXLAB_WARNINGS})
 target_link_libraries(voxlab_driver PUBLIC voxlab_engine)
 # Only the driver and tests know the source path (engine objects stay path-independent).
 target_compile_definitions(voxlab_driver PRIVATE VOXLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The revision `voxlab --version` prints, stamped on every build (rewritten only when it changes).
+set(VOXLAB_REVISION_HEADER ${CMAKE_BINARY_DIR}/generated/voxlab_revision.h)
+add_custom_target(voxlab_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${VOXLAB_REVISION_HEADER} -P ${CMAKE_SOURCE_DIR}/cmake/stamp_revision.cmake
+  BYPRODUCTS ${VOXLAB_REVISION_HEADER} COMMENT "voxlab: stamping the git revision")
+add_dependencies(voxlab_driver voxlab_revision)
+target_include_directories(voxlab_driver PRIVATE ${CMAKE_BINARY_DIR}/generated)
+target_compile_definitions(voxlab_driver PRIVATE VOXLAB_VERSION="${PROJECT_VERSION}" VOXLAB_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 
 add_executable(voxlab experiments/main.cpp $<TARGET_OBJECTS:voxlab_stages>)
 target_compile_options(voxlab PRIVATE ${VOXLAB_WARNINGS})

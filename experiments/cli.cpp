@@ -16,6 +16,7 @@
 #include "html_report.h"
 #include "runner.h"
 #include "sweep.h"
+#include "version.h"
 
 namespace voxlab::driver {
 
@@ -125,6 +126,7 @@ std::string describeStage(const std::string& name) {
 int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"voxlab — batch experiments on volume-visualisation methods"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", versionText());
 
   std::vector<std::string> configs, sets, shards;
   std::string outDir, shard, stageName;

@@ -6,7 +6,8 @@
 
 namespace voxlab::driver {
 
-/// Exit codes: 0 every point ok; 1 some point failed or was interrupted; 2 config or usage error.
+/// Exit codes: 0 every point ok (compare: no drift); 1 some point failed (compare: drift); 2 config or
+/// usage error; 130 interrupted (SIGINT: completed rows are kept, --resume continues).
 int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err);
 
 /// `voxlab stages`: every registered stage by family, generated from the schemas.

@@ -103,7 +103,8 @@ struct TimingStats {
 
 /// Relative MAD of a timing in one summary row (mad / median), NaN when unknown.
 double relativeSpread(const CsvTable& t, size_t row, const std::string& base) {
-  double med, mad;
+  double med, mad, reps;
+  if (!number(t.cell(row, "repeats_ok"), reps) || reps < 2) return std::nan("");  // one sample: no spread
   if (!number(t.cell(row, timingStatColumn(base, "median")), med) || !number(t.cell(row, timingStatColumn(base, "mad")), mad) ||
       med <= 0)
     return std::nan("");

@@ -37,8 +37,9 @@ const std::vector<std::string> kTopKeys = {"experiment", "title",  "description"
 const std::vector<std::string> kStepKeys = {"stage", "label", "params", "inputs"};
 const std::vector<std::string> kDatasetKeys = {"stage", "params", "inputs"};
 const std::vector<std::string> kSweepKeys = {"grid", "zip"};
-const std::vector<std::string> kOutputKeys = {"meshes", "images", "chart"};
-const std::vector<std::string> kChartKeys = {"name", "x", "y", "series", "labels", "title", "logx", "logy", "lines", "where"};
+const std::vector<std::string> kOutputKeys = {"meshes", "images", "chart", "charts"};
+const std::vector<std::string> kChartKeys = {"name",  "x",     "y",    "series", "labels",   "title",     "logx",
+                                             "logy",  "lines", "where", "facet", "pareto_by", "error_bars"};
 const std::vector<std::string> kTableKeys = {"name", "title", "notes", "unit", "published_unit",
                                              "scale", "baseline", "rows", "columns"};
 const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale", "step"};
@@ -520,6 +521,24 @@ bool applyOverride(Loader& L, YAML::Node root, const std::string& path, const YA
   return true;
 }
 
+/// The figure keys of a chart: facet, pareto_by, error_bars.
+template <class CheckColumn>
+void readChartFigure(Loader& L, const YAML::Node& ch, ChartConfig& cc, CheckColumn&& checkColumn) {
+  if (const YAML::Node f = ch["facet"]) cc.facet = checkColumn(f, "outputs.chart.facet");
+  if (const YAML::Node p = ch["pareto_by"]) {
+    if (p.IsScalar()) cc.pareto_by.push_back(checkColumn(p, "outputs.chart.pareto_by"));
+    else if (p.IsSequence())
+      for (const auto& k : p) cc.pareto_by.push_back(checkColumn(k, "outputs.chart.pareto_by"));
+    else L.error(p, "outputs.chart.pareto_by: expected a column name or a list of them");
+  }
+  if (const YAML::Node e = ch["error_bars"]) {
+    const std::string v = e.IsScalar() ? e.Scalar() : "";
+    if (v != "minmax" && v != "mad" && v != "none")
+      L.error(e, "outputs.chart.error_bars: expected minmax, mad or none, found " + describeNode(e));
+    else cc.error_bars = v;
+  }
+}
+
 }  // namespace
 
 std::optional<Config> loadConfigText(const std::string& text, const std::string& path, const LoadOptions& opts,
@@ -840,7 +859,8 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
       };
       readBool("meshes", c.write_meshes);
       readBool("images", c.write_images);
-      if (const YAML::Node chs = o["chart"]) {
+      if (o["chart"] && o["charts"]) L.error(o["charts"], "outputs: give either 'chart' or 'charts', not both");
+      if (const YAML::Node chs = o["charts"] ? o["charts"] : o["chart"]) {
         std::vector<YAML::Node> list;
         if (chs.IsSequence())
           for (const auto& ch : chs) list.push_back(ch);
@@ -893,6 +913,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
                 cc.where[it->first.Scalar()] = it->second.IsScalar() ? it->second.Scalar() : "";
               }
           }
+          readChartFigure(L, ch, cc, checkColumn);
           c.charts.push_back(cc);
         }
       }
@@ -1087,6 +1108,9 @@ YAML::Node resolvedNode(const Config& c) {
     n["logy"] = ch.logy;
     n["lines"] = ch.lines;
     for (const auto& [k, v] : ch.where) n["where"][k] = v;
+    if (!ch.facet.empty()) n["facet"] = ch.facet;
+    for (const auto& k : ch.pareto_by) n["pareto_by"].push_back(k);
+    n["error_bars"] = ch.error_bars;
     r["outputs"]["chart"].push_back(n);
   }
   return r;

@@ -64,6 +64,11 @@ struct ChartConfig {
   bool logy = false;
   bool lines = false;  ///< join each series' points in x order (no Pareto front)
   std::map<std::string, std::string> where;  ///< only summary rows with these column values
+  std::string facet;  ///< one panel per value of this column (empty: one panel)
+  /// The Pareto front is computed per group of rows sharing these columns' values (points of
+  /// different datasets or sizes are not comparable). Empty: dataset and every dataset axis.
+  std::vector<std::string> pareto_by;
+  std::string error_bars = "minmax";  ///< on timing axes: minmax, mad or none
 };
 
 struct TableRow {

@@ -156,8 +156,8 @@ std::string markdownTable(const std::string& md, const std::string& id) {
       o << "</tbody></table></div>\n";
       in_table = false;
     }
-    if (line.rfind("# ", 0) == 0) o << "<h3>" << inlineMd(line.substr(2)) << "</h3>\n";
-    else if (!line.empty()) o << "<p>" << inlineMd(line) << "</p>\n";
+    if (line.rfind("# ", 0) == 0) continue;  // the section heading already names the table
+    if (!line.empty()) o << "<p>" << inlineMd(line) << "</p>\n";
   }
   if (in_table) o << "</tbody></table></div>\n";
   return o.str();
@@ -202,7 +202,9 @@ std::string summaryTable(const Run& r) {
       } else if (c.timing) {
         double med, mad;
         const std::string run = runColumnOf(c.name);
-        if (number(v, med) && number(t.cell(i, timingStatColumn(run, "mad")), mad))
+        double reps = 0;
+        if (number(v, med) && number(t.cell(i, timingStatColumn(run, "mad")), mad) && number(t.cell(i, "repeats_ok"), reps) &&
+            reps >= 2)
           o << td(readableNumber(med) + " <span class=\"pm\">± " + readableNumber(mad) + "</span>", v, "num");
         else
           o << numberCell(v);

@@ -18,7 +18,6 @@
 namespace voxlab::driver {
 
 namespace {
-std::string num(double v) { return formatValue(ParamValue(v)); }
 bool parseNum(const std::string& s, double& out) {
   if (s.empty()) return false;
   char* end = nullptr;
@@ -37,6 +36,36 @@ std::string fixed(double v, int digits) {
 }
 std::string sig(double v) { return readableNumber(v); }
 }  // namespace
+
+std::vector<std::string> wrapText(const std::string& label, size_t width) {
+  std::vector<std::string> words;
+  std::string cur;
+  for (size_t i = 0; i < label.size(); ++i) {
+    if (label[i] == ' ') {
+      if (!cur.empty()) words.push_back(cur);
+      cur.clear();
+    } else {
+      cur += label[i];
+    }
+  }
+  if (!cur.empty()) words.push_back(cur);
+  std::vector<std::string> lines;
+  std::string line;
+  auto chars = [](const std::string& w) {  // UTF-8 code points
+    size_t n = 0;
+    for (unsigned char ch : w) n += (ch & 0xC0) != 0x80;
+    return n;
+  };
+  for (const auto& w : words) {
+    if (!line.empty() && chars(line) + 1 + chars(w) > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + w;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
 
 std::string readableNumber(double v) {
   if (!std::isfinite(v)) return "–";
@@ -115,119 +144,6 @@ CsvTable summarise(const Config& c, const CsvTable& runs) {
     out.rows.push_back(std::move(cells));
   }
   return out;
-}
-
-std::vector<size_t> paretoFront(const std::vector<ChartPoint>& pts) {
-  std::vector<size_t> idx(pts.size());
-  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
-    return pts[a].x != pts[b].x ? pts[a].x < pts[b].x : pts[a].y < pts[b].y;
-  });
-  std::vector<size_t> front;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i : idx)
-    if (pts[i].y < best) {
-      best = pts[i].y;
-      front.push_back(i);
-    }
-  return front;
-}
-
-void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary, const std::string& dir) {
-  // Points: (x, y) per row and series; with several y columns each column is a series.
-  std::vector<ChartPoint> pts;
-  const std::string xc = summaryColumnFor(ch.x), sc = summaryColumnFor(ch.series);
-  const bool multi = ch.ys.size() > 1;
-  const bool paired = !ch.xs.empty() && ch.xs.size() == ch.ys.size() && multi;
-  std::vector<std::string> ycols, xcols, names;
-  if (multi)
-    for (size_t k = 0; k < ch.ys.size(); ++k) {
-      ycols.push_back(summaryColumnFor(ch.ys[k]));
-      xcols.push_back(paired ? summaryColumnFor(ch.xs[k]) : xc);
-      names.push_back(k < ch.labels.size() && !ch.labels[k].empty() ? ch.labels[k] : ycols.back());
-    }
-  else {
-    ycols.push_back(summaryColumnFor(ch.y));
-    xcols.push_back(xc);
-    names.push_back("");
-  }
-  for (size_t i = 0; i < summary.rows.size(); ++i) {
-    bool keep = true;
-    for (const auto& [k, want] : ch.where)
-      if (summary.cell(i, summaryColumnFor(k)) != want) keep = false;
-    if (!keep) continue;
-    for (size_t k = 0; k < ycols.size(); ++k) {
-      ChartPoint p;
-      if (!parseNum(summary.cell(i, xcols[k]), p.x) || !parseNum(summary.cell(i, ycols[k]), p.y)) continue;
-      if ((ch.logx && p.x <= 0) || (ch.logy && p.y <= 0)) continue;
-      p.series = multi ? names[k] : summary.cell(i, sc);
-      p.label = summary.cell(i, "point");
-      pts.push_back(p);
-    }
-  }
-  if (ch.lines)
-    std::stable_sort(pts.begin(), pts.end(), [](const ChartPoint& a, const ChartPoint& b) { return a.x < b.x; });
-  std::vector<std::string> series;
-  for (const auto& p : pts)
-    if (std::find(series.begin(), series.end(), p.series) == series.end()) series.push_back(p.series);
-  const std::string ylabel = multi ? (paired ? "error" : "value") : ycols[0];
-  std::ostringstream dat;
-  dat << "# " << ch.x << " " << (multi ? "y" : ch.y) << " point\n";
-  for (const auto& s : series) {
-    dat << "# series " << s << "\n";
-    for (const auto& p : pts)
-      if (p.series == s) dat << num(p.x) << " " << num(p.y) << " " << p.label << "\n";
-    dat << "\n\n";
-  }
-  const bool pareto = !ch.lines && (!multi || paired);
-  if (pareto) {
-    dat << "# pareto front\n";
-    for (size_t i : paretoFront(pts)) dat << num(pts[i].x) << " " << num(pts[i].y) << " " << pts[i].label << "\n";
-  }
-  const std::string base = ch.name.empty() ? "chart" : ch.name;
-  writeFileAtomic(dir + "/" + base + ".dat", dat.str());
-
-  auto quote = [](std::string s) {
-    std::string o;
-    for (char ch2 : s) {
-      if (ch2 == '"' || ch2 == '\\') o += '\\';
-      o += ch2;
-    }
-    return "\"" + o + "\"";
-  };
-  std::ostringstream gp;
-  std::string title = ch.title.empty() ? c.experiment : ch.title;
-  gp << "# " << (pareto ? "speed vs accuracy: " : "") << ch.x << " against " << (multi ? "several columns" : ch.y)
-     << (multi ? "" : " per " + ch.series) << "\n";
-  gp << "set title " << quote(pareto ? title + " — speed vs accuracy" : title) << " noenhanced\n";
-  gp << "set xlabel " << quote((paired ? std::string(xc.size() > 3 && xc.substr(xc.size() - 3) == "_ms" ? "time, ms (per series)" : "x (per series)") : xc) + (ch.logx ? " (log)" : "")) << " noenhanced\n";
-  gp << "set ylabel " << quote(ylabel + (ch.logy ? " (log)" : "")) << " noenhanced\n";
-  if (ch.logx) gp << "set logscale x\n";
-  if (ch.logy) gp << "set logscale y\n";
-  gp << "set grid\nset key outside right top noenhanced\n";
-  const std::string file = quote(base + ".dat");
-  std::string plot = "plot ";
-  for (size_t i = 0; i < series.size(); ++i) {
-    plot += file + " index " + std::to_string(i) + " using 1:2 with " + (ch.lines ? "linespoints lw 2" : "points") +
-            " pt 7 ps 1.2 title " + quote(multi ? series[i] : ch.series + "=" + series[i]);
-    if (i + 1 < series.size() || pareto) plot += ", ";
-  }
-  if (pareto)
-    plot += file + " index " + std::to_string(series.size()) +
-            " using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'";
-  if (pts.empty()) plot = "set label 1 'no points with both values' at graph 0.3,0.5\nplot [1:10][0:1] NaN notitle";
-  gp << "set terminal pngcairo size 1000,640 noenhanced\nset output '" << base << ".png'\n" << plot << "\n";
-  gp << "set terminal svg size 1000,640 noenhanced\nset output '" << base << ".svg'\n" << plot << "\n";
-  writeFileAtomic(dir + "/" + base + ".gp", gp.str());
-  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
-    std::string cmd = "cd '" + dir + "' && gnuplot '" + base + ".gp' 2>'" + base + ".log'";
-    if (std::system(cmd.c_str()) != 0)
-      std::fprintf(stderr, "voxlab: warning: gnuplot failed (see %s/%s.log)\n", dir.c_str(), base.c_str());
-    else
-      std::filesystem::remove(dir + "/" + base + ".log");
-  } else {
-    std::fprintf(stderr, "voxlab: warning: gnuplot not found: wrote %s/%s.gp and .dat only\n", dir.c_str(), base.c_str());
-  }
 }
 
 namespace {
@@ -328,37 +244,6 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
 
 namespace {
 
-/// The label split into lines of at most `width` characters, at " · " or spaces.
-std::vector<std::string> wrapLabel(const std::string& label, size_t width) {
-  std::vector<std::string> words;
-  std::string cur;
-  for (size_t i = 0; i < label.size(); ++i) {
-    if (label[i] == ' ') {
-      if (!cur.empty()) words.push_back(cur);
-      cur.clear();
-    } else {
-      cur += label[i];
-    }
-  }
-  if (!cur.empty()) words.push_back(cur);
-  std::vector<std::string> lines;
-  std::string line;
-  auto chars = [](const std::string& w) {  // UTF-8 code points
-    size_t n = 0;
-    for (unsigned char ch : w) n += (ch & 0xC0) != 0x80;
-    return n;
-  };
-  for (const auto& w : words) {
-    if (!line.empty() && chars(line) + 1 + chars(w) > width) {
-      lines.push_back(line);
-      line.clear();
-    }
-    line += (line.empty() ? "" : " ") + w;
-  }
-  if (!line.empty()) lines.push_back(line);
-  return lines;
-}
-
 /// The image a table row shows: images/<point>_<dataset>_<step>.png, the step being the label
 /// before the first '.' of the row's column (or, for steps with several outputs, the first
 /// images/<point>_<dataset>_<step>_<port>.png); empty when there is none.
@@ -404,7 +289,7 @@ bool writeContactSheet(const Config& c, const TableConfig& t, const CsvTable& su
   const int fs = 13, line_h = 16, pad = 6;
   const size_t wrap = size_t(std::max(12, thumb / 7));
   int label_lines = 1;
-  for (const auto& tl : tiles) label_lines = std::max<int>(label_lines, int(wrapLabel(tl.label, wrap).size()));
+  for (const auto& tl : tiles) label_lines = std::max<int>(label_lines, int(wrapText(tl.label, wrap).size()));
   const int title_h = 2 * line_h + pad;
   const int cell_w = thumb + 2 * pad, cell_h = thumb + label_lines * line_h + 2 * pad;
   const int W = cols * cell_w, H = title_h + rows * cell_h;
@@ -436,7 +321,7 @@ bool writeContactSheet(const Config& c, const TableConfig& t, const CsvTable& su
         px[3] = 1;
         sheet.setpixel(cx + (thumb - tw) / 2 + x, cy + (thumb - th) / 2 + y, px, 4);
       }
-    const auto lines = wrapLabel(tiles[size_t(k)].label, wrap);
+    const auto lines = wrapText(tiles[size_t(k)].label, wrap);
     for (size_t l = 0; l < lines.size(); ++l)
       text_ok &= OIIO::ImageBufAlgo::render_text(sheet, cx, cy + thumb + int(l + 1) * line_h - 3, lines[l], fs, font, white);
   }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "config.h"
+#include "chart.h"
 #include "csv.h"
 
 namespace voxlab::driver {
@@ -17,16 +18,6 @@ CsvTable summarise(const Config& c, const CsvTable& runs);
 /// Summary column that holds a runs-level column's value (timings: their median).
 std::string summaryColumnFor(const std::string& run_column);
 
-struct ChartPoint {
-  double x, y;
-  std::string series, label;
-};
-/// Indices of the points on the Pareto front (minimise x and y), ordered by x.
-std::vector<size_t> paretoFront(const std::vector<ChartPoint>& pts);
-
-/// Writes chart.dat, chart.gp and (when gnuplot is installed) chart.png and chart.svg.
-void writeChart(const Config& c, const ChartConfig& chart, const CsvTable& summary, const std::string& dir);
-
 /// Markdown: published beside ours, with ratios to each row's baseline.
 std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& summary);
 
@@ -35,6 +26,9 @@ double median(std::vector<double> v);
 /// @brief The one number format of tables and reports: integers (and anything from 10^4 up)
 /// as integers, others to 4 significant figures, exponent form only below 10^-4 or from 10^15.
 std::string readableNumber(double v);
+
+/// Text split into lines of at most `width` characters (UTF-8 code points) at spaces.
+std::vector<std::string> wrapText(const std::string& text, size_t width);
 
 /// @brief Contact sheet of a table: `<dir>/<table>_sheet.png` tiling the image of every row
 /// (images/<point>_<dataset>_<step>.png of the summary row it matches, the step being its

@@ -5,5 +5,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
-build/bin/voxlab run configs/examples/procedural.yaml "$@"
-echo "voxlab: results in $(pwd)/results/examples/procedural/ — summary.csv, runs.csv, chart.png, images/"
+# runs/ is untracked (.gitignore): the checkout stays clean, so later runs record a clean revision.
+build/bin/voxlab run configs/examples/procedural.yaml --out runs/examples/procedural "$@"
+echo "voxlab: results in $(pwd)/runs/examples/procedural/ — index.html (open it in a browser), summary.csv, runs.csv, chart.png, images/"

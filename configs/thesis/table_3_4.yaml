@@ -48,7 +48,7 @@ tables:
       The images of every row are tiled in table_3_4_sheet.png. This run (15 Dec 2026) was made on
       an otherwise idle machine; the ratios, counters and errors are what to read. For the same
       image at a fraction of the cost see vr.fast in results/thesis/table_3_5_7 and
-      experiments/bench/RESULTS_volren.md.
+      results/bench/RESULTS_volren.md.
     rows:
       - {label: "45,45,45 · standard · no termination", where: {dataset: ct12, vr.view: "[45, 45, 45]", vr.epsilon: "0", vr.sampling: trilinear}, column: vr.render_ms, published: 365.85}
       - {label: "45,45,45 · jump · no termination", where: {dataset: ct12, vr.view: "[45, 45, 45]", vr.epsilon: "0", vr.sampling: jumps}, column: vr.render_ms, published: 276.57, baseline: "45,45,45 · standard · no termination"}

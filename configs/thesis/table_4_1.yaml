@@ -62,7 +62,7 @@ tables:
       separately as dsr.bits_ms); cast buffer traces every ray to its exit. Extract image is measured
       inside the stage including the allocation of a fresh RGBA + Z float image (20 bytes a pixel);
       the depth buffers (eq. 4.15) are reported separately (cut.depth_buffers_ms). See
-      experiments/bench/RESULTS_dsr.md for extraction into a reused frame at 512 x 512.
+      results/bench/RESULTS_dsr.md for extraction into a reused frame at 512 x 512.
       
       Buffer size: ours stores 16 bytes per intersection (depth, intensity, a 3 x 16-bit normal so
       lights can move, and the surface index) plus a 4-byte offset per pixel; the "thesis layout" row

@@ -13,7 +13,7 @@
 // (libbenchmark 1.7.1 takes --benchmark_min_time in plain seconds; newer versions also accept
 // "0.5s".) --benchmark_filter=CThead or --benchmark_filter=n:512 runs a subset;
 // --benchmark_filter=-n:256 (negative filter) skips the 256^3 runs. The comparison the issue
-// asks for (experiments/bench/RESULTS_isosurface.md) is
+// asks for (results/bench/RESULTS_isosurface.md) is
 //   --benchmark_filter='^CThead/([^m]|mc|marchingC)|^field/([^m]|mc|marchingC).*n:512'
 // i.e. everything but marching tetrahedra and the 256^3 field.
 //

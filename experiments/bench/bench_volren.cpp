@@ -12,7 +12,7 @@
 //
 // (libbenchmark 1.7.1 takes --benchmark_min_time in plain seconds.) One render of CThead takes
 // 0.1–2 s, so min_time 2 gives 1–20 iterations. --benchmark_filter=CThead, =field, =Compare or
-// =threads:2 run subsets. The tables in experiments/bench/RESULTS_volren.md come from
+// =threads:2 run subsets. The tables in results/bench/RESULTS_volren.md come from
 //   --benchmark_filter='^(CThead|field)/' and --benchmark_filter=Compare
 //
 // Data sets and views (all 512×512, orthographic, black background)

@@ -8,7 +8,7 @@
 //   build/bin/bench_voxelise --benchmark_counters_tabular=true
 //
 // --benchmark_filter=n:256 or =bunny4 runs a subset. Results and the exact command used for
-// them: experiments/bench/RESULTS_voxelise.md.
+// them: results/bench/RESULTS_voxelise.md.
 //
 // Meshes (skipped with an error message when absent)
 //   femur     femur.off, 7,798 triangles, closed.
