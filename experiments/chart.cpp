@@ -257,6 +257,9 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   gp << "set format x \"%g\"\nset format y \"%g\"\nset grid lc rgb '#dddddd'\nset border lc rgb '#555555'\n";
   gp << "set key outside right top noenhanced box lc rgb '#cccccc'" << (multi ? "" : " title " + quote(ch.series)) << "\n";
   gp << "set errorbars small\nset pointsize 1.3\n";
+  // the floor where values <= 0 are drawn is the axis' lower end
+  if (x_zeros) gp << "set xrange [" << num(xfloor * 0.9) << ":*]\n";
+  if (y_zeros) gp << "set yrange [" << num(yfloor * 0.9) << ":*]\n";
   std::vector<std::string> notes;
   if (x_zeros) notes.push_back(std::to_string(x_zeros) + " point(s) with x <= 0 drawn at the left edge (log axis), ringed");
   if (y_zeros) notes.push_back(std::to_string(y_zeros) + " point(s) with y <= 0 drawn at the bottom (log axis), ringed");

@@ -165,7 +165,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   compare->add_option("--tolerance", compareTols, "COLUMN=REL: relative tolerance for a column (overrides its schema)");
 
   std::vector<std::string> reportDirs;
-  auto* report = app.add_subcommand("report", "write index.html (tables, charts, images) into run directories");
+  auto* report = app.add_subcommand("report", "rewrite the summary, tables, charts and index.html of run directories");
   report->add_option("runs", reportDirs, "run directories")->required();
 
   try {
@@ -184,7 +184,11 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       return 0;
     }
     if (*report) {
-      for (const auto& d : reportDirs) out << writeHtmlReport(d) << "\n";
+      // Everything derived from runs.csv: summary, tables, charts, contact sheets, index.html.
+      for (const auto& d : reportDirs) {
+        writeReports(loadRunConfig(d), d);
+        out << d << "/index.html\n";
+      }
       return 0;
     }
     if (*compare) return compareCommand(compareDirs, compareTols, compareMd, compareCsv, out, err);

@@ -331,14 +331,22 @@ const char* kScript = R"(
 
 }  // namespace
 
-std::string writeHtmlReport(const std::string& dir_s, const HtmlReportOptions& opts) {
+Config loadRunConfig(const std::string& dir_s) {
   const fs::path dir(dir_s);
   if (!fs::exists(dir / "config.yaml") || !fs::exists(dir / "runs.csv"))
     throw InputError(dir_s + ": not a run directory (no config.yaml and runs.csv)");
+  const std::string text = readFile((dir / "config.yaml").string());
   Diagnostics diags;
-  auto c = loadConfigText(readFile((dir / "config.yaml").string()), (dir / "config.yaml").string(), {}, diags);
+  auto c = loadConfigText(text, (dir / "config.yaml").string(), {}, diags);
   if (!c) throw InputError((dir / "config.yaml").string() + ": " + diags.str());
-  return writeHtmlReport(*c, dir_s, opts);
+  // The first line names the config file the run came from (tables quote it).
+  const std::string header = "# voxlab: effective config (after quick: and --set) of ";
+  if (text.rfind(header, 0) == 0) c->path = text.substr(header.size(), text.find('\n') - header.size());
+  return std::move(*c);
+}
+
+std::string writeHtmlReport(const std::string& dir_s, const HtmlReportOptions& opts) {
+  return writeHtmlReport(loadRunConfig(dir_s), dir_s, opts);
 }
 
 std::string writeHtmlReport(const Config& config, const std::string& dir_s, const HtmlReportOptions& opts) {

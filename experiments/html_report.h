@@ -6,9 +6,9 @@
 
 #include <string>
 
-namespace voxlab::driver {
+#include "config.h"
 
-struct Config;
+namespace voxlab::driver {
 
 struct HtmlReportOptions {
   /// Images beyond this many bytes of embedded data are linked relatively instead of inlined
@@ -20,6 +20,10 @@ struct HtmlReportOptions {
 /// tables, charts and images. Throws InputError when `dir` is not a run directory.
 /// @return the path written
 std::string writeHtmlReport(const std::string& dir, const HtmlReportOptions& opts = {});
+/// @brief The effective config a run directory recorded (its config.yaml), with the path of the
+/// config file it came from. Throws InputError when `dir` is not a run directory.
+Config loadRunConfig(const std::string& dir);
+
 /// Same, for a run whose config is already loaded (the end of `voxlab run` and `merge`).
 std::string writeHtmlReport(const Config& c, const std::string& dir, const HtmlReportOptions& opts = {});
 

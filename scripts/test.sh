@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine (as root): install the packages, build, run the quick
-# variants of the shipped configs, then the whole test suite (GoogleTest through ctest).
+# variants of the shipped configs, the thesis gate (quick thesis runs against results/quick/thesis/),
+# then the whole test suite (GoogleTest through ctest).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -16,4 +17,6 @@ if [ -d ../shared/data ]; then
 else
   echo "test.sh: ../shared/data not found: skipping the CThead quickstart run"
 fi
+# The thesis numbers: quick variants against the committed reference (fails on any drift).
+bash scripts/thesis-gate.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"

@@ -30,8 +30,12 @@ for n in "${names[@]}"; do
     continue
   fi
   rm -rf "${out:?}/$n"
+  extra=()
+  case "$n" in  # files a config writes beside its committed results go to the gate's folder instead
+    fig_5_7b) extra=(--set "vox.vdb=$out/$n/bunny_in_cthead.vdb") ;;
+  esac
   start=$(date +%s)
-  if ! build/bin/voxlab run --quick --no-progress "$c" --out "$out/$n" > "$out/$n.log" 2>&1; then
+  if ! build/bin/voxlab run --quick --no-progress "$c" --out "$out/$n" "${extra[@]}" > "$out/$n.log" 2>&1; then
     echo "thesis-gate: $n: the quick run failed:"; cat "$out/$n.log"; failed+=("$n"); continue
   fi
   secs=$(( $(date +%s) - start ))

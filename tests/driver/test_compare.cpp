@@ -112,7 +112,9 @@ TEST(Compare, ToleranceAcceptsSmallRelativeDifferencesOnly) {
   while (t.cell(row, "dataset") != "sphere" || t.cell(row, "mc.threshold") != "0") ++row;
   const double rms = std::stod(t.cell(row, "err.rms_voxels"));
   ASSERT_GT(rms, 0);
-  setCell(b, "sphere", "0", "err.rms_voxels", std::to_string(rms * (1 + 1e-7)));
+  char moved[64];
+  std::snprintf(moved, sizeof moved, "%.17g", rms * (1 + 1e-7));
+  setCell(b, "sphere", "0", "err.rms_voxels", moved);
   EXPECT_EQ(compareRuns(tinyRun().string(), b.string()).drifts, 1u);
   CompareOptions loose;
   loose.tolerances["err.rms_voxels"] = 1e-5;

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <regex>
 
 #include "config_test_util.h"
@@ -114,7 +115,8 @@ TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
   EXPECT_EQ(got, want);
 
   // The screenshot: one green status cell per sweep point (6), counted as separate bands of the
-  // ok colour down the status column.
+  // ok colour down each pixel column; the text "ok" splits a band where it is crossed, so the
+  // count most columns of the cell agree on is the one read.
   std::string out;
   const fs::path shot = reportRun() / "shot.png";
   ASSERT_EQ(chromium("--hide-scrollbars --window-size=1200,3000 --screenshot='" + shot.string() + "'", page, "", &out, &log), 0)
@@ -123,7 +125,7 @@ TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
   ASSERT_TRUE(img.read(0, 0, true, OIIO::TypeDesc::UINT8)) << img.geterror();
   const auto& sp = img.spec();
   EXPECT_EQ(sp.width, 1200);
-  int best = 0;
+  std::map<int, int> votes;
   for (int x = 0; x < sp.width; x += 2) {
     int bands = 0;
     bool in = false;
@@ -134,7 +136,10 @@ TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
       if (green && !in) ++bands;
       in = green;
     }
-    best = std::max(best, bands);
+    if (bands > 0) ++votes[bands];
   }
+  int best = 0;
+  for (const auto& [bands, n] : votes)
+    if (best == 0 || n > votes[best]) best = bands;
   EXPECT_EQ(best, 6) << "ok rows visible in " << shot;
 }

@@ -1,0 +1,159 @@
+experiment: thesis/table_2_4
+title: "Thesis Table 2.4: isosurface traversal methods"
+datasets:
+  ct12:
+    stage: source.raw
+    params:
+      path: ../shared/data/volumes/cthead/CThead.%d
+      dims: [256, 256, 113]
+      type: uint16
+      endian: big
+      header_bytes: 0
+      slice_first: 1
+      slice_step: 1
+      spacing: [1, 1, 2]
+      origin: [0, 0, 0]
+      non_finite: error
+      replacement: 0
+  ct8:
+    stage: source.quantise
+    params:
+      r: 0
+      s: 4080
+    inputs:
+      volume: ct12
+  mri8:
+    stage: source.nifti
+    params:
+      path: ../shared/data/volumes/mni152_t1.nii.gz
+      non_finite: error
+      replacement: 0
+  hydrogen_f:
+    stage: source.nrrd
+    params:
+      path: ../shared/data/volumes/hydrogen.nrrd
+      non_finite: error
+      replacement: 0
+  hydrogen8:
+    stage: source.quantise
+    params:
+      r: 0
+      s: 1
+    inputs:
+      volume: hydrogen_f
+  lobster8:
+    stage: source.nrrd
+    params:
+      path: ../shared/data/volumes/neghip.nrrd
+      non_finite: error
+      replacement: 0
+  cube_f:
+    stage: source.cube
+    params:
+      dims: [40, 40, 40]
+      spacing: [1, 1, 1]
+      origin: [0, 0, 0]
+      centre: [nan, nan, nan]
+      half_size: 12
+  cube8:
+    stage: source.quantise
+    params:
+      r: -40
+      s: 40
+    inputs:
+      volume: cube_f
+  sphere_f:
+    stage: source.sphere
+    params:
+      dims: [40, 40, 40]
+      spacing: [1, 1, 1]
+      origin: [0, 0, 0]
+      centre: [nan, nan, nan]
+      radius: 16
+  sphere8:
+    stage: source.quantise
+    params:
+      r: -40
+      s: 40
+    inputs:
+      volume: sphere_f
+steps:
+  - stage: iso.marching_cubes
+    label: mc
+    params:
+      threshold: 0
+      shell: true
+      normals: gradient
+      ambiguity: none
+      table: library
+  - stage: iso.octree
+    label: oct
+    params:
+      threshold: 0
+      shell: true
+      normals: gradient
+      ambiguity: none
+      table: library
+  - stage: iso.index
+    label: idx
+    params:
+      threshold: 0
+      shell: true
+      normals: gradient
+      ambiguity: none
+      table: library
+      buckets: 256
+  - stage: iso.chain_of_cubes
+    label: chain
+    params:
+      threshold: 0
+      shell: true
+      normals: gradient
+      ambiguity: none
+      table: library
+      seeds: ray
+      seed: []
+      report_missed: true
+  - stage: iso.fast
+    label: fast
+    params:
+      threshold: 0
+      shell: true
+      normals: gradient
+      ambiguity: none
+      table: library
+      chunk_slabs: 8
+  - stage: metric.mesh_topology
+    label: topo
+    params:
+      {}
+sweep:
+  zip:
+    - dataset: [ct12, ct8, mri8, hydrogen8, lobster8, cube8, sphere8]
+      mc.threshold: [400, 25, 90, 128, 132, 128, 128]
+      oct.threshold: [400, 25, 90, 128, 132, 128, 128]
+      idx.threshold: [400, 25, 90, 128, 132, 128, 128]
+      chain.threshold: [400, 25, 90, 128, 132, 128, 128]
+      fast.threshold: [400, 25, 90, 128, 132, 128, 128]
+repeats: 1
+warmups: 0
+outputs:
+  meshes: false
+  images: false
+  chart:
+    - name: chart
+      x: fast.extract_ms
+      y: topo.boundary_edges
+      series: dataset
+      logx: true
+      logy: false
+      lines: false
+      error_bars: minmax
+run:
+  git_revision: 2b89285047ad-dirty
+  compiler: gcc 12.2.0
+  cpu: AMD EPYC
+  threads: 2
+  config_file: configs/thesis/table_2_4.yaml
+  config_key: e1ee3c5b371cf97b
+  quick: true

@@ -1,0 +1,66 @@
+experiment: thesis/table_3_3
+title: "Thesis Table 3.3: hydrogen, sampling methods and adaptive termination"
+datasets:
+  hydrogen_f:
+    stage: source.nrrd
+    params:
+      path: ../shared/data/volumes/hydrogen.nrrd
+      non_finite: error
+      replacement: 0
+  hydrogen8:
+    stage: source.quantise
+    params:
+      r: 0
+      s: 1
+    inputs:
+      volume: hydrogen_f
+steps:
+  - stage: vr.levoy
+    label: vr
+    params:
+      view: [45, 45, 45]
+      width: 64
+      height: 64
+      projection: orthographic
+      fov: 30
+      zoom: 1
+      sampling: trilinear
+      step: 1
+      opacity_correction: false
+      epsilon: 0
+      transfer: hydrogen
+      ranges: []
+      tf_scale: 1
+      depth_cue: false
+      reference: true
+      reference_step: 0.1
+      order: front_to_back
+      classification: pre
+sweep:
+  grid:
+    dataset: [hydrogen8]
+    vr.view: [[45, 45, 45], [0, 90, 0], [45, 0, 45]]
+    vr.epsilon: [0, 0.1]
+    vr.sampling: [trilinear, jumps, bilinear]
+repeats: 1
+warmups: 0
+outputs:
+  meshes: false
+  images: true
+  chart:
+    - name: chart
+      x: vr.render_ms
+      y: vr.rmse
+      series: vr.sampling
+      logx: true
+      logy: false
+      lines: false
+      error_bars: minmax
+run:
+  git_revision: 2b89285047ad-dirty
+  compiler: gcc 12.2.0
+  cpu: AMD EPYC
+  threads: 2
+  config_file: configs/thesis/table_3_3.yaml
+  config_key: b36c4f68020539ae
+  quick: true
