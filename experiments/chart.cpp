@@ -83,6 +83,17 @@ std::string commonLabel(const Config& c, const std::vector<std::string>& cols, c
   return same_unit && !unit.empty() ? fallback + " (" + unit + ")" : fallback;
 }
 
+/// Legend name of y column k without a configured label: when every y column is the same
+/// measurement of a different step, the step ("mc (iso.marching_cubes)"), else the column.
+std::string seriesName(const Config& c, const std::vector<std::string>& ycols, size_t k) {
+  auto tail = [](const std::string& col) { return col.substr(col.find('.') + 1); };
+  for (const auto& y : ycols)
+    if (tail(y) != tail(ycols[k]) || y.find('.') == std::string::npos) return ycols[k];
+  const std::string label = ycols[k].substr(0, ycols[k].find('.'));
+  const StepConfig* s = c.step(label);
+  return s && s->stage != label ? label + " (" + s->stage + ")" : label;
+}
+
 }  // namespace
 
 const std::vector<std::string>& seriesColours() {
@@ -114,7 +125,7 @@ std::vector<ChartPoint> chartPoints(const Config& c, const ChartConfig& ch, cons
   std::vector<std::string> ycols = multi ? ch.ys : std::vector<std::string>{ch.y}, xcols, names;
   for (size_t k = 0; k < ycols.size(); ++k) {
     xcols.push_back(paired ? ch.xs[k] : ch.x);
-    names.push_back(multi ? (k < ch.labels.size() && !ch.labels[k].empty() ? ch.labels[k] : ycols[k]) : "");
+    names.push_back(multi ? (k < ch.labels.size() && !ch.labels[k].empty() ? ch.labels[k] : seriesName(c, ycols, k)) : "");
   }
   const auto group_keys = paretoKeys(c, ch);
   for (size_t i = 0; i < summary.rows.size(); ++i) {
@@ -189,7 +200,7 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   struct Panel {
     std::vector<std::pair<size_t, int>> series_blocks;  // series index, block
     int zeros = -1;
-    std::vector<int> fronts;
+    std::vector<std::pair<int, std::string>> fronts;  // block, colour
   };
   std::vector<Panel> panels(facets.size());
   auto line = [&](const ChartPoint& p) {
@@ -228,12 +239,23 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
     for (const auto& g : groups) {
       std::vector<ChartPoint> sub;
       for (const auto& p : pts)
-        if (p.facet == facets[f] && p.group == g && !p.x_zero && !p.y_zero) sub.push_back(p);
-      if (sub.empty()) continue;
+        if (p.facet == facets[f] && p.group == g) sub.push_back(p);  // zeros at their floor: still the best
+      if (sub.size() < 2) continue;  // a lone point is no front
       dat << "# facet " << facets[f] << " pareto front of " << g << "\n";
-      for (size_t i : paretoFront(sub)) line(sub[i]);
+      std::string colour = "#444444";  // a front within one series takes its colour
+      const auto front = paretoFront(sub);
+      if (front.size() < 2) continue;  // one point dominating its group: nothing to draw
+      bool one_series = true;
+      for (size_t i : front) {
+        line(sub[i]);
+        one_series &= sub[i].series == sub[front[0]].series;
+      }
+      if (one_series) {
+        const size_t s = size_t(std::find(series.begin(), series.end(), sub[front[0]].series) - series.begin());
+        colour = seriesColours()[s % seriesColours().size()];
+      }
       dat << "\n\n";
-      panels[f].fronts.push_back(block++);
+      panels[f].fronts.push_back({block++, colour});
     }
   }
   const std::string base = ch.name.empty() ? "chart" : ch.name;
@@ -246,8 +268,13 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   std::string xlabel = commonLabel(c, xcols, paired ? "time" : "x") + (ch.logx ? ", log scale" : "");
   std::string ylabel = commonLabel(c, multi ? ch.ys : std::vector<std::string>{ch.y}, paired ? "error" : "value") +
                        (ch.logy ? ", log scale" : "");
-  std::string title = (ch.title.empty() ? c.experiment : ch.title) + (pareto ? " — speed vs accuracy" : "");
-  title = join(wrapText(title, size_t(W / 11)), "\\n");
+  std::string title = ch.title.empty() ? c.experiment + (pareto ? " — speed vs accuracy" : "") : ch.title;
+  // centred over the plot area, which the key beside it narrows to about two thirds of the figure
+  {  // gnuplot joins quoted pieces with '.'; "\n" inside double quotes is its newline
+    std::vector<std::string> lines;
+    for (const auto& l : wrapText(title, size_t(W / 15))) lines.push_back(quote(l));
+    title = join(lines, ".\"\\n\".");
+  }
   std::ostringstream gp;
   gp << "# " << (pareto ? "speed vs accuracy: " : "") << ch.x << " against " << (multi ? "several columns" : ch.y)
      << (multi ? "" : " per " + ch.series) << (ch.facet.empty() ? "" : ", one panel per " + ch.facet) << "\n";
@@ -263,7 +290,9 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   std::vector<std::string> notes;
   if (x_zeros) notes.push_back(std::to_string(x_zeros) + " point(s) with x <= 0 drawn at the left edge (log axis), ringed");
   if (y_zeros) notes.push_back(std::to_string(y_zeros) + " point(s) with y <= 0 drawn at the bottom (log axis), ringed");
-  if (pareto && !pts.empty()) notes.push_back("Pareto fronts per " + join(paretoKeys(c, ch), ", "));
+  bool any_front = false;
+  for (const auto& pn : panels) any_front |= !pn.fronts.empty();
+  if (any_front) notes.push_back("Pareto fronts per " + join(paretoKeys(c, ch), ", "));
   if (xerr || yerr) notes.push_back(std::string("bars: ") + (ch.error_bars == "mad" ? "median ± MAD" : "min–max") + " over the repeats");
   if (!notes.empty()) gp << "set bmargin 6\nset label 99 " << quote(join(notes, "; ")) << " at screen 0.01,0.02 font ',9' noenhanced\n";
 
@@ -283,19 +312,19 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
     if (pn.zeros >= 0)
       parts.push_back(file + " index " + std::to_string(pn.zeros) +
                       " using 1:2 with points pt 6 ps 2.6 lc rgb '#555555' title 'value <= 0 (log axis)'");
-    for (size_t k = 0; k < pn.fronts.size(); ++k)
-      parts.push_back(file + " index " + std::to_string(pn.fronts[k]) + " using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 " +
-                      (k == 0 ? "title 'Pareto front'" : "notitle"));
+    for (const auto& [b, colour] : pn.fronts)
+      parts.push_back(file + " index " + std::to_string(b) + " using 1:2 with steps lw 1.5 lc rgb '" + colour + "' dt 2 notitle");
+    if (!pn.fronts.empty()) parts.push_back("NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'");
     return parts.empty() ? std::string("plot [1:10][0:1] NaN notitle") : "plot " + join(parts, ", \\\n  ");
   };
   std::ostringstream body;
   if (pts.empty()) {
-    body << "set title " << quote(title) << " noenhanced\nset label 1 'no points with both values' at graph 0.3,0.5\n"
+    body << "set title " << title << " noenhanced\nset label 1 'no points with both values' at graph 0.3,0.5\n"
          << "plot [1:10][0:1] NaN notitle\n";
   } else if (facets.size() == 1) {
-    body << "set title " << quote(title) << " noenhanced font ',13'\n" << plotPanel(panels[0]) << "\n";
+    body << "set title " << title << " noenhanced font ',13'\n" << plotPanel(panels[0]) << "\n";
   } else {
-    body << "set multiplot layout " << nrows << "," << ncols << " title " << quote(title) << " noenhanced font ',13'\n";
+    body << "set multiplot layout " << nrows << "," << ncols << " title " << title << " noenhanced font ',13'\n";
     for (size_t f = 0; f < facets.size(); ++f)
       body << "set title " << quote(ch.facet + " = " + facets[f]) << " noenhanced\n" << plotPanel(panels[f]) << "\n";
     body << "unset multiplot\n";

@@ -131,9 +131,9 @@ std::string columnLabel(const Config& c, const std::string& col) {
     const size_t p = text.find(stop);
     if (p != std::string::npos && p > 0) text = text.substr(0, p);
   }
-  if (text.size() > 44) {
-    size_t cut = text.rfind(' ', 43);
-    text = text.substr(0, cut == std::string::npos ? 43 : cut) + "…";
+  if (text.size() > 60) {
+    size_t cut = text.rfind(' ', 59);
+    text = text.substr(0, cut == std::string::npos ? 59 : cut) + "…";
   }
   const std::string unit = columnUnit(run);
   if (!unit.empty() && text.find(unit) == std::string::npos) text += " (" + unit + ")";

@@ -38,7 +38,7 @@ warmups: 1
 
 outputs:
   images: true
-  chart: {x: mc.extract_ms, y: err.rms_world, series: dataset, logy: true}
+  chart: {x: mc.extract_ms, y: err.rms_world, series: dataset, logy: true, pareto_by: dataset}   # one front per shape, across resolutions
 
 quick:
   repeats: 1

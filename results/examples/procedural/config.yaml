@@ -28,7 +28,7 @@ repeats: 3
 warmups: 1
 outputs:
   images: true
-  chart: {x: mc.extract_ms, y: err.rms_world, series: dataset, logy: true}
+  chart: {x: mc.extract_ms, y: err.rms_world, series: dataset, logy: true, pareto_by: dataset}
 quick:
   repeats: 1
   warmups: 0

@@ -51,6 +51,8 @@ steps:
       threshold: 0
       shell: true
       normals: gradient
+      ambiguity: none
+      table: library
   - stage: metric.mesh_topology
     label: topo
     params:
@@ -81,16 +83,21 @@ outputs:
   meshes: false
   images: true
   chart:
-    x: mc.extract_ms
-    y: err.rms_world
-    series: dataset
-    logx: true
-    logy: true
+    - name: chart
+      x: mc.extract_ms
+      y: err.rms_world
+      series: dataset
+      logx: true
+      logy: true
+      lines: false
+      pareto_by:
+        - dataset
+      error_bars: minmax
 run:
-  git_revision: 70ff9cf15a26-dirty
+  git_revision: bbfb3c959a3f-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/examples/procedural.yaml
-  config_key: f733d76a4caf9d4a
+  config_key: ae314b1f7b4ecba5
   quick: false

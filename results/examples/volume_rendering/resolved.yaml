@@ -139,11 +139,12 @@ outputs:
       logx: true
       logy: false
       lines: false
+      error_bars: minmax
 run:
-  git_revision: 51090433add3-dirty
+  git_revision: bbfb3c959a3f-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/examples/volume_rendering.yaml
-  config_key: d29f50895d7271da
+  config_key: e49b58f34a310805
   quick: false

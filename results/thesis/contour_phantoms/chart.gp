@@ -1,14 +1,46 @@
 # speed vs accuracy: field_lin.volume_ms against several columns
-set title "Volume construction time against mean surface distance, every phantom — speed vs accuracy" noenhanced
-set xlabel "time, ms (per series) (log)" noenhanced
-set ylabel "error (log)" noenhanced
+set xlabel "volume construction (ms), log scale" noenhanced
+set ylabel "mean symmetric surface distance, log scale" noenhanced
 set logscale x
 set logscale y
-set grid
-set key outside right top noenhanced
-set terminal pngcairo size 1000,640 noenhanced
+set format x "%g"
+set format y "%g"
+set grid lc rgb '#dddddd'
+set border lc rgb '#555555'
+set key outside right top noenhanced box lc rgb '#cccccc'
+set errorbars small
+set pointsize 1.3
+set bmargin 6
+set label 99 "Pareto fronts per dataset; bars: min–max over the repeats" at screen 0.01,0.02 font ',9' noenhanced
+set terminal pngcairo size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart.png'
-plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "thesis (distance, linear)", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "decision function (eq. 6.2)", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "monotone cubic, 4 planes per gap", "chart.dat" index 3 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
-set terminal svg size 1000,640 noenhanced
+set title "Volume construction time against mean surface distance, every"."\n"."phantom" noenhanced font ',13'
+plot "chart.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' pt 7 title "thesis (distance, linear)", \
+  "chart.dat" index 1 using 1:2:3:4 with xerrorbars lc rgb '#CC6677' pt 5 title "decision function (eq. 6.2)", \
+  "chart.dat" index 2 using 1:2:3:4 with xerrorbars lc rgb '#117733' pt 9 title "monotone cubic, 4 planes per gap", \
+  "chart.dat" index 3 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 4 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 5 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 6 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 7 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 8 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 9 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 10 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 11 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'
+set terminal svg size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart.svg'
-plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "thesis (distance, linear)", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "decision function (eq. 6.2)", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "monotone cubic, 4 planes per gap", "chart.dat" index 3 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
+set title "Volume construction time against mean surface distance, every"."\n"."phantom" noenhanced font ',13'
+plot "chart.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' pt 7 title "thesis (distance, linear)", \
+  "chart.dat" index 1 using 1:2:3:4 with xerrorbars lc rgb '#CC6677' pt 5 title "decision function (eq. 6.2)", \
+  "chart.dat" index 2 using 1:2:3:4 with xerrorbars lc rgb '#117733' pt 9 title "monotone cubic, 4 planes per gap", \
+  "chart.dat" index 3 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 4 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 5 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 6 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 7 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 8 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 9 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 10 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  "chart.dat" index 11 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
+  NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'

@@ -1,14 +1,32 @@
 # speed vs accuracy: vox.time_ms against err.max_abs_error_voxels per dataset
-set title "Voxelisation at 60^3: time against the largest band distance error (voxels) — speed vs accuracy" noenhanced
-set xlabel "vox.time_median_ms (log)" noenhanced
-set ylabel "err.max_abs_error_voxels (log)" noenhanced
+set xlabel "vox: stage time (ms), log scale" noenhanced
+set ylabel "err: largest |distance − exact| over the checked voxels, log scale" noenhanced
 set logscale x
 set logscale y
-set grid
-set key outside right top noenhanced
-set terminal pngcairo size 1000,640 noenhanced
+set format x "%g"
+set format y "%g"
+set grid lc rgb '#dddddd'
+set border lc rgb '#555555'
+set key outside right top noenhanced box lc rgb '#cccccc' title "dataset"
+set errorbars small
+set pointsize 1.3
+set bmargin 6
+set label 99 "bars: min–max over the repeats" at screen 0.01,0.02 font ',9' noenhanced
+set terminal pngcairo size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart.png'
-plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "dataset=octahedron", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "dataset=dodecahedron", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "dataset=soccerball", "chart.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "dataset=teapot", "chart.dat" index 4 using 1:2 with points pt 7 ps 1.2 title "dataset=bunny_lowres", "chart.dat" index 5 using 1:2 with points pt 7 ps 1.2 title "dataset=cow", "chart.dat" index 6 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
-set terminal svg size 1000,640 noenhanced
+set title "Voxelisation at 60^3: time against the largest band distance error"."\n"."(voxels)" noenhanced font ',13'
+plot "chart.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' pt 7 title "octahedron", \
+  "chart.dat" index 1 using 1:2:3:4 with xerrorbars lc rgb '#CC6677' pt 5 title "dodecahedron", \
+  "chart.dat" index 2 using 1:2:3:4 with xerrorbars lc rgb '#117733' pt 9 title "soccerball", \
+  "chart.dat" index 3 using 1:2:3:4 with xerrorbars lc rgb '#DDCC77' pt 11 title "teapot", \
+  "chart.dat" index 4 using 1:2:3:4 with xerrorbars lc rgb '#88CCEE' pt 13 title "bunny_lowres", \
+  "chart.dat" index 5 using 1:2:3:4 with xerrorbars lc rgb '#882255' pt 15 title "cow"
+set terminal svg size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart.svg'
-plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "dataset=octahedron", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "dataset=dodecahedron", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "dataset=soccerball", "chart.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "dataset=teapot", "chart.dat" index 4 using 1:2 with points pt 7 ps 1.2 title "dataset=bunny_lowres", "chart.dat" index 5 using 1:2 with points pt 7 ps 1.2 title "dataset=cow", "chart.dat" index 6 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
+set title "Voxelisation at 60^3: time against the largest band distance error"."\n"."(voxels)" noenhanced font ',13'
+plot "chart.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' pt 7 title "octahedron", \
+  "chart.dat" index 1 using 1:2:3:4 with xerrorbars lc rgb '#CC6677' pt 5 title "dodecahedron", \
+  "chart.dat" index 2 using 1:2:3:4 with xerrorbars lc rgb '#117733' pt 9 title "soccerball", \
+  "chart.dat" index 3 using 1:2:3:4 with xerrorbars lc rgb '#DDCC77' pt 11 title "teapot", \
+  "chart.dat" index 4 using 1:2:3:4 with xerrorbars lc rgb '#88CCEE' pt 13 title "bunny_lowres", \
+  "chart.dat" index 5 using 1:2:3:4 with xerrorbars lc rgb '#882255' pt 15 title "cow"

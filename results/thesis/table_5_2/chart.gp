@@ -1,14 +1,32 @@
 # speed vs accuracy: naive.time_ms against several columns
-set title "bunny_lowres at 60^3: time against the largest band distance error (voxels) — speed vs accuracy" noenhanced
-set xlabel "time, ms (per series) (log)" noenhanced
-set ylabel "error (log)" noenhanced
+set xlabel "stage time (ms), log scale" noenhanced
+set ylabel "largest |distance − exact| over the checked voxels, log scale" noenhanced
 set logscale x
 set logscale y
-set grid
-set key outside right top noenhanced
-set terminal pngcairo size 1000,640 noenhanced
+set format x "%g"
+set format y "%g"
+set grid lc rgb '#dddddd'
+set border lc rgb '#555555'
+set key outside right top noenhanced box lc rgb '#cccccc'
+set errorbars small
+set pointsize 1.3
+set terminal pngcairo size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart.png'
-plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "naive", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "5.5.1 + 2D", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "all three (2D)", "chart.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "5.5.1 + 3D", "chart.dat" index 4 using 1:2 with points pt 7 ps 1.2 title "all three (3D)", "chart.dat" index 5 using 1:2 with points pt 7 ps 1.2 title "all three (exact)", "chart.dat" index 6 using 1:2 with points pt 7 ps 1.2 title "exact + bins", "chart.dat" index 7 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
-set terminal svg size 1000,640 noenhanced
+set title "bunny_lowres at 60^3: time against the largest band distance error"."\n"."(voxels)" noenhanced font ',13'
+plot "chart.dat" index 0 using 1:2 with points lc rgb '#332288' pt 7 title "naive", \
+  "chart.dat" index 1 using 1:2 with points lc rgb '#CC6677' pt 5 title "5.5.1 + 2D", \
+  "chart.dat" index 2 using 1:2 with points lc rgb '#117733' pt 9 title "all three (2D)", \
+  "chart.dat" index 3 using 1:2 with points lc rgb '#DDCC77' pt 11 title "5.5.1 + 3D", \
+  "chart.dat" index 4 using 1:2 with points lc rgb '#88CCEE' pt 13 title "all three (3D)", \
+  "chart.dat" index 5 using 1:2 with points lc rgb '#882255' pt 15 title "all three (exact)", \
+  "chart.dat" index 6 using 1:2 with points lc rgb '#44AA99' pt 4 title "exact + bins"
+set terminal svg size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart.svg'
-plot "chart.dat" index 0 using 1:2 with points pt 7 ps 1.2 title "naive", "chart.dat" index 1 using 1:2 with points pt 7 ps 1.2 title "5.5.1 + 2D", "chart.dat" index 2 using 1:2 with points pt 7 ps 1.2 title "all three (2D)", "chart.dat" index 3 using 1:2 with points pt 7 ps 1.2 title "5.5.1 + 3D", "chart.dat" index 4 using 1:2 with points pt 7 ps 1.2 title "all three (3D)", "chart.dat" index 5 using 1:2 with points pt 7 ps 1.2 title "all three (exact)", "chart.dat" index 6 using 1:2 with points pt 7 ps 1.2 title "exact + bins", "chart.dat" index 7 using 1:2 with steps lw 2 lc rgb 'black' dt 2 title 'Pareto front'
+set title "bunny_lowres at 60^3: time against the largest band distance error"."\n"."(voxels)" noenhanced font ',13'
+plot "chart.dat" index 0 using 1:2 with points lc rgb '#332288' pt 7 title "naive", \
+  "chart.dat" index 1 using 1:2 with points lc rgb '#CC6677' pt 5 title "5.5.1 + 2D", \
+  "chart.dat" index 2 using 1:2 with points lc rgb '#117733' pt 9 title "all three (2D)", \
+  "chart.dat" index 3 using 1:2 with points lc rgb '#DDCC77' pt 11 title "5.5.1 + 3D", \
+  "chart.dat" index 4 using 1:2 with points lc rgb '#88CCEE' pt 13 title "all three (3D)", \
+  "chart.dat" index 5 using 1:2 with points lc rgb '#882255' pt 15 title "all three (exact)", \
+  "chart.dat" index 6 using 1:2 with points lc rgb '#44AA99' pt 4 title "exact + bins"
