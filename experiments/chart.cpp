@@ -241,10 +241,10 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
       for (const auto& p : pts)
         if (p.facet == facets[f] && p.group == g) sub.push_back(p);  // zeros at their floor: still the best
       if (sub.size() < 2) continue;  // a lone point is no front
-      dat << "# facet " << facets[f] << " pareto front of " << g << "\n";
-      std::string colour = "#444444";  // a front within one series takes its colour
       const auto front = paretoFront(sub);
       if (front.size() < 2) continue;  // one point dominating its group: nothing to draw
+      dat << "# facet " << facets[f] << " pareto front of " << g << "\n";
+      std::string colour = "#444444";  // a front within one series takes its colour
       bool one_series = true;
       for (size_t i : front) {
         line(sub[i]);

@@ -88,10 +88,22 @@ TEST(Chart, ParetoFrontNeverJoinsDatasetsOrSizes) {
       EXPECT_EQ(s.cell(i, "dataset") + ", " + s.cell(i, "dataset.dims"), group) << head;
     }
   }
-  EXPECT_EQ(fronts, 4u);  // 2 datasets x 2 sizes
+  // One front per (dataset, size) group whose front has two or more points.
+  auto expected = [&](bool with_size) {
+    std::map<std::string, std::vector<ChartPoint>> groups;
+    for (size_t i = 0; i < s.rows.size(); ++i)
+      groups[s.cell(i, "dataset") + (with_size ? s.cell(i, "dataset.dims") : "")].push_back(
+          {std::stod(s.cell(i, "mc.extract_median_ms")), std::stod(s.cell(i, "err.rms_voxels")), "", ""});
+    size_t n = 0;
+    for (const auto& [g, pts] : groups) n += paretoFront(pts).size() >= 2;
+    return n;
+  };
+  EXPECT_GE(fronts, 1u);
+  EXPECT_EQ(fronts, expected(true));
   size_t by_dataset = 0;
   for (const auto& [head, rows] : blocks(chartRun() / "bydataset.dat")) by_dataset += head.find("pareto front of ") != std::string::npos;
-  EXPECT_EQ(by_dataset, 2u);  // pareto_by: dataset
+  EXPECT_EQ(by_dataset, expected(false));  // pareto_by: dataset
+  EXPECT_GE(by_dataset, 1u);
 }
 
 TEST(Chart, LabelsCarryUnitsAndFacetsMakePanels) {
