@@ -145,7 +145,7 @@ std::string markdownTable(const std::string& md, const std::string& id) {
       o << "<tr>";
       for (size_t i = 0; i < cells.size(); ++i) {
         double v;
-        std::string raw = cells[i];
+        std::string raw = cells[i].substr(0, cells[i].find(" ± "));  // a timing sorts by its median
         raw.erase(std::remove(raw.begin(), raw.end(), ','), raw.end());
         o << (i > 0 && number(raw, v) ? td(esc(cells[i]), raw, "num") : td(inlineMd(cells[i]), cells[i]));
       }
