@@ -264,16 +264,18 @@ std::string imageGrids(const Run& r, size_t& budget) {
 std::string runFacts(const Run& r) {
   const YAML::Node run = r.resolved["run"];
   auto get = [&](const char* k) { return run && run[k] ? run[k].as<std::string>() : std::string("unknown"); };
-  std::string date = "unknown";
+  // The run's own date when resolved.yaml records one, else runs.csv's file time (which a git
+  // checkout resets: said so).
+  std::string date = run && run["date"] ? run["date"].as<std::string>() : "unknown";
   std::error_code ec;
   const auto mtime = fs::last_write_time(r.dir / "runs.csv", ec);
-  if (!ec) {
+  if (date == "unknown" && !ec) {
     const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(
         mtime - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
     const std::time_t tt = std::chrono::system_clock::to_time_t(sys);
     char b[64];
     std::strftime(b, sizeof b, "%Y-%m-%d %H:%M UTC", std::gmtime(&tt));
-    date = b;
+    date = std::string(b) + " (runs.csv file time)";
   }
   std::string overrides;
   if (run && run["overrides"])

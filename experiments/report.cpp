@@ -71,10 +71,23 @@ std::string readableNumber(double v) {
   if (!std::isfinite(v)) return "–";
   char b[64];
   const double a = std::fabs(v);
-  if (a >= 1e15 || (a != 0 && a < 1e-4)) std::snprintf(b, sizeof b, "%.3e", v);
-  else if (a >= 1e4 || v == std::floor(v)) std::snprintf(b, sizeof b, "%.0f", v);
-  else std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
+  if (a >= 1e15 || (a != 0 && a < 1e-9)) {
+    std::snprintf(b, sizeof b, "%.3e", v);
+    return b;
+  }
+  if (a >= 1e4 || v == std::floor(v)) {
+    std::snprintf(b, sizeof b, "%.0f", v);
+    return b;
+  }
+  // fixed notation with 4 significant figures, trailing zeros dropped: 0.06782, 0.000069
+  const int decimals = std::max(0, 3 - int(std::floor(std::log10(a))));
+  std::snprintf(b, sizeof b, "%.*f", decimals, v);
+  std::string s = b;
+  if (s.find('.') != std::string::npos) {
+    s.erase(s.find_last_not_of('0') + 1);
+    if (s.back() == '.') s.pop_back();
+  }
+  return s;
 }
 
 double median(std::vector<double> v) {

@@ -24,7 +24,8 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
 double median(std::vector<double> v);
 
 /// @brief The one number format of tables and reports: integers (and anything from 10^4 up)
-/// as integers, others to 4 significant figures, exponent form only below 10^-4 or from 10^15.
+/// as integers, others in fixed notation to 4 significant figures (0.06782, 0.00027), exponent
+/// form only below 10^-9 or from 10^15.
 std::string readableNumber(double v);
 
 /// Text split into lines of at most `width` characters (UTF-8 code points) at spaces.

@@ -7,6 +7,7 @@
 
 #include "config_test_util.h"
 #include "csv.h"
+#include "report.h"
 
 using namespace voxlab::driver;
 namespace fs = std::filesystem;
@@ -44,4 +45,12 @@ tables:
   EXPECT_NE(md.find("| triangles | 1 | " + tri + " |"), std::string::npos) << md;
   const std::string mx = readFile((d / "out/matrix.md").string());
   EXPECT_TRUE(std::regex_search(mx, std::regex("\\| mc \\| [0-9.]+ ± [0-9.e-]+ \\| " + tri + " \\|"))) << mx;
+}
+
+TEST(Tables, OneNumberFormat) {
+  const std::vector<std::pair<double, std::string>> cases = {
+      {0.06782, "0.06782"}, {2.7e-4, "0.00027"}, {6.9e-5, "0.000069"}, {0.817, "0.817"}, {28.6, "28.6"},
+      {1.5, "1.5"},         {100, "100"},        {12345.6, "12346"},   {-0.5, "-0.5"},  {1e-12, "1.000e-12"}};
+  for (const auto& [v, want] : cases) EXPECT_EQ(readableNumber(v), want) << v;
+  EXPECT_EQ(readableNumber(std::nan("")), "–");
 }
