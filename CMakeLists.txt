@@ -100,10 +100,37 @@ target_link_libraries(voxlab_stages PUBLIC voxlab_engine)
 # --- driver ---------------------------------------------------------------------------------
 file(GLOB VOXLAB_DRIVER_SOURCES CONFIGURE_DEPENDS experiments/*.cpp)
 list(FILTER VOXLAB_DRIVER_SOURCES EXCLUDE REGEX "experiments/main.cpp")
+# MPI (OpenMPI from Debian: libopenmpi-dev, openmpi-bin) spreads one sweep over the ranks of an
+# mpirun job; without it every run is a single process (experiments/mpi/mpi_none.cpp).
+# AUTO (the default) follows what is installed at each configure, so installing MPI later and
+# re-running cmake turns it on.
+set(VOXLAB_WITH_MPI AUTO CACHE STRING "Run sweeps over MPI ranks (mpirun -n N voxlab run ...): AUTO, ON or OFF")
+find_package(MPI COMPONENTS CXX QUIET)
+if(VOXLAB_WITH_MPI STREQUAL "AUTO")
+  set(_voxlab_mpi ${MPI_CXX_FOUND})
+elseif(VOXLAB_WITH_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "VOXLAB_WITH_MPI=ON but MPI was not found: install libopenmpi-dev (scripts/install-deps.sh)")
+  endif()
+  set(_voxlab_mpi ON)
+else()
+  set(_voxlab_mpi OFF)
+endif()
+if(_voxlab_mpi)
+  list(APPEND VOXLAB_DRIVER_SOURCES experiments/mpi/mpi_run.cpp)
+else()
+  list(APPEND VOXLAB_DRIVER_SOURCES experiments/mpi/mpi_none.cpp)
+endif()
 add_library(voxlab_driver STATIC ${VOXLAB_DRIVER_SOURCES})
 target_include_directories(voxlab_driver PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
 target_compile_options(voxlab_driver PRIVATE ${VOXLAB_WARNINGS})
 target_link_libraries(voxlab_driver PUBLIC voxlab_engine)
+if(_voxlab_mpi)
+  # Only mpi_run.cpp includes mpi.h; its C API is all it uses (no deprecated C++ bindings).
+  target_link_libraries(voxlab_driver PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(voxlab_driver PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  message(STATUS "voxlab: MPI ${MPI_CXX_VERSION} (mpirun -n N voxlab run ...)")
+endif()
 # Only the driver and tests know the source path (engine objects stay path-independent).
 target_compile_definitions(voxlab_driver PRIVATE VOXLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -130,6 +157,12 @@ if(VOXLAB_BUILD_TESTS)
     VOXLAB_BIN="$<TARGET_FILE:voxlab>")
   add_dependencies(voxlab_tests voxlab)
   gtest_discover_tests(voxlab_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
+  # A real single-node Slurm started by the script runs a sweep as a job array and merges it
+  # (skipped when slurm-wlm or munge is not installed).
+  add_test(NAME slurm.ArraySweepMergesToTheSingleRun
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/array_sweep.sh $<TARGET_FILE:voxlab>
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(slurm.ArraySweepMergesToTheSingleRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL ON)
 endif()
 
 # --- benchmarks -----------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -11,7 +12,9 @@
 #include "config.h"
 #include "core/error.h"
 #include "csv.h"
+#include "mpi/mpi_run.h"
 #include "runner.h"
+#include "schedule.h"
 #include "sweep.h"
 
 namespace voxlab::driver {
@@ -114,7 +117,9 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_option("--out", outDir, "output directory (default results/<experiment>)");
   run->add_flag("--resume", resume, "skip sweep points already recorded as ok in runs.csv");
-  run->add_option("--shard", shard, "K/N: run only sweep points with index % N == K");
+  run->add_option("--shard", shard,
+                  "K/N: run only shard K of N (contiguous build groups balanced by estimated cost); "
+                  "auto: the shard of this Slurm array task");
   run->add_flag("--no-progress", noProgress, "no progress line on stderr");
 
   auto* check = app.add_subcommand("check", "validate configs without running anything");
@@ -129,6 +134,8 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   auto* merge = app.add_subcommand("merge", "join the outputs of sharded runs into one run");
   merge->add_option("shards", shards, "shard output directories")->required();
   merge->add_option("--out", outDir, "merged output directory")->required();
+  bool partial = false;
+  merge->add_flag("--partial", partial, "merge an incomplete shard set (missing or unfinished shards)");
 
   try {
     app.parse(argc, argv);
@@ -145,18 +152,28 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       out << describeStage(stageName);
       return 0;
     }
+    if ((*run || *merge) && app.get_subcommand(*run ? "run" : "merge")->count("--out") && outDir.empty()) {
+      err << "voxlab: error: --out is empty: name the output directory\n";
+      return 2;
+    }
     if (*merge) {
-      auto r = mergeRuns(shards, outDir);
+      auto r = mergeRuns(shards, outDir, partial);
       out << "merged " << shards.size() << " shards: " << r.rows << " rows -> " << r.out_dir << "\n";
       return r.failed ? 1 : 0;
     }
     int shardK = 0, shardN = 1;
-    if (!shard.empty()) {
-      if (std::sscanf(shard.c_str(), "%d/%d", &shardK, &shardN) != 2 || shardN < 1 || shardK < 0 || shardK >= shardN) {
-        err << "voxlab: error: --shard expects K/N with 0 <= K < N, got '" << shard << "'\n";
+    if (shard == "auto") {
+      std::string why;
+      if (!slurmShard(shardK, shardN, why)) {
+        err << "voxlab: error: " << why << "\n";
         return 2;
       }
+    } else if (!shard.empty() && !parseShard(shard, shardK, shardN)) {
+      err << "voxlab: error: --shard expects K/N with 0 <= K < N, or auto, got '" << shard << "'\n";
+      return 2;
     }
+    // Under MPI every rank loads the configs alike; rank 0 alone speaks for the job.
+    const bool speaker = mpi::rank() == 0;
     // Validate every config before running any of them.
     std::vector<Config> loaded;
     bool bad = false;
@@ -164,9 +181,9 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       Diagnostics diags;
       LoadOptions lo{quick, sets};
       auto c = loadConfig(path, lo, diags);
-      diags.print(err);
+      if (speaker) diags.print(err);
       if (!c) {
-        err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
+        if (speaker) err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
         bad = true;
         continue;
       }
@@ -193,8 +210,10 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       o.sets = sets;
       o.quick = quick;
       auto r = runExperiment(c, o);
+      if (!speaker) continue;
       out << c.experiment << ": " << r.points << " points, " << r.rows << " rows";
       if (r.skipped) out << " (" << r.skipped << " already done)";
+      if (r.builds) out << ", " << r.builds << " build" << (r.builds == 1 ? "" : "s");
       if (r.failed) out << ", " << r.failed << " FAILED";
       out << " -> " << r.out_dir << "/ (runs.csv, summary.csv";
       for (const auto& ch : c.charts) out << ", " << ch.name << ".png";
@@ -216,6 +235,12 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       }
     }
     return status;
+  } catch (const IoError& e) {
+    err << "voxlab: error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    err << "voxlab: error: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     err << "voxlab: error: " << e.what() << "\n";
     return 2;

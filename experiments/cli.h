@@ -6,7 +6,9 @@
 
 namespace voxlab::driver {
 
-/// Exit codes: 0 every point ok; 1 some point failed or was interrupted; 2 config or usage error.
+/// Exit codes: 0 every point ok; 1 some point failed; 2 config or usage error (also: the run
+/// folder is held by another run, or an incomplete shard set to merge); 3 results could not be
+/// written (disk full, read-only); 130 interrupted (SIGINT: completed rows kept, --resume goes on).
 int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err);
 
 /// `voxlab stages`: every registered stage by family, generated from the schemas.

@@ -36,11 +36,17 @@ std::vector<std::string> runColumns(const Config& c) {
   for (const auto& s : c.steps)
     if (s.info) addStep(out, s.label, *s.info);
   out.push_back("total_ms");
+  for (const auto& p : runProvenanceColumns()) out.push_back(p);
   return out;
 }
 
 bool isTimingColumn(const std::string& col) {
   return col.size() > 3 && col.compare(col.size() - 3, 3, "_ms") == 0;
+}
+
+bool isVolatileColumn(const std::string& col) {
+  const auto& p = runProvenanceColumns();
+  return isTimingColumn(col) || std::find(p.begin(), p.end(), col) != p.end();
 }
 
 std::string timingStatColumn(const std::string& col, const std::string& stat) {
@@ -52,6 +58,7 @@ std::vector<std::string> summaryColumns(const Config& c) {
   for (const auto& a : axisColumns(c)) out.push_back(a);
   const auto runs = runColumns(c);
   for (size_t i = runKeyColumns().size() + axisColumns(c).size(); i < runs.size(); ++i) {
+    if (isVolatileColumn(runs[i]) && !isTimingColumn(runs[i])) continue;
     if (isTimingColumn(runs[i])) {
       for (const char* s : {"median", "min", "max", "mad"}) out.push_back(timingStatColumn(runs[i], s));
     } else {

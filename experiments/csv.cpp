@@ -103,19 +103,26 @@ std::string readFile(const std::string& path) {
 CsvTable readCsv(const std::string& path) { return parseCsv(readFile(path)); }
 
 void writeFileAtomic(const std::string& path, const std::string& content) {
-  std::filesystem::path p(path);
-  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  namespace fs = std::filesystem;
+  fs::path p(path);
+  std::error_code ec;
+  if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
+  if (ec) throw IoError(p.parent_path().string() + ": cannot create directory: " + ec.message());
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  bool written = false;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(tmp + ": cannot write file");
-    out << content;
-    out.flush();
-    if (!out) throw InputError(tmp + ": write failed (disk full?)");
+    if (out) {
+      out << content;
+      out.flush();
+      written = bool(out);
+    }
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw InputError(path + ": cannot replace file: " + ec.message());
+  if (written) fs::rename(tmp, path, ec);
+  if (!written || ec) {
+    fs::remove(tmp, ec);
+    throw IoError(path + (written ? ": cannot replace file" : ": cannot write file (disk full or read-only?)"));
+  }
 }
 
 }  // namespace voxlab::driver

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <ctime>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -22,6 +24,8 @@
 #include "core/mesh.h"
 #include "csv.h"
 #include "report.h"
+#include "mpi/mpi_run.h"
+#include "runner_internal.h"
 #include "sweep.h"
 
 namespace fs = std::filesystem;
@@ -29,15 +33,6 @@ namespace fs = std::filesystem;
 namespace voxlab::driver {
 
 namespace {
-
-std::atomic<int> g_interrupts{0};
-extern "C" void onSigint(int) {
-  // First SIGINT: finish the current point, write everything, stop. Second: die now.
-  if (g_interrupts.fetch_add(1) >= 1) {
-    std::signal(SIGINT, SIG_DFL);
-    std::raise(SIGINT);
-  }
-}
 
 uint64_t fnv1a(const std::string& s) {
   uint64_t h = 1469598103934665603ull;
@@ -72,44 +67,7 @@ std::string runCommand(const std::string& cmd) {
   return out;
 }
 
-using Row = std::map<std::string, std::string>;
-
-/// Everything cached across the points of one run.
-struct RunState {
-  const Config& cfg;
-  std::map<std::string, std::unique_ptr<Stage>> stages;  // by step label / dataset name
-  struct Loaded {
-    Item item;
-    Row columns;  // source.* columns of the load
-  };
-  std::map<std::string, Loaded> datasets;  // by provenance key
-  struct Built {
-    std::shared_ptr<const void> data;
-    Row columns;
-  };
-  std::map<std::string, std::map<std::string, Built>> builds;  // label -> key -> built
-
-  explicit RunState(const Config& c) : cfg(c) {}
-
-  Stage& stage(const std::string& key, const std::string& name) {
-    auto& s = stages[key];
-    if (!s) s = Registry::create(name);
-    return *s;
-  }
-};
-
-/// The step's params with this point's sweep values applied ("<label>.<param>" axes; step
-/// labels and dataset names are distinct, so a key names exactly one of them).
-/// `current`: s is the point's own dataset, which "dataset.<param>" axes address.
-Params paramsFor(const StepConfig& s, const SweepPoint& p, bool current = false) {
-  Params out = s.params;
-  for (const auto& [key, value] : p.values) {
-    auto dot = key.find('.');
-    const std::string target = key.substr(0, dot);
-    if (target == s.label || (current && target == "dataset")) out.set(key.substr(dot + 1), value);
-  }
-  return out;
-}
+using namespace run_internal;
 
 void addStageColumns(Row& row, const std::string& label, const StageContext& ctx) {
   for (const auto& [k, v] : ctx.timings()) row[label + "." + k] = fmtMs(v);
@@ -156,7 +114,7 @@ class PointRunner {
   const RunState::Loaded& loadDataset(const std::string& name, std::vector<std::string>& warnings) {
     const DatasetConfig* d = st_.cfg.dataset(name);
     if (!d) throw InputError("no dataset named '" + name + "'");
-    Params params = paramsFor(d->step, p_, name == p_.dataset);
+    Params params = paramsAt(d->step, p_, name == p_.dataset);
     // Inputs of a dataset are other datasets (e.g. source.quantise of a CT scan).
     std::vector<std::pair<std::string, Item>> inputs;
     std::string key = name + "{" + params.key() + "}";
@@ -166,14 +124,22 @@ class PointRunner {
       key += in.port + "<" + src.item.id + ";";
     }
     auto it = st_.datasets.find(key);
-    if (it != st_.datasets.end()) return it->second;
-    StageContext ctx(*d->step.info, params);
+    if (it == st_.datasets.end()) it = st_.datasets.emplace(key, load(*d, params, inputs, key)).first;
+    // Every row that uses a load carries its warnings, whichever process or point loaded it.
+    for (const auto& w : it->second.warnings) warnings.push_back(w);
+    return it->second;
+  }
+
+  RunState::Loaded load(const DatasetConfig& d, const Params& params,
+                        std::vector<std::pair<std::string, Item>>& inputs, const std::string& key) {
+    const std::string& name = d.name;
+    StageContext ctx(*d.step.info, params);
     for (auto& [port, item] : inputs) ctx.setInput(port, item);
     Timer t;
-    st_.stage("dataset:" + name, d->step.stage).run(ctx);
+    st_.stage("dataset:" + name, d.step.stage).run(ctx);
     double ms = t.ms();
     RunState::Loaded loaded;
-    for (const auto& spec : d->step.info->outputs) {  // the first volume, mesh or contours output
+    for (const auto& spec : d.step.info->outputs) {  // the first volume, mesh or contours output
       auto o = ctx.outputs().find(spec.name);
       if (o == ctx.outputs().end()) continue;
       DataKind k = o->second.kind;
@@ -187,8 +153,8 @@ class PointRunner {
     loaded.item.id = hex(fnv1a(key));
     loaded.columns["source.time_ms"] = fmtMs(ms);
     addStageColumns(loaded.columns, "source", ctx);
-    for (const auto& w : ctx.warnings()) warnings.push_back("dataset '" + name + "': " + w);
-    return st_.datasets.emplace(key, std::move(loaded)).first->second;
+    for (const auto& w : ctx.warnings()) loaded.warnings.push_back("dataset '" + name + "': " + w);
+    return loaded;
   }
 
   const Item* latest(DataKind k) const {
@@ -224,7 +190,7 @@ class PointRunner {
   }
 
   void runStep(const StepConfig& s, Row& row, std::vector<std::string>& warnings) {
-    Params params = paramsFor(s, p_);
+    Params params = paramsAt(s, p_);
     StageContext ctx(*s.info, params);
     std::string inputKey;
     for (const auto& port : s.info->inputs) {
@@ -253,9 +219,11 @@ class PointRunner {
         b.data = stage.build(bctx);
         b.columns[s.label + ".build_ms"] = fmtMs(t.ms());
         addStageColumns(b.columns, s.label, bctx);
-        for (const auto& w : bctx.warnings()) warnings.push_back(s.label + ": " + w);
+        for (const auto& w : bctx.warnings()) b.warnings.push_back(s.label + ": " + w);
         it = cache.emplace(key, std::move(b)).first;
+        ++st_.builds_done;
       }
+      for (const auto& w : it->second.warnings) warnings.push_back(w);
       ctx.setBuilt(it->second.data);
       for (const auto& [k, v] : it->second.columns) row[k] = v;
     }
@@ -303,20 +271,32 @@ std::string configKey(const Config& c) {
   return hex(fnv1a(e.c_str()));
 }
 
-void writeResolved(const Config& c, const std::string& dir, int threads, const RunOptions& opts,
-                   const std::string& extra_key = "", const std::string& extra = "") {
+/// What resolved.yaml's run: section records beyond the environment.
+struct RunFacts {
+  int threads = 1;
+  std::string shard = "0/1";          ///< K/N of the sweep's build groups
+  int ranks = 1;                      ///< MPI ranks that took part
+  std::set<std::string> hosts;        ///< every host that made rows
+  size_t builds = 0;                  ///< stage builds done (cache misses), summed over processes
+  std::string merged_from;
+};
+
+void writeResolved(const Config& c, const std::string& dir, const RunOptions& opts, const RunFacts& f) {
   YAML::Node r = resolvedNode(c);
   YAML::Node env;
   env["git_revision"] = gitRevision();
   env["compiler"] = compilerId();
   env["cpu"] = cpuModel();
-  env["threads"] = threads;
+  env["threads"] = f.threads;
   env["config_file"] = c.path;
   env["config_key"] = configKey(c);
   env["quick"] = opts.quick;
   for (const auto& s : opts.sets) env["overrides"].push_back(s);
-  if (opts.shard_n > 1) env["shard"] = std::to_string(opts.shard_k) + "/" + std::to_string(opts.shard_n);
-  if (!extra_key.empty()) env[extra_key] = extra;
+  env["shard"] = f.shard;
+  if (f.ranks > 1) env["ranks"] = f.ranks;
+  for (const auto& h : f.hosts) env["hosts"].push_back(h);
+  env["builds"] = f.builds;
+  if (!f.merged_from.empty()) env["merged_from"] = f.merged_from;
   r["run"] = env;
   YAML::Emitter e;
   e << r;
@@ -332,9 +312,36 @@ void writeEffectiveConfig(const Config& c, const std::string& dir) {
   writeFileAtomic(dir + "/config.yaml", kConfigHeader + c.path + "\n" + std::string(e.c_str()) + "\n");
 }
 
-bool rowLess(const std::vector<std::string>& a, const std::vector<std::string>& b) {
-  if (a[0] != b[0]) return a[0] < b[0];
-  return std::stol(a[1]) < std::stol(b[1]);
+/// UTC wall-clock time to the millisecond, ISO 8601 (the `started` column).
+std::string utcNow() {
+  using namespace std::chrono;
+  const auto now = system_clock::now();
+  const std::time_t t = system_clock::to_time_t(now);
+  const int ms = int(duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000);
+  std::tm tm{};
+  ::gmtime_r(&t, &tm);
+  char b[40];
+  std::snprintf(b, sizeof b, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
+  return b;
+}
+
+std::atomic<int> g_interrupts{0};
+extern "C" void onSigint(int) {
+  // First SIGINT: finish the current point, write everything, stop. Second: die now.
+  if (g_interrupts.fetch_add(1) >= 1) {
+    std::signal(SIGINT, SIG_DFL);
+    std::raise(SIGINT);
+  }
+}
+
+std::string shardText(int k, int n) { return std::to_string(k) + "/" + std::to_string(n); }
+
+/// The repetitions of a point still to record; none: the point (warm-ups included) is skipped.
+bool pointDone(const Config& c, const SweepPoint& p, const Done& done) {
+  for (int r = 0; r < c.repeats; ++r)
+    if (!done.count({p.id(), r})) return false;
+  return true;
 }
 
 }  // namespace
@@ -365,85 +372,159 @@ std::string compilerId() {
 #endif
 }
 
-RunResult runExperiment(const Config& c, const RunOptions& opts) {
-  RunResult res;
-  res.out_dir = opts.out_dir.empty() ? "results/" + c.experiment : opts.out_dir;
-  const std::string& dir = res.out_dir;
-  fs::create_directories(dir);
-  const int threads = opts.threads > 0 ? opts.threads : tbb::info::default_concurrency();
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+namespace run_internal {
 
-  const auto columns = runColumns(c);
-  std::vector<std::vector<std::string>> rows;
-  std::set<std::pair<std::string, int>> done;
-  const std::string runsPath = dir + "/runs.csv";
-  if (opts.resume && fs::exists(runsPath)) {
-    CsvTable old = readCsv(runsPath);
-    if (old.header != columns)
-      throw InputError(runsPath + ": cannot resume: its columns differ from this config's (delete the directory or drop --resume)");
-    if (fs::exists(dir + "/resolved.yaml")) {
-      YAML::Node r = YAML::LoadFile(dir + "/resolved.yaml");
-      if (r["run"] && r["run"]["config_key"] && r["run"]["config_key"].as<std::string>() != configKey(c))
-        throw InputError(dir + ": cannot resume: the config changed since that run (delete the directory or drop --resume)");
-    }
-    for (auto& r : old.rows) {
-      if (r.size() != columns.size() || r[2] != "ok") continue;  // failed points run again
-      done.insert({r[0], std::stoi(r[1])});
-      rows.push_back(r);
-    }
-  }
-  writeEffectiveConfig(c, dir);
-  writeResolved(c, dir, threads, opts);
+Stage& RunState::stage(const std::string& key, const std::string& name) {
+  auto& s = stages[key];
+  if (!s) s = Registry::create(name);
+  return *s;
+}
 
-  auto points = expandSweep(c);
-  std::vector<const SweepPoint*> mine;
-  for (const auto& p : points)
-    if (int(p.index % size_t(opts.shard_n)) == opts.shard_k) mine.push_back(&p);
-  res.points = mine.size();
+bool interrupted() { return g_interrupts.load() > 0; }
 
+InterruptScope::InterruptScope() {
   g_interrupts = 0;
-  auto oldHandler = std::signal(SIGINT, onSigint);
-  const bool tty = opts.progress && ::isatty(2);
-  RunState state(c);
-  Timer clock;
-  size_t finished = 0;
-  for (const SweepPoint* p : mine) {
-    if (g_interrupts.load()) {
-      res.interrupted = true;
-      break;
+  old = std::signal(SIGINT, onSigint);
+}
+InterruptScope::~InterruptScope() { std::signal(SIGINT, old); }
+
+GroupOutput runGroup(RunState& st, const std::vector<SweepPoint>& points, const BuildGroup& g, const Done& done,
+                     const std::string& files_dir, const Provenance& prov, const std::vector<std::string>& columns,
+                     const std::function<bool()>& stop, const std::function<void(const Rows&)>& emit) {
+  GroupOutput out;
+  const Config& c = st.cfg;
+  for (size_t idx : g.points) {
+    const SweepPoint& p = points[idx];
+    if (pointDone(c, p, done)) {
+      out.skipped += size_t(c.repeats);
+      continue;
     }
-    if (tty) {
-      double el = clock.ms() / 1000.0;
-      double eta = finished ? el / double(finished) * double(mine.size() - finished) : 0.0;
-      std::fprintf(stderr, "\r\033[K[%zu/%zu] %s %s  elapsed %.1fs  eta %.1fs", finished + 1, mine.size(),
-                   p->id().c_str(), p->dataset.c_str(), el, eta);
-    }
+    if (stop()) break;
+    Rows made;
     bool first_recorded = true;
     for (int r = -c.warmups; r < c.repeats; ++r) {
-      if (r >= 0 && done.count({p->id(), r})) {
-        ++res.skipped;
+      if (r >= 0 && done.count({p.id(), r})) {
+        ++out.skipped;
         first_recorded = false;
         continue;
       }
-      PointRunner pr(state, *p, dir, r >= 0 && first_recorded);
+      const std::string started = utcNow();
+      PointRunner pr(st, p, files_dir, r >= 0 && first_recorded);
       Row row = pr.run();
       if (r < 0) continue;  // warm-up
       first_recorded = false;
       row["repeat"] = std::to_string(r);
-      if (row["status"] != "ok") ++res.failed;
-      rows.push_back(toCells(row, columns));
-      ++res.rows;
+      row["host"] = prov.host;
+      row["worker"] = prov.worker;
+      row["started"] = started;
+      if (row["status"] != "ok") ++out.failed;
+      made.push_back(toCells(row, columns));
     }
-    ++finished;
-    std::sort(rows.begin(), rows.end(), rowLess);
-    writeFileAtomic(runsPath, formatCsv({columns, rows}));
+    emit(made);
+    out.rows.insert(out.rows.end(), made.begin(), made.end());
   }
-  if (tty) std::fprintf(stderr, "\r\033[K");
-  std::signal(SIGINT, oldHandler);
-  if (g_interrupts.load()) res.interrupted = true;
-  std::sort(rows.begin(), rows.end(), rowLess);
-  writeFileAtomic(runsPath, formatCsv({columns, rows}));
-  writeReports(c, dir);
+  return out;
+}
+
+std::vector<size_t> groupsOfShard(const std::vector<BuildGroup>& groups, const RunOptions& o) {
+  return shardGroups(groups, o.shard_k, o.shard_n);
+}
+
+OpenRun::OpenRun(const Config& c, const RunOptions& o) : cfg(c), opts(o) {
+  dir = o.out_dir.empty() ? "results/" + c.experiment : o.out_dir;
+  threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+  lock = std::make_unique<RunFolderLock>(dir);
+  columns = runColumns(c);
+  if (o.resume && fs::exists(dir + "/resolved.yaml")) {
+    YAML::Node r = YAML::LoadFile(dir + "/resolved.yaml");
+    if (r["run"] && r["run"]["config_key"] && r["run"]["config_key"].as<std::string>() != configKey(c))
+      throw InputError(dir + ": cannot resume: the config changed since that run (delete the directory or drop --resume)");
+  }
+  journal = std::make_unique<RunsJournal>(dir + "/runs.csv", columns, o.resume);
+  for (const auto& r : journal->kept()) done.insert({r[0], std::stoi(r[1])});
+  points = expandSweep(c);
+  groups = buildGroups(c, points);
+  mine = groupsOfShard(groups, o);
+  hosts.insert(hostName());
+  writeEffectiveConfig(c, dir);
+  RunFacts f;
+  f.threads = threads;
+  f.shard = shardText(o.shard_k, o.shard_n);
+  f.hosts = hosts;
+  writeResolved(c, dir, o, f);
+}
+
+size_t OpenRun::expectedRows() const {
+  size_t n = 0;
+  for (size_t g : mine) n += groups[g].points.size();
+  return n * size_t(std::max(cfg.repeats, 0));
+}
+
+void OpenRun::close() {
+  journal->finish();
+  RunFacts f;
+  f.threads = threads;
+  f.shard = shardText(opts.shard_k, opts.shard_n);
+  f.ranks = ranks;
+  f.hosts = hosts;
+  f.builds = builds;
+  writeResolved(cfg, dir, opts, f);
+  writeReports(cfg, dir);
+}
+
+}  // namespace run_internal
+
+namespace {
+
+/// The progress line on a terminal: point i of n, elapsed, ETA.
+class Progress {
+ public:
+  Progress(bool on, size_t total) : on_(on && ::isatty(2)), total_(total) {}
+  ~Progress() {
+    if (on_) std::fprintf(stderr, "\r\033[K");
+  }
+  void point(const std::string& what) {
+    ++finished_;
+    if (!on_) return;
+    double el = clock_.ms() / 1000.0;
+    double eta = el / double(finished_) * double(total_ > finished_ ? total_ - finished_ : 0);
+    std::fprintf(stderr, "\r\033[K[%zu/%zu] %s  elapsed %.1fs  eta %.1fs", finished_, total_, what.c_str(), el, eta);
+  }
+
+ private:
+  bool on_;
+  size_t total_, finished_ = 0;
+  Timer clock_;
+};
+
+}  // namespace
+
+RunResult runExperiment(const Config& c, const RunOptions& opts) {
+  if (mpi::size() > 1) return mpi::runOverRanks(c, opts);
+  InterruptScope scope;  // before the folder opens: a SIGINT from then on ends the run cleanly
+  OpenRun run(c, opts);
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(run.threads));
+  RunResult res;
+  res.out_dir = run.dir;
+  for (size_t g : run.mine) res.points += run.groups[g].points.size();
+  RunState state(c);
+  const Provenance prov{hostName(), opts.shard_n > 1 ? "shard " + shardText(opts.shard_k, opts.shard_n) : "local"};
+  Progress progress(opts.progress, res.points);
+  for (size_t gi : run.mine) {
+    if (interrupted()) break;
+    auto out = runGroup(state, run.points, run.groups[gi], run.done, run.dir, prov, run.columns, interrupted,
+                        [&](const Rows& rows) {
+                          for (const auto& r : rows) run.journal->append(r);
+                          if (!rows.empty()) progress.point(rows[0][0] + " " + rows[0][4]);
+                        });
+    res.rows += out.rows.size();
+    res.failed += out.failed;
+    res.skipped += out.skipped;
+  }
+  run.builds = state.builds_done;
+  res.builds = run.builds;
+  res.interrupted = interrupted();
+  run.close();
   return res;
 }
 
@@ -457,7 +538,55 @@ void writeReports(const Config& c, const std::string& dir) {
     for (const auto& t : c.tables) writeContactSheet(c, t, summary, dir);
 }
 
-RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+namespace {
+
+struct ShardDir {
+  std::string dir;
+  int k = 0, n = 1;
+  YAML::Node run;
+  CsvTable rows;
+};
+
+ShardDir readShard(const std::string& d, const std::vector<std::string>& columns) {
+  ShardDir s;
+  s.dir = d;
+  if (!fs::exists(d + "/resolved.yaml")) throw InputError(d + ": no resolved.yaml: not a voxlab run folder");
+  s.run = YAML::LoadFile(d + "/resolved.yaml")["run"];
+  const std::string shard = s.run && s.run["shard"] ? s.run["shard"].as<std::string>() : "";
+  if (!parseShard(shard, s.k, s.n)) throw InputError(d + "/resolved.yaml: no valid run.shard (K/N): not a shard");
+  s.rows = readCsv(d + "/runs.csv");
+  if (s.rows.header != columns) throw InputError(d + "/runs.csv: columns differ from the config's");
+  return s;
+}
+
+/// Refuses a shard set that is not one whole sweep: mixed N, a shard twice, shards missing, or
+/// a shard whose run did not finish (unless `partial`).
+void checkShardSet(const std::vector<ShardDir>& shards, const std::vector<size_t>& expected_rows, bool partial) {
+  const int n = shards[0].n;
+  std::map<int, std::string> byK;
+  for (const auto& s : shards) {
+    if (s.n != n)
+      throw InputError("merge: " + s.dir + " is shard " + shardText(s.k, s.n) + " but " + shards[0].dir + " is " +
+                       shardText(shards[0].k, n) + ": not one shard set");
+    if (!byK.emplace(s.k, s.dir).second)
+      throw InputError("merge: shard " + shardText(s.k, n) + " given twice (" + byK[s.k] + ", " + s.dir + ")");
+  }
+  if (partial) return;
+  std::string missing;
+  for (int k = 0; k < n; ++k)
+    if (!byK.count(k)) missing += (missing.empty() ? "" : ", ") + shardText(k, n);
+  if (!missing.empty())
+    throw InputError("merge: incomplete shard set: missing shard " + missing + " (run them, or pass --partial)");
+  for (const auto& s : shards)
+    if (s.rows.rows.size() < expected_rows[size_t(s.k)])
+      throw InputError("merge: shard " + shardText(s.k, n) + " (" + s.dir + ") is incomplete: " +
+                       std::to_string(s.rows.rows.size()) + " of " + std::to_string(expected_rows[size_t(s.k)]) +
+                       " rows (finish it with --resume, or pass --partial)");
+}
+
+}  // namespace
+
+RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::string& out_dir, bool partial) {
   if (shard_dirs.empty()) throw InputError("merge: no shard directories given");
   const std::string text = readFile(shard_dirs[0] + "/config.yaml");
   for (const auto& d : shard_dirs)
@@ -468,34 +597,47 @@ RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
   if (!cfg) throw InputError("merge: " + diags.str());
   if (text.rfind(kConfigHeader, 0) == 0) cfg->path = text.substr(kConfigHeader.size(), text.find('\n') - kConfigHeader.size());
   const auto columns = runColumns(*cfg);
+  std::vector<ShardDir> shards;
+  for (const auto& d : shard_dirs) shards.push_back(readShard(d, columns));
+  const auto points = expandSweep(*cfg);
+  const auto groups = buildGroups(*cfg, points);
+  std::vector<size_t> expected(size_t(shards[0].n), 0);
+  for (int k = 0; k < shards[0].n; ++k)
+    for (size_t g : shardGroups(groups, k, shards[0].n)) expected[size_t(k)] += groups[g].points.size() * size_t(cfg->repeats);
+  checkShardSet(shards, expected, partial);
+
+  RunFolderLock lock(out_dir);
   std::vector<std::vector<std::string>> rows;
   std::set<std::pair<std::string, std::string>> seen;
   RunResult res;
-  for (const auto& d : shard_dirs) {
-    CsvTable t = readCsv(d + "/runs.csv");
-    if (t.header != columns) throw InputError(d + "/runs.csv: columns differ from the config's");
-    for (auto& r : t.rows) {
-      if (!seen.insert({r[0], r[1]}).second) throw InputError(d + "/runs.csv: point " + r[0] + " repeat " + r[1] + " appears in two shards");
+  RunFacts facts;
+  facts.shard = "0/1";
+  for (const auto& s : shards) {
+    for (const auto& r : s.rows.rows) {
+      if (!seen.insert({r[0], r[1]}).second)
+        throw InputError(s.dir + "/runs.csv: point " + r[0] + " repeat " + r[1] + " appears in two shards");
       if (r[2] != "ok") ++res.failed;
       rows.push_back(r);
     }
+    if (s.run["hosts"])
+      for (const auto& h : s.run["hosts"]) facts.hosts.insert(h.as<std::string>());
+    if (s.run["builds"]) facts.builds += s.run["builds"].as<size_t>();
+    if (s.run["threads"]) facts.threads = std::max(facts.threads, s.run["threads"].as<int>());
     for (const char* sub : {"images", "meshes"}) {
-      if (!fs::exists(d + "/" + sub)) continue;
+      if (!fs::exists(s.dir + "/" + sub)) continue;
       fs::create_directories(out_dir + "/" + sub);
-      for (const auto& f : fs::directory_iterator(d + "/" + sub))
+      for (const auto& f : fs::directory_iterator(s.dir + "/" + sub))
         fs::copy_file(f.path(), out_dir + "/" + sub + "/" + f.path().filename().string(), fs::copy_options::overwrite_existing);
     }
+    facts.merged_from += (facts.merged_from.empty() ? "" : ", ") + s.dir;
   }
   std::sort(rows.begin(), rows.end(), rowLess);
   res.rows = rows.size();
+  res.builds = facts.builds;
   res.out_dir = out_dir;
-  fs::create_directories(out_dir);
   writeFileAtomic(out_dir + "/config.yaml", text);
   writeFileAtomic(out_dir + "/runs.csv", formatCsv({columns, rows}));
-  RunOptions o;
-  std::string joined;
-  for (const auto& d : shard_dirs) joined += (joined.empty() ? "" : ", ") + d;
-  writeResolved(*cfg, out_dir, tbb::info::default_concurrency(), o, "merged_from", joined);
+  writeResolved(*cfg, out_dir, RunOptions{}, facts);
   writeReports(*cfg, out_dir);
   return res;
 }

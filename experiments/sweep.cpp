@@ -8,7 +8,7 @@ namespace voxlab::driver {
 
 std::string SweepPoint::id() const {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "p%04zu", index);
+  std::snprintf(buf, sizeof buf, "p%0*zu", id_width, index);
   return buf;
 }
 
@@ -17,6 +17,28 @@ const ParamValue* SweepPoint::value(const std::string& key) const {
     if (k == key) return &v;
   return nullptr;
 }
+
+Params paramsAt(const StepConfig& s, const SweepPoint& p, bool current) {
+  Params out = s.params;
+  for (const auto& [key, value] : p.values) {
+    auto dot = key.find('.');
+    const std::string target = key.substr(0, dot);
+    if (target == s.label || (current && target == "dataset")) out.set(key.substr(dot + 1), value);
+  }
+  return out;
+}
+
+namespace {
+/// The odometer step over the axes' positions, last axis fastest; false after the last point.
+template <class Axes>
+bool advance(std::vector<size_t>& idx, const Axes& axes) {
+  for (size_t a = axes.size(); a > 0; --a) {
+    if (++idx[a - 1] < axes[a - 1].size()) return true;
+    idx[a - 1] = 0;
+  }
+  return false;
+}
+}  // namespace
 
 std::vector<SweepPoint> expandSweep(const Config& c) {
   // Each axis is a list of assignments; zip is one axis whose entries assign several keys.
@@ -44,7 +66,7 @@ std::vector<SweepPoint> expandSweep(const Config& c) {
   }
   std::vector<SweepPoint> out;
   std::vector<size_t> idx(axes.size(), 0);
-  for (;;) {
+  for (bool more = true; more;) {
     SweepPoint p;
     p.index = out.size();
     for (size_t a = 0; a < axes.size(); ++a)
@@ -53,16 +75,12 @@ std::vector<SweepPoint> expandSweep(const Config& c) {
         else p.values.push_back({k, v});
       }
     out.push_back(std::move(p));
-    // odometer: last axis fastest
-    size_t a = axes.size();
-    while (a > 0) {
-      --a;
-      if (++idx[a] < axes[a].size()) break;
-      idx[a] = 0;
-      if (a == 0) return out;
-    }
-    if (axes.empty()) return out;
+    more = advance(idx, axes);
   }
+  int width = 4;
+  for (size_t n = out.size() - 1; n >= 10000; n /= 10) ++width;
+  for (auto& p : out) p.id_width = width;
+  return out;
 }
 
 }  // namespace voxlab::driver

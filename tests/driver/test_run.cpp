@@ -45,7 +45,7 @@ CsvTable withoutTimings(const CsvTable& t) {
   CsvTable o;
   std::vector<size_t> keep;
   for (size_t i = 0; i < t.header.size(); ++i)
-    if (!isTimingColumn(t.header[i])) {
+    if (!isVolatileColumn(t.header[i])) {
       keep.push_back(i);
       o.header.push_back(t.header[i]);
     }
@@ -206,9 +206,10 @@ TEST(DriverRun, SigintKeepsCompletedRowsAndResumeFinishes) {
             "--threads", "1", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  // Wait for the first point to be written, then interrupt.
-  for (int i = 0; i < 600 && !fs::exists(d / "runs.csv"); ++i) ::usleep(20000);
-  ASSERT_TRUE(fs::exists(d / "runs.csv"));
+  // Wait for the first point's rows to be appended, then interrupt.
+  auto rowsSoFar = [&] { return fs::exists(d / "runs.csv") ? readCsv((d / "runs.csv").string()).rows.size() : 0; };
+  for (int i = 0; i < 600 && rowsSoFar() < 40; ++i) ::usleep(20000);
+  ASSERT_GE(rowsSoFar(), 40u);
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);
