@@ -312,17 +312,18 @@ void writeEffectiveConfig(const Config& c, const std::string& dir) {
   writeFileAtomic(dir + "/config.yaml", kConfigHeader + c.path + "\n" + std::string(e.c_str()) + "\n");
 }
 
-/// UTC wall-clock time to the millisecond, ISO 8601 (the `started` column).
+/// UTC wall-clock time to the microsecond, ISO 8601 (the `started` column: fine enough to lay
+/// the rows of ranks and shards on one time line, and to measure the driver between points).
 std::string utcNow() {
   using namespace std::chrono;
   const auto now = system_clock::now();
   const std::time_t t = system_clock::to_time_t(now);
-  const int ms = int(duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000);
+  const long us = long(duration_cast<microseconds>(now.time_since_epoch()).count() % 1000000);
   std::tm tm{};
   ::gmtime_r(&t, &tm);
-  char b[40];
-  std::snprintf(b, sizeof b, "%04d-%02d-%02dT%02d:%02d:%02d.%03dZ", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
-                tm.tm_hour, tm.tm_min, tm.tm_sec, ms);
+  char b[48];
+  std::snprintf(b, sizeof b, "%04d-%02d-%02dT%02d:%02d:%02d.%06ldZ", tm.tm_year + 1900, tm.tm_mon + 1, tm.tm_mday,
+                tm.tm_hour, tm.tm_min, tm.tm_sec, us);
   return b;
 }
 

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 bash scripts/build.sh
 # Every shipped config must validate; the examples also run in their quick variant.
-for c in configs/examples/*.yaml configs/thesis/*.yaml configs/compare/*.yaml; do
+for c in configs/examples/*.yaml configs/thesis/*.yaml configs/compare/*.yaml configs/scaleout/*.yaml; do
   [ -e "$c" ] || continue
   build/bin/voxlab check --quick "$c"
 done

@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROUNDS=${1:-3}
 V=build/bin/voxlab
-OUT=results/bench/scaleout
+OUT=${VOXLAB_BENCH_OUT:-results/bench/scaleout}
 WORK=$(mktemp -d)
 trap 'rm -rf "$WORK"' EXIT
 MPIRUN="mpirun --allow-run-as-root --oversubscribe --bind-to none"
@@ -22,8 +22,8 @@ load() { cut -d' ' -f1 /proc/loadavg; }
 
 # --- 1. per-point overhead -------------------------------------------------------------------
 overhead_csv=$OUT/overhead.csv
-echo "points,wall_s,sum_total_ms,overhead_ms_per_point,loop_overhead_ms_per_point,load" > "$overhead_csv"
-for n in 100 1000 10000; do
+echo "points,wall_s,sum_total_ms,overhead_ms_per_point,loop_overhead_ms_per_point,loop_overhead_median_ms,load" > "$overhead_csv"
+for r in $(seq 1 "$ROUNDS"); do for n in 100 1000 10000; do
   cfg=$WORK/sweep_$n.yaml
   python3 - "$n" > "$cfg" <<'PY'
 import sys
@@ -50,12 +50,15 @@ rows = list(csv.DictReader(open(path)))
 assert len(rows) == n, (len(rows), n)
 total = sum(float(r["total_ms"]) for r in rows)
 wall = t1 - t0
-ts = sorted(datetime.datetime.strptime(r["started"], "%Y-%m-%dT%H:%M:%S.%fZ").timestamp() for r in rows)
 by_start = sorted(rows, key=lambda r: r["started"])
-loop = ((ts[-1] - ts[0]) * 1000 - sum(float(r["total_ms"]) for r in by_start[:-1])) / (n - 1)
-print(f"{n},{wall:.3f},{total:.1f},{(wall * 1000 - total) / n:.4f},{loop:.4f},{load}")
+ts = [datetime.datetime.strptime(r["started"], "%Y-%m-%dT%H:%M:%S.%fZ").timestamp() for r in by_start]
+# Between points: the gap from one point's start to the next less the point's own total_ms.
+gaps = sorted((ts[i + 1] - ts[i]) * 1000 - float(by_start[i]["total_ms"]) for i in range(n - 1))
+loop = sum(gaps) / (n - 1)
+print(f"{n},{wall:.3f},{total:.1f},{(wall * 1000 - total) / n:.4f},{loop:.4f},{gaps[len(gaps) // 2]:.4f},{load}")
 PY
-done
+  rm -rf "$WORK/o$n"
+done; done
 
 # --- 2. MPI against one process on CThead ----------------------------------------------------
 mpi_csv=$OUT/mpi_cthead24.csv

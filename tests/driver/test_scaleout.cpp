@@ -229,7 +229,7 @@ TEST(ScaleOut, RowsRecordHostWorkerAndStartAndResolvedListsHosts) {
   for (size_t i = 0; i < t.rows.size(); ++i) {
     EXPECT_EQ(t.cell(i, "host"), hostName());
     EXPECT_EQ(t.cell(i, "worker"), "shard 1/2");
-    EXPECT_EQ(t.cell(i, "started").size(), 24u) << t.cell(i, "started");  // 2026-12-19T21:03:04.123Z
+    EXPECT_EQ(t.cell(i, "started").size(), 27u) << t.cell(i, "started");  // 2026-12-19T21:03:04.123456Z
   }
   auto run = YAML::LoadFile((dir / "resolved.yaml").string())["run"];
   EXPECT_EQ(run["hosts"][0].as<std::string>(), hostName());
@@ -416,4 +416,44 @@ TEST(Mpi, AKilledJobLeavesAFolderThatResumeCompletes) {
             0)
       << err;
   EXPECT_EQ(formatCsv(stable(dir / "full/runs.csv")), formatCsv(stable(dir / "part/runs.csv")));
+}
+
+namespace {
+/// A tiny tmpfs of its own (root only): the disk a run fills up or finds read-only.
+struct SmallDisk {
+  fs::path dir;
+  bool ok = false;
+  explicit SmallDisk(const std::string& name, const char* options) {
+    dir = freshDir("scaleout", name);
+    ok = shell(std::string("mount -t tmpfs -o ") + options + " tmpfs " + dir.string()) == 0;
+  }
+  ~SmallDisk() {
+    if (ok) shell("umount " + dir.string());
+  }
+};
+
+void expectNoTemporaryFiles(const fs::path& dir) {
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(e.path().filename().string().find(".tmp."), std::string::npos) << e.path();
+}
+}  // namespace
+
+TEST(RunFolder, AFullDiskIsAnIoFailureAndLeavesNoTemporaryFiles) {
+  SmallDisk disk("full_disk", "size=40k");
+  if (!disk.ok) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  std::string err;
+  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--no-progress", "--out", (disk.dir / "run").string()}, &err), 3);
+  EXPECT_NE(err.find("disk full"), std::string::npos) << err;
+  expectNoTemporaryFiles(disk.dir);
+}
+
+TEST(RunFolder, AReadOnlyDiskIsAnIoFailure) {
+  SmallDisk disk("ro_disk", "size=4m");
+  if (!disk.ok) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  std::string err;
+  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--out", (disk.dir / "run").string()}, &err), 0);
+  ASSERT_EQ(shell("mount -o remount,ro " + disk.dir.string()), 0);
+  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--resume", "--out", (disk.dir / "run").string()}, &err), 3);
+  EXPECT_FALSE(err.empty());
+  expectNoTemporaryFiles(disk.dir);
 }
