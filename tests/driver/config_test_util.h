@@ -1,6 +1,7 @@
 // Running shipped experiment configs in their --quick variants from tests, and reading results.
 #pragma once
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "columns.h"
 #include "csv.h"
 
 namespace voxlab::testutil {
@@ -66,6 +68,46 @@ inline double num(const driver::CsvTable& t, size_t row, const std::string& col)
   const std::string& s = t.cell(row, col);
   EXPECT_FALSE(s.empty()) << col;
   return s.empty() ? -1 : std::stod(s);
+}
+
+/// A CSV file without its timing and provenance columns (the only ones that may differ between
+/// two runs of one config), as text.
+inline std::string stableCsv(const std::filesystem::path& p) {
+  driver::CsvTable t = driver::readCsv(p.string()), o;
+  std::vector<size_t> keep;
+  for (size_t i = 0; i < t.header.size(); ++i)
+    if (!driver::isVolatileColumn(t.header[i])) {
+      keep.push_back(i);
+      o.header.push_back(t.header[i]);
+    }
+  for (const auto& r : t.rows) {
+    o.rows.emplace_back();
+    for (size_t i : keep) o.rows.back().push_back(r[i]);
+  }
+  return driver::formatCsv(o);
+}
+
+/// Starts the voxlab binary with @p args in a child process (output to /dev/null), for tests
+/// that signal or kill a run; returns its pid.
+inline pid_t spawnVoxlab(std::vector<std::string> args) {
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  const int devnull = ::open("/dev/null", O_WRONLY);
+  ::dup2(devnull, 1);
+  ::dup2(devnull, 2);
+  std::vector<char*> argv = {const_cast<char*>(VOXLAB_BIN)};
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::execv(VOXLAB_BIN, argv.data());
+  ::_exit(127);
+}
+
+/// A file's bytes ("" when it is missing).
+inline std::string fileBytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace voxlab::testutil

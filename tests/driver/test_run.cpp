@@ -14,6 +14,7 @@
 #include "cli.h"
 #include "columns.h"
 #include "csv.h"
+#include "driver/config_test_util.h"
 #include "metrics/embree_render.h"
 #include "report.h"
 
@@ -40,31 +41,8 @@ int runVoxlab(std::vector<std::string> args, std::string* out_text = nullptr, st
   return rc;
 }
 
-/// The table without its timing columns (the only ones allowed to differ between runs).
-CsvTable withoutTimings(const CsvTable& t) {
-  CsvTable o;
-  std::vector<size_t> keep;
-  for (size_t i = 0; i < t.header.size(); ++i)
-    if (!isVolatileColumn(t.header[i])) {
-      keep.push_back(i);
-      o.header.push_back(t.header[i]);
-    }
-  for (const auto& r : t.rows) {
-    std::vector<std::string> row;
-    for (size_t i : keep) row.push_back(r[i]);
-    o.rows.push_back(row);
-  }
-  return o;
-}
-
-std::string csvNoTimings(const fs::path& p) { return formatCsv(withoutTimings(readCsv(p.string()))); }
-
-std::string bytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string csvNoTimings(const fs::path& p) { return voxlab::testutil::stableCsv(p); }
+std::string bytes(const fs::path& p) { return voxlab::testutil::fileBytes(p); }
 
 }  // namespace
 
@@ -195,17 +173,9 @@ TEST(DriverRun, TableShowsPublishedBesideOursWithRatios) {
 TEST(DriverRun, SigintKeepsCompletedRowsAndResumeFinishes) {
   auto d = tempDir("sigint");
   // Enough points that the run is still going when the signal arrives.
-  pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, 1);
-    ::dup2(devnull, 2);
-    std::string out = d.string();
-    ::execl(VOXLAB_BIN, VOXLAB_BIN, "run", "tests/configs/tiny.yaml", "--set", "repeats=40", "--out", out.c_str(),
-            "--threads", "1", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
+  const pid_t pid = voxlab::testutil::spawnVoxlab(
+      {"run", "tests/configs/tiny.yaml", "--set", "repeats=40", "--out", d.string(), "--threads", "1"});
+  ASSERT_GT(pid, 0);
   // Wait for the first point's rows to be appended, then interrupt.
   auto rowsSoFar = [&] { return fs::exists(d / "runs.csv") ? readCsv((d / "runs.csv").string()).rows.size() : 0; };
   for (int i = 0; i < 600 && rowsSoFar() < 40; ++i) ::usleep(20000);

@@ -64,27 +64,8 @@ size_t resolvedBuilds(const fs::path& dir) {
   return YAML::LoadFile((dir / "resolved.yaml").string())["run"]["builds"].as<size_t>();
 }
 
-CsvTable stable(const fs::path& p) {
-  CsvTable t = readCsv(p.string()), o;
-  std::vector<size_t> keep;
-  for (size_t i = 0; i < t.header.size(); ++i)
-    if (!isVolatileColumn(t.header[i])) {
-      keep.push_back(i);
-      o.header.push_back(t.header[i]);
-    }
-  for (const auto& r : t.rows) {
-    o.rows.emplace_back();
-    for (size_t i : keep) o.rows.back().push_back(r[i]);
-  }
-  return o;
-}
-
-std::string text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string stable(const fs::path& p) { return voxlab::testutil::stableCsv(p); }
+std::string text(const fs::path& p) { return voxlab::testutil::fileBytes(p); }
 
 }  // namespace
 
@@ -190,8 +171,8 @@ TEST(ScaleOut, BuildHeavySweepBuildsOnceWhateverTheShardCount) {
     EXPECT_EQ(builds, 2u) << n << " shards";
     ASSERT_EQ(runCli(merge, &err), 0) << err;
     EXPECT_EQ(resolvedBuilds(dir / ("merged" + std::to_string(n))), 2u);
-    EXPECT_EQ(formatCsv(stable(dir / "single/runs.csv")), formatCsv(stable(dir / ("merged" + std::to_string(n)) / "runs.csv")));
-    EXPECT_EQ(formatCsv(stable(dir / "single/summary.csv")), formatCsv(stable(dir / ("merged" + std::to_string(n)) / "summary.csv")));
+    EXPECT_EQ(stable(dir / "single/runs.csv"), stable(dir / ("merged" + std::to_string(n)) / "runs.csv"));
+    EXPECT_EQ(stable(dir / "single/summary.csv"), stable(dir / ("merged" + std::to_string(n)) / "summary.csv"));
   }
 }
 
@@ -248,7 +229,7 @@ TEST(ScaleOut, TornLastLineIsDroppedAndRunAgainOnResume) {
   std::ofstream(part / "runs.csv", std::ios::binary | std::ios::trunc) << csv;
   std::string err;
   ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--no-progress", "--resume", "--out", part.string()}, &err), 0) << err;
-  EXPECT_EQ(formatCsv(stable(full / "runs.csv")), formatCsv(stable(part / "runs.csv")));
+  EXPECT_EQ(stable(full / "runs.csv"), stable(part / "runs.csv"));
 }
 
 TEST(ScaleOut, SigkillThenResumeGivesTheUninterruptedRun) {
@@ -260,19 +241,8 @@ TEST(ScaleOut, SigkillThenResumeGivesTheUninterruptedRun) {
     return a;
   };
   ASSERT_EQ(runCli(with(args, full)), 0);
-  pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, 1);
-    ::dup2(devnull, 2);
-    auto a = with(args, part);
-    std::vector<char*> argv = {const_cast<char*>(VOXLAB_BIN)};
-    for (auto& s : a) argv.push_back(s.data());
-    argv.push_back(nullptr);
-    ::execv(VOXLAB_BIN, argv.data());
-    ::_exit(127);
-  }
+  const pid_t pid = voxlab::testutil::spawnVoxlab(with(args, part));
+  ASSERT_GT(pid, 0);
   // Rows are appended as points finish: kill once some are there, mid-run.
   for (int i = 0; i < 1500; ++i) {
     if (fs::exists(part / "runs.csv") && readCsv((part / "runs.csv").string()).rows.size() >= 30) break;
@@ -287,7 +257,7 @@ TEST(ScaleOut, SigkillThenResumeGivesTheUninterruptedRun) {
   EXPECT_LT(before, 180u);
   std::string out, err;
   ASSERT_EQ(runCli(with({"run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress", "--resume"}, part), &err), 0) << err;
-  EXPECT_EQ(formatCsv(stable(full / "runs.csv")), formatCsv(stable(part / "runs.csv")));
+  EXPECT_EQ(stable(full / "runs.csv"), stable(part / "runs.csv"));
   EXPECT_EQ(text(full / "tiny_table.md"), text(part / "tiny_table.md"));
   for (const auto& e : fs::directory_iterator(part)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
@@ -343,8 +313,8 @@ TEST(Mpi, RanksGiveTheSingleProcessRunByteForByte) {
   ASSERT_EQ(shell(mpirun() + " -n 3 " VOXLAB_BIN " run tests/configs/tiny.yaml --threads 1 --no-progress --out " +
                   (dir / "ranks").string()),
             0);
-  EXPECT_EQ(formatCsv(stable(dir / "single/runs.csv")), formatCsv(stable(dir / "ranks/runs.csv")));
-  EXPECT_EQ(formatCsv(stable(dir / "single/summary.csv")), formatCsv(stable(dir / "ranks/summary.csv")));
+  EXPECT_EQ(stable(dir / "single/runs.csv"), stable(dir / "ranks/runs.csv"));
+  EXPECT_EQ(stable(dir / "single/summary.csv"), stable(dir / "ranks/summary.csv"));
   EXPECT_EQ(text(dir / "single/tiny_table.md"), text(dir / "ranks/tiny_table.md"));
   int images = 0;
   for (const auto& e : fs::directory_iterator(dir / "single/images")) {
@@ -415,7 +385,7 @@ TEST(Mpi, AKilledJobLeavesAFolderThatResumeCompletes) {
                    &err),
             0)
       << err;
-  EXPECT_EQ(formatCsv(stable(dir / "full/runs.csv")), formatCsv(stable(dir / "part/runs.csv")));
+  EXPECT_EQ(stable(dir / "full/runs.csv"), stable(dir / "part/runs.csv"));
 }
 
 namespace {
