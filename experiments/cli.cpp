@@ -220,6 +220,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       for (const auto& t : c.tables) out << ", " << t.name << ".md";
       if (c.write_images) out << ", images/";
       if (c.write_meshes) out << ", meshes/";
+      if (c.write_volumes != "none") out << ", volumes/";
       out << ")\n";
       if (r.failed) {
         CsvTable runs = readCsv(r.out_dir + "/runs.csv");

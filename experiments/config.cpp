@@ -37,7 +37,7 @@ const std::vector<std::string> kTopKeys = {"experiment", "title",  "description"
 const std::vector<std::string> kStepKeys = {"stage", "label", "params", "inputs"};
 const std::vector<std::string> kDatasetKeys = {"stage", "params", "inputs"};
 const std::vector<std::string> kSweepKeys = {"grid", "zip"};
-const std::vector<std::string> kOutputKeys = {"meshes", "images", "chart"};
+const std::vector<std::string> kOutputKeys = {"meshes", "images", "volumes", "chart"};
 const std::vector<std::string> kChartKeys = {"name", "x", "y", "series", "labels", "title", "logx", "logy", "lines", "where"};
 const std::vector<std::string> kTableKeys = {"name", "title", "notes", "unit", "published_unit",
                                              "scale", "baseline", "rows", "columns"};
@@ -840,6 +840,11 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
       };
       readBool("meshes", c.write_meshes);
       readBool("images", c.write_images);
+      if (const YAML::Node n = o["volumes"]) {
+        const std::string v = n.IsScalar() ? n.Scalar() : "";
+        if (v == "none" || v == "vdb" || v == "nrrd") c.write_volumes = v;
+        else L.error(n, "outputs.volumes: expected one of none, vdb, nrrd, found " + describeNode(n));
+      }
       if (const YAML::Node chs = o["chart"]) {
         std::vector<YAML::Node> list;
         if (chs.IsSequence())
@@ -1068,6 +1073,7 @@ YAML::Node resolvedNode(const Config& c) {
   r["warmups"] = c.warmups;
   r["outputs"]["meshes"] = c.write_meshes;
   r["outputs"]["images"] = c.write_images;
+  r["outputs"]["volumes"] = c.write_volumes;
   for (const auto& ch : c.charts) {
     YAML::Node n;
     n["name"] = ch.name;

@@ -103,6 +103,9 @@ struct Config {
   std::vector<const Axis*> axes() const;
   int repeats = 1, warmups = 0;
   bool write_meshes = false, write_images = true;
+  /// Each point's volume outputs as volumes/<point>_<dataset>_<label>.<vdb|nrrd>; "none": not
+  /// written. VDB holds float grids (integer volumes are written as float, exactly).
+  std::string write_volumes = "none";
   std::vector<ChartConfig> charts;
   std::vector<TableConfig> tables;
   YAML::Node effective;  ///< the config after overrides (quick:, --set), before defaults

@@ -22,6 +22,8 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/mesh.h"
+#include "io/nrrd_reader.h"
+#include "io/vdb_io.h"
 #include "csv.h"
 #include "report.h"
 #include "mpi/mpi_run.h"
@@ -68,6 +70,15 @@ std::string runCommand(const std::string& cmd) {
 }
 
 using namespace run_internal;
+
+/// A point's volume output, in the run folder (never at a path a stage parameter names, which
+/// every point of a sweep would overwrite).
+void writeVolumeFile(const AnyVolume& v, const std::string& base, const std::string& format) {
+  fs::create_directories(fs::path(base).parent_path());
+  if (format == "nrrd") return io::writeNrrd(v, base + ".nrrd", true);
+  const auto* f = std::get_if<Volume<float>>(&v);
+  io::writeVdb(f ? *f : toFloat(v), base + ".vdb", "volume");
+}
 
 void addStageColumns(Row& row, const std::string& label, const StageContext& ctx) {
   for (const auto& [k, v] : ctx.timings()) row[label + "." + k] = fmtMs(v);
@@ -243,6 +254,7 @@ class PointRunner {
       std::string base = p_.id() + "_" + p_.dataset + "_" + s.label + (ctx.outputs().size() > 1 ? "_" + port : "");
       if (item.image && st_.cfg.write_images) item.image->write(out_dir_ + "/images/" + base + ".png");
       if (item.mesh && st_.cfg.write_meshes) writeMesh(*item.mesh, out_dir_ + "/meshes/" + base + ".ply");
+      if (item.volume && st_.cfg.write_volumes != "none") writeVolumeFile(*item.volume, out_dir_ + "/volumes/" + base, st_.cfg.write_volumes);
     }
   }
 
@@ -624,7 +636,7 @@ RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
       for (const auto& h : s.run["hosts"]) facts.hosts.insert(h.as<std::string>());
     if (s.run["builds"]) facts.builds += s.run["builds"].as<size_t>();
     if (s.run["threads"]) facts.threads = std::max(facts.threads, s.run["threads"].as<int>());
-    for (const char* sub : {"images", "meshes"}) {
+    for (const char* sub : {"images", "meshes", "volumes"}) {
       if (!fs::exists(s.dir + "/" + sub)) continue;
       fs::create_directories(out_dir + "/" + sub);
       for (const auto& f : fs::directory_iterator(s.dir + "/" + sub))

@@ -19,6 +19,7 @@
 #include "config.h"
 #include "csv.h"
 #include "driver/config_test_util.h"
+#include "io/volume_io.h"
 #include "mpi/mpi_run.h"
 #include "run_folder.h"
 #include "schedule.h"
@@ -426,4 +427,37 @@ TEST(RunFolder, AReadOnlyDiskIsAnIoFailure) {
   EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--resume", "--out", (disk.dir / "run").string()}, &err), 3);
   EXPECT_FALSE(err.empty());
   expectNoTemporaryFiles(disk.dir);
+}
+
+TEST(Outputs, EveryPointWritesItsOwnVolumesInTheRunFolder) {
+  // Two cell sizes of one contour field: two volumes, never one path overwritten by each point.
+  auto dir = freshDir("scaleout", "volumes");
+  for (const char* format : {"vdb", "nrrd"}) {
+    const std::string cfg = writeConfig(dir, std::string(R"(
+experiment: tests/volumes
+datasets:
+  case: {stage: contour.synthetic, params: {case: 1_2_3}}
+steps:
+  - {stage: contour.field, label: field, params: {cell_size: 4}}
+sweep:
+  grid:
+    field.cell_size: [4, 6]
+outputs: {images: false, volumes: )") + format + "}\n").string();
+    const fs::path out = dir / format;
+    std::string err;
+    ASSERT_EQ(runCli({"run", cfg, "--no-progress", "--out", out.string()}, &err), 0) << err;
+    const fs::path a = out / "volumes" / (std::string("p0000_case_field.") + format);
+    const fs::path b = out / "volumes" / (std::string("p0001_case_field.") + format);
+    ASSERT_TRUE(fs::exists(a)) << a;
+    ASSERT_TRUE(fs::exists(b)) << b;
+    auto va = voxlab::io::readVolume(a.string()), vb = voxlab::io::readVolume(b.string());
+    EXPECT_NE(voxlab::dimsOf(va)[0], voxlab::dimsOf(vb)[0]);  // cell size 4 against 6
+  }
+  std::string err;
+  EXPECT_EQ(runCli({"check", writeConfig(dir, "experiment: t\ndatasets:\n  a: {stage: source.sphere}\nsteps:\n"
+                                              "  - {stage: iso.marching_cubes, label: mc}\noutputs: {volumes: tiff}\n")
+                                 .string()},
+                   &err),
+            2);
+  EXPECT_NE(err.find("outputs.volumes: expected one of none, vdb, nrrd"), std::string::npos) << err;
 }
