@@ -2,8 +2,8 @@
 
 #include <CLI/CLI.hpp>
 
-
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -14,7 +14,9 @@
 #include "core/error.h"
 #include "csv.h"
 #include "html_report.h"
+#include "mpi/mpi_run.h"
 #include "runner.h"
+#include "schedule.h"
 #include "sweep.h"
 #include "version.h"
 
@@ -140,7 +142,9 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_option("--out", outDir, "output directory (default results/<experiment>)");
   run->add_flag("--resume", resume, "skip sweep points already recorded as ok in runs.csv");
-  run->add_option("--shard", shard, "K/N: run only sweep points with index % N == K");
+  run->add_option("--shard", shard,
+                  "K/N: run only shard K of N (contiguous build groups balanced by estimated cost); "
+                  "auto: the shard of this Slurm array task");
   run->add_flag("--no-progress", noProgress, "no progress line on stderr");
 
   auto* check = app.add_subcommand("check", "validate configs without running anything");
@@ -155,6 +159,8 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   auto* merge = app.add_subcommand("merge", "join the outputs of sharded runs into one run");
   merge->add_option("shards", shards, "shard output directories")->required();
   merge->add_option("--out", outDir, "merged output directory")->required();
+  bool partial = false;
+  merge->add_flag("--partial", partial, "merge an incomplete shard set (missing or unfinished shards)");
 
   std::vector<std::string> compareDirs, compareTols;
   std::string compareMd, compareCsv;
@@ -183,6 +189,10 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       out << describeStage(stageName);
       return 0;
     }
+    if ((*run || *merge) && app.get_subcommand(*run ? "run" : "merge")->count("--out") && outDir.empty()) {
+      err << "voxlab: error: --out is empty: name the output directory\n";
+      return 2;
+    }
     if (*report) {
       // Everything derived from runs.csv: summary, tables, charts, contact sheets, index.html.
       for (const auto& d : reportDirs) {
@@ -193,17 +203,23 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
     if (*compare) return compareCommand(compareDirs, compareTols, compareMd, compareCsv, out, err);
     if (*merge) {
-      auto r = mergeRuns(shards, outDir);
+      auto r = mergeRuns(shards, outDir, partial);
       out << "merged " << shards.size() << " shards: " << r.rows << " rows -> " << r.out_dir << "\n";
       return r.failed ? 1 : 0;
     }
     int shardK = 0, shardN = 1;
-    if (!shard.empty()) {
-      if (std::sscanf(shard.c_str(), "%d/%d", &shardK, &shardN) != 2 || shardN < 1 || shardK < 0 || shardK >= shardN) {
-        err << "voxlab: error: --shard expects K/N with 0 <= K < N, got '" << shard << "'\n";
+    if (shard == "auto") {
+      std::string why;
+      if (!slurmShard(shardK, shardN, why)) {
+        err << "voxlab: error: " << why << "\n";
         return 2;
       }
+    } else if (!shard.empty() && !parseShard(shard, shardK, shardN)) {
+      err << "voxlab: error: --shard expects K/N with 0 <= K < N, or auto, got '" << shard << "'\n";
+      return 2;
     }
+    // Under MPI every rank loads the configs alike; rank 0 alone speaks for the job.
+    const bool speaker = mpi::rank() == 0;
     // Validate every config before running any of them.
     std::vector<Config> loaded;
     bool bad = false;
@@ -211,9 +227,9 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       Diagnostics diags;
       LoadOptions lo{quick, sets};
       auto c = loadConfig(path, lo, diags);
-      diags.print(err);
+      if (speaker) diags.print(err);
       if (!c) {
-        err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
+        if (speaker) err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
         bad = true;
         continue;
       }
@@ -240,14 +256,17 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       o.sets = sets;
       o.quick = quick;
       auto r = runExperiment(c, o);
+      if (!speaker) continue;
       out << c.experiment << ": " << r.points << " points, " << r.rows << " rows";
       if (r.skipped) out << " (" << r.skipped << " already done)";
+      if (r.builds) out << ", " << r.builds << " build" << (r.builds == 1 ? "" : "s");
       if (r.failed) out << ", " << r.failed << " FAILED";
       out << " -> " << r.out_dir << "/ (runs.csv, summary.csv";
       for (const auto& ch : c.charts) out << ", " << ch.name << ".png";
       for (const auto& t : c.tables) out << ", " << t.name << ".md";
       if (c.write_images) out << ", images/";
       if (c.write_meshes) out << ", meshes/";
+      if (c.write_volumes != "none") out << ", volumes/";
       out << ")\n";
       if (r.failed) {
         CsvTable runs = readCsv(r.out_dir + "/runs.csv");
@@ -263,6 +282,12 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       }
     }
     return status;
+  } catch (const IoError& e) {
+    err << "voxlab: error: " << e.what() << "\n";
+    return 3;
+  } catch (const std::filesystem::filesystem_error& e) {
+    err << "voxlab: error: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception& e) {
     err << "voxlab: error: " << e.what() << "\n";
     return 2;
