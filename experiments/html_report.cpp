@@ -264,9 +264,20 @@ std::string imageGrids(const Run& r, size_t& budget) {
 std::string runFacts(const Run& r) {
   const YAML::Node run = r.resolved["run"];
   auto get = [&](const char* k) { return run && run[k] ? run[k].as<std::string>() : std::string("unknown"); };
-  // The run's own date when resolved.yaml records one, else runs.csv's file time (which a git
-  // checkout resets: said so).
-  std::string date = run && run["date"] ? run["date"].as<std::string>() : "unknown";
+  // When the rows were made: the first and last `started` of runs.csv; runs older than that
+  // column fall back to runs.csv's file time (which a git checkout resets: said so).
+  std::string date = "unknown";
+  if (fs::exists(r.dir / "runs.csv")) {
+    const CsvTable runs = readCsv((r.dir / "runs.csv").string());
+    std::string first, last;
+    for (size_t i = 0; i < runs.rows.size(); ++i) {
+      const std::string& s = runs.cell(i, "started");
+      if (s.empty()) continue;
+      if (first.empty() || s < first) first = s;
+      if (s > last) last = s;
+    }
+    if (!first.empty()) date = first.substr(0, 19) + "Z – " + last.substr(0, 19) + "Z";
+  }
   std::error_code ec;
   const auto mtime = fs::last_write_time(r.dir / "runs.csv", ec);
   if (date == "unknown" && !ec) {
