@@ -35,6 +35,14 @@ std::string ports(const std::vector<PortSpec>& ps) {
   for (const auto& p : ps) s += (s.empty() ? "" : ", ") + p.name + ":" + dataKindName(p.kind) + (p.optional ? "?" : "");
   return s.empty() ? "-" : s;
 }
+/// How an input binds when the config does not name it (see PortSpec).
+std::string inputBinding(const PortSpec& p) {
+  std::string b = !p.optional     ? "the latest " + std::string(dataKindName(p.kind))
+                  : p.binds_latest ? "optional; default: the latest " + std::string(dataKindName(p.kind))
+                                   : "optional; unconnected unless named";
+  if (p.optional && !p.required_when.empty()) b += "; required when " + p.required_when;
+  return " [unnamed: " + b + "]";
+}
 }  // namespace
 
 std::string stagesListing() {
@@ -65,8 +73,7 @@ std::string describeStage(const std::string& name) {
   std::ostringstream os;
   os << s->name << (s->thesis.empty() ? "" : "  [thesis " + s->thesis + "]") << "\n\n" << s->doc << "\n\n";
   os << "inputs:  " << ports(s->inputs) << "\n";
-  for (const auto& p : s->inputs)
-    if (!p.doc.empty()) os << "  " << p.name << ": " << p.doc << "\n";
+  for (const auto& p : s->inputs) os << "  " << p.name << ": " << p.doc << inputBinding(p) << "\n";
   os << "outputs: " << ports(s->outputs) << "\n";
   for (const auto& p : s->outputs)
     if (!p.doc.empty()) os << "  " << p.name << ": " << p.doc << "\n";
@@ -87,7 +94,8 @@ std::string describeStage(const std::string& name) {
     os << "\n" << title << ":\n";
     for (const auto& c : cs) os << "  <label>." << c.name << "  " << c.doc << "\n";
   };
-  os << "\ncolumns (runs.csv, besides <label>.time_ms" << (s->builds ? " and <label>.build_ms" : "") << "):\n";
+  os << "\ncolumns (runs.csv, besides <label>.time_ms: the run's wall time less the diagnostics below"
+     << (s->builds ? ", and <label>.build_ms" : "") << "):\n";
   if (s->timings.empty() && s->counters.empty() && s->metrics.empty()) os << "  (none)\n";
   cols("timings", s->timings);
   cols("counters", s->counters);

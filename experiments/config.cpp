@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "columns.h"
+#include "ports.h"
 
 namespace voxlab::driver {
 
@@ -986,6 +987,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
     }
   }
 
+  if (!diags.hasErrors()) checkPortBindings(c, diags);
   if (diags.hasErrors()) return std::nullopt;
   return c;
 }
@@ -1051,7 +1053,11 @@ YAML::Node resolvedNode(const Config& c) {
     return n;
   };
   for (const auto& d : c.datasets) r["datasets"][d.name] = stepNode(d.step, false);
-  for (const auto& s : c.steps) r["steps"].push_back(stepNode(s, true));
+  for (size_t i = 0; i < c.steps.size(); ++i) {
+    YAML::Node n = stepNode(c.steps[i], true);
+    if (YAML::Node d = defaultBindingsNode(c, i); d.size()) n["default_inputs"] = d;
+    r["steps"].push_back(n);
+  }
   auto axisNode = [](const Axis& a) {
     YAML::Node vals(YAML::NodeType::Sequence);
     for (const auto& v : a.values) vals.push_back(paramValueNode(v));

@@ -199,7 +199,10 @@ class PointRunner {
     return nullptr;
   }
 
-  Item resolve(const StepConfig& s, const PortSpec& port, std::vector<std::string>& warnings, bool& found) {
+  /// The item connected to `port`: the named reference, else (for a required port or one
+  /// documenting that default) the latest item of its kind; other optional ports stay unconnected.
+  Item resolve(const StepConfig& s, const PortSpec& port, const Params& params, std::vector<std::string>& warnings,
+               bool& found) {
     found = true;
     for (const auto& in : s.inputs) {
       if (in.port != port.name) continue;
@@ -215,9 +218,18 @@ class PointRunner {
       }
       throw InputError("input '" + port.name + "': step '" + ref + "' produced no " + dataKindName(port.kind));
     }
-    if (const Item* it = latest(port.kind)) return *it;
     found = false;
-    if (!port.optional)
+    if (!port.bindsUnnamed()) {
+      if (port.requiredBy(params))
+        throw InputError("input '" + port.name + "' is required when " + port.required_when +
+                         " and has no default: name it (inputs: {" + port.name + ": <step or dataset>})");
+      return {};
+    }
+    if (const Item* it = latest(port.kind)) {
+      found = true;
+      return *it;
+    }
+    if (port.requiredBy(params))
       throw InputError(std::string("no ") + dataKindName(port.kind) + " is available for input '" + port.name +
                        "' (connect one with inputs: {" + port.name + ": <step or dataset>})");
     return {};
@@ -229,7 +241,7 @@ class PointRunner {
     std::string inputKey;
     for (const auto& port : s.info->inputs) {
       bool found = false;
-      Item item = resolve(s, port, warnings, found);
+      Item item = resolve(s, port, params, warnings, found);
       if (!found) continue;
       if (port.kind == DataKind::Field && !item.field) continue;
       inputKey += port.name + "<" + item.id + ";";
@@ -261,7 +273,7 @@ class PointRunner {
     }
     Timer t;
     stage.run(ctx);
-    row[s.label + ".time_ms"] = fmtMs(t.ms());
+    row[s.label + ".time_ms"] = fmtMs(t.ms() - ctx.diagnosticMs());
     addStageColumns(row, s.label, ctx);
     for (const auto& w : ctx.warnings()) warnings.push_back(s.label + ": " + w);
     std::string id = hex(fnv1a(s.label + "{" + params.key() + "}" + inputKey));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/mesh_file.h"
 
 namespace voxlab {
 
@@ -78,19 +79,7 @@ Mesh Mesh::fromTriMesh(const TriMesh& m) {
   return out;
 }
 
-Mesh readMesh(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": mesh file not found");
-  // PolyMesh-free route: OpenMesh triangulates on read into a TriMesh. Vertices are read
-  // without requesting normals so files with broken normals still load.
-  TriMesh m;
-  OpenMesh::IO::Options opt;
-  if (!OpenMesh::IO::read_mesh(m, path, opt))
-    throw InputError(path + ": could not read mesh (expected a PLY, OBJ, OFF or STL file)");
-  Mesh out = Mesh::fromTriMesh(m);
-  out.normals.clear();
-  out.computeVertexNormals();
-  return out;
-}
+Mesh readMesh(const std::string& path) { return readMeshFile(path); }
 
 namespace {
 /// Binary little-endian PLY written directly from the arrays: lossless even for the

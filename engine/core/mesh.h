@@ -58,7 +58,7 @@ class Mesh {
   static Mesh fromTriMesh(const TriMesh& m);
 };
 
-/// Reads PLY/OBJ/OFF/STL through OpenMesh, triangulating polygons. Throws InputError.
+/// Reads PLY/OBJ/OFF/STL as stored (see readMeshFile in core/mesh_file.h). Throws InputError.
 Mesh readMesh(const std::string& path);
 /// Writes by extension (.ply, .obj, .off, .stl) with normals when present. Throws InputError.
 void writeMesh(const Mesh& mesh, const std::string& path);

@@ -26,6 +26,14 @@ const ParamSpec* StageInfo::param(const std::string& n) const {
     if (p.name == n) return &p;
   return nullptr;
 }
+bool PortSpec::requiredBy(const Params& p) const {
+  if (!optional) return true;
+  if (required_when.empty()) return false;
+  const auto eq = required_when.find('=');
+  const std::string param = required_when.substr(0, eq);
+  return p.has(param) && formatValue(p.raw(param)) == required_when.substr(eq + 1);
+}
+
 const PortSpec* StageInfo::input(const std::string& n) const {
   for (const auto& p : inputs)
     if (p.name == n) return &p;

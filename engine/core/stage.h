@@ -37,11 +37,26 @@ struct Item {
   std::map<std::string, double> attrs;
 };
 
+/// An input or output port. An input the config does not name binds the latest item of its
+/// kind when the port is required or documents that default (`binds_latest`); any other
+/// optional input stays unconnected unless named.
 struct PortSpec {
+  PortSpec(std::string name_, DataKind kind_, bool optional_ = false, std::string doc_ = "", bool binds_latest_ = false,
+           std::string required_when_ = "")
+      : name(std::move(name_)), kind(kind_), optional(optional_), doc(std::move(doc_)), binds_latest(binds_latest_),
+        required_when(std::move(required_when_)) {}
   std::string name;
   DataKind kind;
   bool optional = false;
   std::string doc;
+  bool binds_latest = false;   ///< optional input whose documented default is the latest item of its kind
+  std::string required_when;   ///< "param=value": the optional input is required when this mode is chosen
+                               ///< (and must then be named unless binds_latest)
+
+  /// Whether the input must be connected for a step with these parameters.
+  bool requiredBy(const Params& p) const;
+  /// Whether the input, when the config does not name it, binds the latest item of its kind.
+  bool bindsUnnamed() const { return !optional || binds_latest; }
 };
 
 /// A result column a stage reports: "<label>.<name>" in the CSVs.
@@ -99,6 +114,13 @@ class StageContext {
   void counter(const std::string& name, double value);
   void metric(const std::string& name, double value);
   void timing(const std::string& name, double ms);
+  /// A diagnostic's time (a brute-force check, a reference render): reported in its own
+  /// column `name` and left out of the stage's `<label>.time_ms`.
+  void diagnostic(const std::string& name, double ms) {
+    timing(name, ms);
+    diagnostic_ms_ += ms;
+  }
+  double diagnosticMs() const { return diagnostic_ms_; }
   void warn(const std::string& message) { warnings_.push_back(message); }
   const std::map<std::string, double>& counters() const { return counters_; }
   const std::map<std::string, double>& metrics() const { return metrics_; }
@@ -115,6 +137,7 @@ class StageContext {
   std::map<std::string, Item> inputs_;
   std::map<std::string, Item> outputs_;
   std::map<std::string, double> counters_, metrics_, timings_;
+  double diagnostic_ms_ = 0;
   std::vector<std::string> warnings_;
   std::shared_ptr<const void> built_;
 };

@@ -54,7 +54,7 @@ inline double trilin(const double c[8], double u, double v, double w) {
   return c0 * (1 - w) + c1 * w;
 }
 
-/// Sign changes of the cubic through y0..y3 at s = 0, 1/3, 2/3, 1 (g > 0 inside), in order.
+/// Sign changes of the cubic through y0..y3 at s = 0, 1/3, 2/3, 1 (g >= 0 inside), in order.
 int cubicCrossings(const double y[4], double roots[3]) {
   const double a0 = y[0];
   const double a1 = (-11 * y[0] + 18 * y[1] - 9 * y[2] + 2 * y[3]) / 2;
@@ -90,10 +90,10 @@ int cubicCrossings(const double y[4], double roots[3]) {
   double ga = y[0];
   for (int k = 0; k + 1 < nb; ++k) {
     const double gb = (k + 2 == nb) ? y[3] : g(bp[k + 1]);
-    if ((ga > 0) != (gb > 0)) {
+    if ((ga >= 0) != (gb >= 0)) {
       // Illinois (modified regula falsi) on the bracket: superlinear, never leaves it.
       double lo = bp[k], hi = bp[k + 1], flo = ga, fhi = gb;
-      const bool lo_in = ga > 0;
+      const bool lo_in = ga >= 0;
       int side = 0;
       double m = lo;
       for (int it = 0; it < 60 && hi - lo > 1e-12; ++it) {
@@ -101,7 +101,7 @@ int cubicCrossings(const double y[4], double roots[3]) {
         if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
         const double fm = g(m);
         if (fm == 0) { lo = hi = m; break; }
-        if ((fm > 0) == lo_in) {
+        if ((fm >= 0) == lo_in) {
           lo = m; flo = fm;
           if (side == -1) fhi *= 0.5;
           side = -1;
@@ -281,9 +281,9 @@ class CellTracer {
       for (int q = 1; q < 8; ++q) { mn = std::min(mn, cv[q]); mx = std::max(mx, cv[q]); }
       for (size_t s = 0; s < taus_.size(); ++s) {
         const double tau = taus_[s];
-        if (!(mn <= tau && tau < mx)) continue;  // eq. 4.13: not transverse for this threshold
+        if (!(mn < tau && tau <= mx)) continue;  // not transverse for this threshold (inside: >= tau)
         if (mode_ == Intersection::linear) {
-          if ((fa > tau) == (fb > tau)) continue;  // the span is not transverse
+          if ((fa >= tau) == (fb >= tau)) continue;  // the span is not transverse
           const double frac = (tau - fa) / (fb - fa);  // eq. 4.14
           Crossing x;
           x.t = t_in + (t_out - t_in) * frac;
@@ -554,7 +554,7 @@ TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>
         float mn = c[0], mx = c[0];
         for (int e = 1; e < 8; ++e) { mn = std::min(mn, c[e]); mx = std::max(mx, c[e]); }
         bool t = false;
-        for (double tau : thresholds) t = t || (double(mn) <= tau && tau < double(mx));
+        for (double tau : thresholds) t = t || (double(mn) < tau && tau <= double(mx));
         if (t) { row[i >> 6] |= uint64_t(1) << (i & 63); ++cnt; }
       }
     }
@@ -905,7 +905,7 @@ VoxelHit firstVoxel(const Volume<float>& vol, const IRay& r, double tau, uint64_
   for (;;) {
     ++count;
     const float v = d[size_t(q)];
-    if (exact_tau ? v > ftau : double(v) > tau) {
+    if (exact_tau ? v >= ftau : double(v) >= tau) {
       hit.hit = true;
       hit.t = t_in;
       hit.v[0] = i; hit.v[1] = j; hit.v[2] = k;
@@ -953,7 +953,7 @@ VoxelHit firstSample(const Volume<float>& vol, const IRay& r, double tau, double
     int64_t c[3];
     for (int a = 0; a < 3; ++a) c[a] = std::clamp<int64_t>(int64_t(std::floor(r.o[a] + r.d[a] * t + 0.5)), 0, n[a] - 1);
     ++visited;
-    if (double(vol.at(c[0], c[1], c[2])) > tau) {
+    if (double(vol.at(c[0], c[1], c[2])) >= tau) {
       hit.hit = true;
       hit.t = t;
       for (int a = 0; a < 3; ++a) hit.v[a] = c[a];
@@ -1062,7 +1062,7 @@ RenderResult renderVoxels(const Volume<float>& vol, const Camera& cam, const Vox
           const int64_t nf = -hv.face_dir;  // the face's outward normal along axis a
           auto inside = [&](int64_t i, int64_t j, int64_t k) {
             if (i < 0 || j < 0 || k < 0 || i >= vol.nx() || j >= vol.ny() || k >= vol.nz()) return false;
-            return double(vol.at(i, j, k)) > opt.threshold;
+            return double(vol.at(i, j, k)) >= opt.threshold;
           };
           N[a] = double(nf);
           for (int u = 0; u < 3; ++u) {

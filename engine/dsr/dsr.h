@@ -4,21 +4,22 @@
 // Direct surface rendering (render):
 //  - one ray per pixel (Camera::ray), clipped to the box of voxel centres [0, n−1]³ (index space);
 //  - Amanatides–Woo traversal over cells (a cell is bounded by eight voxels);
-//  - a pre-computed bit volume of transverse cells (eq. 4.13: bit i = voxel i > τ; a cell is
-//    transverse when its flag is neither 0 nor 255), so a non-transverse cell costs a bit test;
+//  - a pre-computed bit volume of transverse cells (eq. 4.13 with the project's one inside rule,
+//    that of marching cubes' eq. 2.5: a voxel is inside when its value is >= τ, so a cell is
+//    transverse when min < τ <= max), so a non-transverse cell costs a bit test;
 //  - linear rule (the thesis): the values α, β at the ray's entry and exit points are bilinear
 //    interpolations on the cell faces (the exit value of cell k is kept as the entry value of
-//    cell k+1); the span is transverse when one end is ≤ τ and the other > τ, and the surface
+//    cell k+1); the span is transverse when one end is < τ and the other >= τ, and the surface
 //    point is γ = α + (β − α)(τ − f(α))/(f(β) − f(α)) (eq. 4.14);
 //  - exact rule (beyond the thesis): in every transverse cell the trilinear interpolant along
 //    the ray is a cubic in t; its first root in the span (sign change of f − τ, found between
 //    the cubic's critical points by bisection) is the surface point, so spans with two crossings
 //    (thin features, grazing rays) are not missed;
 //  - normal: trilinear interpolation, at γ, of the central-difference gradients (eq. 4.11, per
-//    world unit) of the cell's eight voxels; outward = −∇f (inside is f > τ);
+//    world unit) of the cell's eight voxels; outward = −∇f (inside is f >= τ);
 //  - Phong headlight (eq. 4.6) and depth cueing (eq. 4.5), see Shading.
 //
-// Voxel shading methods (renderVoxels): ray casting to the first voxel above τ (Höhne et al.:
+// Voxel shading methods (renderVoxels): ray casting to the first voxel >= τ (Höhne et al.:
 // every voxel the ray passes, cuberille voxels [i ± ½]; or Tuy & Tuy: samples every `step`
 // voxels, nearest voxel), then the pixel's normal from: nothing (depth only, §4.3.2), the
 // Z-buffer gradient (§4.3.3: central, forward or backward differences of the hit points of

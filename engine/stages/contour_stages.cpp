@@ -13,6 +13,7 @@
 #include "core/stage.h"
 #include "metrics/embree_render.h"
 #include "metrics/mesh_distance.h"
+#include "metrics/mesh_topology.h"
 
 namespace voxlab {
 namespace {
@@ -221,7 +222,10 @@ class MeshDistanceStage : public Stage {
     i.name = "metric.mesh_distance";
     i.doc = "A mesh against a reference mesh: symmetric surface distances by exact Embree point queries from vertices "
             "and area-weighted samples of each mesh to the other (mean, 95th percentile, Hausdorff max), volumes by "
-            "the divergence theorem, and the Dice overlap of the two solids voxelised by ray parity on one grid.";
+            "the divergence theorem, and the Dice overlap of the two solids voxelised by ray parity on one grid. "
+            "Volumes and Dice need closed surfaces: against an open (or non-manifold) reference, dice, "
+            "reference_volume and volume_error_pct are NaN, and for an open mesh dice, volume and volume_error_pct, "
+            "each with a warning; the distances are meaningful either way.";
     i.thesis = "§6.13 (accuracy, beyond the thesis)";
     i.params = {pDouble("dice_voxel", 0, 0, 1e9, "world units", "voxel size for Dice; 0 = the larger extent / 256"),
                 pDoubleOpt("slice_spacing", 1e-12, 1e12, "world units", "slice spacing; reports max_over_spacing when set")};
@@ -250,8 +254,15 @@ class MeshDistanceStage : public Stage {
     const auto sr = references.get(ctx.input("reference").id, [&] { return std::make_shared<const EmbreeScene>(r); });
     EmbreeScene sm(m);
     SurfaceDistance d = surfaceDistance(m, sm, r, *sr);
-    Overlap o = solidOverlap(m, r, ctx.params().getDouble("dice_voxel"));
-    double v = meshVolume(m), vr = meshVolume(r);
+    // An open surface encloses no solid: its parity voxelisation and divergence volume are artefacts.
+    const bool m_closed = meshTopology(m).watertight, r_closed = meshTopology(r).watertight;
+    if (!r_closed) ctx.warn("the reference mesh is not closed: dice, reference_volume and volume_error_pct are NaN");
+    if (!m_closed) ctx.warn("the mesh is not closed: dice, volume and volume_error_pct are NaN");
+    const double nan = std::nan("");
+    Overlap o;
+    o.dice = nan;
+    if (m_closed && r_closed) o = solidOverlap(m, r, ctx.params().getDouble("dice_voxel"));
+    const double v = m_closed ? meshVolume(m) : nan, vr = r_closed ? meshVolume(r) : nan;
     ctx.counter("samples", double(d.samples));
     ctx.metric("mean", d.mean);
     ctx.metric("hd95", d.hd95);
@@ -262,7 +273,7 @@ class MeshDistanceStage : public Stage {
     ctx.metric("dice", o.dice);
     ctx.metric("volume", v);
     ctx.metric("reference_volume", vr);
-    ctx.metric("volume_error_pct", vr != 0 ? 100.0 * (v - vr) / vr : 0.0);
+    ctx.metric("volume_error_pct", vr != 0 ? 100.0 * (v - vr) / vr : 0.0);  // NaN when either is
   }
 };
 VOXLAB_REGISTER_STAGE(MeshDistanceStage);

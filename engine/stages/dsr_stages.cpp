@@ -20,6 +20,8 @@
 #include "core/stage.h"
 #include "dsr/dsr.h"
 #include "metrics/embree_render.h"
+#include "metrics/mesh_topology.h"
+#include "stages/threshold_range.h"
 
 namespace voxlab {
 namespace {
@@ -44,7 +46,7 @@ std::vector<ParamSpec> shadingParams() {
           query(pVec3("colour", {1, 1, 1}, "", "surface colour (pixel = I x colour)"))};
 }
 ParamSpec thresholdParam() {
-  auto p = pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value tau; a voxel > tau is inside (eq. 4.13)");
+  auto p = pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value tau; a voxel >= tau is inside (as for iso.*)");
   p.required = true;
   return query(p);
 }
@@ -97,6 +99,7 @@ void outputRender(StageContext& ctx, dsr::RenderResult r, const std::map<std::st
 /// The float copy of the volume every renderer builds once.
 struct FloatVolume {
   Volume<float> vol;
+  float lo = 0, hi = 0;  ///< value range, for the threshold-range warning
   // Bit volumes by threshold (the last few), with the time they took.
   mutable std::mutex mu;
   mutable std::deque<std::tuple<double, std::shared_ptr<const dsr::TransverseBits>, double>> bits;
@@ -120,6 +123,7 @@ struct FloatVolume {
 std::shared_ptr<const void> buildFloat(StageContext& ctx) {
   auto f = std::make_shared<FloatVolume>();
   f->vol = toFloat(ctx.volume());
+  std::tie(f->lo, f->hi) = f->vol.range();
   if (f->vol.nx() < 2 || f->vol.ny() < 2 || f->vol.nz() < 2)
     throw InputError("surface rendering needs at least 2 voxels along every axis");
   return f;
@@ -183,7 +187,7 @@ class DsrRenderStage : public Stage {
     i.params.push_back(query(pDoubleList("texture_range", {}, "data units", "texture values mapped to 0 and 1 (empty: the texture's range)")));
     i.params.push_back(query(pEnum("colour_map", "rainbow", {"rainbow", "grey"}, "texture colour map (rainbow: blue to red)")));
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"},
-                {"texture", DataKind::Volume, true, "second volume for texture: true (same world frame); connect it explicitly"}};
+                {"texture", DataKind::Volume, true, "second volume for texture: true (same world frame); connect it explicitly", false, "texture=true"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB), hit (A), depth (Z), with the view as attributes"},
                  {"image", DataKind::Image, false, "shaded RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading (bit volume excluded)"},
@@ -210,6 +214,7 @@ class DsrRenderStage : public Stage {
     const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
     dsr::DsrOptions o;
     o.threshold = p.getDouble("threshold");
+    warnThresholdRange(ctx, o.threshold, fv.lo, fv.hi, "no surface is drawn");
     o.intersection = p.getString("intersection") == "exact" ? dsr::Intersection::exact : dsr::Intersection::linear;
     o.traversal = p.getString("traversal") == "blocks" ? dsr::Traversal::blocks : dsr::Traversal::plain;
     o.shading = shadingOf(p);
@@ -313,6 +318,7 @@ class ShadeStage : public Stage {
     const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
     dsr::VoxelOptions o;
     o.threshold = p.getDouble("threshold");
+    warnThresholdRange(ctx, o.threshold, fv.lo, fv.hi, "no voxel is hit");
     o.normal = c.normal;
     o.cast = p.getString("cast") == "sample" ? dsr::VoxelCast::sample : dsr::VoxelCast::voxel;
     o.step = p.getDouble("step");
@@ -555,7 +561,7 @@ class SurfaceImageStage : public Stage {
             "the pixel's ray and normal angle error against ground truth - the analytic field behind the volume (exact "
             "ray-surface hit by marching the field along the ray in steps of `step` voxels and bisecting the first sign "
             "change of f - tau; normal -grad f), or, with truth: mesh, Embree hits on a mesh (angle against the "
-            "geometric normal, unsigned). Only the volume's box of voxel centres counts. Holes: pixels the truth hits "
+            "geometric normal, unsigned; warns when that mesh is not closed). Only the volume's box of voxel centres counts. Holes: pixels the truth hits "
             "and the method misses; false hits: the reverse. Depth in voxels (the smallest spacing).";
     i.params = {pEnum("truth", "field", {"field", "trilinear", "mesh"},
                       "ground truth: the analytic field; the trilinear interpolant of the volume (isolates the "
@@ -563,9 +569,10 @@ class SurfaceImageStage : public Stage {
                 pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the render's"),
                 pDouble("step", 0.05, 0.001, 1, "voxels", "marching step of the analytic root search")};
     i.inputs = {{"geometry", DataKind::Image, false, "the render's geometry output"},
-                {"field", DataKind::Field, true, "analytic field (procedural sources)"},
-                {"volume", DataKind::Volume, true, "the rendered volume, for truth: trilinear"},
-                {"mesh", DataKind::Mesh, true, "mesh for truth: mesh"}};
+                {"field", DataKind::Field, true, "analytic field (procedural sources), for truth: field", true, "truth=field"},
+                {"volume", DataKind::Volume, true, "the rendered volume, for truth: trilinear", true, "truth=trilinear"},
+                {"mesh", DataKind::Mesh, true, "mesh for truth: mesh (no default: name it, e.g. mesh: dataset)", false,
+                 "truth=mesh"}};
     i.timings = {{"truth_ms", "ground truth (cached across methods for the same view)"}};
     i.counters = {{"pixels", "pixels"},
                   {"truth_hits", "pixels whose ray meets the true surface"},
@@ -617,6 +624,13 @@ class SurfaceImageStage : public Stage {
       if (!ctx.hasInput("mesh")) throw InputError("metric.surface_image: truth: mesh needs a mesh input");
       const Item& mi = ctx.input("mesh");
       key += "|" + mi.id;
+      // Holes in the truth mesh show as "holes" of the method: say so.
+      static KeyedCache<TopologyReport> topologies(4);
+      const auto topo = topologies.get(mi.id, [&] { return std::make_shared<const TopologyReport>(meshTopology(*mi.mesh)); });
+      if (!topo->watertight)
+        ctx.warn("the truth mesh is not closed (" + std::to_string(topo->boundary_edges) + " boundary, " +
+                 std::to_string(topo->nonmanifold_edges) +
+                 " non-manifold edges): pixels it misses through its holes count as false hits");
       truth = truthCache().get(key, [&] { return meshTruth(*mi.mesh, cam, lo, hi); });
     } else if (truth_kind == "trilinear") {
       if (!ctx.hasInput("volume")) throw InputError("metric.surface_image: truth: trilinear needs a volume input");
@@ -729,15 +743,15 @@ class SurfaceImageStage : public Stage {
         double t0, t1;
         if (!clip(r, lo, hi, t0, t1)) continue;
         double ta = t0;
-        bool ina = value(r.origin + r.dir * ta) > tau;
+        bool ina = value(r.origin + r.dir * ta) >= tau;
         for (;;) {
           const double tb = std::min(ta + step, t1);
-          const bool inb = value(r.origin + r.dir * tb) > tau;
+          const bool inb = value(r.origin + r.dir * tb) >= tau;
           if (inb != ina) {
             double a = ta, b = tb;
             for (int it = 0; it < 60; ++it) {
               const double m = 0.5 * (a + b);
-              if ((value(r.origin + r.dir * m) > tau) == ina) a = m; else b = m;
+              if ((value(r.origin + r.dir * m) >= tau) == ina) a = m; else b = m;
             }
             const double tt = 0.5 * (a + b);
             tr.hit[q] = 1;

@@ -14,6 +14,7 @@
 #include "isosurface/marching_tetrahedra.h"
 #include "isosurface/mc33.h"
 #include "isosurface/octree.h"
+#include "stages/threshold_range.h"
 
 namespace voxlab {
 namespace {
@@ -21,14 +22,10 @@ namespace {
 using isosurface::McOptions;
 using isosurface::McStats;
 
-/// Threshold outside the data: a warning and an empty mesh, as the issue asks, not a failure.
+/// Threshold outside the data: a warning and an empty mesh, not a failure.
 void warnRange(StageContext& ctx, double tau) {
   auto [lo, hi] = rangeOf(ctx.volume());
-  if (tau < lo || tau > hi) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "threshold %g is outside the data range [%g, %g]: the surface is empty", tau, lo, hi);
-    ctx.warn(buf);
-  }
+  warnThresholdRange(ctx, tau, lo, hi, "the surface is empty");
 }
 
 ParamSpec thresholdParam() {
@@ -268,6 +265,7 @@ class ChainOfCubesStage : public Stage {
     i.counters.push_back({"stack_peak", "largest stack of cells still to follow"});
     i.counters.push_back({"missed_cells", "transverse cells not reached (report_missed)"});
     i.counters.push_back({"missed_components", "face-connected components of transverse cells not reached"});
+    i.timings.push_back({"report_missed_ms", "diagnostic: the brute-force missed_cells search (not in time_ms)"});
     return plainParams(i);
   }
   void run(StageContext& ctx) override {
@@ -293,12 +291,14 @@ class ChainOfCubesStage : public Stage {
           ctx.counter("stack_peak", double(cs.stack_peak));
           ctx.counter("peak_extra_bytes", double(st.work_bytes + 2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t)));
           if (!p.getBool("report_missed")) return;
+          Timer diag;
           const double tau = p.getDouble("threshold");
           const bool shell = p.getBool("shell");
           const isosurface::CellMask reached = isosurface::trackSurface(ctx.volume(), tau, shell, co);
           const auto rep = isosurface::missedByTracking(ctx.volume(), tau, shell, reached);
           ctx.counter("missed_cells", double(rep.missed_cells));
           ctx.counter("missed_components", double(rep.missed_components));
+          ctx.diagnostic("report_missed_ms", diag.ms());
           if (rep.missed_components > 0)
             ctx.warn(std::to_string(rep.missed_components) + " surface component(s) (" + std::to_string(rep.missed_cells) +
                      " transverse cells) were not reached from the seeds");

@@ -53,24 +53,26 @@ class MeshTopologyStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.mesh_topology";
-    i.doc = "Combinatorial topology of a mesh: boundary, non-manifold and inconsistently oriented edges, connected "
-            "components, Euler characteristic; 'where methods fail' counters (§2.2.1 properties).";
+    i.doc = "Combinatorial topology of a mesh from its indexed triangle list (as the file stores it for source.mesh): "
+            "boundary, non-manifold and inconsistently oriented edges, non-manifold vertices, connected components, "
+            "Euler characteristic; 'where methods fail' counters (§2.2.1 properties). Edge and vertex counts are over "
+            "the distinct non-degenerate triangles: a repeated face counts as a duplicate, not as a third sheet.";
     i.thesis = "§2.2.1";
     i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to check"}};
     i.counters = {{"vertices", "referenced vertices V"},
-                  {"triangles", "triangles F"},
+                  {"triangles", "all triangles, degenerate and duplicate ones included (F counts the distinct ones)"},
                   {"edges", "undirected edges E"},
                   {"boundary_edges", "edges with one triangle (holes)"},
                   {"nonmanifold_edges", "edges with three or more triangles"},
                   {"inconsistent_edges", "edges whose two triangles traverse them the same way (orientation flips)"},
-                  {"nonmanifold_vertices", "bow-tie vertices"},
+                  {"nonmanifold_vertices", "vertices whose neighbourhood is no disc: bow-ties and the ends of non-manifold edges"},
                   {"components", "connected components"},
                   {"degenerate_triangles", "triangles with a repeated vertex"},
                   {"duplicate_triangles", "triangles repeating another's vertex set"},
                   {"euler", "Euler characteristic V - E + F (2 for a sphere, 0 for a torus)"},
                   {"genus", "total genus components - euler / 2 of a watertight mesh (sum over its surfaces); -1 if not watertight"},
-                  {"watertight", "1 if closed: no boundary and no non-manifold edges"},
-                  {"manifold", "1 if no non-manifold edges or vertices"},
+                  {"watertight", "1 if closed: no boundary or non-manifold edges, no duplicate triangles"},
+                  {"manifold", "1 if no non-manifold edges or vertices and no duplicate triangles"},
                   {"oriented", "1 if every interior edge is used in both directions"}};
     return i;
   }
@@ -105,8 +107,8 @@ class MeshVsAnalyticStage : public Stage {
             "spacing of the volume. Skipped with a note when the data has no analytic field (e.g. CT scans).";
     i.params = {pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the mesh's extraction threshold")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "extracted surface"},
-                {"field", DataKind::Field, true, "analytic field (from a procedural source)"},
-                {"volume", DataKind::Volume, true, "the sampled volume, for the voxel size"}};
+                {"field", DataKind::Field, true, "analytic field (from a procedural source)", true},
+                {"volume", DataKind::Volume, true, "the sampled volume, for the voxel size", true}};
     i.counters = {{"vertices_measured", "vertices whose distance was computed"}};
     i.metrics = {{"max_voxels", "largest vertex distance, voxels"},     {"mean_voxels", "mean vertex distance, voxels"},
                  {"rms_voxels", "root-mean-square vertex distance, voxels"}, {"max_world", "largest distance, world units"},
@@ -175,7 +177,10 @@ class MeshRenderStage : public Stage {
                 query(pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the bounding sphere")),
                 query(pVec3("colour", {0.9, 0.85, 0.75}, "", "surface colour"))};
     i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to render"},
-                {"volume", DataKind::Volume, true, "frames the view on this volume's box instead of the mesh's"}};
+                {"volume", DataKind::Volume, true,
+                 "frames the view on this volume's box instead of the mesh's, so the render lines up with renders of "
+                 "the volume",
+                 true}};
     i.outputs = {{"image", DataKind::Image, false, "RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading"}};
     i.counters = {{"rays", "rays cast"}, {"hit_pixels", "pixels whose ray hit the mesh"}};

@@ -4,6 +4,8 @@
 
 #include "core/error.h"
 #include "core/mesh.h"
+#include "core/mesh_file.h"
+#include "metrics/mesh_topology.h"
 #include "core/stage.h"
 #include "io/nifti_reader.h"
 #include "io/nrrd_reader.h"
@@ -396,7 +398,9 @@ class MeshSource : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "source.mesh";
-    i.doc = "Triangle mesh from a file (PLY, OBJ, OFF, STL through OpenMesh; polygons triangulated), optionally "
+    i.doc = "Triangle mesh from a file (PLY, OBJ, OFF, STL parsed by OpenMesh) as the file stores it: the indexed "
+            "list unchanged (non-manifold vertices not split, duplicate and degenerate faces kept and counted, "
+            "with a warning; polygons fanned from their first vertex), optionally "
             "scaled about the origin and then translated: the input of the voxeliser, the contour slicer and "
             "the mesh metrics (ground truth for reconstructions).";
     i.thesis = "§5.4, §6.13";
@@ -404,20 +408,32 @@ class MeshSource : public Stage {
                 pDouble("scale", 1.0, 1e-12, 1e12, "", "uniform scale applied to every vertex (about the origin)"),
                 pVec3("translate", {0, 0, 0}, "world units", "offset added after scaling")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the mesh in world coordinates"}};
-    i.counters = {{"vertices", "mesh vertices"}, {"triangles", "mesh triangles"}};
+    i.counters = {{"vertices", "vertices as stored in the file"},
+                  {"faces", "faces (polygons) as stored in the file"},
+                  {"triangles", "triangles after fanning the polygons"},
+                  {"duplicate_faces", "triangles repeating the vertex set of an earlier one"},
+                  {"degenerate_faces", "triangles with a repeated vertex index"}};
     return i;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
-    Mesh m = readMesh(p.getString("path"));
+    MeshFileCounts fc;
+    Mesh m = readMeshFile(p.getString("path"), &fc);
+    const TopologyReport topo = meshTopology(m);
+    if (topo.duplicate_triangles || topo.degenerate_triangles)
+      ctx.warn(std::to_string(topo.duplicate_triangles) + " duplicate and " +
+               std::to_string(topo.degenerate_triangles) + " degenerate triangles kept as stored");
     double sc = p.getDouble("scale");
     Vec3 t = p.getVec3("translate");
     if (sc != 1.0 || t != Vec3{0, 0, 0}) {
       for (size_t v = 0; v < m.numVertices(); ++v)
         for (int a = 0; a < 3; ++a) m.positions[3 * v + a] = float(m.positions[3 * v + a] * sc + t[a]);
     }
-    ctx.counter("vertices", double(m.numVertices()));
-    ctx.counter("triangles", double(m.numTriangles()));
+    ctx.counter("vertices", double(fc.vertices));
+    ctx.counter("faces", double(fc.faces));
+    ctx.counter("triangles", double(fc.triangles));
+    ctx.counter("duplicate_faces", double(topo.duplicate_triangles));
+    ctx.counter("degenerate_faces", double(topo.degenerate_triangles));
     ctx.outputMesh("mesh", std::move(m));
   }
 };

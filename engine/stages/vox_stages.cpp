@@ -13,6 +13,7 @@
 #include "core/mesh.h"
 #include "core/stage.h"
 #include "metrics/embree_render.h"
+#include "stages/threshold_range.h"
 #include "voxelise/polyhedra.h"
 #include "voxelise/vdb_levelset.h"
 #include "voxelise/voxelise.h"
@@ -207,6 +208,8 @@ class CompositeStage : public Stage {
     if (sdf.dims() != ct.dims())
       throw InputError("vox.composite: sdf grid differs from the volume's (voxelise with like: <the volume>)");
     const double tau = ctx.params().getDouble("threshold"), sc = ctx.params().getDouble("scale");
+    const auto [lo, hi] = ct.range();
+    warnThresholdRange(ctx, tau, lo, hi, "the scan contributes no surface to the composite");
     Volume<float> out(ct.nx(), ct.ny(), ct.nz(), ct.spacing(), ct.origin());
     size_t mesh_voxels = 0;
     for (size_t v = 0; v < out.size(); ++v) {

@@ -77,6 +77,9 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
   return p;
 }
 
+constexpr const char* kReferenceMsDoc =
+    "diagnostic: the reference render (cached across methods of the same view) and its comparison (not in time_ms)";
+
 StageInfo vrInfo(const ModelChoice& mc) {
   StageInfo i;
   i.name = mc.name;
@@ -85,7 +88,7 @@ StageInfo vrInfo(const ModelChoice& mc) {
   i.params = vrParams(mc);
   i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
   i.outputs = {{"image", DataKind::Image, false, "RGBA (+ depth for MIP)"}};
-  i.timings = {{"render_ms", "ray casting (classification included)"}};
+  i.timings = {{"render_ms", "ray casting (classification included)"}, {"reference_ms", kReferenceMsDoc}};
   i.counters = {{"rays", "rays cast (one per pixel)"},
                 {"rays_hit", "rays that met the volume"},
                 {"samples", "samples taken"},
@@ -140,6 +143,7 @@ void reportReferenceError(StageContext& ctx, const Params& p, const Image& img, 
                     std::to_string(std::min(o.step, p.getDouble("reference_step"))) + "|" +
                     p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
                            "depth_cue", "opacity_correction", "reference_step"});
+  Timer t;
   const auto ref = referenceCache().get(key, [&] {
     return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
   });
@@ -147,6 +151,7 @@ void reportReferenceError(StageContext& ctx, const Params& p, const Image& img, 
   ctx.metric("rmse", e.rmse);
   ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
   ctx.metric("max_error", e.max_abs);
+  ctx.diagnostic("reference_ms", t.ms());
 }
 
 template <class Derived>
@@ -304,11 +309,14 @@ class FastStage : public Stage {
     i.builds = true;
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
     i.outputs = {{"image", DataKind::Image, false, "RGBA"}};
-    i.timings = {{"render_ms", "ray casting of one frame (build excluded)"}};
+    i.timings = {{"render_ms", "ray casting of one frame (build excluded)"},
+                 {"reference_ms", kReferenceMsDoc},
+                 {"compare_levoy_ms", "diagnostic: the compare_levoy render and comparison (not in time_ms)"}};
     i.counters = {{"rays", "rays cast (one per pixel)"},
                   {"rays_hit", "rays that met the volume"},
                   {"samples", "samples evaluated"},
-                  {"samples_skipped", "samples in empty blocks, skipped unevaluated"},
+                  {"samples_skipped", "samples in empty blocks, skipped unevaluated (samples + samples_skipped = "
+                                      "vr.levoy's samples, with and without termination)"},
                   {"block_skips", "jumps over empty blocks"},
                   {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)"},
                   {"terminated_rays", "rays stopped by adaptive termination"},
@@ -365,8 +373,10 @@ class FastStage : public Stage {
     const volren::TransferFunction tf = transferOf(p);
     if (p.getBool("reference")) reportReferenceError(ctx, p, img, tf, cam, ro);  // shares vr.levoy f2b's reference
     if (p.getBool("compare_levoy")) {
+      Timer tc;
       const Image lv = volren::render(ctx.volume(), tf, cam, ro);
       ctx.metric("levoy_max_diff", compareImages(img, lv, true).max_abs);
+      ctx.diagnostic("compare_levoy_ms", tc.ms());
     }
     ctx.outputImage("image", std::move(img));
   }

@@ -665,7 +665,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
         if (me < double(K) - 1) r.n_end = me < 0 ? 0 : int64_t(me) + 1;  // floor + 1
         if (r.n_end < r.n_begin) r.n_end = r.n_begin;
       }
-      r.n_skip += uint64_t(r.n_begin) + uint64_t(K - r.n_end);
+      r.n_skip += uint64_t(r.n_begin);  // the samples after n_end count in finish(), unless the ray terminated
     }
     return true;
   };
@@ -756,6 +756,9 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
   };
 
   auto finish = [&](FastRay& r, FastStats& st) {
+    // A ray stopped by adaptive termination never reaches the samples past the occupied box,
+    // so vr.levoy does not take them either: samples + samples_skipped = vr.levoy's samples.
+    if (!(eps > 0 && r.o < eps)) r.n_skip += uint64_t(r.K - r.n_end);
     st.samples += r.n_eval; st.samples_skipped += r.n_skip; st.block_skips += r.n_jumps; st.shaded_samples += r.n_shaded;
     r.out[0] = float(r.C0 + r.o * bg.r); r.out[1] = float(r.C1 + r.o * bg.g); r.out[2] = float(r.C2 + r.o * bg.b);
     r.out[3] = float(1 - r.o + r.o * bg.a);

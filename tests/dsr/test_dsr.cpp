@@ -12,6 +12,7 @@
 
 #include "core/error.h"
 #include "dsr/dsr.h"
+#include "isosurface/marching_cubes.h"
 #include "volren/volren_test_util.h"
 
 using namespace voxlab;
@@ -143,9 +144,36 @@ TEST(DsrRender, RejectsTooSmallVolumes) {
 TEST(DsrTransverseBits, CountsTransverseCells) {
   const Volume<float> v = rampX(3, 2, 2);  // cells [0,1] and [1,2] along x
   EXPECT_EQ(TransverseBits(v, {0.5}).count(), 1u);
-  EXPECT_EQ(TransverseBits(v, {1.0}).count(), 1u);  // a voxel equal to tau is outside (eq. 4.13)
+  EXPECT_EQ(TransverseBits(v, {1.0}).count(), 1u);  // a voxel equal to tau is inside (>= tau)
   EXPECT_EQ(TransverseBits(v, {0.5, 1.5}).count(), 2u);
-  EXPECT_EQ(TransverseBits(v, {2.0}).count(), 0u);
+  EXPECT_EQ(TransverseBits(v, {2.0}).count(), 1u);   // the voxel at 2 is inside, the one at 1 is not
+  EXPECT_EQ(TransverseBits(v, {2.5}).count(), 0u);
+}
+
+TEST(DsrTransverseBits, SameInsideRuleAsMarchingCubesOnIntegerData) {
+  // CT-like integer data with many samples exactly at the threshold: direct surface rendering
+  // and marching cubes must count the same transverse cells (one inside rule: value >= tau).
+  Volume<float> v(9, 8, 7);
+  for (int64_t k = 0; k < v.nz(); ++k)
+    for (int64_t j = 0; j < v.ny(); ++j)
+      for (int64_t i = 0; i < v.nx(); ++i) v.at(i, j, k) = float((i * 3 + j * 5 + k * 7) % 11);
+  for (double tau : {0.0, 3.0, 5.0, 10.0, 4.5}) {
+    isosurface::McStats st;
+    isosurface::marchingCubes(v, tau, {}, &st);
+    EXPECT_EQ(TransverseBits(v, {tau}).count(), st.transverse_cells) << tau;
+  }
+  // The first voxel a voxel cast stops at may equal the threshold.
+  Volume<float> w(4, 4, 4);
+  for (int64_t k = 0; k < 4; ++k)
+    for (int64_t j = 0; j < 4; ++j)
+      for (int64_t i = 0; i < 4; ++i) w.at(i, j, k) = (i == 1 || i == 2) && (j == 1 || j == 2) && (k == 1 || k == 2) ? 7.0f : 0.0f;
+  const Camera cam = Camera::fromAngles({0, 0, 0}, w.worldMin(), w.worldMax(), 8, 8);
+  VoxelOptions o;
+  o.threshold = 7;
+  o.normal = VoxelNormal::depth;
+  VoxelStats st;
+  renderVoxels(w, cam, o, &st);
+  EXPECT_GT(st.hit_pixels, 0u);
 }
 
 TEST(ShadeVoxels, ConstantNormalsAreAxisAlignedAndDepthHasNone) {

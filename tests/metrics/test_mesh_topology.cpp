@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.h"
+#include "metrics/defect_meshes.h"
 #include "metrics/mesh_topology.h"
 
 using namespace voxlab;
@@ -110,7 +111,7 @@ TEST(MeshTopology, BowTieComponentsDegenerateAndDuplicates) {
   EXPECT_EQ(r.components, 2u);  // vertex sharing joins the bow-tie
   EXPECT_EQ(r.nonmanifold_vertices, 1u);
   EXPECT_FALSE(r.manifold);
-  EXPECT_EQ(r.euler, 8 - 9 + 4);
+  EXPECT_EQ(r.euler, 8 - 9 + 3);  // F counts the repeated face once
 
   Mesh z;
   z.addVertex({0, 0, 0});
@@ -123,4 +124,56 @@ TEST(MeshTopology, BowTieComponentsDegenerateAndDuplicates) {
 
   z.addTriangle(0, 1, 3);
   EXPECT_THROW(meshTopology(z), InputError);
+}
+
+// --- meshes with real-world defects (counts derived in defect_meshes.h) ----------------------
+
+TEST(MeshTopology, TwoCubesSharingAnEdge) {
+  const TopologyReport r = meshTopology(testmesh::twoCubesSharingAnEdge());
+  EXPECT_EQ(r.vertices, 14u);
+  EXPECT_EQ(r.triangles, 24u);
+  EXPECT_EQ(r.edges, 35u);
+  EXPECT_EQ(r.boundary_edges, 0u);
+  EXPECT_EQ(r.nonmanifold_edges, 1u);
+  EXPECT_EQ(r.nonmanifold_vertices, 2u);  // the ends of the shared edge
+  EXPECT_EQ(r.inconsistent_edges, 0u);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_EQ(r.euler, 14 - 35 + 24);
+  EXPECT_FALSE(r.watertight);
+  EXPECT_FALSE(r.manifold);
+}
+
+TEST(MeshTopology, FourTrianglesOnOneEdge) {
+  const TopologyReport r = meshTopology(testmesh::fourTrianglesOnOneEdge());
+  EXPECT_EQ(r.vertices, 6u);
+  EXPECT_EQ(r.edges, 9u);
+  EXPECT_EQ(r.boundary_edges, 8u);
+  EXPECT_EQ(r.nonmanifold_edges, 1u);
+  EXPECT_EQ(r.nonmanifold_vertices, 2u);
+  EXPECT_FALSE(r.manifold);
+}
+
+TEST(MeshTopology, BowTieVertex) {
+  const TopologyReport r = meshTopology(testmesh::bowTie());
+  EXPECT_EQ(r.vertices, 5u);
+  EXPECT_EQ(r.edges, 6u);
+  EXPECT_EQ(r.boundary_edges, 6u);
+  EXPECT_EQ(r.nonmanifold_edges, 0u);
+  EXPECT_EQ(r.nonmanifold_vertices, 1u);
+  EXPECT_EQ(r.components, 1u);
+  EXPECT_FALSE(r.manifold);
+}
+
+TEST(MeshTopology, DuplicatedFacesAreCountedOnceInEdgesAndReported) {
+  const TopologyReport r = meshTopology(testmesh::tetrahedronWithDuplicates());
+  EXPECT_EQ(r.triangles, 6u);
+  EXPECT_EQ(r.duplicate_triangles, 2u);
+  EXPECT_EQ(r.edges, 6u);
+  EXPECT_EQ(r.nonmanifold_edges, 0u);  // a repeated face is a duplicate, not a third sheet
+  EXPECT_EQ(r.nonmanifold_vertices, 0u);
+  EXPECT_EQ(r.boundary_edges, 0u);
+  EXPECT_EQ(r.inconsistent_edges, 0u);
+  EXPECT_EQ(r.euler, 2);
+  EXPECT_FALSE(r.watertight);  // winding numbers count the repeated faces twice
+  EXPECT_FALSE(r.manifold);
 }

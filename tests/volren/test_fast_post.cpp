@@ -75,7 +75,8 @@ TEST(VrFast, EqualsLevoyFrontToBackWithinTolerance) {
         EXPECT_LT(maxDiff(f, l), 1e-3) << view << " eps " << eps;
         EXPECT_EQ(fs.rays, rs.rays);
         EXPECT_EQ(fs.rays_hit, rs.rays_hit);
-        if (eps == 0) EXPECT_EQ(fs.samples + fs.samples_skipped, rs.samples);  // same sample positions
+        // same sample positions, up to the same terminating sample when eps > 0
+        EXPECT_EQ(fs.samples + fs.samples_skipped, rs.samples) << view << " eps " << eps;
         EXPECT_LE(fs.samples, rs.samples);
       }
     }

@@ -1,0 +1,117 @@
+#include "core/mesh_file.h"
+
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <OpenMesh/Core/IO/importer/BaseImporter.hh>
+
+#include <filesystem>
+
+#include "core/error.h"
+
+namespace voxlab {
+namespace mesh_file_internal {
+
+using OpenMesh::EdgeHandle;
+using OpenMesh::FaceHandle;
+using OpenMesh::HalfedgeHandle;
+using OpenMesh::Vec2f;
+using OpenMesh::Vec3d;
+using OpenMesh::Vec3f;
+using OpenMesh::Vec3uc;
+using OpenMesh::Vec4f;
+using OpenMesh::Vec4uc;
+using OpenMesh::VertexHandle;
+namespace Attributes = OpenMesh::Attributes;
+
+/// Records vertices and polygons exactly as OpenMesh's parsers deliver them; every attribute
+/// call (colours, normals, texture coordinates, status) is ignored.
+class ArrayImporter : public OpenMesh::IO::BaseImporter {
+ public:
+  Mesh mesh;
+  uint64_t faces = 0;
+  uint64_t bad_face = UINT64_MAX;  ///< first polygon referencing a missing vertex
+  uint64_t bad_index = 0;
+
+  VertexHandle add_vertex(const Vec3f& p) override {
+    mesh.positions.insert(mesh.positions.end(), {p[0], p[1], p[2]});
+    return VertexHandle(int(mesh.numVertices() - 1));
+  }
+  VertexHandle add_vertex(const Vec3d& p) override { return add_vertex(Vec3f(p)); }
+  VertexHandle add_vertex() override { return add_vertex(Vec3f(0, 0, 0)); }
+  void set_point(VertexHandle v, const Vec3f& p) override {
+    if (v.is_valid() && size_t(v.idx()) < mesh.numVertices())
+      for (int a = 0; a < 3; ++a) mesh.positions[3 * size_t(v.idx()) + a] = p[a];
+  }
+  FaceHandle add_face(const VHandles& idx) override {
+    const uint64_t f = faces++;
+    for (const auto& v : idx)
+      if (!v.is_valid() || size_t(v.idx()) >= mesh.numVertices()) {
+        if (bad_face == UINT64_MAX) { bad_face = f; bad_index = uint64_t(int64_t(v.idx())); }
+        return FaceHandle(int(f));
+      }
+    for (size_t i = 1; i + 1 < idx.size(); ++i)
+      mesh.addTriangle(uint32_t(idx[0].idx()), uint32_t(idx[i].idx()), uint32_t(idx[i + 1].idx()));
+    return FaceHandle(int(f));
+  }
+  size_t n_vertices() const override { return mesh.numVertices(); }
+  size_t n_faces() const override { return size_t(faces); }
+  size_t n_edges() const override { return 0; }
+  void reserve(unsigned nv, unsigned, unsigned nf) override {
+    mesh.positions.reserve(size_t(nv) * 3);
+    mesh.triangles.reserve(size_t(nf) * 3);
+  }
+
+  // Half-edge construction and attributes: not part of the indexed list.
+  HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
+  FaceHandle add_face(HalfedgeHandle) override { return FaceHandle(); }
+  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<Vec2f>&) override {}
+  void add_face_texcoords(FaceHandle, VertexHandle, const std::vector<Vec3f>&) override {}
+  void set_face_texindex(FaceHandle, int) override {}
+  void set_halfedge(VertexHandle, HalfedgeHandle) override {}
+  void set_normal(VertexHandle, const Vec3f&) override {}
+  void set_normal(VertexHandle, const Vec3d&) override {}
+  void set_color(VertexHandle, const Vec3uc&) override {}
+  void set_color(VertexHandle, const Vec4uc&) override {}
+  void set_color(VertexHandle, const Vec3f&) override {}
+  void set_color(VertexHandle, const Vec4f&) override {}
+  void set_texcoord(VertexHandle, const Vec2f&) override {}
+  void set_status(VertexHandle, const Attributes::StatusInfo&) override {}
+  void set_next(HalfedgeHandle, HalfedgeHandle) override {}
+  void set_face(HalfedgeHandle, FaceHandle) override {}
+  void request_face_texcoords2D() override {}
+  void set_texcoord(HalfedgeHandle, const Vec2f&) override {}
+  void set_texcoord(VertexHandle, const Vec3f&) override {}
+  void set_texcoord(HalfedgeHandle, const Vec3f&) override {}
+  void set_status(HalfedgeHandle, const Attributes::StatusInfo&) override {}
+  void set_color(EdgeHandle, const Vec3uc&) override {}
+  void set_color(EdgeHandle, const Vec4uc&) override {}
+  void set_color(EdgeHandle, const Vec3f&) override {}
+  void set_color(EdgeHandle, const Vec4f&) override {}
+  void set_status(EdgeHandle, const Attributes::StatusInfo&) override {}
+  void set_normal(FaceHandle, const Vec3f&) override {}
+  void set_normal(FaceHandle, const Vec3d&) override {}
+  void set_color(FaceHandle, const Vec3uc&) override {}
+  void set_color(FaceHandle, const Vec4uc&) override {}
+  void set_color(FaceHandle, const Vec3f&) override {}
+  void set_color(FaceHandle, const Vec4f&) override {}
+  void set_status(FaceHandle, const Attributes::StatusInfo&) override {}
+  void add_texture_information(int, std::string) override {}
+};
+
+}  // namespace mesh_file_internal
+
+Mesh readMeshFile(const std::string& path, MeshFileCounts* counts) {
+  if (!std::filesystem::exists(path)) throw InputError(path + ": mesh file not found");
+  mesh_file_internal::ArrayImporter imp;
+  OpenMesh::IO::Options opt;
+  if (!OpenMesh::IO::IOManager().read(path, imp, opt))
+    throw InputError(path + ": could not read mesh (expected a PLY, OBJ, OFF or STL file)");
+  if (imp.bad_face != UINT64_MAX)
+    throw InputError(path + ": face " + std::to_string(imp.bad_face) + " references vertex " +
+                     std::to_string(int64_t(imp.bad_index)) + " but the file has " +
+                     std::to_string(imp.mesh.numVertices()) + " vertices");
+  if (counts) *counts = {imp.mesh.numVertices(), imp.faces, imp.mesh.numTriangles()};
+  imp.mesh.computeVertexNormals();
+  return std::move(imp.mesh);
+}
+
+}  // namespace voxlab
