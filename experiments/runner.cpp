@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include "columns.h"
+#include "core/cancel.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/mesh.h"
@@ -32,7 +33,9 @@ namespace {
 
 std::atomic<int> g_interrupts{0};
 extern "C" void onSigint(int) {
-  // First SIGINT: finish the current point, write everything, stop. Second: die now.
+  // First SIGINT: end the current point (its long loops stop: failed, "interrupted"), write
+  // everything, stop. Second: die now.
+  cancelRequest().store(true);
   if (g_interrupts.fetch_add(1) >= 1) {
     std::signal(SIGINT, SIG_DFL);
     std::raise(SIGINT);
@@ -414,6 +417,7 @@ RunResult runExperiment(const Config& c, const RunOptions& opts) {
   res.points = mine.size();
 
   g_interrupts = 0;
+  cancelRequest().store(false);
   auto oldHandler = std::signal(SIGINT, onSigint);
   const bool tty = opts.progress && ::isatty(2);
   RunState state(c);
@@ -452,6 +456,7 @@ RunResult runExperiment(const Config& c, const RunOptions& opts) {
   }
   if (tty) std::fprintf(stderr, "\r\033[K");
   std::signal(SIGINT, oldHandler);
+  cancelRequest().store(false);
   if (g_interrupts.load()) res.interrupted = true;
   std::sort(rows.begin(), rows.end(), rowLess);
   writeFileAtomic(runsPath, formatCsv({columns, rows}));

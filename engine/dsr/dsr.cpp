@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/cancel.h"
 #include "core/error.h"
 
 namespace voxlab::dsr {
@@ -367,6 +368,7 @@ S forTiles(int w, int h, int tile, B&& body) {
   const int tx = (w + tile - 1) / tile, ty = (h + tile - 1) / tile;
   std::vector<S> ts(size_t(tx) * size_t(ty));
   tbb::parallel_for(0, tx * ty, [&](int t) {
+    checkCancelled();
     const int x0 = (t % tx) * tile, y0 = (t / tx) * tile;
     body(x0, y0, std::min(x0 + tile, w), std::min(y0 + tile, h), ts[size_t(t)]);
   });

@@ -569,7 +569,10 @@ class SurfaceImageStage : public Stage {
                 pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the render's"),
                 pDouble("step", 0.05, 0.001, 1, "voxels", "marching step of the analytic root search")};
     i.inputs = {{"geometry", DataKind::Image, false, "the render's geometry output"},
-                {"field", DataKind::Field, true, "analytic field (procedural sources), for truth: field", true, "truth=field"},
+                {"field", DataKind::Field, true,
+                 "analytic field (procedural sources), for truth: field (without one the point warns and leaves the "
+                 "accuracy empty)",
+                 true},
                 {"volume", DataKind::Volume, true, "the rendered volume, for truth: trilinear", true, "truth=trilinear"},
                 {"mesh", DataKind::Mesh, true, "mesh for truth: mesh (no default: name it, e.g. mesh: dataset)", false,
                  "truth=mesh"}};

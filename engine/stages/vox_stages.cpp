@@ -79,7 +79,9 @@ class DistanceStage : public Stage {
         pEnum("distance", "2d", {"3d", "2d", "exact"}, "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
         pBool("cull", true, "reject triangles whose plane is farther than cull_voxels (§5.5.5)"),
         pDouble("cull_voxels", 2 * std::sqrt(3.0), 0.5, 1e6, "voxels", "cull radius (2√3: the farthest band voxel)"),
-        pEnum("triangles", "all", {"all", "binned"}, "candidate triangles per voxel: all (thesis) or brick bins"),
+        pEnum("triangles", "binned", {"all", "binned"},
+              "candidate triangles per voxel: brick bins (the same exact distances, far fewer pairs: the default) or "
+              "all (the thesis's loop over every triangle, Tables 5.1-5.2)"),
         pEnum("inside", "positive", {"positive", "negative"}, "sign of the inside (eq. 5.3: positive)"),
         pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
         pString("vdb", "", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};

@@ -3,7 +3,9 @@
 // reference render of the same model (trilinear, step <= 0.1 voxel, no termination).
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <utility>
@@ -56,11 +58,18 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
       pDouble("step", 1, 0.01, 100, "voxels", "sample spacing for sampling: trilinear"),
       pBool("opacity_correction", false, "§3.4.4: alpha' = 1 - (1 - alpha)^(d / 1 voxel)"),
       pDouble("epsilon", 0, 0, 1, "", "§3.5.3 adaptive termination: stop when the remaining transparency < epsilon (0 = off)"),
-      pEnum("transfer", "hydrogen", {"hydrogen", "cthead", "ranges"},
-            "transfer function: the thesis's hydrogen (§3.2.4, 8-bit values) or CThead (skin, bone) one, or `ranges`"),
+      pEnum("transfer", "hydrogen", {"hydrogen", "cthead", "ct_hu", "ct_hu_bone", "ranges"},
+            "transfer function, named for its units: hydrogen (the thesis's §3.2.4, 8-bit values x tf_scale); cthead "
+            "(the thesis's skin and bone, in CThead data units 0..3272); ct_hu (the same classification for CT in "
+            "Hounsfield units: skin -300..50 HU, bone >= 300 HU); ct_hu_bone (bone only, >= 300 HU); or `ranges` "
+            "(data units). Warns when the data range is not within the preset's units or nothing is opaque"),
       pDoubleList("ranges", {}, "", "for transfer: ranges, flattened 6-tuples lo, hi, r, g, b, alpha (later ranges win)"),
       pDouble("tf_scale", 1, 1e-12, 1e12, "", "hydrogen transfer function: multiplies its 8-bit breakpoints (1/255 for 0..1 data)"),
       pBool("depth_cue", false, "multiply shading by 1 - z/Z (eq. 4.5)"),
+      pDoubleList("window", {}, "data units",
+                  "value range [lo, hi]: black..white of mip, depth_mip and sabella, and the X-ray attenuation range "
+                  "(a value v attenuates clamp(v, lo, hi) - lo); empty: the data range (X-ray: from min(0, data "
+                  "minimum), so CT in Hounsfield units is not black)"),
       pBool("reference", true, "also render the reference (trilinear, no termination; untimed) and report image error"),
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
@@ -112,16 +121,80 @@ StageInfo vrInfo(const ModelChoice& mc) {
   return i;
 }
 
+/// The thesis's CT units are Hounsfield-like (air -1117, dense bone 2248): its classification
+/// applies to HU data unmapped.
+const volren::CtMapping kHounsfield{-1117, 2248, -1117, 2248};
+
 volren::TransferFunction transferOf(const Params& p) {
   const std::string t = p.getString("transfer");
   if (t == "hydrogen") return volren::hydrogenTF(p.getDouble("tf_scale"));
   if (t == "cthead") return volren::ctheadTF();
+  if (t == "ct_hu") return volren::ctheadTF(kHounsfield);
+  if (t == "ct_hu_bone") {
+    volren::TransferFunction tf;
+    tf.addStep(300, std::numeric_limits<double>::infinity(), {1, 1, 1, 0.8f});
+    return tf;
+  }
   const auto r = p.getDoubleList("ranges");
   if (r.empty() || r.size() % 6) throw InputError("transfer: ranges needs 6-tuples lo, hi, r, g, b, alpha");
   volren::TransferFunction tf;
   for (size_t k = 0; k < r.size(); k += 6)
     tf.addStep(r[k], r[k + 1], {float(r[k + 2]), float(r[k + 3]), float(r[k + 4]), float(r[k + 5])});
   return tf;
+}
+
+/// The input volume's value range, cached per item (a scan at every query point would show in time_ms).
+std::pair<double, double> dataRange(const StageContext& ctx) {
+  static KeyedCache<std::pair<double, double>> ranges(8);
+  const Item& it = ctx.input("volume");
+  const std::string key = it.id + "|" + std::to_string(reinterpret_cast<uintptr_t>(it.volume.get()));
+  return *ranges.get(key, [&] { return std::make_shared<const std::pair<double, double>>(rangeOf(*it.volume)); });
+}
+
+/// A preset classifies values in its own units: on data in other units (CT in Hounsfield units
+/// through the CThead preset) it misclassifies silently, so say so; and say when nothing in the
+/// data range is opaque (an empty image).
+void warnTransferUnits(StageContext& ctx, const Params& p, const volren::TransferFunction& tf,
+                       std::pair<double, double> r) {
+  const std::string t = p.getString("transfer");
+  struct Units {
+    double lo, hi;
+    const char* name;
+  };
+  Units u{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), ""};
+  if (t == "hydrogen") u = {0, 255 * p.getDouble("tf_scale"), "8-bit values x tf_scale"};
+  else if (t == "cthead") u = {0, 3272, "CThead data units"};
+  else if (t == "ct_hu" || t == "ct_hu_bone") u = {-1024, 3071, "Hounsfield units"};
+  char buf[320];
+  if (r.first < u.lo || r.second > u.hi) {
+    std::snprintf(buf, sizeof buf, "the data range [%g, %g] is not within transfer: %s's units (%s, %g..%g)%s", r.first,
+                  r.second, t.c_str(), u.name, u.lo, u.hi,
+                  r.first < 0 && t != "ct_hu" && t != "ct_hu_bone" ? ": for CT in Hounsfield units use transfer: ct_hu" : "");
+    ctx.warn(buf);
+  }
+  bool opaque = false;
+  for (const auto& g : tf.ranges()) opaque |= (g.at_lo.a > 0 || g.at_hi.a > 0) && g.lo <= r.second && g.hi > r.first;
+  if (!opaque) ctx.warn("transfer: " + t + " makes every value of the data range transparent: the image is empty");
+}
+
+bool usesTransfer(volren::Model m) {
+  using volren::Model;
+  return m == Model::levoy_f2b || m == Model::levoy_b2f || m == Model::unshaded || m == Model::depth_cue;
+}
+
+/// The `window` parameter into the render options, with a warning when it misses the data.
+void applyWindow(StageContext& ctx, const Params& p, volren::RenderOptions& o, std::pair<double, double> r) {
+  const auto w = p.getDoubleList("window");
+  if (w.empty()) return;
+  if (w.size() != 2 || !(w[0] < w[1])) throw InputError("window: expected [lo, hi] with lo < hi (data units)");
+  o.value_lo = w[0];
+  o.value_hi = w[1];
+  if (w[1] < r.first || w[0] > r.second) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "window [%g, %g] misses the data range [%g, %g]: the image is uniform", w[0], w[1],
+                  r.first, r.second);
+    ctx.warn(buf);
+  }
 }
 
 /// Reference renders depend on the volume, view, image, transfer function and model, not on the
@@ -143,6 +216,8 @@ void reportReferenceError(StageContext& ctx, const Params& p, const Image& img, 
                     std::to_string(std::min(o.step, p.getDouble("reference_step"))) + "|" +
                     p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
                            "depth_cue", "opacity_correction", "reference_step"});
+  // The window changes mip, sabella and X-ray images; vr.fast has none (its key must stay vr.levoy's).
+  if (p.has("window") && !p.getDoubleList("window").empty()) key += "|window=" + formatValue(p.raw("window"));
   Timer t;
   const auto ref = referenceCache().get(key, [&] {
     return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
@@ -175,6 +250,9 @@ class VrStage : public Stage {
     o.depth_cue = p.getBool("depth_cue");
     if (classifies(mc)) o.post_classification = p.getString("classification") == "post";
     const volren::TransferFunction tf = transferOf(p);
+    const auto range = dataRange(ctx);
+    applyWindow(ctx, p, o, range);
+    if (usesTransfer(o.model)) warnTransferUnits(ctx, p, tf, range);
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
     const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
@@ -291,7 +369,7 @@ class FastStage : public Stage {
     mc.name = "vr.fast";
     mc.model = Model::levoy_f2b;
     for (ParamSpec p : vrParams(mc)) {
-      if (p.name == "sampling") continue;
+      if (p.name == "sampling" || p.name == "window") continue;  // levoy f2b only: no window
       const bool build = p.name == "transfer" || p.name == "ranges" || p.name == "tf_scale";
       i.params.push_back(build ? p : query(p));
     }
@@ -371,6 +449,7 @@ class FastStage : public Stage {
     ctx.counter("normals_computed", 0);
     const volren::RenderOptions ro = volren::fastAsRenderOptions(o);
     const volren::TransferFunction tf = transferOf(p);
+    warnTransferUnits(ctx, p, tf, dataRange(ctx));
     if (p.getBool("reference")) reportReferenceError(ctx, p, img, tf, cam, ro);  // shares vr.levoy f2b's reference
     if (p.getBool("compare_levoy")) {
       Timer tc;

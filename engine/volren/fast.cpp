@@ -26,6 +26,7 @@
 #define VOXLAB_FAST_PACKETS 0
 #endif
 
+#include "core/cancel.h"
 #include "core/error.h"
 #include "volren/raycast_impl.h"
 
@@ -851,6 +852,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty), [&](const tbb::blocked_range<int>& rg) {
     for (int ti = rg.begin(); ti != rg.end(); ++ti) {
+      checkCancelled();
       FastStats& st = tile_stats[size_t(ti)];
       const int x0 = (ti % tx) * T, y0 = (ti / tx) * T;
       const int x1 = std::min(W, x0 + T), y1 = std::min(H, y0 + T);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cancel.h"
 #include "core/error.h"
 #include "volren/raycast_impl.h"
 
@@ -116,6 +117,7 @@ Image render(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty), [&](const tbb::blocked_range<int>& r) {
     for (int ti = r.begin(); ti != r.end(); ++ti) {
+      checkCancelled();
       RenderStats& st = tile_stats[size_t(ti)];
       const int x0 = (ti % tx) * T, y0 = (ti / tx) * T;
       for (int y = y0; y < std::min(H, y0 + T); ++y)

@@ -6,6 +6,8 @@
 #include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+
+#include "core/cancel.h"
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -222,6 +224,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     auto& rows = rows_tls.local();
     rows.resize(size_t(ny));
     for (int64_t k = kr.begin(); k != kr.end(); ++k) {
+      checkCancelled();
       for (auto& r : rows) r.clear();
       const double zk = o.origin.z + double(k) * o.spacing.z;
       for (uint32_t q = kstart[size_t(k)]; q < kstart[size_t(k) + 1]; ++q) {
@@ -608,6 +611,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   constexpr size_t kBlock = 256;
   const size_t nblocks = (band.size() + kBlock - 1) / kBlock;
   tbb::parallel_for(size_t(0), nblocks, [&](size_t blk) {
+    checkCancelled();
     uint64_t dc = 0, cp = 0, fb = 0;
     uint32_t seed = 0xffffffffu;  // binned: the nearest triangle of the previous voxel, tried first
     for (size_t q = blk * kBlock, qe = std::min(band.size(), q + kBlock); q != qe; ++q) {
@@ -760,6 +764,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     struct FarCounts { uint64_t voxels = 0, nodes = 0, tests = 0, exact = 0; };
     tbb::combinable<FarCounts> c_far;
     tbb::parallel_for(tbb::blocked_range<int64_t>(0, fby * fbz), [&](const tbb::blocked_range<int64_t>& r) {
+      checkCancelled();
       FarCounts fc;
       ClosestPacketBVH::Counters pc;
       alignas(64) double X[64], Y[64], Z[64], D[64];

@@ -3,19 +3,12 @@
 #include <filesystem>
 
 #include "core/mesh.h"
+#include "metrics/defect_meshes.h"
 
 using namespace voxlab;
 
 TEST(Mesh, PlyWriteIsLosslessAndReadableByOpenMesh) {
-  Mesh m;  // a tetrahedron with normals
-  m.addVertex({0, 0, 0});
-  m.addVertex({1, 0, 0});
-  m.addVertex({0, 1, 0});
-  m.addVertex({0, 0, 1});
-  m.addTriangle(0, 2, 1);
-  m.addTriangle(0, 1, 3);
-  m.addTriangle(0, 3, 2);
-  m.addTriangle(1, 2, 3);
+  Mesh m = testmesh::tetrahedron();  // with normals
   m.computeVertexNormals();
   auto path = (std::filesystem::temp_directory_path() / "voxlab_mesh_test.ply").string();
   writeMesh(m, path);

@@ -58,6 +58,8 @@ TEST(Ports, DescribeSaysHowEachInputBindsWhenUnnamed) {
                      "unless named; required when truth=mesh]"),
             std::string::npos)
       << out;
-  EXPECT_NE(out.find("[unnamed: optional; default: the latest field; required when truth=field]"), std::string::npos);
+  EXPECT_NE(out.find("leaves the accuracy empty) [unnamed: optional; default: the latest field]"), std::string::npos);
+  EXPECT_NE(out.find("for truth: trilinear [unnamed: optional; default: the latest volume; required when truth=trilinear]"),
+            std::string::npos);
   EXPECT_NE(out.find("geometry: the render's geometry output [unnamed: the latest image]"), std::string::npos);
 }

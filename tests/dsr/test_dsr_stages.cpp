@@ -28,7 +28,8 @@ TEST(DsrStages, BadParametersFailWithAClearMessage) {
   const std::pair<const char*, const char*> cases[] = {
       {"{stage: dsr.render, params: {threshold: 0, width: 8, height: 8, planes: [0, 0, 1]}}", "4 numbers per plane"},
       {"{stage: dsr.render, params: {threshold: 0, width: 8, height: 8, mirrors: [z]}}", "is not one of -x +x"},
-      {"{stage: dsr.render, params: {threshold: 0, width: 8, height: 8, texture: true, texture_range: [1]}}",
+      {"{stage: dsr.render, inputs: {texture: dataset}, params: {threshold: 0, width: 8, height: 8, texture: true, "
+       "texture_range: [1]}}",
        "texture_range needs two numbers"},
       {"{stage: cut.planes, params: {width: 8, height: 8}}", "thresholds must list at least one"},
       {"{stage: cut.buffer, params: {width: 8, height: 8, thresholds: [0], colours: [1, 1]}}", "3 numbers per surface"},

@@ -74,9 +74,8 @@ inline Mesh bowTie() {
   return m;
 }
 
-/// Closed tetrahedron (4 faces) plus a copy of face 0 and a reversed copy of face 1: F 6, two
-/// duplicates; without them the surface is closed and manifold.
-inline Mesh tetrahedronWithDuplicates() {
+/// Closed tetrahedron, counter-clockwise seen from outside: V 4, F 4, E 6.
+inline Mesh tetrahedron() {
   Mesh m;
   m.addVertex({0, 0, 0});
   m.addVertex({1, 0, 0});
@@ -86,6 +85,13 @@ inline Mesh tetrahedronWithDuplicates() {
   m.addTriangle(0, 1, 3);
   m.addTriangle(0, 3, 2);
   m.addTriangle(1, 2, 3);
+  return m;
+}
+
+/// The tetrahedron plus a copy of face 0 and a reversed copy of face 1: F 6, two duplicates;
+/// without them the surface is closed and manifold.
+inline Mesh tetrahedronWithDuplicates() {
+  Mesh m = tetrahedron();
   m.addTriangle(0, 2, 1);
   m.addTriangle(3, 1, 0);
   return m;

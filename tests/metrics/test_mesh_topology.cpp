@@ -7,22 +7,7 @@
 
 using namespace voxlab;
 
-namespace {
-
-Mesh tetrahedron() {
-  Mesh m;
-  m.addVertex({0, 0, 0});
-  m.addVertex({1, 0, 0});
-  m.addVertex({0, 1, 0});
-  m.addVertex({0, 0, 1});
-  m.addTriangle(0, 2, 1);  // counter-clockwise seen from outside
-  m.addTriangle(0, 1, 3);
-  m.addTriangle(0, 3, 2);
-  m.addTriangle(1, 2, 3);
-  return m;
-}
-
-}  // namespace
+using testmesh::tetrahedron;
 
 TEST(MeshTopology, TetrahedronIsClosedWithEulerTwo) {
   const TopologyReport r = meshTopology(tetrahedron());

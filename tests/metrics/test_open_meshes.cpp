@@ -49,7 +49,7 @@ TEST(OpenMeshes, DiceAndVolumeAreNanAgainstAnOpenReference) {
   EXPECT_EQ(runs.cell(0, "err.volume_error_pct"), "nan");
   EXPECT_NEAR(testutil::num(runs, 0, "err.volume"), 64, 1e-9);  // the closed mesh's volume stands
   EXPECT_TRUE(std::isfinite(testutil::num(runs, 0, "err.mean_to_reference")));  // distances are defined either way
-  EXPECT_EQ(testutil::num(runs, 0, "err.mean_from_reference"), 0);  // the open cube lies on the closed one
+  EXPECT_NEAR(testutil::num(runs, 0, "err.mean_from_reference"), 0, 1e-9);  // the open cube lies on the closed one
   EXPECT_NE(runs.cell(0, "message").find("err: the reference mesh is not closed"), std::string::npos)
       << runs.cell(0, "message");
   EXPECT_NEAR(testutil::num(runs, 0, "self.dice"), 1, 1e-12);
