@@ -68,8 +68,8 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
       pBool("depth_cue", false, "multiply shading by 1 - z/Z (eq. 4.5)"),
       pDoubleList("window", {}, "data units",
                   "value range [lo, hi]: black..white of mip, depth_mip and sabella, and the X-ray attenuation range "
-                  "(a value v attenuates clamp(v, lo, hi) - lo); empty: the data range (X-ray: from min(0, data "
-                  "minimum), so CT in Hounsfield units is not black)"),
+                  "(a value v attenuates clamp(v, lo, hi) - lo; e.g. [-1024, 3071] for CT in Hounsfield units); "
+                  "empty: the data range (X-ray: the raw values, as the thesis; negative data warns)"),
       pBool("reference", true, "also render the reference (trilinear, no termination; untimed) and report image error"),
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
@@ -253,6 +253,15 @@ class VrStage : public Stage {
     const auto range = dataRange(ctx);
     applyWindow(ctx, p, o, range);
     if (usesTransfer(o.model)) warnTransferUnits(ctx, p, tf, range);
+    const bool xray = o.model == volren::Model::xray_trapezium || o.model == volren::Model::xray_simpson;
+    if (xray && range.first < 0 && p.getDoubleList("window").empty()) {
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "the data has negative values (minimum %g): their raw integrals darken the X-ray image (CT in "
+                    "Hounsfield units renders black); give window: [lo, hi], e.g. [-1024, 3071] for HU",
+                    range.first);
+      ctx.warn(buf);
+    }
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
     const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),

@@ -108,8 +108,8 @@ struct RenderOptions {
   bool depth_cue = false;            ///< also depth-cue the shaded Levoy models (eq. 4.5, Idc = 0)
   RGBA background{0, 0, 0, 1};       ///< composited behind the volume (Levoy models)
   /// Value window for mip/depth_mip/sabella normalisation and the X-ray attenuation range (a
-  /// value v attenuates clamp(v, lo, hi) - lo); lo >= hi means the data range (X-ray: from
-  /// min(0, data minimum), so non-negative data integrate their raw values).
+  /// value v attenuates clamp(v, lo, hi) - lo); lo >= hi means the data range (X-ray: the raw
+  /// values, as the thesis integrates them).
   double value_lo = 0, value_hi = 0;
   double xray_scale = 0;             ///< <= 0: normalise by the image's largest integral
   bool xray_invert = false;

@@ -36,7 +36,7 @@ struct Ctx {
   double inv2h[3][3];  // [axis][case]: 1/(h*spacing), case 0: interior (h=2), 1: border (h=1)
   const RenderOptions* opt = nullptr;
   double lo = 0, hi = 1;  // value window
-  double xlo = 0, xhi = 1;  // X-ray attenuation window: a value v attenuates clamp(v, xlo, xhi) - xlo
+  bool xwindow = false;     // X-ray: integrate clamp(v, lo, hi) - lo instead of the raw values
   double Z = 1;           // largest depth
   bool shaded = false, uses_rgba = false;
 };
@@ -269,17 +269,13 @@ struct Caster {
     c.stride[1] = size_t(dims[0]);
     c.stride[2] = size_t(dims[0] * dims[1]);
     if (opt.value_lo < opt.value_hi) {
-      c.lo = c.xlo = opt.value_lo;
-      c.hi = c.xhi = opt.value_hi;
+      c.lo = opt.value_lo;
+      c.hi = opt.value_hi;
+      c.xwindow = true;
     } else {
       auto r = rangeOf(vol);
       c.lo = r.first;
       c.hi = r.second > r.first ? r.second : r.first + 1;
-      // Signed data (CT in Hounsfield units, air at -1000) would integrate to negative densities:
-      // attenuation is counted from 0 or the data minimum, whichever is lower (0 for the thesis's
-      // non-negative data, so its X-ray images are the raw integrals).
-      c.xlo = std::min(0.0, r.first);
-      c.xhi = std::max(c.xlo + 1, r.second);
     }
     {
       const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
@@ -388,7 +384,7 @@ struct Caster {
       return true;
     }
     if (xray) {
-      auto att = [&](double v) { return std::clamp(v, c.xlo, c.xhi) - c.xlo; };
+      auto att = [&](double v) { return c.xwindow ? std::clamp(v, c.lo, c.hi) - c.lo : v; };
       auto triValue = [&](double t) { ++st.samples; return att(tr.value(locateTri(c, tr.P0 + tr.D * t))); };
       double I = 0;
       const double tiny = 1e-9 * s.dt;

@@ -36,7 +36,11 @@ steps:
             static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  ::usleep(1500 * 1000);  // the source and marching cubes are done; the distances are running
+  // resolved.yaml is written just before the run installs its SIGINT handler; a second later the
+  // point is in marching cubes or the distances (marching cubes finishes, vox.distance stops).
+  for (int i = 0; i < 600 && !fs::exists(d / "out" / "resolved.yaml"); ++i) ::usleep(50 * 1000);
+  ASSERT_TRUE(fs::exists(d / "out" / "resolved.yaml"));
+  ::usleep(1000 * 1000);
   ::kill(pid, SIGINT);
   int status = 0;
   bool exited = false;

@@ -39,17 +39,21 @@ double meanGrey(const Image& img) {
 
 }  // namespace
 
-TEST(DataUnits, XrayOfHounsfieldDataIsNotBlack) {
+TEST(DataUnits, XrayWindowOnHounsfieldDataIsNotBlack) {
   const AnyVolume v = ctHead();
-  const Camera cam = Camera::fromAngles({0, 0, 0}, std::get<Volume<int16_t>>(v).worldMin(),
-                                        std::get<Volume<int16_t>>(v).worldMax(), 32, 32);
+  const auto& vol = std::get<Volume<int16_t>>(v);
+  const Camera cam = Camera::fromAngles({0, 0, 0}, vol.worldMin(), vol.worldMax(), 32, 32);
   RenderOptions o;
   o.model = Model::xray_trapezium;
+  const Image raw = render(v, TransferFunction{}, cam, o);  // the thesis's raw integrals: air darkens
+  o.value_lo = -1024;
+  o.value_hi = 3071;  // air attenuates nothing
   const Image img = render(v, TransferFunction{}, cam, o);
-  EXPECT_GT(meanGrey(img), 0.02);  // air attenuates nothing: the head shows (raw HU integrals are negative: black)
+  EXPECT_GT(meanGrey(img), 0.02);
+  EXPECT_GT(meanGrey(img), meanGrey(raw) + 0.01);
   EXPECT_NEAR(img.pixel(16, 16)[0], 1.0f, 1e-6);  // the brightest ray crosses the bone
-  // A window [0, 200] counts soft tissue at 40 and bone at 200 (default: from -1024, 1064 and
-  // 2224): a ray through soft tissue only is darker relative to the bone.
+  // [0, 200] counts soft tissue at 40 and bone at 200 (above: 1064 and 2224): a ray through soft
+  // tissue only is darker relative to the bone.
   o.value_lo = 0;
   o.value_hi = 200;
   const Image w = render(v, TransferFunction{}, cam, o);
@@ -92,7 +96,9 @@ TEST(DataUnits, PresetInOtherUnitsWarns) {
                            ", dims: [24, 24, 24], type: int16, spacing: [0.96, 0.96, 1.5]}}\nsteps:\n"
                            "  - {stage: vr.levoy, label: thesis, params: {transfer: cthead, width: 16, height: 16, reference: false}}\n"
                            "  - {stage: vr.levoy, label: hu, params: {transfer: ct_hu, width: 16, height: 16, reference: false}}\n"
-                           "  - {stage: vr.mip, label: mip, params: {window: [3000, 4000], width: 16, height: 16, reference: false}}\n";
+                           "  - {stage: vr.mip, label: mip, params: {window: [3000, 4000], width: 16, height: 16, reference: false}}\n"
+                           "  - {stage: vr.xray, label: xray, params: {width: 16, height: 16, reference: false}}\n"
+                           "  - {stage: vr.xray, label: xhu, params: {window: [-1024, 3071], width: 16, height: 16, reference: false}}\n";
   const auto runs = testutil::runYaml(yaml, "units", "warn", "runs.csv");
   ASSERT_EQ(runs.rows.size(), 1u);
   const std::string msg = runs.cell(0, "message");
@@ -102,4 +108,6 @@ TEST(DataUnits, PresetInOtherUnitsWarns) {
       << msg;
   EXPECT_EQ(msg.find("hu:"), std::string::npos) << msg;
   EXPECT_NE(msg.find("mip: window [3000, 4000] misses the data range [-1024, 1200]"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("xray: the data has negative values (minimum -1024)"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("xhu:"), std::string::npos) << msg;
 }
