@@ -37,12 +37,17 @@ double meanGrey(const Image& img) {
   return s / (img.width() * img.height());
 }
 
+/// 32 x 32 pixels looking along z at the whole volume.
+Camera frontView(const AnyVolume& v) {
+  const auto& vol = std::get<Volume<int16_t>>(v);
+  return Camera::fromAngles({0, 0, 0}, vol.worldMin(), vol.worldMax(), 32, 32);
+}
+
 }  // namespace
 
 TEST(DataUnits, XrayWindowOnHounsfieldDataIsNotBlack) {
   const AnyVolume v = ctHead();
-  const auto& vol = std::get<Volume<int16_t>>(v);
-  const Camera cam = Camera::fromAngles({0, 0, 0}, vol.worldMin(), vol.worldMax(), 32, 32);
+  const Camera cam = frontView(v);
   RenderOptions o;
   o.model = Model::xray_trapezium;
   const Image raw = render(v, TransferFunction{}, cam, o);  // the thesis's raw integrals: air darkens
@@ -65,8 +70,7 @@ TEST(DataUnits, XrayWindowOnHounsfieldDataIsNotBlack) {
 
 TEST(DataUnits, MipWindowMapsItsRangeToBlackAndWhite) {
   const AnyVolume v = ctHead();
-  const auto& vol = std::get<Volume<int16_t>>(v);
-  const Camera cam = Camera::fromAngles({0, 0, 0}, vol.worldMin(), vol.worldMax(), 32, 32);
+  const Camera cam = frontView(v);
   RenderOptions o;
   o.model = Model::mip;
   o.value_lo = -100;
