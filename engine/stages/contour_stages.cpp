@@ -3,6 +3,8 @@
 // of a reconstruction against its ground-truth mesh.
 #include <algorithm>
 #include <cmath>
+#include <vector>
+#include <limits>
 
 #include "contour/contour_io.h"
 #include "contour/field.h"
@@ -290,10 +292,18 @@ class ContourFidelityStage : public Stage {
     i.thesis = "§6.7";
     i.inputs = {{"mesh", DataKind::Mesh, false, "the reconstructed surface"},
                 {"contours", DataKind::Contours, false, "the input contour stack"}};
+    i.params = {pDoubleOpt("cell", 1e-12, 1e12, "world units",
+                           "the reconstruction's grid cell: counts the input contours smaller than it along both "
+                           "axes, which the grid cannot represent (unset: not counted)")};
     i.counters = {{"slices_compared", "slices where the cut and the contours were compared"},
-                  {"slices_without_cut", "slices the mesh does not cut (e.g. open ends)"}};
+                  {"slices_without_cut", "slices the mesh does not cut (e.g. open ends)"},
+                  {"worst_slice", "index of the slice (in z order) holding the largest distance"},
+                  {"worst_contour", "index, within that slice, of the input contour nearest the worst point"},
+                  {"contours_below_cell", "with cell: input contours whose bounding box is smaller than a cell"}};
     i.metrics = {{"max", "largest distance between the cut and the input contours (world units)"},
-                 {"mean", "mean distance over both directions"}};
+                 {"mean", "mean distance over both directions"},
+                 {"p95", "95th percentile of the distances (world units)"},
+                 {"worst_z", "z of the slice holding the largest distance (world units)"}};
     return i;
   }
   void run(StageContext& ctx) override {
@@ -301,7 +311,11 @@ class ContourFidelityStage : public Stage {
     const ContourStack& st = ctx.contours();
     double mx = 0, sum = 0;
     uint64_t n = 0, compared = 0, without = 0;
-    for (const auto& s : st.slices) {
+    std::vector<double> all;
+    size_t worst_slice = 0;
+    Vec2d worst_point{0, 0};
+    for (size_t si = 0; si < st.slices.size(); ++si) {
+      const auto& s = st.slices[si];
       auto cut = contour::slicePlane(m, s.z);
       std::vector<contour::Segment> in = contour::sliceSegments(s, true);
       std::vector<contour::Segment> out;
@@ -319,7 +333,13 @@ class ContourFidelityStage : public Stage {
             double best = std::numeric_limits<double>::infinity();
             for (const auto& g : to) best = std::min(best, contour::segmentDistance2(p.x, p.y, g));
             best = std::sqrt(best);
-            mx = std::max(mx, best), sum += best, ++n;
+            if (best > mx || n == 0) {
+              mx = best;
+              worst_slice = si;
+              worst_point = p;
+            }
+            sum += best, ++n;
+            all.push_back(best);
           }
       };
       measure(out, in);
@@ -329,6 +349,44 @@ class ContourFidelityStage : public Stage {
     ctx.counter("slices_without_cut", double(without));
     ctx.metric("max", mx);
     ctx.metric("mean", n ? sum / double(n) : 0.0);
+    ctx.metric("p95", percentile95(all));
+    ctx.counter("worst_slice", double(worst_slice));
+    ctx.metric("worst_z", st.slices.empty() ? 0.0 : st.slices[worst_slice].z);
+    ctx.counter("worst_contour", st.slices.empty() ? 0.0 : double(nearestContour(st.slices[worst_slice], worst_point)));
+    if (ctx.params().has("cell")) ctx.counter("contours_below_cell", double(contoursBelow(st, ctx.params().getDouble("cell"))));
+  }
+
+ private:
+  static double percentile95(std::vector<double>& v) {
+    if (v.empty()) return 0;
+    const size_t k = size_t(std::ceil(0.95 * double(v.size()))) - 1;  // nearest rank
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(k), v.end());
+    return v[k];
+  }
+  /// The contour of `s` with a segment nearest to p.
+  static size_t nearestContour(const ContourSlice& s, const Vec2d& p) {
+    size_t best_c = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t c = 0; c < s.contours.size(); ++c) {
+      const auto& pts = s.contours[c].points;
+      for (size_t i = 0; i < pts.size(); ++i) {
+        const double d = contour::segmentDistance2(p.x, p.y, {pts[i], pts[(i + 1) % pts.size()]});
+        if (d < best) best = d, best_c = c;
+      }
+    }
+    return best_c;
+  }
+  /// Contours narrower than `cell` along both axes: no grid of that cell size can hold them.
+  static size_t contoursBelow(const ContourStack& st, double cell) {
+    size_t k = 0;
+    for (const auto& s : st.slices)
+      for (const auto& c : s.contours) {
+        if (c.points.empty()) continue;
+        double x0 = c.points[0].x, x1 = x0, y0 = c.points[0].y, y1 = y0;
+        for (const auto& q : c.points) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+        k += (x1 - x0) < cell && (y1 - y0) < cell;
+      }
+    return k;
   }
 };
 VOXLAB_REGISTER_STAGE(ContourFidelityStage);
