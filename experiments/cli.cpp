@@ -62,6 +62,15 @@ int compareCommand(const std::vector<std::string>& dirs, const std::vector<std::
   if (!csv_path.empty()) writeFileAtomic(csv_path, formatCsv(r.csv));
   return r.drifts ? 1 : 0;
 }
+
+/// How an input binds when the config does not name it (see PortSpec).
+std::string inputBinding(const PortSpec& p) {
+  std::string b = !p.optional     ? "the latest " + std::string(dataKindName(p.kind))
+                  : p.binds_latest ? "optional; default: the latest " + std::string(dataKindName(p.kind))
+                                   : "optional; unconnected unless named";
+  if (p.optional && !p.required_when.empty()) b += "; required when " + p.required_when;
+  return " [unnamed: " + b + "]";
+}
 }  // namespace
 
 std::string stagesListing() {
@@ -92,8 +101,7 @@ std::string describeStage(const std::string& name) {
   std::ostringstream os;
   os << s->name << (s->thesis.empty() ? "" : "  [thesis " + s->thesis + "]") << "\n\n" << s->doc << "\n\n";
   os << "inputs:  " << ports(s->inputs) << "\n";
-  for (const auto& p : s->inputs)
-    if (!p.doc.empty()) os << "  " << p.name << ": " << p.doc << "\n";
+  for (const auto& p : s->inputs) os << "  " << p.name << ": " << p.doc << inputBinding(p) << "\n";
   os << "outputs: " << ports(s->outputs) << "\n";
   for (const auto& p : s->outputs)
     if (!p.doc.empty()) os << "  " << p.name << ": " << p.doc << "\n";
@@ -114,7 +122,8 @@ std::string describeStage(const std::string& name) {
     os << "\n" << title << ":\n";
     for (const auto& c : cs) os << "  <label>." << c.name << "  " << c.doc << "\n";
   };
-  os << "\ncolumns (runs.csv, besides <label>.time_ms" << (s->builds ? " and <label>.build_ms" : "") << "):\n";
+  os << "\ncolumns (runs.csv, besides <label>.time_ms: the run's wall time less the diagnostics below"
+     << (s->builds ? ", and <label>.build_ms" : "") << "):\n";
   if (s->timings.empty() && s->counters.empty() && s->metrics.empty()) os << "  (none)\n";
   cols("timings", s->timings);
   cols("counters", s->counters);

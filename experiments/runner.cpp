@@ -19,6 +19,7 @@
 #include <unistd.h>
 
 #include "columns.h"
+#include "core/cancel.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/mesh.h"
@@ -177,7 +178,10 @@ class PointRunner {
     return nullptr;
   }
 
-  Item resolve(const StepConfig& s, const PortSpec& port, std::vector<std::string>& warnings, bool& found) {
+  /// The item connected to `port`: the named reference, else (for a required port or one
+  /// documenting that default) the latest item of its kind; other optional ports stay unconnected.
+  Item resolve(const StepConfig& s, const PortSpec& port, const Params& params, std::vector<std::string>& warnings,
+               bool& found) {
     found = true;
     for (const auto& in : s.inputs) {
       if (in.port != port.name) continue;
@@ -193,9 +197,18 @@ class PointRunner {
       }
       throw InputError("input '" + port.name + "': step '" + ref + "' produced no " + dataKindName(port.kind));
     }
-    if (const Item* it = latest(port.kind)) return *it;
     found = false;
-    if (!port.optional)
+    if (!port.bindsUnnamed()) {
+      if (port.requiredBy(params))
+        throw InputError("input '" + port.name + "' is required when " + port.required_when +
+                         " and has no default: name it (inputs: {" + port.name + ": <step or dataset>})");
+      return {};
+    }
+    if (const Item* it = latest(port.kind)) {
+      found = true;
+      return *it;
+    }
+    if (port.requiredBy(params))
       throw InputError(std::string("no ") + dataKindName(port.kind) + " is available for input '" + port.name +
                        "' (connect one with inputs: {" + port.name + ": <step or dataset>})");
     return {};
@@ -207,7 +220,7 @@ class PointRunner {
     std::string inputKey;
     for (const auto& port : s.info->inputs) {
       bool found = false;
-      Item item = resolve(s, port, warnings, found);
+      Item item = resolve(s, port, params, warnings, found);
       if (!found) continue;
       if (port.kind == DataKind::Field && !item.field) continue;
       inputKey += port.name + "<" + item.id + ";";
@@ -241,7 +254,7 @@ class PointRunner {
     }
     Timer t;
     stage.run(ctx);
-    row[s.label + ".time_ms"] = fmtMs(t.ms());
+    row[s.label + ".time_ms"] = fmtMs(t.ms() - ctx.diagnosticMs());
     addStageColumns(row, s.label, ctx);
     for (const auto& w : ctx.warnings()) warnings.push_back(s.label + ": " + w);
     std::string id = hex(fnv1a(s.label + "{" + params.key() + "}" + inputKey));
@@ -342,7 +355,9 @@ std::string utcNow() {
 
 std::atomic<int> g_interrupts{0};
 extern "C" void onSigint(int) {
-  // First SIGINT: finish the current point, write everything, stop. Second: die now.
+  // First SIGINT: end the current point (its long loops stop: failed, "interrupted"), write
+  // everything, stop. Second: die now.
+  cancelRequest().store(true);
   if (g_interrupts.fetch_add(1) >= 1) {
     std::signal(SIGINT, SIG_DFL);
     std::raise(SIGINT);
@@ -398,9 +413,13 @@ bool interrupted() { return g_interrupts.load() > 0; }
 
 InterruptScope::InterruptScope() {
   g_interrupts = 0;
+  cancelRequest().store(false);
   old = std::signal(SIGINT, onSigint);
 }
-InterruptScope::~InterruptScope() { std::signal(SIGINT, old); }
+InterruptScope::~InterruptScope() {
+  std::signal(SIGINT, old);
+  cancelRequest().store(false);
+}
 
 GroupOutput runGroup(RunState& st, const std::vector<SweepPoint>& points, const BuildGroup& g, const Done& done,
                      const std::string& files_dir, const Provenance& prov, const std::vector<std::string>& columns,

@@ -13,6 +13,7 @@
 #include "core/mesh.h"
 #include "core/stage.h"
 #include "metrics/embree_render.h"
+#include "stages/threshold_range.h"
 #include "voxelise/polyhedra.h"
 #include "voxelise/vdb_levelset.h"
 #include "voxelise/voxelise.h"
@@ -78,7 +79,9 @@ class DistanceStage : public Stage {
         pEnum("distance", "2d", {"3d", "2d", "exact"}, "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
         pBool("cull", true, "reject triangles whose plane is farther than cull_voxels (§5.5.5)"),
         pDouble("cull_voxels", 2 * std::sqrt(3.0), 0.5, 1e6, "voxels", "cull radius (2√3: the farthest band voxel)"),
-        pEnum("triangles", "all", {"all", "binned"}, "candidate triangles per voxel: all (thesis) or brick bins"),
+        pEnum("triangles", "binned", {"all", "binned"},
+              "candidate triangles per voxel: brick bins (the same exact distances, far fewer pairs: the default) or "
+              "all (the thesis's loop over every triangle, Tables 5.1-5.2)"),
         pEnum("inside", "positive", {"positive", "negative"}, "sign of the inside (eq. 5.3: positive)"),
         pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
         pString("vdb", "", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
@@ -207,6 +210,8 @@ class CompositeStage : public Stage {
     if (sdf.dims() != ct.dims())
       throw InputError("vox.composite: sdf grid differs from the volume's (voxelise with like: <the volume>)");
     const double tau = ctx.params().getDouble("threshold"), sc = ctx.params().getDouble("scale");
+    const auto [lo, hi] = ct.range();
+    warnThresholdRange(ctx, tau, lo, hi, "the scan contributes no surface to the composite");
     Volume<float> out(ct.nx(), ct.ny(), ct.nz(), ct.spacing(), ct.origin());
     size_t mesh_voxels = 0;
     for (size_t v = 0; v < out.size(); ++v) {

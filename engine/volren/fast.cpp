@@ -26,6 +26,7 @@
 #define VOXLAB_FAST_PACKETS 0
 #endif
 
+#include "core/cancel.h"
 #include "core/error.h"
 #include "volren/raycast_impl.h"
 
@@ -665,7 +666,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
         if (me < double(K) - 1) r.n_end = me < 0 ? 0 : int64_t(me) + 1;  // floor + 1
         if (r.n_end < r.n_begin) r.n_end = r.n_begin;
       }
-      r.n_skip += uint64_t(r.n_begin) + uint64_t(K - r.n_end);
+      r.n_skip += uint64_t(r.n_begin);  // the samples after n_end count in finish(), unless the ray terminated
     }
     return true;
   };
@@ -756,6 +757,9 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
   };
 
   auto finish = [&](FastRay& r, FastStats& st) {
+    // A ray stopped by adaptive termination never reaches the samples past the occupied box,
+    // so vr.levoy does not take them either: samples + samples_skipped = vr.levoy's samples.
+    if (!(eps > 0 && r.o < eps)) r.n_skip += uint64_t(r.K - r.n_end);
     st.samples += r.n_eval; st.samples_skipped += r.n_skip; st.block_skips += r.n_jumps; st.shaded_samples += r.n_shaded;
     r.out[0] = float(r.C0 + r.o * bg.r); r.out[1] = float(r.C1 + r.o * bg.g); r.out[2] = float(r.C2 + r.o * bg.b);
     r.out[3] = float(1 - r.o + r.o * bg.a);
@@ -848,6 +852,7 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
 
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty), [&](const tbb::blocked_range<int>& rg) {
     for (int ti = rg.begin(); ti != rg.end(); ++ti) {
+      checkCancelled();
       FastStats& st = tile_stats[size_t(ti)];
       const int x0 = (ti % tx) * T, y0 = (ti / tx) * T;
       const int x1 = std::min(W, x0 + T), y1 = std::min(H, y0 + T);
