@@ -10,6 +10,7 @@
 
 #include "config.h"
 #include "core/error.h"
+#include "core/volume.h"
 #include "csv.h"
 #include "runner.h"
 #include "sweep.h"
@@ -116,6 +117,9 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run->add_flag("--resume", resume, "skip sweep points already recorded as ok in runs.csv");
   run->add_option("--shard", shard, "K/N: run only sweep points with index % N == K");
   run->add_flag("--no-progress", noProgress, "no progress line on stderr");
+  int64_t maxBytes = 0;
+  run->add_option("--max-bytes", maxBytes, "largest volume one stage may allocate, e.g. 4GB (default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false))->check(CLI::PositiveNumber);
 
   auto* check = app.add_subcommand("check", "validate configs without running anything");
   check->add_option("configs", configs, "YAML experiment configs")->required();
@@ -180,6 +184,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       return 0;
     }
     int status = 0;
+    if (maxBytes > 0) setMaxVolumeBytes(maxBytes);
     for (const auto& c : loaded) {
       RunOptions o;
       o.out_dir = outDir.empty() ? "" : (loaded.size() > 1 ? outDir + "/" + c.experiment : outDir);
@@ -217,7 +222,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
     }
     return status;
   } catch (const std::exception& e) {
-    err << "voxlab: error: " << e.what() << "\n";
+    err << "voxlab: error: " << capMessage(e.what()) << "\n";
     return 2;
   }
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -89,6 +91,14 @@ class Loader {
   std::vector<std::pair<YAML::Node, SourceLoc>> overrides_;
 };
 
+std::string dumpNode(const YAML::Node& n) {
+  YAML::Emitter e;
+  e.SetSeqFormat(YAML::Flow);
+  e.SetMapFormat(YAML::Flow);
+  e << n;
+  return e.c_str();
+}
+
 bool asDouble(const YAML::Node& n, double& out) {
   if (!n.IsScalar()) return false;
   try {
@@ -120,17 +130,39 @@ std::string describeNode(const YAML::Node& n) {
   return "nothing";
 }
 
+/// Range check of one number: NaN is never a value, and a bound of the schema's "no bound"
+/// (±1e30) still excludes the infinities, so the message then says "a finite number".
+bool inRange(Loader& L, const ParamSpec& s, double v, const YAML::Node& at, const std::string& ctx) {
+  const std::string given = at.IsScalar() ? at.Scalar() : formatValue(ParamValue(v));
+  if (std::isnan(v)) {
+    L.error(at, ctx + " = " + given + " is not a number; expected " +
+                    (formatDomain(s).empty() ? "a finite number" : "a number in " + formatDomain(s)));
+    return false;
+  }
+  if (v < s.min || v > s.max) {
+    const std::string dom = formatDomain(s);
+    L.error(at, ctx + " = " + given + " outside the allowed range " + (dom.empty() ? "(a finite number)" : dom) +
+                    (s.unit.empty() ? "" : " " + s.unit));
+    return false;
+  }
+  if (s.positive && !(v > 0)) {
+    L.error(at, ctx + " = " + given + ": expected a positive number");
+    return false;
+  }
+  return true;
+}
+
+/// Exact element count of Vec3 / list parameters that declare one (a volume's three dims).
+bool rightLength(Loader& L, const ParamSpec& s, size_t n, const YAML::Node& at, const std::string& ctx) {
+  if (s.length == 0 || n == s.length) return true;
+  L.error(at, ctx + ": expected " + std::to_string(s.length) + " values, found " + std::to_string(n));
+  return false;
+}
+
 /// Converts a YAML value to the spec's type with range/choice checks; reports and returns
 /// nullopt on error. `ctx` names the parameter in messages, e.g. "stage 'iso.octree': 'threshold'".
 std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML::Node& n, const std::string& ctx) {
-  auto range = [&](double v, const YAML::Node& at) {
-    if (v < s.min || v > s.max) {
-      L.error(at, ctx + " = " + at.Scalar() + " outside the allowed range " + formatDomain(s) +
-                      (s.unit.empty() ? "" : " " + s.unit));
-      return false;
-    }
-    return true;
-  };
+  auto range = [&](double v, const YAML::Node& at) { return inRange(L, s, v, at, ctx); };
   auto typeErr = [&](const YAML::Node& at, const std::string& expected) {
     L.error(at, ctx + ": expected " + expected + ", found " + describeNode(at));
     return std::nullopt;
@@ -189,6 +221,12 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
         }
       }
       if (c.size() != 3) return typeErr(n, "three numbers such as [45, 0, 45] or \"45,0,45\"");
+      if (s.positive)
+        for (double x : c)
+          if (!(x > 0) || !std::isfinite(x)) {
+            L.error(n, ctx + " = " + dumpNode(n) + ": expected three positive finite numbers");
+            return std::nullopt;
+          }
       return ParamValue(Vec3(c[0], c[1], c[2]));
     }
     case ParamType::IntList: {
@@ -209,6 +247,7 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
       } else if (!one(n)) {
         return std::nullopt;
       }
+      if (!rightLength(L, s, out.size(), n, ctx)) return std::nullopt;
       return ParamValue(out);
     }
     case ParamType::DoubleList: {
@@ -217,6 +256,10 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
         double v;
         if (!asDouble(e, v)) {
           typeErr(e, "a number");
+          return false;
+        }
+        if (std::isnan(v) || (s.positive && !(v > 0))) {
+          L.error(e, ctx + " = " + e.Scalar() + ": expected a " + (s.positive ? "positive " : "") + "number");
           return false;
         }
         out.push_back(v);
@@ -379,13 +422,6 @@ std::string defaultLabel(const YAML::Node& step) {
   return "";
 }
 
-std::string dumpNode(const YAML::Node& n) {
-  YAML::Emitter e;
-  e.SetSeqFormat(YAML::Flow);
-  e.SetMapFormat(YAML::Flow);
-  e << n;
-  return e.c_str();
-}
 
 /// An override of a swept key wins over the sweep: a grid axis becomes that one value; in a zip
 /// group the tuples whose entry equals the value are kept (so `--set dataset=cthead` keeps
@@ -520,6 +556,64 @@ bool applyOverride(Loader& L, YAML::Node root, const std::string& path, const YA
   return true;
 }
 
+/// Reports the second and later occurrences of a key in any map of the document: yaml-cpp keeps
+/// both and every lookup returns the first, so a repeated dataset or parameter would silently
+/// never be used. `budget` bounds the walk (aliases can make a small document a huge tree).
+void checkDuplicateKeys(Loader& L, const YAML::Node& n, int depth, int64_t& budget) {
+  if (depth > 256 || --budget < 0) return;
+  if (n.IsMap()) {
+    std::map<std::string, SourceLoc> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string k = it->first.IsScalar() ? it->first.Scalar() : dumpNode(it->first);
+      const SourceLoc where = L.loc(it->first);
+      auto [first, fresh] = seen.emplace(k, where);
+      if (!fresh)
+        L.error(it->first, "duplicate key '" + k + "' (first given at line " + std::to_string(first->second.line) +
+                               ", column " + std::to_string(first->second.column) + "); each key may appear once");
+      checkDuplicateKeys(L, it->second, depth + 1, budget);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) checkDuplicateKeys(L, e, depth + 1, budget);
+  }
+}
+
+/// Names that become file names in the run folder (datasets, step labels, tables, charts):
+/// letters, digits, '_', '-', '.', not starting with '.', so none can leave the folder or hide.
+void checkFileName(Loader& L, const YAML::Node& at, const std::string& what, const std::string& name) {
+  static const std::regex ok("[A-Za-z0-9_-][A-Za-z0-9_.-]*");
+  if (!std::regex_match(name, ok))
+    L.error(at, what + " '" + name.substr(0, 80) + (name.size() > 80 ? "..." : "") +
+                    "' may use only letters, digits, '_', '-' and '.' (not first): it names files in the run folder");
+}
+
+/// Datasets may derive from other datasets; a chain that comes back to where it started would
+/// recurse without end when the run resolves it, so it is an error at the input that closes it.
+void checkDatasetCycles(const Config& c, Diagnostics& diags) {
+  std::map<std::string, int> state;  // 0 unvisited, 1 on the current path, 2 done
+  std::vector<std::string> path;
+  std::function<void(const DatasetConfig&)> visit = [&](const DatasetConfig& d) {
+    state[d.name] = 1;
+    path.push_back(d.name);
+    for (const auto& r : d.step.inputs) {
+      const std::string ref = r.ref.substr(0, r.ref.find('.'));
+      const DatasetConfig* next = ref == "dataset" ? &d : c.dataset(ref);
+      if (!next) continue;
+      if (state[next->name] == 1) {
+        std::string chain;
+        for (auto it = std::find(path.begin(), path.end(), next->name); it != path.end(); ++it) chain += *it + " -> ";
+        diags.error(r.loc, "dataset '" + d.name + "': input '" + r.port + "' makes a cycle of datasets (" + chain +
+                               next->name + "); a dataset may derive only from other datasets");
+      } else if (state[next->name] == 0) {
+        visit(*next);
+      }
+    }
+    path.pop_back();
+    state[d.name] = 2;
+  };
+  for (const auto& d : c.datasets)
+    if (state[d.name] == 0) visit(d);
+}
+
 }  // namespace
 
 std::optional<Config> loadConfigText(const std::string& text, const std::string& path, const LoadOptions& opts,
@@ -536,6 +630,8 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
     diags.error({path, 1, 1}, "expected a map of experiment settings at the top level");
     return std::nullopt;
   }
+  int64_t budget = 1000000;
+  checkDuplicateKeys(L, root, 0, budget);
 
   // quick: overrides first, so --set can still change a quick value.
   if (opts.quick) {
@@ -597,6 +693,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         DatasetConfig d;
         d.name = it->first.Scalar();
         d.step.label = d.name;
+        checkFileName(L, it->first, "dataset name", d.name);
         if (readStep(L, it->second, d.step, true)) {
           bool data_out = false;
           for (const auto& p : d.step.info->outputs)
@@ -627,6 +724,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
           c.steps.push_back(std::move(s));
           continue;
         }
+        checkFileName(L, n["label"] ? n["label"] : n, "step label", s.label);
         if (labels.count(s.label) || s.label == "dataset" || s.label == "source")
           L.error(n["label"] ? n["label"] : n, "step label '" + s.label + "' is already used; give this step a unique 'label'");
         labels.insert(s.label);
@@ -682,6 +780,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
     }
   };
   for (auto& d : c.datasets) checkInputs(d.step, 0, true);
+  checkDatasetCycles(c, diags);
   for (size_t i = 0; i < c.steps.size(); ++i) checkInputs(c.steps[i], i, false);
 
   // sweep
@@ -856,6 +955,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
           ChartConfig cc;
           if (ci > 0) cc.name = "chart_" + std::to_string(ci + 1);
           if (ch["name"] && ch["name"].IsScalar()) cc.name = ch["name"].Scalar();
+          if (ch["name"]) checkFileName(L, ch["name"], "chart name", cc.name);
           for (const auto& other : c.charts)
             if (other.name == cc.name) L.error(ch["name"] ? ch["name"] : ch, "outputs.chart: two charts named '" + cc.name + "'");
           if (ch["x"] && ch["x"].IsSequence()) {
@@ -910,7 +1010,10 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         }
         L.checkKeys(t, kTableKeys, "table");
         TableConfig tc;
-        if (t["name"] && t["name"].IsScalar()) tc.name = t["name"].Scalar();
+        if (t["name"] && t["name"].IsScalar()) {
+          tc.name = t["name"].Scalar();
+          checkFileName(L, t["name"], "table name", tc.name);
+        }
         else L.error(t, "table: missing required key 'name' (the output file is <name>.md)");
         auto str = [&](const char* k) { return t[k] && t[k].IsScalar() ? t[k].Scalar() : std::string(); };
         tc.title = str("title");

@@ -147,8 +147,8 @@ class PointRunner {
     }
     row["total_ms"] = fmtMs(total.ms());
     std::string msg;
-    for (const auto& w : warnings) msg += (msg.empty() ? "" : "; ") + w;
-    row["message"] = msg;
+    for (const auto& w : warnings) msg += (msg.empty() ? "" : "; ") + capMessage(w);
+    row["message"] = capMessage(msg, 3 * kMaxMessageBytes);
     return row;
   }
 

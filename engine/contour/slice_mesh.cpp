@@ -83,16 +83,27 @@ std::vector<Polyline> slicePlane(const Mesh& mesh, double z, bool* nonmanifold) 
 }
 
 std::vector<double> planePositions(double zmin, double zmax, double spacing, bool has_first, double first) {
-  if (!(spacing > 0)) throw InputError("slice spacing must be positive");
-  double z0 = has_first ? first : 0.5 * (zmin + zmax) + 0.5 * spacing;
-  double k0 = std::floor((zmin - z0) / spacing) - 1;
+  if (!(spacing > 0) || !std::isfinite(spacing)) throw InputError("slice spacing must be positive and finite");
+  if (!std::isfinite(zmin) || !std::isfinite(zmax))
+    throw InputError("cannot place slice planes: the mesh's z extent [" + std::to_string(zmin) + ", " +
+                     std::to_string(zmax) + "] is not finite");
+  if (has_first && !std::isfinite(first)) throw InputError("slice plane 'first' must be finite");
+  const double z0 = has_first ? first : 0.5 * (zmin + zmax) + 0.5 * spacing;
+  // Plane k sits at z0 + k * spacing; the planes strictly inside (zmin, zmax) have k in
+  // [k0, k1]. The count is bounded before the loop, which runs over integers so it always ends
+  // (a double counter stops advancing past 2^53).
+  constexpr double kMaxPlanes = 1000000;
+  const double k0 = std::floor((zmin - z0) / spacing) - 1, k1 = std::ceil((zmax - z0) / spacing) + 1;
+  if (!(k1 - k0 <= kMaxPlanes + 4))
+    throw InputError("more than a million slice planes: spacing too small");
   std::vector<double> z;
-  for (double k = k0;; k += 1) {
-    double p = z0 + k * spacing;
+  const int64_t n = int64_t(k1 - k0);
+  for (int64_t i = 0; i <= n; ++i) {
+    const double p = z0 + (k0 + double(i)) * spacing;
     if (p >= zmax) break;
     if (p > zmin) z.push_back(p);
-    if (z.size() > 1000000) throw InputError("more than a million slice planes: spacing too small");
   }
+  if (z.size() > size_t(kMaxPlanes)) throw InputError("more than a million slice planes: spacing too small");
   return z;
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/mesh_import.h"
 
 namespace voxlab {
 
@@ -79,13 +80,10 @@ Mesh Mesh::fromTriMesh(const TriMesh& m) {
 }
 
 Mesh readMesh(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": mesh file not found");
-  // PolyMesh-free route: OpenMesh triangulates on read into a TriMesh. Vertices are read
-  // without requesting normals so files with broken normals still load.
+  // PolyMesh-free route: OpenMesh triangulates on read into a TriMesh (importMesh checks the
+  // header counts, vertex coordinates and face indices on the way).
   TriMesh m;
-  OpenMesh::IO::Options opt;
-  if (!OpenMesh::IO::read_mesh(m, path, opt))
-    throw InputError(path + ": could not read mesh (expected a PLY, OBJ, OFF or STL file)");
+  importMesh(m, path);
   Mesh out = Mesh::fromTriMesh(m);
   out.normals.clear();
   out.computeVertexNormals();

@@ -31,6 +31,10 @@ struct ParamSpec {
   std::string unit;                  ///< e.g. "voxels", "mm", "deg"; empty if unitless
   std::string doc;                   ///< one line
   bool required = false;
+  /// Vec3 and lists: the exact number of elements (0 = any), checked when a config is loaded.
+  size_t length = 0;
+  /// Vec3 and lists: every element must be > 0 (a spacing), checked when a config is loaded.
+  bool positive = false;
   /// Query parameters can change without rebuilding a stage's acceleration structure
   /// (ann-benchmarks' query_args); all other parameters are build parameters.
   bool query = false;
@@ -49,6 +53,8 @@ ParamSpec pIntList(std::string name, std::vector<int64_t> def, double min, doubl
 ParamSpec pDoubleList(std::string name, std::vector<double> def, std::string unit, std::string doc);
 ParamSpec pStringList(std::string name, std::vector<std::string> def, std::string doc);
 inline ParamSpec query(ParamSpec p) { p.query = true; return p; }
+inline ParamSpec lengthOf(size_t n, ParamSpec p) { p.length = n; return p; }
+inline ParamSpec positive(ParamSpec p) { p.positive = true; return p; }
 
 /// Canonical text of a value: used in CSV cells, cache keys and resolved configs.
 std::string formatValue(const ParamValue& v);

@@ -25,6 +25,20 @@ size_t voxelTypeBytes(VoxelType t);
 /// Parses "uint8"/"u8", "int16"/"i16", "uint16"/"u16", "float"/"float32"/"f32"; throws otherwise.
 VoxelType parseVoxelType(const std::string& s);
 
+/// @brief Ceiling on the bytes of one dense volume (and of any buffer a reader sizes from a
+/// header): a header or schema that claims more is refused before anything is allocated.
+/// Default: half the physical memory; `voxlab run --max-bytes` changes it.
+int64_t maxVolumeBytes();
+/// Sets the ceiling; values <= 0 restore the default.
+void setMaxVolumeBytes(int64_t bytes);
+
+/// @brief Bytes of an nx × ny × nz grid of `elem_bytes`-byte samples, computed without overflow.
+/// @param what  names the input in the message, e.g. "head.nrrd" or "source.sphere"
+/// @throws InputError when a dimension is not positive, the product overflows, or it exceeds
+///         maxVolumeBytes(), e.g. "head.nrrd: 4294967296×4294967296×16 float needs more than
+///         9.2e18 bytes, over the limit of 12 GiB (--max-bytes)".
+int64_t checkedVolumeBytes(int64_t nx, int64_t ny, int64_t nz, size_t elem_bytes, const std::string& what);
+
 template <class T> struct VoxelTypeOf;
 template <> struct VoxelTypeOf<uint8_t> { static constexpr VoxelType value = VoxelType::u8; };
 template <> struct VoxelTypeOf<int16_t> { static constexpr VoxelType value = VoxelType::i16; };
@@ -43,9 +57,7 @@ class Volume {
   Volume() = default;
   Volume(int64_t nx, int64_t ny, int64_t nz, Vec3 spacing = {1, 1, 1}, Vec3 origin = {0, 0, 0})
       : nx_(nx), ny_(ny), nz_(nz), spacing_(spacing), origin_(origin),
-        data_(static_cast<size_t>(nx * ny * nz), T{}) {
-    if (nx <= 0 || ny <= 0 || nz <= 0) throw std::invalid_argument("Volume: dimensions must be positive");
-  }
+        data_(static_cast<size_t>(checkedVolumeBytes(nx, ny, nz, sizeof(T), "volume") / int64_t(sizeof(T))), T{}) {}
 
   int64_t nx() const { return nx_; }
   int64_t ny() const { return ny_; }

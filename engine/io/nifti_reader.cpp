@@ -4,7 +4,9 @@
 #include <zlib.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <iomanip>
 #include <memory>
 #include <sstream>
 #include <vector>
@@ -105,10 +107,21 @@ void convertBuf(int16_t dt, const unsigned char* src, float* dst, size_t n, doub
   }
 }
 
+/// True when the file starts with the gzip magic bytes.
+bool isGzip(const std::string& path) {
+  unsigned char m[2] = {0, 0};
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  return f && std::fread(m, 1, 2, f.get()) == 2 && m[0] == 0x1f && m[1] == 0x8b;
+}
+
+/// Largest expansion of a deflate stream (RFC 1951), plus slack for the gzip header and trailer.
+constexpr double kMaxDeflateRatio = 1032;
+
 }  // namespace
 
 AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
-  detail::fileSizeOrThrow(path);
+  const int64_t file_bytes = detail::fileSizeOrThrow(path);
+  const bool compressed = isGzip(path);
   GzPtr gz(gzopen(path.c_str(), "rb"));
   if (!gz) throw InputError(path + ": cannot open");
   gzbuffer(gz.get(), 1 << 18);
@@ -160,7 +173,10 @@ AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
   Vec3 spacing{1, 1, 1};
   for (int i = 1; i <= 3; ++i) {
     const float p = h.get<float>(76 + 4 * size_t(i));
-    if (std::isfinite(p) && p != 0) spacing[i - 1] = std::fabs(double(p));
+    if (!std::isfinite(p) || p == 0)
+      throw InputError(path + ": NIfTI pixdim[" + std::to_string(i) + "] (header byte " + std::to_string(76 + 4 * i) +
+                       ") is " + std::to_string(p) + ", expected a finite non-zero voxel size");
+    spacing[i - 1] = std::fabs(double(p));
   }
   const float vox_offset_f = h.get<float>(108);
   const double slope = h.get<float>(112), inter = h.get<float>(116);
@@ -174,18 +190,37 @@ AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
   else if (sform_code > 0) origin = Vec3(h.get<float>(292), h.get<float>(308), h.get<float>(324));
 
   if (!std::isfinite(vox_offset_f) || vox_offset_f < float(kHeaderBytes))
-    throw InputError(path + ": NIfTI vox_offset is " + std::to_string(vox_offset_f) + ", expected >= 348");
+    throw InputError(path + ": NIfTI vox_offset (header byte 108) is " + std::to_string(vox_offset_f) +
+                     ", expected >= 348");
+  // The header's claims are checked against the file (or the most its gzip stream can hold)
+  // before anything is allocated.
+  const size_t nvox = size_t(checkedVolumeBytes(nx, ny, nz, 1, path));
+  checkedVolumeBytes(nx, ny, nz, bpv, path);
+  checkedVolumeBytes(nx, ny, nz, sizeof(float), path);
+  const size_t data_bytes = nvox * bpv;
+  const double capacity = compressed ? double(file_bytes) * kMaxDeflateRatio : double(file_bytes);
+  if (double(vox_offset_f) + double(data_bytes) > capacity) {
+    std::ostringstream os;
+    os << path << ": NIfTI header claims " << detail::dimsText(nx, ny, nz, true) << ' ' << tname << " (" << data_bytes
+       << " bytes) from vox_offset " << double(vox_offset_f) << ", but the file "
+       << (compressed ? "can hold at most " : "has ") << std::fixed << std::setprecision(0) << capacity << " bytes"
+       << (compressed ? " after gzip decompression" : "");
+    throw InputError(os.str());
+  }
   const int64_t vox_offset = int64_t(vox_offset_f);
 
-  // Skip the extensions between the header and the data.
+  // Skip the extensions between the header and the data (in bounded chunks).
   int64_t consumed = kHeaderBytes;
   if (vox_offset > consumed) {
-    std::vector<unsigned char> skip(size_t(vox_offset - consumed));
-    consumed += int64_t(gzReadAll(gz.get(), path, skip.data(), skip.size()));
+    std::vector<unsigned char> skip(size_t(std::min<int64_t>(vox_offset - consumed, int64_t(1) << 20)));
+    while (consumed < vox_offset) {
+      const size_t want = size_t(std::min<int64_t>(vox_offset - consumed, int64_t(skip.size())));
+      const size_t got = gzReadAll(gz.get(), path, skip.data(), want);
+      consumed += int64_t(got);
+      if (got < want) break;
+    }
   }
 
-  const size_t nvox = size_t(nx * ny * nz);
-  const size_t data_bytes = nvox * bpv;
   const bool scaled = std::isfinite(slope) && slope != 0 && !(slope == 1 && inter == 0);
   const bool keep_type = !scaled && (datatype == 2 || datatype == 4 || datatype == 512 || datatype == 16);
 

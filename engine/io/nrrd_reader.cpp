@@ -53,6 +53,18 @@ const char* srcName(Src s) {
   return "?";
 }
 
+/// Detached headers name at most this many data files (a slice stack of a million slices).
+constexpr size_t kMaxDataFiles = 1000000;
+/// Largest expansion of a deflate stream (RFC 1951: 258 bytes from 2 bits), plus slack for the
+/// gzip header and trailer: a compressed file of m bytes cannot hold more than this times m.
+constexpr int64_t kMaxDeflateRatio = 1032;
+
+std::string num(double v) {
+  char buf[64];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip representation
+  return std::string(buf, r.ptr);
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return s;
@@ -213,7 +225,10 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
     for (size_t i = 0; i < toks.size() && i < 3; ++i) {
       double v = 0;
       if (!parseDouble(toks[i], v)) throw InputError(f + ": cannot parse NRRD spacings '" + desc + "'");
-      if (std::isfinite(v) && v != 0) s[int(i)] = std::fabs(v);
+      if (!std::isfinite(v) || v == 0)
+        throw InputError(f + ": line " + std::to_string(line_no) + ": NRRD spacings '" + desc + "': axis " +
+                         std::to_string(i) + " spacing is " + toks[i] + ", expected a finite non-zero number");
+      s[int(i)] = std::fabs(v);
     }
     h.spacings = s;
   } else if (field == "space directions") {
@@ -222,7 +237,14 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
     int axis = 0;
     for (const auto& t : toks) {
       auto v = parseVector(f, t);
-      if (axis < 3 && v && length(*v) > 0) s[axis] = length(*v);
+      if (axis < 3 && v) {
+        const double len = length(*v);
+        if (!std::isfinite(len) || len == 0)
+          throw InputError(f + ": line " + std::to_string(line_no) + ": NRRD space directions: axis " +
+                           std::to_string(axis) + " vector " + t + " has length " + std::to_string(len) +
+                           ", expected a finite non-zero vector");
+        s[axis] = len;
+      }
       ++axis;
     }
     h.spacing_dirs = s;
@@ -248,6 +270,8 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
         ++line_no;
         const std::string name = trim(line);
         if (!name.empty()) h.data_files.push_back(resolveRelative(f, name));
+        if (h.data_files.size() > kMaxDataFiles)
+          throw InputError(f + ": 'data file: LIST' names more than " + std::to_string(kMaxDataFiles) + " files");
       }
       if (h.data_files.empty()) throw InputError(f + ": 'data file: LIST' is not followed by any file names");
       return;
@@ -260,8 +284,13 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
       if (step == 0 || (step > 0 && hi < lo) || (step < 0 && hi > lo))
         throw InputError(f + ": 'data file: " + desc + "' describes no files (min " + std::to_string(lo) +
                          ", max " + std::to_string(hi) + ", step " + std::to_string(step) + ")");
-      for (int64_t i = lo; step > 0 ? i <= hi : i >= hi; i += step)
-        h.data_files.push_back(resolveRelative(f, expandSlicePattern(toks[0], i)));
+      // The file count is known up front (and bounded) so the loop below cannot run away.
+      const double count = std::floor((double(hi) - double(lo)) / double(step)) + 1;
+      if (count > double(kMaxDataFiles))
+        throw InputError(f + ": 'data file: " + desc + "' names " + num(count) + " files, more than " +
+                         std::to_string(kMaxDataFiles));
+      for (int64_t n = 0; n < int64_t(count); ++n)
+        h.data_files.push_back(resolveRelative(f, expandSlicePattern(toks[0], lo + n * step)));
       return;
     }
     h.data_files.push_back(resolveRelative(f, desc));
@@ -330,6 +359,10 @@ NrrdHeader parseHeader(const std::string& path) {
                             "(attached data must follow a blank line)");
   if (h.byte_skip == -1 && enc != "raw")
     throw InputError(path + ": 'byte skip: -1' is only allowed with raw encoding");
+  // Overflow-safe size of the samples and of the volume made from them (converted types become
+  // float), checked against the memory limit before any file is opened for data.
+  checkedVolumeBytes(h.sizes[0], h.sizes[1], h.sizes[2], srcBytes(*h.type), path);
+  checkedVolumeBytes(h.sizes[0], h.sizes[1], h.sizes[2], sizeof(float), path);
   return h;
 }
 
@@ -428,8 +461,18 @@ std::string fileDims(const NrrdHeader& h, int64_t voxels_per_file) {
   return std::to_string(voxels_per_file) + " voxels of";
 }
 
-/// Reads the samples of all data files into `dst` (file byte order, source type).
-void readSamples(const NrrdHeader& h, unsigned char* dst) {
+/// Where the samples of every data file start, checked against the files before any allocation.
+struct SamplePlan {
+  std::vector<std::string> files;
+  std::vector<int64_t> offsets;
+  int64_t per_file_bytes = 0;
+  std::string dims;
+  bool gz = false;
+};
+
+/// Checks every data file against the header (raw: exact sizes; gzip: the file can hold the
+/// samples at deflate's largest ratio) and returns where each file's samples start.
+SamplePlan planSamples(const NrrdHeader& h) {
   const int64_t total_voxels = h.sizes[0] * h.sizes[1] * h.sizes[2];
   const std::vector<std::string> files = h.detached ? h.data_files : std::vector<std::string>{h.file};
   const int64_t nfiles = int64_t(files.size());
@@ -450,18 +493,27 @@ void readSamples(const NrrdHeader& h, unsigned char* dst) {
   const bool gz = lower(h.encoding) != "raw";
   const int64_t base = h.detached ? 0 : h.data_offset;
 
-  // Check every file before reading any (raw: exact sizes; gzip: existence).
+  // Check every file before reading any.
   std::vector<int64_t> offsets(files.size());
   for (size_t f = 0; f < files.size(); ++f) {
     const int64_t size = detail::fileSizeOrThrow(files[f]);
     int64_t off = skipLines(files[f], base, h.line_skip);
     if (gz) {
+      const double wanted = double(std::max<int64_t>(h.byte_skip, 0)) + double(per_file_bytes);
+      const int64_t compressed = std::max<int64_t>(size - off, 0);
+      if (wanted > double(compressed) * double(kMaxDeflateRatio))
+        throw InputError(files[f] + ": expected " + num(wanted) + " bytes for " + dims + ' ' + tname +
+                         " after gzip decompression, but " + std::to_string(compressed) +
+                         " compressed bytes can hold at most " + std::to_string(compressed * kMaxDeflateRatio));
       offsets[f] = off;
       continue;
     }
     if (h.byte_skip == -1) {
       off = size - per_file_bytes;
       if (off < base) throw InputError(detail::sizeMismatchMessage(files[f], base + per_file_bytes, dims, tname, base, size));
+    } else if (h.byte_skip > size) {
+      throw InputError(files[f] + ": 'byte skip: " + std::to_string(h.byte_skip) + "' goes past the end of the file (" +
+                       std::to_string(size) + " bytes)");
     } else {
       off += h.byte_skip;
     }
@@ -469,7 +521,17 @@ void readSamples(const NrrdHeader& h, unsigned char* dst) {
       throw InputError(detail::sizeMismatchMessage(files[f], off + per_file_bytes, dims, tname, off, size));
     offsets[f] = off;
   }
+  return {files, offsets, per_file_bytes, dims, gz};
+}
 
+/// Reads the samples of all data files into `dst` (file byte order, source type).
+void readSamples(const NrrdHeader& h, const SamplePlan& plan, unsigned char* dst) {
+  const auto& files = plan.files;
+  const auto& offsets = plan.offsets;
+  const int64_t per_file_bytes = plan.per_file_bytes;
+  const std::string& dims = plan.dims;
+  const bool gz = plan.gz;
+  const char* tname = srcName(*h.type);
   for (size_t f = 0; f < files.size(); ++f) {
     unsigned char* out = dst + f * size_t(per_file_bytes);
     if (!gz) {
@@ -501,18 +563,20 @@ void convertToFloat(const unsigned char* src, float* dst, size_t n) {
 
 template <class T>
 AnyVolume readDirect(const NrrdHeader& h, const Vec3& spacing) {
+  const SamplePlan plan = planSamples(h);
   Volume<T> vol(h.sizes[0], h.sizes[1], h.sizes[2], spacing, h.origin);
-  readSamples(h, reinterpret_cast<unsigned char*>(vol.data()));
+  readSamples(h, plan, reinterpret_cast<unsigned char*>(vol.data()));
   if (sizeof(T) > 1 && *h.big_endian != detail::hostIsBigEndian())
     detail::swapBytesInPlace(vol.data(), vol.size(), sizeof(T));
   return AnyVolume(std::move(vol));
 }
 
 AnyVolume readConverted(const NrrdHeader& h, const Vec3& spacing) {
+  const SamplePlan plan = planSamples(h);
   Volume<float> vol(h.sizes[0], h.sizes[1], h.sizes[2], spacing, h.origin);
   const size_t bytes = srcBytes(*h.type);
   std::vector<unsigned char> buf(vol.size() * bytes);
-  readSamples(h, buf.data());
+  readSamples(h, plan, buf.data());
   if (bytes > 1 && *h.big_endian != detail::hostIsBigEndian())
     detail::swapBytesInPlace(buf.data(), vol.size(), bytes);
   switch (*h.type) {
@@ -525,12 +589,6 @@ AnyVolume readConverted(const NrrdHeader& h, const Vec3& spacing) {
     default: break;  // handled by readDirect
   }
   return AnyVolume(std::move(vol));
-}
-
-std::string num(double v) {
-  char buf[64];
-  auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest round-trip representation
-  return std::string(buf, r.ptr);
 }
 
 }  // namespace

@@ -104,6 +104,11 @@ void readFileBytes(const std::string& path, int64_t offset, void* dst, size_t by
 
 }  // namespace detail
 
+namespace {
+/// Widest zero-padded slice number a pattern may ask for ("%032d").
+constexpr int kMaxSliceWidth = 32;
+}  // namespace
+
 bool isSlicePattern(const std::string& path) { return path.find('%') != std::string::npos; }
 
 std::string expandSlicePattern(const std::string& pattern, int64_t number) {
@@ -122,7 +127,13 @@ std::string expandSlicePattern(const std::string& pattern, int64_t number) {
     }
     size_t j = i + 1;
     while (j < pattern.size() && std::strchr("-+ 0#", pattern[j])) ++j;
+    const size_t width_at = j;
     while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9') ++j;
+    // A field width beyond a file-name component's length can only be a mistake (and would
+    // make every file name, message and CSV cell that large).
+    if (j - width_at > 2 || (j > width_at && std::stoi(pattern.substr(width_at, j - width_at)) > kMaxSliceWidth))
+      throw InputError(pattern.substr(0, 200) + ": slice pattern field width '" + pattern.substr(width_at, std::min<size_t>(j - width_at, 20)) +
+                       "' is too large (at most " + std::to_string(kMaxSliceWidth) + ")");
     if (j >= pattern.size() || !std::strchr("diu", pattern[j])) {
       throw InputError(pattern + ": slice pattern must hold one integer conversion such as %d or %03d");
     }
@@ -145,6 +156,7 @@ template <class T>
 AnyVolume readRawTyped(const RawOptions& opt) {
   const bool pattern = isSlicePattern(opt.path);
   const size_t voxel_bytes = sizeof(T);
+  checkedVolumeBytes(opt.nx, opt.ny, opt.nz, voxel_bytes, opt.path);
   const int64_t slice_voxels = opt.nx * opt.ny;
   const char* tname = voxelTypeName(opt.type);
 

@@ -36,6 +36,11 @@ inline int64_t handleNonFinite(Volume<float>& vol, const ReadOptions& opt, const
   const size_t n = vol.size();
   int64_t replaced = 0;
   const float repl = float(opt.replacement);
+  if (opt.non_finite == ReadOptions::NonFinite::replace && !std::isfinite(repl)) {
+    std::ostringstream os;
+    os << file << ": non_finite: replace needs a finite replacement value, got " << opt.replacement;
+    throw InputError(os.str());
+  }
   for (size_t idx = 0; idx < n; ++idx) {
     if (std::isfinite(d[idx])) continue;
     if (opt.non_finite == ReadOptions::NonFinite::error) {

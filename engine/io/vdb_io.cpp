@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <system_error>
@@ -47,13 +48,55 @@ void requireFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": file not found");
 }
 
-/// Opens a .vdb file, turning OpenVDB exceptions into InputError.
+/// Gives access to the header and grid-descriptor readers OpenVDB keeps protected.
+class VdbLayout : public openvdb::io::Archive {
+ public:
+  using Archive::inputHasGridOffsets;
+  using Archive::readGridCount;
+  using Archive::readHeader;
+};
+
+/// Checks that every grid of a .vdb file ends inside the file before OpenVDB reads any grid:
+/// a truncated file otherwise sends its readers through garbage block sizes (huge allocations,
+/// minutes of work or megabytes of message). Files without grid offsets are left to OpenVDB.
+void checkGridExtents(const std::string& path) {
+  std::error_code ec;
+  const int64_t size = int64_t(std::filesystem::file_size(path, ec));
+  if (ec) return;
+  std::ifstream is(path, std::ios::binary);
+  VdbLayout layout;
+  if (!layout.readHeader(is)) return;
+  openvdb::MetaMap meta;
+  meta.readMeta(is);
+  if (!layout.inputHasGridOffsets()) return;
+  const int32_t count = VdbLayout::readGridCount(is);
+  if (!is || count < 0 || int64_t(count) > size)
+    throw InputError(path + ": OpenVDB grid count " + std::to_string(count) + " is not plausible for a " +
+                     std::to_string(size) + "-byte file");
+  for (int32_t i = 0; i < count; ++i) {
+    openvdb::io::GridDescriptor gd;
+    gd.read(is);
+    const int64_t here = int64_t(is.tellg());
+    if (!is || gd.getEndPos() > size || gd.getEndPos() < here || gd.getGridPos() < here ||
+        gd.getBlockPos() < gd.getGridPos() || gd.getEndPos() < gd.getBlockPos())
+      throw InputError(path + ": grid " + std::to_string(i) + " '" + capMessage(gd.gridName(), 80) +
+                       "' spans bytes " + std::to_string(gd.getGridPos()) + ".." + std::to_string(gd.getEndPos()) +
+                       " of a " + std::to_string(size) + "-byte file (truncated or corrupt)");
+    gd.seekToEnd(is);
+  }
+}
+
+/// Opens a .vdb file, turning OpenVDB exceptions (and the allocations a corrupt file asks
+/// for) into InputError with a bounded message.
 void openFile(openvdb::io::File& file, const std::string& path) {
   requireFile(path);
   try {
+    checkGridExtents(path);
     file.open();
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot read OpenVDB file (" + e.what() + ")");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read OpenVDB file (" + capMessage(e.what(), 200) + ")");
   }
 }
 
@@ -62,8 +105,8 @@ std::vector<VdbGridInfo> gridInfos(openvdb::io::File& file, const std::string& p
   openvdb::GridPtrVecPtr grids;
   try {
     grids = file.readAllGridMetadata();
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot read OpenVDB grid metadata (" + e.what() + ")");
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read OpenVDB grid metadata (" + capMessage(e.what(), 200) + ")");
   }
   for (const auto& g : *grids) {
     VdbGridInfo info;
@@ -152,8 +195,8 @@ Volume<float> readVdb(const std::string& path, const std::string& grid_name) {
   openvdb::FloatGrid::Ptr grid;
   try {
     grid = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(name));
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot read grid '" + name + "' (" + e.what() + ")");
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read grid '" + capMessage(name, 80) + "' (" + capMessage(e.what(), 200) + ")");
   }
   file.close();
   if (!grid) throw InputError(path + ": grid '" + name + "' is not a FloatGrid");
@@ -165,6 +208,7 @@ Volume<float> readVdb(const std::string& path, const std::string& grid_name) {
   const openvdb::Coord dim = bbox.dim();
   const openvdb::Vec3d vs = grid->voxelSize();
   const openvdb::Vec3d wmin = grid->indexToWorld(bbox.min());
+  checkedVolumeBytes(dim.x(), dim.y(), dim.z(), sizeof(float), path);
   Volume<float> vol(dim.x(), dim.y(), dim.z(), Vec3(vs.x(), vs.y(), vs.z()), Vec3(wmin.x(), wmin.y(), wmin.z()));
   openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(bbox, vol.data());
   openvdb::tools::copyToDense(*grid, dense);

@@ -143,8 +143,8 @@ class SoftFieldStage : public Stage {
         "all pairs); blobs and superquadrics everywhere. Lists hold one value per primitive, one value for all, or "
         "nothing for the default.",
         "§5.2.1",
-        {pIntList("dims", {64, 64, 64}, 1, 1e5, "voxels", "nx, ny, nz"),
-         pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing"),
+        {lengthOf(3, pIntList("dims", {64, 64, 64}, 1, 1e5, "voxels", "nx, ny, nz")),
+         positive(pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing")),
          pVec3("origin", {0, 0, 0}, "world units", "world position of voxel (0, 0, 0)"),
          pDoubleList("centres", {20, 32, 32, 44, 32, 32}, "world units", "x, y, z of each primitive, flattened"),
          pStringList("kinds", {"soft"}, "per primitive: blob, soft or superquadric"),
@@ -245,7 +245,7 @@ class ParticlesStage : public Stage {
         "Blob: a Wyvill soft object of radius R (default 10: surface radius 5 = the border at tau = 0.5) or "
         "a Blinn blob.",
         "§5.3.3",
-        {pIntList("dims", {50, 50, 50}, 2, 1e5, "voxels", "size of the volume data set"),
+        {lengthOf(3, pIntList("dims", {50, 50, 50}, 2, 1e5, "voxels", "size of the volume data set")),
          pDouble("border", 5, 0, 1e6, "voxels", "size of the border: the walls the particles bounce off"),
          pInt("particles", 15, 1, 1e6, "", "number of particles"),
          pVec3("position", {0, 0, 5}, "voxels", "initial position: x, y from the centre, z absolute (= border)"),

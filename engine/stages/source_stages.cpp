@@ -74,13 +74,13 @@ class RawSource : public Stage {
   static StageInfo info() {
     auto params = std::vector<ParamSpec>{
         pRequiredString("path", "raw file, or a printf slice pattern with one file per z slice (e.g. ../shared/data/volumes/cthead/CThead.%d)"),
-        pIntList("dims", {}, 1, 1e6, "voxels", "nx, ny, nz"),
+        lengthOf(3, pIntList("dims", {}, 1, 1e6, "voxels", "nx, ny, nz")),
         pEnum("type", "uint8", {"uint8", "int16", "uint16", "float"}, "voxel type"),
         pEnum("endian", "little", {"little", "big"}, "byte order of the file (the UNC CThead is big)"),
         pInt("header_bytes", 0, 0, 1e12, "bytes", "bytes skipped at the start of each file"),
         pInt("slice_first", 1, -1e9, 1e9, "", "number of the first slice file (pattern paths)"),
         pInt("slice_step", 1, 1, 1e9, "", "step between slice file numbers (pattern paths)"),
-        pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing x, y, z"),
+        positive(pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing x, y, z")),
         pVec3("origin", {0, 0, 0}, "world units", "world position of voxel (0, 0, 0)"),
     };
     params[1].required = true;
@@ -164,8 +164,8 @@ VOXLAB_REGISTER_STAGE(VdbSource);
 // --- procedural ---------------------------------------------------------------------------
 
 std::vector<ParamSpec> gridParams(int64_t n) {
-  return {pIntList("dims", {n, n, n}, 2, 4096, "voxels", "grid size nx, ny, nz"),
-          pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing"),
+  return {lengthOf(3, pIntList("dims", {n, n, n}, 2, 4096, "voxels", "grid size nx, ny, nz")),
+          positive(pVec3("spacing", {1, 1, 1}, "world units", "voxel spacing")),
           pVec3("origin", {0, 0, 0}, "world units", "world position of voxel (0, 0, 0)")};
 }
 

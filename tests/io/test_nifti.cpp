@@ -215,3 +215,67 @@ TEST(NiftiRealData, Mni152T1) {
   EXPECT_EQ(v.at(50, 100, 80), 221);
   EXPECT_EQ(v.at(150, 60, 120), 0);
 }
+
+// --- hostile headers: every claim is checked against the file before anything is allocated --
+
+namespace {
+/// Restores the default memory ceiling when a test ends.
+struct MaxBytesGuard {
+  ~MaxBytesGuard() { setMaxVolumeBytes(0); }
+};
+std::string niftiError(const std::string& path) {
+  try {
+    readNifti(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+TEST(NiftiHostile, HugeVoxOffsetIsRefused) {
+  TempDir tmp;
+  std::string bad = niftiHeader(NiftiSpec{});  // a normal 352-byte header...
+  std::string off;
+  putValue<float>(off, 1e20f, false);
+  bad.replace(108, 4, off);  // ...whose vox_offset claims 1e20
+  bad.push_back('\0');
+  const std::string f = tmp.file("off.nii");
+  writeBytes(f, bad);
+  const std::string m = niftiError(f);
+  EXPECT_NE(m.find("from vox_offset 1e+20"), std::string::npos) << m;
+  EXPECT_NE(m.find("the file has 353 bytes"), std::string::npos) << m;
+}
+
+TEST(NiftiHostile, DimensionsLargerThanTheFileAreRefusedBeforeAllocating) {
+  MaxBytesGuard g;
+  setMaxVolumeBytes(int64_t(1) << 50);  // the size check, not the memory ceiling, must refuse it
+  TempDir tmp;
+  for (bool gz : {false, true}) {
+    NiftiSpec s;
+    s.dim[1] = s.dim[2] = s.dim[3] = 30000;  // 2.7e13 floats in a 16 KB file
+    s.datatype = 16;
+    s.bitpix = 32;
+    std::string bytes = niftiHeader(s);
+    bytes.append(16384, '\0');
+    const std::string f = tmp.file(gz ? "big.nii.gz" : "big.nii");
+    writeFile(f, bytes, gz);
+    const std::string m = niftiError(f);
+    EXPECT_NE(m.find("NIfTI header claims 30000×30000×30000 float (108000000000000 bytes)"), std::string::npos) << m;
+    EXPECT_NE(m.find(gz ? "can hold at most" : "the file has 16736 bytes"), std::string::npos) << m;
+  }
+}
+
+TEST(NiftiHostile, NonFiniteOrZeroVoxelSizeIsAnError) {
+  TempDir tmp;
+  for (float p : {std::nanf(""), 0.f, std::numeric_limits<float>::infinity()}) {
+    NiftiSpec s;
+    s.pixdim[2] = p;
+    std::string bytes = niftiHeader(s);
+    bytes.push_back('\0');
+    const std::string f = tmp.file("pix.nii");
+    writeBytes(f, bytes);
+    const std::string m = niftiError(f);
+    EXPECT_NE(m.find("NIfTI pixdim[2] (header byte 84)"), std::string::npos) << m;
+  }
+}

@@ -252,3 +252,75 @@ TEST(NrrdRealData, NeghipAndIronprotUint8) {
   EXPECT_EQ(iron.range(), (std::pair<uint8_t, uint8_t>(0, 255)));
   EXPECT_EQ(iron.at(34, 34, 34), 131);
 }
+
+// --- hostile headers: sizes are checked without overflow and against the file before any
+// allocation; loops over header counts are bounded up front --------------------------------
+
+namespace {
+struct MaxBytesGuard {
+  ~MaxBytesGuard() { setMaxVolumeBytes(0); }
+};
+std::string nrrdError(const std::string& path) {
+  try {
+    readNrrd(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+const std::string kFloatHead = "NRRD0004\ntype: float\ndimension: 3\nendian: little\n";
+}  // namespace
+
+TEST(NrrdHostile, OverflowingSizesAreRefused) {
+  TempDir tmp;
+  const std::string f = tmp.file("ovf.nrrd");
+  writeBytes(f, kFloatHead + "sizes: 4294967296 4294967296 16\nencoding: raw\n\n" + std::string(64, '\0'));
+  const std::string m = nrrdError(f);
+  EXPECT_NE(m.find("a 4294967296×4294967296×16 volume of 4-byte voxels needs"), std::string::npos) << m;
+}
+
+TEST(NrrdHostile, ClaimsBeyondTheFileAreRefusedBeforeAllocating) {
+  MaxBytesGuard g;
+  setMaxVolumeBytes(int64_t(1) << 50);  // the file checks, not the memory ceiling, must refuse these
+  TempDir tmp;
+  const std::string data(16384, '\0');
+  const std::string raw = tmp.file("raw.nrrd"), gz = tmp.file("gz.nrrd");
+  // 30000^3 floats = 108 TB: allocating first would end in std::bad_alloc, not an InputError.
+  writeBytes(raw, kFloatHead + "sizes: 30000 30000 30000\nencoding: raw\n\n" + data);
+  std::string m = nrrdError(raw);
+  EXPECT_NE(m.find("expected 108000000000000"), std::string::npos) << m;
+  writeBytes(gz, kFloatHead + "sizes: 30000 30000 30000\nencoding: gzip\n\n" + gzipBytes(data));
+  m = nrrdError(gz);
+  EXPECT_NE(m.find("bytes for 30000×30000×30000 float after gzip decompression, but"), std::string::npos) << m;
+  EXPECT_NE(m.find("compressed bytes can hold at most"), std::string::npos) << m;
+}
+
+TEST(NrrdHostile, NaNOrZeroSpacingIsAnErrorNotOne) {
+  TempDir tmp;
+  const std::string f = tmp.file("sp.nrrd");
+  for (const char* sp : {"1 nan 1", "1 1 0", "inf 1 1"}) {
+    writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspacings: " + std::string(sp) +
+                      "\nencoding: raw\n\nx");
+    const std::string m = nrrdError(f);
+    EXPECT_NE(m.find(": line 5: NRRD spacings '"), std::string::npos) << m;
+    EXPECT_NE(m.find("expected a finite non-zero number"), std::string::npos) << m;
+  }
+  writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspace directions: (1,0,0) (0,0,0) (0,0,1)\n"
+                "encoding: raw\n\nx");
+  const std::string m = nrrdError(f);
+  EXPECT_NE(m.find("axis 1 vector (0,0,0) has length 0"), std::string::npos) << m;
+}
+
+TEST(NrrdHostile, DataFileRangesAndPatternsAreBounded) {
+  TempDir tmp;
+  const std::string f = tmp.file("d.nhdr");
+  // Two billion file names would take minutes and gigabytes before any check.
+  writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: raw\ndata file: s.%d 1 2000000000 1\n");
+  std::string m = nrrdError(f);
+  EXPECT_NE(m.find("names 2000000000 files, more than 1000000"), std::string::npos) << m;
+  // A field width of a billion would make a gigabyte file name.
+  writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 3\nencoding: raw\ndata file: s.%0999999999d 1 3 1\n");
+  m = nrrdError(f);
+  EXPECT_NE(m.find("field width '999999999' is too large (at most 32)"), std::string::npos) << m;
+  EXPECT_LT(m.size(), 400u);
+}

@@ -220,3 +220,32 @@ TEST(RawRealData, CTheadSliceStack) {
   EXPECT_EQ(v.at(200, 60, 90), 22);
   EXPECT_EQ(v.at(133, 125, 56), 3272);  // first maximum in memory order
 }
+
+TEST(RawHostile, OverflowingDimensionsAndAbsurdPatternsAreRefused) {
+  io::RawOptions o;
+  o.path = "/nonexistent/none.raw";
+  o.nx = o.ny = o.nz = 1000000;  // 1e18 voxels: 4e18 bytes overflow int64 arithmetic
+  o.type = VoxelType::f32;
+  try {
+    io::readRaw(o);
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a 1000000×1000000×1000000 volume of 4-byte voxels needs"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(io::expandSlicePattern("x.%0999999999d", 1), InputError);
+  EXPECT_THROW(io::expandSlicePattern("x.%100d", 1), InputError);
+  EXPECT_EQ(io::expandSlicePattern("x.%032d", 7).size(), 34u);
+}
+
+TEST(ReadOptions, ANonFiniteReplacementIsRefused) {
+  Volume<float> v(2, 1, 1);
+  v.at(0, 0, 0) = std::nanf("");
+  io::ReadOptions o;
+  o.non_finite = io::ReadOptions::NonFinite::replace;
+  o.replacement = std::nan("");
+  EXPECT_THROW(io::handleNonFinite(v, o, "v"), InputError);
+  o.replacement = 3;
+  EXPECT_EQ(io::handleNonFinite(v, o, "v"), 1);
+  EXPECT_EQ(v.at(0, 0, 0), 3.f);
+}

@@ -120,3 +120,26 @@ TEST(VdbExample, CommittedLevelSetReadsBackClosed) {
   EXPECT_EQ(voxlab::testutil::num(t, 0, "topo.components"), 1);
   EXPECT_GT(voxlab::testutil::num(t, 0, "mc.triangles"), 10000);
 }
+
+TEST(VdbHostile, ATruncatedFileIsRefusedQuicklyWithABoundedMessage) {
+  TempDir tmp;
+  Volume<float> v(40, 40, 40);
+  for (int64_t k = 0; k < 40; ++k)
+    for (int64_t j = 0; j < 40; ++j)
+      for (int64_t i = 0; i < 40; ++i) v.at(i, j, k) = float((i * 7 + j * 3 + k) % 11) + 0.5f;
+  const std::string f = tmp.file("t.vdb");
+  writeVdb(v, f);
+  const auto full = std::filesystem::file_size(f);
+  for (double keep : {0.5, 0.9}) {
+    std::filesystem::copy_file(f, tmp.file("cut.vdb"), std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(tmp.file("cut.vdb"), uintmax_t(double(full) * keep));
+    try {
+      readVdb(tmp.file("cut.vdb"));
+      ADD_FAILURE() << "expected InputError";
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("(truncated or corrupt)"), std::string::npos) << m;
+      EXPECT_LT(m.size(), 500u);
+    }
+  }
+}

@@ -1,0 +1,112 @@
+#include "core/mesh_import.h"
+
+#include <OpenMesh/Core/IO/IOManager.hh>
+#include <OpenMesh/Core/IO/importer/ImporterT.hh>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace voxlab {
+
+namespace {
+
+/// OpenMesh's importer with the checks the readers leave out. Errors found while the reader
+/// runs are thrown from the callbacks (OpenMesh's readers hold no state that would leak).
+class CheckingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
+ public:
+  using Base = OpenMesh::IO::ImporterT<TriMesh>;
+  CheckingImporter(TriMesh& m, std::string path, int64_t file_bytes)
+      : Base(m), mesh_(m), path_(std::move(path)), file_bytes_(file_bytes) {}
+
+  // The smallest encodings: a binary vertex of three 1-byte properties, a binary face of a
+  // 1-byte count and three 1-byte indices. A header that claims more than the file can hold
+  // is refused before its counts are reserved.
+  static constexpr int64_t kMinVertexBytes = 3, kMinFaceBytes = 4;
+
+  void reserve(unsigned int nv, unsigned int ne, unsigned int nf) override {
+    const int64_t need = int64_t(nv) * kMinVertexBytes + int64_t(nf) * kMinFaceBytes;
+    if (need > file_bytes_) {
+      std::ostringstream os;
+      os << path_ << ": the header declares " << nv << " vertices and " << nf << " faces, more than the "
+         << file_bytes_ << "-byte file can hold (at least " << need << " bytes)";
+      fail(os.str());
+    }
+    declared_vertices_ = nv;
+    // The edge count is only a hint (OFF headers often give 0 or garbage): bound it by the faces.
+    Base::reserve(nv, std::min<unsigned int>(ne, 3 * nf + 3), nf);
+  }
+
+  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override { return checked(p[0], p[1], p[2], Base::add_vertex(p)); }
+  OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override { return checked(p[0], p[1], p[2], Base::add_vertex(p)); }
+
+  OpenMesh::FaceHandle add_face(const VHandles& idx) override {
+    const size_t face = faces_++;
+    for (const auto& v : idx)
+      if (v.idx() < 0 || size_t(v.idx()) >= mesh_.n_vertices()) {
+        std::ostringstream os;
+        os << path_ << ": face " << face << " refers to vertex " << v.idx() << ", but the file has "
+           << mesh_.n_vertices() << " vertices";
+        if (mesh_.n_vertices() > 0) os << " (0.." << mesh_.n_vertices() - 1 << ")";
+        fail(os.str());
+      }
+    return Base::add_face(idx);
+  }
+
+  /// The first error, kept in case a reader swallows the exception and just returns false.
+  const std::string& error() const { return error_; }
+
+  /// Vertices the header declared (0 when the format has no header counts).
+  unsigned int declaredVertices() const { return declared_vertices_; }
+
+ private:
+  [[noreturn]] void fail(const std::string& msg) {
+    if (error_.empty()) error_ = msg;
+    throw InputError(msg);
+  }
+
+  OpenMesh::VertexHandle checked(double x, double y, double z, OpenMesh::VertexHandle h) {
+    if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+      std::ostringstream os;
+      os << path_ << ": vertex " << h.idx() << " is (" << x << ", " << y << ", " << z
+         << "), expected finite coordinates";
+      fail(os.str());
+    }
+    return h;
+  }
+
+  TriMesh& mesh_;
+  std::string path_;
+  int64_t file_bytes_;
+  unsigned int declared_vertices_ = 0;
+  size_t faces_ = 0;
+  std::string error_;
+};
+
+}  // namespace
+
+void importMesh(TriMesh& m, const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": mesh file not found");
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(path + ": cannot determine file size (" + ec.message() + ")");
+  m.clear();
+  CheckingImporter importer(m, path, int64_t(bytes));
+  // Vertices are read without requesting normals so files with broken normals still load.
+  OpenMesh::IO::Options opt;
+  const bool ok = OpenMesh::IO::IOManager().read(path, importer, opt);
+  if (!importer.error().empty()) throw InputError(importer.error());
+  if (!ok)
+    throw InputError(path + ": could not read mesh (expected a PLY, OBJ, OFF or STL file)");
+  if (importer.declaredVertices() > m.n_vertices()) {
+    std::ostringstream os;
+    os << path << ": the header declares " << importer.declaredVertices() << " vertices, but the file holds "
+       << m.n_vertices() << " (truncated?)";
+    throw InputError(os.str());
+  }
+}
+
+}  // namespace voxlab

@@ -1,0 +1,66 @@
+// Checked mesh import: header counts against the file size, finite vertices, valid face indices.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "core/error.h"
+#include "core/mesh.h"
+#include "io/io_test_util.h"
+
+using namespace voxlab;
+using voxlab::iotest::TempDir;
+using voxlab::iotest::writeBytes;
+
+namespace {
+std::string meshError(const std::string& path) {
+  try {
+    readMesh(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+const std::string kTetOff = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+}  // namespace
+
+TEST(MeshImport, AGoodMeshStillLoads) {
+  TempDir tmp;
+  writeBytes(tmp.file("t.off"), kTetOff);
+  const Mesh m = readMesh(tmp.file("t.off"));
+  EXPECT_EQ(m.numVertices(), 4u);
+  EXPECT_EQ(m.numTriangles(), 4u);
+}
+
+TEST(MeshImport, NonFiniteVerticesAreErrorsNamingTheVertex) {
+  TempDir tmp;
+  for (const char* v : {"nan", "inf", "-inf"}) {
+    std::string off = kTetOff;
+    off.replace(off.find("0 1 0\n"), 5, std::string("0 ") + v + " 0");
+    writeBytes(tmp.file("n.off"), off);
+    const std::string m = meshError(tmp.file("n.off"));
+    EXPECT_NE(m.find(": vertex 2 is (0, "), std::string::npos) << m;
+    EXPECT_NE(m.find("expected finite coordinates"), std::string::npos) << m;
+  }
+}
+
+TEST(MeshImport, AFaceNamingAMissingVertexIsAnError) {
+  TempDir tmp;
+  std::string off = kTetOff;
+  off.replace(off.find("3 1 2 3"), 7, "3 1 2 9");
+  writeBytes(tmp.file("f.off"), off);
+  const std::string m = meshError(tmp.file("f.off"));
+  EXPECT_NE(m.find(": face 3 refers to vertex 9, but the file has 4 vertices (0..3)"), std::string::npos) << m;
+}
+
+TEST(MeshImport, HeaderCountsBeyondTheFileAreRefusedBeforeReserving) {
+  TempDir tmp;
+  writeBytes(tmp.file("big.off"), "OFF\n2000000000 2000000000 0\n0 0 0\n");
+  std::string m = meshError(tmp.file("big.off"));
+  EXPECT_NE(m.find("the header declares 2000000000 vertices and 2000000000 faces, more than the"), std::string::npos) << m;
+  writeBytes(tmp.file("big.ply"),
+             "ply\nformat binary_little_endian 1.0\nelement vertex 1500000000\nproperty float x\nproperty float y\n"
+             "property float z\nelement face 1500000000\nproperty list uchar int vertex_indices\nend_header\n" +
+                 std::string(64, '\0'));
+  m = meshError(tmp.file("big.ply"));
+  EXPECT_NE(m.find("the header declares 1500000000 vertices"), std::string::npos) << m;
+}

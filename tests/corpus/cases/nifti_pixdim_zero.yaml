@@ -1,0 +1,8 @@
+experiment: corpus/nifti_pixdim_zero
+datasets:
+  d:
+    stage: source.nifti
+    params: {path: "@DATA@/nifti_pixdim_zero.nii"}
+steps:
+  - stage: iso.marching_cubes
+    params: {threshold: 0.5}

@@ -1,0 +1,8 @@
+experiment: corpus/nrrd_spacing_zero
+datasets:
+  d:
+    stage: source.nrrd
+    params: {path: "@DATA@/nrrd_spacing_zero.nrrd"}
+steps:
+  - stage: iso.marching_cubes
+    params: {threshold: 0.5}
