@@ -147,13 +147,28 @@ if(VOXLAB_BUILD_TESTS)
 endif()
 
 # --- fuzz targets (libFuzzer): one per reader, run by scripts/fuzz.sh -------------------------
+# The reader targets link only the readers (a dozen files, quick to build); fuzz_config needs the
+# whole stage registry.
 if(VOXLAB_BUILD_FUZZERS)
+  set(VOXLAB_FUZZ_READER_SOURCES
+    engine/io/nrrd_reader.cpp engine/io/nifti_reader.cpp engine/io/raw_reader.cpp engine/io/vdb_io.cpp
+    engine/core/volume.cpp engine/core/mesh.cpp engine/core/mesh_import.cpp
+    engine/contour/contour.cpp engine/contour/contour_io.cpp engine/contour/rtstruct.cpp)
+  add_library(voxlab_fuzz_readers STATIC ${VOXLAB_FUZZ_READER_SOURCES})
+  target_include_directories(voxlab_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/tests/fuzz)
+  target_link_libraries(voxlab_fuzz_readers PUBLIC TBB::tbb OpenMeshCore OpenMeshTools fmt::fmt ZLIB::ZLIB
+                        OpenVDB::openvdb ${VOXLAB_DCMTK_LIBS})
   file(GLOB VOXLAB_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/fuzz_*.cpp)
   foreach(_src ${VOXLAB_FUZZ_SOURCES})
     get_filename_component(_name ${_src} NAME_WE)
-    add_executable(${_name} ${_src} $<TARGET_OBJECTS:voxlab_stages>)
-    target_include_directories(${_name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/fuzz)
-    target_link_libraries(${_name} PRIVATE voxlab_driver voxlab_engine)
+    if(_name STREQUAL "fuzz_config")
+      add_executable(${_name} ${_src} $<TARGET_OBJECTS:voxlab_stages>)
+      target_include_directories(${_name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/fuzz)
+      target_link_libraries(${_name} PRIVATE voxlab_driver voxlab_engine)
+    else()
+      add_executable(${_name} ${_src})
+      target_link_libraries(${_name} PRIVATE voxlab_fuzz_readers)
+    endif()
     target_link_options(${_name} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()

@@ -140,9 +140,11 @@ bool inRange(Loader& L, const ParamSpec& s, double v, const YAML::Node& at, cons
     return false;
   }
   if (v < s.min || v > s.max) {
+    // Schemas bound doubles that must stay finite by ±1e30, which formatDomain() shows as no bound.
     const std::string dom = formatDomain(s);
-    L.error(at, ctx + " = " + given + " outside the allowed range " + (dom.empty() ? "(a finite number)" : dom) +
-                    (s.unit.empty() ? "" : " " + s.unit));
+    L.error(at, ctx + " = " + given + " outside the allowed range " +
+                    (dom.empty() ? "[" + formatValue(ParamValue(s.min)) + ", " + formatValue(ParamValue(s.max)) + "]" : dom) +
+                    (s.unit.empty() ? "" : " " + s.unit) + (dom.empty() ? " (a finite number)" : ""));
     return false;
   }
   if (s.positive && !(v > 0)) {

@@ -18,6 +18,7 @@ PKGS=(
   libopenmesh-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopenimageio-dev openimageio-tools libtbb-dev libcli11-dev libfmt-dev
   zlib1g-dev gnuplot-nox libdcmtk-dev
+  clang-14 libclang-rt-14-dev
 )
 if [ "$WITH_VTK" -eq 1 ]; then PKGS+=(libvtk9-dev); fi
 missing=()

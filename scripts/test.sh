@@ -17,3 +17,6 @@ else
   echo "test.sh: ../shared/data not found: skipping the CThead quickstart run"
 fi
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+# The sanitizer build: bad-input tests, the corpus and a quick unit-test subset under ASan +
+# UBSan, and a bounded fuzz run of every reader (scripts/sanitize.sh says what it covers).
+bash scripts/sanitize.sh 15

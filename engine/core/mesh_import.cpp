@@ -4,7 +4,9 @@
 #include <OpenMesh/Core/IO/importer/ImporterT.hh>
 
 #include <cmath>
+#include <cctype>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <system_error>
 
@@ -42,6 +44,12 @@ class CheckingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
 
   OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3f& p) override { return checked(p[0], p[1], p[2], Base::add_vertex(p)); }
   OpenMesh::VertexHandle add_vertex(const OpenMesh::Vec3d& p) override { return checked(p[0], p[1], p[2], Base::add_vertex(p)); }
+
+  // Binary PLY sets each position after adding the vertex.
+  void set_point(OpenMesh::VertexHandle h, const OpenMesh::Vec3f& p) override {
+    checked(p[0], p[1], p[2], h);
+    Base::set_point(h, p);
+  }
 
   OpenMesh::FaceHandle add_face(const VHandles& idx) override {
     const size_t face = faces_++;
@@ -86,6 +94,63 @@ class CheckingImporter : public OpenMesh::IO::ImporterT<TriMesh> {
   std::string error_;
 };
 
+std::string lowerExt(const std::string& path) {
+  std::string e = std::filesystem::path(path).extension().string();
+  for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+/// OpenMesh's text readers cannot parse "nan" or "inf": the stream fails and the rest of the
+/// file is read as garbage (or, for ASCII PLY, read forever). Text meshes are therefore scanned
+/// for such coordinates first, and the first one is reported with its line.
+void scanTextCoordinates(const std::string& path) {
+  const std::string ext = lowerExt(path);
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line)) return;
+  if (ext == ".ply") {
+    if (line.rfind("ply", 0) != 0) return;
+    std::string fmt;
+    for (int64_t n = 2; std::getline(in, line) && n < 10000; ++n) {
+      if (line.rfind("format", 0) == 0) fmt = line;
+      if (line.rfind("end_header", 0) == 0) break;
+    }
+    if (fmt.find("ascii") == std::string::npos) return;
+  } else if (ext == ".off") {
+    if (line.find("BINARY") != std::string::npos) return;
+  } else if (ext != ".obj" && !(ext == ".stl" && line.rfind("solid", 0) == 0)) {
+    return;
+  }
+  in.clear();
+  in.seekg(0);
+  int64_t line_no = 0;
+  bool in_ply_header = ext == ".ply";
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (in_ply_header) {
+      in_ply_header = line.rfind("end_header", 0) != 0;
+      continue;
+    }
+    std::istringstream words(line);
+    std::string w;
+    words >> w;
+    if (w.empty() || w[0] == '#') continue;
+    if (ext == ".obj" && w != "v") continue;
+    if (ext == ".stl" && w != "vertex") continue;
+    if (ext == ".off" && line_no == 1) continue;
+    do {
+      std::string t = w;
+      for (auto& c : t) c = char(std::tolower(static_cast<unsigned char>(c)));
+      if (t.find("nan") != std::string::npos || t.find("inf") != std::string::npos) {
+        std::ostringstream os;
+        os << path << ":" << line_no << ": '" << w.substr(0, 40) << "' is not a finite number (a vertex "
+           << "coordinate must be finite)";
+        throw InputError(os.str());
+      }
+    } while (words >> w);
+  }
+}
+
 }  // namespace
 
 void importMesh(TriMesh& m, const std::string& path) {
@@ -93,6 +158,7 @@ void importMesh(TriMesh& m, const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": mesh file not found");
   const auto bytes = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path + ": cannot determine file size (" + ec.message() + ")");
+  scanTextCoordinates(path);
   m.clear();
   CheckingImporter importer(m, path, int64_t(bytes));
   // Vertices are read without requesting normals so files with broken normals still load.
@@ -101,6 +167,16 @@ void importMesh(TriMesh& m, const std::string& path) {
   if (!importer.error().empty()) throw InputError(importer.error());
   if (!ok)
     throw InputError(path + ": could not read mesh (expected a PLY, OBJ, OFF or STL file)");
+  // Some readers (binary PLY) write positions into the mesh directly, past the importer.
+  for (const auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
+      std::ostringstream os;
+      os << path << ": vertex " << v.idx() << " is (" << p[0] << ", " << p[1] << ", " << p[2]
+         << "), expected finite coordinates";
+      throw InputError(os.str());
+    }
+  }
   if (importer.declaredVertices() > m.n_vertices()) {
     std::ostringstream os;
     os << path << ": the header declares " << importer.declaredVertices() << " vertices, but the file holds "

@@ -65,6 +65,13 @@ std::string num(double v) {
   return std::string(buf, r.ptr);
 }
 
+/// A whole number held in a double (counts that may exceed int64), without an exponent.
+std::string wholeNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.0f", v);
+  return buf;
+}
+
 std::string lower(std::string s) {
   std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return s;
@@ -287,7 +294,7 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
       // The file count is known up front (and bounded) so the loop below cannot run away.
       const double count = std::floor((double(hi) - double(lo)) / double(step)) + 1;
       if (count > double(kMaxDataFiles))
-        throw InputError(f + ": 'data file: " + desc + "' names " + num(count) + " files, more than " +
+        throw InputError(f + ": 'data file: " + desc + "' names " + wholeNumber(count) + " files, more than " +
                          std::to_string(kMaxDataFiles));
       for (int64_t n = 0; n < int64_t(count); ++n)
         h.data_files.push_back(resolveRelative(f, expandSlicePattern(toks[0], lo + n * step)));
@@ -502,7 +509,7 @@ SamplePlan planSamples(const NrrdHeader& h) {
       const double wanted = double(std::max<int64_t>(h.byte_skip, 0)) + double(per_file_bytes);
       const int64_t compressed = std::max<int64_t>(size - off, 0);
       if (wanted > double(compressed) * double(kMaxDeflateRatio))
-        throw InputError(files[f] + ": expected " + num(wanted) + " bytes for " + dims + ' ' + tname +
+        throw InputError(files[f] + ": expected " + wholeNumber(wanted) + " bytes for " + dims + ' ' + tname +
                          " after gzip decompression, but " + std::to_string(compressed) +
                          " compressed bytes can hold at most " + std::to_string(compressed * kMaxDeflateRatio));
       offsets[f] = off;

@@ -126,7 +126,9 @@ std::string expandSlicePattern(const std::string& pattern, int64_t number) {
       continue;
     }
     size_t j = i + 1;
-    while (j < pattern.size() && std::strchr("-+ 0#", pattern[j])) ++j;
+    // (std::strchr would also "find" a NUL byte: its terminator.)
+    auto oneOf = [&](size_t at, const char* set) { return at < pattern.size() && pattern[at] != '\0' && std::strchr(set, pattern[at]); };
+    while (oneOf(j, "-+ 0#")) ++j;
     const size_t width_at = j;
     while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9') ++j;
     // A field width beyond a file-name component's length can only be a mistake (and would
@@ -134,7 +136,7 @@ std::string expandSlicePattern(const std::string& pattern, int64_t number) {
     if (j - width_at > 2 || (j > width_at && std::stoi(pattern.substr(width_at, j - width_at)) > kMaxSliceWidth))
       throw InputError(pattern.substr(0, 200) + ": slice pattern field width '" + pattern.substr(width_at, std::min<size_t>(j - width_at, 20)) +
                        "' is too large (at most " + std::to_string(kMaxSliceWidth) + ")");
-    if (j >= pattern.size() || !std::strchr("diu", pattern[j])) {
+    if (!oneOf(j, "diu")) {
       throw InputError(pattern + ": slice pattern must hold one integer conversion such as %d or %03d");
     }
     fmt += pattern.substr(i, j - i) + "ll" + pattern[j];
@@ -143,7 +145,9 @@ std::string expandSlicePattern(const std::string& pattern, int64_t number) {
   }
   if (conversions != 1)
     throw InputError(pattern + ": slice pattern must hold exactly one integer conversion such as %d or %03d");
+  if (pattern.find('\0') != std::string::npos) throw InputError("slice pattern holds a NUL byte");
   const int n = std::snprintf(nullptr, 0, fmt.c_str(), static_cast<long long>(number));
+  if (n < 0) throw InputError(pattern.substr(0, 200) + ": cannot expand the slice pattern");
   std::string out(size_t(n) + 1, '\0');
   std::snprintf(out.data(), out.size(), fmt.c_str(), static_cast<long long>(number));
   out.resize(size_t(n));

@@ -4,6 +4,8 @@
 #include "io/vdb_grid.h"
 
 #include <openvdb/openvdb.h>
+#include <openvdb/io/Archive.h>
+#include <openvdb/io/GridDescriptor.h>
 #include <openvdb/tools/Dense.h>
 
 #include <cmath>

@@ -123,7 +123,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   if (!(o.spacing.x > 0 && o.spacing.y > 0 && o.spacing.z > 0)) throw InputError("voxelise: spacing must be positive");
   for (float v : mesh.positions)
     if (!std::isfinite(v)) throw InputError("voxelise: the mesh has non-finite vertex coordinates");
-  const size_t nvox = size_t(nx * ny * nz);
+  const size_t nvox = size_t(checkedVolumeBytes(nx, ny, nz, sizeof(float), "voxelise") / int64_t(sizeof(float)));
   VoxeliseResult res;
   VoxeliseStats& st = res.stats;
   st.triangles = mesh.numTriangles();

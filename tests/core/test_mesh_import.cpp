@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 
 #include "core/error.h"
 #include "core/mesh.h"
@@ -38,9 +39,24 @@ TEST(MeshImport, NonFiniteVerticesAreErrorsNamingTheVertex) {
     off.replace(off.find("0 1 0\n"), 5, std::string("0 ") + v + " 0");
     writeBytes(tmp.file("n.off"), off);
     const std::string m = meshError(tmp.file("n.off"));
-    EXPECT_NE(m.find(": vertex 2 is (0, "), std::string::npos) << m;
-    EXPECT_NE(m.find("expected finite coordinates"), std::string::npos) << m;
+    // OpenMesh's text readers cannot parse these; the scan before them names the line.
+    EXPECT_NE(m.find("n.off:5: '" + std::string(v) + "' is not a finite number"), std::string::npos) << m;
   }
+}
+
+TEST(MeshImport, NonFiniteBinaryVerticesAreErrorsNamingTheVertex) {
+  TempDir tmp;
+  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const float v[9] = {0, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::infinity(), 0};
+  ply.append(reinterpret_cast<const char*>(v), sizeof v);
+  const unsigned char n = 3;
+  const int32_t f[3] = {0, 1, 2};
+  ply.append(reinterpret_cast<const char*>(&n), 1);
+  ply.append(reinterpret_cast<const char*>(f), sizeof f);
+  writeBytes(tmp.file("b.ply"), ply);
+  const std::string m = meshError(tmp.file("b.ply"));
+  EXPECT_NE(m.find("b.ply: vertex 2 is (0, inf, 0), expected finite coordinates"), std::string::npos) << m;
 }
 
 TEST(MeshImport, AFaceNamingAMissingVertexIsAnError) {

@@ -40,7 +40,8 @@ def nifti(dim=(3, 2, 2, 2), datatype=2, bitpix=8, pixdim=(1, 1, 1), vox_offset=3
 def main():
     os.makedirs(DATA, exist_ok=True)
     # NRRD
-    put("nrrd_overflow.nrrd", nrrd("sizes: 4294967296 4294967296 16\nencoding: raw\n", b"\0" * 64))
+    # 2^32 × 2^32 × 16 wraps to 0 voxels in 64-bit arithmetic: a header-only file "matched" it.
+    put("nrrd_overflow.nrrd", nrrd("sizes: 4294967296 4294967296 16\nencoding: raw\n"))
     put("nrrd_claims_1000cubed.nrrd", nrrd("sizes: 1000 1000 1000\nencoding: raw\n", b"\0" * 16384))
     put("nrrd_gzip_claims.nrrd", nrrd("sizes: 1000 1000 1000\nencoding: gzip\n", gzip.compress(b"\0" * 16384, mtime=0)))
     put("nrrd_spacing_nan.nrrd", nrrd("sizes: 2 2 2\nspacings: 1 nan 1\nencoding: raw\n", b"\0" * 32))
@@ -68,6 +69,11 @@ def main():
     put("mesh_inf_vertex.ply", "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
         "property float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
         + tet.replace("0 0 1", "0 0 inf") + faces)
+    verts = [(0, 0, 0), (1, 0, 0), (0, float("nan"), 0), (0, 0, 1)]
+    put("mesh_nan_vertex_binary.ply", b"ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\n"
+        b"property float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n"
+        + b"".join(struct.pack("<3f", *v) for v in verts)
+        + b"".join(struct.pack("<B3i", 3, *f) for f in [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3)]))
     put("mesh_bad_index.off", "OFF\n4 4 0\n" + tet + faces.replace("3 1 2 3", "3 1 2 77"))
     put("mesh_huge_count.off", "OFF\n2000000000 2000000000 0\n0 0 0\n")
     put("mesh_huge_count.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 1500000000\nproperty float x\n"

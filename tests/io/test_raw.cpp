@@ -236,6 +236,11 @@ TEST(RawHostile, OverflowingDimensionsAndAbsurdPatternsAreRefused) {
   EXPECT_THROW(io::expandSlicePattern("x.%0999999999d", 1), InputError);
   EXPECT_THROW(io::expandSlicePattern("x.%100d", 1), InputError);
   EXPECT_EQ(io::expandSlicePattern("x.%032d", 7).size(), 34u);
+  // Found by fuzz_nrrd: a NUL byte after '%' passed for a conversion (strchr finds the
+  // terminator) and the expansion ended in std::length_error instead of an InputError.
+  EXPECT_THROW(io::expandSlicePattern(std::string("s.%6\0\0d", 7), 1), InputError);
+  EXPECT_THROW(io::expandSlicePattern(std::string("s.%\0", 4), 1), InputError);
+  EXPECT_THROW(io::expandSlicePattern(std::string("a\0b%d", 6), 1), InputError);
 }
 
 TEST(ReadOptions, ANonFiniteReplacementIsRefused) {
