@@ -30,11 +30,11 @@ prefixed() {  # prefixed <target> <prefix-bytes-printf> <files...>: seeds with a
   return 0
 }
 
-seed nrrd tests/corpus/data/nrrd_* $DATA/volumes/headsq/quarter.nhdr $DATA/volumes/neghip.nrrd
+seed nrrd tests/fuzz/regressions/nrrd_* tests/corpus/data/nrrd_* $DATA/volumes/headsq/quarter.nhdr $DATA/volumes/neghip.nrrd
 seed nifti tests/corpus/data/nifti_* $DATA/volumes/mni152_t1.nii.gz
 prefixed raw '\x10\x03\x01\x00\x01\x00\x04\x00' tests/corpus/data/raw_8bytes.raw $DATA/volumes/cthead/CThead.1
 prefixed mesh '\x01' $DATA/meshes/3torus.off $DATA/meshes/cow.off tests/corpus/data/mesh_bad_index.off
-prefixed mesh '\x00' tests/corpus/data/mesh_inf_vertex.ply
+prefixed mesh '\x00' tests/corpus/data/mesh_inf_vertex.ply tests/fuzz/regressions/mesh_*.ply
 prefixed mesh '\x02' $DATA/meshes/bunny_lowres.obj
 seed contours results/compare/contours/stacks/*.contours tests/corpus/data/contours_garbage.contours
 seed rtstruct $DATA/contours/rtstruct_small.dcm tests/corpus/data/rtstruct_garbage.dcm

@@ -102,7 +102,8 @@ std::string lowerExt(const std::string& path) {
 
 /// OpenMesh's text readers cannot parse "nan" or "inf": the stream fails and the rest of the
 /// file is read as garbage (or, for ASCII PLY, read forever). Text meshes are therefore scanned
-/// for such coordinates first, and the first one is reported with its line.
+/// for such coordinates first, and the first one is reported with its line; a PLY header must
+/// end (its reader would not stop otherwise).
 void scanTextCoordinates(const std::string& path) {
   const std::string ext = lowerExt(path);
   std::ifstream in(path, std::ios::binary);
@@ -110,11 +111,14 @@ void scanTextCoordinates(const std::string& path) {
   if (!std::getline(in, line)) return;
   if (ext == ".ply") {
     if (line.rfind("ply", 0) != 0) return;
+    // OpenMesh's PLY reader loops for ever on a header that never ends.
     std::string fmt;
-    for (int64_t n = 2; std::getline(in, line) && n < 10000; ++n) {
+    bool ended = false;
+    while (!ended && std::getline(in, line)) {
       if (line.rfind("format", 0) == 0) fmt = line;
-      if (line.rfind("end_header", 0) == 0) break;
+      ended = line.rfind("end_header", 0) == 0;
     }
+    if (!ended) throw InputError(path + ": PLY header has no 'end_header' line");
     if (fmt.find("ascii") == std::string::npos) return;
   } else if (ext == ".off") {
     if (line.find("BINARY") != std::string::npos) return;

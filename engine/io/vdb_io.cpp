@@ -56,6 +56,9 @@ class VdbLayout : public openvdb::io::Archive {
   using Archive::inputHasGridOffsets;
   using Archive::readGridCount;
   using Archive::readHeader;
+  using Archive::setDataCompression;
+  using Archive::setFormatVersion;
+  using Archive::setLibraryVersion;
 };
 
 /// Checks that every grid of a .vdb file ends inside the file before OpenVDB reads any grid:
@@ -68,6 +71,13 @@ void checkGridExtents(const std::string& path) {
   std::ifstream is(path, std::ios::binary);
   VdbLayout layout;
   if (!layout.readHeader(is)) return;
+  // Tag the stream as openvdb::io::File::open does: descriptors read differently by version.
+  auto meta_ptr = std::make_shared<openvdb::io::StreamMetadata>();
+  meta_ptr->setSeekable(true);
+  openvdb::io::setStreamMetadataPtr(is, meta_ptr, /*transfer=*/false);
+  layout.setFormatVersion(is);
+  layout.setLibraryVersion(is);
+  layout.setDataCompression(is);
   openvdb::MetaMap meta;
   meta.readMeta(is);
   if (!layout.inputHasGridOffsets()) return;

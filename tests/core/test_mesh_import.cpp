@@ -80,3 +80,10 @@ TEST(MeshImport, HeaderCountsBeyondTheFileAreRefusedBeforeReserving) {
   m = meshError(tmp.file("big.ply"));
   EXPECT_NE(m.find("the header declares 1500000000 vertices"), std::string::npos) << m;
 }
+
+TEST(MeshImport, APlyHeaderThatNeverEndsIsAnErrorNotAHang) {
+  // Found by fuzz_mesh: OpenMesh's PLY reader spun for ever at the end of such a file.
+  TempDir tmp;
+  writeBytes(tmp.file("h.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_hea\n0\n");
+  EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply: PLY header has no 'end_header' line"), std::string::npos);
+}

@@ -166,11 +166,23 @@ TEST(NiftiErrors, TruncatedDataExactMessage) {
   TempDir tmp;
   NiftiSpec s;
   s.dim[1] = 197, s.dim[2] = 233, s.dim[3] = 189;
-  std::string b = niftiHeader(s) + std::string(1000, '\1');
-  writeFile(tmp.file("short.nii.gz"), b, true);
+  // Incompressible data, so the gzip stream could hold the claim and the short read reports it.
+  std::string data(10000, '\0');
+  uint32_t x = 12345;
+  for (auto& c : data) c = char((x = x * 1664525u + 1013904223u) >> 24);
+  writeFile(tmp.file("short.nii.gz"), niftiHeader(s) + data, true);
   EXPECT_INPUT_ERROR(readNifti(tmp.file("short.nii.gz")),
                      tmp.file("short.nii.gz") +
-                         ": expected 8675641 bytes for 197×233×189 uint8 (+352 header bytes), found 1352");
+                         ": expected 8675641 bytes for 197×233×189 uint8 (+352 header bytes), found 10352");
+  // Highly compressible data cannot: the claim is refused before anything is allocated.
+  writeFile(tmp.file("short2.nii.gz"), niftiHeader(s) + std::string(1000, '\1'), true);
+  try {
+    readNifti(tmp.file("short2.nii.gz"));
+    ADD_FAILURE() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("(8675289 bytes) from vox_offset 352, but the file can hold at most"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(NiftiErrors, MissingFileNotNiftiAnd4D) {
