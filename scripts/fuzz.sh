@@ -4,15 +4,17 @@
 #   scripts/fuzz.sh [SECONDS]        bounded run: SECONDS per target (default 20; CI uses this)
 #   scripts/fuzz.sh --runs N         N executions per target (the one-off 1M run: --runs 1000000)
 # Findings (crash-*, leak-*, timeout-*, oom-*) land in build-sanitize/fuzz/<target>/ and fail the
-# script. Each target is bounded per input too: 10 s and 2 GB RSS.
+# script. Each target is bounded per input too: 10 s and 2 GB RSS. FUZZ_ONLY="nrrd vdb" picks targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=build-sanitize/bin
 MODE=(-max_total_time="${1:-20}")
 if [ "${1:-}" = "--runs" ]; then MODE=(-runs="${2:?--runs needs a count}"); fi
 DATA=../shared/data
-TARGETS=(nrrd nifti raw mesh contours rtstruct vdb config)
-[ -x "$BIN/fuzz_nrrd" ] || { echo "fuzz.sh: $BIN/fuzz_* missing: build the sanitize preset first"; exit 2; }
+read -r -a TARGETS <<< "${FUZZ_ONLY:-nrrd nifti raw mesh contours rtstruct vdb config}"
+for t in "${TARGETS[@]}"; do
+  [ -x "$BIN/fuzz_$t" ] || { echo "fuzz.sh: $BIN/fuzz_$t missing: build the sanitize preset first"; exit 2; }
+done
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 
 seed() {  # seed <target> <files...>: copies the existing ones into the target's seed folder

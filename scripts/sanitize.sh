@@ -1,17 +1,28 @@
 #!/usr/bin/env bash
-# The checking build: ASan + UBSan (undefined behaviour fatal) with clang, then
-#   - the hostile-input tests and the bad-input corpus (tests/corpus/cases.tsv) under sanitizers,
-#   - a quick subset of the rest of the unit tests (readers, config, driver basics),
-#   - a bounded libFuzzer run of every reader (scripts/fuzz.sh, SECONDS per target).
-# The whole suite under sanitizers: ctest --preset sanitize (about 3x the Release time).
-#   scripts/sanitize.sh [SECONDS]   (default 15)
+# The checking build: clang with ASan + UBSan (undefined behaviour is fatal), then
+#   scripts/sanitize.sh --quick [SECONDS]   (CI) builds the voxlab binary and the reader fuzz
+#       targets only, runs every case of the bad-input corpus (tests/corpus/cases.tsv) through the
+#       sanitized binary, and fuzzes each reader for SECONDS (default 15).
+#   scripts/sanitize.sh [SECONDS]           also builds the unit tests and runs the bad-input,
+#       reader, config and driver-basics suites under the sanitizers, then the fuzz run (with
+#       fuzz_config). The whole suite: ctest --preset sanitize.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+QUICK=0
+if [ "${1:-}" = "--quick" ]; then QUICK=1; shift; fi
+SECONDS_PER_TARGET=${1:-15}
 LAUNCHER=()
 command -v ccache > /dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake --preset sanitize "${LAUNCHER[@]}" > /dev/null
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+READERS=(fuzz_nrrd fuzz_nifti fuzz_raw fuzz_mesh fuzz_contours fuzz_rtstruct fuzz_vdb)
+if [ $QUICK -eq 1 ]; then
+  cmake --build build-sanitize -j "$(nproc)" --target voxlab "${READERS[@]}"
+  bash tests/corpus/run_all.sh build-sanitize/bin/voxlab
+  FUZZ_ONLY="nrrd nifti raw mesh contours rtstruct vdb" bash scripts/fuzz.sh "$SECONDS_PER_TARGET"
+  exit 0
+fi
 cmake --build build-sanitize -j "$(nproc)"
-# Quick subset: everything about bad input, plus the readers' and config loader's own suites.
 SUBSET='Corpus|Hostile|VolumeLimits|Messages|MeshImport|SlicePlanes|ReadOptions|Nrrd|Nifti|Raw|Vdb|Config|Mesh\.|ContourFile'
 ctest --preset sanitize -R "$SUBSET" -j "$(nproc)"
-bash scripts/fuzz.sh "${1:-15}"
+bash scripts/fuzz.sh "$SECONDS_PER_TARGET"

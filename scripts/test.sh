@@ -17,6 +17,6 @@ else
   echo "test.sh: ../shared/data not found: skipping the CThead quickstart run"
 fi
 ctest --test-dir build --output-on-failure -j "$(nproc)"
-# The sanitizer build: bad-input tests, the corpus and a quick unit-test subset under ASan +
-# UBSan, and a bounded fuzz run of every reader (scripts/sanitize.sh says what it covers).
-bash scripts/sanitize.sh 15
+# The sanitizer build (quick: the voxlab binary and the reader fuzzers under ASan + UBSan): the
+# bad-input corpus through the sanitized binary and 15 s of fuzzing per reader.
+bash scripts/sanitize.sh --quick 15

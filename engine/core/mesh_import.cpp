@@ -7,6 +7,8 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <vector>
 #include <sstream>
 #include <system_error>
 
@@ -100,6 +102,42 @@ std::string lowerExt(const std::string& path) {
   return e;
 }
 
+/// Checks a PLY header line by line and returns its format line. OpenMesh's PLY reader loops for
+/// ever on a header that never ends and dereferences a null element for a property that
+/// belongs to none, so both are refused here first, with any unknown keyword or type.
+std::string checkPlyHeader(std::istream& in, const std::string& path) {
+  static const std::set<std::string> types = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
+                                              "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  std::string fmt, line;
+  bool element = false;
+  for (int64_t line_no = 2; std::getline(in, line); ++line_no) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::vector<std::string> w;
+    for (std::string t; words >> t;) w.push_back(t);
+    auto bad = [&](const std::string& why) {
+      throw InputError(path + ":" + std::to_string(line_no) + ": " + why + " in the PLY header");
+    };
+    if (w.empty()) continue;
+    if (w[0] == "end_header") return fmt;
+    if (w[0] == "comment" || w[0] == "obj_info") continue;
+    if (w[0] == "format") {
+      fmt = line;
+    } else if (w[0] == "element") {
+      if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos) bad("malformed element line");
+      element = true;
+    } else if (w[0] == "property") {
+      if (!element) bad("a property before any element");
+      const bool list = w.size() == 5 && w[1] == "list";
+      if (!(list && types.count(w[2]) && types.count(w[3])) && !(w.size() == 3 && types.count(w[1])))
+        bad("malformed property line");
+    } else {
+      bad("unknown keyword '" + w[0].substr(0, 40) + "'");
+    }
+  }
+  throw InputError(path + ": PLY header has no 'end_header' line");
+}
+
 /// OpenMesh's text readers cannot parse "nan" or "inf": the stream fails and the rest of the
 /// file is read as garbage (or, for ASCII PLY, read forever). Text meshes are therefore scanned
 /// for such coordinates first, and the first one is reported with its line; a PLY header must
@@ -111,14 +149,7 @@ void scanTextCoordinates(const std::string& path) {
   if (!std::getline(in, line)) return;
   if (ext == ".ply") {
     if (line.rfind("ply", 0) != 0) return;
-    // OpenMesh's PLY reader loops for ever on a header that never ends.
-    std::string fmt;
-    bool ended = false;
-    while (!ended && std::getline(in, line)) {
-      if (line.rfind("format", 0) == 0) fmt = line;
-      ended = line.rfind("end_header", 0) == 0;
-    }
-    if (!ended) throw InputError(path + ": PLY header has no 'end_header' line");
+    const std::string fmt = checkPlyHeader(in, path);
     if (fmt.find("ascii") == std::string::npos) return;
   } else if (ext == ".off") {
     if (line.find("BINARY") != std::string::npos) return;

@@ -54,11 +54,43 @@ void requireFile(const std::string& path) {
 class VdbLayout : public openvdb::io::Archive {
  public:
   using Archive::inputHasGridOffsets;
-  using Archive::readGridCount;
   using Archive::readHeader;
-  using Archive::setDataCompression;
   using Archive::setFormatVersion;
-  using Archive::setLibraryVersion;
+};
+
+/// Walks the length-prefixed parts of a .vdb file (the file metadata and the grid descriptors)
+/// without allocating anything they claim, so a corrupt length is an error here rather than a
+/// gigabyte string inside OpenVDB.
+class VdbWalker {
+ public:
+  VdbWalker(std::istream& is, const std::string& path, int64_t size) : is_(is), path_(path), size_(size) {}
+  template <class T>
+  T get(const char* what) {
+    T v{};
+    is_.read(reinterpret_cast<char*>(&v), sizeof v);
+    if (!is_) fail(std::string("ends inside ") + what);
+    return v;
+  }
+  /// Skips `n` bytes that must lie inside the file; returns the first up to 80 of them.
+  std::string skip(int64_t n, const char* what) {
+    const int64_t here = int64_t(is_.tellg());
+    if (n < 0 || n > size_ - here)
+      fail(std::string(what) + " claims " + std::to_string(n) + " bytes at byte " + std::to_string(here) + ", past the end");
+    std::string head(size_t(std::min<int64_t>(n, 80)), '\0');
+    is_.read(head.data(), std::streamsize(head.size()));
+    is_.seekg(here + n);
+    return head;
+  }
+  std::string string(const char* what) { return skip(int64_t(get<uint32_t>(what)), what); }
+  int64_t pos() { return int64_t(is_.tellg()); }
+  [[noreturn]] void fail(const std::string& why) {
+    throw InputError(path_ + ": OpenVDB file " + why + " of the " + std::to_string(size_) + "-byte file (truncated or corrupt)");
+  }
+
+ private:
+  std::istream& is_;
+  const std::string& path_;
+  int64_t size_;
 };
 
 /// Checks that every grid of a .vdb file ends inside the file before OpenVDB reads any grid:
@@ -70,31 +102,34 @@ void checkGridExtents(const std::string& path) {
   if (ec) return;
   std::ifstream is(path, std::ios::binary);
   VdbLayout layout;
-  if (!layout.readHeader(is)) return;
-  // Tag the stream as openvdb::io::File::open does: descriptors read differently by version.
+  if (!layout.readHeader(is)) return;  // fixed-size fields only
   auto meta_ptr = std::make_shared<openvdb::io::StreamMetadata>();
-  meta_ptr->setSeekable(true);
   openvdb::io::setStreamMetadataPtr(is, meta_ptr, /*transfer=*/false);
   layout.setFormatVersion(is);
-  layout.setLibraryVersion(is);
-  layout.setDataCompression(is);
-  openvdb::MetaMap meta;
-  meta.readMeta(is);
+  const uint32_t version = openvdb::io::getFormatVersion(is);
+  VdbWalker w(is, path, size);
+  // File metadata: count, then (name, type name, byte count, value) per entry.
+  const int32_t entries = w.get<int32_t>("the metadata count");
+  if (entries < 0 || int64_t(entries) > size) w.fail("metadata count " + std::to_string(entries) + " is not plausible");
+  for (int32_t e = 0; e < entries; ++e) {
+    w.string("a metadata name");
+    w.string("a metadata type");
+    w.skip(int64_t(w.get<uint32_t>("a metadata size")), "a metadata value");
+  }
   if (!layout.inputHasGridOffsets()) return;
-  const int32_t count = VdbLayout::readGridCount(is);
-  if (!is || count < 0 || int64_t(count) > size)
-    throw InputError(path + ": OpenVDB grid count " + std::to_string(count) + " is not plausible for a " +
-                     std::to_string(size) + "-byte file");
+  const int32_t count = w.get<int32_t>("the grid count");
+  if (count < 0 || int64_t(count) > size) w.fail("grid count " + std::to_string(count) + " is not plausible");
   for (int32_t i = 0; i < count; ++i) {
-    openvdb::io::GridDescriptor gd;
-    gd.read(is);
-    const int64_t here = int64_t(is.tellg());
-    if (!is || gd.getEndPos() > size || gd.getEndPos() < here || gd.getGridPos() < here ||
-        gd.getBlockPos() < gd.getGridPos() || gd.getEndPos() < gd.getBlockPos())
-      throw InputError(path + ": grid " + std::to_string(i) + " '" + capMessage(gd.gridName(), 80) +
-                       "' spans bytes " + std::to_string(gd.getGridPos()) + ".." + std::to_string(gd.getEndPos()) +
-                       " of a " + std::to_string(size) + "-byte file (truncated or corrupt)");
-    gd.seekToEnd(is);
+    const std::string name = w.string("a grid name");
+    w.string("a grid type");
+    if (version >= openvdb::OPENVDB_FILE_VERSION_GRID_INSTANCING) w.string("a grid instance parent");
+    const int64_t here = w.pos();
+    const int64_t grid = w.get<int64_t>("a grid descriptor"), block = w.get<int64_t>("a grid descriptor"),
+                  end = w.get<int64_t>("a grid descriptor");
+    if (grid < here || block < grid || end < block || end > size)
+      w.fail("grid " + std::to_string(i) + " '" + capMessage(name, 60) + "' claims bytes " + std::to_string(grid) + ".." +
+             std::to_string(end));
+    is.seekg(end);
   }
 }
 

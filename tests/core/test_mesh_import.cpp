@@ -84,6 +84,17 @@ TEST(MeshImport, HeaderCountsBeyondTheFileAreRefusedBeforeReserving) {
 TEST(MeshImport, APlyHeaderThatNeverEndsIsAnErrorNotAHang) {
   // Found by fuzz_mesh: OpenMesh's PLY reader spun for ever at the end of such a file.
   TempDir tmp;
-  writeBytes(tmp.file("h.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_hea\n0\n");
+  writeBytes(tmp.file("h.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
   EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply: PLY header has no 'end_header' line"), std::string::npos);
+  writeBytes(tmp.file("h.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_hea\n0\n");
+  EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply:5: unknown keyword 'end_hea' in the PLY header"), std::string::npos);
+}
+
+TEST(MeshImport, AMalformedPlyHeaderIsAnErrorNotACrash) {
+  // Found by fuzz_mesh: a property with no element before it crashed OpenMesh's PLY reader.
+  TempDir tmp;
+  writeBytes(tmp.file("p.ply"), "ply\nformat ascii 1.0\nelemdnt vertex 1\nproperty float x\nend_header\n0\n");
+  EXPECT_NE(meshError(tmp.file("p.ply")).find("p.ply:3: unknown keyword 'elemdnt' in the PLY header"), std::string::npos);
+  writeBytes(tmp.file("q.ply"), "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n");
+  EXPECT_NE(meshError(tmp.file("q.ply")).find("q.ply:3: a property before any element in the PLY header"), std::string::npos);
 }

@@ -1,6 +1,6 @@
 // The bad-input corpus (tests/corpus/cases.tsv): every hostile input runs through the real
-// `voxlab` binary in its own process, so a crash, a hang or a silent success fails its case, and
-// must exit with the table's status and print the table's message.
+// `voxlab` binary in its own process (tests/corpus/run_case.sh), so a crash, a hang or a silent
+// success fails its case; each must exit with the table's status and print the table's message.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -66,31 +66,13 @@ TEST(CorpusTable, EveryRowIsWellFormedAndHasItsConfig) {
 }
 
 TEST_P(Corpus, ExitsWithItsStatusAndMessage) {
+  // run_case.sh is the one implementation (CI also runs it on the sanitizer build's binary).
   const CorpusCase& c = GetParam();
-  const fs::path dir = fs::temp_directory_path() / ("voxlab_corpus_" + std::to_string(::getpid())) / c.name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  std::string yaml = slurp(kCorpus + "/cases/" + c.name + ".yaml");
-  for (size_t at; (at = yaml.find("@DATA@")) != std::string::npos;) yaml.replace(at, 6, kCorpus + "/data");
-  std::ofstream(dir / "c.yaml") << yaml;
-
-  std::istringstream words(c.command);
-  std::string sub, rest, w;
-  words >> sub;
-  while (words >> w) rest += " " + w;
-  std::string cmd = "timeout -s KILL 120 '" + std::string(VOXLAB_BIN) + "' " + sub + " '" + (dir / "c.yaml").string() + "'";
-  if (sub == "run") cmd += " --no-progress --threads 1 --out '" + (dir / "out").string() + "'";
-  cmd += rest + " >'" + (dir / "stdout").string() + "' 2>'" + (dir / "stderr").string() + "'";
+  const std::string log = (fs::temp_directory_path() / ("voxlab_corpus_" + std::to_string(::getpid()) + "_" + c.name + ".log")).string();
+  const std::string cmd = "bash '" + kCorpus + "/run_case.sh' '" + std::string(VOXLAB_BIN) + "' '" + c.name + "' > '" + log + "' 2>&1";
   const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status)) << cmd;
-  const int rc = WEXITSTATUS(status);
-  const std::string err = slurp(dir / "stderr"), csv = slurp(dir / "out" / "runs.csv");
-  EXPECT_EQ(rc, c.exit) << cmd << "\nstderr:\n" << err.substr(0, 2000);
-  EXPECT_TRUE(err.find(c.message) != std::string::npos || csv.find(c.message) != std::string::npos)
-      << "expected '" << c.message << "'\nstderr:\n" << err.substr(0, 2000) << "\nruns.csv:\n" << csv.substr(0, 2000);
-  // Messages stay bounded whatever the input.
-  EXPECT_LT(err.size(), 8000u);
-  fs::remove_all(dir);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
+  fs::remove(log);
 }
 
 INSTANTIATE_TEST_SUITE_P(BadInput, Corpus, ::testing::ValuesIn(loadCases()),
