@@ -24,6 +24,9 @@ struct CorpusCase {
   std::string message;
 };
 
+/// Test names show the case, not the bytes of the struct (ctest lists them by name).
+void PrintTo(const CorpusCase& c, std::ostream* os) { *os << c.name; }
+
 const std::string kCorpus = std::string(VOXLAB_TEST_DIR) + "/corpus";
 
 std::vector<CorpusCase> loadCases() {
