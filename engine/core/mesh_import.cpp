@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cctype>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -138,6 +139,42 @@ std::string checkPlyHeader(std::istream& in, const std::string& path) {
   throw InputError(path + ": PLY header has no 'end_header' line");
 }
 
+/// Checks that every face of an ASCII OFF file lists no more vertex indices than its line holds:
+/// OpenMesh's OFF reader takes the count on trust and reads on through the file for it.
+void checkOffFaces(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::vector<std::string> w;
+  int64_t line_no = 0;
+  auto next = [&] {  // the next line with content, split into words
+    while (std::getline(in, line)) {
+      ++line_no;
+      const size_t hash = line.find('#');
+      std::istringstream words(hash == std::string::npos ? line : line.substr(0, hash));
+      w.clear();
+      for (std::string t; words >> t;) w.push_back(t);
+      if (!w.empty()) return true;
+    }
+    return false;
+  };
+  if (!next()) return;
+  std::vector<std::string> counts(w.begin() + 1, w.end());  // "OFF nv nf ne" on one line
+  if (counts.size() < 2) {
+    if (!next()) return;
+    counts = w;
+  }
+  if (counts.size() < 2) return;  // OpenMesh reports the malformed header
+  const int64_t nv = std::atoll(counts[0].c_str()), nf = std::atoll(counts[1].c_str());
+  for (int64_t v = 0; v < nv; ++v)
+    if (!next()) return;
+  for (int64_t f = 0; f < nf && next(); ++f) {
+    const int64_t n = std::atoll(w[0].c_str());
+    if (n < 0 || n > int64_t(w.size()) - 1)
+      throw InputError(path + ":" + std::to_string(line_no) + ": face " + std::to_string(f) + " lists " + w[0] +
+                       " vertices, but its line holds " + std::to_string(w.size() - 1) + " indices");
+  }
+}
+
 /// OpenMesh's text readers cannot parse "nan" or "inf": the stream fails and the rest of the
 /// file is read as garbage (or, for ASCII PLY, read forever). Text meshes are therefore scanned
 /// for such coordinates first, and the first one is reported with its line; a PLY header must
@@ -194,6 +231,12 @@ void importMesh(TriMesh& m, const std::string& path) {
   const auto bytes = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path + ": cannot determine file size (" + ec.message() + ")");
   scanTextCoordinates(path);
+  if (lowerExt(path) == ".off") {
+    std::ifstream head(path, std::ios::binary);
+    std::string first;
+    std::getline(head, first);
+    if (first.find("BINARY") == std::string::npos) checkOffFaces(path);
+  }
   m.clear();
   CheckingImporter importer(m, path, int64_t(bytes));
   // Vertices are read without requesting normals so files with broken normals still load.

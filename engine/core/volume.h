@@ -35,8 +35,8 @@ void setMaxVolumeBytes(int64_t bytes);
 /// @brief Bytes of an nx × ny × nz grid of `elem_bytes`-byte samples, computed without overflow.
 /// @param what  names the input in the message, e.g. "head.nrrd" or "source.sphere"
 /// @throws InputError when a dimension is not positive, the product overflows, or it exceeds
-///         maxVolumeBytes(), e.g. "head.nrrd: 4294967296×4294967296×16 float needs more than
-///         9.2e18 bytes, over the limit of 12 GiB (--max-bytes)".
+///         maxVolumeBytes(), e.g. "source.sphere: a 4096×4096×4096 volume of 4-byte voxels needs
+///         256 GiB, over the limit of 11.8 GiB (--max-bytes; default half the physical memory)".
 int64_t checkedVolumeBytes(int64_t nx, int64_t ny, int64_t nz, size_t elem_bytes, const std::string& what);
 
 template <class T> struct VoxelTypeOf;

@@ -95,7 +95,7 @@ class VdbWalker {
 
 /// Checks that every grid of a .vdb file ends inside the file before OpenVDB reads any grid:
 /// a truncated file otherwise sends its readers through garbage block sizes (huge allocations,
-/// minutes of work or megabytes of message). Files without grid offsets are left to OpenVDB.
+/// minutes of work or megabytes of message).
 void checkGridExtents(const std::string& path) {
   std::error_code ec;
   const int64_t size = int64_t(std::filesystem::file_size(path, ec));
@@ -116,7 +116,10 @@ void checkGridExtents(const std::string& path) {
     w.string("a metadata type");
     w.skip(int64_t(w.get<uint32_t>("a metadata size")), "a metadata value");
   }
-  if (!layout.inputHasGridOffsets()) return;
+  // Without grid offsets (formats before 212, 2012) the grids cannot be checked before reading.
+  if (!layout.inputHasGridOffsets())
+    throw InputError(path + ": OpenVDB file format " + std::to_string(version) +
+                     " has no grid offsets; only format 212 and later is supported");
   const int32_t count = w.get<int32_t>("the grid count");
   if (count < 0 || int64_t(count) > size) w.fail("grid count " + std::to_string(count) + " is not plausible");
   for (int32_t i = 0; i < count; ++i) {

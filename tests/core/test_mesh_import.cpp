@@ -98,3 +98,13 @@ TEST(MeshImport, AMalformedPlyHeaderIsAnErrorNotACrash) {
   writeBytes(tmp.file("q.ply"), "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n");
   EXPECT_NE(meshError(tmp.file("q.ply")).find("q.ply:3: a property before any element in the PLY header"), std::string::npos);
 }
+
+TEST(MeshImport, AnOffFaceClaimingMoreVerticesThanItsLineHoldsIsAnError) {
+  // Found by fuzz_mesh: OpenMesh's OFF reader read on for the claimed count.
+  TempDir tmp;
+  std::string off = kTetOff;
+  off.replace(off.find("3 0 3 2"), 7, "999999999 0 3 2");
+  writeBytes(tmp.file("c.off"), off);
+  EXPECT_NE(meshError(tmp.file("c.off")).find("c.off:9: face 2 lists 999999999 vertices, but its line holds 3 indices"),
+            std::string::npos);
+}
