@@ -53,8 +53,8 @@ const char* srcName(Src s) {
   return "?";
 }
 
-/// Detached headers name at most this many data files (a slice stack of a million slices).
-constexpr size_t kMaxDataFiles = 1000000;
+/// Detached headers name at most this many data files (a slice stack of 100,000 slices).
+constexpr size_t kMaxDataFiles = 100000;
 /// Largest expansion of a deflate stream (RFC 1951: 258 bytes from 2 bits), plus slack for the
 /// gzip header and trailer: a compressed file of m bytes cannot hold more than this times m.
 constexpr int64_t kMaxDeflateRatio = 1032;

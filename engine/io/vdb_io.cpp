@@ -102,7 +102,7 @@ void checkGridExtents(const std::string& path) {
   if (ec) return;
   std::ifstream is(path, std::ios::binary);
   VdbLayout layout;
-  if (!layout.readHeader(is)) return;  // fixed-size fields only
+  layout.readHeader(is);  // fixed-size fields only; false just means "the same UUID as before"
   auto meta_ptr = std::make_shared<openvdb::io::StreamMetadata>();
   openvdb::io::setStreamMetadataPtr(is, meta_ptr, /*transfer=*/false);
   layout.setFormatVersion(is);

@@ -318,7 +318,7 @@ TEST(NrrdHostile, DataFileRangesAndPatternsAreBounded) {
   // Two billion file names would take minutes and gigabytes before any check.
   writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nencoding: raw\ndata file: s.%d 1 2000000000 1\n");
   std::string m = nrrdError(f);
-  EXPECT_NE(m.find("names 2000000000 files, more than 1000000"), std::string::npos) << m;
+  EXPECT_NE(m.find("names 2000000000 files, more than 100000"), std::string::npos) << m;
   // A field width of a billion would make a gigabyte file name.
   writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 3\nencoding: raw\ndata file: s.%0999999999d 1 3 1\n");
   m = nrrdError(f);
