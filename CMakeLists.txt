@@ -16,11 +16,24 @@ option(VOXLAB_BUILD_BENCH "Build the Google Benchmark binaries" ON)
 option(VOXLAB_WITH_VTK "Build side-by-side benchmarks against VTK (needs libvtk9-dev)" OFF)
 set(VOXLAB_EXCLUDE_SOURCES "" CACHE STRING "Regex of engine/test sources to leave out (work in progress in a shared tree)")
 set(VOXLAB_SANITIZE "" CACHE STRING "Sanitizers for a checking build: address;undefined or thread")
+option(VOXLAB_BUILD_FUZZERS "Build the libFuzzer targets (tests/fuzz; needs clang)" OFF)
 
 if(VOXLAB_SANITIZE)
   string(REPLACE ";" "," _san "${VOXLAB_SANITIZE}")
   add_compile_options(-fsanitize=${_san} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${_san})
+  # Undefined behaviour stops the program: a finding must fail its test, not scroll past.
+  if("undefined" IN_LIST VOXLAB_SANITIZE)
+    add_compile_options(-fno-sanitize-recover=undefined)
+    add_link_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+if(VOXLAB_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "VOXLAB_BUILD_FUZZERS needs clang (-DCMAKE_CXX_COMPILER=clang++-14; the fuzz preset sets it)")
+  endif()
+  # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # --- dependencies (Debian 12 packages, installed by scripts/install-deps.sh) -----------------
@@ -152,6 +165,7 @@ if(VOXLAB_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   file(GLOB_RECURSE VOXLAB_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  list(FILTER VOXLAB_TEST_SOURCES EXCLUDE REGEX "tests/fuzz/")
   if(VOXLAB_EXCLUDE_SOURCES)
     list(FILTER VOXLAB_TEST_SOURCES EXCLUDE REGEX "${VOXLAB_EXCLUDE_SOURCES}")
   endif()
@@ -171,6 +185,33 @@ if(VOXLAB_BUILD_TESTS)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/slurm/array_sweep.sh $<TARGET_FILE:voxlab>
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(slurm.ArraySweepMergesToTheSingleRun PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL ON)
+endif()
+
+# --- fuzz targets (libFuzzer): one per reader, run by scripts/fuzz.sh -------------------------
+# The reader targets link only the readers (a dozen files, quick to build); fuzz_config needs the
+# whole stage registry.
+if(VOXLAB_BUILD_FUZZERS)
+  set(VOXLAB_FUZZ_READER_SOURCES
+    engine/io/nrrd_reader.cpp engine/io/nifti_reader.cpp engine/io/raw_reader.cpp engine/io/vdb_io.cpp
+    engine/core/volume.cpp engine/core/mesh.cpp engine/core/mesh_import.cpp
+    engine/contour/contour.cpp engine/contour/contour_io.cpp engine/contour/rtstruct.cpp)
+  add_library(voxlab_fuzz_readers STATIC ${VOXLAB_FUZZ_READER_SOURCES})
+  target_include_directories(voxlab_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/tests/fuzz)
+  target_link_libraries(voxlab_fuzz_readers PUBLIC TBB::tbb OpenMeshCore OpenMeshTools fmt::fmt ZLIB::ZLIB
+                        OpenVDB::openvdb ${VOXLAB_DCMTK_LIBS})
+  file(GLOB VOXLAB_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/fuzz_*.cpp)
+  foreach(_src ${VOXLAB_FUZZ_SOURCES})
+    get_filename_component(_name ${_src} NAME_WE)
+    if(_name STREQUAL "fuzz_config")
+      add_executable(${_name} ${_src} $<TARGET_OBJECTS:voxlab_stages>)
+      target_include_directories(${_name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/fuzz)
+      target_link_libraries(${_name} PRIVATE voxlab_driver voxlab_engine)
+    else()
+      add_executable(${_name} ${_src})
+      target_link_libraries(${_name} PRIVATE voxlab_fuzz_readers)
+    endif()
+    target_link_options(${_name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
 endif()
 
 # --- benchmarks -----------------------------------------------------------------------------

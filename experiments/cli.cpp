@@ -12,6 +12,7 @@
 #include "compare.h"
 #include "config.h"
 #include "core/error.h"
+#include "core/volume.h"
 #include "csv.h"
 #include "html_report.h"
 #include "mpi/mpi_run.h"
@@ -155,6 +156,9 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
                   "K/N: run only shard K of N (contiguous build groups balanced by estimated cost); "
                   "auto: the shard of this Slurm array task");
   run->add_flag("--no-progress", noProgress, "no progress line on stderr");
+  int64_t maxBytes = 0;
+  run->add_option("--max-bytes", maxBytes, "largest volume one stage may allocate, e.g. 4GB (default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false))->check(CLI::PositiveNumber);
 
   auto* check = app.add_subcommand("check", "validate configs without running anything");
   check->add_option("configs", configs, "YAML experiment configs")->required();
@@ -252,6 +256,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       return 0;
     }
     int status = 0;
+    if (maxBytes > 0) setMaxVolumeBytes(maxBytes);
     for (const auto& c : loaded) {
       RunOptions o;
       o.out_dir = outDir.empty() ? "" : (loaded.size() > 1 ? outDir + "/" + c.experiment : outDir);
@@ -298,7 +303,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
     err << "voxlab: error: " << e.what() << "\n";
     return 3;
   } catch (const std::exception& e) {
-    err << "voxlab: error: " << e.what() << "\n";
+    err << "voxlab: error: " << capMessage(e.what()) << "\n";
     return 2;
   }
 }

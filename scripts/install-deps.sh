@@ -20,6 +20,7 @@ PKGS=(
   zlib1g-dev gnuplot-nox libdcmtk-dev
   libopenmpi-dev openmpi-bin slurm-wlm munge
   chromium  # headless browser test of the per-run index.html (tests/driver/test_html_report.cpp)
+  clang-14 libclang-rt-14-dev
 )
 if [ "$WITH_VTK" -eq 1 ]; then PKGS+=(libvtk9-dev); fi
 missing=()

@@ -20,3 +20,6 @@ fi
 # The thesis numbers: quick variants against the committed reference (fails on any drift).
 bash scripts/thesis-gate.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+# The sanitizer build (quick: the voxlab binary and the reader fuzzers under ASan + UBSan): the
+# bad-input corpus through the sanitized binary and 15 s of fuzzing per reader.
+bash scripts/sanitize.sh --quick 15

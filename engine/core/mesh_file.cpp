@@ -1,4 +1,5 @@
 #include "core/mesh_file.h"
+#include "core/mesh_import.h"
 
 #include <OpenMesh/Core/IO/IOManager.hh>
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
@@ -56,9 +57,14 @@ class ArrayImporter : public OpenMesh::IO::BaseImporter {
   size_t n_faces() const override { return size_t(faces); }
   size_t n_edges() const override { return 0; }
   void reserve(unsigned nv, unsigned, unsigned nf) override {
+    checkMeshCounts(path, nv, nf, file_bytes);  // before anything is reserved
+    declared_vertices = nv;
     mesh.positions.reserve(size_t(nv) * 3);
     mesh.triangles.reserve(size_t(nf) * 3);
   }
+  std::string path;
+  int64_t file_bytes = 0;
+  uint64_t declared_vertices = 0;
 
   // Half-edge construction and attributes: not part of the indexed list.
   HalfedgeHandle add_edge(VertexHandle, VertexHandle) override { return HalfedgeHandle(); }
@@ -100,15 +106,22 @@ class ArrayImporter : public OpenMesh::IO::BaseImporter {
 }  // namespace mesh_file_internal
 
 Mesh readMeshFile(const std::string& path, MeshFileCounts* counts) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": mesh file not found");
   mesh_file_internal::ArrayImporter imp;
+  imp.path = path;
+  imp.file_bytes = checkMeshFileBeforeRead(path);
   OpenMesh::IO::Options opt;
   if (!OpenMesh::IO::IOManager().read(path, imp, opt))
     throw InputError(path + ": could not read mesh (expected a PLY, OBJ, OFF or STL file)");
+  const auto& pos = imp.mesh.positions;
+  for (size_t v = 0; v * 3 < pos.size(); ++v) checkFiniteVertex(path, v, pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]);
+  if (imp.declared_vertices > imp.mesh.numVertices())
+    throw InputError(path + ": the header declares " + std::to_string(imp.declared_vertices) +
+                     " vertices, but the file holds " + std::to_string(imp.mesh.numVertices()) + " (truncated?)");
   if (imp.bad_face != UINT64_MAX)
-    throw InputError(path + ": face " + std::to_string(imp.bad_face) + " references vertex " +
-                     std::to_string(int64_t(imp.bad_index)) + " but the file has " +
-                     std::to_string(imp.mesh.numVertices()) + " vertices");
+    throw InputError(path + ": face " + std::to_string(imp.bad_face) + " refers to vertex " +
+                     std::to_string(int64_t(imp.bad_index)) + ", but the file has " +
+                     std::to_string(imp.mesh.numVertices()) + " vertices" +
+                     (imp.mesh.numVertices() ? " (0.." + std::to_string(imp.mesh.numVertices() - 1) + ")" : ""));
   if (counts) *counts = {imp.mesh.numVertices(), imp.faces, imp.mesh.numTriangles()};
   imp.mesh.computeVertexNormals();
   return std::move(imp.mesh);

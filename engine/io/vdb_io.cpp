@@ -4,10 +4,13 @@
 #include "io/vdb_grid.h"
 
 #include <openvdb/openvdb.h>
+#include <openvdb/io/Archive.h>
+#include <openvdb/io/GridDescriptor.h>
 #include <openvdb/tools/Dense.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <system_error>
@@ -47,13 +50,103 @@ void requireFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": file not found");
 }
 
-/// Opens a .vdb file, turning OpenVDB exceptions into InputError.
+/// Gives access to the header and grid-descriptor readers OpenVDB keeps protected.
+class VdbLayout : public openvdb::io::Archive {
+ public:
+  using Archive::inputHasGridOffsets;
+  using Archive::readHeader;
+  using Archive::setFormatVersion;
+};
+
+/// Walks the length-prefixed parts of a .vdb file (the file metadata and the grid descriptors)
+/// without allocating anything they claim, so a corrupt length is an error here rather than a
+/// gigabyte string inside OpenVDB.
+class VdbWalker {
+ public:
+  VdbWalker(std::istream& is, const std::string& path, int64_t size) : is_(is), path_(path), size_(size) {}
+  template <class T>
+  T get(const char* what) {
+    T v{};
+    is_.read(reinterpret_cast<char*>(&v), sizeof v);
+    if (!is_) fail(std::string("ends inside ") + what);
+    return v;
+  }
+  /// Skips `n` bytes that must lie inside the file; returns the first up to 80 of them.
+  std::string skip(int64_t n, const char* what) {
+    const int64_t here = int64_t(is_.tellg());
+    if (n < 0 || n > size_ - here)
+      fail(std::string(what) + " claims " + std::to_string(n) + " bytes at byte " + std::to_string(here) + ", past the end");
+    std::string head(size_t(std::min<int64_t>(n, 80)), '\0');
+    is_.read(head.data(), std::streamsize(head.size()));
+    is_.seekg(here + n);
+    return head;
+  }
+  std::string string(const char* what) { return skip(int64_t(get<uint32_t>(what)), what); }
+  int64_t pos() { return int64_t(is_.tellg()); }
+  [[noreturn]] void fail(const std::string& why) {
+    throw InputError(path_ + ": OpenVDB file " + why + " of the " + std::to_string(size_) + "-byte file (truncated or corrupt)");
+  }
+
+ private:
+  std::istream& is_;
+  const std::string& path_;
+  int64_t size_;
+};
+
+/// Checks that every grid of a .vdb file ends inside the file before OpenVDB reads any grid:
+/// a truncated file otherwise sends its readers through garbage block sizes (huge allocations,
+/// minutes of work or megabytes of message).
+void checkGridExtents(const std::string& path) {
+  std::error_code ec;
+  const int64_t size = int64_t(std::filesystem::file_size(path, ec));
+  if (ec) return;
+  std::ifstream is(path, std::ios::binary);
+  VdbLayout layout;
+  layout.readHeader(is);  // fixed-size fields only; false just means "the same UUID as before"
+  auto meta_ptr = std::make_shared<openvdb::io::StreamMetadata>();
+  openvdb::io::setStreamMetadataPtr(is, meta_ptr, /*transfer=*/false);
+  layout.setFormatVersion(is);
+  const uint32_t version = openvdb::io::getFormatVersion(is);
+  VdbWalker w(is, path, size);
+  // File metadata: count, then (name, type name, byte count, value) per entry.
+  const int32_t entries = w.get<int32_t>("the metadata count");
+  if (entries < 0 || int64_t(entries) > size) w.fail("metadata count " + std::to_string(entries) + " is not plausible");
+  for (int32_t e = 0; e < entries; ++e) {
+    w.string("a metadata name");
+    w.string("a metadata type");
+    w.skip(int64_t(w.get<uint32_t>("a metadata size")), "a metadata value");
+  }
+  // Without grid offsets (formats before 212, 2012) the grids cannot be checked before reading.
+  if (!layout.inputHasGridOffsets())
+    throw InputError(path + ": OpenVDB file format " + std::to_string(version) +
+                     " has no grid offsets; only format 212 and later is supported");
+  const int32_t count = w.get<int32_t>("the grid count");
+  if (count < 0 || int64_t(count) > size) w.fail("grid count " + std::to_string(count) + " is not plausible");
+  for (int32_t i = 0; i < count; ++i) {
+    const std::string name = w.string("a grid name");
+    w.string("a grid type");
+    if (version >= openvdb::OPENVDB_FILE_VERSION_GRID_INSTANCING) w.string("a grid instance parent");
+    const int64_t here = w.pos();
+    const int64_t grid = w.get<int64_t>("a grid descriptor"), block = w.get<int64_t>("a grid descriptor"),
+                  end = w.get<int64_t>("a grid descriptor");
+    if (grid < here || block < grid || end < block || end > size)
+      w.fail("grid " + std::to_string(i) + " '" + capMessage(name, 60) + "' claims bytes " + std::to_string(grid) + ".." +
+             std::to_string(end));
+    is.seekg(end);
+  }
+}
+
+/// Opens a .vdb file, turning OpenVDB exceptions (and the allocations a corrupt file asks
+/// for) into InputError with a bounded message.
 void openFile(openvdb::io::File& file, const std::string& path) {
   requireFile(path);
   try {
+    checkGridExtents(path);
     file.open();
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot read OpenVDB file (" + e.what() + ")");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read OpenVDB file (" + capMessage(e.what(), 200) + ")");
   }
 }
 
@@ -62,8 +155,8 @@ std::vector<VdbGridInfo> gridInfos(openvdb::io::File& file, const std::string& p
   openvdb::GridPtrVecPtr grids;
   try {
     grids = file.readAllGridMetadata();
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot read OpenVDB grid metadata (" + e.what() + ")");
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read OpenVDB grid metadata (" + capMessage(e.what(), 200) + ")");
   }
   for (const auto& g : *grids) {
     VdbGridInfo info;
@@ -152,8 +245,8 @@ Volume<float> readVdb(const std::string& path, const std::string& grid_name) {
   openvdb::FloatGrid::Ptr grid;
   try {
     grid = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid(name));
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot read grid '" + name + "' (" + e.what() + ")");
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot read grid '" + capMessage(name, 80) + "' (" + capMessage(e.what(), 200) + ")");
   }
   file.close();
   if (!grid) throw InputError(path + ": grid '" + name + "' is not a FloatGrid");
@@ -165,6 +258,7 @@ Volume<float> readVdb(const std::string& path, const std::string& grid_name) {
   const openvdb::Coord dim = bbox.dim();
   const openvdb::Vec3d vs = grid->voxelSize();
   const openvdb::Vec3d wmin = grid->indexToWorld(bbox.min());
+  checkedVolumeBytes(dim.x(), dim.y(), dim.z(), sizeof(float), path);
   Volume<float> vol(dim.x(), dim.y(), dim.z(), Vec3(vs.x(), vs.y(), vs.z()), Vec3(wmin.x(), wmin.y(), wmin.z()));
   openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(bbox, vol.data());
   openvdb::tools::copyToDense(*grid, dense);
