@@ -10,6 +10,9 @@ cd "$(dirname "$0")/.."
 BIN=build-sanitize/bin
 MODE=(-max_total_time="${1:-20}")
 if [ "${1:-}" = "--runs" ]; then MODE=(-runs="${2:?--runs needs a count}"); fi
+# FUZZ_SEED fixes libFuzzer's mutation sequence (CI: the same inputs, in the same order, on every
+# run, so a bounded run there replays what was run here instead of drawing new ones); 0 = random.
+MODE+=(-seed="${FUZZ_SEED:-0}")
 DATA=../shared/data
 read -r -a TARGETS <<< "${FUZZ_ONLY:-nrrd nifti raw mesh contours rtstruct vdb config}"
 for t in "${TARGETS[@]}"; do

@@ -19,7 +19,7 @@ READERS=(fuzz_nrrd fuzz_nifti fuzz_raw fuzz_mesh fuzz_contours fuzz_rtstruct fuz
 if [ $QUICK -eq 1 ]; then
   cmake --build build-sanitize -j "$(nproc)" --target voxlab "${READERS[@]}"
   bash tests/corpus/run_all.sh build-sanitize/bin/voxlab
-  FUZZ_ONLY="nrrd nifti raw mesh contours rtstruct vdb" bash scripts/fuzz.sh "$SECONDS_PER_TARGET"
+  FUZZ_SEED=1 FUZZ_ONLY="nrrd nifti raw mesh contours rtstruct vdb" bash scripts/fuzz.sh "$SECONDS_PER_TARGET"
   exit 0
 fi
 cmake --build build-sanitize -j "$(nproc)"
