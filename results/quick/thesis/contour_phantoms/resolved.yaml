@@ -104,7 +104,7 @@ steps:
   - stage: metric.contour_fidelity
     label: fid_lin
     params:
-      {}
+      cell: ~
     inputs:
       mesh: lin
       contours: cut
@@ -153,7 +153,7 @@ steps:
   - stage: metric.contour_fidelity
     label: fid_dec
     params:
-      {}
+      cell: ~
     inputs:
       mesh: dec
       contours: cut
@@ -202,7 +202,7 @@ steps:
   - stage: metric.contour_fidelity
     label: fid_cub
     params:
-      {}
+      cell: ~
     inputs:
       mesh: cub
       contours: cut
@@ -218,6 +218,8 @@ steps:
       colour: [0.9, 0.85, 0.75]
     inputs:
       mesh: lin
+    default_inputs:
+      volume: field_cub
   - stage: metric.mesh_render
     label: img_truth
     params:
@@ -230,11 +232,14 @@ steps:
       colour: [0.9, 0.85, 0.75]
     inputs:
       mesh: dataset
+    default_inputs:
+      volume: field_cub
 repeats: 1
 warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
   chart:
     - name: chart
       x:
@@ -254,10 +259,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/contour_phantoms.yaml
-  config_key: 5fc3de2bc371bbcd
+  config_key: c466a3ea4b3583b2
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 18

@@ -42,6 +42,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8]
@@ -52,11 +54,16 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/dsr_animation.yaml
-  config_key: 4a6f23b1ed5b2ff1
+  config_key: 040181f3a8a3eda5
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 1

@@ -100,11 +100,16 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/dsr_gallery.yaml
-  config_key: 6aeb3cda8101bcbc
+  config_key: 990b4cc74a646e29
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 4

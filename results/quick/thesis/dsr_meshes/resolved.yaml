@@ -130,6 +130,8 @@ steps:
     inputs:
       geometry: dsr.geometry
       mesh: dataset
+    default_inputs:
+      volume: sdf.volume
   - stage: metric.surface_image
     label: err_dsrx
     params:
@@ -139,6 +141,8 @@ steps:
     inputs:
       geometry: dsrx.geometry
       mesh: dataset
+    default_inputs:
+      volume: sdf.volume
   - stage: metric.surface_image
     label: err_g26
     params:
@@ -148,6 +152,8 @@ steps:
     inputs:
       geometry: g26.geometry
       mesh: dataset
+    default_inputs:
+      volume: sdf.volume
 sweep:
   grid:
     sdf.resolution: [32]
@@ -156,6 +162,7 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
   chart:
     - name: chart
       x:
@@ -175,10 +182,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/dsr_meshes.yaml
-  config_key: 717e79a38d432594
+  config_key: ca17f17e191fbf03
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 12

@@ -80,6 +80,8 @@ steps:
       colour: [0.9, 0.85, 0.75]
     inputs:
       mesh: iso
+    default_inputs:
+      volume: comp
 sweep:
   grid:
     dataset: [ct]
@@ -88,13 +90,18 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/fig_5_7b.yaml
-  config_key: 0d4dd83da43efe81
+  config_key: 5d50743820241ca2
   quick: true
   overrides:
     - vox.vdb=build/thesis-gate/fig_5_7b/bunny_in_cthead.vdb
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 1

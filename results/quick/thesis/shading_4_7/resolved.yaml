@@ -56,6 +56,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_depth
     params:
@@ -64,6 +66,9 @@ steps:
       step: 0.05
     inputs:
       geometry: depth.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.zgradient
     label: grad
     params:
@@ -84,6 +89,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_grad
     params:
@@ -92,6 +99,9 @@ steps:
       step: 0.05
     inputs:
       geometry: grad.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.grey6
     label: g6
     params:
@@ -111,6 +121,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_g6
     params:
@@ -119,6 +131,9 @@ steps:
       step: 0.05
     inputs:
       geometry: g6.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.grey26
     label: g26
     params:
@@ -138,6 +153,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_g26
     params:
@@ -146,6 +163,9 @@ steps:
       step: 0.05
     inputs:
       geometry: g26.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: dsr.render
     label: dsr
     params:
@@ -173,6 +193,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_dsr
     params:
@@ -181,6 +203,9 @@ steps:
       step: 0.05
     inputs:
       geometry: dsr.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, hydrogen8, sphere]
@@ -204,11 +229,16 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/shading_4_7.yaml
-  config_key: e5d5b6adccce1afb
+  config_key: 40d100495e1d5600
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 15

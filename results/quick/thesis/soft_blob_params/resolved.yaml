@@ -25,14 +25,22 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_vs_analytic
     label: err
     params:
       threshold: ~
+    default_inputs:
+      mesh: mc
+      field: dataset
+      volume: dataset
   - stage: metric.mesh_render
     label: render
     params:
@@ -55,11 +63,16 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_blob_params.yaml
-  config_key: d635ee832d2a0148
+  config_key: d60a28de631288f0
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 9

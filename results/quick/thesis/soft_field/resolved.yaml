@@ -118,14 +118,22 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_vs_analytic
     label: err
     params:
       threshold: ~
+    default_inputs:
+      mesh: mc
+      field: dataset
+      volume: dataset
   - stage: metric.mesh_render
     label: render
     params:
@@ -144,11 +152,16 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_field.yaml
-  config_key: 5675fcc34cd2e852
+  config_key: f29f94ea6c1a21d8
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 6

@@ -39,14 +39,22 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_vs_analytic
     label: err
     params:
       threshold: ~
+    default_inputs:
+      mesh: mc
+      field: dataset
+      volume: dataset
   - stage: metric.mesh_render
     label: render
     params:
@@ -97,11 +105,16 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_particles.yaml
-  config_key: cbcbeead2386b381
+  config_key: a0f4f6d2418a7f6f
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 6

@@ -86,6 +86,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.octree
     label: oct
     params:
@@ -94,6 +96,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.index
     label: idx
     params:
@@ -103,6 +107,8 @@ steps:
       ambiguity: none
       table: library
       buckets: 256
+    default_inputs:
+      volume: dataset
   - stage: iso.chain_of_cubes
     label: chain
     params:
@@ -114,6 +120,8 @@ steps:
       seeds: ray
       seed: []
       report_missed: true
+    default_inputs:
+      volume: dataset
   - stage: iso.fast
     label: fast
     params:
@@ -123,10 +131,14 @@ steps:
       ambiguity: none
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: fast
 sweep:
   zip:
     - dataset: [ct12, ct8, mri8, hydrogen8, lobster8, cube8, sphere8]
@@ -140,6 +152,7 @@ warmups: 0
 outputs:
   meshes: false
   images: false
+  volumes: none
   chart:
     - name: chart
       x: fast.extract_ms
@@ -150,10 +163,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_2_4.yaml
-  config_key: e1ee3c5b371cf97b
+  config_key: 16594321c03817e9
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 14

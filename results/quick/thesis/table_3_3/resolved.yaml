@@ -32,10 +32,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
 sweep:
   grid:
     dataset: [hydrogen8]
@@ -47,6 +50,7 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
   chart:
     - name: chart
       x: vr.render_ms
@@ -57,10 +61,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_3_3.yaml
-  config_key: b36c4f68020539ae
+  config_key: 4c439eca5abf1250
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

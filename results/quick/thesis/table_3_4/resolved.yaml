@@ -33,10 +33,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.5
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
 sweep:
   grid:
     dataset: [ct12]
@@ -48,6 +51,7 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
   chart:
     - name: chart
       x: vr.render_ms
@@ -58,10 +62,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_3_4.yaml
-  config_key: 3ac11e8a6c5c054e
+  config_key: 2ef811308c5b4d1e
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

@@ -52,10 +52,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: std_t
     params:
@@ -73,10 +76,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.unshaded
     label: noshade_t
     params:
@@ -94,9 +100,12 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.template
     label: templ_t
     params:
@@ -114,9 +123,12 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: bil_t
     params:
@@ -134,10 +146,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: jump_t
     params:
@@ -155,10 +170,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: bil
     params:
@@ -176,10 +194,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: jump
     params:
@@ -197,10 +218,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.xray
     label: xray
     params:
@@ -218,9 +242,12 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       rule: trapezium
+    default_inputs:
+      volume: dataset
   - stage: vr.mip
     label: mip
     params:
@@ -238,8 +265,11 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
+    default_inputs:
+      volume: dataset
   - stage: vr.depth_mip
     label: dmip
     params:
@@ -257,8 +287,11 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
+    default_inputs:
+      volume: dataset
   - stage: vr.sabella
     label: sab
     params:
@@ -276,8 +309,11 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
+    default_inputs:
+      volume: dataset
   - stage: vr.adaptive
     label: adapt
     params:
@@ -295,12 +331,15 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
       classification: pre
       initial_size: 16
       tolerance: 0.0275
+    default_inputs:
+      volume: dataset
   - stage: vr.fast
     label: fast_t
     params:
@@ -324,6 +363,8 @@ steps:
       packets: true
       simd_shading: true
       compare_levoy: true
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: post_t
     params:
@@ -341,10 +382,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: post
+    default_inputs:
+      volume: dataset
   - stage: vr.template
     label: templ_p
     params:
@@ -362,9 +406,12 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
+    default_inputs:
+      volume: dataset
   - stage: vr.adaptive
     label: adapt_x
     params:
@@ -382,12 +429,15 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
       reference: true
       reference_step: 0.1
       model: xray_trapezium
       classification: pre
       initial_size: 16
       tolerance: 0.0275
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, hydrogen8, ironprot]
@@ -447,6 +497,7 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
   chart:
     - name: chart
       x:
@@ -478,10 +529,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_3_5_7.yaml
-  config_key: 10f6747181c214de
+  config_key: 5e22c0678ad722ca
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 3

@@ -62,6 +62,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: cut.planes
     label: cut
     params:
@@ -83,6 +85,8 @@ steps:
       planes: []
       colours: []
       light: [0, 0, 0]
+    default_inputs:
+      volume: dataset
   - stage: dsr.render
     label: dsrcut
     params:
@@ -110,6 +114,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: metric.image
     label: same
     params:
@@ -125,6 +131,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, ct12, ct12, ct12, mri8, mri8, mri8, mri8, hydrogen8, hydrogen8, hydrogen8, hydrogen8]
@@ -145,11 +153,16 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_4_1.yaml
-  config_key: b066e2c8ad50cae3
+  config_key: 365d1fb585b88af2
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 9

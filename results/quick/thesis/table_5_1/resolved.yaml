@@ -52,6 +52,8 @@ steps:
       inside: positive
       far_voxels: 3
       vdb: ""
+    default_inputs:
+      mesh: dataset
   - stage: metric.sdf_vs_mesh
     label: err
     params:
@@ -61,6 +63,8 @@ steps:
     inputs:
       volume: vox.volume
       band: vox.band
+    default_inputs:
+      mesh: dataset
 sweep:
   grid:
     dataset: [octahedron, dodecahedron, soccerball, teapot, bunny_lowres, cow]
@@ -69,6 +73,7 @@ warmups: 0
 outputs:
   meshes: false
   images: false
+  volumes: none
   chart:
     - name: chart
       x: vox.time_ms
@@ -79,10 +84,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_5_1.yaml
-  config_key: 453ce7149a06039c
+  config_key: 2a61e9ad88447a0d
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

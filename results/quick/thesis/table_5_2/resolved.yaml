@@ -195,6 +195,7 @@ warmups: 0
 outputs:
   meshes: false
   images: false
+  volumes: none
   chart:
     - name: chart
       x:
@@ -226,10 +227,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_5_2.yaml
-  config_key: 2752b382294988ef
+  config_key: e572346447edb1f0
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

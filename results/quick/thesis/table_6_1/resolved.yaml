@@ -62,6 +62,8 @@ steps:
       cancel_channels: true
       vdb: false
       vdb_path: ""
+    default_inputs:
+      contours: dataset
   - stage: contour.field
     label: field
     params:
@@ -78,6 +80,8 @@ steps:
       cancel_channels: true
       vdb: true
       vdb_path: ""
+    default_inputs:
+      contours: dataset
   - stage: iso.marching_cubes
     label: mc
     params:
@@ -104,6 +108,8 @@ steps:
       cancel_channels: true
       vdb: false
       vdb_path: ""
+    default_inputs:
+      contours: dataset
   - stage: iso.marching_cubes
     label: mc_open
     params:
@@ -123,7 +129,7 @@ steps:
   - stage: metric.contour_fidelity
     label: fid
     params:
-      {}
+      cell: ~
     inputs:
       mesh: mc
       contours: dataset
@@ -139,6 +145,8 @@ steps:
       colour: [0.9, 0.85, 0.75]
     inputs:
       mesh: mc
+    default_inputs:
+      volume: field_open
 sweep:
   zip:
     - dataset: [1to2, 1to2_complex, 1to4, 3to5, 1_2_3, s_to_o, c_hulls, spiral, offset, overlap, interior]
@@ -153,6 +161,7 @@ warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
   chart:
     - name: chart
       x: field.volume_ms
@@ -163,10 +172,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_6_1.yaml
-  config_key: 965e31a37fa14bdb
+  config_key: d7cc7f203f4f8874
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 11

@@ -31,6 +31,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.octree
     label: oct
     params:
@@ -39,6 +41,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.index
     label: idx
     params:
@@ -48,6 +52,8 @@ steps:
       ambiguity: none
       table: library
       buckets: 256
+    default_inputs:
+      volume: dataset
   - stage: iso.fast
     label: fast
     params:
@@ -57,6 +63,8 @@ steps:
       ambiguity: none
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8]
@@ -69,6 +77,7 @@ warmups: 0
 outputs:
   meshes: false
   images: false
+  volumes: none
   chart:
     - name: time_per_threshold_12bit
       x: mc.threshold
@@ -97,10 +106,14 @@ outputs:
         dataset: ct8
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/threshold_sweep.yaml
-  config_key: b12d2b3ef84c7117
+  config_key: 2c37758d2dd304d8
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 4

@@ -40,6 +40,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: thesis_printed
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mcp
     params:
@@ -54,6 +56,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mc
     params:
@@ -68,6 +72,8 @@ steps:
       normals: gradient
       ambiguity: facial
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mcf
     params:
@@ -82,6 +88,8 @@ steps:
       normals: gradient
       ambiguity: asymptotic
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mca
     params:
@@ -95,6 +103,8 @@ steps:
       shell: true
       normals: gradient
       split: five
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mt5
     params:
@@ -108,6 +118,8 @@ steps:
       shell: true
       normals: gradient
       split: six
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mt6
     params:
@@ -120,6 +132,8 @@ steps:
       threshold: 0
       shell: true
       normals: gradient
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mc33
     params:
@@ -135,6 +149,8 @@ steps:
       ambiguity: none
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_fast
     params:
@@ -150,6 +166,8 @@ steps:
       ambiguity: mc33
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_fast33
     params:
@@ -173,11 +191,16 @@ warmups: 0
 outputs:
   meshes: false
   images: false
+  volumes: none
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/topology.yaml
-  config_key: 509dba3e18439a47
+  config_key: 3593cc061197fce1
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

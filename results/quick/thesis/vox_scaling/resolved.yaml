@@ -133,6 +133,7 @@ warmups: 0
 outputs:
   meshes: false
   images: false
+  volumes: none
   chart:
     - name: chart
       x:
@@ -166,10 +167,14 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 2b89285047ad-dirty
+  git_revision: 0e38e52ef85b-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/vox_scaling.yaml
-  config_key: ea7a59683fb0073e
+  config_key: 0065f9fc55ff9003
   quick: true
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0
