@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,18 +24,10 @@ steps:
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}
   - {stage: vox.distance, label: vox, inputs: {mesh: mc}, params: {resolution: 160, triangles: all, cull: false}}
 )";
-  pid_t pid = ::fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    int devnull = ::open("/dev/null", O_WRONLY);
-    ::dup2(devnull, 1);
-    ::dup2(devnull, 2);
-    const std::string cfg = (d / "c.yaml").string(), out = (d / "out").string();
-    ::execl(VOXLAB_BIN, VOXLAB_BIN, "run", cfg.c_str(), "--out", out.c_str(), "--threads", "2", "--no-progress",
-            static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // resolved.yaml is written just before the run installs its SIGINT handler; a second later the
+  const pid_t pid = voxlab::testutil::spawnVoxlab(
+      {"run", (d / "c.yaml").string(), "--out", (d / "out").string(), "--threads", "2", "--no-progress"});
+  ASSERT_GT(pid, 0);
+  // resolved.yaml is written after the run installs its SIGINT handler; a second later the
   // point is in marching cubes or the distances (marching cubes finishes, vox.distance stops).
   for (int i = 0; i < 600 && !fs::exists(d / "out" / "resolved.yaml"); ++i) ::usleep(50 * 1000);
   ASSERT_TRUE(fs::exists(d / "out" / "resolved.yaml"));
