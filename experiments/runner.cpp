@@ -454,13 +454,9 @@ GroupOutput runGroup(RunState& st, const std::vector<SweepPoint>& points, const 
       made.push_back(toCells(row, columns));
     }
     emit(made);
-    out.rows.insert(out.rows.end(), made.begin(), made.end());
+    out.rows += made.size();
   }
   return out;
-}
-
-std::vector<size_t> groupsOfShard(const std::vector<BuildGroup>& groups, const RunOptions& o) {
-  return shardGroups(groups, o.shard_k, o.shard_n);
 }
 
 OpenRun::OpenRun(const Config& c, const RunOptions& o) : cfg(c), opts(o) {
@@ -477,7 +473,7 @@ OpenRun::OpenRun(const Config& c, const RunOptions& o) : cfg(c), opts(o) {
   for (const auto& r : journal->kept()) done.insert({r[0], std::stoi(r[1])});
   points = expandSweep(c);
   groups = buildGroups(c, points);
-  mine = groupsOfShard(groups, o);
+  mine = shardGroups(groups, o.shard_k, o.shard_n);
   hosts.insert(hostName());
   writeEffectiveConfig(c, dir);
   RunFacts f;
@@ -485,12 +481,6 @@ OpenRun::OpenRun(const Config& c, const RunOptions& o) : cfg(c), opts(o) {
   f.shard = shardText(o.shard_k, o.shard_n);
   f.hosts = hosts;
   writeResolved(c, dir, o, f);
-}
-
-size_t OpenRun::expectedRows() const {
-  size_t n = 0;
-  for (size_t g : mine) n += groups[g].points.size();
-  return n * size_t(std::max(cfg.repeats, 0));
 }
 
 void OpenRun::close() {
@@ -550,7 +540,7 @@ RunResult runExperiment(const Config& c, const RunOptions& opts) {
                           for (const auto& r : rows) run.journal->append(r);
                           if (!rows.empty()) progress.point(rows[0][0] + " " + rows[0][4]);
                         });
-    res.rows += out.rows.size();
+    res.rows += out.rows;
     res.failed += out.failed;
     res.skipped += out.skipped;
   }

@@ -52,9 +52,9 @@ struct Provenance {
   std::string worker;  ///< "local", "rank 2/3" or "shard 1/4"
 };
 
+/// What a group left: the rows themselves go to `emit` as each point ends.
 struct GroupOutput {
-  Rows rows;  ///< in runs.csv column order
-  size_t failed = 0, skipped = 0;
+  size_t rows = 0, failed = 0, skipped = 0;
 };
 
 /// Runs every (point, repetition) of the group that `done` does not hold, in sweep order, with
@@ -81,14 +81,9 @@ struct OpenRun {
   std::unique_ptr<RunsJournal> journal;
 
   OpenRun(const Config& c, const RunOptions& o);
-  /// Rows expected from this run's groups (points x repetitions).
-  size_t expectedRows() const;
   /// Sorted runs.csv, final resolved.yaml (hosts, builds), summary, charts and tables.
   void close();
 };
-
-/// The points, groups and columns every process derives from the config alike.
-std::vector<size_t> groupsOfShard(const std::vector<BuildGroup>& groups, const RunOptions& o);
 
 /// First SIGINT seen (finish the current point, then stop).
 bool interrupted();

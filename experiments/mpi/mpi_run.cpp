@@ -2,8 +2,8 @@
 
 #include <mpi.h>
 #include <tbb/global_control.h>
+#include <tbb/info.h>
 
-#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <cstring>
@@ -153,8 +153,8 @@ RunResult work(const Config& c, const RunOptions& opts) {
   const auto points = expandSweep(c);
   const auto groups = buildGroups(c, points);
   const auto columns = runColumns(c);
-  const int threads = opts.threads > 0 ? opts.threads : int(std::thread::hardware_concurrency());
-  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(std::max(threads, 1)));
+  const int threads = opts.threads > 0 ? opts.threads : tbb::info::default_concurrency();
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   const fs::path tmp = fs::temp_directory_path() / ("voxlab-rank" + std::to_string(g_rank) + "-" + std::to_string(::getpid()));
   fs::create_directories(tmp);
   RunState state(c);
@@ -188,8 +188,10 @@ RunResult work(const Config& c, const RunOptions& opts) {
 class Coordinator {
  public:
   Coordinator(const Config& c, const RunOptions& opts) : run_(c, opts), state_(c) {
+    std::vector<bool> mine(run_.groups.size(), false);
+    for (size_t g : run_.mine) mine[g] = true;
     for (size_t g : largestFirst(run_.groups))
-      if (std::find(run_.mine.begin(), run_.mine.end(), g) != run_.mine.end()) order_.push_back(g);
+      if (mine[g]) order_.push_back(g);
   }
 
   RunResult run() {
