@@ -51,7 +51,12 @@ for t in "${TARGETS[@]}"; do
   dir=build-sanitize/fuzz/$t
   mkdir -p "$dir/corpus"
   echo "fuzz.sh: fuzz_$t ${MODE[*]}"
-  if ! (cd "$dir" && "../../bin/fuzz_$t" corpus seeds "${MODE[@]}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 \
+  # Text meshes parse at about 5 us per byte under ASan (OpenMesh's stream extraction): inputs of
+  # 64 KB run 25 per second, so the mesh target mutates inputs of at most 8 KB (the parsers' states
+  # are all reachable in a few lines; counts beyond the file are the corpus's cases).
+  max_len=65536
+  [ "$t" = mesh ] && max_len=8192
+  if ! (cd "$dir" && "../../bin/fuzz_$t" corpus seeds "${MODE[@]}" -max_len=$max_len -timeout=10 -rss_limit_mb=2048 \
         -print_final_stats=1 > log.txt 2>&1); then
     echo "fuzz.sh: fuzz_$t FAILED (see $dir/log.txt)"; tail -40 "$dir/log.txt"; status=1
   fi

@@ -45,6 +45,71 @@ bool classifies(const ModelChoice& mc) {
   return levoy && mc.renderer != ModelChoice::templ && std::string(mc.name) != "vr.fast";
 }
 
+/// The thesis's CT units are Hounsfield-like (air -1117, dense bone 2248): its classification
+/// applies to HU data unmapped.
+const volren::CtMapping kHounsfield{-1117, 2248, -1117, 2248};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A named transfer function and the units its breakpoints are in, so that data in other units
+/// (CT in Hounsfield units through the CThead preset) warns instead of misclassifying silently.
+struct Preset {
+  const char* name;
+  double units_lo, units_hi;  ///< the value range of the preset's units (scaled by tf_scale for hydrogen)
+  const char* units;
+  volren::TransferFunction (*make)(double tf_scale);
+};
+
+volren::TransferFunction huBone(double) {
+  volren::TransferFunction tf;
+  tf.addStep(300, kInf, {1, 1, 1, 0.8f});
+  return tf;
+}
+
+/// Soft tissue with the bone as a faint landmark: fat (-190..-30 HU) and soft tissue (20..80 HU:
+/// muscle, brain, blood), the ranges of clinical CT tables.
+volren::TransferFunction huSoftTissue(double) {
+  volren::TransferFunction tf;
+  tf.addStep(-190, -30, {1.0f, 0.9f, 0.5f, 0.02f});
+  tf.addStep(20, 80, {0.9f, 0.4f, 0.35f, 0.06f});
+  tf.addStep(300, kInf, {1, 1, 1, 0.15f});
+  return tf;
+}
+
+const std::vector<Preset>& presets() {
+  static const std::vector<Preset> p = {
+      {"hydrogen", 0, 255, "8-bit values x tf_scale", [](double s) { return volren::hydrogenTF(s); }},
+      {"cthead", 0, 3272, "CThead data units", [](double) { return volren::ctheadTF(); }},
+      {"ct_hu", -1024, 3071, "Hounsfield units", [](double) { return volren::ctheadTF(kHounsfield); }},
+      {"ct_hu_bone", -1024, 3071, "Hounsfield units", huBone},
+      {"ct_hu_soft_tissue", -1024, 3071, "Hounsfield units", huSoftTissue},
+  };
+  return p;
+}
+
+std::vector<std::string> presetNames() {
+  std::vector<std::string> n;
+  for (const Preset& p : presets()) n.push_back(p.name);
+  n.push_back("ranges");
+  return n;
+}
+
+const Preset* presetOf(const std::string& name) {
+  for (const Preset& p : presets())
+    if (name == p.name) return &p;
+  return nullptr;
+}
+
+volren::TransferFunction transferOf(const Params& p) {
+  if (const Preset* pr = presetOf(p.getString("transfer"))) return pr->make(p.getDouble("tf_scale"));
+  const auto r = p.getDoubleList("ranges");
+  if (r.empty() || r.size() % 6) throw InputError("transfer: ranges needs 6-tuples lo, hi, r, g, b, alpha");
+  volren::TransferFunction tf;
+  for (size_t k = 0; k < r.size(); k += 6)
+    tf.addStep(r[k], r[k + 1], {float(r[k + 2]), float(r[k + 3]), float(r[k + 4]), float(r[k + 5])});
+  return tf;
+}
+
 std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
   std::vector<ParamSpec> p = {
       pVec3("view", {45, 45, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)"),
@@ -58,18 +123,23 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
       pDouble("step", 1, 0.01, 100, "voxels", "sample spacing for sampling: trilinear"),
       pBool("opacity_correction", false, "§3.4.4: alpha' = 1 - (1 - alpha)^(d / 1 voxel)"),
       pDouble("epsilon", 0, 0, 1, "", "§3.5.3 adaptive termination: stop when the remaining transparency < epsilon (0 = off)"),
-      pEnum("transfer", "hydrogen", {"hydrogen", "cthead", "ct_hu", "ct_hu_bone", "ranges"},
-            "transfer function, named for its units: hydrogen (the thesis's §3.2.4, 8-bit values x tf_scale); cthead "
-            "(the thesis's skin and bone, in CThead data units 0..3272); ct_hu (the same classification for CT in "
-            "Hounsfield units: skin -300..50 HU, bone >= 300 HU); ct_hu_bone (bone only, >= 300 HU); or `ranges` "
-            "(data units). Warns when the data range is not within the preset's units or nothing is opaque"),
+      pEnum("transfer", "hydrogen", presetNames(),
+            "transfer function, named for its modality and units: hydrogen (the thesis's §3.2.4, 8-bit values x "
+            "tf_scale); cthead (the thesis's skin and bone, in CThead data units 0..3272); ct_hu (the same "
+            "classification for CT in Hounsfield units: skin -300..50 HU, bone >= 300 HU); ct_hu_bone (bone only, "
+            ">= 300 HU); ct_hu_soft_tissue (fat -190..-30 HU faint yellow, soft tissue 20..80 HU red, bone >= 300 HU "
+            "faint white); or `ranges` (data units). Warns when the data range is not within the preset's units or "
+            "nothing is opaque"),
       pDoubleList("ranges", {}, "", "for transfer: ranges, flattened 6-tuples lo, hi, r, g, b, alpha (later ranges win)"),
       pDouble("tf_scale", 1, 1e-12, 1e12, "", "hydrogen transfer function: multiplies its 8-bit breakpoints (1/255 for 0..1 data)"),
       pBool("depth_cue", false, "multiply shading by 1 - z/Z (eq. 4.5)"),
-      pDoubleList("window", {}, "data units",
+      lengthOf(2, pDoubleList("window", {}, "data units",
                   "value range [lo, hi]: black..white of mip, depth_mip and sabella, and the X-ray attenuation range "
                   "(a value v attenuates clamp(v, lo, hi) - lo; e.g. [-1024, 3071] for CT in Hounsfield units); "
-                  "empty: the data range (X-ray: the raw values, as the thesis; negative data warns)"),
+                  "empty: the data range (X-ray: the raw values, as the thesis; negative data warns)")),
+      lengthOf(2, pDoubleList("level_width", {}, "data units",
+                  "the same window as [level, width], as radiology states it: [lo, hi] = [level - width/2, "
+                  "level + width/2] (e.g. [40, 400] soft tissue, [400, 1800] bone for CT in HU); not with window")),
       pBool("reference", true, "also render the reference (trilinear, no termination; untimed) and report image error"),
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
@@ -121,28 +191,6 @@ StageInfo vrInfo(const ModelChoice& mc) {
   return i;
 }
 
-/// The thesis's CT units are Hounsfield-like (air -1117, dense bone 2248): its classification
-/// applies to HU data unmapped.
-const volren::CtMapping kHounsfield{-1117, 2248, -1117, 2248};
-
-volren::TransferFunction transferOf(const Params& p) {
-  const std::string t = p.getString("transfer");
-  if (t == "hydrogen") return volren::hydrogenTF(p.getDouble("tf_scale"));
-  if (t == "cthead") return volren::ctheadTF();
-  if (t == "ct_hu") return volren::ctheadTF(kHounsfield);
-  if (t == "ct_hu_bone") {
-    volren::TransferFunction tf;
-    tf.addStep(300, std::numeric_limits<double>::infinity(), {1, 1, 1, 0.8f});
-    return tf;
-  }
-  const auto r = p.getDoubleList("ranges");
-  if (r.empty() || r.size() % 6) throw InputError("transfer: ranges needs 6-tuples lo, hi, r, g, b, alpha");
-  volren::TransferFunction tf;
-  for (size_t k = 0; k < r.size(); k += 6)
-    tf.addStep(r[k], r[k + 1], {float(r[k + 2]), float(r[k + 3]), float(r[k + 4]), float(r[k + 5])});
-  return tf;
-}
-
 /// The input volume's value range, cached per item (a scan at every query point would show in time_ms).
 std::pair<double, double> dataRange(const StageContext& ctx) {
   static KeyedCache<std::pair<double, double>> ranges(8);
@@ -157,20 +205,17 @@ std::pair<double, double> dataRange(const StageContext& ctx) {
 void warnTransferUnits(StageContext& ctx, const Params& p, const volren::TransferFunction& tf,
                        std::pair<double, double> r) {
   const std::string t = p.getString("transfer");
-  struct Units {
-    double lo, hi;
-    const char* name;
-  };
-  Units u{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), ""};
-  if (t == "hydrogen") u = {0, 255 * p.getDouble("tf_scale"), "8-bit values x tf_scale"};
-  else if (t == "cthead") u = {0, 3272, "CThead data units"};
-  else if (t == "ct_hu" || t == "ct_hu_bone") u = {-1024, 3071, "Hounsfield units"};
-  char buf[320];
-  if (r.first < u.lo || r.second > u.hi) {
-    std::snprintf(buf, sizeof buf, "the data range [%g, %g] is not within transfer: %s's units (%s, %g..%g)%s", r.first,
-                  r.second, t.c_str(), u.name, u.lo, u.hi,
-                  r.first < 0 && t != "ct_hu" && t != "ct_hu_bone" ? ": for CT in Hounsfield units use transfer: ct_hu" : "");
-    ctx.warn(buf);
+  if (const Preset* pr = presetOf(t)) {
+    const double scale = t == "hydrogen" ? p.getDouble("tf_scale") : 1.0;
+    const double lo = pr->units_lo * scale, hi = pr->units_hi * scale;
+    const bool hu = std::string(pr->units) == "Hounsfield units";
+    if (r.first < lo || r.second > hi) {
+      char buf[320];
+      std::snprintf(buf, sizeof buf, "the data range [%g, %g] is not within transfer: %s's units (%s, %g..%g)%s",
+                    r.first, r.second, t.c_str(), pr->units, lo, hi,
+                    r.first < 0 && !hu ? ": for CT in Hounsfield units use transfer: ct_hu" : "");
+      ctx.warn(buf);
+    }
   }
   bool opaque = false;
   for (const auto& g : tf.ranges()) opaque |= (g.at_lo.a > 0 || g.at_hi.a > 0) && g.lo <= r.second && g.hi > r.first;
@@ -182,11 +227,23 @@ bool usesTransfer(volren::Model m) {
   return m == Model::levoy_f2b || m == Model::levoy_b2f || m == Model::unshaded || m == Model::depth_cue;
 }
 
+/// The window [lo, hi] in data units from `window` or `level_width`; empty when neither is given.
+std::vector<double> windowOf(const Params& p) {
+  if (!p.has("window")) return {};  // vr.fast: the Levoy model only, no window
+  const auto w = p.getDoubleList("window"), lw = p.getDoubleList("level_width");
+  if (!w.empty() && !lw.empty()) throw InputError("window and level_width: give one of them (the same window)");
+  if (!lw.empty()) {
+    if (!(lw[1] > 0)) throw InputError("level_width: the width must be > 0 (data units)");
+    return {lw[0] - lw[1] / 2, lw[0] + lw[1] / 2};
+  }
+  if (!w.empty() && !(w[0] < w[1])) throw InputError("window: expected [lo, hi] with lo < hi (data units)");
+  return w;
+}
+
 /// The `window` parameter into the render options, with a warning when it misses the data.
 void applyWindow(StageContext& ctx, const Params& p, volren::RenderOptions& o, std::pair<double, double> r) {
-  const auto w = p.getDoubleList("window");
+  const auto w = windowOf(p);
   if (w.empty()) return;
-  if (w.size() != 2 || !(w[0] < w[1])) throw InputError("window: expected [lo, hi] with lo < hi (data units)");
   o.value_lo = w[0];
   o.value_hi = w[1];
   if (w[1] < r.first || w[0] > r.second) {
@@ -217,7 +274,7 @@ void reportReferenceError(StageContext& ctx, const Params& p, const Image& img, 
                     p.key({"view", "width", "height", "projection", "fov", "zoom", "transfer", "ranges", "tf_scale",
                            "depth_cue", "opacity_correction", "reference_step"});
   // The window changes mip, sabella and X-ray images; vr.fast has none (its key must stay vr.levoy's).
-  if (p.has("window") && !p.getDoubleList("window").empty()) key += "|window=" + formatValue(p.raw("window"));
+  if (const auto w = windowOf(p); !w.empty()) key += "|window=" + formatValue(w[0]) + "," + formatValue(w[1]);
   Timer t;
   const auto ref = referenceCache().get(key, [&] {
     return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
@@ -254,7 +311,7 @@ class VrStage : public Stage {
     applyWindow(ctx, p, o, range);
     if (usesTransfer(o.model)) warnTransferUnits(ctx, p, tf, range);
     const bool xray = o.model == volren::Model::xray_trapezium || o.model == volren::Model::xray_simpson;
-    if (xray && range.first < 0 && p.getDoubleList("window").empty()) {
+    if (xray && range.first < 0 && windowOf(p).empty()) {
       char buf[240];
       std::snprintf(buf, sizeof buf,
                     "the data has negative values (minimum %g): their raw integrals darken the X-ray image (CT in "
@@ -378,7 +435,7 @@ class FastStage : public Stage {
     mc.name = "vr.fast";
     mc.model = Model::levoy_f2b;
     for (ParamSpec p : vrParams(mc)) {
-      if (p.name == "sampling" || p.name == "window") continue;  // levoy f2b only: no window
+      if (p.name == "sampling" || p.name == "window" || p.name == "level_width") continue;  // levoy f2b only: no window
       const bool build = p.name == "transfer" || p.name == "ranges" || p.name == "tf_scale";
       i.params.push_back(build ? p : query(p));
     }

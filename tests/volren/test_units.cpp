@@ -115,3 +115,37 @@ TEST(DataUnits, PresetInOtherUnitsWarns) {
   EXPECT_NE(msg.find("xray: the data has negative values (minimum -1024)"), std::string::npos) << msg;
   EXPECT_EQ(msg.find("xhu:"), std::string::npos) << msg;
 }
+
+TEST(DataUnits, LevelWidthIsTheSameWindowAndSoftTissuePresetSeesSoftTissue) {
+  const auto dir = testutil::freshDir("units", "lwdata");
+  const Volume<int16_t> v = ctHead();
+  {
+    std::ofstream f(dir / "ct.raw", std::ios::binary);
+    f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(int16_t)));
+  }
+  const std::string head = "experiment: tests/units\ndatasets:\n  ct: {stage: source.raw, params: {path: " +
+                           (dir / "ct.raw").string() +
+                           ", dims: [24, 24, 24], type: int16, spacing: [0.96, 0.96, 1.5]}}\nsteps:\n";
+  const std::string yaml =
+      head +
+      "  - {stage: vr.mip, label: range, params: {window: [-160, 240], width: 16, height: 16, reference: false}}\n"
+      "  - {stage: vr.mip, label: lw, params: {level_width: [40, 400], width: 16, height: 16, reference: false}}\n"
+      "  - {stage: vr.levoy, label: soft, params: {transfer: ct_hu_soft_tissue, view: [0, 0, 0], width: 16, height: 16, reference: false}}\n";
+  const auto runs = testutil::runYaml(yaml, "units", "lw", "runs.csv");
+  ASSERT_EQ(runs.rows.size(), 1u);
+  EXPECT_EQ(runs.cell(0, "message"), "") << "no preset or window warning on HU data";
+  const auto images = std::filesystem::temp_directory_path() /
+                      ("voxlab_units_" + std::to_string(::getpid())) / "lw" / "out" / "images";
+  const std::string range = testutil::fileBytes(images / "p0000_ct_range.png");
+  EXPECT_FALSE(range.empty());
+  EXPECT_EQ(range, testutil::fileBytes(images / "p0000_ct_lw.png"));
+  // Both windows given: a clear error on the point, not a silent choice.
+  int rc = 0;
+  const auto both = testutil::runYaml(
+      head + "  - {stage: vr.mip, label: m, params: {window: [0, 1], level_width: [40, 400], width: 8, height: 8}}\n",
+      "units", "both", "runs.csv", &rc);
+  ASSERT_EQ(both.rows.size(), 1u);
+  EXPECT_EQ(both.cell(0, "status"), "failed");
+  EXPECT_NE(both.cell(0, "message").find("window and level_width: give one of them"), std::string::npos)
+      << both.cell(0, "message");
+}
