@@ -14,6 +14,7 @@
 #include <fstream>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -323,6 +324,7 @@ NrrdHeader parseHeader(const std::string& path) {
 
   int64_t line_no = 1;
   bool blank_seen = false;
+  std::set<std::string> seen;
   for (std::string line; std::getline(in, line);) {
     ++line_no;
     offset += int64_t(line.size()) + (in.eof() ? 0 : 1);
@@ -341,6 +343,11 @@ NrrdHeader parseHeader(const std::string& path) {
                        line.substr(0, 80) + "' (expected 'field: value')");
     const std::string field = lower(trim(line.substr(0, colon)));
     const std::string desc = colon + 2 <= line.size() ? trim(line.substr(colon + 2)) : std::string();
+    // A field given twice is an error in the NRRD format (teem refuses it): taking the last one
+    // silently would be a guess, and each repeated 'data file' list would be expanded again.
+    if (!seen.insert(field == "datafile" ? "data file" : field).second)
+      throw InputError(path + ": line " + std::to_string(line_no) + ": NRRD field '" + field.substr(0, 40) +
+                       "' given twice");
     parseField(h, field, desc, in, line_no);
   }
   h.data_offset = offset;

@@ -25,3 +25,15 @@ TEST(FuzzRegressions, EveryFoundInputIsRefusedWithAnInputError) {
   }
   EXPECT_GE(n, 4);
 }
+
+// Found by fuzz_nrrd (>10 s under ASan): 'data file' given again and again, each a list of
+// 100,000 generated names. A repeated field is refused on its line, before any list is expanded.
+TEST(FuzzRegressions, NrrdFieldGivenTwiceIsRefusedOnItsLine) {
+  const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/nrrd_data_file_repeated.nrrd";
+  try {
+    io::readNrrd(p);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 7: NRRD field 'data file' given twice"), std::string::npos) << e.what();
+  }
+}
