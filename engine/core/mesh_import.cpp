@@ -133,8 +133,11 @@ std::string checkPlyHeader(std::istream& in, const std::string& path) {
   throw InputError(path + ": PLY header has no 'end_header' line");
 }
 
-/// Checks that every face of an ASCII OFF file lists no more vertex indices than its line holds:
-/// OpenMesh's OFF reader takes the count on trust and reads on through the file for it.
+/// Checks that every face of an ASCII OFF file lists no more vertex indices than the file holds.
+/// OpenMesh reads the vertex section line by line but the faces as one stream of numbers, and
+/// takes each face's vertex count on trust (unsigned: "-2" is four billion): it would read on
+/// through the file, or push back indices past its end until memory runs out. The faces are
+/// therefore walked here as OpenMesh walks them, each count checked against what follows.
 void checkOffFaces(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
@@ -161,11 +164,34 @@ void checkOffFaces(const std::string& path) {
   const int64_t nv = std::atoll(counts[0].c_str()), nf = std::atoll(counts[1].c_str());
   for (int64_t v = 0; v < nv; ++v)
     if (!next()) return;
-  for (int64_t f = 0; f < nf && next(); ++f) {
-    const int64_t n = std::atoll(w[0].c_str());
-    if (n < 0 || n > int64_t(w.size()) - 1)
-      throw InputError(path + ":" + std::to_string(line_no) + ": face " + std::to_string(f) + " lists " + w[0] +
-                       " vertices, but its line holds " + std::to_string(w.size() - 1) + " indices");
+  // Two passes over the face section: count its numbers, then walk the faces against the count.
+  const std::streampos faces_at = in.tellg();
+  const int64_t faces_line = line_no;
+  int64_t total = 0;
+  for (std::string t; in >> t;) ++total;
+  in.clear();
+  in.seekg(faces_at);
+  line_no = faces_line;
+  int64_t used = 0;
+  std::string t;
+  auto word = [&] {  // the next number, keeping count of lines
+    for (;;) {
+      const int c = in.peek();
+      if (c == EOF) return false;
+      if (!std::isspace(c)) break;
+      line_no += in.get() == '\n';
+    }
+    in >> t;
+    ++used;
+    return true;
+  };
+  for (int64_t f = 0; f < nf && word(); ++f) {
+    const int64_t n = std::atoll(t.c_str()), left = total - used;
+    if (t[0] == '-' || n > left)
+      throw InputError(path + ":" + std::to_string(line_no + 1) + ": face " + std::to_string(f) + " lists " +
+                       t.substr(0, 24) + " vertices, but only " + std::to_string(left) + " numbers follow in the file");
+    for (int64_t k = 0; k < n && word(); ++k) {
+    }
   }
 }
 

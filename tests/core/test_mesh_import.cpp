@@ -105,6 +105,20 @@ TEST(MeshImport, AnOffFaceClaimingMoreVerticesThanItsLineHoldsIsAnError) {
   std::string off = kTetOff;
   off.replace(off.find("3 0 3 2"), 7, "999999999 0 3 2");
   writeBytes(tmp.file("c.off"), off);
-  EXPECT_NE(meshError(tmp.file("c.off")).find("c.off:9: face 2 lists 999999999 vertices, but its line holds 3 indices"),
-            std::string::npos);
+  EXPECT_NE(meshError(tmp.file("c.off")).find("c.off:9: face 2 lists 999999999 vertices, but only 7 numbers follow"),
+            std::string::npos)
+      << meshError(tmp.file("c.off"));
+}
+
+TEST(MeshImport, OffFacesAreCheckedAsOpenMeshReadsThemAcrossLines) {
+  // Found by fuzz_mesh (out of memory): OpenMesh reads OFF faces as one stream of numbers, so
+  // the face " 0 1" (no vertices, and a stray 1) shifts every later face by one number and
+  // "-2" becomes a count of four billion indices.
+  TempDir tmp;
+  writeBytes(tmp.file("s.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n 0 1\n3 0 -2 1\n3 0 1 3\n3 0 3 2\n");
+  EXPECT_NE(meshError(tmp.file("s.off")).find("s.off:8: face 3 lists -2 vertices"), std::string::npos)
+      << meshError(tmp.file("s.off"));
+  // Faces that span lines are what OpenMesh reads, and are read.
+  writeBytes(tmp.file("w.off"), "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1\n2 3 0 1 3\n");
+  EXPECT_EQ(readMesh(tmp.file("w.off")).numTriangles(), 2u);
 }
