@@ -72,4 +72,55 @@ BoundaryCaps makeBoundaryCaps(const Mesh& mesh);
 /// M + caps as one mesh (closed as a chain: every directed edge cancels).
 Mesh closeWithCaps(const Mesh& mesh, const BoundaryCaps& caps);
 
+/// @brief Hierarchical fast winding number (Barill et al., SIGGRAPH 2018) of a triangle soup with
+/// a rigorous bound on its truncation error, so a decision against a threshold can be certified
+/// or handed to the exact sum.
+///
+/// A bounding volume hierarchy over the triangles (median splits, leaves of at most 8); each node
+/// keeps its area-weighted centroid c, the radius r of a ball about c holding all its vertices,
+/// the sum N of its triangles' area vectors and M = Σ area × (farthest vertex from c). A node
+/// whose centre is farther than beta·r from p is replaced by its dipole N·(c − p) / (4π|c − p|³);
+/// by Taylor's theorem with |D(y/|y|³)| = 2/|y|³ the error of that term is at most
+/// 2M / (4π (|c − p| − r)³). Nearer nodes are opened; leaves are summed exactly.
+class FastWinding {
+ public:
+  FastWinding() = default;
+  explicit FastWinding(std::vector<std::array<Vec3, 3>> triangles);
+  bool empty() const { return nodes_.empty(); }
+  size_t numTriangles() const { return tris_.size(); }
+  /// The triangles in the tree's order.
+  const std::vector<std::array<Vec3, 3>>& triangles() const { return tris_; }
+  /// The approximation w̃(p); `err` receives the bound on |w(p) − w̃(p)| (rounding aside).
+  double evaluate(const Vec3& p, double beta, double& err) const;
+  /// An upper bound of |w(q)| for every q within distance h of c (a whole run of voxels at
+  /// once). Returns +inf as soon as the bound reaches `limit` (or a triangle meets the ball).
+  double boundInBall(const Vec3& c, double h, double beta, double limit) const;
+  /// Exact Σ solid angles / 4π in the tree's triangle order (the reference of the tests).
+  double exact(const Vec3& p) const;
+
+ private:
+  struct Node {
+    Vec3 c, n;         // centre, Σ area vectors
+    double r = 0;      // ball radius about c
+    double m = 0;      // Σ area × farthest vertex distance from c (≤ area · r)
+    double area = 0;   // Σ |area vector|
+    uint32_t first = 0, count = 0;  // leaf: triangles [first, first + count)
+    uint32_t left = 0, right = 0;   // inner: children (count == 0)
+  };
+  uint32_t build(uint32_t first, uint32_t count);
+  std::vector<std::array<Vec3, 3>> tris_;
+  std::vector<Node> nodes_;
+};
+
+/// The cap triangles of every component (with multiplicity) as a FastWinding tree.
+FastWinding capWindingTree(const BoundaryCaps& caps);
+
+/// @brief Caps for the fast winding number: the chain boundary (welded as makeBoundaryCaps)
+/// split into closed directed loops, each triangulated by halving (the run of loop vertices a..b
+/// closed by its chord is the triangle (a, b, mid) and the runs a..mid, mid..b). M plus these
+/// triangles is closed as a chain, like the cone caps, but the triangles shrink with the runs,
+/// so clusters of them are small and far clusters become dipoles (a cone fan's slices all reach
+/// its apex). `boundary_edges` receives the directed boundary edges with multiplicity.
+std::vector<std::array<Vec3, 3>> halvingCapTriangles(const Mesh& mesh, size_t* boundary_edges = nullptr);
+
 }  // namespace voxlab::voxelise
