@@ -20,6 +20,7 @@
 
 #include "columns.h"
 #include "core/cancel.h"
+#include "core/progress.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/mesh.h"
@@ -253,6 +254,7 @@ class PointRunner {
       for (const auto& [k, v] : it->second.columns) row[k] = v;
     }
     Timer t;
+    setProgressContext(p_.id() + " " + s.label);  // names the stage's progress line on a terminal
     stage.run(ctx);
     row[s.label + ".time_ms"] = fmtMs(t.ms() - ctx.diagnosticMs());
     addStageColumns(row, s.label, ctx);
@@ -533,6 +535,7 @@ RunResult runExperiment(const Config& c, const RunOptions& opts) {
   RunState state(c);
   const Provenance prov{hostName(), opts.shard_n > 1 ? "shard " + shardText(opts.shard_k, opts.shard_n) : "local"};
   Progress progress(opts.progress, res.points);
+  TerminalProgress stage_progress(opts.progress && ::isatty(2));  // long stages' percent (core/progress.h)
   for (size_t gi : run.mine) {
     if (interrupted()) break;
     auto out = runGroup(state, run.points, run.groups[gi], run.done, run.dir, prov, run.columns, interrupted,

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "core/cancel.h"
+#include "core/progress.h"
 #include "core/error.h"
 
 namespace voxlab::dsr {
@@ -367,8 +368,10 @@ S forTiles(int w, int h, int tile, B&& body) {
   tile = std::max(tile, 1);
   const int tx = (w + tile - 1) / tile, ty = (h + tile - 1) / tile;
   std::vector<S> ts(size_t(tx) * size_t(ty));
+  ProgressTask progress("tiles", uint64_t(tx) * uint64_t(ty));
   tbb::parallel_for(0, tx * ty, [&](int t) {
     checkCancelled();
+    progress.tick();
     const int x0 = (t % tx) * tile, y0 = (t / tx) * tile;
     body(x0, y0, std::min(x0 + tile, w), std::min(y0 + tile, h), ts[size_t(t)]);
   });

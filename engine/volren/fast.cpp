@@ -27,6 +27,7 @@
 #endif
 
 #include "core/cancel.h"
+#include "core/progress.h"
 #include "core/error.h"
 #include "volren/raycast_impl.h"
 
@@ -850,9 +851,11 @@ Image renderFast(const FastVolume& fv, const Camera& cam, const FastOptions& opt
   const bool packets = false;
 #endif
 
+  ProgressTask progress("tiles", uint64_t(tx) * uint64_t(ty));
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty), [&](const tbb::blocked_range<int>& rg) {
     for (int ti = rg.begin(); ti != rg.end(); ++ti) {
       checkCancelled();
+      progress.tick();
       FastStats& st = tile_stats[size_t(ti)];
       const int x0 = (ti % tx) * T, y0 = (ti / tx) * T;
       const int x1 = std::min(W, x0 + T), y1 = std::min(H, y0 + T);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/cancel.h"
+#include "core/progress.h"
 #include "core/error.h"
 #include "volren/raycast_impl.h"
 
@@ -115,9 +116,11 @@ Image render(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam
     if (xray) xhit[pi] = hit ? 1 : 0;
   };
 
+  ProgressTask progress("tiles", uint64_t(tx) * uint64_t(ty));
   tbb::parallel_for(tbb::blocked_range<int>(0, tx * ty), [&](const tbb::blocked_range<int>& r) {
     for (int ti = r.begin(); ti != r.end(); ++ti) {
       checkCancelled();
+      progress.tick();
       RenderStats& st = tile_stats[size_t(ti)];
       const int x0 = (ti % tx) * T, y0 = (ti / tx) * T;
       for (int y = y0; y < std::min(H, y0 + T); ++y)

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/cancel.h"
+#include "core/progress.h"
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
@@ -280,11 +281,13 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   constexpr int64_t kChunk = 8;  // voxels per x chunk of the gradient bound
   const int64_t nchunks = (nx + kChunk - 1) / kChunk;
   const double eps_on = 1e-9 * o.spacing.x;
+  ProgressTask state_progress("state", uint64_t(nz));
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, nz, 1), [&](const tbb::blocked_range<int64_t>& kr) {
     auto& rows = rows_tls.local();
     rows.resize(size_t(ny));
     for (int64_t k = kr.begin(); k != kr.end(); ++k) {
       checkCancelled();
+      state_progress.tick();
       for (auto& r : rows) r.clear();
       const double zk = o.origin.z + double(k) * o.spacing.z;
       for (uint32_t q = kstart[size_t(k)]; q < kstart[size_t(k) + 1]; ++q) {
@@ -684,8 +687,10 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   // voxel within a block, so the counters are the same for any thread count.
   constexpr size_t kBlock = 256;
   const size_t nblocks = (band.size() + kBlock - 1) / kBlock;
+  ProgressTask distance_progress("distance", nblocks);
   tbb::parallel_for(size_t(0), nblocks, [&](size_t blk) {
     checkCancelled();
+    distance_progress.tick();
     uint64_t dc = 0, cp = 0, fb = 0;
     uint32_t seed = 0xffffffffu;  // binned: the nearest triangle of the previous voxel, tried first
     for (size_t q = blk * kBlock, qe = std::min(band.size(), q + kBlock); q != qe; ++q) {
@@ -837,8 +842,10 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     const int64_t fbx = (nx + kFB - 1) / kFB, fby = (ny + kFB - 1) / kFB, fbz = (nz + kFB - 1) / kFB;
     struct FarCounts { uint64_t voxels = 0, nodes = 0, tests = 0, exact = 0; };
     tbb::combinable<FarCounts> c_far;
+    ProgressTask far_progress("far field", uint64_t(fby * fbz));
     tbb::parallel_for(tbb::blocked_range<int64_t>(0, fby * fbz), [&](const tbb::blocked_range<int64_t>& r) {
       checkCancelled();
+      far_progress.tick(uint64_t(r.size()));
       FarCounts fc;
       ClosestPacketBVH::Counters pc;
       alignas(64) double X[64], Y[64], Z[64], D[64];
