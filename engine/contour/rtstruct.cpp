@@ -1,8 +1,10 @@
 #include "contour/rtstruct.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include <dcmtk/config/osconfig.h>
 #include <dcmtk/dcmdata/dctk.h>
@@ -32,6 +34,51 @@ bool isNumber(const std::string& s) {
 
 bool sameNumber(const std::string& a, const std::string& b) {
   return isNumber(a) && isNumber(b) && std::strtoll(a.c_str(), nullptr, 10) == std::strtoll(b.c_str(), nullptr, 10);
+}
+
+/// Contour Data as numbers. A DS value (the VR of Contour Data) is parsed from the element's
+/// whole backslash-separated string in one pass with std::from_chars: DCMTK's getVM() and
+/// getFloat64(v, pos) each rescan the string up to value `pos`, quadratic in the points of a
+/// contour (seconds for a 50,000-point ROI). Other encodings (a binary VR in a hostile file) go
+/// through DCMTK per value. Throws InputError naming the first value that is not a finite number.
+std::vector<double> contourValues(DcmElement* data, const std::string& where) {
+  std::vector<double> out;
+  char* text = nullptr;
+  Uint32 len = 0;
+  if (data->ident() == EVR_DS && data->getString(text, len).good()) {
+    if (!text) return out;
+    const char* p = text;
+    const char* const end = text + len;
+    while (p <= end) {
+      const char* q = static_cast<const char*>(std::memchr(p, '\\', size_t(end - p)));
+      if (!q) q = end;
+      // One value: surrounding spaces allowed (DS pads), one leading '+' allowed.
+      const char* a = p;
+      const char* b = q;
+      while (a < b && (*a == ' ' || *a == '\0')) ++a;
+      while (b > a && (b[-1] == ' ' || b[-1] == '\0')) --b;
+      if (a < b && *a == '+' && b - a > 1 && a[1] != '-' && a[1] != '+') ++a;
+      double v = 0;
+      const auto r = std::from_chars(a, b, v);
+      if (a == b || r.ec != std::errc() || r.ptr != b || !std::isfinite(v)) {
+        if (q == end && a == b && out.empty() && p == text) return out;  // an empty element: no values
+        throw InputError(fmt::format("{}: Contour Data value {} is not a number", where, out.size() + 1));
+      }
+      out.push_back(v);
+      if (q == end) break;
+      p = q + 1;
+    }
+    return out;
+  }
+  const unsigned long vm = data->getVM();
+  out.reserve(vm);
+  for (unsigned long k = 0; k < vm; ++k) {
+    Float64 v = 0;
+    if (data->getFloat64(v, k).bad() || !std::isfinite(v))
+      throw InputError(fmt::format("{}: Contour Data value {} is not a number", where, k + 1));
+    out.push_back(v);
+  }
+  return out;
 }
 
 }  // namespace
@@ -128,7 +175,8 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
     DcmElement* data = nullptr;
     if (it->findAndGetElement(DCM_ContourData, data).bad() || !data)
       throw InputError(where + ": no Contour Data");
-    const unsigned long vm = data->getVM();
+    const std::vector<double> values = contourValues(data, where);
+    const size_t vm = values.size();
     if (vm % 3 != 0 || vm == 0)
       throw InputError(fmt::format("{}: expected Contour Data as x\\y\\z triples, found {} values", where, vm));
     std::string npts = str(it, DCM_NumberOfContourPoints);
@@ -137,11 +185,9 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
     Contour c;
     c.name = fmt::format("{} item {}", chosen->name, i + 1);
     double z0 = 0, zmin = INFINITY, zmax = -INFINITY;
-    for (unsigned long k = 0; k < vm / 3; ++k) {
-      Float64 v[3];
-      for (int a = 0; a < 3; ++a)
-        if (data->getFloat64(v[a], 3 * k + a).bad() || !std::isfinite(v[a]))
-          throw InputError(fmt::format("{}: Contour Data value {} is not a number", where, 3 * k + a + 1));
+    c.points.reserve(vm / 3);
+    for (size_t k = 0; k < vm / 3; ++k) {
+      const double* v = &values[3 * k];
       if (k == 0) z0 = v[2];
       zmin = std::min(zmin, v[2]);
       zmax = std::max(zmax, v[2]);

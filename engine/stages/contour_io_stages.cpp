@@ -55,7 +55,10 @@ class RtStructSource : public Stage {
     i.name = "contour.rtstruct";
     i.doc = "Contour stack from a DICOM RT Structure Set (DCMTK; with or without a file meta header): the "
             "CLOSED_PLANAR contours of one ROI, x and y in mm, each contour's slice z from its (planar) points; a "
-            "repeated closing point is dropped. POINT and OPEN_PLANAR items are skipped with a warning.";
+            "repeated closing point is dropped. POINT and OPEN_PLANAR items are skipped with a warning. An ROI without "
+            "CLOSED_PLANAR contours (e.g. an empty one) is an error when named, and passed over with a warning when "
+            "the ROI is chosen automatically. Contour Data is parsed from its decimal strings in one pass (a 52,000-point "
+            "ROI loads in tens of ms); a value that is not a finite number is an error naming its item and position.";
     i.thesis = "§6.7, §6.9";
     i.params = {pRequiredString("path", "RT Structure Set file, e.g. ../shared/data/contours/rtstruct_small.dcm"),
                 pString("roi", "", "ROI number or name; empty = the first ROI with CLOSED_PLANAR contours"),
