@@ -102,55 +102,6 @@ inline bool covers(const ScanTri& t, P2 p) {
   return true;
 }
 
-/// Fast winding sign: the voxel ranges of the row starting at `row0` (voxel 0) where the caps'
-/// winding number may reach 1/2. Elsewhere |w_C| < 1/2 is certified by the tree's bound over the
-/// ball around a run of voxels, so the state there is decided by the crossings alone (w = wind −
-/// w_C with wind an integer: |w| >= 1/2 ⇔ wind != 0). Runs are halved until they are certified
-/// or 4 voxels long.
-void rowRangesFast(const FastWinding& tree, const VoxeliseOptions& o, const Vec3& row0,
-                   std::vector<std::pair<int64_t, int64_t>>& ranges) {
-  if (tree.empty()) return;
-  const int64_t nx = o.dims[0];
-  const double hx = o.spacing.x;
-  std::pair<int64_t, int64_t> todo[64];
-  int top = 0;
-  todo[top++] = {0, nx - 1};
-  while (top > 0) {
-    const auto [lo, hi] = todo[--top];
-    const double h = 0.5 * double(hi - lo) * hx * (1 + 1e-12);
-    const Vec3 mid(row0.x + 0.5 * double(lo + hi) * hx, row0.y, row0.z);
-    if (tree.boundInBall(mid, h, o.winding_beta, 0.5 - 1e-9) < 0.5 - 1e-9) continue;
-    if (hi - lo < 4) {
-      ranges.push_back({lo, hi});
-      continue;
-    }
-    const int64_t m = lo + (hi - lo) / 2;
-    todo[top++] = {m + 1, hi};  // the lower half is taken first: ranges come out in order
-    todo[top++] = {lo, m};
-  }
-  size_t m = 0;
-  for (size_t q = 0; q < ranges.size(); ++q) {
-    if (m > 0 && ranges[q].first <= ranges[m - 1].second + 1)
-      ranges[m - 1].second = std::max(ranges[m - 1].second, ranges[q].second);
-    else
-      ranges[m++] = ranges[q];
-  }
-  ranges.resize(m);
-}
-
-/// Fast winding sign of one voxel off the surface: |wind − w_C(p)| >= 1/2 from the tree at beta,
-/// then at 4·beta, certified by the error bound; where neither certifies it the exact cap sum
-/// decides (`fallback` = 1).
-bool insideFast(const FastWinding& tree, double beta, const Vec3& p, int wind, uint64_t& fallback) {
-  for (const double b : {beta, 4 * beta}) {
-    double err = 0;
-    const double a = std::fabs(double(wind) - tree.evaluate(p, b, err));
-    if (std::fabs(a - 0.5) > err + 1e-9) return a >= 0.5;
-  }
-  fallback = 1;
-  return std::fabs(double(wind) - tree.exact(p)) >= 0.5;
-}
-
 }  // namespace
 
 void cubicGridForMesh(const Mesh& mesh, int64_t n, double padding, VoxeliseOptions& opt) {
@@ -188,23 +139,14 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
 
   // ---- 1. State field by scan conversion along x rows (eq. 5.2) ----
   Timer timer;
-  // Winding sign: the mesh's chain boundary closed by caps (cones for the exact evaluation,
-  // halving triangulations in a FastWinding tree for the fast one).
-  const bool fast_winding = o.sign == SignRule::Winding && o.winding == WindingMethod::Fast;
   BoundaryCaps caps;
-  FastWinding cap_tree;
-  if (fast_winding) {
-    size_t edges = 0;
-    cap_tree = FastWinding(halvingCapTriangles(mesh, &edges));
-    st.boundary_edges = edges;
-    st.cap_triangles = cap_tree.numTriangles();
-  } else if (o.sign == SignRule::Winding) {
+  if (o.sign == SignRule::Winding) {
     caps = makeBoundaryCaps(mesh);
     st.boundary_edges = caps.boundary_edges;
     st.cap_triangles = caps.cap_triangles;
   }
   std::vector<ScanTri> scan;
-  scan.reserve(mesh.numTriangles() + st.cap_triangles);
+  scan.reserve(mesh.numTriangles() + caps.cap_triangles);
   {
     ScanTri t;
     for (size_t f = 0; f < mesh.numTriangles(); ++f)
@@ -214,8 +156,6 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     for (const auto& c : caps.components)
       for (const auto& tri : c.triangles)
         if (makeScanTri(tri[0], tri[1], tri[2], true, o, t)) scan.push_back(t);
-    for (const auto& tri : cap_tree.triangles())
-      if (makeScanTri(tri[0], tri[1], tri[2], true, o, t)) scan.push_back(t);
   }
   // Triangles per z row (CSR), in triangle order: deterministic.
   std::vector<uint32_t> kstart(size_t(nz) + 1, 0);
@@ -274,7 +214,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   // pages are first touched by the threads that fill them).
   std::unique_ptr<int8_t[]> S_buf(new int8_t[nvox]);
   int8_t* const S = S_buf.get();
-  tbb::combinable<uint64_t> c_cross, c_exactw, c_fastw, c_fallback;
+  tbb::combinable<uint64_t> c_cross, c_exactw;
   tbb::enumerable_thread_specific<std::vector<std::vector<Crossing>>> rows_tls;
   tbb::enumerable_thread_specific<std::vector<double>> chunk_tls;
   tbb::enumerable_thread_specific<std::vector<std::pair<int64_t, int64_t>>> ranges_tls;
@@ -299,7 +239,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
           rows[size_t(j)].push_back({x, klist[q], t.step, t.cap});
         }
       }
-      uint64_t ncross = 0, nexact = 0, nfast = 0, nfallback = 0;
+      uint64_t ncross = 0, nexact = 0;
       for (int64_t j = 0; j < ny; ++j) {
         auto& cr = rows[size_t(j)];
         ncross += cr.size();
@@ -385,9 +325,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
         auto xAt = [&](int64_t i) { return x0 + double(i) * hx; };
         std::vector<std::pair<int64_t, int64_t>>& ranges = ranges_tls.local();
         ranges.clear();
-        if (fast_winding) {
-          rowRangesFast(cap_tree, o, Vec3(x0, yj, zk), ranges);
-        } else if (o.sign == SignRule::Winding && tail >= 0.25) {
+        if (o.sign == SignRule::Winding && tail >= 0.25) {
           ranges.push_back({0, nx - 1});
         } else if (o.sign == SignRule::Winding && !near.empty()) {
           const double share = (0.25 - tail) / double(near.size());
@@ -449,14 +387,6 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
             continue;
           }
           bool inside;
-          if (fast_winding) {
-            uint64_t fallback = 0;
-            inside = insideFast(cap_tree, o.winding_beta, pos(i, j, k), wind, fallback);
-            ++nfast;
-            nfallback += fallback;
-            srow[i++] = inside ? 1 : -1;
-            continue;
-          }
           double bnd = tail;
           for (const auto& nc : near) {
             const double dx = xi - nc.ax;
@@ -499,14 +429,10 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
       }
       c_cross.local() += ncross;
       c_exactw.local() += nexact;
-      c_fastw.local() += nfast;
-      c_fallback.local() += nfallback;
     }
   });
   st.crossings = c_cross.combine(std::plus<uint64_t>());
   st.exact_winding_voxels = c_exactw.combine(std::plus<uint64_t>());
-  st.fast_winding_voxels = c_fastw.combine(std::plus<uint64_t>());
-  st.winding_fallback_voxels = c_fallback.combine(std::plus<uint64_t>());
   st.state_ms = timer.ms();
 
   // ---- 2. The voxels that need a distance (eq. 5.4) ----

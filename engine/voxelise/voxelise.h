@@ -19,11 +19,6 @@ enum class SignRule {
   Winding,  ///< |generalised winding number| >= 1/2 (robust to holes, non-manifold edges; either global orientation)
 };
 
-enum class WindingMethod {
-  Exact,  ///< cap solid angles summed exactly wherever a cap may matter (Biot–Savart row walk between evaluations)
-  Fast,   ///< hierarchical fast winding number of the caps (Barill et al. 2018) with a rigorous error bound; exact where the bound cannot decide
-};
-
 enum class BandMode {
   Narrow,  ///< eq. 5.4: distances only where the renderer needs them, the sign elsewhere
   All,     ///< every voxel (the naive baseline of Table 5.2 when combined with triangles = all)
@@ -51,9 +46,6 @@ struct VoxeliseOptions {
   /// fast the winding number can change along the row (same signs, far fewer evaluations);
   /// false evaluates every voxel near a cap exactly (the reference the walk is tested against).
   bool winding_walk = true;
-  /// Winding sign: how the caps' winding number is evaluated (both give the exact sum's signs).
-  WindingMethod winding = WindingMethod::Exact;
-  double winding_beta = 2;           ///< fast winding: a tree node is far (dipole) beyond beta × its radius
 };
 
 struct VoxeliseStats {
@@ -74,8 +66,6 @@ struct VoxeliseStats {
   uint64_t boundary_edges = 0;            ///< chain boundary of the mesh (holes), winding sign only
   uint64_t cap_triangles = 0;
   uint64_t exact_winding_voxels = 0;      ///< voxels near a cap whose winding number was evaluated exactly
-  uint64_t fast_winding_voxels = 0;       ///< fast winding: voxels whose cap winding number was evaluated by the tree
-  uint64_t winding_fallback_voxels = 0;   ///< fast winding: of those, voxels the error bound could not decide (evaluated exactly)
   double state_ms = 0, band_ms = 0, distance_ms = 0, far_ms = 0;
 };
 

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <limits>
 #include <map>
 #include <numeric>
 #include <unordered_map>
@@ -69,10 +68,13 @@ struct UnionFind {
   }
 };
 
-/// The chain boundary: each undirected edge (lo, hi) of canonical vertices with its net use n != 0
-/// (+1 per use lo -> hi, −1 per use hi -> lo), by a sort of the edge uses on their key (ascending
-/// keys: a deterministic order).
-std::vector<std::pair<uint64_t, int>> chainBoundary(const Mesh& m, const std::vector<uint32_t>& canon) {
+}  // namespace
+
+BoundaryCaps makeBoundaryCaps(const Mesh& m) {
+  BoundaryCaps caps;
+  const std::vector<uint32_t> canon = weld(m);
+  // Net use of each undirected edge (lo, hi): +1 per use lo -> hi, -1 per use hi -> lo; by a
+  // sort of the edge uses on their key (ascending keys: a deterministic order).
   std::vector<std::pair<uint64_t, int>> uses;
   uses.reserve(m.numTriangles() * 3);
   for (size_t t = 0; t < m.numTriangles(); ++t)
@@ -91,15 +93,6 @@ std::vector<std::pair<uint64_t, int>> chainBoundary(const Mesh& m, const std::ve
     if (n != 0) edges.push_back({uses[q].first, n});
     q = r;
   }
-  return edges;
-}
-
-}  // namespace
-
-BoundaryCaps makeBoundaryCaps(const Mesh& m) {
-  BoundaryCaps caps;
-  const std::vector<uint32_t> canon = weld(m);
-  const std::vector<std::pair<uint64_t, int>> edges = chainBoundary(m, canon);
   if (edges.empty()) return caps;
   UnionFind uf(m.numVertices());
   for (const auto& [k, n] : edges) uf.unite(uint32_t(k >> 32), uint32_t(k & 0xffffffffu));
@@ -267,198 +260,6 @@ Mesh closeWithCaps(const Mesh& mesh, const BoundaryCaps& caps) {
   out.positions.insert(out.positions.end(), cm.positions.begin(), cm.positions.end());
   for (uint32_t i : cm.triangles) out.triangles.push_back(base + i);
   return out;
-}
-
-std::vector<std::array<Vec3, 3>> halvingCapTriangles(const Mesh& m, size_t* boundary_edges) {
-  const std::vector<uint32_t> canon = weld(m);
-  const std::vector<std::pair<uint64_t, int>> edges = chainBoundary(m, canon);
-  // Directed edges with multiplicity, sorted by tail: out-edges of each vertex are a run.
-  std::vector<std::pair<uint32_t, uint32_t>> dir;
-  for (const auto& [k, n] : edges) {
-    const uint32_t lo = uint32_t(k >> 32), hi = uint32_t(k & 0xffffffffu);
-    for (int q = 0; q < std::abs(n); ++q) dir.push_back(n > 0 ? std::make_pair(lo, hi) : std::make_pair(hi, lo));
-  }
-  if (boundary_edges) *boundary_edges = dir.size();
-  std::sort(dir.begin(), dir.end());
-  std::vector<bool> used(dir.size(), false);
-  std::unordered_map<uint32_t, size_t> next_out;  // first possibly unused out-edge of a vertex
-  auto firstOut = [&](uint32_t v) {
-    auto it = next_out.find(v);
-    size_t q = it != next_out.end() ? it->second
-                                    : size_t(std::lower_bound(dir.begin(), dir.end(), std::make_pair(v, 0u)) - dir.begin());
-    while (q < dir.size() && dir[q].first == v && used[q]) ++q;
-    next_out[v] = q;
-    return q < dir.size() && dir[q].first == v ? q : dir.size();
-  };
-  std::vector<std::array<Vec3, 3>> tris;
-  std::vector<uint32_t> loop;
-  for (size_t e0 = 0; e0 < dir.size(); ++e0) {
-    if (used[e0]) continue;
-    // A closed walk: every vertex of a chain boundary has as many in- as out-edges, so leaving
-    // each vertex by an unused out-edge returns to the start.
-    loop.clear();
-    size_t e = e0;
-    while (e < dir.size()) {
-      used[e] = true;
-      loop.push_back(dir[e].first);
-      if (dir[e].second == dir[e0].first) break;
-      e = firstOut(dir[e].second);
-    }
-    // Halving: the run v_a .. v_b closed by the chord v_b -> v_a is the triangle (v_a, v_b, v_m)
-    // plus the runs a..m and m..b; the whole loop is the runs 0..n/2 and n/2..n (v_n = v_0).
-    const size_t n = loop.size();
-    std::vector<std::pair<size_t, size_t>> todo{{0, n / 2}, {n / 2, n}};
-    while (!todo.empty()) {
-      const auto [a, b] = todo.back();
-      todo.pop_back();
-      if (b - a < 2) continue;
-      const size_t mid = (a + b) / 2;
-      tris.push_back({m.vertex(loop[a % n]), m.vertex(loop[b % n]), m.vertex(loop[mid])});
-      todo.push_back({mid, b});
-      todo.push_back({a, mid});
-    }
-  }
-  return tris;
-}
-
-// ---- Hierarchical fast winding number ----
-
-namespace {
-
-constexpr uint32_t kLeafSize = 8;
-constexpr double kInv4Pi = 1.0 / (4.0 * M_PI);
-
-Vec3 areaVector(const std::array<Vec3, 3>& t) { return cross(t[1] - t[0], t[2] - t[0]) * 0.5; }
-Vec3 centroid(const std::array<Vec3, 3>& t) { return (t[0] + t[1] + t[2]) / 3.0; }
-
-}  // namespace
-
-FastWinding::FastWinding(std::vector<std::array<Vec3, 3>> triangles) : tris_(std::move(triangles)) {
-  if (tris_.empty()) return;
-  nodes_.reserve(2 * (tris_.size() / kLeafSize + 1));
-  build(0, uint32_t(tris_.size()));
-}
-
-uint32_t FastWinding::build(uint32_t first, uint32_t count) {
-  const uint32_t id = uint32_t(nodes_.size());
-  nodes_.emplace_back();
-  // Moments: area-weighted centroid, Σ area vectors, then the ball and the first-order moment.
-  Node nd;
-  Vec3 wsum, lo = centroid(tris_[first]), hi = lo;
-  double area = 0;
-  for (uint32_t t = first; t < first + count; ++t) {
-    const Vec3 av = areaVector(tris_[t]);
-    const double a = length(av);
-    const Vec3 ct = centroid(tris_[t]);
-    nd.n += av;
-    wsum += ct * a;
-    area += a;
-    lo = vmin(lo, ct);
-    hi = vmax(hi, ct);
-  }
-  nd.area = area;
-  nd.c = area > 0 ? wsum / area : (lo + hi) * 0.5;
-  for (uint32_t t = first; t < first + count; ++t) {
-    double far = 0;
-    for (const Vec3& v : tris_[t]) far = std::max(far, length(v - nd.c));
-    nd.r = std::max(nd.r, far);
-    nd.m += length(areaVector(tris_[t])) * far;
-  }
-  nd.r *= 1 + 1e-12;  // the ball holds every vertex despite rounding
-  nd.m *= 1 + 1e-12;
-  if (count <= kLeafSize) {
-    nd.first = first;
-    nd.count = count;
-  } else {
-    // Median split along the longest axis of the centroids' box (ties by position in the list:
-    // deterministic).
-    const Vec3 ext = hi - lo;
-    const int axis = ext.x >= ext.y && ext.x >= ext.z ? 0 : ext.y >= ext.z ? 1 : 2;
-    auto key = [axis](const std::array<Vec3, 3>& t) {
-      const Vec3 c = centroid(t);
-      return axis == 0 ? c.x : axis == 1 ? c.y : c.z;
-    };
-    const uint32_t half = count / 2;
-    std::stable_sort(tris_.begin() + first, tris_.begin() + first + count,
-                     [&](const auto& a, const auto& b) { return key(a) < key(b); });
-    nd.left = build(first, half);
-    nd.right = build(first + half, count - half);
-  }
-  nodes_[id] = nd;
-  return id;
-}
-
-double FastWinding::evaluate(const Vec3& p, double beta, double& err) const {
-  err = 0;
-  if (nodes_.empty()) return 0;
-  double w = 0, omega = 0;
-  uint32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& nd = nodes_[stack[--top]];
-    const Vec3 d = nd.c - p;
-    const double dist = length(d);
-    if (dist > beta * nd.r && dist > nd.r) {
-      w += dot(nd.n, d) / (dist * dist * dist);
-      const double g = dist - nd.r;
-      err += 2 * nd.m / (g * g * g);
-    } else if (nd.count > 0) {
-      for (uint32_t t = nd.first; t < nd.first + nd.count; ++t)
-        omega += triangleSolidAngle(p, tris_[t][0], tris_[t][1], tris_[t][2]);
-    } else {
-      stack[top++] = nd.left;
-      stack[top++] = nd.right;
-    }
-  }
-  err *= kInv4Pi;
-  return w * kInv4Pi + omega * kInv4Pi;
-}
-
-double FastWinding::boundInBall(const Vec3& c, double h, double beta, double limit) const {
-  constexpr double inf = std::numeric_limits<double>::infinity();
-  if (nodes_.empty()) return 0;
-  double b = 0;
-  uint32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& nd = nodes_[stack[--top]];
-    const double dist = length(nd.c - c) - h;  // from the nearest point of the ball
-    if (dist > beta * nd.r && dist > nd.r) {
-      const double g = dist - nd.r;
-      b += (length(nd.n) / (dist * dist) + 2 * nd.m / (g * g * g)) * kInv4Pi;
-    } else if (nd.count > 0) {
-      // A flat triangle subtends at most area / (nearest distance)², and never more than 2π.
-      for (uint32_t t = nd.first; t < nd.first + nd.count; ++t) {
-        const auto& tr = tris_[t];
-        const Vec3 ct = centroid(tr);
-        double rt = 0;
-        for (const Vec3& v : tr) rt = std::max(rt, length(v - ct));
-        const double g = length(ct - c) - h - rt * (1 + 1e-12);
-        if (!(g > 0)) return inf;
-        b += std::min(length(areaVector(tr)) / (g * g), 2 * M_PI) * kInv4Pi;
-      }
-    } else {
-      stack[top++] = nd.left;
-      stack[top++] = nd.right;
-    }
-    if (b >= limit) return inf;
-  }
-  return b;
-}
-
-double FastWinding::exact(const Vec3& p) const {
-  double s = 0;
-  for (const auto& t : tris_) s += triangleSolidAngle(p, t[0], t[1], t[2]);
-  return s * kInv4Pi;
-}
-
-FastWinding capWindingTree(const BoundaryCaps& caps) {
-  std::vector<std::array<Vec3, 3>> tris;
-  tris.reserve(caps.cap_triangles);
-  for (const auto& c : caps.components) tris.insert(tris.end(), c.triangles.begin(), c.triangles.end());
-  return FastWinding(std::move(tris));
 }
 
 }  // namespace voxlab::voxelise
