@@ -1,12 +1,12 @@
 // The scan-like open test mesh (experiments/bench/holed_sphere.h) and the winding-number signs of
 // the voxeliser on it: without holes the sphere is closed (shared edges welded), with its many
-// holes every voxel's state equals the exact sum of solid angles, with and without the row walk.
+// holes every voxel's state equals the exact sum of solid angles (the row walk changes no byte).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 
 #include "bench/holed_sphere.h"
+#include "voxelise/vox_test_util.h"
 #include "voxelise/voxelise.h"
 #include "voxelise/winding.h"
 
@@ -41,13 +41,9 @@ TEST(HoledSphere, WindingSignsEqualTheExactSumOnAGrid) {
   const Mesh m = bench::holedSphere(ho);
   VoxeliseOptions o;
   cubicGridForMesh(m, 22, 2, o);
-  o.method = DistanceMethod::Exact;
-  o.candidates = Candidates::Binned;
-  const VoxeliseResult walk = voxeliseMesh(m, o);
-  o.winding_walk = false;
-  const VoxeliseResult every = voxeliseMesh(m, o);
-  ASSERT_GT(walk.stats.exact_winding_voxels, 0u);
-  EXPECT_EQ(std::memcmp(walk.state.data(), every.state.data(), walk.state.size()), 0);
+  VoxeliseResult walk;
+  testutil::expectWalkChangesNothing(m, o, &walk);
+  ASSERT_EQ(walk.state.size(), size_t(22 * 22 * 22));
   size_t checked = 0, errors = 0, inside = 0;
   for (int64_t k = 0; k < 22; ++k)
     for (int64_t j = 0; j < 22; ++j)

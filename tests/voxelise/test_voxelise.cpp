@@ -340,34 +340,17 @@ TEST(VoxVoxelise, DenseModeIsExactEverywhere) {
                     1e-5 * o.spacing.x);
 }
 
-namespace {
-/// The state field with and without the Biot–Savart walk: identical bytes, fewer evaluations.
-void expectWalkChangesNothing(const Mesh& m, int64_t n) {
-  VoxeliseOptions o = gridFor(m, n);
-  o.method = DistanceMethod::Exact;
-  o.candidates = Candidates::Binned;
-  const VoxeliseResult walk = voxeliseMesh(m, o);
-  o.winding_walk = false;
-  const VoxeliseResult every = voxeliseMesh(m, o);
-  ASSERT_GT(every.stats.exact_winding_voxels, 0u);
-  EXPECT_LT(walk.stats.exact_winding_voxels, every.stats.exact_winding_voxels);
-  ASSERT_EQ(walk.state.size(), every.state.size());
-  EXPECT_EQ(std::memcmp(walk.state.data(), every.state.data(), walk.state.size()), 0);
-  EXPECT_EQ(std::memcmp(walk.sdf.data(), every.sdf.data(), walk.sdf.size() * sizeof(float)), 0);
-  std::cout << "[ walk     ] exact winding evaluations " << walk.stats.exact_winding_voxels << " of "
-            << every.stats.exact_winding_voxels << "\n";
-}
-}  // namespace
 
 TEST(VoxWinding, RowWalkGivesTheSameSignsWithFewerEvaluations) {
   // A sphere-like mesh with a large hole and a small one.
   Mesh m = polyhedron("truncated_icosahedron", 1.0, {0.011, -0.007, 0.019});
   m.triangles.erase(m.triangles.begin() + 3 * 50, m.triangles.begin() + 3 * 58);
   m.triangles.erase(m.triangles.begin() + 3 * 10, m.triangles.begin() + 3 * 11);
-  expectWalkChangesNothing(m, 48);
+  testutil::expectWalkChangesNothing(m, gridFor(m, 48));
   const std::string bunny = std::string(VOXLAB_SHARED_DATA) + "/meshes/bunny.ply";
   if (!std::filesystem::is_regular_file(bunny)) GTEST_SKIP() << "bunny.ply not found: " << bunny;
-  expectWalkChangesNothing(readMesh(bunny), std::getenv("WALKN") ? std::atoi(std::getenv("WALKN")) : 96);
+  const Mesh b = readMesh(bunny);
+  testutil::expectWalkChangesNothing(b, gridFor(b, std::getenv("WALKN") ? std::atoi(std::getenv("WALKN")) : 96));
 }
 
 TEST(VoxVoxelise, BandIsExactlyEquation54IncludingGridBorders) {
