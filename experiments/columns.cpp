@@ -14,13 +14,36 @@ std::vector<std::string> axisColumns(const Config& c) {
 }
 
 namespace {
-void addStep(std::vector<std::string>& out, const std::string& label, const StageInfo& info) {
+bool outputsSparse(const StageInfo& info) {
+  for (const auto& o : info.outputs)
+    if (o.kind == DataKind::Volume && o.storage != Storage::dense) return true;
+  return false;
+}
+
+/// A config with a sparse producer may hand a sparse volume to any dense-only volume input; the
+/// driver's conversion is then reported in the consumer's densify columns (on every such step,
+/// so the columns do not depend on which dataset a point uses).
+bool mayDensify(const Config& c, const StageInfo& info) {
+  bool any = false;
+  for (const auto& d : c.datasets) any |= d.step.info && outputsSparse(*d.step.info);
+  for (const auto& s : c.steps) any |= s.info && outputsSparse(*s.info);
+  if (!any) return false;
+  for (const auto& in : info.inputs)
+    if (in.kind == DataKind::Volume && in.storage == Storage::dense) return true;
+  return false;
+}
+
+void addStep(std::vector<std::string>& out, const std::string& label, const StageInfo& info, bool densify) {
   auto add = [&](const std::string& n) {
     std::string col = label + "." + n;
     if (std::find(out.begin(), out.end(), col) == out.end()) out.push_back(col);
   };
   add("time_ms");
   if (info.builds) add("build_ms");
+  if (densify) {
+    add("densify_ms");
+    add("densify_bytes");
+  }
   for (const auto& t : info.timings) add(t.name);
   for (const auto& t : info.counters) add(t.name);
   for (const auto& t : info.metrics) add(t.name);
@@ -32,9 +55,9 @@ std::vector<std::string> runColumns(const Config& c) {
   for (const auto& a : axisColumns(c)) out.push_back(a);
   // All datasets share the "source." columns: one row has one dataset.
   for (const auto& d : c.datasets)
-    if (d.step.info) addStep(out, "source", *d.step.info);
+    if (d.step.info) addStep(out, "source", *d.step.info, mayDensify(c, *d.step.info));
   for (const auto& s : c.steps)
-    if (s.info) addStep(out, s.label, *s.info);
+    if (s.info) addStep(out, s.label, *s.info, mayDensify(c, *s.info));
   out.push_back("total_ms");
   for (const auto& p : runProvenanceColumns()) out.push_back(p);
   return out;
@@ -131,6 +154,8 @@ std::string columnLabel(const Config& c, const std::string& col) {
   std::string text;
   if (name == "time_ms") text = dot == std::string::npos ? "total time" : "stage time";
   else if (name == "build_ms") text = "build time";
+  else if (name == "densify_ms") text = "densify time";
+  else if (name == "densify_bytes") text = "densified volume";
   else if (const ColumnSpec* s = columnSpec(c, run)) text = s->doc;
   if (text.empty()) text = name;
   // The first clause: docs go on with parentheses, semicolons and explanations.

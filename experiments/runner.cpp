@@ -75,8 +75,10 @@ using namespace run_internal;
 
 /// A point's volume output, in the run folder (never at a path a stage parameter names, which
 /// every point of a sweep would overwrite).
-void writeVolumeFile(const AnyVolume& v, const std::string& base, const std::string& format) {
+void writeVolumeFile(const Item& item, const std::string& base, const std::string& format) {
   fs::create_directories(fs::path(base).parent_path());
+  if (item.sparse && format == "vdb") return io::writeSparseVdb(*item.sparse, base + ".vdb", "volume");
+  const AnyVolume v = item.volume ? *item.volume : densify(*item.sparse);
   if (format == "nrrd") return io::writeNrrd(v, base + ".nrrd", true);
   const auto* f = std::get_if<Volume<float>>(&v);
   io::writeVdb(f ? *f : toFloat(v), base + ".vdb", "volume");
@@ -147,11 +149,15 @@ class PointRunner {
                         std::vector<std::pair<std::string, Item>>& inputs, const std::string& key) {
     const std::string& name = d.name;
     StageContext ctx(*d.step.info, params);
-    for (auto& [port, item] : inputs) ctx.setInput(port, item);
+    RunState::Loaded loaded;
+    for (auto& [port, item] : inputs) {
+      if (const PortSpec* spec = d.step.info->input(port); spec && spec->kind == DataKind::Volume)
+        storeAs(*spec, item, "source", loaded.columns);
+      ctx.setInput(port, item);
+    }
     Timer t;
     st_.stage("dataset:" + name, d.step.stage).run(ctx);
     double ms = t.ms();
-    RunState::Loaded loaded;
     for (const auto& spec : d.step.info->outputs) {  // the first volume, mesh or contours output
       auto o = ctx.outputs().find(spec.name);
       if (o == ctx.outputs().end()) continue;
@@ -161,7 +167,7 @@ class PointRunner {
         break;
       }
     }
-    if (!loaded.item.volume && !loaded.item.mesh && !loaded.item.contours)
+    if (!loaded.item.volume && !loaded.item.sparse && !loaded.item.mesh && !loaded.item.contours)
       throw InputError("dataset '" + name + "' produced no volume, mesh or contours");
     loaded.item.id = hex(fnv1a(key));
     loaded.columns["source.time_ms"] = fmtMs(ms);
@@ -214,6 +220,30 @@ class PointRunner {
     return {};
   }
 
+  /// Gives a volume input the storage its port reads: a sparse item for a dense-only port is
+  /// densified once per item (the cost on every row that uses it); a dense item for a sparse-only
+  /// port is refused (no stage needs one yet, and a dense volume has no background to choose).
+  void storeAs(const PortSpec& port, Item& item, const std::string& label, Row& row) {
+    if (port.storage == Storage::either) return;
+    if (port.storage == Storage::sparse) {
+      if (!item.sparse) throw InputError("input '" + port.name + "' reads a sparse volume; it was given a dense one");
+      return;
+    }
+    if (item.volume || !item.sparse) return;
+    auto it = st_.densified.find(item.id);
+    if (it == st_.densified.end()) {
+      if (st_.densified.size() >= 2) st_.densified.clear();
+      RunState::Densified d;
+      d.volume = std::make_shared<const AnyVolume>(densify(*item.sparse, &d.stats));
+      it = st_.densified.emplace(item.id, std::move(d)).first;
+    }
+    item.volume = it->second.volume;
+    const double ms = row.count(label + ".densify_ms") ? std::stod(row[label + ".densify_ms"]) : 0;
+    const double bytes = row.count(label + ".densify_bytes") ? std::stod(row[label + ".densify_bytes"]) : 0;
+    row[label + ".densify_ms"] = fmtMs(ms + it->second.stats.ms);
+    row[label + ".densify_bytes"] = fmtNumber(bytes + double(it->second.stats.bytes));
+  }
+
   void runStep(const StepConfig& s, Row& row, std::vector<std::string>& warnings) {
     Params params = paramsAt(s, p_);
     StageContext ctx(*s.info, params);
@@ -223,6 +253,7 @@ class PointRunner {
       Item item = resolve(s, port, params, warnings, found);
       if (!found) continue;
       if (port.kind == DataKind::Field && !item.field) continue;
+      if (port.kind == DataKind::Volume) storeAs(port, item, s.label, row);
       inputKey += port.name + "<" + item.id + ";";
       ctx.setInput(port.name, std::move(item));
     }
@@ -268,7 +299,8 @@ class PointRunner {
       std::string base = p_.id() + "_" + p_.dataset + "_" + s.label + (ctx.outputs().size() > 1 ? "_" + port : "");
       if (item.image && st_.cfg.write_images) item.image->write(out_dir_ + "/images/" + base + ".png");
       if (item.mesh && st_.cfg.write_meshes) writeMesh(*item.mesh, out_dir_ + "/meshes/" + base + ".ply");
-      if (item.volume && st_.cfg.write_volumes != "none") writeVolumeFile(*item.volume, out_dir_ + "/volumes/" + base, st_.cfg.write_volumes);
+      if ((item.volume || item.sparse) && st_.cfg.write_volumes != "none")
+        writeVolumeFile(item, out_dir_ + "/volumes/" + base, st_.cfg.write_volumes);
     }
   }
 

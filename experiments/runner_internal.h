@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config.h"
+#include "core/sparse_volume.h"
 #include "journal.h"
 #include "run_folder.h"
 #include "runner.h"
@@ -40,6 +41,14 @@ struct RunState {
     std::vector<std::string> warnings;  // repeated on every row that uses the build
   };
   std::map<std::string, std::map<std::string, Built>> builds;  // label -> key -> built
+  /// Dense copies of sparse items for dense-only inputs, by item id, with what the conversion
+  /// cost (reported on every row that uses it, whichever point made it: the rows do not depend on
+  /// which process ran which point first). Bounded: a sweep's points share few sparse items.
+  struct Densified {
+    std::shared_ptr<const AnyVolume> volume;
+    ConversionStats stats;
+  };
+  std::map<std::string, Densified> densified;
   size_t builds_done = 0;  ///< stage builds this process ran (cache misses)
 
   explicit RunState(const Config& c) : cfg(c) {}

@@ -1,5 +1,7 @@
 #include "core/stage.h"
 
+#include "core/sparse_volume.h"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -17,6 +19,15 @@ const char* dataKindName(DataKind k) {
     case DataKind::Mesh: return "mesh";
     case DataKind::Image: return "image";
     case DataKind::Contours: return "contours";
+  }
+  return "?";
+}
+
+const char* storageName(Storage s) {
+  switch (s) {
+    case Storage::dense: return "dense";
+    case Storage::sparse: return "sparse";
+    case Storage::either: return "dense or sparse";
   }
   return "?";
 }
@@ -55,6 +66,12 @@ const AnyVolume& StageContext::volume(const std::string& port) const {
   if (!it.volume) throw InputError("stage '" + info_.name + "': input '" + port + "' holds no volume");
   return *it.volume;
 }
+const SparseVolume& StageContext::sparse(const std::string& port) const {
+  const Item& it = input(port);
+  if (!it.sparse) throw InputError("stage '" + info_.name + "': input '" + port + "' holds no sparse volume");
+  return *it.sparse;
+}
+bool StageContext::isSparse(const std::string& port) const { return hasInput(port) && input(port).sparse != nullptr; }
 const Mesh& StageContext::mesh(const std::string& port) const {
   const Item& it = input(port);
   if (!it.mesh) throw InputError("stage '" + info_.name + "': input '" + port + "' holds no mesh");
@@ -84,6 +101,12 @@ void StageContext::outputVolume(const std::string& port, AnyVolume v, FieldPtr f
   it.kind = DataKind::Volume;
   it.volume = std::make_shared<const AnyVolume>(std::move(v));
   it.field = std::move(field);
+  output(port, std::move(it));
+}
+void StageContext::outputSparse(const std::string& port, SparseVolume v) {
+  Item it;
+  it.kind = DataKind::Volume;
+  it.sparse = std::make_shared<const SparseVolume>(std::move(v));
   output(port, std::move(it));
 }
 void StageContext::outputMesh(const std::string& port, Mesh m, std::map<std::string, double> attrs) {

@@ -18,6 +18,7 @@ namespace voxlab {
 
 class Mesh;
 class Image;
+class SparseVolume;
 struct ContourStack;
 
 enum class DataKind { Volume, Field, Mesh, Image, Contours };
@@ -29,6 +30,7 @@ struct Item {
   DataKind kind = DataKind::Volume;
   std::string id;
   std::shared_ptr<const AnyVolume> volume;
+  std::shared_ptr<const SparseVolume> sparse;  ///< a Volume item stored sparse (then `volume` is null)
   FieldPtr field;
   std::shared_ptr<const Mesh> mesh;
   std::shared_ptr<const Image> image;
@@ -36,6 +38,13 @@ struct Item {
   /// Scalars describing the item, e.g. a mesh's "threshold" (the iso-value it was cut at).
   std::map<std::string, double> attrs;
 };
+
+/// How a volume port stores its data. An input declares what the stage reads: a dense-only
+/// input gets a sparse item densified by the driver (and the conversion's time and bytes in the
+/// step's `densify_ms` / `densify_bytes` columns); a sparse-only input gets a dense item
+/// sparsified. An output declares what the stage produces.
+enum class Storage { dense, sparse, either };
+const char* storageName(Storage s);
 
 /// An input or output port. An input the config does not name binds the latest item of its
 /// kind when the port is required or documents that default (`binds_latest`); any other
@@ -52,12 +61,19 @@ struct PortSpec {
   bool binds_latest = false;   ///< optional input whose documented default is the latest item of its kind
   std::string required_when;   ///< "param=value": the optional input is required when this mode is chosen
                                ///< (and must then be named unless binds_latest)
+  Storage storage = Storage::dense;  ///< volume ports: dense, sparse or either (see Storage)
 
   /// Whether the input must be connected for a step with these parameters.
   bool requiredBy(const Params& p) const;
   /// Whether the input, when the config does not name it, binds the latest item of its kind.
   bool bindsUnnamed() const { return !optional || binds_latest; }
 };
+
+/// A volume port with the given storage, e.g. stored(Storage::either, {"volume", DataKind::Volume}).
+inline PortSpec stored(Storage s, PortSpec p) {
+  p.storage = s;
+  return p;
+}
 
 /// A result column a stage reports: "<label>.<name>" in the CSVs.
 struct ColumnSpec {
@@ -99,6 +115,9 @@ class StageContext {
   bool hasInput(const std::string& port) const { return inputs_.count(port) > 0; }
   const Item& input(const std::string& port) const;
   const AnyVolume& volume(const std::string& port = "volume") const;
+  /// The sparse volume of an input that holds one (Storage::sparse or either ports).
+  const SparseVolume& sparse(const std::string& port = "volume") const;
+  bool isSparse(const std::string& port = "volume") const;
   const Mesh& mesh(const std::string& port = "mesh") const;
   const Image& image(const std::string& port = "image") const;
   const ContourStack& contours(const std::string& port = "contours") const;
@@ -108,6 +127,7 @@ class StageContext {
   void setInput(const std::string& port, Item item) { inputs_[port] = std::move(item); }
   void output(const std::string& port, Item item);
   void outputVolume(const std::string& port, AnyVolume v, FieldPtr field = nullptr);
+  void outputSparse(const std::string& port, SparseVolume v);
   void outputMesh(const std::string& port, Mesh m, std::map<std::string, double> attrs = {});
   void outputImage(const std::string& port, Image img);
   void outputContours(const std::string& port, ContourStack c, std::map<std::string, double> attrs = {});

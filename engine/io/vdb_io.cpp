@@ -16,12 +16,17 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/sparse_volume_vdb.h"
 
 namespace voxlab::io {
 
 void initVdb() {
   static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
+  std::call_once(once, [] {
+    openvdb::initialize();
+    // uint8 sparse volumes (SparseVolume) are a tree type OpenVDB does not register itself.
+    if (!UInt8Grid::isRegistered()) UInt8Grid::registerGrid();
+  });
 }
 
 openvdb::math::Transform::Ptr volumeTransform(const Vec3& s, const Vec3& o) {
@@ -138,11 +143,11 @@ void checkGridExtents(const std::string& path) {
 
 /// Opens a .vdb file, turning OpenVDB exceptions (and the allocations a corrupt file asks
 /// for) into InputError with a bounded message.
-void openFile(openvdb::io::File& file, const std::string& path) {
+void openFile(openvdb::io::File& file, const std::string& path, bool delayed_load = true) {
   requireFile(path);
   try {
     checkGridExtents(path);
-    file.open();
+    file.open(delayed_load);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
@@ -215,10 +220,13 @@ int64_t writeVdb(const Volume<float>& vol, const std::string& path, const std::s
   return active;
 }
 
-Volume<float> readVdb(const std::string& path, const std::string& grid_name) {
+namespace {
+openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const std::string& grid_name) {
   initVdb();
   openvdb::io::File file(path);
-  openFile(file, path);
+  // Leaf buffers loaded now (not mapped for later): the grid's memory is what it holds, and a
+  // file changed or truncated after the read cannot fail a later stage.
+  openFile(file, path, false);
   const auto infos = gridInfos(file, path);
 
   std::string name = grid_name;
@@ -253,6 +261,30 @@ Volume<float> readVdb(const std::string& path, const std::string& grid_name) {
   if (grid->activeVoxelCount() == 0) throw InputError(path + ": grid '" + name + "' has no active voxels");
   if (!grid->transform().isLinear())
     throw InputError(path + ": grid '" + name + "' has a non-linear (frustum) transform, expected a linear one");
+  return grid;
+}
+}  // namespace
+
+SparseVolume readSparseVdb(const std::string& path, const std::string& grid_name) {
+  auto grid = readFloatGrid(path, grid_name);
+  try {
+    return wrapGrid(openvdb::FloatGrid::ConstPtr(grid));
+  } catch (const InputError& e) {
+    throw InputError(path + ": " + e.what());
+  }
+}
+
+void writeSparseVdb(const SparseVolume& v, const std::string& path, const std::string& grid_name) {
+  initVdb();
+  // A shallow copy (the tree is shared) whose metadata can carry the file's grid name.
+  openvdb::GridBase::Ptr copy = std::visit(
+      [](const auto& g) { return openvdb::ConstPtrCast<openvdb::GridBase>(g->copyGrid()); }, v.impl().grid);
+  copy->setName(grid_name);
+  writeVdbGrids({copy}, path);
+}
+
+Volume<float> readVdb(const std::string& path, const std::string& grid_name) {
+  const auto grid = readFloatGrid(path, grid_name);
 
   const openvdb::CoordBBox bbox = grid->evalActiveVoxelBoundingBox();
   const openvdb::Coord dim = bbox.dim();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/sparse_volume.h"
 #include "core/volume.h"
 
 namespace voxlab::io {
@@ -37,6 +38,13 @@ int64_t writeVdb(const Volume<float>& vol, const std::string& path, const std::s
 /// @throws InputError for a missing or unreadable file, no FloatGrid, a named grid that is absent
 ///         (the message lists the grids present) or not float, an empty grid
 Volume<float> readVdb(const std::string& path, const std::string& grid_name = "");
+
+/// @brief Reads a FloatGrid as it is stored: sparse, no dense copy (source.vdb).
+/// @throws InputError as readVdb()
+SparseVolume readSparseVdb(const std::string& path, const std::string& grid_name = "");
+
+/// @brief Writes a sparse volume's grid, as it is, to a .vdb file under @p grid_name.
+void writeSparseVdb(const SparseVolume& v, const std::string& path, const std::string& grid_name);
 
 /// @brief One grid of a .vdb file, as listed by listVdbGrids().
 struct VdbGridInfo {

@@ -19,8 +19,8 @@ namespace voxlab {
 namespace {
 
 const std::vector<ColumnSpec> kSourceCounters = {
-    {"voxels", "number of voxels"},
-    {"volume_bytes", "bytes of the dense volume in memory"},
+    {"voxels", "number of voxels (of a sparse volume: its active voxels)"},
+    {"volume_bytes", "bytes of the volume in memory (of a sparse volume: its tree)"},
 };
 const std::vector<ColumnSpec> kSourceMetrics = {
     {"value_min", "smallest voxel value"},
@@ -152,13 +152,24 @@ VOXLAB_REGISTER_STAGE(NiftiSource);
 class VdbSource : public Stage {
  public:
   static StageInfo info() {
-    return sourceInfo("source.vdb",
-                      "OpenVDB FloatGrid read into a dense float volume over its active-voxel bounding box (spacing "
-                      "from the voxel size, origin at the box minimum).",
-                      "", {pRequiredString("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")});
+    StageInfo i = sourceInfo(
+        "source.vdb",
+        "OpenVDB FloatGrid read as it is stored: a sparse volume (the tree, its transform and background; no "
+        "dense copy). Stages that read dense volumes get the active-voxel bounding box densified by the driver "
+        "(reported in their densify_ms / densify_bytes columns). voxels and volume_bytes count the active voxels "
+        "and the tree's memory.",
+        "", {pRequiredString("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")});
+    i.outputs = {stored(Storage::sparse, {"volume", DataKind::Volume, false, "the grid, sparse"})};
+    return i;
   }
   void run(StageContext& ctx) override {
-    report(ctx, AnyVolume(io::readVdb(ctx.params().getString("path"), ctx.params().getString("grid"))));
+    SparseVolume v = io::readSparseVdb(ctx.params().getString("path"), ctx.params().getString("grid"));
+    const auto [lo, hi] = v.range();
+    ctx.counter("voxels", double(v.activeVoxels()));
+    ctx.counter("volume_bytes", double(v.bytes()));
+    ctx.metric("value_min", lo);
+    ctx.metric("value_max", hi);
+    ctx.outputSparse("volume", std::move(v));
   }
 };
 VOXLAB_REGISTER_STAGE(VdbSource);
