@@ -102,10 +102,14 @@ std::string describeStage(const std::string& name) {
   std::ostringstream os;
   os << s->name << (s->thesis.empty() ? "" : "  [thesis " + s->thesis + "]") << "\n\n" << s->doc << "\n\n";
   os << "inputs:  " << ports(s->inputs) << "\n";
-  for (const auto& p : s->inputs) os << "  " << p.name << ": " << p.doc << inputBinding(p) << "\n";
+  // Volume ports say how they store their data (the driver converts sparse <-> dense between them).
+  auto storage = [](const PortSpec& p) {
+    return p.kind == DataKind::Volume ? std::string(" [") + storageName(p.storage) + "]" : std::string();
+  };
+  for (const auto& p : s->inputs) os << "  " << p.name << ": " << p.doc << storage(p) << inputBinding(p) << "\n";
   os << "outputs: " << ports(s->outputs) << "\n";
   for (const auto& p : s->outputs)
-    if (!p.doc.empty()) os << "  " << p.name << ": " << p.doc << "\n";
+    if (!p.doc.empty() || p.kind == DataKind::Volume) os << "  " << p.name << ": " << p.doc << storage(p) << "\n";
   os << "\nparameters:\n";
   if (s->params.empty()) os << "  (none)\n";
   for (const auto& p : s->params) {

@@ -15,10 +15,14 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_render
     label: img
     params:
@@ -31,16 +35,23 @@ steps:
       colour: [0.9, 0.85, 0.75]
     inputs:
       mesh: mc
+    default_inputs:
+      volume: dataset
 repeats: 1
 warmups: 0
 outputs:
   meshes: false
   images: true
+  volumes: none
 run:
-  git_revision: 0f74e2b3eeeb
+  git_revision: 1bb78bba57ef-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/examples/vdb_level_set.yaml
-  config_key: 6152a9619250e75d
+  config_key: 466dd4f3dff23a0e
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 1
