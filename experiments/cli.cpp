@@ -109,7 +109,7 @@ std::string describeStage(const std::string& name) {
   os << "\nparameters:\n";
   if (s->params.empty()) os << "  (none)\n";
   for (const auto& p : s->params) {
-    os << "  " << p.name << " (" << paramTypeName(p.type) << (p.query ? ", query" : "") << ")";
+    os << "  " << p.name << " (" << paramTypeName(p.type) << (p.query ? ", query" : "") << (p.is_file ? ", file" : "") << ")";
     if (p.required) os << " required";
     else if (!std::holds_alternative<std::monostate>(p.def)) os << " = " << formatValue(p.def);
     else os << " optional";
@@ -150,7 +150,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run->add_option("--set", sets, "override a config value: key.path=value (e.g. mc.threshold=500)");
   run->add_flag("--quick", quick, "apply the config's quick: overrides (the CI-sized variant)");
   run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  run->add_option("--out", outDir, "output directory (default results/<experiment>)");
+  run->add_option("--out", outDir, "output directory (default runs/<experiment>, ignored by git; committed results are regenerated with --out results/...)");
   run->add_flag("--resume", resume, "skip sweep points already recorded as ok in runs.csv");
   run->add_option("--shard", shard,
                   "K/N: run only shard K of N (contiguous build groups balanced by estimated cost); "
@@ -261,7 +261,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       RunOptions o;
       o.out_dir = outDir.empty() ? "" : (loaded.size() > 1 ? outDir + "/" + c.experiment : outDir);
       if (o.out_dir.empty() && shardN > 1)
-        o.out_dir = "results/" + c.experiment + "/shard-" + std::to_string(shardK) + "-of-" + std::to_string(shardN);
+        o.out_dir = "runs/" + c.experiment + "/shard-" + std::to_string(shardK) + "-of-" + std::to_string(shardN);
       o.threads = threads;
       o.resume = resume;
       o.shard_k = shardK;
@@ -278,7 +278,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       out << " -> " << r.out_dir << "/ (runs.csv, summary.csv";
       for (const auto& ch : c.charts) out << ", " << ch.name << ".png";
       for (const auto& t : c.tables) out << ", " << t.name << ".md";
-      if (c.write_images) out << ", images/";
+      if (c.images.any()) out << ", images/";
       if (c.write_meshes) out << ", meshes/";
       if (c.write_volumes != "none") out << ", volumes/";
       out << ")\n";

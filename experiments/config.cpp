@@ -1,6 +1,7 @@
 #include "config.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -40,12 +41,12 @@ const std::vector<std::string> kTopKeys = {"experiment", "title",  "description"
 const std::vector<std::string> kStepKeys = {"stage", "label", "params", "inputs"};
 const std::vector<std::string> kDatasetKeys = {"stage", "params", "inputs"};
 const std::vector<std::string> kSweepKeys = {"grid", "zip"};
-const std::vector<std::string> kOutputKeys = {"meshes", "images", "volumes", "chart", "charts"};
+const std::vector<std::string> kOutputKeys = {"meshes", "images", "png_bits", "volumes", "chart", "charts"};
 const std::vector<std::string> kChartKeys = {"name",  "x",     "y",    "series", "labels",   "title",     "logx",
                                              "logy",  "lines", "where", "facet", "pareto_by", "error_bars"};
 const std::vector<std::string> kTableKeys = {"name", "title", "notes", "unit", "published_unit",
                                              "scale", "baseline", "rows", "columns"};
-const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale", "step"};
+const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale", "step", "unit"};
 
 /// Everything the loader needs to locate a node in its source.
 class Loader {
@@ -578,6 +579,88 @@ void readChartFigure(Loader& L, const YAML::Node& ch, ChartConfig& cc, CheckColu
   }
 }
 
+/// `outputs.images` (png, exr, both, none; true = png, false = none) and `outputs.png_bits`
+/// (8 or 16, only where PNGs are written).
+void readImageFiles(Loader& L, const YAML::Node& o, Config::ImageFiles& out) {
+  if (const YAML::Node n = o["images"]) {
+    const std::string v = n.IsScalar() ? n.Scalar() : "";
+    bool b = false;
+    if (v == "png" || v == "exr" || v == "both" || v == "none") {
+      out.png = v == "png" || v == "both";
+      out.exr = v == "exr" || v == "both";
+    } else if (YAML::convert<bool>::decode(n, b)) {
+      out.png = b;
+      out.exr = false;
+    } else {
+      L.error(n, "outputs.images: expected png, exr, both or none (or true = png, false = none), found " + describeNode(n));
+    }
+  }
+  if (const YAML::Node n = o["png_bits"]) {
+    const std::string v = n.IsScalar() ? n.Scalar() : "";
+    if (v != "8" && v != "16") L.error(n, "outputs.png_bits: expected 8 or 16, found " + describeNode(n));
+    else if (!out.png) L.error(n, "outputs.png_bits: no PNG is written (outputs.images: " + out.name() + ")");
+    else out.png_bits = std::stoi(v);
+  }
+}
+
+/// A relative file parameter joined to `base` (lexically: `..` and `.` folded, nothing read
+/// from the file system); absolute and empty values unchanged.
+std::string resolveFile(const std::filesystem::path& base, const std::string& value) {
+  if (value.empty() || base.empty()) return value;
+  const std::filesystem::path p(value);
+  if (p.is_absolute()) return value;
+  return (base / p).lexically_normal().string();
+}
+
+/// Whether `param` of the stage behind `s` is a file parameter.
+bool isFileParam(const StepConfig& s, const std::string& param) {
+  const ParamSpec* spec = s.info ? s.info->param(param) : nullptr;
+  return spec && spec->is_file;
+}
+
+/// Every relative file parameter of the datasets, steps and sweep axes, resolved against
+/// `base` once here, so whatever reads a path later (the stages, check-time checks of the
+/// inputs, resolved.yaml, the CSV axis columns) sees the same resolved value.
+void resolveFileParams(Config& c, const std::filesystem::path& base) {
+  auto resolveStep = [&](StepConfig& s) {
+    for (const auto& spec : s.info->params)
+      if (spec.is_file)
+        if (const auto* v = std::get_if<std::string>(&s.params.raw(spec.name)))
+          s.params.set(spec.name, ParamValue(resolveFile(base, *v)));
+  };
+  for (auto& d : c.datasets) resolveStep(d.step);
+  for (auto& s : c.steps) resolveStep(s);
+  auto resolveAxis = [&](Axis& a) {
+    bool file = false;
+    if (a.current_dataset)
+      for (const auto& d : c.datasets) file = file || isFileParam(d.step, a.param);
+    else if (a.target_is_dataset)
+      file = c.dataset(a.target) && isFileParam(c.dataset(a.target)->step, a.param);
+    else
+      file = c.step(a.target) && isFileParam(*c.step(a.target), a.param);
+    if (!file) return;
+    for (auto& v : a.values)
+      if (const auto* str = std::get_if<std::string>(&v)) v = ParamValue(resolveFile(base, *str));
+  };
+  for (auto& a : c.grid) resolveAxis(a);
+  for (auto& g : c.zips)
+    for (auto& a : g) resolveAxis(a);
+}
+
+/// A ratio to a baseline row is only meaningful in one unit.
+void checkRowUnits(Loader& L, const YAML::Node& t, const TableConfig& tc) {
+  const YAML::Node rows = t["rows"];
+  const bool aligned = rows.size() == tc.rows.size();  // else a bad row was left out: point at the table
+  for (size_t i = 0; i < tc.rows.size(); ++i) {
+    const TableRow& row = tc.rows[i];
+    for (const auto& b : tc.rows)
+      if (!row.baseline.empty() && b.label == row.baseline && b.unit != row.unit)
+        L.error(aligned ? rows[i] : t, "table '" + tc.name + "': row '" + row.label + "' (" + (row.unit.empty() ? "no unit" : row.unit) +
+                             ") has its ratio taken to '" + b.label + "' (" + (b.unit.empty() ? "no unit" : b.unit) +
+                             "): a baseline must be in the row's unit");
+  }
+}
+
 /// Reports the second and later occurrences of a key in any map of the document: yaml-cpp keeps
 /// both and every lookup returns the first, so a repeated dataset or parameter would silently
 /// never be used. `budget` bounds the walk (aliases can make a small document a huge tree).
@@ -701,7 +784,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         L.error(e, "experiment id '" + c.experiment + "' may use only letters, digits, '_', '-', '.' and '/'");
     }
   } else {
-    diags.error({path, 1, 1}, "missing required key 'experiment' (the id that names results/<experiment>/)");
+    diags.error({path, 1, 1}, "missing required key 'experiment' (the id that names the run folder runs/<experiment>/)");
   }
   if (const YAML::Node t = root["title"]) c.title = t.IsScalar() ? t.Scalar() : "";
   if (const YAML::Node t = root["description"]) c.description = t.IsScalar() ? t.Scalar() : "";
@@ -960,7 +1043,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         }
       };
       readBool("meshes", c.write_meshes);
-      readBool("images", c.write_images);
+      readImageFiles(L, o, c.images);
       if (const YAML::Node n = o["volumes"]) {
         const std::string v = n.IsScalar() ? n.Scalar() : "";
         if (v == "none" || v == "vdb" || v == "nrrd") c.write_volumes = v;
@@ -1097,6 +1180,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
             L.error(r["published"], "table row '" + row.label + "': 'published' must be a number or '-'");
           if (r["scale"] && !asDouble(r["scale"], row.scale)) L.error(r["scale"], "table row: 'scale' must be a number");
           row.baseline = r["baseline"] && r["baseline"].IsScalar() ? r["baseline"].Scalar() : tc.baseline;
+          row.unit = r["unit"] && r["unit"].IsScalar() ? r["unit"].Scalar() : tc.unit;
           if (const YAML::Node w = r["where"]) {
             if (!w.IsMap()) {
               L.error(w, "table row '" + row.label + "': 'where' must be a map of column: value");
@@ -1113,6 +1197,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
           if (!row.baseline.empty() &&
               std::none_of(tc.rows.begin(), tc.rows.end(), [&](const TableRow& x) { return x.label == row.baseline; }))
             L.error(t, "table '" + tc.name + "': baseline '" + row.baseline + "' is not a row label");
+        checkRowUnits(L, t, tc);
         c.tables.push_back(std::move(tc));
       }
     }
@@ -1120,6 +1205,7 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
 
   if (!diags.hasErrors()) checkPortBindings(c, diags);
   if (diags.hasErrors()) return std::nullopt;
+  resolveFileParams(c, opts.base_dir ? std::filesystem::path(*opts.base_dir) : std::filesystem::path(path).parent_path());
   return c;
 }
 
@@ -1204,7 +1290,8 @@ YAML::Node resolvedNode(const Config& c) {
   r["repeats"] = c.repeats;
   r["warmups"] = c.warmups;
   r["outputs"]["meshes"] = c.write_meshes;
-  r["outputs"]["images"] = c.write_images;
+  r["outputs"]["images"] = c.images.name();
+  if (c.images.png) r["outputs"]["png_bits"] = c.images.png_bits;
   r["outputs"]["volumes"] = c.write_volumes;
   for (const auto& ch : c.charts) {
     YAML::Node n;

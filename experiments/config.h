@@ -79,6 +79,9 @@ struct TableRow {
   std::string baseline;                      ///< label of the row ratios are taken to
   double scale = std::nan("");               ///< overrides the table's scale
   std::string step;                          ///< matrix tables: replaces '$' in column templates
+  /// Unit of this row's values (ours after scale, and published); empty: the table's. Rows of
+  /// different units are rendered as one table per unit, so no column mixes units.
+  std::string unit;
 };
 
 /// A column of a matrix table: header and a column name in which '$' stands for the row's step.
@@ -107,7 +110,17 @@ struct Config {
   /// Every axis, grid first then each zip group, in config order.
   std::vector<const Axis*> axes() const;
   int repeats = 1, warmups = 0;
-  bool write_meshes = false, write_images = true;
+  bool write_meshes = false;
+  /// Each point's image outputs as images/<point>_<dataset>_<label>.<png|exr> (`outputs:
+  /// images: png | exr | both | none`, true = png, false = none; `png_bits: 8 | 16`).
+  struct ImageFiles {
+    bool png = true;   ///< RGBA clamped to [0,1] at png_bits per channel: for viewing
+    bool exr = false;  ///< float RGBA (+ Z), lossless: signed normals and depth kept
+    int png_bits = 8;
+    bool any() const { return png || exr; }
+    /// The `outputs.images` value: png, exr, both or none.
+    std::string name() const { return png && exr ? "both" : png ? "png" : exr ? "exr" : "none"; }
+  } images;
   /// Each point's volume outputs as volumes/<point>_<dataset>_<label>.<vdb|nrrd>; "none": not
   /// written. VDB holds float grids (integer volumes are written as float, exactly).
   std::string write_volumes = "none";
@@ -122,6 +135,8 @@ struct Config {
 struct LoadOptions {
   bool quick = false;
   std::vector<std::string> sets;  ///< "key.path=value"
+  /// Folder that relative file parameters resolve against; empty: the config file's folder.
+  std::optional<std::string> base_dir;
 };
 
 /// @brief Loads and validates a config. On any error returns nullopt with every problem in

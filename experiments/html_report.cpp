@@ -264,30 +264,7 @@ std::string imageGrids(const Run& r, size_t& budget) {
 std::string runFacts(const Run& r) {
   const YAML::Node run = r.resolved["run"];
   auto get = [&](const char* k) { return run && run[k] ? run[k].as<std::string>() : std::string("unknown"); };
-  // When the rows were made: the first and last `started` of runs.csv; runs older than that
-  // column fall back to runs.csv's file time (which a git checkout resets: said so).
-  std::string date = "unknown";
-  if (fs::exists(r.dir / "runs.csv")) {
-    const CsvTable runs = readCsv((r.dir / "runs.csv").string());
-    std::string first, last;
-    for (size_t i = 0; i < runs.rows.size(); ++i) {
-      const std::string& s = runs.cell(i, "started");
-      if (s.empty()) continue;
-      if (first.empty() || s < first) first = s;
-      if (s > last) last = s;
-    }
-    if (!first.empty()) date = first.substr(0, 19) + "Z – " + last.substr(0, 19) + "Z";
-  }
-  std::error_code ec;
-  const auto mtime = fs::last_write_time(r.dir / "runs.csv", ec);
-  if (date == "unknown" && !ec) {
-    const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(
-        mtime - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
-    const std::time_t tt = std::chrono::system_clock::to_time_t(sys);
-    char b[64];
-    std::strftime(b, sizeof b, "%Y-%m-%d %H:%M UTC", std::gmtime(&tt));
-    date = std::string(b) + " (runs.csv file time)";
-  }
+  const RunProvenance prov = runProvenance(r.dir.string());
   std::string overrides;
   if (run && run["overrides"])
     for (const auto& s : run["overrides"]) overrides += (overrides.empty() ? "" : " ") + std::string("--set ") + s.as<std::string>();
@@ -296,9 +273,9 @@ std::string runFacts(const Run& r) {
   auto row = [&](const std::string& k, const std::string& v) { o << "<tr><th>" << k << "</th><td>" << esc(v) << "</td></tr>"; };
   row("experiment", r.config.experiment);
   row("config", get("config_file") + (get("quick") == "true" ? " (--quick)" : "") + (overrides.empty() ? "" : " " + overrides));
-  row("results written", date);
-  row("revision", get("git_revision"));
-  row("machine", get("cpu") + ", " + get("threads") + " threads");
+  row("results written", prov.date);
+  row("revision", prov.revision);
+  row("machine", prov.machine);
   row("compiler", get("compiler"));
   row("points", std::to_string(r.summary.rows.size()) + " sweep points × " + std::to_string(r.config.repeats) +
                     " repeats (" + std::to_string(r.config.warmups) + " warm-ups)");
@@ -349,12 +326,19 @@ Config loadRunConfig(const std::string& dir_s) {
   if (!fs::exists(dir / "config.yaml") || !fs::exists(dir / "runs.csv"))
     throw InputError(dir_s + ": not a run directory (no config.yaml and runs.csv)");
   const std::string text = readFile((dir / "config.yaml").string());
-  Diagnostics diags;
-  auto c = loadConfigText(text, (dir / "config.yaml").string(), {}, diags);
-  if (!c) throw InputError((dir / "config.yaml").string() + ": " + diags.str());
-  // The first line names the config file the run came from (tables quote it).
+  // The first line names the config file the run came from (tables quote it); its relative file
+  // parameters resolve against that file's folder, as they did for the run.
   const std::string header = "# voxlab: effective config (after quick: and --set) of ";
-  if (text.rfind(header, 0) == 0) c->path = text.substr(header.size(), text.find('\n') - header.size());
+  LoadOptions lo;
+  std::string source;
+  if (text.rfind(header, 0) == 0) {
+    source = text.substr(header.size(), text.find('\n') - header.size());
+    lo.base_dir = fs::path(source).parent_path().string();
+  }
+  Diagnostics diags;
+  auto c = loadConfigText(text, (dir / "config.yaml").string(), lo, diags);
+  if (!c) throw InputError((dir / "config.yaml").string() + ": " + diags.str());
+  if (!source.empty()) c->path = source;
   return std::move(*c);
 }
 

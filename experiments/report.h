@@ -18,8 +18,30 @@ CsvTable summarise(const Config& c, const CsvTable& runs);
 /// Summary column that holds a runs-level column's value (timings: their median).
 std::string summaryColumnFor(const std::string& run_column);
 
-/// Markdown: published beside ours, with ratios to each row's baseline.
-std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& summary);
+/// @brief One number format for a whole table column: integers when every value is one, else
+/// fixed notation with three significant figures on the smallest non-zero magnitude, or
+/// exponent form when that would need more than 6 decimals or the column spans more than 10^7.
+struct NumberFormat {
+  bool scientific = false;
+  int decimals = 0;
+  std::string format(double v) const;  ///< "–" for NaN
+};
+NumberFormat columnFormat(const std::vector<double>& values);
+
+/// @brief Where and when a run folder's rows were measured, from its resolved.yaml (cpu,
+/// threads, revision) and the `started` times of runs.csv; "unknown" for what is missing.
+struct RunProvenance {
+  std::string machine, date, revision;
+  /// "Measured on <machine>, <date>; revision <revision>."
+  std::string sentence() const;
+};
+RunProvenance runProvenance(const std::string& dir);
+
+/// @brief Markdown: published beside ours, with ratios to each row's baseline; one table per
+/// row unit, one number format per column, ± MAD on timings measured over repetitions.
+/// @param provenance a sentence naming the machine and date (RunProvenance::sentence)
+std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& summary,
+                        const std::string& provenance = "");
 
 double median(std::vector<double> v);
 

@@ -73,6 +73,12 @@ std::string runCommand(const std::string& cmd) {
 
 using namespace run_internal;
 
+/// A point's image output as <base>.png and/or <base>.exr (outputs.images).
+void writeImageFiles(const Image& im, const std::string& base, const Config::ImageFiles& files) {
+  if (files.png) im.write(base + ".png", files.png_bits);
+  if (files.exr) im.write(base + ".exr");
+}
+
 /// A point's volume output, in the run folder (never at a path a stage parameter names, which
 /// every point of a sweep would overwrite).
 void writeVolumeFile(const AnyVolume& v, const std::string& base, const std::string& format) {
@@ -266,7 +272,7 @@ class PointRunner {
       produced_.push_back(item);
       if (!write_files_) continue;
       std::string base = p_.id() + "_" + p_.dataset + "_" + s.label + (ctx.outputs().size() > 1 ? "_" + port : "");
-      if (item.image && st_.cfg.write_images) item.image->write(out_dir_ + "/images/" + base + ".png");
+      if (item.image) writeImageFiles(*item.image, out_dir_ + "/images/" + base, st_.cfg.images);
       if (item.mesh && st_.cfg.write_meshes) writeMesh(*item.mesh, out_dir_ + "/meshes/" + base + ".ply");
       if (item.volume && st_.cfg.write_volumes != "none") writeVolumeFile(*item.volume, out_dir_ + "/volumes/" + base, st_.cfg.write_volumes);
     }
@@ -460,7 +466,7 @@ GroupOutput runGroup(RunState& st, const std::vector<SweepPoint>& points, const 
 }
 
 OpenRun::OpenRun(const Config& c, const RunOptions& o) : cfg(c), opts(o) {
-  dir = o.out_dir.empty() ? "results/" + c.experiment : o.out_dir;
+  dir = o.out_dir.empty() ? "runs/" + c.experiment : o.out_dir;
   threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   lock = std::make_unique<RunFolderLock>(dir);
   columns = runColumns(c);
@@ -556,8 +562,9 @@ void writeReports(const Config& c, const std::string& dir) {
   CsvTable summary = summarise(c, runs);
   writeFileAtomic(dir + "/summary.csv", formatCsv(summary));
   for (const auto& ch : c.charts) writeChart(c, ch, summary, dir);
-  for (const auto& t : c.tables) writeFileAtomic(dir + "/" + t.name + ".md", renderTable(c, t, summary));
-  if (c.write_images)
+  const std::string provenance = runProvenance(dir).sentence();
+  for (const auto& t : c.tables) writeFileAtomic(dir + "/" + t.name + ".md", renderTable(c, t, summary, provenance));
+  if (c.images.any())
     for (const auto& t : c.tables) writeContactSheet(c, t, summary, dir);
   try {
     writeHtmlReport(c, dir);

@@ -10,7 +10,7 @@
 namespace voxlab::driver {
 
 struct RunOptions {
-  std::string out_dir;      ///< default results/<experiment>
+  std::string out_dir;      ///< default runs/<experiment> (untracked; results/ is for committed runs)
   int threads = 0;          ///< 0 = all cores
   bool resume = false;
   int shard_k = 0, shard_n = 1;  ///< this run covers shard K of N (contiguous build groups)

@@ -14,7 +14,7 @@ fi
 for n in "${names[@]}"; do
   echo "== $n"
   rm -rf "results/thesis/$n"
-  build/bin/voxlab run "configs/thesis/$n.yaml" --no-progress
+  build/bin/voxlab run "configs/thesis/$n.yaml" --no-progress --out "results/thesis/$n"
   case "$n" in  # image sequences: keep the documented subset of frames and a contact strip
     soft_droplets|soft_particles|soft_blob_params) python3 experiments/gen/soft_contact_strip.py "$n" --prune ;;
   esac

@@ -8,14 +8,14 @@ datasets:
   torus_x: {stage: source.phantom, params: {shape: torus_x}}
   two_spheres: {stage: source.phantom, params: {shape: two_spheres}}
   ellipsoid: {stage: source.phantom, params: {shape: ellipsoid}}
-  femur: {stage: source.mesh, params: {path: ../shared/data/meshes/femur.off, scale: 40}}
-  cow: {stage: source.mesh, params: {path: ../shared/data/meshes/cow.off, scale: 40}}
-  bunny: {stage: source.mesh, params: {path: ../shared/data/meshes/bunny_lowres.obj, scale: 4}}
-  torus3: {stage: source.mesh, params: {path: ../shared/data/meshes/3torus.off, scale: 13}}
+  femur: {stage: source.mesh, params: {path: ../../../shared/data/meshes/femur.off, scale: 40}}
+  cow: {stage: source.mesh, params: {path: ../../../shared/data/meshes/cow.off, scale: 40}}
+  bunny: {stage: source.mesh, params: {path: ../../../shared/data/meshes/bunny_lowres.obj, scale: 4}}
+  torus3: {stage: source.mesh, params: {path: ../../../shared/data/meshes/3torus.off, scale: 13}}
 steps:
   - {stage: contour.slice_mesh, label: cut, params: {spacing: 2.5}, inputs: {mesh: dataset}}
 sweep:
   zip:
     dataset: [sphere, torus_z, torus_x, two_spheres, ellipsoid, femur, cow, bunny, torus3]
-    cut.save_path: [results/compare/contours/stacks/sphere.contours, results/compare/contours/stacks/torus_z.contours, results/compare/contours/stacks/torus_x.contours, results/compare/contours/stacks/two_spheres.contours, results/compare/contours/stacks/ellipsoid.contours, results/compare/contours/stacks/femur.contours, results/compare/contours/stacks/cow.contours, results/compare/contours/stacks/bunny.contours, results/compare/contours/stacks/torus3.contours]
+    cut.save_path: [../../results/compare/contours/stacks/sphere.contours, ../../results/compare/contours/stacks/torus_z.contours, ../../results/compare/contours/stacks/torus_x.contours, ../../results/compare/contours/stacks/two_spheres.contours, ../../results/compare/contours/stacks/ellipsoid.contours, ../../results/compare/contours/stacks/femur.contours, ../../results/compare/contours/stacks/cow.contours, ../../results/compare/contours/stacks/bunny.contours, ../../results/compare/contours/stacks/torus3.contours]
 outputs: {meshes: false, images: false}

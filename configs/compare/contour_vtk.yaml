@@ -10,17 +10,17 @@ datasets:
   torus_x: {stage: source.phantom, params: {shape: torus_x}}
   two_spheres: {stage: source.phantom, params: {shape: two_spheres}}
   ellipsoid: {stage: source.phantom, params: {shape: ellipsoid}}
-  femur: {stage: source.mesh, params: {path: ../shared/data/meshes/femur.off, scale: 40}}
-  cow: {stage: source.mesh, params: {path: ../shared/data/meshes/cow.off, scale: 40}}
-  bunny: {stage: source.mesh, params: {path: ../shared/data/meshes/bunny_lowres.obj, scale: 4}}
-  torus3: {stage: source.mesh, params: {path: ../shared/data/meshes/3torus.off, scale: 13}}
+  femur: {stage: source.mesh, params: {path: ../../../shared/data/meshes/femur.off, scale: 40}}
+  cow: {stage: source.mesh, params: {path: ../../../shared/data/meshes/cow.off, scale: 40}}
+  bunny: {stage: source.mesh, params: {path: ../../../shared/data/meshes/bunny_lowres.obj, scale: 4}}
+  torus3: {stage: source.mesh, params: {path: ../../../shared/data/meshes/3torus.off, scale: 13}}
 steps:
-  - {stage: contour.file, label: stack, params: {path: results/compare/contours/stacks/sphere.contours}}  # swept below
+  - {stage: contour.file, label: stack, params: {path: ../../results/compare/contours/stacks/sphere.contours}}  # swept below
   - {stage: contour.field, label: field_lin, params: {cell_size: 1}, inputs: {contours: stack}}
   - {stage: iso.marching_cubes, label: lin, params: {threshold: 0}, inputs: {volume: field_lin}}
   - {stage: contour.field, label: field_cub, params: {cell_size: 1, z_subdivisions: 4, between: cubic}, inputs: {contours: stack}}
   - {stage: iso.marching_cubes, label: cub, params: {threshold: 0}, inputs: {volume: field_cub}}
-  - {stage: source.mesh, label: vtk, params: {path: results/compare/contours/vtk/sphere.ply}}  # swept below
+  - {stage: source.mesh, label: vtk, params: {path: ../../results/compare/contours/vtk/sphere.ply}}  # swept below
   - {stage: metric.mesh_topology, label: topo_lin, inputs: {mesh: lin}}
   - {stage: metric.mesh_distance, label: err_lin, params: {slice_spacing: 2.5, dice_voxel: 0.25}, inputs: {mesh: lin, reference: dataset}}
   - {stage: metric.mesh_topology, label: topo_cub, inputs: {mesh: cub}}
@@ -30,8 +30,8 @@ steps:
 sweep:
   zip:
     dataset: [sphere, torus_z, torus_x, two_spheres, ellipsoid, femur, cow, bunny, torus3]
-    stack.path: [results/compare/contours/stacks/sphere.contours, results/compare/contours/stacks/torus_z.contours, results/compare/contours/stacks/torus_x.contours, results/compare/contours/stacks/two_spheres.contours, results/compare/contours/stacks/ellipsoid.contours, results/compare/contours/stacks/femur.contours, results/compare/contours/stacks/cow.contours, results/compare/contours/stacks/bunny.contours, results/compare/contours/stacks/torus3.contours]
-    vtk.path: [results/compare/contours/vtk/sphere.ply, results/compare/contours/vtk/torus_z.ply, results/compare/contours/vtk/torus_x.ply, results/compare/contours/vtk/two_spheres.ply, results/compare/contours/vtk/ellipsoid.ply, results/compare/contours/vtk/femur.ply, results/compare/contours/vtk/cow.ply, results/compare/contours/vtk/bunny.ply, results/compare/contours/vtk/torus3.ply]
+    stack.path: [../../results/compare/contours/stacks/sphere.contours, ../../results/compare/contours/stacks/torus_z.contours, ../../results/compare/contours/stacks/torus_x.contours, ../../results/compare/contours/stacks/two_spheres.contours, ../../results/compare/contours/stacks/ellipsoid.contours, ../../results/compare/contours/stacks/femur.contours, ../../results/compare/contours/stacks/cow.contours, ../../results/compare/contours/stacks/bunny.contours, ../../results/compare/contours/stacks/torus3.contours]
+    vtk.path: [../../results/compare/contours/vtk/sphere.ply, ../../results/compare/contours/vtk/torus_z.ply, ../../results/compare/contours/vtk/torus_x.ply, ../../results/compare/contours/vtk/two_spheres.ply, ../../results/compare/contours/vtk/ellipsoid.ply, ../../results/compare/contours/vtk/femur.ply, ../../results/compare/contours/vtk/cow.ply, ../../results/compare/contours/vtk/bunny.ply, ../../results/compare/contours/vtk/torus3.ply]
 repeats: 1
 outputs: {meshes: false, images: false}
 tables:

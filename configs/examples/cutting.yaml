@@ -2,7 +2,7 @@
 # buffer (cut.buffer: all surfaces of two thresholds of the hydrogen orbital), then extract cut
 # images by comparisons only (cut.planes) for three plane sets, each checked against a full
 # direct-surface re-render with the same planes (metric.image max_error = 0).
-#   build/bin/voxlab run configs/examples/cutting.yaml        # results/examples/cutting/
+#   build/bin/voxlab run configs/examples/cutting.yaml        # runs/examples/cutting/ (the committed copy: --out results/examples/cutting)
 experiment: examples/cutting
 title: "Intersection buffer and cutting planes on the hydrogen orbital"
 

@@ -1,12 +1,12 @@
 # Reading a sparse OpenVDB level set back (source.vdb): the bunny that configs/thesis/fig_5_7b.yaml
 # voxelised into CThead's grid (vox.distance, narrow band active, inside negative), extracted at 0
 # and checked closed. The dense volume covers the grid's active voxels only.
-#   build/bin/voxlab run configs/examples/vdb_level_set.yaml      # results/examples/vdb_level_set/
+#   build/bin/voxlab run configs/examples/vdb_level_set.yaml      # runs/examples/vdb_level_set/ (the committed copy: --out results/examples/vdb_level_set)
 experiment: examples/vdb_level_set
 title: "An OpenVDB narrow-band level set read back and tiled"
 
 datasets:
-  bunny: {stage: source.vdb, params: {path: results/thesis/fig_5_7b/bunny_in_cthead.vdb}}
+  bunny: {stage: source.vdb, params: {path: ../../results/thesis/fig_5_7b/bunny_in_cthead.vdb}}
 
 steps:
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}

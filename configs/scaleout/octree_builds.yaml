@@ -9,7 +9,7 @@ datasets:
   cthead:
     stage: source.raw
     params:
-      path: ../shared/data/volumes/cthead/CThead.%d
+      path: ../../../shared/data/volumes/cthead/CThead.%d
       dims: [256, 256, 113]
       type: uint16
       endian: big

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <vector>
 
 #include "core/error.h"
@@ -36,11 +37,40 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
-/// Byte for a float channel value: clamp to [0,1] (NaN -> 0), round half up.
-uint8_t toByte(float v) {
+/// Integer level of a float channel value for an n-bit PNG (top = 2^n - 1): clamp to [0,1]
+/// (NaN -> 0), round half up.
+template <class T>
+T toLevel(float v) {
+  constexpr double top = double(std::numeric_limits<T>::max());
   if (!(v > 0.0f)) return 0;
-  if (v >= 1.0f) return 255;
-  return uint8_t(std::floor(double(v) * 255.0 + 0.5));
+  if (v >= 1.0f) return std::numeric_limits<T>::max();
+  return T(std::floor(double(v) * top + 0.5));
+}
+
+/// The image's RGBA channels as n-bit integers (T = uint8_t or uint16_t), interleaved.
+template <class T>
+std::vector<T> levels(const Image& im) {
+  const int w = im.width(), h = im.height();
+  std::vector<T> out(size_t(w) * size_t(h) * 4);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float* p = im.pixel(x, y);
+      T* o = &out[(size_t(y) * size_t(w) + size_t(x)) * 4];
+      for (int c = 0; c < 4; ++c) o[c] = toLevel<T>(p[c]);
+    }
+  return out;
+}
+
+/// Opens `out` on a PNG of the image's RGBA at `bits` per channel and writes it.
+bool writePng(OIIO::ImageOutput& out, const std::string& file, const Image& im, int bits) {
+  const OIIO::TypeDesc type = bits == 16 ? OIIO::TypeDesc::UINT16 : OIIO::TypeDesc::UINT8;
+  OIIO::ImageSpec spec(im.width(), im.height(), 4, type);
+  spec.channelnames = {"R", "G", "B", "A"};
+  spec.alpha_channel = 3;
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // the levels are exactly our straight RGBA
+  if (!out.open(file, spec)) return false;
+  if (bits == 16) return out.write_image(type, levels<uint16_t>(im).data());
+  return out.write_image(type, levels<uint8_t>(im).data());
 }
 
 /// Builds an Image from interleaved pixels of `nch` channels already converted to float,
@@ -176,10 +206,12 @@ void Image::fill(float r, float g, float b, float a, float z) {
   }
 }
 
-void Image::write(const std::string& path) const {
+void Image::write(const std::string& path, int png_bits) const {
   const std::string ext = lowerExtension(path);
   if (ext != ".png" && ext != ".exr")
     throw InputError(path + ": unsupported image extension '" + ext + "' (expected .png or .exr)");
+  if (ext == ".png" && png_bits != 8 && png_bits != 16)
+    throw InputError(path + ": PNG bits per channel must be 8 or 16, not " + std::to_string(png_bits));
   const int w = width(), h = height();
   if (w == 0 || h == 0) throw InputError(path + ": cannot write an empty " + std::to_string(w) + "x" + std::to_string(h) + " image");
 
@@ -197,21 +229,14 @@ void Image::write(const std::string& path) const {
 
   bool ok = false;
   if (ext == ".png") {
-    OIIO::ImageSpec spec(w, h, 4, OIIO::TypeDesc::UINT8);
-    spec.channelnames = {"R", "G", "B", "A"};
-    spec.alpha_channel = 3;
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // the bytes are exactly our straight RGBA
-    std::vector<uint8_t> bytes(size_t(w) * size_t(h) * 4);
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const float* p = pixel(x, y);
-        uint8_t* b = &bytes[(size_t(y) * size_t(w) + size_t(x)) * 4];
-        for (int c = 0; c < 4; ++c) b[c] = toByte(p[c]);
-      }
-    ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+    ok = writePng(*out, tmp.string(), *this, png_bits);
   } else {
     OIIO::ImageSpec spec = makeSpec(w, h, hasDepth());
-    spec.attribute("compression", "zip");  // lossless
+    // zip is lossless and OpenEXR compresses each 16-line block on its own, so the bytes do not
+    // depend on its thread count. OIIO stamps the write time into EXR headers (capDate) unless
+    // DateTime is set; an empty one writes none, so equal pixels give equal files.
+    spec.attribute("compression", "zip");
+    spec.attribute("DateTime", "");
     ok = out->open(tmp.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, pixel(0, 0));
   }
   ok = out->close() && ok;

@@ -14,9 +14,10 @@ namespace voxlab {
 /// alpha; no colour-space conversion is ever applied. The storage is an OIIO::ImageBuf with
 /// local float pixels (see image_oiio.h for direct access).
 ///
-/// Files: `.png` is written as 8-bit RGBA (each channel clamped to [0,1] and rounded to the
-/// nearest of 0..255, so the bytes are deterministic; depth is dropped); `.exr` is written
-/// as 32-bit float R, G, B, A (+ Z), lossless, so a round trip is exact.
+/// Files: `.png` is written as 8- or 16-bit RGBA (each channel clamped to [0,1] and rounded
+/// to the nearest of 0..255 or 0..65535, so the bytes are deterministic; depth is dropped);
+/// `.exr` is written as 32-bit float R, G, B, A (+ Z), lossless, so a round trip is exact
+/// (negative values such as signed normal components and depth survive).
 class Image {
  public:
   struct Impl;  ///< Defined in image_oiio.h.
@@ -58,12 +59,14 @@ class Image {
   /// @brief Sets every pixel to (r, g, b, a) and, when present, depth to z.
   void fill(float r, float g, float b, float a = 1.0f, float z = 0.0f);
 
-  /// @brief Writes by extension: .png (8-bit RGBA) or .exr (float RGBA + Z).
+  /// @brief Writes by extension: .png (8- or 16-bit RGBA) or .exr (float RGBA + Z).
   /// Creates missing parent directories and writes to a temporary file in the same
-  /// directory that is renamed over `path`, so readers never see a partial file.
+  /// directory that is renamed over `path`, so readers never see a partial file. The bytes
+  /// depend on the pixels only (no time stamps, no thread-dependent compression).
   /// @param path destination file
-  /// @throws InputError naming the file for an unsupported extension or an I/O failure
-  void write(const std::string& path) const;
+  /// @param png_bits bits per PNG channel, 8 or 16 (ignored for .exr)
+  /// @throws InputError naming the file for an unsupported extension, bit depth or an I/O failure
+  void write(const std::string& path, int png_bits = 8) const;
   /// @brief Reads a PNG/EXR (or any format OIIO reads). Channels named R, G, B, A, Z (or Y
   /// for grey) are mapped; a missing alpha becomes 1; a Z channel gives an image with depth.
   /// 8-bit files map byte k to exactly k / 255.0f.

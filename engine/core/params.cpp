@@ -82,6 +82,16 @@ ParamSpec pRequiredString(std::string name, std::string doc) {
   s.required = true;
   return s;
 }
+ParamSpec pFile(std::string name, std::string doc) {
+  auto s = pString(std::move(name), "", std::move(doc));
+  s.is_file = true;
+  return s;
+}
+ParamSpec pRequiredFile(std::string name, std::string doc) {
+  auto s = pRequiredString(std::move(name), std::move(doc));
+  s.is_file = true;
+  return s;
+}
 ParamSpec pEnum(std::string name, std::string def, std::vector<std::string> choices, std::string doc) {
   auto s = make(std::move(name), ParamType::Enum, std::move(def), "", std::move(doc));
   s.choices = std::move(choices);

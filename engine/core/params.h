@@ -38,6 +38,9 @@ struct ParamSpec {
   /// Query parameters can change without rebuilding a stage's acceleration structure
   /// (ann-benchmarks' query_args); all other parameters are build parameters.
   bool query = false;
+  /// A file path (input or output): a relative value in a config resolves against the config
+  /// file's folder when the config is loaded.
+  bool is_file = false;
 };
 
 /// Builder helpers so schemas read as tables.
@@ -47,6 +50,9 @@ ParamSpec pDouble(std::string name, double def, double min, double max, std::str
 ParamSpec pDoubleOpt(std::string name, double min, double max, std::string unit, std::string doc);
 ParamSpec pString(std::string name, std::string def, std::string doc);
 ParamSpec pRequiredString(std::string name, std::string doc);
+/// File paths (is_file): an optional one (empty default) and a required one.
+ParamSpec pFile(std::string name, std::string doc);
+ParamSpec pRequiredFile(std::string name, std::string doc);
 ParamSpec pEnum(std::string name, std::string def, std::vector<std::string> choices, std::string doc);
 ParamSpec pVec3(std::string name, Vec3 def, std::string unit, std::string doc);
 ParamSpec pIntList(std::string name, std::vector<int64_t> def, double min, double max, std::string unit, std::string doc);

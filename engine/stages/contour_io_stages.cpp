@@ -39,7 +39,7 @@ class ContourFileSource : public Stage {
             "orientation and start point; a repeated closing point is dropped; equal z merge. Syntax errors are "
             "located file:line:col.";
     i.thesis = "§6.7, §6.9";
-    i.params = {pRequiredString("path", "contour file, e.g. ../shared/data/contours/sphere.contours"), validateParam()};
+    i.params = {pRequiredFile("path", "contour file, e.g. ../shared/data/contours/sphere.contours"), validateParam()};
     i.outputs = {{"contours", DataKind::Contours, false, "the slices sorted by z"}};
     i.counters = kContourCounters;
     return i;
@@ -57,7 +57,7 @@ class RtStructSource : public Stage {
             "CLOSED_PLANAR contours of one ROI, x and y in mm, each contour's slice z from its (planar) points; a "
             "repeated closing point is dropped. POINT and OPEN_PLANAR items are skipped with a warning.";
     i.thesis = "§6.7, §6.9";
-    i.params = {pRequiredString("path", "RT Structure Set file, e.g. ../shared/data/contours/rtstruct_small.dcm"),
+    i.params = {pRequiredFile("path", "RT Structure Set file, e.g. ../shared/data/contours/rtstruct_small.dcm"),
                 pString("roi", "", "ROI number or name; empty = the first ROI with CLOSED_PLANAR contours"),
                 validateParam()};
     i.outputs = {{"contours", DataKind::Contours, false, "the ROI's slices sorted by z (mm)"}};

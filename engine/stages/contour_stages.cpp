@@ -41,7 +41,7 @@ class SliceMeshStage : public Stage {
     i.thesis = "§6.9 input, §6.13";
     i.params = {pDouble("spacing", 2.5, 1e-9, 1e9, "world units", "distance between the cutting planes"),
                 pDoubleOpt("first", -1e12, 1e12, "world units", "z of one plane; unset = centred on the mesh's z range"),
-                pString("save_path", "", "also write the stack to this .contours file (atomic; empty: do not write)")};
+                pFile("save_path", "also write the stack to this .contours file (atomic; empty: do not write)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "closed mesh to cut"}};
     i.outputs = {{"contours", DataKind::Contours, false, "one slice per plane that cuts the mesh"}};
     i.counters = kStackCounters;
@@ -143,7 +143,7 @@ class FieldStage : public Stage {
         pEnum("caps", "half", {"none", "flat", "half"}, "end caps: open, flat in the last contour's plane, or a dome reaching half a slice gap beyond"),
         pBool("cancel_channels", true, "remove zero-width keyhole channels (segments covered twice)"),
         pBool("vdb", true, "store the field as a sparse OpenVDB grid and extract the dense volume from it"),
-        pString("vdb_path", "", "also save the grid to this .vdb file (empty: do not save)"),
+        pFile("vdb_path", "also save the grid to this .vdb file (empty: do not save)"),
     };
     i.inputs = {{"contours", DataKind::Contours, false, "the contour stack"}};
     i.outputs = {{"volume", DataKind::Volume, false, "float field volume, inside positive; surface at 0"}};

@@ -75,7 +75,7 @@ class RawSource : public Stage {
  public:
   static StageInfo info() {
     auto params = std::vector<ParamSpec>{
-        pRequiredString("path", "raw file, or a printf slice pattern with one file per z slice (e.g. ../shared/data/volumes/cthead/CThead.%d)"),
+        pRequiredFile("path", "raw file, or a printf slice pattern with one file per z slice (e.g. ../shared/data/volumes/cthead/CThead.%d)"),
         lengthOf(3, pIntList("dims", {}, 1, 1e6, "voxels", "nx, ny, nz")),
         pEnum("type", "uint8", {"uint8", "int16", "uint16", "float"}, "voxel type"),
         pEnum("endian", "little", {"little", "big"}, "byte order of the file (the UNC CThead is big)"),
@@ -120,7 +120,7 @@ class NrrdSource : public Stage {
  public:
   static StageInfo info() {
     auto params = std::vector<ParamSpec>{
-        pRequiredString("path", ".nrrd (attached header) or .nhdr (detached; data file: NAME, pattern min max step, or LIST)")};
+        pRequiredFile("path", ".nrrd (attached header) or .nhdr (detached; data file: NAME, pattern min max step, or LIST)")};
     for (auto& p : nonFiniteParams()) params.push_back(p);
     return sourceInfo("source.nrrd",
                       "NRRD volume: attached or detached header, multi-file data, raw or gzip encoding; spacing from "
@@ -136,7 +136,7 @@ VOXLAB_REGISTER_STAGE(NrrdSource);
 class NiftiSource : public Stage {
  public:
   static StageInfo info() {
-    auto params = std::vector<ParamSpec>{pRequiredString("path", ".nii or .nii.gz file")};
+    auto params = std::vector<ParamSpec>{pRequiredFile("path", ".nii or .nii.gz file")};
     for (auto& p : nonFiniteParams()) params.push_back(p);
     return sourceInfo("source.nifti",
                       "NIfTI-1 volume (.nii, .nii.gz), either byte order; spacing from pixdim, origin from the qform "
@@ -155,7 +155,7 @@ class VdbSource : public Stage {
     return sourceInfo("source.vdb",
                       "OpenVDB FloatGrid read into a dense float volume over its active-voxel bounding box (spacing "
                       "from the voxel size, origin at the box minimum).",
-                      "", {pRequiredString("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")});
+                      "", {pRequiredFile("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")});
   }
   void run(StageContext& ctx) override {
     report(ctx, AnyVolume(io::readVdb(ctx.params().getString("path"), ctx.params().getString("grid"))));
@@ -404,7 +404,7 @@ class MeshSource : public Stage {
             "scaled about the origin and then translated: the input of the voxeliser, the contour slicer and "
             "the mesh metrics (ground truth for reconstructions).";
     i.thesis = "§5.4, §6.13";
-    i.params = {pRequiredString("path", "mesh file, e.g. ../shared/data/meshes/femur.off"),
+    i.params = {pRequiredFile("path", "mesh file, e.g. ../shared/data/meshes/femur.off"),
                 pDouble("scale", 1.0, 1e-12, 1e12, "", "uniform scale applied to every vertex (about the origin)"),
                 pVec3("translate", {0, 0, 0}, "world units", "offset added after scaling")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the mesh in world coordinates"}};

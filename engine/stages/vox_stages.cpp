@@ -84,7 +84,7 @@ class DistanceStage : public Stage {
               "all (the thesis's loop over every triangle, Tables 5.1-5.2)"),
         pEnum("inside", "positive", {"positive", "negative"}, "sign of the inside (eq. 5.3: positive)"),
         pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
-        pString("vdb", "", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
+        pFile("vdb", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "triangle mesh (world coordinates)"},
                 {"like", DataKind::Volume, true, "voxelise into this volume's grid (dims, spacing, origin)"}};
     i.outputs = {{"band", DataKind::Volume, false, "uint8: 1 where the distance was computed (or the voxel is on the surface)"},

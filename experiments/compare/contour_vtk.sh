@@ -8,4 +8,4 @@ PY=${VTK_PYTHON:-/tmp/vtkvenv/bin/python}
 mkdir -p results/compare/contours/stacks results/compare/contours/vtk
 build/bin/voxlab run --no-progress configs/compare/contour_stacks.yaml --out build/contour_stacks
 "$PY" experiments/compare/vtk_contours.py --batch results/compare/contours/stacks results/compare/contours/vtk --spacing 1 --repeats 5
-build/bin/voxlab run --no-progress configs/compare/contour_vtk.yaml
+build/bin/voxlab run --no-progress configs/compare/contour_vtk.yaml --out results/compare/contour_vtk

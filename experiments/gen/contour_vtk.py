@@ -12,7 +12,7 @@ import os
 from contour_phantoms import PHANTOMS
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-OUT = "results/compare/contours"
+OUT = "../../results/compare/contours"  # relative to configs/compare/
 
 
 def datasets():

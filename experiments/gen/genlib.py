@@ -7,7 +7,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 # CThead as the thesis read it (113 slices of 256 x 256, 12-bit big-endian, slices 2 units apart):
 # the body of a dataset entry, indented under its name; configs write CTHEAD_12BIT_DATASET there.
 CTHEAD_12BIT_DATASET = """    stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}"""
+    params: {path: ../../../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}"""
 
 
 def run_block(repeats, warmups, images):

@@ -24,8 +24,8 @@ outputs: {images: false}
 tables:
   - name: spread
     rows:
-      - {label: "time", where: {dataset: sphere}, column: mc.extract_ms, published: 1}
-      - {label: "triangles", where: {dataset: sphere}, column: mc.triangles, published: 1}
+      - {label: "time", where: {dataset: sphere}, column: mc.extract_ms, published: 1, unit: ms}
+      - {label: "triangles", where: {dataset: sphere}, column: mc.triangles, published: 1, unit: count}
   - name: matrix
     rows:
       - {label: "mc", where: {dataset: sphere}, step: mc}
