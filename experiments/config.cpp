@@ -620,17 +620,23 @@ bool isFileParam(const StepConfig& s, const std::string& param) {
 
 /// Every relative file parameter of the datasets, steps and sweep axes, resolved against
 /// `base` once here, so whatever reads a path later (the stages, check-time checks of the
-/// inputs, resolved.yaml, the CSV axis columns) sees the same resolved value.
-void resolveFileParams(Config& c, const std::filesystem::path& base) {
-  auto resolveStep = [&](StepConfig& s) {
-    for (const auto& spec : s.info->params)
-      if (spec.is_file)
-        if (const auto* v = std::get_if<std::string>(&s.params.raw(spec.name)))
-          s.params.set(spec.name, ParamValue(resolveFile(base, *v)));
+/// inputs, resolved.yaml, the CSV axis columns) sees the same resolved value. Values given with
+/// --set were typed in a shell and stay relative to the working directory.
+void resolveFileParams(Config& c, const std::filesystem::path& base, const std::vector<std::string>& sets) {
+  std::set<std::string> typed;  // keys given with --set
+  for (const auto& s : sets) typed.insert(s.substr(0, s.find('=')));
+  auto resolveStep = [&](StepConfig& s, bool is_dataset) {
+    for (const auto& spec : s.info->params) {
+      if (!spec.is_file || typed.count(s.label + "." + spec.name) || (is_dataset && typed.count("dataset." + spec.name)))
+        continue;
+      if (const auto* v = std::get_if<std::string>(&s.params.raw(spec.name)))
+        s.params.set(spec.name, ParamValue(resolveFile(base, *v)));
+    }
   };
-  for (auto& d : c.datasets) resolveStep(d.step);
-  for (auto& s : c.steps) resolveStep(s);
+  for (auto& d : c.datasets) resolveStep(d.step, true);
+  for (auto& s : c.steps) resolveStep(s, false);
   auto resolveAxis = [&](Axis& a) {
+    if (typed.count(a.key)) return;
     bool file = false;
     if (a.current_dataset)
       for (const auto& d : c.datasets) file = file || isFileParam(d.step, a.param);
@@ -1205,7 +1211,8 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
 
   if (!diags.hasErrors()) checkPortBindings(c, diags);
   if (diags.hasErrors()) return std::nullopt;
-  resolveFileParams(c, opts.base_dir ? std::filesystem::path(*opts.base_dir) : std::filesystem::path(path).parent_path());
+  resolveFileParams(c, opts.base_dir ? std::filesystem::path(*opts.base_dir) : std::filesystem::path(path).parent_path(),
+                    opts.sets);
   return c;
 }
 

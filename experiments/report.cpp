@@ -4,8 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <chrono>
-#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -259,6 +257,18 @@ std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& 
 
 }  // namespace
 
+NumberFormat givenDigitsFormat(const std::vector<double>& values) {
+  NumberFormat f;
+  for (double v : values) {
+    if (!std::isfinite(v)) continue;
+    int d = 0;
+    while (d < 6 && std::fabs(v * std::pow(10.0, d) - std::round(v * std::pow(10.0, d))) > 1e-6 * std::max(1.0, std::fabs(v) * std::pow(10.0, d)))
+      ++d;
+    f.decimals = std::max(f.decimals, d);
+  }
+  return f;
+}
+
 NumberFormat columnFormat(const std::vector<double>& values) {
   NumberFormat f;
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
@@ -300,8 +310,7 @@ RunProvenance runProvenance(const std::string& dir_s) {
   auto get = [&](const char* k) { return run && run[k] ? run[k].as<std::string>() : std::string("unknown"); };
   p.machine = get("cpu") + ", " + get("threads") + " threads";
   p.revision = get("git_revision");
-  // When the rows were made: the first and last `started` of runs.csv; runs older than that
-  // column fall back to runs.csv's file time (which a git checkout resets: said so).
+  // When the rows were made: the first and last `started` of runs.csv.
   if (!fs::exists(dir / "runs.csv")) return p;
   const CsvTable runs = readCsv((dir / "runs.csv").string());
   std::string first, last;
@@ -311,19 +320,9 @@ RunProvenance runProvenance(const std::string& dir_s) {
     if (first.empty() || s < first) first = s;
     if (s > last) last = s;
   }
-  if (!first.empty()) {
-    p.date = first.substr(0, 19) + "Z – " + last.substr(0, 19) + "Z";
-    return p;
-  }
-  std::error_code ec;
-  const auto mtime = fs::last_write_time(dir / "runs.csv", ec);
-  if (ec) return p;
-  const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(
-      mtime - fs::file_time_type::clock::now() + std::chrono::system_clock::now());
-  const std::time_t tt = std::chrono::system_clock::to_time_t(sys);
-  char b[64];
-  std::strftime(b, sizeof b, "%Y-%m-%d %H:%M UTC", std::gmtime(&tt));
-  p.date = std::string(b) + " (runs.csv file time)";
+  // no `started` column (runs made before it): the date is not guessed from a file time, which
+  // a copy or a git checkout resets
+  p.date = first.empty() ? "date not recorded" : first.substr(0, 19) + "Z – " + last.substr(0, 19) + "Z";
   return p;
 }
 
@@ -367,7 +366,7 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
         pub.push_back(vals[r.label].published);
         ours.push_back(vals[r.label].ours);
       }
-    const NumberFormat fp = columnFormat(pub), fo = columnFormat(ours);
+    const NumberFormat fp = givenDigitsFormat(pub), fo = columnFormat(ours);
     // the table's published unit applies where the rows take the table's unit
     const std::string pu = unit == t.unit && !t.published_unit.empty() ? t.published_unit : unit;
     if (units.size() > 1) md << "\n## " << (unit.empty() ? "without unit" : unit) << "\n";

@@ -27,9 +27,13 @@ struct NumberFormat {
   std::string format(double v) const;  ///< "–" for NaN
 };
 NumberFormat columnFormat(const std::vector<double>& values);
+/// @brief The format of a column of given numbers (published values): the fewest decimals (at
+/// most 6) that show every value as it was given, e.g. {28.6, 0.75, 113.2} -> 2 decimals.
+NumberFormat givenDigitsFormat(const std::vector<double>& values);
 
 /// @brief Where and when a run folder's rows were measured, from its resolved.yaml (cpu,
-/// threads, revision) and the `started` times of runs.csv; "unknown" for what is missing.
+/// threads, revision) and the `started` times of runs.csv; "unknown" for what is missing, "date
+/// not recorded" for rows without `started`.
 struct RunProvenance {
   std::string machine, date, revision;
   /// "Measured on <machine>, <date>; revision <revision>."

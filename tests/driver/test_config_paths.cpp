@@ -108,6 +108,14 @@ sweep:
   lo.base_dir = "/data/cfg";
   auto c4 = loadConfigText(yaml, "runs/x/config.yaml", lo, d);
   EXPECT_EQ(c4->dataset("m")->step.params.getString("path"), "/data/cfg/meshes/bunny.ply");
+  // --set values were typed in a shell: relative to the working directory, as given
+  LoadOptions set;
+  set.sets = {"m.path=build/x.ply", "cut.save_path=build/cut.contours", "a.path=build/a.nrrd"};
+  auto c5 = loadConfigText(yaml, "configs/thesis/c.yaml", set, d);
+  ASSERT_TRUE(c5) << d.str();
+  EXPECT_EQ(c5->dataset("m")->step.params.getString("path"), "build/x.ply");
+  EXPECT_EQ(c5->step("cut")->params.getString("save_path"), "build/cut.contours");
+  EXPECT_EQ(c5->dataset("b")->step.params.getString("path"), "/abs/x.nrrd");
 }
 
 TEST(ConfigPaths, EveryShippedConfigFindsItsDataFromAnyWorkingDirectory) {

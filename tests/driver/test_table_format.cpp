@@ -83,6 +83,12 @@ TEST(TableFormat, ColumnFormatIsOneForTheWholeColumn) {
   EXPECT_EQ(columnFormat({2e-9, 1.0}).format(1.0), "1.000e+00");
   EXPECT_TRUE(columnFormat({0.5, 1e8}).scientific);  // a span beyond 10^7
   EXPECT_EQ(columnFormat({}).format(std::nan("")), "–");
+  // published values keep every digit they were given, in one format for the column
+  const NumberFormat g = givenDigitsFormat({28.6, 0.75, 113.2, 69.18, std::nan("")});
+  EXPECT_EQ(g.format(28.6), "28.60");
+  EXPECT_EQ(g.format(69.18), "69.18");
+  EXPECT_EQ(givenDigitsFormat({252, 3080}).format(252), "252");
+  EXPECT_EQ(givenDigitsFormat({0.0000012}).decimals, 6);
 }
 
 TEST(TableFormat, RowsOfDifferentUnitsGetATableEachWithOneFormatAndTheMachineAndDate) {
@@ -97,12 +103,12 @@ TEST(TableFormat, RowsOfDifferentUnitsGetATableEachWithOneFormatAndTheMachineAnd
   EXPECT_NE(md.find("## count\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| row | published (s) | ours (s) | published ratio | our ratio |"), std::string::npos) << md;
   EXPECT_NE(md.find("| row | published (count) | ours (count) |"), std::string::npos) << md;
-  // the s table: published 0.250 and 28.600, ours with MAD, one number of decimals per column
+  // the s table: published 0.25 and 28.60, ours with MAD, one number of decimals per column
   const auto pub = columnCells(md, "## s", 1), ours = columnCells(md, "## s", 2);
   ASSERT_EQ(pub.size(), 2u) << md;
   ASSERT_EQ(ours.size(), 2u) << md;
-  EXPECT_EQ(pub[0], "0.250");
-  EXPECT_EQ(pub[1], "28.600");
+  EXPECT_EQ(pub[0], "0.25");  // published values as given, in one format
+  EXPECT_EQ(pub[1], "28.60");
   EXPECT_EQ(decimals(ours[0]), decimals(ours[1])) << ours[0] << " / " << ours[1];
   for (const auto& o : ours) EXPECT_TRUE(std::regex_match(o, std::regex("[0-9]+\\.[0-9]+( ± [0-9]+\\.[0-9]+)?"))) << o;
   const auto ratio = columnCells(md, "## s", 3);
