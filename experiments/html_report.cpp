@@ -327,13 +327,22 @@ Config loadRunConfig(const std::string& dir_s) {
     throw InputError(dir_s + ": not a run directory (no config.yaml and runs.csv)");
   const std::string text = readFile((dir / "config.yaml").string());
   // The first line names the config file the run came from (tables quote it); its relative file
-  // parameters resolve against that file's folder, as they did for the run.
+  // parameters resolve against that file's folder, as they did for the run, and the --set
+  // values (already in the text; applying them again changes nothing) against the working
+  // directory.
   const std::string header = "# voxlab: effective config (after quick: and --set) of ";
   LoadOptions lo;
   std::string source;
   if (text.rfind(header, 0) == 0) {
     source = text.substr(header.size(), text.find('\n') - header.size());
     lo.base_dir = fs::path(source).parent_path().string();
+  }
+  try {
+    const YAML::Node run = fs::exists(dir / "resolved.yaml") ? YAML::LoadFile((dir / "resolved.yaml").string())["run"] : YAML::Node();
+    if (run && run["overrides"])
+      for (const auto& s : run["overrides"]) lo.sets.push_back(s.as<std::string>());
+  } catch (const YAML::Exception& e) {
+    throw InputError((dir / "resolved.yaml").string() + ": " + e.what());
   }
   Diagnostics diags;
   auto c = loadConfigText(text, (dir / "config.yaml").string(), lo, diags);

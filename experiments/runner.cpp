@@ -627,10 +627,7 @@ RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
   for (const auto& d : shard_dirs)
     if (readFile(d + "/config.yaml") != text)
       throw InputError(d + ": its config.yaml differs from " + shard_dirs[0] + "'s: not shards of one experiment");
-  Diagnostics diags;
-  auto cfg = loadConfigText(text, shard_dirs[0] + "/config.yaml", {}, diags);
-  if (!cfg) throw InputError("merge: " + diags.str());
-  if (text.rfind(kConfigHeader, 0) == 0) cfg->path = text.substr(kConfigHeader.size(), text.find('\n') - kConfigHeader.size());
+  const std::optional<Config> cfg = loadRunConfig(shard_dirs[0]);  // paths resolved as the shards had them
   const auto columns = runColumns(*cfg);
   std::vector<ShardDir> shards;
   for (const auto& d : shard_dirs) shards.push_back(readShard(d, columns));

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -61,6 +62,15 @@ inline driver::CsvTable runYaml(const std::string& yaml, const std::string& grou
   if (rc_out) *rc_out = rc;
   else EXPECT_EQ(rc, 0) << err;
   return driver::readCsv((dir / "out" / csv).string());
+}
+
+/// A Markdown table without its "Measured on <machine>, <dates>; revision <rev>." sentence (the
+/// only part that differs between two runs of a config without timing rows), as text.
+inline std::string stableTable(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return std::regex_replace(ss.str(), std::regex(" Measured on [^\n]*; revision [^ \n]*\\."), "");
 }
 
 /// A numeric cell (expects it present).

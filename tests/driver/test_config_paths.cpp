@@ -10,6 +10,7 @@
 #include <regex>
 
 #include "config.h"
+#include "html_report.h"
 #include "config_test_util.h"
 
 using namespace voxlab;
@@ -70,6 +71,26 @@ TEST(ConfigPaths, RelativeInputResolvesAgainstTheConfigFolderNotTheWorkingDirect
   const std::string resolved = text(dir / "out" / "resolved.yaml");
   EXPECT_NE(resolved.find("path: " + (dir / "exp" / "data" / "v.raw").string()), std::string::npos) << resolved;
   EXPECT_NE(text(dir / "out" / "config.yaml").find("path: data/v.raw"), std::string::npos);
+  // Reloading the run folder (voxlab report, merge) resolves the paths as the run did.
+  EXPECT_EQ(loadRunConfig((dir / "out").string()).dataset("v")->step.params.getString("path"),
+            (dir / "exp" / "data" / "v.raw").string());
+}
+
+TEST(ConfigPaths, SetValuesAreRelativeToTheWorkingDirectoryAlsoWhenARunFolderIsReloaded) {
+  const fs::path dir = testutil::freshDir("config_paths", "set");
+  const fs::path cfg = writeRawExperiment(dir);
+  std::string err;
+  ASSERT_EQ(runIn(dir, {"run", cfg.string(), "--no-progress", "--set", "v.path=exp/data/v.raw", "--out", "out"}, &err), 0)
+      << err;
+  const auto runs = driver::readCsv((dir / "out" / "runs.csv").string());
+  ASSERT_EQ(runs.rows.size(), 1u);
+  EXPECT_EQ(runs.cell(0, "status"), "ok") << runs.cell(0, "message");
+  EXPECT_NE(text(dir / "out" / "resolved.yaml").find("path: exp/data/v.raw"), std::string::npos);
+  const fs::path saved = fs::current_path();
+  fs::current_path(dir);
+  const std::string reloaded = loadRunConfig("out").dataset("v")->step.params.getString("path");
+  fs::current_path(saved);
+  EXPECT_EQ(reloaded, "exp/data/v.raw");
 }
 
 TEST(ConfigPaths, LoaderStoresTheResolvedPathOnceForParamsAndAxes) {

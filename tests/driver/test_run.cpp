@@ -152,7 +152,7 @@ TEST(DriverRun, ShardsMergeIntoTheSingleRun) {
   ASSERT_EQ(runVoxlab({"merge", s0.string(), s1.string(), "--out", merged.string()}), 0);
   EXPECT_EQ(csvNoTimings(single / "runs.csv"), csvNoTimings(merged / "runs.csv"));
   EXPECT_EQ(csvNoTimings(single / "summary.csv"), csvNoTimings(merged / "summary.csv"));
-  EXPECT_EQ(bytes(single / "tiny_table.md"), bytes(merged / "tiny_table.md"));
+  EXPECT_EQ(voxlab::testutil::stableTable(single / "tiny_table.md"), voxlab::testutil::stableTable(merged / "tiny_table.md"));
   EXPECT_EQ(runVoxlab({"merge", s0.string(), s0.string(), "--out", tempDir("sh_dup").string()}), 2);  // overlapping shards
 }
 

@@ -259,7 +259,7 @@ TEST(ScaleOut, SigkillThenResumeGivesTheUninterruptedRun) {
   std::string out, err;
   ASSERT_EQ(runCli(with({"run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress", "--resume"}, part), &err), 0) << err;
   EXPECT_EQ(stable(full / "runs.csv"), stable(part / "runs.csv"));
-  EXPECT_EQ(text(full / "tiny_table.md"), text(part / "tiny_table.md"));
+  EXPECT_EQ(voxlab::testutil::stableTable(full / "tiny_table.md"), voxlab::testutil::stableTable(part / "tiny_table.md"));
   for (const auto& e : fs::directory_iterator(part)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
 
@@ -316,7 +316,7 @@ TEST(Mpi, RanksGiveTheSingleProcessRunByteForByte) {
             0);
   EXPECT_EQ(stable(dir / "single/runs.csv"), stable(dir / "ranks/runs.csv"));
   EXPECT_EQ(stable(dir / "single/summary.csv"), stable(dir / "ranks/summary.csv"));
-  EXPECT_EQ(text(dir / "single/tiny_table.md"), text(dir / "ranks/tiny_table.md"));
+  EXPECT_EQ(voxlab::testutil::stableTable(dir / "single/tiny_table.md"), voxlab::testutil::stableTable(dir / "ranks/tiny_table.md"));
   int images = 0;
   for (const auto& e : fs::directory_iterator(dir / "single/images")) {
     EXPECT_EQ(text(e.path()), text(dir / "ranks/images" / e.path().filename())) << e.path();
