@@ -6,7 +6,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <regex>
 
 #include "config.h"
@@ -19,10 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string text(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+std::string text(const fs::path& p) { return readFile(p.string()); }
 
 const std::string kRawConfig = R"(experiment: tests/config_paths
 datasets:
