@@ -74,6 +74,12 @@ std::string runCommand(const std::string& cmd) {
 
 using namespace run_internal;
 
+/// A point's image output as <base>.png and/or <base>.exr (outputs.images).
+void writeImageFiles(const Image& im, const std::string& base, const Config::ImageFiles& files) {
+  if (files.png) im.write(base + ".png", files.png_bits);
+  if (files.exr) im.write(base + ".exr");
+}
+
 /// A point's volume output, in the run folder (never at a path a stage parameter names, which
 /// every point of a sweep would overwrite).
 void writeVolumeFile(const Item& item, const std::string& base, const std::string& format) {
@@ -299,7 +305,7 @@ class PointRunner {
       produced_.push_back(item);
       if (!write_files_) continue;
       std::string base = p_.id() + "_" + p_.dataset + "_" + s.label + (ctx.outputs().size() > 1 ? "_" + port : "");
-      if (item.image && st_.cfg.write_images) item.image->write(out_dir_ + "/images/" + base + ".png");
+      if (item.image) writeImageFiles(*item.image, out_dir_ + "/images/" + base, st_.cfg.images);
       if (item.mesh && st_.cfg.write_meshes) writeMesh(*item.mesh, out_dir_ + "/meshes/" + base + ".ply");
       if ((item.volume || item.sparse) && st_.cfg.write_volumes != "none")
         writeVolumeFile(item, out_dir_ + "/volumes/" + base, st_.cfg.write_volumes);
@@ -494,7 +500,7 @@ GroupOutput runGroup(RunState& st, const std::vector<SweepPoint>& points, const 
 }
 
 OpenRun::OpenRun(const Config& c, const RunOptions& o) : cfg(c), opts(o) {
-  dir = o.out_dir.empty() ? "results/" + c.experiment : o.out_dir;
+  dir = o.out_dir.empty() ? "runs/" + c.experiment : o.out_dir;
   threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   lock = std::make_unique<RunFolderLock>(dir);
   columns = runColumns(c);
@@ -591,8 +597,9 @@ void writeReports(const Config& c, const std::string& dir) {
   CsvTable summary = summarise(c, runs);
   writeFileAtomic(dir + "/summary.csv", formatCsv(summary));
   for (const auto& ch : c.charts) writeChart(c, ch, summary, dir);
-  for (const auto& t : c.tables) writeFileAtomic(dir + "/" + t.name + ".md", renderTable(c, t, summary));
-  if (c.write_images)
+  const std::string provenance = runProvenance(dir).sentence();
+  for (const auto& t : c.tables) writeFileAtomic(dir + "/" + t.name + ".md", renderTable(c, t, summary, provenance));
+  if (c.images.any())
     for (const auto& t : c.tables) writeContactSheet(c, t, summary, dir);
   try {
     writeHtmlReport(c, dir);
@@ -655,10 +662,7 @@ RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
   for (const auto& d : shard_dirs)
     if (readFile(d + "/config.yaml") != text)
       throw InputError(d + ": its config.yaml differs from " + shard_dirs[0] + "'s: not shards of one experiment");
-  Diagnostics diags;
-  auto cfg = loadConfigText(text, shard_dirs[0] + "/config.yaml", {}, diags);
-  if (!cfg) throw InputError("merge: " + diags.str());
-  if (text.rfind(kConfigHeader, 0) == 0) cfg->path = text.substr(kConfigHeader.size(), text.find('\n') - kConfigHeader.size());
+  const std::optional<Config> cfg = loadRunConfig(shard_dirs[0]);  // paths resolved as the shards had them
   const auto columns = runColumns(*cfg);
   std::vector<ShardDir> shards;
   for (const auto& d : shard_dirs) shards.push_back(readShard(d, columns));

@@ -39,7 +39,7 @@ class ContourFileSource : public Stage {
             "orientation and start point; a repeated closing point is dropped; equal z merge. Syntax errors are "
             "located file:line:col.";
     i.thesis = "§6.7, §6.9";
-    i.params = {pRequiredString("path", "contour file, e.g. ../shared/data/contours/sphere.contours"), validateParam()};
+    i.params = {pRequiredFile("path", "contour file, e.g. ../shared/data/contours/sphere.contours"), validateParam()};
     i.outputs = {{"contours", DataKind::Contours, false, "the slices sorted by z"}};
     i.counters = kContourCounters;
     return i;
@@ -60,7 +60,7 @@ class RtStructSource : public Stage {
             "the ROI is chosen automatically. Contour Data is parsed from its decimal strings in one pass (a 52,000-point "
             "ROI loads in tens of ms); a value that is not a finite number is an error naming its item and position.";
     i.thesis = "§6.7, §6.9";
-    i.params = {pRequiredString("path", "RT Structure Set file, e.g. ../shared/data/contours/rtstruct_small.dcm"),
+    i.params = {pRequiredFile("path", "RT Structure Set file, e.g. ../shared/data/contours/rtstruct_small.dcm"),
                 pString("roi", "", "ROI number or name; empty = the first ROI with CLOSED_PLANAR contours"),
                 validateParam()};
     i.outputs = {{"contours", DataKind::Contours, false, "the ROI's slices sorted by z (mm)"}};
