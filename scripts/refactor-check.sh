@@ -10,16 +10,17 @@
 #   - resolved.yaml and config.yaml text, without the run: provenance block (revision, host);
 #   - charts (<stem>.gp beside <stem>.dat/.png/.svg) byte for byte, except those whose x or y is
 #     a timing column (their data file's first line names them): those move with the clock.
-# Files present on one side only are differences too. HTML reports carry timings and are not
-# compared (they are made from the CSVs compared here).
+# Files present on one side only are differences too. HTML reports and Markdown tables carry
+# timings and are not compared (they are made from the CSVs compared here).
 #   bash scripts/refactor-check.sh BIN_BEFORE BIN_AFTER                 # every quick config
 #   bash scripts/refactor-check.sh BIN_BEFORE BIN_AFTER thesis/table_2_4 examples/cutting
-# Output folder: build/refactor-check/{before,after}/<set>/<name>; the summary goes to stdout
-# (and build/refactor-check/summary.txt). Exit 0: no difference; 1: differences; 2: bad usage.
+#   REUSE_BEFORE=1 bash scripts/refactor-check.sh ...   # keep the before outputs of an earlier check
+# Output folder: $REFACTOR_CHECK_OUT or build/refactor-check, {before,after}/<set>/<name>; the summary to stdout
+# (and summary.txt there). Exit 0: no difference; 1: differences; 2: bad usage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -lt 2 ]; then
-  sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2
+  sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 2
 fi
 before=$(realpath "$1"); after=$(realpath "$2"); shift 2
 for b in "$before" "$after"; do
@@ -31,7 +32,7 @@ if [ ${#names[@]} -eq 0 ]; then
     n=${c#configs/}; names+=("${n%.yaml}")
   done
 fi
-out=build/refactor-check
+out=${REFACTOR_CHECK_OUT:-build/refactor-check}
 mkdir -p "$out"
 summary="$out/summary.txt"
 : > "$summary"
@@ -56,7 +57,12 @@ for n in "${names[@]}"; do
     say "refactor-check: $n: ../shared/data not found: skipped"; skipped=$((skipped + 1)); continue
   fi
   rb=0; ra=0
-  run_one "$before" before "$n" || rb=$?
+  if [ "${REUSE_BEFORE:-0}" = 1 ] && [ -f "$out/before/$n.rc" ]; then
+    rb=$(cat "$out/before/$n.rc")  # the before binary's outputs of an earlier check
+  else
+    run_one "$before" before "$n" || rb=$?
+    echo "$rb" > "$out/before/$n.rc"
+  fi
   run_one "$after" after "$n" || ra=$?
   if [ $rb -ne 0 ] || [ $ra -ne 0 ]; then
     if [ $rb -ne 0 ] && [ $ra -ne 0 ] && cmp -s <(tail -n 3 "$out/before/$n.log") <(tail -n 3 "$out/after/$n.log"); then
@@ -73,7 +79,7 @@ a_root, b_root = sys.argv[1], sys.argv[2]
 PROVENANCE = {"host", "worker", "started"}
 BINARY = {".png", ".exr", ".tif", ".tiff", ".ppm", ".pgm", ".obj", ".ply", ".stl", ".off", ".vdb",
           ".nrrd", ".nhdr", ".nii", ".gz", ".raw"}
-SKIP = {".html", ".log", ".lock"}
+SKIP = {".html", ".md", ".log", ".lock", ".rc"}
 def volatile(col):
     return col.endswith("_ms") or col in PROVENANCE
 def files(root):

@@ -1,0 +1,399 @@
+// Internals shared by the DSR family's methods (direct.cpp, cutting.cpp, voxel_shading.cpp):
+// rays in index space, the cell traversal and crossing search of direct surface rendering (the
+// intersection buffer casts the same rays), the tile loop and the pixel writers.
+#pragma once
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/cancel.h"
+#include "core/error.h"
+#include "dsr/direct.h"
+
+namespace voxlab::dsr::dsr_internal {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// A ray in index space: p(t) = o + d t, t the world distance of the camera ray.
+struct IRay {
+  double o[3], d[3];
+  double t0 = 0, t1 = -1;
+  int entry_axis = -1;  // slab axis that set t0 (-1: the ray starts inside)
+};
+
+inline IRay toIndex(const Volume<float>& vol, const Ray& r, double lo_off, double hi_off) {
+  IRay ir;
+  const Vec3 o = vol.worldToIndex(r.origin);
+  const Vec3 s = vol.spacing();
+  const double n[3] = {double(vol.nx()), double(vol.ny()), double(vol.nz())};
+  ir.t0 = r.tmin;
+  ir.t1 = r.tmax;
+  for (int a = 0; a < 3; ++a) {
+    ir.o[a] = o[a];
+    ir.d[a] = r.dir[a] / s[a];
+    const double lo = lo_off, hi = n[a] - 1 + hi_off;
+    if (ir.d[a] == 0) {
+      if (ir.o[a] < lo || ir.o[a] > hi) { ir.t1 = -1; ir.t0 = 0; return ir; }
+      continue;
+    }
+    double ta = (lo - ir.o[a]) / ir.d[a], tb = (hi - ir.o[a]) / ir.d[a];
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > ir.t0) { ir.t0 = ta; ir.entry_axis = a; }
+    ir.t1 = std::min(ir.t1, tb);
+  }
+  return ir;
+}
+
+/// Trilinear value at local (u, v, w) of a cell's corners (bit 0 = x, 1 = y, 2 = z).
+inline double trilin(const double c[8], double u, double v, double w) {
+  const double c00 = c[0] * (1 - u) + c[1] * u, c10 = c[2] * (1 - u) + c[3] * u;
+  const double c01 = c[4] * (1 - u) + c[5] * u, c11 = c[6] * (1 - u) + c[7] * u;
+  const double c0 = c00 * (1 - v) + c10 * v, c1 = c01 * (1 - v) + c11 * v;
+  return c0 * (1 - w) + c1 * w;
+}
+
+/// Sign changes of the cubic through y0..y3 at s = 0, 1/3, 2/3, 1 (g >= 0 inside), in order.
+inline int cubicCrossings(const double y[4], double roots[3]) {
+  const double a0 = y[0];
+  const double a1 = (-11 * y[0] + 18 * y[1] - 9 * y[2] + 2 * y[3]) / 2;
+  const double a2 = (18 * y[0] - 45 * y[1] + 36 * y[2] - 9 * y[3]) / 2;
+  const double a3 = (-9 * y[0] + 27 * y[1] - 27 * y[2] + 9 * y[3]) / 2;
+  auto g = [&](double s) { return ((a3 * s + a2) * s + a1) * s + a0; };
+  double bp[4];
+  int nb = 0;
+  bp[nb++] = 0;
+  // critical points: 3 a3 s^2 + 2 a2 s + a1 = 0
+  const double A = 3 * a3, B = 2 * a2, C = a1;
+  double cr[2];
+  int nc = 0;
+  const double scale = std::fabs(A) + std::fabs(B) + std::fabs(C);
+  if (scale > 0) {
+    if (std::fabs(A) <= 1e-12 * scale) {
+      if (B != 0) cr[nc++] = -C / B;
+    } else {
+      const double disc = B * B - 4 * A * C;
+      if (disc >= 0) {
+        const double sq = std::sqrt(disc);
+        const double q = -0.5 * (B + (B >= 0 ? sq : -sq));
+        cr[nc++] = q / A;
+        if (q != 0) cr[nc++] = C / q;
+      }
+    }
+  }
+  if (nc == 2 && cr[0] > cr[1]) std::swap(cr[0], cr[1]);
+  for (int k = 0; k < nc; ++k)
+    if (cr[k] > 0 && cr[k] < 1) bp[nb++] = cr[k];
+  bp[nb++] = 1;
+  int nr = 0;
+  double ga = y[0];
+  for (int k = 0; k + 1 < nb; ++k) {
+    const double gb = (k + 2 == nb) ? y[3] : g(bp[k + 1]);
+    if ((ga >= 0) != (gb >= 0)) {
+      // Illinois (modified regula falsi) on the bracket: superlinear, never leaves it.
+      double lo = bp[k], hi = bp[k + 1], flo = ga, fhi = gb;
+      const bool lo_in = ga >= 0;
+      int side = 0;
+      double m = lo;
+      for (int it = 0; it < 60 && hi - lo > 1e-12; ++it) {
+        m = (flo - fhi) != 0 ? (lo * fhi - hi * flo) / (fhi - flo) : 0.5 * (lo + hi);
+        if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
+        const double fm = g(m);
+        if (fm == 0) { lo = hi = m; break; }
+        if ((fm >= 0) == lo_in) {
+          lo = m; flo = fm;
+          if (side == -1) fhi *= 0.5;
+          side = -1;
+        } else {
+          hi = m; fhi = fm;
+          if (side == 1) flo *= 0.5;
+          side = 1;
+        }
+      }
+      roots[nr++] = hi - lo <= 1e-12 ? 0.5 * (lo + hi) : m;
+    }
+    ga = gb;
+  }
+  return nr;
+}
+
+/// Traverses the cells of the volume along `r` (Amanatides & Woo) with the transverse bit volume
+/// (`words`, `cy` rows per slab, `wpr` words per row). A non-transverse cell costs the bit test and
+/// the step (all state in registers: per axis the next boundary t, the step and the bit address
+/// kept incrementally); for transverse cells calls
+/// cell(c, t_in, t_out, entry_axis, exit_axis, step, contiguous) -> bool stop, `contiguous` telling
+/// whether the previous cell was transverse too (its exit value is this cell's entry value).
+template <class F>
+bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], const uint64_t* words, int64_t cy, int64_t wpr,
+                   uint64_t& cells_out, F&& cell) {
+  if (!(r.t0 <= r.t1)) return false;
+  int64_t c[3];
+  int step[3];
+  double tmax[3], tdelta[3];
+  for (int a = 0; a < 3; ++a) {
+    const double p = r.o[a] + r.d[a] * r.t0;
+    c[a] = std::clamp<int64_t>(int64_t(std::floor(p)), lo[a], hi[a]);
+    if (r.d[a] > 0) { step[a] = 1; tmax[a] = (double(c[a] + 1) - r.o[a]) / r.d[a]; tdelta[a] = 1 / r.d[a]; }
+    else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(c[a]) - r.o[a]) / r.d[a]; tdelta[a] = -1 / r.d[a]; }
+    else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
+  }
+  int64_t i = c[0], j = c[1], k = c[2];
+  const int64_t si = step[0], sj = step[1], sk = step[2];
+  const int64_t l0i = lo[0], l0j = lo[1], l0k = lo[2], li = hi[0], lj = hi[1], lk = hi[2];
+  double tx = tmax[0], ty = tmax[1], tz = tmax[2];
+  const double dx = tdelta[0], dy = tdelta[1], dz = tdelta[2];
+  int64_t row = (k * cy + j) * wpr;              // word index of the cell row (j, k)
+  const int64_t drow_j = sj * wpr, drow_k = sk * cy * wpr;
+  const double t1 = r.t1;
+  double t_in = r.t0;
+  int entry = r.entry_axis;
+  bool contiguous = false, stopped = false;
+  uint64_t cells = 0;
+  for (;;) {
+    const int ax = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+    const double tnext = ax == 0 ? tx : (ax == 1 ? ty : tz);
+    ++cells;
+    if ((words[size_t(row + (i >> 6))] >> (i & 63)) & 1u) {
+      double t_out = tnext;
+      int exit_axis = ax;
+      if (t_out >= t1) { t_out = t1; exit_axis = -1; }
+      const int64_t cc[3] = {i, j, k};
+      if (cell(cc, t_in, t_out, entry, exit_axis, step, contiguous)) { stopped = true; break; }
+      if (exit_axis < 0) break;
+      contiguous = true;
+    } else {
+      if (tnext >= t1) break;
+      contiguous = false;
+    }
+    t_in = tnext;
+    entry = ax;
+    if (ax == 0) {
+      i += si;
+      if (i < l0i || i > li) break;
+      tx += dx;
+    } else if (ax == 1) {
+      j += sj;
+      if (j < l0j || j > lj) break;
+      row += drow_j;
+      ty += dy;
+    } else {
+      k += sk;
+      if (k < l0k || k > lk) break;
+      row += drow_k;
+      tz += dz;
+    }
+  }
+  cells_out += cells;
+  return stopped;
+}
+
+/// The octree option, as a two-level hierarchy: Amanatides–Woo over blocks of B³ cells (a
+/// block bit: any transverse cell inside), and in every non-empty block the cell traversal
+/// restarted at the block's entry point and confined to the block.
+template <class F>
+void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bits, uint64_t& blocks_out,
+                    uint64_t& cells_out, F&& cell) {
+  if (!(r.t0 <= r.t1)) return;
+  const int64_t B = TransverseBits::kBlock;
+  const int64_t nb[3] = {bits.blocksX(), bits.blocksY(), bits.blocksZ()};
+  int64_t b[3];
+  int step[3];
+  double tmax[3], tdelta[3];
+  for (int a = 0; a < 3; ++a) {
+    const double p = r.o[a] + r.d[a] * r.t0;
+    b[a] = std::clamp<int64_t>(int64_t(std::floor(p / double(B))), 0, nb[a] - 1);
+    if (r.d[a] > 0) { step[a] = 1; tmax[a] = (double((b[a] + 1) * B) - r.o[a]) / r.d[a]; tdelta[a] = double(B) / r.d[a]; }
+    else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(b[a] * B) - r.o[a]) / r.d[a]; tdelta[a] = -double(B) / r.d[a]; }
+    else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
+  }
+  double t_in = r.t0;
+  int entry = r.entry_axis;
+  uint64_t blocks = 0;
+  for (;;) {
+    const int ax = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
+    ++blocks;
+    if (bits.block(b[0], b[1], b[2])) {
+      IRay sub = r;
+      sub.t0 = t_in;
+      sub.t1 = std::min(tmax[ax], r.t1);
+      sub.entry_axis = entry;
+      int64_t lo[3], hi[3];
+      for (int a = 0; a < 3; ++a) { lo[a] = b[a] * B; hi[a] = std::min(b[a] * B + B - 1, n[a] - 2); }
+      if (traverseCells(sub, lo, hi, bits.words(), bits.rowsPerSlab(), bits.wordsPerRow(), cells_out, cell)) break;
+    }
+    if (tmax[ax] >= r.t1) break;
+    b[ax] += step[ax];
+    if (b[ax] < 0 || b[ax] >= nb[ax]) break;
+    t_in = tmax[ax];
+    tmax[ax] += tdelta[ax];
+    entry = ax;
+  }
+  blocks_out += blocks;
+}
+
+/// One surface crossing found in a cell.
+struct Crossing {
+  double t;
+  double u[3];     // local position in the cell
+  uint16_t surface;
+};
+
+/// Finds the crossings of one ray with the iso-surfaces of `taus` (§4.4.2 linear rule or exact).
+class CellTracer {
+ public:
+  CellTracer(const Volume<float>& vol, const TransverseBits& bits, const std::vector<double>& taus, Intersection mode,
+             Traversal traversal = Traversal::plain)
+      : vol_(vol), v_(vol.data()), bits_(bits), taus_(taus), mode_(mode), traversal_(traversal) {
+    n_[0] = vol.nx(); n_[1] = vol.ny(); n_[2] = vol.nz();
+    sy_ = size_t(vol.nx());
+    sz_ = size_t(vol.nx() * vol.ny());
+  }
+
+  /// Calls hit(const Crossing&) -> bool stop for every crossing along the ray, front to back.
+  template <class H>
+  void trace(const IRay& r, DsrStats& st, H&& hit) {
+    double fin = 0;
+    const uint64_t* words = bits_.words();
+    const int64_t cy = bits_.rowsPerSlab(), wpr = bits_.wordsPerRow();
+    uint64_t tested = 0;
+    auto body = [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis, const int step[3], bool fin_valid) {
+      ++tested;
+      double cv[8];
+      const size_t base = size_t(c[0]) + size_t(c[1]) * sy_ + size_t(c[2]) * sz_;
+      for (int q = 0; q < 8; ++q)
+        cv[q] = v_[base + ((q & 1) ? 1 : 0) + ((q & 2) ? sy_ : 0) + ((q & 4) ? sz_ : 0)];
+      auto local = [&](double t, int face_axis, bool at_exit, double u[3]) {
+        for (int a = 0; a < 3; ++a) u[a] = std::clamp(r.o[a] + r.d[a] * t - double(c[a]), 0.0, 1.0);
+        if (face_axis >= 0) u[face_axis] = (step[face_axis] > 0) == at_exit ? 1.0 : 0.0;
+      };
+      double ua[3], ub[3];
+      local(t_in, entry, false, ua);
+      local(t_out, exit_axis, true, ub);
+      const double fa = fin_valid ? fin : (++st.face_values, trilin(cv, ua[0], ua[1], ua[2]));
+      const double fb = trilin(cv, ub[0], ub[1], ub[2]);
+      ++st.face_values;
+      fin = fb;
+      // Crossings of every threshold in this cell, sorted by t.
+      Crossing found[8];
+      int nf = 0;
+      double mn = cv[0], mx = cv[0];
+      for (int q = 1; q < 8; ++q) { mn = std::min(mn, cv[q]); mx = std::max(mx, cv[q]); }
+      for (size_t s = 0; s < taus_.size(); ++s) {
+        const double tau = taus_[s];
+        if (!(mn < tau && tau <= mx)) continue;  // not transverse for this threshold (inside: >= tau)
+        if (mode_ == Intersection::linear) {
+          if ((fa >= tau) == (fb >= tau)) continue;  // the span is not transverse
+          const double frac = (tau - fa) / (fb - fa);  // eq. 4.14
+          Crossing x;
+          x.t = t_in + (t_out - t_in) * frac;
+          for (int a = 0; a < 3; ++a) x.u[a] = ua[a] + (ub[a] - ua[a]) * frac;
+          x.surface = uint16_t(s);
+          if (nf < 8) found[nf++] = x;
+        } else {
+          double y[4], um[3];
+          y[0] = fa - tau;
+          y[3] = fb - tau;
+          for (int k = 1; k <= 2; ++k) {
+            for (int a = 0; a < 3; ++a) um[a] = ua[a] + (ub[a] - ua[a]) * (k / 3.0);
+            y[k] = trilin(cv, um[0], um[1], um[2]) - tau;
+          }
+          double roots[3];
+          const int nr = cubicCrossings(y, roots);
+          for (int k = 0; k < nr && nf < 8; ++k) {
+            Crossing x;
+            x.t = t_in + (t_out - t_in) * roots[k];
+            for (int a = 0; a < 3; ++a) x.u[a] = ua[a] + (ub[a] - ua[a]) * roots[k];
+            x.surface = uint16_t(s);
+            found[nf++] = x;
+          }
+        }
+      }
+      for (int a = 1; a < nf; ++a)  // insertion sort by (t, surface)
+        for (int b = a; b > 0 && (found[b].t < found[b - 1].t ||
+                                  (found[b].t == found[b - 1].t && found[b].surface < found[b - 1].surface)); --b)
+          std::swap(found[b], found[b - 1]);
+      for (int k = 0; k < nf; ++k) {
+        ++st.intersections;
+        cell_[0] = c[0]; cell_[1] = c[1]; cell_[2] = c[2];
+        if (hit(found[k])) return true;
+      }
+      return false;
+    };
+    if (traversal_ == Traversal::blocks) {
+      traverseBlocks(r, n_, bits_, st.blocks_visited, st.cells_visited, body);
+    } else {
+      const int64_t lo[3] = {0, 0, 0}, hi[3] = {n_[0] - 2, n_[1] - 2, n_[2] - 2};
+      traverseCells(r, lo, hi, words, cy, wpr, st.cells_visited, body);
+    }
+    st.transverse_tested += tested;
+  }
+
+  /// Outward unit normal at a crossing of the last cell: −(trilinear blend of the eight
+  /// central-difference gradients).
+  Vec3 normal(const Crossing& x) const {
+    Vec3 g;
+    for (int q = 0; q < 8; ++q) {
+      const int64_t a = cell_[0] + (q & 1), b = cell_[1] + ((q >> 1) & 1), e = cell_[2] + ((q >> 2) & 1);
+      const double wt = ((q & 1) ? x.u[0] : 1 - x.u[0]) * (((q >> 1) & 1) ? x.u[1] : 1 - x.u[1]) *
+                        (((q >> 2) & 1) ? x.u[2] : 1 - x.u[2]);
+      g += vol_.gradient(a, b, e) * wt;
+    }
+    return -normalize(g);
+  }
+
+ private:
+  const Volume<float>& vol_;
+  const float* v_;
+  const TransverseBits& bits_;
+  const std::vector<double>& taus_;
+  Intersection mode_;
+  Traversal traversal_;
+  int64_t n_[3];
+  size_t sy_, sz_;
+  int64_t cell_[3] = {0, 0, 0};
+};
+
+inline void checkVolume(const Volume<float>& vol) {
+  if (vol.nx() < 2 || vol.ny() < 2 || vol.nz() < 2)
+    throw InputError("direct surface rendering needs at least 2 voxels along every axis, got " +
+                     std::to_string(vol.nx()) + "x" + std::to_string(vol.ny()) + "x" + std::to_string(vol.nz()));
+}
+
+/// Runs body(x0, y0, x1, y1, stats) over the image's tiles in parallel; returns the stats summed in tile order.
+template <class S, class B>
+S forTiles(int w, int h, int tile, B&& body) {
+  tile = std::max(tile, 1);
+  const int tx = (w + tile - 1) / tile, ty = (h + tile - 1) / tile;
+  std::vector<S> ts(size_t(tx) * size_t(ty));
+  tbb::parallel_for(0, tx * ty, [&](int t) {
+    checkCancelled();
+    const int x0 = (t % tx) * tile, y0 = (t / tx) * tile;
+    body(x0, y0, std::min(x0 + tile, w), std::min(y0 + tile, h), ts[size_t(t)]);
+  });
+  S sum;
+  for (const auto& s : ts) sum += s;
+  return sum;
+}
+
+inline void writeHit(float* px, float I, const Vec3& colour, float depth) {
+  px[0] = float(double(I) * colour.x);
+  px[1] = float(double(I) * colour.y);
+  px[2] = float(double(I) * colour.z);
+  px[3] = 1.0f;
+  px[4] = depth;
+}
+inline void writeMiss(float* px) {
+  px[0] = px[1] = px[2] = px[3] = 0.0f;
+  px[4] = std::numeric_limits<float>::infinity();
+}
+inline void writeGeometry(float* gx, const Vec3& N, float depth) {
+  gx[0] = float(N.x); gx[1] = float(N.y); gx[2] = float(N.z); gx[3] = 1.0f; gx[4] = depth;
+}
+
+
+}  // namespace voxlab::dsr::dsr_internal
