@@ -1,17 +1,22 @@
-// metric.* stages: accuracy against ground truth (analytic fields, Embree) and mesh topology.
+// metric.* stages: accuracy against ground truth (analytic fields, Embree) and mesh topology;
+// metric.surface_image compares the geometry output of dsr.render / shade.* per pixel.
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/keyed_cache.h"
 #include "core/mesh.h"
 #include "core/stage.h"
 #include "metrics/embree_render.h"
 #include "metrics/image_error.h"
 #include "metrics/mesh_topology.h"
+#include "metrics/surface_image.h"
 
 namespace voxlab {
 namespace {
@@ -217,6 +222,137 @@ class MeshRenderStage : public Stage {
   }
 };
 VOXLAB_REGISTER_STAGE(MeshRenderStage);
+
+// --- metric.surface_image (engine/metrics/surface_image.h) ------------------------------------
+
+/// Ground truth per pixel, cached for the last few (source, view, threshold) keys: every method
+/// of one view compares with the same truth.
+KeyedCache<SurfaceTruth>& truthCache() {
+  static KeyedCache<SurfaceTruth> c;
+  return c;
+}
+
+class SurfaceImageStage : public Stage {
+ public:
+  static StageInfo info() {
+    StageInfo i;
+    i.name = "metric.surface_image";
+    i.thesis = "§4.4.3";
+    i.doc = "Per-pixel accuracy of a surface render (the `geometry` output of dsr.render, shade.*): depth error along "
+            "the pixel's ray and normal angle error against ground truth - the analytic field behind the volume (exact "
+            "ray-surface hit by marching the field along the ray in steps of `step` voxels and bisecting the first sign "
+            "change of f - tau; normal -grad f), or, with truth: mesh, Embree hits on a mesh (angle against the "
+            "geometric normal, unsigned; warns when that mesh is not closed). Only the volume's box of voxel centres counts. Holes: pixels the truth hits "
+            "and the method misses; false hits: the reverse. Depth in voxels (the smallest spacing).";
+    i.params = {pEnum("truth", "field", {"field", "trilinear", "mesh"},
+                      "ground truth: the analytic field; the trilinear interpolant of the volume (isolates the "
+                      "intersection rule from the reconstruction error); or Embree on `mesh`"),
+                pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the render's"),
+                pDouble("step", 0.05, 0.001, 1, "voxels", "marching step of the analytic root search")};
+    i.inputs = {{"geometry", DataKind::Image, false, "the render's geometry output"},
+                {"field", DataKind::Field, true,
+                 "analytic field (procedural sources), for truth: field (without one the point warns and leaves the "
+                 "accuracy empty)",
+                 true},
+                {"volume", DataKind::Volume, true, "the rendered volume, for truth: trilinear", true, "truth=trilinear"},
+                {"mesh", DataKind::Mesh, true, "mesh for truth: mesh (no default: name it, e.g. mesh: dataset)", false,
+                 "truth=mesh"}};
+    i.timings = {{"truth_ms", "ground truth (cached across methods for the same view)"}};
+    i.counters = {{"pixels", "pixels"},
+                  {"truth_hits", "pixels whose ray meets the true surface"},
+                  {"method_hits", "pixels the method drew"},
+                  {"compared", "pixels hit by both"},
+                  {"holes", "truth hits the method missed"},
+                  {"false_hits", "method hits where the truth has none"},
+                  {"normals_compared", "pixels with a normal compared"}};
+    i.metrics = {{"depth_mean_voxels", "mean |depth - true depth|, voxels"},
+                 {"depth_rms_voxels", "RMS depth error, voxels"},
+                 {"depth_p95_voxels", "95th percentile depth error, voxels"},
+                 {"depth_max_voxels", "largest depth error, voxels"},
+                 {"normal_mean_deg", "mean angle between normal and true normal, degrees (a zero normal counts 90)"},
+                 {"normal_p95_deg", "95th percentile normal angle error, degrees"},
+                 {"normal_max_deg", "largest normal angle error, degrees"},
+                 {"hole_fraction", "holes / truth hits"}};
+    return i;
+  }
+  void run(StageContext& ctx) override {
+    const Params& p = ctx.params();
+    const Item& gi = ctx.input("geometry");
+    auto attr = [&](const char* k) {
+      auto it = gi.attrs.find(k);
+      if (it == gi.attrs.end())
+        throw InputError(std::string("metric.surface_image: the geometry input has no '") + k +
+                         "' attribute (connect the geometry output of dsr.render or shade.*)");
+      return it->second;
+    };
+    const Vec3 lo{attr("lo_x"), attr("lo_y"), attr("lo_z")}, hi{attr("hi_x"), attr("hi_y"), attr("hi_z")};
+    const int w = int(attr("width")), h = int(attr("height"));
+    const bool persp = attr("perspective") != 0;
+    const Camera cam = Camera::fromAngles({attr("view_x"), attr("view_y"), attr("view_z")}, lo, hi, w, h,
+                                          persp ? Projection::Perspective : Projection::Orthographic, attr("fov"),
+                                          attr("zoom"));
+    const double tau = p.has("threshold") ? p.getDouble("threshold") : attr("threshold");
+    const double voxel = attr("voxel");
+    const std::string truth_kind = p.getString("truth");
+    const bool use_mesh = truth_kind == "mesh";
+    const double step = p.getDouble("step") * voxel;
+    char keybuf[512];
+    std::snprintf(keybuf, sizeof keybuf, "%s|%d|%d|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
+                  truth_kind.c_str(), w, h, attr("view_x"), attr("view_y"), attr("view_z"), attr("fov"), attr("zoom"), lo.x,
+                  lo.y, lo.z, hi.x, hi.y, hi.z, tau, p.getDouble("step"), attr("perspective"));
+    std::string key = keybuf;
+    std::shared_ptr<const SurfaceTruth> truth;
+    Timer t;
+    if (use_mesh) {
+      if (!ctx.hasInput("mesh")) throw InputError("metric.surface_image: truth: mesh needs a mesh input");
+      const Item& mi = ctx.input("mesh");
+      key += "|" + mi.id;
+      // Holes in the truth mesh show as "holes" of the method: say so.
+      static KeyedCache<TopologyReport> topologies(4);
+      const auto topo = topologies.get(mi.id, [&] { return std::make_shared<const TopologyReport>(meshTopology(*mi.mesh)); });
+      if (!topo->watertight)
+        ctx.warn("the truth mesh is not closed (" + std::to_string(topo->boundary_edges) + " boundary, " +
+                 std::to_string(topo->nonmanifold_edges) +
+                 " non-manifold edges): pixels it misses through its holes count as false hits");
+      truth = truthCache().get(key, [&] { return meshTruth(*mi.mesh, cam, lo, hi); });
+    } else if (truth_kind == "trilinear") {
+      if (!ctx.hasInput("volume")) throw InputError("metric.surface_image: truth: trilinear needs a volume input");
+      const Item& vi = ctx.input("volume");
+      key += "|" + vi.id + "|" + std::to_string(reinterpret_cast<uintptr_t>(vi.volume.get()));
+      truth = truthCache().get(key, [&] { return trilinearTruth(toFloat(*vi.volume), tau, cam, lo, hi, step); });
+    } else {
+      FieldPtr f = ctx.field("field");
+      if (!f) {
+        ctx.warn("no analytic field for this dataset: surface accuracy left empty (use truth: mesh)");
+        return;
+      }
+      key += "|" + std::to_string(reinterpret_cast<uintptr_t>(f.get()));
+      truth = truthCache().get(key, [&] { return fieldTruth(*f, tau, cam, lo, hi, step); });
+    }
+    ctx.timing("truth_ms", t.ms());
+    const SurfaceImageStats s = compareSurfaceImage(*gi.image, *truth, voxel, attr("has_normals") != 0, use_mesh);
+    ctx.counter("pixels", double(s.pixels));
+    ctx.counter("truth_hits", double(s.truth_hits));
+    ctx.counter("method_hits", double(s.method_hits));
+    ctx.counter("compared", double(s.compared));
+    ctx.counter("holes", double(s.holes));
+    ctx.counter("false_hits", double(s.false_hits));
+    ctx.counter("normals_compared", double(s.normals_compared));
+    ctx.metric("hole_fraction", s.hole_fraction);
+    if (s.has_depth) {
+      ctx.metric("depth_mean_voxels", s.depth_mean);
+      ctx.metric("depth_p95_voxels", s.depth_p95);
+      ctx.metric("depth_max_voxels", s.depth_max);
+      ctx.metric("depth_rms_voxels", s.depth_rms);
+    }
+    if (s.has_normal) {
+      ctx.metric("normal_mean_deg", s.normal_mean);
+      ctx.metric("normal_p95_deg", s.normal_p95);
+      ctx.metric("normal_max_deg", s.normal_max);
+    }
+  }
+};
+VOXLAB_REGISTER_STAGE(SurfaceImageStage);
 
 }  // namespace
 }  // namespace voxlab

@@ -1,0 +1,156 @@
+// What the DSR family's stage adapters share (dsr_stages.cpp, shade_stages.cpp, cut_stages.cpp):
+// the view, shading and threshold parameters, the camera and shading read from them, the float
+// copy of the volume every renderer builds once, the cutting planes in box terms, and the
+// outputs.
+//
+// Every renderer outputs `image` (RGBA + Z) and `geometry` (RGB = unit outward normal, A = hit,
+// Z = depth) and attaches its camera, box and threshold to `geometry` as item attributes, so
+// metric.surface_image (metric_stages.cpp) needs no copy of the view parameters.
+#pragma once
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/error.h"
+#include "core/image.h"
+#include "core/stage.h"
+#include "dsr/dsr.h"
+
+namespace voxlab::dsr_stages_internal {
+
+// --- shared parameters ---------------------------------------------------------------------
+
+inline std::vector<ParamSpec> viewParams(int64_t size = 300) {
+  return {query(pVec3("view", {90, 0, 0}, "deg", "rotation angles about x, y, z (thesis convention, see README)")),
+          query(pInt("width", size, 1, 8192, "pixels", "image width")),
+          query(pInt("height", size, 1, 8192, "pixels", "image height")),
+          query(pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection")),
+          query(pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)")),
+          query(pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the volume's bounding sphere"))};
+}
+inline std::vector<ParamSpec> shadingParams() {
+  return {query(pBool("depth_cue", true, "eq. 4.5 depth cueing towards Idc")),
+          query(pDouble("idc", 0, 0, 1, "", "depth cue intensity Idc (eq. 4.5)")),
+          query(pDouble("ka", 0.2, 0, 1, "", "ambient coefficient (Ia = 1)")),
+          query(pDouble("kd", 0.7, 0, 1, "", "diffuse coefficient (Ip = 1)")),
+          query(pDouble("ks", 0.3, 0, 1, "", "specular coefficient")),
+          query(pDouble("shininess", 20, 0, 1e4, "", "specular exponent n")),
+          query(pVec3("colour", {1, 1, 1}, "", "surface colour (pixel = I x colour)"))};
+}
+inline ParamSpec thresholdParam() {
+  auto p = pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value tau; a voxel >= tau is inside (as for iso.*)");
+  p.required = true;
+  return query(p);
+}
+
+struct View {
+  Camera cam;
+  Vec3 angles, lo, hi;
+  bool perspective;
+  double fov, zoom;
+};
+
+inline View viewOf(const Params& p, Vec3 lo, Vec3 hi) {
+  View v{Camera(), p.getVec3("view"), lo, hi, p.getString("projection") == "perspective", p.getDouble("fov"),
+         p.getDouble("zoom")};
+  v.cam = Camera::fromAngles(v.angles, lo, hi, int(p.getInt("width")), int(p.getInt("height")),
+                             v.perspective ? Projection::Perspective : Projection::Orthographic, v.fov, v.zoom);
+  return v;
+}
+
+inline dsr::Shading shadingOf(const Params& p) {
+  dsr::Shading s;
+  s.depth_cue = p.getBool("depth_cue");
+  s.Idc = p.getDouble("idc");
+  s.light.ka = p.getDouble("ka");
+  s.light.kd = p.getDouble("kd");
+  s.light.ks = p.getDouble("ks");
+  s.light.n = p.getDouble("shininess");
+  s.colour = p.getVec3("colour");
+  return s;
+}
+
+/// Attributes that let metric.surface_image rebuild the camera.
+inline std::map<std::string, double> viewAttrs(const View& v, double tau, double voxel, bool has_normals) {
+  return {{"view_x", v.angles.x}, {"view_y", v.angles.y}, {"view_z", v.angles.z},
+          {"width", double(v.cam.width())}, {"height", double(v.cam.height())},
+          {"perspective", v.perspective ? 1.0 : 0.0}, {"fov", v.fov}, {"zoom", v.zoom},
+          {"lo_x", v.lo.x}, {"lo_y", v.lo.y}, {"lo_z", v.lo.z}, {"hi_x", v.hi.x}, {"hi_y", v.hi.y}, {"hi_z", v.hi.z},
+          {"threshold", tau}, {"voxel", voxel}, {"has_normals", has_normals ? 1.0 : 0.0}};
+}
+
+inline void outputRender(StageContext& ctx, dsr::RenderResult r, const std::map<std::string, double>& attrs) {
+  Item g;
+  g.kind = DataKind::Image;
+  g.image = std::make_shared<const Image>(std::move(r.geometry));
+  g.attrs = attrs;
+  ctx.output("geometry", std::move(g));
+  ctx.outputImage("image", std::move(r.image));
+}
+
+/// The float copy of the volume every renderer builds once.
+struct FloatVolume {
+  Volume<float> vol;
+  float lo = 0, hi = 0;  ///< value range, for the threshold-range warning
+  // Bit volumes by threshold (the last few), with the time they took.
+  mutable std::mutex mu;
+  mutable std::deque<std::tuple<double, std::shared_ptr<const dsr::TransverseBits>, double>> bits;
+
+  std::pair<std::shared_ptr<const dsr::TransverseBits>, double> bitsFor(double tau) const {
+    {
+      std::lock_guard<std::mutex> l(mu);
+      for (const auto& [t, b, ms] : bits)
+        if (t == tau) return {b, ms};
+    }
+    Timer t;
+    auto b = std::make_shared<const dsr::TransverseBits>(vol, std::vector<double>{tau});
+    const double ms = t.ms();
+    std::lock_guard<std::mutex> l(mu);
+    bits.emplace_back(tau, b, ms);
+    if (bits.size() > 4) bits.pop_front();
+    return {b, ms};
+  }
+};
+
+inline std::shared_ptr<const void> buildFloat(StageContext& ctx) {
+  auto f = std::make_shared<FloatVolume>();
+  f->vol = toFloat(ctx.volume());
+  std::tie(f->lo, f->hi) = f->vol.range();
+  if (f->vol.nx() < 2 || f->vol.ny() < 2 || f->vol.nz() < 2)
+    throw InputError("surface rendering needs at least 2 voxels along every axis");
+  return f;
+}
+
+inline double minSpacing(const Volume<float>& v) { return std::min({v.spacing().x, v.spacing().y, v.spacing().z}); }
+
+/// Planes given as flattened (nx, ny, nz, offset) in box terms: the plane through
+/// centre + offset·r·n̂ (r = half the box diagonal) with the side n̂ points to cut away.
+inline std::vector<dsr::Plane> planesOf(const std::vector<double>& flat, Vec3 lo, Vec3 hi, const std::string& what) {
+  if (flat.size() % 4) throw InputError(what + ": planes needs 4 numbers per plane (nx, ny, nz, offset), got " +
+                                        std::to_string(flat.size()));
+  const Vec3 c = (lo + hi) * 0.5;
+  const double r = 0.5 * length(hi - lo);
+  std::vector<dsr::Plane> out;
+  for (size_t k = 0; k < flat.size(); k += 4) {
+    const Vec3 n = normalize(Vec3{flat[k], flat[k + 1], flat[k + 2]});
+    if (n == Vec3{0, 0, 0}) throw InputError(what + ": plane " + std::to_string(k / 4) + " has a zero normal");
+    out.push_back({-n, flat[k + 3] * r + dot(n, c)});
+  }
+  return out;
+}
+inline ParamSpec planesParam() {
+  return query(pDoubleList("planes", {}, "",
+                           "cutting planes, flattened (nx, ny, nz, offset): the plane through centre + offset x r x n "
+                           "(r = half the box diagonal) cuts away the side n points to (§4.5.3); empty = no cut"));
+}
+
+// --- dsr.render ----------------------------------------------------------------------------
+
+}  // namespace voxlab::dsr_stages_internal
