@@ -100,7 +100,9 @@ std::string describeStage(const std::string& name) {
   const StageInfo* s = Registry::find(name);
   if (!s) throw InputError("unknown stage '" + name + "' (voxlab stages lists them)");
   std::ostringstream os;
-  os << s->name << (s->thesis.empty() ? "" : "  [thesis " + s->thesis + "]") << "\n\n" << s->doc << "\n\n";
+  os << s->name << (s->thesis.empty() ? "" : "  [thesis " + s->thesis + "]") << "\n";
+  if (!s->source.empty()) os << "source: " << s->source << "\n";
+  os << "\n" << s->doc << "\n\n";
   os << "inputs:  " << ports(s->inputs) << "\n";
   for (const auto& p : s->inputs) os << "  " << p.name << ": " << p.doc << inputBinding(p) << "\n";
   os << "outputs: " << ports(s->outputs) << "\n";

@@ -135,13 +135,30 @@ StageEntry*& head() {
 const std::vector<StageInfo>& sortedInfos() {
   static const std::vector<StageInfo>* cache = [] {
     auto* v = new std::vector<StageInfo>();
-    for (StageEntry* e = head(); e; e = e->next) v->push_back(e->info());
+    for (StageEntry* e = head(); e; e = e->next) {
+      v->push_back(e->info());
+      if (e->file) v->back().source = repoRelativeSource(e->file);
+    }
     std::sort(v->begin(), v->end(), [](const StageInfo& a, const StageInfo& b) { return a.name < b.name; });
     return v;
   }();
   return *cache;
 }
 }  // namespace
+
+std::string repoRelativeSource(const char* file) {
+  const std::string f = file ? file : "";
+  size_t best = std::string::npos;
+  for (const char* top : {"engine/", "experiments/", "tests/"}) {
+    for (size_t k = f.rfind(top); k != std::string::npos; k = k ? f.rfind(top, k - 1) : std::string::npos) {
+      if (k == 0 || f[k - 1] == '/') {
+        if (best == std::string::npos || k > best) best = k;
+        break;
+      }
+    }
+  }
+  return best == std::string::npos ? f : f.substr(best);
+}
 
 void Registry::add(StageEntry* e) {
   e->next = head();

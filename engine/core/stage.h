@@ -72,6 +72,9 @@ struct StageInfo {
   std::string name;  ///< family.method
   std::string doc;   ///< one paragraph
   std::string thesis;  ///< section it implements, e.g. "§2.2.3"
+  /// Repository path of the file that registers it, e.g. "engine/stages/dsr_stages.cpp" (set by
+  /// the registry from VOXLAB_REGISTER_STAGE's __FILE__), so a stage name leads to its code.
+  std::string source;
   std::vector<ParamSpec> params;
   std::vector<PortSpec> inputs;
   std::vector<PortSpec> outputs;
@@ -158,8 +161,13 @@ class Stage {
 struct StageEntry {
   StageInfo (*info)();
   std::unique_ptr<Stage> (*create)();
+  const char* file = nullptr;  ///< __FILE__ of the registration
   StageEntry* next = nullptr;
 };
+
+/// @brief "engine/stages/x.cpp" from a compiler's __FILE__ ("../engine/stages/x.cpp" in a build
+/// folder, or an absolute path): the path from the last engine/, experiments/ or tests/ folder.
+std::string repoRelativeSource(const char* file);
 
 /// @brief The static registry of all linked stages.
 class Registry {
@@ -174,14 +182,17 @@ class Registry {
 template <class T>
 struct StageRegistration {
   StageEntry entry{&T::info, [] { return std::unique_ptr<Stage>(new T()); }};
-  StageRegistration() { Registry::add(&entry); }
+  explicit StageRegistration(const char* file) {
+    entry.file = file;
+    Registry::add(&entry);
+  }
 };
 
 #define VOXLAB_CONCAT_(a, b) a##b
 #define VOXLAB_CONCAT(a, b) VOXLAB_CONCAT_(a, b)
 /// Registers stage class `Type` (which has `static StageInfo info()`).
 #define VOXLAB_REGISTER_STAGE(Type) \
-  static ::voxlab::StageRegistration<Type> VOXLAB_CONCAT(voxlab_stage_reg_, __LINE__)
+  static ::voxlab::StageRegistration<Type> VOXLAB_CONCAT(voxlab_stage_reg_, __LINE__)(__FILE__)
 
 /// Wall-clock stopwatch in milliseconds.
 class Timer {
