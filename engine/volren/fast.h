@@ -38,7 +38,7 @@
 // any thread count.
 //
 // Packets (FastOptions::packets, default on; x86-64 CPUs with AVX2, detected at run time — the
-// build needs no -march flag, the packet code is compiled for AVX2 through a target attribute):
+// build has no -march flag; only fast_packet_avx2.cpp is compiled with -mavx2):
 // the rays of 4x2 neighbouring pixels of a tile are traced together, one ray per AVX2 lane.
 // Each lane visits exactly the samples of the one-ray loop, with the same double operations in
 // the same order (no FMA), takes the same jumps and counts the same; the packet steps to the

@@ -1,6 +1,7 @@
 // Contour reconstruction benchmark (thesis §6.9-6.10): the field volume of a 5,000-point,
 // 100-slice structure and its marching-cubes surface, with the thesis's accelerations switched
-// on and off. The goal: volume + surface in at most 50 ms.
+// on and off. The speed goal (README "Surfaces from contours"): volume + surface of such a
+// structure in at most 50 ms.
 //
 //   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DVOXLAB_BUILD_BENCH=ON && ninja -C build bench_contour
 //   build/bin/bench_contour --benchmark_min_time=1 --benchmark_counters_tabular=true

@@ -12,8 +12,8 @@
 //
 // (libbenchmark 1.7.1 takes --benchmark_min_time in plain seconds; newer versions also accept
 // "0.5s".) --benchmark_filter=CThead or --benchmark_filter=n:512 runs a subset;
-// --benchmark_filter=-n:256 (negative filter) skips the 256^3 runs. The comparison the issue
-// asks for (results/bench/RESULTS_isosurface.md) is
+// --benchmark_filter=-n:256 (negative filter) skips the 256^3 runs. The comparison of the
+// extractors on CThead and the 512^3 field (results/bench/RESULTS_isosurface.md) is
 //   --benchmark_filter='^CThead/([^m]|mc|marchingC)|^field/([^m]|mc|marchingC).*n:512'
 // i.e. everything but marching tetrahedra and the 256^3 field.
 //
@@ -22,9 +22,10 @@
 //                     Skipped with an error message when the slices are absent.
 //   field/…/n:N       sources::makeField("hydrogen", 3dz2 orbital, default Bohr radius) sampled
 //                     on N^3 float voxels (spacing 1), tau = 0.05 (normalised density). N = 256
-//                     and N = 512 (the size the issue asks for) are registered: 512^3 holds
-//                     0.5 GiB of samples plus ~0.6 GB for the VDB grid and the octree / index
-//                     while their benchmarks run; sampling it takes a few seconds (not timed).
+//                     and N = 512 (the size of the project goals in RESULTS_isosurface.md) are
+//                     registered: 512^3 holds 0.5 GiB of samples plus ~0.6 GB for the VDB
+//                     grid and the octree / index while their benchmarks run; sampling it
+//                     takes a few seconds (not timed).
 //
 // Extractors (all with gradient normals unless said otherwise; "serial" = no TBB inside, so it
 // is registered for one thread only)

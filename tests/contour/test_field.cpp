@@ -251,7 +251,8 @@ TEST(ContourSliceMesh, SphereCutsAreCirclesAndPlanesAreCentred) {
 }
 
 TEST(ContourPhantoms, SphereReconstructionMeetsTheAccuracyGoals) {
-  // Sphere r = 20 sliced every 2.5 units, 1-unit grid (the goals).
+  // Sphere r = 20 sliced every 2.5 units, 1-unit grid: the accuracy goals of the contour
+  // reconstruction (README "Surfaces from contours": mean, HD95, max, Dice, volume).
   Phantom ph = phantom("sphere");
   Mesh truth = phantomMesh(ph, 0.25);
   ContourStack st = sliceMesh(truth, 2.5, false, 0);

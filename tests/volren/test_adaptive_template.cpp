@@ -49,7 +49,8 @@ Volume<uint8_t> proceduralOrbital() {
 
 bool haveHydrogen() { return std::filesystem::exists(kHydrogen); }
 
-/// Hydrogen quantised to 8 bits over [0, 1] (§2.5.2), as the brief asks; else the stand-in.
+/// Hydrogen quantised to 8 bits over [0, 1] (§2.5.2): the byte data the thesis renders in chapter 3, so
+/// the counters are those of its data set; else the stand-in.
 const AnyVolume& data() {
   static AnyVolume v = testutil::hydrogen8BitOr(proceduralOrbital);
   return v;
