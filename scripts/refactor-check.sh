@@ -6,21 +6,24 @@
 #     columns (timings "*_ms" and the provenance columns host / worker / started: the columns
 #     experiments/columns.cpp isVolatileColumn leaves out of determinism checks);
 #   - every image, mesh and volume file byte for byte (images/, meshes/, volumes/ and any
-#     .png .exr .tif .ppm .pgm .obj .ply .stl .off .vdb .nrrd .nhdr .nii .raw file);
-#   - resolved.yaml and config.yaml text, without the run: provenance block (revision, host);
+#     .png .exr .tif .ppm .pgm .obj .ply .stl .off .vdb .nrrd .nhdr .nii .raw file;
+#     .vdb files without the random UUID OpenVDB writes into every header);
+#   - resolved.yaml and config.yaml text, without the run: provenance block (revision, host)
+#     and with the run folder's own path (a --set path into it) read as "<run>";
 #   - charts (<stem>.gp beside <stem>.dat/.png/.svg) byte for byte, except those whose x or y is
-#     a timing column (their data file's first line names them): those move with the clock.
+#     a timing column (their data file's first line names them) or whose axis label says (ms):
+#     those move with the clock.
 # Files present on one side only are differences too. HTML reports and Markdown tables carry
 # timings and are not compared (they are made from the CSVs compared here).
 #   bash scripts/refactor-check.sh BIN_BEFORE BIN_AFTER                 # every quick config
 #   bash scripts/refactor-check.sh BIN_BEFORE BIN_AFTER thesis/table_2_4 examples/cutting
 #   REUSE_BEFORE=1 bash scripts/refactor-check.sh ...   # keep the before outputs of an earlier check
-# Output folder: $REFACTOR_CHECK_OUT or build/refactor-check, {before,after}/<set>/<name>; the summary to stdout
-# (and summary.txt there). Exit 0: no difference; 1: differences; 2: bad usage.
+# Output folder: $REFACTOR_CHECK_OUT or build/refactor-check, {before,after}/<set>/<name>;
+# the summary goes to stdout and summary.txt there. Exit 0: no difference; 1: differences; 2: bad usage.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 if [ $# -lt 2 ]; then
-  sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 2
+  sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 2
 fi
 before=$(realpath "$1"); after=$(realpath "$2"); shift 2
 for b in "$before" "$after"; do
@@ -101,10 +104,17 @@ def strip_run_block(text):
     # the trailing "run:" block of resolved.yaml: revision, compiler, host names
     return re.sub(r"(?ms)^run:\n(?:[ \-].*\n?)*", "", text)
 def timing_chart(p):
-    # its data file names the plotted columns on its first line: "# <x> <y> ..."
-    q = os.path.splitext(p)[0] + ".dat"
-    head = read(q).split(b"\n", 1)[0].split()[1:3] if os.path.exists(q) else []
-    return any(c.endswith(b"_ms") for c in head)
+    # its data file names the plotted columns on its first line ("# <x> <y> ..."); a derived
+    # series (y) says its unit in the gnuplot axis labels
+    stem = os.path.splitext(p)[0]
+    head = read(stem + ".dat").split(b"\n", 1)[0].split()[1:3] if os.path.exists(stem + ".dat") else []
+    labels = [l for l in read(stem + ".gp").split(b"\n") if re.match(rb"set [xy]label", l)]
+    return any(c.endswith(b"_ms") for c in head) or any(b"(ms)" in l for l in labels)
+UUID = re.compile(rb"[0-9a-fA-F]{8}-[0-9a-fA-F]{4}-[0-9a-fA-F]{4}-[0-9a-fA-F]{4}-[0-9a-fA-F]{12}")
+def vdb_without_uuid(data):
+    # OpenVDB writes a fresh random UUID into every file's header
+    m = UUID.search(data, 0, 256)
+    return data[:m.start()] + b"0" * 36 + data[m.end():] if m else data
 fa, fb = files(a_root), files(b_root)
 diffs, n_csv, n_bin, n_other, n_timing_charts = [], 0, 0, 0, 0
 for f in sorted(fa - fb):
@@ -141,13 +151,17 @@ for f in sorted(fa & fb):
         continue
     if os.path.basename(f) in ("resolved.yaml", "config.yaml"):
         n_other += 1
-        if strip_run_block(da.decode()) != strip_run_block(db.decode()):
+        ta = strip_run_block(da.decode()).replace(os.path.abspath(a_root), "<run>").replace(a_root, "<run>")
+        tb = strip_run_block(db.decode()).replace(os.path.abspath(b_root), "<run>").replace(b_root, "<run>")
+        if ta != tb:
             diffs.append(f"{f}: differs outside its run: block")
         continue
     if ext in BINARY or f.split(os.sep)[0] in ("images", "meshes", "volumes"):
         n_bin += 1
     else:
         n_other += 1
+    if ext == ".vdb":
+        da, db = vdb_without_uuid(da), vdb_without_uuid(db)
     if da != db:
         diffs.append(f"{f}: bytes differ ({len(da)} -> {len(db)} bytes)")
 print(f"{n_csv} CSVs, {n_bin} image/mesh/volume files, {n_other} other files"
