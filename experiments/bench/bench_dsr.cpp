@@ -65,7 +65,7 @@ Scene& scene() {
     s.cam = Camera::fromAngles({-90, 0, 180}, s.vol.worldMin(), s.vol.worldMax(), kSize, kSize, Projection::Orthographic, 30, 1.3);
     const Vec3 lo = s.vol.worldMin(), hi = s.vol.worldMax(), c = (lo + hi) * 0.5;
     const double r = 0.5 * length(hi - lo);
-    const Vec3 n{0, -1, 0};  // as planesOf in dsr_stages.cpp: (0, -1, 0, 0.05)
+    const Vec3 n{0, -1, 0};  // as planesOf in dsr_stages_internal.h: (0, -1, 0, 0.05)
     s.planes = {{-n, 0.05 * r + dot(n, c)}};
     s.maxd = dsr::maxDepth(s.cam, lo, hi);
     s.bits = std::make_unique<dsr::TransverseBits>(s.vol, std::vector<double>{kTau});
