@@ -77,6 +77,19 @@ else()
   set(VOXLAB_DCMTK_LIBS voxlab_dcmtk)
 endif()
 
+# niftilib (libnifti2-dev) validates NIfTI-1/-2 headers and computes their sform/qform
+# (engine/io/nifti_reader.cpp only). Its Debian CMake config is broken: find the files directly.
+find_path(NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti)
+find_path(ZNZ_INCLUDE_DIR znzlib.h PATH_SUFFIXES nifti)
+find_library(NIFTI2_LIB nifti2)
+find_library(ZNZ_LIB znz)
+if(NOT NIFTI_INCLUDE_DIR OR NOT ZNZ_INCLUDE_DIR OR NOT NIFTI2_LIB OR NOT ZNZ_LIB)
+  message(FATAL_ERROR "niftilib not found: install libnifti2-dev (scripts/install-deps.sh)")
+endif()
+add_library(voxlab_nifti INTERFACE)
+target_include_directories(voxlab_nifti SYSTEM INTERFACE ${NIFTI_INCLUDE_DIR} ${ZNZ_INCLUDE_DIR})
+target_link_libraries(voxlab_nifti INTERFACE ${NIFTI2_LIB} ${ZNZ_LIB} ZLIB::ZLIB m)
+
 find_program(GIT_EXECUTABLE git)
 
 set(VOXLAB_WARNINGS -Wall -Wextra -Wno-unused-parameter)
@@ -102,7 +115,7 @@ target_link_libraries(voxlab_engine PUBLIC
   TBB::tbb yaml-cpp OpenMeshCore OpenMeshTools embree fmt::fmt ZLIB::ZLIB
   OpenImageIO::OpenImageIO OpenVDB::openvdb)
 # PRIVATE: only rtstruct.cpp includes DCMTK headers; the libraries still link into every binary.
-target_link_libraries(voxlab_engine PRIVATE ${VOXLAB_DCMTK_LIBS})
+target_link_libraries(voxlab_engine PRIVATE ${VOXLAB_DCMTK_LIBS} voxlab_nifti)
 
 # --- stages: thin adapters registered statically; an OBJECT library so the linker keeps them --
 file(GLOB VOXLAB_STAGE_SOURCES CONFIGURE_DEPENDS engine/stages/*.cpp)
@@ -178,6 +191,15 @@ if(VOXLAB_BUILD_TESTS)
     VOXLAB_SHARED_DATA="${CMAKE_SOURCE_DIR}/../shared/data"
     VOXLAB_BIN="$<TARGET_FILE:voxlab>")
   add_dependencies(voxlab_tests voxlab)
+  # teem (libteem-dev), the reference NRRD reader of tests/io/test_nrrd_teem.cpp; optional: the
+  # test skips without it. Its CMake config is broken on Debian, so find the files directly.
+  find_path(TEEM_INCLUDE_DIR teem/nrrd.h)
+  find_library(TEEM_LIB teem)
+  if(TEEM_INCLUDE_DIR AND TEEM_LIB)
+    target_include_directories(voxlab_tests SYSTEM PRIVATE ${TEEM_INCLUDE_DIR})
+    target_link_libraries(voxlab_tests PRIVATE ${TEEM_LIB})
+    target_compile_definitions(voxlab_tests PRIVATE VOXLAB_HAVE_TEEM)
+  endif()
   gtest_discover_tests(voxlab_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
   # A real single-node Slurm started by the script runs a sweep as a job array and merges it
   # (skipped when slurm-wlm or munge is not installed).
@@ -192,13 +214,13 @@ endif()
 # whole stage registry.
 if(VOXLAB_BUILD_FUZZERS)
   set(VOXLAB_FUZZ_READER_SOURCES
-    engine/io/nrrd_reader.cpp engine/io/nifti_reader.cpp engine/io/raw_reader.cpp engine/io/vdb_io.cpp
+    engine/io/nrrd_reader.cpp engine/io/nifti_reader.cpp engine/io/orientation.cpp engine/io/raw_reader.cpp engine/io/vdb_io.cpp
     engine/core/volume.cpp engine/core/mesh.cpp engine/core/mesh_file.cpp engine/core/mesh_import.cpp
     engine/contour/contour.cpp engine/contour/contour_io.cpp engine/contour/rtstruct.cpp)
   add_library(voxlab_fuzz_readers STATIC ${VOXLAB_FUZZ_READER_SOURCES})
   target_include_directories(voxlab_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/tests/fuzz)
   target_link_libraries(voxlab_fuzz_readers PUBLIC TBB::tbb OpenMeshCore OpenMeshTools fmt::fmt ZLIB::ZLIB
-                        OpenVDB::openvdb ${VOXLAB_DCMTK_LIBS})
+                        OpenVDB::openvdb ${VOXLAB_DCMTK_LIBS} voxlab_nifti)
   file(GLOB VOXLAB_FUZZ_SOURCES CONFIGURE_DEPENDS tests/fuzz/fuzz_*.cpp)
   foreach(_src ${VOXLAB_FUZZ_SOURCES})
     get_filename_component(_name ${_src} NAME_WE)

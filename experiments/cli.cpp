@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "check_inputs.h"
 #include "compare.h"
 #include "config.h"
 #include "core/error.h"
@@ -240,8 +241,9 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       Diagnostics diags;
       LoadOptions lo{quick, sets};
       auto c = loadConfig(path, lo, diags);
+      if (c && *check) checkInputs(*c, diags);  // the files it reads: headers, slice patterns, ROIs
       if (speaker) diags.print(err);
-      if (!c) {
+      if (!c || diags.hasErrors()) {
         if (speaker) err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
         bad = true;
         continue;

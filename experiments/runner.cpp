@@ -18,6 +18,7 @@
 
 #include <unistd.h>
 
+#include "check_inputs.h"
 #include "columns.h"
 #include "core/cancel.h"
 #include "core/error.h"
@@ -309,6 +310,7 @@ struct RunFacts {
 
 void writeResolved(const Config& c, const std::string& dir, const RunOptions& opts, const RunFacts& f) {
   YAML::Node r = resolvedNode(c);
+  if (YAML::Node facts = inputFactsNode(c); facts.size()) r["inputs"] = facts;  // headers and orientation
   YAML::Node env;
   env["git_revision"] = gitRevision();
   env["compiler"] = compilerId();

@@ -18,6 +18,8 @@ PKGS=(
   libopenmesh-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopenimageio-dev openimageio-tools libtbb-dev libcli11-dev libfmt-dev
   zlib1g-dev gnuplot-nox libdcmtk-dev
+  libnifti2-dev  # niftilib: NIfTI-1/-2 headers and sform/qform (engine/io/nifti_reader.cpp)
+  libteem-dev    # teem's NRRD reader, the reference of tests/io/test_nrrd_teem.cpp
   libopenmpi-dev openmpi-bin slurm-wlm munge
   chromium  # headless browser test of the per-run index.html (tests/driver/test_html_report.cpp)
   clang-14 libclang-rt-14-dev

@@ -81,6 +81,11 @@ struct StageInfo {
   /// True when the stage overrides Stage::build (an acceleration structure built once per
   /// build point); the driver then reports "<label>.build_ms".
   bool builds = false;
+  /// Checks the files a step with these params would read, without reading their data
+  /// (`voxlab check`): throws InputError naming the problem; returns what the headers say
+  /// (e.g. "dims", "type", "index_to_world"), recorded in resolved.yaml. Null: nothing to check.
+  using InputProbe = std::map<std::string, std::string> (*)(const Params&);
+  InputProbe probe = nullptr;
 
   std::string family() const { return name.substr(0, name.find('.')); }
   const ParamSpec* param(const std::string& n) const;

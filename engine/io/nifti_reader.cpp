@@ -1,4 +1,5 @@
-// NIfTI-1 single-file reader (.nii / .nii.gz via zlib's transparent gzread), both byte orders.
+// NIfTI-1 and NIfTI-2 single-file reader (.nii / .nii.gz via zlib's transparent gzread), both byte
+// orders; niftilib validates the header and derives the sform/qform orientation.
 #include "io/nifti_reader.h"
 
 #include <zlib.h>
@@ -12,13 +13,14 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/orientation.h"
 #include "io/raw_reader.h"
+
+#include <nifti2_io.h>
 
 namespace voxlab::io {
 
 namespace {
-
-constexpr int kHeaderBytes = 348;
 
 /// Field access into the raw 348-byte header with optional byte swapping.
 struct HeaderView {
@@ -117,40 +119,110 @@ bool isGzip(const std::string& path) {
 /// Largest expansion of a deflate stream (RFC 1951), plus slack for the gzip header and trailer.
 constexpr double kMaxDeflateRatio = 1032;
 
-}  // namespace
 
-AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
-  const int64_t file_bytes = detail::fileSizeOrThrow(path);
-  const bool compressed = isGzip(path);
-  GzPtr gz(gzopen(path.c_str(), "rb"));
-  if (!gz) throw InputError(path + ": cannot open");
-  gzbuffer(gz.get(), 1 << 18);
+/// Byte offsets of the fields this reader checks itself, per header version (nifti1.h, nifti2.h).
+struct Layout {
+  int version, header_bytes, dim, datatype, pixdim, vox_offset;
+  size_t dim_bytes, real_bytes;  // int16 / int64 dims; float / double reals
+};
+constexpr Layout kNifti1{1, 348, 40, 70, 76, 108, 2, 4};
+constexpr Layout kNifti2{2, 540, 16, 12, 104, 168, 8, 8};
 
-  unsigned char raw[kHeaderBytes];
-  const size_t got_hdr = gzReadAll(gz.get(), path, raw, kHeaderBytes);
-  if (got_hdr < size_t(kHeaderBytes))
-    throw InputError(path + ": not a NIfTI-1 file (" + std::to_string(got_hdr) +
-                     " bytes, shorter than the 348-byte header)");
+/// A header checked against the file, with the orientation niftilib derives from it.
+struct NiftiHeader {
+  Index3 dims{0, 0, 0};
+  int16_t datatype = 0;
+  size_t bpv = 0;
+  int64_t vox_offset = 0;
+  size_t data_bytes = 0;
+  double slope = 1, inter = 0;
+  bool swap = false, compressed = false;
+  Affine lps;  ///< index-to-world in LPS
+};
+
+double realAt(const HeaderView& h, const Layout& l, int offset) {
+  return l.real_bytes == 4 ? double(h.get<float>(size_t(offset))) : h.get<double>(size_t(offset));
+}
+
+/// Version and byte order from sizeof_hdr (the first 348 bytes are read).
+const Layout& sniffVersion(const std::string& path, const unsigned char* raw, size_t got, bool& swap) {
+  if (got < 348)
+    throw InputError(path + ": not a NIfTI-1 file (" + std::to_string(got) + " bytes, shorter than the 348-byte header)");
   int32_t sizeof_hdr = 0;
   std::memcpy(&sizeof_hdr, raw, 4);
   int32_t swapped = sizeof_hdr;
   detail::swapBytesInPlace(&swapped, 1, 4);
-  bool swap = false;
-  if (sizeof_hdr == kHeaderBytes) swap = false;
-  else if (swapped == kHeaderBytes) swap = true;
-  else if (sizeof_hdr == 540 || swapped == 540)
-    throw InputError(path + ": NIfTI-2 files are not supported (only NIfTI-1)");
+  const Layout* l = nullptr;
+  if (sizeof_hdr == 348 || swapped == 348) l = &kNifti1;
+  else if (sizeof_hdr == 540 || swapped == 540) l = &kNifti2;
   else
-    throw InputError(path + ": not a NIfTI-1 file (sizeof_hdr is " + std::to_string(sizeof_hdr) + ", expected 348)");
-  const HeaderView h{raw, swap};
+    throw InputError(path + ": not a NIfTI-1 file (sizeof_hdr is " + std::to_string(sizeof_hdr) +
+                     ", expected 348, or 540 for NIfTI-2)");
+  swap = sizeof_hdr != l->header_bytes;
+  return *l;
+}
 
-  if (std::memcmp(raw + 344, "ni1", 4) == 0)
-    throw InputError(path + ": is the header of a NIfTI .hdr/.img pair; only single-file .nii (magic n+1) is supported");
-  if (std::memcmp(raw + 344, "n+1", 4) != 0)
-    throw InputError(path + ": not a NIfTI-1 file (magic is not 'n+1'; ANALYZE 7.5 is not supported)");
+/// The magic of a single-file .nii; pairs and ANALYZE are refused by name.
+void checkMagic(const std::string& path, const unsigned char* raw, const Layout& l) {
+  const unsigned char* magic = l.version == 1 ? raw + 344 : raw + 4;
+  const char* single = l.version == 1 ? "n+1" : "n+2";
+  const char* pair = l.version == 1 ? "ni1" : "ni2";
+  if (std::memcmp(magic, pair, 4) == 0)
+    throw InputError(path + ": is the header of a NIfTI .hdr/.img pair; only single-file .nii (magic " + single + ") is supported");
+  if (std::memcmp(magic, single, 4) != 0)
+    throw InputError(path + ": not a NIfTI-" + std::to_string(l.version) + " file (magic is not '" + single +
+                     "'; ANALYZE 7.5 is not supported)");
+}
 
-  int16_t dim[8];
-  for (int i = 0; i < 8; ++i) dim[i] = h.get<int16_t>(40 + 2 * size_t(i));
+struct NimFree {
+  void operator()(nifti_image* n) const { nifti_image_free(n); }
+};
+
+/// niftilib's reading of the header (it validates it and computes the qform from the
+/// quaternion); the transform follows the NIfTI rule: sform when sform_code > 0, else qform
+/// when qform_code > 0, else the voxel sizes alone (no anatomical frame).
+Affine niftiAffine(const std::string& path, const unsigned char* raw, const Layout& l, const Vec3& spacing) {
+  nifti_set_debug_level(0);  // its messages would go to stderr; the error below names the file
+  std::unique_ptr<nifti_image, NimFree> nim;
+  if (l.version == 1) {
+    nifti_1_header h1;
+    std::memcpy(&h1, raw, sizeof h1);
+    nim.reset(nifti_convert_n1hdr2nim(h1, path.c_str()));
+  } else {
+    nifti_2_header h2;
+    std::memcpy(&h2, raw, sizeof h2);
+    nim.reset(nifti_convert_n2hdr2nim(h2, path.c_str()));
+  }
+  if (!nim) throw InputError(path + ": niftilib refused the NIfTI-" + std::to_string(l.version) + " header");
+  const nifti_dmat44* m = nim->sform_code > 0 ? &nim->sto_xyz : nim->qform_code > 0 ? &nim->qto_xyz : nullptr;
+  Affine a;
+  if (!m) {
+    for (int r = 0; r < 3; ++r) a.m[size_t(r)][size_t(r)] = spacing[r];
+    return a;
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) a.m[size_t(r)][size_t(c)] = m->m[r][c];
+  return toLps(a, WorldSpace::RAS);
+}
+
+NiftiHeader parseHeader(const std::string& path, GzPtr& gz) {
+  NiftiHeader n;
+  const int64_t file_bytes = detail::fileSizeOrThrow(path);
+  n.compressed = isGzip(path);
+  gz.reset(gzopen(path.c_str(), "rb"));
+  if (!gz) throw InputError(path + ": cannot open");
+  gzbuffer(gz.get(), 1 << 18);
+
+  unsigned char raw[540] = {};
+  const Layout& l = sniffVersion(path, raw, gzReadAll(gz.get(), path, raw, 348), n.swap);
+  if (l.version == 2 && gzReadAll(gz.get(), path, raw + 348, 540 - 348) < 540 - 348)
+    throw InputError(path + ": not a NIfTI-2 file (shorter than the 540-byte header)");
+  checkMagic(path, raw, l);
+  const HeaderView h{raw, n.swap};
+
+  int64_t dim[8];
+  for (int i = 0; i < 8; ++i)
+    dim[i] = l.dim_bytes == 2 ? h.get<int16_t>(size_t(l.dim) + 2 * size_t(i)) : h.get<int64_t>(size_t(l.dim) + 8 * size_t(i));
   if (dim[0] < 3 || dim[0] > 7)
     throw InputError(path + ": NIfTI dim[0] is " + std::to_string(dim[0]) + ", expected 3 (a 3D volume)");
   for (int i = 4; i <= dim[0]; ++i)
@@ -160,57 +232,90 @@ AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
   for (int i = 1; i <= 3; ++i)
     if (dim[i] <= 0)
       throw InputError(path + ": NIfTI dim[" + std::to_string(i) + "] is " + std::to_string(dim[i]) + ", expected > 0");
-  const int64_t nx = dim[1], ny = dim[2], nz = dim[3];
+  n.dims = {dim[1], dim[2], dim[3]};
 
-  const int16_t datatype = h.get<int16_t>(70);
-  const char* tname = niftiTypeName(datatype);
+  n.datatype = h.get<int16_t>(size_t(l.datatype));
+  const char* tname = niftiTypeName(n.datatype);
   if (!tname)
-    throw InputError(path + ": unsupported NIfTI datatype " + std::to_string(datatype) +
+    throw InputError(path + ": unsupported NIfTI datatype " + std::to_string(n.datatype) +
                      " (supported: uint8 2, int16 4, uint16 512, float32 16, int8 256, int32 8, uint32 768, "
                      "int64 1024, uint64 1280, float64 64)");
-  const size_t bpv = niftiTypeBytes(datatype);
+  n.bpv = niftiTypeBytes(n.datatype);
 
   Vec3 spacing{1, 1, 1};
   for (int i = 1; i <= 3; ++i) {
-    const float p = h.get<float>(76 + 4 * size_t(i));
+    const int at = l.pixdim + int(l.real_bytes) * i;
+    const double p = realAt(h, l, at);
     if (!std::isfinite(p) || p == 0)
-      throw InputError(path + ": NIfTI pixdim[" + std::to_string(i) + "] (header byte " + std::to_string(76 + 4 * i) +
-                       ") is " + std::to_string(p) + ", expected a finite non-zero voxel size");
-    spacing[i - 1] = std::fabs(double(p));
+      throw InputError(path + ": NIfTI pixdim[" + std::to_string(i) + "] (header byte " + std::to_string(at) + ") is " +
+                       std::to_string(p) + ", expected a finite non-zero voxel size");
+    spacing[i - 1] = std::fabs(p);
   }
-  const float vox_offset_f = h.get<float>(108);
-  const double slope = h.get<float>(112), inter = h.get<float>(116);
-  const int16_t qform_code = h.get<int16_t>(252);
-  Vec3 origin{0, 0, 0};
-  const int16_t sform_code = h.get<int16_t>(254);
-  // Origin from the qform offset, else from the sform's translation column (srow_x/y/z[3]),
-  // as in templates such as MNI152 that carry only an sform. Rotations and axis flips of
-  // either transform are not applied: volumes here are axis-aligned with positive spacing.
-  if (qform_code > 0) origin = Vec3(h.get<float>(268), h.get<float>(272), h.get<float>(276));
-  else if (sform_code > 0) origin = Vec3(h.get<float>(292), h.get<float>(308), h.get<float>(324));
+  const double vox_offset = l.version == 1 ? double(h.get<float>(size_t(l.vox_offset))) : double(h.get<int64_t>(size_t(l.vox_offset)));
+  n.slope = realAt(h, l, l.vox_offset + (l.version == 1 ? 4 : 8));
+  n.inter = realAt(h, l, l.vox_offset + (l.version == 1 ? 8 : 16));
+  n.lps = niftiAffine(path, raw, l, spacing);
 
-  if (!std::isfinite(vox_offset_f) || vox_offset_f < float(kHeaderBytes))
-    throw InputError(path + ": NIfTI vox_offset (header byte 108) is " + std::to_string(vox_offset_f) +
-                     ", expected >= 348");
+  if (!std::isfinite(vox_offset) || vox_offset < double(l.header_bytes))
+    throw InputError(path + ": NIfTI vox_offset (header byte " + std::to_string(l.vox_offset) + ") is " +
+                     std::to_string(vox_offset) + ", expected >= " + std::to_string(l.header_bytes));
   // The header's claims are checked against the file (or the most its gzip stream can hold)
   // before anything is allocated.
-  const size_t nvox = size_t(checkedVolumeBytes(nx, ny, nz, 1, path));
-  checkedVolumeBytes(nx, ny, nz, bpv, path);
-  checkedVolumeBytes(nx, ny, nz, sizeof(float), path);
-  const size_t data_bytes = nvox * bpv;
-  const double capacity = compressed ? double(file_bytes) * kMaxDeflateRatio : double(file_bytes);
-  if (double(vox_offset_f) + double(data_bytes) > capacity) {
+  const size_t nvox = size_t(checkedVolumeBytes(dim[1], dim[2], dim[3], 1, path));
+  checkedVolumeBytes(dim[1], dim[2], dim[3], n.bpv, path);
+  checkedVolumeBytes(dim[1], dim[2], dim[3], sizeof(float), path);
+  n.data_bytes = nvox * n.bpv;
+  const double capacity = n.compressed ? double(file_bytes) * kMaxDeflateRatio : double(file_bytes);
+  if (vox_offset + double(n.data_bytes) > capacity) {
     std::ostringstream os;
-    os << path << ": NIfTI header claims " << detail::dimsText(nx, ny, nz, true) << ' ' << tname << " (" << data_bytes
-       << " bytes) from vox_offset " << double(vox_offset_f) << ", but the file "
-       << (compressed ? "can hold at most " : "has ") << std::fixed << std::setprecision(0) << capacity << " bytes"
-       << (compressed ? " after gzip decompression" : "");
+    os << path << ": NIfTI header claims " << detail::dimsText(dim[1], dim[2], dim[3], true) << ' ' << tname << " ("
+       << n.data_bytes << " bytes) from vox_offset " << vox_offset << ", but the file "
+       << (n.compressed ? "can hold at most " : "has ") << std::fixed << std::setprecision(0) << capacity << " bytes"
+       << (n.compressed ? " after gzip decompression" : "");
     throw InputError(os.str());
   }
-  const int64_t vox_offset = int64_t(vox_offset_f);
+  n.vox_offset = int64_t(vox_offset);
+  return n;
+}
 
-  // Skip the extensions between the header and the data (in bounded chunks).
-  int64_t consumed = kHeaderBytes;
+/// Whether scl_slope / scl_inter change the values (then the volume becomes float).
+bool scaledData(const NiftiHeader& n) {
+  return std::isfinite(n.slope) && n.slope != 0 && !(n.slope == 1 && n.inter == 0);
+}
+
+/// The types kept as stored; everything else (and scaled data) is converted to float.
+VoxelType loadedType(const NiftiHeader& n) {
+  if (scaledData(n)) return VoxelType::f32;
+  switch (n.datatype) {
+    case 2: return VoxelType::u8;
+    case 4: return VoxelType::i16;
+    case 512: return VoxelType::u16;
+    default: return VoxelType::f32;
+  }
+}
+
+}  // namespace
+
+VolumeHeader probeNifti(const std::string& path) {
+  GzPtr gz(nullptr);
+  const NiftiHeader n = parseHeader(path, gz);
+  return {n.dims, niftiTypeName(n.datatype), loadedType(n), canonicalOrientation(n.lps, n.dims, path)};
+}
+
+AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
+  GzPtr gz(nullptr);
+  const NiftiHeader n = parseHeader(path, gz);
+  const Orientation o = canonicalOrientation(n.lps, n.dims, path);
+  const int64_t nx = n.dims[0], ny = n.dims[1], nz = n.dims[2];
+  const char* tname = niftiTypeName(n.datatype);
+  const int64_t vox_offset = n.vox_offset;
+  const size_t data_bytes = n.data_bytes, nvox = data_bytes / n.bpv, bpv = n.bpv;
+  const int16_t datatype = n.datatype;
+  const double slope = n.slope, inter = n.inter;
+  const bool swap = n.swap;
+
+  // Skip the rest of the header and the extensions before the data (in bounded chunks).
+  int64_t consumed = int64_t(gztell(gz.get()));
   if (vox_offset > consumed) {
     std::vector<unsigned char> skip(size_t(std::min<int64_t>(vox_offset - consumed, int64_t(1) << 20)));
     while (consumed < vox_offset) {
@@ -221,8 +326,8 @@ AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
     }
   }
 
-  const bool scaled = std::isfinite(slope) && slope != 0 && !(slope == 1 && inter == 0);
-  const bool keep_type = !scaled && (datatype == 2 || datatype == 4 || datatype == 512 || datatype == 16);
+  const bool scaled = scaledData(n);
+  const bool keep_type = loadedType(n) != VoxelType::f32 || (datatype == 16 && !scaled);
 
   auto checkShort = [&](size_t got) {
     if (consumed < vox_offset || got < data_bytes) {
@@ -240,25 +345,25 @@ AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
   if (keep_type) {
     auto load = [&](auto tag) {
       using T = decltype(tag);
-      Volume<T> vol(nx, ny, nz, spacing, origin);
+      Volume<T> vol(nx, ny, nz);
       readInto(vol.data());
       return AnyVolume(std::move(vol));
     };
-    switch (datatype) {
-      case 2: out = load(uint8_t{}); break;
-      case 4: out = load(int16_t{}); break;
-      case 512: out = load(uint16_t{}); break;
+    switch (loadedType(n)) {
+      case VoxelType::u8: out = load(uint8_t{}); break;
+      case VoxelType::i16: out = load(int16_t{}); break;
+      case VoxelType::u16: out = load(uint16_t{}); break;
       default: out = load(float{}); break;
     }
   } else {
     std::vector<unsigned char> buf(data_bytes);
     readInto(buf.data());
-    Volume<float> vol(nx, ny, nz, spacing, origin);
+    Volume<float> vol(nx, ny, nz);
     convertBuf(datatype, buf.data(), vol.data(), nvox, scaled ? slope : 1.0, scaled ? inter : 0.0);
     out = std::move(vol);
   }
-  handleNonFinite(out, opt, path);
-  return out;
+  handleNonFinite(out, opt, path);  // before reordering: the message names the voxel as the file stores it
+  return reorient(std::move(out), o);
 }
 
 }  // namespace voxlab::io

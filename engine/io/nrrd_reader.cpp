@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "io/orientation.h"
 #include "io/raw_reader.h"
 
 namespace voxlab::io {
@@ -184,6 +185,18 @@ std::string resolveRelative(const std::string& header, const std::string& name) 
   return (dir / p).string();
 }
 
+/// The anatomical frame of a `space` field; spaces without one keep their coordinates.
+WorldSpace parseSpace(const std::string& file, const std::string& desc) {
+  const std::string d = lower(desc);
+  if (d == "right-anterior-superior" || d == "ras") return WorldSpace::RAS;
+  if (d == "left-anterior-superior" || d == "las") return WorldSpace::LAS;
+  if (d == "left-posterior-superior" || d == "lps") return WorldSpace::LPS;
+  if (d == "scanner-xyz" || d == "3d-right-handed" || d == "3d-left-handed") return WorldSpace::Unlabelled;
+  throw InputError(file + ": NRRD space '" + desc +
+                   "' is not supported (supported: right-anterior-superior, left-anterior-superior, "
+                   "left-posterior-superior, scanner-xyz, 3D-right-handed, 3D-left-handed)");
+}
+
 struct NrrdHeader {
   std::string file;
   std::optional<Src> type;
@@ -191,8 +204,10 @@ struct NrrdHeader {
   std::vector<int64_t> sizes;
   std::optional<bool> big_endian;
   std::string encoding;  // as written
-  std::optional<Vec3> spacing_dirs, spacings;
+  std::optional<std::array<Vec3, 3>> directions;  // space directions, one vector per axis
+  std::optional<Vec3> spacings;                   // signed: a negative spacing runs toward -x
   Vec3 origin{0, 0, 0};
+  WorldSpace space = WorldSpace::Unlabelled;
   int64_t byte_skip = 0, line_skip = 0;
   bool detached = false;
   std::vector<std::string> data_files;  // resolved paths (detached only)
@@ -235,12 +250,12 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
       if (!std::isfinite(v) || v == 0)
         throw InputError(f + ": line " + std::to_string(line_no) + ": NRRD spacings '" + desc + "': axis " +
                          std::to_string(i) + " spacing is " + toks[i] + ", expected a finite non-zero number");
-      s[int(i)] = std::fabs(v);
+      s[int(i)] = v;
     }
     h.spacings = s;
   } else if (field == "space directions") {
     const auto toks = splitVectors(desc);
-    Vec3 s{1, 1, 1};
+    std::array<Vec3, 3> dirs{Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}};
     int axis = 0;
     for (const auto& t : toks) {
       auto v = parseVector(f, t);
@@ -250,11 +265,13 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
           throw InputError(f + ": line " + std::to_string(line_no) + ": NRRD space directions: axis " +
                            std::to_string(axis) + " vector " + t + " has length " + std::to_string(len) +
                            ", expected a finite non-zero vector");
-        s[axis] = len;
+        dirs[size_t(axis)] = *v;
       }
       ++axis;
     }
-    h.spacing_dirs = s;
+    h.directions = dirs;
+  } else if (field == "space") {
+    h.space = parseSpace(f, desc);
   } else if (field == "space origin") {
     auto v = parseVector(f, trim(desc));
     if (v) h.origin = *v;
@@ -302,7 +319,7 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
     }
     h.data_files.push_back(resolveRelative(f, desc));
   }
-  // Other fields (content, kinds, centers, labels, units, space, space dimension, axis mins,
+  // Other fields (content, kinds, centers, labels, units, space dimension, axis mins,
   // measurement frame, ...) do not affect the samples and are ignored.
 }
 
@@ -569,18 +586,16 @@ void convertToFloat(const unsigned char* src, float* dst, size_t n) {
 }
 
 template <class T>
-AnyVolume readDirect(const NrrdHeader& h, const Vec3& spacing) {
-  const SamplePlan plan = planSamples(h);
-  Volume<T> vol(h.sizes[0], h.sizes[1], h.sizes[2], spacing, h.origin);
+AnyVolume readDirect(const NrrdHeader& h, const SamplePlan& plan) {
+  Volume<T> vol(h.sizes[0], h.sizes[1], h.sizes[2]);
   readSamples(h, plan, reinterpret_cast<unsigned char*>(vol.data()));
   if (sizeof(T) > 1 && *h.big_endian != detail::hostIsBigEndian())
     detail::swapBytesInPlace(vol.data(), vol.size(), sizeof(T));
   return AnyVolume(std::move(vol));
 }
 
-AnyVolume readConverted(const NrrdHeader& h, const Vec3& spacing) {
-  const SamplePlan plan = planSamples(h);
-  Volume<float> vol(h.sizes[0], h.sizes[1], h.sizes[2], spacing, h.origin);
+AnyVolume readConverted(const NrrdHeader& h, const SamplePlan& plan) {
+  Volume<float> vol(h.sizes[0], h.sizes[1], h.sizes[2]);
   const size_t bytes = srcBytes(*h.type);
   std::vector<unsigned char> buf(vol.size() * bytes);
   readSamples(h, plan, buf.data());
@@ -598,21 +613,53 @@ AnyVolume readConverted(const NrrdHeader& h, const Vec3& spacing) {
   return AnyVolume(std::move(vol));
 }
 
+/// Index-to-world of the file: the space directions (or the signed spacings on the diagonal)
+/// and the space origin, converted from the file's space into LPS.
+Affine fileAffine(const NrrdHeader& h) {
+  Affine a;
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 d = h.directions ? (*h.directions)[size_t(c)]
+                                : Vec3(double(c == 0), double(c == 1), double(c == 2)) * (h.spacings ? (*h.spacings)[c] : 1.0);
+    for (int r = 0; r < 3; ++r) a.m[size_t(r)][size_t(c)] = d[r];
+  }
+  for (int r = 0; r < 3; ++r) a.m[size_t(r)][3] = h.origin[r];
+  return toLps(a, h.space);
+}
+
+VoxelType loadedType(Src s) {
+  switch (s) {
+    case Src::u8: return VoxelType::u8;
+    case Src::i16: return VoxelType::i16;
+    case Src::u16: return VoxelType::u16;
+    default: return VoxelType::f32;
+  }
+}
+
 }  // namespace
+
+VolumeHeader probeNrrd(const std::string& path) {
+  const NrrdHeader h = parseHeader(path);
+  const Index3 dims{h.sizes[0], h.sizes[1], h.sizes[2]};
+  Orientation o = canonicalOrientation(fileAffine(h), dims, path);
+  planSamples(h);  // every data file exists and can hold the samples
+  return {dims, srcName(*h.type), loadedType(*h.type), o};
+}
 
 AnyVolume readNrrd(const std::string& path, const ReadOptions& opt) {
   const NrrdHeader h = parseHeader(path);
-  const Vec3 spacing = h.spacing_dirs ? *h.spacing_dirs : (h.spacings ? *h.spacings : Vec3{1, 1, 1});
+  // The orientation is checked before the samples are read: an oblique file costs no I/O.
+  const Orientation o = canonicalOrientation(fileAffine(h), {h.sizes[0], h.sizes[1], h.sizes[2]}, path);
+  const SamplePlan plan = planSamples(h);
   AnyVolume vol;
   switch (*h.type) {
-    case Src::u8: vol = readDirect<uint8_t>(h, spacing); break;
-    case Src::i16: vol = readDirect<int16_t>(h, spacing); break;
-    case Src::u16: vol = readDirect<uint16_t>(h, spacing); break;
-    case Src::f32: vol = readDirect<float>(h, spacing); break;
-    default: vol = readConverted(h, spacing); break;
+    case Src::u8: vol = readDirect<uint8_t>(h, plan); break;
+    case Src::i16: vol = readDirect<int16_t>(h, plan); break;
+    case Src::u16: vol = readDirect<uint16_t>(h, plan); break;
+    case Src::f32: vol = readDirect<float>(h, plan); break;
+    default: vol = readConverted(h, plan); break;
   }
-  handleNonFinite(vol, opt, path);
-  return vol;
+  handleNonFinite(vol, opt, path);  // before reordering: the message names the voxel as the file stores it
+  return reorient(std::move(vol), o);
 }
 
 void writeNrrd(const AnyVolume& vol, const std::string& path, bool gzip) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/volume.h"
+#include "io/orientation.h"
 #include "io/read_options.h"
 
 namespace voxlab::io {
@@ -17,10 +18,15 @@ namespace voxlab::io {
 /// `data file: quarter.%d 1 93 1`) or `LIST [subdim]` followed by one file name per line;
 /// relative data file names are relative to the header's directory. Fields used: `type`,
 /// `dimension` (must be 3), `sizes`, `endian`, `encoding` (raw, gzip/gz; anything else is
-/// "<file>: unsupported NRRD encoding 'bzip2' (supported: raw, gzip)"), `space directions`
-/// (spacing = length of each axis vector; the orientation itself is not kept) or `spacings`,
-/// `space origin`, `byte skip` (-1 = data at the end, raw only; for gzip it counts
-/// decompressed bytes), `line skip`. Comments (`#`) and `key:=value` lines are ignored.
+/// "<file>: unsupported NRRD encoding 'bzip2' (supported: raw, gzip)"), `space`,
+/// `space directions` (else signed `spacings` on the diagonal), `space origin`, `byte skip`
+/// (-1 = data at the end, raw only; for gzip it counts decompressed bytes), `line skip`.
+/// Comments (`#`) and `key:=value` lines are ignored.
+///
+/// Orientation (io/orientation.h): the index-to-world matrix is converted from the file's
+/// `space` into LPS and the voxels are reordered into the canonical frame (i, j, k along +x, +y,
+/// +z, positive spacing, origin = world position of the canonical voxel 0); flips and axis
+/// permutations are exact, oblique directions are refused naming the matrix.
 ///
 /// Voxel types: uchar/uint8 → uint8, short/int16 → int16, ushort/uint16 → uint16, float → float.
 /// NOTE: int8, int32, uint32, int64, uint64 and double are converted to float (values beyond
@@ -29,8 +35,13 @@ namespace voxlab::io {
 /// through handleNonFinite().
 /// @param path  the .nrrd or .nhdr file
 /// @param opt   non-finite policy for float data
-/// @return the volume with spacing and origin from the header
+/// @return the volume in the canonical frame, spacing and origin from the header
 AnyVolume readNrrd(const std::string& path, const ReadOptions& opt = {});
+
+/// @brief Parses and checks a NRRD header and its data files (existence, sizes; gzip against the
+/// largest deflate ratio) and places it in the canonical frame, without reading any sample.
+/// @throws InputError exactly as readNrrd() would for the header and the file sizes
+VolumeHeader probeNrrd(const std::string& path);
 
 /// @brief Writes a volume as an attached-header NRRD (host byte order) with `space directions`
 /// holding the spacing and `space origin` the origin, so readNrrd() restores it exactly.

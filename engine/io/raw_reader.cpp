@@ -156,48 +156,13 @@ std::string expandSlicePattern(const std::string& pattern, int64_t number) {
 
 namespace {
 
-template <class T>
-AnyVolume readRawTyped(const RawOptions& opt) {
-  const bool pattern = isSlicePattern(opt.path);
-  const size_t voxel_bytes = sizeof(T);
-  checkedVolumeBytes(opt.nx, opt.ny, opt.nz, voxel_bytes, opt.path);
-  const int64_t slice_voxels = opt.nx * opt.ny;
-  const char* tname = voxelTypeName(opt.type);
-
-  // Collect the files and check every size before reading anything.
+/// The files of a raw volume, every size checked against the layout before anything is read.
+struct RawPlan {
   std::vector<std::string> files;
-  if (pattern) {
-    files.reserve(size_t(opt.nz));
-    for (int64_t k = 0; k < opt.nz; ++k)
-      files.push_back(expandSlicePattern(opt.path, int64_t(opt.slice_first) + k * int64_t(opt.slice_step)));
-  } else {
-    files.push_back(opt.path);
-  }
-  const int64_t voxels_per_file = pattern ? slice_voxels : slice_voxels * opt.nz;
-  const int64_t data_bytes = voxels_per_file * int64_t(voxel_bytes);
-  const int64_t expected = opt.header_bytes + data_bytes;
-  const std::string dims = detail::dimsText(opt.nx, opt.ny, opt.nz, !pattern && opt.nz > 1);
-  for (const auto& f : files) {
-    const int64_t found = detail::fileSizeOrThrow(f);
-    if (found != expected)
-      throw InputError(detail::sizeMismatchMessage(f, expected, dims, tname, opt.header_bytes, found));
-  }
+  int64_t data_bytes = 0;  ///< per file, after the header
+};
 
-  Volume<T> vol(opt.nx, opt.ny, opt.nz, opt.spacing, opt.origin);
-  auto* dst = reinterpret_cast<unsigned char*>(vol.data());
-  for (size_t f = 0; f < files.size(); ++f)
-    detail::readFileBytes(files[f], opt.header_bytes, dst + f * size_t(data_bytes), size_t(data_bytes));
-  if (voxel_bytes > 1 && opt.big_endian != detail::hostIsBigEndian())
-    detail::swapBytesInPlace(vol.data(), vol.size(), voxel_bytes);
-
-  AnyVolume out(std::move(vol));
-  handleNonFinite(out, opt.read, opt.path);
-  return out;
-}
-
-}  // namespace
-
-AnyVolume readRaw(const RawOptions& opt) {
+RawPlan planRaw(const RawOptions& opt) {
   if (opt.path.empty()) throw InputError("raw volume: no file name given");
   if (opt.nx <= 0 || opt.ny <= 0 || opt.nz <= 0) {
     std::ostringstream os;
@@ -206,13 +171,58 @@ AnyVolume readRaw(const RawOptions& opt) {
   }
   if (opt.header_bytes < 0)
     throw InputError(opt.path + ": header_bytes must be >= 0, got " + std::to_string(opt.header_bytes));
-  if (isSlicePattern(opt.path) && opt.slice_step == 0)
-    throw InputError(opt.path + ": slice_step must not be 0");
+  const bool pattern = isSlicePattern(opt.path);
+  if (pattern && opt.slice_step == 0) throw InputError(opt.path + ": slice_step must not be 0");
+  const size_t voxel_bytes = voxelTypeBytes(opt.type);
+  checkedVolumeBytes(opt.nx, opt.ny, opt.nz, voxel_bytes, opt.path);
+  const int64_t slice_voxels = opt.nx * opt.ny;
+  const char* tname = voxelTypeName(opt.type);
+
+  RawPlan plan;
+  if (pattern) {
+    plan.files.reserve(size_t(opt.nz));
+    for (int64_t k = 0; k < opt.nz; ++k)
+      plan.files.push_back(expandSlicePattern(opt.path, int64_t(opt.slice_first) + k * int64_t(opt.slice_step)));
+  } else {
+    plan.files.push_back(opt.path);
+  }
+  const int64_t voxels_per_file = pattern ? slice_voxels : slice_voxels * opt.nz;
+  plan.data_bytes = voxels_per_file * int64_t(voxel_bytes);
+  const int64_t expected = opt.header_bytes + plan.data_bytes;
+  const std::string dims = detail::dimsText(opt.nx, opt.ny, opt.nz, !pattern && opt.nz > 1);
+  for (const auto& f : plan.files) {
+    const int64_t found = detail::fileSizeOrThrow(f);
+    if (found != expected)
+      throw InputError(detail::sizeMismatchMessage(f, expected, dims, tname, opt.header_bytes, found));
+  }
+  return plan;
+}
+
+template <class T>
+AnyVolume readRawTyped(const RawOptions& opt, const RawPlan& plan) {
+  Volume<T> vol(opt.nx, opt.ny, opt.nz, opt.spacing, opt.origin);
+  auto* dst = reinterpret_cast<unsigned char*>(vol.data());
+  for (size_t f = 0; f < plan.files.size(); ++f)
+    detail::readFileBytes(plan.files[f], opt.header_bytes, dst + f * size_t(plan.data_bytes), size_t(plan.data_bytes));
+  if (sizeof(T) > 1 && opt.big_endian != detail::hostIsBigEndian())
+    detail::swapBytesInPlace(vol.data(), vol.size(), sizeof(T));
+
+  AnyVolume out(std::move(vol));
+  handleNonFinite(out, opt.read, opt.path);
+  return out;
+}
+
+}  // namespace
+
+void probeRaw(const RawOptions& opt) { planRaw(opt); }
+
+AnyVolume readRaw(const RawOptions& opt) {
+  const RawPlan plan = planRaw(opt);
   switch (opt.type) {
-    case VoxelType::u8: return readRawTyped<uint8_t>(opt);
-    case VoxelType::i16: return readRawTyped<int16_t>(opt);
-    case VoxelType::u16: return readRawTyped<uint16_t>(opt);
-    case VoxelType::f32: return readRawTyped<float>(opt);
+    case VoxelType::u8: return readRawTyped<uint8_t>(opt, plan);
+    case VoxelType::i16: return readRawTyped<int16_t>(opt, plan);
+    case VoxelType::u16: return readRawTyped<uint16_t>(opt, plan);
+    case VoxelType::f32: return readRawTyped<float>(opt, plan);
   }
   throw InputError(opt.path + ": unknown voxel type");
 }

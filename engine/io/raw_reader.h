@@ -42,6 +42,11 @@ struct RawOptions {
 /// @return the volume in the requested voxel type
 AnyVolume readRaw(const RawOptions& opt);
 
+/// @brief Every check readRaw() makes before reading (the layout, the slice pattern, each
+/// file's existence and size), without reading any voxel.
+/// @throws InputError with readRaw()'s messages
+void probeRaw(const RawOptions& opt);
+
 /// @brief True when `path` contains a printf-style slice pattern ('%').
 /// @param path  file name or pattern
 bool isSlicePattern(const std::string& path);

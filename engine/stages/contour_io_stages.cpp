@@ -3,6 +3,7 @@
 #include "contour/contour.h"
 #include "contour/contour_io.h"
 #include "contour/rtstruct.h"
+#include "contour/rtstruct_rois.h"
 #include "core/error.h"
 #include "core/stage.h"
 
@@ -63,6 +64,10 @@ class RtStructSource : public Stage {
     i.outputs = {{"contours", DataKind::Contours, false, "the ROI's slices sorted by z (mm)"}};
     i.counters = kContourCounters;
     i.counters.push_back({"skipped_items", "contour items of the chosen ROI that are not CLOSED_PLANAR (skipped)"});
+    i.probe = [](const Params& p) -> std::map<std::string, std::string> {
+      checkRtStructRoi(p.getString("path"), p.getString("roi"));  // voxlab check: the file and its ROI
+      return {};
+    };
     return i;
   }
   void run(StageContext& ctx) override {

@@ -1,6 +1,8 @@
 // source.* stages: volume readers (raw slice stacks, NRRD, NIfTI, VDB), the procedural fields
 // with their exact functions, and the thesis's 8-bit pre-processing g (§2.5.2).
 #include <cmath>
+#include <map>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/mesh.h"
@@ -9,6 +11,7 @@
 #include "core/stage.h"
 #include "io/nifti_reader.h"
 #include "io/nrrd_reader.h"
+#include "io/orientation.h"
 #include "io/raw_reader.h"
 #include "io/vdb_io.h"
 #include "sources/noise.h"
@@ -53,6 +56,51 @@ StageInfo sourceInfo(std::string name, std::string doc, std::string thesis, std:
   return i;
 }
 
+/// Geometry columns of volumes read from files: the canonical index-to-world (io/orientation.h)
+/// is origin + (i, j, k) * spacing, so these six numbers are the whole matrix.
+const std::vector<ColumnSpec> kGeometryMetrics = {
+    {"origin_x", "world x (LPS) of voxel (0, 0, 0) of the canonical volume"},
+    {"origin_y", "world y (LPS) of voxel (0, 0, 0)"},
+    {"origin_z", "world z (LPS) of voxel (0, 0, 0)"},
+    {"spacing_x", "voxel spacing along x (world units)"},
+    {"spacing_y", "voxel spacing along y"},
+    {"spacing_z", "voxel spacing along z"},
+};
+
+/// A file source: the common columns plus the geometry, and a probe for `voxlab check`.
+StageInfo fileSourceInfo(std::string name, std::string doc, std::vector<ParamSpec> params, StageInfo::InputProbe probe) {
+  StageInfo i = sourceInfo(std::move(name), std::move(doc), "", std::move(params));
+  for (const auto& m : kGeometryMetrics) i.metrics.push_back(m);
+  i.probe = probe;
+  return i;
+}
+
+void reportGeometry(StageContext& ctx, const AnyVolume& v) {
+  const Vec3 o = std::visit([](const auto& x) { return x.origin(); }, v);
+  const Vec3 s = std::visit([](const auto& x) { return x.spacing(); }, v);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    ctx.metric(std::string("origin_") + axes[a], o[a]);
+    ctx.metric(std::string("spacing_") + axes[a], s[a]);
+  }
+}
+
+std::string triple(double a, double b, double c) {
+  std::ostringstream os;
+  os << a << ' ' << b << ' ' << c;
+  return os.str();
+}
+
+/// What `voxlab check` and resolved.yaml record of a NRRD or NIfTI header.
+std::map<std::string, std::string> headerFacts(const io::VolumeHeader& h) {
+  const auto& o = h.orientation;
+  return {{"dims", triple(double(h.dims[0]), double(h.dims[1]), double(h.dims[2]))},
+          {"type", h.type},
+          {"spacing", triple(o.spacing().x, o.spacing().y, o.spacing().z)},
+          {"index_to_world", io::affineText(o.file)},
+          {"canonical_index_to_world", io::affineText(o.canonical)}};
+}
+
 void report(StageContext& ctx, AnyVolume v, FieldPtr field = nullptr) {
   auto [lo, hi] = rangeOf(v);
   auto d = dimsOf(v);
@@ -88,14 +136,22 @@ class RawSource : public Stage {
     params[1].required = true;
     params[1].def = std::monostate{};
     for (auto& p : nonFiniteParams()) params.push_back(p);
-    return sourceInfo("source.raw",
-                      "Raw volume: one file, or a stack of slice files named by a printf pattern (UNC CThead: "
-                      "113 big-endian uint16 256x256 files). Every file's size is checked against dims, type and "
-                      "header before reading.",
-                      "§2.6 data sets", params);
+    StageInfo i = fileSourceInfo("source.raw",
+                                 "Raw volume: one file, or a stack of slice files named by a printf pattern (UNC CThead: "
+                                 "113 big-endian uint16 256x256 files). Every file's size is checked against dims, type "
+                                 "and header before reading. World frame: LPS, index axes along +x, +y, +z.",
+                                 params, &probe);
+    i.thesis = "§2.6 data sets";
+    return i;
   }
-  void run(StageContext& ctx) override {
-    const Params& p = ctx.params();
+  static std::map<std::string, std::string> probe(const Params& p) {
+    const io::RawOptions o = options(p);
+    io::probeRaw(o);
+    return {{"dims", triple(double(o.nx), double(o.ny), double(o.nz))},
+            {"type", voxelTypeName(o.type)},
+            {"spacing", triple(o.spacing.x, o.spacing.y, o.spacing.z)}};
+  }
+  static io::RawOptions options(const Params& p) {
     io::RawOptions o;
     o.path = p.getString("path");
     auto dims = p.getIntList("dims");
@@ -111,7 +167,12 @@ class RawSource : public Stage {
     o.spacing = spacingOf(p);
     o.origin = p.getVec3("origin");
     o.read = readOptions(p);
-    report(ctx, io::readRaw(o));
+    return o;
+  }
+  void run(StageContext& ctx) override {
+    AnyVolume v = io::readRaw(options(ctx.params()));
+    reportGeometry(ctx, v);
+    report(ctx, std::move(v));
   }
 };
 VOXLAB_REGISTER_STAGE(RawSource);
@@ -122,13 +183,17 @@ class NrrdSource : public Stage {
     auto params = std::vector<ParamSpec>{
         pRequiredString("path", ".nrrd (attached header) or .nhdr (detached; data file: NAME, pattern min max step, or LIST)")};
     for (auto& p : nonFiniteParams()) params.push_back(p);
-    return sourceInfo("source.nrrd",
-                      "NRRD volume: attached or detached header, multi-file data, raw or gzip encoding; spacing from "
-                      "'space directions' or 'spacings', origin from 'space origin'.",
-                      "", params);
+    return fileSourceInfo("source.nrrd",
+                          "NRRD volume: attached or detached header, multi-file data, raw or gzip encoding. 'space "
+                          "directions' (else 'spacings') and 'space origin', converted from the file's 'space' into "
+                          "LPS; flipped or permuted axes are reordered into the canonical frame (i, j, k along +x, +y, "
+                          "+z), oblique directions refused.",
+                          params, [](const Params& p) { return headerFacts(io::probeNrrd(p.getString("path"))); });
   }
   void run(StageContext& ctx) override {
-    report(ctx, io::readNrrd(ctx.params().getString("path"), readOptions(ctx.params())));
+    AnyVolume v = io::readNrrd(ctx.params().getString("path"), readOptions(ctx.params()));
+    reportGeometry(ctx, v);
+    report(ctx, std::move(v));
   }
 };
 VOXLAB_REGISTER_STAGE(NrrdSource);
@@ -138,13 +203,17 @@ class NiftiSource : public Stage {
   static StageInfo info() {
     auto params = std::vector<ParamSpec>{pRequiredString("path", ".nii or .nii.gz file")};
     for (auto& p : nonFiniteParams()) params.push_back(p);
-    return sourceInfo("source.nifti",
-                      "NIfTI-1 volume (.nii, .nii.gz), either byte order; spacing from pixdim, origin from the qform "
-                      "offset; scl_slope/scl_inter applied (converting to float).",
-                      "", params);
+    return fileSourceInfo("source.nifti",
+                          "NIfTI-1 or NIfTI-2 volume (.nii, .nii.gz), either byte order, header read by niftilib; "
+                          "index-to-world from the sform (sform_code > 0), else the qform, else pixdim, converted from "
+                          "RAS into LPS; flipped or permuted axes reordered into the canonical frame, oblique "
+                          "transforms refused; scl_slope/scl_inter applied (converting to float).",
+                          params, [](const Params& p) { return headerFacts(io::probeNifti(p.getString("path"))); });
   }
   void run(StageContext& ctx) override {
-    report(ctx, io::readNifti(ctx.params().getString("path"), readOptions(ctx.params())));
+    AnyVolume v = io::readNifti(ctx.params().getString("path"), readOptions(ctx.params()));
+    reportGeometry(ctx, v);
+    report(ctx, std::move(v));
   }
 };
 VOXLAB_REGISTER_STAGE(NiftiSource);
@@ -152,13 +221,26 @@ VOXLAB_REGISTER_STAGE(NiftiSource);
 class VdbSource : public Stage {
  public:
   static StageInfo info() {
-    return sourceInfo("source.vdb",
-                      "OpenVDB FloatGrid read into a dense float volume over its active-voxel bounding box (spacing "
-                      "from the voxel size, origin at the box minimum).",
-                      "", {pRequiredString("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")});
+    return fileSourceInfo("source.vdb",
+                          "OpenVDB FloatGrid read into a dense float volume over its active-voxel bounding box (spacing "
+                          "from the voxel size, origin at the box minimum).",
+                          {pRequiredString("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")},
+                          &probe);
+  }
+  static std::map<std::string, std::string> probe(const Params& p) {
+    const std::string path = p.getString("path"), grid = p.getString("grid");
+    std::string names;
+    for (const auto& g : io::listVdbGrids(path)) {
+      if (g.is_float && (grid.empty() || g.name == grid)) return {{"grid", g.name}, {"type", "float"}};
+      names += (names.empty() ? "" : ", ") + g.name + " (" + g.type + ")";
+    }
+    throw InputError(path + ": no FloatGrid" + (grid.empty() ? std::string() : " named '" + grid + "'") +
+                     " (grids: " + (names.empty() ? "none" : names) + ")");
   }
   void run(StageContext& ctx) override {
-    report(ctx, AnyVolume(io::readVdb(ctx.params().getString("path"), ctx.params().getString("grid"))));
+    AnyVolume v(io::readVdb(ctx.params().getString("path"), ctx.params().getString("grid")));
+    reportGeometry(ctx, v);
+    report(ctx, std::move(v));
   }
 };
 VOXLAB_REGISTER_STAGE(VdbSource);
@@ -408,6 +490,10 @@ class MeshSource : public Stage {
                 pDouble("scale", 1.0, 1e-12, 1e12, "", "uniform scale applied to every vertex (about the origin)"),
                 pVec3("translate", {0, 0, 0}, "world units", "offset added after scaling")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the mesh in world coordinates"}};
+    i.probe = [](const Params& p) -> std::map<std::string, std::string> {
+      io::detail::fileSizeOrThrow(p.getString("path"));  // voxlab check: the file exists
+      return {};
+    };
     i.counters = {{"vertices", "vertices as stored in the file"},
                   {"faces", "faces (polygons) as stored in the file"},
                   {"triangles", "triangles after fanning the polygons"},

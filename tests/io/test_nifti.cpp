@@ -95,10 +95,12 @@ TEST(NiftiReader, Int16BothEndiannessesPlainAndGzipped) {
       const auto& v = std::get<Volume<int16_t>>(any);
       EXPECT_EQ(v.dims(), (Index3{6, 5, 4}));
       EXPECT_EQ(v.spacing(), Vec3(0.5, 0.75, 2.5));
-      EXPECT_EQ(v.origin(), Vec3(-90, 126, -72.5));
+      // The qform (identity rotation) is RAS: in LPS the i and j axes run toward -x and -y,
+      // so the canonical volume reverses them and starts at the file's last voxel on each.
+      EXPECT_EQ(v.origin(), Vec3(90 - 0.5 * 5, -126 - 0.75 * 4, -72.5));
       for (int64_t k = 0; k < 4; ++k)
         for (int64_t j = 0; j < 5; ++j)
-          for (int64_t i = 0; i < 6; ++i) ASSERT_EQ(v.at(i, j, k), val16(i, j, k)) << f;
+          for (int64_t i = 0; i < 6; ++i) ASSERT_EQ(v.at(5 - i, 4 - j, k), val16(i, j, k)) << f;
     }
 }
 
@@ -190,7 +192,7 @@ TEST(NiftiErrors, MissingFileNotNiftiAnd4D) {
   EXPECT_INPUT_ERROR(readNifti(tmp.file("no.nii")), tmp.file("no.nii") + ": file not found");
   writeFile(tmp.file("junk.nii"), std::string(400, 'x'), false);
   EXPECT_INPUT_ERROR(readNifti(tmp.file("junk.nii")),
-                     tmp.file("junk.nii") + ": not a NIfTI-1 file (sizeof_hdr is 2021161080, expected 348)");
+                     tmp.file("junk.nii") + ": not a NIfTI-1 file (sizeof_hdr is 2021161080, expected 348, or 540 for NIfTI-2)");
   NiftiSpec s;
   s.dim[0] = 4, s.dim[1] = 2, s.dim[2] = 2, s.dim[3] = 2, s.dim[4] = 3;
   writeFile(tmp.file("4d.nii"), niftiHeader(s) + std::string(24, '\0'), false);
@@ -221,11 +223,14 @@ TEST(NiftiRealData, Mni152T1) {
   const auto& v = std::get<Volume<uint8_t>>(any);
   EXPECT_EQ(v.dims(), (Index3{197, 233, 189}));
   EXPECT_EQ(v.spacing(), Vec3(1, 1, 1));
-  EXPECT_EQ(v.origin(), Vec3(-98, -134, -72));  // qform_code 0, sform_code 2: the sform translation
+  // qform_code 0, sform_code 2: the sform diag(1, 1, 1) with translation (-98, -134, -72) in
+  // RAS runs i and j toward -x and -y of LPS, so the canonical volume reverses them: file voxel
+  // (i, j, k) is canonical (196 - i, 232 - j, k) and the origin is (98 - 196, 134 - 232, -72).
+  EXPECT_EQ(v.origin(), Vec3(-98, -98, -72));
   EXPECT_EQ(v.range(), (std::pair<uint8_t, uint8_t>(0, 255)));
-  EXPECT_EQ(v.at(98, 116, 94), 198);
-  EXPECT_EQ(v.at(50, 100, 80), 221);
-  EXPECT_EQ(v.at(150, 60, 120), 0);
+  EXPECT_EQ(v.at(98, 116, 94), 198);   // file (98, 116, 94)
+  EXPECT_EQ(v.at(146, 132, 80), 221);  // file (50, 100, 80)
+  EXPECT_EQ(v.at(46, 172, 120), 0);    // file (150, 60, 120)
 }
 
 // --- hostile headers: every claim is checked against the file before anything is allocated --

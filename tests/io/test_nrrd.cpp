@@ -120,12 +120,15 @@ TEST(NrrdReader, DetachedListOfGzipFilesWithByteSkip) {
              "byte skip: 3\nspace directions: (0,2,0) (0.5,0,0) (0,0,-4)\nspace origin: (1, 2, 3)\n"
              "data file: LIST\nsub/a.gz\nsub/b.gz\n");
   const auto v = std::get<Volume<uint16_t>>(readNrrd(tmp.file("l.nhdr")));
-  EXPECT_EQ(v.spacing(), Vec3(2, 0.5, 4));
-  EXPECT_EQ(v.origin(), Vec3(1, 2, 3));
-  EXPECT_EQ(v.at(0, 0, 0), 0);
-  EXPECT_EQ(v.at(2, 1, 1), 11);
-  EXPECT_EQ(v.at(0, 0, 2), 1000);
-  EXPECT_EQ(v.at(2, 1, 3), 1011);
+  // File axis 0 runs along y, axis 1 along x, axis 2 along -z: the canonical volume swaps the
+  // first two and reverses the third, so file voxel (i, j, k) is canonical (j, i, 3 - k).
+  EXPECT_EQ(v.dims(), (Index3{2, 3, 4}));
+  EXPECT_EQ(v.spacing(), Vec3(0.5, 2, 4));
+  EXPECT_EQ(v.origin(), Vec3(1, 2, 3 - 3 * 4));
+  EXPECT_EQ(v.at(0, 0, 3), 0);
+  EXPECT_EQ(v.at(1, 2, 2), 11);
+  EXPECT_EQ(v.at(0, 0, 1), 1000);
+  EXPECT_EQ(v.at(1, 2, 0), 1011);
 }
 
 TEST(NrrdReader, AttachedLineSkipAndConversionToFloat) {
