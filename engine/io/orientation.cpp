@@ -13,6 +13,7 @@ namespace voxlab::io {
 namespace {
 
 std::string num(double v) {
+  if (v == 0) v = 0;  // no "-0" from negated rows
   char buf[64];
   auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);

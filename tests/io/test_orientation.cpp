@@ -4,10 +4,12 @@
 // their matrix; the world bounding box of the canonical volume equals the file's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 #include "io/io_test_util.h"
+#include "isosurface/marching_cubes.h"
 #include "io/nifti_reader.h"
 #include "io/nrrd_reader.h"
 #include "io/orientation.h"
@@ -315,4 +317,24 @@ TEST(Orientation, NiftiWithoutTransformKeepsTheVoxelSizesUnflipped) {
   EXPECT_EQ(v.values(), ref.values());
   EXPECT_EQ(v.spacing(), kSpacing);
   EXPECT_EQ(v.origin(), Vec3(0, 0, 0));
+}
+
+// --- world units downstream: an isosurface of a flipped file lies where the plain one does ---
+
+TEST(Orientation, IsosurfaceOfAFlippedPermutedFileHasThePlainFilesWorldVertices) {
+  TempDir tmp;
+  const auto ref = plain();
+  writeBytes(tmp.file("plain.nrrd"), nrrdFile(store(ref, {0, 1, 2}, {false, false, false}), "left-posterior-superior"));
+  writeBytes(tmp.file("turned.nrrd"), nrrdFile(store(ref, {1, 2, 0}, {true, false, true}), "right-anterior-superior"));
+  auto vertices = [&](const std::string& f) {
+    const Mesh m = isosurface::marchingCubes(readNrrd(tmp.file(f)), 155.0);
+    std::vector<std::array<float, 3>> v;
+    for (size_t i = 0; i < m.numVertices(); ++i)
+      v.push_back({m.positions[3 * i], m.positions[3 * i + 1], m.positions[3 * i + 2]});
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  const auto a = vertices("plain.nrrd"), b = vertices("turned.nrrd");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, b);  // identical world positions (mm), not a mirrored or rotated copy
 }
