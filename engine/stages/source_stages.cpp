@@ -147,9 +147,14 @@ class RawSource : public Stage {
   static std::map<std::string, std::string> probe(const Params& p) {
     const io::RawOptions o = options(p);
     io::probeRaw(o);
+    io::Affine a;  // raw data is stored canonically: index axes along +x, +y, +z
+    for (int r = 0; r < 3; ++r) a.m[size_t(r)][size_t(r)] = o.spacing[r], a.m[size_t(r)][3] = o.origin[r];
+    const std::string m = io::affineText(a);
     return {{"dims", triple(double(o.nx), double(o.ny), double(o.nz))},
             {"type", voxelTypeName(o.type)},
-            {"spacing", triple(o.spacing.x, o.spacing.y, o.spacing.z)}};
+            {"spacing", triple(o.spacing.x, o.spacing.y, o.spacing.z)},
+            {"index_to_world", m},
+            {"canonical_index_to_world", m}};
   }
   static io::RawOptions options(const Params& p) {
     io::RawOptions o;

@@ -154,8 +154,30 @@ outputs:
   meshes: false
   images: true
   volumes: none
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
+  mri8:
+    - path: ../shared/data/volumes/mni152_t1.nii.gz
+      canonical_index_to_world: "[[1,0,0,-98],[0,1,0,-98],[0,0,1,-72],[0,0,0,1]]"
+      dims: 197 233 189
+      index_to_world: "[[-1,0,0,98],[0,-1,0,134],[0,0,1,-72],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: uint8
+  hydrogen_f:
+    - path: ../shared/data/volumes/hydrogen.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 64 64 64
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: float
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: f7d41daa758a-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
