@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/mesh_file.h"
+#include "core/mesh_import.h"
 #include "metrics/mesh_topology.h"
 #include "core/stage.h"
 #include "io/nifti_reader.h"
@@ -496,7 +497,9 @@ class MeshSource : public Stage {
                 pVec3("translate", {0, 0, 0}, "world units", "offset added after scaling")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the mesh in world coordinates"}};
     i.probe = [](const Params& p) -> std::map<std::string, std::string> {
-      io::detail::fileSizeOrThrow(p.getString("path"));  // voxlab check: the file exists
+      // voxlab check: the file exists, its text coordinates are finite, an ASCII OFF's faces
+      // name existing vertices and a PLY header is complete (the importer's own pre-read checks).
+      checkMeshFileBeforeRead(p.getString("path"));
       return {};
     };
     i.counters = {{"vertices", "vertices as stored in the file"},

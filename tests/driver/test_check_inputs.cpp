@@ -147,3 +147,17 @@ TEST(CheckInputs, GoodFilesPassAndTheRunRecordsTheirOrientation) {
   EXPECT_EQ(testutil::num(t, 0, "source.spacing_y"), 3);
   EXPECT_EQ(testutil::num(t, 0, "source.spacing_z"), 2);
 }
+
+TEST(CheckInputs, MeshFilesGetTheImportersPreReadChecks) {
+  const fs::path d = freshDir("check_inputs", "mesh");
+  writeFile(d / "bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n");
+  std::string err;
+  fs::path cfg;
+  const int rc = check(d, "experiment: check_inputs\ndatasets:\n  m: {stage: source.mesh, params: {path: " +
+                              (d / "bad.off").string() + "}}\n",
+                       err, &cfg);
+  EXPECT_EQ(rc, 2) << err;
+  EXPECT_NE(err.find(cfg.string() + ":3:42: error: 'm' (source.mesh): " + (d / "bad.off").string() +
+                     ":6: face 0 lists 4 vertices, but its line holds 3 indices"),
+            std::string::npos) << err;
+}
