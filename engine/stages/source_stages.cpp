@@ -76,15 +76,6 @@ StageInfo fileSourceInfo(std::string name, std::string doc, std::vector<ParamSpe
   return i;
 }
 
-void reportGeometry(StageContext& ctx, const AnyVolume& v) {
-  const Vec3 o = std::visit([](const auto& x) { return x.origin(); }, v);
-  const Vec3 s = std::visit([](const auto& x) { return x.spacing(); }, v);
-  const char* axes[3] = {"x", "y", "z"};
-  for (int a = 0; a < 3; ++a) {
-    ctx.metric(std::string("origin_") + axes[a], o[a]);
-    ctx.metric(std::string("spacing_") + axes[a], s[a]);
-  }
-}
 
 std::string triple(double a, double b, double c) {
   std::ostringstream os;
@@ -102,7 +93,21 @@ std::map<std::string, std::string> headerFacts(const io::VolumeHeader& h) {
           {"canonical_index_to_world", io::affineText(o.canonical)}};
 }
 
-void report(StageContext& ctx, AnyVolume v, FieldPtr field = nullptr) {
+void report(StageContext& ctx, AnyVolume v, FieldPtr field = nullptr);
+
+/// A volume read from a file: its geometry columns, then the common ones.
+void reportFile(StageContext& ctx, AnyVolume v) {
+  const Vec3 o = std::visit([](const auto& x) { return x.origin(); }, v);
+  const Vec3 s = std::visit([](const auto& x) { return x.spacing(); }, v);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    ctx.metric(std::string("origin_") + axes[a], o[a]);
+    ctx.metric(std::string("spacing_") + axes[a], s[a]);
+  }
+  report(ctx, std::move(v));
+}
+
+void report(StageContext& ctx, AnyVolume v, FieldPtr field) {
   auto [lo, hi] = rangeOf(v);
   auto d = dimsOf(v);
   ctx.counter("voxels", double(d[0] * d[1] * d[2]));
@@ -176,9 +181,7 @@ class RawSource : public Stage {
     return o;
   }
   void run(StageContext& ctx) override {
-    AnyVolume v = io::readRaw(options(ctx.params()));
-    reportGeometry(ctx, v);
-    report(ctx, std::move(v));
+    reportFile(ctx, io::readRaw(options(ctx.params())));
   }
 };
 VOXLAB_REGISTER_STAGE(RawSource);
@@ -197,9 +200,7 @@ class NrrdSource : public Stage {
                           params, [](const Params& p) { return headerFacts(io::probeNrrd(p.getString("path"))); });
   }
   void run(StageContext& ctx) override {
-    AnyVolume v = io::readNrrd(ctx.params().getString("path"), readOptions(ctx.params()));
-    reportGeometry(ctx, v);
-    report(ctx, std::move(v));
+    reportFile(ctx, io::readNrrd(ctx.params().getString("path"), readOptions(ctx.params())));
   }
 };
 VOXLAB_REGISTER_STAGE(NrrdSource);
@@ -217,9 +218,7 @@ class NiftiSource : public Stage {
                           params, [](const Params& p) { return headerFacts(io::probeNifti(p.getString("path"))); });
   }
   void run(StageContext& ctx) override {
-    AnyVolume v = io::readNifti(ctx.params().getString("path"), readOptions(ctx.params()));
-    reportGeometry(ctx, v);
-    report(ctx, std::move(v));
+    reportFile(ctx, io::readNifti(ctx.params().getString("path"), readOptions(ctx.params())));
   }
 };
 VOXLAB_REGISTER_STAGE(NiftiSource);
@@ -244,9 +243,7 @@ class VdbSource : public Stage {
                      " (grids: " + (names.empty() ? "none" : names) + ")");
   }
   void run(StageContext& ctx) override {
-    AnyVolume v(io::readVdb(ctx.params().getString("path"), ctx.params().getString("grid")));
-    reportGeometry(ctx, v);
-    report(ctx, std::move(v));
+    reportFile(ctx, AnyVolume(io::readVdb(ctx.params().getString("path"), ctx.params().getString("grid"))));
   }
 };
 VOXLAB_REGISTER_STAGE(VdbSource);

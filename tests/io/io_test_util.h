@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <unistd.h>
+#include <zlib.h>
 
 #include "core/error.h"
 
@@ -67,6 +68,21 @@ void putValue(std::string& out, T v, bool big_endian) {
   if (host_big != big_endian)
     for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
   out.append(reinterpret_cast<const char*>(b), sizeof(T));
+}
+
+/// The bytes of a gzip stream (one member, fastest level) holding `data`.
+inline std::string gzipBytes(const std::string& data) {
+  z_stream zs{};
+  deflateInit2(&zs, Z_BEST_SPEED, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
+  std::string out(deflateBound(&zs, uLong(data.size())) + 64, '\0');
+  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  zs.avail_in = uInt(data.size());
+  zs.next_out = reinterpret_cast<Bytef*>(out.data());
+  zs.avail_out = uInt(out.size());
+  deflate(&zs, Z_FINISH);
+  out.resize(zs.total_out);
+  deflateEnd(&zs);
+  return out;
 }
 
 /// The directory of the shared real data (../shared/data/volumes), or "" when absent.

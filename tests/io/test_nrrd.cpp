@@ -12,6 +12,7 @@
 
 using namespace voxlab;
 using namespace voxlab::io;
+using voxlab::iotest::gzipBytes;
 using voxlab::iotest::putValue;
 using voxlab::iotest::readAll;
 using voxlab::iotest::TempDir;
@@ -48,20 +49,6 @@ void roundTrip(bool gzip) {
   const std::string f = tmp.file("rt.nrrd");
   writeNrrd(AnyVolume(v), f, gzip);
   expectSame(v, readNrrd(f));
-}
-
-std::string gzipBytes(const std::string& data) {
-  z_stream zs{};
-  deflateInit2(&zs, Z_BEST_SPEED, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
-  std::string out(deflateBound(&zs, uLong(data.size())) + 64, '\0');
-  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  zs.avail_in = uInt(data.size());
-  zs.next_out = reinterpret_cast<Bytef*>(out.data());
-  zs.avail_out = uInt(out.size());
-  deflate(&zs, Z_FINISH);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
-  return out;
 }
 
 }  // namespace

@@ -7,8 +7,6 @@
 // refused with a message while teem reads them. Skipped when voxlab was built without teem.
 #include <gtest/gtest.h>
 
-#include <zlib.h>
-
 #include <cmath>
 #include <sstream>
 
@@ -21,6 +19,7 @@
 
 using namespace voxlab;
 using namespace voxlab::io;
+using voxlab::iotest::gzipBytes;
 using voxlab::iotest::putValue;
 using voxlab::iotest::TempDir;
 using voxlab::iotest::writeBytes;
@@ -50,20 +49,6 @@ void putSample(std::string& out, const TypeSpec& t, double v, bool big) {
   else if (name == "float") putValue<float>(out, float(v), big);
   else if (name == "double") putValue<double>(out, v, big);
   else putValue<int32_t>(out, int32_t(v), big);
-}
-
-std::string gzip(const std::string& data) {
-  z_stream zs{};
-  deflateInit2(&zs, Z_BEST_SPEED, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
-  std::string out(deflateBound(&zs, uLong(data.size())) + 64, '\0');
-  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  zs.avail_in = uInt(data.size());
-  zs.next_out = reinterpret_cast<Bytef*>(out.data());
-  zs.avail_out = uInt(out.size());
-  deflate(&zs, Z_FINISH);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
-  return out;
 }
 
 /// One corpus entry.
@@ -107,7 +92,7 @@ std::string writeEntry(const TempDir& tmp, const Entry& e, int n) {
     std::string lines;
     for (int64_t l = 0; l < e.line_skip; ++l) lines += "skipped line " + std::to_string(l) + "\n";
     const std::string skipped(size_t(std::max<int64_t>(e.byte_skip, 0)), '\x5a');
-    return lines + (e.gz ? gzip(skipped + data) : skipped + data);
+    return lines + (e.gz ? gzipBytes(skipped + data) : skipped + data);
   };
   const int64_t slice = dims[0] * dims[1];
   const std::string base = "e" + std::to_string(n);

@@ -338,3 +338,24 @@ TEST(Orientation, IsosurfaceOfAFlippedPermutedFileHasThePlainFilesWorldVertices)
   ASSERT_FALSE(a.empty());
   EXPECT_EQ(a, b);  // identical world positions (mm), not a mirrored or rotated copy
 }
+
+TEST(Orientation, Nifti2HeaderClaimsAreCheckedAgainstTheFileBeforeAllocating) {
+  TempDir tmp;
+  Stored s;
+  s.dims = {30000, 30000, 30000};  // 5.4e13 bytes of int16 in a 544-byte file
+  s.dirs[0] = {1, 0, 0}, s.dirs[1] = {0, 1, 0}, s.dirs[2] = {0, 0, 1};
+  NiftiOrient o;
+  o.version = 2;
+  const std::string f = tmp.file("big2.nii");
+  writeBytes(f, niftiFile(s, o));
+  setMaxVolumeBytes(int64_t(1) << 50);  // the size check, not the memory ceiling, must refuse it
+  try {
+    readNifti(f);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("NIfTI header claims 30000×30000×30000 int16 (54000000000000 bytes) from "
+                                         "vox_offset 544, but the file has 544 bytes"),
+              std::string::npos) << e.what();
+  }
+  setMaxVolumeBytes(0);
+}
