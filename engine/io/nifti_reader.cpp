@@ -254,7 +254,6 @@ NiftiHeader parseHeader(const std::string& path, GzPtr& gz) {
   const double vox_offset = l.version == 1 ? double(h.get<float>(size_t(l.vox_offset))) : double(h.get<int64_t>(size_t(l.vox_offset)));
   n.slope = realAt(h, l, l.vox_offset + (l.version == 1 ? 4 : 8));
   n.inter = realAt(h, l, l.vox_offset + (l.version == 1 ? 8 : 16));
-  n.lps = niftiAffine(path, raw, l, spacing);
 
   if (!std::isfinite(vox_offset) || vox_offset < double(l.header_bytes))
     throw InputError(path + ": NIfTI vox_offset (header byte " + std::to_string(l.vox_offset) + ") is " +
@@ -275,6 +274,8 @@ NiftiHeader parseHeader(const std::string& path, GzPtr& gz) {
     throw InputError(os.str());
   }
   n.vox_offset = int64_t(vox_offset);
+  // niftilib sees the header only once its sizes are known to fit the file.
+  n.lps = niftiAffine(path, raw, l, spacing);
   return n;
 }
 
