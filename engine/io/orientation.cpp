@@ -2,6 +2,7 @@
 // index-to-world matrix and reorder the voxels so that i, j, k run along +x, +y, +z.
 #include "io/orientation.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -53,6 +54,27 @@ Volume<T> reorder(const Volume<T>& src, const Orientation& o) {
       for (int64_t i = 0; i < cd[0]; ++i, at += step[0]) *out++ = in[at];
     }
   return dst;
+}
+
+/// Reverses flipped axes in place (no permutation): reversing both x and y of a slice is
+/// reversing the slice's samples, x alone each row, y alone the order of the rows; z the order
+/// of the slices. No second buffer, and every pass is sequential in memory.
+template <class T>
+void flipInPlace(Volume<T>& v, const std::array<bool, 3>& flip) {
+  const size_t nx = size_t(v.nx()), ny = size_t(v.ny()), nz = size_t(v.nz()), slice = nx * ny;
+  T* d = v.data();
+  for (size_t k = 0; k < nz; ++k) {
+    T* s = d + k * slice;
+    if (flip[0] && flip[1]) {
+      std::reverse(s, s + slice);
+    } else if (flip[0]) {
+      for (size_t j = 0; j < ny; ++j) std::reverse(s + j * nx, s + (j + 1) * nx);
+    } else if (flip[1]) {
+      for (size_t j = 0; j < ny / 2; ++j) std::swap_ranges(s + j * nx, s + (j + 1) * nx, s + (ny - 1 - j) * nx);
+    }
+  }
+  if (flip[2])
+    for (size_t k = 0; k < nz / 2; ++k) std::swap_ranges(d + k * slice, d + (k + 1) * slice, d + (nz - 1 - k) * slice);
 }
 
 }  // namespace
@@ -120,7 +142,8 @@ Orientation canonicalOrientation(const Affine& lps, const Index3& dims, const st
 AnyVolume reorient(AnyVolume file_order, const Orientation& o) {
   return std::visit(
       [&](auto& v) -> AnyVolume {
-        if (!o.reorders()) {
+        if (o.file_axis == std::array<int, 3>{0, 1, 2}) {  // flips at most: no copy
+          flipInPlace(v, o.flipped);
           v.setSpacing(o.spacing());
           v.setOrigin(o.origin());
           return AnyVolume(std::move(v));

@@ -61,7 +61,8 @@ constexpr double kAxisAlignedTolerance = 1e-6;
 Orientation canonicalOrientation(const Affine& lps, const Index3& dims, const std::string& file);
 
 /// @brief Reorders a volume read in file order (dims as in the file) into the canonical order
-/// of @p o and sets its spacing and origin. A volume that needs no reordering is not copied.
+/// of @p o and sets its spacing and origin. Flips alone are done in place; a permutation copies
+/// the voxels into a new volume.
 AnyVolume reorient(AnyVolume file_order, const Orientation& o);
 
 /// @brief What a volume file's header says, checked against the file without reading the samples.

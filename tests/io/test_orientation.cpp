@@ -110,7 +110,8 @@ struct Case {
 };
 const Case kCases[] = {
     {{0, 1, 2}, {true, false, false}},  {{0, 1, 2}, {false, true, true}}, {{2, 0, 1}, {false, false, false}},
-    {{1, 2, 0}, {true, false, true}},   {{1, 0, 2}, {true, true, true}},
+    {{1, 2, 0}, {true, false, true}},   {{1, 0, 2}, {true, true, true}},  {{0, 1, 2}, {true, true, false}},
+    {{0, 1, 2}, {true, true, true}},    {{0, 1, 2}, {false, true, false}},
 };
 
 }  // namespace
