@@ -1,14 +1,18 @@
 // source.* stages: volume readers (raw slice stacks, NRRD, NIfTI, VDB), the procedural fields
 // with their exact functions, and the thesis's 8-bit pre-processing g (§2.5.2).
 #include <cmath>
+#include <map>
+#include <sstream>
 
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/mesh_file.h"
+#include "core/mesh_import.h"
 #include "metrics/mesh_topology.h"
 #include "core/stage.h"
 #include "io/nifti_reader.h"
 #include "io/nrrd_reader.h"
+#include "io/orientation.h"
 #include "io/raw_reader.h"
 #include "io/vdb_io.h"
 #include "sources/noise.h"
@@ -53,7 +57,57 @@ StageInfo sourceInfo(std::string name, std::string doc, std::string thesis, std:
   return i;
 }
 
-void report(StageContext& ctx, AnyVolume v, FieldPtr field = nullptr) {
+/// Geometry columns of volumes read from files: the canonical index-to-world (io/orientation.h)
+/// is origin + (i, j, k) * spacing, so these six numbers are the whole matrix.
+const std::vector<ColumnSpec> kGeometryMetrics = {
+    {"origin_x", "world x (LPS) of voxel (0, 0, 0) of the canonical volume"},
+    {"origin_y", "world y (LPS) of voxel (0, 0, 0)"},
+    {"origin_z", "world z (LPS) of voxel (0, 0, 0)"},
+    {"spacing_x", "voxel spacing along x (world units)"},
+    {"spacing_y", "voxel spacing along y"},
+    {"spacing_z", "voxel spacing along z"},
+};
+
+/// A file source: the common columns plus the geometry, and a probe for `voxlab check`.
+StageInfo fileSourceInfo(std::string name, std::string doc, std::vector<ParamSpec> params, StageInfo::InputProbe probe) {
+  StageInfo i = sourceInfo(std::move(name), std::move(doc), "", std::move(params));
+  for (const auto& m : kGeometryMetrics) i.metrics.push_back(m);
+  i.probe = probe;
+  return i;
+}
+
+
+std::string triple(double a, double b, double c) {
+  std::ostringstream os;
+  os << a << ' ' << b << ' ' << c;
+  return os.str();
+}
+
+/// What `voxlab check` and resolved.yaml record of a NRRD or NIfTI header.
+std::map<std::string, std::string> headerFacts(const io::VolumeHeader& h) {
+  const auto& o = h.orientation;
+  return {{"dims", triple(double(h.dims[0]), double(h.dims[1]), double(h.dims[2]))},
+          {"type", h.type},
+          {"spacing", triple(o.spacing().x, o.spacing().y, o.spacing().z)},
+          {"index_to_world", io::affineText(o.file)},
+          {"canonical_index_to_world", io::affineText(o.canonical)}};
+}
+
+void report(StageContext& ctx, AnyVolume v, FieldPtr field = nullptr);
+
+/// A volume read from a file: its geometry columns, then the common ones.
+void reportFile(StageContext& ctx, AnyVolume v) {
+  const Vec3 o = std::visit([](const auto& x) { return x.origin(); }, v);
+  const Vec3 s = std::visit([](const auto& x) { return x.spacing(); }, v);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    ctx.metric(std::string("origin_") + axes[a], o[a]);
+    ctx.metric(std::string("spacing_") + axes[a], s[a]);
+  }
+  report(ctx, std::move(v));
+}
+
+void report(StageContext& ctx, AnyVolume v, FieldPtr field) {
   auto [lo, hi] = rangeOf(v);
   auto d = dimsOf(v);
   ctx.counter("voxels", double(d[0] * d[1] * d[2]));
@@ -88,14 +142,27 @@ class RawSource : public Stage {
     params[1].required = true;
     params[1].def = std::monostate{};
     for (auto& p : nonFiniteParams()) params.push_back(p);
-    return sourceInfo("source.raw",
-                      "Raw volume: one file, or a stack of slice files named by a printf pattern (UNC CThead: "
-                      "113 big-endian uint16 256x256 files). Every file's size is checked against dims, type and "
-                      "header before reading.",
-                      "§2.6 data sets", params);
+    StageInfo i = fileSourceInfo("source.raw",
+                                 "Raw volume: one file, or a stack of slice files named by a printf pattern (UNC CThead: "
+                                 "113 big-endian uint16 256x256 files). Every file's size is checked against dims, type "
+                                 "and header before reading. World frame: LPS, index axes along +x, +y, +z.",
+                                 params, &probe);
+    i.thesis = "§2.6 data sets";
+    return i;
   }
-  void run(StageContext& ctx) override {
-    const Params& p = ctx.params();
+  static std::map<std::string, std::string> probe(const Params& p) {
+    const io::RawOptions o = options(p);
+    io::probeRaw(o);
+    io::Affine a;  // raw data is stored canonically: index axes along +x, +y, +z
+    for (int r = 0; r < 3; ++r) a.m[size_t(r)][size_t(r)] = o.spacing[r], a.m[size_t(r)][3] = o.origin[r];
+    const std::string m = io::affineText(a);
+    return {{"dims", triple(double(o.nx), double(o.ny), double(o.nz))},
+            {"type", voxelTypeName(o.type)},
+            {"spacing", triple(o.spacing.x, o.spacing.y, o.spacing.z)},
+            {"index_to_world", m},
+            {"canonical_index_to_world", m}};
+  }
+  static io::RawOptions options(const Params& p) {
     io::RawOptions o;
     o.path = p.getString("path");
     auto dims = p.getIntList("dims");
@@ -111,7 +178,10 @@ class RawSource : public Stage {
     o.spacing = spacingOf(p);
     o.origin = p.getVec3("origin");
     o.read = readOptions(p);
-    report(ctx, io::readRaw(o));
+    return o;
+  }
+  void run(StageContext& ctx) override {
+    reportFile(ctx, io::readRaw(options(ctx.params())));
   }
 };
 VOXLAB_REGISTER_STAGE(RawSource);
@@ -122,13 +192,15 @@ class NrrdSource : public Stage {
     auto params = std::vector<ParamSpec>{
         pRequiredFile("path", ".nrrd (attached header) or .nhdr (detached; data file: NAME, pattern min max step, or LIST)")};
     for (auto& p : nonFiniteParams()) params.push_back(p);
-    return sourceInfo("source.nrrd",
-                      "NRRD volume: attached or detached header, multi-file data, raw or gzip encoding; spacing from "
-                      "'space directions' or 'spacings', origin from 'space origin'.",
-                      "", params);
+    return fileSourceInfo("source.nrrd",
+                          "NRRD volume: attached or detached header, multi-file data, raw or gzip encoding. 'space "
+                          "directions' (else 'spacings') and 'space origin', converted from the file's 'space' into "
+                          "LPS; flipped or permuted axes are reordered into the canonical frame (i, j, k along +x, +y, "
+                          "+z), oblique directions refused.",
+                          params, [](const Params& p) { return headerFacts(io::probeNrrd(p.getString("path"))); });
   }
   void run(StageContext& ctx) override {
-    report(ctx, io::readNrrd(ctx.params().getString("path"), readOptions(ctx.params())));
+    reportFile(ctx, io::readNrrd(ctx.params().getString("path"), readOptions(ctx.params())));
   }
 };
 VOXLAB_REGISTER_STAGE(NrrdSource);
@@ -138,13 +210,15 @@ class NiftiSource : public Stage {
   static StageInfo info() {
     auto params = std::vector<ParamSpec>{pRequiredFile("path", ".nii or .nii.gz file")};
     for (auto& p : nonFiniteParams()) params.push_back(p);
-    return sourceInfo("source.nifti",
-                      "NIfTI-1 volume (.nii, .nii.gz), either byte order; spacing from pixdim, origin from the qform "
-                      "offset; scl_slope/scl_inter applied (converting to float).",
-                      "", params);
+    return fileSourceInfo("source.nifti",
+                          "NIfTI-1 or NIfTI-2 volume (.nii, .nii.gz), either byte order, header read by niftilib; "
+                          "index-to-world from the sform (sform_code > 0), else the qform, else pixdim, converted from "
+                          "RAS into LPS; flipped or permuted axes reordered into the canonical frame, oblique "
+                          "transforms refused; scl_slope/scl_inter applied (converting to float).",
+                          params, [](const Params& p) { return headerFacts(io::probeNifti(p.getString("path"))); });
   }
   void run(StageContext& ctx) override {
-    report(ctx, io::readNifti(ctx.params().getString("path"), readOptions(ctx.params())));
+    reportFile(ctx, io::readNifti(ctx.params().getString("path"), readOptions(ctx.params())));
   }
 };
 VOXLAB_REGISTER_STAGE(NiftiSource);
@@ -152,19 +226,38 @@ VOXLAB_REGISTER_STAGE(NiftiSource);
 class VdbSource : public Stage {
  public:
   static StageInfo info() {
-    StageInfo i = sourceInfo(
+    StageInfo i = fileSourceInfo(
         "source.vdb",
         "OpenVDB FloatGrid read as it is stored: a sparse volume (the tree, its transform and background; no "
         "dense copy). Stages that read dense volumes get the active-voxel bounding box densified by the driver "
         "(reported in their densify_ms / densify_bytes columns). voxels and volume_bytes count the active voxels "
-        "and the tree's memory.",
-        "", {pRequiredFile("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")});
+        "and the tree's memory; origin_* is the world position of the active box's minimum corner (the densified "
+        "volume's origin).",
+        {pRequiredFile("path", ".vdb file"), pString("grid", "", "grid name; empty = the first FloatGrid")}, &probe);
     i.outputs = {stored(Storage::sparse, {"volume", DataKind::Volume, false, "the grid, sparse"})};
     return i;
+  }
+  static std::map<std::string, std::string> probe(const Params& p) {
+    const std::string path = p.getString("path"), grid = p.getString("grid");
+    std::string names;
+    for (const auto& g : io::listVdbGrids(path)) {
+      if (g.is_float && (grid.empty() || g.name == grid)) return {{"grid", g.name}, {"type", "float"}};
+      names += (names.empty() ? "" : ", ") + g.name + " (" + g.type + ")";
+    }
+    throw InputError(path + ": no FloatGrid" + (grid.empty() ? std::string() : " named '" + grid + "'") +
+                     " (grids: " + (names.empty() ? "none" : names) + ")");
   }
   void run(StageContext& ctx) override {
     SparseVolume v = io::readSparseVdb(ctx.params().getString("path"), ctx.params().getString("grid"));
     const auto [lo, hi] = v.range();
+    Index3 blo, bhi;
+    v.activeBounds(blo, bhi);
+    const Vec3 s = v.spacing(), o = v.origin();
+    const char* axes[3] = {"x", "y", "z"};
+    for (int a = 0; a < 3; ++a) {
+      ctx.metric(std::string("origin_") + axes[a], o[a] + double(blo[size_t(a)]) * s[a]);
+      ctx.metric(std::string("spacing_") + axes[a], s[a]);
+    }
     ctx.counter("voxels", double(v.activeVoxels()));
     ctx.counter("volume_bytes", double(v.bytes()));
     ctx.metric("value_min", lo);
@@ -419,6 +512,12 @@ class MeshSource : public Stage {
                 pDouble("scale", 1.0, 1e-12, 1e12, "", "uniform scale applied to every vertex (about the origin)"),
                 pVec3("translate", {0, 0, 0}, "world units", "offset added after scaling")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the mesh in world coordinates"}};
+    i.probe = [](const Params& p) -> std::map<std::string, std::string> {
+      // voxlab check: the file exists, its text coordinates are finite, an ASCII OFF's faces
+      // name existing vertices and a PLY header is complete (the importer's own pre-read checks).
+      checkMeshFileBeforeRead(p.getString("path"));
+      return {};
+    };
     i.counters = {{"vertices", "vertices as stored in the file"},
                   {"faces", "faces (polygons) as stored in the file"},
                   {"triangles", "triangles after fanning the polygons"},

@@ -12,6 +12,7 @@
 
 using namespace voxlab;
 using namespace voxlab::io;
+using voxlab::iotest::gzipBytes;
 using voxlab::iotest::putValue;
 using voxlab::iotest::readAll;
 using voxlab::iotest::TempDir;
@@ -48,20 +49,6 @@ void roundTrip(bool gzip) {
   const std::string f = tmp.file("rt.nrrd");
   writeNrrd(AnyVolume(v), f, gzip);
   expectSame(v, readNrrd(f));
-}
-
-std::string gzipBytes(const std::string& data) {
-  z_stream zs{};
-  deflateInit2(&zs, Z_BEST_SPEED, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY);
-  std::string out(deflateBound(&zs, uLong(data.size())) + 64, '\0');
-  zs.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
-  zs.avail_in = uInt(data.size());
-  zs.next_out = reinterpret_cast<Bytef*>(out.data());
-  zs.avail_out = uInt(out.size());
-  deflate(&zs, Z_FINISH);
-  out.resize(zs.total_out);
-  deflateEnd(&zs);
-  return out;
 }
 
 }  // namespace
@@ -120,12 +107,15 @@ TEST(NrrdReader, DetachedListOfGzipFilesWithByteSkip) {
              "byte skip: 3\nspace directions: (0,2,0) (0.5,0,0) (0,0,-4)\nspace origin: (1, 2, 3)\n"
              "data file: LIST\nsub/a.gz\nsub/b.gz\n");
   const auto v = std::get<Volume<uint16_t>>(readNrrd(tmp.file("l.nhdr")));
-  EXPECT_EQ(v.spacing(), Vec3(2, 0.5, 4));
-  EXPECT_EQ(v.origin(), Vec3(1, 2, 3));
-  EXPECT_EQ(v.at(0, 0, 0), 0);
-  EXPECT_EQ(v.at(2, 1, 1), 11);
-  EXPECT_EQ(v.at(0, 0, 2), 1000);
-  EXPECT_EQ(v.at(2, 1, 3), 1011);
+  // File axis 0 runs along y, axis 1 along x, axis 2 along -z: the canonical volume swaps the
+  // first two and reverses the third, so file voxel (i, j, k) is canonical (j, i, 3 - k).
+  EXPECT_EQ(v.dims(), (Index3{2, 3, 4}));
+  EXPECT_EQ(v.spacing(), Vec3(0.5, 2, 4));
+  EXPECT_EQ(v.origin(), Vec3(1, 2, 3 - 3 * 4));
+  EXPECT_EQ(v.at(0, 0, 3), 0);
+  EXPECT_EQ(v.at(1, 2, 2), 11);
+  EXPECT_EQ(v.at(0, 0, 1), 1000);
+  EXPECT_EQ(v.at(1, 2, 0), 1011);
 }
 
 TEST(NrrdReader, AttachedLineSkipAndConversionToFloat) {
