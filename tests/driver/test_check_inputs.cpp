@@ -158,6 +158,6 @@ TEST(CheckInputs, MeshFilesGetTheImportersPreReadChecks) {
                        err, &cfg);
   EXPECT_EQ(rc, 2) << err;
   EXPECT_NE(err.find(cfg.string() + ":3:42: error: 'm' (source.mesh): " + (d / "bad.off").string() +
-                     ":6: face 0 lists 4 vertices, but its line holds 3 indices"),
+                     ":6: face 0 lists 4 vertices, but only 3 numbers follow in the file"),
             std::string::npos) << err;
 }
