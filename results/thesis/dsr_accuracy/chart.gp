@@ -30,7 +30,6 @@ plot "chart.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' pt 7 tit
   "chart.dat" index 12 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart.dat" index 13 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart.dat" index 14 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
-  "chart.dat" index 15 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'
 set terminal svg size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart.svg'
@@ -50,5 +49,4 @@ plot "chart.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' pt 7 tit
   "chart.dat" index 12 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart.dat" index 13 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart.dat" index 14 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
-  "chart.dat" index 15 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'

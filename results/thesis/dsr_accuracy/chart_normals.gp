@@ -29,7 +29,6 @@ plot "chart_normals.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' 
   "chart_normals.dat" index 11 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart_normals.dat" index 12 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart_normals.dat" index 13 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
-  "chart_normals.dat" index 14 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'
 set terminal svg size 1000,640 noenhanced font 'DejaVu Sans,10'
 set output 'chart_normals.svg'
@@ -48,5 +47,4 @@ plot "chart_normals.dat" index 0 using 1:2:3:4 with xerrorbars lc rgb '#332288' 
   "chart_normals.dat" index 11 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart_normals.dat" index 12 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   "chart_normals.dat" index 13 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
-  "chart_normals.dat" index 14 using 1:2 with steps lw 1.5 lc rgb '#444444' dt 2 notitle, \
   NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'

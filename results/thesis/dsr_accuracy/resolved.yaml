@@ -70,6 +70,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_dsr
     params:
@@ -78,6 +80,9 @@ steps:
       step: 0.05
     inputs:
       geometry: dsr.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: dsr.render
     label: dsrx
     params:
@@ -105,6 +110,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_dsrx
     params:
@@ -113,6 +120,9 @@ steps:
       step: 0.05
     inputs:
       geometry: dsrx.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.depth
     label: depth
     params:
@@ -132,6 +142,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_depth
     params:
@@ -140,6 +152,9 @@ steps:
       step: 0.05
     inputs:
       geometry: depth.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.zgradient
     label: zgc
     params:
@@ -160,6 +175,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_zgc
     params:
@@ -168,6 +185,9 @@ steps:
       step: 0.05
     inputs:
       geometry: zgc.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.zgradient
     label: zgf
     params:
@@ -188,6 +208,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_zgf
     params:
@@ -196,6 +218,9 @@ steps:
       step: 0.05
     inputs:
       geometry: zgf.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.zgradient
     label: zgb
     params:
@@ -216,6 +241,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_zgb
     params:
@@ -224,6 +251,9 @@ steps:
       step: 0.05
     inputs:
       geometry: zgb.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.constant
     label: const
     params:
@@ -243,6 +273,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_const
     params:
@@ -251,6 +283,9 @@ steps:
       step: 0.05
     inputs:
       geometry: const.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.contextual
     label: ctx
     params:
@@ -270,6 +305,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_ctx
     params:
@@ -278,6 +315,9 @@ steps:
       step: 0.05
     inputs:
       geometry: ctx.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.grey6
     label: g6
     params:
@@ -297,6 +337,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_g6
     params:
@@ -305,6 +347,9 @@ steps:
       step: 0.05
     inputs:
       geometry: g6.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.grey26
     label: g26
     params:
@@ -324,6 +369,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_g26
     params:
@@ -332,6 +379,9 @@ steps:
       step: 0.05
     inputs:
       geometry: g26.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.adaptive
     label: adapt
     params:
@@ -351,6 +401,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_adapt
     params:
@@ -359,6 +411,9 @@ steps:
       step: 0.05
     inputs:
       geometry: adapt.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.marching_cubes
     label: mc
     params:
@@ -367,6 +422,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: tri_dsr
     params:
@@ -376,6 +433,8 @@ steps:
     inputs:
       geometry: dsr.geometry
       volume: dataset
+    default_inputs:
+      field: dataset
   - stage: metric.surface_image
     label: tri_dsrx
     params:
@@ -385,6 +444,8 @@ steps:
     inputs:
       geometry: dsrx.geometry
       volume: dataset
+    default_inputs:
+      field: dataset
   - stage: metric.surface_image
     label: mesh_dsr
     params:
@@ -394,6 +455,9 @@ steps:
     inputs:
       geometry: dsr.geometry
       mesh: mc
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: metric.surface_image
     label: mesh_dsrx
     params:
@@ -403,6 +467,9 @@ steps:
     inputs:
       geometry: dsrx.geometry
       mesh: mc
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: metric.surface_image
     label: mesh_g6
     params:
@@ -412,6 +479,9 @@ steps:
     inputs:
       geometry: g6.geometry
       mesh: mc
+    default_inputs:
+      field: dataset
+      volume: dataset
 sweep:
   zip:
     - dataset: [sphere, torus, thin_torus, marschner_lobb, sphere8]
@@ -442,7 +512,8 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: false
+  images: none
+  volumes: none
   chart:
     - name: chart
       x:
@@ -484,6 +555,7 @@ outputs:
       logx: true
       logy: true
       lines: false
+      error_bars: minmax
     - name: chart_normals
       x:
         - dsr.render_ms
@@ -521,11 +593,16 @@ outputs:
       logx: true
       logy: true
       lines: false
+      error_bars: minmax
 run:
-  git_revision: 8ab82ee0b36b-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/dsr_accuracy.yaml
-  config_key: 09b486d7cdd74c55
+  config_key: 424df38117ed3fff
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 55

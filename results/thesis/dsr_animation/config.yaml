@@ -2,7 +2,7 @@
 experiment: thesis/dsr_animation
 title: "Direct surface rendering animations: rotation and threshold sweep of hydrogen"
 datasets:
-  hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
+  hydrogen_f: {stage: source.nrrd, params: {path: ../../../shared/data/volumes/hydrogen.nrrd}}
   hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
 steps:
   - {stage: dsr.render, label: dsr, params: {threshold: 64, width: 200, height: 200, zoom: 1.5}}

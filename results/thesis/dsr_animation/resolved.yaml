@@ -42,6 +42,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8, hydrogen8]
@@ -51,12 +53,26 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
+inputs:
+  hydrogen_f:
+    - path: ../shared/data/volumes/hydrogen.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 64 64 64
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: float
 run:
-  git_revision: 8fe9da181b76-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/dsr_animation.yaml
-  config_key: 5c4802f2ea1e1cd5
+  config_key: a0ba8a9702a06656
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 1

@@ -3,7 +3,7 @@ experiment: thesis/dsr_gallery
 title: Direct surface rendering with partial mirrors and texture mapping (thesis page 91)
 datasets:
   sphere: {stage: source.sphere, params: {dims: [64, 64, 64], radius: 14}}
-  hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
+  hydrogen_f: {stage: source.nrrd, params: {path: ../../../shared/data/volumes/hydrogen.nrrd}}
   hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
   ml: {stage: source.marschner_lobb, params: {dims: [64, 64, 64]}}
 steps:

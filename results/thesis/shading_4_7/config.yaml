@@ -4,8 +4,8 @@ title: "Thesis Figures 4.7-4.12: voxel shading methods against direct surface re
 datasets:
   ct12:
     stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
-  hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
+    params: {path: ../../../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+  hydrogen_f: {stage: source.nrrd, params: {path: ../../../shared/data/volumes/hydrogen.nrrd}}
   hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
   sphere: {stage: source.sphere, params: {dims: [64, 64, 64]}}
 steps:

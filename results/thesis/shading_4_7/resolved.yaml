@@ -56,6 +56,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_depth
     params:
@@ -64,6 +66,9 @@ steps:
       step: 0.05
     inputs:
       geometry: depth.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.zgradient
     label: grad
     params:
@@ -84,6 +89,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_grad
     params:
@@ -92,6 +99,9 @@ steps:
       step: 0.05
     inputs:
       geometry: grad.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.grey6
     label: g6
     params:
@@ -111,6 +121,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_g6
     params:
@@ -119,6 +131,9 @@ steps:
       step: 0.05
     inputs:
       geometry: g6.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: shade.grey26
     label: g26
     params:
@@ -138,6 +153,8 @@ steps:
       ks: 0.3
       shininess: 20
       colour: [1, 1, 1]
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_g26
     params:
@@ -146,6 +163,9 @@ steps:
       step: 0.05
     inputs:
       geometry: g26.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: dsr.render
     label: dsr
     params:
@@ -173,6 +193,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: metric.surface_image
     label: err_dsr
     params:
@@ -181,6 +203,9 @@ steps:
       step: 0.05
     inputs:
       geometry: dsr.geometry
+    default_inputs:
+      field: dataset
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, hydrogen8, sphere]
@@ -203,12 +228,33 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
+  hydrogen_f:
+    - path: ../shared/data/volumes/hydrogen.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 64 64 64
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: float
 run:
-  git_revision: cc75c10a96d7-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/shading_4_7.yaml
-  config_key: 43b9f8d7652bd7bc
+  config_key: a018301c69e68bc0
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 15

@@ -86,6 +86,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.octree
     label: oct
     params:
@@ -94,6 +96,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.index
     label: idx
     params:
@@ -103,6 +107,8 @@ steps:
       ambiguity: none
       table: library
       buckets: 256
+    default_inputs:
+      volume: dataset
   - stage: iso.chain_of_cubes
     label: chain
     params:
@@ -114,6 +120,8 @@ steps:
       seeds: ray
       seed: []
       report_missed: true
+    default_inputs:
+      volume: dataset
   - stage: iso.fast
     label: fast
     params:
@@ -123,10 +131,14 @@ steps:
       ambiguity: none
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: fast
 sweep:
   zip:
     - dataset: [ct12, ct8, mri8, hydrogen8, lobster8, cube8, sphere8]
@@ -139,7 +151,8 @@ repeats: 5
 warmups: 1
 outputs:
   meshes: false
-  images: false
+  images: none
+  volumes: none
   chart:
     - name: chart
       x: fast.extract_ms
@@ -148,11 +161,45 @@ outputs:
       logx: true
       logy: false
       lines: false
+      error_bars: minmax
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
+  mri8:
+    - path: ../shared/data/volumes/mni152_t1.nii.gz
+      canonical_index_to_world: "[[1,0,0,-98],[0,1,0,-98],[0,0,1,-72],[0,0,0,1]]"
+      dims: 197 233 189
+      index_to_world: "[[-1,0,0,98],[0,-1,0,134],[0,0,1,-72],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: uint8
+  hydrogen_f:
+    - path: ../shared/data/volumes/hydrogen.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 64 64 64
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: float
+  lobster8:
+    - path: ../shared/data/volumes/neghip.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 66 66 66
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: uint8
 run:
-  git_revision: f7a3bce77d72-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_2_4.yaml
-  config_key: ccdcb87a527ade02
+  config_key: 7e2cc190d67719e2
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 14

@@ -4,10 +4,10 @@ title: "Thesis Tables 3.5-3.7: viewing models and accelerations"
 datasets:
   ct12:
     stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
-  hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
+    params: {path: ../../../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+  hydrogen_f: {stage: source.nrrd, params: {path: ../../../shared/data/volumes/hydrogen.nrrd}}
   hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
-  ironprot: {stage: source.nrrd, params: {path: ../shared/data/volumes/ironprot.nrrd}}
+  ironprot: {stage: source.nrrd, params: {path: ../../../shared/data/volumes/ironprot.nrrd}}
 steps:
   - {stage: vr.levoy, label: std, params: {width: 400, height: 400}}
   - {stage: vr.levoy, label: std_t, params: {width: 400, height: 400, epsilon: 0.1}}

@@ -52,10 +52,14 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: std_t
     params:
@@ -73,10 +77,14 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.unshaded
     label: noshade_t
     params:
@@ -94,9 +102,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.template
     label: templ_t
     params:
@@ -114,9 +126,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: bil_t
     params:
@@ -134,10 +150,14 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: jump_t
     params:
@@ -155,10 +175,14 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: bil
     params:
@@ -176,10 +200,14 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: jump
     params:
@@ -197,10 +225,14 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: pre
+    default_inputs:
+      volume: dataset
   - stage: vr.xray
     label: xray
     params:
@@ -218,9 +250,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       rule: trapezium
+    default_inputs:
+      volume: dataset
   - stage: vr.mip
     label: mip
     params:
@@ -238,8 +274,12 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
+    default_inputs:
+      volume: dataset
   - stage: vr.depth_mip
     label: dmip
     params:
@@ -257,8 +297,12 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
+    default_inputs:
+      volume: dataset
   - stage: vr.sabella
     label: sab
     params:
@@ -276,8 +320,12 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
+    default_inputs:
+      volume: dataset
   - stage: vr.adaptive
     label: adapt
     params:
@@ -295,12 +343,16 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
       classification: pre
       initial_size: 16
       tolerance: 0.0275
+    default_inputs:
+      volume: dataset
   - stage: vr.fast
     label: fast_t
     params:
@@ -324,6 +376,8 @@ steps:
       packets: true
       simd_shading: true
       compare_levoy: true
+    default_inputs:
+      volume: dataset
   - stage: vr.levoy
     label: post_t
     params:
@@ -341,10 +395,14 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
       classification: post
+    default_inputs:
+      volume: dataset
   - stage: vr.template
     label: templ_p
     params:
@@ -362,9 +420,13 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
+    default_inputs:
+      volume: dataset
   - stage: vr.adaptive
     label: adapt_x
     params:
@@ -382,12 +444,16 @@ steps:
       ranges: []
       tf_scale: 1
       depth_cue: false
+      window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: xray_trapezium
       classification: pre
       initial_size: 16
       tolerance: 0.0275
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, hydrogen8, ironprot]
@@ -446,7 +512,9 @@ repeats: 2
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
   chart:
     - name: chart
       x:
@@ -476,11 +544,38 @@ outputs:
       logx: true
       logy: false
       lines: false
+      error_bars: minmax
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
+  hydrogen_f:
+    - path: ../shared/data/volumes/hydrogen.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 64 64 64
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: float
+  ironprot:
+    - path: ../shared/data/volumes/ironprot.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 68 68 68
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: uint8
 run:
-  git_revision: 4e851e61198f-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_3_5_7.yaml
-  config_key: d8863378815febed
+  config_key: eaa5b7de9b65db0b
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 3

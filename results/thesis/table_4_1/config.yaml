@@ -4,9 +4,9 @@ title: "Thesis Table 4.1: direct surface rendering and real-time cutting"
 datasets:
   ct12:
     stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
-  mri8: {stage: source.nifti, params: {path: ../shared/data/volumes/mni152_t1.nii.gz}}
-  hydrogen_f: {stage: source.nrrd, params: {path: ../shared/data/volumes/hydrogen.nrrd}}
+    params: {path: ../../../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+  mri8: {stage: source.nifti, params: {path: ../../../shared/data/volumes/mni152_t1.nii.gz}}
+  hydrogen_f: {stage: source.nrrd, params: {path: ../../../shared/data/volumes/hydrogen.nrrd}}
   hydrogen8: {stage: source.quantise, inputs: {volume: hydrogen_f}, params: {r: 0, s: 1}}
 steps:
   - {stage: dsr.render, label: dsr, params: {threshold: 0, width: 300, height: 300}}

@@ -62,6 +62,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: cut.planes
     label: cut
     params:
@@ -82,6 +84,9 @@ steps:
       colour: [1, 1, 1]
       planes: []
       colours: []
+      light: [0, 0, 0]
+    default_inputs:
+      volume: dataset
   - stage: dsr.render
     label: dsrcut
     params:
@@ -109,6 +114,8 @@ steps:
       texture: false
       texture_range: []
       colour_map: rainbow
+    default_inputs:
+      volume: dataset
   - stage: metric.image
     label: same
     params:
@@ -124,6 +131,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, ct12, ct12, ct12, mri8, mri8, mri8, mri8, hydrogen8, hydrogen8, hydrogen8, hydrogen8]
@@ -143,12 +152,40 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
+  mri8:
+    - path: ../shared/data/volumes/mni152_t1.nii.gz
+      canonical_index_to_world: "[[1,0,0,-98],[0,1,0,-98],[0,0,1,-72],[0,0,0,1]]"
+      dims: 197 233 189
+      index_to_world: "[[-1,0,0,98],[0,-1,0,134],[0,0,1,-72],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: uint8
+  hydrogen_f:
+    - path: ../shared/data/volumes/hydrogen.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 64 64 64
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: float
 run:
-  git_revision: 298c4cdc5625-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_4_1.yaml
-  config_key: ddeedd8e4c6dde0e
+  config_key: d6b07da90d324e6e
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 9

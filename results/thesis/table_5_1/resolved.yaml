@@ -52,6 +52,8 @@ steps:
       inside: positive
       far_voxels: 3
       vdb: ""
+    default_inputs:
+      mesh: dataset
   - stage: metric.sdf_vs_mesh
     label: err
     params:
@@ -61,6 +63,8 @@ steps:
     inputs:
       volume: vox.volume
       band: vox.band
+    default_inputs:
+      mesh: dataset
 sweep:
   grid:
     dataset: [octahedron, dodecahedron, soccerball, teapot, bunny_lowres, cow]
@@ -68,7 +72,8 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: false
+  images: none
+  volumes: none
   chart:
     - name: chart
       x: vox.time_ms
@@ -77,11 +82,16 @@ outputs:
       logx: true
       logy: true
       lines: false
+      error_bars: minmax
 run:
-  git_revision: 4e851e61198f-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_5_1.yaml
-  config_key: 5d1ca54cd86ebb13
+  config_key: cd86063bbf0a9214
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

@@ -41,53 +41,52 @@ outputs:
 tables:
   - name: table_6_1
     title: "Thesis Table 6.1 regenerated: contour reconstruction (triangles; seconds)"
-    unit: triangles or s
     notes: "What still holds of §6.11-6.12 on today's machine (2 vCPUs; `voxlab run configs/thesis/table_6_1.yaml`):\n\n- The method reconstructs every case without correspondence, user intervention or special tiling:\n  all eleven surfaces are watertight, consistently oriented, and have the topology the figures show\n  (CI asserts it): one component of genus 0 for the branchings 1->2, 1->4 and 3->5, S->O, the\n  convex hulls and the spiral; genus 1 for 1-2-3 (the middle contour of the top slice bridges the\n  two below, and the surface tiles around the hole, as §6.11 says); two objects for the offset\n  contours that do not overlap, one tube for those that do; and an outer surface with an interior\n  cavity for the nested contour (Figure 6.15: the even-odd rule makes the inner contour a hole).\n- \"Computationally inexpensive\": volume construction takes 0.5-4 ms per case (the thesis's DEC\n  Alpha 0.13-1.08 s, some 150-900x slower), surface construction 0.1-0.7 ms.\n- The narrow band (eq. 6.4) plus the sectors cut the distance computations by 13-37x against the\n  naive all-segments field (the \"distances (naive)\" column), and both leave the surface unchanged\n  (tested bit for bit: positions, normals and triangles).\n- Triangle counts: with open ends (no caps, the `triangles, open ends` rows) ours are within 10 % of\n  the published counts for 1 to 2, C-hulls, spiral and overlap, and within a factor of two\n  elsewhere except 3 to 5 (892 against 2892: the thesis's shapes are not given, and our five small\n  circles have short outlines), which suggests the thesis counted the surface between its slices. Our default closes the ends with a\n  dome half a slice gap beyond the outermost contours (`caps: half`), which adds the cap triangles\n  (`triangles, closed by caps`). The slice gap is not given in the thesis; ours is 0.2 x the contour\n  resolution (40 units), which changes the shapes' height but not the triangle counts.\n- Where it fails (\"fidelity max\", the largest distance between the surface's cut at an input plane\n  and the input contour): features below the grid's resolution are lost. The complex interface's\n  6-unit zig-zag channel is narrower than the 4.1-unit grid can separate, so the two contours of\n  that slice merge (10.2 units); the slab of the convex-hull case is 12 units thick and its corners,\n  like the spiral's 12-unit band, are rounded off (2-4 units). Elsewhere the cut lies within\n  0.13-0.5 units (0.03-0.12 cells) of the input contour.\n- The torso and lung rows (Figures 6.16-6.17) need the thesis's MRI contours, which are not\n  available; the RT Structure Set reader (`contour.rtstruct`) and configs/examples/contours.yaml\n  take such data, and configs/thesis/contour_phantoms.yaml measures accuracy on known solids.\n"
     rows:
-      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: 1to2}, column: mc_open.triangles, published: 531}
-      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1to2}, column: mc.triangles}
-      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: 1to2}, column: field.volume_ms, published: 0.133, scale: 0.001}
-      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: 1to2}, column: mc.extract_ms, published: 0.02, scale: 0.001}
-      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: 1to2_complex}, column: mc_open.triangles, published: 694}
-      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1to2_complex}, column: mc.triangles}
-      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: 1to2_complex}, column: field.volume_ms, published: 0.183, scale: 0.001}
-      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: 1to2_complex}, column: mc.extract_ms, published: 0.03, scale: 0.001}
-      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: 1to4}, column: mc_open.triangles, published: 630}
-      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1to4}, column: mc.triangles}
-      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: 1to4}, column: field.volume_ms, published: 0.133, scale: 0.001}
-      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: 1to4}, column: mc.extract_ms, published: 0.02, scale: 0.001}
-      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · triangles, open ends", where: {dataset: 3to5}, column: mc_open.triangles, published: 2892}
-      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · triangles, closed by caps", where: {dataset: 3to5}, column: mc.triangles}
-      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · volume construction s", where: {dataset: 3to5}, column: field.volume_ms, published: 1.0, scale: 0.001}
-      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · surface construction s", where: {dataset: 3to5}, column: mc.extract_ms, published: 0.07, scale: 0.001}
-      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · triangles, open ends", where: {dataset: 1_2_3}, column: mc_open.triangles, published: 889}
-      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1_2_3}, column: mc.triangles}
-      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · volume construction s", where: {dataset: 1_2_3}, column: field.volume_ms, published: 0.15, scale: 0.001}
-      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · surface construction s", where: {dataset: 1_2_3}, column: mc.extract_ms, published: 0.02, scale: 0.001}
-      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: s_to_o}, column: mc_open.triangles, published: 770}
-      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: s_to_o}, column: mc.triangles}
-      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: s_to_o}, column: field.volume_ms, published: 0.2, scale: 0.001}
-      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: s_to_o}, column: mc.extract_ms, published: 0.02, scale: 0.001}
-      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · triangles, open ends", where: {dataset: c_hulls}, column: mc_open.triangles, published: 2332}
-      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · triangles, closed by caps", where: {dataset: c_hulls}, column: mc.triangles}
-      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · volume construction s", where: {dataset: c_hulls}, column: field.volume_ms, published: 0.3, scale: 0.001}
-      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · surface construction s", where: {dataset: c_hulls}, column: mc.extract_ms, published: 0.05, scale: 0.001}
-      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · triangles, open ends", where: {dataset: spiral}, column: mc_open.triangles, published: 2188}
-      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · triangles, closed by caps", where: {dataset: spiral}, column: mc.triangles}
-      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · volume construction s", where: {dataset: spiral}, column: field.volume_ms, published: 1.05, scale: 0.001}
-      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · surface construction s", where: {dataset: spiral}, column: mc.extract_ms, published: 0.05, scale: 0.001}
-      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: offset}, column: mc_open.triangles, published: 1312}
-      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: offset}, column: mc.triangles}
-      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: offset}, column: field.volume_ms, published: 0.217, scale: 0.001}
-      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: offset}, column: mc.extract_ms, published: 0.03, scale: 0.001}
-      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: overlap}, column: mc_open.triangles, published: 774}
-      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: overlap}, column: mc.triangles}
-      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: overlap}, column: field.volume_ms, published: 0.133, scale: 0.001}
-      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: overlap}, column: mc.extract_ms, published: 0.02, scale: 0.001}
-      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · triangles, open ends", where: {dataset: interior}, column: mc_open.triangles, published: 3768}
-      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · triangles, closed by caps", where: {dataset: interior}, column: mc.triangles}
-      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · volume construction s", where: {dataset: interior}, column: field.volume_ms, published: 1.083, scale: 0.001}
-      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · surface construction s", where: {dataset: interior}, column: mc.extract_ms, published: 0.1, scale: 0.001}
+      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: 1to2}, column: mc_open.triangles, published: 531, unit: triangles}
+      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1to2}, column: mc.triangles, unit: triangles}
+      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: 1to2}, column: field.volume_ms, published: 0.133, scale: 0.001, unit: s}
+      - {label: "6.10(a) 1 to 2 (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: 1to2}, column: mc.extract_ms, published: 0.02, scale: 0.001, unit: s}
+      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: 1to2_complex}, column: mc_open.triangles, published: 694, unit: triangles}
+      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1to2_complex}, column: mc.triangles, unit: triangles}
+      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: 1to2_complex}, column: field.volume_ms, published: 0.183, scale: 0.001, unit: s}
+      - {label: "6.10(b) 1 to 2 (complex interface) (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: 1to2_complex}, column: mc.extract_ms, published: 0.03, scale: 0.001, unit: s}
+      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: 1to4}, column: mc_open.triangles, published: 630, unit: triangles}
+      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1to4}, column: mc.triangles, unit: triangles}
+      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: 1to4}, column: field.volume_ms, published: 0.133, scale: 0.001, unit: s}
+      - {label: "6.11(a) 1 to 4 (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: 1to4}, column: mc.extract_ms, published: 0.02, scale: 0.001, unit: s}
+      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · triangles, open ends", where: {dataset: 3to5}, column: mc_open.triangles, published: 2892, unit: triangles}
+      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · triangles, closed by caps", where: {dataset: 3to5}, column: mc.triangles, unit: triangles}
+      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · volume construction s", where: {dataset: 3to5}, column: field.volume_ms, published: 1.0, scale: 0.001, unit: s}
+      - {label: "6.11(b) 3 to 5 (240x240, 2 slices, grid 60x60) · surface construction s", where: {dataset: 3to5}, column: mc.extract_ms, published: 0.07, scale: 0.001, unit: s}
+      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · triangles, open ends", where: {dataset: 1_2_3}, column: mc_open.triangles, published: 889, unit: triangles}
+      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · triangles, closed by caps", where: {dataset: 1_2_3}, column: mc.triangles, unit: triangles}
+      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · volume construction s", where: {dataset: 1_2_3}, column: field.volume_ms, published: 0.15, scale: 0.001, unit: s}
+      - {label: "6.12(a) 1-2-3 (200x200, 3 slices, grid 50x50) · surface construction s", where: {dataset: 1_2_3}, column: mc.extract_ms, published: 0.02, scale: 0.001, unit: s}
+      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: s_to_o}, column: mc_open.triangles, published: 770, unit: triangles}
+      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: s_to_o}, column: mc.triangles, unit: triangles}
+      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: s_to_o}, column: field.volume_ms, published: 0.2, scale: 0.001, unit: s}
+      - {label: "6.12(b) S to O (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: s_to_o}, column: mc.extract_ms, published: 0.02, scale: 0.001, unit: s}
+      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · triangles, open ends", where: {dataset: c_hulls}, column: mc_open.triangles, published: 2332, unit: triangles}
+      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · triangles, closed by caps", where: {dataset: c_hulls}, column: mc.triangles, unit: triangles}
+      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · volume construction s", where: {dataset: c_hulls}, column: field.volume_ms, published: 0.3, scale: 0.001, unit: s}
+      - {label: "6.13(a) C-hulls (slab, square, triangle, circle) (200x200, 4 slices, grid 50x50) · surface construction s", where: {dataset: c_hulls}, column: mc.extract_ms, published: 0.05, scale: 0.001, unit: s}
+      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · triangles, open ends", where: {dataset: spiral}, column: mc_open.triangles, published: 2188, unit: triangles}
+      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · triangles, closed by caps", where: {dataset: spiral}, column: mc.triangles, unit: triangles}
+      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · volume construction s", where: {dataset: spiral}, column: field.volume_ms, published: 1.05, scale: 0.001, unit: s}
+      - {label: "6.13(b) Spiral to circle (240x240, 2 slices, grid 60x60) · surface construction s", where: {dataset: spiral}, column: mc.extract_ms, published: 0.05, scale: 0.001, unit: s}
+      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: offset}, column: mc_open.triangles, published: 1312, unit: triangles}
+      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: offset}, column: mc.triangles, unit: triangles}
+      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: offset}, column: field.volume_ms, published: 0.217, scale: 0.001, unit: s}
+      - {label: "6.14(a) Offset (no overlap) (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: offset}, column: mc.extract_ms, published: 0.03, scale: 0.001, unit: s}
+      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · triangles, open ends", where: {dataset: overlap}, column: mc_open.triangles, published: 774, unit: triangles}
+      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · triangles, closed by caps", where: {dataset: overlap}, column: mc.triangles, unit: triangles}
+      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · volume construction s", where: {dataset: overlap}, column: field.volume_ms, published: 0.133, scale: 0.001, unit: s}
+      - {label: "6.14(b) Overlap (200x200, 2 slices, grid 50x50) · surface construction s", where: {dataset: overlap}, column: mc.extract_ms, published: 0.02, scale: 0.001, unit: s}
+      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · triangles, open ends", where: {dataset: interior}, column: mc_open.triangles, published: 3768, unit: triangles}
+      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · triangles, closed by caps", where: {dataset: interior}, column: mc.triangles, unit: triangles}
+      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · volume construction s", where: {dataset: interior}, column: field.volume_ms, published: 1.083, scale: 0.001, unit: s}
+      - {label: "6.15 Interior contour (260x260, 4 slices, grid 65x65) · surface construction s", where: {dataset: interior}, column: mc.extract_ms, published: 0.1, scale: 0.001, unit: s}
   - name: table_6_1_counters
     title: "Table 6.1 cases: work, topology and fidelity (deterministic; CI asserts the topology)"
     columns:

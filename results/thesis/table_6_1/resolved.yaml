@@ -62,6 +62,8 @@ steps:
       cancel_channels: true
       vdb: false
       vdb_path: ""
+    default_inputs:
+      contours: dataset
   - stage: contour.field
     label: field
     params:
@@ -78,6 +80,8 @@ steps:
       cancel_channels: true
       vdb: true
       vdb_path: ""
+    default_inputs:
+      contours: dataset
   - stage: iso.marching_cubes
     label: mc
     params:
@@ -104,6 +108,8 @@ steps:
       cancel_channels: true
       vdb: false
       vdb_path: ""
+    default_inputs:
+      contours: dataset
   - stage: iso.marching_cubes
     label: mc_open
     params:
@@ -123,7 +129,7 @@ steps:
   - stage: metric.contour_fidelity
     label: fid
     params:
-      {}
+      cell: ~
     inputs:
       mesh: mc
       contours: dataset
@@ -139,6 +145,8 @@ steps:
       colour: [0.9, 0.85, 0.75]
     inputs:
       mesh: mc
+    default_inputs:
+      volume: field_open
 sweep:
   zip:
     - dataset: [1to2, 1to2_complex, 1to4, 3to5, 1_2_3, s_to_o, c_hulls, spiral, offset, overlap, interior]
@@ -152,7 +160,9 @@ repeats: 5
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
   chart:
     - name: chart
       x: field.volume_ms
@@ -161,11 +171,16 @@ outputs:
       logx: true
       logy: false
       lines: false
+      error_bars: minmax
 run:
-  git_revision: 03da2e766637-dirty
+  git_revision: b6d2e3c813f4-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_6_1.yaml
-  config_key: ca5623455e91ffe5
+  config_key: e7e65940640e381a
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 11
