@@ -21,7 +21,6 @@
 
 #include "core/error.h"
 #include "core/stage.h"  // Timer
-#include "metrics/embree_render.h"
 #include "voxelise/closest_packet.h"
 #include "voxelise/winding.h"
 
@@ -698,18 +697,30 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   st.closest_part_computations = c_cp.combine(std::plus<uint64_t>());
   st.fallback_voxels = c_fb.combine(std::plus<uint64_t>());
   {
-    // Binned candidates: voxels with nothing within the cull radius are found by an exact BVH
-    // point query (Embree, double-precision closest point) instead of a scan of every triangle.
+    // Binned candidates: voxels with nothing within the cull radius get the method's own exact
+    // query (the packet BVH of the dense far field), 64 voxels at a time in index order, instead
+    // of a scan of every triangle. Not Embree: that is the independent ground truth the metrics
+    // measure this voxeliser against.
     std::vector<uint32_t> fb;
     deferred.combine_each([&](const std::vector<uint32_t>& v) { fb.insert(fb.end(), v.begin(), v.end()); });
     if (!fb.empty()) {
       std::sort(fb.begin(), fb.end());
-      EmbreeScene scene(mesh);
-      tbb::parallel_for(size_t(0), fb.size(), [&](size_t n) {
-        const size_t q = fb[n], v = band[q];
-        const int64_t i = int64_t(v % size_t(nx)), j = int64_t((v / size_t(nx)) % size_t(ny)),
-                      k = int64_t(v / size_t(nx * ny));
-        dist[q] = float(scene.closestDistance(pos(i, j, k)));
+      const ClosestPacketBVH bvh(mesh, 8);
+      const size_t packets = (fb.size() + 63) / 64;
+      tbb::parallel_for(size_t(0), packets, [&](size_t pk) {
+        alignas(64) double X[64], Y[64], Z[64], D[64];
+        uint32_t T[64];
+        const size_t b = pk * 64, n = std::min<size_t>(64, fb.size() - b);
+        for (size_t m = 0; m < n; ++m) {
+          const size_t v = band[fb[b + m]];
+          const Vec3 p = pos(int64_t(v % size_t(nx)), int64_t((v / size_t(nx)) % size_t(ny)), int64_t(v / size_t(nx * ny)));
+          X[m] = p.x;
+          Y[m] = p.y;
+          Z[m] = p.z;
+        }
+        ClosestPacketBVH::Counters pc;  // work of a fallback: not a counter of its own
+        bvh.query(int(n), X, Y, Z, nullptr, nullptr, 0, D, T, pc);
+        for (size_t m = 0; m < n; ++m) dist[fb[b + m]] = float(D[m]);
       });
     }
   }
