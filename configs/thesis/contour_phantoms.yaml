@@ -68,7 +68,7 @@ tables:
       world units, both directions, by exact Embree point queries; Dice on a 0.25-unit voxel grid.
       `voxlab run configs/thesis/contour_phantoms.yaml` regenerates the table.
       
-      - The thesis's method (signed distance, linear between slices, dome caps) meets the issue's goals on
+      - The thesis's method (signed distance, linear between slices, dome caps) meets the accuracy goals on
         the sphere: mean 0.063, HD95 0.18, max 0.33 (0.13 x spacing), Dice 0.995, volume error -0.93 %
         (CI asserts all five). Every analytic phantom is watertight with the right genus, including the
         torus whose slices have holes (z axis) and the one whose slices branch 2 <-> 1 (x axis).

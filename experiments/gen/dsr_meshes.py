@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes configs/thesis/dsr_meshes.yaml: direct surface rendering of voxelised real meshes
-(vox.distance, chapter 5) against Embree on the source mesh (issue 5's Embree ground truth on
+(vox.distance, chapter 5) against Embree on the source mesh (the independent ground truth, ray cast on
 ../shared/data/meshes): per-pixel hit distance and normal error, holes and false hits, for DSR
 (eq. 4.14 and the exact root) and the best voxel shading method, at two grid resolutions."""
 from genlib import write_config
