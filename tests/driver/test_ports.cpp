@@ -59,7 +59,7 @@ TEST(Ports, DescribeSaysHowEachInputBindsWhenUnnamed) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("leaves the accuracy empty) [unnamed: optional; default: the latest field]"), std::string::npos);
-  EXPECT_NE(out.find("for truth: trilinear [unnamed: optional; default: the latest volume; required when truth=trilinear]"),
+  EXPECT_NE(out.find("for truth: trilinear [dense] [unnamed: optional; default: the latest volume; required when truth=trilinear]"),
             std::string::npos);
   EXPECT_NE(out.find("geometry: the render's geometry output [unnamed: the latest image]"), std::string::npos);
 }
