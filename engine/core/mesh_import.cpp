@@ -114,12 +114,24 @@ std::string checkPlyHeader(std::istream& in, const std::string& path) {
       throw InputError(path + ":" + std::to_string(line_no) + ": " + why + " in the PLY header");
     };
     if (w.empty()) continue;
-    if (w[0] == "end_header") return fmt;
+    if (w[0] == "end_header") {
+      if (fmt.empty()) bad("no format line before end_header");
+      return fmt;
+    }
     if (w[0] == "comment" || w[0] == "obj_info") continue;
     if (w[0] == "format") {
+      // OpenMesh's header loop spins on a format line it cannot parse: only the three of the
+      // PLY format, version 1.0, once, before the elements.
+      const bool known = w.size() == 3 && (w[1] == "ascii" || w[1] == "binary_little_endian" ||
+                                            w[1] == "binary_big_endian") && w[2] == "1.0";
+      if (!known) bad("malformed format line (expected 'format ascii|binary_little_endian|binary_big_endian 1.0')");
+      if (!fmt.empty() || element) bad("a second format line, or one after an element");
       fmt = line;
     } else if (w[0] == "element") {
-      if (w.size() != 3 || w[2].find_first_not_of("0123456789") != std::string::npos) bad("malformed element line");
+      if (w.size() != 3 || w[2].empty() || w[2].find_first_not_of("0123456789") != std::string::npos)
+        bad("malformed element line");
+      // OpenMesh keeps counts in 32 bits: a larger one wraps, and its header loop never ends.
+      if (w[2].size() > 10 || std::stoull(w[2]) > 0xffffffffull) bad("element count " + w[2].substr(0, 24) + " over 2^32");
       element = true;
     } else if (w[0] == "property") {
       if (!element) bad("a property before any element");
@@ -154,16 +166,33 @@ void checkOffFaces(const std::string& path) {
     }
     return false;
   };
+  // OpenMesh reads the header and the vertices as a stream of numbers too: the layout is held to
+  // the one where lines and numbers agree (counts "nv nf ne", then three numbers per vertex
+  // line), so that the face section below starts where OpenMesh's does.
+  auto bad = [&](const std::string& why) {
+    throw InputError(path + ":" + std::to_string(line_no) + ": " + why + " (a text OFF file: 'OFF', 'nv nf ne', "
+                     "one 'x y z' line per vertex, then the faces)");
+  };
   if (!next()) return;
+  if (w[0] != "OFF") bad("'" + w[0].substr(0, 24) + "' is not the plain OFF keyword (COFF, NOFF and other variants are not read)");
   std::vector<std::string> counts(w.begin() + 1, w.end());  // "OFF nv nf ne" on one line
-  if (counts.size() < 2) {
+  if (counts.empty()) {
     if (!next()) return;
     counts = w;
   }
-  if (counts.size() < 2) return;  // OpenMesh reports the malformed header
+  auto isCount = [](const std::string& t) { return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos; };
+  if (counts.size() != 3 || !isCount(counts[0]) || !isCount(counts[1]) || !isCount(counts[2]))
+    bad("expected the three counts 'nv nf ne'");
   const int64_t nv = std::atoll(counts[0].c_str()), nf = std::atoll(counts[1].c_str());
-  for (int64_t v = 0; v < nv; ++v)
-    if (!next()) return;
+  for (int64_t v = 0; v < nv; ++v) {
+    if (!next()) return;  // the vertex count against the file: checkMeshCounts
+    if (w.size() != 3) bad("vertex " + std::to_string(v) + " has " + std::to_string(w.size()) + " numbers, not 3");
+    for (const std::string& t : w) {  // whole numbers only: a stream read stops inside "0q"
+      char* end = nullptr;
+      std::strtod(t.c_str(), &end);
+      if (end != t.c_str() + t.size()) bad("vertex " + std::to_string(v) + ": '" + t.substr(0, 24) + "' is not a number");
+    }
+  }
   // Two passes over the face section: count its numbers, then walk the faces against the count.
   const std::streampos faces_at = in.tellg();
   const int64_t faces_line = line_no;
@@ -185,13 +214,18 @@ void checkOffFaces(const std::string& path) {
     ++used;
     return true;
   };
+  auto index = [&](int64_t f) {  // a face's numbers are whole and non-negative, or the stream splits them
+    if (t.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(path + ":" + std::to_string(line_no + 1) + ": face " + std::to_string(f) + ": '" +
+                       t.substr(0, 24) + "' is not a vertex count or index");
+  };
   for (int64_t f = 0; f < nf && word(); ++f) {
     const int64_t n = std::atoll(t.c_str()), left = total - used;
     if (t[0] == '-' || n > left)
       throw InputError(path + ":" + std::to_string(line_no + 1) + ": face " + std::to_string(f) + " lists " +
                        t.substr(0, 24) + " vertices, but only " + std::to_string(left) + " numbers follow in the file");
-    for (int64_t k = 0; k < n && word(); ++k) {
-    }
+    index(f);
+    for (int64_t k = 0; k < n && word(); ++k) index(f);
   }
 }
 
@@ -205,7 +239,17 @@ void scanTextCoordinates(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) return;
   if (ext == ".ply") {
-    if (line.rfind("ply", 0) != 0) return;
+    // OpenMesh takes the magic as the first word after any whitespace ("\tply" is a PLY to it,
+    // and its header loop never ends without end_header), so the header is checked from there.
+    in.clear();
+    in.seekg(0);
+    std::string magic;
+    if (!(in >> magic)) throw InputError(path + ": empty PLY file");
+    std::string lower = magic;
+    for (auto& ch : lower) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+    // OpenMesh matches the magic without regard to case ("PLY"): anything but that word is no PLY.
+    if (lower != "ply") throw InputError(path + ": not a PLY file (its first word is '" + magic.substr(0, 24) + "', not 'ply')");
+    std::getline(in, line);  // the rest of the magic line
     const std::string fmt = checkPlyHeader(in, path);
     if (fmt.find("ascii") == std::string::npos) return;
   } else if (ext == ".off") {

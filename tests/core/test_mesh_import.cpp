@@ -88,6 +88,23 @@ TEST(MeshImport, APlyHeaderThatNeverEndsIsAnErrorNotAHang) {
   EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply: PLY header has no 'end_header' line"), std::string::npos);
   writeBytes(tmp.file("h.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_hea\n0\n");
   EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply:5: unknown keyword 'end_hea' in the PLY header"), std::string::npos);
+  // Found by fuzz_mesh (timeouts): a format line OpenMesh cannot parse, and "\tply", which it
+  // also takes for the magic word.
+  writeBytes(tmp.file("u.ply"), "PLY\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_headr\n0\n");
+  EXPECT_NE(meshError(tmp.file("u.ply")).find("u.ply:5: unknown keyword 'end_headr'"), std::string::npos)
+      << meshError(tmp.file("u.ply"));
+  writeBytes(tmp.file("x.ply"), "plx\nformat ascii 1.0\n");
+  EXPECT_NE(meshError(tmp.file("x.ply")).find("not a PLY file (its first word is 'plx', not 'ply')"), std::string::npos);
+  writeBytes(tmp.file("e.ply"), "ply\nformat ascii 1.0\nelement vertex 11111111111111111118\nproperty float x\nend_header\n0\n");
+  EXPECT_NE(meshError(tmp.file("e.ply")).find("e.ply:3: element count 11111111111111111118 over 2^32"), std::string::npos)
+      << meshError(tmp.file("e.ply"));
+  writeBytes(tmp.file("f.ply"), "ply\nformat ascii |||at z\nelement vertex 1\nproperty float x\nend_header\n0\n");
+  EXPECT_NE(meshError(tmp.file("f.ply")).find("f.ply:2: malformed format line"), std::string::npos)
+      << meshError(tmp.file("f.ply"));
+  writeBytes(tmp.file("t.ply"), "\tply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_headeo\n0\n");
+  EXPECT_NE(meshError(tmp.file("t.ply")).find("t.ply:5: unknown keyword 'end_headeo' in the PLY header"),
+            std::string::npos)
+      << meshError(tmp.file("t.ply"));
 }
 
 TEST(MeshImport, AMalformedPlyHeaderIsAnErrorNotACrash) {
@@ -118,6 +135,14 @@ TEST(MeshImport, OffFacesAreCheckedAsOpenMeshReadsThemAcrossLines) {
   writeBytes(tmp.file("s.off"), "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n 0 1\n3 0 -2 1\n3 0 1 3\n3 0 3 2\n");
   EXPECT_NE(meshError(tmp.file("s.off")).find("s.off:8: face 3 lists -2 vertices"), std::string::npos)
       << meshError(tmp.file("s.off"));
+  // Found by fuzz_mesh (out of memory): counts split over two lines ("4" then "004 0 0") that
+  // OpenMesh reads as one stream; the layout where lines and numbers agree is required.
+  writeBytes(tmp.file("c.off"), "OFF\n4 \n 004 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n");
+  EXPECT_NE(meshError(tmp.file("c.off")).find("c.off:2: expected the three counts 'nv nf ne'"), std::string::npos)
+      << meshError(tmp.file("c.off"));
+  writeBytes(tmp.file("v.off"), "OFF\n4 1 0\n0 0 0\n1 0\n0 1 0\n0 0 1\n3 0 1 2\n");
+  EXPECT_NE(meshError(tmp.file("v.off")).find("v.off:4: vertex 1 has 2 numbers, not 3"), std::string::npos)
+      << meshError(tmp.file("v.off"));
   // Faces that span lines are what OpenMesh reads, and are read.
   writeBytes(tmp.file("w.off"), "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1\n2 3 0 1 3\n");
   EXPECT_EQ(readMesh(tmp.file("w.off")).numTriangles(), 2u);
