@@ -60,6 +60,6 @@ for t in "${TARGETS[@]}"; do
         -print_final_stats=1 > log.txt 2>&1); then
     echo "fuzz.sh: fuzz_$t FAILED (see $dir/log.txt)"; tail -40 "$dir/log.txt"; status=1
   fi
-  grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb|Done [0-9]+ runs" "$dir/log.txt" | sed "s/^/  fuzz_$t: /" || true
+  grep -aE "^stat::number_of_executed_units|^stat::peak_rss_mb|Done [0-9]+ runs" "$dir/log.txt" | sed "s/^/  fuzz_$t: /" || true
 done
 exit $status
