@@ -5,8 +5,11 @@
 #include <OpenMesh/Core/IO/importer/BaseImporter.hh>
 
 #include <filesystem>
+#include <fstream>
+#include <optional>
 
 #include "core/error.h"
+#include "core/mesh_ply.h"
 
 namespace voxlab {
 namespace mesh_file_internal {
@@ -103,12 +106,11 @@ class ArrayImporter : public OpenMesh::IO::BaseImporter {
   void add_texture_information(int, std::string) override {}
 };
 
-}  // namespace mesh_file_internal
-
-Mesh readMeshFile(const std::string& path, MeshFileCounts* counts) {
-  mesh_file_internal::ArrayImporter imp;
+/// The file through OpenMesh's parsers (binary PLY, OBJ, OFF, STL), checked as it is read.
+Mesh readThroughOpenMesh(const std::string& path, int64_t file_bytes, MeshFileCounts& counts) {
+  ArrayImporter imp;
   imp.path = path;
-  imp.file_bytes = checkMeshFileBeforeRead(path);
+  imp.file_bytes = file_bytes;
   OpenMesh::IO::Options opt;
   if (!OpenMesh::IO::IOManager().read(path, imp, opt))
     throw InputError(path + ": could not read mesh (expected a PLY, OBJ, OFF or STL file)");
@@ -122,9 +124,44 @@ Mesh readMeshFile(const std::string& path, MeshFileCounts* counts) {
                      std::to_string(int64_t(imp.bad_index)) + ", but the file has " +
                      std::to_string(imp.mesh.numVertices()) + " vertices" +
                      (imp.mesh.numVertices() ? " (0.." + std::to_string(imp.mesh.numVertices() - 1) + ")" : ""));
-  if (counts) *counts = {imp.mesh.numVertices(), imp.faces, imp.mesh.numTriangles()};
-  imp.mesh.computeVertexNormals();
+  counts = {imp.mesh.numVertices(), imp.faces, imp.mesh.numTriangles()};
   return std::move(imp.mesh);
+}
+
+/// A text PLY file through our own parser (see core/mesh_ply.h); nullopt for binary PLY.
+std::optional<Mesh> readTextPly(const std::string& path, int64_t file_bytes, MeshFileCounts& counts) {
+  std::ifstream in(path, std::ios::binary);
+  readPlyMagic(in, path);
+  const PlyHeader header = readPlyHeader(in, path);
+  if (header.format != "ascii") return std::nullopt;
+  uint64_t vertices = 0, faces = 0;
+  for (const PlyElement& e : header.elements) {
+    if (e.name == "vertex") vertices = e.count;
+    if (e.name == "face") faces = e.count;
+  }
+  checkMeshCounts(path, vertices, faces, file_bytes);  // the same message as every other format's
+  const std::streamoff body_at = in.tellg();
+  if (body_at < 0 || body_at > file_bytes) throw InputError(path + ": cannot find the end of the PLY header");
+  std::string body(size_t(file_bytes - body_at), '\0');  // the file's own size, not a header's claim
+  in.read(body.data(), std::streamsize(body.size()));
+  body.resize(size_t(in.gcount()));
+  PlyTextMesh m = readTextPlyBody(body, header, path);
+  counts = {m.mesh.numVertices(), m.faces, m.mesh.numTriangles()};
+  return std::move(m.mesh);
+}
+
+}  // namespace mesh_file_internal
+
+Mesh readMeshFile(const std::string& path, MeshFileCounts* counts) {
+  using namespace mesh_file_internal;
+  const int64_t bytes = checkMeshFileBeforeRead(path);
+  MeshFileCounts c;
+  std::optional<Mesh> text_ply;
+  if (meshFileExtension(path) == ".ply") text_ply = readTextPly(path, bytes, c);
+  Mesh m = text_ply ? std::move(*text_ply) : readThroughOpenMesh(path, bytes, c);
+  if (counts) *counts = c;
+  m.computeVertexNormals();
+  return m;
 }
 
 }  // namespace voxlab

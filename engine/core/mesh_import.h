@@ -1,7 +1,7 @@
-// Checked mesh import through OpenMesh's readers: the element counts of a file's header are
-// held against the file's size before anything is reserved, and vertices that are not finite
-// or faces that name a vertex the file does not have are errors naming the element, instead of
-// a silently dropped face and a library line on stderr.
+// The checks around OpenMesh's mesh readers: the element counts of a file's header are held
+// against the file's size before anything is reserved, and text that OpenMesh's parsers would
+// misread (non-finite coordinates, OFF faces that outrun the file, PLY headers that never end)
+// is refused first, naming its line.
 #pragma once
 
 #include <cstdint>
@@ -11,12 +11,8 @@
 
 namespace voxlab {
 
-/// @brief Reads a PLY, OBJ, OFF or STL file into `m` (cleared first).
-/// @throws InputError e.g. "bad.off: the header declares 1000000000 vertices and 1 faces, more
-///         than the 64-byte file can hold", "bad.ply: vertex 3 is (nan, 0, 1), expected finite
-///         coordinates", "bad.off: face 7 refers to vertex 12, but the file has 8 vertices (0..7)",
-///         "<file>: could not read mesh (expected a PLY, OBJ, OFF or STL file)".
-void importMesh(TriMesh& m, const std::string& path);
+/// The file's extension in lower case (".ply"): the format it is read as.
+std::string meshFileExtension(const std::string& path);
 
 /// The checks before any reader runs: the file exists, its text coordinates are finite, an
 /// ASCII OFF's faces name existing vertices and a PLY header ends. Returns the file's size.

@@ -92,3 +92,90 @@ TEST(MeshFile, FaceBeyondTheVerticesIsAnError) {
   EXPECT_THROW(readMeshFile(path), InputError);
   std::filesystem::remove(path);
 }
+
+namespace {
+
+std::string writeText(const std::string& name, const std::string& text) {
+  const std::string path = tmpPath(name);
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+/// The InputError message of reading `text` as a mesh file named `name`.
+std::string readError(const std::string& name, const std::string& text) {
+  const std::string path = writeText(name, text);
+  try {
+    readMeshFile(path);
+  } catch (const InputError& e) {
+    std::filesystem::remove(path);
+    return e.what();
+  }
+  std::filesystem::remove(path);
+  return "(read without error)";
+}
+
+const char* kPlyHead =
+    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+    "element face 2\nproperty list uchar int vertex_indices\nend_header\n";
+
+}  // namespace
+
+// Text PLY goes through our own parser: it must give what OpenMesh's parser gives on the real
+// scan (extra vertex properties, faces of one list) to the last bit of every coordinate.
+TEST(MeshFile, TextPlyParserMatchesOpenMeshOnTheBunny) {
+  const std::string path = std::string(VOXLAB_SHARED_DATA) + "/meshes/bunny.ply";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent (shared data not installed)";
+  MeshFileCounts ours, theirs;
+  const Mesh a = readMeshFile(path, &ours);
+  const Mesh b = mesh_file_internal::readThroughOpenMesh(path, int64_t(std::filesystem::file_size(path)), theirs);
+  EXPECT_EQ(ours.vertices, 35947u);
+  EXPECT_EQ(ours.faces, 69451u);
+  EXPECT_EQ(ours.vertices, theirs.vertices);
+  EXPECT_EQ(ours.faces, theirs.faces);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.positions, b.positions);  // bit-exact: both round each text number once, to float
+}
+
+TEST(MeshFile, TextPlySkipsOtherPropertiesAndElements) {
+  // Properties before, between and after x, y, z; a list before the face indices; an element
+  // the reader does not use; CRLF line ends; a polygon fanned from its first vertex.
+  const std::string path = writeText("extra.ply",
+      "ply\r\nformat ascii 1.0\r\ncomment made by hand\r\nelement vertex 4\r\nproperty uchar red\r\n"
+      "property float x\r\nproperty double y\r\nproperty list uchar float uv\r\nproperty float z\r\n"
+      "element face 2\r\nproperty int flags\r\nproperty list uchar int vertex_indices\r\nproperty float quality\r\n"
+      "element edge 1\r\nproperty int vertex1\r\nproperty int vertex2\r\nend_header\r\n"
+      "255 0 0 2 0.5 0.5 0\r\n1 1 0 0 0\r\n2 1 1 1 7 +1\r\n3 0 1 2 1 2 -0.0\r\n"
+      "0 4 0 1 2 3 0.25\r\n1 3 0 2 1 1e-3\r\n0 1\r\n");
+  MeshFileCounts c;
+  const Mesh m = readMeshFile(path, &c);
+  EXPECT_EQ(c.vertices, 4u);
+  EXPECT_EQ(c.faces, 2u);
+  EXPECT_EQ(c.triangles, 3u);
+  EXPECT_EQ(m.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 0, 2, 1}));
+  EXPECT_EQ(m.positions, (std::vector<float>{0, 0, 0, 1, 0, 0, 1, 1, 1, 0, 1, -0.0f}));
+  std::filesystem::remove(path);
+}
+
+// Every way the body can disagree with its header is an error naming the line and the element.
+TEST(MeshFile, TextPlyBodyThatDisagreesWithItsHeaderIsRefused) {
+  const std::string head = kPlyHead;
+  const std::string verts = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n";
+  // A shifted body: a coordinate lands where a face's count is read (the fuzzer's find, which
+  // OpenMesh's stream reader followed until memory ran out).
+  EXPECT_NE(readError("shift.ply", head + "0 0 0\n1 0 0\n0 1 0\n0 0 1 0.5\n3 0 1 2\n3 0 2 3\n")
+                .find(":13: face 0 property 'vertex_indices': '0.5' is not a whole number"), std::string::npos);
+  EXPECT_NE(readError("count.ply", head + verts + "3 0 1 2\n200 0 2 3\n").find(":15: the file ends before face 1"),
+            std::string::npos);
+  EXPECT_NE(readError("index.ply", head + verts + "3 0 1 2\n3 0 2 9\n")
+                .find("face 1 refers to vertex 9, but the file has 4 vertices (0..3)"), std::string::npos);
+  EXPECT_NE(readError("neg.ply", head + verts + "3 0 1 2\n3 0 -2 3\n").find("refers to vertex -2"), std::string::npos);
+  EXPECT_NE(readError("word.ply", head + "0 0 0\n1 zero 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n")
+                .find(":11: vertex 1 property 'y': 'zero' is not a number"), std::string::npos);
+  EXPECT_NE(readError("nan.ply", head + "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n")
+                .find(":11: vertex 1 is (1, nan, 0), expected finite coordinates"), std::string::npos);
+  EXPECT_NE(readError("left.ply", head + verts + "3 0 1 2\n3 0 2 3\n3 1 2 3\n").find(":16: numbers follow the last element"),
+            std::string::npos);
+  EXPECT_NE(readError("short.ply", head + "0 0 0\n1 0 0\n").find("the file ends before vertex 2"), std::string::npos);
+  EXPECT_NE(readError("noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n")
+                .find("no scalar x, y and z"), std::string::npos);
+}
