@@ -127,10 +127,10 @@ target_compile_options(voxlab_stages PRIVATE ${VOXLAB_WARNINGS})
 target_link_libraries(voxlab_stages PUBLIC voxlab_engine)
 
 # --- driver ---------------------------------------------------------------------------------
-file(GLOB VOXLAB_DRIVER_SOURCES CONFIGURE_DEPENDS experiments/*.cpp)
-list(FILTER VOXLAB_DRIVER_SOURCES EXCLUDE REGEX "experiments/main.cpp")
+file(GLOB VOXLAB_DRIVER_SOURCES CONFIGURE_DEPENDS experiments/driver/*.cpp)
+list(FILTER VOXLAB_DRIVER_SOURCES EXCLUDE REGEX "experiments/driver/main.cpp")
 # MPI (OpenMPI from Debian: libopenmpi-dev, openmpi-bin) spreads one sweep over the ranks of an
-# mpirun job; without it every run is a single process (experiments/mpi/mpi_none.cpp).
+# mpirun job; without it every run is a single process (experiments/driver/mpi/mpi_none.cpp).
 # AUTO (the default) follows what is installed at each configure, so installing MPI later and
 # re-running cmake turns it on.
 set(VOXLAB_WITH_MPI AUTO CACHE STRING "Run sweeps over MPI ranks (mpirun -n N voxlab run ...): AUTO, ON or OFF")
@@ -146,12 +146,12 @@ else()
   set(_voxlab_mpi OFF)
 endif()
 if(_voxlab_mpi)
-  list(APPEND VOXLAB_DRIVER_SOURCES experiments/mpi/mpi_run.cpp)
+  list(APPEND VOXLAB_DRIVER_SOURCES experiments/driver/mpi/mpi_run.cpp)
 else()
-  list(APPEND VOXLAB_DRIVER_SOURCES experiments/mpi/mpi_none.cpp)
+  list(APPEND VOXLAB_DRIVER_SOURCES experiments/driver/mpi/mpi_none.cpp)
 endif()
 add_library(voxlab_driver STATIC ${VOXLAB_DRIVER_SOURCES})
-target_include_directories(voxlab_driver PUBLIC ${CMAKE_SOURCE_DIR}/experiments)
+target_include_directories(voxlab_driver PUBLIC ${CMAKE_SOURCE_DIR}/experiments/driver)
 target_compile_options(voxlab_driver PRIVATE ${VOXLAB_WARNINGS})
 target_link_libraries(voxlab_driver PUBLIC voxlab_engine)
 if(_voxlab_mpi)
@@ -171,7 +171,7 @@ add_dependencies(voxlab_driver voxlab_revision)
 target_include_directories(voxlab_driver PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_compile_definitions(voxlab_driver PRIVATE VOXLAB_VERSION="${PROJECT_VERSION}" VOXLAB_YAML_CPP_VERSION="${yaml-cpp_VERSION}")
 
-add_executable(voxlab experiments/main.cpp $<TARGET_OBJECTS:voxlab_stages>)
+add_executable(voxlab experiments/driver/main.cpp $<TARGET_OBJECTS:voxlab_stages>)
 target_compile_options(voxlab PRIVATE ${VOXLAB_WARNINGS})
 target_link_libraries(voxlab PRIVATE voxlab_driver voxlab_engine)
 
@@ -186,7 +186,9 @@ if(VOXLAB_BUILD_TESTS)
     list(FILTER VOXLAB_TEST_SOURCES EXCLUDE REGEX "${VOXLAB_EXCLUDE_SOURCES}")
   endif()
   add_executable(voxlab_tests ${VOXLAB_TEST_SOURCES} $<TARGET_OBJECTS:voxlab_stages>)
-  target_include_directories(voxlab_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  # tests/ for the shared test helpers; experiments/ for the benchmarks' generators (bench/*.h) that
+  # tests reuse.
+  target_include_directories(voxlab_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/experiments)
   target_link_libraries(voxlab_tests PRIVATE voxlab_driver voxlab_engine GTest::gtest_main)
   target_compile_definitions(voxlab_tests PRIVATE
     VOXLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

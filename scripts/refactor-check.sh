@@ -4,7 +4,7 @@
 # change) and compares what they wrote. A refactoring must not move a single output:
 #   - every CSV (runs.csv, summary.csv, any other table) cell for cell, without its volatile
 #     columns (timings "*_ms" and the provenance columns host / worker / started: the columns
-#     experiments/columns.cpp isVolatileColumn leaves out of determinism checks);
+#     experiments/driver/columns.cpp isVolatileColumn leaves out of determinism checks);
 #   - every image, mesh and volume file byte for byte (images/, meshes/, volumes/ and any
 #     .png .exr .tif .ppm .pgm .obj .ply .stl .off .vdb .nrrd .nhdr .nii .raw file;
 #     .vdb files without the random UUID OpenVDB writes into every header);

@@ -1,4 +1,4 @@
-// Contact sheets (experiments/report.cpp writeContactSheet): one PNG per table tiling the images
+// Contact sheets (experiments/driver/report.cpp writeContactSheet): one PNG per table tiling the images
 // of its rows with their labels, written by every run that writes images.
 #include <gtest/gtest.h>
 
