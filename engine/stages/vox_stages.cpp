@@ -113,6 +113,8 @@ class DistanceStage : public Stage {
                   {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity"},
                   {"cap_triangles", "winding sign: cone triangles closing the boundary"},
                   {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly"},
+                  {"winding_block_evaluations", "winding sign: exact cap evaluations at the centres of blocks of voxels"},
+                  {"winding_block_voxels", "winding sign: voxels near a cap decided by their block's gradient bound"},
                   {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)"}};
     return i;
   }
@@ -164,6 +166,8 @@ class DistanceStage : public Stage {
     ctx.counter("boundary_edges", double(s.boundary_edges));
     ctx.counter("cap_triangles", double(s.cap_triangles));
     ctx.counter("exact_winding_voxels", double(s.exact_winding_voxels));
+    ctx.counter("winding_block_evaluations", double(s.winding_block_evaluations));
+    ctx.counter("winding_block_voxels", double(s.winding_block_voxels));
     int64_t active = 0;
     double vdb_ms = 0;
     const std::string vdb = p.getString("vdb");

@@ -167,52 +167,16 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
     for (uint32_t ti = 0; ti < scan.size(); ++ti)
       for (int64_t k = scan[ti].k0; k <= scan[ti].k1; ++k) klist[fill[size_t(k)]++] = ti;
   }
-  // Rim edges of each cap component (with multiplicity) for the gradient bound of the walk below,
-  // sorted along a Morton curve of their midpoints and grouped by 8 under a bounding ball, so a
-  // far group is bounded at once and only near groups edge by edge.
-  struct RimEdge { Vec3 a, b; double len; };
-  struct RimGroup { Vec3 c; double r = 0, len = 0; uint32_t e0 = 0, e1 = 0; };
-  std::vector<std::vector<RimEdge>> rims(caps.components.size());
-  std::vector<std::vector<RimGroup>> rim_groups(caps.components.size());
-  std::vector<double> rim_length(caps.components.size(), 0);
-  for (size_t c = 0; c < caps.components.size(); ++c) {
-    const auto& comp = caps.components[c];
-    std::vector<std::pair<uint64_t, RimEdge>> keyed;
-    for (const auto& tri : comp.triangles) {
-      const double len = length(tri[2] - tri[1]);
-      const Vec3 m = (tri[1] + tri[2]) * 0.5 - comp.apex;
-      const double sc = comp.radius > 0 ? 1023.0 / (2 * comp.radius) : 0.0;
-      auto q = [&](double w) { return uint64_t(std::clamp((w + comp.radius) * sc, 0.0, 1023.0)); };
-      const uint64_t qx = q(m.x), qy = q(m.y), qz = q(m.z);
-      uint64_t key = 0;
-      for (int bit = 0; bit < 10; ++bit)
-        key |= (((qx >> bit) & 1) << (3 * bit)) | (((qy >> bit) & 1) << (3 * bit + 1)) | (((qz >> bit) & 1) << (3 * bit + 2));
-      keyed.push_back({key, {tri[1], tri[2], len}});
-      rim_length[c] += len;
-    }
-    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (const auto& kv : keyed) rims[c].push_back(kv.second);
-    for (uint32_t e0 = 0; e0 < rims[c].size(); e0 += 8) {
-      RimGroup g;
-      g.e0 = e0;
-      g.e1 = std::min<uint32_t>(uint32_t(rims[c].size()), e0 + 8);
-      Vec3 lo = rims[c][e0].a, hi = lo;
-      for (uint32_t e = g.e0; e < g.e1; ++e) {
-        lo = vmin(lo, vmin(rims[c][e].a, rims[c][e].b));
-        hi = vmax(hi, vmax(rims[c][e].a, rims[c][e].b));
-        g.len += rims[c][e].len;
-      }
-      g.c = (lo + hi) * 0.5;
-      for (uint32_t e = g.e0; e < g.e1; ++e)
-        g.r = std::max({g.r, length(rims[c][e].a - g.c), length(rims[c][e].b - g.c)});
-      g.r *= 1 + 1e-12;
-      rim_groups[c].push_back(g);
-    }
-  }
+  // The rim for the gradient bound of the walk below (RimBound, winding.h).
+  const RimBound rim(caps);
   // The state field: every voxel is written by the row scan below (no serial initialisation; the
   // pages are first touched by the threads that fill them).
   std::unique_ptr<int8_t[]> S_buf(new int8_t[nvox]);
   int8_t* const S = S_buf.get();
+  // Blocks: the voxels near a cap wait for decideWindingBlocks with their closed-chain winding.
+  const bool blocks = o.sign == SignRule::Winding && o.winding_blocks && !caps.components.empty();
+  std::unique_ptr<int8_t[]> W_buf(blocks ? new int8_t[nvox] : nullptr);
+  int8_t* const W = W_buf.get();
   tbb::combinable<uint64_t> c_cross, c_exactw;
   tbb::enumerable_thread_specific<std::vector<std::vector<Crossing>>> rows_tls;
   tbb::enumerable_thread_specific<std::vector<double>> chunk_tls;
@@ -277,30 +241,7 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
           if (g >= 0) return g;
           const double half = 0.5 * double(i1 - i0) * o.spacing.x;
           const Vec3 mid(o.origin.x + 0.5 * double(i0 + i1) * o.spacing.x, yj, zk);
-          double sum = 0;
-          for (size_t cc = 0; cc < caps.components.size() && std::isfinite(sum); ++cc) {
-            const auto& comp = caps.components[cc];
-            const double dball = length(mid - comp.apex) - comp.radius - half;
-            if (dball > 4 * comp.radius) {  // far: the whole rim lies in the ball
-              sum += rim_length[cc] / (dball * dball);
-              continue;
-            }
-            for (const RimGroup& grp : rim_groups[cc]) {
-              const double dg = length(mid - grp.c) - grp.r - half;
-              if (dg > 2 * grp.r) {
-                sum += grp.len / (dg * dg);
-                continue;
-              }
-              for (uint32_t e = grp.e0; e < grp.e1; ++e) {
-                const RimEdge& re = rims[cc][e];
-                const double d = segmentDistance(mid, re.a, re.b) - half;
-                if (!(d > 0)) { sum = kInf; break; }
-                sum += re.len / (d * d);
-              }
-              if (!std::isfinite(sum)) break;
-            }
-          }
-          g = sum / (4 * M_PI);
+          g = rim.gradient(mid, half);
           return g;
         };
         // The bound for the step from voxel s - 1 to s: the chunks of kChunk voxels holding both,
@@ -392,6 +333,13 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
             bnd += nc.m * capBoundTerm(nc.r, dx * dx + nc.dyz2);
           }
           // |w_M| = |w_M' - w_C| >= 1/2 (either orientation of the mesh counts as inside).
+          if (bnd >= 0.25 && blocks && std::abs(wind) < 100) {
+            srow[i] = kWindingPending;
+            W[lin(i, j, k)] = int8_t(wind);
+            walking = false;
+            ++i;
+            continue;
+          }
           if (bnd >= 0.25) {
             bool decided = false;
             if (walking && o.winding_walk) {
@@ -402,19 +350,8 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
             }
             if (!decided) {
               // Exact over the components that matter here; the others only if the decision is close.
-              const Vec3 p = pos(i, j, k);
-              double rest = 0;
-              const double ws = double(wind) - caps.windingPartial(p, 0.02, rest);
-              const double a = std::fabs(ws);
-              if (std::fabs(a - 0.5) > 2 * rest) {
-                inside = a >= 0.5;
-                est = ws;
-                slack = 2 * rest + 1e-9;
-              } else {
-                est = double(wind) - caps.winding(p);
-                inside = std::fabs(est) >= 0.5;
-                slack = 1e-9;
-              }
+              est = capDecisiveWinding(caps, pos(i, j, k), wind, slack);
+              inside = std::fabs(est) >= 0.5;
               walking = true;
               wind_mesh0 = wind_mesh;
               ++nexact;
@@ -432,6 +369,13 @@ VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
   });
   st.crossings = c_cross.combine(std::plus<uint64_t>());
   st.exact_winding_voxels = c_exactw.combine(std::plus<uint64_t>());
+  if (blocks) {
+    const WindingBlockCounters wb = decideWindingBlocks(caps, {nx, ny, nz, o.origin, o.spacing, S, W});
+    st.exact_winding_voxels += wb.exact_voxels;
+    st.winding_block_evaluations = wb.block_evaluations;
+    st.winding_block_voxels = wb.block_voxels;
+    st.winding_blocks_accepted = wb.accepted;
+  }
   st.state_ms = timer.ms();
 
   // ---- 2. The voxels that need a distance (eq. 5.4) ----

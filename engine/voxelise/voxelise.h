@@ -5,6 +5,8 @@
 // baseline of Table 5.2; and a dense exact mode.
 #pragma once
 
+#include <array>
+
 #include <cstdint>
 #include <memory>
 
@@ -46,6 +48,9 @@ struct VoxeliseOptions {
   /// fast the winding number can change along the row (same signs, far fewer evaluations);
   /// false evaluates every voxel near a cap exactly (the reference the walk is tested against).
   bool winding_walk = true;
+  /// Winding sign: decide the voxels near a cap block by block after the scan (decideWindingBlocks
+  /// in winding.h: 8^3 tiles halved to single voxels, same signs); false: per row as above.
+  bool winding_blocks = true;
 };
 
 struct VoxeliseStats {
@@ -66,6 +71,9 @@ struct VoxeliseStats {
   uint64_t boundary_edges = 0;            ///< chain boundary of the mesh (holes), winding sign only
   uint64_t cap_triangles = 0;
   uint64_t exact_winding_voxels = 0;      ///< voxels near a cap whose winding number was evaluated exactly
+  uint64_t winding_block_evaluations = 0; ///< winding blocks: exact w_C evaluations at block centres
+  uint64_t winding_block_voxels = 0;      ///< winding blocks: voxels near a cap decided by a block's bound
+  std::array<uint64_t, 3> winding_blocks_accepted{};  ///< winding blocks decided at once, by edge 8, 4, 2
   double state_ms = 0, band_ms = 0, distance_ms = 0, far_ms = 0;
 };
 

@@ -3,12 +3,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstring>
 #include <map>
 #include <numeric>
 #include <unordered_map>
 
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
+
+#include "voxelise/triangle_distance.h"
 
 namespace voxlab::voxelise {
 
@@ -236,6 +241,291 @@ double BoundaryCaps::bound(const Vec3& p) const {
     b += c.multiplicity * capBoundTerm(c.radius, dot(d, d));
   }
   return b;
+}
+
+double capDecisiveWinding(const BoundaryCaps& caps, const Vec3& p, int wind, double& slack) {
+  double rest = 0;
+  const double ws = double(wind) - caps.windingPartial(p, 0.02, rest);
+  if (std::fabs(std::fabs(ws) - 0.5) > 2 * rest) {
+    slack = 2 * rest + 1e-9;
+    return ws;
+  }
+  slack = 1e-9;
+  return double(wind) - caps.winding(p);
+}
+
+RimBound::RimBound(const BoundaryCaps& caps) {
+  for (const auto& comp : caps.components) {
+    Component rc;
+    rc.apex = comp.apex;
+    rc.radius = comp.radius;
+    std::vector<std::pair<uint64_t, Edge>> keyed;
+    for (const auto& tri : comp.triangles) {
+      const double len = length(tri[2] - tri[1]);
+      const Vec3 m = (tri[1] + tri[2]) * 0.5 - comp.apex;
+      const double sc = comp.radius > 0 ? 1023.0 / (2 * comp.radius) : 0.0;
+      auto q = [&](double w) { return uint64_t(std::clamp((w + comp.radius) * sc, 0.0, 1023.0)); };
+      const uint64_t qx = q(m.x), qy = q(m.y), qz = q(m.z);
+      uint64_t key = 0;
+      for (int bit = 0; bit < 10; ++bit)
+        key |= (((qx >> bit) & 1) << (3 * bit)) | (((qy >> bit) & 1) << (3 * bit + 1)) | (((qz >> bit) & 1) << (3 * bit + 2));
+      keyed.push_back({key, {tri[1], tri[2], len}});
+      rc.length += len;
+    }
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& kv : keyed) rc.edges.push_back(kv.second);
+    for (uint32_t e0 = 0; e0 < rc.edges.size(); e0 += 8) {
+      Group g;
+      g.e0 = e0;
+      g.e1 = std::min<uint32_t>(uint32_t(rc.edges.size()), e0 + 8);
+      Vec3 lo = rc.edges[e0].a, hi = lo;
+      for (uint32_t e = g.e0; e < g.e1; ++e) {
+        lo = vmin(lo, vmin(rc.edges[e].a, rc.edges[e].b));
+        hi = vmax(hi, vmax(rc.edges[e].a, rc.edges[e].b));
+        g.len += rc.edges[e].len;
+      }
+      g.c = (lo + hi) * 0.5;
+      for (uint32_t e = g.e0; e < g.e1; ++e)
+        g.r = std::max({g.r, length(rc.edges[e].a - g.c), length(rc.edges[e].b - g.c)});
+      g.r *= 1 + 1e-12;
+      rc.groups.push_back(g);
+    }
+    comps_.push_back(std::move(rc));
+  }
+}
+
+double RimBound::componentGradient(size_t c, const Vec3& mid, double half) const {
+  const Component& comp = comps_[c];
+  // Far: the whole rim lies in the ball (apex, radius), and as a closed loop (∮ dl = 0) its
+  // Biot–Savart integral is that of K(x) − K(apex), K(x) = (x − p)/|x − p|³, whose Jacobian has
+  // norm 2/|x − p|³: |∇w| <= len · 2 radius / dball³ / 4π (a dipole's decay).
+  const double dball = length(mid - comp.apex) - comp.radius - half;
+  if (dball > 2 * comp.radius) return comp.length * 2 * comp.radius / (dball * dball * dball) / (4 * M_PI);
+  double sum = 0;
+  for (const Group& grp : comp.groups) {
+    const double dg = length(mid - grp.c) - grp.r - half;
+    if (dg > 2 * grp.r) {
+      sum += grp.len / (dg * dg);
+      continue;
+    }
+    for (uint32_t e = grp.e0; e < grp.e1; ++e) {
+      const Edge& re = comp.edges[e];
+      const double d = segmentDistance(mid, re.a, re.b) - half;
+      if (!(d > 0)) return std::numeric_limits<double>::infinity();
+      sum += re.len / (d * d);
+    }
+  }
+  return sum / (4 * M_PI);
+}
+
+double RimBound::gradient(const Vec3& mid, double half) const {
+  double g = 0;
+  for (size_t c = 0; c < comps_.size() && std::isfinite(g); ++c) g += componentGradient(c, mid, half);
+  return g;
+}
+
+namespace {
+
+/// Separating-axis test of a triangle (relative to the box centre) against the box [−h, h]:
+/// false only when an axis separates them by more than a rounding margin.
+bool triangleMayMeetBox(const Vec3& v0, const Vec3& v1, const Vec3& v2, const Vec3& h) {
+  const Vec3 e[3] = {v1 - v0, v2 - v1, v0 - v2};
+  const Vec3 unit[3] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  auto separates = [&](const Vec3& L) {
+    const double p0 = dot(v0, L), p1 = dot(v1, L), p2 = dot(v2, L);
+    const double r = h.x * std::fabs(L.x) + h.y * std::fabs(L.y) + h.z * std::fabs(L.z);
+    const double tol = 1e-9 * (r + std::fabs(p0) + std::fabs(p1) + std::fabs(p2));
+    return std::min({p0, p1, p2}) > r + tol || std::max({p0, p1, p2}) < -r - tol;
+  };
+  for (const Vec3& u : unit)
+    if (separates(u)) return false;
+  if (separates(cross(e[0], e[1]))) return false;
+  for (const Vec3& u : unit)
+    for (const Vec3& ed : e)
+      if (separates(cross(u, ed))) return false;
+  return true;
+}
+
+}  // namespace
+
+bool boxMayMeetCap(const CapComponent& comp, const Vec3& c, const Vec3& h) {
+  if (length(c - comp.apex) > (comp.radius + length(h)) * (1 + 1e-9)) return false;  // the cone lies in its ball
+  for (const auto& t : comp.triangles)
+    if (triangleMayMeetBox(t[0] - c, t[1] - c, t[2] - c, h)) return true;
+  return false;
+}
+
+double componentWinding(const CapComponent& comp, const Vec3& p) { return coneSolidAngles(p, comp) / (4.0 * M_PI); }
+
+namespace {
+
+struct BlockBox { int64_t i0, i1, j0, j1, k0, k1; };
+
+/// The decisions of one 8^3 tile. Its components split into far ones (their balls miss the
+/// tile's ball, ordered by their gradient bound over it, the smallest first while the sum of
+/// those bounds times the tile's radius stays within kFarBudget) and near ones. The far sum
+/// w_F is evaluated once at the tile centre: anywhere in the tile it lies within far_slack_ of
+/// that value (no far cap meets the tile). Every block and voxel then evaluates the near
+/// components only.
+class TileDecider {
+ public:
+  static constexpr double kFarBudget = 0.02;
+
+  TileDecider(const BoundaryCaps& caps, const RimBound& rim, const WindingGrid& g, WindingBlockCounters& n,
+              const BlockBox& tile)
+      : caps_(caps), rim_(rim), g_(g), n_(n) {
+    const Vec3 lo = pos(tile.i0, tile.j0, tile.k0), hi = pos(tile.i1, tile.j1, tile.k1);
+    const Vec3 c = (lo + hi) * 0.5;
+    const double r = length((hi - lo) * 0.5);
+    std::vector<std::pair<double, uint32_t>> far;
+    for (uint32_t q = 0; q < caps.components.size(); ++q) {
+      const auto& comp = caps.components[q];
+      const double dball = length(c - comp.apex) - comp.radius - r;
+      if (dball > 2 * comp.radius) far.push_back({rim.componentGradient(q, c, r) * r, q});
+      else near_.push_back(q);
+    }
+    std::sort(far.begin(), far.end());
+    double far_sum = 0;
+    for (const auto& [gr, q] : far) {
+      if (far_slack_ + gr > kFarBudget) {
+        near_.push_back(q);
+        continue;
+      }
+      far_slack_ += gr;
+      far_sum += coneSolidAngles(c, caps.components[q]);
+    }
+    std::sort(near_.begin(), near_.end());
+    far_w_ = far_sum / (4.0 * M_PI);
+  }
+
+  void decide(const BlockBox& b, int level) {
+    const size_t pending = countPending(b);
+    if (pending == 0) return;
+    if (pending <= 2) {
+      evaluateEach(b);
+      return;
+    }
+    const Vec3 lo = pos(b.i0, b.j0, b.k0), hi = pos(b.i1, b.j1, b.k1);
+    const Vec3 c = (lo + hi) * 0.5, h = (hi - lo) * 0.5;
+    const double r = length(h);
+    double gr = 0;
+    for (uint32_t q : near_) {
+      if (boxMayMeetCap(caps_.components[q], c, h)) {
+        split(b, level);
+        return;
+      }
+      gr += rim_.componentGradient(q, c, r) * r;
+    }
+    const double half = gr + far_slack_ + 1e-9;
+    if (half < 0.5) {
+      ++n_.block_evaluations;
+      const double w = nearWinding(c) + far_w_;
+      const double m = std::nearbyint(w);
+      if (w - half > m - 0.5 && w + half < m + 0.5) {
+        assign(b, int(m));
+        n_.block_voxels += pending;
+        ++n_.accepted[size_t(std::min(level, 2))];
+        return;
+      }
+    }
+    split(b, level);
+  }
+
+ private:
+  Vec3 pos(int64_t i, int64_t j, int64_t k) const {
+    return Vec3(g_.origin.x + double(i) * g_.spacing.x, g_.origin.y + double(j) * g_.spacing.y,
+                g_.origin.z + double(k) * g_.spacing.z);
+  }
+  size_t lin(int64_t i, int64_t j, int64_t k) const { return size_t((k * g_.ny + j) * g_.nx + i); }
+  double nearWinding(const Vec3& p) const {
+    double s = 0;
+    for (uint32_t q : near_) s += coneSolidAngles(p, caps_.components[q]);
+    return s / (4.0 * M_PI);
+  }
+  template <class F>
+  void forPending(const BlockBox& b, F&& f) const {
+    for (int64_t k = b.k0; k <= b.k1; ++k)
+      for (int64_t j = b.j0; j <= b.j1; ++j)
+        for (int64_t i = b.i0; i <= b.i1; ++i)
+          if (g_.state[lin(i, j, k)] == kWindingPending) f(i, j, k, lin(i, j, k));
+  }
+  size_t countPending(const BlockBox& b) const {
+    size_t n = 0;
+    forPending(b, [&](int64_t, int64_t, int64_t, size_t) { ++n; });
+    return n;
+  }
+  /// Per voxel: the near components exactly and the far interval; where that cannot decide,
+  /// the exact path's own evaluation (capDecisiveWinding).
+  void evaluateEach(const BlockBox& b) {
+    forPending(b, [&](int64_t i, int64_t j, int64_t k, size_t v) {
+      const Vec3 p = pos(i, j, k);
+      const double a = std::fabs(double(g_.wind[v]) - nearWinding(p) - far_w_);
+      const double slack = far_slack_ + 1e-9;
+      bool inside = a >= 0.5;
+      if (!(std::fabs(a - 0.5) > slack)) {
+        double s = 0;
+        inside = std::fabs(capDecisiveWinding(caps_, p, g_.wind[v], s)) >= 0.5;
+        ++n_.fallback_voxels;
+      }
+      g_.state[v] = inside ? 1 : -1;
+      ++n_.exact_voxels;
+    });
+  }
+  void assign(const BlockBox& b, int m) {
+    forPending(b, [&](int64_t, int64_t, int64_t, size_t v) { g_.state[v] = g_.wind[v] != m ? 1 : -1; });
+  }
+  void split(const BlockBox& b, int level) {
+    const int64_t im = (b.i0 + b.i1) / 2, jm = (b.j0 + b.j1) / 2, km = (b.k0 + b.k1) / 2;
+    for (int q = 0; q < 8; ++q) {
+      BlockBox s;
+      s.i0 = q & 1 ? im + 1 : b.i0, s.i1 = q & 1 ? b.i1 : im;
+      s.j0 = q & 2 ? jm + 1 : b.j0, s.j1 = q & 2 ? b.j1 : jm;
+      s.k0 = q & 4 ? km + 1 : b.k0, s.k1 = q & 4 ? b.k1 : km;
+      if (s.i0 > s.i1 || s.j0 > s.j1 || s.k0 > s.k1) continue;  // an axis of one voxel is not halved
+      decide(s, level + 1);
+    }
+  }
+
+  const BoundaryCaps& caps_;
+  const RimBound& rim_;
+  const WindingGrid& g_;
+  WindingBlockCounters& n_;
+  std::vector<uint32_t> near_;
+  double far_w_ = 0, far_slack_ = 0;
+};
+
+bool tileHasPending(const WindingGrid& g, const BlockBox& b) {
+  for (int64_t k = b.k0; k <= b.k1; ++k)
+    for (int64_t j = b.j0; j <= b.j1; ++j) {
+      const int8_t* row = g.state + size_t((k * g.ny + j) * g.nx);
+      for (int64_t i = b.i0; i <= b.i1; ++i)
+        if (row[i] == kWindingPending) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+WindingBlockCounters decideWindingBlocks(const BoundaryCaps& caps, const WindingGrid& g) {
+  constexpr int64_t kTile = 8;
+  const RimBound rim(caps);
+  const int64_t tx = (g.nx + kTile - 1) / kTile, ty = (g.ny + kTile - 1) / kTile, tz = (g.nz + kTile - 1) / kTile;
+  tbb::combinable<WindingBlockCounters> counters;
+  tbb::parallel_for(int64_t(0), tx * ty * tz, [&](int64_t t) {
+    const int64_t ti = t % tx, tj = (t / tx) % ty, tk = t / (tx * ty);
+    const BlockBox b{ti * kTile, std::min(g.nx, ti * kTile + kTile) - 1, tj * kTile, std::min(g.ny, tj * kTile + kTile) - 1,
+                     tk * kTile, std::min(g.nz, tk * kTile + kTile) - 1};
+    if (tileHasPending(g, b)) TileDecider(caps, rim, g, counters.local(), b).decide(b, 0);
+  });
+  WindingBlockCounters total;
+  counters.combine_each([&](const WindingBlockCounters& c) {
+    total.exact_voxels += c.exact_voxels;
+    total.fallback_voxels += c.fallback_voxels;
+    total.block_evaluations += c.block_evaluations;
+    total.block_voxels += c.block_voxels;
+    for (size_t l = 0; l < total.accepted.size(); ++l) total.accepted[l] += c.accepted[l];
+  });
+  return total;
 }
 
 Mesh BoundaryCaps::capMesh() const {

@@ -14,6 +14,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/mesh.h"
@@ -71,5 +72,69 @@ BoundaryCaps makeBoundaryCaps(const Mesh& mesh);
 
 /// M + caps as one mesh (closed as a chain: every directed edge cancels).
 Mesh closeWithCaps(const Mesh& mesh, const BoundaryCaps& caps);
+
+/// @brief The voxeliser's decision at one point p whose closed-chain winding number (M + caps,
+/// from the row crossings) is `wind`: w_M(p) = wind − w_C(p), exact over the components whose
+/// bound term reaches 0.02, all components where that cannot decide. Returns the estimate of
+/// w_M(p); `slack` receives how far the true value may lie from it.
+double capDecisiveWinding(const BoundaryCaps& caps, const Vec3& p, int wind, double& slack);
+
+/// @brief The rim ∂C of the caps for the Biot–Savart bound on |∇w_C|: off the cap triangles w_C
+/// is harmonic and |∇w_C(p)| <= Σ_e len_e / (4π dist(p, e)²) over the rim edges (with
+/// multiplicity). Edges sorted along a Morton curve per component and grouped by 8 under a
+/// bounding ball, so a far component or group is bounded at once.
+class RimBound {
+ public:
+  explicit RimBound(const BoundaryCaps& caps);
+  /// Upper bound of |∇w_C| over the ball (centre, half); infinite when the ball reaches the rim.
+  double gradient(const Vec3& centre, double half) const;
+  /// The same for component c of the caps alone.
+  double componentGradient(size_t c, const Vec3& centre, double half) const;
+
+ private:
+  struct Edge { Vec3 a, b; double len; };
+  struct Group { Vec3 c; double r = 0, len = 0; uint32_t e0 = 0, e1 = 0; };
+  struct Component { Vec3 apex; double radius = 0, length = 0; std::vector<Edge> edges; std::vector<Group> groups; };
+  std::vector<Component> comps_;
+};
+
+/// True unless the closed box (centre, half extents) provably misses every triangle of the cap
+/// component (its ball, then the separating-axis test of Akenine-Möller 2001 per triangle).
+bool boxMayMeetCap(const CapComponent& comp, const Vec3& centre, const Vec3& half);
+
+/// Exact w of one cap component at p (its cone's solid angles / 4π).
+double componentWinding(const CapComponent& comp, const Vec3& p);
+
+/// @brief A grid of voxels whose signs wait for w_C: state[v] == kWindingPending marks them and
+/// wind[v] holds their closed-chain winding number.
+struct WindingGrid {
+  int64_t nx = 0, ny = 0, nz = 0;
+  Vec3 origin, spacing;
+  int8_t* state = nullptr;       ///< in: kWindingPending where undecided; out: +1 inside, −1 outside
+  const int8_t* wind = nullptr;  ///< closed-chain winding number per voxel (read where pending)
+};
+constexpr int8_t kWindingPending = 2;
+
+struct WindingBlockCounters {
+  uint64_t exact_voxels = 0;       ///< pending voxels evaluated one by one (near components exactly)
+  uint64_t fallback_voxels = 0;    ///< of those, decided by capDecisiveWinding (the far interval could not)
+  uint64_t block_evaluations = 0;  ///< exact evaluations of w_C at block centres
+  uint64_t block_voxels = 0;       ///< pending voxels decided by the bound of a block
+  /// Blocks decided at once by level: edge length 8, 4, 2 (less in the grid's last tiles).
+  std::array<uint64_t, 3> accepted{};
+};
+
+/// @brief Decides every pending voxel, block by block (8^3 tiles halved down to single voxels).
+/// Per tile, the components far from it are summed once at its centre, within a bound of 0.02
+/// (their gradient bounds times the tile's radius); the near ones are evaluated exactly. A block
+/// whose box misses the near cap triangles has w_C within G·r of its value at the centre (G:
+/// RimBound of the near components over the ball of radius r, the box's half diagonal); when
+/// that interval (widened by the far bound and 1e-9) holds no half-integer, w_C lies strictly
+/// between m − 1/2 and m + 1/2, so each voxel is inside iff wind != m, as the exact evaluation
+/// decides. Otherwise the block is halved; single voxels (and blocks of at most two pending
+/// voxels) are decided by their near components and the far interval, or where that interval
+/// reaches |w_M| = 1/2 by capDecisiveWinding. Counters and states do not depend on the thread
+/// count.
+WindingBlockCounters decideWindingBlocks(const BoundaryCaps& caps, const WindingGrid& grid);
 
 }  // namespace voxlab::voxelise

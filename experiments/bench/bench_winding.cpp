@@ -6,7 +6,8 @@
 //   build/bin/bench_winding MESH N METHOD
 //     MESH    sphere50k | sphere200k | bunny (../shared/data/meshes/bunny.ply; VOXLAB_SHARED_DATA)
 //     N       grid resolution (N^3 voxels, cubicGridForMesh with 3 voxels padding)
-//     METHOD  walk (the default: exact evaluations only where the walk's bound cannot decide) |
+//     METHOD  blocks (the default: voxels near a cap decided block by block, decideWindingBlocks) |
+//             walk (per row: exact evaluations only where the row walk's bound cannot decide) |
 //             every (every voxel near a cap evaluated exactly: the reference)
 //
 // Prints one line: mesh, triangles, boundary edges, cap triangles, method, n, state_ms, inside
@@ -27,7 +28,7 @@ using namespace voxlab;
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::fprintf(stderr, "usage: %s sphere50k|sphere200k|bunny N walk|every\n", argv[0]);
+    std::fprintf(stderr, "usage: %s sphere50k|sphere200k|bunny N blocks|walk|every\n", argv[0]);
     return 2;
   }
   const std::string name = argv[1], method = argv[3];
@@ -47,7 +48,8 @@ int main(int argc, char** argv) {
   voxelise::cubicGridForMesh(m, n, 3, o);
   o.method = voxelise::DistanceMethod::Exact;
   o.candidates = voxelise::Candidates::Binned;
-  if (method == "walk") o.winding_walk = true;
+  o.winding_blocks = method == "blocks";
+  if (method == "walk" || method == "blocks") o.winding_walk = true;
   else if (method == "every") o.winding_walk = false;
   else {
     std::fprintf(stderr, "unknown method %s\n", method.c_str());
@@ -58,9 +60,12 @@ int main(int argc, char** argv) {
   for (size_t v = 0; v < r.state.size(); ++v) h = (h ^ r.state.data()[v]) * 1099511628211ull;
   const auto& s = r.stats;
   std::printf("%s triangles=%llu boundary_edges=%llu cap_triangles=%llu method=%s n=%d state_ms=%.1f inside=%llu "
-              "exact_winding_voxels=%llu state_hash=%016llx\n",
+              "exact_winding_voxels=%llu block_evaluations=%llu block_voxels=%llu accepted=%llu/%llu/%llu state_hash=%016llx\n",
               name.c_str(), (unsigned long long)s.triangles, (unsigned long long)s.boundary_edges,
               (unsigned long long)s.cap_triangles, method.c_str(), n, s.state_ms, (unsigned long long)s.inside_voxels,
-              (unsigned long long)s.exact_winding_voxels, (unsigned long long)h);
+              (unsigned long long)s.exact_winding_voxels, (unsigned long long)s.winding_block_evaluations,
+              (unsigned long long)s.winding_block_voxels, (unsigned long long)s.winding_blocks_accepted[0],
+              (unsigned long long)s.winding_blocks_accepted[1], (unsigned long long)s.winding_blocks_accepted[2],
+              (unsigned long long)h);
   return 0;
 }

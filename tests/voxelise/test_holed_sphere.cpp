@@ -1,6 +1,7 @@
 // The scan-like open test mesh (experiments/bench/holed_sphere.h) and the winding-number signs of
 // the voxeliser on it: without holes the sphere is closed (shared edges welded), with its many
-// holes every voxel's state equals the exact sum of solid angles (the row walk changes no byte).
+// holes every voxel's state equals the exact sum of solid angles (neither the row walk nor the
+// block-by-block decision changes a byte).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,8 +42,9 @@ TEST(HoledSphere, WindingSignsEqualTheExactSumOnAGrid) {
   const Mesh m = bench::holedSphere(ho);
   VoxeliseOptions o;
   cubicGridForMesh(m, 22, 2, o);
-  VoxeliseResult walk;
-  testutil::expectWalkChangesNothing(m, o, &walk);
+  testutil::expectWalkChangesNothing(m, o);
+  VoxeliseResult walk;  // the default: blocks
+  testutil::expectBlocksChangeNothing(m, o, &walk);
   ASSERT_EQ(walk.state.size(), size_t(22 * 22 * 22));
   size_t checked = 0, errors = 0, inside = 0;
   for (int64_t k = 0; k < 22; ++k)
@@ -58,4 +60,59 @@ TEST(HoledSphere, WindingSignsEqualTheExactSumOnAGrid) {
   EXPECT_EQ(errors, 0u) << "of " << checked;
   EXPECT_GT(inside, 1000u);
   EXPECT_GT(checked, 10000u);
+}
+
+namespace {
+
+/// Blocks against the exact evaluation on the grid (n^3 around the mesh): identical states; the
+/// blocks must decide some voxels at the 8^3 level and evaluate far fewer than the reference.
+void expectBlocksExact(const Mesh& m, int64_t n) {
+  VoxeliseOptions o;
+  cubicGridForMesh(m, n, 2, o);
+  VoxeliseResult r;
+  testutil::expectBlocksChangeNothing(m, o, &r);
+  EXPECT_GT(r.stats.winding_blocks_accepted[0], 0u);
+  EXPECT_GT(r.stats.winding_block_voxels, r.stats.exact_winding_voxels);
+}
+
+bench::HoledSphereOptions holes(int n, int patches, int singles, uint64_t seed) {
+  bench::HoledSphereOptions ho;
+  ho.n = n;
+  ho.patch_holes = patches;
+  ho.single_holes = singles;
+  ho.seed = seed;
+  return ho;
+}
+
+}  // namespace
+
+TEST(HoledSphere, BlocksDecideLikeTheExactEvaluationForManyHoleLayouts) {
+  expectBlocksExact(bench::holedSphere(holes(12, 0, 0, 1)), 40);   // the base opening alone
+  expectBlocksExact(bench::holedSphere(holes(12, 3, 0, 2)), 40);   // a few components
+  expectBlocksExact(bench::holedSphere(holes(16, 20, 60, 3)), 48); // many, some merged
+  bench::HoledSphereOptions no_base = holes(14, 12, 30, 4);
+  no_base.base_opening = false;                                     // small holes only
+  expectBlocksExact(bench::holedSphere(no_base), 44);
+}
+
+TEST(HoledSphere, BlocksDecideLikeTheExactEvaluationOnDefectiveMeshes) {
+  const Mesh base = bench::holedSphere(holes(12, 6, 20, 5));
+  // Duplicate faces and a non-manifold fin: three triangles hanging off edges of the sphere.
+  Mesh defect = base;
+  for (size_t f = 0; f < 300; f += 7)
+    defect.triangles.insert(defect.triangles.end(), base.triangles.begin() + long(3 * f), base.triangles.begin() + long(3 * f + 3));
+  for (size_t f = 400; f < 403; ++f) {
+    const uint32_t a = base.triangles[3 * f], b = base.triangles[3 * f + 1];
+    const uint32_t tip = uint32_t(defect.numVertices());
+    defect.addVertex((defect.vertex(a) + defect.vertex(b)) * 0.5 * 1.3);
+    defect.addTriangle(a, b, tip);
+  }
+  expectBlocksExact(defect, 40);
+  // Every face twice: each rim edge has multiplicity 2 and the winding number doubles.
+  Mesh twice = base;
+  twice.triangles.insert(twice.triangles.end(), base.triangles.begin(), base.triangles.end());
+  const BoundaryCaps caps = makeBoundaryCaps(twice);
+  ASSERT_FALSE(caps.components.empty());
+  for (const auto& c : caps.components) EXPECT_EQ(c.multiplicity, 2);
+  expectBlocksExact(twice, 40);
 }
