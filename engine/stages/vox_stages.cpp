@@ -60,7 +60,7 @@ class DistanceStage : public Stage {
         "scan conversion along x rows (sign: parity of crossings, the thesis's closed meshes; or the generalised "
         "winding number |w| >= 1/2, exact and robust to holes and non-manifold edges, either global orientation: rows "
         "count signed crossings of the mesh closed by cone caps over its chain boundary, minus the caps' exact solid "
-        "angles where a bound says they matter). band: "
+        "angles where a bound says they matter, decided block by block near the caps). band: "
         "narrow = eq. 5.4 (distances only for voxels whose 27-sum or a 6-neighbour's 27-sum is not +-27), all = every "
         "voxel (with triangles: all and cull: false the naive baseline of Table 5.2), dense = narrow plus exact "
         "distances of every other voxel (4^3-voxel bricks traverse our own BVH together, voxelise/closest_packet.h). Distance by the 3D method (§5.5.3), the 2D method "
@@ -113,6 +113,8 @@ class DistanceStage : public Stage {
                   {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity"},
                   {"cap_triangles", "winding sign: cone triangles closing the boundary"},
                   {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly"},
+                  {"winding_block_evaluations", "winding sign: exact cap evaluations at the centres of blocks of voxels"},
+                  {"winding_block_voxels", "winding sign: voxels near a cap decided by their block's gradient bound"},
                   {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)"}};
     return i;
   }
@@ -164,6 +166,8 @@ class DistanceStage : public Stage {
     ctx.counter("boundary_edges", double(s.boundary_edges));
     ctx.counter("cap_triangles", double(s.cap_triangles));
     ctx.counter("exact_winding_voxels", double(s.exact_winding_voxels));
+    ctx.counter("winding_block_evaluations", double(s.winding_block_evaluations));
+    ctx.counter("winding_block_voxels", double(s.winding_block_voxels));
     int64_t active = 0;
     double vdb_ms = 0;
     const std::string vdb = p.getString("vdb");

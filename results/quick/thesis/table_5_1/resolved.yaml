@@ -72,7 +72,7 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: false
+  images: none
   volumes: none
   chart:
     - name: chart
@@ -84,12 +84,12 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: b5e36e5f9dea-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_5_1.yaml
-  config_key: 2a61e9ad88447a0d
+  config_key: 95adb43fd13f66da
   quick: true
   shard: 0/1
   hosts:

@@ -2,8 +2,8 @@
 experiment: thesis/vox_scaling
 title: "Voxelisation from 64^3 to 256^3: time, work and error per distance method"
 datasets:
-  bunny: {stage: source.mesh, params: {path: ../shared/data/meshes/bunny.ply}}
-  femur: {stage: source.mesh, params: {path: ../shared/data/meshes/femur.off}}
+  bunny: {stage: source.mesh, params: {path: ../../../shared/data/meshes/bunny.ply}}
+  femur: {stage: source.mesh, params: {path: ../../../shared/data/meshes/femur.off}}
 steps:
   - {stage: vox.distance, label: v3d, inputs: {mesh: dataset}, params: {resolution: 64, sign: winding, distance: 3d, cull: true, cull_voxels: 2.5, triangles: binned}}
   - {stage: metric.sdf_vs_mesh, label: err_v3d, inputs: {volume: v3d.volume, band: v3d.band, mesh: dataset}, params: {sample_stride: 0}}

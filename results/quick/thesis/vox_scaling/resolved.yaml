@@ -132,7 +132,7 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: false
+  images: none
   volumes: none
   chart:
     - name: chart
@@ -167,12 +167,12 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: b5e36e5f9dea-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/vox_scaling.yaml
-  config_key: 0065f9fc55ff9003
+  config_key: e1f5c010eb25ec18
   quick: true
   shard: 0/1
   hosts:
