@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/error.h"
+#include "core/mesh_obj.h"
 #include "core/mesh_ply.h"
 
 namespace voxlab {
@@ -106,7 +107,7 @@ class ArrayImporter : public OpenMesh::IO::BaseImporter {
   void add_texture_information(int, std::string) override {}
 };
 
-/// The file through OpenMesh's parsers (binary PLY, OBJ, OFF, STL), checked as it is read.
+/// The file through OpenMesh's parsers (binary PLY, OFF, STL), checked as it is read.
 Mesh readThroughOpenMesh(const std::string& path, int64_t file_bytes, MeshFileCounts& counts) {
   ArrayImporter imp;
   imp.path = path;
@@ -145,7 +146,18 @@ std::optional<Mesh> readTextPly(const std::string& path, int64_t file_bytes, Mes
   std::string body(size_t(file_bytes - body_at), '\0');  // the file's own size, not a header's claim
   in.read(body.data(), std::streamsize(body.size()));
   body.resize(size_t(in.gcount()));
-  PlyTextMesh m = readTextPlyBody(body, header, path);
+  TextMesh m = readTextPlyBody(body, header, path);
+  counts = {m.mesh.numVertices(), m.faces, m.mesh.numTriangles()};
+  return std::move(m.mesh);
+}
+
+/// An OBJ file through our own parser (see core/mesh_obj.h).
+Mesh readObj(const std::string& path, int64_t file_bytes, MeshFileCounts& counts) {
+  std::ifstream in(path, std::ios::binary);
+  std::string text(size_t(file_bytes), '\0');  // the file's own size
+  in.read(text.data(), std::streamsize(text.size()));
+  text.resize(size_t(in.gcount()));
+  TextMesh m = readTextObj(text, path);
   counts = {m.mesh.numVertices(), m.faces, m.mesh.numTriangles()};
   return std::move(m.mesh);
 }
@@ -156,9 +168,11 @@ Mesh readMeshFile(const std::string& path, MeshFileCounts* counts) {
   using namespace mesh_file_internal;
   const int64_t bytes = checkMeshFileBeforeRead(path);
   MeshFileCounts c;
-  std::optional<Mesh> text_ply;
-  if (meshFileExtension(path) == ".ply") text_ply = readTextPly(path, bytes, c);
-  Mesh m = text_ply ? std::move(*text_ply) : readThroughOpenMesh(path, bytes, c);
+  const std::string ext = meshFileExtension(path);
+  std::optional<Mesh> ours;
+  if (ext == ".ply") ours = readTextPly(path, bytes, c);
+  else if (ext == ".obj") ours = readObj(path, bytes, c);
+  Mesh m = ours ? std::move(*ours) : readThroughOpenMesh(path, bytes, c);
   if (counts) *counts = c;
   m.computeVertexNormals();
   return m;

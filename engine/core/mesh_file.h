@@ -16,8 +16,8 @@ struct MeshFileCounts {
   uint64_t triangles = 0;  ///< triangles after fan-triangulating the polygons
 };
 
-/// @brief Reads PLY/OBJ/OFF/STL (text PLY with our own parser, core/mesh_ply.h; the others
-/// with OpenMesh's) into the exact indexed triangle list
+/// @brief Reads PLY/OBJ/OFF/STL (text PLY and OBJ with our own parsers, core/mesh_ply.h and
+/// core/mesh_obj.h; the others with OpenMesh's) into the exact indexed triangle list
 /// the file stores: vertex i of the file is vertex i of the mesh, duplicate and degenerate
 /// faces are kept (metric.mesh_topology counts them), polygons are fanned from their first
 /// vertex. STL stores no indices; OpenMesh's STL parser merges equal positions. Vertex normals
@@ -26,8 +26,8 @@ struct MeshFileCounts {
 Mesh readMeshFile(const std::string& path, MeshFileCounts* counts = nullptr);
 
 namespace mesh_file_internal {
-/// The file through OpenMesh's parsers alone (what readMeshFile uses for all but text PLY), after
-/// checkMeshFileBeforeRead gave `file_bytes`; tests compare our text PLY parser against it.
+/// The file through OpenMesh's parsers alone (what readMeshFile uses for all but text PLY and
+/// OBJ), after checkMeshFileBeforeRead gave `file_bytes`; tests compare our parsers against it.
 Mesh readThroughOpenMesh(const std::string& path, int64_t file_bytes, MeshFileCounts& counts);
 }  // namespace mesh_file_internal
 

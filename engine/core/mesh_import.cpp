@@ -119,7 +119,7 @@ void scanTextCoordinates(const std::string& path) {
     return;
   } else if (ext == ".off") {
     if (line.find("BINARY") != std::string::npos) return;
-  } else if (ext != ".obj" && !(ext == ".stl" && line.rfind("solid", 0) == 0)) {
+  } else if (!(ext == ".stl" && line.rfind("solid", 0) == 0)) {  // OBJ: our parser checks its numbers
     return;
   }
   in.clear();
@@ -131,7 +131,6 @@ void scanTextCoordinates(const std::string& path) {
     std::string w;
     words >> w;
     if (w.empty() || w[0] == '#') continue;
-    if (ext == ".obj" && w != "v") continue;
     if (ext == ".stl" && w != "vertex") continue;
     if (ext == ".off" && line_no == 1) continue;
     do {

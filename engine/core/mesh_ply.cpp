@@ -142,7 +142,7 @@ float coordinate(Tokens& in, const PlyProperty& p) {
   return isFloatType(p.type) ? in.number<float>() : float(in.number<double>());
 }
 
-void readVertices(Tokens& in, const PlyElement& e, const std::string& path, PlyTextMesh& out) {
+void readVertices(Tokens& in, const PlyElement& e, const std::string& path, TextMesh& out) {
   int axis_of[3] = {-1, -1, -1};
   for (size_t k = 0; k < e.properties.size(); ++k)
     for (int a = 0; a < 3; ++a)
@@ -167,7 +167,7 @@ void readVertices(Tokens& in, const PlyElement& e, const std::string& path, PlyT
   }
 }
 
-void readFaces(Tokens& in, const PlyElement& e, uint64_t vertices, const std::string& path, PlyTextMesh& out) {
+void readFaces(Tokens& in, const PlyElement& e, uint64_t vertices, const std::string& path, TextMesh& out) {
   int list = -1;
   for (size_t k = 0; k < e.properties.size(); ++k)
     if (e.properties[k].list && (e.properties[k].name == "vertex_indices" || e.properties[k].name == "vertex_index"))
@@ -200,7 +200,7 @@ void readFaces(Tokens& in, const PlyElement& e, uint64_t vertices, const std::st
 
 }  // namespace mesh_ply_internal
 
-PlyTextMesh readTextPlyBody(const std::string& body, const PlyHeader& header, const std::string& path) {
+TextMesh readTextPlyBody(const std::string& body, const PlyHeader& header, const std::string& path) {
   using namespace mesh_ply_internal;
   uint64_t vertices = 0;
   int vertex_elements = 0, face_elements = 0;
@@ -212,7 +212,7 @@ PlyTextMesh readTextPlyBody(const std::string& body, const PlyHeader& header, co
   if (vertex_elements > 1 || face_elements > 1)
     throw InputError(path + ": the PLY header declares more than one vertex or face element");
   Tokens in(body, header.end_line + 1, path);
-  PlyTextMesh out;
+  TextMesh out;
   for (const PlyElement& e : header.elements) {
     if (e.name == "vertex") readVertices(in, e, path, out);
     else if (e.name == "face") readFaces(in, e, vertices, path, out);

@@ -46,8 +46,8 @@ void readPlyMagic(std::istream& in, const std::string& path);
 /// element. @throws InputError "<path>:<line>: <what> in the PLY header".
 PlyHeader readPlyHeader(std::istream& in, const std::string& path);
 
-/// The vertices and polygons of a text PLY body, as stored.
-struct PlyTextMesh {
+/// The vertices and polygons of a text mesh (PLY or OBJ), as stored.
+struct TextMesh {
   Mesh mesh;           ///< positions and fan-triangulated polygons (no normals yet)
   uint64_t faces = 0;  ///< polygons as stored
 };
@@ -59,6 +59,6 @@ struct PlyTextMesh {
 /// element of the first problem: a missing or malformed number, a list count larger than what
 /// follows, a face naming a vertex the file does not have, numbers left over after the last
 /// element, a non-finite coordinate.
-PlyTextMesh readTextPlyBody(const std::string& body, const PlyHeader& header, const std::string& path);
+TextMesh readTextPlyBody(const std::string& body, const PlyHeader& header, const std::string& path);
 
 }  // namespace voxlab

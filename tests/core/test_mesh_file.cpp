@@ -179,3 +179,60 @@ TEST(MeshFile, TextPlyBodyThatDisagreesWithItsHeaderIsRefused) {
   EXPECT_NE(readError("noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n")
                 .find("no scalar x, y and z"), std::string::npos);
 }
+
+// OBJ goes through our own parser: on the shared OBJ meshes it must give what OpenMesh's parser
+// gives, to the last bit of every coordinate.
+TEST(MeshFile, ObjParserMatchesOpenMeshOnTheSharedMeshes) {
+  for (const char* name : {"teapot.obj", "bunny_lowres.obj"}) {
+    const std::string path = std::string(VOXLAB_SHARED_DATA) + "/meshes/" + name;
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent (shared data not installed)";
+    SCOPED_TRACE(path);
+    MeshFileCounts ours, theirs;
+    const Mesh a = readMeshFile(path, &ours);
+    const Mesh b = mesh_file_internal::readThroughOpenMesh(path, int64_t(std::filesystem::file_size(path)), theirs);
+    EXPECT_GT(ours.faces, 900u);
+    EXPECT_EQ(ours.vertices, theirs.vertices);
+    EXPECT_EQ(ours.faces, theirs.faces);
+    EXPECT_EQ(ours.triangles, theirs.triangles);
+    EXPECT_EQ(a.triangles, b.triangles);
+    EXPECT_EQ(a.positions, b.positions);
+  }
+}
+
+TEST(MeshFile, ObjFaceFormsRelativeIndicesContinuationsAndOtherStatements) {
+  const std::string path = writeText("forms.obj",
+                                     "# comment\r\nmtllib a.mtl\no thing\nv 0 0 0\nv +1 0 0 1.0\nvt 0 0\nvn 0 0 1\n"
+                                     "v 1 1 0 0.5 0.5 0.5\nv 0 1 0\ng side\ns off\nusemtl m\n"
+                                     "f 1/1/1 2/1/1 3//1 4\nf -4 -3 \\\n -2\nl 1 2\n");
+  MeshFileCounts c;
+  const Mesh r = readMeshFile(path, &c);
+  EXPECT_EQ(c.vertices, 4u);
+  EXPECT_EQ(c.faces, 2u);
+  EXPECT_EQ(c.triangles, 3u);
+  EXPECT_EQ(r.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 0, 1, 2}));
+  EXPECT_EQ(r.positions[3], 1.0f);
+  std::filesystem::remove(path);
+}
+
+TEST(MeshFile, HostileObjIsRefusedOnItsLine) {
+  const std::string v3 = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {v3 + "f\n", ":4: face 1 lists no vertices"},
+      {v3 + "f a b c\n", ":4: face 1: 'a' is not a vertex number"},
+      {v3 + "f 1 2 3x\n", ":4: face 1: '3x' is not a vertex number"},
+      {v3 + "f 0 1 2\n", ":4: face 1 refers to vertex 0, but 3 vertices are defined before it (1..3, or -1..-3)"},
+      {v3 + "f 1 2 4\nv 1 1 1\n", ":4: face 1 refers to vertex 4, but 3 vertices are defined before it"},
+      {v3 + "f -4 1 2\n", ":4: face 1 refers to vertex -4"},
+      {v3 + "f 1 2 99999999999999999999\n", "is not a vertex number"},
+      {"v 0 0\n", ":1: vertex 1 has 2 coordinates, expected 3"},
+      {"v 0 0 zero\n", ":1: vertex 1: 'zero' is not a number"},
+      {"v 0 0 1e60\n", ":1: vertex 1: '1e60' is beyond float's range"},
+      {"v 0 0 nan\n", ":1: vertex 1 is (0, 0, nan), expected finite coordinates"},
+      {"v 0 0 -inf\n", ":1: vertex 1 is (0, 0, -inf), expected finite coordinates"},
+  };
+  for (const auto& [text, expected] : cases) {
+    SCOPED_TRACE(text);
+    const std::string msg = readError("hostile.obj", text);
+    EXPECT_NE(msg.find(expected), std::string::npos) << msg;
+  }
+}

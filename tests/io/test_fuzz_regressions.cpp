@@ -19,7 +19,7 @@ TEST(FuzzRegressions, EveryFoundInputIsRefusedWithAnInputError) {
     SCOPED_TRACE(p);
     ++n;
     if (ext == ".nrrd") EXPECT_THROW(io::readNrrd(p), InputError);
-    else if (ext == ".ply" || ext == ".off") EXPECT_THROW(readMesh(p), InputError);
+    else if (ext == ".ply" || ext == ".off" || ext == ".obj") EXPECT_THROW(readMesh(p), InputError);
     else if (ext == ".vdb") EXPECT_THROW(io::readVdb(p), InputError);
     else ADD_FAILURE() << "no reader for " << p;
   }
@@ -35,5 +35,18 @@ TEST(FuzzRegressions, NrrdFieldGivenTwiceIsRefusedOnItsLine) {
     ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("line 7: NRRD field 'data file' given twice"), std::string::npos) << e.what();
+  }
+}
+
+// Found by fuzz_mesh (the process aborted; minimised here): OpenMesh's OBJ reader asserts on a
+// face line none of whose words it reads as a vertex ("f /3 2 1": a word that starts with '/'
+// ends its scan of the line). OBJ is read by our own parser, which refuses the word on its line.
+TEST(FuzzRegressions, ObjFaceOfCoordinatesIsRefusedOnItsLine) {
+  const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/mesh_obj_face_without_vertices.obj";
+  try {
+    readMesh(p);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(":5: face 2: '/3' is not a vertex number"), std::string::npos) << e.what();
   }
 }
