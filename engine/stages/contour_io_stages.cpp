@@ -4,17 +4,22 @@
 #include "contour/contour_io.h"
 #include "contour/rtstruct.h"
 #include "contour/rtstruct_rois.h"
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/stage.h"
 
 namespace voxlab {
 namespace {
 
-const std::vector<ColumnSpec> kContourCounters = {
-    {"slices", "slices (distinct z) in the stack"},
-    {"contours", "contours over all slices"},
-    {"points", "contour points over all slices (a repeated closing point not counted)"},
-};
+const CounterTable<ContourStack>& stackCounters() {
+  using S = const ContourStack&;
+  static const CounterTable<ContourStack> t = {
+      {"slices", "slices (distinct z) in the stack", [](S s) { return double(s.slices.size()); }},
+      {"contours", "contours over all slices", [](S s) { return double(s.numContours()); }},
+      {"points", "contour points over all slices (a repeated closing point not counted)",
+       [](S s) { return double(s.numPoints()); }}};
+  return t;
+}
 
 ParamSpec validateParam() {
   return pBool("validate", true,
@@ -24,9 +29,7 @@ ParamSpec validateParam() {
 
 void reportStack(StageContext& ctx, ContourStack stack) {
   if (ctx.params().getBool("validate")) validateContours(stack);
-  ctx.counter("slices", double(stack.slices.size()));
-  ctx.counter("contours", double(stack.numContours()));
-  ctx.counter("points", double(stack.numPoints()));
+  stackCounters().report(ctx, stack);
   ctx.outputContours("contours", std::move(stack));
 }
 
@@ -42,7 +45,7 @@ class ContourFileSource : public Stage {
     i.thesis = "§6.7, §6.9";
     i.params = {pRequiredFile("path", "contour file, e.g. ../shared/data/contours/sphere.contours"), validateParam()};
     i.outputs = {{"contours", DataKind::Contours, false, "the slices sorted by z"}};
-    i.counters = kContourCounters;
+    i.counters = stackCounters().columns();
     return i;
   }
   void run(StageContext& ctx) override { reportStack(ctx, readContourFile(ctx.params().getString("path"))); }
@@ -65,20 +68,28 @@ class RtStructSource : public Stage {
                 pString("roi", "", "ROI number or name; empty = the first ROI with CLOSED_PLANAR contours"),
                 validateParam()};
     i.outputs = {{"contours", DataKind::Contours, false, "the ROI's slices sorted by z (mm)"}};
-    i.counters = kContourCounters;
-    i.counters.push_back({"skipped_items", "contour items of the chosen ROI that are not CLOSED_PLANAR (skipped)"});
+    i.counters = stackCounters().columns();
+    counters().appendTo(i.counters);
     i.probe = [](const Params& p) -> std::map<std::string, std::string> {
       checkRtStructRoi(p.getString("path"), p.getString("roi"));  // voxlab check: the file and its ROI
       return {};
     };
     return i;
   }
+  struct Report {
+    size_t skipped_items = 0;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {
+        {"skipped_items", "contour items of the chosen ROI that are not CLOSED_PLANAR (skipped)", &Report::skipped_items}};
+    return t;
+  }
   void run(StageContext& ctx) override {
     std::vector<std::string> notes;
-    size_t skipped = 0;
-    ContourStack s = readRtStruct(ctx.params().getString("path"), ctx.params().getString("roi"), &notes, &skipped);
+    Report rep;
+    ContourStack s = readRtStruct(ctx.params().getString("path"), ctx.params().getString("roi"), &notes, &rep.skipped_items);
     for (const auto& n : notes) ctx.warn(n);
-    ctx.counter("skipped_items", double(skipped));
+    counters().report(ctx, rep);
     reportStack(ctx, std::move(s));
   }
 };

@@ -10,6 +10,7 @@
 #include "contour/field.h"
 #include "contour/phantoms.h"
 #include "contour/slice_mesh.h"
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/keyed_cache.h"
 #include "core/stage.h"
@@ -20,13 +21,17 @@
 namespace voxlab {
 namespace {
 
-const std::vector<ColumnSpec> kStackCounters = {
-    {"slices", "contour slices"}, {"contours", "contours over all slices"}, {"points", "contour points over all slices"}};
+const CounterTable<ContourStack>& stackCounters() {
+  using S = const ContourStack&;
+  static const CounterTable<ContourStack> t = {
+      {"slices", "contour slices", [](S s) { return double(s.slices.size()); }},
+      {"contours", "contours over all slices", [](S s) { return double(s.numContours()); }},
+      {"points", "contour points over all slices", [](S s) { return double(s.numPoints()); }}};
+  return t;
+}
 
 void reportStack(StageContext& ctx, ContourStack st, std::map<std::string, double> attrs = {}) {
-  ctx.counter("slices", double(st.slices.size()));
-  ctx.counter("contours", double(st.numContours()));
-  ctx.counter("points", double(st.numPoints()));
+  stackCounters().report(ctx, st);
   ctx.outputContours("contours", std::move(st), std::move(attrs));
 }
 
@@ -44,16 +49,24 @@ class SliceMeshStage : public Stage {
                 pFile("save_path", "also write the stack to this .contours file (atomic; empty: do not write)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "closed mesh to cut"}};
     i.outputs = {{"contours", DataKind::Contours, false, "one slice per plane that cuts the mesh"}};
-    i.counters = kStackCounters;
-    i.counters.push_back({"dropped_loops", "cut loops of fewer than 3 distinct points (tangent touches), dropped"});
+    i.counters = stackCounters().columns();
+    counters().appendTo(i.counters);
     return i;
+  }
+  struct Report {
+    size_t dropped_loops = 0;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {
+        {"dropped_loops", "cut loops of fewer than 3 distinct points (tangent touches), dropped", &Report::dropped_loops}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
-    size_t dropped = 0;
+    Report rep;
     ContourStack st = contour::sliceMesh(ctx.mesh(), p.getDouble("spacing"), p.has("first"),
-                                         p.has("first") ? p.getDouble("first") : 0.0, &dropped);
-    ctx.counter("dropped_loops", double(dropped));
+                                         p.has("first") ? p.getDouble("first") : 0.0, &rep.dropped_loops);
+    counters().report(ctx, rep);
     if (!p.getString("save_path").empty()) writeContourFile(st, p.getString("save_path"));
     reportStack(ctx, std::move(st), {{"spacing", p.getDouble("spacing")}});
   }
@@ -74,15 +87,20 @@ class SyntheticStage : public Stage {
     std::vector<std::string> names = contour::syntheticCaseNames();
     i.params = {pEnum("case", "1to2", names, "the Table 6.1 case")};
     i.outputs = {{"contours", DataKind::Contours, false, "the case's contour stack"}};
-    i.counters = kStackCounters;
-    i.counters.push_back({"resolution", "side of the square the contours are drawn in (the table's contour resolution)"});
-    i.counters.push_back({"grid", "the grid size NX = NY the thesis used for the case"});
+    i.counters = stackCounters().columns();
+    counters().appendTo(i.counters);
     return i;
+  }
+  static const CounterTable<contour::SyntheticCase>& counters() {
+    using C = contour::SyntheticCase;
+    static const CounterTable<C> t = {
+        {"resolution", "side of the square the contours are drawn in (the table's contour resolution)", &C::resolution},
+        {"grid", "the grid size NX = NY the thesis used for the case", &C::grid}};
+    return t;
   }
   void run(StageContext& ctx) override {
     contour::SyntheticCase c = contour::syntheticCase(ctx.params().getString("case"));
-    ctx.counter("resolution", c.resolution);
-    ctx.counter("grid", c.grid);
+    counters().report(ctx, c);
     reportStack(ctx, std::move(c.stack), {{"resolution", c.resolution}, {"grid", double(c.grid)}});
   }
 };
@@ -101,16 +119,25 @@ class PhantomStage : public Stage {
     i.params = {pEnum("shape", "sphere", contour::phantomNames(), "the phantom"),
                 pDouble("resolution", 0.25, 1e-3, 100, "world units", "grid spacing of the ground-truth mesh")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the phantom's surface"}};
-    i.counters = {{"vertices", "mesh vertices"}, {"triangles", "mesh triangles"}, {"genus", "the solid's genus"}};
+    i.counters = counters().columns();
     i.metrics = {{"exact_volume", "analytic volume of the solid"}, {"mesh_volume", "volume enclosed by the mesh"}};
     return i;
+  }
+  struct Report {
+    const contour::Phantom& ph;
+    const Mesh& m;
+  };
+  static const CounterTable<Report>& counters() {
+    using R = const Report&;
+    static const CounterTable<Report> t = {{"vertices", "mesh vertices", [](R r) { return double(r.m.numVertices()); }},
+                                           {"triangles", "mesh triangles", [](R r) { return double(r.m.numTriangles()); }},
+                                           {"genus", "the solid's genus", [](R r) { return double(r.ph.genus); }}};
+    return t;
   }
   void run(StageContext& ctx) override {
     contour::Phantom ph = contour::phantom(ctx.params().getString("shape"));
     Mesh m = contour::phantomMesh(ph, ctx.params().getDouble("resolution"));
-    ctx.counter("vertices", double(m.numVertices()));
-    ctx.counter("triangles", double(m.numTriangles()));
-    ctx.counter("genus", ph.genus);
+    counters().report(ctx, {ph, m});
     ctx.metric("exact_volume", ph.exact_volume);
     ctx.metric("mesh_volume", meshVolume(m));
     ctx.outputMesh("mesh", std::move(m), {{"exact_volume", ph.exact_volume}});
@@ -148,21 +175,28 @@ class FieldStage : public Stage {
     i.inputs = {{"contours", DataKind::Contours, false, "the contour stack"}};
     i.outputs = {{"volume", DataKind::Volume, false, "float field volume, inside positive; surface at 0"}};
     i.timings = {{"volume_ms", "volume construction (the thesis's 'volume construction' column)"}};
-    i.counters = {{"slices", "input slices"},
-                  {"planes", "z planes of the volume (caps and subdivisions included)"},
-                  {"nx", "grid points along x"},
-                  {"ny", "grid points along y"},
-                  {"grid_points", "grid points on the slice and cap planes"},
-                  {"segments", "contour segments after channel cancellation"},
-                  {"segments_cancelled", "segments in collinear groups rewritten by channel cancellation"},
-                  {"distance_voxels", "grid points whose distance was computed"},
-                  {"distance_computations", "point-segment distance evaluations"},
-                  {"percent_computed", "distance_voxels as a percentage of grid_points"},
-                  {"on_contour", "grid points exactly on a contour"},
-                  {"vdb_active_voxels", "active voxels of the sparse grid"},
-                  {"vdb_bytes", "memory of the sparse grid"},
-                  {"dense_bytes", "memory of the dense volume"}};
+    i.counters = counters().columns();
     return i;
+  }
+  static const CounterTable<contour::FieldStats>& counters() {
+    using S = contour::FieldStats;
+    static const CounterTable<S> t = {
+        {"slices", "input slices", &S::slices},
+        {"planes", "z planes of the volume (caps and subdivisions included)", &S::planes},
+        {"nx", "grid points along x", &S::nx},
+        {"ny", "grid points along y", &S::ny},
+        {"grid_points", "grid points on the slice and cap planes", &S::grid_points},
+        {"segments", "contour segments after channel cancellation", &S::segments},
+        {"segments_cancelled", "segments in collinear groups rewritten by channel cancellation", &S::segments_cancelled},
+        {"distance_voxels", "grid points whose distance was computed", &S::distance_voxels},
+        {"distance_computations", "point-segment distance evaluations", &S::distance_computations},
+        {"percent_computed", "distance_voxels as a percentage of grid_points",
+         [](const S& s) { return 100.0 * double(s.distance_voxels) / double(std::max<uint64_t>(s.grid_points, 1)); }},
+        {"on_contour", "grid points exactly on a contour", &S::on_contour},
+        {"vdb_active_voxels", "active voxels of the sparse grid", &S::vdb_active_voxels},
+        {"vdb_bytes", "memory of the sparse grid", &S::vdb_bytes},
+        {"dense_bytes", "memory of the dense volume", &S::dense_bytes}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -196,20 +230,7 @@ class FieldStage : public Stage {
     Timer t;
     Volume<float> v = contour::buildField(ctx.contours(), o, &st);
     ctx.timing("volume_ms", t.ms());
-    ctx.counter("slices", double(st.slices));
-    ctx.counter("planes", double(st.planes));
-    ctx.counter("nx", st.nx);
-    ctx.counter("ny", st.ny);
-    ctx.counter("grid_points", double(st.grid_points));
-    ctx.counter("segments", double(st.segments));
-    ctx.counter("segments_cancelled", double(st.segments_cancelled));
-    ctx.counter("distance_voxels", double(st.distance_voxels));
-    ctx.counter("distance_computations", double(st.distance_computations));
-    ctx.counter("percent_computed", 100.0 * double(st.distance_voxels) / double(std::max<uint64_t>(st.grid_points, 1)));
-    ctx.counter("on_contour", double(st.on_contour));
-    ctx.counter("vdb_active_voxels", double(st.vdb_active_voxels));
-    ctx.counter("vdb_bytes", double(st.vdb_bytes));
-    ctx.counter("dense_bytes", double(st.dense_bytes));
+    counters().report(ctx, st);
     ctx.outputVolume("volume", AnyVolume(std::move(v)));
   }
 };
@@ -233,7 +254,7 @@ class MeshDistanceStage : public Stage {
                 pDoubleOpt("slice_spacing", 1e-12, 1e12, "world units", "slice spacing; reports max_over_spacing when set")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "the mesh to measure (e.g. a reconstruction)"},
                 {"reference", DataKind::Mesh, false, "the ground-truth mesh"}};
-    i.counters = {{"samples", "point queries, both directions"}};
+    i.counters = counters().columns();
     i.metrics = {{"mean", "mean symmetric surface distance (world units)"},
                  {"hd95", "95th percentile Hausdorff distance"},
                  {"max", "Hausdorff distance"},
@@ -245,6 +266,11 @@ class MeshDistanceStage : public Stage {
                  {"reference_volume", "volume enclosed by the reference"},
                  {"volume_error_pct", "(volume - reference_volume) / reference_volume x 100"}};
     return i;
+  }
+  static const CounterTable<SurfaceDistance>& counters() {
+    static const CounterTable<SurfaceDistance> t = {
+        {"samples", "point queries, both directions", &SurfaceDistance::samples}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Mesh& m = ctx.mesh("mesh");
@@ -265,7 +291,7 @@ class MeshDistanceStage : public Stage {
     o.dice = nan;
     if (m_closed && r_closed) o = solidOverlap(m, r, ctx.params().getDouble("dice_voxel"));
     const double v = m_closed ? meshVolume(m) : nan, vr = r_closed ? meshVolume(r) : nan;
-    ctx.counter("samples", double(d.samples));
+    counters().report(ctx, d);
     ctx.metric("mean", d.mean);
     ctx.metric("hd95", d.hd95);
     ctx.metric("max", d.max);
@@ -295,11 +321,8 @@ class ContourFidelityStage : public Stage {
     i.params = {pDoubleOpt("cell", 1e-12, 1e12, "world units",
                            "the reconstruction's grid cell: counts the input contours smaller than it along both "
                            "axes, which the grid cannot represent (unset: not counted)")};
-    i.counters = {{"slices_compared", "slices where the cut and the contours were compared"},
-                  {"slices_without_cut", "slices the mesh does not cut (e.g. open ends)"},
-                  {"worst_slice", "index of the slice (in z order) holding the largest distance"},
-                  {"worst_contour", "index, within that slice, of the input contour nearest the worst point"},
-                  {"contours_below_cell", "with cell: input contours whose bounding box is smaller than a cell"}};
+    i.counters = counters().columns();
+    cellCounters().appendTo(i.counters);
     i.metrics = {{"max", "largest distance between the cut and the input contours (world units)"},
                  {"mean", "mean distance over both directions"},
                  {"p95", "95th percentile of the distances (world units)"},
@@ -345,15 +368,32 @@ class ContourFidelityStage : public Stage {
       measure(out, in);
       measure(in, out);
     }
-    ctx.counter("slices_compared", double(compared));
-    ctx.counter("slices_without_cut", double(without));
     ctx.metric("max", mx);
     ctx.metric("mean", n ? sum / double(n) : 0.0);
     ctx.metric("p95", percentile95(all));
-    ctx.counter("worst_slice", double(worst_slice));
     ctx.metric("worst_z", st.slices.empty() ? 0.0 : st.slices[worst_slice].z);
-    ctx.counter("worst_contour", st.slices.empty() ? 0.0 : double(nearestContour(st.slices[worst_slice], worst_point)));
-    if (ctx.params().has("cell")) ctx.counter("contours_below_cell", double(contoursBelow(st, ctx.params().getDouble("cell"))));
+    counters().report(ctx, {double(compared), double(without), double(worst_slice),
+                            st.slices.empty() ? 0.0 : double(nearestContour(st.slices[worst_slice], worst_point))});
+    if (ctx.params().has("cell")) cellCounters().report(ctx, {double(contoursBelow(st, ctx.params().getDouble("cell")))});
+  }
+  struct Report {
+    double slices_compared, slices_without_cut, worst_slice, worst_contour;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {
+        {"slices_compared", "slices where the cut and the contours were compared", &Report::slices_compared},
+        {"slices_without_cut", "slices the mesh does not cut (e.g. open ends)", &Report::slices_without_cut},
+        {"worst_slice", "index of the slice (in z order) holding the largest distance", &Report::worst_slice},
+        {"worst_contour", "index, within that slice, of the input contour nearest the worst point", &Report::worst_contour}};
+    return t;
+  }
+  struct CellReport {
+    double contours_below_cell;
+  };
+  static const CounterTable<CellReport>& cellCounters() {
+    static const CounterTable<CellReport> t = {
+        {"contours_below_cell", "with cell: input contours whose bounding box is smaller than a cell", &CellReport::contours_below_cell}};
+    return t;
   }
 
  private:

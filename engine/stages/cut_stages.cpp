@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "stages/threshold_range.h"
 #include "stages/dsr_stages_internal.h"
@@ -43,27 +44,45 @@ std::vector<Vec3> coloursOf(const std::vector<double>& flat, size_t n, Vec3 firs
   return out;
 }
 
-void bufferCounters(StageContext& ctx, const dsr::IntersectionBuffer& b, const dsr::DsrStats& st) {
+/// An intersection buffer and the stats of the cast that filled it.
+struct BufferReport {
+  const dsr::IntersectionBuffer& b;
+  const dsr::DsrStats& st;
+};
+
+uint32_t maxEntries(const dsr::IntersectionBuffer& b) {
   uint32_t mx = 0;
   for (size_t i = 0; i + 1 < b.offsets.size(); ++i) mx = std::max(mx, b.offsets[i + 1] - b.offsets[i]);
-  ctx.counter("rays", double(st.rays));
-  ctx.counter("cells_visited", double(st.cells_visited));
-  ctx.counter("transverse_tested", double(st.transverse_tested));
-  ctx.counter("entries", double(b.entries.size()));
-  ctx.counter("max_entries", double(mx));
-  ctx.counter("hit_pixels", double(st.hit_pixels));
-  ctx.counter("buffer_bytes", double(b.bytes()));
-  ctx.counter("thesis_buffer_bytes", double(b.offsets.size() - 1) * 4 + double(b.entries.size()) * 8);
+  return mx;
 }
-std::vector<ColumnSpec> bufferCounterSpecs() {
-  return {{"rays", "rays cast"},
-          {"cells_visited", "cells traversed"},
-          {"transverse_tested", "transverse cells tested"},
-          {"entries", "intersections stored"},
-          {"max_entries", "most intersections of one ray"},
-          {"hit_pixels", "pixels with at least one intersection"},
-          {"buffer_bytes", "intersection buffer: 4-byte offsets per pixel + 16 bytes per entry (depth, intensity, normal, surface)"},
-          {"thesis_buffer_bytes", "the same entries in the thesis layout (Figure 4.14): k per pixel + depth and intensity (4 + 4 bytes)"}};
+
+const CounterTable<BufferReport>& bufferCounters() {
+  using R = const BufferReport&;
+  static const CounterTable<BufferReport> t = {
+      {"rays", "rays cast", [](R r) { return double(r.st.rays); }},
+      {"cells_visited", "cells traversed", [](R r) { return double(r.st.cells_visited); }},
+      {"transverse_tested", "transverse cells tested", [](R r) { return double(r.st.transverse_tested); }},
+      {"entries", "intersections stored", [](R r) { return double(r.b.entries.size()); }},
+      {"max_entries", "most intersections of one ray", [](R r) { return double(maxEntries(r.b)); }},
+      {"hit_pixels", "pixels with at least one intersection", [](R r) { return double(r.st.hit_pixels); }},
+      {"buffer_bytes", "intersection buffer: 4-byte offsets per pixel + 16 bytes per entry (depth, intensity, normal, surface)",
+       [](R r) { return double(r.b.bytes()); }},
+      {"thesis_buffer_bytes", "the same entries in the thesis layout (Figure 4.14): k per pixel + depth and intensity (4 + 4 bytes)",
+       [](R r) { return double(r.b.offsets.size() - 1) * 4 + double(r.b.entries.size()) * 8; }}};
+  return t;
+}
+
+/// What extracting one cut image did.
+struct CutReport : dsr::ExtractStats {
+  uint64_t plane_count = 0;
+};
+
+const CounterTable<CutReport>& cutCounters() {
+  using S = dsr::ExtractStats;
+  static const CounterTable<CutReport> t = {{"comparisons", "depth comparisons against Dnear / Dfar", &S::comparisons},
+                                            {"drawn_pixels", "pixels with a valid intersection", &S::drawn_pixels},
+                                            {"plane_count", "cutting planes in the set", &CutReport::plane_count}};
+  return t;
 }
 
 class CutBufferStage : public Stage {
@@ -81,7 +100,7 @@ class CutBufferStage : public Stage {
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
     i.outputs = {{"image", DataKind::Image, false, "uncut RGBA + depth"}};
     i.timings = {{"cast_buffer_ms", "casting every ray to its exit and filling the buffer (bit volume included)"}};
-    i.counters = bufferCounterSpecs();
+    i.counters = bufferCounters().columns();
     return i;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
@@ -94,7 +113,7 @@ class CutBufferStage : public Stage {
     Timer t;
     const dsr::IntersectionBuffer b = dsr::castBuffer(fv.vol, v.cam, o, &st);
     ctx.timing("cast_buffer_ms", t.ms());
-    bufferCounters(ctx, b, st);
+    bufferCounters().report(ctx, {b, st});
     ctx.outputImage("image", dsr::extractImage(b, v.cam, {}, coloursOf(p.getDoubleList("colours"), o.thresholds.size(),
                                                                         o.shading.colour, "cut.buffer")));
   }
@@ -131,10 +150,8 @@ class CutPlanesStage : public Stage {
     i.timings = {{"cast_buffer_ms", "building the buffer (once per build; repeated on every row that used it)"},
                  {"depth_buffers_ms", "scan-converting the planes into Dnear / Dfar (eq. 4.15)"},
                  {"extract_ms", "extracting the image from the buffer by comparisons (and re-shading with a moved light)"}};
-    i.counters = bufferCounterSpecs();
-    i.counters.push_back({"comparisons", "depth comparisons against Dnear / Dfar"});
-    i.counters.push_back({"drawn_pixels", "pixels with a valid intersection"});
-    i.counters.push_back({"plane_count", "cutting planes in the set"});
+    i.counters = bufferCounters().columns();
+    cutCounters().appendTo(i.counters);
     return i;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override {
@@ -156,7 +173,8 @@ class CutPlanesStage : public Stage {
     Timer t;
     const auto nf = dsr::depthBuffers(b.view.cam, planes, b.zmax);
     ctx.timing("depth_buffers_ms", t.ms());
-    dsr::ExtractStats es;
+    CutReport es;
+    es.plane_count = planes.size();
     t.reset();
     Image img;
     const Vec3 light = p.getVec3("light");
@@ -168,10 +186,8 @@ class CutPlanesStage : public Stage {
     }
     ctx.timing("extract_ms", t.ms());
     ctx.timing("cast_buffer_ms", b.cast_ms);
-    bufferCounters(ctx, b.buf, b.st);
-    ctx.counter("comparisons", double(es.comparisons));
-    ctx.counter("drawn_pixels", double(es.drawn_pixels));
-    ctx.counter("plane_count", double(planes.size()));
+    bufferCounters().report(ctx, {b.buf, b.st});
+    cutCounters().report(ctx, es);
     ctx.outputImage("image", std::move(img));
   }
 };

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "stages/threshold_range.h"
 #include "stages/dsr_stages_internal.h"
@@ -48,20 +49,26 @@ class DsrRenderStage : public Stage {
                  {"image", DataKind::Image, false, "shaded RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading (bit volume excluded)"},
                  {"bits_ms", "building the transverse-cell bit volume for this threshold (when first needed)"}};
-    i.counters = {{"rays", "rays cast (one per pixel)"},
-                  {"rays_in_box", "rays meeting the volume's box"},
-                  {"cells_visited", "cells traversed"},
-                  {"transverse_tested", "cells with the transverse bit set (span tested)"},
-                  {"face_values", "bilinear face interpolations (ray entry/exit values)"},
-                  {"intersections", "surface points computed"},
-                  {"normals", "surface normals computed (8 interpolated gradients each)"},
-                  {"hit_pixels", "pixels showing the surface"},
-                  {"transverse_cells", "cells set in the bit volume"},
-                  {"bit_volume_bytes", "size of the bit volume"},
-                  {"blocks_visited", "8^3 blocks traversed (traversal: blocks)"},
-                  {"reflected_rays", "rays reflected by mirrors"},
-                  {"texture_samples", "texture values sampled"}};
+    i.counters = counters().columns();
     return i;
+  }
+  static const CounterTable<dsr::DsrStats>& counters() {
+    using S = dsr::DsrStats;
+    static const CounterTable<S> t = {
+        {"rays", "rays cast (one per pixel)", &S::rays},
+        {"rays_in_box", "rays meeting the volume's box", &S::rays_in_box},
+        {"cells_visited", "cells traversed", &S::cells_visited},
+        {"transverse_tested", "cells with the transverse bit set (span tested)", &S::transverse_tested},
+        {"face_values", "bilinear face interpolations (ray entry/exit values)", &S::face_values},
+        {"intersections", "surface points computed", &S::intersections},
+        {"normals", "surface normals computed (8 interpolated gradients each)", &S::normals},
+        {"hit_pixels", "pixels showing the surface", &S::hit_pixels},
+        {"transverse_cells", "cells set in the bit volume", &S::transverse_cells},
+        {"bit_volume_bytes", "size of the bit volume", &S::bit_volume_bytes},
+        {"blocks_visited", "8^3 blocks traversed (traversal: blocks)", &S::blocks_visited},
+        {"reflected_rays", "rays reflected by mirrors", &S::reflected_rays},
+        {"texture_samples", "texture values sampled", &S::texture_samples}};
+    return t;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
   void run(StageContext& ctx) override {
@@ -108,19 +115,7 @@ class DsrRenderStage : public Stage {
     dsr::RenderResult r = dsr::render(fv.vol, *bits, v.cam, o, &st);
     ctx.timing("render_ms", t.ms());
     ctx.timing("bits_ms", bits_ms);
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("rays_in_box", double(st.rays_in_box));
-    ctx.counter("cells_visited", double(st.cells_visited));
-    ctx.counter("transverse_tested", double(st.transverse_tested));
-    ctx.counter("face_values", double(st.face_values));
-    ctx.counter("intersections", double(st.intersections));
-    ctx.counter("normals", double(st.normals));
-    ctx.counter("hit_pixels", double(st.hit_pixels));
-    ctx.counter("transverse_cells", double(st.transverse_cells));
-    ctx.counter("bit_volume_bytes", double(st.bit_volume_bytes));
-    ctx.counter("blocks_visited", double(st.blocks_visited));
-    ctx.counter("reflected_rays", double(st.reflected_rays));
-    ctx.counter("texture_samples", double(st.texture_samples));
+    counters().report(ctx, st);
     outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(fv.vol), true));
   }
 };

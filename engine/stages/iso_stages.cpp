@@ -4,6 +4,7 @@
 #include <cmath>
 #include <memory>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/stage.h"
@@ -71,27 +72,26 @@ McOptions mcOptions(const Params& p) {
   return o;
 }
 
-std::vector<ColumnSpec> tilingCounters() {
-  return {{"cells_visited", "cells examined by the tiler (case computed)"},
-          {"transverse_cells", "cells with case neither 0 nor 255"},
-          {"ambiguous_cells", "transverse cells with an ambiguous face (0 unless ambiguity != none; mc33: cells that needed a face or interior test)"},
-          {"interior_vertices", "vertices inside cells (sub-case loop centres, MC33 interior vertices)"},
-          {"triangles", "triangles produced"},
-          {"vertices", "vertices produced (one per transverse edge, plus loop centres of ambiguity sub-cases)"},
-          {"mesh_bytes", "bytes of positions, normals and indices"},
-          {"peak_extra_bytes", "working memory beyond input and output: the tiler's edge caches and slab flags, plus "
-                               "the stage's structure and bit volumes (iso.fast: per thread, plus the chunk meshes)"}};
-}
+/// What every tiling stage reports: the tiler's stats, the mesh's size and the working memory
+/// the stage holds beyond the tiler's own (its structure, bit volumes or chunk meshes).
+struct TilingReport : McStats {
+  uint64_t mesh_bytes = 0;
+  uint64_t extra_bytes = 0;
+};
 
-void reportTiling(StageContext& ctx, const McStats& st, const Mesh& m) {
-  ctx.counter("cells_visited", double(st.cells_visited));
-  ctx.counter("transverse_cells", double(st.transverse_cells));
-  ctx.counter("ambiguous_cells", double(st.ambiguous_cells));
-  ctx.counter("interior_vertices", double(st.interior_vertices));
-  ctx.counter("triangles", double(st.triangles));
-  ctx.counter("vertices", double(st.vertices));
-  ctx.counter("mesh_bytes", double(m.bytes()));
-  ctx.counter("peak_extra_bytes", double(st.work_bytes));
+const CounterTable<TilingReport>& tilingCounters() {
+  static const CounterTable<TilingReport> t = {
+      {"cells_visited", "cells examined by the tiler (case computed)", &McStats::cells_visited},
+      {"transverse_cells", "cells with case neither 0 nor 255", &McStats::transverse_cells},
+      {"ambiguous_cells", "transverse cells with an ambiguous face (0 unless ambiguity != none; mc33: cells that needed a face or interior test)", &McStats::ambiguous_cells},
+      {"interior_vertices", "vertices inside cells (sub-case loop centres, MC33 interior vertices)", &McStats::interior_vertices},
+      {"triangles", "triangles produced", &McStats::triangles},
+      {"vertices", "vertices produced (one per transverse edge, plus loop centres of ambiguity sub-cases)", &McStats::vertices},
+      {"mesh_bytes", "bytes of positions, normals and indices", &TilingReport::mesh_bytes},
+      {"peak_extra_bytes", "working memory beyond input and output: the tiler's edge caches and slab flags, plus "
+                           "the stage's structure and bit volumes (iso.fast: per thread, plus the chunk meshes)",
+       [](const TilingReport& r) { return double(r.work_bytes + r.extra_bytes); }}};
+  return t;
 }
 
 /// Stages without a build phase have no query/build split: their parameters are plain.
@@ -101,18 +101,19 @@ StageInfo plainParams(StageInfo i) {
 }
 
 /// The run every tiling stage shares: threshold (with the range warning), timed extraction by
-/// `extract(tau, options, stats)`, the shared counters, then `extra(stats)` for the stage's own
-/// counters, and the mesh output.
+/// `extract(tau, options, stats)`, then `extra(stats)` for the stage's own counters (it returns
+/// the working bytes the stage holds beyond the tiler's), the shared counters and the mesh output.
 template <class Extract, class Extra>
 void runTiling(StageContext& ctx, Extract&& extract, Extra&& extra) {
   const double tau = ctx.params().getDouble("threshold");
   warnRange(ctx, tau);
-  McStats st;
+  TilingReport st;
   Timer t;
-  Mesh m = extract(tau, mcOptions(ctx.params()), st);
+  Mesh m = extract(tau, mcOptions(ctx.params()), static_cast<McStats&>(st));
   ctx.timing("extract_ms", t.ms());
-  reportTiling(ctx, st, m);
-  extra(st);
+  st.mesh_bytes = m.bytes();
+  st.extra_bytes = extra(static_cast<const McStats&>(st));
+  tilingCounters().report(ctx, st);
   ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
 }
 
@@ -132,7 +133,7 @@ StageInfo isoInfo(const char* name, const char* thesis, std::string doc, std::ve
 }
 
 StageInfo tilingInfo(const char* name, const char* thesis, std::string doc) {
-  return isoInfo(name, thesis, std::move(doc), tilingParams(), tilingCounters(),
+  return isoInfo(name, thesis, std::move(doc), tilingParams(), tilingCounters().columns(),
                  "surface production time (traversal, vertices, normals, triangles)");
 }
 
@@ -150,7 +151,7 @@ class MarchingCubesStage : public Stage {
   void run(StageContext& ctx) override {
     runTiling(
         ctx, [&](double tau, const McOptions& o, McStats& st) { return isosurface::marchingCubes(ctx.volume(), tau, o, &st); },
-        [](const McStats&) {});
+        [](const McStats&) { return uint64_t(0); });
   }
 };
 VOXLAB_REGISTER_STAGE(MarchingCubesStage);
@@ -166,20 +167,29 @@ class OctreeStage : public Stage {
         "nodes with no sample on each side of tau, and the shared tiler tiles the cells of the selected leaves "
         "in marching-cubes order (output identical to iso.marching_cubes).");
     i.builds = true;
-    i.counters.push_back({"nodes", "octree nodes (equals the thesis's place[] count)"});
-    i.counters.push_back({"depth", "octree levels including the root"});
-    i.counters.push_back({"structure_bytes", "space required: min/max per node in the voxel type, branch code, child index"});
-    i.counters.push_back({"nodes_visited", "nodes whose min/max was tested"});
-    i.counters.push_back({"leaves_selected", "leaves straddling the threshold"});
-    i.counters.push_back({"candidate_cells", "cells of the selected leaves"});
+    builtCounters().appendTo(i.counters);
+    queryCounters().appendTo(i.counters);
     return i;
+  }
+  static const CounterTable<isosurface::BonoOctree>& builtCounters() {
+    static const CounterTable<isosurface::BonoOctree> t = {
+        {"nodes", "octree nodes (equals the thesis's place[] count)", [](const isosurface::BonoOctree& o) { return double(o.numNodes()); }},
+        {"depth", "octree levels including the root", [](const isosurface::BonoOctree& o) { return double(o.depth()); }},
+        {"structure_bytes", "space required: min/max per node in the voxel type, branch code, child index",
+         [](const isosurface::BonoOctree& o) { return double(o.bytes()); }}};
+    return t;
+  }
+  static const CounterTable<isosurface::OctreeQueryStats>& queryCounters() {
+    using Q = isosurface::OctreeQueryStats;
+    static const CounterTable<Q> t = {{"nodes_visited", "nodes whose min/max was tested", &Q::nodes_visited},
+                                      {"leaves_selected", "leaves straddling the threshold", &Q::leaves_selected},
+                                      {"candidate_cells", "cells of the selected leaves", &Q::candidate_cells}};
+    return t;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override {
     auto tree = std::make_shared<const isosurface::BonoOctree>(
         isosurface::BonoOctree::build(ctx.volume(), ctx.params().getBool("shell")));
-    ctx.counter("nodes", double(tree->numNodes()));
-    ctx.counter("depth", double(tree->depth()));
-    ctx.counter("structure_bytes", double(tree->bytes()));
+    builtCounters().report(ctx, *tree);
     return tree;
   }
   void run(StageContext& ctx) override {
@@ -188,11 +198,9 @@ class OctreeStage : public Stage {
     runTiling(
         ctx,
         [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractOctree(tree, ctx.volume(), tau, o, &st, &qs); },
-        [&](const McStats& st) {
-          ctx.counter("nodes_visited", double(qs.nodes_visited));
-          ctx.counter("leaves_selected", double(qs.leaves_selected));
-          ctx.counter("candidate_cells", double(qs.candidate_cells));
-          ctx.counter("peak_extra_bytes", double(st.work_bytes + tree.bytes() + qs.mask_bytes));
+        [&](const McStats&) {
+          queryCounters().report(ctx, qs);
+          return uint64_t(tree.bytes() + qs.mask_bytes);
         });
   }
 };
@@ -211,21 +219,30 @@ class IndexStage : public Stage {
     i.builds = true;
     i.params.push_back(pInt("buckets", 256, 1, 4096, "", "index size n (n x n buckets); integer data with at most n "
                                                            "distinct levels is fully indexed"));
-    i.counters.push_back({"index_size", "buckets per side actually used (n)"});
-    i.counters.push_back({"full_index", "1 if fully indexed (gamma = 1)"});
-    i.counters.push_back({"listed_cells", "cells in the index (not constant)"});
-    i.counters.push_back({"structure_bytes", "space required: bucket offsets plus a 32-bit cell number per listed cell"});
-    i.counters.push_back({"buckets_visited", "non-empty buckets read"});
-    i.counters.push_back({"candidate_cells", "cells listed in them"});
+    builtCounters().appendTo(i.counters);
+    queryCounters().appendTo(i.counters);
     return i;
+  }
+  static const CounterTable<isosurface::CellIndex>& builtCounters() {
+    using I = isosurface::CellIndex;
+    static const CounterTable<I> t = {
+        {"index_size", "buckets per side actually used (n)", [](const I& x) { return double(x.buckets()); }},
+        {"full_index", "1 if fully indexed (gamma = 1)", [](const I& x) { return x.full() ? 1.0 : 0.0; }},
+        {"listed_cells", "cells in the index (not constant)", [](const I& x) { return double(x.numListed()); }},
+        {"structure_bytes", "space required: bucket offsets plus a 32-bit cell number per listed cell",
+         [](const I& x) { return double(x.bytes()); }}};
+    return t;
+  }
+  static const CounterTable<isosurface::IndexQueryStats>& queryCounters() {
+    using Q = isosurface::IndexQueryStats;
+    static const CounterTable<Q> t = {{"buckets_visited", "non-empty buckets read", &Q::buckets_visited},
+                                      {"candidate_cells", "cells listed in them", &Q::candidate_cells}};
+    return t;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override {
     auto idx = std::make_shared<const isosurface::CellIndex>(isosurface::CellIndex::build(
         ctx.volume(), ctx.params().getBool("shell"), int(ctx.params().getInt("buckets"))));
-    ctx.counter("index_size", double(idx->buckets()));
-    ctx.counter("full_index", idx->full() ? 1 : 0);
-    ctx.counter("listed_cells", double(idx->numListed()));
-    ctx.counter("structure_bytes", double(idx->bytes()));
+    builtCounters().report(ctx, *idx);
     return idx;
   }
   void run(StageContext& ctx) override {
@@ -234,10 +251,9 @@ class IndexStage : public Stage {
     runTiling(
         ctx,
         [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractIndexed(idx, ctx.volume(), tau, o, &st, &qs); },
-        [&](const McStats& st) {
-          ctx.counter("buckets_visited", double(qs.buckets_visited));
-          ctx.counter("candidate_cells", double(qs.candidate_cells));
-          ctx.counter("peak_extra_bytes", double(st.work_bytes + idx.bytes() + qs.mask_bytes));
+        [&](const McStats&) {
+          queryCounters().report(ctx, qs);
+          return uint64_t(idx.bytes() + qs.mask_bytes);
         });
   }
 };
@@ -259,14 +275,26 @@ class ChainOfCubesStage : public Stage {
     i.params.push_back(query(pIntList("seed", {}, 0, 1e9, "cell", "seed cell [i, j, k] for seeds: given (grid cells; "
                                                                   "with the shell, cell 0 is the shell cell)")));
     i.params.push_back(query(pBool("report_missed", true, "compute missed_cells / missed_components (brute force, untimed)")));
-    i.counters.push_back({"cells_examined", "cells whose case was computed while seeding and tracking"});
-    i.counters.push_back({"seed_cells", "seeds that started a track"});
-    i.counters.push_back({"tracked_cells", "transverse cells reached"});
-    i.counters.push_back({"stack_peak", "largest stack of cells still to follow"});
-    i.counters.push_back({"missed_cells", "transverse cells not reached (report_missed)"});
-    i.counters.push_back({"missed_components", "face-connected components of transverse cells not reached"});
+    chainCounters().appendTo(i.counters);
+    missedCounters().appendTo(i.counters);
     i.timings.push_back({"report_missed_ms", "diagnostic: the brute-force missed_cells search (not in time_ms)"});
     return plainParams(i);
+  }
+  static const CounterTable<isosurface::ChainStats>& chainCounters() {
+    using C = isosurface::ChainStats;
+    static const CounterTable<C> t = {
+        {"cells_examined", "cells whose case was computed while seeding and tracking", &C::cells_examined},
+        {"seed_cells", "seeds that started a track", &C::seed_cells},
+        {"tracked_cells", "transverse cells reached", &C::tracked_cells},
+        {"stack_peak", "largest stack of cells still to follow", &C::stack_peak}};
+    return t;
+  }
+  static const CounterTable<isosurface::MissedReport>& missedCounters() {
+    using M = isosurface::MissedReport;
+    static const CounterTable<M> t = {
+        {"missed_cells", "transverse cells not reached (report_missed)", &M::missed_cells},
+        {"missed_components", "face-connected components of transverse cells not reached", &M::missed_components}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -284,24 +312,21 @@ class ChainOfCubesStage : public Stage {
     runTiling(
         ctx,
         [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractChain(ctx.volume(), tau, o, co, &st, &cs); },
-        [&](const McStats& st) {
-          ctx.counter("cells_examined", double(cs.cells_examined));
-          ctx.counter("seed_cells", double(cs.seed_cells));
-          ctx.counter("tracked_cells", double(cs.tracked_cells));
-          ctx.counter("stack_peak", double(cs.stack_peak));
-          ctx.counter("peak_extra_bytes", double(st.work_bytes + 2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t)));
-          if (!p.getBool("report_missed")) return;
+        [&](const McStats&) {
+          chainCounters().report(ctx, cs);
+          const uint64_t extra_bytes = 2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t);
+          if (!p.getBool("report_missed")) return extra_bytes;
           Timer diag;
           const double tau = p.getDouble("threshold");
           const bool shell = p.getBool("shell");
           const isosurface::CellMask reached = isosurface::trackSurface(ctx.volume(), tau, shell, co);
           const auto rep = isosurface::missedByTracking(ctx.volume(), tau, shell, reached);
-          ctx.counter("missed_cells", double(rep.missed_cells));
-          ctx.counter("missed_components", double(rep.missed_components));
+          missedCounters().report(ctx, rep);
           ctx.diagnostic("report_missed_ms", diag.ms());
           if (rep.missed_components > 0)
             ctx.warn(std::to_string(rep.missed_components) + " surface component(s) (" + std::to_string(rep.missed_cells) +
                      " transverse cells) were not reached from the seeds");
+          return extra_bytes;
         });
   }
 };
@@ -317,13 +342,21 @@ class MarchingTetrahedraStage : public Stage {
         "0, 1 or 2 triangles (Fig. 2.8). No ambiguous cases; many more triangles than marching cubes.",
         {thresholdParam(), shellParam(), normalsParam(),
          pEnum("split", "five", {"five", "six"}, "cell subdivision: five (alternating) or six tetrahedra")},
-        {{"cells_visited", "cells examined"},
-         {"tetrahedra_visited", "tetrahedra examined"},
-         {"transverse_tetrahedra", "tetrahedra with samples on both sides of tau"},
-         {"triangles", "triangles produced"},
-         {"vertices", "vertices produced (one per transverse segment)"},
-         {"mesh_bytes", "bytes of positions, normals and indices"}},
-        "surface production time"));
+        counters().columns(), "surface production time"));
+  }
+  struct Report : isosurface::MtStats {
+    uint64_t mesh_bytes = 0;
+  };
+  static const CounterTable<Report>& counters() {
+    using S = isosurface::MtStats;
+    static const CounterTable<Report> t = {
+        {"cells_visited", "cells examined", &S::cells_visited},
+        {"tetrahedra_visited", "tetrahedra examined", &S::tetrahedra_visited},
+        {"transverse_tetrahedra", "tetrahedra with samples on both sides of tau", &S::transverse_tetrahedra},
+        {"triangles", "triangles produced", &S::triangles},
+        {"vertices", "vertices produced (one per transverse segment)", &S::vertices},
+        {"mesh_bytes", "bytes of positions, normals and indices", &Report::mesh_bytes}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -332,17 +365,13 @@ class MarchingTetrahedraStage : public Stage {
     isosurface::MtOptions o;
     o.shell = p.getBool("shell");
     o.split = p.getString("split") == "six" ? isosurface::MtOptions::Split::six : isosurface::MtOptions::Split::five;
-    isosurface::MtStats st;
+    Report st;
     Timer t;
     Mesh m = isosurface::marchingTetrahedra(ctx.volume(), tau, o, &st);
     if (p.getString("normals") == "mesh") m.computeVertexNormals();
     ctx.timing("extract_ms", t.ms());
-    ctx.counter("cells_visited", double(st.cells_visited));
-    ctx.counter("tetrahedra_visited", double(st.tetrahedra_visited));
-    ctx.counter("transverse_tetrahedra", double(st.transverse_tetrahedra));
-    ctx.counter("triangles", double(st.triangles));
-    ctx.counter("vertices", double(st.vertices));
-    ctx.counter("mesh_bytes", double(m.bytes()));
+    st.mesh_bytes = m.bytes();
+    counters().report(ctx, st);
     ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
   }
 };
@@ -359,16 +388,24 @@ class Mc33Stage : public Stage {
         "in-face rung go through a ring of three interior vertices, so the mesh stays manifold. Brute-force "
         "traversal on the shared tiler; iso.fast and the traversals offer the same tiling as ambiguity: mc33.",
         {thresholdParam(), shellParam(), normalsParam()},
-        {{"cells_visited", "cells examined"},
-         {"transverse_cells", "cells with case neither 0 nor 255"},
-         {"triangles", "triangles produced"},
-         {"vertices", "vertices produced, interior ones included"},
-         {"interior_vertices", "cell interior vertices (1 per fan, 3 per ring tube)"},
-         {"ring_tubes", "cells tiled with an interior ring"},
-         {"ambiguous_face_tests", "face tests evaluated"},
-         {"interior_tests", "interior tests evaluated"},
-         {"mesh_bytes", "bytes of positions, normals and indices"}},
-        "surface production time"));
+        counters().columns(), "surface production time"));
+  }
+  struct Report : isosurface::Mc33Stats {
+    uint64_t mesh_bytes = 0;
+  };
+  static const CounterTable<Report>& counters() {
+    using S = isosurface::Mc33Stats;
+    static const CounterTable<Report> t = {
+        {"cells_visited", "cells examined", &S::cells_visited},
+        {"transverse_cells", "cells with case neither 0 nor 255", &S::transverse_cells},
+        {"triangles", "triangles produced", &S::triangles},
+        {"vertices", "vertices produced, interior ones included", &S::vertices},
+        {"interior_vertices", "cell interior vertices (1 per fan, 3 per ring tube)", &S::interior_vertices},
+        {"ring_tubes", "cells tiled with an interior ring", &S::ring_tubes},
+        {"ambiguous_face_tests", "face tests evaluated", &S::ambiguous_face_tests},
+        {"interior_tests", "interior tests evaluated", &S::interior_tests},
+        {"mesh_bytes", "bytes of positions, normals and indices", &Report::mesh_bytes}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -378,19 +415,12 @@ class Mc33Stage : public Stage {
     o.shell = p.getBool("shell");
     o.normals = p.getString("normals") == "mesh" ? isosurface::Mc33Options::Normals::mesh
                                                   : isosurface::Mc33Options::Normals::gradient;
-    isosurface::Mc33Stats st;
+    Report st;
     Timer t;
     Mesh m = isosurface::mc33(ctx.volume(), tau, o, &st);
     ctx.timing("extract_ms", t.ms());
-    ctx.counter("cells_visited", double(st.cells_visited));
-    ctx.counter("transverse_cells", double(st.transverse_cells));
-    ctx.counter("triangles", double(st.triangles));
-    ctx.counter("vertices", double(st.vertices));
-    ctx.counter("interior_vertices", double(st.interior_vertices));
-    ctx.counter("ring_tubes", double(st.ring_tubes));
-    ctx.counter("ambiguous_face_tests", double(st.ambiguous_face_tests));
-    ctx.counter("interior_tests", double(st.interior_tests));
-    ctx.counter("mesh_bytes", double(m.bytes()));
+    st.mesh_bytes = m.bytes();
+    counters().report(ctx, st);
     ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
   }
 };
@@ -407,9 +437,14 @@ class FastStage : public Stage {
         "ambiguity option (vertex order is chunk-major).");
     i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs", "z-slabs per parallel work unit (fixed, so the "
                                                                       "output does not depend on the thread count)"));
-    i.counters.push_back({"chunks", "parallel work units"});
-    i.counters.push_back({"merged_vertices", "duplicate vertices removed at chunk boundaries"});
+    counters().appendTo(i.counters);
     return plainParams(i);
+  }
+  static const CounterTable<isosurface::FastStats>& counters() {
+    using F = isosurface::FastStats;
+    static const CounterTable<F> t = {{"chunks", "parallel work units", &F::chunks},
+                                      {"merged_vertices", "duplicate vertices removed at chunk boundaries", &F::merged_vertices}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -424,10 +459,9 @@ class FastStage : public Stage {
           st = fs.mc;
           return m;
         },
-        [&](const McStats& st) {
-          ctx.counter("peak_extra_bytes", double(st.work_bytes + fs.chunk_bytes));
-          ctx.counter("chunks", double(fs.chunks));
-          ctx.counter("merged_vertices", double(fs.merged_vertices));
+        [&](const McStats&) {
+          counters().report(ctx, fs);
+          return fs.chunk_bytes;
         });
   }
 };

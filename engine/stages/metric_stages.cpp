@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/camera.h"
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/image.h"
 #include "core/keyed_cache.h"
@@ -35,8 +36,12 @@ class ImageStage : public Stage {
     i.metrics = {{"rmse", "RMS channel difference (0..1)"},
                  {"psnr_db", "peak signal-to-noise ratio, dB (999 when identical)"},
                  {"max_error", "largest absolute channel difference"}};
-    i.counters = {{"pixels", "pixels compared"}};
+    i.counters = counters().columns();
     return i;
+  }
+  static const CounterTable<ImageError>& counters() {
+    static const CounterTable<ImageError> t = {{"pixels", "pixels compared", &ImageError::pixels}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Image& a = ctx.image("image");
@@ -48,7 +53,7 @@ class ImageStage : public Stage {
     ctx.metric("rmse", e.rmse);
     ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
     ctx.metric("max_error", e.max_abs);
-    ctx.counter("pixels", double(e.pixels));
+    counters().report(ctx, e);
   }
 };
 VOXLAB_REGISTER_STAGE(ImageStage);
@@ -64,40 +69,33 @@ class MeshTopologyStage : public Stage {
             "the distinct non-degenerate triangles: a repeated face counts as a duplicate, not as a third sheet.";
     i.thesis = "§2.2.1";
     i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to check"}};
-    i.counters = {{"vertices", "referenced vertices V"},
-                  {"triangles", "all triangles, degenerate and duplicate ones included (F counts the distinct ones)"},
-                  {"edges", "undirected edges E"},
-                  {"boundary_edges", "edges with one triangle (holes)"},
-                  {"nonmanifold_edges", "edges with three or more triangles"},
-                  {"inconsistent_edges", "edges whose two triangles traverse them the same way (orientation flips)"},
-                  {"nonmanifold_vertices", "vertices whose neighbourhood is no disc: bow-ties and the ends of non-manifold edges"},
-                  {"components", "connected components"},
-                  {"degenerate_triangles", "triangles with a repeated vertex"},
-                  {"duplicate_triangles", "triangles repeating another's vertex set"},
-                  {"euler", "Euler characteristic V - E + F (2 for a sphere, 0 for a torus)"},
-                  {"genus", "total genus components - euler / 2 of a watertight mesh (sum over its surfaces); -1 if not watertight"},
-                  {"watertight", "1 if closed: no boundary or non-manifold edges, no duplicate triangles"},
-                  {"manifold", "1 if no non-manifold edges or vertices and no duplicate triangles"},
-                  {"oriented", "1 if every interior edge is used in both directions"}};
+    i.counters = counters().columns();
     return i;
   }
+  static const CounterTable<TopologyReport>& counters() {
+    using T = TopologyReport;
+    static const CounterTable<T> t = {
+        {"vertices", "referenced vertices V", &T::vertices},
+        {"triangles", "all triangles, degenerate and duplicate ones included (F counts the distinct ones)", &T::triangles},
+        {"edges", "undirected edges E", &T::edges},
+        {"boundary_edges", "edges with one triangle (holes)", &T::boundary_edges},
+        {"nonmanifold_edges", "edges with three or more triangles", &T::nonmanifold_edges},
+        {"inconsistent_edges", "edges whose two triangles traverse them the same way (orientation flips)", &T::inconsistent_edges},
+        {"nonmanifold_vertices", "vertices whose neighbourhood is no disc: bow-ties and the ends of non-manifold edges",
+         &T::nonmanifold_vertices},
+        {"components", "connected components", &T::components},
+        {"degenerate_triangles", "triangles with a repeated vertex", &T::degenerate_triangles},
+        {"duplicate_triangles", "triangles repeating another's vertex set", &T::duplicate_triangles},
+        {"euler", "Euler characteristic V - E + F (2 for a sphere, 0 for a torus)", &T::euler},
+        {"genus", "total genus components - euler / 2 of a watertight mesh (sum over its surfaces); -1 if not watertight",
+         [](const T& r) { return r.watertight ? double(r.components) - double(r.euler) / 2 : -1.0; }},
+        {"watertight", "1 if closed: no boundary or non-manifold edges, no duplicate triangles", &T::watertight},
+        {"manifold", "1 if no non-manifold edges or vertices and no duplicate triangles", &T::manifold},
+        {"oriented", "1 if every interior edge is used in both directions", &T::oriented}};
+    return t;
+  }
   void run(StageContext& ctx) override {
-    TopologyReport r = meshTopology(ctx.mesh());
-    ctx.counter("vertices", double(r.vertices));
-    ctx.counter("triangles", double(r.triangles));
-    ctx.counter("edges", double(r.edges));
-    ctx.counter("boundary_edges", double(r.boundary_edges));
-    ctx.counter("nonmanifold_edges", double(r.nonmanifold_edges));
-    ctx.counter("inconsistent_edges", double(r.inconsistent_edges));
-    ctx.counter("nonmanifold_vertices", double(r.nonmanifold_vertices));
-    ctx.counter("components", double(r.components));
-    ctx.counter("degenerate_triangles", double(r.degenerate_triangles));
-    ctx.counter("duplicate_triangles", double(r.duplicate_triangles));
-    ctx.counter("euler", double(r.euler));
-    ctx.counter("genus", r.watertight ? double(r.components) - double(r.euler) / 2 : -1.0);
-    ctx.counter("watertight", r.watertight ? 1 : 0);
-    ctx.counter("manifold", r.manifold ? 1 : 0);
-    ctx.counter("oriented", r.oriented ? 1 : 0);
+    counters().report(ctx, meshTopology(ctx.mesh()));
   }
 };
 VOXLAB_REGISTER_STAGE(MeshTopologyStage);
@@ -114,12 +112,21 @@ class MeshVsAnalyticStage : public Stage {
     i.inputs = {{"mesh", DataKind::Mesh, false, "extracted surface"},
                 {"field", DataKind::Field, true, "analytic field (from a procedural source)", true},
                 {"volume", DataKind::Volume, true, "the sampled volume, for the voxel size", true}};
-    i.counters = {{"vertices_measured", "vertices whose distance was computed"}};
+    i.counters = counters().columns();
     i.metrics = {{"max_voxels", "largest vertex distance, voxels"},     {"mean_voxels", "mean vertex distance, voxels"},
                  {"rms_voxels", "root-mean-square vertex distance, voxels"}, {"max_world", "largest distance, world units"},
                  {"mean_world", "mean distance, world units"},           {"rms_world", "RMS distance, world units"},
                  {"exact", "1 if the distance is exact, 0 if by Newton projection"}};
     return i;
+  }
+  /// The distances of the mesh's vertices.
+  struct Measured {
+    std::vector<double> d;
+  };
+  static const CounterTable<Measured>& counters() {
+    static const CounterTable<Measured> t = {
+        {"vertices_measured", "vertices whose distance was computed", [](const Measured& m) { return double(m.d.size()); }}};
+    return t;
   }
   void run(StageContext& ctx) override {
     FieldPtr f = ctx.field("field");
@@ -143,7 +150,8 @@ class MeshVsAnalyticStage : public Stage {
       voxel = std::min({s.x, s.y, s.z});
     }
     const size_t n = m.numVertices();
-    std::vector<double> d(n);
+    Measured measured{std::vector<double>(n)};
+    std::vector<double>& d = measured.d;
     tbb::parallel_for(size_t(0), n, [&](size_t i) { d[i] = f->distanceToSurface(m.vertex(i), tau); });
     double mx = 0, sum = 0, sq = 0;
     for (double x : d) {  // sequential: the same sums whatever the thread count
@@ -152,7 +160,7 @@ class MeshVsAnalyticStage : public Stage {
       sq += x * x;
     }
     const double mean = n ? sum / double(n) : 0, rms = n ? std::sqrt(sq / double(n)) : 0;
-    ctx.counter("vertices_measured", double(n));
+    counters().report(ctx, measured);
     ctx.metric("max_world", mx);
     ctx.metric("mean_world", mean);
     ctx.metric("rms_world", rms);
@@ -188,8 +196,16 @@ class MeshRenderStage : public Stage {
                  true}};
     i.outputs = {{"image", DataKind::Image, false, "RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading"}};
-    i.counters = {{"rays", "rays cast"}, {"hit_pixels", "pixels whose ray hit the mesh"}};
+    i.counters = counters().columns();
     return i;
+  }
+  struct Report {
+    uint64_t rays = 0, hit_pixels = 0;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {{"rays", "rays cast", &Report::rays},
+                                           {"hit_pixels", "pixels whose ray hit the mesh", &Report::hit_pixels}};
+    return t;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override {
     return std::make_shared<const EmbreeScene>(ctx.mesh());
@@ -210,14 +226,12 @@ class MeshRenderStage : public Stage {
     RenderOptions ro;
     ro.colour = p.getVec3("colour");
     Timer t;
-    uint64_t rays = 0;
-    Image img = renderScene(scene, cam, ro, &rays);
+    Report rep;
+    Image img = renderScene(scene, cam, ro, &rep.rays);
     ctx.timing("render_ms", t.ms());
-    uint64_t hits = 0;
     for (int y = 0; y < img.height(); ++y)
-      for (int x = 0; x < img.width(); ++x) hits += img.pixel(x, y)[3] > 0 ? 1 : 0;
-    ctx.counter("rays", double(rays));
-    ctx.counter("hit_pixels", double(hits));
+      for (int x = 0; x < img.width(); ++x) rep.hit_pixels += img.pixel(x, y)[3] > 0 ? 1 : 0;
+    counters().report(ctx, rep);
     ctx.outputImage("image", std::move(img));
   }
 };
@@ -258,13 +272,7 @@ class SurfaceImageStage : public Stage {
                 {"mesh", DataKind::Mesh, true, "mesh for truth: mesh (no default: name it, e.g. mesh: dataset)", false,
                  "truth=mesh"}};
     i.timings = {{"truth_ms", "ground truth (cached across methods for the same view)"}};
-    i.counters = {{"pixels", "pixels"},
-                  {"truth_hits", "pixels whose ray meets the true surface"},
-                  {"method_hits", "pixels the method drew"},
-                  {"compared", "pixels hit by both"},
-                  {"holes", "truth hits the method missed"},
-                  {"false_hits", "method hits where the truth has none"},
-                  {"normals_compared", "pixels with a normal compared"}};
+    i.counters = counters().columns();
     i.metrics = {{"depth_mean_voxels", "mean |depth - true depth|, voxels"},
                  {"depth_rms_voxels", "RMS depth error, voxels"},
                  {"depth_p95_voxels", "95th percentile depth error, voxels"},
@@ -274,6 +282,17 @@ class SurfaceImageStage : public Stage {
                  {"normal_max_deg", "largest normal angle error, degrees"},
                  {"hole_fraction", "holes / truth hits"}};
     return i;
+  }
+  static const CounterTable<SurfaceImageStats>& counters() {
+    using S = SurfaceImageStats;
+    static const CounterTable<S> t = {{"pixels", "pixels", &S::pixels},
+                                      {"truth_hits", "pixels whose ray meets the true surface", &S::truth_hits},
+                                      {"method_hits", "pixels the method drew", &S::method_hits},
+                                      {"compared", "pixels hit by both", &S::compared},
+                                      {"holes", "truth hits the method missed", &S::holes},
+                                      {"false_hits", "method hits where the truth has none", &S::false_hits},
+                                      {"normals_compared", "pixels with a normal compared", &S::normals_compared}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -331,13 +350,7 @@ class SurfaceImageStage : public Stage {
     }
     ctx.timing("truth_ms", t.ms());
     const SurfaceImageStats s = compareSurfaceImage(*gi.image, *truth, voxel, attr("has_normals") != 0, use_mesh);
-    ctx.counter("pixels", double(s.pixels));
-    ctx.counter("truth_hits", double(s.truth_hits));
-    ctx.counter("method_hits", double(s.method_hits));
-    ctx.counter("compared", double(s.compared));
-    ctx.counter("holes", double(s.holes));
-    ctx.counter("false_hits", double(s.false_hits));
-    ctx.counter("normals_compared", double(s.normals_compared));
+    counters().report(ctx, s);
     ctx.metric("hole_fraction", s.hole_fraction);
     if (s.has_depth) {
       ctx.metric("depth_mean_voxels", s.depth_mean);

@@ -1,6 +1,8 @@
 // shade.*: the voxel shading methods (thesis §4.2–4.3, engine/dsr/voxel_shading.h).
 #include <string>
 
+#include "core/counters.h"
+
 #include "stages/threshold_range.h"
 #include "stages/dsr_stages_internal.h"
 
@@ -42,11 +44,16 @@ class ShadeStage : public Stage {
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB, zero for depth shading), hit (A), depth (Z)"},
                  {"image", DataKind::Image, false, "shaded RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading"}};
-    i.counters = {{"rays", "rays cast"},
-                  {"voxels_visited", "voxels (or samples) examined"},
-                  {"hit_pixels", "pixels showing the surface"},
-                  {"normals", "normals computed"}};
+    i.counters = counters().columns();
     return i;
+  }
+  static const CounterTable<dsr::VoxelStats>& counters() {
+    using S = dsr::VoxelStats;
+    static const CounterTable<S> t = {{"rays", "rays cast", &S::rays},
+                                      {"voxels_visited", "voxels (or samples) examined", &S::voxels_visited},
+                                      {"hit_pixels", "pixels showing the surface", &S::hit_pixels},
+                                      {"normals", "normals computed", &S::normals}};
+    return t;
   }
   std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
   void run(StageContext& ctx) override {
@@ -69,10 +76,7 @@ class ShadeStage : public Stage {
     Timer t;
     dsr::RenderResult r = dsr::renderVoxels(fv.vol, v.cam, o, &st);
     ctx.timing("render_ms", t.ms());
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("voxels_visited", double(st.voxels_visited));
-    ctx.counter("hit_pixels", double(st.hit_pixels));
-    ctx.counter("normals", double(st.normals));
+    counters().report(ctx, st);
     outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(fv.vol), c.normal != dsr::VoxelNormal::depth));
   }
 };

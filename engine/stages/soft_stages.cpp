@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/stage.h"
 #include "soft/scenes.h"
@@ -34,15 +35,26 @@ soft::SoftCoefficients coefficientsOf(const Params& p) {
   return {p.getDouble("coef_a"), p.getDouble("coef_b"), p.getDouble("coef_c")};
 }
 
-const std::vector<ColumnSpec> kFieldCounters = {
-    {"voxels", "number of voxels"},
-    {"volume_bytes", "bytes of the dense volume in memory"},
-    {"primitives", "primitives in the field"},
-    {"primitive_evaluations", "(voxel, primitive) contributions computed (soft objects only within R)"},
-    {"all_pairs_evaluations", "voxels x primitives: the cost without the finite radius"},
-    {"evaluations_saved", "all_pairs_evaluations - primitive_evaluations"},
-    {"box_voxels", "voxels of the soft objects' bounding boxes (distance tests)"},
+/// What sampling a field did, and the field's size.
+struct FieldReport : soft::SampleStats {
+  uint64_t primitives = 0;
 };
+
+const CounterTable<FieldReport>& fieldCounters() {
+  using S = soft::SampleStats;
+  using R = const FieldReport&;
+  static const CounterTable<FieldReport> t = {
+      {"voxels", "number of voxels", &S::voxels},
+      {"volume_bytes", "bytes of the dense volume in memory", [](R r) { return double(r.voxels * sizeof(float)); }},
+      {"primitives", "primitives in the field", &FieldReport::primitives},
+      {"primitive_evaluations", "(voxel, primitive) contributions computed (soft objects only within R)",
+       &S::primitive_evaluations},
+      {"all_pairs_evaluations", "voxels x primitives: the cost without the finite radius", &S::all_pairs},
+      {"evaluations_saved", "all_pairs_evaluations - primitive_evaluations",
+       [](R r) { return double(r.all_pairs - r.primitive_evaluations); }},
+      {"box_voxels", "voxels of the soft objects' bounding boxes (distance tests)", &S::box_voxels}};
+  return t;
+}
 const std::vector<ColumnSpec> kFieldMetrics = {
     {"value_min", "smallest voxel value"},
     {"value_max", "largest voxel value"},
@@ -60,7 +72,7 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
   i.outputs = {{"volume", DataKind::Volume, false, "the sampled field (float), with its analytic field"}};
   i.timings = {{"field_ms", "finite-radius sampling of the field (fastest of time_repeats)"},
                {"direct_ms", "all-pairs direct evaluation (verify: true; fastest of time_repeats)"}};
-  i.counters = kFieldCounters;
+  i.counters = fieldCounters().columns();
   i.metrics = kFieldMetrics;
   return i;
 }
@@ -68,7 +80,8 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
 /// Samples the field, reports the shared columns and outputs the volume with its field.
 void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f, int64_t nx, int64_t ny, int64_t nz,
                      Vec3 spacing, Vec3 origin) {
-  soft::SampleStats st;
+  FieldReport st;
+  st.primitives = f->primitives().size();
   const int64_t reps = ctx.params().getInt("time_repeats");
   Volume<float> vol;
   double best = 1e300;
@@ -92,13 +105,7 @@ void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f
       mx = std::max(mx, std::fabs(double(ref.values()[i]) - double(vol.values()[i])));
     ctx.metric("direct_max_abs_diff", mx);
   }
-  ctx.counter("voxels", double(st.voxels));
-  ctx.counter("volume_bytes", double(st.voxels * sizeof(float)));
-  ctx.counter("primitives", double(f->primitives().size()));
-  ctx.counter("primitive_evaluations", double(st.primitive_evaluations));
-  ctx.counter("all_pairs_evaluations", double(st.all_pairs));
-  ctx.counter("evaluations_saved", double(st.all_pairs - st.primitive_evaluations));
-  ctx.counter("box_voxels", double(st.box_voxels));
+  fieldCounters().report(ctx, st);
   ctx.metric("saved_fraction", st.all_pairs ? double(st.all_pairs - st.primitive_evaluations) / double(st.all_pairs) : 0);
   auto [lo, hi] = std::minmax_element(vol.values().begin(), vol.values().end());
   ctx.metric("value_min", *lo);
@@ -268,15 +275,24 @@ class ParticlesStage : public Stage {
          pDouble("decay", 0.1386, 1e-9, 1e6, "1/voxels", "a of the Blinn blobs (default ln 2 / 5: 1/2 at r = 5)"),
          pEnum("blob_exponent", "distance", {"distance", "squared"}, "Blinn blobs: exp(-a r) or exp(-a r^2)")});
     i.timings.insert(i.timings.begin(), ColumnSpec{"simulate_ms", "particle simulation up to the frame"});
-    i.counters.push_back({"particles", "particles simulated"});
-    i.counters.push_back({"steps", "time steps of the whole simulation (duration / dt)"});
-    i.counters.push_back({"bounces", "wall impacts from the launch up to this frame"});
-    i.counters.push_back({"bounces_total", "wall impacts over the whole simulation"});
-    i.counters.push_back({"particles_outside", "particles outside the border box at any frame up to this one (0)"});
+    counters().appendTo(i.counters);
     i.metrics.push_back({"time_s", "simulated time of the frame"});
     i.metrics.push_back({"energy_drift_max", "largest |E - E0| / |E0| of a particle up to this frame (E = v^2/2 - g z)"});
     i.metrics.push_back({"min_wall_clearance", "smallest distance of a particle to a wall at this frame, voxels"});
     return i;
+  }
+  /// The simulation up to the frame.
+  struct Report {
+    double particles, steps, bounces, bounces_total, particles_outside;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {
+        {"particles", "particles simulated", &Report::particles},
+        {"steps", "time steps of the whole simulation (duration / dt)", &Report::steps},
+        {"bounces", "wall impacts from the launch up to this frame", &Report::bounces},
+        {"bounces_total", "wall impacts over the whole simulation", &Report::bounces_total},
+        {"particles_outside", "particles outside the border box at any frame up to this one (0)", &Report::particles_outside}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -327,11 +343,8 @@ class ParticlesStage : public Stage {
       pr.radius = p.getDouble("radius");
       prims.push_back(pr);
     }
-    ctx.counter("particles", double(s.particles));
-    ctx.counter("steps", double(run.frames));
-    ctx.counter("bounces", double(run.bounces[size_t(frame)]));
-    ctx.counter("bounces_total", double(run.bounces.back()));
-    ctx.counter("particles_outside", double(outside));
+    counters().report(ctx, {double(s.particles), double(run.frames), double(run.bounces[size_t(frame)]),
+                            double(run.bounces.back()), double(outside)});
     ctx.metric("time_s", double(frame) * s.dt);
     ctx.metric("energy_drift_max", drift);
     ctx.metric("min_wall_clearance", clearance);

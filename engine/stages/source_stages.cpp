@@ -4,6 +4,7 @@
 #include <map>
 #include <sstream>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/mesh_file.h"
@@ -22,10 +23,16 @@
 namespace voxlab {
 namespace {
 
-const std::vector<ColumnSpec> kSourceCounters = {
-    {"voxels", "number of voxels (of a sparse volume: its active voxels)"},
-    {"volume_bytes", "bytes of the volume in memory (of a sparse volume: its tree)"},
+/// The size of a loaded or generated volume, dense or sparse.
+struct VolumeSize {
+  double voxels, bytes;
 };
+const CounterTable<VolumeSize>& sourceCounters() {
+  static const CounterTable<VolumeSize> t = {
+      {"voxels", "number of voxels (of a sparse volume: its active voxels)", &VolumeSize::voxels},
+      {"volume_bytes", "bytes of the volume in memory (of a sparse volume: its tree)", &VolumeSize::bytes}};
+  return t;
+}
 const std::vector<ColumnSpec> kSourceMetrics = {
     {"value_min", "smallest voxel value"},
     {"value_max", "largest voxel value"},
@@ -52,7 +59,7 @@ StageInfo sourceInfo(std::string name, std::string doc, std::string thesis, std:
   i.thesis = std::move(thesis);
   i.params = std::move(params);
   i.outputs = {{"volume", DataKind::Volume, false, "the loaded or generated volume"}};
-  i.counters = kSourceCounters;
+  i.counters = sourceCounters().columns();
   i.metrics = kSourceMetrics;
   return i;
 }
@@ -110,8 +117,7 @@ void reportFile(StageContext& ctx, AnyVolume v) {
 void report(StageContext& ctx, AnyVolume v, FieldPtr field) {
   auto [lo, hi] = rangeOf(v);
   auto d = dimsOf(v);
-  ctx.counter("voxels", double(d[0] * d[1] * d[2]));
-  ctx.counter("volume_bytes", double(d[0] * d[1] * d[2] * int64_t(voxelTypeBytes(typeOf(v)))));
+  sourceCounters().report(ctx, {double(d[0] * d[1] * d[2]), double(d[0] * d[1] * d[2] * int64_t(voxelTypeBytes(typeOf(v))))});
   ctx.metric("value_min", lo);
   ctx.metric("value_max", hi);
   ctx.outputVolume("volume", std::move(v), std::move(field));
@@ -258,8 +264,7 @@ class VdbSource : public Stage {
       ctx.metric(std::string("origin_") + axes[a], o[a] + double(blo[size_t(a)]) * s[a]);
       ctx.metric(std::string("spacing_") + axes[a], s[a]);
     }
-    ctx.counter("voxels", double(v.activeVoxels()));
-    ctx.counter("volume_bytes", double(v.bytes()));
+    sourceCounters().report(ctx, {double(v.activeVoxels()), double(v.bytes())});
     ctx.metric("value_min", lo);
     ctx.metric("value_max", hi);
     ctx.outputSparse("volume", std::move(v));
@@ -518,12 +523,23 @@ class MeshSource : public Stage {
       checkMeshFileBeforeRead(p.getString("path"));
       return {};
     };
-    i.counters = {{"vertices", "vertices as stored in the file"},
-                  {"faces", "faces (polygons) as stored in the file"},
-                  {"triangles", "triangles after fanning the polygons"},
-                  {"duplicate_faces", "triangles repeating the vertex set of an earlier one"},
-                  {"degenerate_faces", "triangles with a repeated vertex index"}};
+    i.counters = counters().columns();
     return i;
+  }
+  struct Report {
+    const MeshFileCounts& fc;
+    const TopologyReport& topo;
+  };
+  static const CounterTable<Report>& counters() {
+    using R = const Report&;
+    static const CounterTable<Report> t = {
+        {"vertices", "vertices as stored in the file", [](R r) { return double(r.fc.vertices); }},
+        {"faces", "faces (polygons) as stored in the file", [](R r) { return double(r.fc.faces); }},
+        {"triangles", "triangles after fanning the polygons", [](R r) { return double(r.fc.triangles); }},
+        {"duplicate_faces", "triangles repeating the vertex set of an earlier one",
+         [](R r) { return double(r.topo.duplicate_triangles); }},
+        {"degenerate_faces", "triangles with a repeated vertex index", [](R r) { return double(r.topo.degenerate_triangles); }}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -539,11 +555,7 @@ class MeshSource : public Stage {
       for (size_t v = 0; v < m.numVertices(); ++v)
         for (int a = 0; a < 3; ++a) m.positions[3 * v + a] = float(m.positions[3 * v + a] * sc + t[a]);
     }
-    ctx.counter("vertices", double(fc.vertices));
-    ctx.counter("faces", double(fc.faces));
-    ctx.counter("triangles", double(fc.triangles));
-    ctx.counter("duplicate_faces", double(topo.duplicate_triangles));
-    ctx.counter("degenerate_faces", double(topo.degenerate_triangles));
+    counters().report(ctx, {fc, topo});
     ctx.outputMesh("mesh", std::move(m));
   }
 };

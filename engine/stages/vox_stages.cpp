@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/stage.h"
@@ -37,14 +38,18 @@ class PolyhedronSource : public Stage {
                 pDouble("radius", 1.0, 1e-9, 1e9, "world units", "circumradius"),
                 pVec3("centre", {0, 0, 0}, "world units", "centre")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the polyhedron, outward counter-clockwise triangles"}};
-    i.counters = {{"vertices", "mesh vertices"}, {"triangles", "mesh triangles"}};
+    i.counters = counters().columns();
     return i;
+  }
+  static const CounterTable<Mesh>& counters() {
+    static const CounterTable<Mesh> t = {{"vertices", "mesh vertices", [](const Mesh& m) { return double(m.numVertices()); }},
+                                         {"triangles", "mesh triangles", [](const Mesh& m) { return double(m.numTriangles()); }}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
     Mesh m = polyhedron(p.getString("shape"), p.getDouble("radius"), p.getVec3("centre"));
-    ctx.counter("vertices", double(m.numVertices()));
-    ctx.counter("triangles", double(m.numTriangles()));
+    counters().report(ctx, m);
     ctx.outputMesh("mesh", std::move(m));
   }
 };
@@ -95,26 +100,47 @@ class DistanceStage : public Stage {
                  {"distance_ms", "distances of the band voxels"},
                  {"far_ms", "dense mode: exact distances outside the band"},
                  {"vdb_ms", "writing the .vdb"}};
-    i.counters = {{"triangles", "mesh triangles (Table 5.1 column 2)"},
-                  {"degenerate_triangles", "zero-area triangles (distance to their edges)"},
-                  {"voxels", "grid voxels"},
-                  {"distance_computations", "(voxel, triangle) pairs entering the distance function, plane tests of culled pairs included (Table 5.1 column 3)"},
-                  {"closest_part_computations", "pairs that passed the plane culling: closest part and distance computed"},
-                  {"band_voxels", "voxels whose distance was computed"},
-                  {"band_percent", "band_voxels / voxels x 100 (Table 5.1 column 4)"},
-                  {"on_voxels", "voxels on the surface (state 0)"},
-                  {"inside_voxels", "voxels inside"},
-                  {"fallback_voxels", "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)"},
-                  {"far_queries", "dense mode: voxels outside the band whose exact distance was computed"},
-                  {"far_nodes", "dense mode: BVH node visits of the far-field packet queries (4^3-voxel bricks)"},
-                  {"far_pair_tests", "dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)"},
-                  {"far_distances", "dense mode: exact (double) point-triangle distances of far voxels"},
-                  {"crossings", "row-triangle crossings of the scan conversion (caps included)"},
-                  {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity"},
-                  {"cap_triangles", "winding sign: cone triangles closing the boundary"},
-                  {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly"},
-                  {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)"}};
+    i.counters = counters().columns();
+    vdbCounters().appendTo(i.counters);
     return i;
+  }
+  static const CounterTable<VoxeliseStats>& counters() {
+    using S = VoxeliseStats;
+    static const CounterTable<S> t = {
+        {"triangles", "mesh triangles (Table 5.1 column 2)", &S::triangles},
+        {"degenerate_triangles", "zero-area triangles (distance to their edges)", &S::degenerate_triangles},
+        {"voxels", "grid voxels", &S::voxels},
+        {"distance_computations", "(voxel, triangle) pairs entering the distance function, plane tests of culled pairs included (Table 5.1 column 3)",
+         &S::distance_computations},
+        {"closest_part_computations", "pairs that passed the plane culling: closest part and distance computed",
+         &S::closest_part_computations},
+        {"band_voxels", "voxels whose distance was computed", &S::band_voxels},
+        {"band_percent", "band_voxels / voxels x 100 (Table 5.1 column 4)",
+         [](const S& s) { return 100.0 * double(s.band_voxels) / double(s.voxels); }},
+        {"on_voxels", "voxels on the surface (state 0)", &S::on_voxels},
+        {"inside_voxels", "voxels inside", &S::inside_voxels},
+        {"fallback_voxels", "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)",
+         &S::fallback_voxels},
+        {"far_queries", "dense mode: voxels outside the band whose exact distance was computed", &S::far_queries},
+        {"far_nodes", "dense mode: BVH node visits of the far-field packet queries (4^3-voxel bricks)", &S::far_nodes},
+        {"far_pair_tests", "dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)",
+         &S::far_pair_tests},
+        {"far_distances", "dense mode: exact (double) point-triangle distances of far voxels", &S::far_distances},
+        {"crossings", "row-triangle crossings of the scan conversion (caps included)", &S::crossings},
+        {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity", &S::boundary_edges},
+        {"cap_triangles", "winding sign: cone triangles closing the boundary", &S::cap_triangles},
+        {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly",
+         &S::exact_winding_voxels}};
+    return t;
+  }
+  /// The level set written to `vdb`.
+  struct VdbReport {
+    int64_t active_voxels = 0;
+  };
+  static const CounterTable<VdbReport>& vdbCounters() {
+    static const CounterTable<VdbReport> t = {
+        {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)", &VdbReport::active_voxels}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -146,25 +172,8 @@ class DistanceStage : public Stage {
     ctx.timing("band_ms", s.band_ms);
     ctx.timing("distance_ms", s.distance_ms);
     ctx.timing("far_ms", s.far_ms);
-    ctx.counter("triangles", double(s.triangles));
-    ctx.counter("degenerate_triangles", double(s.degenerate_triangles));
-    ctx.counter("voxels", double(s.voxels));
-    ctx.counter("distance_computations", double(s.distance_computations));
-    ctx.counter("closest_part_computations", double(s.closest_part_computations));
-    ctx.counter("band_voxels", double(s.band_voxels));
-    ctx.counter("band_percent", 100.0 * double(s.band_voxels) / double(s.voxels));
-    ctx.counter("on_voxels", double(s.on_voxels));
-    ctx.counter("inside_voxels", double(s.inside_voxels));
-    ctx.counter("fallback_voxels", double(s.fallback_voxels));
-    ctx.counter("far_queries", double(s.far_queries));
-    ctx.counter("far_nodes", double(s.far_nodes));
-    ctx.counter("far_pair_tests", double(s.far_pair_tests));
-    ctx.counter("far_distances", double(s.far_distances));
-    ctx.counter("crossings", double(s.crossings));
-    ctx.counter("boundary_edges", double(s.boundary_edges));
-    ctx.counter("cap_triangles", double(s.cap_triangles));
-    ctx.counter("exact_winding_voxels", double(s.exact_winding_voxels));
-    int64_t active = 0;
+    counters().report(ctx, s);
+    VdbReport vdb_report;
     double vdb_ms = 0;
     const std::string vdb = p.getString("vdb");
     if (!vdb.empty()) {
@@ -172,11 +181,11 @@ class DistanceStage : public Stage {
       const std::filesystem::path dir = std::filesystem::path(vdb).parent_path();
       if (!dir.empty()) std::filesystem::create_directories(dir);
       const double hmin = std::min({o.spacing.x, o.spacing.y, o.spacing.z});
-      active = writeLevelSetVdb(r.sdf, r.band, o.inside_positive, float(o.far_voxels * hmin), vdb);
+      vdb_report.active_voxels = writeLevelSetVdb(r.sdf, r.band, o.inside_positive, float(o.far_voxels * hmin), vdb);
       vdb_ms = t.ms();
     }
     ctx.timing("vdb_ms", vdb_ms);
-    ctx.counter("vdb_active_voxels", double(active));
+    vdbCounters().report(ctx, vdb_report);
     ctx.outputVolume("band", std::move(r.band));
     ctx.outputVolume("state", std::move(r.state));
     ctx.outputVolume("volume", std::move(r.sdf));
@@ -199,8 +208,16 @@ class CompositeStage : public Stage {
     i.inputs = {{"volume", DataKind::Volume, false, "the scanned volume (e.g. CThead)"},
                 {"sdf", DataKind::Volume, false, "signed distance on the same grid, inside positive (vox.distance)"}};
     i.outputs = {{"volume", DataKind::Volume, false, "float union field, zero at either surface"}};
-    i.counters = {{"mesh_voxels", "voxels where the mesh's distance is the larger term"}};
+    i.counters = counters().columns();
     return i;
+  }
+  struct Report {
+    size_t mesh_voxels = 0;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {
+        {"mesh_voxels", "voxels where the mesh's distance is the larger term", &Report::mesh_voxels}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Volume<float> ct = toFloat(ctx.volume("volume"));
@@ -213,13 +230,14 @@ class CompositeStage : public Stage {
     const auto [lo, hi] = ct.range();
     warnThresholdRange(ctx, tau, lo, hi, "the scan contributes no surface to the composite");
     Volume<float> out(ct.nx(), ct.ny(), ct.nz(), ct.spacing(), ct.origin());
-    size_t mesh_voxels = 0;
+    Report rep;
+    size_t& mesh_voxels = rep.mesh_voxels;
     for (size_t v = 0; v < out.size(); ++v) {
       const float a = float(sc * (double(ct.data()[v]) - tau)), b = sdf.data()[v];
       out.data()[v] = std::max(a, b);
       mesh_voxels += b > a;
     }
-    ctx.counter("mesh_voxels", double(mesh_voxels));
+    counters().report(ctx, rep);
     ctx.outputVolume("volume", std::move(out));
   }
 };
@@ -258,10 +276,19 @@ class SdfVsMeshStage : public Stage {
                  {"sign_errors", "sign-checked voxels whose sign differs from the truth"},
                  {"sign_error_fraction", "sign_errors / sign-checked voxels"},
                  {"band_sign_errors", "sign errors among the band voxels"}};
-    i.counters = {{"distance_voxels", "voxels whose distance was checked"},
-                  {"sign_voxels", "voxels whose sign was checked"}};
+    i.counters = counters().columns();
     i.timings = {{"truth_ms", "ground truth (Embree scenes and queries)"}};
     return i;
+  }
+  /// Sums over the checked voxels.
+  struct Acc {
+    double max_err = 0, sum_err = 0;
+    uint64_t nd = 0, ns = 0, se = 0, bse = 0;
+  };
+  static const CounterTable<Acc>& counters() {
+    static const CounterTable<Acc> t = {{"distance_voxels", "voxels whose distance was checked", &Acc::nd},
+                                        {"sign_voxels", "voxels whose sign was checked", &Acc::ns}};
+    return t;
   }
   void run(StageContext& ctx) override {
     Timer timer;
@@ -293,10 +320,6 @@ class SdfVsMeshStage : public Stage {
     const Vec3 dirs[3] = {normalize({1, 0.3719, 0.1414}), normalize({-0.2718, 1, 0.5772}),
                           normalize({0.1732, -0.4142, 1})};
     const int64_t nx = sdf.nx(), ny = sdf.ny(), nz = sdf.nz();
-    struct Acc {
-      double max_err = 0, sum_err = 0;
-      uint64_t nd = 0, ns = 0, se = 0, bse = 0;
-    };
     tbb::combinable<Acc> acc;
     std::vector<double> row_max(size_t(ny * nz), 0.0);  // per row, for a deterministic max
     std::vector<double> row_sum(size_t(ny * nz), 0.0);  // per row sums added in row order
@@ -363,8 +386,7 @@ class SdfVsMeshStage : public Stage {
     ctx.metric("sign_errors", double(tot.se));
     ctx.metric("sign_error_fraction", tot.ns ? double(tot.se) / double(tot.ns) : 0.0);
     ctx.metric("band_sign_errors", double(tot.bse));
-    ctx.counter("distance_voxels", double(tot.nd));
-    ctx.counter("sign_voxels", double(tot.ns));
+    counters().report(ctx, tot);
     ctx.timing("truth_ms", timer.ms());
   }
 };

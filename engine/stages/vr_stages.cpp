@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "core/camera.h"
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/keyed_cache.h"
 #include "core/stage.h"
@@ -156,6 +157,39 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
   return p;
 }
 
+const CounterTable<volren::RenderStats>& renderCounters() {
+  using S = volren::RenderStats;
+  static const CounterTable<S> t = {{"rays", "rays cast (one per pixel)", &S::rays},
+                                    {"rays_hit", "rays that met the volume", &S::rays_hit},
+                                    {"samples", "samples taken", &S::samples},
+                                    {"terminated_rays", "rays stopped by adaptive termination", &S::terminated_rays},
+                                    {"normals_computed", "voxel normals computed (central differences)", &S::normals_computed},
+                                    {"trilinear_interps", "trilinear interpolations", &S::trilinear_interps},
+                                    {"bilinear_interps", "bilinear interpolations", &S::bilinear_interps},
+                                    {"voxel_lookups", "voxel reads", &S::voxel_lookups}};
+  return t;
+}
+/// Levoy models that offer classification: post.
+const CounterTable<volren::RenderStats>& classifyCounters() {
+  using S = volren::RenderStats;
+  static const CounterTable<S> t = {
+      {"classified_samples", "samples classified after interpolation (post)", &S::classified_samples}};
+  return t;
+}
+const CounterTable<volren::AdaptiveStats>& adaptiveCounters() {
+  using S = volren::AdaptiveStats;
+  static const CounterTable<S> t = {
+      {"pixels_interpolated", "pixels filled by bilinear interpolation instead of a ray", &S::pixels_interpolated},
+      {"squares_subdivided", "squares split because their corners differed", &S::squares_subdivided}};
+  return t;
+}
+const CounterTable<volren::TemplateStats>& templateCounters() {
+  using S = volren::TemplateStats;
+  static const CounterTable<S> t = {{"template_length", "steps of the 26-connected ray template", &S::template_length},
+                                    {"base_plane_pixels", "rays cast from the base plane", &S::base_plane_pixels}};
+  return t;
+}
+
 constexpr const char* kReferenceMsDoc =
     "diagnostic: the reference render (cached across methods of the same view) and its comparison (not in time_ms)";
 
@@ -168,23 +202,10 @@ StageInfo vrInfo(const ModelChoice& mc) {
   i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
   i.outputs = {{"image", DataKind::Image, false, "RGBA (+ depth for MIP)"}};
   i.timings = {{"render_ms", "ray casting (classification included)"}, {"reference_ms", kReferenceMsDoc}};
-  i.counters = {{"rays", "rays cast (one per pixel)"},
-                {"rays_hit", "rays that met the volume"},
-                {"samples", "samples taken"},
-                {"terminated_rays", "rays stopped by adaptive termination"},
-                {"normals_computed", "voxel normals computed (central differences)"},
-                {"trilinear_interps", "trilinear interpolations"},
-                {"bilinear_interps", "bilinear interpolations"},
-                {"voxel_lookups", "voxel reads"}};
-  if (classifies(mc)) i.counters.push_back({"classified_samples", "samples classified after interpolation (post)"});
-  if (mc.renderer == ModelChoice::adaptive) {
-    i.counters.push_back({"pixels_interpolated", "pixels filled by bilinear interpolation instead of a ray"});
-    i.counters.push_back({"squares_subdivided", "squares split because their corners differed"});
-  }
-  if (mc.renderer == ModelChoice::templ) {
-    i.counters.push_back({"template_length", "steps of the 26-connected ray template"});
-    i.counters.push_back({"base_plane_pixels", "rays cast from the base plane"});
-  }
+  i.counters = renderCounters().columns();
+  if (classifies(mc)) classifyCounters().appendTo(i.counters);
+  if (mc.renderer == ModelChoice::adaptive) adaptiveCounters().appendTo(i.counters);
+  if (mc.renderer == ModelChoice::templ) templateCounters().appendTo(i.counters);
   i.metrics = {{"rmse", "RMS error against the reference render (RGB, 0..1)"},
                {"psnr_db", "PSNR against the reference render"},
                {"max_error", "largest channel difference against the reference"}};
@@ -335,8 +356,7 @@ class VrStage : public Stage {
       volren::AdaptiveStats as;
       img = volren::renderAdaptive(ctx.volume(), tf, cam, o, ao, &as);
       st = as.render;
-      ctx.counter("pixels_interpolated", double(as.pixels_interpolated));
-      ctx.counter("squares_subdivided", double(as.squares_subdivided));
+      adaptiveCounters().report(ctx, as);
     } else if (mc.renderer == ModelChoice::templ) {
       volren::TemplateStats ts;
       img = volren::renderTemplate(ctx.volume(), tf, cam, o, &ts);
@@ -345,21 +365,13 @@ class VrStage : public Stage {
       st.samples = ts.samples;
       st.normals_computed = ts.normals_computed;
       st.terminated_rays = ts.terminated_rays;
-      ctx.counter("template_length", double(ts.template_length));
-      ctx.counter("base_plane_pixels", double(ts.base_plane_pixels));
+      templateCounters().report(ctx, ts);
     } else {
       img = volren::render(ctx.volume(), tf, cam, o, &st);
     }
     ctx.timing("render_ms", t.ms());
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("rays_hit", double(st.rays_hit));
-    ctx.counter("samples", double(st.samples));
-    ctx.counter("terminated_rays", double(st.terminated_rays));
-    ctx.counter("normals_computed", double(st.normals_computed));
-    ctx.counter("trilinear_interps", double(st.trilinear_interps));
-    ctx.counter("bilinear_interps", double(st.bilinear_interps));
-    ctx.counter("voxel_lookups", double(st.voxel_lookups));
-    if (classifies(mc)) ctx.counter("classified_samples", double(st.classified_samples));
+    renderCounters().report(ctx, st);
+    if (classifies(mc)) classifyCounters().report(ctx, st);
     if (p.getBool("reference")) reportReferenceError(ctx, p, img, tf, cam, o);
     ctx.outputImage("image", std::move(img));
   }
@@ -456,32 +468,42 @@ class FastStage : public Stage {
     i.timings = {{"render_ms", "ray casting of one frame (build excluded)"},
                  {"reference_ms", kReferenceMsDoc},
                  {"compare_levoy_ms", "diagnostic: the compare_levoy render and comparison (not in time_ms)"}};
-    i.counters = {{"rays", "rays cast (one per pixel)"},
-                  {"rays_hit", "rays that met the volume"},
-                  {"samples", "samples evaluated"},
-                  {"samples_skipped", "samples in empty blocks, skipped unevaluated (samples + samples_skipped = "
-                                      "vr.levoy's samples, with and without termination)"},
-                  {"block_skips", "jumps over empty blocks"},
-                  {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)"},
-                  {"terminated_rays", "rays stopped by adaptive termination"},
-                  {"normals_computed", "voxel normals computed in this frame: 0 (all precomputed in the build)"},
-                  {"normals_precomputed", "voxel normals computed once in the build"},
-                  {"blocks", "blocks of the empty-space map (build)"},
-                  {"empty_blocks", "empty blocks (build)"},
-                  {"structure_bytes", "prepared voxel records and block map (build)"}};
+    i.counters = frameCounters().columns();
+    builtCounters().appendTo(i.counters);
     i.metrics = {{"rmse", "RMS error against vr.levoy's reference render (RGB, 0..1)"},
                  {"psnr_db", "PSNR against the reference render"},
                  {"max_error", "largest channel difference against the reference"},
                  {"levoy_max_diff", "with compare_levoy: largest channel difference to vr.levoy front to back"}};
     return i;
   }
+  static const CounterTable<volren::FastStats>& frameCounters() {
+    using S = volren::FastStats;
+    static const CounterTable<S> t = {
+        {"rays", "rays cast (one per pixel)", &S::rays},
+        {"rays_hit", "rays that met the volume", &S::rays_hit},
+        {"samples", "samples evaluated", &S::samples},
+        {"samples_skipped", "samples in empty blocks, skipped unevaluated (samples + samples_skipped = "
+                            "vr.levoy's samples, with and without termination)", &S::samples_skipped},
+        {"block_skips", "jumps over empty blocks", &S::block_skips},
+        {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)", &S::shaded_samples},
+        {"terminated_rays", "rays stopped by adaptive termination", &S::terminated_rays},
+        {"normals_computed", "voxel normals computed in this frame: 0 (all precomputed in the build)",
+         [](const S&) { return 0.0; }}};
+    return t;
+  }
+  static const CounterTable<volren::FastVolume>& builtCounters() {
+    using V = const volren::FastVolume&;
+    static const CounterTable<volren::FastVolume> t = {
+        {"normals_precomputed", "voxel normals computed once in the build", [](V v) { return double(v.numVoxels()); }},
+        {"blocks", "blocks of the empty-space map (build)", [](V v) { return double(v.numBlocks()); }},
+        {"empty_blocks", "empty blocks (build)", [](V v) { return double(v.numEmptyBlocks()); }},
+        {"structure_bytes", "prepared voxel records and block map (build)", [](V v) { return double(v.bytes()); }}};
+    return t;
+  }
   std::shared_ptr<const void> build(StageContext& ctx) override {
     auto fv = std::make_shared<const volren::FastVolume>(
         volren::FastVolume::build(ctx.volume(), transferOf(ctx.params()), int(ctx.params().getInt("block"))));
-    ctx.counter("normals_precomputed", double(fv->numVoxels()));
-    ctx.counter("blocks", double(fv->numBlocks()));
-    ctx.counter("empty_blocks", double(fv->numEmptyBlocks()));
-    ctx.counter("structure_bytes", double(fv->bytes()));
+    builtCounters().report(ctx, *fv);
     return fv;
   }
   void run(StageContext& ctx) override {
@@ -505,14 +527,7 @@ class FastStage : public Stage {
     Timer t;
     Image img = volren::renderFast(fv, cam, o, &st);
     ctx.timing("render_ms", t.ms());
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("rays_hit", double(st.rays_hit));
-    ctx.counter("samples", double(st.samples));
-    ctx.counter("samples_skipped", double(st.samples_skipped));
-    ctx.counter("block_skips", double(st.block_skips));
-    ctx.counter("shaded_samples", double(st.shaded_samples));
-    ctx.counter("terminated_rays", double(st.terminated_rays));
-    ctx.counter("normals_computed", 0);
+    frameCounters().report(ctx, st);
     const volren::RenderOptions ro = volren::fastAsRenderOptions(o);
     const volren::TransferFunction tf = transferOf(p);
     warnTransferUnits(ctx, p, tf, dataRange(ctx));
