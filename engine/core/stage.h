@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -158,7 +159,8 @@ class StageContext {
   const std::map<std::string, double>& timings() const { return timings_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
 
-  /// Result of the stage's build phase for these build parameters (see Stage::build).
+  /// Result of the stage's build phase for these build parameters (see Stage::build); stages
+  /// read it typed through BuildingStage.
   const std::shared_ptr<const void>& built() const { return built_; }
   void setBuilt(std::shared_ptr<const void> b) { built_ = std::move(b); }
 
@@ -181,6 +183,26 @@ class Stage {
   virtual ~Stage() = default;
   virtual std::shared_ptr<const void> build(StageContext& ctx) { return nullptr; }
   virtual void run(StageContext& ctx) = 0;
+};
+
+/// The part of a BuildingStage that does not depend on its build result's type.
+class BuildingStageBase : public Stage {};
+
+/// @brief A stage with a build phase whose result is a B: buildOnce() makes it once per build
+/// point, runWith() receives it for every query point. build() and run() are the only places a
+/// B becomes untyped and typed again, so a stage cannot read its build result as another type.
+template <class B>
+class BuildingStage : public BuildingStageBase {
+ public:
+  using Built = B;
+  virtual std::shared_ptr<const B> buildOnce(StageContext& ctx) = 0;
+  virtual void runWith(StageContext& ctx, const B& built) = 0;
+
+  std::shared_ptr<const void> build(StageContext& ctx) final { return buildOnce(ctx); }
+  void run(StageContext& ctx) final {
+    if (!ctx.built()) throw std::logic_error("stage '" + ctx.info().name + "' runs before its build");
+    runWith(ctx, *static_cast<const B*>(ctx.built().get()));
+  }
 };
 
 struct StageEntry {

@@ -85,7 +85,7 @@ const CounterTable<CutReport>& cutCounters() {
   return t;
 }
 
-class CutBufferStage : public Stage {
+class CutBufferStage : public BuildingStage<FloatVolume> {
  public:
   static StageInfo info() {
     StageInfo i;
@@ -103,10 +103,9 @@ class CutBufferStage : public Stage {
     i.counters = bufferCounters().columns();
     return i;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
-  void run(StageContext& ctx) override {
+  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloat(ctx); }
+  void runWith(StageContext& ctx, const FloatVolume& fv) override {
     const Params& p = ctx.params();
-    const auto& fv = *static_cast<const FloatVolume*>(ctx.built().get());
     const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
     const dsr::BufferOptions o = bufferOptionsOf(p, "cut.buffer");
     dsr::DsrStats st;
@@ -128,7 +127,7 @@ struct BuiltBuffer {
   dsr::DsrStats st;
 };
 
-class CutPlanesStage : public Stage {
+class CutPlanesStage : public BuildingStage<BuiltBuffer> {
  public:
   static StageInfo info() {
     StageInfo i;
@@ -154,7 +153,7 @@ class CutPlanesStage : public Stage {
     cutCounters().appendTo(i.counters);
     return i;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override {
+  std::shared_ptr<const BuiltBuffer> buildOnce(StageContext& ctx) override {
     const Params& p = ctx.params();
     auto b = std::make_shared<BuiltBuffer>();
     const Volume<float> vol = toFloat(ctx.volume());
@@ -165,9 +164,8 @@ class CutPlanesStage : public Stage {
     b->cast_ms = t.ms();
     return b;
   }
-  void run(StageContext& ctx) override {
+  void runWith(StageContext& ctx, const BuiltBuffer& b) override {
     const Params& p = ctx.params();
-    const auto& b = *static_cast<const BuiltBuffer*>(ctx.built().get());
     const auto planes = planesOf(p.getDoubleList("planes"), b.view.lo, b.view.hi, "cut.planes");
     const auto colours = coloursOf(p.getDoubleList("colours"), b.buf.thresholds.size(), p.getVec3("colour"), "cut.planes");
     Timer t;

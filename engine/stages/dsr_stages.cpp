@@ -11,7 +11,7 @@ namespace voxlab {
 namespace {
 using namespace dsr_stages_internal;
 
-class DsrRenderStage : public Stage {
+class DsrRenderStage : public BuildingStage<FloatVolume> {
  public:
   static StageInfo info() {
     StageInfo i;
@@ -70,10 +70,9 @@ class DsrRenderStage : public Stage {
         {"texture_samples", "texture values sampled", &S::texture_samples}};
     return t;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
-  void run(StageContext& ctx) override {
+  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloat(ctx); }
+  void runWith(StageContext& ctx, const FloatVolume& fv) override {
     const Params& p = ctx.params();
-    const auto& fv = *static_cast<const FloatVolume*>(ctx.built().get());
     const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
     dsr::DsrOptions o;
     o.threshold = p.getDouble("threshold");

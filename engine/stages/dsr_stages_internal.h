@@ -119,7 +119,7 @@ struct FloatVolume {
   }
 };
 
-inline std::shared_ptr<const void> buildFloat(StageContext& ctx) {
+inline std::shared_ptr<const FloatVolume> buildFloat(StageContext& ctx) {
   auto f = std::make_shared<FloatVolume>();
   f->vol = toFloat(ctx.volume());
   std::tie(f->lo, f->hi) = f->vol.range();

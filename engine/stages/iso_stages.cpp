@@ -156,7 +156,7 @@ class MarchingCubesStage : public Stage {
 };
 VOXLAB_REGISTER_STAGE(MarchingCubesStage);
 
-class OctreeStage : public Stage {
+class OctreeStage : public BuildingStage<isosurface::BonoOctree> {
  public:
   static StageInfo info() {
     StageInfo i = tilingInfo(
@@ -186,14 +186,13 @@ class OctreeStage : public Stage {
                                       {"candidate_cells", "cells of the selected leaves", &Q::candidate_cells}};
     return t;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override {
+  std::shared_ptr<const isosurface::BonoOctree> buildOnce(StageContext& ctx) override {
     auto tree = std::make_shared<const isosurface::BonoOctree>(
         isosurface::BonoOctree::build(ctx.volume(), ctx.params().getBool("shell")));
     builtCounters().report(ctx, *tree);
     return tree;
   }
-  void run(StageContext& ctx) override {
-    const auto& tree = *static_cast<const isosurface::BonoOctree*>(ctx.built().get());
+  void runWith(StageContext& ctx, const isosurface::BonoOctree& tree) override {
     isosurface::OctreeQueryStats qs;
     runTiling(
         ctx,
@@ -206,7 +205,7 @@ class OctreeStage : public Stage {
 };
 VOXLAB_REGISTER_STAGE(OctreeStage);
 
-class IndexStage : public Stage {
+class IndexStage : public BuildingStage<isosurface::CellIndex> {
  public:
   static StageInfo info() {
     StageInfo i = tilingInfo(
@@ -239,14 +238,13 @@ class IndexStage : public Stage {
                                       {"candidate_cells", "cells listed in them", &Q::candidate_cells}};
     return t;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override {
+  std::shared_ptr<const isosurface::CellIndex> buildOnce(StageContext& ctx) override {
     auto idx = std::make_shared<const isosurface::CellIndex>(isosurface::CellIndex::build(
         ctx.volume(), ctx.params().getBool("shell"), int(ctx.params().getInt("buckets"))));
     builtCounters().report(ctx, *idx);
     return idx;
   }
-  void run(StageContext& ctx) override {
-    const auto& idx = *static_cast<const isosurface::CellIndex*>(ctx.built().get());
+  void runWith(StageContext& ctx, const isosurface::CellIndex& idx) override {
     isosurface::IndexQueryStats qs;
     runTiling(
         ctx,

@@ -172,7 +172,7 @@ class MeshVsAnalyticStage : public Stage {
 };
 VOXLAB_REGISTER_STAGE(MeshVsAnalyticStage);
 
-class MeshRenderStage : public Stage {
+class MeshRenderStage : public BuildingStage<EmbreeScene> {
  public:
   static StageInfo info() {
     StageInfo i;
@@ -207,12 +207,11 @@ class MeshRenderStage : public Stage {
                                            {"hit_pixels", "pixels whose ray hit the mesh", &Report::hit_pixels}};
     return t;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override {
+  std::shared_ptr<const EmbreeScene> buildOnce(StageContext& ctx) override {
     return std::make_shared<const EmbreeScene>(ctx.mesh());
   }
-  void run(StageContext& ctx) override {
+  void runWith(StageContext& ctx, const EmbreeScene& scene) override {
     const Params& p = ctx.params();
-    const auto& scene = *static_cast<const EmbreeScene*>(ctx.built().get());
     Vec3 lo, hi;
     if (ctx.hasInput("volume")) {
       std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());

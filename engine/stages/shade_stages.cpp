@@ -20,7 +20,7 @@ struct ShadeChoice {
 };
 
 template <class Derived>
-class ShadeStage : public Stage {
+class ShadeStage : public BuildingStage<FloatVolume> {
  public:
   static StageInfo info() {
     const ShadeChoice c = Derived::choice();
@@ -55,11 +55,10 @@ class ShadeStage : public Stage {
                                       {"normals", "normals computed", &S::normals}};
     return t;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
-  void run(StageContext& ctx) override {
+  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloat(ctx); }
+  void runWith(StageContext& ctx, const FloatVolume& fv) override {
     const ShadeChoice c = Derived::choice();
     const Params& p = ctx.params();
-    const auto& fv = *static_cast<const FloatVolume*>(ctx.built().get());
     const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
     dsr::VoxelOptions o;
     o.threshold = p.getDouble("threshold");

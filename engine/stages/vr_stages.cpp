@@ -430,7 +430,7 @@ VOXLAB_VR_STAGE_R(TemplateStage, ModelChoice::templ, "vr.template", "§3.5.2",
 
 
 /// vr.fast: the levoy_f2b / trilinear image of vr.levoy from a prepared volume (engine/volren/fast.h).
-class FastStage : public Stage {
+class FastStage : public BuildingStage<volren::FastVolume> {
  public:
   static StageInfo info() {
     StageInfo i;
@@ -500,14 +500,13 @@ class FastStage : public Stage {
         {"structure_bytes", "prepared voxel records and block map (build)", [](V v) { return double(v.bytes()); }}};
     return t;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override {
+  std::shared_ptr<const volren::FastVolume> buildOnce(StageContext& ctx) override {
     auto fv = std::make_shared<const volren::FastVolume>(
         volren::FastVolume::build(ctx.volume(), transferOf(ctx.params()), int(ctx.params().getInt("block"))));
     builtCounters().report(ctx, *fv);
     return fv;
   }
-  void run(StageContext& ctx) override {
-    const auto& fv = *static_cast<const volren::FastVolume*>(ctx.built().get());
+  void runWith(StageContext& ctx, const volren::FastVolume& fv) override {
     const Params& p = ctx.params();
     volren::FastOptions o;
     o.step = p.getDouble("step");
