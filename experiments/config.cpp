@@ -865,12 +865,8 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
         // itself may be any of the datasets, so it is checked when the point runs).
         const DatasetConfig* dc = ref == "dataset" ? nullptr : c.dataset(ref);
         if (dc && dc->step.info) {
-          DataKind k = DataKind::Volume;
-          for (const auto& o : dc->step.info->outputs)
-            if (o.kind == DataKind::Volume || o.kind == DataKind::Mesh || o.kind == DataKind::Contours) {
-              k = o.kind;
-              break;
-            }
+          const PortSpec* out = dc->step.info->datasetOutput();
+          const DataKind k = out ? out->kind : DataKind::Volume;
           bool ok = k == port->kind || (k == DataKind::Volume && port->kind == DataKind::Field);
           if (!ok)
             diags.error(r.loc, "stage '" + s.stage + "': input '" + r.port + "' expects a " + dataKindName(port->kind) +

@@ -10,10 +10,8 @@ namespace ports_internal {
 
 /// Kind of a dataset: that of its stage's first volume, mesh or contours output.
 DataKind datasetKind(const DatasetConfig& d) {
-  if (d.step.info)
-    for (const auto& o : d.step.info->outputs)
-      if (o.kind == DataKind::Volume || o.kind == DataKind::Mesh || o.kind == DataKind::Contours) return o.kind;
-  return DataKind::Volume;
+  const PortSpec* out = d.step.info ? d.step.info->datasetOutput() : nullptr;
+  return out ? out->kind : DataKind::Volume;
 }
 
 bool fits(DataKind have, DataKind want) { return have == want || (want == DataKind::Field && have == DataKind::Volume); }

@@ -166,15 +166,8 @@ class PointRunner {
     Timer t;
     st_.stage("dataset:" + name, d.step.stage).run(ctx);
     double ms = t.ms();
-    for (const auto& spec : d.step.info->outputs) {  // the first volume, mesh or contours output
-      auto o = ctx.outputs().find(spec.name);
-      if (o == ctx.outputs().end()) continue;
-      DataKind k = o->second.kind;
-      if (k == DataKind::Volume || k == DataKind::Mesh || k == DataKind::Contours) {
-        loaded.item = o->second;
-        break;
-      }
-    }
+    if (const PortSpec* spec = d.step.info->datasetOutput())
+      if (auto o = ctx.outputs().find(spec->name); o != ctx.outputs().end()) loaded.item = o->second;
     if (!loaded.item.volume && !loaded.item.sparse && !loaded.item.mesh && !loaded.item.contours)
       throw InputError("dataset '" + name + "' produced no volume, mesh or contours");
     loaded.item.id = hex(fnv1a(key));

@@ -97,6 +97,17 @@ ParamSpec pEnum(std::string name, std::string def, std::vector<std::string> choi
   s.choices = std::move(choices);
   return s;
 }
+namespace params_internal {
+void unknownChoice(const std::string& param, const std::string& value, const std::vector<std::string>& choices) {
+  std::string list;
+  for (size_t i = 0; i < choices.size(); ++i) list += (i ? ", " : "") + choices[i];
+  throw InputError(param + " = '" + value + "' is not one of {" + list + "}");
+}
+void noNameFor(const std::string& param) {
+  throw std::logic_error("parameter '" + param + "': its default is not among its names");
+}
+}  // namespace params_internal
+
 ParamSpec pVec3(std::string name, Vec3 def, std::string unit, std::string doc) {
   return make(std::move(name), ParamType::Vec3, def, std::move(unit), std::move(doc));
 }

@@ -6,6 +6,8 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -54,6 +56,14 @@ ParamSpec pRequiredString(std::string name, std::string doc);
 ParamSpec pFile(std::string name, std::string doc);
 ParamSpec pRequiredFile(std::string name, std::string doc);
 ParamSpec pEnum(std::string name, std::string def, std::vector<std::string> choices, std::string doc);
+/// The names of an enum-like parameter's values and the values they stand for, in the order
+/// `describe` lists them: the one list its schema's choices (pEnum) and its reading
+/// (Params::getEnum) both come from.
+template <class E>
+using EnumNames = std::vector<std::pair<std::string, E>>;
+/// An Enum parameter whose choices are the names of `names` and whose default is `def`'s name.
+template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+ParamSpec pEnum(std::string name, E def, const EnumNames<E>& names, std::string doc);
 ParamSpec pVec3(std::string name, Vec3 def, std::string unit, std::string doc);
 ParamSpec pIntList(std::string name, std::vector<int64_t> def, double min, double max, std::string unit, std::string doc);
 ParamSpec pDoubleList(std::string name, std::vector<double> def, std::string unit, std::string doc);
@@ -77,6 +87,10 @@ class Params {
   int64_t getInt(const std::string& name) const;
   double getDouble(const std::string& name) const;  ///< ints convert
   const std::string& getString(const std::string& name) const;  ///< String and Enum
+  /// The value of an Enum parameter as the E its name stands for in `names`.
+  /// @throws InputError naming the parameter and the choices when the value is none of them.
+  template <class E>
+  E getEnum(const std::string& name, const EnumNames<E>& names) const;
   Vec3 getVec3(const std::string& name) const;
   std::vector<int64_t> getIntList(const std::string& name) const;
   std::vector<double> getDoubleList(const std::string& name) const;
@@ -90,5 +104,31 @@ class Params {
  private:
   std::map<std::string, ParamValue> values_;
 };
+
+namespace params_internal {
+[[noreturn]] void unknownChoice(const std::string& param, const std::string& value, const std::vector<std::string>& choices);
+[[noreturn]] void noNameFor(const std::string& param);
+template <class E>
+std::vector<std::string> choicesOf(const EnumNames<E>& names) {
+  std::vector<std::string> out;
+  for (const auto& n : names) out.push_back(n.first);
+  return out;
+}
+}  // namespace params_internal
+
+template <class E, std::enable_if_t<std::is_enum_v<E>, int>>
+ParamSpec pEnum(std::string name, E def, const EnumNames<E>& names, std::string doc) {
+  for (const auto& [n, e] : names)
+    if (e == def) return pEnum(std::move(name), n, params_internal::choicesOf(names), std::move(doc));
+  params_internal::noNameFor(name);
+}
+
+template <class E>
+E Params::getEnum(const std::string& name, const EnumNames<E>& names) const {
+  const std::string& v = getString(name);
+  for (const auto& [n, e] : names)
+    if (n == v) return e;
+  params_internal::unknownChoice(name, v, params_internal::choicesOf(names));
+}
 
 }  // namespace voxlab

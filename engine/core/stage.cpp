@@ -55,6 +55,11 @@ const PortSpec* StageInfo::output(const std::string& n) const {
     if (p.name == n) return &p;
   return nullptr;
 }
+const PortSpec* StageInfo::datasetOutput() const {
+  for (const auto& p : outputs)
+    if (p.kind == DataKind::Volume || p.kind == DataKind::Mesh || p.kind == DataKind::Contours) return &p;
+  return nullptr;
+}
 
 const Item& StageContext::input(const std::string& port) const {
   auto it = inputs_.find(port);

@@ -111,6 +111,9 @@ struct StageInfo {
   const ParamSpec* param(const std::string& n) const;
   const PortSpec* input(const std::string& n) const;
   const PortSpec* output(const std::string& n) const;
+  /// The first output holding a volume, mesh or contours (in declaration order): what a dataset
+  /// made by this stage is; null when it has none.
+  const PortSpec* datasetOutput() const;
 };
 
 /// @brief What a stage sees while it runs: its params, inputs, and where results go.

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/ray_box.h"
 
 #include "metrics/embree_render.h"
 
@@ -18,17 +19,7 @@ namespace surface_image_internal {
 bool clip(const Ray& r, Vec3 lo, Vec3 hi, double& t0, double& t1) {
   t0 = r.tmin;
   t1 = r.tmax;
-  for (int a = 0; a < 3; ++a) {
-    if (r.dir[a] == 0) {
-      if (r.origin[a] < lo[a] || r.origin[a] > hi[a]) return false;
-      continue;
-    }
-    double ta = (lo[a] - r.origin[a]) / r.dir[a], tb = (hi[a] - r.origin[a]) / r.dir[a];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-  }
-  return t0 <= t1;
+  return clipToBox(r.origin, r.dir, lo, hi, t0, t1);
 }
 
 SurfaceTruth emptyTruth(const Camera& cam) {

@@ -158,16 +158,16 @@ class FieldStage : public Stage {
             "(active = the band). Extract the surface with any iso.* stage at threshold 0.";
     i.thesis = "§6.9-6.10";
     i.params = {
-        pEnum("function", "distance", {"distance", "decision"}, "field function: signed distance (eq. 6.3) or decision -1/0/1 (eq. 6.2)"),
+        pEnum("function", contour::FieldOptions::Function::distance, functionNames(), "field function: signed distance (eq. 6.3) or decision -1/0/1 (eq. 6.2)"),
         pBool("narrow_band", true, "distances only for the voxels the tiler needs (eq. 6.4); the rest get only a sign"),
         pInt("sectors", 16, 0, 4096, "", "S x S sectors per slice for the distance search (§6.10); 0 = every segment"),
         pIntList("grid", {}, 2, 1e5, "points", "NX, NY over the extent (the thesis's grid size); or give cell_size"),
         pDoubleOpt("cell_size", 1e-9, 1e9, "world units", "grid spacing instead of a grid size"),
         pDoubleList("extent", {}, "world units", "x0, y0, x1, y1 of the grid; empty = the contours' bounding box plus the margin"),
         pDouble("margin_cells", 2, 0, 1e6, "cells", "margin around the contours' bounding box when extent is empty"),
-        pEnum("between", "linear", {"linear", "cubic"}, "values of planes between slices (z_subdivisions > 1): linear or monotone cubic"),
+        pEnum("between", contour::FieldOptions::Between::linear, betweenNames(), "values of planes between slices (z_subdivisions > 1): linear or monotone cubic"),
         pInt("z_subdivisions", 1, 1, 1000, "", "volume planes per slice gap (1 = the slice planes only, as the thesis)"),
-        pEnum("caps", "half", {"none", "flat", "half"}, "end caps: open, flat in the last contour's plane, or a dome reaching half a slice gap beyond"),
+        pEnum("caps", contour::FieldOptions::Caps::half, capsNames(), "end caps: open, flat in the last contour's plane, or a dome reaching half a slice gap beyond"),
         pBool("cancel_channels", true, "remove zero-width keyhole channels (segments covered twice)"),
         pBool("vdb", true, "store the field as a sparse OpenVDB grid and extract the dense volume from it"),
         pFile("vdb_path", "also save the grid to this .vdb file (empty: do not save)"),
@@ -177,6 +177,21 @@ class FieldStage : public Stage {
     i.timings = {{"volume_ms", "volume construction (the thesis's 'volume construction' column)"}};
     i.counters = counters().columns();
     return i;
+  }
+  static const EnumNames<contour::FieldOptions::Function>& functionNames() {
+    using F = contour::FieldOptions::Function;
+    static const EnumNames<F> n = {{"distance", F::distance}, {"decision", F::decision}};
+    return n;
+  }
+  static const EnumNames<contour::FieldOptions::Between>& betweenNames() {
+    using B = contour::FieldOptions::Between;
+    static const EnumNames<B> n = {{"linear", B::linear}, {"cubic", B::cubic}};
+    return n;
+  }
+  static const EnumNames<contour::FieldOptions::Caps>& capsNames() {
+    using C = contour::FieldOptions::Caps;
+    static const EnumNames<C> n = {{"none", C::none}, {"flat", C::flat}, {"half", C::half}};
+    return n;
   }
   static const CounterTable<contour::FieldStats>& counters() {
     using S = contour::FieldStats;
@@ -201,8 +216,7 @@ class FieldStage : public Stage {
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
     contour::FieldOptions o;
-    o.function = p.getString("function") == "decision" ? contour::FieldOptions::Function::decision
-                                                       : contour::FieldOptions::Function::distance;
+    o.function = p.getEnum("function", functionNames());
     o.narrow_band = p.getBool("narrow_band");
     o.sectors = int(p.getInt("sectors"));
     auto grid = p.getIntList("grid");
@@ -218,11 +232,9 @@ class FieldStage : public Stage {
       o.has_extent = true, o.x0 = ext[0], o.y0 = ext[1], o.x1 = ext[2], o.y1 = ext[3];
     }
     o.margin_cells = p.getDouble("margin_cells");
-    o.between = p.getString("between") == "cubic" ? contour::FieldOptions::Between::cubic : contour::FieldOptions::Between::linear;
+    o.between = p.getEnum("between", betweenNames());
     o.z_subdivisions = int(p.getInt("z_subdivisions"));
-    const std::string caps = p.getString("caps");
-    o.caps = caps == "none" ? contour::FieldOptions::Caps::none
-                            : (caps == "flat" ? contour::FieldOptions::Caps::flat : contour::FieldOptions::Caps::half);
+    o.caps = p.getEnum("caps", capsNames());
     o.cancel_channels = p.getBool("cancel_channels");
     o.vdb = p.getBool("vdb");
     o.vdb_path = p.getString("vdb_path");

@@ -15,9 +15,9 @@ using namespace dsr_stages_internal;
 // --- cut.buffer / cut.planes ---------------------------------------------------------------
 
 std::vector<ParamSpec> bufferParams(bool query_view) {
-  std::vector<ParamSpec> ps = viewParams();
+  std::vector<ParamSpec> ps = surfaceViewParams();
   ps.push_back(pDoubleList("thresholds", {}, "data units", "one or several iso-values; every surface is stored"));
-  ps.push_back(pEnum("intersection", "linear", {"linear", "exact"}, "surface point rule (as dsr.render)"));
+  ps.push_back(pEnum("intersection", dsr::Intersection::linear, intersectionNames(), "surface point rule (as dsr.render)"));
   for (auto& p : shadingParams()) ps.push_back(p);
   for (auto& p : ps)
     if (!query_view && p.name != "colour") p.query = false;
@@ -28,7 +28,7 @@ dsr::BufferOptions bufferOptionsOf(const Params& p, const std::string& what) {
   dsr::BufferOptions o;
   o.thresholds = p.getDoubleList("thresholds");
   if (o.thresholds.empty()) throw InputError(what + ": thresholds must list at least one iso-value");
-  o.intersection = p.getString("intersection") == "exact" ? dsr::Intersection::exact : dsr::Intersection::linear;
+  o.intersection = p.getEnum("intersection", intersectionNames());
   o.shading = shadingOf(p);
   return o;
 }

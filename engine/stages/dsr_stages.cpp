@@ -27,11 +27,11 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
             "hierarchy. The float copy of the volume is built once; the bit volume once per threshold (kept for the "
             "last four).";
     i.builds = true;
-    i.params = viewParams();
+    i.params = surfaceViewParams();
     i.params.push_back(thresholdParam());
-    i.params.push_back(query(pEnum("intersection", "linear", {"linear", "exact"},
+    i.params.push_back(query(pEnum("intersection", dsr::Intersection::linear, intersectionNames(),
                                    "surface point: eq. 4.14 on the bilinear entry/exit values, or the exact cubic root")));
-    i.params.push_back(query(pEnum("traversal", "plain", {"plain", "blocks"},
+    i.params.push_back(query(pEnum("traversal", dsr::Traversal::plain, traversalNames(),
                                    "cell traversal: every cell (the thesis), or the octree option as a two-level hierarchy "
                                    "(empty 8^3 blocks skipped in one step)")));
     for (auto& p : shadingParams()) i.params.push_back(p);
@@ -42,7 +42,7 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
     i.params.push_back(query(pInt("mirror_bounces", 2, 1, 16, "", "reflections followed per pixel")));
     i.params.push_back(query(pBool("texture", false, "map the `texture` input's values onto the surface through colour_map (§4.4.3)")));
     i.params.push_back(query(pDoubleList("texture_range", {}, "data units", "texture values mapped to 0 and 1 (empty: the texture's range)")));
-    i.params.push_back(query(pEnum("colour_map", "rainbow", {"rainbow", "grey"}, "texture colour map (rainbow: blue to red)")));
+    i.params.push_back(query(pEnum("colour_map", dsr::ColourMap::rainbow, colourMapNames(), "texture colour map (rainbow: blue to red)")));
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"},
                 {"texture", DataKind::Volume, true, "second volume for texture: true (same world frame); connect it explicitly", false, "texture=true"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB), hit (A), depth (Z), with the view as attributes"},
@@ -51,6 +51,14 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
                  {"bits_ms", "building the transverse-cell bit volume for this threshold (when first needed)"}};
     i.counters = counters().columns();
     return i;
+  }
+  static const EnumNames<dsr::Traversal>& traversalNames() {
+    static const EnumNames<dsr::Traversal> n = {{"plain", dsr::Traversal::plain}, {"blocks", dsr::Traversal::blocks}};
+    return n;
+  }
+  static const EnumNames<dsr::ColourMap>& colourMapNames() {
+    static const EnumNames<dsr::ColourMap> n = {{"rainbow", dsr::ColourMap::rainbow}, {"grey", dsr::ColourMap::grey}};
+    return n;
   }
   static const CounterTable<dsr::DsrStats>& counters() {
     using S = dsr::DsrStats;
@@ -77,8 +85,8 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
     dsr::DsrOptions o;
     o.threshold = p.getDouble("threshold");
     warnThresholdRange(ctx, o.threshold, fv.lo, fv.hi, "no surface is drawn");
-    o.intersection = p.getString("intersection") == "exact" ? dsr::Intersection::exact : dsr::Intersection::linear;
-    o.traversal = p.getString("traversal") == "blocks" ? dsr::Traversal::blocks : dsr::Traversal::plain;
+    o.intersection = p.getEnum("intersection", intersectionNames());
+    o.traversal = p.getEnum("traversal", traversalNames());
     o.shading = shadingOf(p);
     o.planes = planesOf(p.getDoubleList("planes"), v.lo, v.hi, "dsr.render");
     const auto faces = p.getStringList("mirrors");
@@ -106,7 +114,7 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
       if (range.size() == 2) { o.texture_lo = range[0]; o.texture_hi = range[1]; }
       else { auto mm = tex.range(); o.texture_lo = mm.first; o.texture_hi = mm.second; }
       o.texture = &tex;
-      o.colour_map = p.getString("colour_map") == "grey" ? dsr::ColourMap::grey : dsr::ColourMap::rainbow;
+      o.colour_map = p.getEnum("colour_map", colourMapNames());
     }
     auto [bits, bits_ms] = fv.bitsFor(o.threshold);
     dsr::DsrStats st;

@@ -9,10 +9,9 @@
 #pragma once
 
 #include <algorithm>
-#include <deque>
+#include <cstdio>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -20,20 +19,20 @@
 #include "core/camera.h"
 #include "core/error.h"
 #include "core/image.h"
+#include "core/keyed_cache.h"
 #include "core/stage.h"
+#include "core/view_params.h"
 #include "dsr/dsr.h"
 
 namespace voxlab::dsr_stages_internal {
 
 // --- shared parameters ---------------------------------------------------------------------
 
-inline std::vector<ParamSpec> viewParams(int64_t size = 300) {
-  return {query(pVec3("view", {90, 0, 0}, "deg", "rotation angles about x, y, z (thesis convention, see README)")),
-          query(pInt("width", size, 1, 8192, "pixels", "image width")),
-          query(pInt("height", size, 1, 8192, "pixels", "image height")),
-          query(pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection")),
-          query(pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)")),
-          query(pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the volume's bounding sphere"))};
+/// The view parameters of the surface renderers: query parameters (one build, many views).
+inline std::vector<ParamSpec> surfaceViewParams() {
+  std::vector<ParamSpec> ps = viewParams(ViewDefaults{{90, 0, 0}, 300});
+  for (auto& p : ps) p = query(p);
+  return ps;
 }
 inline std::vector<ParamSpec> shadingParams() {
   return {query(pBool("depth_cue", true, "eq. 4.5 depth cueing towards Idc")),
@@ -44,6 +43,11 @@ inline std::vector<ParamSpec> shadingParams() {
           query(pDouble("shininess", 20, 0, 1e4, "", "specular exponent n")),
           query(pVec3("colour", {1, 1, 1}, "", "surface colour (pixel = I x colour)"))};
 }
+inline const EnumNames<dsr::Intersection>& intersectionNames() {
+  static const EnumNames<dsr::Intersection> n = {{"linear", dsr::Intersection::linear}, {"exact", dsr::Intersection::exact}};
+  return n;
+}
+
 inline ParamSpec thresholdParam() {
   auto p = pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value tau; a voxel >= tau is inside (as for iso.*)");
   p.required = true;
@@ -58,11 +62,9 @@ struct View {
 };
 
 inline View viewOf(const Params& p, Vec3 lo, Vec3 hi) {
-  View v{Camera(), p.getVec3("view"), lo, hi, p.getString("projection") == "perspective", p.getDouble("fov"),
-         p.getDouble("zoom")};
-  v.cam = Camera::fromAngles(v.angles, lo, hi, int(p.getInt("width")), int(p.getInt("height")),
-                             v.perspective ? Projection::Perspective : Projection::Orthographic, v.fov, v.zoom);
-  return v;
+  return View{cameraFromParams(p, lo, hi), p.getVec3("view"), lo, hi,
+              p.getEnum("projection", projectionNames()) == Projection::Perspective, p.getDouble("fov"),
+              p.getDouble("zoom")};
 }
 
 inline dsr::Shading shadingOf(const Params& p) {
@@ -95,27 +97,29 @@ inline void outputRender(StageContext& ctx, dsr::RenderResult r, const std::map<
   ctx.outputImage("image", std::move(r.image));
 }
 
+/// A threshold's bit volume and the time building it took.
+struct TimedBits {
+  std::shared_ptr<const dsr::TransverseBits> bits;
+  double ms = 0;
+};
+
 /// The float copy of the volume every renderer builds once.
 struct FloatVolume {
   Volume<float> vol;
   float lo = 0, hi = 0;  ///< value range, for the threshold-range warning
-  // Bit volumes by threshold (the last few), with the time they took.
-  mutable std::mutex mu;
-  mutable std::deque<std::tuple<double, std::shared_ptr<const dsr::TransverseBits>, double>> bits;
+  /// Bit volumes of the last four thresholds (keyed by the threshold's exact bits).
+  mutable KeyedCache<TimedBits> bits{4};
 
   std::pair<std::shared_ptr<const dsr::TransverseBits>, double> bitsFor(double tau) const {
-    {
-      std::lock_guard<std::mutex> l(mu);
-      for (const auto& [t, b, ms] : bits)
-        if (t == tau) return {b, ms};
-    }
-    Timer t;
-    auto b = std::make_shared<const dsr::TransverseBits>(vol, std::vector<double>{tau});
-    const double ms = t.ms();
-    std::lock_guard<std::mutex> l(mu);
-    bits.emplace_back(tau, b, ms);
-    if (bits.size() > 4) bits.pop_front();
-    return {b, ms};
+    char key[32];
+    std::snprintf(key, sizeof key, "%a", tau);
+    const auto tb = bits.get(key, [&] {
+      Timer t;
+      TimedBits b{std::make_shared<const dsr::TransverseBits>(vol, std::vector<double>{tau}), 0};
+      b.ms = t.ms();
+      return b;
+    });
+    return {tb->bits, tb->ms};
   }
 };
 

@@ -37,12 +37,30 @@ ParamSpec thresholdParam() {
 ParamSpec shellParam() {
   return pBool("shell", false, "pad with a virtual one-voxel shell below tau so surfaces touching the border close");
 }
+const EnumNames<McOptions::Normals>& normalsNames() {
+  static const EnumNames<McOptions::Normals> n = {{"gradient", McOptions::Normals::gradient},
+                                                  {"mesh", McOptions::Normals::mesh}};
+  return n;
+}
+const EnumNames<McOptions::Ambiguity>& ambiguityNames() {
+  using A = McOptions::Ambiguity;
+  static const EnumNames<A> n = {{"none", A::none}, {"facial", A::facial}, {"asymptotic", A::asymptotic}, {"mc33", A::mc33}};
+  return n;
+}
+const EnumNames<McOptions::Table>& tableNames() {
+  using T = McOptions::Table;
+  static const EnumNames<T> n = {{"library", T::library}, {"thesis_printed", T::thesis_printed}};
+  return n;
+}
+/// Whether the normals parameter asks for area-weighted mesh normals.
+bool meshNormals(const Params& p) { return p.getEnum("normals", normalsNames()) == McOptions::Normals::mesh; }
+
 ParamSpec normalsParam() {
-  return query(pEnum("normals", "gradient", {"gradient", "mesh"},
+  return query(pEnum("normals", McOptions::Normals::gradient, normalsNames(),
                      "vertex normals from the grey-level gradient (eq. 2.4, interpolated) or area-weighted from the mesh"));
 }
 ParamSpec ambiguityParam() {
-  return query(pEnum("ambiguity", "none", {"none", "facial", "asymptotic", "mc33"},
+  return query(pEnum("ambiguity", McOptions::Ambiguity::none, ambiguityNames(),
                      "ambiguous cells: plain case table (every ambiguous face separated), facial average sub-cases "
                      "(§2.2.4), the Nielson-Hamann asymptotic decider (§2.3.2), or MC33 (face and interior tests, "
                      "topologically correct for the trilinear interpolant; beyond the thesis)"));
@@ -50,7 +68,7 @@ ParamSpec ambiguityParam() {
 
 /// Threshold, shell, normals, ambiguity: the parameters every traversal shares.
 ParamSpec tableParam() {
-  return query(pEnum("table", "library", {"library", "thesis_printed"},
+  return query(pEnum("table", McOptions::Table::library, tableNames(),
                      "case table: the library's (Table 2.3 with cases 61 and 111 re-tiled so every face is consistent) "
                      "or the one derived from Table 2.3 as printed (inconsistent ambiguous faces: holes, Fig. 2.6)"));
 }
@@ -62,13 +80,9 @@ std::vector<ParamSpec> tilingParams() {
 McOptions mcOptions(const Params& p) {
   McOptions o;
   o.shell = p.getBool("shell");
-  o.normals = p.getString("normals") == "mesh" ? McOptions::Normals::mesh : McOptions::Normals::gradient;
-  const std::string a = p.getString("ambiguity");
-  o.ambiguity = a == "facial" ? McOptions::Ambiguity::facial
-                : a == "asymptotic" ? McOptions::Ambiguity::asymptotic
-                : a == "mc33"       ? McOptions::Ambiguity::mc33
-                                    : McOptions::Ambiguity::none;
-  o.table = p.getString("table") == "thesis_printed" ? McOptions::Table::thesis_printed : McOptions::Table::library;
+  o.normals = p.getEnum("normals", normalsNames());
+  o.ambiguity = p.getEnum("ambiguity", ambiguityNames());
+  o.table = p.getEnum("table", tableNames());
   return o;
 }
 
@@ -267,7 +281,7 @@ class ChainOfCubesStage : public Stage {
         "in marching-cubes order with the shared tiler. Finds only the components holding a seed; "
         "missed_cells / missed_components report what it did not reach (a brute-force diagnostic outside the "
         "timing).");
-    i.params.push_back(query(pEnum("seeds", "ray", {"ray", "given", "scan"},
+    i.params.push_back(query(pEnum("seeds", isosurface::ChainOptions::Seeds::ray, seedNames(),
                                    "ray: first transverse cell from the volume centre along +x; given: the cell `seed`; "
                                    "scan: every cell examined, a track from each unreached transverse cell")));
     i.params.push_back(query(pIntList("seed", {}, 0, 1e9, "cell", "seed cell [i, j, k] for seeds: given (grid cells; "
@@ -277,6 +291,11 @@ class ChainOfCubesStage : public Stage {
     missedCounters().appendTo(i.counters);
     i.timings.push_back({"report_missed_ms", "diagnostic: the brute-force missed_cells search (not in time_ms)"});
     return plainParams(i);
+  }
+  static const EnumNames<isosurface::ChainOptions::Seeds>& seedNames() {
+    using S = isosurface::ChainOptions::Seeds;
+    static const EnumNames<S> n = {{"ray", S::ray}, {"given", S::given}, {"scan", S::scan}};
+    return n;
   }
   static const CounterTable<isosurface::ChainStats>& chainCounters() {
     using C = isosurface::ChainStats;
@@ -297,10 +316,7 @@ class ChainOfCubesStage : public Stage {
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
     isosurface::ChainOptions co;
-    const std::string mode = p.getString("seeds");
-    co.seed_mode = mode == "given" ? isosurface::ChainOptions::Seeds::given
-                   : mode == "scan" ? isosurface::ChainOptions::Seeds::scan
-                                    : isosurface::ChainOptions::Seeds::ray;
+    co.seed_mode = p.getEnum("seeds", seedNames());
     if (co.seed_mode == isosurface::ChainOptions::Seeds::given) {
       const auto s = p.getIntList("seed");
       if (s.size() != 3) throw InputError("iso.chain_of_cubes: seeds: given needs seed: [i, j, k]");
@@ -339,8 +355,13 @@ class MarchingTetrahedraStage : public Stage {
         "(the mirror-image patterns of Fig. 2.1) or six around the main diagonal; each tetrahedron tiled with "
         "0, 1 or 2 triangles (Fig. 2.8). No ambiguous cases; many more triangles than marching cubes.",
         {thresholdParam(), shellParam(), normalsParam(),
-         pEnum("split", "five", {"five", "six"}, "cell subdivision: five (alternating) or six tetrahedra")},
+         pEnum("split", isosurface::MtOptions::Split::five, splitNames(), "cell subdivision: five (alternating) or six tetrahedra")},
         counters().columns(), "surface production time"));
+  }
+  static const EnumNames<isosurface::MtOptions::Split>& splitNames() {
+    using S = isosurface::MtOptions::Split;
+    static const EnumNames<S> n = {{"five", S::five}, {"six", S::six}};
+    return n;
   }
   struct Report : isosurface::MtStats {
     uint64_t mesh_bytes = 0;
@@ -362,11 +383,11 @@ class MarchingTetrahedraStage : public Stage {
     warnRange(ctx, tau);
     isosurface::MtOptions o;
     o.shell = p.getBool("shell");
-    o.split = p.getString("split") == "six" ? isosurface::MtOptions::Split::six : isosurface::MtOptions::Split::five;
+    o.split = p.getEnum("split", splitNames());
     Report st;
     Timer t;
     Mesh m = isosurface::marchingTetrahedra(ctx.volume(), tau, o, &st);
-    if (p.getString("normals") == "mesh") m.computeVertexNormals();
+    if (meshNormals(p)) m.computeVertexNormals();
     ctx.timing("extract_ms", t.ms());
     st.mesh_bytes = m.bytes();
     counters().report(ctx, st);
@@ -411,8 +432,7 @@ class Mc33Stage : public Stage {
     warnRange(ctx, tau);
     isosurface::Mc33Options o;
     o.shell = p.getBool("shell");
-    o.normals = p.getString("normals") == "mesh" ? isosurface::Mc33Options::Normals::mesh
-                                                  : isosurface::Mc33Options::Normals::gradient;
+    o.normals = meshNormals(p) ? isosurface::Mc33Options::Normals::mesh : isosurface::Mc33Options::Normals::gradient;
     Report st;
     Timer t;
     Mesh m = isosurface::mc33(ctx.volume(), tau, o, &st);

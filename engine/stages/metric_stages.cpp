@@ -14,6 +14,7 @@
 #include "core/keyed_cache.h"
 #include "core/mesh.h"
 #include "core/stage.h"
+#include "core/view_params.h"
 #include "metrics/embree_render.h"
 #include "metrics/image_error.h"
 #include "metrics/mesh_topology.h"
@@ -182,13 +183,9 @@ class MeshRenderStage : public BuildingStage<EmbreeScene> {
             "built once per mesh; view and image parameters are query parameters.";
     i.thesis = "§4.3.1";
     i.builds = true;
-    i.params = {query(pVec3("view", {45, 0, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)")),
-                query(pInt("width", 300, 1, 16384, "pixels", "image width")),
-                query(pInt("height", 300, 1, 16384, "pixels", "image height")),
-                query(pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection")),
-                query(pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)")),
-                query(pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the bounding sphere")),
-                query(pVec3("colour", {0.9, 0.85, 0.75}, "", "surface colour"))};
+    i.params = viewParams(ViewDefaults{{45, 0, 45}, 300, 16384});
+    i.params.push_back(pVec3("colour", {0.9, 0.85, 0.75}, "", "surface colour"));
+    for (auto& q : i.params) q = query(q);
     i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to render"},
                 {"volume", DataKind::Volume, true,
                  "frames the view on this volume's box instead of the mesh's, so the render lines up with renders of "
@@ -218,10 +215,7 @@ class MeshRenderStage : public BuildingStage<EmbreeScene> {
     } else {
       std::tie(lo, hi) = scene.mesh().bounds();
     }
-    Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
-                                    p.getString("projection") == "perspective" ? Projection::Perspective
-                                                                               : Projection::Orthographic,
-                                    p.getDouble("fov"), p.getDouble("zoom"));
+    const Camera cam = cameraFromParams(p, lo, hi);
     RenderOptions ro;
     ro.colour = p.getVec3("colour");
     Timer t;
@@ -247,6 +241,12 @@ KeyedCache<SurfaceTruth>& truthCache() {
 
 class SurfaceImageStage : public Stage {
  public:
+  /// The ground truth a surface render is measured against.
+  enum class Truth { field, trilinear, mesh };
+  static const EnumNames<Truth>& truthNames() {
+    static const EnumNames<Truth> n = {{"field", Truth::field}, {"trilinear", Truth::trilinear}, {"mesh", Truth::mesh}};
+    return n;
+  }
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.surface_image";
@@ -257,7 +257,7 @@ class SurfaceImageStage : public Stage {
             "change of f - tau; normal -grad f), or, with truth: mesh, Embree hits on a mesh (angle against the "
             "geometric normal, unsigned; warns when that mesh is not closed). Only the volume's box of voxel centres counts. Holes: pixels the truth hits "
             "and the method misses; false hits: the reverse. Depth in voxels (the smallest spacing).";
-    i.params = {pEnum("truth", "field", {"field", "trilinear", "mesh"},
+    i.params = {pEnum("truth", Truth::field, truthNames(),
                       "ground truth: the analytic field; the trilinear interpolant of the volume (isolates the "
                       "intersection rule from the reconstruction error); or Embree on `mesh`"),
                 pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the render's"),
@@ -311,8 +311,9 @@ class SurfaceImageStage : public Stage {
                                           attr("zoom"));
     const double tau = p.has("threshold") ? p.getDouble("threshold") : attr("threshold");
     const double voxel = attr("voxel");
-    const std::string truth_kind = p.getString("truth");
-    const bool use_mesh = truth_kind == "mesh";
+    const std::string& truth_kind = p.getString("truth");  // part of the truth cache key
+    const Truth truth_of = p.getEnum("truth", truthNames());
+    const bool use_mesh = truth_of == Truth::mesh;
     const double step = p.getDouble("step") * voxel;
     char keybuf[512];
     std::snprintf(keybuf, sizeof keybuf, "%s|%d|%d|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
@@ -333,7 +334,7 @@ class SurfaceImageStage : public Stage {
                  std::to_string(topo->nonmanifold_edges) +
                  " non-manifold edges): pixels it misses through its holes count as false hits");
       truth = truthCache().get(key, [&] { return meshTruth(*mi.mesh, cam, lo, hi); });
-    } else if (truth_kind == "trilinear") {
+    } else if (truth_of == Truth::trilinear) {
       if (!ctx.hasInput("volume")) throw InputError("metric.surface_image: truth: trilinear needs a volume input");
       const Item& vi = ctx.input("volume");
       key += "|" + vi.id + "|" + std::to_string(reinterpret_cast<uintptr_t>(vi.volume.get()));

@@ -32,12 +32,12 @@ class ShadeStage : public BuildingStage<FloatVolume> {
                         "every `step` voxels, nearest voxel), then ") + c.doc +
             " Same shading (eqs. 4.5-4.6) and outputs as dsr.render.";
     i.builds = true;
-    i.params = viewParams();
+    i.params = surfaceViewParams();
     i.params.push_back(thresholdParam());
-    i.params.push_back(query(pEnum("cast", "voxel", {"voxel", "sample"}, "first-voxel search: every voxel, or samples")));
+    i.params.push_back(query(pEnum("cast", dsr::VoxelCast::voxel, castNames(), "first-voxel search: every voxel, or samples")));
     i.params.push_back(query(pDouble("step", 0.5, 0.01, 10, "voxels", "sample interval for cast: sample")));
     if (c.normal == dsr::VoxelNormal::zgradient)
-      i.params.push_back(query(pEnum("difference", "central", {"central", "forward", "backward"},
+      i.params.push_back(query(pEnum("difference", dsr::ZDiff::central, differenceNames(),
                                      "Z-buffer differences (eqs. 4.8-4.10); a missing neighbour falls back to the other side")));
     for (auto& p : shadingParams()) i.params.push_back(p);
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
@@ -46,6 +46,15 @@ class ShadeStage : public BuildingStage<FloatVolume> {
     i.timings = {{"render_ms", "ray casting and shading"}};
     i.counters = counters().columns();
     return i;
+  }
+  static const EnumNames<dsr::VoxelCast>& castNames() {
+    static const EnumNames<dsr::VoxelCast> n = {{"voxel", dsr::VoxelCast::voxel}, {"sample", dsr::VoxelCast::sample}};
+    return n;
+  }
+  static const EnumNames<dsr::ZDiff>& differenceNames() {
+    using Z = dsr::ZDiff;
+    static const EnumNames<Z> n = {{"central", Z::central}, {"forward", Z::forward}, {"backward", Z::backward}};
+    return n;
   }
   static const CounterTable<dsr::VoxelStats>& counters() {
     using S = dsr::VoxelStats;
@@ -64,12 +73,9 @@ class ShadeStage : public BuildingStage<FloatVolume> {
     o.threshold = p.getDouble("threshold");
     warnThresholdRange(ctx, o.threshold, fv.lo, fv.hi, "no voxel is hit");
     o.normal = c.normal;
-    o.cast = p.getString("cast") == "sample" ? dsr::VoxelCast::sample : dsr::VoxelCast::voxel;
+    o.cast = p.getEnum("cast", castNames());
     o.step = p.getDouble("step");
-    if (c.normal == dsr::VoxelNormal::zgradient) {
-      const std::string d = p.getString("difference");
-      o.zdiff = d == "forward" ? dsr::ZDiff::forward : (d == "backward" ? dsr::ZDiff::backward : dsr::ZDiff::central);
-    }
+    if (c.normal == dsr::VoxelNormal::zgradient) o.zdiff = p.getEnum("difference", differenceNames());
     o.shading = shadingOf(p);
     dsr::VoxelStats st;
     Timer t;

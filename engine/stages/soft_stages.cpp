@@ -31,6 +31,22 @@ std::vector<ParamSpec> coefficientParams() {
                "distinct parameters, so its timings are otherwise single measurements")};
 }
 
+const EnumNames<soft::BlobDistance>& blobExponentNames() {
+  static const EnumNames<soft::BlobDistance> n = {{"distance", soft::BlobDistance::Distance},
+                                                  {"squared", soft::BlobDistance::Squared}};
+  return n;
+}
+/// What a particle's retention after a wall impact scales (soft.particles).
+enum class RetentionOf { velocity, energy };
+const EnumNames<RetentionOf>& retentionNames() {
+  static const EnumNames<RetentionOf> n = {{"velocity", RetentionOf::velocity}, {"energy", RetentionOf::energy}};
+  return n;
+}
+const EnumNames<PrimitiveKind>& particlePrimitiveNames() {
+  static const EnumNames<PrimitiveKind> n = {{"soft", PrimitiveKind::Soft}, {"blob", PrimitiveKind::Blob}};
+  return n;
+}
+
 soft::SoftCoefficients coefficientsOf(const Params& p) {
   return {p.getDouble("coef_a"), p.getDouble("coef_b"), p.getDouble("coef_c")};
 }
@@ -159,7 +175,7 @@ class SoftFieldStage : public Stage {
          pDoubleList("decays", {}, "1/world units", "a per blob / superquadric (default 0.1)"),
          pDoubleList("radii", {}, "world units", "R per soft object (default 20)"),
          pDoubleList("exponents", {}, "", "e1, e2 per superquadric, flattened (default 1, 1); or one pair for all"),
-         pEnum("blob_exponent", "distance", {"distance", "squared"},
+         pEnum("blob_exponent", soft::BlobDistance::Distance, blobExponentNames(),
                "Blinn blobs: exp(-a r) as eq. 5.1 prints it, or Blinn's Gaussian exp(-a r^2)")});
   }
   void run(StageContext& ctx) override {
@@ -191,7 +207,7 @@ class SoftFieldStage : public Stage {
     }
     auto f = std::make_shared<const soft::SoftField>(
         std::move(prims), coefficientsOf(p),
-        p.getString("blob_exponent") == "squared" ? soft::BlobDistance::Squared : soft::BlobDistance::Distance);
+        p.getEnum("blob_exponent", blobExponentNames()));
     auto d = dimsOf3(p);
     sampleAndReport(ctx, f, d[0], d[1], d[2], positiveSpacing(p), p.getVec3("origin"));
   }
@@ -265,15 +281,15 @@ class ParticlesStage : public Stage {
          pDouble("duration", 8, 0, 1e6, "s", "simulation time"),
          pDouble("dt", 0.05, 1e-6, 1e6, "s", "time step = frame interval"),
          pDouble("retention", 1.0, 0, 1, "", "fraction retained after hitting a wall"),
-         pEnum("retention_of", "velocity", {"velocity", "energy"},
+         pEnum("retention_of", RetentionOf::velocity, retentionNames(),
                "what the retention scales: speed (the input file) or kinetic energy (the text); equal at 1.0"),
          pInt("seed", 1, 0, 4294967295.0, "", "std::mt19937_64 seed of speeds, angles and positions"),
          pInt("frame", 0, 0, 1e7, "", "frame whose particles carry the blobs, 0 ... duration/dt"),
-         pEnum("primitive", "soft", {"soft", "blob"}, "blob at each particle: Wyvill soft object or Blinn blob"),
+         pEnum("primitive", PrimitiveKind::Soft, particlePrimitiveNames(), "blob at each particle: Wyvill soft object or Blinn blob"),
          pDouble("radius", 10, 1e-6, 1e6, "voxels", "R of the soft objects"),
          pDouble("strength", 1, -1e6, 1e6, "", "b of every blob"),
          pDouble("decay", 0.1386, 1e-9, 1e6, "1/voxels", "a of the Blinn blobs (default ln 2 / 5: 1/2 at r = 5)"),
-         pEnum("blob_exponent", "distance", {"distance", "squared"}, "Blinn blobs: exp(-a r) or exp(-a r^2)")});
+         pEnum("blob_exponent", soft::BlobDistance::Distance, blobExponentNames(), "Blinn blobs: exp(-a r) or exp(-a r^2)")});
     i.timings.insert(i.timings.begin(), ColumnSpec{"simulate_ms", "particle simulation up to the frame"});
     counters().appendTo(i.counters);
     i.metrics.push_back({"time_s", "simulated time of the frame"});
@@ -311,7 +327,7 @@ class ParticlesStage : public Stage {
     s.duration = p.getDouble("duration");
     s.dt = p.getDouble("dt");
     s.retention = p.getDouble("retention");
-    s.retention_is_energy = p.getString("retention_of") == "energy";
+    s.retention_is_energy = p.getEnum("retention_of", retentionNames()) == RetentionOf::energy;
     s.seed = uint64_t(p.getInt("seed"));
     const int frame = int(p.getInt("frame"));
     Timer t;
@@ -332,11 +348,11 @@ class ParticlesStage : public Stage {
       }
     double clearance = 1e300;
     std::vector<Primitive> prims;
-    const bool blob = p.getString("primitive") == "blob";
+    const PrimitiveKind kind = p.getEnum("primitive", particlePrimitiveNames());
     for (const auto& q : run.states[size_t(frame)]) {
       for (int a = 0; a < 3; ++a) clearance = std::min({clearance, q.p[a] - run.lo[a], run.hi[a] - q.p[a]});
       Primitive pr;
-      pr.kind = blob ? PrimitiveKind::Blob : PrimitiveKind::Soft;
+      pr.kind = kind;
       pr.centre = q.p;  // voxel coordinates = world (unit spacing, origin 0)
       pr.strength = p.getDouble("strength");
       pr.decay = p.getDouble("decay");
@@ -350,7 +366,7 @@ class ParticlesStage : public Stage {
     ctx.metric("min_wall_clearance", clearance);
     auto f = std::make_shared<const soft::SoftField>(
         std::move(prims), coefficientsOf(p),
-        p.getString("blob_exponent") == "squared" ? soft::BlobDistance::Squared : soft::BlobDistance::Distance);
+        p.getEnum("blob_exponent", blobExponentNames()));
     sampleAndReport(ctx, f, s.nx, s.ny, s.nz, {1, 1, 1}, {0, 0, 0});
   }
 };

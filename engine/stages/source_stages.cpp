@@ -38,16 +38,28 @@ const std::vector<ColumnSpec> kSourceMetrics = {
     {"value_max", "largest voxel value"},
 };
 
+const EnumNames<io::ReadOptions::NonFinite>& nonFiniteNames() {
+  using N = io::ReadOptions::NonFinite;
+  static const EnumNames<N> n = {{"error", N::error}, {"replace", N::replace}};
+  return n;
+}
+
+/// A raw file's byte order.
+enum class Endian { little, big };
+const EnumNames<Endian>& endianNames() {
+  static const EnumNames<Endian> n = {{"little", Endian::little}, {"big", Endian::big}};
+  return n;
+}
+
 std::vector<ParamSpec> nonFiniteParams() {
-  return {pEnum("non_finite", "error", {"error", "replace"},
+  return {pEnum("non_finite", io::ReadOptions::NonFinite::error, nonFiniteNames(),
                 "NaN/Inf voxels: an error naming the first one, or replaced by 'replacement'"),
           pDouble("replacement", 0.0, -1e30, 1e30, "", "value substituted for NaN/Inf voxels when non_finite: replace")};
 }
 
 io::ReadOptions readOptions(const Params& p) {
   io::ReadOptions o;
-  o.non_finite = p.getString("non_finite") == "replace" ? io::ReadOptions::NonFinite::replace
-                                                        : io::ReadOptions::NonFinite::error;
+  o.non_finite = p.getEnum("non_finite", nonFiniteNames());
   o.replacement = p.getDouble("replacement");
   return o;
 }
@@ -138,7 +150,7 @@ class RawSource : public Stage {
         pRequiredFile("path", "raw file, or a printf slice pattern with one file per z slice (e.g. ../shared/data/volumes/cthead/CThead.%d)"),
         lengthOf(3, pIntList("dims", {}, 1, 1e6, "voxels", "nx, ny, nz")),
         pEnum("type", "uint8", {"uint8", "int16", "uint16", "float"}, "voxel type"),
-        pEnum("endian", "little", {"little", "big"}, "byte order of the file (the UNC CThead is big)"),
+        pEnum("endian", Endian::little, endianNames(), "byte order of the file (the UNC CThead is big)"),
         pInt("header_bytes", 0, 0, 1e12, "bytes", "bytes skipped at the start of each file"),
         pInt("slice_first", 1, -1e9, 1e9, "", "number of the first slice file (pattern paths)"),
         pInt("slice_step", 1, 1, 1e9, "", "step between slice file numbers (pattern paths)"),
@@ -177,7 +189,7 @@ class RawSource : public Stage {
     o.ny = dims[1];
     o.nz = dims[2];
     o.type = parseVoxelType(p.getString("type"));
-    o.big_endian = p.getString("endian") == "big";
+    o.big_endian = p.getEnum("endian", endianNames()) == Endian::big;
     o.header_bytes = p.getInt("header_bytes");
     o.slice_first = int(p.getInt("slice_first"));
     o.slice_step = int(p.getInt("slice_step"));

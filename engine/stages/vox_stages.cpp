@@ -25,6 +25,36 @@ namespace {
 
 using namespace voxelise;
 
+const EnumNames<SignRule>& signNames() {
+  static const EnumNames<SignRule> n = {{"parity", SignRule::Parity}, {"winding", SignRule::Winding}};
+  return n;
+}
+const EnumNames<BandMode>& bandNames() {
+  static const EnumNames<BandMode> n = {{"narrow", BandMode::Narrow}, {"all", BandMode::All}, {"dense", BandMode::Dense}};
+  return n;
+}
+const EnumNames<DistanceMethod>& distanceNames() {
+  static const EnumNames<DistanceMethod> n = {
+      {"3d", DistanceMethod::ThreeD}, {"2d", DistanceMethod::TwoD}, {"exact", DistanceMethod::Exact}};
+  return n;
+}
+const EnumNames<Candidates>& candidateNames() {
+  static const EnumNames<Candidates> n = {{"all", Candidates::All}, {"binned", Candidates::Binned}};
+  return n;
+}
+/// Which sign a signed distance volume gives the inside (vox.distance writes, metric.sdf_vs_mesh reads).
+enum class Inside { positive, negative };
+const EnumNames<Inside>& insideNames() {
+  static const EnumNames<Inside> n = {{"positive", Inside::positive}, {"negative", Inside::negative}};
+  return n;
+}
+/// metric.sdf_vs_mesh's inside/outside ground truth.
+enum class SignTruth { winding, rays };
+const EnumNames<SignTruth>& signTruthNames() {
+  static const EnumNames<SignTruth> n = {{"winding", SignTruth::winding}, {"rays", SignTruth::rays}};
+  return n;
+}
+
 class PolyhedronSource : public Stage {
  public:
   static StageInfo info() {
@@ -79,15 +109,15 @@ class DistanceStage : public Stage {
     i.params = {
         pInt("resolution", 60, 4, 4096, "voxels", "cubic grid n^3 around the mesh's bounding box (without `like`)"),
         pDouble("padding", 3, 0, 1e6, "voxels", "free voxels between the bounding box and the grid border (longest axis)"),
-        pEnum("sign", "winding", {"parity", "winding"}, "inside/outside rule of the state field"),
-        pEnum("band", "narrow", {"narrow", "all", "dense"}, "which voxels get a distance"),
-        pEnum("distance", "2d", {"3d", "2d", "exact"}, "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
+        pEnum("sign", SignRule::Winding, signNames(), "inside/outside rule of the state field"),
+        pEnum("band", BandMode::Narrow, bandNames(), "which voxels get a distance"),
+        pEnum("distance", DistanceMethod::TwoD, distanceNames(), "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
         pBool("cull", true, "reject triangles whose plane is farther than cull_voxels (§5.5.5)"),
         pDouble("cull_voxels", 2 * std::sqrt(3.0), 0.5, 1e6, "voxels", "cull radius (2√3: the farthest band voxel)"),
-        pEnum("triangles", "binned", {"all", "binned"},
+        pEnum("triangles", Candidates::Binned, candidateNames(),
               "candidate triangles per voxel: brick bins (the same exact distances, far fewer pairs: the default) or "
               "all (the thesis's loop over every triangle, Tables 5.1-5.2)"),
-        pEnum("inside", "positive", {"positive", "negative"}, "sign of the inside (eq. 5.3: positive)"),
+        pEnum("inside", Inside::positive, insideNames(), "sign of the inside (eq. 5.3: positive)"),
         pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
         pFile("vdb", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "triangle mesh (world coordinates)"},
@@ -156,15 +186,13 @@ class DistanceStage : public Stage {
     } else {
       cubicGridForMesh(mesh, p.getInt("resolution"), p.getDouble("padding"), o);
     }
-    o.sign = p.getString("sign") == "parity" ? SignRule::Parity : SignRule::Winding;
-    const std::string band = p.getString("band");
-    o.band = band == "all" ? BandMode::All : band == "dense" ? BandMode::Dense : BandMode::Narrow;
-    const std::string d = p.getString("distance");
-    o.method = d == "3d" ? DistanceMethod::ThreeD : d == "2d" ? DistanceMethod::TwoD : DistanceMethod::Exact;
+    o.sign = p.getEnum("sign", signNames());
+    o.band = p.getEnum("band", bandNames());
+    o.method = p.getEnum("distance", distanceNames());
     o.cull = p.getBool("cull");
     o.cull_voxels = p.getDouble("cull_voxels");
-    o.candidates = p.getString("triangles") == "binned" ? Candidates::Binned : Candidates::All;
-    o.inside_positive = p.getString("inside") == "positive";
+    o.candidates = p.getEnum("triangles", candidateNames());
+    o.inside_positive = p.getEnum("inside", insideNames()) == Inside::positive;
     o.far_voxels = p.getDouble("far_voxels");
     VoxeliseResult r = voxeliseMesh(mesh, o);
     const VoxeliseStats& s = r.stats;
@@ -265,8 +293,8 @@ class SdfVsMeshStage : public Stage {
         "mesh); rays = the majority of three Embree ray parities on the mesh itself (closed meshes). Voxels on the "
         "surface (truth distance < 1e-6 voxels) are not sign-checked.";
     i.thesis = "§5.4-5.6";
-    i.params = {pEnum("inside", "positive", {"positive", "negative"}, "sign convention of the volume"),
-                pEnum("sign_truth", "winding", {"winding", "rays"}, "inside/outside ground truth"),
+    i.params = {pEnum("inside", Inside::positive, insideNames(), "sign convention of the volume"),
+                pEnum("sign_truth", SignTruth::winding, signTruthNames(), "inside/outside ground truth"),
                 pInt("sample_stride", 1, 0, 1024, "voxels", "sign-check every n-th voxel along each axis and every band voxel (0: no sign check)")};
     i.inputs = {{"volume", DataKind::Volume, false, "float signed distance (world units)"},
                 {"mesh", DataKind::Mesh, false, "the mesh it was made from"},
@@ -304,8 +332,8 @@ class SdfVsMeshStage : public Stage {
         throw InputError("metric.sdf_vs_mesh: band must be a uint8 volume of the volume's size (vox.distance's band)");
     }
     const Params& p = ctx.params();
-    const double sgn = p.getString("inside") == "positive" ? 1.0 : -1.0;
-    const bool winding = p.getString("sign_truth") == "winding";
+    const double sgn = p.getEnum("inside", insideNames()) == Inside::positive ? 1.0 : -1.0;
+    const bool winding = p.getEnum("sign_truth", signTruthNames()) == SignTruth::winding;
     const int64_t stride = p.getInt("sample_stride");
     const Vec3 sp3 = sdf.spacing();
     const double h = std::min({sp3.x, sp3.y, sp3.z});

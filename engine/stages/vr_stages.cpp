@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/keyed_cache.h"
 #include "core/stage.h"
+#include "core/view_params.h"
 #include "metrics/image_error.h"
 #include "volren/adaptive.h"
 #include "volren/fast.h"
@@ -34,8 +35,7 @@ struct ModelChoice {
   const char* doc;
   Model model;
   const char* variant_param = nullptr;  ///< e.g. "order"
-  std::vector<std::string> variants = {};  ///< first = default
-  std::vector<Model> variant_models = {};
+  EnumNames<Model> variants = {};          ///< the variants' names and models; first = default
   enum Renderer { plain, adaptive, templ } renderer = plain;
 };
 
@@ -111,14 +111,16 @@ volren::TransferFunction transferOf(const Params& p) {
   return tf;
 }
 
+/// When Levoy models classify: the voxels before interpolation, or the interpolated value.
+enum class Classification { pre, post };
+const EnumNames<Classification>& classificationNames() {
+  static const EnumNames<Classification> n = {{"pre", Classification::pre}, {"post", Classification::post}};
+  return n;
+}
+
 std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
-  std::vector<ParamSpec> p = {
-      pVec3("view", {45, 45, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)"),
-      pInt("width", 400, 1, 8192, "pixels", "image width"),
-      pInt("height", 400, 1, 8192, "pixels", "image height"),
-      pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection"),
-      pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)"),
-      pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the volume's bounding sphere"),
+  std::vector<ParamSpec> p = viewParams(ViewDefaults{{45, 45, 45}, 400});
+  const std::vector<ParamSpec> model = {
       pEnum("sampling", "trilinear", {"trilinear", "jumps", "bilinear"},
             "§3.4: trilinear at `step`; jumps of one cell along the ray's fastest axis; bilinear on the cell faces"),
       pDouble("step", 1, 0.01, 100, "voxels", "sample spacing for sampling: trilinear"),
@@ -144,9 +146,10 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
       pBool("reference", true, "also render the reference (trilinear, no termination; untimed) and report image error"),
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
-  if (mc.variant_param) p.push_back(pEnum(mc.variant_param, mc.variants.front(), mc.variants, "model variant"));
+  p.insert(p.end(), model.begin(), model.end());
+  if (mc.variant_param) p.push_back(pEnum(mc.variant_param, mc.variants.front().second, mc.variants, "model variant"));
   if (classifies(mc))
-    p.push_back(pEnum("classification", "pre", {"pre", "post"},
+    p.push_back(pEnum("classification", Classification::pre, classificationNames(),
                       "pre: interpolate the classified voxels (§3.2.2, eq. 3.2); post: classify the interpolated value "
                       "(Levoy models)"));
   if (mc.renderer == ModelChoice::adaptive) {
@@ -316,17 +319,13 @@ class VrStage : public Stage {
     const Params& p = ctx.params();
     volren::RenderOptions o;
     o.model = mc.model;
-    if (mc.variant_param) {
-      const std::string v = p.getString(mc.variant_param);
-      for (size_t k = 0; k < mc.variants.size(); ++k)
-        if (mc.variants[k] == v) o.model = mc.variant_models[k];
-    }
+    if (mc.variant_param) o.model = p.getEnum(mc.variant_param, mc.variants);
     o.sampling = volren::parseSampling(p.getString("sampling"));
     o.step = p.getDouble("step");
     o.opacity_correction = p.getBool("opacity_correction");
     o.epsilon = p.getDouble("epsilon");
     o.depth_cue = p.getBool("depth_cue");
-    if (classifies(mc)) o.post_classification = p.getString("classification") == "post";
+    if (classifies(mc)) o.post_classification = p.getEnum("classification", classificationNames()) == Classification::post;
     const volren::TransferFunction tf = transferOf(p);
     const auto range = dataRange(ctx);
     applyWindow(ctx, p, o, range);
@@ -342,10 +341,7 @@ class VrStage : public Stage {
     }
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
-    const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
-                                          p.getString("projection") == "perspective" ? Projection::Perspective
-                                                                                     : Projection::Orthographic,
-                                          p.getDouble("fov"), p.getDouble("zoom"));
+    const Camera cam = cameraFromParams(p, lo, hi);
     volren::RenderStats st;
     Timer t;
     Image img;
@@ -398,7 +394,7 @@ class VrStage : public Stage {
 VOXLAB_VR_STAGE(LevoyStage, "vr.levoy", "§3.2.3, §3.5.3",
                 "Levoy's model: classified, Phong-shaded samples composited back to front (§3.2.3) or front to back "
                 "with adaptive termination (§3.5.3).",
-                Model::levoy_f2b, "order", {"front_to_back", "back_to_front"}, {Model::levoy_f2b, Model::levoy_b2f});
+                Model::levoy_f2b, "order", {{"front_to_back", Model::levoy_f2b}, {"back_to_front", Model::levoy_b2f}});
 VOXLAB_VR_STAGE(UnshadedStage, "vr.unshaded", "§3.3.3", "Levoy compositing without shading: no normals are computed.",
                 Model::unshaded);
 VOXLAB_VR_STAGE(DepthCueStage, "vr.depth_cue", "§3.3.3", "Compositing with shading replaced by depth cueing 1 - z/Z.",
@@ -408,7 +404,7 @@ VOXLAB_VR_STAGE(MipStage, "vr.mip", "§3.3.1", "Maximum intensity projection; th
 VOXLAB_VR_STAGE(DepthMipStage, "vr.depth_mip", "§3.3.1", "MIP weighted by the depth of the maximum (1 - z/Z).",
                 Model::depth_mip);
 VOXLAB_VR_STAGE(XrayStage, "vr.xray", "§3.3.2", "X-ray: the line integral of the values, by the trapezium rule or Simpson's.",
-                Model::xray_trapezium, "rule", {"trapezium", "simpson"}, {Model::xray_trapezium, Model::xray_simpson});
+                Model::xray_trapezium, "rule", {{"trapezium", Model::xray_trapezium}, {"simpson", Model::xray_simpson}});
 VOXLAB_VR_STAGE(SabellaStage, "vr.sabella", "§3.3.4",
                 "Sabella's model: peak value, its distance, attenuated intensity (and centroid) mapped to HSV.",
                 Model::sabella);
@@ -418,15 +414,16 @@ VOXLAB_VR_STAGE_R(AdaptiveStage, ModelChoice::adaptive, "vr.adaptive", "§3.5.1"
                   "their corners differ by more than the tolerance, the rest bilinearly interpolated; counts the rays "
                   "actually traced.",
                   Model::levoy_f2b, "model",
-                  {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip", "sabella", "xray_trapezium", "xray_simpson"},
-                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip, Model::sabella,
-                   Model::xray_trapezium, Model::xray_simpson});
+                  {{"levoy_f2b", Model::levoy_f2b}, {"unshaded", Model::unshaded}, {"depth_cue", Model::depth_cue},
+                   {"mip", Model::mip}, {"depth_mip", Model::depth_mip}, {"sabella", Model::sabella},
+                   {"xray_trapezium", Model::xray_trapezium}, {"xray_simpson", Model::xray_simpson}});
 VOXLAB_VR_STAGE_R(TemplateStage, ModelChoice::templ, "vr.template", "§3.5.2",
                   "Template-based viewing: orthographic - one 26-connected ray template cast from every pixel of the "
                   "base plane (the volume face most perpendicular to the view), voxel samples, then a 2D affine warp "
                   "to the image; perspective - a 26-connected voxel path per pixel ray (no shared template, no warp).",
-                  Model::levoy_f2b, "model", {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip"},
-                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip});
+                  Model::levoy_f2b, "model",
+                  {{"levoy_f2b", Model::levoy_f2b}, {"unshaded", Model::unshaded}, {"depth_cue", Model::depth_cue},
+                   {"mip", Model::mip}, {"depth_mip", Model::depth_mip}});
 
 
 /// vr.fast: the levoy_f2b / trilinear image of vr.levoy from a prepared volume (engine/volren/fast.h).
@@ -518,10 +515,7 @@ class FastStage : public BuildingStage<volren::FastVolume> {
     o.simd_shading = p.getBool("simd_shading");
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
-    const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
-                                          p.getString("projection") == "perspective" ? Projection::Perspective
-                                                                                     : Projection::Orthographic,
-                                          p.getDouble("fov"), p.getDouble("zoom"));
+    const Camera cam = cameraFromParams(p, lo, hi);
     volren::FastStats st;
     Timer t;
     Image img = volren::renderFast(fv, cam, o, &st);

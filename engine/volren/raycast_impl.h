@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/ray_box.h"
 #include "volren/raycast.h"
 
 namespace voxlab::volren {
@@ -179,18 +180,8 @@ void hsvToRgb(double h_deg, double s, double v, float out[3]) {
 Seg clipRay(const Ctx& c, const RenderOptions& opt, const Ray& ray, const Vec3& P0, const Vec3& D) {
   Seg s;
   double tn = ray.tmin, tf = ray.tmax;
-  for (int a = 0; a < 3; ++a) {
-    const double hiA = double(c.n[a] - 1);
-    if (D[a] == 0) {
-      if (P0[a] < 0 || P0[a] > hiA) return s;
-      continue;
-    }
-    double t1 = (0 - P0[a]) / D[a], t2 = (hiA - P0[a]) / D[a];
-    if (t1 > t2) std::swap(t1, t2);
-    tn = std::max(tn, t1);
-    tf = std::min(tf, t2);
-  }
-  if (!(tn <= tf)) return s;
+  const Vec3 hi{double(c.n[0] - 1), double(c.n[1] - 1), double(c.n[2] - 1)};
+  if (!clipToBox(P0, D, Vec3{0, 0, 0}, hi, tn, tf)) return s;
   s.hit = true;
   s.tnear = tn;
   s.tfar = tf;

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/ray_box.h"
 
 namespace voxlab::volren {
 
@@ -144,16 +145,8 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
           const Ray ray = cam.ray(px, py);
           const Vec3 P0 = fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, sp);
           double tn = ray.tmin, tf = ray.tmax;
-          bool miss = false;
-          for (int a = 0; a < 3 && !miss; ++a) {
-            const double hiA = double(n[a] - 1);
-            if (Dd[a] == 0) { miss = P0[a] < 0 || P0[a] > hiA; continue; }
-            double t1 = (0 - P0[a]) / Dd[a], t2 = (hiA - P0[a]) / Dd[a];
-            if (t1 > t2) std::swap(t1, t2);
-            tn = std::max(tn, t1);
-            tf = std::min(tf, t2);
-          }
-          if (miss || !(tn <= tf)) continue;
+          if (!clipToBox(P0, Dd, Vec3{0, 0, 0}, Vec3{double(n[0] - 1), double(n[1] - 1), double(n[2] - 1)}, tn, tf))
+            continue;
           int A = 0;
           for (int a = 1; a < 3; ++a)
             if (std::fabs(Dd[a]) > std::fabs(Dd[A])) A = a;
