@@ -111,8 +111,8 @@ struct FloatVolume {
   mutable KeyedCache<TimedBits> bits{4};
 
   std::pair<std::shared_ptr<const dsr::TransverseBits>, double> bitsFor(double tau) const {
-    char key[32];
-    std::snprintf(key, sizeof key, "%a", tau);
+    char key[32];  // the exact bits, with -0 read as 0 (they are the same threshold)
+    std::snprintf(key, sizeof key, "%a", tau == 0 ? 0.0 : tau);
     const auto tb = bits.get(key, [&] {
       Timer t;
       TimedBits b{std::make_shared<const dsr::TransverseBits>(vol, std::vector<double>{tau}), 0};

@@ -44,6 +44,16 @@ const EnumNames<io::ReadOptions::NonFinite>& nonFiniteNames() {
   return n;
 }
 
+/// The voxel types a raw file may hold, by their config names (voxelTypeName).
+const EnumNames<VoxelType>& voxelTypeNames() {
+  static const EnumNames<VoxelType> n = [] {
+    EnumNames<VoxelType> v;
+    for (VoxelType t : {VoxelType::u8, VoxelType::i16, VoxelType::u16, VoxelType::f32}) v.emplace_back(voxelTypeName(t), t);
+    return v;
+  }();
+  return n;
+}
+
 /// A raw file's byte order.
 enum class Endian { little, big };
 const EnumNames<Endian>& endianNames() {
@@ -149,7 +159,7 @@ class RawSource : public Stage {
     auto params = std::vector<ParamSpec>{
         pRequiredFile("path", "raw file, or a printf slice pattern with one file per z slice (e.g. ../shared/data/volumes/cthead/CThead.%d)"),
         lengthOf(3, pIntList("dims", {}, 1, 1e6, "voxels", "nx, ny, nz")),
-        pEnum("type", "uint8", {"uint8", "int16", "uint16", "float"}, "voxel type"),
+        pEnum("type", VoxelType::u8, voxelTypeNames(), "voxel type"),
         pEnum("endian", Endian::little, endianNames(), "byte order of the file (the UNC CThead is big)"),
         pInt("header_bytes", 0, 0, 1e12, "bytes", "bytes skipped at the start of each file"),
         pInt("slice_first", 1, -1e9, 1e9, "", "number of the first slice file (pattern paths)"),
@@ -188,7 +198,7 @@ class RawSource : public Stage {
     o.nx = dims[0];
     o.ny = dims[1];
     o.nz = dims[2];
-    o.type = parseVoxelType(p.getString("type"));
+    o.type = p.getEnum("type", voxelTypeNames());
     o.big_endian = p.getEnum("endian", endianNames()) == Endian::big;
     o.header_bytes = p.getInt("header_bytes");
     o.slice_first = int(p.getInt("slice_first"));

@@ -118,10 +118,21 @@ const EnumNames<Classification>& classificationNames() {
   return n;
 }
 
+/// The sampling parameter's names: the volume renderer's own (volren::samplingName), in §3.4's order.
+const EnumNames<volren::Sampling>& samplingNames() {
+  using volren::Sampling;
+  static const EnumNames<Sampling> n = [] {
+    EnumNames<Sampling> v;
+    for (Sampling s : {Sampling::trilinear, Sampling::jumps, Sampling::bilinear}) v.emplace_back(volren::samplingName(s), s);
+    return v;
+  }();
+  return n;
+}
+
 std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
   std::vector<ParamSpec> p = viewParams(ViewDefaults{{45, 45, 45}, 400});
   const std::vector<ParamSpec> model = {
-      pEnum("sampling", "trilinear", {"trilinear", "jumps", "bilinear"},
+      pEnum("sampling", volren::Sampling::trilinear, samplingNames(),
             "§3.4: trilinear at `step`; jumps of one cell along the ray's fastest axis; bilinear on the cell faces"),
       pDouble("step", 1, 0.01, 100, "voxels", "sample spacing for sampling: trilinear"),
       pBool("opacity_correction", false, "§3.4.4: alpha' = 1 - (1 - alpha)^(d / 1 voxel)"),
@@ -320,7 +331,7 @@ class VrStage : public Stage {
     volren::RenderOptions o;
     o.model = mc.model;
     if (mc.variant_param) o.model = p.getEnum(mc.variant_param, mc.variants);
-    o.sampling = volren::parseSampling(p.getString("sampling"));
+    o.sampling = p.getEnum("sampling", samplingNames());
     o.step = p.getDouble("step");
     o.opacity_correction = p.getBool("opacity_correction");
     o.epsilon = p.getDouble("epsilon");
