@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "stages/threshold_range.h"
 #include "stages/dsr_stages_internal.h"
@@ -10,7 +11,7 @@ namespace voxlab {
 namespace {
 using namespace dsr_stages_internal;
 
-class DsrRenderStage : public Stage {
+class DsrRenderStage : public BuildingStage<FloatVolume> {
  public:
   static StageInfo info() {
     StageInfo i;
@@ -26,11 +27,11 @@ class DsrRenderStage : public Stage {
             "hierarchy. The float copy of the volume is built once; the bit volume once per threshold (kept for the "
             "last four).";
     i.builds = true;
-    i.params = viewParams();
+    i.params = surfaceViewParams();
     i.params.push_back(thresholdParam());
-    i.params.push_back(query(pEnum("intersection", "linear", {"linear", "exact"},
+    i.params.push_back(query(pEnum("intersection", dsr::Intersection::linear, intersectionNames(),
                                    "surface point: eq. 4.14 on the bilinear entry/exit values, or the exact cubic root")));
-    i.params.push_back(query(pEnum("traversal", "plain", {"plain", "blocks"},
+    i.params.push_back(query(pEnum("traversal", dsr::Traversal::plain, traversalNames(),
                                    "cell traversal: every cell (the thesis), or the octree option as a two-level hierarchy "
                                    "(empty 8^3 blocks skipped in one step)")));
     for (auto& p : shadingParams()) i.params.push_back(p);
@@ -41,38 +42,51 @@ class DsrRenderStage : public Stage {
     i.params.push_back(query(pInt("mirror_bounces", 2, 1, 16, "", "reflections followed per pixel")));
     i.params.push_back(query(pBool("texture", false, "map the `texture` input's values onto the surface through colour_map (§4.4.3)")));
     i.params.push_back(query(pDoubleList("texture_range", {}, "data units", "texture values mapped to 0 and 1 (empty: the texture's range)")));
-    i.params.push_back(query(pEnum("colour_map", "rainbow", {"rainbow", "grey"}, "texture colour map (rainbow: blue to red)")));
+    i.params.push_back(query(pEnum("colour_map", dsr::ColourMap::rainbow, colourMapNames(), "texture colour map (rainbow: blue to red)")));
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"},
                 {"texture", DataKind::Volume, true, "second volume for texture: true (same world frame); connect it explicitly", false, "texture=true"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB), hit (A), depth (Z), with the view as attributes"},
                  {"image", DataKind::Image, false, "shaded RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading (bit volume excluded)"},
                  {"bits_ms", "building the transverse-cell bit volume for this threshold (when first needed)"}};
-    i.counters = {{"rays", "rays cast (one per pixel)"},
-                  {"rays_in_box", "rays meeting the volume's box"},
-                  {"cells_visited", "cells traversed"},
-                  {"transverse_tested", "cells with the transverse bit set (span tested)"},
-                  {"face_values", "bilinear face interpolations (ray entry/exit values)"},
-                  {"intersections", "surface points computed"},
-                  {"normals", "surface normals computed (8 interpolated gradients each)"},
-                  {"hit_pixels", "pixels showing the surface"},
-                  {"transverse_cells", "cells set in the bit volume"},
-                  {"bit_volume_bytes", "size of the bit volume"},
-                  {"blocks_visited", "8^3 blocks traversed (traversal: blocks)"},
-                  {"reflected_rays", "rays reflected by mirrors"},
-                  {"texture_samples", "texture values sampled"}};
+    i.counters = counters().columns();
     return i;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
-  void run(StageContext& ctx) override {
+  static const EnumNames<dsr::Traversal>& traversalNames() {
+    static const EnumNames<dsr::Traversal> n = {{"plain", dsr::Traversal::plain}, {"blocks", dsr::Traversal::blocks}};
+    return n;
+  }
+  static const EnumNames<dsr::ColourMap>& colourMapNames() {
+    static const EnumNames<dsr::ColourMap> n = {{"rainbow", dsr::ColourMap::rainbow}, {"grey", dsr::ColourMap::grey}};
+    return n;
+  }
+  static const CounterTable<dsr::DsrStats>& counters() {
+    using S = dsr::DsrStats;
+    static const CounterTable<S> t = {
+        {"rays", "rays cast (one per pixel)", &S::rays},
+        {"rays_in_box", "rays meeting the volume's box", &S::rays_in_box},
+        {"cells_visited", "cells traversed", &S::cells_visited},
+        {"transverse_tested", "cells with the transverse bit set (span tested)", &S::transverse_tested},
+        {"face_values", "bilinear face interpolations (ray entry/exit values)", &S::face_values},
+        {"intersections", "surface points computed", &S::intersections},
+        {"normals", "surface normals computed (8 interpolated gradients each)", &S::normals},
+        {"hit_pixels", "pixels showing the surface", &S::hit_pixels},
+        {"transverse_cells", "cells set in the bit volume", &S::transverse_cells},
+        {"bit_volume_bytes", "size of the bit volume", &S::bit_volume_bytes},
+        {"blocks_visited", "8^3 blocks traversed (traversal: blocks)", &S::blocks_visited},
+        {"reflected_rays", "rays reflected by mirrors", &S::reflected_rays},
+        {"texture_samples", "texture values sampled", &S::texture_samples}};
+    return t;
+  }
+  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloat(ctx); }
+  void runWith(StageContext& ctx, const FloatVolume& fv) override {
     const Params& p = ctx.params();
-    const auto& fv = *static_cast<const FloatVolume*>(ctx.built().get());
     const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
     dsr::DsrOptions o;
     o.threshold = p.getDouble("threshold");
     warnThresholdRange(ctx, o.threshold, fv.lo, fv.hi, "no surface is drawn");
-    o.intersection = p.getString("intersection") == "exact" ? dsr::Intersection::exact : dsr::Intersection::linear;
-    o.traversal = p.getString("traversal") == "blocks" ? dsr::Traversal::blocks : dsr::Traversal::plain;
+    o.intersection = p.getEnum("intersection", intersectionNames());
+    o.traversal = p.getEnum("traversal", traversalNames());
     o.shading = shadingOf(p);
     o.planes = planesOf(p.getDoubleList("planes"), v.lo, v.hi, "dsr.render");
     const auto faces = p.getStringList("mirrors");
@@ -100,7 +114,7 @@ class DsrRenderStage : public Stage {
       if (range.size() == 2) { o.texture_lo = range[0]; o.texture_hi = range[1]; }
       else { auto mm = tex.range(); o.texture_lo = mm.first; o.texture_hi = mm.second; }
       o.texture = &tex;
-      o.colour_map = p.getString("colour_map") == "grey" ? dsr::ColourMap::grey : dsr::ColourMap::rainbow;
+      o.colour_map = p.getEnum("colour_map", colourMapNames());
     }
     auto [bits, bits_ms] = fv.bitsFor(o.threshold);
     dsr::DsrStats st;
@@ -108,19 +122,7 @@ class DsrRenderStage : public Stage {
     dsr::RenderResult r = dsr::render(fv.vol, *bits, v.cam, o, &st);
     ctx.timing("render_ms", t.ms());
     ctx.timing("bits_ms", bits_ms);
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("rays_in_box", double(st.rays_in_box));
-    ctx.counter("cells_visited", double(st.cells_visited));
-    ctx.counter("transverse_tested", double(st.transverse_tested));
-    ctx.counter("face_values", double(st.face_values));
-    ctx.counter("intersections", double(st.intersections));
-    ctx.counter("normals", double(st.normals));
-    ctx.counter("hit_pixels", double(st.hit_pixels));
-    ctx.counter("transverse_cells", double(st.transverse_cells));
-    ctx.counter("bit_volume_bytes", double(st.bit_volume_bytes));
-    ctx.counter("blocks_visited", double(st.blocks_visited));
-    ctx.counter("reflected_rays", double(st.reflected_rays));
-    ctx.counter("texture_samples", double(st.texture_samples));
+    counters().report(ctx, st);
     outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(fv.vol), true));
   }
 };

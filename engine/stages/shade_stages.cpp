@@ -1,6 +1,8 @@
 // shade.*: the voxel shading methods (thesis §4.2–4.3, engine/dsr/voxel_shading.h).
 #include <string>
 
+#include "core/counters.h"
+
 #include "stages/threshold_range.h"
 #include "stages/dsr_stages_internal.h"
 
@@ -18,7 +20,7 @@ struct ShadeChoice {
 };
 
 template <class Derived>
-class ShadeStage : public Stage {
+class ShadeStage : public BuildingStage<FloatVolume> {
  public:
   static StageInfo info() {
     const ShadeChoice c = Derived::choice();
@@ -30,49 +32,56 @@ class ShadeStage : public Stage {
                         "every `step` voxels, nearest voxel), then ") + c.doc +
             " Same shading (eqs. 4.5-4.6) and outputs as dsr.render.";
     i.builds = true;
-    i.params = viewParams();
+    i.params = surfaceViewParams();
     i.params.push_back(thresholdParam());
-    i.params.push_back(query(pEnum("cast", "voxel", {"voxel", "sample"}, "first-voxel search: every voxel, or samples")));
+    i.params.push_back(query(pEnum("cast", dsr::VoxelCast::voxel, castNames(), "first-voxel search: every voxel, or samples")));
     i.params.push_back(query(pDouble("step", 0.5, 0.01, 10, "voxels", "sample interval for cast: sample")));
     if (c.normal == dsr::VoxelNormal::zgradient)
-      i.params.push_back(query(pEnum("difference", "central", {"central", "forward", "backward"},
+      i.params.push_back(query(pEnum("difference", dsr::ZDiff::central, differenceNames(),
                                      "Z-buffer differences (eqs. 4.8-4.10); a missing neighbour falls back to the other side")));
     for (auto& p : shadingParams()) i.params.push_back(p);
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB, zero for depth shading), hit (A), depth (Z)"},
                  {"image", DataKind::Image, false, "shaded RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading"}};
-    i.counters = {{"rays", "rays cast"},
-                  {"voxels_visited", "voxels (or samples) examined"},
-                  {"hit_pixels", "pixels showing the surface"},
-                  {"normals", "normals computed"}};
+    i.counters = counters().columns();
     return i;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override { return buildFloat(ctx); }
-  void run(StageContext& ctx) override {
+  static const EnumNames<dsr::VoxelCast>& castNames() {
+    static const EnumNames<dsr::VoxelCast> n = {{"voxel", dsr::VoxelCast::voxel}, {"sample", dsr::VoxelCast::sample}};
+    return n;
+  }
+  static const EnumNames<dsr::ZDiff>& differenceNames() {
+    using Z = dsr::ZDiff;
+    static const EnumNames<Z> n = {{"central", Z::central}, {"forward", Z::forward}, {"backward", Z::backward}};
+    return n;
+  }
+  static const CounterTable<dsr::VoxelStats>& counters() {
+    using S = dsr::VoxelStats;
+    static const CounterTable<S> t = {{"rays", "rays cast", &S::rays},
+                                      {"voxels_visited", "voxels (or samples) examined", &S::voxels_visited},
+                                      {"hit_pixels", "pixels showing the surface", &S::hit_pixels},
+                                      {"normals", "normals computed", &S::normals}};
+    return t;
+  }
+  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloat(ctx); }
+  void runWith(StageContext& ctx, const FloatVolume& fv) override {
     const ShadeChoice c = Derived::choice();
     const Params& p = ctx.params();
-    const auto& fv = *static_cast<const FloatVolume*>(ctx.built().get());
     const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
     dsr::VoxelOptions o;
     o.threshold = p.getDouble("threshold");
     warnThresholdRange(ctx, o.threshold, fv.lo, fv.hi, "no voxel is hit");
     o.normal = c.normal;
-    o.cast = p.getString("cast") == "sample" ? dsr::VoxelCast::sample : dsr::VoxelCast::voxel;
+    o.cast = p.getEnum("cast", castNames());
     o.step = p.getDouble("step");
-    if (c.normal == dsr::VoxelNormal::zgradient) {
-      const std::string d = p.getString("difference");
-      o.zdiff = d == "forward" ? dsr::ZDiff::forward : (d == "backward" ? dsr::ZDiff::backward : dsr::ZDiff::central);
-    }
+    if (c.normal == dsr::VoxelNormal::zgradient) o.zdiff = p.getEnum("difference", differenceNames());
     o.shading = shadingOf(p);
     dsr::VoxelStats st;
     Timer t;
     dsr::RenderResult r = dsr::renderVoxels(fv.vol, v.cam, o, &st);
     ctx.timing("render_ms", t.ms());
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("voxels_visited", double(st.voxels_visited));
-    ctx.counter("hit_pixels", double(st.hit_pixels));
-    ctx.counter("normals", double(st.normals));
+    counters().report(ctx, st);
     outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(fv.vol), c.normal != dsr::VoxelNormal::depth));
   }
 };

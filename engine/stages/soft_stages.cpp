@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/stage.h"
 #include "soft/scenes.h"
@@ -30,19 +31,46 @@ std::vector<ParamSpec> coefficientParams() {
                "distinct parameters, so its timings are otherwise single measurements")};
 }
 
+const EnumNames<soft::BlobDistance>& blobExponentNames() {
+  static const EnumNames<soft::BlobDistance> n = {{"distance", soft::BlobDistance::Distance},
+                                                  {"squared", soft::BlobDistance::Squared}};
+  return n;
+}
+/// What a particle's retention after a wall impact scales (soft.particles).
+enum class RetentionOf { velocity, energy };
+const EnumNames<RetentionOf>& retentionNames() {
+  static const EnumNames<RetentionOf> n = {{"velocity", RetentionOf::velocity}, {"energy", RetentionOf::energy}};
+  return n;
+}
+const EnumNames<PrimitiveKind>& particlePrimitiveNames() {
+  static const EnumNames<PrimitiveKind> n = {{"soft", PrimitiveKind::Soft}, {"blob", PrimitiveKind::Blob}};
+  return n;
+}
+
 soft::SoftCoefficients coefficientsOf(const Params& p) {
   return {p.getDouble("coef_a"), p.getDouble("coef_b"), p.getDouble("coef_c")};
 }
 
-const std::vector<ColumnSpec> kFieldCounters = {
-    {"voxels", "number of voxels"},
-    {"volume_bytes", "bytes of the dense volume in memory"},
-    {"primitives", "primitives in the field"},
-    {"primitive_evaluations", "(voxel, primitive) contributions computed (soft objects only within R)"},
-    {"all_pairs_evaluations", "voxels x primitives: the cost without the finite radius"},
-    {"evaluations_saved", "all_pairs_evaluations - primitive_evaluations"},
-    {"box_voxels", "voxels of the soft objects' bounding boxes (distance tests)"},
+/// What sampling a field did, and the field's size.
+struct FieldReport : soft::SampleStats {
+  uint64_t primitives = 0;
 };
+
+const CounterTable<FieldReport>& fieldCounters() {
+  using S = soft::SampleStats;
+  using R = const FieldReport&;
+  static const CounterTable<FieldReport> t = {
+      {"voxels", "number of voxels", &S::voxels},
+      {"volume_bytes", "bytes of the dense volume in memory", [](R r) { return double(r.voxels * sizeof(float)); }},
+      {"primitives", "primitives in the field", &FieldReport::primitives},
+      {"primitive_evaluations", "(voxel, primitive) contributions computed (soft objects only within R)",
+       &S::primitive_evaluations},
+      {"all_pairs_evaluations", "voxels x primitives: the cost without the finite radius", &S::all_pairs},
+      {"evaluations_saved", "all_pairs_evaluations - primitive_evaluations",
+       [](R r) { return double(r.all_pairs - r.primitive_evaluations); }},
+      {"box_voxels", "voxels of the soft objects' bounding boxes (distance tests)", &S::box_voxels}};
+  return t;
+}
 const std::vector<ColumnSpec> kFieldMetrics = {
     {"value_min", "smallest voxel value"},
     {"value_max", "largest voxel value"},
@@ -60,7 +88,7 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
   i.outputs = {{"volume", DataKind::Volume, false, "the sampled field (float), with its analytic field"}};
   i.timings = {{"field_ms", "finite-radius sampling of the field (fastest of time_repeats)"},
                {"direct_ms", "all-pairs direct evaluation (verify: true; fastest of time_repeats)"}};
-  i.counters = kFieldCounters;
+  i.counters = fieldCounters().columns();
   i.metrics = kFieldMetrics;
   return i;
 }
@@ -68,7 +96,8 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
 /// Samples the field, reports the shared columns and outputs the volume with its field.
 void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f, int64_t nx, int64_t ny, int64_t nz,
                      Vec3 spacing, Vec3 origin) {
-  soft::SampleStats st;
+  FieldReport st;
+  st.primitives = f->primitives().size();
   const int64_t reps = ctx.params().getInt("time_repeats");
   Volume<float> vol;
   double best = 1e300;
@@ -92,13 +121,7 @@ void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f
       mx = std::max(mx, std::fabs(double(ref.values()[i]) - double(vol.values()[i])));
     ctx.metric("direct_max_abs_diff", mx);
   }
-  ctx.counter("voxels", double(st.voxels));
-  ctx.counter("volume_bytes", double(st.voxels * sizeof(float)));
-  ctx.counter("primitives", double(f->primitives().size()));
-  ctx.counter("primitive_evaluations", double(st.primitive_evaluations));
-  ctx.counter("all_pairs_evaluations", double(st.all_pairs));
-  ctx.counter("evaluations_saved", double(st.all_pairs - st.primitive_evaluations));
-  ctx.counter("box_voxels", double(st.box_voxels));
+  fieldCounters().report(ctx, st);
   ctx.metric("saved_fraction", st.all_pairs ? double(st.all_pairs - st.primitive_evaluations) / double(st.all_pairs) : 0);
   auto [lo, hi] = std::minmax_element(vol.values().begin(), vol.values().end());
   ctx.metric("value_min", *lo);
@@ -152,7 +175,7 @@ class SoftFieldStage : public Stage {
          pDoubleList("decays", {}, "1/world units", "a per blob / superquadric (default 0.1)"),
          pDoubleList("radii", {}, "world units", "R per soft object (default 20)"),
          pDoubleList("exponents", {}, "", "e1, e2 per superquadric, flattened (default 1, 1); or one pair for all"),
-         pEnum("blob_exponent", "distance", {"distance", "squared"},
+         pEnum("blob_exponent", soft::BlobDistance::Distance, blobExponentNames(),
                "Blinn blobs: exp(-a r) as eq. 5.1 prints it, or Blinn's Gaussian exp(-a r^2)")});
   }
   void run(StageContext& ctx) override {
@@ -184,7 +207,7 @@ class SoftFieldStage : public Stage {
     }
     auto f = std::make_shared<const soft::SoftField>(
         std::move(prims), coefficientsOf(p),
-        p.getString("blob_exponent") == "squared" ? soft::BlobDistance::Squared : soft::BlobDistance::Distance);
+        p.getEnum("blob_exponent", blobExponentNames()));
     auto d = dimsOf3(p);
     sampleAndReport(ctx, f, d[0], d[1], d[2], positiveSpacing(p), p.getVec3("origin"));
   }
@@ -258,25 +281,34 @@ class ParticlesStage : public Stage {
          pDouble("duration", 8, 0, 1e6, "s", "simulation time"),
          pDouble("dt", 0.05, 1e-6, 1e6, "s", "time step = frame interval"),
          pDouble("retention", 1.0, 0, 1, "", "fraction retained after hitting a wall"),
-         pEnum("retention_of", "velocity", {"velocity", "energy"},
+         pEnum("retention_of", RetentionOf::velocity, retentionNames(),
                "what the retention scales: speed (the input file) or kinetic energy (the text); equal at 1.0"),
          pInt("seed", 1, 0, 4294967295.0, "", "std::mt19937_64 seed of speeds, angles and positions"),
          pInt("frame", 0, 0, 1e7, "", "frame whose particles carry the blobs, 0 ... duration/dt"),
-         pEnum("primitive", "soft", {"soft", "blob"}, "blob at each particle: Wyvill soft object or Blinn blob"),
+         pEnum("primitive", PrimitiveKind::Soft, particlePrimitiveNames(), "blob at each particle: Wyvill soft object or Blinn blob"),
          pDouble("radius", 10, 1e-6, 1e6, "voxels", "R of the soft objects"),
          pDouble("strength", 1, -1e6, 1e6, "", "b of every blob"),
          pDouble("decay", 0.1386, 1e-9, 1e6, "1/voxels", "a of the Blinn blobs (default ln 2 / 5: 1/2 at r = 5)"),
-         pEnum("blob_exponent", "distance", {"distance", "squared"}, "Blinn blobs: exp(-a r) or exp(-a r^2)")});
+         pEnum("blob_exponent", soft::BlobDistance::Distance, blobExponentNames(), "Blinn blobs: exp(-a r) or exp(-a r^2)")});
     i.timings.insert(i.timings.begin(), ColumnSpec{"simulate_ms", "particle simulation up to the frame"});
-    i.counters.push_back({"particles", "particles simulated"});
-    i.counters.push_back({"steps", "time steps of the whole simulation (duration / dt)"});
-    i.counters.push_back({"bounces", "wall impacts from the launch up to this frame"});
-    i.counters.push_back({"bounces_total", "wall impacts over the whole simulation"});
-    i.counters.push_back({"particles_outside", "particles outside the border box at any frame up to this one (0)"});
+    counters().appendTo(i.counters);
     i.metrics.push_back({"time_s", "simulated time of the frame"});
     i.metrics.push_back({"energy_drift_max", "largest |E - E0| / |E0| of a particle up to this frame (E = v^2/2 - g z)"});
     i.metrics.push_back({"min_wall_clearance", "smallest distance of a particle to a wall at this frame, voxels"});
     return i;
+  }
+  /// The simulation up to the frame.
+  struct Report {
+    double particles, steps, bounces, bounces_total, particles_outside;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {
+        {"particles", "particles simulated", &Report::particles},
+        {"steps", "time steps of the whole simulation (duration / dt)", &Report::steps},
+        {"bounces", "wall impacts from the launch up to this frame", &Report::bounces},
+        {"bounces_total", "wall impacts over the whole simulation", &Report::bounces_total},
+        {"particles_outside", "particles outside the border box at any frame up to this one (0)", &Report::particles_outside}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -295,7 +327,7 @@ class ParticlesStage : public Stage {
     s.duration = p.getDouble("duration");
     s.dt = p.getDouble("dt");
     s.retention = p.getDouble("retention");
-    s.retention_is_energy = p.getString("retention_of") == "energy";
+    s.retention_is_energy = p.getEnum("retention_of", retentionNames()) == RetentionOf::energy;
     s.seed = uint64_t(p.getInt("seed"));
     const int frame = int(p.getInt("frame"));
     Timer t;
@@ -316,28 +348,25 @@ class ParticlesStage : public Stage {
       }
     double clearance = 1e300;
     std::vector<Primitive> prims;
-    const bool blob = p.getString("primitive") == "blob";
+    const PrimitiveKind kind = p.getEnum("primitive", particlePrimitiveNames());
     for (const auto& q : run.states[size_t(frame)]) {
       for (int a = 0; a < 3; ++a) clearance = std::min({clearance, q.p[a] - run.lo[a], run.hi[a] - q.p[a]});
       Primitive pr;
-      pr.kind = blob ? PrimitiveKind::Blob : PrimitiveKind::Soft;
+      pr.kind = kind;
       pr.centre = q.p;  // voxel coordinates = world (unit spacing, origin 0)
       pr.strength = p.getDouble("strength");
       pr.decay = p.getDouble("decay");
       pr.radius = p.getDouble("radius");
       prims.push_back(pr);
     }
-    ctx.counter("particles", double(s.particles));
-    ctx.counter("steps", double(run.frames));
-    ctx.counter("bounces", double(run.bounces[size_t(frame)]));
-    ctx.counter("bounces_total", double(run.bounces.back()));
-    ctx.counter("particles_outside", double(outside));
+    counters().report(ctx, {double(s.particles), double(run.frames), double(run.bounces[size_t(frame)]),
+                            double(run.bounces.back()), double(outside)});
     ctx.metric("time_s", double(frame) * s.dt);
     ctx.metric("energy_drift_max", drift);
     ctx.metric("min_wall_clearance", clearance);
     auto f = std::make_shared<const soft::SoftField>(
         std::move(prims), coefficientsOf(p),
-        p.getString("blob_exponent") == "squared" ? soft::BlobDistance::Squared : soft::BlobDistance::Distance);
+        p.getEnum("blob_exponent", blobExponentNames()));
     sampleAndReport(ctx, f, s.nx, s.ny, s.nz, {1, 1, 1}, {0, 0, 0});
   }
 };

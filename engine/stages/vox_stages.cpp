@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/mesh.h"
 #include "core/stage.h"
@@ -24,6 +25,36 @@ namespace {
 
 using namespace voxelise;
 
+const EnumNames<SignRule>& signNames() {
+  static const EnumNames<SignRule> n = {{"parity", SignRule::Parity}, {"winding", SignRule::Winding}};
+  return n;
+}
+const EnumNames<BandMode>& bandNames() {
+  static const EnumNames<BandMode> n = {{"narrow", BandMode::Narrow}, {"all", BandMode::All}, {"dense", BandMode::Dense}};
+  return n;
+}
+const EnumNames<DistanceMethod>& distanceNames() {
+  static const EnumNames<DistanceMethod> n = {
+      {"3d", DistanceMethod::ThreeD}, {"2d", DistanceMethod::TwoD}, {"exact", DistanceMethod::Exact}};
+  return n;
+}
+const EnumNames<Candidates>& candidateNames() {
+  static const EnumNames<Candidates> n = {{"all", Candidates::All}, {"binned", Candidates::Binned}};
+  return n;
+}
+/// Which sign a signed distance volume gives the inside (vox.distance writes, metric.sdf_vs_mesh reads).
+enum class Inside { positive, negative };
+const EnumNames<Inside>& insideNames() {
+  static const EnumNames<Inside> n = {{"positive", Inside::positive}, {"negative", Inside::negative}};
+  return n;
+}
+/// metric.sdf_vs_mesh's inside/outside ground truth.
+enum class SignTruth { winding, rays };
+const EnumNames<SignTruth>& signTruthNames() {
+  static const EnumNames<SignTruth> n = {{"winding", SignTruth::winding}, {"rays", SignTruth::rays}};
+  return n;
+}
+
 class PolyhedronSource : public Stage {
  public:
   static StageInfo info() {
@@ -37,14 +68,18 @@ class PolyhedronSource : public Stage {
                 pDouble("radius", 1.0, 1e-9, 1e9, "world units", "circumradius"),
                 pVec3("centre", {0, 0, 0}, "world units", "centre")};
     i.outputs = {{"mesh", DataKind::Mesh, false, "the polyhedron, outward counter-clockwise triangles"}};
-    i.counters = {{"vertices", "mesh vertices"}, {"triangles", "mesh triangles"}};
+    i.counters = counters().columns();
     return i;
+  }
+  static const CounterTable<Mesh>& counters() {
+    static const CounterTable<Mesh> t = {{"vertices", "mesh vertices", [](const Mesh& m) { return double(m.numVertices()); }},
+                                         {"triangles", "mesh triangles", [](const Mesh& m) { return double(m.numTriangles()); }}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
     Mesh m = polyhedron(p.getString("shape"), p.getDouble("radius"), p.getVec3("centre"));
-    ctx.counter("vertices", double(m.numVertices()));
-    ctx.counter("triangles", double(m.numTriangles()));
+    counters().report(ctx, m);
     ctx.outputMesh("mesh", std::move(m));
   }
 };
@@ -74,15 +109,15 @@ class DistanceStage : public Stage {
     i.params = {
         pInt("resolution", 60, 4, 4096, "voxels", "cubic grid n^3 around the mesh's bounding box (without `like`)"),
         pDouble("padding", 3, 0, 1e6, "voxels", "free voxels between the bounding box and the grid border (longest axis)"),
-        pEnum("sign", "winding", {"parity", "winding"}, "inside/outside rule of the state field"),
-        pEnum("band", "narrow", {"narrow", "all", "dense"}, "which voxels get a distance"),
-        pEnum("distance", "2d", {"3d", "2d", "exact"}, "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
+        pEnum("sign", SignRule::Winding, signNames(), "inside/outside rule of the state field"),
+        pEnum("band", BandMode::Narrow, bandNames(), "which voxels get a distance"),
+        pEnum("distance", DistanceMethod::TwoD, distanceNames(), "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
         pBool("cull", true, "reject triangles whose plane is farther than cull_voxels (§5.5.5)"),
         pDouble("cull_voxels", 2 * std::sqrt(3.0), 0.5, 1e6, "voxels", "cull radius (2√3: the farthest band voxel)"),
-        pEnum("triangles", "binned", {"all", "binned"},
+        pEnum("triangles", Candidates::Binned, candidateNames(),
               "candidate triangles per voxel: brick bins (the same exact distances, far fewer pairs: the default) or "
               "all (the thesis's loop over every triangle, Tables 5.1-5.2)"),
-        pEnum("inside", "positive", {"positive", "negative"}, "sign of the inside (eq. 5.3: positive)"),
+        pEnum("inside", Inside::positive, insideNames(), "sign of the inside (eq. 5.3: positive)"),
         pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
         pFile("vdb", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "triangle mesh (world coordinates)"},
@@ -95,28 +130,51 @@ class DistanceStage : public Stage {
                  {"distance_ms", "distances of the band voxels"},
                  {"far_ms", "dense mode: exact distances outside the band"},
                  {"vdb_ms", "writing the .vdb"}};
-    i.counters = {{"triangles", "mesh triangles (Table 5.1 column 2)"},
-                  {"degenerate_triangles", "zero-area triangles (distance to their edges)"},
-                  {"voxels", "grid voxels"},
-                  {"distance_computations", "(voxel, triangle) pairs entering the distance function, plane tests of culled pairs included (Table 5.1 column 3)"},
-                  {"closest_part_computations", "pairs that passed the plane culling: closest part and distance computed"},
-                  {"band_voxels", "voxels whose distance was computed"},
-                  {"band_percent", "band_voxels / voxels x 100 (Table 5.1 column 4)"},
-                  {"on_voxels", "voxels on the surface (state 0)"},
-                  {"inside_voxels", "voxels inside"},
-                  {"fallback_voxels", "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)"},
-                  {"far_queries", "dense mode: voxels outside the band whose exact distance was computed"},
-                  {"far_nodes", "dense mode: BVH node visits of the far-field packet queries (4^3-voxel bricks)"},
-                  {"far_pair_tests", "dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)"},
-                  {"far_distances", "dense mode: exact (double) point-triangle distances of far voxels"},
-                  {"crossings", "row-triangle crossings of the scan conversion (caps included)"},
-                  {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity"},
-                  {"cap_triangles", "winding sign: cone triangles closing the boundary"},
-                  {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly"},
-                  {"winding_block_evaluations", "winding sign: exact cap evaluations at the centres of blocks of voxels"},
-                  {"winding_block_voxels", "winding sign: voxels near a cap decided by their block's gradient bound"},
-                  {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)"}};
+    i.counters = counters().columns();
+    vdbCounters().appendTo(i.counters);
     return i;
+  }
+  static const CounterTable<VoxeliseStats>& counters() {
+    using S = VoxeliseStats;
+    static const CounterTable<S> t = {
+        {"triangles", "mesh triangles (Table 5.1 column 2)", &S::triangles},
+        {"degenerate_triangles", "zero-area triangles (distance to their edges)", &S::degenerate_triangles},
+        {"voxels", "grid voxels", &S::voxels},
+        {"distance_computations", "(voxel, triangle) pairs entering the distance function, plane tests of culled pairs included (Table 5.1 column 3)",
+         &S::distance_computations},
+        {"closest_part_computations", "pairs that passed the plane culling: closest part and distance computed",
+         &S::closest_part_computations},
+        {"band_voxels", "voxels whose distance was computed", &S::band_voxels},
+        {"band_percent", "band_voxels / voxels x 100 (Table 5.1 column 4)",
+         [](const S& s) { return 100.0 * double(s.band_voxels) / double(s.voxels); }},
+        {"on_voxels", "voxels on the surface (state 0)", &S::on_voxels},
+        {"inside_voxels", "voxels inside", &S::inside_voxels},
+        {"fallback_voxels", "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)",
+         &S::fallback_voxels},
+        {"far_queries", "dense mode: voxels outside the band whose exact distance was computed", &S::far_queries},
+        {"far_nodes", "dense mode: BVH node visits of the far-field packet queries (4^3-voxel bricks)", &S::far_nodes},
+        {"far_pair_tests", "dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)",
+         &S::far_pair_tests},
+        {"far_distances", "dense mode: exact (double) point-triangle distances of far voxels", &S::far_distances},
+        {"crossings", "row-triangle crossings of the scan conversion (caps included)", &S::crossings},
+        {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity", &S::boundary_edges},
+        {"cap_triangles", "winding sign: cone triangles closing the boundary", &S::cap_triangles},
+        {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly",
+         &S::exact_winding_voxels},
+        {"winding_block_evaluations", "winding sign: exact cap evaluations at the centres of blocks of voxels",
+         &S::winding_block_evaluations},
+        {"winding_block_voxels", "winding sign: voxels near a cap decided by their block's gradient bound",
+         &S::winding_block_voxels}};
+    return t;
+  }
+  /// The level set written to `vdb`.
+  struct VdbReport {
+    int64_t active_voxels = 0;
+  };
+  static const CounterTable<VdbReport>& vdbCounters() {
+    static const CounterTable<VdbReport> t = {
+        {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)", &VdbReport::active_voxels}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
@@ -132,15 +190,13 @@ class DistanceStage : public Stage {
     } else {
       cubicGridForMesh(mesh, p.getInt("resolution"), p.getDouble("padding"), o);
     }
-    o.sign = p.getString("sign") == "parity" ? SignRule::Parity : SignRule::Winding;
-    const std::string band = p.getString("band");
-    o.band = band == "all" ? BandMode::All : band == "dense" ? BandMode::Dense : BandMode::Narrow;
-    const std::string d = p.getString("distance");
-    o.method = d == "3d" ? DistanceMethod::ThreeD : d == "2d" ? DistanceMethod::TwoD : DistanceMethod::Exact;
+    o.sign = p.getEnum("sign", signNames());
+    o.band = p.getEnum("band", bandNames());
+    o.method = p.getEnum("distance", distanceNames());
     o.cull = p.getBool("cull");
     o.cull_voxels = p.getDouble("cull_voxels");
-    o.candidates = p.getString("triangles") == "binned" ? Candidates::Binned : Candidates::All;
-    o.inside_positive = p.getString("inside") == "positive";
+    o.candidates = p.getEnum("triangles", candidateNames());
+    o.inside_positive = p.getEnum("inside", insideNames()) == Inside::positive;
     o.far_voxels = p.getDouble("far_voxels");
     VoxeliseResult r = voxeliseMesh(mesh, o);
     const VoxeliseStats& s = r.stats;
@@ -148,27 +204,8 @@ class DistanceStage : public Stage {
     ctx.timing("band_ms", s.band_ms);
     ctx.timing("distance_ms", s.distance_ms);
     ctx.timing("far_ms", s.far_ms);
-    ctx.counter("triangles", double(s.triangles));
-    ctx.counter("degenerate_triangles", double(s.degenerate_triangles));
-    ctx.counter("voxels", double(s.voxels));
-    ctx.counter("distance_computations", double(s.distance_computations));
-    ctx.counter("closest_part_computations", double(s.closest_part_computations));
-    ctx.counter("band_voxels", double(s.band_voxels));
-    ctx.counter("band_percent", 100.0 * double(s.band_voxels) / double(s.voxels));
-    ctx.counter("on_voxels", double(s.on_voxels));
-    ctx.counter("inside_voxels", double(s.inside_voxels));
-    ctx.counter("fallback_voxels", double(s.fallback_voxels));
-    ctx.counter("far_queries", double(s.far_queries));
-    ctx.counter("far_nodes", double(s.far_nodes));
-    ctx.counter("far_pair_tests", double(s.far_pair_tests));
-    ctx.counter("far_distances", double(s.far_distances));
-    ctx.counter("crossings", double(s.crossings));
-    ctx.counter("boundary_edges", double(s.boundary_edges));
-    ctx.counter("cap_triangles", double(s.cap_triangles));
-    ctx.counter("exact_winding_voxels", double(s.exact_winding_voxels));
-    ctx.counter("winding_block_evaluations", double(s.winding_block_evaluations));
-    ctx.counter("winding_block_voxels", double(s.winding_block_voxels));
-    int64_t active = 0;
+    counters().report(ctx, s);
+    VdbReport vdb_report;
     double vdb_ms = 0;
     const std::string vdb = p.getString("vdb");
     if (!vdb.empty()) {
@@ -176,11 +213,11 @@ class DistanceStage : public Stage {
       const std::filesystem::path dir = std::filesystem::path(vdb).parent_path();
       if (!dir.empty()) std::filesystem::create_directories(dir);
       const double hmin = std::min({o.spacing.x, o.spacing.y, o.spacing.z});
-      active = writeLevelSetVdb(r.sdf, r.band, o.inside_positive, float(o.far_voxels * hmin), vdb);
+      vdb_report.active_voxels = writeLevelSetVdb(r.sdf, r.band, o.inside_positive, float(o.far_voxels * hmin), vdb);
       vdb_ms = t.ms();
     }
     ctx.timing("vdb_ms", vdb_ms);
-    ctx.counter("vdb_active_voxels", double(active));
+    vdbCounters().report(ctx, vdb_report);
     ctx.outputVolume("band", std::move(r.band));
     ctx.outputVolume("state", std::move(r.state));
     ctx.outputVolume("volume", std::move(r.sdf));
@@ -203,8 +240,16 @@ class CompositeStage : public Stage {
     i.inputs = {{"volume", DataKind::Volume, false, "the scanned volume (e.g. CThead)"},
                 {"sdf", DataKind::Volume, false, "signed distance on the same grid, inside positive (vox.distance)"}};
     i.outputs = {{"volume", DataKind::Volume, false, "float union field, zero at either surface"}};
-    i.counters = {{"mesh_voxels", "voxels where the mesh's distance is the larger term"}};
+    i.counters = counters().columns();
     return i;
+  }
+  struct Report {
+    size_t mesh_voxels = 0;
+  };
+  static const CounterTable<Report>& counters() {
+    static const CounterTable<Report> t = {
+        {"mesh_voxels", "voxels where the mesh's distance is the larger term", &Report::mesh_voxels}};
+    return t;
   }
   void run(StageContext& ctx) override {
     const Volume<float> ct = toFloat(ctx.volume("volume"));
@@ -217,13 +262,14 @@ class CompositeStage : public Stage {
     const auto [lo, hi] = ct.range();
     warnThresholdRange(ctx, tau, lo, hi, "the scan contributes no surface to the composite");
     Volume<float> out(ct.nx(), ct.ny(), ct.nz(), ct.spacing(), ct.origin());
-    size_t mesh_voxels = 0;
+    Report rep;
+    size_t& mesh_voxels = rep.mesh_voxels;
     for (size_t v = 0; v < out.size(); ++v) {
       const float a = float(sc * (double(ct.data()[v]) - tau)), b = sdf.data()[v];
       out.data()[v] = std::max(a, b);
       mesh_voxels += b > a;
     }
-    ctx.counter("mesh_voxels", double(mesh_voxels));
+    counters().report(ctx, rep);
     ctx.outputVolume("volume", std::move(out));
   }
 };
@@ -251,8 +297,8 @@ class SdfVsMeshStage : public Stage {
         "mesh); rays = the majority of three Embree ray parities on the mesh itself (closed meshes). Voxels on the "
         "surface (truth distance < 1e-6 voxels) are not sign-checked.";
     i.thesis = "§5.4-5.6";
-    i.params = {pEnum("inside", "positive", {"positive", "negative"}, "sign convention of the volume"),
-                pEnum("sign_truth", "winding", {"winding", "rays"}, "inside/outside ground truth"),
+    i.params = {pEnum("inside", Inside::positive, insideNames(), "sign convention of the volume"),
+                pEnum("sign_truth", SignTruth::winding, signTruthNames(), "inside/outside ground truth"),
                 pInt("sample_stride", 1, 0, 1024, "voxels", "sign-check every n-th voxel along each axis and every band voxel (0: no sign check)")};
     i.inputs = {{"volume", DataKind::Volume, false, "float signed distance (world units)"},
                 {"mesh", DataKind::Mesh, false, "the mesh it was made from"},
@@ -262,10 +308,19 @@ class SdfVsMeshStage : public Stage {
                  {"sign_errors", "sign-checked voxels whose sign differs from the truth"},
                  {"sign_error_fraction", "sign_errors / sign-checked voxels"},
                  {"band_sign_errors", "sign errors among the band voxels"}};
-    i.counters = {{"distance_voxels", "voxels whose distance was checked"},
-                  {"sign_voxels", "voxels whose sign was checked"}};
+    i.counters = counters().columns();
     i.timings = {{"truth_ms", "ground truth (Embree scenes and queries)"}};
     return i;
+  }
+  /// Sums over the checked voxels.
+  struct Acc {
+    double max_err = 0, sum_err = 0;
+    uint64_t nd = 0, ns = 0, se = 0, bse = 0;
+  };
+  static const CounterTable<Acc>& counters() {
+    static const CounterTable<Acc> t = {{"distance_voxels", "voxels whose distance was checked", &Acc::nd},
+                                        {"sign_voxels", "voxels whose sign was checked", &Acc::ns}};
+    return t;
   }
   void run(StageContext& ctx) override {
     Timer timer;
@@ -281,8 +336,8 @@ class SdfVsMeshStage : public Stage {
         throw InputError("metric.sdf_vs_mesh: band must be a uint8 volume of the volume's size (vox.distance's band)");
     }
     const Params& p = ctx.params();
-    const double sgn = p.getString("inside") == "positive" ? 1.0 : -1.0;
-    const bool winding = p.getString("sign_truth") == "winding";
+    const double sgn = p.getEnum("inside", insideNames()) == Inside::positive ? 1.0 : -1.0;
+    const bool winding = p.getEnum("sign_truth", signTruthNames()) == SignTruth::winding;
     const int64_t stride = p.getInt("sample_stride");
     const Vec3 sp3 = sdf.spacing();
     const double h = std::min({sp3.x, sp3.y, sp3.z});
@@ -297,10 +352,6 @@ class SdfVsMeshStage : public Stage {
     const Vec3 dirs[3] = {normalize({1, 0.3719, 0.1414}), normalize({-0.2718, 1, 0.5772}),
                           normalize({0.1732, -0.4142, 1})};
     const int64_t nx = sdf.nx(), ny = sdf.ny(), nz = sdf.nz();
-    struct Acc {
-      double max_err = 0, sum_err = 0;
-      uint64_t nd = 0, ns = 0, se = 0, bse = 0;
-    };
     tbb::combinable<Acc> acc;
     std::vector<double> row_max(size_t(ny * nz), 0.0);  // per row, for a deterministic max
     std::vector<double> row_sum(size_t(ny * nz), 0.0);  // per row sums added in row order
@@ -367,8 +418,7 @@ class SdfVsMeshStage : public Stage {
     ctx.metric("sign_errors", double(tot.se));
     ctx.metric("sign_error_fraction", tot.ns ? double(tot.se) / double(tot.ns) : 0.0);
     ctx.metric("band_sign_errors", double(tot.bse));
-    ctx.counter("distance_voxels", double(tot.nd));
-    ctx.counter("sign_voxels", double(tot.ns));
+    counters().report(ctx, tot);
     ctx.timing("truth_ms", timer.ms());
   }
 };

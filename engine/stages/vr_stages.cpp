@@ -11,9 +11,11 @@
 #include <utility>
 
 #include "core/camera.h"
+#include "core/counters.h"
 #include "core/error.h"
 #include "core/keyed_cache.h"
 #include "core/stage.h"
+#include "core/view_params.h"
 #include "metrics/image_error.h"
 #include "volren/adaptive.h"
 #include "volren/fast.h"
@@ -33,8 +35,7 @@ struct ModelChoice {
   const char* doc;
   Model model;
   const char* variant_param = nullptr;  ///< e.g. "order"
-  std::vector<std::string> variants = {};  ///< first = default
-  std::vector<Model> variant_models = {};
+  EnumNames<Model> variants = {};          ///< the variants' names and models; first = default
   enum Renderer { plain, adaptive, templ } renderer = plain;
 };
 
@@ -110,15 +111,28 @@ volren::TransferFunction transferOf(const Params& p) {
   return tf;
 }
 
+/// When Levoy models classify: the voxels before interpolation, or the interpolated value.
+enum class Classification { pre, post };
+const EnumNames<Classification>& classificationNames() {
+  static const EnumNames<Classification> n = {{"pre", Classification::pre}, {"post", Classification::post}};
+  return n;
+}
+
+/// The sampling parameter's names: the volume renderer's own (volren::samplingName), in §3.4's order.
+const EnumNames<volren::Sampling>& samplingNames() {
+  using volren::Sampling;
+  static const EnumNames<Sampling> n = [] {
+    EnumNames<Sampling> v;
+    for (Sampling s : {Sampling::trilinear, Sampling::jumps, Sampling::bilinear}) v.emplace_back(volren::samplingName(s), s);
+    return v;
+  }();
+  return n;
+}
+
 std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
-  std::vector<ParamSpec> p = {
-      pVec3("view", {45, 45, 45}, "deg", "rotation angles about x, y, z (thesis convention, see README)"),
-      pInt("width", 400, 1, 8192, "pixels", "image width"),
-      pInt("height", 400, 1, 8192, "pixels", "image height"),
-      pEnum("projection", "orthographic", {"orthographic", "perspective"}, "projection"),
-      pDouble("fov", 30, 1, 179, "deg", "vertical field of view (perspective)"),
-      pDouble("zoom", 1, 0.01, 100, "", "magnification; 1 fits the volume's bounding sphere"),
-      pEnum("sampling", "trilinear", {"trilinear", "jumps", "bilinear"},
+  std::vector<ParamSpec> p = viewParams(ViewDefaults{{45, 45, 45}, 400});
+  const std::vector<ParamSpec> model = {
+      pEnum("sampling", volren::Sampling::trilinear, samplingNames(),
             "§3.4: trilinear at `step`; jumps of one cell along the ray's fastest axis; bilinear on the cell faces"),
       pDouble("step", 1, 0.01, 100, "voxels", "sample spacing for sampling: trilinear"),
       pBool("opacity_correction", false, "§3.4.4: alpha' = 1 - (1 - alpha)^(d / 1 voxel)"),
@@ -143,9 +157,10 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
       pBool("reference", true, "also render the reference (trilinear, no termination; untimed) and report image error"),
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
-  if (mc.variant_param) p.push_back(pEnum(mc.variant_param, mc.variants.front(), mc.variants, "model variant"));
+  p.insert(p.end(), model.begin(), model.end());
+  if (mc.variant_param) p.push_back(pEnum(mc.variant_param, mc.variants.front().second, mc.variants, "model variant"));
   if (classifies(mc))
-    p.push_back(pEnum("classification", "pre", {"pre", "post"},
+    p.push_back(pEnum("classification", Classification::pre, classificationNames(),
                       "pre: interpolate the classified voxels (§3.2.2, eq. 3.2); post: classify the interpolated value "
                       "(Levoy models)"));
   if (mc.renderer == ModelChoice::adaptive) {
@@ -154,6 +169,39 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
                                                         "(largest RGBA channel range); 0 = trace every pixel"));
   }
   return p;
+}
+
+const CounterTable<volren::RenderStats>& renderCounters() {
+  using S = volren::RenderStats;
+  static const CounterTable<S> t = {{"rays", "rays cast (one per pixel)", &S::rays},
+                                    {"rays_hit", "rays that met the volume", &S::rays_hit},
+                                    {"samples", "samples taken", &S::samples},
+                                    {"terminated_rays", "rays stopped by adaptive termination", &S::terminated_rays},
+                                    {"normals_computed", "voxel normals computed (central differences)", &S::normals_computed},
+                                    {"trilinear_interps", "trilinear interpolations", &S::trilinear_interps},
+                                    {"bilinear_interps", "bilinear interpolations", &S::bilinear_interps},
+                                    {"voxel_lookups", "voxel reads", &S::voxel_lookups}};
+  return t;
+}
+/// Levoy models that offer classification: post.
+const CounterTable<volren::RenderStats>& classifyCounters() {
+  using S = volren::RenderStats;
+  static const CounterTable<S> t = {
+      {"classified_samples", "samples classified after interpolation (post)", &S::classified_samples}};
+  return t;
+}
+const CounterTable<volren::AdaptiveStats>& adaptiveCounters() {
+  using S = volren::AdaptiveStats;
+  static const CounterTable<S> t = {
+      {"pixels_interpolated", "pixels filled by bilinear interpolation instead of a ray", &S::pixels_interpolated},
+      {"squares_subdivided", "squares split because their corners differed", &S::squares_subdivided}};
+  return t;
+}
+const CounterTable<volren::TemplateStats>& templateCounters() {
+  using S = volren::TemplateStats;
+  static const CounterTable<S> t = {{"template_length", "steps of the 26-connected ray template", &S::template_length},
+                                    {"base_plane_pixels", "rays cast from the base plane", &S::base_plane_pixels}};
+  return t;
 }
 
 constexpr const char* kReferenceMsDoc =
@@ -168,23 +216,10 @@ StageInfo vrInfo(const ModelChoice& mc) {
   i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
   i.outputs = {{"image", DataKind::Image, false, "RGBA (+ depth for MIP)"}};
   i.timings = {{"render_ms", "ray casting (classification included)"}, {"reference_ms", kReferenceMsDoc}};
-  i.counters = {{"rays", "rays cast (one per pixel)"},
-                {"rays_hit", "rays that met the volume"},
-                {"samples", "samples taken"},
-                {"terminated_rays", "rays stopped by adaptive termination"},
-                {"normals_computed", "voxel normals computed (central differences)"},
-                {"trilinear_interps", "trilinear interpolations"},
-                {"bilinear_interps", "bilinear interpolations"},
-                {"voxel_lookups", "voxel reads"}};
-  if (classifies(mc)) i.counters.push_back({"classified_samples", "samples classified after interpolation (post)"});
-  if (mc.renderer == ModelChoice::adaptive) {
-    i.counters.push_back({"pixels_interpolated", "pixels filled by bilinear interpolation instead of a ray"});
-    i.counters.push_back({"squares_subdivided", "squares split because their corners differed"});
-  }
-  if (mc.renderer == ModelChoice::templ) {
-    i.counters.push_back({"template_length", "steps of the 26-connected ray template"});
-    i.counters.push_back({"base_plane_pixels", "rays cast from the base plane"});
-  }
+  i.counters = renderCounters().columns();
+  if (classifies(mc)) classifyCounters().appendTo(i.counters);
+  if (mc.renderer == ModelChoice::adaptive) adaptiveCounters().appendTo(i.counters);
+  if (mc.renderer == ModelChoice::templ) templateCounters().appendTo(i.counters);
   i.metrics = {{"rmse", "RMS error against the reference render (RGB, 0..1)"},
                {"psnr_db", "PSNR against the reference render"},
                {"max_error", "largest channel difference against the reference"}};
@@ -295,17 +330,13 @@ class VrStage : public Stage {
     const Params& p = ctx.params();
     volren::RenderOptions o;
     o.model = mc.model;
-    if (mc.variant_param) {
-      const std::string v = p.getString(mc.variant_param);
-      for (size_t k = 0; k < mc.variants.size(); ++k)
-        if (mc.variants[k] == v) o.model = mc.variant_models[k];
-    }
-    o.sampling = volren::parseSampling(p.getString("sampling"));
+    if (mc.variant_param) o.model = p.getEnum(mc.variant_param, mc.variants);
+    o.sampling = p.getEnum("sampling", samplingNames());
     o.step = p.getDouble("step");
     o.opacity_correction = p.getBool("opacity_correction");
     o.epsilon = p.getDouble("epsilon");
     o.depth_cue = p.getBool("depth_cue");
-    if (classifies(mc)) o.post_classification = p.getString("classification") == "post";
+    if (classifies(mc)) o.post_classification = p.getEnum("classification", classificationNames()) == Classification::post;
     const volren::TransferFunction tf = transferOf(p);
     const auto range = dataRange(ctx);
     applyWindow(ctx, p, o, range);
@@ -321,10 +352,7 @@ class VrStage : public Stage {
     }
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
-    const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
-                                          p.getString("projection") == "perspective" ? Projection::Perspective
-                                                                                     : Projection::Orthographic,
-                                          p.getDouble("fov"), p.getDouble("zoom"));
+    const Camera cam = cameraFromParams(p, lo, hi);
     volren::RenderStats st;
     Timer t;
     Image img;
@@ -335,8 +363,7 @@ class VrStage : public Stage {
       volren::AdaptiveStats as;
       img = volren::renderAdaptive(ctx.volume(), tf, cam, o, ao, &as);
       st = as.render;
-      ctx.counter("pixels_interpolated", double(as.pixels_interpolated));
-      ctx.counter("squares_subdivided", double(as.squares_subdivided));
+      adaptiveCounters().report(ctx, as);
     } else if (mc.renderer == ModelChoice::templ) {
       volren::TemplateStats ts;
       img = volren::renderTemplate(ctx.volume(), tf, cam, o, &ts);
@@ -345,21 +372,13 @@ class VrStage : public Stage {
       st.samples = ts.samples;
       st.normals_computed = ts.normals_computed;
       st.terminated_rays = ts.terminated_rays;
-      ctx.counter("template_length", double(ts.template_length));
-      ctx.counter("base_plane_pixels", double(ts.base_plane_pixels));
+      templateCounters().report(ctx, ts);
     } else {
       img = volren::render(ctx.volume(), tf, cam, o, &st);
     }
     ctx.timing("render_ms", t.ms());
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("rays_hit", double(st.rays_hit));
-    ctx.counter("samples", double(st.samples));
-    ctx.counter("terminated_rays", double(st.terminated_rays));
-    ctx.counter("normals_computed", double(st.normals_computed));
-    ctx.counter("trilinear_interps", double(st.trilinear_interps));
-    ctx.counter("bilinear_interps", double(st.bilinear_interps));
-    ctx.counter("voxel_lookups", double(st.voxel_lookups));
-    if (classifies(mc)) ctx.counter("classified_samples", double(st.classified_samples));
+    renderCounters().report(ctx, st);
+    if (classifies(mc)) classifyCounters().report(ctx, st);
     if (p.getBool("reference")) reportReferenceError(ctx, p, img, tf, cam, o);
     ctx.outputImage("image", std::move(img));
   }
@@ -386,7 +405,7 @@ class VrStage : public Stage {
 VOXLAB_VR_STAGE(LevoyStage, "vr.levoy", "§3.2.3, §3.5.3",
                 "Levoy's model: classified, Phong-shaded samples composited back to front (§3.2.3) or front to back "
                 "with adaptive termination (§3.5.3).",
-                Model::levoy_f2b, "order", {"front_to_back", "back_to_front"}, {Model::levoy_f2b, Model::levoy_b2f});
+                Model::levoy_f2b, "order", {{"front_to_back", Model::levoy_f2b}, {"back_to_front", Model::levoy_b2f}});
 VOXLAB_VR_STAGE(UnshadedStage, "vr.unshaded", "§3.3.3", "Levoy compositing without shading: no normals are computed.",
                 Model::unshaded);
 VOXLAB_VR_STAGE(DepthCueStage, "vr.depth_cue", "§3.3.3", "Compositing with shading replaced by depth cueing 1 - z/Z.",
@@ -396,7 +415,7 @@ VOXLAB_VR_STAGE(MipStage, "vr.mip", "§3.3.1", "Maximum intensity projection; th
 VOXLAB_VR_STAGE(DepthMipStage, "vr.depth_mip", "§3.3.1", "MIP weighted by the depth of the maximum (1 - z/Z).",
                 Model::depth_mip);
 VOXLAB_VR_STAGE(XrayStage, "vr.xray", "§3.3.2", "X-ray: the line integral of the values, by the trapezium rule or Simpson's.",
-                Model::xray_trapezium, "rule", {"trapezium", "simpson"}, {Model::xray_trapezium, Model::xray_simpson});
+                Model::xray_trapezium, "rule", {{"trapezium", Model::xray_trapezium}, {"simpson", Model::xray_simpson}});
 VOXLAB_VR_STAGE(SabellaStage, "vr.sabella", "§3.3.4",
                 "Sabella's model: peak value, its distance, attenuated intensity (and centroid) mapped to HSV.",
                 Model::sabella);
@@ -406,19 +425,20 @@ VOXLAB_VR_STAGE_R(AdaptiveStage, ModelChoice::adaptive, "vr.adaptive", "§3.5.1"
                   "their corners differ by more than the tolerance, the rest bilinearly interpolated; counts the rays "
                   "actually traced.",
                   Model::levoy_f2b, "model",
-                  {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip", "sabella", "xray_trapezium", "xray_simpson"},
-                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip, Model::sabella,
-                   Model::xray_trapezium, Model::xray_simpson});
+                  {{"levoy_f2b", Model::levoy_f2b}, {"unshaded", Model::unshaded}, {"depth_cue", Model::depth_cue},
+                   {"mip", Model::mip}, {"depth_mip", Model::depth_mip}, {"sabella", Model::sabella},
+                   {"xray_trapezium", Model::xray_trapezium}, {"xray_simpson", Model::xray_simpson}});
 VOXLAB_VR_STAGE_R(TemplateStage, ModelChoice::templ, "vr.template", "§3.5.2",
                   "Template-based viewing: orthographic - one 26-connected ray template cast from every pixel of the "
                   "base plane (the volume face most perpendicular to the view), voxel samples, then a 2D affine warp "
                   "to the image; perspective - a 26-connected voxel path per pixel ray (no shared template, no warp).",
-                  Model::levoy_f2b, "model", {"levoy_f2b", "unshaded", "depth_cue", "mip", "depth_mip"},
-                  {Model::levoy_f2b, Model::unshaded, Model::depth_cue, Model::mip, Model::depth_mip});
+                  Model::levoy_f2b, "model",
+                  {{"levoy_f2b", Model::levoy_f2b}, {"unshaded", Model::unshaded}, {"depth_cue", Model::depth_cue},
+                   {"mip", Model::mip}, {"depth_mip", Model::depth_mip}});
 
 
 /// vr.fast: the levoy_f2b / trilinear image of vr.levoy from a prepared volume (engine/volren/fast.h).
-class FastStage : public Stage {
+class FastStage : public BuildingStage<volren::FastVolume> {
  public:
   static StageInfo info() {
     StageInfo i;
@@ -456,36 +476,45 @@ class FastStage : public Stage {
     i.timings = {{"render_ms", "ray casting of one frame (build excluded)"},
                  {"reference_ms", kReferenceMsDoc},
                  {"compare_levoy_ms", "diagnostic: the compare_levoy render and comparison (not in time_ms)"}};
-    i.counters = {{"rays", "rays cast (one per pixel)"},
-                  {"rays_hit", "rays that met the volume"},
-                  {"samples", "samples evaluated"},
-                  {"samples_skipped", "samples in empty blocks, skipped unevaluated (samples + samples_skipped = "
-                                      "vr.levoy's samples, with and without termination)"},
-                  {"block_skips", "jumps over empty blocks"},
-                  {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)"},
-                  {"terminated_rays", "rays stopped by adaptive termination"},
-                  {"normals_computed", "voxel normals computed in this frame: 0 (all precomputed in the build)"},
-                  {"normals_precomputed", "voxel normals computed once in the build"},
-                  {"blocks", "blocks of the empty-space map (build)"},
-                  {"empty_blocks", "empty blocks (build)"},
-                  {"structure_bytes", "prepared voxel records and block map (build)"}};
+    i.counters = frameCounters().columns();
+    builtCounters().appendTo(i.counters);
     i.metrics = {{"rmse", "RMS error against vr.levoy's reference render (RGB, 0..1)"},
                  {"psnr_db", "PSNR against the reference render"},
                  {"max_error", "largest channel difference against the reference"},
                  {"levoy_max_diff", "with compare_levoy: largest channel difference to vr.levoy front to back"}};
     return i;
   }
-  std::shared_ptr<const void> build(StageContext& ctx) override {
+  static const CounterTable<volren::FastStats>& frameCounters() {
+    using S = volren::FastStats;
+    static const CounterTable<S> t = {
+        {"rays", "rays cast (one per pixel)", &S::rays},
+        {"rays_hit", "rays that met the volume", &S::rays_hit},
+        {"samples", "samples evaluated", &S::samples},
+        {"samples_skipped", "samples in empty blocks, skipped unevaluated (samples + samples_skipped = "
+                            "vr.levoy's samples, with and without termination)", &S::samples_skipped},
+        {"block_skips", "jumps over empty blocks", &S::block_skips},
+        {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)", &S::shaded_samples},
+        {"terminated_rays", "rays stopped by adaptive termination", &S::terminated_rays},
+        {"normals_computed", "voxel normals computed in this frame: 0 (all precomputed in the build)",
+         [](const S&) { return 0.0; }}};
+    return t;
+  }
+  static const CounterTable<volren::FastVolume>& builtCounters() {
+    using V = const volren::FastVolume&;
+    static const CounterTable<volren::FastVolume> t = {
+        {"normals_precomputed", "voxel normals computed once in the build", [](V v) { return double(v.numVoxels()); }},
+        {"blocks", "blocks of the empty-space map (build)", [](V v) { return double(v.numBlocks()); }},
+        {"empty_blocks", "empty blocks (build)", [](V v) { return double(v.numEmptyBlocks()); }},
+        {"structure_bytes", "prepared voxel records and block map (build)", [](V v) { return double(v.bytes()); }}};
+    return t;
+  }
+  std::shared_ptr<const volren::FastVolume> buildOnce(StageContext& ctx) override {
     auto fv = std::make_shared<const volren::FastVolume>(
         volren::FastVolume::build(ctx.volume(), transferOf(ctx.params()), int(ctx.params().getInt("block"))));
-    ctx.counter("normals_precomputed", double(fv->numVoxels()));
-    ctx.counter("blocks", double(fv->numBlocks()));
-    ctx.counter("empty_blocks", double(fv->numEmptyBlocks()));
-    ctx.counter("structure_bytes", double(fv->bytes()));
+    builtCounters().report(ctx, *fv);
     return fv;
   }
-  void run(StageContext& ctx) override {
-    const auto& fv = *static_cast<const volren::FastVolume*>(ctx.built().get());
+  void runWith(StageContext& ctx, const volren::FastVolume& fv) override {
     const Params& p = ctx.params();
     volren::FastOptions o;
     o.step = p.getDouble("step");
@@ -497,22 +526,12 @@ class FastStage : public Stage {
     o.simd_shading = p.getBool("simd_shading");
     Vec3 lo, hi;
     std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
-    const Camera cam = Camera::fromAngles(p.getVec3("view"), lo, hi, int(p.getInt("width")), int(p.getInt("height")),
-                                          p.getString("projection") == "perspective" ? Projection::Perspective
-                                                                                     : Projection::Orthographic,
-                                          p.getDouble("fov"), p.getDouble("zoom"));
+    const Camera cam = cameraFromParams(p, lo, hi);
     volren::FastStats st;
     Timer t;
     Image img = volren::renderFast(fv, cam, o, &st);
     ctx.timing("render_ms", t.ms());
-    ctx.counter("rays", double(st.rays));
-    ctx.counter("rays_hit", double(st.rays_hit));
-    ctx.counter("samples", double(st.samples));
-    ctx.counter("samples_skipped", double(st.samples_skipped));
-    ctx.counter("block_skips", double(st.block_skips));
-    ctx.counter("shaded_samples", double(st.shaded_samples));
-    ctx.counter("terminated_rays", double(st.terminated_rays));
-    ctx.counter("normals_computed", 0);
+    frameCounters().report(ctx, st);
     const volren::RenderOptions ro = volren::fastAsRenderOptions(o);
     const volren::TransferFunction tf = transferOf(p);
     warnTransferUnits(ctx, p, tf, dataRange(ctx));

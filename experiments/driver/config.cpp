@@ -206,10 +206,7 @@ void readDatasets(Loader& L, const YAML::Node& root, Config& c) {
         d.step.label = d.name;
         checkFileName(L, it->first, "dataset name", d.name);
         if (readStep(L, it->second, d.step, true)) {
-          bool data_out = false;
-          for (const auto& p : d.step.info->outputs)
-            data_out |= p.kind == DataKind::Volume || p.kind == DataKind::Mesh || p.kind == DataKind::Contours;
-          if (!data_out)
+          if (!d.step.info->datasetOutput())
             L.error(it->second["stage"], "dataset '" + d.name + "': stage '" + d.step.stage +
                                              "' does not produce a volume, a mesh or contours");
         }
@@ -272,12 +269,8 @@ void checkInputs(const Config& c, const StepConfig& s, size_t index, bool is_dat
       // itself may be any of the datasets, so it is checked when the point runs).
       const DatasetConfig* dc = ref == "dataset" ? nullptr : c.dataset(ref);
       if (dc && dc->step.info) {
-        DataKind k = DataKind::Volume;
-        for (const auto& o : dc->step.info->outputs)
-          if (o.kind == DataKind::Volume || o.kind == DataKind::Mesh || o.kind == DataKind::Contours) {
-            k = o.kind;
-            break;
-          }
+        const PortSpec* out = dc->step.info->datasetOutput();
+        const DataKind k = out ? out->kind : DataKind::Volume;
         bool ok = k == port->kind || (k == DataKind::Volume && port->kind == DataKind::Field);
         if (!ok)
           diags.error(r.loc, "stage '" + s.stage + "': input '" + r.port + "' expects a " + dataKindName(port->kind) +
