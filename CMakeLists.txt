@@ -222,7 +222,7 @@ if(VOXLAB_BUILD_FUZZERS)
     engine/io/nrrd_reader.cpp engine/io/nifti_reader.cpp engine/io/orientation.cpp engine/io/raw_reader.cpp engine/io/vdb_io.cpp
     engine/core/volume.cpp engine/core/sparse_volume.cpp engine/core/mesh.cpp engine/core/mesh_file.cpp
     engine/core/mesh_import.cpp engine/core/mesh_ply.cpp engine/core/mesh_obj.cpp
-    engine/contour/contour.cpp engine/contour/contour_io.cpp engine/contour/rtstruct.cpp)
+    engine/core/contours.cpp engine/contour/contour_io.cpp engine/contour/rtstruct.cpp)
   add_library(voxlab_fuzz_readers STATIC ${VOXLAB_FUZZ_READER_SOURCES})
   target_include_directories(voxlab_fuzz_readers PUBLIC ${CMAKE_SOURCE_DIR}/engine ${CMAKE_SOURCE_DIR}/tests/fuzz)
   target_link_libraries(voxlab_fuzz_readers PUBLIC TBB::tbb OpenMeshCore OpenMeshTools fmt::fmt ZLIB::ZLIB

@@ -14,7 +14,7 @@
 
 #include "core/error.h"
 
-namespace voxlab {
+namespace voxlab::contour {
 namespace {
 
 constexpr const char* kMagic = "voxlab-contours";
@@ -447,4 +447,4 @@ void validateContours(const ContourStack& stack) {
   }
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::contour

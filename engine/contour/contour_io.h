@@ -12,9 +12,9 @@
 
 #include <string>
 
-#include "contour/contour.h"
+#include "core/contours.h"
 
-namespace voxlab {
+namespace voxlab::contour {
 
 /// @brief Reads a contour file. Contours keep their orientation and start point; a repeated
 /// closing point (last == first) of a closed contour is dropped; the stack is normalised
@@ -41,4 +41,4 @@ std::string formatContours(const ContourStack& stack);
 /// over the edges' x intervals plus a sort of the vertices: O(n log n + overlapping pairs).
 void validateContours(const ContourStack& stack);
 
-}  // namespace voxlab
+}  // namespace voxlab::contour

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "contour/contour.h"
+#include "core/contours.h"
 #include "core/volume.h"
 
 namespace voxlab::contour {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "contour/contour.h"
+#include "core/contours.h"
 #include "core/mesh.h"
 
 namespace voxlab::contour {

@@ -12,7 +12,7 @@
 
 #include "core/error.h"
 
-namespace voxlab {
+namespace voxlab::contour {
 namespace {
 
 std::string str(DcmItem* item, const DcmTagKey& tag) {
@@ -216,4 +216,4 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
   return stack;
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::contour

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "contour/contour.h"
+#include "core/contours.h"
 
-namespace voxlab {
+namespace voxlab::contour {
 
 /// @brief Reads the CLOSED_PLANAR contours of one ROI of an RT Structure Set: Structure Set ROI
 /// Sequence (number, name) → ROI Contour Sequence (referenced ROI) → Contour Sequence (Contour
@@ -24,4 +24,4 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
 ContourStack readRtStruct(const std::string& path, const std::string& roi, std::vector<std::string>* notes,
                           size_t* skipped_items);
 
-}  // namespace voxlab
+}  // namespace voxlab::contour

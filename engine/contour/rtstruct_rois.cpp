@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "io/raw_reader.h"
 
-namespace voxlab {
+namespace voxlab::contour {
 namespace {
 
 /// Values longer than this are not loaded (ROI numbers and names are short).
@@ -57,4 +57,4 @@ void checkRtStructRoi(const std::string& path, const std::string& roi) {
   throw InputError(path + ": no ROI '" + roi + "' (by number or name); available: " + avail);
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::contour

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace voxlab {
+namespace voxlab::contour {
 
 struct RtStructRoi {
   std::string number, name;
@@ -20,4 +20,4 @@ std::vector<RtStructRoi> listRtStructRois(const std::string& path);
 /// @throws InputError "<file>: no ROI 'x' (by number or name); available: 1 'Body', 2 'PTV'"
 void checkRtStructRoi(const std::string& path, const std::string& roi);
 
-}  // namespace voxlab
+}  // namespace voxlab::contour

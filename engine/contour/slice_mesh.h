@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "contour/contour.h"
+#include "core/contours.h"
 #include "core/mesh.h"
 
 namespace voxlab::contour {

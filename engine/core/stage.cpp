@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/mesh.h"
-#include "contour/contour.h"
+#include "core/contours.h"
 
 namespace voxlab {
 

@@ -35,7 +35,7 @@ struct Item {
   FieldPtr field;
   std::shared_ptr<const Mesh> mesh;
   std::shared_ptr<const Image> image;
-  std::shared_ptr<const ContourStack> contours;  ///< planar contour slices (contour/contour.h)
+  std::shared_ptr<const ContourStack> contours;  ///< planar contour slices (core/contours.h)
   /// Scalars describing the item, e.g. a mesh's "threshold" (the iso-value it was cut at).
   std::map<std::string, double> attrs;
 };

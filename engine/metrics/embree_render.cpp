@@ -18,7 +18,7 @@
 
 #include "core/error.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 namespace {
 
@@ -343,4 +343,4 @@ Image renderMesh(const Mesh& mesh, const Camera& camera, const RenderOptions& op
   return renderScene(scene, camera, opt, rays);
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

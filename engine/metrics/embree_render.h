@@ -11,7 +11,7 @@
 #include "core/mesh.h"
 #include "core/vec.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 /// @brief An Embree BVH over one mesh (robust traversal, high-quality build).
 ///
@@ -104,4 +104,4 @@ Image renderMesh(const Mesh& mesh, const Camera& camera, const RenderOptions& op
 Image renderScene(const EmbreeScene& scene, const Camera& camera, const RenderOptions& opt = {},
                   uint64_t* rays = nullptr);
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

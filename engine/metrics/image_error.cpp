@@ -8,7 +8,7 @@
 
 #include "core/error.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 ImageError compareImages(const Image& a, const Image& ref, bool alpha) {
   if (a.width() != ref.width() || a.height() != ref.height())
@@ -58,4 +58,4 @@ Image contactSheet(const std::vector<const Image*>& images, int columns) {
   return sheet;
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

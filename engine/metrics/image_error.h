@@ -6,7 +6,7 @@
 
 #include "core/image.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 /// @brief Differences between an image and a reference, over the colour channels.
 struct ImageError {
@@ -32,4 +32,4 @@ ImageError compareImages(const Image& a, const Image& ref, bool alpha = false);
 /// @throws InputError when columns < 1
 Image contactSheet(const std::vector<const Image*>& images, int columns);
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

@@ -9,7 +9,7 @@
 #include "core/error.h"
 #include "metrics/embree_render.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 namespace {
 
 struct Directed {
@@ -131,4 +131,4 @@ Overlap solidOverlap(const Mesh& a, const Mesh& b, double voxel) {
   return o;
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

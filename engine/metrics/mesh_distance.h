@@ -7,7 +7,7 @@
 
 #include "core/mesh.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 class EmbreeScene;
 
@@ -35,4 +35,4 @@ struct Overlap {
 /// by the parity of its crossings along z through every column centre (closed meshes).
 Overlap solidOverlap(const Mesh& a, const Mesh& b, double voxel);
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

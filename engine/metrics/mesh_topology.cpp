@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 namespace {
 
@@ -163,4 +163,4 @@ TopologyReport meshTopology(const Mesh& m) {
   return r;
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

@@ -7,7 +7,7 @@
 
 #include "core/mesh.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 /// @brief Topology counts of a mesh.
 ///
@@ -38,4 +38,4 @@ struct TopologyReport {
 /// O(F log F), deterministic.
 TopologyReport meshTopology(const Mesh& m);
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

@@ -12,7 +12,7 @@
 
 #include "metrics/embree_render.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 namespace surface_image_internal {
 
 /// The ray's span inside the box [lo, hi] (slabs), from [tmin, tmax].
@@ -169,4 +169,4 @@ SurfaceImageStats compareSurfaceImage(const Image& g, const SurfaceTruth& truth,
   return st;
 }
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

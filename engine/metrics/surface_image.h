@@ -20,7 +20,7 @@
 #include "core/mesh.h"
 #include "core/volume.h"
 
-namespace voxlab {
+namespace voxlab::metrics {
 
 /// Ground truth per pixel (row-major, the camera's width × height).
 struct SurfaceTruth {
@@ -53,4 +53,4 @@ struct SurfaceImageStats {
 SurfaceImageStats compareSurfaceImage(const Image& geometry, const SurfaceTruth& truth, double voxel, bool has_normals,
                                       bool unsigned_normals);
 
-}  // namespace voxlab
+}  // namespace voxlab::metrics

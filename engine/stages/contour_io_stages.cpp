@@ -1,6 +1,6 @@
 // contour.file and contour.rtstruct: contour-stack sources (the input of chapter 6's
 // reconstruction), each checked against the thesis's input requirement (§6.9) by default.
-#include "contour/contour.h"
+#include "core/contours.h"
 #include "contour/contour_io.h"
 #include "contour/rtstruct.h"
 #include "contour/rtstruct_rois.h"
@@ -28,7 +28,7 @@ ParamSpec validateParam() {
 }
 
 void reportStack(StageContext& ctx, ContourStack stack) {
-  if (ctx.params().getBool("validate")) validateContours(stack);
+  if (ctx.params().getBool("validate")) contour::validateContours(stack);
   stackCounters().report(ctx, stack);
   ctx.outputContours("contours", std::move(stack));
 }
@@ -48,7 +48,7 @@ class ContourFileSource : public Stage {
     i.counters = stackCounters().columns();
     return i;
   }
-  void run(StageContext& ctx) override { reportStack(ctx, readContourFile(ctx.params().getString("path"))); }
+  void run(StageContext& ctx) override { reportStack(ctx, contour::readContourFile(ctx.params().getString("path"))); }
 };
 VOXLAB_REGISTER_STAGE(ContourFileSource);
 
@@ -71,7 +71,7 @@ class RtStructSource : public Stage {
     i.counters = stackCounters().columns();
     counters().appendTo(i.counters);
     i.probe = [](const Params& p) -> std::map<std::string, std::string> {
-      checkRtStructRoi(p.getString("path"), p.getString("roi"));  // voxlab check: the file and its ROI
+      contour::checkRtStructRoi(p.getString("path"), p.getString("roi"));  // voxlab check: the file and its ROI
       return {};
     };
     return i;
@@ -87,7 +87,7 @@ class RtStructSource : public Stage {
   void run(StageContext& ctx) override {
     std::vector<std::string> notes;
     Report rep;
-    ContourStack s = readRtStruct(ctx.params().getString("path"), ctx.params().getString("roi"), &notes, &rep.skipped_items);
+    ContourStack s = contour::readRtStruct(ctx.params().getString("path"), ctx.params().getString("roi"), &notes, &rep.skipped_items);
     for (const auto& n : notes) ctx.warn(n);
     counters().report(ctx, rep);
     reportStack(ctx, std::move(s));

@@ -19,6 +19,15 @@
 #include "metrics/mesh_topology.h"
 
 namespace voxlab {
+
+// What this file takes from the metrics (voxlab::metrics).
+using metrics::EmbreeScene;
+using metrics::Overlap;
+using metrics::SurfaceDistance;
+using metrics::meshTopology;
+using metrics::meshVolume;
+using metrics::solidOverlap;
+using metrics::surfaceDistance;
 namespace {
 
 const CounterTable<ContourStack>& stackCounters() {
@@ -67,7 +76,7 @@ class SliceMeshStage : public Stage {
     ContourStack st = contour::sliceMesh(ctx.mesh(), p.getDouble("spacing"), p.has("first"),
                                          p.has("first") ? p.getDouble("first") : 0.0, &rep.dropped_loops);
     counters().report(ctx, rep);
-    if (!p.getString("save_path").empty()) writeContourFile(st, p.getString("save_path"));
+    if (!p.getString("save_path").empty()) contour::writeContourFile(st, p.getString("save_path"));
     reportStack(ctx, std::move(st), {{"spacing", p.getDouble("spacing")}});
   }
 };

@@ -21,6 +21,21 @@
 #include "metrics/surface_image.h"
 
 namespace voxlab {
+
+// What this file takes from the metrics (voxlab::metrics).
+using metrics::EmbreeScene;
+using metrics::RenderOptions;
+using metrics::ImageError;
+using metrics::SurfaceImageStats;
+using metrics::SurfaceTruth;
+using metrics::TopologyReport;
+using metrics::compareImages;
+using metrics::compareSurfaceImage;
+using metrics::fieldTruth;
+using metrics::meshTopology;
+using metrics::meshTruth;
+using metrics::renderScene;
+using metrics::trilinearTruth;
 namespace {
 
 class ImageStage : public Stage {

@@ -21,6 +21,10 @@
 #include "sources/quantise.h"
 
 namespace voxlab {
+
+// What this file takes from the metrics (voxlab::metrics).
+using metrics::TopologyReport;
+using metrics::meshTopology;
 namespace {
 
 /// The size of a loaded or generated volume, dense or sparse.

@@ -21,6 +21,9 @@
 #include "voxelise/winding.h"
 
 namespace voxlab {
+
+// What this file takes from the metrics (voxlab::metrics).
+using metrics::EmbreeScene;
 namespace {
 
 using namespace voxelise;

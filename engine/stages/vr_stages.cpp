@@ -24,6 +24,10 @@
 #include "volren/transfer.h"
 
 namespace voxlab {
+
+// What this file takes from the metrics (voxlab::metrics).
+using metrics::ImageError;
+using metrics::compareImages;
 namespace {
 
 using volren::Model;

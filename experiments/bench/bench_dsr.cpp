@@ -35,6 +35,10 @@
 
 using namespace voxlab;
 
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::EmbreeScene;
+using voxlab::metrics::renderScene;
+
 namespace {
 
 constexpr int kSize = 512;

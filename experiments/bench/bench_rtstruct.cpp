@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     }
   }
   voxlab::Timer t;
-  const voxlab::ContourStack s = voxlab::readRtStruct(path, roi, nullptr);
+  const voxlab::ContourStack s = voxlab::contour::readRtStruct(path, roi, nullptr);
   const double ms = t.ms();
   std::printf("roi=%s load_ms=%.1f slices=%zu contours=%zu points=%zu\n", roi.c_str(), ms, s.slices.size(),
               s.numContours(), s.numPoints());

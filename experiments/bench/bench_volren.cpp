@@ -94,6 +94,10 @@
 namespace {
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::ImageError;
+using voxlab::metrics::compareImages;
 using volren::Model;
 using volren::RenderOptions;
 using volren::RenderStats;

@@ -69,6 +69,9 @@ namespace {
 
 using namespace voxlab;
 
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::EmbreeScene;
+
 /// Splits every triangle into four at its edge midpoints (midpoints shared between neighbours).
 Mesh subdivide(const Mesh& m) {
   Mesh out;

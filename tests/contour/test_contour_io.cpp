@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "contour/contour.h"
+#include "core/contours.h"
 #include "contour/contour_io.h"
 #include "contour/rtstruct.h"
 #include "core/error.h"
@@ -18,6 +18,7 @@
 #include "io/io_test_util.h"
 
 using namespace voxlab;
+using namespace voxlab::contour;
 using voxlab::iotest::TempDir;
 
 namespace {

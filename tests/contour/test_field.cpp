@@ -21,6 +21,16 @@
 #include "metrics/mesh_topology.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::EmbreeScene;
+using voxlab::metrics::Overlap;
+using voxlab::metrics::SurfaceDistance;
+using voxlab::metrics::TopologyReport;
+using voxlab::metrics::meshTopology;
+using voxlab::metrics::meshVolume;
+using voxlab::metrics::solidOverlap;
+using voxlab::metrics::surfaceDistance;
 using namespace voxlab::contour;
 
 namespace {

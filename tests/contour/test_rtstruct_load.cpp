@@ -14,6 +14,7 @@
 #include "io/io_test_util.h"
 
 using namespace voxlab;
+using namespace voxlab::contour;
 using voxlab::iotest::TempDir;
 
 namespace {

@@ -15,6 +15,11 @@
 #include "metrics/image_error.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::ImageError;
+using voxlab::metrics::compareImages;
+using voxlab::metrics::contactSheet;
 namespace fs = std::filesystem;
 
 namespace {

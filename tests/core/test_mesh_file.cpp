@@ -12,6 +12,10 @@
 
 using namespace voxlab;
 
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::TopologyReport;
+using voxlab::metrics::meshTopology;
+
 namespace {
 
 std::string tmpPath(const std::string& name) {

@@ -232,10 +232,10 @@ repeats: 2
 )";
   auto d = tempDir("build_query");
   std::ofstream(d / "c.yaml") << cfg;
-  const uint64_t before = voxlab::EmbreeScene::scenesBuilt();
+  const uint64_t before = voxlab::metrics::EmbreeScene::scenesBuilt();
   ASSERT_EQ(runVoxlab({"run", (d / "c.yaml").string(), "--out", (d / "out").string(), "--no-progress"}), 0);
   // 2 meshes (shell off / on) -> 2 builds, not 2 x 3 views x 2 repeats = 12.
-  EXPECT_EQ(voxlab::EmbreeScene::scenesBuilt() - before, 2u);
+  EXPECT_EQ(voxlab::metrics::EmbreeScene::scenesBuilt() - before, 2u);
   CsvTable runs = readCsv((d / "out/runs.csv").string());
   ASSERT_EQ(runs.rows.size(), 12u);
   for (size_t i = 0; i < runs.rows.size(); ++i) EXPECT_FALSE(runs.cell(i, "img.build_ms").empty());

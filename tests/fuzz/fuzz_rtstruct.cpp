@@ -4,6 +4,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string path = voxlab::fuzz::scratch(data, size, ".dcm");
-  voxlab::fuzz::refusedOrRead([&] { voxlab::readRtStruct(path, ""); });
+  voxlab::fuzz::refusedOrRead([&] { voxlab::contour::readRtStruct(path, ""); });
   return 0;
 }

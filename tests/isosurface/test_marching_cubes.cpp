@@ -15,6 +15,10 @@
 #include "metrics/mesh_topology.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::TopologyReport;
+using voxlab::metrics::meshTopology;
 using namespace voxlab::isosurface;
 using voxlab::isotest::makeVolume;
 using voxlab::isotest::signedVolume;

@@ -28,6 +28,10 @@
 #endif
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::TopologyReport;
+using voxlab::metrics::meshTopology;
 using namespace voxlab::isosurface;
 using voxlab::isotest::makeVolume;
 using voxlab::isotest::signedVolume;

@@ -23,6 +23,9 @@
 #include "metrics/mesh_topology.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::meshTopology;
 using namespace voxlab::isosurface;
 
 namespace {

@@ -16,6 +16,11 @@
 
 using namespace voxlab;
 
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::EmbreeScene;
+using voxlab::metrics::RenderOptions;
+using voxlab::metrics::renderMesh;
+
 namespace {
 
 /// Axis-aligned box [lo, hi] as 12 triangles, counter-clockwise seen from outside.

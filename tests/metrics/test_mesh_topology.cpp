@@ -7,6 +7,10 @@
 
 using namespace voxlab;
 
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::TopologyReport;
+using voxlab::metrics::meshTopology;
+
 using testmesh::tetrahedron;
 
 TEST(MeshTopology, TetrahedronIsClosedWithEulerTwo) {

@@ -12,6 +12,10 @@
 #include "soft/scenes.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::TopologyReport;
+using voxlab::metrics::meshTopology;
 using namespace voxlab::soft;
 
 namespace {

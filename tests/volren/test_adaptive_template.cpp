@@ -21,6 +21,10 @@
 #include "volren/volren_test_util.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::ImageError;
+using voxlab::metrics::compareImages;
 using voxlab::testutil::maxDiff;
 using voxlab::testutil::sameBytes;
 using voxlab::testutil::viewOf;

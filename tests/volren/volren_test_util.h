@@ -15,6 +15,9 @@
 
 namespace voxlab::testutil {
 
+// What this file takes from the metrics (voxlab::metrics).
+using metrics::compareImages;
+
 /// The thesis's hydrogen field in ../shared/data (tests skip or fall back when it is absent).
 inline std::string hydrogenPath() { return std::string(VOXLAB_SHARED_DATA) + "/volumes/hydrogen.nrrd"; }
 

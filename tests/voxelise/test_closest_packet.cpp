@@ -24,6 +24,9 @@
 #include "voxelise/vox_test_util.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::EmbreeScene;
 using namespace voxlab::voxelise;
 
 namespace {

@@ -23,6 +23,9 @@
 #include "voxelise/winding.h"
 
 using namespace voxlab;
+
+// What this file takes from the metrics (voxlab::metrics).
+using voxlab::metrics::EmbreeScene;
 using namespace voxlab::voxelise;
 
 namespace {

@@ -1,4 +1,4 @@
-#include "contour/contour.h"
+#include "core/contours.h"
 
 #include <algorithm>
 

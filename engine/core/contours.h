@@ -1,5 +1,6 @@
 // Planar contour stacks (thesis chapter 6): closed polygons on parallel slices z = const.
-// The data passed between the contour.* stages; the reconstruction is in contour/field.h.
+// The data passed between the contour.* stages (a data kind, as Mesh and Volume are); the
+// reconstruction is in contour/field.h, the readers in contour/contour_io.h and contour/rtstruct.h.
 #pragma once
 
 #include <string>
