@@ -23,6 +23,7 @@ PKGS=(
   libopenmpi-dev openmpi-bin slurm-wlm munge
   chromium  # headless browser test of the per-run index.html (tests/driver/test_html_report.cpp)
   clang-14 libclang-rt-14-dev
+  clang-format-14  # the tree's C++ style, checked by scripts/check-format.sh
 )
 if [ "$WITH_VTK" -eq 1 ]; then PKGS+=(libvtk9-dev); fi
 missing=()

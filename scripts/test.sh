@@ -7,6 +7,7 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 # Generated configs as their generators write them (before the build: it needs python3 only).
 bash scripts/check-generated.sh
+bash scripts/check-format.sh
 bash scripts/build.sh
 # Every shipped config must validate; the examples also run in their quick variant.
 for c in configs/examples/*.yaml configs/thesis/*.yaml configs/compare/*.yaml configs/scaleout/*.yaml; do

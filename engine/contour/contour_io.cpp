@@ -66,12 +66,14 @@ class Parser {
 
   double number(const Token& t, int line, const char* what) const {
     double v;
-    if (!parseNumber(t.text, v)) fail(line, t.col, fmt::format("expected a number ({}), found {}", what, quoted(t.text)));
+    if (!parseNumber(t.text, v))
+      fail(line, t.col, fmt::format("expected a number ({}), found {}", what, quoted(t.text)));
     return v;
   }
 
   void noMore(const std::vector<Token>& t, size_t n, int line, const char* after) const {
-    if (t.size() > n) fail(line, t[n].col, fmt::format("expected end of line after {}, found {}", after, quoted(t[n].text)));
+    if (t.size() > n)
+      fail(line, t[n].col, fmt::format("expected end of line after {}, found {}", after, quoted(t[n].text)));
   }
 
   ContourStack parse(const std::string& text) {
@@ -102,10 +104,12 @@ class Parser {
       };
       if (!magic) {
         if (k != kMagic)
-          fail(lineNo, tok[0].col, fmt::format("expected '{} 1' (the first line of a contour file), found {}", kMagic, quoted(k)));
+          fail(lineNo, tok[0].col,
+               fmt::format("expected '{} 1' (the first line of a contour file), found {}", kMagic, quoted(k)));
         if (tok.size() < 2)
           fail(lineNo, tok[0].col + int(k.size()), fmt::format("expected the format version 1 after '{}'", kMagic));
-        if (tok[1].text != "1") fail(lineNo, tok[1].col, fmt::format("expected format version 1, found {}", quoted(tok[1].text)));
+        if (tok[1].text != "1")
+          fail(lineNo, tok[1].col, fmt::format("expected format version 1, found {}", quoted(tok[1].text)));
         noMore(tok, 2, lineNo, "the format version");
         magic = true;
       } else if (inContour) {
@@ -120,7 +124,8 @@ class Parser {
           if (!parseNumber(k, x)) {
             if (k == "slice" || k == "contour" || k == "name")
               fail(lineNo, tok[0].col,
-                   fmt::format("expected 'end' before {} (the contour started at line {} is not ended)", quoted(k), contourLine));
+                   fmt::format("expected 'end' before {} (the contour started at line {} is not ended)", quoted(k),
+                               contourLine));
             fail(lineNo, tok[0].col, fmt::format("expected a number (the point's x) or 'end', found {}", quoted(k)));
           }
           if (tok.size() < 2) fail(lineNo, tok[0].col + int(k.size()), "expected the point's y after its x");
@@ -159,9 +164,9 @@ class Parser {
       }
       if (nl == text.size()) break;
     }
-    if (!magic) fail(1, 1, fmt::format("expected '{} 1' (the first line of a contour file), found the end of the file", kMagic));
-    if (inContour)
-      fail(contourLine, contourCol, "expected 'end' closing this contour before the end of the file");
+    if (!magic)
+      fail(1, 1, fmt::format("expected '{} 1' (the first line of a contour file), found the end of the file", kMagic));
+    if (inContour) fail(contourLine, contourCol, "expected 'end' closing this contour before the end of the file");
     stack.normalise();
     return stack;
   }
@@ -249,8 +254,8 @@ bool crossAtVertex(const ContourSlice& s, const Visit& a, const Visit& b) {
   const Contour& ca = s.contours[size_t(a.contour)];
   const Contour& cb = s.contours[size_t(b.contour)];
   const Vec2d p{a.x, a.y};
-  const Vec2d r[4] = {prevDistinct(ca, size_t(a.index)), nextDistinct(ca, size_t(a.index)), prevDistinct(cb, size_t(b.index)),
-                      nextDistinct(cb, size_t(b.index))};
+  const Vec2d r[4] = {prevDistinct(ca, size_t(a.index)), nextDistinct(ca, size_t(a.index)),
+                      prevDistinct(cb, size_t(b.index)), nextDistinct(cb, size_t(b.index))};
   double ang[4];
   for (int i = 0; i < 4; ++i) ang[i] = std::atan2(r[i].y - p.y, r[i].x - p.x);
   for (int i = 0; i < 4; ++i)
@@ -279,8 +284,8 @@ ContourStack readContourFile(const std::string& path) {
 
 std::string formatContours(const ContourStack& stack) {
   std::string o;
-  o += fmt::format("# voxlab contour stack: {} slices, {} contours, {} points\n", stack.slices.size(), stack.numContours(),
-                   stack.numPoints());
+  o += fmt::format("# voxlab contour stack: {} slices, {} contours, {} points\n", stack.slices.size(),
+                   stack.numContours(), stack.numPoints());
   o += std::string(kMagic) + " 1\n";
   if (std::string n = sanitise(stack.name); !n.empty()) o += "name " + n + "\n";
   for (const auto& s : stack.slices) {
@@ -289,10 +294,8 @@ std::string formatContours(const ContourStack& stack) {
       std::string label = sanitise(c.name);
       std::string first = label.substr(0, label.find_first_of(" \t"));
       o += "contour";
-      if (!c.closed)
-        o += " open";
-      else if (first == "open" || first == "closed")
-        o += " closed";
+      if (!c.closed) o += " open";
+      else if (first == "open" || first == "closed") o += " closed";
       if (!label.empty()) o += " " + label;
       o += "\n";
       for (const auto& p : c.points) o += num(p.x) + " " + num(p.y) + "\n";
@@ -354,7 +357,8 @@ void validateContours(const ContourStack& stack) {
         area += (a.x - p[0].x) * (b.y - p[0].y) - (b.x - p[0].x) * (a.y - p[0].y);
         if (a.x == b.x && a.y == b.y) continue;
         ++distinct;
-        edges.push_back({a, b, std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y), int(ci), int(i)});
+        edges.push_back(
+            {a, b, std::min(a.x, b.x), std::max(a.x, b.x), std::min(a.y, b.y), std::max(a.y, b.y), int(ci), int(i)});
       }
       if (distinct < 3) fail(fmt::format("{} has {} distinct points (at least 3 are needed)", ref, distinct));
       const double extent = (xmax - xmin) + (ymax - ymin);
@@ -422,7 +426,10 @@ void validateContours(const ContourStack& stack) {
       }
     }
     std::sort(visits.begin(), visits.end(), [](const Visit& a, const Visit& b) {
-      return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.contour != b.contour ? a.contour < b.contour : a.index < b.index;
+      return a.x != b.x               ? a.x < b.x
+             : a.y != b.y             ? a.y < b.y
+             : a.contour != b.contour ? a.contour < b.contour
+                                      : a.index < b.index;
     });
     for (size_t i = 0; i < visits.size();) {
       size_t j = i + 1;
@@ -436,9 +443,10 @@ void validateContours(const ContourStack& stack) {
           if (va.contour == vb.contour)
             fail(fmt::format("{} crosses itself: its points {} and {} coincide at ({}, {}) and cross there",
                              contourRef(ca, va.contour), va.index, vb.index, va.x, va.y));
-          fail(fmt::format("{} and {} cross at ({}, {}) (at a shared point; contours of one slice may nest or touch but not "
-                           "cross)",
-                           contourRef(ca, va.contour), contourRef(s.contours[size_t(vb.contour)], vb.contour), va.x, va.y));
+          fail(fmt::format(
+              "{} and {} cross at ({}, {}) (at a shared point; contours of one slice may nest or touch but not "
+              "cross)",
+              contourRef(ca, va.contour), contourRef(s.contours[size_t(vb.contour)], vb.contour), va.x, va.y));
         }
       i = j;
     }

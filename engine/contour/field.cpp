@@ -47,7 +47,8 @@ std::vector<Segment> sliceSegments(const ContourSlice& slice, bool cancel_channe
   if (!cancel_channels || segs.size() < 2) return segs;
 
   double scale = 0;
-  for (const auto& s : segs) scale = std::max({scale, std::fabs(s.a.x), std::fabs(s.a.y), std::fabs(s.b.x), std::fabs(s.b.y)});
+  for (const auto& s : segs)
+    scale = std::max({scale, std::fabs(s.a.x), std::fabs(s.a.y), std::fabs(s.b.x), std::fabs(s.b.y)});
   const double tol = 1e-9 * std::max(scale, 1.0);
   std::vector<LineKey> keys(segs.size());
   for (size_t i = 0; i < segs.size(); ++i) {
@@ -66,7 +67,9 @@ std::vector<Segment> sliceSegments(const ContourSlice& slice, bool cancel_channe
   size_t g0 = 0;
   while (g0 < keys.size()) {
     size_t g1 = g0 + 1;
-    while (g1 < keys.size() && std::fabs(keys[g1].uy - keys[g0].uy) <= 1e-12 && std::fabs(keys[g1].ux - keys[g0].ux) <= 1e-12) ++g1;
+    while (g1 < keys.size() && std::fabs(keys[g1].uy - keys[g0].uy) <= 1e-12 &&
+           std::fabs(keys[g1].ux - keys[g0].ux) <= 1e-12)
+      ++g1;
     // within [g0, g1): same direction; split by offset
     std::vector<LineKey> dir(keys.begin() + g0, keys.begin() + g1);
     std::sort(dir.begin(), dir.end(), [](const LineKey& p, const LineKey& q) { return p.rho < q.rho; });
@@ -171,7 +174,8 @@ void fillStates(const std::vector<Segment>& segs, int nx, int ny, double x0, dou
   std::vector<std::vector<double>> rows(ny);
   for (const auto& s : segs) {
     double ylo = std::min(s.a.y, s.b.y), yhi = std::max(s.a.y, s.b.y);
-    int j0 = std::max(0, int(std::floor((ylo - y0) / hy)) - 1), j1 = std::min(ny - 1, int(std::ceil((yhi - y0) / hy)) + 1);
+    int j0 = std::max(0, int(std::floor((ylo - y0) / hy)) - 1),
+        j1 = std::min(ny - 1, int(std::ceil((yhi - y0) / hy)) + 1);
     for (int j = j0; j <= j1; ++j) {
       double y = y0 + j * hy;
       if ((s.a.y <= y) == (s.b.y <= y)) continue;  // half-open rule: each crossing counted once
@@ -236,8 +240,8 @@ double nearest(double px, double py, const SliceWork& w, std::vector<uint32_t>& 
     double bx0 = sc.x0 + (qi - r) * sc.w, bx1 = sc.x0 + (qi + r + 1) * sc.w;
     double by0 = sc.y0 + (qj - r) * sc.h, by1 = sc.y0 + (qj + r + 1) * sc.h;
     double inf = std::numeric_limits<double>::infinity();
-    double bound = std::min({qi - r > 0 ? px - bx0 : inf, qi + r < S - 1 ? bx1 - px : inf,
-                             qj - r > 0 ? py - by0 : inf, qj + r < S - 1 ? by1 - py : inf});
+    double bound = std::min({qi - r > 0 ? px - bx0 : inf, qi + r < S - 1 ? bx1 - px : inf, qj - r > 0 ? py - by0 : inf,
+                             qj + r < S - 1 ? by1 - py : inf});
     if (!any && r > 2 * S) break;
     if (bound == inf) break;
     if (bound >= 0 && best2 <= bound * bound) break;
@@ -245,7 +249,8 @@ double nearest(double px, double py, const SliceWork& w, std::vector<uint32_t>& 
   return std::sqrt(best2);
 }
 
-double pchip(double f0, double f1, double f2, double f3, double h0, double h1, double h2, double t, bool has0, bool has3) {
+double pchip(double f0, double f1, double f2, double f3, double h0, double h1, double h2, double t, bool has0,
+             bool has3) {
   // Monotone cubic Hermite on [z1, z2] (Fritsch–Carlson slopes; one-sided at the ends).
   double d1 = (f2 - f1) / h1;
   auto slope = [](double da, double db, double ha, double hb) {
@@ -267,10 +272,12 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
   if (stack.slices.empty() || stack.numContours() == 0) throw InputError("contour.field: the contour stack is empty");
   for (size_t s = 1; s < stack.slices.size(); ++s)
     if (stack.slices[s].z - stack.slices[s - 1].z < 1e-9)
-      throw InputError("contour.field: slices " + std::to_string(s - 1) + " and " + std::to_string(s) + " are closer than 1e-9");
+      throw InputError("contour.field: slices " + std::to_string(s - 1) + " and " + std::to_string(s) +
+                       " are closer than 1e-9");
   if ((opt.nx > 0) == (opt.cell_size > 0))
     throw InputError("contour.field: give exactly one of 'grid' (nx, ny) and 'cell_size'");
-  if (opt.cell_size <= 0 && (opt.nx < 2 || opt.ny < 2)) throw InputError("contour.field: grid needs at least 2 x 2 points");
+  if (opt.cell_size <= 0 && (opt.nx < 2 || opt.ny < 2))
+    throw InputError("contour.field: grid needs at least 2 x 2 points");
   if (opt.z_subdivisions < 1) throw InputError("contour.field: z_subdivisions must be at least 1");
 
   FieldStats st;
@@ -278,7 +285,8 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
   double bx0 = std::numeric_limits<double>::infinity(), by0 = bx0, bx1 = -bx0, by1 = -bx0;
   for (const auto& s : stack.slices)
     for (const auto& c : s.contours)
-      for (const auto& p : c.points) bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
+      for (const auto& p : c.points)
+        bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
   double x0, y0, x1, y1;
   int nx, ny;
   double hx, hy;
@@ -306,7 +314,9 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
     }
   }
   if (!(hx > 0 && hy > 0) || nx < 2 || ny < 2) throw InputError("contour.field: empty grid extent");
-  if (double(nx) * ny > 4e8) throw InputError("contour.field: grid of " + std::to_string(nx) + " x " + std::to_string(ny) + " points is too large");
+  if (double(nx) * ny > 4e8)
+    throw InputError("contour.field: grid of " + std::to_string(nx) + " x " + std::to_string(ny) +
+                     " points is too large");
   st.nx = nx, st.ny = ny, st.hx = hx, st.hy = hy;
 
   // --- planes: optional cap planes a slice gap beyond each end ---------------------------------
@@ -346,19 +356,23 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
       tbb::parallel_for(size_t(0), P, [&](size_t p) {
         for (int j = 0; j < ny; ++j)
           for (int i = 0; i < nx; ++i)
-            sx[idx(i, j, p)] = int16_t(state[idx(std::max(i - 1, 0), j, p)] + state[idx(i, j, p)] + state[idx(std::min(i + 1, nx - 1), j, p)]);
+            sx[idx(i, j, p)] = int16_t(state[idx(std::max(i - 1, 0), j, p)] + state[idx(i, j, p)] +
+                                       state[idx(std::min(i + 1, nx - 1), j, p)]);
         for (int j = 0; j < ny; ++j)
           for (int i = 0; i < nx; ++i)
-            sy[idx(i, j, p)] = int16_t(sx[idx(i, std::max(j - 1, 0), p)] + sx[idx(i, j, p)] + sx[idx(i, std::min(j + 1, ny - 1), p)]);
+            sy[idx(i, j, p)] =
+                int16_t(sx[idx(i, std::max(j - 1, 0), p)] + sx[idx(i, j, p)] + sx[idx(i, std::min(j + 1, ny - 1), p)]);
       });
       tbb::parallel_for(size_t(0), P, [&](size_t p) {
         size_t pl = p > 0 ? p - 1 : 0, ph = std::min(p + 1, P - 1);
-        for (size_t q = 0; q < plane; ++q) s27[p * plane + q] = int16_t(sy[pl * plane + q] + sy[p * plane + q] + sy[ph * plane + q]);
+        for (size_t q = 0; q < plane; ++q)
+          s27[p * plane + q] = int16_t(sy[pl * plane + q] + sy[p * plane + q] + sy[ph * plane + q]);
       });
       tbb::parallel_for(size_t(0), P, [&](size_t p) {
         if (sliceOf[p] < 0) return;
         auto uni = [&](int64_t i, int64_t j, int64_t q) {
-          i = std::clamp<int64_t>(i, 0, nx - 1), j = std::clamp<int64_t>(j, 0, ny - 1), q = std::clamp<int64_t>(q, 0, int64_t(P) - 1);
+          i = std::clamp<int64_t>(i, 0, nx - 1), j = std::clamp<int64_t>(j, 0, ny - 1),
+          q = std::clamp<int64_t>(q, 0, int64_t(P) - 1);
           return std::abs(s27[idx(i, j, q)]) == 27;
         };
         for (int j = 0; j < ny; ++j)
@@ -409,7 +423,8 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
         val[v] = float(sg * d);
       }
   });
-  for (size_t p = 0; p < P; ++p) st.distance_computations += evals[p], st.distance_voxels += dvox[p], st.on_contour += onc[p];
+  for (size_t p = 0; p < P; ++p)
+    st.distance_computations += evals[p], st.distance_voxels += dvox[p], st.on_contour += onc[p];
 
   // Outside the band: the sign times a value at least as large as every distance in the band.
   double B = opt.function == FieldOptions::Function::decision ? 1.0 : 3 * std::max(hx, hy);
@@ -434,10 +449,8 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
       for (size_t q = 0; q < plane; ++q) {
         double f = val[from * plane + q];
         double c;
-        if (opt.caps == FieldOptions::Caps::half)
-          c = dmax > 0 ? f - 2 * dmax : -B;
-        else
-          c = -(std::fabs(f) + 1000 * std::max(dmax, std::max(hx, hy)));
+        if (opt.caps == FieldOptions::Caps::half) c = dmax > 0 ? f - 2 * dmax : -B;
+        else c = -(std::fabs(f) + 1000 * std::max(dmax, std::max(hx, hy)));
         val[p * plane + q] = float(c);
         need[p * plane + q] = need[from * plane + q];
       }

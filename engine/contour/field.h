@@ -58,9 +58,9 @@ struct FieldStats {
   uint64_t distance_computations = 0;  ///< point–segment distance evaluations
   uint64_t on_contour = 0;             ///< grid points exactly on a contour (state 0)
   uint64_t vdb_active_voxels = 0;
-  uint64_t vdb_bytes = 0;              ///< memory of the sparse grid (OpenVDB memUsage)
+  uint64_t vdb_bytes = 0;  ///< memory of the sparse grid (OpenVDB memUsage)
   uint64_t dense_bytes = 0;
-  double band_value = 0;               ///< |value| of voxels outside the band
+  double band_value = 0;  ///< |value| of voxels outside the band
   int nx = 0, ny = 0;
   double hx = 0, hy = 0, dz = 0;
 };

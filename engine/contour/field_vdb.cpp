@@ -3,7 +3,6 @@
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/Prune.h>
 
-
 #include "core/error.h"
 #include "io/vdb_grid.h"
 
@@ -23,17 +22,16 @@ VdbFieldInfo storeThroughVdb(Volume<float>& vol, const std::vector<char>& active
         for (int64_t i = 0; i < nx; ++i) {
           size_t v = size_t((k * ny + j) * nx + i);
           const openvdb::Coord c{int(i), int(j), int(k)};
-          if (active[v])
-            acc.setValueOn(c, d[v]);
-          else if (d[v] >= 0)
-            acc.setValueOff(c, d[v] == 0 ? 0.f : band);  // inside, outside the band: only the sign
+          if (active[v]) acc.setValueOn(c, d[v]);
+          else if (d[v] >= 0) acc.setValueOff(c, d[v] == 0 ? 0.f : band);  // inside, outside the band: only the sign
         }
   }
   openvdb::tools::prune(grid->tree());
   VdbFieldInfo info;
   info.active_voxels = grid->activeVoxelCount();
   info.bytes = grid->memUsage();
-  const openvdb::CoordBBox bbox(openvdb::Coord(0, 0, 0), openvdb::Coord(int(vol.nx() - 1), int(vol.ny() - 1), int(vol.nz() - 1)));
+  const openvdb::CoordBBox bbox(openvdb::Coord(0, 0, 0),
+                                openvdb::Coord(int(vol.nx() - 1), int(vol.ny() - 1), int(vol.nz() - 1)));
   openvdb::tools::Dense<float, openvdb::tools::LayoutXYZ> dense(bbox, vol.data());
   openvdb::tools::copyToDense(*grid, dense);
   if (!path.empty()) io::writeVdbGrids({grid}, path);

@@ -57,7 +57,8 @@ ContourSlice slice(double z, std::vector<Contour> cs) {
 }  // namespace
 
 std::vector<std::string> syntheticCaseNames() {
-  return {"1to2", "1to2_complex", "1to4", "3to5", "1_2_3", "s_to_o", "c_hulls", "spiral", "offset", "overlap", "interior"};
+  return {"1to2",    "1to2_complex", "1to4",   "3to5",    "1_2_3",   "s_to_o",
+          "c_hulls", "spiral",       "offset", "overlap", "interior"};
 }
 
 SyntheticCase syntheticCase(const std::string& name) {
@@ -88,7 +89,8 @@ SyntheticCase syntheticCase(const std::string& name) {
   } else if (name == "3to5") {
     c.resolution = 240, c.grid = 60;
     S = {slice(0, {circle(60, 120, 28), circle(120, 120, 28), circle(180, 120, 28)}),
-         slice(g, {circle(40, 120, 17), circle(80, 120, 17), circle(120, 120, 17), circle(160, 120, 17), circle(200, 120, 17)})};
+         slice(g, {circle(40, 120, 17), circle(80, 120, 17), circle(120, 120, 17), circle(160, 120, 17),
+                   circle(200, 120, 17)})};
   } else if (name == "1_2_3") {
     S = {slice(0, {ellipse(100, 100, 75, 35)}), slice(g, {circle(65, 100, 25), circle(135, 100, 25)}),
          slice(2 * g, {circle(40, 100, 15), circle(100, 100, 20), circle(160, 100, 15)})};
@@ -101,8 +103,10 @@ SyntheticCase syntheticCase(const std::string& name) {
     S = {slice(0, {band(line, 8)}), slice(g, {circle(100, 100, 50)})};
   } else if (name == "c_hulls") {
     double h = 120 * std::sqrt(3.0) / 2;
-    S = {slice(0, {poly({{40, 94}, {160, 94}, {160, 106}, {40, 106}})}), slice(g, {poly({{50, 50}, {150, 50}, {150, 150}, {50, 150}})}),
-         slice(2 * g, {poly({{40, 100 - h / 3}, {160, 100 - h / 3}, {100, 100 + 2 * h / 3}})}), slice(3 * g, {circle(100, 100, 50)})};
+    S = {slice(0, {poly({{40, 94}, {160, 94}, {160, 106}, {40, 106}})}),
+         slice(g, {poly({{50, 50}, {150, 50}, {150, 150}, {50, 150}})}),
+         slice(2 * g, {poly({{40, 100 - h / 3}, {160, 100 - h / 3}, {100, 100 + 2 * h / 3}})}),
+         slice(3 * g, {circle(100, 100, 50)})};
   } else if (name == "spiral") {
     c.resolution = 240, c.grid = 60;
     std::vector<Vec2d> line;
@@ -126,7 +130,8 @@ SyntheticCase syntheticCase(const std::string& name) {
     throw InputError("unknown contour case '" + name + "' (known: " + known + ")");
   }
   for (auto& s : S)
-    for (size_t i = 0; i < s.contours.size(); ++i) s.contours[i].name = name + " z=" + std::to_string(int(s.z)) + " #" + std::to_string(i);
+    for (size_t i = 0; i < s.contours.size(); ++i)
+      s.contours[i].name = name + " z=" + std::to_string(int(s.z)) + " #" + std::to_string(i);
   return c;
 }
 
@@ -177,7 +182,8 @@ Mesh phantomMesh(const Phantom& ph, double h) {
   Volume<float> v(n[0], n[1], n[2], {h, h, h}, lo);
   tbb::parallel_for(int64_t(0), n[2], [&](int64_t k) {
     for (int64_t j = 0; j < n[1]; ++j)
-      for (int64_t i = 0; i < n[0]; ++i) v.at(i, j, k) = float(ph.value(v.indexToWorld(Vec3(double(i), double(j), double(k)))));
+      for (int64_t i = 0; i < n[0]; ++i)
+        v.at(i, j, k) = float(ph.value(v.indexToWorld(Vec3(double(i), double(j), double(k)))));
   });
   return isosurface::marchingCubes(v, 0.0);
 }

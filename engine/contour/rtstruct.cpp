@@ -140,8 +140,9 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
         if (!chosen) chosen = &r;
       } else if (notes) {
         DcmSequenceOfItems* cs = contoursOf(r.number);
-        notes->push_back(fmt::format("{}: skipped, no CLOSED_PLANAR contours ({} POINT, {} OPEN_PLANAR, {} items in all)",
-                                     label(r), countType(cs, "POINT"), countType(cs, "OPEN_PLANAR"), cs ? cs->card() : 0));
+        notes->push_back(
+            fmt::format("{}: skipped, no CLOSED_PLANAR contours ({} POINT, {} OPEN_PLANAR, {} items in all)", label(r),
+                        countType(cs, "POINT"), countType(cs, "OPEN_PLANAR"), cs ? cs->card() : 0));
       }
     }
     if (!chosen) throw InputError(path + ": no ROI has CLOSED_PLANAR contours");
@@ -169,19 +170,21 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
     const std::string where = fmt::format("{}: {} contour item {}", path, label(*chosen), i + 1);
     if (type != "CLOSED_PLANAR") {
       ++skipped;
-      if (notes) notes->push_back(fmt::format("{} skipped: type {} (only CLOSED_PLANAR is read)", where, type.empty() ? "(none)" : type));
+      if (notes)
+        notes->push_back(
+            fmt::format("{} skipped: type {} (only CLOSED_PLANAR is read)", where, type.empty() ? "(none)" : type));
       continue;
     }
     DcmElement* data = nullptr;
-    if (it->findAndGetElement(DCM_ContourData, data).bad() || !data)
-      throw InputError(where + ": no Contour Data");
+    if (it->findAndGetElement(DCM_ContourData, data).bad() || !data) throw InputError(where + ": no Contour Data");
     const std::vector<double> values = contourValues(data, where);
     const size_t vm = values.size();
     if (vm % 3 != 0 || vm == 0)
       throw InputError(fmt::format("{}: expected Contour Data as x\\y\\z triples, found {} values", where, vm));
     std::string npts = str(it, DCM_NumberOfContourPoints);
     if (!npts.empty() && isNumber(npts) && std::strtoul(npts.c_str(), nullptr, 10) != vm / 3)
-      throw InputError(fmt::format("{}: Number of Contour Points is {} but Contour Data holds {} points", where, npts, vm / 3));
+      throw InputError(
+          fmt::format("{}: Number of Contour Points is {} but Contour Data holds {} points", where, npts, vm / 3));
     Contour c;
     c.name = fmt::format("{} item {}", chosen->name, i + 1);
     double z0 = 0, zmin = INFINITY, zmax = -INFINITY;
@@ -194,11 +197,13 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
       c.points.push_back({v[0], v[1]});
     }
     if (zmax - zmin > 1e-3)
-      throw InputError(fmt::format("{}: the points are not on one plane z = const (z from {} to {} mm)", where, zmin, zmax));
+      throw InputError(
+          fmt::format("{}: the points are not on one plane z = const (z from {} to {} mm)", where, zmin, zmax));
     auto& p = c.points;
     if (p.size() >= 2 && p.front().x == p.back().x && p.front().y == p.back().y) p.pop_back();
     // Contours of one plane share a slice even when their z strings differ in rounding.
-    auto same = std::find_if(stack.slices.begin(), stack.slices.end(), [&](const ContourSlice& s) { return std::abs(s.z - z0) <= 1e-3; });
+    auto same = std::find_if(stack.slices.begin(), stack.slices.end(),
+                             [&](const ContourSlice& s) { return std::abs(s.z - z0) <= 1e-3; });
     if (same != stack.slices.end()) {
       same->contours.push_back(std::move(c));
     } else {
@@ -209,8 +214,9 @@ ContourStack readRtStruct(const std::string& path, const std::string& roi, std::
     }
   }
   if (stack.slices.empty())
-    throw InputError(fmt::format("{}: {} has no CLOSED_PLANAR contours ({} of its {} contour items skipped: {} POINT, {} OPEN_PLANAR)",
-                                 path, label(*chosen), skipped, n, countType(cs, "POINT"), countType(cs, "OPEN_PLANAR")));
+    throw InputError(fmt::format(
+        "{}: {} has no CLOSED_PLANAR contours ({} of its {} contour items skipped: {} POINT, {} OPEN_PLANAR)", path,
+        label(*chosen), skipped, n, countType(cs, "POINT"), countType(cs, "OPEN_PLANAR")));
   stack.normalise();
   if (skipped_items) *skipped_items = skipped;
   return stack;

@@ -94,8 +94,7 @@ std::vector<double> planePositions(double zmin, double zmax, double spacing, boo
   // (a double counter stops advancing past 2^53).
   constexpr double kMaxPlanes = 1000000;
   const double k0 = std::floor((zmin - z0) / spacing) - 1, k1 = std::ceil((zmax - z0) / spacing) + 1;
-  if (!(k1 - k0 <= kMaxPlanes + 4))
-    throw InputError("more than a million slice planes: spacing too small");
+  if (!(k1 - k0 <= kMaxPlanes + 4)) throw InputError("more than a million slice planes: spacing too small");
   std::vector<double> z;
   const int64_t n = int64_t(k1 - k0);
   for (int64_t i = 0; i <= n; ++i) {
@@ -121,7 +120,8 @@ ContourStack sliceMesh(const Mesh& mesh, double spacing, bool has_first, double 
     ContourSlice s;
     s.z = z;
     for (auto& l : lines) {
-      if (!l.closed) throw InputError("contour.slice_mesh: the cut at " + where.str() + " is open (the mesh has holes)");
+      if (!l.closed)
+        throw InputError("contour.slice_mesh: the cut at " + where.str() + " is open (the mesh has holes)");
       if (l.points.size() < 3) {
         ++drop;
         continue;

@@ -25,8 +25,7 @@ void checkSize(int w, int h, const char* who) {
 
 void checkFov(double fov_deg, const char* who) {
   if (!(fov_deg > 0 && fov_deg < 180))
-    throw InputError(std::string(who) + ": field of view " + std::to_string(fov_deg) +
-                     " degrees must lie in (0, 180)");
+    throw InputError(std::string(who) + ": field of view " + std::to_string(fov_deg) + " degrees must lie in (0, 180)");
 }
 
 /// Row-major 3x3 matrix product.
@@ -59,14 +58,26 @@ void cosSin(double deg, double& c, double& s) {
   s = std::sin(radians(deg));
 }
 
-Mat3 rotX(double deg) { double c, s; cosSin(deg, c, s); return Mat3{{{1, 0, 0}, {0, c, -s}, {0, s, c}}}; }
-Mat3 rotY(double deg) { double c, s; cosSin(deg, c, s); return Mat3{{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}}; }
-Mat3 rotZ(double deg) { double c, s; cosSin(deg, c, s); return Mat3{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}}; }
+Mat3 rotX(double deg) {
+  double c, s;
+  cosSin(deg, c, s);
+  return Mat3{{{1, 0, 0}, {0, c, -s}, {0, s, c}}};
+}
+Mat3 rotY(double deg) {
+  double c, s;
+  cosSin(deg, c, s);
+  return Mat3{{{c, 0, s}, {0, 1, 0}, {-s, 0, c}}};
+}
+Mat3 rotZ(double deg) {
+  double c, s;
+  cosSin(deg, c, s);
+  return Mat3{{{c, -s, 0}, {s, c, 0}, {0, 0, 1}}};
+}
 
 }  // namespace
 
-Camera Camera::fromAngles(Vec3 angles_deg, Vec3 bbox_min, Vec3 bbox_max, int w, int h, Projection p,
-                          double fov_deg, double zoom) {
+Camera Camera::fromAngles(Vec3 angles_deg, Vec3 bbox_min, Vec3 bbox_max, int w, int h, Projection p, double fov_deg,
+                          double zoom) {
   checkSize(w, h, "Camera::fromAngles");
   if (!(zoom > 0) || !std::isfinite(zoom))
     throw InputError("Camera::fromAngles: zoom " + std::to_string(zoom) + " must be positive");
@@ -107,8 +118,7 @@ Camera Camera::fromAngles(Vec3 angles_deg, Vec3 bbox_min, Vec3 bbox_max, int w, 
   return cam;
 }
 
-Camera Camera::lookAt(Vec3 eye, Vec3 target, Vec3 up, int w, int h, Projection p, double fov_deg,
-                      double ortho_height) {
+Camera Camera::lookAt(Vec3 eye, Vec3 target, Vec3 up, int w, int h, Projection p, double fov_deg, double ortho_height) {
   checkSize(w, h, "Camera::lookAt");
   const Vec3 view = target - eye;
   const double dist = length(view);
@@ -175,8 +185,7 @@ std::string Camera::describe() const {
   os << " eye=" << eye_ << " forward=" << forward_ << " up=" << up_;
   if (projection_ == Projection::Orthographic)
     os << " pixel=" << pixel_size_ << " extent=" << pixel_size_ * width_ << "x" << pixel_size_ * height_;
-  else
-    os << " fov=" << fovDegrees() << "deg";
+  else os << " fov=" << fovDegrees() << "deg";
   return os.str();
 }
 

@@ -71,8 +71,8 @@ class Camera {
   /// tmin = 0, tmax = +inf.
   /// @throws InputError when eye == target, up is parallel to the view direction, or sizes,
   /// fov or extent are invalid
-  static Camera lookAt(Vec3 eye, Vec3 target, Vec3 up, int w, int h,
-                       Projection p = Projection::Perspective, double fov_deg = 30, double ortho_height = 0);
+  static Camera lookAt(Vec3 eye, Vec3 target, Vec3 up, int w, int h, Projection p = Projection::Perspective,
+                       double fov_deg = 30, double ortho_height = 0);
 
   /// @brief The primary ray through image position (px + 0.5, py + 0.5).
   /// @param px, py pixel indices (fractional values allowed for sub-pixel sampling)

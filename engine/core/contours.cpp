@@ -5,7 +5,8 @@
 namespace voxlab {
 
 void ContourStack::normalise() {
-  std::stable_sort(slices.begin(), slices.end(), [](const ContourSlice& a, const ContourSlice& b) { return a.z < b.z; });
+  std::stable_sort(slices.begin(), slices.end(),
+                   [](const ContourSlice& a, const ContourSlice& b) { return a.z < b.z; });
   std::vector<ContourSlice> merged;
   for (auto& s : slices) {
     if (!merged.empty() && merged.back().z == s.z) {

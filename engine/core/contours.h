@@ -17,7 +17,7 @@ struct Vec2d {
 /// orientation and start point.
 struct Contour {
   std::vector<Vec2d> points;
-  std::string name;  ///< where it came from (file:line, ROI item), for error messages
+  std::string name;    ///< where it came from (file:line, ROI item), for error messages
   bool closed = true;  ///< false for an open polyline (kept on input; validateContours rejects it)
 };
 

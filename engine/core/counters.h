@@ -23,7 +23,8 @@ struct Counter {
   Counter(const char* name_, const char* doc_, M B::*member)
       : name(name_), doc(doc_), value([member](const S& s) { return double(s.*member); }) {}
   /// A value derived from S (a sum, a ratio, a size of a held structure).
-  template <class F, std::enable_if_t<!std::is_member_pointer_v<F> && std::is_invocable_r_v<double, F, const S&>, int> = 0>
+  template <class F,
+            std::enable_if_t<!std::is_member_pointer_v<F> && std::is_invocable_r_v<double, F, const S&>, int> = 0>
   Counter(const char* name_, const char* doc_, F f) : name(name_), doc(doc_), value(std::move(f)) {}
 
   const char* name;

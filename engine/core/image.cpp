@@ -91,7 +91,9 @@ Image imageFromFloats(const std::vector<float>& data, int w, int h, const std::v
       r = g = b = 0;
       if (nch == 2 && a < 0) a = 1;
     } else {  // unnamed: positional
-      r = 0; g = 1; b = 2;
+      r = 0;
+      g = 1;
+      b = 2;
       if (nch >= 4 && a < 0 && z != 3) a = 3;
     }
   }
@@ -180,7 +182,10 @@ const float* Image::pixel(int x, int y) const {
 
 void Image::setRGBA(int x, int y, float r, float g, float b, float a) {
   float* p = pixel(x, y);
-  p[0] = r; p[1] = g; p[2] = b; p[3] = a;
+  p[0] = r;
+  p[1] = g;
+  p[2] = b;
+  p[3] = a;
 }
 
 void Image::getRGBA(int x, int y, float rgba[4]) const {
@@ -201,7 +206,10 @@ void Image::fill(float r, float g, float b, float a, float z) {
   if (count == 0) return;
   float* p = pixel(0, 0);
   for (size_t i = 0; i < count; ++i, p += n) {
-    p[0] = r; p[1] = g; p[2] = b; p[3] = a;
+    p[0] = r;
+    p[1] = g;
+    p[2] = b;
+    p[3] = a;
     if (n == 5) p[4] = z;
   }
 }
@@ -213,7 +221,8 @@ void Image::write(const std::string& path, int png_bits) const {
   if (ext == ".png" && png_bits != 8 && png_bits != 16)
     throw InputError(path + ": PNG bits per channel must be 8 or 16, not " + std::to_string(png_bits));
   const int w = width(), h = height();
-  if (w == 0 || h == 0) throw InputError(path + ": cannot write an empty " + std::to_string(w) + "x" + std::to_string(h) + " image");
+  if (w == 0 || h == 0)
+    throw InputError(path + ": cannot write an empty " + std::to_string(w) + "x" + std::to_string(h) + " image");
 
   const fs::path target(path);
   const fs::path dir = target.parent_path();
@@ -263,9 +272,8 @@ Image Image::read(const std::string& path) {
   if (w <= 0 || h <= 0 || nch <= 0) throw InputError(path + ": image has no pixels");
   std::vector<std::string> names = spec.channelnames;
   std::vector<float> data =
-      pixelsAsFloat(spec.format, size_t(w) * size_t(h) * size_t(nch), [&](OIIO::TypeDesc t, void* dst) {
-        return in->read_image(0, 0, 0, nch, t, dst);
-      });
+      pixelsAsFloat(spec.format, size_t(w) * size_t(h) * size_t(nch),
+                    [&](OIIO::TypeDesc t, void* dst) { return in->read_image(0, 0, 0, nch, t, dst); });
   if (data.empty()) throw InputError(path + ": reading pixels failed: " + in->geterror());
   in->close();
   return imageFromFloats(data, w, h, names, nch);

@@ -27,10 +27,8 @@ class KeyedCache {
         if (k == key) return v;
     }
     std::shared_ptr<const V> v;
-    if constexpr (std::is_convertible_v<decltype(make()), std::shared_ptr<const V>>)
-      v = make();
-    else
-      v = std::make_shared<const V>(make());
+    if constexpr (std::is_convertible_v<decltype(make()), std::shared_ptr<const V>>) v = make();
+    else v = std::make_shared<const V>(make());
     std::lock_guard<std::mutex> l(mu_);
     entries_.emplace_back(key, v);
     if (entries_.size() > capacity_) entries_.pop_front();

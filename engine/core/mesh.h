@@ -25,27 +25,31 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 /// structure is built on demand by `trimesh()` for topology queries and file I/O.
 class Mesh {
  public:
-  std::vector<float> positions;  ///< xyz per vertex, world units
-  std::vector<float> normals;    ///< xyz per vertex (unit, outward), empty if none
-  std::vector<float> scalars;    ///< one per vertex, empty if none
+  std::vector<float> positions;     ///< xyz per vertex, world units
+  std::vector<float> normals;       ///< xyz per vertex (unit, outward), empty if none
+  std::vector<float> scalars;       ///< one per vertex, empty if none
   std::vector<uint32_t> triangles;  ///< three vertex indices per triangle, counter-clockwise seen from outside
 
   size_t numVertices() const { return positions.size() / 3; }
   size_t numTriangles() const { return triangles.size() / 3; }
   bool empty() const { return triangles.empty(); }
-  size_t bytes() const {
-    return positions.size() * 4 + normals.size() * 4 + scalars.size() * 4 + triangles.size() * 4;
-  }
+  size_t bytes() const { return positions.size() * 4 + normals.size() * 4 + scalars.size() * 4 + triangles.size() * 4; }
   Vec3 vertex(size_t i) const { return {positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]}; }
   Vec3 normal(size_t i) const { return {normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]}; }
   void addVertex(const Vec3& p) {
-    positions.push_back(float(p.x)); positions.push_back(float(p.y)); positions.push_back(float(p.z));
+    positions.push_back(float(p.x));
+    positions.push_back(float(p.y));
+    positions.push_back(float(p.z));
   }
   void addNormal(const Vec3& n) {
-    normals.push_back(float(n.x)); normals.push_back(float(n.y)); normals.push_back(float(n.z));
+    normals.push_back(float(n.x));
+    normals.push_back(float(n.y));
+    normals.push_back(float(n.z));
   }
   void addTriangle(uint32_t a, uint32_t b, uint32_t c) {
-    triangles.push_back(a); triangles.push_back(b); triangles.push_back(c);
+    triangles.push_back(a);
+    triangles.push_back(b);
+    triangles.push_back(c);
   }
   /// Bounding box of the vertices (min, max); zero box for an empty mesh.
   std::pair<Vec3, Vec3> bounds() const;

@@ -50,7 +50,10 @@ class ArrayImporter : public OpenMesh::IO::BaseImporter {
     const uint64_t f = faces++;
     for (const auto& v : idx)
       if (!v.is_valid() || size_t(v.idx()) >= mesh.numVertices()) {
-        if (bad_face == UINT64_MAX) { bad_face = f; bad_index = uint64_t(int64_t(v.idx())); }
+        if (bad_face == UINT64_MAX) {
+          bad_face = f;
+          bad_index = uint64_t(int64_t(v.idx()));
+        }
         return FaceHandle(int(f));
       }
     for (size_t i = 1; i + 1 < idx.size(); ++i)

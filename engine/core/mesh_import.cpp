@@ -41,17 +41,21 @@ void checkOffFaces(const std::string& path) {
   // the one where lines and numbers agree (counts "nv nf ne", then three numbers per vertex
   // line), so that the face section below starts where OpenMesh's does.
   auto bad = [&](const std::string& why) {
-    throw InputError(path + ":" + std::to_string(line_no) + ": " + why + " (a text OFF file: 'OFF', 'nv nf ne', "
+    throw InputError(path + ":" + std::to_string(line_no) + ": " + why +
+                     " (a text OFF file: 'OFF', 'nv nf ne', "
                      "one 'x y z' line per vertex, then the faces)");
   };
   if (!next()) return;
-  if (w[0] != "OFF") bad("'" + w[0].substr(0, 24) + "' is not the plain OFF keyword (COFF, NOFF and other variants are not read)");
+  if (w[0] != "OFF")
+    bad("'" + w[0].substr(0, 24) + "' is not the plain OFF keyword (COFF, NOFF and other variants are not read)");
   std::vector<std::string> counts(w.begin() + 1, w.end());  // "OFF nv nf ne" on one line
   if (counts.empty()) {
     if (!next()) return;
     counts = w;
   }
-  auto isCount = [](const std::string& t) { return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos; };
+  auto isCount = [](const std::string& t) {
+    return !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+  };
   if (counts.size() != 3 || !isCount(counts[0]) || !isCount(counts[1]) || !isCount(counts[2]))
     bad("expected the three counts 'nv nf ne'");
   const int64_t nv = std::atoll(counts[0].c_str()), nf = std::atoll(counts[1].c_str());
@@ -61,7 +65,8 @@ void checkOffFaces(const std::string& path) {
     for (const std::string& t : w) {  // whole numbers only: a stream read stops inside "0q"
       char* end = nullptr;
       std::strtod(t.c_str(), &end);
-      if (end != t.c_str() + t.size()) bad("vertex " + std::to_string(v) + ": '" + t.substr(0, 24) + "' is not a number");
+      if (end != t.c_str() + t.size())
+        bad("vertex " + std::to_string(v) + ": '" + t.substr(0, 24) + "' is not a number");
     }
   }
   // Two passes over the face section: count its numbers, then walk the faces against the count.

@@ -98,14 +98,14 @@ uint32_t faceVertex(std::string_view w, const Where& where, uint64_t face, uint6
     throw InputError(where() + "face " + std::to_string(face + 1) + ": " + quoted(w) + " is not a vertex number");
   const int64_t index = n < 0 ? int64_t(vertices) + n : n - 1;
   if (n == 0 || index < 0 || uint64_t(index) >= vertices)
-    throw InputError(where() + "face " + std::to_string(face + 1) + " refers to vertex " + std::to_string(n) +
-                     ", but " + std::to_string(vertices) + " vertices are defined before it" +
-                     (vertices ? " (1.." + std::to_string(vertices) + ", or -1..-" + std::to_string(vertices) + ")" : ""));
+    throw InputError(
+        where() + "face " + std::to_string(face + 1) + " refers to vertex " + std::to_string(n) + ", but " +
+        std::to_string(vertices) + " vertices are defined before it" +
+        (vertices ? " (1.." + std::to_string(vertices) + ", or -1..-" + std::to_string(vertices) + ")" : ""));
   return uint32_t(index);
 }
 
-void readFace(const std::vector<std::string_view>& w, const Where& where, TextMesh& out,
-              std::vector<uint32_t>& idx) {
+void readFace(const std::vector<std::string_view>& w, const Where& where, TextMesh& out, std::vector<uint32_t>& idx) {
   const uint64_t f = out.faces++;
   if (w.size() < 2) throw InputError(where() + "face " + std::to_string(f + 1) + " lists no vertices");
   idx.clear();

@@ -16,14 +16,16 @@ void readPlyMagic(std::istream& in, const std::string& path) {
   if (!(in >> magic)) throw InputError(path + ": empty PLY file");
   std::string lower = magic;
   for (auto& ch : lower) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  if (lower != "ply") throw InputError(path + ": not a PLY file (its first word is '" + magic.substr(0, 24) + "', not 'ply')");
+  if (lower != "ply")
+    throw InputError(path + ": not a PLY file (its first word is '" + magic.substr(0, 24) + "', not 'ply')");
   std::string rest;
   std::getline(in, rest);
 }
 
 PlyHeader readPlyHeader(std::istream& in, const std::string& path) {
-  static const std::set<std::string> types = {"char", "uchar", "short", "ushort", "int", "uint", "float", "double",
-                                              "int8", "uint8", "int16", "uint16", "int32", "uint32", "float32", "float64"};
+  static const std::set<std::string> types = {"char",  "uchar",  "short",   "ushort", "int",   "uint",
+                                              "float", "double", "int8",    "uint8",  "int16", "uint16",
+                                              "int32", "uint32", "float32", "float64"};
   PlyHeader h;
   std::string line;
   for (int64_t line_no = 2; std::getline(in, line); ++line_no) {
@@ -44,8 +46,9 @@ PlyHeader readPlyHeader(std::istream& in, const std::string& path) {
     if (w[0] == "format") {
       // OpenMesh's header loop spins on a format line it cannot parse: only the three of the
       // PLY format, version 1.0, once, before the elements.
-      const bool known = w.size() == 3 && (w[1] == "ascii" || w[1] == "binary_little_endian" ||
-                                            w[1] == "binary_big_endian") && w[2] == "1.0";
+      const bool known = w.size() == 3 &&
+                         (w[1] == "ascii" || w[1] == "binary_little_endian" || w[1] == "binary_big_endian") &&
+                         w[2] == "1.0";
       if (!known) bad("malformed format line (expected 'format ascii|binary_little_endian|binary_big_endian 1.0')");
       if (!h.format.empty() || !h.elements.empty()) bad("a second format line, or one after an element");
       h.format = w[1];
@@ -53,12 +56,14 @@ PlyHeader readPlyHeader(std::istream& in, const std::string& path) {
       if (w.size() != 3 || w[2].empty() || w[2].find_first_not_of("0123456789") != std::string::npos)
         bad("malformed element line");
       // OpenMesh keeps counts in 32 bits: a larger one wraps, and its header loop never ends.
-      if (w[2].size() > 10 || std::stoull(w[2]) > 0xffffffffull) bad("element count " + w[2].substr(0, 24) + " over 2^32");
+      if (w[2].size() > 10 || std::stoull(w[2]) > 0xffffffffull)
+        bad("element count " + w[2].substr(0, 24) + " over 2^32");
       h.elements.push_back({w[1], std::stoull(w[2]), {}});
     } else if (w[0] == "property") {
       if (h.elements.empty()) bad("a property before any element");
       const bool list = w.size() == 5 && w[1] == "list";
-      if (list && types.count(w[2]) && types.count(w[3])) h.elements.back().properties.push_back({w[4], true, w[2], w[3]});
+      if (list && types.count(w[2]) && types.count(w[3]))
+        h.elements.back().properties.push_back({w[4], true, w[2], w[3]});
       else if (w.size() == 3 && types.count(w[1])) h.elements.back().properties.push_back({w[2], false, "", w[1]});
       else bad("malformed property line");
     } else {
@@ -189,7 +194,8 @@ void readFaces(Tokens& in, const PlyElement& e, uint64_t vertices, const std::st
         const int64_t v = in.number<int64_t>();
         if (v < 0 || uint64_t(v) >= vertices)
           in.fail("face " + std::to_string(f) + " refers to vertex " + std::to_string(v) + ", but the file has " +
-                  std::to_string(vertices) + " vertices" + (vertices ? " (0.." + std::to_string(vertices - 1) + ")" : ""));
+                  std::to_string(vertices) + " vertices" +
+                  (vertices ? " (0.." + std::to_string(vertices - 1) + ")" : ""));
         idx.push_back(uint32_t(v));
       }
       for (size_t i = 1; i + 1 < idx.size(); ++i) out.mesh.addTriangle(idx[0], idx[i], idx[i + 1]);

@@ -163,7 +163,8 @@ std::string formatDomain(const ParamSpec& s) {
   // Bounds beyond +-1e29 are "no bound" (schemas use 1e30 for doubles that must stay finite).
   const bool noMin = std::isinf(s.min) || s.min <= -1e29, noMax = std::isinf(s.max) || s.max >= 1e29;
   if (noMin && noMax) return "";
-  return "[" + (noMin ? std::string("-inf") : fmtDouble(s.min)) + ", " + (noMax ? std::string("inf") : fmtDouble(s.max)) + "]";
+  return "[" + (noMin ? std::string("-inf") : fmtDouble(s.min)) + ", " +
+         (noMax ? std::string("inf") : fmtDouble(s.max)) + "]";
 }
 
 bool Params::has(const std::string& name) const {
@@ -195,9 +196,7 @@ double Params::getDouble(const std::string& n) const {
 const std::string& Params::getString(const std::string& n) const { return need<std::string>(raw(n), n); }
 Vec3 Params::getVec3(const std::string& n) const { return need<Vec3>(raw(n), n); }
 std::vector<int64_t> Params::getIntList(const std::string& n) const { return need<std::vector<int64_t>>(raw(n), n); }
-std::vector<double> Params::getDoubleList(const std::string& n) const {
-  return need<std::vector<double>>(raw(n), n);
-}
+std::vector<double> Params::getDoubleList(const std::string& n) const { return need<std::vector<double>>(raw(n), n); }
 std::vector<std::string> Params::getStringList(const std::string& n) const {
   return need<std::vector<std::string>>(raw(n), n);
 }

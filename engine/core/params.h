@@ -19,14 +19,14 @@ enum class ParamType { Bool, Int, Double, String, Enum, Vec3, IntList, DoubleLis
 
 const char* paramTypeName(ParamType t);
 
-using ParamValue = std::variant<std::monostate, bool, int64_t, double, std::string, Vec3,
-                                std::vector<int64_t>, std::vector<double>, std::vector<std::string>>;
+using ParamValue = std::variant<std::monostate, bool, int64_t, double, std::string, Vec3, std::vector<int64_t>,
+                                std::vector<double>, std::vector<std::string>>;
 
 /// @brief One declared parameter.
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::Double;
-  ParamValue def;                 ///< monostate = no default (then `required` or optional-unset)
+  ParamValue def;  ///< monostate = no default (then `required` or optional-unset)
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   std::vector<std::string> choices;  ///< for Enum
@@ -65,12 +65,22 @@ using EnumNames = std::vector<std::pair<std::string, E>>;
 template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
 ParamSpec pEnum(std::string name, E def, const EnumNames<E>& names, std::string doc);
 ParamSpec pVec3(std::string name, Vec3 def, std::string unit, std::string doc);
-ParamSpec pIntList(std::string name, std::vector<int64_t> def, double min, double max, std::string unit, std::string doc);
+ParamSpec pIntList(std::string name, std::vector<int64_t> def, double min, double max, std::string unit,
+                   std::string doc);
 ParamSpec pDoubleList(std::string name, std::vector<double> def, std::string unit, std::string doc);
 ParamSpec pStringList(std::string name, std::vector<std::string> def, std::string doc);
-inline ParamSpec query(ParamSpec p) { p.query = true; return p; }
-inline ParamSpec lengthOf(size_t n, ParamSpec p) { p.length = n; return p; }
-inline ParamSpec positive(ParamSpec p) { p.positive = true; return p; }
+inline ParamSpec query(ParamSpec p) {
+  p.query = true;
+  return p;
+}
+inline ParamSpec lengthOf(size_t n, ParamSpec p) {
+  p.length = n;
+  return p;
+}
+inline ParamSpec positive(ParamSpec p) {
+  p.positive = true;
+  return p;
+}
 
 /// Canonical text of a value: used in CSV cells, cache keys and resolved configs.
 std::string formatValue(const ParamValue& v);
@@ -85,7 +95,7 @@ class Params {
   const ParamValue& raw(const std::string& name) const;
   bool getBool(const std::string& name) const;
   int64_t getInt(const std::string& name) const;
-  double getDouble(const std::string& name) const;  ///< ints convert
+  double getDouble(const std::string& name) const;              ///< ints convert
   const std::string& getString(const std::string& name) const;  ///< String and Enum
   /// The value of an Enum parameter as the E its name stands for in `names`.
   /// @throws InputError naming the parameter and the choices when the value is none of them.
@@ -106,7 +116,8 @@ class Params {
 };
 
 namespace params_internal {
-[[noreturn]] void unknownChoice(const std::string& param, const std::string& value, const std::vector<std::string>& choices);
+[[noreturn]] void unknownChoice(const std::string& param, const std::string& value,
+                                const std::vector<std::string>& choices);
 [[noreturn]] void noNameFor(const std::string& param);
 template <class E>
 std::vector<std::string> choicesOf(const EnumNames<E>& names) {

@@ -42,7 +42,8 @@ inline void setProgressSink(ProgressSink sink, double min_interval_s = 0.25) {
   auto& s = progress_internal::state();
   std::lock_guard<std::mutex> lock(s.mutex);
   s.sink = std::move(sink);
-  s.interval = std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(min_interval_s));
+  s.interval =
+      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(min_interval_s));
   s.enabled.store(bool(s.sink), std::memory_order_release);
 }
 

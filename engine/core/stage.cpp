@@ -143,15 +143,18 @@ bool declared(const L& list, const std::string& n) {
 }  // namespace
 
 void StageContext::counter(const std::string& name, double value) {
-  if (!declared(info_.counters, name)) throw std::logic_error("stage '" + info_.name + "' reports undeclared counter '" + name + "'");
+  if (!declared(info_.counters, name))
+    throw std::logic_error("stage '" + info_.name + "' reports undeclared counter '" + name + "'");
   counters_[name] = value;
 }
 void StageContext::metric(const std::string& name, double value) {
-  if (!declared(info_.metrics, name)) throw std::logic_error("stage '" + info_.name + "' reports undeclared metric '" + name + "'");
+  if (!declared(info_.metrics, name))
+    throw std::logic_error("stage '" + info_.name + "' reports undeclared metric '" + name + "'");
   metrics_[name] = value;
 }
 void StageContext::timing(const std::string& name, double ms) {
-  if (!declared(info_.timings, name)) throw std::logic_error("stage '" + info_.name + "' reports undeclared timing '" + name + "'");
+  if (!declared(info_.timings, name))
+    throw std::logic_error("stage '" + info_.name + "' reports undeclared timing '" + name + "'");
   timings_[name] = ms;
 }
 

@@ -53,15 +53,19 @@ const char* storageName(Storage s);
 struct PortSpec {
   PortSpec(std::string name_, DataKind kind_, bool optional_ = false, std::string doc_ = "", bool binds_latest_ = false,
            std::string required_when_ = "")
-      : name(std::move(name_)), kind(kind_), optional(optional_), doc(std::move(doc_)), binds_latest(binds_latest_),
+      : name(std::move(name_)),
+        kind(kind_),
+        optional(optional_),
+        doc(std::move(doc_)),
+        binds_latest(binds_latest_),
         required_when(std::move(required_when_)) {}
   std::string name;
   DataKind kind;
   bool optional = false;
   std::string doc;
-  bool binds_latest = false;   ///< optional input whose documented default is the latest item of its kind
-  std::string required_when;   ///< "param=value": the optional input is required when this mode is chosen
-                               ///< (and must then be named unless binds_latest)
+  bool binds_latest = false;         ///< optional input whose documented default is the latest item of its kind
+  std::string required_when;         ///< "param=value": the optional input is required when this mode is chosen
+                                     ///< (and must then be named unless binds_latest)
   Storage storage = Storage::dense;  ///< volume ports: dense, sparse or either (see Storage)
 
   /// Whether the input must be connected for a step with these parameters.
@@ -86,8 +90,8 @@ struct ColumnSpec {
 };
 
 struct StageInfo {
-  std::string name;  ///< family.method
-  std::string doc;   ///< one paragraph
+  std::string name;    ///< family.method
+  std::string doc;     ///< one paragraph
   std::string thesis;  ///< section it implements, e.g. "§2.2.3"
   /// Repository path of the file that registers it, e.g. "engine/stages/dsr_stages.cpp" (set by
   /// the registry from VOXLAB_REGISTER_STAGE's __FILE__), so a stage name leads to its code.

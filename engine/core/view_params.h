@@ -17,8 +17,8 @@ namespace voxlab {
 /// 400 x 400; metric.mesh_render at (45, 0, 45), 300 x 300, up to 16384 pixels a side.
 struct ViewDefaults {
   Vec3 view;
-  int64_t size = 300;         ///< default width and height, pixels
-  int64_t max_size = 8192;    ///< largest width or height accepted, pixels
+  int64_t size = 300;       ///< default width and height, pixels
+  int64_t max_size = 8192;  ///< largest width or height accepted, pixels
 };
 
 /// The projection parameter's names.

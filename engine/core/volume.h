@@ -39,11 +39,24 @@ void setMaxVolumeBytes(int64_t bytes);
 ///         256 GiB, over the limit of 11.8 GiB (--max-bytes; default half the physical memory)".
 int64_t checkedVolumeBytes(int64_t nx, int64_t ny, int64_t nz, size_t elem_bytes, const std::string& what);
 
-template <class T> struct VoxelTypeOf;
-template <> struct VoxelTypeOf<uint8_t> { static constexpr VoxelType value = VoxelType::u8; };
-template <> struct VoxelTypeOf<int16_t> { static constexpr VoxelType value = VoxelType::i16; };
-template <> struct VoxelTypeOf<uint16_t> { static constexpr VoxelType value = VoxelType::u16; };
-template <> struct VoxelTypeOf<float> { static constexpr VoxelType value = VoxelType::f32; };
+template <class T>
+struct VoxelTypeOf;
+template <>
+struct VoxelTypeOf<uint8_t> {
+  static constexpr VoxelType value = VoxelType::u8;
+};
+template <>
+struct VoxelTypeOf<int16_t> {
+  static constexpr VoxelType value = VoxelType::i16;
+};
+template <>
+struct VoxelTypeOf<uint16_t> {
+  static constexpr VoxelType value = VoxelType::u16;
+};
+template <>
+struct VoxelTypeOf<float> {
+  static constexpr VoxelType value = VoxelType::f32;
+};
 
 /// @brief A dense regular grid, x fastest then y then z (the order of slice files).
 ///
@@ -56,7 +69,11 @@ class Volume {
 
   Volume() = default;
   Volume(int64_t nx, int64_t ny, int64_t nz, Vec3 spacing = {1, 1, 1}, Vec3 origin = {0, 0, 0})
-      : nx_(nx), ny_(ny), nz_(nz), spacing_(spacing), origin_(origin),
+      : nx_(nx),
+        ny_(ny),
+        nz_(nz),
+        spacing_(spacing),
+        origin_(origin),
         data_(static_cast<size_t>(checkedVolumeBytes(nx, ny, nz, sizeof(T), "volume") / int64_t(sizeof(T))), T{}) {}
 
   int64_t nx() const { return nx_; }
@@ -73,9 +90,7 @@ class Volume {
   void setSpacing(const Vec3& s) { spacing_ = s; }
   void setOrigin(const Vec3& o) { origin_ = o; }
 
-  size_t linear(int64_t i, int64_t j, int64_t k) const {
-    return static_cast<size_t>((k * ny_ + j) * nx_ + i);
-  }
+  size_t linear(int64_t i, int64_t j, int64_t k) const { return static_cast<size_t>((k * ny_ + j) * nx_ + i); }
   T& at(int64_t i, int64_t j, int64_t k) { return data_[linear(i, j, k)]; }
   const T& at(int64_t i, int64_t j, int64_t k) const { return data_[linear(i, j, k)]; }
   /// Clamped access: indices outside the grid read the nearest border voxel.
@@ -94,9 +109,7 @@ class Volume {
   Vec3 worldToIndex(const Vec3& p) const { return cdiv(p - origin_, spacing_); }
   /// World-space bounding box of the voxel centres.
   Vec3 worldMin() const { return origin_; }
-  Vec3 worldMax() const {
-    return indexToWorld(Vec3(double(nx_ - 1), double(ny_ - 1), double(nz_ - 1)));
-  }
+  Vec3 worldMax() const { return indexToWorld(Vec3(double(nx_ - 1), double(ny_ - 1), double(nz_ - 1))); }
   bool containsIndex(const Vec3& ijk) const {
     return ijk.x >= 0 && ijk.y >= 0 && ijk.z >= 0 && ijk.x <= nx_ - 1 && ijk.y <= ny_ - 1 && ijk.z <= nz_ - 1;
   }
@@ -180,12 +193,18 @@ inline VoxelType typeOf(const AnyVolume& v) {
 inline Index3 dimsOf(const AnyVolume& v) {
   return std::visit([](const auto& vol) { return vol.dims(); }, v);
 }
+/// World positions of the first and the last voxel (the box a camera frames).
+inline std::pair<Vec3, Vec3> worldBoundsOf(const AnyVolume& v) {
+  return std::visit([](const auto& vol) { return std::make_pair(vol.worldMin(), vol.worldMax()); }, v);
+}
 /// Value range as doubles.
 inline std::pair<double, double> rangeOf(const AnyVolume& v) {
-  return std::visit([](const auto& vol) {
-    auto r = vol.range();
-    return std::pair<double, double>(double(r.first), double(r.second));
-  }, v);
+  return std::visit(
+      [](const auto& vol) {
+        auto r = vol.range();
+        return std::pair<double, double>(double(r.first), double(r.second));
+      },
+      v);
 }
 
 /// @brief Copies a volume into float (for algorithms that want one type).

@@ -18,7 +18,10 @@ DepthRange depthRange(const std::vector<Plane>& planes, const Ray& ray, double m
     const double rn = dot(ray.dir, pl.n);
     const double c0 = pl.eval(ray.origin);
     if (rn == 0) {
-      if (c0 < 0) { r.near = max_depth; r.far = 0; }
+      if (c0 < 0) {
+        r.near = max_depth;
+        r.far = 0;
+      }
       continue;
     }
     const double t = -c0 / rn;
@@ -53,7 +56,10 @@ std::vector<DepthRange> depthBuffers(const Camera& cam, const std::vector<Plane>
       for (const P& p : ps) {
         const double c = p.c0 + double(x) * p.cx + double(y) * p.cy;
         if (p.rn == 0) {
-          if (c < 0) { r.near = max_depth; r.far = 0; }
+          if (c < 0) {
+            r.near = max_depth;
+            r.far = 0;
+          }
           continue;
         }
         const double t = -c / p.rn;
@@ -147,16 +153,18 @@ IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const
 namespace {
 /// The comparisons of §4.5.3: the first entry with Dnear <= depth <= Dfar, or null.
 template <class Draw, class Miss>
-void extractLoop(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, ExtractStats* stats, Draw&& draw,
-                 Miss&& miss) {
+void extractLoop(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, ExtractStats* stats,
+                 Draw&& draw, Miss&& miss) {
   const uint32_t* off = buf.offsets.data();
   const BufferEntry* ent = buf.entries.data();
   const size_t npix = size_t(buf.width) * size_t(buf.height);
   ExtractStats es;
   if (!near_far) {
     for (size_t p = 0; p < npix; ++p) {
-      if (off[p] != off[p + 1]) { draw(p, ent[off[p]]); ++es.drawn_pixels; }
-      else miss(p);
+      if (off[p] != off[p + 1]) {
+        draw(p, ent[off[p]]);
+        ++es.drawn_pixels;
+      } else miss(p);
     }
   } else {
     const DepthRange* nf = near_far->data();
@@ -166,31 +174,37 @@ void extractLoop(const IntersectionBuffer& buf, const std::vector<DepthRange>* n
       const BufferEntry* end = ent + off[p + 1];
       for (; e != end; ++e) {
         ++es.comparisons;
-        if (e->depth > f) { e = end; break; }
+        if (e->depth > f) {
+          e = end;
+          break;
+        }
         ++es.comparisons;
         if (e->depth >= n) break;
       }
-      if (e != end) { draw(p, *e); ++es.drawn_pixels; }
-      else miss(p);
+      if (e != end) {
+        draw(p, *e);
+        ++es.drawn_pixels;
+      } else miss(p);
     }
   }
   if (stats) *stats = es;
 }
 }  // namespace
 
-void extractInto(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, const std::vector<Vec3>& colours,
-                 Image& out, ExtractStats* stats) {
+void extractInto(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far,
+                 const std::vector<Vec3>& colours, Image& out, ExtractStats* stats) {
   if (out.width() != buf.width || out.height() != buf.height || !out.hasDepth())
     throw InputError("extractInto: the image must match the buffer's size and have depth");
   if (near_far && near_far->size() != size_t(buf.width) * size_t(buf.height))
     throw InputError("extractInto: depth buffers of the wrong size");
   float* o = out.pixel(0, 0);
   const Vec3 white{1, 1, 1};
-  extractLoop(buf, near_far, stats,
-              [&](size_t p, const BufferEntry& x) {
-                writeHit(o + 5 * p, x.intensity, x.surface < colours.size() ? colours[x.surface] : white, x.depth);
-              },
-              [&](size_t p) { writeMiss(o + 5 * p); });
+  extractLoop(
+      buf, near_far, stats,
+      [&](size_t p, const BufferEntry& x) {
+        writeHit(o + 5 * p, x.intensity, x.surface < colours.size() ? colours[x.surface] : white, x.depth);
+      },
+      [&](size_t p) { writeMiss(o + 5 * p); });
 }
 
 void extractRelit(const IntersectionBuffer& buf, const Camera& cam, const std::vector<DepthRange>* near_far,
@@ -207,27 +221,30 @@ void extractRelit(const IntersectionBuffer& buf, const Camera& cam, const std::v
   const bool ortho = cam.projection() == Projection::Orthographic;
   const Vec3 Vortho = -cam.forward();
   const int w = buf.width;
-  extractLoop(buf, near_far, stats,
-              [&](size_t p, const BufferEntry& x) {
-                const Vec3 V = ortho ? Vortho : -cam.ray(double(p % size_t(w)), double(p / size_t(w))).dir;
-                const Vec3 N = normalize(Vec3{double(x.n[0]), double(x.n[1]), double(x.n[2])});
-                const float I = shadeIntensityLight(buf.shading, N, V, L, double(x.depth) - buf.cue_front, buf.cue_span);
-                writeHit(o + 5 * p, I, x.surface < colours.size() ? colours[x.surface] : white, x.depth);
-              },
-              [&](size_t p) { writeMiss(o + 5 * p); });
+  extractLoop(
+      buf, near_far, stats,
+      [&](size_t p, const BufferEntry& x) {
+        const Vec3 V = ortho ? Vortho : -cam.ray(double(p % size_t(w)), double(p / size_t(w))).dir;
+        const Vec3 N = normalize(Vec3{double(x.n[0]), double(x.n[1]), double(x.n[2])});
+        const float I = shadeIntensityLight(buf.shading, N, V, L, double(x.depth) - buf.cue_front, buf.cue_span);
+        writeHit(o + 5 * p, I, x.surface < colours.size() ? colours[x.surface] : white, x.depth);
+      },
+      [&](size_t p) { writeMiss(o + 5 * p); });
 }
 
 void extractIntensity(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, float* out,
                       ExtractStats* stats) {
   if (near_far && near_far->size() != size_t(buf.width) * size_t(buf.height))
     throw InputError("extractIntensity: depth buffers of the wrong size");
-  extractLoop(buf, near_far, stats, [&](size_t p, const BufferEntry& x) { out[p] = x.intensity; },
-              [&](size_t p) { out[p] = 0.0f; });
+  extractLoop(
+      buf, near_far, stats, [&](size_t p, const BufferEntry& x) { out[p] = x.intensity; },
+      [&](size_t p) { out[p] = 0.0f; });
 }
 
 Image extractImage(const IntersectionBuffer& buf, const Camera& cam, const std::vector<Plane>& planes,
                    const std::vector<Vec3>& colours, ExtractStats* stats, const std::vector<DepthRange>* near_far) {
-  if (cam.width() != buf.width || cam.height() != buf.height) throw InputError("extractImage: camera and buffer sizes differ");
+  if (cam.width() != buf.width || cam.height() != buf.height)
+    throw InputError("extractImage: camera and buffer sizes differ");
   if (!near_far && !planes.empty())
     throw InputError("extractImage: pass the depth buffers (depthBuffers) for a non-empty plane set");
   Image img(buf.width, buf.height, true);

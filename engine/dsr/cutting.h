@@ -30,9 +30,9 @@ static_assert(sizeof(BufferEntry) == 16, "BufferEntry is 16 bytes");
 struct IntersectionBuffer {
   int width = 0, height = 0;
   std::vector<double> thresholds;
-  Shading shading;      ///< the shading the intensities were computed with (for relighting)
+  Shading shading;                     ///< the shading the intensities were computed with (for relighting)
   double cue_front = 0, cue_span = 1;  ///< its depth cue range (depthCue)
-  std::vector<uint32_t> offsets;  ///< width·height + 1
+  std::vector<uint32_t> offsets;       ///< width·height + 1
   std::vector<BufferEntry> entries;
   size_t bytes() const { return offsets.size() * sizeof(uint32_t) + entries.size() * sizeof(BufferEntry); }
 };
@@ -73,8 +73,8 @@ void extractRelit(const IntersectionBuffer& buf, const Camera& cam, const std::v
 std::vector<DepthRange> depthBuffers(const Camera& cam, const std::vector<Plane>& planes, double max_depth);
 /// @brief extractImage into an existing image of the buffer's size with depth (reused frame).
 /// near_far: null = no cut (the first intersection).
-void extractInto(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, const std::vector<Vec3>& colours,
-                 Image& out, ExtractStats* stats = nullptr);
+void extractInto(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far,
+                 const std::vector<Vec3>& colours, Image& out, ExtractStats* stats = nullptr);
 /// @brief The same comparisons writing only the stored intensity (0 for no surface) of every
 /// pixel to out[width·height]: the display frame of the thesis' intersection buffer.
 void extractIntensity(const IntersectionBuffer& buf, const std::vector<DepthRange>* near_far, float* out,

@@ -8,16 +8,25 @@ namespace voxlab::dsr {
 using namespace dsr_internal;
 
 DsrStats& DsrStats::operator+=(const DsrStats& o) {
-  rays += o.rays; rays_in_box += o.rays_in_box; cells_visited += o.cells_visited;
-  transverse_tested += o.transverse_tested; face_values += o.face_values; intersections += o.intersections;
-  normals += o.normals; hit_pixels += o.hit_pixels; blocks_visited += o.blocks_visited;
-  reflected_rays += o.reflected_rays; texture_samples += o.texture_samples;
+  rays += o.rays;
+  rays_in_box += o.rays_in_box;
+  cells_visited += o.cells_visited;
+  transverse_tested += o.transverse_tested;
+  face_values += o.face_values;
+  intersections += o.intersections;
+  normals += o.normals;
+  hit_pixels += o.hit_pixels;
+  blocks_visited += o.blocks_visited;
+  reflected_rays += o.reflected_rays;
+  texture_samples += o.texture_samples;
   return *this;
 }
 
 TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>& thresholds) {
   checkVolume(v);
-  cx_ = v.nx() - 1; cy_ = v.ny() - 1; cz_ = v.nz() - 1;
+  cx_ = v.nx() - 1;
+  cy_ = v.ny() - 1;
+  cz_ = v.nz() - 1;
   wpr_ = (cx_ + 63) / 64;
   words_.assign(size_t(wpr_ * cy_ * cz_), 0);
   const float* d = v.data();
@@ -30,12 +39,19 @@ TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>
       const size_t b = size_t(j) * sy + size_t(k) * sz;
       for (int64_t i = 0; i < cx_; ++i) {
         const size_t q = b + size_t(i);
-        const float c[8] = {d[q], d[q + 1], d[q + sy], d[q + sy + 1], d[q + sz], d[q + sz + 1], d[q + sz + sy], d[q + sz + sy + 1]};
+        const float c[8] = {d[q],      d[q + 1],      d[q + sy],      d[q + sy + 1],
+                            d[q + sz], d[q + sz + 1], d[q + sz + sy], d[q + sz + sy + 1]};
         float mn = c[0], mx = c[0];
-        for (int e = 1; e < 8; ++e) { mn = std::min(mn, c[e]); mx = std::max(mx, c[e]); }
+        for (int e = 1; e < 8; ++e) {
+          mn = std::min(mn, c[e]);
+          mx = std::max(mx, c[e]);
+        }
         bool t = false;
         for (double tau : thresholds) t = t || (double(mn) < tau && tau <= double(mx));
-        if (t) { row[i >> 6] |= uint64_t(1) << (i & 63); ++cnt; }
+        if (t) {
+          row[i >> 6] |= uint64_t(1) << (i & 63);
+          ++cnt;
+        }
       }
     }
     counts[size_t(k)] = cnt;
@@ -95,7 +111,10 @@ RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const 
       for (int a = 0; a < 3; ++a) {
         if (r.dir[a] == 0) continue;
         const double te = ((r.dir[a] > 0 ? bhi[a] : blo[a]) - r.origin[a]) / r.dir[a];
-        if (te < best) { best = te; axis = a; }
+        if (te < best) {
+          best = te;
+          axis = a;
+        }
       }
       if (axis < 0) break;
       const int side = r.dir[axis] > 0 ? 1 : -1;
@@ -129,7 +148,10 @@ RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const 
       if (hit) break;
     }
     if (!any) return;
-    px[0] = float(acc.x); px[1] = float(acc.y); px[2] = float(acc.z); px[3] = 1.0f;
+    px[0] = float(acc.x);
+    px[1] = float(acc.y);
+    px[2] = float(acc.z);
+    px[3] = 1.0f;
   };
   DsrStats st = forTiles<DsrStats>(w, h, opt.tile, [&](int x0, int y0, int x1, int y1, DsrStats& ts) {
     CellTracer tracer(vol, bits, taus, opt.intersection, opt.traversal);

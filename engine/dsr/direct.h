@@ -45,9 +45,9 @@ struct DsrOptions {
   Intersection intersection = Intersection::linear;
   Traversal traversal = Traversal::plain;
   Shading shading;
-  std::vector<Plane> planes;   ///< cut planes applied while tracing (a full re-render with a cut)
-  std::vector<Mirror> mirrors; ///< partial mirrors on the box faces
-  int mirror_bounces = 2;      ///< reflections followed per pixel
+  std::vector<Plane> planes;    ///< cut planes applied while tracing (a full re-render with a cut)
+  std::vector<Mirror> mirrors;  ///< partial mirrors on the box faces
+  int mirror_bounces = 2;       ///< reflections followed per pixel
   /// Texture mapping (§4.4.3): a second volume sampled (trilinearly, world coordinates) at the
   /// surface point, mapped through colour_map over [texture_lo, texture_hi], replaces the colour.
   const Volume<float>* texture = nullptr;
@@ -90,7 +90,7 @@ class TransverseBits {
   int64_t blocksX() const { return bx_; }
   int64_t blocksY() const { return by_; }
   int64_t blocksZ() const { return bz_; }
-  int64_t rowsPerSlab() const { return cy_; }      ///< cell rows per z slab (ny − 1)
+  int64_t rowsPerSlab() const { return cy_; }  ///< cell rows per z slab (ny − 1)
   int64_t wordsPerRow() const { return wpr_; }
   size_t bytes() const { return words_.size() * sizeof(uint64_t); }  ///< the fine bit volume
   size_t blockBytes() const { return blocks_.size(); }

@@ -40,12 +40,19 @@ inline IRay toIndex(const Volume<float>& vol, const Ray& r, double lo_off, doubl
     ir.d[a] = r.dir[a] / s[a];
     const double lo = lo_off, hi = n[a] - 1 + hi_off;
     if (ir.d[a] == 0) {
-      if (ir.o[a] < lo || ir.o[a] > hi) { ir.t1 = -1; ir.t0 = 0; return ir; }
+      if (ir.o[a] < lo || ir.o[a] > hi) {
+        ir.t1 = -1;
+        ir.t0 = 0;
+        return ir;
+      }
       continue;
     }
     double ta = (lo - ir.o[a]) / ir.d[a], tb = (hi - ir.o[a]) / ir.d[a];
     if (ta > tb) std::swap(ta, tb);
-    if (ta > ir.t0) { ir.t0 = ta; ir.entry_axis = a; }
+    if (ta > ir.t0) {
+      ir.t0 = ta;
+      ir.entry_axis = a;
+    }
     ir.t1 = std::min(ir.t1, tb);
   }
   return ir;
@@ -105,13 +112,18 @@ inline int cubicCrossings(const double y[4], double roots[3]) {
         m = (flo - fhi) != 0 ? (lo * fhi - hi * flo) / (fhi - flo) : 0.5 * (lo + hi);
         if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
         const double fm = g(m);
-        if (fm == 0) { lo = hi = m; break; }
+        if (fm == 0) {
+          lo = hi = m;
+          break;
+        }
         if ((fm >= 0) == lo_in) {
-          lo = m; flo = fm;
+          lo = m;
+          flo = fm;
           if (side == -1) fhi *= 0.5;
           side = -1;
         } else {
-          hi = m; fhi = fm;
+          hi = m;
+          fhi = fm;
           if (side == 1) flo *= 0.5;
           side = 1;
         }
@@ -130,8 +142,8 @@ inline int cubicCrossings(const double y[4], double roots[3]) {
 /// cell(c, t_in, t_out, entry_axis, exit_axis, step, contiguous) -> bool stop, `contiguous` telling
 /// whether the previous cell was transverse too (its exit value is this cell's entry value).
 template <class F>
-bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], const uint64_t* words, int64_t cy, int64_t wpr,
-                   uint64_t& cells_out, F&& cell) {
+bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], const uint64_t* words, int64_t cy,
+                   int64_t wpr, uint64_t& cells_out, F&& cell) {
   if (!(r.t0 <= r.t1)) return false;
   int64_t c[3];
   int step[3];
@@ -139,16 +151,26 @@ bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], cons
   for (int a = 0; a < 3; ++a) {
     const double p = r.o[a] + r.d[a] * r.t0;
     c[a] = std::clamp<int64_t>(int64_t(std::floor(p)), lo[a], hi[a]);
-    if (r.d[a] > 0) { step[a] = 1; tmax[a] = (double(c[a] + 1) - r.o[a]) / r.d[a]; tdelta[a] = 1 / r.d[a]; }
-    else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(c[a]) - r.o[a]) / r.d[a]; tdelta[a] = -1 / r.d[a]; }
-    else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
+    if (r.d[a] > 0) {
+      step[a] = 1;
+      tmax[a] = (double(c[a] + 1) - r.o[a]) / r.d[a];
+      tdelta[a] = 1 / r.d[a];
+    } else if (r.d[a] < 0) {
+      step[a] = -1;
+      tmax[a] = (double(c[a]) - r.o[a]) / r.d[a];
+      tdelta[a] = -1 / r.d[a];
+    } else {
+      step[a] = 0;
+      tmax[a] = kInf;
+      tdelta[a] = kInf;
+    }
   }
   int64_t i = c[0], j = c[1], k = c[2];
   const int64_t si = step[0], sj = step[1], sk = step[2];
   const int64_t l0i = lo[0], l0j = lo[1], l0k = lo[2], li = hi[0], lj = hi[1], lk = hi[2];
   double tx = tmax[0], ty = tmax[1], tz = tmax[2];
   const double dx = tdelta[0], dy = tdelta[1], dz = tdelta[2];
-  int64_t row = (k * cy + j) * wpr;              // word index of the cell row (j, k)
+  int64_t row = (k * cy + j) * wpr;  // word index of the cell row (j, k)
   const int64_t drow_j = sj * wpr, drow_k = sk * cy * wpr;
   const double t1 = r.t1;
   double t_in = r.t0;
@@ -162,9 +184,15 @@ bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], cons
     if ((words[size_t(row + (i >> 6))] >> (i & 63)) & 1u) {
       double t_out = tnext;
       int exit_axis = ax;
-      if (t_out >= t1) { t_out = t1; exit_axis = -1; }
+      if (t_out >= t1) {
+        t_out = t1;
+        exit_axis = -1;
+      }
       const int64_t cc[3] = {i, j, k};
-      if (cell(cc, t_in, t_out, entry, exit_axis, step, contiguous)) { stopped = true; break; }
+      if (cell(cc, t_in, t_out, entry, exit_axis, step, contiguous)) {
+        stopped = true;
+        break;
+      }
       if (exit_axis < 0) break;
       contiguous = true;
     } else {
@@ -208,9 +236,19 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
   for (int a = 0; a < 3; ++a) {
     const double p = r.o[a] + r.d[a] * r.t0;
     b[a] = std::clamp<int64_t>(int64_t(std::floor(p / double(B))), 0, nb[a] - 1);
-    if (r.d[a] > 0) { step[a] = 1; tmax[a] = (double((b[a] + 1) * B) - r.o[a]) / r.d[a]; tdelta[a] = double(B) / r.d[a]; }
-    else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(b[a] * B) - r.o[a]) / r.d[a]; tdelta[a] = -double(B) / r.d[a]; }
-    else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
+    if (r.d[a] > 0) {
+      step[a] = 1;
+      tmax[a] = (double((b[a] + 1) * B) - r.o[a]) / r.d[a];
+      tdelta[a] = double(B) / r.d[a];
+    } else if (r.d[a] < 0) {
+      step[a] = -1;
+      tmax[a] = (double(b[a] * B) - r.o[a]) / r.d[a];
+      tdelta[a] = -double(B) / r.d[a];
+    } else {
+      step[a] = 0;
+      tmax[a] = kInf;
+      tdelta[a] = kInf;
+    }
   }
   double t_in = r.t0;
   int entry = r.entry_axis;
@@ -224,7 +262,10 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
       sub.t1 = std::min(tmax[ax], r.t1);
       sub.entry_axis = entry;
       int64_t lo[3], hi[3];
-      for (int a = 0; a < 3; ++a) { lo[a] = b[a] * B; hi[a] = std::min(b[a] * B + B - 1, n[a] - 2); }
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = b[a] * B;
+        hi[a] = std::min(b[a] * B + B - 1, n[a] - 2);
+      }
       if (traverseCells(sub, lo, hi, bits.words(), bits.rowsPerSlab(), bits.wordsPerRow(), cells_out, cell)) break;
     }
     if (tmax[ax] >= r.t1) break;
@@ -240,7 +281,7 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
 /// One surface crossing found in a cell.
 struct Crossing {
   double t;
-  double u[3];     // local position in the cell
+  double u[3];  // local position in the cell
   uint16_t surface;
 };
 
@@ -250,7 +291,9 @@ class CellTracer {
   CellTracer(const Volume<float>& vol, const TransverseBits& bits, const std::vector<double>& taus, Intersection mode,
              Traversal traversal = Traversal::plain)
       : vol_(vol), v_(vol.data()), bits_(bits), taus_(taus), mode_(mode), traversal_(traversal) {
-    n_[0] = vol.nx(); n_[1] = vol.ny(); n_[2] = vol.nz();
+    n_[0] = vol.nx();
+    n_[1] = vol.ny();
+    n_[2] = vol.nz();
     sy_ = size_t(vol.nx());
     sz_ = size_t(vol.nx() * vol.ny());
   }
@@ -262,12 +305,12 @@ class CellTracer {
     const uint64_t* words = bits_.words();
     const int64_t cy = bits_.rowsPerSlab(), wpr = bits_.wordsPerRow();
     uint64_t tested = 0;
-    auto body = [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis, const int step[3], bool fin_valid) {
+    auto body = [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis, const int step[3],
+                    bool fin_valid) {
       ++tested;
       double cv[8];
       const size_t base = size_t(c[0]) + size_t(c[1]) * sy_ + size_t(c[2]) * sz_;
-      for (int q = 0; q < 8; ++q)
-        cv[q] = v_[base + ((q & 1) ? 1 : 0) + ((q & 2) ? sy_ : 0) + ((q & 4) ? sz_ : 0)];
+      for (int q = 0; q < 8; ++q) cv[q] = v_[base + ((q & 1) ? 1 : 0) + ((q & 2) ? sy_ : 0) + ((q & 4) ? sz_ : 0)];
       auto local = [&](double t, int face_axis, bool at_exit, double u[3]) {
         for (int a = 0; a < 3; ++a) u[a] = std::clamp(r.o[a] + r.d[a] * t - double(c[a]), 0.0, 1.0);
         if (face_axis >= 0) u[face_axis] = (step[face_axis] > 0) == at_exit ? 1.0 : 0.0;
@@ -283,12 +326,15 @@ class CellTracer {
       Crossing found[8];
       int nf = 0;
       double mn = cv[0], mx = cv[0];
-      for (int q = 1; q < 8; ++q) { mn = std::min(mn, cv[q]); mx = std::max(mx, cv[q]); }
+      for (int q = 1; q < 8; ++q) {
+        mn = std::min(mn, cv[q]);
+        mx = std::max(mx, cv[q]);
+      }
       for (size_t s = 0; s < taus_.size(); ++s) {
         const double tau = taus_[s];
         if (!(mn < tau && tau <= mx)) continue;  // not transverse for this threshold (inside: >= tau)
         if (mode_ == Intersection::linear) {
-          if ((fa >= tau) == (fb >= tau)) continue;  // the span is not transverse
+          if ((fa >= tau) == (fb >= tau)) continue;    // the span is not transverse
           const double frac = (tau - fa) / (fb - fa);  // eq. 4.14
           Crossing x;
           x.t = t_in + (t_out - t_in) * frac;
@@ -316,11 +362,14 @@ class CellTracer {
       }
       for (int a = 1; a < nf; ++a)  // insertion sort by (t, surface)
         for (int b = a; b > 0 && (found[b].t < found[b - 1].t ||
-                                  (found[b].t == found[b - 1].t && found[b].surface < found[b - 1].surface)); --b)
+                                  (found[b].t == found[b - 1].t && found[b].surface < found[b - 1].surface));
+             --b)
           std::swap(found[b], found[b - 1]);
       for (int k = 0; k < nf; ++k) {
         ++st.intersections;
-        cell_[0] = c[0]; cell_[1] = c[1]; cell_[2] = c[2];
+        cell_[0] = c[0];
+        cell_[1] = c[1];
+        cell_[2] = c[2];
         if (hit(found[k])) return true;
       }
       return false;
@@ -395,8 +444,11 @@ inline void writeMiss(float* px) {
   px[4] = std::numeric_limits<float>::infinity();
 }
 inline void writeGeometry(float* gx, const Vec3& N, float depth) {
-  gx[0] = float(N.x); gx[1] = float(N.y); gx[2] = float(N.z); gx[3] = 1.0f; gx[4] = depth;
+  gx[0] = float(N.x);
+  gx[1] = float(N.y);
+  gx[2] = float(N.z);
+  gx[3] = 1.0f;
+  gx[4] = depth;
 }
-
 
 }  // namespace voxlab::dsr::dsr_internal

@@ -47,7 +47,8 @@ std::pair<double, double> depthSpan(const Camera& cam, const Vec3& lo, const Vec
   double mn = kInf, mx = 0;
   for (int q = 0; q < 8; ++q) {
     const Vec3 p{(q & 1) ? hi.x : lo.x, (q & 2) ? hi.y : lo.y, (q & 4) ? hi.z : lo.z};
-    const double d = cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward()) : length(p - cam.eye());
+    const double d =
+        cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward()) : length(p - cam.eye());
     mx = std::max(mx, d);
     mn = std::min(mn, d);
   }

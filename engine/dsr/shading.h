@@ -29,8 +29,8 @@ namespace voxlab::dsr {
 struct Shading {
   volren::Lighting light;
   bool depth_cue = true;
-  double Idc = 0;         ///< depth cue intensity
-  Vec3 colour{1, 1, 1};   ///< pixel = I × colour
+  double Idc = 0;        ///< depth cue intensity
+  Vec3 colour{1, 1, 1};  ///< pixel = I × colour
 };
 
 /// @brief Eq. 4.6 then eq. 4.5 (see Shading). @param no_normal depth-only shading (cos θ = cosⁿα = 1)

@@ -7,7 +7,10 @@ namespace voxlab::dsr {
 using namespace dsr_internal;
 
 VoxelStats& VoxelStats::operator+=(const VoxelStats& o) {
-  rays += o.rays; voxels_visited += o.voxels_visited; hit_pixels += o.hit_pixels; normals += o.normals;
+  rays += o.rays;
+  voxels_visited += o.voxels_visited;
+  hit_pixels += o.hit_pixels;
+  normals += o.normals;
   return *this;
 }
 
@@ -34,9 +37,19 @@ VoxelHit firstVoxel(const Volume<float>& vol, const IRay& r, double tau, uint64_
   for (int a = 0; a < 3; ++a) {
     const double p = r.o[a] + r.d[a] * r.t0;
     c[a] = std::clamp<int64_t>(int64_t(std::floor(p + 0.5)), 0, n[a] - 1);
-    if (r.d[a] > 0) { step[a] = 1; tmax[a] = (double(c[a]) + 0.5 - r.o[a]) / r.d[a]; tdelta[a] = 1 / r.d[a]; }
-    else if (r.d[a] < 0) { step[a] = -1; tmax[a] = (double(c[a]) - 0.5 - r.o[a]) / r.d[a]; tdelta[a] = -1 / r.d[a]; }
-    else { step[a] = 0; tmax[a] = kInf; tdelta[a] = kInf; }
+    if (r.d[a] > 0) {
+      step[a] = 1;
+      tmax[a] = (double(c[a]) + 0.5 - r.o[a]) / r.d[a];
+      tdelta[a] = 1 / r.d[a];
+    } else if (r.d[a] < 0) {
+      step[a] = -1;
+      tmax[a] = (double(c[a]) - 0.5 - r.o[a]) / r.d[a];
+      tdelta[a] = -1 / r.d[a];
+    } else {
+      step[a] = 0;
+      tmax[a] = kInf;
+      tdelta[a] = kInf;
+    }
   }
   // register-resident stepping, as traverseCells
   int64_t i = c[0], j = c[1], k = c[2];
@@ -56,7 +69,9 @@ VoxelHit firstVoxel(const Volume<float>& vol, const IRay& r, double tau, uint64_
     if (exact_tau ? v >= ftau : double(v) >= tau) {
       hit.hit = true;
       hit.t = t_in;
-      hit.v[0] = i; hit.v[1] = j; hit.v[2] = k;
+      hit.v[0] = i;
+      hit.v[1] = j;
+      hit.v[2] = k;
       hit.face = entry;
       hit.face_dir = entry >= 0 ? step[entry] : 0;
       break;
@@ -111,7 +126,10 @@ VoxelHit firstSample(const Volume<float>& vol, const IRay& r, double tau, double
         int best = -1;
         int64_t bd = 0;
         for (int a = 0; a < 3; ++a)
-          if (std::llabs(c[a] - prev[a]) > bd) { bd = std::llabs(c[a] - prev[a]); best = a; }
+          if (std::llabs(c[a] - prev[a]) > bd) {
+            bd = std::llabs(c[a] - prev[a]);
+            best = a;
+          }
         hit.face = best;
       }
       hit.face_dir = hit.face >= 0 ? (r.d[hit.face] > 0 ? 1 : -1) : 0;
@@ -205,7 +223,10 @@ RenderResult renderVoxels(const Volume<float>& vol, const Camera& cam, const Vox
           else N = V;
           break;
         case VoxelNormal::contextual: {
-          if (hv.face < 0) { N = V; break; }
+          if (hv.face < 0) {
+            N = V;
+            break;
+          }
           const int a = hv.face;
           const int64_t nf = -hv.face_dir;  // the face's outward normal along axis a
           auto inside = [&](int64_t i, int64_t j, int64_t k) {
@@ -235,7 +256,8 @@ RenderResult renderVoxels(const Volume<float>& vol, const Camera& cam, const Vox
         case VoxelNormal::zgradient: {
           Vec3 p0, pl, pr, pu, pd;
           point(x, y, p0);
-          const bool l = point(x - 1, y, pl), r = point(x + 1, y, pr), u = point(x, y - 1, pu), dn = point(x, y + 1, pd);
+          const bool l = point(x - 1, y, pl), r = point(x + 1, y, pr), u = point(x, y - 1, pu),
+                     dn = point(x, y + 1, pd);
           auto diff = [&](bool hb, const Vec3& b, bool hf, const Vec3& f, Vec3& out) {
             ZDiff m = opt.zdiff;
             if (m == ZDiff::central && !(hb && hf)) m = hf ? ZDiff::forward : ZDiff::backward;
@@ -269,6 +291,5 @@ RenderResult renderVoxels(const Volume<float>& vol, const Camera& cam, const Vox
   if (stats) *stats = st;
   return res;
 }
-
 
 }  // namespace voxlab::dsr

@@ -76,10 +76,16 @@ const char* niftiTypeName(int16_t dt) {
 
 size_t niftiTypeBytes(int16_t dt) {
   switch (dt) {
-    case 2: case 256: return 1;
-    case 4: case 512: return 2;
-    case 8: case 16: case 768: return 4;
-    case 64: case 1024: case 1280: return 8;
+    case 2:
+    case 256: return 1;
+    case 4:
+    case 512: return 2;
+    case 8:
+    case 16:
+    case 768: return 4;
+    case 64:
+    case 1024:
+    case 1280: return 8;
     default: return 0;
   }
 }
@@ -119,7 +125,6 @@ bool isGzip(const std::string& path) {
 /// Largest expansion of a deflate stream (RFC 1951), plus slack for the gzip header and trailer.
 constexpr double kMaxDeflateRatio = 1032;
 
-
 /// Byte offsets of the fields this reader checks itself, per header version (nifti1.h, nifti2.h).
 struct Layout {
   int version, header_bytes, dim, datatype, pixdim, vox_offset;
@@ -147,7 +152,8 @@ double realAt(const HeaderView& h, const Layout& l, int offset) {
 /// Version and byte order from sizeof_hdr (the first 348 bytes are read).
 const Layout& sniffVersion(const std::string& path, const unsigned char* raw, size_t got, bool& swap) {
   if (got < 348)
-    throw InputError(path + ": not a NIfTI-1 file (" + std::to_string(got) + " bytes, shorter than the 348-byte header)");
+    throw InputError(path + ": not a NIfTI-1 file (" + std::to_string(got) +
+                     " bytes, shorter than the 348-byte header)");
   int32_t sizeof_hdr = 0;
   std::memcpy(&sizeof_hdr, raw, 4);
   int32_t swapped = sizeof_hdr;
@@ -168,7 +174,8 @@ void checkMagic(const std::string& path, const unsigned char* raw, const Layout&
   const char* single = l.version == 1 ? "n+1" : "n+2";
   const char* pair = l.version == 1 ? "ni1" : "ni2";
   if (std::memcmp(magic, pair, 4) == 0)
-    throw InputError(path + ": is the header of a NIfTI .hdr/.img pair; only single-file .nii (magic " + single + ") is supported");
+    throw InputError(path + ": is the header of a NIfTI .hdr/.img pair; only single-file .nii (magic " + single +
+                     ") is supported");
   if (std::memcmp(magic, single, 4) != 0)
     throw InputError(path + ": not a NIfTI-" + std::to_string(l.version) + " file (magic is not '" + single +
                      "'; ANALYZE 7.5 is not supported)");
@@ -222,7 +229,8 @@ NiftiHeader parseHeader(const std::string& path, GzPtr& gz) {
 
   int64_t dim[8];
   for (int i = 0; i < 8; ++i)
-    dim[i] = l.dim_bytes == 2 ? h.get<int16_t>(size_t(l.dim) + 2 * size_t(i)) : h.get<int64_t>(size_t(l.dim) + 8 * size_t(i));
+    dim[i] = l.dim_bytes == 2 ? h.get<int16_t>(size_t(l.dim) + 2 * size_t(i))
+                              : h.get<int64_t>(size_t(l.dim) + 8 * size_t(i));
   if (dim[0] < 3 || dim[0] > 7)
     throw InputError(path + ": NIfTI dim[0] is " + std::to_string(dim[0]) + ", expected 3 (a 3D volume)");
   for (int i = 4; i <= dim[0]; ++i)
@@ -251,7 +259,8 @@ NiftiHeader parseHeader(const std::string& path, GzPtr& gz) {
                        std::to_string(p) + ", expected a finite non-zero voxel size");
     spacing[i - 1] = std::fabs(p);
   }
-  const double vox_offset = l.version == 1 ? double(h.get<float>(size_t(l.vox_offset))) : double(h.get<int64_t>(size_t(l.vox_offset)));
+  const double vox_offset =
+      l.version == 1 ? double(h.get<float>(size_t(l.vox_offset))) : double(h.get<int64_t>(size_t(l.vox_offset)));
   n.slope = realAt(h, l, l.vox_offset + (l.version == 1 ? 4 : 8));
   n.inter = realAt(h, l, l.vox_offset + (l.version == 1 ? 8 : 16));
 
@@ -332,8 +341,9 @@ AnyVolume readNifti(const std::string& path, const ReadOptions& opt) {
 
   auto checkShort = [&](size_t got) {
     if (consumed < vox_offset || got < data_bytes) {
-      throw InputError(detail::sizeMismatchMessage(path, vox_offset + int64_t(data_bytes), detail::dimsText(nx, ny, nz, true),
-                                                   tname, vox_offset, consumed + int64_t(got)));
+      throw InputError(detail::sizeMismatchMessage(path, vox_offset + int64_t(data_bytes),
+                                                   detail::dimsText(nx, ny, nz, true), tname, vox_offset,
+                                                   consumed + int64_t(got)));
     }
   };
   auto readInto = [&](void* dst) {

@@ -31,10 +31,16 @@ enum class Src { i8, u8, i16, u16, i32, u32, i64, u64, f32, f64 };
 
 size_t srcBytes(Src s) {
   switch (s) {
-    case Src::i8: case Src::u8: return 1;
-    case Src::i16: case Src::u16: return 2;
-    case Src::i32: case Src::u32: case Src::f32: return 4;
-    case Src::i64: case Src::u64: case Src::f64: return 8;
+    case Src::i8:
+    case Src::u8: return 1;
+    case Src::i16:
+    case Src::u16: return 2;
+    case Src::i32:
+    case Src::u32:
+    case Src::f32: return 4;
+    case Src::i64:
+    case Src::u64:
+    case Src::f64: return 8;
   }
   return 0;
 }
@@ -98,20 +104,46 @@ std::optional<Src> parseNrrdType(const std::string& raw) {
   std::string t;
   for (const auto& w : splitWs(lower(raw))) t += (t.empty() ? "" : " ") + w;
   static const std::pair<const char*, Src> table[] = {
-      {"signed char", Src::i8}, {"int8", Src::i8}, {"int8_t", Src::i8},
-      {"uchar", Src::u8}, {"unsigned char", Src::u8}, {"uint8", Src::u8}, {"uint8_t", Src::u8},
-      {"short", Src::i16}, {"short int", Src::i16}, {"signed short", Src::i16},
-      {"signed short int", Src::i16}, {"int16", Src::i16}, {"int16_t", Src::i16},
-      {"ushort", Src::u16}, {"unsigned short", Src::u16}, {"unsigned short int", Src::u16},
-      {"uint16", Src::u16}, {"uint16_t", Src::u16},
-      {"int", Src::i32}, {"signed int", Src::i32}, {"int32", Src::i32}, {"int32_t", Src::i32},
-      {"uint", Src::u32}, {"unsigned int", Src::u32}, {"uint32", Src::u32}, {"uint32_t", Src::u32},
-      {"longlong", Src::i64}, {"long long", Src::i64}, {"long long int", Src::i64},
-      {"signed long long", Src::i64}, {"signed long long int", Src::i64}, {"int64", Src::i64},
+      {"signed char", Src::i8},
+      {"int8", Src::i8},
+      {"int8_t", Src::i8},
+      {"uchar", Src::u8},
+      {"unsigned char", Src::u8},
+      {"uint8", Src::u8},
+      {"uint8_t", Src::u8},
+      {"short", Src::i16},
+      {"short int", Src::i16},
+      {"signed short", Src::i16},
+      {"signed short int", Src::i16},
+      {"int16", Src::i16},
+      {"int16_t", Src::i16},
+      {"ushort", Src::u16},
+      {"unsigned short", Src::u16},
+      {"unsigned short int", Src::u16},
+      {"uint16", Src::u16},
+      {"uint16_t", Src::u16},
+      {"int", Src::i32},
+      {"signed int", Src::i32},
+      {"int32", Src::i32},
+      {"int32_t", Src::i32},
+      {"uint", Src::u32},
+      {"unsigned int", Src::u32},
+      {"uint32", Src::u32},
+      {"uint32_t", Src::u32},
+      {"longlong", Src::i64},
+      {"long long", Src::i64},
+      {"long long int", Src::i64},
+      {"signed long long", Src::i64},
+      {"signed long long int", Src::i64},
+      {"int64", Src::i64},
       {"int64_t", Src::i64},
-      {"ulonglong", Src::u64}, {"unsigned long long", Src::u64}, {"unsigned long long int", Src::u64},
-      {"uint64", Src::u64}, {"uint64_t", Src::u64},
-      {"float", Src::f32}, {"double", Src::f64},
+      {"ulonglong", Src::u64},
+      {"unsigned long long", Src::u64},
+      {"unsigned long long int", Src::u64},
+      {"uint64", Src::u64},
+      {"uint64_t", Src::u64},
+      {"float", Src::f32},
+      {"double", Src::f64},
   };
   for (const auto& [name, src] : table)
     if (t == name) return src;
@@ -204,7 +236,7 @@ struct NrrdHeader {
   int64_t dimension = -1;
   std::vector<int64_t> sizes;
   std::optional<bool> big_endian;
-  std::string encoding;  // as written
+  std::string encoding;                           // as written
   std::optional<std::array<Vec3, 3>> directions;  // space directions, one vector per axis
   std::optional<Vec3> spacings;                   // signed: a negative spacing runs toward -x
   Vec3 origin{0, 0, 0};
@@ -216,8 +248,7 @@ struct NrrdHeader {
   int64_t data_offset = 0;              // attached: first byte after the blank line
 };
 
-void parseField(NrrdHeader& h, const std::string& field, const std::string& desc,
-                std::istream& in, int64_t& line_no) {
+void parseField(NrrdHeader& h, const std::string& field, const std::string& desc, std::istream& in, int64_t& line_no) {
   const std::string& f = h.file;
   if (field == "type") {
     h.type = parseNrrdType(desc);
@@ -302,13 +333,13 @@ void parseField(NrrdHeader& h, const std::string& field, const std::string& desc
       return;
     }
     int64_t lo = 0, hi = 0, step = 0;
-    if (toks.size() >= 4 && toks[0].find('%') != std::string::npos && parseInt(toks[1], lo) &&
-        parseInt(toks[2], hi) && parseInt(toks[3], step)) {
+    if (toks.size() >= 4 && toks[0].find('%') != std::string::npos && parseInt(toks[1], lo) && parseInt(toks[2], hi) &&
+        parseInt(toks[3], step)) {
       if (toks.size() >= 5 && !parseInt(toks[4], h.subdim))
         throw InputError(f + ": cannot parse 'data file: " + desc + "' (expected fmt min max step [subdim])");
       if (step == 0 || (step > 0 && hi < lo) || (step < 0 && hi > lo))
-        throw InputError(f + ": 'data file: " + desc + "' describes no files (min " + std::to_string(lo) +
-                         ", max " + std::to_string(hi) + ", step " + std::to_string(step) + ")");
+        throw InputError(f + ": 'data file: " + desc + "' describes no files (min " + std::to_string(lo) + ", max " +
+                         std::to_string(hi) + ", step " + std::to_string(step) + ")");
       // The file count is known up front (and bounded) so the loop below cannot run away.
       const double count = std::floor((double(hi) - double(lo)) / double(step)) + 1;
       if (count > double(kMaxDataFiles))
@@ -386,10 +417,10 @@ NrrdHeader parseHeader(const std::string& path) {
   if (srcBytes(*h.type) > 1 && !h.big_endian)
     throw InputError(path + ": missing NRRD field 'endian' (required for " + srcName(*h.type) + " data)");
   if (!h.detached && !blank_seen)
-    throw InputError(path + ": NRRD header has no 'data file' field and no data after it "
-                            "(attached data must follow a blank line)");
-  if (h.byte_skip == -1 && enc != "raw")
-    throw InputError(path + ": 'byte skip: -1' is only allowed with raw encoding");
+    throw InputError(path +
+                     ": NRRD header has no 'data file' field and no data after it "
+                     "(attached data must follow a blank line)");
+  if (h.byte_skip == -1 && enc != "raw") throw InputError(path + ": 'byte skip: -1' is only allowed with raw encoding");
   // Overflow-safe size of the samples and of the volume made from them (converted types become
   // float), checked against the memory limit before any file is opened for data.
   checkedVolumeBytes(h.sizes[0], h.sizes[1], h.sizes[2], srcBytes(*h.type), path);
@@ -451,7 +482,8 @@ class Inflater {
           if (zs_.avail_in >= 2 && zs_.next_in[0] == 0x1f && zs_.next_in[1] == 0x8b) inflateReset(&zs_);
           else done_ = true;
         } else if (r != Z_OK && r != Z_BUF_ERROR) {
-          throw InputError(path_ + ": corrupt gzip data (zlib: " + (zs_.msg ? zs_.msg : "error " + std::to_string(r)) + ")");
+          throw InputError(path_ + ": corrupt gzip data (zlib: " + (zs_.msg ? zs_.msg : "error " + std::to_string(r)) +
+                           ")");
         }
       }
       produced += chunk - zs_.avail_out;
@@ -516,7 +548,8 @@ SamplePlan planSamples(const NrrdHeader& h) {
     for (int64_t a = 0; a < h.subdim; ++a) sub *= h.sizes[size_t(a)];
     if (sub != per_file_voxels)
       throw InputError(h.file + ": " + std::to_string(nfiles) + " data files of subdimension " +
-                       std::to_string(h.subdim) + " do not match sizes " + detail::dimsText(h.sizes[0], h.sizes[1], h.sizes[2], true));
+                       std::to_string(h.subdim) + " do not match sizes " +
+                       detail::dimsText(h.sizes[0], h.sizes[1], h.sizes[2], true));
   }
   const int64_t per_file_bytes = per_file_voxels * int64_t(srcBytes(*h.type));
   const std::string dims = fileDims(h, per_file_voxels);
@@ -541,7 +574,8 @@ SamplePlan planSamples(const NrrdHeader& h) {
     }
     if (h.byte_skip == -1) {
       off = size - per_file_bytes;
-      if (off < base) throw InputError(detail::sizeMismatchMessage(files[f], base + per_file_bytes, dims, tname, base, size));
+      if (off < base)
+        throw InputError(detail::sizeMismatchMessage(files[f], base + per_file_bytes, dims, tname, base, size));
     } else if (h.byte_skip > size) {
       throw InputError(files[f] + ": 'byte skip: " + std::to_string(h.byte_skip) + "' goes past the end of the file (" +
                        std::to_string(size) + " bytes)");
@@ -606,8 +640,7 @@ AnyVolume readConverted(const NrrdHeader& h, const SamplePlan& plan) {
   const size_t bytes = srcBytes(*h.type);
   std::vector<unsigned char> buf(vol.size() * bytes);
   readSamples(h, plan, buf.data());
-  if (bytes > 1 && *h.big_endian != detail::hostIsBigEndian())
-    detail::swapBytesInPlace(buf.data(), vol.size(), bytes);
+  if (bytes > 1 && *h.big_endian != detail::hostIsBigEndian()) detail::swapBytesInPlace(buf.data(), vol.size(), bytes);
   switch (*h.type) {
     case Src::i8: convertToFloat<int8_t>(buf.data(), vol.data(), vol.size()); break;
     case Src::i32: convertToFloat<int32_t>(buf.data(), vol.data(), vol.size()); break;
@@ -625,8 +658,9 @@ AnyVolume readConverted(const NrrdHeader& h, const SamplePlan& plan) {
 Affine fileAffine(const NrrdHeader& h) {
   Affine a;
   for (int c = 0; c < 3; ++c) {
-    const Vec3 d = h.directions ? (*h.directions)[size_t(c)]
-                                : Vec3(double(c == 0), double(c == 1), double(c == 2)) * (h.spacings ? (*h.spacings)[c] : 1.0);
+    const Vec3 d = h.directions
+                       ? (*h.directions)[size_t(c)]
+                       : Vec3(double(c == 0), double(c == 1), double(c == 2)) * (h.spacings ? (*h.spacings)[c] : 1.0);
     for (int r = 0; r < 3; ++r) a.m[size_t(r)][size_t(c)] = d[r];
   }
   for (int r = 0; r < 3; ++r) a.m[size_t(r)][3] = h.origin[r];
@@ -673,7 +707,10 @@ void writeNrrd(const AnyVolume& vol, const std::string& path, bool gzip) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
   const VoxelType t = typeOf(vol);
-  const char* tname = t == VoxelType::u8 ? "uchar" : t == VoxelType::i16 ? "short" : t == VoxelType::u16 ? "ushort" : "float";
+  const char* tname = t == VoxelType::u8    ? "uchar"
+                      : t == VoxelType::i16 ? "short"
+                      : t == VoxelType::u16 ? "ushort"
+                                            : "float";
   const Index3 d = dimsOf(vol);
   const Vec3 s = std::visit([](const auto& v) { return v.spacing(); }, vol);
   const Vec3 o = std::visit([](const auto& v) { return v.origin(); }, vol);

@@ -101,8 +101,7 @@ Orientation canonicalOrientation(const Affine& lps, const Index3& dims, const st
   o.file = lps;
   for (const auto& row : lps.m)
     for (double v : row)
-      if (!std::isfinite(v))
-        throw InputError(file + ": index-to-world " + affineText(lps) + " has a non-finite entry");
+      if (!std::isfinite(v)) throw InputError(file + ": index-to-world " + affineText(lps) + " has a non-finite entry");
   std::array<int, 3> axis_of_column{-1, -1, -1};
   for (int c = 0; c < 3; ++c) {
     const double len = columnLength(lps, c);

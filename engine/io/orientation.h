@@ -36,8 +36,8 @@ Affine toLps(const Affine& a, WorldSpace s);
 
 /// @brief How a file's voxel order maps onto the canonical one.
 struct Orientation {
-  Affine file;        ///< the file's index-to-world, in LPS
-  Affine canonical;   ///< after reordering: diagonal spacing and the origin
+  Affine file;       ///< the file's index-to-world, in LPS
+  Affine canonical;  ///< after reordering: diagonal spacing and the origin
   /// File axis that runs along world axis a (0 = x, 1 = y, 2 = z) ...
   std::array<int, 3> file_axis{0, 1, 2};
   /// ... and whether it runs against it (the canonical order reverses that file axis).
@@ -67,8 +67,8 @@ AnyVolume reorient(AnyVolume file_order, const Orientation& o);
 
 /// @brief What a volume file's header says, checked against the file without reading the samples.
 struct VolumeHeader {
-  Index3 dims{0, 0, 0};        ///< as stored in the file (file axis order)
-  std::string type;            ///< stored sample type, e.g. "int16" or "double"
+  Index3 dims{0, 0, 0};               ///< as stored in the file (file axis order)
+  std::string type;                   ///< stored sample type, e.g. "int16" or "double"
   VoxelType loaded = VoxelType::f32;  ///< type of the volume the reader returns
   Orientation orientation;
 };

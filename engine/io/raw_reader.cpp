@@ -127,15 +127,18 @@ std::string expandSlicePattern(const std::string& pattern, int64_t number) {
     }
     size_t j = i + 1;
     // (std::strchr would also "find" a NUL byte: its terminator.)
-    auto oneOf = [&](size_t at, const char* set) { return at < pattern.size() && pattern[at] != '\0' && std::strchr(set, pattern[at]); };
+    auto oneOf = [&](size_t at, const char* set) {
+      return at < pattern.size() && pattern[at] != '\0' && std::strchr(set, pattern[at]);
+    };
     while (oneOf(j, "-+ 0#")) ++j;
     const size_t width_at = j;
     while (j < pattern.size() && pattern[j] >= '0' && pattern[j] <= '9') ++j;
     // A field width beyond a file-name component's length can only be a mistake (and would
     // make every file name, message and CSV cell that large).
     if (j - width_at > 2 || (j > width_at && std::stoi(pattern.substr(width_at, j - width_at)) > kMaxSliceWidth))
-      throw InputError(pattern.substr(0, 200) + ": slice pattern field width '" + pattern.substr(width_at, std::min<size_t>(j - width_at, 20)) +
-                       "' is too large (at most " + std::to_string(kMaxSliceWidth) + ")");
+      throw InputError(pattern.substr(0, 200) + ": slice pattern field width '" +
+                       pattern.substr(width_at, std::min<size_t>(j - width_at, 20)) + "' is too large (at most " +
+                       std::to_string(kMaxSliceWidth) + ")");
     if (!oneOf(j, "diu")) {
       throw InputError(pattern + ": slice pattern must hold one integer conversion such as %d or %03d");
     }

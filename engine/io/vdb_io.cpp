@@ -31,10 +31,7 @@ void initVdb() {
 
 openvdb::math::Transform::Ptr volumeTransform(const Vec3& s, const Vec3& o) {
   // OpenVDB uses row vectors: world = index * M, translation in the last row.
-  const openvdb::math::Mat4d m(s.x, 0.0, 0.0, 0.0,
-                               0.0, s.y, 0.0, 0.0,
-                               0.0, 0.0, s.z, 0.0,
-                               o.x, o.y, o.z, 1.0);
+  const openvdb::math::Mat4d m(s.x, 0.0, 0.0, 0.0, 0.0, s.y, 0.0, 0.0, 0.0, 0.0, s.z, 0.0, o.x, o.y, o.z, 1.0);
   return openvdb::math::Transform::createLinearTransform(m);
 }
 
@@ -43,9 +40,7 @@ void writeVdbGrids(const openvdb::GridPtrVec& grids, const std::string& path) {
     openvdb::io::File file(path);
     file.write(grids);
     file.close();
-  } catch (const openvdb::Exception& e) {
-    throw InputError(path + ": cannot write OpenVDB file (" + e.what() + ")");
-  }
+  } catch (const openvdb::Exception& e) { throw InputError(path + ": cannot write OpenVDB file (" + e.what() + ")"); }
 }
 
 namespace {
@@ -80,7 +75,8 @@ class VdbWalker {
   std::string skip(int64_t n, const char* what) {
     const int64_t here = int64_t(is_.tellg());
     if (n < 0 || n > size_ - here)
-      fail(std::string(what) + " claims " + std::to_string(n) + " bytes at byte " + std::to_string(here) + ", past the end");
+      fail(std::string(what) + " claims " + std::to_string(n) + " bytes at byte " + std::to_string(here) +
+           ", past the end");
     std::string head(size_t(std::min<int64_t>(n, 80)), '\0');
     is_.read(head.data(), std::streamsize(head.size()));
     is_.seekg(here + n);
@@ -89,7 +85,8 @@ class VdbWalker {
   std::string string(const char* what) { return skip(int64_t(get<uint32_t>(what)), what); }
   int64_t pos() { return int64_t(is_.tellg()); }
   [[noreturn]] void fail(const std::string& why) {
-    throw InputError(path_ + ": OpenVDB file " + why + " of the " + std::to_string(size_) + "-byte file (truncated or corrupt)");
+    throw InputError(path_ + ": OpenVDB file " + why + " of the " + std::to_string(size_) +
+                     "-byte file (truncated or corrupt)");
   }
 
  private:
@@ -135,8 +132,8 @@ void checkGridExtents(const std::string& path) {
     const int64_t grid = w.get<int64_t>("a grid descriptor"), block = w.get<int64_t>("a grid descriptor"),
                   end = w.get<int64_t>("a grid descriptor");
     if (grid < here || block < grid || end < block || end > size)
-      w.fail("grid " + std::to_string(i) + " '" + capMessage(name, 60) + "' claims bytes " + std::to_string(grid) + ".." +
-             std::to_string(end));
+      w.fail("grid " + std::to_string(i) + " '" + capMessage(name, 60) + "' claims bytes " + std::to_string(grid) +
+             ".." + std::to_string(end));
     is.seekg(end);
   }
 }
@@ -148,9 +145,7 @@ void openFile(openvdb::io::File& file, const std::string& path, bool delayed_loa
   try {
     checkGridExtents(path);
     file.open(delayed_load);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
+  } catch (const InputError&) { throw; } catch (const std::exception& e) {
     throw InputError(path + ": cannot read OpenVDB file (" + capMessage(e.what(), 200) + ")");
   }
 }
@@ -189,8 +184,8 @@ std::string describe(const std::vector<VdbGridInfo>& grids, bool with_types) {
 
 }  // namespace
 
-int64_t writeVdb(const Volume<float>& vol, const std::string& path, const std::string& grid_name,
-                 float background, float tolerance, bool level_set) {
+int64_t writeVdb(const Volume<float>& vol, const std::string& path, const std::string& grid_name, float background,
+                 float tolerance, bool level_set) {
   initVdb();
   if (vol.empty()) throw InputError(path + ": cannot write an empty volume");
   const float* d = vol.data();
@@ -236,7 +231,8 @@ openvdb::FloatGrid::Ptr readFloatGrid(const std::string& path, const std::string
         name = g.name;
         break;
       }
-    if (name.empty()) throw InputError(path + ": no FloatGrid in the file (grids present: " + describe(infos, true) + ")");
+    if (name.empty())
+      throw InputError(path + ": no FloatGrid in the file (grids present: " + describe(infos, true) + ")");
   } else {
     const VdbGridInfo* found = nullptr;
     for (const auto& g : infos)
@@ -269,16 +265,14 @@ SparseVolume readSparseVdb(const std::string& path, const std::string& grid_name
   auto grid = readFloatGrid(path, grid_name);
   try {
     return wrapGrid(openvdb::FloatGrid::ConstPtr(grid));
-  } catch (const InputError& e) {
-    throw InputError(path + ": " + e.what());
-  }
+  } catch (const InputError& e) { throw InputError(path + ": " + e.what()); }
 }
 
 void writeSparseVdb(const SparseVolume& v, const std::string& path, const std::string& grid_name) {
   initVdb();
   // A shallow copy (the tree is shared) whose metadata can carry the file's grid name.
-  openvdb::GridBase::Ptr copy = std::visit(
-      [](const auto& g) { return openvdb::ConstPtrCast<openvdb::GridBase>(g->copyGrid()); }, v.impl().grid);
+  openvdb::GridBase::Ptr copy =
+      std::visit([](const auto& g) { return openvdb::ConstPtrCast<openvdb::GridBase>(g->copyGrid()); }, v.impl().grid);
   copy->setName(grid_name);
   writeVdbGrids({copy}, path);
 }

@@ -49,9 +49,9 @@ void writeSparseVdb(const SparseVolume& v, const std::string& path, const std::s
 /// @brief One grid of a .vdb file, as listed by listVdbGrids().
 struct VdbGridInfo {
   std::string name;
-  std::string type;          ///< OpenVDB type name, e.g. "Tree_float_5_4_3"
-  bool is_float = false;     ///< a FloatGrid, readable by readVdb()
-  int64_t active_voxels = 0; ///< from the file's metadata (-1 when not recorded)
+  std::string type;           ///< OpenVDB type name, e.g. "Tree_float_5_4_3"
+  bool is_float = false;      ///< a FloatGrid, readable by readVdb()
+  int64_t active_voxels = 0;  ///< from the file's metadata (-1 when not recorded)
 };
 
 /// @brief Lists the grids of a .vdb file without reading their voxels.

@@ -31,7 +31,8 @@ AnyVolume readVolume(const std::string& path, const ReadOptions& opt) {
     return vol;
   }
   const std::string ext = std::filesystem::path(path).extension().string();
-  throw InputError(path + ": unknown volume format " + (ext.empty() ? std::string("(no file extension)") : "'" + ext + "'") +
+  throw InputError(path + ": unknown volume format " +
+                   (ext.empty() ? std::string("(no file extension)") : "'" + ext + "'") +
                    " (supported: .nrrd, .nhdr, .nii, .nii.gz, .vdb; raw data needs readRaw with dimensions and type)");
 }
 

@@ -35,8 +35,7 @@ class CellMask {
  public:
   CellMask() = default;
   explicit CellMask(const CellGrid& g)
-      : cx_(g.cx()), cy_(g.cy()), cz_(g.cz()), wpr_((g.cx() + 63) / 64),
-        bits_(size_t(wpr_ * g.cy() * g.cz()), 0) {}
+      : cx_(g.cx()), cy_(g.cy()), cz_(g.cz()), wpr_((g.cx() + 63) / 64), bits_(size_t(wpr_ * g.cy() * g.cz()), 0) {}
 
   int64_t cx() const { return cx_; }
   int64_t cy() const { return cy_; }

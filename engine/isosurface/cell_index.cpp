@@ -83,7 +83,8 @@ struct IndexImpl {
 
 CellIndex CellIndex::build(const AnyVolume& vol, bool shell, int n) {
   CellIndex x;
-  std::visit([&](const auto& v) { IndexImpl<typename std::decay_t<decltype(v)>::value_type>::build(x, v, shell, n); }, vol);
+  std::visit([&](const auto& v) { IndexImpl<typename std::decay_t<decltype(v)>::value_type>::build(x, v, shell, n); },
+             vol);
   return x;
 }
 

@@ -66,8 +66,9 @@ class CellIndex {
   int n_ = 0;
   double alpha_ = 0, gamma_ = 1;
   std::vector<uint32_t> offsets_;  ///< (n + 1) * n + 1 bucket starts, rows p = 0..n, columns q = 0..n-1
-  std::vector<uint32_t> cells_;    ///< linear cell numbers (i + cx (j + cy k)), bucket-sorted, ascending within a bucket
-  template <class T> friend struct IndexImpl;
+  std::vector<uint32_t> cells_;  ///< linear cell numbers (i + cx (j + cy k)), bucket-sorted, ascending within a bucket
+  template <class T>
+  friend struct IndexImpl;
 };
 
 /// @brief Extracts the isosurface through the index's candidate cells with the shared tiler;

@@ -153,30 +153,30 @@ MissedReport missedByTracking(const AnyVolume& vol, double tau, bool shell, cons
   // Components of the transverse cells not reached: track from every unreached transverse
   // cell over a volume where reached cells count as already seen.
   withTiler(vol, tau, shell, [&](const auto& tiler) {
-        const CellGrid& g = tiler.grid();
-        CellMask every(g);
-        ChainStats st;
-        track(tiler, all, every, st);
-        rep.transverse_cells = st.tracked_cells;
-        // A component is missed iff none of its cells was reached (components are closed under
-        // face-transverse adjacency, so a component is reached entirely or not at all).
-        const bool comparable = reached.cx() == g.cx() && reached.cy() == g.cy() && reached.cz() == g.cz();
-        CellMask comp_seen(g);
-        std::vector<std::array<int64_t, 3>> stack;
-        for (int64_t k = 0; k < g.cz(); ++k)
-          for (int64_t j = 0; j < g.cy(); ++j)
-            for (int64_t i = 0; i < g.cx(); ++i) {
-              if (!every.test(i, j, k) || comp_seen.test(i, j, k)) continue;
-              comp_seen.set(i, j, k);
-              bool hit = comparable && reached.test(i, j, k);
-              const uint64_t size = flood(tiler, i, j, k, comp_seen, stack, nullptr, [&](int64_t a, int64_t b, int64_t c) {
-                hit |= comparable && reached.test(a, b, c);
-              });
-              if (!hit) {
-                ++rep.missed_components;
-                rep.missed_cells += size;
-              }
-            }
+    const CellGrid& g = tiler.grid();
+    CellMask every(g);
+    ChainStats st;
+    track(tiler, all, every, st);
+    rep.transverse_cells = st.tracked_cells;
+    // A component is missed iff none of its cells was reached (components are closed under
+    // face-transverse adjacency, so a component is reached entirely or not at all).
+    const bool comparable = reached.cx() == g.cx() && reached.cy() == g.cy() && reached.cz() == g.cz();
+    CellMask comp_seen(g);
+    std::vector<std::array<int64_t, 3>> stack;
+    for (int64_t k = 0; k < g.cz(); ++k)
+      for (int64_t j = 0; j < g.cy(); ++j)
+        for (int64_t i = 0; i < g.cx(); ++i) {
+          if (!every.test(i, j, k) || comp_seen.test(i, j, k)) continue;
+          comp_seen.set(i, j, k);
+          bool hit = comparable && reached.test(i, j, k);
+          const uint64_t size = flood(tiler, i, j, k, comp_seen, stack, nullptr, [&](int64_t a, int64_t b, int64_t c) {
+            hit |= comparable && reached.test(a, b, c);
+          });
+          if (!hit) {
+            ++rep.missed_components;
+            rep.missed_cells += size;
+          }
+        }
   });
   return rep;
 }

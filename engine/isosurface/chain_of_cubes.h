@@ -30,15 +30,16 @@ struct ChainOptions {
 };
 
 struct ChainStats {
-  uint64_t cells_examined = 0;   ///< cells whose case was computed while seeding and tracking
-  uint64_t seed_cells = 0;       ///< transverse seeds that started a track
-  uint64_t tracked_cells = 0;    ///< transverse cells reached
-  uint64_t stack_peak = 0;       ///< largest stack of cells left to follow
+  uint64_t cells_examined = 0;  ///< cells whose case was computed while seeding and tracking
+  uint64_t seed_cells = 0;      ///< transverse seeds that started a track
+  uint64_t tracked_cells = 0;   ///< transverse cells reached
+  uint64_t stack_peak = 0;      ///< largest stack of cells left to follow
   uint64_t mask_bytes = 0;
 };
 
 /// @brief Tracks the surface from the seeds, setting every reached transverse cell in `mask`.
-CellMask trackSurface(const AnyVolume& vol, double tau, bool shell, const ChainOptions& opt, ChainStats* stats = nullptr);
+CellMask trackSurface(const AnyVolume& vol, double tau, bool shell, const ChainOptions& opt,
+                      ChainStats* stats = nullptr);
 
 /// @brief Tracks and tiles. Equals marchingCubes() restricted to the reached components.
 Mesh extractChain(const AnyVolume& vol, double tau, const McOptions& mc, const ChainOptions& opt,

@@ -72,7 +72,8 @@ Mesh run(const Volume<T>& vol, double tau, const FastOptions& opt, FastStats& fs
   }
   // Copy in parallel: each chunk knows where its vertices and triangles go.
   std::vector<size_t> tri_off(size_t(nchunks) + 1, 0);
-  for (int64_t c = 0; c < nchunks; ++c) tri_off[size_t(c) + 1] = tri_off[size_t(c)] + chunks[size_t(c)].mesh.triangles.size();
+  for (int64_t c = 0; c < nchunks; ++c)
+    tri_off[size_t(c) + 1] = tri_off[size_t(c)] + chunks[size_t(c)].mesh.triangles.size();
   const bool normals = opt.mc.normals == McOptions::Normals::gradient;
   out.positions.resize(size_t(next) * 3);
   if (normals) out.normals.resize(size_t(next) * 3);

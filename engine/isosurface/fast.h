@@ -23,7 +23,7 @@ struct FastOptions {
 };
 
 struct FastStats {
-  McStats mc;               ///< cells_visited counts only the cells examined after trimming
+  McStats mc;  ///< cells_visited counts only the cells examined after trimming
   uint64_t chunks = 0;
   uint64_t merged_vertices = 0;  ///< duplicate vertices removed at chunk boundaries
   uint64_t chunk_bytes = 0;      ///< chunk meshes and boundary lists held until the join

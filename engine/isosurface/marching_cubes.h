@@ -35,11 +35,12 @@ struct McOptions {
 struct McStats {
   uint64_t cells_visited = 0;     ///< cells examined; (nx+1)(ny+1)(nz+1) with the shell
   uint64_t transverse_cells = 0;  ///< cells whose case is neither 0 nor 255
-  uint64_t ambiguous_cells = 0;   ///< transverse cells with an ambiguous face (mc33: that needed a face or interior test)
-  uint64_t interior_vertices = 0; ///< vertices inside cells (sub-case loop centres, MC33 interior vertices)
+  uint64_t ambiguous_cells =
+      0;  ///< transverse cells with an ambiguous face (mc33: that needed a face or interior test)
+  uint64_t interior_vertices = 0;  ///< vertices inside cells (sub-case loop centres, MC33 interior vertices)
   uint64_t triangles = 0;
   uint64_t vertices = 0;
-  uint64_t work_bytes = 0;        ///< the tiler's own working set: edge caches and slab flags
+  uint64_t work_bytes = 0;  ///< the tiler's own working set: edge caches and slab flags
 };
 
 /// @brief Extracts the isosurface value = threshold as a triangle mesh.

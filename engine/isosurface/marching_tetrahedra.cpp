@@ -26,8 +26,8 @@ enum Cache : uint8_t { kXLo, kYLo, kFzLo, kXHi, kYHi, kFzHi, kZ, kFx, kFy, kBody
 
 /// One of the six edges of a tetrahedron, as a segment between two cube corners.
 struct TetEdge {
-  uint8_t a = 0, b = 0;  ///< cube corners, a < b
-  uint8_t cache = 0;     ///< Cache id
+  uint8_t a = 0, b = 0;    ///< cube corners, a < b
+  uint8_t cache = 0;       ///< Cache id
   uint8_t dx = 0, dy = 0;  ///< offset of the segment's bounding-box minimum in the cell (x, y)
 };
 
@@ -165,8 +165,13 @@ template <class T>
 class TetMarcher {
  public:
   TetMarcher(const Volume<T>& vol, double tau, const MtOptions& opt)
-      : vol_(vol), tau_(tau), opt_(opt), pad_(opt.shell ? 1 : 0),
-        gx_(vol.nx() + 2 * pad_), gy_(vol.ny() + 2 * pad_), gz_(vol.nz() + 2 * pad_) {
+      : vol_(vol),
+        tau_(tau),
+        opt_(opt),
+        pad_(opt.shell ? 1 : 0),
+        gx_(vol.nx() + 2 * pad_),
+        gy_(vol.ny() + 2 * pad_),
+        gz_(vol.nz() + 2 * pad_) {
     const Vec3& s = vol.spacing();
     // An odd number of negative spacings makes index -> world a reflection.
     flip_ = (s.x < 0) != ((s.y < 0) != (s.z < 0));
@@ -188,10 +193,10 @@ class TetMarcher {
         const size_t r0 = size_t(gj * gx_), r1 = size_t((gj + 1) * gx_);
         for (int64_t gi = 0; gi + 1 < gx_; ++gi) {
           const size_t i0 = size_t(gi), i1 = size_t(gi + 1);
-          const unsigned c = unsigned(in_lo[r0 + i0]) | unsigned(in_lo[r0 + i1]) << 1 |
-                             unsigned(in_lo[r1 + i0]) << 2 | unsigned(in_lo[r1 + i1]) << 3 |
-                             unsigned(in_hi[r0 + i0]) << 4 | unsigned(in_hi[r0 + i1]) << 5 |
-                             unsigned(in_hi[r1 + i0]) << 6 | unsigned(in_hi[r1 + i1]) << 7;
+          const unsigned c = unsigned(in_lo[r0 + i0]) | unsigned(in_lo[r0 + i1]) << 1 | unsigned(in_lo[r1 + i0]) << 2 |
+                             unsigned(in_lo[r1 + i1]) << 3 | unsigned(in_hi[r0 + i0]) << 4 |
+                             unsigned(in_hi[r0 + i1]) << 5 | unsigned(in_hi[r1 + i0]) << 6 |
+                             unsigned(in_hi[r1 + i1]) << 7;
           ++st.cells_visited;
           if (c == 0 || c == 255) continue;
           const Layout* layout = &tab.six;
@@ -263,8 +268,10 @@ class TetMarcher {
   uint32_t segmentVertex(int64_t gi, int64_t gj, int64_t gk, const TetEdge& e) {
     uint32_t& slot = cache_[e.cache][size_t((gj + e.dy) * gx_ + gi + e.dx)];
     if (slot == kNone) {
-      const int64_t a[3] = {gi + cornerBit(e.a, 0) - pad_, gj + cornerBit(e.a, 1) - pad_, gk + cornerBit(e.a, 2) - pad_};
-      const int64_t b[3] = {gi + cornerBit(e.b, 0) - pad_, gj + cornerBit(e.b, 1) - pad_, gk + cornerBit(e.b, 2) - pad_};
+      const int64_t a[3] = {gi + cornerBit(e.a, 0) - pad_, gj + cornerBit(e.a, 1) - pad_,
+                            gk + cornerBit(e.a, 2) - pad_};
+      const int64_t b[3] = {gi + cornerBit(e.b, 0) - pad_, gj + cornerBit(e.b, 1) - pad_,
+                            gk + cornerBit(e.b, 2) - pad_};
       slot = makeVertex(a, b);
     }
     return slot;

@@ -60,12 +60,10 @@ struct MtStats {
 /// @return mesh with positions, unit normals and triangles
 /// @throws InputError if threshold is NaN or the mesh would exceed 2^32 - 1 vertices
 template <class T>
-Mesh marchingTetrahedra(const Volume<T>& vol, double threshold, const MtOptions& opt = {},
-                        MtStats* stats = nullptr);
+Mesh marchingTetrahedra(const Volume<T>& vol, double threshold, const MtOptions& opt = {}, MtStats* stats = nullptr);
 
 /// @brief marchingTetrahedra() on whichever voxel type the volume holds.
-Mesh marchingTetrahedra(const AnyVolume& vol, double threshold, const MtOptions& opt = {},
-                        MtStats* stats = nullptr);
+Mesh marchingTetrahedra(const AnyVolume& vol, double threshold, const MtOptions& opt = {}, MtStats* stats = nullptr);
 
 extern template Mesh marchingTetrahedra<uint8_t>(const Volume<uint8_t>&, double, const MtOptions&, MtStats*);
 extern template Mesh marchingTetrahedra<int16_t>(const Volume<int16_t>&, double, const MtOptions&, MtStats*);

@@ -17,7 +17,6 @@ namespace {
 
 using namespace mc33detail;
 
-
 /// Parameter of the edge vertex from value va (at t = 0) to vb (t = 1), exactly one inside.
 inline double edgeParam(double va, double vb, double tau) {
   if (!std::isfinite(va)) return 1;
@@ -39,7 +38,10 @@ inline Vec3 meanEdgePoint(const Vec3 pts[12], uint16_t mask) {
   Vec3 sum;
   int n = 0;
   for (int e = 0; e < 12; ++e)
-    if ((mask >> e) & 1) { sum += pts[e]; ++n; }
+    if ((mask >> e) & 1) {
+      sum += pts[e];
+      ++n;
+    }
   return n ? sum / double(n) : Vec3(0.5, 0.5, 0.5);
 }
 
@@ -97,7 +99,7 @@ void mc33TileCell(const double v[8], double threshold, Mc33CellTiling& out, Mc33
   if (c == 0 || c == 255) return;
   uint64_t face_tests = 0, interior_tests = 0;
   const Tiling& tl = T.cases[c].simple ? T.tilings[T.entries[T.cases[c].entry_base].tiling[0]]
-                                        : lookup(c, f, face_tests, interior_tests);
+                                       : lookup(c, f, face_tests, interior_tests);
   out.ntri = tl.ntri;
   out.ninterior = tl.ninterior;
   std::copy(tl.verts, tl.verts + 3 * tl.ntri, out.verts);

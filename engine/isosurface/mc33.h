@@ -32,12 +32,12 @@ struct Mc33Options {
 
 /// Counters of one mc33() run (or accumulated by mc33TileCell()).
 struct Mc33Stats {
-  uint64_t cells_visited = 0;         ///< cells examined; (nx+1)(ny+1)(nz+1) with the shell
-  uint64_t transverse_cells = 0;      ///< cells whose case is neither 0 nor 255
+  uint64_t cells_visited = 0;     ///< cells examined; (nx+1)(ny+1)(nz+1) with the shell
+  uint64_t transverse_cells = 0;  ///< cells whose case is neither 0 nor 255
   uint64_t triangles = 0;
-  uint64_t vertices = 0;              ///< all vertices, interior ones included
-  uint64_t interior_vertices = 0;     ///< cell interior vertices: 1 per fan (7.3, 10.2, 12.2, 13.3, 13.4), 3 per ring tube
-  uint64_t ring_tubes = 0;            ///< cells tiled with an interior ring (7.4.2, 10.1.2, 12.1.2, 13.5.2)
+  uint64_t vertices = 0;           ///< all vertices, interior ones included
+  uint64_t interior_vertices = 0;  ///< cell interior vertices: 1 per fan (7.3, 10.2, 12.2, 13.3, 13.4), 3 per ring tube
+  uint64_t ring_tubes = 0;         ///< cells tiled with an interior ring (7.4.2, 10.1.2, 12.1.2, 13.5.2)
   uint64_t ambiguous_face_tests = 0;  ///< face (asymptotic decider) tests evaluated
   uint64_t interior_tests = 0;        ///< interior (cross-section sweep) tests evaluated
 };

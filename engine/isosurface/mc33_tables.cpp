@@ -38,8 +38,7 @@ namespace {
 
 // Faces, corners counter-clockwise seen from outside the cube:
 // 0: x=0, 1: x=1, 2: y=0, 3: y=1, 4: z=0, 5: z=1.
-constexpr int kFace[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
-                             {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+constexpr int kFace[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
 
 int edgeOf(int a, int b) {
   for (int e = 0; e < 12; ++e) {
@@ -76,9 +75,18 @@ const Geometry& geo() {
 
 struct UnionFind {
   int p[8];
-  UnionFind() { for (int i = 0; i < 8; ++i) p[i] = i; }
-  int find(int i) { while (p[i] != i) i = p[i] = p[p[i]]; return i; }
-  void unite(int a, int b) { a = find(a); b = find(b); if (a != b) p[std::max(a, b)] = std::min(a, b); }
+  UnionFind() {
+    for (int i = 0; i < 8; ++i) p[i] = i;
+  }
+  int find(int i) {
+    while (p[i] != i) i = p[i] = p[p[i]];
+    return i;
+  }
+  void unite(int a, int b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) p[std::max(a, b)] = std::min(a, b);
+  }
 };
 
 using Tri = std::array<uint8_t, 3>;
@@ -113,8 +121,13 @@ Topology faceTopology(unsigned c, const CaseInfo& ci, unsigned facebits) {
         if (ins[k] == joined_inside) continue;  // not cut off
         const int prev = q[(k + 3) % 4], cur = q[k], nxt = q[(k + 1) % 4];
         int enter, exit;
-        if (ins[k]) { enter = edgeOf(prev, cur); exit = edgeOf(cur, nxt); }
-        else { enter = edgeOf(cur, nxt); exit = edgeOf(prev, cur); }
+        if (ins[k]) {
+          enter = edgeOf(prev, cur);
+          exit = edgeOf(cur, nxt);
+        } else {
+          enter = edgeOf(cur, nxt);
+          exit = edgeOf(prev, cur);
+        }
         t.next[enter] = exit;
       }
     } else {
@@ -162,15 +175,21 @@ bool triangulateDisk(const std::vector<int>& p, std::vector<Tri>& out) {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> cost(size_t(n * n), inf);
   std::vector<int> split(size_t(n * n), -1);
-  auto valid = [&](int i, int j) { return j == i + 1 || (i == 0 && j == n - 1) || g.allowed(p[size_t(i)], p[size_t(j)]); };
+  auto valid = [&](int i, int j) {
+    return j == i + 1 || (i == 0 && j == n - 1) || g.allowed(p[size_t(i)], p[size_t(j)]);
+  };
   for (int i = 0; i + 1 < n; ++i) cost[size_t(i * n + i + 1)] = 0;
   for (int len = 2; len < n; ++len)
     for (int i = 0; i + len < n; ++i) {
       const int j = i + len;
       if (!valid(i, j)) continue;
       for (int k = i + 1; k < j; ++k) {
-        const double c = cost[size_t(i * n + k)] + cost[size_t(k * n + j)] + g.area(p[size_t(i)], p[size_t(k)], p[size_t(j)]);
-        if (c < cost[size_t(i * n + j)] - 1e-12) { cost[size_t(i * n + j)] = c; split[size_t(i * n + j)] = k; }
+        const double c =
+            cost[size_t(i * n + k)] + cost[size_t(k * n + j)] + g.area(p[size_t(i)], p[size_t(k)], p[size_t(j)]);
+        if (c < cost[size_t(i * n + j)] - 1e-12) {
+          cost[size_t(i * n + j)] = c;
+          split[size_t(i * n + j)] = k;
+        }
       }
     }
   if (cost[size_t(n - 1)] == inf) return false;
@@ -188,8 +207,7 @@ bool triangulateDisk(const std::vector<int>& p, std::vector<Tri>& out) {
 }
 
 void fanAroundInterior(const std::vector<int>& p, std::vector<Tri>& out) {
-  for (size_t i = 0; i < p.size(); ++i)
-    out.push_back({kInterior, uint8_t(p[i]), uint8_t(p[(i + 1) % p.size()])});
+  for (size_t i = 0; i < p.size(); ++i) out.push_back({kInterior, uint8_t(p[i]), uint8_t(p[(i + 1) % p.size()])});
 }
 
 /// @brief Tube between boundary cycles P and Q (m + n triangles): a closed strip whose rungs
@@ -200,9 +218,7 @@ bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, const
   const Geometry& g = geo();
   const int m = int(P.size()), n = int(Q.size());
   auto rungOk = [&](int a, int b) { return a >= kInterior || b >= kInterior || g.allowed(a, b); };
-  auto area = [&](const Tri& t) {
-    return 0.5 * length(cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]]));
-  };
+  auto area = [&](const Tri& t) { return 0.5 * length(cross(pos[t[1]] - pos[t[0]], pos[t[2]] - pos[t[0]])); };
   double best = std::numeric_limits<double>::infinity();
   std::vector<Tri> cur, best_tris;
   std::vector<char> used(size_t(m * n), 0);
@@ -211,7 +227,11 @@ bool triangulateTube(const std::vector<int>& P, const std::vector<int>& Q, const
   auto qj = [&](int j) { return ((t - j) % n + n) % n; };
   std::function<void(int, int, double)> dfs = [&](int i, int j, double cost) {
     if (cost >= best) return;
-    if (i == m && j == n) { best = cost; best_tris = cur; return; }
+    if (i == m && j == n) {
+      best = cost;
+      best_tris = cur;
+      return;
+    }
     for (int move = 0; move < 2; ++move) {
       const int ni = i + (move == 0), nj = j + (move == 1);
       if (ni > m || nj > n) continue;
@@ -317,7 +337,8 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
     if (!((transverse >> e0) & 1) || ((seen >> e0) & 1)) continue;
     Cycle cy;
     for (int e = e0; !((seen >> e) & 1); e = t.next[e]) {
-      if (e < 0 || !((transverse >> e) & 1)) throw std::logic_error("mc33: open boundary cycle in case " + std::to_string(c));
+      if (e < 0 || !((transverse >> e) & 1))
+        throw std::logic_error("mc33: open boundary cycle in case " + std::to_string(c));
       seen |= uint16_t(1u << e);
       cy.e.push_back(e);
     }
@@ -350,7 +371,10 @@ Tiling buildTiling(unsigned c, const CaseInfo& ci, unsigned facebits, unsigned s
         tube_p = int(p);
         tube_q = int(q);
       }
-    if (found != 1) { tube_p = tube_q = -1; ++rep.tube_fallbacks; }
+    if (found != 1) {
+      tube_p = tube_q = -1;
+      ++rep.tube_fallbacks;
+    }
   } else if (joins.size() > 1) {
     ++rep.tube_fallbacks;
   }
@@ -415,7 +439,10 @@ Tables build() {
       a.face = uint8_t(f);
       const int in0 = i0 ? q[0] : q[1], in1 = i0 ? q[2] : q[3];
       const int out0 = i0 ? q[1] : q[0], out1 = i0 ? q[3] : q[2];
-      a.in0 = uint8_t(in0); a.in1 = uint8_t(in1); a.out0 = uint8_t(out0); a.out1 = uint8_t(out1);
+      a.in0 = uint8_t(in0);
+      a.in1 = uint8_t(in1);
+      a.out0 = uint8_t(out0);
+      a.out1 = uint8_t(out1);
     }
     ci.entry_base = uint32_t(T.entries.size());
     for (unsigned fb = 0; fb < (1u << ci.namb); ++fb) {

@@ -42,25 +42,25 @@ inline constexpr bool kSweepInside[4] = {true, true, false, false};
 
 /// Per (case, ambiguous-face results): which interior tests matter, and the tiling per outcome.
 struct Entry {
-  uint8_t sweep_mask = 0;        ///< interior tests that could join two boundary regions
-  uint16_t tiling[16] = {};      ///< index into Tables::tilings by (outcome bits & sweep_mask)
+  uint8_t sweep_mask = 0;    ///< interior tests that could join two boundary regions
+  uint16_t tiling[16] = {};  ///< index into Tables::tilings by (outcome bits & sweep_mask)
 };
 
 struct CaseInfo {
-  uint8_t namb = 0;              ///< number of ambiguous faces
+  uint8_t namb = 0;  ///< number of ambiguous faces
   AmbiguousFace amb[6];
-  uint32_t entry_base = 0;       ///< first entry; entry index = base + face-result bits
-  bool simple = false;           ///< no ambiguous face and no interior test: plain MC tiling
+  uint32_t entry_base = 0;  ///< first entry; entry index = base + face-result bits
+  bool simple = false;      ///< no ambiguous face and no interior test: plain MC tiling
 };
 
 /// Build statistics, checked by the tests.
 struct BuildReport {
   uint32_t entries = 0, tilings = 0;
-  uint32_t tunnels = 0;           ///< (case, faces, outcome) combinations that build a tube
-  uint32_t interior_fans = 0;     ///< polygons of >= 8 vertices fanned around the interior vertex
-  uint32_t disk_fallbacks = 0;    ///< polygons < 8 that needed the interior vertex (no valid diagonals)
-  uint32_t tube_fallbacks = 0;    ///< interior joins that could not be realised as one tube
-  uint32_t ring_tubes = 0;        ///< tubes with no strip avoiding in-face rungs, built through a ring
+  uint32_t tunnels = 0;         ///< (case, faces, outcome) combinations that build a tube
+  uint32_t interior_fans = 0;   ///< polygons of >= 8 vertices fanned around the interior vertex
+  uint32_t disk_fallbacks = 0;  ///< polygons < 8 that needed the interior vertex (no valid diagonals)
+  uint32_t tube_fallbacks = 0;  ///< interior joins that could not be realised as one tube
+  uint32_t ring_tubes = 0;      ///< tubes with no strip avoiding in-face rungs, built through a ring
 };
 
 struct Tables {

@@ -61,7 +61,7 @@ uint8_t edgeFaces(int e) {
 /// returns false (and leaves `tris` empty) if no such triangulation exists.
 bool triangulateLoop(const std::vector<int>& loop, std::vector<std::array<int, 3>>& tris) {
   const int n = int(loop.size());
-  auto good = [&](int i, int j) {  // chord between loop positions i < j
+  auto good = [&](int i, int j) {                           // chord between loop positions i < j
     if (j == i + 1 || (i == 0 && j == n - 1)) return true;  // a loop edge
     return (edgeFaces(loop[size_t(i)]) & edgeFaces(loop[size_t(j)])) == 0;
   };

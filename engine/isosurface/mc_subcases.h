@@ -53,8 +53,6 @@ McSubcase mcTraceSubcase(uint8_t c, uint8_t connect);
 inline double mcFacialAverage(double a, double b, double c, double d) { return 0.25 * (a + b + c + d); }
 /// asymptotic decider: (a c - b d) / (a + c - b - d), the bilinear value at the asymptotes' crossing.
 /// For an ambiguous face the denominator is never zero (a, c on one side of tau, b, d on the other).
-inline double mcAsymptoticDecider(double a, double b, double c, double d) {
-  return (a * c - b * d) / (a + c - b - d);
-}
+inline double mcAsymptoticDecider(double a, double b, double c, double d) { return (a * c - b * d) / (a + c - b - d); }
 
 }  // namespace voxlab::isosurface

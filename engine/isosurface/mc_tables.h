@@ -60,12 +60,12 @@
 namespace voxlab::isosurface {
 
 /// Corner offset (x, y, z) of cube vertex i.
-inline constexpr std::array<std::array<int, 3>, 8> kMcVertexOffset = {{
-    {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}}};
+inline constexpr std::array<std::array<int, 3>, 8> kMcVertexOffset = {
+    {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {0, 0, 1}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}}};
 
 /// Vertices (a, b) of cube edge e, a the lower end along the edge's axis.
-inline constexpr std::array<std::array<int, 2>, 12> kMcEdgeVertices = {{
-    {0, 1}, {0, 2}, {2, 3}, {1, 3}, {4, 5}, {4, 6}, {6, 7}, {5, 7}, {0, 4}, {2, 6}, {3, 7}, {1, 5}}};
+inline constexpr std::array<std::array<int, 2>, 12> kMcEdgeVertices = {
+    {{0, 1}, {0, 2}, {2, 3}, {1, 3}, {4, 5}, {4, 6}, {6, 7}, {5, 7}, {0, 4}, {2, 6}, {3, 7}, {1, 5}}};
 
 /// Axis (0 = x, 1 = y, 2 = z) along which edge e runs.
 inline constexpr std::array<int, 12> kMcEdgeAxis = {0, 1, 0, 1, 0, 1, 0, 1, 2, 2, 2, 2};
@@ -87,9 +87,9 @@ struct McBaseCase {
 
 /// The generators of Tables 2.1 and 2.2.
 enum class McTransform : uint8_t { rotX, rotY, rotZ, transXY, transYZ, transZX };
-inline constexpr std::array<McTransform, 6> kMcTransforms = {
-    McTransform::rotX, McTransform::rotY, McTransform::rotZ,
-    McTransform::transXY, McTransform::transYZ, McTransform::transZX};
+inline constexpr std::array<McTransform, 6> kMcTransforms = {McTransform::rotX,    McTransform::rotY,
+                                                             McTransform::rotZ,    McTransform::transXY,
+                                                             McTransform::transYZ, McTransform::transZX};
 
 /// "rotX", ..., "transZX".
 const char* mcTransformName(McTransform t);

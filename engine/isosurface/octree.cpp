@@ -133,7 +133,9 @@ struct OctreeImpl {
       Block bl;
     };
     std::vector<Item> stack;
-    stack.push_back({0, t.top_k_, Block{{0, 0, 0}, {int32_t(t.grid_.cx() - 1), int32_t(t.grid_.cy() - 1), int32_t(t.grid_.cz() - 1)}}});
+    stack.push_back(
+        {0, t.top_k_,
+         Block{{0, 0, 0}, {int32_t(t.grid_.cx() - 1), int32_t(t.grid_.cy() - 1), int32_t(t.grid_.cz() - 1)}}});
     while (!stack.empty()) {
       const Item it = stack.back();
       stack.pop_back();
@@ -166,7 +168,8 @@ struct OctreeImpl {
 
 BonoOctree BonoOctree::build(const AnyVolume& vol, bool shell) {
   BonoOctree t;
-  std::visit([&](const auto& v) { OctreeImpl<typename std::decay_t<decltype(v)>::value_type>::build(t, v, shell); }, vol);
+  std::visit([&](const auto& v) { OctreeImpl<typename std::decay_t<decltype(v)>::value_type>::build(t, v, shell); },
+             vol);
   return t;
 }
 

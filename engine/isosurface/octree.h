@@ -18,10 +18,10 @@ namespace voxlab::isosurface {
 
 /// Counters of one octree query.
 struct OctreeQueryStats {
-  uint64_t nodes_visited = 0;   ///< nodes whose min/max was tested
-  uint64_t leaves_selected = 0; ///< leaves straddling tau
-  uint64_t candidate_cells = 0; ///< cells of the selected leaves (handed to the tiler)
-  uint64_t mask_bytes = 0;      ///< bit volume of candidate cells
+  uint64_t nodes_visited = 0;    ///< nodes whose min/max was tested
+  uint64_t leaves_selected = 0;  ///< leaves straddling tau
+  uint64_t candidate_cells = 0;  ///< cells of the selected leaves (handed to the tiler)
+  uint64_t mask_bytes = 0;       ///< bit volume of candidate cells
 };
 
 class BonoOctree {
@@ -61,7 +61,8 @@ class BonoOctree {
   std::vector<uint8_t> code_;
   std::vector<uint32_t> first_child_;  ///< internal nodes only
   std::vector<uint8_t> minmax_;        ///< 2 * sizeof(voxel) bytes per node
-  template <class T> friend struct OctreeImpl;
+  template <class T>
+  friend struct OctreeImpl;
 };
 
 /// @brief Extracts the isosurface through the octree's candidate cells with the shared tiler.

@@ -33,7 +33,11 @@ template <class T>
 class CellTiler {
  public:
   CellTiler(const Volume<T>& vol, double tau, const McOptions& opt, Mesh& mesh)
-      : vol_(vol), tau_(tau), opt_(opt), grid_(CellGrid::of(vol, opt.shell)), mesh_(&mesh),
+      : vol_(vol),
+        tau_(tau),
+        opt_(opt),
+        grid_(CellGrid::of(vol, opt.shell)),
+        mesh_(&mesh),
         table_(opt.table == McOptions::Table::thesis_printed ? printedTable() : mcCaseTable()) {
     if (std::isnan(tau)) throw InputError("isosurface: threshold is NaN");
     const Vec3& s = vol.spacing();
@@ -44,7 +48,7 @@ class CellTiler {
     for (int c = 0; c < 256; ++c) {
       used_edges_[size_t(c)] = mcTransverseEdges(uint8_t(c));
       ambiguous_[size_t(c)] = opt.ambiguity == McOptions::Ambiguity::none ? 0 : mcAmbiguousFaces(uint8_t(c));
-    use_mc33_ = opt.ambiguity == McOptions::Ambiguity::mc33;
+      use_mc33_ = opt.ambiguity == McOptions::Ambiguity::mc33;
     }
     if constexpr (std::is_integral_v<T>) {
       const double c = std::ceil(tau);
@@ -54,7 +58,8 @@ class CellTiler {
     } else {
       none_in_ = tau > double(std::numeric_limits<float>::max());
       if (!none_in_) {
-        float f = tau < -double(std::numeric_limits<float>::max()) ? -std::numeric_limits<float>::infinity() : float(tau);
+        float f =
+            tau < -double(std::numeric_limits<float>::max()) ? -std::numeric_limits<float>::infinity() : float(tau);
         if (double(f) < tau) f = std::nextafter(f, std::numeric_limits<float>::infinity());
         ftau_ = f;
       }
@@ -94,7 +99,10 @@ class CellTiler {
   /// Records the vertices created on x and y edges of grid planes `lo` and `hi` (for joining
   /// meshes tiled slab range by slab range).
   void recordPlanes(int64_t lo, int64_t hi, std::vector<PlaneVertex>* lo_out, std::vector<PlaneVertex>* hi_out) {
-    rec_lo_ = lo; rec_hi_ = hi; lo_out_ = lo_out; hi_out_ = hi_out;
+    rec_lo_ = lo;
+    rec_hi_ = hi;
+    lo_out_ = lo_out;
+    hi_out_ = hi_out;
   }
 
   /// @brief Brute-force traversal of every cell of slabs [k0, k1) in z, y, x order (§2.2.3).
@@ -112,7 +120,8 @@ class CellTiler {
       for (int64_t gj = 0; gj + 1 < grid_.gy; ++gj) {
         int64_t i_begin = 0, i_end = cx;
         if (trim) {
-          const RowInfo* r[4] = {&ri_lo[size_t(gj)], &ri_lo[size_t(gj + 1)], &ri_hi[size_t(gj)], &ri_hi[size_t(gj + 1)]};
+          const RowInfo* r[4] = {&ri_lo[size_t(gj)], &ri_lo[size_t(gj + 1)], &ri_hi[size_t(gj)],
+                                 &ri_hi[size_t(gj + 1)]};
           bool first_eq = true, last_eq = true;
           int64_t lo = cx, hi = 0;
           for (const RowInfo* q : r) {
@@ -238,13 +247,15 @@ class CellTiler {
           // v >= tau  <=>  v >= ceil(tau) for integers: an integer compare the compiler vectorises.
           if (all_in_) std::fill(dst, dst + n, uint8_t(1));
           else if (none_in_) std::fill(dst, dst + n, uint8_t(0));
-          else for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= itau_ ? 1 : 0;
+          else
+            for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= itau_ ? 1 : 0;
         } else {
           // float data: v >= tau (in double) <=> v >= ftau_, the smallest float >= tau; a float
           // compare against a local the compiler vectorises.
           const float ft = ftau_;
           if (none_in_) std::fill(dst, dst + n, uint8_t(0));
-          else for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= ft ? 1 : 0;
+          else
+            for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= ft ? 1 : 0;
         }
       }
       if (rows) {
@@ -253,9 +264,15 @@ class CellTiler {
         r.last = f[gx - 1];
         int64_t lo = gx - 1, hi = 0;
         for (int64_t i = 0; i + 1 < gx; ++i)
-          if (f[i] != f[i + 1]) { lo = i; break; }
+          if (f[i] != f[i + 1]) {
+            lo = i;
+            break;
+          }
         for (int64_t i = gx - 2; i >= lo; --i)
-          if (f[i] != f[i + 1]) { hi = i + 1; break; }
+          if (f[i] != f[i + 1]) {
+            hi = i + 1;
+            break;
+          }
         r.lo = int32_t(lo);
         r.hi = int32_t(hi);
       }
@@ -366,7 +383,8 @@ class CellTiler {
     if (tl.ninterior) {
       Vec3 pts[kMc33MaxInterior];
       mc33InteriorPoints(vals, tau_, tl, pts);
-      for (int c = 0; c < tl.ninterior; ++c) v[12 + c] = interiorVertex(gi, gj, gk, pts[c], v, used_edges_[caseOf8(vals)]);
+      for (int c = 0; c < tl.ninterior; ++c)
+        v[12 + c] = interiorVertex(gi, gj, gk, pts[c], v, used_edges_[caseOf8(vals)]);
       st.interior_vertices += tl.ninterior;
     }
     for (int t = 0; t < tl.ntri; ++t) {
@@ -380,9 +398,9 @@ class CellTiler {
   /// there (as mc33() places it; never in a shell cell), or, where the gradient vanishes, the
   /// mean of the cell's edge-vertex normals.
   uint32_t interiorVertex(int64_t gi, int64_t gj, int64_t gk, const Vec3& local, const uint32_t* v, uint16_t used) {
-    if (mesh_->numVertices() >= size_t(kNoVertex))
-      throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
-    const Vec3 ijk{double(gi - grid_.pad) + local.x, double(gj - grid_.pad) + local.y, double(gk - grid_.pad) + local.z};
+    if (mesh_->numVertices() >= size_t(kNoVertex)) throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
+    const Vec3 ijk{double(gi - grid_.pad) + local.x, double(gj - grid_.pad) + local.y,
+                   double(gk - grid_.pad) + local.z};
     mesh_->addVertex(vol_.indexToWorld(ijk));
     if (opt_.normals == McOptions::Normals::gradient) {
       Vec3 n = normalize(-vol_.gradientAt(ijk));
@@ -407,8 +425,7 @@ class CellTiler {
       if (opt_.normals == McOptions::Normals::gradient) n += mesh_->normal(v[e]);
       ++cnt;
     }
-    if (mesh_->numVertices() >= size_t(kNoVertex))
-      throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
+    if (mesh_->numVertices() >= size_t(kNoVertex)) throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
     mesh_->addVertex(p / double(cnt));
     if (opt_.normals == McOptions::Normals::gradient) mesh_->addNormal(normalize(n));
     return uint32_t(mesh_->numVertices() - 1);
@@ -480,7 +497,7 @@ class CellTiler {
   bool use_mc33_ = false;
   Mc33Stats mc33_;  ///< face tests, interior tests, ring tubes of the mc33 tiling so far
   std::vector<uint64_t> xc_[2], yc_[2], zc_;
-  T itau_{};  ///< integer data: ceil(tau), when neither all_in_ nor none_in_
+  T itau_{};        ///< integer data: ceil(tau), when neither all_in_ nor none_in_
   float ftau_ = 0;  ///< float data: the smallest float >= tau
   bool all_in_ = false, none_in_ = false;
   int64_t rec_lo_ = -1, rec_hi_ = -1;
@@ -502,7 +519,8 @@ Mesh extractMasked(const AnyVolume& vol, double tau, const McOptions& opt, McSta
         if (v.empty()) return;
         CellTiler<T> tiler(v, tau, opt, mesh);
         const CellGrid& g = tiler.grid();
-        if (expect && (g.gx != expect->gx || g.gy != expect->gy || g.gz != expect->gz || Volume<T>::type() != expect_type))
+        if (expect &&
+            (g.gx != expect->gx || g.gy != expect->gy || g.gz != expect->gz || Volume<T>::type() != expect_type))
           throw InputError(std::string(what) + ": built for another volume or shell setting");
         CellMask mask(g);
         fill(tiler, mask);

@@ -34,7 +34,9 @@ void embreeErrorCallback(void*, RTCError code, const char* str) {
 RTCDevice embreeDevice() {
   static RTCDevice device = [] {
     RTCDevice d = rtcNewDevice(nullptr);
-    if (!d) throw std::runtime_error("Embree: cannot create device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
+    if (!d)
+      throw std::runtime_error("Embree: cannot create device (error " +
+                               std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
     rtcSetDeviceErrorFunction(d, embreeErrorCallback, nullptr);
     return d;
   }();
@@ -94,8 +96,8 @@ namespace {
 
 struct PointQueryData {
   const Mesh* mesh;
-  Vec3 p;       // exact query point
-  double slack; // |p - float(p)|, added to the float culling radius
+  Vec3 p;        // exact query point
+  double slack;  // |p - float(p)|, added to the float culling radius
   double best;
   uint32_t prim = 0xffffffffu;  // nearest triangle so far
 };

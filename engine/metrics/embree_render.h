@@ -29,10 +29,10 @@ class EmbreeScene {
   /// @brief Nearest intersection of a ray.
   struct Hit {
     bool hit = false;
-    double t = 0;     ///< distance along the (unit) ray direction; +inf without a hit
-    Vec3 p;           ///< hit point origin + t * dir
-    Vec3 ng;          ///< geometric unit normal, outward by the winding (CCW seen from outside)
-    uint32_t prim = 0;  ///< triangle index
+    double t = 0;         ///< distance along the (unit) ray direction; +inf without a hit
+    Vec3 p;               ///< hit point origin + t * dir
+    Vec3 ng;              ///< geometric unit normal, outward by the winding (CCW seen from outside)
+    uint32_t prim = 0;    ///< triangle index
     double u = 0, v = 0;  ///< barycentrics: p = (1-u-v) v0 + u v1 + v v2
   };
 

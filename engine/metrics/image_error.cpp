@@ -39,7 +39,10 @@ Image contactSheet(const std::vector<const Image*>& images, int columns) {
   if (columns < 1) throw InputError("contactSheet: columns must be >= 1, got " + std::to_string(columns));
   int cw = 0, ch = 0;
   for (const Image* im : images)
-    if (im) { cw = std::max(cw, im->width()); ch = std::max(ch, im->height()); }
+    if (im) {
+      cw = std::max(cw, im->width());
+      ch = std::max(ch, im->height());
+    }
   const int n = int(images.size());
   const int cols = std::min(columns, std::max(n, 1));
   const int rows = (n + columns - 1) / columns;

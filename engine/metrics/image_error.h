@@ -10,10 +10,10 @@ namespace voxlab::metrics {
 
 /// @brief Differences between an image and a reference, over the colour channels.
 struct ImageError {
-  double rmse = 0;     ///< sqrt(mean of squared channel differences)
-  double psnr_db = 0;  ///< 20 log10(1 / rmse) for a peak value of 1; +inf for identical images
-  double max_abs = 0;  ///< largest absolute channel difference
-  uint64_t pixels = 0; ///< pixels compared (width * height)
+  double rmse = 0;      ///< sqrt(mean of squared channel differences)
+  double psnr_db = 0;   ///< 20 log10(1 / rmse) for a peak value of 1; +inf for identical images
+  double max_abs = 0;   ///< largest absolute channel difference
+  uint64_t pixels = 0;  ///< pixels compared (width * height)
 };
 
 /// @brief Compares `a` against `ref` channel by channel over R, G, B (and A when `alpha`),

@@ -26,10 +26,12 @@ Directed directed(const Mesh& from, const EmbreeScene& to) {
   w.reserve(nv + 4 * nt);
   for (size_t v = 0; v < nv; ++v) pts.push_back(from.vertex(v)), w.push_back(0);
   for (size_t t = 0; t < nt; ++t) {
-    Vec3 a = from.vertex(from.triangles[3 * t]), b = from.vertex(from.triangles[3 * t + 1]), c = from.vertex(from.triangles[3 * t + 2]);
+    Vec3 a = from.vertex(from.triangles[3 * t]), b = from.vertex(from.triangles[3 * t + 1]),
+         c = from.vertex(from.triangles[3 * t + 2]);
     double area = 0.5 * length(cross(b - a, c - a)) / 4;
     Vec3 ab = (a + b) * 0.5, bc = (b + c) * 0.5, ca = (c + a) * 0.5;
-    for (const Vec3& p : {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3, (ab + bc + ca) / 3}) pts.push_back(p), w.push_back(area);
+    for (const Vec3& p : {(a + ab + ca) / 3, (ab + b + bc) / 3, (ca + bc + c) / 3, (ab + bc + ca) / 3})
+      pts.push_back(p), w.push_back(area);
   }
   std::vector<double> d(pts.size());
   tbb::parallel_for(size_t(0), pts.size(), [&](size_t i) { d[i] = to.closestDistance(pts[i]); });
@@ -83,8 +85,10 @@ std::vector<char> voxelise(const Mesh& m, Vec3 lo, double h, Index3 n) {
     Vec3 a = m.vertex(m.triangles[3 * t]), b = m.vertex(m.triangles[3 * t + 1]), c = m.vertex(m.triangles[3 * t + 2]);
     double xmin = std::min({a.x, b.x, c.x}), xmax = std::max({a.x, b.x, c.x});
     double ymin = std::min({a.y, b.y, c.y}), ymax = std::max({a.y, b.y, c.y});
-    int64_t i0 = std::max<int64_t>(0, int64_t(std::ceil((xmin - lo.x - ox) / h))), i1 = std::min<int64_t>(n[0] - 1, int64_t(std::floor((xmax - lo.x - ox) / h)));
-    int64_t j0 = std::max<int64_t>(0, int64_t(std::ceil((ymin - lo.y - oy) / h))), j1 = std::min<int64_t>(n[1] - 1, int64_t(std::floor((ymax - lo.y - oy) / h)));
+    int64_t i0 = std::max<int64_t>(0, int64_t(std::ceil((xmin - lo.x - ox) / h))),
+            i1 = std::min<int64_t>(n[0] - 1, int64_t(std::floor((xmax - lo.x - ox) / h)));
+    int64_t j0 = std::max<int64_t>(0, int64_t(std::ceil((ymin - lo.y - oy) / h))),
+            j1 = std::min<int64_t>(n[1] - 1, int64_t(std::floor((ymax - lo.y - oy) / h)));
     double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if (det == 0) continue;
     for (int64_t j = j0; j <= j1; ++j)

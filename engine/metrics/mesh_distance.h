@@ -12,9 +12,9 @@ namespace voxlab::metrics {
 class EmbreeScene;
 
 struct SurfaceDistance {
-  double mean = 0;      ///< mean of the two directed area-weighted means
-  double hd95 = 0;      ///< larger of the two directed area-weighted 95th percentiles
-  double max = 0;       ///< Hausdorff distance (over vertices and samples, both directions)
+  double mean = 0;  ///< mean of the two directed area-weighted means
+  double hd95 = 0;  ///< larger of the two directed area-weighted 95th percentiles
+  double max = 0;   ///< Hausdorff distance (over vertices and samples, both directions)
   double mean_ab = 0, mean_ba = 0, max_ab = 0, max_ba = 0;
   uint64_t samples = 0;  ///< point queries made (both directions)
 };

@@ -49,7 +49,8 @@ SurfaceTruth marchTruth(Value&& value, Grad&& grad, double tau, const Camera& ca
           double a = ta, b = tb;
           for (int it = 0; it < 60; ++it) {
             const double m = 0.5 * (a + b);
-            if ((value(r.origin + r.dir * m) >= tau) == ina) a = m; else b = m;
+            if ((value(r.origin + r.dir * m) >= tau) == ina) a = m;
+            else b = m;
           }
           const double tt = 0.5 * (a + b);
           tr.hit[q] = 1;
@@ -71,7 +72,10 @@ struct Summary {
 };
 Summary summarise(std::vector<double>& v) {
   double s = 0, s2 = 0;
-  for (double e : v) { s += e; s2 += e * e; }
+  for (double e : v) {
+    s += e;
+    s2 += e * e;
+  }
   std::sort(v.begin(), v.end());
   return {s / double(v.size()), v[std::min(v.size() - 1, size_t(0.95 * double(v.size())))], v.back(),
           std::sqrt(s2 / double(v.size()))};
@@ -82,8 +86,8 @@ Summary summarise(std::vector<double>& v) {
 using namespace surface_image_internal;
 
 SurfaceTruth fieldTruth(const AnalyticField& f, double tau, const Camera& cam, Vec3 lo, Vec3 hi, double step) {
-  return marchTruth([&](const Vec3& q) { return f.value(q); }, [&](const Vec3& q) { return f.gradient(q); }, tau, cam, lo,
-                    hi, step);
+  return marchTruth([&](const Vec3& q) { return f.value(q); }, [&](const Vec3& q) { return f.gradient(q); }, tau, cam,
+                    lo, hi, step);
 }
 
 SurfaceTruth trilinearTruth(const Volume<float>& vol, double tau, const Camera& cam, Vec3 lo, Vec3 hi, double step) {
@@ -138,7 +142,8 @@ SurfaceImageStats compareSurfaceImage(const Image& g, const SurfaceTruth& truth,
       const size_t q = size_t(y) * size_t(w) + size_t(x);
       const float* px = g.pixel(x, y);
       const bool m = px[3] > 0, tr = truth.hit[q] != 0;
-      st.truth_hits += tr; st.method_hits += m;
+      st.truth_hits += tr;
+      st.method_hits += m;
       if (tr && !m) ++st.holes;
       if (m && !tr) ++st.false_hits;
       if (!(m && tr)) continue;
@@ -160,11 +165,16 @@ SurfaceImageStats compareSurfaceImage(const Image& g, const SurfaceTruth& truth,
   st.hole_fraction = st.truth_hits ? double(st.holes) / double(st.truth_hits) : 0;
   if ((st.has_depth = !de.empty())) {
     const Summary s = summarise(de);
-    st.depth_mean = s.mean; st.depth_p95 = s.p95; st.depth_max = s.max; st.depth_rms = s.rms;
+    st.depth_mean = s.mean;
+    st.depth_p95 = s.p95;
+    st.depth_max = s.max;
+    st.depth_rms = s.rms;
   }
   if ((st.has_normal = !ne.empty())) {
     const Summary s = summarise(ne);
-    st.normal_mean = s.mean; st.normal_p95 = s.p95; st.normal_max = s.max;
+    st.normal_mean = s.mean;
+    st.normal_p95 = s.p95;
+    st.normal_max = s.max;
   }
   return st;
 }

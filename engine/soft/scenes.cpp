@@ -139,7 +139,11 @@ ParticleRun simulateParticles(const ParticleSpec& s) {
         for (int a = 0; a < 3; ++a) {
           for (int d : {-1, 1}) {
             const double t = hitTime(q.p[a], q.v[a], acc[a], d > 0 ? run.hi[a] : run.lo[a], d);
-            if (t < t_hit) { t_hit = t; axis = a; dir = d; }
+            if (t < t_hit) {
+              t_hit = t;
+              axis = a;
+              dir = d;
+            }
           }
         }
         const double t = std::min(t_hit, remaining);
@@ -156,8 +160,14 @@ ParticleRun simulateParticles(const ParticleSpec& s) {
         }
       }
       for (int a = 0; a < 3; ++a) {  // a particle at rest on a wall (retention 0) stays there
-        if (q.p[a] < run.lo[a]) { q.p[a] = run.lo[a]; q.v[a] = std::max(q.v[a], 0.0); }
-        if (q.p[a] > run.hi[a]) { q.p[a] = run.hi[a]; q.v[a] = std::min(q.v[a], 0.0); }
+        if (q.p[a] < run.lo[a]) {
+          q.p[a] = run.lo[a];
+          q.v[a] = std::max(q.v[a], 0.0);
+        }
+        if (q.p[a] > run.hi[a]) {
+          q.p[a] = run.hi[a];
+          q.v[a] = std::min(q.v[a], 0.0);
+        }
       }
     }
     run.states.push_back(st);

@@ -19,12 +19,12 @@ namespace voxlab::soft {
 /// voxels, so two 10 voxels apart need 70 voxels), so the default 2.5 makes the 40-voxel box
 /// 97.5 units wide: droplets of radius 15 units (6 voxels), 25 units apart at the start.
 struct DropletSpec {
-  int64_t n = 40;              ///< voxels per axis
-  double spacing = 2.5;        ///< world units per voxel
-  double radius = 30;          ///< R, world units
-  double tau = 0.5;            ///< iso-value used to place the droplets (their isolated radius)
-  double gap_voxels = 10;      ///< surface gap at frame 0, voxels
-  int frames = 100;            ///< frames of the animation
+  int64_t n = 40;          ///< voxels per axis
+  double spacing = 2.5;    ///< world units per voxel
+  double radius = 30;      ///< R, world units
+  double tau = 0.5;        ///< iso-value used to place the droplets (their isolated radius)
+  double gap_voxels = 10;  ///< surface gap at frame 0, voxels
+  int frames = 100;        ///< frames of the animation
   SoftCoefficients coef{};
 };
 
@@ -46,19 +46,19 @@ struct ParticleSpec {
   int particles = 15;                 ///< particles
   /// Initial position: x, y relative to the centre of the data set, z absolute (= border).
   Vec3 position{0, 0, 5};
-  Vec3 position_variation{0, 0, 0};   ///< +/- per axis (uniform)
-  double velocity = 30;               ///< initial speed
-  double velocity_variation = 10;     ///< +/- (uniform)
-  double gravity = -9.81;             ///< along z
-  double angle = 60;                  ///< launch angle above the horizontal, degrees
-  double angle_variation = 10;        ///< +/- degrees (uniform)
-  double duration = 8;                ///< simulation time, s
-  double dt = 0.05;                   ///< time step, s (one frame per step: 160 frames)
-  double retention = 1.0;             ///< fraction of velocity retained after hitting a wall
+  Vec3 position_variation{0, 0, 0};  ///< +/- per axis (uniform)
+  double velocity = 30;              ///< initial speed
+  double velocity_variation = 10;    ///< +/- (uniform)
+  double gravity = -9.81;            ///< along z
+  double angle = 60;                 ///< launch angle above the horizontal, degrees
+  double angle_variation = 10;       ///< +/- degrees (uniform)
+  double duration = 8;               ///< simulation time, s
+  double dt = 0.05;                  ///< time step, s (one frame per step: 160 frames)
+  double retention = 1.0;            ///< fraction of velocity retained after hitting a wall
   /// The thesis's input file calls the retention a fraction of velocity, its text a fraction of
   /// energy; true applies it to the kinetic energy (speed * sqrt(retention)). Same at 1.0.
   bool retention_is_energy = false;
-  uint64_t seed = 1;                  ///< std::mt19937_64 seed of the speeds, angles, positions
+  uint64_t seed = 1;  ///< std::mt19937_64 seed of the speeds, angles, positions
 };
 
 struct ParticleState {

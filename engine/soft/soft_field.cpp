@@ -84,8 +84,9 @@ double SoftField::contribution(const Primitive& q, const Vec3& p) const {
       return q.strength * std::exp(-q.decay * (blob_ == BlobDistance::Squared ? r2 : std::sqrt(r2)));
     }
     case PrimitiveKind::Superquadric: {
-      const double r = std::pow(std::pow(std::fabs(d.x), 2.0 / q.e2) + std::pow(std::fabs(d.y), 2.0 / q.e2), q.e2 / q.e1) +
-                       std::pow(std::fabs(d.z), 2.0 / q.e1);
+      const double r =
+          std::pow(std::pow(std::fabs(d.x), 2.0 / q.e2) + std::pow(std::fabs(d.y), 2.0 / q.e2), q.e2 / q.e1) +
+          std::pow(std::fabs(d.z), 2.0 / q.e1);
       return q.strength * std::exp(-q.decay * r);
     }
   }
@@ -147,7 +148,9 @@ Volume<float> sampleSoftField(const SoftField& f, int64_t nx, int64_t ny, int64_
   const size_t np = prims.size();
   // Each soft object's voxel bounding box, widened by one voxel against rounding (the r^2 < R^2
   // test decides), clipped to the grid. lo > hi on an axis = no voxel.
-  struct Box { int64_t lo[3], hi[3]; };
+  struct Box {
+    int64_t lo[3], hi[3];
+  };
   std::vector<Box> boxes(np);
   const int64_t n[3] = {nx, ny, nz};
   for (size_t q = 0; q < np; ++q) {
@@ -172,7 +175,8 @@ Volume<float> sampleSoftField(const SoftField& f, int64_t nx, int64_t ny, int64_
         const Primitive& q = prims[qi];
         if (q.kind != PrimitiveKind::Soft) {
           for (int64_t j = 0; j < ny; ++j)
-            for (int64_t i = 0; i < nx; ++i) acc[size_t(j * nx + i)] += f.contribution(q, voxelCentre(origin, spacing, i, j, k));
+            for (int64_t i = 0; i < nx; ++i)
+              acc[size_t(j * nx + i)] += f.contribution(q, voxelCentre(origin, spacing, i, j, k));
           ev += uint64_t(nx * ny);
           continue;
         }

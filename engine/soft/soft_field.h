@@ -46,7 +46,7 @@ struct SoftCoefficients {
 /// @brief One primitive.
 struct Primitive {
   PrimitiveKind kind = PrimitiveKind::Soft;
-  Vec3 centre{0, 0, 0};  ///< world position
+  Vec3 centre{0, 0, 0};   ///< world position
   double strength = 1.0;  ///< b: height (blob, superquadric) or weight of C (soft)
   double decay = 1.0;     ///< a: rate of decay (blob, superquadric), > 0
   double radius = 1.0;    ///< R: radius of influence (soft), > 0

@@ -23,7 +23,8 @@ Volume<float> noiseVolume(int64_t nx, int64_t ny, int64_t nz, uint32_t seed, int
   for (int64_t k = 0; k < nz; ++k)
     for (int64_t j = 0; j < ny; ++j)
       for (int64_t i = 0; i < nx; ++i)
-        out.at(i, j, k) = float(coarse.sample(Vec3(double(i) / double(u), double(j) / double(u), double(k) / double(u))));
+        out.at(i, j, k) =
+            float(coarse.sample(Vec3(double(i) / double(u), double(j) / double(u), double(k) / double(u))));
   return out;
 }
 

@@ -240,19 +240,15 @@ MarschnerLobb::MarschnerLobb(Vec3 bbox_min, Vec3 bbox_max, double fm, double alp
   const Vec3 ext = bbox_max - bbox_min;
   if (!(ext.x > 0 && ext.y > 0 && ext.z > 0)) {
     std::ostringstream os;
-    os << "marschner_lobb: bounding box must have positive extent, got " << bbox_min << " to "
-       << bbox_max;
+    os << "marschner_lobb: bounding box must have positive extent, got " << bbox_min << " to " << bbox_max;
     throw InputError(os.str());
   }
   if (!std::isfinite(fm)) throw InputError("marschner_lobb f_M: expected a finite value");
-  if (!(alpha > -1) || !std::isfinite(alpha))
-    throw InputError("marschner_lobb alpha: expected a finite value > -1");
+  if (!(alpha > -1) || !std::isfinite(alpha)) throw InputError("marschner_lobb alpha: expected a finite value > -1");
   scale_ = {2 / ext.x, 2 / ext.y, 2 / ext.z};
 }
 
-Vec3 MarschnerLobb::toUnit(const Vec3& p) const {
-  return cmul(p - lo_, scale_) - Vec3(1, 1, 1);
-}
+Vec3 MarschnerLobb::toUnit(const Vec3& p) const { return cmul(p - lo_, scale_) - Vec3(1, 1, 1); }
 
 double MarschnerLobb::valueUnit(const Vec3& u) const {
   const double r = std::hypot(u.x, u.y);
@@ -267,13 +263,10 @@ Vec3 MarschnerLobb::gradient(const Vec3& p) const {
   const double r = std::hypot(u.x, u.y);
   const double k = 1 / (2 * (1 + alpha_));
   // rho_r'(r) = pi^2 f_M sin(pi r / 2) sin(2 pi f_M cos(pi r / 2))
-  const double drho_r =
-      kPi * kPi * fm_ * std::sin(kPi * r / 2) * std::sin(2 * kPi * fm_ * std::cos(kPi * r / 2));
+  const double drho_r = kPi * kPi * fm_ * std::sin(kPi * r / 2) * std::sin(2 * kPi * fm_ * std::cos(kPi * r / 2));
   // d r / d(ux, uy) = (ux, uy)/r; drho_r / r stays bounded (-> pi^3 f_M/2 sin(2 pi f_M)) at r = 0.
-  const double radial = r > 0 ? drho_r / r
-                              : kPi * kPi * kPi * fm_ / 2 * std::sin(2 * kPi * fm_);
-  const Vec3 gu{k * alpha_ * radial * u.x, k * alpha_ * radial * u.y,
-                -k * (kPi / 2) * std::cos(kPi * u.z / 2)};
+  const double radial = r > 0 ? drho_r / r : kPi * kPi * kPi * fm_ / 2 * std::sin(2 * kPi * fm_);
+  const Vec3 gu{k * alpha_ * radial * u.x, k * alpha_ * radial * u.y, -k * (kPi / 2) * std::cos(kPi * u.z / 2)};
   return cmul(gu, scale_);  // chain rule through u = (p - lo) * scale - 1
 }
 
@@ -308,8 +301,7 @@ Vec3 Blobs::gradient(const Vec3& p) const {
 
 // ----------------------------------------------------------------------------------- sampling
 
-Volume<float> sampleField(const AnalyticField& f, int64_t nx, int64_t ny, int64_t nz, Vec3 spacing,
-                          Vec3 origin) {
+Volume<float> sampleField(const AnalyticField& f, int64_t nx, int64_t ny, int64_t nz, Vec3 spacing, Vec3 origin) {
   Volume<float> vol(nx, ny, nz, spacing, origin);
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, nz), [&](const tbb::blocked_range<int64_t>& rg) {
     for (int64_t k = rg.begin(); k != rg.end(); ++k)
@@ -346,8 +338,7 @@ ProceduralSpec withDefaults(const ProceduralSpec& in) {
   s.kind = canonicalKind(in.kind);
   if (s.nx < 2 || s.ny < 2 || s.nz < 2) {
     std::ostringstream os;
-    os << "procedural source: grid dimensions must be >= 2 on every axis, got " << s.nx << "x"
-       << s.ny << "x" << s.nz;
+    os << "procedural source: grid dimensions must be >= 2 on every axis, got " << s.nx << "x" << s.ny << "x" << s.nz;
     throw InputError(os.str());
   }
   requirePositive(s.spacing.x, "procedural source spacing.x");
@@ -368,8 +359,7 @@ ProceduralSpec withDefaults(const ProceduralSpec& in) {
     if (s.orbital == "1s") k = 3;
     else if (s.orbital == "2pz") k = 10;
     else if (s.orbital == "3dz2") k = 20;
-    else
-      throw InputError("hydrogen orbital: expected \"1s\", \"2pz\" or \"3dz2\", got \"" + s.orbital + "\"");
+    else throw InputError("hydrogen orbital: expected \"1s\", \"2pz\" or \"3dz2\", got \"" + s.orbital + "\"");
     if (std::isnan(s.bohr)) s.bohr = L / (2 * k);
   }
   if (s.kind == "blobs" && s.blobs.empty()) {

@@ -53,11 +53,9 @@ Volume<uint8_t> quantise(const AnyVolume& any, double r, double s, QuantiseMap* 
         const int64_t slice = v.nx() * v.ny();
         const T* src = v.data();
         uint8_t* dst = out.data();
-        tbb::parallel_for(tbb::blocked_range<int64_t>(0, v.nz()),
-                          [&](const tbb::blocked_range<int64_t>& rg) {
-                            for (int64_t i = rg.begin() * slice; i < rg.end() * slice; ++i)
-                              dst[i] = map.apply(double(src[i]));
-                          });
+        tbb::parallel_for(tbb::blocked_range<int64_t>(0, v.nz()), [&](const tbb::blocked_range<int64_t>& rg) {
+          for (int64_t i = rg.begin() * slice; i < rg.end() * slice; ++i) dst[i] = map.apply(double(src[i]));
+        });
         return out;
       },
       any);

@@ -42,8 +42,7 @@ struct QuantiseMap {
 /// Throws InputError when r > s, when either is infinite, or when the data contain NaN. When
 /// r == s (e.g. constant data) values <= r map to 0 and values > r to 255.
 Volume<uint8_t> quantise(const AnyVolume& v, double r = std::numeric_limits<double>::quiet_NaN(),
-                         double s = std::numeric_limits<double>::quiet_NaN(),
-                         QuantiseMap* used = nullptr);
+                         double s = std::numeric_limits<double>::quiet_NaN(), QuantiseMap* used = nullptr);
 
 /// @brief The analytic field in byte units, affineField(f, 255/(s - r), -255 r/(s - r)): its
 /// value is the unrounded, unclamped quantised value, and distanceToSurface(p, tau8) measures

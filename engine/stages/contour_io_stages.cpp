@@ -38,10 +38,11 @@ class ContourFileSource : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "contour.file";
-    i.doc = "Contour stack from a plain text file (format 'voxlab-contours 1': slices 'slice <z>', contours "
-            "'contour [open] [<label>]' ... 'end', one 'x y' point per line; see the README). Any slice order, "
-            "orientation and start point; a repeated closing point is dropped; equal z merge. Syntax errors are "
-            "located file:line:col.";
+    i.doc =
+        "Contour stack from a plain text file (format 'voxlab-contours 1': slices 'slice <z>', contours "
+        "'contour [open] [<label>]' ... 'end', one 'x y' point per line; see the README). Any slice order, "
+        "orientation and start point; a repeated closing point is dropped; equal z merge. Syntax errors are "
+        "located file:line:col.";
     i.thesis = "§6.7, §6.9";
     i.params = {pRequiredFile("path", "contour file, e.g. ../shared/data/contours/sphere.contours"), validateParam()};
     i.outputs = {{"contours", DataKind::Contours, false, "the slices sorted by z"}};
@@ -57,12 +58,13 @@ class RtStructSource : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "contour.rtstruct";
-    i.doc = "Contour stack from a DICOM RT Structure Set (DCMTK; with or without a file meta header): the "
-            "CLOSED_PLANAR contours of one ROI, x and y in mm, each contour's slice z from its (planar) points; a "
-            "repeated closing point is dropped. POINT and OPEN_PLANAR items are skipped with a warning. An ROI without "
-            "CLOSED_PLANAR contours (e.g. an empty one) is an error when named, and passed over with a warning when "
-            "the ROI is chosen automatically. Contour Data is parsed from its decimal strings in one pass (a 52,000-point "
-            "ROI loads in tens of ms); a value that is not a finite number is an error naming its item and position.";
+    i.doc =
+        "Contour stack from a DICOM RT Structure Set (DCMTK; with or without a file meta header): the "
+        "CLOSED_PLANAR contours of one ROI, x and y in mm, each contour's slice z from its (planar) points; a "
+        "repeated closing point is dropped. POINT and OPEN_PLANAR items are skipped with a warning. An ROI without "
+        "CLOSED_PLANAR contours (e.g. an empty one) is an error when named, and passed over with a warning when "
+        "the ROI is chosen automatically. Contour Data is parsed from its decimal strings in one pass (a 52,000-point "
+        "ROI loads in tens of ms); a value that is not a finite number is an error naming its item and position.";
     i.thesis = "§6.7, §6.9";
     i.params = {pRequiredFile("path", "RT Structure Set file, e.g. ../shared/data/contours/rtstruct_small.dcm"),
                 pString("roi", "", "ROI number or name; empty = the first ROI with CLOSED_PLANAR contours"),
@@ -80,14 +82,16 @@ class RtStructSource : public Stage {
     size_t skipped_items = 0;
   };
   static const CounterTable<Report>& counters() {
-    static const CounterTable<Report> t = {
-        {"skipped_items", "contour items of the chosen ROI that are not CLOSED_PLANAR (skipped)", &Report::skipped_items}};
+    static const CounterTable<Report> t = {{"skipped_items",
+                                            "contour items of the chosen ROI that are not CLOSED_PLANAR (skipped)",
+                                            &Report::skipped_items}};
     return t;
   }
   void run(StageContext& ctx) override {
     std::vector<std::string> notes;
     Report rep;
-    ContourStack s = contour::readRtStruct(ctx.params().getString("path"), ctx.params().getString("roi"), &notes, &rep.skipped_items);
+    ContourStack s = contour::readRtStruct(ctx.params().getString("path"), ctx.params().getString("roi"), &notes,
+                                           &rep.skipped_items);
     for (const auto& n : notes) ctx.warn(n);
     counters().report(ctx, rep);
     reportStack(ctx, std::move(s));

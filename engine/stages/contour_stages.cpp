@@ -22,11 +22,11 @@ namespace voxlab {
 
 // What this file takes from the metrics (voxlab::metrics).
 using metrics::EmbreeScene;
-using metrics::Overlap;
-using metrics::SurfaceDistance;
 using metrics::meshTopology;
 using metrics::meshVolume;
+using metrics::Overlap;
 using metrics::solidOverlap;
+using metrics::SurfaceDistance;
 using metrics::surfaceDistance;
 namespace {
 
@@ -49,13 +49,15 @@ class SliceMeshStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "contour.slice_mesh";
-    i.doc = "Contours made by cutting a closed mesh with the planes z = first + k * spacing (default: planes centred on "
-            "the mesh's z range, leaving equal gaps at both ends), so the mesh is the ground truth of the "
-            "reconstruction. An open cut (a mesh with holes) or a non-manifold one is an error naming the plane.";
+    i.doc =
+        "Contours made by cutting a closed mesh with the planes z = first + k * spacing (default: planes centred on "
+        "the mesh's z range, leaving equal gaps at both ends), so the mesh is the ground truth of the "
+        "reconstruction. An open cut (a mesh with holes) or a non-manifold one is an error naming the plane.";
     i.thesis = "§6.9 input, §6.13";
-    i.params = {pDouble("spacing", 2.5, 1e-9, 1e9, "world units", "distance between the cutting planes"),
-                pDoubleOpt("first", -1e12, 1e12, "world units", "z of one plane; unset = centred on the mesh's z range"),
-                pFile("save_path", "also write the stack to this .contours file (atomic; empty: do not write)")};
+    i.params = {
+        pDouble("spacing", 2.5, 1e-9, 1e9, "world units", "distance between the cutting planes"),
+        pDoubleOpt("first", -1e12, 1e12, "world units", "z of one plane; unset = centred on the mesh's z range"),
+        pFile("save_path", "also write the stack to this .contours file (atomic; empty: do not write)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "closed mesh to cut"}};
     i.outputs = {{"contours", DataKind::Contours, false, "one slice per plane that cuts the mesh"}};
     i.counters = stackCounters().columns();
@@ -66,8 +68,9 @@ class SliceMeshStage : public Stage {
     size_t dropped_loops = 0;
   };
   static const CounterTable<Report>& counters() {
-    static const CounterTable<Report> t = {
-        {"dropped_loops", "cut loops of fewer than 3 distinct points (tangent touches), dropped", &Report::dropped_loops}};
+    static const CounterTable<Report> t = {{"dropped_loops",
+                                            "cut loops of fewer than 3 distinct points (tangent touches), dropped",
+                                            &Report::dropped_loops}};
     return t;
   }
   void run(StageContext& ctx) override {
@@ -87,11 +90,12 @@ class SyntheticStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "contour.synthetic";
-    i.doc = "The synthetic contour stacks of Table 6.1 (Figures 6.10-6.15), drawn in a resolution x resolution square "
-            "(200, or 240 / 260 where the table says so) with slices 40 units apart: 1to2 (simple interface), "
-            "1to2_complex (a zig-zag interface), 1to4, 3to5, 1_2_3 (a hole appears), s_to_o, c_hulls (thin slab, "
-            "square, triangle, circle), spiral (two turns to a circle), offset (no overlap: two objects), overlap "
-            "(one object), interior (a contour inside another on the middle slices: a cavity).";
+    i.doc =
+        "The synthetic contour stacks of Table 6.1 (Figures 6.10-6.15), drawn in a resolution x resolution square "
+        "(200, or 240 / 260 where the table says so) with slices 40 units apart: 1to2 (simple interface), "
+        "1to2_complex (a zig-zag interface), 1to4, 3to5, 1_2_3 (a hole appears), s_to_o, c_hulls (thin slab, "
+        "square, triangle, circle), spiral (two turns to a circle), offset (no overlap: two objects), overlap "
+        "(one object), interior (a contour inside another on the middle slices: a cavity).";
     i.thesis = "§6.11, Table 6.1";
     std::vector<std::string> names = contour::syntheticCaseNames();
     i.params = {pEnum("case", "1to2", names, "the Table 6.1 case")};
@@ -120,10 +124,12 @@ class PhantomStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "source.phantom";
-    i.doc = "Ground-truth solids for the contour reconstruction as meshes: sphere (r 20), torus_z (R 20, r 8, axis z: "
-            "holes in the slices), torus_x (axis x: slices branch 2 <-> 1), two_spheres (r 14 at x = +-12, merging), "
-            "ellipsoid (24 x 16 x 10, tilted 30 deg about x and 20 deg about y). The mesh is marching cubes of the "
-            "analytic field at `resolution` (vertex error about 1e-3 at 0.25); exact_volume is the solid's analytic volume.";
+    i.doc =
+        "Ground-truth solids for the contour reconstruction as meshes: sphere (r 20), torus_z (R 20, r 8, axis z: "
+        "holes in the slices), torus_x (axis x: slices branch 2 <-> 1), two_spheres (r 14 at x = +-12, merging), "
+        "ellipsoid (24 x 16 x 10, tilted 30 deg about x and 20 deg about y). The mesh is marching cubes of the "
+        "analytic field at `resolution` (vertex error about 1e-3 at 0.25); exact_volume is the solid's analytic "
+        "volume.";
     i.thesis = "§6.13 (accuracy)";
     i.params = {pEnum("shape", "sphere", contour::phantomNames(), "the phantom"),
                 pDouble("resolution", 0.25, 1e-3, 100, "world units", "grid spacing of the ground-truth mesh")};
@@ -138,9 +144,10 @@ class PhantomStage : public Stage {
   };
   static const CounterTable<Report>& counters() {
     using R = const Report&;
-    static const CounterTable<Report> t = {{"vertices", "mesh vertices", [](R r) { return double(r.m.numVertices()); }},
-                                           {"triangles", "mesh triangles", [](R r) { return double(r.m.numTriangles()); }},
-                                           {"genus", "the solid's genus", [](R r) { return double(r.ph.genus); }}};
+    static const CounterTable<Report> t = {
+        {"vertices", "mesh vertices", [](R r) { return double(r.m.numVertices()); }},
+        {"triangles", "mesh triangles", [](R r) { return double(r.m.numTriangles()); }},
+        {"genus", "the solid's genus", [](R r) { return double(r.ph.genus); }}};
     return t;
   }
   void run(StageContext& ctx) override {
@@ -159,24 +166,30 @@ class FieldStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "contour.field";
-    i.doc = "Volume construction from contour slices: an NX x NY grid on every slice, each point valued by the decision "
-            "function (eq. 6.2) or the signed distance to the slice's contours (eq. 6.3), inside positive by the "
-            "even-odd rule (nested contours give holes and interior objects); optional narrow band (eq. 6.4) and "
-            "sector acceleration (§6.10); slice planes are volume planes (optionally subdivided, linear or monotone "
-            "cubic between slices); end caps; zero-width keyhole channels cancelled; stored as a sparse OpenVDB grid "
-            "(active = the band). Extract the surface with any iso.* stage at threshold 0.";
+    i.doc =
+        "Volume construction from contour slices: an NX x NY grid on every slice, each point valued by the decision "
+        "function (eq. 6.2) or the signed distance to the slice's contours (eq. 6.3), inside positive by the "
+        "even-odd rule (nested contours give holes and interior objects); optional narrow band (eq. 6.4) and "
+        "sector acceleration (§6.10); slice planes are volume planes (optionally subdivided, linear or monotone "
+        "cubic between slices); end caps; zero-width keyhole channels cancelled; stored as a sparse OpenVDB grid "
+        "(active = the band). Extract the surface with any iso.* stage at threshold 0.";
     i.thesis = "§6.9-6.10";
     i.params = {
-        pEnum("function", contour::FieldOptions::Function::distance, functionNames(), "field function: signed distance (eq. 6.3) or decision -1/0/1 (eq. 6.2)"),
+        pEnum("function", contour::FieldOptions::Function::distance, functionNames(),
+              "field function: signed distance (eq. 6.3) or decision -1/0/1 (eq. 6.2)"),
         pBool("narrow_band", true, "distances only for the voxels the tiler needs (eq. 6.4); the rest get only a sign"),
         pInt("sectors", 16, 0, 4096, "", "S x S sectors per slice for the distance search (§6.10); 0 = every segment"),
         pIntList("grid", {}, 2, 1e5, "points", "NX, NY over the extent (the thesis's grid size); or give cell_size"),
         pDoubleOpt("cell_size", 1e-9, 1e9, "world units", "grid spacing instead of a grid size"),
-        pDoubleList("extent", {}, "world units", "x0, y0, x1, y1 of the grid; empty = the contours' bounding box plus the margin"),
+        pDoubleList("extent", {}, "world units",
+                    "x0, y0, x1, y1 of the grid; empty = the contours' bounding box plus the margin"),
         pDouble("margin_cells", 2, 0, 1e6, "cells", "margin around the contours' bounding box when extent is empty"),
-        pEnum("between", contour::FieldOptions::Between::linear, betweenNames(), "values of planes between slices (z_subdivisions > 1): linear or monotone cubic"),
-        pInt("z_subdivisions", 1, 1, 1000, "", "volume planes per slice gap (1 = the slice planes only, as the thesis)"),
-        pEnum("caps", contour::FieldOptions::Caps::half, capsNames(), "end caps: open, flat in the last contour's plane, or a dome reaching half a slice gap beyond"),
+        pEnum("between", contour::FieldOptions::Between::linear, betweenNames(),
+              "values of planes between slices (z_subdivisions > 1): linear or monotone cubic"),
+        pInt("z_subdivisions", 1, 1, 1000, "",
+             "volume planes per slice gap (1 = the slice planes only, as the thesis)"),
+        pEnum("caps", contour::FieldOptions::Caps::half, capsNames(),
+              "end caps: open, flat in the last contour's plane, or a dome reaching half a slice gap beyond"),
         pBool("cancel_channels", true, "remove zero-width keyhole channels (segments covered twice)"),
         pBool("vdb", true, "store the field as a sparse OpenVDB grid and extract the dense volume from it"),
         pFile("vdb_path", "also save the grid to this .vdb file (empty: do not save)"),
@@ -211,7 +224,8 @@ class FieldStage : public Stage {
         {"ny", "grid points along y", &S::ny},
         {"grid_points", "grid points on the slice and cap planes", &S::grid_points},
         {"segments", "contour segments after channel cancellation", &S::segments},
-        {"segments_cancelled", "segments in collinear groups rewritten by channel cancellation", &S::segments_cancelled},
+        {"segments_cancelled", "segments in collinear groups rewritten by channel cancellation",
+         &S::segments_cancelled},
         {"distance_voxels", "grid points whose distance was computed", &S::distance_voxels},
         {"distance_computations", "point-segment distance evaluations", &S::distance_computations},
         {"percent_computed", "distance_voxels as a percentage of grid_points",
@@ -264,15 +278,17 @@ class MeshDistanceStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.mesh_distance";
-    i.doc = "A mesh against a reference mesh: symmetric surface distances by exact Embree point queries from vertices "
-            "and area-weighted samples of each mesh to the other (mean, 95th percentile, Hausdorff max), volumes by "
-            "the divergence theorem, and the Dice overlap of the two solids voxelised by ray parity on one grid. "
-            "Volumes and Dice need closed surfaces: against an open (or non-manifold) reference, dice, "
-            "reference_volume and volume_error_pct are NaN, and for an open mesh dice, volume and volume_error_pct, "
-            "each with a warning; the distances are meaningful either way.";
+    i.doc =
+        "A mesh against a reference mesh: symmetric surface distances by exact Embree point queries from vertices "
+        "and area-weighted samples of each mesh to the other (mean, 95th percentile, Hausdorff max), volumes by "
+        "the divergence theorem, and the Dice overlap of the two solids voxelised by ray parity on one grid. "
+        "Volumes and Dice need closed surfaces: against an open (or non-manifold) reference, dice, "
+        "reference_volume and volume_error_pct are NaN, and for an open mesh dice, volume and volume_error_pct, "
+        "each with a warning; the distances are meaningful either way.";
     i.thesis = "§6.13 (accuracy, beyond the thesis)";
-    i.params = {pDouble("dice_voxel", 0, 0, 1e9, "world units", "voxel size for Dice; 0 = the larger extent / 256"),
-                pDoubleOpt("slice_spacing", 1e-12, 1e12, "world units", "slice spacing; reports max_over_spacing when set")};
+    i.params = {
+        pDouble("dice_voxel", 0, 0, 1e9, "world units", "voxel size for Dice; 0 = the larger extent / 256"),
+        pDoubleOpt("slice_spacing", 1e-12, 1e12, "world units", "slice spacing; reports max_over_spacing when set")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "the mesh to measure (e.g. a reconstruction)"},
                 {"reference", DataKind::Mesh, false, "the ground-truth mesh"}};
     i.counters = counters().columns();
@@ -318,7 +334,8 @@ class MeshDistanceStage : public Stage {
     ctx.metric("max", d.max);
     ctx.metric("mean_to_reference", d.mean_ab);
     ctx.metric("mean_from_reference", d.mean_ba);
-    if (ctx.params().has("slice_spacing")) ctx.metric("max_over_spacing", d.max / ctx.params().getDouble("slice_spacing"));
+    if (ctx.params().has("slice_spacing"))
+      ctx.metric("max_over_spacing", d.max / ctx.params().getDouble("slice_spacing"));
     ctx.metric("dice", o.dice);
     ctx.metric("volume", v);
     ctx.metric("reference_volume", vr);
@@ -327,15 +344,15 @@ class MeshDistanceStage : public Stage {
 };
 VOXLAB_REGISTER_STAGE(MeshDistanceStage);
 
-
 class ContourFidelityStage : public Stage {
  public:
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.contour_fidelity";
-    i.doc = "Contour fidelity (§6.7: 'the surface produced, when intersected by planes corresponding to the original "
-            "contour slices, produces the original contours'): the mesh is cut at every input slice plane and the cut "
-            "is compared with the input contours in the plane, both directions (vertices and edge midpoints).";
+    i.doc =
+        "Contour fidelity (§6.7: 'the surface produced, when intersected by planes corresponding to the original "
+        "contour slices, produces the original contours'): the mesh is cut at every input slice plane and the cut "
+        "is compared with the input contours in the plane, both directions (vertices and edge midpoints).";
     i.thesis = "§6.7";
     i.inputs = {{"mesh", DataKind::Mesh, false, "the reconstructed surface"},
                 {"contours", DataKind::Contours, false, "the input contour stack"}};
@@ -395,7 +412,8 @@ class ContourFidelityStage : public Stage {
     ctx.metric("worst_z", st.slices.empty() ? 0.0 : st.slices[worst_slice].z);
     counters().report(ctx, {double(compared), double(without), double(worst_slice),
                             st.slices.empty() ? 0.0 : double(nearestContour(st.slices[worst_slice], worst_point))});
-    if (ctx.params().has("cell")) cellCounters().report(ctx, {double(contoursBelow(st, ctx.params().getDouble("cell")))});
+    if (ctx.params().has("cell"))
+      cellCounters().report(ctx, {double(contoursBelow(st, ctx.params().getDouble("cell")))});
   }
   struct Report {
     double slices_compared, slices_without_cut, worst_slice, worst_contour;
@@ -405,15 +423,17 @@ class ContourFidelityStage : public Stage {
         {"slices_compared", "slices where the cut and the contours were compared", &Report::slices_compared},
         {"slices_without_cut", "slices the mesh does not cut (e.g. open ends)", &Report::slices_without_cut},
         {"worst_slice", "index of the slice (in z order) holding the largest distance", &Report::worst_slice},
-        {"worst_contour", "index, within that slice, of the input contour nearest the worst point", &Report::worst_contour}};
+        {"worst_contour", "index, within that slice, of the input contour nearest the worst point",
+         &Report::worst_contour}};
     return t;
   }
   struct CellReport {
     double contours_below_cell;
   };
   static const CounterTable<CellReport>& cellCounters() {
-    static const CounterTable<CellReport> t = {
-        {"contours_below_cell", "with cell: input contours whose bounding box is smaller than a cell", &CellReport::contours_below_cell}};
+    static const CounterTable<CellReport> t = {{"contours_below_cell",
+                                                "with cell: input contours whose bounding box is smaller than a cell",
+                                                &CellReport::contours_below_cell}};
     return t;
   }
 
@@ -444,7 +464,8 @@ class ContourFidelityStage : public Stage {
       for (const auto& c : s.contours) {
         if (c.points.empty()) continue;
         double x0 = c.points[0].x, x1 = x0, y0 = c.points[0].y, y1 = y0;
-        for (const auto& q : c.points) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+        for (const auto& q : c.points)
+          x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
         k += (x1 - x0) < cell && (y1 - y0) < cell;
       }
     return k;

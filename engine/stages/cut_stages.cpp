@@ -11,13 +11,13 @@ namespace voxlab {
 namespace {
 using namespace dsr_stages_internal;
 
-
 // --- cut.buffer / cut.planes ---------------------------------------------------------------
 
 std::vector<ParamSpec> bufferParams(bool query_view) {
   std::vector<ParamSpec> ps = surfaceViewParams();
   ps.push_back(pDoubleList("thresholds", {}, "data units", "one or several iso-values; every surface is stored"));
-  ps.push_back(pEnum("intersection", dsr::Intersection::linear, intersectionNames(), "surface point rule (as dsr.render)"));
+  ps.push_back(
+      pEnum("intersection", dsr::Intersection::linear, intersectionNames(), "surface point rule (as dsr.render)"));
   for (auto& p : shadingParams()) ps.push_back(p);
   for (auto& p : ps)
     if (!query_view && p.name != "colour") p.query = false;
@@ -65,9 +65,11 @@ const CounterTable<BufferReport>& bufferCounters() {
       {"entries", "intersections stored", [](R r) { return double(r.b.entries.size()); }},
       {"max_entries", "most intersections of one ray", [](R r) { return double(maxEntries(r.b)); }},
       {"hit_pixels", "pixels with at least one intersection", [](R r) { return double(r.st.hit_pixels); }},
-      {"buffer_bytes", "intersection buffer: 4-byte offsets per pixel + 16 bytes per entry (depth, intensity, normal, surface)",
+      {"buffer_bytes",
+       "intersection buffer: 4-byte offsets per pixel + 16 bytes per entry (depth, intensity, normal, surface)",
        [](R r) { return double(r.b.bytes()); }},
-      {"thesis_buffer_bytes", "the same entries in the thesis layout (Figure 4.14): k per pixel + depth and intensity (4 + 4 bytes)",
+      {"thesis_buffer_bytes",
+       "the same entries in the thesis layout (Figure 4.14): k per pixel + depth and intensity (4 + 4 bytes)",
        [](R r) { return double(r.b.offsets.size() - 1) * 4 + double(r.b.entries.size()) * 8; }}};
   return t;
 }
@@ -91,12 +93,14 @@ class CutBufferStage : public BuildingStage<FloatVolume> {
     StageInfo i;
     i.name = "cut.buffer";
     i.thesis = "§4.5.3";
-    i.doc = "Casts every ray once and stores all its surface intersections - depth, shaded intensity, normal and which "
-            "threshold - for one or several thresholds (the intersection buffer of Figure 4.14); outputs the uncut image "
-            "(first intersection). cut.planes builds the same buffer once and extracts cut images from it.";
+    i.doc =
+        "Casts every ray once and stores all its surface intersections - depth, shaded intensity, normal and which "
+        "threshold - for one or several thresholds (the intersection buffer of Figure 4.14); outputs the uncut image "
+        "(first intersection). cut.planes builds the same buffer once and extracts cut images from it.";
     i.builds = true;
     i.params = bufferParams(true);
-    i.params.push_back(query(pDoubleList("colours", {}, "", "surface colours, 3 per threshold (default: colour, then a palette)")));
+    i.params.push_back(
+        query(pDoubleList("colours", {}, "", "surface colours, 3 per threshold (default: colour, then a palette)")));
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
     i.outputs = {{"image", DataKind::Image, false, "uncut RGBA + depth"}};
     i.timings = {{"cast_buffer_ms", "casting every ray to its exit and filling the buffer (bit volume included)"}};
@@ -113,8 +117,9 @@ class CutBufferStage : public BuildingStage<FloatVolume> {
     const dsr::IntersectionBuffer b = dsr::castBuffer(fv.vol, v.cam, o, &st);
     ctx.timing("cast_buffer_ms", t.ms());
     bufferCounters().report(ctx, {b, st});
-    ctx.outputImage("image", dsr::extractImage(b, v.cam, {}, coloursOf(p.getDoubleList("colours"), o.thresholds.size(),
-                                                                        o.shading.colour, "cut.buffer")));
+    ctx.outputImage("image", dsr::extractImage(b, v.cam, {},
+                                               coloursOf(p.getDoubleList("colours"), o.thresholds.size(),
+                                                         o.shading.colour, "cut.buffer")));
   }
 };
 VOXLAB_REGISTER_STAGE(CutBufferStage);
@@ -133,22 +138,26 @@ class CutPlanesStage : public BuildingStage<BuiltBuffer> {
     StageInfo i;
     i.name = "cut.planes";
     i.thesis = "§4.5.3";
-    i.doc = "Real-time cutting: the intersection buffer (as cut.buffer) is built once per view and thresholds; for each "
-            "set of cutting planes (a query parameter) the near and far depth buffers are built by eq. 4.15 and its rules "
-            "and the image is extracted by comparisons only: the first stored intersection with Dnear <= depth <= Dfar. "
-            "Pixel-identical to dsr.render with the same planes (single threshold).";
+    i.doc =
+        "Real-time cutting: the intersection buffer (as cut.buffer) is built once per view and thresholds; for each "
+        "set of cutting planes (a query parameter) the near and far depth buffers are built by eq. 4.15 and its rules "
+        "and the image is extracted by comparisons only: the first stored intersection with Dnear <= depth <= Dfar. "
+        "Pixel-identical to dsr.render with the same planes (single threshold).";
     i.builds = true;
     i.params = bufferParams(false);
     i.params.push_back(planesParam());
-    i.params.push_back(query(pDoubleList("colours", {}, "", "surface colours, 3 per threshold (default: colour, then a palette)")));
-    i.params.push_back(query(pVec3("light", {0, 0, 0}, "",
-                                   "moving light: direction towards a parallel light (world); the drawn intersections are "
-                                   "re-shaded from their stored normals. (0, 0, 0) = the stored headlight intensities")));
+    i.params.push_back(
+        query(pDoubleList("colours", {}, "", "surface colours, 3 per threshold (default: colour, then a palette)")));
+    i.params.push_back(
+        query(pVec3("light", {0, 0, 0}, "",
+                    "moving light: direction towards a parallel light (world); the drawn intersections are "
+                    "re-shaded from their stored normals. (0, 0, 0) = the stored headlight intensities")));
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
     i.outputs = {{"image", DataKind::Image, false, "cut RGBA + depth"}};
-    i.timings = {{"cast_buffer_ms", "building the buffer (once per build; repeated on every row that used it)"},
-                 {"depth_buffers_ms", "scan-converting the planes into Dnear / Dfar (eq. 4.15)"},
-                 {"extract_ms", "extracting the image from the buffer by comparisons (and re-shading with a moved light)"}};
+    i.timings = {
+        {"cast_buffer_ms", "building the buffer (once per build; repeated on every row that used it)"},
+        {"depth_buffers_ms", "scan-converting the planes into Dnear / Dfar (eq. 4.15)"},
+        {"extract_ms", "extracting the image from the buffer by comparisons (and re-shading with a moved light)"}};
     i.counters = bufferCounters().columns();
     cutCounters().appendTo(i.counters);
     return i;
@@ -167,7 +176,8 @@ class CutPlanesStage : public BuildingStage<BuiltBuffer> {
   void runWith(StageContext& ctx, const BuiltBuffer& b) override {
     const Params& p = ctx.params();
     const auto planes = planesOf(p.getDoubleList("planes"), b.view.lo, b.view.hi, "cut.planes");
-    const auto colours = coloursOf(p.getDoubleList("colours"), b.buf.thresholds.size(), p.getVec3("colour"), "cut.planes");
+    const auto colours =
+        coloursOf(p.getDoubleList("colours"), b.buf.thresholds.size(), p.getVec3("colour"), "cut.planes");
     Timer t;
     const auto nf = dsr::depthBuffers(b.view.cam, planes, b.zmax);
     ctx.timing("depth_buffers_ms", t.ms());

@@ -17,34 +17,42 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
     StageInfo i;
     i.name = "dsr.render";
     i.thesis = "§4.4";
-    i.doc = "Direct surface rendering: Amanatides-Woo traversal of cells, a bit volume of transverse cells (eq. 4.13), "
-            "entry/exit values by bilinear interpolation on the cell faces and the surface point by eq. 4.14 "
-            "(intersection: linear), or the exact first root of the trilinear interpolant (a cubic) along the ray in "
-            "each transverse cell (intersection: exact, beyond the thesis); normals trilinearly interpolated from the "
-            "eight central-difference gradients; Phong headlight and depth cueing (eqs. 4.5-4.6). Optional cutting "
-            "planes make it the full re-render that cut.planes must equal; partial mirrors on the box faces and "
-            "texture mapping of a second volume (§4.4.3); traversal: blocks is the octree option as a two-level "
-            "hierarchy. The float copy of the volume is built once; the bit volume once per threshold (kept for the "
-            "last four).";
+    i.doc =
+        "Direct surface rendering: Amanatides-Woo traversal of cells, a bit volume of transverse cells (eq. 4.13), "
+        "entry/exit values by bilinear interpolation on the cell faces and the surface point by eq. 4.14 "
+        "(intersection: linear), or the exact first root of the trilinear interpolant (a cubic) along the ray in "
+        "each transverse cell (intersection: exact, beyond the thesis); normals trilinearly interpolated from the "
+        "eight central-difference gradients; Phong headlight and depth cueing (eqs. 4.5-4.6). Optional cutting "
+        "planes make it the full re-render that cut.planes must equal; partial mirrors on the box faces and "
+        "texture mapping of a second volume (§4.4.3); traversal: blocks is the octree option as a two-level "
+        "hierarchy. The float copy of the volume is built once; the bit volume once per threshold (kept for the "
+        "last four).";
     i.builds = true;
     i.params = surfaceViewParams();
     i.params.push_back(thresholdParam());
-    i.params.push_back(query(pEnum("intersection", dsr::Intersection::linear, intersectionNames(),
-                                   "surface point: eq. 4.14 on the bilinear entry/exit values, or the exact cubic root")));
-    i.params.push_back(query(pEnum("traversal", dsr::Traversal::plain, traversalNames(),
-                                   "cell traversal: every cell (the thesis), or the octree option as a two-level hierarchy "
-                                   "(empty 8^3 blocks skipped in one step)")));
+    i.params.push_back(
+        query(pEnum("intersection", dsr::Intersection::linear, intersectionNames(),
+                    "surface point: eq. 4.14 on the bilinear entry/exit values, or the exact cubic root")));
+    i.params.push_back(
+        query(pEnum("traversal", dsr::Traversal::plain, traversalNames(),
+                    "cell traversal: every cell (the thesis), or the octree option as a two-level hierarchy "
+                    "(empty 8^3 blocks skipped in one step)")));
     for (auto& p : shadingParams()) i.params.push_back(p);
     i.params.push_back(planesParam());
-    i.params.push_back(query(pStringList("mirrors", {}, "partial mirrors on box faces (§4.4.3): any of -x +x -y +y -z +z")));
+    i.params.push_back(
+        query(pStringList("mirrors", {}, "partial mirrors on box faces (§4.4.3): any of -x +x -y +y -z +z")));
     i.params.push_back(query(pDoubleList("mirror_colours", {}, "", "mirror colours, 3 per mirror (default white)")));
     i.params.push_back(query(pDouble("reflectivity", 0.7, 0, 1, "", "mirror reflectivity")));
     i.params.push_back(query(pInt("mirror_bounces", 2, 1, 16, "", "reflections followed per pixel")));
-    i.params.push_back(query(pBool("texture", false, "map the `texture` input's values onto the surface through colour_map (§4.4.3)")));
-    i.params.push_back(query(pDoubleList("texture_range", {}, "data units", "texture values mapped to 0 and 1 (empty: the texture's range)")));
-    i.params.push_back(query(pEnum("colour_map", dsr::ColourMap::rainbow, colourMapNames(), "texture colour map (rainbow: blue to red)")));
+    i.params.push_back(query(
+        pBool("texture", false, "map the `texture` input's values onto the surface through colour_map (§4.4.3)")));
+    i.params.push_back(query(pDoubleList("texture_range", {}, "data units",
+                                         "texture values mapped to 0 and 1 (empty: the texture's range)")));
+    i.params.push_back(query(
+        pEnum("colour_map", dsr::ColourMap::rainbow, colourMapNames(), "texture colour map (rainbow: blue to red)")));
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"},
-                {"texture", DataKind::Volume, true, "second volume for texture: true (same world frame); connect it explicitly", false, "texture=true"}};
+                {"texture", DataKind::Volume, true,
+                 "second volume for texture: true (same world frame); connect it explicitly", false, "texture=true"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB), hit (A), depth (Z), with the view as attributes"},
                  {"image", DataKind::Image, false, "shaded RGBA + depth"}};
     i.timings = {{"render_ms", "ray casting and shading (bit volume excluded)"},
@@ -92,7 +100,8 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
     const auto faces = p.getStringList("mirrors");
     const auto mcol = p.getDoubleList("mirror_colours");
     if (mcol.size() % 3 || mcol.size() / 3 > faces.size())
-      throw InputError("dsr.render: mirror_colours needs 3 numbers per mirror (" + std::to_string(faces.size()) + " mirrors)");
+      throw InputError("dsr.render: mirror_colours needs 3 numbers per mirror (" + std::to_string(faces.size()) +
+                       " mirrors)");
     for (size_t k = 0; k < faces.size(); ++k) {
       const std::string& f = faces[k];
       if (f.size() != 2 || (f[0] != '-' && f[0] != '+') || f[1] < 'x' || f[1] > 'z')
@@ -111,8 +120,14 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
       tex = toFloat(ctx.volume("texture"));
       const auto range = p.getDoubleList("texture_range");
       if (!range.empty() && range.size() != 2) throw InputError("dsr.render: texture_range needs two numbers (lo, hi)");
-      if (range.size() == 2) { o.texture_lo = range[0]; o.texture_hi = range[1]; }
-      else { auto mm = tex.range(); o.texture_lo = mm.first; o.texture_hi = mm.second; }
+      if (range.size() == 2) {
+        o.texture_lo = range[0];
+        o.texture_hi = range[1];
+      } else {
+        auto mm = tex.range();
+        o.texture_lo = mm.first;
+        o.texture_hi = mm.second;
+      }
       o.texture = &tex;
       o.colour_map = p.getEnum("colour_map", colourMapNames());
     }

@@ -44,7 +44,8 @@ inline std::vector<ParamSpec> shadingParams() {
           query(pVec3("colour", {1, 1, 1}, "", "surface colour (pixel = I x colour)"))};
 }
 inline const EnumNames<dsr::Intersection>& intersectionNames() {
-  static const EnumNames<dsr::Intersection> n = {{"linear", dsr::Intersection::linear}, {"exact", dsr::Intersection::exact}};
+  static const EnumNames<dsr::Intersection> n = {{"linear", dsr::Intersection::linear},
+                                                 {"exact", dsr::Intersection::exact}};
   return n;
 }
 
@@ -62,8 +63,12 @@ struct View {
 };
 
 inline View viewOf(const Params& p, Vec3 lo, Vec3 hi) {
-  return View{cameraFromParams(p, lo, hi), p.getVec3("view"), lo, hi,
-              p.getEnum("projection", projectionNames()) == Projection::Perspective, p.getDouble("fov"),
+  return View{cameraFromParams(p, lo, hi),
+              p.getVec3("view"),
+              lo,
+              hi,
+              p.getEnum("projection", projectionNames()) == Projection::Perspective,
+              p.getDouble("fov"),
               p.getDouble("zoom")};
 }
 
@@ -81,11 +86,23 @@ inline dsr::Shading shadingOf(const Params& p) {
 
 /// Attributes that let metric.surface_image rebuild the camera.
 inline std::map<std::string, double> viewAttrs(const View& v, double tau, double voxel, bool has_normals) {
-  return {{"view_x", v.angles.x}, {"view_y", v.angles.y}, {"view_z", v.angles.z},
-          {"width", double(v.cam.width())}, {"height", double(v.cam.height())},
-          {"perspective", v.perspective ? 1.0 : 0.0}, {"fov", v.fov}, {"zoom", v.zoom},
-          {"lo_x", v.lo.x}, {"lo_y", v.lo.y}, {"lo_z", v.lo.z}, {"hi_x", v.hi.x}, {"hi_y", v.hi.y}, {"hi_z", v.hi.z},
-          {"threshold", tau}, {"voxel", voxel}, {"has_normals", has_normals ? 1.0 : 0.0}};
+  return {{"view_x", v.angles.x},
+          {"view_y", v.angles.y},
+          {"view_z", v.angles.z},
+          {"width", double(v.cam.width())},
+          {"height", double(v.cam.height())},
+          {"perspective", v.perspective ? 1.0 : 0.0},
+          {"fov", v.fov},
+          {"zoom", v.zoom},
+          {"lo_x", v.lo.x},
+          {"lo_y", v.lo.y},
+          {"lo_z", v.lo.z},
+          {"hi_x", v.hi.x},
+          {"hi_y", v.hi.y},
+          {"hi_z", v.hi.z},
+          {"threshold", tau},
+          {"voxel", voxel},
+          {"has_normals", has_normals ? 1.0 : 0.0}};
 }
 
 inline void outputRender(StageContext& ctx, dsr::RenderResult r, const std::map<std::string, double>& attrs) {
@@ -137,8 +154,9 @@ inline double minSpacing(const Volume<float>& v) { return std::min({v.spacing().
 /// Planes given as flattened (nx, ny, nz, offset) in box terms: the plane through
 /// centre + offset·r·n̂ (r = half the box diagonal) with the side n̂ points to cut away.
 inline std::vector<dsr::Plane> planesOf(const std::vector<double>& flat, Vec3 lo, Vec3 hi, const std::string& what) {
-  if (flat.size() % 4) throw InputError(what + ": planes needs 4 numbers per plane (nx, ny, nz, offset), got " +
-                                        std::to_string(flat.size()));
+  if (flat.size() % 4)
+    throw InputError(what + ": planes needs 4 numbers per plane (nx, ny, nz, offset), got " +
+                     std::to_string(flat.size()));
   const Vec3 c = (lo + hi) * 0.5;
   const double r = 0.5 * length(hi - lo);
   std::vector<dsr::Plane> out;

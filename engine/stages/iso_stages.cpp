@@ -44,7 +44,8 @@ const EnumNames<McOptions::Normals>& normalsNames() {
 }
 const EnumNames<McOptions::Ambiguity>& ambiguityNames() {
   using A = McOptions::Ambiguity;
-  static const EnumNames<A> n = {{"none", A::none}, {"facial", A::facial}, {"asymptotic", A::asymptotic}, {"mc33", A::mc33}};
+  static const EnumNames<A> n = {
+      {"none", A::none}, {"facial", A::facial}, {"asymptotic", A::asymptotic}, {"mc33", A::mc33}};
   return n;
 }
 const EnumNames<McOptions::Table>& tableNames() {
@@ -56,8 +57,9 @@ const EnumNames<McOptions::Table>& tableNames() {
 bool meshNormals(const Params& p) { return p.getEnum("normals", normalsNames()) == McOptions::Normals::mesh; }
 
 ParamSpec normalsParam() {
-  return query(pEnum("normals", McOptions::Normals::gradient, normalsNames(),
-                     "vertex normals from the grey-level gradient (eq. 2.4, interpolated) or area-weighted from the mesh"));
+  return query(
+      pEnum("normals", McOptions::Normals::gradient, normalsNames(),
+            "vertex normals from the grey-level gradient (eq. 2.4, interpolated) or area-weighted from the mesh"));
 }
 ParamSpec ambiguityParam() {
   return query(pEnum("ambiguity", McOptions::Ambiguity::none, ambiguityNames(),
@@ -97,13 +99,19 @@ const CounterTable<TilingReport>& tilingCounters() {
   static const CounterTable<TilingReport> t = {
       {"cells_visited", "cells examined by the tiler (case computed)", &McStats::cells_visited},
       {"transverse_cells", "cells with case neither 0 nor 255", &McStats::transverse_cells},
-      {"ambiguous_cells", "transverse cells with an ambiguous face (0 unless ambiguity != none; mc33: cells that needed a face or interior test)", &McStats::ambiguous_cells},
-      {"interior_vertices", "vertices inside cells (sub-case loop centres, MC33 interior vertices)", &McStats::interior_vertices},
+      {"ambiguous_cells",
+       "transverse cells with an ambiguous face (0 unless ambiguity != none; mc33: cells that needed a face or "
+       "interior test)",
+       &McStats::ambiguous_cells},
+      {"interior_vertices", "vertices inside cells (sub-case loop centres, MC33 interior vertices)",
+       &McStats::interior_vertices},
       {"triangles", "triangles produced", &McStats::triangles},
-      {"vertices", "vertices produced (one per transverse edge, plus loop centres of ambiguity sub-cases)", &McStats::vertices},
+      {"vertices", "vertices produced (one per transverse edge, plus loop centres of ambiguity sub-cases)",
+       &McStats::vertices},
       {"mesh_bytes", "bytes of positions, normals and indices", &TilingReport::mesh_bytes},
-      {"peak_extra_bytes", "working memory beyond input and output: the tiler's edge caches and slab flags, plus "
-                           "the stage's structure and bit volumes (iso.fast: per thread, plus the chunk meshes)",
+      {"peak_extra_bytes",
+       "working memory beyond input and output: the tiler's edge caches and slab flags, plus "
+       "the stage's structure and bit volumes (iso.fast: per thread, plus the chunk meshes)",
        [](const TilingReport& r) { return double(r.work_bytes + r.extra_bytes); }}};
   return t;
 }
@@ -164,7 +172,10 @@ class MarchingCubesStage : public Stage {
   }
   void run(StageContext& ctx) override {
     runTiling(
-        ctx, [&](double tau, const McOptions& o, McStats& st) { return isosurface::marchingCubes(ctx.volume(), tau, o, &st); },
+        ctx,
+        [&](double tau, const McOptions& o, McStats& st) {
+          return isosurface::marchingCubes(ctx.volume(), tau, o, &st);
+        },
         [](const McStats&) { return uint64_t(0); });
   }
 };
@@ -187,8 +198,10 @@ class OctreeStage : public BuildingStage<isosurface::BonoOctree> {
   }
   static const CounterTable<isosurface::BonoOctree>& builtCounters() {
     static const CounterTable<isosurface::BonoOctree> t = {
-        {"nodes", "octree nodes (equals the thesis's place[] count)", [](const isosurface::BonoOctree& o) { return double(o.numNodes()); }},
-        {"depth", "octree levels including the root", [](const isosurface::BonoOctree& o) { return double(o.depth()); }},
+        {"nodes", "octree nodes (equals the thesis's place[] count)",
+         [](const isosurface::BonoOctree& o) { return double(o.numNodes()); }},
+        {"depth", "octree levels including the root",
+         [](const isosurface::BonoOctree& o) { return double(o.depth()); }},
         {"structure_bytes", "space required: min/max per node in the voxel type, branch code, child index",
          [](const isosurface::BonoOctree& o) { return double(o.bytes()); }}};
     return t;
@@ -210,7 +223,9 @@ class OctreeStage : public BuildingStage<isosurface::BonoOctree> {
     isosurface::OctreeQueryStats qs;
     runTiling(
         ctx,
-        [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractOctree(tree, ctx.volume(), tau, o, &st, &qs); },
+        [&](double tau, const McOptions& o, McStats& st) {
+          return isosurface::extractOctree(tree, ctx.volume(), tau, o, &st, &qs);
+        },
         [&](const McStats&) {
           queryCounters().report(ctx, qs);
           return uint64_t(tree.bytes() + qs.mask_bytes);
@@ -230,8 +245,9 @@ class IndexStage : public BuildingStage<isosurface::CellIndex> {
         "cells); otherwise n x n buckets over the data range (eq. of §2.5.2). Built once per volume, shell and "
         "buckets (pre-processing = build_ms).");
     i.builds = true;
-    i.params.push_back(pInt("buckets", 256, 1, 4096, "", "index size n (n x n buckets); integer data with at most n "
-                                                           "distinct levels is fully indexed"));
+    i.params.push_back(pInt("buckets", 256, 1, 4096, "",
+                            "index size n (n x n buckets); integer data with at most n "
+                            "distinct levels is fully indexed"));
     builtCounters().appendTo(i.counters);
     queryCounters().appendTo(i.counters);
     return i;
@@ -253,8 +269,8 @@ class IndexStage : public BuildingStage<isosurface::CellIndex> {
     return t;
   }
   std::shared_ptr<const isosurface::CellIndex> buildOnce(StageContext& ctx) override {
-    auto idx = std::make_shared<const isosurface::CellIndex>(isosurface::CellIndex::build(
-        ctx.volume(), ctx.params().getBool("shell"), int(ctx.params().getInt("buckets"))));
+    auto idx = std::make_shared<const isosurface::CellIndex>(
+        isosurface::CellIndex::build(ctx.volume(), ctx.params().getBool("shell"), int(ctx.params().getInt("buckets"))));
     builtCounters().report(ctx, *idx);
     return idx;
   }
@@ -262,7 +278,9 @@ class IndexStage : public BuildingStage<isosurface::CellIndex> {
     isosurface::IndexQueryStats qs;
     runTiling(
         ctx,
-        [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractIndexed(idx, ctx.volume(), tau, o, &st, &qs); },
+        [&](double tau, const McOptions& o, McStats& st) {
+          return isosurface::extractIndexed(idx, ctx.volume(), tau, o, &st, &qs);
+        },
         [&](const McStats&) {
           queryCounters().report(ctx, qs);
           return uint64_t(idx.bytes() + qs.mask_bytes);
@@ -281,12 +299,15 @@ class ChainOfCubesStage : public Stage {
         "in marching-cubes order with the shared tiler. Finds only the components holding a seed; "
         "missed_cells / missed_components report what it did not reach (a brute-force diagnostic outside the "
         "timing).");
-    i.params.push_back(query(pEnum("seeds", isosurface::ChainOptions::Seeds::ray, seedNames(),
-                                   "ray: first transverse cell from the volume centre along +x; given: the cell `seed`; "
-                                   "scan: every cell examined, a track from each unreached transverse cell")));
-    i.params.push_back(query(pIntList("seed", {}, 0, 1e9, "cell", "seed cell [i, j, k] for seeds: given (grid cells; "
-                                                                  "with the shell, cell 0 is the shell cell)")));
-    i.params.push_back(query(pBool("report_missed", true, "compute missed_cells / missed_components (brute force, untimed)")));
+    i.params.push_back(
+        query(pEnum("seeds", isosurface::ChainOptions::Seeds::ray, seedNames(),
+                    "ray: first transverse cell from the volume centre along +x; given: the cell `seed`; "
+                    "scan: every cell examined, a track from each unreached transverse cell")));
+    i.params.push_back(query(pIntList("seed", {}, 0, 1e9, "cell",
+                                      "seed cell [i, j, k] for seeds: given (grid cells; "
+                                      "with the shell, cell 0 is the shell cell)")));
+    i.params.push_back(
+        query(pBool("report_missed", true, "compute missed_cells / missed_components (brute force, untimed)")));
     chainCounters().appendTo(i.counters);
     missedCounters().appendTo(i.counters);
     i.timings.push_back({"report_missed_ms", "diagnostic: the brute-force missed_cells search (not in time_ms)"});
@@ -325,7 +346,9 @@ class ChainOfCubesStage : public Stage {
     isosurface::ChainStats cs;
     runTiling(
         ctx,
-        [&](double tau, const McOptions& o, McStats& st) { return isosurface::extractChain(ctx.volume(), tau, o, co, &st, &cs); },
+        [&](double tau, const McOptions& o, McStats& st) {
+          return isosurface::extractChain(ctx.volume(), tau, o, co, &st, &cs);
+        },
         [&](const McStats&) {
           chainCounters().report(ctx, cs);
           const uint64_t extra_bytes = 2 * cs.mask_bytes + cs.stack_peak * 3 * sizeof(int64_t);
@@ -338,8 +361,8 @@ class ChainOfCubesStage : public Stage {
           missedCounters().report(ctx, rep);
           ctx.diagnostic("report_missed_ms", diag.ms());
           if (rep.missed_components > 0)
-            ctx.warn(std::to_string(rep.missed_components) + " surface component(s) (" + std::to_string(rep.missed_cells) +
-                     " transverse cells) were not reached from the seeds");
+            ctx.warn(std::to_string(rep.missed_components) + " surface component(s) (" +
+                     std::to_string(rep.missed_cells) + " transverse cells) were not reached from the seeds");
           return extra_bytes;
         });
   }
@@ -355,7 +378,8 @@ class MarchingTetrahedraStage : public Stage {
         "(the mirror-image patterns of Fig. 2.1) or six around the main diagonal; each tetrahedron tiled with "
         "0, 1 or 2 triangles (Fig. 2.8). No ambiguous cases; many more triangles than marching cubes.",
         {thresholdParam(), shellParam(), normalsParam(),
-         pEnum("split", isosurface::MtOptions::Split::five, splitNames(), "cell subdivision: five (alternating) or six tetrahedra")},
+         pEnum("split", isosurface::MtOptions::Split::five, splitNames(),
+               "cell subdivision: five (alternating) or six tetrahedra")},
         counters().columns(), "surface production time"));
   }
   static const EnumNames<isosurface::MtOptions::Split>& splitNames() {
@@ -406,8 +430,7 @@ class Mc33Stage : public Stage {
         "asymptotic decider, interior tests by a cross-section sweep; tunnels between cycles that would need an "
         "in-face rung go through a ring of three interior vertices, so the mesh stays manifold. Brute-force "
         "traversal on the shared tiler; iso.fast and the traversals offer the same tiling as ambiguity: mc33.",
-        {thresholdParam(), shellParam(), normalsParam()},
-        counters().columns(), "surface production time"));
+        {thresholdParam(), shellParam(), normalsParam()}, counters().columns(), "surface production time"));
   }
   struct Report : isosurface::Mc33Stats {
     uint64_t mesh_bytes = 0;
@@ -453,15 +476,17 @@ class FastStage : public Stage {
         "with flying-edges-style row trimming, chunk meshes joined in order with boundary vertices merged. "
         "Byte-identical output for any thread count; the same triangles as iso.marching_cubes with the same "
         "ambiguity option (vertex order is chunk-major).");
-    i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs", "z-slabs per parallel work unit (fixed, so the "
-                                                                      "output does not depend on the thread count)"));
+    i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs",
+                            "z-slabs per parallel work unit (fixed, so the "
+                            "output does not depend on the thread count)"));
     counters().appendTo(i.counters);
     return plainParams(i);
   }
   static const CounterTable<isosurface::FastStats>& counters() {
     using F = isosurface::FastStats;
-    static const CounterTable<F> t = {{"chunks", "parallel work units", &F::chunks},
-                                      {"merged_vertices", "duplicate vertices removed at chunk boundaries", &F::merged_vertices}};
+    static const CounterTable<F> t = {
+        {"chunks", "parallel work units", &F::chunks},
+        {"merged_vertices", "duplicate vertices removed at chunk boundaries", &F::merged_vertices}};
     return t;
   }
   void run(StageContext& ctx) override {

@@ -23,18 +23,18 @@
 namespace voxlab {
 
 // What this file takes from the metrics (voxlab::metrics).
+using metrics::compareImages;
+using metrics::compareSurfaceImage;
 using metrics::EmbreeScene;
-using metrics::RenderOptions;
+using metrics::fieldTruth;
 using metrics::ImageError;
+using metrics::meshTopology;
+using metrics::meshTruth;
+using metrics::RenderOptions;
+using metrics::renderScene;
 using metrics::SurfaceImageStats;
 using metrics::SurfaceTruth;
 using metrics::TopologyReport;
-using metrics::compareImages;
-using metrics::compareSurfaceImage;
-using metrics::fieldTruth;
-using metrics::meshTopology;
-using metrics::meshTruth;
-using metrics::renderScene;
 using metrics::trilinearTruth;
 namespace {
 
@@ -43,8 +43,9 @@ class ImageStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.image";
-    i.doc = "Image error of `image` against `reference` (same size): RMS, PSNR and largest channel difference over RGB "
-            "(optionally alpha). E.g. a fast render against a reference render, or two renderers side by side.";
+    i.doc =
+        "Image error of `image` against `reference` (same size): RMS, PSNR and largest channel difference over RGB "
+        "(optionally alpha). E.g. a fast render against a reference render, or two renderers side by side.";
     i.thesis = "§3.4";
     i.params = {pBool("alpha", false, "include the alpha channel")};
     i.inputs = {{"image", DataKind::Image, false, "image to measure"},
@@ -79,10 +80,11 @@ class MeshTopologyStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.mesh_topology";
-    i.doc = "Combinatorial topology of a mesh from its indexed triangle list (as the file stores it for source.mesh): "
-            "boundary, non-manifold and inconsistently oriented edges, non-manifold vertices, connected components, "
-            "Euler characteristic; 'where methods fail' counters (§2.2.1 properties). Edge and vertex counts are over "
-            "the distinct non-degenerate triangles: a repeated face counts as a duplicate, not as a third sheet.";
+    i.doc =
+        "Combinatorial topology of a mesh from its indexed triangle list (as the file stores it for source.mesh): "
+        "boundary, non-manifold and inconsistently oriented edges, non-manifold vertices, connected components, "
+        "Euler characteristic; 'where methods fail' counters (§2.2.1 properties). Edge and vertex counts are over "
+        "the distinct non-degenerate triangles: a repeated face counts as a duplicate, not as a third sheet.";
     i.thesis = "§2.2.1";
     i.inputs = {{"mesh", DataKind::Mesh, false, "mesh to check"}};
     i.counters = counters().columns();
@@ -92,27 +94,28 @@ class MeshTopologyStage : public Stage {
     using T = TopologyReport;
     static const CounterTable<T> t = {
         {"vertices", "referenced vertices V", &T::vertices},
-        {"triangles", "all triangles, degenerate and duplicate ones included (F counts the distinct ones)", &T::triangles},
+        {"triangles", "all triangles, degenerate and duplicate ones included (F counts the distinct ones)",
+         &T::triangles},
         {"edges", "undirected edges E", &T::edges},
         {"boundary_edges", "edges with one triangle (holes)", &T::boundary_edges},
         {"nonmanifold_edges", "edges with three or more triangles", &T::nonmanifold_edges},
-        {"inconsistent_edges", "edges whose two triangles traverse them the same way (orientation flips)", &T::inconsistent_edges},
+        {"inconsistent_edges", "edges whose two triangles traverse them the same way (orientation flips)",
+         &T::inconsistent_edges},
         {"nonmanifold_vertices", "vertices whose neighbourhood is no disc: bow-ties and the ends of non-manifold edges",
          &T::nonmanifold_vertices},
         {"components", "connected components", &T::components},
         {"degenerate_triangles", "triangles with a repeated vertex", &T::degenerate_triangles},
         {"duplicate_triangles", "triangles repeating another's vertex set", &T::duplicate_triangles},
         {"euler", "Euler characteristic V - E + F (2 for a sphere, 0 for a torus)", &T::euler},
-        {"genus", "total genus components - euler / 2 of a watertight mesh (sum over its surfaces); -1 if not watertight",
+        {"genus",
+         "total genus components - euler / 2 of a watertight mesh (sum over its surfaces); -1 if not watertight",
          [](const T& r) { return r.watertight ? double(r.components) - double(r.euler) / 2 : -1.0; }},
         {"watertight", "1 if closed: no boundary or non-manifold edges, no duplicate triangles", &T::watertight},
         {"manifold", "1 if no non-manifold edges or vertices and no duplicate triangles", &T::manifold},
         {"oriented", "1 if every interior edge is used in both directions", &T::oriented}};
     return t;
   }
-  void run(StageContext& ctx) override {
-    counters().report(ctx, meshTopology(ctx.mesh()));
-  }
+  void run(StageContext& ctx) override { counters().report(ctx, meshTopology(ctx.mesh())); }
 };
 VOXLAB_REGISTER_STAGE(MeshTopologyStage);
 
@@ -121,17 +124,22 @@ class MeshVsAnalyticStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.mesh_vs_analytic";
-    i.doc = "Distance of every mesh vertex to the exact surface f = tau of the analytic source the mesh was extracted "
-            "from (exact for sphere, cube, torus; Newton projection otherwise). Voxel units divide by the smallest "
-            "spacing of the volume. Skipped with a note when the data has no analytic field (e.g. CT scans).";
-    i.params = {pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the mesh's extraction threshold")};
+    i.doc =
+        "Distance of every mesh vertex to the exact surface f = tau of the analytic source the mesh was extracted "
+        "from (exact for sphere, cube, torus; Newton projection otherwise). Voxel units divide by the smallest "
+        "spacing of the volume. Skipped with a note when the data has no analytic field (e.g. CT scans).";
+    i.params = {
+        pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the mesh's extraction threshold")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "extracted surface"},
                 {"field", DataKind::Field, true, "analytic field (from a procedural source)", true},
                 {"volume", DataKind::Volume, true, "the sampled volume, for the voxel size", true}};
     i.counters = counters().columns();
-    i.metrics = {{"max_voxels", "largest vertex distance, voxels"},     {"mean_voxels", "mean vertex distance, voxels"},
-                 {"rms_voxels", "root-mean-square vertex distance, voxels"}, {"max_world", "largest distance, world units"},
-                 {"mean_world", "mean distance, world units"},           {"rms_world", "RMS distance, world units"},
+    i.metrics = {{"max_voxels", "largest vertex distance, voxels"},
+                 {"mean_voxels", "mean vertex distance, voxels"},
+                 {"rms_voxels", "root-mean-square vertex distance, voxels"},
+                 {"max_world", "largest distance, world units"},
+                 {"mean_world", "mean distance, world units"},
+                 {"rms_world", "RMS distance, world units"},
                  {"exact", "1 if the distance is exact, 0 if by Newton projection"}};
     return i;
   }
@@ -140,8 +148,8 @@ class MeshVsAnalyticStage : public Stage {
     std::vector<double> d;
   };
   static const CounterTable<Measured>& counters() {
-    static const CounterTable<Measured> t = {
-        {"vertices_measured", "vertices whose distance was computed", [](const Measured& m) { return double(m.d.size()); }}};
+    static const CounterTable<Measured> t = {{"vertices_measured", "vertices whose distance was computed",
+                                              [](const Measured& m) { return double(m.d.size()); }}};
     return t;
   }
   void run(StageContext& ctx) override {
@@ -193,9 +201,10 @@ class MeshRenderStage : public BuildingStage<EmbreeScene> {
   static StageInfo info() {
     StageInfo i;
     i.name = "metric.mesh_render";
-    i.doc = "Reference render of a mesh by Embree ray casting (one ray per pixel, Phong headlight of §4.3.1, depth "
-            "channel): previews of extracted surfaces and the ground truth image for surface renderers. The BVH is "
-            "built once per mesh; view and image parameters are query parameters.";
+    i.doc =
+        "Reference render of a mesh by Embree ray casting (one ray per pixel, Phong headlight of §4.3.1, depth "
+        "channel): previews of extracted surfaces and the ground truth image for surface renderers. The BVH is "
+        "built once per mesh; view and image parameters are query parameters.";
     i.thesis = "§4.3.1";
     i.builds = true;
     i.params = viewParams(ViewDefaults{{45, 0, 45}, 300, 16384});
@@ -226,7 +235,7 @@ class MeshRenderStage : public BuildingStage<EmbreeScene> {
     const Params& p = ctx.params();
     Vec3 lo, hi;
     if (ctx.hasInput("volume")) {
-      std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
+      std::tie(lo, hi) = worldBoundsOf(ctx.volume());
     } else {
       std::tie(lo, hi) = scene.mesh().bounds();
     }
@@ -266,25 +275,28 @@ class SurfaceImageStage : public Stage {
     StageInfo i;
     i.name = "metric.surface_image";
     i.thesis = "§4.4.3";
-    i.doc = "Per-pixel accuracy of a surface render (the `geometry` output of dsr.render, shade.*): depth error along "
-            "the pixel's ray and normal angle error against ground truth - the analytic field behind the volume (exact "
-            "ray-surface hit by marching the field along the ray in steps of `step` voxels and bisecting the first sign "
-            "change of f - tau; normal -grad f), or, with truth: mesh, Embree hits on a mesh (angle against the "
-            "geometric normal, unsigned; warns when that mesh is not closed). Only the volume's box of voxel centres counts. Holes: pixels the truth hits "
-            "and the method misses; false hits: the reverse. Depth in voxels (the smallest spacing).";
+    i.doc =
+        "Per-pixel accuracy of a surface render (the `geometry` output of dsr.render, shade.*): depth error along "
+        "the pixel's ray and normal angle error against ground truth - the analytic field behind the volume (exact "
+        "ray-surface hit by marching the field along the ray in steps of `step` voxels and bisecting the first sign "
+        "change of f - tau; normal -grad f), or, with truth: mesh, Embree hits on a mesh (angle against the "
+        "geometric normal, unsigned; warns when that mesh is not closed). Only the volume's box of voxel centres "
+        "counts. Holes: pixels the truth hits "
+        "and the method misses; false hits: the reverse. Depth in voxels (the smallest spacing).";
     i.params = {pEnum("truth", Truth::field, truthNames(),
                       "ground truth: the analytic field; the trilinear interpolant of the volume (isolates the "
                       "intersection rule from the reconstruction error); or Embree on `mesh`"),
                 pDoubleOpt("threshold", -1e30, 1e30, "data units", "iso-value; unset = the render's"),
                 pDouble("step", 0.05, 0.001, 1, "voxels", "marching step of the analytic root search")};
-    i.inputs = {{"geometry", DataKind::Image, false, "the render's geometry output"},
-                {"field", DataKind::Field, true,
-                 "analytic field (procedural sources), for truth: field (without one the point warns and leaves the "
-                 "accuracy empty)",
-                 true},
-                {"volume", DataKind::Volume, true, "the rendered volume, for truth: trilinear", true, "truth=trilinear"},
-                {"mesh", DataKind::Mesh, true, "mesh for truth: mesh (no default: name it, e.g. mesh: dataset)", false,
-                 "truth=mesh"}};
+    i.inputs = {
+        {"geometry", DataKind::Image, false, "the render's geometry output"},
+        {"field", DataKind::Field, true,
+         "analytic field (procedural sources), for truth: field (without one the point warns and leaves the "
+         "accuracy empty)",
+         true},
+        {"volume", DataKind::Volume, true, "the rendered volume, for truth: trilinear", true, "truth=trilinear"},
+        {"mesh", DataKind::Mesh, true, "mesh for truth: mesh (no default: name it, e.g. mesh: dataset)", false,
+         "truth=mesh"}};
     i.timings = {{"truth_ms", "ground truth (cached across methods for the same view)"}};
     i.counters = counters().columns();
     i.metrics = {{"depth_mean_voxels", "mean |depth - true depth|, voxels"},
@@ -321,9 +333,9 @@ class SurfaceImageStage : public Stage {
     const Vec3 lo{attr("lo_x"), attr("lo_y"), attr("lo_z")}, hi{attr("hi_x"), attr("hi_y"), attr("hi_z")};
     const int w = int(attr("width")), h = int(attr("height"));
     const bool persp = attr("perspective") != 0;
-    const Camera cam = Camera::fromAngles({attr("view_x"), attr("view_y"), attr("view_z")}, lo, hi, w, h,
-                                          persp ? Projection::Perspective : Projection::Orthographic, attr("fov"),
-                                          attr("zoom"));
+    const Camera cam =
+        Camera::fromAngles({attr("view_x"), attr("view_y"), attr("view_z")}, lo, hi, w, h,
+                           persp ? Projection::Perspective : Projection::Orthographic, attr("fov"), attr("zoom"));
     const double tau = p.has("threshold") ? p.getDouble("threshold") : attr("threshold");
     const double voxel = attr("voxel");
     const std::string& truth_kind = p.getString("truth");  // part of the truth cache key
@@ -331,9 +343,10 @@ class SurfaceImageStage : public Stage {
     const bool use_mesh = truth_of == Truth::mesh;
     const double step = p.getDouble("step") * voxel;
     char keybuf[512];
-    std::snprintf(keybuf, sizeof keybuf, "%s|%d|%d|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
-                  truth_kind.c_str(), w, h, attr("view_x"), attr("view_y"), attr("view_z"), attr("fov"), attr("zoom"), lo.x,
-                  lo.y, lo.z, hi.x, hi.y, hi.z, tau, p.getDouble("step"), attr("perspective"));
+    std::snprintf(keybuf, sizeof keybuf,
+                  "%s|%d|%d|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g|%.17g",
+                  truth_kind.c_str(), w, h, attr("view_x"), attr("view_y"), attr("view_z"), attr("fov"), attr("zoom"),
+                  lo.x, lo.y, lo.z, hi.x, hi.y, hi.z, tau, p.getDouble("step"), attr("perspective"));
     std::string key = keybuf;
     std::shared_ptr<const SurfaceTruth> truth;
     Timer t;
@@ -343,7 +356,8 @@ class SurfaceImageStage : public Stage {
       key += "|" + mi.id;
       // Holes in the truth mesh show as "holes" of the method: say so.
       static KeyedCache<TopologyReport> topologies(4);
-      const auto topo = topologies.get(mi.id, [&] { return std::make_shared<const TopologyReport>(meshTopology(*mi.mesh)); });
+      const auto topo =
+          topologies.get(mi.id, [&] { return std::make_shared<const TopologyReport>(meshTopology(*mi.mesh)); });
       if (!topo->watertight)
         ctx.warn("the truth mesh is not closed (" + std::to_string(topo->boundary_edges) + " boundary, " +
                  std::to_string(topo->nonmanifold_edges) +

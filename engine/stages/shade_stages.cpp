@@ -27,18 +27,21 @@ class ShadeStage : public BuildingStage<FloatVolume> {
     StageInfo i;
     i.name = c.name;
     i.thesis = c.thesis;
-    i.doc = std::string("Ray casting to the first voxel above the threshold (cast: voxel - Hohne et al., every voxel "
-                        "the ray passes, cuberille voxels, depth at the entered face; cast: sample - Tuy & Tuy, samples "
-                        "every `step` voxels, nearest voxel), then ") + c.doc +
-            " Same shading (eqs. 4.5-4.6) and outputs as dsr.render.";
+    i.doc = std::string(
+                "Ray casting to the first voxel above the threshold (cast: voxel - Hohne et al., every voxel "
+                "the ray passes, cuberille voxels, depth at the entered face; cast: sample - Tuy & Tuy, samples "
+                "every `step` voxels, nearest voxel), then ") +
+            c.doc + " Same shading (eqs. 4.5-4.6) and outputs as dsr.render.";
     i.builds = true;
     i.params = surfaceViewParams();
     i.params.push_back(thresholdParam());
-    i.params.push_back(query(pEnum("cast", dsr::VoxelCast::voxel, castNames(), "first-voxel search: every voxel, or samples")));
+    i.params.push_back(
+        query(pEnum("cast", dsr::VoxelCast::voxel, castNames(), "first-voxel search: every voxel, or samples")));
     i.params.push_back(query(pDouble("step", 0.5, 0.01, 10, "voxels", "sample interval for cast: sample")));
     if (c.normal == dsr::VoxelNormal::zgradient)
-      i.params.push_back(query(pEnum("difference", dsr::ZDiff::central, differenceNames(),
-                                     "Z-buffer differences (eqs. 4.8-4.10); a missing neighbour falls back to the other side")));
+      i.params.push_back(
+          query(pEnum("difference", dsr::ZDiff::central, differenceNames(),
+                      "Z-buffer differences (eqs. 4.8-4.10); a missing neighbour falls back to the other side")));
     for (auto& p : shadingParams()) i.params.push_back(p);
     i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB, zero for depth shading), hit (A), depth (Z)"},
@@ -86,11 +89,11 @@ class ShadeStage : public BuildingStage<FloatVolume> {
   }
 };
 
-#define VOXLAB_SHADE_STAGE(Class, ...)                                   \
-  class Class : public ShadeStage<Class> {                               \
-   public:                                                               \
-    static ShadeChoice choice() { return ShadeChoice{__VA_ARGS__}; }     \
-  };                                                                     \
+#define VOXLAB_SHADE_STAGE(Class, ...)                               \
+  class Class : public ShadeStage<Class> {                           \
+   public:                                                           \
+    static ShadeChoice choice() { return ShadeChoice{__VA_ARGS__}; } \
+  };                                                                 \
   VOXLAB_REGISTER_STAGE(Class)
 
 VOXLAB_SHADE_STAGE(ShadeDepthStage, "shade.depth", "§4.3.2",
@@ -113,10 +116,11 @@ VOXLAB_SHADE_STAGE(ShadeGrey6Stage, "shade.grey6", "§4.3.6",
 VOXLAB_SHADE_STAGE(ShadeGrey26Stage, "shade.grey26", "§4.3.6",
                    "grey-level gradient shading from all 26 neighbours of the hit voxel (eq. 4.12).",
                    dsr::VoxelNormal::grey26);
-VOXLAB_SHADE_STAGE(ShadeAdaptiveStage, "shade.adaptive", "§4.3.6",
-                   "adaptive grey-level gradient for thin objects: per axis the central difference, or, when both "
-                   "neighbours are smaller (larger) than the voxel, the one-sided difference towards the lower (higher) one.",
-                   dsr::VoxelNormal::adaptive);
+VOXLAB_SHADE_STAGE(
+    ShadeAdaptiveStage, "shade.adaptive", "§4.3.6",
+    "adaptive grey-level gradient for thin objects: per axis the central difference, or, when both "
+    "neighbours are smaller (larger) than the voxel, the one-sided difference towards the lower (higher) one.",
+    dsr::VoxelNormal::adaptive);
 
 }  // namespace
 }  // namespace voxlab

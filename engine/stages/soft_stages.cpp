@@ -24,8 +24,9 @@ std::vector<ParamSpec> coefficientParams() {
           pDouble("coef_b", 17.0 / 9.0, -1e6, 1e6, "", "Wyvill's b (r^4/R^4 term); the thesis's 1.888..."),
           pDouble("coef_c", -22.0 / 9.0, -1e6, 1e6, "",
                   "Wyvill's c (r^2/R^2 term); the thesis prints 2.444... without the sign C(R) = 0 needs"),
-          pBool("verify", true, "also evaluate every primitive at every voxel (all pairs) and report the largest "
-                                "difference from the finite-radius sampling (direct_max_abs_diff) and its time"),
+          pBool("verify", true,
+                "also evaluate every primitive at every voxel (all pairs) and report the largest "
+                "difference from the finite-radius sampling (direct_max_abs_diff) and its time"),
           pInt("time_repeats", 1, 1, 1000, "",
                "sample (and verify) this many times and report the fastest: the driver loads a dataset once per "
                "distinct parameters, so its timings are otherwise single measurements")};
@@ -122,7 +123,8 @@ void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f
     ctx.metric("direct_max_abs_diff", mx);
   }
   fieldCounters().report(ctx, st);
-  ctx.metric("saved_fraction", st.all_pairs ? double(st.all_pairs - st.primitive_evaluations) / double(st.all_pairs) : 0);
+  ctx.metric("saved_fraction",
+             st.all_pairs ? double(st.all_pairs - st.primitive_evaluations) / double(st.all_pairs) : 0);
   auto [lo, hi] = std::minmax_element(vol.values().begin(), vol.values().end());
   ctx.metric("value_min", *lo);
   ctx.metric("value_max", *hi);
@@ -202,12 +204,17 @@ class SoftFieldStage : public Stage {
       q.strength = b[i];
       q.decay = a[i];
       q.radius = R[i];
-      if (e.size() == 2) { q.e1 = e[0]; q.e2 = e[1]; }
-      if (e.size() == 2 * n) { q.e1 = e[2 * i]; q.e2 = e[2 * i + 1]; }
+      if (e.size() == 2) {
+        q.e1 = e[0];
+        q.e2 = e[1];
+      }
+      if (e.size() == 2 * n) {
+        q.e1 = e[2 * i];
+        q.e2 = e[2 * i + 1];
+      }
     }
-    auto f = std::make_shared<const soft::SoftField>(
-        std::move(prims), coefficientsOf(p),
-        p.getEnum("blob_exponent", blobExponentNames()));
+    auto f = std::make_shared<const soft::SoftField>(std::move(prims), coefficientsOf(p),
+                                                     p.getEnum("blob_exponent", blobExponentNames()));
     auto d = dimsOf3(p);
     sampleAndReport(ctx, f, d[0], d[1], d[2], positiveSpacing(p), p.getVec3("origin"));
   }
@@ -285,15 +292,18 @@ class ParticlesStage : public Stage {
                "what the retention scales: speed (the input file) or kinetic energy (the text); equal at 1.0"),
          pInt("seed", 1, 0, 4294967295.0, "", "std::mt19937_64 seed of speeds, angles and positions"),
          pInt("frame", 0, 0, 1e7, "", "frame whose particles carry the blobs, 0 ... duration/dt"),
-         pEnum("primitive", PrimitiveKind::Soft, particlePrimitiveNames(), "blob at each particle: Wyvill soft object or Blinn blob"),
+         pEnum("primitive", PrimitiveKind::Soft, particlePrimitiveNames(),
+               "blob at each particle: Wyvill soft object or Blinn blob"),
          pDouble("radius", 10, 1e-6, 1e6, "voxels", "R of the soft objects"),
          pDouble("strength", 1, -1e6, 1e6, "", "b of every blob"),
          pDouble("decay", 0.1386, 1e-9, 1e6, "1/voxels", "a of the Blinn blobs (default ln 2 / 5: 1/2 at r = 5)"),
-         pEnum("blob_exponent", soft::BlobDistance::Distance, blobExponentNames(), "Blinn blobs: exp(-a r) or exp(-a r^2)")});
+         pEnum("blob_exponent", soft::BlobDistance::Distance, blobExponentNames(),
+               "Blinn blobs: exp(-a r) or exp(-a r^2)")});
     i.timings.insert(i.timings.begin(), ColumnSpec{"simulate_ms", "particle simulation up to the frame"});
     counters().appendTo(i.counters);
     i.metrics.push_back({"time_s", "simulated time of the frame"});
-    i.metrics.push_back({"energy_drift_max", "largest |E - E0| / |E0| of a particle up to this frame (E = v^2/2 - g z)"});
+    i.metrics.push_back(
+        {"energy_drift_max", "largest |E - E0| / |E0| of a particle up to this frame (E = v^2/2 - g z)"});
     i.metrics.push_back({"min_wall_clearance", "smallest distance of a particle to a wall at this frame, voxels"});
     return i;
   }
@@ -307,14 +317,17 @@ class ParticlesStage : public Stage {
         {"steps", "time steps of the whole simulation (duration / dt)", &Report::steps},
         {"bounces", "wall impacts from the launch up to this frame", &Report::bounces},
         {"bounces_total", "wall impacts over the whole simulation", &Report::bounces_total},
-        {"particles_outside", "particles outside the border box at any frame up to this one (0)", &Report::particles_outside}};
+        {"particles_outside", "particles outside the border box at any frame up to this one (0)",
+         &Report::particles_outside}};
     return t;
   }
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
     soft::ParticleSpec s;
     auto d = dimsOf3(p);
-    s.nx = d[0]; s.ny = d[1]; s.nz = d[2];
+    s.nx = d[0];
+    s.ny = d[1];
+    s.nz = d[2];
     s.border = p.getDouble("border");
     s.particles = int(p.getInt("particles"));
     s.position = p.getVec3("position");
@@ -364,9 +377,8 @@ class ParticlesStage : public Stage {
     ctx.metric("time_s", double(frame) * s.dt);
     ctx.metric("energy_drift_max", drift);
     ctx.metric("min_wall_clearance", clearance);
-    auto f = std::make_shared<const soft::SoftField>(
-        std::move(prims), coefficientsOf(p),
-        p.getEnum("blob_exponent", blobExponentNames()));
+    auto f = std::make_shared<const soft::SoftField>(std::move(prims), coefficientsOf(p),
+                                                     p.getEnum("blob_exponent", blobExponentNames()));
     sampleAndReport(ctx, f, s.nx, s.ny, s.nz, {1, 1, 1}, {0, 0, 0});
   }
 };

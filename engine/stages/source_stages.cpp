@@ -23,8 +23,8 @@
 namespace voxlab {
 
 // What this file takes from the metrics (voxlab::metrics).
-using metrics::TopologyReport;
 using metrics::meshTopology;
+using metrics::TopologyReport;
 namespace {
 
 /// The size of a loaded or generated volume, dense or sparse.
@@ -52,7 +52,8 @@ const EnumNames<io::ReadOptions::NonFinite>& nonFiniteNames() {
 const EnumNames<VoxelType>& voxelTypeNames() {
   static const EnumNames<VoxelType> n = [] {
     EnumNames<VoxelType> v;
-    for (VoxelType t : {VoxelType::u8, VoxelType::i16, VoxelType::u16, VoxelType::f32}) v.emplace_back(voxelTypeName(t), t);
+    for (VoxelType t : {VoxelType::u8, VoxelType::i16, VoxelType::u16, VoxelType::f32})
+      v.emplace_back(voxelTypeName(t), t);
     return v;
   }();
   return n;
@@ -66,9 +67,10 @@ const EnumNames<Endian>& endianNames() {
 }
 
 std::vector<ParamSpec> nonFiniteParams() {
-  return {pEnum("non_finite", io::ReadOptions::NonFinite::error, nonFiniteNames(),
-                "NaN/Inf voxels: an error naming the first one, or replaced by 'replacement'"),
-          pDouble("replacement", 0.0, -1e30, 1e30, "", "value substituted for NaN/Inf voxels when non_finite: replace")};
+  return {
+      pEnum("non_finite", io::ReadOptions::NonFinite::error, nonFiniteNames(),
+            "NaN/Inf voxels: an error naming the first one, or replaced by 'replacement'"),
+      pDouble("replacement", 0.0, -1e30, 1e30, "", "value substituted for NaN/Inf voxels when non_finite: replace")};
 }
 
 io::ReadOptions readOptions(const Params& p) {
@@ -102,13 +104,13 @@ const std::vector<ColumnSpec> kGeometryMetrics = {
 };
 
 /// A file source: the common columns plus the geometry, and a probe for `voxlab check`.
-StageInfo fileSourceInfo(std::string name, std::string doc, std::vector<ParamSpec> params, StageInfo::InputProbe probe) {
+StageInfo fileSourceInfo(std::string name, std::string doc, std::vector<ParamSpec> params,
+                         StageInfo::InputProbe probe) {
   StageInfo i = sourceInfo(std::move(name), std::move(doc), "", std::move(params));
   for (const auto& m : kGeometryMetrics) i.metrics.push_back(m);
   i.probe = probe;
   return i;
 }
-
 
 std::string triple(double a, double b, double c) {
   std::ostringstream os;
@@ -143,7 +145,8 @@ void reportFile(StageContext& ctx, AnyVolume v) {
 void report(StageContext& ctx, AnyVolume v, FieldPtr field) {
   auto [lo, hi] = rangeOf(v);
   auto d = dimsOf(v);
-  sourceCounters().report(ctx, {double(d[0] * d[1] * d[2]), double(d[0] * d[1] * d[2] * int64_t(voxelTypeBytes(typeOf(v))))});
+  sourceCounters().report(
+      ctx, {double(d[0] * d[1] * d[2]), double(d[0] * d[1] * d[2] * int64_t(voxelTypeBytes(typeOf(v))))});
   ctx.metric("value_min", lo);
   ctx.metric("value_max", hi);
   ctx.outputVolume("volume", std::move(v), std::move(field));
@@ -161,7 +164,9 @@ class RawSource : public Stage {
  public:
   static StageInfo info() {
     auto params = std::vector<ParamSpec>{
-        pRequiredFile("path", "raw file, or a printf slice pattern with one file per z slice (e.g. ../shared/data/volumes/cthead/CThead.%d)"),
+        pRequiredFile("path",
+                      "raw file, or a printf slice pattern with one file per z slice (e.g. "
+                      "../shared/data/volumes/cthead/CThead.%d)"),
         lengthOf(3, pIntList("dims", {}, 1, 1e6, "voxels", "nx, ny, nz")),
         pEnum("type", VoxelType::u8, voxelTypeNames(), "voxel type"),
         pEnum("endian", Endian::little, endianNames(), "byte order of the file (the UNC CThead is big)"),
@@ -174,11 +179,12 @@ class RawSource : public Stage {
     params[1].required = true;
     params[1].def = std::monostate{};
     for (auto& p : nonFiniteParams()) params.push_back(p);
-    StageInfo i = fileSourceInfo("source.raw",
-                                 "Raw volume: one file, or a stack of slice files named by a printf pattern (UNC CThead: "
-                                 "113 big-endian uint16 256x256 files). Every file's size is checked against dims, type "
-                                 "and header before reading. World frame: LPS, index axes along +x, +y, +z.",
-                                 params, &probe);
+    StageInfo i =
+        fileSourceInfo("source.raw",
+                       "Raw volume: one file, or a stack of slice files named by a printf pattern (UNC CThead: "
+                       "113 big-endian uint16 256x256 files). Every file's size is checked against dims, type "
+                       "and header before reading. World frame: LPS, index axes along +x, +y, +z.",
+                       params, &probe);
     i.thesis = "§2.6 data sets";
     return i;
   }
@@ -212,17 +218,15 @@ class RawSource : public Stage {
     o.read = readOptions(p);
     return o;
   }
-  void run(StageContext& ctx) override {
-    reportFile(ctx, io::readRaw(options(ctx.params())));
-  }
+  void run(StageContext& ctx) override { reportFile(ctx, io::readRaw(options(ctx.params()))); }
 };
 VOXLAB_REGISTER_STAGE(RawSource);
 
 class NrrdSource : public Stage {
  public:
   static StageInfo info() {
-    auto params = std::vector<ParamSpec>{
-        pRequiredFile("path", ".nrrd (attached header) or .nhdr (detached; data file: NAME, pattern min max step, or LIST)")};
+    auto params = std::vector<ParamSpec>{pRequiredFile(
+        "path", ".nrrd (attached header) or .nhdr (detached; data file: NAME, pattern min max step, or LIST)")};
     for (auto& p : nonFiniteParams()) params.push_back(p);
     return fileSourceInfo("source.nrrd",
                           "NRRD volume: attached or detached header, multi-file data, raw or gzip encoding. 'space "
@@ -319,7 +323,9 @@ sources::ProceduralSpec gridSpec(const Params& p, const std::string& kind) {
   return s;
 }
 
-double opt(const Params& p, const std::string& n) { return p.has(n) ? p.getDouble(n) : sources::ProceduralSpec::kUnset; }
+double opt(const Params& p, const std::string& n) {
+  return p.has(n) ? p.getDouble(n) : sources::ProceduralSpec::kUnset;
+}
 
 template <class Derived>
 class ProceduralSource : public Stage {
@@ -330,14 +336,16 @@ class ProceduralSource : public Stage {
     Volume<float> v = sources::sampleField(*f, spec);
     report(ctx, AnyVolume(std::move(v)), f);
   }
-  static StageInfo make(const char* name, const char* doc, const char* thesis, std::vector<ParamSpec> extra, int64_t n) {
+  static StageInfo make(const char* name, const char* doc, const char* thesis, std::vector<ParamSpec> extra,
+                        int64_t n) {
     auto params = gridParams(n);
     for (auto& e : extra) params.push_back(e);
     return sourceInfo(name, doc, thesis, params);
   }
 };
 
-#define VOXLAB_CENTRE_PARAM pVec3("centre", {std::nan(""), std::nan(""), std::nan("")}, "world units", "centre; NaN = the grid centre")
+#define VOXLAB_CENTRE_PARAM \
+  pVec3("centre", {std::nan(""), std::nan(""), std::nan("")}, "world units", "centre; NaN = the grid centre")
 
 class SphereSource : public ProceduralSource<SphereSource> {
  public:
@@ -346,7 +354,8 @@ class SphereSource : public ProceduralSource<SphereSource> {
                 "Sphere as a signed distance field f = R - |p - c| (inside positive, world units); the exact "
                 "surface distance is known for every threshold.",
                 "§2.6 (sphere data set)",
-                {VOXLAB_CENTRE_PARAM, pDoubleOpt("radius", 0, 1e9, "world units", "radius R; unset = 0.35 x the smallest extent")},
+                {VOXLAB_CENTRE_PARAM,
+                 pDoubleOpt("radius", 0, 1e9, "world units", "radius R; unset = 0.35 x the smallest extent")},
                 64);
   }
   static sources::ProceduralSpec spec(const Params& p) {
@@ -365,7 +374,8 @@ class CubeSource : public ProceduralSource<CubeSource> {
                 "Axis-aligned cube as the negated exact box distance (inside positive); tau > 0 gives a smaller cube, "
                 "tau < 0 a rounded one; exact surface distance.",
                 "§2.6 (cube data set)",
-                {VOXLAB_CENTRE_PARAM, pDoubleOpt("half_size", 0, 1e9, "world units", "half edge; unset = 0.3 x the smallest extent")},
+                {VOXLAB_CENTRE_PARAM,
+                 pDoubleOpt("half_size", 0, 1e9, "world units", "half edge; unset = 0.3 x the smallest extent")},
                 64);
   }
   static sources::ProceduralSpec spec(const Params& p) {
@@ -402,13 +412,14 @@ VOXLAB_REGISTER_STAGE(TorusSource);
 class HydrogenSource : public ProceduralSource<HydrogenSource> {
  public:
   static StageInfo info() {
-    return make("source.hydrogen",
-                "Hydrogen-atom orbital probability density |psi_nlm|^2 normalised to a peak of 1 (like the AVS "
-                "'hydrogen' data set of the thesis); surface distance by Newton projection.",
-                "§2.6, §3.6 (hydrogen data set)",
-                {VOXLAB_CENTRE_PARAM, pEnum("orbital", "3dz2", {"1s", "2pz", "3dz2"}, "orbital"),
-                 pDoubleOpt("bohr", 0, 1e9, "world units", "Bohr radius a0; unset = L/(2k), k = 3, 10, 20 for 1s, 2pz, 3dz2")},
-                64);
+    return make(
+        "source.hydrogen",
+        "Hydrogen-atom orbital probability density |psi_nlm|^2 normalised to a peak of 1 (like the AVS "
+        "'hydrogen' data set of the thesis); surface distance by Newton projection.",
+        "§2.6, §3.6 (hydrogen data set)",
+        {VOXLAB_CENTRE_PARAM, pEnum("orbital", "3dz2", {"1s", "2pz", "3dz2"}, "orbital"),
+         pDoubleOpt("bohr", 0, 1e9, "world units", "Bohr radius a0; unset = L/(2k), k = 3, 10, 20 for 1s, 2pz, 3dz2")},
+        64);
   }
   static sources::ProceduralSpec spec(const Params& p) {
     auto s = gridSpec(p, "hydrogen");
@@ -423,13 +434,12 @@ VOXLAB_REGISTER_STAGE(HydrogenSource);
 class MarschnerLobbSource : public ProceduralSource<MarschnerLobbSource> {
  public:
   static StageInfo info() {
-    return make("source.marschner_lobb",
-                "Marschner-Lobb reconstruction test signal over [-1, 1]^3 mapped onto the grid (standard 41^3), "
-                "values in [0, 1]; exact gradient.",
-                "",
-                {pDouble("fm", 6.0, 0, 1e3, "", "modulation frequency f_M"),
-                 pDouble("alpha", 0.25, 0, 1e3, "", "alpha")},
-                41);
+    return make(
+        "source.marschner_lobb",
+        "Marschner-Lobb reconstruction test signal over [-1, 1]^3 mapped onto the grid (standard 41^3), "
+        "values in [0, 1]; exact gradient.",
+        "", {pDouble("fm", 6.0, 0, 1e3, "", "modulation frequency f_M"), pDouble("alpha", 0.25, 0, 1e3, "", "alpha")},
+        41);
   }
   static sources::ProceduralSpec spec(const Params& p) {
     auto s = gridSpec(p, "marschner_lobb");
@@ -482,8 +492,9 @@ class NoiseSource : public Stage {
   static StageInfo info() {
     auto params = gridParams(32);
     params.push_back(pInt("seed", 1, 0, 4294967295.0, "", "std::mt19937 seed"));
-    params.push_back(pInt("upsample", 1, 1, 1024, "voxels", "1 = white noise; u > 1 = noise on a grid u times coarser, "
-                                                          "trilinearly upsampled (features about u voxels wide)"));
+    params.push_back(pInt("upsample", 1, 1, 1024, "voxels",
+                          "1 = white noise; u > 1 = noise on a grid u times coarser, "
+                          "trilinearly upsampled (features about u voxels wide)"));
     return sourceInfo("source.noise",
                       "Deterministic uniform noise in [0, 1) (float), white or trilinearly upsampled: saddle-heavy "
                       "data for testing ambiguity handling and topology. No analytic surface.",
@@ -533,11 +544,12 @@ class MeshSource : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "source.mesh";
-    i.doc = "Triangle mesh from a file (PLY, OBJ, OFF, STL parsed by OpenMesh) as the file stores it: the indexed "
-            "list unchanged (non-manifold vertices not split, duplicate and degenerate faces kept and counted, "
-            "with a warning; polygons fanned from their first vertex), optionally "
-            "scaled about the origin and then translated: the input of the voxeliser, the contour slicer and "
-            "the mesh metrics (ground truth for reconstructions).";
+    i.doc =
+        "Triangle mesh from a file (PLY, OBJ, OFF, STL parsed by OpenMesh) as the file stores it: the indexed "
+        "list unchanged (non-manifold vertices not split, duplicate and degenerate faces kept and counted, "
+        "with a warning; polygons fanned from their first vertex), optionally "
+        "scaled about the origin and then translated: the input of the voxeliser, the contour slicer and "
+        "the mesh metrics (ground truth for reconstructions).";
     i.thesis = "§5.4, §6.13";
     i.params = {pRequiredFile("path", "mesh file, e.g. ../shared/data/meshes/femur.off"),
                 pDouble("scale", 1.0, 1e-12, 1e12, "", "uniform scale applied to every vertex (about the origin)"),
@@ -564,7 +576,8 @@ class MeshSource : public Stage {
         {"triangles", "triangles after fanning the polygons", [](R r) { return double(r.fc.triangles); }},
         {"duplicate_faces", "triangles repeating the vertex set of an earlier one",
          [](R r) { return double(r.topo.duplicate_triangles); }},
-        {"degenerate_faces", "triangles with a repeated vertex index", [](R r) { return double(r.topo.degenerate_triangles); }}};
+        {"degenerate_faces", "triangles with a repeated vertex index",
+         [](R r) { return double(r.topo.degenerate_triangles); }}};
     return t;
   }
   void run(StageContext& ctx) override {

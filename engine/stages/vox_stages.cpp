@@ -33,7 +33,8 @@ const EnumNames<SignRule>& signNames() {
   return n;
 }
 const EnumNames<BandMode>& bandNames() {
-  static const EnumNames<BandMode> n = {{"narrow", BandMode::Narrow}, {"all", BandMode::All}, {"dense", BandMode::Dense}};
+  static const EnumNames<BandMode> n = {
+      {"narrow", BandMode::Narrow}, {"all", BandMode::All}, {"dense", BandMode::Dense}};
   return n;
 }
 const EnumNames<DistanceMethod>& distanceNames() {
@@ -63,9 +64,10 @@ class PolyhedronSource : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "source.polyhedron";
-    i.doc = "A convex polyhedron from its exact vertex set (faces = convex hull facets, each polygon fanned from its "
-            "first vertex): octahedron (8 triangles), dodecahedron (36), truncated_icosahedron = the soccer ball "
-            "(116), plus tetrahedron, cube, icosahedron. The meshes of thesis Table 5.1.";
+    i.doc =
+        "A convex polyhedron from its exact vertex set (faces = convex hull facets, each polygon fanned from its "
+        "first vertex): octahedron (8 triangles), dodecahedron (36), truncated_icosahedron = the soccer ball "
+        "(116), plus tetrahedron, cube, icosahedron. The meshes of thesis Table 5.1.";
     i.thesis = "§5.6";
     i.params = {pEnum("shape", "octahedron", polyhedronNames(), "which polyhedron"),
                 pDouble("radius", 1.0, 1e-9, 1e9, "world units", "circumradius"),
@@ -75,8 +77,9 @@ class PolyhedronSource : public Stage {
     return i;
   }
   static const CounterTable<Mesh>& counters() {
-    static const CounterTable<Mesh> t = {{"vertices", "mesh vertices", [](const Mesh& m) { return double(m.numVertices()); }},
-                                         {"triangles", "mesh triangles", [](const Mesh& m) { return double(m.numTriangles()); }}};
+    static const CounterTable<Mesh> t = {
+        {"vertices", "mesh vertices", [](const Mesh& m) { return double(m.numVertices()); }},
+        {"triangles", "mesh triangles", [](const Mesh& m) { return double(m.numTriangles()); }}};
     return t;
   }
   void run(StageContext& ctx) override {
@@ -101,7 +104,8 @@ class DistanceStage : public Stage {
         "angles where a bound says they matter, decided block by block near the caps). band: "
         "narrow = eq. 5.4 (distances only for voxels whose 27-sum or a 6-neighbour's 27-sum is not +-27), all = every "
         "voxel (with triangles: all and cull: false the naive baseline of Table 5.2), dense = narrow plus exact "
-        "distances of every other voxel (4^3-voxel bricks traverse our own BVH together, voxelise/closest_packet.h). Distance by the 3D method (§5.5.3), the 2D method "
+        "distances of every other voxel (4^3-voxel bricks traverse our own BVH together, voxelise/closest_packet.h). "
+        "Distance by the 3D method (§5.5.3), the 2D method "
         "(§5.5.4) or an exact closest-point routine; cull skips triangles whose plane is farther than cull_voxels "
         "(§5.5.5; a voxel with nothing inside that radius is searched again without culling, so the result is "
         "exact). triangles: all = every triangle per voxel (the thesis), binned = 4^3-voxel bricks listing the "
@@ -111,10 +115,12 @@ class DistanceStage : public Stage {
     i.thesis = "§5.4-5.6";
     i.params = {
         pInt("resolution", 60, 4, 4096, "voxels", "cubic grid n^3 around the mesh's bounding box (without `like`)"),
-        pDouble("padding", 3, 0, 1e6, "voxels", "free voxels between the bounding box and the grid border (longest axis)"),
+        pDouble("padding", 3, 0, 1e6, "voxels",
+                "free voxels between the bounding box and the grid border (longest axis)"),
         pEnum("sign", SignRule::Winding, signNames(), "inside/outside rule of the state field"),
         pEnum("band", BandMode::Narrow, bandNames(), "which voxels get a distance"),
-        pEnum("distance", DistanceMethod::TwoD, distanceNames(), "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
+        pEnum("distance", DistanceMethod::TwoD, distanceNames(),
+              "point-triangle distance: thesis 3D, thesis 2D, exact closest point"),
         pBool("cull", true, "reject triangles whose plane is farther than cull_voxels (§5.5.5)"),
         pDouble("cull_voxels", 2 * std::sqrt(3.0), 0.5, 1e6, "voxels", "cull radius (2√3: the farthest band voxel)"),
         pEnum("triangles", Candidates::Binned, candidateNames(),
@@ -125,9 +131,10 @@ class DistanceStage : public Stage {
         pFile("vdb", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "triangle mesh (world coordinates)"},
                 {"like", DataKind::Volume, true, "voxelise into this volume's grid (dims, spacing, origin)"}};
-    i.outputs = {{"band", DataKind::Volume, false, "uint8: 1 where the distance was computed (or the voxel is on the surface)"},
-                 {"state", DataKind::Volume, false, "uint8 state field: 0 outside, 1 on, 2 inside"},
-                 {"volume", DataKind::Volume, false, "float signed distance (world units)"}};
+    i.outputs = {
+        {"band", DataKind::Volume, false, "uint8: 1 where the distance was computed (or the voxel is on the surface)"},
+        {"state", DataKind::Volume, false, "uint8 state field: 0 outside, 1 on, 2 inside"},
+        {"volume", DataKind::Volume, false, "float signed distance (world units)"}};
     i.timings = {{"state_ms", "scan conversion of the state field"},
                  {"band_ms", "eq. 5.4 band selection"},
                  {"distance_ms", "distances of the band voxels"},
@@ -143,7 +150,9 @@ class DistanceStage : public Stage {
         {"triangles", "mesh triangles (Table 5.1 column 2)", &S::triangles},
         {"degenerate_triangles", "zero-area triangles (distance to their edges)", &S::degenerate_triangles},
         {"voxels", "grid voxels", &S::voxels},
-        {"distance_computations", "(voxel, triangle) pairs entering the distance function, plane tests of culled pairs included (Table 5.1 column 3)",
+        {"distance_computations",
+         "(voxel, triangle) pairs entering the distance function, plane tests of culled pairs included (Table 5.1 "
+         "column 3)",
          &S::distance_computations},
         {"closest_part_computations", "pairs that passed the plane culling: closest part and distance computed",
          &S::closest_part_computations},
@@ -152,15 +161,18 @@ class DistanceStage : public Stage {
          [](const S& s) { return 100.0 * double(s.band_voxels) / double(s.voxels); }},
         {"on_voxels", "voxels on the surface (state 0)", &S::on_voxels},
         {"inside_voxels", "voxels inside", &S::inside_voxels},
-        {"fallback_voxels", "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)",
+        {"fallback_voxels",
+         "band voxels with no triangle within the cull radius (searched again: all triangles; binned: exact BVH query)",
          &S::fallback_voxels},
         {"far_queries", "dense mode: voxels outside the band whose exact distance was computed", &S::far_queries},
         {"far_nodes", "dense mode: BVH node visits of the far-field packet queries (4^3-voxel bricks)", &S::far_nodes},
-        {"far_pair_tests", "dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)",
+        {"far_pair_tests",
+         "dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)",
          &S::far_pair_tests},
         {"far_distances", "dense mode: exact (double) point-triangle distances of far voxels", &S::far_distances},
         {"crossings", "row-triangle crossings of the scan conversion (caps included)", &S::crossings},
-        {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity", &S::boundary_edges},
+        {"boundary_edges", "winding sign: directed boundary edges of the mesh (holes), with multiplicity",
+         &S::boundary_edges},
         {"cap_triangles", "winding sign: cone triangles closing the boundary", &S::cap_triangles},
         {"exact_winding_voxels", "winding sign: voxels near a cap whose winding number was evaluated exactly",
          &S::exact_winding_voxels},
@@ -185,11 +197,13 @@ class DistanceStage : public Stage {
     if (mesh.empty()) throw InputError("vox.distance: the mesh has no triangles (empty mesh): nothing to voxelise");
     VoxeliseOptions o;
     if (ctx.hasInput("like")) {
-      std::visit([&](const auto& v) {
-        o.dims = v.dims();
-        o.spacing = v.spacing();
-        o.origin = v.origin();
-      }, ctx.volume("like"));
+      std::visit(
+          [&](const auto& v) {
+            o.dims = v.dims();
+            o.spacing = v.spacing();
+            o.origin = v.origin();
+          },
+          ctx.volume("like"));
     } else {
       cubicGridForMesh(mesh, p.getInt("resolution"), p.getDouble("padding"), o);
     }
@@ -233,10 +247,11 @@ class CompositeStage : public Stage {
   static StageInfo info() {
     StageInfo i;
     i.name = "vox.composite";
-    i.doc = "Places a voxelised mesh into a scanned volume (Figure 5.7(b)): the union of the scan's object "
-            "(value >= threshold) and the mesh's solid (signed distance inside positive) as one field "
-            "max(scale * (value - threshold), sdf), whose zero isosurface shows both; extract it with iso.* at 0 or "
-            "render it with vr.*. `sdf` must be on the volume's grid (vox.distance with like: the volume).";
+    i.doc =
+        "Places a voxelised mesh into a scanned volume (Figure 5.7(b)): the union of the scan's object "
+        "(value >= threshold) and the mesh's solid (signed distance inside positive) as one field "
+        "max(scale * (value - threshold), sdf), whose zero isosurface shows both; extract it with iso.* at 0 or "
+        "render it with vr.*. `sdf` must be on the volume's grid (vox.distance with like: the volume).";
     i.thesis = "§5.6 (Figure 5.7(b))";
     i.params = {pDouble("threshold", 400, -1e30, 1e30, "", "the scan's iso-value"),
                 pDouble("scale", 0.01, 1e-12, 1e12, "world units per value unit", "slope given to the scan's values")};
@@ -295,14 +310,16 @@ class SdfVsMeshStage : public Stage {
         "without it every voxel) the exact distance to the mesh by Embree's rtcPointQuery (EmbreeScene::"
         "closestDistance, double); max and mean absolute error in voxels (of the smallest spacing). Sign: at every "
         "sample_stride-th voxel along each axis plus every band voxel, against the truth: winding = the "
-        "generalised winding number |w| >= 1/2, computed as the signed crossing count of three Embree rays (majority) on "
+        "generalised winding number |w| >= 1/2, computed as the signed crossing count of three Embree rays (majority) "
+        "on "
         "the mesh closed by cone caps over its chain boundary minus the caps' exact solid angle (exact for any "
         "mesh); rays = the majority of three Embree ray parities on the mesh itself (closed meshes). Voxels on the "
         "surface (truth distance < 1e-6 voxels) are not sign-checked.";
     i.thesis = "§5.4-5.6";
     i.params = {pEnum("inside", Inside::positive, insideNames(), "sign convention of the volume"),
                 pEnum("sign_truth", SignTruth::winding, signTruthNames(), "inside/outside ground truth"),
-                pInt("sample_stride", 1, 0, 1024, "voxels", "sign-check every n-th voxel along each axis and every band voxel (0: no sign check)")};
+                pInt("sample_stride", 1, 0, 1024, "voxels",
+                     "sign-check every n-th voxel along each axis and every band voxel (0: no sign check)")};
     i.inputs = {{"volume", DataKind::Volume, false, "float signed distance (world units)"},
                 {"mesh", DataKind::Mesh, false, "the mesh it was made from"},
                 {"band", DataKind::Volume, true, "uint8 band mask (vox.distance's band output)"}};

@@ -26,8 +26,8 @@
 namespace voxlab {
 
 // What this file takes from the metrics (voxlab::metrics).
-using metrics::ImageError;
 using metrics::compareImages;
+using metrics::ImageError;
 namespace {
 
 using volren::Model;
@@ -39,7 +39,7 @@ struct ModelChoice {
   const char* doc;
   Model model;
   const char* variant_param = nullptr;  ///< e.g. "order"
-  EnumNames<Model> variants = {};          ///< the variants' names and models; first = default
+  EnumNames<Model> variants = {};       ///< the variants' names and models; first = default
   enum Renderer { plain, adaptive, templ } renderer = plain;
 };
 
@@ -127,7 +127,8 @@ const EnumNames<volren::Sampling>& samplingNames() {
   using volren::Sampling;
   static const EnumNames<Sampling> n = [] {
     EnumNames<Sampling> v;
-    for (Sampling s : {Sampling::trilinear, Sampling::jumps, Sampling::bilinear}) v.emplace_back(volren::samplingName(s), s);
+    for (Sampling s : {Sampling::trilinear, Sampling::jumps, Sampling::bilinear})
+      v.emplace_back(volren::samplingName(s), s);
     return v;
   }();
   return n;
@@ -140,7 +141,8 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
             "§3.4: trilinear at `step`; jumps of one cell along the ray's fastest axis; bilinear on the cell faces"),
       pDouble("step", 1, 0.01, 100, "voxels", "sample spacing for sampling: trilinear"),
       pBool("opacity_correction", false, "§3.4.4: alpha' = 1 - (1 - alpha)^(d / 1 voxel)"),
-      pDouble("epsilon", 0, 0, 1, "", "§3.5.3 adaptive termination: stop when the remaining transparency < epsilon (0 = off)"),
+      pDouble("epsilon", 0, 0, 1, "",
+              "§3.5.3 adaptive termination: stop when the remaining transparency < epsilon (0 = off)"),
       pEnum("transfer", "hydrogen", presetNames(),
             "transfer function, named for its modality and units: hydrogen (the thesis's §3.2.4, 8-bit values x "
             "tf_scale); cthead (the thesis's skin and bone, in CThead data units 0..3272); ct_hu (the same "
@@ -148,16 +150,21 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
             ">= 300 HU); ct_hu_soft_tissue (fat -190..-30 HU faint yellow, soft tissue 20..80 HU red, bone >= 300 HU "
             "faint white); or `ranges` (data units). Warns when the data range is not within the preset's units or "
             "nothing is opaque"),
-      pDoubleList("ranges", {}, "", "for transfer: ranges, flattened 6-tuples lo, hi, r, g, b, alpha (later ranges win)"),
-      pDouble("tf_scale", 1, 1e-12, 1e12, "", "hydrogen transfer function: multiplies its 8-bit breakpoints (1/255 for 0..1 data)"),
+      pDoubleList("ranges", {}, "",
+                  "for transfer: ranges, flattened 6-tuples lo, hi, r, g, b, alpha (later ranges win)"),
+      pDouble("tf_scale", 1, 1e-12, 1e12, "",
+              "hydrogen transfer function: multiplies its 8-bit breakpoints (1/255 for 0..1 data)"),
       pBool("depth_cue", false, "multiply shading by 1 - z/Z (eq. 4.5)"),
-      lengthOf(2, pDoubleList("window", {}, "data units",
-                  "value range [lo, hi]: black..white of mip, depth_mip and sabella, and the X-ray attenuation range "
-                  "(a value v attenuates clamp(v, lo, hi) - lo; e.g. [-1024, 3071] for CT in Hounsfield units); "
-                  "empty: the data range (X-ray: the raw values, as the thesis; negative data warns)")),
-      lengthOf(2, pDoubleList("level_width", {}, "data units",
-                  "the same window as [level, width], as radiology states it: [lo, hi] = [level - width/2, "
-                  "level + width/2] (e.g. [40, 400] soft tissue, [400, 1800] bone for CT in HU); not with window")),
+      lengthOf(2,
+               pDoubleList(
+                   "window", {}, "data units",
+                   "value range [lo, hi]: black..white of mip, depth_mip and sabella, and the X-ray attenuation range "
+                   "(a value v attenuates clamp(v, lo, hi) - lo; e.g. [-1024, 3071] for CT in Hounsfield units); "
+                   "empty: the data range (X-ray: the raw values, as the thesis; negative data warns)")),
+      lengthOf(2, pDoubleList(
+                      "level_width", {}, "data units",
+                      "the same window as [level, width], as radiology states it: [lo, hi] = [level - width/2, "
+                      "level + width/2] (e.g. [40, 400] soft tissue, [400, 1800] bone for CT in HU); not with window")),
       pBool("reference", true, "also render the reference (trilinear, no termination; untimed) and report image error"),
       pDouble("reference_step", 0.1, 0.01, 1, "voxels", "sample spacing of the reference render"),
   };
@@ -168,23 +175,26 @@ std::vector<ParamSpec> vrParams(const ModelChoice& mc) {
                       "pre: interpolate the classified voxels (§3.2.2, eq. 3.2); post: classify the interpolated value "
                       "(Levoy models)"));
   if (mc.renderer == ModelChoice::adaptive) {
-    p.push_back(pInt("initial_size", 16, 1, 4096, "pixels", "§3.5.1: side of the initial squares whose corners are traced"));
-    p.push_back(pDouble("tolerance", 0.0275, 0, 1, "", "§3.5.1: subdivide a square when its corners differ by more than this "
-                                                        "(largest RGBA channel range); 0 = trace every pixel"));
+    p.push_back(
+        pInt("initial_size", 16, 1, 4096, "pixels", "§3.5.1: side of the initial squares whose corners are traced"));
+    p.push_back(pDouble("tolerance", 0.0275, 0, 1, "",
+                        "§3.5.1: subdivide a square when its corners differ by more than this "
+                        "(largest RGBA channel range); 0 = trace every pixel"));
   }
   return p;
 }
 
 const CounterTable<volren::RenderStats>& renderCounters() {
   using S = volren::RenderStats;
-  static const CounterTable<S> t = {{"rays", "rays cast (one per pixel)", &S::rays},
-                                    {"rays_hit", "rays that met the volume", &S::rays_hit},
-                                    {"samples", "samples taken", &S::samples},
-                                    {"terminated_rays", "rays stopped by adaptive termination", &S::terminated_rays},
-                                    {"normals_computed", "voxel normals computed (central differences)", &S::normals_computed},
-                                    {"trilinear_interps", "trilinear interpolations", &S::trilinear_interps},
-                                    {"bilinear_interps", "bilinear interpolations", &S::bilinear_interps},
-                                    {"voxel_lookups", "voxel reads", &S::voxel_lookups}};
+  static const CounterTable<S> t = {
+      {"rays", "rays cast (one per pixel)", &S::rays},
+      {"rays_hit", "rays that met the volume", &S::rays_hit},
+      {"samples", "samples taken", &S::samples},
+      {"terminated_rays", "rays stopped by adaptive termination", &S::terminated_rays},
+      {"normals_computed", "voxel normals computed (central differences)", &S::normals_computed},
+      {"trilinear_interps", "trilinear interpolations", &S::trilinear_interps},
+      {"bilinear_interps", "bilinear interpolations", &S::bilinear_interps},
+      {"voxel_lookups", "voxel reads", &S::voxel_lookups}};
   return t;
 }
 /// Levoy models that offer classification: post.
@@ -315,9 +325,8 @@ void reportReferenceError(StageContext& ctx, const Params& p, const Image& img, 
   // The window changes mip, sabella and X-ray images; vr.fast has none (its key must stay vr.levoy's).
   if (const auto w = windowOf(p); !w.empty()) key += "|window=" + formatValue(w[0]) + "," + formatValue(w[1]);
   Timer t;
-  const auto ref = referenceCache().get(key, [&] {
-    return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step"));
-  });
+  const auto ref = referenceCache().get(
+      key, [&] { return volren::referenceRender(ctx.volume(), tf, cam, o, nullptr, p.getDouble("reference_step")); });
   const ImageError e = compareImages(img, *ref);
   ctx.metric("rmse", e.rmse);
   ctx.metric("psnr_db", std::isfinite(e.psnr_db) ? e.psnr_db : 999.0);
@@ -340,7 +349,8 @@ class VrStage : public Stage {
     o.opacity_correction = p.getBool("opacity_correction");
     o.epsilon = p.getDouble("epsilon");
     o.depth_cue = p.getBool("depth_cue");
-    if (classifies(mc)) o.post_classification = p.getEnum("classification", classificationNames()) == Classification::post;
+    if (classifies(mc))
+      o.post_classification = p.getEnum("classification", classificationNames()) == Classification::post;
     const volren::TransferFunction tf = transferOf(p);
     const auto range = dataRange(ctx);
     applyWindow(ctx, p, o, range);
@@ -354,8 +364,7 @@ class VrStage : public Stage {
                     range.first);
       ctx.warn(buf);
     }
-    Vec3 lo, hi;
-    std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
+    const auto [lo, hi] = worldBoundsOf(ctx.volume());
     const Camera cam = cameraFromParams(p, lo, hi);
     volren::RenderStats st;
     Timer t;
@@ -388,22 +397,22 @@ class VrStage : public Stage {
   }
 };
 
-#define VOXLAB_VR_STAGE_R(Class, renderer_, ...)                                   \
-  class Class : public VrStage<Class> {                                             \
-   public:                                                                          \
-    static ModelChoice choice() {                                                   \
-      ModelChoice c{__VA_ARGS__};                                                   \
-      c.renderer = renderer_;                                                       \
-      return c;                                                                     \
-    }                                                                               \
-  };                                                                                \
+#define VOXLAB_VR_STAGE_R(Class, renderer_, ...) \
+  class Class : public VrStage<Class> {          \
+   public:                                       \
+    static ModelChoice choice() {                \
+      ModelChoice c{__VA_ARGS__};                \
+      c.renderer = renderer_;                    \
+      return c;                                  \
+    }                                            \
+  };                                             \
   VOXLAB_REGISTER_STAGE(Class)
 
-#define VOXLAB_VR_STAGE(Class, ...)                          \
-  class Class : public VrStage<Class> {                      \
-   public:                                                   \
+#define VOXLAB_VR_STAGE(Class, ...)                                  \
+  class Class : public VrStage<Class> {                              \
+   public:                                                           \
     static ModelChoice choice() { return ModelChoice{__VA_ARGS__}; } \
-  };                                                         \
+  };                                                                 \
   VOXLAB_REGISTER_STAGE(Class)
 
 VOXLAB_VR_STAGE(LevoyStage, "vr.levoy", "§3.2.3, §3.5.3",
@@ -414,12 +423,13 @@ VOXLAB_VR_STAGE(UnshadedStage, "vr.unshaded", "§3.3.3", "Levoy compositing with
                 Model::unshaded);
 VOXLAB_VR_STAGE(DepthCueStage, "vr.depth_cue", "§3.3.3", "Compositing with shading replaced by depth cueing 1 - z/Z.",
                 Model::depth_cue);
-VOXLAB_VR_STAGE(MipStage, "vr.mip", "§3.3.1", "Maximum intensity projection; the depth channel holds the maximum's depth.",
-                Model::mip);
+VOXLAB_VR_STAGE(MipStage, "vr.mip", "§3.3.1",
+                "Maximum intensity projection; the depth channel holds the maximum's depth.", Model::mip);
 VOXLAB_VR_STAGE(DepthMipStage, "vr.depth_mip", "§3.3.1", "MIP weighted by the depth of the maximum (1 - z/Z).",
                 Model::depth_mip);
-VOXLAB_VR_STAGE(XrayStage, "vr.xray", "§3.3.2", "X-ray: the line integral of the values, by the trapezium rule or Simpson's.",
-                Model::xray_trapezium, "rule", {{"trapezium", Model::xray_trapezium}, {"simpson", Model::xray_simpson}});
+VOXLAB_VR_STAGE(XrayStage, "vr.xray", "§3.3.2",
+                "X-ray: the line integral of the values, by the trapezium rule or Simpson's.", Model::xray_trapezium,
+                "rule", {{"trapezium", Model::xray_trapezium}, {"simpson", Model::xray_simpson}});
 VOXLAB_VR_STAGE(SabellaStage, "vr.sabella", "§3.3.4",
                 "Sabella's model: peak value, its distance, attenuated intensity (and centroid) mapped to HSV.",
                 Model::sabella);
@@ -429,17 +439,24 @@ VOXLAB_VR_STAGE_R(AdaptiveStage, ModelChoice::adaptive, "vr.adaptive", "§3.5.1"
                   "their corners differ by more than the tolerance, the rest bilinearly interpolated; counts the rays "
                   "actually traced.",
                   Model::levoy_f2b, "model",
-                  {{"levoy_f2b", Model::levoy_f2b}, {"unshaded", Model::unshaded}, {"depth_cue", Model::depth_cue},
-                   {"mip", Model::mip}, {"depth_mip", Model::depth_mip}, {"sabella", Model::sabella},
-                   {"xray_trapezium", Model::xray_trapezium}, {"xray_simpson", Model::xray_simpson}});
+                  {{"levoy_f2b", Model::levoy_f2b},
+                   {"unshaded", Model::unshaded},
+                   {"depth_cue", Model::depth_cue},
+                   {"mip", Model::mip},
+                   {"depth_mip", Model::depth_mip},
+                   {"sabella", Model::sabella},
+                   {"xray_trapezium", Model::xray_trapezium},
+                   {"xray_simpson", Model::xray_simpson}});
 VOXLAB_VR_STAGE_R(TemplateStage, ModelChoice::templ, "vr.template", "§3.5.2",
                   "Template-based viewing: orthographic - one 26-connected ray template cast from every pixel of the "
                   "base plane (the volume face most perpendicular to the view), voxel samples, then a 2D affine warp "
                   "to the image; perspective - a 26-connected voxel path per pixel ray (no shared template, no warp).",
                   Model::levoy_f2b, "model",
-                  {{"levoy_f2b", Model::levoy_f2b}, {"unshaded", Model::unshaded}, {"depth_cue", Model::depth_cue},
-                   {"mip", Model::mip}, {"depth_mip", Model::depth_mip}});
-
+                  {{"levoy_f2b", Model::levoy_f2b},
+                   {"unshaded", Model::unshaded},
+                   {"depth_cue", Model::depth_cue},
+                   {"mip", Model::mip},
+                   {"depth_mip", Model::depth_mip}});
 
 /// vr.fast: the levoy_f2b / trilinear image of vr.levoy from a prepared volume (engine/volren/fast.h).
 class FastStage : public BuildingStage<volren::FastVolume> {
@@ -448,13 +465,15 @@ class FastStage : public BuildingStage<volren::FastVolume> {
     StageInfo i;
     i.name = "vr.fast";
     i.thesis = "§3.2.3, §3.5.3 (beyond)";
-    i.doc = "Fast modern renderer of vr.levoy's front-to-back shaded image (trilinear at `step`): classification "
-            "(a palette of the distinct colours), 16-bit voxel normals, an empty-space block map with Chebyshev "
-            "distances and cell occupancy bits, built once per volume and transfer function (build_ms) and kept "
-            "across frames; empty space skipped without changing the image; early termination; packets of 8 rays "
-            "(4x2 pixels) in AVX2 lanes with lane interpolation and shading (chosen at run time; SSE2 one ray at a "
-            "time without AVX2 or with packets = false, bit-identical); tiles in parallel. Same sample positions as vr.levoy; differs from it by rounding only (float "
-            "interpolation, 16-bit normals; < 1e-3 tested).";
+    i.doc =
+        "Fast modern renderer of vr.levoy's front-to-back shaded image (trilinear at `step`): classification "
+        "(a palette of the distinct colours), 16-bit voxel normals, an empty-space block map with Chebyshev "
+        "distances and cell occupancy bits, built once per volume and transfer function (build_ms) and kept "
+        "across frames; empty space skipped without changing the image; early termination; packets of 8 rays "
+        "(4x2 pixels) in AVX2 lanes with lane interpolation and shading (chosen at run time; SSE2 one ray at a "
+        "time without AVX2 or with packets = false, bit-identical); tiles in parallel. Same sample positions as "
+        "vr.levoy; differs from it by rounding only (float "
+        "interpolation, 16-bit normals; < 1e-3 tested).";
     ModelChoice mc{};
     mc.name = "vr.fast";
     mc.model = Model::levoy_f2b;
@@ -494,8 +513,10 @@ class FastStage : public BuildingStage<volren::FastVolume> {
         {"rays", "rays cast (one per pixel)", &S::rays},
         {"rays_hit", "rays that met the volume", &S::rays_hit},
         {"samples", "samples evaluated", &S::samples},
-        {"samples_skipped", "samples in empty blocks, skipped unevaluated (samples + samples_skipped = "
-                            "vr.levoy's samples, with and without termination)", &S::samples_skipped},
+        {"samples_skipped",
+         "samples in empty blocks, skipped unevaluated (samples + samples_skipped = "
+         "vr.levoy's samples, with and without termination)",
+         &S::samples_skipped},
         {"block_skips", "jumps over empty blocks", &S::block_skips},
         {"shaded_samples", "samples with alpha > 0 (normal interpolated, shaded)", &S::shaded_samples},
         {"terminated_rays", "rays stopped by adaptive termination", &S::terminated_rays},
@@ -528,8 +549,7 @@ class FastStage : public BuildingStage<volren::FastVolume> {
     o.skip_empty = p.getBool("skip_empty");
     o.packets = p.getBool("packets");
     o.simd_shading = p.getBool("simd_shading");
-    Vec3 lo, hi;
-    std::visit([&](const auto& v) { lo = v.worldMin(); hi = v.worldMax(); }, ctx.volume());
+    const auto [lo, hi] = worldBoundsOf(ctx.volume());
     const Camera cam = cameraFromParams(p, lo, hi);
     volren::FastStats st;
     Timer t;

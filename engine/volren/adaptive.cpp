@@ -71,16 +71,24 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
   RenderStats total;
   std::vector<Square> leaves;
   AdaptiveStats as;
-  std::vector<int> todo;          // pixel indices to cast at this level, in square order
+  std::vector<int> todo;  // pixel indices to cast at this level, in square order
   std::vector<RenderStats> ray_stats;
 
   auto castPending = [&](const std::vector<Square>& sq) {
     todo.clear();
     auto want = [&](int x, int y) {
       const size_t p = size_t(y) * size_t(W) + size_t(x);
-      if (!traced[p]) { traced[p] = 1; todo.push_back(int(p)); }
+      if (!traced[p]) {
+        traced[p] = 1;
+        todo.push_back(int(p));
+      }
     };
-    for (const Square& s : sq) { want(s.x0, s.y0); want(s.x1, s.y0); want(s.x0, s.y1); want(s.x1, s.y1); }
+    for (const Square& s : sq) {
+      want(s.x0, s.y0);
+      want(s.x1, s.y0);
+      want(s.x0, s.y1);
+      want(s.x1, s.y1);
+    }
     ray_stats.assign(todo.size(), RenderStats{});
     tbb::parallel_for(tbb::blocked_range<size_t>(0, todo.size(), 64), [&](const tbb::blocked_range<size_t>& r) {
       for (size_t k = r.begin(); k != r.end(); ++k) {
@@ -97,7 +105,8 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
     if (xauto) {
       if (!have_xscale) {  // the initial lattice fixes the scale of the tolerance test
         double mx = 0;
-        for (int p : todo) if (xhit[size_t(p)]) mx = std::max(mx, xraw[size_t(p)]);
+        for (int p : todo)
+          if (xhit[size_t(p)]) mx = std::max(mx, xraw[size_t(p)]);
         xscale0 = mx > 0 ? 1.0 / mx : 1.0;
         have_xscale = true;
       }
@@ -115,7 +124,10 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
     double d = 0;
     for (int ch = 0; ch < 4; ++ch) {
       float lo = q[0][ch], hi = q[0][ch];
-      for (int k = 1; k < 4; ++k) { lo = std::min(lo, q[k][ch]); hi = std::max(hi, q[k][ch]); }
+      for (int k = 1; k < 4; ++k) {
+        lo = std::min(lo, q[k][ch]);
+        hi = std::max(hi, q[k][ch]);
+      }
       d = std::max(d, double(hi) - double(lo));
     }
     return d;
@@ -153,7 +165,10 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
     });
     std::vector<Square> next;
     for (size_t k = 0; k < level.size(); ++k) {
-      if (nkids[k] == 0) { leaves.push_back(level[k]); continue; }
+      if (nkids[k] == 0) {
+        leaves.push_back(level[k]);
+        continue;
+      }
       ++as.squares_subdivided;
       for (int n = 0; n < nkids[k]; ++n) next.push_back(kids[k][size_t(n)]);
     }
@@ -197,7 +212,10 @@ Image renderAdaptive(const AnyVolume& vol, const TransferFunction& tf, const Cam
           const double tx = double(x - s.x0) * iw, ty = double(y - s.y0) * ih;
           float* out = img.pixel(x, y);
           for (int ch = 0; ch < nch; ++ch) {
-            if (ch == 4 && !depth_ok) { out[4] = kInfF; continue; }
+            if (ch == 4 && !depth_ok) {
+              out[4] = kInfF;
+              continue;
+            }
             // a + (b - a) t: exact when the corners agree.
             const double top = double(c00[ch]) + (double(c10[ch]) - double(c00[ch])) * tx;
             const double bot = double(c01[ch]) + (double(c11[ch]) - double(c01[ch])) * tx;

@@ -54,20 +54,20 @@
 namespace voxlab::volren {
 
 struct AdaptiveOptions {
-  int initial_size = 16;   ///< edge of the initial squares in pixels (>= 1)
-  double epsilon = 0.0275; ///< tolerance on the largest corner channel range; <= 0: trace all
+  int initial_size = 16;    ///< edge of the initial squares in pixels (>= 1)
+  double epsilon = 0.0275;  ///< tolerance on the largest corner channel range; <= 0: trace all
 };
 
 struct AdaptiveStats {
-  uint64_t rays_traced = 0;         ///< unique rays cast (== render.rays)
-  uint64_t pixels = 0;              ///< W * H
-  uint64_t pixels_interpolated = 0; ///< pixels - rays_traced
-  uint64_t squares = 0;             ///< squares tested (all levels)
-  uint64_t squares_subdivided = 0;  ///< squares split into smaller ones
-  uint64_t squares_interpolated = 0;///< leaf squares whose non-traced pixels were interpolated
-  int levels = 0;                   ///< refinement levels processed (1 = only initial squares)
-  RenderStats render;               ///< counters of the traced rays (seconds: whole call)
-  double seconds = 0;               ///< wall time of the call
+  uint64_t rays_traced = 0;           ///< unique rays cast (== render.rays)
+  uint64_t pixels = 0;                ///< W * H
+  uint64_t pixels_interpolated = 0;   ///< pixels - rays_traced
+  uint64_t squares = 0;               ///< squares tested (all levels)
+  uint64_t squares_subdivided = 0;    ///< squares split into smaller ones
+  uint64_t squares_interpolated = 0;  ///< leaf squares whose non-traced pixels were interpolated
+  int levels = 0;                     ///< refinement levels processed (1 = only initial squares)
+  RenderStats render;                 ///< counters of the traced rays (seconds: whole call)
+  double seconds = 0;                 ///< wall time of the call
 };
 
 /// @brief Adaptive rendering (§3.5.1) of `vol` with the ray caster's model `opt`.

@@ -63,8 +63,9 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
         auto it = index.find(key);
         if (it == index.end()) {
           if (index.size() >= 65536)
-            throw InputError("vr.fast: more than 65536 distinct classified colours (e.g. gradient opacity scaling or "
-                             "ramps on float data); use vr.levoy");
+            throw InputError(
+                "vr.fast: more than 65536 distinct classified colours (e.g. gradient opacity scaling or "
+                "ramps on float data); use vr.levoy");
           it = index.emplace(key, uint16_t(index.size())).first;
           const RGBA& q = cls[idx];
           f.palette_.insert(f.palette_.end(), {q.r, q.g, q.b, q.a});
@@ -103,7 +104,10 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
             for (int64_t j = lo[1]; j <= hi[1] && empty; ++j) {
               const size_t row = size_t(k) * plane + size_t(j) * c.stride[1];
               for (int64_t i = lo[0]; i <= hi[0]; ++i)
-                if (cls[row + size_t(i)].a > 0) { empty = false; break; }
+                if (cls[row + size_t(i)].a > 0) {
+                  empty = false;
+                  break;
+                }
             }
           f.empty_[size_t((bz * f.nb_[1] + by) * f.nb_[0] + bx)] = empty ? 1 : 0;
         }
@@ -116,7 +120,10 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
         for (int64_t bx = 0; bx < f.nb_[0]; ++bx)
           if (!f.empty_[size_t((bz * f.nb_[1] + by) * f.nb_[0] + bx)]) {
             const int64_t b[3] = {bx, by, bz};
-            for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], b[a]); hi[a] = std::max(hi[a], b[a]); }
+            for (int a = 0; a < 3; ++a) {
+              lo[a] = std::min(lo[a], b[a]);
+              hi[a] = std::max(hi[a], b[a]);
+            }
           }
     if (hi[0] >= 0)
       for (int a = 0; a < 3; ++a) {
@@ -164,7 +171,8 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
     for (int64_t zz = 0; zz < NZ; ++zz)
       for (int64_t yy = 0; yy < NY; ++yy)
         for (int64_t xx = 0; xx < NX; ++xx) {
-          const int64_t x = pass == 0 ? xx : NX - 1 - xx, y = pass == 0 ? yy : NY - 1 - yy, z = pass == 0 ? zz : NZ - 1 - zz;
+          const int64_t x = pass == 0 ? xx : NX - 1 - xx, y = pass == 0 ? yy : NY - 1 - yy,
+                        z = pass == 0 ? zz : NZ - 1 - zz;
           uint8_t& d = f.dist_[size_t((z * NY + y) * NX + x)];
           if (d == 0) continue;
           int best = d;
@@ -184,8 +192,13 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
 }
 
 FastStats& FastStats::operator+=(const FastStats& o) {
-  rays += o.rays; rays_hit += o.rays_hit; samples += o.samples; samples_skipped += o.samples_skipped;
-  block_skips += o.block_skips; shaded_samples += o.shaded_samples; terminated_rays += o.terminated_rays;
+  rays += o.rays;
+  rays_hit += o.rays_hit;
+  samples += o.samples;
+  samples_skipped += o.samples_skipped;
+  block_skips += o.block_skips;
+  shaded_samples += o.shaded_samples;
+  terminated_rays += o.terminated_rays;
   return *this;
 }
 
@@ -287,8 +300,8 @@ double boxDepth(const FastVolume& fv, const Camera& cam) {
   const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
   for (int corner = 0; corner < 8; ++corner) {
     const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
-    const double z = cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward())
-                                                                    : length(p - cam.eye());
+    const double z =
+        cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward()) : length(p - cam.eye());
     Z = std::max(Z, z);
   }
   return Z > 0 ? Z : 1;
@@ -330,9 +343,16 @@ Frame::Frame(const FastVolume& fv_, const Camera& cam_, const FastOptions& opt) 
   ocorr = opt.opacity_correction;
   min_jump = opt.min_jump;
   const Vec3 lo = fv.occupiedLo(), hi = fv.occupiedHi();
-  olo[0] = lo.x; olo[1] = lo.y; olo[2] = lo.z;
-  ohi[0] = hi.x; ohi[1] = hi.y; ohi[2] = hi.z;
-  Ip = L.Ip; kd = L.kd; ks = L.ks; Ln = L.n;
+  olo[0] = lo.x;
+  olo[1] = lo.y;
+  olo[2] = lo.z;
+  ohi[0] = hi.x;
+  ohi[1] = hi.y;
+  ohi[2] = hi.z;
+  Ip = L.Ip;
+  kd = L.kd;
+  ks = L.ks;
+  Ln = L.n;
 }
 
 bool Frame::setupRay(int px, int py, float* out, FastStats& st, FastRay& r) const {
@@ -340,24 +360,33 @@ bool Frame::setupRay(int px, int py, float* out, FastStats& st, FastRay& r) cons
   const Ray ray = cam.ray(px, py);
   const Vec3 P0 = fv.worldToIndex(ray.origin), D = cdiv(ray.dir, sp);
   const Seg s = clipRay(c, ropt, ray, P0, D);
-  out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+  out[0] = bg.r;
+  out[1] = bg.g;
+  out[2] = bg.b;
+  out[3] = bg.a;
   if (!s.hit) return false;
   ++st.rays_hit;
   r.out = out;
   r.expo = ocorr ? s.d_vox * corr : 1.0;
   const Vec3 Ld = -ray.dir;
-  r.lx = float(Ld.x); r.ly = float(Ld.y); r.lz = float(Ld.z);
+  r.lx = float(Ld.x);
+  r.ly = float(Ld.y);
+  r.lz = float(Ld.z);
   const double p0[3] = {P0.x, P0.y, P0.z}, dd[3] = {D.x, D.y, D.z};
   for (int a = 0; a < 3; ++a) {
     r.p0[a] = p0[a];
     r.dd[a] = dd[a];
     r.invd[a] = dd[a] != 0 ? 1.0 / dd[a] : 0.0;
   }
-  r.t0 = s.t0; r.dt = s.dt; r.inv_dt = 1.0 / s.dt;
+  r.t0 = s.t0;
+  r.dt = s.dt;
+  r.inv_dt = 1.0 / s.dt;
   r.K = s.K;
-  r.C0 = r.C1 = r.C2 = 0; r.o = 1;
+  r.C0 = r.C1 = r.C2 = 0;
+  r.o = 1;
   r.n_eval = r.n_skip = r.n_jumps = r.n_shaded = 0;
-  r.n_begin = 0; r.n_end = r.K;
+  r.n_begin = 0;
+  r.n_end = r.K;
   if (skip) {  // only the samples inside the box of the non-empty blocks (with margins)
     const int64_t K = r.K;
     double ta = -kInf, tb = kInf;
@@ -419,7 +448,9 @@ bool Frame::shadeSample(FastRay& r, int64_t n, const int64_t* ii, const float* r
     };
     _mm_store_ps(res, tri(colOf));
     _mm_store_ps(res + 4, tri(nrmOf));
-    res[4] = res[5]; res[5] = res[6]; res[6] = res[7];
+    res[4] = res[5];
+    res[5] = res[6];
+    res[6] = res[7];
   }
 #else
   {
@@ -432,7 +463,7 @@ bool Frame::shadeSample(FastRay& r, int64_t n, const int64_t* ii, const float* r
       nrm[k][2] = float(cq[k]->n[2]);
       nrm[k][3] = 0;
     }
-    auto lerp8 = [&](float (*v)[4], float* out) {  // interp()'s order: t0..t5, 7 lerps
+    auto lerp8 = [&](float(*v)[4], float* out) {  // interp()'s order: t0..t5, 7 lerps
       for (int k = 0; k < 4; ++k) {
         const float a0 = (v[1][k] - v[0][k]) * rx + v[0][k];
         const float a1 = (v[3][k] - v[2][k]) * rx + v[2][k];
@@ -462,7 +493,9 @@ bool Frame::shadeSample(FastRay& r, int64_t n, const int64_t* ii, const float* r
   }
   if (cue) sh *= std::max(0.0, 1.0 - (r.t0 + double(n) * r.dt) / Z);
   const double w = r.o * a * sh;
-  r.C0 += w * double(res[0]); r.C1 += w * double(res[1]); r.C2 += w * double(res[2]);
+  r.C0 += w * double(res[0]);
+  r.C1 += w * double(res[1]);
+  r.C2 += w * double(res[2]);
   r.o *= 1 - a;
   if (eps > 0 && r.o < eps) {
     if (n + 1 < r.K) ++st.terminated_rays;
@@ -475,8 +508,13 @@ void Frame::finishRay(FastRay& r, FastStats& st) const {
   // A ray stopped by adaptive termination never reaches the samples past the occupied box,
   // so vr.levoy does not take them either: samples + samples_skipped = vr.levoy's samples.
   if (!(eps > 0 && r.o < eps)) r.n_skip += uint64_t(r.K - r.n_end);
-  st.samples += r.n_eval; st.samples_skipped += r.n_skip; st.block_skips += r.n_jumps; st.shaded_samples += r.n_shaded;
-  r.out[0] = float(r.C0 + r.o * bg.r); r.out[1] = float(r.C1 + r.o * bg.g); r.out[2] = float(r.C2 + r.o * bg.b);
+  st.samples += r.n_eval;
+  st.samples_skipped += r.n_skip;
+  st.block_skips += r.n_jumps;
+  st.shaded_samples += r.n_shaded;
+  r.out[0] = float(r.C0 + r.o * bg.r);
+  r.out[1] = float(r.C1 + r.o * bg.g);
+  r.out[2] = float(r.C2 + r.o * bg.b);
   r.out[3] = float(1 - r.o + r.o * bg.a);
 }
 
@@ -550,9 +588,13 @@ bool Frame::packetConst(const FastOptions& opt, PacketConst& pc) const {
     pc.nmax[a] = nmax[a];
     pc.cmax[a] = int32_t(cmax[a]);
   }
-  pc.sy = int32_t(sy); pc.sz = int32_t(sz);
-  pc.nbx = int32_t(nbx); pc.nbxy = int32_t(nbxy);
-  pc.B = B; pc.min_jump = min_jump; pc.skip = skip;
+  pc.sy = int32_t(sy);
+  pc.sz = int32_t(sz);
+  pc.nbx = int32_t(nbx);
+  pc.nbxy = int32_t(nbxy);
+  pc.B = B;
+  pc.min_jump = min_jump;
+  pc.skip = skip;
   pc.invB = 1.0f / float(B);
   pc.dist = dist;
   pc.occ32 = reinterpret_cast<const uint32_t*>(occ);
@@ -561,7 +603,13 @@ bool Frame::packetConst(const FastOptions& opt, PacketConst& pc) const {
   pc.vox32 = reinterpret_cast<const int*>(V);
   pc.pal = pal;
   pc.pal_size = fv.paletteSize();
-  pc.amb = amb; pc.flat = flat; pc.Ip = Ip; pc.kd = kd; pc.ks = ks; pc.eps = eps; pc.Z = Z;
+  pc.amb = amb;
+  pc.flat = flat;
+  pc.Ip = Ip;
+  pc.kd = kd;
+  pc.ks = ks;
+  pc.eps = eps;
+  pc.Z = Z;
   pc.n_int = n_int;
   pc.cue = cue;
   return true;

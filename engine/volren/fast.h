@@ -110,7 +110,9 @@ class FastVolume {
   uint64_t numEmptyBlocks() const { return empty_count_; }
   uint64_t numVoxels() const { return uint64_t(vox_.size()); }
   /// Memory of the prepared data (voxel records + block map).
-  uint64_t bytes() const { return uint64_t(vox_.size() * sizeof(Voxel) + palette_.size() * 4 + empty_.size() + dist_.size() + occ_.size() * 8); }
+  uint64_t bytes() const {
+    return uint64_t(vox_.size() * sizeof(Voxel) + palette_.size() * 4 + empty_.size() + dist_.size() + occ_.size() * 8);
+  }
 
  private:
   Index3 dims_{0, 0, 0};
@@ -130,15 +132,15 @@ struct FastOptions {
   double epsilon = 0.0;             ///< adaptive termination when the remaining transparency < epsilon
   bool opacity_correction = false;  ///< §3.4.4, as RenderOptions
   double opacity_reference = 1.0;
-  bool depth_cue = false;           ///< multiply shading by 1 - z/Z (as RenderOptions::depth_cue)
+  bool depth_cue = false;  ///< multiply shading by 1 - z/Z (as RenderOptions::depth_cue)
   Lighting light;
   RGBA background{0, 0, 0, 1};
-  bool skip_empty = true;           ///< empty-space skipping through the block map
+  bool skip_empty = true;  ///< empty-space skipping through the block map
   /// Jump only out of empty cubes of at least this Chebyshev distance (blocks); samples in
   /// blocks nearer to a non-empty one are rejected one by one through the occupancy bits,
   /// which is cheaper than a jump of one block. >= 1; never changes the image.
   int min_jump = 2;
-  int tile = 16;                    ///< tile edge in pixels (any value gives the same image)
+  int tile = 16;  ///< tile edge in pixels (any value gives the same image)
   /// Trace packets of up to 8 neighbouring rays (4x2 pixels) in AVX2 lanes when the CPU has
   /// AVX2 (x86-64): the same samples, jumps, counters and bit-identical image as one ray at a
   /// time (false), only faster.

@@ -32,7 +32,8 @@ inline int32_t hmin(__m256i v) {
 
 }  // namespace
 
-void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& terminated, LaneShade shade, void* shade_ctx) {
+void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& terminated, LaneShade shade,
+                     void* shade_ctx) {
   constexpr int32_t kDone = std::numeric_limits<int32_t>::max();
   alignas(32) double a_p0[3][8], a_dd[3][8], a_invd[3][8], a_t0[8], a_dt[8], a_idt[8], a_end[8];
   alignas(32) int32_t next[8], endi[8], pos[3][8], zero[3][8];
@@ -45,7 +46,9 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       pos[a][l] = r.dd[a] > 0 ? -1 : 0;
       zero[a][l] = r.dd[a] == 0 ? -1 : 0;
     }
-    a_t0[l] = r.t0; a_dt[l] = r.dt; a_idt[l] = r.inv_dt;
+    a_t0[l] = r.t0;
+    a_dt[l] = r.dt;
+    a_idt[l] = r.inv_dt;
     a_end[l] = double(r.n_end);
     endi[l] = int32_t(r.n_end);
     next[l] = (l < nl && r.n_begin < r.n_end) ? int32_t(r.n_begin) : kDone;
@@ -89,8 +92,12 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
   for (int l = 0; l < kPacket; ++l) {
     const FastRay& r = R[l < nl ? l : 0];
     a_o[l] = r.o;
-    a_C[0][l] = r.C0; a_C[1][l] = r.C1; a_C[2][l] = r.C2;
-    a_l[0][l] = r.lx; a_l[1][l] = r.ly; a_l[2][l] = r.lz;
+    a_C[0][l] = r.C0;
+    a_C[1][l] = r.C1;
+    a_C[2][l] = r.C2;
+    a_l[0][l] = r.lx;
+    a_l[1][l] = r.ly;
+    a_l[2][l] = r.lz;
     a_K[l] = r.K;
   }
   __m256d vo[2], vC[3][2];
@@ -107,10 +114,14 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     for (size_t k = 0; k < (pc.pal_size < 8 ? pc.pal_size : size_t(8)); ++k) q[k] = pc.pal[4 * k + size_t(ch)];
     palc[ch] = _mm256_load_ps(q);
   }
-  const __m256i voff[8] = {_mm256_set1_epi32(0),           _mm256_set1_epi32(1),
-                           _mm256_set1_epi32(pc.sy),       _mm256_set1_epi32(pc.sy + 1),
-                           _mm256_set1_epi32(pc.sz),       _mm256_set1_epi32(pc.sz + 1),
-                           _mm256_set1_epi32(pc.sz + pc.sy), _mm256_set1_epi32(pc.sz + pc.sy + 1)};
+  const __m256i voff[8] = {_mm256_set1_epi32(0),
+                           _mm256_set1_epi32(1),
+                           _mm256_set1_epi32(pc.sy),
+                           _mm256_set1_epi32(pc.sy + 1),
+                           _mm256_set1_epi32(pc.sz),
+                           _mm256_set1_epi32(pc.sz + 1),
+                           _mm256_set1_epi32(pc.sz + pc.sy),
+                           _mm256_set1_epi32(pc.sz + pc.sy + 1)};
   const __m256i mffff = _mm256_set1_epi32(0xffff);
   const __m256 absmask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)), zf = _mm256_setzero_ps();
   const __m256d oned = _mm256_set1_pd(1.0), twod = _mm256_set1_pd(2.0);
@@ -150,11 +161,13 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     const __m256i word = _mm256_i32gather_epi32(reinterpret_cast<const int*>(pc.occ32), _mm256_srli_epi32(base, 5), 4);
     const __m256i occ = _mm256_and_si256(_mm256_srlv_epi32(word, _mm256_and_si256(base, m31)), one);
     __m256i jm = _mm256_setzero_si256();
-    __m256i bi[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()}, d = _mm256_setzero_si256();
+    __m256i bi[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()},
+            d = _mm256_setzero_si256();
     if (pc.skip) {
       for (int a = 0; a < 3; ++a)  // the block of each cell: i / B (exact, see invB)
         bi[a] = _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(ii[a]), halff), vinvB));
-      const __m256i bl = _mm256_add_epi32(bi[0], _mm256_add_epi32(_mm256_mullo_epi32(bi[1], vnbx), _mm256_mullo_epi32(bi[2], vnbxy)));
+      const __m256i bl =
+          _mm256_add_epi32(bi[0], _mm256_add_epi32(_mm256_mullo_epi32(bi[1], vnbx), _mm256_mullo_epi32(bi[2], vnbxy)));
       d = _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int*>(pc.dist), bl, 1), mff);
       jm = _mm256_and_si256(at, _mm256_cmpgt_epi32(d, vmj));
     }
@@ -181,7 +194,8 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
           const __m256d zm = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(zh));
           texit = _mm256_blendv_pd(_mm256_min_pd(te, texit), texit, zm);
         }
-        const __m256d m = _mm256_max_pd(zd, _mm256_sub_pd(_mm256_mul_pd(_mm256_sub_pd(texit, vt0[h]), vidt[h]), margin));
+        const __m256d m =
+            _mm256_max_pd(zd, _mm256_sub_pd(_mm256_mul_pd(_mm256_sub_pd(texit, vt0[h]), vidt[h]), margin));
         const __m256d lt = _mm256_cmp_pd(m, vend[h], _CMP_LT_OQ);
         const __m256d nx = _mm256_blendv_pd(vend[h], _mm256_round_pd(m, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC), lt);
         jh[h] = _mm256_cvttpd_epi32(nx);
@@ -221,7 +235,8 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
         for (int ch = 0; ch < 7; ++ch) xl[p][ch] = lerp8(cv[0][ch], cv[1][ch], rx);
       }
       __m256 res[7];
-      for (int ch = 0; ch < 7; ++ch) res[ch] = lerp8(lerp8(xl[0][ch], xl[1][ch], ry), lerp8(xl[2][ch], xl[3][ch], ry), rz);
+      for (int ch = 0; ch < 7; ++ch)
+        res[ch] = lerp8(lerp8(xl[0][ch], xl[1][ch], ry), lerp8(xl[2][ch], xl[3][ch], ry), rz);
       const __m256 nn = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(res[4], res[4]), _mm256_mul_ps(res[5], res[5])),
                                       _mm256_mul_ps(res[6], res[6]));
       const __m256 dotl = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(res[4], vl[0]), _mm256_mul_ps(res[5], vl[1])),
@@ -237,7 +252,8 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
           if (e & 1) sp = _mm256_mul_pd(sp, b);
           b = _mm256_mul_pd(b, b);
         }
-        __m256d sh = _mm256_add_pd(vamb, _mm256_mul_pd(vIp, _mm256_add_pd(_mm256_mul_pd(vkd, ctd), _mm256_mul_pd(vks, sp))));
+        __m256d sh =
+            _mm256_add_pd(vamb, _mm256_mul_pd(vIp, _mm256_add_pd(_mm256_mul_pd(vkd, ctd), _mm256_mul_pd(vks, sp))));
         sh = _mm256_max_pd(zd, _mm256_min_pd(oned, sh));
         const __m128 nph = h == 0 ? _mm256_castps256_ps128(nnpos) : _mm256_extractf128_ps(nnpos, 1);
         sh = _mm256_blendv_pd(vflat, sh, _mm256_castsi256_pd(_mm256_cvtepi32_epi64(_mm_castps_si128(nph))));
@@ -250,10 +266,13 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
           vC[c][h] = _mm256_blendv_pd(vC[c][h], _mm256_add_pd(vC[c][h], _mm256_mul_pd(w, halfPd(res[c], h))), valid);
         vo[h] = _mm256_blendv_pd(vo[h], _mm256_mul_pd(vo[h], _mm256_sub_pd(oned, a)), valid);
         const int vb = _mm256_movemask_pd(valid);
-        vshaded = _mm256_sub_epi32(vshaded, _mm256_set_epi32(
-            h == 1 ? -((vb >> 3) & 1) : 0, h == 1 ? -((vb >> 2) & 1) : 0, h == 1 ? -((vb >> 1) & 1) : 0, h == 1 ? -(vb & 1) : 0,
-            h == 0 ? -((vb >> 3) & 1) : 0, h == 0 ? -((vb >> 2) & 1) : 0, h == 0 ? -((vb >> 1) & 1) : 0, h == 0 ? -(vb & 1) : 0));
-        if (pc.eps > 0) tbits |= _mm256_movemask_pd(_mm256_and_pd(valid, _mm256_cmp_pd(vo[h], veps, _CMP_LT_OQ))) << (4 * h);
+        vshaded =
+            _mm256_sub_epi32(vshaded, _mm256_set_epi32(h == 1 ? -((vb >> 3) & 1) : 0, h == 1 ? -((vb >> 2) & 1) : 0,
+                                                       h == 1 ? -((vb >> 1) & 1) : 0, h == 1 ? -(vb & 1) : 0,
+                                                       h == 0 ? -((vb >> 3) & 1) : 0, h == 0 ? -((vb >> 2) & 1) : 0,
+                                                       h == 0 ? -((vb >> 1) & 1) : 0, h == 0 ? -(vb & 1) : 0));
+        if (pc.eps > 0)
+          tbits |= _mm256_movemask_pd(_mm256_and_pd(valid, _mm256_cmp_pd(vo[h], veps, _CMP_LT_OQ))) << (4 * h);
       }
       for (int tb = tbits; tb; tb &= tb - 1)
         if (int64_t(n) + 1 < a_K[__builtin_ctz(unsigned(tb))]) ++terminated;
@@ -273,10 +292,8 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     if (tbits)
       nw = _mm256_blendv_epi8(nw, vdone, _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(tbits), bitv), bitv));
     vnext = nw;
-    if (_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(nw, n1))))
-      ++n;
-    else
-      n = hmin(nw);
+    if (_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(nw, n1)))) ++n;
+    else n = hmin(nw);
   }
   alignas(32) int32_t ce[8], cj[8], cs[8], csh[8];
   _mm256_store_si256(reinterpret_cast<__m256i*>(csh), vshaded);
@@ -287,7 +304,9 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     }
     for (int l = 0; l < nl; ++l) {
       R[l].o = a_o[l];
-      R[l].C0 = a_C[0][l]; R[l].C1 = a_C[1][l]; R[l].C2 = a_C[2][l];
+      R[l].C0 = a_C[0][l];
+      R[l].C1 = a_C[1][l];
+      R[l].C2 = a_C[2][l];
       R[l].n_shaded += uint64_t(csh[l]);
     }
   }

@@ -55,12 +55,21 @@ Sampling parseSampling(const std::string& s) {
 }
 
 RenderStats& RenderStats::operator+=(const RenderStats& o) {
-  rays += o.rays; rays_hit += o.rays_hit; samples += o.samples; terminated_rays += o.terminated_rays;
-  normals_computed += o.normals_computed; normal_trilinear += o.normal_trilinear; normal_bilinear += o.normal_bilinear;
-  rgba_trilinear += o.rgba_trilinear; rgba_bilinear += o.rgba_bilinear;
-  value_trilinear += o.value_trilinear; value_bilinear += o.value_bilinear;
-  trilinear_interps += o.trilinear_interps; bilinear_interps += o.bilinear_interps;
-  voxel_lookups += o.voxel_lookups; classified_voxels += o.classified_voxels;
+  rays += o.rays;
+  rays_hit += o.rays_hit;
+  samples += o.samples;
+  terminated_rays += o.terminated_rays;
+  normals_computed += o.normals_computed;
+  normal_trilinear += o.normal_trilinear;
+  normal_bilinear += o.normal_bilinear;
+  rgba_trilinear += o.rgba_trilinear;
+  rgba_bilinear += o.rgba_bilinear;
+  value_trilinear += o.value_trilinear;
+  value_bilinear += o.value_bilinear;
+  trilinear_interps += o.trilinear_interps;
+  bilinear_interps += o.bilinear_interps;
+  voxel_lookups += o.voxel_lookups;
+  classified_voxels += o.classified_voxels;
   classified_samples += o.classified_samples;
   return *this;
 }
@@ -78,8 +87,13 @@ OpCounts thesisOperations(const RenderStats& s) {
   // Table 3.1 (trilinear) and 3.2 (bilinear): columns normal, rgba, value.
   OpCounts c;
   auto add = [&](uint64_t n, uint64_t a, uint64_t su, uint64_t d, uint64_t m, uint64_t r, uint64_t vl, uint64_t tl) {
-    c.add += n * a; c.sub += n * su; c.div += n * d; c.mul += n * m; c.sqrt += n * r;
-    c.voxel_lookups += n * vl; c.table_lookups += n * tl;
+    c.add += n * a;
+    c.sub += n * su;
+    c.div += n * d;
+    c.mul += n * m;
+    c.sqrt += n * r;
+    c.voxel_lookups += n * vl;
+    c.table_lookups += n * tl;
   };
   add(s.normal_trilinear, 51, 45, 45, 66, 15, 48, 0);
   add(s.rgba_trilinear, 28, 28, 0, 28, 0, 8, 32);

@@ -78,9 +78,9 @@ Sampling parseSampling(const std::string& s);
 
 /// @brief Phong lighting of §4.3.1 (eq. 4.6) with a headlight.
 struct Lighting {
-  double Ia = 1.0, ka = 0.2;   ///< ambient intensity and coefficient
-  double Ip = 1.0, kd = 0.7;   ///< light intensity and diffuse coefficient
-  double ks = 0.3, n = 20.0;   ///< specular coefficient and exponent
+  double Ia = 1.0, ka = 0.2;  ///< ambient intensity and coefficient
+  double Ip = 1.0, kd = 0.7;  ///< light intensity and diffuse coefficient
+  double ks = 0.3, n = 20.0;  ///< specular coefficient and exponent
 };
 
 /// @brief Eq. 4.6 with the light at the eye (the thesis's headlight), two-sided: cos θ = |N·L|,
@@ -96,45 +96,45 @@ inline double phongHeadlight(const Lighting& l, const Vec3& N, const Vec3& L) {
 struct RenderOptions {
   Model model = Model::levoy_f2b;
   Sampling sampling = Sampling::trilinear;
-  double step = 1.0;                 ///< trilinear interval in voxels (index-space length), > 0
+  double step = 1.0;  ///< trilinear interval in voxels (index-space length), > 0
   /// Post-classification (beyond §3.2.2, Levoy models only): classify the interpolated value,
   /// g(rgba, x) = TF(f(x)) by exact evaluation, instead of interpolating pre-classified voxels.
   /// Not with gradient opacity scaling (InputError).
   bool post_classification = false;
-  bool opacity_correction = false;   ///< §3.4.4
-  double opacity_reference = 1.0;    ///< d_ref in voxels for the correction
-  double epsilon = 0.0;              ///< adaptive termination (§3.5.3) when o < epsilon; 0 = off
+  bool opacity_correction = false;  ///< §3.4.4
+  double opacity_reference = 1.0;   ///< d_ref in voxels for the correction
+  double epsilon = 0.0;             ///< adaptive termination (§3.5.3) when o < epsilon; 0 = off
   Lighting light;
-  bool depth_cue = false;            ///< also depth-cue the shaded Levoy models (eq. 4.5, Idc = 0)
-  RGBA background{0, 0, 0, 1};       ///< composited behind the volume (Levoy models)
+  bool depth_cue = false;       ///< also depth-cue the shaded Levoy models (eq. 4.5, Idc = 0)
+  RGBA background{0, 0, 0, 1};  ///< composited behind the volume (Levoy models)
   /// Value window for mip/depth_mip/sabella normalisation and the X-ray attenuation range (a
   /// value v attenuates clamp(v, lo, hi) - lo); lo >= hi means the data range (X-ray: the raw
   /// values, as the thesis integrates them).
   double value_lo = 0, value_hi = 0;
-  double xray_scale = 0;             ///< <= 0: normalise by the image's largest integral
+  double xray_scale = 0;  ///< <= 0: normalise by the image's largest integral
   bool xray_invert = false;
-  double sabella_tau = 0.05;         ///< attenuation per voxel of length
+  double sabella_tau = 0.05;  ///< attenuation per voxel of length
   double sabella_gamma = 1.0;
-  bool sabella_centroid = false;     ///< saturation from centroid instead of peak distance
-  int tile = 16;                     ///< tile edge in pixels (any value gives the same image)
+  bool sabella_centroid = false;  ///< saturation from centroid instead of peak distance
+  int tile = 16;                  ///< tile edge in pixels (any value gives the same image)
 };
 
 /// @brief Counters of one render (sums over all rays; deterministic).
 struct RenderStats {
-  uint64_t rays = 0;              ///< primary rays (pixels)
-  uint64_t rays_hit = 0;          ///< rays meeting the volume's box
-  uint64_t samples = 0;           ///< samples taken (incl. X-ray end points)
-  uint64_t terminated_rays = 0;   ///< stopped by adaptive termination
-  uint64_t normals_computed = 0;  ///< voxel normals by central differences (eq. 3.10/3.11)
+  uint64_t rays = 0;                                   ///< primary rays (pixels)
+  uint64_t rays_hit = 0;                               ///< rays meeting the volume's box
+  uint64_t samples = 0;                                ///< samples taken (incl. X-ray end points)
+  uint64_t terminated_rays = 0;                        ///< stopped by adaptive termination
+  uint64_t normals_computed = 0;                       ///< voxel normals by central differences (eq. 3.10/3.11)
   uint64_t normal_trilinear = 0, normal_bilinear = 0;  ///< sample normals interpolated
   uint64_t rgba_trilinear = 0, rgba_bilinear = 0;      ///< sample rgba interpolated
   uint64_t value_trilinear = 0, value_bilinear = 0;    ///< sample values interpolated
-  uint64_t trilinear_interps = 0; ///< scalar trilinear interpolations (7 lerps each)
-  uint64_t bilinear_interps = 0;  ///< scalar bilinear interpolations (3 lerps each)
-  uint64_t voxel_lookups = 0;     ///< voxel reads by interpolation and central differences
-  uint64_t classified_voxels = 0; ///< voxels passed through the transfer function / LUT
-  uint64_t classified_samples = 0;///< samples classified after interpolation (post-classification)
-  double seconds = 0;             ///< wall time (not deterministic; excluded from equality)
+  uint64_t trilinear_interps = 0;                      ///< scalar trilinear interpolations (7 lerps each)
+  uint64_t bilinear_interps = 0;                       ///< scalar bilinear interpolations (3 lerps each)
+  uint64_t voxel_lookups = 0;                          ///< voxel reads by interpolation and central differences
+  uint64_t classified_voxels = 0;                      ///< voxels passed through the transfer function / LUT
+  uint64_t classified_samples = 0;                     ///< samples classified after interpolation (post-classification)
+  double seconds = 0;                                  ///< wall time (not deterministic; excluded from equality)
   RenderStats& operator+=(const RenderStats& o);
   bool sameCounts(const RenderStats& o) const;
 };

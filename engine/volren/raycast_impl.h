@@ -37,7 +37,7 @@ struct Ctx {
   double inv2h[3][3];  // [axis][case]: 1/(h*spacing), case 0: interior (h=2), 1: border (h=1)
   const RenderOptions* opt = nullptr;
   double lo = 0, hi = 1;  // value window
-  bool xwindow = false;     // X-ray: integrate clamp(v, lo, hi) - lo instead of the raw values
+  bool xwindow = false;   // X-ray: integrate clamp(v, lo, hi) - lo instead of the raw values
   double Z = 1;           // largest depth
   bool shaded = false, uses_rgba = false;
 };
@@ -121,7 +121,7 @@ struct Seg {
   int64_t K = 0;          // samples
   int axis = -1;          // bilinear face axis
   int64_t face0 = 0, dface = 0;
-  double d_vox = 1;       // interval in voxels
+  double d_vox = 1;  // interval in voxels
 };
 
 struct Tracer {
@@ -137,21 +137,43 @@ struct Tracer {
     return locateTri(c, p);
   }
   double value(const Loc& L) {
-    if (L.face < 0) { ++st.value_trilinear; ++st.trilinear_interps; st.voxel_lookups += 8; }
-    else { ++st.value_bilinear; ++st.bilinear_interps; st.voxel_lookups += 4; }
+    if (L.face < 0) {
+      ++st.value_trilinear;
+      ++st.trilinear_interps;
+      st.voxel_lookups += 8;
+    } else {
+      ++st.value_bilinear;
+      ++st.bilinear_interps;
+      st.voxel_lookups += 4;
+    }
     const float* v = c.val;
     return interp(c, L, [v](size_t i) { return double(v[i]); });
   }
   V4 rgba(const Loc& L) {
-    if (L.face < 0) { ++st.rgba_trilinear; st.trilinear_interps += 4; st.voxel_lookups += 8; }
-    else { ++st.rgba_bilinear; st.bilinear_interps += 4; st.voxel_lookups += 4; }
+    if (L.face < 0) {
+      ++st.rgba_trilinear;
+      st.trilinear_interps += 4;
+      st.voxel_lookups += 8;
+    } else {
+      ++st.rgba_bilinear;
+      st.bilinear_interps += 4;
+      st.voxel_lookups += 4;
+    }
     const RGBA* q = c.rgba;
-    return interp(c, L, [q](size_t i) { const RGBA& e = q[i]; return V4{e.r, e.g, e.b, e.a}; });
+    return interp(c, L, [q](size_t i) {
+      const RGBA& e = q[i];
+      return V4{e.r, e.g, e.b, e.a};
+    });
   }
   Vec3 normal(const Loc& L) {
     const uint64_t k = L.face < 0 ? 8 : 4;
-    if (L.face < 0) { ++st.normal_trilinear; st.trilinear_interps += 3; }
-    else { ++st.normal_bilinear; st.bilinear_interps += 3; }
+    if (L.face < 0) {
+      ++st.normal_trilinear;
+      st.trilinear_interps += 3;
+    } else {
+      ++st.normal_bilinear;
+      st.bilinear_interps += 3;
+    }
     st.normals_computed += k;
     st.voxel_lookups += 6 * k;
     const Ctx& cc = c;
@@ -167,14 +189,34 @@ void hsvToRgb(double h_deg, double s, double v, float out[3]) {
   double r = 0, g = 0, b = 0;
   const int sector = int(h_deg / 60.0);
   switch (sector) {
-    case 0: r = C; g = X; break;
-    case 1: r = X; g = C; break;
-    case 2: g = C; b = X; break;
-    case 3: g = X; b = C; break;
-    case 4: r = X; b = C; break;
-    default: r = C; b = X; break;
+    case 0:
+      r = C;
+      g = X;
+      break;
+    case 1:
+      r = X;
+      g = C;
+      break;
+    case 2:
+      g = C;
+      b = X;
+      break;
+    case 3:
+      g = X;
+      b = C;
+      break;
+    case 4:
+      r = X;
+      b = C;
+      break;
+    default:
+      r = C;
+      b = X;
+      break;
   }
-  out[0] = float(r + m); out[1] = float(g + m); out[2] = float(b + m);
+  out[0] = float(r + m);
+  out[1] = float(g + m);
+  out[2] = float(b + m);
 }
 
 Seg clipRay(const Ctx& c, const RenderOptions& opt, const Ray& ray, const Vec3& P0, const Vec3& D) {
@@ -197,8 +239,13 @@ Seg clipRay(const Ctx& c, const RenderOptions& opt, const Ray& ray, const Vec3& 
     const double pa = P0[A] + tn * D[A];
     const double tol = 1e-9;
     int64_t f0;
-    if (D[A] > 0) { f0 = int64_t(std::ceil(pa - tol)); s.dface = 1; }
-    else { f0 = int64_t(std::floor(pa + tol)); s.dface = -1; }
+    if (D[A] > 0) {
+      f0 = int64_t(std::ceil(pa - tol));
+      s.dface = 1;
+    } else {
+      f0 = int64_t(std::floor(pa + tol));
+      s.dface = -1;
+    }
     s.face0 = f0;
     s.axis = A;
     s.t0 = std::max(tn, (double(f0) - P0[A]) / D[A]);
@@ -229,7 +276,8 @@ struct Caster {
          bool raw_xray = false)
       : cam(cam_), opt(opt_), tf(tf_) {
     if (!(opt.step > 0) || !std::isfinite(opt.step)) throw InputError("volren: step must be > 0");
-    if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
+    if (opt.opacity_correction && !(opt.opacity_reference > 0))
+      throw InputError("volren: opacity_reference must be > 0");
     if (opt.tile < 1) throw InputError("volren: tile must be >= 1");
     const Index3 dims = dimsOf(vol);
     if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InputError("volren: every volume dimension must be >= 2");
@@ -273,8 +321,8 @@ struct Caster {
       double Z = 0;
       for (int corner = 0; corner < 8; ++corner) {
         const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
-        const double z = cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward())
-                                                                        : length(p - cam.eye());
+        const double z =
+            cam.projection() == Projection::Orthographic ? dot(p - cam.eye(), cam.forward()) : length(p - cam.eye());
         Z = std::max(Z, z);
       }
       c.Z = Z > 0 ? Z : 1;
@@ -293,7 +341,10 @@ struct Caster {
     Tracer tr{c, st, fv.worldToIndex(ray.origin), cdiv(ray.dir, sp), Seg{}};
     tr.s = clipRay(c, opt, ray, tr.P0, tr.D);
     const Seg& s = tr.s;
-    out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+    out[0] = bg.r;
+    out[1] = bg.g;
+    out[2] = bg.b;
+    out[3] = bg.a;
     if (with_depth) out[4] = std::numeric_limits<float>::infinity();
     if (!s.hit) return false;
     ++st.rays_hit;
@@ -335,7 +386,10 @@ struct Caster {
           C[2] = (1 - a) * C[2] + a * sh * q.z;
           A = (1 - a) * A + a;
         }
-        out[0] = float(C[0]); out[1] = float(C[1]); out[2] = float(C[2]); out[3] = float(A);
+        out[0] = float(C[0]);
+        out[1] = float(C[1]);
+        out[2] = float(C[2]);
+        out[3] = float(A);
       } else {
         double C[3] = {0, 0, 0}, o = 1;
         for (int64_t n = 0; n < s.K; ++n) {
@@ -346,14 +400,18 @@ struct Caster {
           if (a <= 0) continue;
           const double sh = shadeOf(L, s.t0 + double(n) * s.dt);
           const double w = o * a * sh;
-          C[0] += w * q.x; C[1] += w * q.y; C[2] += w * q.z;
+          C[0] += w * q.x;
+          C[1] += w * q.y;
+          C[2] += w * q.z;
           o *= 1 - a;
           if (opt.epsilon > 0 && o < opt.epsilon) {
             if (n + 1 < s.K) ++st.terminated_rays;
             break;
           }
         }
-        out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
+        out[0] = float(C[0] + o * bg.r);
+        out[1] = float(C[1] + o * bg.g);
+        out[2] = float(C[2] + o * bg.b);
         out[3] = float(1 - o + o * bg.a);
       }
       return true;
@@ -365,7 +423,10 @@ struct Caster {
       for (int64_t n = 0; n < s.K; ++n) {
         ++st.samples;
         const double v = tr.value(tr.at(n));
-        if (v > best) { best = v; tbest = s.t0 + double(n) * s.dt; }
+        if (v > best) {
+          best = v;
+          tbest = s.t0 + double(n) * s.dt;
+        }
       }
       double g = std::clamp((best - c.lo) * inv_win, 0.0, 1.0);
       if (m == Model::depth_mip) g *= std::max(0.0, 1.0 - tbest / c.Z);
@@ -376,14 +437,20 @@ struct Caster {
     }
     if (xray) {
       auto att = [&](double v) { return c.xwindow ? std::clamp(v, c.lo, c.hi) - c.lo : v; };
-      auto triValue = [&](double t) { ++st.samples; return att(tr.value(locateTri(c, tr.P0 + tr.D * t))); };
+      auto triValue = [&](double t) {
+        ++st.samples;
+        return att(tr.value(locateTri(c, tr.P0 + tr.D * t)));
+      };
       double I = 0;
       const double tiny = 1e-9 * s.dt;
       if (s.K == 0) {
         I = 0.5 * (s.tfar - s.tnear) * (triValue(s.tnear) + triValue(s.tfar));
       } else {
         std::vector<double> y(size_t(s.K));
-        for (int64_t n = 0; n < s.K; ++n) { ++st.samples; y[size_t(n)] = att(tr.value(tr.at(n))); }
+        for (int64_t n = 0; n < s.K; ++n) {
+          ++st.samples;
+          y[size_t(n)] = att(tr.value(tr.at(n)));
+        }
         const double d = s.dt;
         const int64_t mI = s.K - 1;
         if (m == Model::xray_trapezium || mI == 1) {
@@ -422,7 +489,10 @@ struct Caster {
       const double q = gam == 1.0 ? p : std::pow(p, gam);
       B += q * d * o;
       o *= std::exp(-tau * q * d);
-      if (p > peak) { peak = p; tpeak = t; }
+      if (p > peak) {
+        peak = p;
+        tpeak = t;
+      }
       wsum += q;
       tw += q * t;
     }

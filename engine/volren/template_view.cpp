@@ -56,7 +56,9 @@ void storePixel(float* out, bool mipm, Model m, double best, double lo, double i
     out[3] = 1;
     out[4] = float(zbest);
   } else {
-    out[0] = float(C[0] + o * bg.r); out[1] = float(C[1] + o * bg.g); out[2] = float(C[2] + o * bg.b);
+    out[0] = float(C[0] + o * bg.r);
+    out[1] = float(C[1] + o * bg.g);
+    out[2] = float(C[2] + o * bg.b);
     out[3] = float(1 - o + o * bg.a);
   }
 }
@@ -83,10 +85,15 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
   const int64_t n[3] = {dims[0], dims[1], dims[2]};
   const int64_t stride[3] = {1, dims[0], dims[0] * dims[1]};
   double inv2h[3][2];
-  for (int a = 0; a < 3; ++a) { inv2h[a][0] = 1.0 / (2.0 * sp[a]); inv2h[a][1] = 1.0 / sp[a]; }
+  for (int a = 0; a < 3; ++a) {
+    inv2h[a][0] = 1.0 / (2.0 * sp[a]);
+    inv2h[a][1] = 1.0 / sp[a];
+  }
   double lo, hi;
-  if (opt.value_lo < opt.value_hi) { lo = opt.value_lo; hi = opt.value_hi; }
-  else {
+  if (opt.value_lo < opt.value_hi) {
+    lo = opt.value_lo;
+    hi = opt.value_hi;
+  } else {
     auto r = rangeOf(vol);
     lo = r.first;
     hi = r.second > r.first ? r.second : r.first + 1;
@@ -140,7 +147,10 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
         for (int px = 0; px < W; ++px) {
           ++st.rays;
           float* out = img.pixel(px, py);
-          out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+          out[0] = bg.r;
+          out[1] = bg.g;
+          out[2] = bg.b;
+          out[3] = bg.a;
           if (mipm) out[4] = std::numeric_limits<float>::infinity();
           const Ray ray = cam.ray(px, py);
           const Vec3 P0 = fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, sp);
@@ -169,7 +179,10 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
             const int64_t idx = ijk[0] * stride[0] + ijk[1] * stride[1] + ijk[2] * stride[2];
             if (mipm) {
               const double f = val[idx];
-              if (f > best) { best = f; zbest = t; }
+              if (f > best) {
+                best = f;
+                zbest = t;
+              }
               continue;
             }
             const RGBA& q = rgba[idx];
@@ -183,7 +196,9 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
             }
             if (cue) sh *= std::max(0.0, 1.0 - t / Zp);
             const double w = o * al * sh;
-            C[0] += w * q.r; C[1] += w * q.g; C[2] += w * q.b;
+            C[0] += w * q.r;
+            C[1] += w * q.g;
+            C[2] += w * q.b;
             o *= 1 - al;
             if (opt.epsilon > 0 && o < opt.epsilon) {
               const int64_t nxt = a_idx + sgn;
@@ -200,8 +215,11 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
     if (stats) {
       TemplateStats s;
       for (const TemplateStats& r : row_stats) {
-        s.rays += r.rays; s.rays_hit += r.rays_hit; s.samples += r.samples;
-        s.normals_computed += r.normals_computed; s.terminated_rays += r.terminated_rays;
+        s.rays += r.rays;
+        s.rays_hit += r.rays_hit;
+        s.samples += r.samples;
+        s.normals_computed += r.normals_computed;
+        s.terminated_rays += r.terminated_rays;
       }
       s.template_length = 0;  // no shared template
       s.base_plane_pixels = 0;
@@ -230,7 +248,9 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
   // z = dot(world(voxel) - eye, fwd), affine in (i, j, k).
   auto worldDepth = [&](double i, double j, double a) {
     Vec3 ijk;
-    ijk[U] = i; ijk[V] = j; ijk[A] = a;
+    ijk[U] = i;
+    ijk[V] = j;
+    ijk[A] = a;
     return dot(fv.indexToWorld(ijk) - eye, fwd);
   };
   const double z00 = worldDepth(0, 0, double(T.a0));
@@ -253,7 +273,10 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
         const int64_t i = iu0 + bi;
         ++st.rays;
         float* out = base.pixel(bi, bj);
-        out[0] = bg.r; out[1] = bg.g; out[2] = bg.b; out[3] = bg.a;
+        out[0] = bg.r;
+        out[1] = bg.g;
+        out[2] = bg.b;
+        out[3] = bg.a;
         if (mipm) out[4] = std::numeric_limits<float>::infinity();
         const int64_t base_idx = i * stride[U] + j * stride[V];
         const double zij = z00 + double(i) * dz_i + double(j) * dz_j;
@@ -267,7 +290,10 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
           const int64_t idx = base_idx + off[size_t(k)];
           if (mipm) {
             const double f = val[idx];
-            if (f > best) { best = f; zbest = zij + dz_k[size_t(k)]; }
+            if (f > best) {
+              best = f;
+              zbest = zij + dz_k[size_t(k)];
+            }
             continue;
           }
           const RGBA& q = rgba[idx];
@@ -277,13 +303,17 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
           double sh = 1.0;
           if (shaded) {
             int64_t ijk[3];
-            ijk[U] = u; ijk[V] = v; ijk[A] = T.a0 + T.sign * k;
+            ijk[U] = u;
+            ijk[V] = v;
+            ijk[A] = T.a0 + T.sign * k;
             ++st.normals_computed;
             sh = phongHeadlight(opt.light, voxelNormal(idx, ijk), Ldir);
           }
           if (cue) sh *= std::max(0.0, 1.0 - (zij + dz_k[size_t(k)]) / Z);
           const double w = o * a * sh;
-          C[0] += w * q.r; C[1] += w * q.g; C[2] += w * q.b;
+          C[0] += w * q.r;
+          C[1] += w * q.g;
+          C[2] += w * q.b;
           o *= 1 - a;
           if (opt.epsilon > 0 && o < opt.epsilon) {
             if (k + 1 < K) ++st.terminated_rays;
@@ -336,9 +366,12 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
           }
         for (int ch = 0; ch < nch; ++ch) {
           if (ch == 4) {
-            const bool fin = std::isfinite(q[0][4]) && std::isfinite(q[1][4]) && std::isfinite(q[2][4]) &&
-                             std::isfinite(q[3][4]);
-            if (!fin) { out[4] = bgc[4]; continue; }
+            const bool fin =
+                std::isfinite(q[0][4]) && std::isfinite(q[1][4]) && std::isfinite(q[2][4]) && std::isfinite(q[3][4]);
+            if (!fin) {
+              out[4] = bgc[4];
+              continue;
+            }
           }
           const double top = q[0][ch] + (double(q[1][ch]) - q[0][ch]) * tu;
           const double bot = q[2][ch] + (double(q[3][ch]) - q[2][ch]) * tu;
@@ -350,8 +383,11 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
   if (stats) {
     TemplateStats s;
     for (const TemplateStats& r : row_stats) {
-      s.rays += r.rays; s.rays_hit += r.rays_hit; s.samples += r.samples;
-      s.normals_computed += r.normals_computed; s.terminated_rays += r.terminated_rays;
+      s.rays += r.rays;
+      s.rays_hit += r.rays_hit;
+      s.samples += r.samples;
+      s.normals_computed += r.normals_computed;
+      s.terminated_rays += r.terminated_rays;
     }
     s.template_length = uint64_t(K);
     s.base_plane_pixels = uint64_t(BW) * uint64_t(BH);

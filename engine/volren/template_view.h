@@ -49,13 +49,13 @@ namespace voxlab::volren {
 /// @brief A 26-connected ray template: step k visits offset (du[k], dv[k]) across the base
 /// plane at depth a0 + sign * k along `axis`.
 struct RayTemplate {
-  int axis = 2;            ///< principal axis A (base plane perpendicular to it)
-  int axis_u = 0, axis_v = 1;  ///< the two base-plane axes (ascending)
-  int sign = 1;            ///< +1: rays go towards increasing A from face 0; -1 from face n_A - 1
-  int64_t a0 = 0;          ///< index of the base-plane face along A
-  std::vector<int64_t> du, dv;  ///< per-step sideways offsets (du[0] = dv[0] = 0)
+  int axis = 2;                     ///< principal axis A (base plane perpendicular to it)
+  int axis_u = 0, axis_v = 1;       ///< the two base-plane axes (ascending)
+  int sign = 1;                     ///< +1: rays go towards increasing A from face 0; -1 from face n_A - 1
+  int64_t a0 = 0;                   ///< index of the base-plane face along A
+  std::vector<int64_t> du, dv;      ///< per-step sideways offsets (du[0] = dv[0] = 0)
   double slope_u = 0, slope_v = 0;  ///< D_u / |D_A|, D_v / |D_A|
-  double step_length = 1;  ///< index-space length of one step of the continuous ray (1..sqrt 3)
+  double step_length = 1;           ///< index-space length of one step of the continuous ray (1..sqrt 3)
   int64_t length() const { return int64_t(du.size()); }
 };
 
@@ -64,17 +64,17 @@ struct RayTemplate {
 RayTemplate buildRayTemplate(const Vec3& dir_index, const Index3& dims);
 
 struct TemplateStats {
-  uint64_t rays = 0;              ///< base-plane rays cast (== base_plane_pixels)
-  uint64_t rays_hit = 0;          ///< rays visiting at least one voxel
-  uint64_t samples = 0;           ///< voxels visited
-  uint64_t normals_computed = 0;  ///< voxel normals by central differences
-  uint64_t terminated_rays = 0;   ///< stopped by adaptive termination
-  uint64_t template_length = 0;   ///< steps of the template (n_A)
-  uint64_t base_plane_pixels = 0; ///< base_w * base_h (extended base plane)
-  int base_w = 0, base_h = 0;     ///< extended base plane size (u by v)
-  int axis = 2;                   ///< principal axis
-  double seconds = 0;             ///< whole call
-  double warp_seconds = 0;        ///< the 2D warp alone
+  uint64_t rays = 0;               ///< base-plane rays cast (== base_plane_pixels)
+  uint64_t rays_hit = 0;           ///< rays visiting at least one voxel
+  uint64_t samples = 0;            ///< voxels visited
+  uint64_t normals_computed = 0;   ///< voxel normals by central differences
+  uint64_t terminated_rays = 0;    ///< stopped by adaptive termination
+  uint64_t template_length = 0;    ///< steps of the template (n_A)
+  uint64_t base_plane_pixels = 0;  ///< base_w * base_h (extended base plane)
+  int base_w = 0, base_h = 0;      ///< extended base plane size (u by v)
+  int axis = 2;                    ///< principal axis
+  double seconds = 0;              ///< whole call
+  double warp_seconds = 0;         ///< the 2D warp alone
 };
 
 /// @brief Template-based rendering (§3.5.2); orthographic (template + warp) or perspective

@@ -99,32 +99,35 @@ TransferFunction ctheadTF(const CtMapping& map) {
 }
 
 std::vector<RGBA> classifyVoxels(const AnyVolume& any, const TransferFunction& tf) {
-  return std::visit([&](const auto& vol) {
-    using T = typename std::decay_t<decltype(vol)>::value_type;
-    std::vector<RGBA> out(vol.size());
-    TransferLut lut;
-    bool use_lut = false;
-    if constexpr (std::is_integral_v<T>) {
-      auto r = vol.range();
-      if (r.second > r.first && double(r.second) - double(r.first) < 1 << 20) {
-        lut = TransferLut(tf, double(r.first), double(r.second), int(r.second - r.first) + 1);
-        use_lut = true;
-      }
-    }
-    const int64_t nx = vol.nx(), ny = vol.ny();
-    tbb::parallel_for(tbb::blocked_range<int64_t>(0, vol.nz()), [&](const tbb::blocked_range<int64_t>& zr) {
-      for (int64_t k = zr.begin(); k != zr.end(); ++k)
-        for (int64_t j = 0; j < ny; ++j)
-          for (int64_t i = 0; i < nx; ++i) {
-            const size_t idx = vol.linear(i, j, k);
-            const double v = double(vol.data()[idx]);
-            RGBA c = use_lut ? lut.lookup(v) : tf.evaluate(v);
-            if (tf.gradientScaling() && c.a > 0) c.a = float(c.a * tf.gradientFactor(length(vol.gradient(i, j, k))));
-            out[idx] = c;
+  return std::visit(
+      [&](const auto& vol) {
+        using T = typename std::decay_t<decltype(vol)>::value_type;
+        std::vector<RGBA> out(vol.size());
+        TransferLut lut;
+        bool use_lut = false;
+        if constexpr (std::is_integral_v<T>) {
+          auto r = vol.range();
+          if (r.second > r.first && double(r.second) - double(r.first) < 1 << 20) {
+            lut = TransferLut(tf, double(r.first), double(r.second), int(r.second - r.first) + 1);
+            use_lut = true;
           }
-    });
-    return out;
-  }, any);
+        }
+        const int64_t nx = vol.nx(), ny = vol.ny();
+        tbb::parallel_for(tbb::blocked_range<int64_t>(0, vol.nz()), [&](const tbb::blocked_range<int64_t>& zr) {
+          for (int64_t k = zr.begin(); k != zr.end(); ++k)
+            for (int64_t j = 0; j < ny; ++j)
+              for (int64_t i = 0; i < nx; ++i) {
+                const size_t idx = vol.linear(i, j, k);
+                const double v = double(vol.data()[idx]);
+                RGBA c = use_lut ? lut.lookup(v) : tf.evaluate(v);
+                if (tf.gradientScaling() && c.a > 0)
+                  c.a = float(c.a * tf.gradientFactor(length(vol.gradient(i, j, k))));
+                out[idx] = c;
+              }
+        });
+        return out;
+      },
+      any);
 }
 
 }  // namespace voxlab::volren

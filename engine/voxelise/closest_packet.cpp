@@ -42,10 +42,16 @@ struct Box {
   double hi[3] = {-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
                   -std::numeric_limits<double>::infinity()};
   void grow(const double* p) {
-    for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], p[a]); hi[a] = std::max(hi[a], p[a]); }
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
   }
   void grow(const Box& b) {
-    for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], b.lo[a]); hi[a] = std::max(hi[a], b.hi[a]); }
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::min(lo[a], b.lo[a]);
+      hi[a] = std::max(hi[a], b.hi[a]);
+    }
   }
   double area() const {
     const double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
@@ -76,7 +82,9 @@ struct Builder {
       const auto& v = verts[items[i].id];
       const Vec3 p0(v[0], v[1], v[2]), p1(v[3], v[4], v[5]), p2(v[6], v[7], v[8]);
       const Vec3 cr = cross(p1 - p0, p2 - p0);
-      n[0] += cr.x; n[1] += cr.y; n[2] += cr.z;
+      n[0] += cr.x;
+      n[1] += cr.y;
+      n[2] += cr.z;
       for (int a = 0; a < 3; ++a) c[a] += (v[a] + v[3 + a] + v[6 + a]) / 3;
     }
     const double nl = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
@@ -102,7 +110,9 @@ struct Builder {
     packet_kernel::Cylinder& cy = cyls[me];
     // float centre and normal: the cylinder about the rounded axis must still hold the triangles
     for (int a = 0; a < 3; ++a) { cy.c[a] = float(a == 0 ? cc.x : a == 1 ? cc.y : cc.z); }
-    cy.n[0] = float(nu.x); cy.n[1] = float(nu.y); cy.n[2] = float(nu.z);
+    cy.n[0] = float(nu.x);
+    cy.n[1] = float(nu.y);
+    cy.n[2] = float(nu.z);
     const Vec3 fc(cy.c[0], cy.c[1], cy.c[2]), fn(cy.n[0], cy.n[1], cy.n[2]);
     double ft, fr;
     extent(fc, fn, ft, fr);
@@ -115,11 +125,17 @@ struct Builder {
   uint32_t build(size_t b, size_t e, int depth) {
     max_depth = std::max(max_depth, depth);
     Box box, cb;
-    for (size_t i = b; i < e; ++i) { box.grow(items[i].box); cb.grow(items[i].c); }
+    for (size_t i = b; i < e; ++i) {
+      box.grow(items[i].box);
+      cb.grow(items[i].c);
+    }
     const uint32_t me = uint32_t(nodes.size());
     nodes.push_back({});
     auto setBox = [&](packet_kernel::Node& nd) {
-      for (int a = 0; a < 3; ++a) { nd.lo[a] = floatDown(box.lo[a]); nd.hi[a] = floatUp(box.hi[a]); }
+      for (int a = 0; a < 3; ++a) {
+        nd.lo[a] = floatDown(box.lo[a]);
+        nd.hi[a] = floatUp(box.hi[a]);
+      }
     };
     const size_t n = e - b;
     cyls.push_back({});
@@ -188,10 +204,9 @@ struct Builder {
       for (int q = 1; q < 3; ++q)
         if (cb.hi[q] - cb.lo[q] > cb.hi[a] - cb.lo[a]) a = q;
       mid = b + n / 2;
-      std::nth_element(items.begin() + long(b), items.begin() + long(mid), items.begin() + long(e),
-                       [&](const BuildItem& x, const BuildItem& y) {
-                         return x.c[a] < y.c[a] || (x.c[a] == y.c[a] && x.id < y.id);
-                       });
+      std::nth_element(
+          items.begin() + long(b), items.begin() + long(mid), items.begin() + long(e),
+          [&](const BuildItem& x, const BuildItem& y) { return x.c[a] < y.c[a] || (x.c[a] == y.c[a] && x.id < y.id); });
     }
     build(b, mid, depth + 1);
     const uint32_t second = build(mid, e, depth + 1);
@@ -216,9 +231,7 @@ bool haveAvx2() {
 
 const char* ClosestPacketBVH::kernelName() { return haveAvx2() ? "avx2" : "generic"; }
 
-bool ClosestPacketBVH::kernelAvailable(Kernel k) {
-  return k == Kernel::Avx2 ? haveAvx2() : true;
-}
+bool ClosestPacketBVH::kernelAvailable(Kernel k) { return k == Kernel::Avx2 ? haveAvx2() : true; }
 
 ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
   if (mesh.empty()) throw InputError("ClosestPacketBVH: the mesh has no triangles");
@@ -264,11 +277,18 @@ ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
     rel(mesh.triangles[3 * size_t(t) + 2], T.c);
     const Vec3 a(T.a[0], T.a[1], T.a[2]), b(T.b[0], T.b[1], T.b[2]), cc(T.c[0], T.c[1], T.c[2]);
     const Vec3 ab = b - a, bc = cc - b, ca = a - cc;
-    auto put = [](double* d, const Vec3& v) { d[0] = v.x; d[1] = v.y; d[2] = v.z; };
+    auto put = [](double* d, const Vec3& v) {
+      d[0] = v.x;
+      d[1] = v.y;
+      d[2] = v.z;
+    };
     put(T.ab, ab);
     put(T.bc, bc);
     put(T.ca, ca);
-    auto inv = [](const Vec3& v) { const double l2 = dot(v, v); return l2 > 0 ? 1.0 / l2 : 0.0; };
+    auto inv = [](const Vec3& v) {
+      const double l2 = dot(v, v);
+      return l2 > 0 ? 1.0 / l2 : 0.0;
+    };
     T.inv_ab = inv(ab);
     T.inv_bc = inv(bc);
     T.inv_ca = inv(ca);
@@ -284,19 +304,33 @@ ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
     T.face = degenerate ? 0.0 : 1.0;
     TriF& F = trisf_[k];
     for (int q = 0; q < 3; ++q) {
-      F.a[q] = float(T.a[q]); F.b[q] = float(T.b[q]); F.c[q] = float(T.c[q]);
-      F.ab[q] = float(T.ab[q]); F.bc[q] = float(T.bc[q]); F.ca[q] = float(T.ca[q]);
-      F.nu[q] = float(T.nu[q]); F.nab[q] = float(T.nab[q]); F.nbc[q] = float(T.nbc[q]); F.nca[q] = float(T.nca[q]);
+      F.a[q] = float(T.a[q]);
+      F.b[q] = float(T.b[q]);
+      F.c[q] = float(T.c[q]);
+      F.ab[q] = float(T.ab[q]);
+      F.bc[q] = float(T.bc[q]);
+      F.ca[q] = float(T.ca[q]);
+      F.nu[q] = float(T.nu[q]);
+      F.nab[q] = float(T.nab[q]);
+      F.nbc[q] = float(T.nbc[q]);
+      F.nca[q] = float(T.nca[q]);
       F.pad[q] = 0;
     }
-    auto finiteF = [](double v) { const float f = float(v); return std::isfinite(f) ? f : 0.f; };
-    F.inv_ab = finiteF(T.inv_ab); F.inv_bc = finiteF(T.inv_bc); F.inv_ca = finiteF(T.inv_ca);
+    auto finiteF = [](double v) {
+      const float f = float(v);
+      return std::isfinite(f) ? f : 0.f;
+    };
+    F.inv_ab = finiteF(T.inv_ab);
+    F.inv_bc = finiteF(T.inv_bc);
+    F.inv_ca = finiteF(T.inv_ca);
     F.face = float(T.face);
     {
       Disc& D = discs_[k];
       const Vec3 sc = (a + b + cc) / 3.0;
       const double r = std::max({length(a - sc), length(b - sc), length(cc - sc)});
-      D.sc[0] = float(sc.x); D.sc[1] = float(sc.y); D.sc[2] = float(sc.z);
+      D.sc[0] = float(sc.x);
+      D.sc[1] = float(sc.y);
+      D.sc[2] = float(sc.z);
       const double off = length(sc - Vec3(D.sc[0], D.sc[1], D.sc[2]));
       D.sr = floatUp((r + off) * (1 + 1e-6) + 1e-7 * radius_);
       for (int q = 0; q < 3; ++q) D.nu[q] = F.nu[q];
@@ -354,7 +388,8 @@ void ClosestPacketBVH::query(int n, const double* x, const double* y, const doub
 }
 
 double ClosestPacketBVH::distance(uint32_t t, const Vec3& p) const {
-  return std::sqrt(packet_kernel::pairDistance2(tris_[slot_.at(t)], p.x - centre_[0], p.y - centre_[1], p.z - centre_[2]));
+  return std::sqrt(
+      packet_kernel::pairDistance2(tris_[slot_.at(t)], p.x - centre_[0], p.y - centre_[1], p.z - centre_[2]));
 }
 
 double ClosestPacketBVH::closestDistance(const Vec3& p, uint32_t* tri) const {

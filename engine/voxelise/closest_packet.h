@@ -54,9 +54,8 @@ class ClosestPacketBVH {
   ///   give identical results (distances, triangles and counters; tests compare them). A 16-lane
   ///   AVX-512 build of the same kernel was tried and was ~12 % slower on bunny4 (not kept).
   enum class Kernel { Auto, Generic, Avx2 };
-  void query(int n, const double* x, const double* y, const double* z, const double* bound,
-             const uint32_t* seeds, int nseeds, double* dist, uint32_t* tri, Counters& c,
-             Kernel kernel = Kernel::Auto) const;
+  void query(int n, const double* x, const double* y, const double* z, const double* bound, const uint32_t* seeds,
+             int nseeds, double* dist, uint32_t* tri, Counters& c, Kernel kernel = Kernel::Auto) const;
 
   /// @brief The point–triangle distance the queries minimise (double; degenerate triangles:
   /// distance to their edges).
@@ -93,6 +92,5 @@ class ClosestPacketBVH {
   int depth_ = 0;
   size_t cylinders_ = 0;
 };
-
 
 }  // namespace voxlab::voxelise

@@ -45,8 +45,16 @@ struct alignas(64) Packet {
   uint64_t nodes, tests, pairs, exact;
 };
 
-VOXLAB_PK_INLINE v4d ld4(const double* p) { v4d v; __builtin_memcpy(&v, p, sizeof v); return v; }
-VOXLAB_PK_INLINE VF ldF(const float* p) { VF v; __builtin_memcpy(&v, p, sizeof v); return v; }
+VOXLAB_PK_INLINE v4d ld4(const double* p) {
+  v4d v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+VOXLAB_PK_INLINE VF ldF(const float* p) {
+  VF v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
 VOXLAB_PK_INLINE v4d bc4(double s) { return v4d{s, s, s, s}; }
 VOXLAB_PK_INLINE VF bcF(float s) {
   VF v;
@@ -131,10 +139,14 @@ VOXLAB_PK_INLINE VF pairsF(const TriF& t, VF px, VF py, VF pz) {
   VF qx = apx - s * t.ab[0], qy = apy - s * t.ab[1], qz = apz - s * t.ab[2];
   const VF e1 = qx * qx + qy * qy + qz * qz;
   s = clamp01f((bpx * t.bc[0] + bpy * t.bc[1] + bpz * t.bc[2]) * t.inv_bc);
-  qx = bpx - s * t.bc[0]; qy = bpy - s * t.bc[1]; qz = bpz - s * t.bc[2];
+  qx = bpx - s * t.bc[0];
+  qy = bpy - s * t.bc[1];
+  qz = bpz - s * t.bc[2];
   const VF e2 = qx * qx + qy * qy + qz * qz;
   s = clamp01f((cpx * t.ca[0] + cpy * t.ca[1] + cpz * t.ca[2]) * t.inv_ca);
-  qx = cpx - s * t.ca[0]; qy = cpy - s * t.ca[1]; qz = cpz - s * t.ca[2];
+  qx = cpx - s * t.ca[0];
+  qy = cpy - s * t.ca[1];
+  qz = cpz - s * t.ca[2];
   const VF e3 = qx * qx + qy * qy + qz * qz;
   VF m = e1 < e2 ? e1 : e2;
   m = m < e3 ? m : e3;
@@ -160,10 +172,14 @@ VOXLAB_PK_INLINE v4d pairs4(const Tri& t, v4d px, v4d py, v4d pz) {
   v4d qx = apx - s * t.ab[0], qy = apy - s * t.ab[1], qz = apz - s * t.ab[2];
   const v4d e1 = qx * qx + qy * qy + qz * qz;
   s = clamp01((bpx * t.bc[0] + bpy * t.bc[1] + bpz * t.bc[2]) * t.inv_bc);
-  qx = bpx - s * t.bc[0]; qy = bpy - s * t.bc[1]; qz = bpz - s * t.bc[2];
+  qx = bpx - s * t.bc[0];
+  qy = bpy - s * t.bc[1];
+  qz = bpz - s * t.bc[2];
   const v4d e2 = qx * qx + qy * qy + qz * qz;
   s = clamp01((cpx * t.ca[0] + cpy * t.ca[1] + cpz * t.ca[2]) * t.inv_ca);
-  qx = cpx - s * t.ca[0]; qy = cpy - s * t.ca[1]; qz = cpz - s * t.ca[2];
+  qx = cpx - s * t.ca[0];
+  qy = cpy - s * t.ca[1];
+  qz = cpz - s * t.ca[2];
   const v4d e3 = qx * qx + qy * qy + qz * qz;
   v4d m = e1 < e2 ? e1 : e2;
   m = m < e3 ? m : e3;
@@ -315,7 +331,12 @@ void traverse(const QueryArgs& A, Packet& P, uint64_t act0) {
   double sx = 0, sy = 0, sz = 0;
   int na = 0;
   for (int l = 0; l < A.n; ++l)
-    if ((act0 >> l) & 1) { sx += P.x[l]; sy += P.y[l]; sz += P.z[l]; ++na; }
+    if ((act0 >> l) & 1) {
+      sx += P.x[l];
+      sy += P.y[l];
+      sz += P.z[l];
+      ++na;
+    }
   const float cx = float(sx / na), cy = float(sy / na), cz = float(sz / na);
   Entry stack[kStack];
   stack[0] = {act0, 0};
@@ -330,12 +351,17 @@ void traverse(const QueryArgs& A, Packet& P, uint64_t act0) {
     if (!cur) continue;
     const uint32_t cnt = nd.count & kCountMask;
     if (cnt) {
-      for (uint32_t k = nd.first_or_second; k < nd.first_or_second + cnt; ++k) testTriangle(A.tris[k], A.trisf[k], A.discs[k], P, cur);
+      for (uint32_t k = nd.first_or_second; k < nd.first_or_second + cnt; ++k)
+        testTriangle(A.tris[k], A.trisf[k], A.discs[k], P, cur);
       continue;
     }
     uint32_t c0 = ni + 1, c1 = nd.first_or_second;
     const float d0 = boxDist2(A.nodes[c0], cx, cy, cz), d1 = boxDist2(A.nodes[c1], cx, cy, cz);
-    if (d1 < d0) { const uint32_t t = c0; c0 = c1; c1 = t; }
+    if (d1 < d0) {
+      const uint32_t t = c0;
+      c0 = c1;
+      c1 = t;
+    }
     // far child below the near one: the near one is popped first
     stack[sp] = {cur, c1};
     stack[sp + 1] = {cur, c0};
@@ -371,7 +397,10 @@ void run(QueryArgs& A) {
   if (A.nseeds > 0) {
     alignas(32) float est[L];
     alignas(32) uint8_t arg[L];
-    for (int l = 0; l < L; ++l) { est[l] = kInfF; arg[l] = 0; }
+    for (int l = 0; l < L; ++l) {
+      est[l] = kInfF;
+      arg[l] = 0;
+    }
     const int ns = A.nseeds < 255 ? A.nseeds : 255;
     for (int si = 0; si < ns; ++si) {
       const TriF& tf = A.trisf[A.slot[A.seeds[si]]];
@@ -379,7 +408,10 @@ void run(QueryArgs& A) {
         const int o = g * G;
         const VF e = pairsF(tf, ldF(P.fx + o), ldF(P.fy + o), ldF(P.fz + o));
         for (int l = 0; l < G; ++l)
-          if (e[l] < est[o + l]) { est[o + l] = e[l]; arg[o + l] = uint8_t(si); }
+          if (e[l] < est[o + l]) {
+            est[o + l] = e[l];
+            arg[o + l] = uint8_t(si);
+          }
       }
     }
     P.tests += uint64_t(ns) * uint64_t(n);

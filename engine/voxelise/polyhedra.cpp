@@ -9,8 +9,8 @@
 namespace voxlab::voxelise {
 
 const std::vector<std::string>& polyhedronNames() {
-  static const std::vector<std::string> n = {"tetrahedron", "cube", "octahedron", "dodecahedron", "icosahedron",
-                                             "truncated_icosahedron"};
+  static const std::vector<std::string> n = {"tetrahedron",  "cube",        "octahedron",
+                                             "dodecahedron", "icosahedron", "truncated_icosahedron"};
   return n;
 }
 
@@ -90,7 +90,10 @@ Mesh convexHullPolygons(const std::vector<Vec3>& p) {
           neg += s < -eps;
         }
         if (pos && neg) continue;
-        if (pos) { nn = -nn; d = -d; }  // outward: every point on the negative side
+        if (pos) {
+          nn = -nn;
+          d = -d;
+        }  // outward: every point on the negative side
         bool dup = false;
         for (const auto& pl : planes)
           if (length(pl.n - nn) < 1e-7 && std::fabs(pl.d - d) < eps) dup = true;

@@ -37,8 +37,8 @@ struct PreparedTriangle {
   Vec3 plane_n;
   double plane_d = 0;
   // 3D method (eqs. 5.5, 5.10 precomputed)
-  Vec3 Np;           ///< P1P2 × P1P3
-  Vec3 V1, V2, V3;   ///< angle bisectors at P1, P2, P3
+  Vec3 Np;          ///< P1P2 × P1P3
+  Vec3 V1, V2, V3;  ///< angle bisectors at P1, P2, P3
   // 2D method: rows of the rotation (ex = normal, ey, ez = P1P2 direction), P2 = (0, L),
   // P3 = (c_y, c_z) in the (y, z) plane.
   Vec3 ex, ey, ez;
@@ -49,7 +49,9 @@ struct PreparedTriangle {
 
   static PreparedTriangle make(const Vec3& a, const Vec3& b, const Vec3& c) {
     PreparedTriangle t;
-    t.p1 = a; t.p2 = b; t.p3 = c;
+    t.p1 = a;
+    t.p2 = b;
+    t.p3 = c;
     t.Np = cross(b - a, c - a);
     t.centre = (a + b + c) / 3.0;
     t.radius = std::max({length(a - t.centre), length(b - t.centre), length(c - t.centre)}) * (1 + 1e-12);
@@ -88,8 +90,8 @@ inline double distance3D(const PreparedTriangle& T, const Vec3& P0) {
   const Vec3 P1P0 = P0 - T.p1;
   const double l10 = length(P1P0);
   const double cos_a = l10 > 0 ? dot(P1P0, Np) / (l10 * nl) : 0.0;
-  const double h = l10 * cos_a;              // signed height above the plane
-  const Vec3 P0p = P0 - Np * (h / nl);       // P0' (eq. 5.9 with eq. 5.8)
+  const double h = l10 * cos_a;         // signed height above the plane
+  const Vec3 P0p = P0 - Np * (h / nl);  // P0' (eq. 5.9 with eq. 5.8)
   // Which bisector region: f_i = (V_i × P_iP0') · Np > 0 when P0' is anticlockwise of V_i.
   const double f1 = dot(cross(T.V1, P0p - T.p1), Np);
   const double f2 = dot(cross(T.V2, P0p - T.p2), Np);
@@ -97,9 +99,16 @@ inline double distance3D(const PreparedTriangle& T, const Vec3& P0) {
   // Region of edge P1P2: clockwise of V1 (towards P2 from the bisector at P1) and anticlockwise of V2.
   const Vec3* A;
   const Vec3* B;
-  if (f1 <= 0 && f2 >= 0) { A = &T.p1; B = &T.p2; }
-  else if (f2 <= 0 && f3 >= 0) { A = &T.p2; B = &T.p3; }
-  else { A = &T.p3; B = &T.p1; }
+  if (f1 <= 0 && f2 >= 0) {
+    A = &T.p1;
+    B = &T.p2;
+  } else if (f2 <= 0 && f3 >= 0) {
+    A = &T.p2;
+    B = &T.p3;
+  } else {
+    A = &T.p3;
+    B = &T.p1;
+  }
   // eq. 5.11: outside the triangle if (P0'A × P0'B) · Np < 0.
   const Vec3 QA = *A - P0p, QB = *B - P0p;
   if (dot(cross(QA, QB), Np) >= 0) return std::fabs(h);
@@ -132,12 +141,12 @@ inline double distance2DFromLocal(const PreparedTriangle& T, double x, double y,
   const double L = T.L, cy = T.cy, cz = T.cz;
   // Perpendicular lines at the vertices, as dot products along the edges (signs of E of the
   // perpendicular line): sAB = projection along AB from A, etc.
-  const double sAB = z;                        // (q - A) · (B - A) / L
-  const double sBA = L - z;                    // (q - B) · (A - B) / L
-  const double sAC = y * cy + z * cz;          // (q - A) · (C - A)
-  const double sCA = (cy - y) * cy + (cz - z) * cz;  // (q - C) · (A - C)
-  const double bcy = cy, bcz = cz - L;         // C - B
-  const double sBC = y * bcy + (z - L) * bcz;  // (q - B) · (C - B)
+  const double sAB = z;                                // (q - A) · (B - A) / L
+  const double sBA = L - z;                            // (q - B) · (A - B) / L
+  const double sAC = y * cy + z * cz;                  // (q - A) · (C - A)
+  const double sCA = (cy - y) * cy + (cz - z) * cz;    // (q - C) · (A - C)
+  const double bcy = cy, bcz = cz - L;                 // C - B
+  const double sBC = y * bcy + (z - L) * bcz;          // (q - B) · (C - B)
   const double sCB = (cy - y) * bcy + (cz - z) * bcz;  // (q - C) · (B - C)
   auto d2 = [&](double dy, double dz) { return std::sqrt(x * x + dy * dy + dz * dz); };
   // Vertex regions: beyond both perpendiculars through the vertex (e.g. right of P1P11 and
@@ -148,9 +157,9 @@ inline double distance2DFromLocal(const PreparedTriangle& T, double x, double y,
   // Edge equations of the edges, signed so that the opposite vertex is positive: a point is
   // outside an edge when its E < 0, and closest to that edge when also between the two
   // perpendiculars through its ends.
-  const double eAB = y;                                      // A -> B, C has y > 0
-  const double eBC = y * bcz - (z - L) * bcy;                // B -> C, E(A) = L cy > 0
-  const double eCA = (y - cy) * (-cz) - (z - cz) * (-cy);    // C -> A, E(B) = L cy > 0
+  const double eAB = y;                                    // A -> B, C has y > 0
+  const double eBC = y * bcz - (z - L) * bcy;              // B -> C, E(A) = L cy > 0
+  const double eCA = (y - cy) * (-cz) - (z - cz) * (-cy);  // C -> A, E(B) = L cy > 0
   if (eAB < 0 && sAB > 0 && sBA > 0) return std::sqrt(x * x + y * y);
   if (eBC < 0 && sBC > 0 && sCB > 0) return std::sqrt(x * x + eBC * eBC / (bcy * bcy + bcz * bcz));
   if (eCA < 0 && sCA > 0 && sAC > 0) return std::sqrt(x * x + eCA * eCA / (cy * cy + cz * cz));

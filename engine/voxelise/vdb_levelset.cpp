@@ -8,8 +8,8 @@
 
 namespace voxlab::voxelise {
 
-int64_t writeLevelSetVdb(const Volume<float>& sdf, const Volume<uint8_t>& band, bool inside_positive,
-                         float background, const std::string& path, const std::string& grid_name) {
+int64_t writeLevelSetVdb(const Volume<float>& sdf, const Volume<uint8_t>& band, bool inside_positive, float background,
+                         const std::string& path, const std::string& grid_name) {
   io::initVdb();
   if (sdf.dims() != band.dims()) throw InputError(path + ": band and distance volumes differ in size");
   auto grid = openvdb::FloatGrid::create(background);

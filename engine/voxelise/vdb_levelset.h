@@ -16,7 +16,7 @@ namespace voxlab::voxelise {
 /// transform scales by the spacing and translates by the origin (as io::writeVdb).
 /// @return the number of active voxels
 /// @throws InputError when the file cannot be written or the volumes differ in size
-int64_t writeLevelSetVdb(const Volume<float>& sdf, const Volume<uint8_t>& band, bool inside_positive,
-                         float background, const std::string& path, const std::string& grid_name = "sdf");
+int64_t writeLevelSetVdb(const Volume<float>& sdf, const Volume<uint8_t>& band, bool inside_positive, float background,
+                         const std::string& path, const std::string& grid_name = "sdf");
 
 }  // namespace voxlab::voxelise

@@ -24,7 +24,7 @@ enum class SignRule {
 enum class BandMode {
   Narrow,  ///< eq. 5.4: distances only where the renderer needs them, the sign elsewhere
   All,     ///< every voxel (the naive baseline of Table 5.2 when combined with triangles = all)
-  Dense,   ///< narrow band as Narrow, then the exact distance of every other voxel (packet BVH queries, closest_packet.h)
+  Dense,  ///< narrow band as Narrow, then the exact distance of every other voxel (packet BVH queries, closest_packet.h)
 };
 
 enum class Candidates {
@@ -34,16 +34,16 @@ enum class Candidates {
 
 struct VoxeliseOptions {
   Index3 dims{60, 60, 60};
-  Vec3 origin{0, 0, 0};    ///< world position of voxel (0, 0, 0)
-  Vec3 spacing{1, 1, 1};   ///< world units per voxel along x, y, z
+  Vec3 origin{0, 0, 0};   ///< world position of voxel (0, 0, 0)
+  Vec3 spacing{1, 1, 1};  ///< world units per voxel along x, y, z
   SignRule sign = SignRule::Winding;
   BandMode band = BandMode::Narrow;
   DistanceMethod method = DistanceMethod::TwoD;
-  bool cull = true;                  ///< §5.5.5: skip triangles whose plane is farther than cull_voxels
+  bool cull = true;                             ///< §5.5.5: skip triangles whose plane is farther than cull_voxels
   double cull_voxels = 2 * 1.7320508075688772;  ///< 2√3 voxels (of the largest spacing)
   Candidates candidates = Candidates::All;
-  bool inside_positive = true;       ///< eq. 5.3; false: inside negative (the OpenVDB convention)
-  double far_voxels = 3;             ///< |value| of voxels outside the band (× smallest spacing)
+  bool inside_positive = true;  ///< eq. 5.3; false: inside negative (the OpenVDB convention)
+  double far_voxels = 3;        ///< |value| of voxels outside the band (× smallest spacing)
   /// Winding sign: between exact evaluations near a cap, decide by the Biot–Savart bound on how
   /// fast the winding number can change along the row (same signs, far fewer evaluations);
   /// false evaluates every voxel near a cap exactly (the reference the walk is tested against).
@@ -55,24 +55,26 @@ struct VoxeliseOptions {
 
 struct VoxeliseStats {
   uint64_t triangles = 0;
-  uint64_t degenerate_triangles = 0;      ///< zero-area triangles (distance to their edges)
+  uint64_t degenerate_triangles = 0;  ///< zero-area triangles (distance to their edges)
   uint64_t voxels = 0;
-  uint64_t band_voxels = 0;               ///< voxels whose distance was computed (the thesis's "% of voxels")
-  uint64_t on_voxels = 0;                 ///< state 0: on the surface
+  uint64_t band_voxels = 0;  ///< voxels whose distance was computed (the thesis's "% of voxels")
+  uint64_t on_voxels = 0;    ///< state 0: on the surface
   uint64_t inside_voxels = 0;
-  uint64_t distance_computations = 0;     ///< (voxel, triangle) pairs entering the distance function (Table 5.1)
-  uint64_t closest_part_computations = 0; ///< pairs not culled by the plane test: closest part + distance computed
-  uint64_t fallback_voxels = 0;           ///< band voxels with no triangle within the cull radius: searched again without culling (all triangles; binned: an exact BVH query)
-  uint64_t far_queries = 0;               ///< dense mode: voxels outside the band whose exact distance was computed
-  uint64_t far_nodes = 0;                 ///< dense mode: BVH node visits of the far-field packet queries (one per node and brick)
-  uint64_t far_pair_tests = 0;            ///< dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)
-  uint64_t far_distances = 0;             ///< dense mode: of those, exact (double) point–triangle distances evaluated
-  uint64_t crossings = 0;                 ///< row–triangle crossings of the scan conversion (caps included)
-  uint64_t boundary_edges = 0;            ///< chain boundary of the mesh (holes), winding sign only
+  uint64_t distance_computations = 0;      ///< (voxel, triangle) pairs entering the distance function (Table 5.1)
+  uint64_t closest_part_computations = 0;  ///< pairs not culled by the plane test: closest part + distance computed
+  uint64_t fallback_voxels =
+      0;  ///< band voxels with no triangle within the cull radius: searched again without culling (all triangles; binned: an exact BVH query)
+  uint64_t far_queries = 0;  ///< dense mode: voxels outside the band whose exact distance was computed
+  uint64_t far_nodes = 0;    ///< dense mode: BVH node visits of the far-field packet queries (one per node and brick)
+  uint64_t far_pair_tests =
+      0;  ///< dense mode: (far voxel, triangle) pairs met in BVH leaves and seeds (float lower bound tested)
+  uint64_t far_distances = 0;   ///< dense mode: of those, exact (double) point–triangle distances evaluated
+  uint64_t crossings = 0;       ///< row–triangle crossings of the scan conversion (caps included)
+  uint64_t boundary_edges = 0;  ///< chain boundary of the mesh (holes), winding sign only
   uint64_t cap_triangles = 0;
-  uint64_t exact_winding_voxels = 0;      ///< voxels near a cap whose winding number was evaluated exactly
-  uint64_t winding_block_evaluations = 0; ///< winding blocks: exact w_C evaluations at block centres
-  uint64_t winding_block_voxels = 0;      ///< winding blocks: voxels near a cap decided by a block's bound
+  uint64_t exact_winding_voxels = 0;                  ///< voxels near a cap whose winding number was evaluated exactly
+  uint64_t winding_block_evaluations = 0;             ///< winding blocks: exact w_C evaluations at block centres
+  uint64_t winding_block_voxels = 0;                  ///< winding blocks: voxels near a cap decided by a block's bound
   std::array<uint64_t, 3> winding_blocks_accepted{};  ///< winding blocks decided at once, by edge 8, 4, 2
   double state_ms = 0, band_ms = 0, distance_ms = 0, far_ms = 0;
 };

@@ -84,7 +84,10 @@ void farBrickRow(const ClosestPacketBVH& bvh, const int8_t* S, const Grid& g, fl
           const size_t v = g.lin(i, j, k);
           if (bandv[v]) continue;
           const Vec3 p = g.pos(i, j, k);
-          X[n] = p.x; Y[n] = p.y; Z[n] = p.z; V[n] = v;
+          X[n] = p.x;
+          Y[n] = p.y;
+          Z[n] = p.z;
+          V[n] = v;
           ++n;
         }
     if (n == 0) continue;
@@ -116,7 +119,8 @@ void denseFarField(const Mesh& mesh, const int8_t* S, const VoxeliseOptions& o, 
     far_progress.tick(uint64_t(r.size()));
     FarCounts fc;
     ClosestPacketBVH::Counters pc;
-    for (int64_t row = r.begin(); row != r.end(); ++row) farBrickRow(bvh, S, g, sgn_in, row % fby, row / fby, res, fc, pc);
+    for (int64_t row = r.begin(); row != r.end(); ++row)
+      farBrickRow(bvh, S, g, sgn_in, row % fby, row / fby, res, fc, pc);
     FarCounts& all = c_far.local();
     all.voxels += fc.voxels;
     all.nodes += pc.nodes;

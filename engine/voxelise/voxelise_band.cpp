@@ -28,9 +28,14 @@ struct Slabs {
 class BandTask {
  public:
   BandTask(const int8_t* S, const Grid& g, int64_t task)
-      : S_(S), g_(g), k0_(task * kZ), k1_(std::min(g.nz, k0_ + kZ)),
-        kb0_(std::max<int64_t>(0, k0_ - 2)), kb1_(std::min(g.nz, k1_ + 2)),
-        kf0_(std::max<int64_t>(0, k0_ - 1)), kf1_(std::min(g.nz, k1_ + 1)) {}
+      : S_(S),
+        g_(g),
+        k0_(task * kZ),
+        k1_(std::min(g.nz, k0_ + kZ)),
+        kb0_(std::max<int64_t>(0, k0_ - 2)),
+        kb1_(std::min(g.nz, k1_ + 2)),
+        kf0_(std::max<int64_t>(0, k0_ - 1)),
+        kf1_(std::min(g.nz, k1_ + 1)) {}
 
   void run(Slabs& sl, const std::vector<int8_t>& m3, const std::vector<int8_t>& m9, const std::vector<uint8_t>& ones,
            std::vector<uint32_t>& out) const {
@@ -54,7 +59,10 @@ class BandTask {
     for (int64_t j = 0; j < ny; ++j) {
       const int8_t* __restrict s = &S_[g_.lin(0, j, k)];
       int8_t* __restrict ar = a + size_t(j) * NX;
-      if (NX == 1) { ar[0] = int8_t(s[0] - 2); continue; }
+      if (NX == 1) {
+        ar[0] = int8_t(s[0] - 2);
+        continue;
+      }
       ar[0] = int8_t(s[0] + s[1] - 1);
       for (size_t i = 1; i + 1 < NX; ++i) ar[i] = int8_t(s[i - 1] + s[i] + s[i + 1]);
       ar[NX - 1] = int8_t(s[NX - 2] + s[NX - 1] - 1);

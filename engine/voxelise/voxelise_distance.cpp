@@ -25,7 +25,9 @@ constexpr size_t kBlock = 256;  // band voxels per block of the distance loop
 /// triangles' bounding spheres in list order, so the lower-bound test streams through 32 bytes
 /// per candidate instead of gathering whole prepared triangles.
 struct Bricks {
-  struct Sphere { double x, y, z, r; };
+  struct Sphere {
+    double x, y, z, r;
+  };
   int64_t bx = 0, by = 0, bz = 0;
   std::vector<uint32_t> start, list;
   std::vector<Sphere> spheres;
@@ -54,7 +56,8 @@ Bricks binTriangles(const std::vector<PreparedTriangle>& tris, const Grid& g, do
   for (size_t f = 0; f < tris.size(); ++f) {
     const auto& t = tris[f];
     const Vec3 lo = vmin(vmin(t.p1, t.p2), t.p3) - Vec3(R, R, R), hi = vmax(vmax(t.p1, t.p2), t.p3) + Vec3(R, R, R);
-    if (hi.x < g.origin.x || hi.y < g.origin.y || hi.z < g.origin.z || lo.x > gmax.x || lo.y > gmax.y || lo.z > gmax.z) {
+    if (hi.x < g.origin.x || hi.y < g.origin.y || hi.z < g.origin.z || lo.x > gmax.x || lo.y > gmax.y ||
+        lo.z > gmax.z) {
       valid[f] = 0;
       continue;
     }

@@ -91,7 +91,6 @@ inline bool covers(const ScanTri& t, P2 p) {
   return true;
 }
 
-
 /// The scan triangles (the mesh's, then the caps') and per z slice the ones whose rows it may
 /// cross (CSR, in triangle order: deterministic).
 struct ScanLists {
@@ -131,7 +130,7 @@ struct NearCap {
 struct RowScratch {
   std::vector<std::vector<Crossing>> rows;  ///< crossings per row of a slice
   std::vector<NearCap> near;
-  std::vector<double> chunkG;               ///< the walk's gradient bounds per chunk and voxel pair
+  std::vector<double> chunkG;  ///< the walk's gradient bounds per chunk and voxel pair
   std::vector<std::pair<int64_t, int64_t>> ranges;
 };
 
@@ -176,8 +175,7 @@ void capRanges(const std::vector<NearCap>& near, double tail, int64_t nx, double
   for (size_t q = 0; q < ranges.size(); ++q) {
     if (m > 0 && ranges[q].first <= ranges[m - 1].second + 1)
       ranges[m - 1].second = std::max(ranges[m - 1].second, ranges[q].second);
-    else
-      ranges[m++] = ranges[q];
+    else ranges[m++] = ranges[q];
   }
   ranges.resize(m);
 }
@@ -191,9 +189,16 @@ void capRanges(const std::vector<NearCap>& near, double tail, int64_t nx, double
 /// far components by their ball.
 class RowWalk {
  public:
-  RowWalk(const BoundaryCaps& caps, const RimBound& rim, const VoxeliseOptions& o, const Grid& g, double yj,
-          double zk, std::vector<double>& chunkG)
-      : caps_(caps), rim_(rim), o_(o), g_(g), yj_(yj), zk_(zk), nchunks_((g.nx + kChunk - 1) / kChunk), chunkG_(chunkG) {}
+  RowWalk(const BoundaryCaps& caps, const RimBound& rim, const VoxeliseOptions& o, const Grid& g, double yj, double zk,
+          std::vector<double>& chunkG)
+      : caps_(caps),
+        rim_(rim),
+        o_(o),
+        g_(g),
+        yj_(yj),
+        zk_(zk),
+        nchunks_((g.nx + kChunk - 1) / kChunk),
+        chunkG_(chunkG) {}
 
   void stop() { walking_ = false; }
 
@@ -398,7 +403,8 @@ std::unique_ptr<int8_t[]> stateField(const Mesh& mesh, const VoxeliseOptions& o,
   st.crossings = c_cross.combine(std::plus<uint64_t>());
   st.exact_winding_voxels = c_exactw.combine(std::plus<uint64_t>());
   if (blocks) {
-    const WindingBlockCounters wb = decideWindingBlocks(caps, {g.nx, g.ny, g.nz, o.origin, o.spacing, S.get(), W.get()});
+    const WindingBlockCounters wb =
+        decideWindingBlocks(caps, {g.nx, g.ny, g.nz, o.origin, o.spacing, S.get(), W.get()});
     st.exact_winding_voxels += wb.exact_voxels;
     st.winding_block_evaluations = wb.block_evaluations;
     st.winding_block_voxels = wb.block_voxels;

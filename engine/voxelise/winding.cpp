@@ -268,7 +268,8 @@ RimBound::RimBound(const BoundaryCaps& caps) {
       const uint64_t qx = q(m.x), qy = q(m.y), qz = q(m.z);
       uint64_t key = 0;
       for (int bit = 0; bit < 10; ++bit)
-        key |= (((qx >> bit) & 1) << (3 * bit)) | (((qy >> bit) & 1) << (3 * bit + 1)) | (((qz >> bit) & 1) << (3 * bit + 2));
+        key |= (((qx >> bit) & 1) << (3 * bit)) | (((qy >> bit) & 1) << (3 * bit + 1)) |
+               (((qz >> bit) & 1) << (3 * bit + 2));
       keyed.push_back({key, {tri[1], tri[2], len}});
       rc.length += len;
     }
@@ -359,7 +360,9 @@ double componentWinding(const CapComponent& comp, const Vec3& p) { return coneSo
 
 namespace {
 
-struct BlockBox { int64_t i0, i1, j0, j1, k0, k1; };
+struct BlockBox {
+  int64_t i0, i1, j0, j1, k0, k1;
+};
 
 /// What a block passes to its sub-blocks: the components still near, and the sum of the far
 /// ones, each evaluated once at the centre of the block where it became far; anywhere inside
@@ -392,7 +395,7 @@ class TileDecider {
     child.far_w = parent.far_w;
     child.far_slack = parent.far_slack;
     std::vector<std::pair<double, uint32_t>> cand;  // ball-disjoint: (gradient bound × r, component)
-    double gr = 0;  // near components' gradient bound × r
+    double gr = 0;                                  // near components' gradient bound × r
     bool meets = false;
     for (uint32_t q : parent.near) {
       const auto& comp = caps_.components[q];
@@ -515,7 +518,8 @@ WindingBlockCounters decideWindingBlocks(const BoundaryCaps& caps, const Winding
   for (uint32_t q = 0; q < caps.components.size(); ++q) all.near.push_back(q);
   tbb::parallel_for(int64_t(0), tx * ty * tz, [&](int64_t t) {
     const int64_t ti = t % tx, tj = (t / tx) % ty, tk = t / (tx * ty);
-    const BlockBox b{ti * kTile, std::min(g.nx, ti * kTile + kTile) - 1, tj * kTile, std::min(g.ny, tj * kTile + kTile) - 1,
+    const BlockBox b{ti * kTile, std::min(g.nx, ti * kTile + kTile) - 1,
+                     tj * kTile, std::min(g.ny, tj * kTile + kTile) - 1,
                      tk * kTile, std::min(g.nz, tk * kTile + kTile) - 1};
     if (tileHasPending(g, b)) TileDecider(caps, rim, g, counters.local()).decide(b, 0, all);
   });

@@ -30,15 +30,15 @@ double windingNumberBrute(const Mesh& mesh, const Vec3& p);
 
 /// @brief One connected component of the chain boundary, closed by a cone.
 struct CapComponent {
-  Vec3 apex;                          ///< the cone apex: mean of the component's vertices (float-rounded)
-  double radius = 0;                  ///< largest |vertex − apex|
+  Vec3 apex;                                   ///< the cone apex: mean of the component's vertices (float-rounded)
+  double radius = 0;                           ///< largest |vertex − apex|
   std::vector<std::array<Vec3, 3>> triangles;  ///< cone triangles (apex, b, a) for each edge a→b of ∂M
   /// The distinct rim vertices, and per cone triangle the indices of its b and a among them (so an
   /// evaluation measures each rim vertex once; empty: measured per triangle).
   std::vector<Vec3> rim_vertices;
   std::vector<std::array<uint32_t, 2>> triangle_vertices;
-  size_t edges = 0;                   ///< boundary edges (with multiplicity) of this component
-  int multiplicity = 1;               ///< largest |net use| of its edges (the cap is that many sheets)
+  size_t edges = 0;      ///< boundary edges (with multiplicity) of this component
+  int multiplicity = 1;  ///< largest |net use| of its edges (the cap is that many sheets)
 };
 
 struct BoundaryCaps {
@@ -92,9 +92,21 @@ class RimBound {
   double componentGradient(size_t c, const Vec3& centre, double half) const;
 
  private:
-  struct Edge { Vec3 a, b; double len; };
-  struct Group { Vec3 c; double r = 0, len = 0; uint32_t e0 = 0, e1 = 0; };
-  struct Component { Vec3 apex; double radius = 0, length = 0; std::vector<Edge> edges; std::vector<Group> groups; };
+  struct Edge {
+    Vec3 a, b;
+    double len;
+  };
+  struct Group {
+    Vec3 c;
+    double r = 0, len = 0;
+    uint32_t e0 = 0, e1 = 0;
+  };
+  struct Component {
+    Vec3 apex;
+    double radius = 0, length = 0;
+    std::vector<Edge> edges;
+    std::vector<Group> groups;
+  };
   std::vector<Component> comps_;
 };
 

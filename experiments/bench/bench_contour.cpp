@@ -84,6 +84,16 @@ void BM_Full(benchmark::State& s) { run(s, true); }
 
 }  // namespace
 
-BENCHMARK(BM_Field)->Name("field")->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})->ArgNames({"variant", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Full)->Name("full")->ArgsProduct({{0, 4}, {1, 2}})->ArgNames({"variant", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Field)
+    ->Name("field")
+    ->ArgsProduct({{0, 1, 2, 3, 4}, {1, 2}})
+    ->ArgNames({"variant", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_Full)
+    ->Name("full")
+    ->ArgsProduct({{0, 4}, {1, 2}})
+    ->ArgNames({"variant", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_MAIN();

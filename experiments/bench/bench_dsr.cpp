@@ -66,7 +66,8 @@ Scene& scene() {
       s.error = std::string("CThead not found (") + e.what() + "): set VOXLAB_SHARED_DATA";
       return s;
     }
-    s.cam = Camera::fromAngles({-90, 0, 180}, s.vol.worldMin(), s.vol.worldMax(), kSize, kSize, Projection::Orthographic, 30, 1.3);
+    s.cam = Camera::fromAngles({-90, 0, 180}, s.vol.worldMin(), s.vol.worldMax(), kSize, kSize,
+                               Projection::Orthographic, 30, 1.3);
     const Vec3 lo = s.vol.worldMin(), hi = s.vol.worldMax(), c = (lo + hi) * 0.5;
     const double r = 0.5 * length(hi - lo);
     const Vec3 n{0, -1, 0};  // as planesOf in dsr_stages_internal.h: (0, -1, 0, 0.05)
@@ -110,10 +111,10 @@ void BM_Extract(benchmark::State& st, bool image, bool cut) {
   st.counters["entries"] = double(s.buf.entries.size());
   st.counters["buffer_MB"] = double(s.buf.bytes()) * 1e-6;
 }
-BENCHMARK_CAPTURE(BM_Extract, image/cut, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Extract, image/nocut, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Extract, intensity/cut, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Extract, intensity/nocut, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Extract, image / cut, true, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Extract, image / nocut, true, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Extract, intensity / cut, false, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Extract, intensity / nocut, false, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DepthBuffers(benchmark::State& st) {
   if (!ready(st)) return;
@@ -147,9 +148,24 @@ void BM_Dsr(benchmark::State& st, dsr::Intersection mode, dsr::Traversal trav = 
   st.counters["hits"] = double(ds.hit_pixels);
   st.counters["blocks"] = double(ds.blocks_visited);
 }
-BENCHMARK_CAPTURE(BM_Dsr, linear, dsr::Intersection::linear)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dsr, blocks, dsr::Intersection::linear, dsr::Traversal::blocks)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Dsr, exact, dsr::Intersection::exact)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Dsr, linear, dsr::Intersection::linear)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Dsr, blocks, dsr::Intersection::linear, dsr::Traversal::blocks)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Dsr, exact, dsr::Intersection::exact)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_DsrBits(benchmark::State& st) {
   if (!ready(st)) return;

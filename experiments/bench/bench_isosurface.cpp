@@ -128,8 +128,8 @@ struct Dataset {
   std::string key;
   std::string error;  ///< non-empty when the data could not be loaded
   double tau = 0;
-  AnyVolume vol;                   ///< uint16 (CThead) or float (field)
-  openvdb::FloatGrid::Ptr grid;    ///< built on first VDB use
+  AnyVolume vol;                                   ///< uint16 (CThead) or float (field)
+  openvdb::FloatGrid::Ptr grid;                    ///< built on first VDB use
   std::shared_ptr<isosurface::BonoOctree> octree;  ///< built on first octree query
   std::shared_ptr<isosurface::CellIndex> index;    ///< built on first index query
 #ifdef VOXLAB_HAVE_VTK
@@ -242,9 +242,9 @@ void runMc(benchmark::State& state, Dataset& d) {
   isosurface::McStats st;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        Mesh m = isosurface::marchingCubes(d.vol, d.tau, {}, &st);
-        benchmark::DoNotOptimize(m.triangles.data());
-    }))
+          Mesh m = isosurface::marchingCubes(d.vol, d.tau, {}, &st);
+          benchmark::DoNotOptimize(m.triangles.data());
+        }))
       break;
   }
   state.counters["triangles"] = double(st.triangles);
@@ -258,9 +258,9 @@ void runFast(benchmark::State& state, Dataset& d, int threads) {
   isosurface::FastStats st;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        Mesh m = isosurface::fastExtract(d.vol, d.tau, {}, &st);
-        benchmark::DoNotOptimize(m.triangles.data());
-    }))
+          Mesh m = isosurface::fastExtract(d.vol, d.tau, {}, &st);
+          benchmark::DoNotOptimize(m.triangles.data());
+        }))
       break;
   }
   state.counters["triangles"] = double(st.mc.triangles);
@@ -286,11 +286,11 @@ void runOctreeBuild(benchmark::State& state, Dataset& d, int threads) {
   uint64_t nodes = 0, bytes = 0;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        isosurface::BonoOctree t = isosurface::BonoOctree::build(d.vol, false);
-        nodes = t.numNodes();
-        bytes = t.bytes();
-        benchmark::DoNotOptimize(nodes);
-    }))
+          isosurface::BonoOctree t = isosurface::BonoOctree::build(d.vol, false);
+          nodes = t.numNodes();
+          bytes = t.bytes();
+          benchmark::DoNotOptimize(nodes);
+        }))
       break;
   }
   state.counters["nodes"] = double(nodes);
@@ -307,9 +307,9 @@ void runOctreeQuery(benchmark::State& state, Dataset& d) {
   isosurface::OctreeQueryStats qs;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        Mesh m = isosurface::extractOctree(tree, d.vol, d.tau, {}, &st, &qs);
-        benchmark::DoNotOptimize(m.triangles.data());
-    }))
+          Mesh m = isosurface::extractOctree(tree, d.vol, d.tau, {}, &st, &qs);
+          benchmark::DoNotOptimize(m.triangles.data());
+        }))
       break;
   }
   state.counters["triangles"] = double(st.triangles);
@@ -325,11 +325,11 @@ void runIndexBuild(benchmark::State& state, Dataset& d, int threads) {
   uint64_t listed = 0, bytes = 0;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        isosurface::CellIndex ix = isosurface::CellIndex::build(d.vol, false, 256);
-        listed = ix.numListed();
-        bytes = ix.bytes();
-        benchmark::DoNotOptimize(listed);
-    }))
+          isosurface::CellIndex ix = isosurface::CellIndex::build(d.vol, false, 256);
+          listed = ix.numListed();
+          bytes = ix.bytes();
+          benchmark::DoNotOptimize(listed);
+        }))
       break;
   }
   state.counters["listed_cells"] = double(listed);
@@ -346,9 +346,9 @@ void runIndexQuery(benchmark::State& state, Dataset& d) {
   isosurface::IndexQueryStats qs;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        Mesh m = isosurface::extractIndexed(ix, d.vol, d.tau, {}, &st, &qs);
-        benchmark::DoNotOptimize(m.triangles.data());
-    }))
+          Mesh m = isosurface::extractIndexed(ix, d.vol, d.tau, {}, &st, &qs);
+          benchmark::DoNotOptimize(m.triangles.data());
+        }))
       break;
   }
   state.counters["triangles"] = double(st.triangles);
@@ -364,9 +364,9 @@ void runMc33(benchmark::State& state, Dataset& d) {
   isosurface::Mc33Stats st;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        Mesh m = isosurface::mc33(d.vol, d.tau, {}, &st);
-        benchmark::DoNotOptimize(m.triangles.data());
-    }))
+          Mesh m = isosurface::mc33(d.vol, d.tau, {}, &st);
+          benchmark::DoNotOptimize(m.triangles.data());
+        }))
       break;
   }
   state.counters["triangles"] = double(st.triangles);
@@ -383,10 +383,10 @@ void runMt(benchmark::State& state, Dataset& d, int split) {
   isosurface::MtStats st;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        Mesh m = d.u16() ? isosurface::marchingTetrahedra(*d.u16(), d.tau, opt, &st)
-                         : isosurface::marchingTetrahedra(*d.f32(), d.tau, opt, &st);
-        benchmark::DoNotOptimize(m.triangles.data());
-    }))
+          Mesh m = d.u16() ? isosurface::marchingTetrahedra(*d.u16(), d.tau, opt, &st)
+                           : isosurface::marchingTetrahedra(*d.f32(), d.tau, opt, &st);
+          benchmark::DoNotOptimize(m.triangles.data());
+        }))
       break;
   }
   state.counters["triangles"] = double(st.triangles);
@@ -403,12 +403,12 @@ void runVdb(benchmark::State& state, Dataset& d, int threads) {
   std::vector<openvdb::Vec4I> quads;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        points.clear();
-        triangles.clear();
-        quads.clear();
-        openvdb::tools::volumeToMesh(*grid, points, triangles, quads, d.tau, 0.0);
-        benchmark::DoNotOptimize(points.data());
-    }))
+          points.clear();
+          triangles.clear();
+          quads.clear();
+          openvdb::tools::volumeToMesh(*grid, points, triangles, quads, d.tau, 0.0);
+          benchmark::DoNotOptimize(points.data());
+        }))
       break;
   }
   state.counters["points"] = double(points.size());
@@ -465,10 +465,10 @@ void runVtk(benchmark::State& state, Dataset& d, int threads) {
   f->ComputeScalarsOff();
   for (auto _ : state) {
     if (!attempt(state, [&] {
-        f->Modified();  // force re-execution
-        f->Update();
-        benchmark::DoNotOptimize(f->GetOutput());
-    }))
+          f->Modified();  // force re-execution
+          f->Update();
+          benchmark::DoNotOptimize(f->GetOutput());
+        }))
       break;
   }
   vtkPolyData* out = f->GetOutput();
@@ -481,9 +481,7 @@ void runVtk(benchmark::State& state, Dataset& d, int threads) {
 }
 #endif
 
-void configure(benchmark::internal::Benchmark* b) {
-  b->Unit(benchmark::kMillisecond)->UseRealTime();
-}
+void configure(benchmark::internal::Benchmark* b) { b->Unit(benchmark::kMillisecond)->UseRealTime(); }
 
 /// Registers every extractor on one data set; `get(state)` loads it; `n` (0 for CThead) is
 /// the first argument of the field benchmarks.
@@ -499,9 +497,8 @@ void registerSet(const std::string& prefix, int64_t n, Get get) {
     configure(b);
   };
   auto threaded = [&](const std::string& name, auto fn) {
-    auto* b = RegisterBenchmark((prefix + "/" + name).c_str(), [get, fn, field](State& s) {
-      fn(s, get(s), int(s.range(field ? 1 : 0)));
-    });
+    auto* b = RegisterBenchmark((prefix + "/" + name).c_str(),
+                                [get, fn, field](State& s) { fn(s, get(s), int(s.range(field ? 1 : 0))); });
     if (field) {
       b->ArgNames({"n", "threads"})->Args({n, 1})->Args({n, 2});
     } else {
@@ -524,9 +521,8 @@ void registerSet(const std::string& prefix, int64_t n, Get get) {
 #endif
   threaded("vdbVolumeToMesh", [](State& s, Dataset& d, int t) { runVdb(s, d, t); });
   // Marching tetrahedra, split:5 and split:6.
-  auto* b = RegisterBenchmark((prefix + "/marchingTetrahedra").c_str(), [get, field](State& s) {
-    runMt(s, get(s), int(s.range(field ? 1 : 0)));
-  });
+  auto* b = RegisterBenchmark((prefix + "/marchingTetrahedra").c_str(),
+                              [get, field](State& s) { runMt(s, get(s), int(s.range(field ? 1 : 0))); });
   if (field) {
     b->ArgNames({"n", "split"})->Args({n, 5})->Args({n, 6});
   } else {

@@ -96,12 +96,12 @@ namespace {
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::ImageError;
-using voxlab::metrics::compareImages;
 using volren::Model;
 using volren::RenderOptions;
 using volren::RenderStats;
 using volren::Sampling;
+using voxlab::metrics::compareImages;
+using voxlab::metrics::ImageError;
 
 constexpr int kSize = 512;
 
@@ -127,7 +127,7 @@ struct Dataset {
   std::string error;
   AnyVolume vol;
   volren::TransferFunction tf;
-  std::map<std::string, Image> refs;  ///< referenceRender per view and model name
+  std::map<std::string, Image> refs;         ///< referenceRender per view and model name
   std::unique_ptr<volren::FastVolume> fast;  ///< vr.fast's prepared volume (built once, untimed)
 
   Camera camera(const View& v) const {
@@ -277,9 +277,7 @@ void runVariant(benchmark::State& state, Dataset& d, const View& view, const Ren
 void writeOrSkip(benchmark::State& state, const Image& img, const std::string& path) {
   try {
     img.write(path);
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-  }
+  } catch (const std::exception& e) { state.SkipWithError(e.what()); }
 }
 
 std::string epsName(double eps) {
@@ -321,7 +319,8 @@ void runSetup(benchmark::State& state, int threads) {
     benchmark::DoNotOptimize(fv.data());
     benchmark::DoNotOptimize(c.data());
   }
-  state.SetItemsProcessed(int64_t(state.iterations()) * int64_t(std::visit([](const auto& v) { return v.size(); }, d.vol)));
+  state.SetItemsProcessed(int64_t(state.iterations()) *
+                          int64_t(std::visit([](const auto& v) { return v.size(); }, d.vol)));
   state.SetLabel("toFloat + classifyVoxels");
 }
 
@@ -429,18 +428,22 @@ int main(int argc, char** argv) {
                                            [eps](benchmark::State& s) { runCompare(s, eps, int(s.range(0))); });
     configure(b);
   }
-  configure(benchmark::RegisterBenchmark("Compare/voxlab/setup", [](benchmark::State& s) { runSetup(s, int(s.range(0))); }));
+  configure(
+      benchmark::RegisterBenchmark("Compare/voxlab/setup", [](benchmark::State& s) { runSetup(s, int(s.range(0))); }));
   // vr.fast: the same image model (levoy_f2b trilinear step 1), prepared volume kept across frames
   for (double eps : {0.0, 0.01, 0.1}) {
-    auto* b = benchmark::RegisterBenchmark(("Compare/voxlab/fast/eps:" + epsName(eps)).c_str(), [eps](benchmark::State& s) {
-      runFast(s, ctheadData(), kCompareView, fastOptions(eps), int(s.range(0)), "voxlab_fast_eps" + epsName(eps) + ".png");
-    });
+    auto* b =
+        benchmark::RegisterBenchmark(("Compare/voxlab/fast/eps:" + epsName(eps)).c_str(), [eps](benchmark::State& s) {
+          runFast(s, ctheadData(), kCompareView, fastOptions(eps), int(s.range(0)),
+                  "voxlab_fast_eps" + epsName(eps) + ".png");
+        });
     configure(b);
   }
   configure(benchmark::RegisterBenchmark("Compare/voxlab/fast_noskip/eps:0.01", [](benchmark::State& s) {
     runFast(s, ctheadData(), kCompareView, fastOptions(0.01, false), int(s.range(0)));
   }));
-  configure(benchmark::RegisterBenchmark("Compare/voxlab/fast_build", [](benchmark::State& s) { runFastBuild(s, int(s.range(0))); }));
+  configure(benchmark::RegisterBenchmark("Compare/voxlab/fast_build",
+                                         [](benchmark::State& s) { runFastBuild(s, int(s.range(0))); }));
   for (double eps : {0.0, 0.1}) {
     configure(benchmark::RegisterBenchmark(("CThead/fast/eps:" + epsName(eps)).c_str(), [eps](benchmark::State& s) {
       runFast(s, ctheadData(), kCtheadView, fastOptions(eps), int(s.range(0)));

@@ -150,8 +150,10 @@ void BM_vox(benchmark::State& state, std::string key, voxelise::BandMode band, v
     nb = double(r.stats.band_voxels);
     state.counters["state_ms"] = r.stats.state_ms;
     state.counters["band_ms"] = r.stats.band_ms;
-    state.counters["dist_per_voxel"] = double(r.stats.distance_computations) / double(std::max<uint64_t>(1, r.stats.band_voxels));
-    state.counters["closest_per_voxel"] = double(r.stats.closest_part_computations) / double(std::max<uint64_t>(1, r.stats.band_voxels));
+    state.counters["dist_per_voxel"] =
+        double(r.stats.distance_computations) / double(std::max<uint64_t>(1, r.stats.band_voxels));
+    state.counters["closest_per_voxel"] =
+        double(r.stats.closest_part_computations) / double(std::max<uint64_t>(1, r.stats.band_voxels));
     state.counters["distance_ms"] = r.stats.distance_ms + r.stats.far_ms;
     // Preparation and output assembly (everything the three phases do not cover).
     state.counters["other_ms"] = total - r.stats.state_ms - r.stats.band_ms - r.stats.distance_ms - r.stats.far_ms;
@@ -176,12 +178,15 @@ void BM_vdbLevelSet(benchmark::State& state, std::string key) {
   openvdb::initialize();
   const voxelise::VoxeliseOptions o = options(*m, n);
   const double h = o.spacing.x;
-  const openvdb::math::Mat4d mat(h, 0.0, 0.0, 0.0, 0.0, h, 0.0, 0.0, 0.0, 0.0, h, 0.0, o.origin.x, o.origin.y, o.origin.z, 1.0);
+  const openvdb::math::Mat4d mat(h, 0.0, 0.0, 0.0, 0.0, h, 0.0, 0.0, 0.0, 0.0, h, 0.0, o.origin.x, o.origin.y,
+                                 o.origin.z, 1.0);
   auto xform = openvdb::math::Transform::createLinearTransform(mat);
   std::vector<openvdb::Vec3s> pts(m->numVertices());
-  for (size_t v = 0; v < pts.size(); ++v) pts[v] = {m->positions[3 * v], m->positions[3 * v + 1], m->positions[3 * v + 2]};
+  for (size_t v = 0; v < pts.size(); ++v)
+    pts[v] = {m->positions[3 * v], m->positions[3 * v + 1], m->positions[3 * v + 2]};
   std::vector<openvdb::Vec3I> tris(m->numTriangles());
-  for (size_t t = 0; t < tris.size(); ++t) tris[t] = {m->triangles[3 * t], m->triangles[3 * t + 1], m->triangles[3 * t + 2]};
+  for (size_t t = 0; t < tris.size(); ++t)
+    tris[t] = {m->triangles[3 * t], m->triangles[3 * t + 1], m->triangles[3 * t + 2]};
   double active = 0;
   for (auto _ : state) {
     auto grid = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*xform, pts, tris, 3.0f);
@@ -223,7 +228,8 @@ void BM_packetBrute(benchmark::State& state, std::string key) {
   if (!m) return state.SkipWithError(err.c_str());
   const int64_t n = state.range(0), stride = state.range(2), leaf = state.range(3);
   const auto kernel = voxelise::ClosestPacketBVH::Kernel(state.range(4));
-  if (!voxelise::ClosestPacketBVH::kernelAvailable(kernel)) return state.SkipWithError("kernel not available on this CPU");
+  if (!voxelise::ClosestPacketBVH::kernelAvailable(kernel))
+    return state.SkipWithError("kernel not available on this CPU");
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(state.range(1)));
   const voxelise::VoxeliseOptions o = options(*m, n);
   const int64_t nb = (n + 3) / 4;
@@ -236,38 +242,42 @@ void BM_packetBrute(benchmark::State& state, std::string key) {
     build_ms = t.ms();
     tbb::combinable<voxelise::ClosestPacketBVH::Counters> cnt;
     tbb::combinable<uint64_t> nvox;
-    tbb::parallel_for(tbb::blocked_range<int64_t>(0, (nb * nb + stride - 1) / stride), [&](const tbb::blocked_range<int64_t>& r) {
-      double X[64], Y[64], Z[64], D[64];
-      uint32_t T[64], seeds[8];
-      size_t V[64];
-      auto& c = cnt.local();
-      for (int64_t q = r.begin(); q != r.end(); ++q) {
-        const int64_t row = q * stride, jb = row % nb, kb = row / nb;
-        int ns = 0;
-        for (int64_t ib = 0; ib < nb; ++ib) {
-          int np = 0;
-          for (int64_t k = kb * 4; k < std::min(n, kb * 4 + 4); ++k)
-            for (int64_t j = jb * 4; j < std::min(n, jb * 4 + 4); ++j)
-              for (int64_t i = ib * 4; i < std::min(n, ib * 4 + 4); ++i) {
-                X[np] = o.origin.x + double(i) * o.spacing.x;
-                Y[np] = o.origin.y + double(j) * o.spacing.y;
-                Z[np] = o.origin.z + double(k) * o.spacing.z;
-                V[np++] = size_t((k * n + j) * n + i);
-              }
-          bvh.query(np, X, Y, Z, nullptr, seeds, ns, D, T, c, kernel);
-          ns = 0;
-          for (int l = 0; l < np; ++l) {
-            out[V[l]] = float(D[l]);
-            if (ns < 8 && std::find(seeds, seeds + ns, T[l]) == seeds + ns) seeds[ns++] = T[l];
-          }
-          nvox.local() += uint64_t(np);
-        }
-      }
-    });
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, (nb * nb + stride - 1) / stride),
+                      [&](const tbb::blocked_range<int64_t>& r) {
+                        double X[64], Y[64], Z[64], D[64];
+                        uint32_t T[64], seeds[8];
+                        size_t V[64];
+                        auto& c = cnt.local();
+                        for (int64_t q = r.begin(); q != r.end(); ++q) {
+                          const int64_t row = q * stride, jb = row % nb, kb = row / nb;
+                          int ns = 0;
+                          for (int64_t ib = 0; ib < nb; ++ib) {
+                            int np = 0;
+                            for (int64_t k = kb * 4; k < std::min(n, kb * 4 + 4); ++k)
+                              for (int64_t j = jb * 4; j < std::min(n, jb * 4 + 4); ++j)
+                                for (int64_t i = ib * 4; i < std::min(n, ib * 4 + 4); ++i) {
+                                  X[np] = o.origin.x + double(i) * o.spacing.x;
+                                  Y[np] = o.origin.y + double(j) * o.spacing.y;
+                                  Z[np] = o.origin.z + double(k) * o.spacing.z;
+                                  V[np++] = size_t((k * n + j) * n + i);
+                                }
+                            bvh.query(np, X, Y, Z, nullptr, seeds, ns, D, T, c, kernel);
+                            ns = 0;
+                            for (int l = 0; l < np; ++l) {
+                              out[V[l]] = float(D[l]);
+                              if (ns < 8 && std::find(seeds, seeds + ns, T[l]) == seeds + ns) seeds[ns++] = T[l];
+                            }
+                            nvox.local() += uint64_t(np);
+                          }
+                        }
+                      });
     voxels = nvox.combine(std::plus<uint64_t>());
     nodes = tests = pairs = exact = 0;
     cnt.combine_each([&](const voxelise::ClosestPacketBVH::Counters& c) {
-      nodes += c.nodes; tests += c.tests; pairs += c.pairs; exact += c.exact;
+      nodes += c.nodes;
+      tests += c.tests;
+      pairs += c.pairs;
+      exact += c.exact;
     });
     benchmark::DoNotOptimize(out.data());
   }
@@ -338,16 +348,37 @@ void registerAll() {
     args(benchmark::RegisterBenchmark((k + "/voxNarrow2D").c_str(), BM_vox, k, BandMode::Narrow, DistanceMethod::TwoD));
     args(benchmark::RegisterBenchmark((k + "/vdbLevelSet").c_str(), BM_vdbLevelSet, k));
     benchmark::RegisterBenchmark((k + "/voxDense").c_str(), BM_vox, k, BandMode::Dense, DistanceMethod::Exact)
-        ->ArgNames({"n", "threads"})->Args({256, 1})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+        ->ArgNames({"n", "threads"})
+        ->Args({256, 1})
+        ->Args({256, 2})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
     benchmark::RegisterBenchmark((k + "/embreeBrute").c_str(), BM_embreeBrute, k)
-        ->ArgNames({"n", "threads"})->Args({256, 2})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+        ->ArgNames({"n", "threads"})
+        ->Args({256, 2})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
     benchmark::RegisterBenchmark((k + "/denseCheck").c_str(), BM_denseCheck, k)
-        ->ArgNames({"n"})->Args({256})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+        ->ArgNames({"n"})
+        ->Args({256})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
     benchmark::RegisterBenchmark((k + "/packetBrute").c_str(), BM_packetBrute, k)
-        ->ArgNames({"n", "threads", "stride", "leaf", "kernel"})->Args({256, 1, 16, 1, 0})->Args({256, 1, 16, 2, 0})
-        ->Args({256, 1, 16, 4, 0})->Args({256, 1, 16, 8, 0})->Args({256, 1, 16, 16, 0})
-        ->Args({256, 1, 16, 8, 1})->Args({256, 1, 16, 8, 2})->Args({256, 2, 1, 8, 0})
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+        ->ArgNames({"n", "threads", "stride", "leaf", "kernel"})
+        ->Args({256, 1, 16, 1, 0})
+        ->Args({256, 1, 16, 2, 0})
+        ->Args({256, 1, 16, 4, 0})
+        ->Args({256, 1, 16, 8, 0})
+        ->Args({256, 1, 16, 16, 0})
+        ->Args({256, 1, 16, 8, 1})
+        ->Args({256, 1, 16, 8, 2})
+        ->Args({256, 2, 1, 8, 0})
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
   }
 }
 

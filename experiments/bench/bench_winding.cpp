@@ -59,13 +59,14 @@ int main(int argc, char** argv) {
   uint64_t h = 1469598103934665603ull;
   for (size_t v = 0; v < r.state.size(); ++v) h = (h ^ r.state.data()[v]) * 1099511628211ull;
   const auto& s = r.stats;
-  std::printf("%s triangles=%llu boundary_edges=%llu cap_triangles=%llu method=%s n=%d state_ms=%.1f inside=%llu "
-              "exact_winding_voxels=%llu block_evaluations=%llu block_voxels=%llu accepted=%llu/%llu/%llu state_hash=%016llx\n",
-              name.c_str(), (unsigned long long)s.triangles, (unsigned long long)s.boundary_edges,
-              (unsigned long long)s.cap_triangles, method.c_str(), n, s.state_ms, (unsigned long long)s.inside_voxels,
-              (unsigned long long)s.exact_winding_voxels, (unsigned long long)s.winding_block_evaluations,
-              (unsigned long long)s.winding_block_voxels, (unsigned long long)s.winding_blocks_accepted[0],
-              (unsigned long long)s.winding_blocks_accepted[1], (unsigned long long)s.winding_blocks_accepted[2],
-              (unsigned long long)h);
+  std::printf(
+      "%s triangles=%llu boundary_edges=%llu cap_triangles=%llu method=%s n=%d state_ms=%.1f inside=%llu "
+      "exact_winding_voxels=%llu block_evaluations=%llu block_voxels=%llu accepted=%llu/%llu/%llu state_hash=%016llx\n",
+      name.c_str(), (unsigned long long)s.triangles, (unsigned long long)s.boundary_edges,
+      (unsigned long long)s.cap_triangles, method.c_str(), n, s.state_ms, (unsigned long long)s.inside_voxels,
+      (unsigned long long)s.exact_winding_voxels, (unsigned long long)s.winding_block_evaluations,
+      (unsigned long long)s.winding_block_voxels, (unsigned long long)s.winding_blocks_accepted[0],
+      (unsigned long long)s.winding_blocks_accepted[1], (unsigned long long)s.winding_blocks_accepted[2],
+      (unsigned long long)h);
   return 0;
 }

@@ -17,9 +17,9 @@
 namespace voxlab::bench {
 
 struct HoledSphereOptions {
-  int n = 50;              ///< splits per icosahedron edge: 20 n^2 triangles before the holes
-  int patch_holes = 40;    ///< small round drop-outs (angular radius 0.02-0.12 rad)
-  int single_holes = 150;  ///< single missing triangles
+  int n = 50;                ///< splits per icosahedron edge: 20 n^2 triangles before the holes
+  int patch_holes = 40;      ///< small round drop-outs (angular radius 0.02-0.12 rad)
+  int single_holes = 150;    ///< single missing triangles
   bool base_opening = true;  ///< one large opening (angular radius 0.6 rad) at -z
   uint64_t seed = 1;
 };
@@ -28,13 +28,22 @@ struct HoledSphereOptions {
 /// the only boundary is that of the holes.
 inline Mesh holedSphere(const HoledSphereOptions& o) {
   const double t = (1 + std::sqrt(5.0)) / 2;
-  const std::array<std::array<double, 3>, 12> ico = {{{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-                                                       {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-                                                       {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}}};
-  const std::array<std::array<int, 3>, 20> faces = {{{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11},
-                                                     {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
-                                                     {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8}, {3, 8, 9},
-                                                     {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}}};
+  const std::array<std::array<double, 3>, 12> ico = {{{-1, t, 0},
+                                                      {1, t, 0},
+                                                      {-1, -t, 0},
+                                                      {1, -t, 0},
+                                                      {0, -1, t},
+                                                      {0, 1, t},
+                                                      {0, -1, -t},
+                                                      {0, 1, -t},
+                                                      {t, 0, -1},
+                                                      {t, 0, 1},
+                                                      {-t, 0, -1},
+                                                      {-t, 0, 1}}};
+  const std::array<std::array<int, 3>, 20> faces = {{{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                                     {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                                     {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                                     {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}}};
   Mesh m;
   // A vertex is keyed by its barycentric weights over the icosahedron vertices in ascending id
   // order, so both faces of an edge compute it identically.
@@ -65,9 +74,7 @@ inline Mesh holedSphere(const HoledSphereOptions& o) {
   for (const auto& f : faces)
     for (int i = 0; i < n; ++i)
       for (int j = 0; i + j < n; ++j) {
-        auto at = [&](int a, int b) {
-          return vertex({{{f[0], n - a - b}, {f[1], a}, {f[2], b}}});
-        };
+        auto at = [&](int a, int b) { return vertex({{{f[0], n - a - b}, {f[1], a}, {f[2], b}}}); };
         m.addTriangle(at(i, j), at(i + 1, j), at(i, j + 1));
         if (i + j + 1 < n) m.addTriangle(at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
       }

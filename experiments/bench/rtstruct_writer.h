@@ -24,9 +24,9 @@ struct RtRoiSpec {
 
 /// The ten ROIs of the test structure set (ROI 4 "Empty" has no contours, ROI 7 "Body" 52,000 points).
 inline std::vector<RtRoiSpec> testRtRois() {
-  return {{1, "PTV", 12, 160}, {2, "CTV", 12, 120}, {3, "GTV", 8, 80},   {4, "Empty", 0, 0},
+  return {{1, "PTV", 12, 160},      {2, "CTV", 12, 120},  {3, "GTV", 8, 80},     {4, "Empty", 0, 0},
           {5, "Brainstem", 10, 60}, {6, "Chiasm", 3, 40}, {7, "Body", 104, 500}, {8, "Eye_L", 6, 48},
-          {9, "Eye_R", 6, 48}, {10, "Cord", 12, 64}};
+          {9, "Eye_R", 6, 48},      {10, "Cord", 12, 64}};
 }
 
 /// Writes the structure set to `path` (explicit VR little endian, with a file meta header).

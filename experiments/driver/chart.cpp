@@ -105,9 +105,8 @@ const std::vector<std::string>& seriesColours() {
 std::vector<size_t> paretoFront(const std::vector<ChartPoint>& pts) {
   std::vector<size_t> idx(pts.size());
   for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) {
-    return pts[a].x != pts[b].x ? pts[a].x < pts[b].x : pts[a].y < pts[b].y;
-  });
+  std::sort(idx.begin(), idx.end(),
+            [&](size_t a, size_t b) { return pts[a].x != pts[b].x ? pts[a].x < pts[b].x : pts[a].y < pts[b].y; });
   std::vector<size_t> front;
   double best = std::numeric_limits<double>::infinity();
   for (size_t i : idx)
@@ -125,7 +124,8 @@ std::vector<ChartPoint> chartPoints(const Config& c, const ChartConfig& ch, cons
   std::vector<std::string> ycols = multi ? ch.ys : std::vector<std::string>{ch.y}, xcols, names;
   for (size_t k = 0; k < ycols.size(); ++k) {
     xcols.push_back(paired ? ch.xs[k] : ch.x);
-    names.push_back(multi ? (k < ch.labels.size() && !ch.labels[k].empty() ? ch.labels[k] : seriesName(c, ycols, k)) : "");
+    names.push_back(multi ? (k < ch.labels.size() && !ch.labels[k].empty() ? ch.labels[k] : seriesName(c, ycols, k))
+                          : "");
   }
   const auto group_keys = paretoKeys(c, ch);
   for (size_t i = 0; i < summary.rows.size(); ++i) {
@@ -204,8 +204,8 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   };
   std::vector<Panel> panels(facets.size());
   auto line = [&](const ChartPoint& p) {
-    dat << num(p.x) << " " << num(p.y) << " " << num(p.xlo) << " " << num(p.xhi) << " " << num(p.ylo) << " " << num(p.yhi)
-        << " " << p.label << "\n";
+    dat << num(p.x) << " " << num(p.y) << " " << num(p.xlo) << " " << num(p.xhi) << " " << num(p.ylo) << " "
+        << num(p.yhi) << " " << p.label << "\n";
   };
   for (size_t f = 0; f < facets.size(); ++f) {
     for (size_t s = 0; s < series.size(); ++s) {
@@ -240,7 +240,7 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
       std::vector<ChartPoint> sub;
       for (const auto& p : pts)
         if (p.facet == facets[f] && p.group == g) sub.push_back(p);  // zeros at their floor: still the best
-      if (sub.size() < 2) continue;  // a lone point is no front
+      if (sub.size() < 2) continue;                                  // a lone point is no front
       const auto front = paretoFront(sub);
       if (front.size() < 2) continue;  // one point dominating its group: nothing to draw
       dat << "# facet " << facets[f] << " pareto front of " << g << "\n";
@@ -262,7 +262,8 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   writeFileAtomic(dir + "/" + base + ".dat", dat.str());
 
   // Labels from the schema docs with units; titles wrapped to the figure width.
-  const int ncols = int(std::min<size_t>(facets.size(), 3)), nrows = int((facets.size() + size_t(ncols) - 1) / size_t(ncols));
+  const int ncols = int(std::min<size_t>(facets.size(), 3)),
+            nrows = int((facets.size() + size_t(ncols) - 1) / size_t(ncols));
   const int W = facets.size() == 1 ? 1000 : 520 * ncols + 160, H = facets.size() == 1 ? 640 : 420 * nrows + 80;
   std::vector<std::string> xcols = paired ? ch.xs : std::vector<std::string>{ch.x};
   std::string xlabel = commonLabel(c, xcols, paired ? "time" : "x") + (ch.logx ? ", log scale" : "");
@@ -282,39 +283,53 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
   if (ch.logx) gp << "set logscale x\n";
   if (ch.logy) gp << "set logscale y\n";
   gp << "set format x \"%g\"\nset format y \"%g\"\nset grid lc rgb '#dddddd'\nset border lc rgb '#555555'\n";
-  gp << "set key outside right top noenhanced box lc rgb '#cccccc'" << (multi ? "" : " title " + quote(ch.series)) << "\n";
+  gp << "set key outside right top noenhanced box lc rgb '#cccccc'" << (multi ? "" : " title " + quote(ch.series))
+     << "\n";
   gp << "set errorbars small\nset pointsize 1.3\n";
   // the floor where values <= 0 are drawn is the axis' lower end
   if (x_zeros) gp << "set xrange [" << num(xfloor * 0.9) << ":*]\n";
   if (y_zeros) gp << "set yrange [" << num(yfloor * 0.9) << ":*]\n";
   std::vector<std::string> notes;
-  if (x_zeros) notes.push_back(std::to_string(x_zeros) + " point(s) with x <= 0 drawn at the left edge (log axis), ringed");
-  if (y_zeros) notes.push_back(std::to_string(y_zeros) + " point(s) with y <= 0 drawn at the bottom (log axis), ringed");
+  if (x_zeros)
+    notes.push_back(std::to_string(x_zeros) + " point(s) with x <= 0 drawn at the left edge (log axis), ringed");
+  if (y_zeros)
+    notes.push_back(std::to_string(y_zeros) + " point(s) with y <= 0 drawn at the bottom (log axis), ringed");
   bool any_front = false;
   for (const auto& pn : panels) any_front |= !pn.fronts.empty();
   if (any_front) notes.push_back("Pareto fronts per " + join(paretoKeys(c, ch), ", "));
-  if (xerr || yerr) notes.push_back(std::string("bars: ") + (ch.error_bars == "mad" ? "median ± MAD" : "min–max") + " over the repeats");
-  if (!notes.empty()) gp << "set bmargin 6\nset label 99 " << quote(join(notes, "; ")) << " at screen 0.01,0.02 font ',9' noenhanced\n";
+  if (xerr || yerr)
+    notes.push_back(std::string("bars: ") + (ch.error_bars == "mad" ? "median ± MAD" : "min–max") +
+                    " over the repeats");
+  if (!notes.empty())
+    gp << "set bmargin 6\nset label 99 " << quote(join(notes, "; ")) << " at screen 0.01,0.02 font ',9' noenhanced\n";
 
   static const int kMarkers[] = {7, 5, 9, 11, 13, 15, 4, 6, 8, 10, 12, 14, 1, 2, 3};
-  const std::string style = ch.lines ? (xerr && yerr ? "xyerrorlines" : xerr ? "xerrorlines" : yerr ? "yerrorlines" : "linespoints")
-                                     : (xerr && yerr ? "xyerrorbars" : xerr ? "xerrorbars" : yerr ? "yerrorbars" : "points");
+  const std::string style = ch.lines ? (xerr && yerr ? "xyerrorlines"
+                                        : xerr       ? "xerrorlines"
+                                        : yerr       ? "yerrorlines"
+                                                     : "linespoints")
+                                     : (xerr && yerr ? "xyerrorbars"
+                                        : xerr       ? "xerrorbars"
+                                        : yerr       ? "yerrorbars"
+                                                     : "points");
   const std::string cols = xerr && yerr ? "1:2:3:4:5:6" : xerr ? "1:2:3:4" : yerr ? "1:2:5:6" : "1:2";
   const std::string file = quote(base + ".dat");
   auto plotPanel = [&](const Panel& pn) {
     std::vector<std::string> parts;
     for (const auto& [s, b] : pn.series_blocks) {
       const std::string& colour = seriesColours()[s % seriesColours().size()];
-      parts.push_back(file + " index " + std::to_string(b) + " using " + cols + " with " + style + (ch.lines ? " lw 2" : "") +
-                      " lc rgb '" + colour + "' pt " + std::to_string(kMarkers[s % std::size(kMarkers)]) + " title " +
-                      quote(series[s]));
+      parts.push_back(file + " index " + std::to_string(b) + " using " + cols + " with " + style +
+                      (ch.lines ? " lw 2" : "") + " lc rgb '" + colour + "' pt " +
+                      std::to_string(kMarkers[s % std::size(kMarkers)]) + " title " + quote(series[s]));
     }
     if (pn.zeros >= 0)
       parts.push_back(file + " index " + std::to_string(pn.zeros) +
                       " using 1:2 with points pt 6 ps 2.6 lc rgb '#555555' title 'value <= 0 (log axis)'");
     for (const auto& [b, colour] : pn.fronts)
-      parts.push_back(file + " index " + std::to_string(b) + " using 1:2 with steps lw 1.5 lc rgb '" + colour + "' dt 2 notitle");
-    if (!pn.fronts.empty()) parts.push_back("NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'");
+      parts.push_back(file + " index " + std::to_string(b) + " using 1:2 with steps lw 1.5 lc rgb '" + colour +
+                      "' dt 2 notitle");
+    if (!pn.fronts.empty())
+      parts.push_back("NaN with lines lw 1.5 lc rgb '#444444' dt 2 title 'Pareto front (per group)'");
     return parts.empty() ? std::string("plot [1:10][0:1] NaN notitle") : "plot " + join(parts, ", \\\n  ");
   };
   std::ostringstream body;
@@ -330,18 +345,20 @@ void writeChart(const Config& c, const ChartConfig& ch, const CsvTable& summary,
     body << "unset multiplot\n";
   }
   gp << "set terminal pngcairo size " << W << "," << H << " noenhanced font 'DejaVu Sans,10'\nset output '" << base
-     << ".png'\n" << body.str();
-  gp << "set terminal svg size " << W << "," << H << " noenhanced font 'DejaVu Sans,10'\nset output '" << base << ".svg'\n"
+     << ".png'\n"
+     << body.str();
+  gp << "set terminal svg size " << W << "," << H << " noenhanced font 'DejaVu Sans,10'\nset output '" << base
+     << ".svg'\n"
      << body.str();
   writeFileAtomic(dir + "/" + base + ".gp", gp.str());
   if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {
     std::string cmd = "cd '" + dir + "' && gnuplot '" + base + ".gp' 2>'" + base + ".log'";
     if (std::system(cmd.c_str()) != 0)
       std::fprintf(stderr, "voxlab: warning: gnuplot failed (see %s/%s.log)\n", dir.c_str(), base.c_str());
-    else
-      std::filesystem::remove(dir + "/" + base + ".log");
+    else std::filesystem::remove(dir + "/" + base + ".log");
   } else {
-    std::fprintf(stderr, "voxlab: warning: gnuplot not found: wrote %s/%s.gp and .dat only\n", dir.c_str(), base.c_str());
+    std::fprintf(stderr, "voxlab: warning: gnuplot not found: wrote %s/%s.gp and .dat only\n", dir.c_str(),
+                 base.c_str());
   }
 }
 

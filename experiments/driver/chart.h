@@ -14,8 +14,8 @@ namespace voxlab::driver {
 struct ChartPoint {
   double x, y;
   std::string series, label;
-  std::string group = {};  ///< Pareto group (same dataset and size): fronts never join groups
-  std::string facet = {};  ///< panel
+  std::string group = {};                     ///< Pareto group (same dataset and size): fronts never join groups
+  std::string facet = {};                     ///< panel
   double xlo = 0, xhi = 0, ylo = 0, yhi = 0;  ///< error bar ends (equal to x / y: none)
   bool x_zero = false, y_zero = false;        ///< value <= 0 drawn at the edge of a log axis
 };

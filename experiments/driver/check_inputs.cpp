@@ -58,8 +58,9 @@ std::vector<ProbeCall> probeCalls(const Config& c) {
     for (const auto& d : c.datasets)
       add(d.step, ds_nodes.IsDefined() && ds_nodes.IsMap() ? ds_nodes[d.name] : YAML::Node(), p, p.dataset == d.name);
     for (size_t i = 0; i < c.steps.size(); ++i)
-      add(c.steps[i], step_nodes.IsDefined() && step_nodes.IsSequence() && i < step_nodes.size() ? step_nodes[i] : YAML::Node(),
-          p, false);
+      add(c.steps[i],
+          step_nodes.IsDefined() && step_nodes.IsSequence() && i < step_nodes.size() ? step_nodes[i] : YAML::Node(), p,
+          false);
   }
   return calls;
 }
@@ -82,9 +83,7 @@ YAML::Node inputFactsNode(const Config& c) {
     std::map<std::string, std::string> facts;
     try {
       facts = call.step->info->probe(call.params);
-    } catch (const InputError&) {
-      continue;
-    }
+    } catch (const InputError&) { continue; }
     if (facts.empty()) continue;
     YAML::Node f(YAML::NodeType::Map);
     if (call.params.has("path")) f["path"] = call.params.getString("path");

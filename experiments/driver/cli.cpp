@@ -45,8 +45,8 @@ std::string ports(const std::vector<PortSpec>& ps) {
 }
 
 /// `voxlab compare`: Markdown on stdout, optional files; 0 no drift, 1 drift, 2 bad input.
-int compareCommand(const std::vector<std::string>& dirs, const std::vector<std::string>& tols, const std::string& md_path,
-                   const std::string& csv_path, std::ostream& out, std::ostream& err) {
+int compareCommand(const std::vector<std::string>& dirs, const std::vector<std::string>& tols,
+                   const std::string& md_path, const std::string& csv_path, std::ostream& out, std::ostream& err) {
   CompareOptions o;
   for (const auto& t : tols) {
     const size_t eq = t.find('=');
@@ -67,7 +67,7 @@ int compareCommand(const std::vector<std::string>& dirs, const std::vector<std::
 
 /// How an input binds when the config does not name it (see PortSpec).
 std::string inputBinding(const PortSpec& p) {
-  std::string b = !p.optional     ? "the latest " + std::string(dataKindName(p.kind))
+  std::string b = !p.optional      ? "the latest " + std::string(dataKindName(p.kind))
                   : p.binds_latest ? "optional; default: the latest " + std::string(dataKindName(p.kind))
                                    : "optional; unconnected unless named";
   if (p.optional && !p.required_when.empty()) b += "; required when " + p.required_when;
@@ -116,7 +116,8 @@ std::string describeStage(const std::string& name) {
   os << "\nparameters:\n";
   if (s->params.empty()) os << "  (none)\n";
   for (const auto& p : s->params) {
-    os << "  " << p.name << " (" << paramTypeName(p.type) << (p.query ? ", query" : "") << (p.is_file ? ", file" : "") << ")";
+    os << "  " << p.name << " (" << paramTypeName(p.type) << (p.query ? ", query" : "") << (p.is_file ? ", file" : "")
+       << ")";
     if (p.required) os << " required";
     else if (!std::holds_alternative<std::monostate>(p.def)) os << " = " << formatValue(p.def);
     else os << " optional";
@@ -157,15 +158,19 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
   run->add_option("--set", sets, "override a config value: key.path=value (e.g. mc.threshold=500)");
   run->add_flag("--quick", quick, "apply the config's quick: overrides (the CI-sized variant)");
   run->add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  run->add_option("--out", outDir, "output directory (default runs/<experiment>, ignored by git; committed results are regenerated with --out results/...)");
+  run->add_option("--out", outDir,
+                  "output directory (default runs/<experiment>, ignored by git; committed results are regenerated with "
+                  "--out results/...)");
   run->add_flag("--resume", resume, "skip sweep points already recorded as ok in runs.csv");
   run->add_option("--shard", shard,
                   "K/N: run only shard K of N (contiguous build groups balanced by estimated cost); "
                   "auto: the shard of this Slurm array task");
   run->add_flag("--no-progress", noProgress, "no progress line on stderr");
   int64_t maxBytes = 0;
-  run->add_option("--max-bytes", maxBytes, "largest volume one stage may allocate, e.g. 4GB (default: half the physical memory)")
-      ->transform(CLI::AsSizeValue(false))->check(CLI::PositiveNumber);
+  run->add_option("--max-bytes", maxBytes,
+                  "largest volume one stage may allocate, e.g. 4GB (default: half the physical memory)")
+      ->transform(CLI::AsSizeValue(false))
+      ->check(CLI::PositiveNumber);
 
   auto* check = app.add_subcommand("check", "validate configs without running anything");
   check->add_option("configs", configs, "YAML experiment configs")->required();
@@ -196,9 +201,7 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e, out, err) == 0 ? 0 : 2;
-  }
+  } catch (const CLI::ParseError& e) { return app.exit(e, out, err) == 0 ? 0 : 2; }
 
   try {
     if (*stages) {
@@ -250,7 +253,8 @@ int cliMain(int argc, char** argv, std::ostream& out, std::ostream& err) {
       if (c && *check) checkInputs(*c, diags);  // the files it reads: headers, slice patterns, ROIs
       if (speaker) diags.print(err);
       if (!c || diags.hasErrors()) {
-        if (speaker) err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
+        if (speaker)
+          err << path << ": " << diags.errorCount() << " error" << (diags.errorCount() == 1 ? "" : "s") << "\n";
         bad = true;
         continue;
       }

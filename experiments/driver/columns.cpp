@@ -63,9 +63,7 @@ std::vector<std::string> runColumns(const Config& c) {
   return out;
 }
 
-bool isTimingColumn(const std::string& col) {
-  return col.size() > 3 && col.compare(col.size() - 3, 3, "_ms") == 0;
-}
+bool isTimingColumn(const std::string& col) { return col.size() > 3 && col.compare(col.size() - 3, 3, "_ms") == 0; }
 
 bool isVolatileColumn(const std::string& col) {
   const auto& p = runProvenanceColumns();

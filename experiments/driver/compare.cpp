@@ -93,9 +93,7 @@ std::map<std::string, double> tolerances(const Config& c, const std::map<std::st
 
 /// Columns whose values must agree: everything but the point index, the repetition count and
 /// the timing statistics.
-bool comparedColumn(const std::string& col) {
-  return col != "point" && col != "repeats_ok" && !isTimingColumn(col);
-}
+bool comparedColumn(const std::string& col) { return col != "point" && col != "repeats_ok" && !isTimingColumn(col); }
 
 struct TimingStats {
   std::vector<double> ratios, spread_a, spread_b;
@@ -105,8 +103,8 @@ struct TimingStats {
 double relativeSpread(const CsvTable& t, size_t row, const std::string& base) {
   double med, mad, reps;
   if (!number(t.cell(row, "repeats_ok"), reps) || reps < 2) return std::nan("");  // one sample: no spread
-  if (!number(t.cell(row, timingStatColumn(base, "median")), med) || !number(t.cell(row, timingStatColumn(base, "mad")), mad) ||
-      med <= 0)
+  if (!number(t.cell(row, timingStatColumn(base, "median")), med) ||
+      !number(t.cell(row, timingStatColumn(base, "mad")), mad) || med <= 0)
     return std::nan("");
   return mad / med;
 }
@@ -206,8 +204,8 @@ CompareResult compareRuns(const std::string& dir_a, const std::string& dir_b, co
       double ma, mb, mina, maxa, minb, maxb;
       const auto& SA = A.summary;
       const auto& SB = B.summary;
-      if (!number(SA.cell(ra, timingStatColumn(base, "median")), ma) || !number(SB.cell(rb, timingStatColumn(base, "median")), mb) ||
-          ma <= 0 || mb <= 0)
+      if (!number(SA.cell(ra, timingStatColumn(base, "median")), ma) ||
+          !number(SB.cell(rb, timingStatColumn(base, "median")), mb) || ma <= 0 || mb <= 0)
         continue;
       const bool range = number(SA.cell(ra, timingStatColumn(base, "min")), mina) &&
                          number(SA.cell(ra, timingStatColumn(base, "max")), maxa) &&
@@ -232,11 +230,13 @@ CompareResult compareRuns(const std::string& dir_a, const std::string& dir_b, co
   md << "- B: `" << dir_b << "` (revision " << B.revision << ")\n\n";
   md << (res.drifts ? "**DRIFT: " + std::to_string(res.drifts) + " difference" + (res.drifts == 1 ? "" : "s") + "**"
                     : std::string("**No drift**"))
-     << " — " << res.matched << " points matched by (" << [&] {
-          std::string s;
-          for (const auto& a : axes) s += (s.empty() ? "" : ", ") + a;
-          return s;
-        }() << "), " << compared << " values compared, " << tolerated << " within a declared tolerance.\n";
+     << " — " << res.matched << " points matched by (" <<
+      [&] {
+        std::string s;
+        for (const auto& a : axes) s += (s.empty() ? "" : ", ") + a;
+        return s;
+      }()
+     << "), " << compared << " values compared, " << tolerated << " within a declared tolerance.\n";
   if (!added.empty()) {
     md << "\nNew columns in B (not compared):";
     for (const auto& a : added) md << " `" << a << "`";
@@ -246,8 +246,8 @@ CompareResult compareRuns(const std::string& dir_a, const std::string& dir_b, co
     md << "\n## Drift\n\n| point | column | A | B | tolerance / verdict |\n|---|---|---|---|---|\n";
     for (size_t i = 0; i < drifts.size() && i < opts.max_listed; ++i) {
       const auto& d = drifts[i];
-      md << "| " << mdCell(d.point) << " | " << mdCell(d.column) << " | " << mdCell(d.a) << " | " << mdCell(d.b) << " | "
-         << mdCell(d.tolerance) << " |\n";
+      md << "| " << mdCell(d.point) << " | " << mdCell(d.column) << " | " << mdCell(d.a) << " | " << mdCell(d.b)
+         << " | " << mdCell(d.tolerance) << " |\n";
     }
     if (drifts.size() > opts.max_listed)
       md << "\n… and " << drifts.size() - opts.max_listed << " more (the CSV lists every one).\n";

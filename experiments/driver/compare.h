@@ -21,7 +21,7 @@ struct CompareResult {
   size_t matched = 0;  ///< points present in both runs
   size_t drifts = 0;   ///< values outside tolerance, missing points or columns, status changes
   std::string markdown;
-  CsvTable csv;        ///< kind,point,column,a,b,tolerance,ratio,ratio_low,ratio_high,verdict
+  CsvTable csv;  ///< kind,point,column,a,b,tolerance,ratio,ratio_low,ratio_high,verdict
 };
 
 /// @brief Compares the summary.csv of two run directories (their config.yaml gives the axes

@@ -34,7 +34,6 @@ const StepConfig* Config::step(const std::string& label) const {
   return nullptr;
 }
 
-
 namespace config_internal {
 
 /// Reports the second and later occurrences of a key in any map of the document: yaml-cpp keeps
@@ -95,16 +94,14 @@ void checkDatasetCycles(const Config& c, Diagnostics& diags) {
     if (state[d.name] == 0) visit(d);
 }
 
-
 }  // namespace config_internal
 
 namespace {
 
 using namespace config_internal;
 
-const std::vector<std::string> kTopKeys = {"experiment", "title",  "description", "datasets", "steps",
-                                           "sweep",      "repeats", "warmups",    "outputs",  "tables",
-                                           "quick"};
+const std::vector<std::string> kTopKeys = {"experiment", "title",   "description", "datasets", "steps", "sweep",
+                                           "repeats",    "warmups", "outputs",     "tables",   "quick"};
 const std::vector<std::string> kSweepKeys = {"grid", "zip"};
 
 /// A relative file parameter joined to `base` (lexically: `..` and `.` folded, nothing read
@@ -131,7 +128,8 @@ void resolveFileParams(Config& c, const std::filesystem::path& base, const std::
   for (const auto& s : sets) typed.insert(s.substr(0, s.find('=')));
   auto resolveStep = [&](StepConfig& s, bool is_dataset) {
     for (const auto& spec : s.info->params) {
-      if (!spec.is_file || typed.count(s.label + "." + spec.name) || (is_dataset && typed.count("dataset." + spec.name)))
+      if (!spec.is_file || typed.count(s.label + "." + spec.name) ||
+          (is_dataset && typed.count("dataset." + spec.name)))
         continue;
       if (const auto* v = std::get_if<std::string>(&s.params.raw(spec.name)))
         s.params.set(spec.name, ParamValue(resolveFile(base, *v)));
@@ -144,10 +142,8 @@ void resolveFileParams(Config& c, const std::filesystem::path& base, const std::
     bool file = false;
     if (a.current_dataset)
       for (const auto& d : c.datasets) file = file || isFileParam(d.step, a.param);
-    else if (a.target_is_dataset)
-      file = c.dataset(a.target) && isFileParam(c.dataset(a.target)->step, a.param);
-    else
-      file = c.step(a.target) && isFileParam(*c.step(a.target), a.param);
+    else if (a.target_is_dataset) file = c.dataset(a.target) && isFileParam(c.dataset(a.target)->step, a.param);
+    else file = c.step(a.target) && isFileParam(*c.step(a.target), a.param);
     if (!file) return;
     for (auto& v : a.values)
       if (const auto* str = std::get_if<std::string>(&v)) v = ParamValue(resolveFile(base, *str));
@@ -185,11 +181,11 @@ void readExperiment(Loader& L, const YAML::Node& root, Config& c) {
         L.error(e, "experiment id '" + c.experiment + "' may use only letters, digits, '_', '-', '.' and '/'");
     }
   } else {
-    diags.error({path, 1, 1}, "missing required key 'experiment' (the id that names the run folder runs/<experiment>/)");
+    diags.error({path, 1, 1},
+                "missing required key 'experiment' (the id that names the run folder runs/<experiment>/)");
   }
   if (const YAML::Node t = root["title"]) c.title = t.IsScalar() ? t.Scalar() : "";
   if (const YAML::Node t = root["description"]) c.description = t.IsScalar() ? t.Scalar() : "";
-
 }
 
 /// `datasets`: each a source stage producing a volume, a mesh or contours.
@@ -216,7 +212,6 @@ void readDatasets(Loader& L, const YAML::Node& root, Config& c) {
   }
   if (c.datasets.empty() && !diags.hasErrors())
     diags.error({path, 1, 1}, "missing required key 'datasets' (at least one source, e.g. source.sphere)");
-
 }
 
 /// `steps`, each with a label unique among the datasets and steps; returns all those labels.
@@ -237,7 +232,8 @@ std::set<std::string> readSteps(Loader& L, const YAML::Node& root, Config& c) {
         }
         checkFileName(L, n["label"] ? n["label"] : n, "step label", s.label);
         if (labels.count(s.label) || s.label == "dataset" || s.label == "source")
-          L.error(n["label"] ? n["label"] : n, "step label '" + s.label + "' is already used; give this step a unique 'label'");
+          L.error(n["label"] ? n["label"] : n,
+                  "step label '" + s.label + "' is already used; give this step a unique 'label'");
         labels.insert(s.label);
         c.steps.push_back(std::move(s));
       }
@@ -409,7 +405,6 @@ void readSweep(Loader& L, const YAML::Node& root, const std::set<std::string>& l
         if (!seen.insert(a->key).second) diags.error(a->loc, "sweep key '" + a->key + "' appears twice");
     }
   }
-
 }
 
 /// `repeats` or `warmups`: an integer in [min, 1000000].
@@ -419,7 +414,8 @@ void readCount(Loader& L, const YAML::Node& root, const char* key, int& out, int
     if (!asInt(n, v)) {
       L.error(n, std::string("'") + key + "': expected an integer, found " + describeNode(n));
     } else if (v < min || v > 1000000) {
-      L.error(n, std::string("'") + key + "' = " + n.Scalar() + " outside the allowed range [" + std::to_string(min) + ", 1000000]");
+      L.error(n, std::string("'") + key + "' = " + n.Scalar() + " outside the allowed range [" + std::to_string(min) +
+                     ", 1000000]");
     } else {
       out = int(v);
     }
@@ -459,8 +455,8 @@ std::optional<Config> loadConfigText(const std::string& text, const std::string&
 
   if (!diags.hasErrors()) checkPortBindings(c, diags);
   if (diags.hasErrors()) return std::nullopt;
-  resolveFileParams(c, opts.base_dir ? std::filesystem::path(*opts.base_dir) : std::filesystem::path(path).parent_path(),
-                    opts.sets);
+  resolveFileParams(
+      c, opts.base_dir ? std::filesystem::path(*opts.base_dir) : std::filesystem::path(path).parent_path(), opts.sets);
   return c;
 }
 

@@ -24,10 +24,10 @@ struct InputRef {
 };
 
 struct StepConfig {
-  std::string label;   ///< unique; CSV columns are "<label>.<column>"
-  std::string stage;   ///< registry name
+  std::string label;  ///< unique; CSV columns are "<label>.<column>"
+  std::string stage;  ///< registry name
   const StageInfo* info = nullptr;
-  Params params;       ///< defaults filled in
+  Params params;  ///< defaults filled in
   std::vector<InputRef> inputs;
   SourceLoc loc;
 };
@@ -62,9 +62,9 @@ struct ChartConfig {
   std::vector<std::string> labels;  ///< series names for paired columns (default: the y column)
   bool logx = true;
   bool logy = false;
-  bool lines = false;  ///< join each series' points in x order (no Pareto front)
+  bool lines = false;                        ///< join each series' points in x order (no Pareto front)
   std::map<std::string, std::string> where;  ///< only summary rows with these column values
-  std::string facet;  ///< one panel per value of this column (empty: one panel)
+  std::string facet;                         ///< one panel per value of this column (empty: one panel)
   /// The Pareto front is computed per group of rows sharing these columns' values (points of
   /// different datasets or sizes are not comparable). Empty: dataset and every dataset axis.
   std::vector<std::string> pareto_by;
@@ -76,9 +76,9 @@ struct TableRow {
   std::map<std::string, std::string> where;  ///< summary column -> value the row must have
   std::string column;                        ///< runs-level column (timings use the median)
   double published = std::nan("");
-  std::string baseline;                      ///< label of the row ratios are taken to
-  double scale = std::nan("");               ///< overrides the table's scale
-  std::string step;                          ///< matrix tables: replaces '$' in column templates
+  std::string baseline;         ///< label of the row ratios are taken to
+  double scale = std::nan("");  ///< overrides the table's scale
+  std::string step;             ///< matrix tables: replaces '$' in column templates
   /// Unit of this row's values (ours after scale, and published); empty: the table's. Rows of
   /// different units are rendered as one table per unit, so no column mixes units.
   std::string unit;

@@ -9,11 +9,12 @@ namespace voxlab::driver::config_internal {
 namespace {
 
 const std::vector<std::string> kOutputKeys = {"meshes", "images", "png_bits", "volumes", "chart", "charts"};
-const std::vector<std::string> kChartKeys = {"name",  "x",     "y",    "series", "labels",   "title",     "logx",
-                                             "logy",  "lines", "where", "facet", "pareto_by", "error_bars"};
-const std::vector<std::string> kTableKeys = {"name", "title", "notes", "unit", "published_unit",
-                                             "scale", "baseline", "rows", "columns"};
-const std::vector<std::string> kRowKeys = {"label", "where", "column", "published", "baseline", "scale", "step", "unit"};
+const std::vector<std::string> kChartKeys = {"name", "x",     "y",     "series", "labels",    "title",     "logx",
+                                             "logy", "lines", "where", "facet",  "pareto_by", "error_bars"};
+const std::vector<std::string> kTableKeys = {"name",  "title",    "notes", "unit",   "published_unit",
+                                             "scale", "baseline", "rows",  "columns"};
+const std::vector<std::string> kRowKeys = {"label",    "where", "column", "published",
+                                           "baseline", "scale", "step",   "unit"};
 
 /// The figure keys of a chart: facet, pareto_by, error_bars.
 void readChartFigure(Loader& L, const YAML::Node& ch, ChartConfig& cc, const ColumnCheck& checkColumn) {
@@ -45,7 +46,8 @@ void readImageFiles(Loader& L, const YAML::Node& o, Config::ImageFiles& out) {
       out.png = b;
       out.exr = false;
     } else {
-      L.error(n, "outputs.images: expected png, exr, both or none (or true = png, false = none), found " + describeNode(n));
+      L.error(
+          n, "outputs.images: expected png, exr, both or none (or true = png, false = none), found " + describeNode(n));
     }
   }
   if (const YAML::Node n = o["png_bits"]) {
@@ -64,9 +66,10 @@ void checkRowUnits(Loader& L, const YAML::Node& t, const TableConfig& tc) {
     const TableRow& row = tc.rows[i];
     for (const auto& b : tc.rows)
       if (!row.baseline.empty() && b.label == row.baseline && b.unit != row.unit)
-        L.error(aligned ? rows[i] : t, "table '" + tc.name + "': row '" + row.label + "' (" + (row.unit.empty() ? "no unit" : row.unit) +
-                             ") has its ratio taken to '" + b.label + "' (" + (b.unit.empty() ? "no unit" : b.unit) +
-                             "): a baseline must be in the row's unit");
+        L.error(aligned ? rows[i] : t, "table '" + tc.name + "': row '" + row.label + "' (" +
+                                           (row.unit.empty() ? "no unit" : row.unit) + ") has its ratio taken to '" +
+                                           b.label + "' (" + (b.unit.empty() ? "no unit" : b.unit) +
+                                           "): a baseline must be in the row's unit");
   }
 }
 
@@ -82,7 +85,8 @@ void readChart(Loader& L, const YAML::Node& ch, size_t index, const ColumnCheck&
   if (ch["name"] && ch["name"].IsScalar()) cc.name = ch["name"].Scalar();
   if (ch["name"]) checkFileName(L, ch["name"], "chart name", cc.name);
   for (const auto& other : c.charts)
-    if (other.name == cc.name) L.error(ch["name"] ? ch["name"] : ch, "outputs.chart: two charts named '" + cc.name + "'");
+    if (other.name == cc.name)
+      L.error(ch["name"] ? ch["name"] : ch, "outputs.chart: two charts named '" + cc.name + "'");
   if (ch["x"] && ch["x"].IsSequence()) {
     for (const auto& x : ch["x"]) cc.xs.push_back(checkColumn(x, "outputs.chart.x"));
     if (cc.xs.empty()) L.error(ch["x"], "outputs.chart.x: empty list");
@@ -139,7 +143,8 @@ void readRow(Loader& L, const YAML::Node& r, const ColumnCheck& checkColumn, Tab
       std::string name = tcol.column;
       for (size_t pos; (pos = name.find('$')) != std::string::npos;) name.replace(pos, 1, row.step);
       if (!checkColumn.known(name))
-        L.error(r, "table row '" + row.label + "': unknown column '" + name + "'" + didYouMean(name, checkColumn.columns()));
+        L.error(r, "table row '" + row.label + "': unknown column '" + name + "'" +
+                       didYouMean(name, checkColumn.columns()));
     }
   } else {
     row.column = checkColumn(r["column"], "table row '" + row.label + "'");
@@ -170,8 +175,7 @@ std::optional<TableConfig> readTable(Loader& L, const YAML::Node& t, const Colum
   if (t["name"] && t["name"].IsScalar()) {
     tc.name = t["name"].Scalar();
     checkFileName(L, t["name"], "table name", tc.name);
-  }
-  else L.error(t, "table: missing required key 'name' (the output file is <name>.md)");
+  } else L.error(t, "table: missing required key 'name' (the output file is <name>.md)");
   auto str = [&](const char* k) { return t[k] && t[k].IsScalar() ? t[k].Scalar() : std::string(); };
   tc.title = str("title");
   tc.notes = str("notes");
@@ -237,8 +241,7 @@ void readOutputs(Loader& L, const YAML::Node& o, const ColumnCheck& checkColumn,
     std::vector<YAML::Node> list;
     if (chs.IsSequence())
       for (const auto& ch : chs) list.push_back(ch);
-    else
-      list.push_back(chs);
+    else list.push_back(chs);
     for (size_t ci = 0; ci < list.size(); ++ci) readChart(L, list[ci], ci, checkColumn, c);
   }
 }

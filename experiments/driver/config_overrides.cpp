@@ -31,7 +31,6 @@ std::string defaultLabel(const YAML::Node& step) {
   return "";
 }
 
-
 /// An override of a swept key wins over the sweep: a grid axis becomes that one value; in a zip
 /// group the tuples whose entry equals the value are kept (so `--set dataset=cthead` keeps
 /// CThead's own threshold), or, if none does, the list becomes that value for every tuple.
@@ -57,8 +56,7 @@ bool pinSweep(YAML::Node root, const std::string& key, const YAML::Node& value) 
     YAML::Node zip = sweep["zip"];
     if (zip && zip.IsSequence())
       for (size_t i = 0; i < zip.size(); ++i) groups.push_back(zip[i]);
-    else if (zip && zip.IsMap())
-      groups.push_back(zip);
+    else if (zip && zip.IsMap()) groups.push_back(zip);
     for (auto& g : groups) {
       if (!g.IsMap() || !g[key] || !g[key].IsSequence()) continue;
       found = true;
@@ -67,8 +65,7 @@ bool pinSweep(YAML::Node root, const std::string& key, const YAML::Node& value) 
       std::set<std::string> want;
       if (value.IsSequence() && key == "dataset")
         for (const auto& v : value) want.insert(dumpNode(v));
-      else
-        want.insert(dumpNode(value));
+      else want.insert(dumpNode(value));
       std::vector<size_t> keep;
       for (size_t i = 0; i < list.size(); ++i)
         if (want.count(dumpNode(list[i]))) keep.push_back(i);
@@ -200,9 +197,9 @@ void applyOverrides(Loader& L, YAML::Node root, const LoadOptions& opts) {
     }
     if (v.IsNull()) v = YAML::Node(std::string());
     L.addOverride(v, where);
-    if (!applyOverride(L, root, s.substr(0, eq), v)) diags.error(where, "cannot apply override '" + s.substr(0, eq) + "'");
+    if (!applyOverride(L, root, s.substr(0, eq), v))
+      diags.error(where, "cannot apply override '" + s.substr(0, eq) + "'");
   }
-
 }
 
 }  // namespace voxlab::driver::config_internal

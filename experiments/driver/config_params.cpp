@@ -25,9 +25,7 @@ bool asDouble(const YAML::Node& n, double& out) {
   try {
     out = n.as<double>();
     return true;
-  } catch (const YAML::Exception&) {
-    return false;
-  }
+  } catch (const YAML::Exception&) { return false; }
 }
 bool asInt(const YAML::Node& n, int64_t& out) {
   if (!n.IsScalar()) return false;
@@ -64,7 +62,8 @@ bool inRange(Loader& L, const ParamSpec& s, double v, const YAML::Node& at, cons
     // Schemas bound doubles that must stay finite by ±1e30, which formatDomain() shows as no bound.
     const std::string dom = formatDomain(s);
     L.error(at, ctx + " = " + given + " outside the allowed range " +
-                    (dom.empty() ? "[" + formatValue(ParamValue(s.min)) + ", " + formatValue(ParamValue(s.max)) + "]" : dom) +
+                    (dom.empty() ? "[" + formatValue(ParamValue(s.min)) + ", " + formatValue(ParamValue(s.max)) + "]"
+                                 : dom) +
                     (s.unit.empty() ? "" : " " + s.unit) + (dom.empty() ? " (a finite number)" : ""));
     return false;
   }
@@ -84,6 +83,16 @@ bool rightLength(Loader& L, const ParamSpec& s, size_t n, const YAML::Node& at, 
 
 /// Converts a YAML value to the spec's type with range/choice checks; reports and returns
 /// nullopt on error. `ctx` names the parameter in messages, e.g. "stage 'iso.octree': 'threshold'".
+/// A list parameter's value: each item of a sequence, or a single scalar as a list of one, given
+/// to `one` in order; false as soon as one refuses its item.
+template <class F>
+bool eachItem(const YAML::Node& n, F&& one) {
+  if (!n.IsSequence()) return one(n);
+  for (const auto& e : n)
+    if (!one(e)) return false;
+  return true;
+}
+
 std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML::Node& n, const std::string& ctx) {
   auto range = [&](double v, const YAML::Node& at) { return inRange(L, s, v, at, ctx); };
   auto typeErr = [&](const YAML::Node& at, const std::string& expected) {
@@ -95,8 +104,7 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
       if (n.IsScalar()) {
         try {
           return ParamValue(n.as<bool>());
-        } catch (const YAML::Exception&) {
-        }
+        } catch (const YAML::Exception&) {}
       }
       return typeErr(n, "a bool (true/false)");
     }
@@ -118,7 +126,8 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
     case ParamType::Enum: {
       if (!n.IsScalar()) return typeErr(n, "one of " + formatDomain(s));
       if (std::find(s.choices.begin(), s.choices.end(), n.Scalar()) == s.choices.end()) {
-        L.error(n, ctx + " = '" + n.Scalar() + "' is not one of " + formatDomain(s) + didYouMean(n.Scalar(), s.choices));
+        L.error(n,
+                ctx + " = '" + n.Scalar() + "' is not one of " + formatDomain(s) + didYouMean(n.Scalar(), s.choices));
         return std::nullopt;
       }
       return ParamValue(n.Scalar());
@@ -138,9 +147,7 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
           try {
             size_t used = 0;
             c.push_back(std::stod(part, &used));
-          } catch (...) {
-            return typeErr(n, "three numbers such as [45, 0, 45] or \"45,0,45\"");
-          }
+          } catch (...) { return typeErr(n, "three numbers such as [45, 0, 45] or \"45,0,45\""); }
         }
       }
       if (c.size() != 3) return typeErr(n, "three numbers such as [45, 0, 45] or \"45,0,45\"");
@@ -164,12 +171,7 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
         out.push_back(v);
         return true;
       };
-      if (n.IsSequence()) {
-        for (const auto& e : n)
-          if (!one(e)) return std::nullopt;
-      } else if (!one(n)) {
-        return std::nullopt;
-      }
+      if (!eachItem(n, one)) return std::nullopt;
       if (!rightLength(L, s, out.size(), n, ctx)) return std::nullopt;
       return ParamValue(out);
     }
@@ -188,12 +190,7 @@ std::optional<ParamValue> convertParam(Loader& L, const ParamSpec& s, const YAML
         out.push_back(v);
         return true;
       };
-      if (n.IsSequence()) {
-        for (const auto& e : n)
-          if (!one(e)) return std::nullopt;
-      } else if (!one(n)) {
-        return std::nullopt;
-      }
+      if (!eachItem(n, one)) return std::nullopt;
       return ParamValue(out);
     }
     case ParamType::StringList: {
@@ -230,7 +227,8 @@ std::vector<std::string> stageNames() {
 bool readStep(Loader& L, const YAML::Node& n, StepConfig& out, bool is_dataset) {
   out.loc = L.loc(n);
   if (!n.IsMap()) {
-    L.error(n, std::string(is_dataset ? "dataset '" + out.label + "'" : "step") + ": expected a map with 'stage' and 'params'");
+    L.error(n, std::string(is_dataset ? "dataset '" + out.label + "'" : "step") +
+                   ": expected a map with 'stage' and 'params'");
     return false;
   }
   L.checkKeys(n, is_dataset ? kDatasetKeys : kStepKeys, is_dataset ? "dataset '" + out.label + "'" : "step");
@@ -244,8 +242,8 @@ bool readStep(Loader& L, const YAML::Node& n, StepConfig& out, bool is_dataset) 
   out.stage = *name;
   out.info = Registry::find(out.stage);
   if (!out.info) {
-    L.error(st, "unknown stage '" + out.stage + "'" + didYouMean(out.stage, stageNames()) +
-                    " (voxlab stages lists them)");
+    L.error(st,
+            "unknown stage '" + out.stage + "'" + didYouMean(out.stage, stageNames()) + " (voxlab stages lists them)");
     return false;
   }
   if (!is_dataset) {
@@ -275,8 +273,8 @@ bool readStep(Loader& L, const YAML::Node& n, StepConfig& out, bool is_dataset) 
       if (!spec) {
         std::string hint = didYouMean(k, names);
         if (!hint.empty()) mentioned.insert(hint.substr(hint.find('\'') + 1, hint.rfind('\'') - hint.find('\'') - 1));
-        L.error(it->first, ctx + " has no parameter '" + k + "'" + hint +
-                               " (voxlab describe " + out.stage + " lists them)");
+        L.error(it->first,
+                ctx + " has no parameter '" + k + "'" + hint + " (voxlab describe " + out.stage + " lists them)");
         ok = false;
         continue;
       }

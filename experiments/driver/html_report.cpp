@@ -48,7 +48,8 @@ bool number(const std::string& s, double& out) {
 
 /// A table cell: the shown text and the value the sort uses.
 std::string td(const std::string& shown, const std::string& sort_value, const std::string& cls = "") {
-  return "<td" + (cls.empty() ? "" : " class=\"" + cls + "\"") + " data-v=\"" + esc(sort_value) + "\">" + shown + "</td>";
+  return "<td" + (cls.empty() ? "" : " class=\"" + cls + "\"") + " data-v=\"" + esc(sort_value) + "\">" + shown +
+         "</td>";
 }
 
 /// Numbers in one format: integers as integers, everything else to 4 significant figures.
@@ -203,11 +204,10 @@ std::string summaryTable(const Run& r) {
         double med, mad;
         const std::string run = runColumnOf(c.name);
         double reps = 0;
-        if (number(v, med) && number(t.cell(i, timingStatColumn(run, "mad")), mad) && number(t.cell(i, "repeats_ok"), reps) &&
-            reps >= 2)
+        if (number(v, med) && number(t.cell(i, timingStatColumn(run, "mad")), mad) &&
+            number(t.cell(i, "repeats_ok"), reps) && reps >= 2)
           o << td(readableNumber(med) + " <span class=\"pm\">± " + readableNumber(mad) + "</span>", v, "num");
-        else
-          o << numberCell(v);
+        else o << numberCell(v);
       } else {
         o << numberCell(v);
       }
@@ -253,9 +253,11 @@ std::string imageGrids(const Run& r, size_t& budget) {
   }
   std::ostringstream o;
   for (const auto& [name, items] : groups) {
-    o << "<h3>" << esc(name) << " <span class=\"dim\">(" << items.size() << " images)</span></h3>\n<div class=\"grid\">\n";
+    o << "<h3>" << esc(name) << " <span class=\"dim\">(" << items.size()
+      << " images)</span></h3>\n<div class=\"grid\">\n";
     for (const auto& [caption, file] : items)
-      o << "<figure>" << img(r.dir, file, budget, caption) << "<figcaption>" << esc(caption) << "</figcaption></figure>\n";
+      o << "<figure>" << img(r.dir, file, budget, caption) << "<figcaption>" << esc(caption)
+        << "</figcaption></figure>\n";
     o << "</div>\n";
   }
   return o.str();
@@ -267,12 +269,16 @@ std::string runFacts(const Run& r) {
   const RunProvenance prov = runProvenance(r.dir.string());
   std::string overrides;
   if (run && run["overrides"])
-    for (const auto& s : run["overrides"]) overrides += (overrides.empty() ? "" : " ") + std::string("--set ") + s.as<std::string>();
+    for (const auto& s : run["overrides"])
+      overrides += (overrides.empty() ? "" : " ") + std::string("--set ") + s.as<std::string>();
   std::ostringstream o;
   o << "<table class=\"facts\">";
-  auto row = [&](const std::string& k, const std::string& v) { o << "<tr><th>" << k << "</th><td>" << esc(v) << "</td></tr>"; };
+  auto row = [&](const std::string& k, const std::string& v) {
+    o << "<tr><th>" << k << "</th><td>" << esc(v) << "</td></tr>";
+  };
   row("experiment", r.config.experiment);
-  row("config", get("config_file") + (get("quick") == "true" ? " (--quick)" : "") + (overrides.empty() ? "" : " " + overrides));
+  row("config",
+      get("config_file") + (get("quick") == "true" ? " (--quick)" : "") + (overrides.empty() ? "" : " " + overrides));
   row("results written", prov.date);
   row("revision", prov.revision);
   row("machine", prov.machine);
@@ -338,12 +344,11 @@ Config loadRunConfig(const std::string& dir_s) {
     lo.base_dir = fs::path(source).parent_path().string();
   }
   try {
-    const YAML::Node run = fs::exists(dir / "resolved.yaml") ? YAML::LoadFile((dir / "resolved.yaml").string())["run"] : YAML::Node();
+    const YAML::Node run =
+        fs::exists(dir / "resolved.yaml") ? YAML::LoadFile((dir / "resolved.yaml").string())["run"] : YAML::Node();
     if (run && run["overrides"])
       for (const auto& s : run["overrides"]) lo.sets.push_back(s.as<std::string>());
-  } catch (const YAML::Exception& e) {
-    throw InputError((dir / "resolved.yaml").string() + ": " + e.what());
-  }
+  } catch (const YAML::Exception& e) { throw InputError((dir / "resolved.yaml").string() + ": " + e.what()); }
   Diagnostics diags;
   auto c = loadConfigText(text, (dir / "config.yaml").string(), lo, diags);
   if (!c) throw InputError((dir / "config.yaml").string() + ": " + diags.str());
@@ -362,14 +367,15 @@ std::string writeHtmlReport(const Config& config, const std::string& dir_s, cons
     throw InputError(dir_s + ": not a run directory (no config.yaml and runs.csv)");
   const std::string config_text = readFile((r.dir / "config.yaml").string());
   r.config = config;
-  r.summary = fs::exists(r.dir / "summary.csv") ? readCsv((r.dir / "summary.csv").string()) : summarise(r.config, readCsv((r.dir / "runs.csv").string()));
+  r.summary = fs::exists(r.dir / "summary.csv") ? readCsv((r.dir / "summary.csv").string())
+                                                : summarise(r.config, readCsv((r.dir / "runs.csv").string()));
   if (fs::exists(r.dir / "resolved.yaml")) r.resolved = YAML::LoadFile((r.dir / "resolved.yaml").string());
   size_t budget = opts.embed_budget_bytes;
 
   std::ostringstream o;
   const std::string title = r.config.title.empty() ? r.config.experiment : r.config.title;
-  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << esc(title)
-    << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n<h1>" << esc(title) << "</h1>\n";
+  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << esc(title) << "</title>\n<style>"
+    << kStyle << "</style></head>\n<body>\n<h1>" << esc(title) << "</h1>\n";
   if (!r.config.description.empty()) o << "<p>" << esc(r.config.description) << "</p>\n";
   o << runFacts(r);
   for (const auto& t : r.config.tables) {
@@ -378,7 +384,8 @@ std::string writeHtmlReport(const Config& config, const std::string& dir_s, cons
     o << "<h2 id=\"t-" << esc(t.name) << "\">" << esc(t.title.empty() ? t.name : t.title) << "</h2>\n";
     o << markdownTable(readFile(md.string()), "table-" + t.name);
     if (fs::exists(r.dir / (t.name + "_sheet.png")))
-      o << "<div class=\"chart\">" << img(r.dir, r.dir / (t.name + "_sheet.png"), budget, t.name + " contact sheet") << "</div>\n";
+      o << "<div class=\"chart\">" << img(r.dir, r.dir / (t.name + "_sheet.png"), budget, t.name + " contact sheet")
+        << "</div>\n";
   }
   if (!r.config.charts.empty()) o << "<h2>Charts</h2>\n";
   for (const auto& ch : r.config.charts) {
@@ -389,8 +396,8 @@ std::string writeHtmlReport(const Config& config, const std::string& dir_s, cons
   o << "<h2>All points <span class=\"dim\">(summary.csv; click a header to sort)</span></h2>\n" << summaryTable(r);
   const std::string grids = imageGrids(r, budget);
   if (!grids.empty()) o << "<h2>Images</h2>\n" << grids;
-  o << "<h2>Config</h2>\n<details><summary>config.yaml (effective: after quick: and --set)</summary><pre>" << esc(config_text)
-    << "</pre></details>\n";
+  o << "<h2>Config</h2>\n<details><summary>config.yaml (effective: after quick: and --set)</summary><pre>"
+    << esc(config_text) << "</pre></details>\n";
   o << "<script>" << kScript << "</script>\n</body></html>\n";
   const std::string out = (r.dir / "index.html").string();
   writeFileAtomic(out, o.str());

@@ -19,7 +19,8 @@ RunsJournal::RunsJournal(std::string path, std::vector<std::string> header, bool
     const std::string text = readFile(path_);
     CsvTable old = parseCsv(text);
     if (old.header != header_)
-      throw InputError(path_ + ": cannot resume: its columns differ from this config's (delete the directory or drop --resume)");
+      throw InputError(
+          path_ + ": cannot resume: its columns differ from this config's (delete the directory or drop --resume)");
     // A row is complete only when its line ended: the last one of a killed run may be torn.
     if (!text.empty() && text.back() != '\n' && !old.rows.empty()) old.rows.pop_back();
     for (auto& r : old.rows)

@@ -14,7 +14,9 @@ DataKind datasetKind(const DatasetConfig& d) {
   return out ? out->kind : DataKind::Volume;
 }
 
-bool fits(DataKind have, DataKind want) { return have == want || (want == DataKind::Field && have == DataKind::Volume); }
+bool fits(DataKind have, DataKind want) {
+  return have == want || (want == DataKind::Field && have == DataKind::Volume);
+}
 
 /// The reference the runner's latest-of-kind rule binds for an unnamed input of step `index`
 /// (outputs in port-name order, as a step's outputs are stored; the point's dataset first);

@@ -193,7 +193,8 @@ double spread(const CsvTable& summary, long row, const std::string& run_column, 
       !parseNum(summary.cell(size_t(row), timingStatColumn(run_column, "mad")), mad))
     return std::nan("");
   // min == max: one measurement repeated on every row (a cached build), not a spread of zero
-  if (summary.cell(size_t(row), timingStatColumn(run_column, "min")) == summary.cell(size_t(row), timingStatColumn(run_column, "max")))
+  if (summary.cell(size_t(row), timingStatColumn(run_column, "min")) ==
+      summary.cell(size_t(row), timingStatColumn(run_column, "max")))
     return std::nan("");
   return mad * scale;
 }
@@ -212,7 +213,8 @@ void writeHeading(std::ostringstream& md, const Config& c, const TableConfig& t,
   md << "\n\n";
 }
 
-std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& summary, const std::string& provenance) {
+std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& summary,
+                         const std::string& provenance) {
   std::ostringstream md;
   writeHeading(md, c, t, provenance);
   // every cell first, so each column gets one number format
@@ -230,8 +232,7 @@ std::string renderMatrix(const Config& c, const TableConfig& t, const CsvTable& 
       double d;
       if (ok && parseNum(summary.cell(size_t(i), summaryColumnFor(name)), d))
         cells[ri].push_back({d * scale, spread(summary, i, name, scale)});
-      else
-        cells[ri].push_back({std::nan(""), std::nan("")});
+      else cells[ri].push_back({std::nan(""), std::nan("")});
     }
   }
   std::vector<NumberFormat> formats;
@@ -262,7 +263,8 @@ NumberFormat givenDigitsFormat(const std::vector<double>& values) {
   for (double v : values) {
     if (!std::isfinite(v)) continue;
     int d = 0;
-    while (d < 6 && std::fabs(v * std::pow(10.0, d) - std::round(v * std::pow(10.0, d))) > 1e-6 * std::max(1.0, std::fabs(v) * std::pow(10.0, d)))
+    while (d < 6 && std::fabs(v * std::pow(10.0, d) - std::round(v * std::pow(10.0, d))) >
+                        1e-6 * std::max(1.0, std::fabs(v) * std::pow(10.0, d)))
       ++d;
     f.decimals = std::max(f.decimals, d);
   }
@@ -370,14 +372,15 @@ std::string renderTable(const Config& c, const TableConfig& t, const CsvTable& s
     // the table's published unit applies where the rows take the table's unit
     const std::string pu = unit == t.unit && !t.published_unit.empty() ? t.published_unit : unit;
     if (units.size() > 1) md << "\n## " << (unit.empty() ? "without unit" : unit) << "\n";
-    md << "\n| row | published" << (pu.empty() ? "" : " (" + pu + ")") << " | ours" << (unit.empty() ? "" : " (" + unit + ")")
-       << " | published ratio | our ratio |\n|---|---:|---:|---:|---:|\n";
+    md << "\n| row | published" << (pu.empty() ? "" : " (" + pu + ")") << " | ours"
+       << (unit.empty() ? "" : " (" + unit + ")") << " | published ratio | our ratio |\n|---|---:|---:|---:|---:|\n";
     for (const TableRow* r : rows) {
       const Val& v = vals[r->label];
       std::string pr = "–", orat = "–";
       if (!r->baseline.empty()) {
         const Val& b = vals[r->baseline];
-        if (std::isfinite(v.published) && std::isfinite(b.published) && b.published != 0) pr = fixed(v.published / b.published, 3);
+        if (std::isfinite(v.published) && std::isfinite(b.published) && b.published != 0)
+          pr = fixed(v.published / b.published, 3);
         if (std::isfinite(v.ours) && std::isfinite(b.ours) && b.ours != 0) orat = fixed(v.ours / b.ours, 3);
       }
       md << "| " << r->label << " | " << fp.format(v.published) << " | " << cellText(fo, v.ours, v.mad) << " | " << pr
@@ -455,7 +458,8 @@ bool writeContactSheet(const Config& c, const TableConfig& t, const CsvTable& su
                                ? "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"
                                : "";
   const float white[4] = {1, 1, 1, 1}, grey[4] = {0.8f, 0.8f, 0.8f, 1};
-  bool text_ok = OIIO::ImageBufAlgo::render_text(sheet, pad, line_h, t.title.empty() ? t.name : t.title, fs, font, white);
+  bool text_ok =
+      OIIO::ImageBufAlgo::render_text(sheet, pad, line_h, t.title.empty() ? t.name : t.title, fs, font, white);
   OIIO::ImageBufAlgo::render_text(sheet, pad, 2 * line_h, "voxlab run " + c.path + " (" + c.experiment + ")", fs - 2,
                                   font, grey);
   for (int k = 0; k < n; ++k) {
@@ -478,7 +482,8 @@ bool writeContactSheet(const Config& c, const TableConfig& t, const CsvTable& su
       }
     const auto lines = wrapText(tiles[size_t(k)].label, wrap);
     for (size_t l = 0; l < lines.size(); ++l)
-      text_ok &= OIIO::ImageBufAlgo::render_text(sheet, cx, cy + thumb + int(l + 1) * line_h - 3, lines[l], fs, font, white);
+      text_ok &=
+          OIIO::ImageBufAlgo::render_text(sheet, cx, cy + thumb + int(l + 1) * line_h - 3, lines[l], fs, font, white);
   }
   (void)text_ok;  // without a usable font the sheet is written without labels
   imageFromBuf(sheet, t.name + " contact sheet").write(dir + "/" + t.name + "_sheet.png");

@@ -43,8 +43,9 @@ std::string hostName() {
 
 RunFolderLock::RunFolderLock(const std::string& dir) {
   if (!isRunFolder(dir))
-    throw InputError(dir + ": not empty and not a voxlab run folder (no runs.csv or resolved.yaml): "
-                           "choose another --out");
+    throw InputError(dir +
+                     ": not empty and not a voxlab run folder (no runs.csv or resolved.yaml): "
+                     "choose another --out");
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw IoError(dir + ": cannot create the run folder: " + ec.message());
@@ -58,7 +59,8 @@ RunFolderLock::RunFolderLock(const std::string& dir) {
     fd_ = -1;
     std::string who = n > 0 ? std::string(holder, size_t(n)) : "another process";
     while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
-    throw InputError(dir + ": another voxlab run (" + who + ") is writing this folder: wait for it or choose another --out");
+    throw InputError(dir + ": another voxlab run (" + who +
+                     ") is writing this folder: wait for it or choose another --out");
   }
   const std::string me = "pid " + std::to_string(::getpid()) + " on " + hostName() + "\n";
   if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, me.data(), me.size(), 0) != ssize_t(me.size())) {

@@ -153,8 +153,8 @@ class PointRunner {
     return it->second;
   }
 
-  RunState::Loaded load(const DatasetConfig& d, const Params& params,
-                        std::vector<std::pair<std::string, Item>>& inputs, const std::string& key) {
+  RunState::Loaded load(const DatasetConfig& d, const Params& params, std::vector<std::pair<std::string, Item>>& inputs,
+                        const std::string& key) {
     const std::string& name = d.name;
     StageContext ctx(*d.step.info, params);
     RunState::Loaded loaded;
@@ -334,10 +334,10 @@ std::string configKey(const Config& c) {
 /// What resolved.yaml's run: section records beyond the environment.
 struct RunFacts {
   int threads = 1;
-  std::string shard = "0/1";          ///< K/N of the sweep's build groups
-  int ranks = 1;                      ///< MPI ranks that took part
-  std::set<std::string> hosts;        ///< every host that made rows
-  size_t builds = 0;                  ///< stage builds done (cache misses), summed over processes
+  std::string shard = "0/1";    ///< K/N of the sweep's build groups
+  int ranks = 1;                ///< MPI ranks that took part
+  std::set<std::string> hosts;  ///< every host that made rows
+  size_t builds = 0;            ///< stage builds done (cache misses), summed over processes
   std::string merged_from;
 };
 
@@ -413,7 +413,8 @@ bool pointDone(const Config& c, const SweepPoint& p, const Done& done) {
 std::string gitRevision() {
   std::string rev = runCommand(std::string("git -C '") + VOXLAB_SOURCE_DIR + "' rev-parse --short=12 HEAD 2>/dev/null");
   if (rev.empty()) return "unknown";
-  if (!runCommand(std::string("git -C '") + VOXLAB_SOURCE_DIR + "' status --porcelain --untracked-files=no 2>/dev/null").empty())
+  if (!runCommand(std::string("git -C '") + VOXLAB_SOURCE_DIR + "' status --porcelain --untracked-files=no 2>/dev/null")
+           .empty())
     rev += "-dirty";
   return rev;
 }
@@ -502,7 +503,8 @@ OpenRun::OpenRun(const Config& c, const RunOptions& o) : cfg(c), opts(o) {
   if (o.resume && fs::exists(dir + "/resolved.yaml")) {
     YAML::Node r = YAML::LoadFile(dir + "/resolved.yaml");
     if (r["run"] && r["run"]["config_key"] && r["run"]["config_key"].as<std::string>() != configKey(c))
-      throw InputError(dir + ": cannot resume: the config changed since that run (delete the directory or drop --resume)");
+      throw InputError(dir +
+                       ": cannot resume: the config changed since that run (delete the directory or drop --resume)");
   }
   journal = std::make_unique<RunsJournal>(dir + "/runs.csv", columns, o.resume);
   for (const auto& r : journal->kept()) done.insert({r[0], std::stoi(r[1])});
@@ -665,7 +667,8 @@ RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
   const auto groups = buildGroups(*cfg, points);
   std::vector<size_t> expected(size_t(shards[0].n), 0);
   for (int k = 0; k < shards[0].n; ++k)
-    for (size_t g : shardGroups(groups, k, shards[0].n)) expected[size_t(k)] += groups[g].points.size() * size_t(cfg->repeats);
+    for (size_t g : shardGroups(groups, k, shards[0].n))
+      expected[size_t(k)] += groups[g].points.size() * size_t(cfg->repeats);
   checkShardSet(shards, expected, partial);
 
   RunFolderLock lock(out_dir);
@@ -689,7 +692,8 @@ RunResult mergeRuns(const std::vector<std::string>& shard_dirs, const std::strin
       if (!fs::exists(s.dir + "/" + sub)) continue;
       fs::create_directories(out_dir + "/" + sub);
       for (const auto& f : fs::directory_iterator(s.dir + "/" + sub))
-        fs::copy_file(f.path(), out_dir + "/" + sub + "/" + f.path().filename().string(), fs::copy_options::overwrite_existing);
+        fs::copy_file(f.path(), out_dir + "/" + sub + "/" + f.path().filename().string(),
+                      fs::copy_options::overwrite_existing);
     }
     facts.merged_from += (facts.merged_from.empty() ? "" : ", ") + s.dir;
   }

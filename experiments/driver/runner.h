@@ -10,12 +10,12 @@
 namespace voxlab::driver {
 
 struct RunOptions {
-  std::string out_dir;      ///< default runs/<experiment> (untracked; results/ is for committed runs)
-  int threads = 0;          ///< 0 = all cores
+  std::string out_dir;  ///< default runs/<experiment> (untracked; results/ is for committed runs)
+  int threads = 0;      ///< 0 = all cores
   bool resume = false;
   int shard_k = 0, shard_n = 1;  ///< this run covers shard K of N (contiguous build groups)
-  bool progress = true;     ///< on stderr, only when it is a TTY
-  std::string config_text;  ///< the config as given (saved as config.yaml for merge)
+  bool progress = true;          ///< on stderr, only when it is a TTY
+  std::string config_text;       ///< the config as given (saved as config.yaml for merge)
   std::vector<std::string> sets;
   bool quick = false;
 };

@@ -118,8 +118,9 @@ bool slurmShard(int& k, int& n, std::string& why) {
   };
   long id = 0, count = 0, min = 0, step = 1;
   if (!env("SLURM_ARRAY_TASK_ID", id) || !env("SLURM_ARRAY_TASK_COUNT", count)) {
-    why = "--shard auto needs SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT (run it as a Slurm array task, "
-          "e.g. sbatch --array=0-7 scripts/slurm/sweep.sbatch CONFIG)";
+    why =
+        "--shard auto needs SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT (run it as a Slurm array task, "
+        "e.g. sbatch --array=0-7 scripts/slurm/sweep.sbatch CONFIG)";
     return false;
   }
   env("SLURM_ARRAY_TASK_MIN", min);

@@ -19,7 +19,7 @@ struct SweepPoint {
   int id_width = 4;
   std::string dataset;
   std::vector<std::pair<std::string, ParamValue>> values;  ///< axis key -> value (not "dataset")
-  std::string id() const;                                   ///< "p0007" (p00007 past 9,999 points)
+  std::string id() const;                                  ///< "p0007" (p00007 past 9,999 points)
   const ParamValue* value(const std::string& key) const;
 };
 

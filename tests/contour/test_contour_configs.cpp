@@ -15,9 +15,9 @@ TEST(ContourConfigs, Table61EveryCaseWatertightWithItsTopology) {
   const auto t = runQuick("configs/thesis/table_6_1.yaml", "t61");
   // case -> components, genus (1_2_3 has a hole; offset and interior are two surfaces)
   const std::map<std::string, std::pair<int, int>> expect = {
-      {"1to2", {1, 0}}, {"1to2_complex", {1, 0}}, {"1to4", {1, 0}},  {"3to5", {1, 0}},
-      {"1_2_3", {1, 1}}, {"s_to_o", {1, 0}},      {"c_hulls", {1, 0}}, {"spiral", {1, 0}},
-      {"offset", {2, 0}}, {"overlap", {1, 0}},    {"interior", {2, 0}}};
+      {"1to2", {1, 0}},   {"1to2_complex", {1, 0}}, {"1to4", {1, 0}},    {"3to5", {1, 0}},
+      {"1_2_3", {1, 1}},  {"s_to_o", {1, 0}},       {"c_hulls", {1, 0}}, {"spiral", {1, 0}},
+      {"offset", {2, 0}}, {"overlap", {1, 0}},      {"interior", {2, 0}}};
   ASSERT_EQ(t.rows.size(), expect.size());
   for (size_t i = 0; i < t.rows.size(); ++i) {
     const std::string ds = t.cell(i, "dataset");
@@ -36,7 +36,8 @@ TEST(ContourConfigs, Table61EveryCaseWatertightWithItsTopology) {
 TEST(ContourConfigs, PhantomsWatertightWithTheirGenusAndTheSphereMeetsTheGoals) {
   const auto t = runQuick("configs/thesis/contour_phantoms.yaml", "phantoms",
                           {"--set", "dataset=[sphere, torus_z, torus_x, two_spheres, ellipsoid]"});
-  const std::map<std::string, int> genus = {{"sphere", 0}, {"torus_z", 1}, {"torus_x", 1}, {"two_spheres", 0}, {"ellipsoid", 0}};
+  const std::map<std::string, int> genus = {
+      {"sphere", 0}, {"torus_z", 1}, {"torus_x", 1}, {"two_spheres", 0}, {"ellipsoid", 0}};
   ASSERT_EQ(t.rows.size(), genus.size());
   for (size_t i = 0; i < t.rows.size(); ++i) {
     const std::string ds = t.cell(i, "dataset");
@@ -69,8 +70,10 @@ TEST(ContourConfigs, PhantomsWatertightWithTheirGenusAndTheSphereMeetsTheGoals) 
 TEST(ContourConfigs, SharedMeshPhantomsKeepTheirTopology) {
   if (!std::filesystem::is_directory(std::string(VOXLAB_SHARED_DATA) + "/meshes"))
     GTEST_SKIP() << "../shared/data/meshes not found: skipping the mesh phantoms";
-  const auto t = runQuick("configs/thesis/contour_phantoms.yaml", "phantoms_meshes", {"--set", "dataset=[cow, bunny, torus3, femur]"});
-  const std::map<std::string, int> genus = {{"cow", 0}, {"bunny", 0}, {"torus3", 3}, {"femur", 0}};  // femur: genus 2 lost, see notes
+  const auto t = runQuick("configs/thesis/contour_phantoms.yaml", "phantoms_meshes",
+                          {"--set", "dataset=[cow, bunny, torus3, femur]"});
+  const std::map<std::string, int> genus = {
+      {"cow", 0}, {"bunny", 0}, {"torus3", 3}, {"femur", 0}};  // femur: genus 2 lost, see notes
   ASSERT_EQ(t.rows.size(), genus.size());
   for (size_t i = 0; i < t.rows.size(); ++i) {
     const std::string ds = t.cell(i, "dataset");

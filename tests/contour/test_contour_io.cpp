@@ -51,9 +51,7 @@ ContourStack oneSlice(std::vector<Contour> cs, double z = 2.5) {
 std::string validationError(const ContourStack& s) {
   try {
     validateContours(s);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "";
 }
 
@@ -66,9 +64,11 @@ const char* kHeader = "voxlab-contours 1\n";
 TEST(ContourFile, RoundTripIsExact) {
   ContourStack s;
   s.name = "round trip";
-  s.slices.push_back({-1.25, {circle(0.1, -0.3, 20 / 3.0, 17, "outer"), circle(0.1, -0.3, 1e-7, 5, "tiny hole", false)}});
+  s.slices.push_back(
+      {-1.25, {circle(0.1, -0.3, 20 / 3.0, 17, "outer"), circle(0.1, -0.3, 1e-7, 5, "tiny hole", false)}});
   s.slices.push_back({0.1 + 0.2, {poly({{1e300, -1e-300}, {-0.0, 3}, {5, 5}}, "open chain", false)}});
-  s.slices.push_back({7, {poly({{0, 0}, {1, 0}, {0, 1}}, "open ended label"), poly({{0, 0}, {1, 0}, {0, 1}}, "closed")}});
+  s.slices.push_back(
+      {7, {poly({{0, 0}, {1, 0}, {0, 1}}, "open ended label"), poly({{0, 0}, {1, 0}, {0, 1}}, "closed")}});
   s.slices.push_back({8, {}});  // an empty slice survives
   TempDir tmp;
   const std::string path = tmp.file("s.contours");
@@ -131,8 +131,10 @@ TEST(ContourFile, AcceptsAnyOrderOrientationStartPointAndComments) {
 }
 
 TEST(ContourFile, RepeatedClosingPointIsDropped) {
-  ContourStack s = parseContours(std::string(kHeader) + "slice 0\ncontour\n0 0\n1 0\n1 1\n0 0\nend\n"
-                                 "contour open\n0 0\n1 0\n0 0\nend\n", "t");
+  ContourStack s = parseContours(std::string(kHeader) +
+                                     "slice 0\ncontour\n0 0\n1 0\n1 1\n0 0\nend\n"
+                                     "contour open\n0 0\n1 0\n0 0\nend\n",
+                                 "t");
   ASSERT_EQ(s.slices[0].contours.size(), 2u);
   EXPECT_EQ(s.slices[0].contours[0].points.size(), 3u);
   EXPECT_EQ(s.slices[0].contours[1].points.size(), 3u);  // kept on an open contour
@@ -141,28 +143,38 @@ TEST(ContourFile, RepeatedClosingPointIsDropped) {
 
 TEST(ContourFile, EveryErrorIsLocated) {
   const std::string h = kHeader;
-  EXPECT_INPUT_ERROR(parseContours("", "e"), "e:1:1: expected 'voxlab-contours 1' (the first line of a contour file), found the end of the file");
+  EXPECT_INPUT_ERROR(
+      parseContours("", "e"),
+      "e:1:1: expected 'voxlab-contours 1' (the first line of a contour file), found the end of the file");
   EXPECT_INPUT_ERROR(parseContours("# c\nslice 1\n", "e"),
                      "e:2:1: expected 'voxlab-contours 1' (the first line of a contour file), found 'slice'");
-  EXPECT_INPUT_ERROR(parseContours("voxlab-contours\n", "e"), "e:1:16: expected the format version 1 after 'voxlab-contours'");
+  EXPECT_INPUT_ERROR(parseContours("voxlab-contours\n", "e"),
+                     "e:1:16: expected the format version 1 after 'voxlab-contours'");
   EXPECT_INPUT_ERROR(parseContours("voxlab-contours 2\n", "e"), "e:1:17: expected format version 1, found '2'");
-  EXPECT_INPUT_ERROR(parseContours("voxlab-contours 1 x\n", "e"), "e:1:19: expected end of line after the format version, found 'x'");
+  EXPECT_INPUT_ERROR(parseContours("voxlab-contours 1 x\n", "e"),
+                     "e:1:19: expected end of line after the format version, found 'x'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice\n", "e"), "e:2:6: expected the slice's z after 'slice'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 1O\n", "e"), "e:2:7: expected a number (the slice's z), found '1O'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice nan\n", "e"), "e:2:7: expected a number (the slice's z), found 'nan'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice +-1\n", "e"), "e:2:7: expected a number (the slice's z), found '+-1'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice -inf\n", "e"), "e:2:7: expected a number (the slice's z), found '-inf'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 1e\n", "e"), "e:2:7: expected a number (the slice's z), found '1e'");
-  EXPECT_INPUT_ERROR(parseContours(h + "slice 1 2\n", "e"), "e:2:9: expected end of line after the slice's z, found '2'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice 1 2\n", "e"),
+                     "e:2:9: expected end of line after the slice's z, found '2'");
   EXPECT_INPUT_ERROR(parseContours(h + "contour\n", "e"), "e:2:1: expected 'slice <z>' before the first 'contour'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 0\n1 2\n", "e"),
                      "e:3:1: expected 'contour' before a point (points go inside a 'contour' ... 'end' block)");
-  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\nend\n", "e"), "e:3:1: expected 'contour' before 'end' (no contour is open)");
-  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\npolygon\n", "e"), "e:3:1: expected 'slice', 'contour' or 'name', found 'polygon'");
-  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\n1 x\n", "e"), "e:5:3: expected a number (the point's y), found 'x'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\nend\n", "e"),
+                     "e:3:1: expected 'contour' before 'end' (no contour is open)");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\npolygon\n", "e"),
+                     "e:3:1: expected 'slice', 'contour' or 'name', found 'polygon'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\n1 x\n", "e"),
+                     "e:5:3: expected a number (the point's y), found 'x'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\n1\n", "e"), "e:5:2: expected the point's y after its x");
-  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\n1 1 1\n", "e"), "e:5:5: expected end of line after the point's y, found '1'");
-  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\ny 1\n", "e"), "e:5:1: expected a number (the point's x) or 'end', found 'y'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\n1 1 1\n", "e"),
+                     "e:5:5: expected end of line after the point's y, found '1'");
+  EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\ny 1\n", "e"),
+                     "e:5:1: expected a number (the point's x) or 'end', found 'y'");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 0\n  contour\n0 0\n1 0\n0 1\n", "e"),
                      "e:3:3: expected 'end' closing this contour before the end of the file");
   EXPECT_INPUT_ERROR(parseContours(h + "slice 0\ncontour\n0 0\n1 0\n0 1\nslice 1\n", "e"),
@@ -190,15 +202,18 @@ TEST(ContourValidate, FigureEightIsRejectedNamingSliceAndContour) {
 
 TEST(ContourValidate, CrossingsThroughASharedPointAreRejected) {
   // A figure eight whose crossing is a point it passes through twice.
-  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 1}, {2, 2}, {2, 0}, {1, 1}, {0, 2}}, "eight")})),
-            "slice 0 (z = 2.5): contour 0 'eight' crosses itself: its points 1 and 4 coincide at (1, 1) and cross there (the "
-            "reconstruction needs closed, non-self-intersecting contours, §6.9)");
+  EXPECT_EQ(
+      validationError(oneSlice({poly({{0, 0}, {1, 1}, {2, 2}, {2, 0}, {1, 1}, {0, 2}}, "eight")})),
+      "slice 0 (z = 2.5): contour 0 'eight' crosses itself: its points 1 and 4 coincide at (1, 1) and cross there (the "
+      "reconstruction needs closed, non-self-intersecting contours, §6.9)");
   // A square and a contour through two of its corners (inside along the diagonal): they cross
   // only at shared vertices.
   const Contour square = poly({{0, 0}, {2, 0}, {2, 2}, {0, 2}}, "square");
-  EXPECT_EQ(validationError(oneSlice({square, poly({{3, -1}, {2, 0}, {1, 1}, {0, 2}, {-1, 3}, {-1, -1}}, "diagonal")})),
-            "slice 0 (z = 2.5): contour 0 'square' and contour 1 'diagonal' cross at (0, 2) (at a shared point; contours of "
-            "one slice may nest or touch but not cross) (the reconstruction needs closed, non-self-intersecting contours, §6.9)");
+  EXPECT_EQ(
+      validationError(oneSlice({square, poly({{3, -1}, {2, 0}, {1, 1}, {0, 2}, {-1, 3}, {-1, -1}}, "diagonal")})),
+      "slice 0 (z = 2.5): contour 0 'square' and contour 1 'diagonal' cross at (0, 2) (at a shared point; contours of "
+      "one slice may nest or touch but not cross) (the reconstruction needs closed, non-self-intersecting contours, "
+      "§6.9)");
   // Touching a corner from outside is fine.
   EXPECT_EQ(validationError(oneSlice({square, poly({{3, -1}, {2, 0}, {3, 1}}, "wedge")})), "");
 }
@@ -208,28 +223,34 @@ TEST(ContourValidate, CrossingContoursAreRejected) {
   const std::string e = validationError(s);
   EXPECT_EQ(e.rfind("slice 0 (z = -1): contour 0 'a' and contour 1 'b' cross at (3, ", 0), 0u) << e;
   // A crossing through a vertex of one contour lying inside an edge of the other.
-  ContourStack t = oneSlice({poly({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, "square"), poly({{5, 5}, {10, 5}, {15, 5}, {15, 8}, {10, 8}, {5, 8}}, "through vertices")});
+  ContourStack t = oneSlice({poly({{0, 0}, {10, 0}, {10, 10}, {0, 10}}, "square"),
+                             poly({{5, 5}, {10, 5}, {15, 5}, {15, 8}, {10, 8}, {5, 8}}, "through vertices")});
   EXPECT_EQ(validationError(t),
-            "slice 0 (z = 2.5): contour 0 'square' and contour 1 'through vertices' cross at (10, 5) (contours of one slice may nest "
+            "slice 0 (z = 2.5): contour 0 'square' and contour 1 'through vertices' cross at (10, 5) (contours of one "
+            "slice may nest "
             "or touch but not cross) (the reconstruction needs closed, non-self-intersecting contours, §6.9)");
 }
 
 TEST(ContourValidate, OpenDegenerateAndZeroAreaAreRejected) {
   EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 0}, {1, 1}}, "chain", false)})),
-            "slice 0 (z = 2.5): contour 0 'chain' is open (the reconstruction needs closed, non-self-intersecting contours, §6.9)");
-  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 0}, {1, 0}, {0, 0}})})),
-            "slice 0 (z = 2.5): contour 0 has 2 distinct points (at least 3 are needed) (the reconstruction needs closed, "
-            "non-self-intersecting contours, §6.9)");
-  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 1}, {2, 2}}, "line")})),
-            "slice 0 (z = 2.5): contour 0 'line' has zero area (its points are collinear) (the reconstruction needs closed, "
-            "non-self-intersecting contours, §6.9)");
+            "slice 0 (z = 2.5): contour 0 'chain' is open (the reconstruction needs closed, non-self-intersecting "
+            "contours, §6.9)");
+  EXPECT_EQ(
+      validationError(oneSlice({poly({{0, 0}, {1, 0}, {1, 0}, {0, 0}})})),
+      "slice 0 (z = 2.5): contour 0 has 2 distinct points (at least 3 are needed) (the reconstruction needs closed, "
+      "non-self-intersecting contours, §6.9)");
+  EXPECT_EQ(
+      validationError(oneSlice({poly({{0, 0}, {1, 1}, {2, 2}}, "line")})),
+      "slice 0 (z = 2.5): contour 0 'line' has zero area (its points are collinear) (the reconstruction needs closed, "
+      "non-self-intersecting contours, §6.9)");
 }
 
 TEST(ContourValidate, KeyholeAndTouchingAreAccepted) {
   // Keyhole: outer square 0..10 (ccw), a channel along y = 5 from x = 10 to the inner square
   // 3..7 (cw), and back along the same line.
-  ContourStack k = oneSlice({poly({{0, 0}, {10, 0}, {10, 5}, {7, 5}, {7, 3}, {3, 3}, {3, 7}, {7, 7}, {7, 5}, {10, 5}, {10, 10}, {0, 10}},
-                                  "keyhole")});
+  ContourStack k = oneSlice(
+      {poly({{0, 0}, {10, 0}, {10, 5}, {7, 5}, {7, 3}, {3, 3}, {3, 7}, {7, 7}, {7, 5}, {10, 5}, {10, 10}, {0, 10}},
+            "keyhole")});
   EXPECT_EQ(validationError(k), "");
   // A slanted keyhole (channel not axis aligned, inexact coordinates).
   Contour sk = circle(0, 0, 10, 64, "slanted keyhole");
@@ -253,8 +274,10 @@ TEST(ContourValidate, KeyholeAndTouchingAreAccepted) {
   EXPECT_EQ(validationError(oneSlice({sk})), "");
   // Touching: two squares sharing an edge; a square touching another's edge at one vertex;
   // nested contours; a contour touching itself at a vertex (bow tie through a shared point).
-  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), poly({{1, 0}, {2, 0}, {2, 1}, {1, 1}})})), "");
-  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {10, 0}, {10, 10}, {0, 10}}), poly({{10, 5}, {15, 4}, {15, 6}})})), "");
+  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 0}, {1, 1}, {0, 1}}), poly({{1, 0}, {2, 0}, {2, 1}, {1, 1}})})),
+            "");
+  EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {10, 0}, {10, 10}, {0, 10}}), poly({{10, 5}, {15, 4}, {15, 6}})})),
+            "");
   EXPECT_EQ(validationError(oneSlice({circle(0, 0, 10, 40), circle(0, 0, 5, 40, "", false), circle(1, 0, 2, 20)})), "");
   EXPECT_EQ(validationError(oneSlice({poly({{0, 0}, {1, 1}, {2, 0}, {2, 2}, {1, 1}, {0, 2}}, "touching itself")})), "");
   // Reversed and restarted contours validate the same.
@@ -295,9 +318,9 @@ std::string rtstructSmall() {
 }
 }  // namespace
 
-#define REQUIRE_RTSTRUCT(var)                                                                  \
-  const std::string var = rtstructSmall();                                                     \
-  if (var.empty()) {                                                                           \
+#define REQUIRE_RTSTRUCT(var)                                                                          \
+  const std::string var = rtstructSmall();                                                             \
+  if (var.empty()) {                                                                                   \
     GTEST_SKIP() << "shared data not found: " << VOXLAB_SHARED_DATA << "/contours/rtstruct_small.dcm"; \
   }
 
@@ -357,14 +380,16 @@ TEST(ContourRtStruct, ReadsTheSameWithAFileMetaHeader) {
     }
     return e + v;
   };
-  std::string meta = element(0x0001, "OB", std::string("\0\1", 2)) + element(0x0002, "UI", "1.2.840.10008.5.1.4.1.1.481.3") +
-                     element(0x0003, "UI", "1.2.3.4") + element(0x0010, "UI", "1.2.840.10008.1.2");
+  std::string meta = element(0x0001, "OB", std::string("\0\1", 2)) +
+                     element(0x0002, "UI", "1.2.840.10008.5.1.4.1.1.481.3") + element(0x0003, "UI", "1.2.3.4") +
+                     element(0x0010, "UI", "1.2.840.10008.1.2");
   std::string len;
   iotest::putValue<uint32_t>(len, uint32_t(meta.size()), false);
   const std::string bytes = std::string(128, '\0') + "DICM" + element(0x0000, "UL", len) + meta + iotest::readAll(path);
   TempDir tmp;
   iotest::writeBytes(tmp.file("with_meta.dcm"), bytes);
-  EXPECT_EQ(formatContours(readRtStruct(tmp.file("with_meta.dcm"), "", nullptr)), formatContours(readRtStruct(path, "", nullptr)));
+  EXPECT_EQ(formatContours(readRtStruct(tmp.file("with_meta.dcm"), "", nullptr)),
+            formatContours(readRtStruct(path, "", nullptr)));
 }
 
 TEST(ContourRtStruct, PointRoiIsSkippedWithANote) {
@@ -412,12 +437,17 @@ voxlab::driver::CsvTable runStages(const TempDir& tmp, const std::string& datase
 TEST(ContourStages, FileCountsAndValidates) {
   TempDir tmp;
   writeContourFile(oneSlice({circle(0, 0, 5, 12, "c"), circle(0, 0, 2, 6, "h", false)}), tmp.file("ok.contours"));
-  iotest::writeBytes(tmp.file("eight.contours"), std::string(kHeader) + "slice 1\ncontour eight\n0 0\n1 1\n1 0\n0 1\nend\n");
+  iotest::writeBytes(tmp.file("eight.contours"),
+                     std::string(kHeader) + "slice 1\ncontour eight\n0 0\n1 1\n1 0\n0 1\nend\n");
   int rc = -1;
   auto t = runStages(tmp,
-                     "  ok: {stage: contour.file, params: {path: " + tmp.file("ok.contours") + "}}\n"
-                     "  bad: {stage: contour.file, params: {path: " + tmp.file("eight.contours") + "}}\n"
-                     "  unchecked: {stage: contour.file, params: {path: " + tmp.file("eight.contours") + ", validate: false}}\n",
+                     "  ok: {stage: contour.file, params: {path: " + tmp.file("ok.contours") +
+                         "}}\n"
+                         "  bad: {stage: contour.file, params: {path: " +
+                         tmp.file("eight.contours") +
+                         "}}\n"
+                         "  unchecked: {stage: contour.file, params: {path: " +
+                         tmp.file("eight.contours") + ", validate: false}}\n",
                      &rc);
   EXPECT_EQ(rc, 1);  // the bad point failed
   ASSERT_EQ(t.rows.size(), 3u);

@@ -24,13 +24,13 @@ using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
 using voxlab::metrics::EmbreeScene;
-using voxlab::metrics::Overlap;
-using voxlab::metrics::SurfaceDistance;
-using voxlab::metrics::TopologyReport;
 using voxlab::metrics::meshTopology;
 using voxlab::metrics::meshVolume;
+using voxlab::metrics::Overlap;
 using voxlab::metrics::solidOverlap;
+using voxlab::metrics::SurfaceDistance;
 using voxlab::metrics::surfaceDistance;
+using voxlab::metrics::TopologyReport;
 using namespace voxlab::contour;
 
 namespace {
@@ -237,9 +237,7 @@ TEST(ContourField, BadInputIsAClearError) {
   try {
     buildField(c.stack, both);
     FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("exactly one of 'grid'"), std::string::npos);
-  }
+  } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("exactly one of 'grid'"), std::string::npos); }
 }
 
 TEST(ContourSliceMesh, SphereCutsAreCirclesAndPlanesAreCentred) {
@@ -293,7 +291,7 @@ TEST(ContourField, SparseGridHoldsTheBandAndSavesToVdb) {
   Volume<float> v = buildField(c.stack, o, &st);
   EXPECT_GT(st.vdb_active_voxels, 0u);
   EXPECT_LT(st.vdb_active_voxels, st.grid_points / 2);  // sparse: only the band is active
-  Volume<float> back = io::readVdb(path);  // covers the active voxels' bounding box
+  Volume<float> back = io::readVdb(path);               // covers the active voxels' bounding box
   Vec3 o0 = back.origin();
   for (int64_t k = 0; k < back.nz(); ++k)
     for (int64_t j = 0; j < back.ny(); ++j)

@@ -43,9 +43,7 @@ std::string writeOneContour(const TempDir& tmp, const std::string& data) {
 std::string errorOf(const std::string& path) {
   try {
     readRtStruct(path, "one", nullptr);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(no error)";
 }
 
@@ -96,9 +94,12 @@ TEST(RtStructLoad, ContourDataThatIsNotNumbersIsRefusedAtItsValue) {
             std::string::npos);
   EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4\\5\\3\\0\\1\\")).find("Contour Data value 9 is not a number"),
             std::string::npos);
-  EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4\\5\\3\\0\\1\\nan")).find("value 9 is not a number"), std::string::npos);
-  EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4\\5\\3\\0\\1\\1e999")).find("value 9 is not a number"), std::string::npos);
-  EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4\\5\\3\\0\\1\\3 4")).find("value 9 is not a number"), std::string::npos);
+  EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4\\5\\3\\0\\1\\nan")).find("value 9 is not a number"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4\\5\\3\\0\\1\\1e999")).find("value 9 is not a number"),
+            std::string::npos);
+  EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4\\5\\3\\0\\1\\3 4")).find("value 9 is not a number"),
+            std::string::npos);
   EXPECT_NE(errorOf(writeOneContour(tmp, "1\\2\\3\\4")).find("x\\y\\z triples, found 4 values"), std::string::npos);
 }
 

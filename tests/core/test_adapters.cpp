@@ -83,7 +83,8 @@ TEST(RayBox, ClipsToTheSlabsAndMissesParallelOutside) {
 
 TEST(DatasetOutput, IsTheFirstVolumeMeshOrContoursOutput) {
   StageInfo i;
-  i.outputs = {{"image", DataKind::Image, false, ""}, {"mesh", DataKind::Mesh, false, ""},
+  i.outputs = {{"image", DataKind::Image, false, ""},
+               {"mesh", DataKind::Mesh, false, ""},
                {"volume", DataKind::Volume, false, ""}};
   ASSERT_NE(i.datasetOutput(), nullptr);
   EXPECT_EQ(i.datasetOutput()->name, "mesh");

@@ -28,9 +28,8 @@ void expectOrthonormal(const Camera& c) {
   expectVec(cross(c.right(), c.up()), -c.forward(), 1e-12);
 }
 
-const std::vector<Vec3> kAngleTriples = {{0, 0, 0},    {45, 0, 45},    {45, 45, 45}, {0, 90, 0},
-                                         {90, 0, 0},   {30, 60, -20},  {17, 123, 301}, {180, 35.5, 270},
-                                         {-45, 10, 0}, {35.26, 45, 0}};
+const std::vector<Vec3> kAngleTriples = {{0, 0, 0},     {45, 0, 45},    {45, 45, 45},     {0, 90, 0},   {90, 0, 0},
+                                         {30, 60, -20}, {17, 123, 301}, {180, 35.5, 270}, {-45, 10, 0}, {35.26, 45, 0}};
 
 }  // namespace
 
@@ -93,9 +92,9 @@ TEST(Camera, OrthographicRaysAreParallelAndBoundTheSphere) {
         EXPECT_EQ(ray.dir, cam.forward());
         EXPECT_EQ(ray.tmin, 0);
         EXPECT_NEAR(dot(ray.origin - cam.eye(), cam.forward()), 0, 1e-12);  // one origin plane
-        const double tc = dot(centre - ray.origin, ray.dir);                  // closest approach
-        EXPECT_GE(tc - r, 0.0);                                               // in front of the sphere
-        EXPECT_GE(ray.tmax, (tc + r) * (1 - 1e-14));                         // reaches past it
+        const double tc = dot(centre - ray.origin, ray.dir);                // closest approach
+        EXPECT_GE(tc - r, 0.0);                                             // in front of the sphere
+        EXPECT_GE(ray.tmax, (tc + r) * (1 - 1e-14));                        // reaches past it
       }
     // Neighbouring pixels are one pixel apart, along right / -up.
     expectVec(cam.ray(5, 3).origin - cam.ray(4, 3).origin, cam.right() * cam.pixelSize(), 1e-12);
@@ -175,10 +174,13 @@ TEST(Camera, DescribeAndValidation) {
   const std::string d = cam.describe();
   EXPECT_NE(d.find("orthographic 20x10"), std::string::npos) << d;
   EXPECT_NE(d.find("angles=45,0,45"), std::string::npos) << d;
-  EXPECT_NE(Camera::fromAngles({0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 20, 10, Projection::Perspective).describe().find("perspective"),
+  EXPECT_NE(Camera::fromAngles({0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 20, 10, Projection::Perspective)
+                .describe()
+                .find("perspective"),
             std::string::npos);
   EXPECT_THROW(Camera::fromAngles({0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 0, 10), InputError);
-  EXPECT_THROW(Camera::fromAngles({0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 10, 10, Projection::Orthographic, 30, 0), InputError);
+  EXPECT_THROW(Camera::fromAngles({0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 10, 10, Projection::Orthographic, 30, 0),
+               InputError);
   EXPECT_THROW(Camera::fromAngles({0, 0, 0}, {0, 0, 0}, {1, 1, 1}, 10, 10, Projection::Perspective, 180), InputError);
   EXPECT_THROW(Camera::fromAngles({0, 0, 0}, {1, 0, 0}, {0, 1, 1}, 10, 10), InputError);
 }

@@ -17,9 +17,9 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::ImageError;
 using voxlab::metrics::compareImages;
 using voxlab::metrics::contactSheet;
+using voxlab::metrics::ImageError;
 namespace fs = std::filesystem;
 
 namespace {
@@ -123,14 +123,17 @@ TEST(Image, PngRoundTripIsExact8Bit) {
   im.write(file2.string());
   EXPECT_EQ(fileBytes(file), fileBytes(file2));
   int entries = 0;
-  for (const auto& e : fs::directory_iterator(file.parent_path())) { (void)e; ++entries; }
+  for (const auto& e : fs::directory_iterator(file.parent_path())) {
+    (void)e;
+    ++entries;
+  }
   EXPECT_EQ(entries, 2);
   cleanup(dir);
 }
 
 TEST(Image, PngClampsAndRounds) {
   Image im(4, 1);
-  im.setRGBA(0, 0, -0.2f, 1.7f, 0.5f, 1.0f);  // 0.5*255 = 127.5 rounds up to 128
+  im.setRGBA(0, 0, -0.2f, 1.7f, 0.5f, 1.0f);             // 0.5*255 = 127.5 rounds up to 128
   im.setRGBA(1, 0, std::nanf(""), 0.25f, 0.003f, 1.0f);  // NaN -> 0; 63.75 -> 64; 0.765 -> 1
   im.setRGBA(2, 0, 0.0f, 1.0f, 0.999f, 0.0f);
   im.setRGBA(3, 0, 0.002f, 0.0019f, 0.998f, 1.0f);  // 0.51 -> 1; 0.4845 -> 0; 254.49 -> 254
@@ -190,15 +193,11 @@ TEST(Image, ErrorsNameTheFile) {
   try {
     im.write((dir / "x.bmpx").string());
     FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("x.bmpx"), std::string::npos) << e.what();
-  }
+  } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("x.bmpx"), std::string::npos) << e.what(); }
   try {
     Image::read((dir / "missing.png").string());
     FAIL() << "expected InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos) << e.what();
-  }
+  } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("missing.png"), std::string::npos) << e.what(); }
   EXPECT_THROW(im.write("/proc/voxlab-no-such-dir/x.png"), InputError);
   EXPECT_THROW(Image().write((dir / "empty.png").string()), InputError);
   cleanup(dir);

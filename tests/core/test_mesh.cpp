@@ -37,7 +37,5 @@ TEST(Mesh, ReadingAMissingFileNamesIt) {
   try {
     readMesh("/nonexistent/bunny.ply");
     FAIL();
-  } catch (const std::exception& e) {
-    EXPECT_STREQ(e.what(), "/nonexistent/bunny.ply: mesh file not found");
-  }
+  } catch (const std::exception& e) { EXPECT_STREQ(e.what(), "/nonexistent/bunny.ply: mesh file not found"); }
 }

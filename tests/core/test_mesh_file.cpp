@@ -13,8 +13,8 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::TopologyReport;
 using voxlab::metrics::meshTopology;
+using voxlab::metrics::TopologyReport;
 
 namespace {
 
@@ -25,14 +25,19 @@ std::string tmpPath(const std::string& name) {
 void writeOff(const Mesh& m, const std::string& path) {
   std::ofstream o(path);
   o << "OFF\n" << m.numVertices() << " " << m.numTriangles() << " 0\n";
-  for (size_t v = 0; v < m.numVertices(); ++v) o << m.positions[3 * v] << " " << m.positions[3 * v + 1] << " " << m.positions[3 * v + 2] << "\n";
-  for (size_t t = 0; t < m.numTriangles(); ++t) o << "3 " << m.triangles[3 * t] << " " << m.triangles[3 * t + 1] << " " << m.triangles[3 * t + 2] << "\n";
+  for (size_t v = 0; v < m.numVertices(); ++v)
+    o << m.positions[3 * v] << " " << m.positions[3 * v + 1] << " " << m.positions[3 * v + 2] << "\n";
+  for (size_t t = 0; t < m.numTriangles(); ++t)
+    o << "3 " << m.triangles[3 * t] << " " << m.triangles[3 * t + 1] << " " << m.triangles[3 * t + 2] << "\n";
 }
 
 void writeObj(const Mesh& m, const std::string& path) {
   std::ofstream o(path);
-  for (size_t v = 0; v < m.numVertices(); ++v) o << "v " << m.positions[3 * v] << " " << m.positions[3 * v + 1] << " " << m.positions[3 * v + 2] << "\n";
-  for (size_t t = 0; t < m.numTriangles(); ++t) o << "f " << m.triangles[3 * t] + 1 << " " << m.triangles[3 * t + 1] + 1 << " " << m.triangles[3 * t + 2] + 1 << "\n";
+  for (size_t v = 0; v < m.numVertices(); ++v)
+    o << "v " << m.positions[3 * v] << " " << m.positions[3 * v + 1] << " " << m.positions[3 * v + 2] << "\n";
+  for (size_t t = 0; t < m.numTriangles(); ++t)
+    o << "f " << m.triangles[3 * t] + 1 << " " << m.triangles[3 * t + 1] + 1 << " " << m.triangles[3 * t + 2] + 1
+      << "\n";
 }
 
 /// Writes `m` in every indexed format and expects the same vertices, triangles and counts back.
@@ -58,16 +63,10 @@ void expectReadAsStored(const Mesh& m, const std::string& name) {
 
 }  // namespace
 
-TEST(MeshFile, TwoCubesSharingAnEdgeReadAsStored) {
-  expectReadAsStored(testmesh::twoCubesSharingAnEdge(), "cubes");
-}
-TEST(MeshFile, FourTrianglesOnOneEdgeReadAsStored) {
-  expectReadAsStored(testmesh::fourTrianglesOnOneEdge(), "hinge");
-}
+TEST(MeshFile, TwoCubesSharingAnEdgeReadAsStored) { expectReadAsStored(testmesh::twoCubesSharingAnEdge(), "cubes"); }
+TEST(MeshFile, FourTrianglesOnOneEdgeReadAsStored) { expectReadAsStored(testmesh::fourTrianglesOnOneEdge(), "hinge"); }
 TEST(MeshFile, BowTieReadAsStored) { expectReadAsStored(testmesh::bowTie(), "bowtie"); }
-TEST(MeshFile, DuplicatedFacesReadAsStored) {
-  expectReadAsStored(testmesh::tetrahedronWithDuplicates(), "dups");
-}
+TEST(MeshFile, DuplicatedFacesReadAsStored) { expectReadAsStored(testmesh::tetrahedronWithDuplicates(), "dups"); }
 
 TEST(MeshFile, PolygonsAreFannedAndDegenerateFacesKept) {
   const std::string path = tmpPath("poly.off");
@@ -143,7 +142,8 @@ TEST(MeshFile, TextPlyParserMatchesOpenMeshOnTheBunny) {
 TEST(MeshFile, TextPlySkipsOtherPropertiesAndElements) {
   // Properties before, between and after x, y, z; a list before the face indices; an element
   // the reader does not use; CRLF line ends; a polygon fanned from its first vertex.
-  const std::string path = writeText("extra.ply",
+  const std::string path = writeText(
+      "extra.ply",
       "ply\r\nformat ascii 1.0\r\ncomment made by hand\r\nelement vertex 4\r\nproperty uchar red\r\n"
       "property float x\r\nproperty double y\r\nproperty list uchar float uv\r\nproperty float z\r\n"
       "element face 2\r\nproperty int flags\r\nproperty list uchar int vertex_indices\r\nproperty float quality\r\n"
@@ -167,21 +167,27 @@ TEST(MeshFile, TextPlyBodyThatDisagreesWithItsHeaderIsRefused) {
   // A shifted body: a coordinate lands where a face's count is read (the fuzzer's find, which
   // OpenMesh's stream reader followed until memory ran out).
   EXPECT_NE(readError("shift.ply", head + "0 0 0\n1 0 0\n0 1 0\n0 0 1 0.5\n3 0 1 2\n3 0 2 3\n")
-                .find(":13: face 0 property 'vertex_indices': '0.5' is not a whole number"), std::string::npos);
+                .find(":13: face 0 property 'vertex_indices': '0.5' is not a whole number"),
+            std::string::npos);
   EXPECT_NE(readError("count.ply", head + verts + "3 0 1 2\n200 0 2 3\n").find(":15: the file ends before face 1"),
             std::string::npos);
   EXPECT_NE(readError("index.ply", head + verts + "3 0 1 2\n3 0 2 9\n")
-                .find("face 1 refers to vertex 9, but the file has 4 vertices (0..3)"), std::string::npos);
+                .find("face 1 refers to vertex 9, but the file has 4 vertices (0..3)"),
+            std::string::npos);
   EXPECT_NE(readError("neg.ply", head + verts + "3 0 1 2\n3 0 -2 3\n").find("refers to vertex -2"), std::string::npos);
   EXPECT_NE(readError("word.ply", head + "0 0 0\n1 zero 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n")
-                .find(":11: vertex 1 property 'y': 'zero' is not a number"), std::string::npos);
-  EXPECT_NE(readError("nan.ply", head + "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n")
-                .find(":11: vertex 1 is (1, nan, 0), expected finite coordinates"), std::string::npos);
-  EXPECT_NE(readError("left.ply", head + verts + "3 0 1 2\n3 0 2 3\n3 1 2 3\n").find(":16: numbers follow the last element"),
+                .find(":11: vertex 1 property 'y': 'zero' is not a number"),
             std::string::npos);
+  EXPECT_NE(readError("nan.ply", head + "0 0 0\n1 nan 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n")
+                .find(":11: vertex 1 is (1, nan, 0), expected finite coordinates"),
+            std::string::npos);
+  EXPECT_NE(
+      readError("left.ply", head + verts + "3 0 1 2\n3 0 2 3\n3 1 2 3\n").find(":16: numbers follow the last element"),
+      std::string::npos);
   EXPECT_NE(readError("short.ply", head + "0 0 0\n1 0 0\n").find("the file ends before vertex 2"), std::string::npos);
   EXPECT_NE(readError("noxyz.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_header\n0\n")
-                .find("no scalar x, y and z"), std::string::npos);
+                .find("no scalar x, y and z"),
+            std::string::npos);
 }
 
 // OBJ goes through our own parser: on the shared OBJ meshes it must give what OpenMesh's parser

@@ -16,9 +16,7 @@ namespace {
 std::string meshError(const std::string& path) {
   try {
     readMesh(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(no error)";
 }
 const std::string kTetOff = "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
@@ -46,8 +44,9 @@ TEST(MeshImport, NonFiniteVerticesAreErrorsNamingTheVertex) {
 
 TEST(MeshImport, NonFiniteBinaryVerticesAreErrorsNamingTheVertex) {
   TempDir tmp;
-  std::string ply = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string ply =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   const float v[9] = {0, 0, 0, 1, 0, 0, 0, std::numeric_limits<float>::infinity(), 0};
   ply.append(reinterpret_cast<const char*>(v), sizeof v);
   const unsigned char n = 3;
@@ -72,7 +71,8 @@ TEST(MeshImport, HeaderCountsBeyondTheFileAreRefusedBeforeReserving) {
   TempDir tmp;
   writeBytes(tmp.file("big.off"), "OFF\n2000000000 2000000000 0\n0 0 0\n");
   std::string m = meshError(tmp.file("big.off"));
-  EXPECT_NE(m.find("the header declares 2000000000 vertices and 2000000000 faces, more than the"), std::string::npos) << m;
+  EXPECT_NE(m.find("the header declares 2000000000 vertices and 2000000000 faces, more than the"), std::string::npos)
+      << m;
   writeBytes(tmp.file("big.ply"),
              "ply\nformat binary_little_endian 1.0\nelement vertex 1500000000\nproperty float x\nproperty float y\n"
              "property float z\nelement face 1500000000\nproperty list uchar int vertex_indices\nend_header\n" +
@@ -87,16 +87,20 @@ TEST(MeshImport, APlyHeaderThatNeverEndsIsAnErrorNotAHang) {
   writeBytes(tmp.file("h.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n");
   EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply: PLY header has no 'end_header' line"), std::string::npos);
   writeBytes(tmp.file("h.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_hea\n0\n");
-  EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply:5: unknown keyword 'end_hea' in the PLY header"), std::string::npos);
+  EXPECT_NE(meshError(tmp.file("h.ply")).find("h.ply:5: unknown keyword 'end_hea' in the PLY header"),
+            std::string::npos);
   // Found by fuzz_mesh (timeouts): a format line OpenMesh cannot parse, and "\tply", which it
   // also takes for the magic word.
   writeBytes(tmp.file("u.ply"), "PLY\nformat ascii 1.0\nelement vertex 1\nproperty float x\nend_headr\n0\n");
   EXPECT_NE(meshError(tmp.file("u.ply")).find("u.ply:5: unknown keyword 'end_headr'"), std::string::npos)
       << meshError(tmp.file("u.ply"));
   writeBytes(tmp.file("x.ply"), "plx\nformat ascii 1.0\n");
-  EXPECT_NE(meshError(tmp.file("x.ply")).find("not a PLY file (its first word is 'plx', not 'ply')"), std::string::npos);
-  writeBytes(tmp.file("e.ply"), "ply\nformat ascii 1.0\nelement vertex 11111111111111111118\nproperty float x\nend_header\n0\n");
-  EXPECT_NE(meshError(tmp.file("e.ply")).find("e.ply:3: element count 11111111111111111118 over 2^32"), std::string::npos)
+  EXPECT_NE(meshError(tmp.file("x.ply")).find("not a PLY file (its first word is 'plx', not 'ply')"),
+            std::string::npos);
+  writeBytes(tmp.file("e.ply"),
+             "ply\nformat ascii 1.0\nelement vertex 11111111111111111118\nproperty float x\nend_header\n0\n");
+  EXPECT_NE(meshError(tmp.file("e.ply")).find("e.ply:3: element count 11111111111111111118 over 2^32"),
+            std::string::npos)
       << meshError(tmp.file("e.ply"));
   writeBytes(tmp.file("f.ply"), "ply\nformat ascii |||at z\nelement vertex 1\nproperty float x\nend_header\n0\n");
   EXPECT_NE(meshError(tmp.file("f.ply")).find("f.ply:2: malformed format line"), std::string::npos)
@@ -111,9 +115,11 @@ TEST(MeshImport, AMalformedPlyHeaderIsAnErrorNotACrash) {
   // Found by fuzz_mesh: a property with no element before it crashed OpenMesh's PLY reader.
   TempDir tmp;
   writeBytes(tmp.file("p.ply"), "ply\nformat ascii 1.0\nelemdnt vertex 1\nproperty float x\nend_header\n0\n");
-  EXPECT_NE(meshError(tmp.file("p.ply")).find("p.ply:3: unknown keyword 'elemdnt' in the PLY header"), std::string::npos);
+  EXPECT_NE(meshError(tmp.file("p.ply")).find("p.ply:3: unknown keyword 'elemdnt' in the PLY header"),
+            std::string::npos);
   writeBytes(tmp.file("q.ply"), "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n");
-  EXPECT_NE(meshError(tmp.file("q.ply")).find("q.ply:3: a property before any element in the PLY header"), std::string::npos);
+  EXPECT_NE(meshError(tmp.file("q.ply")).find("q.ply:3: a property before any element in the PLY header"),
+            std::string::npos);
 }
 
 TEST(MeshImport, AnOffFaceClaimingMoreVerticesThanItsLineHoldsIsAnError) {

@@ -92,7 +92,7 @@ TEST(Progress, TerminalSinkPrintsOneRewrittenLine) {
   }
   const std::string out = testing::internal::GetCapturedStderr();
   EXPECT_NE(out.find("\r\033[K[progress] p0002 sdf state  50%"), std::string::npos) << out;
-  EXPECT_EQ(out.find('\n'), std::string::npos);  // one line, rewritten in place
+  EXPECT_EQ(out.find('\n'), std::string::npos);       // one line, rewritten in place
   EXPECT_EQ(out.substr(out.size() - 4), "\r\033[K");  // cleared at the end
 }
 

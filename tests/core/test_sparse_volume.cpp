@@ -113,9 +113,10 @@ TEST(SparseVolume, SparseSourceFlowsToADenseStageThroughOneRecordedConversion) {
   const auto s = testutil::runYaml("experiment: tests/sparse\ndatasets:\n  shell: {stage: source.vdb, params: {path: " +
                                        (dir / "shell.vdb").string() + "}}\n" + steps,
                                    "sparse", "vdb");
-  const auto d = testutil::runYaml("experiment: tests/sparse\ndatasets:\n  shell: {stage: source.nrrd, params: {path: " +
-                                       (dir / "shell.nrrd").string() + "}}\n" + steps,
-                                   "sparse", "nrrd");
+  const auto d =
+      testutil::runYaml("experiment: tests/sparse\ndatasets:\n  shell: {stage: source.nrrd, params: {path: " +
+                            (dir / "shell.nrrd").string() + "}}\n" + steps,
+                        "sparse", "nrrd");
   ASSERT_EQ(s.rows.size(), 1u);
   ASSERT_EQ(s.cell(0, "status"), "ok") << s.cell(0, "message");
   EXPECT_EQ(testutil::num(s, 0, "source.voxels"), double(sparsify(AnyVolume(v), 3, 0).activeVoxels()));

@@ -26,7 +26,7 @@ TEST(Volume, CentralDifferenceGradientUsesSpacing) {
     for (int j = 0; j < 5; ++j)
       for (int i = 0; i < 5; ++i) v.at(i, j, k) = float(i + j + k);
   Vec3 g = v.gradient(2, 2, 2);
-  EXPECT_DOUBLE_EQ(g.x, 2.0);   // 1 per voxel / 0.5 world units
+  EXPECT_DOUBLE_EQ(g.x, 2.0);  // 1 per voxel / 0.5 world units
   EXPECT_DOUBLE_EQ(g.y, 1.0);
   EXPECT_DOUBLE_EQ(g.z, 0.5);
   Vec3 gb = v.gradient(0, 4, 0);  // one-sided on the border

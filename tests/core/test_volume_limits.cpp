@@ -15,9 +15,7 @@ struct LimitGuard {
 std::string messageOf(int64_t nx, int64_t ny, int64_t nz) {
   try {
     Volume<float> v(nx, ny, nz);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "";
 }
 }  // namespace

@@ -71,8 +71,10 @@ TEST(CorpusTable, EveryRowIsWellFormedAndHasItsConfig) {
 TEST_P(Corpus, ExitsWithItsStatusAndMessage) {
   // run_case.sh is the one implementation (CI also runs it on the sanitizer build's binary).
   const CorpusCase& c = GetParam();
-  const std::string log = (fs::temp_directory_path() / ("voxlab_corpus_" + std::to_string(::getpid()) + "_" + c.name + ".log")).string();
-  const std::string cmd = "bash '" + kCorpus + "/run_case.sh' '" + std::string(VOXLAB_BIN) + "' '" + c.name + "' > '" + log + "' 2>&1";
+  const std::string log =
+      (fs::temp_directory_path() / ("voxlab_corpus_" + std::to_string(::getpid()) + "_" + c.name + ".log")).string();
+  const std::string cmd =
+      "bash '" + kCorpus + "/run_case.sh' '" + std::string(VOXLAB_BIN) + "' '" + c.name + "' > '" + log + "' 2>&1";
   const int status = std::system(cmd.c_str());
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(log);
   fs::remove(log);

@@ -40,7 +40,8 @@ inline std::filesystem::path freshDir(const std::string& group, const std::strin
 
 /// Runs `voxlab run config --quick ...` into a fresh temporary directory named @p name and
 /// returns its summary.csv (the run must exit 0).
-inline driver::CsvTable runQuick(const std::string& config, const std::string& name, std::vector<std::string> extra = {}) {
+inline driver::CsvTable runQuick(const std::string& config, const std::string& name,
+                                 std::vector<std::string> extra = {}) {
   const std::filesystem::path out = freshDir("thesis", name);
   std::vector<std::string> args = {"run", config, "--quick", "--no-progress", "--out", out.string()};
   for (auto& e : extra) args.push_back(e);

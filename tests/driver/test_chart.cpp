@@ -101,7 +101,8 @@ TEST(Chart, ParetoFrontNeverJoinsDatasetsOrSizes) {
   EXPECT_GE(fronts, 1u);
   EXPECT_EQ(fronts, expected(true));
   size_t by_dataset = 0;
-  for (const auto& [head, rows] : blocks(chartRun() / "bydataset.dat")) by_dataset += head.find("pareto front of ") != std::string::npos;
+  for (const auto& [head, rows] : blocks(chartRun() / "bydataset.dat"))
+    by_dataset += head.find("pareto front of ") != std::string::npos;
   EXPECT_EQ(by_dataset, expected(false));  // pareto_by: dataset
   EXPECT_GE(by_dataset, 1u);
 }

@@ -53,17 +53,23 @@ TEST(CheckInputs, MissingFilesAndBadHeadersAreErrorsAtTheirPathKeys) {
                        "  gone:\n"
                        "    stage: source.nrrd\n"
                        "    params:\n"
-                       "      path: " + (d / "gone.nrrd").string() + "\n"
-                       "  bad:\n"
-                       "    stage: source.nifti\n"
-                       "    params: {path: " + (d / "bad.nii").string() + "}\n",
+                       "      path: " +
+                           (d / "gone.nrrd").string() +
+                           "\n"
+                           "  bad:\n"
+                           "    stage: source.nifti\n"
+                           "    params: {path: " +
+                           (d / "bad.nii").string() + "}\n",
                        err, &cfg);
   EXPECT_EQ(rc, 2) << err;
-  EXPECT_NE(err.find(cfg.string() + ":6:13: error: 'gone' (source.nrrd): " + (d / "gone.nrrd").string() + ": file not found"),
-            std::string::npos) << err;
+  EXPECT_NE(
+      err.find(cfg.string() + ":6:13: error: 'gone' (source.nrrd): " + (d / "gone.nrrd").string() + ": file not found"),
+      std::string::npos)
+      << err;
   EXPECT_NE(err.find(cfg.string() + ":9:20: error: 'bad' (source.nifti): " + (d / "bad.nii").string() +
                      ": NIfTI dim[0] is 0, expected 3 (a 3D volume)"),
-            std::string::npos) << err;
+            std::string::npos)
+      << err;
 }
 
 TEST(CheckInputs, AbsurdRawSlicePatternIsRefusedAtCheckTime) {
@@ -73,7 +79,8 @@ TEST(CheckInputs, AbsurdRawSlicePatternIsRefusedAtCheckTime) {
   const int rc = check(d,
                        "experiment: check_inputs\n"
                        "datasets:\n"
-                       "  stack: {stage: source.raw, params: {path: " + (d / "x.%0999999999d").string() + ", dims: [2, 2, 2]}}\n",
+                       "  stack: {stage: source.raw, params: {path: " +
+                           (d / "x.%0999999999d").string() + ", dims: [2, 2, 2]}}\n",
                        err, &cfg);
   EXPECT_EQ(rc, 2) << err;
   EXPECT_NE(err.find(cfg.string() + ":3:45: error: 'stack' (source.raw): "), std::string::npos) << err;
@@ -89,19 +96,28 @@ TEST(CheckInputs, ObliqueOrientationAndASweptMissingFileAreLocated) {
   const int rc = check(d,
                        "experiment: check_inputs\n"
                        "datasets:\n"
-                       "  turned: {stage: source.nrrd, params: {path: " + (d / "oblique.nrrd").string() + "}}\n"
-                       "  swept: {stage: source.nrrd, params: {path: " + (d / "ok.nrrd").string() + "}}\n"
-                       "sweep:\n"
-                       "  grid:\n"
-                       "    swept.path: [" + (d / "ok.nrrd").string() + ", " + (d / "nowhere.nrrd").string() + "]\n",
+                       "  turned: {stage: source.nrrd, params: {path: " +
+                           (d / "oblique.nrrd").string() +
+                           "}}\n"
+                           "  swept: {stage: source.nrrd, params: {path: " +
+                           (d / "ok.nrrd").string() +
+                           "}}\n"
+                           "sweep:\n"
+                           "  grid:\n"
+                           "    swept.path: [" +
+                           (d / "ok.nrrd").string() + ", " + (d / "nowhere.nrrd").string() + "]\n",
                        err, &cfg);
   EXPECT_EQ(rc, 2) << err;
-  EXPECT_NE(err.find(cfg.string() + ":3:47: error: 'turned' (source.nrrd): " + (d / "oblique.nrrd").string() +
-                     ": oblique orientation (index-to-world [[-0.8,0.6,0,-10],[-0.6,-0.8,0,-20],[0,0,1,30],[0,0,0,1]]): "
-                     "axis 0 is 36.9° off the nearest world axis"),
-            std::string::npos) << err;
-  EXPECT_NE(err.find(cfg.string() + ":7:5: error: 'swept' (source.nrrd): " + (d / "nowhere.nrrd").string() + ": file not found"),
-            std::string::npos) << err;
+  EXPECT_NE(
+      err.find(cfg.string() + ":3:47: error: 'turned' (source.nrrd): " + (d / "oblique.nrrd").string() +
+               ": oblique orientation (index-to-world [[-0.8,0.6,0,-10],[-0.6,-0.8,0,-20],[0,0,1,30],[0,0,0,1]]): "
+               "axis 0 is 36.9° off the nearest world axis"),
+      std::string::npos)
+      << err;
+  EXPECT_NE(err.find(cfg.string() + ":7:5: error: 'swept' (source.nrrd): " + (d / "nowhere.nrrd").string() +
+                     ": file not found"),
+            std::string::npos)
+      << err;
   EXPECT_EQ(err.find("ok.nrrd:"), std::string::npos) << err;  // the axis-aligned file passes
 }
 
@@ -112,11 +128,13 @@ TEST(CheckInputs, UnknownRtStructRoiIsAnErrorKnownOnesPass) {
   std::string err;
   fs::path cfg;
   auto config = [&](const std::string& roi) {
-    return "experiment: check_inputs\ndatasets:\n  rois: {stage: contour.rtstruct, params: {path: " + rt + ", roi: " + roi + "}}\n";
+    return "experiment: check_inputs\ndatasets:\n  rois: {stage: contour.rtstruct, params: {path: " + rt +
+           ", roi: " + roi + "}}\n";
   };
   EXPECT_EQ(check(d, config("NoSuchRoi"), err, &cfg), 2) << err;
   EXPECT_NE(err.find("'rois' (contour.rtstruct): " + rt + ": no ROI 'NoSuchRoi' (by number or name); available: 1 '"),
-            std::string::npos) << err;
+            std::string::npos)
+      << err;
   EXPECT_EQ(check(d, config("1"), err), 0) << err;
 }
 
@@ -125,11 +143,14 @@ TEST(CheckInputs, GoodFilesPassAndTheRunRecordsTheirOrientation) {
   // RAS directions (-1,0,0) (0,0,2) (0,-3,0) are LPS (1,0,0) (0,0,2) (0,3,0): axis 1 runs
   // along z and axis 2 along y, so the canonical volume swaps them.
   writeFile(d / "turned.nrrd", nrrd("(-1,0,0) (0,0,2) (0,-3,0)"));
-  const std::string yaml = "experiment: check_inputs\n"
-                           "datasets:\n"
-                           "  turned: {stage: source.nrrd, params: {path: " + (d / "turned.nrrd").string() + "}}\n"
-                           "steps:\n"
-                           "  - {stage: iso.marching_cubes, params: {threshold: 4.5}}\n";
+  const std::string yaml =
+      "experiment: check_inputs\n"
+      "datasets:\n"
+      "  turned: {stage: source.nrrd, params: {path: " +
+      (d / "turned.nrrd").string() +
+      "}}\n"
+      "steps:\n"
+      "  - {stage: iso.marching_cubes, params: {threshold: 4.5}}\n";
   std::string err;
   EXPECT_EQ(check(d, yaml, err), 0) << err;
   EXPECT_EQ(runCli({"run", (d / "c.yaml").string(), "--no-progress", "--out", (d / "out").string()}, &err), 0) << err;
@@ -153,11 +174,13 @@ TEST(CheckInputs, MeshFilesGetTheImportersPreReadChecks) {
   writeFile(d / "bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n");
   std::string err;
   fs::path cfg;
-  const int rc = check(d, "experiment: check_inputs\ndatasets:\n  m: {stage: source.mesh, params: {path: " +
-                              (d / "bad.off").string() + "}}\n",
+  const int rc = check(d,
+                       "experiment: check_inputs\ndatasets:\n  m: {stage: source.mesh, params: {path: " +
+                           (d / "bad.off").string() + "}}\n",
                        err, &cfg);
   EXPECT_EQ(rc, 2) << err;
   EXPECT_NE(err.find(cfg.string() + ":3:42: error: 'm' (source.mesh): " + (d / "bad.off").string() +
                      ":6: face 0 lists 4 vertices, but only 3 numbers follow in the file"),
-            std::string::npos) << err;
+            std::string::npos)
+      << err;
 }

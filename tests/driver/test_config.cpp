@@ -27,7 +27,8 @@ TEST(ConfigDiagnostics, EveryBadConfigGivesItsExpectedMessages) {
   int checked = 0;
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator("tests/configs"))
-    if (e.path().filename().string().rfind("bad_", 0) == 0 && e.path().extension() == ".yaml") files.push_back(e.path());
+    if (e.path().filename().string().rfind("bad_", 0) == 0 && e.path().extension() == ".yaml")
+      files.push_back(e.path());
   std::sort(files.begin(), files.end());
   for (const auto& f : files) {
     SCOPED_TRACE(f.string());
@@ -54,7 +55,8 @@ TEST(ConfigDiagnostics, CommandLineOverrideIsValidatedLikeTheFile) {
   LoadOptions o;
   o.sets = {"mc.threshold=abc"};
   EXPECT_FALSE(loadConfig("tests/configs/tiny.yaml", o, d));
-  EXPECT_EQ(d.str(), "--set mc.threshold=abc: error: stage 'iso.marching_cubes': 'threshold': expected a number, found 'abc'\n");
+  EXPECT_EQ(d.str(),
+            "--set mc.threshold=abc: error: stage 'iso.marching_cubes': 'threshold': expected a number, found 'abc'\n");
 }
 
 TEST(Config, DefaultsAreFilledAndOverridesApply) {
@@ -174,5 +176,6 @@ sweep:
 )";
   Diagnostics d;
   EXPECT_FALSE(loadConfigText(text, "r.yaml", {}, d));
-  EXPECT_EQ(d.str(), "r.yaml:8:5: error: sweep key 'dataset.radius': stage 'source.marschner_lobb' has no parameter 'radius'\n");
+  EXPECT_EQ(d.str(),
+            "r.yaml:8:5: error: sweep key 'dataset.radius': stage 'source.marschner_lobb' has no parameter 'radius'\n");
 }

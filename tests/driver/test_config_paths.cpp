@@ -76,7 +76,8 @@ TEST(ConfigPaths, SetValuesAreRelativeToTheWorkingDirectoryAlsoWhenARunFolderIsR
   const fs::path dir = testutil::freshDir("config_paths", "set");
   const fs::path cfg = writeRawExperiment(dir);
   std::string err;
-  ASSERT_EQ(runIn(dir, {"run", cfg.string(), "--no-progress", "--set", "v.path=exp/data/v.raw", "--out", "out"}, &err), 0)
+  ASSERT_EQ(runIn(dir, {"run", cfg.string(), "--no-progress", "--set", "v.path=exp/data/v.raw", "--out", "out"}, &err),
+            0)
       << err;
   const auto runs = driver::readCsv((dir / "out" / "runs.csv").string());
   ASSERT_EQ(runs.rows.size(), 1u);
@@ -112,8 +113,9 @@ sweep:
   EXPECT_EQ(std::get<std::string>(c->grid[0].values[0]), "configs/thesis/x.nrrd");
   EXPECT_EQ(std::get<std::string>(c->grid[0].values[1]), "/y.nrrd");
   // Not a file parameter: untouched.
-  auto c2 = loadConfigText("experiment: t\ndatasets:\n  r: {stage: contour.rtstruct, params: {path: a.dcm, roi: x/y}}\n",
-                           "configs/c.yaml", {}, d);
+  auto c2 =
+      loadConfigText("experiment: t\ndatasets:\n  r: {stage: contour.rtstruct, params: {path: a.dcm, roi: x/y}}\n",
+                     "configs/c.yaml", {}, d);
   ASSERT_TRUE(c2) << d.str();
   EXPECT_EQ(c2->dataset("r")->step.params.getString("path"), "configs/a.dcm");
   EXPECT_EQ(c2->dataset("r")->step.params.getString("roi"), "x/y");

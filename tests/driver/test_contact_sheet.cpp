@@ -65,7 +65,8 @@ TEST(ContactSheet, OnePngPerTableTilingItsRows) {
   const fs::path dir = fs::temp_directory_path() / ("voxlab_sheet_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   std::string err;
-  ASSERT_EQ(runVoxlab({"run", writeConfig(dir, true).string(), "--no-progress", "--out", (dir / "out").string()}, &err), 0)
+  ASSERT_EQ(runVoxlab({"run", writeConfig(dir, true).string(), "--no-progress", "--out", (dir / "out").string()}, &err),
+            0)
       << err;
   const fs::path sheet = dir / "out" / "views_sheet.png";
   ASSERT_TRUE(fs::exists(sheet));
@@ -81,14 +82,16 @@ TEST(ContactSheet, OnePngPerTableTilingItsRows) {
     EXPECT_GT(px[0], 0.3f) << k;
   }
   // deterministic: a second run gives the same bytes
-  ASSERT_EQ(runVoxlab({"run", writeConfig(dir, true).string(), "--no-progress", "--out", (dir / "out2").string()}, &err), 0);
+  ASSERT_EQ(
+      runVoxlab({"run", writeConfig(dir, true).string(), "--no-progress", "--out", (dir / "out2").string()}, &err), 0);
   std::ifstream a(sheet, std::ios::binary), b(dir / "out2" / "views_sheet.png", std::ios::binary);
   std::stringstream sa, sb;
   sa << a.rdbuf();
   sb << b.rdbuf();
   EXPECT_EQ(sa.str(), sb.str());
   // no images written: no sheet
-  ASSERT_EQ(runVoxlab({"run", writeConfig(dir, false).string(), "--no-progress", "--out", (dir / "out3").string()}, &err), 0);
+  ASSERT_EQ(
+      runVoxlab({"run", writeConfig(dir, false).string(), "--no-progress", "--out", (dir / "out3").string()}, &err), 0);
   EXPECT_FALSE(fs::exists(dir / "out3" / "views_sheet.png"));
   fs::remove_all(dir);
 }

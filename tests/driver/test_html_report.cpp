@@ -33,12 +33,14 @@ const fs::path& reportRun() {
 bool haveChromium() { return std::system("command -v chromium >/dev/null 2>&1") == 0; }
 
 /// Runs headless Chromium on the page; returns its exit status, stdout in @p out, stderr in @p log.
-int chromium(const std::string& args, const fs::path& page, const std::string& hash, std::string* out, std::string* log) {
+int chromium(const std::string& args, const fs::path& page, const std::string& hash, std::string* out,
+             std::string* log) {
   const fs::path o = page.parent_path() / "chromium.out", e = page.parent_path() / "chromium.err";
-  const std::string cmd = "timeout 120 chromium --headless=new --no-sandbox --disable-gpu --no-first-run "
-                          "--user-data-dir='" + (page.parent_path() / "chromium-profile").string() +
-                          "' --enable-logging=stderr --v=0 " + args + " 'file://" + fs::absolute(page).string() + hash +
-                          "' >'" + o.string() + "' 2>'" + e.string() + "'";
+  const std::string cmd =
+      "timeout 120 chromium --headless=new --no-sandbox --disable-gpu --no-first-run "
+      "--user-data-dir='" +
+      (page.parent_path() / "chromium-profile").string() + "' --enable-logging=stderr --v=0 " + args + " 'file://" +
+      fs::absolute(page).string() + hash + "' >'" + o.string() + "' 2>'" + e.string() + "'";
   const int rc = std::system(cmd.c_str());
   *out = readFile(o.string());
   *log = readFile(e.string());
@@ -60,8 +62,8 @@ TEST(HtmlReport, RunWritesASelfContainedPage) {
   ASSERT_TRUE(fs::exists(page));
   const std::string html = readFile(page.string());
   for (const char* want : {"<table class=\"sortable\" id=\"summary\"", "tiny", "revision", "machine", "results written",
-                           "data:image/png;base64,", "Tiny table", "mc.extract (ms, median ± MAD)", "err.rms_voxels (voxels)",
-                           "sphere · mc.threshold = 0"})
+                           "data:image/png;base64,", "Tiny table", "mc.extract (ms, median ± MAD)",
+                           "err.rms_voxels (voxels)", "sphere · mc.threshold = 0"})
     EXPECT_NE(html.find(want), std::string::npos) << want;
   // Nothing fetched from elsewhere: no scripts, styles or images by URL.
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
@@ -81,7 +83,8 @@ TEST(HtmlReport, ReportCommandRewritesThePageAndRejectsOtherDirectories) {
 }
 
 TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
-  if (!haveChromium()) GTEST_SKIP() << "chromium not installed (scripts/install-deps.sh installs it): browser test skipped";
+  if (!haveChromium())
+    GTEST_SKIP() << "chromium not installed (scripts/install-deps.sh installs it): browser test skipped";
   const fs::path page = reportRun() / "index.html";
   ASSERT_EQ(runCli({"report", reportRun().string()}), 0);
   std::string dom, log;
@@ -97,7 +100,9 @@ TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
     size_t n = 0;
     for (const auto& h : summary.header) {
       if (h == "mc.triangles") break;
-      if (h != "message" && !(h.size() > 3 && h.compare(h.size() - 3, 3, "_ms") == 0 && h.find("_median_ms") == std::string::npos)) ++n;
+      if (h != "message" &&
+          !(h.size() > 3 && h.compare(h.size() - 3, 3, "_ms") == 0 && h.find("_median_ms") == std::string::npos))
+        ++n;
     }
     return n;
   }();
@@ -109,7 +114,8 @@ TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
     const std::string row = (*it)[1];
     std::vector<std::string> cells;
     const std::regex tdRe("data-v=\"([^\"]*)\"");
-    for (auto c = std::sregex_iterator(row.begin(), row.end(), tdRe); c != std::sregex_iterator(); ++c) cells.push_back((*c)[1]);
+    for (auto c = std::sregex_iterator(row.begin(), row.end(), tdRe); c != std::sregex_iterator(); ++c)
+      cells.push_back((*c)[1]);
     if (cells.size() > col) got.push_back(std::stol(cells[col]));
   }
   EXPECT_EQ(got, want);
@@ -119,7 +125,9 @@ TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
   // count most columns of the cell agree on is the one read.
   std::string out;
   const fs::path shot = reportRun() / "shot.png";
-  ASSERT_EQ(chromium("--hide-scrollbars --window-size=1200,3000 --screenshot='" + shot.string() + "'", page, "", &out, &log), 0)
+  ASSERT_EQ(
+      chromium("--hide-scrollbars --window-size=1200,3000 --screenshot='" + shot.string() + "'", page, "", &out, &log),
+      0)
       << log;
   OIIO::ImageBuf img(shot.string());
   ASSERT_TRUE(img.read(0, 0, true, OIIO::TypeDesc::UINT8)) << img.geterror();
@@ -132,7 +140,8 @@ TEST(HtmlReport, ChromiumLoadsSortsAndShowsEveryPoint) {
     for (int y = 0; y < sp.height; ++y) {
       float px[4] = {0, 0, 0, 0};
       img.getpixel(x, y, px, 4);
-      const bool green = std::abs(px[0] * 255 - 215) < 6 && std::abs(px[1] * 255 - 239) < 6 && std::abs(px[2] * 255 - 215) < 6;
+      const bool green =
+          std::abs(px[0] * 255 - 215) < 6 && std::abs(px[1] * 255 - 239) < 6 && std::abs(px[2] * 255 - 215) < 6;
       if (green && !in) ++bands;
       in = green;
     }

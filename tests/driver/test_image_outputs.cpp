@@ -26,7 +26,8 @@ std::string sphereConfig(const std::string& outputs) {
   return "experiment: tests/image_outputs\n"
          "datasets:\n  ball: {stage: source.sphere, params: {radius: 20}}\n"
          "steps:\n  - {stage: dsr.render, label: dsr, params: {threshold: 0, width: 48, height: 48, view: [0, 0, 0]}}\n"
-         "outputs: " + outputs + "\n";
+         "outputs: " +
+         outputs + "\n";
 }
 
 /// Runs the sphere config with `outputs` into a fresh folder; returns the run folder.
@@ -35,7 +36,10 @@ fs::path runSphere(const std::string& outputs, const std::string& name, const st
   std::ofstream(dir / "c.yaml") << sphereConfig(outputs);
   std::string err;
   EXPECT_EQ(testutil::runCli({"run", (dir / "c.yaml").string(), "--no-progress", "--threads", threads, "--out",
-                              (dir / "out").string()}, &err), 0) << err;
+                              (dir / "out").string()},
+                             &err),
+            0)
+      << err;
   return dir / "out";
 }
 

@@ -35,8 +35,8 @@ TEST(Ports, AnUnnamedOptionalInputStaysUnconnected) {
 
 TEST(Ports, DocumentedDefaultsAreRecordedInResolvedYaml) {
   testutil::runYaml(kSdfWithoutBand, "ports", "resolved", "runs.csv");
-  const YAML::Node r =
-      YAML::LoadFile((testutil::freshDir("ports", "resolved_read").parent_path() / "resolved" / "out" / "resolved.yaml").string());
+  const YAML::Node r = YAML::LoadFile(
+      (testutil::freshDir("ports", "resolved_read").parent_path() / "resolved" / "out" / "resolved.yaml").string());
   const YAML::Node steps = r["steps"];
   ASSERT_EQ(steps.size(), 5u);
   EXPECT_FALSE(steps[2]["default_inputs"]);  // err: every input named or unconnected
@@ -59,7 +59,8 @@ TEST(Ports, DescribeSaysHowEachInputBindsWhenUnnamed) {
             std::string::npos)
       << out;
   EXPECT_NE(out.find("leaves the accuracy empty) [unnamed: optional; default: the latest field]"), std::string::npos);
-  EXPECT_NE(out.find("for truth: trilinear [dense] [unnamed: optional; default: the latest volume; required when truth=trilinear]"),
+  EXPECT_NE(out.find("for truth: trilinear [dense] [unnamed: optional; default: the latest volume; required when "
+                     "truth=trilinear]"),
             std::string::npos);
   EXPECT_NE(out.find("geometry: the render's geometry output [unnamed: the latest image]"), std::string::npos);
 }

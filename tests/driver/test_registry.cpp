@@ -77,13 +77,15 @@ TEST(Registry, HoldsExactlyTheExpectedStages) {
 }
 
 TEST(Registry, EveryStageIsDocumentedAndWellFormed) {
-  const std::vector<std::string> families = {"source", "iso", "vr", "dsr", "shade", "cut", "soft", "vox", "contour", "metric"};
+  const std::vector<std::string> families = {"source", "iso",  "vr",  "dsr",     "shade",
+                                             "cut",    "soft", "vox", "contour", "metric"};
   for (const auto* s : Registry::all()) {
     SCOPED_TRACE(s->name);
     EXPECT_NE(std::find(families.begin(), families.end(), s->family()), families.end());
     EXPECT_FALSE(s->doc.empty());
     for (const auto& p : s->params) EXPECT_FALSE(p.doc.empty()) << p.name;
-    for (const auto& t : s->timings) EXPECT_TRUE(t.name.size() > 3 && t.name.substr(t.name.size() - 3) == "_ms") << t.name;
+    for (const auto& t : s->timings)
+      EXPECT_TRUE(t.name.size() > 3 && t.name.substr(t.name.size() - 3) == "_ms") << t.name;
     std::string d = driver::describeStage(s->name);
     for (const auto& p : s->params) EXPECT_NE(d.find(p.name), std::string::npos);
     EXPECT_NE(driver::stagesListing().find(s->name), std::string::npos);
@@ -92,7 +94,8 @@ TEST(Registry, EveryStageIsDocumentedAndWellFormed) {
 
 TEST(Registry, DescribeMarchingCubesDocumentsEveryParameter) {
   std::string d = driver::describeStage("iso.marching_cubes");
-  for (const char* s : {"threshold (double) required", "shell (bool) = false", "normals (enum) = gradient  in {gradient, mesh}",
-                        "<label>.extract_ms", "<label>.transverse_cells", "§2.2"})
+  for (const char* s :
+       {"threshold (double) required", "shell (bool) = false", "normals (enum) = gradient  in {gradient, mesh}",
+        "<label>.extract_ms", "<label>.transverse_cells", "§2.2"})
     EXPECT_NE(d.find(s), std::string::npos) << s << "\n" << d;
 }

@@ -110,7 +110,7 @@ steps:
 TEST(DriverRun, ThresholdOutsideTheDataIsAWarningAndAnEmptyMesh) {
   auto d = tempDir("range");
   ASSERT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--quick", "--set", "mc.threshold=1000", "--out", d.string(),
-                    "--no-progress"}),
+                       "--no-progress"}),
             0);
   CsvTable runs = readCsv((d / "runs.csv").string());
   ASSERT_EQ(runs.rows.size(), 2u);
@@ -126,7 +126,8 @@ TEST(DriverRun, ResumeSkipsRecordedPointsAndGivesTheSameResult) {
   t.rows.resize(5);  // as if interrupted after 2.5 points
   writeFileAtomic((part / "runs.csv").string(), formatCsv(t));
   std::string out;
-  ASSERT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--out", part.string(), "--resume", "--no-progress"}, &out), 0);
+  ASSERT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--out", part.string(), "--resume", "--no-progress"}, &out),
+            0);
   EXPECT_NE(out.find("(5 already done)"), std::string::npos) << out;
   EXPECT_EQ(csvNoTimings(full / "runs.csv"), csvNoTimings(part / "runs.csv"));
   EXPECT_EQ(csvNoTimings(full / "summary.csv"), csvNoTimings(part / "summary.csv"));
@@ -136,9 +137,9 @@ TEST(DriverRun, ResumeRefusesAChangedConfig) {
   auto d = tempDir("res_changed");
   ASSERT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--quick", "--out", d.string(), "--no-progress"}), 0);
   std::string err;
-  EXPECT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--quick", "--set", "img.width=10", "--out", d.string(), "--resume",
-                    "--no-progress"},
-                   nullptr, &err),
+  EXPECT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--quick", "--set", "img.width=10", "--out", d.string(),
+                       "--resume", "--no-progress"},
+                      nullptr, &err),
             2);
   EXPECT_NE(err.find("cannot resume: the config changed"), std::string::npos) << err;
 }
@@ -152,8 +153,10 @@ TEST(DriverRun, ShardsMergeIntoTheSingleRun) {
   ASSERT_EQ(runVoxlab({"merge", s0.string(), s1.string(), "--out", merged.string()}), 0);
   EXPECT_EQ(csvNoTimings(single / "runs.csv"), csvNoTimings(merged / "runs.csv"));
   EXPECT_EQ(csvNoTimings(single / "summary.csv"), csvNoTimings(merged / "summary.csv"));
-  EXPECT_EQ(voxlab::testutil::stableTable(single / "tiny_table.md"), voxlab::testutil::stableTable(merged / "tiny_table.md"));
-  EXPECT_EQ(runVoxlab({"merge", s0.string(), s0.string(), "--out", tempDir("sh_dup").string()}), 2);  // overlapping shards
+  EXPECT_EQ(voxlab::testutil::stableTable(single / "tiny_table.md"),
+            voxlab::testutil::stableTable(merged / "tiny_table.md"));
+  EXPECT_EQ(runVoxlab({"merge", s0.string(), s0.string(), "--out", tempDir("sh_dup").string()}),
+            2);  // overlapping shards
 }
 
 TEST(DriverRun, TableShowsPublishedBesideOursWithRatios) {
@@ -162,7 +165,8 @@ TEST(DriverRun, TableShowsPublishedBesideOursWithRatios) {
   CsvTable s = readCsv((d / "summary.csv").string());
   std::string sphere, torus;
   for (size_t i = 0; i < s.rows.size(); ++i)
-    if (s.cell(i, "mc.threshold") == "0") (s.cell(i, "dataset") == "sphere" ? sphere : torus) = s.cell(i, "mc.triangles");
+    if (s.cell(i, "mc.threshold") == "0")
+      (s.cell(i, "dataset") == "sphere" ? sphere : torus) = s.cell(i, "mc.triangles");
   std::string md = bytes(d / "tiny_table.md");
   char ratio[32];
   std::snprintf(ratio, sizeof ratio, "%.3f", std::stod(torus) / std::stod(sphere));
@@ -194,15 +198,16 @@ TEST(DriverRun, SigintKeepsCompletedRowsAndResumeFinishes) {
     EXPECT_EQ(r[2], "ok");
   }
   std::string out;
-  ASSERT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--set", "repeats=40", "--out", d.string(), "--resume", "--threads",
-                    "1", "--no-progress"},
-                   &out),
+  ASSERT_EQ(runVoxlab({"run", "tests/configs/tiny.yaml", "--set", "repeats=40", "--out", d.string(), "--resume",
+                       "--threads", "1", "--no-progress"},
+                      &out),
             0);
   EXPECT_EQ(readCsv((d / "runs.csv").string()).rows.size(), 240u);
 }
 
 TEST(Report, ParetoFrontMinimisesBoth) {
-  std::vector<ChartPoint> pts = {{1, 5, "a", "p0"}, {2, 3, "a", "p1"}, {3, 4, "b", "p2"}, {4, 1, "b", "p3"}, {0.5, 9, "a", "p4"}};
+  std::vector<ChartPoint> pts = {
+      {1, 5, "a", "p0"}, {2, 3, "a", "p1"}, {3, 4, "b", "p2"}, {4, 1, "b", "p3"}, {0.5, 9, "a", "p4"}};
   auto f = paretoFront(pts);
   std::vector<size_t> want = {4, 0, 1, 3};
   EXPECT_EQ(f, want);

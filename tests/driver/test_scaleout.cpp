@@ -73,9 +73,11 @@ std::string text(const fs::path& p) { return voxlab::testutil::fileBytes(p); }
 TEST(Sweep, PointIdsArePaddedToTheSweepSoTheySortAsNumbers) {
   std::string values;
   for (int i = 0; i < 10001; ++i) values += (i ? ", " : "") + std::to_string(i % 7);
-  Config c = load("experiment: t\ndatasets:\n  a: {stage: source.sphere}\nsteps:\n"
-                  "  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}\n"
-                  "sweep:\n  grid:\n    mc.threshold: [" + values + "]\n");
+  Config c = load(
+      "experiment: t\ndatasets:\n  a: {stage: source.sphere}\nsteps:\n"
+      "  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}\n"
+      "sweep:\n  grid:\n    mc.threshold: [" +
+      values + "]\n");
   auto pts = expandSweep(c);
   ASSERT_EQ(pts.size(), 10001u);
   EXPECT_EQ(pts[7].id(), "p00007");
@@ -95,7 +97,8 @@ TEST(Schedule, BuildGroupsShareEveryBuildAndShardsNeverSplitThem) {
     std::vector<int> owner(groups.size(), -1);
     for (int k = 0; k < n; ++k) {
       auto mine = shardGroups(groups, k, n);
-      for (size_t i = 1; i < mine.size(); ++i) EXPECT_EQ(mine[i], mine[i - 1] + 1) << "shard " << k << "/" << n << " not contiguous";
+      for (size_t i = 1; i < mine.size(); ++i)
+        EXPECT_EQ(mine[i], mine[i - 1] + 1) << "shard " << k << "/" << n << " not contiguous";
       for (size_t g : mine) {
         EXPECT_EQ(owner[g], -1) << "group " << g << " in two shards";
         owner[g] = k;
@@ -182,10 +185,16 @@ TEST(ScaleOut, MergeRefusesAnIncompleteShardSetUnlessPartial) {
   auto cfg = writeConfig(dir, kOctreeSweep).string();
   std::string err;
   for (int k = 0; k < 2; ++k)
-    ASSERT_EQ(runCli({"run", cfg, "--no-progress", "--shard", std::to_string(k) + "/3", "--out", (dir / std::to_string(k)).string()}, &err), 0);
+    ASSERT_EQ(runCli({"run", cfg, "--no-progress", "--shard", std::to_string(k) + "/3", "--out",
+                      (dir / std::to_string(k)).string()},
+                     &err),
+              0);
   EXPECT_EQ(runCli({"merge", "--out", (dir / "m").string(), (dir / "0").string(), (dir / "1").string()}, &err), 2);
   EXPECT_NE(err.find("missing shard 2/3"), std::string::npos) << err;
-  EXPECT_EQ(runCli({"merge", "--partial", "--out", (dir / "p").string(), (dir / "0").string(), (dir / "1").string()}, &err), 0) << err;
+  EXPECT_EQ(
+      runCli({"merge", "--partial", "--out", (dir / "p").string(), (dir / "0").string(), (dir / "1").string()}, &err),
+      0)
+      << err;
 
   ASSERT_EQ(runCli({"run", cfg, "--no-progress", "--shard", "2/3", "--out", (dir / "2").string()}, &err), 0);
   // An unfinished shard: its last row lost (shard 1/3 holds no group: 2 groups over 3 shards).
@@ -193,19 +202,27 @@ TEST(ScaleOut, MergeRefusesAnIncompleteShardSetUnlessPartial) {
   ASSERT_FALSE(t.rows.empty());
   t.rows.pop_back();
   writeFileAtomic((dir / "2/runs.csv").string(), formatCsv(t));
-  EXPECT_EQ(runCli({"merge", "--out", (dir / "m").string(), (dir / "0").string(), (dir / "1").string(), (dir / "2").string()}, &err), 2);
+  EXPECT_EQ(
+      runCli({"merge", "--out", (dir / "m").string(), (dir / "0").string(), (dir / "1").string(), (dir / "2").string()},
+             &err),
+      2);
   EXPECT_NE(err.find("shard 2/3"), std::string::npos) << err;
   EXPECT_NE(err.find("incomplete"), std::string::npos) << err;
   // Shards of different splits are not one set.
   ASSERT_EQ(runCli({"run", cfg, "--no-progress", "--shard", "0/2", "--out", (dir / "x").string()}, &err), 0);
-  EXPECT_EQ(runCli({"merge", "--partial", "--out", (dir / "m").string(), (dir / "0").string(), (dir / "x").string()}, &err), 2);
+  EXPECT_EQ(
+      runCli({"merge", "--partial", "--out", (dir / "m").string(), (dir / "0").string(), (dir / "x").string()}, &err),
+      2);
   EXPECT_NE(err.find("not one shard set"), std::string::npos) << err;
 }
 
 TEST(ScaleOut, RowsRecordHostWorkerAndStartAndResolvedListsHosts) {
   auto dir = freshDir("scaleout", "prov");
   std::string err;
-  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--shard", "1/2", "--out", dir.string()}, &err), 0);
+  ASSERT_EQ(
+      runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--shard", "1/2", "--out", dir.string()},
+             &err),
+      0);
   CsvTable t = readCsv((dir / "runs.csv").string());
   ASSERT_FALSE(t.rows.empty());
   for (size_t i = 0; i < t.rows.size(); ++i) {
@@ -229,13 +246,15 @@ TEST(ScaleOut, TornLastLineIsDroppedAndRunAgainOnResume) {
   ASSERT_NE(csv.back(), '\n');
   std::ofstream(part / "runs.csv", std::ios::binary | std::ios::trunc) << csv;
   std::string err;
-  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--no-progress", "--resume", "--out", part.string()}, &err), 0) << err;
+  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--no-progress", "--resume", "--out", part.string()}, &err), 0)
+      << err;
   EXPECT_EQ(stable(full / "runs.csv"), stable(part / "runs.csv"));
 }
 
 TEST(ScaleOut, SigkillThenResumeGivesTheUninterruptedRun) {
   auto full = freshDir("scaleout", "kill_full"), part = freshDir("scaleout", "kill_part");
-  const std::vector<std::string> args = {"run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress"};
+  const std::vector<std::string> args = {
+      "run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress"};
   auto with = [&](std::vector<std::string> a, const fs::path& out) {
     a.push_back("--out");
     a.push_back(out.string());
@@ -257,10 +276,17 @@ TEST(ScaleOut, SigkillThenResumeGivesTheUninterruptedRun) {
   EXPECT_GE(before, 30u);
   EXPECT_LT(before, 180u);
   std::string out, err;
-  ASSERT_EQ(runCli(with({"run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress", "--resume"}, part), &err), 0) << err;
+  ASSERT_EQ(runCli(with({"run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress",
+                         "--resume"},
+                        part),
+                   &err),
+            0)
+      << err;
   EXPECT_EQ(stable(full / "runs.csv"), stable(part / "runs.csv"));
-  EXPECT_EQ(voxlab::testutil::stableTable(full / "tiny_table.md"), voxlab::testutil::stableTable(part / "tiny_table.md"));
-  for (const auto& e : fs::directory_iterator(part)) EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  EXPECT_EQ(voxlab::testutil::stableTable(full / "tiny_table.md"),
+            voxlab::testutil::stableTable(part / "tiny_table.md"));
+  for (const auto& e : fs::directory_iterator(part))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
 }
 
 TEST(RunFolder, ASecondRunOnOneFolderIsRefusedWhileTheFirstHoldsIt) {
@@ -272,7 +298,8 @@ TEST(RunFolder, ASecondRunOnOneFolderIsRefusedWhileTheFirstHoldsIt) {
     EXPECT_NE(err.find("another voxlab run (pid " + std::to_string(::getpid())), std::string::npos) << err;
     EXPECT_FALSE(fs::exists(dir / "runs.csv"));
   }
-  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--out", dir.string()}, &err), 0) << err;
+  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--out", dir.string()}, &err), 0)
+      << err;
 }
 
 TEST(RunFolder, ForeignFoldersEmptyOutAndUnwritableFoldersAreRefused) {
@@ -285,7 +312,8 @@ TEST(RunFolder, ForeignFoldersEmptyOutAndUnwritableFoldersAreRefused) {
   EXPECT_NE(err.find("--out is empty"), std::string::npos) << err;
   EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--shard", "1/2/3"}, &err), 2);
   // /proc refuses new directories even to root: an I/O failure, not a config error.
-  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--out", "/proc/voxlab-run"}, &err), 3);
+  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--out", "/proc/voxlab-run"}, &err),
+            3);
   EXPECT_NE(err.find("/proc/voxlab-run"), std::string::npos) << err;
 }
 
@@ -307,16 +335,19 @@ int shell(const std::string& cmd) {
 }  // namespace
 
 TEST(Mpi, RanksGiveTheSingleProcessRunByteForByte) {
-  if (!voxlab::driver::mpi::built() || mpirun().empty()) GTEST_SKIP() << "voxlab built without MPI, or no mpirun (openmpi-bin)";
+  if (!voxlab::driver::mpi::built() || mpirun().empty())
+    GTEST_SKIP() << "voxlab built without MPI, or no mpirun (openmpi-bin)";
   auto dir = freshDir("scaleout", "mpi");
   std::string err;
-  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--no-progress", "--out", (dir / "single").string()}, &err), 0) << err;
+  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--no-progress", "--out", (dir / "single").string()}, &err), 0)
+      << err;
   ASSERT_EQ(shell(mpirun() + " -n 3 " VOXLAB_BIN " run tests/configs/tiny.yaml --threads 1 --no-progress --out " +
                   (dir / "ranks").string()),
             0);
   EXPECT_EQ(stable(dir / "single/runs.csv"), stable(dir / "ranks/runs.csv"));
   EXPECT_EQ(stable(dir / "single/summary.csv"), stable(dir / "ranks/summary.csv"));
-  EXPECT_EQ(voxlab::testutil::stableTable(dir / "single/tiny_table.md"), voxlab::testutil::stableTable(dir / "ranks/tiny_table.md"));
+  EXPECT_EQ(voxlab::testutil::stableTable(dir / "single/tiny_table.md"),
+            voxlab::testutil::stableTable(dir / "ranks/tiny_table.md"));
   int images = 0;
   for (const auto& e : fs::directory_iterator(dir / "single/images")) {
     EXPECT_EQ(text(e.path()), text(dir / "ranks/images" / e.path().filename())) << e.path();
@@ -332,13 +363,14 @@ TEST(Mpi, RanksGiveTheSingleProcessRunByteForByte) {
 }
 
 TEST(Mpi, BuildHeavySweepBuildsOnceWhateverTheRankCount) {
-  if (!voxlab::driver::mpi::built() || mpirun().empty()) GTEST_SKIP() << "voxlab built without MPI, or no mpirun (openmpi-bin)";
+  if (!voxlab::driver::mpi::built() || mpirun().empty())
+    GTEST_SKIP() << "voxlab built without MPI, or no mpirun (openmpi-bin)";
   auto dir = freshDir("scaleout", "mpi_builds");
   auto cfg = writeConfig(dir, kOctreeSweep).string();
   for (int n : {2, 3}) {
     auto out = dir / ("n" + std::to_string(n));
-    ASSERT_EQ(shell(mpirun() + " -n " + std::to_string(n) + " " VOXLAB_BIN " run " + cfg + " --threads 1 --no-progress --out " +
-                    out.string()),
+    ASSERT_EQ(shell(mpirun() + " -n " + std::to_string(n) + " " VOXLAB_BIN " run " + cfg +
+                    " --threads 1 --no-progress --out " + out.string()),
               0);
     EXPECT_EQ(resolvedBuilds(out), 2u) << n << " ranks";
     EXPECT_EQ(readCsv((out / "runs.csv").string()).rows.size(), 24u);
@@ -346,7 +378,8 @@ TEST(Mpi, BuildHeavySweepBuildsOnceWhateverTheRankCount) {
 }
 
 TEST(Mpi, AKilledJobLeavesAFolderThatResumeCompletes) {
-  if (!voxlab::driver::mpi::built() || mpirun().empty()) GTEST_SKIP() << "voxlab built without MPI, or no mpirun (openmpi-bin)";
+  if (!voxlab::driver::mpi::built() || mpirun().empty())
+    GTEST_SKIP() << "voxlab built without MPI, or no mpirun (openmpi-bin)";
   auto dir = freshDir("scaleout", "mpi_kill");
   std::string err;
   const std::string sets = " --set repeats=30 --threads 1 --no-progress";
@@ -377,12 +410,10 @@ TEST(Mpi, AKilledJobLeavesAFolderThatResumeCompletes) {
     try {
       RunFolderLock probe((dir / "part").string());
       break;
-    } catch (const voxlab::InputError&) {
-      ::usleep(100000);
-    }
+    } catch (const voxlab::InputError&) { ::usleep(100000); }
   }
-  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress", "--resume",
-                    "--out", (dir / "part").string()},
+  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--set", "repeats=30", "--threads", "1", "--no-progress",
+                    "--resume", "--out", (dir / "part").string()},
                    &err),
             0)
       << err;
@@ -422,9 +453,14 @@ TEST(RunFolder, AReadOnlyDiskIsAnIoFailure) {
   SmallDisk disk("ro_disk", "size=4m");
   if (!disk.ok) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
   std::string err;
-  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--out", (disk.dir / "run").string()}, &err), 0);
+  ASSERT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--out", (disk.dir / "run").string()},
+                   &err),
+            0);
   ASSERT_EQ(shell("mount -o remount,ro " + disk.dir.string()), 0);
-  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--resume", "--out", (disk.dir / "run").string()}, &err), 3);
+  EXPECT_EQ(runCli({"run", "tests/configs/tiny.yaml", "--quick", "--no-progress", "--resume", "--out",
+                    (disk.dir / "run").string()},
+                   &err),
+            3);
   EXPECT_FALSE(err.empty());
   expectNoTemporaryFiles(disk.dir);
 }
@@ -442,7 +478,8 @@ steps:
 sweep:
   grid:
     field.cell_size: [4, 6]
-outputs: {images: false, volumes: )") + format + "}\n").string();
+outputs: {images: false, volumes: )") + format + "}\n")
+                                .string();
     const fs::path out = dir / format;
     std::string err;
     ASSERT_EQ(runCli({"run", cfg, "--no-progress", "--out", out.string()}, &err), 0) << err;
@@ -454,8 +491,9 @@ outputs: {images: false, volumes: )") + format + "}\n").string();
     EXPECT_NE(voxlab::dimsOf(va)[0], voxlab::dimsOf(vb)[0]);  // cell size 4 against 6
   }
   std::string err;
-  EXPECT_EQ(runCli({"check", writeConfig(dir, "experiment: t\ndatasets:\n  a: {stage: source.sphere}\nsteps:\n"
-                                              "  - {stage: iso.marching_cubes, label: mc}\noutputs: {volumes: tiff}\n")
+  EXPECT_EQ(runCli({"check", writeConfig(dir,
+                                         "experiment: t\ndatasets:\n  a: {stage: source.sphere}\nsteps:\n"
+                                         "  - {stage: iso.marching_cubes, label: mc}\noutputs: {volumes: tiff}\n")
                                  .string()},
                    &err),
             2);

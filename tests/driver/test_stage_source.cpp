@@ -30,9 +30,12 @@ TEST(StageSource, EveryStageNamesAnExistingFileThatRegistersIt) {
 
 TEST(StageSource, FamiliesLeadToTheirAdapterFiles) {
   const std::pair<const char*, const char*> expect[] = {
-      {"dsr.render", "engine/stages/dsr_stages.cpp"},         {"shade.grey6", "engine/stages/shade_stages.cpp"},
-      {"shade.adaptive", "engine/stages/shade_stages.cpp"},   {"cut.buffer", "engine/stages/cut_stages.cpp"},
-      {"cut.planes", "engine/stages/cut_stages.cpp"},         {"metric.surface_image", "engine/stages/metric_stages.cpp"},
+      {"dsr.render", "engine/stages/dsr_stages.cpp"},
+      {"shade.grey6", "engine/stages/shade_stages.cpp"},
+      {"shade.adaptive", "engine/stages/shade_stages.cpp"},
+      {"cut.buffer", "engine/stages/cut_stages.cpp"},
+      {"cut.planes", "engine/stages/cut_stages.cpp"},
+      {"metric.surface_image", "engine/stages/metric_stages.cpp"},
       {"iso.marching_cubes", "engine/stages/iso_stages.cpp"},
   };
   for (const auto& [name, file] : expect) {

@@ -34,7 +34,8 @@ std::vector<std::string> columnCells(const std::string& md, const std::string& h
       std::vector<std::string> cells;
       std::stringstream ss(line.substr(2));
       std::string c;
-      while (std::getline(ss, c, '|')) cells.push_back(c.substr(c.find_first_not_of(' '), c.find_last_not_of(' ') - c.find_first_not_of(' ') + 1));
+      while (std::getline(ss, c, '|'))
+        cells.push_back(c.substr(c.find_first_not_of(' '), c.find_last_not_of(' ') - c.find_first_not_of(' ') + 1));
       if (col < cells.size()) out.push_back(cells[col]);
     } else if (in_table && line.rfind("|", 0) != 0) {
       break;
@@ -95,7 +96,9 @@ TEST(TableFormat, RowsOfDifferentUnitsGetATableEachWithOneFormatAndTheMachineAnd
   const fs::path d = voxlab::testutil::freshDir("table_format", "units");
   std::ofstream(d / "c.yaml") << kUnitsConfig;
   std::string err;
-  ASSERT_EQ(voxlab::testutil::runCli({"run", (d / "c.yaml").string(), "--out", (d / "out").string(), "--no-progress"}, &err), 0)
+  ASSERT_EQ(
+      voxlab::testutil::runCli({"run", (d / "c.yaml").string(), "--out", (d / "out").string(), "--no-progress"}, &err),
+      0)
       << err;
   const std::string md = readFile((d / "out/mixed.md").string());
   EXPECT_EQ(md.find(" or "), std::string::npos) << md;
@@ -117,8 +120,9 @@ TEST(TableFormat, RowsOfDifferentUnitsGetATableEachWithOneFormatAndTheMachineAnd
   for (const auto& c : columnCells(md, "## count", 2)) EXPECT_TRUE(std::regex_match(c, std::regex("[0-9]+"))) << c;
   // where and when: the CPU of resolved.yaml and the dates of runs.csv
   const CsvTable runs = readCsv((d / "out/runs.csv").string());
-  EXPECT_TRUE(std::regex_search(md, std::regex("Measured on [^\\n]+, [0-9]+ threads, " +
-                                               runs.cell(0, "started").substr(0, 10) + "T[0-9:]+Z – [^;]+Z; revision ")))
+  EXPECT_TRUE(
+      std::regex_search(md, std::regex("Measured on [^\\n]+, [0-9]+ threads, " + runs.cell(0, "started").substr(0, 10) +
+                                       "T[0-9:]+Z – [^;]+Z; revision ")))
       << md;
   // `voxlab report` re-renders the same table from runs.csv
   ASSERT_EQ(voxlab::testutil::runCli({"report", (d / "out").string()}, &err), 0) << err;
@@ -132,8 +136,9 @@ TEST(TableFormat, ABaselineInAnotherUnitIsAConfigError) {
                             "published: 9000, unit: count, baseline: \"small · time\"}");
   Diagnostics diags;
   EXPECT_FALSE(loadConfigText(yaml, "units.yaml", {}, diags));
-  EXPECT_NE(diags.str().find("units.yaml:16:9: error: table 'mixed': row 'big · triangles' (count) has its ratio taken to "
-                             "'small · time' (s): a baseline must be in the row's unit"),
-            std::string::npos)
+  EXPECT_NE(
+      diags.str().find("units.yaml:16:9: error: table 'mixed': row 'big · triangles' (count) has its ratio taken to "
+                       "'small · time' (s): a baseline must be in the row's unit"),
+      std::string::npos)
       << diags.str();
 }

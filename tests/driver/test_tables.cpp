@@ -36,7 +36,9 @@ tables:
   const fs::path d = voxlab::testutil::freshDir("tables", "spread");
   std::ofstream(d / "c.yaml") << cfg;
   std::string err;
-  ASSERT_EQ(voxlab::testutil::runCli({"run", (d / "c.yaml").string(), "--out", (d / "out").string(), "--no-progress"}, &err), 0)
+  ASSERT_EQ(
+      voxlab::testutil::runCli({"run", (d / "c.yaml").string(), "--out", (d / "out").string(), "--no-progress"}, &err),
+      0)
       << err;
   const CsvTable s = readCsv((d / "out/summary.csv").string());
   const std::string tri = s.cell(0, "mc.triangles");
@@ -50,7 +52,7 @@ tables:
 TEST(Tables, OneNumberFormat) {
   const std::vector<std::pair<double, std::string>> cases = {
       {0.06782, "0.06782"}, {2.7e-4, "0.00027"}, {6.9e-5, "0.000069"}, {0.817, "0.817"}, {28.6, "28.6"},
-      {1.5, "1.5"},         {100, "100"},        {12345.6, "12346"},   {-0.5, "-0.5"},  {1e-12, "1.000e-12"}};
+      {1.5, "1.5"},         {100, "100"},        {12345.6, "12346"},   {-0.5, "-0.5"},   {1e-12, "1.000e-12"}};
   for (const auto& [v, want] : cases) EXPECT_EQ(readableNumber(v), want) << v;
   EXPECT_EQ(readableNumber(std::nan("")), "–");
 }

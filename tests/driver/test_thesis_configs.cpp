@@ -119,7 +119,8 @@ TEST(ThesisConfigs, AccuracyQuickMeasuresEveryMethodAgainstTheExactSurface) {
     for (const auto& h : t.header)
       if (h.rfind("err_", 0) == 0 && h.find(".rms_voxels") != std::string::npos) {
         EXPECT_GT(num(t, i, h), 0) << h;
-        EXPECT_LT(num(t, i, h), ds == "marschner_lobb" ? 0.5 : 0.15) << h;  // linear interpolation: a fraction of a voxel
+        EXPECT_LT(num(t, i, h), ds == "marschner_lobb" ? 0.5 : 0.15)
+            << h;  // linear interpolation: a fraction of a voxel
       }
     // iso.fast tiles exactly what marching cubes does.
     EXPECT_EQ(t.cell(i, "err_fast.rms_voxels"), t.cell(i, "err_mc.rms_voxels"));
@@ -141,7 +142,8 @@ TEST(ThesisConfigs, Table33QuickHoldsTheRayCastingClaims) {
     SCOPED_TRACE(v);
     for (const char* s : {"trilinear", "jumps", "bilinear"}) {
       // Early termination never increases the samples.
-      EXPECT_LE(num(t, row[std::string(v) + "|0.1|" + s], "vr.samples"), num(t, row[std::string(v) + "|0|" + s], "vr.samples"));
+      EXPECT_LE(num(t, row[std::string(v) + "|0.1|" + s], "vr.samples"),
+                num(t, row[std::string(v) + "|0|" + s], "vr.samples"));
     }
     // Bilinear sampling computes about half the normals of the jump sampling with the same step.
     const double ratio = num(t, row[std::string(v) + "|0|bilinear"], "vr.normals_computed") /
@@ -162,7 +164,8 @@ TEST(ThesisConfigs, Table357QuickHoldsTheViewingModelClaims) {
     EXPECT_LE(num(t, i, "bil_t.samples"), num(t, i, "bil.samples"));
     EXPECT_LE(num(t, i, "jump_t.samples"), num(t, i, "jump.samples"));
     EXPECT_EQ(num(t, i, "noshade_t.normals_computed"), 0);
-    for (const char* m : {"xray", "mip", "dmip", "sab"}) EXPECT_EQ(num(t, i, std::string(m) + ".normals_computed"), 0) << m;
+    for (const char* m : {"xray", "mip", "dmip", "sab"})
+      EXPECT_EQ(num(t, i, std::string(m) + ".normals_computed"), 0) << m;
     const double ratio = num(t, i, "bil.normals_computed") / num(t, i, "jump.normals_computed");
     EXPECT_GT(ratio, 0.4);
     EXPECT_LT(ratio, 0.6);

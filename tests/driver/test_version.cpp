@@ -17,7 +17,7 @@ TEST(Version, PrintsVersionBuiltRevisionCompilerAndLibraries) {
   EXPECT_TRUE(std::regex_match(voxlab::driver::builtRevision(), std::regex("[0-9a-f]{12}(-dirty)?|unknown")))
       << voxlab::driver::builtRevision();
   EXPECT_NE(v.find("revision  " + voxlab::driver::builtRevision() + " (at build time)"), std::string::npos) << v;
-  for (const char* lib : {"compiler  ", "Embree 3.", "OpenVDB 10.", "OpenMesh 9.", "OpenImageIO 2.", "oneTBB", "yaml-cpp 0.",
-                          "fmt ", "CLI11 "})
+  for (const char* lib : {"compiler  ", "Embree 3.", "OpenVDB 10.", "OpenMesh 9.", "OpenImageIO 2.", "oneTBB",
+                          "yaml-cpp 0.", "fmt ", "CLI11 "})
     EXPECT_NE(v.find(lib), std::string::npos) << lib << " in\n" << v;
 }

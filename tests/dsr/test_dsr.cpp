@@ -146,7 +146,7 @@ TEST(DsrTransverseBits, CountsTransverseCells) {
   EXPECT_EQ(TransverseBits(v, {0.5}).count(), 1u);
   EXPECT_EQ(TransverseBits(v, {1.0}).count(), 1u);  // a voxel equal to tau is inside (>= tau)
   EXPECT_EQ(TransverseBits(v, {0.5, 1.5}).count(), 2u);
-  EXPECT_EQ(TransverseBits(v, {2.0}).count(), 1u);   // the voxel at 2 is inside, the one at 1 is not
+  EXPECT_EQ(TransverseBits(v, {2.0}).count(), 1u);  // the voxel at 2 is inside, the one at 1 is not
   EXPECT_EQ(TransverseBits(v, {2.5}).count(), 0u);
 }
 
@@ -166,7 +166,8 @@ TEST(DsrTransverseBits, SameInsideRuleAsMarchingCubesOnIntegerData) {
   Volume<float> w(4, 4, 4);
   for (int64_t k = 0; k < 4; ++k)
     for (int64_t j = 0; j < 4; ++j)
-      for (int64_t i = 0; i < 4; ++i) w.at(i, j, k) = (i == 1 || i == 2) && (j == 1 || j == 2) && (k == 1 || k == 2) ? 7.0f : 0.0f;
+      for (int64_t i = 0; i < 4; ++i)
+        w.at(i, j, k) = (i == 1 || i == 2) && (j == 1 || j == 2) && (k == 1 || k == 2) ? 7.0f : 0.0f;
   const Camera cam = Camera::fromAngles({0, 0, 0}, w.worldMin(), w.worldMax(), 8, 8);
   VoxelOptions o;
   o.threshold = 7;
@@ -292,7 +293,7 @@ TEST(CutPlanes, ExtractionEqualsAFullReRenderPixelForPixel) {
       const std::vector<std::vector<Plane>> sets = {
           {},
           {{normalize(Vec3{0.3, -0.2, 1}), -dot(normalize(Vec3{0.3, -0.2, 1}), c)}},
-          {{{0, 0, 1}, -c.z + 3}, {{0, 0, -1}, c.z + 6}},                       // a band
+          {{{0, 0, 1}, -c.z + 3}, {{0, 0, -1}, c.z + 6}},  // a band
           {{{1, 0, 0}, -c.x}, {{0, 1, 0}, -c.y + 2}, {{-1, -1, 1}, 30}}};
       int revealed = 0;
       for (const auto& planes : sets) {
@@ -309,7 +310,8 @@ TEST(CutPlanes, ExtractionEqualsAFullReRenderPixelForPixel) {
         // the inner sphere shows through somewhere when cut
         for (int y = 0; y < 64; ++y)
           for (int x = 0; x < 80; ++x)
-            if (cut.pixel(x, y)[3] > 0 && length(cam.ray(x, y).origin + cam.ray(x, y).dir * double(cut.depth(x, y)) - c) < 10)
+            if (cut.pixel(x, y)[3] > 0 &&
+                length(cam.ray(x, y).origin + cam.ray(x, y).dir * double(cut.depth(x, y)) - c) < 10)
               ++revealed;
       }
       EXPECT_GT(revealed, 0);
@@ -324,7 +326,8 @@ TEST(CutBuffer, SeveralThresholdsAreStoredInDepthOrder) {
   const IntersectionBuffer b = castBuffer(v, cam, bo);
   size_t both = 0;
   for (size_t p = 0; p + 1 < b.offsets.size(); ++p) {
-    for (uint32_t k = b.offsets[p] + 1; k < b.offsets[p + 1]; ++k) EXPECT_LE(b.entries[k - 1].depth, b.entries[k].depth);
+    for (uint32_t k = b.offsets[p] + 1; k < b.offsets[p + 1]; ++k)
+      EXPECT_LE(b.entries[k - 1].depth, b.entries[k].depth);
     if (b.offsets[p + 1] - b.offsets[p] == 4) {
       ++both;  // sphere R = 10 (in, out) and R = 6 (in, out): surfaces 0, 1, 1, 0
       EXPECT_EQ(b.entries[b.offsets[p]].surface, 0);
@@ -477,7 +480,7 @@ TEST(ShadeVoxels, ContextualNormalsTakeAtMost25OrientationsPerFaceAndBeatFaceNor
     }
   ASSERT_GT(n, 100);
   EXPECT_LT(err_ctx, 0.6 * err_face);  // the context halves the face normals' error or better
-  EXPECT_LE(seen.size(), 6u * 25u);     // 25 orientations per face direction
+  EXPECT_LE(seen.size(), 6u * 25u);    // 25 orientations per face direction
 }
 
 TEST(DsrRender, PerspectiveDepthIsTheDistanceAlongTheRay) {

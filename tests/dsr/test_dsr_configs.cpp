@@ -94,7 +94,8 @@ TEST(ShadeConfigs, Figures47To412RenderEveryMethodAndDsrIsBestOnTheSphere) {
     const std::string ds = t.cell(i, "dataset");
     SCOPED_TRACE(ds);
     ASSERT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
-    for (const char* m : {"depth", "grad", "g6", "g26", "dsr"}) EXPECT_GT(num(t, i, std::string(m) + ".hit_pixels"), 0) << m;
+    for (const char* m : {"depth", "grad", "g6", "g26", "dsr"})
+      EXPECT_GT(num(t, i, std::string(m) + ".hit_pixels"), 0) << m;
     if (ds != "sphere") continue;
     for (const char* m : {"grad", "g6", "g26"}) {
       EXPECT_LT(num(t, i, "err_dsr.normal_mean_deg"), num(t, i, std::string("err_") + m + ".normal_mean_deg")) << m;
@@ -116,5 +117,6 @@ TEST(DsrConfigs, GalleryMirrorsAndTextureAndAnimationFrames) {
   const auto a = runQuick("configs/thesis/dsr_animation.yaml", "dsr_animation");
   ASSERT_EQ(a.rows.size(), 21u);
   for (size_t i = 0; i < a.rows.size(); ++i) EXPECT_EQ(a.cell(i, "status"), "ok");
-  EXPECT_GT(num(a, 12, "dsr.hit_pixels"), num(a, 20, "dsr.hit_pixels"));  // frame 12 (tau 10) covers more than frame 20 (tau 250)
+  EXPECT_GT(num(a, 12, "dsr.hit_pixels"),
+            num(a, 20, "dsr.hit_pixels"));  // frame 12 (tau 10) covers more than frame 20 (tau 250)
 }

@@ -19,7 +19,8 @@ CsvTable runPoints(const std::string& yaml, const std::string& name) {
 
 std::string config(const std::string& step) {
   return "experiment: test/dsr_stages\ndatasets:\n  sphere: {stage: source.sphere, params: {dims: [20, 20, 20]}}\n"
-         "steps:\n  - " + step + "\nrepeats: 1\n";
+         "steps:\n  - " +
+         step + "\nrepeats: 1\n";
 }
 
 }  // namespace
@@ -49,7 +50,8 @@ TEST(DsrStages, ViewSweepBuildsOnceAndMetricNeedsTheGeometryOutput) {
       "experiment: test/dsr_sweep\ndatasets:\n  sphere: {stage: source.sphere, params: {dims: [20, 20, 20]}}\n"
       "steps:\n  - {stage: dsr.render, label: d, params: {threshold: 0, width: 16, height: 16}}\n";
   const std::string sweep = "sweep:\n  grid:\n    d.view: [[0, 0, 0], [90, 0, 0], [30, 40, 0]]\nrepeats: 1\n";
-  const CsvTable t = runPoints(head + "  - {stage: metric.surface_image, label: e, inputs: {geometry: d.geometry}}\n" + sweep, "sweep");
+  const CsvTable t = runPoints(
+      head + "  - {stage: metric.surface_image, label: e, inputs: {geometry: d.geometry}}\n" + sweep, "sweep");
   ASSERT_EQ(t.rows.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(t.cell(i, "status"), "ok") << t.cell(i, "message");
@@ -58,7 +60,8 @@ TEST(DsrStages, ViewSweepBuildsOnceAndMetricNeedsTheGeometryOutput) {
     EXPECT_NE(t.cell(i, "e.depth_mean_voxels"), "");
   }
   // the metric on the shaded image (no view attributes) fails the point with a clear message
-  const CsvTable b = runPoints(head + "  - {stage: metric.surface_image, label: bad, inputs: {geometry: d.image}}\n" + sweep, "bad_geometry");
+  const CsvTable b = runPoints(
+      head + "  - {stage: metric.surface_image, label: bad, inputs: {geometry: d.image}}\n" + sweep, "bad_geometry");
   ASSERT_EQ(b.rows.size(), 3u);
   for (size_t i = 0; i < 3; ++i) {
     EXPECT_EQ(b.cell(i, "status"), "failed");

@@ -4,6 +4,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  voxlab::fuzz::refusedOrRead([&] { voxlab::contour::validateContours(voxlab::contour::parseContours(text, "fuzz.contours")); });
+  voxlab::fuzz::refusedOrRead(
+      [&] { voxlab::contour::validateContours(voxlab::contour::parseContours(text, "fuzz.contours")); });
   return 0;
 }

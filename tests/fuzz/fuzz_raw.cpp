@@ -15,7 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   o.type = voxlab::VoxelType(data[4] % 4);
   o.big_endian = data[5] & 1;
   o.header_bytes = int64_t(data[6]) - 4;
-  o.read.non_finite = (data[7] & 1) ? voxlab::io::ReadOptions::NonFinite::replace : voxlab::io::ReadOptions::NonFinite::error;
+  o.read.non_finite =
+      (data[7] & 1) ? voxlab::io::ReadOptions::NonFinite::replace : voxlab::io::ReadOptions::NonFinite::error;
   o.read.replacement = (data[7] & 2) ? 0.0 : std::numeric_limits<double>::quiet_NaN();
   o.path = voxlab::fuzz::scratch(data + 8, size - 8, ".raw");
   voxlab::fuzz::refusedOrRead([&] { voxlab::io::readRaw(o); });

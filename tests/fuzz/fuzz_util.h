@@ -43,8 +43,7 @@ template <class F>
 void refusedOrRead(F&& f) {
   try {
     f();
-  } catch (const InputError&) {
-  }
+  } catch (const InputError&) {}
 }
 
 }  // namespace voxlab::fuzz

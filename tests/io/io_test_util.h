@@ -94,19 +94,15 @@ inline std::string sharedVolumes() {
 }  // namespace voxlab::iotest
 
 /// Expects `stmt` to throw voxlab::InputError whose what() equals `msg` exactly.
-#define EXPECT_INPUT_ERROR(stmt, msg)                                                   \
-  do {                                                                                  \
-    try {                                                                               \
-      stmt;                                                                             \
-      ADD_FAILURE() << "expected InputError: " << (msg);                                \
-    } catch (const voxlab::InputError& e_) {                                            \
-      EXPECT_EQ(std::string(e_.what()), std::string(msg));                              \
-    }                                                                                   \
+#define EXPECT_INPUT_ERROR(stmt, msg)                                                               \
+  do {                                                                                              \
+    try {                                                                                           \
+      stmt;                                                                                         \
+      ADD_FAILURE() << "expected InputError: " << (msg);                                            \
+    } catch (const voxlab::InputError& e_) { EXPECT_EQ(std::string(e_.what()), std::string(msg)); } \
   } while (0)
 
 /// Skips the test when the shared real-data folder is missing; binds `var` to its volumes dir.
-#define REQUIRE_SHARED_VOLUMES(var)                                                     \
-  const std::string var = voxlab::iotest::sharedVolumes();                              \
-  if (var.empty()) {                                                                    \
-    GTEST_SKIP() << "../shared/data not found: " << VOXLAB_SHARED_DATA << "/volumes";   \
-  }
+#define REQUIRE_SHARED_VOLUMES(var)                        \
+  const std::string var = voxlab::iotest::sharedVolumes(); \
+  if (var.empty()) { GTEST_SKIP() << "../shared/data not found: " << VOXLAB_SHARED_DATA << "/volumes"; }

@@ -173,9 +173,9 @@ TEST(NiftiErrors, TruncatedDataExactMessage) {
   uint32_t x = 12345;
   for (auto& c : data) c = char((x = x * 1664525u + 1013904223u) >> 24);
   writeFile(tmp.file("short.nii.gz"), niftiHeader(s) + data, true);
-  EXPECT_INPUT_ERROR(readNifti(tmp.file("short.nii.gz")),
-                     tmp.file("short.nii.gz") +
-                         ": expected 8675641 bytes for 197×233×189 uint8 (+352 header bytes), found 10352");
+  EXPECT_INPUT_ERROR(
+      readNifti(tmp.file("short.nii.gz")),
+      tmp.file("short.nii.gz") + ": expected 8675641 bytes for 197×233×189 uint8 (+352 header bytes), found 10352");
   // Highly compressible data cannot: the claim is refused before anything is allocated.
   writeFile(tmp.file("short2.nii.gz"), niftiHeader(s) + std::string(1000, '\1'), true);
   try {
@@ -183,7 +183,8 @@ TEST(NiftiErrors, TruncatedDataExactMessage) {
     ADD_FAILURE() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("(8675289 bytes) from vox_offset 352, but the file can hold at most"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -191,8 +192,9 @@ TEST(NiftiErrors, MissingFileNotNiftiAnd4D) {
   TempDir tmp;
   EXPECT_INPUT_ERROR(readNifti(tmp.file("no.nii")), tmp.file("no.nii") + ": file not found");
   writeFile(tmp.file("junk.nii"), std::string(400, 'x'), false);
-  EXPECT_INPUT_ERROR(readNifti(tmp.file("junk.nii")),
-                     tmp.file("junk.nii") + ": not a NIfTI-1 file (sizeof_hdr is 2021161080, expected 348, or 540 for NIfTI-2)");
+  EXPECT_INPUT_ERROR(
+      readNifti(tmp.file("junk.nii")),
+      tmp.file("junk.nii") + ": not a NIfTI-1 file (sizeof_hdr is 2021161080, expected 348, or 540 for NIfTI-2)");
   NiftiSpec s;
   s.dim[0] = 4, s.dim[1] = 2, s.dim[2] = 2, s.dim[3] = 2, s.dim[4] = 3;
   writeFile(tmp.file("4d.nii"), niftiHeader(s) + std::string(24, '\0'), false);
@@ -243,9 +245,7 @@ struct MaxBytesGuard {
 std::string niftiError(const std::string& path) {
   try {
     readNifti(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(no error)";
 }
 }  // namespace

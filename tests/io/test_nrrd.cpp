@@ -124,15 +124,17 @@ TEST(NrrdReader, AttachedLineSkipAndConversionToFloat) {
   for (int n = 0; n < 8; ++n) putValue<double>(data, n * 0.5 - 1, false);
   writeBytes(tmp.file("d.nrrd"),
              "NRRD0004\ntype: double\ndimension: 3\nsizes: 2 2 2\nendian: little\nencoding: raw\n"
-             "line skip: 2\n\njunk line one\nline two\n" + data);
+             "line skip: 2\n\njunk line one\nline two\n" +
+                 data);
   const auto v = std::get<Volume<float>>(readNrrd(tmp.file("d.nrrd")));
   EXPECT_EQ(v.at(0, 0, 0), -1.f);
   EXPECT_EQ(v.at(1, 1, 1), 2.5f);
 
   std::string ints;
   for (int n = 0; n < 8; ++n) putValue<int32_t>(ints, -70000 * n, true);
-  writeBytes(tmp.file("i.nhdr"), "NRRD0004\ntype: int\ndimension: 3\nsizes: 2 2 2\nendian: big\n"
-                                 "encoding: raw\nbyte skip: -1\ndata file: i.raw\n");
+  writeBytes(tmp.file("i.nhdr"),
+             "NRRD0004\ntype: int\ndimension: 3\nsizes: 2 2 2\nendian: big\n"
+             "encoding: raw\nbyte skip: -1\ndata file: i.raw\n");
   writeBytes(tmp.file("i.raw"), "some header of unknown size" + ints);
   const auto w = std::get<Volume<float>>(readNrrd(tmp.file("i.nhdr")));
   EXPECT_EQ(w.at(1, 1, 1), -490000.f);
@@ -160,12 +162,13 @@ TEST(NrrdErrors, DataSizeMismatch) {
   const std::string hdr = "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n\n";
   const std::string f = tmp.file("short.nrrd");
   writeBytes(f, hdr + "12345");
-  EXPECT_INPUT_ERROR(readNrrd(f), f + ": expected " + std::to_string(hdr.size() + 8) +
-                                      " bytes for 2×2×2 uint8 (+" + std::to_string(hdr.size()) +
-                                      " header bytes), found " + std::to_string(hdr.size() + 5));
+  EXPECT_INPUT_ERROR(readNrrd(f), f + ": expected " + std::to_string(hdr.size() + 8) + " bytes for 2×2×2 uint8 (+" +
+                                      std::to_string(hdr.size()) + " header bytes), found " +
+                                      std::to_string(hdr.size() + 5));
   // Detached pattern: one slice file too short.
-  writeBytes(tmp.file("s.nhdr"), "NRRD0004\ntype: short\ndimension: 3\nsizes: 5 4 3\nendian: little\n"
-                                 "encoding: raw\ndata file: s.%d 1 3 1\n");
+  writeBytes(tmp.file("s.nhdr"),
+             "NRRD0004\ntype: short\ndimension: 3\nsizes: 5 4 3\nendian: little\n"
+             "encoding: raw\ndata file: s.%d 1 3 1\n");
   writeBytes(tmp.file("s.1"), std::string(40, '\0'));
   writeBytes(tmp.file("s.2"), std::string(40, '\0'));
   writeBytes(tmp.file("s.3"), std::string(20, '\0'));
@@ -253,9 +256,7 @@ struct MaxBytesGuard {
 std::string nrrdError(const std::string& path) {
   try {
     readNrrd(path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
+  } catch (const InputError& e) { return e.what(); }
   return "(no error)";
 }
 const std::string kFloatHead = "NRRD0004\ntype: float\ndimension: 3\nendian: little\n";
@@ -290,14 +291,15 @@ TEST(NrrdHostile, NaNOrZeroSpacingIsAnErrorNotOne) {
   TempDir tmp;
   const std::string f = tmp.file("sp.nrrd");
   for (const char* sp : {"1 nan 1", "1 1 0", "inf 1 1"}) {
-    writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspacings: " + std::string(sp) +
-                      "\nencoding: raw\n\nx");
+    writeBytes(
+        f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspacings: " + std::string(sp) + "\nencoding: raw\n\nx");
     const std::string m = nrrdError(f);
     EXPECT_NE(m.find(": line 5: NRRD spacings '"), std::string::npos) << m;
     EXPECT_NE(m.find("expected a finite non-zero number"), std::string::npos) << m;
   }
-  writeBytes(f, "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspace directions: (1,0,0) (0,0,0) (0,0,1)\n"
-                "encoding: raw\n\nx");
+  writeBytes(f,
+             "NRRD0004\ntype: uchar\ndimension: 3\nsizes: 1 1 1\nspace directions: (1,0,0) (0,0,0) (0,0,1)\n"
+             "encoding: raw\n\nx");
   const std::string m = nrrdError(f);
   EXPECT_NE(m.find("axis 1 vector (0,0,0) has length 0"), std::string::npos) << m;
 }

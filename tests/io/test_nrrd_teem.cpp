@@ -57,8 +57,8 @@ struct Entry {
   bool big = false, gz = false;
   enum { attached, detached_one, detached_pattern, detached_list } layout = attached;
   int64_t byte_skip = 0, line_skip = 0;
-  std::string space;                 // "" = no space field (spacings instead of directions)
-  std::array<int, 3> axis{0, 1, 2};  // world axis of each file axis
+  std::string space;                         // "" = no space field (spacings instead of directions)
+  std::array<int, 3> axis{0, 1, 2};          // world axis of each file axis
   std::array<double, 3> step{1.5, 0.75, 2};  // signed step along it
 };
 
@@ -128,7 +128,8 @@ std::string writeEntry(const TempDir& tmp, const Entry& e, int n) {
 std::vector<Entry> corpus() {
   std::vector<Entry> out;
   int n = 0;
-  const char* spaces[] = {"", "left-posterior-superior", "right-anterior-superior", "left-anterior-superior", "scanner-xyz"};
+  const char* spaces[] = {"", "left-posterior-superior", "right-anterior-superior", "left-anterior-superior",
+                          "scanner-xyz"};
   const std::array<int, 3> perms[] = {{0, 1, 2}, {2, 0, 1}, {1, 0, 2}};
   for (const auto& t : kTypes)
     for (int layout = 0; layout < 4; ++layout)

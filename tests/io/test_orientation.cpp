@@ -109,9 +109,9 @@ struct Case {
   std::array<bool, 3> flip;
 };
 const Case kCases[] = {
-    {{0, 1, 2}, {true, false, false}},  {{0, 1, 2}, {false, true, true}}, {{2, 0, 1}, {false, false, false}},
-    {{1, 2, 0}, {true, false, true}},   {{1, 0, 2}, {true, true, true}},  {{0, 1, 2}, {true, true, false}},
-    {{0, 1, 2}, {true, true, true}},    {{0, 1, 2}, {false, true, false}},
+    {{0, 1, 2}, {true, false, false}}, {{0, 1, 2}, {false, true, true}},  {{2, 0, 1}, {false, false, false}},
+    {{1, 2, 0}, {true, false, true}},  {{1, 0, 2}, {true, true, true}},   {{0, 1, 2}, {true, true, false}},
+    {{0, 1, 2}, {true, true, true}},   {{0, 1, 2}, {false, true, false}},
 };
 
 }  // namespace
@@ -146,7 +146,8 @@ TEST(Orientation, CanonicalWorldBoxIsTheFilesVoxelCentreBox) {
     Vec3 p;
     for (int r = 0; r < 3; ++r) {
       p[r] = a.m[size_t(r)][3];
-      for (int c = 0; c < 3; ++c) p[r] += a.m[size_t(r)][size_t(c)] * double((corner >> c & 1) ? s.dims[size_t(c)] - 1 : 0);
+      for (int c = 0; c < 3; ++c)
+        p[r] += a.m[size_t(r)][size_t(c)] * double((corner >> c & 1) ? s.dims[size_t(c)] - 1 : 0);
       lo[r] = std::min(lo[r], p[r]);
       hi[r] = std::max(hi[r], p[r]);
     }
@@ -165,7 +166,8 @@ TEST(Orientation, ObliqueDirectionsAreRefusedNamingTheMatrix) {
   std::ostringstream h;
   h << "NRRD0004\ntype: uchar\ndimension: 3\nspace: left-posterior-superior\nsizes: 2 2 2\n"
     << "space directions: (" << c << ',' << s << ",0) (" << -s << ',' << c << ",0) (0,0,1)\n"
-    << "space origin: (0,0,0)\nencoding: raw\n\n" << std::string(8, '\0');
+    << "space origin: (0,0,0)\nencoding: raw\n\n"
+    << std::string(8, '\0');
   writeBytes(f, h.str());
   for (auto call : {+[](const std::string& p) { readNrrd(p); }, +[](const std::string& p) { probeNrrd(p); }}) {
     try {
@@ -356,7 +358,8 @@ TEST(Orientation, Nifti2HeaderClaimsAreCheckedAgainstTheFileBeforeAllocating) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("NIfTI header claims 30000×30000×30000 int16 (54000000000000 bytes) from "
                                          "vox_offset 544, but the file has 544 bytes"),
-              std::string::npos) << e.what();
+              std::string::npos)
+        << e.what();
   }
   setMaxVolumeBytes(0);
 }

@@ -103,7 +103,8 @@ TEST(VdbErrors, Messages) {
   EXPECT_EQ(writeVdb(Volume<float>(4, 4, 4), e, "fog"), 0);
   EXPECT_INPUT_ERROR(readVdb(e), e + ": grid 'fog' has no active voxels");
   v.at(0, 0, 1) = std::nanf("");
-  EXPECT_INPUT_ERROR(writeVdb(v, f), f + ": voxel (0, 0, 1) is NaN; OpenVDB cannot store it (replace non-finite values first)");
+  EXPECT_INPUT_ERROR(writeVdb(v, f),
+                     f + ": voxel (0, 0, 1) is NaN; OpenVDB cannot store it (replace non-finite values first)");
   writeBytes(tmp.file("junk.vdb"), std::string(64, 'j'));
   EXPECT_THROW(readVdb(tmp.file("junk.vdb")), InputError);
 }

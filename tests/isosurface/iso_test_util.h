@@ -25,7 +25,8 @@ Volume<T> makeVolume(int64_t nx, int64_t ny, int64_t nz, const std::function<dou
 inline double signedVolume(const Mesh& m) {
   double s = 0;
   for (size_t t = 0; t < m.numTriangles(); ++t) {
-    const Vec3 a = m.vertex(m.triangles[3 * t]), b = m.vertex(m.triangles[3 * t + 1]), c = m.vertex(m.triangles[3 * t + 2]);
+    const Vec3 a = m.vertex(m.triangles[3 * t]), b = m.vertex(m.triangles[3 * t + 1]),
+               c = m.vertex(m.triangles[3 * t + 2]);
     s += dot(a, cross(b, c));
   }
   return s / 6;

@@ -17,8 +17,8 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::TopologyReport;
 using voxlab::metrics::meshTopology;
+using voxlab::metrics::TopologyReport;
 using namespace voxlab::isosurface;
 using voxlab::isotest::makeVolume;
 using voxlab::isotest::signedVolume;
@@ -88,9 +88,7 @@ TEST(MarchingCubes, RandomBinaryVolumesAreWatertightWithShell) {
       ASSERT_EQ(r.nonmanifold_vertices, 0u) << "n " << n << " trial " << trial;
       ASSERT_EQ(r.duplicate_triangles, 0u);
       ASSERT_EQ(r.euler % 2, 0) << "closed orientable surfaces have even Euler characteristic";
-      if (!on_tau) {
-        ASSERT_GT(signedVolume(m), 0) << "n " << n << " trial " << trial;
-      }
+      if (!on_tau) { ASSERT_GT(signedVolume(m), 0) << "n " << n << " trial " << trial; }
     }
   }
   EXPECT_GT(nonempty, 2900);
@@ -118,9 +116,10 @@ TEST(MarchingCubes, AnalyticSphereIsAccurateAndClosed) {
     EXPECT_NEAR(length(n), 1.0, 1e-5);
     max_angle = std::max(max_angle, std::acos(std::min(1.0, dot(n, normalize(d)))));
   }
-  std::printf("[ sphere   ] R=20 in 64^3: max |dist - R| = %.5f voxels, max gradient-normal error = %.3f deg, "
-              "%zu vertices, %zu triangles\n",
-              max_err, max_angle * 180 / M_PI, m.numVertices(), m.numTriangles());
+  std::printf(
+      "[ sphere   ] R=20 in 64^3: max |dist - R| = %.5f voxels, max gradient-normal error = %.3f deg, "
+      "%zu vertices, %zu triangles\n",
+      max_err, max_angle * 180 / M_PI, m.numVertices(), m.numTriangles());
   EXPECT_LT(max_err, 0.01);
   EXPECT_LT(max_angle * 180 / M_PI, 0.5);  // central differences of a smooth distance field (measured 0.034)
   const double vol = 4.0 / 3.0 * M_PI * kR * kR * kR;
@@ -220,7 +219,8 @@ TEST(MarchingCubes, ThresholdEqualIntegerDataHasNoHolesOrDuplicates) {
     for (size_t t = 0; t < m.numTriangles(); ++t) {
       std::array<std::array<float, 3>, 3> p;
       for (int c = 0; c < 3; ++c)
-        for (int d = 0; d < 3; ++d) p[size_t(c)][size_t(d)] = m.positions[3 * m.triangles[3 * t + size_t(c)] + size_t(d)];
+        for (int d = 0; d < 3; ++d)
+          p[size_t(c)][size_t(d)] = m.positions[3 * m.triangles[3 * t + size_t(c)] + size_t(d)];
       const Vec3 a(p[0][0], p[0][1], p[0][2]), b(p[1][0], p[1][1], p[1][2]), c(p[2][0], p[2][1], p[2][2]);
       if (length(cross(b - a, c - a)) == 0) continue;
       std::sort(p.begin(), p.end());

@@ -18,8 +18,8 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::TopologyReport;
 using voxlab::metrics::meshTopology;
+using voxlab::metrics::TopologyReport;
 using namespace voxlab::isosurface;
 using voxlab::isotest::makeVolume;
 using voxlab::isotest::signedVolume;
@@ -149,10 +149,11 @@ TEST(MarchingTetra, SphereIsClosedAccurateAndCountsMatch) {
     // Linear interpolation of f = R - |p - c| along a segment of length h misses the root by at
     // most ~ h^2 / (8 R): 1/128 on edges, 3/128 = 0.023 voxels on body diagonals.
     const auto [err, angle] = vertexErrors(m, f, 0.0);
-    std::printf("[ MT sphere ] %s-split R=16 in 48^3: max dist %.5f voxels, max normal error %.3f deg, "
-                "%zu vertices, %zu triangles, %llu transverse tetrahedra\n",
-                splitName(split), err, angle, m.numVertices(), m.numTriangles(),
-                static_cast<unsigned long long>(st.transverse_tetrahedra));
+    std::printf(
+        "[ MT sphere ] %s-split R=16 in 48^3: max dist %.5f voxels, max normal error %.3f deg, "
+        "%zu vertices, %zu triangles, %llu transverse tetrahedra\n",
+        splitName(split), err, angle, m.numVertices(), m.numTriangles(),
+        static_cast<unsigned long long>(st.transverse_tetrahedra));
     EXPECT_LT(err, 0.025) << what;
     EXPECT_LT(angle, 0.5) << what;
     for (size_t i = 0; i < m.numVertices(); ++i) ASSERT_NEAR(length(m.normal(i)), 1.0, 1e-5);
@@ -210,9 +211,7 @@ TEST(MarchingTetra, RandomNoiseWithShellIsAlwaysClosedAndOriented) {
       EXPECT_EQ(r.degenerate_triangles, 0u) << what;
       EXPECT_EQ(r.duplicate_triangles, 0u) << what;
       EXPECT_EQ(r.euler % 2, 0) << what;
-      if (!ties) {
-        EXPECT_GT(signedVolume(m), 0) << what;
-      }
+      if (!ties) { EXPECT_GT(signedVolume(m), 0) << what; }
     }
   }
 }
@@ -257,8 +256,8 @@ TEST(MarchingTetra, FiveAndSixSplitBothCloseAndAgreeWithMarchingCubes) {
   EXPECT_GT(m6.numTriangles(), m5.numTriangles());
   EXPECT_NEAR(signedVolume(m5), signedVolume(mc), 0.005 * signedVolume(mc));
   EXPECT_NEAR(signedVolume(m6), signedVolume(mc), 0.005 * signedVolume(mc));
-  std::printf("[ MT vs MC  ] sphere 48^3: MC %zu tri, MT5 %zu tri, MT6 %zu tri\n", mc.numTriangles(),
-              m5.numTriangles(), m6.numTriangles());
+  std::printf("[ MT vs MC  ] sphere 48^3: MC %zu tri, MT5 %zu tri, MT6 %zu tri\n", mc.numTriangles(), m5.numTriangles(),
+              m6.numTriangles());
 }
 
 TEST(MarchingTetra, ShellClosesSurfacesTouchingTheBorder) {
@@ -307,7 +306,8 @@ TEST(MarchingTetra, AnyVolumeIntegerTypesAndErrors) {
   const sources::Sphere f(kCentre, kR);
   const Volume<float> vf = sources::sampleField(f, 48, 48, 48, {1, 1, 1});
   Volume<uint16_t> v16(48, 48, 48);
-  for (size_t i = 0; i < v16.size(); ++i) v16.values()[i] = uint16_t(std::clamp(1000.0 + 50.0 * vf.values()[i], 0.0, 65535.0));
+  for (size_t i = 0; i < v16.size(); ++i)
+    v16.values()[i] = uint16_t(std::clamp(1000.0 + 50.0 * vf.values()[i], 0.0, 65535.0));
   const AnyVolume any = v16;
   MtStats a, b;
   const Mesh m1 = marchingTetrahedra(any, 1000.5, {}, &a);

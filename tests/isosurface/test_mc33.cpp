@@ -30,8 +30,8 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::TopologyReport;
 using voxlab::metrics::meshTopology;
+using voxlab::metrics::TopologyReport;
 using namespace voxlab::isosurface;
 using voxlab::isotest::makeVolume;
 using voxlab::isotest::signedVolume;
@@ -72,7 +72,8 @@ Volume<float> upsample(const Volume<float>& c, int f) {
   Volume<float> v(n, n, n);
   for (int64_t k = 0; k < n; ++k)
     for (int64_t j = 0; j < n; ++j)
-      for (int64_t i = 0; i < n; ++i) v.at(i, j, k) = float(c.sample(Vec3(double(i) / f, double(j) / f, double(k) / f)));
+      for (int64_t i = 0; i < n; ++i)
+        v.at(i, j, k) = float(c.sample(Vec3(double(i) / f, double(j) / f, double(k) / f)));
   return v;
 }
 
@@ -81,9 +82,10 @@ Volume<float> upsample(const Volume<float>& c, int f) {
 TEST(Mc33Tables, DerivedWithoutFallbacks) {
   const auto& T = mc33detail::tables();
   const auto& r = T.report;
-  std::printf("[ mc33     ] %u entries, %u distinct tilings, %u tube tilings (%u through an interior ring), "
-              "%u interior fans, %u tube fallbacks\n", r.entries, r.tilings, r.tunnels, r.ring_tubes, r.interior_fans,
-              r.tube_fallbacks);
+  std::printf(
+      "[ mc33     ] %u entries, %u distinct tilings, %u tube tilings (%u through an interior ring), "
+      "%u interior fans, %u tube fallbacks\n",
+      r.entries, r.tilings, r.tunnels, r.ring_tubes, r.interior_fans, r.tube_fallbacks);
   EXPECT_EQ(r.disk_fallbacks, 0u) << "every polygon < 8 vertices triangulated without the interior vertex";
   // Table combinations of interior outcomes that the trilinear interpolant cannot produce
   // (e.g. an inside and an outside join at once) fall back to disks; the random tests below
@@ -117,7 +119,8 @@ TEST(Mc33Tables, DerivedWithoutFallbacks) {
       }
     for (const auto& [e, n] : uses) {
       EXPECT_LE(n, 2);
-      if (e.second < 12 && (faces(e.first) & faces(e.second))) EXPECT_EQ(n, 1) << "in-face edge " << e.first << "-" << e.second;
+      if (e.second < 12 && (faces(e.first) & faces(e.second)))
+        EXPECT_EQ(n, 1) << "in-face edge " << e.first << "-" << e.second;
     }
   }
   std::printf("[ mc33     ] largest tiling: %d triangles\n", max_ntri);
@@ -136,7 +139,11 @@ TEST(Mc33Tables, DerivedWithoutFallbacks) {
 // interior vertices used: none, one fan vertex (7.3, 10.2, 12.2, 13.3, 13.4), or an interior
 // ring (7.4.2, 10.1.2, 12.1.2, 13.5.2: Vega's count + 6, as no strip avoids in-face rungs).
 TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
-  struct Rep { const char* name; unsigned c; std::set<int> plain, fan, ring; };
+  struct Rep {
+    const char* name;
+    unsigned c;
+    std::set<int> plain, fan, ring;
+  };
   const std::vector<Rep> reps = {
       {"1", 0x01, {1}, {}, {}},
       {"2", 0x03, {2}, {}, {}},
@@ -148,7 +155,7 @@ TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
       {"8", 0x0F, {2}, {}, {}},
       {"9", 0x17, {4}, {}, {}},
       {"10 (10.1.1 4, 10.1.2 8+6, 10.2 8)", 0x99, {4}, {8}, {14}},
-      {"11 / 14 (mirror images)", 0x8B, {4}, {}, {}},                            // path 0-1-3-7
+      {"11 / 14 (mirror images)", 0x8B, {4}, {}, {}},  // path 0-1-3-7
       {"12 (12.1.1 4, 12.1.2 8+6, 12.2 8)", 0x1E, {4}, {8}, {14}},
       {"13 (13.1 4, 13.2 6, 13.3 10, 13.4 12, 13.5.1 6, 13.5.2 10+6)", 0x69, {4, 6}, {10, 12}, {16}},
   };
@@ -199,8 +206,8 @@ TEST(Mc33Tables, SubcaseTriangleCountsMatchVega) {
       for (int n : x) o += " " + std::to_string(n);
       return o.empty() ? std::string(" -") : o;
     };
-    std::printf("[ mc33     ] class %-56s counts seen:%s | fan%s | ring%s\n", r.name, str(s[0]).c_str(), str(s[1]).c_str(),
-                str(s[3]).c_str());
+    std::printf("[ mc33     ] class %-56s counts seen:%s | fan%s | ring%s\n", r.name, str(s[0]).c_str(),
+                str(s[1]).c_str(), str(s[3]).c_str());
     EXPECT_EQ(s[0], r.plain) << r.name;
     EXPECT_EQ(s[1], r.fan) << r.name;
     EXPECT_TRUE(s[2].empty()) << r.name;
@@ -274,9 +281,10 @@ TEST(Mc33, WhiteNoiseIsClosedManifoldAndOriented) {
       EXPECT_GT(st.ambiguous_face_tests, 0u);
       EXPECT_GT(st.interior_tests, 0u);
       if (run++ == 0)
-        std::printf("[ mc33     ] noise 32^3 tau 0.2: %zu tris, %llu face tests, %llu interior tests, %llu interior vertices\n",
-                    m.numTriangles(), (unsigned long long)st.ambiguous_face_tests,
-                    (unsigned long long)st.interior_tests, (unsigned long long)st.interior_vertices);
+        std::printf(
+            "[ mc33     ] noise 32^3 tau 0.2: %zu tris, %llu face tests, %llu interior tests, %llu interior vertices\n",
+            m.numTriangles(), (unsigned long long)st.ambiguous_face_tests, (unsigned long long)st.interior_tests,
+            (unsigned long long)st.interior_vertices);
     }
   }
   // uint8 noise with thresholds that many samples hit exactly.
@@ -316,7 +324,8 @@ TEST(Mc33, UpsampledNoiseKeepsTheTrilinearTopology) {
       ++cases;
     }
   }
-  std::printf("[ mc33     ] upsampled noise: plain marching cubes changes topology in %d of %d cases\n", mc_differs, cases);
+  std::printf("[ mc33     ] upsampled noise: plain marching cubes changes topology in %d of %d cases\n", mc_differs,
+              cases);
 }
 
 TEST(Mc33, EverySignConfigurationClosesUp) {
@@ -437,7 +446,8 @@ TEST(Mc33, InteriorPointsAreThoseOfTheExtractor) {
     for (int k = 0; k < t.ninterior; ++k) {
       EXPECT_TRUE(p[k].x > 0 && p[k].x < 1 && p[k].y > 0 && p[k].y < 1 && p[k].z > 0 && p[k].z < 1);
       bool found = false;
-      for (size_t i = 0; i < m.numVertices(); ++i) found = found || length(m.vertex(i) - p[k]) < 1e-6;  // float positions
+      for (size_t i = 0; i < m.numVertices(); ++i)
+        found = found || length(m.vertex(i) - p[k]) < 1e-6;  // float positions
       EXPECT_TRUE(found) << "interior vertex " << k;
     }
   }
@@ -520,10 +530,11 @@ TEST(Mc33Bench, DISABLED_TimingVersusMarchingCubes) {
     Mc33Stats st;
     const double a = time([&] { t33 = mc33(vol, tau, Mc33Options{}, &st).numTriangles(); });
     const double b = time([&] { tmc = marchingCubes(vol, tau, McOptions{}).numTriangles(); });
-    std::printf("[ mc33     ] %-22s tau %-7g mc33 %.3f s (%zu tris, %llu face tests, %llu interior tests)  "
-                "marchingCubes %.3f s (%zu tris)  ratio %.2f\n",
-                name, tau, a, t33, (unsigned long long)st.ambiguous_face_tests, (unsigned long long)st.interior_tests, b,
-                tmc, a / b);
+    std::printf(
+        "[ mc33     ] %-22s tau %-7g mc33 %.3f s (%zu tris, %llu face tests, %llu interior tests)  "
+        "marchingCubes %.3f s (%zu tris)  ratio %.2f\n",
+        name, tau, a, t33, (unsigned long long)st.ambiguous_face_tests, (unsigned long long)st.interior_tests, b, tmc,
+        a / b);
   };
   const auto v = noise(256, 2024);
   report("noise 256^3 float", v, 0.5);
@@ -564,7 +575,10 @@ TEST(Mc33, SingleCellTopologyMatchesUpsampledCell) {
     const double tau = 127.5;
     unsigned c = 0;
     double f[8];
-    for (int i = 0; i < 8; ++i) { f[i] = vals[i] - tau; c |= unsigned(vals[i] >= tau) << i; }
+    for (int i = 0; i < 8; ++i) {
+      f[i] = vals[i] - tau;
+      c |= unsigned(vals[i] >= tau) << i;
+    }
     if (c == 0 || c == 255) continue;
     uint64_t a = 0, b = 0;
     const auto& tl = mc33detail::lookup(c, f, a, b);
@@ -618,9 +632,11 @@ TEST(Mc33Bench, DISABLED_LargeNoiseIsClosed) {
     for (double tau : {0.1, 0.3, 0.5, 0.7, 0.9}) {
       Mc33Stats st;
       const Mesh m = mc33(v, tau, withShell(), &st);
-      const TopologyReport r = expectClosed(m, "noise 128 seed " + std::to_string(seed) + " tau " + std::to_string(tau));
-      std::printf("[ mc33     ] noise 128^3 seed %u tau %.2f: %zu tris, %llu ring tubes, %llu non-manifold edges\n", seed,
-                  tau, m.numTriangles(), (unsigned long long)st.ring_tubes, (unsigned long long)r.nonmanifold_edges);
+      const TopologyReport r =
+          expectClosed(m, "noise 128 seed " + std::to_string(seed) + " tau " + std::to_string(tau));
+      std::printf("[ mc33     ] noise 128^3 seed %u tau %.2f: %zu tris, %llu ring tubes, %llu non-manifold edges\n",
+                  seed, tau, m.numTriangles(), (unsigned long long)st.ring_tubes,
+                  (unsigned long long)r.nonmanifold_edges);
     }
   }
 }

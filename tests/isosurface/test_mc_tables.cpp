@@ -33,9 +33,7 @@ Vec3 corner(int v) {
   return {double(o[0]), double(o[1]), double(o[2])};
 }
 
-Vec3 edgeMid(int e) {
-  return (corner(kMcEdgeVertices[size_t(e)][0]) + corner(kMcEdgeVertices[size_t(e)][1])) * 0.5;
-}
+Vec3 edgeMid(int e) { return (corner(kMcEdgeVertices[size_t(e)][0]) + corner(kMcEdgeVertices[size_t(e)][1])) * 0.5; }
 
 /// Triangle (at edge midpoints) is counter-clockwise seen from outside: for each of its three
 /// edges, the normal has a positive component from the inside corner to the outside corner.
@@ -205,8 +203,7 @@ TEST(McTable, TransformsAreCubeSymmetries) {
   // Rotations keep the coordinate of their axis.
   const McTransform rot[3] = {McTransform::rotX, McTransform::rotY, McTransform::rotZ};
   for (int a = 0; a < 3; ++a)
-    for (int v = 0; v < 8; ++v)
-      EXPECT_EQ((mcTransformVertexMap(rot[a])[size_t(v)] >> a) & 1, (v >> a) & 1);
+    for (int v = 0; v < 8; ++v) EXPECT_EQ((mcTransformVertexMap(rot[a])[size_t(v)] >> a) & 1, (v >> a) & 1);
   // The generators span the full octahedral group (48 elements).
   std::vector<std::array<int, 8>> frontier(group.begin(), group.end());
   while (!frontier.empty()) {
@@ -245,8 +242,8 @@ TEST(McTable, EveryTriangleCounterClockwiseFromOutside) {
   // The printed Table 2.3 needs no flips under the inferred right-handed numbering...
   for (const McBaseCase& b : mcThesisBaseCases())
     for (const Tri& t : tris(b.tiling))
-      EXPECT_TRUE(orientedOutward(b.index, t)) << "thesis case " << int(b.index) << " triangle " << t[0] << ","
-                                              << t[1] << "," << t[2];
+      EXPECT_TRUE(orientedOutward(b.index, t))
+          << "thesis case " << int(b.index) << " triangle " << t[0] << "," << t[1] << "," << t[2];
   // ...and neither rotations nor (winding-reversing) transpositions break it in the table.
   const auto& table = mcCaseTable();
   for (int c = 0; c < 256; ++c)

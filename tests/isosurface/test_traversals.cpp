@@ -166,7 +166,8 @@ TEST(Ambiguity, FaceDecisionsCloseTheSurfaceOnNoise) {
 }
 
 TEST(Octree, NodeCountIsTheThesisFormula) {
-  for (auto dims : {std::array<int64_t, 3>{256, 256, 113}, {2, 2, 2}, {3, 3, 3}, {33, 17, 5}, {64, 64, 64}, {65, 9, 130}}) {
+  for (auto dims :
+       {std::array<int64_t, 3>{256, 256, 113}, {2, 2, 2}, {3, 3, 3}, {33, 17, 5}, {64, 64, 64}, {65, 9, 130}}) {
     for (bool shell : {false, true}) {
       Volume<uint8_t> v(dims[0], dims[1], dims[2]);
       const BonoOctree t = BonoOctree::build(AnyVolume(v), shell);
@@ -232,7 +233,9 @@ TEST(Index, FullIndexVisitsExactlyTheTransverseCellsOn8BitData) {
   for (int64_t k = 0; k < 40; ++k)
     for (int64_t j = 0; j < 40; ++j)
       for (int64_t i = 0; i < 40; ++i)
-        v.at(i, j, k) = uint8_t(std::clamp(255.0 - 12.0 * std::sqrt(double((i - 20) * (i - 20) + (j - 19) * (j - 19) + (k - 21) * (k - 21))), 0.0, 255.0));
+        v.at(i, j, k) = uint8_t(std::clamp(
+            255.0 - 12.0 * std::sqrt(double((i - 20) * (i - 20) + (j - 19) * (j - 19) + (k - 21) * (k - 21))), 0.0,
+            255.0));
   const AnyVolume av(v);
   const CellIndex idx = CellIndex::build(av, false, 256);
   ASSERT_TRUE(idx.full());
@@ -311,7 +314,7 @@ TEST(Fast, SameTrianglesAsMarchingCubesAndIndependentOfThreads) {
         fo.mc.shell = shell;
         fo.mc.ambiguity = mode;
         fo.chunk_slabs = 3;
-        const Mesh ref = marchingCubes(*v, 0.5 * (v == &nf) , fo.mc);
+        const Mesh ref = marchingCubes(*v, 0.5 * (v == &nf), fo.mc);
         Mesh one, two;
         FastStats s1, s2;
         {

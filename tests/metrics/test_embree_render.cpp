@@ -18,8 +18,8 @@ using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
 using voxlab::metrics::EmbreeScene;
-using voxlab::metrics::RenderOptions;
 using voxlab::metrics::renderMesh;
+using voxlab::metrics::RenderOptions;
 
 namespace {
 
@@ -55,8 +55,8 @@ Mesh tetraMesh() {
 /// Unit icosphere (subdivided icosahedron) around `c`, with radial vertex normals.
 Mesh icosphere(int levels, Vec3 c, double radius) {
   const double t = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Vec3> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
   for (auto& p : v) p = normalize(p);
   std::vector<std::array<uint32_t, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
                                             {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
@@ -121,7 +121,10 @@ TEST(Embree, RayHitsCubeAtAnalyticDistance) {
     int axis = -1;
     for (int a = 0; a < 3; ++a) {
       double t0 = (lo[a] - o[a]) / d[a], t1 = (hi[a] - o[a]) / d[a];
-      if (std::min(t0, t1) > tin) { tin = std::min(t0, t1); axis = a; }
+      if (std::min(t0, t1) > tin) {
+        tin = std::min(t0, t1);
+        axis = a;
+      }
     }
     h = scene.intersect({o, d, 0, 1e30});
     ASSERT_TRUE(h.hit);
@@ -176,14 +179,20 @@ TEST(Embree, ClosestDistanceIsExactForTetrahedron) {
         break;
       }
       case 1: {  // above the slanted face: straight out along its normal
-        if (a + b > 1) { a = 1 - a; b = 1 - b; }
+        if (a + b > 1) {
+          a = 1 - a;
+          b = 1 - b;
+        }
         Vec3 q = Vec3{1, 0, 0} * (1 - a - b) + Vec3{0, 1, 0} * a + Vec3{0, 0, 1} * b;
         p = q + n111 * s;
         expect = s;
         break;
       }
       case 2: {  // below the face z = 0
-        if (a + b > 1) { a = 1 - a; b = 1 - b; }
+        if (a + b > 1) {
+          a = 1 - a;
+          b = 1 - b;
+        }
         p = {a, b, -s};
         expect = s;
         break;

@@ -22,7 +22,8 @@ TEST(IndependentTruth, NoMethodIncludesTheMetrics) {
     int line_no = 0;
     for (std::string line; std::getline(in, line);) {
       ++line_no;
-      EXPECT_EQ(line.find("#include \"metrics/"), std::string::npos) << "engine/" << rel << ":" << line_no << ": " << line;
+      EXPECT_EQ(line.find("#include \"metrics/"), std::string::npos)
+          << "engine/" << rel << ":" << line_no << ": " << line;
     }
   }
   EXPECT_GT(files, 50);

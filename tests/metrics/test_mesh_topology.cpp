@@ -8,8 +8,8 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::TopologyReport;
 using voxlab::metrics::meshTopology;
+using voxlab::metrics::TopologyReport;
 
 using testmesh::tetrahedron;
 

@@ -14,8 +14,8 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::TopologyReport;
 using voxlab::metrics::meshTopology;
+using voxlab::metrics::TopologyReport;
 using namespace voxlab::soft;
 
 namespace {
@@ -195,9 +195,7 @@ TEST(SoftParticles, BadInputIsRejected) {
   try {
     simulateParticles(s);
     ADD_FAILURE();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("position"), std::string::npos);
-  }
+  } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find("position"), std::string::npos); }
   s = {};
   s.border = 30;
   EXPECT_THROW(simulateParticles(s), InputError);

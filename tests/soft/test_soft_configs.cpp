@@ -109,9 +109,9 @@ TEST(SoftConfigs, BlobParametersFigure52) {
   for (size_t c = 0; c < 3; ++c)
     for (size_t r = 0; r + 1 < 3; ++r)
       EXPECT_GE(num(t, 3 * r + c, "topo.components"), num(t, 3 * (r + 1) + c, "topo.components"));
-  EXPECT_EQ(num(t, 0, "topo.components"), 1);   // R = 24, tau = 0.3
-  EXPECT_EQ(num(t, 2, "topo.components"), 2);   // R = 24, tau = 0.7
-  EXPECT_EQ(num(t, 8, "topo.components"), 1);   // R = 36, tau = 0.7
+  EXPECT_EQ(num(t, 0, "topo.components"), 1);  // R = 24, tau = 0.3
+  EXPECT_EQ(num(t, 2, "topo.components"), 2);  // R = 24, tau = 0.7
+  EXPECT_EQ(num(t, 8, "topo.components"), 1);  // R = 36, tau = 0.7
   // Evaluations grow with R^3 (the finite radius saving shrinks).
   EXPECT_LT(num(t, 0, "source.primitive_evaluations"), num(t, 3, "source.primitive_evaluations"));
   EXPECT_LT(num(t, 3, "source.primitive_evaluations"), num(t, 6, "source.primitive_evaluations"));

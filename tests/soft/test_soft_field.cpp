@@ -37,10 +37,10 @@ TEST(SoftPolynomial, WyvillCoefficientsAsTheThesisDescribes) {
   EXPECT_NEAR(c.b, 1.8888888889, 1e-9);
   EXPECT_NEAR(c.c, -2.4444444444, 1e-9);
   SoftField f({softAt({0, 0, 0}, 30)});
-  EXPECT_DOUBLE_EQ(f.value({0, 0, 0}), 1.0);          // C(0) = 1
-  EXPECT_NEAR(f.wyvill(1.0), 0.0, 1e-15);              // drops to zero at R
-  EXPECT_NEAR(f.value({15, 0, 0}), 0.5, 1e-15);        // C(R/2) = 1/2
-  EXPECT_EQ(f.value({30, 0, 0}), 0.0);                 // no influence at and beyond R
+  EXPECT_DOUBLE_EQ(f.value({0, 0, 0}), 1.0);     // C(0) = 1
+  EXPECT_NEAR(f.wyvill(1.0), 0.0, 1e-15);        // drops to zero at R
+  EXPECT_NEAR(f.value({15, 0, 0}), 0.5, 1e-15);  // C(R/2) = 1/2
+  EXPECT_EQ(f.value({30, 0, 0}), 0.0);           // no influence at and beyond R
   EXPECT_EQ(f.value({0, 40, 0}), 0.0);
   // Monotone decreasing on [0, R] with zero slope at R (smooth cut-off).
   double prev = 2;
@@ -65,7 +65,8 @@ TEST(SoftField, BlobAndSuperquadricFormulas) {
   Primitive sq{PrimitiveKind::Superquadric, {1, 2, 3}, 2.0, 0.5, 1.0, 1.0, 1.0};
   SoftField sqf({sq});
   EXPECT_NEAR(sqf.value({4, 6, 3}), gauss.value({4, 6, 3}), 1e-15);
-  sq.e1 = 0.5; sq.e2 = 2.0;
+  sq.e1 = 0.5;
+  sq.e2 = 2.0;
   SoftField sq2({sq});
   const double r = std::pow(std::pow(1.0, 1.0) + std::pow(2.0, 1.0), 4.0) + std::pow(0.5, 4.0);
   EXPECT_NEAR(sq2.value({2, 4, 3.5}), 2.0 * std::exp(-0.5 * r), 1e-12);
@@ -98,8 +99,10 @@ TEST(SoftSample, EqualsDirectEvaluationBitForBit) {
 }
 
 TEST(SoftSample, FiniteRadiusEvaluatesExactlyTheVoxelsWithinEachRadius) {
-  std::vector<Primitive> prims = {softAt({10.2, 12.5, 8.1}, 7.5), softAt({20.7, 14.0, 16.3}, 11.0),
-                                  softAt({-3, 5, 5}, 6), softAt({100, 100, 100}, 5) /* no voxel */,
+  std::vector<Primitive> prims = {softAt({10.2, 12.5, 8.1}, 7.5),
+                                  softAt({20.7, 14.0, 16.3}, 11.0),
+                                  softAt({-3, 5, 5}, 6),
+                                  softAt({100, 100, 100}, 5) /* no voxel */,
                                   softAt({15, 15, 15}, 4.0) /* radius hits voxel centres exactly */,
                                   softAt({1e200, 3, -1e200}, 5) /* far away: clamped box */};
   SoftField f(prims);
@@ -148,9 +151,7 @@ TEST(SoftField, BadInputIsRejectedNamingTheParameter) {
   auto msg = [](std::vector<Primitive> p) {
     try {
       SoftField f(std::move(p));
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
+    } catch (const InputError& e) { return std::string(e.what()); }
     return std::string();
   };
   EXPECT_NE(msg({softAt({0, 0, 0}, -1)}).find("radius"), std::string::npos);

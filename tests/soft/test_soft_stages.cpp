@@ -24,7 +24,9 @@ CsvTable runConfig(const std::string& yaml, const std::string& name, int* rc_out
 std::string config(const std::string& dataset_params, const std::string& stage = "soft.field") {
   return "experiment: test/soft_stages\n"
          "datasets:\n"
-         "  d: {stage: " + stage + ", params: {" + dataset_params + "}}\n"
+         "  d: {stage: " +
+         stage + ", params: {" + dataset_params +
+         "}}\n"
          "steps:\n"
          "  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0.5}}\n"
          "  - {stage: metric.mesh_vs_analytic, label: err}\n"

@@ -54,8 +54,7 @@ double bruteDistance(const std::vector<Vec3>& surface, const Vec3& p) {
 /// within the sampling resolution of it: `tol` everywhere, `tol_far` (second-order sampling
 /// error) where the point is more than 0.1 from the surface. The samples must lie on f = tau.
 void expectDistanceMatchesBrute(const AnalyticField& f, double tau, const std::vector<Vec3>& surface,
-                                const std::vector<Vec3>& queries, double tol = 1e-2,
-                                double tol_far = 1e-3) {
+                                const std::vector<Vec3>& queries, double tol = 1e-2, double tol_far = 1e-3) {
   ASSERT_FALSE(surface.empty());
   for (const Vec3& s : surface) ASSERT_NEAR(f.value(s), tau, 1e-9) << "sampled surface point " << s;
   for (const Vec3& p : queries) {
@@ -199,9 +198,7 @@ TEST(ProceduralDistance, SphereMatchesBruteForce) {
   EXPECT_TRUE(s.exactDistance());
   auto queries = randomPoints({-2, -2, -2}, {2, 2, 2}, 40, 6);
   queries.push_back(c);
-  for (double tau : {-0.5, 0.0, 0.4}) {
-    expectDistanceMatchesBrute(s, tau, sphereSurface(c, 1.0 - tau, 400), queries);
-  }
+  for (double tau : {-0.5, 0.0, 0.4}) { expectDistanceMatchesBrute(s, tau, sphereSurface(c, 1.0 - tau, 400), queries); }
   EXPECT_NEAR(s.distanceToSurface(c + Vec3(3, 0, 0), 0.25), 3 - 0.75, 1e-12);
   EXPECT_NEAR(s.distanceToSurface(c + Vec3(0, 0.5, 0), 1.0), 0.5, 1e-12);  // surface is the centre
   EXPECT_TRUE(std::isinf(s.distanceToSurface(c, 1.5)));                    // no surface
@@ -219,8 +216,8 @@ TEST(ProceduralDistance, CubeMatchesBruteForceForShrunkAndRoundedBoxes) {
   queries.push_back(c + Vec3(0.9, 0.6, 0.4));
   queries.push_back(c);
   for (double tau : {-0.6, -0.25, -0.05, 0.0, 0.15, 0.4}) {
-    const std::vector<Vec3> surf = tau >= 0 ? boxSurface(c, h - Vec3(tau, tau, tau), 0.0, 0.01)
-                                            : boxSurface(c, h, -tau, 0.01);
+    const std::vector<Vec3> surf =
+        tau >= 0 ? boxSurface(c, h - Vec3(tau, tau, tau), 0.0, 0.01) : boxSurface(c, h, -tau, 0.01);
     expectDistanceMatchesBrute(cube, tau, surf, queries);
   }
   // Corner direction, tau > 0: distance to the shrunken corner, not (distance to box) + tau.
@@ -281,7 +278,11 @@ TEST(ProceduralHydrogen, MaximumDensityIsOne) {
       for (int j = -1500; j <= 1500; ++j) {
         const double v = at(i * step, j * step);
         ASSERT_LE(v, 1.0 + 1e-12) << orb;
-        if (v > best) { best = v; br = i * step; bz = j * step; }
+        if (v > best) {
+          best = v;
+          br = i * step;
+          bz = j * step;
+        }
       }
     const double fine = 1e-4 * a;
     for (int i = -200; i <= 200; ++i)

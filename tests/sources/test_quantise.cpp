@@ -28,9 +28,9 @@ TEST(Quantise, EndpointsRoundingAndClamping) {
   // r = 2, s = 4: byte = 255 (v - 2) / 2.
   const double r = 2, s = 4;
   auto at = [&](double byte) { return float(r + byte * (s - r) / 255.0); };
-  const Volume<float> v = line({2.0f, 4.0f, 3.0f,            // r -> 0, s -> 255, 127.5 -> 128
-                                at(10.49), at(10.51),        // rounding to nearest
-                                1.0f, -100.0f, 4.5f, 1e6f}); // clamping
+  const Volume<float> v = line({2.0f, 4.0f, 3.0f,             // r -> 0, s -> 255, 127.5 -> 128
+                                at(10.49), at(10.51),         // rounding to nearest
+                                1.0f, -100.0f, 4.5f, 1e6f});  // clamping
   QuantiseMap used;
   const Volume<uint8_t> q = quantise(AnyVolume(v), r, s, &used);
   EXPECT_EQ(used.r, r);
@@ -49,9 +49,7 @@ TEST(Quantise, EveryByteIsReachedAndMonotone) {
   std::vector<int> hits(256, 0);
   for (size_t i = 0; i < q.size(); ++i) {
     ++hits[q.values()[i]];
-    if (i > 0) {
-      EXPECT_LE(q.values()[i - 1], q.values()[i]);
-    }
+    if (i > 0) { EXPECT_LE(q.values()[i - 1], q.values()[i]); }
   }
   for (int b = 0; b < 256; ++b) EXPECT_GT(hits[b], 0) << b;
 }
@@ -131,8 +129,7 @@ TEST(Quantise, RejectsBadIntervalsAndNaNData) {
   EXPECT_THROW(quantise(AnyVolume(v), 2.0, 1.0), InputError);
   EXPECT_THROW(quantise(AnyVolume(v), 0.0, std::numeric_limits<double>::infinity()), InputError);
   EXPECT_THROW(quantise(AnyVolume(line({0.0f, std::numeric_limits<float>::quiet_NaN()}))), InputError);
-  EXPECT_THROW(quantiseField(std::make_shared<Sphere>(Vec3(0, 0, 0), 1.0), QuantiseMap{1.0, 1.0}),
-               InputError);
+  EXPECT_THROW(quantiseField(std::make_shared<Sphere>(Vec3(0, 0, 0), 1.0), QuantiseMap{1.0, 1.0}), InputError);
   // Degenerate interval (constant data): values <= r -> 0, above -> 255.
   const Volume<uint8_t> q = quantise(AnyVolume(line({1.0f, 1.0f})));
   EXPECT_EQ(q.at(0, 0, 0), 0);

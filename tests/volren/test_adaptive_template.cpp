@@ -23,8 +23,8 @@
 using namespace voxlab;
 
 // What this file takes from the metrics (voxlab::metrics).
-using voxlab::metrics::ImageError;
 using voxlab::metrics::compareImages;
+using voxlab::metrics::ImageError;
 using voxlab::testutil::maxDiff;
 using voxlab::testutil::sameBytes;
 using voxlab::testutil::viewOf;
@@ -61,7 +61,6 @@ const AnyVolume& data() {
 }
 const char* dataName() { return haveHydrogen() ? "hydrogen (8-bit over [0,1])" : "procedural orbital stand-in"; }
 
-
 bool sameAdaptiveCounts(const AdaptiveStats& a, const AdaptiveStats& b) {
   return a.rays_traced == b.rays_traced && a.pixels == b.pixels && a.squares == b.squares &&
          a.squares_subdivided == b.squares_subdivided && a.squares_interpolated == b.squares_interpolated &&
@@ -82,13 +81,17 @@ double secondsOf(const std::function<void()>& f) {
 TEST(VolRenAdaptive, EpsilonZeroEqualsRender) {
   const AnyVolume& v = data();
   const Camera cam = viewOf(v, {45, 45, 45}, 53, 41);  // sizes not multiples of the square
-  struct Case { Model m; Sampling s; double term; };
-  for (const Case& cs : {Case{Model::levoy_f2b, Sampling::trilinear, 0.0}, Case{Model::levoy_f2b, Sampling::bilinear, 0.1},
-                         Case{Model::levoy_b2f, Sampling::jumps, 0.0}, Case{Model::unshaded, Sampling::trilinear, 0.1},
-                         Case{Model::depth_cue, Sampling::trilinear, 0.0}, Case{Model::mip, Sampling::trilinear, 0.0},
-                         Case{Model::depth_mip, Sampling::bilinear, 0.0}, Case{Model::sabella, Sampling::trilinear, 0.0},
-                         Case{Model::xray_simpson, Sampling::trilinear, 0.0},
-                         Case{Model::xray_trapezium, Sampling::jumps, 0.0}}) {
+  struct Case {
+    Model m;
+    Sampling s;
+    double term;
+  };
+  for (const Case& cs :
+       {Case{Model::levoy_f2b, Sampling::trilinear, 0.0}, Case{Model::levoy_f2b, Sampling::bilinear, 0.1},
+        Case{Model::levoy_b2f, Sampling::jumps, 0.0}, Case{Model::unshaded, Sampling::trilinear, 0.1},
+        Case{Model::depth_cue, Sampling::trilinear, 0.0}, Case{Model::mip, Sampling::trilinear, 0.0},
+        Case{Model::depth_mip, Sampling::bilinear, 0.0}, Case{Model::sabella, Sampling::trilinear, 0.0},
+        Case{Model::xray_simpson, Sampling::trilinear, 0.0}, Case{Model::xray_trapezium, Sampling::jumps, 0.0}}) {
     RenderOptions o;
     o.model = cs.m;
     o.sampling = cs.s;
@@ -100,7 +103,8 @@ TEST(VolRenAdaptive, EpsilonZeroEqualsRender) {
     std::vector<uint8_t> mask;
     const Image ad = renderAdaptive(v, hydrogenTF(), cam, o, {16, 0.0}, &as, &mask);
     EXPECT_TRUE(sameBytes(ad, full)) << modelName(cs.m) << " " << samplingName(cs.s);
-    EXPECT_TRUE(as.render.sameCounts(rs)) << modelName(cs.m) << " samples " << as.render.samples << " vs " << rs.samples;
+    EXPECT_TRUE(as.render.sameCounts(rs))
+        << modelName(cs.m) << " samples " << as.render.samples << " vs " << rs.samples;
     EXPECT_EQ(as.rays_traced, uint64_t(53 * 41));
     EXPECT_EQ(as.pixels_interpolated, 0u);
     for (uint8_t t : mask) ASSERT_EQ(t, 1);
@@ -134,13 +138,14 @@ TEST(VolRenAdaptive, HydrogenThesisSettings400) {
       }
     std::printf("[adaptive] non-background pixels in the full render: %llu (%.1f %%)\n", (unsigned long long)covered,
                 100.0 * double(covered) / 160000.0);
-    std::printf("[adaptive] %s view %g,%g,%g 400x400 size 16 eps 0.0275: rays traced %llu of %llu (%.1f %%; thesis "
-                "34335 = 21.5 %%), squares %llu subdivided %llu levels %d, samples %llu vs full %llu, time %.3f s vs "
-                "full %.3f s (x%.2f; thesis 53.0 vs 129.4 s = x0.41), rmse %.5f max %.4f vs full render\n",
-                dataName(), ang.x, ang.y, ang.z, (unsigned long long)as.rays_traced, (unsigned long long)as.pixels,
-                100.0 * double(as.rays_traced) / double(as.pixels), (unsigned long long)as.squares,
-                (unsigned long long)as.squares_subdivided, as.levels, (unsigned long long)as.render.samples,
-                (unsigned long long)rs.samples, t_ad, t_full, t_ad / t_full, e.rmse, e.max_abs);
+    std::printf(
+        "[adaptive] %s view %g,%g,%g 400x400 size 16 eps 0.0275: rays traced %llu of %llu (%.1f %%; thesis "
+        "34335 = 21.5 %%), squares %llu subdivided %llu levels %d, samples %llu vs full %llu, time %.3f s vs "
+        "full %.3f s (x%.2f; thesis 53.0 vs 129.4 s = x0.41), rmse %.5f max %.4f vs full render\n",
+        dataName(), ang.x, ang.y, ang.z, (unsigned long long)as.rays_traced, (unsigned long long)as.pixels,
+        100.0 * double(as.rays_traced) / double(as.pixels), (unsigned long long)as.squares,
+        (unsigned long long)as.squares_subdivided, as.levels, (unsigned long long)as.render.samples,
+        (unsigned long long)rs.samples, t_ad, t_full, t_ad / t_full, e.rmse, e.max_abs);
     EXPECT_EQ(as.pixels, 160000u);
     EXPECT_EQ(as.render.rays, as.rays_traced);
     EXPECT_LT(as.rays_traced, as.pixels);
@@ -294,13 +299,14 @@ TEST(VolRenTemplate, CloseToRenderAndFaster) {
       const Image ref = referenceRender(v, hydrogenTF(), cam, o, nullptr, 0.25);
       const ImageError e_full = compareImages(tmpl, full), e_ref = compareImages(tmpl, ref),
                        e_jumps = compareImages(tmpl, jumps), e_full_ref = compareImages(full, ref);
-      std::printf("[template] %s %s %g,%g,%g 400x400: template %.3f s (base %dx%d, length %llu, samples %llu) vs "
-                  "render %.3f s (samples %llu) x%.1f faster; rmse vs render %.4f, vs jumps %.4f, vs reference %.4f "
-                  "(render vs reference %.4f); max vs render %.3f\n",
-                  dataName(), modelName(m), ang.x, ang.y, ang.z, t_tmpl, ts.base_w, ts.base_h,
-                  (unsigned long long)ts.template_length, (unsigned long long)ts.samples, t_full,
-                  (unsigned long long)rs.samples, t_full / t_tmpl, e_full.rmse, e_jumps.rmse, e_ref.rmse,
-                  e_full_ref.rmse, e_full.max_abs);
+      std::printf(
+          "[template] %s %s %g,%g,%g 400x400: template %.3f s (base %dx%d, length %llu, samples %llu) vs "
+          "render %.3f s (samples %llu) x%.1f faster; rmse vs render %.4f, vs jumps %.4f, vs reference %.4f "
+          "(render vs reference %.4f); max vs render %.3f\n",
+          dataName(), modelName(m), ang.x, ang.y, ang.z, t_tmpl, ts.base_w, ts.base_h,
+          (unsigned long long)ts.template_length, (unsigned long long)ts.samples, t_full,
+          (unsigned long long)rs.samples, t_full / t_tmpl, e_full.rmse, e_jumps.rmse, e_ref.rmse, e_full_ref.rmse,
+          e_full.max_abs);
       // Stated bound: RMSE <= 0.03 against both render() and referenceRender (measured <= 0.018).
       EXPECT_LT(e_full.rmse, 0.03) << modelName(m);
       EXPECT_LT(e_ref.rmse, 0.03) << modelName(m);

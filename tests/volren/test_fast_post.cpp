@@ -57,7 +57,6 @@ const AnyVolume& blobData() {
   return v;
 }
 
-
 }  // namespace
 
 // Stated tolerance: vr.fast differs from render() levoy_f2b by float interpolation and 16-bit

@@ -95,14 +95,14 @@ TEST(DataUnits, PresetInOtherUnitsWarns) {
     std::ofstream f(dir / "ct.raw", std::ios::binary);
     f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(int16_t)));
   }
-  const std::string yaml = "experiment: tests/units\ndatasets:\n  ct: {stage: source.raw, params: {path: " +
-                           (dir / "ct.raw").string() +
-                           ", dims: [24, 24, 24], type: int16, spacing: [0.96, 0.96, 1.5]}}\nsteps:\n"
-                           "  - {stage: vr.levoy, label: thesis, params: {transfer: cthead, width: 16, height: 16, reference: false}}\n"
-                           "  - {stage: vr.levoy, label: hu, params: {transfer: ct_hu, width: 16, height: 16, reference: false}}\n"
-                           "  - {stage: vr.mip, label: mip, params: {window: [3000, 4000], width: 16, height: 16, reference: false}}\n"
-                           "  - {stage: vr.xray, label: xray, params: {width: 16, height: 16, reference: false}}\n"
-                           "  - {stage: vr.xray, label: xhu, params: {window: [-1024, 3071], width: 16, height: 16, reference: false}}\n";
+  const std::string yaml =
+      "experiment: tests/units\ndatasets:\n  ct: {stage: source.raw, params: {path: " + (dir / "ct.raw").string() +
+      ", dims: [24, 24, 24], type: int16, spacing: [0.96, 0.96, 1.5]}}\nsteps:\n"
+      "  - {stage: vr.levoy, label: thesis, params: {transfer: cthead, width: 16, height: 16, reference: false}}\n"
+      "  - {stage: vr.levoy, label: hu, params: {transfer: ct_hu, width: 16, height: 16, reference: false}}\n"
+      "  - {stage: vr.mip, label: mip, params: {window: [3000, 4000], width: 16, height: 16, reference: false}}\n"
+      "  - {stage: vr.xray, label: xray, params: {width: 16, height: 16, reference: false}}\n"
+      "  - {stage: vr.xray, label: xhu, params: {window: [-1024, 3071], width: 16, height: 16, reference: false}}\n";
   const auto runs = testutil::runYaml(yaml, "units", "warn", "runs.csv");
   ASSERT_EQ(runs.rows.size(), 1u);
   const std::string msg = runs.cell(0, "message");
@@ -123,19 +123,20 @@ TEST(DataUnits, LevelWidthIsTheSameWindowAndSoftTissuePresetSeesSoftTissue) {
     std::ofstream f(dir / "ct.raw", std::ios::binary);
     f.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(int16_t)));
   }
-  const std::string head = "experiment: tests/units\ndatasets:\n  ct: {stage: source.raw, params: {path: " +
-                           (dir / "ct.raw").string() +
-                           ", dims: [24, 24, 24], type: int16, spacing: [0.96, 0.96, 1.5]}}\nsteps:\n";
+  const std::string head =
+      "experiment: tests/units\ndatasets:\n  ct: {stage: source.raw, params: {path: " + (dir / "ct.raw").string() +
+      ", dims: [24, 24, 24], type: int16, spacing: [0.96, 0.96, 1.5]}}\nsteps:\n";
   const std::string yaml =
       head +
       "  - {stage: vr.mip, label: range, params: {window: [-160, 240], width: 16, height: 16, reference: false}}\n"
       "  - {stage: vr.mip, label: lw, params: {level_width: [40, 400], width: 16, height: 16, reference: false}}\n"
-      "  - {stage: vr.levoy, label: soft, params: {transfer: ct_hu_soft_tissue, view: [0, 0, 0], width: 16, height: 16, reference: false}}\n";
+      "  - {stage: vr.levoy, label: soft, params: {transfer: ct_hu_soft_tissue, view: [0, 0, 0], width: 16, height: "
+      "16, reference: false}}\n";
   const auto runs = testutil::runYaml(yaml, "units", "lw", "runs.csv");
   ASSERT_EQ(runs.rows.size(), 1u);
   EXPECT_EQ(runs.cell(0, "message"), "") << "no preset or window warning on HU data";
-  const auto images = std::filesystem::temp_directory_path() /
-                      ("voxlab_units_" + std::to_string(::getpid())) / "lw" / "out" / "images";
+  const auto images =
+      std::filesystem::temp_directory_path() / ("voxlab_units_" + std::to_string(::getpid())) / "lw" / "out" / "images";
   const std::string range = testutil::fileBytes(images / "p0000_ct_range.png");
   EXPECT_FALSE(range.empty());
   EXPECT_EQ(range, testutil::fileBytes(images / "p0000_ct_lw.png"));

@@ -39,7 +39,6 @@ const AnyVolume& hydrogen() {
 #define NEED_HYDROGEN() \
   if (!std::filesystem::exists(kHydrogen)) GTEST_SKIP() << "missing " << kHydrogen
 
-
 }  // namespace
 
 TEST(VolRen, HydrogenTFClassifiesThesisRanges) {
@@ -47,15 +46,24 @@ TEST(VolRen, HydrogenTFClassifiesThesisRanges) {
   for (int v : {0, 10, 49}) EXPECT_EQ(tf.evaluate(v).a, 0.0f) << v;
   for (int v : {50, 75, 99}) {
     RGBA c = tf.evaluate(v);
-    EXPECT_FLOAT_EQ(c.a, 0.15f); EXPECT_EQ(c.r, 1); EXPECT_EQ(c.g, 1); EXPECT_EQ(c.b, 1);
+    EXPECT_FLOAT_EQ(c.a, 0.15f);
+    EXPECT_EQ(c.r, 1);
+    EXPECT_EQ(c.g, 1);
+    EXPECT_EQ(c.b, 1);
   }
   for (int v : {100, 150, 200}) {
     RGBA c = tf.evaluate(v);
-    EXPECT_FLOAT_EQ(c.a, 0.15f); EXPECT_EQ(c.r, 1); EXPECT_EQ(c.g, 0); EXPECT_EQ(c.b, 0);
+    EXPECT_FLOAT_EQ(c.a, 0.15f);
+    EXPECT_EQ(c.r, 1);
+    EXPECT_EQ(c.g, 0);
+    EXPECT_EQ(c.b, 0);
   }
   for (int v : {201, 230, 255}) {
     RGBA c = tf.evaluate(v);
-    EXPECT_FLOAT_EQ(c.a, 0.8f); EXPECT_EQ(c.r, 0); EXPECT_EQ(c.g, 0); EXPECT_EQ(c.b, 1);
+    EXPECT_FLOAT_EQ(c.a, 0.8f);
+    EXPECT_EQ(c.r, 0);
+    EXPECT_EQ(c.g, 0);
+    EXPECT_EQ(c.b, 1);
   }
   // The 8-bit LUT agrees with exact evaluation on every value.
   TransferLut lut(tf, 0, 255, 256);
@@ -186,12 +194,13 @@ TEST(VolRen, BilinearComputesHalfTheNormals) {
     const double rj = double(sb.normals_computed) / double(sj.normals_computed);
     const double rt = double(sb.normals_computed) / double(st.normals_computed);
     const OpCounts ot = thesisOperations(st), ob = thesisOperations(sb);
-    std::printf("angles %g,%g,%g: samples tri %llu jumps %llu bil %llu; normals tri %llu jumps %llu bil %llu; "
-                "bil/jumps %.3f bil/tri %.3f; thesis-model mults tri %llu bil %llu\n",
-                ang.x, ang.y, ang.z, (unsigned long long)st.samples, (unsigned long long)sj.samples,
-                (unsigned long long)sb.samples, (unsigned long long)st.normals_computed,
-                (unsigned long long)sj.normals_computed, (unsigned long long)sb.normals_computed, rj, rt,
-                (unsigned long long)ot.mul, (unsigned long long)ob.mul);
+    std::printf(
+        "angles %g,%g,%g: samples tri %llu jumps %llu bil %llu; normals tri %llu jumps %llu bil %llu; "
+        "bil/jumps %.3f bil/tri %.3f; thesis-model mults tri %llu bil %llu\n",
+        ang.x, ang.y, ang.z, (unsigned long long)st.samples, (unsigned long long)sj.samples,
+        (unsigned long long)sb.samples, (unsigned long long)st.normals_computed,
+        (unsigned long long)sj.normals_computed, (unsigned long long)sb.normals_computed, rj, rt,
+        (unsigned long long)ot.mul, (unsigned long long)ob.mul);
     // 4 voxel normals per bilinear sample, 8 per trilinear one.
     EXPECT_EQ(sb.normals_computed, 4 * sb.normal_bilinear);
     EXPECT_EQ(sj.normals_computed, 8 * sj.normal_trilinear);
@@ -265,14 +274,19 @@ TEST(VolRen, XrayTrapeziumAndSimpsonExactOnLinearRamp) {
             const double hi[3] = {double(nx - 1), double(ny - 1), double(nz - 1)};
             bool miss = false;
             for (int a = 0; a < 3; ++a) {
-              if (r.dir[a] == 0) { if (r.origin[a] < 0 || r.origin[a] > hi[a]) miss = true; continue; }
+              if (r.dir[a] == 0) {
+                if (r.origin[a] < 0 || r.origin[a] > hi[a]) miss = true;
+                continue;
+              }
               double t1 = -r.origin[a] / r.dir[a], t2 = (hi[a] - r.origin[a]) / r.dir[a];
               if (t1 > t2) std::swap(t1, t2);
-              tn = std::max(tn, t1); tf = std::min(tf, t2);
+              tn = std::max(tn, t1);
+              tf = std::min(tf, t2);
             }
             if (miss || tn > tf) continue;
             const double exact = 0.5 * (tf - tn) * (lin(r.origin + r.dir * tn) + lin(r.origin + r.dir * tf));
-            EXPECT_NEAR(im.pixel(x, y)[0], exact, 1e-5 * std::max(1.0, exact)) << modelName(m) << " " << samplingName(s);
+            EXPECT_NEAR(im.pixel(x, y)[0], exact, 1e-5 * std::max(1.0, exact))
+                << modelName(m) << " " << samplingName(s);
             ++hits;
           }
         EXPECT_GT(hits, 50);
@@ -346,8 +360,8 @@ TEST(VolRenTiming, DISABLED_Hydrogen400) {
         Image im = render(v, hydrogenTF(), cam, o, &st);
         if (ang == Vec3(45, 45, 45) && eps == 0.0)
           im.write(std::string("/tmp/volren_hydrogen_") + samplingName(s) + ".png");
-        std::printf("%g,%g,%g eps %.1f %-9s: %.3f s, %.0f rays/s, samples %llu normals %llu terminated %llu\n",
-                    ang.x, ang.y, ang.z, eps, samplingName(s), st.seconds, double(st.rays) / st.seconds,
+        std::printf("%g,%g,%g eps %.1f %-9s: %.3f s, %.0f rays/s, samples %llu normals %llu terminated %llu\n", ang.x,
+                    ang.y, ang.z, eps, samplingName(s), st.seconds, double(st.rays) / st.seconds,
                     (unsigned long long)st.samples, (unsigned long long)st.normals_computed,
                     (unsigned long long)st.terminated_rays);
       }

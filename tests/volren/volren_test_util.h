@@ -33,7 +33,8 @@ inline bool sameBytes(const Image& a, const Image& b) {
 inline Camera viewOf(const AnyVolume& v, Vec3 angles, int w, int h, Projection p = Projection::Orthographic,
                      double zoom = 1) {
   return std::visit(
-      [&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h, p, 30, zoom); }, v);
+      [&](const auto& vol) { return Camera::fromAngles(angles, vol.worldMin(), vol.worldMax(), w, h, p, 30, zoom); },
+      v);
 }
 
 /// Hydrogen quantised to 8 bits over [0, 1] (§2.5.2) when the shared data is there, else `standIn()`.

@@ -42,9 +42,9 @@ Mesh brokenMesh() {
   m.addTriangle(a, b, fin);
   const uint32_t mid = uint32_t(m.numVertices());
   m.addVertex((m.vertex(a) + m.vertex(b)) * 0.5);
-  m.addTriangle(a, mid, b);  // collinear
-  m.addTriangle(a, a, b);    // repeated vertex
-  m.addTriangle(fin, fin, fin);  // a point
+  m.addTriangle(a, mid, b);                                          // collinear
+  m.addTriangle(a, a, b);                                            // repeated vertex
+  m.addTriangle(fin, fin, fin);                                      // a point
   m.addTriangle(m.triangles[30], m.triangles[31], m.triangles[32]);  // duplicate
   // A detached degenerate segment away from the ball (nearest feature for some points).
   const uint32_t s0 = uint32_t(m.numVertices());
@@ -93,7 +93,9 @@ TEST(VoxClosestPacket, EqualsEmbreeOnClosedHoledAndDegenerateMeshes) {
       for (int l = 0; l < n; ++l) {
         Vec3 p = packet % 2 ? c + Vec3(l % 4, (l / 4) % 4, l / 16) * h
                             : Vec3(lo.x + ext.x * u(g), lo.y + ext.y * u(g), lo.z + ext.z * u(g));
-        x[l] = p.x; y[l] = p.y; z[l] = p.z;
+        x[l] = p.x;
+        y[l] = p.y;
+        z[l] = p.z;
       }
       ClosestPacketBVH::Counters cnt;
       bvh.query(n, x, y, z, nullptr, nullptr, 0, d, t, cnt);

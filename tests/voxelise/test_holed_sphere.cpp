@@ -99,11 +99,11 @@ bench::HoledSphereOptions holes(int n, int patches, int singles, uint64_t seed) 
 }  // namespace
 
 TEST(HoledSphere, BlocksDecideLikeTheExactEvaluationForManyHoleLayouts) {
-  expectBlocksExact(bench::holedSphere(holes(12, 0, 0, 1)), 40);   // the base opening alone
-  expectBlocksExact(bench::holedSphere(holes(12, 3, 0, 2)), 40);   // a few components
-  expectBlocksExact(bench::holedSphere(holes(16, 20, 60, 3)), 48); // many, some merged
+  expectBlocksExact(bench::holedSphere(holes(12, 0, 0, 1)), 40);    // the base opening alone
+  expectBlocksExact(bench::holedSphere(holes(12, 3, 0, 2)), 40);    // a few components
+  expectBlocksExact(bench::holedSphere(holes(16, 20, 60, 3)), 48);  // many, some merged
   bench::HoledSphereOptions no_base = holes(14, 12, 30, 4);
-  no_base.base_opening = false;                                     // small holes only
+  no_base.base_opening = false;  // small holes only
   expectBlocksExact(bench::holedSphere(no_base), 44);
 }
 
@@ -112,7 +112,8 @@ TEST(HoledSphere, BlocksDecideLikeTheExactEvaluationOnDefectiveMeshes) {
   // Duplicate faces and a non-manifold fin: three triangles hanging off edges of the sphere.
   Mesh defect = base;
   for (size_t f = 0; f < 300; f += 7)
-    defect.triangles.insert(defect.triangles.end(), base.triangles.begin() + long(3 * f), base.triangles.begin() + long(3 * f + 3));
+    defect.triangles.insert(defect.triangles.end(), base.triangles.begin() + long(3 * f),
+                            base.triangles.begin() + long(3 * f + 3));
   for (size_t f = 400; f < 403; ++f) {
     const uint32_t a = base.triangles[3 * f], b = base.triangles[3 * f + 1];
     const uint32_t tip = uint32_t(defect.numVertices());

@@ -39,7 +39,8 @@ Vec3 randVec(std::mt19937_64& g, double s) {
 double signedVolume(const Mesh& m) {
   double v = 0;
   for (size_t t = 0; t < m.numTriangles(); ++t)
-    v += dot(m.vertex(m.triangles[3 * t]), cross(m.vertex(m.triangles[3 * t + 1]), m.vertex(m.triangles[3 * t + 2]))) / 6;
+    v += dot(m.vertex(m.triangles[3 * t]), cross(m.vertex(m.triangles[3 * t + 1]), m.vertex(m.triangles[3 * t + 2]))) /
+         6;
   return v;
 }
 
@@ -245,8 +246,8 @@ TEST(VoxVoxelise, BrokenMeshesWindingStaysExactParityFails) {
   m.addTriangle(a, b, fin);  // third triangle on edge ab: non-manifold
   const uint32_t mid = uint32_t(m.numVertices());
   m.addVertex((m.vertex(a) + m.vertex(b)) * 0.5);
-  m.addTriangle(a, mid, b);  // collinear: zero area
-  m.addTriangle(a, a, b);    // repeated vertex
+  m.addTriangle(a, mid, b);                                          // collinear: zero area
+  m.addTriangle(a, a, b);                                            // repeated vertex
   m.addTriangle(m.triangles[30], m.triangles[31], m.triangles[32]);  // duplicate
   VoxeliseOptions o = gridFor(m, 26);
   o.method = DistanceMethod::Exact;
@@ -269,8 +270,7 @@ TEST(VoxVoxelise, BrokenMeshesWindingStaysExactParityFails) {
     if (w.band.data()[v]) {
       const int64_t i = int64_t(v % 26), j = int64_t(v / 26 % 26), k = int64_t(v / 676);
       EXPECT_NEAR(std::fabs(w.sdf.data()[v]),
-                  scene.closestDistance(w.sdf.indexToWorld(Vec3(double(i), double(j), double(k)))),
-                  1e-5 * o.spacing.x);
+                  scene.closestDistance(w.sdf.indexToWorld(Vec3(double(i), double(j), double(k)))), 1e-5 * o.spacing.x);
     }
   // Parity on the holed mesh: rows through the hole flip the sign of everything behind it.
   o.sign = SignRule::Parity;
@@ -296,7 +296,8 @@ TEST(VoxVdb, NarrowBandLevelSetRoundTripIsExact) {
   const Mesh m = polyhedron("dodecahedron", 1.0, {0.3, -0.2, 0.1});
   VoxeliseOptions o = gridFor(m, 30);
   const VoxeliseResult r = voxeliseMesh(m, o);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("voxlab_vox_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("voxlab_vox_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "dodeca.vdb").string();
   const float bg = float(3 * o.spacing.x);
@@ -342,7 +343,6 @@ TEST(VoxVoxelise, DenseModeIsExactEverywhere) {
                     scene.closestDistance(r.sdf.indexToWorld(Vec3(double(i), double(j), double(k)))),
                     1e-5 * o.spacing.x);
 }
-
 
 TEST(VoxWinding, RowWalkGivesTheSameSignsWithFewerEvaluations) {
   // A sphere-like mesh with a large hole and a small one.

@@ -56,8 +56,8 @@ inline void expectBlocksChangeNothing(const Mesh& m, VoxeliseOptions o, Voxelise
   ASSERT_EQ(blocks.state.size(), every.state.size());
   EXPECT_EQ(std::memcmp(blocks.state.data(), every.state.data(), blocks.state.size()), 0);
   EXPECT_EQ(std::memcmp(blocks.sdf.data(), every.sdf.data(), blocks.sdf.size() * sizeof(float)), 0);
-  std::cout << "[ blocks   ] exact " << b.exact_winding_voxels << " + centres " << b.winding_block_evaluations
-            << " of " << e.exact_winding_voxels << "; accepted by edge 8/4/2: " << b.winding_blocks_accepted[0] << "/"
+  std::cout << "[ blocks   ] exact " << b.exact_winding_voxels << " + centres " << b.winding_block_evaluations << " of "
+            << e.exact_winding_voxels << "; accepted by edge 8/4/2: " << b.winding_blocks_accepted[0] << "/"
             << b.winding_blocks_accepted[1] << "/" << b.winding_blocks_accepted[2] << "\n";
   if (blocks_out) *blocks_out = std::move(blocks);
 }

@@ -155,7 +155,8 @@ RunResult work(const Config& c, const RunOptions& opts) {
   const auto columns = runColumns(c);
   const int threads = opts.threads > 0 ? opts.threads : tbb::info::default_concurrency();
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  const fs::path tmp = fs::temp_directory_path() / ("voxlab-rank" + std::to_string(g_rank) + "-" + std::to_string(::getpid()));
+  const fs::path tmp =
+      fs::temp_directory_path() / ("voxlab-rank" + std::to_string(g_rank) + "-" + std::to_string(::getpid()));
   fs::create_directories(tmp);
   RunState state(c);
   const Provenance prov{hostName(), rankText(g_rank)};
@@ -172,12 +173,13 @@ RunResult work(const Config& c, const RunOptions& opts) {
       std::string id = getStr(msg, pos);
       done.insert({id, std::stoi(getStr(msg, pos))});
     }
-    runGroup(state, points, groups.at(gi), done, tmp.string(), prov, columns, [] { return false; },
-             [&](const Rows& rows) {
-               Payload p{rows, collectFiles(tmp), state.builds_done - sentBuilds, prov.host};
-               sentBuilds = state.builds_done;
-               send(0, kRows, pack(p));
-             });
+    runGroup(
+        state, points, groups.at(gi), done, tmp.string(), prov, columns, [] { return false; },
+        [&](const Rows& rows) {
+          Payload p{rows, collectFiles(tmp), state.builds_done - sentBuilds, prov.host};
+          sentBuilds = state.builds_done;
+          send(0, kRows, pack(p));
+        });
   }
   std::error_code ec;
   fs::remove_all(tmp, ec);
@@ -245,9 +247,7 @@ class Coordinator {
         std::lock_guard<std::mutex> lock(mutex_);
         skipped_ += out.skipped;
       }
-    } catch (...) {
-      fail(std::current_exception());
-    }
+    } catch (...) { fail(std::current_exception()); }
   }
 
   void serveWorkers() {
@@ -257,9 +257,7 @@ class Coordinator {
       if (st.MPI_TAG == kRows) {
         try {
           storeFromWorker(unpack(msg));
-        } catch (...) {
-          fail(std::current_exception());
-        }
+        } catch (...) { fail(std::current_exception()); }
         continue;
       }
       const long g = take();
