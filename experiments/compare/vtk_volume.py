@@ -31,9 +31,13 @@ What it does
   * Times: wall-clock per render (medians), and the CPU time of the same renders (VTK: process
     CPU time over the timed renders / renders; voxlab: Google Benchmark's cpu_time), because
     the machine is shared and wall times under load are inflated.
-  * Errors: RMSE / max abs over RGB in [0, 1] (8-bit PNGs) of every image against voxlab's
-    referenceRender (trilinear step 0.1, no termination, opacity correction), and of the VTK
-    image against a VTK render at SampleDistance 0.1 (VTK's own convergence error).
+  * Errors: RMSE / max abs over RGB in [0, 1] (8-bit PNGs). Each renderer is scored against its
+    OWN fine-step render, so that the two models' difference is not counted as either one's
+    error: voxlab's images against voxlab's referenceRender (trilinear step 0.1, no termination,
+    opacity correction), VTK's against a VTK render at SampleDistance 0.1 (opacity corrected by
+    ScalarOpacityUnitDistance 1). The cross-model RMSE (each image against the OTHER renderer's
+    fine-step render) and the difference of the two fine-step renders themselves are reported
+    separately: they measure how far the models differ, not how well either converges.
   Writes results/compare/vtk_f2b.png, vtk_ref_sd0.1.png, diff images and summary.json / .md.
 """
 import argparse
@@ -301,8 +305,13 @@ def main():
     ref = read_png_rgb(os.path.join(args.out, "reference.png"))
     summary = {"size": SIZE, "zoom": ZOOM, "vtk_version": vtk.vtkVersion.GetVTKVersion(),
                "render_window": scene.win.GetClassName(), "vtk": vtk_rows, "voxlab": {},
+               "errors_vs_own_reference": {}, "errors_cross_model": {},
                "errors_vs_voxlab_reference": {}, "bench_context": context, "rounds": args.rounds,
                "paired_ratios": paired}
+    own, cross = summary["errors_vs_own_reference"], summary["errors_cross_model"]
+    own["vtk_f2b"] = err(vtk_img, vtk_ref)
+    cross["vtk_f2b"] = err(vtk_img, ref)
+    summary["reference_difference"] = err(vtk_ref, ref)  # the two models' fine-step renders
     summary["errors_vs_voxlab_reference"]["vtk_f2b"] = err(vtk_img, ref)
     summary["errors_vs_voxlab_reference"]["vtk_ref_sd0.1"] = err(vtk_ref, ref)
     summary["vtk_error_vs_vtk_sd0.1"] = err(vtk_img, vtk_ref)
@@ -315,12 +324,13 @@ def main():
                 best = (e, dx, dy)
     summary["vtk_best_shift"] = {"rmse": best[0], "dx": best[1], "dy": best[2]}
     for eps in ("0", "0.01", "0.1"):
-        path = os.path.join(args.out, "voxlab_f2b_eps%s.png" % eps)
-        if os.path.exists(path):
-            summary["errors_vs_voxlab_reference"]["voxlab_eps" + eps] = err(read_png_rgb(path), ref)
-        path = os.path.join(args.out, "voxlab_fast_eps%s.png" % eps)
-        if os.path.exists(path):
-            summary["errors_vs_voxlab_reference"]["voxlab_fast_eps" + eps] = err(read_png_rgb(path), ref)
+        for stem, key in (("voxlab_f2b_eps", "voxlab_eps"), ("voxlab_fast_eps", "voxlab_fast_eps")):
+            path = os.path.join(args.out, stem + eps + ".png")
+            if not os.path.exists(path):
+                continue
+            im = read_png_rgb(path)
+            summary["errors_vs_voxlab_reference"][key + eps] = own[key + eps] = err(im, ref)
+            cross[key + eps] = err(im, vtk_ref)
     for name, b in vox_rows.items():
         summary["voxlab"][name] = {"real_time_ms": b["real_time"], "cpu_time_ms": b["cpu_time"],
                                    "rounds_real_time_ms": b.get("rounds_real_time"),
@@ -335,16 +345,16 @@ def main():
 
     # --- ratios ---------------------------------------------------------------------------
     lines = ["| renderer | threads | wall ms / render | VTK / voxlab (wall) | paired VTK / voxlab per round (median, min-max) "
-             "| CPU ms / render | VTK / voxlab (CPU) | RMSE vs voxlab reference |",
-             "|---|---|---|---|---|---|---|---|"]
-    errs = summary["errors_vs_voxlab_reference"]
+             "| CPU ms / render | VTK / voxlab (CPU) | RMSE vs its own step/10 render | cross-model RMSE (vs the other's step/10 render) |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    errs = own
     summary["ratios"] = {}
     summary["cpu_ratios"] = {}
     for n in args.threads:
         vt = vtk_rows[n]["median_s"] * 1e3
         vc = vtk_rows[n]["cpu_s"] * 1e3
-        lines.append("| VTK fixed-point (median of %d; load %.1f) | %d | %.1f | 1.00 | | %.1f | 1.00 | %.4f |" %
-                     (args.renders, vtk_rows[n]["load_avg"], n, vt, vc, errs["vtk_f2b"]["rmse"]))
+        lines.append("| VTK fixed-point (median of %d; load %.1f) | %d | %.1f | 1.00 | | %.1f | 1.00 | %.4f | %.4f |" %
+                     (args.renders, vtk_rows[n]["load_avg"], n, vt, vc, errs["vtk_f2b"]["rmse"], cross["vtk_f2b"]["rmse"]))
         for kind, label in (("f2b/trilinear", "voxlab vr.levoy f2b"), ("fast", "voxlab vr.fast")):
             for eps in ("0", "0.01", "0.1"):
                 key = "Compare/voxlab/%s/eps:%s/threads:%d" % (kind, eps, n)
@@ -356,19 +366,25 @@ def main():
                 summary["cpu_ratios"][key] = vc / c
                 ek = ("voxlab_eps" if kind != "fast" else "voxlab_fast_eps") + eps
                 e = errs.get(ek, {}).get("rmse", float("nan"))
+                xe = cross.get(ek, {}).get("rmse", float("nan"))
                 pr = paired.get(key)
                 prs = "%.2f (%.2f-%.2f)" % (pr["median"], pr["min"], pr["max"]) if pr else ""
                 if n == 1:
                     cs, crs = "%.1f" % c, "%.2f" % (vc / c)
                 else:  # Google Benchmark's CPU time is the main thread's only
                     cs, crs = "n/a", "n/a"
-                lines.append("| %s eps %s | %d | %.1f | %.2f | %s | %s | %s | %.4f |" % (label, eps, n, t, vt / t, prs, cs, crs, e))
+                lines.append("| %s eps %s | %d | %.1f | %.2f | %s | %s | %s | %.4f | %.4f |" %
+                             (label, eps, n, t, vt / t, prs, cs, crs, e, xe))
         for key, label in (("Compare/voxlab/fast_noskip/eps:0.01/threads:%d" % n, "(vr.fast eps 0.01 without empty-space skipping)"),
                            ("Compare/voxlab/setup/threads:%d" % n, "(vr.levoy per-frame toFloat+classify, included above)"),
                            ("Compare/voxlab/fast_build/threads:%d" % n, "(vr.fast build, once per volume + TF; not per frame)")):
             if key in summary["voxlab"]:
                 cs = "%.1f" % summary["voxlab"][key]["cpu_time_ms"] if n == 1 else "n/a"
-                lines.append("| %s | %d | %.1f | | | %s | | |" % (label, n, summary["voxlab"][key]["real_time_ms"], cs))
+                lines.append("| %s | %d | %.1f | | | %s | | | |" % (label, n, summary["voxlab"][key]["real_time_ms"], cs))
+    lines.append("")
+    lines.append("The two step/10 renders differ by RMSE %.4f (max %.4f): the models' own difference (classification, "
+                 "shading, opacity), which every cross-model RMSE includes." %
+                 (summary["reference_difference"]["rmse"], summary["reference_difference"]["max_abs"]))
     md = "\n".join(lines)
     summary["table_md"] = md
     with open(os.path.join(args.out, "summary.json"), "w") as f:
