@@ -62,59 +62,52 @@ void storePixel(float* out, bool mipm, Model m, double best, double lo, double i
     out[3] = float(1 - o + o * bg.a);
   }
 }
-}  // namespace
 
-Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt,
-                     TemplateStats* stats, Image* base_plane) {
-  const auto t_start = std::chrono::steady_clock::now();
-  const Model m = opt.model;
-  const bool levoy = m == Model::levoy_f2b || m == Model::unshaded || m == Model::depth_cue;
-  const bool mipm = m == Model::mip || m == Model::depth_mip;
-  if (!levoy && !mipm)
-    throw InputError(std::string("volren: template-based viewing does not support model ") + modelName(m));
-  if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
-  const Index3 dims = dimsOf(vol);
-  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InputError("volren: every volume dimension must be >= 2");
+/// What both projections share: the volume as floats and classified colours, its strides and
+/// value window, the depth range, the shading flags and the voxel normal.
+struct TemplateScene {
+  TemplateScene(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt)
+      : m(opt.model), fv(toFloat(vol)), bg(opt.background) {
+    levoy = m == Model::levoy_f2b || m == Model::unshaded || m == Model::depth_cue;
+    mipm = m == Model::mip || m == Model::depth_mip;
+    if (levoy) classified = classifyVoxels(vol, tf);
+    val = fv.data();
+    rgba = classified.data();
+    sp = fv.spacing();
+    const Index3 dims = dimsOf(vol);
+    for (int a = 0; a < 3; ++a) n[a] = dims[size_t(a)];
+    stride[0] = 1, stride[1] = dims[0], stride[2] = dims[0] * dims[1];
+    for (int a = 0; a < 3; ++a) {
+      inv2h[a][0] = 1.0 / (2.0 * sp[a]);
+      inv2h[a][1] = 1.0 / sp[a];
+    }
+    if (opt.value_lo < opt.value_hi) {
+      lo = opt.value_lo;
+      hi = opt.value_hi;
+    } else {
+      auto r = rangeOf(vol);
+      lo = r.first;
+      hi = r.second > r.first ? r.second : r.first + 1;
+    }
+    fwd = cam.forward(), eye = cam.eye();
+    Z = farthestCorner([&](const Vec3& p) { return dot(p - eye, fwd); });
+    shaded = m == Model::levoy_f2b;
+    cue = m == Model::depth_cue || (shaded && opt.depth_cue);
+    inv_win = 1.0 / (hi - lo);
+  }
 
-  const Volume<float> fv = toFloat(vol);
-  std::vector<RGBA> classified;
-  if (levoy) classified = classifyVoxels(vol, tf);
-  const float* val = fv.data();
-  const RGBA* rgba = classified.data();
-  const Vec3 sp = fv.spacing();
-  const int64_t n[3] = {dims[0], dims[1], dims[2]};
-  const int64_t stride[3] = {1, dims[0], dims[0] * dims[1]};
-  double inv2h[3][2];
-  for (int a = 0; a < 3; ++a) {
-    inv2h[a][0] = 1.0 / (2.0 * sp[a]);
-    inv2h[a][1] = 1.0 / sp[a];
-  }
-  double lo, hi;
-  if (opt.value_lo < opt.value_hi) {
-    lo = opt.value_lo;
-    hi = opt.value_hi;
-  } else {
-    auto r = rangeOf(vol);
-    lo = r.first;
-    hi = r.second > r.first ? r.second : r.first + 1;
-  }
-  const Vec3 fwd = cam.forward(), eye = cam.eye();
-  double Z = 0;
-  {
+  /// The largest depth(corner) over the volume's eight corners (1 when none is positive).
+  template <class F>
+  double farthestCorner(F&& depth) const {
+    double z = 0;
     const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
     for (int corner = 0; corner < 8; ++corner) {
       const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
-      Z = std::max(Z, dot(p - eye, fwd));
+      z = std::max(z, depth(p));
     }
-    if (!(Z > 0)) Z = 1;
+    return z > 0 ? z : 1;
   }
-
-  const bool shaded = m == Model::levoy_f2b;
-  const bool cue = m == Model::depth_cue || (shaded && opt.depth_cue);
-  const Vec3 Ldir0 = -fwd;
-  const RGBA bg = opt.background;
-  const double inv_win = 1.0 / (hi - lo);
-  auto voxelNormal = [&](int64_t idx, const int64_t ijk[3]) {
+  Vec3 voxelNormal(int64_t idx, const int64_t ijk[3]) const {
     Vec3 g;
     for (int a = 0; a < 3; ++a) {
       const bool has_lo = ijk[a] > 0, has_hi = ijk[a] < n[a] - 1;
@@ -122,229 +115,253 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
       g[a] = (double(val[h]) - double(val[l])) * inv2h[a][(has_lo && has_hi) ? 0 : 1];
     }
     return normalize(g);
-  };
-
-  if (cam.projection() == Projection::Perspective) {
-    // Perspective (beyond the thesis's parallel templates): the rays diverge, so no template is
-    // shared; every pixel's ray gets its own 26-connected voxel path by the same DDA (one voxel
-    // per step along the ray's own principal axis, the nearest voxel across it), sampled and
-    // composited as the parallel case. No base plane and no warp.
-    double Zp = 0;
-    {
-      const Vec3 bmin = fv.worldMin(), bmax = fv.worldMax();
-      for (int corner = 0; corner < 8; ++corner) {
-        const Vec3 p((corner & 1) ? bmax.x : bmin.x, (corner & 2) ? bmax.y : bmin.y, (corner & 4) ? bmax.z : bmin.z);
-        Zp = std::max(Zp, length(p - eye));
-      }
-      if (!(Zp > 0)) Zp = 1;
-    }
-    const int W = cam.width(), H = cam.height();
-    Image img(W, H, mipm);
-    std::vector<TemplateStats> row_stats(static_cast<size_t>(H));
-    tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& r) {
-      for (int py = r.begin(); py != r.end(); ++py) {
-        TemplateStats& st = row_stats[size_t(py)];
-        for (int px = 0; px < W; ++px) {
-          ++st.rays;
-          float* out = img.pixel(px, py);
-          out[0] = bg.r;
-          out[1] = bg.g;
-          out[2] = bg.b;
-          out[3] = bg.a;
-          if (mipm) out[4] = std::numeric_limits<float>::infinity();
-          const Ray ray = cam.ray(px, py);
-          const Vec3 P0 = fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, sp);
-          double tn = ray.tmin, tf = ray.tmax;
-          if (!clipToBox(P0, Dd, Vec3{0, 0, 0}, Vec3{double(n[0] - 1), double(n[1] - 1), double(n[2] - 1)}, tn, tf))
-            continue;
-          int A = 0;
-          for (int a = 1; a < 3; ++a)
-            if (std::fabs(Dd[a]) > std::fabs(Dd[A])) A = a;
-          const int sgn = Dd[A] > 0 ? 1 : -1;
-          const double pa = P0[A] + tn * Dd[A];
-          const int64_t a_first = sgn > 0 ? int64_t(std::ceil(pa - 1e-9)) : int64_t(std::floor(pa + 1e-9));
-          const double expo = opt.opacity_correction ? length(Dd) / std::fabs(Dd[A]) / opt.opacity_reference : 1.0;
-          const Vec3 Ldir = -ray.dir;
-          double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
-          bool any = false;
-          for (int64_t a_idx = a_first;; a_idx += sgn) {
-            if (a_idx < 0 || a_idx >= n[A]) break;
-            const double t = (double(a_idx) - P0[A]) / Dd[A];
-            if (t > tf + 1e-9) break;
-            int64_t ijk[3];
-            for (int a = 0; a < 3; ++a)
-              ijk[a] = a == A ? a_idx : std::clamp<int64_t>(int64_t(std::floor(P0[a] + t * Dd[a] + 0.5)), 0, n[a] - 1);
-            any = true;
-            ++st.samples;
-            const int64_t idx = ijk[0] * stride[0] + ijk[1] * stride[1] + ijk[2] * stride[2];
-            if (mipm) {
-              const double f = val[idx];
-              if (f > best) {
-                best = f;
-                zbest = t;
-              }
-              continue;
-            }
-            const RGBA& q = rgba[idx];
-            double al = std::clamp(double(q.a), 0.0, 1.0);
-            if (opt.opacity_correction && al > 0 && al < 1) al = 1.0 - std::pow(1.0 - al, expo);
-            if (al <= 0) continue;
-            double sh = 1.0;
-            if (shaded) {
-              ++st.normals_computed;
-              sh = phongHeadlight(opt.light, voxelNormal(idx, ijk), Ldir);
-            }
-            if (cue) sh *= std::max(0.0, 1.0 - t / Zp);
-            const double w = o * al * sh;
-            C[0] += w * q.r;
-            C[1] += w * q.g;
-            C[2] += w * q.b;
-            o *= 1 - al;
-            if (opt.epsilon > 0 && o < opt.epsilon) {
-              const int64_t nxt = a_idx + sgn;
-              if (nxt >= 0 && nxt < n[A] && (double(nxt) - P0[A]) / Dd[A] <= tf + 1e-9) ++st.terminated_rays;
-              break;
-            }
-          }
-          if (!any) continue;
-          ++st.rays_hit;
-          storePixel(out, mipm, m, best, lo, inv_win, zbest, Zp, C, o, bg);
-        }
-      }
-    });
-    if (stats) {
-      TemplateStats s;
-      for (const TemplateStats& r : row_stats) {
-        s.rays += r.rays;
-        s.rays_hit += r.rays_hit;
-        s.samples += r.samples;
-        s.normals_computed += r.normals_computed;
-        s.terminated_rays += r.terminated_rays;
-      }
-      s.template_length = 0;  // no shared template
-      s.base_plane_pixels = 0;
-      s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-      *stats = s;
-    }
-    if (base_plane) *base_plane = Image();
-    return img;
+  }
+  void clearPixel(float* out) const {
+    out[0] = bg.r;
+    out[1] = bg.g;
+    out[2] = bg.b;
+    out[3] = bg.a;
+    if (mipm) out[4] = std::numeric_limits<float>::infinity();
   }
 
-  // 1. The template, once for the view.
-  const Vec3 D = cdiv(fwd, sp);
-  const RayTemplate T = buildRayTemplate(D, dims);
-  const int A = T.axis, U = T.axis_u, V = T.axis_v;
-  const int64_t K = T.length();
-  std::vector<int64_t> off(static_cast<size_t>(K));  // linear offsets of the template voxels from the ray's base voxel
-  for (int64_t k = 0; k < K; ++k)
-    off[size_t(k)] = T.du[size_t(k)] * stride[U] + T.dv[size_t(k)] * stride[V] + (T.a0 + T.sign * k) * stride[A];
-  const auto [du_min, du_max] = std::minmax_element(T.du.begin(), T.du.end());
-  const auto [dv_min, dv_max] = std::minmax_element(T.dv.begin(), T.dv.end());
-  const int64_t iu0 = -*du_max, iu1 = n[U] - 1 - *du_min;  // extended base plane, inclusive
-  const int64_t iv0 = -*dv_max, iv1 = n[V] - 1 - *dv_min;
-  const int BW = int(iu1 - iu0 + 1), BH = int(iv1 - iv0 + 1);
+  Model m;
+  bool levoy = false, mipm = false, shaded = false, cue = false;
+  Volume<float> fv;
+  std::vector<RGBA> classified;
+  const float* val = nullptr;
+  const RGBA* rgba = nullptr;
+  Vec3 sp, fwd, eye;
+  int64_t n[3], stride[3];
+  double inv2h[3][2];
+  double lo = 0, hi = 1, inv_win = 1, Z = 1;
+  RGBA bg;
+};
 
-  // Depth of template step k from the ray-origin plane, for a ray through base voxel (i, j):
-  // z = dot(world(voxel) - eye, fwd), affine in (i, j, k).
-  auto worldDepth = [&](double i, double j, double a) {
-    Vec3 ijk;
-    ijk[U] = i;
-    ijk[V] = j;
-    ijk[A] = a;
-    return dot(fv.indexToWorld(ijk) - eye, fwd);
-  };
-  const double z00 = worldDepth(0, 0, double(T.a0));
-  const double dz_i = worldDepth(1, 0, double(T.a0)) - z00, dz_j = worldDepth(0, 1, double(T.a0)) - z00;
-  std::vector<double> dz_k(static_cast<size_t>(K));
-  for (int64_t k = 0; k < K; ++k)
-    dz_k[size_t(k)] = worldDepth(double(T.du[size_t(k)]), double(T.dv[size_t(k)]), double(T.a0 + T.sign * k)) - z00;
+/// The sum of the per-row counters.
+TemplateStats sumRows(const std::vector<TemplateStats>& rows) {
+  TemplateStats s;
+  for (const TemplateStats& r : rows) {
+    s.rays += r.rays;
+    s.rays_hit += r.rays_hit;
+    s.samples += r.samples;
+    s.normals_computed += r.normals_computed;
+    s.terminated_rays += r.terminated_rays;
+  }
+  return s;
+}
 
-  const double expo = opt.opacity_correction ? T.step_length / opt.opacity_reference : 1.0;
-  const Vec3 Ldir = Ldir0;
-
-  // 2./3. Cast the template from every base-plane pixel and composite.
-  Image base(BW, BH, mipm);
-  std::vector<TemplateStats> row_stats(static_cast<size_t>(BH));
-  tbb::parallel_for(tbb::blocked_range<int>(0, BH), [&](const tbb::blocked_range<int>& r) {
-    for (int bj = r.begin(); bj != r.end(); ++bj) {
-      TemplateStats& st = row_stats[size_t(bj)];
-      const int64_t j = iv0 + bj;
-      for (int bi = 0; bi < BW; ++bi) {
-        const int64_t i = iu0 + bi;
-        ++st.rays;
-        float* out = base.pixel(bi, bj);
-        out[0] = bg.r;
-        out[1] = bg.g;
-        out[2] = bg.b;
-        out[3] = bg.a;
-        if (mipm) out[4] = std::numeric_limits<float>::infinity();
-        const int64_t base_idx = i * stride[U] + j * stride[V];
-        const double zij = z00 + double(i) * dz_i + double(j) * dz_j;
-        double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
-        bool any = false;
-        for (int64_t k = 0; k < K; ++k) {
-          const int64_t u = i + T.du[size_t(k)], v = j + T.dv[size_t(k)];
-          if (u < 0 || u >= n[U] || v < 0 || v >= n[V]) continue;
-          any = true;
-          ++st.samples;
-          const int64_t idx = base_idx + off[size_t(k)];
-          if (mipm) {
-            const double f = val[idx];
-            if (f > best) {
-              best = f;
-              zbest = zij + dz_k[size_t(k)];
-            }
-            continue;
-          }
-          const RGBA& q = rgba[idx];
-          double a = std::clamp(double(q.a), 0.0, 1.0);
-          if (opt.opacity_correction && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
-          if (a <= 0) continue;
-          double sh = 1.0;
-          if (shaded) {
-            int64_t ijk[3];
-            ijk[U] = u;
-            ijk[V] = v;
-            ijk[A] = T.a0 + T.sign * k;
-            ++st.normals_computed;
-            sh = phongHeadlight(opt.light, voxelNormal(idx, ijk), Ldir);
-          }
-          if (cue) sh *= std::max(0.0, 1.0 - (zij + dz_k[size_t(k)]) / Z);
-          const double w = o * a * sh;
-          C[0] += w * q.r;
-          C[1] += w * q.g;
-          C[2] += w * q.b;
-          o *= 1 - a;
-          if (opt.epsilon > 0 && o < opt.epsilon) {
-            if (k + 1 < K) ++st.terminated_rays;
-            break;
-          }
-        }
-        if (!any) continue;
-        ++st.rays_hit;
-        storePixel(out, mipm, m, best, lo, inv_win, zbest, Z, C, o, bg);
+/// One perspective ray (beyond the thesis's parallel templates): its own 26-connected voxel
+/// path by the same DDA (one voxel per step along the ray's own principal axis, the nearest
+/// voxel across it), sampled and composited as the parallel case.
+void tracePerspectiveRay(const TemplateScene& s, const Camera& cam, const RenderOptions& opt, double Zp, int px, int py,
+                         float* out, TemplateStats& st) {
+  ++st.rays;
+  s.clearPixel(out);
+  const Ray ray = cam.ray(px, py);
+  const Vec3 P0 = s.fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, s.sp);
+  double tn = ray.tmin, tf = ray.tmax;
+  if (!clipToBox(P0, Dd, Vec3{0, 0, 0}, Vec3{double(s.n[0] - 1), double(s.n[1] - 1), double(s.n[2] - 1)}, tn, tf))
+    return;
+  int A = 0;
+  for (int a = 1; a < 3; ++a)
+    if (std::fabs(Dd[a]) > std::fabs(Dd[A])) A = a;
+  const int sgn = Dd[A] > 0 ? 1 : -1;
+  const double pa = P0[A] + tn * Dd[A];
+  const int64_t a_first = sgn > 0 ? int64_t(std::ceil(pa - 1e-9)) : int64_t(std::floor(pa + 1e-9));
+  const double expo = opt.opacity_correction ? length(Dd) / std::fabs(Dd[A]) / opt.opacity_reference : 1.0;
+  const Vec3 Ldir = -ray.dir;
+  double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
+  bool any = false;
+  for (int64_t a_idx = a_first;; a_idx += sgn) {
+    if (a_idx < 0 || a_idx >= s.n[A]) break;
+    const double t = (double(a_idx) - P0[A]) / Dd[A];
+    if (t > tf + 1e-9) break;
+    int64_t ijk[3];
+    for (int a = 0; a < 3; ++a)
+      ijk[a] = a == A ? a_idx : std::clamp<int64_t>(int64_t(std::floor(P0[a] + t * Dd[a] + 0.5)), 0, s.n[a] - 1);
+    any = true;
+    ++st.samples;
+    const int64_t idx = ijk[0] * s.stride[0] + ijk[1] * s.stride[1] + ijk[2] * s.stride[2];
+    if (s.mipm) {
+      const double f = s.val[idx];
+      if (f > best) {
+        best = f;
+        zbest = t;
       }
+      continue;
     }
-  });
+    const RGBA& q = s.rgba[idx];
+    double al = std::clamp(double(q.a), 0.0, 1.0);
+    if (opt.opacity_correction && al > 0 && al < 1) al = 1.0 - std::pow(1.0 - al, expo);
+    if (al <= 0) continue;
+    double sh = 1.0;
+    if (s.shaded) {
+      ++st.normals_computed;
+      sh = phongHeadlight(opt.light, s.voxelNormal(idx, ijk), Ldir);
+    }
+    if (s.cue) sh *= std::max(0.0, 1.0 - t / Zp);
+    const double w = o * al * sh;
+    C[0] += w * q.r;
+    C[1] += w * q.g;
+    C[2] += w * q.b;
+    o *= 1 - al;
+    if (opt.epsilon > 0 && o < opt.epsilon) {
+      const int64_t nxt = a_idx + sgn;
+      if (nxt >= 0 && nxt < s.n[A] && (double(nxt) - P0[A]) / Dd[A] <= tf + 1e-9) ++st.terminated_rays;
+      break;
+    }
+  }
+  if (!any) return;
+  ++st.rays_hit;
+  storePixel(out, s.mipm, s.m, best, s.lo, s.inv_win, zbest, Zp, C, o, s.bg);
+}
 
-  // 4. Warp: output pixel -> base-plane coordinates (affine), bilinear resampling.
-  const auto t_warp = std::chrono::steady_clock::now();
+/// Perspective: the rays diverge, so no template is shared; every pixel traces its own path. No
+/// base plane and no warp.
+Image renderPerspective(const TemplateScene& s, const Camera& cam, const RenderOptions& opt,
+                        std::vector<TemplateStats>& row_stats) {
+  const Vec3 eye = s.eye;
+  const double Zp = s.farthestCorner([&](const Vec3& p) { return length(p - eye); });
   const int W = cam.width(), H = cam.height();
-  Image img(W, H, mipm);
+  Image img(W, H, s.mipm);
+  row_stats.assign(static_cast<size_t>(H), TemplateStats{});
+  tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& r) {
+    for (int py = r.begin(); py != r.end(); ++py)
+      for (int px = 0; px < W; ++px)
+        tracePerspectiveRay(s, cam, opt, Zp, px, py, img.pixel(px, py), row_stats[size_t(py)]);
+  });
+  return img;
+}
+
+/// The parallel projection's template (1., once for the view) and the extended base plane it is
+/// cast from: offsets of the template voxels from a ray's base voxel, the plane's extent, and
+/// the depth of template step k for the ray through base voxel (i, j), affine in (i, j, k).
+struct BasePlane {
+  explicit BasePlane(const TemplateScene& s) : T(buildRayTemplate(cdiv(s.fwd, s.sp), s.fv.dims())) {
+    A = T.axis, U = T.axis_u, V = T.axis_v;
+    K = T.length();
+    off.resize(static_cast<size_t>(K));
+    for (int64_t k = 0; k < K; ++k)
+      off[size_t(k)] =
+          T.du[size_t(k)] * s.stride[U] + T.dv[size_t(k)] * s.stride[V] + (T.a0 + T.sign * k) * s.stride[A];
+    const auto [du_min, du_max] = std::minmax_element(T.du.begin(), T.du.end());
+    const auto [dv_min, dv_max] = std::minmax_element(T.dv.begin(), T.dv.end());
+    iu0 = -*du_max, iv0 = -*dv_max;  // extended base plane, inclusive
+    const int64_t iu1 = s.n[U] - 1 - *du_min, iv1 = s.n[V] - 1 - *dv_min;
+    BW = int(iu1 - iu0 + 1), BH = int(iv1 - iv0 + 1);
+    // z = dot(world(voxel) - eye, fwd)
+    auto worldDepth = [&](double i, double j, double a) {
+      Vec3 ijk;
+      ijk[U] = i;
+      ijk[V] = j;
+      ijk[A] = a;
+      return dot(s.fv.indexToWorld(ijk) - s.eye, s.fwd);
+    };
+    z00 = worldDepth(0, 0, double(T.a0));
+    dz_i = worldDepth(1, 0, double(T.a0)) - z00, dz_j = worldDepth(0, 1, double(T.a0)) - z00;
+    dz_k.resize(static_cast<size_t>(K));
+    for (int64_t k = 0; k < K; ++k)
+      dz_k[size_t(k)] = worldDepth(double(T.du[size_t(k)]), double(T.dv[size_t(k)]), double(T.a0 + T.sign * k)) - z00;
+  }
+
+  RayTemplate T;
+  int A = 0, U = 0, V = 0;
+  int64_t K = 0;
+  std::vector<int64_t> off;
+  int64_t iu0 = 0, iv0 = 0;
+  int BW = 0, BH = 0;
+  double z00 = 0, dz_i = 0, dz_j = 0;
+  std::vector<double> dz_k;
+};
+
+/// 2./3. The template cast from base-plane pixel (bi, bj) and composited.
+void castTemplate(const TemplateScene& s, const BasePlane& b, const RenderOptions& opt, double expo, int bi, int bj,
+                  float* out, TemplateStats& st) {
+  const int64_t i = b.iu0 + bi, j = b.iv0 + bj;
+  const int U = b.U, V = b.V, A = b.A;
+  const RayTemplate& T = b.T;
+  ++st.rays;
+  s.clearPixel(out);
+  const int64_t base_idx = i * s.stride[U] + j * s.stride[V];
+  const double zij = b.z00 + double(i) * b.dz_i + double(j) * b.dz_j;
+  const Vec3 Ldir = -s.fwd;
+  double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
+  bool any = false;
+  for (int64_t k = 0; k < b.K; ++k) {
+    const int64_t u = i + T.du[size_t(k)], v = j + T.dv[size_t(k)];
+    if (u < 0 || u >= s.n[U] || v < 0 || v >= s.n[V]) continue;
+    any = true;
+    ++st.samples;
+    const int64_t idx = base_idx + b.off[size_t(k)];
+    if (s.mipm) {
+      const double f = s.val[idx];
+      if (f > best) {
+        best = f;
+        zbest = zij + b.dz_k[size_t(k)];
+      }
+      continue;
+    }
+    const RGBA& q = s.rgba[idx];
+    double a = std::clamp(double(q.a), 0.0, 1.0);
+    if (opt.opacity_correction && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
+    if (a <= 0) continue;
+    double sh = 1.0;
+    if (s.shaded) {
+      int64_t ijk[3];
+      ijk[U] = u;
+      ijk[V] = v;
+      ijk[A] = T.a0 + T.sign * k;
+      ++st.normals_computed;
+      sh = phongHeadlight(opt.light, s.voxelNormal(idx, ijk), Ldir);
+    }
+    if (s.cue) sh *= std::max(0.0, 1.0 - (zij + b.dz_k[size_t(k)]) / s.Z);
+    const double w = o * a * sh;
+    C[0] += w * q.r;
+    C[1] += w * q.g;
+    C[2] += w * q.b;
+    o *= 1 - a;
+    if (opt.epsilon > 0 && o < opt.epsilon) {
+      if (k + 1 < b.K) ++st.terminated_rays;
+      break;
+    }
+  }
+  if (!any) return;
+  ++st.rays_hit;
+  storePixel(out, s.mipm, s.m, best, s.lo, s.inv_win, zbest, s.Z, C, o, s.bg);
+}
+
+Image castBasePlane(const TemplateScene& s, const BasePlane& b, const RenderOptions& opt,
+                    std::vector<TemplateStats>& row_stats) {
+  const double expo = opt.opacity_correction ? b.T.step_length / opt.opacity_reference : 1.0;
+  Image base(b.BW, b.BH, s.mipm);
+  row_stats.assign(static_cast<size_t>(b.BH), TemplateStats{});
+  tbb::parallel_for(tbb::blocked_range<int>(0, b.BH), [&](const tbb::blocked_range<int>& r) {
+    for (int bj = r.begin(); bj != r.end(); ++bj)
+      for (int bi = 0; bi < b.BW; ++bi)
+        castTemplate(s, b, opt, expo, bi, bj, base.pixel(bi, bj), row_stats[size_t(bj)]);
+  });
+  return base;
+}
+
+/// 4. Warp: output pixel -> base-plane coordinates (affine), bilinear resampling.
+Image warpToImage(const TemplateScene& s, const BasePlane& b, const Image& base, const Camera& cam) {
+  const int W = cam.width(), H = cam.height();
+  Image img(W, H, s.mipm);
   auto toBase = [&](double px, double py, double& bu, double& bv) {
     const Ray ray = cam.ray(px, py);
-    const Vec3 P0 = fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, sp);
-    const double t = (double(T.a0) - P0[A]) / Dd[A];
-    bu = P0[U] + t * Dd[U] - double(iu0);
-    bv = P0[V] + t * Dd[V] - double(iv0);
+    const Vec3 P0 = s.fv.worldToIndex(ray.origin), Dd = cdiv(ray.dir, s.sp);
+    const double t = (double(b.T.a0) - P0[b.A]) / Dd[b.A];
+    bu = P0[b.U] + t * Dd[b.U] - double(b.iu0);
+    bv = P0[b.V] + t * Dd[b.V] - double(b.iv0);
   };
   double u00, v00, u10, v10, u01, v01;
   toBase(0, 0, u00, v00);
   toBase(1, 0, u10, v10);
   toBase(0, 1, u01, v01);
   const double dudx = u10 - u00, dvdx = v10 - v00, dudy = u01 - u00, dvdy = v01 - v00;
-  const float bgc[5] = {bg.r, bg.g, bg.b, bg.a, std::numeric_limits<float>::infinity()};
-  const int nch = mipm ? 5 : 4;
+  const float bgc[5] = {s.bg.r, s.bg.g, s.bg.b, s.bg.a, std::numeric_limits<float>::infinity()};
+  const int nch = s.mipm ? 5 : 4;
+  const int BW = b.BW, BH = b.BH;
   tbb::parallel_for(tbb::blocked_range<int>(0, H), [&](const tbb::blocked_range<int>& r) {
     for (int py = r.begin(); py != r.end(); ++py)
       for (int px = 0; px < W; ++px) {
@@ -379,25 +396,53 @@ Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Cam
         }
       }
   });
+  return img;
+}
 
-  if (stats) {
-    TemplateStats s;
-    for (const TemplateStats& r : row_stats) {
-      s.rays += r.rays;
-      s.rays_hit += r.rays_hit;
-      s.samples += r.samples;
-      s.normals_computed += r.normals_computed;
-      s.terminated_rays += r.terminated_rays;
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+Image renderTemplate(const AnyVolume& vol, const TransferFunction& tf, const Camera& cam, const RenderOptions& opt,
+                     TemplateStats* stats, Image* base_plane) {
+  const auto t_start = std::chrono::steady_clock::now();
+  const Model m = opt.model;
+  const bool levoy = m == Model::levoy_f2b || m == Model::unshaded || m == Model::depth_cue;
+  const bool mipm = m == Model::mip || m == Model::depth_mip;
+  if (!levoy && !mipm)
+    throw InputError(std::string("volren: template-based viewing does not support model ") + modelName(m));
+  if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
+  const Index3 dims = dimsOf(vol);
+  if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InputError("volren: every volume dimension must be >= 2");
+  const TemplateScene s(vol, tf, cam, opt);
+  std::vector<TemplateStats> row_stats;
+
+  if (cam.projection() == Projection::Perspective) {
+    Image img = renderPerspective(s, cam, opt, row_stats);
+    if (stats) {
+      *stats = sumRows(row_stats);  // no shared template, no base plane
+      stats->seconds = secondsSince(t_start);
     }
-    s.template_length = uint64_t(K);
-    s.base_plane_pixels = uint64_t(BW) * uint64_t(BH);
-    s.base_w = BW;
-    s.base_h = BH;
-    s.axis = A;
-    const auto t_end = std::chrono::steady_clock::now();
-    s.warp_seconds = std::chrono::duration<double>(t_end - t_warp).count();
-    s.seconds = std::chrono::duration<double>(t_end - t_start).count();
-    *stats = s;
+    if (base_plane) *base_plane = Image();
+    return img;
+  }
+
+  const BasePlane b(s);
+  Image base = castBasePlane(s, b, opt, row_stats);
+  const auto t_warp = std::chrono::steady_clock::now();
+  Image img = warpToImage(s, b, base, cam);
+  if (stats) {
+    TemplateStats st = sumRows(row_stats);
+    st.template_length = uint64_t(b.K);
+    st.base_plane_pixels = uint64_t(b.BW) * uint64_t(b.BH);
+    st.base_w = b.BW;
+    st.base_h = b.BH;
+    st.axis = b.A;
+    st.warp_seconds = secondsSince(t_warp);
+    st.seconds = secondsSince(t_start);
+    *stats = st;
   }
   if (base_plane) *base_plane = std::move(base);
   return img;
