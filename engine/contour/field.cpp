@@ -264,267 +264,306 @@ double pchip(double f0, double f1, double f2, double f3, double h0, double h1, d
   return (2 * t3 - 3 * t2 + 1) * f1 + (t3 - 2 * t2 + t) * h1 * m1 + (-2 * t3 + 3 * t2) * f2 + (t3 - t2) * h1 * m2;
 }
 
+/// The build of one field, phase by phase (buildField runs them in order); what the phases
+/// share is held here.
+class FieldBuild {
+ public:
+  FieldBuild(const ContourStack& input, const FieldOptions& o) : opt(o), stack(input) { stack.normalise(); }
+
+  /// The input and options buildField refuses.
+  void checkInput() const {
+    if (stack.slices.empty() || stack.numContours() == 0) throw InputError("contour.field: the contour stack is empty");
+    for (size_t s = 1; s < stack.slices.size(); ++s)
+      if (stack.slices[s].z - stack.slices[s - 1].z < 1e-9)
+        throw InputError("contour.field: slices " + std::to_string(s - 1) + " and " + std::to_string(s) +
+                         " are closer than 1e-9");
+    if ((opt.nx > 0) == (opt.cell_size > 0))
+      throw InputError("contour.field: give exactly one of 'grid' (nx, ny) and 'cell_size'");
+    if (opt.cell_size <= 0 && (opt.nx < 2 || opt.ny < 2))
+      throw InputError("contour.field: grid needs at least 2 x 2 points");
+    if (opt.z_subdivisions < 1) throw InputError("contour.field: z_subdivisions must be at least 1");
+  }
+  /// The grid: its extent, size and spacing.
+  void grid() {
+    double bx0 = std::numeric_limits<double>::infinity(), by0 = bx0, bx1 = -bx0, by1 = -bx0;
+    for (const auto& s : stack.slices)
+      for (const auto& c : s.contours)
+        for (const auto& p : c.points)
+          bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
+    if (opt.cell_size > 0) {
+      double h = opt.cell_size;
+      if (opt.has_extent) {
+        x0 = opt.x0, y0 = opt.y0, x1 = opt.x1, y1 = opt.y1;
+      } else {
+        x0 = (std::floor(bx0 / h) - opt.margin_cells) * h, y0 = (std::floor(by0 / h) - opt.margin_cells) * h;
+        x1 = (std::ceil(bx1 / h) + opt.margin_cells) * h, y1 = (std::ceil(by1 / h) + opt.margin_cells) * h;
+      }
+      nx = int(std::floor((x1 - x0) / h + 1e-9)) + 1, ny = int(std::floor((y1 - y0) / h + 1e-9)) + 1;
+      hx = hy = h;
+    } else {
+      nx = opt.nx, ny = opt.ny;
+      if (opt.has_extent) {
+        x0 = opt.x0, y0 = opt.y0, x1 = opt.x1, y1 = opt.y1;
+        hx = (x1 - x0) / (nx - 1), hy = (y1 - y0) / (ny - 1);
+      } else {
+        double m = opt.margin_cells;
+        if (nx - 1 - 2 * m <= 0 || ny - 1 - 2 * m <= 0)
+          throw InputError("contour.field: grid too small for its margin");
+        hx = std::max(bx1 - bx0, 1e-9) / (nx - 1 - 2 * m), hy = std::max(by1 - by0, 1e-9) / (ny - 1 - 2 * m);
+        x0 = bx0 - m * hx, y0 = by0 - m * hy;
+        x1 = x0 + (nx - 1) * hx, y1 = y0 + (ny - 1) * hy;
+      }
+    }
+    if (!(hx > 0 && hy > 0) || nx < 2 || ny < 2) throw InputError("contour.field: empty grid extent");
+    if (double(nx) * ny > 4e8)
+      throw InputError("contour.field: grid of " + std::to_string(nx) + " x " + std::to_string(ny) +
+                       " points is too large");
+    st.nx = nx, st.ny = ny, st.hx = hx, st.hy = hy;
+  }
+  /// The z planes: optional cap planes a slice gap beyond each end.
+  void planes() {
+    ns = stack.slices.size();
+    caps = opt.caps != FieldOptions::Caps::none;
+    gapLo = ns > 1 ? stack.slices[1].z - stack.slices[0].z : 4 * std::max(hx, hy);
+    gapHi = ns > 1 ? stack.slices[ns - 1].z - stack.slices[ns - 2].z : gapLo;
+    if (caps) Z.push_back(stack.slices[0].z - gapLo), sliceOf.push_back(-1);
+    for (size_t s = 0; s < ns; ++s) Z.push_back(stack.slices[s].z), sliceOf.push_back(int(s));
+    if (caps) Z.push_back(stack.slices[ns - 1].z + gapHi), sliceOf.push_back(-1);
+    P = Z.size();
+    plane = size_t(nx) * ny;
+    st.slices = ns;
+    st.grid_points = plane * P;
+  }
+  /// Per slice: segments (channels cancelled), sectors, states.
+  void slices() {
+    work.resize(ns);
+    state.assign(plane * P, -1);
+    tbb::parallel_for(size_t(0), ns, [&](size_t s) {
+      auto& w = work[s];
+      w.segs = sliceSegments(stack.slices[s], opt.cancel_channels, &w.cancelled);
+      if (opt.sectors > 0) w.sectors.build(w.segs, opt.sectors, x0, y0, x1 + 1e-9 * hx, y1 + 1e-9 * hy);
+      size_t p = s + (caps ? 1 : 0);
+      fillStates(w.segs, nx, ny, x0, y0, hx, hy, state.data() + p * plane);
+    });
+    for (const auto& w : work) st.segments += w.segs.size(), st.segments_cancelled += w.cancelled;
+  }
+  /// The narrow band (eq. 6.4).
+  void band() {
+    need.assign(plane * P, 0);
+    if (opt.function == FieldOptions::Function::distance) {
+      if (opt.narrow_band) {
+        // 27-neighbour sums with clamped (replicated) borders, separable: x, then y, then z.
+        std::vector<int16_t> sx(plane * P), sy(plane * P), s27(plane * P);
+        tbb::parallel_for(size_t(0), P, [&](size_t p) {
+          for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i)
+              sx[idx(i, j, p)] = int16_t(state[idx(std::max(i - 1, 0), j, p)] + state[idx(i, j, p)] +
+                                         state[idx(std::min(i + 1, nx - 1), j, p)]);
+          for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i)
+              sy[idx(i, j, p)] = int16_t(sx[idx(i, std::max(j - 1, 0), p)] + sx[idx(i, j, p)] +
+                                         sx[idx(i, std::min(j + 1, ny - 1), p)]);
+        });
+        tbb::parallel_for(size_t(0), P, [&](size_t p) {
+          size_t pl = p > 0 ? p - 1 : 0, ph = std::min(p + 1, P - 1);
+          for (size_t q = 0; q < plane; ++q)
+            s27[p * plane + q] = int16_t(sy[pl * plane + q] + sy[p * plane + q] + sy[ph * plane + q]);
+        });
+        tbb::parallel_for(size_t(0), P, [&](size_t p) {
+          if (sliceOf[p] < 0) return;
+          auto uni = [&](int64_t i, int64_t j, int64_t q) {
+            i = std::clamp<int64_t>(i, 0, nx - 1), j = std::clamp<int64_t>(j, 0, ny - 1),
+            q = std::clamp<int64_t>(q, 0, int64_t(P) - 1);
+            return std::abs(s27[idx(i, j, q)]) == 27;
+          };
+          for (int j = 0; j < ny; ++j)
+            for (int i = 0; i < nx; ++i) {
+              size_t v = idx(i, j, p);
+              if (state[v] == 0) continue;
+              bool skip = uni(i, j, p) && uni(i - 1, j, p) && uni(i + 1, j, p) && uni(i, j - 1, p) &&
+                          uni(i, j + 1, p) && uni(i, j, int64_t(p) - 1) && uni(i, j, int64_t(p) + 1);
+              need[v] = !skip;
+            }
+        });
+      } else {
+        for (size_t p = 0; p < P; ++p)
+          if (sliceOf[p] >= 0)
+            for (size_t q = 0; q < plane; ++q) need[p * plane + q] = state[p * plane + q] != 0;
+      }
+    }
+  }
+  /// The values of the slice planes; outside the band the sign times the band value.
+  void values() {
+    val.assign(plane * P, 0.f);
+    std::vector<uint64_t> evals(P, 0), dvox(P, 0), onc(P, 0);
+    tbb::parallel_for(size_t(0), P, [&](size_t p) {
+      int s = sliceOf[p];
+      if (s < 0) return;
+      const SliceWork& w = work[size_t(s)];
+      std::vector<uint32_t> stamp(w.segs.size(), 0);
+      uint32_t tag = 0;
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          size_t v = idx(i, j, p);
+          int8_t sg = state[v];
+          if (sg == 0) {
+            ++onc[p];
+            val[v] = 0.f;
+            continue;
+          }
+          if (opt.function == FieldOptions::Function::decision) {
+            val[v] = float(sg);
+            continue;
+          }
+          if (!need[v] || w.segs.empty()) {
+            need[v] = 0;
+            continue;
+          }
+          ++dvox[p];
+          if (++tag == 0) std::fill(stamp.begin(), stamp.end(), 0), tag = 1;
+          double d = nearest(x0 + i * hx, y0 + j * hy, w, stamp, tag, evals[p]);
+          val[v] = float(sg * d);
+        }
+    });
+    for (size_t p = 0; p < P; ++p)
+      st.distance_computations += evals[p], st.distance_voxels += dvox[p], st.on_contour += onc[p];
+
+    // Outside the band: the sign times a value at least as large as every distance in the band.
+    B = opt.function == FieldOptions::Function::decision ? 1.0 : 3 * std::max(hx, hy);
+    if (opt.function == FieldOptions::Function::distance) {
+      for (size_t v = 0; v < val.size(); ++v)
+        if (need[v]) B = std::max(B, double(std::fabs(val[v])));
+      for (size_t p = 0; p < P; ++p)
+        if (sliceOf[p] >= 0)
+          for (size_t q = 0; q < plane; ++q) {
+            size_t v = p * plane + q;
+            if (state[v] != 0 && !need[v]) val[v] = float(state[v] * B);
+          }
+    }
+    st.band_value = B;
+  }
+  /// The cap planes' values.
+  void capPlanes() {
+    if (caps) {
+      for (size_t p : {size_t(0), P - 1}) {
+        size_t from = p == 0 ? 1 : P - 2;
+        double dmax = 0;
+        for (size_t q = 0; q < plane; ++q) dmax = std::max(dmax, double(val[from * plane + q]));
+        for (size_t q = 0; q < plane; ++q) {
+          double f = val[from * plane + q];
+          double c;
+          if (opt.caps == FieldOptions::Caps::half) c = dmax > 0 ? f - 2 * dmax : -B;
+          else c = -(std::fabs(f) + 1000 * std::max(dmax, std::max(hx, hy)));
+          val[p * plane + q] = float(c);
+          need[p * plane + q] = need[from * plane + q];
+        }
+      }
+    }
+  }
+  /// The z planes of the output volume, and which of its voxels hold distances (`active`).
+  Volume<float> volume(std::vector<char>& active) {
+    const double Z0 = Z.front(), Z1 = Z.back();
+    bool even = true;
+    double gap0 = P > 1 ? Z[1] - Z[0] : 1.0;
+    for (size_t p = 1; p < P; ++p)
+      if (std::fabs((Z[p] - Z[p - 1]) - gap0) > 1e-6 * std::max(1.0, std::fabs(gap0))) even = false;
+    size_t NZ;
+    double dz;
+    if (P == 1) {
+      NZ = 1, dz = gapLo;
+    } else if (even) {
+      NZ = (P - 1) * size_t(opt.z_subdivisions) + 1, dz = (Z1 - Z0) / double(NZ - 1);
+    } else {
+      double mg = std::numeric_limits<double>::infinity();
+      for (size_t p = 1; p < P; ++p) mg = std::min(mg, Z[p] - Z[p - 1]);
+      double want = mg / opt.z_subdivisions;
+      NZ = size_t(std::llround((Z1 - Z0) / want)) + 1, dz = (Z1 - Z0) / double(NZ - 1);
+    }
+    st.planes = NZ;
+    st.dz = dz;
+    Volume<float> vol(nx, ny, int64_t(NZ), {hx, hy, dz}, {x0, y0, Z0});
+    active.assign(plane * NZ, 0);
+    const size_t sub = size_t(opt.z_subdivisions);
+    tbb::parallel_for(size_t(0), NZ, [&](size_t k) {
+      float* out = vol.data() + k * plane;
+      char* act = active.data() + k * plane;
+      // The stack interval [Z[s], Z[s+1]] holding plane k, and the position t in it.
+      size_t s = 0;
+      double t = 0;
+      bool exact = P == 1;
+      if (P > 1 && even) {
+        s = std::min(k / sub, P - 1);
+        t = double(k - s * sub) / double(sub);
+        exact = k % sub == 0;
+      } else if (P > 1) {
+        double z = Z0 + double(k) * dz;
+        s = size_t(std::upper_bound(Z.begin(), Z.end(), z) - Z.begin());
+        s = std::min(s == 0 ? 0 : s - 1, P - 2);
+        t = (z - Z[s]) / (Z[s + 1] - Z[s]);
+        if (std::fabs(t) <= 1e-9) exact = true, t = 0;
+        if (std::fabs(t - 1) <= 1e-9) exact = true, s += 1, t = 0;
+      }
+      if (exact) {
+        std::copy(val.begin() + s * plane, val.begin() + (s + 1) * plane, out);
+        for (size_t q = 0; q < plane; ++q) act[q] = need[s * plane + q];
+        return;
+      }
+      bool capInterval = caps && (s == 0 || s + 2 == P);
+      bool cubic = opt.between == FieldOptions::Between::cubic && !capInterval;
+      for (size_t q = 0; q < plane; ++q) {
+        double f1 = val[s * plane + q], f2 = val[(s + 1) * plane + q];
+        double f;
+        if (cubic) {
+          bool has0 = s > 0 && !(caps && s == 1), has3 = s + 2 < P && !(caps && s + 3 == P);
+          double f0 = has0 ? val[(s - 1) * plane + q] : f1, f3 = has3 ? val[(s + 2) * plane + q] : f2;
+          double h0 = has0 ? Z[s] - Z[s - 1] : 1, h2 = has3 ? Z[s + 2] - Z[s + 1] : 1;
+          f = pchip(f0, f1, f2, f3, h0, Z[s + 1] - Z[s], h2, t, has0, has3);
+        } else {
+          f = (1 - t) * f1 + t * f2;
+        }
+        out[q] = float(f);
+        act[q] = need[s * plane + q] || need[(s + 1) * plane + q];
+      }
+    });
+    st.dense_bytes = vol.bytes();
+    return vol;
+  }
+
+  size_t idx(int64_t i, int64_t j, int64_t p) const { return (size_t(p) * ny + size_t(j)) * nx + size_t(i); }
+
+  const FieldOptions& opt;
+  ContourStack stack;
+  FieldStats st;
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0, hx = 0, hy = 0;
+  int nx = 0, ny = 0;
+  size_t ns = 0, P = 0, plane = 0;
+  bool caps = false;
+  std::vector<double> Z;
+  std::vector<int> sliceOf;  ///< plane -> slice index, -1 for a cap plane
+  double gapLo = 0, gapHi = 0;
+  std::vector<SliceWork> work;
+  std::vector<int8_t> state;
+  std::vector<char> need;
+  std::vector<float> val;
+  double B = 0;  ///< |value| outside the band
+};
+
 }  // namespace
 
 Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, FieldStats* stats_out) {
-  ContourStack stack = input;
-  stack.normalise();
-  if (stack.slices.empty() || stack.numContours() == 0) throw InputError("contour.field: the contour stack is empty");
-  for (size_t s = 1; s < stack.slices.size(); ++s)
-    if (stack.slices[s].z - stack.slices[s - 1].z < 1e-9)
-      throw InputError("contour.field: slices " + std::to_string(s - 1) + " and " + std::to_string(s) +
-                       " are closer than 1e-9");
-  if ((opt.nx > 0) == (opt.cell_size > 0))
-    throw InputError("contour.field: give exactly one of 'grid' (nx, ny) and 'cell_size'");
-  if (opt.cell_size <= 0 && (opt.nx < 2 || opt.ny < 2))
-    throw InputError("contour.field: grid needs at least 2 x 2 points");
-  if (opt.z_subdivisions < 1) throw InputError("contour.field: z_subdivisions must be at least 1");
-
-  FieldStats st;
-  // --- the grid --------------------------------------------------------------------------------
-  double bx0 = std::numeric_limits<double>::infinity(), by0 = bx0, bx1 = -bx0, by1 = -bx0;
-  for (const auto& s : stack.slices)
-    for (const auto& c : s.contours)
-      for (const auto& p : c.points)
-        bx0 = std::min(bx0, p.x), bx1 = std::max(bx1, p.x), by0 = std::min(by0, p.y), by1 = std::max(by1, p.y);
-  double x0, y0, x1, y1;
-  int nx, ny;
-  double hx, hy;
-  if (opt.cell_size > 0) {
-    double h = opt.cell_size;
-    if (opt.has_extent) {
-      x0 = opt.x0, y0 = opt.y0, x1 = opt.x1, y1 = opt.y1;
-    } else {
-      x0 = (std::floor(bx0 / h) - opt.margin_cells) * h, y0 = (std::floor(by0 / h) - opt.margin_cells) * h;
-      x1 = (std::ceil(bx1 / h) + opt.margin_cells) * h, y1 = (std::ceil(by1 / h) + opt.margin_cells) * h;
-    }
-    nx = int(std::floor((x1 - x0) / h + 1e-9)) + 1, ny = int(std::floor((y1 - y0) / h + 1e-9)) + 1;
-    hx = hy = h;
-  } else {
-    nx = opt.nx, ny = opt.ny;
-    if (opt.has_extent) {
-      x0 = opt.x0, y0 = opt.y0, x1 = opt.x1, y1 = opt.y1;
-      hx = (x1 - x0) / (nx - 1), hy = (y1 - y0) / (ny - 1);
-    } else {
-      double m = opt.margin_cells;
-      if (nx - 1 - 2 * m <= 0 || ny - 1 - 2 * m <= 0) throw InputError("contour.field: grid too small for its margin");
-      hx = std::max(bx1 - bx0, 1e-9) / (nx - 1 - 2 * m), hy = std::max(by1 - by0, 1e-9) / (ny - 1 - 2 * m);
-      x0 = bx0 - m * hx, y0 = by0 - m * hy;
-      x1 = x0 + (nx - 1) * hx, y1 = y0 + (ny - 1) * hy;
-    }
-  }
-  if (!(hx > 0 && hy > 0) || nx < 2 || ny < 2) throw InputError("contour.field: empty grid extent");
-  if (double(nx) * ny > 4e8)
-    throw InputError("contour.field: grid of " + std::to_string(nx) + " x " + std::to_string(ny) +
-                     " points is too large");
-  st.nx = nx, st.ny = ny, st.hx = hx, st.hy = hy;
-
-  // --- planes: optional cap planes a slice gap beyond each end ---------------------------------
-  const size_t ns = stack.slices.size();
-  const bool caps = opt.caps != FieldOptions::Caps::none;
-  std::vector<double> Z;
-  std::vector<int> sliceOf;  // plane -> slice index, -1 for a cap plane
-  double gapLo = ns > 1 ? stack.slices[1].z - stack.slices[0].z : 4 * std::max(hx, hy);
-  double gapHi = ns > 1 ? stack.slices[ns - 1].z - stack.slices[ns - 2].z : gapLo;
-  if (caps) Z.push_back(stack.slices[0].z - gapLo), sliceOf.push_back(-1);
-  for (size_t s = 0; s < ns; ++s) Z.push_back(stack.slices[s].z), sliceOf.push_back(int(s));
-  if (caps) Z.push_back(stack.slices[ns - 1].z + gapHi), sliceOf.push_back(-1);
-  const size_t P = Z.size();
-  const size_t plane = size_t(nx) * ny;
-  st.slices = ns;
-  st.grid_points = plane * P;
-
-  // --- per slice: segments (channels cancelled), sectors, states -------------------------------
-  std::vector<SliceWork> work(ns);
-  std::vector<int8_t> state(plane * P, -1);
-  tbb::parallel_for(size_t(0), ns, [&](size_t s) {
-    auto& w = work[s];
-    w.segs = sliceSegments(stack.slices[s], opt.cancel_channels, &w.cancelled);
-    if (opt.sectors > 0) w.sectors.build(w.segs, opt.sectors, x0, y0, x1 + 1e-9 * hx, y1 + 1e-9 * hy);
-    size_t p = s + (caps ? 1 : 0);
-    fillStates(w.segs, nx, ny, x0, y0, hx, hy, state.data() + p * plane);
-  });
-  for (const auto& w : work) st.segments += w.segs.size(), st.segments_cancelled += w.cancelled;
-
-  // --- narrow band (eq. 6.4) -------------------------------------------------------------------
-  std::vector<char> need(plane * P, 0);
-  auto idx = [&](int64_t i, int64_t j, int64_t p) { return (size_t(p) * ny + size_t(j)) * nx + size_t(i); };
-  if (opt.function == FieldOptions::Function::distance) {
-    if (opt.narrow_band) {
-      // 27-neighbour sums with clamped (replicated) borders, separable: x, then y, then z.
-      std::vector<int16_t> sx(plane * P), sy(plane * P), s27(plane * P);
-      tbb::parallel_for(size_t(0), P, [&](size_t p) {
-        for (int j = 0; j < ny; ++j)
-          for (int i = 0; i < nx; ++i)
-            sx[idx(i, j, p)] = int16_t(state[idx(std::max(i - 1, 0), j, p)] + state[idx(i, j, p)] +
-                                       state[idx(std::min(i + 1, nx - 1), j, p)]);
-        for (int j = 0; j < ny; ++j)
-          for (int i = 0; i < nx; ++i)
-            sy[idx(i, j, p)] =
-                int16_t(sx[idx(i, std::max(j - 1, 0), p)] + sx[idx(i, j, p)] + sx[idx(i, std::min(j + 1, ny - 1), p)]);
-      });
-      tbb::parallel_for(size_t(0), P, [&](size_t p) {
-        size_t pl = p > 0 ? p - 1 : 0, ph = std::min(p + 1, P - 1);
-        for (size_t q = 0; q < plane; ++q)
-          s27[p * plane + q] = int16_t(sy[pl * plane + q] + sy[p * plane + q] + sy[ph * plane + q]);
-      });
-      tbb::parallel_for(size_t(0), P, [&](size_t p) {
-        if (sliceOf[p] < 0) return;
-        auto uni = [&](int64_t i, int64_t j, int64_t q) {
-          i = std::clamp<int64_t>(i, 0, nx - 1), j = std::clamp<int64_t>(j, 0, ny - 1),
-          q = std::clamp<int64_t>(q, 0, int64_t(P) - 1);
-          return std::abs(s27[idx(i, j, q)]) == 27;
-        };
-        for (int j = 0; j < ny; ++j)
-          for (int i = 0; i < nx; ++i) {
-            size_t v = idx(i, j, p);
-            if (state[v] == 0) continue;
-            bool skip = uni(i, j, p) && uni(i - 1, j, p) && uni(i + 1, j, p) && uni(i, j - 1, p) && uni(i, j + 1, p) &&
-                        uni(i, j, int64_t(p) - 1) && uni(i, j, int64_t(p) + 1);
-            need[v] = !skip;
-          }
-      });
-    } else {
-      for (size_t p = 0; p < P; ++p)
-        if (sliceOf[p] >= 0)
-          for (size_t q = 0; q < plane; ++q) need[p * plane + q] = state[p * plane + q] != 0;
-    }
-  }
-
-  // --- values of the slice planes --------------------------------------------------------------
-  std::vector<float> val(plane * P, 0.f);
-  std::vector<uint64_t> evals(P, 0), dvox(P, 0), onc(P, 0);
-  tbb::parallel_for(size_t(0), P, [&](size_t p) {
-    int s = sliceOf[p];
-    if (s < 0) return;
-    const SliceWork& w = work[size_t(s)];
-    std::vector<uint32_t> stamp(w.segs.size(), 0);
-    uint32_t tag = 0;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        size_t v = idx(i, j, p);
-        int8_t sg = state[v];
-        if (sg == 0) {
-          ++onc[p];
-          val[v] = 0.f;
-          continue;
-        }
-        if (opt.function == FieldOptions::Function::decision) {
-          val[v] = float(sg);
-          continue;
-        }
-        if (!need[v] || w.segs.empty()) {
-          need[v] = 0;
-          continue;
-        }
-        ++dvox[p];
-        if (++tag == 0) std::fill(stamp.begin(), stamp.end(), 0), tag = 1;
-        double d = nearest(x0 + i * hx, y0 + j * hy, w, stamp, tag, evals[p]);
-        val[v] = float(sg * d);
-      }
-  });
-  for (size_t p = 0; p < P; ++p)
-    st.distance_computations += evals[p], st.distance_voxels += dvox[p], st.on_contour += onc[p];
-
-  // Outside the band: the sign times a value at least as large as every distance in the band.
-  double B = opt.function == FieldOptions::Function::decision ? 1.0 : 3 * std::max(hx, hy);
-  if (opt.function == FieldOptions::Function::distance) {
-    for (size_t v = 0; v < val.size(); ++v)
-      if (need[v]) B = std::max(B, double(std::fabs(val[v])));
-    for (size_t p = 0; p < P; ++p)
-      if (sliceOf[p] >= 0)
-        for (size_t q = 0; q < plane; ++q) {
-          size_t v = p * plane + q;
-          if (state[v] != 0 && !need[v]) val[v] = float(state[v] * B);
-        }
-  }
-  st.band_value = B;
-
-  // --- caps ------------------------------------------------------------------------------------
-  if (caps) {
-    for (size_t p : {size_t(0), P - 1}) {
-      size_t from = p == 0 ? 1 : P - 2;
-      double dmax = 0;
-      for (size_t q = 0; q < plane; ++q) dmax = std::max(dmax, double(val[from * plane + q]));
-      for (size_t q = 0; q < plane; ++q) {
-        double f = val[from * plane + q];
-        double c;
-        if (opt.caps == FieldOptions::Caps::half) c = dmax > 0 ? f - 2 * dmax : -B;
-        else c = -(std::fabs(f) + 1000 * std::max(dmax, std::max(hx, hy)));
-        val[p * plane + q] = float(c);
-        need[p * plane + q] = need[from * plane + q];
-      }
-    }
-  }
-
-  // --- z planes of the output volume -----------------------------------------------------------
-  const double Z0 = Z.front(), Z1 = Z.back();
-  bool even = true;
-  double gap0 = P > 1 ? Z[1] - Z[0] : 1.0;
-  for (size_t p = 1; p < P; ++p)
-    if (std::fabs((Z[p] - Z[p - 1]) - gap0) > 1e-6 * std::max(1.0, std::fabs(gap0))) even = false;
-  size_t NZ;
-  double dz;
-  if (P == 1) {
-    NZ = 1, dz = gapLo;
-  } else if (even) {
-    NZ = (P - 1) * size_t(opt.z_subdivisions) + 1, dz = (Z1 - Z0) / double(NZ - 1);
-  } else {
-    double mg = std::numeric_limits<double>::infinity();
-    for (size_t p = 1; p < P; ++p) mg = std::min(mg, Z[p] - Z[p - 1]);
-    double want = mg / opt.z_subdivisions;
-    NZ = size_t(std::llround((Z1 - Z0) / want)) + 1, dz = (Z1 - Z0) / double(NZ - 1);
-  }
-  st.planes = NZ;
-  st.dz = dz;
-  Volume<float> vol(nx, ny, int64_t(NZ), {hx, hy, dz}, {x0, y0, Z0});
-  std::vector<char> active(plane * NZ, 0);
-  const size_t sub = size_t(opt.z_subdivisions);
-  tbb::parallel_for(size_t(0), NZ, [&](size_t k) {
-    float* out = vol.data() + k * plane;
-    char* act = active.data() + k * plane;
-    // The stack interval [Z[s], Z[s+1]] holding plane k, and the position t in it.
-    size_t s = 0;
-    double t = 0;
-    bool exact = P == 1;
-    if (P > 1 && even) {
-      s = std::min(k / sub, P - 1);
-      t = double(k - s * sub) / double(sub);
-      exact = k % sub == 0;
-    } else if (P > 1) {
-      double z = Z0 + double(k) * dz;
-      s = size_t(std::upper_bound(Z.begin(), Z.end(), z) - Z.begin());
-      s = std::min(s == 0 ? 0 : s - 1, P - 2);
-      t = (z - Z[s]) / (Z[s + 1] - Z[s]);
-      if (std::fabs(t) <= 1e-9) exact = true, t = 0;
-      if (std::fabs(t - 1) <= 1e-9) exact = true, s += 1, t = 0;
-    }
-    if (exact) {
-      std::copy(val.begin() + s * plane, val.begin() + (s + 1) * plane, out);
-      for (size_t q = 0; q < plane; ++q) act[q] = need[s * plane + q];
-      return;
-    }
-    bool capInterval = caps && (s == 0 || s + 2 == P);
-    bool cubic = opt.between == FieldOptions::Between::cubic && !capInterval;
-    for (size_t q = 0; q < plane; ++q) {
-      double f1 = val[s * plane + q], f2 = val[(s + 1) * plane + q];
-      double f;
-      if (cubic) {
-        bool has0 = s > 0 && !(caps && s == 1), has3 = s + 2 < P && !(caps && s + 3 == P);
-        double f0 = has0 ? val[(s - 1) * plane + q] : f1, f3 = has3 ? val[(s + 2) * plane + q] : f2;
-        double h0 = has0 ? Z[s] - Z[s - 1] : 1, h2 = has3 ? Z[s + 2] - Z[s + 1] : 1;
-        f = pchip(f0, f1, f2, f3, h0, Z[s + 1] - Z[s], h2, t, has0, has3);
-      } else {
-        f = (1 - t) * f1 + t * f2;
-      }
-      out[q] = float(f);
-      act[q] = need[s * plane + q] || need[(s + 1) * plane + q];
-    }
-  });
-  st.dense_bytes = vol.bytes();
-
+  FieldBuild b(input, opt);
+  b.checkInput();
+  b.grid();
+  b.planes();
+  b.slices();
+  b.band();
+  b.values();
+  b.capPlanes();
+  std::vector<char> active;
+  Volume<float> vol = b.volume(active);
+  FieldStats& st = b.st;
   if (opt.vdb) {
-    VdbFieldInfo info = storeThroughVdb(vol, active, float(B), opt.vdb_path);
+    VdbFieldInfo info = storeThroughVdb(vol, active, float(b.B), opt.vdb_path);
     st.vdb_active_voxels = info.active_voxels;
     st.vdb_bytes = info.bytes;
   }
