@@ -150,6 +150,38 @@ TemplateStats sumRows(const std::vector<TemplateStats>& rows) {
   return s;
 }
 
+/// One ray's accumulation: the maximum and its depth for the MIP models, else front-to-back
+/// compositing of classified, opacity-corrected, shaded voxels (both projections trace with it).
+struct RayAccum {
+  double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
+  bool any = false;
+
+  void keepMax(double f, double z) {
+    if (f > best) {
+      best = f;
+      zbest = z;
+    }
+  }
+  /// Voxel q's opacity, corrected for a step of `expo` reference lengths.
+  static double alpha(const RGBA& q, const RenderOptions& opt, double expo) {
+    double a = std::clamp(double(q.a), 0.0, 1.0);
+    if (opt.opacity_correction && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
+    return a;
+  }
+  /// Adds q with opacity a and shade sh; true when adaptive termination ends the ray.
+  bool composite(const RGBA& q, double a, double sh, double epsilon) {
+    const double w = o * a * sh;
+    C[0] += w * q.r;
+    C[1] += w * q.g;
+    C[2] += w * q.b;
+    o *= 1 - a;
+    return epsilon > 0 && o < epsilon;
+  }
+  void store(float* out, const TemplateScene& s, double z_far) const {
+    storePixel(out, s.mipm, s.m, best, s.lo, s.inv_win, zbest, z_far, C, o, s.bg);
+  }
+};
+
 /// One perspective ray (beyond the thesis's parallel templates): its own 26-connected voxel
 /// path by the same DDA (one voxel per step along the ray's own principal axis, the nearest
 /// voxel across it), sampled and composited as the parallel case.
@@ -170,8 +202,7 @@ void tracePerspectiveRay(const TemplateScene& s, const Camera& cam, const Render
   const int64_t a_first = sgn > 0 ? int64_t(std::ceil(pa - 1e-9)) : int64_t(std::floor(pa + 1e-9));
   const double expo = opt.opacity_correction ? length(Dd) / std::fabs(Dd[A]) / opt.opacity_reference : 1.0;
   const Vec3 Ldir = -ray.dir;
-  double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
-  bool any = false;
+  RayAccum acc;
   for (int64_t a_idx = a_first;; a_idx += sgn) {
     if (a_idx < 0 || a_idx >= s.n[A]) break;
     const double t = (double(a_idx) - P0[A]) / Dd[A];
@@ -179,20 +210,15 @@ void tracePerspectiveRay(const TemplateScene& s, const Camera& cam, const Render
     int64_t ijk[3];
     for (int a = 0; a < 3; ++a)
       ijk[a] = a == A ? a_idx : std::clamp<int64_t>(int64_t(std::floor(P0[a] + t * Dd[a] + 0.5)), 0, s.n[a] - 1);
-    any = true;
+    acc.any = true;
     ++st.samples;
     const int64_t idx = ijk[0] * s.stride[0] + ijk[1] * s.stride[1] + ijk[2] * s.stride[2];
     if (s.mipm) {
-      const double f = s.val[idx];
-      if (f > best) {
-        best = f;
-        zbest = t;
-      }
+      acc.keepMax(s.val[idx], t);
       continue;
     }
     const RGBA& q = s.rgba[idx];
-    double al = std::clamp(double(q.a), 0.0, 1.0);
-    if (opt.opacity_correction && al > 0 && al < 1) al = 1.0 - std::pow(1.0 - al, expo);
+    const double al = RayAccum::alpha(q, opt, expo);
     if (al <= 0) continue;
     double sh = 1.0;
     if (s.shaded) {
@@ -200,20 +226,15 @@ void tracePerspectiveRay(const TemplateScene& s, const Camera& cam, const Render
       sh = phongHeadlight(opt.light, s.voxelNormal(idx, ijk), Ldir);
     }
     if (s.cue) sh *= std::max(0.0, 1.0 - t / Zp);
-    const double w = o * al * sh;
-    C[0] += w * q.r;
-    C[1] += w * q.g;
-    C[2] += w * q.b;
-    o *= 1 - al;
-    if (opt.epsilon > 0 && o < opt.epsilon) {
+    if (acc.composite(q, al, sh, opt.epsilon)) {
       const int64_t nxt = a_idx + sgn;
       if (nxt >= 0 && nxt < s.n[A] && (double(nxt) - P0[A]) / Dd[A] <= tf + 1e-9) ++st.terminated_rays;
       break;
     }
   }
-  if (!any) return;
+  if (!acc.any) return;
   ++st.rays_hit;
-  storePixel(out, s.mipm, s.m, best, s.lo, s.inv_win, zbest, Zp, C, o, s.bg);
+  acc.store(out, s, Zp);
 }
 
 /// Perspective: the rays diverge, so no template is shared; every pixel traces its own path. No
@@ -285,25 +306,19 @@ void castTemplate(const TemplateScene& s, const BasePlane& b, const RenderOption
   const int64_t base_idx = i * s.stride[U] + j * s.stride[V];
   const double zij = b.z00 + double(i) * b.dz_i + double(j) * b.dz_j;
   const Vec3 Ldir = -s.fwd;
-  double C[3] = {0, 0, 0}, o = 1, best = -std::numeric_limits<double>::infinity(), zbest = 0;
-  bool any = false;
+  RayAccum acc;
   for (int64_t k = 0; k < b.K; ++k) {
     const int64_t u = i + T.du[size_t(k)], v = j + T.dv[size_t(k)];
     if (u < 0 || u >= s.n[U] || v < 0 || v >= s.n[V]) continue;
-    any = true;
+    acc.any = true;
     ++st.samples;
     const int64_t idx = base_idx + b.off[size_t(k)];
     if (s.mipm) {
-      const double f = s.val[idx];
-      if (f > best) {
-        best = f;
-        zbest = zij + b.dz_k[size_t(k)];
-      }
+      acc.keepMax(s.val[idx], zij + b.dz_k[size_t(k)]);
       continue;
     }
     const RGBA& q = s.rgba[idx];
-    double a = std::clamp(double(q.a), 0.0, 1.0);
-    if (opt.opacity_correction && a > 0 && a < 1) a = 1.0 - std::pow(1.0 - a, expo);
+    const double a = RayAccum::alpha(q, opt, expo);
     if (a <= 0) continue;
     double sh = 1.0;
     if (s.shaded) {
@@ -315,19 +330,14 @@ void castTemplate(const TemplateScene& s, const BasePlane& b, const RenderOption
       sh = phongHeadlight(opt.light, s.voxelNormal(idx, ijk), Ldir);
     }
     if (s.cue) sh *= std::max(0.0, 1.0 - (zij + b.dz_k[size_t(k)]) / s.Z);
-    const double w = o * a * sh;
-    C[0] += w * q.r;
-    C[1] += w * q.g;
-    C[2] += w * q.b;
-    o *= 1 - a;
-    if (opt.epsilon > 0 && o < opt.epsilon) {
+    if (acc.composite(q, a, sh, opt.epsilon)) {
       if (k + 1 < b.K) ++st.terminated_rays;
       break;
     }
   }
-  if (!any) return;
+  if (!acc.any) return;
   ++st.rays_hit;
-  storePixel(out, s.mipm, s.m, best, s.lo, s.inv_win, zbest, s.Z, C, o, s.bg);
+  acc.store(out, s, s.Z);
 }
 
 Image castBasePlane(const TemplateScene& s, const BasePlane& b, const RenderOptions& opt,

@@ -404,7 +404,7 @@ std::unique_ptr<int8_t[]> stateField(const Mesh& mesh, const VoxeliseOptions& o,
   st.exact_winding_voxels = c_exactw.combine(std::plus<uint64_t>());
   if (blocks) {
     const WindingBlockCounters wb =
-        decideWindingBlocks(caps, {g.nx, g.ny, g.nz, o.origin, o.spacing, S.get(), W.get()});
+        decideWindingBlocks(caps, rim, {g.nx, g.ny, g.nz, o.origin, o.spacing, S.get(), W.get()});
     st.exact_winding_voxels += wb.exact_voxels;
     st.winding_block_evaluations = wb.block_evaluations;
     st.winding_block_voxels = wb.block_voxels;

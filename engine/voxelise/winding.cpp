@@ -509,9 +509,8 @@ bool tileHasPending(const WindingGrid& g, const BlockBox& b) {
 
 }  // namespace
 
-WindingBlockCounters decideWindingBlocks(const BoundaryCaps& caps, const WindingGrid& g) {
+WindingBlockCounters decideWindingBlocks(const BoundaryCaps& caps, const RimBound& rim, const WindingGrid& g) {
   constexpr int64_t kTile = 8;
-  const RimBound rim(caps);
   const int64_t tx = (g.nx + kTile - 1) / kTile, ty = (g.ny + kTile - 1) / kTile, tz = (g.nz + kTile - 1) / kTile;
   tbb::combinable<WindingBlockCounters> counters;
   FarSplit all;

@@ -147,6 +147,7 @@ struct WindingBlockCounters {
 /// voxels) are decided by their near components and the far interval, or where that interval
 /// reaches |w_M| = 1/2 by capDecisiveWinding. Counters and states do not depend on the thread
 /// count.
-WindingBlockCounters decideWindingBlocks(const BoundaryCaps& caps, const WindingGrid& grid);
+/// `rim` is RimBound(caps), the one the row scan's walk already built.
+WindingBlockCounters decideWindingBlocks(const BoundaryCaps& caps, const RimBound& rim, const WindingGrid& grid);
 
 }  // namespace voxlab::voxelise

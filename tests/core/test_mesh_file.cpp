@@ -125,18 +125,31 @@ const char* kPlyHead =
 
 // Text PLY goes through our own parser: it must give what OpenMesh's parser gives on the real
 // scan (extra vertex properties, faces of one list) to the last bit of every coordinate.
-TEST(MeshFile, TextPlyParserMatchesOpenMeshOnTheBunny) {
-  const std::string path = std::string(VOXLAB_SHARED_DATA) + "/meshes/bunny.ply";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent (shared data not installed)";
+namespace {
+
+/// readMeshFile against OpenMesh's parse of the same file: the same counts, triangles and
+/// coordinates to the last bit (both round each text number once, to float). Returns our counts.
+MeshFileCounts expectAsOpenMeshReads(const std::string& path) {
+  SCOPED_TRACE(path);
   MeshFileCounts ours, theirs;
   const Mesh a = readMeshFile(path, &ours);
   const Mesh b = mesh_file_internal::readThroughOpenMesh(path, int64_t(std::filesystem::file_size(path)), theirs);
-  EXPECT_EQ(ours.vertices, 35947u);
-  EXPECT_EQ(ours.faces, 69451u);
   EXPECT_EQ(ours.vertices, theirs.vertices);
   EXPECT_EQ(ours.faces, theirs.faces);
+  EXPECT_EQ(ours.triangles, theirs.triangles);
   EXPECT_EQ(a.triangles, b.triangles);
-  EXPECT_EQ(a.positions, b.positions);  // bit-exact: both round each text number once, to float
+  EXPECT_EQ(a.positions, b.positions);
+  return ours;
+}
+
+}  // namespace
+
+TEST(MeshFile, TextPlyParserMatchesOpenMeshOnTheBunny) {
+  const std::string path = std::string(VOXLAB_SHARED_DATA) + "/meshes/bunny.ply";
+  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent (shared data not installed)";
+  const MeshFileCounts ours = expectAsOpenMeshReads(path);
+  EXPECT_EQ(ours.vertices, 35947u);
+  EXPECT_EQ(ours.faces, 69451u);
 }
 
 TEST(MeshFile, TextPlySkipsOtherPropertiesAndElements) {
@@ -196,16 +209,7 @@ TEST(MeshFile, ObjParserMatchesOpenMeshOnTheSharedMeshes) {
   for (const char* name : {"teapot.obj", "bunny_lowres.obj"}) {
     const std::string path = std::string(VOXLAB_SHARED_DATA) + "/meshes/" + name;
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " absent (shared data not installed)";
-    SCOPED_TRACE(path);
-    MeshFileCounts ours, theirs;
-    const Mesh a = readMeshFile(path, &ours);
-    const Mesh b = mesh_file_internal::readThroughOpenMesh(path, int64_t(std::filesystem::file_size(path)), theirs);
-    EXPECT_GT(ours.faces, 900u);
-    EXPECT_EQ(ours.vertices, theirs.vertices);
-    EXPECT_EQ(ours.faces, theirs.faces);
-    EXPECT_EQ(ours.triangles, theirs.triangles);
-    EXPECT_EQ(a.triangles, b.triangles);
-    EXPECT_EQ(a.positions, b.positions);
+    EXPECT_GT(expectAsOpenMeshReads(path).faces, 900u);
   }
 }
 
