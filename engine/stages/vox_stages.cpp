@@ -12,7 +12,9 @@
 #include "core/counters.h"
 #include "core/error.h"
 #include "core/mesh.h"
+#include "core/sparse_volume.h"
 #include "core/stage.h"
+#include "io/vdb_io.h"
 #include "metrics/embree_render.h"
 #include "stages/threshold_range.h"
 #include "voxelise/polyhedra.h"
@@ -48,6 +50,11 @@ const EnumNames<Candidates>& candidateNames() {
 }
 /// Which sign a signed distance volume gives the inside (vox.distance writes, metric.sdf_vs_mesh reads).
 enum class Inside { positive, negative };
+
+const EnumNames<Storage>& storageNames() {
+  static const EnumNames<Storage> n = {{"dense", Storage::dense}, {"sparse", Storage::sparse}};
+  return n;
+}
 const EnumNames<Inside>& insideNames() {
   static const EnumNames<Inside> n = {{"positive", Inside::positive}, {"negative", Inside::negative}};
   return n;
@@ -111,7 +118,14 @@ class DistanceStage : public Stage {
         "exact). triangles: all = every triangle per voxel (the thesis), binned = 4^3-voxel bricks listing the "
         "triangles within the cull radius. Voxels outside the band hold +-far_voxels. Optional `like` volume: "
         "voxelise into its grid (dims, spacing, origin) instead of the cubic grid around the mesh. Optional vdb: "
-        "write the band as an OpenVDB level set (inside negative, background far_voxels).";
+        "write the band as an OpenVDB level set (inside negative, background far_voxels). storage: sparse = the "
+        "narrow band straight into an OpenVDB tree, never a dense volume: only the 8^3 blocks that can hold band "
+        "voxels are visited (those near the mesh's or caps' triangles, where the cap term may decide, in the +x "
+        "shadow of odd edges for parity, inside at the grid border), each with a two-voxel halo, giving every "
+        "voxel the dense path's state, band and distance; band voxels are active, the rest are tiles of +-far "
+        "signed by flood fill. Memory follows the surface (2048^3 fits where the dense float volume is 32 GB); "
+        "then only `volume` is produced (the band is its active set, the state its sign), state_ms is choosing "
+        "the blocks, band_ms their states, band and distances, distance_ms the exact fallback queries.";
     i.thesis = "§5.4-5.6";
     i.params = {
         pInt("resolution", 60, 4, 4096, "voxels", "cubic grid n^3 around the mesh's bounding box (without `like`)"),
@@ -128,18 +142,22 @@ class DistanceStage : public Stage {
               "all (the thesis's loop over every triangle, Tables 5.1-5.2)"),
         pEnum("inside", Inside::positive, insideNames(), "sign of the inside (eq. 5.3: positive)"),
         pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
-        pFile("vdb", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)")};
+        pFile("vdb", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)"),
+        pEnum("storage", Storage::dense, storageNames(),
+              "dense: three dense volumes; sparse: the band in an OpenVDB tree (band: narrow only)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "triangle mesh (world coordinates)"},
                 {"like", DataKind::Volume, true, "voxelise into this volume's grid (dims, spacing, origin)"}};
     i.outputs = {
         {"band", DataKind::Volume, false, "uint8: 1 where the distance was computed (or the voxel is on the surface)"},
         {"state", DataKind::Volume, false, "uint8 state field: 0 outside, 1 on, 2 inside"},
-        {"volume", DataKind::Volume, false, "float signed distance (world units)"}};
+        stored(Storage::either, {"volume", DataKind::Volume, false,
+                                 "float signed distance (world units); sparse with storage: sparse"})};
     i.timings = {{"state_ms", "scan conversion of the state field"},
                  {"band_ms", "eq. 5.4 band selection"},
                  {"distance_ms", "distances of the band voxels"},
                  {"far_ms", "dense mode: exact distances outside the band"},
-                 {"vdb_ms", "writing the .vdb"}};
+                 {"vdb_ms", "writing the .vdb"},
+                 {"grid_ms", "storage sparse: the OpenVDB tree from the blocks, flood fill of the signs"}};
     i.counters = counters().columns();
     vdbCounters().appendTo(i.counters);
     return i;
@@ -179,7 +197,10 @@ class DistanceStage : public Stage {
         {"winding_block_evaluations", "winding sign: exact cap evaluations at the centres of blocks of voxels",
          &S::winding_block_evaluations},
         {"winding_block_voxels", "winding sign: voxels near a cap decided by their block's gradient bound",
-         &S::winding_block_voxels}};
+         &S::winding_block_voxels},
+        {"sparse_blocks", "storage sparse: 8^3 blocks whose states were computed (those that may hold band voxels)",
+         &S::sparse_blocks},
+        {"sparse_leaves", "storage sparse: blocks holding band voxels (the tree's leaves)", &S::sparse_leaves}};
     return t;
   }
   /// The level set written to `vdb`.
@@ -215,13 +236,9 @@ class DistanceStage : public Stage {
     o.candidates = p.getEnum("triangles", candidateNames());
     o.inside_positive = p.getEnum("inside", insideNames()) == Inside::positive;
     o.far_voxels = p.getDouble("far_voxels");
+    if (p.getEnum("storage", storageNames()) == Storage::sparse) return runSparse(ctx, mesh, o);
     VoxeliseResult r = voxeliseMesh(mesh, o);
-    const VoxeliseStats& s = r.stats;
-    ctx.timing("state_ms", s.state_ms);
-    ctx.timing("band_ms", s.band_ms);
-    ctx.timing("distance_ms", s.distance_ms);
-    ctx.timing("far_ms", s.far_ms);
-    counters().report(ctx, s);
+    report(ctx, r.stats);
     VdbReport vdb_report;
     double vdb_ms = 0;
     const std::string vdb = p.getString("vdb");
@@ -238,6 +255,34 @@ class DistanceStage : public Stage {
     ctx.outputVolume("band", std::move(r.band));
     ctx.outputVolume("state", std::move(r.state));
     ctx.outputVolume("volume", std::move(r.sdf));
+  }
+
+ private:
+  static void report(StageContext& ctx, const VoxeliseStats& s) {
+    ctx.timing("state_ms", s.state_ms);
+    ctx.timing("band_ms", s.band_ms);
+    ctx.timing("distance_ms", s.distance_ms);
+    ctx.timing("far_ms", s.far_ms);
+    ctx.timing("grid_ms", s.grid_ms);
+    counters().report(ctx, s);
+  }
+  /// storage: sparse: the band straight into an OpenVDB tree; the .vdb is that tree.
+  static void runSparse(StageContext& ctx, const Mesh& mesh, const VoxeliseOptions& o) {
+    VoxeliseStats s;
+    SparseVolume sdf = voxeliseMeshSparse(mesh, o, s);
+    report(ctx, s);
+    VdbReport vdb_report;
+    Timer t;
+    const std::string vdb = ctx.params().getString("vdb");
+    if (!vdb.empty()) {
+      const std::filesystem::path dir = std::filesystem::path(vdb).parent_path();
+      if (!dir.empty()) std::filesystem::create_directories(dir);
+      io::writeSparseVdb(sdf, vdb, "sdf");
+      vdb_report.active_voxels = sdf.activeVoxels();
+    }
+    ctx.timing("vdb_ms", vdb.empty() ? 0 : t.ms());
+    vdbCounters().report(ctx, vdb_report);
+    ctx.outputSparse("volume", std::move(sdf));
   }
 };
 VOXLAB_REGISTER_STAGE(DistanceStage);

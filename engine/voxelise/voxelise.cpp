@@ -27,14 +27,22 @@ void cubicGridForMesh(const Mesh& mesh, int64_t n, double padding, VoxeliseOptio
   opt.origin = centre - Vec3(h, h, h) * (double(n - 1) / 2);
 }
 
-VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
-  using namespace voxelise_internal;
+namespace voxelise_internal {
+
+void checkInput(const Mesh& mesh, const VoxeliseOptions& o) {
   if (mesh.empty()) throw InputError("voxelise: the mesh has no triangles (empty mesh)");
-  const int64_t nx = o.dims[0], ny = o.dims[1], nz = o.dims[2];
-  if (nx < 1 || ny < 1 || nz < 1) throw InputError("voxelise: grid dimensions must be positive");
+  if (o.dims[0] < 1 || o.dims[1] < 1 || o.dims[2] < 1) throw InputError("voxelise: grid dimensions must be positive");
   if (!(o.spacing.x > 0 && o.spacing.y > 0 && o.spacing.z > 0)) throw InputError("voxelise: spacing must be positive");
   for (float v : mesh.positions)
     if (!std::isfinite(v)) throw InputError("voxelise: the mesh has non-finite vertex coordinates");
+}
+
+}  // namespace voxelise_internal
+
+VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& o) {
+  using namespace voxelise_internal;
+  checkInput(mesh, o);
+  const int64_t nx = o.dims[0], ny = o.dims[1], nz = o.dims[2];
   const size_t nvox = size_t(checkedVolumeBytes(nx, ny, nz, sizeof(float), "voxelise") / int64_t(sizeof(float)));
   const Grid g{nx, ny, nz, o.origin, o.spacing, nvox};
   VoxeliseResult res;

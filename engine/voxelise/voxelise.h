@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "core/mesh.h"
+#include "core/sparse_volume.h"
 #include "core/volume.h"
 #include "voxelise/triangle_distance.h"
 
@@ -76,7 +77,10 @@ struct VoxeliseStats {
   uint64_t winding_block_evaluations = 0;             ///< winding blocks: exact w_C evaluations at block centres
   uint64_t winding_block_voxels = 0;                  ///< winding blocks: voxels near a cap decided by a block's bound
   std::array<uint64_t, 3> winding_blocks_accepted{};  ///< winding blocks decided at once, by edge 8, 4, 2
+  uint64_t sparse_blocks = 0;  ///< sparse: 8^3 blocks whose states were computed (those that may hold band voxels)
+  uint64_t sparse_leaves = 0;  ///< sparse: of those, the blocks holding band voxels (the grid's leaves)
   double state_ms = 0, band_ms = 0, distance_ms = 0, far_ms = 0;
+  double grid_ms = 0;  ///< sparse: the OpenVDB tree from the blocks, flood fill of the signs
 };
 
 struct VoxeliseResult {
@@ -89,6 +93,15 @@ struct VoxeliseResult {
 /// @brief Voxelises a triangle mesh. Deterministic for any number of threads.
 /// @throws InputError for an empty mesh or a bad grid
 VoxeliseResult voxeliseMesh(const Mesh& mesh, const VoxeliseOptions& opt);
+
+/// @brief Voxelises a triangle mesh into a sparse volume: the band voxels of BandMode::Narrow
+/// (eq. 5.4) with the same states and distances as voxeliseMesh, active in an OpenVDB float
+/// tree; every other voxel reads ±far_voxels by its state (blocks without band voxels are tiles
+/// signed by flood fill), voxels outside the grid as the outside. Memory and time follow the
+/// surface: only the 8^3 blocks that may hold band voxels are visited, each with a halo of two
+/// voxels. Deterministic for any number of threads.
+/// @throws InputError for an empty mesh, a bad grid, or a band mode other than Narrow
+SparseVolume voxeliseMeshSparse(const Mesh& mesh, const VoxeliseOptions& opt, VoxeliseStats& stats);
 
 /// @brief A cubic grid of n^3 voxels around the mesh's bounding box: isotropic spacing so that the
 /// longest extent spans n − 1 − 2·padding voxels, box centred. @throws InputError on an empty mesh

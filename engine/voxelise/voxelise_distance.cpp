@@ -12,12 +12,12 @@
 #include "core/cancel.h"
 #include "core/progress.h"
 #include "voxelise/closest_packet.h"
+#include "voxelise/voxel_search.h"
 #include "voxelise/voxelise_internal.h"
 
 namespace voxlab::voxelise::voxelise_internal {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int64_t kB = 4;       // brick edge of the binned candidate lists
 constexpr size_t kBlock = 256;  // band voxels per block of the distance loop
 
@@ -25,24 +25,11 @@ constexpr size_t kBlock = 256;  // band voxels per block of the distance loop
 /// triangles' bounding spheres in list order, so the lower-bound test streams through 32 bytes
 /// per candidate instead of gathering whole prepared triangles.
 struct Bricks {
-  struct Sphere {
-    double x, y, z, r;
-  };
   int64_t bx = 0, by = 0, bz = 0;
   std::vector<uint32_t> start, list;
-  std::vector<Sphere> spheres;
+  std::vector<CandidateSphere> spheres;
   size_t of(int64_t i, int64_t j, int64_t k) const { return size_t(((k / kB) * by + (j / kB)) * bx + (i / kB)); }
 };
-
-std::vector<PreparedTriangle> prepareTriangles(const Mesh& mesh, VoxeliseStats& st) {
-  std::vector<PreparedTriangle> tris(mesh.numTriangles());
-  tbb::parallel_for(size_t(0), tris.size(), [&](size_t f) {
-    tris[f] = PreparedTriangle::make(mesh.vertex(mesh.triangles[3 * f]), mesh.vertex(mesh.triangles[3 * f + 1]),
-                                     mesh.vertex(mesh.triangles[3 * f + 2]));
-  });
-  for (const auto& t : tris) st.degenerate_triangles += t.degenerate;
-  return tris;
-}
 
 Bricks binTriangles(const std::vector<PreparedTriangle>& tris, const Grid& g, double R) {
   Bricks b;
@@ -87,88 +74,6 @@ Bricks binTriangles(const std::vector<PreparedTriangle>& tris, const Grid& g, do
   return b;
 }
 
-/// Work counts of the distance loop.
-struct DistanceCounts {
-  uint64_t dc = 0, cp = 0, fb = 0;  ///< distance computations, closest parts, fallbacks
-};
-
-/// The nearest triangle of one voxel by the method of `o`: the band voxel loop's inner search.
-class VoxelSearch {
- public:
-  VoxelSearch(const std::vector<PreparedTriangle>& tris, const Bricks& bricks, const VoxeliseOptions& o, double R)
-      : tris_(tris), bricks_(bricks), o_(o), R_(R), lower_bound_(o.candidates == Candidates::Binned) {}
-
-  /// The distance of voxel (i, j, k) at p, or +inf past R when nothing lies within the cull
-  /// radius and the caller must search again; `seed` (binned) is tried first and updated.
-  double binned(const Vec3& p, int64_t i, int64_t j, int64_t k, uint32_t& seed, DistanceCounts& n) const {
-    Best b;
-    if (seed != 0xffffffffu) {
-      ++n.dc;
-      evaluate(p, tris_[seed], seed, o_.cull, b, n);
-    }
-    const size_t q = bricks_.of(i, j, k);
-    for (uint32_t q2 = bricks_.start[q]; q2 < bricks_.start[q + 1]; ++q2) {
-      ++n.dc;
-      const Bricks::Sphere& sp = bricks_.spheres[q2];
-      const double dx = p.x - sp.x, dy = p.y - sp.y, dz = p.z - sp.z, lim = b.d + sp.r;
-      if (dx * dx + dy * dy + dz * dz >= lim * lim) continue;
-      const uint32_t f = bricks_.list[q2];
-      if (f != seed) evaluate(p, tris_[f], f, o_.cull, b, n);
-    }
-    seed = b.tri;
-    return b.d;
-  }
-  /// Every triangle, culled by its plane when `use_cull`.
-  double all(const Vec3& p, bool use_cull, DistanceCounts& n) const {
-    Best b;
-    for (const auto& T : tris_) {
-      ++n.dc;
-      if (lower_bound_) {  // binned search: skip triangles whose bounding sphere is no nearer than the best
-        const Vec3 dcv = p - T.centre;
-        const double lim = b.d + T.radius;
-        if (dot(dcv, dcv) >= lim * lim) continue;
-      }
-      evaluate(p, T, 0xffffffffu, use_cull, b, n);
-    }
-    return b.d;
-  }
-
- private:
-  struct Best {
-    double d = kInf;
-    uint32_t tri = 0xffffffffu;
-  };
-  /// The exact part of one (voxel, triangle) pair; the lower-bound test is done by the caller.
-  void evaluate(const Vec3& p, const PreparedTriangle& T, uint32_t f, bool use_cull, Best& b, DistanceCounts& n) const {
-    double d;
-    if (T.degenerate) {
-      d = T.degenerateDistance(p);
-    } else if (o_.method == DistanceMethod::TwoD) {
-      const Vec3 dl = p - T.p1;
-      const double x = dot(T.ex, dl);  // the rotated x: distance to the plane (§5.5.5)
-      if (use_cull && std::fabs(x) > R_) return;
-      if (lower_bound_ && std::fabs(x) >= b.d) return;  // binned: the plane is no nearer than the best
-      d = distance2DFromLocal(T, x, dot(T.ey, dl), dot(T.ez, dl));
-    } else {
-      const double pd = std::fabs(T.planeDistance(p));
-      if (use_cull && pd > R_) return;
-      if (lower_bound_ && pd >= b.d) return;  // binned: the plane is no nearer than the best
-      d = o_.method == DistanceMethod::ThreeD ? distance3D(T, p) : distanceExact(T, p);
-    }
-    ++n.cp;
-    if (d < b.d) {
-      b.d = d;
-      b.tri = f;
-    }
-  }
-
-  const std::vector<PreparedTriangle>& tris_;
-  const Bricks& bricks_;
-  const VoxeliseOptions& o_;
-  const double R_;
-  const bool lower_bound_;
-};
-
 /// Binned candidates: voxels with nothing within the cull radius get the method's own exact
 /// query (the packet BVH of the dense far field), 64 voxels at a time in index order, instead of
 /// a scan of every triangle. Not Embree: that is the independent ground truth the metrics
@@ -197,13 +102,23 @@ void fallbackQueries(const Mesh& mesh, const Grid& g, const std::vector<uint32_t
 
 }  // namespace
 
+std::vector<PreparedTriangle> prepareTriangles(const Mesh& mesh, VoxeliseStats& st) {
+  std::vector<PreparedTriangle> tris(mesh.numTriangles());
+  tbb::parallel_for(size_t(0), tris.size(), [&](size_t f) {
+    tris[f] = PreparedTriangle::make(mesh.vertex(mesh.triangles[3 * f]), mesh.vertex(mesh.triangles[3 * f + 1]),
+                                     mesh.vertex(mesh.triangles[3 * f + 2]));
+  });
+  for (const auto& t : tris) st.degenerate_triangles += t.degenerate;
+  return tris;
+}
+
 std::vector<float> bandDistances(const Mesh& mesh, const VoxeliseOptions& o, const Grid& g,
                                  const std::vector<uint32_t>& band, VoxeliseStats& st) {
   const std::vector<PreparedTriangle> tris = prepareTriangles(mesh, st);
   const double R = o.cull_voxels * std::max({o.spacing.x, o.spacing.y, o.spacing.z});
   const bool binned = o.candidates == Candidates::Binned;
   const Bricks bricks = binned ? binTriangles(tris, g, R) : Bricks{};
-  const VoxelSearch search(tris, bricks, o, R);
+  const VoxelSearch search(tris, o, R);
   std::vector<float> dist(band.size());
   tbb::combinable<DistanceCounts> counts;
   tbb::combinable<std::vector<uint32_t>> deferred;
@@ -221,7 +136,13 @@ std::vector<float> bandDistances(const Mesh& mesh, const VoxeliseOptions& o, con
       const int64_t i = int64_t(v % size_t(g.nx)), j = int64_t((v / size_t(g.nx)) % size_t(g.ny)),
                     k = int64_t(v / size_t(g.nx * g.ny));
       const Vec3 p = g.pos(i, j, k);
-      double best = binned ? search.binned(p, i, j, k, seed, n) : search.all(p, o.cull, n);
+      double best;
+      if (binned) {
+        const size_t b = bricks.of(i, j, k), s0 = bricks.start[b], s1 = bricks.start[b + 1];
+        best = search.listed(p, bricks.list.data() + s0, bricks.spheres.data() + s0, s1 - s0, seed, n);
+      } else {
+        best = search.all(p, o.cull, n);
+      }
       // Nothing within the cull radius (a voxel far from the surface, e.g. where the winding
       // number changes across a hole): search again without culling. Exact either way.
       if (best > R && (o.cull || binned)) {

@@ -4,8 +4,12 @@
 //   3. the distances of those voxels (§5.5)                           voxelise_distance.cpp
 //   4. the signed volume, band and state outputs                      voxelise_assemble.cpp
 //   5. dense mode: the exact distance of every other voxel            voxelise_assemble.cpp
+// and of voxeliseMeshSparse (voxelise_sparse.cpp):
+//   1-3. the 8^3 blocks holding band voxels, their states, band and distances  voxelise_sparse_blocks.cpp
+//   4.   the OpenVDB tree of those blocks, signs of the rest by flood fill    voxelise_sparse.cpp
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -31,6 +35,9 @@ struct Grid {
   }
 };
 
+/// @throws InputError for an empty mesh, non-finite vertices, or a bad grid (both voxelisers).
+void checkInput(const Mesh& mesh, const VoxeliseOptions& o);
+
 /// Phase 1: the state field, one byte per voxel: +1 inside, −1 outside, 0 on the surface, by the
 /// sign rule of `o`. Fills the scan's and the winding sign's counters of `st`.
 std::unique_ptr<int8_t[]> stateField(const Mesh& mesh, const VoxeliseOptions& o, const Grid& g, VoxeliseStats& st);
@@ -52,5 +59,27 @@ void assembleVolumes(const int8_t* S, const std::vector<uint32_t>& band, const s
 /// Phase 5 (BandMode::Dense): the exact distance of every voxel outside the band, into res.sdf.
 /// Fills the far-field counters.
 void denseFarField(const Mesh& mesh, const int8_t* S, const VoxeliseOptions& o, const Grid& g, VoxeliseResult& res);
+
+constexpr int64_t kLeaf = 8;  // block edge: OpenVDB's leaf nodes
+
+/// One 8^3 block of the sparse result, values and active flags in OpenVDB's leaf order
+/// (offset = x << 6 | y << 3 | z): every voxel holds what the dense volume holds there (band
+/// voxels their signed distance, on voxels 0, the others ±far by state; outside the grid −far
+/// of the outside), band and on voxels active.
+struct SparseBlock {
+  std::array<int64_t, 3> origin{};  ///< voxel index of the block's (0, 0, 0)
+  std::array<float, 512> value{};
+  std::array<uint64_t, 8> active{};
+  uint64_t inside = 0;  ///< inside voxels of the block in the grid
+  void setActive(uint32_t off) { active[off >> 6] |= uint64_t(1) << (off & 63); }
+  bool isActive(uint32_t off) const { return (active[off >> 6] >> (off & 63)) & 1; }
+};
+
+/// Sparse phases 1-3: the blocks holding band or on voxels (in (z, y, x) order), computed block
+/// by block with a halo of two voxels, never a dense volume. Fills the counters of `st` the
+/// blocks know (inside_voxels: those of the returned blocks only) and state_ms (choosing the
+/// blocks), band_ms (their states, band and distances), distance_ms (exact fallback queries).
+std::vector<std::unique_ptr<SparseBlock>> sparseBlocks(const Mesh& mesh, const VoxeliseOptions& o, const Grid& g,
+                                                       VoxeliseStats& st);
 
 }  // namespace voxlab::voxelise::voxelise_internal

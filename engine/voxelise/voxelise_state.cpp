@@ -15,116 +15,11 @@
 #include "core/cancel.h"
 #include "core/progress.h"
 #include "voxelise/voxelise_internal.h"
+#include "voxelise/voxelise_scan.h"
 #include "voxelise/winding.h"
 
 namespace voxlab::voxelise::voxelise_internal {
 namespace {
-
-struct P2 {
-  double y, z;
-};
-inline double orient(P2 a, P2 b, P2 p) { return (b.y - a.y) * (p.z - a.z) - (b.z - a.z) * (p.y - a.y); }
-inline bool lexLess(P2 a, P2 b) { return a.y < b.y || (a.y == b.y && a.z < b.z); }
-/// Edge function evaluated in a canonical vertex order, so that it is exactly antisymmetric
-/// (E(a, b, p) == −E(b, a, p) bit for bit): a shared edge is judged identically by both triangles.
-inline double edgeFn(P2 a, P2 b, P2 p) { return lexLess(a, b) ? orient(a, b, p) : -orient(b, a, p); }
-/// Tie rule for a point exactly on an edge: the triangle whose oriented edge u -> v points up
-/// (or left when horizontal) owns it, so of two triangles across an edge exactly one counts it.
-inline bool owns(P2 u, P2 v) {
-  const double dz = v.z - u.z, dy = v.y - u.y;
-  return dz > 0 || (dz == 0 && dy < 0);
-}
-
-/// A triangle projected on the yz plane for the row scan conversion.
-struct ScanTri {
-  P2 v[3];
-  bool own[3];      // owns its edge i -> i+1 when the point is exactly on it
-  double sigma[3];  // +-1: interior side of edge i
-  Vec3 a, n;        // plane (ccw normal)
-  int step;         // winding change when the row passes it going +x
-  bool cap;
-  int64_t j0, j1, k0, k1;
-};
-
-struct Crossing {
-  double x;
-  uint32_t tri;
-  int step;
-  bool cap;
-  bool operator<(const Crossing& o) const { return x < o.x || (x == o.x && tri < o.tri); }
-};
-
-bool makeScanTri(const Vec3& a, const Vec3& b, const Vec3& c, bool cap, const VoxeliseOptions& o, ScanTri& t) {
-  const Vec3 p[3] = {a, b, c};
-  for (int i = 0; i < 3; ++i) t.v[i] = {p[i].y, p[i].z};
-  for (int i = 0; i < 3; ++i) {
-    const double e = edgeFn(t.v[i], t.v[(i + 1) % 3], t.v[(i + 2) % 3]);
-    if (e == 0) return false;  // edge-on in projection: no row crosses it transversally
-    t.sigma[i] = e > 0 ? 1.0 : -1.0;
-  }
-  if (t.sigma[0] != t.sigma[1] || t.sigma[1] != t.sigma[2]) return false;  // numerically degenerate
-  for (int i = 0; i < 3; ++i) {
-    P2 u = t.v[i], w = t.v[(i + 1) % 3];
-    if (t.sigma[i] < 0) std::swap(u, w);
-    t.own[i] = owns(u, w);
-  }
-  t.a = a;
-  t.n = cross(b - a, c - a);
-  if (t.n.x == 0) return false;
-  // Moving +x through a face whose ccw (outward) normal has n.x < 0 enters the solid.
-  t.step = t.n.x < 0 ? 1 : -1;
-  t.cap = cap;
-  const double ymin = std::min({a.y, b.y, c.y}), ymax = std::max({a.y, b.y, c.y});
-  const double zmin = std::min({a.z, b.z, c.z}), zmax = std::max({a.z, b.z, c.z});
-  t.j0 = std::max<int64_t>(0, int64_t(std::ceil((ymin - o.origin.y) / o.spacing.y)) - 1);
-  t.j1 = std::min<int64_t>(o.dims[1] - 1, int64_t(std::floor((ymax - o.origin.y) / o.spacing.y)) + 1);
-  t.k0 = std::max<int64_t>(0, int64_t(std::ceil((zmin - o.origin.z) / o.spacing.z)) - 1);
-  t.k1 = std::min<int64_t>(o.dims[2] - 1, int64_t(std::floor((zmax - o.origin.z) / o.spacing.z)) + 1);
-  return t.j0 <= t.j1 && t.k0 <= t.k1;
-}
-
-inline bool covers(const ScanTri& t, P2 p) {
-  for (int i = 0; i < 3; ++i) {
-    const double e = t.sigma[i] * edgeFn(t.v[i], t.v[(i + 1) % 3], p);
-    if (e < 0 || (e == 0 && !t.own[i])) return false;
-  }
-  return true;
-}
-
-/// The scan triangles (the mesh's, then the caps') and per z slice the ones whose rows it may
-/// cross (CSR, in triangle order: deterministic).
-struct ScanLists {
-  std::vector<ScanTri> tris;
-  std::vector<uint32_t> kstart, klist;
-};
-
-ScanLists scanLists(const Mesh& mesh, const BoundaryCaps& caps, const VoxeliseOptions& o, int64_t nz) {
-  ScanLists s;
-  s.tris.reserve(mesh.numTriangles() + caps.cap_triangles);
-  ScanTri t;
-  for (size_t f = 0; f < mesh.numTriangles(); ++f)
-    if (makeScanTri(mesh.vertex(mesh.triangles[3 * f]), mesh.vertex(mesh.triangles[3 * f + 1]),
-                    mesh.vertex(mesh.triangles[3 * f + 2]), false, o, t))
-      s.tris.push_back(t);
-  for (const auto& c : caps.components)
-    for (const auto& tri : c.triangles)
-      if (makeScanTri(tri[0], tri[1], tri[2], true, o, t)) s.tris.push_back(t);
-  s.kstart.assign(size_t(nz) + 1, 0);
-  for (const auto& st : s.tris)
-    for (int64_t k = st.k0; k <= st.k1; ++k) ++s.kstart[size_t(k) + 1];
-  for (int64_t k = 0; k < nz; ++k) s.kstart[size_t(k) + 1] += s.kstart[size_t(k)];
-  s.klist.resize(s.kstart.back());
-  std::vector<uint32_t> fill(s.kstart.begin(), s.kstart.end() - 1);
-  for (uint32_t ti = 0; ti < s.tris.size(); ++ti)
-    for (int64_t k = s.tris[ti].k0; k <= s.tris[ti].k1; ++k) s.klist[fill[size_t(k)]++] = ti;
-  return s;
-}
-
-/// A cap component near a row: its bound on |w_C| is summed per voxel.
-struct NearCap {
-  double ax, dyz2, r;
-  int m;
-};
 
 /// Per-thread scratch of the row scan.
 struct RowScratch {
@@ -135,20 +30,6 @@ struct RowScratch {
 };
 
 constexpr int64_t kChunk = 8;  // voxels per x chunk of the gradient bound
-
-/// The caps near the row (y, z), into `near`; the others add at most capBoundTerm(r, (8r)^2)
-/// each, a constant tail, which is returned.
-double nearCaps(const BoundaryCaps& caps, double y, double zk, std::vector<NearCap>& near) {
-  near.clear();
-  double tail = 0;
-  for (const auto& cc : caps.components) {
-    const double dy = y - cc.apex.y, dz = zk - cc.apex.z;
-    const double dyz2 = dy * dy + dz * dz;
-    if (dyz2 < 64 * cc.radius * cc.radius) near.push_back({cc.apex.x, dyz2, cc.radius, cc.multiplicity});
-    else tail += cc.multiplicity * capBoundTerm(cc.radius, dyz2);
-  }
-  return tail;
-}
 
 /// Where along the row a cap can matter (its bound term may reach its share of 1/4 − tail):
 /// voxel ranges, widened by a voxel, merged. Elsewhere |w_C| < 1/4 and the sign is wind != 0.

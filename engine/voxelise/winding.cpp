@@ -439,8 +439,9 @@ class TileDecider {
 
  private:
   Vec3 pos(int64_t i, int64_t j, int64_t k) const {
-    return Vec3(g_.origin.x + double(i) * g_.spacing.x, g_.origin.y + double(j) * g_.spacing.y,
-                g_.origin.z + double(k) * g_.spacing.z);
+    return Vec3(g_.origin.x + double(g_.first[0] + i) * g_.spacing.x,
+                g_.origin.y + double(g_.first[1] + j) * g_.spacing.y,
+                g_.origin.z + double(g_.first[2] + k) * g_.spacing.z);
   }
   size_t lin(int64_t i, int64_t j, int64_t k) const { return size_t((k * g_.ny + j) * g_.nx + i); }
   double nearWinding(const Vec3& p, const std::vector<uint32_t>& near) const {

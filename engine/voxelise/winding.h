@@ -124,6 +124,9 @@ struct WindingGrid {
   Vec3 origin, spacing;
   int8_t* state = nullptr;       ///< in: kWindingPending where undecided; out: +1 inside, −1 outside
   const int8_t* wind = nullptr;  ///< closed-chain winding number per voxel (read where pending)
+  /// Index in the whole voxel grid of this grid's voxel (0, 0, 0): positions are origin + (first
+  /// + (i, j, k)) * spacing, so a block of the grid evaluates the whole grid's positions bit for bit.
+  std::array<int64_t, 3> first{0, 0, 0};
 };
 constexpr int8_t kWindingPending = 2;
 

@@ -1,0 +1,624 @@
+// The sparse voxeliser's blocks (voxeliseMeshSparse, voxelise_sparse.cpp): the 8^3 blocks of the
+// grid that can hold eq. 5.4 band voxels, and in each the states, band and distances the dense
+// phases give those voxels, computed from the block and a halo of two voxels only.
+//
+// Why the chosen blocks are enough. A band voxel lies within two voxels of a pair of adjacent
+// voxels whose states differ (or of an "on" voxel, or of the grid's border when it is inside).
+// States change only where a row crossing lies between two voxels (a mesh or cap triangle within
+// a voxel), where the cap term of the winding sign may decide (its bound reaches 1/4), or, with
+// parity signs, in the shadow along +x of an edge used an odd number of times (the rays on either
+// side of it count different parities). Blocks near none of these and off the border have one
+// state throughout, so they hold no band voxel; their sign is the one signedFloodFill gives them
+// from the neighbouring blocks, which by the same argument agree with them.
+//
+// States use the row scan's own triangles, crossings and tie rule (voxelise_scan.h) and the
+// winding decision's exact evaluation where the dense path's bound asks for one (the walk and the
+// blocks of winding.h decide the same signs), so every voxel gets the dense state, band and
+// distance (voxel_search.h) bit for bit.
+#include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <tuple>
+
+#include "core/cancel.h"
+#include "core/progress.h"
+#include "core/stage.h"  // Timer
+#include "voxelise/closest_packet.h"
+#include "voxelise/voxel_search.h"
+#include "voxelise/voxelise_internal.h"
+#include "voxelise/voxelise_scan.h"
+
+namespace voxlab::voxelise::voxelise_internal {
+namespace {
+
+constexpr int64_t kH = 2;               // halo of the band rule: 27-sums of 6-neighbours
+constexpr int64_t kW = kLeaf + 2 * kH;  // states per block edge
+constexpr double kMargin = 4;           // voxels between a triangle's box and the blocks it may change
+
+uint64_t leafKey(int64_t li, int64_t lj, int64_t lk) {
+  return (uint64_t(lk) << 42) | (uint64_t(lj) << 21) | uint64_t(li);
+}
+int64_t keyI(uint64_t k) { return int64_t(k & 0x1fffff); }
+int64_t keyJ(uint64_t k) { return int64_t((k >> 21) & 0x1fffff); }
+int64_t keyK(uint64_t k) { return int64_t(k >> 42); }
+
+/// Inclusive leaf index ranges of a world box grown by `margin` voxels, clipped to the grid;
+/// empty (lo > hi) when the box misses it.
+struct LeafBox {
+  int64_t lo[3], hi[3];
+  bool empty() const { return lo[0] > hi[0] || lo[1] > hi[1] || lo[2] > hi[2]; }
+};
+
+LeafBox leafBox(const Vec3& wlo, const Vec3& whi, double margin, const Grid& g) {
+  LeafBox b;
+  const double lo[3] = {wlo.x, wlo.y, wlo.z}, hi[3] = {whi.x, whi.y, whi.z};
+  const double org[3] = {g.origin.x, g.origin.y, g.origin.z}, h[3] = {g.spacing.x, g.spacing.y, g.spacing.z};
+  const int64_t n[3] = {g.nx, g.ny, g.nz};
+  for (int a = 0; a < 3; ++a) {
+    const double v0 = std::floor((lo[a] - org[a]) / h[a] - margin), v1 = std::ceil((hi[a] - org[a]) / h[a] + margin);
+    if (v1 < 0 || v0 > double(n[a] - 1)) {
+      b.lo[a] = 1, b.hi[a] = 0;
+      continue;
+    }
+    b.lo[a] = int64_t(std::max(0.0, v0)) / kLeaf;
+    b.hi[a] = int64_t(std::min(double(n[a] - 1), v1)) / kLeaf;
+  }
+  return b;
+}
+
+void addBox(const LeafBox& b, std::vector<uint64_t>& out) {
+  if (b.empty()) return;
+  for (int64_t k = b.lo[2]; k <= b.hi[2]; ++k)
+    for (int64_t j = b.lo[1]; j <= b.hi[1]; ++j)
+      for (int64_t i = b.lo[0]; i <= b.hi[0]; ++i) out.push_back(leafKey(i, j, k));
+}
+
+/// The blocks near a triangle of the mesh or of its caps (their crossings change states).
+void trianglesNear(const Mesh& mesh, const BoundaryCaps& caps, const Grid& g, std::vector<uint64_t>& out) {
+  tbb::combinable<std::vector<uint64_t>> local;
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.numTriangles()), [&](const tbb::blocked_range<size_t>& r) {
+    auto& v = local.local();
+    for (size_t f = r.begin(); f != r.end(); ++f) {
+      const Vec3 a = mesh.vertex(mesh.triangles[3 * f]), b = mesh.vertex(mesh.triangles[3 * f + 1]),
+                 c = mesh.vertex(mesh.triangles[3 * f + 2]);
+      addBox(leafBox(vmin(vmin(a, b), c), vmax(vmax(a, b), c), kMargin, g), v);
+    }
+  });
+  local.combine_each([&](const std::vector<uint64_t>& v) { out.insert(out.end(), v.begin(), v.end()); });
+  for (const auto& cc : caps.components)
+    for (const auto& t : cc.triangles)
+      addBox(leafBox(vmin(vmin(t[0], t[1]), t[2]), vmax(vmax(t[0], t[1]), t[2]), kMargin, g), out);
+}
+
+/// Parity signs: the blocks in the +x shadow of every edge used by an odd number of triangles
+/// (vertices welded by position, as the caps are).
+void oddEdgeShadows(const Mesh& mesh, const Grid& g, std::vector<uint64_t>& out) {
+  std::map<std::array<float, 3>, uint32_t> weld;
+  std::vector<Vec3> pos;
+  std::vector<uint32_t> id(mesh.numVertices());
+  for (size_t v = 0; v < mesh.numVertices(); ++v) {
+    const std::array<float, 3> key = {mesh.positions[3 * v], mesh.positions[3 * v + 1], mesh.positions[3 * v + 2]};
+    auto [it, fresh] = weld.emplace(key, uint32_t(pos.size()));
+    if (fresh) pos.push_back(mesh.vertex(uint32_t(v)));
+    id[v] = it->second;
+  }
+  std::map<std::pair<uint32_t, uint32_t>, int> uses;
+  for (size_t f = 0; f < mesh.numTriangles(); ++f)
+    for (int e = 0; e < 3; ++e) {
+      const uint32_t a = id[mesh.triangles[3 * f + e]], b = id[mesh.triangles[3 * f + (e + 1) % 3]];
+      if (a != b) uses[{std::min(a, b), std::max(a, b)}] ^= 1;
+    }
+  const Vec3 gmax = g.pos(g.nx - 1, 0, 0);
+  for (const auto& [e, odd] : uses) {
+    if (!odd) continue;
+    const Vec3 lo = vmin(pos[e.first], pos[e.second]);
+    Vec3 hi = vmax(pos[e.first], pos[e.second]);
+    hi.x = std::max(hi.x, gmax.x);
+    addBox(leafBox(lo, hi, kMargin, g), out);
+  }
+}
+
+/// The scan triangles listed per yz tile of 8 x 8 rows, each in the tiles its rows (± the halo)
+/// meet (CSR, in triangle order).
+struct RowTiles {
+  int64_t ty = 0, tz = 0;
+  std::vector<uint32_t> start, list;
+  const uint32_t* begin(int64_t lj, int64_t lk) const { return list.data() + start[size_t(lk * ty + lj)]; }
+  const uint32_t* end(int64_t lj, int64_t lk) const { return list.data() + start[size_t(lk * ty + lj) + 1]; }
+};
+
+RowTiles rowTiles(const ScanLists& sl, const Grid& g) {
+  RowTiles t;
+  t.ty = (g.ny + kLeaf - 1) / kLeaf, t.tz = (g.nz + kLeaf - 1) / kLeaf;
+  auto forTiles = [&](const ScanTri& s, auto&& visit) {
+    const int64_t j0 = std::max<int64_t>(0, s.j0 - kH) / kLeaf, j1 = std::min(g.ny - 1, s.j1 + kH) / kLeaf;
+    const int64_t k0 = std::max<int64_t>(0, s.k0 - kH) / kLeaf, k1 = std::min(g.nz - 1, s.k1 + kH) / kLeaf;
+    for (int64_t k = k0; k <= k1; ++k)
+      for (int64_t j = j0; j <= j1; ++j) visit(size_t(k * t.ty + j));
+  };
+  t.start.assign(size_t(t.ty * t.tz) + 1, 0);
+  for (const auto& s : sl.tris) forTiles(s, [&](size_t q) { ++t.start[q + 1]; });
+  for (size_t q = 1; q < t.start.size(); ++q) t.start[q] += t.start[q - 1];
+  t.list.resize(t.start.back());
+  std::vector<uint32_t> fill(t.start.begin(), t.start.end() - 1);
+  for (uint32_t i = 0; i < sl.tris.size(); ++i) forTiles(sl.tris[i], [&](size_t q) { t.list[fill[q]++] = i; });
+  return t;
+}
+
+/// The sorted crossings of row (j, k) from its tile's triangles: the dense scan's crossings.
+void rowCrossings(const ScanLists& sl, const RowTiles& tiles, const Grid& g, int64_t j, int64_t k,
+                  std::vector<Crossing>& out) {
+  out.clear();
+  const P2 p{g.origin.y + double(j) * g.spacing.y, g.origin.z + double(k) * g.spacing.z};
+  for (const uint32_t* q = tiles.begin(j / kLeaf, k / kLeaf); q != tiles.end(j / kLeaf, k / kLeaf); ++q) {
+    const ScanTri& t = sl.tris[*q];
+    if (j < t.j0 || j > t.j1 || k < t.k0 || k > t.k1 || !covers(t, p)) continue;
+    const double x = t.a.x - (t.n.y * (p.y - t.a.y) + t.n.z * (p.z - t.a.z)) / t.n.x;
+    out.push_back({x, *q, t.step, t.cap});
+  }
+  std::sort(out.begin(), out.end());
+}
+
+/// What the blocks phase shares: the scan, the caps, the candidate lists of the distances.
+struct SparseScene {
+  const Mesh& mesh;
+  const VoxeliseOptions& o;
+  const Grid& g;
+  BoundaryCaps caps;
+  std::unique_ptr<RimBound> rim;  ///< winding sign: the caps' rim for the block decision
+  ScanLists scan;
+  RowTiles tiles;
+  std::vector<PreparedTriangle> tris;
+  double R = 0;                         ///< cull radius (world)
+  std::vector<uint64_t> keys;           ///< the candidate blocks, sorted (z, y, x)
+  std::vector<uint32_t> cstart, clist;  ///< per candidate block the triangles within R (CSR)
+  std::vector<CandidateSphere> spheres;
+
+  int64_t index(uint64_t key) const {
+    const auto it = std::lower_bound(keys.begin(), keys.end(), key);
+    return it != keys.end() && *it == key ? int64_t(it - keys.begin()) : -1;
+  }
+};
+
+/// One row of a block column: its crossings and, for the winding sign, the caps near it.
+struct BlockRow {
+  bool in_grid = false;
+  std::vector<Crossing> cr;
+  std::vector<NearCap> near;
+  double tail = 0;
+};
+
+/// The state of voxels i0..i1 (inclusive, in the grid) of one row by the dense row scan's rules
+/// (+1 inside, -1 outside, 0 on the surface), and their closed-chain winding numbers. Where the
+/// cap term may decide the winding sign, kWindingPending for decideWindingBlocks (|wind| < 100)
+/// or the exact decision.
+void rowStates(const SparseScene& sc, const BlockRow& row, int64_t j, int64_t k, int64_t i0, int64_t i1, int8_t* out,
+               int8_t* winds, uint64_t& nexact) {
+  const VoxeliseOptions& o = sc.o;
+  const bool winding = o.sign == SignRule::Winding;
+  const double x0 = o.origin.x, hx = o.spacing.x, eps_on = 1e-9 * o.spacing.x;
+  const auto& cr = row.cr;
+  size_t c = 0;
+  int parity = 0, wind = 0;
+  for (int64_t i = i0; i <= i1; ++i) {
+    const double xi = x0 + double(i) * hx;
+    for (; c < cr.size() && cr[c].x < xi - eps_on; ++c) {
+      if (!cr[c].cap) parity ^= 1;
+      wind += cr[c].step;
+    }
+    winds[i - i0] = int8_t(std::clamp(wind, -127, 127));
+    bool on = false;
+    for (size_t d = c; d < cr.size() && cr[d].x <= xi + eps_on; ++d)
+      if (!cr[d].cap) on = true;
+    if (on) {
+      out[i - i0] = 0;
+      continue;
+    }
+    bool inside = o.sign == SignRule::Parity ? parity != 0 : wind != 0;
+    if (winding) {
+      double bnd = row.tail;
+      for (const auto& nc : row.near) {
+        const double dx = xi - nc.ax;
+        bnd += nc.m * capBoundTerm(nc.r, dx * dx + nc.dyz2);
+      }
+      if (bnd >= 0.25 && std::abs(wind) < 100) {
+        out[i - i0] = kWindingPending;
+        continue;
+      }
+      if (bnd >= 0.25) {
+        double slack;
+        inside = std::fabs(capDecisiveWinding(sc.caps, sc.g.pos(i, j, k), wind, slack)) >= 0.5;
+        ++nexact;
+      }
+    }
+    out[i - i0] = inside ? 1 : -1;
+  }
+}
+
+/// Per-thread scratch of one block column.
+struct ColumnScratch {
+  std::vector<BlockRow> rows{size_t(kW * kW)};
+  int8_t S[kW][kW][kW];   ///< [z][y][x] states of block + halo; -1 outside the grid
+  int8_t W[kW][kW][kW];   ///< closed-chain winding numbers of the same voxels
+  uint8_t F[kW][kW][kW];  ///< full flags (1 outside the grid)
+};
+
+/// Work counts of the blocks phase.
+struct BlockCounts {
+  uint64_t crossings = 0, exact = 0, band = 0, on = 0, kept = 0, block_evaluations = 0, block_voxels = 0;
+  DistanceCounts dist;
+};
+
+/// A band voxel whose distance waits for the exact BVH query: block, offset and position.
+struct Deferred {
+  SparseBlock* block;
+  uint32_t offset;
+  float sign;  ///< of the voxel's value: +1 or -1 by its state and the inside convention
+  Vec3 p;
+};
+
+class BlockColumn {
+ public:
+  BlockColumn(const SparseScene& sc, const VoxelSearch& search, size_t first, size_t last)
+      : sc_(sc),
+        g_(sc.g),
+        search_(search),
+        first_(first),
+        last_(last),
+        lj_(keyJ(sc.keys[first])),
+        lk_(keyK(sc.keys[first])) {}
+
+  void run(ColumnScratch& s, std::vector<std::unique_ptr<SparseBlock>>& out, std::vector<Deferred>& deferred,
+           std::vector<uint64_t>& wanted, BlockCounts& n) const {
+    prepareRows(s, n);
+    for (size_t b = first_; b < last_; ++b) out[b] = block(b, s, deferred, wanted, n);
+  }
+
+ private:
+  int64_t j0() const { return lj_ * kLeaf - kH; }
+  int64_t k0() const { return lk_ * kLeaf - kH; }
+
+  void prepareRows(ColumnScratch& s, BlockCounts& n) const {
+    for (int64_t kk = 0; kk < kW; ++kk)
+      for (int64_t jj = 0; jj < kW; ++jj) {
+        BlockRow& r = s.rows[size_t(kk * kW + jj)];
+        const int64_t j = j0() + jj, k = k0() + kk;
+        r.in_grid = j >= 0 && j < g_.ny && k >= 0 && k < g_.nz;
+        r.cr.clear();
+        r.near.clear();
+        r.tail = 0;
+        if (!r.in_grid) continue;
+        rowCrossings(sc_.scan, sc_.tiles, g_, j, k, r.cr);
+        n.crossings += r.cr.size();
+        if (sc_.o.sign == SignRule::Winding)
+          r.tail = nearCaps(sc_.caps, g_.origin.y + double(j) * g_.spacing.y, g_.origin.z + double(k) * g_.spacing.z,
+                            r.near);
+      }
+  }
+
+  /// States of block b and its halo into s.S, full flags into s.F.
+  void states(int64_t i0, ColumnScratch& s, BlockCounts& n) const {
+    std::memset(s.S, -1, sizeof s.S);
+    const int64_t lo = std::max<int64_t>(0, i0), hi = std::min(g_.nx - 1, i0 + kW - 1);
+    for (int64_t kk = 0; kk < kW; ++kk)
+      for (int64_t jj = 0; jj < kW; ++jj) {
+        const BlockRow& r = s.rows[size_t(kk * kW + jj)];
+        if (r.in_grid && lo <= hi)
+          rowStates(sc_, r, j0() + jj, k0() + kk, lo, hi, &s.S[kk][jj][lo - i0], &s.W[kk][jj][lo - i0], n.exact);
+      }
+    if (sc_.rim) decidePending(i0, s, n);
+    std::memset(s.F, 1, sizeof s.F);
+    for (int64_t z = 1; z + 1 < kW; ++z)
+      for (int64_t y = 1; y + 1 < kW; ++y)
+        for (int64_t x = 1; x + 1 < kW; ++x) {
+          if (!inGrid(i0 + x, j0() + y, k0() + z)) continue;
+          const int8_t c = s.S[z][y][x];
+          bool full = c != 0;
+          for (int dz = -1; dz <= 1 && full; ++dz)
+            for (int dy = -1; dy <= 1 && full; ++dy)
+              for (int dx = -1; dx <= 1; ++dx) full = full && s.S[z + dz][y + dy][x + dx] == c;
+          s.F[z][y][x] = uint8_t(full);
+        }
+  }
+
+  /// The pending voxels of the block, decided as the dense path's blocks decide them.
+  void decidePending(int64_t i0, ColumnScratch& s, BlockCounts& n) const {
+    const int8_t* S = &s.S[0][0][0];
+    if (std::find(S, S + kW * kW * kW, kWindingPending) == S + kW * kW * kW) return;
+    const WindingGrid wg{kW, kW, kW, g_.origin, g_.spacing, &s.S[0][0][0], &s.W[0][0][0], {i0, j0(), k0()}};
+    const WindingBlockCounters wb = decideWindingBlocks(sc_.caps, *sc_.rim, wg);
+    n.exact += wb.exact_voxels;
+    n.block_evaluations += wb.block_evaluations;
+    n.block_voxels += wb.block_voxels;
+  }
+
+  /// Where the cap term turned a sign (state != (wind != 0)), the region it turned may go on past
+  /// this block: the blocks within kMargin voxels of each such voxel are wanted too.
+  void capTurns(int64_t i0, const ColumnScratch& s, std::vector<uint64_t>& wanted) const {
+    int64_t lo[3] = {kW, kW, kW}, hi[3] = {-1, -1, -1};
+    for (int64_t z = 0; z < kW; ++z)
+      for (int64_t y = 0; y < kW; ++y)
+        for (int64_t x = 0; x < kW; ++x) {
+          if (!inGrid(i0 + x, j0() + y, k0() + z)) continue;
+          const int8_t st = s.S[z][y][x];
+          if (st == 0 || (st > 0) == (s.W[z][y][x] != 0)) continue;
+          const int64_t p[3] = {x, y, z};
+          for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+        }
+    if (hi[0] < 0) return;
+    const Vec3 a = g_.pos(i0 + lo[0], j0() + lo[1], k0() + lo[2]), b = g_.pos(i0 + hi[0], j0() + hi[1], k0() + hi[2]);
+    addBox(leafBox(a, b, kMargin, g_), wanted);
+  }
+
+  bool inGrid(int64_t i, int64_t j, int64_t k) const {
+    return i >= 0 && j >= 0 && k >= 0 && i < g_.nx && j < g_.ny && k < g_.nz;
+  }
+
+  std::unique_ptr<SparseBlock> block(size_t b, ColumnScratch& s, std::vector<Deferred>& deferred,
+                                     std::vector<uint64_t>& wanted, BlockCounts& n) const {
+    const int64_t li = keyI(sc_.keys[b]), i0 = li * kLeaf - kH;
+    states(i0, s, n);
+    if (sc_.rim) capTurns(i0, s, wanted);
+    auto blk = std::make_unique<SparseBlock>();
+    blk->origin = {li * kLeaf, lj_ * kLeaf, lk_ * kLeaf};
+    const double far = sc_.o.far_voxels * std::min({g_.spacing.x, g_.spacing.y, g_.spacing.z});
+    const float sgn_in = sc_.o.inside_positive ? 1.f : -1.f;
+    uint32_t seed = 0xffffffffu;  // the nearest triangle of the previous band voxel of the block
+    bool any = false;
+    for (int64_t x = 0; x < kLeaf; ++x)
+      for (int64_t y = 0; y < kLeaf; ++y)
+        for (int64_t z = 0; z < kLeaf; ++z) {
+          const uint32_t off = uint32_t((x << 6) | (y << 3) | z);
+          const int64_t X = x + kH, Y = y + kH, Z = z + kH;
+          const int64_t i = blk->origin[0] + x, j = blk->origin[1] + y, k = blk->origin[2] + z;
+          const int8_t st = s.S[Z][Y][X];
+          blk->value[off] = float(-sgn_in * far);
+          if (!inGrid(i, j, k)) continue;
+          blk->inside += st > 0;
+          if (st > 0) blk->value[off] = float(sgn_in * far);
+          if (st == 0) {
+            blk->value[off] = 0.f;
+            blk->setActive(off);
+            ++n.on;
+            any = true;
+            continue;
+          }
+          const bool all = s.F[Z][Y][X] & s.F[Z][Y][X - 1] & s.F[Z][Y][X + 1] & s.F[Z][Y - 1][X] & s.F[Z][Y + 1][X] &
+                           s.F[Z - 1][Y][X] & s.F[Z + 1][Y][X];
+          if (all) continue;
+          blk->setActive(off);
+          ++n.band;
+          any = true;
+          const Vec3 p = g_.pos(i, j, k);
+          const size_t c0 = sc_.cstart[b], c1 = sc_.cstart[b + 1];
+          const double d = search_.listed(p, sc_.clist.data() + c0, sc_.spheres.data() + c0, c1 - c0, seed, n.dist);
+          const float sign = st > 0 ? sgn_in : -sgn_in;
+          // Nothing within the cull radius (e.g. where the winding number changes across a
+          // hole): the exact BVH query below, as the dense band's fallback.
+          if (d > sc_.R) {
+            ++n.dist.fb;
+            deferred.push_back({blk.get(), off, sign, p});
+          }
+          blk->value[off] = sign * float(d);
+        }
+    if (!any) return nullptr;
+    ++n.kept;
+    return blk;
+  }
+
+  const SparseScene& sc_;
+  const Grid& g_;
+  const VoxelSearch& search_;
+  const size_t first_, last_;
+  const int64_t lj_, lk_;
+};
+
+/// Parity or winding state of one voxel away from every state change (the border blocks' test).
+bool insideFar(const SparseScene& sc, int64_t i, int64_t j, int64_t k) {
+  std::vector<Crossing> cr;
+  rowCrossings(sc.scan, sc.tiles, sc.g, j, k, cr);
+  const double xi = sc.g.origin.x + double(i) * sc.g.spacing.x, eps_on = 1e-9 * sc.g.spacing.x;
+  int parity = 0, wind = 0;
+  for (const auto& c : cr) {
+    if (!(c.x < xi - eps_on)) break;
+    if (!c.cap) parity ^= 1;
+    wind += c.step;
+  }
+  return sc.o.sign == SignRule::Parity ? parity != 0 : wind != 0;
+}
+
+/// Blocks within the halo of the grid's border that are inside (their border voxels are band
+/// voxels: outside the grid counts as outside) and not chosen yet.
+void insideBorder(const SparseScene& sc, std::vector<uint64_t>& out) {
+  const Grid& g = sc.g;
+  const int64_t L[3] = {(g.nx + kLeaf - 1) / kLeaf, (g.ny + kLeaf - 1) / kLeaf, (g.nz + kLeaf - 1) / kLeaf};
+  const int64_t n[3] = {g.nx, g.ny, g.nz};
+  auto border = [&](int a, int64_t l) { return l * kLeaf < kH || (l + 1) * kLeaf > n[a] - kH; };
+  auto visit = [&](int64_t i, int64_t j, int64_t k) {
+    const uint64_t key = leafKey(i, j, k);
+    if (std::binary_search(sc.keys.begin(), sc.keys.end(), key)) return;
+    if (insideFar(sc, i * kLeaf, j * kLeaf, k * kLeaf)) out.push_back(key);
+  };
+  for (int64_t k = 0; k < L[2]; ++k)
+    for (int64_t j = 0; j < L[1]; ++j) {
+      if (border(1, j) || border(2, k)) {
+        for (int64_t i = 0; i < L[0]; ++i) visit(i, j, k);
+        continue;
+      }
+      for (int64_t i = 0; i < L[0]; ++i)
+        if (border(0, i)) visit(i, j, k);
+    }
+}
+
+void sortUnique(std::vector<uint64_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+/// The first candidate blocks: near triangles and caps, odd-edge shadows, inside border blocks.
+/// Where the cap term turns a sign, the blocks around are added as they are found (sparseBlocks).
+void chooseBlocks(SparseScene& sc) {
+  std::vector<uint64_t> keys;
+  trianglesNear(sc.mesh, sc.caps, sc.g, keys);
+  if (sc.o.sign == SignRule::Parity) oddEdgeShadows(sc.mesh, sc.g, keys);
+  sortUnique(keys);
+  sc.keys = std::move(keys);
+  std::vector<uint64_t> border;
+  insideBorder(sc, border);
+  if (border.empty()) return;
+  sc.keys.insert(sc.keys.end(), border.begin(), border.end());
+  sortUnique(sc.keys);
+}
+
+/// Per candidate block the mesh triangles whose box grown by R meets it (in triangle order).
+void candidateLists(SparseScene& sc) {
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;  // (block, triangle)
+  std::vector<uint64_t> near;
+  for (uint32_t f = 0; f < sc.tris.size(); ++f) {
+    const auto& t = sc.tris[f];
+    const LeafBox b = leafBox(vmin(vmin(t.p1, t.p2), t.p3) - Vec3(sc.R, sc.R, sc.R),
+                              vmax(vmax(t.p1, t.p2), t.p3) + Vec3(sc.R, sc.R, sc.R), 0, sc.g);
+    near.clear();
+    addBox(b, near);
+    for (uint64_t key : near) {
+      const int64_t q = sc.index(key);
+      if (q >= 0) pairs.push_back({uint32_t(q), f});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  sc.cstart.assign(sc.keys.size() + 1, 0);
+  for (const auto& pr : pairs) ++sc.cstart[pr.first + 1];
+  for (size_t q = 1; q < sc.cstart.size(); ++q) sc.cstart[q] += sc.cstart[q - 1];
+  sc.clist.resize(pairs.size());
+  sc.spheres.resize(pairs.size());
+  for (size_t q = 0; q < pairs.size(); ++q) {
+    const PreparedTriangle& T = sc.tris[pairs[q].second];
+    sc.clist[q] = pairs[q].second;
+    sc.spheres[q] = {T.centre.x, T.centre.y, T.centre.z, T.radius};
+  }
+}
+
+/// The exact BVH distances of the band voxels with nothing within the cull radius.
+void deferredDistances(const SparseScene& sc, const std::vector<Deferred>& fb) {
+  if (fb.empty()) return;
+  const ClosestPacketBVH bvh(sc.mesh, 8);
+  tbb::parallel_for(size_t(0), (fb.size() + 63) / 64, [&](size_t pk) {
+    alignas(64) double X[64], Y[64], Z[64], D[64];
+    uint32_t T[64];
+    const size_t b = pk * 64, n = std::min<size_t>(64, fb.size() - b);
+    for (size_t m = 0; m < n; ++m) X[m] = fb[b + m].p.x, Y[m] = fb[b + m].p.y, Z[m] = fb[b + m].p.z;
+    ClosestPacketBVH::Counters pc;
+    bvh.query(int(n), X, Y, Z, nullptr, nullptr, 0, D, T, pc);
+    for (size_t m = 0; m < n; ++m) fb[b + m].block->value[fb[b + m].offset] = fb[b + m].sign * float(D[m]);
+  });
+}
+
+void add(BlockCounts& a, const BlockCounts& b) {
+  a.crossings += b.crossings;
+  a.exact += b.exact;
+  a.band += b.band;
+  a.on += b.on;
+  a.kept += b.kept;
+  a.block_evaluations += b.block_evaluations;
+  a.block_voxels += b.block_voxels;
+  a.dist.dc += b.dist.dc;
+  a.dist.cp += b.dist.cp;
+  a.dist.fb += b.dist.fb;
+}
+
+/// One round over the blocks of sc.keys, column by column in parallel: the blocks holding band
+/// voxels into `blocks`, their deferred distances into `fb`; returns the blocks wanted next.
+std::vector<uint64_t> blockRound(SparseScene& sc, std::vector<std::unique_ptr<SparseBlock>>& blocks,
+                                 std::vector<Deferred>& fb, BlockCounts& total) {
+  candidateLists(sc);
+  std::vector<size_t> columns;  // first block of each run of one (y, z) block column
+  for (size_t b = 0; b < sc.keys.size(); ++b)
+    if (b == 0 || (sc.keys[b] >> 21) != (sc.keys[b - 1] >> 21)) columns.push_back(b);
+  columns.push_back(sc.keys.size());
+  const size_t ncol = columns.size() - 1;
+  std::vector<std::unique_ptr<SparseBlock>> out(sc.keys.size());
+  std::vector<std::vector<Deferred>> deferred(ncol);
+  std::vector<std::vector<uint64_t>> wanted(ncol);
+  const VoxelSearch search(sc.tris, sc.o, sc.R);
+  tbb::enumerable_thread_specific<ColumnScratch> scratch;
+  tbb::combinable<BlockCounts> counts;
+  ProgressTask progress("sparse blocks", ncol);
+  tbb::parallel_for(size_t(0), ncol, [&](size_t c) {
+    checkCancelled();
+    progress.tick();
+    BlockColumn(sc, search, columns[c], columns[c + 1])
+        .run(scratch.local(), out, deferred[c], wanted[c], counts.local());
+  });
+  counts.combine_each([&](const BlockCounts& n) { add(total, n); });
+  for (auto& b : out)
+    if (b) blocks.push_back(std::move(b));
+  std::vector<uint64_t> next;
+  for (size_t c = 0; c < ncol; ++c) {
+    fb.insert(fb.end(), deferred[c].begin(), deferred[c].end());
+    next.insert(next.end(), wanted[c].begin(), wanted[c].end());
+  }
+  return next;
+}
+
+}  // namespace
+
+std::vector<std::unique_ptr<SparseBlock>> sparseBlocks(const Mesh& mesh, const VoxeliseOptions& o, const Grid& g,
+                                                       VoxeliseStats& st) {
+  Timer timer;
+  SparseScene sc{mesh, o, g, {}, {}, {}, {}, {}, 0, {}, {}, {}, {}};
+  if (o.sign == SignRule::Winding) {
+    sc.caps = makeBoundaryCaps(mesh);
+    sc.rim = std::make_unique<RimBound>(sc.caps);
+    st.boundary_edges = sc.caps.boundary_edges;
+    st.cap_triangles = sc.caps.cap_triangles;
+  }
+  sc.scan = scanLists(mesh, sc.caps, o, g.nz);
+  sc.tiles = rowTiles(sc.scan, g);
+  sc.tris = prepareTriangles(mesh, st);
+  sc.R = o.cull_voxels * std::max({o.spacing.x, o.spacing.y, o.spacing.z});
+  chooseBlocks(sc);
+  st.state_ms = timer.ms();
+
+  timer.reset();
+  std::vector<std::unique_ptr<SparseBlock>> blocks;
+  std::vector<Deferred> fb;
+  std::vector<uint64_t> done;
+  BlockCounts total;
+  // Rounds: the chosen blocks, then the blocks next to where the cap term turned signs, until no
+  // new block is wanted (the regions it turns touch the caps: the maximum principle for w_C).
+  while (!sc.keys.empty()) {
+    std::vector<uint64_t> wanted = blockRound(sc, blocks, fb, total);
+    done.insert(done.end(), sc.keys.begin(), sc.keys.end());
+    sortUnique(done);
+    sortUnique(wanted);
+    sc.keys.clear();
+    std::set_difference(wanted.begin(), wanted.end(), done.begin(), done.end(), std::back_inserter(sc.keys));
+  }
+  st.sparse_blocks = done.size();
+  st.crossings = total.crossings;
+  st.exact_winding_voxels = total.exact;
+  st.winding_block_evaluations = total.block_evaluations;
+  st.winding_block_voxels = total.block_voxels;
+  st.band_voxels = total.band;
+  st.on_voxels = total.on;
+  st.sparse_leaves = total.kept;
+  st.distance_computations = total.dist.dc;
+  st.closest_part_computations = total.dist.cp;
+  st.fallback_voxels = total.dist.fb;
+  st.band_ms = timer.ms();
+
+  timer.reset();
+  deferredDistances(sc, fb);
+  st.distance_ms = timer.ms();
+  std::sort(blocks.begin(), blocks.end(), [](const auto& a, const auto& b) {
+    return std::tie(a->origin[2], a->origin[1], a->origin[0]) < std::tie(b->origin[2], b->origin[1], b->origin[0]);
+  });
+  return blocks;
+}
+
+}  // namespace voxlab::voxelise::voxelise_internal
