@@ -2,6 +2,7 @@
 // and metric.sdf_vs_mesh (distance and sign accuracy against Embree ground truth).
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include "core/counters.h"
 #include "core/error.h"
 #include "core/mesh.h"
+#include "core/sparse_reader.h"
 #include "core/sparse_volume.h"
 #include "core/stage.h"
 #include "io/vdb_io.h"
@@ -203,13 +205,16 @@ class DistanceStage : public Stage {
         {"sparse_leaves", "storage sparse: blocks holding band voxels (the tree's leaves)", &S::sparse_leaves}};
     return t;
   }
-  /// The level set written to `vdb`.
+  /// The level set written to `vdb`, and the memory of the outputs.
   struct VdbReport {
     int64_t active_voxels = 0;
+    int64_t volume_bytes = 0;
   };
   static const CounterTable<VdbReport>& vdbCounters() {
     static const CounterTable<VdbReport> t = {
-        {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)", &VdbReport::active_voxels}};
+        {"vdb_active_voxels", "active voxels of the written level set (0 without vdb)", &VdbReport::active_voxels},
+        {"volume_bytes", "memory of the output volumes: dense, the three volumes; sparse, the tree",
+         &VdbReport::volume_bytes}};
     return t;
   }
   void run(StageContext& ctx) override {
@@ -251,6 +256,7 @@ class DistanceStage : public Stage {
       vdb_ms = t.ms();
     }
     ctx.timing("vdb_ms", vdb_ms);
+    vdb_report.volume_bytes = int64_t(r.sdf.size() * (sizeof(float) + 2));
     vdbCounters().report(ctx, vdb_report);
     ctx.outputVolume("band", std::move(r.band));
     ctx.outputVolume("state", std::move(r.state));
@@ -281,6 +287,7 @@ class DistanceStage : public Stage {
       vdb_report.active_voxels = sdf.activeVoxels();
     }
     ctx.timing("vdb_ms", vdb.empty() ? 0 : t.ms());
+    vdb_report.volume_bytes = sdf.bytes();
     vdbCounters().report(ctx, vdb_report);
     ctx.outputSparse("volume", std::move(sdf));
   }
@@ -365,7 +372,9 @@ class SdfVsMeshStage : public Stage {
                 pEnum("sign_truth", SignTruth::winding, signTruthNames(), "inside/outside ground truth"),
                 pInt("sample_stride", 1, 0, 1024, "voxels",
                      "sign-check every n-th voxel along each axis and every band voxel (0: no sign check)")};
-    i.inputs = {{"volume", DataKind::Volume, false, "float signed distance (world units)"},
+    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false,
+                                         "float signed distance (world units); a sparse one is read as it is, its "
+                                         "active voxels being the band"}),
                 {"mesh", DataKind::Mesh, false, "the mesh it was made from"},
                 {"band", DataKind::Volume, true, "uint8 band mask (vox.distance's band output)"}};
     i.metrics = {{"max_abs_error_voxels", "largest |distance − exact| over the checked voxels (voxels)"},
@@ -389,95 +398,13 @@ class SdfVsMeshStage : public Stage {
   }
   void run(StageContext& ctx) override {
     Timer timer;
-    const auto* sp = std::get_if<Volume<float>>(&ctx.volume("volume"));
-    if (!sp) throw InputError("metric.sdf_vs_mesh: volume must be float (a signed distance volume)");
-    const Volume<float>& sdf = *sp;
     const Mesh& mesh = ctx.mesh();
     if (mesh.empty()) throw InputError("metric.sdf_vs_mesh: the mesh has no triangles (empty mesh)");
-    const Volume<uint8_t>* band = nullptr;
-    if (ctx.hasInput("band")) {
-      band = std::get_if<Volume<uint8_t>>(&ctx.volume("band"));
-      if (!band || band->dims() != sdf.dims())
-        throw InputError("metric.sdf_vs_mesh: band must be a uint8 volume of the volume's size (vox.distance's band)");
-    }
     const Params& p = ctx.params();
+    const Truth truth(mesh, p.getEnum("sign_truth", signTruthNames()) == SignTruth::winding);
     const double sgn = p.getEnum("inside", insideNames()) == Inside::positive ? 1.0 : -1.0;
-    const bool winding = p.getEnum("sign_truth", signTruthNames()) == SignTruth::winding;
     const int64_t stride = p.getInt("sample_stride");
-    const Vec3 sp3 = sdf.spacing();
-    const double h = std::min({sp3.x, sp3.y, sp3.z});
-    EmbreeScene scene(mesh);
-    BoundaryCaps caps;
-    std::unique_ptr<EmbreeScene> closed;
-    if (winding) {
-      caps = makeBoundaryCaps(mesh);
-      closed = std::make_unique<EmbreeScene>(closeWithCaps(mesh, caps));
-    }
-    const EmbreeScene& rayScene = winding ? *closed : scene;
-    const Vec3 dirs[3] = {normalize({1, 0.3719, 0.1414}), normalize({-0.2718, 1, 0.5772}),
-                          normalize({0.1732, -0.4142, 1})};
-    const int64_t nx = sdf.nx(), ny = sdf.ny(), nz = sdf.nz();
-    tbb::combinable<Acc> acc;
-    std::vector<double> row_max(size_t(ny * nz), 0.0);  // per row, for a deterministic max
-    std::vector<double> row_sum(size_t(ny * nz), 0.0);  // per row sums added in row order
-    tbb::parallel_for(tbb::blocked_range<int64_t>(0, ny * nz), [&](const tbb::blocked_range<int64_t>& r) {
-      Acc& a = acc.local();
-      for (int64_t row = r.begin(); row != r.end(); ++row) {
-        const int64_t j = row % ny, k = row / ny;
-        double rmax = 0, rsum = 0;
-        for (int64_t i = 0; i < nx; ++i) {
-          const bool in_band = band ? band->at(i, j, k) != 0 : true;
-          const bool sampled = stride > 0 && (i % stride == 0 && j % stride == 0 && k % stride == 0);
-          if (!in_band && !sampled) continue;
-          const Vec3 pw = sdf.indexToWorld(Vec3(double(i), double(j), double(k)));
-          const double v = sdf.at(i, j, k);
-          const double truth = scene.closestDistance(pw);
-          if (in_band) {
-            const double e = std::fabs(std::fabs(v) - truth) / h;
-            rmax = std::max(rmax, e);
-            rsum += e;
-            ++a.nd;
-          }
-          if (stride == 0 || truth < 1e-6 * h) continue;  // no sign check, or on the surface
-          bool inside;
-          int votes[3];
-          for (int d = 0; d < 3; ++d) {
-            Ray ray;
-            ray.origin = pw;
-            ray.dir = dirs[d];
-            ray.tmin = 0;
-            ray.tmax = std::numeric_limits<double>::infinity();
-            votes[d] = -rayScene.signedCrossings(ray);  // winding number of the closed chain
-          }
-          if (winding) {
-            const int k3 = majority(votes[0], votes[1], votes[2]);
-            inside = std::fabs(double(k3) - caps.winding(pw)) >= 0.5;
-          } else {
-            const int par = (std::abs(votes[0]) & 1) + (std::abs(votes[1]) & 1) + (std::abs(votes[2]) & 1);
-            inside = par >= 2;
-          }
-          const bool vin = sgn * v > 0;
-          ++a.ns;
-          if (vin != inside) {
-            ++a.se;
-            if (in_band) ++a.bse;
-          }
-        }
-        row_max[size_t(row)] = rmax;
-        row_sum[size_t(row)] = rsum;
-      }
-    });
-    Acc tot;
-    acc.combine_each([&](const Acc& a) {
-      tot.nd += a.nd;
-      tot.ns += a.ns;
-      tot.se += a.se;
-      tot.bse += a.bse;
-    });
-    for (size_t q = 0; q < row_max.size(); ++q) {
-      tot.max_err = std::max(tot.max_err, row_max[q]);
-      tot.sum_err += row_sum[q];
-    }
+    const Acc tot = ctx.isSparse("volume") ? sparse(ctx, truth, sgn, stride) : dense(ctx, truth, sgn, stride);
     ctx.metric("max_abs_error_voxels", tot.max_err);
     ctx.metric("mean_abs_error_voxels", tot.nd ? tot.sum_err / double(tot.nd) : 0.0);
     ctx.metric("sign_errors", double(tot.se));
@@ -485,6 +412,152 @@ class SdfVsMeshStage : public Stage {
     ctx.metric("band_sign_errors", double(tot.bse));
     counters().report(ctx, tot);
     ctx.timing("truth_ms", timer.ms());
+  }
+
+ private:
+  /// The ground truth: Embree's exact distance, and the sign by rays (winding: on the mesh
+  /// closed by its caps, minus the caps' solid angle; parity: on the mesh itself).
+  class Truth {
+   public:
+    Truth(const Mesh& mesh, bool winding) : scene_(mesh), winding_(winding) {
+      if (!winding) return;
+      caps_ = makeBoundaryCaps(mesh);
+      closed_ = std::make_unique<EmbreeScene>(closeWithCaps(mesh, caps_));
+    }
+    double distance(const Vec3& p) const { return scene_.closestDistance(p); }
+    bool inside(const Vec3& pw) const {
+      static const Vec3 dirs[3] = {normalize({1, 0.3719, 0.1414}), normalize({-0.2718, 1, 0.5772}),
+                                   normalize({0.1732, -0.4142, 1})};
+      const EmbreeScene& rays = winding_ ? *closed_ : scene_;
+      int votes[3];
+      for (int d = 0; d < 3; ++d) {
+        Ray ray;
+        ray.origin = pw;
+        ray.dir = dirs[d];
+        ray.tmin = 0;
+        ray.tmax = std::numeric_limits<double>::infinity();
+        votes[d] = -rays.signedCrossings(ray);  // winding number of the closed chain
+      }
+      if (winding_) return std::fabs(double(majority(votes[0], votes[1], votes[2])) - caps_.winding(pw)) >= 0.5;
+      return (std::abs(votes[0]) & 1) + (std::abs(votes[1]) & 1) + (std::abs(votes[2]) & 1) >= 2;
+    }
+
+   private:
+    EmbreeScene scene_;
+    bool winding_;
+    BoundaryCaps caps_;
+    std::unique_ptr<EmbreeScene> closed_;
+  };
+
+  /// One checked voxel at pw with value v: its distance error when in the band (into rmax,
+  /// rsum), its sign against the truth when sign checks are on and it is off the surface.
+  static void check(const Truth& truth, const Vec3& pw, double v, bool in_band, double sgn, int64_t stride, double h,
+                    Acc& a, double& rmax, double& rsum) {
+    const double d = truth.distance(pw);
+    if (in_band) {
+      const double e = std::fabs(std::fabs(v) - d) / h;
+      rmax = std::max(rmax, e);
+      rsum += e;
+      ++a.nd;
+    }
+    if (stride == 0 || d < 1e-6 * h) return;  // no sign check, or on the surface
+    ++a.ns;
+    if ((sgn * v > 0) != truth.inside(pw)) {
+      ++a.se;
+      if (in_band) ++a.bse;
+    }
+  }
+
+  /// Sums of per-part maxima and sums, added in part order (deterministic for any threads).
+  static Acc combine(tbb::combinable<Acc>& acc, const std::vector<double>& part_max,
+                     const std::vector<double>& part_sum) {
+    Acc tot;
+    acc.combine_each([&](const Acc& a) {
+      tot.nd += a.nd;
+      tot.ns += a.ns;
+      tot.se += a.se;
+      tot.bse += a.bse;
+    });
+    for (size_t q = 0; q < part_max.size(); ++q) {
+      tot.max_err = std::max(tot.max_err, part_max[q]);
+      tot.sum_err += part_sum[q];
+    }
+    return tot;
+  }
+
+  /// Every band voxel (the `band` input; without it every voxel) and every stride-th voxel.
+  static Acc dense(StageContext& ctx, const Truth& truth, double sgn, int64_t stride) {
+    const auto* sp = std::get_if<Volume<float>>(&ctx.volume("volume"));
+    if (!sp) throw InputError("metric.sdf_vs_mesh: volume must be float (a signed distance volume)");
+    const Volume<float>& sdf = *sp;
+    const Volume<uint8_t>* band = nullptr;
+    if (ctx.hasInput("band")) {
+      band = std::get_if<Volume<uint8_t>>(&ctx.volume("band"));
+      if (!band || band->dims() != sdf.dims())
+        throw InputError("metric.sdf_vs_mesh: band must be a uint8 volume of the volume's size (vox.distance's band)");
+    }
+    const Vec3 sp3 = sdf.spacing();
+    const double h = std::min({sp3.x, sp3.y, sp3.z});
+    const int64_t nx = sdf.nx(), ny = sdf.ny(), nz = sdf.nz();
+    tbb::combinable<Acc> acc;
+    std::vector<double> row_max(size_t(ny * nz), 0.0), row_sum(size_t(ny * nz), 0.0);
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, ny * nz), [&](const tbb::blocked_range<int64_t>& r) {
+      Acc& a = acc.local();
+      for (int64_t row = r.begin(); row != r.end(); ++row) {
+        const int64_t j = row % ny, k = row / ny;
+        for (int64_t i = 0; i < nx; ++i) {
+          const bool in_band = band ? band->at(i, j, k) != 0 : true;
+          const bool sampled = stride > 0 && (i % stride == 0 && j % stride == 0 && k % stride == 0);
+          if (!in_band && !sampled) continue;
+          const Vec3 pw = sdf.indexToWorld(Vec3(double(i), double(j), double(k)));
+          check(truth, pw, sdf.at(i, j, k), in_band, sgn, stride, h, a, row_max[size_t(row)], row_sum[size_t(row)]);
+        }
+      }
+    });
+    return combine(acc, row_max, row_sum);
+  }
+
+  /// Sparse volume: its active voxels are the band (leaf by leaf), and every stride-th voxel of
+  /// its active bounding box (as on the densified volume) that is not active. Never densified.
+  static Acc sparse(StageContext& ctx, const Truth& truth, double sgn, int64_t stride) {
+    if (ctx.hasInput("band"))
+      throw InputError("metric.sdf_vs_mesh: a sparse volume's band is its active voxels; do not connect `band`");
+    const SparseVolume& sv = ctx.sparse("volume");
+    if (sv.type() != VoxelType::f32) throw InputError("metric.sdf_vs_mesh: volume must be float (a signed distance)");
+    const Vec3 org = sv.origin(), sp3 = sv.spacing();
+    const double h = std::min({sp3.x, sp3.y, sp3.z});
+    auto world = [&](int64_t i, int64_t j, int64_t k) {
+      return Vec3(org.x + double(i) * sp3.x, org.y + double(j) * sp3.y, org.z + double(k) * sp3.z);
+    };
+    const SparseLeaves leaves(sv);
+    Index3 lo, hi;
+    sv.activeBounds(lo, hi);
+    const int64_t sy = stride > 0 ? (hi[1] - lo[1]) / stride + 1 : 0,
+                  sz = stride > 0 ? (hi[2] - lo[2]) / stride + 1 : 0;
+    const size_t parts = leaves.size() + size_t(sy * sz);  // leaves, then the sample rows
+    tbb::combinable<Acc> acc;
+    std::vector<double> part_max(parts, 0.0), part_sum(parts, 0.0);
+    tbb::enumerable_thread_specific<SparseLeafVoxels> voxels_tls;
+    tbb::enumerable_thread_specific<std::unique_ptr<SparseProbe>> probe_tls;
+    tbb::parallel_for(size_t(0), parts, [&](size_t q) {
+      Acc& a = acc.local();
+      if (q < leaves.size()) {
+        SparseLeafVoxels& vox = voxels_tls.local();
+        leaves.activeVoxels(q, vox);
+        for (size_t m = 0; m < vox.index.size(); ++m) {
+          const auto& c = vox.index[m];
+          check(truth, world(c[0], c[1], c[2]), vox.value[m], true, sgn, stride, h, a, part_max[q], part_sum[q]);
+        }
+        return;
+      }
+      auto& probe = probe_tls.local();
+      if (!probe) probe = std::make_unique<SparseProbe>(sv);
+      const int64_t row = int64_t(q - leaves.size()), j = lo[1] + (row % sy) * stride, k = lo[2] + (row / sy) * stride;
+      for (int64_t i = lo[0]; i <= hi[0]; i += stride)
+        if (!probe->isActive(i, j, k))
+          check(truth, world(i, j, k), probe->value(i, j, k), false, sgn, stride, h, a, part_max[q], part_sum[q]);
+    });
+    return combine(acc, part_max, part_sum);
   }
 };
 VOXLAB_REGISTER_STAGE(SdfVsMeshStage);

@@ -57,6 +57,26 @@ class VoxelSearch {
     seed = b.tri;
     return b.d;
   }
+  /// The same over `count` triangles listed by index, their spheres gathered from `spheres`
+  /// (one per triangle).
+  double gathered(const Vec3& p, const uint32_t* list, const CandidateSphere* spheres, size_t count, uint32_t& seed,
+                  DistanceCounts& n) const {
+    Best b;
+    if (seed != 0xffffffffu) {
+      ++n.dc;
+      evaluate(p, tris_[seed], seed, o_.cull, b, n);
+    }
+    for (size_t q2 = 0; q2 < count; ++q2) {
+      ++n.dc;
+      const uint32_t f = list[q2];
+      const CandidateSphere& sp = spheres[f];
+      const double dx = p.x - sp.x, dy = p.y - sp.y, dz = p.z - sp.z, lim = b.d + sp.r;
+      if (dx * dx + dy * dy + dz * dz >= lim * lim) continue;
+      if (f != seed) evaluate(p, tris_[f], f, o_.cull, b, n);
+    }
+    seed = b.tri;
+    return b.d;
+  }
   /// Every triangle, culled by its plane when `use_cull`.
   double all(const Vec3& p, bool use_cull, DistanceCounts& n) const {
     Best b;

@@ -69,4 +69,32 @@ double nearCaps(const BoundaryCaps& caps, double y, double zk, std::vector<NearC
   return tail;
 }
 
+void capRanges(const std::vector<NearCap>& near, double tail, int64_t nx, double x0, double hx,
+               std::vector<std::pair<int64_t, int64_t>>& ranges) {
+  ranges.clear();
+  if (tail >= 0.25) {
+    ranges.push_back({0, nx - 1});
+    return;
+  }
+  if (near.empty()) return;
+  const double share = (0.25 - tail) / double(near.size());
+  for (const auto& nc : near) {
+    const double e = share / nc.m;
+    const double D2 = e >= 0.5 ? nc.r * nc.r : nc.r * nc.r / (1 - (1 - 2 * e) * (1 - 2 * e));
+    if (D2 <= nc.dyz2) continue;
+    const double w = std::sqrt(D2 - nc.dyz2);
+    const int64_t lo = std::max<int64_t>(0, int64_t(std::floor((nc.ax - w - x0) / hx)) - 1);
+    const int64_t hi = std::min<int64_t>(nx - 1, int64_t(std::ceil((nc.ax + w - x0) / hx)) + 1);
+    if (lo <= hi) ranges.push_back({lo, hi});
+  }
+  std::sort(ranges.begin(), ranges.end());
+  size_t m = 0;
+  for (size_t q = 0; q < ranges.size(); ++q) {
+    if (m > 0 && ranges[q].first <= ranges[m - 1].second + 1)
+      ranges[m - 1].second = std::max(ranges[m - 1].second, ranges[q].second);
+    else ranges[m++] = ranges[q];
+  }
+  ranges.resize(m);
+}
+
 }  // namespace voxlab::voxelise::voxelise_internal

@@ -77,4 +77,9 @@ struct NearCap {
 /// each, a constant tail, which is returned.
 double nearCaps(const BoundaryCaps& caps, double y, double zk, std::vector<NearCap>& near);
 
+/// Where along the row a cap can matter (its bound term may reach its share of 1/4 − tail):
+/// voxel ranges, widened by a voxel, merged. Elsewhere |w_C| < 1/4 and the sign is wind != 0.
+void capRanges(const std::vector<NearCap>& near, double tail, int64_t nx, double x0, double hx,
+               std::vector<std::pair<int64_t, int64_t>>& ranges);
+
 }  // namespace voxlab::voxelise::voxelise_internal

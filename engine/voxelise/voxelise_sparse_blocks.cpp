@@ -18,6 +18,7 @@
 #include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <algorithm>
 #include <cmath>
@@ -174,10 +175,11 @@ struct SparseScene {
   ScanLists scan;
   RowTiles tiles;
   std::vector<PreparedTriangle> tris;
-  double R = 0;                         ///< cull radius (world)
-  std::vector<uint64_t> keys;           ///< the candidate blocks, sorted (z, y, x)
-  std::vector<uint32_t> cstart, clist;  ///< per candidate block the triangles within R (CSR)
-  std::vector<CandidateSphere> spheres;
+  double R = 0;                          ///< cull radius (world)
+  std::vector<uint64_t> keys;            ///< the candidate blocks, sorted (z, y, x)
+  std::vector<uint32_t> cstart, clist;   ///< per 4^3 brick of each candidate block the triangles within R (CSR)
+  std::vector<CandidateSphere> spheres;  ///< per triangle (gathered through clist: a sphere per list entry
+                                         ///< would cost 32 bytes per (brick, triangle) pair)
 
   int64_t index(uint64_t key) const {
     const auto it = std::lower_bound(keys.begin(), keys.end(), key);
@@ -191,6 +193,7 @@ struct BlockRow {
   std::vector<Crossing> cr;
   std::vector<NearCap> near;
   double tail = 0;
+  std::vector<std::pair<int64_t, int64_t>> ranges;  ///< where the cap bound may reach 1/4 (capRanges)
 };
 
 /// The state of voxels i0..i1 (inclusive, in the grid) of one row by the dense row scan's rules
@@ -203,7 +206,7 @@ void rowStates(const SparseScene& sc, const BlockRow& row, int64_t j, int64_t k,
   const bool winding = o.sign == SignRule::Winding;
   const double x0 = o.origin.x, hx = o.spacing.x, eps_on = 1e-9 * o.spacing.x;
   const auto& cr = row.cr;
-  size_t c = 0;
+  size_t c = 0, ri = 0;
   int parity = 0, wind = 0;
   for (int64_t i = i0; i <= i1; ++i) {
     const double xi = x0 + double(i) * hx;
@@ -220,7 +223,8 @@ void rowStates(const SparseScene& sc, const BlockRow& row, int64_t j, int64_t k,
       continue;
     }
     bool inside = o.sign == SignRule::Parity ? parity != 0 : wind != 0;
-    if (winding) {
+    while (ri < row.ranges.size() && row.ranges[ri].second < i) ++ri;
+    if (winding && ri < row.ranges.size() && row.ranges[ri].first <= i) {
       double bnd = row.tail;
       for (const auto& nc : row.near) {
         const double dx = xi - nc.ax;
@@ -291,13 +295,16 @@ class BlockColumn {
         r.in_grid = j >= 0 && j < g_.ny && k >= 0 && k < g_.nz;
         r.cr.clear();
         r.near.clear();
+        r.ranges.clear();
         r.tail = 0;
         if (!r.in_grid) continue;
         rowCrossings(sc_.scan, sc_.tiles, g_, j, k, r.cr);
         n.crossings += r.cr.size();
-        if (sc_.o.sign == SignRule::Winding)
+        if (sc_.o.sign == SignRule::Winding) {
           r.tail = nearCaps(sc_.caps, g_.origin.y + double(j) * g_.spacing.y, g_.origin.z + double(k) * g_.spacing.z,
                             r.near);
+          capRanges(r.near, r.tail, g_.nx, g_.origin.x, g_.spacing.x, r.ranges);
+        }
       }
   }
 
@@ -395,8 +402,9 @@ class BlockColumn {
           ++n.band;
           any = true;
           const Vec3 p = g_.pos(i, j, k);
-          const size_t c0 = sc_.cstart[b], c1 = sc_.cstart[b + 1];
-          const double d = search_.listed(p, sc_.clist.data() + c0, sc_.spheres.data() + c0, c1 - c0, seed, n.dist);
+          const size_t list = b * 8 + size_t((x >> 2) | ((y >> 2) << 1) | ((z >> 2) << 2));
+          const size_t c0 = sc_.cstart[list], c1 = sc_.cstart[list + 1];
+          const double d = search_.gathered(p, sc_.clist.data() + c0, sc_.spheres.data(), c1 - c0, seed, n.dist);
           const float sign = st > 0 ? sgn_in : -sgn_in;
           // Nothing within the cull radius (e.g. where the winding number changes across a
           // hole): the exact BVH query below, as the dense band's fallback.
@@ -475,32 +483,47 @@ void chooseBlocks(SparseScene& sc) {
   sortUnique(sc.keys);
 }
 
-/// Per candidate block the mesh triangles whose box grown by R meets it (in triangle order).
+/// Per 4^3 brick of each candidate block (the dense band's bricks, binTriangles) the mesh
+/// triangles whose box grown by R meets it, in triangle order: list b * 8 + sub, sub = the
+/// brick's (x, y, z) half of the block as bits 0, 1, 2.
 void candidateLists(SparseScene& sc) {
-  std::vector<std::pair<uint32_t, uint32_t>> pairs;  // (block, triangle)
-  std::vector<uint64_t> near;
-  for (uint32_t f = 0; f < sc.tris.size(); ++f) {
-    const auto& t = sc.tris[f];
-    const LeafBox b = leafBox(vmin(vmin(t.p1, t.p2), t.p3) - Vec3(sc.R, sc.R, sc.R),
-                              vmax(vmax(t.p1, t.p2), t.p3) + Vec3(sc.R, sc.R, sc.R), 0, sc.g);
-    near.clear();
-    addBox(b, near);
-    for (uint64_t key : near) {
-      const int64_t q = sc.index(key);
-      if (q >= 0) pairs.push_back({uint32_t(q), f});
+  constexpr int64_t kB = kLeaf / 2;
+  const Grid& g = sc.g;
+  auto brick = [&](double w, double org, double h, int64_t n) {
+    return std::clamp<int64_t>(int64_t(std::floor((w - org) / h)), 0, n - 1) / kB;
+  };
+  tbb::combinable<std::vector<uint64_t>> local;  // (list << 32) | triangle
+  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(sc.tris.size())), [&](const auto& r) {
+    auto& pairs = local.local();
+    for (uint32_t f = r.begin(); f != r.end(); ++f) {
+      const auto& t = sc.tris[f];
+      const Vec3 R(sc.R, sc.R, sc.R), lo = vmin(vmin(t.p1, t.p2), t.p3) - R, hi = vmax(vmax(t.p1, t.p2), t.p3) + R;
+      const Vec3 gmax = g.pos(g.nx - 1, g.ny - 1, g.nz - 1);
+      if (hi.x < g.origin.x || hi.y < g.origin.y || hi.z < g.origin.z || lo.x > gmax.x || lo.y > gmax.y ||
+          lo.z > gmax.z)
+        continue;
+      const int64_t b0[3] = {brick(lo.x, g.origin.x, g.spacing.x, g.nx), brick(lo.y, g.origin.y, g.spacing.y, g.ny),
+                             brick(lo.z, g.origin.z, g.spacing.z, g.nz)};
+      const int64_t b1[3] = {brick(hi.x, g.origin.x, g.spacing.x, g.nx), brick(hi.y, g.origin.y, g.spacing.y, g.ny),
+                             brick(hi.z, g.origin.z, g.spacing.z, g.nz)};
+      for (int64_t bk = b0[2]; bk <= b1[2]; ++bk)
+        for (int64_t bj = b0[1]; bj <= b1[1]; ++bj)
+          for (int64_t bi = b0[0]; bi <= b1[0]; ++bi) {
+            const int64_t q = sc.index(leafKey(bi / 2, bj / 2, bk / 2));
+            if (q < 0) continue;
+            const uint64_t list = uint64_t(q) * 8 + uint64_t((bi & 1) | ((bj & 1) << 1) | ((bk & 1) << 2));
+            pairs.push_back((list << 32) | f);
+          }
     }
-  }
-  std::sort(pairs.begin(), pairs.end());
-  sc.cstart.assign(sc.keys.size() + 1, 0);
-  for (const auto& pr : pairs) ++sc.cstart[pr.first + 1];
+  });
+  std::vector<uint64_t> pairs;
+  local.combine_each([&](const std::vector<uint64_t>& v) { pairs.insert(pairs.end(), v.begin(), v.end()); });
+  tbb::parallel_sort(pairs.begin(), pairs.end());
+  sc.cstart.assign(sc.keys.size() * 8 + 1, 0);
+  for (uint64_t pr : pairs) ++sc.cstart[(pr >> 32) + 1];
   for (size_t q = 1; q < sc.cstart.size(); ++q) sc.cstart[q] += sc.cstart[q - 1];
   sc.clist.resize(pairs.size());
-  sc.spheres.resize(pairs.size());
-  for (size_t q = 0; q < pairs.size(); ++q) {
-    const PreparedTriangle& T = sc.tris[pairs[q].second];
-    sc.clist[q] = pairs[q].second;
-    sc.spheres[q] = {T.centre.x, T.centre.y, T.centre.z, T.radius};
-  }
+  tbb::parallel_for(size_t(0), pairs.size(), [&](size_t q) { sc.clist[q] = uint32_t(pairs[q] & 0xffffffffu); });
 }
 
 /// The exact BVH distances of the band voxels with nothing within the cull radius.
@@ -581,6 +604,9 @@ std::vector<std::unique_ptr<SparseBlock>> sparseBlocks(const Mesh& mesh, const V
   sc.tiles = rowTiles(sc.scan, g);
   sc.tris = prepareTriangles(mesh, st);
   sc.R = o.cull_voxels * std::max({o.spacing.x, o.spacing.y, o.spacing.z});
+  sc.spheres.resize(sc.tris.size());
+  for (size_t f = 0; f < sc.tris.size(); ++f)
+    sc.spheres[f] = {sc.tris[f].centre.x, sc.tris[f].centre.y, sc.tris[f].centre.z, sc.tris[f].radius};
   chooseBlocks(sc);
   st.state_ms = timer.ms();
 
@@ -613,6 +639,13 @@ std::vector<std::unique_ptr<SparseBlock>> sparseBlocks(const Mesh& mesh, const V
   st.band_ms = timer.ms();
 
   timer.reset();
+  // The scan and the candidate lists are done with: their memory goes before the BVH's comes.
+  sc.scan = {};
+  sc.tiles = {};
+  sc.tris = {};
+  sc.spheres = {};
+  sc.cstart = {};
+  sc.clist = {};
   deferredDistances(sc, fb);
   st.distance_ms = timer.ms();
   std::sort(blocks.begin(), blocks.end(), [](const auto& a, const auto& b) {
