@@ -1,5 +1,6 @@
 #include "contour/field.h"
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -352,38 +353,11 @@ class FieldBuild {
     need.assign(plane * P, 0);
     if (opt.function == FieldOptions::Function::distance) {
       if (opt.narrow_band) {
-        // 27-neighbour sums with clamped (replicated) borders, separable: x, then y, then z.
-        std::vector<int16_t> sx(plane * P), sy(plane * P), s27(plane * P);
+        // Plane by plane, from the 27-neighbour sums of the planes around it (clamped borders):
+        // five planes of sums per task instead of three whole volumes of them.
+        tbb::enumerable_thread_specific<BandSums> sums;
         tbb::parallel_for(size_t(0), P, [&](size_t p) {
-          for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i)
-              sx[idx(i, j, p)] = int16_t(state[idx(std::max(i - 1, 0), j, p)] + state[idx(i, j, p)] +
-                                         state[idx(std::min(i + 1, nx - 1), j, p)]);
-          for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i)
-              sy[idx(i, j, p)] = int16_t(sx[idx(i, std::max(j - 1, 0), p)] + sx[idx(i, j, p)] +
-                                         sx[idx(i, std::min(j + 1, ny - 1), p)]);
-        });
-        tbb::parallel_for(size_t(0), P, [&](size_t p) {
-          size_t pl = p > 0 ? p - 1 : 0, ph = std::min(p + 1, P - 1);
-          for (size_t q = 0; q < plane; ++q)
-            s27[p * plane + q] = int16_t(sy[pl * plane + q] + sy[p * plane + q] + sy[ph * plane + q]);
-        });
-        tbb::parallel_for(size_t(0), P, [&](size_t p) {
-          if (sliceOf[p] < 0) return;
-          auto uni = [&](int64_t i, int64_t j, int64_t q) {
-            i = std::clamp<int64_t>(i, 0, nx - 1), j = std::clamp<int64_t>(j, 0, ny - 1),
-            q = std::clamp<int64_t>(q, 0, int64_t(P) - 1);
-            return std::abs(s27[idx(i, j, q)]) == 27;
-          };
-          for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i) {
-              size_t v = idx(i, j, p);
-              if (state[v] == 0) continue;
-              bool skip = uni(i, j, p) && uni(i - 1, j, p) && uni(i + 1, j, p) && uni(i, j - 1, p) &&
-                          uni(i, j + 1, p) && uni(i, j, int64_t(p) - 1) && uni(i, j, int64_t(p) + 1);
-              need[v] = !skip;
-            }
+          if (sliceOf[p] >= 0) bandPlane(p, sums.local());
         });
       } else {
         for (size_t p = 0; p < P; ++p)
@@ -392,6 +366,49 @@ class FieldBuild {
       }
     }
   }
+  /// Scratch of one band plane: x+y sums of planes p - 2 .. p + 2, 27-sums of p - 1 .. p + 1.
+  struct BandSums {
+    std::vector<int16_t> sx, sy[5], s27[3];
+  };
+  /// Plane q's sums over x then y (clamped borders) into sy.
+  void xySums(size_t q, std::vector<int16_t>& sx, std::vector<int16_t>& sy) const {
+    sx.resize(plane);
+    sy.resize(plane);
+    const int8_t* st8 = state.data() + q * plane;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        sx[size_t(j) * nx + i] = int16_t(st8[size_t(j) * nx + std::max(i - 1, 0)] + st8[size_t(j) * nx + i] +
+                                         st8[size_t(j) * nx + std::min(i + 1, nx - 1)]);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        sy[size_t(j) * nx + i] = int16_t(sx[size_t(std::max(j - 1, 0)) * nx + i] + sx[size_t(j) * nx + i] +
+                                         sx[size_t(std::min(j + 1, ny - 1)) * nx + i]);
+  }
+  /// The band of slice plane p (eq. 6.4): a point needs its distance unless it is on a contour
+  /// or it and its 6 neighbours have uniform 27-neighbourhoods.
+  void bandPlane(size_t p, BandSums& b) {
+    auto clampP = [&](int64_t q) { return size_t(std::clamp<int64_t>(q, 0, int64_t(P) - 1)); };
+    for (int d = 0; d < 5; ++d) xySums(clampP(int64_t(p) + d - 2), b.sx, b.sy[d]);
+    for (int d = 0; d < 3; ++d) {
+      b.s27[d].resize(plane);
+      for (size_t q = 0; q < plane; ++q) b.s27[d][q] = int16_t(b.sy[d][q] + b.sy[d + 1][q] + b.sy[d + 2][q]);
+    }
+    auto uni = [&](int64_t i, int64_t j, int d) {
+      i = std::clamp<int64_t>(i, 0, nx - 1), j = std::clamp<int64_t>(j, 0, ny - 1);
+      return std::abs(b.s27[d][size_t(j) * nx + size_t(i)]) == 27;
+    };
+    // Clamping in z: at the first plane the plane below is itself (s27 of d = 0 is p's own).
+    const int dlo = p == 0 ? 1 : 0, dhi = p + 1 == P ? 1 : 2;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const size_t v = idx(i, j, int64_t(p));
+        if (state[v] == 0) continue;
+        const bool skip = uni(i, j, 1) && uni(i - 1, j, 1) && uni(i + 1, j, 1) && uni(i, j - 1, 1) &&
+                          uni(i, j + 1, 1) && uni(i, j, dlo) && uni(i, j, dhi);
+        need[v] = !skip;
+      }
+  }
+
   /// The values of the slice planes; outside the band the sign times the band value.
   void values() {
     val.assign(plane * P, 0.f);
@@ -460,15 +477,14 @@ class FieldBuild {
       }
     }
   }
-  /// The z planes of the output volume, and which of its voxels hold distances (`active`).
-  Volume<float> volume(std::vector<char>& active) {
+  /// The z planes of the output volume: their number and spacing (evenly spaced slices get
+  /// z_subdivisions planes per gap, uneven ones planes at the smallest gap / z_subdivisions).
+  void outputPlanes() {
     const double Z0 = Z.front(), Z1 = Z.back();
-    bool even = true;
+    even = true;
     double gap0 = P > 1 ? Z[1] - Z[0] : 1.0;
     for (size_t p = 1; p < P; ++p)
       if (std::fabs((Z[p] - Z[p - 1]) - gap0) > 1e-6 * std::max(1.0, std::fabs(gap0))) even = false;
-    size_t NZ;
-    double dz;
     if (P == 1) {
       NZ = 1, dz = gapLo;
     } else if (even) {
@@ -481,52 +497,75 @@ class FieldBuild {
     }
     st.planes = NZ;
     st.dz = dz;
-    Volume<float> vol(nx, ny, int64_t(NZ), {hx, hy, dz}, {x0, y0, Z0});
-    active.assign(plane * NZ, 0);
+  }
+  /// Output plane k: its values into out and which of them hold distances into act (plane points each).
+  void outputPlane(size_t k, float* out, char* act) const {
+    // The stack interval [Z[s], Z[s+1]] holding plane k, and the position t in it.
     const size_t sub = size_t(opt.z_subdivisions);
-    tbb::parallel_for(size_t(0), NZ, [&](size_t k) {
-      float* out = vol.data() + k * plane;
-      char* act = active.data() + k * plane;
-      // The stack interval [Z[s], Z[s+1]] holding plane k, and the position t in it.
-      size_t s = 0;
-      double t = 0;
-      bool exact = P == 1;
-      if (P > 1 && even) {
-        s = std::min(k / sub, P - 1);
-        t = double(k - s * sub) / double(sub);
-        exact = k % sub == 0;
-      } else if (P > 1) {
-        double z = Z0 + double(k) * dz;
-        s = size_t(std::upper_bound(Z.begin(), Z.end(), z) - Z.begin());
-        s = std::min(s == 0 ? 0 : s - 1, P - 2);
-        t = (z - Z[s]) / (Z[s + 1] - Z[s]);
-        if (std::fabs(t) <= 1e-9) exact = true, t = 0;
-        if (std::fabs(t - 1) <= 1e-9) exact = true, s += 1, t = 0;
+    size_t s = 0;
+    double t = 0;
+    bool exact = P == 1;
+    if (P > 1 && even) {
+      s = std::min(k / sub, P - 1);
+      t = double(k - s * sub) / double(sub);
+      exact = k % sub == 0;
+    } else if (P > 1) {
+      double z = Z.front() + double(k) * dz;
+      s = size_t(std::upper_bound(Z.begin(), Z.end(), z) - Z.begin());
+      s = std::min(s == 0 ? 0 : s - 1, P - 2);
+      t = (z - Z[s]) / (Z[s + 1] - Z[s]);
+      if (std::fabs(t) <= 1e-9) exact = true, t = 0;
+      if (std::fabs(t - 1) <= 1e-9) exact = true, s += 1, t = 0;
+    }
+    if (exact) {
+      std::copy(val.begin() + s * plane, val.begin() + (s + 1) * plane, out);
+      for (size_t q = 0; q < plane; ++q) act[q] = need[s * plane + q];
+      return;
+    }
+    bool capInterval = caps && (s == 0 || s + 2 == P);
+    bool cubic = opt.between == FieldOptions::Between::cubic && !capInterval;
+    for (size_t q = 0; q < plane; ++q) {
+      double f1 = val[s * plane + q], f2 = val[(s + 1) * plane + q];
+      double f;
+      if (cubic) {
+        bool has0 = s > 0 && !(caps && s == 1), has3 = s + 2 < P && !(caps && s + 3 == P);
+        double f0 = has0 ? val[(s - 1) * plane + q] : f1, f3 = has3 ? val[(s + 2) * plane + q] : f2;
+        double h0 = has0 ? Z[s] - Z[s - 1] : 1, h2 = has3 ? Z[s + 2] - Z[s + 1] : 1;
+        f = pchip(f0, f1, f2, f3, h0, Z[s + 1] - Z[s], h2, t, has0, has3);
+      } else {
+        f = (1 - t) * f1 + t * f2;
       }
-      if (exact) {
-        std::copy(val.begin() + s * plane, val.begin() + (s + 1) * plane, out);
-        for (size_t q = 0; q < plane; ++q) act[q] = need[s * plane + q];
-        return;
-      }
-      bool capInterval = caps && (s == 0 || s + 2 == P);
-      bool cubic = opt.between == FieldOptions::Between::cubic && !capInterval;
-      for (size_t q = 0; q < plane; ++q) {
-        double f1 = val[s * plane + q], f2 = val[(s + 1) * plane + q];
-        double f;
-        if (cubic) {
-          bool has0 = s > 0 && !(caps && s == 1), has3 = s + 2 < P && !(caps && s + 3 == P);
-          double f0 = has0 ? val[(s - 1) * plane + q] : f1, f3 = has3 ? val[(s + 2) * plane + q] : f2;
-          double h0 = has0 ? Z[s] - Z[s - 1] : 1, h2 = has3 ? Z[s + 2] - Z[s + 1] : 1;
-          f = pchip(f0, f1, f2, f3, h0, Z[s + 1] - Z[s], h2, t, has0, has3);
-        } else {
-          f = (1 - t) * f1 + t * f2;
-        }
-        out[q] = float(f);
-        act[q] = need[s * plane + q] || need[(s + 1) * plane + q];
-      }
-    });
+      out[q] = float(f);
+      act[q] = need[s * plane + q] || need[(s + 1) * plane + q];
+    }
+  }
+  /// The output volume, and which of its voxels hold distances (`active`).
+  Volume<float> volume(std::vector<char>& active) {
+    outputPlanes();
+    Volume<float> vol(nx, ny, int64_t(NZ), {hx, hy, dz}, {x0, y0, Z.front()});
+    active.assign(plane * NZ, 0);
+    tbb::parallel_for(size_t(0), NZ,
+                      [&](size_t k) { outputPlane(k, vol.data() + k * plane, active.data() + k * plane); });
     st.dense_bytes = vol.bytes();
     return vol;
+  }
+  /// The output as a sparse grid, a few planes at a time: never the dense volume.
+  SparseVolume sparse() {
+    outputPlanes();
+    FieldGrid grid({hx, hy, dz}, {x0, y0, Z.front()}, nx, ny, float(B));
+    constexpr size_t kBatch = 8;  // planes computed in parallel, then written in order
+    std::vector<float> out(plane * kBatch);
+    std::vector<char> act(plane * kBatch);
+    for (size_t k0 = 0; k0 < NZ; k0 += kBatch) {
+      const size_t n = std::min(kBatch, NZ - k0);
+      tbb::parallel_for(size_t(0), n,
+                        [&](size_t d) { outputPlane(k0 + d, out.data() + d * plane, act.data() + d * plane); });
+      for (size_t d = 0; d < n; ++d) grid.addPlane(int64_t(k0 + d), out.data() + d * plane, act.data() + d * plane);
+    }
+    const VdbFieldInfo info = grid.info();
+    st.vdb_active_voxels = info.active_voxels;
+    st.vdb_bytes = info.bytes;
+    return grid.finish(opt.vdb_path);
   }
 
   size_t idx(int64_t i, int64_t j, int64_t p) const { return (size_t(p) * ny + size_t(j)) * nx + size_t(i); }
@@ -545,13 +584,18 @@ class FieldBuild {
   std::vector<int8_t> state;
   std::vector<char> need;
   std::vector<float> val;
-  double B = 0;  ///< |value| outside the band
+  double B = 0;      ///< |value| outside the band
+  bool even = true;  ///< slices evenly spaced
+  size_t NZ = 0;     ///< output planes
+  double dz = 0;
 };
 
 }  // namespace
 
-Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, FieldStats* stats_out) {
-  FieldBuild b(input, opt);
+namespace {
+
+/// Every phase up to the values of the slice and cap planes.
+void buildPlanes(FieldBuild& b) {
   b.checkInput();
   b.grid();
   b.planes();
@@ -559,6 +603,13 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
   b.band();
   b.values();
   b.capPlanes();
+}
+
+}  // namespace
+
+Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, FieldStats* stats_out) {
+  FieldBuild b(input, opt);
+  buildPlanes(b);
   std::vector<char> active;
   Volume<float> vol = b.volume(active);
   FieldStats& st = b.st;
@@ -569,6 +620,14 @@ Volume<float> buildField(const ContourStack& input, const FieldOptions& opt, Fie
   }
   if (stats_out) *stats_out = st;
   return vol;
+}
+
+SparseVolume buildSparseField(const ContourStack& input, const FieldOptions& opt, FieldStats* stats_out) {
+  FieldBuild b(input, opt);
+  buildPlanes(b);
+  SparseVolume v = b.sparse();
+  if (stats_out) *stats_out = b.st;
+  return v;
 }
 
 }  // namespace voxlab::contour

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/contours.h"
+#include "core/sparse_volume.h"
 #include "core/volume.h"
 
 namespace voxlab::contour {
@@ -70,6 +71,12 @@ struct FieldStats {
 /// Deterministic and thread-count independent (TBB over slices).
 /// @throws InputError for an empty stack, a bad grid, or slices closer than 1e-9
 Volume<float> buildField(const ContourStack& stack, const FieldOptions& opt, FieldStats* stats = nullptr);
+
+/// @brief The same field as a sparse grid, built plane by plane without the dense volume: the
+/// grid buildField's `vdb` option stores the volume through (band voxels active, the rest ±band
+/// by sign, pruned), so every voxel reads what buildField returns. Memory: the slice planes'
+/// states, band flags and values, and the grid. opt.vdb is ignored (the output is the grid).
+SparseVolume buildSparseField(const ContourStack& stack, const FieldOptions& opt, FieldStats* stats = nullptr);
 
 /// @brief The segments of one slice after channel cancellation (exposed for tests).
 struct Segment {

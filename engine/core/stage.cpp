@@ -23,6 +23,11 @@ const char* dataKindName(DataKind k) {
   return "?";
 }
 
+const EnumNames<Storage>& storageParamNames() {
+  static const EnumNames<Storage> n = {{"dense", Storage::dense}, {"sparse", Storage::sparse}};
+  return n;
+}
+
 const char* storageName(Storage s) {
   switch (s) {
     case Storage::dense: return "dense";

@@ -46,6 +46,9 @@ struct Item {
 /// sparsified. An output declares what the stage produces.
 enum class Storage { dense, sparse, either };
 const char* storageName(Storage s);
+/// The choices of a producer's `storage` parameter (vox.distance, contour.field): its volume
+/// output dense, or sparse without ever a dense volume.
+const EnumNames<Storage>& storageParamNames();
 
 /// An input or output port. An input the config does not name binds the latest item of its
 /// kind when the port is required or documents that default (`binds_latest`); any other

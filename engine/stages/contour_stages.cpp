@@ -172,7 +172,9 @@ class FieldStage : public Stage {
         "even-odd rule (nested contours give holes and interior objects); optional narrow band (eq. 6.4) and "
         "sector acceleration (§6.10); slice planes are volume planes (optionally subdivided, linear or monotone "
         "cubic between slices); end caps; zero-width keyhole channels cancelled; stored as a sparse OpenVDB grid "
-        "(active = the band). Extract the surface with any iso.* stage at threshold 0.";
+        "(active = the band). Extract the surface with any iso.* stage at threshold 0. storage: sparse = that grid "
+        "built plane by plane without the dense volume (the same value at every voxel; memory of the slice planes "
+        "and the band, not of the box): a sparse output.";
     i.thesis = "§6.9-6.10";
     i.params = {
         pEnum("function", contour::FieldOptions::Function::distance, functionNames(),
@@ -193,9 +195,13 @@ class FieldStage : public Stage {
         pBool("cancel_channels", true, "remove zero-width keyhole channels (segments covered twice)"),
         pBool("vdb", true, "store the field as a sparse OpenVDB grid and extract the dense volume from it"),
         pFile("vdb_path", "also save the grid to this .vdb file (empty: do not save)"),
+        pEnum("storage", Storage::dense, storageParamNames(),
+              "dense: the volume (through the grid when vdb); sparse: the grid itself, never a dense volume"),
     };
     i.inputs = {{"contours", DataKind::Contours, false, "the contour stack"}};
-    i.outputs = {{"volume", DataKind::Volume, false, "float field volume, inside positive; surface at 0"}};
+    i.outputs = {stored(Storage::either, {"volume", DataKind::Volume, false,
+                                          "float field volume, inside positive; surface at 0 (sparse with storage: "
+                                          "sparse)"})};
     i.timings = {{"volume_ms", "volume construction (the thesis's 'volume construction' column)"}};
     i.counters = counters().columns();
     return i;
@@ -263,6 +269,13 @@ class FieldStage : public Stage {
     o.vdb_path = p.getString("vdb_path");
     contour::FieldStats st;
     Timer t;
+    if (p.getEnum("storage", storageParamNames()) == Storage::sparse) {
+      SparseVolume v = contour::buildSparseField(ctx.contours(), o, &st);
+      ctx.timing("volume_ms", t.ms());
+      counters().report(ctx, st);
+      ctx.outputSparse("volume", std::move(v));
+      return;
+    }
     Volume<float> v = contour::buildField(ctx.contours(), o, &st);
     ctx.timing("volume_ms", t.ms());
     counters().report(ctx, st);

@@ -53,10 +53,6 @@ const EnumNames<Candidates>& candidateNames() {
 /// Which sign a signed distance volume gives the inside (vox.distance writes, metric.sdf_vs_mesh reads).
 enum class Inside { positive, negative };
 
-const EnumNames<Storage>& storageNames() {
-  static const EnumNames<Storage> n = {{"dense", Storage::dense}, {"sparse", Storage::sparse}};
-  return n;
-}
 const EnumNames<Inside>& insideNames() {
   static const EnumNames<Inside> n = {{"positive", Inside::positive}, {"negative", Inside::negative}};
   return n;
@@ -145,7 +141,7 @@ class DistanceStage : public Stage {
         pEnum("inside", Inside::positive, insideNames(), "sign of the inside (eq. 5.3: positive)"),
         pDouble("far_voxels", 3, 0, 1e9, "voxels", "|value| of voxels outside the band"),
         pFile("vdb", "write the narrow band as an OpenVDB level set to this .vdb path (empty: none)"),
-        pEnum("storage", Storage::dense, storageNames(),
+        pEnum("storage", Storage::dense, storageParamNames(),
               "dense: three dense volumes; sparse: the band in an OpenVDB tree (band: narrow only)")};
     i.inputs = {{"mesh", DataKind::Mesh, false, "triangle mesh (world coordinates)"},
                 {"like", DataKind::Volume, true, "voxelise into this volume's grid (dims, spacing, origin)"}};
@@ -241,7 +237,7 @@ class DistanceStage : public Stage {
     o.candidates = p.getEnum("triangles", candidateNames());
     o.inside_positive = p.getEnum("inside", insideNames()) == Inside::positive;
     o.far_voxels = p.getDouble("far_voxels");
-    if (p.getEnum("storage", storageNames()) == Storage::sparse) return runSparse(ctx, mesh, o);
+    if (p.getEnum("storage", storageParamNames()) == Storage::sparse) return runSparse(ctx, mesh, o);
     VoxeliseResult r = voxeliseMesh(mesh, o);
     report(ctx, r.stats);
     VdbReport vdb_report;
