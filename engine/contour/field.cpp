@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -409,9 +410,10 @@ class FieldBuild {
       }
   }
 
-  /// The values of the slice planes; outside the band the sign times the band value.
+  /// The values of the slice planes' band points (in point order, per plane); every other
+  /// point's value follows from its state (planeValues).
   void values() {
-    val.assign(plane * P, 0.f);
+    dist.assign(P, {});
     std::vector<uint64_t> evals(P, 0), dvox(P, 0), onc(P, 0);
     tbb::parallel_for(size_t(0), P, [&](size_t p) {
       int s = sliceOf[p];
@@ -425,13 +427,9 @@ class FieldBuild {
           int8_t sg = state[v];
           if (sg == 0) {
             ++onc[p];
-            val[v] = 0.f;
             continue;
           }
-          if (opt.function == FieldOptions::Function::decision) {
-            val[v] = float(sg);
-            continue;
-          }
+          if (opt.function == FieldOptions::Function::decision) continue;
           if (!need[v] || w.segs.empty()) {
             need[v] = 0;
             continue;
@@ -439,7 +437,7 @@ class FieldBuild {
           ++dvox[p];
           if (++tag == 0) std::fill(stamp.begin(), stamp.end(), 0), tag = 1;
           double d = nearest(x0 + i * hx, y0 + j * hy, w, stamp, tag, evals[p]);
-          val[v] = float(sg * d);
+          dist[p].push_back(float(sg * d));
         }
     });
     for (size_t p = 0; p < P; ++p)
@@ -447,33 +445,41 @@ class FieldBuild {
 
     // Outside the band: the sign times a value at least as large as every distance in the band.
     B = opt.function == FieldOptions::Function::decision ? 1.0 : 3 * std::max(hx, hy);
-    if (opt.function == FieldOptions::Function::distance) {
-      for (size_t v = 0; v < val.size(); ++v)
-        if (need[v]) B = std::max(B, double(std::fabs(val[v])));
-      for (size_t p = 0; p < P; ++p)
-        if (sliceOf[p] >= 0)
-          for (size_t q = 0; q < plane; ++q) {
-            size_t v = p * plane + q;
-            if (state[v] != 0 && !need[v]) val[v] = float(state[v] * B);
-          }
-    }
+    for (const auto& d : dist)
+      for (float f : d) B = std::max(B, double(std::fabs(f)));
     st.band_value = B;
+  }
+  /// Plane p's value at every point: a band point its distance, a point on a contour 0, any
+  /// other its state times the band value (the decision function's ±1: B is 1).
+  void planeValues(size_t p, float* out) const {
+    if (sliceOf[p] < 0) {
+      const std::vector<float>& c = capVal[p == 0 ? 0 : 1];
+      if (c.empty()) std::fill(out, out + plane, 0.f);
+      else std::copy(c.begin(), c.end(), out);
+      return;
+    }
+    const int8_t* sg = state.data() + p * plane;
+    const char* nd = need.data() + p * plane;
+    const float* d = dist[p].data();
+    for (size_t q = 0; q < plane; ++q) out[q] = nd[q] ? *d++ : (sg[q] == 0 ? 0.f : float(sg[q] * B));
   }
   /// The cap planes' values.
   void capPlanes() {
     if (caps) {
+      std::vector<float> from_val(plane);
       for (size_t p : {size_t(0), P - 1}) {
         size_t from = p == 0 ? 1 : P - 2;
+        planeValues(from, from_val.data());
         double dmax = 0;
-        for (size_t q = 0; q < plane; ++q) dmax = std::max(dmax, double(val[from * plane + q]));
+        for (size_t q = 0; q < plane; ++q) dmax = std::max(dmax, double(from_val[q]));
+        std::vector<float> c(plane);
         for (size_t q = 0; q < plane; ++q) {
-          double f = val[from * plane + q];
-          double c;
-          if (opt.caps == FieldOptions::Caps::half) c = dmax > 0 ? f - 2 * dmax : -B;
-          else c = -(std::fabs(f) + 1000 * std::max(dmax, std::max(hx, hy)));
-          val[p * plane + q] = float(c);
+          double f = from_val[q];
+          if (opt.caps == FieldOptions::Caps::half) c[q] = float(dmax > 0 ? f - 2 * dmax : -B);
+          else c[q] = float(-(std::fabs(f) + 1000 * std::max(dmax, std::max(hx, hy))));
           need[p * plane + q] = need[from * plane + q];
         }
+        capVal[p == 0 ? 0 : 1] = std::move(c);
       }
     }
   }
@@ -518,18 +524,24 @@ class FieldBuild {
       if (std::fabs(t - 1) <= 1e-9) exact = true, s += 1, t = 0;
     }
     if (exact) {
-      std::copy(val.begin() + s * plane, val.begin() + (s + 1) * plane, out);
+      planeValues(s, out);
       for (size_t q = 0; q < plane; ++q) act[q] = need[s * plane + q];
       return;
     }
     bool capInterval = caps && (s == 0 || s + 2 == P);
     bool cubic = opt.between == FieldOptions::Between::cubic && !capInterval;
+    bool has0 = s > 0 && !(caps && s == 1), has3 = s + 2 < P && !(caps && s + 3 == P);
+    auto& v = scratch.local();  // the values of planes s - 1 .. s + 2
+    for (auto& b : v) b.resize(plane);
+    planeValues(s, v[1].data());
+    planeValues(s + 1, v[2].data());
+    if (cubic && has0) planeValues(s - 1, v[0].data());
+    if (cubic && has3) planeValues(s + 2, v[3].data());
     for (size_t q = 0; q < plane; ++q) {
-      double f1 = val[s * plane + q], f2 = val[(s + 1) * plane + q];
+      double f1 = v[1][q], f2 = v[2][q];
       double f;
       if (cubic) {
-        bool has0 = s > 0 && !(caps && s == 1), has3 = s + 2 < P && !(caps && s + 3 == P);
-        double f0 = has0 ? val[(s - 1) * plane + q] : f1, f3 = has3 ? val[(s + 2) * plane + q] : f2;
+        double f0 = has0 ? v[0][q] : f1, f3 = has3 ? v[3][q] : f2;
         double h0 = has0 ? Z[s] - Z[s - 1] : 1, h2 = has3 ? Z[s + 2] - Z[s + 1] : 1;
         f = pchip(f0, f1, f2, f3, h0, Z[s + 1] - Z[s], h2, t, has0, has3);
       } else {
@@ -553,7 +565,9 @@ class FieldBuild {
   SparseVolume sparse() {
     outputPlanes();
     FieldGrid grid({hx, hy, dz}, {x0, y0, Z.front()}, nx, ny, float(B));
-    constexpr size_t kBatch = 8;  // planes computed in parallel, then written in order
+    // Planes computed in parallel, then written in order; a batch is one layer of leaves (8
+    // planes), pruned once written, so uniform inside leaves become tiles before the next.
+    constexpr size_t kBatch = 8;
     std::vector<float> out(plane * kBatch);
     std::vector<char> act(plane * kBatch);
     for (size_t k0 = 0; k0 < NZ; k0 += kBatch) {
@@ -561,6 +575,7 @@ class FieldBuild {
       tbb::parallel_for(size_t(0), n,
                         [&](size_t d) { outputPlane(k0 + d, out.data() + d * plane, act.data() + d * plane); });
       for (size_t d = 0; d < n; ++d) grid.addPlane(int64_t(k0 + d), out.data() + d * plane, act.data() + d * plane);
+      grid.prune();
     }
     const VdbFieldInfo info = grid.info();
     st.vdb_active_voxels = info.active_voxels;
@@ -583,10 +598,12 @@ class FieldBuild {
   std::vector<SliceWork> work;
   std::vector<int8_t> state;
   std::vector<char> need;
-  std::vector<float> val;
-  double B = 0;      ///< |value| outside the band
-  bool even = true;  ///< slices evenly spaced
-  size_t NZ = 0;     ///< output planes
+  std::vector<std::vector<float>> dist;  ///< per slice plane: its band points' values, in point order
+  std::vector<float> capVal[2];          ///< the cap planes' values (every point)
+  mutable tbb::enumerable_thread_specific<std::array<std::vector<float>, 4>> scratch;  ///< outputPlane's planes
+  double B = 0;                                                                        ///< |value| outside the band
+  bool even = true;                                                                    ///< slices evenly spaced
+  size_t NZ = 0;                                                                       ///< output planes
   double dz = 0;
 };
 

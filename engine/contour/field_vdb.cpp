@@ -15,7 +15,6 @@ struct FieldGrid::Impl {
   openvdb::FloatGrid::Accessor acc;
   int64_t nx, ny;
   float band;
-  bool pruned = false;
 };
 
 FieldGrid::FieldGrid(Vec3 spacing, Vec3 origin, int64_t nx, int64_t ny, float band) {
@@ -38,9 +37,13 @@ void FieldGrid::addPlane(int64_t k, const float* d, const char* active) {
     }
 }
 
+void FieldGrid::prune() {
+  impl_->acc.clear();  // the accessor may cache nodes the pruning frees
+  openvdb::tools::prune(impl_->grid->tree());
+}
+
 VdbFieldInfo FieldGrid::info() {
-  if (!impl_->pruned) openvdb::tools::prune(impl_->grid->tree());
-  impl_->pruned = true;
+  prune();
   return {impl_->grid->activeVoxelCount(), impl_->grid->memUsage()};
 }
 

@@ -25,7 +25,9 @@ class FieldGrid {
   ~FieldGrid();
   /// Plane k: nx * ny values and active flags (x fastest). Planes may come in any order.
   void addPlane(int64_t k, const float* values, const char* active);
-  /// Prunes the tree (once) and reports it.
+  /// Merges uniform inactive leaves into tiles (values unchanged).
+  void prune();
+  /// Prunes the tree and reports it.
   VdbFieldInfo info();
   /// Copies the grid over the dense volume's box into @p vol (what is tiled is what the grid holds).
   void toDense(Volume<float>& vol);
