@@ -16,6 +16,8 @@
 // blocks of winding.h decide the same signs), so every voxel gets the dense state, band and
 // distance (voxel_search.h) bit for bit.
 #include <tbb/combinable.h>
+#include <tbb/concurrent_hash_map.h>
+#include <tbb/task_arena.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
@@ -196,6 +198,28 @@ struct BlockRow {
   std::vector<std::pair<int64_t, int64_t>> ranges;  ///< where the cap bound may reach 1/4 (capRanges)
 };
 
+/// The sorted crossings of the w x w rows (jlo.., klo..) of row tile (lj, lk) into rows[kk * w +
+/// jj] (rows outside the grid stay empty): each triangle visits only the rows it spans, so a
+/// window costs its crossings, not rows x triangles. The same crossings as rowCrossings.
+void windowCrossings(const ScanLists& sl, const RowTiles& tiles, const Grid& g, int64_t jlo, int64_t klo, int64_t w,
+                     std::vector<BlockRow>& rows) {
+  for (auto& r : rows) r.cr.clear();
+  const int64_t lj = std::max<int64_t>(0, jlo + kH) / kLeaf, lk = std::max<int64_t>(0, klo + kH) / kLeaf;
+  for (const uint32_t* q = tiles.begin(lj, lk); q != tiles.end(lj, lk); ++q) {
+    const ScanTri& t = sl.tris[*q];
+    const int64_t ja = std::max({jlo, t.j0, int64_t(0)}), jb = std::min({jlo + w - 1, t.j1, g.ny - 1});
+    const int64_t ka = std::max({klo, t.k0, int64_t(0)}), kb = std::min({klo + w - 1, t.k1, g.nz - 1});
+    for (int64_t k = ka; k <= kb; ++k)
+      for (int64_t j = ja; j <= jb; ++j) {
+        const P2 p{g.origin.y + double(j) * g.spacing.y, g.origin.z + double(k) * g.spacing.z};
+        if (!covers(t, p)) continue;
+        const double x = t.a.x - (t.n.y * (p.y - t.a.y) + t.n.z * (p.z - t.a.z)) / t.n.x;
+        rows[size_t((k - klo) * w + (j - jlo))].cr.push_back({x, *q, t.step, t.cap});
+      }
+  }
+  for (auto& r : rows) std::sort(r.cr.begin(), r.cr.end());
+}
+
 /// The state of voxels i0..i1 (inclusive, in the grid) of one row by the dense row scan's rules
 /// (+1 inside, -1 outside, 0 on the surface), and their closed-chain winding numbers. Where the
 /// cap term may decide the winding sign, kWindingPending for decideWindingBlocks (|wind| < 100)
@@ -244,18 +268,66 @@ void rowStates(const SparseScene& sc, const BlockRow& row, int64_t j, int64_t k,
   }
 }
 
+/// Work counts of the blocks phase.
+struct BlockCounts {
+  uint64_t crossings = 0, exact = 0, band = 0, on = 0, kept = 0, block_evaluations = 0, block_voxels = 0;
+  DistanceCounts dist;
+};
+
+/// The winding decisions of the grid's 8^3 tiles that hold voxels the cap term may decide, each
+/// tile's states computed and decided once (decideWindingBlocks on the tile, the dense path's
+/// tiling) however many blocks' halos reach it: the exact evaluations are the costly part.
+class PendingTiles {
+ public:
+  explicit PendingTiles(const SparseScene& sc) : sc_(sc) {}
+
+  /// The decided states of tile `key` ([z][y][x], -1 outside the grid); computed on first use.
+  const std::array<int8_t, 512>& decide(uint64_t key, BlockCounts& n) {
+    Map::accessor a;
+    // Isolated: a thread holding the entry's lock must not pick up another block that waits for it.
+    if (map_.insert(a, key)) tbb::this_task_arena::isolate([&] { a->second = compute(key, n); });
+    return *a->second;
+  }
+
+ private:
+  using Map = tbb::concurrent_hash_map<uint64_t, std::unique_ptr<std::array<int8_t, 512>>>;
+
+  std::unique_ptr<std::array<int8_t, 512>> compute(uint64_t key, BlockCounts& n) const {
+    const Grid& g = sc_.g;
+    const int64_t i0 = keyI(key) * kLeaf, j0 = keyJ(key) * kLeaf, k0 = keyK(key) * kLeaf;
+    auto S = std::make_unique<std::array<int8_t, 512>>();
+    std::array<int8_t, 512> W{};
+    S->fill(-1);
+    std::vector<BlockRow> rows(size_t(kLeaf * kLeaf));
+    windowCrossings(sc_.scan, sc_.tiles, g, j0, k0, kLeaf, rows);
+    const int64_t i1 = std::min(g.nx - 1, i0 + kLeaf - 1);
+    for (int64_t k = k0; k < std::min(g.nz, k0 + kLeaf); ++k)
+      for (int64_t j = j0; j < std::min(g.ny, j0 + kLeaf); ++j) {
+        BlockRow& row = rows[size_t((k - k0) * kLeaf + (j - j0))];
+        row.tail =
+            nearCaps(sc_.caps, g.origin.y + double(j) * g.spacing.y, g.origin.z + double(k) * g.spacing.z, row.near);
+        capRanges(row.near, row.tail, g.nx, g.origin.x, g.spacing.x, row.ranges);
+        const size_t r = size_t(((k - k0) * kLeaf + (j - j0)) * kLeaf);
+        rowStates(sc_, row, j, k, i0, i1, S->data() + r, W.data() + r, n.exact);
+      }
+    const WindingGrid wg{kLeaf, kLeaf, kLeaf, g.origin, g.spacing, S->data(), W.data(), {i0, j0, k0}};
+    const WindingBlockCounters wb = decideWindingBlocks(sc_.caps, *sc_.rim, wg);
+    n.exact += wb.exact_voxels;
+    n.block_evaluations += wb.block_evaluations;
+    n.block_voxels += wb.block_voxels;
+    return S;
+  }
+
+  const SparseScene& sc_;
+  Map map_;
+};
+
 /// Per-thread scratch of one block column.
 struct ColumnScratch {
   std::vector<BlockRow> rows{size_t(kW * kW)};
   int8_t S[kW][kW][kW];   ///< [z][y][x] states of block + halo; -1 outside the grid
   int8_t W[kW][kW][kW];   ///< closed-chain winding numbers of the same voxels
   uint8_t F[kW][kW][kW];  ///< full flags (1 outside the grid)
-};
-
-/// Work counts of the blocks phase.
-struct BlockCounts {
-  uint64_t crossings = 0, exact = 0, band = 0, on = 0, kept = 0, block_evaluations = 0, block_voxels = 0;
-  DistanceCounts dist;
 };
 
 /// A band voxel whose distance waits for the exact BVH query: block, offset and position.
@@ -268,8 +340,9 @@ struct Deferred {
 
 class BlockColumn {
  public:
-  BlockColumn(const SparseScene& sc, const VoxelSearch& search, size_t first, size_t last)
+  BlockColumn(const SparseScene& sc, const VoxelSearch& search, PendingTiles& pending, size_t first, size_t last)
       : sc_(sc),
+        pending_(pending),
         g_(sc.g),
         search_(search),
         first_(first),
@@ -288,17 +361,16 @@ class BlockColumn {
   int64_t k0() const { return lk_ * kLeaf - kH; }
 
   void prepareRows(ColumnScratch& s, BlockCounts& n) const {
+    windowCrossings(sc_.scan, sc_.tiles, g_, j0(), k0(), kW, s.rows);
     for (int64_t kk = 0; kk < kW; ++kk)
       for (int64_t jj = 0; jj < kW; ++jj) {
         BlockRow& r = s.rows[size_t(kk * kW + jj)];
         const int64_t j = j0() + jj, k = k0() + kk;
         r.in_grid = j >= 0 && j < g_.ny && k >= 0 && k < g_.nz;
-        r.cr.clear();
         r.near.clear();
         r.ranges.clear();
         r.tail = 0;
         if (!r.in_grid) continue;
-        rowCrossings(sc_.scan, sc_.tiles, g_, j, k, r.cr);
         n.crossings += r.cr.size();
         if (sc_.o.sign == SignRule::Winding) {
           r.tail = nearCaps(sc_.caps, g_.origin.y + double(j) * g_.spacing.y, g_.origin.z + double(k) * g_.spacing.z,
@@ -319,29 +391,43 @@ class BlockColumn {
           rowStates(sc_, r, j0() + jj, k0() + kk, lo, hi, &s.S[kk][jj][lo - i0], &s.W[kk][jj][lo - i0], n.exact);
       }
     if (sc_.rim) decidePending(i0, s, n);
+    fullFlags(i0, s);
+  }
+
+  /// Full flags (the 27 states around a voxel all equal and non-zero: their sum is ±27), by
+  /// separable sums over x, y, z; 1 outside the grid and on the halo's outer layer (unused).
+  void fullFlags(int64_t i0, ColumnScratch& s) const {
+    static_assert(kW == 12, "the sums below assume a 12-voxel block with halo");
+    int8_t A[kW][kW][kW], B[kW][kW][kW];
+    for (int64_t z = 0; z < kW; ++z)
+      for (int64_t y = 0; y < kW; ++y)
+        for (int64_t x = 1; x + 1 < kW; ++x) A[z][y][x] = int8_t(s.S[z][y][x - 1] + s.S[z][y][x] + s.S[z][y][x + 1]);
+    for (int64_t z = 0; z < kW; ++z)
+      for (int64_t y = 1; y + 1 < kW; ++y)
+        for (int64_t x = 1; x + 1 < kW; ++x) B[z][y][x] = int8_t(A[z][y - 1][x] + A[z][y][x] + A[z][y + 1][x]);
     std::memset(s.F, 1, sizeof s.F);
     for (int64_t z = 1; z + 1 < kW; ++z)
       for (int64_t y = 1; y + 1 < kW; ++y)
         for (int64_t x = 1; x + 1 < kW; ++x) {
-          if (!inGrid(i0 + x, j0() + y, k0() + z)) continue;
-          const int8_t c = s.S[z][y][x];
-          bool full = c != 0;
-          for (int dz = -1; dz <= 1 && full; ++dz)
-            for (int dy = -1; dy <= 1 && full; ++dy)
-              for (int dx = -1; dx <= 1; ++dx) full = full && s.S[z + dz][y + dy][x + dx] == c;
-          s.F[z][y][x] = uint8_t(full);
+          const int c = B[z - 1][y][x] + B[z][y][x] + B[z + 1][y][x];
+          s.F[z][y][x] = uint8_t((c == 27) | (c == -27) | !inGrid(i0 + x, j0() + y, k0() + z));
         }
   }
 
-  /// The pending voxels of the block, decided as the dense path's blocks decide them.
+  /// The pending voxels of the block, from the decisions of the grid's 8^3 tiles holding them
+  /// (PendingTiles: each tile decided once, as the dense path's blocks decide it).
   void decidePending(int64_t i0, ColumnScratch& s, BlockCounts& n) const {
-    const int8_t* S = &s.S[0][0][0];
-    if (std::find(S, S + kW * kW * kW, kWindingPending) == S + kW * kW * kW) return;
-    const WindingGrid wg{kW, kW, kW, g_.origin, g_.spacing, &s.S[0][0][0], &s.W[0][0][0], {i0, j0(), k0()}};
-    const WindingBlockCounters wb = decideWindingBlocks(sc_.caps, *sc_.rim, wg);
-    n.exact += wb.exact_voxels;
-    n.block_evaluations += wb.block_evaluations;
-    n.block_voxels += wb.block_voxels;
+    const std::array<int8_t, 512>* tile = nullptr;
+    uint64_t tile_key = ~uint64_t(0);
+    for (int64_t z = 0; z < kW; ++z)
+      for (int64_t y = 0; y < kW; ++y)
+        for (int64_t x = 0; x < kW; ++x) {
+          if (s.S[z][y][x] != kWindingPending) continue;
+          const int64_t i = i0 + x, j = j0() + y, k = k0() + z;
+          const uint64_t key = leafKey(i / kLeaf, j / kLeaf, k / kLeaf);
+          if (key != tile_key) tile = &pending_.decide(key, n), tile_key = key;
+          s.S[z][y][x] = (*tile)[size_t(((k % kLeaf) * kLeaf + j % kLeaf) * kLeaf + i % kLeaf)];
+        }
   }
 
   /// Where the cap term turned a sign (state != (wind != 0)), the region it turned may go on past
@@ -420,6 +506,7 @@ class BlockColumn {
   }
 
   const SparseScene& sc_;
+  PendingTiles& pending_;
   const Grid& g_;
   const VoxelSearch& search_;
   const size_t first_, last_;
@@ -531,7 +618,7 @@ void deferredDistances(const SparseScene& sc, const std::vector<Deferred>& fb) {
   if (fb.empty()) return;
   const ClosestPacketBVH bvh(sc.mesh, 8);
   tbb::parallel_for(size_t(0), (fb.size() + 63) / 64, [&](size_t pk) {
-    alignas(64) double X[64], Y[64], Z[64], D[64];
+    alignas(64) double X[64] = {}, Y[64] = {}, Z[64] = {}, D[64];
     uint32_t T[64];
     const size_t b = pk * 64, n = std::min<size_t>(64, fb.size() - b);
     for (size_t m = 0; m < n; ++m) X[m] = fb[b + m].p.x, Y[m] = fb[b + m].p.y, Z[m] = fb[b + m].p.z;
@@ -556,8 +643,9 @@ void add(BlockCounts& a, const BlockCounts& b) {
 
 /// One round over the blocks of sc.keys, column by column in parallel: the blocks holding band
 /// voxels into `blocks`, their deferred distances into `fb`; returns the blocks wanted next.
-std::vector<uint64_t> blockRound(SparseScene& sc, std::vector<std::unique_ptr<SparseBlock>>& blocks,
-                                 std::vector<Deferred>& fb, BlockCounts& total) {
+std::vector<uint64_t> blockRound(SparseScene& sc, PendingTiles& pending,
+                                 std::vector<std::unique_ptr<SparseBlock>>& blocks, std::vector<Deferred>& fb,
+                                 BlockCounts& total) {
   candidateLists(sc);
   std::vector<size_t> columns;  // first block of each run of one (y, z) block column
   for (size_t b = 0; b < sc.keys.size(); ++b)
@@ -574,7 +662,7 @@ std::vector<uint64_t> blockRound(SparseScene& sc, std::vector<std::unique_ptr<Sp
   tbb::parallel_for(size_t(0), ncol, [&](size_t c) {
     checkCancelled();
     progress.tick();
-    BlockColumn(sc, search, columns[c], columns[c + 1])
+    BlockColumn(sc, search, pending, columns[c], columns[c + 1])
         .run(scratch.local(), out, deferred[c], wanted[c], counts.local());
   });
   counts.combine_each([&](const BlockCounts& n) { add(total, n); });
@@ -615,10 +703,11 @@ std::vector<std::unique_ptr<SparseBlock>> sparseBlocks(const Mesh& mesh, const V
   std::vector<Deferred> fb;
   std::vector<uint64_t> done;
   BlockCounts total;
+  PendingTiles pending(sc);
   // Rounds: the chosen blocks, then the blocks next to where the cap term turned signs, until no
   // new block is wanted (the regions it turns touch the caps: the maximum principle for w_C).
   while (!sc.keys.empty()) {
-    std::vector<uint64_t> wanted = blockRound(sc, blocks, fb, total);
+    std::vector<uint64_t> wanted = blockRound(sc, pending, blocks, fb, total);
     done.insert(done.end(), sc.keys.begin(), sc.keys.end());
     sortUnique(done);
     sortUnique(wanted);
