@@ -1,5 +1,6 @@
 // Soft-object fields and their finite-radius sampling (thesis §5.2.1).
 #include "soft/soft_field.h"
+#include "soft/soft_field_internal.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -21,9 +22,7 @@ void requirePos(double x, size_t i, const char* what) {
   }
 }
 
-inline Vec3 voxelCentre(const Vec3& origin, const Vec3& spacing, int64_t i, int64_t j, int64_t k) {
-  return {origin.x + double(i) * spacing.x, origin.y + double(j) * spacing.y, origin.z + double(k) * spacing.z};
-}
+using soft_internal::voxelCentre;
 
 }  // namespace
 
@@ -146,25 +145,10 @@ Volume<float> sampleSoftField(const SoftField& f, int64_t nx, int64_t ny, int64_
   Volume<float> vol(nx, ny, nz, spacing, origin);
   const auto& prims = f.primitives();
   const size_t np = prims.size();
-  // Each soft object's voxel bounding box, widened by one voxel against rounding (the r^2 < R^2
-  // test decides), clipped to the grid. lo > hi on an axis = no voxel.
-  struct Box {
-    int64_t lo[3], hi[3];
-  };
-  std::vector<Box> boxes(np);
-  const int64_t n[3] = {nx, ny, nz};
-  for (size_t q = 0; q < np; ++q) {
-    if (prims[q].kind != PrimitiveKind::Soft) continue;
-    for (int a = 0; a < 3; ++a) {
-      const double R = prims[q].radius;
-      double lo = std::ceil((prims[q].centre[a] - R - origin[a]) / spacing[a]) - 1;
-      double hi = std::floor((prims[q].centre[a] + R - origin[a]) / spacing[a]) + 1;
-      lo = std::min(std::max(lo, 0.0), double(n[a]));  // clamped before the integer conversion
-      hi = std::max(std::min(hi, double(n[a] - 1)), -1.0);
-      boxes[q].lo[a] = int64_t(lo);
-      boxes[q].hi[a] = hi < lo ? int64_t(lo) - 1 : int64_t(hi);
-    }
-  }
+  std::vector<soft_internal::VoxelBox> boxes(np);
+  for (size_t q = 0; q < np; ++q)
+    if (prims[q].kind == PrimitiveKind::Soft)
+      boxes[q] = soft_internal::voxelBox(prims[q], {nx, ny, nz}, spacing, origin);
   std::vector<uint64_t> evals(size_t(nz), 0), tested(size_t(nz), 0);
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, nz), [&](const tbb::blocked_range<int64_t>& r) {
     std::vector<double> acc(size_t(nx * ny));
@@ -180,7 +164,7 @@ Volume<float> sampleSoftField(const SoftField& f, int64_t nx, int64_t ny, int64_
           ev += uint64_t(nx * ny);
           continue;
         }
-        const Box& b = boxes[qi];
+        const soft_internal::VoxelBox& b = boxes[qi];
         if (k < b.lo[2] || k > b.hi[2] || b.lo[0] > b.hi[0] || b.lo[1] > b.hi[1]) continue;
         const double R2 = q.radius * q.radius;
         for (int64_t j = b.lo[1]; j <= b.hi[1]; ++j) {
@@ -235,4 +219,21 @@ double softIsoRadius(const SoftCoefficients& coef, double R, double strength, do
   return 0.5 * (lo + hi);
 }
 
+namespace soft_internal {
+
+VoxelBox voxelBox(const Primitive& q, const std::array<int64_t, 3>& n, const Vec3& spacing, const Vec3& origin) {
+  VoxelBox b;
+  for (int a = 0; a < 3; ++a) {
+    const double R = q.radius;
+    double lo = std::ceil((q.centre[a] - R - origin[a]) / spacing[a]) - 1;
+    double hi = std::floor((q.centre[a] + R - origin[a]) / spacing[a]) + 1;
+    lo = std::min(std::max(lo, 0.0), double(n[a]));  // clamped before the integer conversion
+    hi = std::max(std::min(hi, double(n[a] - 1)), -1.0);
+    b.lo[a] = int64_t(lo);
+    b.hi[a] = hi < lo ? int64_t(lo) - 1 : int64_t(hi);
+  }
+  return b;
+}
+
+}  // namespace soft_internal
 }  // namespace voxlab::soft

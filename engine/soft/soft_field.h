@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "core/field.h"
+#include "core/sparse_volume.h"
 #include "core/vec.h"
 #include "core/volume.h"
 
@@ -97,6 +98,14 @@ struct SampleStats {
 /// order, so the result (and the stats) do not depend on the number of threads.
 Volume<float> sampleSoftField(const SoftField& f, int64_t nx, int64_t ny, int64_t nz, Vec3 spacing, Vec3 origin,
                               SampleStats* stats = nullptr);
+
+/// @brief The same samples as sampleSoftField, sparse: only the 8^3 blocks the soft objects'
+/// boxes meet are visited, voxels with a contribution (r^2 < R^2) active with the same value,
+/// every other voxel 0 (the background). Memory follows the objects, not the box (particle
+/// clouds in a large domain). Deterministic for any thread count; the same stats.
+/// @throws InputError when a primitive is not a soft object (blobs and superquadrics reach every voxel)
+SparseVolume sampleSoftFieldSparse(const SoftField& f, int64_t nx, int64_t ny, int64_t nz, Vec3 spacing, Vec3 origin,
+                                   SampleStats* stats = nullptr);
 
 /// @brief The same field by direct evaluation of f.value() at every voxel (all pairs); the
 /// reference sampleSoftField must equal.

@@ -1,6 +1,8 @@
 // soft.* stages (thesis §5.2–5.3): soft-object fields from a list of primitives, the merging
 // droplets and the particle-system explosion. Each outputs a float volume with its analytic
 // field (so metric.mesh_vs_analytic measures extracted surfaces against the exact field).
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -9,6 +11,7 @@
 
 #include "core/counters.h"
 #include "core/error.h"
+#include "core/sparse_reader.h"
 #include "core/stage.h"
 #include "soft/scenes.h"
 #include "soft/soft_field.h"
@@ -55,6 +58,7 @@ soft::SoftCoefficients coefficientsOf(const Params& p) {
 /// What sampling a field did, and the field's size.
 struct FieldReport : soft::SampleStats {
   uint64_t primitives = 0;
+  uint64_t bytes = 0;  ///< memory of the output volume (dense array or sparse tree)
 };
 
 const CounterTable<FieldReport>& fieldCounters() {
@@ -62,7 +66,8 @@ const CounterTable<FieldReport>& fieldCounters() {
   using R = const FieldReport&;
   static const CounterTable<FieldReport> t = {
       {"voxels", "number of voxels", &S::voxels},
-      {"volume_bytes", "bytes of the dense volume in memory", [](R r) { return double(r.voxels * sizeof(float)); }},
+      {"volume_bytes", "bytes of the volume in memory (dense: the array; storage sparse: the tree)",
+       &FieldReport::bytes},
       {"primitives", "primitives in the field", &FieldReport::primitives},
       {"primitive_evaluations", "(voxel, primitive) contributions computed (soft objects only within R)",
        &S::primitive_evaluations},
@@ -86,7 +91,12 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
   i.thesis = std::move(thesis);
   i.params = std::move(params);
   for (auto& c : coefficientParams()) i.params.push_back(c);
-  i.outputs = {{"volume", DataKind::Volume, false, "the sampled field (float), with its analytic field"}};
+  i.params.push_back(pEnum("storage", Storage::dense, storageParamNames(),
+                           "dense: every voxel sampled; sparse (soft objects only: their support is bounded): only "
+                           "the 8^3 blocks their radii reach, into an OpenVDB tree, the same values, 0 elsewhere"));
+  i.outputs = {stored(Storage::either, {"volume", DataKind::Volume, false,
+                                        "the sampled field (float), with its analytic field; sparse with storage: "
+                                        "sparse"})};
   i.timings = {{"field_ms", "finite-radius sampling of the field (fastest of time_repeats)"},
                {"direct_ms", "all-pairs direct evaluation (verify: true; fastest of time_repeats)"}};
   i.counters = fieldCounters().columns();
@@ -94,9 +104,63 @@ StageInfo fieldInfo(std::string name, std::string doc, std::string thesis, std::
   return i;
 }
 
+/// The largest |sampled - direct evaluation| over the active voxels of a sparse field (every
+/// other voxel is 0 by construction: outside every radius).
+double sparseDirectDiff(const soft::SoftField& f, const SparseVolume& sv) {
+  const SparseLeaves leaves(sv);
+  const Vec3 org = sv.origin(), h = sv.spacing();
+  std::vector<double> leaf_max(leaves.size(), 0.0);
+  tbb::parallel_for(size_t(0), leaves.size(), [&](size_t q) {
+    SparseLeafVoxels vox;
+    leaves.activeVoxels(q, vox);
+    for (size_t m = 0; m < vox.index.size(); ++m) {
+      const auto& c = vox.index[m];
+      const Vec3 p(org.x + double(c[0]) * h.x, org.y + double(c[1]) * h.y, org.z + double(c[2]) * h.z);
+      leaf_max[q] = std::max(leaf_max[q], std::fabs(double(float(f.value(p))) - vox.value[m]));
+    }
+  });
+  return leaf_max.empty() ? 0.0 : *std::max_element(leaf_max.begin(), leaf_max.end());
+}
+
+/// storage: sparse: samples into a tree, verifies at its active voxels, outputs it with its field.
+void sampleSparseAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f, int64_t nx, int64_t ny,
+                           int64_t nz, Vec3 spacing, Vec3 origin) {
+  FieldReport st;
+  st.primitives = f->primitives().size();
+  const int64_t reps = ctx.params().getInt("time_repeats");
+  std::unique_ptr<SparseVolume> sv;
+  double best = 1e300;
+  for (int64_t r = 0; r < reps; ++r) {
+    Timer t;
+    sv = std::make_unique<SparseVolume>(soft::sampleSoftFieldSparse(*f, nx, ny, nz, spacing, origin, &st));
+    best = std::min(best, t.ms());
+  }
+  ctx.timing("field_ms", best);
+  if (ctx.params().getBool("verify")) {
+    Timer td;
+    ctx.metric("direct_max_abs_diff", sparseDirectDiff(*f, *sv));
+    ctx.timing("direct_ms", td.ms());
+  }
+  st.bytes = uint64_t(sv->bytes());
+  fieldCounters().report(ctx, st);
+  ctx.metric("saved_fraction",
+             st.all_pairs ? double(st.all_pairs - st.primitive_evaluations) / double(st.all_pairs) : 0);
+  auto [lo, hi] = sv->range();
+  if (uint64_t(sv->activeVoxels()) < st.voxels) lo = std::min(lo, 0.0), hi = std::max(hi, 0.0);  // the background
+  ctx.metric("value_min", lo);
+  ctx.metric("value_max", hi);
+  Item it;
+  it.kind = DataKind::Volume;
+  it.sparse = std::make_shared<const SparseVolume>(std::move(*sv));
+  it.field = std::move(f);
+  ctx.output("volume", std::move(it));
+}
+
 /// Samples the field, reports the shared columns and outputs the volume with its field.
 void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f, int64_t nx, int64_t ny, int64_t nz,
                      Vec3 spacing, Vec3 origin) {
+  if (ctx.params().getEnum("storage", storageParamNames()) == Storage::sparse)
+    return sampleSparseAndReport(ctx, std::move(f), nx, ny, nz, spacing, origin);
   FieldReport st;
   st.primitives = f->primitives().size();
   const int64_t reps = ctx.params().getInt("time_repeats");
@@ -122,6 +186,7 @@ void sampleAndReport(StageContext& ctx, std::shared_ptr<const soft::SoftField> f
       mx = std::max(mx, std::fabs(double(ref.values()[i]) - double(vol.values()[i])));
     ctx.metric("direct_max_abs_diff", mx);
   }
+  st.bytes = vol.bytes();
   fieldCounters().report(ctx, st);
   ctx.metric("saved_fraction",
              st.all_pairs ? double(st.all_pairs - st.primitive_evaluations) / double(st.all_pairs) : 0);
