@@ -283,6 +283,10 @@ class PendingTiles {
 
   /// The decided states of tile `key` ([z][y][x], -1 outside the grid); computed on first use.
   const std::array<int8_t, 512>& decide(uint64_t key, BlockCounts& n) {
+    {
+      Map::const_accessor r;  // a shared lock for tiles already decided: most lookups
+      if (map_.find(r, key)) return *r->second;
+    }
     Map::accessor a;
     // Isolated: a thread holding the entry's lock must not pick up another block that waits for it.
     if (map_.insert(a, key)) tbb::this_task_arena::isolate([&] { a->second = compute(key, n); });
