@@ -29,14 +29,40 @@ inline constexpr uint32_t kNoVertex = std::numeric_limits<uint32_t>::max();
 /// Key of a vertex on an x or y grid edge of one plane: slot * 2 + axis.
 using PlaneVertex = std::pair<uint64_t, uint32_t>;
 
+/// @brief Where a tiler's volume sits in the volume whose mesh is built. A dense run tiles the
+/// volume itself (offset 0). A brick of a sparse volume (isosurface/sparse_extract.cpp) is tiled as
+/// a part of the dense volume over the grid's active box: positions, interior-vertex gradients
+/// and edge keys are computed in that volume's index space, so a brick's vertices are the dense
+/// run's vertices bit for bit and vertices on brick faces match by key.
+struct TileFrame {
+  Vec3 origin;                  ///< world position of the dense volume's voxel (0, 0, 0)
+  int64_t off[3] = {0, 0, 0};   ///< dense voxel index of this volume's voxel (0, 0, 0)
+  int64_t dims[3] = {0, 0, 0};  ///< voxels of the dense volume per axis
+  template <class T>
+  static TileFrame of(const Volume<T>& v) {
+    TileFrame f;
+    f.origin = v.origin();
+    f.dims[0] = v.nx();
+    f.dims[1] = v.ny();
+    f.dims[2] = v.nz();
+    return f;
+  }
+};
+
+/// Cells [i0, i1) x [j0, j1) x [k0, k1) of a CellGrid (grid coordinates).
+struct CellBox {
+  int64_t i0 = 0, i1 = 0, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
+};
+
 template <class T>
 class CellTiler {
  public:
   CellTiler(const Volume<T>& vol, double tau, const McOptions& opt, Mesh& mesh)
-      : vol_(vol),
+      : vol_(&vol),
         tau_(tau),
         opt_(opt),
         grid_(CellGrid::of(vol, opt.shell)),
+        frame_(TileFrame::of(vol)),
         mesh_(&mesh),
         table_(opt.table == McOptions::Table::thesis_printed ? printedTable() : mcCaseTable()) {
     if (std::isnan(tau)) throw InputError("isosurface: threshold is NaN");
@@ -80,14 +106,47 @@ class CellTiler {
   void restart(Mesh& mesh) {
     mesh_ = &mesh;
     gen_base_ += uint64_t(grid_.gz) + 2;
-    if (gen_base_ + uint64_t(grid_.gz) + 2 >= (uint64_t(1) << 32)) {
-      for (auto& c : xc_) std::fill(c.begin(), c.end(), 0);
-      for (auto& c : yc_) std::fill(c.begin(), c.end(), 0);
-      std::fill(zc_.begin(), zc_.end(), 0);
-      gen_base_ = 0;
-    }
+    clearIfStampsRunOut();
     rec_lo_ = rec_hi_ = -1;
     lo_out_ = hi_out_ = nullptr;
+    box_out_ = nullptr;
+    cells_out_ = nullptr;
+  }
+
+  /// @brief restart() on another volume (a brick) placed in `frame`: the caches grow to its
+  /// planes if needed and are reused without clearing (stamps stay above every earlier run's).
+  void rebind(const Volume<T>& vol, const TileFrame& frame, Mesh& mesh) {
+    restart(mesh);  // bumps the stamps past the previous grid's slabs
+    vol_ = &vol;
+    grid_ = CellGrid::of(vol, opt_.shell);
+    frame_ = frame;
+    const size_t plane = size_t(grid_.gx * grid_.gy);
+    if (zc_.size() < plane) {
+      for (auto& c : xc_) c.resize(plane, 0);
+      for (auto& c : yc_) c.resize(plane, 0);
+      zc_.resize(plane, 0);
+    }
+    clearIfStampsRunOut();
+  }
+
+  /// @brief Records (dense edge key, vertex) for the vertices created on the faces of `box`
+  /// other than along their own edge (the vertices a neighbouring box also creates); the key is
+  /// denseEdgeKey() of the edge.
+  void recordBoxFaces(const CellBox& box, std::vector<PlaneVertex>* out) {
+    box_ = box;
+    box_out_ = out;
+  }
+
+  /// Records, for every triangle added, the dense cell key ((k * cy + j) * cx + i in the dense
+  /// cell grid): sorting by it gives the dense run's triangle order.
+  void recordTriangleCells(std::vector<uint64_t>* out) { cells_out_ = out; }
+
+  /// Key of the grid edge from grid point (gi, gj, gk) along `axis`, in the dense grid.
+  uint64_t denseEdgeKey(int64_t gi, int64_t gj, int64_t gk, int axis) const {
+    const int64_t p2 = 2 * grid_.pad;
+    const uint64_t gx = uint64_t(frame_.dims[0] + p2), gy = uint64_t(frame_.dims[1] + p2);
+    const uint64_t x = uint64_t(gi + frame_.off[0]), y = uint64_t(gj + frame_.off[1]), z = uint64_t(gk + frame_.off[2]);
+    return ((z * gy + y) * gx + x) * 3 + uint64_t(axis);
   }
 
   /// The table derived from Table 2.3 exactly as printed (see mc_tables.h).
@@ -109,29 +168,36 @@ class CellTiler {
   /// With `trim`, cells in the parts of a row where all four sample rows around it are constant
   /// and equal are skipped without being examined (the row trimming of flying edges).
   void tileSlabs(int64_t k0, int64_t k1, McStats& st, bool trim) {
-    if (grid_.empty() || k0 >= k1) return;
+    tileBox({0, grid_.cx(), 0, grid_.cy(), k0, k1}, st, trim);
+  }
+
+  /// @brief tileSlabs() restricted to the cells of `box` (a sparse volume's brick within the
+  /// halo its volume holds for the gradients): the same cells in the same order as the dense
+  /// traversal restricted to the box.
+  void tileBox(const CellBox& box, McStats& st, bool trim) {
+    if (grid_.empty() || box.k0 >= box.k1 || box.j0 >= box.j1 || box.i0 >= box.i1) return;
     const size_t plane = size_t(grid_.gx * grid_.gy);
     std::vector<uint8_t> in_lo(plane), in_hi(plane);
     std::vector<RowInfo> ri_lo(size_t(grid_.gy)), ri_hi(size_t(grid_.gy));
-    fillInside(k0, in_lo, trim ? &ri_lo : nullptr);
-    const int64_t gx = grid_.gx, cx = grid_.cx();
-    for (int64_t gk = k0; gk < k1; ++gk) {
+    fillInside(box.k0, in_lo, trim ? &ri_lo : nullptr);
+    const int64_t gx = grid_.gx;
+    for (int64_t gk = box.k0; gk < box.k1; ++gk) {
       fillInside(gk + 1, in_hi, trim ? &ri_hi : nullptr);
-      for (int64_t gj = 0; gj + 1 < grid_.gy; ++gj) {
-        int64_t i_begin = 0, i_end = cx;
+      for (int64_t gj = box.j0; gj < box.j1; ++gj) {
+        int64_t i_begin = box.i0, i_end = box.i1;
         if (trim) {
           const RowInfo* r[4] = {&ri_lo[size_t(gj)], &ri_lo[size_t(gj + 1)], &ri_hi[size_t(gj)],
                                  &ri_hi[size_t(gj + 1)]};
           bool first_eq = true, last_eq = true;
-          int64_t lo = cx, hi = 0;
+          int64_t lo = grid_.cx(), hi = 0;
           for (const RowInfo* q : r) {
             first_eq &= q->first == r[0]->first;
             last_eq &= q->last == r[0]->last;
             lo = std::min<int64_t>(lo, q->lo);
             hi = std::max<int64_t>(hi, q->hi);
           }
-          i_begin = first_eq ? lo : 0;
-          i_end = last_eq ? hi : cx;
+          if (first_eq) i_begin = std::max(i_begin, lo);
+          if (last_eq) i_end = std::min(i_end, hi);
         }
         const uint8_t* a = in_lo.data() + gj * gx;
         const uint8_t* b = a + gx;
@@ -202,7 +268,7 @@ class CellTiler {
   double value(int64_t gi, int64_t gj, int64_t gk) const {
     const int64_t i = gi - grid_.pad, j = gj - grid_.pad, k = gk - grid_.pad;
     if (!real(i, j, k)) return -std::numeric_limits<double>::infinity();
-    return double(vol_.at(i, j, k));
+    return double(vol_->at(i, j, k));
   }
 
   /// Sets counts in st; computes mesh normals if asked for.
@@ -227,22 +293,22 @@ class CellTiler {
   };
 
   bool real(int64_t i, int64_t j, int64_t k) const {
-    return i >= 0 && j >= 0 && k >= 0 && i < vol_.nx() && j < vol_.ny() && k < vol_.nz();
+    return i >= 0 && j >= 0 && k >= 0 && i < vol_->nx() && j < vol_->ny() && k < vol_->nz();
   }
 
   void fillInside(int64_t gk, std::vector<uint8_t>& flags, std::vector<RowInfo>* rows) const {
     const int64_t k = gk - grid_.pad, pad = grid_.pad, gx = grid_.gx;
-    const bool kreal = k >= 0 && k < vol_.nz();
+    const bool kreal = k >= 0 && k < vol_->nz();
     for (int64_t gj = 0; gj < grid_.gy; ++gj) {
       const int64_t j = gj - pad;
       uint8_t* f = flags.data() + gj * gx;
-      if (!kreal || j < 0 || j >= vol_.ny()) {
+      if (!kreal || j < 0 || j >= vol_->ny()) {
         std::fill(f, f + gx, uint8_t(0));
       } else {
-        const T* src = &vol_.at(0, j, k);
+        const T* src = &vol_->at(0, j, k);
         if (pad) f[0] = f[gx - 1] = 0;
         uint8_t* dst = f + pad;
-        const int64_t n = vol_.nx();
+        const int64_t n = vol_->nx();
         if constexpr (std::is_integral_v<T>) {
           // v >= tau  <=>  v >= ceil(tau) for integers: an integer compare the compiler vectorises.
           if (all_in_) std::fill(dst, dst + n, uint8_t(1));
@@ -315,11 +381,34 @@ class CellTiler {
       edges = mc.edges;
       ntri = mc.ntri;
     }
-    for (int t = 0; t < ntri; ++t) {
-      uint32_t a = v[edges[3 * t]], b = v[edges[3 * t + 1]], d = v[edges[3 * t + 2]];
-      if (flip_) std::swap(b, d);
-      mesh_->addTriangle(a, b, d);
+    for (int t = 0; t < ntri; ++t) addTriangle(v[edges[3 * t]], v[edges[3 * t + 1]], v[edges[3 * t + 2]], gi, gj, gk);
+  }
+
+  void addTriangle(uint32_t a, uint32_t b, uint32_t d, int64_t gi, int64_t gj, int64_t gk) {
+    if (flip_) std::swap(b, d);
+    mesh_->addTriangle(a, b, d);
+    if (cells_out_) {
+      const int64_t p2 = 2 * grid_.pad;
+      const uint64_t cx = uint64_t(frame_.dims[0] + p2 - 1), cy = uint64_t(frame_.dims[1] + p2 - 1);
+      const uint64_t x = uint64_t(gi + frame_.off[0]), y = uint64_t(gj + frame_.off[1]),
+                     z = uint64_t(gk + frame_.off[2]);
+      cells_out_->push_back((z * cy + y) * cx + x);
     }
+  }
+
+  /// Whether the edge from grid point a along `axis` lies on a face of box_ that a neighbouring
+  /// box shares (a coordinate other than `axis` on the box's first or last grid plane).
+  bool onBoxFace(int64_t ai, int64_t aj, int64_t ak, int axis) const {
+    return (axis != 0 && (ai == box_.i0 || ai == box_.i1)) || (axis != 1 && (aj == box_.j0 || aj == box_.j1)) ||
+           (axis != 2 && (ak == box_.k0 || ak == box_.k1));
+  }
+
+  void clearIfStampsRunOut() {
+    if (gen_base_ + uint64_t(grid_.gz) + 2 < (uint64_t(1) << 32)) return;
+    for (auto& c : xc_) std::fill(c.begin(), c.end(), 0);
+    for (auto& c : yc_) std::fill(c.begin(), c.end(), 0);
+    std::fill(zc_.begin(), zc_.end(), 0);
+    gen_base_ = 0;
   }
 
   /// Index of the vertex on edge e of cell (gi, gj, gk), creating it on first use. The caches
@@ -342,6 +431,7 @@ class CellTiler {
     if ((*entry >> 32) == stamp) return uint32_t(*entry);
     const uint32_t idx = makeVertex(ai - grid_.pad, aj - grid_.pad, ak - grid_.pad, axis);
     *entry = stamp << 32 | idx;
+    if (box_out_ && onBoxFace(ai, aj, ak, axis)) box_out_->push_back({denseEdgeKey(ai, aj, ak, axis), idx});
     if (axis != 2) {
       if (lo_out_ && ak == rec_lo_) lo_out_->push_back({uint64_t(slot) * 2 + uint64_t(axis), idx});
       if (hi_out_ && ak == rec_hi_) hi_out_->push_back({uint64_t(slot) * 2 + uint64_t(axis), idx});
@@ -352,14 +442,14 @@ class CellTiler {
   /// vol.gradient() with a branch-free interior path (bit-identical: the same differences
   /// divided by the same 2 h).
   Vec3 gradient(int64_t i, int64_t j, int64_t k) const {
-    if (i > 0 && j > 0 && k > 0 && i + 1 < vol_.nx() && j + 1 < vol_.ny() && k + 1 < vol_.nz()) {
-      const T* p = &vol_.at(i, j, k);
-      const int64_t sy = vol_.nx(), sz = vol_.nx() * vol_.ny();
-      return {(double(p[1]) - double(p[-1])) / (2.0 * vol_.spacing().x),
-              (double(p[sy]) - double(p[-sy])) / (2.0 * vol_.spacing().y),
-              (double(p[sz]) - double(p[-sz])) / (2.0 * vol_.spacing().z)};
+    if (i > 0 && j > 0 && k > 0 && i + 1 < vol_->nx() && j + 1 < vol_->ny() && k + 1 < vol_->nz()) {
+      const T* p = &vol_->at(i, j, k);
+      const int64_t sy = vol_->nx(), sz = vol_->nx() * vol_->ny();
+      return {(double(p[1]) - double(p[-1])) / (2.0 * vol_->spacing().x),
+              (double(p[sy]) - double(p[-sy])) / (2.0 * vol_->spacing().y),
+              (double(p[sz]) - double(p[-sz])) / (2.0 * vol_->spacing().z)};
     }
-    return vol_.gradient(i, j, k);
+    return vol_->gradient(i, j, k);
   }
 
   /// `vals` if the caller has the cell's eight corner values, else they are read into `local`.
@@ -387,11 +477,8 @@ class CellTiler {
         v[12 + c] = interiorVertex(gi, gj, gk, pts[c], v, used_edges_[caseOf8(vals)]);
       st.interior_vertices += tl.ninterior;
     }
-    for (int t = 0; t < tl.ntri; ++t) {
-      uint32_t a = v[tl.verts[3 * t]], b = v[tl.verts[3 * t + 1]], d = v[tl.verts[3 * t + 2]];
-      if (flip_) std::swap(b, d);
-      mesh_->addTriangle(a, b, d);
-    }
+    for (int t = 0; t < tl.ntri; ++t)
+      addTriangle(v[tl.verts[3 * t]], v[tl.verts[3 * t + 1]], v[tl.verts[3 * t + 2]], gi, gj, gk);
   }
 
   /// A vertex inside cell (gi, gj, gk) at cell-local position `local` with the gradient normal
@@ -399,11 +486,11 @@ class CellTiler {
   /// mean of the cell's edge-vertex normals.
   uint32_t interiorVertex(int64_t gi, int64_t gj, int64_t gk, const Vec3& local, const uint32_t* v, uint16_t used) {
     if (mesh_->numVertices() >= size_t(kNoVertex)) throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
-    const Vec3 ijk{double(gi - grid_.pad) + local.x, double(gj - grid_.pad) + local.y,
-                   double(gk - grid_.pad) + local.z};
-    mesh_->addVertex(vol_.indexToWorld(ijk));
+    const Vec3 ijk{double(gi - grid_.pad + frame_.off[0]) + local.x, double(gj - grid_.pad + frame_.off[1]) + local.y,
+                   double(gk - grid_.pad + frame_.off[2]) + local.z};
+    mesh_->addVertex(frame_.origin + cmul(ijk, vol_->spacing()));  // Volume::indexToWorld in the frame
     if (opt_.normals == McOptions::Normals::gradient) {
-      Vec3 n = normalize(-vol_.gradientAt(ijk));
+      Vec3 n = normalize(-gradientAt(ijk));
       if (n == Vec3{}) {
         Vec3 s;
         for (int e = 0; e < 12; ++e)
@@ -413,6 +500,27 @@ class CellTiler {
       mesh_->addNormal(n);
     }
     return uint32_t(mesh_->numVertices() - 1);
+  }
+
+  /// @brief Volume::gradientAt() of the dense volume at dense index position `ijk` (the same
+  /// clamping, corners and weights), reading the corner gradients from this tiler's volume.
+  Vec3 gradientAt(const Vec3& ijk) const {
+    const int64_t* n = frame_.dims;
+    const double fx = std::clamp(ijk.x, 0.0, double(n[0] - 1));
+    const double fy = std::clamp(ijk.y, 0.0, double(n[1] - 1));
+    const double fz = std::clamp(ijk.z, 0.0, double(n[2] - 1));
+    const int64_t i = std::min<int64_t>(int64_t(fx), std::max<int64_t>(n[0] - 2, 0));
+    const int64_t j = std::min<int64_t>(int64_t(fy), std::max<int64_t>(n[1] - 2, 0));
+    const int64_t k = std::min<int64_t>(int64_t(fz), std::max<int64_t>(n[2] - 2, 0));
+    const double u = fx - double(i), v = fy - double(j), w = fz - double(k);
+    Vec3 g;
+    for (int c = 0; c < 8; ++c) {
+      const int64_t a = std::min(i + (c & 1), n[0] - 1), b = std::min(j + ((c >> 1) & 1), n[1] - 1),
+                    e = std::min(k + ((c >> 2) & 1), n[2] - 1);
+      const double wt = ((c & 1) ? u : 1 - u) * (((c >> 1) & 1) ? v : 1 - v) * (((c >> 2) & 1) ? w : 1 - w);
+      g += vol_->gradient(a - frame_.off[0], b - frame_.off[1], e - frame_.off[2]) * wt;
+    }
+    return g;
   }
 
   /// A loop centre: the mean of the loop's edge points (and of their normals).
@@ -450,7 +558,7 @@ class CellTiler {
       t = 0;
       n[axis] = dir;
     } else {
-      const double va = double(vol_.at(i, j, k)), vb = double(vol_.at(b[0], b[1], b[2]));
+      const double va = double(vol_->at(i, j, k)), vb = double(vol_->at(b[0], b[1], b[2]));
       // Exactly one end is inside (>= tau), so va != vb and t lies in [0, 1).
       t = std::clamp((tau_ - va) / (vb - va), 0.0, 1.0);
       if (gradient_normals) {
@@ -466,10 +574,10 @@ class CellTiler {
         }
       }
     }
-    double p[3] = {double(i), double(j), double(k)};
+    double p[3] = {double(i + frame_.off[0]), double(j + frame_.off[1]), double(k + frame_.off[2])};
     p[axis] += t;
-    const Vec3& o = vol_.origin();
-    const Vec3& s = vol_.spacing();
+    const Vec3& o = frame_.origin;
+    const Vec3& s = vol_->spacing();
     auto& pos = mesh_->positions;
     pos.push_back(float(o.x + p[0] * s.x));
     pos.push_back(float(o.y + p[1] * s.y));
@@ -483,10 +591,11 @@ class CellTiler {
     return uint32_t(nv);
   }
 
-  const Volume<T>& vol_;
+  const Volume<T>* vol_;
   const double tau_;
   const McOptions opt_;
-  const CellGrid grid_;
+  CellGrid grid_;
+  TileFrame frame_;  ///< where vol's samples sit in the volume whose mesh is built (see TileFrame)
   Mesh* mesh_;
   uint64_t gen_base_ = 0;  ///< added to every cache stamp (see restart())
   const std::array<McCase, 256>& table_;
@@ -502,6 +611,9 @@ class CellTiler {
   bool all_in_ = false, none_in_ = false;
   int64_t rec_lo_ = -1, rec_hi_ = -1;
   std::vector<PlaneVertex>*lo_out_ = nullptr, *hi_out_ = nullptr;
+  CellBox box_;                                  ///< see recordBoxFaces()
+  std::vector<PlaneVertex>* box_out_ = nullptr;  ///< see recordBoxFaces()
+  std::vector<uint64_t>* cells_out_ = nullptr;   ///< see recordTriangleCells()
 };
 
 /// @brief The extraction every candidate-set traversal shares: a tiler over `vol`, a CellMask
