@@ -15,6 +15,7 @@
 #include "isosurface/marching_tetrahedra.h"
 #include "isosurface/mc33.h"
 #include "isosurface/octree.h"
+#include "isosurface/sparse_extract.h"
 #include "stages/threshold_range.h"
 
 namespace voxlab {
@@ -116,6 +117,58 @@ const CounterTable<TilingReport>& tilingCounters() {
   return t;
 }
 
+/// The counters of the sparse path (iso.marching_cubes and iso.fast on a sparse input; 0 on a
+/// dense one): how many bricks the tree made candidates, skipped and tiled.
+const CounterTable<isosurface::SparseExtractStats>& sparseCounters() {
+  using S = isosurface::SparseExtractStats;
+  static const CounterTable<S> t = {
+      {"sparse_bricks",
+       "sparse input: candidate bricks of cells (next to a leaf, a tile face with values across tau, the shell)",
+       &S::bricks_candidate},
+      {"sparse_bricks_skipped", "sparse input: candidates whose corner values provably lie on one side of tau",
+       &S::bricks_skipped},
+      {"sparse_bricks_visited", "sparse input: bricks densified with their halo and tiled", &S::bricks_visited},
+      {"sparse_merged_vertices", "sparse input: duplicate vertices on brick faces removed by edge key",
+       &S::merged_vertices}};
+  return t;
+}
+
+/// A tiling stage that reads sparse input directly: the volume port takes either storage and
+/// the sparse counters follow the stage's own.
+StageInfo sparseAware(StageInfo i) {
+  i.inputs[0].storage = Storage::either;
+  i.inputs[0].doc = "scalar volume, dense or sparse (sparse: extracted brick by brick, never densified whole)";
+  sparseCounters().appendTo(i.counters);
+  return i;
+}
+
+/// The sparse path of iso.marching_cubes and iso.fast: the range warning of the dense path on
+/// the samples densify() would give, then sparseExtract() reported like the dense extraction.
+void runSparse(StageContext& ctx, bool parallel) {
+  const SparseVolume& sv = ctx.sparse();
+  const double tau = ctx.params().getDouble("threshold");
+  if (sv.activeVoxels() == 0) ctx.warn("the sparse volume has no active voxels: the surface is empty");
+  else {
+    const auto [lo, hi] = isosurface::sparseSampleRange(sv);
+    warnThresholdRange(ctx, tau, lo, hi, "the surface is empty");
+  }
+  isosurface::SparseExtractOptions o;
+  o.mc = mcOptions(ctx.params());
+  o.parallel = parallel;
+  o.trim = parallel;
+  isosurface::SparseExtractStats ss;
+  Timer t;
+  Mesh m = isosurface::sparseExtract(sv, tau, o, &ss);
+  ctx.timing("extract_ms", t.ms());
+  TilingReport st;
+  static_cast<McStats&>(st) = ss.mc;
+  st.mesh_bytes = m.bytes();
+  st.extra_bytes = ss.brick_bytes;
+  tilingCounters().report(ctx, st);
+  sparseCounters().report(ctx, ss);
+  ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
+}
+
 /// Stages without a build phase have no query/build split: their parameters are plain.
 StageInfo plainParams(StageInfo i) {
   for (auto& p : i.params) p.query = false;
@@ -162,15 +215,19 @@ StageInfo tilingInfo(const char* name, const char* thesis, std::string doc) {
 class MarchingCubesStage : public Stage {
  public:
   static StageInfo info() {
-    return plainParams(tilingInfo(
+    return sparseAware(plainParams(tilingInfo(
         "iso.marching_cubes", "§2.2",
         "Marching cubes: brute-force traversal of every cell in z, y, x order, case table derived from the 20 base "
         "cases of Table 2.3 by the rotations and transpositions of Tables 2.1-2.2; a sample is inside iff value >= "
         "threshold (eq. 2.5, 'inside or on'); one shared vertex per transverse edge; triangles counter-clockwise "
         "seen from outside; optional virtual shell of outside values so surfaces close at the border; ambiguous "
-        "faces by the plain table, facial average or asymptotic decider."));
+        "faces by the plain table, facial average or asymptotic decider. A sparse input is extracted over the "
+        "bricks of cells next to its leaves and value changes only (the same triangles as on the densified "
+        "volume).")));
   }
   void run(StageContext& ctx) override {
+    if (ctx.isSparse()) return runSparse(ctx, /*parallel=*/false);
+    sparseCounters().report(ctx, {});
     runTiling(
         ctx,
         [&](double tau, const McOptions& o, McStats& st) {
@@ -475,12 +532,13 @@ class FastStage : public Stage {
         "Our fastest single-threshold extractor: the shared tiler over fixed chunks of z-slabs in parallel (TBB) "
         "with flying-edges-style row trimming, chunk meshes joined in order with boundary vertices merged. "
         "Byte-identical output for any thread count; the same triangles as iso.marching_cubes with the same "
-        "ambiguity option (vertex order is chunk-major).");
+        "ambiguity option (vertex order is chunk-major). A sparse input is extracted over the bricks of cells next "
+        "to its leaves and value changes only, bricks in parallel (the same triangles as on the densified volume).");
     i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs",
                             "z-slabs per parallel work unit (fixed, so the "
                             "output does not depend on the thread count)"));
     counters().appendTo(i.counters);
-    return plainParams(i);
+    return sparseAware(plainParams(i));
   }
   static const CounterTable<isosurface::FastStats>& counters() {
     using F = isosurface::FastStats;
@@ -490,6 +548,11 @@ class FastStage : public Stage {
     return t;
   }
   void run(StageContext& ctx) override {
+    if (ctx.isSparse()) {
+      counters().report(ctx, {});
+      return runSparse(ctx, /*parallel=*/true);
+    }
+    sparseCounters().report(ctx, {});
     const Params& p = ctx.params();
     isosurface::FastStats fs;
     runTiling(

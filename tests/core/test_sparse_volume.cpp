@@ -96,8 +96,9 @@ TEST(SparseVolume, EmptyGridDoesNotDensify) {
   EXPECT_THROW(densify(s), InputError);
 }
 
-// source.vdb hands its grid on sparse; iso.marching_cubes reads dense, so the driver densifies
-// the active box once and reports it; the surface is the dense path's, triangle for triangle.
+// source.vdb hands its grid on sparse; iso.mc33 reads dense, so the driver densifies the active
+// box once and reports it; iso.marching_cubes reads the grid itself (no conversion); both
+// surfaces are the dense path's, triangle for triangle.
 TEST(SparseVolume, SparseSourceFlowsToADenseStageThroughOneRecordedConversion) {
   namespace fs = std::filesystem;
   const fs::path dir = testutil::freshDir("sparse", "data");
@@ -109,6 +110,7 @@ TEST(SparseVolume, SparseSourceFlowsToADenseStageThroughOneRecordedConversion) {
   io::writeNrrd(AnyVolume(dense), (dir / "shell.nrrd").string(), false);
   const std::string steps =
       "steps:\n  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}\n"
+      "  - {stage: iso.mc33, label: m33, params: {threshold: 0}}\n"
       "outputs: {volumes: vdb, images: false}\n";
   const auto s = testutil::runYaml("experiment: tests/sparse\ndatasets:\n  shell: {stage: source.vdb, params: {path: " +
                                        (dir / "shell.vdb").string() + "}}\n" + steps,
@@ -127,9 +129,12 @@ TEST(SparseVolume, SparseSourceFlowsToADenseStageThroughOneRecordedConversion) {
   const SparseVolume again = io::readSparseVdb((dir / "again.vdb").string(), "again");
   EXPECT_EQ(again.activeVoxels(), back.activeVoxels());
   EXPECT_EQ(again.bytes(), back.bytes());
-  EXPECT_EQ(testutil::num(s, 0, "mc.densify_bytes"), double(dense.bytes()));
+  EXPECT_EQ(testutil::num(s, 0, "m33.densify_bytes"), double(dense.bytes()));
+  EXPECT_EQ(s.cell(0, "mc.densify_bytes"), "") << "iso.marching_cubes reads the sparse volume itself";
+  EXPECT_GT(testutil::num(s, 0, "mc.sparse_bricks_visited"), 0);
+  EXPECT_EQ(s.cell(0, "m33.triangles"), d.cell(0, "m33.triangles"));
   EXPECT_GT(testutil::num(s, 0, "mc.triangles"), 1000);
   EXPECT_EQ(s.cell(0, "mc.triangles"), d.cell(0, "mc.triangles"));
   EXPECT_EQ(s.cell(0, "mc.vertices"), d.cell(0, "mc.vertices"));
-  EXPECT_EQ(d.cell(0, "mc.densify_bytes"), "") << "no sparse producer, no conversion column";
+  EXPECT_EQ(d.cell(0, "m33.densify_bytes"), "") << "no sparse producer, no conversion column";
 }
