@@ -2,7 +2,7 @@
 experiment: examples/vdb_level_set
 title: An OpenVDB narrow-band level set read back and tiled
 datasets:
-  bunny: {stage: source.vdb, params: {path: results/thesis/fig_5_7b/bunny_in_cthead.vdb}}
+  bunny: {stage: source.vdb, params: {path: ../../results/thesis/fig_5_7b/bunny_in_cthead.vdb}}
 steps:
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}
   - {stage: metric.mesh_topology, label: topo}

@@ -41,15 +41,21 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
   volumes: none
+inputs:
+  bunny:
+    - path: results/thesis/fig_5_7b/bunny_in_cthead.vdb
+      grid: sdf
+      type: float
 run:
-  git_revision: 1bb78bba57ef-dirty
+  git_revision: 2acf9b440e80-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/examples/vdb_level_set.yaml
-  config_key: 466dd4f3dff23a0e
+  config_key: 2ee2062835f8849f
   quick: false
   shard: 0/1
   hosts:
