@@ -56,12 +56,32 @@ CellBox brickCells(const BrickPlan& p, const Index3& b, const Index3& v0) {
   return {c0[0], c1[0], c0[1], c1[1], c0[2], c1[2]};
 }
 
-/// One thread's tiler and brick volume, rebound to each brick it tiles.
+/// One thread's tiler, brick volume and scratch outputs, reused for each brick it tiles: a brick
+/// is tiled into the scratch (whose capacity stays) and copied out at its exact size, so the
+/// bricks held until the join carry no growth slack.
 template <class T>
 struct Worker {
   Volume<T> vol;
   std::unique_ptr<detail::CellTiler<T>> tiler;
+  Mesh mesh;
+  std::vector<PlaneVertex> faces;
+  std::vector<uint64_t> cells;
 };
+
+/// The worker's scratch outputs moved into the brick at their exact sizes.
+template <class T>
+void keepExact(Worker<T>& w, Brick& out) {
+  out.mesh.positions.assign(w.mesh.positions.begin(), w.mesh.positions.end());
+  out.mesh.normals.assign(w.mesh.normals.begin(), w.mesh.normals.end());
+  out.mesh.triangles.assign(w.mesh.triangles.begin(), w.mesh.triangles.end());
+  out.faces.assign(w.faces.begin(), w.faces.end());
+  out.cells.assign(w.cells.begin(), w.cells.end());
+  w.mesh.positions.clear();
+  w.mesh.normals.clear();
+  w.mesh.triangles.clear();
+  w.faces.clear();
+  w.cells.clear();
+}
 
 template <class T>
 void tileBrick(const SparseVolume& s, const BrickPlan& p, const Index3& b, double tau, const SparseExtractOptions& opt,
@@ -76,14 +96,15 @@ void tileBrick(const SparseVolume& s, const BrickPlan& p, const Index3& b, doubl
     f.off[a] = v0[a] - p.lo[a];
     f.dims[a] = p.hi[a] - p.lo[a] + 1;
   }
-  if (!w.tiler) w.tiler = std::make_unique<detail::CellTiler<T>>(w.vol, tau, opt.mc, out.mesh);
+  if (!w.tiler) w.tiler = std::make_unique<detail::CellTiler<T>>(w.vol, tau, opt.mc, w.mesh);
   detail::CellTiler<T>& t = *w.tiler;
-  t.rebind(w.vol, f, out.mesh);
+  t.rebind(w.vol, f, w.mesh);
   const CellBox box = brickCells(p, b, v0);
-  t.recordBoxFaces(box, &out.faces);
-  if (opt.mc.normals == McOptions::Normals::mesh) t.recordTriangleCells(&out.cells);
+  t.recordBoxFaces(box, &w.faces);
+  if (opt.mc.normals == McOptions::Normals::mesh) t.recordTriangleCells(&w.cells);
   t.tileBox(box, out.st, opt.trim);
   t.finish(out.st, /*mesh_normals=*/false);
+  keepExact(w, out);
 }
 
 template <class T>
