@@ -279,6 +279,13 @@ std::pair<double, double> sparseSampleRange(const SparseVolume& s) {
       part.intersect(box);
       if (part.empty()) continue;
       covered += part.volume();
+      if (part == leaf->getNodeBoundingBox()) {  // the whole leaf: its buffer in one sweep
+        const auto* d = leaf->buffer().data();
+        const auto mm = std::minmax_element(d, d + leaf->SIZE);
+        lo = std::min(lo, double(*mm.first));
+        hi = std::max(hi, double(*mm.second));
+        continue;
+      }
       for (auto it = part.begin(); it; ++it) {
         const double v = double(leaf->getValue(*it));
         lo = std::min(lo, v);
