@@ -72,13 +72,21 @@ std::vector<DepthRange> depthBuffers(const Camera& cam, const std::vector<Plane>
   return out;
 }
 
-IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const BufferOptions& opt, DsrStats* stats) {
-  checkVolume(vol);
+namespace cutting_internal {
+
+void checkThresholds(const BufferOptions& opt) {
   if (opt.thresholds.empty()) throw InputError("cut.buffer: at least one threshold is needed");
   if (opt.thresholds.size() > 65535) throw InputError("cut.buffer: at most 65535 thresholds");
+}
+
+/// The buffer cast through the voxels of `cells` (DenseCells or SparseCellsOf<T>): one code
+/// for both, so a sparse volume's buffer equals its densified box's.
+template <class Cells>
+IntersectionBuffer castCells(const Cells& cells, const TransverseBits& bits, const Camera& cam,
+                             const BufferOptions& opt, DsrStats* stats) {
+  const CellFrame& frame = cells.frame;
   const int w = cam.width(), h = cam.height();
-  TransverseBits bits(vol, opt.thresholds);
-  const DepthCue cue = depthCue(cam, vol.worldMin(), vol.worldMax());
+  const DepthCue cue = depthCue(cam, frame.worldMin(), frame.worldMax());
   const int tile = std::max(opt.tile, 1);
   const int tx = (w + tile - 1) / tile, ty = (h + tile - 1) / tile;
   struct TileOut {
@@ -89,13 +97,13 @@ IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const
   DsrStats st = forTiles<DsrStats>(w, h, tile, [&](int x0, int y0, int x1, int y1, DsrStats& ts) {
     TileOut& out = tiles[size_t(y0 / tile) * size_t(tx) + size_t(x0 / tile)];
     out.count.assign(size_t(x1 - x0) * size_t(y1 - y0), 0);
-    CellTracer tracer(vol, bits, opt.thresholds, opt.intersection);
+    CellTracer<Cells> tracer(cells, bits, opt.thresholds, opt.intersection);
     size_t q = 0;
     for (int y = y0; y < y1; ++y)
       for (int x = x0; x < x1; ++x, ++q) {
         ++ts.rays;
         const Ray ray = cam.ray(x, y);
-        const IRay ir = toIndex(vol, ray, 0, 0);
+        const IRay ir = toIndex(frame, ray, 0, 0);
         if (!(ir.t0 <= ir.t1)) continue;
         ++ts.rays_in_box;
         uint32_t k = 0;
@@ -148,6 +156,29 @@ IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const
   st.bit_volume_bytes = bits.bytes();
   if (stats) *stats = st;
   return buf;
+}
+
+}  // namespace cutting_internal
+
+IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const BufferOptions& opt, DsrStats* stats) {
+  checkVolume(vol);
+  cutting_internal::checkThresholds(opt);
+  const TransverseBits bits(vol, opt.thresholds);
+  return cutting_internal::castCells(DenseCells(vol), bits, cam, opt, stats);
+}
+
+IntersectionBuffer castBuffer(const SparseCells& cells, const Camera& cam, const BufferOptions& opt, DsrStats* stats) {
+  checkFrame(cells.frame());
+  cutting_internal::checkThresholds(opt);
+  const TransverseBits bits(cells, opt.thresholds);
+  IntersectionBuffer b =
+      std::visit([&](const auto& c) { return cutting_internal::castCells(c, bits, cam, opt, stats); }, cells.cells);
+  if (stats) {
+    stats->slot_table_bytes = cells.bytes();
+    stats->leaf_slots = std::visit([](const auto& c) { return c.leaf_slots; }, cells.cells);
+    stats->bit_blocks_examined = bits.blocksExamined();
+  }
+  return b;
 }
 
 namespace {

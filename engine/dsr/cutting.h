@@ -47,6 +47,10 @@ struct BufferOptions {
 /// @brief Casts every ray once and stores all its surface intersections (§4.5.3).
 IntersectionBuffer castBuffer(const Volume<float>& vol, const Camera& cam, const BufferOptions& opt,
                               DsrStats* stats = nullptr);
+/// @brief As castBuffer on the densified box of a sparse volume, read through its slot table:
+/// the same buffer and counters, no dense copy.
+IntersectionBuffer castBuffer(const SparseCells& cells, const Camera& cam, const BufferOptions& opt,
+                              DsrStats* stats = nullptr);
 
 struct ExtractStats {
   uint64_t comparisons = 0;   ///< depth comparisons against Dnear / Dfar

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "dsr/shading.h"
+#include "dsr/sparse_cells.h"
 
 namespace voxlab::dsr {
 
@@ -71,6 +72,10 @@ struct DsrStats {
   uint64_t texture_samples = 0;    ///< texture values sampled
   uint64_t transverse_cells = 0;   ///< set bits in the bit volume
   uint64_t bit_volume_bytes = 0;
+  // sparse input only (0 for a dense volume): what reading the tree through its slot table cost
+  uint64_t slot_table_bytes = 0;     ///< the slot table (one slot per 8³ leaf position of the box)
+  uint64_t leaf_slots = 0;           ///< slots holding a leaf (the rest are tiles or background)
+  uint64_t bit_blocks_examined = 0;  ///< 8³ blocks of cells whose cells the bit volume build tested
   DsrStats& operator+=(const DsrStats& o);
 };
 
@@ -80,6 +85,9 @@ class TransverseBits {
  public:
   TransverseBits() = default;
   TransverseBits(const Volume<float>& v, const std::vector<double>& thresholds);
+  /// The same bits from a sparse volume's slot table (sparse_bits.cpp): only the 8³ blocks of
+  /// cells whose slots' ranges hold a threshold are looked at.
+  TransverseBits(const SparseCells& s, const std::vector<double>& thresholds);
   bool test(int64_t i, int64_t j, int64_t k) const {
     return (words_[size_t((k * cy_ + j) * wpr_ + (i >> 6))] >> (i & 63)) & 1u;
   }
@@ -94,13 +102,24 @@ class TransverseBits {
   int64_t wordsPerRow() const { return wpr_; }
   size_t bytes() const { return words_.size() * sizeof(uint64_t); }  ///< the fine bit volume
   size_t blockBytes() const { return blocks_.size(); }
+  const uint8_t* blockBytesData() const { return blocks_.data(); }  ///< the coarse level, x fastest
+  /// Blocks of 8³ cells whose cells the sparse build looked at (0 for a dense build).
+  uint64_t blocksExamined() const { return blocks_examined_; }
 
  private:
+  /// The zeroed fine level for a box of cx × cy × cz cells.
+  void allocate(int64_t cx, int64_t cy, int64_t cz);
+  /// The count and the coarse level, from the fine bits.
+  void finish();
+  /// The fine bits of the candidate blocks of a slot table (sparse_bits.cpp).
+  template <class T>
+  void fillFrom(const SparseCellsOf<T>& c, const std::vector<double>& thresholds);
   int64_t cx_ = 0, cy_ = 0, cz_ = 0, wpr_ = 0;
   std::vector<uint64_t> words_;
   uint64_t count_ = 0;
   int64_t bx_ = 0, by_ = 0, bz_ = 0;
   std::vector<uint8_t> blocks_;  ///< coarse level: a byte per block of kBlock³ cells, 1 = any transverse
+  uint64_t blocks_examined_ = 0;
 };
 
 /// @brief Direct surface rendering of `vol` (float copy of the data; dimensions >= 2) at
@@ -108,5 +127,9 @@ class TransverseBits {
 RenderResult render(const Volume<float>& vol, const Camera& cam, const DsrOptions& opt, DsrStats* stats = nullptr);
 /// @brief As render with a prebuilt bit volume (for the same threshold).
 RenderResult render(const Volume<float>& vol, const TransverseBits& bits, const Camera& cam, const DsrOptions& opt,
+                    DsrStats* stats = nullptr);
+/// @brief As render on the densified box of a sparse volume, read through its slot table (no
+/// dense copy): the same image and counters as render(densify(...)) with the same options.
+RenderResult render(const SparseCells& cells, const TransverseBits& bits, const Camera& cam, const DsrOptions& opt,
                     DsrStats* stats = nullptr);
 }  // namespace voxlab::dsr

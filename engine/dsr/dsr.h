@@ -6,6 +6,8 @@
 //   voxel_shading.h / .cpp  the seven voxel shading methods (renderVoxels)      stages shade.*
 //   cutting.h / .cpp        cutting planes and the intersection buffer           stages cut.*
 //   dsr_internal.h          traversal, crossings and the tile loop the methods share
+//   sparse_cells.h / .cpp   a sparse volume's 8³ slot table, read by render / castBuffer
+//   sparse_bits.cpp         the transverse-cell bit volume from the slot table
 #pragma once
 
 #include "dsr/cutting.h"

@@ -28,11 +28,11 @@ struct IRay {
   int entry_axis = -1;  // slab axis that set t0 (-1: the ray starts inside)
 };
 
-inline IRay toIndex(const Volume<float>& vol, const Ray& r, double lo_off, double hi_off) {
+inline IRay toIndex(const CellFrame& f, const Ray& r, double lo_off, double hi_off) {
   IRay ir;
-  const Vec3 o = vol.worldToIndex(r.origin);
-  const Vec3 s = vol.spacing();
-  const double n[3] = {double(vol.nx()), double(vol.ny()), double(vol.nz())};
+  const Vec3 o = f.worldToIndex(r.origin);
+  const Vec3 s = f.spacing;
+  const double n[3] = {double(f.n[0]), double(f.n[1]), double(f.n[2])};
   ir.t0 = r.tmin;
   ir.t1 = r.tmax;
   for (int a = 0; a < 3; ++a) {
@@ -57,6 +57,28 @@ inline IRay toIndex(const Volume<float>& vol, const Ray& r, double lo_off, doubl
   }
   return ir;
 }
+inline IRay toIndex(const Volume<float>& vol, const Ray& r, double lo_off, double hi_off) {
+  return toIndex(frameOf(vol), r, lo_off, hi_off);
+}
+
+/// The voxels of a dense float volume as CellTracer reads them (SparseCellsOf is the sparse
+/// counterpart: same corners, same gradients).
+struct DenseCells {
+  explicit DenseCells(const Volume<float>& v)
+      : vol(v), frame(frameOf(v)), d(v.data()), sy(size_t(v.nx())), sz(size_t(v.nx() * v.ny())) {}
+  void corners(int64_t i, int64_t j, int64_t k, double cv[8]) const {
+    const size_t base = size_t(i) + size_t(j) * sy + size_t(k) * sz;
+    for (int q = 0; q < 8; ++q) cv[q] = d[base + ((q & 1) ? 1 : 0) + ((q & 2) ? sy : 0) + ((q & 4) ? sz : 0)];
+  }
+  /// The central-difference gradients of the cell's eight corners (bit 0 = x, 1 = y, 2 = z).
+  void cornerGradients(int64_t i, int64_t j, int64_t k, Vec3 g[8]) const {
+    for (int q = 0; q < 8; ++q) g[q] = vol.gradient(i + (q & 1), j + ((q >> 1) & 1), k + ((q >> 2) & 1));
+  }
+  const Volume<float>& vol;
+  CellFrame frame;
+  const float* d;
+  size_t sy, sz;
+};
 
 /// Trilinear value at local (u, v, w) of a cell's corners (bit 0 = x, 1 = y, 2 = z).
 inline double trilin(const double c[8], double u, double v, double w) {
@@ -250,30 +272,52 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
       tdelta[a] = kInf;
     }
   }
+  // The loop state in scalars (as traverseCells): per axis the next boundary t and the block,
+  // and the block's byte address kept incrementally, so an empty block costs a byte test.
+  const uint8_t* occupied = bits.blockBytesData();
+  const int64_t sj = nb[0], sk = nb[0] * nb[1];
+  int64_t bi = b[0], bj = b[1], bk = b[2];
+  int64_t at = (bk * nb[1] + bj) * nb[0] + bi;
+  double tx = tmax[0], ty = tmax[1], tz = tmax[2];
   double t_in = r.t0;
   int entry = r.entry_axis;
   uint64_t blocks = 0;
   for (;;) {
-    const int ax = tmax[0] < tmax[1] ? (tmax[0] < tmax[2] ? 0 : 2) : (tmax[1] < tmax[2] ? 1 : 2);
+    const int ax = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
+    const double tnext = ax == 0 ? tx : (ax == 1 ? ty : tz);
     ++blocks;
-    if (bits.block(b[0], b[1], b[2])) {
+    if (occupied[size_t(at)]) {
       IRay sub = r;
       sub.t0 = t_in;
-      sub.t1 = std::min(tmax[ax], r.t1);
+      sub.t1 = std::min(tnext, r.t1);
       sub.entry_axis = entry;
+      const int64_t bb[3] = {bi, bj, bk};
       int64_t lo[3], hi[3];
       for (int a = 0; a < 3; ++a) {
-        lo[a] = b[a] * B;
-        hi[a] = std::min(b[a] * B + B - 1, n[a] - 2);
+        lo[a] = bb[a] * B;
+        hi[a] = std::min(bb[a] * B + B - 1, n[a] - 2);
       }
       if (traverseCells(sub, lo, hi, bits.words(), bits.rowsPerSlab(), bits.wordsPerRow(), cells_out, cell)) break;
     }
-    if (tmax[ax] >= r.t1) break;
-    b[ax] += step[ax];
-    if (b[ax] < 0 || b[ax] >= nb[ax]) break;
-    t_in = tmax[ax];
-    tmax[ax] += tdelta[ax];
+    if (tnext >= r.t1) break;
+    t_in = tnext;
     entry = ax;
+    if (ax == 0) {
+      bi += step[0];
+      if (bi < 0 || bi >= nb[0]) break;
+      at += step[0];
+      tx += tdelta[0];
+    } else if (ax == 1) {
+      bj += step[1];
+      if (bj < 0 || bj >= nb[1]) break;
+      at += step[1] * sj;
+      ty += tdelta[1];
+    } else {
+      bk += step[2];
+      if (bk < 0 || bk >= nb[2]) break;
+      at += step[2] * sk;
+      tz += tdelta[2];
+    }
   }
   blocks_out += blocks;
 }
@@ -285,17 +329,15 @@ struct Crossing {
   uint16_t surface;
 };
 
-/// Finds the crossings of one ray with the iso-surfaces of `taus` (§4.4.2 linear rule or exact).
+/// Finds the crossings of one ray with the iso-surfaces of `taus` (§4.4.2 linear rule or exact)
+/// in the voxels of `Cells` (DenseCells or SparseCellsOf<T>: corners(i, j, k, cv) and gradient).
+template <class Cells>
 class CellTracer {
  public:
-  CellTracer(const Volume<float>& vol, const TransverseBits& bits, const std::vector<double>& taus, Intersection mode,
+  CellTracer(const Cells& cells, const TransverseBits& bits, const std::vector<double>& taus, Intersection mode,
              Traversal traversal = Traversal::plain)
-      : vol_(vol), v_(vol.data()), bits_(bits), taus_(taus), mode_(mode), traversal_(traversal) {
-    n_[0] = vol.nx();
-    n_[1] = vol.ny();
-    n_[2] = vol.nz();
-    sy_ = size_t(vol.nx());
-    sz_ = size_t(vol.nx() * vol.ny());
+      : cells_(cells), bits_(bits), taus_(taus), mode_(mode), traversal_(traversal) {
+    for (int a = 0; a < 3; ++a) n_[a] = cells.frame.n[a];
   }
 
   /// Calls hit(const Crossing&) -> bool stop for every crossing along the ray, front to back.
@@ -309,8 +351,7 @@ class CellTracer {
                     bool fin_valid) {
       ++tested;
       double cv[8];
-      const size_t base = size_t(c[0]) + size_t(c[1]) * sy_ + size_t(c[2]) * sz_;
-      for (int q = 0; q < 8; ++q) cv[q] = v_[base + ((q & 1) ? 1 : 0) + ((q & 2) ? sy_ : 0) + ((q & 4) ? sz_ : 0)];
+      cells_.corners(c[0], c[1], c[2], cv);
       auto local = [&](double t, int face_axis, bool at_exit, double u[3]) {
         for (int a = 0; a < 3; ++a) u[a] = std::clamp(r.o[a] + r.d[a] * t - double(c[a]), 0.0, 1.0);
         if (face_axis >= 0) u[face_axis] = (step[face_axis] > 0) == at_exit ? 1.0 : 0.0;
@@ -386,33 +427,33 @@ class CellTracer {
   /// Outward unit normal at a crossing of the last cell: −(trilinear blend of the eight
   /// central-difference gradients).
   Vec3 normal(const Crossing& x) const {
+    Vec3 grads[8];
+    cells_.cornerGradients(cell_[0], cell_[1], cell_[2], grads);
     Vec3 g;
     for (int q = 0; q < 8; ++q) {
-      const int64_t a = cell_[0] + (q & 1), b = cell_[1] + ((q >> 1) & 1), e = cell_[2] + ((q >> 2) & 1);
       const double wt = ((q & 1) ? x.u[0] : 1 - x.u[0]) * (((q >> 1) & 1) ? x.u[1] : 1 - x.u[1]) *
                         (((q >> 2) & 1) ? x.u[2] : 1 - x.u[2]);
-      g += vol_.gradient(a, b, e) * wt;
+      g += grads[q] * wt;
     }
     return -normalize(g);
   }
 
  private:
-  const Volume<float>& vol_;
-  const float* v_;
+  const Cells& cells_;
   const TransverseBits& bits_;
   const std::vector<double>& taus_;
   Intersection mode_;
   Traversal traversal_;
   int64_t n_[3];
-  size_t sy_, sz_;
   int64_t cell_[3] = {0, 0, 0};
 };
 
-inline void checkVolume(const Volume<float>& vol) {
-  if (vol.nx() < 2 || vol.ny() < 2 || vol.nz() < 2)
+inline void checkFrame(const CellFrame& f) {
+  if (f.n[0] < 2 || f.n[1] < 2 || f.n[2] < 2)
     throw InputError("direct surface rendering needs at least 2 voxels along every axis, got " +
-                     std::to_string(vol.nx()) + "x" + std::to_string(vol.ny()) + "x" + std::to_string(vol.nz()));
+                     std::to_string(f.n[0]) + "x" + std::to_string(f.n[1]) + "x" + std::to_string(f.n[2]));
 }
+inline void checkVolume(const Volume<float>& vol) { checkFrame(frameOf(vol)); }
 
 /// Runs body(x0, y0, x1, y1, stats) over the image's tiles in parallel; returns the stats summed in tile order.
 template <class S, class B>

@@ -70,7 +70,13 @@ const CounterTable<BufferReport>& bufferCounters() {
        [](R r) { return double(r.b.bytes()); }},
       {"thesis_buffer_bytes",
        "the same entries in the thesis layout (Figure 4.14): k per pixel + depth and intensity (4 + 4 bytes)",
-       [](R r) { return double(r.b.offsets.size() - 1) * 4 + double(r.b.entries.size()) * 8; }}};
+       [](R r) { return double(r.b.offsets.size() - 1) * 4 + double(r.b.entries.size()) * 8; }},
+      {"slot_table_bytes", "sparse input: size of the table of 8^3 leaf slots over the box (0 for dense)",
+       [](R r) { return double(r.st.slot_table_bytes); }},
+      {"leaf_slots", "sparse input: slots holding a leaf (the others read one tile or background value)",
+       [](R r) { return double(r.st.leaf_slots); }},
+      {"bit_blocks_examined", "sparse input: 8^3 blocks of cells the bit volume build tested",
+       [](R r) { return double(r.st.bit_blocks_examined); }}};
   return t;
 }
 
@@ -101,20 +107,22 @@ class CutBufferStage : public BuildingStage<FloatVolume> {
     i.params = bufferParams(true);
     i.params.push_back(
         query(pDoubleList("colours", {}, "", "surface colours, 3 per threshold (default: colour, then a palette)")));
-    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
+    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume, dense or sparse"})};
     i.outputs = {{"image", DataKind::Image, false, "uncut RGBA + depth"}};
     i.timings = {{"cast_buffer_ms", "casting every ray to its exit and filling the buffer (bit volume included)"}};
     i.counters = bufferCounters().columns();
     return i;
   }
-  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloat(ctx); }
+  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloatOrSparse(ctx); }
   void runWith(StageContext& ctx, const FloatVolume& fv) override {
     const Params& p = ctx.params();
-    const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
+    const dsr::CellFrame frame = fv.frame();
+    const View v = viewOf(p, frame.worldMin(), frame.worldMax());
     const dsr::BufferOptions o = bufferOptionsOf(p, "cut.buffer");
     dsr::DsrStats st;
     Timer t;
-    const dsr::IntersectionBuffer b = dsr::castBuffer(fv.vol, v.cam, o, &st);
+    const dsr::IntersectionBuffer b =
+        fv.sparse ? dsr::castBuffer(*fv.sparse, v.cam, o, &st) : dsr::castBuffer(fv.vol, v.cam, o, &st);
     ctx.timing("cast_buffer_ms", t.ms());
     bufferCounters().report(ctx, {b, st});
     ctx.outputImage("image", dsr::extractImage(b, v.cam, {},
@@ -152,7 +160,7 @@ class CutPlanesStage : public BuildingStage<BuiltBuffer> {
         query(pVec3("light", {0, 0, 0}, "",
                     "moving light: direction towards a parallel light (world); the drawn intersections are "
                     "re-shaded from their stored normals. (0, 0, 0) = the stored headlight intensities")));
-    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"}};
+    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume, dense or sparse"})};
     i.outputs = {{"image", DataKind::Image, false, "cut RGBA + depth"}};
     i.timings = {
         {"cast_buffer_ms", "building the buffer (once per build; repeated on every row that used it)"},
@@ -165,11 +173,15 @@ class CutPlanesStage : public BuildingStage<BuiltBuffer> {
   std::shared_ptr<const BuiltBuffer> buildOnce(StageContext& ctx) override {
     const Params& p = ctx.params();
     auto b = std::make_shared<BuiltBuffer>();
-    const Volume<float> vol = toFloat(ctx.volume());
-    b->view = viewOf(p, vol.worldMin(), vol.worldMax());
-    b->zmax = dsr::maxDepth(b->view.cam, vol.worldMin(), vol.worldMax());
+    // The input is read once for the buffer: a sparse one through its slot table (no dense copy).
+    const std::shared_ptr<const FloatVolume> fv = buildFloatOrSparse(ctx);
+    const dsr::CellFrame frame = fv->frame();
+    b->view = viewOf(p, frame.worldMin(), frame.worldMax());
+    b->zmax = dsr::maxDepth(b->view.cam, frame.worldMin(), frame.worldMax());
+    const dsr::BufferOptions o = bufferOptionsOf(p, "cut.planes");
     Timer t;
-    b->buf = dsr::castBuffer(vol, b->view.cam, bufferOptionsOf(p, "cut.planes"), &b->st);
+    b->buf = fv->sparse ? dsr::castBuffer(*fv->sparse, b->view.cam, o, &b->st)
+                        : dsr::castBuffer(fv->vol, b->view.cam, o, &b->st);
     b->cast_ms = t.ms();
     return b;
   }

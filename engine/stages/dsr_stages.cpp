@@ -26,7 +26,8 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
         "planes make it the full re-render that cut.planes must equal; partial mirrors on the box faces and "
         "texture mapping of a second volume (§4.4.3); traversal: blocks is the octree option as a two-level "
         "hierarchy. The float copy of the volume is built once; the bit volume once per threshold (kept for the "
-        "last four).";
+        "last four). A sparse volume is read from its tree (a table of its 8^3 leaves and tiles over the active "
+        "box, no dense copy): the same image and counters as the densified box.";
     i.builds = true;
     i.params = surfaceViewParams();
     i.params.push_back(thresholdParam());
@@ -50,7 +51,7 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
                                          "texture values mapped to 0 and 1 (empty: the texture's range)")));
     i.params.push_back(query(
         pEnum("colour_map", dsr::ColourMap::rainbow, colourMapNames(), "texture colour map (rainbow: blue to red)")));
-    i.inputs = {{"volume", DataKind::Volume, false, "scalar volume"},
+    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume, dense or sparse"}),
                 {"texture", DataKind::Volume, true,
                  "second volume for texture: true (same world frame); connect it explicitly", false, "texture=true"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB), hit (A), depth (Z), with the view as attributes"},
@@ -83,13 +84,22 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
         {"bit_volume_bytes", "size of the bit volume", &S::bit_volume_bytes},
         {"blocks_visited", "8^3 blocks traversed (traversal: blocks)", &S::blocks_visited},
         {"reflected_rays", "rays reflected by mirrors", &S::reflected_rays},
-        {"texture_samples", "texture values sampled", &S::texture_samples}};
+        {"texture_samples", "texture values sampled", &S::texture_samples},
+        {"slot_table_bytes", "sparse input: size of the table of 8^3 leaf slots over the box (0 for dense)",
+         &S::slot_table_bytes},
+        {"leaf_slots", "sparse input: slots holding a leaf (the others read one tile or background value)",
+         &S::leaf_slots},
+        {"bit_blocks_examined",
+         "sparse input: 8^3 blocks of cells the bit volume build tested (the others cannot "
+         "hold a crossing)",
+         &S::bit_blocks_examined}};
     return t;
   }
-  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloat(ctx); }
+  std::shared_ptr<const FloatVolume> buildOnce(StageContext& ctx) override { return buildFloatOrSparse(ctx); }
   void runWith(StageContext& ctx, const FloatVolume& fv) override {
     const Params& p = ctx.params();
-    const View v = viewOf(p, fv.vol.worldMin(), fv.vol.worldMax());
+    const dsr::CellFrame frame = fv.frame();
+    const View v = viewOf(p, frame.worldMin(), frame.worldMax());
     dsr::DsrOptions o;
     o.threshold = p.getDouble("threshold");
     warnThresholdRange(ctx, o.threshold, fv.lo, fv.hi, "no surface is drawn");
@@ -134,11 +144,12 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
     auto [bits, bits_ms] = fv.bitsFor(o.threshold);
     dsr::DsrStats st;
     Timer t;
-    dsr::RenderResult r = dsr::render(fv.vol, *bits, v.cam, o, &st);
+    dsr::RenderResult r =
+        fv.sparse ? dsr::render(*fv.sparse, *bits, v.cam, o, &st) : dsr::render(fv.vol, *bits, v.cam, o, &st);
     ctx.timing("render_ms", t.ms());
     ctx.timing("bits_ms", bits_ms);
     counters().report(ctx, st);
-    outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(fv.vol), true));
+    outputRender(ctx, std::move(r), viewAttrs(v, o.threshold, minSpacing(frame), true));
   }
 };
 VOXLAB_REGISTER_STAGE(DsrRenderStage);

@@ -20,6 +20,7 @@
 #include "core/error.h"
 #include "core/image.h"
 #include "core/keyed_cache.h"
+#include "core/sparse_volume.h"
 #include "core/stage.h"
 #include "core/view_params.h"
 #include "dsr/dsr.h"
@@ -120,19 +121,26 @@ struct TimedBits {
   double ms = 0;
 };
 
-/// The float copy of the volume every renderer builds once.
+/// The float copy of the volume every renderer builds once, or, for a sparse input of a stage
+/// that reads one (dsr.render, cut.*), the slot table of its tree instead (then `vol` is empty).
 struct FloatVolume {
   Volume<float> vol;
+  std::shared_ptr<const dsr::SparseCells> sparse;
   float lo = 0, hi = 0;  ///< value range, for the threshold-range warning
   /// Bit volumes of the last four thresholds (keyed by the threshold's exact bits).
   mutable KeyedCache<TimedBits> bits{4};
 
+  /// The box rendered: the volume's, or the densified box of the sparse input.
+  dsr::CellFrame frame() const { return sparse ? sparse->frame() : dsr::frameOf(vol); }
   std::pair<std::shared_ptr<const dsr::TransverseBits>, double> bitsFor(double tau) const {
     char key[32];  // the exact bits, with -0 read as 0 (they are the same threshold)
     std::snprintf(key, sizeof key, "%a", tau == 0 ? 0.0 : tau);
     const auto tb = bits.get(key, [&] {
       Timer t;
-      TimedBits b{std::make_shared<const dsr::TransverseBits>(vol, std::vector<double>{tau}), 0};
+      const std::vector<double> taus{tau};
+      TimedBits b{sparse ? std::make_shared<const dsr::TransverseBits>(*sparse, taus)
+                         : std::make_shared<const dsr::TransverseBits>(vol, taus),
+                  0};
       b.ms = t.ms();
       return b;
     });
@@ -149,7 +157,23 @@ inline std::shared_ptr<const FloatVolume> buildFloat(StageContext& ctx) {
   return f;
 }
 
+/// For a `Storage::either` input: the slot table of a sparse volume (no dense copy), else the
+/// float copy.
+inline std::shared_ptr<const FloatVolume> buildFloatOrSparse(StageContext& ctx) {
+  if (!ctx.isSparse()) return buildFloat(ctx);
+  auto f = std::make_shared<FloatVolume>();
+  f->sparse =
+      std::make_shared<const dsr::SparseCells>(dsr::sparseCells(std::make_shared<const SparseVolume>(ctx.sparse())));
+  f->lo = f->sparse->lo;
+  f->hi = f->sparse->hi;
+  const dsr::CellFrame fr = f->sparse->frame();
+  if (fr.n[0] < 2 || fr.n[1] < 2 || fr.n[2] < 2)
+    throw InputError("surface rendering needs at least 2 voxels along every axis");
+  return f;
+}
+
 inline double minSpacing(const Volume<float>& v) { return std::min({v.spacing().x, v.spacing().y, v.spacing().z}); }
+inline double minSpacing(const dsr::CellFrame& f) { return std::min({f.spacing.x, f.spacing.y, f.spacing.z}); }
 
 /// Planes given as flattened (nx, ny, nz, offset) in box terms: the plane through
 /// centre + offset·r·n̂ (r = half the box diagonal) with the side n̂ points to cut away.
