@@ -102,12 +102,13 @@ class CutBufferStage : public BuildingStage<FloatVolume> {
     i.doc =
         "Casts every ray once and stores all its surface intersections - depth, shaded intensity, normal and which "
         "threshold - for one or several thresholds (the intersection buffer of Figure 4.14); outputs the uncut image "
-        "(first intersection). cut.planes builds the same buffer once and extracts cut images from it.";
+        "(first intersection). cut.planes builds the same buffer once and extracts cut images from it. A sparse volume "
+        "is read from its tree (as dsr.render: no dense copy, the same buffer as the densified box).";
     i.builds = true;
     i.params = bufferParams(true);
     i.params.push_back(
         query(pDoubleList("colours", {}, "", "surface colours, 3 per threshold (default: colour, then a palette)")));
-    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume, dense or sparse"})};
+    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume"})};
     i.outputs = {{"image", DataKind::Image, false, "uncut RGBA + depth"}};
     i.timings = {{"cast_buffer_ms", "casting every ray to its exit and filling the buffer (bit volume included)"}};
     i.counters = bufferCounters().columns();
@@ -150,7 +151,8 @@ class CutPlanesStage : public BuildingStage<BuiltBuffer> {
         "Real-time cutting: the intersection buffer (as cut.buffer) is built once per view and thresholds; for each "
         "set of cutting planes (a query parameter) the near and far depth buffers are built by eq. 4.15 and its rules "
         "and the image is extracted by comparisons only: the first stored intersection with Dnear <= depth <= Dfar. "
-        "Pixel-identical to dsr.render with the same planes (single threshold).";
+        "Pixel-identical to dsr.render with the same planes (single threshold). A sparse volume is read from its "
+        "tree (no dense copy).";
     i.builds = true;
     i.params = bufferParams(false);
     i.params.push_back(planesParam());
@@ -160,7 +162,7 @@ class CutPlanesStage : public BuildingStage<BuiltBuffer> {
         query(pVec3("light", {0, 0, 0}, "",
                     "moving light: direction towards a parallel light (world); the drawn intersections are "
                     "re-shaded from their stored normals. (0, 0, 0) = the stored headlight intensities")));
-    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume, dense or sparse"})};
+    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume"})};
     i.outputs = {{"image", DataKind::Image, false, "cut RGBA + depth"}};
     i.timings = {
         {"cast_buffer_ms", "building the buffer (once per build; repeated on every row that used it)"},

@@ -51,7 +51,7 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
                                          "texture values mapped to 0 and 1 (empty: the texture's range)")));
     i.params.push_back(query(
         pEnum("colour_map", dsr::ColourMap::rainbow, colourMapNames(), "texture colour map (rainbow: blue to red)")));
-    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume, dense or sparse"}),
+    i.inputs = {stored(Storage::either, {"volume", DataKind::Volume, false, "scalar volume"}),
                 {"texture", DataKind::Volume, true,
                  "second volume for texture: true (same world frame); connect it explicitly", false, "texture=true"}};
     i.outputs = {{"geometry", DataKind::Image, false, "normal (RGB), hit (A), depth (Z), with the view as attributes"},
