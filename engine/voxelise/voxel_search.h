@@ -36,46 +36,19 @@ class VoxelSearch {
   VoxelSearch(const std::vector<PreparedTriangle>& tris, const VoxeliseOptions& o, double R)
       : tris_(tris), o_(o), R_(R), lower_bound_(o.candidates == Candidates::Binned) {}
 
-  /// The distance of the voxel at p over the n candidates of `list` (with their bounding
-  /// spheres), or +inf past R when nothing lies within the cull radius and the caller must
-  /// search again; `seed` is tried first and updated.
+  /// The distance of the voxel at p over the `count` candidates of `list` (their bounding
+  /// spheres beside them, one per list entry), or +inf past R when nothing lies within the cull
+  /// radius and the caller must search again; `seed` is tried first and updated.
   double listed(const Vec3& p, const uint32_t* list, const CandidateSphere* spheres, size_t count, uint32_t& seed,
                 DistanceCounts& n) const {
-    Best b;
-    if (seed != 0xffffffffu) {
-      ++n.dc;
-      evaluate(p, tris_[seed], seed, o_.cull, b, n);
-    }
-    for (size_t q2 = 0; q2 < count; ++q2) {
-      ++n.dc;
-      const CandidateSphere& sp = spheres[q2];
-      const double dx = p.x - sp.x, dy = p.y - sp.y, dz = p.z - sp.z, lim = b.d + sp.r;
-      if (dx * dx + dy * dy + dz * dz >= lim * lim) continue;
-      const uint32_t f = list[q2];
-      if (f != seed) evaluate(p, tris_[f], f, o_.cull, b, n);
-    }
-    seed = b.tri;
-    return b.d;
+    return search(
+        p, list, count, [&](size_t q2) -> const CandidateSphere& { return spheres[q2]; }, seed, n);
   }
-  /// The same over `count` triangles listed by index, their spheres gathered from `spheres`
-  /// (one per triangle).
+  /// The same with the spheres gathered by triangle from `spheres` (one per triangle).
   double gathered(const Vec3& p, const uint32_t* list, const CandidateSphere* spheres, size_t count, uint32_t& seed,
                   DistanceCounts& n) const {
-    Best b;
-    if (seed != 0xffffffffu) {
-      ++n.dc;
-      evaluate(p, tris_[seed], seed, o_.cull, b, n);
-    }
-    for (size_t q2 = 0; q2 < count; ++q2) {
-      ++n.dc;
-      const uint32_t f = list[q2];
-      const CandidateSphere& sp = spheres[f];
-      const double dx = p.x - sp.x, dy = p.y - sp.y, dz = p.z - sp.z, lim = b.d + sp.r;
-      if (dx * dx + dy * dy + dz * dz >= lim * lim) continue;
-      if (f != seed) evaluate(p, tris_[f], f, o_.cull, b, n);
-    }
-    seed = b.tri;
-    return b.d;
+    return search(
+        p, list, count, [&](size_t q2) -> const CandidateSphere& { return spheres[list[q2]]; }, seed, n);
   }
   /// Every triangle, culled by its plane when `use_cull`.
   double all(const Vec3& p, bool use_cull, DistanceCounts& n) const {
@@ -97,6 +70,26 @@ class VoxelSearch {
     double d = std::numeric_limits<double>::infinity();
     uint32_t tri = 0xffffffffu;
   };
+  /// The candidates' loop: the lower-bound test on sphereOf(list position), then the exact part.
+  template <class SphereOf>
+  double search(const Vec3& p, const uint32_t* list, size_t count, SphereOf sphereOf, uint32_t& seed,
+                DistanceCounts& n) const {
+    Best b;
+    if (seed != 0xffffffffu) {
+      ++n.dc;
+      evaluate(p, tris_[seed], seed, o_.cull, b, n);
+    }
+    for (size_t q2 = 0; q2 < count; ++q2) {
+      ++n.dc;
+      const CandidateSphere& sp = sphereOf(q2);
+      const double dx = p.x - sp.x, dy = p.y - sp.y, dz = p.z - sp.z, lim = b.d + sp.r;
+      if (dx * dx + dy * dy + dz * dz >= lim * lim) continue;
+      const uint32_t f = list[q2];
+      if (f != seed) evaluate(p, tris_[f], f, o_.cull, b, n);
+    }
+    seed = b.tri;
+    return b.d;
+  }
   /// The exact part of one (voxel, triangle) pair; the lower-bound test is done by the caller.
   void evaluate(const Vec3& p, const PreparedTriangle& T, uint32_t f, bool use_cull, Best& b, DistanceCounts& n) const {
     double d;

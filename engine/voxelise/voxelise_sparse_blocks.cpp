@@ -23,6 +23,7 @@
 #include <tbb/parallel_sort.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -81,9 +82,26 @@ void addBox(const LeafBox& b, std::vector<uint64_t>& out) {
       for (int64_t i = b.lo[0]; i <= b.hi[0]; ++i) out.push_back(leafKey(i, j, k));
 }
 
+void sortUnique(std::vector<uint64_t>& v) {
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+/// Appends every thread's list to `out` (reserved once), freeing each list as it goes: the peak
+/// is the lists and the result, not twice that.
+void moveInto(tbb::enumerable_thread_specific<std::vector<uint64_t>>& local, std::vector<uint64_t>& out) {
+  size_t total = out.size();
+  for (const auto& v : local) total += v.size();
+  out.reserve(total);
+  for (auto& v : local) {
+    out.insert(out.end(), v.begin(), v.end());
+    std::vector<uint64_t>().swap(v);
+  }
+}
+
 /// The blocks near a triangle of the mesh or of its caps (their crossings change states).
 void trianglesNear(const Mesh& mesh, const BoundaryCaps& caps, const Grid& g, std::vector<uint64_t>& out) {
-  tbb::combinable<std::vector<uint64_t>> local;
+  tbb::enumerable_thread_specific<std::vector<uint64_t>> local;
   tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.numTriangles()), [&](const tbb::blocked_range<size_t>& r) {
     auto& v = local.local();
     for (size_t f = r.begin(); f != r.end(); ++f) {
@@ -91,8 +109,10 @@ void trianglesNear(const Mesh& mesh, const BoundaryCaps& caps, const Grid& g, st
                  c = mesh.vertex(mesh.triangles[3 * f + 2]);
       addBox(leafBox(vmin(vmin(a, b), c), vmax(vmax(a, b), c), kMargin, g), v);
     }
+    // Neighbouring triangles name the same blocks many times over: keep each thread's list short.
+    if (v.size() > (size_t(1) << 20)) sortUnique(v);
   });
-  local.combine_each([&](const std::vector<uint64_t>& v) { out.insert(out.end(), v.begin(), v.end()); });
+  moveInto(local, out);
   for (const auto& cc : caps.components)
     for (const auto& t : cc.triangles)
       addBox(leafBox(vmin(vmin(t[0], t[1]), t[2]), vmax(vmax(t[0], t[1]), t[2]), kMargin, g), out);
@@ -554,11 +574,6 @@ void insideBorder(const SparseScene& sc, std::vector<uint64_t>& out) {
     }
 }
 
-void sortUnique(std::vector<uint64_t>& v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-}
-
 /// The first candidate blocks: near triangles and caps, odd-edge shadows, inside border blocks.
 /// Where the cap term turns a sign, the blocks around are added as they are found (sparseBlocks).
 void chooseBlocks(SparseScene& sc) {
@@ -583,38 +598,43 @@ void candidateLists(SparseScene& sc) {
   auto brick = [&](double w, double org, double h, int64_t n) {
     return std::clamp<int64_t>(int64_t(std::floor((w - org) / h)), 0, n - 1) / kB;
   };
-  tbb::combinable<std::vector<uint64_t>> local;  // (list << 32) | triangle
-  tbb::parallel_for(tbb::blocked_range<uint32_t>(0, uint32_t(sc.tris.size())), [&](const auto& r) {
-    auto& pairs = local.local();
-    for (uint32_t f = r.begin(); f != r.end(); ++f) {
-      const auto& t = sc.tris[f];
-      const Vec3 R(sc.R, sc.R, sc.R), lo = vmin(vmin(t.p1, t.p2), t.p3) - R, hi = vmax(vmax(t.p1, t.p2), t.p3) + R;
-      const Vec3 gmax = g.pos(g.nx - 1, g.ny - 1, g.nz - 1);
-      if (hi.x < g.origin.x || hi.y < g.origin.y || hi.z < g.origin.z || lo.x > gmax.x || lo.y > gmax.y ||
-          lo.z > gmax.z)
-        continue;
-      const int64_t b0[3] = {brick(lo.x, g.origin.x, g.spacing.x, g.nx), brick(lo.y, g.origin.y, g.spacing.y, g.ny),
-                             brick(lo.z, g.origin.z, g.spacing.z, g.nz)};
-      const int64_t b1[3] = {brick(hi.x, g.origin.x, g.spacing.x, g.nx), brick(hi.y, g.origin.y, g.spacing.y, g.ny),
-                             brick(hi.z, g.origin.z, g.spacing.z, g.nz)};
-      for (int64_t bk = b0[2]; bk <= b1[2]; ++bk)
-        for (int64_t bj = b0[1]; bj <= b1[1]; ++bj)
-          for (int64_t bi = b0[0]; bi <= b1[0]; ++bi) {
-            const int64_t q = sc.index(leafKey(bi / 2, bj / 2, bk / 2));
-            if (q < 0) continue;
-            const uint64_t list = uint64_t(q) * 8 + uint64_t((bi & 1) | ((bj & 1) << 1) | ((bk & 1) << 2));
-            pairs.push_back((list << 32) | f);
-          }
-    }
+  const Vec3 gmax = g.pos(g.nx - 1, g.ny - 1, g.nz - 1);
+  // The lists of triangle f's bricks: visit(list) for each.
+  auto forLists = [&](uint32_t f, auto&& visit) {
+    const auto& t = sc.tris[f];
+    const Vec3 R(sc.R, sc.R, sc.R), lo = vmin(vmin(t.p1, t.p2), t.p3) - R, hi = vmax(vmax(t.p1, t.p2), t.p3) + R;
+    if (hi.x < g.origin.x || hi.y < g.origin.y || hi.z < g.origin.z || lo.x > gmax.x || lo.y > gmax.y || lo.z > gmax.z)
+      return;
+    const int64_t b0[3] = {brick(lo.x, g.origin.x, g.spacing.x, g.nx), brick(lo.y, g.origin.y, g.spacing.y, g.ny),
+                           brick(lo.z, g.origin.z, g.spacing.z, g.nz)};
+    const int64_t b1[3] = {brick(hi.x, g.origin.x, g.spacing.x, g.nx), brick(hi.y, g.origin.y, g.spacing.y, g.ny),
+                           brick(hi.z, g.origin.z, g.spacing.z, g.nz)};
+    for (int64_t bk = b0[2]; bk <= b1[2]; ++bk)
+      for (int64_t bj = b0[1]; bj <= b1[1]; ++bj)
+        for (int64_t bi = b0[0]; bi <= b1[0]; ++bi) {
+          const int64_t q = sc.index(leafKey(bi / 2, bj / 2, bk / 2));
+          if (q >= 0) visit(size_t(q) * 8 + size_t((bi & 1) | ((bj & 1) << 1) | ((bk & 1) << 2)));
+        }
+  };
+  // Count, place, then sort each list by triangle: the lists are built in place, with no
+  // (list, triangle) pairs held in between (they were the peak of the sparse voxeliser's memory).
+  const size_t nlists = sc.keys.size() * 8;
+  std::vector<std::atomic<uint32_t>> fill(nlists);
+  const tbb::blocked_range<uint32_t> all(0, uint32_t(sc.tris.size()));
+  tbb::parallel_for(all, [&](const auto& r) {
+    for (uint32_t f = r.begin(); f != r.end(); ++f)
+      forLists(f, [&](size_t l) { fill[l].fetch_add(1, std::memory_order_relaxed); });
   });
-  std::vector<uint64_t> pairs;
-  local.combine_each([&](const std::vector<uint64_t>& v) { pairs.insert(pairs.end(), v.begin(), v.end()); });
-  tbb::parallel_sort(pairs.begin(), pairs.end());
-  sc.cstart.assign(sc.keys.size() * 8 + 1, 0);
-  for (uint64_t pr : pairs) ++sc.cstart[(pr >> 32) + 1];
-  for (size_t q = 1; q < sc.cstart.size(); ++q) sc.cstart[q] += sc.cstart[q - 1];
-  sc.clist.resize(pairs.size());
-  tbb::parallel_for(size_t(0), pairs.size(), [&](size_t q) { sc.clist[q] = uint32_t(pairs[q] & 0xffffffffu); });
+  sc.cstart.assign(nlists + 1, 0);
+  for (size_t l = 0; l < nlists; ++l) sc.cstart[l + 1] = sc.cstart[l] + fill[l].load(std::memory_order_relaxed);
+  for (size_t l = 0; l < nlists; ++l) fill[l].store(sc.cstart[l], std::memory_order_relaxed);
+  sc.clist.resize(sc.cstart.back());
+  tbb::parallel_for(all, [&](const auto& r) {
+    for (uint32_t f = r.begin(); f != r.end(); ++f)
+      forLists(f, [&](size_t l) { sc.clist[fill[l].fetch_add(1, std::memory_order_relaxed)] = f; });
+  });
+  tbb::parallel_for(size_t(0), nlists,
+                    [&](size_t l) { std::sort(sc.clist.begin() + sc.cstart[l], sc.clist.begin() + sc.cstart[l + 1]); });
 }
 
 /// The exact BVH distances of the band voxels with nothing within the cull radius.

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "bench_data.h"
 #include "contour/field.h"
 
 using namespace voxlab;
@@ -41,12 +42,6 @@ ContourStack bodyOutline() {
     st.slices.push_back(s);
   }
   return st;
-}
-
-double peakRssMb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;
 }
 
 }  // namespace
@@ -76,6 +71,6 @@ int main(int argc, char** argv) {
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%s,%g,%d,%llu,%llu,%.1f,%llu,%llu,%llu,%.0f\n", method.c_str(), cell, sub, (unsigned long long)st.planes,
               (unsigned long long)st.grid_points, ms, (unsigned long long)st.vdb_active_voxels,
-              (unsigned long long)st.vdb_bytes, (unsigned long long)st.dense_bytes, peakRssMb());
+              (unsigned long long)st.vdb_bytes, (unsigned long long)st.dense_bytes, bench::peakRssMb());
   return 0;
 }

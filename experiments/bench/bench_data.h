@@ -1,10 +1,16 @@
 // Data the benchmark binaries share: where ../shared/data is, and the CThead slice stack.
 #pragma once
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <string>
+#include <utility>
 #include <variant>
 
+#include "core/mesh.h"
 #include "core/volume.h"
 #include "io/raw_reader.h"
 
@@ -27,6 +33,40 @@ inline Volume<uint16_t> readCthead() {
   o.big_endian = true;
   o.spacing = {1, 1, 2};
   return std::get<Volume<uint16_t>>(io::readRaw(o));
+}
+
+/// Peak resident memory of this process so far (MB; getrusage's ru_maxrss is in KiB on Linux):
+/// the benchmarks run one method per process so that it is that method's own.
+inline double peakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return double(u.ru_maxrss) / 1024.0;
+}
+
+/// Every triangle split in four at its edge midpoints (midpoints shared between neighbours): the
+/// surface is unchanged, the triangle count grows fourfold (bunny.ply 69,451 -> 277,804).
+inline Mesh subdivide(const Mesh& m) {
+  Mesh out;
+  out.positions = m.positions;
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
+  auto midpoint = [&](uint32_t a, uint32_t b) {
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    auto it = mid.find(key);
+    if (it != mid.end()) return it->second;
+    const uint32_t v = uint32_t(out.numVertices());
+    out.addVertex((m.vertex(a) + m.vertex(b)) * 0.5);
+    mid.emplace(key, v);
+    return v;
+  };
+  for (size_t t = 0; t < m.numTriangles(); ++t) {
+    const uint32_t a = m.triangles[3 * t], b = m.triangles[3 * t + 1], c = m.triangles[3 * t + 2];
+    const uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+    out.addTriangle(a, ab, ca);
+    out.addTriangle(ab, b, bc);
+    out.addTriangle(ca, bc, c);
+    out.addTriangle(ab, bc, ca);
+  }
+  return out;
 }
 
 }  // namespace voxlab::bench

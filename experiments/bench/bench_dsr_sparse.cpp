@@ -66,12 +66,6 @@ uint64_t imageHash(const Image& im) {
   return h;
 }
 
-double peakRssMb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
-
 /// The mesh's largest extent (world units).
 double largestExtent(const Mesh& m) {
   Vec3 lo{1e30, 1e30, 1e30}, hi{-1e30, -1e30, -1e30};
@@ -137,7 +131,7 @@ int main(int argc, char** argv) {
   Timer t;
   const auto grid = levelSet(mesh, n);
   const double levelset_ms = t.ms();
-  const double rss_levelset = peakRssMb();
+  const double rss_levelset = bench::peakRssMb();
   const auto sparse = std::make_shared<const SparseVolume>(wrapGrid(openvdb::FloatGrid::ConstPtr(grid)));
   int64_t negative = 0;  // the open scan's signs: see the header
   for (auto it = grid->cbeginValueOn(); it; ++it) negative += *it < 0;
@@ -192,7 +186,7 @@ int main(int argc, char** argv) {
       (unsigned long long)s.bit_volume_bytes, f.median, f.min, f.max, frames, (unsigned long long)s.hit_pixels,
       (unsigned long long)s.cells_visited, (unsigned long long)s.transverse_tested,
       (unsigned long long)s.transverse_cells, (unsigned long long)s.blocks_visited,
-      (unsigned long long)s.bit_blocks_examined, rss_levelset, peakRssMb(), rss_render,
+      (unsigned long long)s.bit_blocks_examined, rss_levelset, bench::peakRssMb(), rss_render,
       (unsigned long long)imageHash(f.last.image));
   return 0;
 }

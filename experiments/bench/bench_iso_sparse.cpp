@@ -53,12 +53,6 @@ double rssMb() {
   return double(resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
-double peakRssMb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;
-}
-
 int make(const std::string& mesh, int n, const std::string& out) {
   const Mesh m = readMesh(bench::sharedData() + "/meshes/" + mesh);
   double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
@@ -146,7 +140,7 @@ int main(int argc, char** argv) {
     const Run r = method == "ours" ? ours(s) : vdb(*g);
     std::printf("method=%s threads=%d ms=%.2f triangles=%llu rss_before_mb=%.1f peak_rss_mb=%.1f\n",
                 method == "ours" ? "ours" : "volumeToMesh", threads, r.ms, (unsigned long long)r.triangles, before,
-                peakRssMb());
+                bench::peakRssMb());
     return 0;
   }
   std::fprintf(stderr, "usage: %s make MESH N OUT.vdb | time GRID.vdb ROUNDS THREADS | rss GRID.vdb ours|vdb THREADS\n",

@@ -30,39 +30,7 @@
 
 using namespace voxlab;
 
-namespace {
-
-/// Every triangle split in four at its edge midpoints (shared midpoints welded): the surface is
-/// unchanged, the triangle count grows fourfold.
-Mesh subdivide(const Mesh& m) {
-  Mesh out;
-  out.positions = m.positions;
-  std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
-  auto midpoint = [&](uint32_t a, uint32_t b) {
-    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    auto it = mid.find(key);
-    if (it != mid.end()) return it->second;
-    out.addVertex((m.vertex(a) + m.vertex(b)) * 0.5);
-    return mid[key] = uint32_t(out.numVertices() - 1);
-  };
-  for (size_t f = 0; f < m.numTriangles(); ++f) {
-    const uint32_t a = m.triangles[3 * f], b = m.triangles[3 * f + 1], c = m.triangles[3 * f + 2];
-    const uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    out.addTriangle(a, ab, ca);
-    out.addTriangle(ab, b, bc);
-    out.addTriangle(ca, bc, c);
-    out.addTriangle(ab, bc, ca);
-  }
-  return out;
-}
-
-double peakRssMb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return double(u.ru_maxrss) / 1024.0;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4) {
@@ -74,7 +42,7 @@ int main(int argc, char** argv) {
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(threads));
   openvdb::initialize();
   Mesh m = readMesh(bench::sharedData() + "/meshes/bunny.ply");
-  for (int s = 0; s < subdiv; ++s) m = subdivide(m);
+  for (int s = 0; s < subdiv; ++s) m = bench::subdivide(m);
   voxelise::VoxeliseOptions o;
   voxelise::cubicGridForMesh(m, n, 3, o);
   const double h = o.spacing.x;
@@ -116,6 +84,6 @@ int main(int argc, char** argv) {
   }
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   std::printf("%s,%d,%d,%zu,%.1f,%lld,%lld,%lld,%.0f,%llu\n", method.c_str(), n, threads, m.numTriangles(), ms,
-              (long long)active, (long long)leaves, (long long)bytes, peakRssMb(), (unsigned long long)inside);
+              (long long)active, (long long)leaves, (long long)bytes, bench::peakRssMb(), (unsigned long long)inside);
   return 0;
 }

@@ -72,31 +72,6 @@ using namespace voxlab;
 // What this file takes from the metrics (voxlab::metrics).
 using voxlab::metrics::EmbreeScene;
 
-/// Splits every triangle into four at its edge midpoints (midpoints shared between neighbours).
-Mesh subdivide(const Mesh& m) {
-  Mesh out;
-  out.positions = m.positions;
-  std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
-  auto midpoint = [&](uint32_t a, uint32_t b) {
-    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-    auto it = mid.find(key);
-    if (it != mid.end()) return it->second;
-    const uint32_t v = uint32_t(out.numVertices());
-    out.addVertex((m.vertex(a) + m.vertex(b)) * 0.5);
-    mid.emplace(key, v);
-    return v;
-  };
-  for (size_t t = 0; t < m.numTriangles(); ++t) {
-    const uint32_t a = m.triangles[3 * t], b = m.triangles[3 * t + 1], c = m.triangles[3 * t + 2];
-    const uint32_t ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
-    out.addTriangle(a, ab, ca);
-    out.addTriangle(ab, b, bc);
-    out.addTriangle(ca, bc, c);
-    out.addTriangle(ab, bc, ca);
-  }
-  return out;
-}
-
 const Mesh* meshFor(const std::string& key, std::string& error) {
   static std::map<std::string, std::unique_ptr<Mesh>> cache;
   auto it = cache.find(key);
@@ -106,7 +81,7 @@ const Mesh* meshFor(const std::string& key, std::string& error) {
     Mesh m;
     if (key == "femur") m = readMesh(dir + "femur.off");
     else if (key == "bunny") m = readMesh(dir + "bunny.ply");
-    else m = subdivide(readMesh(dir + "bunny.ply"));
+    else m = bench::subdivide(readMesh(dir + "bunny.ply"));
     m.normals.clear();
     return cache.emplace(key, std::make_unique<Mesh>(std::move(m))).first->second.get();
   } catch (const std::exception& e) {
