@@ -14,8 +14,8 @@ datasets:
 
 steps:
   - {stage: vox.distance, label: vox, inputs: {mesh: dataset}, params: {resolution: 2048, sign: winding, storage: sparse}}
-  - {stage: dsr.render, label: dsr, inputs: {volume: vox.volume}, params: {threshold: 0, width: 512, height: 512, view: [90, 0, 0]}}
-  - {stage: dsr.render, label: side, inputs: {volume: vox.volume}, params: {threshold: 0, width: 512, height: 512, view: [90, 0, 90]}}
+  - {stage: dsr.render, label: dsr, inputs: {volume: vox.volume}, params: {threshold: 0, width: 512, height: 512, view: [0, 0, 0]}}
+  - {stage: dsr.render, label: side, inputs: {volume: vox.volume}, params: {threshold: 0, width: 512, height: 512, view: [0, 90, 0]}}
 
 repeats: 1
 warmups: 0

@@ -33,6 +33,9 @@ outputs:
     - {name: chart, x: [dense.time_ms, sparse.time_ms], y: [err_dense.max_abs_error_voxels, err_sparse.max_abs_error_voxels],
        labels: ["dense", "sparse"], logx: true, logy: false,
        title: "bunny.ply 128^3-512^3: voxelisation time against the largest band distance error (voxels)"}
+    - {name: chart_memory, x: [dense.resolution, sparse.resolution], y: [dense.volume_bytes, sparse.volume_bytes],
+       labels: ["dense (three volumes)", "sparse (the tree)"], logx: false, logy: true,
+       title: "bunny.ply: memory of vox.distance's output against the grid resolution (bytes)"}
 
 quick:
   sweep:
