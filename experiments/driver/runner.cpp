@@ -202,7 +202,13 @@ class PointRunner {
         if (dot != std::string::npos && pname != in.ref.substr(dot + 1)) continue;
         if (item.kind == port.kind || (port.kind == DataKind::Field && item.field)) return item;
       }
-      throw InputError("input '" + port.name + "': step '" + ref + "' produced no " + dataKindName(port.kind));
+      // Name what the step did make: an output can depend on its parameters (e.g. vox.distance
+      // with storage: sparse makes only `volume`).
+      std::string made;
+      for (const auto& [pname, item] : it->second) made += (made.empty() ? "" : ", ") + pname;
+      const std::string which = dot != std::string::npos ? " '" + in.ref.substr(dot + 1) + "'" : "";
+      throw InputError("input '" + port.name + "': step '" + ref + "' produced no " + dataKindName(port.kind) + which +
+                       " with its parameters (it made: " + (made.empty() ? "nothing" : made) + ")");
     }
     found = false;
     if (!port.bindsUnnamed()) {

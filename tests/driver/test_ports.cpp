@@ -64,3 +64,23 @@ TEST(Ports, DescribeSaysHowEachInputBindsWhenUnnamed) {
             std::string::npos);
   EXPECT_NE(out.find("geometry: the render's geometry output [unnamed: the latest image]"), std::string::npos);
 }
+
+TEST(Ports, AnOutputTheStepDidNotMakeFailsThePointSayingWhatItMade) {
+  // vox.distance with storage: sparse makes only `volume` (the band is its active set): a step
+  // that names vox.band fails its point with a message that says so, and the sweep goes on.
+  const char* yaml = R"(experiment: tests/ports
+datasets:
+  s: {stage: source.sphere, params: {dims: [14, 14, 14], radius: 4}}
+steps:
+  - {stage: iso.marching_cubes, label: mc, params: {threshold: 0}}
+  - {stage: vox.distance, label: vox, inputs: {mesh: mc}, params: {resolution: 12, storage: sparse}}
+  - {stage: metric.sdf_vs_mesh, label: err, inputs: {volume: vox.volume, band: vox.band, mesh: mc}}
+)";
+  int rc = 0;
+  const auto runs = testutil::runYaml(yaml, "ports", "not_made", "runs.csv", &rc);
+  ASSERT_EQ(runs.rows.size(), 1u);
+  EXPECT_EQ(runs.cell(0, "status"), "failed");
+  const std::string msg = runs.cell(0, "message");
+  EXPECT_NE(msg.find("produced no volume 'band'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("it made: volume"), std::string::npos) << msg;
+}
