@@ -20,32 +20,13 @@
 
 #include <cmath>
 
+#include "bench_data.h"
 #include "contour/field.h"
 #include "isosurface/marching_cubes.h"
 
 using namespace voxlab;
 
 namespace {
-
-ContourStack organ() {
-  ContourStack st;
-  const double pi = 3.14159265358979323846;
-  for (int k = 0; k < 100; ++k) {
-    ContourSlice s;
-    s.z = 2.5 * k;
-    double t = k / 99.0;
-    double a = 10 + 20 * std::sin(pi * (0.1 + 0.8 * t)), b = 8 + 12 * std::sin(pi * (0.05 + 0.9 * t)), rot = 0.8 * t;
-    Contour c;
-    for (int i = 0; i < 50; ++i) {
-      double u = 2 * pi * i / 50, w = 1 + 0.08 * std::sin(5 * u + 3 * t);
-      double x = a * w * std::cos(u), y = b * w * std::sin(u);
-      c.points.push_back({std::cos(rot) * x - std::sin(rot) * y, std::sin(rot) * x + std::cos(rot) * y});
-    }
-    s.contours.push_back(std::move(c));
-    st.slices.push_back(std::move(s));
-  }
-  return st;
-}
 
 contour::FieldOptions options(int variant) {
   contour::FieldOptions o;
@@ -60,7 +41,7 @@ const char* kVariants[] = {"default", "nob", "nos", "naive", "novdb"};
 void run(benchmark::State& state, bool surface) {
   const int variant = int(state.range(0)), threads = int(state.range(1));
   tbb::global_control gc(tbb::global_control::max_allowed_parallelism, size_t(threads));
-  static const ContourStack st = organ();
+  static const ContourStack st = bench::organStack();
   contour::FieldStats fs;
   uint64_t tris = 0;
   for (auto _ : state) {

@@ -21,31 +21,6 @@
 
 using namespace voxlab;
 
-namespace {
-
-ContourStack bodyOutline() {
-  ContourStack st;
-  const double pi = 3.14159265358979323846;
-  for (int k = 0; k < 100; ++k) {
-    ContourSlice s;
-    s.z = 2.5 * k;
-    const double t = k / 99.0;
-    const double a = 5 * (10 + 20 * std::sin(pi * (0.1 + 0.8 * t))), b = 5 * (8 + 12 * std::sin(pi * (0.05 + 0.9 * t)));
-    const double rot = 0.8 * t;
-    Contour c;
-    for (int i = 0; i < 250; ++i) {
-      const double u = 2 * pi * i / 250, w = 1 + 0.08 * std::sin(5 * u + 3 * t);
-      const double x = a * w * std::cos(u), y = b * w * std::sin(u);
-      c.points.push_back({x * std::cos(rot) - y * std::sin(rot), x * std::sin(rot) + y * std::cos(rot)});
-    }
-    s.contours.push_back(c);
-    st.slices.push_back(s);
-  }
-  return st;
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s dense|sparse [CELL] [Z_SUBDIVISIONS]\n", argv[0]);
@@ -54,7 +29,7 @@ int main(int argc, char** argv) {
   const std::string method = argv[1];
   const double cell = argc > 2 ? std::atof(argv[2]) : 0.25;
   const int sub = argc > 3 ? std::atoi(argv[3]) : 1;
-  const ContourStack stack = bodyOutline();
+  const ContourStack stack = bench::organStack(5, 250);
   contour::FieldOptions o;
   o.cell_size = cell;
   o.z_subdivisions = sub;

@@ -4,12 +4,14 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <map>
 #include <string>
 #include <utility>
 #include <variant>
 
+#include "core/contours.h"
 #include "core/mesh.h"
 #include "core/volume.h"
 #include "io/raw_reader.h"
@@ -67,6 +69,30 @@ inline Mesh subdivide(const Mesh& m) {
     out.addTriangle(ab, bc, ca);
   }
   return out;
+}
+
+/// An organ-like contour stack: 100 slices 2.5 units apart, on each one closed contour of
+/// `points` points, a wobbly ellipse whose size and orientation vary along z (about 60 x 40
+/// units times `scale` at its widest, like an organ outline in an RT Structure Set).
+inline ContourStack organStack(double scale = 1, int points = 50) {
+  ContourStack st;
+  const double pi = 3.14159265358979323846;
+  for (int k = 0; k < 100; ++k) {
+    ContourSlice s;
+    s.z = 2.5 * k;
+    const double t = k / 99.0;
+    const double a = scale * (10 + 20 * std::sin(pi * (0.1 + 0.8 * t)));
+    const double b = scale * (8 + 12 * std::sin(pi * (0.05 + 0.9 * t))), rot = 0.8 * t;
+    Contour c;
+    for (int i = 0; i < points; ++i) {
+      const double u = 2 * pi * i / points, w = 1 + 0.08 * std::sin(5 * u + 3 * t);
+      const double x = a * w * std::cos(u), y = b * w * std::sin(u);
+      c.points.push_back({std::cos(rot) * x - std::sin(rot) * y, std::sin(rot) * x + std::cos(rot) * y});
+    }
+    s.contours.push_back(std::move(c));
+    st.slices.push_back(std::move(s));
+  }
+  return st;
 }
 
 }  // namespace voxlab::bench
