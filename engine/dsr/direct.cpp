@@ -27,16 +27,21 @@ void TransverseBits::allocate(int64_t cx, int64_t cy, int64_t cz) {
   cy_ = cy;
   cz_ = cz;
   wpr_ = (cx_ + 63) / 64;
-  words_.assign(size_t(wpr_ * cy_ * cz_), 0);
+  bx_ = (cx_ + kBlock - 1) / kBlock;
+  by_ = (cy_ + kBlock - 1) / kBlock;
+  bz_ = (cz_ + kBlock - 1) / kBlock;
+  if (layout_ == Traversal::plain) words_.assign(size_t(wpr_ * cy_ * cz_), 0);
 }
 
 void TransverseBits::finish() {
   count_ = 0;
   for (uint64_t w : words_) count_ += uint64_t(__builtin_popcountll(w));
-  bx_ = (cx_ + kBlock - 1) / kBlock;
-  by_ = (cy_ + kBlock - 1) / kBlock;
-  bz_ = (cz_ + kBlock - 1) / kBlock;
+  for (uint64_t w : lines_) count_ += uint64_t(__builtin_popcountll(w));
   blocks_.assign(size_t(bx_ * by_ * bz_), 0);
+  if (layout_ == Traversal::blocks) {
+    for (size_t b = 0; b < index_.size(); ++b) blocks_[b] = index_[b] != 0;
+    return;
+  }
   for (int64_t k = 0; k < cz_; ++k)
     for (int64_t j = 0; j < cy_; ++j) {
       const uint64_t* row = &words_[size_t((k * cy_ + j) * wpr_)];
@@ -48,9 +53,29 @@ void TransverseBits::finish() {
     }
 }
 
-TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>& thresholds) {
+bool TransverseBits::test(int64_t i, int64_t j, int64_t k) const {
+  if (layout_ == Traversal::plain) return (words_[size_t((k * cy_ + j) * wpr_ + (i >> 6))] >> (i & 63)) & 1u;
+  const size_t b = size_t(((k / kBlock) * by_ + j / kBlock) * bx_ + i / kBlock);
+  if (!index_[b]) return false;
+  const int64_t q = ((k & 7) << 6) | ((j & 7) << 3) | (i & 7);
+  return (line(b)[q >> 6] >> (q & 63)) & 1u;
+}
+
+bool TransverseBits::operator==(const TransverseBits& o) const {
+  return layout_ == o.layout_ && cx_ == o.cx_ && cy_ == o.cy_ && cz_ == o.cz_ && count_ == o.count_ &&
+         words_ == o.words_ && lines_ == o.lines_ && index_ == o.index_ && blocks_ == o.blocks_;
+}
+
+TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>& thresholds, Traversal layout)
+    : layout_(layout) {
   checkVolume(v);
   allocate(v.nx() - 1, v.ny() - 1, v.nz() - 1);
+  if (layout_ == Traversal::blocks) {
+    const DenseCells cells(v);
+    fillLines([&](int64_t bi, int64_t bj, int64_t bk, uint64_t w[8]) { blockLine(cells, bi, bj, bk, thresholds, w); });
+    finish();
+    return;
+  }
   const float* d = v.data();
   const size_t sy = size_t(v.nx()), sz = size_t(v.nx() * v.ny());
   tbb::parallel_for(int64_t(0), cz_, [&](int64_t k) {
@@ -77,7 +102,7 @@ TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>
 
 RenderResult render(const Volume<float>& vol, const Camera& cam, const DsrOptions& opt, DsrStats* stats) {
   checkVolume(vol);
-  TransverseBits bits(vol, {opt.threshold});
+  TransverseBits bits(vol, {opt.threshold}, opt.traversal);
   return render(vol, bits, cam, opt, stats);
 }
 

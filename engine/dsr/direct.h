@@ -80,42 +80,64 @@ struct DsrStats {
 };
 
 /// @brief The transverse-cell bit volume of §4.4.2 for one or several thresholds (a cell is set
-/// when it is transverse for any of them). Rows of cells are padded to 64-bit words.
+/// when it is transverse for any of them), in the layout of the traversal that reads it:
+///  - Traversal::plain (the thesis's): rows of cells along x padded to 64-bit words, and a coarse
+///    byte per block of kBlock³ cells;
+///  - Traversal::blocks: one 512-bit line (64 bytes, a cache line) per non-empty block of 8³
+///    cells, bit z · 64 + y · 8 + x, and an index per block (0 = empty). A ray's steps inside a
+///    block read one line, and empty blocks cost no bits: at 1024³ the flat rows are 110 MB whose
+///    z neighbours lie 128 KB apart, the lines of a narrow band's surface a few MB.
+/// The set of transverse cells is the same in both layouts.
 class TransverseBits {
  public:
   TransverseBits() = default;
-  TransverseBits(const Volume<float>& v, const std::vector<double>& thresholds);
+  TransverseBits(const Volume<float>& v, const std::vector<double>& thresholds, Traversal layout = Traversal::plain);
   /// The same bits from a sparse volume's slot table (sparse_bits.cpp): only the 8³ blocks of
   /// cells whose slots' ranges hold a threshold are looked at.
-  TransverseBits(const SparseCells& s, const std::vector<double>& thresholds);
-  bool test(int64_t i, int64_t j, int64_t k) const {
-    return (words_[size_t((k * cy_ + j) * wpr_ + (i >> 6))] >> (i & 63)) & 1u;
-  }
+  TransverseBits(const SparseCells& s, const std::vector<double>& thresholds, Traversal layout = Traversal::plain);
+  Traversal layout() const { return layout_; }
+  bool test(int64_t i, int64_t j, int64_t k) const;
   uint64_t count() const { return count_; }
-  const uint64_t* words() const { return words_.data(); }
-  static constexpr int64_t kBlock = 8;  ///< cells per block edge of the coarse level
+  const uint64_t* words() const { return words_.data(); }  ///< the flat layout's rows
+  static constexpr int64_t kBlock = 8;                     ///< cells per block edge of the coarse level
   bool block(int64_t bi, int64_t bj, int64_t bk) const { return blocks_[size_t((bk * by_ + bj) * bx_ + bi)] != 0; }
   int64_t blocksX() const { return bx_; }
   int64_t blocksY() const { return by_; }
   int64_t blocksZ() const { return bz_; }
   int64_t rowsPerSlab() const { return cy_; }  ///< cell rows per z slab (ny − 1)
   int64_t wordsPerRow() const { return wpr_; }
-  size_t bytes() const { return words_.size() * sizeof(uint64_t); }  ///< the fine bit volume
+  /// The fine level: the flat rows, or the block lines and their index.
+  size_t bytes() const {
+    return words_.size() * sizeof(uint64_t) + lines_.size() * sizeof(uint64_t) + index_.size() * sizeof(uint32_t);
+  }
   size_t blockBytes() const { return blocks_.size(); }
   const uint8_t* blockBytesData() const { return blocks_.data(); }  ///< the coarse level, x fastest
+  /// The 8 words of block `b`'s line (blocks layout; b = (bk · by + bj) · bx + bi, non-empty).
+  const uint64_t* line(size_t b) const { return &lines_[size_t(index_[b] - 1) * 8]; }
   /// Blocks of 8³ cells whose cells the sparse build looked at (0 for a dense build).
   uint64_t blocksExamined() const { return blocks_examined_; }
+  /// Same layout, box and transverse cells.
+  bool operator==(const TransverseBits& o) const;
 
  private:
-  /// The zeroed fine level for a box of cx × cy × cz cells.
+  /// The box of cx × cy × cz cells and its block grid; for the flat layout the zeroed rows.
   void allocate(int64_t cx, int64_t cy, int64_t cz);
   /// The count and the coarse level, from the fine bits.
   void finish();
+  /// The blocks layout: line(bi, bj, bk, words) fills a block's 8 words (all zero: empty), in
+  /// parallel over z rows of blocks; the lines are stored in block order.
+  template <class LineOf>
+  void fillLines(LineOf&& line);
   /// The fine bits of the candidate blocks of a slot table (sparse_bits.cpp).
   template <class T>
   void fillFrom(const SparseCellsOf<T>& c, const std::vector<double>& thresholds);
+  template <class T>
+  void fillLinesFrom(const SparseCellsOf<T>& c, const std::vector<double>& thresholds);
+  Traversal layout_ = Traversal::plain;
   int64_t cx_ = 0, cy_ = 0, cz_ = 0, wpr_ = 0;
-  std::vector<uint64_t> words_;
+  std::vector<uint64_t> words_;  ///< flat layout
+  std::vector<uint64_t> lines_;  ///< blocks layout: 8 words per non-empty block
+  std::vector<uint32_t> index_;  ///< blocks layout: 1 + the line of each block, 0 = empty
   uint64_t count_ = 0;
   int64_t bx_ = 0, by_ = 0, bz_ = 0;
   std::vector<uint8_t> blocks_;  ///< coarse level: a byte per block of kBlock³ cells, 1 = any transverse

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -157,15 +158,44 @@ inline int cubicCrossings(const double y[4], double roots[3]) {
   return nr;
 }
 
-/// Traverses the cells of the volume along `r` (Amanatides & Woo) with the transverse bit volume
-/// (`words`, `cy` rows per slab, `wpr` words per row). A non-transverse cell costs the bit test and
-/// the step (all state in registers: per axis the next boundary t, the step and the bit address
-/// kept incrementally); for transverse cells calls
+/// Where traverseCells reads the bits of the flat layout: the word of cell row (j, k), kept
+/// incrementally as the ray steps.
+struct FlatCursor {
+  FlatCursor(const TransverseBits& b, int64_t j, int64_t k, const int step[3])
+      : words(b.words()),
+        row((k * b.rowsPerSlab() + j) * b.wordsPerRow()),
+        dj(step[1] * b.wordsPerRow()),
+        dk(step[2] * b.rowsPerSlab() * b.wordsPerRow()) {}
+  bool test(int64_t i) const { return (words[size_t(row + (i >> 6))] >> (i & 63)) & 1u; }
+  void stepX() {}
+  void stepY() { row += dj; }
+  void stepZ() { row += dk; }
+  const uint64_t* words;
+  int64_t row, dj, dk;
+};
+
+/// Where traverseCells reads the bits of one block's line (blocks layout): bit z · 64 + y · 8 + x
+/// of the cell local to the block, kept incrementally (the traversal never leaves the block).
+struct LineCursor {
+  LineCursor(const uint64_t* l, int64_t i, int64_t j, int64_t k, const int step[3])
+      : line(l), q(((k & 7) << 6) | ((j & 7) << 3) | (i & 7)), dx(step[0]), dy(8 * step[1]), dz(64 * step[2]) {}
+  bool test(int64_t) const { return (line[q >> 6] >> (q & 63)) & 1u; }
+  void stepX() { q += dx; }
+  void stepY() { q += dy; }
+  void stepZ() { q += dz; }
+  const uint64_t* line;
+  int64_t q, dx, dy, dz;
+};
+
+/// Traverses the cells [lo, hi] along `r` (Amanatides & Woo), reading the transverse bits through
+/// the cursor cursorAt(i, j, k, step) makes for the first cell. A non-transverse cell costs the
+/// bit test and the step (all state in registers: per axis the next boundary t, the step and the
+/// cursor kept incrementally); for transverse cells calls
 /// cell(c, t_in, t_out, entry_axis, exit_axis, step, contiguous) -> bool stop, `contiguous` telling
 /// whether the previous cell was transverse too (its exit value is this cell's entry value).
-template <class F>
-bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], const uint64_t* words, int64_t cy,
-                   int64_t wpr, uint64_t& cells_out, F&& cell) {
+template <class MakeCursor, class F>
+bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], MakeCursor&& cursorAt, uint64_t& cells_out,
+                   F&& cell) {
   if (!(r.t0 <= r.t1)) return false;
   int64_t c[3];
   int step[3];
@@ -192,8 +222,7 @@ bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], cons
   const int64_t l0i = lo[0], l0j = lo[1], l0k = lo[2], li = hi[0], lj = hi[1], lk = hi[2];
   double tx = tmax[0], ty = tmax[1], tz = tmax[2];
   const double dx = tdelta[0], dy = tdelta[1], dz = tdelta[2];
-  int64_t row = (k * cy + j) * wpr;  // word index of the cell row (j, k)
-  const int64_t drow_j = sj * wpr, drow_k = sk * cy * wpr;
+  auto bits = cursorAt(i, j, k, step);
   const double t1 = r.t1;
   double t_in = r.t0;
   int entry = r.entry_axis;
@@ -203,7 +232,7 @@ bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], cons
     const int ax = tx < ty ? (tx < tz ? 0 : 2) : (ty < tz ? 1 : 2);
     const double tnext = ax == 0 ? tx : (ax == 1 ? ty : tz);
     ++cells;
-    if ((words[size_t(row + (i >> 6))] >> (i & 63)) & 1u) {
+    if (bits.test(i)) {
       double t_out = tnext;
       int exit_axis = ax;
       if (t_out >= t1) {
@@ -226,16 +255,17 @@ bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], cons
     if (ax == 0) {
       i += si;
       if (i < l0i || i > li) break;
+      bits.stepX();
       tx += dx;
     } else if (ax == 1) {
       j += sj;
       if (j < l0j || j > lj) break;
-      row += drow_j;
+      bits.stepY();
       ty += dy;
     } else {
       k += sk;
       if (k < l0k || k > lk) break;
-      row += drow_k;
+      bits.stepZ();
       tz += dz;
     }
   }
@@ -243,9 +273,19 @@ bool traverseCells(const IRay& r, const int64_t lo[3], const int64_t hi[3], cons
   return stopped;
 }
 
+/// The cells of the whole box along `r` (plain traversal; the flat layout).
+template <class F>
+bool traverseAllCells(const IRay& r, const int64_t n[3], const TransverseBits& bits, uint64_t& cells_out, F&& cell) {
+  const int64_t lo[3] = {0, 0, 0}, hi[3] = {n[0] - 2, n[1] - 2, n[2] - 2};
+  return traverseCells(
+      r, lo, hi, [&](int64_t, int64_t j, int64_t k, const int step[3]) { return FlatCursor(bits, j, k, step); },
+      cells_out, cell);
+}
+
 /// The octree option, as a two-level hierarchy: Amanatides–Woo over blocks of B³ cells (a
 /// block bit: any transverse cell inside), and in every non-empty block the cell traversal
-/// restarted at the block's entry point and confined to the block.
+/// restarted at the block's entry point and confined to the block, reading the block's line
+/// (blocks layout) or the flat rows.
 template <class F>
 void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bits, uint64_t& blocks_out,
                     uint64_t& cells_out, F&& cell) {
@@ -275,6 +315,7 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
   // The loop state in scalars (as traverseCells): per axis the next boundary t and the block,
   // and the block's byte address kept incrementally, so an empty block costs a byte test.
   const uint8_t* occupied = bits.blockBytesData();
+  const bool lines = bits.layout() == Traversal::blocks;
   const int64_t sj = nb[0], sk = nb[0] * nb[1];
   int64_t bi = b[0], bj = b[1], bk = b[2];
   int64_t at = (bk * nb[1] + bj) * nb[0] + bi;
@@ -297,7 +338,17 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
         lo[a] = bb[a] * B;
         hi[a] = std::min(bb[a] * B + B - 1, n[a] - 2);
       }
-      if (traverseCells(sub, lo, hi, bits.words(), bits.rowsPerSlab(), bits.wordsPerRow(), cells_out, cell)) break;
+      const uint64_t* line = lines ? bits.line(size_t(at)) : nullptr;
+      const bool stop =
+          lines ? traverseCells(
+                      sub, lo, hi,
+                      [&](int64_t i, int64_t j, int64_t k, const int st[3]) { return LineCursor(line, i, j, k, st); },
+                      cells_out, cell)
+                : traverseCells(
+                      sub, lo, hi,
+                      [&](int64_t, int64_t j, int64_t k, const int st[3]) { return FlatCursor(bits, j, k, st); },
+                      cells_out, cell);
+      if (stop) break;
     }
     if (tnext >= r.t1) break;
     t_in = tnext;
@@ -322,6 +373,29 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
   blocks_out += blocks;
 }
 
+/// The transverse bits of block (bi, bj, bk) of a box of cells (bit z · 64 + y · 8 + x of
+/// w[z]), by eq. 4.13's rule on the corners `cells` gives (DenseCells or SparseCellsOf<T>).
+template <class Cells>
+void blockLine(const Cells& cells, int64_t bi, int64_t bj, int64_t bk, const std::vector<double>& taus, uint64_t w[8]) {
+  const int64_t B = TransverseBits::kBlock;
+  const int64_t hi[3] = {std::min(B, cells.frame.n[0] - 1 - bi * B), std::min(B, cells.frame.n[1] - 1 - bj * B),
+                         std::min(B, cells.frame.n[2] - 1 - bk * B)};
+  double cv[8];
+  for (int64_t z = 0; z < hi[2]; ++z)
+    for (int64_t y = 0; y < hi[1]; ++y)
+      for (int64_t x = 0; x < hi[0]; ++x) {
+        cells.corners(bi * B + x, bj * B + y, bk * B + z, cv);
+        double mn = cv[0], mx = cv[0];
+        for (int e = 1; e < 8; ++e) {
+          mn = std::min(mn, cv[e]);
+          mx = std::max(mx, cv[e]);
+        }
+        bool t = false;
+        for (double tau : taus) t = t || (mn < tau && tau <= mx);
+        if (t) w[z] |= uint64_t(1) << ((y << 3) | x);
+      }
+}
+
 /// One surface crossing found in a cell.
 struct Crossing {
   double t;
@@ -337,6 +411,8 @@ class CellTracer {
   CellTracer(const Cells& cells, const TransverseBits& bits, const std::vector<double>& taus, Intersection mode,
              Traversal traversal = Traversal::plain)
       : cells_(cells), bits_(bits), taus_(taus), mode_(mode), traversal_(traversal) {
+    if (traversal == Traversal::plain && bits.layout() != Traversal::plain)
+      throw std::logic_error("plain traversal needs the flat layout of the transverse bits");
     for (int a = 0; a < 3; ++a) n_[a] = cells.frame.n[a];
   }
 
@@ -344,8 +420,6 @@ class CellTracer {
   template <class H>
   void trace(const IRay& r, DsrStats& st, H&& hit) {
     double fin = 0;
-    const uint64_t* words = bits_.words();
-    const int64_t cy = bits_.rowsPerSlab(), wpr = bits_.wordsPerRow();
     uint64_t tested = 0;
     auto body = [&](const int64_t c[3], double t_in, double t_out, int entry, int exit_axis, const int step[3],
                     bool fin_valid) {
@@ -415,12 +489,8 @@ class CellTracer {
       }
       return false;
     };
-    if (traversal_ == Traversal::blocks) {
-      traverseBlocks(r, n_, bits_, st.blocks_visited, st.cells_visited, body);
-    } else {
-      const int64_t lo[3] = {0, 0, 0}, hi[3] = {n_[0] - 2, n_[1] - 2, n_[2] - 2};
-      traverseCells(r, lo, hi, words, cy, wpr, st.cells_visited, body);
-    }
+    if (traversal_ == Traversal::blocks) traverseBlocks(r, n_, bits_, st.blocks_visited, st.cells_visited, body);
+    else traverseAllCells(r, n_, bits_, st.cells_visited, body);
     st.transverse_tested += tested;
   }
 
@@ -493,3 +563,35 @@ inline void writeGeometry(float* gx, const Vec3& N, float depth) {
 }
 
 }  // namespace voxlab::dsr::dsr_internal
+
+namespace voxlab::dsr {
+
+template <class LineOf>
+void TransverseBits::fillLines(LineOf&& lineOf) {
+  index_.assign(size_t(bx_ * by_ * bz_), 0);
+  std::vector<std::vector<uint64_t>> rows(static_cast<size_t>(bz_));
+  tbb::parallel_for(int64_t(0), bz_, [&](int64_t bk) {
+    for (int64_t bj = 0; bj < by_; ++bj)
+      for (int64_t bi = 0; bi < bx_; ++bi) {
+        uint64_t w[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+        lineOf(bi, bj, bk, w);
+        if ((w[0] | w[1] | w[2] | w[3] | w[4] | w[5] | w[6] | w[7]) == 0) continue;
+        rows[size_t(bk)].insert(rows[size_t(bk)].end(), w, w + 8);
+        index_[size_t((bk * by_ + bj) * bx_ + bi)] = 1;
+      }
+  });
+  // Lines in block order, whatever the thread count (so the layout is deterministic).
+  size_t words = 0;
+  for (const auto& row : rows) words += row.size();
+  lines_.clear();
+  lines_.reserve(words);
+  for (auto& row : rows) {
+    lines_.insert(lines_.end(), row.begin(), row.end());
+    std::vector<uint64_t>().swap(row);
+  }
+  uint32_t next = 1;
+  for (uint32_t& e : index_)
+    if (e) e = next++;
+}
+
+}  // namespace voxlab::dsr

@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 
 #include "dsr/direct.h"
 #include "dsr/dsr_internal.h"
@@ -61,7 +62,48 @@ void testBlock(const SparseCellsOf<T>& c, int64_t bx, int64_t by, int64_t bz, co
     }
 }
 
+/// Whether the cells of box-aligned block (bi, bj, bk) (TransverseBits' blocks: cells 8 b ...
+/// 8 b + 7 of the box) may be transverse: some threshold lies in the range of the slots their
+/// corners (voxels 8 b ... 8 b + 8) read.
+template <class T>
+bool mayCrossBox(const SparseCellsOf<T>& c, int64_t bi, int64_t bj, int64_t bk, const std::vector<double>& taus) {
+  const int64_t b[3] = {bi, bj, bk};
+  int64_t s0[3], s1[3];
+  for (int d = 0; d < 3; ++d) {
+    const int64_t v0 = b[d] * 8, v1 = std::min<int64_t>(v0 + 8, c.frame.n[d] - 1);
+    s0[d] = ((v0 + c.box_lo[d]) >> 3) - c.slot_lo[d];
+    s1[d] = ((v1 + c.box_lo[d]) >> 3) - c.slot_lo[d];
+  }
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (int64_t z = s0[2]; z <= s1[2]; ++z)
+    for (int64_t y = s0[1]; y <= s1[1]; ++y)
+      for (int64_t x = s0[0]; x <= s1[0]; ++x) {
+        const auto& s = c.slots[size_t((z * c.slot_n[1] + y) * c.slot_n[0] + x)];
+        lo = std::min(lo, s.lo);
+        hi = std::max(hi, s.hi);
+      }
+  for (double tau : taus)
+    if (double(lo) < tau && tau <= double(hi)) return true;
+  return false;
+}
+
 }  // namespace sparse_bits_internal
+
+template <class T>
+void TransverseBits::fillLinesFrom(const SparseCellsOf<T>& c, const std::vector<double>& thresholds) {
+  using namespace sparse_bits_internal;
+  dsr_internal::checkFrame(c.frame);
+  allocate(c.frame.n[0] - 1, c.frame.n[1] - 1, c.frame.n[2] - 1);
+  checkedVolumeBytes(bx_, by_, bz_, sizeof(uint32_t), "the block index of the transverse-cell bits");
+  std::atomic<uint64_t> examined{0};
+  fillLines([&](int64_t bi, int64_t bj, int64_t bk, uint64_t w[8]) {
+    if (!mayCrossBox(c, bi, bj, bk, thresholds)) return;
+    examined.fetch_add(1, std::memory_order_relaxed);
+    dsr_internal::blockLine(c, bi, bj, bk, thresholds, w);
+  });
+  blocks_examined_ = examined.load();
+  finish();
+}
 
 template <class T>
 void TransverseBits::fillFrom(const SparseCellsOf<T>& c, const std::vector<double>& thresholds) {
@@ -90,8 +132,14 @@ void TransverseBits::fillFrom(const SparseCellsOf<T>& c, const std::vector<doubl
   finish();
 }
 
-TransverseBits::TransverseBits(const SparseCells& s, const std::vector<double>& thresholds) {
-  std::visit([&](const auto& c) { fillFrom(c, thresholds); }, s.cells);
+TransverseBits::TransverseBits(const SparseCells& s, const std::vector<double>& thresholds, Traversal layout)
+    : layout_(layout) {
+  std::visit(
+      [&](const auto& c) {
+        if (layout_ == Traversal::blocks) fillLinesFrom(c, thresholds);
+        else fillFrom(c, thresholds);
+      },
+      s.cells);
 }
 
 }  // namespace voxlab::dsr

@@ -141,7 +141,7 @@ class DsrRenderStage : public BuildingStage<FloatVolume> {
       o.texture = &tex;
       o.colour_map = p.getEnum("colour_map", colourMapNames());
     }
-    auto [bits, bits_ms] = fv.bitsFor(o.threshold);
+    auto [bits, bits_ms] = fv.bitsFor(o.threshold, o.traversal);
     dsr::DsrStats st;
     Timer t;
     dsr::RenderResult r =

@@ -132,14 +132,15 @@ struct FloatVolume {
 
   /// The box rendered: the volume's, or the densified box of the sparse input.
   dsr::CellFrame frame() const { return sparse ? sparse->frame() : dsr::frameOf(vol); }
-  std::pair<std::shared_ptr<const dsr::TransverseBits>, double> bitsFor(double tau) const {
-    char key[32];  // the exact bits, with -0 read as 0 (they are the same threshold)
-    std::snprintf(key, sizeof key, "%a", tau == 0 ? 0.0 : tau);
+  /// The bit volume of `tau` in the layout `traversal` reads.
+  std::pair<std::shared_ptr<const dsr::TransverseBits>, double> bitsFor(double tau, dsr::Traversal traversal) const {
+    char key[40];  // the exact bits, with -0 read as 0 (they are the same threshold), and the layout
+    std::snprintf(key, sizeof key, "%a/%d", tau == 0 ? 0.0 : tau, int(traversal));
     const auto tb = bits.get(key, [&] {
       Timer t;
       const std::vector<double> taus{tau};
-      TimedBits b{sparse ? std::make_shared<const dsr::TransverseBits>(*sparse, taus)
-                         : std::make_shared<const dsr::TransverseBits>(vol, taus),
+      TimedBits b{sparse ? std::make_shared<const dsr::TransverseBits>(*sparse, taus, traversal)
+                         : std::make_shared<const dsr::TransverseBits>(vol, taus, traversal),
                   0};
       b.ms = t.ms();
       return b;

@@ -49,7 +49,7 @@ struct Scene {
   Camera cam;
   std::vector<dsr::Plane> planes;
   double maxd = 0;
-  std::unique_ptr<dsr::TransverseBits> bits;
+  std::unique_ptr<dsr::TransverseBits> bits, block_bits;  ///< the layouts plain and blocks traversal read
   dsr::IntersectionBuffer buf;
   std::vector<dsr::DepthRange> nf;
   Mesh mesh;
@@ -74,6 +74,7 @@ Scene& scene() {
     s.planes = {{-n, 0.05 * r + dot(n, c)}};
     s.maxd = dsr::maxDepth(s.cam, lo, hi);
     s.bits = std::make_unique<dsr::TransverseBits>(s.vol, std::vector<double>{kTau});
+    s.block_bits = std::make_unique<dsr::TransverseBits>(s.vol, std::vector<double>{kTau}, dsr::Traversal::blocks);
     dsr::BufferOptions bo;
     bo.thresholds = {kTau};
     s.buf = dsr::castBuffer(s.vol, s.cam, bo);
@@ -143,7 +144,9 @@ void BM_Dsr(benchmark::State& st, dsr::Intersection mode, dsr::Traversal trav = 
   o.intersection = mode;
   o.traversal = trav;
   dsr::DsrStats ds;
-  for (auto _ : st) benchmark::DoNotOptimize(dsr::render(s.vol, *s.bits, s.cam, o, &ds));
+  for (auto _ : st)
+    benchmark::DoNotOptimize(
+        dsr::render(s.vol, trav == dsr::Traversal::blocks ? *s.block_bits : *s.bits, s.cam, o, &ds));
   st.counters["cells"] = double(ds.cells_visited);
   st.counters["hits"] = double(ds.hit_pixels);
   st.counters["blocks"] = double(ds.blocks_visited);

@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
     prep_bytes = int64_t(cells.bytes());
     frame = cells.frame();
     t.reset();
-    const dsr::TransverseBits bits(cells, {o.threshold});
+    const dsr::TransverseBits bits(cells, {o.threshold}, o.traversal);
     bits_ms = t.ms();
     const Camera cam = Camera::fromAngles({0, 0, 0}, frame.worldMin(), frame.worldMax(), 512, 512);
     f = renderFrames(cells, bits, cam, o, frames);
@@ -162,7 +162,7 @@ int main(int argc, char** argv) {
     prep_bytes = int64_t(vol.bytes());
     frame = dsr::frameOf(vol);
     t.reset();
-    const dsr::TransverseBits bits(vol, {o.threshold});
+    const dsr::TransverseBits bits(vol, {o.threshold}, o.traversal);
     bits_ms = t.ms();
     const Camera cam = Camera::fromAngles({0, 0, 0}, frame.worldMin(), frame.worldMax(), 512, 512);
     f = renderFrames(vol, bits, cam, o, frames);

@@ -150,6 +150,45 @@ TEST(DsrTransverseBits, CountsTransverseCells) {
   EXPECT_EQ(TransverseBits(v, {2.5}).count(), 0u);
 }
 
+TEST(DsrTransverseBits, BlockLinesHoldTheFlatBitsAndRenderTheSameImage) {
+  // A sphere in a box whose sides are not multiples of 8 (partial blocks on every far face) and
+  // integer data with ties at the threshold: the lines layout sets exactly the flat layout's
+  // cells, blocks traversal over it takes the same steps to the same image, and a surface costs
+  // a line per block it crosses instead of the whole box.
+  Volume<float> tie(19, 13, 10);
+  for (int64_t k = 0; k < tie.nz(); ++k)
+    for (int64_t j = 0; j < tie.ny(); ++j)
+      for (int64_t i = 0; i < tie.nx(); ++i) tie.at(i, j, k) = float((i * 3 + j * 5 + k * 7) % 11);
+  for (const auto& [v, taus] : {std::pair{sphereVolume(45, 15, {1, 1.2, 0.9}), std::vector<double>{0.0}},
+                                std::pair{tie, std::vector<double>{5.0, 10.0}}}) {
+    const TransverseBits flat(v, taus), lines(v, taus, Traversal::blocks);
+    EXPECT_EQ(lines.layout(), Traversal::blocks);
+    EXPECT_EQ(lines.count(), flat.count());
+    EXPECT_GT(lines.count(), 0u);
+    for (int64_t k = 0; k + 1 < v.nz(); ++k)
+      for (int64_t j = 0; j + 1 < v.ny(); ++j)
+        for (int64_t i = 0; i + 1 < v.nx(); ++i) ASSERT_EQ(lines.test(i, j, k), flat.test(i, j, k));
+    for (Vec3 view : {Vec3{0, 0, 0}, Vec3{30, 40, 10}}) {
+      const Camera cam = Camera::fromAngles(view, v.worldMin(), v.worldMax(), 40, 36);
+      DsrOptions o;
+      o.threshold = taus[0];
+      o.traversal = Traversal::blocks;
+      DsrStats sf, sl;
+      const RenderResult a = render(v, flat, cam, o, &sf), b = render(v, lines, cam, o, &sl);
+      EXPECT_TRUE(sameBytes(a.image, b.image));
+      EXPECT_TRUE(sameBytes(a.geometry, b.geometry));
+      EXPECT_EQ(sf.cells_visited, sl.cells_visited);
+      EXPECT_EQ(sf.blocks_visited, sl.blocks_visited);
+      EXPECT_EQ(sf.hit_pixels, sl.hit_pixels);
+      EXPECT_EQ(sl.bit_volume_bytes, lines.bytes());
+      o.traversal = Traversal::plain;  // plain traversal reads the flat rows only
+      EXPECT_THROW(render(v, lines, cam, o), std::logic_error);
+    }
+  }
+  const Volume<float> shell = sphereVolume(96, 30);
+  EXPECT_LT(TransverseBits(shell, {0.0}, Traversal::blocks).bytes(), TransverseBits(shell, {0.0}).bytes() / 2);
+}
+
 TEST(DsrTransverseBits, SameInsideRuleAsMarchingCubesOnIntegerData) {
   // CT-like integer data with many samples exactly at the threshold: direct surface rendering
   // and marching cubes must count the same transverse cells (one inside rule: value >= tau).

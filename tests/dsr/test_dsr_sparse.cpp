@@ -102,6 +102,16 @@ void expectSameRenders(const SparseVolume& s, double tau, DsrOptions o = {}) {
   EXPECT_EQ(std::memcmp(dbits.words(), sbits.words(), dbits.bytes()), 0) << "the bit volumes differ";
   EXPECT_GT(dbits.count(), 0u);
   EXPECT_GT(sbits.blocksExamined(), 0u);
+  // The blocks layout (one 512-bit line per non-empty 8³ block): the same cells, from the
+  // sparse build as from the dense one, and the same set as the flat rows.
+  const TransverseBits dlines(dense, {tau}, Traversal::blocks), slines(cells, {tau}, Traversal::blocks);
+  EXPECT_TRUE(dlines == slines) << "the block lines differ";
+  EXPECT_EQ(dlines.count(), dbits.count());
+  EXPECT_GT(slines.blocksExamined(), 0u);
+  for (int64_t k = 0; k + 1 < dense.nz(); ++k)
+    for (int64_t j = 0; j + 1 < dense.ny(); ++j)
+      for (int64_t i = 0; i + 1 < dense.nx(); ++i)
+        ASSERT_EQ(dlines.test(i, j, k), dbits.test(i, j, k)) << "cell " << i << "," << j << "," << k;
   for (const Vec3 angles : {Vec3{0, 0, 0}, Vec3{90, 0, 0}, Vec3{31, 47, 12}})
     for (const Intersection mode : {Intersection::linear, Intersection::exact})
       for (const Traversal trav : {Traversal::plain, Traversal::blocks}) {
@@ -119,6 +129,17 @@ void expectSameRenders(const SparseVolume& s, double tau, DsrOptions o = {}) {
         EXPECT_GT(ss.hit_pixels, 0u);
         EXPECT_EQ(ds.slot_table_bytes, 0u);
         EXPECT_EQ(ss.slot_table_bytes, cells.bytes());
+        if (trav != Traversal::blocks) continue;
+        DsrStats dl, sl;  // blocks traversal over the lines: the same pixels and steps
+        const RenderResult dlr = render(dense, dlines, cam, o, &dl);
+        const RenderResult slr = render(cells, slines, cam, o, &sl);
+        EXPECT_TRUE(testutil::sameBytes(d.image, dlr.image));
+        EXPECT_TRUE(testutil::sameBytes(d.image, slr.image));
+        EXPECT_TRUE(testutil::sameBytes(d.geometry, slr.geometry));
+        expectSameCounters(dl, sl);
+        EXPECT_EQ(dl.cells_visited, ds.cells_visited);
+        EXPECT_EQ(dl.blocks_visited, ds.blocks_visited);
+        EXPECT_EQ(dl.bit_volume_bytes, dlines.bytes());
       }
 }
 
