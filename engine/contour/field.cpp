@@ -3,6 +3,10 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -142,26 +146,86 @@ std::vector<Segment> sliceSegments(const ContourSlice& slice, bool cancel_channe
 namespace {
 
 /// Sectors (§6.10): a uniform S x S grid over the slice holding the segments overlapping it.
+/// Each sector's segments are stored contiguously (cell q's entries are [start[q], start[q + 1]))
+/// with the values the point–segment distance reads (a, b − a, |b − a|²) beside their ids, so a
+/// query streams through a sector instead of chasing ids into the segment list.
 struct Sectors {
   int S = 0;
   double x0 = 0, y0 = 0, w = 1, h = 1;
-  std::vector<std::vector<uint32_t>> cells;
+  std::vector<uint32_t> start, ids;
+  std::vector<double> ax, ay, ex, ey, l2;
 
   void build(const std::vector<Segment>& segs, int s, double gx0, double gy0, double gx1, double gy1) {
     S = s;
     x0 = gx0, y0 = gy0;
     w = (gx1 - gx0) / S, h = (gy1 - gy0) / S;
-    cells.assign(size_t(S) * S, {});
-    for (uint32_t i = 0; i < segs.size(); ++i) {
+    start.assign(size_t(S) * S + 1, 0);
+    forEachCell(segs, [&](uint32_t, size_t q) { ++start[q + 1]; });
+    for (size_t q = 1; q < start.size(); ++q) start[q] += start[q - 1];
+    const size_t n = start.back();
+    ids.resize(n), ax.resize(n), ay.resize(n), ex.resize(n), ey.resize(n), l2.resize(n);
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    forEachCell(segs, [&](uint32_t i, size_t q) {
+      const size_t e = fill[q]++;
       const Segment& g = segs[i];
-      int i0 = cx(std::min(g.a.x, g.b.x)), i1 = cx(std::max(g.a.x, g.b.x));
-      int j0 = cy(std::min(g.a.y, g.b.y)), j1 = cy(std::max(g.a.y, g.b.y));
-      for (int j = j0; j <= j1; ++j)
-        for (int k = i0; k <= i1; ++k) cells[size_t(j) * S + k].push_back(i);
+      ids[e] = i;
+      ax[e] = g.a.x, ay[e] = g.a.y;
+      ex[e] = g.b.x - g.a.x, ey[e] = g.b.y - g.a.y;
+      l2[e] = ex[e] * ex[e] + ey[e] * ey[e];
+    });
+  }
+  /// Squared distance from (px, py) to entry e: segmentDistance2's arithmetic on the stored values.
+  double distance2(double px, double py, size_t e) const {
+    const double wx = px - ax[e], wy = py - ay[e];
+    double t = l2[e] > 0 ? (wx * ex[e] + wy * ey[e]) / l2[e] : 0.0;
+    // std::clamp's value without branches (whether a far segment's foot lies before, on or after
+    // it is a coin toss the branch predictor loses), in the operand order of maxsd / minsd; a
+    // foot at −0 becomes +0, which leaves dx² + dy² unchanged.
+    t = t > 0.0 ? t : 0.0;
+    t = t < 1.0 ? t : 1.0;
+    const double dx = wx - t * ex[e], dy = wy - t * ey[e];
+    return dx * dx + dy * dy;
+  }
+  /// min(best2, the squared distances from (px, py) to entries [e0, e1)), two entries at a time
+  /// (SSE2: the same IEEE operations per lane as distance2, so the same minimum). A segment listed
+  /// in several sectors may be measured more than once; the minimum does not change.
+  double min2(double px, double py, size_t e0, size_t e1, double best2) const {
+    size_t e = e0;
+#if defined(__SSE2__)
+    if (e1 - e0 >= 2) {
+      const __m128d vx = _mm_set1_pd(px), vy = _mm_set1_pd(py), zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0);
+      __m128d best = _mm_set1_pd(best2);
+      for (; e + 2 <= e1; e += 2) {
+        const __m128d wx = _mm_sub_pd(vx, _mm_loadu_pd(&ax[e])), wy = _mm_sub_pd(vy, _mm_loadu_pd(&ay[e]));
+        const __m128d gx = _mm_loadu_pd(&ex[e]), gy = _mm_loadu_pd(&ey[e]), ll = _mm_loadu_pd(&l2[e]);
+        __m128d t = _mm_div_pd(_mm_add_pd(_mm_mul_pd(wx, gx), _mm_mul_pd(wy, gy)), ll);
+        t = _mm_and_pd(t, _mm_cmpgt_pd(ll, zero));  // l2 > 0 ? t : 0
+        t = _mm_min_pd(_mm_max_pd(t, zero), one);   // maxsd / minsd operand order, as distance2
+        const __m128d dx = _mm_sub_pd(wx, _mm_mul_pd(t, gx)), dy = _mm_sub_pd(wy, _mm_mul_pd(t, gy));
+        best = _mm_min_pd(_mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy)), best);
+      }
+      best = _mm_min_sd(best, _mm_unpackhi_pd(best, best));
+      best2 = _mm_cvtsd_f64(best);
     }
+#endif
+    for (; e < e1; ++e) best2 = std::min(best2, distance2(px, py, e));
+    return best2;
   }
   int cx(double x) const { return std::clamp(int(std::floor((x - x0) / w)), 0, S - 1); }
   int cy(double y) const { return std::clamp(int(std::floor((y - y0) / h)), 0, S - 1); }
+
+ private:
+  /// f(segment, cell) for every sector a segment's bounding box overlaps, segments in order.
+  template <class F>
+  void forEachCell(const std::vector<Segment>& segs, F&& f) const {
+    for (uint32_t i = 0; i < segs.size(); ++i) {
+      const Segment& g = segs[i];
+      const int i0 = cx(std::min(g.a.x, g.b.x)), i1 = cx(std::max(g.a.x, g.b.x));
+      const int j0 = cy(std::min(g.a.y, g.b.y)), j1 = cy(std::max(g.a.y, g.b.y));
+      for (int j = j0; j <= j1; ++j)
+        for (int k = i0; k <= i1; ++k) f(i, size_t(j) * S + k);
+    }
+  }
 };
 
 struct SliceWork {
@@ -230,12 +294,15 @@ double nearest(double px, double py, const SliceWork& w, std::vector<uint32_t>& 
       for (int i = qi - r; i <= qi + r; i += (edge_row || r == 0) ? 1 : 2 * r) {
         if (i < 0 || i >= S) continue;
         any = true;
-        for (uint32_t id : sc.cells[size_t(j) * S + i]) {
-          if (stamp[id] == tag) continue;
+        // The segments met for the first time in this query are the evaluations counted (a
+        // segment overlapping several sectors once); the distances are taken over the sector.
+        const size_t q = size_t(j) * S + i, e0 = sc.start[q], e1 = sc.start[q + 1];
+        for (size_t e = e0; e < e1; ++e) {
+          const uint32_t id = sc.ids[e];
+          evals += stamp[id] != tag;
           stamp[id] = tag;
-          ++evals;
-          best2 = std::min(best2, segmentDistance2(px, py, segs[id]));
         }
+        best2 = sc.min2(px, py, e0, e1, best2);
       }
     }
     // Every segment in an unvisited sector is at least this far away.

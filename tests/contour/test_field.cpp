@@ -121,6 +121,24 @@ TEST(ContourField, SectorsFindTheNearestSegmentExactly) {
   EXPECT_LT(sb.distance_computations * 5, sa.distance_computations);
 }
 
+TEST(ContourField, SectorDistancesTwoAtATimeEqualTheSegmentByOneSearchOnEveryCase) {
+  // The sector search measures its segments two at a time (SSE2) and takes a branch-free clamp;
+  // every voxel must still read the nearest segment's distance bit for bit, as the one-by-one
+  // search over all segments (segmentDistance2) gives it, on every synthetic case and sector count.
+  for (const auto& name : syntheticCaseNames()) {
+    SyntheticCase c = syntheticCase(name);
+    FieldOptions a = gridOpts(c);
+    a.narrow_band = false, a.sectors = 0;
+    const Volume<float> va = buildField(c.stack, a);
+    for (int sectors : {1, 7, 16}) {
+      SCOPED_TRACE(name + " sectors " + std::to_string(sectors));
+      FieldOptions b = a;
+      b.sectors = sectors;
+      EXPECT_EQ(va.values(), buildField(c.stack, b).values());
+    }
+  }
+}
+
 TEST(ContourField, InvariantToOrderOrientationStartPointAndSliceOrder) {
   SyntheticCase c = syntheticCase("3to5");
   FieldOptions o = gridOpts(c);
