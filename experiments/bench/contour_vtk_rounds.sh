@@ -10,6 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROUNDS=${1:-5}
 PY=${VTK_PYTHON:-/tmp/vtkvenv/bin/python}
+VOXLAB=${VOXLAB_BIN:-build/bin/voxlab}  # another build, to measure a change against its parent
 STACK=results/compare/contours/stacks/sphere.contours
 OUT=${VOXLAB_BENCH_OUT:-results/bench/contour_vtk_rounds.csv}
 TMP=$(mktemp -d)
@@ -19,7 +20,7 @@ for r in $(seq 1 "$ROUNDS"); do
   line=$("$PY" experiments/compare/vtk_contours.py "$STACK" "$TMP/vtk.ply" --spacing 1 --repeats 9 | tail -1)
   vtk_ms=$(echo "$line" | sed -n 's/.* \([0-9.]*\) ms .*/\1/p')
   vtk_tri=$(echo "$line" | sed -n 's/.*: \([0-9]*\) triangles.*/\1/p')
-  build/bin/voxlab run --no-progress --threads 1 configs/compare/contour_speed.yaml --out "$TMP/run$r" > /dev/null
+  "$VOXLAB" run --no-progress --threads 1 configs/compare/contour_speed.yaml --out "$TMP/run$r" > /dev/null
   read -r vox_ms vox_tri < <(python3 - "$TMP/run$r/runs.csv" <<'PY'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
