@@ -373,6 +373,19 @@ void traverseBlocks(const IRay& r, const int64_t n[3], const TransverseBits& bit
   blocks_out += blocks;
 }
 
+/// Eq. 4.13 with the project's inside rule: a cell with corner values cv is transverse for some
+/// threshold τ when min < τ <= max.
+inline bool transverse(const double cv[8], const std::vector<double>& taus) {
+  double mn = cv[0], mx = cv[0];
+  for (int e = 1; e < 8; ++e) {
+    mn = std::min(mn, cv[e]);
+    mx = std::max(mx, cv[e]);
+  }
+  bool t = false;
+  for (double tau : taus) t = t || (mn < tau && tau <= mx);
+  return t;
+}
+
 /// The transverse bits of block (bi, bj, bk) of a box of cells (bit z · 64 + y · 8 + x of
 /// w[z]), by eq. 4.13's rule on the corners `cells` gives (DenseCells or SparseCellsOf<T>).
 template <class Cells>
@@ -385,14 +398,7 @@ void blockLine(const Cells& cells, int64_t bi, int64_t bj, int64_t bk, const std
     for (int64_t y = 0; y < hi[1]; ++y)
       for (int64_t x = 0; x < hi[0]; ++x) {
         cells.corners(bi * B + x, bj * B + y, bk * B + z, cv);
-        double mn = cv[0], mx = cv[0];
-        for (int e = 1; e < 8; ++e) {
-          mn = std::min(mn, cv[e]);
-          mx = std::max(mx, cv[e]);
-        }
-        bool t = false;
-        for (double tau : taus) t = t || (mn < tau && tau <= mx);
-        if (t) w[z] |= uint64_t(1) << ((y << 3) | x);
+        if (transverse(cv, taus)) w[z] |= uint64_t(1) << ((y << 3) | x);
       }
 }
 

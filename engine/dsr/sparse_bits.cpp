@@ -16,14 +16,15 @@
 namespace voxlab::dsr {
 namespace sparse_bits_internal {
 
-/// Whether the cells of block (bx, by, bz) (slot coordinates relative to slots[0]) may be
-/// transverse: some threshold lies in the range of the slots their corners read.
+/// Whether some threshold lies in the union of the value ranges of slots s0 ... s1 (inclusive,
+/// slot coordinates relative to slots[0]).
 template <class T>
-bool mayCross(const SparseCellsOf<T>& c, int64_t bx, int64_t by, int64_t bz, const std::vector<double>& taus) {
+bool slotsMayCross(const SparseCellsOf<T>& c, const int64_t s0[3], const int64_t s1[3],
+                   const std::vector<double>& taus) {
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  for (int64_t z = bz; z <= std::min(bz + 1, c.slot_n[2] - 1); ++z)
-    for (int64_t y = by; y <= std::min(by + 1, c.slot_n[1] - 1); ++y)
-      for (int64_t x = bx; x <= std::min(bx + 1, c.slot_n[0] - 1); ++x) {
+  for (int64_t z = s0[2]; z <= s1[2]; ++z)
+    for (int64_t y = s0[1]; y <= s1[1]; ++y)
+      for (int64_t x = s0[0]; x <= s1[0]; ++x) {
         const auto& s = c.slots[size_t((z * c.slot_n[1] + y) * c.slot_n[0] + x)];
         lo = std::min(lo, s.lo);
         hi = std::max(hi, s.hi);
@@ -31,6 +32,16 @@ bool mayCross(const SparseCellsOf<T>& c, int64_t bx, int64_t by, int64_t bz, con
   for (double tau : taus)
     if (double(lo) < tau && tau <= double(hi)) return true;
   return false;
+}
+
+/// Whether the cells of block (bx, by, bz) (slot coordinates relative to slots[0]) may be
+/// transverse: some threshold lies in the range of the slots their corners read.
+template <class T>
+bool mayCross(const SparseCellsOf<T>& c, int64_t bx, int64_t by, int64_t bz, const std::vector<double>& taus) {
+  const int64_t s0[3] = {bx, by, bz};
+  const int64_t s1[3] = {std::min(bx + 1, c.slot_n[0] - 1), std::min(by + 1, c.slot_n[1] - 1),
+                         std::min(bz + 1, c.slot_n[2] - 1)};
+  return slotsMayCross(c, s0, s1, taus);
 }
 
 /// Sets the transverse bits of the cells of block (bx, by, bz) that lie in the box.
@@ -50,14 +61,7 @@ void testBlock(const SparseCellsOf<T>& c, int64_t bx, int64_t by, int64_t bz, co
       uint64_t* row = words + (k * cy + j) * wpr;
       for (int64_t i = a[0]; i <= b[0]; ++i) {
         c.corners(i, j, k, cv);
-        double mn = cv[0], mx = cv[0];
-        for (int e = 1; e < 8; ++e) {
-          mn = std::min(mn, cv[e]);
-          mx = std::max(mx, cv[e]);
-        }
-        bool t = false;
-        for (double tau : taus) t = t || (mn < tau && tau <= mx);
-        if (t) row[i >> 6] |= uint64_t(1) << (i & 63);
+        if (dsr_internal::transverse(cv, taus)) row[i >> 6] |= uint64_t(1) << (i & 63);
       }
     }
 }
@@ -74,17 +78,7 @@ bool mayCrossBox(const SparseCellsOf<T>& c, int64_t bi, int64_t bj, int64_t bk, 
     s0[d] = ((v0 + c.box_lo[d]) >> 3) - c.slot_lo[d];
     s1[d] = ((v1 + c.box_lo[d]) >> 3) - c.slot_lo[d];
   }
-  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
-  for (int64_t z = s0[2]; z <= s1[2]; ++z)
-    for (int64_t y = s0[1]; y <= s1[1]; ++y)
-      for (int64_t x = s0[0]; x <= s1[0]; ++x) {
-        const auto& s = c.slots[size_t((z * c.slot_n[1] + y) * c.slot_n[0] + x)];
-        lo = std::min(lo, s.lo);
-        hi = std::max(hi, s.hi);
-      }
-  for (double tau : taus)
-    if (double(lo) < tau && tau <= double(hi)) return true;
-  return false;
+  return slotsMayCross(c, s0, s1, taus);
 }
 
 }  // namespace sparse_bits_internal
