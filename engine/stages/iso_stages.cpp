@@ -25,7 +25,11 @@ using isosurface::McOptions;
 using isosurface::McStats;
 
 /// Threshold outside the data: a warning and an empty mesh, not a failure.
-void warnRange(StageContext& ctx, double tau) {
+/// The threshold-range warning for an extracted mesh: a mesh with a triangle has samples on
+/// both sides of tau, so only an empty one needs the scan of the volume's range (a full pass
+/// over the samples: at 512^3 as long as a tenth of the extraction).
+void warnRange(StageContext& ctx, double tau, const Mesh& m) {
+  if (m.numTriangles() > 0) return;
   auto [lo, hi] = rangeOf(ctx.volume());
   warnThresholdRange(ctx, tau, lo, hi, "the surface is empty");
 }
@@ -181,11 +185,11 @@ StageInfo plainParams(StageInfo i) {
 template <class Extract, class Extra>
 void runTiling(StageContext& ctx, Extract&& extract, Extra&& extra) {
   const double tau = ctx.params().getDouble("threshold");
-  warnRange(ctx, tau);
   TilingReport st;
   Timer t;
   Mesh m = extract(tau, mcOptions(ctx.params()), static_cast<McStats&>(st));
   ctx.timing("extract_ms", t.ms());
+  warnRange(ctx, tau, m);
   st.mesh_bytes = m.bytes();
   st.extra_bytes = extra(static_cast<const McStats&>(st));
   tilingCounters().report(ctx, st);
@@ -461,7 +465,6 @@ class MarchingTetrahedraStage : public Stage {
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
     const double tau = p.getDouble("threshold");
-    warnRange(ctx, tau);
     isosurface::MtOptions o;
     o.shell = p.getBool("shell");
     o.split = p.getEnum("split", splitNames());
@@ -470,6 +473,7 @@ class MarchingTetrahedraStage : public Stage {
     Mesh m = isosurface::marchingTetrahedra(ctx.volume(), tau, o, &st);
     if (meshNormals(p)) m.computeVertexNormals();
     ctx.timing("extract_ms", t.ms());
+    warnRange(ctx, tau, m);
     st.mesh_bytes = m.bytes();
     counters().report(ctx, st);
     ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
@@ -509,7 +513,6 @@ class Mc33Stage : public Stage {
   void run(StageContext& ctx) override {
     const Params& p = ctx.params();
     const double tau = p.getDouble("threshold");
-    warnRange(ctx, tau);
     isosurface::Mc33Options o;
     o.shell = p.getBool("shell");
     o.normals = meshNormals(p) ? isosurface::Mc33Options::Normals::mesh : isosurface::Mc33Options::Normals::gradient;
@@ -517,6 +520,7 @@ class Mc33Stage : public Stage {
     Timer t;
     Mesh m = isosurface::mc33(ctx.volume(), tau, o, &st);
     ctx.timing("extract_ms", t.ms());
+    warnRange(ctx, tau, m);
     st.mesh_bytes = m.bytes();
     counters().report(ctx, st);
     ctx.outputMesh("mesh", std::move(m), {{"threshold", tau}});
