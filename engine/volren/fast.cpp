@@ -30,6 +30,74 @@ Vec3 FastVolume::worldMax() const {
   return origin_ + cmul(Vec3(double(dims_[0] - 1), double(dims_[1] - 1), double(dims_[2] - 1)), spacing_);
 }
 
+namespace {
+
+/// An RGBA by its bits (as classifyVoxels gives it: -0 and +0, and NaN patterns, are distinct).
+struct ColourKey {
+  uint64_t lo = 0, hi = 0;
+  explicit ColourKey(const RGBA& c) {
+    static_assert(sizeof(RGBA) == 16, "RGBA is four floats");
+    std::memcpy(&lo, &c, 8);
+    std::memcpy(&hi, reinterpret_cast<const char*>(&c) + 8, 8);
+  }
+  bool operator==(const ColourKey& o) const { return lo == o.lo && hi == o.hi; }
+};
+struct ColourKeyHash {
+  size_t operator()(const ColourKey& k) const { return std::hash<uint64_t>()(k.lo * 0x9e3779b97f4a7c15ull ^ k.hi); }
+};
+
+/// Distinct colours in order of first appearance, with their indices.
+struct Palette {
+  std::vector<RGBA> colours;
+  std::unordered_map<ColourKey, uint16_t, ColourKeyHash> index;
+  uint16_t add(const RGBA& c) {
+    const ColourKey key(c);
+    auto it = index.find(key);
+    if (it != index.end()) return it->second;
+    if (index.size() >= 65536)
+      throw InputError(
+          "vr.fast: more than 65536 distinct classified colours (e.g. gradient opacity scaling or ramps on float "
+          "data); use vr.levoy");
+    colours.push_back(c);
+    return index.emplace(key, uint16_t(index.size())).first->second;
+  }
+};
+
+/// classifyVoxels without its volume of RGBA (16 bytes a voxel): each slab's rows are classified
+/// into a palette of the slab (runs of equal colours cost one comparison), the slabs' palettes
+/// are merged in slab order, so the palette lists the colours in the order of their first voxel,
+/// and every voxel's colour index (vox[idx].colour) is renumbered to it. Returns the palette as
+/// 4 floats per colour.
+std::vector<float> classifyIntoPalette(const AnyVolume& vol, const TransferFunction& tf, FastVolume::Voxel* vox) {
+  const Index3 n = dimsOf(vol);
+  std::vector<Palette> slabs(static_cast<size_t>(n[2]));
+  classifyRows(vol, tf, [&](int64_t j, int64_t k, const RGBA* row) {
+    Palette& p = slabs[size_t(k)];
+    FastVolume::Voxel* out = vox + (k * n[1] + j) * n[0];
+    uint16_t id = 0;
+    for (int64_t i = 0; i < n[0]; ++i) {
+      if (i == 0 || std::memcmp(&row[i], &row[i - 1], sizeof(RGBA)) != 0) id = p.add(row[i]);
+      out[i].colour = id;
+    }
+  });
+  Palette all;
+  std::vector<std::vector<uint16_t>> renumber(slabs.size());
+  for (size_t k = 0; k < slabs.size(); ++k) {
+    for (const RGBA& c : slabs[k].colours) renumber[k].push_back(all.add(c));
+    Palette().index.swap(slabs[k].index);
+  }
+  const size_t plane = size_t(n[0] * n[1]);
+  tbb::parallel_for(size_t(0), slabs.size(), [&](size_t k) {
+    for (size_t q = k * plane; q < (k + 1) * plane; ++q) vox[q].colour = renumber[k][vox[q].colour];
+  });
+  std::vector<float> palette;
+  palette.reserve(all.colours.size() * 4);
+  for (const RGBA& c : all.colours) palette.insert(palette.end(), {c.r, c.g, c.b, c.a});
+  return palette;
+}
+
+}  // namespace
+
 FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, int block) {
   if (block < 1) throw InputError("volren: fast renderer block must be >= 1");
   const Index3 dims = dimsOf(vol);
@@ -37,12 +105,17 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
   FastVolume f;
   f.dims_ = dims;
   f.block_ = block;
-  const Volume<float> fv = toFloat(vol);
-  f.spacing_ = fv.spacing();
-  f.origin_ = fv.worldMin();
-  const std::vector<RGBA> cls = classifyVoxels(vol, tf);
+  // The samples as float for the normals: a float volume is read in place, others converted.
+  Volume<float> converted;
+  const Volume<float>* fv = std::get_if<Volume<float>>(&vol);
+  if (!fv) {
+    converted = toFloat(vol);
+    fv = &converted;
+  }
+  f.spacing_ = fv->spacing();
+  f.origin_ = fv->worldMin();
   Ctx c;
-  c.val = fv.data();
+  c.val = fv->data();
   for (int a = 0; a < 3; ++a) {
     c.n[a] = dims[size_t(a)];
     c.inv2h[a][0] = 1.0 / (2.0 * f.spacing_[a]);
@@ -51,31 +124,9 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
   c.stride[0] = 1;
   c.stride[1] = size_t(dims[0]);
   c.stride[2] = size_t(dims[0] * dims[1]);
-  f.vox_.resize(cls.size());
+  f.vox_.resize(size_t(dims[0] * dims[1] * dims[2]));
   const size_t plane = c.stride[2];
-  {  // palette of the distinct colours (runs of equal colours are common: one lookup per change)
-    std::unordered_map<std::string, uint16_t> index;
-    std::string key(sizeof(RGBA), '\0'), last;
-    uint16_t last_id = 0;
-    for (size_t idx = 0; idx < cls.size(); ++idx) {
-      std::memcpy(&key[0], &cls[idx], sizeof(RGBA));
-      if (idx == 0 || key != last) {
-        auto it = index.find(key);
-        if (it == index.end()) {
-          if (index.size() >= 65536)
-            throw InputError(
-                "vr.fast: more than 65536 distinct classified colours (e.g. gradient opacity scaling or "
-                "ramps on float data); use vr.levoy");
-          it = index.emplace(key, uint16_t(index.size())).first;
-          const RGBA& q = cls[idx];
-          f.palette_.insert(f.palette_.end(), {q.r, q.g, q.b, q.a});
-        }
-        last = key;
-        last_id = it->second;
-      }
-      f.vox_[idx].colour = last_id;
-    }
-  }
+  f.palette_ = classifyIntoPalette(vol, tf, f.vox_.data());
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2]), [&](const tbb::blocked_range<int64_t>& zr) {
     for (int64_t k = zr.begin(); k != zr.end(); ++k)
       for (size_t idx = size_t(k) * plane; idx < size_t(k + 1) * plane; ++idx) {
@@ -87,6 +138,8 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
         v.n[2] = int16_t(std::lround(N.z * 32767.0));
       }
   });
+  std::vector<uint8_t> visible(f.paletteSize());  // per palette colour: alpha > 0
+  for (size_t q = 0; q < visible.size(); ++q) visible[q] = f.palette_[4 * q + 3] > 0;
   for (int a = 0; a < 3; ++a) f.nb_[size_t(a)] = (dims[size_t(a)] - 1 + block - 1) / block;
   f.empty_.assign(size_t(f.nb_[0] * f.nb_[1] * f.nb_[2]), 0);
   tbb::parallel_for(tbb::blocked_range<int64_t>(0, f.nb_[2]), [&](const tbb::blocked_range<int64_t>& br) {
@@ -104,7 +157,7 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
             for (int64_t j = lo[1]; j <= hi[1] && empty; ++j) {
               const size_t row = size_t(k) * plane + size_t(j) * c.stride[1];
               for (int64_t i = lo[0]; i <= hi[0]; ++i)
-                if (cls[row + size_t(i)].a > 0) {
+                if (visible[f.vox_[row + size_t(i)].colour]) {
                   empty = false;
                   break;
                 }
@@ -132,30 +185,33 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
       }
   }
   // Occupancy bit per cell (linear index of its base voxel): 1 iff a corner has alpha > 0.
-  {
-    std::vector<uint8_t> occ(cls.size(), 0);
-    tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2] - 1), [&](const tbb::blocked_range<int64_t>& zr) {
-      for (int64_t k = zr.begin(); k != zr.end(); ++k)
-        for (int64_t j = 0; j + 1 < dims[1]; ++j)
-          for (int64_t i = 0; i + 1 < dims[0]; ++i) {
-            const size_t b = size_t(k) * plane + size_t(j) * c.stride[1] + size_t(i);
-            const size_t sy = c.stride[1];
-            occ[b] = (cls[b].a > 0 || cls[b + 1].a > 0 || cls[b + sy].a > 0 || cls[b + sy + 1].a > 0 ||
-                      cls[b + plane].a > 0 || cls[b + plane + 1].a > 0 || cls[b + plane + sy].a > 0 ||
-                      cls[b + plane + sy + 1].a > 0)
-                         ? 1
-                         : 0;
+  // Written word by word as the rows go; a word shared by two slabs' tasks is or-ed atomically.
+  f.occ_.assign((f.vox_.size() + 63) / 64, 0);
+  tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2] - 1), [&](const tbb::blocked_range<int64_t>& zr) {
+    const size_t sy = c.stride[1];
+    auto vis = [&](size_t q) { return visible[f.vox_[q].colour] != 0; };
+    for (int64_t k = zr.begin(); k != zr.end(); ++k) {
+      size_t word = std::numeric_limits<size_t>::max();
+      uint64_t bits = 0;
+      auto flush = [&] {
+        if (bits) __atomic_fetch_or(&f.occ_[word], bits, __ATOMIC_RELAXED);
+        bits = 0;
+      };
+      for (int64_t j = 0; j + 1 < dims[1]; ++j)
+        for (int64_t i = 0; i + 1 < dims[0]; ++i) {
+          const size_t b = size_t(k) * plane + size_t(j) * sy + size_t(i);
+          if (!(vis(b) || vis(b + 1) || vis(b + sy) || vis(b + sy + 1) || vis(b + plane) || vis(b + plane + 1) ||
+                vis(b + plane + sy) || vis(b + plane + sy + 1)))
+            continue;
+          if ((b >> 6) != word) {
+            if (word != std::numeric_limits<size_t>::max()) flush();
+            word = b >> 6;
           }
-    });
-    f.occ_.assign((occ.size() + 63) / 64, 0);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, f.occ_.size()), [&](const tbb::blocked_range<size_t>& wr) {
-      for (size_t w = wr.begin(); w != wr.end(); ++w) {
-        uint64_t bits = 0;
-        for (size_t q = 0; q < 64 && w * 64 + q < occ.size(); ++q) bits |= uint64_t(occ[w * 64 + q]) << q;
-        f.occ_[w] = bits;
-      }
-    });
-  }
+          bits |= uint64_t(1) << (b & 63);
+        }
+      if (word != std::numeric_limits<size_t>::max()) flush();
+    }
+  });
   // Chebyshev distance (in blocks) to the nearest non-empty block: 0 for a non-empty block, d
   // when every block within d - 1 of it is empty; outside the grid counts as empty. Two chamfer
   // sweeps over the 26-neighbourhood (exact for the Chebyshev metric), capped at 255.

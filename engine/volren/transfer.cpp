@@ -98,11 +98,11 @@ TransferFunction ctheadTF(const CtMapping& map) {
   return tf;
 }
 
-std::vector<RGBA> classifyVoxels(const AnyVolume& any, const TransferFunction& tf) {
-  return std::visit(
+void classifyRows(const AnyVolume& any, const TransferFunction& tf,
+                  const std::function<void(int64_t j, int64_t k, const RGBA* row)>& row) {
+  std::visit(
       [&](const auto& vol) {
         using T = typename std::decay_t<decltype(vol)>::value_type;
-        std::vector<RGBA> out(vol.size());
         TransferLut lut;
         bool use_lut = false;
         if constexpr (std::is_integral_v<T>) {
@@ -114,20 +114,30 @@ std::vector<RGBA> classifyVoxels(const AnyVolume& any, const TransferFunction& t
         }
         const int64_t nx = vol.nx(), ny = vol.ny();
         tbb::parallel_for(tbb::blocked_range<int64_t>(0, vol.nz()), [&](const tbb::blocked_range<int64_t>& zr) {
+          std::vector<RGBA> buf(static_cast<size_t>(nx));
           for (int64_t k = zr.begin(); k != zr.end(); ++k)
-            for (int64_t j = 0; j < ny; ++j)
+            for (int64_t j = 0; j < ny; ++j) {
               for (int64_t i = 0; i < nx; ++i) {
-                const size_t idx = vol.linear(i, j, k);
-                const double v = double(vol.data()[idx]);
+                const double v = double(vol.data()[vol.linear(i, j, k)]);
                 RGBA c = use_lut ? lut.lookup(v) : tf.evaluate(v);
                 if (tf.gradientScaling() && c.a > 0)
                   c.a = float(c.a * tf.gradientFactor(length(vol.gradient(i, j, k))));
-                out[idx] = c;
+                buf[size_t(i)] = c;
               }
+              row(j, k, buf.data());
+            }
         });
-        return out;
       },
       any);
+}
+
+std::vector<RGBA> classifyVoxels(const AnyVolume& any, const TransferFunction& tf) {
+  const Index3 n = dimsOf(any);
+  std::vector<RGBA> out(size_t(n[0] * n[1] * n[2]));
+  classifyRows(any, tf, [&](int64_t j, int64_t k, const RGBA* row) {
+    std::copy(row, row + n[0], out.begin() + (k * n[1] + j) * n[0]);
+  });
+  return out;
 }
 
 }  // namespace voxlab::volren

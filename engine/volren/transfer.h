@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/volume.h"
@@ -97,5 +98,11 @@ TransferFunction ctheadTF(const CtMapping& map = {});
 /// evaluate(). With gradient scaling the alpha of each voxel is multiplied by its factor.
 /// Parallel (TBB) and deterministic.
 std::vector<RGBA> classifyVoxels(const AnyVolume& vol, const TransferFunction& tf);
+
+/// @brief classifyVoxels one row at a time, without the volume of RGBA: row(j, k, rgba) for
+/// every row of voxels (nx values, exactly classifyVoxels's), in parallel over z slabs; the rows
+/// of one slab arrive in order of j from one thread.
+void classifyRows(const AnyVolume& vol, const TransferFunction& tf,
+                  const std::function<void(int64_t j, int64_t k, const RGBA* row)>& row);
 
 }  // namespace voxlab::volren

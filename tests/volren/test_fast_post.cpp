@@ -308,3 +308,44 @@ TEST(VolRenTemplate, PerspectiveCloseToRayCaster) {
     EXPECT_LT(compareImages(a, r).rmse, 0.08) << modelName(m);  // nearest-voxel vs trilinear samples
   }
 }
+
+TEST(VrFast, BuildHoldsClassifyVoxelsColoursInFirstAppearanceOrder) {
+  // The build classifies row by row into per-slab palettes (no volume of RGBA): every voxel's
+  // palette colour must be classifyVoxels's RGBA bit for bit, the palette in order of each
+  // colour's first voxel, and the occupancy bits those of the voxels' alphas; on 8-bit data
+  // through the LUT, and on float data (several slabs, a ramp: many colours) through evaluate().
+  TransferFunction ramp;
+  ramp.addRamp(0.2, 0.9, {1, 0.2f, 0.1f, 0.02f}, {0.3f, 0.6f, 1, 0.6f});
+  Volume<float> fl(23, 17, 11);
+  for (int64_t k = 0; k < fl.nz(); ++k)
+    for (int64_t j = 0; j < fl.ny(); ++j)
+      for (int64_t i = 0; i < fl.nx(); ++i) fl.at(i, j, k) = float(std::fmod(0.037 * double(i * j + 3 * k), 1.0));
+  const TransferFunction hyd = hydrogenTF();
+  for (const auto& [vol, tf] : {std::pair<AnyVolume, const TransferFunction*>{blobData(), &hyd},
+                                std::pair<AnyVolume, const TransferFunction*>{AnyVolume(fl), &ramp}}) {
+    const FastVolume fv = FastVolume::build(vol, *tf, 4);
+    const std::vector<RGBA> cls = classifyVoxels(vol, *tf);
+    ASSERT_EQ(fv.numVoxels(), cls.size());
+    size_t next = 0;  // the next new colour must be the next palette entry
+    for (size_t q = 0; q < cls.size(); ++q) {
+      const size_t id = fv.voxels()[q].colour;
+      ASSERT_LE(id, next) << q;
+      if (id == next) ++next;
+      ASSERT_EQ(std::memcmp(fv.palette() + 4 * id, &cls[q], sizeof(RGBA)), 0) << q;
+    }
+    EXPECT_EQ(next, fv.paletteSize());
+    EXPECT_GT(fv.paletteSize(), 2u);
+    const Index3 n = fv.dims();
+    const size_t sy = size_t(n[0]), sz = size_t(n[0] * n[1]);
+    for (int64_t k = 0; k < n[2]; ++k)
+      for (int64_t j = 0; j < n[1]; ++j)
+        for (int64_t i = 0; i < n[0]; ++i) {
+          const size_t b = size_t(k) * sz + size_t(j) * sy + size_t(i);
+          bool occ = false;
+          if (i + 1 < n[0] && j + 1 < n[1] && k + 1 < n[2])
+            for (size_t o : {size_t(0), size_t(1), sy, sy + 1, sz, sz + 1, sz + sy, sz + sy + 1})
+              occ = occ || cls[b + o].a > 0;
+          ASSERT_EQ(((fv.occupancy()[b >> 6] >> (b & 63)) & 1) != 0, occ) << i << "," << j << "," << k;
+        }
+  }
+}
