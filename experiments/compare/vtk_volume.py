@@ -100,6 +100,12 @@ def make_property():
     colour.AddRGBPoint(b - 1, 1.0, 0.79, 0.6)
     colour.AddRGBPoint(c, 1.0, 1.0, 1.0)
     colour.AddRGBPoint(65535, 1.0, 1.0, 1.0)
+    return shaded_property(opacity, colour)
+
+
+def shaded_property(opacity, colour):
+    """voxlab's Levoy shading in VTK's terms: trilinear, Phong with ambient .2, diffuse .7,
+    specular .3, power 20, opacity unit distance 1 (no correction at sample distance 1)."""
     prop = vtk.vtkVolumeProperty()
     prop.SetScalarOpacity(opacity)
     prop.SetColor(colour)

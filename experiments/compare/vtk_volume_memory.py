@@ -22,6 +22,8 @@ import numpy as np
 import vtk
 from vtk.util import numpy_support
 
+from vtk_volume import shaded_property  # the same shading as the CThead side-by-side
+
 
 def peak_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
@@ -73,17 +75,7 @@ def hydrogen_property():
         colour.AddRGBPoint(lo, *rgb)
         colour.AddRGBPoint(hi - eps, *rgb)
     opacity.AddPoint(1.0, 0.8)
-    prop = vtk.vtkVolumeProperty()
-    prop.SetScalarOpacity(opacity)
-    prop.SetColor(colour)
-    prop.SetInterpolationTypeToLinear()
-    prop.ShadeOn()
-    prop.SetAmbient(0.2)
-    prop.SetDiffuse(0.7)
-    prop.SetSpecular(0.3)
-    prop.SetSpecularPower(20.0)
-    prop.SetScalarOpacityUnitDistance(1.0)
-    return prop
+    return shaded_property(opacity, colour)
 
 
 def main():
