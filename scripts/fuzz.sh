@@ -43,7 +43,7 @@ prefixed mesh '\x00' tests/corpus/data/mesh_inf_vertex.ply tests/fuzz/regression
 prefixed mesh '\x02' $DATA/meshes/bunny_lowres.obj
 seed contours results/compare/contours/stacks/*.contours tests/corpus/data/contours_garbage.contours
 seed rtstruct $DATA/contours/rtstruct_small.dcm tests/corpus/data/rtstruct_garbage.dcm
-seed vdb tests/corpus/data/vdb_garbage.vdb results/*/*/*.vdb
+seed vdb tests/corpus/data/vdb_garbage.vdb tests/fuzz/regressions/vdb_* results/*/*/*.vdb
 seed config configs/examples/*.yaml tests/configs/*.yaml tests/corpus/cases/*.yaml
 
 status=0

@@ -5,12 +5,16 @@
 
 #include <openvdb/openvdb.h>
 #include <openvdb/io/Archive.h>
+#include <openvdb/io/DelayedLoadMetadata.h>
 #include <openvdb/io/GridDescriptor.h>
 #include <openvdb/tools/Dense.h>
 
+#include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <system_error>
@@ -63,7 +67,10 @@ class VdbLayout : public openvdb::io::Archive {
 /// gigabyte string inside OpenVDB.
 class VdbWalker {
  public:
-  VdbWalker(std::istream& is, const std::string& path, int64_t size) : is_(is), path_(path), size_(size) {}
+  VdbWalker(std::istream& is, const std::string& path, int64_t size)
+      : is_(is), path_(path), size_(size), limit_(size) {}
+  /// Lengths claimed from here on must end before byte `limit` (a grid's section), or the file's end.
+  void limit(int64_t limit) { limit_ = std::min(limit, size_); }
   template <class T>
   T get(const char* what) {
     T v{};
@@ -74,9 +81,10 @@ class VdbWalker {
   /// Skips `n` bytes that must lie inside the file; returns the first up to 80 of them.
   std::string skip(int64_t n, const char* what) {
     const int64_t here = int64_t(is_.tellg());
-    if (n < 0 || n > size_ - here)
+    if (n < 0 || n > limit_ - here)
       fail(std::string(what) + " claims " + std::to_string(n) + " bytes at byte " + std::to_string(here) +
-           ", past the end");
+           ", past the " +
+           (limit_ < size_ ? "end of its grid (byte " + std::to_string(limit_) + ")" : std::string("end")));
     std::string head(size_t(std::min<int64_t>(n, 80)), '\0');
     is_.read(head.data(), std::streamsize(head.size()));
     is_.seekg(here + n);
@@ -84,6 +92,7 @@ class VdbWalker {
   }
   std::string string(const char* what) { return skip(int64_t(get<uint32_t>(what)), what); }
   int64_t pos() { return int64_t(is_.tellg()); }
+  void seek(int64_t to) { is_.seekg(to); }
   [[noreturn]] void fail(const std::string& why) {
     throw InputError(path_ + ": OpenVDB file " + why + " of the " + std::to_string(size_) +
                      "-byte file (truncated or corrupt)");
@@ -92,8 +101,76 @@ class VdbWalker {
  private:
   std::istream& is_;
   const std::string& path_;
-  int64_t size_;
+  int64_t size_, limit_;
 };
+
+/// One metadata entry's value as OpenVDB will read it: a typed value reads its type's own size
+/// whatever the entry claims (so any other claim would move the reader off the file's layout), a
+/// string the bytes claimed, and delayed-load data two arrays of a count it reads, plain or
+/// blosc-compressed (whose header states the size it allocates): each must fit the bytes the
+/// entry claims, and an unpacked size its count.
+void checkMetadataValue(VdbWalker& w, const std::string& type, int64_t bytes, int64_t file_size) {
+  const int64_t start = w.pos();
+  w.skip(bytes, "a metadata value");  // inside the file (or grid) at all
+  if (type == "string" || !openvdb::Metadata::isRegisteredType(type)) return;
+  if (type != openvdb::io::DelayedLoadMetadata::staticTypeName()) {
+    const int64_t own = int64_t(openvdb::Metadata::createMetadata(type)->size());
+    if (bytes != own)
+      w.fail("metadata of type " + capMessage(type, 40) + " claims " + std::to_string(bytes) + " bytes, its type has " +
+             std::to_string(own));
+    return;
+  }
+  if (bytes == 0) return;
+  w.seek(start);
+  const int64_t count = w.get<uint32_t>("a delayed-load count");
+  if (count > file_size) w.fail("delayed-load count " + std::to_string(count) + " is not plausible");
+  auto array = [&](int64_t element, const char* what) {
+    const int64_t packed = w.get<uint32_t>(what);
+    if (packed == 0xffffffff && element == 8) return;  // no compressed sizes stored
+    if (packed == 0) {
+      w.skip(count * element, what);
+      return;
+    }
+    if (packed < 16) w.fail(std::string(what) + " of " + std::to_string(packed) + " bytes has no blosc header");
+    const std::string head = w.skip(packed, what);
+    uint32_t unpacked = 0;
+    std::memcpy(&unpacked, head.data() + 4, 4);
+    // OpenVDB reserves the unpacked size (its writers pad the array a little beyond the count).
+    if (int64_t(unpacked) > count * element + 4096)
+      w.fail(std::string(what) + " unpacks to " + std::to_string(unpacked) + " bytes for " + std::to_string(count) +
+             " entries");
+  };
+  array(1, "a delayed-load mask array");
+  array(8, "a delayed-load size array");
+  if (w.pos() > start + bytes) w.fail("delayed-load data run past the " + std::to_string(bytes) + " bytes it claims");
+  w.seek(start + bytes);
+}
+
+/// A metadata table (the file's or a grid's): a count, then per entry a name, a type name, a
+/// byte count and the value.
+void checkMetadata(VdbWalker& w, int64_t span, int64_t file_size, const char* whose) {
+  const std::string count_what = std::string(whose) == "file" ? "the metadata count" : "a grid's metadata count";
+  const int32_t entries = w.get<int32_t>(count_what.c_str());
+  if (entries < 0 || int64_t(entries) > span)
+    w.fail(std::string(whose) + " metadata count " + std::to_string(entries) + " is not plausible");
+  for (int32_t e = 0; e < entries; ++e) {
+    w.string("a metadata name");
+    const std::string type = w.string("a metadata type");
+    checkMetadataValue(w, type, int64_t(w.get<uint32_t>("a metadata size")), file_size);
+  }
+}
+
+/// The length-prefixed parts at the start of grid `i`'s section [grid, block) that OpenVDB
+/// reads with the grid's metadata: the compression flags, the metadata entries (name, type,
+/// value bytes) and, from format 216, the transform's map type name; each must end inside it.
+void checkGridHead(VdbWalker& w, std::istream& is, uint32_t version, int64_t grid, int64_t block, int64_t file_size) {
+  is.seekg(grid);
+  w.limit(block);
+  if (version >= openvdb::OPENVDB_FILE_VERSION_NODE_MASK_COMPRESSION) w.get<uint32_t>("a grid's compression flags");
+  checkMetadata(w, block - grid, file_size, "grid");
+  if (version >= openvdb::OPENVDB_FILE_VERSION_GRID_INSTANCING) w.string("a grid transform type");
+  w.limit(std::numeric_limits<int64_t>::max());
+}
 
 /// Checks that every grid of a .vdb file ends inside the file before OpenVDB reads any grid:
 /// a truncated file otherwise sends its readers through garbage block sizes (huge allocations,
@@ -111,13 +188,7 @@ void checkGridExtents(const std::string& path) {
   const uint32_t version = openvdb::io::getFormatVersion(is);
   VdbWalker w(is, path, size);
   // File metadata: count, then (name, type name, byte count, value) per entry.
-  const int32_t entries = w.get<int32_t>("the metadata count");
-  if (entries < 0 || int64_t(entries) > size) w.fail("metadata count " + std::to_string(entries) + " is not plausible");
-  for (int32_t e = 0; e < entries; ++e) {
-    w.string("a metadata name");
-    w.string("a metadata type");
-    w.skip(int64_t(w.get<uint32_t>("a metadata size")), "a metadata value");
-  }
+  checkMetadata(w, size, size, "file");
   // Without grid offsets (formats before 212, 2012) the grids cannot be checked before reading.
   if (!layout.inputHasGridOffsets())
     throw InputError(path + ": OpenVDB file format " + std::to_string(version) +
@@ -134,6 +205,7 @@ void checkGridExtents(const std::string& path) {
     if (grid < here || block < grid || end < block || end > size)
       w.fail("grid " + std::to_string(i) + " '" + capMessage(name, 60) + "' claims bytes " + std::to_string(grid) +
              ".." + std::to_string(end));
+    checkGridHead(w, is, version, grid, block, size);
     is.seekg(end);
   }
 }

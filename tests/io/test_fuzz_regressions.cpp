@@ -2,10 +2,16 @@
 // no other exception.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "core/error.h"
 #include "core/mesh.h"
+#include "core/volume.h"
 #include "io/nrrd_reader.h"
 #include "io/vdb_io.h"
 
@@ -49,4 +55,68 @@ TEST(FuzzRegressions, ObjFaceOfCoordinatesIsRefusedOnItsLine) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find(":5: face 2: '/3' is not a vertex number"), std::string::npos) << e.what();
   }
+}
+
+// Found by fuzz_vdb (out of memory: OpenVDB's grid metadata reader built a 1.6 GB string from a
+// corrupt length, twice, before failing): the lengths at the head of every grid's section
+// (compression flags, metadata entries, transform type) are walked first, so the file is
+// refused before OpenVDB allocates anything it claims.
+TEST(FuzzRegressions, VdbGridMetadataIsCheckedBeforeOpenVdbReadsIt) {
+  const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/vdb_grid_metadata_count.vdb";
+  try {
+    io::readVdb(p);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid metadata count 1768318529 is not plausible"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Found by fuzz_vdb (out of memory in the file's metadata): OpenVDB reads a typed value (here a
+// vec4i) in its type's size whatever byte count the entry claims, so a wrong count moved it off
+// the layout the length check had walked. A typed entry must claim its type's size.
+TEST(FuzzRegressions, VdbTypedMetadataMustClaimItsTypesSize) {
+  const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/vdb_typed_metadata_size.vdb";
+  try {
+    io::readVdb(p);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("metadata of type vec4i claims 12 bytes, its type has 16"), std::string::npos)
+        << e.what();
+  }
+}
+
+// The delayed-load metadata OpenVDB writes with every grid holds arrays of a count it reads
+// and allocates: a count beyond the file is refused before OpenVDB sees it.
+TEST(FuzzRegressions, VdbDelayedLoadCountIsCheckedBeforeOpenVdbAllocatesIt) {
+  Volume<float> v(12, 10, 9);
+  for (int64_t k = 0; k < v.nz(); ++k)
+    for (int64_t j = 0; j < v.ny(); ++j)
+      for (int64_t i = 0; i < v.nx(); ++i) v.at(i, j, k) = float(i + j - k);
+  const std::string p =
+      (fs::temp_directory_path() / ("voxlab_delayed_" + std::to_string(::getpid()) + ".vdb")).string();
+  io::writeVdb(v, p);
+  EXPECT_NO_THROW(io::readVdb(p));
+  std::string bytes;
+  {
+    std::ifstream in(p, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string type = "__delayedload";
+  const size_t at = bytes.find(type);
+  ASSERT_NE(at, std::string::npos) << "OpenVDB wrote no delayed-load metadata";
+  const uint32_t huge = 0x40000000;  // the count, after the entry's byte count
+  std::memcpy(&bytes[at + type.size() + 4], &huge, 4);
+  {
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), std::streamsize(bytes.size()));
+  }
+  try {
+    io::readVdb(p);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("delayed-load count 1073741824 is not plausible"), std::string::npos)
+        << e.what();
+  }
+  fs::remove(p);
 }
