@@ -18,6 +18,22 @@
 using namespace voxlab;
 namespace fs = std::filesystem;
 
+namespace {
+
+/// `read(path)` must refuse the file with an InputError whose message contains `text`.
+template <class Read>
+void expectRefused(Read&& read, const std::string& path, const std::string& text) {
+  try {
+    read(path);
+    ADD_FAILURE() << path << ": accepted";
+  } catch (const InputError& e) { EXPECT_NE(std::string(e.what()).find(text), std::string::npos) << e.what(); }
+}
+const auto kNrrd = [](const std::string& p) { io::readNrrd(p); };
+const auto kMesh = [](const std::string& p) { readMesh(p); };
+const auto kVdb = [](const std::string& p) { io::readVdb(p); };
+
+}  // namespace
+
 TEST(FuzzRegressions, EveryFoundInputIsRefusedWithAnInputError) {
   int n = 0;
   for (const auto& e : fs::directory_iterator(std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions")) {
@@ -36,12 +52,7 @@ TEST(FuzzRegressions, EveryFoundInputIsRefusedWithAnInputError) {
 // 100,000 generated names. A repeated field is refused on its line, before any list is expanded.
 TEST(FuzzRegressions, NrrdFieldGivenTwiceIsRefusedOnItsLine) {
   const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/nrrd_data_file_repeated.nrrd";
-  try {
-    io::readNrrd(p);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("line 7: NRRD field 'data file' given twice"), std::string::npos) << e.what();
-  }
+  expectRefused(kNrrd, p, "line 7: NRRD field 'data file' given twice");
 }
 
 // Found by fuzz_mesh (the process aborted; minimised here): OpenMesh's OBJ reader asserts on a
@@ -49,12 +60,7 @@ TEST(FuzzRegressions, NrrdFieldGivenTwiceIsRefusedOnItsLine) {
 // ends its scan of the line). OBJ is read by our own parser, which refuses the word on its line.
 TEST(FuzzRegressions, ObjFaceOfCoordinatesIsRefusedOnItsLine) {
   const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/mesh_obj_face_without_vertices.obj";
-  try {
-    readMesh(p);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(":5: face 2: '/3' is not a vertex number"), std::string::npos) << e.what();
-  }
+  expectRefused(kMesh, p, ":5: face 2: '/3' is not a vertex number");
 }
 
 // Found by fuzz_vdb (out of memory: OpenVDB's grid metadata reader built a 1.6 GB string from a
@@ -63,13 +69,7 @@ TEST(FuzzRegressions, ObjFaceOfCoordinatesIsRefusedOnItsLine) {
 // refused before OpenVDB allocates anything it claims.
 TEST(FuzzRegressions, VdbGridMetadataIsCheckedBeforeOpenVdbReadsIt) {
   const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/vdb_grid_metadata_count.vdb";
-  try {
-    io::readVdb(p);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("grid metadata count 1768318529 is not plausible"), std::string::npos)
-        << e.what();
-  }
+  expectRefused(kVdb, p, "grid metadata count 1768318529 is not plausible");
 }
 
 // Found by fuzz_vdb (out of memory in the file's metadata): OpenVDB reads a typed value (here a
@@ -77,13 +77,7 @@ TEST(FuzzRegressions, VdbGridMetadataIsCheckedBeforeOpenVdbReadsIt) {
 // the layout the length check had walked. A typed entry must claim its type's size.
 TEST(FuzzRegressions, VdbTypedMetadataMustClaimItsTypesSize) {
   const std::string p = std::string(VOXLAB_TEST_DIR) + "/fuzz/regressions/vdb_typed_metadata_size.vdb";
-  try {
-    io::readVdb(p);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("metadata of type vec4i claims 12 bytes, its type has 16"), std::string::npos)
-        << e.what();
-  }
+  expectRefused(kVdb, p, "metadata of type vec4i claims 12 bytes, its type has 16");
 }
 
 // The delayed-load metadata OpenVDB writes with every grid holds arrays of a count it reads
@@ -111,12 +105,6 @@ TEST(FuzzRegressions, VdbDelayedLoadCountIsCheckedBeforeOpenVdbAllocatesIt) {
     std::ofstream out(p, std::ios::binary | std::ios::trunc);
     out.write(bytes.data(), std::streamsize(bytes.size()));
   }
-  try {
-    io::readVdb(p);
-    ADD_FAILURE() << "accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("delayed-load count 1073741824 is not plausible"), std::string::npos)
-        << e.what();
-  }
+  expectRefused(kVdb, p, "delayed-load count 1073741824 is not plausible");
   fs::remove(p);
 }
