@@ -70,30 +70,19 @@ TransverseBits::TransverseBits(const Volume<float>& v, const std::vector<double>
     : layout_(layout) {
   checkVolume(v);
   allocate(v.nx() - 1, v.ny() - 1, v.nz() - 1);
+  const DenseCells cells(v);
   if (layout_ == Traversal::blocks) {
-    const DenseCells cells(v);
     fillLines([&](int64_t bi, int64_t bj, int64_t bk, uint64_t w[8]) { blockLine(cells, bi, bj, bk, thresholds, w); });
     finish();
     return;
   }
-  const float* d = v.data();
-  const size_t sy = size_t(v.nx()), sz = size_t(v.nx() * v.ny());
   tbb::parallel_for(int64_t(0), cz_, [&](int64_t k) {
+    double cv[8];
     for (int64_t j = 0; j < cy_; ++j) {
       uint64_t* row = &words_[size_t((k * cy_ + j) * wpr_)];
-      const size_t b = size_t(j) * sy + size_t(k) * sz;
       for (int64_t i = 0; i < cx_; ++i) {
-        const size_t q = b + size_t(i);
-        const float c[8] = {d[q],      d[q + 1],      d[q + sy],      d[q + sy + 1],
-                            d[q + sz], d[q + sz + 1], d[q + sz + sy], d[q + sz + sy + 1]};
-        float mn = c[0], mx = c[0];
-        for (int e = 1; e < 8; ++e) {
-          mn = std::min(mn, c[e]);
-          mx = std::max(mx, c[e]);
-        }
-        bool t = false;
-        for (double tau : thresholds) t = t || (double(mn) < tau && tau <= double(mx));
-        if (t) row[i >> 6] |= uint64_t(1) << (i & 63);
+        cells.corners(i, j, k, cv);
+        if (transverse(cv, thresholds)) row[i >> 6] |= uint64_t(1) << (i & 63);
       }
     }
   });
