@@ -1,118 +1,408 @@
 #include "isosurface/fast.h"
 
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <vector>
 
 #include "core/error.h"
+#include "isosurface/inside_bits.h"
 #include "isosurface/tiler_impl.h"
 
 namespace voxlab::isosurface {
 
 namespace {
 
-struct Chunk {
-  Mesh mesh;
-  McStats st;
-  std::vector<detail::PlaneVertex> lo, hi;  ///< vertices on the bottom / top plane's x and y edges
-  std::vector<uint32_t> remap;              ///< local vertex -> global vertex
-  uint32_t first_new = 0;                   ///< global index of this chunk's first own vertex
+using detail::EdgePoint;
+using detail::kNoVertex;
+
+/// The eight edge rows a cell row touches, in the order of the running vertex counters: x edges of
+/// rows (j, k), (j+1, k), (j, k+1), (j+1, k+1); y edges of (j, k), (j, k+1); z edges of (j, k), (j+1, k).
+struct EdgeRefs {
+  uint8_t counter[12];    ///< cube edge e -> its edge row's counter
+  bool next[12];          ///< the edge sits at i + 1 of its row (the counter plus the crossing at i)
+  uint8_t crossing[256];  ///< case -> bit q set iff counter q's edge at position i crosses
+  EdgeRefs() {
+    for (int e = 0; e < 12; ++e) {
+      const auto& o = kMcVertexOffset[size_t(kMcEdgeVertices[size_t(e)][0])];
+      const int axis = kMcEdgeAxis[size_t(e)];
+      counter[e] = uint8_t(axis == 0 ? o[1] + 2 * o[2] : axis == 1 ? 4 + o[2] : 6 + o[1]);
+      next[e] = axis != 0 && o[0] == 1;
+    }
+    for (unsigned c = 0; c < 256; ++c) {
+      auto bit = [c](unsigned n) { return (c >> n) & 1u; };
+      unsigned m = 0;
+      for (unsigned q = 0; q < 4; ++q) m |= (bit(2 * q) ^ bit(2 * q + 1)) << q;
+      for (unsigned z = 0; z < 2; ++z) m |= (bit(4 * z) ^ bit(4 * z + 2)) << (4 + z);
+      for (unsigned y = 0; y < 2; ++y) m |= (bit(2 * y) ^ bit(2 * y + 4)) << (6 + y);
+      crossing[c] = uint8_t(m);
+    }
+  }
 };
 
-template <class T>
-Mesh run(const Volume<T>& vol, double tau, const FastOptions& opt, FastStats& fs) {
-  Mesh out;
-  const CellGrid g = CellGrid::of(vol, opt.mc.shell);
-  if (g.empty()) return out;
-  const int64_t cs = std::max(1, opt.chunk_slabs);
-  const int64_t nchunks = (g.cz() + cs - 1) / cs;
-  std::vector<Chunk> chunks(static_cast<size_t>(nchunks));
-  McOptions mo = opt.mc;
-  // One tiler per thread, restarted for each chunk: its caches are reused without clearing.
-  // What a chunk produces depends only on the chunk, never on the thread that tiles it.
-  Mesh scratch;
-  tbb::enumerable_thread_specific<std::unique_ptr<detail::CellTiler<T>>> tilers;
-  tbb::parallel_for(tbb::blocked_range<int64_t>(0, nchunks, 1), [&](const tbb::blocked_range<int64_t>& r) {
-    for (int64_t c = r.begin(); c != r.end(); ++c) {
-      Chunk& ch = chunks[size_t(c)];
-      const int64_t k0 = c * cs, k1 = std::min(g.cz(), k0 + cs);
-      auto& slot = tilers.local();
-      if (!slot) slot = std::make_unique<detail::CellTiler<T>>(vol, tau, mo, scratch);
-      detail::CellTiler<T>& tiler = *slot;
-      tiler.restart(ch.mesh);
-      tiler.recordPlanes(k0, k1, c > 0 ? &ch.lo : nullptr, c + 1 < nchunks ? &ch.hi : nullptr);
-      tiler.tileSlabs(k0, k1, ch.st, /*trim=*/true);
-      tiler.finish(ch.st, /*mesh_normals=*/false);
-    }
-  });
-  // Join: a chunk's bottom-plane vertices are the previous chunk's top-plane vertices.
-  const size_t plane = size_t(g.gx * g.gy);
-  std::vector<uint32_t> top(plane * 2, detail::kNoVertex);
-  uint64_t next = 0;
-  for (int64_t c = 0; c < nchunks; ++c) {
-    Chunk& ch = chunks[size_t(c)];
-    ch.remap.assign(ch.mesh.numVertices(), detail::kNoVertex);
-    for (const auto& [key, idx] : ch.lo) {
-      const uint32_t gidx = top[size_t(key)];
-      if (gidx == detail::kNoVertex) throw std::logic_error("fastExtract: unmatched boundary vertex");
-      ch.remap[idx] = gidx;
-      ++fs.merged_vertices;
-    }
-    if (c > 0)
-      for (const auto& kv : chunks[size_t(c - 1)].hi) top[size_t(kv.first)] = detail::kNoVertex;
-    ch.first_new = uint32_t(next);
-    for (auto& m : ch.remap)
-      if (m == detail::kNoVertex) m = uint32_t(next++);
-    if (next >= uint64_t(detail::kNoVertex)) throw InputError("fastExtract: the mesh exceeds 2^32 - 1 vertices");
-    for (const auto& [key, idx] : ch.hi) top[size_t(key)] = ch.remap[idx];
-  }
-  // Copy in parallel: each chunk knows where its vertices and triangles go.
-  std::vector<size_t> tri_off(size_t(nchunks) + 1, 0);
-  for (int64_t c = 0; c < nchunks; ++c)
-    tri_off[size_t(c) + 1] = tri_off[size_t(c)] + chunks[size_t(c)].mesh.triangles.size();
-  const bool normals = opt.mc.normals == McOptions::Normals::gradient;
-  out.positions.resize(size_t(next) * 3);
-  if (normals) out.normals.resize(size_t(next) * 3);
-  out.triangles.resize(tri_off.back());
-  tbb::parallel_for(tbb::blocked_range<int64_t>(0, nchunks, 1), [&](const tbb::blocked_range<int64_t>& r) {
-    for (int64_t c = r.begin(); c != r.end(); ++c) {
-      const Chunk& ch = chunks[size_t(c)];
-      for (size_t v = 0; v < ch.remap.size(); ++v) {
-        const uint32_t gi = ch.remap[v];
-        if (gi < ch.first_new) continue;  // merged into the previous chunk's vertex
-        std::copy_n(&ch.mesh.positions[3 * v], 3, &out.positions[size_t(gi) * 3]);
-        if (normals) std::copy_n(&ch.mesh.normals[3 * v], 3, &out.normals[size_t(gi) * 3]);
-      }
-      uint32_t* dst = out.triangles.data() + tri_off[size_t(c)];
-      for (uint32_t t : ch.mesh.triangles) *dst++ = ch.remap[t];
-    }
-  });
-  uint64_t chunk_bytes = 0;
-  for (const Chunk& ch : chunks) {
-    chunk_bytes += ch.mesh.bytes() + (ch.lo.size() + ch.hi.size()) * sizeof(detail::PlaneVertex) + ch.remap.size() * 4;
-    fs.mc.work_bytes = std::max(fs.mc.work_bytes, ch.st.work_bytes);
-    fs.mc.cells_visited += ch.st.cells_visited;
-    fs.mc.transverse_cells += ch.st.transverse_cells;
-    fs.mc.ambiguous_cells += ch.st.ambiguous_cells;
-  }
-  fs.chunks = uint64_t(nchunks);
-  fs.chunk_bytes = chunk_bytes;
-  if (opt.mc.normals == McOptions::Normals::mesh) out.computeVertexNormals();
-  fs.mc.triangles = out.numTriangles();
-  fs.mc.vertices = out.numVertices();
-  return out;
+const EdgeRefs& edgeRefs() {
+  static const EdgeRefs r;
+  return r;
 }
+
+/// Per edge row (j, k): crossings of its x, y and z edges, then their first vertex ids; per cell
+/// row: triangles and interior vertices, then their first indices.
+struct RowTable {
+  std::vector<uint32_t> nx, ny, nz, ni, ntri;
+  std::vector<uint32_t> xb, yb, zb, ib;
+  std::vector<uint64_t> tb;
+  explicit RowTable(size_t rows)
+      : nx(rows), ny(rows), nz(rows), ni(rows), ntri(rows), xb(rows), yb(rows), zb(rows), ib(rows), tb(rows) {}
+  uint64_t bytes() const { return nx.size() * (9 * sizeof(uint32_t) + sizeof(uint64_t)); }
+};
+
+/// What one transverse cell becomes: triangles over vertex refs (0..11 = cube edge, 12.. = the
+/// cell's interior vertices), and where the interior vertices go.
+struct CellPlan {
+  int ntri = 0, ninterior = 0;
+  const int8_t* refs = nullptr;  ///< table and sub-case tilings
+  const McSubcase* sub = nullptr;
+  Mc33CellTiling mc33;
+  bool is_mc33 = false;
+  int ref(int n) const { return is_mc33 ? mc33.verts[n] : refs[n]; }
+};
+
+/// A prefetch the optimiser keeps: GCC 12's dead-code elimination drops __builtin_prefetch in loops
+/// that do nothing else (measured: no prefetch instruction left in this file at -O2 or -O3).
+inline void prefetchLine(uintptr_t a) {
+#if defined(__x86_64__)
+  asm volatile("prefetcht0 (%0)" : : "r"(a));
+#else
+  __builtin_prefetch(reinterpret_cast<const void*>(a));
+#endif
+}
+
+template <class T>
+class RowExtractor {
+ public:
+  RowExtractor(const Volume<T>& vol, double tau, const FastOptions& opt)
+      : vol_(vol),
+        tau_(tau),
+        opt_(opt.mc),
+        g_(CellGrid::of(vol, opt.mc.shell)),
+        frame_(detail::TileFrame::of(vol)),
+        bits_(g_),
+        rows_(size_t(g_.gy * g_.gz)),
+        table_(opt.mc.table == McOptions::Table::thesis_printed ? detail::CellTiler<T>::printedTable() : mcCaseTable()),
+        slabs_(std::max(1, opt.chunk_slabs)),
+        sampler_(vol, frame_, tau, opt.mc.normals == McOptions::Normals::gradient) {
+    const Vec3& s = vol.spacing();
+    // A world frame with an odd number of negative spacings is a reflection: keep the
+    // triangles counter-clockwise seen from outside in world space.
+    flip_ = (s.x < 0) != ((s.y < 0) != (s.z < 0));
+    const EdgeRefs& er = edgeRefs();
+    for (int c = 0; c < 256; ++c) {
+      used_[size_t(c)] = mcTransverseEdges(uint8_t(c));
+      planned_[size_t(c)] = opt_.ambiguity == McOptions::Ambiguity::mc33 ||
+                            (opt_.ambiguity != McOptions::Ambiguity::none && mcAmbiguousFaces(uint8_t(c)) != 0);
+      // The table's triangles as counter refs: counter | 8 when the edge is the one at i + 1 of
+      // its row and the edge at i crosses (one id further).
+      const McCase& mc = table_[size_t(c)];
+      for (int n = 0; n < 3 * mc.ntri; ++n) {
+        const int e = mc.edges[flip_ && n % 3 ? n + (n % 3 == 1 ? 1 : -1) : n];
+        const unsigned q = er.counter[e];
+        corner_[size_t(c)][size_t(n)] = uint8_t(q | (er.next[e] && ((er.crossing[c] >> q) & 1) ? 8u : 0u));
+      }
+    }
+  }
+
+  Mesh run(FastStats& fs) {
+    const int64_t units = (g_.gz + slabs_ - 1) / slabs_;
+    std::vector<McStats> unit_stats(static_cast<size_t>(units));
+    forUnits(units, [&](int64_t k) { bits_.classify(vol_, detail::InsideTest<T>(tau_), k, rows_.nx.data()); });
+    forUnits(
+        units, [&](int64_t k, McStats& st) { countPlane(k, st); }, &unit_stats);
+    Mesh out;
+    allocate(out);
+    const bool interior = opt_.ambiguity != McOptions::Ambiguity::none;
+    if (interior) {  // interior vertices read the edge vertices around them: all of those first
+      forUnits(units, [&](int64_t k) { writeVertices(k, out); });
+      forUnits(units, [&](int64_t k) { writeTriangles(k, out); });
+    } else {
+      forUnits(units, [&](int64_t k) {
+        writeVertices(k, out);
+        writeTriangles(k, out);
+      });
+    }
+    for (const McStats& st : unit_stats) {
+      fs.mc.cells_visited += st.cells_visited;
+      fs.mc.transverse_cells += st.transverse_cells;
+      fs.mc.ambiguous_cells += st.ambiguous_cells;
+      fs.mc.interior_vertices += st.interior_vertices;
+    }
+    fs.chunks = uint64_t(units);
+    fs.mc.work_bytes = bits_.bytes() + rows_.bytes();
+    if (opt_.normals == McOptions::Normals::mesh) out.computeVertexNormals();
+    fs.mc.triangles = out.numTriangles();
+    fs.mc.vertices = out.numVertices();
+    return out;
+  }
+
+ private:
+  size_t r(int64_t j, int64_t k) const { return size_t(k * g_.gy + j); }
+
+  /// Runs body(k) (or body(k, stats of the unit)) for every grid plane, units of slabs_ planes in
+  /// parallel; which thread runs a unit never changes what it writes.
+  template <class Body>
+  void forUnits(int64_t units, Body&& body, std::vector<McStats>* stats = nullptr) {
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, units, 1), [&](const tbb::blocked_range<int64_t>& ur) {
+      for (int64_t u = ur.begin(); u != ur.end(); ++u)
+        for (int64_t k = u * slabs_; k < std::min(g_.gz, (u + 1) * slabs_); ++k) {
+          if constexpr (std::is_invocable_v<Body, int64_t, McStats&>) body(k, (*stats)[size_t(u)]);
+          else body(k);
+        }
+    });
+  }
+
+  double value(int64_t gi, int64_t gj, int64_t gk) const {
+    const int64_t i = gi - g_.pad, j = gj - g_.pad, k = gk - g_.pad;
+    if (i < 0 || j < 0 || k < 0 || i >= vol_.nx() || j >= vol_.ny() || k >= vol_.nz())
+      return -std::numeric_limits<double>::infinity();
+    return double(vol_.at(i, j, k));
+  }
+
+  /// The tiling of a cell whose case needs more than the table (ambiguity sub-cases, MC33).
+  void plan(int64_t gi, int64_t gj, int64_t gk, unsigned cs, double* vals, CellPlan& p, Mc33Stats* ms) const {
+    for (int n = 0; n < 8; ++n) {
+      const auto& o = kMcVertexOffset[size_t(n)];
+      vals[n] = value(gi + o[0], gj + o[1], gk + o[2]);
+    }
+    if (opt_.ambiguity == McOptions::Ambiguity::mc33) {
+      p.is_mc33 = true;
+      mc33TileCell(vals, tau_, p.mc33, ms);
+      p.ntri = p.mc33.ntri;
+      p.ninterior = p.mc33.ninterior;
+      return;
+    }
+    const uint8_t amb = mcAmbiguousFaces(uint8_t(cs));
+    const auto& faces = mcFaceVertices();
+    uint8_t connect = 0;
+    for (int f = 0; f < 6; ++f) {
+      if (!((amb >> f) & 1)) continue;
+      const auto& q = faces[size_t(f)];
+      const double a = vals[q[0]], b = vals[q[1]], c = vals[q[2]], d = vals[q[3]];
+      const double g = opt_.ambiguity == McOptions::Ambiguity::facial ? mcFacialAverage(a, b, c, d)
+                                                                      : mcAsymptoticDecider(a, b, c, d);
+      if (g >= tau_) connect |= uint8_t(1u << f);
+    }
+    p.sub = &mcSubcase(uint8_t(cs), connect);
+    p.refs = p.sub->edges;
+    p.ntri = p.sub->ntri;
+    p.ninterior = p.sub->ncentres;
+  }
+
+  /// Calls f(i, case) for every transverse cell of cell row (j, k), in x order.
+  template <class F>
+  void forTransverse(int64_t j, int64_t k, McStats* st, F&& f) const {
+    const detail::RowTrim* t[4] = {&bits_.trim(j, k), &bits_.trim(j + 1, k), &bits_.trim(j, k + 1),
+                                   &bits_.trim(j + 1, k + 1)};
+    const auto [i0, i1] = detail::cellRange(t, g_.cx());
+    if (i0 >= i1) return;
+    if (st) st->cells_visited += uint64_t(i1 - i0);
+    const detail::CellRow row(bits_, j, k);
+    for (int64_t w = i0 >> 6; w <= (i1 - 1) >> 6; ++w) {
+      const detail::CellWords q = row.words(w);
+      for (uint64_t m = q.transverse() & detail::rangeMask(w, i0, i1); m; m &= m - 1) {
+        const int s = __builtin_ctzll(m);
+        f(w * 64 + s, q.caseAt(s));
+      }
+    }
+  }
+
+  void countPlane(int64_t k, McStats& st) {
+    for (int64_t j = 0; j < g_.gy; ++j) {
+      const size_t ri = r(j, k);
+      rows_.ny[ri] = j + 1 < g_.gy ? bits_.crossingsY(j, k) : 0;
+      rows_.nz[ri] = k + 1 < g_.gz ? bits_.crossingsZ(j, k) : 0;
+      uint64_t ntri = 0, ni = 0;
+      if (j < g_.cy() && k < g_.cz()) {
+        Mc33Stats ms;
+        forTransverse(j, k, &st, [&](int64_t i, unsigned cs) {
+          ++st.transverse_cells;
+          if (!planned_[cs]) {
+            ntri += table_[cs].ntri;
+            return;
+          }
+          double vals[8];
+          CellPlan p;
+          const uint64_t tests = ms.ambiguous_face_tests + ms.interior_tests;
+          plan(i, j, k, cs, vals, p, &ms);
+          if (!p.is_mc33 || ms.ambiguous_face_tests + ms.interior_tests != tests) ++st.ambiguous_cells;
+          ntri += uint64_t(p.ntri);
+          ni += uint64_t(p.ninterior);
+        });
+      }
+      if (ntri > UINT32_MAX) throw InputError("fastExtract: too many triangles in one cell row");
+      rows_.ntri[ri] = uint32_t(ntri);
+      rows_.ni[ri] = uint32_t(ni);
+      st.interior_vertices += ni;
+    }
+  }
+
+  /// First ids of every row's vertices (x, y, z edges, then cell interiors) and triangles, in row
+  /// order; then the output arrays, allocated once.
+  void allocate(Mesh& out) {
+    uint64_t v = 0, t = 0;
+    for (size_t ri = 0; ri < rows_.nx.size(); ++ri) {
+      rows_.xb[ri] = uint32_t(v);
+      v += rows_.nx[ri];
+      rows_.yb[ri] = uint32_t(v);
+      v += rows_.ny[ri];
+      rows_.zb[ri] = uint32_t(v);
+      v += rows_.nz[ri];
+      rows_.ib[ri] = uint32_t(v);
+      v += rows_.ni[ri];
+      if (v >= uint64_t(kNoVertex)) throw InputError("fastExtract: the mesh exceeds 2^32 - 1 vertices");
+      rows_.tb[ri] = t;
+      t += rows_.ntri[ri];
+    }
+    out.positions.resize(size_t(v) * 3);
+    if (opt_.normals == McOptions::Normals::gradient) out.normals.resize(size_t(v) * 3);
+    out.triangles.resize(size_t(t) * 3);
+  }
+
+  void put(Mesh& out, uint32_t id, const EdgePoint& e) const {
+    std::copy_n(e.p, 3, &out.positions[size_t(id) * 3]);
+    if (!out.normals.empty()) std::copy_n(e.n, 3, &out.normals[size_t(id) * 3]);
+  }
+
+  /// The vertices of plane k's x, y and z edge rows, each at its row's first id plus its rank.
+  void writeVertices(int64_t k, Mesh& out) const {
+    const int64_t p = g_.pad;
+    for (int64_t j = 0; j < g_.gy; ++j) {
+      prefetchRow(j + 2, k);
+      uint32_t id = rows_.xb[r(j, k)];
+      for (int axis = 0; axis < 3; ++axis) {
+        if ((axis == 1 && j + 1 == g_.gy) || (axis == 2 && k + 1 == g_.gz)) continue;
+        bits_.forCrossings(j, k, axis, [&](int64_t g) { put(out, id++, sampler_.point(g - p, j - p, k - p, axis)); });
+      }
+    }
+  }
+
+  /// @brief Prefetches the samples the vertices of edge row (j, k) will read: around each crossed
+  /// edge's start point a, the lines of a, a ± y, a + 2y, a ± z, a + 2z, a + y ± z, a + z - y (the
+  /// two ends and their central differences). They lie on up to four planes at scattered points, a
+  /// pattern the hardware prefetcher does not follow, and the earlier passes have long evicted them.
+  void prefetchRow(int64_t j, int64_t k) const {
+    if (j >= g_.gy) return;
+    const int64_t vj = j - g_.pad, vk = k - g_.pad;
+    if (vj < 0 || vk < 0 || vj >= vol_.ny() || vk >= vol_.nz()) return;
+    const uint64_t* a = bits_.row(j, k);
+    const uint64_t* b = j + 1 < g_.gy ? bits_.row(j + 1, k) : a;
+    const uint64_t* c = k + 1 < g_.gz ? bits_.row(j, k + 1) : a;
+    const int64_t sy = vol_.nx(), sz = vol_.nx() * vol_.ny();
+    // Addresses as integers: the neighbours of a border point lie outside the samples, and a
+    // prefetch of any address is harmless.
+    const uintptr_t base = reinterpret_cast<uintptr_t>(&vol_.at(0, vj, vk));
+    for (int64_t w = 0; w < bits_.words(); ++w) {
+      for (uint64_t m = (a[w] ^ bits_.next(a, w)) | (a[w] ^ b[w]) | (a[w] ^ c[w]); m; m &= m - 1) {
+        const int64_t i = std::clamp<int64_t>(64 * w + __builtin_ctzll(m) - g_.pad, 0, vol_.nx() - 1);
+        const uintptr_t q = base + uintptr_t(i) * sizeof(T);
+        const int64_t d[10] = {0, sy, -sy, 2 * sy, sz, -sz, 2 * sz, sy + sz, sy - sz, sz - sy};
+        for (int n = 0; n < 10; ++n) prefetchLine(q + uintptr_t(d[n] * int64_t(sizeof(T))));
+      }
+    }
+  }
+
+  void writeTriangles(int64_t k, Mesh& out) const {
+    if (k >= g_.cz()) return;
+    const EdgeRefs& er = edgeRefs();
+    for (int64_t j = 0; j < g_.cy(); ++j) {
+      const size_t ri = r(j, k);
+      uint32_t cnt[8] = {rows_.xb[ri], rows_.xb[r(j + 1, k)], rows_.xb[r(j, k + 1)], rows_.xb[r(j + 1, k + 1)],
+                         rows_.yb[ri], rows_.yb[r(j, k + 1)], rows_.zb[ri],          rows_.zb[r(j + 1, k)]};
+      uint32_t* tri = out.triangles.data() + rows_.tb[ri] * 3;
+      uint32_t interior = rows_.ib[ri];
+      forTransverse(j, k, nullptr, [&](int64_t i, unsigned cs) {
+        const unsigned inc = er.crossing[cs];
+        if (!planned_[cs]) {
+          const uint8_t* c = corner_[cs].data();
+          for (int n = 0, nn = 3 * table_[cs].ntri; n < nn; ++n) tri[n] = cnt[c[n] & 7] + (c[n] >> 3);
+          tri += 3 * table_[cs].ntri;
+          for (unsigned q = 0; q < 8; ++q) cnt[q] += (inc >> q) & 1u;
+          return;
+        }
+        uint32_t v[12 + kMc33MaxInterior];
+        for (uint16_t u = used_[cs]; u; u &= u - 1) {
+          const int e = __builtin_ctz(u);
+          const unsigned c = er.counter[e];
+          v[e] = cnt[c] + (er.next[e] ? (inc >> c) & 1u : 0u);
+        }
+        for (unsigned q = 0; q < 8; ++q) cnt[q] += (inc >> q) & 1u;
+        double vals[8];
+        CellPlan pl;
+        plan(i, j, k, cs, vals, pl, nullptr);
+        for (int c = 0; c < pl.ninterior; ++c) v[12 + c] = interior++;
+        writeInterior(i, j, k, cs, vals, pl, v, out);
+        for (int t = 0; t < pl.ntri; ++t)
+          tri = emitOne(tri, v[pl.ref(3 * t)], v[pl.ref(3 * t + 1)], v[pl.ref(3 * t + 2)]);
+      });
+    }
+  }
+
+  uint32_t* emitOne(uint32_t* tri, uint32_t a, uint32_t b, uint32_t d) const {
+    if (flip_) std::swap(b, d);
+    tri[0] = a;
+    tri[1] = b;
+    tri[2] = d;
+    return tri + 3;
+  }
+
+  /// The interior vertices of a planned cell: sub-case loop centres, or MC33's interior points with
+  /// their gradient normals (as the shared tiler places them).
+  void writeInterior(int64_t i, int64_t j, int64_t k, unsigned cs, const double* vals, const CellPlan& pl,
+                     const uint32_t* v, Mesh& out) const {
+    const bool gn = opt_.normals == McOptions::Normals::gradient;
+    Vec3 pts[kMc33MaxInterior];
+    if (pl.is_mc33 && pl.ninterior) mc33InteriorPoints(vals, tau_, pl.mc33, pts);
+    for (int c = 0; c < pl.ninterior; ++c) {
+      Vec3 pos, nor;
+      if (pl.is_mc33) {
+        const Vec3 ijk{double(i - g_.pad) + pts[c].x, double(j - g_.pad) + pts[c].y, double(k - g_.pad) + pts[c].z};
+        pos = frame_.origin + cmul(ijk, vol_.spacing());
+        if (gn) nor = detail::interiorNormal(vol_, frame_, ijk, out, v, used_[cs]);
+      } else {
+        std::tie(pos, nor) = detail::loopCentre(out, v, pl.sub->centre_loop[c], gn);
+      }
+      const EdgePoint e{{float(pos.x), float(pos.y), float(pos.z)}, {float(nor.x), float(nor.y), float(nor.z)}};
+      put(out, v[12 + c], e);
+    }
+  }
+
+  const Volume<T>& vol_;
+  const double tau_;
+  const McOptions opt_;
+  const CellGrid g_;
+  const detail::TileFrame frame_;
+  detail::InsideBits bits_;
+  RowTable rows_;
+  const std::array<McCase, 256>& table_;
+  const int64_t slabs_;
+  const detail::EdgeSampler<T> sampler_;
+  bool flip_ = false;
+  std::array<uint16_t, 256> used_{};
+  std::array<std::array<uint8_t, 3 * kMcMaxTriangles>, 256> corner_{};  ///< see the constructor
+  std::array<bool, 256> planned_{};  ///< the case needs plan() (sub-case or MC33), not the table
+};
 
 }  // namespace
 
 Mesh fastExtract(const AnyVolume& vol, double tau, const FastOptions& opt, FastStats* stats) {
   if (std::isnan(tau)) throw InputError("fastExtract: threshold is NaN");
   FastStats fs;
-  Mesh m = std::visit([&](const auto& v) { return v.empty() ? Mesh{} : run(v, tau, opt, fs); }, vol);
+  Mesh m = std::visit(
+      [&](const auto& v) {
+        using T = typename std::decay_t<decltype(v)>::value_type;
+        if (CellGrid::of(v, opt.mc.shell).empty()) return Mesh{};
+        return RowExtractor<T>(v, tau, opt).run(fs);
+      },
+      vol);
   if (stats) *stats = fs;
   return m;
 }

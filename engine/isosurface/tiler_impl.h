@@ -54,6 +54,172 @@ struct CellBox {
   int64_t i0 = 0, i1 = 0, j0 = 0, j1 = 0, k0 = 0, k1 = 0;
 };
 
+/// @brief The inside test v >= tau (eq. 2.5) in the voxel type, so that whole rows compare without
+/// conversions: for integers v >= tau <=> v >= ceil(tau); for floats v >= tau (in double) <=> v >=
+/// the smallest float >= tau. `all_in` / `none_in` when tau lies beyond the type's range.
+template <class T>
+struct InsideTest {
+  bool all_in = false, none_in = false;
+  T t{};  ///< v is inside iff v >= t (when neither flag is set)
+  explicit InsideTest(double tau) {
+    if constexpr (std::is_integral_v<T>) {
+      const double c = std::ceil(tau);
+      all_in = c <= double(std::numeric_limits<T>::lowest());
+      none_in = c > double(std::numeric_limits<T>::max());
+      if (!all_in && !none_in) t = T(c);
+    } else {
+      none_in = tau > double(std::numeric_limits<float>::max());
+      if (!none_in) {
+        float f =
+            tau < -double(std::numeric_limits<float>::max()) ? -std::numeric_limits<float>::infinity() : float(tau);
+        if (double(f) < tau) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+        t = f;
+      }
+    }
+  }
+};
+
+/// Position and (if asked for) normal of an edge vertex, as the mesh stores them.
+struct EdgePoint {
+  float p[3];
+  float n[3];
+};
+
+/// @brief Places the vertex on a crossed grid edge, for every traversal alike (so that their
+/// vertices agree bit for bit): linear interpolation of tau between the two samples, the
+/// interpolated central-difference gradient as outward normal (the edge direction where it
+/// vanishes); a virtual-shell end (outside the volume) puts the vertex on the real end with the
+/// outward border normal. Positions in `frame` (see TileFrame).
+template <class T>
+class EdgeSampler {
+ public:
+  EdgeSampler(const Volume<T>& vol, const TileFrame& frame, double tau, bool gradient_normals)
+      : vol_(&vol), frame_(frame), tau_(tau), normals_(gradient_normals) {
+    const Vec3& s = vol.spacing();
+    for (int a = 0; a < 3; ++a) {
+      sign_[a] = s[a] < 0 ? -1.0 : 1.0;
+      inv2h_[a] = 1.0 / (2.0 * s[a]);
+    }
+  }
+  void rebind(const Volume<T>& vol, const TileFrame& frame) { *this = EdgeSampler(vol, frame, tau_, normals_); }
+
+  /// The vertex on the edge from voxel a = (i, j, k) to a + unit(axis) (either end may be shell).
+  EdgePoint point(int64_t i, int64_t j, int64_t k, int axis) const {
+    const Volume<T>& vol = *vol_;
+    int64_t b[3] = {i, j, k};
+    b[axis] += 1;
+    const bool a_real = real(i, j, k), b_real = real(b[0], b[1], b[2]);
+    double t;
+    double n[3] = {0, 0, 0};
+    const double dir = sign_[axis];  // outward world direction along the edge
+    if (!a_real) {                   // a is shell (-inf, outside), b is inside: the vertex sits on b
+      t = 1;
+      n[axis] = -dir;
+    } else if (!b_real) {  // b is shell
+      t = 0;
+      n[axis] = dir;
+    } else {
+      const double va = double(vol.at(i, j, k)), vb = double(vol.at(b[0], b[1], b[2]));
+      // Exactly one end is inside (>= tau), so va != vb and t lies in [0, 1).
+      t = std::clamp((tau_ - va) / (vb - va), 0.0, 1.0);
+      if (normals_) {
+        const Vec3 ga = gradient(i, j, k), gb = gradient(b[0], b[1], b[2]);
+        const double g[3] = {ga.x * (1 - t) + gb.x * t, ga.y * (1 - t) + gb.y * t, ga.z * (1 - t) + gb.z * t};
+        const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+        if (l > 0) {
+          const double inv = -1.0 / l;
+          n[0] = g[0] * inv;
+          n[1] = g[1] * inv;
+          n[2] = g[2] * inv;
+        } else {
+          n[axis] = va >= tau_ ? dir : -dir;
+        }
+      }
+    }
+    double p[3] = {double(i + frame_.off[0]), double(j + frame_.off[1]), double(k + frame_.off[2])};
+    p[axis] += t;
+    const Vec3& o = frame_.origin;
+    const Vec3& s = vol.spacing();
+    return {{float(o.x + p[0] * s.x), float(o.y + p[1] * s.y), float(o.z + p[2] * s.z)},
+            {float(n[0]), float(n[1]), float(n[2])}};
+  }
+
+ private:
+  bool real(int64_t i, int64_t j, int64_t k) const {
+    return i >= 0 && j >= 0 && k >= 0 && i < vol_->nx() && j < vol_->ny() && k < vol_->nz();
+  }
+
+  /// Central differences times 1 / (2 h) inside the volume (exact where 2 h is a power of two,
+  /// within one rounding of vol.gradient() elsewhere); vol.gradient() on the border.
+  [[gnu::always_inline]] Vec3 gradient(int64_t i, int64_t j, int64_t k) const {
+    const Volume<T>& vol = *vol_;
+    if (i > 0 && j > 0 && k > 0 && i + 1 < vol.nx() && j + 1 < vol.ny() && k + 1 < vol.nz()) {
+      const T* p = &vol.at(i, j, k);
+      const int64_t sy = vol.nx(), sz = vol.nx() * vol.ny();
+      return {(double(p[1]) - double(p[-1])) * inv2h_[0], (double(p[sy]) - double(p[-sy])) * inv2h_[1],
+              (double(p[sz]) - double(p[-sz])) * inv2h_[2]};
+    }
+    return vol.gradient(i, j, k);
+  }
+
+  const Volume<T>* vol_;
+  TileFrame frame_;
+  double tau_;
+  bool normals_;
+  double sign_[3];
+  double inv2h_[3];
+};
+
+/// @brief Volume::gradientAt() of the dense volume of `frame` at dense index position `ijk` (the same
+/// clamping, corners and weights), reading the corner gradients from `vol` (a part of it).
+template <class T>
+Vec3 frameGradientAt(const Volume<T>& vol, const TileFrame& frame, const Vec3& ijk) {
+  const int64_t* n = frame.dims;
+  const double fx = std::clamp(ijk.x, 0.0, double(n[0] - 1));
+  const double fy = std::clamp(ijk.y, 0.0, double(n[1] - 1));
+  const double fz = std::clamp(ijk.z, 0.0, double(n[2] - 1));
+  const int64_t i = std::min<int64_t>(int64_t(fx), std::max<int64_t>(n[0] - 2, 0));
+  const int64_t j = std::min<int64_t>(int64_t(fy), std::max<int64_t>(n[1] - 2, 0));
+  const int64_t k = std::min<int64_t>(int64_t(fz), std::max<int64_t>(n[2] - 2, 0));
+  const double u = fx - double(i), v = fy - double(j), w = fz - double(k);
+  Vec3 g;
+  for (int c = 0; c < 8; ++c) {
+    const int64_t a = std::min(i + (c & 1), n[0] - 1), b = std::min(j + ((c >> 1) & 1), n[1] - 1),
+                  e = std::min(k + ((c >> 2) & 1), n[2] - 1);
+    const double wt = ((c & 1) ? u : 1 - u) * (((c >> 1) & 1) ? v : 1 - v) * (((c >> 2) & 1) ? w : 1 - w);
+    g += vol.gradient(a - frame.off[0], b - frame.off[1], e - frame.off[2]) * wt;
+  }
+  return g;
+}
+
+/// A loop centre of an ambiguity sub-case: the mean of the loop's edge points (and of their normals).
+inline std::pair<Vec3, Vec3> loopCentre(const Mesh& mesh, const uint32_t* v, uint16_t loop, bool normals) {
+  Vec3 p, n;
+  int cnt = 0;
+  for (int e = 0; e < 12; ++e) {
+    if (!((loop >> e) & 1)) continue;
+    p += mesh.vertex(v[e]);
+    if (normals) n += mesh.normal(v[e]);
+    ++cnt;
+  }
+  return {p / double(cnt), normals ? normalize(n) : Vec3{}};
+}
+
+/// @brief The normal of an MC33 interior vertex: the outward gradient at its dense index position
+/// `ijk`, or, where the gradient vanishes, the mean of the cell's edge-vertex normals.
+template <class T>
+Vec3 interiorNormal(const Volume<T>& vol, const TileFrame& frame, const Vec3& ijk, const Mesh& mesh, const uint32_t* v,
+                    uint16_t used) {
+  Vec3 n = normalize(-frameGradientAt(vol, frame, ijk));
+  if (n == Vec3{}) {
+    Vec3 s;
+    for (int e = 0; e < 12; ++e)
+      if ((used >> e) & 1) s += mesh.normal(v[e]);
+    n = normalize(s);
+  }
+  return n;
+}
+
 template <class T>
 class CellTiler {
  public:
@@ -64,31 +230,18 @@ class CellTiler {
         grid_(CellGrid::of(vol, opt.shell)),
         frame_(TileFrame::of(vol)),
         mesh_(&mesh),
-        table_(opt.table == McOptions::Table::thesis_printed ? printedTable() : mcCaseTable()) {
+        table_(opt.table == McOptions::Table::thesis_printed ? printedTable() : mcCaseTable()),
+        in_(tau),
+        sampler_(vol, frame_, tau, opt.normals == McOptions::Normals::gradient) {
     if (std::isnan(tau)) throw InputError("isosurface: threshold is NaN");
     const Vec3& s = vol.spacing();
     // A world frame with an odd number of negative spacings is a reflection: keep the
     // triangles counter-clockwise seen from outside in world space.
     flip_ = (s.x < 0) != ((s.y < 0) != (s.z < 0));
-    for (int a = 0; a < 3; ++a) axis_sign_[a] = s[a] < 0 ? -1.0 : 1.0;
     for (int c = 0; c < 256; ++c) {
       used_edges_[size_t(c)] = mcTransverseEdges(uint8_t(c));
       ambiguous_[size_t(c)] = opt.ambiguity == McOptions::Ambiguity::none ? 0 : mcAmbiguousFaces(uint8_t(c));
       use_mc33_ = opt.ambiguity == McOptions::Ambiguity::mc33;
-    }
-    if constexpr (std::is_integral_v<T>) {
-      const double c = std::ceil(tau);
-      all_in_ = c <= double(std::numeric_limits<T>::lowest());
-      none_in_ = c > double(std::numeric_limits<T>::max());
-      if (!all_in_ && !none_in_) itau_ = T(c);
-    } else {
-      none_in_ = tau > double(std::numeric_limits<float>::max());
-      if (!none_in_) {
-        float f =
-            tau < -double(std::numeric_limits<float>::max()) ? -std::numeric_limits<float>::infinity() : float(tau);
-        if (double(f) < tau) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-        ftau_ = f;
-      }
     }
     const size_t plane = size_t(grid_.gx * grid_.gy);
     for (auto& c : xc_) c.assign(plane, 0);
@@ -120,6 +273,7 @@ class CellTiler {
     vol_ = &vol;
     grid_ = CellGrid::of(vol, opt_.shell);
     frame_ = frame;
+    sampler_.rebind(vol, frame);
     const size_t plane = size_t(grid_.gx * grid_.gy);
     if (zc_.size() < plane) {
       for (auto& c : xc_) c.resize(plane, 0);
@@ -311,15 +465,17 @@ class CellTiler {
         const int64_t n = vol_->nx();
         if constexpr (std::is_integral_v<T>) {
           // v >= tau  <=>  v >= ceil(tau) for integers: an integer compare the compiler vectorises.
-          if (all_in_) std::fill(dst, dst + n, uint8_t(1));
-          else if (none_in_) std::fill(dst, dst + n, uint8_t(0));
-          else
-            for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= itau_ ? 1 : 0;
+          if (in_.all_in) std::fill(dst, dst + n, uint8_t(1));
+          else if (in_.none_in) std::fill(dst, dst + n, uint8_t(0));
+          else {
+            const T t = in_.t;
+            for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= t ? 1 : 0;
+          }
         } else {
           // float data: v >= tau (in double) <=> v >= ftau_, the smallest float >= tau; a float
           // compare against a local the compiler vectorises.
-          const float ft = ftau_;
-          if (none_in_) std::fill(dst, dst + n, uint8_t(0));
+          const float ft = in_.t;
+          if (in_.none_in) std::fill(dst, dst + n, uint8_t(0));
           else
             for (int64_t i = 0; i < n; ++i) dst[i] = src[i] >= ft ? 1 : 0;
         }
@@ -439,19 +595,6 @@ class CellTiler {
     return idx;
   }
 
-  /// vol.gradient() with a branch-free interior path (bit-identical: the same differences
-  /// divided by the same 2 h).
-  Vec3 gradient(int64_t i, int64_t j, int64_t k) const {
-    if (i > 0 && j > 0 && k > 0 && i + 1 < vol_->nx() && j + 1 < vol_->ny() && k + 1 < vol_->nz()) {
-      const T* p = &vol_->at(i, j, k);
-      const int64_t sy = vol_->nx(), sz = vol_->nx() * vol_->ny();
-      return {(double(p[1]) - double(p[-1])) / (2.0 * vol_->spacing().x),
-              (double(p[sy]) - double(p[-sy])) / (2.0 * vol_->spacing().y),
-              (double(p[sz]) - double(p[-sz])) / (2.0 * vol_->spacing().z)};
-    }
-    return vol_->gradient(i, j, k);
-  }
-
   /// `vals` if the caller has the cell's eight corner values, else they are read into `local`.
   const double* cornerValues(int64_t gi, int64_t gj, int64_t gk, const double* vals, double* local) const {
     if (vals) return vals;
@@ -489,53 +632,18 @@ class CellTiler {
     const Vec3 ijk{double(gi - grid_.pad + frame_.off[0]) + local.x, double(gj - grid_.pad + frame_.off[1]) + local.y,
                    double(gk - grid_.pad + frame_.off[2]) + local.z};
     mesh_->addVertex(frame_.origin + cmul(ijk, vol_->spacing()));  // Volume::indexToWorld in the frame
-    if (opt_.normals == McOptions::Normals::gradient) {
-      Vec3 n = normalize(-gradientAt(ijk));
-      if (n == Vec3{}) {
-        Vec3 s;
-        for (int e = 0; e < 12; ++e)
-          if ((used >> e) & 1) s += mesh_->normal(v[e]);
-        n = normalize(s);
-      }
-      mesh_->addNormal(n);
-    }
+    if (opt_.normals == McOptions::Normals::gradient)
+      mesh_->addNormal(interiorNormal(*vol_, frame_, ijk, *mesh_, v, used));
     return uint32_t(mesh_->numVertices() - 1);
-  }
-
-  /// @brief Volume::gradientAt() of the dense volume at dense index position `ijk` (the same
-  /// clamping, corners and weights), reading the corner gradients from this tiler's volume.
-  Vec3 gradientAt(const Vec3& ijk) const {
-    const int64_t* n = frame_.dims;
-    const double fx = std::clamp(ijk.x, 0.0, double(n[0] - 1));
-    const double fy = std::clamp(ijk.y, 0.0, double(n[1] - 1));
-    const double fz = std::clamp(ijk.z, 0.0, double(n[2] - 1));
-    const int64_t i = std::min<int64_t>(int64_t(fx), std::max<int64_t>(n[0] - 2, 0));
-    const int64_t j = std::min<int64_t>(int64_t(fy), std::max<int64_t>(n[1] - 2, 0));
-    const int64_t k = std::min<int64_t>(int64_t(fz), std::max<int64_t>(n[2] - 2, 0));
-    const double u = fx - double(i), v = fy - double(j), w = fz - double(k);
-    Vec3 g;
-    for (int c = 0; c < 8; ++c) {
-      const int64_t a = std::min(i + (c & 1), n[0] - 1), b = std::min(j + ((c >> 1) & 1), n[1] - 1),
-                    e = std::min(k + ((c >> 2) & 1), n[2] - 1);
-      const double wt = ((c & 1) ? u : 1 - u) * (((c >> 1) & 1) ? v : 1 - v) * (((c >> 2) & 1) ? w : 1 - w);
-      g += vol_->gradient(a - frame_.off[0], b - frame_.off[1], e - frame_.off[2]) * wt;
-    }
-    return g;
   }
 
   /// A loop centre: the mean of the loop's edge points (and of their normals).
   uint32_t centreVertex(const uint32_t* v, uint16_t loop) {
-    Vec3 p, n;
-    int cnt = 0;
-    for (int e = 0; e < 12; ++e) {
-      if (!((loop >> e) & 1)) continue;
-      p += mesh_->vertex(v[e]);
-      if (opt_.normals == McOptions::Normals::gradient) n += mesh_->normal(v[e]);
-      ++cnt;
-    }
+    const bool normals = opt_.normals == McOptions::Normals::gradient;
+    const auto [p, n] = loopCentre(*mesh_, v, loop, normals);
     if (mesh_->numVertices() >= size_t(kNoVertex)) throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
-    mesh_->addVertex(p / double(cnt));
-    if (opt_.normals == McOptions::Normals::gradient) mesh_->addNormal(normalize(n));
+    mesh_->addVertex(p);
+    if (normals) mesh_->addNormal(n);
     return uint32_t(mesh_->numVertices() - 1);
   }
 
@@ -543,51 +651,10 @@ class CellTiler {
   uint32_t makeVertex(int64_t i, int64_t j, int64_t k, int axis) {
     const size_t nv = mesh_->numVertices();
     if (nv >= size_t(kNoVertex)) throw InputError("isosurface: the mesh exceeds 2^32 - 1 vertices");
-    int64_t b[3] = {i, j, k};
-    b[axis] += 1;
-    const bool a_real = real(i, j, k), b_real = real(b[0], b[1], b[2]);
     const bool gradient_normals = opt_.normals == McOptions::Normals::gradient;
-    double t;
-    double n[3] = {0, 0, 0};
-    // dir: outward direction along the edge in world space, unit (only component `axis`).
-    const double dir = axis_sign_[axis];
-    if (!a_real) {  // a is shell (-inf, outside), b is inside: the vertex sits on b
-      t = 1;
-      n[axis] = -dir;
-    } else if (!b_real) {  // b is shell
-      t = 0;
-      n[axis] = dir;
-    } else {
-      const double va = double(vol_->at(i, j, k)), vb = double(vol_->at(b[0], b[1], b[2]));
-      // Exactly one end is inside (>= tau), so va != vb and t lies in [0, 1).
-      t = std::clamp((tau_ - va) / (vb - va), 0.0, 1.0);
-      if (gradient_normals) {
-        const Vec3 ga = gradient(i, j, k), gb = gradient(b[0], b[1], b[2]);
-        const double g[3] = {ga.x * (1 - t) + gb.x * t, ga.y * (1 - t) + gb.y * t, ga.z * (1 - t) + gb.z * t};
-        const double l = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-        if (l > 0) {
-          n[0] = -g[0] / l;
-          n[1] = -g[1] / l;
-          n[2] = -g[2] / l;
-        } else {
-          n[axis] = va >= tau_ ? dir : -dir;
-        }
-      }
-    }
-    double p[3] = {double(i + frame_.off[0]), double(j + frame_.off[1]), double(k + frame_.off[2])};
-    p[axis] += t;
-    const Vec3& o = frame_.origin;
-    const Vec3& s = vol_->spacing();
-    auto& pos = mesh_->positions;
-    pos.push_back(float(o.x + p[0] * s.x));
-    pos.push_back(float(o.y + p[1] * s.y));
-    pos.push_back(float(o.z + p[2] * s.z));
-    if (gradient_normals) {
-      auto& nor = mesh_->normals;
-      nor.push_back(float(n[0]));
-      nor.push_back(float(n[1]));
-      nor.push_back(float(n[2]));
-    }
+    const EdgePoint e = sampler_.point(i, j, k, axis);
+    mesh_->positions.insert(mesh_->positions.end(), e.p, e.p + 3);
+    if (gradient_normals) mesh_->normals.insert(mesh_->normals.end(), e.n, e.n + 3);
     return uint32_t(nv);
   }
 
@@ -600,15 +667,13 @@ class CellTiler {
   uint64_t gen_base_ = 0;  ///< added to every cache stamp (see restart())
   const std::array<McCase, 256>& table_;
   bool flip_ = false;
-  double axis_sign_[3] = {1, 1, 1};
   std::array<uint16_t, 256> used_edges_{};
   std::array<uint8_t, 256> ambiguous_{};
   bool use_mc33_ = false;
   Mc33Stats mc33_;  ///< face tests, interior tests, ring tubes of the mc33 tiling so far
   std::vector<uint64_t> xc_[2], yc_[2], zc_;
-  T itau_{};        ///< integer data: ceil(tau), when neither all_in_ nor none_in_
-  float ftau_ = 0;  ///< float data: the smallest float >= tau
-  bool all_in_ = false, none_in_ = false;
+  InsideTest<T> in_;  ///< the inside test in the voxel type (fillInside)
+  EdgeSampler<T> sampler_;
   int64_t rec_lo_ = -1, rec_hi_ = -1;
   std::vector<PlaneVertex>*lo_out_ = nullptr, *hi_out_ = nullptr;
   CellBox box_;                                  ///< see recordBoxFaces()

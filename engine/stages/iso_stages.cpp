@@ -94,7 +94,7 @@ McOptions mcOptions(const Params& p) {
 }
 
 /// What every tiling stage reports: the tiler's stats, the mesh's size and the working memory
-/// the stage holds beyond the tiler's own (its structure, bit volumes or chunk meshes).
+/// the stage holds beyond the tiler's own (its structure or bit volumes).
 struct TilingReport : McStats {
   uint64_t mesh_bytes = 0;
   uint64_t extra_bytes = 0;
@@ -116,7 +116,7 @@ const CounterTable<TilingReport>& tilingCounters() {
       {"mesh_bytes", "bytes of positions, normals and indices", &TilingReport::mesh_bytes},
       {"peak_extra_bytes",
        "working memory beyond input and output: the tiler's edge caches and slab flags, plus "
-       "the stage's structure and bit volumes (iso.fast: per thread, plus the chunk meshes)",
+       "the stage's structure and bit volumes (iso.fast: its inside bits and row tables)",
        [](const TilingReport& r) { return double(r.work_bytes + r.extra_bytes); }}};
   return t;
 }
@@ -533,22 +533,23 @@ class FastStage : public Stage {
   static StageInfo info() {
     StageInfo i = tilingInfo(
         "iso.fast", "beyond the thesis",
-        "Our fastest single-threshold extractor: the shared tiler over fixed chunks of z-slabs in parallel (TBB) "
-        "with flying-edges-style row trimming, chunk meshes joined in order with boundary vertices merged. "
-        "Byte-identical output for any thread count; the same triangles as iso.marching_cubes with the same "
-        "ambiguity option (vertex order is chunk-major). A sparse input is extracted over the bricks of cells next "
-        "to its leaves and value changes only, bricks in parallel (the same triangles as on the densified volume).");
+        "Our fastest single-threshold extractor, organised as flying edges: inside bits of every grid point, "
+        "passes over whole rows that count each row's crossed edges and triangles, prefix sums for every row's "
+        "first vertex and triangle, then one pass that writes each vertex and triangle once into arrays allocated "
+        "once (vertex ids from the row offsets, no edge caches; row trimming bounds the cells examined). Planes "
+        "in parallel (TBB); byte-identical output for any thread count; the same triangles, vertices and normals "
+        "as iso.marching_cubes with the same ambiguity option (vertices ordered by edge row). A sparse input is "
+        "extracted over the bricks of cells next to its leaves and value changes only, bricks in parallel (the "
+        "same triangles as on the densified volume).");
     i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs",
-                            "z-slabs per parallel work unit (fixed, so the "
-                            "output does not depend on the thread count)"));
+                            "grid planes per parallel work unit (the output never depends on it or on the "
+                            "thread count)"));
     counters().appendTo(i.counters);
     return sparseAware(plainParams(i));
   }
   static const CounterTable<isosurface::FastStats>& counters() {
     using F = isosurface::FastStats;
-    static const CounterTable<F> t = {
-        {"chunks", "parallel work units", &F::chunks},
-        {"merged_vertices", "duplicate vertices removed at chunk boundaries", &F::merged_vertices}};
+    static const CounterTable<F> t = {{"chunks", "parallel work units (grid planes of chunk_slabs)", &F::chunks}};
     return t;
   }
   void run(StageContext& ctx) override {
@@ -571,7 +572,7 @@ class FastStage : public Stage {
         },
         [&](const McStats&) {
           counters().report(ctx, fs);
-          return fs.chunk_bytes;
+          return uint64_t(0);  // the bits and row tables are the tiler's work_bytes
         });
   }
 };

@@ -20,6 +20,7 @@
 // Data sets
 //   CThead/…          the 113 big-endian uint16 slices 256×256 (spacing 1, 1, 2), tau = 400.
 //                     Skipped with an error message when the slices are absent.
+//   ctHU/…            CThead as int16 Hounsfield units (raw - 1024), tau = 300 HU (bone).
 //   field/…/n:N       sources::makeField("hydrogen", 3dz2 orbital, default Bohr radius) sampled
 //                     on N^3 float voxels (spacing 1), tau = 0.05 (normalised density). N = 256
 //                     and N = 512 (the size of the project goals in RESULTS_isosurface.md) are
@@ -106,6 +107,7 @@
 #include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
 #include <vtkImageData.h>
+#include <vtkShortArray.h>
 #include <vtkMarchingCubes.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -120,6 +122,8 @@ namespace {
 using namespace voxlab;
 
 constexpr double kCtheadTau = 400.0;
+/// Bone in the CT-like volume in Hounsfield units (CThead's raw values - 1024, int16).
+constexpr double kHuTau = 300.0;
 constexpr double kFieldTau = 0.05;
 
 /// One data set at a time (the 512^3 field is large): the benchmarks are registered grouped
@@ -165,6 +169,28 @@ Dataset& ctheadData() {
   d.tau = kCtheadTau;
   try {
     d.vol = bench::readCthead();
+  } catch (const std::exception& e) {
+    d.error = std::string("CThead not available (set VOXLAB_SHARED_DATA): ") + e.what();
+  }
+  return d;
+}
+
+/// A CT-like volume in Hounsfield units: CThead's samples as int16 HU (raw - 1024, so air is
+/// about -1024), the layout of a clinical CT series after its rescale; signed samples take the
+/// extractors' int16 paths.
+Dataset& ctHuData() {
+  Dataset& d = current();
+  if (d.key == "cthu") return d;
+  reset(d);
+  d.key = "cthu";
+  d.tau = kHuTau;
+  try {
+    const Volume<uint16_t> raw = bench::readCthead();
+    Volume<int16_t> hu(raw.nx(), raw.ny(), raw.nz());
+    hu.setSpacing(raw.spacing());
+    hu.setOrigin(raw.origin());
+    for (size_t n = 0; n < raw.values().size(); ++n) hu.values()[n] = int16_t(int(raw.values()[n]) - 1024);
+    d.vol = std::move(hu);
   } catch (const std::exception& e) {
     d.error = std::string("CThead not available (set VOXLAB_SHARED_DATA): ") + e.what();
   }
@@ -383,8 +409,7 @@ void runMt(benchmark::State& state, Dataset& d, int split) {
   isosurface::MtStats st;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-          Mesh m = d.u16() ? isosurface::marchingTetrahedra(*d.u16(), d.tau, opt, &st)
-                           : isosurface::marchingTetrahedra(*d.f32(), d.tau, opt, &st);
+          Mesh m = isosurface::marchingTetrahedra(d.vol, d.tau, opt, &st);
           benchmark::DoNotOptimize(m.triangles.data());
         }))
       break;
@@ -435,6 +460,10 @@ vtkImageData* imageOf(Dataset& d) {
         if constexpr (std::is_same_v<T, uint16_t>) {
           auto a = vtkSmartPointer<vtkUnsignedShortArray>::New();
           a->SetArray(const_cast<uint16_t*>(v.data()), count, /*save=*/1);
+          arr = a;
+        } else if constexpr (std::is_same_v<T, int16_t>) {
+          auto a = vtkSmartPointer<vtkShortArray>::New();
+          a->SetArray(const_cast<int16_t*>(v.data()), count, /*save=*/1);
           arr = a;
         } else if constexpr (std::is_same_v<T, float>) {
           auto a = vtkSmartPointer<vtkFloatArray>::New();
@@ -535,6 +564,8 @@ void registerAll() {
   using benchmark::State;
   // CThead at tau = 400.
   registerSet("CThead", 0, [](State&) -> Dataset& { return ctheadData(); });
+  // The same head as int16 Hounsfield units, bone at 300 HU.
+  registerSet("ctHU", 0, [](State&) -> Dataset& { return ctHuData(); });
   // Procedural hydrogen field, one size after the other (n:256, n:512 ~0.5 GiB).
   for (int64_t n : {int64_t(256), int64_t(512)})
     registerSet("field", n, [](State& s) -> Dataset& { return fieldData(s.range(0)); });

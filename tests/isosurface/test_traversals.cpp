@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <tuple>
 #include <vector>
@@ -53,6 +54,22 @@ void expectSameMesh(const Mesh& a, const Mesh& b) {
   EXPECT_EQ(a.positions, b.positions);
   EXPECT_EQ(a.normals, b.normals);
   EXPECT_EQ(a.triangles, b.triangles);
+}
+
+/// @brief The same surface in the same triangle order, whatever the vertex numbering: equal counts,
+/// and every triangle corner at the same position with the same normal.
+void expectSameSurface(const Mesh& a, const Mesh& ref) {
+  ASSERT_EQ(a.numVertices(), ref.numVertices());
+  ASSERT_EQ(a.numTriangles(), ref.numTriangles());
+  ASSERT_EQ(a.normals.size(), ref.normals.size());
+  size_t bad = 0;
+  for (size_t c = 0; c < a.triangles.size(); ++c) {
+    const uint32_t u = a.triangles[c], v = ref.triangles[c];
+    // Bit for bit: a NaN sample gives the same NaN on both sides.
+    bad += std::memcmp(&a.positions[3 * u], &ref.positions[3 * v], 3 * sizeof(float)) != 0;
+    if (!a.normals.empty()) bad += std::memcmp(&a.normals[3 * u], &ref.normals[3 * v], 3 * sizeof(float)) != 0;
+  }
+  EXPECT_EQ(bad, 0u);
 }
 
 /// Triangles as sorted position triples, rotated to start at the smallest corner: the same
@@ -326,9 +343,7 @@ TEST(Fast, SameTrianglesAsMarchingCubesAndIndependentOfThreads) {
           two = fastExtract(AnyVolume(*v), 0.5 * (v == &nf), fo, &s2);
         }
         expectSameMesh(one, two);
-        EXPECT_EQ(one.numVertices(), ref.numVertices());
-        EXPECT_EQ(canonicalTriangles(one), canonicalTriangles(ref));
-        EXPECT_GT(s1.merged_vertices, 0u);
+        expectSameSurface(one, ref);
         EXPECT_EQ(s1.mc.transverse_cells, s2.mc.transverse_cells);
         // Trimming examines no more cells than brute force.
         McStats mc;
@@ -344,6 +359,67 @@ TEST(Fast, SameTrianglesAsMarchingCubesAndIndependentOfThreads) {
   marchingCubes(sp, 0, {}, &mc);
   fastExtract(AnyVolume(sp), 0, {}, &fs);
   EXPECT_LT(fs.mc.cells_visited * 2, mc.cells_visited);
+}
+
+TEST(Fast, SameSurfaceOnEveryVoxelTypeRowWidthAndFrame) {
+  // Rows wider than one 64-bit word (with the shell the bits are offset by one), samples equal to
+  // the threshold, NaN samples, a mirrored frame, mesh normals and the printed table.
+  auto check = [](const AnyVolume& av, double tau, const McOptions& mo) {
+    SCOPED_TRACE(testing::Message() << "type " << av.index() << " tau " << tau << " shell " << mo.shell << " ambiguity "
+                                    << int(mo.ambiguity) << " normals " << int(mo.normals));
+    FastOptions fo;
+    fo.mc = mo;
+    fo.chunk_slabs = 2;
+    FastStats fs;
+    McStats mc;
+    const Mesh m = fastExtract(av, tau, fo, &fs);
+    const Mesh ref = std::visit([&](const auto& v) { return marchingCubes(v, tau, mo, &mc); }, av);
+    expectSameSurface(m, ref);
+    EXPECT_EQ(fs.mc.transverse_cells, mc.transverse_cells);
+    EXPECT_EQ(fs.mc.ambiguous_cells, mc.ambiguous_cells);
+    EXPECT_EQ(fs.mc.interior_vertices, mc.interior_vertices);
+    EXPECT_GT(m.numTriangles(), 0u);
+  };
+  Volume<float> f(131, 9, 7);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (auto& x : f.values()) x = float(u(rng));
+  f.at(64, 3, 3) = std::numeric_limits<float>::quiet_NaN();
+  f.at(63, 4, 2) = 0.5f;
+  Volume<uint8_t> b(130, 6, 5);
+  Volume<int16_t> s(67, 5, 6);
+  Volume<uint16_t> w(129, 5, 4);
+  for (size_t n = 0; n < b.values().size(); ++n) b.values()[n] = uint8_t(rng() % 256);
+  for (size_t n = 0; n < s.values().size(); ++n) s.values()[n] = int16_t(int(rng() % 4001) - 2000);
+  for (size_t n = 0; n < w.values().size(); ++n) w.values()[n] = uint16_t(rng() % 65536);
+  for (bool shell : {false, true}) {
+    for (auto mode : kModes) {
+      McOptions mo;
+      mo.shell = shell;
+      mo.ambiguity = mode;
+      check(AnyVolume(f), 0.5, mo);
+      check(AnyVolume(b), 128, mo);
+      check(AnyVolume(b), 127.5, mo);
+      check(AnyVolume(s), -3.2, mo);
+      check(AnyVolume(w), 40000, mo);
+    }
+    McOptions mo;
+    mo.shell = shell;
+    mo.normals = McOptions::Normals::mesh;
+    check(AnyVolume(f), 0.3, mo);
+    mo.normals = McOptions::Normals::gradient;
+    mo.table = McOptions::Table::thesis_printed;
+    check(AnyVolume(b), 100, mo);
+  }
+  Volume<float> mirrored = f;
+  mirrored.setSpacing({-1, 1, 2});
+  check(AnyVolume(mirrored), 0.5, {});
+  // Beyond the type's range: nothing inside, or everything inside (only the shell's caps).
+  McOptions shell;
+  shell.shell = true;
+  check(AnyVolume(b), -5, shell);
+  FastStats fs;
+  EXPECT_EQ(fastExtract(AnyVolume(b), 300, {}, &fs).numTriangles(), 0u);
 }
 
 TEST(Mc33Mode, TheSharedTilerReproducesTheStandaloneMc33) {
