@@ -203,7 +203,7 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: false
+  images: none
   volumes: none
   chart:
     - name: chart
@@ -239,12 +239,12 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 0e38e52ef85b
+  git_revision: 95d235904b85
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/accuracy.yaml
-  config_key: 52deb8f11274361f
+  config_key: eb90b2ffc4e60196
   quick: true
   shard: 0/1
   hosts:

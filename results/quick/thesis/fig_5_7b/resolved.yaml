@@ -36,6 +36,7 @@ steps:
       inside: positive
       far_voxels: 3
       vdb: build/thesis-gate/fig_5_7b/bunny_in_cthead.vdb
+      storage: dense
     inputs:
       mesh: pawn
       like: ct
@@ -89,15 +90,24 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
   volumes: none
+inputs:
+  ct:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: 95d235904b85-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/fig_5_7b.yaml
-  config_key: 5d50743820241ca2
+  config_key: eb329eef9c44b2a1
   quick: true
   overrides:
     - vox.vdb=build/thesis-gate/fig_5_7b/bunny_in_cthead.vdb

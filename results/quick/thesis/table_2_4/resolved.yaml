@@ -151,7 +151,7 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: false
+  images: none
   volumes: none
   chart:
     - name: chart
@@ -192,12 +192,12 @@ inputs:
       spacing: 1 1 1
       type: uint8
 run:
-  git_revision: f7d41daa758a-dirty
+  git_revision: 95d235904b85-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_2_4.yaml
-  config_key: 16594321c03817e9
+  config_key: 793f0f531b8474ae
   quick: true
   shard: 0/1
   hosts:

@@ -190,15 +190,23 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: false
+  images: none
   volumes: none
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: 95d235904b85-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/topology.yaml
-  config_key: 3593cc061197fce1
+  config_key: c3831f85b30357a6
   quick: true
   shard: 0/1
   hosts:
