@@ -78,6 +78,12 @@ inline void prefetchLine(uintptr_t a) {
 #endif
 }
 
+/// The counters of one parallel work unit, summed in unit order.
+struct UnitStats {
+  McStats mc;
+  Mc33Stats mc33;
+};
+
 template <class T>
 class RowExtractor {
  public:
@@ -114,10 +120,10 @@ class RowExtractor {
 
   Mesh run(FastStats& fs) {
     const int64_t units = (g_.gz + slabs_ - 1) / slabs_;
-    std::vector<McStats> unit_stats(static_cast<size_t>(units));
+    std::vector<UnitStats> unit_stats(static_cast<size_t>(units));
     forUnits(units, [&](int64_t k) { bits_.classify(vol_, detail::InsideTest<T>(tau_), k, rows_.nx.data()); });
     forUnits(
-        units, [&](int64_t k, McStats& st) { countPlane(k, st); }, &unit_stats);
+        units, [&](int64_t k, UnitStats& st) { countPlane(k, st); }, &unit_stats);
     Mesh out;
     allocate(out);
     const bool interior = opt_.ambiguity != McOptions::Ambiguity::none;
@@ -130,11 +136,14 @@ class RowExtractor {
         writeTriangles(k, out);
       });
     }
-    for (const McStats& st : unit_stats) {
-      fs.mc.cells_visited += st.cells_visited;
-      fs.mc.transverse_cells += st.transverse_cells;
-      fs.mc.ambiguous_cells += st.ambiguous_cells;
-      fs.mc.interior_vertices += st.interior_vertices;
+    for (const UnitStats& st : unit_stats) {
+      fs.mc.cells_visited += st.mc.cells_visited;
+      fs.mc.transverse_cells += st.mc.transverse_cells;
+      fs.mc.ambiguous_cells += st.mc.ambiguous_cells;
+      fs.mc.interior_vertices += st.mc.interior_vertices;
+      fs.mc33.ambiguous_face_tests += st.mc33.ambiguous_face_tests;
+      fs.mc33.interior_tests += st.mc33.interior_tests;
+      fs.mc33.ring_tubes += st.mc33.ring_tubes;
     }
     fs.chunks = uint64_t(units);
     fs.mc.work_bytes = bits_.bytes() + rows_.bytes();
@@ -150,11 +159,11 @@ class RowExtractor {
   /// Runs body(k) (or body(k, stats of the unit)) for every grid plane, units of slabs_ planes in
   /// parallel; which thread runs a unit never changes what it writes.
   template <class Body>
-  void forUnits(int64_t units, Body&& body, std::vector<McStats>* stats = nullptr) {
+  void forUnits(int64_t units, Body&& body, std::vector<UnitStats>* stats = nullptr) {
     tbb::parallel_for(tbb::blocked_range<int64_t>(0, units, 1), [&](const tbb::blocked_range<int64_t>& ur) {
       for (int64_t u = ur.begin(); u != ur.end(); ++u)
         for (int64_t k = u * slabs_; k < std::min(g_.gz, (u + 1) * slabs_); ++k) {
-          if constexpr (std::is_invocable_v<Body, int64_t, McStats&>) body(k, (*stats)[size_t(u)]);
+          if constexpr (std::is_invocable_v<Body, int64_t, UnitStats&>) body(k, (*stats)[size_t(u)]);
           else body(k);
         }
     });
@@ -215,14 +224,15 @@ class RowExtractor {
     }
   }
 
-  void countPlane(int64_t k, McStats& st) {
+  void countPlane(int64_t k, UnitStats& us) {
+    McStats& st = us.mc;
+    Mc33Stats& ms = us.mc33;
     for (int64_t j = 0; j < g_.gy; ++j) {
       const size_t ri = r(j, k);
       rows_.ny[ri] = j + 1 < g_.gy ? bits_.crossingsY(j, k) : 0;
       rows_.nz[ri] = k + 1 < g_.gz ? bits_.crossingsZ(j, k) : 0;
       uint64_t ntri = 0, ni = 0;
       if (j < g_.cy() && k < g_.cz()) {
-        Mc33Stats ms;
         forTransverse(j, k, &st, [&](int64_t i, unsigned cs) {
           ++st.transverse_cells;
           if (!planned_[cs]) {
@@ -393,18 +403,23 @@ class RowExtractor {
 
 }  // namespace
 
-Mesh fastExtract(const AnyVolume& vol, double tau, const FastOptions& opt, FastStats* stats) {
+template <class T>
+Mesh fastExtract(const Volume<T>& vol, double tau, const FastOptions& opt, FastStats* stats) {
   if (std::isnan(tau)) throw InputError("fastExtract: threshold is NaN");
   FastStats fs;
-  Mesh m = std::visit(
-      [&](const auto& v) {
-        using T = typename std::decay_t<decltype(v)>::value_type;
-        if (CellGrid::of(v, opt.mc.shell).empty()) return Mesh{};
-        return RowExtractor<T>(v, tau, opt).run(fs);
-      },
-      vol);
+  Mesh m;
+  if (!CellGrid::of(vol, opt.mc.shell).empty()) m = RowExtractor<T>(vol, tau, opt).run(fs);
   if (stats) *stats = fs;
   return m;
 }
+
+Mesh fastExtract(const AnyVolume& vol, double tau, const FastOptions& opt, FastStats* stats) {
+  return std::visit([&](const auto& v) { return fastExtract(v, tau, opt, stats); }, vol);
+}
+
+template Mesh fastExtract<uint8_t>(const Volume<uint8_t>&, double, const FastOptions&, FastStats*);
+template Mesh fastExtract<int16_t>(const Volume<int16_t>&, double, const FastOptions&, FastStats*);
+template Mesh fastExtract<uint16_t>(const Volume<uint16_t>&, double, const FastOptions&, FastStats*);
+template Mesh fastExtract<float>(const Volume<float>&, double, const FastOptions&, FastStats*);
 
 }  // namespace voxlab::isosurface

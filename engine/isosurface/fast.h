@@ -16,6 +16,7 @@
 #include "core/mesh.h"
 #include "core/volume.h"
 #include "isosurface/marching_cubes.h"
+#include "isosurface/mc33.h"
 
 namespace voxlab::isosurface {
 
@@ -27,9 +28,20 @@ struct FastOptions {
 
 struct FastStats {
   McStats mc;  ///< cells_visited counts only the cells examined after trimming; work_bytes the bits and row tables
+  Mc33Stats mc33;       ///< ambiguity: mc33 only: face and interior tests, ring tubes
   uint64_t chunks = 0;  ///< parallel work units
 };
 
 Mesh fastExtract(const AnyVolume& vol, double tau, const FastOptions& opt = {}, FastStats* stats = nullptr);
+
+/// @brief fastExtract() on a volume of one voxel type (no AnyVolume copy).
+/// @throws InputError if tau is NaN or the mesh would exceed 2^32 - 1 vertices
+template <class T>
+Mesh fastExtract(const Volume<T>& vol, double tau, const FastOptions& opt = {}, FastStats* stats = nullptr);
+
+extern template Mesh fastExtract<uint8_t>(const Volume<uint8_t>&, double, const FastOptions&, FastStats*);
+extern template Mesh fastExtract<int16_t>(const Volume<int16_t>&, double, const FastOptions&, FastStats*);
+extern template Mesh fastExtract<uint16_t>(const Volume<uint16_t>&, double, const FastOptions&, FastStats*);
+extern template Mesh fastExtract<float>(const Volume<float>&, double, const FastOptions&, FastStats*);
 
 }  // namespace voxlab::isosurface

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "isosurface/fast.h"
 #include "isosurface/mc33_tables.h"
 #include "isosurface/mc_tables.h"
 #include "isosurface/tiler_impl.h"
@@ -120,26 +121,21 @@ void mc33InteriorPoints(const double v[8], double threshold, const Mc33CellTilin
 template <class T>
 Mesh mc33(const Volume<T>& vol, double threshold, const Mc33Options& opt, Mc33Stats* stats) {
   if (std::isnan(threshold)) throw InputError("mc33: threshold is NaN");
-  // The shared tiler (isosurface/tiler_impl.h) with every transverse cell tiled by
-  // mc33TileCell(): the same slab traversal, edge caches and vertex placement as marchingCubes().
-  McOptions mo;
-  mo.shell = opt.shell;
-  mo.normals = opt.normals == Mc33Options::Normals::mesh ? McOptions::Normals::mesh : McOptions::Normals::gradient;
-  mo.ambiguity = McOptions::Ambiguity::mc33;
-  Mc33Stats st;
-  Mesh mesh;
-  if (!vol.empty()) {
-    detail::CellTiler<T> tiler(vol, threshold, mo, mesh);
-    McStats ms;
-    tiler.tileSlabs(0, tiler.grid().cz(), ms, /*trim=*/false);
-    tiler.finish(ms);
-    st = tiler.mc33Counters();
-    st.cells_visited = ms.cells_visited;
-    st.transverse_cells = ms.transverse_cells;
-    st.triangles = ms.triangles;
-    st.vertices = ms.vertices;
-    st.interior_vertices = ms.interior_vertices;
-  }
+  // iso.fast's row passes (isosurface/fast.h) with every transverse cell tiled by mc33TileCell():
+  // the same inside test, vertex placement and triangle order as marchingCubes(), planes in
+  // parallel with a thread-independent output.
+  FastOptions fo;
+  fo.mc.shell = opt.shell;
+  fo.mc.normals = opt.normals == Mc33Options::Normals::mesh ? McOptions::Normals::mesh : McOptions::Normals::gradient;
+  fo.mc.ambiguity = McOptions::Ambiguity::mc33;
+  FastStats fs;
+  Mesh mesh = fastExtract(vol, threshold, fo, &fs);
+  Mc33Stats st = fs.mc33;
+  st.cells_visited = fs.mc.cells_visited;
+  st.transverse_cells = fs.mc.transverse_cells;
+  st.triangles = fs.mc.triangles;
+  st.vertices = fs.mc.vertices;
+  st.interior_vertices = fs.mc.interior_vertices;
   if (stats) *stats = st;
   return mesh;
 }

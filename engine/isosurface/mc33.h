@@ -32,7 +32,7 @@ struct Mc33Options {
 
 /// Counters of one mc33() run (or accumulated by mc33TileCell()).
 struct Mc33Stats {
-  uint64_t cells_visited = 0;     ///< cells examined; (nx+1)(ny+1)(nz+1) with the shell
+  uint64_t cells_visited = 0;     ///< cells examined (after the row trimming of iso.fast's passes)
   uint64_t transverse_cells = 0;  ///< cells whose case is neither 0 nor 255
   uint64_t triangles = 0;
   uint64_t vertices = 0;           ///< all vertices, interior ones included

@@ -115,8 +115,8 @@ const CounterTable<TilingReport>& tilingCounters() {
        &McStats::vertices},
       {"mesh_bytes", "bytes of positions, normals and indices", &TilingReport::mesh_bytes},
       {"peak_extra_bytes",
-       "working memory beyond input and output: the tiler's edge caches and slab flags, plus "
-       "the stage's structure and bit volumes (iso.fast: its inside bits and row tables)",
+       "working memory beyond input and output: the tiler's edge caches and slab flags (iso.fast: its inside bits "
+       "and row tables), plus the stage's structure and bit volumes",
        [](const TilingReport& r) { return double(r.work_bytes + r.extra_bytes); }}};
   return t;
 }
@@ -489,8 +489,9 @@ class Mc33Stage : public Stage {
         "Marching Cubes 33 (Chernyaev; Lewiner et al.) with the corrected interior test of Vega, Abache & Coll "
         "(JCGT 2019): topologically correct with respect to the trilinear interpolant. Face tests by the "
         "asymptotic decider, interior tests by a cross-section sweep; tunnels between cycles that would need an "
-        "in-face rung go through a ring of three interior vertices, so the mesh stays manifold. Brute-force "
-        "traversal on the shared tiler; iso.fast and the traversals offer the same tiling as ambiguity: mc33.",
+        "in-face rung go through a ring of three interior vertices, so the mesh stays manifold. Runs on iso.fast's "
+        "row passes (planes in parallel, output independent of the thread count); iso.marching_cubes and the "
+        "traversals offer the same tiling as ambiguity: mc33.",
         {thresholdParam(), shellParam(), normalsParam()}, counters().columns(), "surface production time"));
   }
   struct Report : isosurface::Mc33Stats {
@@ -499,7 +500,7 @@ class Mc33Stage : public Stage {
   static const CounterTable<Report>& counters() {
     using S = isosurface::Mc33Stats;
     static const CounterTable<Report> t = {
-        {"cells_visited", "cells examined", &S::cells_visited},
+        {"cells_visited", "cells examined (after row trimming)", &S::cells_visited},
         {"transverse_cells", "cells with case neither 0 nor 255", &S::transverse_cells},
         {"triangles", "triangles produced", &S::triangles},
         {"vertices", "vertices produced, interior ones included", &S::vertices},

@@ -177,8 +177,11 @@ class MeshVsAnalyticStage : public Stage {
     Measured measured{std::vector<double>(n)};
     std::vector<double>& d = measured.d;
     tbb::parallel_for(size_t(0), n, [&](size_t i) { d[i] = f->distanceToSurface(m.vertex(i), tau); });
+    // Summed in ascending order: the same sums whatever the thread count and whatever order the
+    // extractor numbered the same vertices in (two extractors of one surface score alike).
+    std::sort(d.begin(), d.end());
     double mx = 0, sum = 0, sq = 0;
-    for (double x : d) {  // sequential: the same sums whatever the thread count
+    for (double x : d) {
       mx = std::max(mx, x);
       sum += x;
       sq += x * x;

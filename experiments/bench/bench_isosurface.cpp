@@ -38,7 +38,8 @@
 //                        cost of one extra threshold. Serial.
 //   indexBuild           isosurface::CellIndex::build with 256 buckets (TBB-parallel), threads:N.
 //   indexQuery           isosurface::extractIndexed on a prebuilt index (build not timed). Serial.
-//   mc33                 isosurface::mc33 (Marching Cubes 33), serial; compiled in only when
+//   mc33                 isosurface::mc33 (Marching Cubes 33) on iso.fast's row passes, threads:N
+//                        sets tbb::global_control; compiled in only when
 //                        isosurface/mc33.h exists (define VOXLAB_BENCH_NO_MC33 to leave it out).
 //   marchingTetrahedra   isosurface::marchingTetrahedra, split:5 (alternating five-tetrahedra)
 //                        or split:6 (six around the main diagonal), serial.
@@ -385,8 +386,9 @@ void runIndexQuery(benchmark::State& state, Dataset& d) {
 }
 
 #ifdef VOXLAB_BENCH_MC33
-void runMc33(benchmark::State& state, Dataset& d) {
+void runMc33(benchmark::State& state, Dataset& d, int threads) {
   if (!usable(state, d)) return;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   isosurface::Mc33Stats st;
   for (auto _ : state) {
     if (!attempt(state, [&] {
@@ -542,7 +544,7 @@ void registerSet(const std::string& prefix, int64_t n, Get get) {
   threaded("indexBuild", [](State& s, Dataset& d, int t) { runIndexBuild(s, d, t); });
   serial("indexQuery", [](State& s, Dataset& d) { runIndexQuery(s, d); });
 #ifdef VOXLAB_BENCH_MC33
-  serial("mc33", [](State& s, Dataset& d) { runMc33(s, d); });
+  threaded("mc33", [](State& s, Dataset& d, int t) { runMc33(s, d, t); });
 #endif
 #ifdef VOXLAB_HAVE_VTK
   serial("vtkMarchingCubes", [](State& s, Dataset& d) { runVtk<vtkMarchingCubes>(s, d, 1); });

@@ -225,7 +225,9 @@ TEST(Mc33, AnalyticSphereAndTorusAreClosed) {
   EXPECT_EQ(r.euler, 2);
   EXPECT_TRUE(r.watertight && r.manifold && r.oriented);
   EXPECT_NEAR(signedVolume(ms), 4.0 / 3.0 * M_PI * 8000.0, 0.01 * 4.0 / 3.0 * M_PI * 8000.0);
-  EXPECT_EQ(st.cells_visited, 65u * 65u * 65u);
+  // Row trimming examines the cells around the surface only, never fewer than the transverse ones.
+  EXPECT_LT(st.cells_visited, 65u * 65u * 65u / 2);
+  EXPECT_GE(st.cells_visited, st.transverse_cells);
   for (size_t i = 0; i < ms.numVertices(); ++i) ASSERT_GT(dot(ms.normal(i), ms.vertex(i) - c), 0);
 
   const Vec3 tc(32.3, 31.6, 32.1);
@@ -259,9 +261,12 @@ TEST(Mc33, EqualsMarchingCubesWithoutAmbiguousFaces) {
     EXPECT_EQ(st.triangles, ms.triangles);
     EXPECT_EQ(st.vertices, ms.vertices);
     EXPECT_EQ(st.transverse_cells, ms.transverse_cells);
-    EXPECT_EQ(a.triangles, b.triangles);
-    EXPECT_EQ(a.positions, b.positions);
-    EXPECT_EQ(a.normals, b.normals);
+    // The same triangles in the same order; vertices numbered by edge row instead of first use.
+    ASSERT_EQ(a.triangles.size(), b.triangles.size());
+    size_t differ = 0;
+    for (size_t n = 0; n < a.triangles.size(); ++n)
+      differ += a.vertex(a.triangles[n]) != b.vertex(b.triangles[n]) || a.normal(a.triangles[n]) != b.normal(b.triangles[n]);
+    EXPECT_EQ(differ, 0u);
   }
 }
 
