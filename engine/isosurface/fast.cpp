@@ -102,18 +102,13 @@ class RowExtractor {
     // A world frame with an odd number of negative spacings is a reflection: keep the
     // triangles counter-clockwise seen from outside in world space.
     flip_ = (s.x < 0) != ((s.y < 0) != (s.z < 0));
-    const EdgeRefs& er = edgeRefs();
     for (int c = 0; c < 256; ++c) {
       used_[size_t(c)] = mcTransverseEdges(uint8_t(c));
-      planned_[size_t(c)] = opt_.ambiguity == McOptions::Ambiguity::mc33 ||
-                            (opt_.ambiguity != McOptions::Ambiguity::none && mcAmbiguousFaces(uint8_t(c)) != 0);
-      // The table's triangles as counter refs: counter | 8 when the edge is the one at i + 1 of
-      // its row and the edge at i crosses (one id further).
-      const McCase& mc = table_[size_t(c)];
-      for (int n = 0; n < 3 * mc.ntri; ++n) {
-        const int e = mc.edges[flip_ && n % 3 ? n + (n % 3 == 1 ? 1 : -1) : n];
-        const unsigned q = er.counter[e];
-        corner_[size_t(c)][size_t(n)] = uint8_t(q | (er.next[e] && ((er.crossing[c] >> q) & 1) ? 8u : 0u));
+      if (opt_.ambiguity == McOptions::Ambiguity::mc33) {
+        fixMc33Case(c);
+      } else {
+        planned_[size_t(c)] = opt_.ambiguity != McOptions::Ambiguity::none && mcAmbiguousFaces(uint8_t(c)) != 0;
+        setCorners(c, table_[size_t(c)].edges, table_[size_t(c)].ntri);
       }
     }
   }
@@ -176,6 +171,32 @@ class RowExtractor {
     return double(vol_.at(i, j, k));
   }
 
+  /// @brief The triangles of case c over cube edges `edges` as counter refs (see EdgeRefs): counter
+  /// | 8 when the edge is the one at i + 1 of its row and the edge at i crosses (one id further).
+  template <class E>
+  void setCorners(int c, const E* edges, int ntri) {
+    const EdgeRefs& er = edgeRefs();
+    ntri_[size_t(c)] = uint8_t(ntri);
+    for (int n = 0; n < 3 * ntri; ++n) {
+      const int e = int(edges[flip_ && n % 3 ? n + (n % 3 == 1 ? 1 : -1) : n]);
+      const unsigned q = er.counter[e];
+      corner_[size_t(c)][size_t(n)] = uint8_t(q | (er.next[e] && ((er.crossing[c] >> q) & 1) ? 8u : 0u));
+    }
+  }
+
+  /// @brief MC33 tiles a case without ambiguous faces or interior ambiguity the same way whatever the
+  /// values: such a case is tiled from a table like marching cubes; the others are planned per cell.
+  void fixMc33Case(int c) {
+    double v[8];
+    for (int n = 0; n < 8; ++n) v[n] = (c >> n) & 1 ? 1.0 : -1.0;
+    Mc33CellTiling tl;
+    Mc33Stats ms;
+    mc33TileCell(v, 0.0, tl, &ms);
+    planned_[size_t(c)] =
+        ms.ambiguous_face_tests + ms.interior_tests != 0 || tl.ninterior != 0 || tl.ntri > kMcMaxTriangles;
+    if (!planned_[size_t(c)]) setCorners(c, tl.verts, tl.ntri);
+  }
+
   /// The tiling of a cell whose case needs more than the table (ambiguity sub-cases, MC33).
   void plan(int64_t gi, int64_t gj, int64_t gk, unsigned cs, double* vals, CellPlan& p, Mc33Stats* ms) const {
     for (int n = 0; n < 8; ++n) {
@@ -236,7 +257,7 @@ class RowExtractor {
         forTransverse(j, k, &st, [&](int64_t i, unsigned cs) {
           ++st.transverse_cells;
           if (!planned_[cs]) {
-            ntri += table_[cs].ntri;
+            ntri += ntri_[cs];
             return;
           }
           double vals[8];
@@ -333,8 +354,8 @@ class RowExtractor {
         const unsigned inc = er.crossing[cs];
         if (!planned_[cs]) {
           const uint8_t* c = corner_[cs].data();
-          for (int n = 0, nn = 3 * table_[cs].ntri; n < nn; ++n) tri[n] = cnt[c[n] & 7] + (c[n] >> 3);
-          tri += 3 * table_[cs].ntri;
+          for (int n = 0, nn = 3 * ntri_[cs]; n < nn; ++n) tri[n] = cnt[c[n] & 7] + (c[n] >> 3);
+          tri += 3 * ntri_[cs];
           for (unsigned q = 0; q < 8; ++q) cnt[q] += (inc >> q) & 1u;
           return;
         }
@@ -399,6 +420,7 @@ class RowExtractor {
   std::array<uint16_t, 256> used_{};
   std::array<std::array<uint8_t, 3 * kMcMaxTriangles>, 256> corner_{};  ///< see the constructor
   std::array<bool, 256> planned_{};  ///< the case needs plan() (sub-case or MC33), not the table
+  std::array<uint8_t, 256> ntri_{};  ///< triangles of a case that is not planned
 };
 
 }  // namespace

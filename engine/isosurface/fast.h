@@ -27,8 +27,8 @@ struct FastOptions {
 };
 
 struct FastStats {
-  McStats mc;  ///< cells_visited counts only the cells examined after trimming; work_bytes the bits and row tables
-  Mc33Stats mc33;       ///< ambiguity: mc33 only: face and interior tests, ring tubes
+  McStats mc;      ///< cells_visited counts only the cells examined after trimming; work_bytes the bits and row tables
+  Mc33Stats mc33;  ///< ambiguity: mc33 only: face and interior tests, ring tubes
   uint64_t chunks = 0;  ///< parallel work units
 };
 

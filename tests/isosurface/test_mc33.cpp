@@ -265,7 +265,8 @@ TEST(Mc33, EqualsMarchingCubesWithoutAmbiguousFaces) {
     ASSERT_EQ(a.triangles.size(), b.triangles.size());
     size_t differ = 0;
     for (size_t n = 0; n < a.triangles.size(); ++n)
-      differ += a.vertex(a.triangles[n]) != b.vertex(b.triangles[n]) || a.normal(a.triangles[n]) != b.normal(b.triangles[n]);
+      differ +=
+          a.vertex(a.triangles[n]) != b.vertex(b.triangles[n]) || a.normal(a.triangles[n]) != b.normal(b.triangles[n]);
     EXPECT_EQ(differ, 0u);
   }
 }
