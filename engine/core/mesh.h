@@ -3,11 +3,41 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/vec.h"
 
 namespace voxlab {
+
+/// @brief std::allocator whose value-less construct() default-initialises: resize() leaves new
+/// floats and indices uninitialised. An extractor that counts first allocates its output once and
+/// writes every element in parallel, so the pages are first touched by the threads that fill them
+/// instead of by one serial zero-fill.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... A>
+  void construct(U* p, A&&... a) {
+    ::new (static_cast<void*>(p)) U(std::forward<A>(a)...);
+  }
+};
+
+/// The arrays of a Mesh (see DefaultInitAllocator: resize() does not zero them).
+template <class T>
+using MeshArray = std::vector<T, DefaultInitAllocator<T>>;
 
 struct MeshTraits : public OpenMesh::DefaultTraits {
   using Point = OpenMesh::Vec3f;
@@ -25,10 +55,10 @@ using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
 /// structure is built on demand by `trimesh()` for topology queries and file I/O.
 class Mesh {
  public:
-  std::vector<float> positions;     ///< xyz per vertex, world units
-  std::vector<float> normals;       ///< xyz per vertex (unit, outward), empty if none
-  std::vector<float> scalars;       ///< one per vertex, empty if none
-  std::vector<uint32_t> triangles;  ///< three vertex indices per triangle, counter-clockwise seen from outside
+  MeshArray<float> positions;     ///< xyz per vertex, world units
+  MeshArray<float> normals;       ///< xyz per vertex (unit, outward), empty if none
+  MeshArray<float> scalars;       ///< one per vertex, empty if none
+  MeshArray<uint32_t> triangles;  ///< three vertex indices per triangle, counter-clockwise seen from outside
 
   size_t numVertices() const { return positions.size() / 3; }
   size_t numTriangles() const { return triangles.size() / 3; }

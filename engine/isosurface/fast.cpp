@@ -308,9 +308,11 @@ class RowExtractor {
     const int64_t p = g_.pad;
     for (int64_t j = 0; j < g_.gy; ++j) {
       prefetchRow(j + 2, k);
-      uint32_t id = rows_.xb[r(j, k)];
+      const size_t ri = r(j, k);
+      const uint32_t n[3] = {rows_.nx[ri], rows_.ny[ri], rows_.nz[ri]};
+      uint32_t id = rows_.xb[ri];
       for (int axis = 0; axis < 3; ++axis) {
-        if ((axis == 1 && j + 1 == g_.gy) || (axis == 2 && k + 1 == g_.gz)) continue;
+        if (n[axis] == 0) continue;  // also the y / z rows past the last row / plane
         bits_.forCrossings(j, k, axis, [&](int64_t g) { put(out, id++, sampler_.point(g - p, j - p, k - p, axis)); });
       }
     }
@@ -322,6 +324,8 @@ class RowExtractor {
   /// pattern the hardware prefetcher does not follow, and the earlier passes have long evicted them.
   void prefetchRow(int64_t j, int64_t k) const {
     if (j >= g_.gy) return;
+    const size_t ri = r(j, k);
+    if (rows_.nx[ri] + rows_.ny[ri] + rows_.nz[ri] == 0) return;
     const int64_t vj = j - g_.pad, vk = k - g_.pad;
     if (vj < 0 || vk < 0 || vj >= vol_.ny() || vk >= vol_.nz()) return;
     const uint64_t* a = bits_.row(j, k);

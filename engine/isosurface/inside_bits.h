@@ -186,7 +186,8 @@ class InsideBits {
 
   uint32_t crossings(const uint64_t* a, const uint64_t* b) const {
     uint32_t n = 0;
-    for (int64_t w = 0; w < w_; ++w) n += inside_internal::popcount((a[w] ^ b[w]) & rangeMask(w, 0, gx_));
+    for (int64_t w = 0; w < w_; ++w)
+      if (const uint64_t x = a[w] ^ b[w]) n += inside_internal::popcount(x);  // bits past gx are 0 in both
     return n;
   }
 

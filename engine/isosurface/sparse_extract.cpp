@@ -190,7 +190,7 @@ void meshNormalsInDenseOrder(const std::vector<Brick>& bricks, Mesh& m) {
   std::vector<uint32_t> order(cell.size());
   std::iota(order.begin(), order.end(), 0u);
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return cell[a] < cell[b]; });
-  std::vector<uint32_t> tris(m.triangles.size());
+  MeshArray<uint32_t> tris(m.triangles.size());
   for (size_t t = 0; t < order.size(); ++t) std::copy_n(&m.triangles[3 * size_t(order[t])], 3, &tris[3 * t]);
   m.triangles = std::move(tris);
   m.computeVertexNormals();

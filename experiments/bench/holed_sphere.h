@@ -100,7 +100,7 @@ inline Mesh holedSphere(const HoledSphereOptions& o) {
   }
   std::uniform_int_distribution<size_t> pick(0, m.numTriangles() - 1);
   for (int h = 0; h < o.single_holes; ++h) drop[pick(g)] = true;
-  std::vector<uint32_t> kept;
+  MeshArray<uint32_t> kept;
   for (size_t f = 0; f < m.numTriangles(); ++f)
     if (!drop[f]) kept.insert(kept.end(), m.triangles.begin() + long(3 * f), m.triangles.begin() + long(3 * f + 3));
   m.triangles.swap(kept);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# iso.fast (isosurface::fastExtract) against VTK's vtkFlyingEdges3D, in one process on the same
+# iso.fast (isosurface::fastExtract) and iso.mc33 against VTK's vtkFlyingEdges3D, in one process on the same
 # samples with in-process timers on both sides (experiments/bench/bench_isosurface.cpp), in
 # alternating rounds: each round runs, per case and thread count, both extractors in one
 # bench_isosurface process with Google Benchmark's random interleaving (REPS repetitions of each,
@@ -10,7 +10,7 @@
 # Needs a build with VTK: cmake -S . -B build-bench -G Ninja -DCMAKE_BUILD_TYPE=Release \
 #   -DVOXLAB_WITH_VTK=ON -DVOXLAB_BUILD_TESTS=OFF && ninja -C build-bench bench_isosurface
 # Usage: bash experiments/bench/iso_vtk_rounds.sh [ROUNDS] [REPS]   (from the repository root)
-#   ISO_CASES="CThead ctHU field" ISO_THREADS="1 2" ISO_METHODS="fastExtract vtkFlyingEdges3D"
+#   ISO_CASES="CThead ctHU field" ISO_THREADS="1 2" ISO_METHODS="fastExtract mc33 vtkFlyingEdges3D"
 #   select subsets; VOXLAB_BENCH_OUT names the CSV (default results/bench/iso_vtk_rounds.csv).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -20,7 +20,7 @@ BIN=${BENCH_BIN:-build-bench/bin/bench_isosurface}
 OUT=${VOXLAB_BENCH_OUT:-results/bench/iso_vtk_rounds.csv}
 CASES=${ISO_CASES:-CThead ctHU field}
 THREADS=${ISO_THREADS:-1 2}
-METHODS=${ISO_METHODS:-fastExtract vtkFlyingEdges3D}
+METHODS=${ISO_METHODS:-fastExtract mc33 vtkFlyingEdges3D}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 echo "round,case,threads,method,median_ms,min_ms,triangles,vertices,load" > "$OUT"
@@ -55,16 +55,28 @@ python3 - "$OUT" <<'PY'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 keys = sorted({(r["case"], r["threads"]) for r in rows})
-print("case threads | voxlab/VTK median ratio over rounds (min-max) | voxlab ms | VTK ms")
+methods = sorted({r["method"] for r in rows} - {"vtkFlyingEdges3D"})
+print("case threads method | time / VTK time, median over rounds (min-max) | ms | VTK ms | rounds")
 for c, t in keys:
-    ratios, vox, vtk = [], [], []
-    for rd in sorted({r["round"] for r in rows}):
-        d = {r["method"]: float(r["median_ms"]) for r in rows if r["case"] == c and r["threads"] == t and r["round"] == rd}
-        if "fastExtract" in d and "vtkFlyingEdges3D" in d:
-            ratios.append(d["fastExtract"] / d["vtkFlyingEdges3D"])
-            vox.append(d["fastExtract"])
-            vtk.append(d["vtkFlyingEdges3D"])
-    if ratios:
-        print("%s %s | %.3f (%.3f-%.3f) | %.1f | %.1f" % (c, t, statistics.median(ratios), min(ratios), max(ratios),
-                                                     statistics.median(vox), statistics.median(vtk)))
+    for m in methods:
+        ratios, vox, vtk = [], [], []
+        for rd in sorted({r["round"] for r in rows}):
+            d = {r["method"]: float(r["median_ms"]) for r in rows if r["case"] == c and r["threads"] == t and r["round"] == rd}
+            if m in d and "vtkFlyingEdges3D" in d:
+                ratios.append(d[m] / d["vtkFlyingEdges3D"])
+                vox.append(d[m])
+                vtk.append(d["vtkFlyingEdges3D"])
+        if ratios:
+            print("%s %s %s | %.3f (%.3f-%.3f) | %.1f | %.1f | %d" % (c, t, m, statistics.median(ratios), min(ratios),
+                                                              max(ratios), statistics.median(vox), statistics.median(vtk), len(ratios)))
+# Each extractor's own two-thread speed-up, per round.
+for c in sorted({r["case"] for r in rows}):
+    for m in methods + ["vtkFlyingEdges3D"]:
+        sp = []
+        for rd in sorted({r["round"] for r in rows}):
+            d = {r["threads"]: float(r["median_ms"]) for r in rows if r["case"] == c and r["method"] == m and r["round"] == rd}
+            if "1" in d and "2" in d:
+                sp.append(d["1"] / d["2"])
+        if sp:
+            print("%s %s: 1 -> 2 threads %.2fx (%.2f-%.2f)" % (c, m, statistics.median(sp), min(sp), max(sp)))
 PY

@@ -79,7 +79,7 @@ TEST(MeshFile, PolygonsAreFannedAndDegenerateFacesKept) {
   EXPECT_EQ(c.vertices, 5u);
   EXPECT_EQ(c.faces, 3u);
   EXPECT_EQ(c.triangles, 4u);
-  EXPECT_EQ(r.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 1, 1, 4, 0, 1, 2}));
+  EXPECT_EQ(r.triangles, (MeshArray<uint32_t>{0, 1, 2, 0, 2, 3, 1, 1, 4, 0, 1, 2}));
   const TopologyReport t = meshTopology(r);
   EXPECT_EQ(t.degenerate_triangles, 1u);
   EXPECT_EQ(t.duplicate_triangles, 1u);
@@ -168,8 +168,8 @@ TEST(MeshFile, TextPlySkipsOtherPropertiesAndElements) {
   EXPECT_EQ(c.vertices, 4u);
   EXPECT_EQ(c.faces, 2u);
   EXPECT_EQ(c.triangles, 3u);
-  EXPECT_EQ(m.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 0, 2, 1}));
-  EXPECT_EQ(m.positions, (std::vector<float>{0, 0, 0, 1, 0, 0, 1, 1, 1, 0, 1, -0.0f}));
+  EXPECT_EQ(m.triangles, (MeshArray<uint32_t>{0, 1, 2, 0, 2, 3, 0, 2, 1}));
+  EXPECT_EQ(m.positions, (MeshArray<float>{0, 0, 0, 1, 0, 0, 1, 1, 1, 0, 1, -0.0f}));
   std::filesystem::remove(path);
 }
 
@@ -223,7 +223,7 @@ TEST(MeshFile, ObjFaceFormsRelativeIndicesContinuationsAndOtherStatements) {
   EXPECT_EQ(c.vertices, 4u);
   EXPECT_EQ(c.faces, 2u);
   EXPECT_EQ(c.triangles, 3u);
-  EXPECT_EQ(r.triangles, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3, 0, 1, 2}));
+  EXPECT_EQ(r.triangles, (MeshArray<uint32_t>{0, 1, 2, 0, 2, 3, 0, 1, 2}));
   EXPECT_EQ(r.positions[3], 1.0f);
   std::filesystem::remove(path);
 }

@@ -25,7 +25,7 @@ std::pair<std::string, std::string> writeCubes(const std::filesystem::path& dir)
     if (!top)
       for (int c = 0; c < 3; ++c) kept.push_back(open.triangles[3 * t + c]);
   }
-  open.triangles = kept;
+  open.triangles.assign(kept.begin(), kept.end());
   const std::string a = (dir / "closed.ply").string(), b = (dir / "open.ply").string();
   writeMesh(closed, a);
   writeMesh(open, b);
