@@ -87,8 +87,11 @@ struct UnitStats {
 template <class T>
 class RowExtractor {
  public:
-  RowExtractor(const Volume<T>& vol, double tau, const FastOptions& opt)
-      : vol_(vol),
+  /// `mask` (a CellMask of this grid, or null for every cell): tile only those cells, as the shared
+  /// tiler's tileMask() does (vertices only on the edges they use).
+  RowExtractor(const Volume<T>& vol, double tau, const FastOptions& opt, const CellMask* mask = nullptr)
+      : mask_(mask),
+        vol_(vol),
         tau_(tau),
         opt_(opt.mc),
         g_(CellGrid::of(vol, opt.mc.shell)),
@@ -116,19 +119,22 @@ class RowExtractor {
   Mesh run(FastStats& fs) {
     const int64_t units = (g_.gz + slabs_ - 1) / slabs_;
     std::vector<UnitStats> unit_stats(static_cast<size_t>(units));
-    forUnits(units, [&](int64_t k) { bits_.classify(vol_, detail::InsideTest<T>(tau_), k, rows_.nx.data()); });
+    forUnits(units, [&](int64_t k) {
+      bits_.classify(vol_, detail::InsideTest<T>(tau_), k, rows_.nx.data(), [&](int64_t j) { return needed(j, k); });
+    });
     forUnits(
         units, [&](int64_t k, UnitStats& st) { countPlane(k, st); }, &unit_stats);
     Mesh out;
     allocate(out);
     const bool interior = opt_.ambiguity != McOptions::Ambiguity::none;
+    auto triangles = [&](int64_t k) { mask_ ? writeMaskedTriangles(k, out) : writeTriangles(k, out); };
     if (interior) {  // interior vertices read the edge vertices around them: all of those first
       forUnits(units, [&](int64_t k) { writeVertices(k, out); });
-      forUnits(units, [&](int64_t k) { writeTriangles(k, out); });
+      forUnits(units, triangles);
     } else {
       forUnits(units, [&](int64_t k) {
         writeVertices(k, out);
-        writeTriangles(k, out);
+        triangles(k);
       });
     }
     for (const UnitStats& st : unit_stats) {
@@ -227,22 +233,66 @@ class RowExtractor {
     p.ninterior = p.sub->ncentres;
   }
 
-  /// Calls f(i, case) for every transverse cell of cell row (j, k), in x order.
+  /// @brief Calls f(i, case) for every transverse cell of cell row (j, k), in x order (only the
+  /// masked ones when `masked`); with `st`, counts the cells examined: the trimmed range, or with a
+  /// mask its cells.
   template <class F>
-  void forTransverse(int64_t j, int64_t k, McStats* st, F&& f) const {
+  void forTransverse(int64_t j, int64_t k, McStats* st, bool masked, F&& f) const {
     const detail::RowTrim* t[4] = {&bits_.trim(j, k), &bits_.trim(j + 1, k), &bits_.trim(j, k + 1),
                                    &bits_.trim(j + 1, k + 1)};
     const auto [i0, i1] = detail::cellRange(t, g_.cx());
+    if (st) st->cells_visited += masked ? maskedCells(j, k) : uint64_t(std::max<int64_t>(i1 - i0, 0));
     if (i0 >= i1) return;
-    if (st) st->cells_visited += uint64_t(i1 - i0);
     const detail::CellRow row(bits_, j, k);
     for (int64_t w = i0 >> 6; w <= (i1 - 1) >> 6; ++w) {
       const detail::CellWords q = row.words(w);
-      for (uint64_t m = q.transverse() & detail::rangeMask(w, i0, i1); m; m &= m - 1) {
+      uint64_t m = q.transverse() & detail::rangeMask(w, i0, i1);
+      if (masked) m &= maskWord(j, k, w);
+      for (; m; m &= m - 1) {
         const int s = __builtin_ctzll(m);
         f(w * 64 + s, q.caseAt(s));
       }
     }
+  }
+
+  /// Word w of the mask's cell row (j, k); 0 outside the grid (or without a mask: every cell).
+  uint64_t maskWord(int64_t j, int64_t k, int64_t w) const {
+    if (!mask_) return ~uint64_t(0);
+    if (j < 0 || k < 0 || j >= g_.cy() || k >= g_.cz() || w < 0 || w >= mask_->wordsPerRow()) return 0;
+    return mask_->row(j, k)[w];
+  }
+
+  uint64_t maskedCells(int64_t j, int64_t k) const {
+    uint64_t n = 0;
+    for (int64_t w = 0; w < mask_->wordsPerRow(); ++w) n += detail::inside_internal::popcount(maskWord(j, k, w));
+    return n;
+  }
+
+  /// Whether sample row (j, k) is a corner row of a masked cell (every row without a mask).
+  bool needed(int64_t j, int64_t k) const {
+    if (!mask_) return true;
+    for (int64_t w = 0; w < mask_->wordsPerRow(); ++w)
+      if (maskWord(j - 1, k - 1, w) | maskWord(j, k - 1, w) | maskWord(j - 1, k, w) | maskWord(j, k, w)) return true;
+    return false;
+  }
+
+  /// @brief Word w of the crossed edges along `axis` from edge row (j, k) that the tiled cells use:
+  /// all crossed edges without a mask; with one, those of a masked cell (a crossed edge of a cell
+  /// always belongs to its tiling).
+  uint64_t usedWord(int64_t j, int64_t k, int axis, int64_t w) const {
+    const uint64_t* a = bits_.row(j, k);
+    uint64_t x;
+    if (axis == 0) x = (a[w] ^ bits_.next(a, w)) & detail::rangeMask(w, 0, g_.gx - 1);
+    else if (axis == 1) x = j + 1 < g_.gy ? a[w] ^ bits_.row(j + 1, k)[w] : 0;
+    else x = k + 1 < g_.gz ? a[w] ^ bits_.row(j, k + 1)[w] : 0;
+    if (!mask_ || !x) return x;
+    if (axis == 0)  // the x edge at i is an edge of cell i of the four cell rows around it
+      return x & (maskWord(j - 1, k - 1, w) | maskWord(j, k - 1, w) | maskWord(j - 1, k, w) | maskWord(j, k, w));
+    // y (z) edges at i: cells i - 1 and i of the two cell rows beside the edge row
+    const int64_t j0 = axis == 1 ? j : j - 1, k0 = axis == 1 ? k - 1 : k;
+    const uint64_t m = maskWord(j0, k0, w) | maskWord(j, k, w);
+    const uint64_t before = maskWord(j0, k0, w - 1) | maskWord(j, k, w - 1);
+    return x & (m | m << 1 | before >> 63);
   }
 
   void countPlane(int64_t k, UnitStats& us) {
@@ -250,11 +300,21 @@ class RowExtractor {
     Mc33Stats& ms = us.mc33;
     for (int64_t j = 0; j < g_.gy; ++j) {
       const size_t ri = r(j, k);
-      rows_.ny[ri] = j + 1 < g_.gy ? bits_.crossingsY(j, k) : 0;
-      rows_.nz[ri] = k + 1 < g_.gz ? bits_.crossingsZ(j, k) : 0;
+      if (mask_) {
+        uint32_t n[3] = {0, 0, 0};
+        for (int axis = 0; axis < 3; ++axis)
+          for (int64_t w = 0; w < bits_.words(); ++w)
+            n[axis] += detail::inside_internal::popcount(usedWord(j, k, axis, w));
+        rows_.nx[ri] = n[0];
+        rows_.ny[ri] = n[1];
+        rows_.nz[ri] = n[2];
+      } else {
+        rows_.ny[ri] = j + 1 < g_.gy ? bits_.crossingsY(j, k) : 0;
+        rows_.nz[ri] = k + 1 < g_.gz ? bits_.crossingsZ(j, k) : 0;
+      }
       uint64_t ntri = 0, ni = 0;
       if (j < g_.cy() && k < g_.cz()) {
-        forTransverse(j, k, &st, [&](int64_t i, unsigned cs) {
+        forTransverse(j, k, &st, mask_ != nullptr, [&](int64_t i, unsigned cs) {
           ++st.transverse_cells;
           if (!planned_[cs]) {
             ntri += ntri_[cs];
@@ -313,7 +373,9 @@ class RowExtractor {
       uint32_t id = rows_.xb[ri];
       for (int axis = 0; axis < 3; ++axis) {
         if (n[axis] == 0) continue;  // also the y / z rows past the last row / plane
-        bits_.forCrossings(j, k, axis, [&](int64_t g) { put(out, id++, sampler_.point(g - p, j - p, k - p, axis)); });
+        for (int64_t w = 0; w < bits_.words(); ++w)
+          for (uint64_t x = usedWord(j, k, axis, w); x; x &= x - 1)
+            put(out, id++, sampler_.point(64 * w + __builtin_ctzll(x) - p, j - p, k - p, axis));
       }
     }
   }
@@ -345,40 +407,86 @@ class RowExtractor {
     }
   }
 
+  /// Where a cell row's triangles go: the eight running vertex counters (EdgeRefs order), the next
+  /// triangle and the next interior vertex.
+  struct RowCursor {
+    uint32_t cnt[8];
+    uint32_t* tri;
+    uint32_t interior;
+  };
+
+  RowCursor cursor(int64_t j, int64_t k, Mesh& out) const {
+    const size_t ri = r(j, k);
+    return {{rows_.xb[ri], rows_.xb[r(j + 1, k)], rows_.xb[r(j, k + 1)], rows_.xb[r(j + 1, k + 1)], rows_.yb[ri],
+             rows_.yb[r(j, k + 1)], rows_.zb[ri], rows_.zb[r(j + 1, k)]},
+            out.triangles.data() + rows_.tb[ri] * 3,
+            rows_.ib[ri]};
+  }
+
   void writeTriangles(int64_t k, Mesh& out) const {
     if (k >= g_.cz()) return;
-    const EdgeRefs& er = edgeRefs();
     for (int64_t j = 0; j < g_.cy(); ++j) {
-      const size_t ri = r(j, k);
-      uint32_t cnt[8] = {rows_.xb[ri], rows_.xb[r(j + 1, k)], rows_.xb[r(j, k + 1)], rows_.xb[r(j + 1, k + 1)],
-                         rows_.yb[ri], rows_.yb[r(j, k + 1)], rows_.zb[ri],          rows_.zb[r(j + 1, k)]};
-      uint32_t* tri = out.triangles.data() + rows_.tb[ri] * 3;
-      uint32_t interior = rows_.ib[ri];
-      forTransverse(j, k, nullptr, [&](int64_t i, unsigned cs) {
-        const unsigned inc = er.crossing[cs];
-        if (!planned_[cs]) {
-          const uint8_t* c = corner_[cs].data();
-          for (int n = 0, nn = 3 * ntri_[cs]; n < nn; ++n) tri[n] = cnt[c[n] & 7] + (c[n] >> 3);
-          tri += 3 * ntri_[cs];
-          for (unsigned q = 0; q < 8; ++q) cnt[q] += (inc >> q) & 1u;
-          return;
-        }
-        uint32_t v[12 + kMc33MaxInterior];
-        for (uint16_t u = used_[cs]; u; u &= u - 1) {
-          const int e = __builtin_ctz(u);
-          const unsigned c = er.counter[e];
-          v[e] = cnt[c] + (er.next[e] ? (inc >> c) & 1u : 0u);
-        }
-        for (unsigned q = 0; q < 8; ++q) cnt[q] += (inc >> q) & 1u;
-        double vals[8];
-        CellPlan pl;
-        plan(i, j, k, cs, vals, pl, nullptr);
-        for (int c = 0; c < pl.ninterior; ++c) v[12 + c] = interior++;
-        writeInterior(i, j, k, cs, vals, pl, v, out);
-        for (int t = 0; t < pl.ntri; ++t)
-          tri = emitOne(tri, v[pl.ref(3 * t)], v[pl.ref(3 * t + 1)], v[pl.ref(3 * t + 2)]);
-      });
+      RowCursor c = cursor(j, k, out);
+      forTransverse(j, k, nullptr, false,
+                    [&](int64_t i, unsigned cs) { emitCell(i, j, k, cs, edgeRefs().crossing[cs], c, out); });
     }
+  }
+
+  /// @brief writeTriangles() with a mask: every transverse cell advances the counters by the used
+  /// edges at its position (edges of masked cells in this or a neighbouring cell row), only the masked
+  /// ones are tiled. Edges at the positions of other cells never cross.
+  void writeMaskedTriangles(int64_t k, Mesh& out) const {
+    if (k >= g_.cz()) return;
+    static constexpr int kRow[8][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0},
+                                       {0, 0, 1}, {0, 1, 1}, {0, 0, 2}, {1, 0, 2}};  // dj, dk, axis
+    for (int64_t j = 0; j < g_.cy(); ++j) {
+      RowCursor c = cursor(j, k, out);
+      const detail::RowTrim* t[4] = {&bits_.trim(j, k), &bits_.trim(j + 1, k), &bits_.trim(j, k + 1),
+                                     &bits_.trim(j + 1, k + 1)};
+      const auto [i0, i1] = detail::cellRange(t, g_.cx());
+      const detail::CellRow row(bits_, j, k);
+      for (int64_t w = i0 >> 6; i0 < i1 && w <= (i1 - 1) >> 6; ++w) {
+        uint64_t used[8];
+        for (int q = 0; q < 8; ++q) used[q] = usedWord(j + kRow[q][0], k + kRow[q][1], kRow[q][2], w);
+        const detail::CellWords q = row.words(w);
+        const uint64_t m = maskWord(j, k, w);
+        for (uint64_t x = q.transverse() & detail::rangeMask(w, i0, i1); x; x &= x - 1) {
+          const int b = __builtin_ctzll(x);
+          unsigned inc = 0;
+          for (unsigned n = 0; n < 8; ++n) inc |= unsigned((used[n] >> b) & 1) << n;
+          if ((m >> b) & 1) emitCell(w * 64 + b, j, k, q.caseAt(b), inc, c, out);
+          else
+            for (unsigned n = 0; n < 8; ++n) c.cnt[n] += (inc >> n) & 1u;
+        }
+      }
+    }
+  }
+
+  /// @brief Tiles transverse cell (i, j, k) of case cs at the cursor; `inc` has bit q set iff counter
+  /// q's edge at position i gets a vertex (the counters advance past it).
+  void emitCell(int64_t i, int64_t j, int64_t k, unsigned cs, unsigned inc, RowCursor& c, Mesh& out) const {
+    const EdgeRefs& er = edgeRefs();
+    if (!planned_[cs]) {
+      const uint8_t* r = corner_[cs].data();
+      for (int n = 0, nn = 3 * ntri_[cs]; n < nn; ++n) c.tri[n] = c.cnt[r[n] & 7] + (r[n] >> 3);
+      c.tri += 3 * ntri_[cs];
+      for (unsigned q = 0; q < 8; ++q) c.cnt[q] += (inc >> q) & 1u;
+      return;
+    }
+    uint32_t v[12 + kMc33MaxInterior];
+    for (uint16_t u = used_[cs]; u; u &= u - 1) {
+      const int e = __builtin_ctz(u);
+      const unsigned q = er.counter[e];
+      v[e] = c.cnt[q] + (er.next[e] ? (inc >> q) & 1u : 0u);
+    }
+    for (unsigned q = 0; q < 8; ++q) c.cnt[q] += (inc >> q) & 1u;
+    double vals[8];
+    CellPlan pl;
+    plan(i, j, k, cs, vals, pl, nullptr);
+    for (int n = 0; n < pl.ninterior; ++n) v[12 + n] = c.interior++;
+    writeInterior(i, j, k, cs, vals, pl, v, out);
+    for (int t = 0; t < pl.ntri; ++t)
+      c.tri = emitOne(c.tri, v[pl.ref(3 * t)], v[pl.ref(3 * t + 1)], v[pl.ref(3 * t + 2)]);
   }
 
   uint32_t* emitOne(uint32_t* tri, uint32_t a, uint32_t b, uint32_t d) const {
@@ -410,6 +518,7 @@ class RowExtractor {
     }
   }
 
+  const CellMask* mask_;
   const Volume<T>& vol_;
   const double tau_;
   const McOptions opt_;
@@ -442,6 +551,26 @@ Mesh fastExtract(const Volume<T>& vol, double tau, const FastOptions& opt, FastS
 Mesh fastExtract(const AnyVolume& vol, double tau, const FastOptions& opt, FastStats* stats) {
   return std::visit([&](const auto& v) { return fastExtract(v, tau, opt, stats); }, vol);
 }
+
+namespace detail {
+
+template <class T>
+Mesh tileMaskRows(const Volume<T>& vol, double tau, const McOptions& opt, const CellMask& mask, McStats& st) {
+  FastOptions fo;
+  fo.mc = opt;
+  FastStats fs;
+  Mesh m;
+  if (!CellGrid::of(vol, opt.shell).empty()) m = RowExtractor<T>(vol, tau, fo, &mask).run(fs);
+  st = fs.mc;
+  return m;
+}
+
+template Mesh tileMaskRows<uint8_t>(const Volume<uint8_t>&, double, const McOptions&, const CellMask&, McStats&);
+template Mesh tileMaskRows<int16_t>(const Volume<int16_t>&, double, const McOptions&, const CellMask&, McStats&);
+template Mesh tileMaskRows<uint16_t>(const Volume<uint16_t>&, double, const McOptions&, const CellMask&, McStats&);
+template Mesh tileMaskRows<float>(const Volume<float>&, double, const McOptions&, const CellMask&, McStats&);
+
+}  // namespace detail
 
 template Mesh fastExtract<uint8_t>(const Volume<uint8_t>&, double, const FastOptions&, FastStats*);
 template Mesh fastExtract<int16_t>(const Volume<int16_t>&, double, const FastOptions&, FastStats*);

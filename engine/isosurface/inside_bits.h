@@ -131,14 +131,15 @@ class InsideBits {
   uint64_t next(const uint64_t* a, int64_t w) const { return (a[w] >> 1) | (w + 1 < w_ ? a[w + 1] << 63 : 0); }
 
   /// @brief Sets the bits and trims of grid plane k from the samples; nx[row] receives each row's
-  /// number of crossed x edges.
-  template <class T>
-  void classify(const Volume<T>& vol, const InsideTest<T>& in, int64_t k, uint32_t* nx) {
+  /// number of crossed x edges. Rows j with !need(j) are left outside (all bits 0), unread.
+  template <class T, class Need>
+  void classify(const Volume<T>& vol, const InsideTest<T>& in, int64_t k, uint32_t* nx, Need&& need) {
     for (int64_t j = 0; j < gy_; ++j) {
       uint64_t* a = bits_.data() + size_t((k * gy_ + j) * w_);
       std::fill(a, a + w_, uint64_t(0));
       const int64_t vj = j - pad_, vk = k - pad_;
-      if (vj >= 0 && vk >= 0 && vj < vol.ny() && vk < vol.nz()) classifyRow(&vol.at(0, vj, vk), vol.nx(), in, a);
+      if (vj >= 0 && vk >= 0 && vj < vol.ny() && vk < vol.nz() && need(j))
+        classifyRow(&vol.at(0, vj, vk), vol.nx(), in, a);
       RowTrim& t = trim_[size_t(k * gy_ + j)];
       t = {int32_t(gx_ - 1), 0, uint8_t(a[0] & 1), uint8_t((a[(gx_ - 1) >> 6] >> ((gx_ - 1) & 63)) & 1)};
       uint32_t n = 0;
@@ -157,18 +158,6 @@ class InsideBits {
   uint32_t crossingsY(int64_t j, int64_t k) const { return crossings(row(j, k), row(j + 1, k)); }
   /// Crossed z edges between rows (j, k) and (j, k+1).
   uint32_t crossingsZ(int64_t j, int64_t k) const { return crossings(row(j, k), row(j, k + 1)); }
-
-  /// Calls f(g) for the start point g of every crossed edge along `axis` from row (j, k), in x order.
-  template <class F>
-  void forCrossings(int64_t j, int64_t k, int axis, F&& f) const {
-    const uint64_t* a = row(j, k);
-    const uint64_t* b = axis == 1 ? row(j + 1, k) : axis == 2 ? row(j, k + 1) : nullptr;
-    const int64_t end = axis == 0 ? gx_ - 1 : gx_;
-    for (int64_t w = 0; w < w_; ++w) {
-      for (uint64_t x = (a[w] ^ (b ? b[w] : next(a, w))) & rangeMask(w, 0, end); x; x &= x - 1)
-        f(64 * w + __builtin_ctzll(x));
-    }
-  }
 
  private:
   template <class T>

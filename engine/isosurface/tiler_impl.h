@@ -681,8 +681,14 @@ class CellTiler {
   std::vector<uint64_t>* cells_out_ = nullptr;   ///< see recordTriangleCells()
 };
 
+/// @brief The cells set in `mask` (a CellMask of vol's grid) tiled on iso.fast's row passes
+/// (isosurface/fast.cpp): the output of tileMask() with the same triangles in the same order,
+/// vertices numbered by edge row. Counters as tileMask()'s (cells_visited = the masked cells).
+template <class T>
+Mesh tileMaskRows(const Volume<T>& vol, double tau, const McOptions& opt, const CellMask& mask, McStats& st);
+
 /// @brief The extraction every candidate-set traversal shares: a tiler over `vol`, a CellMask
-/// filled by `fill(tiler, mask)`, tiled in z, y, x order. `expect` (if given) is the grid and
+/// filled by `fill(tiler, mask)`, tiled in z, y, x order on iso.fast's row passes. `expect` (if given) is the grid and
 /// voxel type the traversal's structure was built for. Throws InputError on NaN or mismatch.
 template <class Fill>
 Mesh extractMasked(const AnyVolume& vol, double tau, const McOptions& opt, McStats* stats, const char* what,
@@ -701,8 +707,7 @@ Mesh extractMasked(const AnyVolume& vol, double tau, const McOptions& opt, McSta
           throw InputError(std::string(what) + ": built for another volume or shell setting");
         CellMask mask(g);
         fill(tiler, mask);
-        tiler.tileMask(mask, st);
-        tiler.finish(st);
+        mesh = tileMaskRows(v, tau, opt, mask, st);
       },
       vol);
   if (stats) *stats = st;

@@ -21,6 +21,7 @@
 #include "isosurface/mc_subcases.h"
 #include "isosurface/mc_tables.h"
 #include "isosurface/octree.h"
+#include "isosurface/tiler_impl.h"
 #include "metrics/mesh_topology.h"
 
 using namespace voxlab;
@@ -215,11 +216,13 @@ void expectTraversalsMatchBruteForce(const Volume<T>& v, double tau) {
       OctreeQueryStats oq;
       IndexQueryStats iq;
       const Mesh ref = marchingCubes(v, tau, o, &mc);
-      expectSameMesh(extractOctree(tree, av, tau, o, &oc, &oq), ref);
-      expectSameMesh(extractIndexed(index, av, tau, o, &ix, &iq), ref);
+      // The traversals tile on iso.fast's row passes: the same triangles in the same order,
+      // vertices numbered by edge row.
+      expectSameSurface(extractOctree(tree, av, tau, o, &oc, &oq), ref);
+      expectSameSurface(extractIndexed(index, av, tau, o, &ix, &iq), ref);
       ChainOptions co;
       co.seed_mode = ChainOptions::Seeds::scan;
-      expectSameMesh(extractChain(av, tau, o, co, &ch), ref);
+      expectSameSurface(extractChain(av, tau, o, co, &ch), ref);
       EXPECT_EQ(oc.transverse_cells, mc.transverse_cells);
       EXPECT_EQ(ix.transverse_cells, mc.transverse_cells);
       EXPECT_EQ(ch.transverse_cells, mc.transverse_cells);
@@ -420,6 +423,37 @@ TEST(Fast, SameSurfaceOnEveryVoxelTypeRowWidthAndFrame) {
   check(AnyVolume(b), -5, shell);
   FastStats fs;
   EXPECT_EQ(fastExtract(AnyVolume(b), 300, {}, &fs).numTriangles(), 0u);
+}
+
+TEST(Fast, MaskedRowPassesEqualTheEdgeCacheTilerOnAnyCellSubset) {
+  // The traversals hand a CellMask to iso.fast's row passes. A mask need not hold every transverse
+  // cell (chain of cubes tracks one component): only the edges of masked cells get vertices.
+  const Volume<float> v = noise<float>(70, 9, 0, 1);  // rows of more than one 64-bit word
+  std::mt19937 rng(5);
+  for (bool shell : {false, true}) {
+    for (auto mode : kModes) {
+      SCOPED_TRACE(testing::Message() << "shell " << shell << " mode " << int(mode));
+      McOptions o;
+      o.shell = shell;
+      o.ambiguity = mode;
+      Mesh ref;
+      detail::CellTiler<float> tiler(v, 0.5, o, ref);
+      CellMask mask(tiler.grid());
+      for (int64_t k = 0; k < mask.cz(); ++k)
+        for (int64_t j = 0; j < mask.cy(); ++j)
+          for (int64_t i = 0; i < mask.cx(); ++i)
+            if (rng() % 3 == 0 || (k < 4 && j < 5)) mask.set(i, j, k);
+      McStats a, b;
+      tiler.tileMask(mask, a);
+      tiler.finish(a);
+      const Mesh rows = detail::tileMaskRows(v, 0.5, o, mask, b);
+      expectSameSurface(rows, ref);
+      EXPECT_EQ(b.cells_visited, mask.count());
+      EXPECT_EQ(b.transverse_cells, a.transverse_cells);
+      EXPECT_EQ(b.ambiguous_cells, a.ambiguous_cells);
+      EXPECT_EQ(b.interior_vertices, a.interior_vertices);
+    }
+  }
 }
 
 TEST(Mc33Mode, TheSharedTilerReproducesTheStandaloneMc33) {

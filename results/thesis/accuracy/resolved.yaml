@@ -44,12 +44,17 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_mc
     params:
       threshold: ~
     inputs:
       mesh: mc
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.marching_cubes
     label: mcf
     params:
@@ -58,12 +63,17 @@ steps:
       normals: gradient
       ambiguity: facial
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_mcf
     params:
       threshold: ~
     inputs:
       mesh: mcf
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.marching_cubes
     label: mca
     params:
@@ -72,12 +82,17 @@ steps:
       normals: gradient
       ambiguity: asymptotic
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_mca
     params:
       threshold: ~
     inputs:
       mesh: mca
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.marching_tetrahedra
     label: mt5
     params:
@@ -85,12 +100,17 @@ steps:
       shell: false
       normals: gradient
       split: five
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_mt5
     params:
       threshold: ~
     inputs:
       mesh: mt5
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.marching_tetrahedra
     label: mt6
     params:
@@ -98,24 +118,34 @@ steps:
       shell: false
       normals: gradient
       split: six
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_mt6
     params:
       threshold: ~
     inputs:
       mesh: mt6
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.mc33
     label: mc33
     params:
       threshold: 0
       shell: false
       normals: gradient
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_mc33
     params:
       threshold: ~
     inputs:
       mesh: mc33
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.fast
     label: fast
     params:
@@ -125,12 +155,17 @@ steps:
       ambiguity: none
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_fast
     params:
       threshold: ~
     inputs:
       mesh: fast
+    default_inputs:
+      field: dataset
+      volume: dataset
   - stage: iso.fast
     label: fast33
     params:
@@ -140,12 +175,17 @@ steps:
       ambiguity: mc33
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_vs_analytic
     label: err_fast33
     params:
       threshold: ~
     inputs:
       mesh: fast33
+    default_inputs:
+      field: dataset
+      volume: dataset
 sweep:
   grid:
     dataset.dims: [[32, 32, 32], [64, 64, 64], [128, 128, 128]]
@@ -163,7 +203,8 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: false
+  images: none
+  volumes: none
   chart:
     - name: chart
       x:
@@ -196,11 +237,16 @@ outputs:
       logx: true
       logy: true
       lines: false
+      error_bars: minmax
 run:
-  git_revision: f7a3bce77d72-dirty
+  git_revision: bf7016a0f78c-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/accuracy.yaml
-  config_key: b0aaf7b765e7fd1e
+  config_key: d7413e4064e7cbb9
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

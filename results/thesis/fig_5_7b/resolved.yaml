@@ -36,6 +36,7 @@ steps:
       inside: positive
       far_voxels: 3
       vdb: results/thesis/fig_5_7b/bunny_in_cthead.vdb
+      storage: dense
     inputs:
       mesh: pawn
       like: ct
@@ -80,6 +81,8 @@ steps:
       colour: [0.9, 0.85, 0.75]
     inputs:
       mesh: iso
+    default_inputs:
+      volume: comp
 sweep:
   grid:
     dataset: [ct]
@@ -87,12 +90,26 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
+inputs:
+  ct:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
 run:
-  git_revision: 241a2b879321-dirty
+  git_revision: bf7016a0f78c-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/fig_5_7b.yaml
-  config_key: fa63235600c3941d
+  config_key: 079775ca36cfd615
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 1

@@ -4,7 +4,7 @@ title: "Threshold sweep: build once, query many"
 datasets:
   ct12:
     stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+    params: {path: ../../../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
   ct8: {stage: source.quantise, inputs: {volume: ct12}, params: {r: 0, s: 4080}}
 steps:
   - {stage: iso.marching_cubes, label: mc, params: {threshold: 0, shell: true}}

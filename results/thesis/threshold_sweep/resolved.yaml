@@ -31,6 +31,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.octree
     label: oct
     params:
@@ -39,6 +41,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: iso.index
     label: idx
     params:
@@ -48,6 +52,8 @@ steps:
       ambiguity: none
       table: library
       buckets: 256
+    default_inputs:
+      volume: dataset
   - stage: iso.fast
     label: fast
     params:
@@ -57,6 +63,8 @@ steps:
       ambiguity: none
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
 sweep:
   zip:
     - dataset: [ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct12, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8, ct8]
@@ -68,7 +76,8 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: false
+  images: none
+  volumes: none
   chart:
     - name: time_per_threshold_12bit
       x: mc.threshold
@@ -82,6 +91,7 @@ outputs:
       lines: true
       where:
         dataset: ct12
+      error_bars: minmax
     - name: time_per_threshold_8bit
       x: mc.threshold
       y:
@@ -94,11 +104,24 @@ outputs:
       lines: true
       where:
         dataset: ct8
+      error_bars: minmax
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
 run:
-  git_revision: f7a3bce77d72-dirty
+  git_revision: bf7016a0f78c-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/threshold_sweep.yaml
-  config_key: 85cbc129cfba815e
+  config_key: b40cedec607e6248
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 4

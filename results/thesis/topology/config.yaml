@@ -6,7 +6,7 @@ datasets:
   noise_up: {stage: source.noise, params: {dims: [45, 45, 45], seed: 2, upsample: 4}}
   ct12:
     stage: source.raw
-    params: {path: ../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
+    params: {path: ../../../shared/data/volumes/cthead/CThead.%d, dims: [256, 256, 113], type: uint16, endian: big, spacing: [1, 1, 2]}
 steps:
   - {stage: iso.marching_cubes, label: mcp, params: {threshold: 0, shell: true, table: thesis_printed}}
   - {stage: metric.mesh_topology, label: topo_mcp, inputs: {mesh: mcp}}

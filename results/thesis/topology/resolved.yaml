@@ -40,6 +40,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: thesis_printed
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mcp
     params:
@@ -54,6 +56,8 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mc
     params:
@@ -68,6 +72,8 @@ steps:
       normals: gradient
       ambiguity: facial
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mcf
     params:
@@ -82,6 +88,8 @@ steps:
       normals: gradient
       ambiguity: asymptotic
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mca
     params:
@@ -95,6 +103,8 @@ steps:
       shell: true
       normals: gradient
       split: five
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mt5
     params:
@@ -108,6 +118,8 @@ steps:
       shell: true
       normals: gradient
       split: six
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mt6
     params:
@@ -120,6 +132,8 @@ steps:
       threshold: 0
       shell: true
       normals: gradient
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_mc33
     params:
@@ -135,6 +149,8 @@ steps:
       ambiguity: none
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_fast
     params:
@@ -150,6 +166,8 @@ steps:
       ambiguity: mc33
       table: library
       chunk_slabs: 8
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo_fast33
     params:
@@ -172,12 +190,25 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: false
+  images: none
+  volumes: none
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
 run:
-  git_revision: f7a3bce77d72-dirty
+  git_revision: bf7016a0f78c-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/topology.yaml
-  config_key: 9c14492a3139ac1b
+  config_key: 10b1a2f5ce28d06a
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 0

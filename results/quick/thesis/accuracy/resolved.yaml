@@ -239,7 +239,7 @@ outputs:
       lines: false
       error_bars: minmax
 run:
-  git_revision: 927d41ec5be5-dirty
+  git_revision: bf7016a0f78c-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
