@@ -256,7 +256,7 @@ class RowExtractor {
   }
 
   /// Word w of the mask's cell row (j, k); 0 outside the grid (or without a mask: every cell).
-  uint64_t maskWord(int64_t j, int64_t k, int64_t w) const {
+  [[gnu::always_inline]] uint64_t maskWord(int64_t j, int64_t k, int64_t w) const {
     if (!mask_) return ~uint64_t(0);
     if (j < 0 || k < 0 || j >= g_.cy() || k >= g_.cz() || w < 0 || w >= mask_->wordsPerRow()) return 0;
     return mask_->row(j, k)[w];
@@ -279,7 +279,7 @@ class RowExtractor {
   /// @brief Word w of the crossed edges along `axis` from edge row (j, k) that the tiled cells use:
   /// all crossed edges without a mask; with one, those of a masked cell (a crossed edge of a cell
   /// always belongs to its tiling).
-  uint64_t usedWord(int64_t j, int64_t k, int axis, int64_t w) const {
+  [[gnu::always_inline]] uint64_t usedWord(int64_t j, int64_t k, int axis, int64_t w) const {
     const uint64_t* a = bits_.row(j, k);
     uint64_t x;
     if (axis == 0) x = (a[w] ^ bits_.next(a, w)) & detail::rangeMask(w, 0, g_.gx - 1);
@@ -464,7 +464,8 @@ class RowExtractor {
 
   /// @brief Tiles transverse cell (i, j, k) of case cs at the cursor; `inc` has bit q set iff counter
   /// q's edge at position i gets a vertex (the counters advance past it).
-  void emitCell(int64_t i, int64_t j, int64_t k, unsigned cs, unsigned inc, RowCursor& c, Mesh& out) const {
+  [[gnu::always_inline]] void emitCell(int64_t i, int64_t j, int64_t k, unsigned cs, unsigned inc, RowCursor& c,
+                                       Mesh& out) const {
     const EdgeRefs& er = edgeRefs();
     if (!planned_[cs]) {
       const uint8_t* r = corner_[cs].data();

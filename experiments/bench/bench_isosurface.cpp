@@ -35,9 +35,11 @@
 //                        threads:N sets tbb::global_control.
 //   octreeBuild          isosurface::BonoOctree::build (TBB-parallel leaf min/max), threads:N.
 //   octreeQuery          isosurface::extractOctree on a prebuilt octree (build not timed): the
-//                        cost of one extra threshold. Serial.
+//                        cost of one extra threshold; its cells are tiled on iso.fast's row
+//                        passes, threads:N sets tbb::global_control.
 //   indexBuild           isosurface::CellIndex::build with 256 buckets (TBB-parallel), threads:N.
-//   indexQuery           isosurface::extractIndexed on a prebuilt index (build not timed). Serial.
+//   indexQuery           isosurface::extractIndexed on a prebuilt index (build not timed), tiled
+//                        like octreeQuery, threads:N.
 //   mc33                 isosurface::mc33 (Marching Cubes 33) on iso.fast's row passes, threads:N
 //                        sets tbb::global_control; compiled in only when
 //                        isosurface/mc33.h exists (define VOXLAB_BENCH_NO_MC33 to leave it out).
@@ -325,11 +327,12 @@ void runOctreeBuild(benchmark::State& state, Dataset& d, int threads) {
   finish(state, d);
 }
 
-void runOctreeQuery(benchmark::State& state, Dataset& d) {
+void runOctreeQuery(benchmark::State& state, Dataset& d, int threads) {
   if (!usable(state, d)) return;
   const isosurface::BonoOctree* built = nullptr;
   if (!attempt(state, [&] { built = &octreeOf(d); })) return;  // not timed
   const isosurface::BonoOctree& tree = *built;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   isosurface::McStats st;
   isosurface::OctreeQueryStats qs;
   for (auto _ : state) {
@@ -364,11 +367,12 @@ void runIndexBuild(benchmark::State& state, Dataset& d, int threads) {
   finish(state, d);
 }
 
-void runIndexQuery(benchmark::State& state, Dataset& d) {
+void runIndexQuery(benchmark::State& state, Dataset& d, int threads) {
   if (!usable(state, d)) return;
   const isosurface::CellIndex* built = nullptr;
   if (!attempt(state, [&] { built = &indexOf(d); })) return;  // not timed
   const isosurface::CellIndex& ix = *built;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   isosurface::McStats st;
   isosurface::IndexQueryStats qs;
   for (auto _ : state) {
@@ -540,9 +544,9 @@ void registerSet(const std::string& prefix, int64_t n, Get get) {
   serial("marchingCubes", [](State& s, Dataset& d) { runMc(s, d); });
   threaded("fastExtract", [](State& s, Dataset& d, int t) { runFast(s, d, t); });
   threaded("octreeBuild", [](State& s, Dataset& d, int t) { runOctreeBuild(s, d, t); });
-  serial("octreeQuery", [](State& s, Dataset& d) { runOctreeQuery(s, d); });
+  threaded("octreeQuery", [](State& s, Dataset& d, int t) { runOctreeQuery(s, d, t); });
   threaded("indexBuild", [](State& s, Dataset& d, int t) { runIndexBuild(s, d, t); });
-  serial("indexQuery", [](State& s, Dataset& d) { runIndexQuery(s, d); });
+  threaded("indexQuery", [](State& s, Dataset& d, int t) { runIndexQuery(s, d, t); });
 #ifdef VOXLAB_BENCH_MC33
   threaded("mc33", [](State& s, Dataset& d, int t) { runMc33(s, d, t); });
 #endif
