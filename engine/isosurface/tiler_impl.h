@@ -122,6 +122,9 @@ class EdgeSampler {
       const double va = double(vol.at(i, j, k)), vb = double(vol.at(b[0], b[1], b[2]));
       // Exactly one end is inside (>= tau), so va != vb and t lies in [0, 1).
       t = std::clamp((tau_ - va) / (vb - va), 0.0, 1.0);
+      // A NaN end (outside, like the shell) or an infinite pair gives no position along the edge:
+      // the vertex sits on the inside end, never at NaN.
+      if (!(t >= 0)) t = va >= tau_ ? 0 : 1;
       if (normals_) {
         const Vec3 ga = gradient(i, j, k), gb = gradient(b[0], b[1], b[2]);
         const double g[3] = {ga.x * (1 - t) + gb.x * t, ga.y * (1 - t) + gb.y * t, ga.z * (1 - t) + gb.z * t};

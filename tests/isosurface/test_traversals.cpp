@@ -378,6 +378,7 @@ TEST(Fast, SameSurfaceOnEveryVoxelTypeRowWidthAndFrame) {
     const Mesh m = fastExtract(av, tau, fo, &fs);
     const Mesh ref = std::visit([&](const auto& v) { return marchingCubes(v, tau, mo, &mc); }, av);
     expectSameSurface(m, ref);
+    EXPECT_TRUE(std::all_of(m.positions.begin(), m.positions.end(), [](float x) { return std::isfinite(x); }));
     EXPECT_EQ(fs.mc.transverse_cells, mc.transverse_cells);
     EXPECT_EQ(fs.mc.ambiguous_cells, mc.ambiguous_cells);
     EXPECT_EQ(fs.mc.interior_vertices, mc.interior_vertices);
