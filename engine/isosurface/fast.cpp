@@ -216,18 +216,7 @@ class RowExtractor {
       p.ninterior = p.mc33.ninterior;
       return;
     }
-    const uint8_t amb = mcAmbiguousFaces(uint8_t(cs));
-    const auto& faces = mcFaceVertices();
-    uint8_t connect = 0;
-    for (int f = 0; f < 6; ++f) {
-      if (!((amb >> f) & 1)) continue;
-      const auto& q = faces[size_t(f)];
-      const double a = vals[q[0]], b = vals[q[1]], c = vals[q[2]], d = vals[q[3]];
-      const double g = opt_.ambiguity == McOptions::Ambiguity::facial ? mcFacialAverage(a, b, c, d)
-                                                                      : mcAsymptoticDecider(a, b, c, d);
-      if (g >= tau_) connect |= uint8_t(1u << f);
-    }
-    p.sub = &mcSubcase(uint8_t(cs), connect);
+    p.sub = &detail::decideSubcase(uint8_t(cs), mcAmbiguousFaces(uint8_t(cs)), vals, tau_, opt_.ambiguity);
     p.refs = p.sub->edges;
     p.ntri = p.sub->ntri;
     p.ninterior = p.sub->ncentres;

@@ -195,6 +195,24 @@ Vec3 frameGradientAt(const Volume<T>& vol, const TileFrame& frame, const Vec3& i
   return g;
 }
 
+/// @brief The sub-case of case cs whose ambiguous faces `amb` are decided by the facial average
+/// (§2.2.4) or the asymptotic decider (§2.3.2) of the cell's corner values: a face joins its
+/// inside corners iff the decided value is inside (>= tau).
+inline const McSubcase& decideSubcase(uint8_t cs, uint8_t amb, const double* vals, double tau,
+                                      McOptions::Ambiguity mode) {
+  const auto& faces = mcFaceVertices();
+  uint8_t connect = 0;
+  for (int f = 0; f < 6; ++f) {
+    if (!((amb >> f) & 1)) continue;
+    const auto& q = faces[size_t(f)];
+    const double a = vals[q[0]], b = vals[q[1]], c = vals[q[2]], d = vals[q[3]];
+    const double g =
+        mode == McOptions::Ambiguity::facial ? mcFacialAverage(a, b, c, d) : mcAsymptoticDecider(a, b, c, d);
+    if (g >= tau) connect |= uint8_t(1u << f);
+  }
+  return mcSubcase(cs, connect);
+}
+
 /// A loop centre of an ambiguity sub-case: the mean of the loop's edge points (and of their normals).
 inline std::pair<Vec3, Vec3> loopCentre(const Mesh& mesh, const uint32_t* v, uint16_t loop, bool normals) {
   Vec3 p, n;
@@ -520,17 +538,7 @@ class CellTiler {
       ++st.ambiguous_cells;
       double local[8];
       vals = cornerValues(gi, gj, gk, vals, local);
-      const auto& faces = mcFaceVertices();
-      uint8_t connect = 0;
-      for (int f = 0; f < 6; ++f) {
-        if (!((amb >> f) & 1)) continue;
-        const auto& q = faces[size_t(f)];
-        const double a = vals[q[0]], b = vals[q[1]], c = vals[q[2]], d = vals[q[3]];
-        const double g = opt_.ambiguity == McOptions::Ambiguity::facial ? mcFacialAverage(a, b, c, d)
-                                                                        : mcAsymptoticDecider(a, b, c, d);
-        if (g >= tau_) connect |= uint8_t(1u << f);
-      }
-      const McSubcase& sc = mcSubcase(cs, connect);
+      const McSubcase& sc = decideSubcase(cs, amb, vals, tau_, opt_.ambiguity);
       edges = sc.edges;
       ntri = sc.ntri;
       for (int c = 0; c < sc.ncentres; ++c) v[12 + c] = centreVertex(v, sc.centre_loop[c]);
