@@ -125,7 +125,7 @@ void CellIndex::candidates(double tau, CellMask& mask, IndexQueryStats* stats) c
 Mesh extractIndexed(const CellIndex& index, const AnyVolume& vol, double tau, const McOptions& opt, McStats* stats,
                     IndexQueryStats* qstats) {
   IndexQueryStats qs;
-  Mesh m = detail::extractMasked(vol, tau, opt, stats, "index", &index.grid(), index.type(),
+  Mesh m = detail::extractMasked(vol, tau, opt, stats, "index", &index.grid(), index.type(), /*superset=*/true,
                                  [&](const auto&, CellMask& mask) { index.candidates(tau, mask, &qs); });
   if (qstats) *qstats = qs;
   return m;

@@ -137,7 +137,7 @@ CellMask trackSurface(const AnyVolume& vol, double tau, bool shell, const ChainO
 Mesh extractChain(const AnyVolume& vol, double tau, const McOptions& mc, const ChainOptions& opt, McStats* stats,
                   ChainStats* cstats) {
   ChainStats cs;
-  Mesh m = detail::extractMasked(vol, tau, mc, stats, "chain of cubes", nullptr, VoxelType::f32,
+  Mesh m = detail::extractMasked(vol, tau, mc, stats, "chain of cubes", nullptr, VoxelType::f32, /*superset=*/false,
                                  [&](const auto& tiler, CellMask& mask) {
                                    track(tiler, opt, mask, cs);
                                    cs.mask_bytes = mask.bytes();

@@ -87,10 +87,14 @@ struct UnitStats {
 template <class T>
 class RowExtractor {
  public:
-  /// `mask` (a CellMask of this grid, or null for every cell): tile only those cells, as the shared
-  /// tiler's tileMask() does (vertices only on the edges they use).
-  RowExtractor(const Volume<T>& vol, double tau, const FastOptions& opt, const CellMask* mask = nullptr)
+  /// @brief `mask` (a CellMask of this grid, or null for every cell): tile only those cells, as the
+  /// shared tiler's tileMask() does (vertices only on the edges they use). `superset`: the mask holds
+  /// every transverse cell of the cell rows it touches (octree and index candidates), so those rows
+  /// are tiled whole, as without a mask, and only rows the mask misses are skipped.
+  RowExtractor(const Volume<T>& vol, double tau, const FastOptions& opt, const CellMask* mask = nullptr,
+               bool superset = false)
       : mask_(mask),
+        superset_(mask && superset),
         vol_(vol),
         tau_(tau),
         opt_(opt.mc),
@@ -118,6 +122,7 @@ class RowExtractor {
 
   Mesh run(FastStats& fs) {
     const int64_t units = (g_.gz + slabs_ - 1) / slabs_;
+    if (mask_) markRows();
     std::vector<UnitStats> unit_stats(static_cast<size_t>(units));
     forUnits(units, [&](int64_t k) {
       bits_.classify(vol_, detail::InsideTest<T>(tau_), k, rows_.nx.data(), [&](int64_t j) { return needed(j, k); });
@@ -127,7 +132,7 @@ class RowExtractor {
     Mesh out;
     allocate(out);
     const bool interior = opt_.ambiguity != McOptions::Ambiguity::none;
-    auto triangles = [&](int64_t k) { mask_ ? writeMaskedTriangles(k, out) : writeTriangles(k, out); };
+    auto triangles = [&](int64_t k) { mask_ && !superset_ ? writeMaskedTriangles(k, out) : writeTriangles(k, out); };
     if (interior) {  // interior vertices read the edge vertices around them: all of those first
       forUnits(units, [&](int64_t k) { writeVertices(k, out); });
       forUnits(units, triangles);
@@ -257,12 +262,35 @@ class RowExtractor {
     return n;
   }
 
+  /// Which cell rows hold a masked cell.
+  void markRows() {
+    row_masked_.assign(size_t(g_.cy() * g_.cz()), 0);
+    for (int64_t k = 0; k < g_.cz(); ++k)
+      for (int64_t j = 0; j < g_.cy(); ++j)
+        for (int64_t w = 0; w < mask_->wordsPerRow(); ++w)
+          if (mask_->row(j, k)[w]) {
+            row_masked_[size_t(k * g_.cy() + j)] = 1;
+            break;
+          }
+  }
+
+  /// Whether cell row (j, k) holds a masked cell (every row without a mask; none outside the grid).
+  bool rowMasked(int64_t j, int64_t k) const {
+    if (!mask_) return j >= 0 && k >= 0 && j < g_.cy() && k < g_.cz();
+    return j >= 0 && k >= 0 && j < g_.cy() && k < g_.cz() && row_masked_[size_t(k * g_.cy() + j)];
+  }
+
   /// Whether sample row (j, k) is a corner row of a masked cell (every row without a mask).
   bool needed(int64_t j, int64_t k) const {
-    if (!mask_) return true;
-    for (int64_t w = 0; w < mask_->wordsPerRow(); ++w)
-      if (maskWord(j - 1, k - 1, w) | maskWord(j, k - 1, w) | maskWord(j - 1, k, w) | maskWord(j, k, w)) return true;
-    return false;
+    return !mask_ || rowMasked(j - 1, k - 1) || rowMasked(j, k - 1) || rowMasked(j - 1, k) || rowMasked(j, k);
+  }
+
+  /// @brief Whether the edges along `axis` from edge row (j, k) belong to a tiled cell row (with a
+  /// superset mask every crossed edge there is used; elsewhere the row's bits may be unread).
+  bool edgeRowTiled(int64_t j, int64_t k, int axis) const {
+    if (axis == 0) return needed(j, k);
+    if (axis == 1) return rowMasked(j, k - 1) || rowMasked(j, k);
+    return rowMasked(j - 1, k) || rowMasked(j, k);
   }
 
   /// @brief Word w of the crossed edges along `axis` from edge row (j, k) that the tiled cells use:
@@ -275,6 +303,7 @@ class RowExtractor {
     else if (axis == 1) x = j + 1 < g_.gy ? a[w] ^ bits_.row(j + 1, k)[w] : 0;
     else x = k + 1 < g_.gz ? a[w] ^ bits_.row(j, k + 1)[w] : 0;
     if (!mask_ || !x) return x;
+    if (superset_) return edgeRowTiled(j, k, axis) ? x : 0;
     if (axis == 0)  // the x edge at i is an edge of cell i of the four cell rows around it
       return x & (maskWord(j - 1, k - 1, w) | maskWord(j, k - 1, w) | maskWord(j - 1, k, w) | maskWord(j, k, w));
     // y (z) edges at i: cells i - 1 and i of the two cell rows beside the edge row
@@ -302,8 +331,9 @@ class RowExtractor {
         rows_.nz[ri] = k + 1 < g_.gz ? bits_.crossingsZ(j, k) : 0;
       }
       uint64_t ntri = 0, ni = 0;
-      if (j < g_.cy() && k < g_.cz()) {
-        forTransverse(j, k, &st, mask_ != nullptr, [&](int64_t i, unsigned cs) {
+      if (j < g_.cy() && k < g_.cz() && rowMasked(j, k)) {
+        if (superset_) st.cells_visited += maskedCells(j, k);
+        forTransverse(j, k, superset_ ? nullptr : &st, mask_ && !superset_, [&](int64_t i, unsigned cs) {
           ++st.transverse_cells;
           if (!planned_[cs]) {
             ntri += ntri_[cs];
@@ -415,6 +445,7 @@ class RowExtractor {
   void writeTriangles(int64_t k, Mesh& out) const {
     if (k >= g_.cz()) return;
     for (int64_t j = 0; j < g_.cy(); ++j) {
+      if (!rowMasked(j, k)) continue;
       RowCursor c = cursor(j, k, out);
       forTransverse(j, k, nullptr, false,
                     [&](int64_t i, unsigned cs) { emitCell(i, j, k, cs, edgeRefs().crossing[cs], c, out); });
@@ -509,6 +540,8 @@ class RowExtractor {
   }
 
   const CellMask* mask_;
+  const bool superset_;
+  std::vector<uint8_t> row_masked_;  ///< per cell row: holds a masked cell (markRows)
   const Volume<T>& vol_;
   const double tau_;
   const McOptions opt_;
@@ -545,20 +578,22 @@ Mesh fastExtract(const AnyVolume& vol, double tau, const FastOptions& opt, FastS
 namespace detail {
 
 template <class T>
-Mesh tileMaskRows(const Volume<T>& vol, double tau, const McOptions& opt, const CellMask& mask, McStats& st) {
+Mesh tileMaskRows(const Volume<T>& vol, double tau, const McOptions& opt, const CellMask& mask, McStats& st,
+                  bool superset) {
   FastOptions fo;
   fo.mc = opt;
   FastStats fs;
   Mesh m;
-  if (!CellGrid::of(vol, opt.shell).empty()) m = RowExtractor<T>(vol, tau, fo, &mask).run(fs);
+  if (!CellGrid::of(vol, opt.shell).empty()) m = RowExtractor<T>(vol, tau, fo, &mask, superset).run(fs);
   st = fs.mc;
   return m;
 }
 
-template Mesh tileMaskRows<uint8_t>(const Volume<uint8_t>&, double, const McOptions&, const CellMask&, McStats&);
-template Mesh tileMaskRows<int16_t>(const Volume<int16_t>&, double, const McOptions&, const CellMask&, McStats&);
-template Mesh tileMaskRows<uint16_t>(const Volume<uint16_t>&, double, const McOptions&, const CellMask&, McStats&);
-template Mesh tileMaskRows<float>(const Volume<float>&, double, const McOptions&, const CellMask&, McStats&);
+template Mesh tileMaskRows<uint8_t>(const Volume<uint8_t>&, double, const McOptions&, const CellMask&, McStats&, bool);
+template Mesh tileMaskRows<int16_t>(const Volume<int16_t>&, double, const McOptions&, const CellMask&, McStats&, bool);
+template Mesh tileMaskRows<uint16_t>(const Volume<uint16_t>&, double, const McOptions&, const CellMask&, McStats&,
+                                     bool);
+template Mesh tileMaskRows<float>(const Volume<float>&, double, const McOptions&, const CellMask&, McStats&, bool);
 
 }  // namespace detail
 

@@ -205,7 +205,7 @@ uint64_t BonoOctree::bytes() const {
 Mesh extractOctree(const BonoOctree& tree, const AnyVolume& vol, double tau, const McOptions& opt, McStats* stats,
                    OctreeQueryStats* qstats) {
   OctreeQueryStats qs;
-  Mesh m = detail::extractMasked(vol, tau, opt, stats, "octree", &tree.grid(), tree.type(),
+  Mesh m = detail::extractMasked(vol, tau, opt, stats, "octree", &tree.grid(), tree.type(), /*superset=*/true,
                                  [&](const auto&, CellMask& mask) { tree.candidates(tau, mask, &qs); });
   if (qstats) *qstats = qs;
   return m;

@@ -695,15 +695,19 @@ class CellTiler {
 /// @brief The cells set in `mask` (a CellMask of vol's grid) tiled on iso.fast's row passes
 /// (isosurface/fast.cpp): the output of tileMask() with the same triangles in the same order,
 /// vertices numbered by edge row. Counters as tileMask()'s (cells_visited = the masked cells).
+/// `superset`: the mask holds every transverse cell of the rows it touches, which are then tiled
+/// whole (faster); the result is the same.
 template <class T>
-Mesh tileMaskRows(const Volume<T>& vol, double tau, const McOptions& opt, const CellMask& mask, McStats& st);
+Mesh tileMaskRows(const Volume<T>& vol, double tau, const McOptions& opt, const CellMask& mask, McStats& st,
+                  bool superset = false);
 
 /// @brief The extraction every candidate-set traversal shares: a tiler over `vol`, a CellMask
-/// filled by `fill(tiler, mask)`, tiled in z, y, x order on iso.fast's row passes. `expect` (if given) is the grid and
+/// filled by `fill(tiler, mask)`, tiled in z, y, x order on iso.fast's row passes (`superset`:
+/// the fill selects every transverse cell, see tileMaskRows()). `expect` (if given) is the grid and
 /// voxel type the traversal's structure was built for. Throws InputError on NaN or mismatch.
 template <class Fill>
 Mesh extractMasked(const AnyVolume& vol, double tau, const McOptions& opt, McStats* stats, const char* what,
-                   const CellGrid* expect, VoxelType expect_type, Fill&& fill) {
+                   const CellGrid* expect, VoxelType expect_type, bool superset, Fill&& fill) {
   if (std::isnan(tau)) throw InputError(std::string(what) + ": threshold is NaN");
   Mesh mesh;
   McStats st;
@@ -718,7 +722,7 @@ Mesh extractMasked(const AnyVolume& vol, double tau, const McOptions& opt, McSta
           throw InputError(std::string(what) + ": built for another volume or shell setting");
         CellMask mask(g);
         fill(tiler, mask);
-        mesh = tileMaskRows(v, tau, opt, mask, st);
+        mesh = tileMaskRows(v, tau, opt, mask, st, superset);
       },
       vol);
   if (stats) *stats = st;

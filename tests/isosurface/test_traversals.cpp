@@ -453,6 +453,24 @@ TEST(Fast, MaskedRowPassesEqualTheEdgeCacheTilerOnAnyCellSubset) {
       EXPECT_EQ(b.transverse_cells, a.transverse_cells);
       EXPECT_EQ(b.ambiguous_cells, a.ambiguous_cells);
       EXPECT_EQ(b.interior_vertices, a.interior_vertices);
+      // A superset mask (every transverse cell of the rows it touches, as octree and index
+      // candidates are) may be tiled row by row: the same surface as the cell-by-cell masked run.
+      CellMask super(tiler.grid());
+      for (int64_t k = 0; k < mask.cz(); ++k)
+        for (int64_t j = 0; j < mask.cy(); ++j)
+          if ((j + 2 * k) % 5 != 0)  // leave whole rows out
+            for (int64_t i = 0; i < mask.cx(); ++i) {
+              const uint8_t cs = tiler.caseOf(i, j, k);
+              if ((cs != 0 && cs != 255) || rng() % 4 == 0) super.set(i, j, k);
+            }
+      McStats c, d;
+      const Mesh cell_by_cell = detail::tileMaskRows(v, 0.5, o, super, c, false);
+      const Mesh by_rows = detail::tileMaskRows(v, 0.5, o, super, d, true);
+      expectSameMesh(by_rows, cell_by_cell);
+      EXPECT_EQ(c.cells_visited, d.cells_visited);
+      EXPECT_EQ(c.transverse_cells, d.transverse_cells);
+      EXPECT_EQ(c.ambiguous_cells, d.ambiguous_cells);
+      EXPECT_EQ(c.interior_vertices, d.interior_vertices);
     }
   }
 }
