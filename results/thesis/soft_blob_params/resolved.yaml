@@ -16,6 +16,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -25,14 +26,22 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_vs_analytic
     label: err
     params:
       threshold: ~
+    default_inputs:
+      mesh: mc
+      field: dataset
+      volume: dataset
   - stage: metric.mesh_render
     label: render
     params:
@@ -54,12 +63,18 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
 run:
-  git_revision: 31ce2fd70f97-dirty
+  git_revision: 615b258657b1-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_blob_params.yaml
-  config_key: 7e0e7049824c476f
+  config_key: b28f67dffa428f84
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 9

@@ -16,6 +16,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 5
+      storage: dense
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -25,14 +26,22 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_vs_analytic
     label: err
     params:
       threshold: ~
+    default_inputs:
+      mesh: mc
+      field: dataset
+      volume: dataset
   - stage: metric.mesh_render
     label: render
     params:
@@ -82,12 +91,18 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
 run:
-  git_revision: f702fff50da9-dirty
+  git_revision: 615b258657b1-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_droplets.yaml
-  config_key: e4af9badc34e47a3
+  config_key: 63bb6d290ba8ccea
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 200

@@ -19,6 +19,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 3
+      storage: dense
   soft_32:
     stage: soft.field
     params:
@@ -37,6 +38,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 3
+      storage: dense
   soft_128:
     stage: soft.field
     params:
@@ -55,6 +57,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 3
+      storage: dense
   blob_32:
     stage: soft.field
     params:
@@ -73,6 +76,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 3
+      storage: dense
   gauss_32:
     stage: soft.field
     params:
@@ -91,6 +95,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 3
+      storage: dense
   superquadric_32:
     stage: soft.field
     params:
@@ -109,6 +114,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 3
+      storage: dense
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -118,14 +124,22 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_vs_analytic
     label: err
     params:
       threshold: ~
+    default_inputs:
+      mesh: mc
+      field: dataset
+      volume: dataset
   - stage: metric.mesh_render
     label: render
     params:
@@ -143,12 +157,18 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
 run:
-  git_revision: 425198750b8d-dirty
+  git_revision: 615b258657b1-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_field.yaml
-  config_key: a803da8dbf06a25b
+  config_key: ef390ce5583081fc
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 6

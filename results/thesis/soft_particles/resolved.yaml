@@ -30,6 +30,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 3
+      storage: dense
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -39,14 +40,22 @@ steps:
       normals: gradient
       ambiguity: none
       table: library
+    default_inputs:
+      volume: dataset
   - stage: metric.mesh_topology
     label: topo
     params:
       {}
+    default_inputs:
+      mesh: mc
   - stage: metric.mesh_vs_analytic
     label: err
     params:
       threshold: ~
+    default_inputs:
+      mesh: mc
+      field: dataset
+      volume: dataset
   - stage: metric.mesh_render
     label: render
     params:
@@ -96,12 +105,18 @@ repeats: 3
 warmups: 1
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
+  volumes: none
 run:
-  git_revision: f702fff50da9-dirty
+  git_revision: 615b258657b1-dirty
   compiler: gcc 12.2.0
-  cpu: Intel(R) Xeon(R) Processor
+  cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_particles.yaml
-  config_key: 441b9af6d13f4a87
+  config_key: 67580b46ce43e516
   quick: false
+  shard: 0/1
+  hosts:
+    - vm
+  builds: 320

@@ -16,6 +16,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -62,15 +63,16 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
   volumes: none
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: 615b258657b1
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_blob_params.yaml
-  config_key: d60a28de631288f0
+  config_key: 3a246fefa69c7409
   quick: true
   shard: 0/1
   hosts:

@@ -19,6 +19,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
   soft_32:
     stage: soft.field
     params:
@@ -37,6 +38,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
   soft_128:
     stage: soft.field
     params:
@@ -55,6 +57,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
   blob_32:
     stage: soft.field
     params:
@@ -73,6 +76,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
   gauss_32:
     stage: soft.field
     params:
@@ -91,6 +95,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
   superquadric_32:
     stage: soft.field
     params:
@@ -109,6 +114,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -151,15 +157,16 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
   volumes: none
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: 615b258657b1-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_field.yaml
-  config_key: f29f94ea6c1a21d8
+  config_key: c203ff1f9ecbeafb
   quick: true
   shard: 0/1
   hosts:

@@ -30,6 +30,7 @@ datasets:
       coef_c: -2.4444444444444446
       verify: true
       time_repeats: 1
+      storage: dense
 steps:
   - stage: iso.marching_cubes
     label: mc
@@ -104,15 +105,16 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
   volumes: none
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: 615b258657b1-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/soft_particles.yaml
-  config_key: a0f4f6d2418a7f6f
+  config_key: 80dfc37138de4b1c
   quick: true
   shard: 0/1
   hosts:
