@@ -29,7 +29,7 @@ outputs:
   images: none
   volumes: none
 run:
-  git_revision: d6cffb3935fc
+  git_revision: 5ba186e890a1-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 1

@@ -114,7 +114,7 @@ inputs:
       spacing: 1 1 2
       type: uint16
 run:
-  git_revision: bf7016a0f78c-dirty
+  git_revision: 5ba186e890a1-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
