@@ -164,40 +164,39 @@ void reset(Dataset& d) {
   d = Dataset{};
 }
 
-Dataset& ctheadData() {
+/// The current data set as `key` at threshold `tau`, loaded by `load()` on first use; a loader that
+/// throws leaves the data set with its error (the benchmarks then report it and skip).
+template <class Load>
+Dataset& headData(const char* key, double tau, Load&& load) {
   Dataset& d = current();
-  if (d.key == "cthead") return d;
+  if (d.key == key) return d;
   reset(d);
-  d.key = "cthead";
-  d.tau = kCtheadTau;
+  d.key = key;
+  d.tau = tau;
   try {
-    d.vol = bench::readCthead();
+    d.vol = load();
   } catch (const std::exception& e) {
     d.error = std::string("CThead not available (set VOXLAB_SHARED_DATA): ") + e.what();
   }
   return d;
 }
 
+Dataset& ctheadData() {
+  return headData("cthead", kCtheadTau, [] { return AnyVolume(bench::readCthead()); });
+}
+
 /// A CT-like volume in Hounsfield units: CThead's samples as int16 HU (raw - 1024, so air is
 /// about -1024), the layout of a clinical CT series after its rescale; signed samples take the
 /// extractors' int16 paths.
 Dataset& ctHuData() {
-  Dataset& d = current();
-  if (d.key == "cthu") return d;
-  reset(d);
-  d.key = "cthu";
-  d.tau = kHuTau;
-  try {
+  return headData("cthu", kHuTau, [] {
     const Volume<uint16_t> raw = bench::readCthead();
     Volume<int16_t> hu(raw.nx(), raw.ny(), raw.nz());
     hu.setSpacing(raw.spacing());
     hu.setOrigin(raw.origin());
     for (size_t n = 0; n < raw.values().size(); ++n) hu.values()[n] = int16_t(int(raw.values()[n]) - 1024);
-    d.vol = std::move(hu);
-  } catch (const std::exception& e) {
-    d.error = std::string("CThead not available (set VOXLAB_SHARED_DATA): ") + e.what();
-  }
-  return d;
+    return AnyVolume(std::move(hu));
+  });
 }
 
 Dataset& fieldData(int64_t n) {
