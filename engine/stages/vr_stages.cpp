@@ -527,10 +527,16 @@ class FastStage : public BuildingStage<volren::FastVolume> {
   static const CounterTable<volren::FastVolume>& builtCounters() {
     using V = const volren::FastVolume&;
     static const CounterTable<volren::FastVolume> t = {
-        {"normals_precomputed", "voxel normals computed once in the build", [](V v) { return double(v.numVoxels()); }},
+        {"normals_precomputed",
+         "voxel normals computed once in the build (one per voxel record: every voxel, or those of the non-empty "
+         "blocks' bricks, a face shared by two bricks counted in each)",
+         [](V v) { return double(v.numNormals()); }},
+        {"records_bricked", "1 if voxel records are kept only for non-empty blocks (bricks), 0 for every voxel",
+         [](V v) { return v.layout() == volren::RecordLayout::bricked ? 1.0 : 0.0; }},
         {"blocks", "blocks of the empty-space map (build)", [](V v) { return double(v.numBlocks()); }},
         {"empty_blocks", "empty blocks (build)", [](V v) { return double(v.numEmptyBlocks()); }},
-        {"structure_bytes", "prepared voxel records and block map (build)", [](V v) { return double(v.bytes()); }}};
+        {"structure_bytes", "prepared voxel records, their block table, palette, block map and cell bits (build)",
+         [](V v) { return double(v.bytes()); }}};
     return t;
   }
   std::shared_ptr<const volren::FastVolume> buildOnce(StageContext& ctx) override {

@@ -66,18 +66,18 @@ struct Palette {
 /// classifyVoxels without its volume of RGBA (16 bytes a voxel): each slab's rows are classified
 /// into a palette of the slab (runs of equal colours cost one comparison), the slabs' palettes
 /// are merged in slab order, so the palette lists the colours in the order of their first voxel,
-/// and every voxel's colour index (vox[idx].colour) is renumbered to it. Returns the palette as
+/// and every voxel's colour index (colour[idx]) is renumbered to it. Returns the palette as
 /// 4 floats per colour.
-std::vector<float> classifyIntoPalette(const AnyVolume& vol, const TransferFunction& tf, FastVolume::Voxel* vox) {
+std::vector<float> classifyIntoPalette(const AnyVolume& vol, const TransferFunction& tf, uint16_t* colour) {
   const Index3 n = dimsOf(vol);
   std::vector<Palette> slabs(static_cast<size_t>(n[2]));
   classifyRows(vol, tf, [&](int64_t j, int64_t k, const RGBA* row) {
     Palette& p = slabs[size_t(k)];
-    FastVolume::Voxel* out = vox + (k * n[1] + j) * n[0];
+    uint16_t* out = colour + (k * n[1] + j) * n[0];
     uint16_t id = 0;
     for (int64_t i = 0; i < n[0]; ++i) {
       if (i == 0 || std::memcmp(&row[i], &row[i - 1], sizeof(RGBA)) != 0) id = p.add(row[i]);
-      out[i].colour = id;
+      out[i] = id;
     }
   });
   Palette all;
@@ -88,7 +88,7 @@ std::vector<float> classifyIntoPalette(const AnyVolume& vol, const TransferFunct
   }
   const size_t plane = size_t(n[0] * n[1]);
   tbb::parallel_for(size_t(0), slabs.size(), [&](size_t k) {
-    for (size_t q = k * plane; q < (k + 1) * plane; ++q) vox[q].colour = renumber[k][vox[q].colour];
+    for (size_t q = k * plane; q < (k + 1) * plane; ++q) colour[q] = renumber[k][colour[q]];
   });
   std::vector<float> palette;
   palette.reserve(all.colours.size() * 4);
@@ -96,9 +96,200 @@ std::vector<float> classifyIntoPalette(const AnyVolume& vol, const TransferFunct
   return palette;
 }
 
+/// Per block (x fastest): 1 iff every voxel touching its cells [b*B, min((b+1)*B, n-1)) has a
+/// transparent colour.
+std::vector<uint8_t> emptyBlocks(const Index3& dims, int B, const Index3& nb, const uint16_t* colour,
+                                 const std::vector<uint8_t>& visible) {
+  std::vector<uint8_t> empty(size_t(nb[0] * nb[1] * nb[2]), 0);
+  const size_t sy = size_t(dims[0]), plane = size_t(dims[0] * dims[1]);
+  tbb::parallel_for(tbb::blocked_range<int64_t>(0, nb[2]), [&](const tbb::blocked_range<int64_t>& br) {
+    for (int64_t bz = br.begin(); bz != br.end(); ++bz)
+      for (int64_t by = 0; by < nb[1]; ++by)
+        for (int64_t bx = 0; bx < nb[0]; ++bx) {
+          const int64_t b[3] = {bx, by, bz};
+          int64_t lo[3], hi[3];
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = b[a] * B;
+            hi[a] = std::min<int64_t>((b[a] + 1) * B, dims[size_t(a)] - 1);
+          }
+          bool is_empty = true;
+          for (int64_t k = lo[2]; k <= hi[2] && is_empty; ++k)
+            for (int64_t j = lo[1]; j <= hi[1] && is_empty; ++j) {
+              const uint16_t* row = colour + size_t(k) * plane + size_t(j) * sy;
+              for (int64_t i = lo[0]; i <= hi[0]; ++i)
+                if (visible[row[i]]) {
+                  is_empty = false;
+                  break;
+                }
+            }
+          empty[size_t((bz * nb[1] + by) * nb[0] + bx)] = is_empty ? 1 : 0;
+        }
+  });
+  return empty;
+}
+
+/// Occupancy bit per cell (linear index of its base voxel): 1 iff a corner has a visible colour.
+/// Written word by word as the rows go; a word shared by two slabs' tasks is or-ed atomically.
+std::vector<uint64_t> occupancyBits(const Index3& dims, const uint16_t* colour, const std::vector<uint8_t>& visible) {
+  const size_t sy = size_t(dims[0]), plane = size_t(dims[0] * dims[1]);
+  std::vector<uint64_t> occ((plane * size_t(dims[2]) + 63) / 64, 0);
+  constexpr size_t kNone = std::numeric_limits<size_t>::max();
+  tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2] - 1), [&](const tbb::blocked_range<int64_t>& zr) {
+    auto vis = [&](size_t q) { return visible[colour[q]] != 0; };
+    for (int64_t k = zr.begin(); k != zr.end(); ++k) {
+      size_t word = kNone;
+      uint64_t bits = 0;
+      auto flush = [&] {
+        if (bits) __atomic_fetch_or(&occ[word], bits, __ATOMIC_RELAXED);
+        bits = 0;
+      };
+      for (int64_t j = 0; j + 1 < dims[1]; ++j)
+        for (int64_t i = 0; i + 1 < dims[0]; ++i) {
+          const size_t b = size_t(k) * plane + size_t(j) * sy + size_t(i);
+          if (!(vis(b) || vis(b + 1) || vis(b + sy) || vis(b + sy + 1) || vis(b + plane) || vis(b + plane + 1) ||
+                vis(b + plane + sy) || vis(b + plane + sy + 1)))
+            continue;
+          if ((b >> 6) != word) {
+            if (word != kNone) flush();
+            word = b >> 6;
+          }
+          bits |= uint64_t(1) << (b & 63);
+        }
+      if (word != kNone) flush();
+    }
+  });
+  return occ;
+}
+
+/// Chebyshev distance (in blocks) to the nearest non-empty block: 0 for a non-empty block, d
+/// when every block within d - 1 of it is empty; outside the grid counts as empty. Two chamfer
+/// sweeps over the 26-neighbourhood (exact for the Chebyshev metric), capped at 255.
+std::vector<uint8_t> blockDistances(const Index3& nb, const std::vector<uint8_t>& empty) {
+  const int64_t NX = nb[0], NY = nb[1], NZ = nb[2];
+  std::vector<uint8_t> dist(empty.size(), 0);
+  for (size_t k = 0; k < empty.size(); ++k) dist[k] = empty[k] ? 255 : 0;
+  auto at = [&](int64_t x, int64_t y, int64_t z) -> int {
+    if (x < 0 || y < 0 || z < 0 || x >= NX || y >= NY || z >= NZ) return 255;
+    return dist[size_t((z * NY + y) * NX + x)];
+  };
+  for (int pass = 0; pass < 2; ++pass) {
+    const int64_t sg = pass == 0 ? 1 : -1;  // pass 0: z, y, x ascending; pass 1: descending
+    for (int64_t zz = 0; zz < NZ; ++zz)
+      for (int64_t yy = 0; yy < NY; ++yy)
+        for (int64_t xx = 0; xx < NX; ++xx) {
+          const int64_t x = pass == 0 ? xx : NX - 1 - xx, y = pass == 0 ? yy : NY - 1 - yy,
+                        z = pass == 0 ? zz : NZ - 1 - zz;
+          uint8_t& d = dist[size_t((z * NY + y) * NX + x)];
+          if (d == 0) continue;
+          int best = d;
+          // the 13 neighbours visited before (x, y, z) in this sweep: offsets o < 0 in (z, y, x)
+          // lexicographic order, times the sweep's sign
+          for (int64_t oz = -1; oz <= 0; ++oz)
+            for (int64_t oy = -1; oy <= 1; ++oy)
+              for (int64_t ox = -1; ox <= 1; ++ox) {
+                if (oz == 0 && (oy > 0 || (oy == 0 && ox >= 0))) continue;
+                best = std::min(best, at(x + sg * ox, y + sg * oy, z + sg * oz) + 1);
+              }
+          d = uint8_t(std::min(best, 255));
+        }
+  }
+  dist.resize(dist.size() + 4, 0);  // padding: renderFast's packets read bytes by 32-bit gathers
+  return dist;
+}
+
+/// The record of voxel idx: its palette colour and its normal (raycast.h's, in 1/32767 units).
+inline FastVolume::Voxel makeRecord(const Ctx& c, const uint16_t* colour, size_t idx) {
+  // every voxel's normal: a transparent corner still enters a sample's interpolation
+  const Vec3 N = voxelNormal(c, idx);
+  return {
+      colour[idx],
+      {int16_t(std::lround(N.x * 32767.0)), int16_t(std::lround(N.y * 32767.0)), int16_t(std::lround(N.z * 32767.0))}};
+}
+
 }  // namespace
 
-FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, int block) {
+FastVolume::Voxel const* FastVolume::record(int64_t i, int64_t j, int64_t k) const {
+  const int64_t v[3] = {i, j, k};
+  int64_t b[3], l[3];
+  for (int a = 0; a < 3; ++a) {
+    if (v[a] < 0 || v[a] >= dims_[size_t(a)]) return nullptr;
+    b[a] = std::min(v[a], dims_[size_t(a)] - 2) / block_;
+    l[a] = v[a] - b[a] * block_;
+  }
+  const size_t bl = size_t((b[2] * nb_[1] + b[1]) * nb_[0] + b[0]);
+  if (layout_ == RecordLayout::bricked && empty_[bl]) return nullptr;
+  return vox_.data() + rec_base_[bl] + l[0] + l[1] * rsy_ + l[2] * rsz_;
+}
+
+namespace {
+
+/// The voxel records in the smaller layout (or the one asked for), with their block table.
+struct Records {
+  std::vector<FastVolume::Voxel> vox;
+  RecordLayout layout = RecordLayout::dense;
+  std::vector<int64_t> base;  // per block: record offset of its first voxel
+  int64_t rsy = 0, rsz = 0;
+  uint64_t filled = 0;  // records made (a normal each): the others lie past the volume
+};
+
+Records makeRecords(const Ctx& c, const uint16_t* colour, int B, const Index3& nb, const std::vector<uint8_t>& empty,
+                    RecordLayout layout) {
+  const Index3 dims{c.n[0], c.n[1], c.n[2]};
+  const int64_t P = B + 1, P3 = P * P * P;
+  uint64_t nonempty = 0;
+  for (uint8_t e : empty) nonempty += e ? 0 : 1;
+  const uint64_t voxels = uint64_t(dims[0] * dims[1] * dims[2]);
+  const bool bricked =
+      layout == RecordLayout::bricked || (layout == RecordLayout::automatic && nonempty * uint64_t(P3) < voxels);
+  Records r;
+  r.layout = bricked ? RecordLayout::bricked : RecordLayout::dense;
+  r.rsy = bricked ? P : dims[0];
+  r.rsz = bricked ? P * P : dims[0] * dims[1];
+  r.base.assign(empty.size(), 0);
+  std::vector<int64_t> filled;  // bricked: the non-empty blocks
+  for (int64_t bz = 0, q = 0; bz < nb[2]; ++bz)
+    for (int64_t by = 0; by < nb[1]; ++by)
+      for (int64_t bx = 0; bx < nb[0]; ++bx, ++q) {
+        if (!bricked) {
+          r.base[size_t(q)] = bx * B + (by * B) * r.rsy + (bz * B) * r.rsz;
+        } else if (!empty[size_t(q)]) {
+          r.base[size_t(q)] = int64_t(filled.size()) * P3;
+          filled.push_back(q);
+        }
+      }
+  const size_t plane = c.stride[2];
+  if (!bricked) {
+    r.vox.resize(size_t(voxels));
+    r.filled = voxels;
+    tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2]), [&](const tbb::blocked_range<int64_t>& zr) {
+      for (size_t idx = size_t(zr.begin()) * plane; idx < size_t(zr.end()) * plane; ++idx)
+        r.vox[idx] = makeRecord(c, colour, idx);
+    });
+    return r;
+  }
+  r.vox.assign(filled.size() * size_t(P3), FastVolume::Voxel{0, {0, 0, 0}});  // slots past the volume: never read
+  for (int64_t q : filled) {
+    const int64_t b[3] = {q % nb[0], (q / nb[0]) % nb[1], q / (nb[0] * nb[1])};
+    uint64_t m = 1;
+    for (int a = 0; a < 3; ++a) m *= uint64_t(std::min<int64_t>(P, dims[size_t(a)] - b[a] * B));
+    r.filled += m;
+  }
+  tbb::parallel_for(size_t(0), filled.size(), [&](size_t f) {
+    const int64_t q = filled[f], b[3] = {q % nb[0], (q / nb[0]) % nb[1], q / (nb[0] * nb[1])};
+    FastVolume::Voxel* brick = r.vox.data() + r.base[size_t(q)];
+    for (int64_t lk = 0; lk < P && b[2] * B + lk < dims[2]; ++lk)
+      for (int64_t lj = 0; lj < P && b[1] * B + lj < dims[1]; ++lj)
+        for (int64_t li = 0; li < P && b[0] * B + li < dims[0]; ++li) {
+          const size_t idx = size_t(b[2] * B + lk) * plane + size_t((b[1] * B + lj) * dims[0] + b[0] * B + li);
+          brick[li + lj * P + lk * P * P] = makeRecord(c, colour, idx);
+        }
+  });
+  return r;
+}
+
+}  // namespace
+
+FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, int block, RecordLayout layout) {
   if (block < 1) throw InputError("volren: fast renderer block must be >= 1");
   const Index3 dims = dimsOf(vol);
   if (dims[0] < 2 || dims[1] < 2 || dims[2] < 2) throw InputError("volren: every volume dimension must be >= 2");
@@ -124,47 +315,13 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
   c.stride[0] = 1;
   c.stride[1] = size_t(dims[0]);
   c.stride[2] = size_t(dims[0] * dims[1]);
-  f.vox_.resize(size_t(dims[0] * dims[1] * dims[2]));
-  const size_t plane = c.stride[2];
-  f.palette_ = classifyIntoPalette(vol, tf, f.vox_.data());
-  tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2]), [&](const tbb::blocked_range<int64_t>& zr) {
-    for (int64_t k = zr.begin(); k != zr.end(); ++k)
-      for (size_t idx = size_t(k) * plane; idx < size_t(k + 1) * plane; ++idx) {
-        // every voxel's normal: a transparent corner still enters a sample's interpolation
-        const Vec3 N = voxelNormal(c, idx);
-        Voxel& v = f.vox_[idx];
-        v.n[0] = int16_t(std::lround(N.x * 32767.0));
-        v.n[1] = int16_t(std::lround(N.y * 32767.0));
-        v.n[2] = int16_t(std::lround(N.z * 32767.0));
-      }
-  });
+  // 2 bytes of palette index per voxel until the records are made (freed on return)
+  std::vector<uint16_t> colour(size_t(f.numVoxels()));
+  f.palette_ = classifyIntoPalette(vol, tf, colour.data());
   std::vector<uint8_t> visible(f.paletteSize());  // per palette colour: alpha > 0
   for (size_t q = 0; q < visible.size(); ++q) visible[q] = f.palette_[4 * q + 3] > 0;
   for (int a = 0; a < 3; ++a) f.nb_[size_t(a)] = (dims[size_t(a)] - 1 + block - 1) / block;
-  f.empty_.assign(size_t(f.nb_[0] * f.nb_[1] * f.nb_[2]), 0);
-  tbb::parallel_for(tbb::blocked_range<int64_t>(0, f.nb_[2]), [&](const tbb::blocked_range<int64_t>& br) {
-    for (int64_t bz = br.begin(); bz != br.end(); ++bz)
-      for (int64_t by = 0; by < f.nb_[1]; ++by)
-        for (int64_t bx = 0; bx < f.nb_[0]; ++bx) {
-          const int64_t b[3] = {bx, by, bz};
-          int64_t lo[3], hi[3];  // voxels touching cells [b*B, min((b+1)*B, n-1))
-          for (int a = 0; a < 3; ++a) {
-            lo[a] = b[a] * block;
-            hi[a] = std::min<int64_t>((b[a] + 1) * block, dims[size_t(a)] - 1);
-          }
-          bool empty = true;
-          for (int64_t k = lo[2]; k <= hi[2] && empty; ++k)
-            for (int64_t j = lo[1]; j <= hi[1] && empty; ++j) {
-              const size_t row = size_t(k) * plane + size_t(j) * c.stride[1];
-              for (int64_t i = lo[0]; i <= hi[0]; ++i)
-                if (visible[f.vox_[row + size_t(i)].colour]) {
-                  empty = false;
-                  break;
-                }
-            }
-          f.empty_[size_t((bz * f.nb_[1] + by) * f.nb_[0] + bx)] = empty ? 1 : 0;
-        }
-  });
+  f.empty_ = emptyBlocks(dims, block, f.nb_, colour.data(), visible);
   for (uint8_t e : f.empty_) f.empty_count_ += e;
   {  // box of the non-empty blocks (voxel coordinates)
     int64_t lo[3] = {f.nb_[0], f.nb_[1], f.nb_[2]}, hi[3] = {-1, -1, -1};
@@ -184,66 +341,16 @@ FastVolume FastVolume::build(const AnyVolume& vol, const TransferFunction& tf, i
         f.occ_hi_[a] = double(std::min<int64_t>((hi[a] + 1) * block, dims[size_t(a)] - 1));
       }
   }
-  // Occupancy bit per cell (linear index of its base voxel): 1 iff a corner has alpha > 0.
-  // Written word by word as the rows go; a word shared by two slabs' tasks is or-ed atomically.
-  f.occ_.assign((f.vox_.size() + 63) / 64, 0);
-  tbb::parallel_for(tbb::blocked_range<int64_t>(0, dims[2] - 1), [&](const tbb::blocked_range<int64_t>& zr) {
-    const size_t sy = c.stride[1];
-    auto vis = [&](size_t q) { return visible[f.vox_[q].colour] != 0; };
-    for (int64_t k = zr.begin(); k != zr.end(); ++k) {
-      size_t word = std::numeric_limits<size_t>::max();
-      uint64_t bits = 0;
-      auto flush = [&] {
-        if (bits) __atomic_fetch_or(&f.occ_[word], bits, __ATOMIC_RELAXED);
-        bits = 0;
-      };
-      for (int64_t j = 0; j + 1 < dims[1]; ++j)
-        for (int64_t i = 0; i + 1 < dims[0]; ++i) {
-          const size_t b = size_t(k) * plane + size_t(j) * sy + size_t(i);
-          if (!(vis(b) || vis(b + 1) || vis(b + sy) || vis(b + sy + 1) || vis(b + plane) || vis(b + plane + 1) ||
-                vis(b + plane + sy) || vis(b + plane + sy + 1)))
-            continue;
-          if ((b >> 6) != word) {
-            if (word != std::numeric_limits<size_t>::max()) flush();
-            word = b >> 6;
-          }
-          bits |= uint64_t(1) << (b & 63);
-        }
-      if (word != std::numeric_limits<size_t>::max()) flush();
-    }
-  });
-  // Chebyshev distance (in blocks) to the nearest non-empty block: 0 for a non-empty block, d
-  // when every block within d - 1 of it is empty; outside the grid counts as empty. Two chamfer
-  // sweeps over the 26-neighbourhood (exact for the Chebyshev metric), capped at 255.
-  const int64_t NX = f.nb_[0], NY = f.nb_[1], NZ = f.nb_[2];
-  f.dist_.assign(f.empty_.size(), 0);
-  for (size_t k = 0; k < f.empty_.size(); ++k) f.dist_[k] = f.empty_[k] ? 255 : 0;
-  auto at = [&](int64_t x, int64_t y, int64_t z) -> int {
-    if (x < 0 || y < 0 || z < 0 || x >= NX || y >= NY || z >= NZ) return 255;
-    return f.dist_[size_t((z * NY + y) * NX + x)];
-  };
-  for (int pass = 0; pass < 2; ++pass) {
-    const int64_t sg = pass == 0 ? 1 : -1;  // pass 0: z, y, x ascending; pass 1: descending
-    for (int64_t zz = 0; zz < NZ; ++zz)
-      for (int64_t yy = 0; yy < NY; ++yy)
-        for (int64_t xx = 0; xx < NX; ++xx) {
-          const int64_t x = pass == 0 ? xx : NX - 1 - xx, y = pass == 0 ? yy : NY - 1 - yy,
-                        z = pass == 0 ? zz : NZ - 1 - zz;
-          uint8_t& d = f.dist_[size_t((z * NY + y) * NX + x)];
-          if (d == 0) continue;
-          int best = d;
-          // the 13 neighbours visited before (x, y, z) in this sweep: offsets o < 0 in (z, y, x)
-          // lexicographic order, times the sweep's sign
-          for (int64_t oz = -1; oz <= 0; ++oz)
-            for (int64_t oy = -1; oy <= 1; ++oy)
-              for (int64_t ox = -1; ox <= 1; ++ox) {
-                if (oz == 0 && (oy > 0 || (oy == 0 && ox >= 0))) continue;
-                best = std::min(best, at(x + sg * ox, y + sg * oy, z + sg * oz) + 1);
-              }
-          d = uint8_t(std::min(best, 255));
-        }
-  }
-  f.dist_.resize(f.dist_.size() + 4, 0);  // padding: renderFast's packets read bytes by 32-bit gathers
+  f.occ_ = occupancyBits(dims, colour.data(), visible);
+  f.dist_ = blockDistances(f.nb_, f.empty_);
+  Records rec = makeRecords(c, colour.data(), block, f.nb_, f.empty_, layout);
+  f.vox_ = std::move(rec.vox);
+  f.layout_ = rec.layout;
+  f.rec_base_ = std::move(rec.base);
+  f.rsy_ = rec.rsy;
+  f.rsz_ = rec.rsz;
+  f.normals_ = rec.filled;
+  if (f.vox_.size() < (size_t(1) << 31)) f.rec_base32_.assign(f.rec_base_.begin(), f.rec_base_.end());
   return f;
 }
 
@@ -298,9 +405,9 @@ struct Frame {
   /// Per-ray set-up (render()'s rays and clipping, then the box of the non-empty blocks); false
   /// when the ray misses the volume (the pixel is the background).
   bool setupRay(int px, int py, float* out, FastStats& st, FastRay& r) const;
-  /// Sample n of ray r in cell ii with fractions rr (occupied cell): interpolation, shading,
-  /// compositing. Returns true when the ray terminates.
-  bool shadeSample(FastRay& r, int64_t n, const int64_t* ii, const float* rr, FastStats& st) const;
+  /// Sample n of ray r in the occupied cell whose base corner is record rec, with fractions rr:
+  /// interpolation, shading, compositing. Returns true when the ray terminates.
+  bool shadeSample(FastRay& r, int64_t n, int64_t rec, const float* rr, FastStats& st) const;
   /// The ray's pixel and its counters.
   void finishRay(FastRay& r, FastStats& st) const;
   /// One ray at a time (the reference path; also used without AVX2 or with packets = false).
@@ -322,6 +429,7 @@ struct Frame {
   double Z = 0;  // as Caster: the largest depth of the box corners
   int B;
   std::vector<int32_t> cell_block[3];
+  std::vector<int64_t> cell_record[3];  // per axis: (i - block start) times the record stride
   double amb, flat;
   int n_int;
   double corr;
@@ -331,6 +439,9 @@ struct Frame {
   bool cue;
   double eps;
   const int32_t* cb[3];
+  const int64_t* cr[3];
+  const int64_t* rb;  // per block: its first record
+  int64_t rsy, rsz;
   const uint8_t* dist;
   const uint64_t* occ;
   int64_t nbx, nbxy;
@@ -372,17 +483,26 @@ Frame::Frame(const FastVolume& fv_, const Camera& cam_, const FastOptions& opt) 
   sp = fv.spacing();
   Z = boxDepth(fv, cam);
   B = fv.block();
+  rsy = fv.recordStrideY();
+  rsz = fv.recordStrideZ();
+  rb = fv.blockRecords();
   for (int a = 0; a < 3; ++a) {
+    const int64_t stride = a == 0 ? 1 : a == 1 ? rsy : rsz;
     cell_block[a].resize(size_t(dims[size_t(a)]));
-    for (int64_t i = 0; i < dims[size_t(a)]; ++i) cell_block[a][size_t(i)] = int32_t(i / B);
+    cell_record[a].resize(size_t(dims[size_t(a)]));
+    for (int64_t i = 0; i < dims[size_t(a)]; ++i) {
+      cell_block[a][size_t(i)] = int32_t(i / B);
+      cell_record[a][size_t(i)] = (i - (i / B) * B) * stride;
+    }
     cb[a] = cell_block[a].data();
+    cr[a] = cell_record[a].data();
   }
   const Lighting& L = opt.light;
   amb = L.Ia * L.ka;
   flat = std::clamp(L.Ia * L.ka + L.Ip * L.kd, 0.0, 1.0);
   n_int = (L.n >= 0 && L.n <= 64 && L.n == std::floor(L.n)) ? int(L.n) : -1;
   corr = opt.opacity_correction ? 1.0 / opt.opacity_reference : 0.0;
-  V = fv.voxels();
+  V = fv.records();
   pal = fv.palette();
   bg = opt.background;
   cue = opt.depth_cue;
@@ -473,12 +593,11 @@ bool Frame::setupRay(int px, int py, float* out, FastStats& st, FastRay& r) cons
   return true;
 }
 
-bool Frame::shadeSample(FastRay& r, int64_t n, const int64_t* ii, const float* rr, FastStats& st) const {
-  const size_t base = size_t(ii[0]) + size_t(ii[1]) * sy + size_t(ii[2]) * sz;
-  const FastVolume::Voxel* q0 = V + base;
-  const FastVolume::Voxel* q2 = q0 + sy;
-  const FastVolume::Voxel* q4 = q0 + sz;
-  const FastVolume::Voxel* q6 = q4 + sy;
+bool Frame::shadeSample(FastRay& r, int64_t n, int64_t rec, const float* rr, FastStats& st) const {
+  const FastVolume::Voxel* q0 = V + rec;
+  const FastVolume::Voxel* q2 = q0 + rsy;
+  const FastVolume::Voxel* q4 = q0 + rsz;
+  const FastVolume::Voxel* q6 = q4 + rsy;
   // corner k: r, g, b, a (palette) and the normal in its stored 16-bit units: only its
   // direction matters (ct below divides by its length), so it is not rescaled.
   const float rx = rr[0], ry = rr[1], rz = rr[2];
@@ -590,9 +709,10 @@ void Frame::marchRay(FastRay& r, FastStats& st) const {
       ii[a] = i;
       rr[a] = float(f - double(i));
     }
+    const int64_t b[3] = {cb[0][ii[0]], cb[1][ii[1]], cb[2][ii[2]]};
+    const size_t bl = size_t(b[2] * nbxy + b[1] * nbx + b[0]);
     if (skip) {
-      const int64_t b[3] = {cb[0][ii[0]], cb[1][ii[1]], cb[2][ii[2]]};
-      const int d = dist[size_t(b[2] * nbxy + b[1] * nbx + b[0])];
+      const int d = dist[bl];
       if (d >= min_jump) {
         // every cell of blocks b - (d-1) .. b + (d-1) has transparent corners: leave that cube
         double texit = kInf;
@@ -625,7 +745,7 @@ void Frame::marchRay(FastRay& r, FastStats& st) const {
       ++n;
       continue;
     }
-    if (shadeSample(r, n, ii, rr, st)) break;
+    if (shadeSample(r, n, rb[bl] + cr[0][ii[0]] + cr[1][ii[1]] + cr[2][ii[2]], rr, st)) break;
     ++n;
   }
 }
@@ -637,8 +757,9 @@ inline bool cpuHasAvx2() {
 }
 
 bool Frame::packetConst(const FastOptions& opt, PacketConst& pc) const {
-  const bool packets = opt.packets && cpuHasAvx2() && fv.numVoxels() < (uint64_t(1) << 31) && B < (1 << 20) &&
-                       dims[0] < (int64_t(1) << 20) && dims[1] < (int64_t(1) << 20) && dims[2] < (int64_t(1) << 20);
+  const bool packets = opt.packets && cpuHasAvx2() && fv.numVoxels() < (uint64_t(1) << 31) &&
+                       !fv.blockRecords32().empty() && B < (1 << 20) && dims[0] < (int64_t(1) << 20) &&
+                       dims[1] < (int64_t(1) << 20) && dims[2] < (int64_t(1) << 20);
   if (!packets) return false;
   for (int a = 0; a < 3; ++a) {
     pc.nmax[a] = nmax[a];
@@ -655,8 +776,11 @@ bool Frame::packetConst(const FastOptions& opt, PacketConst& pc) const {
   pc.dist = dist;
   pc.occ32 = reinterpret_cast<const uint32_t*>(occ);
   // lane shading for the common case: integer specular exponent, no opacity correction
-  pc.simd = opt.simd_shading && n_int >= 0 && !ocorr && fv.numVoxels() < (uint64_t(1) << 30);
+  pc.simd = opt.simd_shading && n_int >= 0 && !ocorr && fv.numRecords() < (uint64_t(1) << 30);
   pc.vox32 = reinterpret_cast<const int*>(V);
+  pc.rbase = fv.blockRecords32().data();
+  pc.rsy = int32_t(rsy);
+  pc.rsz = int32_t(rsz);
   pc.pal = pal;
   pc.pal_size = fv.paletteSize();
   pc.amb = amb;
@@ -676,9 +800,9 @@ struct LaneContext {
   const Frame* frame;
   FastStats* st;
 };
-bool shadeLane(void* ctx, FastRay& r, int64_t n, const int64_t* ii, const float* rr) {
+bool shadeLane(void* ctx, FastRay& r, int64_t n, int64_t rec, const float* rr) {
   const LaneContext& lc = *static_cast<const LaneContext*>(ctx);
-  return lc.frame->shadeSample(r, n, ii, rr, *lc.st);
+  return lc.frame->shadeSample(r, n, rec, rr, *lc.st);
 }
 #endif
 

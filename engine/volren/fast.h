@@ -7,10 +7,16 @@
 //  - the voxel normals of raycast.h (normalised central differences, eq. 3.10/3.11, one-sided
 //    on the border; computed in double, stored as 16-bit fixed point, error <= 1.5e-5 per
 //    component),
-//  - 8 bytes per voxel: the normal and an index into a palette of the distinct classified
+//  - 8 bytes per voxel record: the normal and an index into a palette of the distinct classified
 //    colours (exact floats; the thesis's step transfer functions give a handful, 8-bit data at
 //    most 256; more than 65,536 distinct colours is an InputError — use vr.levoy), so a cell's 8
-//    corners are 4 pairs of adjacent records in 4 cache lines instead of 8 rgba and 48 value reads,
+//    corners are 4 pairs of adjacent records instead of 8 rgba and 48 value reads; records are
+//    kept only where a sample can read them (RecordLayout::bricked, chosen whenever it is the
+//    smaller: a brick of (block+1)^3 records per non-empty block, so every cell of the block has
+//    its 8 corners in its own brick — a 512^3 scene with 3 % non-empty blocks keeps 47 MB instead
+//    of 1 GB), or for every voxel in volume order (RecordLayout::dense, when most blocks are
+//    non-empty); a block's first record is found through a table of one offset per block, and
+//    the image does not depend on the layout (tested byte for byte),
 //  - a min-max block map for empty-space skipping: the cells are grouped into blocks of
 //    `block`^3 cells; a block is empty when every voxel touching its cells has alpha 0; each
 //    block stores its Chebyshev distance (in blocks) to the nearest non-empty block, so a ray
@@ -67,11 +73,15 @@
 namespace voxlab::volren {
 
 /// @brief View-independent data of the fast renderer (classification, normals, block map).
+/// Where the voxel records live (FastVolume): automatic picks the smaller of the two.
+enum class RecordLayout { automatic, dense, bricked };
+
 class FastVolume {
  public:
   /// @param block edge of the empty-space blocks in cells (>= 1)
   /// @throws InputError for a dimension < 2 or block < 1
-  static FastVolume build(const AnyVolume& vol, const TransferFunction& tf, int block = 8);
+  static FastVolume build(const AnyVolume& vol, const TransferFunction& tf, int block = 8,
+                          RecordLayout layout = RecordLayout::automatic);
 
   /// 8 bytes per voxel: index into palette() and the unit normal in 1/32767 units.
   struct Voxel {
@@ -87,7 +97,23 @@ class FastVolume {
   Vec3 worldMin() const { return origin_; }
   Vec3 worldMax() const;
   Vec3 worldToIndex(const Vec3& p) const { return cdiv(p - origin_, spacing_); }
-  const Voxel* voxels() const { return vox_.data(); }
+  /// The records; block b's cells read them from blockRecord(b) with strides recordStride().
+  const Voxel* records() const { return vox_.data(); }
+  uint64_t numRecords() const { return uint64_t(vox_.size()); }
+  /// Records made in the build, a normal each (bricked: voxels on a face shared by two bricks
+  /// count in each; slots past the volume's edge are not made).
+  uint64_t numNormals() const { return normals_; }
+  RecordLayout layout() const { return layout_; }
+  /// Record offset of block b's first voxel (b * B, by * B, bz * B); 0 for an empty bricked block.
+  const int64_t* blockRecords() const { return rec_base_.data(); }
+  /// Record strides of one voxel step in y and z (x is 1).
+  int64_t recordStrideY() const { return rsy_; }
+  int64_t recordStrideZ() const { return rsz_; }
+  /// blockRecords() as 32-bit offsets (the packet path's gathers); empty for >= 2^31 records.
+  const std::vector<int32_t>& blockRecords32() const { return rec_base32_; }
+  /// The record of voxel (i, j, k) as the cells of its block read it (the block of cell
+  /// min(i, nx - 2), ...), or nullptr when that block is empty and holds no records.
+  const Voxel* record(int64_t i, int64_t j, int64_t k) const;
   int block() const { return block_; }
   const Index3& blocks() const { return nb_; }
   /// 1 iff block (bx, by, bz) is empty (every voxel of its cells transparent).
@@ -108,16 +134,22 @@ class FastVolume {
   const uint64_t* occupancy() const { return occ_.data(); }
   uint64_t numBlocks() const { return uint64_t(empty_.size()); }
   uint64_t numEmptyBlocks() const { return empty_count_; }
-  uint64_t numVoxels() const { return uint64_t(vox_.size()); }
-  /// Memory of the prepared data (voxel records + block map).
+  uint64_t numVoxels() const { return uint64_t(dims_[0] * dims_[1] * dims_[2]); }
+  /// Memory of the prepared data (voxel records, their block table, palette, block map, bits).
   uint64_t bytes() const {
-    return uint64_t(vox_.size() * sizeof(Voxel) + palette_.size() * 4 + empty_.size() + dist_.size() + occ_.size() * 8);
+    return uint64_t(vox_.size() * sizeof(Voxel) + rec_base_.size() * 8 + palette_.size() * 4 + empty_.size() +
+                    dist_.size() + occ_.size() * 8);
   }
 
  private:
   Index3 dims_{0, 0, 0};
   Vec3 spacing_{1, 1, 1}, origin_{0, 0, 0};
   std::vector<Voxel> vox_;
+  RecordLayout layout_ = RecordLayout::dense;
+  std::vector<int64_t> rec_base_;
+  std::vector<int32_t> rec_base32_;
+  int64_t rsy_ = 0, rsz_ = 0;
+  uint64_t normals_ = 0;
   std::vector<float> palette_;
   int block_ = 8;
   Index3 nb_{0, 0, 0};

@@ -30,9 +30,9 @@ struct FastRay {
 
 constexpr int kPacket = 8;
 
-/// Shades sample n of ray r in cell ii with fractions rr (an occupied cell); true when the ray
-/// terminates. `ctx`: the caller's frame (renderFast's shadeSample behind it).
-using LaneShade = bool (*)(void* ctx, FastRay& r, int64_t n, const int64_t* ii, const float* rr);
+/// Shades sample n of ray r in the occupied cell whose base corner is record rec, with fractions
+/// rr; true when the ray terminates. `ctx`: the caller's frame (renderFast's shadeSample behind it).
+using LaneShade = bool (*)(void* ctx, FastRay& r, int64_t n, int64_t rec, const float* rr);
 
 /// What the packet traversal needs of the prepared volume (32-bit indices: < 2^31 voxels).
 struct PacketConst {
@@ -46,7 +46,9 @@ struct PacketConst {
   float invB = 1;         // 1 / B: block of cell i = int((i + 0.5f) * invB), exact for i + B < 2^22
   // Shading in the lanes (simd): shade()'s arithmetic for 8 rays at once; else `shade` per lane.
   bool simd = false;
-  const int* vox32 = nullptr;  // the voxel records as pairs of 32-bit words
+  const int* vox32 = nullptr;      // the voxel records as pairs of 32-bit words
+  const int32_t* rbase = nullptr;  // per block: its first record (FastVolume::blockRecords32)
+  int32_t rsy = 0, rsz = 0;        // record strides in y and z
   const float* pal = nullptr;
   size_t pal_size = 0;
   double amb = 0, flat = 0, Ip = 0, kd = 0, ks = 0, eps = 0, Z = 1;

@@ -83,7 +83,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
   const __m256i one = _mm256_set1_epi32(1), m31 = _mm256_set1_epi32(31), mff = _mm256_set1_epi32(0xff);
   const __m256i vdone = _mm256_set1_epi32(kDone);
   __m256i veval = _mm256_setzero_si256(), vjumps = _mm256_setzero_si256(), vskip = _mm256_setzero_si256();
-  alignas(32) int32_t s_ii[3][8];
+  alignas(32) int32_t s_rec[8];
   alignas(32) float s_rr[3][8];
   // lane shading state (simd): compositing in double as shadeSample
   alignas(32) double a_o[8], a_C[3][8];
@@ -116,12 +116,13 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
   }
   const __m256i voff[8] = {_mm256_set1_epi32(0),
                            _mm256_set1_epi32(1),
-                           _mm256_set1_epi32(pc.sy),
-                           _mm256_set1_epi32(pc.sy + 1),
-                           _mm256_set1_epi32(pc.sz),
-                           _mm256_set1_epi32(pc.sz + 1),
-                           _mm256_set1_epi32(pc.sz + pc.sy),
-                           _mm256_set1_epi32(pc.sz + pc.sy + 1)};
+                           _mm256_set1_epi32(pc.rsy),
+                           _mm256_set1_epi32(pc.rsy + 1),
+                           _mm256_set1_epi32(pc.rsz),
+                           _mm256_set1_epi32(pc.rsz + 1),
+                           _mm256_set1_epi32(pc.rsz + pc.rsy),
+                           _mm256_set1_epi32(pc.rsz + pc.rsy + 1)};
+  const __m256i vrsy = _mm256_set1_epi32(pc.rsy), vrsz = _mm256_set1_epi32(pc.rsz);
   const __m256i mffff = _mm256_set1_epi32(0xffff);
   const __m256 absmask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)), zf = _mm256_setzero_ps();
   const __m256d oned = _mm256_set1_pd(1.0), twod = _mm256_set1_pd(2.0);
@@ -160,14 +161,13 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
         _mm256_add_epi32(ii[0], _mm256_add_epi32(_mm256_mullo_epi32(ii[1], vsy), _mm256_mullo_epi32(ii[2], vsz)));
     const __m256i word = _mm256_i32gather_epi32(reinterpret_cast<const int*>(pc.occ32), _mm256_srli_epi32(base, 5), 4);
     const __m256i occ = _mm256_and_si256(_mm256_srlv_epi32(word, _mm256_and_si256(base, m31)), one);
-    __m256i jm = _mm256_setzero_si256();
-    __m256i bi[3] = {_mm256_setzero_si256(), _mm256_setzero_si256(), _mm256_setzero_si256()},
-            d = _mm256_setzero_si256();
+    __m256i jm = _mm256_setzero_si256(), d = _mm256_setzero_si256();
+    __m256i bi[3];
+    for (int a = 0; a < 3; ++a)  // the block of each cell: i / B (exact, see invB)
+      bi[a] = _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(ii[a]), halff), vinvB));
+    const __m256i bl =
+        _mm256_add_epi32(bi[0], _mm256_add_epi32(_mm256_mullo_epi32(bi[1], vnbx), _mm256_mullo_epi32(bi[2], vnbxy)));
     if (pc.skip) {
-      for (int a = 0; a < 3; ++a)  // the block of each cell: i / B (exact, see invB)
-        bi[a] = _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(ii[a]), halff), vinvB));
-      const __m256i bl =
-          _mm256_add_epi32(bi[0], _mm256_add_epi32(_mm256_mullo_epi32(bi[1], vnbx), _mm256_mullo_epi32(bi[2], vnbxy)));
       d = _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int*>(pc.dist), bl, 1), mff);
       jm = _mm256_and_si256(at, _mm256_cmpgt_epi32(d, vmj));
     }
@@ -209,7 +209,14 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     // lanes past their last sample are done (kDone >= every end)
     nw = _mm256_blendv_epi8(vdone, nw, _mm256_cmpgt_epi32(vendi, nw));
     int bits = _mm256_movemask_ps(_mm256_castsi256_ps(need));
-    int tbits = 0;  // lanes terminated at n
+    int tbits = 0;                         // lanes terminated at n
+    __m256i rec = _mm256_setzero_si256();  // the record of each lane's cell base: its block's first + local
+    if (bits) {
+      __m256i local = _mm256_sub_epi32(ii[0], _mm256_mullo_epi32(bi[0], vB));
+      local = _mm256_add_epi32(local, _mm256_mullo_epi32(_mm256_sub_epi32(ii[1], _mm256_mullo_epi32(bi[1], vB)), vrsy));
+      local = _mm256_add_epi32(local, _mm256_mullo_epi32(_mm256_sub_epi32(ii[2], _mm256_mullo_epi32(bi[2], vB)), vrsz));
+      rec = _mm256_add_epi32(_mm256_mask_i32gather_epi32(_mm256_setzero_si256(), pc.rbase, bl, need, 4), local);
+    }
     if (bits && pc.simd) {
       // shadeSample's interpolation, shading and compositing, lane by lane the same operations
       const __m256 rx = _mm256_set_m128(rh[0][1], rh[0][0]), ry = _mm256_set_m128(rh[1][1], rh[1][0]),
@@ -218,7 +225,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       for (int p = 0; p < 4; ++p) {  // corner pairs q0, q2 (+y), q4 (+z), q6 (+y+z), each with its +x neighbour
         __m256 cv[2][7];
         for (int k = 0; k < 2; ++k) {
-          const __m256i idx = _mm256_add_epi32(base, voff[2 * p + k]);
+          const __m256i idx = _mm256_add_epi32(rec, voff[2 * p + k]);
           const __m256i lo = _mm256_i32gather_epi32(pc.vox32, idx, 8);
           const __m256i hi = _mm256_i32gather_epi32(pc.vox32 + 1, idx, 8);
           const __m256i col = _mm256_and_si256(lo, mffff);
@@ -277,16 +284,13 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       for (int tb = tbits; tb; tb &= tb - 1)
         if (int64_t(n) + 1 < a_K[__builtin_ctz(unsigned(tb))]) ++terminated;
     } else if (bits) {
-      for (int a = 0; a < 3; ++a) {
-        _mm256_store_si256(reinterpret_cast<__m256i*>(s_ii[a]), ii[a]);
-        _mm256_store_ps(s_rr[a], _mm256_set_m128(rh[a][1], rh[a][0]));
-      }
+      _mm256_store_si256(reinterpret_cast<__m256i*>(s_rec), rec);
+      for (int a = 0; a < 3; ++a) _mm256_store_ps(s_rr[a], _mm256_set_m128(rh[a][1], rh[a][0]));
       do {
         const int l = __builtin_ctz(unsigned(bits));
         bits &= bits - 1;
-        const int64_t iil[3] = {s_ii[0][l], s_ii[1][l], s_ii[2][l]};
         const float rrl[3] = {s_rr[0][l], s_rr[1][l], s_rr[2][l]};
-        if (shade(shade_ctx, R[l], int64_t(n), iil, rrl)) tbits |= 1 << l;
+        if (shade(shade_ctx, R[l], int64_t(n), int64_t(s_rec[l]), rrl)) tbits |= 1 << l;
       } while (bits);
     }
     if (tbits)

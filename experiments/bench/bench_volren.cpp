@@ -395,7 +395,7 @@ void runFastBuild(benchmark::State& state, int threads) {
     bytes = fv.bytes();
     empty = fv.numEmptyBlocks();
     blocks = fv.numBlocks();
-    benchmark::DoNotOptimize(fv.voxels());
+    benchmark::DoNotOptimize(fv.records());
   }
   state.counters["bytes"] = double(bytes);
   state.counters["empty_blocks"] = double(empty);

@@ -168,7 +168,11 @@ TEST(VrFast, PacketsBitIdenticalToOneRayAtATime) {
   int checked = 0;
   const TransferFunction hyd = hydrogenTF(), &ramp = ramp_;
   for (const TransferFunction* tf : {&hyd, &ramp}) {
-    const FastVolume fv = FastVolume::build(v, *tf, 4);
+    const FastVolume fv = FastVolume::build(v, *tf, 4, RecordLayout::dense);
+    // the records of the non-empty blocks only: every path reads the same values through them
+    const FastVolume fb = FastVolume::build(v, *tf, 4, RecordLayout::bricked);
+    ASSERT_EQ(fb.layout(), RecordLayout::bricked);
+    EXPECT_LT(fb.numRecords(), fv.numRecords());
     if (tf == &ramp) EXPECT_GT(fv.paletteSize(), 8u);
     for (Projection pr : {Projection::Orthographic, Projection::Perspective}) {
       for (Vec3 view : {Vec3{45, 45, 45}, Vec3{90, 0, 0}, Vec3{10, 70, 30}}) {
@@ -186,13 +190,13 @@ TEST(VrFast, PacketsBitIdenticalToOneRayAtATime) {
           one.tile = variant == 2 ? 7 : 16;
           FastStats s1;
           const Image a = renderFast(fv, cam, one, &s1);
-          for (bool simd : {true, false}) {
+          for (int path = 0; path < 5; ++path) {  // packets with and without simd, per layout; one ray bricked
             FastOptions pk = one;
-            pk.packets = true;
-            pk.simd_shading = simd;
+            pk.packets = path < 4;
+            pk.simd_shading = path % 2 == 0;
             FastStats s2;
-            const Image b = renderFast(fv, cam, pk, &s2);
-            EXPECT_TRUE(sameBytes(a, b)) << view << " variant " << variant << " simd " << simd;
+            const Image b = renderFast(path < 2 ? fv : fb, cam, pk, &s2);
+            EXPECT_TRUE(sameBytes(a, b)) << view << " variant " << variant << " path " << path;
             EXPECT_EQ(s1.samples, s2.samples);
             EXPECT_EQ(s1.samples_skipped, s2.samples_skipped);
             EXPECT_EQ(s1.block_skips, s2.block_skips);
@@ -205,7 +209,7 @@ TEST(VrFast, PacketsBitIdenticalToOneRayAtATime) {
       }
     }
   }
-  EXPECT_EQ(checked, 2 * 2 * 3 * 6 * 2);
+  EXPECT_EQ(checked, 2 * 2 * 3 * 6 * 5);
 }
 
 // Post-classification: a different image from pre-classification (sharper boundaries), and each
@@ -323,19 +327,41 @@ TEST(VrFast, BuildHoldsClassifyVoxelsColoursInFirstAppearanceOrder) {
   const TransferFunction hyd = hydrogenTF();
   for (const auto& [vol, tf] : {std::pair<AnyVolume, const TransferFunction*>{blobData(), &hyd},
                                 std::pair<AnyVolume, const TransferFunction*>{AnyVolume(fl), &ramp}}) {
-    const FastVolume fv = FastVolume::build(vol, *tf, 4);
+    const FastVolume fv = FastVolume::build(vol, *tf, 4, RecordLayout::dense);
     const std::vector<RGBA> cls = classifyVoxels(vol, *tf);
     ASSERT_EQ(fv.numVoxels(), cls.size());
+    ASSERT_EQ(fv.numRecords(), cls.size());
+    const Index3 n = fv.dims();
     size_t next = 0;  // the next new colour must be the next palette entry
     for (size_t q = 0; q < cls.size(); ++q) {
-      const size_t id = fv.voxels()[q].colour;
+      const int64_t i = int64_t(q) % n[0], j = int64_t(q) / n[0] % n[1], k = int64_t(q) / (n[0] * n[1]);
+      ASSERT_EQ(fv.record(i, j, k), fv.records() + q);
+      const size_t id = fv.records()[q].colour;
       ASSERT_LE(id, next) << q;
       if (id == next) ++next;
       ASSERT_EQ(std::memcmp(fv.palette() + 4 * id, &cls[q], sizeof(RGBA)), 0) << q;
     }
     EXPECT_EQ(next, fv.paletteSize());
     EXPECT_GT(fv.paletteSize(), 2u);
-    const Index3 n = fv.dims();
+    // bricked: the same record (colour and normal) for every voxel of a non-empty block's cells,
+    // none for the others
+    const FastVolume fb = FastVolume::build(vol, *tf, 4, RecordLayout::bricked);
+    size_t held = 0;
+    for (int64_t k = 0; k < n[2]; ++k)
+      for (int64_t j = 0; j < n[1]; ++j)
+        for (int64_t i = 0; i < n[0]; ++i) {
+          const FastVolume::Voxel* r = fb.record(i, j, k);
+          const int64_t b[3] = {std::min(i, n[0] - 2) / 4, std::min(j, n[1] - 2) / 4, std::min(k, n[2] - 2) / 4};
+          ASSERT_EQ(r == nullptr, fb.blockEmpty(b[0], b[1], b[2])) << i << "," << j << "," << k;
+          if (!r) continue;
+          ++held;
+          ASSERT_EQ(std::memcmp(r, fv.record(i, j, k), sizeof(*r)), 0) << i << "," << j << "," << k;
+        }
+    EXPECT_GT(held, 0u);
+    EXPECT_EQ(fb.numRecords(), (fb.numBlocks() - fb.numEmptyBlocks()) * 125u);
+    EXPECT_GE(fb.numNormals(), held);  // voxels on faces shared by two bricks are made in each
+    EXPECT_LE(fb.numNormals(), fb.numRecords());
+    EXPECT_EQ(fv.numNormals(), fv.numVoxels());
     const size_t sy = size_t(n[0]), sz = size_t(n[0] * n[1]);
     for (int64_t k = 0; k < n[2]; ++k)
       for (int64_t j = 0; j < n[1]; ++j)

@@ -568,7 +568,7 @@ inputs:
       spacing: 1 1 1
       type: uint8
 run:
-  git_revision: b6d2e3c813f4-dirty
+  git_revision: 5604fcd214f7-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2

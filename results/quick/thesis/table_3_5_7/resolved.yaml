@@ -53,6 +53,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
@@ -77,6 +78,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
@@ -101,6 +103,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       classification: pre
@@ -124,6 +127,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
@@ -147,6 +151,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
@@ -171,6 +176,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
@@ -195,6 +201,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
@@ -219,6 +226,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
@@ -243,6 +251,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       rule: trapezium
@@ -266,6 +275,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
     default_inputs:
@@ -288,6 +298,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
     default_inputs:
@@ -310,6 +321,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
     default_inputs:
@@ -332,6 +344,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
@@ -383,6 +396,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       order: front_to_back
@@ -407,6 +421,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: levoy_f2b
@@ -430,6 +445,7 @@ steps:
       tf_scale: 1
       depth_cue: false
       window: []
+      level_width: []
       reference: true
       reference_step: 0.1
       model: xray_trapezium
@@ -496,7 +512,8 @@ repeats: 1
 warmups: 0
 outputs:
   meshes: false
-  images: true
+  images: png
+  png_bits: 8
   volumes: none
   chart:
     - name: chart
@@ -528,13 +545,35 @@ outputs:
       logy: false
       lines: false
       error_bars: minmax
+inputs:
+  ct12:
+    - path: ../shared/data/volumes/cthead/CThead.%d
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      dims: 256 256 113
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,2,0],[0,0,0,1]]"
+      spacing: 1 1 2
+      type: uint16
+  hydrogen_f:
+    - path: ../shared/data/volumes/hydrogen.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 64 64 64
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: float
+  ironprot:
+    - path: ../shared/data/volumes/ironprot.nrrd
+      canonical_index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      dims: 68 68 68
+      index_to_world: "[[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]"
+      spacing: 1 1 1
+      type: uint8
 run:
-  git_revision: 0e38e52ef85b-dirty
+  git_revision: 5604fcd214f7-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 2
   config_file: configs/thesis/table_3_5_7.yaml
-  config_key: 5e22c0678ad722ca
+  config_key: b81cff1b6ef4d755
   quick: true
   shard: 0/1
   hosts:
