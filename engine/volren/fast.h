@@ -51,11 +51,13 @@
 // smallest next sample of its lanes (lanes whose next sample lies further wait), so the latency
 // of the position -> block distance -> occupancy chain and its branches is paid once for 8
 // rays. Block indices are computed by an exact float division (no table lookups); the block
-// distances and occupancy bits are read by gathers. With simd_shading (default on; integer
-// specular exponent 0..64, no opacity correction) the occupied samples of the lanes are
-// interpolated (16 gathers of the voxel records; the palette through a register permute when it
-// has <= 8 colours, else gathers), shaded and composited in the lanes, again with the one-ray
-// operations in the same order. The image and every counter are therefore bit-identical to
+// distances, occupancy words and block record offsets are read by one scalar load per lane
+// (vpgatherdd was the slower way to make the same vector on the Zen 5 host measured). With
+// simd_shading (default on; integer specular exponent 0..64, no opacity correction) the occupied
+// samples of the lanes are interpolated (each lane's 4 corner pairs read as 16-byte loads and
+// transposed into one vector per field; the palette through a register permute when it has <= 8
+// colours, else per-lane 16-byte loads transposed), shaded and composited in the lanes, again
+// with the one-ray operations in the same order. The image and every counter are therefore bit-identical to
 // packets = false (tested for both projections, steps, termination, opacity correction, depth
 // cue, tiles, min_jump, skipping, exponents and palettes of > 8 colours). Without AVX2 the
 // one-ray path runs.

@@ -30,6 +30,16 @@ inline int32_t hmin(__m256i v) {
   return int32_t(_mm_cvtsi128_si32(mn));
 }
 
+/// v[idx[l]] for the 8 lanes by scalar loads: the same vector as vpgatherdd, which was slower
+/// on the Zen 5 host measured (results/bench/RESULTS_vr_fast.md).
+template <typename T>
+inline __m256i gather8(const T* v, __m256i idx) {
+  alignas(32) int32_t i[8];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(i), idx);
+  return _mm256_setr_epi32(int32_t(v[i[0]]), int32_t(v[i[1]]), int32_t(v[i[2]]), int32_t(v[i[3]]), int32_t(v[i[4]]),
+                           int32_t(v[i[5]]), int32_t(v[i[6]]), int32_t(v[i[7]]));
+}
+
 }  // namespace
 
 void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& terminated, LaneShade shade,
@@ -80,7 +90,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
   const __m256i vB = _mm256_set1_epi32(pc.B), vmj = _mm256_set1_epi32(pc.min_jump - 1);
   const __m256i vsy = _mm256_set1_epi32(pc.sy), vsz = _mm256_set1_epi32(pc.sz);
   const __m256i vnbx = _mm256_set1_epi32(pc.nbx), vnbxy = _mm256_set1_epi32(pc.nbxy);
-  const __m256i one = _mm256_set1_epi32(1), m31 = _mm256_set1_epi32(31), mff = _mm256_set1_epi32(0xff);
+  const __m256i one = _mm256_set1_epi32(1), m31 = _mm256_set1_epi32(31);
   const __m256i vdone = _mm256_set1_epi32(kDone);
   __m256i veval = _mm256_setzero_si256(), vjumps = _mm256_setzero_si256(), vskip = _mm256_setzero_si256();
   alignas(32) int32_t s_rec[8];
@@ -114,16 +124,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     for (size_t k = 0; k < (pc.pal_size < 8 ? pc.pal_size : size_t(8)); ++k) q[k] = pc.pal[4 * k + size_t(ch)];
     palc[ch] = _mm256_load_ps(q);
   }
-  const __m256i voff[8] = {_mm256_set1_epi32(0),
-                           _mm256_set1_epi32(1),
-                           _mm256_set1_epi32(pc.rsy),
-                           _mm256_set1_epi32(pc.rsy + 1),
-                           _mm256_set1_epi32(pc.rsz),
-                           _mm256_set1_epi32(pc.rsz + 1),
-                           _mm256_set1_epi32(pc.rsz + pc.rsy),
-                           _mm256_set1_epi32(pc.rsz + pc.rsy + 1)};
   const __m256i vrsy = _mm256_set1_epi32(pc.rsy), vrsz = _mm256_set1_epi32(pc.rsz);
-  const __m256i mffff = _mm256_set1_epi32(0xffff);
   const __m256 absmask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff)), zf = _mm256_setzero_ps();
   const __m256d oned = _mm256_set1_pd(1.0), twod = _mm256_set1_pd(2.0);
   const __m256d vamb = _mm256_set1_pd(pc.amb), vflat = _mm256_set1_pd(pc.flat), vIp = _mm256_set1_pd(pc.Ip);
@@ -159,7 +160,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     for (int a = 0; a < 3; ++a) ii[a] = _mm256_set_m128i(ih[a][1], ih[a][0]);
     const __m256i base =
         _mm256_add_epi32(ii[0], _mm256_add_epi32(_mm256_mullo_epi32(ii[1], vsy), _mm256_mullo_epi32(ii[2], vsz)));
-    const __m256i word = _mm256_i32gather_epi32(reinterpret_cast<const int*>(pc.occ32), _mm256_srli_epi32(base, 5), 4);
+    const __m256i word = gather8(pc.occ32, _mm256_srli_epi32(base, 5));
     const __m256i occ = _mm256_and_si256(_mm256_srlv_epi32(word, _mm256_and_si256(base, m31)), one);
     __m256i jm = _mm256_setzero_si256(), d = _mm256_setzero_si256();
     __m256i bi[3];
@@ -168,7 +169,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     const __m256i bl =
         _mm256_add_epi32(bi[0], _mm256_add_epi32(_mm256_mullo_epi32(bi[1], vnbx), _mm256_mullo_epi32(bi[2], vnbxy)));
     if (pc.skip) {
-      d = _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int*>(pc.dist), bl, 1), mff);
+      d = gather8(pc.dist, bl);
       jm = _mm256_and_si256(at, _mm256_cmpgt_epi32(d, vmj));
     }
     const __m256i evalm = _mm256_andnot_si256(jm, at);
@@ -215,29 +216,59 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       __m256i local = _mm256_sub_epi32(ii[0], _mm256_mullo_epi32(bi[0], vB));
       local = _mm256_add_epi32(local, _mm256_mullo_epi32(_mm256_sub_epi32(ii[1], _mm256_mullo_epi32(bi[1], vB)), vrsy));
       local = _mm256_add_epi32(local, _mm256_mullo_epi32(_mm256_sub_epi32(ii[2], _mm256_mullo_epi32(bi[2], vB)), vrsz));
-      rec = _mm256_add_epi32(_mm256_mask_i32gather_epi32(_mm256_setzero_si256(), pc.rbase, bl, need, 4), local);
+      rec = _mm256_add_epi32(gather8(pc.rbase, bl), local);
     }
     if (bits && pc.simd) {
       // shadeSample's interpolation, shading and compositing, lane by lane the same operations
       const __m256 rx = _mm256_set_m128(rh[0][1], rh[0][0]), ry = _mm256_set_m128(rh[1][1], rh[1][0]),
                    rz = _mm256_set_m128(rh[2][1], rh[2][0]);
+      // The 4 corner pairs of each lane: 16 bytes each (a record and its +x neighbour), loaded
+      // per lane and transposed into one vector per field. Sixteen 8-lane gathers of the same
+      // words made CThead's eps-0 frame 1.24x slower (results/bench/RESULTS_vr_fast.md).
+      alignas(32) int32_t lrec[8];
+      _mm256_store_si256(reinterpret_cast<__m256i*>(lrec), rec);
+      const char* vb = reinterpret_cast<const char*>(pc.vox32);
+      const size_t poff[4] = {0, size_t(pc.rsy), size_t(pc.rsz), size_t(pc.rsz) + size_t(pc.rsy)};
+      // [pair p][corner k of the pair][0: colour | n0, 1: n1 | n2]: 8 lanes of 16 bits per half;
+      // pairs q0, q2 (+y), q4 (+z), q6 (+y+z), each corner k = 1 the +x neighbour of k = 0
+      __m256i fields[4][2][2];
+      for (int p = 0; p < 4; ++p) {
+        __m256i y[4];  // lane l in the low half, lane l + 4 in the high half
+        for (int l = 0; l < 4; ++l)
+          y[l] = _mm256_loadu2_m128i(reinterpret_cast<const __m128i*>(vb + 8 * (size_t(lrec[l + 4]) + poff[p])),
+                                     reinterpret_cast<const __m128i*>(vb + 8 * (size_t(lrec[l]) + poff[p])));
+        const __m256i a01 = _mm256_unpacklo_epi16(y[0], y[1]), b01 = _mm256_unpackhi_epi16(y[0], y[1]);
+        const __m256i a23 = _mm256_unpacklo_epi16(y[2], y[3]), b23 = _mm256_unpackhi_epi16(y[2], y[3]);
+        fields[p][0][0] = _mm256_permute4x64_epi64(_mm256_unpacklo_epi32(a01, a23), 0xD8);
+        fields[p][0][1] = _mm256_permute4x64_epi64(_mm256_unpackhi_epi32(a01, a23), 0xD8);
+        fields[p][1][0] = _mm256_permute4x64_epi64(_mm256_unpacklo_epi32(b01, b23), 0xD8);
+        fields[p][1][1] = _mm256_permute4x64_epi64(_mm256_unpackhi_epi32(b01, b23), 0xD8);
+      }
+      auto colourOf = [&](const __m256i& f, __m256 out[4]) {
+        const __m256i col = _mm256_cvtepu16_epi32(_mm256_castsi256_si128(f));
+        if (small_pal) {
+          for (int ch = 0; ch < 4; ++ch) out[ch] = _mm256_permutevar8x32_ps(palc[ch], col);
+        } else {  // each lane's 16-byte colour, transposed (lanes 0-3 and 4-7 in the two halves)
+          alignas(32) int32_t ci[8];
+          _mm256_store_si256(reinterpret_cast<__m256i*>(ci), col);
+          __m256 q[4];
+          for (int l = 0; l < 4; ++l) q[l] = _mm256_loadu2_m128(pc.pal + 4 * ci[l + 4], pc.pal + 4 * ci[l]);
+          const __m256 t0 = _mm256_unpacklo_ps(q[0], q[1]), t1 = _mm256_unpackhi_ps(q[0], q[1]);
+          const __m256 t2 = _mm256_unpacklo_ps(q[2], q[3]), t3 = _mm256_unpackhi_ps(q[2], q[3]);
+          out[0] = _mm256_shuffle_ps(t0, t2, 0x44);
+          out[1] = _mm256_shuffle_ps(t0, t2, 0xEE);
+          out[2] = _mm256_shuffle_ps(t1, t3, 0x44);
+          out[3] = _mm256_shuffle_ps(t1, t3, 0xEE);
+        }
+      };
       __m256 xl[4][7];
-      for (int p = 0; p < 4; ++p) {  // corner pairs q0, q2 (+y), q4 (+z), q6 (+y+z), each with its +x neighbour
+      for (int p = 0; p < 4; ++p) {
         __m256 cv[2][7];
         for (int k = 0; k < 2; ++k) {
-          const __m256i idx = _mm256_add_epi32(rec, voff[2 * p + k]);
-          const __m256i lo = _mm256_i32gather_epi32(pc.vox32, idx, 8);
-          const __m256i hi = _mm256_i32gather_epi32(pc.vox32 + 1, idx, 8);
-          const __m256i col = _mm256_and_si256(lo, mffff);
-          if (small_pal) {
-            for (int ch = 0; ch < 4; ++ch) cv[k][ch] = _mm256_permutevar8x32_ps(palc[ch], col);
-          } else {
-            const __m256i c4 = _mm256_slli_epi32(col, 2);
-            for (int ch = 0; ch < 4; ++ch) cv[k][ch] = _mm256_i32gather_ps(pc.pal + ch, c4, 4);
-          }
-          cv[k][4] = _mm256_cvtepi32_ps(_mm256_srai_epi32(lo, 16));
-          cv[k][5] = _mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(hi, 16), 16));
-          cv[k][6] = _mm256_cvtepi32_ps(_mm256_srai_epi32(hi, 16));
+          colourOf(fields[p][k][0], cv[k]);
+          cv[k][4] = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_extracti128_si256(fields[p][k][0], 1)));
+          cv[k][5] = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_castsi256_si128(fields[p][k][1])));
+          cv[k][6] = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_extracti128_si256(fields[p][k][1], 1)));
         }
         for (int ch = 0; ch < 7; ++ch) xl[p][ch] = lerp8(cv[0][ch], cv[1][ch], rx);
       }

@@ -45,7 +45,8 @@
 //                         (referenceRender: trilinear step 0.1, no termination, opacity
 //                         correction) as reference.png.
 //   Compare/voxlab/fast/eps:E/threads:N  vr.fast (engine/volren/fast.h), the same image model from
-//                         its prepared volume (built once before timing; writes voxlab_fast_eps<E>.png);
+//                         its prepared volume (built once before timing; writes voxlab_fast_eps<E>.png),
+//                         E also `vtk`: exactly VTK's 255/32767;
 //                         fast_noskip/eps:0.01 without empty-space skipping; fast_build the build alone.
 //                         CThead/fast/… and field/fast/… likewise at the oblique views.
 //                         Tuning: VOXLAB_FAST_BLOCK (block edge, default 8) and VOXLAB_FAST_MIN_JUMP
@@ -280,10 +281,15 @@ void writeOrSkip(benchmark::State& state, const Image& img, const std::string& p
   } catch (const std::exception& e) { state.SkipWithError(e.what()); }
 }
 
+// vtkFixedPointVolumeRayCastMapper stops a ray when its remaining transparency, in 15-bit fixed
+// point, falls below 255 (of 32767): the epsilon of VTK's own termination.
+constexpr double kVtkEpsilon = 255.0 / 32767.0;
+
 std::string epsName(double eps) {
   if (eps == 0) return "0";
   if (eps == 0.01) return "0.01";
   if (eps == 0.1) return "0.1";
+  if (eps == kVtkEpsilon) return "vtk";
   return std::to_string(eps);
 }
 
@@ -431,7 +437,7 @@ int main(int argc, char** argv) {
   configure(
       benchmark::RegisterBenchmark("Compare/voxlab/setup", [](benchmark::State& s) { runSetup(s, int(s.range(0))); }));
   // vr.fast: the same image model (levoy_f2b trilinear step 1), prepared volume kept across frames
-  for (double eps : {0.0, 0.01, 0.1}) {
+  for (double eps : {0.0, kVtkEpsilon, 0.01, 0.1}) {
     auto* b =
         benchmark::RegisterBenchmark(("Compare/voxlab/fast/eps:" + epsName(eps)).c_str(), [eps](benchmark::State& s) {
           runFast(s, ctheadData(), kCompareView, fastOptions(eps), int(s.range(0)),

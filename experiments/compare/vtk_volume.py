@@ -24,7 +24,8 @@ What it does
     One warm-up render (gradients, tables, space-leaping volume are built there), then
     --renders timed renders per thread count (mapper.SetNumberOfThreads).
   * voxlab: runs build-vrb/bin/bench_volren --benchmark_filter=Compare (levoy_f2b trilinear
-    step 1, Phong, epsilon 0 / 0.01 / 0.1; identical camera, TF, image size), both the thesis
+    step 1, Phong, epsilon 0 / 0.01 / 0.1, and vr.fast also at VTK's own 255/32767; identical
+    camera, TF, image size), both the thesis
     renderer (vr.levoy, `f2b`) and the fast modern one (vr.fast, `fast`: classification,
     normals and empty-space map built once and kept across frames, as VTK keeps its tables),
     reads its times from the JSON output and its images from results/compare/.
@@ -329,7 +330,7 @@ def main():
             if best is None or e < best[0]:
                 best = (e, dx, dy)
     summary["vtk_best_shift"] = {"rmse": best[0], "dx": best[1], "dy": best[2]}
-    for eps in ("0", "0.01", "0.1"):
+    for eps in ("0", "vtk", "0.01", "0.1"):
         for stem, key in (("voxlab_f2b_eps", "voxlab_eps"), ("voxlab_fast_eps", "voxlab_fast_eps")):
             path = os.path.join(args.out, stem + eps + ".png")
             if not os.path.exists(path):
@@ -362,7 +363,7 @@ def main():
         lines.append("| VTK fixed-point (median of %d; load %.1f) | %d | %.1f | 1.00 | | %.1f | 1.00 | %.4f | %.4f |" %
                      (args.renders, vtk_rows[n]["load_avg"], n, vt, vc, errs["vtk_f2b"]["rmse"], cross["vtk_f2b"]["rmse"]))
         for kind, label in (("f2b/trilinear", "voxlab vr.levoy f2b"), ("fast", "voxlab vr.fast")):
-            for eps in ("0", "0.01", "0.1"):
+            for eps in ("0", "vtk", "0.01", "0.1"):  # vtk: VTK's own termination, 255/32767
                 key = "Compare/voxlab/%s/eps:%s/threads:%d" % (kind, eps, n)
                 if key not in summary["voxlab"]:
                     continue
@@ -380,7 +381,7 @@ def main():
                 else:  # Google Benchmark's CPU time is the main thread's only
                     cs, crs = "n/a", "n/a"
                 lines.append("| %s eps %s | %d | %.1f | %.2f | %s | %s | %s | %.4f | %.4f |" %
-                             (label, eps, n, t, vt / t, prs, cs, crs, e, xe))
+                             (label, "255/32767 (VTK's)" if eps == "vtk" else eps, n, t, vt / t, prs, cs, crs, e, xe))
         for key, label in (("Compare/voxlab/fast_noskip/eps:0.01/threads:%d" % n, "(vr.fast eps 0.01 without empty-space skipping)"),
                            ("Compare/voxlab/setup/threads:%d" % n, "(vr.levoy per-frame toFloat+classify, included above)"),
                            ("Compare/voxlab/fast_build/threads:%d" % n, "(vr.fast build, once per volume + TF; not per frame)")):
