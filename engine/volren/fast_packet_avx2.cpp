@@ -130,7 +130,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
   const __m256d vamb = _mm256_set1_pd(pc.amb), vflat = _mm256_set1_pd(pc.flat), vIp = _mm256_set1_pd(pc.Ip);
   const __m256d vkd = _mm256_set1_pd(pc.kd), vks = _mm256_set1_pd(pc.ks), veps = _mm256_set1_pd(pc.eps);
   const __m256d vZ = _mm256_set1_pd(pc.Z);
-  __m256i vshaded = _mm256_setzero_si256();
+  __m256i vshaded[2] = {_mm256_setzero_si256(), _mm256_setzero_si256()};  // per half, 64-bit lanes
   const __m256i bitv = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
   const __m256 halff = _mm256_set1_ps(0.5f), vinvB = _mm256_set1_ps(pc.invB);
   __m256i vnext = _mm256_load_si256(reinterpret_cast<const __m256i*>(next));
@@ -303,12 +303,7 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
         for (int c = 0; c < 3; ++c)
           vC[c][h] = _mm256_blendv_pd(vC[c][h], _mm256_add_pd(vC[c][h], _mm256_mul_pd(w, halfPd(res[c], h))), valid);
         vo[h] = _mm256_blendv_pd(vo[h], _mm256_mul_pd(vo[h], _mm256_sub_pd(oned, a)), valid);
-        const int vb = _mm256_movemask_pd(valid);
-        vshaded =
-            _mm256_sub_epi32(vshaded, _mm256_set_epi32(h == 1 ? -((vb >> 3) & 1) : 0, h == 1 ? -((vb >> 2) & 1) : 0,
-                                                       h == 1 ? -((vb >> 1) & 1) : 0, h == 1 ? -(vb & 1) : 0,
-                                                       h == 0 ? -((vb >> 3) & 1) : 0, h == 0 ? -((vb >> 2) & 1) : 0,
-                                                       h == 0 ? -((vb >> 1) & 1) : 0, h == 0 ? -(vb & 1) : 0));
+        vshaded[h] = _mm256_sub_epi64(vshaded[h], _mm256_castpd_si256(valid));  // valid lanes are -1
         if (pc.eps > 0)
           tbits |= _mm256_movemask_pd(_mm256_and_pd(valid, _mm256_cmp_pd(vo[h], veps, _CMP_LT_OQ))) << (4 * h);
       }
@@ -330,8 +325,9 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
     if (_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(nw, n1)))) ++n;
     else n = hmin(nw);
   }
-  alignas(32) int32_t ce[8], cj[8], cs[8], csh[8];
-  _mm256_store_si256(reinterpret_cast<__m256i*>(csh), vshaded);
+  alignas(32) int32_t ce[8], cj[8], cs[8];
+  alignas(32) int64_t csh[8];
+  for (int h = 0; h < 2; ++h) _mm256_store_si256(reinterpret_cast<__m256i*>(csh + 4 * h), vshaded[h]);
   if (pc.simd) {
     for (int h = 0; h < 2; ++h) {
       _mm256_store_pd(a_o + 4 * h, vo[h]);
