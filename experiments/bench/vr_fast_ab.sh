@@ -14,7 +14,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROUNDS=${1:-5}
-A=${VOXLAB_BIN_A:?set VOXLAB_BIN_A to the base build's bench_volren}
+A=${VOXLAB_BIN_A:?set VOXLAB_BIN_A to bench_volren of the base build}
 B=${VOXLAB_BIN_B:-build/bin/bench_volren}
 OUT=${VOXLAB_BENCH_OUT:-results/bench/vr_fast_ab.csv}
 THREADS=${VR_AB_THREADS:-1 2}
@@ -49,6 +49,9 @@ for n in names:
     a = {r["round"]: r for r in rows if r["benchmark"] == n and r["build"] == "A"}
     b = {r["round"]: r for r in rows if r["benchmark"] == n and r["build"] == "B"}
     ks = sorted(set(a) & set(b))
+    if not ks:
+        print("%s | only in build %s" % (n, "A" if a else "B"))
+        continue
     q = [float(b[k]["ms"]) / float(a[k]["ms"]) for k in ks]
     same = all(a[k]["samples"] == b[k]["samples"] and a[k]["shaded"] == b[k]["shaded"] for k in ks)
     print("%s | %.3f (%.3f-%.3f) | %.1f | %.1f | %s" % (n, statistics.median(q), min(q), max(q),

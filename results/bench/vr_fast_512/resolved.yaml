@@ -43,7 +43,7 @@ outputs:
   images: none
   volumes: none
 run:
-  git_revision: 08f372ee3881
+  git_revision: 699dfe91a22a-dirty
   compiler: gcc 12.2.0
   cpu: AMD EPYC
   threads: 1
