@@ -110,9 +110,11 @@ set_source_files_properties(engine/voxelise/closest_packet.cpp PROPERTIES COMPIL
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(engine/voxelise/closest_packet_avx2.cpp engine/volren/fast_packet_avx2.cpp
                               PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
+  set_source_files_properties(engine/volren/fast_packet_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-ffp-contract=off;-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-Wno-uninitialized;-Wno-maybe-uninitialized")
 else()
   set_source_files_properties(engine/voxelise/closest_packet_avx2.cpp engine/volren/fast_packet_avx2.cpp
-                              PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+                              engine/volren/fast_packet_avx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif()
 target_link_libraries(voxlab_engine PUBLIC
   TBB::tbb yaml-cpp OpenMeshCore OpenMeshTools embree fmt::fmt ZLIB::ZLIB

@@ -485,10 +485,14 @@ class FastStage : public BuildingStage<volren::FastVolume> {
     i.params.push_back(pInt("block", 8, 1, 256, "cells", "edge of the empty-space skipping blocks"));
     i.params.push_back(query(pBool("skip_empty", true, "skip empty blocks (never changes the image)")));
     i.params.push_back(query(pBool("packets", true,
-                                   "trace packets of 8 neighbouring rays in AVX2 lanes when the CPU has AVX2 "
-                                   "(bit-identical image and counters to one ray at a time)")));
+                                   "trace packets of neighbouring rays in SIMD lanes: 16 (4x4) in AVX-512 registers "
+                                   "when the CPU has AVX-512, else 8 (4x2) in AVX2 (bit-identical image and counters "
+                                   "to one ray at a time)")));
+    i.params.push_back(query(pInt("packet_lanes", 0, 0, 16, "lanes",
+                                  "rays per packet: 0 the widest the CPU runs, 8 (AVX2) or 16 (AVX-512; 8 on CPUs "
+                                  "without it); the same image and counters")));
     i.params.push_back(query(pBool("simd_shading", true,
-                                   "with packets: interpolate and shade the 8 lanes together (bit-identical; "
+                                   "with packets: interpolate and shade the lanes together (bit-identical; "
                                    "integer specular exponent, no opacity correction)")));
     i.params.push_back(query(pBool("compare_levoy", false,
                                    "also render vr.levoy front to back with the same settings (untimed) and report the "
@@ -555,6 +559,7 @@ class FastStage : public BuildingStage<volren::FastVolume> {
     o.skip_empty = p.getBool("skip_empty");
     o.packets = p.getBool("packets");
     o.simd_shading = p.getBool("simd_shading");
+    o.packet_lanes = int(p.getInt("packet_lanes"));
     const auto [lo, hi] = worldBoundsOf(ctx.volume());
     const Camera cam = cameraFromParams(p, lo, hi);
     volren::FastStats st;

@@ -458,6 +458,8 @@ void checkOptions(const FastVolume& fv, const FastOptions& opt) {
   if (opt.opacity_correction && !(opt.opacity_reference > 0)) throw InputError("volren: opacity_reference must be > 0");
   if (opt.tile < 1) throw InputError("volren: tile must be >= 1");
   if (opt.min_jump < 1) throw InputError("volren: min_jump must be >= 1");
+  if (opt.packet_lanes != 0 && opt.packet_lanes != 8 && opt.packet_lanes != 16)
+    throw InputError("volren: packet_lanes must be 0, 8 or 16");
   if (fv.numVoxels() == 0) throw InputError("volren: fast renderer needs a built volume");
 }
 
@@ -755,12 +757,18 @@ inline bool cpuHasAvx2() {
   static const bool has = __builtin_cpu_supports("avx2");
   return has;
 }
+inline bool cpuHasAvx512() {
+  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
+  return has;
+}
 
 bool Frame::packetConst(const FastOptions& opt, PacketConst& pc) const {
   const bool packets = opt.packets && cpuHasAvx2() && fv.numVoxels() < (uint64_t(1) << 31) &&
                        !fv.blockRecords32().empty() && B < (1 << 20) && dims[0] < (int64_t(1) << 20) &&
                        dims[1] < (int64_t(1) << 20) && dims[2] < (int64_t(1) << 20);
   if (!packets) return false;
+  pc.lanes = (opt.packet_lanes == 16 || (opt.packet_lanes == 0 && cpuHasAvx512())) && cpuHasAvx512() ? 16 : 8;
   for (int a = 0; a < 3; ++a) {
     pc.nmax[a] = nmax[a];
     pc.cmax[a] = int32_t(cmax[a]);
@@ -818,17 +826,19 @@ void Frame::renderTile(int x0, int y0, int x1, int y1, const PacketConst* pc, Im
     return;
   }
 #if VOXLAB_FAST_PACKETS
-  // packets of up to 4x2 neighbouring pixels (8 rays in the AVX2 lanes)
+  // packets of up to 4x2 neighbouring pixels (8 rays in the AVX2 lanes) or 4x4 (16 in AVX-512)
   LaneContext lc{this, &st};
-  FastRay lanes[kPacket];
-  for (int y = y0; y < y1; y += 2)
+  FastRay lanes[16];
+  const int ph = pc->lanes / 4;
+  for (int y = y0; y < y1; y += ph)
     for (int x = x0; x < x1; x += 4) {
       int nl = 0;
-      for (int yy = y; yy < std::min(y1, y + 2); ++yy)
+      for (int yy = y; yy < std::min(y1, y + ph); ++yy)
         for (int xx = x; xx < std::min(x1, x + 4); ++xx)
           if (setupRay(xx, yy, img.pixel(xx, yy), st, lanes[nl])) ++nl;
       if (nl == 0) continue;
-      marchPacketAvx2(*pc, lanes, nl, st.terminated_rays, &shadeLane, &lc);
+      if (pc->lanes == 16) marchPacketAvx512(*pc, lanes, nl, st.terminated_rays, &shadeLane, &lc);
+      else marchPacketAvx2(*pc, lanes, nl, st.terminated_rays, &shadeLane, &lc);
       for (int l = 0; l < nl; ++l) finishRay(lanes[l], st);
     }
 #endif

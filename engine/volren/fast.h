@@ -179,6 +179,10 @@ struct FastOptions {
   /// AVX2 (x86-64): the same samples, jumps, counters and bit-identical image as one ray at a
   /// time (false), only faster.
   bool packets = true;
+  /// Lanes per packet: 0 the widest the CPU runs (16 in AVX-512 registers, 4x4 pixels, when it
+  /// has AVX-512 F/BW/DQ/VL; else 8, 4x2), 8 or 16 to choose (16 without AVX-512 runs 8). The
+  /// same image and counters whatever the choice.
+  int packet_lanes = 0;
   /// With packets: interpolate and shade the lanes' samples together in AVX2 (same operations
   /// as one at a time: bit-identical); used with an integer specular exponent 0..64 and without
   /// opacity correction (otherwise each lane's sample is shaded on its own).

@@ -41,6 +41,7 @@ struct PacketConst {
   int32_t sy, sz, nbx, nbxy;
   int B, min_jump;
   bool skip;
+  int lanes = 8;  // 8: marchPacketAvx2, 16: marchPacketAvx512
   const uint8_t* dist;    // padded by 4 bytes (32-bit gathers of single bytes)
   const uint32_t* occ32;  // the occupancy words as 32-bit halves (little-endian)
   float invB = 1;         // 1 / B: block of cell i = int((i + 0.5f) * invB), exact for i + B < 2^22
@@ -65,6 +66,10 @@ struct PacketConst {
 /// lane by lane the same operations) or one lane at a time by `shade`, so the image is
 /// bit-identical to marchRay's. `terminated`: rays stopped by adaptive termination (lane shading).
 void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& terminated, LaneShade shade, void* shade_ctx);
+/// The same for up to 16 rays in AVX-512 registers (CPUs with AVX-512 F/BW/DQ/VL): every lane
+/// bit-identical to marchRay as above.
+void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& terminated, LaneShade shade,
+                       void* shade_ctx);
 #endif
 
 }  // namespace voxlab::volren::fast_internal

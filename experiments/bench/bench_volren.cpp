@@ -50,7 +50,7 @@
 //                         fast_noskip/eps:0.01 without empty-space skipping; fast_build the build alone.
 //                         CThead/fast/… and field/fast/… likewise at the oblique views.
 //                         Tuning: VOXLAB_FAST_BLOCK (block edge, default 8) and VOXLAB_FAST_MIN_JUMP
-//                         (FastOptions::min_jump, default 2); counters skipped, block_skips, shaded,
+//                         (FastOptions::min_jump, default 2), VOXLAB_FAST_LANES (packet_lanes); counters skipped, block_skips, shaded,
 //                         levoy_maxdiff (largest channel difference to render() levoy_f2b, untimed).
 //   Compare/voxlab/setup/threads:N  the per-render preprocessing inside render() alone
 //                         (toFloat + classifyVoxels of all 7.4 M voxels): voxlab re-does it every
@@ -350,6 +350,8 @@ volren::FastOptions fastOptions(double eps, bool skip = true) {
   if (pk && *pk) o.packets = std::atoi(pk) != 0;
   const char* ss = std::getenv("VOXLAB_FAST_SIMD_SHADING");  // tuning: FastOptions::simd_shading
   if (ss && *ss) o.simd_shading = std::atoi(ss) != 0;
+  const char* ln = std::getenv("VOXLAB_FAST_LANES");  // tuning: FastOptions::packet_lanes (0, 8 or 16)
+  if (ln && *ln) o.packet_lanes = std::atoi(ln);
   return o;
 }
 

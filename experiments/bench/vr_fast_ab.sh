@@ -10,7 +10,9 @@
 #     -DCMAKE_BUILD_TYPE=Release -DVOXLAB_BUILD_TESTS=OFF && ninja -C /tmp/base/build bench_volren
 #   VOXLAB_BIN_A=/tmp/base/build/bin/bench_volren bash experiments/bench/vr_fast_ab.sh [ROUNDS]
 #   VOXLAB_BIN_B (default build/bin/bench_volren), VOXLAB_BENCH_OUT (default
-#   results/bench/vr_fast_ab.csv), VR_AB_THREADS (default "1 2").
+#   results/bench/vr_fast_ab.csv), VR_AB_THREADS (default "1 2"); VOXLAB_ENV_A / VOXLAB_ENV_B:
+#   environment settings for one side, e.g. one binary with VOXLAB_ENV_A=VOXLAB_FAST_LANES=8
+#   VOXLAB_ENV_B=VOXLAB_FAST_LANES=16 (8- against 16-lane packets).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 ROUNDS=${1:-5}
@@ -26,9 +28,10 @@ echo "round,build,benchmark,ms,samples,shaded,load" > "$OUT"
 for r in $(seq 1 "$ROUNDS"); do
   for side in A B; do
     bin=$A
-    [ "$side" = B ] && bin=$B
+    envs=${VOXLAB_ENV_A:-}
+    if [ "$side" = B ]; then bin=$B; envs=${VOXLAB_ENV_B:-}; fi
     load=$(cut -d' ' -f1 /proc/loadavg)
-    VOXLAB_BENCH_NO_RMSE=1 VOXLAB_COMPARE_DIR="$TMP" "$bin" --benchmark_filter="$filter" --benchmark_min_time=1 \
+    env $envs VOXLAB_BENCH_NO_RMSE=1 VOXLAB_COMPARE_DIR="$TMP" "$bin" --benchmark_filter="$filter" --benchmark_min_time=1 \
       --benchmark_out="$TMP/r.json" --benchmark_out_format=json > /dev/null 2> "$TMP/err" || { cat "$TMP/err"; exit 1; }
     python3 - "$TMP/r.json" "$r" "$side" "$load" >> "$OUT" <<'PY'
 import json, sys

@@ -190,12 +190,15 @@ TEST(VrFast, PacketsBitIdenticalToOneRayAtATime) {
           one.tile = variant == 2 ? 7 : 16;
           FastStats s1;
           const Image a = renderFast(fv, cam, one, &s1);
-          for (int path = 0; path < 5; ++path) {  // packets with and without simd, per layout; one ray bricked
+          // packets of 8 and of 16 lanes (16: AVX-512 CPUs, else 8 again), with and without lane
+          // shading, per layout; then one ray at a time on bricks
+          for (int path = 0; path < 9; ++path) {
             FastOptions pk = one;
-            pk.packets = path < 4;
+            pk.packets = path < 8;
             pk.simd_shading = path % 2 == 0;
+            pk.packet_lanes = path % 4 < 2 ? 8 : 16;
             FastStats s2;
-            const Image b = renderFast(path < 2 ? fv : fb, cam, pk, &s2);
+            const Image b = renderFast(path < 4 ? fv : fb, cam, pk, &s2);
             EXPECT_TRUE(sameBytes(a, b)) << view << " variant " << variant << " path " << path;
             EXPECT_EQ(s1.samples, s2.samples);
             EXPECT_EQ(s1.samples_skipped, s2.samples_skipped);
@@ -209,7 +212,7 @@ TEST(VrFast, PacketsBitIdenticalToOneRayAtATime) {
       }
     }
   }
-  EXPECT_EQ(checked, 2 * 2 * 3 * 6 * 5);
+  EXPECT_EQ(checked, 2 * 2 * 3 * 6 * 9);
 }
 
 // Post-classification: a different image from pre-classification (sharper boundaries), and each
