@@ -44,7 +44,7 @@
 // any thread count.
 //
 // Packets (FastOptions::packets, default on; x86-64 CPUs with AVX2, detected at run time — the
-// build has no -march flag; only fast_packet_avx2.cpp is compiled with -mavx2):
+// build has no -march flag; only the packet files are compiled with -mavx2 / -mavx512*):
 // the rays of 4x2 neighbouring pixels of a tile are traced together, one ray per AVX2 lane.
 // Each lane visits exactly the samples of the one-ray loop, with the same double operations in
 // the same order (no FMA), takes the same jumps and counts the same; the packet steps to the
@@ -57,10 +57,14 @@
 // samples of the lanes are interpolated (each lane's 4 corner pairs read as 16-byte loads and
 // transposed into one vector per field; the palette through a register permute when it has <= 8
 // colours, else per-lane 16-byte loads transposed), shaded and composited in the lanes, again
-// with the one-ray operations in the same order. The image and every counter are therefore bit-identical to
-// packets = false (tested for both projections, steps, termination, opacity correction, depth
-// cue, tiles, min_jump, skipping, exponents and palettes of > 8 colours). Without AVX2 the
-// one-ray path runs.
+// with the one-ray operations in the same order. The image and every counter are therefore
+// bit-identical to packets = false (tested for both projections, steps, termination, opacity
+// correction, depth cue, tiles, min_jump, skipping, exponents and palettes of > 8 colours).
+// On CPUs with AVX-512 F/BW/DQ/VL, packets are 4x4 pixels of 16 lanes in 512-bit registers
+// (fast_packet_avx512.cpp, compiled alone with those flags): the same lane arithmetic, so the
+// same image and counters (tested against 8 lanes and one ray), in fewer instructions, which
+// is what bounds the packet path (results/bench/RESULTS_vr_fast.md). Without AVX2 the one-ray
+// path runs.
 #pragma once
 
 #include <cstdint>

@@ -41,7 +41,7 @@ struct PacketConst {
   int32_t sy, sz, nbx, nbxy;
   int B, min_jump;
   bool skip;
-  int lanes = 8;  // 8: marchPacketAvx2, 16: marchPacketAvx512
+  int lanes = 8;          // 8: marchPacketAvx2, 16: marchPacketAvx512
   const uint8_t* dist;    // padded by 4 bytes (32-bit gathers of single bytes)
   const uint32_t* occ32;  // the occupancy words as 32-bit halves (little-endian)
   float invB = 1;         // 1 / B: block of cell i = int((i + 0.5f) * invB), exact for i + B < 2^22

@@ -185,7 +185,8 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
       for (int h = 0; h < 2; ++h) {
         __m512d texit = inf;
         for (int a = 0; a < 3; ++a) {
-          const __m512d te = _mm512_mul_pd(_mm512_sub_pd(_mm512_cvtepi32_pd(half(bound[a], h)), vp0[a][h]), vinvd[a][h]);
+          const __m512d te =
+              _mm512_mul_pd(_mm512_sub_pd(_mm512_cvtepi32_pd(half(bound[a], h)), vp0[a][h]), vinvd[a][h]);
           texit = _mm512_mask_blend_pd(__mmask8(zero[a] >> (8 * h)), _mm512_min_pd(te, texit), texit);
         }
         const __m512d m =
@@ -203,7 +204,7 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
     veval = _mm512_mask_add_epi32(veval, evalm, veval, one);
     // lanes past their last sample are done (kDone >= every end)
     nw = _mm512_mask_blend_epi32(_mm512_cmpgt_epi32_mask(vendi, nw), vdone, nw);
-    int tbits = 0;  // lanes terminated at n
+    int tbits = 0;                         // lanes terminated at n
     __m512i rec = _mm512_setzero_si512();  // the record of each lane's cell base: its block's first + local
     if (need) {
       __m512i local = _mm512_sub_epi32(ii[0], _mm512_mullo_epi32(bi[0], vB));
@@ -249,11 +250,10 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
         const __m512i a01 = _mm512_unpacklo_epi16(y[0], y[1]), b01 = _mm512_unpackhi_epi16(y[0], y[1]);
         const __m512i a23 = _mm512_unpacklo_epi16(y[2], y[3]), b23 = _mm512_unpackhi_epi16(y[2], y[3]);
         // [corner k][0: colour | n0, 1: n1 | n2]: 16 lanes of 16 bits per 256-bit half
-        const __m512i fields[2][2] = {
-            {_mm512_permutexvar_epi64(qorder, _mm512_unpacklo_epi32(a01, a23)),
-             _mm512_permutexvar_epi64(qorder, _mm512_unpackhi_epi32(a01, a23))},
-            {_mm512_permutexvar_epi64(qorder, _mm512_unpacklo_epi32(b01, b23)),
-             _mm512_permutexvar_epi64(qorder, _mm512_unpackhi_epi32(b01, b23))}};
+        const __m512i fields[2][2] = {{_mm512_permutexvar_epi64(qorder, _mm512_unpacklo_epi32(a01, a23)),
+                                       _mm512_permutexvar_epi64(qorder, _mm512_unpackhi_epi32(a01, a23))},
+                                      {_mm512_permutexvar_epi64(qorder, _mm512_unpacklo_epi32(b01, b23)),
+                                       _mm512_permutexvar_epi64(qorder, _mm512_unpackhi_epi32(b01, b23))}};
         __m512 cv[2][7];
         for (int k = 0; k < 2; ++k) {
           colourOf(fields[k][0], cv[k]);
