@@ -193,7 +193,9 @@ std::vector<uint8_t> blockDistances(const Index3& nb, const std::vector<uint8_t>
           d = uint8_t(std::min(best, 255));
         }
   }
-  dist.resize(dist.size() + 4, 0);  // padding: renderFast's packets read bytes by 32-bit gathers
+  // 4 bytes past the last block: once read by 32-bit gathers, now by one byte per lane; kept so
+  // that the prepared data's byte count (structure_bytes) stays as published
+  dist.resize(dist.size() + 4, 0);
   return dist;
 }
 
@@ -236,8 +238,8 @@ Records makeRecords(const Ctx& c, const uint16_t* colour, int B, const Index3& n
                     RecordLayout layout) {
   const Index3 dims{c.n[0], c.n[1], c.n[2]};
   const int64_t P = B + 1, P3 = P * P * P;
-  uint64_t nonempty = 0;
-  for (uint8_t e : empty) nonempty += e ? 0 : 1;
+  const uint64_t nonempty = uint64_t(std::count(empty.begin(), empty.end(), uint8_t(0)));
+  auto blockOf = [&](int64_t q) { return Index3{q % nb[0], (q / nb[0]) % nb[1], q / (nb[0] * nb[1])}; };
   const uint64_t voxels = uint64_t(dims[0] * dims[1] * dims[2]);
   const bool bricked =
       layout == RecordLayout::bricked || (layout == RecordLayout::automatic && nonempty * uint64_t(P3) < voxels);
@@ -269,13 +271,14 @@ Records makeRecords(const Ctx& c, const uint16_t* colour, int B, const Index3& n
   }
   r.vox.assign(filled.size() * size_t(P3), FastVolume::Voxel{0, {0, 0, 0}});  // slots past the volume: never read
   for (int64_t q : filled) {
-    const int64_t b[3] = {q % nb[0], (q / nb[0]) % nb[1], q / (nb[0] * nb[1])};
+    const Index3 b = blockOf(q);
     uint64_t m = 1;
     for (int a = 0; a < 3; ++a) m *= uint64_t(std::min<int64_t>(P, dims[size_t(a)] - b[a] * B));
     r.filled += m;
   }
   tbb::parallel_for(size_t(0), filled.size(), [&](size_t f) {
-    const int64_t q = filled[f], b[3] = {q % nb[0], (q / nb[0]) % nb[1], q / (nb[0] * nb[1])};
+    const int64_t q = filled[f];
+    const Index3 b = blockOf(q);
     FastVolume::Voxel* brick = r.vox.data() + r.base[size_t(q)];
     for (int64_t lk = 0; lk < P && b[2] * B + lk < dims[2]; ++lk)
       for (int64_t lj = 0; lj < P && b[1] * B + lj < dims[1]; ++lj)
@@ -768,7 +771,7 @@ bool Frame::packetConst(const FastOptions& opt, PacketConst& pc) const {
                        !fv.blockRecords32().empty() && B < (1 << 20) && dims[0] < (int64_t(1) << 20) &&
                        dims[1] < (int64_t(1) << 20) && dims[2] < (int64_t(1) << 20);
   if (!packets) return false;
-  pc.lanes = (opt.packet_lanes == 16 || (opt.packet_lanes == 0 && cpuHasAvx512())) && cpuHasAvx512() ? 16 : 8;
+  pc.lanes = opt.packet_lanes != kPacket && cpuHasAvx512() ? kWidePacket : kPacket;  // 0: the widest
   for (int a = 0; a < 3; ++a) {
     pc.nmax[a] = nmax[a];
     pc.cmax[a] = int32_t(cmax[a]);
@@ -828,7 +831,7 @@ void Frame::renderTile(int x0, int y0, int x1, int y1, const PacketConst* pc, Im
 #if VOXLAB_FAST_PACKETS
   // packets of up to 4x2 neighbouring pixels (8 rays in the AVX2 lanes) or 4x4 (16 in AVX-512)
   LaneContext lc{this, &st};
-  FastRay lanes[16];
+  FastRay lanes[kWidePacket];
   const int ph = pc->lanes / 4;
   for (int y = y0; y < y1; y += ph)
     for (int x = x0; x < x1; x += 4) {
@@ -837,7 +840,7 @@ void Frame::renderTile(int x0, int y0, int x1, int y1, const PacketConst* pc, Im
         for (int xx = x; xx < std::min(x1, x + 4); ++xx)
           if (setupRay(xx, yy, img.pixel(xx, yy), st, lanes[nl])) ++nl;
       if (nl == 0) continue;
-      if (pc->lanes == 16) marchPacketAvx512(*pc, lanes, nl, st.terminated_rays, &shadeLane, &lc);
+      if (pc->lanes == kWidePacket) marchPacketAvx512(*pc, lanes, nl, st.terminated_rays, &shadeLane, &lc);
       else marchPacketAvx2(*pc, lanes, nl, st.terminated_rays, &shadeLane, &lc);
       for (int l = 0; l < nl; ++l) finishRay(lanes[l], st);
     }

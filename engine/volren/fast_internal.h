@@ -28,7 +28,8 @@ struct FastRay {
   float* out;
 };
 
-constexpr int kPacket = 8;
+constexpr int kPacket = 8;       // rays of an AVX2 packet (4x2 pixels)
+constexpr int kWidePacket = 16;  // rays of an AVX-512 packet (4x4 pixels)
 
 /// Shades sample n of ray r in the occupied cell whose base corner is record rec, with fractions
 /// rr; true when the ray terminates. `ctx`: the caller's frame (renderFast's shadeSample behind it).
@@ -41,11 +42,11 @@ struct PacketConst {
   int32_t sy, sz, nbx, nbxy;
   int B, min_jump;
   bool skip;
-  int lanes = 8;          // 8: marchPacketAvx2, 16: marchPacketAvx512
-  const uint8_t* dist;    // padded by 4 bytes (32-bit gathers of single bytes)
+  int lanes = kPacket;    // kPacket: marchPacketAvx2, kWidePacket: marchPacketAvx512
+  const uint8_t* dist;    // block distances (one byte per block)
   const uint32_t* occ32;  // the occupancy words as 32-bit halves (little-endian)
   float invB = 1;         // 1 / B: block of cell i = int((i + 0.5f) * invB), exact for i + B < 2^22
-  // Shading in the lanes (simd): shade()'s arithmetic for 8 rays at once; else `shade` per lane.
+  // Shading in the lanes (simd): shade()'s arithmetic for all lanes at once; else `shade` per lane.
   bool simd = false;
   const int* vox32 = nullptr;      // the voxel records as pairs of 32-bit words
   const int32_t* rbase = nullptr;  // per block: its first record (FastVolume::blockRecords32)

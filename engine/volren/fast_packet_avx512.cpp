@@ -16,7 +16,7 @@
 namespace voxlab::volren::fast_internal {
 namespace {
 
-constexpr int kLanes = 16;
+constexpr int kLanes = kWidePacket;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 inline __m512 lerp16(__m512 lo, __m512 hi, __m512 t) {
