@@ -135,6 +135,11 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
   const __m256 halff = _mm256_set1_ps(0.5f), vinvB = _mm256_set1_ps(pc.invB);
   __m256i vnext = _mm256_load_si256(reinterpret_cast<const __m256i*>(next));
   int32_t n = hmin(vnext);
+  // A block spans B samples of a ray, so the lanes' blocks mostly stay from one sample to the next:
+  // their distances and record offsets are looked up again only when one of them changes.
+  const __m256i allones = _mm256_set1_epi32(-1);
+  __m256i c_bl = allones, c_d = _mm256_setzero_si256(), c_rb = _mm256_setzero_si256();
+  bool have_d = false, have_rb = false;
   // The packet visits sample n (the smallest next sample of its lanes); the lanes whose next
   // sample is n take it. n + 1 follows unless no lane continues there (then the minimum):
   // a branch, not a data dependence on the gathers, so the steps overlap.
@@ -168,8 +173,16 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       bi[a] = _mm256_cvttps_epi32(_mm256_mul_ps(_mm256_add_ps(_mm256_cvtepi32_ps(ii[a]), halff), vinvB));
     const __m256i bl =
         _mm256_add_epi32(bi[0], _mm256_add_epi32(_mm256_mullo_epi32(bi[1], vnbx), _mm256_mullo_epi32(bi[2], vnbxy)));
+    if (!_mm256_testc_si256(_mm256_cmpeq_epi32(bl, c_bl), allones)) {  // a lane entered another block
+      c_bl = bl;
+      have_d = have_rb = false;
+    }
     if (pc.skip) {
-      d = gather8(pc.dist, bl);
+      if (!have_d) {
+        c_d = gather8(pc.dist, bl);
+        have_d = true;
+      }
+      d = c_d;
       jm = _mm256_and_si256(at, _mm256_cmpgt_epi32(d, vmj));
     }
     const __m256i evalm = _mm256_andnot_si256(jm, at);
@@ -216,7 +229,11 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       __m256i local = _mm256_sub_epi32(ii[0], _mm256_mullo_epi32(bi[0], vB));
       local = _mm256_add_epi32(local, _mm256_mullo_epi32(_mm256_sub_epi32(ii[1], _mm256_mullo_epi32(bi[1], vB)), vrsy));
       local = _mm256_add_epi32(local, _mm256_mullo_epi32(_mm256_sub_epi32(ii[2], _mm256_mullo_epi32(bi[2], vB)), vrsz));
-      rec = _mm256_add_epi32(gather8(pc.rbase, bl), local);
+      if (!have_rb) {
+        c_rb = gather8(pc.rbase, bl);
+        have_rb = true;
+      }
+      rec = _mm256_add_epi32(c_rb, local);
     }
     if (bits && pc.simd) {
       // shadeSample's interpolation, shading and compositing, lane by lane the same operations
@@ -225,18 +242,24 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       // The 4 corner pairs of each lane: 16 bytes each (a record and its +x neighbour), loaded
       // per lane and transposed into one vector per field. Sixteen 8-lane gathers of the same
       // words made CThead's eps-0 frame 1.24x slower (results/bench/RESULTS_vr_fast.md).
-      alignas(32) int32_t lrec[8];
-      _mm256_store_si256(reinterpret_cast<__m256i*>(lrec), rec);
-      const char* vb = reinterpret_cast<const char*>(pc.vox32);
-      const size_t poff[4] = {0, size_t(pc.rsy), size_t(pc.rsz), size_t(pc.rsz) + size_t(pc.rsy)};
+      // each lane's record address, made in the vector unit: one scalar load per lane and row
+      alignas(32) const char* lp[8];
+      const __m256i vbase = _mm256_set1_epi64x(int64_t(reinterpret_cast<uintptr_t>(pc.vox32)));
+      _mm256_store_si256(
+          reinterpret_cast<__m256i*>(lp),
+          _mm256_add_epi64(vbase, _mm256_slli_epi64(_mm256_cvtepi32_epi64(_mm256_castsi256_si128(rec)), 3)));
+      _mm256_store_si256(
+          reinterpret_cast<__m256i*>(lp + 4),
+          _mm256_add_epi64(vbase, _mm256_slli_epi64(_mm256_cvtepi32_epi64(_mm256_extracti128_si256(rec, 1)), 3)));
+      const size_t poff[4] = {0, 8 * size_t(pc.rsy), 8 * size_t(pc.rsz), 8 * (size_t(pc.rsz) + size_t(pc.rsy))};
       // [pair p][corner k of the pair][0: colour | n0, 1: n1 | n2]: 8 lanes of 16 bits per half;
       // pairs q0, q2 (+y), q4 (+z), q6 (+y+z), each corner k = 1 the +x neighbour of k = 0
       __m256i fields[4][2][2];
       for (int p = 0; p < 4; ++p) {
         __m256i y[4];  // lane l in the low half, lane l + 4 in the high half
         for (int l = 0; l < 4; ++l)
-          y[l] = _mm256_loadu2_m128i(reinterpret_cast<const __m128i*>(vb + 8 * (size_t(lrec[l + 4]) + poff[p])),
-                                     reinterpret_cast<const __m128i*>(vb + 8 * (size_t(lrec[l]) + poff[p])));
+          y[l] = _mm256_loadu2_m128i(reinterpret_cast<const __m128i*>(lp[l + 4] + poff[p]),
+                                     reinterpret_cast<const __m128i*>(lp[l] + poff[p]));
         const __m256i a01 = _mm256_unpacklo_epi16(y[0], y[1]), b01 = _mm256_unpackhi_epi16(y[0], y[1]);
         const __m256i a23 = _mm256_unpacklo_epi16(y[2], y[3]), b23 = _mm256_unpackhi_epi16(y[2], y[3]);
         fields[p][0][0] = _mm256_permute4x64_epi64(_mm256_unpacklo_epi32(a01, a23), 0xD8);

@@ -29,7 +29,8 @@ inline __m512d halfPd(__m512 v, int h) {
 inline __m512i join(__m256i lo, __m256i hi) { return _mm512_inserti64x4(_mm512_castsi256_si512(lo), hi, 1); }
 inline __m256i half(__m512i v, int h) { return h == 0 ? _mm512_castsi512_si256(v) : _mm512_extracti64x4_epi64(v, 1); }
 
-/// v[idx[l]] for the 16 lanes by scalar loads (as gather8 of the 8-lane path).
+/// v[idx[l]] for the 16 lanes by scalar loads: the block distances are bytes, which a hardware
+/// gather does not read.
 template <typename T>
 inline __m512i gather16(const T* v, __m512i idx) {
   alignas(64) int32_t i[kLanes], o[kLanes];
@@ -132,6 +133,10 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
   alignas(64) float s_rr[3][kLanes];
   __m512i vnext = _mm512_load_si512(next);
   int32_t n = _mm512_reduce_min_epi32(vnext);
+  // A block spans B samples of a ray, so the lanes' blocks mostly stay from one sample to the next:
+  // their distances and record offsets are looked up again only when one of them changes.
+  __m512i c_bl = _mm512_set1_epi32(-1), c_d = _mm512_setzero_si512(), c_rb = _mm512_setzero_si512();
+  bool have_d = false, have_rb = false;
   // As marchPacketAvx2: the packet visits the smallest next sample of its lanes.
   while (n != kDone) {
     const __m512i vn = _mm512_set1_epi32(n);
@@ -158,14 +163,23 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
     }
     const __m512i base =
         _mm512_add_epi32(ii[0], _mm512_add_epi32(_mm512_mullo_epi32(ii[1], vsy), _mm512_mullo_epi32(ii[2], vsz)));
-    const __m512i word = gather16(pc.occ32, _mm512_srli_epi32(base, 5));
+    // one hardware gather: its latency overlaps the block lookups below (scalar loads were slower)
+    const __m512i word = _mm512_i32gather_epi32(_mm512_srli_epi32(base, 5), pc.occ32, 4);
     const __mmask16 occ = _mm512_test_epi32_mask(_mm512_srlv_epi32(word, _mm512_and_si512(base, m31)), one);
     const __m512i bl =
         _mm512_add_epi32(bi[0], _mm512_add_epi32(_mm512_mullo_epi32(bi[1], vnbx), _mm512_mullo_epi32(bi[2], vnbxy)));
+    if (_mm512_cmpneq_epi32_mask(bl, c_bl)) {  // a lane entered another block: its lookups are stale
+      c_bl = bl;
+      have_d = have_rb = false;
+    }
     __m512i d = _mm512_setzero_si512();
     __mmask16 jm = 0;
     if (pc.skip) {
-      d = gather16(pc.dist, bl);
+      if (!have_d) {
+        c_d = gather16(pc.dist, bl);
+        have_d = true;
+      }
+      d = c_d;
       jm = at & _mm512_cmpgt_epi32_mask(d, vmj);
     }
     const __mmask16 evalm = at & __mmask16(~jm);
@@ -210,16 +224,23 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
       __m512i local = _mm512_sub_epi32(ii[0], _mm512_mullo_epi32(bi[0], vB));
       local = _mm512_add_epi32(local, _mm512_mullo_epi32(_mm512_sub_epi32(ii[1], _mm512_mullo_epi32(bi[1], vB)), vrsy));
       local = _mm512_add_epi32(local, _mm512_mullo_epi32(_mm512_sub_epi32(ii[2], _mm512_mullo_epi32(bi[2], vB)), vrsz));
-      rec = _mm512_add_epi32(gather16(pc.rbase, bl), local);
+      if (!have_rb) {
+        c_rb = _mm512_i32gather_epi32(bl, pc.rbase, 4);
+        have_rb = true;
+      }
+      rec = _mm512_add_epi32(c_rb, local);
     }
     if (need && pc.simd) {
       // shadeSample's interpolation, shading and compositing, lane by lane the same operations
       __m512 rr[3];
       for (int a = 0; a < 3; ++a) rr[a] = _mm512_insertf32x8(_mm512_castps256_ps512(rh[a][0]), rh[a][1], 1);
-      alignas(64) int32_t lrec[kLanes];
-      _mm512_store_si512(lrec, rec);
-      const char* vb = reinterpret_cast<const char*>(pc.vox32);
-      const size_t poff[4] = {0, size_t(pc.rsy), size_t(pc.rsz), size_t(pc.rsz) + size_t(pc.rsy)};
+      // each lane's record address, made in the vector unit: one scalar load per lane and row
+      alignas(64) const char* lp[kLanes];
+      const __m512i vbase = _mm512_set1_epi64(int64_t(reinterpret_cast<uintptr_t>(pc.vox32)));
+      for (int h = 0; h < 2; ++h)
+        _mm512_store_si512(lp + 8 * h,
+                           _mm512_add_epi64(vbase, _mm512_slli_epi64(_mm512_cvtepi32_epi64(half(rec, h)), 3)));
+      const size_t poff[4] = {0, 8 * size_t(pc.rsy), 8 * size_t(pc.rsz), 8 * (size_t(pc.rsz) + size_t(pc.rsy))};
       auto colourOf = [&](__m512i f, __m512 out[4]) {
         const __m512i col = _mm512_cvtepu16_epi32(_mm512_castsi512_si256(f));
         if (small_pal) {
@@ -245,8 +266,7 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
       for (int p = 0; p < 4; ++p) {  // corner pairs q0, q2 (+y), q4 (+z), q6 (+y+z), each with its +x neighbour
         __m512i y[4];                // lanes l, l + 4, l + 8, l + 12 in the four 128-bit parts
         for (int l = 0; l < 4; ++l)
-          y[l] = rows4(vb + 8 * (size_t(lrec[l]) + poff[p]), vb + 8 * (size_t(lrec[l + 4]) + poff[p]),
-                       vb + 8 * (size_t(lrec[l + 8]) + poff[p]), vb + 8 * (size_t(lrec[l + 12]) + poff[p]));
+          y[l] = rows4(lp[l] + poff[p], lp[l + 4] + poff[p], lp[l + 8] + poff[p], lp[l + 12] + poff[p]);
         const __m512i a01 = _mm512_unpacklo_epi16(y[0], y[1]), b01 = _mm512_unpackhi_epi16(y[0], y[1]);
         const __m512i a23 = _mm512_unpacklo_epi16(y[2], y[3]), b23 = _mm512_unpackhi_epi16(y[2], y[3]);
         // [corner k][0: colour | n0, 1: n1 | n2]: 16 lanes of 16 bits per 256-bit half
