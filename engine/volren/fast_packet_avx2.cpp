@@ -239,9 +239,13 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       // shadeSample's interpolation, shading and compositing, lane by lane the same operations
       const __m256 rx = _mm256_set_m128(rh[0][1], rh[0][0]), ry = _mm256_set_m128(rh[1][1], rh[1][0]),
                    rz = _mm256_set_m128(rh[2][1], rh[2][0]);
-      // The 4 corner pairs of each lane: 16 bytes each (a record and its +x neighbour), loaded
-      // per lane and transposed into one vector per field. Sixteen 8-lane gathers of the same
-      // words made CThead's eps-0 frame 1.24x slower (results/bench/RESULTS_vr_fast.md).
+      // Samples on a lattice plane (a zero fraction along an axis in every lane that shades, as on
+      // every sample of an axis-aligned view at a whole-voxel step) weigh the corners beyond the
+      // plane by zero: lerp(lo, hi, 0) is lo, so those corners are neither read nor interpolated
+      // and the result is the same (tested).
+      const bool on_x = !(bits & _mm256_movemask_ps(_mm256_cmp_ps(rx, zf, _CMP_NEQ_UQ))),
+                 on_y = !(bits & _mm256_movemask_ps(_mm256_cmp_ps(ry, zf, _CMP_NEQ_UQ))),
+                 on_z = !(bits & _mm256_movemask_ps(_mm256_cmp_ps(rz, zf, _CMP_NEQ_UQ)));
       // each lane's record address, made in the vector unit: one scalar load per lane and row
       alignas(32) const char* lp[8];
       const __m256i vbase = _mm256_set1_epi64x(int64_t(reinterpret_cast<uintptr_t>(pc.vox32)));
@@ -254,8 +258,12 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       const size_t poff[4] = {0, 8 * size_t(pc.rsy), 8 * size_t(pc.rsz), 8 * (size_t(pc.rsz) + size_t(pc.rsy))};
       // [pair p][corner k of the pair][0: colour | n0, 1: n1 | n2]: 8 lanes of 16 bits per half;
       // pairs q0, q2 (+y), q4 (+z), q6 (+y+z), each corner k = 1 the +x neighbour of k = 0
+      // The 4 corner pairs of each lane: 16 bytes each (a record and its +x neighbour), loaded
+      // per lane and transposed into one vector per field. Sixteen 8-lane gathers of the same
+      // words made CThead's eps-0 frame 1.24x slower (results/bench/RESULTS_vr_fast.md).
       __m256i fields[4][2][2];
       for (int p = 0; p < 4; ++p) {
+        if ((on_y && (p & 1)) || (on_z && (p & 2))) continue;
         __m256i y[4];  // lane l in the low half, lane l + 4 in the high half
         for (int l = 0; l < 4; ++l)
           y[l] = _mm256_loadu2_m128i(reinterpret_cast<const __m128i*>(lp[l + 4] + poff[p]),
@@ -286,18 +294,21 @@ void marchPacketAvx2(const PacketConst& pc, FastRay* R, int nl, uint64_t& termin
       };
       __m256 xl[4][7];
       for (int p = 0; p < 4; ++p) {
+        if ((on_y && (p & 1)) || (on_z && (p & 2))) continue;
         __m256 cv[2][7];
-        for (int k = 0; k < 2; ++k) {
+        for (int k = 0; k < (on_x ? 1 : 2); ++k) {
           colourOf(fields[p][k][0], cv[k]);
           cv[k][4] = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_extracti128_si256(fields[p][k][0], 1)));
           cv[k][5] = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_castsi256_si128(fields[p][k][1])));
           cv[k][6] = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm256_extracti128_si256(fields[p][k][1], 1)));
         }
-        for (int ch = 0; ch < 7; ++ch) xl[p][ch] = lerp8(cv[0][ch], cv[1][ch], rx);
+        for (int ch = 0; ch < 7; ++ch) xl[p][ch] = on_x ? cv[0][ch] : lerp8(cv[0][ch], cv[1][ch], rx);
       }
       __m256 res[7];
-      for (int ch = 0; ch < 7; ++ch)
-        res[ch] = lerp8(lerp8(xl[0][ch], xl[1][ch], ry), lerp8(xl[2][ch], xl[3][ch], ry), rz);
+      for (int ch = 0; ch < 7; ++ch) {
+        const __m256 lo = on_y ? xl[0][ch] : lerp8(xl[0][ch], xl[1][ch], ry);
+        res[ch] = on_z ? lo : lerp8(lo, on_y ? xl[2][ch] : lerp8(xl[2][ch], xl[3][ch], ry), rz);
+      }
       const __m256 nn = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(res[4], res[4]), _mm256_mul_ps(res[5], res[5])),
                                       _mm256_mul_ps(res[6], res[6]));
       const __m256 dotl = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(res[4], vl[0]), _mm256_mul_ps(res[5], vl[1])),

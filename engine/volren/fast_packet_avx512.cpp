@@ -262,9 +262,16 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
         out[2] = _mm512_shuffle_ps(t1, t3, 0x44);
         out[3] = _mm512_shuffle_ps(t1, t3, 0xEE);
       };
+      // Samples on a lattice plane (a zero fraction along an axis in every lane that shades, as on
+      // every sample of an axis-aligned view at a whole-voxel step) weigh the corners beyond the
+      // plane by zero: lerp(lo, hi, 0) is lo, so those corners are neither read nor interpolated
+      // and the result is the same (tested).
+      const bool on_x = !(need & _mm512_cmpneq_ps_mask(rr[0], zf)), on_y = !(need & _mm512_cmpneq_ps_mask(rr[1], zf)),
+                 on_z = !(need & _mm512_cmpneq_ps_mask(rr[2], zf));
       __m512 xl[4][7];
       for (int p = 0; p < 4; ++p) {  // corner pairs q0, q2 (+y), q4 (+z), q6 (+y+z), each with its +x neighbour
-        __m512i y[4];                // lanes l, l + 4, l + 8, l + 12 in the four 128-bit parts
+        if ((on_y && (p & 1)) || (on_z && (p & 2))) continue;
+        __m512i y[4];  // lanes l, l + 4, l + 8, l + 12 in the four 128-bit parts
         for (int l = 0; l < 4; ++l)
           y[l] = rows4(lp[l] + poff[p], lp[l + 4] + poff[p], lp[l + 8] + poff[p], lp[l + 12] + poff[p]);
         const __m512i a01 = _mm512_unpacklo_epi16(y[0], y[1]), b01 = _mm512_unpackhi_epi16(y[0], y[1]);
@@ -275,17 +282,19 @@ void marchPacketAvx512(const PacketConst& pc, FastRay* R, int nl, uint64_t& term
                                       {_mm512_permutexvar_epi64(qorder, _mm512_unpacklo_epi32(b01, b23)),
                                        _mm512_permutexvar_epi64(qorder, _mm512_unpackhi_epi32(b01, b23))}};
         __m512 cv[2][7];
-        for (int k = 0; k < 2; ++k) {
+        for (int k = 0; k < (on_x ? 1 : 2); ++k) {
           colourOf(fields[k][0], cv[k]);
           cv[k][4] = _mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm512_extracti64x4_epi64(fields[k][0], 1)));
           cv[k][5] = _mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm512_castsi512_si256(fields[k][1])));
           cv[k][6] = _mm512_cvtepi32_ps(_mm512_cvtepi16_epi32(_mm512_extracti64x4_epi64(fields[k][1], 1)));
         }
-        for (int ch = 0; ch < 7; ++ch) xl[p][ch] = lerp16(cv[0][ch], cv[1][ch], rr[0]);
+        for (int ch = 0; ch < 7; ++ch) xl[p][ch] = on_x ? cv[0][ch] : lerp16(cv[0][ch], cv[1][ch], rr[0]);
       }
       __m512 res[7];
-      for (int ch = 0; ch < 7; ++ch)
-        res[ch] = lerp16(lerp16(xl[0][ch], xl[1][ch], rr[1]), lerp16(xl[2][ch], xl[3][ch], rr[1]), rr[2]);
+      for (int ch = 0; ch < 7; ++ch) {
+        const __m512 lo = on_y ? xl[0][ch] : lerp16(xl[0][ch], xl[1][ch], rr[1]);
+        res[ch] = on_z ? lo : lerp16(lo, on_y ? xl[2][ch] : lerp16(xl[2][ch], xl[3][ch], rr[1]), rr[2]);
+      }
       const __m512 nn = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(res[4], res[4]), _mm512_mul_ps(res[5], res[5])),
                                       _mm512_mul_ps(res[6], res[6]));
       const __m512 dotl = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(res[4], vl[0]), _mm512_mul_ps(res[5], vl[1])),
