@@ -43,10 +43,18 @@ class CellMask {
   int64_t wordsPerRow() const { return wpr_; }
 
   void set(int64_t i, int64_t j, int64_t k) { bits_[word(i, j, k)] |= uint64_t(1) << (i & 63); }
+  /// set(i, j, k) with the row given as j + cy k.
+  void setInRow(int64_t row, int64_t i) { bits_[size_t(row * wpr_ + (i >> 6))] |= uint64_t(1) << (i & 63); }
   bool test(int64_t i, int64_t j, int64_t k) const { return (bits_[word(i, j, k)] >> (i & 63)) & 1; }
-  /// Sets cells [i0, i1) of row (j, k).
+  /// Sets cells [i0, i1) of row (j, k), a word at a time.
   void setRun(int64_t i0, int64_t i1, int64_t j, int64_t k) {
-    for (int64_t i = i0; i < i1; ++i) set(i, j, k);
+    uint64_t* w = row(j, k);
+    while (i0 < i1) {
+      const int64_t end = std::min(i1, (i0 | 63) + 1);  // the end of i0's word or of the run
+      const int n = int(end - i0);
+      w[i0 >> 6] |= (n == 64 ? ~uint64_t(0) : ((uint64_t(1) << n) - 1)) << (i0 & 63);
+      i0 = end;
+    }
   }
   const uint64_t* row(int64_t j, int64_t k) const { return bits_.data() + size_t((k * cy_ + j) * wpr_); }
   uint64_t* row(int64_t j, int64_t k) { return bits_.data() + size_t((k * cy_ + j) * wpr_); }

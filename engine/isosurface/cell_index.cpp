@@ -103,7 +103,10 @@ void CellIndex::candidates(double tau, CellMask& mask, IndexQueryStats* stats) c
       col_min = int(std::clamp(P, 0.0, double(n_ - 1)));
       if (P > double(n_)) col_min = n_;  // above the data: nothing
     }
-    const int64_t cx = grid_.cx(), cy = grid_.cy();
+    // Cell numbers are 32-bit, so n / cx is one multiply-high by a 64-bit reciprocal (exact for
+    // every 32-bit n, Lemire et al. 2019), not a division per candidate cell.
+    // (cx = 1 has no 64-bit reciprocal: there the row is the cell number.)
+    const uint64_t cx = uint64_t(grid_.cx()), inv_cx = cx > 1 ? ~uint64_t(0) / cx + 1 : 0;
     for (int p = 0; p <= row_max; ++p) {
       for (int q = col_min; q < n_; ++q) {
         const size_t b = size_t(p) * size_t(n_) + size_t(q);
@@ -112,9 +115,8 @@ void CellIndex::candidates(double tau, CellMask& mask, IndexQueryStats* stats) c
         ++st.buckets_visited;
         st.candidate_cells += e - s;
         for (uint32_t c = s; c < e; ++c) {
-          const int64_t id = cells_[c];
-          const int64_t i = id % cx, j = (id / cx) % cy, k = id / (cx * cy);
-          mask.set(i, j, k);
+          const uint64_t id = cells_[c], row = cx > 1 ? uint64_t((__uint128_t(inv_cx) * id) >> 64) : id;
+          mask.setInRow(int64_t(row), int64_t(id - row * cx));
         }
       }
     }

@@ -147,11 +147,8 @@ struct OctreeImpl {
         ++st.leaves_selected;
         const Block& b = it.bl;
         for (int32_t k = b.b[2]; k <= b.b[2] + b.r[2]; ++k)
-          for (int32_t j = b.b[1]; j <= b.b[1] + b.r[1]; ++j)
-            for (int32_t i = b.b[0]; i <= b.b[0] + b.r[0]; ++i) {
-              mask.set(i, j, k);
-              ++st.candidate_cells;
-            }
+          for (int32_t j = b.b[1]; j <= b.b[1] + b.r[1]; ++j) mask.setRun(b.b[0], b.b[0] + b.r[0] + 1, j, k);
+        st.candidate_cells += uint64_t(b.r[0] + 1) * uint64_t(b.r[1] + 1) * uint64_t(b.r[2] + 1);
         continue;
       }
       const unsigned p = code & 7u;

@@ -247,6 +247,39 @@ TEST(Traversals, IdenticalMeshesOnNoiseAndSpheres) {
   expectTraversalsMatchBruteForce(sphere(24, 9.5), 0.0);
 }
 
+TEST(Traversals, IdenticalMeshesOnThinAndWideGrids) {
+  // One cell per row (the index query's row of a cell number is then the number itself) and rows
+  // of three mask words (runs of octree leaves crossing word boundaries).
+  for (const Index3 d : {Index3{2, 9, 7}, Index3{150, 5, 4}, Index3{129, 3, 3}}) {
+    Volume<uint8_t> v(d[0], d[1], d[2]);
+    std::mt19937 rng{uint32_t(d[0])};
+    std::uniform_int_distribution<int> u(0, 255);
+    for (auto& x : v.values()) x = uint8_t(u(rng));
+    for (double tau : {60.0, 128.0, 200.0}) expectTraversalsMatchBruteForce(v, tau);
+  }
+}
+
+TEST(CellMask, SetRunEqualsSettingEachCell) {
+  Volume<uint8_t> v(200, 4, 4);  // 199 x 3 x 3 cells
+  const CellGrid g = CellGrid::of(v, false);
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    CellMask a(g), b(g);
+    std::uniform_int_distribution<int64_t> ui(0, g.cx());
+    int64_t i0 = ui(rng), i1 = ui(rng);
+    if (i0 > i1) std::swap(i0, i1);
+    a.setRun(i0, i1, 1, 1);
+    for (int64_t i = i0; i < i1; ++i) b.set(i, 1, 1);
+    for (int64_t i = 0; i < g.cx(); ++i) ASSERT_EQ(a.test(i, 1, 1), b.test(i, 1, 1)) << i0 << ".." << i1 << " at " << i;
+    ASSERT_EQ(a.count(), uint64_t(i1 - i0));
+    if (i0 == g.cx()) continue;
+    b.clear();
+    b.setInRow(2 + g.cy() * 1, i0);  // row j + cy k of cell (i0, 2, 1)
+    EXPECT_TRUE(b.test(i0, 2, 1));
+    EXPECT_EQ(b.count(), 1u);
+  }
+}
+
 TEST(Index, FullIndexVisitsExactlyTheTransverseCellsOn8BitData) {
   // 8-bit sphere-like data (smooth, so most cells are far from any threshold).
   Volume<uint8_t> v(40, 40, 40);
