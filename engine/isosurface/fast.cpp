@@ -142,6 +142,8 @@ class RowExtractor {
         triangles(k);
       });
     }
+    // A superset mask's rows are tiled whole, but the cells it hands over are what it visited.
+    if (superset_) fs.mc.cells_visited += mask_->count();
     for (const UnitStats& st : unit_stats) {
       fs.mc.cells_visited += st.mc.cells_visited;
       fs.mc.transverse_cells += st.mc.transverse_cells;
@@ -293,17 +295,27 @@ class RowExtractor {
     return rowMasked(j - 1, k) || rowMasked(j, k);
   }
 
+  /// How usedWord() selects the crossed edges of edge row (j, k) along `axis`: all of them (no
+  /// mask, or a tiled row of a superset mask), none (an untiled row of one), or by the mask's words.
+  enum class RowUse { none, all, masked };
+  RowUse rowUse(int64_t j, int64_t k, int axis) const {
+    if (!mask_) return RowUse::all;
+    if (superset_) return edgeRowTiled(j, k, axis) ? RowUse::all : RowUse::none;
+    return RowUse::masked;
+  }
+
   /// @brief Word w of the crossed edges along `axis` from edge row (j, k) that the tiled cells use:
   /// all crossed edges without a mask; with one, those of a masked cell (a crossed edge of a cell
   /// always belongs to its tiling).
-  [[gnu::always_inline]] uint64_t usedWord(int64_t j, int64_t k, int axis, int64_t w) const {
+  /// `use`: rowUse(j, k, axis), which a caller looping over the words of a row takes once.
+  [[gnu::always_inline]] uint64_t usedWord(int64_t j, int64_t k, int axis, int64_t w, RowUse use) const {
+    if (use == RowUse::none) return 0;
     const uint64_t* a = bits_.row(j, k);
     uint64_t x;
     if (axis == 0) x = (a[w] ^ bits_.next(a, w)) & detail::rangeMask(w, 0, g_.gx - 1);
     else if (axis == 1) x = j + 1 < g_.gy ? a[w] ^ bits_.row(j + 1, k)[w] : 0;
     else x = k + 1 < g_.gz ? a[w] ^ bits_.row(j, k + 1)[w] : 0;
-    if (!mask_ || !x) return x;
-    if (superset_) return edgeRowTiled(j, k, axis) ? x : 0;
+    if (use == RowUse::all || !x) return x;
     if (axis == 0)  // the x edge at i is an edge of cell i of the four cell rows around it
       return x & (maskWord(j - 1, k - 1, w) | maskWord(j, k - 1, w) | maskWord(j - 1, k, w) | maskWord(j, k, w));
     // y (z) edges at i: cells i - 1 and i of the two cell rows beside the edge row
@@ -320,9 +332,12 @@ class RowExtractor {
       const size_t ri = r(j, k);
       if (mask_) {
         uint32_t n[3] = {0, 0, 0};
-        for (int axis = 0; axis < 3; ++axis)
+        for (int axis = 0; axis < 3; ++axis) {
+          const RowUse use = rowUse(j, k, axis);
+          if (use == RowUse::none) continue;
           for (int64_t w = 0; w < bits_.words(); ++w)
-            n[axis] += detail::inside_internal::popcount(usedWord(j, k, axis, w));
+            n[axis] += detail::inside_internal::popcount(usedWord(j, k, axis, w, use));
+        }
         rows_.nx[ri] = n[0];
         rows_.ny[ri] = n[1];
         rows_.nz[ri] = n[2];
@@ -332,7 +347,6 @@ class RowExtractor {
       }
       uint64_t ntri = 0, ni = 0;
       if (j < g_.cy() && k < g_.cz() && rowMasked(j, k)) {
-        if (superset_) st.cells_visited += maskedCells(j, k);
         forTransverse(j, k, superset_ ? nullptr : &st, mask_ && !superset_, [&](int64_t i, unsigned cs) {
           ++st.transverse_cells;
           if (!planned_[cs]) {
@@ -392,8 +406,9 @@ class RowExtractor {
       uint32_t id = rows_.xb[ri];
       for (int axis = 0; axis < 3; ++axis) {
         if (n[axis] == 0) continue;  // also the y / z rows past the last row / plane
+        const RowUse use = rowUse(j, k, axis);
         for (int64_t w = 0; w < bits_.words(); ++w)
-          for (uint64_t x = usedWord(j, k, axis, w); x; x &= x - 1)
+          for (uint64_t x = usedWord(j, k, axis, w, use); x; x &= x - 1)
             put(out, id++, sampler_.point(64 * w + __builtin_ctzll(x) - p, j - p, k - p, axis));
       }
     }
@@ -465,9 +480,11 @@ class RowExtractor {
                                      &bits_.trim(j + 1, k + 1)};
       const auto [i0, i1] = detail::cellRange(t, g_.cx());
       const detail::CellRow row(bits_, j, k);
+      RowUse use[8];
+      for (int q = 0; q < 8; ++q) use[q] = rowUse(j + kRow[q][0], k + kRow[q][1], kRow[q][2]);
       for (int64_t w = i0 >> 6; i0 < i1 && w <= (i1 - 1) >> 6; ++w) {
         uint64_t used[8];
-        for (int q = 0; q < 8; ++q) used[q] = usedWord(j + kRow[q][0], k + kRow[q][1], kRow[q][2], w);
+        for (int q = 0; q < 8; ++q) used[q] = usedWord(j + kRow[q][0], k + kRow[q][1], kRow[q][2], w, use[q]);
         const detail::CellWords q = row.words(w);
         const uint64_t m = maskWord(j, k, w);
         for (uint64_t x = q.transverse() & detail::rangeMask(w, i0, i1); x; x &= x - 1) {
