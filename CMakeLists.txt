@@ -106,15 +106,17 @@ target_compile_options(voxlab_engine PRIVATE ${VOXLAB_WARNINGS})
 # The packet closest-distance kernel: no floating-point contraction, so that its generic and AVX2
 # builds (and every SIMD lane) compute bit-identical point–triangle distances.
 set_source_files_properties(engine/voxelise/closest_packet.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
-# renderFast's packet path likewise (fast_packet_avx2.cpp: lanes bit-identical to single rays).
+# renderFast's packet path likewise (fast_packet_avx2.cpp: lanes bit-identical to single rays), and
+# iso.fast's vertex lanes (fast_vertices_avx2.cpp: bit-identical to EdgeSampler::point()).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
   set_source_files_properties(engine/voxelise/closest_packet_avx2.cpp engine/volren/fast_packet_avx2.cpp
-                              PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
+                              engine/isosurface/fast_vertices_avx2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
   set_source_files_properties(engine/volren/fast_packet_avx512.cpp PROPERTIES COMPILE_OPTIONS
                               "-ffp-contract=off;-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-Wno-uninitialized;-Wno-maybe-uninitialized")
 else()
   set_source_files_properties(engine/voxelise/closest_packet_avx2.cpp engine/volren/fast_packet_avx2.cpp
-                              engine/volren/fast_packet_avx512.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+                              engine/volren/fast_packet_avx512.cpp engine/isosurface/fast_vertices_avx2.cpp
+                              PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 endif()
 target_link_libraries(voxlab_engine PUBLIC
   TBB::tbb yaml-cpp OpenMeshCore OpenMeshTools embree fmt::fmt ZLIB::ZLIB

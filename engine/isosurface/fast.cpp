@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "isosurface/fast_vertices.h"
 #include "isosurface/inside_bits.h"
 #include "isosurface/tiler_impl.h"
 
@@ -399,6 +400,7 @@ class RowExtractor {
   /// The vertices of plane k's x, y and z edge rows, each at its row's first id plus its rank.
   void writeVertices(int64_t k, Mesh& out) const {
     const int64_t p = g_.pad;
+    const bool simd = vertexSimd() && out.normals.size() == out.positions.size();
     for (int64_t j = 0; j < g_.gy; ++j) {
       prefetchRow(j + 2, k);
       const size_t ri = r(j, k);
@@ -407,11 +409,86 @@ class RowExtractor {
       for (int axis = 0; axis < 3; ++axis) {
         if (n[axis] == 0) continue;  // also the y / z rows past the last row / plane
         const RowUse use = rowUse(j, k, axis);
+        int64_t ilo = 0, ihi = -1;
+        if (simd && interiorEdges(j - p, k - p, axis, ilo, ihi)) {
+          id = writeEdgeRowSimd(j - p, k - p, axis, use, ilo, ihi, id, out);
+          continue;
+        }
         for (int64_t w = 0; w < bits_.words(); ++w)
           for (uint64_t x = usedWord(j, k, axis, w, use); x; x &= x - 1)
             put(out, id++, sampler_.point(64 * w + __builtin_ctzll(x) - p, j - p, k - p, axis));
       }
     }
+  }
+
+  /// Whether the vertex pass may take four edges at a time in AVX2 (gradient normals on a CPU
+  /// with AVX2; the lanes compute what EdgeSampler::point() computes).
+  bool vertexSimd() const {
+#if VOXLAB_FAST_VERTEX_SIMD
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has && opt_.normals == McOptions::Normals::gradient;
+#else
+    return false;
+#endif
+  }
+
+  /// @brief The starts i in [ilo, ihi] of the edges along `axis` of sample row (vj, vk) whose
+  /// two ends and their six neighbours lie inside the volume (EdgeSampler's interior case); false
+  /// when the row has none.
+  bool interiorEdges(int64_t vj, int64_t vk, int axis, int64_t& ilo, int64_t& ihi) const {
+    const int64_t n[3] = {vol_.nx(), vol_.ny(), vol_.nz()};
+    const int64_t hi[3] = {n[0] - 2 - (axis == 0), n[1] - 2 - (axis == 1), n[2] - 2 - (axis == 2)};
+    if (vj < 1 || vj > hi[1] || vk < 1 || vk > hi[2]) return false;
+    ilo = 1;
+    ihi = hi[0];
+    return ilo <= ihi;
+  }
+
+  /// writeVertices() for one edge row with interior edges: runs of four interior edges in AVX2
+  /// lanes (edgeVerticesAvx2), the rest (border edges, a lane with NaN samples) one at a time.
+  /// Returns the next vertex id.
+  uint32_t writeEdgeRowSimd(int64_t vj, int64_t vk, int axis, RowUse use, int64_t ilo, int64_t ihi, uint32_t id,
+                            Mesh& out) const {
+#if VOXLAB_FAST_VERTEX_SIMD
+    const int64_t p = g_.pad, j = vj + p, k = vk + p;
+    const Vec3& s = vol_.spacing();
+    fast_internal::EdgeRowFrame f;
+    f.tau = tau_;
+    for (int a = 0; a < 3; ++a) {
+      f.inv2h[a] = 1.0 / (2.0 * s[a]);  // as EdgeSampler's
+      f.spacing[a] = s[a];
+    }
+    f.dir = s[axis] < 0 ? -1.0 : 1.0;
+    f.origin[0] = frame_.origin.x;
+    f.origin[1] = frame_.origin.y;
+    f.origin[2] = frame_.origin.z;
+    f.pj = double(vj + frame_.off[1]);
+    f.pk = double(vk + frame_.off[2]);
+    f.off_i = frame_.off[0];
+    f.sy = vol_.nx();
+    f.sz = vol_.nx() * vol_.ny();
+    f.axis = axis;
+    const T* row = &vol_.at(0, vj, vk);
+    for (int64_t w = 0; w < bits_.words(); ++w) {
+      int32_t is[64];
+      int m = 0;
+      for (uint64_t x = usedWord(j, k, axis, w, use); x; x &= x - 1) is[m++] = int32_t(64 * w + __builtin_ctzll(x) - p);
+      int q = 0;
+      for (; q + 4 <= m; q += 4) {
+        float* pos = &out.positions[size_t(id) * 3];
+        float* nrm = &out.normals[size_t(id) * 3];
+        if (is[q] >= ilo && is[q + 3] <= ihi && fast_internal::edgeVerticesAvx2(row, is + q, f, pos, nrm)) {
+          id += 4;
+          continue;
+        }
+        for (int l = 0; l < 4; ++l) put(out, id++, sampler_.point(is[q + l], vj, vk, axis));
+      }
+      for (; q < m; ++q) put(out, id++, sampler_.point(is[q], vj, vk, axis));
+    }
+#else
+    (void)vj, (void)vk, (void)axis, (void)use, (void)ilo, (void)ihi, (void)out;
+#endif
+    return id;
   }
 
   /// @brief Prefetches the samples the vertices of edge row (j, k) will read: around each crossed
