@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/cpu.h"
 #include "core/error.h"
 #include "isosurface/fast_vertices.h"
 #include "isosurface/inside_bits.h"
@@ -425,8 +426,7 @@ class RowExtractor {
   /// with AVX2; the lanes compute what EdgeSampler::point() computes).
   bool vertexSimd() const {
 #if VOXLAB_FAST_VERTEX_SIMD
-    static const bool has = __builtin_cpu_supports("avx2");
-    return has && opt_.normals == McOptions::Normals::gradient;
+    return cpuHasAvx2() && opt_.normals == McOptions::Normals::gradient;
 #else
     return false;
 #endif

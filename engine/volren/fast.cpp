@@ -19,6 +19,7 @@
 #endif
 
 #include "core/cancel.h"
+#include "core/cpu.h"
 #include "core/progress.h"
 #include "core/error.h"
 #include "volren/fast_internal.h"
@@ -756,15 +757,6 @@ void Frame::marchRay(FastRay& r, FastStats& st) const {
 }
 
 #if VOXLAB_FAST_PACKETS
-inline bool cpuHasAvx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
-inline bool cpuHasAvx512() {
-  static const bool has = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-                          __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl");
-  return has;
-}
 
 bool Frame::packetConst(const FastOptions& opt, PacketConst& pc) const {
   const bool packets = opt.packets && cpuHasAvx2() && fv.numVoxels() < (uint64_t(1) << 31) &&

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/cpu.h"
 #include "core/error.h"
 
 #define VOXLAB_PK_NS generic
@@ -218,20 +219,11 @@ struct Builder {
   }
 };
 
-bool haveAvx2() {
-#if defined(__x86_64__) || defined(__i386__)
-  static const bool yes = __builtin_cpu_supports("avx2");
-  return yes;
-#else
-  return false;
-#endif
-}
-
 }  // namespace
 
-const char* ClosestPacketBVH::kernelName() { return haveAvx2() ? "avx2" : "generic"; }
+const char* ClosestPacketBVH::kernelName() { return cpuHasAvx2() ? "avx2" : "generic"; }
 
-bool ClosestPacketBVH::kernelAvailable(Kernel k) { return k == Kernel::Avx2 ? haveAvx2() : true; }
+bool ClosestPacketBVH::kernelAvailable(Kernel k) { return k == Kernel::Avx2 ? cpuHasAvx2() : true; }
 
 ClosestPacketBVH::ClosestPacketBVH(const Mesh& mesh, int leaf_size) {
   if (mesh.empty()) throw InputError("ClosestPacketBVH: the mesh has no triangles");
@@ -376,7 +368,7 @@ void ClosestPacketBVH::query(int n, const double* x, const double* y, const doub
   a.margin = 1e-5 * (radius_ + 2 * far);
   a.d2 = d2;
   a.tri = tri;
-  if (kernel == Kernel::Auto) kernel = haveAvx2() ? Kernel::Avx2 : Kernel::Generic;
+  if (kernel == Kernel::Auto) kernel = cpuHasAvx2() ? Kernel::Avx2 : Kernel::Generic;
   if (!kernelAvailable(kernel)) throw InputError("ClosestPacketBVH::query: this CPU has no AVX2");
   if (kernel == Kernel::Avx2) packet_kernel::queryAvx2(a);
   else packet_kernel::queryGeneric(a);
