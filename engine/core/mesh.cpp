@@ -2,7 +2,12 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include <sys/mman.h>
+
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <new>
 #include <fstream>
 #include <vector>
 
@@ -10,6 +15,24 @@
 #include "core/mesh_file.h"
 
 namespace voxlab {
+
+namespace mesh_internal {
+
+void* allocateHuge(size_t n, size_t size) {
+  constexpr size_t kPage = size_t(2) << 20;
+  if (n > (SIZE_MAX - kPage) / size) throw std::bad_array_new_length();
+  const size_t bytes = (n * size + kPage - 1) / kPage * kPage;
+  void* p = std::aligned_alloc(kPage, bytes);
+  if (!p) throw std::bad_alloc();
+#if defined(MADV_HUGEPAGE)
+  madvise(p, bytes, MADV_HUGEPAGE);  // advice: a kernel without huge pages only forgoes the speed
+#endif
+  return p;
+}
+
+void freeHuge(void* p) noexcept { std::free(p); }
+
+}  // namespace mesh_internal
 
 std::pair<Vec3, Vec3> Mesh::bounds() const {
   if (positions.empty()) return {Vec3{}, Vec3{}};

@@ -3,6 +3,7 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <utility>
@@ -12,10 +13,20 @@
 
 namespace voxlab {
 
+namespace mesh_internal {
+/// Arrays of at least this many bytes live in transparent huge pages (see allocateHuge).
+constexpr size_t kHugeBytes = size_t(4) << 20;
+/// @brief n elements of `size` bytes (at least kHugeBytes), aligned to 2 MiB and advised as transparent huge pages: an
+/// extractor's first touch of an 8 MB output then takes 4 page faults instead of 2,000 (the
+/// kernel's page faults were a sixth of iso.fast's time on CThead). Throws std::bad_alloc.
+void* allocateHuge(size_t n, size_t size);
+void freeHuge(void* p) noexcept;
+}  // namespace mesh_internal
+
 /// @brief std::allocator whose value-less construct() default-initialises: resize() leaves new
 /// floats and indices uninitialised. An extractor that counts first allocates its output once and
 /// writes every element in parallel, so the pages are first touched by the threads that fill them
-/// instead of by one serial zero-fill.
+/// instead of by one serial zero-fill. Large arrays come from mesh_internal::allocateHuge.
 template <class T>
 struct DefaultInitAllocator : std::allocator<T> {
   template <class U>
@@ -25,6 +36,14 @@ struct DefaultInitAllocator : std::allocator<T> {
   DefaultInitAllocator() = default;
   template <class U>
   DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  T* allocate(size_t n) {
+    if (n > mesh_internal::kHugeBytes / sizeof(T)) return static_cast<T*>(mesh_internal::allocateHuge(n, sizeof(T)));
+    return std::allocator<T>::allocate(n);
+  }
+  void deallocate(T* p, size_t n) noexcept {
+    if (n > mesh_internal::kHugeBytes / sizeof(T)) mesh_internal::freeHuge(p);
+    else std::allocator<T>::deallocate(p, n);
+  }
   template <class U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;

@@ -469,22 +469,31 @@ class RowExtractor {
     f.sz = vol_.nx() * vol_.ny();
     f.axis = axis;
     const T* row = &vol_.at(0, vj, vk);
-    for (int64_t w = 0; w < bits_.words(); ++w) {
-      int32_t is[64];
-      int m = 0;
-      for (uint64_t x = usedWord(j, k, axis, w, use); x; x &= x - 1) is[m++] = int32_t(64 * w + __builtin_ctzll(x) - p);
-      int q = 0;
-      for (; q + 4 <= m; q += 4) {
-        float* pos = &out.positions[size_t(id) * 3];
-        float* nrm = &out.normals[size_t(id) * 3];
-        if (is[q] >= ilo && is[q + 3] <= ihi && fast_internal::edgeVerticesAvx2(row, is + q, f, pos, nrm)) {
-          id += 4;
-          continue;
-        }
-        for (int l = 0; l < 4; ++l) put(out, id++, sampler_.point(is[q + l], vj, vk, axis));
+    // The row's edge starts in order, four at a time across word boundaries (most words of a
+    // scan hold only a few crossings); the last batch is padded with its last edge.
+    int32_t is[4];
+    int m = 0;
+    auto batch = [&](int nv) {
+      for (int l = nv; l < 4; ++l) is[l] = is[nv - 1];
+      alignas(16) float pos[12], nrm[12];
+      if (is[0] >= ilo && is[nv - 1] <= ihi && fast_internal::edgeVerticesAvx2(row, is, f, pos, nrm)) {
+        std::copy_n(pos, 3 * nv, &out.positions[size_t(id) * 3]);
+        std::copy_n(nrm, 3 * nv, &out.normals[size_t(id) * 3]);
+        id += uint32_t(nv);
+      } else {
+        for (int l = 0; l < nv; ++l) put(out, id++, sampler_.point(is[l], vj, vk, axis));
       }
-      for (; q < m; ++q) put(out, id++, sampler_.point(is[q], vj, vk, axis));
+    };
+    for (int64_t w = 0; w < bits_.words(); ++w) {
+      for (uint64_t x = usedWord(j, k, axis, w, use); x; x &= x - 1) {
+        is[m++] = int32_t(64 * w + __builtin_ctzll(x) - p);
+        if (m == 4) {
+          batch(4);
+          m = 0;
+        }
+      }
     }
+    if (m > 0) batch(m);
 #else
     (void)vj, (void)vk, (void)axis, (void)use, (void)ilo, (void)ihi, (void)out;
 #endif
