@@ -477,8 +477,15 @@ class RowExtractor {
       for (int l = nv; l < 4; ++l) is[l] = is[nv - 1];
       alignas(16) float pos[12], nrm[12];
       if (is[0] >= ilo && is[nv - 1] <= ihi && fast_internal::edgeVerticesAvx2(row, is, f, pos, nrm)) {
-        std::copy_n(pos, 3 * nv, &out.positions[size_t(id) * 3]);
-        std::copy_n(nrm, 3 * nv, &out.normals[size_t(id) * 3]);
+        float* p3 = &out.positions[size_t(id) * 3];
+        float* n3 = &out.normals[size_t(id) * 3];
+        if (nv == 4) {  // a fixed-size copy the compiler inlines (a library call per batch otherwise)
+          std::copy_n(pos, 12, p3);
+          std::copy_n(nrm, 12, n3);
+        } else {
+          std::copy_n(pos, 3 * nv, p3);
+          std::copy_n(nrm, 3 * nv, n3);
+        }
         id += uint32_t(nv);
       } else {
         for (int l = 0; l < nv; ++l) put(out, id++, sampler_.point(is[l], vj, vk, axis));
