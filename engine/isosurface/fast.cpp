@@ -106,7 +106,8 @@ class RowExtractor {
         rows_(size_t(g_.gy * g_.gz)),
         table_(opt.mc.table == McOptions::Table::thesis_printed ? detail::CellTiler<T>::printedTable() : mcCaseTable()),
         slabs_(std::max(1, opt.chunk_slabs)),
-        sampler_(vol, frame_, tau, opt.mc.normals == McOptions::Normals::gradient) {
+        sampler_(vol, frame_, tau, opt.mc.normals == McOptions::Normals::gradient),
+        vframe_(vertexFrame(vol, frame_, tau)) {
     const Vec3& s = vol.spacing();
     // A world frame with an odd number of negative spacings is a reflection: keep the
     // triangles counter-clockwise seen from outside in world space.
@@ -410,9 +411,10 @@ class RowExtractor {
       for (int axis = 0; axis < 3; ++axis) {
         if (n[axis] == 0) continue;  // also the y / z rows past the last row / plane
         const RowUse use = rowUse(j, k, axis);
-        int64_t ilo = 0, ihi = -1;
-        if (simd && interiorEdges(j - p, k - p, axis, ilo, ihi)) {
-          id = writeEdgeRowSimd(j - p, k - p, axis, use, ilo, ihi, id, out);
+        const fast_internal::EdgeRow er{j - p, k - p, axis};
+        const int64_t ihi = simd ? interiorEnd(er) : 0;
+        if (ihi >= 1) {
+          id = writeEdgeRowSimd(er, use, ihi, id, out);
           continue;
         }
         for (int64_t w = 0; w < bits_.words(); ++w)
@@ -420,6 +422,23 @@ class RowExtractor {
             put(out, id++, sampler_.point(64 * w + __builtin_ctzll(x) - p, j - p, k - p, axis));
       }
     }
+  }
+
+  static fast_internal::EdgeFrame vertexFrame(const Volume<T>& vol, const detail::TileFrame& tf, double tau) {
+    fast_internal::EdgeFrame f;
+    f.tau = tau;
+    const Vec3& s = vol.spacing();
+    for (int a = 0; a < 3; ++a) {
+      f.inv2h[a] = 1.0 / (2.0 * s[a]);  // as EdgeSampler's
+      f.spacing[a] = s[a];
+      f.off[a] = tf.off[a];
+    }
+    f.origin[0] = tf.origin.x;
+    f.origin[1] = tf.origin.y;
+    f.origin[2] = tf.origin.z;
+    f.sy = vol.nx();
+    f.sz = vol.nx() * vol.ny();
+    return f;
   }
 
   /// Whether the vertex pass may take four edges at a time in AVX2 (gradient normals on a CPU
@@ -432,42 +451,23 @@ class RowExtractor {
 #endif
   }
 
-  /// @brief The starts i in [ilo, ihi] of the edges along `axis` of sample row (vj, vk) whose
-  /// two ends and their six neighbours lie inside the volume (EdgeSampler's interior case); false
-  /// when the row has none.
-  bool interiorEdges(int64_t vj, int64_t vk, int axis, int64_t& ilo, int64_t& ihi) const {
+  /// @brief The last start i of the edges of row `er` whose two ends and their six neighbours lie
+  /// inside the volume (EdgeSampler's interior case; the first is i = 1); 0 when it has none.
+  int64_t interiorEnd(const fast_internal::EdgeRow& er) const {
     const int64_t n[3] = {vol_.nx(), vol_.ny(), vol_.nz()};
-    const int64_t hi[3] = {n[0] - 2 - (axis == 0), n[1] - 2 - (axis == 1), n[2] - 2 - (axis == 2)};
-    if (vj < 1 || vj > hi[1] || vk < 1 || vk > hi[2]) return false;
-    ilo = 1;
-    ihi = hi[0];
-    return ilo <= ihi;
+    int64_t hi[3];
+    for (int a = 0; a < 3; ++a) hi[a] = n[a] - 2 - (er.axis == a);
+    if (er.vj < 1 || er.vj > hi[1] || er.vk < 1 || er.vk > hi[2]) return 0;
+    return std::max<int64_t>(hi[0], 0);
   }
 
   /// writeVertices() for one edge row with interior edges: runs of four interior edges in AVX2
   /// lanes (edgeVerticesAvx2), the rest (border edges, a lane with NaN samples) one at a time.
   /// Returns the next vertex id.
-  uint32_t writeEdgeRowSimd(int64_t vj, int64_t vk, int axis, RowUse use, int64_t ilo, int64_t ihi, uint32_t id,
-                            Mesh& out) const {
+  uint32_t writeEdgeRowSimd(const fast_internal::EdgeRow& er, RowUse use, int64_t ihi, uint32_t id, Mesh& out) const {
 #if VOXLAB_FAST_VERTEX_SIMD
-    const int64_t p = g_.pad, j = vj + p, k = vk + p;
-    const Vec3& s = vol_.spacing();
-    fast_internal::EdgeRowFrame f;
-    f.tau = tau_;
-    for (int a = 0; a < 3; ++a) {
-      f.inv2h[a] = 1.0 / (2.0 * s[a]);  // as EdgeSampler's
-      f.spacing[a] = s[a];
-    }
-    f.dir = s[axis] < 0 ? -1.0 : 1.0;
-    f.origin[0] = frame_.origin.x;
-    f.origin[1] = frame_.origin.y;
-    f.origin[2] = frame_.origin.z;
-    f.pj = double(vj + frame_.off[1]);
-    f.pk = double(vk + frame_.off[2]);
-    f.off_i = frame_.off[0];
-    f.sy = vol_.nx();
-    f.sz = vol_.nx() * vol_.ny();
-    f.axis = axis;
+    const int64_t p = g_.pad, vj = er.vj, vk = er.vk, j = vj + p, k = vk + p;
+    const int axis = er.axis;
     const T* row = &vol_.at(0, vj, vk);
     // The row's edge starts in order, four at a time across word boundaries (most words of a
     // scan hold only a few crossings); the last batch is padded with its last edge.
@@ -476,7 +476,7 @@ class RowExtractor {
     auto batch = [&](int nv) {
       for (int l = nv; l < 4; ++l) is[l] = is[nv - 1];
       alignas(16) float pos[12], nrm[12];
-      if (is[0] >= ilo && is[nv - 1] <= ihi && fast_internal::edgeVerticesAvx2(row, is, f, pos, nrm)) {
+      if (is[0] >= 1 && is[nv - 1] <= ihi && fast_internal::edgeVerticesAvx2(row, is, vframe_, er, pos, nrm)) {
         float* p3 = &out.positions[size_t(id) * 3];
         float* n3 = &out.normals[size_t(id) * 3];
         if (nv == 4) {  // a fixed-size copy the compiler inlines (a library call per batch otherwise)
@@ -502,7 +502,7 @@ class RowExtractor {
     }
     if (m > 0) batch(m);
 #else
-    (void)vj, (void)vk, (void)axis, (void)use, (void)ilo, (void)ihi, (void)out;
+    (void)er, (void)use, (void)ihi, (void)out;
 #endif
     return id;
   }
@@ -662,6 +662,7 @@ class RowExtractor {
   const std::array<McCase, 256>& table_;
   const int64_t slabs_;
   const detail::EdgeSampler<T> sampler_;
+  const fast_internal::EdgeFrame vframe_;  ///< what the vertex lanes read besides the samples
   bool flip_ = false;
   std::array<uint16_t, 256> used_{};
   std::array<std::array<uint8_t, 3 * kMcMaxTriangles>, 256> corner_{};  ///< see the constructor

@@ -13,17 +13,21 @@
 
 namespace voxlab::isosurface::fast_internal {
 
-/// One edge row's frame: what EdgeSampler::point() reads besides the samples.
-struct EdgeRowFrame {
+/// What EdgeSampler::point() reads besides the samples, the same for every edge row.
+struct EdgeFrame {
   double tau;
   double inv2h[3];   ///< 1 / (2 h) per axis (central differences)
-  double dir;        ///< the outward world direction along the edge axis (sign of its spacing)
   double origin[3];  ///< TileFrame::origin
   double spacing[3];
-  double pj, pk;   ///< the row's j + off[1] and k + off[2] (exact in double)
-  int64_t off_i;   ///< off[0]
+  int64_t off[3];  ///< TileFrame::off
   int64_t sy, sz;  ///< sample strides in y and z
-  int axis;        ///< the edges run from sample i of the row to its neighbour along this axis
+};
+
+/// One edge row: sample row (vj, vk), its edges running from each sample to its neighbour along
+/// `axis`.
+struct EdgeRow {
+  int64_t vj, vk;
+  int axis;
 };
 
 #if VOXLAB_FAST_VERTEX_SIMD
@@ -33,7 +37,7 @@ struct EdgeRowFrame {
 /// nrm. False (nothing written) when a lane's edge fraction is not a number (NaN samples), which
 /// the scalar path resolves.
 template <class T>
-bool edgeVerticesAvx2(const T* row, const int32_t* is, const EdgeRowFrame& f, float* pos, float* nrm);
+bool edgeVerticesAvx2(const T* row, const int32_t* is, const EdgeFrame& f, const EdgeRow& er, float* pos, float* nrm);
 #endif
 
 }  // namespace voxlab::isosurface::fast_internal

@@ -22,7 +22,7 @@ inline __m256d load4(const T* const* p, int64_t off) {
 
 /// Central differences times 1 / (2 h) at the four points p (EdgeSampler::gradient inside).
 template <class T>
-inline void gradient4(const T* const* p, const EdgeRowFrame& f, __m256d g[3]) {
+inline void gradient4(const T* const* p, const EdgeFrame& f, __m256d g[3]) {
   const int64_t st[3] = {1, f.sy, f.sz};
   for (int a = 0; a < 3; ++a)
     g[a] = _mm256_mul_pd(_mm256_sub_pd(load4(p, st[a]), load4(p, -st[a])), _mm256_set1_pd(f.inv2h[a]));
@@ -41,8 +41,9 @@ inline void storeXyz(float* out, __m128 x, __m128 y, __m128 z) {
 }  // namespace
 
 template <class T>
-bool edgeVerticesAvx2(const T* row, const int32_t* is, const EdgeRowFrame& f, float* pos, float* nrm) {
-  const int64_t step = f.axis == 0 ? 1 : f.axis == 1 ? f.sy : f.sz;
+bool edgeVerticesAvx2(const T* row, const int32_t* is, const EdgeFrame& f, const EdgeRow& er, float* pos, float* nrm) {
+  const int axis = er.axis;
+  const int64_t step = axis == 0 ? 1 : axis == 1 ? f.sy : f.sz;
   const T* a[4] = {row + is[0], row + is[1], row + is[2], row + is[3]};
   const T* b[4] = {a[0] + step, a[1] + step, a[2] + step, a[3] + step};
   const __m256d va = load4(a, 0), vb = load4(b, 0), tau = _mm256_set1_pd(f.tau);
@@ -62,18 +63,19 @@ bool edgeVerticesAvx2(const T* row, const int32_t* is, const EdgeRowFrame& f, fl
   const __m256d lpos = _mm256_cmp_pd(l, zero, _CMP_GT_OQ);
   const __m256d inv = _mm256_div_pd(_mm256_set1_pd(-1.0), l);
   // where the gradient vanishes: the edge direction, pointing out of the inside end
-  const __m256d dir = _mm256_set1_pd(f.dir), ndir = _mm256_set1_pd(-f.dir);
+  const double d = f.spacing[axis] < 0 ? -1.0 : 1.0;  // outward world direction along the edge
+  const __m256d dir = _mm256_set1_pd(d), ndir = _mm256_set1_pd(-d);
   const __m256d edge_n = _mm256_blendv_pd(ndir, dir, _mm256_cmp_pd(va, tau, _CMP_GE_OQ));
   __m128 n[3];
   for (int c = 0; c < 3; ++c) {
-    const __m256d flat = c == f.axis ? edge_n : zero;
+    const __m256d flat = c == axis ? edge_n : zero;
     n[c] = _mm256_cvtpd_ps(_mm256_blendv_pd(flat, _mm256_mul_pd(g[c], inv), lpos));
   }
   storeXyz(nrm, n[0], n[1], n[2]);
   const __m256d pi = _mm256_cvtepi32_pd(
-      _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(is)), _mm_set1_epi32(int32_t(f.off_i))));
-  __m256d p[3] = {pi, _mm256_set1_pd(f.pj), _mm256_set1_pd(f.pk)};
-  p[f.axis] = _mm256_add_pd(p[f.axis], t);
+      _mm_add_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(is)), _mm_set1_epi32(int32_t(f.off[0]))));
+  __m256d p[3] = {pi, _mm256_set1_pd(double(er.vj + f.off[1])), _mm256_set1_pd(double(er.vk + f.off[2]))};
+  p[axis] = _mm256_add_pd(p[axis], t);
   __m128 q[3];
   for (int c = 0; c < 3; ++c)
     q[c] =
@@ -82,10 +84,13 @@ bool edgeVerticesAvx2(const T* row, const int32_t* is, const EdgeRowFrame& f, fl
   return true;
 }
 
-template bool edgeVerticesAvx2<uint8_t>(const uint8_t*, const int32_t*, const EdgeRowFrame&, float*, float*);
-template bool edgeVerticesAvx2<int16_t>(const int16_t*, const int32_t*, const EdgeRowFrame&, float*, float*);
-template bool edgeVerticesAvx2<uint16_t>(const uint16_t*, const int32_t*, const EdgeRowFrame&, float*, float*);
-template bool edgeVerticesAvx2<float>(const float*, const int32_t*, const EdgeRowFrame&, float*, float*);
+template bool edgeVerticesAvx2<uint8_t>(const uint8_t*, const int32_t*, const EdgeFrame&, const EdgeRow&, float*,
+                                        float*);
+template bool edgeVerticesAvx2<int16_t>(const int16_t*, const int32_t*, const EdgeFrame&, const EdgeRow&, float*,
+                                        float*);
+template bool edgeVerticesAvx2<uint16_t>(const uint16_t*, const int32_t*, const EdgeFrame&, const EdgeRow&, float*,
+                                         float*);
+template bool edgeVerticesAvx2<float>(const float*, const int32_t*, const EdgeFrame&, const EdgeRow&, float*, float*);
 
 }  // namespace voxlab::isosurface::fast_internal
 #endif
