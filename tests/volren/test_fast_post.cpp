@@ -151,11 +151,16 @@ TEST(VrFast, ThreadIndependentAndRejectsBadInput) {
   fo.step = 1;
   fo.min_jump = 0;
   EXPECT_THROW(renderFast(fv, cam, fo), InputError);
+  fo.min_jump = 2;
+  for (int lanes : {4, 12, 32}) {  // a packet width the kernels do not have is refused, not rounded
+    fo.packet_lanes = lanes;
+    EXPECT_THROW(renderFast(fv, cam, fo), InputError) << lanes;
+  }
   EXPECT_THROW(FastVolume::build(v, hydrogenTF(), 0), InputError);
   EXPECT_THROW(renderFast(FastVolume{}, cam, FastOptions{}), InputError);
 }
 
-// Packets of 8 rays in AVX2 lanes (FastOptions::packets) and their lane shading
+// Packets of 8 rays in AVX2 lanes or 16 in AVX-512 (FastOptions::packets) and their lane shading
 // (simd_shading): the same samples, jumps and operations as one ray at a time, so the image is
 // bit-identical and every counter equal, for any view, step, termination, opacity correction,
 // depth cue, tile, min_jump, skipping, specular exponent and palette size (> 8 colours: the
