@@ -113,6 +113,9 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64")
                               engine/isosurface/fast_vertices_avx2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
   set_source_files_properties(engine/volren/fast_packet_avx512.cpp PROPERTIES COMPILE_OPTIONS
                               "-ffp-contract=off;-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-Wno-uninitialized;-Wno-maybe-uninitialized")
+  # iso.fast's cell passes (fast_cells_avx512.cpp): integer code, byte permutes and bit transposes.
+  set_source_files_properties(engine/isosurface/fast_cells_avx512.cpp PROPERTIES COMPILE_OPTIONS
+                              "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx512vbmi;-mgfni;-Wno-uninitialized;-Wno-maybe-uninitialized")
 else()
   set_source_files_properties(engine/voxelise/closest_packet_avx2.cpp engine/volren/fast_packet_avx2.cpp
                               engine/volren/fast_packet_avx512.cpp engine/isosurface/fast_vertices_avx2.cpp

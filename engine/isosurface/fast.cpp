@@ -8,6 +8,7 @@
 
 #include "core/cpu.h"
 #include "core/error.h"
+#include "isosurface/fast_cells.h"
 #include "isosurface/fast_vertices.h"
 #include "isosurface/inside_bits.h"
 #include "isosurface/tiler_impl.h"
@@ -107,7 +108,9 @@ class RowExtractor {
         table_(opt.mc.table == McOptions::Table::thesis_printed ? detail::CellTiler<T>::printedTable() : mcCaseTable()),
         slabs_(std::max(1, opt.chunk_slabs)),
         sampler_(vol, frame_, tau, opt.mc.normals == McOptions::Normals::gradient),
-        vframe_(vertexFrame(vol, frame_, tau)) {
+        vframe_(vertexFrame(vol, frame_, tau)),
+        simd_(opt.simd),
+        cell_simd_(VOXLAB_FAST_CELL_SIMD && opt.simd && cpuHasAvx512Gfni()) {
     const Vec3& s = vol.spacing();
     // A world frame with an odd number of negative spacings is a reflection: keep the
     // triangles counter-clockwise seen from outside in world space.
@@ -121,6 +124,7 @@ class RowExtractor {
         setCorners(c, table_[size_t(c)].edges, table_[size_t(c)].ntri);
       }
     }
+    cellTables();
   }
 
   Mesh run(FastStats& fs) {
@@ -166,6 +170,37 @@ class RowExtractor {
 
  private:
   size_t r(int64_t j, int64_t k) const { return size_t(k * g_.gy + j); }
+
+  /// @brief The cell passes' per-case tables in the AVX-512 kernels' layout (fast_cells.h), from
+  /// the scalar path's corner_, ntri_, planned_ and the counters' crossings.
+  void cellTables() {
+    bool any_planned = false;
+    for (size_t c = 0; c < 256; ++c) {
+      std::copy_n(corner_[c].begin(), corner_[c].size(), corner16_[c]);
+      for (unsigned q = 0; q < 8; ++q) inc_[c][q] = (edgeRefs().crossing[c] >> q) & 1u;
+      planned8_[c] = planned_[c];
+      any_planned |= planned_[c];
+    }
+    tables_ = {corner16_, ntri_.data(), inc_, any_planned ? planned8_ : nullptr};
+  }
+
+  /// Whether the count and triangle passes take a cell row's table cells in the AVX-512 kernels.
+  bool cellSimd() const { return cell_simd_; }
+
+  fast_internal::CellRowBits cellRowBits(int64_t j, int64_t k) const {
+    return {{bits_.row(j, k), bits_.row(j + 1, k), bits_.row(j, k + 1), bits_.row(j + 1, k + 1)}, bits_.words()};
+  }
+
+  /// The cells of cell row (j, k) that can be transverse (detail::cellRange over its trims).
+  std::pair<int64_t, int64_t> cellSpan(int64_t j, int64_t k) const {
+    const detail::RowTrim* t[4] = {&bits_.trim(j, k), &bits_.trim(j + 1, k), &bits_.trim(j, k + 1),
+                                   &bits_.trim(j + 1, k + 1)};
+    return detail::cellRange(t, g_.cx());
+  }
+
+  unsigned caseOf(int64_t i, int64_t j, int64_t k) const {
+    return detail::CellRow(bits_, j, k).words(i >> 6).caseAt(int(i & 63));
+  }
 
   /// Runs body(k) (or body(k, stats of the unit)) for every grid plane, units of slabs_ planes in
   /// parallel; which thread runs a unit never changes what it writes.
@@ -237,9 +272,7 @@ class RowExtractor {
   /// mask its cells.
   template <class F>
   void forTransverse(int64_t j, int64_t k, McStats* st, bool masked, F&& f) const {
-    const detail::RowTrim* t[4] = {&bits_.trim(j, k), &bits_.trim(j + 1, k), &bits_.trim(j, k + 1),
-                                   &bits_.trim(j + 1, k + 1)};
-    const auto [i0, i1] = detail::cellRange(t, g_.cx());
+    const auto [i0, i1] = cellSpan(j, k);
     if (st) st->cells_visited += masked ? maskedCells(j, k) : uint64_t(std::max<int64_t>(i1 - i0, 0));
     if (i0 >= i1) return;
     const detail::CellRow row(bits_, j, k);
@@ -350,7 +383,7 @@ class RowExtractor {
       }
       uint64_t ntri = 0, ni = 0;
       if (j < g_.cy() && k < g_.cz() && rowMasked(j, k)) {
-        forTransverse(j, k, superset_ ? nullptr : &st, mask_ && !superset_, [&](int64_t i, unsigned cs) {
+        auto cell = [&](int64_t i, unsigned cs) {
           ++st.transverse_cells;
           if (!planned_[cs]) {
             ntri += ntri_[cs];
@@ -363,7 +396,9 @@ class RowExtractor {
           if (!p.is_mc33 || ms.ambiguous_face_tests + ms.interior_tests != tests) ++st.ambiguous_cells;
           ntri += uint64_t(p.ntri);
           ni += uint64_t(p.ninterior);
-        });
+        };
+        if (cellSimd() && !(mask_ && !superset_)) countRowSimd(j, k, !superset_, st, cell, ntri);
+        else forTransverse(j, k, superset_ ? nullptr : &st, mask_ && !superset_, cell);
       }
       if (ntri > UINT32_MAX) throw InputError("fastExtract: too many triangles in one cell row");
       rows_.ntri[ri] = uint32_t(ntri);
@@ -445,7 +480,7 @@ class RowExtractor {
   /// with AVX2; the lanes compute what EdgeSampler::point() computes).
   bool vertexSimd() const {
 #if VOXLAB_FAST_VERTEX_SIMD
-    return cpuHasAvx2() && opt_.normals == McOptions::Normals::gradient;
+    return simd_ && cpuHasAvx2() && opt_.normals == McOptions::Normals::gradient;
 #else
     return false;
 #endif
@@ -555,9 +590,43 @@ class RowExtractor {
     for (int64_t j = 0; j < g_.cy(); ++j) {
       if (!rowMasked(j, k)) continue;
       RowCursor c = cursor(j, k, out);
-      forTransverse(j, k, nullptr, false,
-                    [&](int64_t i, unsigned cs) { emitCell(i, j, k, cs, edgeRefs().crossing[cs], c, out); });
+      auto cell = [&](int64_t i, unsigned cs) { emitCell(i, j, k, cs, edgeRefs().crossing[cs], c, out); };
+      if (cellSimd()) tileRowSimd(j, k, c, cell);
+      else forTransverse(j, k, nullptr, false, cell);
     }
+  }
+
+  /// @brief countPlane()'s row in the AVX-512 kernel: table cells counted there, a planned cell
+  /// handed to `cell` (as forTransverse() would), then the kernel resumes after it.
+  /// `visited`: count the row's examined cells (forTransverse()'s `st`).
+  template <class F>
+  void countRowSimd(int64_t j, int64_t k, bool visited, McStats& st, F&& cell, uint64_t& ntri) const {
+#if VOXLAB_FAST_CELL_SIMD
+    const auto [i0, i1] = cellSpan(j, k);
+    if (visited) st.cells_visited += uint64_t(std::max<int64_t>(i1 - i0, 0));
+    const fast_internal::CellRowBits rb = cellRowBits(j, k);
+    for (int64_t i = i0; i < i1; ++i) {
+      i = fast_internal::countRowAvx512(rb, i, i1, tables_, &st.transverse_cells, &ntri);
+      if (i < i1) cell(i, caseOf(i, j, k));  // counts itself among the transverse cells
+    }
+#else
+    (void)j, (void)k, (void)visited, (void)st, (void)cell, (void)ntri;
+#endif
+  }
+
+  /// writeTriangles()'s row in the AVX-512 kernel: table cells tiled there, a planned cell by `cell`.
+  template <class F>
+  void tileRowSimd(int64_t j, int64_t k, RowCursor& c, F&& cell) const {
+#if VOXLAB_FAST_CELL_SIMD
+    const auto [i0, i1] = cellSpan(j, k);
+    const fast_internal::CellRowBits rb = cellRowBits(j, k);
+    for (int64_t i = i0; i < i1; ++i) {
+      i = fast_internal::tileRowAvx512(rb, i, i1, tables_, c.cnt, &c.tri);
+      if (i < i1) cell(i, caseOf(i, j, k));
+    }
+#else
+    (void)j, (void)k, (void)c, (void)cell;
+#endif
   }
 
   /// @brief writeTriangles() with a mask: every transverse cell advances the counters by the used
@@ -668,6 +737,13 @@ class RowExtractor {
   std::array<std::array<uint8_t, 3 * kMcMaxTriangles>, 256> corner_{};  ///< see the constructor
   std::array<bool, 256> planned_{};  ///< the case needs plan() (sub-case or MC33), not the table
   std::array<uint8_t, 256> ntri_{};  ///< triangles of a case that is not planned
+  // The same tables in the layout of the AVX-512 cell kernels (cellTables()).
+  alignas(64) uint8_t corner16_[256][16] = {};
+  alignas(32) uint32_t inc_[256][8] = {};
+  uint8_t planned8_[256] = {};
+  fast_internal::CellTables tables_{};
+  const bool simd_;       ///< FastOptions::simd
+  const bool cell_simd_;  ///< the cell kernels run (FastOptions::simd and the CPU has them)
 };
 
 }  // namespace

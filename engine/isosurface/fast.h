@@ -24,6 +24,9 @@ struct FastOptions {
   McOptions mc;
   /// Grid planes per parallel work unit (results never depend on it or on the thread count).
   int chunk_slabs = 8;
+  /// The vertex pass's AVX2 lanes and the count and triangle passes' AVX-512 kernels where the CPU
+  /// runs them; false: the scalar passes only (the same mesh, byte for byte; for A/B measurements).
+  bool simd = true;
 };
 
 struct FastStats {

@@ -545,6 +545,10 @@ class FastStage : public Stage {
     i.params.push_back(pInt("chunk_slabs", 8, 1, 1 << 20, "slabs",
                             "grid planes per parallel work unit (the output never depends on it or on the "
                             "thread count)"));
+    i.params.push_back(pBool("simd", true,
+                             "the vertex pass's AVX2 lanes and the count and triangle passes' AVX-512 kernels where "
+                             "the CPU runs them; false: the scalar passes (the same mesh byte for byte, for A/B "
+                             "timing)"));
     counters().appendTo(i.counters);
     return sparseAware(plainParams(i));
   }
@@ -567,6 +571,7 @@ class FastStage : public Stage {
           isosurface::FastOptions fo;
           fo.mc = o;
           fo.chunk_slabs = int(p.getInt("chunk_slabs"));
+          fo.simd = p.getBool("simd");
           Mesh m = isosurface::fastExtract(ctx.volume(), tau, fo, &fs);
           st = fs.mc;
           return m;

@@ -33,6 +33,8 @@
 //   marchingCubes        isosurface::marchingCubes, serial.
 //   fastExtract          isosurface::fastExtract (iso.fast): chunked, TBB-parallel, row trimming.
 //                        threads:N sets tbb::global_control.
+//   fastScalar           fastExtract with FastOptions::simd off (the scalar row passes: the same
+//                        mesh), for A/B rounds against fastExtract, threads:N.
 //   octreeBuild          isosurface::BonoOctree::build (TBB-parallel leaf min/max), threads:N.
 //   octreeQuery          isosurface::extractOctree on a prebuilt octree (build not timed): the
 //                        cost of one extra threshold; its cells are tiled on iso.fast's row
@@ -280,13 +282,15 @@ void runMc(benchmark::State& state, Dataset& d) {
   finish(state, d);
 }
 
-void runFast(benchmark::State& state, Dataset& d, int threads) {
+void runFast(benchmark::State& state, Dataset& d, int threads, bool simd = true) {
   if (!usable(state, d)) return;
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
   isosurface::FastStats st;
+  isosurface::FastOptions fo;
+  fo.simd = simd;
   for (auto _ : state) {
     if (!attempt(state, [&] {
-          Mesh m = isosurface::fastExtract(d.vol, d.tau, {}, &st);
+          Mesh m = isosurface::fastExtract(d.vol, d.tau, fo, &st);
           benchmark::DoNotOptimize(m.triangles.data());
         }))
       break;
@@ -542,6 +546,7 @@ void registerSet(const std::string& prefix, int64_t n, Get get) {
   };
   serial("marchingCubes", [](State& s, Dataset& d) { runMc(s, d); });
   threaded("fastExtract", [](State& s, Dataset& d, int t) { runFast(s, d, t); });
+  threaded("fastScalar", [](State& s, Dataset& d, int t) { runFast(s, d, t, /*simd=*/false); });
   threaded("octreeBuild", [](State& s, Dataset& d, int t) { runOctreeBuild(s, d, t); });
   threaded("octreeQuery", [](State& s, Dataset& d, int t) { runOctreeQuery(s, d, t); });
   threaded("indexBuild", [](State& s, Dataset& d, int t) { runIndexBuild(s, d, t); });

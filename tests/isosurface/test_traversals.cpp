@@ -13,9 +13,12 @@
 #include <tuple>
 #include <vector>
 
+#include "core/cpu.h"
 #include "isosurface/cell_index.h"
 #include "isosurface/chain_of_cubes.h"
 #include "isosurface/fast.h"
+#include "isosurface/fast_cells.h"
+#include "isosurface/inside_bits.h"
 #include "isosurface/marching_cubes.h"
 #include "isosurface/mc33.h"
 #include "isosurface/mc_subcases.h"
@@ -457,6 +460,65 @@ TEST(Fast, SameSurfaceOnEveryVoxelTypeRowWidthAndFrame) {
   check(AnyVolume(b), -5, shell);
   FastStats fs;
   EXPECT_EQ(fastExtract(AnyVolume(b), 300, {}, &fs).numTriangles(), 0u);
+}
+
+TEST(Fast, SimdAndScalarPassesGiveTheSameMeshByteForByte) {
+  // The AVX-512 cell kernels and AVX2 vertex lanes against the scalar passes (FastOptions::simd):
+  // rows of one to three words (the kernels' word loops and trims), every ambiguity mode (planned
+  // cells hand control back to the scalar planner in mid-row), a NaN sample and values at tau.
+  if (!cpuHasAvx512Gfni()) GTEST_SKIP() << "this CPU lacks AVX-512 VBMI / GFNI: only the scalar passes run";
+  Volume<float> f(131, 9, 7);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (auto& x : f.values()) x = float(u(rng));
+  f.at(64, 3, 3) = std::numeric_limits<float>::quiet_NaN();
+  f.at(63, 4, 2) = 0.5f;
+  const Volume<float> sp = sphere(40, 13.2);
+  Volume<uint16_t> w(70, 6, 5);
+  for (size_t n = 0; n < w.values().size(); ++n) w.values()[n] = uint16_t(rng() % 65536);
+  const std::tuple<AnyVolume, double> cases[] = {{AnyVolume(f), 0.5}, {AnyVolume(sp), 0.0}, {AnyVolume(w), 40000}};
+  for (const auto& [av, tau] : cases) {
+    for (auto mode : kModes) {
+      for (bool shell : {false, true}) {
+        SCOPED_TRACE(testing::Message() << "type " << av.index() << " ambiguity " << int(mode) << " shell " << shell);
+        FastOptions fo;
+        fo.mc.ambiguity = mode;
+        fo.mc.shell = shell;
+        FastStats s1, s0;
+        const Mesh simd = fastExtract(av, tau, fo, &s1);
+        fo.simd = false;
+        const Mesh scalar = fastExtract(av, tau, fo, &s0);
+        expectSameMesh(simd, scalar);
+        EXPECT_GT(simd.numTriangles(), 0u);
+        EXPECT_EQ(s1.mc.cells_visited, s0.mc.cells_visited);
+        EXPECT_EQ(s1.mc.transverse_cells, s0.mc.transverse_cells);
+        EXPECT_EQ(s1.mc.ambiguous_cells, s0.mc.ambiguous_cells);
+        EXPECT_EQ(s1.mc33.interior_tests, s0.mc33.interior_tests);
+      }
+    }
+  }
+}
+
+TEST(FastCells, CasesOfAWordAreCaseAtOfEachCell) {
+  if (!cpuHasAvx512Gfni()) GTEST_SKIP() << "this CPU lacks AVX-512 VBMI / GFNI";
+  std::mt19937_64 rng(9);
+  for (int words : {1, 2, 3}) {
+    std::vector<uint64_t> rows[4];
+    for (auto& r : rows) {
+      r.resize(size_t(words));
+      for (auto& x : r) x = rng();
+    }
+    rows[2][0] = 0;  // a constant row beside varying ones
+    const fast_internal::CellRowBits rb{{rows[0].data(), rows[1].data(), rows[2].data(), rows[3].data()}, words};
+    for (int64_t wi = 0; wi < words; ++wi) {
+      uint8_t cases[64];
+      fast_internal::cellCasesAvx512(rb, wi, cases);
+      auto next = [&](const std::vector<uint64_t>& a) { return (a[size_t(wi)] >> 1) | (wi + 1 < words ? a[size_t(wi + 1)] << 63 : 0); };
+      const detail::CellWords q{rows[0][size_t(wi)], next(rows[0]), rows[1][size_t(wi)], next(rows[1]),
+                                rows[2][size_t(wi)], next(rows[2]), rows[3][size_t(wi)], next(rows[3])};
+      for (int s = 0; s < 64; ++s) EXPECT_EQ(unsigned(cases[s]), q.caseAt(s)) << "word " << wi << " cell " << s;
+    }
+  }
 }
 
 TEST(Fast, MaskedRowPassesEqualTheEdgeCacheTilerOnAnyCellSubset) {
