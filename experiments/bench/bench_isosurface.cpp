@@ -35,6 +35,9 @@
 //                        threads:N sets tbb::global_control.
 //   fastScalar           fastExtract with FastOptions::simd off (the scalar row passes: the same
 //                        mesh), for A/B rounds against fastExtract, threads:N.
+//   readSamples          not an extractor: every byte of the samples read once (XOR-folded), planes
+//                        in parallel (TBB), threads:N: the machine's read bandwidth beside the
+//                        extractors, whose classification pass streams the samples the same way.
 //   octreeBuild          isosurface::BonoOctree::build (TBB-parallel leaf min/max), threads:N.
 //   octreeQuery          isosurface::extractOctree on a prebuilt octree (build not timed): the
 //                        cost of one extra threshold; its cells are tiled on iso.fast's row
@@ -76,14 +79,17 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_data.h"
+#include "core/cpu.h"
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Dense.h>
 #include <openvdb/tools/VolumeToMesh.h>
 #include <tbb/global_control.h>
+#include <tbb/parallel_reduce.h>
 
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -279,6 +285,66 @@ void runMc(benchmark::State& state, Dataset& d) {
   }
   state.counters["triangles"] = double(st.triangles);
   state.counters["vertices"] = double(st.vertices);
+  finish(state, d);
+}
+
+/// XOR of the 8-byte words of p[0, n) (n a multiple of 8), a loop the compiler vectorises; with
+/// AVX2 where the CPU has it, so that one thread is bound by memory, not by the loop.
+uint64_t foldWords(const unsigned char* p, size_t n) {
+  uint64_t f = 0;
+  for (size_t i = 0; i < n; i += 8) {
+    uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    f ^= w;
+  }
+  return f;
+}
+#if defined(__GNUC__) && defined(__x86_64__)
+__attribute__((target("avx2"))) uint64_t foldWordsAvx2(const unsigned char* p, size_t n) {
+  uint64_t f = 0;
+  for (size_t i = 0; i < n; i += 8) {
+    uint64_t w;
+    std::memcpy(&w, p + i, 8);
+    f ^= w;
+  }
+  return f;
+}
+#endif
+
+/// Reads every byte of the samples once, z planes in parallel, folding them by XOR (a few
+/// instructions per 16 bytes, so the loop runs at memory speed): the read ceiling of this machine
+/// for a bandwidth-bound pass such as the classification, at one thread and at two.
+void runReadSamples(benchmark::State& state, Dataset& d, int threads) {
+  if (!usable(state, d)) return;
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, size_t(threads));
+  uint64_t fold = 0;
+  for (auto _ : state) {
+    fold = std::visit(
+        [&](const auto& v) {
+          const auto* x = reinterpret_cast<const unsigned char*>(v.values().data());
+          const size_t plane = size_t(v.nx() * v.ny()) * sizeof(v.values()[0]);
+          return tbb::parallel_reduce(
+              tbb::blocked_range<int64_t>(0, v.nz()), uint64_t(0),
+              [&](const tbb::blocked_range<int64_t>& r, uint64_t f) {
+                for (int64_t k = r.begin(); k != r.end(); ++k) {
+                  const unsigned char* p = x + plane * size_t(k);
+                  const size_t n8 = plane / 8 * 8;
+#if defined(__GNUC__) && defined(__x86_64__)
+                  f ^= cpuHasAvx2() ? foldWordsAvx2(p, n8) : foldWords(p, n8);
+#else
+                  f ^= foldWords(p, n8);
+#endif
+                  for (size_t i = n8; i < plane; ++i) f ^= p[i];
+                }
+                return f;
+              },
+              [](uint64_t a, uint64_t b) { return a ^ b; });
+        },
+        d.vol);
+    benchmark::DoNotOptimize(fold);
+  }
+  state.SetBytesProcessed(int64_t(state.iterations()) *
+                          std::visit([](const auto& v) { return int64_t(v.values().size() * sizeof(v.values()[0])); }, d.vol));
   finish(state, d);
 }
 
@@ -547,6 +613,7 @@ void registerSet(const std::string& prefix, int64_t n, Get get) {
   serial("marchingCubes", [](State& s, Dataset& d) { runMc(s, d); });
   threaded("fastExtract", [](State& s, Dataset& d, int t) { runFast(s, d, t); });
   threaded("fastScalar", [](State& s, Dataset& d, int t) { runFast(s, d, t, /*simd=*/false); });
+  threaded("readSamples", [](State& s, Dataset& d, int t) { runReadSamples(s, d, t); });
   threaded("octreeBuild", [](State& s, Dataset& d, int t) { runOctreeBuild(s, d, t); });
   threaded("octreeQuery", [](State& s, Dataset& d, int t) { runOctreeQuery(s, d, t); });
   threaded("indexBuild", [](State& s, Dataset& d, int t) { runIndexBuild(s, d, t); });
