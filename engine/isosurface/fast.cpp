@@ -184,9 +184,6 @@ class RowExtractor {
     tables_ = {corner16_, ntri_.data(), inc_, any_planned ? planned8_ : nullptr};
   }
 
-  /// Whether the count and triangle passes take a cell row's table cells in the AVX-512 kernels.
-  bool cellSimd() const { return cell_simd_; }
-
   fast_internal::CellRowBits cellRowBits(int64_t j, int64_t k) const {
     return {{bits_.row(j, k), bits_.row(j + 1, k), bits_.row(j, k + 1), bits_.row(j + 1, k + 1)}, bits_.words()};
   }
@@ -397,7 +394,7 @@ class RowExtractor {
           ntri += uint64_t(p.ntri);
           ni += uint64_t(p.ninterior);
         };
-        if (cellSimd() && !(mask_ && !superset_)) countRowSimd(j, k, !superset_, st, cell, ntri);
+        if (cell_simd_ && !(mask_ && !superset_)) countRowSimd(j, k, !superset_, st, cell, ntri);
         else forTransverse(j, k, superset_ ? nullptr : &st, mask_ && !superset_, cell);
       }
       if (ntri > UINT32_MAX) throw InputError("fastExtract: too many triangles in one cell row");
@@ -591,7 +588,7 @@ class RowExtractor {
       if (!rowMasked(j, k)) continue;
       RowCursor c = cursor(j, k, out);
       auto cell = [&](int64_t i, unsigned cs) { emitCell(i, j, k, cs, edgeRefs().crossing[cs], c, out); };
-      if (cellSimd()) tileRowSimd(j, k, c, cell);
+      if (cell_simd_) tileRowSimd(j, k, c, cell);
       else forTransverse(j, k, nullptr, false, cell);
     }
   }
@@ -742,8 +739,10 @@ class RowExtractor {
   alignas(32) uint32_t inc_[256][8] = {};
   uint8_t planned8_[256] = {};
   fast_internal::CellTables tables_{};
-  const bool simd_;       ///< FastOptions::simd
-  const bool cell_simd_;  ///< the cell kernels run (FastOptions::simd and the CPU has them)
+  const bool simd_;  ///< FastOptions::simd
+  /// The count and triangle passes take a cell row's table cells in the AVX-512 kernels
+  /// (FastOptions::simd, and the CPU has them).
+  const bool cell_simd_;
 };
 
 }  // namespace

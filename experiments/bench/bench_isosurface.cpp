@@ -343,8 +343,9 @@ void runReadSamples(benchmark::State& state, Dataset& d, int threads) {
         d.vol);
     benchmark::DoNotOptimize(fold);
   }
-  state.SetBytesProcessed(int64_t(state.iterations()) *
-                          std::visit([](const auto& v) { return int64_t(v.values().size() * sizeof(v.values()[0])); }, d.vol));
+  state.SetBytesProcessed(
+      int64_t(state.iterations()) *
+      std::visit([](const auto& v) { return int64_t(v.values().size() * sizeof(v.values()[0])); }, d.vol));
   finish(state, d);
 }
 

@@ -513,7 +513,9 @@ TEST(FastCells, CasesOfAWordAreCaseAtOfEachCell) {
     for (int64_t wi = 0; wi < words; ++wi) {
       uint8_t cases[64];
       fast_internal::cellCasesAvx512(rb, wi, cases);
-      auto next = [&](const std::vector<uint64_t>& a) { return (a[size_t(wi)] >> 1) | (wi + 1 < words ? a[size_t(wi + 1)] << 63 : 0); };
+      auto next = [&](const std::vector<uint64_t>& a) {
+        return (a[size_t(wi)] >> 1) | (wi + 1 < words ? a[size_t(wi + 1)] << 63 : 0);
+      };
       const detail::CellWords q{rows[0][size_t(wi)], next(rows[0]), rows[1][size_t(wi)], next(rows[1]),
                                 rows[2][size_t(wi)], next(rows[2]), rows[3][size_t(wi)], next(rows[3])};
       for (int s = 0; s < 64; ++s) EXPECT_EQ(unsigned(cases[s]), q.caseAt(s)) << "word " << wi << " cell " << s;
