@@ -127,6 +127,10 @@ class RowExtractor {
     cellTables();
   }
 
+  // tables_ points into this object's own arrays
+  RowExtractor(const RowExtractor&) = delete;
+  RowExtractor& operator=(const RowExtractor&) = delete;
+
   Mesh run(FastStats& fs) {
     const int64_t units = (g_.gz + slabs_ - 1) / slabs_;
     if (mask_) markRows();
@@ -174,6 +178,7 @@ class RowExtractor {
   /// @brief The cell passes' per-case tables in the AVX-512 kernels' layout (fast_cells.h), from
   /// the scalar path's corner_, ntri_, planned_ and the counters' crossings.
   void cellTables() {
+    static_assert(3 * kMcMaxTriangles <= 16, "a cell's corner refs fill at most the 16 lanes of one store");
     bool any_planned = false;
     for (size_t c = 0; c < 256; ++c) {
       std::copy_n(corner_[c].begin(), corner_[c].size(), corner16_[c]);

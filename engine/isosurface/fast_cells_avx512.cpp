@@ -23,6 +23,9 @@ struct TransposeIndex {
 };
 alignas(64) constexpr TransposeIndex kTranspose;
 
+/// The planned table when no case is planned (constant initialised too).
+constexpr uint8_t kNonePlanned[256] = {};
+
 /// Word w of row a shifted down by one (InsideBits::next).
 inline uint64_t nextWord(const uint64_t* a, int64_t w, int64_t words) {
   return (a[w] >> 1) | (w + 1 < words ? a[w + 1] << 63 : 0);
@@ -48,6 +51,12 @@ inline uint64_t span(int64_t w, int64_t lo, int64_t hi) {
   if (l >= h) return 0;
   const uint64_t below_h = h == 64 ? ~uint64_t(0) : (uint64_t(1) << h) - 1;
   return below_h & (~uint64_t(0) << l);
+}
+
+/// The corner words of word w (into v) and its transverse cells among from <= i < i1.
+inline uint64_t transverseIn(const CellRowBits& r, int64_t w, int64_t from, int64_t i1, uint64_t* v) {
+  cornerWords(r, w, v);
+  return transverse(v) & span(w, from, i1);
 }
 
 /// Byte s = case of cell s. Byte t of the identity-like operand has bit t set, so the affine
@@ -86,8 +95,7 @@ int64_t tileRowAvx512(const CellRowBits& r, int64_t from, int64_t i1, const Cell
   int64_t stop = i1;
   for (int64_t w = from >> 6; w <= (i1 - 1) >> 6 && stop == i1; ++w) {
     uint64_t v[8];
-    cornerWords(r, w, v);
-    uint64_t m = transverse(v) & span(w, from, i1);
+    uint64_t m = transverseIn(r, w, from, i1, v);
     if (!m) continue;
     alignas(64) uint8_t cs[64];
     _mm512_store_si512(cs, casesOf(v));
@@ -116,14 +124,12 @@ int64_t countRowAvx512(const CellRowBits& r, int64_t from, int64_t i1, const Cel
                        uint64_t* ntri) {
   if (from >= i1) return i1;
   const ByteTable tris(t.ntri);
-  const uint8_t none[256] = {};
-  const ByteTable planned(t.planned ? t.planned : none);
+  const ByteTable planned(t.planned ? t.planned : kNonePlanned);
   uint64_t nc = 0, nt = 0;
   int64_t stop = i1;
   for (int64_t w = from >> 6; w <= (i1 - 1) >> 6 && stop == i1; ++w) {
     uint64_t v[8];
-    cornerWords(r, w, v);
-    uint64_t m = transverse(v) & span(w, from, i1);
+    uint64_t m = transverseIn(r, w, from, i1, v);
     if (!m) continue;
     const __m512i cs = casesOf(v);
     if (t.planned) {

@@ -288,9 +288,9 @@ void runMc(benchmark::State& state, Dataset& d) {
   finish(state, d);
 }
 
-/// XOR of the 8-byte words of p[0, n) (n a multiple of 8), a loop the compiler vectorises; with
-/// AVX2 where the CPU has it, so that one thread is bound by memory, not by the loop.
-uint64_t foldWords(const unsigned char* p, size_t n) {
+/// XOR of the 8-byte words of p[0, n) (n a multiple of 8), a loop the compiler vectorises; inlined
+/// into foldWordsAvx2 too, so that on CPUs with AVX2 one thread is bound by memory, not by the loop.
+[[gnu::always_inline]] inline uint64_t foldWords(const unsigned char* p, size_t n) {
   uint64_t f = 0;
   for (size_t i = 0; i < n; i += 8) {
     uint64_t w;
@@ -300,15 +300,7 @@ uint64_t foldWords(const unsigned char* p, size_t n) {
   return f;
 }
 #if defined(__GNUC__) && defined(__x86_64__)
-__attribute__((target("avx2"))) uint64_t foldWordsAvx2(const unsigned char* p, size_t n) {
-  uint64_t f = 0;
-  for (size_t i = 0; i < n; i += 8) {
-    uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    f ^= w;
-  }
-  return f;
-}
+__attribute__((target("avx2"))) uint64_t foldWordsAvx2(const unsigned char* p, size_t n) { return foldWords(p, n); }
 #endif
 
 /// Reads every byte of the samples once, z planes in parallel, folding them by XOR (a few

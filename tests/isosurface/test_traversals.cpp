@@ -25,6 +25,9 @@
 #include "isosurface/mc_tables.h"
 #include "isosurface/octree.h"
 #include "isosurface/tiler_impl.h"
+#include "io/io_test_util.h"
+#include "io/raw_reader.h"
+#include "io/volume_io.h"
 #include "metrics/mesh_topology.h"
 
 using namespace voxlab;
@@ -360,6 +363,16 @@ TEST(ChainOfCubes, TracksOneSurfaceAndReportsWhatItMissed) {
   EXPECT_EQ(cl.tracked_cells + cs.tracked_cells, mc.transverse_cells);
 }
 
+/// Uniform noise in rows of three 64-bit words (131 samples), with a NaN sample and one at 0.5.
+Volume<float> wideRowNoise(std::mt19937& rng) {
+  Volume<float> f(131, 9, 7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (auto& x : f.values()) x = float(u(rng));
+  f.at(64, 3, 3) = std::numeric_limits<float>::quiet_NaN();
+  f.at(63, 4, 2) = 0.5f;
+  return f;
+}
+
 TEST(Fast, SameTrianglesAsMarchingCubesAndIndependentOfThreads) {
   const Volume<float> nf = noise<float>(30, 11, 0, 1);
   const Volume<float> sp = sphere(40, 13.2);
@@ -420,12 +433,8 @@ TEST(Fast, SameSurfaceOnEveryVoxelTypeRowWidthAndFrame) {
     EXPECT_EQ(fs.mc.interior_vertices, mc.interior_vertices);
     EXPECT_GT(m.numTriangles(), 0u);
   };
-  Volume<float> f(131, 9, 7);
   std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (auto& x : f.values()) x = float(u(rng));
-  f.at(64, 3, 3) = std::numeric_limits<float>::quiet_NaN();
-  f.at(63, 4, 2) = 0.5f;
+  const Volume<float> f = wideRowNoise(rng);
   Volume<uint8_t> b(130, 6, 5);
   Volume<int16_t> s(67, 5, 6);
   Volume<uint16_t> w(129, 5, 4);
@@ -467,12 +476,8 @@ TEST(Fast, SimdAndScalarPassesGiveTheSameMeshByteForByte) {
   // rows of one to three words (the kernels' word loops and trims), every ambiguity mode (planned
   // cells hand control back to the scalar planner in mid-row), a NaN sample and values at tau.
   if (!cpuHasAvx512Gfni()) GTEST_SKIP() << "this CPU lacks AVX-512 VBMI / GFNI: only the scalar passes run";
-  Volume<float> f(131, 9, 7);
   std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (auto& x : f.values()) x = float(u(rng));
-  f.at(64, 3, 3) = std::numeric_limits<float>::quiet_NaN();
-  f.at(63, 4, 2) = 0.5f;
+  const Volume<float> f = wideRowNoise(rng);
   const Volume<float> sp = sphere(40, 13.2);
   Volume<uint16_t> w(70, 6, 5);
   for (size_t n = 0; n < w.values().size(); ++n) w.values()[n] = uint16_t(rng() % 65536);
@@ -493,7 +498,45 @@ TEST(Fast, SimdAndScalarPassesGiveTheSameMeshByteForByte) {
         EXPECT_EQ(s1.mc.cells_visited, s0.mc.cells_visited);
         EXPECT_EQ(s1.mc.transverse_cells, s0.mc.transverse_cells);
         EXPECT_EQ(s1.mc.ambiguous_cells, s0.mc.ambiguous_cells);
+        EXPECT_EQ(s1.mc.interior_vertices, s0.mc.interior_vertices);
+        EXPECT_EQ(s1.mc33.ambiguous_face_tests, s0.mc33.ambiguous_face_tests);
         EXPECT_EQ(s1.mc33.interior_tests, s0.mc33.interior_tests);
+      }
+    }
+  }
+}
+
+TEST(Fast, SimdAndScalarPassesAgreeOnTheSharedVolumes) {
+  // Real scans: CThead (uint16, tau 400), the MNI152 T1 head (uint8), the hydrogen field (float)
+  // and the iron protein (uint8), with and without the shell, plain and MC33.
+  if (!cpuHasAvx512Gfni()) GTEST_SKIP() << "this CPU lacks AVX-512 VBMI / GFNI: only the scalar passes run";
+  REQUIRE_SHARED_VOLUMES(vols);
+  io::RawOptions ro;
+  ro.path = vols + "/cthead/CThead.%d";
+  ro.nx = 256, ro.ny = 256, ro.nz = 113;
+  ro.type = VoxelType::u16;
+  ro.big_endian = true;
+  const std::tuple<AnyVolume, double> cases[] = {{io::readRaw(ro), 400},
+                                                 {io::readVolume(vols + "/mni152_t1.nii.gz"), 90},
+                                                 {io::readVolume(vols + "/hydrogen.nrrd"), 0.1},
+                                                 {io::readVolume(vols + "/ironprot.nrrd"), 40}};
+  for (const auto& [av, tau] : cases) {
+    for (auto mode : {McOptions::Ambiguity::none, McOptions::Ambiguity::mc33}) {
+      for (bool shell : {false, true}) {
+        SCOPED_TRACE(testing::Message() << "type " << av.index() << " tau " << tau << " mc33 "
+                                        << (mode == McOptions::Ambiguity::mc33) << " shell " << shell);
+        FastOptions fo;
+        fo.mc.ambiguity = mode;
+        fo.mc.shell = shell;
+        FastStats s1, s0;
+        const Mesh simd = fastExtract(av, tau, fo, &s1);
+        fo.simd = false;
+        const Mesh scalar = fastExtract(av, tau, fo, &s0);
+        expectSameMesh(simd, scalar);
+        EXPECT_GT(simd.numTriangles(), 1000u);
+        EXPECT_EQ(s1.mc.cells_visited, s0.mc.cells_visited);
+        EXPECT_EQ(s1.mc.transverse_cells, s0.mc.transverse_cells);
+        EXPECT_EQ(s1.mc.ambiguous_cells, s0.mc.ambiguous_cells);
       }
     }
   }
