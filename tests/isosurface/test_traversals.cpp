@@ -471,6 +471,27 @@ TEST(Fast, SameSurfaceOnEveryVoxelTypeRowWidthAndFrame) {
   EXPECT_EQ(fastExtract(AnyVolume(b), 300, {}, &fs).numTriangles(), 0u);
 }
 
+/// iso.fast with its SIMD passes (FastOptions::simd) against the scalar ones: the same mesh byte for
+/// byte, the same counters, and at least `min_triangles` triangles.
+void expectSimdEqualsScalar(const AnyVolume& av, double tau, McOptions::Ambiguity mode, bool shell,
+                            uint64_t min_triangles) {
+  FastOptions fo;
+  fo.mc.ambiguity = mode;
+  fo.mc.shell = shell;
+  FastStats s1, s0;
+  const Mesh simd = fastExtract(av, tau, fo, &s1);
+  fo.simd = false;
+  const Mesh scalar = fastExtract(av, tau, fo, &s0);
+  expectSameMesh(simd, scalar);
+  EXPECT_GE(simd.numTriangles(), min_triangles);
+  EXPECT_EQ(s1.mc.cells_visited, s0.mc.cells_visited);
+  EXPECT_EQ(s1.mc.transverse_cells, s0.mc.transverse_cells);
+  EXPECT_EQ(s1.mc.ambiguous_cells, s0.mc.ambiguous_cells);
+  EXPECT_EQ(s1.mc.interior_vertices, s0.mc.interior_vertices);
+  EXPECT_EQ(s1.mc33.ambiguous_face_tests, s0.mc33.ambiguous_face_tests);
+  EXPECT_EQ(s1.mc33.interior_tests, s0.mc33.interior_tests);
+}
+
 TEST(Fast, SimdAndScalarPassesGiveTheSameMeshByteForByte) {
   // The AVX-512 cell kernels and AVX2 vertex lanes against the scalar passes (FastOptions::simd):
   // rows of one to three words (the kernels' word loops and trims), every ambiguity mode (planned
@@ -486,21 +507,7 @@ TEST(Fast, SimdAndScalarPassesGiveTheSameMeshByteForByte) {
     for (auto mode : kModes) {
       for (bool shell : {false, true}) {
         SCOPED_TRACE(testing::Message() << "type " << av.index() << " ambiguity " << int(mode) << " shell " << shell);
-        FastOptions fo;
-        fo.mc.ambiguity = mode;
-        fo.mc.shell = shell;
-        FastStats s1, s0;
-        const Mesh simd = fastExtract(av, tau, fo, &s1);
-        fo.simd = false;
-        const Mesh scalar = fastExtract(av, tau, fo, &s0);
-        expectSameMesh(simd, scalar);
-        EXPECT_GT(simd.numTriangles(), 0u);
-        EXPECT_EQ(s1.mc.cells_visited, s0.mc.cells_visited);
-        EXPECT_EQ(s1.mc.transverse_cells, s0.mc.transverse_cells);
-        EXPECT_EQ(s1.mc.ambiguous_cells, s0.mc.ambiguous_cells);
-        EXPECT_EQ(s1.mc.interior_vertices, s0.mc.interior_vertices);
-        EXPECT_EQ(s1.mc33.ambiguous_face_tests, s0.mc33.ambiguous_face_tests);
-        EXPECT_EQ(s1.mc33.interior_tests, s0.mc33.interior_tests);
+        expectSimdEqualsScalar(av, tau, mode, shell, 1);
       }
     }
   }
@@ -525,18 +532,7 @@ TEST(Fast, SimdAndScalarPassesAgreeOnTheSharedVolumes) {
       for (bool shell : {false, true}) {
         SCOPED_TRACE(testing::Message() << "type " << av.index() << " tau " << tau << " mc33 "
                                         << (mode == McOptions::Ambiguity::mc33) << " shell " << shell);
-        FastOptions fo;
-        fo.mc.ambiguity = mode;
-        fo.mc.shell = shell;
-        FastStats s1, s0;
-        const Mesh simd = fastExtract(av, tau, fo, &s1);
-        fo.simd = false;
-        const Mesh scalar = fastExtract(av, tau, fo, &s0);
-        expectSameMesh(simd, scalar);
-        EXPECT_GT(simd.numTriangles(), 1000u);
-        EXPECT_EQ(s1.mc.cells_visited, s0.mc.cells_visited);
-        EXPECT_EQ(s1.mc.transverse_cells, s0.mc.transverse_cells);
-        EXPECT_EQ(s1.mc.ambiguous_cells, s0.mc.ambiguous_cells);
+        expectSimdEqualsScalar(av, tau, mode, shell, 1000);
       }
     }
   }
