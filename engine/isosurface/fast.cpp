@@ -109,7 +109,8 @@ class RowExtractor {
         slabs_(std::max(1, opt.chunk_slabs)),
         sampler_(vol, frame_, tau, opt.mc.normals == McOptions::Normals::gradient),
         vframe_(vertexFrame(vol, frame_, tau)),
-        simd_(opt.simd),
+        vertex_simd_(VOXLAB_FAST_VERTEX_SIMD && opt.simd && cpuHasAvx2() &&
+                     opt.mc.normals == McOptions::Normals::gradient),
         cell_simd_(VOXLAB_FAST_CELL_SIMD && opt.simd && cpuHasAvx512Gfni()) {
     const Vec3& s = vol.spacing();
     // A world frame with an odd number of negative spacings is a reflection: keep the
@@ -439,7 +440,7 @@ class RowExtractor {
   /// The vertices of plane k's x, y and z edge rows, each at its row's first id plus its rank.
   void writeVertices(int64_t k, Mesh& out) const {
     const int64_t p = g_.pad;
-    const bool simd = vertexSimd() && out.normals.size() == out.positions.size();
+    const bool simd = vertex_simd_ && out.normals.size() == out.positions.size();
     for (int64_t j = 0; j < g_.gy; ++j) {
       prefetchRow(j + 2, k);
       const size_t ri = r(j, k);
@@ -476,16 +477,6 @@ class RowExtractor {
     f.sy = vol.nx();
     f.sz = vol.nx() * vol.ny();
     return f;
-  }
-
-  /// Whether the vertex pass may take four edges at a time in AVX2 (gradient normals on a CPU
-  /// with AVX2; the lanes compute what EdgeSampler::point() computes).
-  bool vertexSimd() const {
-#if VOXLAB_FAST_VERTEX_SIMD
-    return simd_ && cpuHasAvx2() && opt_.normals == McOptions::Normals::gradient;
-#else
-    return false;
-#endif
   }
 
   /// @brief The last start i of the edges of row `er` whose two ends and their six neighbours lie
@@ -744,7 +735,9 @@ class RowExtractor {
   alignas(32) uint32_t inc_[256][8] = {};
   uint8_t planned8_[256] = {};
   fast_internal::CellTables tables_{};
-  const bool simd_;  ///< FastOptions::simd
+  /// The vertex pass takes four interior edges at a time in AVX2 lanes (FastOptions::simd, gradient
+  /// normals, and the CPU has AVX2; the lanes compute what EdgeSampler::point() computes).
+  const bool vertex_simd_;
   /// The count and triangle passes take a cell row's table cells in the AVX-512 kernels
   /// (FastOptions::simd, and the CPU has them).
   const bool cell_simd_;
